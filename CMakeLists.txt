@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(phong VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: phong is a renderer, and a debug build is an explicit choice.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(PHONG_BUILD_TESTS "Build the unit and command-line tests" ON)
+option(PHONG_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(PHONG_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+include(cmake/warnings.cmake)
+
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(OpenEXR 3 REQUIRED)
+
+if(PHONG_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+# Modules form a DAG, enforced by target_link_libraries:
+#   math <- lighting <- raster,  math <- scene (needs lighting for its structs),  image
+add_subdirectory(src/math)
+add_subdirectory(src/lighting)
+add_subdirectory(src/image)
+add_subdirectory(src/scene)
+add_subdirectory(apps/phong)
+
+if(PHONG_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,76 @@
+// Lights, materials and the lighting rules, as plain structs (SPEC section 2).
+// World space throughout. Light::direction is unit and points the way the light travels
+// (a directional light's rays, a spotlight's axis s); angles are stored as cosines.
+#pragma once
+
+#include "phong/math/vec.hpp"
+
+#include <optional>
+#include <string>
+
+namespace phong {
+
+enum class LightType { directional, point, spot };
+
+// S = 1 / (constant + linear d + quadratic d^2); not all three may be zero.
+struct Attenuation {
+  float constant = 1, linear = 0, quadratic = 0;
+};
+
+struct Light {
+  LightType type = LightType::point;
+  Vec3 position{};               // point and spot lights
+  Vec3 direction{0, 0, -1};      // unit; directional and spot lights
+  Color ambient{0, 0, 0};        // I_a
+  Color diffuse{1, 1, 1};        // I_d
+  Color specular{1, 1, 1};       // I_s
+  Attenuation attenuation{};     // ignored for directional lights (S = 1 at infinity)
+  float cos_cutoff = -1;         // spot: cos psi; -1 is psi = 180 degrees, i.e. no cone
+  float spot_exponent = 0;       // spot: c >= 0; 0 is a hard-edged cone of constant brightness
+};
+
+// OpenGL's default material (OpenGL 2.1, table 6.10); the notes give none.
+struct Material {
+  Color ambient{0.2f, 0.2f, 0.2f};   // rho_a
+  Color diffuse{0.8f, 0.8f, 0.8f};   // rho_d
+  Color specular{0, 0, 0};           // rho_s
+  Color emissive{0, 0, 0};           // I_e
+  float shininess = 0;               // f >= 0
+};
+
+enum class SpecularModel { blinn, phong };             // max(0,h.n)^f, or max(0,r.v)^f
+enum class Fresnel { none, schlick, schlick_view };    // rho_s, or Schlick with beta from l.n or v.n
+enum class SpotOnAmbient { no, yes };                  // A_i = 1 (the notes) or A_i = SP_i (OpenGL)
+enum class ConeEdge { inclusive, exclusive };          // -l.s >= cos psi (spec) or > (Mesa)
+enum class ViewerModel { local, infinite };            // v = normalize(eye - x), or constant
+enum class Sides { one, two };                         // two: back faces lit with the flipped normal
+enum class ColorClamp { unit, none };                  // clamp the result to [0,1], or keep it
+
+struct LightingOptions {
+  SpecularModel specular = SpecularModel::blinn;
+  Fresnel fresnel = Fresnel::none;
+  SpotOnAmbient spot_on_ambient = SpotOnAmbient::no;
+  ConeEdge cone_edge = ConeEdge::inclusive;
+  ViewerModel viewer = ViewerModel::local;
+  Sides sides = Sides::one;
+  ColorClamp clamp = ColorClamp::unit;
+  Color global_ambient{0.2f, 0.2f, 0.2f};  // I_a_global, OpenGL's default
+};
+
+// Named sets of rules; docs/lighting.md lists them side by side.
+enum class Profile {
+  notes,   // the lecture notes: spot not on ambient, local viewer
+  opengl,  // OpenGL 2.1 section 2.14: spot on ambient, infinite viewer
+  mesa,    // Mesa's implementation of OpenGL: as opengl, but a strict > at the cone edge
+};
+
+LightingOptions profile_options(Profile profile);
+
+// cos of an angle given in degrees, exact at 0, 90 and 180 so that cone tests at those cutoffs
+// are exact ties rather than rounding accidents.
+float cos_deg(float degrees);
+
+// Checks what a single field's range cannot: returns the reason a light is unusable, if any.
+std::optional<std::string> find_light_problem(const Light& light);
+
+}  // namespace phong

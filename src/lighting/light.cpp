@@ -1,0 +1,42 @@
+#include "phong/lighting/light.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace phong {
+
+LightingOptions profile_options(Profile profile) {
+  LightingOptions o;  // the defaults are the notes' rules
+  switch (profile) {
+    case Profile::notes: break;
+    case Profile::opengl:
+      o.spot_on_ambient = SpotOnAmbient::yes;
+      o.viewer = ViewerModel::infinite;  // GL_LIGHT_MODEL_LOCAL_VIEWER defaults to GL_FALSE
+      break;
+    case Profile::mesa:
+      o = profile_options(Profile::opengl);
+      o.cone_edge = ConeEdge::exclusive;
+      break;
+  }
+  return o;
+}
+
+float cos_deg(float degrees) {
+  if (degrees == 0) return 1;
+  if (degrees == 90) return 0;
+  if (degrees == 180) return -1;
+  return float(std::cos(double(degrees) * std::numbers::pi / 180.0));
+}
+
+std::optional<std::string> find_light_problem(const Light& light) {
+  if (light.type != LightType::directional) {
+    const Attenuation& k = light.attenuation;
+    if (k.constant == 0 && k.linear == 0 && k.quadratic == 0)
+      return "attenuation constant, linear and quadratic are all 0: S = 1/0 everywhere";
+  }
+  if (light.type != LightType::point && !(std::abs(length(light.direction) - 1) < 1e-4f))
+    return "direction is not a unit vector";
+  return std::nullopt;
+}
+
+}  // namespace phong
