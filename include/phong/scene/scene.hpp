@@ -1,0 +1,126 @@
+// A scene as described by a scene file (docs/scene-format.md): image, camera, shading mode,
+// lighting rules, named materials, lights and objects. World space, right-handed, y up by
+// convention of the default camera; angles in degrees here at the boundary.
+#pragma once
+
+#include "phong/lighting/light.hpp"
+#include "phong/math/vec.hpp"
+#include "phong/result.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace phong {
+
+struct ImageSettings {
+  int width = 1280, height = 720;
+  Color background{0.05f, 0.05f, 0.08f};
+  int samples = 1;  // supersamples per pixel
+};
+
+struct Camera {
+  Vec3 eye{0, 1.5f, 4};
+  Vec3 target{0, 0.5f, 0};
+  Vec3 up{0, 1, 0};
+  float fov_y_deg = 40;
+  float near = 0.1f, far = 100;
+};
+
+enum class ShadingMode { flat, gouraud, phong };
+
+// The lighting section: a profile, and any rule the file sets explicitly on top of it.
+struct LightingRules {
+  Profile profile = Profile::notes;
+  std::optional<SpecularModel> specular;
+  std::optional<Fresnel> fresnel;
+  std::optional<SpotOnAmbient> spot_on_ambient;
+  std::optional<ConeEdge> cone_edge;
+  std::optional<ViewerModel> viewer;
+  std::optional<Sides> sides;
+  std::optional<ColorClamp> clamp;
+  std::optional<Color> global_ambient;
+};
+
+// The profile's options with every explicit rule applied over them.
+LightingOptions resolve(const LightingRules& rules);
+// rules over base: what `over` sets explicitly wins; its profile wins if `profile_set`.
+LightingRules overlay(LightingRules base, const LightingRules& over, bool profile_set);
+
+struct Transform {
+  Vec3 translate{};
+  Vec3 rotate_deg{};   // applied x, then y, then z
+  Vec3 scale{1, 1, 1};
+};
+
+enum class PrimitiveKind { plane, cube, sphere, torus, teapot };
+
+struct PrimitiveSpec {
+  PrimitiveKind kind = PrimitiveKind::sphere;
+  float size = 1;          // plane: side length; cube: edge length; teapot: height scale
+  float radius = 1;        // sphere, torus (major radius)
+  float minor_radius = 0.25f;  // torus
+  int segments = 32;       // tessellation around; rings follow from it
+};
+
+struct MeshFileSpec {
+  std::filesystem::path path;  // resolved against the scene file's folder
+};
+
+struct ObjectSpec {
+  std::variant<MeshFileSpec, PrimitiveSpec> source;
+  std::optional<std::string> material;  // overrides the file's own materials
+  Transform transform;
+  std::string pointer;                  // e.g. "/objects/2", for messages
+};
+
+struct NamedMaterial {
+  std::string name;
+  Material material;
+};
+
+struct Scene {
+  std::filesystem::path file;  // empty for a built-in scene
+  ImageSettings image;
+  Camera camera;
+  ShadingMode shading = ShadingMode::phong;
+  LightingRules lighting;
+  std::vector<NamedMaterial> materials;  // in file order
+  std::vector<Light> lights;
+  std::vector<ObjectSpec> objects;
+  std::vector<std::string> warnings;     // unknown keys and ignored fields, with their places
+
+  const Material* find_material(std::string_view name) const;
+};
+
+// Limits that keep a hostile file from eating the machine; the command line can raise them.
+struct SceneLimits {
+  std::int64_t max_pixels = 16384LL * 16384LL;
+  int max_samples = 64;
+  int max_lights = 64;
+  int max_segments = 4096;
+};
+
+Result<Scene> load_scene(const std::filesystem::path& file, const SceneLimits& limits = {});
+// `name` is what messages call the text (a file name, or "<built-in>").
+Result<Scene> parse_scene(std::string_view text, const std::string& name,
+                          const std::filesystem::path& base_dir, const SceneLimits& limits = {});
+
+// Names as they are written in scene files and on the command line.
+std::optional<Profile> parse_profile(std::string_view);
+std::optional<ShadingMode> parse_shading(std::string_view);
+std::optional<SpecularModel> parse_specular(std::string_view);
+std::optional<Fresnel> parse_fresnel(std::string_view);
+std::optional<ViewerModel> parse_viewer(std::string_view);
+std::optional<LightType> parse_light_type(std::string_view);
+const char* name_of(Profile);
+const char* name_of(ShadingMode);
+const char* name_of(SpecularModel);
+const char* name_of(Fresnel);
+const char* name_of(ViewerModel);
+const char* name_of(LightType);
+
+}  // namespace phong

@@ -1,0 +1,98 @@
+#include "phong/scene/scene.hpp"
+
+#include <array>
+#include <utility>
+
+namespace phong {
+
+namespace {
+
+template <class E, std::size_t N>
+using NameTable = std::array<std::pair<E, const char*>, N>;
+
+constexpr NameTable<Profile, 3> kProfiles{
+    {{Profile::notes, "notes"}, {Profile::opengl, "opengl"}, {Profile::mesa, "mesa"}}};
+constexpr NameTable<ShadingMode, 3> kShadings{{{ShadingMode::flat, "flat"},
+                                               {ShadingMode::gouraud, "gouraud"},
+                                               {ShadingMode::phong, "phong"}}};
+constexpr NameTable<SpecularModel, 2> kSpeculars{
+    {{SpecularModel::blinn, "blinn"}, {SpecularModel::phong, "phong"}}};
+constexpr NameTable<Fresnel, 3> kFresnels{{{Fresnel::none, "none"},
+                                           {Fresnel::schlick, "schlick"},
+                                           {Fresnel::schlick_view, "schlick-view"}}};
+constexpr NameTable<ViewerModel, 2> kViewers{
+    {{ViewerModel::local, "local"}, {ViewerModel::infinite, "infinite"}}};
+constexpr NameTable<LightType, 3> kLightTypes{{{LightType::directional, "directional"},
+                                               {LightType::point, "point"},
+                                               {LightType::spot, "spot"}}};
+
+template <class E, std::size_t N>
+std::optional<E> find_by_name(const NameTable<E, N>& table, std::string_view name) {
+  for (const auto& [value, text] : table)
+    if (name == text) return value;
+  return std::nullopt;
+}
+
+template <class E, std::size_t N>
+const char* find_name(const NameTable<E, N>& table, E value) {
+  for (const auto& [v, text] : table)
+    if (v == value) return text;
+  return "?";
+}
+
+}  // namespace
+
+std::optional<Profile> parse_profile(std::string_view s) { return find_by_name(kProfiles, s); }
+std::optional<ShadingMode> parse_shading(std::string_view s) { return find_by_name(kShadings, s); }
+std::optional<SpecularModel> parse_specular(std::string_view s) {
+  return find_by_name(kSpeculars, s);
+}
+std::optional<Fresnel> parse_fresnel(std::string_view s) { return find_by_name(kFresnels, s); }
+std::optional<ViewerModel> parse_viewer(std::string_view s) { return find_by_name(kViewers, s); }
+std::optional<LightType> parse_light_type(std::string_view s) {
+  return find_by_name(kLightTypes, s);
+}
+
+const char* name_of(Profile v) { return find_name(kProfiles, v); }
+const char* name_of(ShadingMode v) { return find_name(kShadings, v); }
+const char* name_of(SpecularModel v) { return find_name(kSpeculars, v); }
+const char* name_of(Fresnel v) { return find_name(kFresnels, v); }
+const char* name_of(ViewerModel v) { return find_name(kViewers, v); }
+const char* name_of(LightType v) { return find_name(kLightTypes, v); }
+
+LightingOptions resolve(const LightingRules& rules) {
+  LightingOptions o = profile_options(rules.profile);
+  if (rules.specular) o.specular = *rules.specular;
+  if (rules.fresnel) o.fresnel = *rules.fresnel;
+  if (rules.spot_on_ambient) o.spot_on_ambient = *rules.spot_on_ambient;
+  if (rules.cone_edge) o.cone_edge = *rules.cone_edge;
+  if (rules.viewer) o.viewer = *rules.viewer;
+  if (rules.sides) o.sides = *rules.sides;
+  if (rules.clamp) o.clamp = *rules.clamp;
+  if (rules.global_ambient) o.global_ambient = *rules.global_ambient;
+  return o;
+}
+
+LightingRules overlay(LightingRules base, const LightingRules& over, bool profile_set) {
+  if (profile_set) base.profile = over.profile;
+  auto take = [](auto& into, const auto& from) {
+    if (from) into = from;
+  };
+  take(base.specular, over.specular);
+  take(base.fresnel, over.fresnel);
+  take(base.spot_on_ambient, over.spot_on_ambient);
+  take(base.cone_edge, over.cone_edge);
+  take(base.viewer, over.viewer);
+  take(base.sides, over.sides);
+  take(base.clamp, over.clamp);
+  take(base.global_ambient, over.global_ambient);
+  return base;
+}
+
+const Material* Scene::find_material(std::string_view name) const {
+  for (const NamedMaterial& m : materials)
+    if (m.name == name) return &m.material;
+  return nullptr;
+}
+
+}  // namespace phong

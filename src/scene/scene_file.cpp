@@ -1,0 +1,284 @@
+// Reads the scene file format of docs/scene-format.md into a Scene, validating every field.
+#include "json_reader.hpp"
+#include "phong/scene/scene.hpp"
+
+#include <fstream>
+#include <sstream>
+
+namespace phong {
+
+using json_detail::InputError;
+using json_detail::Json;
+using json_detail::ObjectReader;
+using json_detail::Range;
+using json_detail::ReadContext;
+
+namespace {
+
+// Scene files describe; meshes carry the bulk. This keeps a mistaken path from loading gigabytes.
+constexpr std::uintmax_t kMaxSceneFileBytes = 64u << 20;
+constexpr Range kNonNegative{0, 3.4e38};
+constexpr Range kPositive{0, 3.4e38, true};
+
+template <class E>
+E read_enum(ObjectReader& r, std::string_view key, std::optional<E> (*parse)(std::string_view),
+            const char* choices, E fallback) {
+  auto text = r.string(key);
+  if (!text) return fallback;
+  auto value = parse(*text);
+  if (!value) r.fail(key, "\"" + *text + "\" is not one of " + choices);
+  return *value;
+}
+
+template <class E>
+std::optional<E> read_optional_enum(ObjectReader& r, std::string_view key,
+                                    std::optional<E> (*parse)(std::string_view),
+                                    const char* choices) {
+  if (!r.has(key)) return std::nullopt;
+  return read_enum(r, key, parse, choices, E{});
+}
+
+void read_image(ObjectReader& r, ImageSettings& image, const SceneLimits& limits) {
+  image.width = r.integer("width", {1, 65536}).value_or(image.width);
+  image.height = r.integer("height", {1, 65536}).value_or(image.height);
+  if (std::int64_t(image.width) * image.height > limits.max_pixels)
+    r.fail_here(std::to_string(image.width) + "x" + std::to_string(image.height) +
+                " is more than the limit of " + std::to_string(limits.max_pixels) +
+                " pixels (raise it with --max-pixels)");
+  image.background = r.color("background").value_or(image.background);
+  image.samples = r.integer("samples", {1, double(limits.max_samples)}).value_or(image.samples);
+  r.finish();
+}
+
+void read_camera(ObjectReader& r, Camera& camera) {
+  camera.eye = r.vec3("eye").value_or(camera.eye);
+  camera.target = r.vec3("target").value_or(camera.target);
+  camera.up = r.vec3("up").value_or(camera.up);
+  camera.fov_y_deg = float(r.number("fov_y_deg", {0, 180, true}).value_or(camera.fov_y_deg));
+  if (camera.fov_y_deg >= 180) r.fail("fov_y_deg", "must be less than 180");
+  camera.near = float(r.number("near", kPositive).value_or(camera.near));
+  camera.far = float(r.number("far", kPositive).value_or(camera.far));
+  if (!(camera.far > camera.near)) r.fail("far", "must be greater than near");
+  Vec3 forward = camera.target - camera.eye;
+  if (!(length(forward) > 0)) r.fail("target", "is the same point as eye");
+  if (!(length(cross(forward, camera.up)) > 1e-6f * length(forward) * length(camera.up)))
+    r.fail("up", "is zero or parallel to the view direction");
+  r.finish();
+}
+
+void read_lighting(ObjectReader& r, LightingRules& rules) {
+  rules.profile = read_enum(r, "profile", parse_profile, "notes, opengl, mesa", rules.profile);
+  rules.global_ambient = r.color("global_ambient");
+  rules.specular = read_optional_enum(r, "specular", parse_specular, "blinn, phong");
+  rules.fresnel = read_optional_enum(r, "fresnel", parse_fresnel, "none, schlick, schlick-view");
+  rules.viewer = read_optional_enum(r, "viewer", parse_viewer, "local, infinite");
+  if (auto two = r.boolean("two_sided")) rules.sides = *two ? Sides::two : Sides::one;
+  if (auto on = r.boolean("spot_on_ambient"))
+    rules.spot_on_ambient = *on ? SpotOnAmbient::yes : SpotOnAmbient::no;
+  if (auto strict = r.boolean("strict_cone_edge"))
+    rules.cone_edge = *strict ? ConeEdge::exclusive : ConeEdge::inclusive;
+  if (auto clamp = r.boolean("clamp")) rules.clamp = *clamp ? ColorClamp::unit : ColorClamp::none;
+  r.finish();
+}
+
+Material read_material(ObjectReader& r) {
+  Material m;
+  m.ambient = r.color("ambient").value_or(m.ambient);
+  m.diffuse = r.color("diffuse").value_or(m.diffuse);
+  m.specular = r.color("specular").value_or(m.specular);
+  m.emissive = r.color("emissive").value_or(m.emissive);
+  m.shininess = float(r.number("shininess", {0, 1e4}).value_or(m.shininess));
+  r.finish();
+  return m;
+}
+
+Light read_light(ObjectReader& r) {
+  Light light;
+  auto type_text = r.string("type");
+  if (!type_text) r.fail_here("missing \"type\" (directional, point or spot)");
+  auto type = parse_light_type(*type_text);
+  if (!type) r.fail("type", "\"" + *type_text + "\" is not one of directional, point, spot");
+  light.type = *type;
+  light.ambient = r.color("ambient").value_or(light.ambient);
+  light.diffuse = r.color("diffuse").value_or(light.diffuse);
+  light.specular = r.color("specular").value_or(light.specular);
+
+  if (light.type == LightType::directional) {
+    r.ignore("position", "a directional light has no position");
+    r.ignore("attenuation", "a directional light is at infinity (S = 1)");
+  } else {
+    light.position = r.vec3("position").value_or(light.position);
+    if (const Json* k = r.get("attenuation")) {
+      ObjectReader kr(*k, r.pointer_of("attenuation"), r.context());
+      Attenuation& a = light.attenuation;
+      a.constant = float(kr.number("constant", kNonNegative).value_or(a.constant));
+      a.linear = float(kr.number("linear", kNonNegative).value_or(a.linear));
+      a.quadratic = float(kr.number("quadratic", kNonNegative).value_or(a.quadratic));
+      if (a.constant == 0 && a.linear == 0 && a.quadratic == 0)
+        kr.fail_here("constant, linear and quadratic are all 0, so S = 1/0");
+      kr.finish();
+    }
+  }
+
+  if (light.type == LightType::point) {
+    r.ignore("direction", "a point light shines in every direction");
+  } else {
+    if (auto direction = r.vec3("direction")) {
+      float len = length(*direction);
+      if (!(len > 0)) r.fail("direction", "is the zero vector");
+      light.direction = *direction / len;  // documented: any length, normalised here
+    }
+  }
+
+  if (light.type == LightType::spot) {
+    if (auto cutoff = r.number("cutoff_deg", {0, 180})) {
+      if (*cutoff > 90 && *cutoff != 180)
+        r.fail("cutoff_deg", json_detail::format_number(*cutoff) +
+                                 " is outside [0,90] and is not 180");
+      light.cos_cutoff = cos_deg(float(*cutoff));
+    }
+    light.spot_exponent = float(r.number("exponent", {0, 128}).value_or(0));
+  } else {
+    r.ignore("cutoff_deg", "only a spot light has a cone");
+    r.ignore("exponent", "only a spot light has a cone");
+  }
+  r.finish();
+  return light;
+}
+
+Transform read_transform(ObjectReader& r) {
+  Transform t;
+  t.translate = r.vec3("translate").value_or(t.translate);
+  t.rotate_deg = r.vec3("rotate_deg").value_or(t.rotate_deg);
+  if (const Json* s = r.get("scale")) {
+    if (s->is_number()) {
+      float k = float(r.number("scale", kPositive).value());
+      t.scale = {k, k, k};
+    } else {
+      t.scale = r.vec3("scale").value();
+      for (std::size_t i = 0; i < 3; ++i)
+        if (!(t.scale[i] != 0))
+          r.fail_at(json_detail::child_pointer(r.pointer_of("scale"), i), "is 0");
+    }
+  }
+  r.finish();
+  return t;
+}
+
+ObjectSpec read_object(ObjectReader& r, const std::filesystem::path& base_dir,
+                       const Scene& scene, const SceneLimits& limits) {
+  ObjectSpec object;
+  object.pointer = r.pointer();
+  bool has_mesh = r.has("mesh"), has_primitive = r.has("primitive");
+  if (has_mesh == has_primitive)
+    r.fail_here("needs exactly one of \"mesh\" (a file) or \"primitive\"");
+  if (has_mesh) {
+    std::string path = r.string("mesh").value();
+    if (path.empty()) r.fail("mesh", "is an empty path");
+    object.source = MeshFileSpec{base_dir / path};
+  } else {
+    PrimitiveSpec p;
+    static constexpr std::pair<PrimitiveKind, const char*> kKinds[] = {
+        {PrimitiveKind::plane, "plane"},   {PrimitiveKind::cube, "cube"},
+        {PrimitiveKind::sphere, "sphere"}, {PrimitiveKind::torus, "torus"},
+        {PrimitiveKind::teapot, "teapot"}};
+    std::string kind = r.string("primitive").value();
+    bool found = false;
+    for (auto [k, name] : kKinds)
+      if (kind == name) p.kind = k, found = true;
+    if (!found) r.fail("primitive", "\"" + kind + "\" is not one of plane, cube, sphere, torus, teapot");
+    p.size = float(r.number("size", kPositive).value_or(p.size));
+    p.radius = float(r.number("radius", kPositive).value_or(p.radius));
+    p.minor_radius = float(r.number("minor_radius", kPositive).value_or(p.minor_radius));
+    p.segments = r.integer("segments", {3, double(limits.max_segments)}).value_or(p.segments);
+    object.source = p;
+  }
+  if (auto name = r.string("material")) {
+    if (!scene.find_material(*name)) r.fail("material", "no material named \"" + *name + "\"");
+    object.material = *name;
+  }
+  if (const Json* t = r.get("transform")) {
+    ObjectReader tr(*t, r.pointer_of("transform"), r.context());
+    object.transform = read_transform(tr);
+  }
+  r.finish();
+  return object;
+}
+
+template <class F>
+void for_each_element(ObjectReader& r, std::string_view key, F&& read_one) {
+  const Json* list = r.get(key);
+  if (!list) return;
+  if (!list->is_array()) r.fail(key, std::string("expected an array, found ") + list->type_name());
+  for (std::size_t i = 0; i < list->size(); ++i)
+    read_one((*list)[i], json_detail::child_pointer(r.pointer_of(key), i));
+}
+
+}  // namespace
+
+Result<Scene> parse_scene(std::string_view text, const std::string& name,
+                          const std::filesystem::path& base_dir, const SceneLimits& limits) {
+  Scene scene;
+  ReadContext context{name, &scene.warnings};
+  try {
+    Json root = json_detail::parse_json_strictly(text, name);
+    ObjectReader r(root, "", context);
+    if (const Json* v = r.get("image")) {
+      ObjectReader section(*v, "/image", context);
+      read_image(section, scene.image, limits);
+    }
+    if (const Json* v = r.get("camera")) {
+      ObjectReader section(*v, "/camera", context);
+      read_camera(section, scene.camera);
+    }
+    scene.shading = read_enum(r, "shading", parse_shading, "flat, gouraud, phong", scene.shading);
+    if (const Json* v = r.get("lighting")) {
+      ObjectReader section(*v, "/lighting", context);
+      read_lighting(section, scene.lighting);
+    }
+    if (const Json* v = r.get("materials")) {
+      ObjectReader section(*v, "/materials", context);
+      for (const auto& [material_name, value] : v->items()) {
+        ObjectReader mr(value, section.pointer_of(material_name), context);
+        section.get(material_name);
+        scene.materials.push_back({material_name, read_material(mr)});
+      }
+      section.finish();
+    }
+    for_each_element(r, "lights", [&](const Json& v, const std::string& pointer) {
+      if (scene.lights.size() >= std::size_t(limits.max_lights))
+        throw InputError(name + " " + pointer + ": more than " +
+                         std::to_string(limits.max_lights) + " lights");
+      ObjectReader lr(v, pointer, context);
+      scene.lights.push_back(read_light(lr));
+    });
+    for_each_element(r, "objects", [&](const Json& v, const std::string& pointer) {
+      ObjectReader orr(v, pointer, context);
+      scene.objects.push_back(read_object(orr, base_dir, scene, limits));
+    });
+    r.finish();
+  } catch (const InputError& e) {
+    return Error{e.what()};
+  }
+  return scene;
+}
+
+Result<Scene> load_scene(const std::filesystem::path& file, const SceneLimits& limits) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) return Error{file.string() + ": is a directory"};
+  auto size = std::filesystem::file_size(file, ec);
+  if (ec) return Error{file.string() + ": cannot open the scene file (" + ec.message() + ")"};
+  if (size > kMaxSceneFileBytes)
+    return Error{file.string() + ": " + std::to_string(size) +
+                 " bytes is too large for a scene file (meshes belong in their own files)"};
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return Error{file.string() + ": cannot open the scene file"};
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return Error{file.string() + ": cannot read the scene file"};
+  auto scene = parse_scene(text.str(), file.string(), file.parent_path(), limits);
+  if (scene) scene.value().file = file;
+  return scene;
+}
+
+}  // namespace phong

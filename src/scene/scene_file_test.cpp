@@ -1,0 +1,153 @@
+#include "phong/scene/scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace phong {
+namespace {
+
+Result<Scene> parse(std::string_view text) { return parse_scene(text, "scene.json", "."); }
+
+std::string error_of(std::string_view text) {
+  auto r = parse(text);
+  return r ? std::string("(no error)") : r.error().message;
+}
+
+TEST(SceneFile, LoadsTheRendererIssueExampleAsWritten) {
+  auto r = load_scene(PHONG_SOURCE_DIR "/examples/issue-example.json");
+  ASSERT_TRUE(r) << r.error().message;
+  const Scene& s = r.value();
+  EXPECT_EQ(s.image.width, 1280);
+  EXPECT_EQ(s.image.samples, 4);
+  EXPECT_EQ(s.shading, ShadingMode::phong);
+  ASSERT_EQ(s.materials.size(), 2u);
+  EXPECT_EQ(s.materials[0].name, "red_plastic");  // file order is kept
+  EXPECT_EQ(s.materials[1].material.ambient, (Color{0.2f, 0.2f, 0.2f}));  // default
+  ASSERT_EQ(s.lights.size(), 3u);
+  EXPECT_EQ(s.lights[0].type, LightType::directional);
+  EXPECT_NEAR(length(s.lights[0].direction), 1.0f, 1e-6f);  // normalised
+  EXPECT_FLOAT_EQ(s.lights[1].attenuation.linear, 0.05f);
+  EXPECT_NEAR(s.lights[2].cos_cutoff, std::cos(25 * 3.14159265 / 180), 1e-6);
+  EXPECT_FLOAT_EQ(s.lights[2].spot_exponent, 8);
+  ASSERT_EQ(s.objects.size(), 3u);
+  EXPECT_TRUE(std::holds_alternative<MeshFileSpec>(s.objects[0].source));
+  EXPECT_EQ(std::get<PrimitiveSpec>(s.objects[2].source).segments, 48);
+  EXPECT_TRUE(s.warnings.empty());
+  LightingOptions o = resolve(s.lighting);
+  EXPECT_EQ(o.global_ambient, (Color{0.1f, 0.1f, 0.1f}));
+}
+
+TEST(SceneFile, RejectsACutoffBetweenNinetyAndOneEightyByPointer) {
+  EXPECT_EQ(error_of(R"({"lights": [{"type": "point"}, {"type": "point"},
+                         {"type": "spot", "cutoff_deg": 135}]})"),
+            "scene.json /lights/2/cutoff_deg: 135 is outside [0,90] and is not 180");
+}
+
+TEST(SceneFile, AcceptsCutoffNinetyAndOneEighty) {
+  auto r = parse(R"({"lights": [{"type": "spot", "cutoff_deg": 90},
+                                {"type": "spot", "cutoff_deg": 180}]})");
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r.value().lights[0].cos_cutoff, 0.0f);
+  EXPECT_EQ(r.value().lights[1].cos_cutoff, -1.0f);
+}
+
+TEST(SceneFile, RejectsAllZeroAttenuation) {
+  EXPECT_EQ(error_of(R"({"lights": [{"type": "point", "attenuation":
+                         {"constant": 0, "linear": 0, "quadratic": 0}}]})"),
+            "scene.json /lights/0/attenuation: constant, linear and quadratic are all 0, so S = 1/0");
+}
+
+TEST(SceneFile, RejectsNegativeColoursAndNamesTheChannel) {
+  EXPECT_EQ(error_of(R"({"materials": {"m": {"diffuse": [0.5, -0.1, 0]}}})"),
+            "scene.json /materials/m/diffuse/1: -0.1 is negative");
+}
+
+TEST(SceneFile, RejectsANegativeCountThatAnUnsignedReadWouldWrap) {
+  EXPECT_EQ(error_of(R"({"image": {"width": -5}})"),
+            "scene.json /image/width: -5 is outside [1, 65536]");
+}
+
+TEST(SceneFile, RejectsAZeroSpotDirection) {
+  EXPECT_EQ(error_of(R"({"lights": [{"type": "spot", "direction": [0, 0, 0]}]})"),
+            "scene.json /lights/0/direction: is the zero vector");
+}
+
+TEST(SceneFile, RejectsDuplicateKeysInsteadOfKeepingTheLast) {
+  EXPECT_EQ(error_of(R"({"lights": [{"type": "point", "diffuse": [1,1,1], "diffuse": [0,0,0]}]})"),
+            "scene.json /lights/0/diffuse: duplicate key \"diffuse\"");
+}
+
+TEST(SceneFile, ReportsSyntaxErrorsWithLineAndColumn) {
+  std::string e = error_of("{\n  \"shading\": \"phong\",\n  oops\n}");
+  EXPECT_EQ(e.rfind("scene.json:3:3: invalid JSON", 0), 0u) << e;
+}
+
+TEST(SceneFile, RejectsNaNAndOverflowingNumbers) {
+  EXPECT_NE(error_of(R"({"camera": {"near": NaN}})").find("invalid JSON"), std::string::npos);
+  EXPECT_NE(error_of(R"({"camera": {"near": 1e999}})").find("invalid JSON"), std::string::npos);
+}
+
+TEST(SceneFile, RejectsAnUnknownMaterialReference) {
+  EXPECT_EQ(error_of(R"({"objects": [{"primitive": "cube", "material": "gold"}]})"),
+            "scene.json /objects/0/material: no material named \"gold\"");
+}
+
+TEST(SceneFile, RejectsUnknownEnumValuesListingTheChoices) {
+  EXPECT_EQ(error_of(R"({"shading": "toon"})"),
+            "scene.json /shading: \"toon\" is not one of flat, gouraud, phong");
+}
+
+TEST(SceneFile, WarnsAboutUnknownAndIgnoredKeys) {
+  auto r = parse(R"({"colour": 1, "lights": [{"type": "point", "cutoff_deg": 20}]})");
+  ASSERT_TRUE(r);
+  const auto& w = r.value().warnings;
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_EQ(w[0], "scene.json /lights/0/cutoff_deg: ignored, only a spot light has a cone");
+  EXPECT_EQ(w[1], "scene.json /colour: unknown key, ignored");
+}
+
+TEST(SceneFile, RejectsAnImageOverThePixelLimit) {
+  SceneLimits limits;
+  limits.max_pixels = 1000;
+  auto r = parse_scene(R"({"image": {"width": 100, "height": 100}})", "scene.json", ".", limits);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("--max-pixels"), std::string::npos);
+}
+
+TEST(SceneFile, RejectsADegenerateCamera) {
+  EXPECT_EQ(error_of(R"({"camera": {"eye": [0,0,0], "target": [0,0,0]}})"),
+            "scene.json /camera/target: is the same point as eye");
+  EXPECT_EQ(error_of(R"({"camera": {"eye": [0,0,0], "target": [0,1,0], "up": [0,2,0]}})"),
+            "scene.json /camera/up: is zero or parallel to the view direction");
+}
+
+TEST(SceneFile, ReportsAMissingFile) {
+  auto r = load_scene("does/not/exist.json");
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().message.rfind("does/not/exist.json: cannot open", 0), 0u);
+}
+
+TEST(LightingRules, ExplicitRulesOverrideTheProfile) {
+  LightingRules rules;
+  rules.profile = Profile::opengl;
+  rules.viewer = ViewerModel::local;
+  LightingOptions o = resolve(rules);
+  EXPECT_EQ(o.viewer, ViewerModel::local);
+  EXPECT_EQ(o.spot_on_ambient, SpotOnAmbient::yes);
+}
+
+TEST(LightingRules, OverlayKeepsTheBaseWhereTheOverlaySaysNothing) {
+  LightingRules file;
+  file.profile = Profile::opengl;
+  file.specular = SpecularModel::phong;
+  LightingRules command_line;
+  command_line.profile = Profile::notes;
+  LightingRules merged = overlay(file, command_line, true);
+  EXPECT_EQ(merged.profile, Profile::notes);
+  EXPECT_EQ(merged.specular, SpecularModel::phong);
+  EXPECT_EQ(overlay(file, command_line, false).profile, Profile::opengl);
+}
+
+}  // namespace
+}  // namespace phong
