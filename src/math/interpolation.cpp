@@ -25,7 +25,7 @@ double dot_d(const V& a, const V& b) {
 
 // The triangle has no area: the nearest point on its longest edge stands in for p's projection.
 template <FloatVector V>
-Barycentric barycentric_of_degenerate(const V& a, const V& b, const V& c, const V& p) {
+BarycentricT<ScalarOf<V>> barycentric_of_degenerate(const V& a, const V& b, const V& c, const V& p) {
   const V* vertices[3] = {&a, &b, &c};
   int best = -1;
   double best_length = 0;
@@ -34,7 +34,7 @@ Barycentric barycentric_of_degenerate(const V& a, const V& b, const V& c, const 
     double len = dot_d(d, d);
     if (len > best_length) best_length = len, best = edge;
   }
-  Barycentric result;
+  BarycentricT<ScalarOf<V>> result;
   if (best < 0) {
     result.degeneracy = Degeneracy::point_triangle;
     return result;
@@ -48,7 +48,7 @@ Barycentric barycentric_of_degenerate(const V& a, const V& b, const V& c, const 
 }
 
 template <FloatVector V>
-Barycentric barycentric_any(const V& a, const V& b, const V& c, const V& p) {
+BarycentricT<ScalarOf<V>> barycentric_any(const V& a, const V& b, const V& c, const V& p) {
   V e1 = b - a, e2 = c - a, f = p - a;
   double e1e1 = dot_d(e1, e1), e1e2 = dot_d(e1, e2), e2e2 = dot_d(e2, e2);
   double e1f = dot_d(e1, f), e2f = dot_d(e2, f);
@@ -59,8 +59,9 @@ Barycentric barycentric_any(const V& a, const V& b, const V& c, const V& p) {
   if (!(determinant > 1e-12 * e1e1 * e2e2)) return barycentric_of_degenerate(a, b, c, p);
   double beta = (e2e2 * e1f - e1e2 * e2f) / determinant;
   double gamma = (e1e1 * e2f - e1e2 * e1f) / determinant;
-  Barycentric result;
-  result.coords = {float(1 - beta - gamma), float(beta), float(gamma)};
+  using T = ScalarOf<V>;
+  BarycentricT<T> result;
+  result.coords = {T(1 - beta - gamma), T(beta), T(gamma)};
   return result;
 }
 
@@ -71,6 +72,16 @@ Barycentric barycentric(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2&
 }
 
 Barycentric barycentric(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p) {
+  return barycentric_any(a, b, c, p);
+}
+
+BarycentricT<double> barycentric(const Vec2d& a, const Vec2d& b, const Vec2d& c,
+                                 const Vec2d& p) {
+  return barycentric_any(a, b, c, p);
+}
+
+BarycentricT<double> barycentric(const Vec3d& a, const Vec3d& b, const Vec3d& c,
+                                 const Vec3d& p) {
   return barycentric_any(a, b, c, p);
 }
 

@@ -151,3 +151,18 @@ TEST(LightingRules, OverlayKeepsTheBaseWhereTheOverlaySaysNothing) {
 
 }  // namespace
 }  // namespace phong
+
+#include "phong/scene/builtin.hpp"
+
+namespace phong {
+namespace {
+
+TEST(BuiltinScene, ParsesWithoutWarnings) {
+  auto r = parse_scene(builtin_scene_text(), "<built-in scene>", ".");
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_TRUE(r.value().warnings.empty());
+  EXPECT_GE(r.value().lights.size(), 3u);
+}
+
+}  // namespace
+}  // namespace phong

@@ -4,35 +4,50 @@
 #pragma once
 
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 
 namespace phong {
 
-struct Vec2 {
-  float x = 0, y = 0;
+// Vectors are templates over their scalar so the interpolation toolkit also runs in double
+// (the command line computes in double and shows float-rounded answers: 0.1, not 0.0999999).
+template <class T>
+struct Vec2T {
+  T x = 0, y = 0;
+  using Scalar = T;
   static constexpr std::size_t kSize = 2;
-  constexpr float& operator[](std::size_t i) { return i == 0 ? x : y; }
-  constexpr float operator[](std::size_t i) const { return i == 0 ? x : y; }
+  constexpr T& operator[](std::size_t i) { return i == 0 ? x : y; }
+  constexpr T operator[](std::size_t i) const { return i == 0 ? x : y; }
 };
 
-struct Vec3 {
-  float x = 0, y = 0, z = 0;
+template <class T>
+struct Vec3T {
+  T x = 0, y = 0, z = 0;
+  using Scalar = T;
   static constexpr std::size_t kSize = 3;
-  constexpr float& operator[](std::size_t i) { return i == 0 ? x : i == 1 ? y : z; }
-  constexpr float operator[](std::size_t i) const { return i == 0 ? x : i == 1 ? y : z; }
+  constexpr T& operator[](std::size_t i) { return i == 0 ? x : i == 1 ? y : z; }
+  constexpr T operator[](std::size_t i) const { return i == 0 ? x : i == 1 ? y : z; }
 };
 
-struct Vec4 {
-  float x = 0, y = 0, z = 0, w = 0;
+template <class T>
+struct Vec4T {
+  T x = 0, y = 0, z = 0, w = 0;
+  using Scalar = T;
   static constexpr std::size_t kSize = 4;
-  constexpr float& operator[](std::size_t i) { return i == 0 ? x : i == 1 ? y : i == 2 ? z : w; }
-  constexpr float operator[](std::size_t i) const {
-    return i == 0 ? x : i == 1 ? y : i == 2 ? z : w;
-  }
+  constexpr T& operator[](std::size_t i) { return i == 0 ? x : i == 1 ? y : i == 2 ? z : w; }
+  constexpr T operator[](std::size_t i) const { return i == 0 ? x : i == 1 ? y : i == 2 ? z : w; }
 };
+
+using Vec2 = Vec2T<float>;
+using Vec3 = Vec3T<float>;
+using Vec4 = Vec4T<float>;
+using Vec2d = Vec2T<double>;
+using Vec3d = Vec3T<double>;
+using Vec4d = Vec4T<double>;
 
 struct Color {
   float r = 0, g = 0, b = 0;
+  using Scalar = float;
   static constexpr std::size_t kSize = 3;
   constexpr float& operator[](std::size_t i) { return i == 0 ? r : i == 1 ? g : b; }
   constexpr float operator[](std::size_t i) const { return i == 0 ? r : i == 1 ? g : b; }
@@ -41,9 +56,13 @@ struct Color {
 // Any of the types above: the operators below are written once for all of them.
 template <class V>
 concept FloatVector = requires(V v, std::size_t i) {
+  typename V::Scalar;
   { V::kSize } -> std::convertible_to<std::size_t>;
-  { v[i] } -> std::convertible_to<float>;
+  { v[i] } -> std::convertible_to<typename V::Scalar>;
 };
+
+template <FloatVector V>
+using ScalarOf = typename V::Scalar;
 
 template <FloatVector V>
 constexpr V operator+(V a, const V& b) {
@@ -67,16 +86,16 @@ constexpr V operator*(V a, const V& b) {
   return a;
 }
 template <FloatVector V>
-constexpr V operator*(V a, float s) {
+constexpr V operator*(V a, ScalarOf<V> s) {
   for (std::size_t i = 0; i < V::kSize; ++i) a[i] *= s;
   return a;
 }
 template <FloatVector V>
-constexpr V operator*(float s, V a) {
+constexpr V operator*(ScalarOf<V> s, V a) {
   return a * s;
 }
 template <FloatVector V>
-constexpr V operator/(V a, float s) {
+constexpr V operator/(V a, ScalarOf<V> s) {
   for (std::size_t i = 0; i < V::kSize; ++i) a[i] /= s;
   return a;
 }
@@ -89,7 +108,7 @@ constexpr V& operator-=(V& a, const V& b) {
   return a = a - b;
 }
 template <FloatVector V>
-constexpr V& operator*=(V& a, float s) {
+constexpr V& operator*=(V& a, ScalarOf<V> s) {
   return a = a * s;
 }
 template <FloatVector V>
@@ -100,25 +119,26 @@ constexpr bool operator==(const V& a, const V& b) {
 }
 
 template <FloatVector V>
-constexpr float dot(const V& a, const V& b) {
-  float sum = 0;
+constexpr ScalarOf<V> dot(const V& a, const V& b) {
+  ScalarOf<V> sum = 0;
   for (std::size_t i = 0; i < V::kSize; ++i) sum += a[i] * b[i];
   return sum;
 }
 
 template <FloatVector V>
-inline float length(const V& a) {
+inline ScalarOf<V> length(const V& a) {
   return std::sqrt(dot(a, a));
 }
 
-constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
+template <class T>
+constexpr Vec3T<T> cross(const Vec3T<T>& a, const Vec3T<T>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
 // Unit vector along a; the zero vector stays zero (callers that need a direction check first).
 template <FloatVector V>
 inline V normalize_or_zero(const V& a) {
-  float len = length(a);
+  ScalarOf<V> len = length(a);
   return len > 0 ? a / len : V{};
 }
 
@@ -136,7 +156,7 @@ constexpr V clamp01(V a) {
 }
 
 template <FloatVector V>
-constexpr V splat(float s) {
+constexpr V splat(ScalarOf<V> s) {
   V v;
   for (std::size_t i = 0; i < V::kSize; ++i) v[i] = s;
   return v;

@@ -1,0 +1,99 @@
+// phong shade: the lighting equation at one surface point, every term shown.
+#include "breakdown_output.hpp"
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "scene_flags.hpp"
+
+#include <cstdio>
+#include <memory>
+
+namespace phong::cli {
+
+namespace {
+
+struct ShadeArgs {
+  SceneFlags scene;
+  std::string point = "0,0,0", normal = "0,1,0", eye, material;
+  bool json = false;
+};
+
+std::optional<Vec3> parse_vec3(const char* name, const std::string& text) {
+  ParsedVector p = parse_vector(text);
+  if (!p.error.empty()) {
+    report_error(std::string(name) + ": " + p.error, kExitBadInput);
+    return std::nullopt;
+  }
+  if (p.values.size() != 3) {
+    report_error(std::string(name) + ": \"" + text + "\" needs 3 components", kExitBadInput);
+    return std::nullopt;
+  }
+  return Vec3{p.values[0], p.values[1], p.values[2]};
+}
+
+int run_shade(const ShadeArgs& args) {
+  auto scene = args.scene.load();
+  if (!scene) return kExitBadInput;
+  auto point = parse_vec3("--point", args.point);
+  auto normal = parse_vec3("--normal", args.normal);
+  auto eye = args.eye.empty() ? std::optional(scene->camera.eye) : parse_vec3("--eye", args.eye);
+  if (!point || !normal || !eye) return kExitBadInput;
+
+  Material material;
+  std::string material_name = "(default material)";
+  if (!args.material.empty()) {
+    const Material* m = scene->find_material(args.material);
+    if (!m) {
+      std::string known;
+      for (const auto& nm : scene->materials) known += (known.empty() ? "" : ", ") + nm.name;
+      return report_error("--material: no material named \"" + args.material + "\" (the scene has: " +
+                              (known.empty() ? "none" : known) + ")",
+                          kExitBadInput);
+    }
+    material = *m;
+    material_name = args.material;
+  } else if (!scene->materials.empty()) {
+    material = scene->materials.front().material;
+    material_name = scene->materials.front().name;
+  }
+
+  LightingOptions options = resolve(scene->lighting);
+  // The side the eye sees decides facing; the infinite viewer looks along the scene camera.
+  SurfacePoint p{*point, *normal,
+                 dot(*normal, *eye - *point) < 0 ? Facing::back : Facing::front};
+  Vec3 towards_viewer = normalize_or_zero(*eye - scene->camera.target);
+  Eye e{*eye, towards_viewer};
+  LightingBreakdown b = explain_lighting(p, e, material, scene->lights, options);
+
+  if (args.json) {
+    Json j = breakdown_json(b, scene->lights, options);
+    j["material"] = material_name;
+    std::printf("%s\n", j.dump(2).c_str());
+    return kExitOk;
+  }
+  std::printf("scene: %s, material: %s, profile: %s\n",
+              args.scene.scene_path.empty() ? "<built-in>" : args.scene.scene_path.c_str(),
+              material_name.c_str(), name_of(scene->lighting.profile));
+  print_options(options);
+  std::printf("x = %s, eye = %s\n", format(*point).c_str(), format(*eye).c_str());
+  print_breakdown(b, scene->lights, material, options);
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_shade_command(CLI::App& app, std::vector<Command>& commands) {
+  auto args = std::make_shared<ShadeArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "shade", "Evaluate the lighting equation at one surface point and print every term.");
+  args->scene.add_scene_argument(*sub);
+  sub->add_option("--point", args->point, "surface point x, world space")->capture_default_str();
+  sub->add_option("--normal", args->normal, "surface normal n (normalised here)")
+      ->capture_default_str();
+  sub->add_option("--eye", args->eye, "eye position (default: the scene camera's)");
+  sub->add_option("--material", args->material, "material name (default: the scene's first)");
+  args->scene.add_lighting_flags(*sub);
+  sub->add_flag("--json", args->json, "print a JSON object instead of the table");
+  commands.push_back({sub, [args] { return run_shade(*args); }});
+}
+
+}  // namespace phong::cli

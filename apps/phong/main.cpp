@@ -1,0 +1,44 @@
+// phong: the command line. Parses arguments, runs one subcommand, maps failures to the exit
+// codes of docs/cli.md (0 ok, 1 failure, 2 usage or bad input).
+#include "cli_support.hpp"
+#include "commands.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+
+int main(int argc, char** argv) {
+  using namespace phong::cli;
+  CLI::App app{"phong: the Phong lighting model, complete, checkable and fast."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "phong 0.1.0");
+  std::vector<Command> commands;
+  add_shade_command(app, commands);
+  add_interpolation_commands(app, commands);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::printf("%s", app.help().c_str());
+    return kExitOk;
+  } catch (const CLI::CallForAllHelp&) {
+    std::printf("%s", app.help("", CLI::AppFormatMode::All).c_str());
+    return kExitOk;
+  } catch (const CLI::CallForVersion&) {
+    std::printf("phong 0.1.0\n");
+    return kExitOk;
+  } catch (const CLI::ParseError& e) {
+    // CLI11 exits 100-127 and prints several lines; phong prints one and exits 2.
+    std::string what = e.what();
+    return report_error(what + " (run with --help for usage)", kExitBadInput);
+  }
+
+  try {
+    for (const Command& c : commands)
+      if (c.app->parsed()) return c.run();
+  } catch (const std::exception& e) {
+    return report_error(std::string("internal error: ") + e.what(), kExitFailure);
+  }
+  return kExitFailure;
+}

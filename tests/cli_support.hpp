@@ -1,0 +1,54 @@
+// Runs the phong executable the way a user does and captures what it prints.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <string>
+#include <sys/wait.h>
+
+namespace phong::test {
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+inline std::string read_all(const std::string& path) {
+  std::string text;
+  if (FILE* f = std::fopen(path.c_str(), "rb")) {
+    std::array<char, 4096> buffer;
+    std::size_t n;
+    while ((n = std::fread(buffer.data(), 1, buffer.size(), f)) > 0) text.append(buffer.data(), n);
+    std::fclose(f);
+  }
+  return text;
+}
+
+// args are passed through the shell: quote anything with spaces.
+inline RunResult run_phong(const std::string& args) {
+  static int counter = 0;
+  std::string err_path = ::testing::TempDir() + "phong_stderr_" + std::to_string(counter++);
+  std::string command = std::string(PHONG_EXE) + " " + args + " 2>" + err_path + " </dev/null";
+  RunResult r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buffer;
+  std::size_t n;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
+  int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = read_all(err_path);
+  std::remove(err_path.c_str());
+  return r;
+}
+
+inline std::string scene(const std::string& name) {
+  return std::string(PHONG_TEST_SCENES) + "/" + name;
+}
+
+inline std::string scene_arg(const std::string& name) { return "shade " + scene(name); }
+
+}  // namespace phong::test
