@@ -27,7 +27,7 @@ std::optional<Vec3> parse_vec3(const char* name, const std::string& text) {
     report_error(std::string(name) + ": \"" + text + "\" needs 3 components", kExitBadInput);
     return std::nullopt;
   }
-  return Vec3{p.values[0], p.values[1], p.values[2]};
+  return Vec3{float(p.values[0]), float(p.values[1]), float(p.values[2])};
 }
 
 int run_shade(const ShadeArgs& args) {
