@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace phong::test {
 
@@ -30,7 +31,9 @@ inline std::string read_all(const std::string& path) {
 // args are passed through the shell: quote anything with spaces.
 inline RunResult run_phong(const std::string& args) {
   static int counter = 0;
-  std::string err_path = ::testing::TempDir() + "phong_stderr_" + std::to_string(counter++);
+  // Tests run in parallel processes: the pid keeps their stderr files apart.
+  std::string err_path = ::testing::TempDir() + "phong_stderr_" + std::to_string(getpid()) +
+                         "_" + std::to_string(counter++);
   std::string command = std::string(PHONG_EXE) + " " + args + " 2>" + err_path + " </dev/null";
   RunResult r;
   FILE* pipe = popen(command.c_str(), "r");
