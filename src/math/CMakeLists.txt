@@ -1,3 +1,3 @@
 phong_add_module(math
-  SOURCES interpolation.cpp
-  TESTS interpolation_test.cpp vec_test.cpp)
+  SOURCES interpolation.cpp mat.cpp
+  TESTS interpolation_test.cpp mat_test.cpp vec_test.cpp)
