@@ -34,6 +34,7 @@ endif()
 add_subdirectory(src/math)
 add_subdirectory(src/lighting)
 add_subdirectory(src/image)
+add_subdirectory(src/mesh)
 add_subdirectory(src/scene)
 add_subdirectory(apps/phong)
 

@@ -1,0 +1,60 @@
+// Indexed triangle meshes as every loader and primitive produces them and the renderer reads
+// them: arrays of vertex attributes (structure of arrays) and index triples. Counter-clockwise
+// triangles face the viewer (OpenGL's default front face). Normals are unit, per vertex.
+#pragma once
+
+#include "phong/lighting/light.hpp"
+#include "phong/math/mat.hpp"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace phong {
+
+struct MeshMaterial {
+  std::string name;
+  Material material;
+};
+
+struct TriangleMesh {
+  std::vector<Vec3> positions;
+  std::vector<Vec3> normals;   // empty (to be generated) or one per position
+  std::vector<Color> colors;   // empty or one per position: per-vertex diffuse and ambient
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<std::uint32_t> triangle_materials;  // empty or one per triangle, into materials
+  std::vector<MeshMaterial> materials;            // the file's own (MTL), if any
+
+  std::size_t vertex_count() const { return positions.size(); }
+  std::size_t triangle_count() const { return triangles.size(); }
+};
+
+struct Bounds {
+  Vec3 min{}, max{};
+  bool empty = true;
+  void add(const Vec3& p);
+};
+
+Bounds bounds_of(const TriangleMesh& mesh);
+
+// Angle-weighted vertex normals. Faces meeting at a vertex at more than crease_angle_deg are not
+// smoothed together: that vertex is split, one copy per smooth group. Degenerate triangles
+// contribute nothing; a vertex with no usable face gets (0, 0, 0), which the lighting treats as
+// "no orientation".
+void generate_normals(TriangleMesh& mesh, float crease_angle_deg);
+
+// Merges vertices with bit-identical positions (STL stores each triangle's corners separately).
+void weld_identical_positions(TriangleMesh& mesh);
+
+// Applies a world_from_object transform to positions and normals (normals re-normalised, and
+// triangle winding reversed if the transform mirrors, so fronts stay fronts).
+void transform_mesh(TriangleMesh& mesh, const Mat4& world_from_object);
+
+// Built-in primitives, centred on the origin.
+TriangleMesh make_plane(float size, int segments);          // in y = 0, facing +y
+TriangleMesh make_cube(float size);                         // flat faces
+TriangleMesh make_sphere(float radius, int segments);       // segments around, segments/2 rings
+TriangleMesh make_torus(float radius, float minor_radius, int segments);  // around +y
+
+}  // namespace phong

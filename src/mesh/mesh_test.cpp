@@ -1,0 +1,106 @@
+#include "phong/mesh/mesh.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace phong {
+namespace {
+
+// Every triangle winds counter-clockwise seen from outside: its geometric normal agrees with
+// the vertex normals.
+void expect_outward_winding(const TriangleMesh& mesh) {
+  for (const auto& t : mesh.triangles) {
+    Vec3 face = cross(mesh.positions[t[1]] - mesh.positions[t[0]],
+                      mesh.positions[t[2]] - mesh.positions[t[0]]);
+    Vec3 average = mesh.normals[t[0]] + mesh.normals[t[1]] + mesh.normals[t[2]];
+    ASSERT_GT(dot(face, average), 0);
+  }
+}
+
+double surface_area(const TriangleMesh& mesh) {
+  double area = 0;
+  for (const auto& t : mesh.triangles)
+    area += 0.5 * double(length(cross(mesh.positions[t[1]] - mesh.positions[t[0]],
+                                      mesh.positions[t[2]] - mesh.positions[t[0]])));
+  return area;
+}
+
+TEST(Primitives, AllWindCounterClockwiseFromOutside) {
+  expect_outward_winding(make_plane(2, 4));
+  expect_outward_winding(make_cube(1));
+  expect_outward_winding(make_sphere(1, 16));
+  expect_outward_winding(make_torus(1, 0.3f, 16));
+}
+
+TEST(Primitives, SphereAreaApproachesFourPiRSquared) {
+  double area = surface_area(make_sphere(2, 128));
+  EXPECT_NEAR(area, 4 * std::numbers::pi * 4, 0.01 * 4 * std::numbers::pi * 4);
+}
+
+TEST(Primitives, CubeHasTwelveTrianglesAndAreaSixSSquared) {
+  TriangleMesh cube = make_cube(2);
+  EXPECT_EQ(cube.triangle_count(), 12u);
+  EXPECT_NEAR(surface_area(cube), 24, 1e-4);
+}
+
+TEST(Primitives, SphereHasNoDegenerateTriangles) {
+  TriangleMesh s = make_sphere(1, 8);
+  for (const auto& t : s.triangles)
+    EXPECT_GT(length(cross(s.positions[t[1]] - s.positions[t[0]],
+                           s.positions[t[2]] - s.positions[t[0]])), 0);
+}
+
+TEST(GenerateNormals, SmoothsASphereToItsRadialDirection) {
+  TriangleMesh s = make_sphere(1, 32);
+  s.normals.clear();
+  weld_identical_positions(s);
+  generate_normals(s, 60);
+  for (std::size_t v = 0; v < s.positions.size(); ++v)
+    EXPECT_GT(dot(s.normals[v], normalize_or_zero(s.positions[v])), 0.99f);
+}
+
+TEST(GenerateNormals, KeepsTheCubesEdgesSharpBelowTheCreaseAngle) {
+  TriangleMesh cube = make_cube(1);
+  weld_identical_positions(cube);
+  EXPECT_EQ(cube.vertex_count(), 8u);
+  generate_normals(cube, 60);
+  // Each corner splits into three vertices, one per face direction.
+  EXPECT_EQ(cube.vertex_count(), 24u);
+  expect_outward_winding(cube);
+  for (const Vec3& n : cube.normals)
+    EXPECT_NEAR(std::abs(n.x) + std::abs(n.y) + std::abs(n.z), 1.0f, 1e-5f);
+}
+
+TEST(GenerateNormals, SmoothsTheCubeAboveTheCreaseAngle) {
+  TriangleMesh cube = make_cube(1);
+  weld_identical_positions(cube);
+  generate_normals(cube, 100);
+  EXPECT_EQ(cube.vertex_count(), 8u);
+  for (std::size_t v = 0; v < 8; ++v)
+    EXPECT_GT(dot(cube.normals[v], normalize_or_zero(cube.positions[v])), 0.99f);
+}
+
+TEST(GenerateNormals, WeightsByAngleSoSplittingAFaceChangesNothing) {
+  // A vertex with one face split into two triangles and one whole: angle weighting gives the
+  // same normal as if the split face were one triangle.
+  TriangleMesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.5f, 0.5f, 0}, {0, 0, 1}};
+  m.triangles = {{0, 1, 3}, {0, 3, 2}, {0, 4, 1}};  // z = 0 face (+z) split at 3, y = 0 face (+y) whole
+  generate_normals(m, 180);
+  Vec3 n0 = m.normals[0];
+  Vec3 expected = normalize_or_zero(Vec3{0, 0, 1} * (std::numbers::pi_v<float> / 2) +
+                                    Vec3{0, 1, 0} * (std::numbers::pi_v<float> / 2));
+  EXPECT_NEAR(n0.y, expected.y, 1e-5f);
+  EXPECT_NEAR(n0.z, expected.z, 1e-5f);
+}
+
+TEST(TransformMesh, KeepsFrontsFrontUnderAMirror) {
+  TriangleMesh s = make_sphere(1, 8);
+  transform_mesh(s, scaling({-1, 1, 1}));
+  expect_outward_winding(s);
+}
+
+}  // namespace
+}  // namespace phong
