@@ -35,6 +35,7 @@ add_subdirectory(src/math)
 add_subdirectory(src/lighting)
 add_subdirectory(src/image)
 add_subdirectory(src/mesh)
+add_subdirectory(src/raster)
 add_subdirectory(src/scene)
 add_subdirectory(apps/phong)
 

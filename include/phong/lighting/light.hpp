@@ -38,6 +38,15 @@ struct Material {
   float shininess = 0;               // f >= 0
 };
 
+// How a material meets per-vertex colours (OBJ "v x y z r g b", PLY red/green/blue): as
+// OpenGL's GL_COLOR_MATERIAL with GL_AMBIENT_AND_DIFFUSE, the colour replaces rho_a and rho_d.
+enum class VertexColors { ignored, ambient_and_diffuse };
+
+struct SurfaceMaterial {
+  Material material;
+  VertexColors vertex_colors = VertexColors::ignored;
+};
+
 enum class SpecularModel { blinn, phong };             // max(0,h.n)^f, or max(0,r.v)^f
 enum class Fresnel { none, schlick, schlick_view };    // rho_s, or Schlick with beta from l.n or v.n
 enum class SpotOnAmbient { no, yes };                  // A_i = 1 (the notes) or A_i = SP_i (OpenGL)
@@ -55,6 +64,13 @@ struct LightingOptions {
   Sides sides = Sides::one;
   ColorClamp clamp = ColorClamp::unit;
   Color global_ambient{0.2f, 0.2f, 0.2f};  // I_a_global, OpenGL's default
+};
+
+// Where the equation is evaluated (the notes' "Gouraud interpolation" and "Phong interpolation").
+enum class ShadingMode {
+  flat,     // once per triangle: at its centroid, with its geometric normal
+  gouraud,  // at each vertex; the clamped colours are interpolated
+  phong,    // at each pixel, from interpolated position, normal and material
 };
 
 // Named sets of rules; docs/lighting.md lists them side by side.

@@ -30,8 +30,6 @@ struct Camera {
   float near = 0.1f, far = 100;
 };
 
-enum class ShadingMode { flat, gouraud, phong };
-
 // The lighting section: a profile, and any rule the file sets explicitly on top of it.
 struct LightingRules {
   Profile profile = Profile::notes;
@@ -56,11 +54,11 @@ struct Transform {
   Vec3 scale{1, 1, 1};
 };
 
-enum class PrimitiveKind { plane, cube, sphere, torus, teapot };
+enum class PrimitiveKind { plane, cube, sphere, torus };
 
 struct PrimitiveSpec {
   PrimitiveKind kind = PrimitiveKind::sphere;
-  float size = 1;          // plane: side length; cube: edge length; teapot: height scale
+  float size = 1;          // plane: side length; cube: edge length
   float radius = 1;        // sphere, torus (major radius)
   float minor_radius = 0.25f;  // torus
   int segments = 32;       // tessellation around; rings follow from it

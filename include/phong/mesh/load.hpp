@@ -1,0 +1,39 @@
+// Loading model files: Wavefront OBJ (+ MTL), PLY (ascii and binary) and STL (ascii and
+// binary), chosen by extension. Every index, count and number is checked; a bad file gives an
+// Error "file:line:column: reason" (binary formats: "file: byte N: reason"), never a partial
+// mesh. Loaded meshes may lack normals (TriangleMesh::normals empty): the caller generates them.
+#pragma once
+
+#include "phong/mesh/mesh.hpp"
+#include "phong/result.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace phong {
+
+struct MeshLimits {
+  std::uint64_t max_file_bytes = std::uint64_t(2) << 30;  // 2 GiB
+  std::size_t max_triangles = 50'000'000;
+};
+
+struct LoadedMesh {
+  TriangleMesh mesh;
+  std::vector<std::string> warnings;  // things ignored, with their places
+};
+
+Result<LoadedMesh> load_mesh(const std::filesystem::path& path, const MeshLimits& limits = {});
+
+Result<LoadedMesh> load_obj(const std::filesystem::path& path, const MeshLimits& limits = {});
+Result<LoadedMesh> load_ply(const std::filesystem::path& path, const MeshLimits& limits = {});
+Result<LoadedMesh> load_stl(const std::filesystem::path& path, const MeshLimits& limits = {});
+
+// Splits polygon (indices into positions) into triangles, concave ones included, by ear clipping
+// in the polygon's best-fit plane. Appends to out; a polygon with no area yields a fan.
+void triangulate_polygon(const std::vector<Vec3>& positions,
+                         const std::vector<std::uint32_t>& polygon,
+                         std::vector<std::array<std::uint32_t, 3>>& out);
+
+}  // namespace phong

@@ -1,0 +1,96 @@
+// The CPU rasterizer: draws a world-space triangle mesh with a look-at perspective camera and
+// evaluates the lighting function per triangle, vertex or pixel (ShadingMode). OpenGL's
+// conventions throughout: pixel centres at +0.5, counter-clockwise front faces, depth test
+// GL_LESS, homogeneous clipping, perspective-correct interpolation. Image row 0 is the top.
+// The image is identical, bit for bit, for every thread count.
+#pragma once
+
+#include "phong/image/image.hpp"
+#include "phong/lighting/evaluate.hpp"
+#include "phong/mesh/mesh.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <span>
+
+namespace phong {
+
+struct CameraView {
+  Vec3 eye{0, 0, 5}, target{0, 0, 0}, up{0, 1, 0};
+  float fov_y_deg = 45;
+  float near = 0.1f, far = 100;
+};
+
+enum class CullMode { none, back, front };
+
+// Extra images, one per term of the equation, so a student sees what each contributes.
+struct AovSelection {
+  bool emissive = false, ambient = false, diffuse = false, specular = false;
+  bool normal = false, depth = false;
+  bool any_term() const { return emissive || ambient || diffuse || specular; }
+  bool any() const { return any_term() || normal || depth; }
+};
+
+struct RenderSettings {
+  int width = 640, height = 480;
+  int samples = 1;  // per pixel; 1 is the pixel centre
+  Color background{};
+  ShadingMode shading = ShadingMode::phong;
+  CullMode cull = CullMode::none;
+  AovSelection aovs{};
+  int threads = 0;  // 0: one per hardware thread
+};
+
+// The scene as the rasterizer sees it. The mesh is in world space with unit vertex normals;
+// triangle_materials (one per triangle) index `materials`.
+struct DrawInput {
+  const TriangleMesh& mesh;
+  std::span<const SurfaceMaterial> materials;
+  std::span<const Light> lights;
+  LightingOptions lighting;
+  CameraView camera;
+  RenderSettings settings;
+};
+
+struct RenderStats {
+  std::size_t triangles_in = 0;
+  std::size_t triangles_drawn = 0;  // after clipping (a clipped triangle counts its pieces) and culling
+  double seconds_vertices = 0, seconds_setup = 0, seconds_raster = 0;
+};
+
+struct RenderOutput {
+  Image color;
+  // Present when selected: each light's terms summed, as the colour would be without the others;
+  // normal is the world-space shading normal (not remapped); depth is eye-space distance along
+  // the view axis (0 where nothing was drawn).
+  std::optional<Image> emissive, ambient, diffuse, specular, normal, depth;
+  RenderStats stats;
+};
+
+// progress(done, total) is called from the calling thread, at most every 100 ms.
+using ProgressCallback = std::function<void(int done, int total)>;
+
+RenderOutput render(const DrawInput& input, const ProgressCallback& progress = {});
+
+// What `phong explain` shows about one pixel centre.
+struct PixelProbe {
+  bool covered = false;
+  std::uint32_t triangle = 0;                 // index into the mesh's triangles
+  std::array<float, 3> barycentric{};         // perspective-correct, of the original triangle
+  Vec3 position{}, normal{};                  // interpolated, world space (normal re-normalised)
+  Facing facing = Facing::front;
+  float depth = 0;                            // window depth in [0, 1]
+  SurfaceMaterial material{};                 // interpolated (vertex colours applied)
+  std::array<Color, 3> vertex_colors{};       // Gouraud: the lit, clamped colours at the vertices
+  Color gouraud{};                            // Gouraud: their interpolation at the pixel
+  Color flat{};                               // flat: the triangle's colour
+};
+
+PixelProbe probe_pixel(const DrawInput& input, int x, int y);
+
+// Pixel-centre-to-world helpers shared with the command line.
+Mat4 view_from_world(const CameraView& camera);
+Mat4 clip_from_view(const CameraView& camera, int width, int height);
+
+}  // namespace phong

@@ -1,0 +1,167 @@
+#include "phong/mesh/load.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+
+namespace phong {
+namespace {
+
+std::filesystem::path write_temp(const std::string& name, const std::string& content) {
+  auto path = std::filesystem::path(::testing::TempDir()) / name;
+  std::ofstream(path, std::ios::binary) << content;
+  return path;
+}
+
+std::string error_of(const std::string& name, const std::string& content) {
+  auto r = load_mesh(write_temp(name, content));
+  return r ? "(no error)" : r.error().message;
+}
+
+TEST(Obj, ReadsAQuadAsTwoTriangles) {
+  auto r = load_mesh(write_temp("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n"));
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r.value().mesh.triangle_count(), 2u);
+  EXPECT_TRUE(r.value().mesh.normals.empty());
+}
+
+TEST(Obj, ResolvesNegativeIndicesAndSlashForms) {
+  auto r = load_mesh(write_temp("neg.obj",
+                                "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf -3/1/1 -2/1/1 -1/1/1\n"));
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r.value().mesh.triangles[0], (std::array<std::uint32_t, 3>{0, 1, 2}));
+  ASSERT_EQ(r.value().mesh.normals.size(), 3u);
+}
+
+TEST(Obj, RejectsTheTalosNegativeIndexOverflow) {
+  // TALOS-2020-1212: "f -1 -2 -9" with 3 vertices. tinyobjloader 2.0.0rc10 yields index -6.
+  EXPECT_EQ(error_of("talos.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -9\n"),
+            (std::filesystem::path(::testing::TempDir()) / "talos.obj").string() +
+                ":4:9: vertex index -9 out of range (3 vertices so far)");
+}
+
+TEST(Obj, RejectsAnOutOfRangeIndexWithLineAndColumn) {
+  std::string e = error_of("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 913\n");
+  EXPECT_NE(e.find("range.obj:4:7: vertex index 913 out of range"), std::string::npos) << e;
+}
+
+TEST(Obj, RejectsNaNInsteadOfReadingZero) {
+  std::string e = error_of("nan.obj", "v 0 nan 0\n");
+  EXPECT_NE(e.find("nan.obj:1:5: \"nan\" is not a finite number"), std::string::npos) << e;
+}
+
+TEST(Obj, ReadsVertexColours) {
+  auto r = load_mesh(write_temp("colour.obj", "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nf 1 2 3\n"));
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r.value().mesh.colors.size(), 3u);
+  EXPECT_EQ(r.value().mesh.colors[1], (Color{0, 1, 0}));
+}
+
+TEST(Obj, ReadsAGreyMtlColourFromOneValue) {
+  write_temp("grey.mtl", "newmtl g\nKd 0.5\nKs 0.25 0.5 1\nNs 20\n");
+  auto r = load_mesh(write_temp("grey.obj", "mtllib grey.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl g\nf 1 2 3\n"));
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_EQ(r.value().mesh.materials.size(), 1u);
+  EXPECT_EQ(r.value().mesh.materials[0].material.diffuse, (Color{0.5f, 0.5f, 0.5f}));
+  EXPECT_EQ(r.value().mesh.materials[0].material.specular, (Color{0.25f, 0.5f, 1}));
+  EXPECT_EQ(r.value().mesh.materials[0].material.shininess, 20);
+}
+
+TEST(Obj, RefusesAMaterialLibraryOutsideTheModelsFolder) {
+  std::string e = error_of("escape.obj", "mtllib ../../../etc/passwd\nv 0 0 0\n");
+  EXPECT_NE(e.find("outside the model's folder"), std::string::npos) << e;
+}
+
+TEST(Obj, TriangulatesAConcavePolygonInsideItsOutline) {
+  // An L shape: a fan from vertex 1 would put a triangle across the notch.
+  auto r = load_mesh(write_temp("ell.obj",
+                                "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nf 1 2 3 4 5 6\n"));
+  ASSERT_TRUE(r);
+  const TriangleMesh& m = r.value().mesh;
+  ASSERT_EQ(m.triangle_count(), 4u);
+  double area = 0;
+  for (const auto& t : m.triangles) {
+    Vec3 c = cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]);
+    EXPECT_GT(c.z, 0);  // same winding as the polygon
+    area += 0.5 * c.z;
+  }
+  EXPECT_NEAR(area, 3.0, 1e-6);  // an L of three unit squares: no overlap, no notch
+}
+
+TEST(Obj, RejectsUtf16) {
+  std::string e = error_of("utf16.obj", std::string("\xff\xfev\0 \0", 6));
+  EXPECT_NE(e.find("UTF-16"), std::string::npos) << e;
+}
+
+TEST(Obj, RejectsAFileWithNoFaces) {
+  EXPECT_NE(error_of("points.obj", "v 0 0 0\nv 1 1 1\np 1 2\n").find("no faces"), std::string::npos);
+}
+
+TEST(Ply, ReadsAsciiWithColours) {
+  auto r = load_mesh(write_temp("tri.ply",
+                                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                "property float y\nproperty float z\nproperty uchar red\n"
+                                "property uchar green\nproperty uchar blue\nelement face 1\n"
+                                "property list uchar int vertex_indices\nend_header\n"
+                                "0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n3 0 1 2\n"));
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r.value().mesh.triangle_count(), 1u);
+  EXPECT_EQ(r.value().mesh.colors[0], (Color{1, 0, 0}));
+}
+
+TEST(Ply, RejectsAHeaderWithoutEndHeaderInsteadOfHanging) {
+  std::string e = error_of("noend.ply", "ply\nformat ascii 1.0\nelement vertex 3\n");
+  EXPECT_NE(e.find("no \"end_header\""), std::string::npos) << e;
+}
+
+TEST(Ply, RejectsACountTheFileCannotHold) {
+  std::string e = error_of("huge.ply",
+                           "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\n"
+                           "property float x\nproperty float y\nproperty float z\nend_header\n");
+  EXPECT_NE(e.find("more than the file can hold"), std::string::npos) << e;
+}
+
+TEST(Ply, RejectsAnOutOfRangeFaceIndex) {
+  std::string e = error_of("badindex.ply",
+                           "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                           "property float y\nproperty float z\nelement face 1\n"
+                           "property list uchar int vertex_indices\nend_header\n"
+                           "0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+  EXPECT_NE(e.find("vertex index 7 out of range (3 vertices)"), std::string::npos) << e;
+}
+
+TEST(Stl, ReadsAsciiAndWeldsCorners) {
+  auto r = load_mesh(write_temp("two.stl",
+                                "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+                                "vertex 0 1 0\nendloop\nendfacet\nfacet normal 0 0 1\nouter loop\n"
+                                "vertex 1 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n"));
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r.value().mesh.triangle_count(), 2u);
+  EXPECT_EQ(r.value().mesh.vertex_count(), 4u);
+}
+
+TEST(Stl, TellsBinaryFromAsciiBySizeNotBySolid) {
+  // A binary file whose 80-byte header starts with "solid", as some exporters write.
+  std::string data(84 + 50, '\0');
+  std::memcpy(data.data(), "solid binary", 12);
+  data[80] = 1;
+  float coords[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  std::memcpy(data.data() + 84 + 12, coords, sizeof coords);
+  auto r = load_mesh(write_temp("binary.stl", data));
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r.value().mesh.triangle_count(), 1u);
+}
+
+TEST(Stl, RejectsATruncatedBinaryFile) {
+  std::string data(84 + 30, '\0');
+  data[80] = 2;
+  EXPECT_NE(error_of("short.stl", data).find("truncated or corrupt"), std::string::npos);
+}
+
+TEST(LoadMesh, RejectsAnUnknownExtension) {
+  EXPECT_NE(error_of("model.fbx", "x").find("phong reads .obj, .ply, .stl"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace phong

@@ -1,0 +1,308 @@
+// Wavefront OBJ and MTL, written for untrusted input: every index is range-checked (negative,
+// relative indices included), numbers are strict, material libraries stay inside the model's
+// folder, and a failure is an error with file:line:column, never a partial mesh.
+#include "phong/mesh/load.hpp"
+#include "text_scan.hpp"
+
+#include <stdexcept>
+#include <unordered_map>
+
+namespace phong {
+
+using mesh_detail::LineReader;
+using mesh_detail::LineScanner;
+using mesh_detail::Token;
+
+namespace {
+
+struct ParseError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Place {
+ public:
+  Place(std::string file, std::size_t line) : file_(std::move(file)), line_(line) {}
+  [[noreturn]] void fail(const Token& at, const std::string& reason) const {
+    throw ParseError(file_ + ":" + std::to_string(line_) + ":" + std::to_string(at.column) + ": " +
+                     reason);
+  }
+  std::string where() const { return file_ + ":" + std::to_string(line_); }
+
+ private:
+  std::string file_;
+  std::size_t line_;
+};
+
+float read_number(LineScanner& s, const Place& place, const char* what) {
+  Token t = s.next();
+  if (t.empty()) place.fail(t, std::string("missing ") + what);
+  auto v = mesh_detail::parse_float(t.text);
+  if (!v) place.fail(t, "\"" + std::string(t.text) + "\" is not a finite number");
+  return *v;
+}
+
+// "Kd 0.5" means grey, as MTL defines it; "Kd r g b" a colour.
+Color read_mtl_color(LineScanner& s, const Place& place) {
+  Token first = s.next();
+  if (first.text == "spectral" || first.text == "xyz")
+    place.fail(first, "\"" + std::string(first.text) + "\" colours are not supported; use r g b");
+  auto r = mesh_detail::parse_float(first.text);
+  if (!r) place.fail(first, "\"" + std::string(first.text) + "\" is not a finite number");
+  if (s.at_end()) return splat<Color>(*r);
+  float g = read_number(s, place, "green"), b = read_number(s, place, "blue");
+  Color c{*r, g, b};
+  for (std::size_t i = 0; i < 3; ++i)
+    if (c[i] < 0) place.fail(first, "negative colour component");
+  return c;
+}
+
+// A material library path must name a file inside the model's folder: no absolute paths and
+// no "..", so a model cannot make phong read /etc/passwd.
+bool is_contained_relative_path(const std::filesystem::path& p) {
+  if (p.is_absolute() || p.has_root_name()) return false;
+  for (const auto& part : p)
+    if (part == "..") return false;
+  return true;
+}
+
+void load_mtl(const std::filesystem::path& path, const MeshLimits& limits,
+              std::vector<MeshMaterial>& materials, std::vector<std::string>& warnings) {
+  std::string error;
+  auto text = mesh_detail::read_file(path.string(), limits.max_file_bytes, error);
+  if (!text) throw ParseError(path.string() + ": " + error);
+  if (auto problem = mesh_detail::find_text_encoding_problem(*text))
+    throw ParseError(path.string() + ": " + *problem);
+  LineReader lines(*text);
+  std::string_view line;
+  MeshMaterial* current = nullptr;
+  bool warned_maps = false;
+  while (lines.next(line)) {
+    Place place(path.string(), lines.line_number());
+    LineScanner s(line);
+    Token key = s.next();
+    if (key.empty() || key.text.front() == '#') continue;
+    if (key.text == "newmtl") {
+      Token name = s.rest();
+      if (name.empty()) place.fail(name, "newmtl without a name");
+      materials.push_back({std::string(name.text), Material{}});
+      current = &materials.back();
+      continue;
+    }
+    if (!current) place.fail(key, "\"" + std::string(key.text) + "\" before any newmtl");
+    Material& m = current->material;
+    if (key.text == "Ka") m.ambient = read_mtl_color(s, place);
+    else if (key.text == "Kd") m.diffuse = read_mtl_color(s, place);
+    else if (key.text == "Ks") m.specular = read_mtl_color(s, place);
+    else if (key.text == "Ke") m.emissive = read_mtl_color(s, place);
+    else if (key.text == "Ns") {
+      float ns = read_number(s, place, "shininess");
+      if (ns < 0) place.fail(key, "negative shininess");
+      m.shininess = ns;
+    } else if (key.text == "illum") {
+      Token t = s.next();
+      auto model = mesh_detail::parse_integer(t.text);
+      if (!model || *model < 0 || *model > 10) place.fail(t, "illum must be 0 to 10");
+      // illum 0: colour only, no lighting: shown as emission of Kd. 1: no specular.
+      if (*model == 0) m.emissive = m.diffuse, m.ambient = m.diffuse = m.specular = Color{};
+      if (*model == 1) m.specular = Color{};
+    } else if (key.text == "d" || key.text == "Tr" || key.text == "Tf" || key.text == "Ni") {
+      // Transparency and refraction are outside the Phong model phong renders.
+    } else if (key.text.starts_with("map_") || key.text == "bump" || key.text == "disp" ||
+               key.text == "decal" || key.text == "refl") {
+      if (!warned_maps)
+        warnings.push_back(place.where() + ": texture maps are ignored (phong shades untextured)");
+      warned_maps = true;
+    } else {
+      warnings.push_back(place.where() + ": unknown MTL statement \"" + std::string(key.text) +
+                         "\" ignored");
+    }
+  }
+}
+
+struct Corner {
+  std::int64_t v, vn;  // 0-based; vn = -1 when absent
+};
+
+// "7", "7/2", "7//3", "7/2/3", with negative indices counting back from the latest.
+Corner read_corner(const Token& t, const Place& place, std::size_t v_count, std::size_t vt_count,
+                   std::size_t vn_count) {
+  std::string_view text = t.text;
+  std::string_view parts[3];
+  int n = 0;
+  std::size_t start = 0;
+  while (n < 3) {
+    std::size_t slash = text.find('/', start);
+    parts[n++] = text.substr(start, slash == std::string_view::npos ? std::string_view::npos
+                                                                    : slash - start);
+    if (slash == std::string_view::npos) break;
+    start = slash + 1;
+    if (n == 3) place.fail(t, "\"" + std::string(text) + "\" has more than three indices");
+  }
+  auto resolve = [&](std::string_view s, std::size_t count, const char* what,
+                     const char* plural) -> std::int64_t {
+    auto i = mesh_detail::parse_integer(s);
+    if (!i) place.fail(t, "\"" + std::string(s) + "\" is not a " + what + " index");
+    std::int64_t index = *i > 0 ? *i - 1 : std::int64_t(count) + *i;
+    if (*i == 0 || index < 0 || index >= std::int64_t(count))
+      place.fail(t, std::string(what) + " index " + std::to_string(*i) + " out of range (" +
+                        std::to_string(count) + " " + (count == 1 ? what : plural) + " so far)");
+    return index;
+  };
+  Corner c{resolve(parts[0], v_count, "vertex", "vertices"), -1};
+  if (n >= 2 && !parts[1].empty())
+    resolve(parts[1], vt_count, "texture coordinate", "texture coordinates");
+  if (n >= 3 && !parts[2].empty()) c.vn = resolve(parts[2], vn_count, "normal", "normals");
+  return c;
+}
+
+}  // namespace
+
+Result<LoadedMesh> load_obj(const std::filesystem::path& path, const MeshLimits& limits) {
+  const std::string name = path.string();
+  std::string error;
+  auto text = mesh_detail::read_file(name, limits.max_file_bytes, error);
+  if (!text) return Error{name + ": " + error};
+  if (auto problem = mesh_detail::find_text_encoding_problem(*text)) return Error{name + ": " + *problem};
+
+  LoadedMesh out;
+  std::vector<Vec3> positions, normals;
+  std::vector<Color> colors;
+  std::size_t vt_count = 0, colored = 0;
+  std::vector<Corner> face_corners;  // all faces' corners, flattened
+  std::vector<std::pair<std::size_t, std::uint32_t>> faces;  // (corner count, material)
+  std::vector<MeshMaterial> library;
+  std::unordered_map<std::string, std::uint32_t> used_materials;  // name -> index in out
+  constexpr std::uint32_t kNoMaterial = 0xffffffffu;  // faces before any usemtl
+  std::uint32_t current_material = kNoMaterial;
+  bool any_material = false;
+  std::size_t triangle_estimate = 0;
+  bool warned_lines = false;
+
+  try {
+    LineReader lines(*text);
+    std::string_view line;
+    while (lines.next(line)) {
+      Place place(name, lines.line_number());
+      LineScanner s(line);
+      Token key = s.next();
+      if (key.empty() || key.text.front() == '#') continue;
+      if (key.text == "v") {
+        Vec3 p{read_number(s, place, "x"), read_number(s, place, "y"), read_number(s, place, "z")};
+        positions.push_back(p);
+        if (!s.at_end()) {
+          // "v x y z r g b" carries a colour; "v x y z w" a weight, which phong ignores.
+          Token t4 = s.next();
+          auto fourth = mesh_detail::parse_float(t4.text);
+          if (!fourth) place.fail(t4, "\"" + std::string(t4.text) + "\" is not a finite number");
+          if (!s.at_end()) {
+            Color c{*fourth, read_number(s, place, "green"), read_number(s, place, "blue")};
+            colors.resize(positions.size() - 1, Color{1, 1, 1});
+            colors.push_back(c);
+            ++colored;
+          }
+        }
+      } else if (key.text == "vn") {
+        normals.push_back({read_number(s, place, "x"), read_number(s, place, "y"),
+                           read_number(s, place, "z")});
+      } else if (key.text == "vt") {
+        ++vt_count;
+      } else if (key.text == "f") {
+        std::size_t count = 0;
+        for (Token t = s.next(); !t.empty(); t = s.next(), ++count)
+          face_corners.push_back(read_corner(t, place, positions.size(), vt_count, normals.size()));
+        if (count < 3) place.fail(key, "a face needs at least 3 vertices, this one has " + std::to_string(count));
+        faces.push_back({count, current_material});
+        triangle_estimate += count - 2;
+        if (triangle_estimate > limits.max_triangles)
+          place.fail(key, "more than " + std::to_string(limits.max_triangles) +
+                              " triangles (raise the limit with --max-triangles)");
+      } else if (key.text == "mtllib") {
+        Token file = s.rest();
+        std::filesystem::path relative(std::string(file.text));
+        if (!is_contained_relative_path(relative))
+          place.fail(file, "material library \"" + std::string(file.text) +
+                               "\" is outside the model's folder");
+        std::filesystem::path mtl = path.parent_path() / relative;
+        std::error_code ec;
+        if (!std::filesystem::exists(mtl, ec))
+          out.warnings.push_back(place.where() + ": material library \"" + mtl.string() +
+                                 "\" not found; its materials get the default");
+        else
+          load_mtl(mtl, limits, library, out.warnings);
+      } else if (key.text == "usemtl") {
+        std::string material(s.rest().text);
+        auto [it, inserted] = used_materials.try_emplace(material, std::uint32_t(out.mesh.materials.size()));
+        if (inserted) {
+          Material m;
+          bool found = false;
+          for (const MeshMaterial& candidate : library)
+            if (candidate.name == material) m = candidate.material, found = true;
+          if (!found)
+            out.warnings.push_back(place.where() + ": material \"" + material +
+                                   "\" is not in any material library; using the default");
+          out.mesh.materials.push_back({material, m});
+        }
+        current_material = it->second;
+        any_material = true;
+      } else if (key.text == "l" || key.text == "p") {
+        if (!warned_lines)
+          out.warnings.push_back(place.where() + ": lines and points are not drawn");
+        warned_lines = true;
+      } else if (key.text == "o" || key.text == "g" || key.text == "s" || key.text == "vp" ||
+                 key.text == "cstype" || key.text == "mg") {
+        // Grouping and smoothing-group statements: phong smooths by crease angle instead.
+      } else {
+        out.warnings.push_back(place.where() + ": unknown statement \"" + std::string(key.text) +
+                               "\" ignored");
+      }
+    }
+  } catch (const ParseError& e) {
+    return Error{e.what()};
+  }
+  if (faces.empty()) return Error{name + ": no faces (phong draws triangles; points and lines are not drawn)"};
+
+  // Normals are used only if every corner has one and none is zero; otherwise generated.
+  bool use_normals = !normals.empty();
+  for (const Corner& c : face_corners)
+    if (c.vn < 0 || !(length(normals[c.vn]) > 0)) use_normals = false;
+  if (!normals.empty() && !use_normals)
+    out.warnings.push_back(name + ": some faces have no normal or a zero normal; all normals are generated");
+  if (colored > 0 && colored != positions.size()) {
+    out.warnings.push_back(name + ": only some vertices have colours; the rest are white");
+    colors.resize(positions.size(), Color{1, 1, 1});
+  }
+
+  // One output vertex per distinct (position, normal) pair the faces use.
+  TriangleMesh& mesh = out.mesh;
+  std::unordered_map<std::uint64_t, std::uint32_t> vertex_of;
+  auto output_vertex = [&](const Corner& c) {
+    std::uint64_t key = std::uint64_t(c.v) << 32 | std::uint64_t(use_normals ? c.vn + 1 : 0);
+    auto [it, inserted] = vertex_of.try_emplace(key, std::uint32_t(mesh.positions.size()));
+    if (inserted) {
+      mesh.positions.push_back(positions[c.v]);
+      if (use_normals) mesh.normals.push_back(normalize_or_zero(normals[c.vn]));
+      if (!colors.empty()) mesh.colors.push_back(colors[c.v]);
+    }
+    return it->second;
+  };
+  std::uint32_t default_material = kNoMaterial;
+  std::size_t next_corner = 0;
+  std::vector<std::uint32_t> polygon;
+  for (auto [count, material] : faces) {
+    polygon.clear();
+    for (std::size_t k = 0; k < count; ++k) polygon.push_back(output_vertex(face_corners[next_corner++]));
+    triangulate_polygon(mesh.positions, polygon, mesh.triangles);
+    if (!any_material) continue;
+    if (material == kNoMaterial) {
+      if (default_material == kNoMaterial) {
+        default_material = std::uint32_t(mesh.materials.size());
+        mesh.materials.push_back({"(default)", Material{}});
+      }
+      material = default_material;
+    }
+    mesh.triangle_materials.resize(mesh.triangles.size(), material);
+  }
+  return out;
+}
+
+}  // namespace phong

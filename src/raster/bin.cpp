@@ -1,0 +1,57 @@
+// Setup of every triangle (clipping those that cross the frustum) and binning into tiles.
+#include "parallel.hpp"
+#include "pipeline.hpp"
+
+namespace phong::raster {
+
+namespace {
+
+constexpr std::size_t kSetupChunk = 8192;
+
+void setup_one(const FrameContext& frame, const VertexStage& vertices, std::uint32_t index,
+               std::vector<TriangleSetup>& out) {
+  const auto& tri = frame.input.mesh.triangles[index];
+  std::array<ClipVertex, 3> corners{ClipVertex{vertices.clip[tri[0]], {1, 0, 0}},
+                                    ClipVertex{vertices.clip[tri[1]], {0, 1, 0}},
+                                    ClipVertex{vertices.clip[tri[2]], {0, 0, 1}}};
+  ClipPolygon polygon;
+  clip_triangle(corners, polygon);
+  const CullMode cull = frame.input.settings.cull;
+  TriangleSetup setup;
+  for (int i = 1; i + 1 < polygon.count; ++i)
+    if (setup_triangle(polygon.vertices[0], polygon.vertices[i], polygon.vertices[i + 1], index,
+                       frame.viewport, cull, setup))
+      out.push_back(setup);
+}
+
+}  // namespace
+
+void setup_triangles(const FrameContext& frame, const VertexStage& vertices, SetupStage& out,
+                     int threads) {
+  const std::size_t n = frame.input.mesh.triangles.size();
+  int chunks = int((n + kSetupChunk - 1) / kSetupChunk);
+  std::vector<std::vector<TriangleSetup>> per_chunk(chunks);
+  parallel_for(chunks, threads, [&](int chunk) {
+    std::size_t begin = std::size_t(chunk) * kSetupChunk, end = std::min(n, begin + kSetupChunk);
+    per_chunk[chunk].reserve(end - begin);
+    for (std::size_t i = begin; i < end; ++i)
+      setup_one(frame, vertices, std::uint32_t(i), per_chunk[chunk]);
+  });
+  out.triangles.clear();
+  std::size_t total = 0;
+  for (const auto& c : per_chunk) total += c.size();
+  out.triangles.reserve(total);
+  for (auto& c : per_chunk) out.triangles.insert(out.triangles.end(), c.begin(), c.end());
+
+  out.tiles_x = (frame.viewport.width + kTileSize - 1) / kTileSize;
+  out.tiles_y = (frame.viewport.height + kTileSize - 1) / kTileSize;
+  out.bins.assign(std::size_t(out.tiles_x) * out.tiles_y, {});
+  for (std::size_t i = 0; i < out.triangles.size(); ++i) {
+    const TriangleSetup& t = out.triangles[i];
+    for (int ty = t.min_y / kTileSize; ty <= t.max_y / kTileSize; ++ty)
+      for (int tx = t.min_x / kTileSize; tx <= t.max_x / kTileSize; ++tx)
+        out.bins[std::size_t(ty) * out.tiles_x + tx].push_back(std::uint32_t(i));
+  }
+}
+
+}  // namespace phong::raster

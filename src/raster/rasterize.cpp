@@ -1,0 +1,164 @@
+// One screen tile: coverage and depth per sample for every triangle binned to it (in order),
+// then the resolve: each pixel's samples grouped by triangle, each group shaded once at the
+// centroid of its samples, weighted by its coverage. Tiles write disjoint pixels.
+#include "pipeline.hpp"
+
+#include <limits>
+
+namespace phong::raster {
+
+namespace {
+
+constexpr int kMaxSamples = 64;
+
+struct TileBuffers {
+  std::vector<std::uint32_t> triangle;  // per sample: index into SetupStage::triangles
+  std::vector<float> depth;
+};
+
+void rasterize_triangle(const TriangleSetup& t, std::uint32_t index, int x0, int y0, int x1,
+                        int y1, int tile_x, int tile_y,
+                        const std::vector<std::array<int, 2>>& offsets, TileBuffers& buffers) {
+  const int samples = int(offsets.size());
+  std::array<std::array<std::int64_t, 3>, kMaxSamples> offset_e;
+  std::array<double, kMaxSamples> offset_z;
+  for (int s = 0; s < samples; ++s) {
+    for (int i = 0; i < 3; ++i) offset_e[s][i] = t.a[i] * offsets[s][0] + t.b[i] * offsets[s][1];
+    offset_z[s] = t.z_a * offsets[s][0] + t.z_b * offsets[s][1];
+  }
+  const std::array<std::int64_t, 3> step_x{t.a[0] * kSubpixel, t.a[1] * kSubpixel,
+                                           t.a[2] * kSubpixel};
+  const double z_step_x = t.z_a * double(kSubpixel);
+  for (int py = y0; py <= y1; ++py) {
+    std::int64_t X = std::int64_t(x0) * kSubpixel, Y = std::int64_t(py) * kSubpixel;
+    std::array<std::int64_t, 3> e;
+    for (int i = 0; i < 3; ++i) e[i] = t.a[i] * X + t.b[i] * Y + t.c[i] + t.bias[i];
+    double z_row = t.z_a * double(X) + t.z_b * double(Y) + t.z_c;
+    std::size_t base = (std::size_t(py - tile_y) * kTileSize + (x0 - tile_x)) * samples;
+    for (int px = x0; px <= x1; ++px) {
+      for (int s = 0; s < samples; ++s) {
+        std::int64_t e0 = e[0] + offset_e[s][0], e1 = e[1] + offset_e[s][1],
+                     e2 = e[2] + offset_e[s][2];
+        if ((e0 | e1 | e2) < 0) continue;
+        float z = float(z_row + offset_z[s]);
+        std::size_t k = base + s;
+        if (z < buffers.depth[k]) {
+          buffers.depth[k] = z;
+          buffers.triangle[k] = index;
+        }
+      }
+      for (int i = 0; i < 3; ++i) e[i] += step_x[i];
+      z_row += z_step_x;
+      base += samples;
+    }
+  }
+}
+
+struct SampleGroup {
+  std::uint32_t triangle;
+  int count;
+  int sum_x, sum_y;  // of the samples' offsets, 1/256 pixel
+};
+
+struct Accumulated {
+  Color color, emissive, ambient, diffuse, specular;
+  Vec3 normal;
+  float depth = 0;
+};
+
+}  // namespace
+
+void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
+                    const SetupStage& setups, int tile, const ImageTargets& targets) {
+  const RenderSettings& settings = frame.input.settings;
+  static thread_local std::vector<std::array<int, 2>> offsets;
+  static thread_local int offsets_for = 0;
+  if (offsets_for != settings.samples) {
+    offsets = sample_offsets(settings.samples);
+    offsets_for = settings.samples;
+  }
+  const int samples = int(offsets.size());
+  const int tile_x = (tile % setups.tiles_x) * kTileSize;
+  const int tile_y = (tile / setups.tiles_x) * kTileSize;
+  const int tile_x1 = std::min(tile_x + kTileSize, frame.viewport.width) - 1;
+  const int tile_y1 = std::min(tile_y + kTileSize, frame.viewport.height) - 1;
+
+  static thread_local TileBuffers buffers;
+  const std::size_t tile_samples = std::size_t(kTileSize) * kTileSize * samples;
+  buffers.triangle.assign(tile_samples, kNoTriangle);
+  buffers.depth.assign(tile_samples, 1.0f);  // glClearDepth(1) with GL_LESS
+
+  for (std::uint32_t index : setups.bins[tile]) {
+    const TriangleSetup& t = setups.triangles[index];
+    int x0 = std::max(t.min_x, tile_x), x1 = std::min(t.max_x, tile_x1);
+    int y0 = std::max(t.min_y, tile_y), y1 = std::min(t.max_y, tile_y1);
+    if (x0 > x1 || y0 > y1) continue;
+    rasterize_triangle(t, index, x0, y0, x1, y1, tile_x, tile_y, offsets, buffers);
+  }
+
+  const bool want_terms = settings.aovs.any_term();
+  const bool flat = settings.shading == ShadingMode::flat;
+  std::uint32_t cached_triangle = kNoTriangle;  // flat: one colour per triangle
+  Color cached_color;
+  ShadedTerms cached_terms{};
+  std::array<SampleGroup, kMaxSamples> groups;
+  for (int py = tile_y; py <= tile_y1; ++py) {
+    for (int px = tile_x; px <= tile_x1; ++px) {
+      std::size_t base = (std::size_t(py - tile_y) * kTileSize + (px - tile_x)) * samples;
+      int group_count = 0, covered = 0;
+      for (int s = 0; s < samples; ++s) {
+        std::uint32_t id = buffers.triangle[base + s];
+        if (id == kNoTriangle) continue;
+        ++covered;
+        int g = 0;
+        while (g < group_count && groups[g].triangle != id) ++g;
+        if (g == group_count) groups[group_count++] = {id, 0, 0, 0};
+        groups[g].count++;
+        groups[g].sum_x += offsets[s][0];
+        groups[g].sum_y += offsets[s][1];
+      }
+      Accumulated acc;
+      for (int g = 0; g < group_count; ++g) {
+        const TriangleSetup& t = setups.triangles[groups[g].triangle];
+        double x = px + double(groups[g].sum_x) / (double(groups[g].count) * kSubpixel);
+        double y = py + double(groups[g].sum_y) / (double(groups[g].count) * kSubpixel);
+        Fragment f = interpolate_fragment(frame, t, x, y);
+        ShadedTerms terms{};
+        Color c;
+        if (flat && t.triangle == cached_triangle) {
+          c = cached_color, terms = cached_terms;
+        } else {
+          c = shade_fragment(frame, vertices, t, f, want_terms ? &terms : nullptr);
+          if (flat) cached_triangle = t.triangle, cached_color = c, cached_terms = terms;
+        }
+        float weight = float(groups[g].count);
+        acc.color += weight * c;
+        if (want_terms) {
+          acc.emissive += weight * terms.emissive;
+          acc.ambient += weight * terms.ambient;
+          acc.diffuse += weight * terms.diffuse;
+          acc.specular += weight * terms.specular;
+        }
+        acc.normal += weight * f.normal;
+        acc.depth += weight * f.view_depth;
+      }
+      const float inv_samples = 1.0f / float(samples);
+      acc.color += float(samples - covered) * settings.background;
+      targets.color->at(px, py) = acc.color * inv_samples;
+      if (targets.emissive) targets.emissive->at(px, py) = acc.emissive * inv_samples;
+      if (targets.ambient) targets.ambient->at(px, py) = acc.ambient * inv_samples;
+      if (targets.diffuse) targets.diffuse->at(px, py) = acc.diffuse * inv_samples;
+      if (targets.specular) targets.specular->at(px, py) = acc.specular * inv_samples;
+      // Normal and depth are averaged over the covered samples only: a half-covered edge pixel
+      // has the surface's depth, not half of it.
+      float inv_covered = covered ? 1.0f / float(covered) : 0.0f;
+      if (targets.normal) {
+        Vec3 n = acc.normal * inv_covered;
+        targets.normal->at(px, py) = {n.x, n.y, n.z};
+      }
+      if (targets.depth) targets.depth->at(px, py) = splat<Color>(acc.depth * inv_covered);
+    }
+  }
+}
+
+}  // namespace phong::raster

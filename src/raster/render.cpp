@@ -1,0 +1,100 @@
+// The frame: vertex stage, setup and binning, then tiles on worker threads.
+#include "parallel.hpp"
+#include "pipeline.hpp"
+
+#include <chrono>
+
+namespace phong {
+
+using namespace raster;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+RenderOutput render(const DrawInput& input, const ProgressCallback& progress) {
+  const RenderSettings& s = input.settings;
+  const int threads = resolve_thread_count(s.threads);
+  FrameContext frame = make_frame_context(input);
+  RenderOutput out;
+  out.stats.triangles_in = input.mesh.triangles.size();
+
+  auto start = std::chrono::steady_clock::now();
+  VertexStage vertices;
+  transform_vertices(frame, vertices, threads);
+  out.stats.seconds_vertices = seconds_since(start);
+
+  start = std::chrono::steady_clock::now();
+  SetupStage setups;
+  setup_triangles(frame, vertices, setups, threads);
+  out.stats.triangles_drawn = setups.triangles.size();
+  out.stats.seconds_setup = seconds_since(start);
+
+  start = std::chrono::steady_clock::now();
+  out.color = Image(s.width, s.height);
+  auto make = [&](bool wanted, std::optional<Image>& image) -> Image* {
+    if (!wanted) return nullptr;
+    image.emplace(s.width, s.height);
+    return &*image;
+  };
+  ImageTargets targets{&out.color,
+                       make(s.aovs.emissive, out.emissive),
+                       make(s.aovs.ambient, out.ambient),
+                       make(s.aovs.diffuse, out.diffuse),
+                       make(s.aovs.specular, out.specular),
+                       make(s.aovs.normal, out.normal),
+                       make(s.aovs.depth, out.depth)};
+  const int tiles = setups.tiles_x * setups.tiles_y;
+  std::function<void(int)> on_wait;
+  if (progress) on_wait = [&](int done) { progress(done, tiles); };
+  parallel_for(
+      tiles, threads,
+      [&](int tile) { rasterize_tile(frame, vertices, setups, tile, targets); }, on_wait);
+  if (progress) progress(tiles, tiles);
+  out.stats.seconds_raster = seconds_since(start);
+  return out;
+}
+
+PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
+  FrameContext frame = make_frame_context(input);
+  VertexStage vertices;
+  transform_vertices(frame, vertices, 1);
+  SetupStage setups;
+  setup_triangles(frame, vertices, setups, 1);
+  // The pixel centre, as a 1-sample render tests it: same fill rule, same depth test order.
+  std::int64_t X = std::int64_t(x) * kSubpixel + kSubpixel / 2;
+  std::int64_t Y = std::int64_t(y) * kSubpixel + kSubpixel / 2;
+  float nearest = 1.0f;
+  const TriangleSetup* hit = nullptr;
+  for (const TriangleSetup& t : setups.triangles) {
+    if (x < t.min_x || x > t.max_x || y < t.min_y || y > t.max_y || !covers(t, X, Y)) continue;
+    float z = window_depth(t, X, Y);
+    if (z < nearest) nearest = z, hit = &t;
+  }
+  PixelProbe probe;
+  if (!hit) return probe;
+  Fragment f = interpolate_fragment(frame, *hit, x + 0.5, y + 0.5);
+  probe.covered = true;
+  probe.triangle = hit->triangle;
+  probe.barycentric = f.weights;
+  probe.position = f.position;
+  probe.normal = f.normal;
+  probe.facing = hit->facing;
+  probe.depth = nearest;
+  probe.material = f.material;
+  if (input.settings.shading == ShadingMode::gouraud) {
+    const auto& tri = input.mesh.triangles[hit->triangle];
+    bool back = hit->facing == Facing::back && !vertices.back.empty();
+    for (int i = 0; i < 3; ++i) probe.vertex_colors[i] = (back ? vertices.back : vertices.front)[tri[i]];
+    probe.gouraud = shade_fragment(frame, vertices, *hit, f, nullptr);
+  }
+  if (input.settings.shading == ShadingMode::flat)
+    probe.flat = shade_fragment(frame, vertices, *hit, f, nullptr);
+  return probe;
+}
+
+}  // namespace phong

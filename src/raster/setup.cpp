@@ -1,0 +1,101 @@
+// Triangle setup: snap to the 1/256-pixel grid, orient, cull, and derive the edge functions,
+// fill-rule biases, depth plane and pixel bounds the rasterizer steps through.
+#include "pipeline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace phong::raster {
+
+namespace {
+
+struct ScreenVertex {
+  std::int64_t x, y;  // 1/256 pixel, image space (y down)
+  double z;           // window depth [0, 1]
+  float inv_w;
+  std::array<float, 3> weights;
+};
+
+ScreenVertex to_screen(const ClipVertex& v, const Viewport& vp) {
+  float inv_w = 1 / v.clip.w;
+  double x = (double(v.clip.x) * inv_w + 1) * 0.5 * vp.width;
+  double y = (1 - double(v.clip.y) * inv_w) * 0.5 * vp.height;
+  return {std::llround(x * kSubpixel), std::llround(y * kSubpixel),
+          (double(v.clip.z) * inv_w + 1) * 0.5, inv_w, v.weights};
+}
+
+}  // namespace
+
+bool setup_triangle(const ClipVertex& c0, const ClipVertex& c1, const ClipVertex& c2,
+                    std::uint32_t triangle, const Viewport& viewport, CullMode cull,
+                    TriangleSetup& out) {
+  std::array<ScreenVertex, 3> v{to_screen(c0, viewport), to_screen(c1, viewport),
+                                to_screen(c2, viewport)};
+  std::int64_t area2 = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[1].y - v[0].y) * (v[2].x - v[0].x);
+  if (area2 == 0) return false;
+  // Image y points down, so OpenGL's counter-clockwise front faces have negative area here.
+  out.facing = area2 < 0 ? Facing::front : Facing::back;
+  if ((cull == CullMode::back && out.facing == Facing::back) ||
+      (cull == CullMode::front && out.facing == Facing::front))
+    return false;
+  if (area2 < 0) {
+    std::swap(v[1], v[2]);
+    area2 = -area2;
+  }
+  for (int i = 0; i < 3; ++i) {
+    const ScreenVertex& a = v[(i + 1) % 3];
+    const ScreenVertex& b = v[(i + 2) % 3];
+    out.a[i] = -(b.y - a.y);
+    out.b[i] = b.x - a.x;
+    out.c[i] = -(out.a[i] * a.x + out.b[i] * a.y);
+    // Top-left rule (y down, clockwise on screen): a left edge goes up, a top edge is
+    // horizontal going right. Pixels exactly on other edges belong to the neighbour.
+    bool top_left = out.a[i] > 0 || (out.a[i] == 0 && out.b[i] > 0);
+    out.bias[i] = top_left ? 0 : -1;
+    out.inv_w[i] = v[i].inv_w;
+    out.weights[i] = v[i].weights;
+  }
+  out.inv_area2 = 1.0 / double(area2);
+  out.z_a = out.z_b = out.z_c = 0;
+  for (int i = 0; i < 3; ++i) {
+    out.z_a += double(out.a[i]) * v[i].z;
+    out.z_b += double(out.b[i]) * v[i].z;
+    out.z_c += double(out.c[i]) * v[i].z;
+  }
+  out.z_a *= out.inv_area2;
+  out.z_b *= out.inv_area2;
+  out.z_c *= out.inv_area2;
+
+  std::int64_t min_x = std::min({v[0].x, v[1].x, v[2].x}), max_x = std::max({v[0].x, v[1].x, v[2].x});
+  std::int64_t min_y = std::min({v[0].y, v[1].y, v[2].y}), max_y = std::max({v[0].y, v[1].y, v[2].y});
+  out.min_x = int(std::max<std::int64_t>(0, min_x >> kSubpixelBits));
+  out.min_y = int(std::max<std::int64_t>(0, min_y >> kSubpixelBits));
+  out.max_x = int(std::min<std::int64_t>(viewport.width - 1, max_x >> kSubpixelBits));
+  out.max_y = int(std::min<std::int64_t>(viewport.height - 1, max_y >> kSubpixelBits));
+  if (out.min_x > out.max_x || out.min_y > out.max_y) return false;
+  out.triangle = triangle;
+  return true;
+}
+
+std::vector<std::array<int, 2>> sample_offsets(int samples) {
+  if (samples <= 1) return {{128, 128}};
+  // The rotated grid of 4x multisampling: no two samples share a row or column.
+  if (samples == 4) return {{96, 32}, {224, 96}, {32, 160}, {160, 224}};
+  // n-rooks: one sample per row and column, columns stepped by a stride coprime with n so the
+  // pattern spreads over the pixel.
+  int stride = 1;
+  for (int s = int(std::sqrt(double(samples))); s < samples; ++s)
+    if (std::gcd(s, samples) == 1 && s > 1) {
+      stride = s;
+      break;
+    }
+  std::vector<std::array<int, 2>> out;
+  for (int i = 0; i < samples; ++i) {
+    int column = (i * stride) % samples;
+    out.push_back({int((2 * column + 1) * 128 / samples), int((2 * i + 1) * 128 / samples)});
+  }
+  return out;
+}
+
+}  // namespace phong::raster
