@@ -3,4 +3,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
-./build/apps/phong/phong shade
+./build/apps/phong/phong render -o phong-default.png

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "phong 0.1.0");
   std::vector<Command> commands;
+  add_render_command(app, commands);
   add_shade_command(app, commands);
   add_interpolation_commands(app, commands);
 

@@ -1,6 +1,6 @@
 phong_add_module(scene
-  SOURCES builtin_scene.cpp json_reader.cpp names.cpp scene_file.cpp
-  DEPENDS phong::math phong::lighting
+  SOURCES builtin_scene.cpp json_reader.cpp names.cpp scene_file.cpp world.cpp
+  DEPENDS phong::math phong::lighting phong::mesh
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json
   TESTS scene_file_test.cpp)
 target_link_libraries(phong_scene_tests PRIVATE nlohmann_json::nlohmann_json)

@@ -20,20 +20,20 @@ std::string_view builtin_scene_text() {
     "blue_gloss":  {"ambient": [0.03, 0.05, 0.2], "diffuse": [0.1, 0.2, 0.8],
                     "specular": [0.9, 0.9, 0.9], "shininess": 128},
     "lamp":        {"ambient": [0, 0, 0], "diffuse": [0, 0, 0], "emissive": [1, 0.85, 0.6]},
-    "floor":       {"ambient": [0.5, 0.5, 0.5], "diffuse": [0.55, 0.55, 0.58],
-                    "specular": [0.25, 0.25, 0.25], "shininess": 24}
+    "floor":       {"ambient": [0.4, 0.4, 0.4], "diffuse": [0.42, 0.42, 0.45],
+                    "specular": [0.3, 0.3, 0.3], "shininess": 40}
   },
   "lights": [
     {"type": "directional", "direction": [-0.4, -1, -0.6],
      "diffuse": [0.22, 0.22, 0.25], "specular": [0.2, 0.2, 0.2]},
-    {"type": "point", "position": [-3, 2.5, 2], "ambient": [0.02, 0, 0],
+    {"type": "point", "position": [-2.3, 2.1, 1.6], "ambient": [0.02, 0, 0],
      "diffuse": [1, 0.35, 0.25], "specular": [1, 0.5, 0.4],
      "attenuation": {"constant": 1, "linear": 0.05, "quadratic": 0.02}},
-    {"type": "point", "position": [3, 2, 2.5], "ambient": [0, 0, 0.02],
+    {"type": "point", "position": [2.6, 1.7, 1.9], "ambient": [0, 0, 0.02],
      "diffuse": [0.3, 0.5, 1], "specular": [0.4, 0.6, 1],
      "attenuation": {"constant": 1, "linear": 0.05, "quadratic": 0.02}},
-    {"type": "spot", "position": [0, 5, 0.5], "direction": [0, -1, -0.1], "cutoff_deg": 22,
-     "exponent": 6, "ambient": [0.03, 0.03, 0.03], "diffuse": [1, 0.95, 0.8],
+    {"type": "spot", "position": [0, 5, 0.5], "direction": [0, -1, -0.1], "cutoff_deg": 24,
+     "exponent": 20, "ambient": [0.03, 0.03, 0.03], "diffuse": [0.9, 0.85, 0.7],
      "specular": [1, 1, 1]}
   ],
   "objects": [
@@ -47,9 +47,9 @@ std::string_view builtin_scene_text() {
     {"primitive": "cube", "size": 0.8, "material": "jade",
      "transform": {"translate": [1.4, 0.4, 1.6], "rotate_deg": [0, 35, 0]}},
     {"primitive": "sphere", "radius": 0.12, "segments": 16, "material": "lamp",
-     "transform": {"translate": [-3, 2.5, 2]}},
+     "transform": {"translate": [-2.3, 2.1, 1.6]}},
     {"primitive": "sphere", "radius": 0.12, "segments": 16, "material": "lamp",
-     "transform": {"translate": [3, 2, 2.5]}}
+     "transform": {"translate": [2.6, 1.7, 1.9]}}
   ]
 })json";
 }

@@ -196,6 +196,8 @@ ObjectSpec read_object(ObjectReader& r, const std::filesystem::path& base_dir,
     if (!scene.find_material(*name)) r.fail("material", "no material named \"" + *name + "\"");
     object.material = *name;
   }
+  object.crease_angle_deg =
+      float(r.number("crease_angle_deg", {0, 180}).value_or(object.crease_angle_deg));
   if (const Json* t = r.get("transform")) {
     ObjectReader tr(*t, r.pointer_of("transform"), r.context());
     object.transform = read_transform(tr);
@@ -231,6 +233,12 @@ Result<Scene> parse_scene(std::string_view text, const std::string& name,
       read_camera(section, scene.camera);
     }
     scene.shading = read_enum(r, "shading", parse_shading, "flat, gouraud, phong", scene.shading);
+    if (auto cull = r.string("cull")) {
+      if (*cull == "none") scene.cull = CullFaces::none;
+      else if (*cull == "back") scene.cull = CullFaces::back;
+      else if (*cull == "front") scene.cull = CullFaces::front;
+      else r.fail("cull", "\"" + *cull + "\" is not one of none, back, front");
+    }
     if (const Json* v = r.get("lighting")) {
       ObjectReader section(*v, "/lighting", context);
       read_lighting(section, scene.lighting);

@@ -30,6 +30,8 @@ struct Camera {
   float near = 0.1f, far = 100;
 };
 
+enum class CullFaces { none, back, front };
+
 // The lighting section: a profile, and any rule the file sets explicitly on top of it.
 struct LightingRules {
   Profile profile = Profile::notes;
@@ -72,6 +74,7 @@ struct ObjectSpec {
   std::variant<MeshFileSpec, PrimitiveSpec> source;
   std::optional<std::string> material;  // overrides the file's own materials
   Transform transform;
+  float crease_angle_deg = 60;          // for generated normals: sharper edges stay sharp
   std::string pointer;                  // e.g. "/objects/2", for messages
 };
 
@@ -85,6 +88,7 @@ struct Scene {
   ImageSettings image;
   Camera camera;
   ShadingMode shading = ShadingMode::phong;
+  CullFaces cull = CullFaces::none;
   LightingRules lighting;
   std::vector<NamedMaterial> materials;  // in file order
   std::vector<Light> lights;

@@ -1,0 +1,100 @@
+#include "render_setup.hpp"
+
+#include "cli_support.hpp"
+
+#include <cstdio>
+
+namespace phong::cli {
+
+void RenderFlags::add(CLI::App& sub) {
+  scene.add_scene_argument(sub);
+  sub.add_option("--size", size, "image size WxH, e.g. 1920x1080 (default: the scene's)");
+  sub.add_option("--shading", shading, "flat, gouraud or phong (default: the scene's)")
+      ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+  scene.add_lighting_flags(sub);
+  sub.add_option("--samples", samples, "samples per pixel, 1 to 64 (default: the scene's)")
+      ->check(CLI::Range(1, 64));
+  sub.add_option("--threads", threads, "worker threads (default: one per core)")
+      ->check(CLI::Range(1, 1024));
+  sub.add_option("--cull", cull, "cull none, back or front faces (default: the scene's)")
+      ->check(CLI::IsMember({"none", "back", "front"}));
+  sub.add_option("--max-triangles", max_triangles, "refuse scenes with more triangles")
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--max-file-bytes", max_file_bytes, "refuse model files larger than this")
+      ->check(CLI::PositiveNumber);
+}
+
+namespace {
+
+std::optional<std::pair<int, int>> parse_size(const std::string& text) {
+  auto x = text.find('x');
+  if (x == std::string::npos) return std::nullopt;
+  try {
+    std::size_t used_w = 0, used_h = 0;
+    int w = std::stoi(text.substr(0, x), &used_w);
+    int h = std::stoi(text.substr(x + 1), &used_h);
+    if (used_w != x || used_h != text.size() - x - 1 || w < 1 || h < 1 || w > 65536 || h > 65536)
+      return std::nullopt;
+    return std::pair{w, h};
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+std::optional<PreparedRender> prepare_render(const RenderFlags& flags, bool float_output) {
+  auto scene = flags.scene.load();
+  if (!scene) return std::nullopt;
+  PreparedRender p;
+  p.scene = std::move(*scene);
+  Scene& s = p.scene;
+  if (!flags.size.empty()) {
+    auto size = parse_size(flags.size);
+    if (!size) {
+      report_error("--size: \"" + flags.size + "\" is not WxH with 1 <= W, H <= 65536", kExitBadInput);
+      return std::nullopt;
+    }
+    s.image.width = size->first;
+    s.image.height = size->second;
+  }
+  if (std::int64_t(s.image.width) * s.image.height > flags.scene.max_pixels) {
+    report_error(std::to_string(s.image.width) + "x" + std::to_string(s.image.height) +
+                     " is more than the limit of " + std::to_string(flags.scene.max_pixels) +
+                     " pixels (raise it with --max-pixels)",
+                 kExitBadInput);
+    return std::nullopt;
+  }
+  if (!flags.shading.empty()) s.shading = *parse_shading(flags.shading);
+  if (flags.samples > 0) s.image.samples = flags.samples;
+  if (!flags.cull.empty())
+    s.cull = flags.cull == "back" ? CullFaces::back : flags.cull == "front" ? CullFaces::front : CullFaces::none;
+
+  MeshLimits limits;
+  limits.max_triangles = flags.max_triangles;
+  limits.max_file_bytes = flags.max_file_bytes;
+  auto world = build_world(s, limits);
+  if (!world) {
+    report_error(world.error().message, kExitBadInput);
+    return std::nullopt;
+  }
+  p.world = std::move(world).value();
+  for (const std::string& w : p.world.warnings) report_warning(w);
+
+  LightingRules rules = s.lighting;
+  // Float images keep what the lighting computed; 8- and 16-bit ones clamp, as OpenGL does.
+  if (!rules.clamp) rules.clamp = float_output ? ColorClamp::none : ColorClamp::unit;
+  p.lighting = resolve(rules);
+  p.camera = {s.camera.eye, s.camera.target, s.camera.up, s.camera.fov_y_deg, s.camera.near, s.camera.far};
+  p.settings.width = s.image.width;
+  p.settings.height = s.image.height;
+  p.settings.samples = s.image.samples;
+  p.settings.background = s.image.background;
+  p.settings.shading = s.shading;
+  p.settings.cull = s.cull == CullFaces::back ? CullMode::back
+                    : s.cull == CullFaces::front ? CullMode::front : CullMode::none;
+  p.settings.threads = flags.threads;
+  return p;
+}
+
+}  // namespace phong::cli

@@ -1,0 +1,144 @@
+#include "phong/scene/world.hpp"
+
+#include <algorithm>
+#include <numbers>
+#include <unordered_map>
+
+namespace phong {
+
+namespace {
+
+float radians(float degrees) { return degrees * std::numbers::pi_v<float> / 180; }
+
+TriangleMesh make_primitive(const PrimitiveSpec& p) {
+  switch (p.kind) {
+    case PrimitiveKind::plane: return make_plane(p.size, p.segments);
+    case PrimitiveKind::cube: return make_cube(p.size);
+    case PrimitiveKind::sphere: return make_sphere(p.radius, p.segments);
+    case PrimitiveKind::torus: return make_torus(p.radius, p.minor_radius, p.segments);
+  }
+  return {};
+}
+
+// Gouraud shades each vertex with one material, so a vertex shared by triangles of different
+// materials is duplicated, once per material.
+void split_vertices_by_material(TriangleMesh& mesh) {
+  if (mesh.triangle_materials.empty()) return;
+  std::unordered_map<std::uint64_t, std::uint32_t> index_of;
+  TriangleMesh out;
+  out.triangles.reserve(mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    std::array<std::uint32_t, 3> tri;
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t v = mesh.triangles[t][k];
+      std::uint64_t key = std::uint64_t(v) << 32 | mesh.triangle_materials[t];
+      auto [it, inserted] = index_of.try_emplace(key, std::uint32_t(out.positions.size()));
+      if (inserted) {
+        out.positions.push_back(mesh.positions[v]);
+        out.normals.push_back(mesh.normals[v]);
+        if (!mesh.colors.empty()) out.colors.push_back(mesh.colors[v]);
+      }
+      tri[k] = it->second;
+    }
+    out.triangles.push_back(tri);
+  }
+  mesh.positions = std::move(out.positions);
+  mesh.normals = std::move(out.normals);
+  mesh.colors = std::move(out.colors);
+  mesh.triangles = std::move(out.triangles);
+}
+
+}  // namespace
+
+std::size_t World::object_of_triangle(std::uint32_t triangle) const {
+  auto it = std::upper_bound(object_first_triangle.begin(), object_first_triangle.end(), triangle);
+  return std::size_t(it - object_first_triangle.begin()) - 1;
+}
+
+Mat4 world_from_object(const Transform& t) {
+  return translation(t.translate) * rotation_z(radians(t.rotate_deg.z)) *
+         rotation_y(radians(t.rotate_deg.y)) * rotation_x(radians(t.rotate_deg.x)) *
+         scaling(t.scale);
+}
+
+Result<World> build_world(const Scene& scene, const MeshLimits& limits) {
+  World world;
+  bool any_colors = false;
+  std::vector<TriangleMesh> meshes;
+  std::vector<std::vector<SurfaceMaterial>> object_materials;
+  std::vector<std::vector<std::string>> object_material_names;
+  std::size_t total_triangles = 0;
+  for (const ObjectSpec& object : scene.objects) {
+    TriangleMesh mesh;
+    if (auto* file = std::get_if<MeshFileSpec>(&object.source)) {
+      auto loaded = load_mesh(file->path, limits);
+      if (!loaded) return Error{loaded.error().message + " (scene " + object.pointer + ")"};
+      for (auto& w : loaded.value().warnings) world.warnings.push_back(std::move(w));
+      mesh = std::move(loaded.value().mesh);
+    } else {
+      mesh = make_primitive(std::get<PrimitiveSpec>(object.source));
+    }
+    total_triangles += mesh.triangle_count();
+    if (total_triangles > limits.max_triangles)
+      return Error{scene.file.string() + " " + object.pointer + ": the scene has more than " +
+                   std::to_string(limits.max_triangles) +
+                   " triangles (raise the limit with --max-triangles)"};
+    if (mesh.normals.empty()) generate_normals(mesh, object.crease_angle_deg);
+
+    // Materials: the scene's override, else the file's own, else the default.
+    VertexColors vc = mesh.colors.empty() ? VertexColors::ignored : VertexColors::ambient_and_diffuse;
+    std::vector<SurfaceMaterial> materials;
+    std::vector<std::string> names;
+    if (object.material) {
+      materials.push_back({*scene.find_material(*object.material), vc});
+      names.push_back(*object.material);
+      mesh.triangle_materials.clear();
+    } else if (!mesh.materials.empty()) {
+      for (const MeshMaterial& m : mesh.materials) {
+        materials.push_back({m.material, vc});
+        names.push_back(m.name);
+      }
+      if (materials.size() > 1) split_vertices_by_material(mesh);
+    } else {
+      materials.push_back({Material{}, vc});
+      names.push_back("(default)");
+      mesh.triangle_materials.clear();
+    }
+    Mat4 m = world_from_object(object.transform);
+    if (!(std::abs(determinant(upper_left(m))) > 0))
+      return Error{scene.file.string() + " " + object.pointer + "/transform: is singular"};
+    transform_mesh(mesh, m);
+    any_colors = any_colors || !mesh.colors.empty();
+    meshes.push_back(std::move(mesh));
+    object_materials.push_back(std::move(materials));
+    object_material_names.push_back(std::move(names));
+  }
+
+  TriangleMesh& out = world.mesh;
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    TriangleMesh& mesh = meshes[i];
+    std::uint32_t vertex_base = std::uint32_t(out.positions.size());
+    std::uint32_t material_base = std::uint32_t(world.materials.size());
+    world.object_first_triangle.push_back(std::uint32_t(out.triangles.size()));
+    out.positions.insert(out.positions.end(), mesh.positions.begin(), mesh.positions.end());
+    out.normals.insert(out.normals.end(), mesh.normals.begin(), mesh.normals.end());
+    if (any_colors) {
+      if (mesh.colors.empty()) mesh.colors.assign(mesh.positions.size(), Color{1, 1, 1});
+      out.colors.insert(out.colors.end(), mesh.colors.begin(), mesh.colors.end());
+    }
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      const auto& tri = mesh.triangles[t];
+      out.triangles.push_back({tri[0] + vertex_base, tri[1] + vertex_base, tri[2] + vertex_base});
+      std::uint32_t local = mesh.triangle_materials.empty() ? 0 : mesh.triangle_materials[t];
+      out.triangle_materials.push_back(material_base + local);
+    }
+    world.materials.insert(world.materials.end(), object_materials[i].begin(), object_materials[i].end());
+    world.material_names.insert(world.material_names.end(), object_material_names[i].begin(),
+                                object_material_names[i].end());
+  }
+  world.object_first_triangle.push_back(std::uint32_t(out.triangles.size()));
+  if (world.materials.empty()) world.materials.push_back({Material{}, VertexColors::ignored});
+  return world;
+}
+
+}  // namespace phong
