@@ -16,5 +16,7 @@ struct Command {
 void add_interpolation_commands(CLI::App& app, std::vector<Command>& commands);
 void add_shade_command(CLI::App& app, std::vector<Command>& commands);
 void add_render_command(CLI::App& app, std::vector<Command>& commands);
+void add_explain_command(CLI::App& app, std::vector<Command>& commands);
+void add_validate_command(CLI::App& app, std::vector<Command>& commands);
 
 }  // namespace phong::cli

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "phong 0.1.0");
   std::vector<Command> commands;
   add_render_command(app, commands);
+  add_explain_command(app, commands);
+  add_validate_command(app, commands);
   add_shade_command(app, commands);
   add_interpolation_commands(app, commands);
 

@@ -119,7 +119,7 @@ TEST(Ply, RejectsACountTheFileCannotHold) {
   std::string e = error_of("huge.ply",
                            "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\n"
                            "property float x\nproperty float y\nproperty float z\nend_header\n");
-  EXPECT_NE(e.find("more than the file can hold"), std::string::npos) << e;
+  EXPECT_NE(e.find("bytes left can hold (truncated?)"), std::string::npos) << e;
 }
 
 TEST(Ply, RejectsAnOutOfRangeFaceIndex) {

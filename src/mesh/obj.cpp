@@ -82,9 +82,9 @@ void load_mtl(const std::filesystem::path& path, const MeshLimits& limits,
     Token key = s.next();
     if (key.empty() || key.text.front() == '#') continue;
     if (key.text == "newmtl") {
-      Token name = s.rest();
-      if (name.empty()) place.fail(name, "newmtl without a name");
-      materials.push_back({std::string(name.text), Material{}});
+      // An empty name is what some exporters write for an unnamed material; "usemtl" with no
+      // name then selects it.
+      materials.push_back({std::string(s.rest().text), Material{}});
       current = &materials.back();
       continue;
     }

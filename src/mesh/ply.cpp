@@ -219,7 +219,9 @@ Result<LoadedMesh> load_ply(const std::filesystem::path& path, const MeshLimits&
       } else if (key.text == "end_header") {
         break;
       } else {
-        fail(key, "unknown header line \"" + std::string(key.text) + "\"");
+        // Some exporters write free text without "comment" (Blender 2.47: "Created by ...").
+        out.warnings.push_back(name + ":" + std::to_string(lines.line_number()) +
+                               ": header line without a keyword, taken as a comment");
       }
     }
     if (!saw_format) throw ParseError(name + ": the header has no format line");
@@ -237,7 +239,8 @@ Result<LoadedMesh> load_ply(const std::filesystem::path& path, const MeshLimits&
       if (format == Format::ascii) min_bytes = std::max<std::uint64_t>(1, e.properties.size()) * 2;
       if (min_bytes > 0 && e.count > body.bytes_left() / min_bytes)
         throw ParseError(name + ": element \"" + e.name + "\" declares " + std::to_string(e.count) +
-                         " entries, more than the file can hold");
+                         " entries, more than the " + std::to_string(body.bytes_left()) +
+                         " bytes left can hold (truncated?)");
       bool is_vertex = e.name == "vertex", is_face = e.name == "face";
       int ix = -1, iy = -1, iz = -1, inx = -1, iny = -1, inz = -1, ir = -1, ig = -1, ib = -1, ilist = -1;
       for (std::size_t k = 0; k < e.properties.size(); ++k) {

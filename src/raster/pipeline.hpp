@@ -62,8 +62,8 @@ struct FrameContext {
   const DrawInput& input;
   Mat4 clip_from_world;
   Viewport viewport;
-  Vec3 towards_viewer;  // for the infinite viewer
-  Eye eye() const { return {input.camera.eye, towards_viewer}; }
+  Eye eye_at;
+  const Eye& eye() const { return eye_at; }
 };
 
 FrameContext make_frame_context(const DrawInput& input);

@@ -11,8 +11,7 @@ FrameContext make_frame_context(const DrawInput& input) {
   const CameraView& c = input.camera;
   Mat4 clip_from_world = clip_from_view(c, input.settings.width, input.settings.height) *
                          view_from_world(c);
-  return {input, clip_from_world, {input.settings.width, input.settings.height},
-          normalize_or_zero(c.eye - c.target)};
+  return {input, clip_from_world, {input.settings.width, input.settings.height}, eye_of(c)};
 }
 
 namespace {
@@ -77,6 +76,10 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, int threads
 }  // namespace phong::raster
 
 namespace phong {
+
+Eye eye_of(const CameraView& camera) {
+  return {camera.eye, normalize_or_zero(camera.eye - camera.target)};
+}
 
 Mat4 view_from_world(const CameraView& camera) {
   return look_at(camera.eye, camera.target, camera.up);

@@ -43,7 +43,7 @@ std::string_view builtin_scene_text() {
     {"primitive": "sphere", "radius": 0.6, "segments": 48, "material": "blue_gloss",
      "transform": {"translate": [-2.1, 0.6, -0.4]}},
     {"primitive": "torus", "radius": 0.55, "minor_radius": 0.2, "segments": 48,
-     "material": "gold", "transform": {"translate": [2.1, 0.55, -0.3], "rotate_deg": [70, 20, 0]}},
+     "material": "gold", "transform": {"translate": [2.1, 0.72, -0.3], "rotate_deg": [70, 20, 0]}},
     {"primitive": "cube", "size": 0.8, "material": "jade",
      "transform": {"translate": [1.4, 0.4, 1.6], "rotate_deg": [0, 35, 0]}},
     {"primitive": "sphere", "radius": 0.12, "segments": 16, "material": "lamp",

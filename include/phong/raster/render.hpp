@@ -89,6 +89,10 @@ struct PixelProbe {
 
 PixelProbe probe_pixel(const DrawInput& input, int x, int y);
 
+// The eye the lighting sees: the camera position (local viewer) and the constant direction
+// towards the viewer (infinite viewer: from the target to the eye).
+Eye eye_of(const CameraView& camera);
+
 // Pixel-centre-to-world helpers shared with the command line.
 Mat4 view_from_world(const CameraView& camera);
 Mat4 clip_from_view(const CameraView& camera, int width, int height);

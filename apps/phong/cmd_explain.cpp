@@ -1,0 +1,142 @@
+// phong explain: the pixel probe. What the renderer drew at one pixel centre, and every term of
+// the lighting there; under Gouraud also the vertex colours and what per-pixel lighting gives.
+#include "breakdown_output.hpp"
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "render_setup.hpp"
+
+#include <cstdio>
+#include <memory>
+
+namespace phong::cli {
+
+namespace {
+
+struct ExplainArgs {
+  RenderFlags flags;
+  std::vector<std::string> positionals;  // [SCENE] X Y
+  bool json = false;
+};
+
+std::string source_of(const ObjectSpec& object) {
+  if (auto* file = std::get_if<MeshFileSpec>(&object.source)) return file->path.string();
+  static const char* kNames[] = {"plane", "cube", "sphere", "torus"};
+  return std::string("primitive ") + kNames[int(std::get<PrimitiveSpec>(object.source).kind)];
+}
+
+std::optional<int> parse_pixel(const std::string& text, const char* name, int size) {
+  try {
+    std::size_t used = 0;
+    int v = std::stoi(text, &used);
+    if (used == text.size() && v >= 0 && v < size) return v;
+  } catch (const std::exception&) {
+  }
+  report_error(std::string(name) + ": \"" + text + "\" is not a pixel in [0, " +
+                   std::to_string(size - 1) + "]",
+               kExitBadInput);
+  return std::nullopt;
+}
+
+int run_explain(ExplainArgs args) {
+  if (args.positionals.size() == 3) {
+    args.flags.scene.scene_path = args.positionals[0];
+    args.positionals.erase(args.positionals.begin());
+  } else if (args.positionals.size() != 2) {
+    return report_error("explain takes [SCENE] X Y", kExitBadInput);
+  }
+  auto prepared = prepare_render(args.flags, false);
+  if (!prepared) return kExitBadInput;
+  const RenderSettings& s = prepared->settings;
+  auto x = parse_pixel(args.positionals[0], "X", s.width);
+  auto y = parse_pixel(args.positionals[1], "Y", s.height);
+  if (!x || !y) return kExitBadInput;
+
+  DrawInput input = prepared->input();
+  PixelProbe probe = probe_pixel(input, *x, *y);
+  Json j{{"pixel", {*x, *y}}, {"covered", probe.covered}, {"shading", name_of(s.shading)}};
+  if (!probe.covered) {
+    if (args.json) std::printf("%s\n", j.dump(2).c_str());
+    else std::printf("pixel (%d, %d): background %s: no triangle covers its centre\n", *x, *y,
+                     format(s.background).c_str());
+    return kExitOk;
+  }
+  const World& world = prepared->world;
+  std::size_t object = world.object_of_triangle(probe.triangle);
+  std::uint32_t local = probe.triangle - world.object_first_triangle[object];
+  std::uint32_t material_index = world.mesh.triangle_materials[probe.triangle];
+  const std::string& material_name = world.material_names[material_index];
+  // Per-pixel lighting at the interpolated surface: the Phong result, and under Gouraud the
+  // reference its interpolation approximates.
+  SurfacePoint point{probe.position, probe.normal, probe.facing};
+  LightingBreakdown b = explain_lighting(point, eye_of(prepared->camera), probe.material.material, prepared->scene.lights,
+                                         prepared->lighting);
+  Color drawn = s.shading == ShadingMode::phong ? b.color
+                : s.shading == ShadingMode::gouraud ? probe.gouraud : probe.flat;
+
+  if (args.json) {
+    j["object"] = object;
+    j["object_source"] = source_of(prepared->scene.objects[object]);
+    j["triangle"] = probe.triangle;
+    j["triangle_in_object"] = local;
+    j["material"] = material_name;
+    j["barycentric"] = to_json(std::vector<double>(probe.barycentric.begin(), probe.barycentric.end()));
+    j["position"] = to_json(probe.position);
+    j["normal"] = to_json(probe.normal);
+    j["facing"] = probe.facing == Facing::front ? "front" : "back";
+    j["depth"] = tidy(probe.depth);
+    j["pixel_color"] = to_json(drawn);
+    if (s.shading == ShadingMode::gouraud) {
+      Json vertex_colors = Json::array();
+      for (const Color& c : probe.vertex_colors) vertex_colors.push_back(to_json(c));
+      j["gouraud"] = {{"vertex_colors", vertex_colors},
+                      {"interpolated", to_json(probe.gouraud)},
+                      {"per_pixel", to_json(b.color)},
+                      {"error", to_json(probe.gouraud - b.color)}};
+    }
+    j["lighting"] = breakdown_json(b, prepared->scene.lights, prepared->lighting);
+    std::printf("%s\n", j.dump(2).c_str());
+    return kExitOk;
+  }
+  std::printf("pixel (%d, %d), %s shading\n", *x, *y, name_of(s.shading));
+  std::printf("object %zu (%s), triangle %u (%u of the object), %s face, material \"%s\"\n",
+              object, source_of(prepared->scene.objects[object]).c_str(), probe.triangle, local,
+              probe.facing == Facing::front ? "front" : "back", material_name.c_str());
+  std::printf("barycentric (perspective-correct) %s, window depth %s\n",
+              format(std::vector<double>(probe.barycentric.begin(), probe.barycentric.end())).c_str(),
+              format(probe.depth).c_str());
+  std::printf("interpolated position x = %s, normal n = %s\n", format(probe.position).c_str(),
+              format(probe.normal).c_str());
+  if (s.shading == ShadingMode::gouraud) {
+    std::printf("\nGouraud: lit colours at the three vertices %s %s %s\n",
+                format(probe.vertex_colors[0]).c_str(), format(probe.vertex_colors[1]).c_str(),
+                format(probe.vertex_colors[2]).c_str());
+    std::printf("interpolated here: %s; per-pixel lighting gives %s; Gouraud error %s\n",
+                format(probe.gouraud).c_str(), format(b.color).c_str(),
+                format(probe.gouraud - b.color).c_str());
+  } else if (s.shading == ShadingMode::flat) {
+    std::printf("\nflat: the triangle's colour (lit once at its centroid) is %s\n",
+                format(probe.flat).c_str());
+  }
+  std::printf("\nper-pixel lighting at this point:\n");
+  print_options(prepared->lighting);
+  print_breakdown(b, prepared->scene.lights, probe.material.material, prepared->lighting);
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_explain_command(CLI::App& app, std::vector<Command>& commands) {
+  auto args = std::make_shared<ExplainArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "explain", "The pixel probe: what is drawn at pixel X Y (from the top left) and why.");
+  sub->add_option("[SCENE] X Y", args->positionals, "scene file (optional), then the pixel")
+      ->required()
+      ->expected(2, 3);
+  args->flags.add(*sub);
+  // The positional list takes the scene, so the flag set's own SCENE argument is removed.
+  sub->remove_option(sub->get_option("SCENE"));
+  sub->add_flag("--json", args->json, "print a JSON object");
+  commands.push_back({sub, [args] { return run_explain(*args); }});
+}
+
+}  // namespace phong::cli
