@@ -1,19 +1,255 @@
 #include "phong/raster/render.hpp"
 
+#include "pipeline.hpp"
+
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <numbers>
+#include <random>
 
 namespace phong {
 namespace {
 
-TEST(Render, Smoke) {
-  TriangleMesh mesh = make_sphere(1, 16);
-  SurfaceMaterial m{};
+constexpr float kPi = std::numbers::pi_v<float>;
+
+struct TestScene {
+  TriangleMesh mesh;
+  std::vector<SurfaceMaterial> materials{SurfaceMaterial{}};
+  std::vector<Light> lights;
+  LightingOptions lighting = profile_options(Profile::notes);
+  CameraView camera;
+  RenderSettings settings;
+
+  TestScene() {
+    lighting.global_ambient = {0, 0, 0};
+    lighting.clamp = ColorClamp::none;
+  }
+  DrawInput input() const { return {mesh, materials, lights, lighting, camera, settings}; }
+  RenderOutput draw() const { return render(input()); }
+};
+
+Material white_diffuse() {
+  Material m;
+  m.ambient = {0, 0, 0};
+  m.diffuse = {1, 1, 1};
+  m.specular = {0, 0, 0};
+  return m;
+}
+
+// A camera straight above the origin looking down, +x to the right and -z up in the image.
+CameraView looking_down(float height, float fov_y_deg) {
+  return {{0, height, 0}, {0, 0, 0}, {0, 0, -1}, fov_y_deg, 0.1f, 100};
+}
+
+TEST(Render, APlaneUnderADirectionalLightHasTheAnalyticValueInEveryMode) {
+  TestScene s;
+  s.mesh = make_plane(40, 4);
+  s.materials = {{white_diffuse()}};
   Light light;
-  light.position = {2, 2, 2};
-  DrawInput input{mesh, std::span(&m, 1), std::span(&light, 1), profile_options(Profile::notes),
-                  CameraView{}, RenderSettings{}};
-  RenderOutput out = render(input);
-  EXPECT_EQ(out.color.width, 640);
+  light.type = LightType::directional;
+  light.direction = {-std::sin(kPi / 3), -std::cos(kPi / 3), 0};  // 60 degrees from the normal
+  s.lights = {light};
+  s.camera = looking_down(3, 60);
+  s.settings.width = 64, s.settings.height = 48;
+  for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
+    s.settings.shading = mode;
+    Image image = s.draw().color;
+    for (const Color& c : image.pixels) {
+      ASSERT_NEAR(c.r, 0.5f, 1e-5f) << int(mode);
+      ASSERT_NEAR(c.b, 0.5f, 1e-5f) << int(mode);
+    }
+  }
+}
+
+TEST(Render, TheLitDiscOfASpotlightHasTheExpectedRadius) {
+  TestScene s;
+  s.mesh = make_plane(40, 64);
+  s.materials = {{white_diffuse()}};
+  Light spot;
+  spot.type = LightType::spot;
+  spot.position = {0, 2, 0};
+  spot.direction = {0, -1, 0};
+  spot.cos_cutoff = cos_deg(30);
+  s.lights = {spot};
+  s.camera = looking_down(4, 90);  // the image spans 8 x 8 units of the plane
+  s.settings.width = s.settings.height = 400;
+  Image image = s.draw().color;
+  int lit = 0;
+  for (int x = 0; x < 400; ++x) lit += image.at(x, 200).r > 0.5f;
+  double expected_pixels = 2 * 2 * std::tan(30 * std::numbers::pi / 180) / (8.0 / 400);
+  EXPECT_NEAR(lit, expected_pixels, 2.0);
+}
+
+TEST(Render, GouraudMissesAHighlightInsideAFaceThatPhongShows) {
+  TestScene s;
+  s.mesh = make_sphere(1, 8);
+  // Turn the sphere so the mirror point faces the middle of a face, away from every vertex.
+  transform_mesh(s.mesh, rotation_x(kPi / 8) * rotation_y(kPi / 8));
+  Material shiny;
+  shiny.ambient = shiny.diffuse = {0, 0, 0};
+  shiny.specular = {1, 1, 1};
+  shiny.shininess = 200;
+  s.materials = {{shiny}};
+  Light headlight;
+  headlight.position = {0, 0, 5};
+  s.lights = {headlight};
+  s.camera = {{0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 30, 0.1f, 100};
+  s.settings.width = s.settings.height = 128;
+  auto brightest = [&](ShadingMode mode) {
+    s.settings.shading = mode;
+    float best = 0;
+    for (const Color& c : s.draw().color.pixels) best = std::max(best, c.r);
+    return best;
+  };
+  EXPECT_GT(brightest(ShadingMode::phong), 0.9f);
+  EXPECT_LT(brightest(ShadingMode::gouraud), 0.3f);
+}
+
+TEST(Render, ATriangleCrossingTheNearPlaneRenders) {
+  TestScene s;
+  s.mesh = make_plane(200, 1);  // two triangles reaching far behind the camera
+  s.materials = {{white_diffuse()}};
+  Light light;
+  light.type = LightType::directional;
+  light.direction = {0, -1, 0};
+  s.lights = {light};
+  s.camera = {{0, 1, 0}, {0, 1, -10}, {0, 1, 0}, 60, 0.1f, 1000};
+  s.settings.width = 80, s.settings.height = 60;
+  s.settings.background = {0.25f, 0, 0};
+  Image image = s.draw().color;
+  for (const Color& c : image.pixels) ASSERT_TRUE(all_finite(c));
+  for (int x = 0; x < 80; ++x) {
+    EXPECT_FLOAT_EQ(image.at(x, 59).r, 1.0f) << x;   // floor right under the camera
+    EXPECT_FLOAT_EQ(image.at(x, 0).r, 0.25f) << x;   // sky
+  }
+}
+
+TEST(Render, GivesTheSameImageForEveryThreadCount) {
+  TestScene s;
+  s.mesh = make_sphere(1, 64);
+  TriangleMesh plane = make_plane(6, 16);
+  transform_mesh(plane, translation({0, -1, 0}));
+  std::uint32_t base = std::uint32_t(s.mesh.positions.size());
+  s.mesh.positions.insert(s.mesh.positions.end(), plane.positions.begin(), plane.positions.end());
+  s.mesh.normals.insert(s.mesh.normals.end(), plane.normals.begin(), plane.normals.end());
+  for (auto t : plane.triangles) s.mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  Material m;
+  m.specular = {0.8f, 0.8f, 0.8f};
+  m.shininess = 40;
+  s.materials = {{m}};
+  Light a, b;
+  a.position = {2, 3, 2};
+  b.type = LightType::spot, b.position = {0, 4, 0}, b.direction = {0, -1, 0};
+  b.cos_cutoff = cos_deg(25), b.spot_exponent = 8;
+  s.lights = {a, b};
+  s.camera = {{0, 1, 4}, {0, 0, 0}, {0, 1, 0}, 45, 0.1f, 100};
+  s.settings.width = 300, s.settings.height = 200, s.settings.samples = 4;
+  s.settings.aovs.diffuse = true;
+  for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
+    s.settings.shading = mode;
+    s.settings.threads = 1;
+    RenderOutput reference = s.draw();
+    for (int threads : {2, 3, 8}) {
+      s.settings.threads = threads;
+      RenderOutput other = s.draw();
+      ASSERT_EQ(std::memcmp(reference.color.pixels.data(), other.color.pixels.data(),
+                            reference.color.pixels.size() * sizeof(Color)), 0)
+          << threads << " threads, mode " << int(mode);
+      ASSERT_EQ(std::memcmp(reference.diffuse->pixels.data(), other.diffuse->pixels.data(),
+                            reference.diffuse->pixels.size() * sizeof(Color)), 0);
+    }
+  }
+}
+
+TEST(Render, TermImagesSumToTheColour) {
+  TestScene s;
+  s.mesh = make_sphere(1, 32);
+  Material m;
+  m.emissive = {0.05f, 0, 0};
+  m.specular = {0.5f, 0.5f, 0.5f};
+  m.shininess = 20;
+  s.materials = {{m}};
+  Light light;
+  light.position = {2, 2, 3};
+  light.ambient = {0.1f, 0.1f, 0.1f};
+  s.lights = {light};
+  s.lighting.global_ambient = {0.2f, 0.2f, 0.2f};
+  s.camera = {{0, 0, 4}, {0, 0, 0}, {0, 1, 0}, 40, 0.1f, 100};
+  s.settings.width = s.settings.height = 64;
+  s.settings.aovs = {true, true, true, true, false, false};
+  RenderOutput out = s.draw();
+  for (std::size_t i = 0; i < out.color.pixels.size(); ++i) {
+    Color sum = out.emissive->pixels[i] + out.ambient->pixels[i] + out.diffuse->pixels[i] +
+                out.specular->pixels[i];
+    ASSERT_NEAR(sum.r, out.color.pixels[i].r, 1e-5f);
+    ASSERT_NEAR(sum.g, out.color.pixels[i].g, 1e-5f);
+  }
+}
+
+// Every sample of the image lies in exactly one triangle of a fan that tiles it: shared edges
+// and the shared centre vertex are neither dropped nor drawn twice (the top-left rule).
+TEST(FillRule, TrianglesTilingTheImageCoverEachSampleExactlyOnce) {
+  const int width = 48, height = 40;
+  raster::Viewport viewport{width, height};
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> inside(0.1f, 0.9f);
+  auto to_clip = [&](float x, float y) {
+    return raster::ClipVertex{{2 * x / width - 1, 1 - 2 * y / height, 0, 1}, {1, 0, 0}};
+  };
+  auto offsets = raster::sample_offsets(4);
+  offsets.push_back({0, 0});  // pixel corners: where snapped vertices land
+  for (int trial = 0; trial < 50; ++trial) {
+    // A centre on a pixel centre or corner now and then, to hit the exact ties.
+    float cx = inside(random) * width, cy = inside(random) * height;
+    if (trial % 3 == 0) cx = std::floor(cx) + 0.5f, cy = std::floor(cy) + 0.5f;
+    if (trial % 3 == 1) cx = std::floor(cx), cy = std::floor(cy);
+    std::vector<std::pair<float, float>> rim;
+    for (int k = 0; k < 12; ++k) {
+      float angle = 2 * kPi * (float(k) + 0.5f * inside(random)) / 12;
+      // Points on a circle enclosing the image, so the fan covers all of it.
+      rim.push_back({cx + 200 * std::cos(angle), cy + 200 * std::sin(angle)});
+    }
+    std::vector<raster::TriangleSetup> setups;
+    for (int k = 0; k < 12; ++k) {
+      raster::TriangleSetup t;
+      auto a = rim[k], b = rim[(k + 1) % 12];
+      if (raster::setup_triangle(to_clip(cx, cy), to_clip(a.first, a.second),
+                                 to_clip(b.first, b.second), 0, viewport, CullMode::none, t))
+        setups.push_back(t);
+    }
+    for (int py = 0; py < height; ++py)
+      for (int px = 0; px < width; ++px)
+        for (auto [ox, oy] : offsets) {
+          std::int64_t X = std::int64_t(px) * raster::kSubpixel + ox;
+          std::int64_t Y = std::int64_t(py) * raster::kSubpixel + oy;
+          int count = 0;
+          for (const auto& t : setups) count += raster::covers(t, X, Y);
+          ASSERT_EQ(count, 1) << "trial " << trial << " sample " << X << "," << Y;
+        }
+  }
+}
+
+TEST(Clip, KeepsATriangleInsideUnchangedAndCutsOneThroughTheNearPlane) {
+  raster::ClipPolygon polygon;
+  std::array<raster::ClipVertex, 3> inside{raster::ClipVertex{{0, 0, 0, 1}, {1, 0, 0}},
+                                           raster::ClipVertex{{0.5f, 0, 0, 1}, {0, 1, 0}},
+                                           raster::ClipVertex{{0, 0.5f, 0, 1}, {0, 0, 1}}};
+  raster::clip_triangle(inside, polygon);
+  EXPECT_EQ(polygon.count, 3);
+  // One vertex behind the eye (w < 0): the near plane z >= -w cuts it off.
+  std::array<raster::ClipVertex, 3> through{raster::ClipVertex{{0, 0, 0.5f, 1}, {1, 0, 0}},
+                                            raster::ClipVertex{{0.2f, 0, 0.5f, 1}, {0, 1, 0}},
+                                            raster::ClipVertex{{0, 0, 2, -2}, {0, 0, 1}}};
+  raster::clip_triangle(through, polygon);
+  ASSERT_EQ(polygon.count, 4);
+  for (int i = 0; i < polygon.count; ++i) {
+    const auto& v = polygon.vertices[i];
+    EXPECT_GE(v.clip.z + v.clip.w, -1e-6f);
+    EXPECT_GT(v.clip.w, 0);
+    EXPECT_NEAR(v.weights[0] + v.weights[1] + v.weights[2], 1.0f, 1e-6f);
+  }
 }
 
 }  // namespace
