@@ -1,9 +1,15 @@
-# Cross-module tests: the command line as a user runs it.
-add_executable(phong_cli_tests cli_test.cpp)
-target_link_libraries(phong_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+# Cross-module tests: the command line as a user runs it, on real model files.
+find_file(PHONG_BUNNY_OBJ bunny.obj PATHS /usr/share/glmark2/models NO_DEFAULT_PATH REQUIRED)
+find_path(PHONG_ASSIMP_MODELS OBJ/box.obj PATHS /usr/share/assimp/models NO_DEFAULT_PATH REQUIRED)
+
+add_executable(phong_cli_tests cli_test.cpp render_cli_test.cpp)
+target_link_libraries(phong_cli_tests PRIVATE phong::image GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(phong_cli_tests PRIVATE
   PHONG_EXE="$<TARGET_FILE:phong>"
-  PHONG_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+  PHONG_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
+  PHONG_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  PHONG_BUNNY_OBJ="${PHONG_BUNNY_OBJ}"
+  PHONG_ASSIMP_MODELS="${PHONG_ASSIMP_MODELS}")
 add_dependencies(phong_cli_tests phong)
 phong_set_warnings(phong_cli_tests)
 gtest_discover_tests(phong_cli_tests DISCOVERY_TIMEOUT 30)

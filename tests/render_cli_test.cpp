@@ -1,0 +1,213 @@
+// phong render, explain and validate as a user runs them, on the built-in scene, real model
+// files (glmark2-data, assimp-testmodels) and a golden image.
+#include <gtest/gtest.h>
+
+#include "cli_support.hpp"
+#include "phong/image/image.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+namespace phong::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+fs::path temp(const std::string& name) { return fs::path(::testing::TempDir()) / name; }
+
+std::string write_scene(const std::string& name, const std::string& text) {
+  fs::path p = temp(name);
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+TEST(CliRender, WritesTheBuiltInSceneAndASummaryLine) {
+  fs::path out = temp("default.png");
+  fs::remove(out);
+  RunResult r = run_phong("render -o " + out.string() + " --size 160x90");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto image = read_png(out);
+  ASSERT_TRUE(image) << image.error().message;
+  EXPECT_EQ(image.value().width, 160);
+  EXPECT_EQ(image.value().height, 90);
+  EXPECT_NE(r.err.find("triangles"), std::string::npos) << r.err;
+}
+
+TEST(CliRender, WritesTheSameBytesForEveryThreadCount) {
+  std::string reference;
+  for (int threads : {1, 2, 3, 8}) {
+    fs::path out = temp("threads_" + std::to_string(threads) + ".png");
+    RunResult r = run_phong("render -q -o " + out.string() + " --size 320x180 --threads " +
+                            std::to_string(threads));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::string bytes = read_all(out.string());
+    ASSERT_FALSE(bytes.empty());
+    if (reference.empty()) reference = bytes;
+    EXPECT_EQ(bytes, reference) << threads << " threads";
+  }
+}
+
+TEST(CliRender, WritesEachRequestedTermBesideTheImage) {
+  fs::path out = temp("terms.png");
+  RunResult r = run_phong("render -q -o " + out.string() +
+                          " --size 64x36 --aov emissive,ambient,diffuse,specular,normal,depth");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* term : {"emissive", "ambient", "diffuse", "specular", "normal", "depth"})
+    EXPECT_TRUE(fs::exists(temp(std::string("terms.") + term + ".png"))) << term;
+}
+
+TEST(CliRender, WritesFloatExr) {
+  fs::path out = temp("float.exr");
+  RunResult r = run_phong("render -q -o " + out.string() + " --size 64x36");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string bytes = read_all(out.string());
+  ASSERT_GE(bytes.size(), 4u);
+  EXPECT_EQ(bytes.substr(0, 4), std::string("\x76\x2f\x31\x01", 4));  // OpenEXR magic
+}
+
+TEST(CliRender, FailsCleanlyAndLeavesNoFileWhenTheOutputCannotBeWritten) {
+  fs::path out = temp("no_such_folder/out.png");
+  RunResult r = run_phong("render -q -o " + out.string() + " --size 32x32");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("out.png"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out.parent_path()));
+}
+
+TEST(CliRender, RejectsBadArgumentsWithExitTwo) {
+  for (const char* args : {"render -o x.bmp", "render -o x.png --size 10by10",
+                           "render -o x.png --aov shadows", "render -o x.png --samples 0",
+                           "render -o x.png --size 100000x100000"}) {
+    RunResult r = run_phong(args);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+  }
+}
+
+TEST(CliRender, RendersTheStanfordBunnyWithASaneCoverage) {
+  std::string scene = write_scene("bunny.json", R"({
+    "image": {"width": 320, "height": 240, "background": [0, 0, 0]},
+    "camera": {"eye": [0, 0.5, 3.6], "target": [0, 0, 0], "fov_y_deg": 35},
+    "lighting": {"global_ambient": [0.2, 0.2, 0.2]},
+    "lights": [{"type": "point", "position": [2, 3, 3]}],
+    "objects": [{"mesh": ")" + std::string(PHONG_BUNNY_OBJ) + R"("}]})");
+  fs::path out = temp("bunny.png");
+  RunResult r = run_phong("render -q " + scene + " -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto image = read_png(out);
+  ASSERT_TRUE(image);
+  std::size_t covered = 0;
+  for (const Color& c : image.value().pixels) covered += (c.r + c.g + c.b) > 0;
+  double share = double(covered) / double(image.value().pixels.size());
+  // The bunny fills roughly half of this frame: not empty, not a full-screen smear.
+  EXPECT_GT(share, 0.25);
+  EXPECT_LT(share, 0.75);
+}
+
+// Every OBJ, PLY and STL file in assimp's test models, good and malformed: phong loads it or
+// says why, with exit 2 and the file's name; it never crashes or hangs.
+TEST(CliModels, EveryAssimpTestModelLoadsOrIsRejectedWithAMessage) {
+  int files = 0, rejected = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(PHONG_ASSIMP_MODELS)) {
+    std::string ext = entry.path().extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".obj" && ext != ".ply" && ext != ".stl") continue;
+    ++files;
+    std::string scene = write_scene("model.json", "{\"objects\": [{\"mesh\": \"" +
+                                                      entry.path().string() + "\"}]}");
+    RunResult r = run_phong("validate " + scene);
+    ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 2) << entry.path() << ": " << r.exit_code;
+    if (r.exit_code == 2) {
+      ++rejected;
+      EXPECT_NE(r.err.find(entry.path().filename().string()), std::string::npos) << r.err;
+    }
+  }
+  EXPECT_GE(files, 40);
+  EXPECT_GE(rejected, 10);
+}
+
+TEST(CliModels, RejectsTheKnownMalformedFiles) {
+  for (const char* file : {"OBJ/box_UTF16BE.obj", "invalid/empty.obj", "invalid/malformed.obj",
+                           "invalid/malformed2.obj", "invalid/empty.ply", "PLY/pond.0.ply"}) {
+    std::string scene = write_scene("bad.json", std::string("{\"objects\": [{\"mesh\": \"") +
+                                                    PHONG_ASSIMP_MODELS + "/" + file + "\"}]}");
+    RunResult r = run_phong("render -q " + scene + " -o " + temp("bad.png").string());
+    EXPECT_EQ(r.exit_code, 2) << file;
+    EXPECT_FALSE(fs::exists(temp("bad.png"))) << file;
+  }
+}
+
+TEST(CliModels, LoadsTheGoodOnes) {
+  for (const char* file : {"OBJ/spider.obj", "OBJ/concave_polygon.obj", "OBJ/cube_with_vertexcolors.obj",
+                           "PLY/cube_binary.ply", "PLY/float-color.ply", "STL/Spider_binary.stl",
+                           "STL/triangle_with_two_solids.stl"}) {
+    std::string scene = write_scene("good.json", std::string("{\"objects\": [{\"mesh\": \"") +
+                                                     PHONG_ASSIMP_MODELS + "/" + file + "\"}]}");
+    RunResult r = run_phong("validate " + scene);
+    EXPECT_EQ(r.exit_code, 0) << file << ": " << r.err;
+  }
+}
+
+TEST(CliExplain, ProbesAPixelOfTheBuiltInScene) {
+  RunResult r = run_phong("explain 480 220 --shading gouraud --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  json j = json::parse(r.out);
+  EXPECT_TRUE(j["covered"].get<bool>());
+  EXPECT_EQ(j["object_source"], "primitive sphere");
+  EXPECT_EQ(j["gouraud"]["vertex_colors"].size(), 3u);
+  double sum = 0;
+  for (const auto& b : j["barycentric"]) sum += b.get<double>();
+  EXPECT_NEAR(sum, 1.0, 1e-6);
+  EXPECT_EQ(j["lighting"]["lights"].size(), 4u);
+}
+
+TEST(CliExplain, AgreesWithTheRenderedPixel) {
+  fs::path out = temp("probe.png");
+  ASSERT_EQ(run_phong("render -q -o " + out.string() + " --samples 1").exit_code, 0);
+  auto image = read_png(out);
+  ASSERT_TRUE(image);
+  json j = json::parse(run_phong("explain 480 220 --json").out);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_EQ(to_unorm8(image.value().at(480, 220)[std::size_t(k)]),
+              to_unorm8(j["pixel_color"][k].get<float>()));
+}
+
+TEST(CliExplain, ReportsTheBackground) {
+  RunResult r = run_phong("explain 5 5 --json");
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_FALSE(json::parse(r.out)["covered"].get<bool>());
+  EXPECT_EQ(run_phong("explain 5 99999").exit_code, 2);
+}
+
+TEST(CliValidate, PrintsCountsForTheBuiltInScene) {
+  RunResult r = run_phong("validate");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("lights: 4"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("total: "), std::string::npos);
+}
+
+// Golden image of the built-in scene. Tolerance: 99.9% of channels within 1/255 and none over
+// 2/255, for compilers and libm versions that round the last float bit differently.
+// Regenerate with scripts/regenerate-goldens.sh after an intended change, and look at it.
+TEST(Golden, BuiltInSceneMatchesItsGoldenImage) {
+  fs::path out = temp("golden_check.png");
+  ASSERT_EQ(run_phong("render -q -o " + out.string() + " --size 320x180").exit_code, 0);
+  auto got = read_png(out);
+  auto want = read_png(std::string(PHONG_GOLDEN_DIR) + "/builtin_320x180.png");
+  ASSERT_TRUE(got && want);
+  ASSERT_EQ(got.value().pixels.size(), want.value().pixels.size());
+  std::size_t within = 0, channels = 0;
+  int worst = 0;
+  for (std::size_t i = 0; i < got.value().pixels.size(); ++i)
+    for (std::size_t k = 0; k < 3; ++k) {
+      int d = std::abs(int(to_unorm8(got.value().pixels[i][k])) - int(to_unorm8(want.value().pixels[i][k])));
+      worst = std::max(worst, d);
+      within += d <= 1;
+      ++channels;
+    }
+  EXPECT_GE(double(within) / double(channels), 0.999);
+  EXPECT_LE(worst, 2);
+}
+
+}  // namespace
+}  // namespace phong::test
