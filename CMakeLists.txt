@@ -42,3 +42,7 @@ add_subdirectory(apps/phong)
 if(PHONG_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+if(PHONG_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -11,5 +11,5 @@ target_compile_definitions(phong_cli_tests PRIVATE
   PHONG_BUNNY_OBJ="${PHONG_BUNNY_OBJ}"
   PHONG_ASSIMP_MODELS="${PHONG_ASSIMP_MODELS}")
 add_dependencies(phong_cli_tests phong)
-phong_set_warnings(phong_cli_tests)
+phong_configure_target(phong_cli_tests)
 gtest_discover_tests(phong_cli_tests DISCOVERY_TIMEOUT 30)

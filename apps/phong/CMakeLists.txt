@@ -4,4 +4,4 @@ add_executable(phong
   cmd_validate.cpp)
 target_link_libraries(phong PRIVATE phong::math phong::lighting phong::scene phong::raster phong::image
                                     CLI11::CLI11 nlohmann_json::nlohmann_json)
-phong_set_warnings(phong)
+phong_configure_target(phong)

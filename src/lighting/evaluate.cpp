@@ -11,7 +11,7 @@ LightingBreakdown explain_lighting(const SurfacePoint& p, const Eye& eye, const 
   b.normal_flipped = f.flipped;
   b.emissive = m.emissive;
   b.global_ambient = m.ambient * o.global_ambient;
-  b.unclamped = sum_lighting(f, p.position, m, lights, o,
+  b.unclamped = sum_lighting<Detail::full>(f, p.position, m, lights, o,
                              [&](const LightContribution& c) { b.lights.push_back(c); });
   b.color = finish_color(b.unclamped, o);
   return b;

@@ -174,6 +174,15 @@ TEST(SpotFactor, CutoffOneEightyIsNotASpot) {
   EXPECT_EQ(spot_factor(spot, {0, -1, 0}, ConeEdge::inclusive), 1.0f);
 }
 
+TEST(Power, MatchesPowForWholeAndFractionalExponents) {
+  for (float x : {0.0f, 1e-3f, 0.2f, 0.5f, 0.9f, 0.999f, 1.0f})
+    for (float f : {0.0f, 1.0f, 2.0f, 7.0f, 32.0f, 128.0f, 255.0f, 0.5f, 12.5f, 300.0f}) {
+      float expected = std::pow(x, f);
+      EXPECT_NEAR(power(x, f), expected, 1e-6f + 1e-5f * expected) << x << "^" << f;
+    }
+  EXPECT_EQ(power(0, 0), 1.0f);
+}
+
 TEST(Specular, BlinnAndPhongAgreeAtTheMirrorDirection) {
   Material m = diffuse_white();
   m.diffuse = {0, 0, 0};

@@ -30,22 +30,26 @@ void setup_triangles(const FrameContext& frame, const VertexStage& vertices, Set
                      int threads) {
   const std::size_t n = frame.input.mesh.triangles.size();
   int chunks = int((n + kSetupChunk - 1) / kSetupChunk);
-  std::vector<std::vector<TriangleSetup>> per_chunk(chunks);
+  std::vector<std::vector<TriangleSetup>>& per_chunk = out.chunks;
+  per_chunk.resize(std::size_t(chunks));
   parallel_for(chunks, threads, [&](int chunk) {
     std::size_t begin = std::size_t(chunk) * kSetupChunk, end = std::min(n, begin + kSetupChunk);
+    per_chunk[chunk].clear();
     per_chunk[chunk].reserve(end - begin);
     for (std::size_t i = begin; i < end; ++i)
       setup_one(frame, vertices, std::uint32_t(i), per_chunk[chunk]);
   });
   out.triangles.clear();
   std::size_t total = 0;
-  for (const auto& c : per_chunk) total += c.size();
+  for (int c = 0; c < chunks; ++c) total += per_chunk[c].size();
   out.triangles.reserve(total);
-  for (auto& c : per_chunk) out.triangles.insert(out.triangles.end(), c.begin(), c.end());
+  for (int c = 0; c < chunks; ++c)
+    out.triangles.insert(out.triangles.end(), per_chunk[c].begin(), per_chunk[c].end());
 
   out.tiles_x = (frame.viewport.width + kTileSize - 1) / kTileSize;
   out.tiles_y = (frame.viewport.height + kTileSize - 1) / kTileSize;
-  out.bins.assign(std::size_t(out.tiles_x) * out.tiles_y, {});
+  out.bins.resize(std::size_t(out.tiles_x) * out.tiles_y);
+  for (auto& bin : out.bins) bin.clear();
   for (std::size_t i = 0; i < out.triangles.size(); ++i) {
     const TriangleSetup& t = out.triangles[i];
     for (int ty = t.min_y / kTileSize; ty <= t.max_y / kTileSize; ++ty)

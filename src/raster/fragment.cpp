@@ -9,9 +9,10 @@ Color lighting_with_terms(const SurfacePoint& p, const Eye& eye, const Material&
                           std::span<const Light> lights, const LightingOptions& o,
                           ShadedTerms* terms) {
   ShadingFrame f = shading_frame(p, eye, o);
-  if (!terms) return sum_lighting(f, p.position, m, lights, o, [](const LightContribution&) {});
+  if (!terms)
+    return sum_lighting<Detail::terms>(f, p.position, m, lights, o, [](const LightContribution&) {});
   *terms = {m.emissive, m.ambient * o.global_ambient, {}, {}};
-  return sum_lighting(f, p.position, m, lights, o, [&](const LightContribution& c) {
+  return sum_lighting<Detail::terms>(f, p.position, m, lights, o, [&](const LightContribution& c) {
     terms->ambient += c.ambient;
     terms->diffuse += c.diffuse;
     terms->specular += c.specular;
@@ -28,7 +29,7 @@ SurfaceMaterial material_of_triangle(const DrawInput& in, std::uint32_t triangle
 }  // namespace
 
 Fragment interpolate_fragment(const FrameContext& frame, const TriangleSetup& t, double x,
-                              double y) {
+                              double y, FragmentParts parts) {
   const TriangleMesh& mesh = frame.input.mesh;
   double X = x * kSubpixel, Y = y * kSubpixel;
   // Screen-space barycentrics of the set-up triangle, then perspective correction: weights
@@ -48,12 +49,13 @@ Fragment interpolate_fragment(const FrameContext& frame, const TriangleSetup& t,
   for (int k = 0; k < 3; ++k)
     f.weights[k] = interpolate(corner, t.weights[0][k], t.weights[1][k], t.weights[2][k]);
 
+  f.material = material_of_triangle(frame.input, t.triangle);
+  if (parts == FragmentParts::weights) return f;
   const auto& tri = mesh.triangles[t.triangle];
   f.position = interpolate(f.weights, mesh.positions[tri[0]], mesh.positions[tri[1]],
                            mesh.positions[tri[2]]);
   f.normal = normalize_or_zero(interpolate(f.weights, mesh.normals[tri[0]],
                                            mesh.normals[tri[1]], mesh.normals[tri[2]]));
-  f.material = material_of_triangle(frame.input, t.triangle);
   if (f.material.vertex_colors == VertexColors::ambient_and_diffuse && !mesh.colors.empty()) {
     Color c = interpolate(f.weights, mesh.colors[tri[0]], mesh.colors[tri[1]], mesh.colors[tri[2]]);
     f.material.material.ambient = f.material.material.diffuse = c;

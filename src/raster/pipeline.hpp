@@ -89,9 +89,13 @@ struct Fragment {
   float view_depth;              // eye-space distance along the view axis (clip w)
 };
 
+// What of a fragment a shading mode reads: flat and Gouraud need only the weights (and the
+// material); Phong and the normal image need the interpolated surface.
+enum class FragmentParts { weights, surface };
+
 // x, y: image position in pixels (the pixel's top-left corner is its integer coordinates).
 Fragment interpolate_fragment(const FrameContext& frame, const TriangleSetup& t, double x,
-                              double y);
+                              double y, FragmentParts parts = FragmentParts::surface);
 
 // The lighting at a fragment by the frame's shading mode. terms, if not null, gets the split.
 Color shade_fragment(const FrameContext& frame, const VertexStage& vertices,
@@ -124,6 +128,7 @@ struct SetupStage {
   std::vector<TriangleSetup> triangles;
   std::vector<std::vector<std::uint32_t>> bins;
   int tiles_x = 0, tiles_y = 0;
+  std::vector<std::vector<TriangleSetup>> chunks;  // per-chunk results, kept for their capacity
 };
 
 void setup_triangles(const FrameContext& frame, const VertexStage& vertices, SetupStage& out,

@@ -16,10 +16,13 @@ struct TileBuffers {
   std::vector<float> depth;
 };
 
+// Coverage and depth of one triangle over part of a tile. kOneSample (the pixel centre only)
+// is the same loop with the sample loop folded away: chosen per draw, never per pixel.
+template <bool kOneSample>
 void rasterize_triangle(const TriangleSetup& t, std::uint32_t index, int x0, int y0, int x1,
                         int y1, int tile_x, int tile_y,
                         const std::vector<std::array<int, 2>>& offsets, TileBuffers& buffers) {
-  const int samples = int(offsets.size());
+  const int samples = kOneSample ? 1 : int(offsets.size());
   std::array<std::array<std::int64_t, 3>, kMaxSamples> offset_e;
   std::array<double, kMaxSamples> offset_z;
   for (int s = 0; s < samples; ++s) {
@@ -34,13 +37,21 @@ void rasterize_triangle(const TriangleSetup& t, std::uint32_t index, int x0, int
     std::array<std::int64_t, 3> e;
     for (int i = 0; i < 3; ++i) e[i] = t.a[i] * X + t.b[i] * Y + t.c[i] + t.bias[i];
     double z_row = t.z_a * double(X) + t.z_b * double(Y) + t.z_c;
+    if constexpr (kOneSample) {
+      for (int i = 0; i < 3; ++i) e[i] += offset_e[0][i];
+      z_row += offset_z[0];
+    }
     std::size_t base = (std::size_t(py - tile_y) * kTileSize + (x0 - tile_x)) * samples;
     for (int px = x0; px <= x1; ++px) {
       for (int s = 0; s < samples; ++s) {
-        std::int64_t e0 = e[0] + offset_e[s][0], e1 = e[1] + offset_e[s][1],
-                     e2 = e[2] + offset_e[s][2];
+        std::int64_t e0 = e[0], e1 = e[1], e2 = e[2];
+        double z_sample = z_row;
+        if constexpr (!kOneSample) {
+          e0 += offset_e[s][0], e1 += offset_e[s][1], e2 += offset_e[s][2];
+          z_sample += offset_z[s];
+        }
         if ((e0 | e1 | e2) < 0) continue;
-        float z = float(z_row + offset_z[s]);
+        float z = float(z_sample);
         std::size_t k = base + s;
         if (z < buffers.depth[k]) {
           buffers.depth[k] = z;
@@ -93,10 +104,16 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
     int x0 = std::max(t.min_x, tile_x), x1 = std::min(t.max_x, tile_x1);
     int y0 = std::max(t.min_y, tile_y), y1 = std::min(t.max_y, tile_y1);
     if (x0 > x1 || y0 > y1) continue;
-    rasterize_triangle(t, index, x0, y0, x1, y1, tile_x, tile_y, offsets, buffers);
+    if (samples == 1)
+      rasterize_triangle<true>(t, index, x0, y0, x1, y1, tile_x, tile_y, offsets, buffers);
+    else
+      rasterize_triangle<false>(t, index, x0, y0, x1, y1, tile_x, tile_y, offsets, buffers);
   }
 
   const bool want_terms = settings.aovs.any_term();
+  const FragmentParts parts = settings.shading == ShadingMode::phong || settings.aovs.normal
+                                  ? FragmentParts::surface
+                                  : FragmentParts::weights;
   const bool flat = settings.shading == ShadingMode::flat;
   std::uint32_t cached_triangle = kNoTriangle;  // flat: one colour per triangle
   Color cached_color;
@@ -122,7 +139,7 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
         const TriangleSetup& t = setups.triangles[groups[g].triangle];
         double x = px + double(groups[g].sum_x) / (double(groups[g].count) * kSubpixel);
         double y = py + double(groups[g].sum_y) / (double(groups[g].count) * kSubpixel);
-        Fragment f = interpolate_fragment(frame, t, x, y);
+        Fragment f = interpolate_fragment(frame, t, x, y, parts);
         ShadedTerms terms{};
         Color c;
         if (flat && t.triangle == cached_triangle) {

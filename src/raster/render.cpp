@@ -16,29 +16,47 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-RenderOutput render(const DrawInput& input, const ProgressCallback& progress) {
+struct Renderer::Buffers {
+  VertexStage vertices;
+  SetupStage setups;
+  RenderOutput out;
+};
+
+Renderer::Renderer() : buffers_(std::make_unique<Buffers>()) {}
+Renderer::~Renderer() = default;
+
+const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallback& progress) {
   const RenderSettings& s = input.settings;
   const int threads = resolve_thread_count(s.threads);
   FrameContext frame = make_frame_context(input);
-  RenderOutput out;
+  RenderOutput& out = buffers_->out;
+  out.stats = {};
   out.stats.triangles_in = input.mesh.triangles.size();
 
   auto start = std::chrono::steady_clock::now();
-  VertexStage vertices;
+  VertexStage& vertices = buffers_->vertices;
   transform_vertices(frame, vertices, threads);
   out.stats.seconds_vertices = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
-  SetupStage setups;
+  SetupStage& setups = buffers_->setups;
   setup_triangles(frame, vertices, setups, threads);
   out.stats.triangles_drawn = setups.triangles.size();
   out.stats.seconds_setup = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
-  out.color = Image(s.width, s.height);
+  // Every pixel of every image is written by its tile, so reused images need no clearing.
+  auto prepare = [&](Image& image) {
+    if (image.width != s.width || image.height != s.height) image = Image(s.width, s.height);
+  };
+  prepare(out.color);
   auto make = [&](bool wanted, std::optional<Image>& image) -> Image* {
-    if (!wanted) return nullptr;
-    image.emplace(s.width, s.height);
+    if (!wanted) {
+      image.reset();
+      return nullptr;
+    }
+    if (!image) image.emplace();
+    prepare(*image);
     return &*image;
   };
   ImageTargets targets{&out.color,
@@ -57,6 +75,11 @@ RenderOutput render(const DrawInput& input, const ProgressCallback& progress) {
   if (progress) progress(tiles, tiles);
   out.stats.seconds_raster = seconds_since(start);
   return out;
+}
+
+RenderOutput render(const DrawInput& input, const ProgressCallback& progress) {
+  Renderer renderer;
+  return renderer.render(input, progress);
 }
 
 PixelProbe probe_pixel(const DrawInput& input, int x, int y) {

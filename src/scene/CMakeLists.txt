@@ -3,5 +3,7 @@ phong_add_module(scene
   DEPENDS phong::math phong::lighting phong::mesh
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json
   TESTS scene_file_test.cpp)
-target_link_libraries(phong_scene_tests PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(phong_scene_tests PRIVATE PHONG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET phong_scene_tests)
+  target_link_libraries(phong_scene_tests PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(phong_scene_tests PRIVATE PHONG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -62,6 +62,23 @@ struct LightingBreakdown {
 // r = 2 (l.n) n - l: l mirrored about the unit normal n.
 inline Vec3 reflect_about_normal(const Vec3& l, const Vec3& n) { return 2 * dot(l, n) * n - l; }
 
+// x^f for x in [0, 1], as the specular and spot exponents need it. Whole exponents up to 256
+// (nearly every material and spot in practice) go by repeated squaring, several times faster
+// than pow and within a few float ulps of it; 0^0 = 1 as pow has it.
+inline float power(float x, float f) {
+  if (f >= 0 && f <= 256 && f == float(int(f))) {
+    int e = int(f);
+    float result = 1, base = x;
+    while (e) {
+      if (e & 1) result *= base;
+      base *= base;
+      e >>= 1;
+    }
+    return result;
+  }
+  return std::pow(x, f);
+}
+
 // The spot factor SP of the notes: 0 outside the cone, (-l.s)^c inside; 1 for a non-spot.
 inline float spot_factor(const Light& light, const Vec3& l, ConeEdge edge) {
   if (light.type != LightType::spot || light.cos_cutoff <= -1) return 1;
@@ -70,7 +87,7 @@ inline float spot_factor(const Light& light, const Vec3& l, ConeEdge edge) {
                                             : cos_phi > light.cos_cutoff;
   if (!inside) return 0;
   // pow(0, 0) = 1: a hard-edged cone at cutoff 90 is full brightness up to the edge.
-  return std::pow(std::max(cos_phi, 0.0f), light.spot_exponent);
+  return power(std::max(cos_phi, 0.0f), light.spot_exponent);
 }
 
 inline float distance_attenuation(const Attenuation& k, float d) {
@@ -78,6 +95,13 @@ inline float distance_attenuation(const Attenuation& k, float d) {
   return 1 / std::max(denominator, kMinAttenuationDenominator);
 }
 
+// How much of a contribution to compute. `full` fills every field for the breakdown; `terms`
+// skips what cannot change the ambient, diffuse and specular terms (h and the powers where the
+// point is outside the cone or faces away from the light), so rendering pays only for what it
+// draws. Both give bit-identical terms: the skipped products are exact zeros.
+enum class Detail { full, terms };
+
+template <Detail kDetail = Detail::full>
 inline LightContribution light_contribution(const Light& light, const Vec3& x, const Vec3& n,
                                             const Vec3& v, const Material& m,
                                             const LightingOptions& o) {
@@ -87,7 +111,7 @@ inline LightContribution light_contribution(const Light& light, const Vec3& x, c
   } else {
     Vec3 to_light = light.position - x;
     c.d = length(to_light);
-    c.l = c.d > kCoincidentDistance ? to_light / c.d : n;
+    c.l = c.d > kCoincidentDistance ? to_light * (1 / c.d) : n;
     c.S = distance_attenuation(light.attenuation, c.d);
   }
   c.SP = spot_factor(light, c.l, o.cone_edge);
@@ -96,6 +120,9 @@ inline LightContribution light_contribution(const Light& light, const Vec3& x, c
 
   c.n_dot_l = dot(n, c.l);
   bool lit = c.n_dot_l > 0;
+  if constexpr (kDetail == Detail::terms) {
+    if (!lit || c.SP == 0) return c;
+  }
   c.diffuse = lit ? (c.S * c.SP * c.n_dot_l) * (m.diffuse * light.diffuse) : Color{};
 
   if (o.specular == SpecularModel::blinn) {
@@ -114,7 +141,7 @@ inline LightContribution light_contribution(const Light& light, const Vec3& x, c
     c.rho_s_effective = (1 - c.beta) * m.specular + splat<Color>(c.beta);
   }
   if (lit) {
-    c.specular_power = std::pow(c.specular_cosine, m.shininess);  // 0^0 = 1 by pow's rule
+    c.specular_power = power(c.specular_cosine, m.shininess);
     c.specular = (c.S * c.SP * c.specular_power) * (c.rho_s_effective * light.specular);
   }
   return c;
@@ -141,12 +168,12 @@ inline Color finish_color(const Color& unclamped, const LightingOptions& o) {
 
 // I = I_e + rho_a I_a_global + sum_i (ambient_i + diffuse_i + specular_i), unclamped.
 // on_light(c) sees each light's contribution: a no-op for rendering, a recorder for explain.
-template <class OnLight>
+template <Detail kDetail, class OnLight>
 Color sum_lighting(const ShadingFrame& f, const Vec3& x, const Material& m,
                    std::span<const Light> lights, const LightingOptions& o, OnLight&& on_light) {
   Color sum = m.emissive + m.ambient * o.global_ambient;
   for (const Light& light : lights) {
-    LightContribution c = light_contribution(light, x, f.n, f.v, m, o);
+    LightContribution c = light_contribution<kDetail>(light, x, f.n, f.v, m, o);
     sum += c.ambient + c.diffuse + c.specular;
     on_light(c);
   }
@@ -156,8 +183,8 @@ Color sum_lighting(const ShadingFrame& f, const Vec3& x, const Material& m,
 inline Color evaluate_lighting(const SurfacePoint& p, const Eye& eye, const Material& m,
                                std::span<const Light> lights, const LightingOptions& o) {
   ShadingFrame f = shading_frame(p, eye, o);
-  return finish_color(sum_lighting(f, p.position, m, lights, o, [](const LightContribution&) {}),
-                      o);
+  return finish_color(
+      sum_lighting<Detail::terms>(f, p.position, m, lights, o, [](const LightContribution&) {}), o);
 }
 
 // The same evaluation, keeping every term for a student to check.

@@ -120,8 +120,8 @@ constexpr bool operator==(const V& a, const V& b) {
 
 template <FloatVector V>
 constexpr ScalarOf<V> dot(const V& a, const V& b) {
-  ScalarOf<V> sum = 0;
-  for (std::size_t i = 0; i < V::kSize; ++i) sum += a[i] * b[i];
+  ScalarOf<V> sum = a[0] * b[0];  // not 0 + ...: that addition cannot be folded away
+  for (std::size_t i = 1; i < V::kSize; ++i) sum += a[i] * b[i];
   return sum;
 }
 

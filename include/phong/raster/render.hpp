@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 
@@ -70,6 +71,23 @@ struct RenderOutput {
 
 // progress(done, total) is called from the calling thread, at most every 100 ms.
 using ProgressCallback = std::function<void(int done, int total)>;
+
+// Renders one frame. A Renderer keeps its buffers between frames, so drawing again (a benchmark,
+// an animation, an interactive viewer) allocates nothing; render() is a one-off Renderer.
+class Renderer {
+ public:
+  Renderer();
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // The output stays valid until the next call.
+  const RenderOutput& render(const DrawInput& input, const ProgressCallback& progress = {});
+
+ private:
+  struct Buffers;
+  std::unique_ptr<Buffers> buffers_;
+};
 
 RenderOutput render(const DrawInput& input, const ProgressCallback& progress = {});
 

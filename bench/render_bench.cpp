@@ -1,0 +1,124 @@
+// Render times at 1920x1080 with 8 lights (2 directional, 3 point, 3 spot) in each shading
+// mode: the built-in scene, the Stanford bunny (glmark2-data) and a 100k-triangle sphere.
+// Run: build/bench/phong_render_bench  (docs/performance.md has the figures and the machine).
+#include "phong/raster/render.hpp"
+#include "phong/scene/builtin.hpp"
+#include "phong/scene/world.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <memory>
+
+namespace phong {
+namespace {
+
+// 2 directional, 3 point (attenuation 1, 0.05, 0.01), 3 spot (cutoff 30, exponent 16).
+constexpr const char* kEightLights = R"([
+  {"type": "directional", "direction": [-1, -1, -0.5], "diffuse": [0.3, 0.3, 0.3], "specular": [0.3, 0.3, 0.3]},
+  {"type": "directional", "direction": [1, -0.5, -1], "diffuse": [0.2, 0.2, 0.25], "specular": [0.2, 0.2, 0.2]},
+  {"type": "point", "position": [2, 3, 2], "attenuation": {"constant": 1, "linear": 0.05, "quadratic": 0.01}},
+  {"type": "point", "position": [-2, 2, 3], "diffuse": [1, 0.5, 0.4], "attenuation": {"constant": 1, "linear": 0.05, "quadratic": 0.01}},
+  {"type": "point", "position": [0, 3, -3], "diffuse": [0.4, 0.5, 1], "attenuation": {"constant": 1, "linear": 0.05, "quadratic": 0.01}},
+  {"type": "spot", "position": [0, 4, 1], "direction": [0, -1, -0.2], "cutoff_deg": 30, "exponent": 16},
+  {"type": "spot", "position": [3, 3, 3], "direction": [-1, -1, -1], "cutoff_deg": 30, "exponent": 16},
+  {"type": "spot", "position": [-3, 3, 3], "direction": [1, -1, -1], "cutoff_deg": 30, "exponent": 16}
+])";
+
+std::string scene_text(const std::string& objects, const std::string& camera) {
+  return std::string(R"({"image": {"width": 1920, "height": 1080, "samples": 1},)") +
+         "\"camera\": " + camera + ", " +
+         R"("materials": {"m": {"diffuse": [0.8, 0.3, 0.2], "specular": [0.6, 0.6, 0.6], "shininess": 32}},)" +
+         "\"lights\": " + kEightLights + ", \"objects\": " + objects + "}";
+}
+
+struct Prepared {
+  Scene scene;
+  World world;
+};
+
+const Prepared& prepared(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<Prepared>> cache;
+  auto& slot = cache[name];
+  if (slot) return *slot;
+  Scene scene;
+  if (name == "builtin") {
+    scene = builtin_scene();
+    scene.image.width = 1920, scene.image.height = 1080;
+  } else {
+    std::string objects =
+        name == "bunny" ? std::string(R"([{"mesh": ")") + PHONG_BUNNY_OBJ + R"(", "material": "m"}])"
+                        : R"([{"primitive": "sphere", "radius": 1, "segments": 318, "material": "m"}])";
+    std::string camera = name == "bunny"
+                             ? R"({"eye": [0, 0.5, 3.6], "target": [0, 0, 0], "fov_y_deg": 35})"
+                             : R"({"eye": [0, 0, 3.2], "target": [0, 0, 0], "fov_y_deg": 40})";
+    auto parsed = parse_scene(scene_text(objects, camera), name, ".");
+    if (!parsed) {
+      std::fprintf(stderr, "%s\n", parsed.error().message.c_str());
+      std::exit(1);
+    }
+    scene = std::move(parsed).value();
+  }
+  auto world = build_world(scene);
+  if (!world) {
+    std::fprintf(stderr, "%s\n", world.error().message.c_str());
+    std::exit(1);
+  }
+  slot = std::make_unique<Prepared>(Prepared{std::move(scene), std::move(world).value()});
+  return *slot;
+}
+
+void render_scene(benchmark::State& state, const std::string& name, ShadingMode mode) {
+  const Prepared& p = prepared(name);
+  LightingRules rules = p.scene.lighting;
+  rules.clamp = ColorClamp::unit;
+  CameraView camera{p.scene.camera.eye, p.scene.camera.target, p.scene.camera.up,
+                    p.scene.camera.fov_y_deg, p.scene.camera.near, p.scene.camera.far};
+  RenderSettings settings;
+  settings.width = p.scene.image.width;
+  settings.height = p.scene.image.height;
+  settings.samples = int(state.range(1));
+  settings.shading = mode;
+  settings.cull = CullMode::back;
+  settings.threads = int(state.range(0));
+  DrawInput input{p.world.mesh, p.world.materials, p.scene.lights, resolve(rules), camera, settings};
+  // One Renderer for all frames, as an application drawing repeatedly would keep (and as an
+  // OpenGL context keeps its framebuffer).
+  Renderer renderer;
+  for (auto _ : state) {
+    const RenderOutput& out = renderer.render(input);
+    benchmark::DoNotOptimize(out.color.pixels.data());
+  }
+  state.counters["triangles"] = double(p.world.mesh.triangle_count());
+  state.counters["lights"] = double(p.scene.lights.size());
+}
+
+void register_all() {
+  for (const char* name : {"builtin", "bunny", "sphere100k"})
+    for (auto [mode, mode_name] : {std::pair{ShadingMode::flat, "flat"},
+                                   {ShadingMode::gouraud, "gouraud"},
+                                   {ShadingMode::phong, "phong"}})
+      benchmark::RegisterBenchmark((std::string(name) + "/" + mode_name).c_str(),
+                                   [name = std::string(name), mode = mode](benchmark::State& s) {
+                                     render_scene(s, name, mode);
+                                   })
+          ->ArgNames({"threads", "samples"})
+          ->Args({1, 1})
+          ->Args({2, 1})
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime()
+          ->MinTime(1.0);
+}
+
+}  // namespace
+}  // namespace phong
+
+int main(int argc, char** argv) {
+  phong::register_all();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
