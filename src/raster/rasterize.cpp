@@ -29,36 +29,38 @@ void rasterize_triangle(const TriangleSetup& t, std::uint32_t index, int x0, int
     for (int i = 0; i < 3; ++i) offset_e[s][i] = t.a[i] * offsets[s][0] + t.b[i] * offsets[s][1];
     offset_z[s] = t.z_a * offsets[s][0] + t.z_b * offsets[s][1];
   }
-  const std::array<std::int64_t, 3> step_x{t.a[0] * kSubpixel, t.a[1] * kSubpixel,
-                                           t.a[2] * kSubpixel};
+  // Edge values live in scalars, not an array, so they stay in registers across the loop.
+  const std::int64_t step0 = t.a[0] * kSubpixel, step1 = t.a[1] * kSubpixel,
+                     step2 = t.a[2] * kSubpixel;
   const double z_step_x = t.z_a * double(kSubpixel);
+  float* depth = buffers.depth.data();
+  std::uint32_t* triangle = buffers.triangle.data();
   for (int py = y0; py <= y1; ++py) {
-    std::int64_t X = std::int64_t(x0) * kSubpixel, Y = std::int64_t(py) * kSubpixel;
-    std::array<std::int64_t, 3> e;
-    for (int i = 0; i < 3; ++i) e[i] = t.a[i] * X + t.b[i] * Y + t.c[i] + t.bias[i];
+    const std::int64_t X = std::int64_t(x0) * kSubpixel, Y = std::int64_t(py) * kSubpixel;
+    std::int64_t e0 = t.a[0] * X + t.b[0] * Y + t.c[0] + t.bias[0];
+    std::int64_t e1 = t.a[1] * X + t.b[1] * Y + t.c[1] + t.bias[1];
+    std::int64_t e2 = t.a[2] * X + t.b[2] * Y + t.c[2] + t.bias[2];
     double z_row = t.z_a * double(X) + t.z_b * double(Y) + t.z_c;
     if constexpr (kOneSample) {
-      for (int i = 0; i < 3; ++i) e[i] += offset_e[0][i];
+      e0 += offset_e[0][0], e1 += offset_e[0][1], e2 += offset_e[0][2];
       z_row += offset_z[0];
     }
     std::size_t base = (std::size_t(py - tile_y) * kTileSize + (x0 - tile_x)) * samples;
     for (int px = x0; px <= x1; ++px) {
-      for (int s = 0; s < samples; ++s) {
-        std::int64_t e0 = e[0], e1 = e[1], e2 = e[2];
-        double z_sample = z_row;
-        if constexpr (!kOneSample) {
-          e0 += offset_e[s][0], e1 += offset_e[s][1], e2 += offset_e[s][2];
-          z_sample += offset_z[s];
+      if constexpr (kOneSample) {
+        if ((e0 | e1 | e2) >= 0) {
+          float z = float(z_row);
+          if (z < depth[base]) depth[base] = z, triangle[base] = index;
         }
-        if ((e0 | e1 | e2) < 0) continue;
-        float z = float(z_sample);
-        std::size_t k = base + s;
-        if (z < buffers.depth[k]) {
-          buffers.depth[k] = z;
-          buffers.triangle[k] = index;
+      } else {
+        for (int s = 0; s < samples; ++s) {
+          if (((e0 + offset_e[s][0]) | (e1 + offset_e[s][1]) | (e2 + offset_e[s][2])) < 0) continue;
+          float z = float(z_row + offset_z[s]);
+          std::size_t k = base + s;
+          if (z < depth[k]) depth[k] = z, triangle[k] = index;
         }
       }
-      for (int i = 0; i < 3; ++i) e[i] += step_x[i];
+      e0 += step0, e1 += step1, e2 += step2;
       z_row += z_step_x;
       base += samples;
     }

@@ -65,7 +65,7 @@ inline Vec3 reflect_about_normal(const Vec3& l, const Vec3& n) { return 2 * dot(
 // x^f for x in [0, 1], as the specular and spot exponents need it. Whole exponents up to 256
 // (nearly every material and spot in practice) go by repeated squaring, several times faster
 // than pow and within a few float ulps of it; 0^0 = 1 as pow has it.
-inline float power(float x, float f) {
+[[gnu::always_inline]] inline float power(float x, float f) {
   if (f >= 0 && f <= 256 && f == float(int(f))) {
     int e = int(f);
     float result = 1, base = x;
@@ -80,7 +80,7 @@ inline float power(float x, float f) {
 }
 
 // The spot factor SP of the notes: 0 outside the cone, (-l.s)^c inside; 1 for a non-spot.
-inline float spot_factor(const Light& light, const Vec3& l, ConeEdge edge) {
+[[gnu::always_inline]] inline float spot_factor(const Light& light, const Vec3& l, ConeEdge edge) {
   if (light.type != LightType::spot || light.cos_cutoff <= -1) return 1;
   float cos_phi = -dot(l, light.direction);
   bool inside = edge == ConeEdge::inclusive ? cos_phi >= light.cos_cutoff
@@ -101,8 +101,10 @@ inline float distance_attenuation(const Attenuation& k, float d) {
 // draws. Both give bit-identical terms: the skipped products are exact zeros.
 enum class Detail { full, terms };
 
+// Always inlined into the per-pixel loop: called out of line it returns the whole struct through
+// memory (measured: a third of the Phong frame time), inlined only the used terms survive.
 template <Detail kDetail = Detail::full>
-inline LightContribution light_contribution(const Light& light, const Vec3& x, const Vec3& n,
+[[gnu::always_inline]] inline LightContribution light_contribution(const Light& light, const Vec3& x, const Vec3& n,
                                             const Vec3& v, const Material& m,
                                             const LightingOptions& o) {
   LightContribution c;
