@@ -10,14 +10,11 @@
 namespace phong {
 
 using mesh_detail::LineReader;
+using mesh_detail::ParseError;
 using mesh_detail::LineScanner;
 using mesh_detail::Token;
 
 namespace {
-
-struct ParseError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 class Place {
  public:
@@ -67,9 +64,9 @@ bool is_contained_relative_path(const std::filesystem::path& p) {
 
 void load_mtl(const std::filesystem::path& path, const MeshLimits& limits,
               std::vector<MeshMaterial>& materials, std::vector<std::string>& warnings) {
-  std::string error;
-  auto text = mesh_detail::read_file(path.string(), limits.max_file_bytes, error);
-  if (!text) throw ParseError(path.string() + ": " + error);
+  auto file = mesh_detail::read_model_file(path, limits.max_file_bytes);
+  if (!file) throw ParseError(file.error().message);
+  const std::string* text = &file.value();
   if (auto problem = mesh_detail::find_text_encoding_problem(*text))
     throw ParseError(path.string() + ": " + *problem);
   LineReader lines(*text);
@@ -159,9 +156,9 @@ Corner read_corner(const Token& t, const Place& place, std::size_t v_count, std:
 
 Result<LoadedMesh> load_obj(const std::filesystem::path& path, const MeshLimits& limits) {
   const std::string name = path.string();
-  std::string error;
-  auto text = mesh_detail::read_file(name, limits.max_file_bytes, error);
-  if (!text) return Error{name + ": " + error};
+  auto file = mesh_detail::read_model_file(path, limits.max_file_bytes);
+  if (!file) return file.error();
+  const std::string* text = &file.value();
   if (auto problem = mesh_detail::find_text_encoding_problem(*text)) return Error{name + ": " + *problem};
 
   LoadedMesh out;
@@ -217,10 +214,10 @@ Result<LoadedMesh> load_obj(const std::filesystem::path& path, const MeshLimits&
           place.fail(key, "more than " + std::to_string(limits.max_triangles) +
                               " triangles (raise the limit with --max-triangles)");
       } else if (key.text == "mtllib") {
-        Token file = s.rest();
-        std::filesystem::path relative(std::string(file.text));
+        Token library_name = s.rest();
+        std::filesystem::path relative(std::string(library_name.text));
         if (!is_contained_relative_path(relative))
-          place.fail(file, "material library \"" + std::string(file.text) +
+          place.fail(library_name, "material library \"" + std::string(library_name.text) +
                                "\" is outside the model's folder");
         std::filesystem::path mtl = path.parent_path() / relative;
         std::error_code ec;

@@ -12,6 +12,7 @@
 namespace phong {
 
 using mesh_detail::LineReader;
+using mesh_detail::ParseError;
 using mesh_detail::LineScanner;
 using mesh_detail::Token;
 
@@ -19,10 +20,6 @@ namespace {
 
 constexpr std::size_t kMaxHeaderBytes = 64 * 1024;
 constexpr std::int64_t kMaxPolygonVertices = 1 << 16;
-
-struct ParseError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 enum class Format { ascii, binary_little, binary_big };
 enum class Type { int8, uint8, int16, uint16, int32, uint32, float32, float64 };
@@ -155,9 +152,9 @@ class BodyReader {
 
 Result<LoadedMesh> load_ply(const std::filesystem::path& path, const MeshLimits& limits) {
   const std::string name = path.string();
-  std::string error;
-  auto data = mesh_detail::read_file(name, limits.max_file_bytes, error);
-  if (!data) return Error{name + ": " + error};
+  auto file = mesh_detail::read_model_file(path, limits.max_file_bytes);
+  if (!file) return file.error();
+  const std::string* data = &file.value();
   LoadedMesh out;
   try {
     std::string_view text(*data);

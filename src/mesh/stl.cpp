@@ -10,14 +10,11 @@
 namespace phong {
 
 using mesh_detail::LineReader;
+using mesh_detail::ParseError;
 using mesh_detail::LineScanner;
 using mesh_detail::Token;
 
 namespace {
-
-struct ParseError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 float little_float(const char* p) {
   std::uint32_t bits = std::uint32_t(std::uint8_t(p[0])) | std::uint32_t(std::uint8_t(p[1])) << 8 |
@@ -95,9 +92,9 @@ void read_ascii(const std::string& name, std::string_view text, TriangleMesh& me
 
 Result<LoadedMesh> load_stl(const std::filesystem::path& path, const MeshLimits& limits) {
   const std::string name = path.string();
-  std::string error;
-  auto data = mesh_detail::read_file(name, limits.max_file_bytes, error);
-  if (!data) return Error{name + ": " + error};
+  auto file = mesh_detail::read_model_file(path, limits.max_file_bytes);
+  if (!file) return file.error();
+  const std::string* data = &file.value();
   LoadedMesh out;
   try {
     std::uint32_t declared = 0;

@@ -5,34 +5,20 @@
 
 namespace phong::mesh_detail {
 
-std::optional<std::string> read_file(const std::string& path, std::uint64_t max_bytes,
-                                     std::string& error) {
+Result<std::string> read_model_file(const std::filesystem::path& path, std::uint64_t max_bytes) {
+  const std::string name = path.string();
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    error = "is a directory";
-    return std::nullopt;
-  }
+  if (std::filesystem::is_directory(path, ec)) return Error{name + ": is a directory"};
   std::uint64_t size = std::filesystem::file_size(path, ec);
-  if (ec) {
-    error = "cannot open: " + ec.message();
-    return std::nullopt;
-  }
-  if (size > max_bytes) {
-    error = std::to_string(size) + " bytes is over the limit of " + std::to_string(max_bytes) +
-            " (raise it with --max-file-bytes)";
-    return std::nullopt;
-  }
+  if (ec) return Error{name + ": cannot open: " + ec.message()};
+  if (size > max_bytes)
+    return Error{name + ": " + std::to_string(size) + " bytes is over the limit of " +
+                 std::to_string(max_bytes) + " (raise it with --max-file-bytes)"};
   std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = "cannot open";
-    return std::nullopt;
-  }
+  if (!in) return Error{name + ": cannot open"};
   std::string data(size, '\0');
   in.read(data.data(), std::streamsize(size));
-  if (std::uint64_t(in.gcount()) != size) {
-    error = "cannot read the whole file";
-    return std::nullopt;
-  }
+  if (std::uint64_t(in.gcount()) != size) return Error{name + ": cannot read the whole file"};
   return data;
 }
 

@@ -2,10 +2,14 @@
 // for messages. Numbers are parsed strictly: nan, inf, trailing junk and overflow are errors.
 #pragma once
 
+#include "phong/result.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -85,9 +89,13 @@ inline std::optional<std::int64_t> parse_integer(std::string_view s) {
   return value;
 }
 
-// Reads a whole file, refusing ones over max_bytes; error text without the path.
-std::optional<std::string> read_file(const std::string& path, std::uint64_t max_bytes,
-                                     std::string& error);
+// Thrown inside a loader only; the loader returns it as an Error.
+struct ParseError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Reads a whole model file, refusing ones over max_bytes; the error names the path.
+Result<std::string> read_model_file(const std::filesystem::path& path, std::uint64_t max_bytes);
 
 // UTF-16 or other binary text is refused up front rather than misparsed.
 std::optional<std::string> find_text_encoding_problem(std::string_view text);
