@@ -18,5 +18,6 @@ void add_shade_command(CLI::App& app, std::vector<Command>& commands);
 void add_render_command(CLI::App& app, std::vector<Command>& commands);
 void add_explain_command(CLI::App& app, std::vector<Command>& commands);
 void add_validate_command(CLI::App& app, std::vector<Command>& commands);
+void add_compare_command(CLI::App& app, std::vector<Command>& commands);
 
 }  // namespace phong::cli

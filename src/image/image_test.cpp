@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 namespace phong {
@@ -63,6 +64,39 @@ TEST(WriteImage, RejectsAnUnknownExtension) {
   auto r = write_image(temp_path("out.bmp"), Image(1, 1));
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message.find(".png or .exr"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace phong
+
+#include "phong/image/compare.hpp"
+
+namespace phong {
+namespace {
+
+TEST(Compare, CountsCoverageAgreementAndTheLargestDifference) {
+  Color bg{0, 0, 1};
+  Image a(4, 1, bg), b(4, 1, bg);
+  a.pixels[0] = b.pixels[0] = {0.5f, 0.5f, 0.5f};       // same
+  a.pixels[1] = {0.5f, 0.5f, 0.5f};
+  b.pixels[1] = {0.5f + 1.0f / 255, 0.5f, 0.5f};          // one step apart
+  a.pixels[2] = {0.2f, 0.2f, 0.2f};
+  b.pixels[2] = {0.2f + 3.0f / 255, 0.2f, 0.2f};          // three steps apart
+  a.pixels[3] = {1, 1, 1};                                // covered only in a
+  ImageComparison r = compare_images(a, b, bg);
+  EXPECT_EQ(r.coverage_mismatch, 1u);
+  EXPECT_EQ(r.both_covered, 3u);
+  EXPECT_EQ(r.within_one, 2u);
+  EXPECT_EQ(r.largest_difference, 3);
+  EXPECT_TRUE(std::isfinite(r.psnr_db));
+}
+
+TEST(Compare, IdenticalImagesHaveInfinitePsnr) {
+  Image a(3, 3, {0.3f, 0.6f, 0.9f});
+  ImageComparison r = compare_images(a, a, std::nullopt);
+  EXPECT_EQ(r.both_covered, 9u);
+  EXPECT_EQ(r.within_one_share(), 1.0);
+  EXPECT_TRUE(std::isinf(r.psnr_db));
 }
 
 }  // namespace
