@@ -12,6 +12,7 @@ LightingOptions profile_options(Profile profile) {
     case Profile::opengl:
       o.spot_on_ambient = SpotOnAmbient::yes;
       o.viewer = ViewerModel::infinite;  // GL_LIGHT_MODEL_LOCAL_VIEWER defaults to GL_FALSE
+      o.flat = FlatSource::last_vertex;  // GL_FLAT takes the provoking (last) vertex's colour
       break;
     case Profile::mesa:
       o = profile_options(Profile::opengl);

@@ -90,6 +90,11 @@ Color shade_fragment(const FrameContext& frame, const VertexStage& vertices,
       return interpolate(f.weights, colors[tri[0]], colors[tri[1]], colors[tri[2]]);
     }
     case ShadingMode::flat: {
+      if (in.lighting.flat == FlatSource::last_vertex) {
+        bool back = t.facing == Facing::back && !vertices.back.empty();
+        if (terms) *terms = (back ? vertices.back_terms : vertices.front_terms)[tri[2]];
+        return (back ? vertices.back : vertices.front)[tri[2]];
+      }
       // Once per triangle: at its centroid, with its geometric normal and centroid material.
       Vec3 p0 = mesh.positions[tri[0]], p1 = mesh.positions[tri[1]], p2 = mesh.positions[tri[2]];
       Vec3 centroid = (p0 + p1 + p2) / 3.0f;

@@ -34,11 +34,13 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, int threads
   const TriangleMesh& mesh = in.mesh;
   const std::size_t n = mesh.positions.size();
   out.clip.resize(n);
-  const bool gouraud = in.settings.shading == ShadingMode::gouraud;
+  // Per-vertex colours: Gouraud, and flat shading from OpenGL's provoking vertex.
+  const bool per_vertex_colors = in.settings.shading == ShadingMode::gouraud ||
+                       (in.settings.shading == ShadingMode::flat && in.lighting.flat == FlatSource::last_vertex);
   const bool two_sided = in.lighting.sides == Sides::two;
-  const bool terms = gouraud && in.settings.aovs.any_term();
+  const bool terms = per_vertex_colors && in.settings.aovs.any_term();
   std::vector<std::uint32_t> vertex_material;
-  if (gouraud) {
+  if (per_vertex_colors) {
     vertex_material = material_of_vertices(mesh);
     out.front.resize(n);
     if (two_sided) out.back.resize(n);
@@ -54,7 +56,7 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, int threads
     std::size_t end = std::min(n, begin + kVertexBatch);
     for (std::size_t v = begin; v < end; ++v) {
       out.clip[v] = transform_point(frame.clip_from_world, mesh.positions[v]);
-      if (!gouraud) continue;
+      if (!per_vertex_colors) continue;
       const SurfaceMaterial& sm = in.materials[vertex_material[v]];
       Material m = sm.material;
       if (sm.vertex_colors == VertexColors::ambient_and_diffuse && !mesh.colors.empty())

@@ -69,6 +69,7 @@ LightingOptions resolve(const LightingRules& rules) {
   if (rules.viewer) o.viewer = *rules.viewer;
   if (rules.sides) o.sides = *rules.sides;
   if (rules.clamp) o.clamp = *rules.clamp;
+  if (rules.flat) o.flat = *rules.flat;
   if (rules.global_ambient) o.global_ambient = *rules.global_ambient;
   return o;
 }
@@ -85,6 +86,7 @@ LightingRules overlay(LightingRules base, const LightingRules& over, bool profil
   take(base.viewer, over.viewer);
   take(base.sides, over.sides);
   take(base.clamp, over.clamp);
+  take(base.flat, over.flat);
   take(base.global_ambient, over.global_ambient);
   return base;
 }

@@ -78,6 +78,11 @@ void read_lighting(ObjectReader& r, LightingRules& rules) {
   if (auto strict = r.boolean("strict_cone_edge"))
     rules.cone_edge = *strict ? ConeEdge::exclusive : ConeEdge::inclusive;
   if (auto clamp = r.boolean("clamp")) rules.clamp = *clamp ? ColorClamp::unit : ColorClamp::none;
+  if (auto flat = r.string("flat_source")) {
+    if (*flat == "centroid") rules.flat = FlatSource::centroid;
+    else if (*flat == "last_vertex") rules.flat = FlatSource::last_vertex;
+    else r.fail("flat_source", "\"" + *flat + "\" is not one of centroid, last_vertex");
+  }
   r.finish();
 }
 

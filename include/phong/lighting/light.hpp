@@ -54,6 +54,8 @@ enum class ConeEdge { inclusive, exclusive };          // -l.s >= cos psi (spec)
 enum class ViewerModel { local, infinite };            // v = normalize(eye - x), or constant
 enum class Sides { one, two };                         // two: back faces lit with the flipped normal
 enum class ColorClamp { unit, none };                  // clamp the result to [0,1], or keep it
+enum class FlatSource { centroid, last_vertex };       // flat: lit at the centroid with the face
+                                                       // normal, or OpenGL's provoking vertex
 
 struct LightingOptions {
   SpecularModel specular = SpecularModel::blinn;
@@ -63,6 +65,7 @@ struct LightingOptions {
   ViewerModel viewer = ViewerModel::local;
   Sides sides = Sides::one;
   ColorClamp clamp = ColorClamp::unit;
+  FlatSource flat = FlatSource::centroid;
   Color global_ambient{0.2f, 0.2f, 0.2f};  // I_a_global, OpenGL's default
 };
 

@@ -42,6 +42,7 @@ struct LightingRules {
   std::optional<ViewerModel> viewer;
   std::optional<Sides> sides;
   std::optional<ColorClamp> clamp;
+  std::optional<FlatSource> flat;
   std::optional<Color> global_ambient;
 };
 
