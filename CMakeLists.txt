@@ -39,6 +39,16 @@ add_subdirectory(src/raster)
 add_subdirectory(src/scene)
 add_subdirectory(apps/phong)
 
+# The OpenGL reference (docs/conformance.md) needs OSMesa; without it phong builds and tests
+# everything else.
+find_library(PHONG_OSMESA_LIBRARY OSMesa)
+find_path(PHONG_OSMESA_INCLUDE_DIR GL/osmesa.h)
+if(PHONG_OSMESA_LIBRARY AND PHONG_OSMESA_INCLUDE_DIR)
+  add_subdirectory(tools/gl_reference)
+else()
+  message(STATUS "OSMesa not found: the OpenGL reference and conformance test are not built")
+endif()
+
 if(PHONG_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

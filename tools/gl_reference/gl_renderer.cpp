@@ -1,0 +1,262 @@
+#include "gl_renderer.hpp"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace phong::gl {
+
+namespace {
+
+// The fragment shader evaluates OpenGL 2.1's equation (section 2.14.1) per fragment from the
+// fixed-function state, so the GL side of the Phong comparison uses exactly the glLight and
+// glMaterial values the Gouraud side does.
+constexpr const char* kVertexShader = R"(#version 120
+varying vec3 p_eye;
+varying vec3 n_eye;
+varying vec4 vertex_color;
+void main() {
+  p_eye = vec3(gl_ModelViewMatrix * gl_Vertex);
+  n_eye = gl_NormalMatrix * gl_Normal;
+  vertex_color = gl_Color;
+  gl_Position = ftransform();
+})";
+
+constexpr const char* kFragmentShader = R"(#version 120
+varying vec3 p_eye;
+varying vec3 n_eye;
+varying vec4 vertex_color;
+uniform int light_count;
+uniform bool local_viewer;
+uniform bool two_sided;
+uniform bool color_material;
+void main() {
+  vec3 n = normalize(n_eye);
+  bool back = two_sided && !gl_FrontFacing;
+  if (back) n = -n;
+  vec3 v = local_viewer ? normalize(-p_eye) : vec3(0.0, 0.0, 1.0);
+  vec3 ambient = back ? gl_BackMaterial.ambient.rgb : gl_FrontMaterial.ambient.rgb;
+  vec3 diffuse = back ? gl_BackMaterial.diffuse.rgb : gl_FrontMaterial.diffuse.rgb;
+  if (color_material) { ambient = vertex_color.rgb; diffuse = vertex_color.rgb; }
+  vec3 specular = gl_FrontMaterial.specular.rgb;
+  float shininess = gl_FrontMaterial.shininess;
+  vec3 c = gl_FrontMaterial.emission.rgb + ambient * gl_LightModel.ambient.rgb;
+  for (int i = 0; i < 8; ++i) {
+    if (i >= light_count) break;
+    vec4 position = gl_LightSource[i].position;
+    vec3 l;
+    float attenuation = 1.0;
+    if (position.w == 0.0) {
+      l = normalize(position.xyz);
+    } else {
+      vec3 d = position.xyz - p_eye;
+      float dist = length(d);
+      l = d / dist;
+      attenuation = 1.0 / (gl_LightSource[i].constantAttenuation +
+                           gl_LightSource[i].linearAttenuation * dist +
+                           gl_LightSource[i].quadraticAttenuation * dist * dist);
+    }
+    float spot = 1.0;
+    if (gl_LightSource[i].spotCutoff != 180.0) {
+      float cos_phi = dot(-l, normalize(gl_LightSource[i].spotDirection));
+      spot = cos_phi >= gl_LightSource[i].spotCosCutoff
+                 ? pow(max(cos_phi, 0.0), gl_LightSource[i].spotExponent) : 0.0;
+    }
+    vec3 term = ambient * gl_LightSource[i].ambient.rgb;
+    float n_dot_l = dot(n, l);
+    if (n_dot_l > 0.0) {
+      term += n_dot_l * diffuse * gl_LightSource[i].diffuse.rgb;
+      float n_dot_h = max(dot(n, normalize(l + v)), 0.0);
+      float power = shininess == 0.0 ? 1.0 : pow(n_dot_h, shininess);
+      term += power * specular * gl_LightSource[i].specular.rgb;
+    }
+    c += attenuation * spot * term;
+  }
+  gl_FragColor = vec4(clamp(c, 0.0, 1.0), 1.0);
+})";
+
+GLuint compile(GLenum kind, const char* source, std::string& error) {
+  GLuint shader = glCreateShader(kind);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    error = std::string("shader: ") + log;
+  }
+  return shader;
+}
+
+void set_color(GLenum face, GLenum which, const Color& c) {
+  GLfloat v[4] = {c.r, c.g, c.b, 1};
+  glMaterialfv(face, which, v);
+}
+
+void set_light_color(GLenum light, GLenum which, const Color& c) {
+  GLfloat v[4] = {c.r, c.g, c.b, 1};
+  glLightfv(light, which, v);
+}
+
+}  // namespace
+
+struct GlRenderer::State {
+  OSMesaContext context = nullptr;
+  std::vector<unsigned char> buffer;
+  int width = 0, height = 0;
+  GLuint program = 0;
+};
+
+GlRenderer::GlRenderer(int width, int height) : state_(std::make_unique<State>()) {
+  state_->width = width, state_->height = height;
+  state_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  if (!state_->context) {
+    error_ = "OSMesaCreateContextExt failed";
+    return;
+  }
+  state_->buffer.assign(std::size_t(width) * height * 4, 0);
+  if (!OSMesaMakeCurrent(state_->context, state_->buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
+    error_ = "OSMesaMakeCurrent failed";
+    return;
+  }
+  GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader, error_);
+  GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader, error_);
+  if (!error_.empty()) return;
+  state_->program = glCreateProgram();
+  glAttachShader(state_->program, vs);
+  glAttachShader(state_->program, fs);
+  glLinkProgram(state_->program);
+  GLint linked = 0;
+  glGetProgramiv(state_->program, GL_LINK_STATUS, &linked);
+  if (!linked) error_ = "shader program failed to link";
+}
+
+GlRenderer::~GlRenderer() {
+  if (state_->context) OSMesaDestroyContext(state_->context);
+}
+
+Image GlRenderer::render(const DrawInput& input) {
+  const RenderSettings& s = input.settings;
+  const int w = state_->width, h = state_->height;
+  glViewport(0, 0, w, h);
+  glDisable(GL_DITHER);  // dithering would add noise to the comparison
+  glClearColor(s.background.r, s.background.g, s.background.b, 1);
+  glClearDepth(1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  if (s.cull == CullMode::none) {
+    glDisable(GL_CULL_FACE);
+  } else {
+    glEnable(GL_CULL_FACE);
+    glCullFace(s.cull == CullMode::back ? GL_BACK : GL_FRONT);
+  }
+  glFrontFace(GL_CCW);
+
+  Mat4 projection = clip_from_view(input.camera, w, h);
+  Mat4 view = view_from_world(input.camera);
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixf(&projection.columns[0].x);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixf(&view.columns[0].x);  // light positions are given in world space, under the view
+
+  const LightingOptions& o = input.lighting;
+  GLfloat global[4] = {o.global_ambient.r, o.global_ambient.g, o.global_ambient.b, 1};
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, global);
+  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, o.viewer == ViewerModel::local);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, o.sides == Sides::two);
+  const int light_count = int(std::min<std::size_t>(8, input.lights.size()));
+  for (int i = 0; i < 8; ++i) glDisable(GLenum(GL_LIGHT0 + i));
+  for (int i = 0; i < light_count; ++i) {
+    const Light& light = input.lights[i];
+    GLenum id = GLenum(GL_LIGHT0 + i);
+    glEnable(id);
+    set_light_color(id, GL_AMBIENT, light.ambient);
+    set_light_color(id, GL_DIFFUSE, light.diffuse);
+    set_light_color(id, GL_SPECULAR, light.specular);
+    if (light.type == LightType::directional) {
+      // A directional light is a position at infinity, w = 0, pointing towards the light.
+      GLfloat p[4] = {-light.direction.x, -light.direction.y, -light.direction.z, 0};
+      glLightfv(id, GL_POSITION, p);
+    } else {
+      GLfloat p[4] = {light.position.x, light.position.y, light.position.z, 1};
+      glLightfv(id, GL_POSITION, p);
+    }
+    glLightf(id, GL_CONSTANT_ATTENUATION, light.attenuation.constant);
+    glLightf(id, GL_LINEAR_ATTENUATION, light.attenuation.linear);
+    glLightf(id, GL_QUADRATIC_ATTENUATION, light.attenuation.quadratic);
+    if (light.type == LightType::spot && light.cos_cutoff > -1) {
+      GLfloat d[3] = {light.direction.x, light.direction.y, light.direction.z};
+      glLightfv(id, GL_SPOT_DIRECTION, d);
+      glLightf(id, GL_SPOT_CUTOFF, float(std::acos(double(light.cos_cutoff)) * 180 / std::numbers::pi));
+      glLightf(id, GL_SPOT_EXPONENT, light.spot_exponent);
+    } else {
+      glLightf(id, GL_SPOT_CUTOFF, 180);  // cutoff 180 is "not a spot"
+    }
+  }
+  glEnable(GL_LIGHTING);
+  glEnable(GL_NORMALIZE);
+  glShadeModel(s.shading == ShadingMode::flat ? GL_FLAT : GL_SMOOTH);
+
+  const bool per_pixel = s.shading == ShadingMode::phong;
+  if (per_pixel) {
+    glUseProgram(state_->program);
+    glUniform1i(glGetUniformLocation(state_->program, "light_count"), light_count);
+    glUniform1i(glGetUniformLocation(state_->program, "local_viewer"), o.viewer == ViewerModel::local);
+    glUniform1i(glGetUniformLocation(state_->program, "two_sided"), o.sides == Sides::two);
+  } else {
+    glUseProgram(0);
+  }
+
+  const TriangleMesh& mesh = input.mesh;
+  std::uint32_t current = 0xffffffffu;
+  bool begun = false;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    std::uint32_t m = mesh.triangle_materials.empty() ? 0 : mesh.triangle_materials[t];
+    if (m != current) {
+      if (begun) glEnd();
+      const SurfaceMaterial& sm = input.materials[m];
+      bool vertex_colors = sm.vertex_colors == VertexColors::ambient_and_diffuse && !mesh.colors.empty();
+      if (vertex_colors) {
+        glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+        glEnable(GL_COLOR_MATERIAL);
+      } else {
+        glDisable(GL_COLOR_MATERIAL);
+      }
+      set_color(GL_FRONT_AND_BACK, GL_AMBIENT, sm.material.ambient);
+      set_color(GL_FRONT_AND_BACK, GL_DIFFUSE, sm.material.diffuse);
+      set_color(GL_FRONT_AND_BACK, GL_SPECULAR, sm.material.specular);
+      set_color(GL_FRONT_AND_BACK, GL_EMISSION, sm.material.emissive);
+      glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, sm.material.shininess);
+      if (per_pixel)
+        glUniform1i(glGetUniformLocation(state_->program, "color_material"), vertex_colors);
+      glBegin(GL_TRIANGLES);
+      begun = true;
+      current = m;
+    }
+    for (std::uint32_t v : mesh.triangles[t]) {
+      if (!mesh.colors.empty()) glColor3f(mesh.colors[v].r, mesh.colors[v].g, mesh.colors[v].b);
+      glNormal3f(mesh.normals[v].x, mesh.normals[v].y, mesh.normals[v].z);
+      glVertex3f(mesh.positions[v].x, mesh.positions[v].y, mesh.positions[v].z);
+    }
+  }
+  if (begun) glEnd();
+  glFinish();
+
+  // OSMesa's rows run bottom to top; phong's image runs top to bottom.
+  Image image(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const unsigned char* p = &state_->buffer[(std::size_t(h - 1 - y) * w + x) * 4];
+      image.at(x, y) = {p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f};
+    }
+  return image;
+}
+
+}  // namespace phong::gl

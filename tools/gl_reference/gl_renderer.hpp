@@ -1,0 +1,35 @@
+// The OpenGL reference: draws phong's DrawInput through Mesa's OSMesa (llvmpipe or softpipe),
+// fixed-function GL_LIGHTING for flat (GL_FLAT) and Gouraud (GL_SMOOTH), and a GLSL
+// per-fragment shader of the same equation for Phong. What it draws is what OpenGL computes;
+// phong's `opengl` profile is meant to match it (docs/conformance.md).
+#pragma once
+
+#include "phong/image/image.hpp"
+#include "phong/raster/render.hpp"
+
+#include <memory>
+#include <string>
+
+namespace phong::gl {
+
+class GlRenderer {
+ public:
+  // One off-screen context of the given size; error() says why if it could not be made.
+  GlRenderer(int width, int height);
+  ~GlRenderer();
+  GlRenderer(const GlRenderer&) = delete;
+  GlRenderer& operator=(const GlRenderer&) = delete;
+
+  bool ok() const { return error_.empty(); }
+  const std::string& error() const { return error_; }
+
+  // Draws and waits for the result (glFinish); image row 0 is the top, as phong's.
+  Image render(const DrawInput& input);
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+  std::string error_;
+};
+
+}  // namespace phong::gl

@@ -1,0 +1,70 @@
+// phong_gl_reference: render a phong scene file with OpenGL (OSMesa), for comparison with
+// `phong render` under the opengl profile: `phong compare` judges the two images.
+#include "gl_renderer.hpp"
+#include "phong/scene/world.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+int main(int argc, char** argv) {
+  using namespace phong;
+  CLI::App app{"Render a phong scene with OpenGL (OSMesa) as the reference image."};
+  std::string scene_path, output, size, shading;
+  app.add_option("SCENE", scene_path, "scene file")->required();
+  app.add_option("-o,--output", output, "output PNG")->required();
+  app.add_option("--shading", shading, "flat, gouraud or phong")
+      ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+  app.add_option("--size", size, "WxH");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::printf("%s", app.help().c_str());
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "phong_gl_reference: %s\n", e.what());
+    return 2;
+  }
+  auto scene = load_scene(scene_path);
+  if (!scene) {
+    std::fprintf(stderr, "phong_gl_reference: %s\n", scene.error().message.c_str());
+    return 2;
+  }
+  Scene& s = scene.value();
+  if (!shading.empty()) s.shading = *parse_shading(shading);
+  if (!size.empty() && std::sscanf(size.c_str(), "%dx%d", &s.image.width, &s.image.height) != 2) {
+    std::fprintf(stderr, "phong_gl_reference: --size: \"%s\" is not WxH\n", size.c_str());
+    return 2;
+  }
+  auto world = build_world(s);
+  if (!world) {
+    std::fprintf(stderr, "phong_gl_reference: %s\n", world.error().message.c_str());
+    return 2;
+  }
+  if (s.lights.size() > 8) {
+    std::fprintf(stderr, "phong_gl_reference: OpenGL has 8 lights; the scene has %zu\n", s.lights.size());
+    return 2;
+  }
+  LightingRules rules = s.lighting;
+  rules.clamp = ColorClamp::unit;
+  RenderSettings settings;
+  settings.width = s.image.width;
+  settings.height = s.image.height;
+  settings.background = s.image.background;
+  settings.shading = s.shading;
+  settings.cull = s.cull == CullFaces::back ? CullMode::back
+                  : s.cull == CullFaces::front ? CullMode::front : CullMode::none;
+  CameraView camera{s.camera.eye, s.camera.target, s.camera.up, s.camera.fov_y_deg, s.camera.near, s.camera.far};
+  DrawInput input{world.value().mesh, world.value().materials, s.lights, resolve(rules), camera, settings};
+  gl::GlRenderer gl(settings.width, settings.height);
+  if (!gl.ok()) {
+    std::fprintf(stderr, "phong_gl_reference: %s\n", gl.error().c_str());
+    return 1;
+  }
+  auto written = write_png(output, gl.render(input));
+  if (!written) {
+    std::fprintf(stderr, "phong_gl_reference: %s\n", written.error().message.c_str());
+    return 1;
+  }
+  return 0;
+}
