@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev
-  libpng-dev libopenexr-dev
+  libpng-dev libopenexr-dev libosmesa6-dev
   glmark2-data assimp-testmodels
 )
 

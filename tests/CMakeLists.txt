@@ -13,3 +13,13 @@ target_compile_definitions(phong_cli_tests PRIVATE
 add_dependencies(phong_cli_tests phong)
 phong_configure_target(phong_cli_tests)
 gtest_discover_tests(phong_cli_tests DISCOVERY_TIMEOUT 30)
+
+if(TARGET phong_gl_reference_lib)
+  add_executable(phong_conformance_tests conformance_test.cpp)
+  target_link_libraries(phong_conformance_tests PRIVATE phong_gl_reference_lib phong::raster phong::mesh
+                                                        GTest::gtest_main)
+  target_compile_definitions(phong_conformance_tests PRIVATE PHONG_BUNNY_OBJ="${PHONG_BUNNY_OBJ}")
+  phong_configure_target(phong_conformance_tests)
+  gtest_discover_tests(phong_conformance_tests TEST_PREFIX "conformance." DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 600)
+endif()

@@ -5,32 +5,31 @@
 
 namespace phong {
 
-ImageComparison compare_images(const Image& a, const Image& b, std::optional<Color> background) {
+namespace {
+
+// covered(i) says whether pixel i is covered in each image and by the same surface.
+struct Coverage {
+  bool a, b, same;
+};
+
+template <class CoverageOf>
+ImageComparison compare_with(const Image& a, const Image& b, CoverageOf&& coverage_of) {
   ImageComparison r;
   r.pixels = a.pixels.size();
   r.difference = Image(a.width, a.height);
-  std::uint8_t bg[3] = {0, 0, 0};
-  if (background)
-    for (std::size_t k = 0; k < 3; ++k) bg[k] = to_unorm8((*background)[k]);
   double squared_error = 0;
   for (std::size_t i = 0; i < r.pixels; ++i) {
-    std::uint8_t pa[3], pb[3];
-    bool a_is_bg = true, b_is_bg = true;
     int worst = 0;
     for (std::size_t k = 0; k < 3; ++k) {
-      pa[k] = to_unorm8(a.pixels[i][k]);
-      pb[k] = to_unorm8(b.pixels[i][k]);
-      a_is_bg = a_is_bg && pa[k] == bg[k];
-      b_is_bg = b_is_bg && pb[k] == bg[k];
-      int d = std::abs(int(pa[k]) - int(pb[k]));
+      int d = std::abs(int(to_unorm8(a.pixels[i][k])) - int(to_unorm8(b.pixels[i][k])));
       worst = std::max(worst, d);
       squared_error += double(d) * d;
       r.difference.pixels[i][k] = std::min(1.0f, float(d) * 16 / 255);
     }
-    if (!background) a_is_bg = b_is_bg = false;
-    if (a_is_bg != b_is_bg) {
+    Coverage c = coverage_of(i);
+    if (c.a != c.b || !c.same) {
       ++r.coverage_mismatch;
-    } else if (!a_is_bg) {
+    } else if (c.a) {
       ++r.both_covered;
       r.within_one += worst <= 1;
       r.largest_difference = std::max(r.largest_difference, worst);
@@ -41,4 +40,27 @@ ImageComparison compare_images(const Image& a, const Image& b, std::optional<Col
   return r;
 }
 
+bool same_bytes(const Color& x, const Color& y) {
+  for (std::size_t k = 0; k < 3; ++k)
+    if (to_unorm8(x[k]) != to_unorm8(y[k])) return false;
+  return true;
+}
+
+}  // namespace
+
+ImageComparison compare_images(const Image& a, const Image& b, std::optional<Color> background) {
+  return compare_with(a, b, [&](std::size_t i) {
+    if (!background) return Coverage{true, true, true};
+    return Coverage{!same_bytes(a.pixels[i], *background), !same_bytes(b.pixels[i], *background), true};
+  });
+}
+
+ImageComparison compare_images_by_surface(const Image& a, const Image& b, const Image& surface_a,
+                                          const Image& surface_b) {
+  const Color none{};
+  return compare_with(a, b, [&](std::size_t i) {
+    return Coverage{!same_bytes(surface_a.pixels[i], none), !same_bytes(surface_b.pixels[i], none),
+                    same_bytes(surface_a.pixels[i], surface_b.pixels[i])};
+  });
+}
 }  // namespace phong

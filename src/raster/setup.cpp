@@ -49,9 +49,12 @@ bool setup_triangle(const ClipVertex& c0, const ClipVertex& c1, const ClipVertex
     out.a[i] = -(b.y - a.y);
     out.b[i] = b.x - a.x;
     out.c[i] = -(out.a[i] * a.x + out.b[i] * a.y);
-    // Top-left rule (y down, clockwise on screen): a left edge goes up, a top edge is
-    // horizontal going right. Pixels exactly on other edges belong to the neighbour.
-    bool top_left = out.a[i] > 0 || (out.a[i] == 0 && out.b[i] > 0);
+    // Top-left rule in OpenGL's window coordinates (y up), as Mesa's llvmpipe applies it:
+    // here, with image y down and the triangle clockwise on screen, a left edge goes up
+    // (a > 0) and GL's top edge is our bottom one, horizontal going left (a == 0, b < 0).
+    // Samples exactly on other edges belong to the neighbour. Measured: with the image-space
+    // top edge instead, a row of pixel centres on a horizontal edge went the other way.
+    bool top_left = out.a[i] > 0 || (out.a[i] == 0 && out.b[i] < 0);
     out.bias[i] = top_left ? 0 : -1;
     out.inv_w[i] = v[i].inv_w;
     out.weights[i] = v[i].weights;

@@ -35,17 +35,21 @@ uniform int light_count;
 uniform bool local_viewer;
 uniform bool two_sided;
 uniform bool color_material;
+// The material comes as uniforms: Mesa does not refresh gl_FrontMaterial for a shader when
+// glMaterial changes between glBegin/glEnd pairs (measured: every triangle took the first).
+uniform vec3 material_ambient, material_diffuse, material_specular, material_emission;
+uniform float material_shininess;
 void main() {
   vec3 n = normalize(n_eye);
   bool back = two_sided && !gl_FrontFacing;
   if (back) n = -n;
   vec3 v = local_viewer ? normalize(-p_eye) : vec3(0.0, 0.0, 1.0);
-  vec3 ambient = back ? gl_BackMaterial.ambient.rgb : gl_FrontMaterial.ambient.rgb;
-  vec3 diffuse = back ? gl_BackMaterial.diffuse.rgb : gl_FrontMaterial.diffuse.rgb;
+  vec3 ambient = material_ambient;
+  vec3 diffuse = material_diffuse;
   if (color_material) { ambient = vertex_color.rgb; diffuse = vertex_color.rgb; }
-  vec3 specular = gl_FrontMaterial.specular.rgb;
-  float shininess = gl_FrontMaterial.shininess;
-  vec3 c = gl_FrontMaterial.emission.rgb + ambient * gl_LightModel.ambient.rgb;
+  vec3 specular = material_specular;
+  float shininess = material_shininess;
+  vec3 c = material_emission + ambient * gl_LightModel.ambient.rgb;
   for (int i = 0; i < 8; ++i) {
     if (i >= light_count) break;
     vec4 position = gl_LightSource[i].position;
@@ -234,8 +238,16 @@ Image GlRenderer::render(const DrawInput& input) {
       set_color(GL_FRONT_AND_BACK, GL_SPECULAR, sm.material.specular);
       set_color(GL_FRONT_AND_BACK, GL_EMISSION, sm.material.emissive);
       glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, sm.material.shininess);
-      if (per_pixel)
-        glUniform1i(glGetUniformLocation(state_->program, "color_material"), vertex_colors);
+      if (per_pixel) {
+        GLuint p = state_->program;
+        glUniform1i(glGetUniformLocation(p, "color_material"), vertex_colors);
+        const Material& mm = sm.material;
+        glUniform3f(glGetUniformLocation(p, "material_ambient"), mm.ambient.r, mm.ambient.g, mm.ambient.b);
+        glUniform3f(glGetUniformLocation(p, "material_diffuse"), mm.diffuse.r, mm.diffuse.g, mm.diffuse.b);
+        glUniform3f(glGetUniformLocation(p, "material_specular"), mm.specular.r, mm.specular.g, mm.specular.b);
+        glUniform3f(glGetUniformLocation(p, "material_emission"), mm.emissive.r, mm.emissive.g, mm.emissive.b);
+        glUniform1f(glGetUniformLocation(p, "material_shininess"), mm.shininess);
+      }
       glBegin(GL_TRIANGLES);
       begun = true;
       current = m;

@@ -25,4 +25,11 @@ struct ImageComparison {
 // Without a background every pixel counts as covered in both. Images must be the same size.
 ImageComparison compare_images(const Image& a, const Image& b, std::optional<Color> background);
 
+// Coverage by surface rather than by background: surface_a and surface_b are images of which
+// triangle covers each pixel (any exact colour per triangle, black where none). A pixel where
+// they differ is a coverage mismatch, as a pixel covered only in one image is; colours are
+// compared where both show the same triangle.
+ImageComparison compare_images_by_surface(const Image& a, const Image& b, const Image& surface_a,
+                                          const Image& surface_b);
+
 }  // namespace phong
