@@ -146,6 +146,19 @@ GlRenderer::~GlRenderer() {
 }
 
 Image GlRenderer::render(const DrawInput& input) {
+  draw(input);
+  const int w = state_->width, h = state_->height;
+  // OSMesa's rows run bottom to top; phong's image runs top to bottom.
+  Image image(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const unsigned char* p = &state_->buffer[(std::size_t(h - 1 - y) * w + x) * 4];
+      image.at(x, y) = {p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f};
+    }
+  return image;
+}
+
+void GlRenderer::draw(const DrawInput& input) {
   const RenderSettings& s = input.settings;
   const int w = state_->width, h = state_->height;
   glViewport(0, 0, w, h);
@@ -218,57 +231,54 @@ Image GlRenderer::render(const DrawInput& input) {
     glUseProgram(0);
   }
 
+  // Client-side vertex arrays, drawn in runs of triangles that share a material, in order.
   const TriangleMesh& mesh = input.mesh;
-  std::uint32_t current = 0xffffffffu;
-  bool begun = false;
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    std::uint32_t m = mesh.triangle_materials.empty() ? 0 : mesh.triangle_materials[t];
-    if (m != current) {
-      if (begun) glEnd();
-      const SurfaceMaterial& sm = input.materials[m];
-      bool vertex_colors = sm.vertex_colors == VertexColors::ambient_and_diffuse && !mesh.colors.empty();
-      if (vertex_colors) {
-        glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
-        glEnable(GL_COLOR_MATERIAL);
-      } else {
-        glDisable(GL_COLOR_MATERIAL);
-      }
-      set_color(GL_FRONT_AND_BACK, GL_AMBIENT, sm.material.ambient);
-      set_color(GL_FRONT_AND_BACK, GL_DIFFUSE, sm.material.diffuse);
-      set_color(GL_FRONT_AND_BACK, GL_SPECULAR, sm.material.specular);
-      set_color(GL_FRONT_AND_BACK, GL_EMISSION, sm.material.emissive);
-      glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, sm.material.shininess);
-      if (per_pixel) {
-        GLuint p = state_->program;
-        glUniform1i(glGetUniformLocation(p, "color_material"), vertex_colors);
-        const Material& mm = sm.material;
-        glUniform3f(glGetUniformLocation(p, "material_ambient"), mm.ambient.r, mm.ambient.g, mm.ambient.b);
-        glUniform3f(glGetUniformLocation(p, "material_diffuse"), mm.diffuse.r, mm.diffuse.g, mm.diffuse.b);
-        glUniform3f(glGetUniformLocation(p, "material_specular"), mm.specular.r, mm.specular.g, mm.specular.b);
-        glUniform3f(glGetUniformLocation(p, "material_emission"), mm.emissive.r, mm.emissive.g, mm.emissive.b);
-        glUniform1f(glGetUniformLocation(p, "material_shininess"), mm.shininess);
-      }
-      glBegin(GL_TRIANGLES);
-      begun = true;
-      current = m;
-    }
-    for (std::uint32_t v : mesh.triangles[t]) {
-      if (!mesh.colors.empty()) glColor3f(mesh.colors[v].r, mesh.colors[v].g, mesh.colors[v].b);
-      glNormal3f(mesh.normals[v].x, mesh.normals[v].y, mesh.normals[v].z);
-      glVertex3f(mesh.positions[v].x, mesh.positions[v].y, mesh.positions[v].z);
-    }
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  glVertexPointer(3, GL_FLOAT, sizeof(Vec3), mesh.positions.data());
+  glNormalPointer(GL_FLOAT, sizeof(Vec3), mesh.normals.data());
+  if (!mesh.colors.empty()) {
+    glEnableClientState(GL_COLOR_ARRAY);
+    glColorPointer(3, GL_FLOAT, sizeof(Color), mesh.colors.data());
+  } else {
+    glDisableClientState(GL_COLOR_ARRAY);
   }
-  if (begun) glEnd();
-  glFinish();
-
-  // OSMesa's rows run bottom to top; phong's image runs top to bottom.
-  Image image(w, h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const unsigned char* p = &state_->buffer[(std::size_t(h - 1 - y) * w + x) * 4];
-      image.at(x, y) = {p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f};
+  const std::uint32_t* indices = mesh.triangles.empty() ? nullptr : mesh.triangles[0].data();
+  std::size_t run_start = 0;
+  while (run_start < mesh.triangles.size()) {
+    std::uint32_t m = mesh.triangle_materials.empty() ? 0 : mesh.triangle_materials[run_start];
+    std::size_t run_end = run_start + 1;
+    while (run_end < mesh.triangles.size() &&
+           (mesh.triangle_materials.empty() || mesh.triangle_materials[run_end] == m))
+      ++run_end;
+    const SurfaceMaterial& sm = input.materials[m];
+    bool vertex_colors = sm.vertex_colors == VertexColors::ambient_and_diffuse && !mesh.colors.empty();
+    if (vertex_colors) {
+      glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+      glEnable(GL_COLOR_MATERIAL);
+    } else {
+      glDisable(GL_COLOR_MATERIAL);
     }
-  return image;
+    set_color(GL_FRONT_AND_BACK, GL_AMBIENT, sm.material.ambient);
+    set_color(GL_FRONT_AND_BACK, GL_DIFFUSE, sm.material.diffuse);
+    set_color(GL_FRONT_AND_BACK, GL_SPECULAR, sm.material.specular);
+    set_color(GL_FRONT_AND_BACK, GL_EMISSION, sm.material.emissive);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, sm.material.shininess);
+    if (per_pixel) {
+      GLuint p = state_->program;
+      glUniform1i(glGetUniformLocation(p, "color_material"), vertex_colors);
+      const Material& mm = sm.material;
+      glUniform3f(glGetUniformLocation(p, "material_ambient"), mm.ambient.r, mm.ambient.g, mm.ambient.b);
+      glUniform3f(glGetUniformLocation(p, "material_diffuse"), mm.diffuse.r, mm.diffuse.g, mm.diffuse.b);
+      glUniform3f(glGetUniformLocation(p, "material_specular"), mm.specular.r, mm.specular.g, mm.specular.b);
+      glUniform3f(glGetUniformLocation(p, "material_emission"), mm.emissive.r, mm.emissive.g, mm.emissive.b);
+      glUniform1f(glGetUniformLocation(p, "material_shininess"), mm.shininess);
+    }
+    glDrawElements(GL_TRIANGLES, GLsizei((run_end - run_start) * 3), GL_UNSIGNED_INT,
+                   indices + run_start * 3);
+    run_start = run_end;
+  }
+  glFinish();
 }
 
 }  // namespace phong::gl

@@ -25,6 +25,8 @@ class GlRenderer {
 
   // Draws and waits for the result (glFinish); image row 0 is the top, as phong's.
   Image render(const DrawInput& input);
+  // Draws and waits, leaving the pixels in the context: for timing without the read-back.
+  void draw(const DrawInput& input);
 
  private:
   struct State;
