@@ -1,0 +1,144 @@
+// phong against Mesa's llvmpipe (through OSMesa) on the same scenes, in one run, alternating
+// A B A B, with the same thread count for both (LP_NUM_THREADS). Prints the median ms per frame
+// of each and their ratio. Scenes at 1920x1080 with 8 lights (2 directional, 3 point with
+// attenuation 1, 0.05, 0.01, 3 spot with cutoff 30 and exponent 16), shininess 32, depth test
+// and back-face culling on; each in Gouraud and Phong shading.
+//   build/bench/phong_llvmpipe_side_by_side [--threads N] [--frames N]
+#include "gl_renderer.hpp"
+#include "phong/mesh/load.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace phong {
+namespace {
+
+std::vector<Light> eight_lights() {
+  std::vector<Light> lights;
+  auto directional = [](Vec3 d, float k) {
+    Light l;
+    l.type = LightType::directional;
+    l.direction = normalize_or_zero(d);
+    l.diffuse = l.specular = {k, k, k};
+    return l;
+  };
+  lights.push_back(directional({-1, -1, -0.5f}, 0.3f));
+  lights.push_back(directional({1, -0.5f, -1}, 0.2f));
+  for (Vec3 p : {Vec3{2, 3, 2}, Vec3{-2, 2, 3}, Vec3{0, 3, -3}}) {
+    Light l;
+    l.position = p;
+    l.attenuation = {1, 0.05f, 0.01f};
+    l.diffuse = l.specular = {0.6f, 0.6f, 0.6f};
+    lights.push_back(l);
+  }
+  for (Vec3 p : {Vec3{0, 4, 1}, Vec3{3, 3, 3}, Vec3{-3, 3, 3}}) {
+    Light l;
+    l.type = LightType::spot;
+    l.position = p;
+    l.direction = normalize_or_zero(Vec3{0, 0, 0} - p);
+    l.cos_cutoff = cos_deg(30);
+    l.spot_exponent = 16;
+    lights.push_back(l);
+  }
+  return lights;
+}
+
+struct BenchScene {
+  std::string name;
+  TriangleMesh mesh;
+  CameraView camera;
+};
+
+TriangleMesh height_field(int cells) {
+  TriangleMesh m = make_plane(4, cells);
+  for (Vec3& p : m.positions) p.y = 0.15f * std::sin(3 * p.x) * std::cos(2.5f * p.z);
+  m.normals.clear();
+  generate_normals(m, 180);
+  return m;
+}
+
+std::vector<BenchScene> scenes() {
+  std::vector<BenchScene> out;
+  CameraView front{{0, 0, 3.2f}, {0, 0, 0}, {0, 1, 0}, 40, 0.1f, 100};
+  out.push_back({"sphere 100k", make_sphere(1, 318), front});
+  out.push_back({"sphere 1M", make_sphere(1, 1002), front});
+  // Seen from straight above, the 4 x 4 field fills the 16:9 frame.
+  out.push_back({"height field 100k", height_field(224), {{0, 2.2f, 0.001f}, {0, 0, 0}, {0, 0, -1}, 50, 0.1f, 100}});
+  auto bunny = load_mesh(PHONG_BUNNY_OBJ);
+  if (bunny) {
+    TriangleMesh m = bunny.value().mesh;
+    generate_normals(m, 60);
+    out.push_back({"bunny 70k", m, {{0, 0.5f, 3.6f}, {0, 0, 0}, {0, 1, 0}, 35, 0.1f, 100}});
+  }
+  for (BenchScene& s : out) s.mesh.triangle_materials.assign(s.mesh.triangles.size(), 0);
+  return out;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+}  // namespace phong
+
+int main(int argc, char** argv) {
+  using namespace phong;
+  int threads = 2, frames = 9;
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[i + 1]);
+  }
+  // llvmpipe reads its thread count when the context is made.
+  setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+  const int width = 1920, height = 1080;
+  gl::GlRenderer gl(width, height);
+  if (!gl.ok()) {
+    std::fprintf(stderr, "OpenGL reference: %s\n", gl.error().c_str());
+    return 1;
+  }
+  Material material;
+  material.diffuse = {0.8f, 0.3f, 0.2f};
+  material.specular = {0.6f, 0.6f, 0.6f};
+  material.shininess = 32;
+  std::vector<SurfaceMaterial> materials{{material}};
+  std::vector<Light> lights = eight_lights();
+  LightingOptions lighting = profile_options(Profile::opengl);
+  std::printf("%dx%d, 8 lights, %d threads each (LP_NUM_THREADS=%d), median of %d frames\n",
+              width, height, threads, threads, frames);
+  std::printf("%-20s %-8s %10s %12s %8s\n", "scene", "shading", "phong ms", "llvmpipe ms", "ratio");
+  Renderer ours;
+  for (const BenchScene& scene : scenes()) {
+    for (ShadingMode mode : {ShadingMode::gouraud, ShadingMode::phong}) {
+      RenderSettings settings;
+      settings.width = width, settings.height = height;
+      settings.shading = mode;
+      settings.cull = CullMode::back;
+      settings.threads = threads;
+      DrawInput input{scene.mesh, materials, lights, lighting, scene.camera, settings};
+      ours.render(input);  // warm-up: first-touch allocations on both sides
+      gl.draw(input);
+      std::vector<double> a, b;
+      for (int f = 0; f < frames; ++f) {
+        auto t0 = std::chrono::steady_clock::now();
+        ours.render(input);
+        auto t1 = std::chrono::steady_clock::now();
+        gl.draw(input);
+        auto t2 = std::chrono::steady_clock::now();
+        a.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+        b.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+      }
+      double ma = median(a), mb = median(b);
+      std::printf("%-20s %-8s %10.1f %12.1f %7.2fx\n", scene.name.c_str(),
+                  mode == ShadingMode::phong ? "phong" : "gouraud", ma, mb, mb / ma);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
