@@ -79,6 +79,110 @@ struct Accumulated {
   float depth = 0;
 };
 
+struct ResolveContext {
+  const FrameContext& frame;
+  const VertexStage& vertices;
+  const SetupStage& setups;
+  const ImageTargets& targets;
+  const std::vector<std::array<int, 2>>& offsets;
+  const TileBuffers& buffers;
+  int tile_x, tile_y, tile_x1, tile_y1;
+};
+
+// Shades each pixel once per triangle it shows. kOneSample: the pixel centre is the only
+// sample, so a pixel is its triangle's colour or the background, with no grouping or weights.
+template <bool kOneSample>
+void resolve_tile(const ResolveContext& r) {
+  const RenderSettings& settings = r.frame.input.settings;
+  const int samples = kOneSample ? 1 : int(r.offsets.size());
+  const bool want_terms = settings.aovs.any_term();
+  const FragmentParts parts = settings.shading == ShadingMode::phong || settings.aovs.normal
+                                  ? FragmentParts::surface
+                                  : FragmentParts::weights;
+  const bool flat = settings.shading == ShadingMode::flat;
+  std::uint32_t cached_triangle = kNoTriangle;  // flat: one colour per triangle
+  Color cached_color;
+  ShadedTerms cached_terms{};
+  auto shade = [&](const TriangleSetup& t, double x, double y, ShadedTerms& terms, Fragment& f) {
+    f = interpolate_fragment(r.frame, t, x, y, parts);
+    if (flat && t.triangle == cached_triangle) {
+      terms = cached_terms;
+      return cached_color;
+    }
+    Color c = shade_fragment(r.frame, r.vertices, t, f, want_terms ? &terms : nullptr);
+    if (flat) cached_triangle = t.triangle, cached_color = c, cached_terms = terms;
+    return c;
+  };
+  const ImageTargets& out = r.targets;
+  std::array<SampleGroup, kMaxSamples> groups;
+  for (int py = r.tile_y; py <= r.tile_y1; ++py) {
+    for (int px = r.tile_x; px <= r.tile_x1; ++px) {
+      std::size_t base = (std::size_t(py - r.tile_y) * kTileSize + (px - r.tile_x)) * samples;
+      if constexpr (kOneSample) {
+        std::uint32_t id = r.buffers.triangle[base];
+        ShadedTerms terms{};
+        Fragment f{};
+        Color c = settings.background;
+        if (id != kNoTriangle) c = shade(r.setups.triangles[id], px + 0.5, py + 0.5, terms, f);
+        out.color->at(px, py) = c;
+        if (out.emissive) out.emissive->at(px, py) = terms.emissive;
+        if (out.ambient) out.ambient->at(px, py) = terms.ambient;
+        if (out.diffuse) out.diffuse->at(px, py) = terms.diffuse;
+        if (out.specular) out.specular->at(px, py) = terms.specular;
+        if (out.normal) out.normal->at(px, py) = {f.normal.x, f.normal.y, f.normal.z};
+        if (out.depth) out.depth->at(px, py) = splat<Color>(f.view_depth);
+        continue;
+      }
+      int group_count = 0, covered = 0;
+      for (int s = 0; s < samples; ++s) {
+        std::uint32_t id = r.buffers.triangle[base + s];
+        if (id == kNoTriangle) continue;
+        ++covered;
+        int g = 0;
+        while (g < group_count && groups[g].triangle != id) ++g;
+        if (g == group_count) groups[group_count++] = {id, 0, 0, 0};
+        groups[g].count++;
+        groups[g].sum_x += r.offsets[s][0];
+        groups[g].sum_y += r.offsets[s][1];
+      }
+      Accumulated acc;
+      for (int g = 0; g < group_count; ++g) {
+        const TriangleSetup& t = r.setups.triangles[groups[g].triangle];
+        double x = px + double(groups[g].sum_x) / (double(groups[g].count) * kSubpixel);
+        double y = py + double(groups[g].sum_y) / (double(groups[g].count) * kSubpixel);
+        ShadedTerms terms{};
+        Fragment f;
+        Color c = shade(t, x, y, terms, f);
+        float weight = float(groups[g].count);
+        acc.color += weight * c;
+        if (want_terms) {
+          acc.emissive += weight * terms.emissive;
+          acc.ambient += weight * terms.ambient;
+          acc.diffuse += weight * terms.diffuse;
+          acc.specular += weight * terms.specular;
+        }
+        acc.normal += weight * f.normal;
+        acc.depth += weight * f.view_depth;
+      }
+      const float inv_samples = 1.0f / float(samples);
+      acc.color += float(samples - covered) * settings.background;
+      out.color->at(px, py) = acc.color * inv_samples;
+      if (out.emissive) out.emissive->at(px, py) = acc.emissive * inv_samples;
+      if (out.ambient) out.ambient->at(px, py) = acc.ambient * inv_samples;
+      if (out.diffuse) out.diffuse->at(px, py) = acc.diffuse * inv_samples;
+      if (out.specular) out.specular->at(px, py) = acc.specular * inv_samples;
+      // Normal and depth are averaged over the covered samples only: a half-covered edge pixel
+      // has the surface's depth, not half of it.
+      float inv_covered = covered ? 1.0f / float(covered) : 0.0f;
+      if (out.normal) {
+        Vec3 n = acc.normal * inv_covered;
+        out.normal->at(px, py) = {n.x, n.y, n.z};
+      }
+      if (out.depth) out.depth->at(px, py) = splat<Color>(acc.depth * inv_covered);
+    }
+  }
+}
+
 }  // namespace
 
 void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
@@ -112,72 +216,12 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
       rasterize_triangle<false>(t, index, x0, y0, x1, y1, tile_x, tile_y, offsets, buffers);
   }
 
-  const bool want_terms = settings.aovs.any_term();
-  const FragmentParts parts = settings.shading == ShadingMode::phong || settings.aovs.normal
-                                  ? FragmentParts::surface
-                                  : FragmentParts::weights;
-  const bool flat = settings.shading == ShadingMode::flat;
-  std::uint32_t cached_triangle = kNoTriangle;  // flat: one colour per triangle
-  Color cached_color;
-  ShadedTerms cached_terms{};
-  std::array<SampleGroup, kMaxSamples> groups;
-  for (int py = tile_y; py <= tile_y1; ++py) {
-    for (int px = tile_x; px <= tile_x1; ++px) {
-      std::size_t base = (std::size_t(py - tile_y) * kTileSize + (px - tile_x)) * samples;
-      int group_count = 0, covered = 0;
-      for (int s = 0; s < samples; ++s) {
-        std::uint32_t id = buffers.triangle[base + s];
-        if (id == kNoTriangle) continue;
-        ++covered;
-        int g = 0;
-        while (g < group_count && groups[g].triangle != id) ++g;
-        if (g == group_count) groups[group_count++] = {id, 0, 0, 0};
-        groups[g].count++;
-        groups[g].sum_x += offsets[s][0];
-        groups[g].sum_y += offsets[s][1];
-      }
-      Accumulated acc;
-      for (int g = 0; g < group_count; ++g) {
-        const TriangleSetup& t = setups.triangles[groups[g].triangle];
-        double x = px + double(groups[g].sum_x) / (double(groups[g].count) * kSubpixel);
-        double y = py + double(groups[g].sum_y) / (double(groups[g].count) * kSubpixel);
-        Fragment f = interpolate_fragment(frame, t, x, y, parts);
-        ShadedTerms terms{};
-        Color c;
-        if (flat && t.triangle == cached_triangle) {
-          c = cached_color, terms = cached_terms;
-        } else {
-          c = shade_fragment(frame, vertices, t, f, want_terms ? &terms : nullptr);
-          if (flat) cached_triangle = t.triangle, cached_color = c, cached_terms = terms;
-        }
-        float weight = float(groups[g].count);
-        acc.color += weight * c;
-        if (want_terms) {
-          acc.emissive += weight * terms.emissive;
-          acc.ambient += weight * terms.ambient;
-          acc.diffuse += weight * terms.diffuse;
-          acc.specular += weight * terms.specular;
-        }
-        acc.normal += weight * f.normal;
-        acc.depth += weight * f.view_depth;
-      }
-      const float inv_samples = 1.0f / float(samples);
-      acc.color += float(samples - covered) * settings.background;
-      targets.color->at(px, py) = acc.color * inv_samples;
-      if (targets.emissive) targets.emissive->at(px, py) = acc.emissive * inv_samples;
-      if (targets.ambient) targets.ambient->at(px, py) = acc.ambient * inv_samples;
-      if (targets.diffuse) targets.diffuse->at(px, py) = acc.diffuse * inv_samples;
-      if (targets.specular) targets.specular->at(px, py) = acc.specular * inv_samples;
-      // Normal and depth are averaged over the covered samples only: a half-covered edge pixel
-      // has the surface's depth, not half of it.
-      float inv_covered = covered ? 1.0f / float(covered) : 0.0f;
-      if (targets.normal) {
-        Vec3 n = acc.normal * inv_covered;
-        targets.normal->at(px, py) = {n.x, n.y, n.z};
-      }
-      if (targets.depth) targets.depth->at(px, py) = splat<Color>(acc.depth * inv_covered);
-    }
-  }
+  const ResolveContext context{frame, vertices, setups, targets, offsets, buffers, tile_x, tile_y,
+                                tile_x1, tile_y1};
+  if (samples == 1)
+    resolve_tile<true>(context);
+  else
+    resolve_tile<false>(context);
 }
 
 }  // namespace phong::raster
