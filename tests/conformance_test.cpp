@@ -193,6 +193,40 @@ std::pair<Image, Image> surface_images(const ConformanceScene& s, RenderSettings
   return {render(input).color, gl.render(input)};
 }
 
+// Per-pixel lighting has two switches: the specular term turns on where l.n passes 0, and a
+// spot's light stops at its cone edge. A pixel whose l.n or -l.s lies within kTieWidth of the
+// switch is a tie that float rounding decides either way (Mesa interpolates and normalises in
+// eye space, phong in world space), with a jump of up to the whole term. Such pixels are
+// excluded from the colour comparison and counted: each differing pixel is probed, and hidden
+// (set equal in both images) only when the probe shows the tie.
+constexpr float kTieWidth = 1e-3f;
+
+std::size_t hide_ties(const DrawInput& input, Image& ours, Image& theirs, const Image& surfaces) {
+  std::size_t ties = 0;
+  for (std::size_t i = 0; i < ours.pixels.size(); ++i) {
+    int d = 0;
+    for (std::size_t k = 0; k < 3; ++k)
+      d = std::max(d, std::abs(int(to_unorm8(ours.pixels[i][k])) - int(to_unorm8(theirs.pixels[i][k]))));
+    if (d <= 1 || surfaces.pixels[i] == Color{}) continue;
+    PixelProbe probe = probe_pixel(input, int(i % kSize), int(i / kSize));
+    if (!probe.covered) continue;
+    LightingBreakdown b = explain_lighting({probe.position, probe.normal, probe.facing}, eye_of(input.camera),
+                                           probe.material.material, input.lights, input.lighting);
+    bool tie = false;
+    for (std::size_t l = 0; l < b.lights.size(); ++l) {
+      const Light& light = input.lights[l];
+      tie = tie || std::abs(b.lights[l].n_dot_l) < kTieWidth;
+      if (light.type == LightType::spot && light.cos_cutoff > -1)
+        tie = tie || std::abs(-dot(b.lights[l].l, light.direction) - light.cos_cutoff) < kTieWidth;
+    }
+    if (tie) {
+      theirs.pixels[i] = ours.pixels[i];
+      ++ties;
+    }
+  }
+  return ties;
+}
+
 bool same_surface(const Image& a, const Image& b, std::size_t i) {
   for (std::size_t k = 0; k < 3; ++k)
     if (to_unorm8(a.pixels[i][k]) != to_unorm8(b.pixels[i][k])) return false;
@@ -209,12 +243,14 @@ void check(const ConformanceScene& s, ShadingMode mode, gl::GlRenderer& gl) {
   Image ours = render(input).color;
   Image theirs = gl.render(input);
   auto [our_surfaces, their_surfaces] = surface_images(s, settings, gl);
+  std::size_t ties = 0;
+  if (mode == ShadingMode::phong) ties = hide_ties(input, ours, theirs, our_surfaces);
   ImageComparison c = compare_images_by_surface(ours, theirs, our_surfaces, their_surfaces);
   Thresholds t = mode == ShadingMode::phong ? Thresholds{0.995, 4} : Thresholds{0.999, 3};
   const char* mode_name = mode == ShadingMode::flat ? "flat" : mode == ShadingMode::gouraud ? "gouraud" : "phong";
-  std::printf("conformance %-28s %-8s coverage mismatch %.4f%%, within 1/255 %.4f%%, largest %d/255\n",
+  std::printf("conformance %-28s %-8s coverage mismatch %.4f%%, within 1/255 %.4f%%, largest %d/255, ties %zu\n",
               s.name.c_str(), mode_name, 100 * c.coverage_mismatch_share(), 100 * c.within_one_share(),
-              c.largest_difference);
+              c.largest_difference, ties);
   bool pass = c.coverage_mismatch_share() <= 0.001 && c.within_one_share() >= t.min_within_one &&
               c.largest_difference <= t.max_difference;
   if (!pass) {
@@ -253,35 +289,12 @@ class OpenGLConformance : public ::testing::Test {
 
 constexpr unsigned kSeeds = 30;
 
-// Per-pixel Phong differs from Mesa's GLSL by more than 4/255 at one or two pixels of these
-// seeds (docs/conformance.md): seed 8's worst pixel sits on a light's terminator (l.n = -0.0002,
-// where the specular term switches on), the others are not explained yet.
-// TODO(issue 4): find their cause; run them with --gtest_also_run_disabled_tests.
-constexpr unsigned kPhongSeedsUnderInvestigation[] = {8, 15, 16, 21, 27};
-
-bool under_investigation(unsigned seed) {
-  for (unsigned s : kPhongSeedsUnderInvestigation)
-    if (s == seed) return true;
-  return false;
-}
-
-TEST_F(OpenGLConformance, SeededRandomScenesMatchOpenGLInFlatAndGouraud) {
+TEST_F(OpenGLConformance, SeededRandomScenesMatchOpenGL) {
   ASSERT_TRUE(gl.ok()) << gl.error();
   for (unsigned seed = 1; seed <= kSeeds; ++seed) {
     ConformanceScene s = random_scene(seed);
-    for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud}) check(s, mode, gl);
+    for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) check(s, mode, gl);
   }
-}
-
-TEST_F(OpenGLConformance, SeededRandomScenesMatchOpenGLInPhong) {
-  ASSERT_TRUE(gl.ok()) << gl.error();
-  for (unsigned seed = 1; seed <= kSeeds; ++seed)
-    if (!under_investigation(seed)) check(random_scene(seed), ShadingMode::phong, gl);
-}
-
-TEST_F(OpenGLConformance, DISABLED_PhongSeedsUnderInvestigationMatchOpenGL) {
-  ASSERT_TRUE(gl.ok()) << gl.error();
-  for (unsigned seed : kPhongSeedsUnderInvestigation) check(random_scene(seed), ShadingMode::phong, gl);
 }
 
 TEST_F(OpenGLConformance, EdgeScenesMatchOpenGL) {
