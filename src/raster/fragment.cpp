@@ -21,9 +21,9 @@ Color lighting_with_terms(const SurfacePoint& p, const Eye& eye, const Material&
 
 namespace {
 
-SurfaceMaterial material_of_triangle(const DrawInput& in, std::uint32_t triangle) {
+const SurfaceMaterial* material_of_triangle(const DrawInput& in, std::uint32_t triangle) {
   std::uint32_t index = in.mesh.triangle_materials.empty() ? 0 : in.mesh.triangle_materials[triangle];
-  return in.materials[index];
+  return &in.materials[index];
 }
 
 }  // namespace
@@ -56,10 +56,10 @@ Fragment interpolate_fragment(const FrameContext& frame, const TriangleSetup& t,
                            mesh.positions[tri[2]]);
   f.normal = normalize_or_zero(interpolate(f.weights, mesh.normals[tri[0]],
                                            mesh.normals[tri[1]], mesh.normals[tri[2]]));
-  if (f.material.vertex_colors == VertexColors::ambient_and_diffuse && !mesh.colors.empty()) {
-    Color c = interpolate(f.weights, mesh.colors[tri[0]], mesh.colors[tri[1]], mesh.colors[tri[2]]);
-    f.material.material.ambient = f.material.material.diffuse = c;
-  }
+  if (f.material->vertex_colors == VertexColors::ambient_and_diffuse && !mesh.colors.empty())
+    f.vertex_color = interpolate(f.weights, mesh.colors[tri[0]], mesh.colors[tri[1]], mesh.colors[tri[2]]);
+  else if (f.material->vertex_colors == VertexColors::ambient_and_diffuse)
+    f.vertex_color = f.material->material.diffuse;  // no colours in the mesh: the material's own
   return f;
 }
 
@@ -71,7 +71,7 @@ Color shade_fragment(const FrameContext& frame, const VertexStage& vertices,
   switch (in.settings.shading) {
     case ShadingMode::phong: {
       SurfacePoint p{f.position, f.normal, t.facing};
-      return finish_color(lighting_with_terms(p, frame.eye(), f.material.material, in.lights,
+      return finish_color(lighting_with_terms(p, frame.eye(), f.lit_material(), in.lights,
                                               in.lighting, terms),
                           in.lighting);
     }
@@ -99,8 +99,8 @@ Color shade_fragment(const FrameContext& frame, const VertexStage& vertices,
       Vec3 p0 = mesh.positions[tri[0]], p1 = mesh.positions[tri[1]], p2 = mesh.positions[tri[2]];
       Vec3 centroid = (p0 + p1 + p2) / 3.0f;
       Vec3 face_normal = cross(p1 - p0, p2 - p0);
-      Material m = f.material.material;
-      if (f.material.vertex_colors == VertexColors::ambient_and_diffuse && !mesh.colors.empty())
+      Material m = f.material->material;
+      if (f.material->vertex_colors == VertexColors::ambient_and_diffuse && !mesh.colors.empty())
         m.ambient = m.diffuse = (mesh.colors[tri[0]] + mesh.colors[tri[1]] + mesh.colors[tri[2]]) / 3.0f;
       SurfacePoint p{centroid, face_normal, t.facing};
       return finish_color(lighting_with_terms(p, frame.eye(), m, in.lights, in.lighting, terms),

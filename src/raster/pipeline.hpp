@@ -81,12 +81,21 @@ bool setup_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex
 // an n-rooks pattern otherwise.
 std::vector<std::array<int, 2>> sample_offsets(int samples);
 
-// The surface at a point of a set-up triangle: interpolated, perspective-correct.
+// The surface at a point of a set-up triangle: interpolated, perspective-correct. The material
+// is referenced, not copied: flat and Gouraud pixels never read it.
 struct Fragment {
   std::array<float, 3> weights;  // of the original triangle's vertices
-  Vec3 position, normal;
-  SurfaceMaterial material;
-  float view_depth;              // eye-space distance along the view axis (clip w)
+  Vec3 position, normal;         // with FragmentParts::surface
+  const SurfaceMaterial* material = nullptr;
+  Color vertex_color;            // interpolated, with FragmentParts::surface and vertex colours
+  float view_depth = 0;          // eye-space distance along the view axis (clip w)
+
+  // The material the lighting sees here: vertex colours replace ambient and diffuse.
+  Material lit_material() const {
+    Material m = material->material;
+    if (material->vertex_colors == VertexColors::ambient_and_diffuse) m.ambient = m.diffuse = vertex_color;
+    return m;
+  }
 };
 
 // What of a fragment a shading mode reads: flat and Gouraud need only the weights (and the

@@ -120,8 +120,8 @@ void resolve_tile(const ResolveContext& r) {
       std::size_t base = (std::size_t(py - r.tile_y) * kTileSize + (px - r.tile_x)) * samples;
       if constexpr (kOneSample) {
         std::uint32_t id = r.buffers.triangle[base];
-        ShadedTerms terms{};
-        Fragment f{};
+        ShadedTerms terms;
+        Fragment f;
         Color c = settings.background;
         if (id != kNoTriangle) c = shade(r.setups.triangles[id], px + 0.5, py + 0.5, terms, f);
         out.color->at(px, py) = c;
