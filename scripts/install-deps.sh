@@ -8,7 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev
   libpng-dev libopenexr-dev libosmesa6-dev
-  glmark2-data assimp-testmodels
+  glmark2-data assimp-testmodels povray-examples
 )
 
 missing=()

@@ -149,11 +149,11 @@ TEST(CliModels, LoadsTheGoodOnes) {
 }
 
 TEST(CliExplain, ProbesAPixelOfTheBuiltInScene) {
-  RunResult r = run_phong("explain 480 220 --shading gouraud --json");
+  RunResult r = run_phong("explain 480 280 --shading gouraud --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   json j = json::parse(r.out);
   EXPECT_TRUE(j["covered"].get<bool>());
-  EXPECT_EQ(j["object_source"], "primitive sphere");
+  EXPECT_EQ(j["object_source"], "primitive teapot");
   EXPECT_EQ(j["gouraud"]["vertex_colors"].size(), 3u);
   double sum = 0;
   for (const auto& b : j["barycentric"]) sum += b.get<double>();

@@ -20,7 +20,7 @@ struct ExplainArgs {
 
 std::string source_of(const ObjectSpec& object) {
   if (auto* file = std::get_if<MeshFileSpec>(&object.source)) return file->path.string();
-  static const char* kNames[] = {"plane", "cube", "sphere", "torus"};
+  static const char* kNames[] = {"plane", "cube", "sphere", "torus", "teapot"};
   return std::string("primitive ") + kNames[int(std::get<PrimitiveSpec>(object.source).kind)];
 }
 

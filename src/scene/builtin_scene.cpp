@@ -38,8 +38,8 @@ std::string_view builtin_scene_text() {
   ],
   "objects": [
     {"primitive": "plane", "size": 14, "material": "floor"},
-    {"primitive": "sphere", "radius": 0.85, "segments": 64, "material": "red_plastic",
-     "transform": {"translate": [0, 0.85, 0.3]}},
+    {"primitive": "teapot", "size": 1.3, "segments": 48, "material": "red_plastic",
+     "transform": {"translate": [0, 0, 0.3], "rotate_deg": [0, -25, 0]}},
     {"primitive": "sphere", "radius": 0.6, "segments": 48, "material": "blue_gloss",
      "transform": {"translate": [-2.1, 0.6, -0.4]}},
     {"primitive": "torus", "radius": 0.55, "minor_radius": 0.2, "segments": 48,

@@ -185,12 +185,13 @@ ObjectSpec read_object(ObjectReader& r, const std::filesystem::path& base_dir,
     PrimitiveSpec p;
     static constexpr std::pair<PrimitiveKind, const char*> kKinds[] = {
         {PrimitiveKind::plane, "plane"},   {PrimitiveKind::cube, "cube"},
-        {PrimitiveKind::sphere, "sphere"}, {PrimitiveKind::torus, "torus"}};
+        {PrimitiveKind::sphere, "sphere"}, {PrimitiveKind::torus, "torus"},
+        {PrimitiveKind::teapot, "teapot"}};
     std::string kind = r.string("primitive").value();
     bool found = false;
     for (auto [k, name] : kKinds)
       if (kind == name) p.kind = k, found = true;
-    if (!found) r.fail("primitive", "\"" + kind + "\" is not one of plane, cube, sphere, torus");
+    if (!found) r.fail("primitive", "\"" + kind + "\" is not one of plane, cube, sphere, torus, teapot");
     p.size = float(r.number("size", kPositive).value_or(p.size));
     p.radius = float(r.number("radius", kPositive).value_or(p.radius));
     p.minor_radius = float(r.number("minor_radius", kPositive).value_or(p.minor_radius));

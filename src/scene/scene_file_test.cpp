@@ -166,3 +166,34 @@ TEST(BuiltinScene, ParsesWithoutWarnings) {
 
 }  // namespace
 }  // namespace phong
+
+#include "phong/scene/world.hpp"
+
+namespace phong {
+namespace {
+
+TEST(Teapot, IsBuiltFromItsBezierPatchesWithTheLidFacingUp) {
+  auto scene = parse_scene(R"({"objects": [{"primitive": "teapot", "size": 2, "segments": 32}]})",
+                           "scene.json", ".");
+  ASSERT_TRUE(scene);
+  auto world = build_world(scene.value());
+  ASSERT_TRUE(world) << world.error().message;
+  const TriangleMesh& m = world.value().mesh;
+  EXPECT_EQ(m.triangle_count(), 32u * 8 * 8 * 2 - 64);  // 32 patches of 8 x 8 cells, poles collapsed
+  Bounds b = bounds_of(m);
+  EXPECT_NEAR(b.min.y, 0.0f, 1e-4f);
+  EXPECT_NEAR(b.max.y, 2.0f, 1e-4f);
+  std::size_t top = 0;
+  for (std::size_t v = 0; v < m.positions.size(); ++v)
+    if (m.positions[v].y > m.positions[top].y) top = v;
+  EXPECT_GT(m.normals[top].y, 0.9f);  // the knob's top faces up: patches wind outwards
+}
+
+TEST(Teapot, SaysWhereItsPatchesComeFromWhenTheFileIsMissing) {
+  auto r = make_teapot("no/such/teapot.inc", 1, 16);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("povray-examples"), std::string::npos) << r.error().message;
+}
+
+}  // namespace
+}  // namespace phong

@@ -10,14 +10,15 @@ namespace {
 
 float radians(float degrees) { return degrees * std::numbers::pi_v<float> / 180; }
 
-TriangleMesh make_primitive(const PrimitiveSpec& p) {
+Result<TriangleMesh> make_primitive(const PrimitiveSpec& p) {
   switch (p.kind) {
     case PrimitiveKind::plane: return make_plane(p.size, p.segments);
     case PrimitiveKind::cube: return make_cube(p.size);
     case PrimitiveKind::sphere: return make_sphere(p.radius, p.segments);
     case PrimitiveKind::torus: return make_torus(p.radius, p.minor_radius, p.segments);
+    case PrimitiveKind::teapot: return make_teapot(PHONG_TEAPOT_PATCHES, p.size, p.segments);
   }
-  return {};
+  return TriangleMesh{};
 }
 
 // Gouraud shades each vertex with one material, so a vertex shared by triangles of different
@@ -76,7 +77,9 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits) {
       for (auto& w : loaded.value().warnings) world.warnings.push_back(std::move(w));
       mesh = std::move(loaded.value().mesh);
     } else {
-      mesh = make_primitive(std::get<PrimitiveSpec>(object.source));
+      auto made = make_primitive(std::get<PrimitiveSpec>(object.source));
+      if (!made) return Error{made.error().message + " (scene " + object.pointer + ")"};
+      mesh = std::move(made).value();
     }
     total_triangles += mesh.triangle_count();
     if (total_triangles > limits.max_triangles)

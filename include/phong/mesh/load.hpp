@@ -30,6 +30,12 @@ Result<LoadedMesh> load_obj(const std::filesystem::path& path, const MeshLimits&
 Result<LoadedMesh> load_ply(const std::filesystem::path& path, const MeshLimits& limits = {});
 Result<LoadedMesh> load_stl(const std::filesystem::path& path, const MeshLimits& limits = {});
 
+// The Utah teapot, height units high, base at y = 0, from the 32 Bezier patches of a POV-Ray
+// include file (Debian's povray-examples installs teapot.inc); segments per patch edge is
+// segments / 4. Normals are left to generate_normals.
+Result<TriangleMesh> make_teapot(const std::filesystem::path& patches_file, float height,
+                                 int segments);
+
 // Splits polygon (indices into positions) into triangles, concave ones included, by ear clipping
 // in the polygon's best-fit plane. Appends to out; a polygon with no area yields a fan.
 void triangulate_polygon(const std::vector<Vec3>& positions,

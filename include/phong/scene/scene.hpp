@@ -57,11 +57,11 @@ struct Transform {
   Vec3 scale{1, 1, 1};
 };
 
-enum class PrimitiveKind { plane, cube, sphere, torus };
+enum class PrimitiveKind { plane, cube, sphere, torus, teapot };
 
 struct PrimitiveSpec {
   PrimitiveKind kind = PrimitiveKind::sphere;
-  float size = 1;          // plane: side length; cube: edge length
+  float size = 1;          // plane: side length; cube: edge length; teapot: height
   float radius = 1;        // sphere, torus (major radius)
   float minor_radius = 0.25f;  // torus
   int segments = 32;       // tessellation around; rings follow from it
