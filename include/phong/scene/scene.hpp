@@ -101,7 +101,8 @@ struct Scene {
 
 // Limits that keep a hostile file from eating the machine; the command line can raise them.
 struct SceneLimits {
-  std::int64_t max_pixels = 16384LL * 16384LL;
+  // 12 bytes a pixel an image; with all six term images 8192^2 pixels take 5.6 GB.
+  std::int64_t max_pixels = 8192LL * 8192LL;
   int max_samples = 64;
   int max_lights = 64;
   int max_segments = 4096;
