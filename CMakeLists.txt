@@ -30,13 +30,14 @@ if(PHONG_BUILD_TESTS)
 endif()
 
 # Modules form a DAG, enforced by target_link_libraries:
-#   math <- lighting <- raster,  math <- scene (needs lighting for its structs),  image
+#   math <- lighting <- mesh <- raster (with image),  mesh <- scene,  scene + raster <- frontend
 add_subdirectory(src/math)
 add_subdirectory(src/lighting)
 add_subdirectory(src/image)
 add_subdirectory(src/mesh)
 add_subdirectory(src/raster)
 add_subdirectory(src/scene)
+add_subdirectory(src/frontend)
 add_subdirectory(apps/phong)
 
 # The OpenGL reference (docs/conformance.md) needs OSMesa; without it phong builds and tests

@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 find_file(PHONG_BENCH_BUNNY_OBJ bunny.obj PATHS /usr/share/glmark2/models NO_DEFAULT_PATH REQUIRED)
 add_executable(phong_render_bench render_bench.cpp)
-target_link_libraries(phong_render_bench PRIVATE phong::raster phong::scene benchmark::benchmark)
+target_link_libraries(phong_render_bench PRIVATE phong::frontend benchmark::benchmark)
 target_compile_definitions(phong_render_bench PRIVATE PHONG_BUNNY_OBJ="${PHONG_BENCH_BUNNY_OBJ}")
 phong_configure_target(phong_render_bench)
 

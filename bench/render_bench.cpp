@@ -1,9 +1,8 @@
 // Render times at 1920x1080 with 8 lights (2 directional, 3 point, 3 spot) in each shading
 // mode: the built-in scene, the Stanford bunny (glmark2-data) and a 100k-triangle sphere.
 // Run: build/bench/phong_render_bench  (docs/performance.md has the figures and the machine).
-#include "phong/raster/render.hpp"
+#include "phong/frontend/frame.hpp"
 #include "phong/scene/builtin.hpp"
-#include "phong/scene/world.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -34,13 +33,8 @@ std::string scene_text(const std::string& objects, const std::string& camera) {
          "\"lights\": " + kEightLights + ", \"objects\": " + objects + "}";
 }
 
-struct Prepared {
-  Scene scene;
-  World world;
-};
-
-const Prepared& prepared(const std::string& name) {
-  static std::map<std::string, std::unique_ptr<Prepared>> cache;
+const Frame& prepared(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<Frame>> cache;
   auto& slot = cache[name];
   if (slot) return *slot;
   Scene scene;
@@ -61,29 +55,22 @@ const Prepared& prepared(const std::string& name) {
     }
     scene = std::move(parsed).value();
   }
-  auto world = build_world(scene);
-  if (!world) {
-    std::fprintf(stderr, "%s\n", world.error().message.c_str());
+  auto frame = make_frame(std::move(scene), OutputKind::fixed_point);
+  if (!frame) {
+    std::fprintf(stderr, "%s\n", frame.error().message.c_str());
     std::exit(1);
   }
-  slot = std::make_unique<Prepared>(Prepared{std::move(scene), std::move(world).value()});
+  slot = std::make_unique<Frame>(std::move(frame).value());
   return *slot;
 }
 
 void render_scene(benchmark::State& state, const std::string& name, ShadingMode mode) {
-  const Prepared& p = prepared(name);
-  LightingRules rules = p.scene.lighting;
-  rules.clamp = ColorClamp::unit;
-  CameraView camera{p.scene.camera.eye, p.scene.camera.target, p.scene.camera.up,
-                    p.scene.camera.fov_y_deg, p.scene.camera.near, p.scene.camera.far};
-  RenderSettings settings;
-  settings.width = p.scene.image.width;
-  settings.height = p.scene.image.height;
-  settings.samples = int(state.range(1));
-  settings.shading = mode;
-  settings.cull = CullMode::back;
-  settings.threads = int(state.range(0));
-  DrawInput input{p.world.mesh, p.world.materials, p.scene.lights, resolve(rules), camera, settings};
+  const Frame& p = prepared(name);
+  DrawInput input = p.input();
+  input.settings.samples = int(state.range(1));
+  input.settings.shading = mode;
+  input.settings.cull = CullMode::back;
+  input.settings.threads = int(state.range(0));
   // One Renderer for all frames, as an application drawing repeatedly would keep (and as an
   // OpenGL context keeps its framebuffer).
   Renderer renderer;

@@ -46,9 +46,7 @@ std::optional<std::pair<int, int>> parse_size(const std::string& text) {
 std::optional<PreparedRender> prepare_render(const RenderFlags& flags, bool float_output) {
   auto scene = flags.scene.load();
   if (!scene) return std::nullopt;
-  PreparedRender p;
-  p.scene = std::move(*scene);
-  Scene& s = p.scene;
+  Scene& s = *scene;
   if (!flags.size.empty()) {
     auto size = parse_size(flags.size);
     if (!size) {
@@ -73,26 +71,13 @@ std::optional<PreparedRender> prepare_render(const RenderFlags& flags, bool floa
   MeshLimits limits;
   limits.max_triangles = flags.max_triangles;
   limits.max_file_bytes = flags.max_file_bytes;
-  auto world = build_world(s, limits);
-  if (!world) {
-    report_error(world.error().message, kExitBadInput);
+  auto frame = make_frame(std::move(s), float_output ? OutputKind::floating_point : OutputKind::fixed_point, limits);
+  if (!frame) {
+    report_error(frame.error().message, kExitBadInput);
     return std::nullopt;
   }
-  p.world = std::move(world).value();
+  Frame p = std::move(frame).value();
   for (const std::string& w : p.world.warnings) report_warning(w);
-
-  LightingRules rules = s.lighting;
-  // Float images keep what the lighting computed; 8- and 16-bit ones clamp, as OpenGL does.
-  if (!rules.clamp) rules.clamp = float_output ? ColorClamp::none : ColorClamp::unit;
-  p.lighting = resolve(rules);
-  p.camera = {s.camera.eye, s.camera.target, s.camera.up, s.camera.fov_y_deg, s.camera.near, s.camera.far};
-  p.settings.width = s.image.width;
-  p.settings.height = s.image.height;
-  p.settings.samples = s.image.samples;
-  p.settings.background = s.image.background;
-  p.settings.shading = s.shading;
-  p.settings.cull = s.cull == CullFaces::back ? CullMode::back
-                    : s.cull == CullFaces::front ? CullMode::front : CullMode::none;
   p.settings.threads = flags.threads;
   return p;
 }

@@ -2,8 +2,7 @@
 // settings, with flags overriding the scene file.
 #pragma once
 
-#include "phong/raster/render.hpp"
-#include "phong/scene/world.hpp"
+#include "phong/frontend/frame.hpp"
 #include "scene_flags.hpp"
 
 #include <CLI/CLI.hpp>
@@ -23,17 +22,7 @@ struct RenderFlags {
   void add(CLI::App& sub);
 };
 
-struct PreparedRender {
-  Scene scene;
-  World world;
-  LightingOptions lighting;
-  CameraView camera;
-  RenderSettings settings;
-
-  DrawInput input() const {
-    return {world.mesh, world.materials, scene.lights, lighting, camera, settings};
-  }
-};
+using PreparedRender = Frame;
 
 // Loads and prepares; reports the error and returns nullopt on bad input. float_output says
 // the main image is floating point, which keeps colours unclamped unless the scene says clamp.

@@ -6,5 +6,5 @@ target_include_directories(phong_gl_reference_lib PRIVATE ${PHONG_OSMESA_INCLUDE
 phong_configure_target(phong_gl_reference_lib)
 
 add_executable(phong_gl_reference main.cpp)
-target_link_libraries(phong_gl_reference PRIVATE phong_gl_reference_lib phong::scene CLI11::CLI11)
+target_link_libraries(phong_gl_reference PRIVATE phong_gl_reference_lib phong::frontend CLI11::CLI11)
 phong_configure_target(phong_gl_reference)

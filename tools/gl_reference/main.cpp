@@ -1,7 +1,7 @@
 // phong_gl_reference: render a phong scene file with OpenGL (OSMesa), for comparison with
 // `phong render` under the opengl profile: `phong compare` judges the two images.
 #include "gl_renderer.hpp"
-#include "phong/scene/world.hpp"
+#include "phong/frontend/frame.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -36,26 +36,17 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "phong_gl_reference: --size: \"%s\" is not WxH\n", size.c_str());
     return 2;
   }
-  auto world = build_world(s);
-  if (!world) {
-    std::fprintf(stderr, "phong_gl_reference: %s\n", world.error().message.c_str());
-    return 2;
-  }
   if (s.lights.size() > 8) {
     std::fprintf(stderr, "phong_gl_reference: OpenGL has 8 lights; the scene has %zu\n", s.lights.size());
     return 2;
   }
-  LightingRules rules = s.lighting;
-  rules.clamp = ColorClamp::unit;
-  RenderSettings settings;
-  settings.width = s.image.width;
-  settings.height = s.image.height;
-  settings.background = s.image.background;
-  settings.shading = s.shading;
-  settings.cull = s.cull == CullFaces::back ? CullMode::back
-                  : s.cull == CullFaces::front ? CullMode::front : CullMode::none;
-  CameraView camera{s.camera.eye, s.camera.target, s.camera.up, s.camera.fov_y_deg, s.camera.near, s.camera.far};
-  DrawInput input{world.value().mesh, world.value().materials, s.lights, resolve(rules), camera, settings};
+  auto frame = make_frame(std::move(s), OutputKind::fixed_point);
+  if (!frame) {
+    std::fprintf(stderr, "phong_gl_reference: %s\n", frame.error().message.c_str());
+    return 2;
+  }
+  const RenderSettings& settings = frame.value().settings;
+  DrawInput input = frame.value().input();
   gl::GlRenderer gl(settings.width, settings.height);
   if (!gl.ok()) {
     std::fprintf(stderr, "phong_gl_reference: %s\n", gl.error().c_str());
