@@ -27,12 +27,12 @@ void setup_one(const FrameContext& frame, const VertexStage& vertices, std::uint
 }  // namespace
 
 void setup_triangles(const FrameContext& frame, const VertexStage& vertices, SetupStage& out,
-                     int threads) {
+                     WorkerPool& pool) {
   const std::size_t n = frame.input.mesh.triangles.size();
   int chunks = int((n + kSetupChunk - 1) / kSetupChunk);
   std::vector<std::vector<TriangleSetup>>& per_chunk = out.chunks;
   per_chunk.resize(std::size_t(chunks));
-  parallel_for(chunks, threads, [&](int chunk) {
+  pool.run(chunks, [&](int chunk) {
     std::size_t begin = std::size_t(chunk) * kSetupChunk, end = std::min(n, begin + kSetupChunk);
     per_chunk[chunk].clear();
     per_chunk[chunk].reserve(end - begin);

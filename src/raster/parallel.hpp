@@ -1,9 +1,12 @@
-// Runs independent tasks on worker threads. Tasks write disjoint outputs, so the result never
-// depends on the thread count or on which thread ran which task.
+// Worker threads that stay alive between frames and run independent tasks. Tasks write disjoint
+// outputs, so the result never depends on the thread count or on which thread ran which task.
 #pragma once
 
 #include <atomic>
+#include <condition_variable>
+#include <cstdint>
 #include <functional>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -15,9 +18,33 @@ inline int resolve_thread_count(int requested) {
   return hw == 0 ? 1 : int(hw);
 }
 
-// Calls task(i) for i in [0, count) on `threads` threads; on_wait(done) is called on the
-// calling thread about every 100 ms while it waits.
-void parallel_for(int count, int threads, const std::function<void(int)>& task,
-                  const std::function<void(int)>& on_wait = {});
+class WorkerPool {
+ public:
+  explicit WorkerPool(int threads);
+  ~WorkerPool();
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  int threads() const { return threads_; }
+
+  // Calls task(i) for i in [0, count) and returns when all are done; on_wait(done) is called
+  // on the calling thread about every 100 ms meanwhile.
+  void run(int count, const std::function<void(int)>& task,
+           const std::function<void(int)>& on_wait = {});
+
+ private:
+  void work();  // one worker's share of the current run
+
+  int threads_;
+  std::mutex mutex_;
+  std::condition_variable wake_, finished_;
+  const std::function<void(int)>* task_ = nullptr;
+  int count_ = 0;
+  std::atomic<int> next_{0}, done_{0};
+  std::uint64_t generation_ = 0;
+  int workers_through_ = 0;  // workers that have finished the current generation
+  bool stop_ = false;
+  std::vector<std::thread> workers_;
+};
 
 }  // namespace phong::raster

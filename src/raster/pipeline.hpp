@@ -68,7 +68,9 @@ struct FrameContext {
 
 FrameContext make_frame_context(const DrawInput& input);
 
-void transform_vertices(const FrameContext& frame, VertexStage& out, int threads);
+class WorkerPool;
+
+void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool& pool);
 
 void clip_triangle(const std::array<ClipVertex, 3>& triangle, ClipPolygon& out);
 
@@ -141,7 +143,7 @@ struct SetupStage {
 };
 
 void setup_triangles(const FrameContext& frame, const VertexStage& vertices, SetupStage& out,
-                     int threads);
+                     WorkerPool& pool);
 
 struct ImageTargets {
   Image* color;

@@ -20,6 +20,7 @@ struct Renderer::Buffers {
   VertexStage vertices;
   SetupStage setups;
   RenderOutput out;
+  std::unique_ptr<WorkerPool> pool;  // kept between frames; remade if the thread count changes
 };
 
 Renderer::Renderer() : buffers_(std::make_unique<Buffers>()) {}
@@ -28,6 +29,9 @@ Renderer::~Renderer() = default;
 const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallback& progress) {
   const RenderSettings& s = input.settings;
   const int threads = resolve_thread_count(s.threads);
+  if (!buffers_->pool || buffers_->pool->threads() != threads)
+    buffers_->pool = std::make_unique<WorkerPool>(threads);
+  WorkerPool& pool = *buffers_->pool;
   FrameContext frame = make_frame_context(input);
   RenderOutput& out = buffers_->out;
   out.stats = {};
@@ -35,12 +39,12 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
 
   auto start = std::chrono::steady_clock::now();
   VertexStage& vertices = buffers_->vertices;
-  transform_vertices(frame, vertices, threads);
+  transform_vertices(frame, vertices, pool);
   out.stats.seconds_vertices = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
   SetupStage& setups = buffers_->setups;
-  setup_triangles(frame, vertices, setups, threads);
+  setup_triangles(frame, vertices, setups, pool);
   out.stats.triangles_drawn = setups.triangles.size();
   out.stats.seconds_setup = seconds_since(start);
 
@@ -69,9 +73,8 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
   const int tiles = setups.tiles_x * setups.tiles_y;
   std::function<void(int)> on_wait;
   if (progress) on_wait = [&](int done) { progress(done, tiles); };
-  parallel_for(
-      tiles, threads,
-      [&](int tile) { rasterize_tile(frame, vertices, setups, tile, targets); }, on_wait);
+  pool.run(tiles, [&](int tile) { rasterize_tile(frame, vertices, setups, tile, targets); },
+           on_wait);
   if (progress) progress(tiles, tiles);
   out.stats.seconds_raster = seconds_since(start);
   return out;
@@ -84,10 +87,11 @@ RenderOutput render(const DrawInput& input, const ProgressCallback& progress) {
 
 PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
   FrameContext frame = make_frame_context(input);
+  WorkerPool inline_pool(1);
   VertexStage vertices;
-  transform_vertices(frame, vertices, 1);
+  transform_vertices(frame, vertices, inline_pool);
   SetupStage setups;
-  setup_triangles(frame, vertices, setups, 1);
+  setup_triangles(frame, vertices, setups, inline_pool);
   // The pixel centre, as a 1-sample render tests it: same fill rule, same depth test order.
   std::int64_t X = std::int64_t(x) * kSubpixel + kSubpixel / 2;
   std::int64_t Y = std::int64_t(y) * kSubpixel + kSubpixel / 2;

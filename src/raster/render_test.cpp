@@ -163,6 +163,25 @@ TEST(Render, GivesTheSameImageForEveryThreadCount) {
   }
 }
 
+TEST(Render, ARendererReusedAcrossFramesAndThreadCountsGivesTheSameImage) {
+  TestScene s;
+  s.mesh = make_sphere(1, 48);
+  Light light;
+  light.position = {2, 2, 3};
+  s.lights = {light};
+  s.camera = {{0, 0, 4}, {0, 0, 0}, {0, 1, 0}, 40, 0.1f, 100};
+  s.settings.width = 160, s.settings.height = 120;
+  const Image reference = s.draw().color;
+  Renderer renderer;
+  for (int threads : {2, 2, 3, 1, 8, 8}) {
+    s.settings.threads = threads;
+    const RenderOutput& out = renderer.render(s.input());
+    ASSERT_EQ(std::memcmp(out.color.pixels.data(), reference.pixels.data(),
+                          reference.pixels.size() * sizeof(Color)), 0)
+        << threads << " threads";
+  }
+}
+
 TEST(Render, TermImagesSumToTheColour) {
   TestScene s;
   s.mesh = make_sphere(1, 32);

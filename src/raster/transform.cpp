@@ -29,7 +29,7 @@ std::vector<std::uint32_t> material_of_vertices(const TriangleMesh& mesh) {
 
 }  // namespace
 
-void transform_vertices(const FrameContext& frame, VertexStage& out, int threads) {
+void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool& pool) {
   const DrawInput& in = frame.input;
   const TriangleMesh& mesh = in.mesh;
   const std::size_t n = mesh.positions.size();
@@ -51,7 +51,7 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, int threads
   }
   const Eye eye = frame.eye();
   int batches = int((n + kVertexBatch - 1) / kVertexBatch);
-  parallel_for(batches, threads, [&](int batch) {
+  pool.run(batches, [&](int batch) {
     std::size_t begin = std::size_t(batch) * kVertexBatch;
     std::size_t end = std::min(n, begin + kVertexBatch);
     for (std::size_t v = begin; v < end; ++v) {
