@@ -20,8 +20,7 @@ struct ExplainArgs {
 
 std::string source_of(const ObjectSpec& object) {
   if (auto* file = std::get_if<MeshFileSpec>(&object.source)) return file->path.string();
-  static const char* kNames[] = {"plane", "cube", "sphere", "torus", "teapot"};
-  return std::string("primitive ") + kNames[int(std::get<PrimitiveSpec>(object.source).kind)];
+  return std::string("primitive ") + name_of(std::get<PrimitiveSpec>(object.source).kind);
 }
 
 std::optional<int> parse_pixel(const std::string& text, const char* name, int size) {

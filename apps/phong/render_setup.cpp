@@ -65,8 +65,7 @@ std::optional<PreparedRender> prepare_render(const RenderFlags& flags, bool floa
   }
   if (!flags.shading.empty()) s.shading = *parse_shading(flags.shading);
   if (flags.samples > 0) s.image.samples = flags.samples;
-  if (!flags.cull.empty())
-    s.cull = flags.cull == "back" ? CullFaces::back : flags.cull == "front" ? CullFaces::front : CullFaces::none;
+  if (!flags.cull.empty()) s.cull = *parse_cull(flags.cull);  // CLI11 checked the choice
 
   MeshLimits limits;
   limits.max_triangles = flags.max_triangles;

@@ -26,6 +26,16 @@ constexpr NameTable<LightType, 3> kLightTypes{{{LightType::directional, "directi
                                                {LightType::point, "point"},
                                                {LightType::spot, "spot"}}};
 
+constexpr NameTable<PrimitiveKind, 5> kPrimitives{{{PrimitiveKind::plane, "plane"},
+                                                   {PrimitiveKind::cube, "cube"},
+                                                   {PrimitiveKind::sphere, "sphere"},
+                                                   {PrimitiveKind::torus, "torus"},
+                                                   {PrimitiveKind::teapot, "teapot"}}};
+constexpr NameTable<CullFaces, 3> kCulls{
+    {{CullFaces::none, "none"}, {CullFaces::back, "back"}, {CullFaces::front, "front"}}};
+constexpr NameTable<FlatSource, 2> kFlatSources{
+    {{FlatSource::centroid, "centroid"}, {FlatSource::last_vertex, "last_vertex"}}};
+
 template <class E, std::size_t N>
 std::optional<E> find_by_name(const NameTable<E, N>& table, std::string_view name) {
   for (const auto& [value, text] : table)
@@ -52,6 +62,13 @@ std::optional<ViewerModel> parse_viewer(std::string_view s) { return find_by_nam
 std::optional<LightType> parse_light_type(std::string_view s) {
   return find_by_name(kLightTypes, s);
 }
+std::optional<PrimitiveKind> parse_primitive(std::string_view s) {
+  return find_by_name(kPrimitives, s);
+}
+std::optional<CullFaces> parse_cull(std::string_view s) { return find_by_name(kCulls, s); }
+std::optional<FlatSource> parse_flat_source(std::string_view s) {
+  return find_by_name(kFlatSources, s);
+}
 
 const char* name_of(Profile v) { return find_name(kProfiles, v); }
 const char* name_of(ShadingMode v) { return find_name(kShadings, v); }
@@ -59,6 +76,8 @@ const char* name_of(SpecularModel v) { return find_name(kSpeculars, v); }
 const char* name_of(Fresnel v) { return find_name(kFresnels, v); }
 const char* name_of(ViewerModel v) { return find_name(kViewers, v); }
 const char* name_of(LightType v) { return find_name(kLightTypes, v); }
+const char* name_of(PrimitiveKind v) { return find_name(kPrimitives, v); }
+const char* name_of(CullFaces v) { return find_name(kCulls, v); }
 
 LightingOptions resolve(const LightingRules& rules) {
   LightingOptions o = profile_options(rules.profile);

@@ -78,11 +78,7 @@ void read_lighting(ObjectReader& r, LightingRules& rules) {
   if (auto strict = r.boolean("strict_cone_edge"))
     rules.cone_edge = *strict ? ConeEdge::exclusive : ConeEdge::inclusive;
   if (auto clamp = r.boolean("clamp")) rules.clamp = *clamp ? ColorClamp::unit : ColorClamp::none;
-  if (auto flat = r.string("flat_source")) {
-    if (*flat == "centroid") rules.flat = FlatSource::centroid;
-    else if (*flat == "last_vertex") rules.flat = FlatSource::last_vertex;
-    else r.fail("flat_source", "\"" + *flat + "\" is not one of centroid, last_vertex");
-  }
+  rules.flat = read_optional_enum(r, "flat_source", parse_flat_source, "centroid, last_vertex");
   r.finish();
 }
 
@@ -183,15 +179,7 @@ ObjectSpec read_object(ObjectReader& r, const std::filesystem::path& base_dir,
     object.source = MeshFileSpec{base_dir / path};
   } else {
     PrimitiveSpec p;
-    static constexpr std::pair<PrimitiveKind, const char*> kKinds[] = {
-        {PrimitiveKind::plane, "plane"},   {PrimitiveKind::cube, "cube"},
-        {PrimitiveKind::sphere, "sphere"}, {PrimitiveKind::torus, "torus"},
-        {PrimitiveKind::teapot, "teapot"}};
-    std::string kind = r.string("primitive").value();
-    bool found = false;
-    for (auto [k, name] : kKinds)
-      if (kind == name) p.kind = k, found = true;
-    if (!found) r.fail("primitive", "\"" + kind + "\" is not one of plane, cube, sphere, torus, teapot");
+    p.kind = read_enum(r, "primitive", parse_primitive, "plane, cube, sphere, torus, teapot", p.kind);
     p.size = float(r.number("size", kPositive).value_or(p.size));
     p.radius = float(r.number("radius", kPositive).value_or(p.radius));
     p.minor_radius = float(r.number("minor_radius", kPositive).value_or(p.minor_radius));
@@ -239,12 +227,7 @@ Result<Scene> parse_scene(std::string_view text, const std::string& name,
       read_camera(section, scene.camera);
     }
     scene.shading = read_enum(r, "shading", parse_shading, "flat, gouraud, phong", scene.shading);
-    if (auto cull = r.string("cull")) {
-      if (*cull == "none") scene.cull = CullFaces::none;
-      else if (*cull == "back") scene.cull = CullFaces::back;
-      else if (*cull == "front") scene.cull = CullFaces::front;
-      else r.fail("cull", "\"" + *cull + "\" is not one of none, back, front");
-    }
+    scene.cull = read_enum(r, "cull", parse_cull, "none, back, front", scene.cull);
     if (const Json* v = r.get("lighting")) {
       ObjectReader section(*v, "/lighting", context);
       read_lighting(section, scene.lighting);

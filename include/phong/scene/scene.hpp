@@ -120,11 +120,16 @@ std::optional<SpecularModel> parse_specular(std::string_view);
 std::optional<Fresnel> parse_fresnel(std::string_view);
 std::optional<ViewerModel> parse_viewer(std::string_view);
 std::optional<LightType> parse_light_type(std::string_view);
+std::optional<PrimitiveKind> parse_primitive(std::string_view);
+std::optional<CullFaces> parse_cull(std::string_view);
+std::optional<FlatSource> parse_flat_source(std::string_view);
 const char* name_of(Profile);
 const char* name_of(ShadingMode);
 const char* name_of(SpecularModel);
 const char* name_of(Fresnel);
 const char* name_of(ViewerModel);
 const char* name_of(LightType);
+const char* name_of(PrimitiveKind);
+const char* name_of(CullFaces);
 
 }  // namespace phong
