@@ -29,12 +29,15 @@ float cos_deg(float degrees) {
   return float(std::cos(double(degrees) * std::numbers::pi / 180.0));
 }
 
+std::optional<std::string> find_attenuation_problem(const Attenuation& k) {
+  if (k.constant == 0 && k.linear == 0 && k.quadratic == 0)
+    return "constant, linear and quadratic are all 0, so S = 1/0";
+  return std::nullopt;
+}
+
 std::optional<std::string> find_light_problem(const Light& light) {
-  if (light.type != LightType::directional) {
-    const Attenuation& k = light.attenuation;
-    if (k.constant == 0 && k.linear == 0 && k.quadratic == 0)
-      return "attenuation constant, linear and quadratic are all 0: S = 1/0 everywhere";
-  }
+  if (light.type != LightType::directional)
+    if (auto problem = find_attenuation_problem(light.attenuation)) return "attenuation: " + *problem;
   if (light.type != LightType::point && !(std::abs(length(light.direction) - 1) < 1e-4f))
     return "direction is not a unit vector";
   return std::nullopt;

@@ -115,8 +115,7 @@ Light read_light(ObjectReader& r) {
       a.constant = float(kr.number("constant", kNonNegative).value_or(a.constant));
       a.linear = float(kr.number("linear", kNonNegative).value_or(a.linear));
       a.quadratic = float(kr.number("quadratic", kNonNegative).value_or(a.quadratic));
-      if (a.constant == 0 && a.linear == 0 && a.quadratic == 0)
-        kr.fail_here("constant, linear and quadratic are all 0, so S = 1/0");
+      if (auto problem = find_attenuation_problem(a)) kr.fail_here(*problem);
       kr.finish();
     }
   }

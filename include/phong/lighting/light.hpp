@@ -90,6 +90,8 @@ LightingOptions profile_options(Profile profile);
 float cos_deg(float degrees);
 
 // Checks what a single field's range cannot: returns the reason a light is unusable, if any.
+// The scene loader reports these at the field's place; library users can call them directly.
+std::optional<std::string> find_attenuation_problem(const Attenuation& k);
 std::optional<std::string> find_light_problem(const Light& light);
 
 }  // namespace phong
