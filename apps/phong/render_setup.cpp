@@ -24,31 +24,13 @@ void RenderFlags::add(CLI::App& sub) {
       ->check(CLI::PositiveNumber);
 }
 
-namespace {
-
-std::optional<std::pair<int, int>> parse_size(const std::string& text) {
-  auto x = text.find('x');
-  if (x == std::string::npos) return std::nullopt;
-  try {
-    std::size_t used_w = 0, used_h = 0;
-    int w = std::stoi(text.substr(0, x), &used_w);
-    int h = std::stoi(text.substr(x + 1), &used_h);
-    if (used_w != x || used_h != text.size() - x - 1 || w < 1 || h < 1 || w > 65536 || h > 65536)
-      return std::nullopt;
-    return std::pair{w, h};
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
-
-}  // namespace
 
 std::optional<PreparedRender> prepare_render(const RenderFlags& flags, bool float_output) {
   auto scene = flags.scene.load();
   if (!scene) return std::nullopt;
   Scene& s = *scene;
   if (!flags.size.empty()) {
-    auto size = parse_size(flags.size);
+    auto size = parse_image_size(flags.size);
     if (!size) {
       report_error("--size: \"" + flags.size + "\" is not WxH with 1 <= W, H <= 65536", kExitBadInput);
       return std::nullopt;

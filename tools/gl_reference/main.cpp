@@ -32,8 +32,17 @@ int main(int argc, char** argv) {
   }
   Scene& s = scene.value();
   if (!shading.empty()) s.shading = *parse_shading(shading);
-  if (!size.empty() && std::sscanf(size.c_str(), "%dx%d", &s.image.width, &s.image.height) != 2) {
-    std::fprintf(stderr, "phong_gl_reference: --size: \"%s\" is not WxH\n", size.c_str());
+  if (!size.empty()) {
+    auto parsed = parse_image_size(size);
+    if (!parsed) {
+      std::fprintf(stderr, "phong_gl_reference: --size: \"%s\" is not WxH with 1 <= W, H <= 65536\n", size.c_str());
+      return 2;
+    }
+    std::tie(s.image.width, s.image.height) = *parsed;
+  }
+  if (std::int64_t(s.image.width) * s.image.height > SceneLimits{}.max_pixels) {
+    std::fprintf(stderr, "phong_gl_reference: %dx%d is more than %lld pixels\n", s.image.width,
+                 s.image.height, static_cast<long long>(SceneLimits{}.max_pixels));
     return 2;
   }
   if (s.lights.size() > 8) {
