@@ -131,9 +131,7 @@ void add_explain_command(CLI::App& app, std::vector<Command>& commands) {
   sub->add_option("[SCENE] X Y", args->positionals, "scene file (optional), then the pixel")
       ->required()
       ->expected(2, 3);
-  args->flags.add(*sub);
-  // The positional list takes the scene, so the flag set's own SCENE argument is removed.
-  sub->remove_option(sub->get_option("SCENE"));
+  args->flags.add(*sub, RenderFlags::SceneArgument::taken_by_command);
   sub->add_flag("--json", args->json, "print a JSON object");
   commands.push_back({sub, [args] { return run_explain(*args); }});
 }

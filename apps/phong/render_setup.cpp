@@ -6,8 +6,9 @@
 
 namespace phong::cli {
 
-void RenderFlags::add(CLI::App& sub) {
-  scene.add_scene_argument(sub);
+void RenderFlags::add(CLI::App& sub, SceneArgument scene_argument) {
+  if (scene_argument == SceneArgument::positional) scene.add_scene_argument(sub);
+  else scene.add_limit_flags(sub);
   sub.add_option("--size", size, "image size WxH, e.g. 1920x1080 (default: the scene's)");
   sub.add_option("--shading", shading, "flat, gouraud or phong (default: the scene's)")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}));

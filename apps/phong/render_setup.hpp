@@ -19,7 +19,10 @@ struct RenderFlags {
   std::size_t max_triangles = MeshLimits{}.max_triangles;
   std::uint64_t max_file_bytes = MeshLimits{}.max_file_bytes;
 
-  void add(CLI::App& sub);
+  // Whether SCENE is this flag set's positional, or the command takes it in its own list
+  // (`explain [SCENE] X Y`).
+  enum class SceneArgument { positional, taken_by_command };
+  void add(CLI::App& sub, SceneArgument scene_argument = SceneArgument::positional);
 };
 
 using PreparedRender = Frame;

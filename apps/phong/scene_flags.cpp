@@ -7,6 +7,10 @@ namespace phong::cli {
 
 void SceneFlags::add_scene_argument(CLI::App& sub) {
   sub.add_option("SCENE", scene_path, "scene file (JSON); the built-in scene if omitted");
+  add_limit_flags(sub);
+}
+
+void SceneFlags::add_limit_flags(CLI::App& sub) {
   sub.add_option("--max-pixels", max_pixels, "refuse images larger than this many pixels")
       ->check(CLI::PositiveNumber);
 }

@@ -17,7 +17,8 @@ struct SceneFlags {
   bool two_sided = false;
   std::int64_t max_pixels = SceneLimits{}.max_pixels;
 
-  void add_scene_argument(CLI::App& sub);
+  void add_scene_argument(CLI::App& sub);  // SCENE, and the limit flags
+  void add_limit_flags(CLI::App& sub);
   void add_lighting_flags(CLI::App& sub);
 
   // Loads the scene (printing its warnings) and applies the flags; nullopt after an error
