@@ -2,6 +2,7 @@
 #include "breakdown_output.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "phong/frontend/frame.hpp"
 #include "scene_flags.hpp"
 
 #include <cstdio>
@@ -60,8 +61,9 @@ int run_shade(const ShadeArgs& args) {
   // The side the eye sees decides facing; the infinite viewer looks along the scene camera.
   SurfacePoint p{*point, *normal,
                  dot(*normal, *eye - *point) < 0 ? Facing::back : Facing::front};
-  Vec3 towards_viewer = normalize_or_zero(*eye - scene->camera.target);
-  Eye e{*eye, towards_viewer};
+  CameraView view = camera_view_of(scene->camera);
+  view.eye = *eye;
+  Eye e = eye_of(view);
   LightingBreakdown b = explain_lighting(p, e, material, scene->lights, options);
 
   if (args.json) {
