@@ -31,6 +31,7 @@ endif()
 
 # Modules form a DAG, enforced by target_link_libraries:
 #   math <- lighting <- mesh <- raster (with image),  mesh <- scene,  scene + raster <- frontend
+#   frontend <- report (the JSON objects the CLI, Python and the browser share)
 add_subdirectory(src/math)
 add_subdirectory(src/lighting)
 add_subdirectory(src/image)
@@ -38,6 +39,7 @@ add_subdirectory(src/mesh)
 add_subdirectory(src/raster)
 add_subdirectory(src/scene)
 add_subdirectory(src/frontend)
+add_subdirectory(src/report)
 add_subdirectory(apps/phong)
 
 # The OpenGL reference (docs/conformance.md) needs OSMesa; without it phong builds and tests

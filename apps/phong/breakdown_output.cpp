@@ -36,50 +36,6 @@ std::string describe_light(const Light& light) {
 
 }  // namespace
 
-Json options_json(const LightingOptions& o) {
-  return Json{{"specular", name_of(o.specular)},
-              {"fresnel", name_of(o.fresnel)},
-              {"spot_on_ambient", o.spot_on_ambient == SpotOnAmbient::yes},
-              {"strict_cone_edge", o.cone_edge == ConeEdge::exclusive},
-              {"viewer", name_of(o.viewer)},
-              {"two_sided", o.sides == Sides::two},
-              {"clamp", o.clamp == ColorClamp::unit},
-              {"global_ambient", to_json(o.global_ambient)}};
-}
-
-Json breakdown_json(const LightingBreakdown& b, std::span<const Light> lights,
-                    const LightingOptions& o) {
-  Json out{{"color", to_json(b.color)},
-           {"unclamped", to_json(b.unclamped)},
-           {"emissive", to_json(b.emissive)},
-           {"global_ambient", to_json(b.global_ambient)},
-           {"n", to_json(b.n)},
-           {"v", to_json(b.v)},
-           {"normal_flipped", b.normal_flipped},
-           {"options", options_json(o)}};
-  Json list = Json::array();
-  for (std::size_t i = 0; i < b.lights.size(); ++i) {
-    const LightContribution& c = b.lights[i];
-    Json j{{"index", i}, {"type", name_of(lights[i].type)}, {"l", to_json(c.l)}};
-    j["d"] = std::isfinite(c.d) ? Json(tidy(c.d)) : Json(nullptr);  // null: at infinity
-    j["S"] = tidy(c.S);
-    j["SP"] = tidy(c.SP);
-    j["A"] = tidy(c.A);
-    j["n_dot_l"] = tidy(c.n_dot_l);
-    j[spec_symbol(o)] = to_json(c.h_or_r);
-    j[o.specular == SpecularModel::blinn ? "h_dot_n" : "r_dot_v"] = tidy(c.specular_cosine);
-    j["specular_power"] = tidy(c.specular_power);
-    j["beta"] = tidy(c.beta);
-    j["rho_s_effective"] = to_json(c.rho_s_effective);
-    j["ambient"] = to_json(c.ambient);
-    j["diffuse"] = to_json(c.diffuse);
-    j["specular"] = to_json(c.specular);
-    list.push_back(std::move(j));
-  }
-  out["lights"] = std::move(list);
-  return out;
-}
-
 void print_options(const LightingOptions& o) {
   std::printf("rules: specular %s (%s), fresnel %s, spot on ambient %s, cone edge %s, "
               "viewer %s, %s, %s\n",

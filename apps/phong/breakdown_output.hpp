@@ -1,5 +1,5 @@
-// Prints a lighting breakdown as a table a student can check line by line, or as JSON.
-// Used by `phong shade` and `phong explain`.
+// Prints a lighting breakdown as a table a student can check line by line (the JSON form is
+// the report module's). Used by `phong shade` and `phong explain`.
 #pragma once
 
 #include "cli_support.hpp"
@@ -9,9 +9,6 @@
 
 namespace phong::cli {
 
-Json options_json(const LightingOptions& o);
-Json breakdown_json(const LightingBreakdown& b, std::span<const Light> lights,
-                    const LightingOptions& o);
 void print_options(const LightingOptions& o);
 void print_breakdown(const LightingBreakdown& b, std::span<const Light> lights,
                      const Material& m, const LightingOptions& o);

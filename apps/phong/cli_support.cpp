@@ -3,7 +3,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 namespace phong::cli {
 
@@ -33,31 +32,6 @@ ParsedVector parse_vector(const std::string& text) {
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
-  return out;
-}
-
-std::string format(double x) {
-  float shown = float(x);
-  if (shown == 0) shown = 0;  // no "-0" in tables meant for people
-  char buffer[32];
-  auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, shown);
-  return ec == std::errc() ? std::string(buffer, end) : std::string("?");
-}
-
-std::string format(const std::vector<double>& v) {
-  std::string out = "(";
-  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + format(v[i]);
-  return out + ")";
-}
-
-double tidy(double x) {
-  if (!std::isfinite(x)) return double(x);
-  return std::strtod(format(x).c_str(), nullptr);
-}
-
-Json to_json(const std::vector<double>& v) {
-  Json out = Json::array();
-  for (double x : v) out.push_back(tidy(x));
   return out;
 }
 

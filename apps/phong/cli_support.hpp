@@ -3,6 +3,7 @@
 #pragma once
 
 #include "phong/math/vec.hpp"
+#include "phong/report/numbers.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -26,26 +27,12 @@ struct ParsedVector {
 };
 ParsedVector parse_vector(const std::string& text);
 
-// Shortest text that reads back as the same float: 0.1f prints as 0.1, not 0.100000001.
-// Doubles are shown rounded to float: the toolkit's double answers are exact to that.
-std::string format(double x);
-std::string format(const std::vector<double>& v);
+// Numbers as phong shows them (the report module's shortest float text).
+inline std::string format(double x) { return format_number(x); }
+inline std::string format(const std::vector<double>& v) { return format_numbers(v); }
 template <FloatVector V>
 std::string format(const V& v) {
-  std::vector<double> values;
-  for (std::size_t i = 0; i < V::kSize; ++i) values.push_back(v[i]);
-  return format(values);
-}
-
-// The double whose shortest decimal form is the float's, so JSON shows 0.1 rather than
-// 0.10000000149011612.
-double tidy(double x);
-Json to_json(const std::vector<double>& v);
-template <FloatVector V>
-Json to_json(const V& v) {
-  Json out = Json::array();
-  for (std::size_t i = 0; i < V::kSize; ++i) out.push_back(tidy(v[i]));
-  return out;
+  return format_numbers(v);
 }
 
 // One line on stderr, "phong: message", and the exit code to return.

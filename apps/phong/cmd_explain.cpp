@@ -3,6 +3,7 @@
 #include "breakdown_output.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "phong/report/report.hpp"
 #include "render_setup.hpp"
 
 #include <cstdio>
@@ -17,11 +18,6 @@ struct ExplainArgs {
   std::vector<std::string> positionals;  // [SCENE] X Y
   bool json = false;
 };
-
-std::string source_of(const ObjectSpec& object) {
-  if (auto* file = std::get_if<MeshFileSpec>(&object.source)) return file->path.string();
-  return std::string("primitive ") + name_of(std::get<PrimitiveSpec>(object.source).kind);
-}
 
 std::optional<int> parse_pixel(const std::string& text, const char* name, int size) {
   try {
@@ -50,61 +46,27 @@ int run_explain(ExplainArgs args) {
   auto y = parse_pixel(args.positionals[1], "Y", s.height);
   if (!x || !y) return kExitBadInput;
 
-  DrawInput input = prepared->input();
-  PixelProbe probe = probe_pixel(input, *x, *y);
-  Json j{{"pixel", {*x, *y}}, {"covered", probe.covered}, {"shading", name_of(s.shading)}};
-  if (!probe.covered) {
-    if (args.json) std::printf("%s\n", j.dump(2).c_str());
-    else std::printf("pixel (%d, %d): background %s: no triangle covers its centre\n", *x, *y,
-                     format(s.background).c_str());
+  report::PixelExplanation e = report::explain_pixel(*prepared, *x, *y);
+  if (args.json) {
+    std::printf("%s\n", report::explain_json(*prepared, e, 2).c_str());
     return kExitOk;
   }
-  const World& world = prepared->world;
-  std::size_t object = world.object_of_triangle(probe.triangle);
-  std::uint32_t local = probe.triangle - world.object_first_triangle[object];
-  std::uint32_t material_index = world.mesh.triangle_materials[probe.triangle];
-  const std::string& material_name = world.material_names[material_index];
-  // Per-pixel lighting at the interpolated surface: the Phong result, and under Gouraud the
-  // reference its interpolation approximates.
-  SurfacePoint point{probe.position, probe.normal, probe.facing};
-  LightingBreakdown b = explain_lighting(point, eye_of(prepared->camera), probe.material.material, prepared->scene.lights,
-                                         prepared->lighting);
-  Color drawn = s.shading == ShadingMode::phong ? b.color
-                : s.shading == ShadingMode::gouraud ? probe.gouraud : probe.flat;
-
-  if (args.json) {
-    j["object"] = object;
-    j["object_source"] = source_of(prepared->scene.objects[object]);
-    j["triangle"] = probe.triangle;
-    j["triangle_in_object"] = local;
-    j["material"] = material_name;
-    j["barycentric"] = to_json(std::vector<double>(probe.barycentric.begin(), probe.barycentric.end()));
-    j["position"] = to_json(probe.position);
-    j["normal"] = to_json(probe.normal);
-    j["facing"] = probe.facing == Facing::front ? "front" : "back";
-    j["depth"] = tidy(probe.depth);
-    j["pixel_color"] = to_json(drawn);
-    if (s.shading == ShadingMode::gouraud) {
-      Json vertex_colors = Json::array();
-      for (const Color& c : probe.vertex_colors) vertex_colors.push_back(to_json(c));
-      j["gouraud"] = {{"vertex_colors", vertex_colors},
-                      {"interpolated", to_json(probe.gouraud)},
-                      {"per_pixel", to_json(b.color)},
-                      {"error", to_json(probe.gouraud - b.color)}};
-    }
-    j["lighting"] = breakdown_json(b, prepared->scene.lights, prepared->lighting);
-    std::printf("%s\n", j.dump(2).c_str());
+  const PixelProbe& probe = e.probe;
+  if (!probe.covered) {
+    std::printf("pixel (%d, %d): background %s: no triangle covers its centre\n", *x, *y,
+                format(s.background).c_str());
     return kExitOk;
   }
   std::printf("pixel (%d, %d), %s shading\n", *x, *y, name_of(s.shading));
   std::printf("object %zu (%s), triangle %u (%u of the object), %s face, material \"%s\"\n",
-              object, source_of(prepared->scene.objects[object]).c_str(), probe.triangle, local,
-              probe.facing == Facing::front ? "front" : "back", material_name.c_str());
+              e.object, e.object_source.c_str(), probe.triangle, e.triangle_in_object,
+              probe.facing == Facing::front ? "front" : "back", e.material_name.c_str());
   std::printf("barycentric (perspective-correct) %s, window depth %s\n",
               format(std::vector<double>(probe.barycentric.begin(), probe.barycentric.end())).c_str(),
               format(probe.depth).c_str());
   std::printf("interpolated position x = %s, normal n = %s\n", format(probe.position).c_str(),
               format(probe.normal).c_str());
+  const LightingBreakdown& b = e.lighting;
   if (s.shading == ShadingMode::gouraud) {
     std::printf("\nGouraud: lit colours at the three vertices %s %s %s\n",
                 format(probe.vertex_colors[0]).c_str(), format(probe.vertex_colors[1]).c_str(),

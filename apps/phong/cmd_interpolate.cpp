@@ -1,7 +1,7 @@
 // phong lerp | inverse-lerp | barycentric: the interpolation toolkit, checkable by hand.
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "phong/math/interpolation.hpp"
+#include "phong/report/report.hpp"
 
 #include <cstdio>
 #include <memory>
@@ -46,30 +46,7 @@ std::optional<std::vector<std::vector<double>>> parse_all(const std::vector<std:
   return out;
 }
 
-template <FloatVector V>
-V to_vec(const std::vector<double>& values) {
-  V v;
-  for (std::size_t i = 0; i < values.size() && i < V::kSize; ++i) v[i] = values[i];
-  return v;
-}
-
-template <FloatVector V>
-std::vector<double> to_values(const V& v, std::size_t dim) {
-  std::vector<double> out;
-  for (std::size_t i = 0; i < dim; ++i) out.push_back(v[i]);
-  return out;
-}
-
-// Runs f with the arguments as Vec2d, Vec3d or Vec4d (a scalar rides in a Vec2d with y = 0:
-// every formula here is a sum over components, so the padding changes nothing).
-template <class F>
-auto with_vectors(std::size_t dim, F&& f) {
-  if (dim <= 2) return f(Vec2d{});
-  if (dim == 3) return f(Vec3d{});
-  return f(Vec4d{});
-}
-
-void print_json(const Json& j) { std::printf("%s\n", j.dump().c_str()); }
+void print_json(const std::string& text) { std::printf("%s\n", text.c_str()); }
 
 int run_lerp(const VectorArgs& args) {
   auto ends = parse_all({args.texts[0], args.texts[1]}, {"X1", "X2"}, 1, 4);
@@ -79,13 +56,10 @@ int run_lerp(const VectorArgs& args) {
     return report_error("ALPHA: \"" + args.texts[2] + "\" is not a single finite number",
                         kExitBadInput);
   double alpha = alpha_parsed.values[0];
-  std::size_t dim = (*ends)[0].size();
-  std::vector<double> point = with_vectors(dim, [&](auto zero) {
-    using V = decltype(zero);
-    return to_values(lerp(to_vec<V>((*ends)[0]), to_vec<V>((*ends)[1]), alpha), dim);
-  });
+  // The dimensions were checked with the arguments' own texts above.
+  const std::vector<double> point = report::lerp_vectors((*ends)[0], (*ends)[1], alpha).value().point;
   if (args.json) {
-    print_json(Json{{"point", to_json(point)}});
+    print_json(report::lerp_json({point}));
   } else {
     std::printf("x1 = %s, x2 = %s, alpha = %s\n", format((*ends)[0]).c_str(),
                 format((*ends)[1]).c_str(), format(alpha).c_str());
@@ -99,26 +73,12 @@ int run_lerp(const VectorArgs& args) {
 int run_inverse_lerp(const VectorArgs& args) {
   auto v = parse_all(args.texts, {"X1", "X2", "U"}, 1, 4);
   if (!v) return kExitBadInput;
-  std::size_t dim = (*v)[0].size();
-  struct Answer {
-    double alpha;
-    std::vector<double> closest;
-    Degeneracy degeneracy;
-    double distance;
-  };
-  Answer a = with_vectors(dim, [&](auto zero) {
-    using V = decltype(zero);
-    V x1 = to_vec<V>((*v)[0]), x2 = to_vec<V>((*v)[1]), u = to_vec<V>((*v)[2]);
-    auto r = inverse_lerp(x1, x2, u);
-    return Answer{r.alpha, to_values(r.closest, dim), r.degeneracy, length(u - r.closest)};
-  });
+  const report::InverseLerpAnswer a =
+      report::inverse_lerp_vectors((*v)[0], (*v)[1], (*v)[2]).value();
   if (a.degeneracy != Degeneracy::none) report_warning(std::string(describe(a.degeneracy)) +
                                                        ": alpha is taken as 0, closest as X1");
   if (args.json) {
-    Json j{{"alpha", tidy(a.alpha)}, {"closest", to_json(a.closest)},
-           {"distance", tidy(a.distance)}};
-    if (a.degeneracy != Degeneracy::none) j["degenerate"] = describe(a.degeneracy);
-    print_json(j);
+    print_json(report::inverse_lerp_json(a));
   } else {
     std::printf("alpha = (u - x1).(x2 - x1) / |x2 - x1|^2 = %s\n", format(a.alpha).c_str());
     std::printf("closest point on the line: lerp(x1, x2, alpha) = %s\n",
@@ -132,31 +92,18 @@ int run_inverse_lerp(const VectorArgs& args) {
 int run_barycentric(const VectorArgs& args) {
   auto v = parse_all(args.texts, {"A", "B", "C", "P"}, 2, 3);
   if (!v) return kExitBadInput;
-  std::size_t dim = (*v)[0].size();
-  BarycentricT<double> b =
-      dim == 2 ? barycentric(to_vec<Vec2d>((*v)[0]), to_vec<Vec2d>((*v)[1]),
-                             to_vec<Vec2d>((*v)[2]), to_vec<Vec2d>((*v)[3]))
-               : barycentric(to_vec<Vec3d>((*v)[0]), to_vec<Vec3d>((*v)[1]),
-                             to_vec<Vec3d>((*v)[2]), to_vec<Vec3d>((*v)[3]));
-  std::vector<double> projected = with_vectors(dim, [&](auto zero) {
-    using V = decltype(zero);
-    return to_values(interpolate(b.coords, to_vec<V>((*v)[0]), to_vec<V>((*v)[1]),
-                                 to_vec<V>((*v)[2])),
-                     dim);
-  });
+  const std::size_t dim = (*v)[0].size();
+  const report::BarycentricAnswer b =
+      report::barycentric_vectors((*v)[0], (*v)[1], (*v)[2], (*v)[3]).value();
   if (b.degeneracy != Degeneracy::none) report_warning(describe(b.degeneracy));
   if (args.json) {
-    Json j{{"coords", to_json(std::vector<double>(b.coords.begin(), b.coords.end()))},
-           {"inside", b.inside()},
-           {"point", to_json(projected)}};
-    if (b.degeneracy != Degeneracy::none) j["degenerate"] = describe(b.degeneracy);
-    print_json(j);
+    print_json(report::barycentric_json(b));
   } else {
     std::printf("barycentric coordinates (alpha, beta, gamma) = %s, sum 1\n",
                 format(std::vector<double>(b.coords.begin(), b.coords.end())).c_str());
-    std::printf("alpha A + beta B + gamma C = %s%s\n", format(projected).c_str(),
+    std::printf("alpha A + beta B + gamma C = %s%s\n", format(b.point).c_str(),
                 dim == 3 ? " (P projected onto the triangle's plane)" : "");
-    std::printf("P is %s the triangle\n", b.inside() ? "inside (or on an edge of)" : "outside");
+    std::printf("P is %s the triangle\n", b.inside ? "inside (or on an edge of)" : "outside");
   }
   return kExitOk;
 }

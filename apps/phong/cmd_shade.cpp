@@ -3,6 +3,7 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "phong/frontend/frame.hpp"
+#include "phong/report/report.hpp"
 #include "scene_flags.hpp"
 
 #include <cstdio>
@@ -67,9 +68,7 @@ int run_shade(const ShadeArgs& args) {
   LightingBreakdown b = explain_lighting(p, e, material, scene->lights, options);
 
   if (args.json) {
-    Json j = breakdown_json(b, scene->lights, options);
-    j["material"] = material_name;
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", report::shade_json(b, scene->lights, options, material_name, 2).c_str());
     return kExitOk;
   }
   std::printf("scene: %s, material: %s, profile: %s\n",

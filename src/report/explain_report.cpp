@@ -1,0 +1,68 @@
+#include "json_values.hpp"
+#include "phong/report/report.hpp"
+
+namespace phong::report {
+
+namespace {
+
+std::string source_of(const ObjectSpec& object) {
+  if (auto* file = std::get_if<MeshFileSpec>(&object.source)) return file->path.string();
+  return std::string("primitive ") + name_of(std::get<PrimitiveSpec>(object.source).kind);
+}
+
+}  // namespace
+
+PixelExplanation explain_pixel(const Frame& frame, int x, int y) {
+  PixelExplanation e;
+  e.x = x;
+  e.y = y;
+  e.probe = probe_pixel(frame.input(), x, y);
+  if (!e.probe.covered) return e;
+  const World& world = frame.world;
+  e.object = world.object_of_triangle(e.probe.triangle);
+  e.object_source = source_of(frame.scene.objects[e.object]);
+  e.triangle_in_object = e.probe.triangle - world.object_first_triangle[e.object];
+  e.material_name = world.material_names[world.mesh.triangle_materials[e.probe.triangle]];
+  // Per-pixel lighting at the interpolated surface: the Phong result, and under Gouraud the
+  // reference its interpolation approximates.
+  SurfacePoint point{e.probe.position, e.probe.normal, e.probe.facing};
+  e.lighting = explain_lighting(point, eye_of(frame.camera), e.probe.material.material,
+                                frame.scene.lights, frame.lighting);
+  switch (frame.settings.shading) {
+    case ShadingMode::phong: e.drawn = e.lighting.color; break;
+    case ShadingMode::gouraud: e.drawn = e.probe.gouraud; break;
+    case ShadingMode::flat: e.drawn = e.probe.flat; break;
+  }
+  return e;
+}
+
+std::string explain_json(const Frame& frame, const PixelExplanation& e, int indent) {
+  const ShadingMode shading = frame.settings.shading;
+  Json j{{"pixel", {e.x, e.y}}, {"covered", e.probe.covered}, {"shading", name_of(shading)}};
+  if (!e.probe.covered) return text_of(j, indent);
+  const PixelProbe& probe = e.probe;
+  j["object"] = e.object;
+  j["object_source"] = e.object_source;
+  j["triangle"] = probe.triangle;
+  j["triangle_in_object"] = e.triangle_in_object;
+  j["material"] = e.material_name;
+  j["barycentric"] =
+      json_of(std::vector<double>(probe.barycentric.begin(), probe.barycentric.end()));
+  j["position"] = json_of(probe.position);
+  j["normal"] = json_of(probe.normal);
+  j["facing"] = probe.facing == Facing::front ? "front" : "back";
+  j["depth"] = tidy_number(probe.depth);
+  j["pixel_color"] = json_of(e.drawn);
+  if (shading == ShadingMode::gouraud) {
+    Json vertex_colors = Json::array();
+    for (const Color& c : probe.vertex_colors) vertex_colors.push_back(json_of(c));
+    j["gouraud"] = {{"vertex_colors", vertex_colors},
+                    {"interpolated", json_of(probe.gouraud)},
+                    {"per_pixel", json_of(e.lighting.color)},
+                    {"error", json_of(probe.gouraud - e.lighting.color)}};
+  }
+  j["lighting"] = breakdown_value(e.lighting, frame.scene.lights, frame.lighting);
+  return text_of(j, indent);
+}
+
+}  // namespace phong::report

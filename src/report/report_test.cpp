@@ -1,0 +1,68 @@
+#include "phong/report/report.hpp"
+
+#include "phong/report/numbers.hpp"
+#include "phong/scene/builtin.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace phong::report {
+namespace {
+
+using nlohmann::json;
+
+TEST(NumberText, IsTheShortestFormOfTheFloat) {
+  EXPECT_EQ(format_number(0.1f), "0.1");
+  EXPECT_EQ(format_number(-0.0), "0");
+  EXPECT_EQ(tidy_number(double(0.1f)), 0.1);
+  EXPECT_EQ(format_numbers(std::vector<double>{1, 0.5}), "(1, 0.5)");
+}
+
+TEST(InverseLerpReport, GivesTheNotesWorkedExample) {
+  // The notes: x1 = (1,0), x2 = (4,1), u = (0,0) gives alpha = -3/10, closest (1/10, -3/10).
+  auto a = inverse_lerp_vectors({1, 0}, {4, 1}, {0, 0});
+  ASSERT_TRUE(a.ok());
+  json j = json::parse(inverse_lerp_json(a.value()));
+  EXPECT_EQ(j["alpha"].get<double>(), -0.3);
+  EXPECT_EQ(j["closest"], json::parse("[0.1, -0.3]"));
+  EXPECT_FALSE(j.contains("degenerate"));
+}
+
+TEST(InverseLerpReport, NamesTheDegenerateSegment) {
+  json j = json::parse(inverse_lerp_json(inverse_lerp_vectors({1, 1}, {1, 1}, {3, 0}).value()));
+  EXPECT_EQ(j["alpha"].get<double>(), 0);
+  EXPECT_TRUE(j.contains("degenerate"));
+}
+
+TEST(InterpolationReport, RejectsMismatchedDimensionsNamingTheArgument) {
+  auto a = lerp_vectors({1, 0}, {1, 0, 0}, 0.5);
+  ASSERT_FALSE(a.ok());
+  EXPECT_EQ(a.error().message, "x2 has 3 components but x1 has 2");
+  auto b = barycentric_vectors({0}, {1}, {2}, {0});
+  ASSERT_FALSE(b.ok());
+  EXPECT_EQ(b.error().message, "a has 1 components; expected 2 to 3");
+}
+
+TEST(BarycentricReport, PutsTheCentroidInside) {
+  auto b = barycentric_vectors({0, 0}, {3, 0}, {0, 3}, {1, 1});
+  ASSERT_TRUE(b.ok());
+  json j = json::parse(barycentric_json(b.value()));
+  EXPECT_TRUE(j["inside"].get<bool>());
+  EXPECT_EQ(j["point"], json::parse("[1, 1]"));
+}
+
+TEST(ExplainReport, DescribesACoveredPixelOfTheBuiltInScene) {
+  auto frame = make_frame(builtin_scene(), OutputKind::fixed_point);
+  ASSERT_TRUE(frame.ok()) << frame.error().message;
+  frame.value().settings.width = 64;
+  frame.value().settings.height = 36;
+  PixelExplanation e = explain_pixel(frame.value(), 32, 18);
+  ASSERT_TRUE(e.probe.covered);
+  json j = json::parse(explain_json(frame.value(), e));
+  EXPECT_EQ(j["pixel"], json::parse("[32, 18]"));
+  EXPECT_EQ(j["lighting"]["lights"].size(), frame.value().scene.lights.size());
+  EXPECT_EQ(j["pixel_color"], j["lighting"]["color"]);  // Phong draws the per-pixel colour
+}
+
+}  // namespace
+}  // namespace phong::report
