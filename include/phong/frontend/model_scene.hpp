@@ -1,0 +1,58 @@
+// A scene made for one model file, as `phong render MODEL.obj` and the browser page use it: the
+// camera framed on the model's bounds from a named view, a fixed three-light rig placed relative
+// to that view, and the model's own (MTL) materials or the default "model" material.
+// World space, y up; the views look at the model from outside its bounds (docs/cli.md).
+#pragma once
+
+#include "phong/mesh/load.hpp"
+#include "phong/scene/scene.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace phong {
+
+// front looks along -z (the eye on +z), right along -x, top down -y; three_quarter is 35 degrees
+// to the right of front and 25 degrees above; iso looks along -(1, 1, 1).
+enum class ViewPreset { three_quarter, front, back, left, right, top, bottom, iso };
+
+std::optional<ViewPreset> parse_view_preset(std::string_view name);  // "front", "3/4" is not one
+const char* name_of(ViewPreset view);
+inline constexpr const char* kViewPresetNames = "three-quarter, front, back, left, right, top, bottom, iso";
+
+// .obj, .ply or .stl, in any letter case: what load_mesh reads.
+bool is_model_path(const std::filesystem::path& path);
+inline constexpr const char* kModelExtensions = ".obj, .ply, .stl";
+
+struct ModelSceneOptions {
+  ViewPreset view = ViewPreset::three_quarter;
+  int width = 1024, height = 768;  // the framing depends on the aspect ratio
+  // The mesh path is written relative to this folder (where the scene file will be saved);
+  // empty: written absolute.
+  std::filesystem::path scene_dir;
+};
+
+// The camera that shows every vertex of mesh from view: aimed at the centre of its bounds, far
+// enough back that the model fills at most 85% of the image's half-width and half-height.
+Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, float fov_y_deg = 30);
+
+// The scene as scene-file text (docs/scene-format.md): what --save-scene writes and what the
+// other functions parse. An empty mesh, or one with no extent, is an Error naming the file.
+Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh, const std::filesystem::path& model,
+                                        const ModelSceneOptions& options = {});
+Result<std::string> scene_text_for_model(const std::filesystem::path& model,
+                                         const ModelSceneOptions& options = {},
+                                         const MeshLimits& limits = {});
+
+Result<Scene> scene_for_model(const std::filesystem::path& model,
+                              ViewPreset view = ViewPreset::three_quarter,
+                              const MeshLimits& limits = {});
+Result<Scene> scene_for_model(const std::filesystem::path& model, const ModelSceneOptions& options,
+                              const MeshLimits& limits = {});
+// Frames an already-loaded mesh (the browser has it in memory); model names it in the scene.
+Result<Scene> scene_for_mesh(const TriangleMesh& mesh, const std::filesystem::path& model,
+                             const ModelSceneOptions& options = {});
+
+}  // namespace phong

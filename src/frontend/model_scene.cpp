@@ -1,0 +1,231 @@
+// The scene for one model. It is built as scene-file text and read by the scene reader, like the
+// built-in scene, so what --save-scene writes is exactly what is rendered.
+#include "phong/frontend/model_scene.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+
+namespace phong {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// The double whose shortest text is the float's, so the file says 0.1, not 0.10000000149011612.
+// (report::tidy_number does the same, but the report module sits above this one.)
+double tidy(float x) {
+  std::array<char, 32> text{};
+  auto end = std::to_chars(text.data(), text.data() + text.size(), x).ptr;
+  *end = '\0';
+  return std::strtod(text.data(), nullptr);
+}
+
+Json to_json(const Vec3& v) { return Json::array({tidy(v.x), tidy(v.y), tidy(v.z)}); }
+Json to_json(const Color& c) { return Json::array({tidy(c.r), tidy(c.g), tidy(c.b)}); }
+
+Vec3 from_degrees(float azimuth_deg, float elevation_deg) {
+  float a = azimuth_deg * std::numbers::pi_v<float> / 180, e = elevation_deg * std::numbers::pi_v<float> / 180;
+  return {std::sin(a) * std::cos(e), std::sin(e), std::cos(a) * std::cos(e)};
+}
+
+struct ViewDirection {
+  Vec3 toward_eye;  // unit, from the target to the eye
+  Vec3 up;
+};
+
+ViewDirection direction_of(ViewPreset view) {
+  switch (view) {
+    case ViewPreset::three_quarter: return {from_degrees(35, 25), {0, 1, 0}};
+    case ViewPreset::front: return {{0, 0, 1}, {0, 1, 0}};
+    case ViewPreset::back: return {{0, 0, -1}, {0, 1, 0}};
+    case ViewPreset::left: return {{-1, 0, 0}, {0, 1, 0}};
+    case ViewPreset::right: return {{1, 0, 0}, {0, 1, 0}};
+    case ViewPreset::top: return {{0, 1, 0}, {0, 0, -1}};
+    case ViewPreset::bottom: return {{0, -1, 0}, {0, 0, 1}};
+    case ViewPreset::iso: return {normalize_or_zero(Vec3{1, 1, 1}), {0, 1, 0}};
+  }
+  return {{0, 0, 1}, {0, 1, 0}};
+}
+
+// Share of the half-width and half-height the model may fill: a margin all round.
+constexpr float kFill = 0.85f;
+
+struct RigLight {
+  Vec3 from_camera;  // where the light comes from: x right, y up, z towards the viewer
+  Color diffuse, specular;
+};
+
+// Key light from the upper left in front, a cool fill from the right, a rim light from behind
+// above; all directional, so the rig does not depend on the model's size.
+constexpr RigLight kRig[] = {
+    {{-0.6f, 0.8f, 0.7f}, {0.85f, 0.82f, 0.78f}, {0.8f, 0.8f, 0.8f}},
+    {{0.9f, 0.15f, 0.5f}, {0.22f, 0.25f, 0.3f}, {0.05f, 0.05f, 0.05f}},
+    {{0.2f, 0.7f, -1.0f}, {0.35f, 0.35f, 0.38f}, {0.4f, 0.4f, 0.4f}},
+};
+
+std::string mesh_path_text(const std::filesystem::path& model, const std::filesystem::path& scene_dir) {
+  std::error_code ec;
+  std::filesystem::path absolute = std::filesystem::weakly_canonical(std::filesystem::absolute(model, ec), ec);
+  if (ec) absolute = model;
+  if (scene_dir.empty()) return absolute.string();
+  std::filesystem::path dir = std::filesystem::weakly_canonical(std::filesystem::absolute(scene_dir, ec), ec);
+  if (ec) return absolute.string();
+  std::filesystem::path relative = absolute.lexically_relative(dir);
+  return relative.empty() ? absolute.string() : relative.generic_string();
+}
+
+}  // namespace
+
+std::optional<ViewPreset> parse_view_preset(std::string_view name) {
+  if (name == "three-quarter") return ViewPreset::three_quarter;
+  if (name == "front") return ViewPreset::front;
+  if (name == "back") return ViewPreset::back;
+  if (name == "left") return ViewPreset::left;
+  if (name == "right") return ViewPreset::right;
+  if (name == "top") return ViewPreset::top;
+  if (name == "bottom") return ViewPreset::bottom;
+  if (name == "iso") return ViewPreset::iso;
+  return std::nullopt;
+}
+
+const char* name_of(ViewPreset view) {
+  switch (view) {
+    case ViewPreset::three_quarter: return "three-quarter";
+    case ViewPreset::front: return "front";
+    case ViewPreset::back: return "back";
+    case ViewPreset::left: return "left";
+    case ViewPreset::right: return "right";
+    case ViewPreset::top: return "top";
+    case ViewPreset::bottom: return "bottom";
+    case ViewPreset::iso: return "iso";
+  }
+  return "?";
+}
+
+bool is_model_path(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".obj" || ext == ".ply" || ext == ".stl";
+}
+
+Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, float fov_y_deg) {
+  Bounds bounds = bounds_of(mesh);
+  Vec3 centre = 0.5f * (bounds.min + bounds.max);
+  float radius = 0.5f * length(bounds.max - bounds.min);
+  ViewDirection d = direction_of(view);
+  Vec3 back = d.toward_eye;
+  Vec3 right = normalize_or_zero(cross(-back, d.up));
+  Vec3 up = cross(right, -back);
+  float tan_y = std::tan(fov_y_deg * std::numbers::pi_v<float> / 360) * kFill;
+  float tan_x = tan_y * aspect;
+
+  // A vertex at q = p - centre is in view when |q.right| <= (distance - q.back) tan_x, and
+  // likewise up: each vertex sets a least distance; the farthest of them frames them all.
+  float distance = 0, nearest_ahead = -INFINITY, farthest_behind = INFINITY;
+  for (const auto& triangle : mesh.triangles)
+    for (std::uint32_t v : triangle) {
+      Vec3 q = mesh.positions[v] - centre;
+      float z = dot(q, back);
+      distance = std::max({distance, z + std::abs(dot(q, right)) / tan_x, z + std::abs(dot(q, up)) / tan_y});
+      nearest_ahead = std::max(nearest_ahead, z);
+      farthest_behind = std::min(farthest_behind, z);
+    }
+  distance = std::max(distance, nearest_ahead + 0.01f * radius);
+
+  Camera camera;
+  camera.target = centre;
+  camera.eye = centre + distance * back;
+  camera.up = d.up;
+  camera.fov_y_deg = fov_y_deg;
+  float closest = distance - nearest_ahead, farthest = distance - farthest_behind;
+  camera.near = std::max(0.5f * closest, 1e-4f * farthest);
+  camera.far = 1.5f * farthest;
+  return camera;
+}
+
+Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh, const std::filesystem::path& model,
+                                        const ModelSceneOptions& options) {
+  if (mesh.triangle_count() == 0)
+    return Error{model.string() + ": has no triangles, so there is nothing to render"};
+  Bounds bounds = bounds_of(mesh);
+  float extent = length(bounds.max - bounds.min);
+  if (!(extent > 0) || !std::isfinite(extent))
+    return Error{model.string() + ": its triangles span no space (all vertices at one point)"};
+
+  float aspect = float(options.width) / float(options.height);
+  Camera camera = frame_camera(mesh, options.view, aspect);
+  Vec3 back = normalize_or_zero(camera.eye - camera.target);
+  Vec3 right = normalize_or_zero(cross(-back, camera.up));
+  Vec3 up = cross(right, -back);
+
+  Json scene;
+  scene["image"] = {{"width", options.width}, {"height", options.height},
+                    {"background", to_json(Color{0.09f, 0.095f, 0.11f})}, {"samples", 4}};
+  scene["camera"] = {{"eye", to_json(camera.eye)},       {"target", to_json(camera.target)},
+                     {"up", to_json(camera.up)},         {"fov_y_deg", tidy(camera.fov_y_deg)},
+                     {"near", tidy(camera.near)},        {"far", tidy(camera.far)}};
+  scene["shading"] = "phong";
+  scene["lighting"] = {{"profile", "notes"}, {"global_ambient", to_json(Color{0.1f, 0.1f, 0.1f})}};
+  bool own_materials = !mesh.materials.empty();
+  if (!own_materials) {
+    scene["materials"] = {{"model", {{"ambient", to_json(Color{0.55f, 0.55f, 0.57f})},
+                                     {"diffuse", to_json(Color{0.7f, 0.7f, 0.72f})},
+                                     {"specular", to_json(Color{0.35f, 0.35f, 0.35f})},
+                                     {"shininess", 32}}}};
+  }
+  Json lights = Json::array();
+  for (const RigLight& l : kRig) {
+    Vec3 from = normalize_or_zero(l.from_camera.x * right + l.from_camera.y * up + l.from_camera.z * back);
+    lights.push_back({{"type", "directional"}, {"direction", to_json(-from)},
+                      {"diffuse", to_json(l.diffuse)}, {"specular", to_json(l.specular)}});
+  }
+  scene["lights"] = lights;
+  Json object = {{"mesh", mesh_path_text(model, options.scene_dir)}};
+  if (!own_materials) object["material"] = "model";
+  scene["objects"] = Json::array({object});
+  return scene.dump(2) + "\n";
+}
+
+Result<std::string> scene_text_for_model(const std::filesystem::path& model,
+                                         const ModelSceneOptions& options, const MeshLimits& limits) {
+  if (!is_model_path(model))
+    return Error{model.string() + ": not a model phong reads (it reads " + kModelExtensions + ")"};
+  auto loaded = load_mesh(model, limits);
+  if (!loaded) return loaded.error();
+  return scene_text_for_mesh(loaded.value().mesh, model, options);
+}
+
+namespace {
+
+Result<Scene> parse_model_scene(Result<std::string> text, const std::filesystem::path& model,
+                                const ModelSceneOptions& options) {
+  if (!text) return text.error();
+  return parse_scene(text.value(), "<scene for " + model.filename().string() + ">", options.scene_dir);
+}
+
+}  // namespace
+
+Result<Scene> scene_for_model(const std::filesystem::path& model, ViewPreset view,
+                              const MeshLimits& limits) {
+  ModelSceneOptions options;
+  options.view = view;
+  return scene_for_model(model, options, limits);
+}
+
+Result<Scene> scene_for_model(const std::filesystem::path& model, const ModelSceneOptions& options,
+                              const MeshLimits& limits) {
+  return parse_model_scene(scene_text_for_model(model, options, limits), model, options);
+}
+
+Result<Scene> scene_for_mesh(const TriangleMesh& mesh, const std::filesystem::path& model,
+                             const ModelSceneOptions& options) {
+  return parse_model_scene(scene_text_for_mesh(mesh, model, options), model, options);
+}
+
+}  // namespace phong

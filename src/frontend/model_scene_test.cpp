@@ -1,0 +1,115 @@
+#include "phong/frontend/model_scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace phong {
+namespace {
+
+// A long thin box, off the origin: framing must follow its bounds, not assume a unit model.
+TriangleMesh off_centre_box() {
+  TriangleMesh m = make_cube(1);
+  transform_mesh(m, translation({40, -3, 7}) * scaling({6, 1, 0.5f}));
+  return m;
+}
+
+// Where the vertex lands in normalised device coordinates.
+Vec3 ndc_of(const Camera& c, float aspect, const Vec3& p) {
+  Mat4 clip_from_world = perspective(c.fov_y_deg * 3.14159265f / 180, aspect, c.near, c.far) *
+                         look_at(c.eye, c.target, c.up);
+  Vec4 clip = transform_point(clip_from_world, p);
+  return {clip.x / clip.w, clip.y / clip.w, clip.z / clip.w};
+}
+
+TEST(FrameCamera, KeepsEveryVertexInsideTheMarginFromEveryView) {
+  TriangleMesh box = off_centre_box();
+  for (ViewPreset view : {ViewPreset::three_quarter, ViewPreset::front, ViewPreset::back,
+                          ViewPreset::left, ViewPreset::right, ViewPreset::top, ViewPreset::bottom,
+                          ViewPreset::iso}) {
+    for (float aspect : {0.5f, 4.0f / 3, 2.5f}) {
+      Camera c = frame_camera(box, view, aspect);
+      float widest = 0;
+      for (const Vec3& p : box.positions) {
+        Vec3 ndc = ndc_of(c, aspect, p);
+        EXPECT_LE(std::abs(ndc.x), 0.851f) << name_of(view) << " aspect " << aspect;
+        EXPECT_LE(std::abs(ndc.y), 0.851f) << name_of(view) << " aspect " << aspect;
+        EXPECT_GT(ndc.z, -1) << name_of(view);
+        EXPECT_LT(ndc.z, 1) << name_of(view);
+        widest = std::max({widest, std::abs(ndc.x), std::abs(ndc.y)});
+      }
+      // Framed tightly: some vertex reaches the margin.
+      EXPECT_GT(widest, 0.8f) << name_of(view) << " aspect " << aspect;
+    }
+  }
+}
+
+TEST(FrameCamera, LooksAtTheModelFromTheNamedSide) {
+  TriangleMesh box = off_centre_box();
+  Camera front = frame_camera(box, ViewPreset::front, 1);
+  EXPECT_GT(front.eye.z, front.target.z);
+  EXPECT_FLOAT_EQ(front.eye.x, front.target.x);
+  Camera top = frame_camera(box, ViewPreset::top, 1);
+  EXPECT_GT(top.eye.y, top.target.y);
+  Camera left = frame_camera(box, ViewPreset::left, 1);
+  EXPECT_LT(left.eye.x, left.target.x);
+}
+
+TEST(SceneForMesh, UsesTheDefaultMaterialAndThreeLights) {
+  auto scene = scene_for_mesh(off_centre_box(), "box.obj");
+  ASSERT_TRUE(scene) << scene.error().message;
+  EXPECT_TRUE(scene.value().warnings.empty());
+  ASSERT_EQ(scene.value().materials.size(), 1u);
+  EXPECT_EQ(scene.value().materials[0].name, "model");
+  ASSERT_EQ(scene.value().objects.size(), 1u);
+  EXPECT_EQ(scene.value().objects[0].material, "model");
+  EXPECT_EQ(scene.value().lights.size(), 3u);
+}
+
+TEST(SceneForMesh, KeepsTheModelsOwnMaterials) {
+  TriangleMesh box = off_centre_box();
+  box.materials.push_back({"red", Material{}});
+  auto scene = scene_for_mesh(box, "box.obj");
+  ASSERT_TRUE(scene);
+  EXPECT_TRUE(scene.value().materials.empty());
+  EXPECT_FALSE(scene.value().objects[0].material.has_value());
+}
+
+TEST(SceneForMesh, RefusesAMeshWithoutTriangles) {
+  TriangleMesh points;
+  points.positions = {{0, 0, 0}, {1, 0, 0}};
+  auto scene = scene_for_mesh(points, "cloud.obj");
+  ASSERT_FALSE(scene);
+  EXPECT_NE(scene.error().message.find("cloud.obj: has no triangles"), std::string::npos);
+}
+
+TEST(SceneForMesh, RefusesAMeshAtOnePoint) {
+  TriangleMesh dot;
+  dot.positions = {{1, 1, 1}, {1, 1, 1}, {1, 1, 1}};
+  dot.triangles = {{0, 1, 2}};
+  EXPECT_FALSE(scene_for_mesh(dot, "dot.obj"));
+}
+
+TEST(SceneTextForMesh, WritesTheMeshPathRelativeToTheSceneFolder) {
+  ModelSceneOptions options;
+  options.scene_dir = "/data/scenes";
+  auto text = scene_text_for_mesh(off_centre_box(), "/data/models/box.obj", options);
+  ASSERT_TRUE(text);
+  EXPECT_NE(text.value().find("\"../models/box.obj\""), std::string::npos) << text.value();
+}
+
+TEST(SceneForModel, NamesTheFormatsItReads) {
+  auto scene = scene_for_model("car.fbx");
+  ASSERT_FALSE(scene);
+  EXPECT_NE(scene.error().message.find(".obj, .ply, .stl"), std::string::npos);
+}
+
+TEST(ViewPreset, NamesRoundTrip) {
+  for (ViewPreset v : {ViewPreset::three_quarter, ViewPreset::front, ViewPreset::back, ViewPreset::left,
+                       ViewPreset::right, ViewPreset::top, ViewPreset::bottom, ViewPreset::iso})
+    EXPECT_EQ(parse_view_preset(name_of(v)), v);
+  EXPECT_FALSE(parse_view_preset("side"));
+}
+
+}  // namespace
+}  // namespace phong
