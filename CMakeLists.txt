@@ -14,6 +14,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(PHONG_BUILD_TESTS "Build the unit and command-line tests" ON)
 option(PHONG_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(PHONG_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+# SIMD kernels: on x86-64, one per instruction set with run-time dispatch; elsewhere (or OFF),
+# one kernel for the compiler's own flags, PHONG_SIMD_NATIVE_LANES wide (4 for -msimd128).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  option(PHONG_SIMD_DISPATCH "Build SSE4/AVX2/AVX-512 kernels and pick one at run time" ON)
+else()
+  option(PHONG_SIMD_DISPATCH "Build SSE4/AVX2/AVX-512 kernels and pick one at run time" OFF)
+endif()
+set(PHONG_SIMD_NATIVE_LANES 1 CACHE STRING "Lanes of the single kernel when not dispatching")
 
 include(cmake/warnings.cmake)
 

@@ -6,6 +6,7 @@
 // Fixed point: 8 sub-pixel bits, so screen positions are multiples of 1/256 pixel.
 #pragma once
 
+#include "phong/lighting/kernel.hpp"
 #include "phong/raster/render.hpp"
 
 #include <array>
@@ -28,6 +29,20 @@ struct VertexStage {
   std::vector<Vec4> clip;            // clip_from_world * position
   std::vector<Color> front, back;    // Gouraud: lit colours (back only when two-sided)
   std::vector<ShadedTerms> front_terms, back_terms;  // Gouraud with term AOVs
+  // The material of each vertex, kept while the mesh's arrays are the same ones (a Renderer
+  // drawing one mesh frame after frame); a mesh edited in place must come with new arrays
+  // or a new Renderer.
+  struct MeshKey {
+    const void *positions = nullptr;
+    std::size_t position_count = 0;
+    const void* triangles = nullptr;
+    std::size_t triangle_count = 0;
+    const void* materials = nullptr;
+    std::size_t material_count = 0;
+    bool operator==(const MeshKey&) const = default;
+  };
+  std::vector<std::uint32_t> vertex_material;
+  MeshKey vertex_material_of;
 };
 
 struct ClipVertex {
@@ -63,6 +78,7 @@ struct FrameContext {
   Mat4 clip_from_world;
   Viewport viewport;
   Eye eye_at;
+  const LightingKernel* kernel;  // the SIMD target's, for the whole frame
   const Eye& eye() const { return eye_at; }
 };
 

@@ -73,6 +73,65 @@ struct SampleGroup {
   int sum_x, sum_y;  // of the samples' offsets, 1/256 pixel
 };
 
+// What the resolve found to shade in a tile, in pixel order: one entry per pixel and triangle it
+// shows. Phong entries are shaded together afterwards, in SIMD lanes, in runs of one material;
+// flat and Gouraud entries get their colour at once. Arrays are structures of arrays so that a
+// run is contiguous lanes.
+struct ShadeEntries {
+  std::vector<float> position[3], normal[3], back, vertex_color[3];
+  std::vector<float> color[3], terms[4][3];
+  std::vector<float> weight, view_depth;
+  struct Run {
+    std::size_t begin, end;
+    const SurfaceMaterial* material;
+  };
+  std::vector<Run> runs;
+  std::size_t count = 0;
+
+  void reserve(std::size_t n) {
+    auto grow = [n](std::vector<float>& v) {
+      if (v.size() < n) v.resize(n);
+    };
+    for (int k = 0; k < 3; ++k) {
+      grow(position[k]), grow(normal[k]), grow(vertex_color[k]), grow(color[k]);
+      for (auto& term : terms) grow(term[k]);
+    }
+    grow(back), grow(weight), grow(view_depth);
+    count = 0;
+    runs.clear();
+  }
+
+  std::size_t add(const Fragment& f, Facing facing, float w) {
+    std::size_t i = count++;
+    for (std::size_t k = 0; k < 3; ++k) {
+      position[k][i] = f.position[k];
+      normal[k][i] = f.normal[k];
+      vertex_color[k][i] = f.vertex_color[k];
+    }
+    back[i] = facing == Facing::back ? 1.0f : 0.0f;
+    weight[i] = w;
+    view_depth[i] = f.view_depth;
+    return i;
+  }
+  void set_color(std::size_t i, const Color& c, const ShadedTerms* t) {
+    for (std::size_t k = 0; k < 3; ++k) color[k][i] = c[k];
+    if (t) {
+      const Color* parts[4] = {&t->emissive, &t->ambient, &t->diffuse, &t->specular};
+      for (int p = 0; p < 4; ++p)
+        for (std::size_t k = 0; k < 3; ++k) terms[p][k][i] = (*parts[p])[k];
+    }
+  }
+  // Phong: entry i waits for the kernel, in the run of its material.
+  void add_to_run(std::size_t i, const SurfaceMaterial* m) {
+    if (runs.empty() || runs.back().material != m || runs.back().end != i) runs.push_back({i, i, m});
+    runs.back().end = i + 1;
+  }
+  Color color_of(std::size_t i) const { return {color[0][i], color[1][i], color[2][i]}; }
+  Color term_of(int p, std::size_t i) const {
+    return {terms[p][0][i], terms[p][1][i], terms[p][2][i]};
+  }
+};
+
 struct Accumulated {
   Color color, emissive, ambient, diffuse, specular;
   Vec3 normal;
@@ -89,6 +148,34 @@ struct ResolveContext {
   int tile_x, tile_y, tile_x1, tile_y1;
 };
 
+// The Phong entries of the tile, through the lighting kernel, one run of a material at a time.
+void shade_phong_entries(const FrameContext& frame, ShadeEntries& e, bool want_terms) {
+  const DrawInput& in = frame.input;
+  const bool has_colors = !in.mesh.colors.empty();
+  for (const ShadeEntries::Run& run : e.runs) {
+    const std::size_t b = run.begin;
+    PointArrays points;
+    ShadedArrays out;
+    float* terms[4][3];
+    for (int k = 0; k < 3; ++k) {
+      points.position[k] = e.position[k].data() + b;
+      points.normal[k] = e.normal[k].data() + b;
+      out.color[k] = e.color[k].data() + b;
+      for (int p = 0; p < 4; ++p) terms[p][k] = e.terms[p][k].data() + b;
+    }
+    Material m = run.material->material;
+    if (run.material->vertex_colors == VertexColors::ambient_and_diffuse) {
+      if (has_colors)
+        for (int k = 0; k < 3; ++k) points.color[k] = e.vertex_color[k].data() + b;
+      else
+        m.ambient = m.diffuse;  // no colours in the mesh: the material's own
+    }
+    points.back = e.back.data() + b;
+    if (want_terms) out.terms = terms;
+    frame.kernel->shade_points(points, run.end - b, frame.eye(), m, in.lights, in.lighting, out);
+  }
+}
+
 // Shades each pixel once per triangle it shows. kOneSample: the pixel centre is the only
 // sample, so a pixel is its triangle's colour or the background, with no grouping or weights.
 template <bool kOneSample>
@@ -96,73 +183,113 @@ void resolve_tile(const ResolveContext& r) {
   const RenderSettings& settings = r.frame.input.settings;
   const int samples = kOneSample ? 1 : int(r.offsets.size());
   const bool want_terms = settings.aovs.any_term();
-  const FragmentParts parts = settings.shading == ShadingMode::phong || settings.aovs.normal
-                                  ? FragmentParts::surface
-                                  : FragmentParts::weights;
+  const bool phong = settings.shading == ShadingMode::phong;
+  const FragmentParts parts = phong || settings.aovs.normal ? FragmentParts::surface
+                                                            : FragmentParts::weights;
   const bool flat = settings.shading == ShadingMode::flat;
   std::uint32_t cached_triangle = kNoTriangle;  // flat: one colour per triangle
   Color cached_color;
   ShadedTerms cached_terms{};
-  auto shade = [&](const TriangleSetup& t, double x, double y, ShadedTerms& terms, Fragment& f) {
-    f = interpolate_fragment(r.frame, t, x, y, parts);
+
+  static thread_local ShadeEntries entries;
+  static thread_local std::vector<std::uint32_t> first_entry, entry_count;
+  const int width = r.tile_x1 - r.tile_x + 1, height = r.tile_y1 - r.tile_y + 1;
+  entries.reserve(std::size_t(width) * height * samples);
+  first_entry.resize(std::size_t(kTileSize) * kTileSize);
+  entry_count.resize(std::size_t(kTileSize) * kTileSize);
+
+  // One fragment of triangle t at (x, y), with its coverage weight.
+  auto add = [&](const TriangleSetup& t, double x, double y, float weight) {
+    Fragment f = interpolate_fragment(r.frame, t, x, y, parts);
+    std::size_t i = entries.add(f, t.facing, weight);
+    if (phong) {
+      entries.add_to_run(i, f.material);
+      return;
+    }
+    ShadedTerms terms{};
     if (flat && t.triangle == cached_triangle) {
-      terms = cached_terms;
-      return cached_color;
+      entries.set_color(i, cached_color, want_terms ? &cached_terms : nullptr);
+      return;
     }
     Color c = shade_fragment(r.frame, r.vertices, t, f, want_terms ? &terms : nullptr);
     if (flat) cached_triangle = t.triangle, cached_color = c, cached_terms = terms;
-    return c;
+    entries.set_color(i, c, want_terms ? &terms : nullptr);
   };
-  const ImageTargets& out = r.targets;
+
   std::array<SampleGroup, kMaxSamples> groups;
   for (int py = r.tile_y; py <= r.tile_y1; ++py) {
     for (int px = r.tile_x; px <= r.tile_x1; ++px) {
-      std::size_t base = (std::size_t(py - r.tile_y) * kTileSize + (px - r.tile_x)) * samples;
+      const std::size_t pixel = std::size_t(py - r.tile_y) * kTileSize + (px - r.tile_x);
+      const std::size_t base = pixel * samples;
+      first_entry[pixel] = std::uint32_t(entries.count);
       if constexpr (kOneSample) {
         std::uint32_t id = r.buffers.triangle[base];
-        ShadedTerms terms;
-        Fragment f;
-        Color c = settings.background;
-        if (id != kNoTriangle) c = shade(r.setups.triangles[id], px + 0.5, py + 0.5, terms, f);
-        out.color->at(px, py) = c;
-        if (out.emissive) out.emissive->at(px, py) = terms.emissive;
-        if (out.ambient) out.ambient->at(px, py) = terms.ambient;
-        if (out.diffuse) out.diffuse->at(px, py) = terms.diffuse;
-        if (out.specular) out.specular->at(px, py) = terms.specular;
-        if (out.normal) out.normal->at(px, py) = {f.normal.x, f.normal.y, f.normal.z};
-        if (out.depth) out.depth->at(px, py) = splat<Color>(f.view_depth);
+        if (id != kNoTriangle) add(r.setups.triangles[id], px + 0.5, py + 0.5, 1.0f);
+      } else {
+        int group_count = 0;
+        for (int s = 0; s < samples; ++s) {
+          std::uint32_t id = r.buffers.triangle[base + s];
+          if (id == kNoTriangle) continue;
+          int g = 0;
+          while (g < group_count && groups[g].triangle != id) ++g;
+          if (g == group_count) groups[group_count++] = {id, 0, 0, 0};
+          groups[g].count++;
+          groups[g].sum_x += r.offsets[s][0];
+          groups[g].sum_y += r.offsets[s][1];
+        }
+        for (int g = 0; g < group_count; ++g) {
+          double x = px + double(groups[g].sum_x) / (double(groups[g].count) * kSubpixel);
+          double y = py + double(groups[g].sum_y) / (double(groups[g].count) * kSubpixel);
+          add(r.setups.triangles[groups[g].triangle], x, y, float(groups[g].count));
+        }
+      }
+      entry_count[pixel] = std::uint32_t(entries.count) - first_entry[pixel];
+    }
+  }
+
+  if (phong) shade_phong_entries(r.frame, entries, want_terms);
+
+  const ImageTargets& out = r.targets;
+  for (int py = r.tile_y; py <= r.tile_y1; ++py) {
+    for (int px = r.tile_x; px <= r.tile_x1; ++px) {
+      const std::size_t pixel = std::size_t(py - r.tile_y) * kTileSize + (px - r.tile_x);
+      const std::size_t first = first_entry[pixel], count = entry_count[pixel];
+      if constexpr (kOneSample) {
+        if (count == 0) {
+          out.color->at(px, py) = settings.background;
+          if (out.emissive) out.emissive->at(px, py) = {};
+          if (out.ambient) out.ambient->at(px, py) = {};
+          if (out.diffuse) out.diffuse->at(px, py) = {};
+          if (out.specular) out.specular->at(px, py) = {};
+          if (out.normal) out.normal->at(px, py) = {};
+          if (out.depth) out.depth->at(px, py) = {};
+          continue;
+        }
+        out.color->at(px, py) = entries.color_of(first);
+        if (out.emissive) out.emissive->at(px, py) = entries.term_of(0, first);
+        if (out.ambient) out.ambient->at(px, py) = entries.term_of(1, first);
+        if (out.diffuse) out.diffuse->at(px, py) = entries.term_of(2, first);
+        if (out.specular) out.specular->at(px, py) = entries.term_of(3, first);
+        if (out.normal)
+          out.normal->at(px, py) = {entries.normal[0][first], entries.normal[1][first],
+                                    entries.normal[2][first]};
+        if (out.depth) out.depth->at(px, py) = splat<Color>(entries.view_depth[first]);
         continue;
       }
-      int group_count = 0, covered = 0;
-      for (int s = 0; s < samples; ++s) {
-        std::uint32_t id = r.buffers.triangle[base + s];
-        if (id == kNoTriangle) continue;
-        ++covered;
-        int g = 0;
-        while (g < group_count && groups[g].triangle != id) ++g;
-        if (g == group_count) groups[group_count++] = {id, 0, 0, 0};
-        groups[g].count++;
-        groups[g].sum_x += r.offsets[s][0];
-        groups[g].sum_y += r.offsets[s][1];
-      }
       Accumulated acc;
-      for (int g = 0; g < group_count; ++g) {
-        const TriangleSetup& t = r.setups.triangles[groups[g].triangle];
-        double x = px + double(groups[g].sum_x) / (double(groups[g].count) * kSubpixel);
-        double y = py + double(groups[g].sum_y) / (double(groups[g].count) * kSubpixel);
-        ShadedTerms terms{};
-        Fragment f;
-        Color c = shade(t, x, y, terms, f);
-        float weight = float(groups[g].count);
-        acc.color += weight * c;
+      int covered = 0;
+      for (std::size_t i = first; i < first + count; ++i) {
+        float weight = entries.weight[i];
+        covered += int(weight);
+        acc.color += weight * entries.color_of(i);
         if (want_terms) {
-          acc.emissive += weight * terms.emissive;
-          acc.ambient += weight * terms.ambient;
-          acc.diffuse += weight * terms.diffuse;
-          acc.specular += weight * terms.specular;
+          acc.emissive += weight * entries.term_of(0, i);
+          acc.ambient += weight * entries.term_of(1, i);
+          acc.diffuse += weight * entries.term_of(2, i);
+          acc.specular += weight * entries.term_of(3, i);
         }
-        acc.normal += weight * f.normal;
-        acc.depth += weight * f.view_depth;
+        acc.normal += weight * Vec3{entries.normal[0][i], entries.normal[1][i], entries.normal[2][i]};
+        acc.depth += weight * entries.view_depth[i];
       }
       const float inv_samples = 1.0f / float(samples);
       acc.color += float(samples - covered) * settings.background;

@@ -80,6 +80,8 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
   return out;
 }
 
+void Renderer::forget_meshes() { buffers_->vertices.vertex_material_of = {}; }
+
 RenderOutput render(const DrawInput& input, const ProgressCallback& progress) {
   Renderer renderer;
   return renderer.render(input, progress);

@@ -2,6 +2,7 @@
 #include "parallel.hpp"
 #include "pipeline.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -11,20 +12,67 @@ FrameContext make_frame_context(const DrawInput& input) {
   const CameraView& c = input.camera;
   Mat4 clip_from_world = clip_from_view(c, input.settings.width, input.settings.height) *
                          view_from_world(c);
-  return {input, clip_from_world, {input.settings.width, input.settings.height}, eye_of(c)};
+  return {input, clip_from_world, {input.settings.width, input.settings.height}, eye_of(c),
+          &lighting_kernel(input.settings.simd)};
 }
 
 namespace {
 
-constexpr int kVertexBatch = 16384;
+constexpr int kVertexBatch = 4096;
 
 // Each vertex belongs to one material: assembly splits vertices shared across materials.
-std::vector<std::uint32_t> material_of_vertices(const TriangleMesh& mesh) {
-  std::vector<std::uint32_t> material(mesh.positions.size(), 0);
-  if (mesh.triangle_materials.empty()) return material;
+void material_of_vertices(const TriangleMesh& mesh, std::vector<std::uint32_t>& material) {
+  material.assign(mesh.positions.size(), 0);
+  if (mesh.triangle_materials.empty()) return;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
     for (std::uint32_t v : mesh.triangles[t]) material[v] = mesh.triangle_materials[t];
-  return material;
+}
+
+// One batch's vertices as arrays, for the lighting kernel.
+struct VertexArrays {
+  std::vector<float> position[3], normal[3], color[3], back, lit[3], terms[4][3];
+};
+
+// The lit colours of vertices [begin, end), front or back facing, through the lighting kernel
+// in runs of one material.
+void light_vertices(const FrameContext& frame, const std::vector<std::uint32_t>& vertex_material,
+                    std::size_t begin, std::size_t end, Facing facing, VertexArrays& a,
+                    Color* lit, ShadedTerms* terms) {
+  const DrawInput& in = frame.input;
+  const TriangleMesh& mesh = in.mesh;
+  const std::size_t n = end - begin;
+  std::fill_n(a.back.begin(), n, facing == Facing::back ? 1.0f : 0.0f);
+  float* term_arrays[4][3];
+  for (std::size_t run = begin; run < end;) {
+    const std::uint32_t material = vertex_material[run];
+    std::size_t run_end = run + 1;
+    while (run_end < end && vertex_material[run_end] == material) ++run_end;
+    const SurfaceMaterial& sm = in.materials[material];
+    const std::size_t o = run - begin;
+    PointArrays points;
+    ShadedArrays out;
+    for (int k = 0; k < 3; ++k) {
+      points.position[k] = a.position[k].data() + o;
+      points.normal[k] = a.normal[k].data() + o;
+      if (sm.vertex_colors == VertexColors::ambient_and_diffuse && !mesh.colors.empty())
+        points.color[k] = a.color[k].data() + o;
+      out.color[k] = a.lit[k].data() + o;
+      for (int p = 0; p < 4; ++p) term_arrays[p][k] = a.terms[p][k].data() + o;
+    }
+    points.back = a.back.data() + o;
+    if (terms) out.terms = term_arrays;
+    frame.kernel->shade_points(points, run_end - run, frame.eye(), sm.material, in.lights,
+                               in.lighting, out);
+    run = run_end;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    lit[i] = {a.lit[0][i], a.lit[1][i], a.lit[2][i]};
+    if (terms) {
+      Color* parts[4] = {&terms[i].emissive, &terms[i].ambient, &terms[i].diffuse,
+                         &terms[i].specular};
+      for (int p = 0; p < 4; ++p) *parts[p] = {a.terms[p][0][i], a.terms[p][1][i], a.terms[p][2][i]};
+    }
+  }
 }
 
 }  // namespace
@@ -39,9 +87,15 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool&
                        (in.settings.shading == ShadingMode::flat && in.lighting.flat == FlatSource::last_vertex);
   const bool two_sided = in.lighting.sides == Sides::two;
   const bool terms = per_vertex_colors && in.settings.aovs.any_term();
-  std::vector<std::uint32_t> vertex_material;
   if (per_vertex_colors) {
-    vertex_material = material_of_vertices(mesh);
+    // Built once per mesh: a Renderer drawing the same mesh again reuses it.
+    VertexStage::MeshKey key{mesh.positions.data(), mesh.positions.size(), mesh.triangles.data(),
+                             mesh.triangles.size(), mesh.triangle_materials.data(),
+                             mesh.triangle_materials.size()};
+    if (!(key == out.vertex_material_of)) {
+      material_of_vertices(mesh, out.vertex_material);
+      out.vertex_material_of = key;
+    }
     out.front.resize(n);
     if (two_sided) out.back.resize(n);
     if (terms) {
@@ -49,29 +103,34 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool&
       if (two_sided) out.back_terms.resize(n);
     }
   }
-  const Eye eye = frame.eye();
   int batches = int((n + kVertexBatch - 1) / kVertexBatch);
   pool.run(batches, [&](int batch) {
     std::size_t begin = std::size_t(batch) * kVertexBatch;
     std::size_t end = std::min(n, begin + kVertexBatch);
-    for (std::size_t v = begin; v < end; ++v) {
+    for (std::size_t v = begin; v < end; ++v)
       out.clip[v] = transform_point(frame.clip_from_world, mesh.positions[v]);
-      if (!per_vertex_colors) continue;
-      const SurfaceMaterial& sm = in.materials[vertex_material[v]];
-      Material m = sm.material;
-      if (sm.vertex_colors == VertexColors::ambient_and_diffuse && !mesh.colors.empty())
-        m.ambient = m.diffuse = mesh.colors[v];
-      SurfacePoint p{mesh.positions[v], mesh.normals[v], Facing::front};
-      out.front[v] = lighting_with_terms(p, eye, m, in.lights, in.lighting,
-                                         terms ? &out.front_terms[v] : nullptr);
-      out.front[v] = finish_color(out.front[v], in.lighting);
-      if (two_sided) {
-        p.facing = Facing::back;
-        out.back[v] = finish_color(lighting_with_terms(p, eye, m, in.lights, in.lighting,
-                                                       terms ? &out.back_terms[v] : nullptr),
-                                   in.lighting);
+    if (!per_vertex_colors) return;
+    static thread_local VertexArrays a;
+    if (a.back.size() < std::size_t(kVertexBatch)) {
+      for (int k = 0; k < 3; ++k) {
+        a.position[k].resize(kVertexBatch), a.normal[k].resize(kVertexBatch);
+        a.color[k].resize(kVertexBatch), a.lit[k].resize(kVertexBatch);
+        for (auto& term : a.terms) term[k].resize(kVertexBatch);
       }
+      a.back.resize(kVertexBatch);
     }
+    const bool colors = !mesh.colors.empty();
+    for (std::size_t v = begin; v < end; ++v)
+      for (std::size_t k = 0; k < 3; ++k) {
+        a.position[k][v - begin] = mesh.positions[v][k];
+        a.normal[k][v - begin] = mesh.normals[v][k];
+        if (colors) a.color[k][v - begin] = mesh.colors[v][k];
+      }
+    light_vertices(frame, out.vertex_material, begin, end, Facing::front, a, &out.front[begin],
+                   terms ? &out.front_terms[begin] : nullptr);
+    if (two_sided)
+      light_vertices(frame, out.vertex_material, begin, end, Facing::back, a, &out.back[begin],
+                     terms ? &out.back_terms[begin] : nullptr);
   });
 }
 

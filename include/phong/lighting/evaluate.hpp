@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 namespace phong {
@@ -33,21 +34,42 @@ inline constexpr float kCoincidentDistance = 1e-6f;
 // The attenuation denominator is floored here, so a light at the point with kc = 0 stays finite.
 inline constexpr float kMinAttenuationDenominator = 1e-6f;
 
+// The equation below is written once over a lane type F (phong/math/lanes.hpp): F = float is
+// one point (shade, explain, the probe), F = Lanes<N> is N pixels or vertices at once (the
+// renderer, evaluate_lighting_batch). Branches on the point are selects on masks; branches on
+// the rules (LightingOptions) and on the light test values that are the same for every lane.
+template <class F>
+using ColorOf = std::conditional_t<kIsOneLane<F>, Color, Vec3T<F>>;
+
+// A point's constant (a light's colour, the eye) as every lane's value.
+template <class F>
+inline ColorOf<F> broadcast(const Color& c) {
+  if constexpr (kIsOneLane<F>) return c;
+  else return {F(c.r), F(c.g), F(c.b)};
+}
+template <class F>
+inline Vec3T<F> broadcast(const Vec3& p) {
+  if constexpr (kIsOneLane<F>) return p;
+  else return {F(p.x), F(p.y), F(p.z)};
+}
+
 // Everything about one light at one point: the terms of the equation and their ingredients.
-struct LightContribution {
-  Vec3 l{};
-  float d = std::numeric_limits<float>::infinity();  // infinite for a directional light
-  float S = 1;                 // distance attenuation
-  float SP = 1;                // spot factor
-  float A = 1;                 // the spot factor as applied to ambient (1 or SP)
-  float n_dot_l = 0;
-  Vec3 h_or_r{};               // h (Blinn) or r (Phong), per the options
-  float specular_cosine = 0;   // max(0, h.n) or max(0, r.v)
-  float specular_power = 0;    // specular_cosine^f, 0 where l.n <= 0
-  float beta = 0;              // Schlick's (1 - cos)^5; 0 without Fresnel
-  Color rho_s_effective{};     // rho_s, or (1 - beta) rho_s + beta
-  Color ambient{}, diffuse{}, specular{};
+template <class F>
+struct LightContributionT {
+  Vec3T<F> l{};
+  F d = std::numeric_limits<float>::infinity();  // infinite for a directional light
+  F S = 1;                     // distance attenuation
+  F SP = 1;                    // spot factor
+  F A = 1;                     // the spot factor as applied to ambient (1 or SP)
+  F n_dot_l = 0;
+  Vec3T<F> h_or_r{};           // h (Blinn) or r (Phong), per the options
+  F specular_cosine = 0;       // max(0, h.n) or max(0, r.v)
+  F specular_power = 0;        // specular_cosine^f, 0 where l.n <= 0
+  F beta = 0;                  // Schlick's (1 - cos)^5; 0 without Fresnel
+  ColorOf<F> rho_s_effective{};  // rho_s, or (1 - beta) rho_s + beta
+  ColorOf<F> ambient{}, diffuse{}, specular{};
 };
+using LightContribution = LightContributionT<float>;
 
 struct LightingBreakdown {
   Vec3 n{}, v{};
@@ -59,16 +81,37 @@ struct LightingBreakdown {
   Color color{};                // the result, clamped per the options
 };
 
+// A material whose colours may differ per lane (vertex colours replace rho_a and rho_d); the
+// exponent is the same for every lane, as a batch never mixes materials.
+template <class F>
+struct MaterialLanes {
+  ColorOf<F> ambient, diffuse, specular, emissive;
+  float shininess = 0;
+};
+template <class F>
+using MaterialOf = std::conditional_t<kIsOneLane<F>, Material, MaterialLanes<F>>;
+
+template <class F>
+inline MaterialLanes<F> broadcast(const Material& m) {
+  return {broadcast<F>(m.ambient), broadcast<F>(m.diffuse), broadcast<F>(m.specular),
+          broadcast<F>(m.emissive), m.shininess};
+}
+
 // r = 2 (l.n) n - l: l mirrored about the unit normal n.
-inline Vec3 reflect_about_normal(const Vec3& l, const Vec3& n) { return 2 * dot(l, n) * n - l; }
+template <class F>
+inline Vec3T<F> reflect_about_normal(const Vec3T<F>& l, const Vec3T<F>& n) {
+  return F(2) * dot(l, n) * n - l;
+}
 
 // x^f for x in [0, 1], as the specular and spot exponents need it. Whole exponents up to 256
 // (nearly every material and spot in practice) go by repeated squaring, several times faster
-// than pow and within a few float ulps of it; 0^0 = 1 as pow has it.
-[[gnu::always_inline]] inline float power(float x, float f) {
+// than pow and within a few float ulps of it; 0^0 = 1 as pow has it. f is the same in every
+// lane, so the squaring steps are too.
+template <class F = float>
+[[gnu::always_inline]] inline F power(std::type_identity_t<F> x, float f) {
   if (f >= 0 && f <= 256 && f == float(int(f))) {
     int e = int(f);
-    float result = 1, base = x;
+    F result = 1, base = x;
     while (e) {
       if (e & 1) result *= base;
       base *= base;
@@ -76,106 +119,132 @@ inline Vec3 reflect_about_normal(const Vec3& l, const Vec3& n) { return 2 * dot(
     }
     return result;
   }
-  return std::pow(x, f);
+  return pow_each(x, f);
 }
 
 // The spot factor SP of the notes: 0 outside the cone, (-l.s)^c inside; 1 for a non-spot.
-[[gnu::always_inline]] inline float spot_factor(const Light& light, const Vec3& l, ConeEdge edge) {
-  if (light.type != LightType::spot || light.cos_cutoff <= -1) return 1;
-  float cos_phi = -dot(l, light.direction);
-  bool inside = edge == ConeEdge::inclusive ? cos_phi >= light.cos_cutoff
-                                            : cos_phi > light.cos_cutoff;
-  if (!inside) return 0;
+template <class F = float>
+[[gnu::always_inline]] inline F spot_factor(const Light& light,
+                                            const std::type_identity_t<Vec3T<F>>& l,
+                                            ConeEdge edge) {
+  if (light.type != LightType::spot || light.cos_cutoff <= -1) return F(1);
+  F cos_phi = -dot(l, broadcast<F>(light.direction));
+  MaskOf<F> inside = edge == ConeEdge::inclusive ? cos_phi >= F(light.cos_cutoff)
+                                                 : cos_phi > F(light.cos_cutoff);
   // pow(0, 0) = 1: a hard-edged cone at cutoff 90 is full brightness up to the edge.
-  return power(std::max(cos_phi, 0.0f), light.spot_exponent);
+  F powered = power<F>(select(cos_phi < F(0), F(0), cos_phi), light.spot_exponent);
+  return select(inside, powered, F(0));
 }
 
-inline float distance_attenuation(const Attenuation& k, float d) {
-  float denominator = k.constant + k.linear * d + k.quadratic * d * d;
-  return 1 / std::max(denominator, kMinAttenuationDenominator);
+template <class F = float>
+inline F distance_attenuation(const Attenuation& k, std::type_identity_t<F> d) {
+  F denominator = F(k.constant) + F(k.linear) * d + F(k.quadratic) * d * d;
+  return F(1) / select(denominator < F(kMinAttenuationDenominator),
+                       F(kMinAttenuationDenominator), denominator);
 }
 
 // How much of a contribution to compute. `full` fills every field for the breakdown; `terms`
 // skips what cannot change the ambient, diffuse and specular terms (h and the powers where the
-// point is outside the cone or faces away from the light), so rendering pays only for what it
-// draws. Both give bit-identical terms: the skipped products are exact zeros.
+// point is outside the cone or faces away from the light; in lanes: where every lane is), so
+// rendering pays only for what it draws. Both give bit-identical terms: the skipped products
+// are exact zeros.
 enum class Detail { full, terms };
 
 // Always inlined into the per-pixel loop: called out of line it returns the whole struct through
 // memory (measured: a third of the Phong frame time), inlined only the used terms survive.
-template <Detail kDetail = Detail::full>
-[[gnu::always_inline]] inline LightContribution light_contribution(const Light& light, const Vec3& x, const Vec3& n,
-                                            const Vec3& v, const Material& m,
-                                            const LightingOptions& o) {
-  LightContribution c;
+template <Detail kDetail = Detail::full, class F>
+[[gnu::always_inline]] inline LightContributionT<F> light_contribution(
+    const Light& light, const Vec3T<F>& x, const Vec3T<F>& n, const Vec3T<F>& v,
+    const MaterialOf<F>& m, const LightingOptions& o) {
+  LightContributionT<F> c;
   if (light.type == LightType::directional) {
-    c.l = -light.direction;
+    c.l = -broadcast<F>(light.direction);
   } else {
-    Vec3 to_light = light.position - x;
+    Vec3T<F> to_light = broadcast<F>(light.position) - x;
     c.d = length(to_light);
-    c.l = c.d > kCoincidentDistance ? to_light * (1 / c.d) : n;
-    c.S = distance_attenuation(light.attenuation, c.d);
+    c.l = select(c.d > F(kCoincidentDistance), to_light * (F(1) / c.d), n);
+    c.S = distance_attenuation<F>(light.attenuation, c.d);
   }
-  c.SP = spot_factor(light, c.l, o.cone_edge);
-  c.A = o.spot_on_ambient == SpotOnAmbient::yes ? c.SP : 1.0f;
-  c.ambient = (c.S * c.A) * (m.ambient * light.ambient);
+  c.SP = spot_factor<F>(light, c.l, o.cone_edge);
+  c.A = o.spot_on_ambient == SpotOnAmbient::yes ? c.SP : F(1);
+  c.ambient = (c.S * c.A) * (m.ambient * broadcast<F>(light.ambient));
 
   c.n_dot_l = dot(n, c.l);
-  bool lit = c.n_dot_l > 0;
+  MaskOf<F> lit = c.n_dot_l > F(0);
   if constexpr (kDetail == Detail::terms) {
-    if (!lit || c.SP == 0) return c;
+    lit = both(lit, c.SP != F(0));
+    if (!any(lit)) return c;
   }
-  c.diffuse = lit ? (c.S * c.SP * c.n_dot_l) * (m.diffuse * light.diffuse) : Color{};
+  c.diffuse = select(lit, (c.S * c.SP * c.n_dot_l) * (m.diffuse * broadcast<F>(light.diffuse)),
+                     ColorOf<F>{});
 
   if (o.specular == SpecularModel::blinn) {
     c.h_or_r = normalize_or_zero(c.l + v);  // zero when l = -v: then h.n = 0
-    c.specular_cosine = std::max(0.0f, dot(c.h_or_r, n));
+    F cosine = dot(c.h_or_r, n);
+    c.specular_cosine = select(F(0) < cosine, cosine, F(0));
   } else {
     c.h_or_r = reflect_about_normal(c.l, n);
-    c.specular_cosine = std::max(0.0f, dot(c.h_or_r, v));
+    F cosine = dot(c.h_or_r, v);
+    c.specular_cosine = select(F(0) < cosine, cosine, F(0));
   }
   c.rho_s_effective = m.specular;
   if (o.fresnel != Fresnel::none) {
-    float cosine = o.fresnel == Fresnel::schlick ? c.n_dot_l : dot(n, v);
-    cosine = std::clamp(cosine, 0.0f, 1.0f);
-    float one_minus = 1 - cosine;
+    F cosine = o.fresnel == Fresnel::schlick ? c.n_dot_l : dot(n, v);
+    cosine = select(cosine < F(0), F(0), select(F(1) < cosine, F(1), cosine));  // std::clamp
+    F one_minus = F(1) - cosine;
     c.beta = one_minus * one_minus * one_minus * one_minus * one_minus;
-    c.rho_s_effective = (1 - c.beta) * m.specular + splat<Color>(c.beta);
+    c.rho_s_effective = (F(1) - c.beta) * m.specular + splat<ColorOf<F>>(c.beta);
   }
-  if (lit) {
-    c.specular_power = power(c.specular_cosine, m.shininess);
-    c.specular = (c.S * c.SP * c.specular_power) * (c.rho_s_effective * light.specular);
+  if (any(lit)) {
+    c.specular_power = select(lit, power<F>(c.specular_cosine, m.shininess), F(0));
+    c.specular = select(lit, (c.S * c.SP * c.specular_power) * (c.rho_s_effective *
+                                                                broadcast<F>(light.specular)),
+                        ColorOf<F>{});
   }
   return c;
 }
 
 // The normal and view vector the equation uses at a point, after two-sided flipping.
-struct ShadingFrame {
-  Vec3 n, v;
-  bool flipped;
+template <class F>
+struct ShadingFrameT {
+  Vec3T<F> n, v;
+  MaskOf<F> flipped;
 };
+using ShadingFrame = ShadingFrameT<float>;
+
+// position, normal (need not be unit), back: the point faces away (per lane); eye_position and
+// towards_viewer as in Eye.
+template <class F>
+inline ShadingFrameT<F> shading_frame(const Vec3T<F>& position, const Vec3T<F>& normal,
+                                      MaskOf<F> back, const Vec3T<F>& eye_position,
+                                      const Vec3T<F>& towards_viewer, const LightingOptions& o) {
+  Vec3T<F> n = normalize_or_zero(normal);
+  MaskOf<F> flip = o.sides == Sides::two ? back : MaskOf<F>{};
+  Vec3T<F> v = o.viewer == ViewerModel::local ? normalize_or_zero(eye_position - position)
+                                              : towards_viewer;
+  return {select(flip, -n, n), v, flip};
+}
 
 inline ShadingFrame shading_frame(const SurfacePoint& p, const Eye& eye,
                                   const LightingOptions& o) {
-  Vec3 n = normalize_or_zero(p.normal);
-  bool flip = o.sides == Sides::two && p.facing == Facing::back;
-  Vec3 v = o.viewer == ViewerModel::local ? normalize_or_zero(eye.position - p.position)
-                                          : eye.towards_viewer;
-  return {flip ? -n : n, v, flip};
+  return shading_frame<float>(p.position, p.normal, p.facing == Facing::back, eye.position,
+                              eye.towards_viewer, o);
 }
 
-inline Color finish_color(const Color& unclamped, const LightingOptions& o) {
+template <class V>
+inline V finish_color(const V& unclamped, const LightingOptions& o) {
   return o.clamp == ColorClamp::unit ? clamp01(unclamped) : unclamped;
 }
 
 // I = I_e + rho_a I_a_global + sum_i (ambient_i + diffuse_i + specular_i), unclamped.
 // on_light(c) sees each light's contribution: a no-op for rendering, a recorder for explain.
-template <Detail kDetail, class OnLight>
-Color sum_lighting(const ShadingFrame& f, const Vec3& x, const Material& m,
-                   std::span<const Light> lights, const LightingOptions& o, OnLight&& on_light) {
-  Color sum = m.emissive + m.ambient * o.global_ambient;
+template <Detail kDetail, class F, class OnLight>
+ColorOf<F> sum_lighting(const ShadingFrameT<F>& f, const Vec3T<F>& x, const MaterialOf<F>& m,
+                        std::span<const Light> lights, const LightingOptions& o,
+                        OnLight&& on_light) {
+  ColorOf<F> sum = m.emissive + m.ambient * broadcast<F>(o.global_ambient);
   for (const Light& light : lights) {
-    LightContribution c = light_contribution<kDetail>(light, x, f.n, f.v, m, o);
+    LightContributionT<F> c = light_contribution<kDetail, F>(light, x, f.n, f.v, m, o);
     sum += c.ambient + c.diffuse + c.specular;
     on_light(c);
   }
@@ -185,8 +254,9 @@ Color sum_lighting(const ShadingFrame& f, const Vec3& x, const Material& m,
 inline Color evaluate_lighting(const SurfacePoint& p, const Eye& eye, const Material& m,
                                std::span<const Light> lights, const LightingOptions& o) {
   ShadingFrame f = shading_frame(p, eye, o);
-  return finish_color(
-      sum_lighting<Detail::terms>(f, p.position, m, lights, o, [](const LightContribution&) {}), o);
+  return finish_color(sum_lighting<Detail::terms, float>(f, p.position, m, lights, o,
+                                                         [](const LightContribution&) {}),
+                      o);
 }
 
 // The same evaluation, keeping every term for a student to check.

@@ -3,9 +3,12 @@
 // linear RGB, where a product of two colours is per channel, as in the lighting equation.
 #pragma once
 
+#include "phong/math/lanes.hpp"
+
 #include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <type_traits>
 
 namespace phong {
 
@@ -127,7 +130,8 @@ constexpr ScalarOf<V> dot(const V& a, const V& b) {
 
 template <FloatVector V>
 inline ScalarOf<V> length(const V& a) {
-  return std::sqrt(dot(a, a));
+  using std::sqrt;  // or a lane type's own (phong/math/lanes.hpp)
+  return sqrt(dot(a, a));
 }
 
 template <class T>
@@ -136,10 +140,20 @@ constexpr Vec3T<T> cross(const Vec3T<T>& a, const Vec3T<T>& b) {
 }
 
 // Unit vector along a; the zero vector stays zero (callers that need a direction check first).
+// Component-wise mask ? a : b, for vectors of a lane type (and of float, with a bool mask).
+template <FloatVector V, class M>
+constexpr V select(const M& mask, V a, const V& b) {
+  for (std::size_t i = 0; i < V::kSize; ++i) a[i] = select(mask, a[i], b[i]);
+  return a;
+}
+
 template <FloatVector V>
 inline V normalize_or_zero(const V& a) {
   ScalarOf<V> len = length(a);
-  return len > 0 ? a / len : V{};
+  if constexpr (std::is_floating_point_v<ScalarOf<V>>)
+    return len > 0 ? a / len : V{};
+  else
+    return select(len > ScalarOf<V>(0), a / len, V{});
 }
 
 template <FloatVector V>
@@ -151,7 +165,13 @@ inline bool all_finite(const V& a) {
 
 template <FloatVector V>
 constexpr V clamp01(V a) {
-  for (std::size_t i = 0; i < V::kSize; ++i) a[i] = a[i] < 0 ? 0 : a[i] > 1 ? 1 : a[i];
+  using T = ScalarOf<V>;
+  for (std::size_t i = 0; i < V::kSize; ++i) {
+    if constexpr (std::is_floating_point_v<T>)
+      a[i] = a[i] < 0 ? 0 : a[i] > 1 ? 1 : a[i];
+    else
+      a[i] = select(a[i] < T(0), T(0), select(a[i] > T(1), T(1), a[i]));
+  }
   return a;
 }
 

@@ -7,6 +7,7 @@
 
 #include "phong/image/image.hpp"
 #include "phong/lighting/evaluate.hpp"
+#include "phong/lighting/kernel.hpp"
 #include "phong/mesh/mesh.hpp"
 
 #include <cstdint>
@@ -41,6 +42,9 @@ struct RenderSettings {
   CullMode cull = CullMode::none;
   AovSelection aovs{};
   int threads = 0;  // 0: one per hardware thread
+  // The instruction set of the lighting kernels: automatic is PHONG_SIMD if set, else the widest
+  // the processor runs. Images are identical for every target (docs/performance.md).
+  SimdTarget simd = SimdTarget::automatic;
 };
 
 // The scene as the rasterizer sees it. The mesh is in world space with unit vertex normals;
@@ -74,6 +78,9 @@ using ProgressCallback = std::function<void(int done, int total)>;
 
 // Renders one frame. A Renderer keeps its buffers between frames, so drawing again (a benchmark,
 // an animation, an interactive viewer) allocates nothing; render() is a one-off Renderer.
+// It also keeps tables derived from a mesh's topology (the material of each vertex), recognised
+// by the addresses and sizes of the mesh's triangle and material arrays: after changing those
+// in place, call forget_meshes() (positions, normals, colours, lights, camera may change freely).
 class Renderer {
  public:
   Renderer();
@@ -83,6 +90,8 @@ class Renderer {
 
   // The output stays valid until the next call.
   const RenderOutput& render(const DrawInput& input, const ProgressCallback& progress = {});
+
+  void forget_meshes();
 
  private:
   struct Buffers;

@@ -1,0 +1,150 @@
+// Lane types: N floats worked on as one value, so a formula written once over a lane type F runs
+// for one point (F = float, plain scalar code) and for N pixels at once (F = Lanes<N>, SIMD).
+// Built on GCC/Clang vector extensions; only sqrt and "any lane set" use the target's own
+// instruction (SSE, AVX, AVX-512, WebAssembly SIMD). Every operation is IEEE-exact (no
+// approximate reciprocals, no fused multiply-add), so each lane computes bit for bit what the
+// scalar code computes for that point, on every target.
+#pragma once
+
+#include <cmath>
+#include <cstring>
+#include <type_traits>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+#if defined(__wasm_simd128__)
+#include <wasm_simd128.h>
+#endif
+
+namespace phong {
+
+// The one-lane forms of the lane operations: a mask is a bool.
+inline float select(bool mask, float a, float b) { return mask ? a : b; }
+inline bool any(bool mask) { return mask; }
+inline bool both(bool a, bool b) { return a && b; }
+inline float pow_each(float x, float f) { return std::pow(x, f); }
+
+// Each instruction set gets its own namespace: code built for AVX-512 must never be what an
+// SSE-only build links against (one definition rule across the per-target object files).
+#ifndef PHONG_SIMD_TARGET
+#define PHONG_SIMD_TARGET generic
+#endif
+namespace simd::PHONG_SIMD_TARGET {
+
+// The raw vector types of 4, 8 and 16 lanes (a vector_size that depends on a template
+// parameter is not accepted by GCC 12).
+typedef float Float4 __attribute__((vector_size(16)));
+typedef float Float8 __attribute__((vector_size(32)));
+typedef float Float16 __attribute__((vector_size(64)));
+typedef int Int4 __attribute__((vector_size(16)));
+typedef int Int8 __attribute__((vector_size(32)));
+typedef int Int16 __attribute__((vector_size(64)));
+template <int N> struct RawVectors;
+template <> struct RawVectors<4> { using Float = Float4; using Int = Int4; };
+template <> struct RawVectors<8> { using Float = Float8; using Int = Int8; };
+template <> struct RawVectors<16> { using Float = Float16; using Int = Int16; };
+
+template <int N>
+struct Mask {
+  using Raw = typename RawVectors<N>::Int;
+  Raw v;
+  friend Mask operator&(Mask a, Mask b) { return {a.v & b.v}; }
+  friend Mask operator|(Mask a, Mask b) { return {a.v | b.v}; }
+  friend Mask operator!(Mask a) { return {~a.v}; }
+  friend Mask both(Mask a, Mask b) { return {a.v & b.v}; }
+  friend bool any(Mask m) {
+#if defined(__AVX512F__)
+    if constexpr (N == 16) return _mm512_test_epi32_mask(__m512i(m.v), __m512i(m.v)) != 0;
+#endif
+#if defined(__AVX__)
+    if constexpr (N == 8) return _mm256_movemask_ps(__m256(m.v)) != 0;
+#endif
+#if defined(__SSE2__)
+    if constexpr (N == 4) return _mm_movemask_ps(__m128(m.v)) != 0;
+#endif
+#if defined(__wasm_simd128__)
+    if constexpr (N == 4) return wasm_v128_any_true(v128_t(m.v));
+#endif
+    int bits = 0;
+    for (int i = 0; i < N; ++i) bits |= m.v[i];
+    return bits != 0;
+  }
+  bool operator[](int i) const { return v[i] != 0; }
+};
+
+template <int N>
+struct Lanes {
+  using Raw = typename RawVectors<N>::Float;
+  static constexpr int kCount = N;
+  Raw v;
+
+  Lanes() : v(Raw{}) {}
+  Lanes(float s) : v(Raw{} + s) {}  // broadcast; implicit, so formulas read 2 * x
+  explicit Lanes(Raw raw) : v(raw) {}
+
+  static Lanes load(const float* p) {
+    Lanes out;
+    std::memcpy(&out.v, p, sizeof out.v);
+    return out;
+  }
+  void store(float* p) const { std::memcpy(p, &v, sizeof v); }
+  float operator[](int i) const { return v[i]; }
+
+  friend Lanes operator+(Lanes a, Lanes b) { return Lanes(a.v + b.v); }
+  friend Lanes operator-(Lanes a, Lanes b) { return Lanes(a.v - b.v); }
+  friend Lanes operator*(Lanes a, Lanes b) { return Lanes(a.v * b.v); }
+  friend Lanes operator/(Lanes a, Lanes b) { return Lanes(a.v / b.v); }
+  friend Lanes operator-(Lanes a) { return Lanes(-a.v); }
+  friend Lanes& operator+=(Lanes& a, Lanes b) { return a = a + b; }
+  friend Lanes& operator-=(Lanes& a, Lanes b) { return a = a - b; }
+  friend Lanes& operator*=(Lanes& a, Lanes b) { return a = a * b; }
+  friend Lanes& operator/=(Lanes& a, Lanes b) { return a = a / b; }
+  friend Mask<N> operator<(Lanes a, Lanes b) { return {a.v < b.v}; }
+  friend Mask<N> operator<=(Lanes a, Lanes b) { return {a.v <= b.v}; }
+  friend Mask<N> operator>(Lanes a, Lanes b) { return {a.v > b.v}; }
+  friend Mask<N> operator>=(Lanes a, Lanes b) { return {a.v >= b.v}; }
+  friend Mask<N> operator==(Lanes a, Lanes b) { return {a.v == b.v}; }
+  friend Mask<N> operator!=(Lanes a, Lanes b) { return {a.v != b.v}; }
+
+  // mask ? a : b per lane, as bits: exact for every value, NaN included.
+  friend Lanes select(Mask<N> mask, Lanes a, Lanes b) {
+    using Bits = typename RawVectors<N>::Int;
+    Bits bits = (mask.v & Bits(a.v)) | (~mask.v & Bits(b.v));
+    return Lanes(Raw(bits));
+  }
+
+  friend Lanes sqrt(Lanes a) {
+#if defined(__AVX512F__)
+    if constexpr (N == 16) return Lanes(Raw(_mm512_maskz_sqrt_ps(0xffff, __m512(a.v))));  // not _mm512_sqrt_ps: GCC 12 warns about its undefined source
+#endif
+#if defined(__AVX__)
+    if constexpr (N == 8) return Lanes(Raw(_mm256_sqrt_ps(__m256(a.v))));
+#endif
+#if defined(__SSE2__)
+    if constexpr (N == 4) return Lanes(Raw(_mm_sqrt_ps(__m128(a.v))));
+#endif
+#if defined(__wasm_simd128__)
+    if constexpr (N == 4) return Lanes(Raw(wasm_f32x4_sqrt(v128_t(a.v))));
+#endif
+    for (int i = 0; i < N; ++i) a.v[i] = std::sqrt(a.v[i]);
+    return a;
+  }
+
+  // x^f lane by lane with the library's pow: the rare fractional exponents, exactly as scalar.
+  friend Lanes pow_each(Lanes x, float f) {
+    for (int i = 0; i < N; ++i) x.v[i] = std::pow(x.v[i], f);
+    return x;
+  }
+};
+
+}  // namespace simd::PHONG_SIMD_TARGET
+
+// The mask type that comparing two F gives: bool for float.
+template <class F>
+using MaskOf = decltype(F{} < F{});
+
+template <class F>
+inline constexpr bool kIsOneLane = std::is_same_v<F, float>;
+
+}  // namespace phong

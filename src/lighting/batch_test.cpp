@@ -1,0 +1,118 @@
+#include "phong/lighting/batch.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace phong {
+namespace {
+
+struct RandomScene {
+  std::vector<SurfacePoint> points;
+  std::vector<Eye> eyes;
+  std::vector<Light> lights;
+  Material material;
+};
+
+// Points on and around the unit sphere, lights of every kind, some coincident with points.
+RandomScene random_scene(unsigned seed, std::size_t count) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-1, 1);
+  RandomScene s;
+  for (std::size_t i = 0; i < count; ++i) {
+    Vec3 p{u(rng), u(rng), u(rng)};
+    Vec3 n = i % 17 == 0 ? Vec3{} : Vec3{u(rng), u(rng), u(rng)};  // some zero normals
+    s.points.push_back({p, n, i % 3 == 0 ? Facing::back : Facing::front});
+    s.eyes.push_back({{u(rng) * 5, u(rng) * 5, 4 + u(rng)}, normalize_or_zero(Vec3{u(rng), u(rng), 1})});
+  }
+  Light directional;
+  directional.type = LightType::directional;
+  directional.direction = normalize_or_zero(Vec3{-1, -1, -0.5f});
+  directional.ambient = {0.1f, 0.1f, 0.1f};
+  s.lights.push_back(directional);
+  Light point;
+  point.position = {0.5f, 2, 1};
+  point.attenuation = {1, 0.05f, 0.01f};
+  s.lights.push_back(point);
+  Light coincident = point;  // at the first point: l falls back to n
+  coincident.position = s.points[1].position;
+  s.lights.push_back(coincident);
+  Light spot;
+  spot.type = LightType::spot;
+  spot.position = {0, 3, 0};
+  spot.direction = {0, -1, 0};
+  spot.cos_cutoff = cos_deg(40);
+  spot.spot_exponent = 16;
+  s.lights.push_back(spot);
+  spot.spot_exponent = 2.5f;  // fractional: pow, lane by lane
+  spot.cos_cutoff = cos_deg(90);
+  s.lights.push_back(spot);
+  s.material.specular = {0.6f, 0.5f, 0.4f};
+  s.material.shininess = 32;
+  s.material.emissive = {0.01f, 0.02f, 0.03f};
+  return s;
+}
+
+std::vector<LightingOptions> every_rule_set() {
+  std::vector<LightingOptions> out;
+  for (Profile p : {Profile::notes, Profile::opengl, Profile::mesa}) {
+    LightingOptions o = profile_options(p);
+    out.push_back(o);
+    o.specular = SpecularModel::phong;
+    o.fresnel = Fresnel::schlick;
+    o.sides = Sides::two;
+    out.push_back(o);
+    o.fresnel = Fresnel::schlick_view;
+    o.clamp = ColorClamp::none;
+    out.push_back(o);
+  }
+  return out;
+}
+
+TEST(LightingBatch, EqualsEvaluateLightingPerPointOnEveryTarget) {
+  // 1001 points: whole groups of every lane width and a partial last one.
+  RandomScene s = random_scene(7, 1001);
+  for (SimdTarget target : supported_simd_targets())
+    for (const LightingOptions& o : every_rule_set())
+      for (bool eye_per_point : {false, true}) {
+        std::span<const Eye> eyes = eye_per_point ? std::span<const Eye>(s.eyes)
+                                                  : std::span<const Eye>(s.eyes.data(), 1);
+        std::vector<Color> out(s.points.size());
+        evaluate_lighting_batch(s.points, eyes, s.material, s.lights, o, out, target);
+        float worst = 0;
+        for (std::size_t i = 0; i < s.points.size(); ++i) {
+          Color expected = evaluate_lighting(s.points[i], eyes[eye_per_point ? i : 0],
+                                             s.material, s.lights, o);
+          for (std::size_t k = 0; k < 3; ++k)
+            worst = std::max(worst, std::abs(out[i][k] - expected[k]));
+        }
+        EXPECT_LE(worst, 1e-6f) << simd_target_name(target);
+      }
+}
+
+TEST(LightingBatch, GivesTheSameBitsOnEveryTarget) {
+  // Every target performs the same IEEE operations (no fused multiply-add, no approximations),
+  // so the results are identical, not merely close.
+  RandomScene s = random_scene(11, 333);
+  LightingOptions o = profile_options(Profile::notes);
+  std::vector<Color> reference(s.points.size()), out(s.points.size());
+  evaluate_lighting_batch(s.points, std::span(s.eyes.data(), 1), s.material, s.lights, o,
+                          reference, SimdTarget::scalar);
+  for (SimdTarget target : supported_simd_targets()) {
+    evaluate_lighting_batch(s.points, std::span(s.eyes.data(), 1), s.material, s.lights, o, out,
+                            target);
+    for (std::size_t i = 0; i < out.size(); ++i)
+      ASSERT_EQ(out[i], reference[i]) << simd_target_name(target) << " point " << i;
+  }
+}
+
+TEST(LightingBatch, ParsesTheTargetNamesOfPhongSimd) {
+  EXPECT_EQ(parse_simd_target("avx512"), SimdTarget::avx512);
+  EXPECT_EQ(parse_simd_target("scalar"), SimdTarget::scalar);
+  EXPECT_FALSE(parse_simd_target("avx1024").has_value());
+  EXPECT_EQ(supported_simd_targets().front(), SimdTarget::scalar);
+}
+
+}  // namespace
+}  // namespace phong
