@@ -22,6 +22,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(OpenEXR 3 REQUIRED)
+find_package(Freetype REQUIRED)  # contact-sheet labels (src/sheet)
 
 if(PHONG_BUILD_TESTS)
   enable_testing()
@@ -32,6 +33,7 @@ endif()
 # Modules form a DAG, enforced by target_link_libraries:
 #   math <- lighting <- mesh <- raster (with image),  mesh <- scene,  scene + raster <- frontend
 #   frontend <- report (the JSON objects the CLI, Python and the browser share)
+#   image <- sheet (contact sheets with FreeType labels)
 add_subdirectory(src/math)
 add_subdirectory(src/lighting)
 add_subdirectory(src/image)
@@ -40,6 +42,7 @@ add_subdirectory(src/raster)
 add_subdirectory(src/scene)
 add_subdirectory(src/frontend)
 add_subdirectory(src/report)
+add_subdirectory(src/sheet)
 add_subdirectory(apps/phong)
 
 # The OpenGL reference (docs/conformance.md) needs OSMesa; without it phong builds and tests

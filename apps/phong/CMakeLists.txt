@@ -1,7 +1,11 @@
 add_executable(phong
-  main.cpp cli_support.cpp scene_flags.cpp breakdown_output.cpp
+  main.cpp cli_support.cpp scene_flags.cpp breakdown_output.cpp frame_batch.cpp
   render_setup.cpp cmd_compare.cpp cmd_explain.cpp cmd_interpolate.cpp cmd_render.cpp cmd_shade.cpp
-  cmd_validate.cpp)
+  cmd_sweep.cpp cmd_validate.cpp)
 target_link_libraries(phong PRIVATE phong::math phong::lighting phong::scene phong::raster phong::image phong::frontend phong::report
-                                    CLI11::CLI11 nlohmann_json::nlohmann_json)
+                                    phong::sheet CLI11::CLI11 nlohmann_json::nlohmann_json)
 phong_configure_target(phong)
+
+# `cmake --install build` puts phong in <prefix>/bin (/usr/local/bin by default), on PATH.
+include(GNUInstallDirs)
+install(TARGETS phong RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <unistd.h>
 
 namespace phong::cli {
 
@@ -42,6 +44,28 @@ int report_error(const std::string& message, int exit_code) {
 
 void report_warning(const std::string& message) {
   std::fprintf(stderr, "phong: warning: %s\n", message.c_str());
+}
+
+Result<bool> write_text_file(const std::filesystem::path& path, const std::string& text) {
+  std::filesystem::path temporary = path;
+  temporary += ".tmp" + std::to_string(getpid());
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      return Error{path.string() + ": cannot write the file"};
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(temporary, path, ec);
+  if (ec) {
+    std::filesystem::remove(temporary, ec);
+    return Error{path.string() + ": cannot write the file (" + ec.message() + ")"};
+  }
+  return true;
 }
 
 }  // namespace phong::cli

@@ -3,10 +3,12 @@
 #pragma once
 
 #include "phong/math/vec.hpp"
+#include "phong/result.hpp"
 #include "phong/report/numbers.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,5 +40,9 @@ std::string format(const V& v) {
 // One line on stderr, "phong: message", and the exit code to return.
 int report_error(const std::string& message, int exit_code);
 void report_warning(const std::string& message);
+
+// Writes text to a temporary file beside path and renames it over path, so a failed run never
+// leaves half a file (as the image writers do).
+Result<bool> write_text_file(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace phong::cli

@@ -1,6 +1,7 @@
 // phong render: the main job. Scene in, PNG or EXR out, optionally one image per term.
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "frame_batch.hpp"
 #include "progress.hpp"
 #include "render_setup.hpp"
 
@@ -19,7 +20,52 @@ struct RenderArgs {
   std::string output;
   std::string aovs;
   bool sixteen_bit = false, quiet = false;
+  int turntable = 0, max_frames = kDefaultMaxFrames;
+  std::string frames_dir, shard = "0/1";
 };
+
+// The eye turned by angle_deg about the camera's up axis through its target (right-handed:
+// seen from above, the eye moves counter-clockwise). Rodrigues' rotation formula.
+Vec3 orbit_eye(const CameraView& camera, double angle_deg) {
+  Vec3 k = normalize_or_zero(camera.up), v = camera.eye - camera.target;
+  float a = float(angle_deg * 3.14159265358979323846 / 180);
+  Vec3 turned = std::cos(a) * v + std::sin(a) * cross(k, v) + (1 - std::cos(a)) * dot(k, v) * k;
+  return camera.target + turned;
+}
+
+int run_turntable(const RenderArgs& args) {
+  auto start = std::chrono::steady_clock::now();
+  auto shard = parse_shard(args.shard);
+  if (!shard) return report_error(shard.error().message, kExitBadInput);
+  if (args.frames_dir.empty()) return report_error("--turntable N needs --frames DIR", kExitBadInput);
+  if (!args.output.empty()) return report_error("--turntable writes --frames DIR, not -o", kExitBadInput);
+  if (args.turntable > args.max_frames)
+    return report_error("--turntable " + std::to_string(args.turntable) + ": more than the limit of " +
+                            std::to_string(args.max_frames) + " frames (raise it with --max-frames)",
+                        kExitBadInput);
+  auto prepared = prepare_render(args.flags, false);
+  if (!prepared) return kExitBadInput;
+  auto made = make_frames_dir(args.frames_dir);
+  if (!made) return report_error(made.error().message, kExitFailure);
+  const CameraView first = prepared->camera;
+  ProgressBar bar(!args.quiet, "frames");
+  int to_render = shard.value().frames_of(args.turntable), done = 0;
+  for (int k = 0; k < args.turntable; ++k) {
+    if (!shard.value().owns(k)) continue;
+    prepared->camera.eye = orbit_eye(first, 360.0 * k / args.turntable);
+    RenderOutput out = render(prepared->input());
+    auto written = write_png(std::filesystem::path(args.frames_dir) / frame_file_name(k, args.turntable), out.color,
+                             args.sixteen_bit ? PngDepth::sixteen : PngDepth::eight);
+    if (!written) return report_error(written.error().message, kExitFailure);
+    bar.update(++done, to_render);
+  }
+  bar.finish();
+  if (!args.quiet)
+    std::fprintf(stderr, "phong: wrote %d of %d turntable frames to %s, %.3f s\n", done, args.turntable,
+                 args.frames_dir.c_str(),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return kExitOk;
+}
 
 std::optional<AovSelection> parse_aovs(const std::string& list) {
   AovSelection a;
@@ -68,6 +114,16 @@ Image displayable(const Image& image, const std::string& name, bool float_output
 }
 
 int run_render(const RenderArgs& args) {
+  if (args.turntable > 0) return run_turntable(args);
+  if (!args.frames_dir.empty() || args.shard != "0/1")
+    return report_error("--frames and --shard belong to --turntable N (or to phong sweep)", kExitBadInput);
+  if (args.output.empty()) {
+    if (!args.flags.scene.save_scene.empty()) {
+      // Only the scene was asked for.
+      return open_scene(args.flags) ? kExitOk : kExitBadInput;
+    }
+    return report_error("render needs -o OUT (.png or .exr)", kExitBadInput);
+  }
   std::filesystem::path output(args.output);
   if (!is_supported_image_path(output))
     return report_error("-o: \"" + args.output + "\" must end in .png or .exr", kExitBadInput);
@@ -119,11 +175,18 @@ void add_render_command(CLI::App& app, std::vector<Command>& commands) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* sub = app.add_subcommand("render", "Render a scene (or the built-in one) to PNG or EXR.");
   args->flags.add(*sub);
-  sub->add_option("-o,--output", args->output, "output image, .png (8-bit) or .exr (float)")->required();
+  sub->add_option("-o,--output", args->output, "output image, .png (8-bit) or .exr (float)");
   sub->add_option("--aov", args->aovs,
                   "also write these beside the image: emissive,ambient,diffuse,specular,normal,depth");
   sub->add_flag("--16bit", args->sixteen_bit, "write 16-bit PNG");
   sub->add_flag("-q,--quiet", args->quiet, "no progress bar and no summary line");
+  sub->add_option("--turntable", args->turntable, "render N frames with the camera orbiting its target")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--frames", args->frames_dir, "with --turntable: the folder for frame_NNNN.png");
+  sub->add_option("--shard", args->shard, "with --turntable: I/N, render only frames k with k % N == I");
+  sub->add_option("--max-frames", args->max_frames, "refuse turntables with more frames")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   commands.push_back({sub, [args] { return run_render(*args); }});
 }
 

@@ -11,11 +11,13 @@ namespace phong::cli {
 namespace {
 
 int run_validate(const RenderFlags& flags) {
-  auto prepared = prepare_render(flags, false);
+  auto source = open_scene(flags);
+  if (!source) return kExitBadInput;
+  auto prepared = prepare_render(flags, *source, false);
   if (!prepared) return kExitBadInput;
   const Scene& s = prepared->scene;
   const World& w = prepared->world;
-  std::printf("scene: %s\n", s.file.empty() ? "<built-in>" : s.file.string().c_str());
+  std::printf("scene: %s\n", describe(*source, flags.scene.view).c_str());
   std::printf("image: %dx%d, %d samples; shading %s; profile %s\n", s.image.width, s.image.height,
               s.image.samples, name_of(s.shading), name_of(s.lighting.profile));
   std::printf("materials: %zu; lights: %zu", s.materials.size(), s.lights.size());

@@ -19,5 +19,6 @@ void add_render_command(CLI::App& app, std::vector<Command>& commands);
 void add_explain_command(CLI::App& app, std::vector<Command>& commands);
 void add_validate_command(CLI::App& app, std::vector<Command>& commands);
 void add_compare_command(CLI::App& app, std::vector<Command>& commands);
+void add_sweep_command(CLI::App& app, std::vector<Command>& commands);
 
 }  // namespace phong::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   add_render_command(app, commands);
   add_explain_command(app, commands);
   add_validate_command(app, commands);
+  add_sweep_command(app, commands);
   add_compare_command(app, commands);
   add_shade_command(app, commands);
   add_interpolation_commands(app, commands);

@@ -23,12 +23,22 @@ struct RenderFlags {
   // (`explain [SCENE] X Y`).
   enum class SceneArgument { positional, taken_by_command };
   void add(CLI::App& sub, SceneArgument scene_argument = SceneArgument::positional);
+
+  MeshLimits mesh_limits() const;
 };
 
 using PreparedRender = Frame;
 
-// Loads and prepares; reports the error and returns nullopt on bad input. float_output says
-// the main image is floating point, which keeps colours unclamped unless the scene says clamp.
+// Opens SCENE (a model is framed for --size); reports the error and returns nullopt.
+std::optional<SceneSource> open_scene(const RenderFlags& flags);
+
+// Parses the source with the extra edits, applies the flags and builds the world; reports the
+// error and returns nullopt on bad input. float_output says the main image is floating point,
+// which keeps colours unclamped unless the scene says clamp.
+std::optional<PreparedRender> prepare_render(const RenderFlags& flags, const SceneSource& source,
+                                             bool float_output, const std::vector<SceneEdit>& extra = {},
+                                             SceneFlags::Warnings warnings = SceneFlags::Warnings::print);
+// open_scene + prepare_render.
 std::optional<PreparedRender> prepare_render(const RenderFlags& flags, bool float_output);
 
 }  // namespace phong::cli

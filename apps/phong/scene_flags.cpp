@@ -1,18 +1,57 @@
 #include "scene_flags.hpp"
 
 #include "cli_support.hpp"
+#include "phong/frontend/model_scene.hpp"
 #include "phong/scene/builtin.hpp"
+
+#include <fstream>
+#include <sstream>
 
 namespace phong::cli {
 
+namespace {
+
+bool has_extension(const std::filesystem::path& path, std::string_view wanted) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext == wanted;
+}
+
+std::optional<std::vector<SceneEdit>> parse_edits(const std::vector<std::string>& sets) {
+  std::vector<SceneEdit> edits;
+  for (const std::string& s : sets) {
+    auto e = parse_scene_edit(s, "--set");
+    if (!e) {
+      report_error(e.error().message, kExitBadInput);
+      return std::nullopt;
+    }
+    edits.push_back(std::move(e).value());
+  }
+  return edits;
+}
+
+}  // namespace
+
 void SceneFlags::add_scene_argument(CLI::App& sub) {
-  sub.add_option("SCENE", scene_path, "scene file (JSON); the built-in scene if omitted");
+  sub.add_option("SCENE", scene_path,
+                 "scene file (.json) or model (.obj, .ply, .stl); the built-in scene if omitted");
   add_limit_flags(sub);
 }
 
 void SceneFlags::add_limit_flags(CLI::App& sub) {
   sub.add_option("--max-pixels", max_pixels, "refuse images larger than this many pixels")
       ->check(CLI::PositiveNumber);
+  sub.add_option("--set", sets,
+                 "POINTER=VALUE: change a scene value by JSON pointer, VALUE in JSON "
+                 "(--set /materials/red/shininess=64); repeatable")
+      ->take_all()
+      ->allow_extra_args(false);
+}
+
+void SceneFlags::add_model_flags(CLI::App& sub) {
+  sub.add_option("--view", view, std::string("for a model: the view, one of ") + kViewPresetNames +
+                                     " (default three-quarter)");
+  sub.add_option("--save-scene", save_scene, "for a model: also write the scene made for it (JSON)");
 }
 
 void SceneFlags::add_lighting_flags(CLI::App& sub) {
@@ -27,21 +66,114 @@ void SceneFlags::add_lighting_flags(CLI::App& sub) {
   sub.add_flag("--two-sided", two_sided, "light back faces with the flipped normal");
 }
 
-std::optional<Scene> SceneFlags::load() const {
+SceneLimits SceneFlags::scene_limits() const {
   SceneLimits limits;
   limits.max_pixels = max_pixels;
-  Scene scene;
+  return limits;
+}
+
+std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size, const MeshLimits& limits) const {
+  SceneSource source;
+  std::filesystem::path path(scene_path);
+  bool model = !scene_path.empty() && is_model_path(path);
+  if (!model && !view.empty()) {
+    report_error("--view frames a model (.obj, .ply, .stl); a scene file keeps its own camera "
+                 "(change it with --set /camera/eye=[x,y,z])",
+                 kExitBadInput);
+    return std::nullopt;
+  }
+  if (!model && !save_scene.empty()) {
+    report_error("--save-scene writes the scene made for a model; SCENE is not a model", kExitBadInput);
+    return std::nullopt;
+  }
   if (scene_path.empty()) {
-    scene = builtin_scene();
-  } else {
-    auto loaded = load_scene(scene_path, limits);
-    if (!loaded) {
-      report_error(loaded.error().message, kExitBadInput);
+    source.text = builtin_scene_text();
+    source.name = "<built-in scene>";
+    source.base_dir = ".";
+  } else if (model) {
+    ModelSceneOptions options;
+    if (!view.empty()) {
+      auto v = parse_view_preset(view);
+      if (!v) {
+        report_error("--view: \"" + view + "\" is not one of " + kViewPresetNames, kExitBadInput);
+        return std::nullopt;
+      }
+      options.view = *v;
+    }
+    std::tie(options.width, options.height) = model_size;
+    if (!save_scene.empty()) options.scene_dir = std::filesystem::path(save_scene).parent_path();
+    auto text = scene_text_for_model(path, options, limits);
+    if (!text) {
+      report_error(text.error().message, kExitBadInput);
       return std::nullopt;
     }
-    scene = std::move(loaded).value();
+    source.kind = SceneSource::Kind::model;
+    source.text = std::move(text).value();
+    source.name = "<scene for " + path.filename().string() + ">";
+    source.base_dir = options.scene_dir;
+    source.file = path;
+  } else if (has_extension(path, ".json")) {
+    // load_scene checks size and syntax and reports mistakes with line and column.
+    auto checked = load_scene(path, scene_limits());
+    if (!checked) {
+      report_error(checked.error().message, kExitBadInput);
+      return std::nullopt;
+    }
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in) {
+      report_error(path.string() + ": cannot read the scene file", kExitBadInput);
+      return std::nullopt;
+    }
+    source.kind = SceneSource::Kind::file;
+    source.text = text.str();
+    source.name = path.string();
+    source.base_dir = path.parent_path();
+    source.file = path;
+  } else {
+    report_error(scene_path + ": phong reads scene files (.json) and models (" + kModelExtensions + ")",
+                 kExitBadInput);
+    return std::nullopt;
   }
-  for (const std::string& w : scene.warnings) report_warning(w);
+
+  if (!save_scene.empty()) {
+    auto edits = parse_edits(sets);
+    if (!edits) return std::nullopt;
+    auto edited = apply_scene_edits(source.text, source.name, *edits);
+    if (!edited) {
+      report_error(edited.error().message, kExitBadInput);
+      return std::nullopt;
+    }
+    // The saved scene must read back: check it before writing it.
+    auto scene = parse_scene_with_edits(source.text, source.name, source.base_dir, *edits, scene_limits());
+    if (!scene) {
+      report_error(scene.error().message, kExitBadInput);
+      return std::nullopt;
+    }
+    auto written = write_text_file(save_scene, edited.value() + "\n");
+    if (!written) {
+      report_error(written.error().message, kExitFailure);
+      return std::nullopt;
+    }
+  }
+  return source;
+}
+
+std::optional<Scene> SceneFlags::parse(const SceneSource& source, const std::vector<SceneEdit>& extra,
+                                       Warnings warnings) const {
+  auto edits = parse_edits(sets);
+  if (!edits) return std::nullopt;
+  edits->insert(edits->end(), extra.begin(), extra.end());
+  auto parsed = parse_scene_with_edits(source.text, source.name, source.base_dir, *edits, scene_limits());
+  if (!parsed) {
+    report_error(parsed.error().message, kExitBadInput);
+    return std::nullopt;
+  }
+  Scene scene = std::move(parsed).value();
+  if (source.kind == SceneSource::Kind::file) scene.file = source.file;
+  if (warnings == Warnings::print)
+    for (const std::string& w : scene.warnings) report_warning(w);
 
   // The choices were checked by CLI11, so the parses below cannot fail.
   LightingRules over;
@@ -52,6 +184,24 @@ std::optional<Scene> SceneFlags::load() const {
   if (two_sided) over.sides = Sides::two;
   scene.lighting = overlay(scene.lighting, over, !profile.empty());
   return scene;
+}
+
+std::optional<Scene> SceneFlags::load() const {
+  ModelSceneOptions defaults;
+  auto source = open({defaults.width, defaults.height}, MeshLimits{});
+  if (!source) return std::nullopt;
+  return parse(*source);
+}
+
+std::string describe(const SceneSource& source, const std::string& view) {
+  switch (source.kind) {
+    case SceneSource::Kind::builtin: return "<built-in>";
+    case SceneSource::Kind::file: return source.file.string();
+    case SceneSource::Kind::model:
+      return source.file.string() + " (a model; the scene made for it, " +
+             (view.empty() ? "three-quarter" : view) + " view)";
+  }
+  return source.name;
 }
 
 }  // namespace phong::cli

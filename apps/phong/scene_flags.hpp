@@ -1,29 +1,58 @@
-// Command-line flags shared by the commands that read a scene: which scene, and lighting rules
-// that override the file's.
+// Command-line flags shared by the commands that read a scene: which scene (a scene file, a
+// model to make a scene for, or the built-in one), --set edits, and lighting rules that
+// override the file's.
 #pragma once
 
+#include "phong/frontend/scene_edits.hpp"
+#include "phong/mesh/load.hpp"
 #include "phong/scene/scene.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace phong::cli {
+
+// Scene-file text ready for edits: what every command reads, whatever SCENE was.
+struct SceneSource {
+  enum class Kind { builtin, file, model } kind = Kind::builtin;
+  std::string text;
+  std::string name;                // for messages: the file, or "<scene for bunny.obj>"
+  std::filesystem::path base_dir;  // mesh paths resolve against it
+  std::filesystem::path file;      // the scene file or the model; empty for the built-in scene
+};
 
 struct SceneFlags {
   std::string scene_path;  // empty: the built-in scene
   std::string profile, specular, fresnel, viewer;
   bool two_sided = false;
   std::int64_t max_pixels = SceneLimits{}.max_pixels;
+  std::vector<std::string> sets;          // --set POINTER=VALUE, in order
+  std::string view, save_scene;           // for a model only
 
-  void add_scene_argument(CLI::App& sub);  // SCENE, and the limit flags
-  void add_limit_flags(CLI::App& sub);
+  void add_scene_argument(CLI::App& sub);  // SCENE, and the limit and --set flags
+  void add_limit_flags(CLI::App& sub);     // --max-pixels and --set
+  void add_model_flags(CLI::App& sub);     // --view, --save-scene
   void add_lighting_flags(CLI::App& sub);
 
-  // Loads the scene (printing its warnings) and applies the flags; nullopt after an error
-  // has been reported.
+  // Reads SCENE: a scene file, a model (framed for an image of model_size) or the built-in
+  // scene. Writes --save-scene. nullopt after an error has been reported.
+  std::optional<SceneSource> open(std::pair<int, int> model_size, const MeshLimits& limits) const;
+  // The scene with --set and then extra applied, and the lighting flags; prints the scene's
+  // warnings if asked. nullopt after an error has been reported.
+  enum class Warnings { print, quiet };
+  std::optional<Scene> parse(const SceneSource& source, const std::vector<SceneEdit>& extra = {},
+                             Warnings warnings = Warnings::print) const;
+  // open + parse with the default model size.
   std::optional<Scene> load() const;
+
+  SceneLimits scene_limits() const;
 };
+
+// What a command says it read: "scene.json", "<built-in>", or "bunny.obj (a model, ...)".
+std::string describe(const SceneSource& source, const std::string& view);
 
 }  // namespace phong::cli

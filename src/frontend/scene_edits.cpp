@@ -152,7 +152,13 @@ Result<Scene> parse_scene_with_edits(std::string_view scene_text, const std::str
   // What the user set explicitly and the reader ignored is a mistake to report, not to warn.
   for (const std::string& warning : scene.value().warnings)
     for (const SceneEdit& edit : edits)
-      if (is_about(warning, name, edit)) return Error{edit.argument + ": " + warning};
+      if (is_about(warning, name, edit)) {
+        std::string what = warning;
+        const std::string unknown = ": unknown key, ignored";
+        if (what.size() > unknown.size() && what.compare(what.size() - unknown.size(), unknown.size(), unknown) == 0)
+          what.replace(what.size() - unknown.size(), unknown.size(), ": unknown key (the scene format has no such value)");
+        return Error{edit.argument + ": " + what};
+      }
   return scene;
 }
 

@@ -65,7 +65,7 @@ TEST(SceneEdits, RefuseAMaterialThatIsNotThere) {
 }
 
 TEST(SceneEdits, RefuseAnUnknownKey) {
-  EXPECT_EQ(error_of({edit("/camera/fovy=30")}), "--set /camera/fovy=30: s.json /camera/fovy: unknown key, ignored");
+  EXPECT_EQ(error_of({edit("/camera/fovy=30")}), "--set /camera/fovy=30: s.json /camera/fovy: unknown key (the scene format has no such value)");
   EXPECT_NE(error_of({edit("/camerra/fov_y_deg=30")}).find("s.json /camerra: unknown key"), std::string::npos);
 }
 
