@@ -14,6 +14,20 @@ add_dependencies(phong_cli_tests phong)
 phong_configure_target(phong_cli_tests)
 gtest_discover_tests(phong_cli_tests DISCOVERY_TIMEOUT 30)
 
+# Models, --set, sweeps, shards, turntables and the examples (issue 10).
+add_executable(phong_model_cli_tests model_cli_test.cpp)
+target_link_libraries(phong_model_cli_tests PRIVATE phong::image phong::sheet GTest::gtest_main
+                                                    nlohmann_json::nlohmann_json)
+target_compile_definitions(phong_model_cli_tests PRIVATE
+  PHONG_EXE="$<TARGET_FILE:phong>"
+  PHONG_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
+  PHONG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  PHONG_BUNNY_OBJ="${PHONG_BUNNY_OBJ}"
+  PHONG_ASSIMP_MODELS="${PHONG_ASSIMP_MODELS}")
+add_dependencies(phong_model_cli_tests phong)
+phong_configure_target(phong_model_cli_tests)
+gtest_discover_tests(phong_model_cli_tests DISCOVERY_TIMEOUT 30)
+
 if(TARGET phong_gl_reference_lib)
   add_executable(phong_conformance_tests conformance_test.cpp)
   target_link_libraries(phong_conformance_tests PRIVATE phong_gl_reference_lib phong::raster phong::mesh

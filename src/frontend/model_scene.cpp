@@ -53,6 +53,31 @@ ViewDirection direction_of(ViewPreset view) {
   return {{0, 0, 1}, {0, 1, 0}};
 }
 
+// A flat model (a sign, a single triangle) seen from a generic view can be nearly edge-on. If
+// every vertex lies within 1% of the diagonal of the plane of the largest triangle, the view is
+// turned towards that plane's normal until it is at most 60 degrees from it (half the area
+// face-on would show); a view already that close, and every other model, keep the view.
+Vec3 facing_flat_model(const TriangleMesh& mesh, Vec3 toward_eye) {
+  Vec3 normal{};
+  float largest = 0;
+  for (const auto& t : mesh.triangles) {
+    Vec3 c = cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]]);
+    if (length(c) > largest) largest = length(c), normal = c / length(c);
+  }
+  if (!(largest > 0)) return toward_eye;
+  Bounds bounds = bounds_of(mesh);
+  float tolerance = 0.01f * length(bounds.max - bounds.min);
+  const Vec3& origin = mesh.positions[mesh.triangles.front()[0]];
+  for (const auto& t : mesh.triangles)
+    for (std::uint32_t v : t)
+      if (std::abs(dot(mesh.positions[v] - origin, normal)) > tolerance) return toward_eye;
+  if (dot(normal, toward_eye) < 0) normal = -normal;
+  constexpr float kCos60 = 0.5f, kSin60 = 0.8660254f;
+  if (dot(normal, toward_eye) >= kCos60) return toward_eye;
+  Vec3 in_plane = normalize_or_zero(toward_eye - dot(toward_eye, normal) * normal);
+  return normalize_or_zero(kCos60 * normal + kSin60 * in_plane);
+}
+
 // Share of the half-width and half-height the model may fill: a margin all round.
 constexpr float kFill = 0.85f;
 
@@ -119,6 +144,8 @@ Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, flo
   Vec3 centre = 0.5f * (bounds.min + bounds.max);
   float radius = 0.5f * length(bounds.max - bounds.min);
   ViewDirection d = direction_of(view);
+  if (view == ViewPreset::three_quarter || view == ViewPreset::iso)
+    d.toward_eye = facing_flat_model(mesh, d.toward_eye);
   Vec3 back = d.toward_eye;
   Vec3 right = normalize_or_zero(cross(-back, d.up));
   Vec3 up = cross(right, -back);

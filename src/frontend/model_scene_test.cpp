@@ -55,6 +55,27 @@ TEST(FrameCamera, LooksAtTheModelFromTheNamedSide) {
   EXPECT_LT(left.eye.x, left.target.x);
 }
 
+TEST(FrameCamera, TurnsTheGenericViewsTowardsAFlatModelsFace) {
+  // A square containing the documented three-quarter direction (35 degrees right, 25 up): seen
+  // from there it is exactly edge-on.
+  float a = 35 * 3.14159265f / 180, e = 25 * 3.14159265f / 180;
+  Vec3 along{std::sin(a) * std::cos(e), std::sin(e), std::cos(a) * std::cos(e)};
+  Vec3 across = normalize_or_zero(cross(along, Vec3{0, 1, 0}));
+  TriangleMesh square;
+  for (float s : {-1.0f, 1.0f})
+    for (float t : {-1.0f, 1.0f}) square.positions.push_back(Vec3{3, 1, 2} + s * along + t * across);
+  square.triangles = {{0, 1, 3}, {0, 3, 2}};
+  Vec3 normal = normalize_or_zero(cross(along, across));
+  for (ViewPreset view : {ViewPreset::three_quarter, ViewPreset::iso}) {
+    Camera c = frame_camera(square, view, 4.0f / 3);
+    Vec3 toward_eye = normalize_or_zero(c.eye - c.target);
+    EXPECT_GE(std::abs(dot(toward_eye, normal)), 0.5f - 1e-5f) << name_of(view);
+  }
+  // An axis view is what it says, even edge-on.
+  Camera top = frame_camera(make_plane(1, 1), ViewPreset::front, 1);
+  EXPECT_FLOAT_EQ(top.eye.y, top.target.y);
+}
+
 TEST(SceneForMesh, UsesTheDefaultMaterialAndThreeLights) {
   auto scene = scene_for_mesh(off_centre_box(), "box.obj");
   ASSERT_TRUE(scene) << scene.error().message;

@@ -1,0 +1,307 @@
+// Models straight from the command line, --set, sweeps with contact sheets, shards and
+// turntables (issue 10), run as a user runs them.
+#include <gtest/gtest.h>
+
+#include "cli_support.hpp"
+#include "phong/image/image.hpp"
+#include "phong/sheet/contact_sheet.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+namespace phong::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+fs::path fresh_dir(const std::string& name) {
+  fs::path p = fs::path(::testing::TempDir()) / ("model_cli_" + std::to_string(getpid())) / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+// The model scene's background, [0.09, 0.095, 0.11], as the 8-bit PNG stores it.
+bool is_background(const Color& c) {
+  return to_unorm8(c.r) == to_unorm8(0.09f) && to_unorm8(c.g) == to_unorm8(0.095f) &&
+         to_unorm8(c.b) == to_unorm8(0.11f);
+}
+
+struct Coverage {
+  double share = 0;
+  bool touches_border = false;
+};
+
+Coverage coverage_of(const Image& image) {
+  Coverage c;
+  int covered = 0, x0 = image.width, y0 = image.height, x1 = -1, y1 = -1;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      if (!is_background(image.at(x, y))) {
+        ++covered;
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      }
+  c.share = double(covered) / (double(image.width) * image.height);
+  c.touches_border = covered > 0 && (x0 == 0 || y0 == 0 || x1 == image.width - 1 || y1 == image.height - 1);
+  return c;
+}
+
+void expect_model_in_frame(const std::string& model, const std::string& flags, const fs::path& out) {
+  RunResult r = run_phong("render -q " + model + " " + flags + " -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << model << "\n" << r.err;
+  auto image = read_png(out);
+  ASSERT_TRUE(image) << image.error().message;
+  Coverage c = coverage_of(image.value());
+  EXPECT_GT(c.share, 0.05) << model << " " << flags;
+  EXPECT_LT(c.share, 0.95) << model << " " << flags;
+  EXPECT_FALSE(c.touches_border) << model << " " << flags;
+}
+
+TEST(CliModel, RendersTheBunnyInsideTheFrameFromEveryView) {
+  fs::path dir = fresh_dir("views");
+  for (const char* view : {"three-quarter", "front", "back", "left", "right", "top", "bottom", "iso"})
+    expect_model_in_frame(PHONG_BUNNY_OBJ, std::string("--size 200x150 --samples 1 --view ") + view,
+                          dir / (std::string(view) + ".png"));
+  expect_model_in_frame(PHONG_BUNNY_OBJ, "--size 120x300 --samples 1", dir / "tall.png");
+}
+
+TEST(CliModel, RendersEveryTestModelThatLoadsInsideTheFrame) {
+  fs::path dir = fresh_dir("assimp");
+  int rendered = 0;
+  std::set<std::string> formats;
+  for (const char* folder : {"OBJ", "PLY", "STL"})
+    for (const auto& entry : fs::directory_iterator(fs::path(PHONG_ASSIMP_MODELS) / folder)) {
+      std::string ext = entry.path().extension().string();
+      for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+      if (ext != ".obj" && ext != ".ply" && ext != ".stl") continue;
+      std::string model = "'" + entry.path().string() + "'";
+      if (run_phong("validate " + model).exit_code != 0) continue;
+      expect_model_in_frame(model, "--size 160x120 --samples 1",
+                            dir / (entry.path().filename().string() + ".png"));
+      ++rendered;
+      formats.insert(ext);
+    }
+  EXPECT_GE(rendered, 20);
+  EXPECT_EQ(formats.size(), 3u);
+}
+
+TEST(CliModel, UsesTheModelsMtlMaterials) {
+  // cube_usemtl.obj's MTL gives its faces different colours; the default material is grey.
+  fs::path out = fresh_dir("mtl") / "cube.png";
+  RunResult r = run_phong("render -q " + std::string(PHONG_ASSIMP_MODELS) + "/OBJ/cube_usemtl.obj --size 160x120 -o " +
+                          out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  RunResult v = run_phong("validate " + std::string(PHONG_ASSIMP_MODELS) + "/OBJ/cube_usemtl.obj");
+  EXPECT_NE(v.out.find("materials: 0"), std::string::npos) << v.out;  // none made up by the scene
+}
+
+TEST(CliModel, ValidateAndExplainTakeAModel) {
+  RunResult v = run_phong(std::string("validate ") + PHONG_BUNNY_OBJ);
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  EXPECT_NE(v.out.find("(a model; the scene made for it, three-quarter view)"), std::string::npos) << v.out;
+  EXPECT_NE(v.out.find("69666 triangles"), std::string::npos) << v.out;
+  RunResult e = run_phong(std::string("explain ") + PHONG_BUNNY_OBJ + " 100 75 --size 200x150 --json");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  EXPECT_TRUE(json::parse(e.out)["covered"].get<bool>());  // the image centre is on the bunny
+}
+
+TEST(CliModel, SavedSceneRendersTheSameImage) {
+  fs::path dir = fresh_dir("save");
+  fs::path scene = dir / "sub" / "bunny.json";
+  fs::create_directories(scene.parent_path());
+  RunResult a = run_phong(std::string("render -q ") + PHONG_BUNNY_OBJ + " --size 160x120 --view left --save-scene " +
+                          scene.string() + " -o " + (dir / "direct.png").string());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  json saved = json::parse(read_all(scene.string()));
+  EXPECT_EQ(saved["image"]["width"], 160);
+  // The mesh path is relative to the saved file, so the pair can move together.
+  EXPECT_FALSE(fs::path(saved["objects"][0]["mesh"].get<std::string>()).is_absolute());
+  RunResult b = run_phong("render -q " + scene.string() + " -o " + (dir / "saved.png").string());
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(read_all((dir / "direct.png").string()), read_all((dir / "saved.png").string()));
+}
+
+TEST(CliSet, ChangesValuesAsTheIssueWritesThem) {
+  fs::path dir = fresh_dir("set");
+  fs::path scene = dir / "s.json";
+  RunResult r = run_phong(std::string("render ") + PHONG_BUNNY_OBJ +
+                          " --set /materials/model/shininess=64 --set /lights/0/diffuse=[1,0,0] --save-scene " +
+                          scene.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  json saved = json::parse(read_all(scene.string()));
+  EXPECT_EQ(saved["materials"]["model"]["shininess"], 64);
+  EXPECT_EQ(saved["lights"][0]["diffuse"], json::parse("[1,0,0]"));
+}
+
+TEST(CliSet, ReachesShadeAndExplain) {
+  std::string scene = PHONG_TEST_SCENES "/plane_sixty_degrees.json";
+  RunResult s = run_phong("shade " + scene + " --set /lights/0/diffuse=[0,0.5,0] --json");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  json d = json::parse(s.out)["lights"][0]["diffuse"];
+  EXPECT_EQ(d[0], 0.0);
+  EXPECT_NEAR(d[1].get<double>(), 0.25, 1e-6);  // Lambert at 60 degrees from the light: half of 0.5
+  RunResult e = run_phong("explain " + scene + " 80 45 --size 160x90 --set /image/background=[1,0,0] --json");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  RunResult v = run_phong("validate " + scene + " --set /image/width=33");
+  EXPECT_NE(v.out.find("image: 33x"), std::string::npos) << v.out;
+}
+
+struct BadCase {
+  std::string args, message;
+};
+
+TEST(CliBadInput, ExitsTwoNamingTheArgument) {
+  std::string scene = PHONG_TEST_SCENES "/plane_sixty_degrees.json";
+  std::string dir = fresh_dir("bad").string();
+  std::string empty_obj = dir + "/empty.obj";
+  std::ofstream(empty_obj) << "v 0 0 0\nv 1 0 0\n";
+  const BadCase cases[] = {
+      {"render " + scene + " -o x.png --set /lights/4/diffuse=[1,0,0]", "--set /lights/4/diffuse=[1,0,0]: /lights/4 names nothing"},
+      {"render " + scene + " -o x.png --set /camera/fovy=30", "--set /camera/fovy=30: " + scene + " /camera/fovy: unknown key"},
+      {"render " + scene + " -o x.png --set /camera/fov_y_deg=wide", "--set /camera/fov_y_deg=wide: the value \"wide\" is not JSON"},
+      {"render " + scene + " -o x.png --set '/camera/fov_y_deg=\"wide\"'", "--set /camera/fov_y_deg=\"wide\": " + scene + " /camera/fov_y_deg: expected a number"},
+      {"shade " + scene + " --set /materials/white/shininess=-2", "--set /materials/white/shininess=-2: " + scene + " /materials/white/shininess: -2 is outside"},
+      {"sweep " + scene + " -o x.png --vary /camera/fov_y_deg=ten:40:3", "--vary /camera/fov_y_deg=ten:40:3: FROM \"ten\" is not a number"},
+      {"sweep " + scene + " -o x.png --vary /camera/fov_y_deg=10:40:0", "--vary /camera/fov_y_deg=10:40:0: COUNT \"0\""},
+      {"sweep " + scene + " -o x.png --vary /camera/fov_y_deg=10:40:2.5", "--vary /camera/fov_y_deg=10:40:2.5: COUNT \"2.5\""},
+      {"sweep " + scene + " -o x.png --vary /camera/fov_y_deg=10:40", "--vary /camera/fov_y_deg=10:40: expected POINTER=FROM:TO:COUNT"},
+      {"sweep " + scene + " -o x.png --vary /camera/fov_y_deg=10:40:50 --vary /materials/white/shininess=1:9:50",
+       "--vary /materials/white/shininess=1:9:50: the sweep would have more than 1000 frames"},
+      {"sweep " + scene + " --frames " + dir + " --vary /camera/fov_y_deg=10:40:3 --shard 3/3", "--shard 3/3: I must be less than N"},
+      {"sweep " + scene + " --frames " + dir + " --vary /camera/fov_y_deg=10:40:3 --shard 1/0", "--shard: \"1/0\" is not I/N"},
+      {"render " + scene + " --turntable 4 --frames " + dir + " --shard 5/2", "--shard 5/2: I must be less than N"},
+      {"render car.fbx -o x.png", "car.fbx: phong reads scene files (.json) and models (.obj, .ply, .stl)"},
+      {"render " + empty_obj + " -o x.png", "empty.obj"},
+  };
+  for (const BadCase& c : cases) {
+    RunResult r = run_phong(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+  }
+}
+
+TEST(CliBadInput, AnEmptyModelIsNotABlackImage) {
+  fs::path dir = fresh_dir("empty");
+  fs::path obj = dir / "lines.obj";
+  std::ofstream(obj) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2 3\n";
+  RunResult r = run_phong("render " + obj.string() + " -o " + (dir / "x.png").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("lines.obj"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
+
+// A small sweep of the test plane: 2 x 3 frames of 96x64 (no shrinking on the sheet).
+const std::string kSweep = " --size 96x64 --samples 1 --vary /materials/white/diffuse=[1,0,0]:[0,0,1]:2"
+                           " --vary /lights/0/direction=[-1,-1,0]:[1,-1,0]:3";
+
+TEST(CliSweep, WritesOneLabelledCellPerCombination) {
+  fs::path dir = fresh_dir("sweep");
+  std::string scene = PHONG_TEST_SCENES "/plane_sixty_degrees.json";
+  RunResult r = run_phong("sweep -q " + scene + kSweep + " -o " + (dir / "sheet.png").string() + " --frames " +
+                          (dir / "frames").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  json manifest = json::parse(read_all((dir / "frames" / "sweep.json").string()));
+  ASSERT_EQ(manifest["frames"].size(), 6u);
+  EXPECT_EQ(manifest["frames"][4]["values"]["/materials/white/diffuse"], json::parse("[0,0,1]"));
+  EXPECT_EQ(manifest["frames"][4]["values"]["/lights/0/direction"], json::parse("[0,-1,0]"));
+
+  auto sheet = read_png(dir / "sheet.png");
+  ASSERT_TRUE(sheet) << sheet.error().message;
+  SheetLayout layout = layout_sheet(6, 96, 64, 2, 3, SheetOptions{}.cell_width);
+  ASSERT_EQ(sheet.value().width, layout.width);
+  ASSERT_EQ(sheet.value().height, layout.height);
+  EXPECT_EQ(layout.rows, 2);
+  Color sheet_background = SheetOptions{}.background;
+  for (int k = 0; k < 6; ++k) {
+    auto frame = read_png(dir / "frames" / manifest["frames"][k]["file"].get<std::string>());
+    ASSERT_TRUE(frame);
+    // The cell is the frame, pixel for pixel.
+    for (int y = 0; y < 64; y += 7)
+      for (int x = 0; x < 96; x += 5)
+        ASSERT_EQ(sheet.value().at(layout.cell_x(k) + x, layout.cell_y(k) + y).r, frame.value().at(x, y).r);
+    // Each of the two label lines under it has ink.
+    for (int line = 0; line < 2; ++line) {
+      int ink = 0;
+      int top = layout.cell_y(k) + layout.cell_height + layout.gap / 2 + line * layout.line_height;
+      for (int y = top; y < top + layout.line_height; ++y)
+        for (int x = layout.cell_x(k); x < layout.cell_x(k) + layout.cell_width; ++x)
+          if (to_unorm8(sheet.value().at(x, y).r) != to_unorm8(sheet_background.r)) ++ink;
+      EXPECT_GT(ink, 30) << "cell " << k << " line " << line;
+    }
+  }
+  // Different values make different images.
+  EXPECT_NE(read_all((dir / "frames" / "frame_0000.png").string()), read_all((dir / "frames" / "frame_0005.png").string()));
+}
+
+TEST(CliSweep, TheShardsTogetherAreTheWholeSweepBitForBit) {
+  fs::path dir = fresh_dir("shards");
+  std::string scene = PHONG_TEST_SCENES "/plane_sixty_degrees.json";
+  RunResult whole = run_phong("sweep -q " + scene + kSweep + " -o " + (dir / "whole.png").string() + " --frames " +
+                              (dir / "whole").string());
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  for (int i = 0; i < 4; ++i) {
+    RunResult part = run_phong("sweep -q " + scene + kSweep + " --frames " + (dir / "parts").string() + " --shard " +
+                               std::to_string(i) + "/4");
+    ASSERT_EQ(part.exit_code, 0) << part.err;
+  }
+  std::set<std::string> whole_files, part_files;
+  for (const auto& e : fs::directory_iterator(dir / "whole")) whole_files.insert(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(dir / "parts")) part_files.insert(e.path().filename().string());
+  EXPECT_EQ(whole_files, part_files);
+  EXPECT_EQ(whole_files.size(), 7u);  // six frames and sweep.json
+  for (const std::string& f : whole_files)
+    EXPECT_EQ(read_all((dir / "whole" / f).string()), read_all((dir / "parts" / f).string())) << f;
+  RunResult sheet = run_phong("sweep -q " + scene + kSweep + " --assemble --frames " + (dir / "parts").string() +
+                              " -o " + (dir / "assembled.png").string());
+  ASSERT_EQ(sheet.exit_code, 0) << sheet.err;
+  EXPECT_EQ(read_all((dir / "whole.png").string()), read_all((dir / "assembled.png").string()));
+}
+
+TEST(CliTurntable, OrbitsFromTheScenesOwnView) {
+  fs::path dir = fresh_dir("turntable");
+  std::string model = PHONG_BUNNY_OBJ;
+  RunResult still = run_phong("render -q " + model + " --size 96x72 --samples 1 -o " + (dir / "still.png").string());
+  ASSERT_EQ(still.exit_code, 0) << still.err;
+  for (const char* shard : {"0/2", "1/2"}) {
+    RunResult r = run_phong("render -q " + model + " --size 96x72 --samples 1 --turntable 4 --frames " +
+                            (dir / "frames").string() + " --shard " + shard);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  std::set<std::string> frames;
+  for (int k = 0; k < 4; ++k) {
+    fs::path f = dir / "frames" / ("frame_000" + std::to_string(k) + ".png");
+    ASSERT_TRUE(fs::exists(f)) << f;
+    frames.insert(read_all(f.string()));
+  }
+  EXPECT_EQ(frames.size(), 4u);  // four different views
+  EXPECT_EQ(read_all((dir / "frames" / "frame_0000.png").string()), read_all((dir / "still.png").string()));
+}
+
+// Every example runs as shipped, from a working directory that is not its own.
+TEST(CliExamples, EveryExampleRendersFromAnyFolder) {
+  fs::path dir = fresh_dir("examples");
+  int examples = 0;
+  for (const auto& e : fs::directory_iterator(PHONG_EXAMPLES_DIR)) {
+    if (e.path().extension() != ".json") continue;
+    fs::path out = dir / (e.path().stem().string() + ".png");
+    std::string command = "cd " + dir.string() + " && " + PHONG_EXE + " render -q " + e.path().string() +
+                          " --size 160x90 --samples 1 -o " + out.filename().string() + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string said;
+    char buffer[512];
+    while (std::fgets(buffer, sizeof buffer, pipe)) said += buffer;
+    int status = pclose(pipe);
+    EXPECT_EQ(WEXITSTATUS(status), 0) << e.path() << "\n" << said;
+    EXPECT_TRUE(said.empty()) << e.path() << " warns:\n" << said;
+    EXPECT_TRUE(fs::exists(out)) << out;
+    ++examples;
+  }
+  EXPECT_GE(examples, 2);
+}
+
+}  // namespace
+}  // namespace phong::test
