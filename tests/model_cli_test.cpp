@@ -88,12 +88,22 @@ TEST(CliModel, RendersEveryTestModelThatLoadsInsideTheFrame) {
 }
 
 TEST(CliModel, UsesTheModelsMtlMaterials) {
-  // cube_usemtl.obj's MTL gives its faces different colours; the default material is grey.
+  // The example cube's MTL makes its sides brick red and its top glazed blue; the default
+  // material would be grey.
   fs::path out = fresh_dir("mtl") / "cube.png";
-  RunResult r = run_phong("render -q " + std::string(PHONG_ASSIMP_MODELS) + "/OBJ/cube_usemtl.obj --size 160x120 -o " +
-                          out.string());
+  std::string model = PHONG_EXAMPLES_DIR "/two-materials.obj";
+  RunResult r = run_phong("render -q " + model + " --size 160x120 -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  RunResult v = run_phong("validate " + std::string(PHONG_ASSIMP_MODELS) + "/OBJ/cube_usemtl.obj");
+  auto image = read_png(out);
+  ASSERT_TRUE(image);
+  int red = 0, blue = 0;
+  for (const Color& c : image.value().pixels) {
+    if (c.r > 2 * c.b && c.r > 0.15f) ++red;
+    if (c.b > 2 * c.r && c.b > 0.3f) ++blue;
+  }
+  EXPECT_GT(red, 1000);
+  EXPECT_GT(blue, 500);
+  RunResult v = run_phong("validate " + model);
   EXPECT_NE(v.out.find("materials: 0"), std::string::npos) << v.out;  // none made up by the scene
 }
 
@@ -285,7 +295,10 @@ TEST(CliExamples, EveryExampleRendersFromAnyFolder) {
   fs::path dir = fresh_dir("examples");
   int examples = 0;
   for (const auto& e : fs::directory_iterator(PHONG_EXAMPLES_DIR)) {
-    if (e.path().extension() != ".json") continue;
+    if (e.is_directory()) continue;  // examples/python/ has its own tests
+    std::string ext = e.path().extension().string();
+    if (ext == ".mtl") continue;  // the materials of an example .obj, not a file to run
+    ASSERT_TRUE(ext == ".json" || ext == ".obj" || ext == ".ply" || ext == ".stl") << e.path() << ": what runs it?";
     fs::path out = dir / (e.path().stem().string() + ".png");
     std::string command = "cd " + dir.string() + " && " + PHONG_EXE + " render -q " + e.path().string() +
                           " --size 160x90 --samples 1 -o " + out.filename().string() + " 2>&1";
@@ -300,7 +313,7 @@ TEST(CliExamples, EveryExampleRendersFromAnyFolder) {
     EXPECT_TRUE(fs::exists(out)) << out;
     ++examples;
   }
-  EXPECT_GE(examples, 2);
+  EXPECT_GE(examples, 3);
 }
 
 }  // namespace

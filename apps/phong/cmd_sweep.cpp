@@ -233,6 +233,16 @@ int run_sweep(const SweepArgs& args) {
     return kExitOk;
   };
 
+  // The sheet's size is known before anything is rendered: refuse an oversized one at once.
+  if (!args.output.empty() && !args.assemble) {
+    auto first = args.flags.scene.parse(*source, edits_of(0), SceneFlags::Warnings::quiet);
+    if (!first) return kExitBadInput;
+    auto size = args.flags.size.empty() ? std::optional(std::pair{first->image.width, first->image.height})
+                                        : parse_image_size(args.flags.size);
+    if (!size) return report_error("--size: \"" + args.flags.size + "\" is not WxH with 1 <= W, H <= 65536", kExitBadInput);
+    if (int code = make_sheet(size->first, size->second); code != kExitOk) return code;
+  }
+
   ProgressBar bar(!args.quiet, "frames");
   int to_render = shard.value().frames_of(frames), done = 0;
   for (int k = 0; k < frames; ++k) {
