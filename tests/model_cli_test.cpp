@@ -23,6 +23,18 @@ fs::path fresh_dir(const std::string& name) {
   return p;
 }
 
+// Runs phong in dir; returns the exit code and what it printed on both streams.
+std::pair<int, std::string> run_in(const fs::path& dir, const std::string& args) {
+  std::string command = "cd '" + dir.string() + "' && " + PHONG_EXE + " " + args + " 2>&1 </dev/null";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return {-1, "popen failed"};
+  std::string said;
+  char buffer[512];
+  while (std::fgets(buffer, sizeof buffer, pipe)) said += buffer;
+  int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, said};
+}
+
 // The model scene's background, [0.09, 0.095, 0.11], as the 8-bit PNG stores it.
 bool is_background(const Color& c) {
   return to_unorm8(c.r) == to_unorm8(0.09f) && to_unorm8(c.g) == to_unorm8(0.095f) &&
@@ -131,6 +143,18 @@ TEST(CliModel, SavedSceneRendersTheSameImage) {
   RunResult b = run_phong("render -q " + scene.string() + " -o " + (dir / "saved.png").string());
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_EQ(read_all((dir / "direct.png").string()), read_all((dir / "saved.png").string()));
+}
+
+TEST(CliModel, SavesASceneInTheWorkingFolderWithARelativeMeshPath) {
+  fs::path dir = fresh_dir("save_here");
+  fs::copy_file(PHONG_EXAMPLES_DIR "/two-materials.obj", dir / "cube.obj");
+  fs::copy_file(PHONG_EXAMPLES_DIR "/two-materials.mtl", dir / "two-materials.mtl");
+  auto [code, said] = run_in(dir, "render cube.obj --save-scene cube.json");
+  ASSERT_EQ(code, 0) << said;
+  EXPECT_EQ(json::parse(read_all((dir / "cube.json").string()))["objects"][0]["mesh"], "cube.obj");
+  fs::create_directories(dir / "elsewhere");
+  auto [code2, said2] = run_in(dir / "elsewhere", "render -q ../cube.json --size 64x48 -o x.png");
+  EXPECT_EQ(code2, 0) << said2;
 }
 
 TEST(CliSet, ChangesValuesAsTheIssueWritesThem) {
@@ -299,16 +323,10 @@ TEST(CliExamples, EveryExampleRendersFromAnyFolder) {
     std::string ext = e.path().extension().string();
     if (ext == ".mtl") continue;  // the materials of an example .obj, not a file to run
     ASSERT_TRUE(ext == ".json" || ext == ".obj" || ext == ".ply" || ext == ".stl") << e.path() << ": what runs it?";
-    fs::path out = dir / (e.path().stem().string() + ".png");
-    std::string command = "cd " + dir.string() + " && " + PHONG_EXE + " render -q " + e.path().string() +
-                          " --size 160x90 --samples 1 -o " + out.filename().string() + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    ASSERT_NE(pipe, nullptr);
-    std::string said;
-    char buffer[512];
-    while (std::fgets(buffer, sizeof buffer, pipe)) said += buffer;
-    int status = pclose(pipe);
-    EXPECT_EQ(WEXITSTATUS(status), 0) << e.path() << "\n" << said;
+    fs::path out = dir / (e.path().filename().string() + ".png");
+    auto [code, said] = run_in(dir, "render -q " + e.path().string() + " --size 160x90 --samples 1 -o " +
+                                        out.filename().string());
+    EXPECT_EQ(code, 0) << e.path() << "\n" << said;
     EXPECT_TRUE(said.empty()) << e.path() << " warns:\n" << said;
     EXPECT_TRUE(fs::exists(out)) << out;
     ++examples;

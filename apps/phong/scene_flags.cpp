@@ -101,7 +101,10 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size, cons
       options.view = *v;
     }
     std::tie(options.width, options.height) = model_size;
-    if (!save_scene.empty()) options.scene_dir = std::filesystem::path(save_scene).parent_path();
+    if (!save_scene.empty()) {
+      options.scene_dir = std::filesystem::path(save_scene).parent_path();
+      if (options.scene_dir.empty()) options.scene_dir = ".";
+    }
     auto text = scene_text_for_model(path, options, limits);
     if (!text) {
       report_error(text.error().message, kExitBadInput);
