@@ -200,6 +200,7 @@ TEST(CliBadInput, ExitsTwoNamingTheArgument) {
       {"sweep " + scene + " -o x.png --vary /camera/fov_y_deg=ten:40:3", "--vary /camera/fov_y_deg=ten:40:3: FROM \"ten\" is not a number"},
       {"sweep " + scene + " -o x.png --vary /camera/fov_y_deg=10:40:0", "--vary /camera/fov_y_deg=10:40:0: COUNT \"0\""},
       {"sweep " + scene + " -o x.png --vary /camera/fov_y_deg=10:40:2.5", "--vary /camera/fov_y_deg=10:40:2.5: COUNT \"2.5\""},
+      {"sweep " + scene + " -o x.png --vary /image/samples=1:16:3", "--vary /image/samples=1:16:3: " + scene + " /image/samples: 8.5 is not an integer"},
       {"sweep " + scene + " -o x.png --vary /camera/fov_y_deg=10:40", "--vary /camera/fov_y_deg=10:40: expected POINTER=FROM:TO:COUNT"},
       {"sweep " + scene + " -o x.png --vary /camera/fov_y_deg=10:40:50 --vary /materials/white/shininess=1:9:50",
        "--vary /materials/white/shininess=1:9:50: the sweep would have more than 1000 frames"},

@@ -29,15 +29,14 @@ struct SweepArgs {
 struct Vary {
   std::string pointer, argument;
   std::vector<double> from, to;
-  bool array = false, integers = false;
+  bool array = false;
   int count = 1;
 
   std::vector<double> value(int k) const {
     double a = count == 1 ? 0 : double(k) / (count - 1);
     std::vector<double> v(from.size());
     for (std::size_t i = 0; i < v.size(); ++i) {
-      v[i] = (1 - a) * from[i] + a * to[i];  // lerp, exact at both ends
-      if (integers) v[i] = std::round(v[i]);
+      v[i] = lerp(float(from[i]), float(to[i]), float(a));  // exact at both ends
     }
     return v;
   }
@@ -46,13 +45,14 @@ struct Vary {
     std::string out = array ? "[" : "";
     for (std::size_t i = 0; i < v.size(); ++i) {
       if (i) out += separator;
-      out += integers ? std::to_string(std::llround(v[i])) : format(v[i]);
+      // Whole values are written whole, so integer fields (samples, segments) accept them.
+      out += v[i] == std::round(v[i]) && std::abs(v[i]) < 1e9 ? std::to_string(std::llround(v[i])) : format(v[i]);
     }
     return out + (array ? "]" : "");
   }
 };
 
-std::optional<std::vector<double>> numbers_of(const std::string& text, bool& array, bool& integers) {
+std::optional<std::vector<double>> numbers_of(const std::string& text, bool& array) {
   Json j;
   try {
     j = Json::parse(text);
@@ -63,10 +63,8 @@ std::optional<std::vector<double>> numbers_of(const std::string& text, bool& arr
   if (!array) j = Json::array({j});
   if (j.empty()) return std::nullopt;
   std::vector<double> out;
-  integers = true;
   for (const Json& x : j) {
     if (!x.is_number()) return std::nullopt;
-    integers = integers && x.is_number_integer();
     out.push_back(x.get<double>());
   }
   return out;
@@ -85,9 +83,9 @@ Result<Vary> parse_vary(const std::string& text) {
   std::string from = text.substr(equals + 1, first_colon - equals - 1);
   std::string to = text.substr(first_colon + 1, last_colon - first_colon - 1);
   std::string count = text.substr(last_colon + 1);
-  bool from_array = false, to_array = false, from_int = false, to_int = false;
-  auto f = numbers_of(from, from_array, from_int);
-  auto t = numbers_of(to, to_array, to_int);
+  bool from_array = false, to_array = false;
+  auto f = numbers_of(from, from_array);
+  auto t = numbers_of(to, to_array);
   if (!f) return Error{v.argument + ": FROM \"" + from + "\" is not a number or an array of numbers"};
   if (!t) return Error{v.argument + ": TO \"" + to + "\" is not a number or an array of numbers"};
   if (from_array != to_array || f->size() != t->size())
@@ -102,7 +100,6 @@ Result<Vary> parse_vary(const std::string& text) {
   v.from = *f;
   v.to = *t;
   v.array = from_array;
-  v.integers = from_int && to_int;  // 1:64:4 stays whole (1, 22, 43, 64); 1.0:64:4 does not
   return v;
 }
 
