@@ -19,48 +19,62 @@ Color lighting_with_terms(const SurfacePoint& p, const Eye& eye, const Material&
   });
 }
 
-namespace {
-
-const SurfaceMaterial* material_of_triangle(const DrawInput& in, std::uint32_t triangle) {
-  std::uint32_t index = in.mesh.triangle_materials.empty() ? 0 : in.mesh.triangle_materials[triangle];
-  return &in.materials[index];
-}
-
-}  // namespace
-
-Fragment interpolate_fragment(const FrameContext& frame, const TriangleSetup& t, double x,
-                              double y, FragmentParts parts) {
-  const TriangleMesh& mesh = frame.input.mesh;
-  double X = x * kSubpixel, Y = y * kSubpixel;
-  // Screen-space barycentrics of the set-up triangle, then perspective correction: weights
-  // proportional to lambda_i / w_i, which is linear in screen space.
-  std::array<double, 3> corrected;
-  double sum = 0;
-  for (int i = 0; i < 3; ++i) {
-    double lambda = (double(t.a[i]) * X + double(t.b[i]) * Y + double(t.c[i])) * t.inv_area2;
-    corrected[i] = lambda * t.inv_w[i];
-    sum += corrected[i];
-  }
-  Fragment f;
-  f.view_depth = float(1 / sum);
-  std::array<float, 3> corner{};
-  for (int i = 0; i < 3; ++i) corner[i] = float(corrected[i] / sum);
-  // The set-up triangle may be a clipped piece: its corners carry weights of the original.
-  for (int k = 0; k < 3; ++k)
-    f.weights[k] = interpolate(corner, t.weights[0][k], t.weights[1][k], t.weights[2][k]);
-
-  f.material = material_of_triangle(frame.input, t.triangle);
-  if (parts == FragmentParts::weights) return f;
+void setup_planes(const FrameContext& frame, const VertexStage& vertices, const TriangleSetup& t,
+                  float* out) {
+  const DrawInput& in = frame.input;
+  const TriangleMesh& mesh = in.mesh;
+  const PlaneLayout& layout = frame.planes;
   const auto& tri = mesh.triangles[t.triangle];
-  f.position = interpolate(f.weights, mesh.positions[tri[0]], mesh.positions[tri[1]],
-                           mesh.positions[tri[2]]);
-  f.normal = normalize_or_zero(interpolate(f.weights, mesh.normals[tri[0]],
-                                           mesh.normals[tri[1]], mesh.normals[tri[2]]));
-  if (f.material->vertex_colors == VertexColors::ambient_and_diffuse && !mesh.colors.empty())
-    f.vertex_color = interpolate(f.weights, mesh.colors[tri[0]], mesh.colors[tri[1]], mesh.colors[tri[2]]);
-  else if (f.material->vertex_colors == VertexColors::ambient_and_diffuse)
-    f.vertex_color = f.material->material.diffuse;  // no colours in the mesh: the material's own
-  return f;
+  // The plane through the corners' values q_i: sum_i lambda_i q_i with lambda_i = E_i / area,
+  // in double, then stored in float about the origin (the bounds' corner), so the float
+  // coefficients stay small and exact enough.
+  const std::int64_t origin_x = std::int64_t(t.min_x) * kSubpixel;
+  const std::int64_t origin_y = std::int64_t(t.min_y) * kSubpixel;
+  std::array<double, 3> edge_at_origin;
+  for (int i = 0; i < 3; ++i)
+    edge_at_origin[i] = double(t.a[i] * origin_x + t.b[i] * origin_y + t.c[i]);
+  auto plane = [&](const std::array<double, 3>& q, float* p) {
+    double a = 0, b = 0, c = 0;
+    for (int i = 0; i < 3; ++i) {
+      a += double(t.a[i]) * q[i];
+      b += double(t.b[i]) * q[i];
+      c += edge_at_origin[i] * q[i];
+    }
+    p[0] = float(a * t.inv_area2 * double(kSubpixel));
+    p[1] = float(b * t.inv_area2 * double(kSubpixel));
+    p[2] = float(c * t.inv_area2);
+  };
+  out[0] = float(t.min_x);
+  out[1] = float(t.min_y);
+  plane({t.inv_w[0], t.inv_w[1], t.inv_w[2]}, out + 2);
+  // An attribute of the original vertices, at each corner (a corner of a clipped piece carries
+  // weights of the original triangle), over w.
+  auto attribute_planes = [&](int slot, auto&& vertex_value) {
+    if (slot < 0) return;
+    for (std::size_t k = 0; k < 3; ++k) {
+      std::array<double, 3> q;
+      for (int i = 0; i < 3; ++i) {
+        float corner = 0;
+        for (int v = 0; v < 3; ++v) corner += t.weights[i][v] * vertex_value(tri[v], v)[k];
+        q[i] = double(corner) * t.inv_w[i];
+      }
+      plane(q, out + 2 + 3 * (1 + slot + int(k)));
+    }
+  };
+  attribute_planes(layout.position, [&](std::uint32_t v, int) { return mesh.positions[v]; });
+  attribute_planes(layout.normal, [&](std::uint32_t v, int) { return mesh.normals[v]; });
+  if (in.settings.shading == ShadingMode::gouraud) {
+    const bool back = t.facing == Facing::back && !vertices.back.empty();
+    const std::vector<Color>& lit = back ? vertices.back : vertices.front;
+    attribute_planes(layout.color, [&](std::uint32_t v, int) { return lit[v]; });
+  } else if (!mesh.colors.empty()) {
+    attribute_planes(layout.color, [&](std::uint32_t v, int) { return mesh.colors[v]; });
+  }
+  attribute_planes(layout.weights, [&](std::uint32_t, int corner) {
+    Vec3 unit;
+    unit[std::size_t(corner)] = 1;
+    return unit;
+  });
 }
 
 Color shade_fragment(const FrameContext& frame, const VertexStage& vertices,
@@ -77,7 +91,6 @@ Color shade_fragment(const FrameContext& frame, const VertexStage& vertices,
     }
     case ShadingMode::gouraud: {
       bool back = t.facing == Facing::back && !vertices.back.empty();
-      const std::vector<Color>& colors = back ? vertices.back : vertices.front;
       if (terms) {
         const auto& source = back ? vertices.back_terms : vertices.front_terms;
         auto lerp_term = [&](Color ShadedTerms::*member) {
@@ -87,7 +100,7 @@ Color shade_fragment(const FrameContext& frame, const VertexStage& vertices,
         *terms = {lerp_term(&ShadedTerms::emissive), lerp_term(&ShadedTerms::ambient),
                   lerp_term(&ShadedTerms::diffuse), lerp_term(&ShadedTerms::specular)};
       }
-      return interpolate(f.weights, colors[tri[0]], colors[tri[1]], colors[tri[2]]);
+      return f.lit;
     }
     case ShadingMode::flat: {
       if (in.lighting.flat == FlatSource::last_vertex) {

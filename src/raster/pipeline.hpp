@@ -73,16 +73,28 @@ struct Viewport {
   int width, height;
 };
 
+// Which attributes a frame interpolates, as planes in screen space (setup_planes): a triangle's
+// planes are `stride` floats: its origin (x, y in pixels), the plane of 1/w, then three planes
+// (x, y, z or r, g, b) of attribute/w for each slot in use; -1 marks a slot not in use.
+struct PlaneLayout {
+  int position = -1, normal = -1, color = -1, weights = -1;
+  int stride = 5;
+};
+
 struct FrameContext {
   const DrawInput& input;
   Mat4 clip_from_world;
   Viewport viewport;
   Eye eye_at;
   const LightingKernel* kernel;  // the SIMD target's, for the whole frame
+  PlaneLayout planes;
   const Eye& eye() const { return eye_at; }
 };
 
-FrameContext make_frame_context(const DrawInput& input);
+// What a frame interpolates: what its shading mode and images read (render), or everything
+// (the pixel probe; each plane is computed the same way whichever slots are in use).
+enum class FrameUse { render, probe };
+FrameContext make_frame_context(const DrawInput& input, FrameUse use = FrameUse::render);
 
 class WorkerPool;
 
@@ -102,11 +114,12 @@ std::vector<std::array<int, 2>> sample_offsets(int samples);
 // The surface at a point of a set-up triangle: interpolated, perspective-correct. The material
 // is referenced, not copied: flat and Gouraud pixels never read it.
 struct Fragment {
-  std::array<float, 3> weights;  // of the original triangle's vertices
-  Vec3 position, normal;         // with FragmentParts::surface
+  std::array<float, 3> weights{};  // of the original triangle's vertices, when interpolated
+  Vec3 position, normal;           // when interpolated (normal re-normalised)
   const SurfaceMaterial* material = nullptr;
-  Color vertex_color;            // interpolated, with FragmentParts::surface and vertex colours
-  float view_depth = 0;          // eye-space distance along the view axis (clip w)
+  Color vertex_color;  // Phong: the mesh's colour here, when the material takes vertex colours
+  Color lit;           // Gouraud: the vertices' lit colours interpolated here
+  float view_depth = 0;            // eye-space distance along the view axis (clip w)
 
   // The material the lighting sees here: vertex colours replace ambient and diffuse.
   Material lit_material() const {
@@ -116,13 +129,43 @@ struct Fragment {
   }
 };
 
-// What of a fragment a shading mode reads: flat and Gouraud need only the weights (and the
-// material); Phong and the normal image need the interpolated surface.
-enum class FragmentParts { weights, surface };
+// The planes of triangle t (frame.planes.stride floats at out), from its corners' values.
+void setup_planes(const FrameContext& frame, const VertexStage& vertices, const TriangleSetup& t,
+                  float* out);
 
-// x, y: image position in pixels (the pixel's top-left corner is its integer coordinates).
-Fragment interpolate_fragment(const FrameContext& frame, const TriangleSetup& t, double x,
-                              double y, FragmentParts parts = FragmentParts::surface);
+// The fragment at image position (x, y) in pixels (a pixel's top-left corner is its integer
+// coordinates), from the triangle's planes, in float: 1/w and each attribute/w are linear on
+// screen (perspective-correct interpolation), so an attribute is its plane over the 1/w plane.
+inline Fragment fragment_at(const FrameContext& frame, const TriangleSetup& t,
+                            const float* planes, float x, float y) {
+  const PlaneLayout& layout = frame.planes;
+  const float dx = x - planes[0], dy = y - planes[1];
+  auto at = [&](int plane) {
+    const float* p = planes + 2 + 3 * plane;
+    return p[0] * dx + p[1] * dy + p[2];
+  };
+  auto vector_at = [&](int slot) { return Vec3{at(1 + slot), at(2 + slot), at(3 + slot)}; };
+  Fragment f;
+  const float w = 1 / at(0);
+  f.view_depth = w;
+  const DrawInput& in = frame.input;
+  f.material = &in.materials[in.mesh.triangle_materials.empty() ? 0 : in.mesh.triangle_materials[t.triangle]];
+  if (layout.position >= 0) f.position = vector_at(layout.position) * w;
+  if (layout.normal >= 0) f.normal = normalize_or_zero(vector_at(layout.normal));  // w cancels
+  if (layout.color >= 0) {
+    Vec3 c = vector_at(layout.color) * w;
+    Color value{c.x, c.y, c.z};
+    if (in.settings.shading == ShadingMode::gouraud) f.lit = value;
+    else f.vertex_color = value;
+  }
+  if (layout.weights >= 0) {
+    Vec3 k = vector_at(layout.weights) * w;
+    f.weights = {k.x, k.y, k.z};
+  }
+  if (in.settings.shading == ShadingMode::phong && in.mesh.colors.empty())
+    f.vertex_color = f.material->material.diffuse;  // no colours in the mesh: the material's own
+  return f;
+}
 
 // The lighting at a fragment by the frame's shading mode. terms, if not null, gets the split.
 Color shade_fragment(const FrameContext& frame, const VertexStage& vertices,
@@ -153,9 +196,11 @@ inline float window_depth(const TriangleSetup& t, std::int64_t X, std::int64_t Y
 // touch it, in submission order (so depth ties resolve as OpenGL's GL_LESS does).
 struct SetupStage {
   std::vector<TriangleSetup> triangles;
+  std::vector<float> planes;  // frame.planes.stride floats per triangle
   std::vector<std::vector<std::uint32_t>> bins;
   int tiles_x = 0, tiles_y = 0;
   std::vector<std::vector<TriangleSetup>> chunks;  // per-chunk results, kept for their capacity
+  std::vector<std::vector<float>> chunk_planes;
 };
 
 void setup_triangles(const FrameContext& frame, const VertexStage& vertices, SetupStage& out,

@@ -184,8 +184,6 @@ void resolve_tile(const ResolveContext& r) {
   const int samples = kOneSample ? 1 : int(r.offsets.size());
   const bool want_terms = settings.aovs.any_term();
   const bool phong = settings.shading == ShadingMode::phong;
-  const FragmentParts parts = phong || settings.aovs.normal ? FragmentParts::surface
-                                                            : FragmentParts::weights;
   const bool flat = settings.shading == ShadingMode::flat;
   std::uint32_t cached_triangle = kNoTriangle;  // flat: one colour per triangle
   Color cached_color;
@@ -199,8 +197,10 @@ void resolve_tile(const ResolveContext& r) {
   entry_count.resize(std::size_t(kTileSize) * kTileSize);
 
   // One fragment of triangle t at (x, y), with its coverage weight.
-  auto add = [&](const TriangleSetup& t, double x, double y, float weight) {
-    Fragment f = interpolate_fragment(r.frame, t, x, y, parts);
+  const std::size_t stride = std::size_t(r.frame.planes.stride);
+  auto add = [&](std::uint32_t index, double x, double y, float weight) {
+    const TriangleSetup& t = r.setups.triangles[index];
+    Fragment f = fragment_at(r.frame, t, r.setups.planes.data() + index * stride, float(x), float(y));
     std::size_t i = entries.add(f, t.facing, weight);
     if (phong) {
       entries.add_to_run(i, f.material);
@@ -224,7 +224,7 @@ void resolve_tile(const ResolveContext& r) {
       first_entry[pixel] = std::uint32_t(entries.count);
       if constexpr (kOneSample) {
         std::uint32_t id = r.buffers.triangle[base];
-        if (id != kNoTriangle) add(r.setups.triangles[id], px + 0.5, py + 0.5, 1.0f);
+        if (id != kNoTriangle) add(id, px + 0.5, py + 0.5, 1.0f);
       } else {
         int group_count = 0;
         for (int s = 0; s < samples; ++s) {
@@ -240,7 +240,7 @@ void resolve_tile(const ResolveContext& r) {
         for (int g = 0; g < group_count; ++g) {
           double x = px + double(groups[g].sum_x) / (double(groups[g].count) * kSubpixel);
           double y = py + double(groups[g].sum_y) / (double(groups[g].count) * kSubpixel);
-          add(r.setups.triangles[groups[g].triangle], x, y, float(groups[g].count));
+          add(groups[g].triangle, x, y, float(groups[g].count));
         }
       }
       entry_count[pixel] = std::uint32_t(entries.count) - first_entry[pixel];

@@ -88,7 +88,7 @@ RenderOutput render(const DrawInput& input, const ProgressCallback& progress) {
 }
 
 PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
-  FrameContext frame = make_frame_context(input);
+  FrameContext frame = make_frame_context(input, FrameUse::probe);
   WorkerPool inline_pool(1);
   VertexStage vertices;
   transform_vertices(frame, vertices, inline_pool);
@@ -99,14 +99,17 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
   std::int64_t Y = std::int64_t(y) * kSubpixel + kSubpixel / 2;
   float nearest = 1.0f;
   const TriangleSetup* hit = nullptr;
-  for (const TriangleSetup& t : setups.triangles) {
+  std::size_t hit_index = 0;
+  for (std::size_t i = 0; i < setups.triangles.size(); ++i) {
+    const TriangleSetup& t = setups.triangles[i];
     if (x < t.min_x || x > t.max_x || y < t.min_y || y > t.max_y || !covers(t, X, Y)) continue;
     float z = window_depth(t, X, Y);
-    if (z < nearest) nearest = z, hit = &t;
+    if (z < nearest) nearest = z, hit = &t, hit_index = i;
   }
   PixelProbe probe;
   if (!hit) return probe;
-  Fragment f = interpolate_fragment(frame, *hit, x + 0.5, y + 0.5);
+  Fragment f = fragment_at(frame, *hit, setups.planes.data() + hit_index * std::size_t(frame.planes.stride),
+                           float(x) + 0.5f, float(y) + 0.5f);
   probe.covered = true;
   probe.triangle = hit->triangle;
   probe.barycentric = f.weights;

@@ -8,12 +8,28 @@
 
 namespace phong::raster {
 
-FrameContext make_frame_context(const DrawInput& input) {
+FrameContext make_frame_context(const DrawInput& input, FrameUse use) {
   const CameraView& c = input.camera;
   Mat4 clip_from_world = clip_from_view(c, input.settings.width, input.settings.height) *
                          view_from_world(c);
-  return {input, clip_from_world, {input.settings.width, input.settings.height}, eye_of(c),
-          &lighting_kernel(input.settings.simd)};
+  const RenderSettings& s = input.settings;
+  const bool all = use == FrameUse::probe;
+  PlaneLayout layout;
+  int slots = 0;
+  auto take = [&](bool wanted, int& slot) {
+    if (wanted) slot = slots, slots += 3;
+  };
+  const bool phong = s.shading == ShadingMode::phong, gouraud = s.shading == ShadingMode::gouraud;
+  bool vertex_colors = false;
+  for (const SurfaceMaterial& m : input.materials)
+    vertex_colors |= m.vertex_colors == VertexColors::ambient_and_diffuse;
+  take(all || phong, layout.position);
+  take(all || phong || s.aovs.normal, layout.normal);
+  take(all || gouraud || (phong && vertex_colors && !input.mesh.colors.empty()), layout.color);
+  take(all || (gouraud && s.aovs.any_term()), layout.weights);
+  layout.stride = 5 + 3 * slots;
+  return {input, clip_from_world, {s.width, s.height}, eye_of(c),
+          &lighting_kernel(s.simd), layout};
 }
 
 namespace {
