@@ -73,7 +73,10 @@ void render_scene(benchmark::State& state, const std::string& name, ShadingMode 
   input.settings.threads = int(state.range(0));
   // One Renderer for all frames, as an application drawing repeatedly would keep (and as an
   // OpenGL context keeps its framebuffer).
+  // The first frame (allocation, first touch of the buffers, thread start) is not timed here:
+  // phong_cold_frame_bench and the command line's end-to-end figures measure it.
   Renderer renderer;
+  renderer.render(input);
   for (auto _ : state) {
     const RenderOutput& out = renderer.render(input);
     benchmark::DoNotOptimize(out.color.pixels.data());

@@ -48,7 +48,9 @@ template <bool kTerms>
                                              : broadcast<F>(eye.position);
   Vec3T<F> towards = in.towards_viewer[0] ? load3(in.towards_viewer, i)
                                           : broadcast<F>(eye.towards_viewer);
-  ShadingFrameT<F> frame = shading_frame<F>(x, load3(in.normal, i), back, eye_position, towards, o);
+  Vec3T<F> normal = load3(in.normal, i);
+  if (in.normal_form == NormalForm::interpolated) normal = normalize_or_zero(normal);
+  ShadingFrameT<F> frame = shading_frame<F>(x, normal, back, eye_position, towards, o);
   ColorOf<F> sum;
   if constexpr (kTerms) {
     ColorOf<F> ambient = m.ambient * broadcast<F>(o.global_ambient), diffuse{}, specular{};
@@ -90,6 +92,7 @@ void shade_all(const PointArrays& in, std::size_t count, const Eye& eye, const M
     return lanes;
   };
   PointArrays tail;
+  tail.normal_form = in.normal_form;
   for (int k = 0; k < 3; ++k) {
     tail.position[k] = pad(in.position[k]);
     tail.normal[k] = pad(in.normal[k]);

@@ -149,12 +149,14 @@ struct ResolveContext {
 };
 
 // The Phong entries of the tile, through the lighting kernel, one run of a material at a time.
-void shade_phong_entries(const FrameContext& frame, ShadeEntries& e, bool want_terms) {
+void shade_phong_entries(const FrameContext& frame, ShadeEntries& e, bool want_terms,
+                         NormalForm normal_form = NormalForm::as_given) {
   const DrawInput& in = frame.input;
   const bool has_colors = !in.mesh.colors.empty();
   for (const ShadeEntries::Run& run : e.runs) {
     const std::size_t b = run.begin;
     PointArrays points;
+    points.normal_form = normal_form;
     ShadedArrays out;
     float* terms[4][3];
     for (int k = 0; k < 3; ++k) {
@@ -310,6 +312,81 @@ void resolve_tile(const ResolveContext& r) {
   }
 }
 
+// The common case, specialised per draw: one sample per pixel, no extra images, Phong or
+// Gouraud. A pixel is its triangle's value or the background; attributes come straight from
+// the planes, and Phong pixels go to the lighting kernel in runs of one material.
+template <ShadingMode kMode>
+void resolve_tile_simple(const ResolveContext& r) {
+  const FrameContext& frame = r.frame;
+  const PlaneLayout& layout = frame.planes;
+  const Color background = frame.input.settings.background;
+  const std::size_t stride = std::size_t(layout.stride);
+  const float* all_planes = r.setups.planes.data();
+  const std::uint32_t* visible = r.buffers.triangle.data();
+  auto plane_at = [](const float* planes, int plane, float dx, float dy) {
+    const float* p = planes + 2 + 3 * plane;
+    return p[0] * dx + p[1] * dy + p[2];
+  };
+  if constexpr (kMode == ShadingMode::gouraud) {
+    for (int py = r.tile_y; py <= r.tile_y1; ++py) {
+      Color* row = &r.targets.color->at(0, py);
+      const std::uint32_t* ids = visible + std::size_t(py - r.tile_y) * kTileSize - r.tile_x;
+      for (int px = r.tile_x; px <= r.tile_x1; ++px) {
+        const std::uint32_t id = ids[px];
+        if (id == kNoTriangle) {
+          row[px] = background;
+          continue;
+        }
+        const float* planes = all_planes + id * stride;
+        const float dx = float(px) + 0.5f - planes[0], dy = float(py) + 0.5f - planes[1];
+        const float w = 1 / plane_at(planes, 0, dx, dy);
+        const int c = 1 + layout.color;
+        row[px] = {plane_at(planes, c, dx, dy) * w, plane_at(planes, c + 1, dx, dy) * w,
+                   plane_at(planes, c + 2, dx, dy) * w};
+      }
+    }
+    return;
+  } else {
+    static thread_local ShadeEntries entries;
+    static thread_local std::vector<std::uint32_t> pixel_of;
+    entries.reserve(std::size_t(kTileSize) * kTileSize);
+    pixel_of.resize(std::size_t(kTileSize) * kTileSize);
+    const DrawInput& in = frame.input;
+    const bool per_triangle_material = !in.mesh.triangle_materials.empty();
+    const bool colors = layout.color >= 0;
+    for (int py = r.tile_y; py <= r.tile_y1; ++py) {
+      Color* row = &r.targets.color->at(0, py);
+      const std::uint32_t* ids = visible + std::size_t(py - r.tile_y) * kTileSize - r.tile_x;
+      for (int px = r.tile_x; px <= r.tile_x1; ++px) {
+        const std::uint32_t id = ids[px];
+        if (id == kNoTriangle) {
+          row[px] = background;
+          continue;
+        }
+        const TriangleSetup& t = r.setups.triangles[id];
+        const float* planes = all_planes + id * stride;
+        const float dx = float(px) + 0.5f - planes[0], dy = float(py) + 0.5f - planes[1];
+        const float w = 1 / plane_at(planes, 0, dx, dy);
+        const std::size_t i = entries.count++;
+        const int p = 1 + layout.position, n = 1 + layout.normal;
+        for (int k = 0; k < 3; ++k) {
+          entries.position[k][i] = plane_at(planes, p + k, dx, dy) * w;
+          entries.normal[k][i] = plane_at(planes, n + k, dx, dy);  // normalised in the kernel
+        }
+        if (colors)
+          for (int k = 0; k < 3; ++k)
+            entries.vertex_color[k][i] = plane_at(planes, 1 + layout.color + k, dx, dy) * w;
+        entries.back[i] = t.facing == Facing::back ? 1.0f : 0.0f;
+        entries.add_to_run(i, &in.materials[per_triangle_material ? in.mesh.triangle_materials[t.triangle] : 0]);
+        pixel_of[i] = std::uint32_t(py) * std::uint32_t(frame.viewport.width) + std::uint32_t(px);
+      }
+    }
+    shade_phong_entries(frame, entries, false, NormalForm::interpolated);
+    Color* image = r.targets.color->pixels.data();
+    for (std::size_t i = 0; i < entries.count; ++i) image[pixel_of[i]] = entries.color_of(i);
+  }
+}
+
 }  // namespace
 
 void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
@@ -345,7 +422,12 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
 
   const ResolveContext context{frame, vertices, setups, targets, offsets, buffers, tile_x, tile_y,
                                 tile_x1, tile_y1};
-  if (samples == 1)
+  const bool simple = samples == 1 && !settings.aovs.any();
+  if (simple && settings.shading == ShadingMode::phong)
+    resolve_tile_simple<ShadingMode::phong>(context);
+  else if (simple && settings.shading == ShadingMode::gouraud)
+    resolve_tile_simple<ShadingMode::gouraud>(context);
+  else if (samples == 1)
     resolve_tile<true>(context);
   else
     resolve_tile<false>(context);

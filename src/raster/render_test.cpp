@@ -271,5 +271,94 @@ TEST(Clip, KeepsATriangleInsideUnchangedAndCutsOneThroughTheNearPlane) {
   }
 }
 
+// A lit sphere on a floor with vertex colours, point, spot and directional lights: every term of
+// the equation and every interpolated attribute shows somewhere in the image.
+TestScene varied_scene() {
+  TestScene s;
+  s.mesh = make_sphere(1, 40);
+  TriangleMesh plane = make_plane(6, 12);
+  transform_mesh(plane, translation({0, -1, 0}));
+  std::uint32_t base = std::uint32_t(s.mesh.positions.size());
+  s.mesh.positions.insert(s.mesh.positions.end(), plane.positions.begin(), plane.positions.end());
+  s.mesh.normals.insert(s.mesh.normals.end(), plane.normals.begin(), plane.normals.end());
+  for (auto t : plane.triangles) s.mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  for (const Vec3& p : s.mesh.positions)
+    s.mesh.colors.push_back({0.5f + 0.4f * p.x / 3, 0.6f, 0.5f - 0.4f * p.z / 3});
+  s.mesh.triangle_materials.assign(s.mesh.triangles.size(), 0);
+  for (std::size_t t = base / 3; t < s.mesh.triangles.size(); ++t) s.mesh.triangle_materials[t] = 1;
+  Material shiny;
+  shiny.specular = {0.8f, 0.8f, 0.8f};
+  shiny.shininess = 40;
+  Material floor = shiny;
+  floor.shininess = 7.5f;  // fractional: pow
+  s.materials = {{shiny}, {floor, VertexColors::ambient_and_diffuse}};
+  Light a, b, c;
+  a.position = {2, 3, 2};
+  a.attenuation = {1, 0.05f, 0.01f};
+  b.type = LightType::spot, b.position = {0, 4, 0}, b.direction = {0, -1, 0};
+  b.cos_cutoff = cos_deg(25), b.spot_exponent = 8;
+  c.type = LightType::directional, c.direction = normalize_or_zero(Vec3{-1, -1, -1});
+  c.diffuse = c.specular = {0.3f, 0.3f, 0.3f};
+  s.lights = {a, b, c};
+  s.lighting = profile_options(Profile::notes);
+  s.camera = {{0, 1, 4}, {0, 0, 0}, {0, 1, 0}, 45, 0.1f, 100};
+  s.settings.width = 240, s.settings.height = 160;
+  return s;
+}
+
+TEST(Render, EverySimdTargetGivesTheSameImage) {
+  // The kernels of every target do the same IEEE operations, so the images are identical; the
+  // promise to users is weaker (at most 1/255 on 0.1% of pixels), the test holds the stronger one.
+  TestScene s = varied_scene();
+  for (int samples : {1, 4})
+    for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
+      s.settings.samples = samples;
+      s.settings.shading = mode;
+      s.settings.simd = SimdTarget::scalar;
+      const Image reference = s.draw().color;
+      for (SimdTarget target : supported_simd_targets()) {
+        s.settings.simd = target;
+        const Image image = s.draw().color;
+        ASSERT_EQ(std::memcmp(image.pixels.data(), reference.pixels.data(),
+                              reference.pixels.size() * sizeof(Color)), 0)
+            << simd_target_name(target) << ", mode " << int(mode) << ", " << samples << " samples";
+      }
+    }
+}
+
+TEST(Probe, AgreesWithTheRenderedPixelInEveryModeOnEveryPixel) {
+  // What `phong explain` shows (probe_pixel, then explain_lighting for Phong) is the pixel the
+  // renderer drew, bit for bit, at the covered pixels of a varied scene (every other pixel:
+  // each probe runs the frame's geometry stages again).
+  TestScene s = varied_scene();
+  s.settings.width = 64, s.settings.height = 40;
+  for (Profile profile : {Profile::notes, Profile::opengl})
+    for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
+      s.lighting = profile_options(profile);
+      s.settings.shading = mode;
+      const Image image = s.draw().color;
+      const DrawInput input = s.input();
+      int covered = 0;
+      for (int y = 0; y < s.settings.height; y += 2)
+        for (int x = y % 4 / 2; x < s.settings.width; x += 2) {
+          PixelProbe probe = probe_pixel(input, x, y);
+          if (!probe.covered) {
+            ASSERT_EQ(image.at(x, y), s.settings.background);
+            continue;
+          }
+          ++covered;
+          Color expected = probe.flat;
+          if (mode == ShadingMode::gouraud) expected = probe.gouraud;
+          if (mode == ShadingMode::phong) {
+            SurfacePoint p{probe.position, probe.normal, probe.facing};
+            expected = explain_lighting(p, eye_of(s.camera), probe.material.material, s.lights,
+                                        s.lighting).color;
+          }
+          ASSERT_EQ(image.at(x, y), expected) << "pixel " << x << "," << y << " mode " << int(mode);
+        }
+      EXPECT_GT(covered, s.settings.width * s.settings.height / 12);
+    }
+}
+
 }  // namespace
 }  // namespace phong
