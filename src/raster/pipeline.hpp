@@ -192,15 +192,38 @@ inline float window_depth(const TriangleSetup& t, std::int64_t X, std::int64_t Y
   return float(t.z_a * double(X) + t.z_b * double(Y) + t.z_c);
 }
 
-// All set-up triangles of a frame, and for each screen tile the indices of those that may
-// touch it, in submission order (so depth ties resolve as OpenGL's GL_LESS does).
+// All set-up triangles of a frame, in chunks of consecutive mesh triangles set up and binned
+// by one task each; for each screen tile, each chunk lists the triangles that may touch it.
+// A tile reads the chunks in order, so its triangles come in submission order (depth ties
+// resolve as OpenGL's GL_LESS does) whatever the thread count. A triangle's id is its chunk
+// and its place there (chunk << 16 | place: a chunk of 8192 triangles clips into at most
+// 7 pieces each).
 struct SetupStage {
-  std::vector<TriangleSetup> triangles;
-  std::vector<float> planes;  // frame.planes.stride floats per triangle
-  std::vector<std::vector<std::uint32_t>> bins;
+  struct Chunk {
+    std::vector<TriangleSetup> triangles;
+    std::vector<float> planes;                       // frame.planes.stride floats per triangle
+    std::vector<std::vector<std::uint32_t>> bins;    // per tile: places in `triangles`
+  };
+  std::vector<Chunk> chunks;  // kept between frames for their capacity
+  int chunk_count = 0;
   int tiles_x = 0, tiles_y = 0;
-  std::vector<std::vector<TriangleSetup>> chunks;  // per-chunk results, kept for their capacity
-  std::vector<std::vector<float>> chunk_planes;
+  std::size_t plane_stride = 0;
+
+  static constexpr int kPlaceBits = 16;
+  static std::uint32_t id_of(int chunk, std::size_t place) {
+    return std::uint32_t(chunk) << kPlaceBits | std::uint32_t(place);
+  }
+  const TriangleSetup& triangle(std::uint32_t id) const {
+    return chunks[id >> kPlaceBits].triangles[id & ((1u << kPlaceBits) - 1)];
+  }
+  const float* planes(std::uint32_t id) const {
+    return chunks[id >> kPlaceBits].planes.data() + (id & ((1u << kPlaceBits) - 1)) * plane_stride;
+  }
+  std::size_t triangle_count() const {
+    std::size_t n = 0;
+    for (int c = 0; c < chunk_count; ++c) n += chunks[std::size_t(c)].triangles.size();
+    return n;
+  }
 };
 
 void setup_triangles(const FrameContext& frame, const VertexStage& vertices, SetupStage& out,

@@ -199,10 +199,9 @@ void resolve_tile(const ResolveContext& r) {
   entry_count.resize(std::size_t(kTileSize) * kTileSize);
 
   // One fragment of triangle t at (x, y), with its coverage weight.
-  const std::size_t stride = std::size_t(r.frame.planes.stride);
   auto add = [&](std::uint32_t index, double x, double y, float weight) {
-    const TriangleSetup& t = r.setups.triangles[index];
-    Fragment f = fragment_at(r.frame, t, r.setups.planes.data() + index * stride, float(x), float(y));
+    const TriangleSetup& t = r.setups.triangle(index);
+    Fragment f = fragment_at(r.frame, t, r.setups.planes(index), float(x), float(y));
     std::size_t i = entries.add(f, t.facing, weight);
     if (phong) {
       entries.add_to_run(i, f.material);
@@ -320,8 +319,6 @@ void resolve_tile_simple(const ResolveContext& r) {
   const FrameContext& frame = r.frame;
   const PlaneLayout& layout = frame.planes;
   const Color background = frame.input.settings.background;
-  const std::size_t stride = std::size_t(layout.stride);
-  const float* all_planes = r.setups.planes.data();
   const std::uint32_t* visible = r.buffers.triangle.data();
   auto plane_at = [](const float* planes, int plane, float dx, float dy) {
     const float* p = planes + 2 + 3 * plane;
@@ -337,7 +334,7 @@ void resolve_tile_simple(const ResolveContext& r) {
           row[px] = background;
           continue;
         }
-        const float* planes = all_planes + id * stride;
+        const float* planes = r.setups.planes(id);
         const float dx = float(px) + 0.5f - planes[0], dy = float(py) + 0.5f - planes[1];
         const float w = 1 / plane_at(planes, 0, dx, dy);
         const int c = 1 + layout.color;
@@ -363,8 +360,8 @@ void resolve_tile_simple(const ResolveContext& r) {
           row[px] = background;
           continue;
         }
-        const TriangleSetup& t = r.setups.triangles[id];
-        const float* planes = all_planes + id * stride;
+        const TriangleSetup& t = r.setups.triangle(id);
+        const float* planes = r.setups.planes(id);
         const float dx = float(px) + 0.5f - planes[0], dy = float(py) + 0.5f - planes[1];
         const float w = 1 / plane_at(planes, 0, dx, dy);
         const std::size_t i = entries.count++;
@@ -409,15 +406,19 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
   buffers.triangle.assign(tile_samples, kNoTriangle);
   buffers.depth.assign(tile_samples, 1.0f);  // glClearDepth(1) with GL_LESS
 
-  for (std::uint32_t index : setups.bins[tile]) {
-    const TriangleSetup& t = setups.triangles[index];
-    int x0 = std::max(t.min_x, tile_x), x1 = std::min(t.max_x, tile_x1);
-    int y0 = std::max(t.min_y, tile_y), y1 = std::min(t.max_y, tile_y1);
-    if (x0 > x1 || y0 > y1) continue;
-    if (samples == 1)
-      rasterize_triangle<true>(t, index, x0, y0, x1, y1, tile_x, tile_y, offsets, buffers);
-    else
-      rasterize_triangle<false>(t, index, x0, y0, x1, y1, tile_x, tile_y, offsets, buffers);
+  for (int c = 0; c < setups.chunk_count; ++c) {
+    const SetupStage::Chunk& chunk = setups.chunks[std::size_t(c)];
+    for (std::uint32_t place : chunk.bins[std::size_t(tile)]) {
+      const TriangleSetup& t = chunk.triangles[place];
+      const std::uint32_t id = SetupStage::id_of(c, place);
+      int x0 = std::max(t.min_x, tile_x), x1 = std::min(t.max_x, tile_x1);
+      int y0 = std::max(t.min_y, tile_y), y1 = std::min(t.max_y, tile_y1);
+      if (x0 > x1 || y0 > y1) continue;
+      if (samples == 1)
+        rasterize_triangle<true>(t, id, x0, y0, x1, y1, tile_x, tile_y, offsets, buffers);
+      else
+        rasterize_triangle<false>(t, id, x0, y0, x1, y1, tile_x, tile_y, offsets, buffers);
+    }
   }
 
   const ResolveContext context{frame, vertices, setups, targets, offsets, buffers, tile_x, tile_y,

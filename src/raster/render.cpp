@@ -45,7 +45,7 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
   start = std::chrono::steady_clock::now();
   SetupStage& setups = buffers_->setups;
   setup_triangles(frame, vertices, setups, pool);
-  out.stats.triangles_drawn = setups.triangles.size();
+  out.stats.triangles_drawn = setups.triangle_count();
   out.stats.seconds_setup = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
@@ -99,17 +99,17 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
   std::int64_t Y = std::int64_t(y) * kSubpixel + kSubpixel / 2;
   float nearest = 1.0f;
   const TriangleSetup* hit = nullptr;
-  std::size_t hit_index = 0;
-  for (std::size_t i = 0; i < setups.triangles.size(); ++i) {
-    const TriangleSetup& t = setups.triangles[i];
-    if (x < t.min_x || x > t.max_x || y < t.min_y || y > t.max_y || !covers(t, X, Y)) continue;
-    float z = window_depth(t, X, Y);
-    if (z < nearest) nearest = z, hit = &t, hit_index = i;
-  }
+  std::uint32_t hit_id = 0;
+  for (int c = 0; c < setups.chunk_count; ++c)
+    for (std::size_t i = 0; i < setups.chunks[std::size_t(c)].triangles.size(); ++i) {
+      const TriangleSetup& t = setups.chunks[std::size_t(c)].triangles[i];
+      if (x < t.min_x || x > t.max_x || y < t.min_y || y > t.max_y || !covers(t, X, Y)) continue;
+      float z = window_depth(t, X, Y);
+      if (z < nearest) nearest = z, hit = &t, hit_id = SetupStage::id_of(c, i);
+    }
   PixelProbe probe;
   if (!hit) return probe;
-  Fragment f = fragment_at(frame, *hit, setups.planes.data() + hit_index * std::size_t(frame.planes.stride),
-                           float(x) + 0.5f, float(y) + 0.5f);
+  Fragment f = fragment_at(frame, *hit, setups.planes(hit_id), float(x) + 0.5f, float(y) + 0.5f);
   probe.covered = true;
   probe.triangle = hit->triangle;
   probe.barycentric = f.weights;
