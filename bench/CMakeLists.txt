@@ -11,3 +11,7 @@ if(TARGET phong_gl_reference_lib)
   target_compile_definitions(phong_llvmpipe_side_by_side PRIVATE PHONG_BUNNY_OBJ="${PHONG_BENCH_BUNNY_OBJ}")
   phong_configure_target(phong_llvmpipe_side_by_side)
 endif()
+
+add_executable(phong_kernel_bench kernel_bench.cpp)
+target_link_libraries(phong_kernel_bench PRIVATE phong::raster benchmark::benchmark)
+phong_configure_target(phong_kernel_bench)

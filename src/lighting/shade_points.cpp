@@ -17,14 +17,18 @@ namespace {
 constexpr int kN = PHONG_SIMD_LANES;
 using F = std::conditional_t<kN == 1, float, Lanes<kN == 1 ? 4 : kN>>;
 
-inline float load_lanes(const float* p, float*) { return *p; }
+[[maybe_unused]] inline float load_lanes(const float* p, float*) { return *p; }
 template <class L>
 inline L load_lanes(const float* p, L*) { return L::load(p); }
 inline F load(const float* p) { return load_lanes(p, static_cast<F*>(nullptr)); }
 
-inline void store(float v, float* p) { *p = v; }
+[[maybe_unused]] inline void store(float v, float* p) { *p = v; }
 template <class L>
 inline void store(const L& v, float* p) { v.store(p); }
+
+[[maybe_unused]] inline Material uniform_material(const Material& m, float*) { return m; }
+template <class L>
+inline MaterialLanes<L> uniform_material(const Material& m, L*) { return broadcast<L>(m); }
 
 template <class V = Vec3T<F>>
 inline V load3(const float* const (&arrays)[3], std::size_t i) {
@@ -74,9 +78,7 @@ template <bool kTerms>
 template <bool kTerms>
 void shade_all(const PointArrays& in, std::size_t count, const Eye& eye, const Material& material,
                std::span<const Light> lights, const LightingOptions& o, const ShadedArrays& out) {
-  MaterialOf<F> m;
-  if constexpr (kN == 1) m = material;
-  else m = broadcast<F>(material);
+  const MaterialOf<F> m = uniform_material(material, static_cast<F*>(nullptr));
   std::size_t i = 0;
   for (; i + kN <= count; i += kN) shade_lanes<kTerms>(in, i, eye, m, lights, o, out);
   if (i == count) return;

@@ -17,11 +17,19 @@ struct ScreenVertex {
   std::array<float, 3> weights;
 };
 
+// std::llround (half away from zero) without the library call: the operand is bounded, as
+// clipping keeps |x/w|, |y/w| <= 1, so the sum below is exact except within 2^-54 of a half.
+inline std::int64_t round_to_subpixel(double pixels) {
+  const double scaled = pixels * double(kSubpixel);
+  const std::int64_t magnitude = std::int64_t(std::abs(scaled) + 0.5);
+  return scaled < 0 ? -magnitude : magnitude;
+}
+
 ScreenVertex to_screen(const ClipVertex& v, const Viewport& vp) {
   float inv_w = 1 / v.clip.w;
   double x = (double(v.clip.x) * inv_w + 1) * 0.5 * vp.width;
   double y = (1 - double(v.clip.y) * inv_w) * 0.5 * vp.height;
-  return {std::llround(x * kSubpixel), std::llround(y * kSubpixel),
+  return {round_to_subpixel(x), round_to_subpixel(y),
           (double(v.clip.z) * inv_w + 1) * 0.5, inv_w, v.weights};
 }
 
