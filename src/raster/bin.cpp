@@ -9,7 +9,7 @@ namespace {
 constexpr std::size_t kSetupChunk = 8192;
 
 void setup_one(const FrameContext& frame, const VertexStage& vertices, std::uint32_t index,
-               std::vector<TriangleSetup>& out) {
+               std::vector<TriangleSetup>& out, std::vector<float>& planes) {
   const auto& tri = frame.input.mesh.triangles[index];
   std::array<ClipVertex, 3> corners{ClipVertex{vertices.clip[tri[0]], {1, 0, 0}},
                                     ClipVertex{vertices.clip[tri[1]], {0, 1, 0}},
@@ -20,8 +20,11 @@ void setup_one(const FrameContext& frame, const VertexStage& vertices, std::uint
   TriangleSetup setup;
   for (int i = 1; i + 1 < polygon.count; ++i)
     if (setup_triangle(polygon.vertices[0], polygon.vertices[i], polygon.vertices[i + 1], index,
-                       frame.viewport, cull, setup))
+                       frame.viewport, cull, setup)) {
       out.push_back(setup);
+      planes.resize(planes.size() + std::size_t(frame.planes.stride));
+      setup_planes(frame, vertices, setup, planes.data() + planes.size() - frame.planes.stride);
+    }
 }
 
 }  // namespace
@@ -29,33 +32,32 @@ void setup_one(const FrameContext& frame, const VertexStage& vertices, std::uint
 void setup_triangles(const FrameContext& frame, const VertexStage& vertices, SetupStage& out,
                      WorkerPool& pool) {
   const std::size_t n = frame.input.mesh.triangles.size();
-  int chunks = int((n + kSetupChunk - 1) / kSetupChunk);
-  std::vector<std::vector<TriangleSetup>>& per_chunk = out.chunks;
-  per_chunk.resize(std::size_t(chunks));
-  pool.run(chunks, [&](int chunk) {
-    std::size_t begin = std::size_t(chunk) * kSetupChunk, end = std::min(n, begin + kSetupChunk);
-    per_chunk[chunk].clear();
-    per_chunk[chunk].reserve(end - begin);
-    for (std::size_t i = begin; i < end; ++i)
-      setup_one(frame, vertices, std::uint32_t(i), per_chunk[chunk]);
-  });
-  out.triangles.clear();
-  std::size_t total = 0;
-  for (int c = 0; c < chunks; ++c) total += per_chunk[c].size();
-  out.triangles.reserve(total);
-  for (int c = 0; c < chunks; ++c)
-    out.triangles.insert(out.triangles.end(), per_chunk[c].begin(), per_chunk[c].end());
-
+  static_assert(kSetupChunk * 7 <= (std::size_t(1) << SetupStage::kPlaceBits));
+  const int chunks = int((n + kSetupChunk - 1) / kSetupChunk);
+  out.chunk_count = chunks;
+  if (out.chunks.size() < std::size_t(chunks)) out.chunks.resize(std::size_t(chunks));
   out.tiles_x = (frame.viewport.width + kTileSize - 1) / kTileSize;
   out.tiles_y = (frame.viewport.height + kTileSize - 1) / kTileSize;
-  out.bins.resize(std::size_t(out.tiles_x) * out.tiles_y);
-  for (auto& bin : out.bins) bin.clear();
-  for (std::size_t i = 0; i < out.triangles.size(); ++i) {
-    const TriangleSetup& t = out.triangles[i];
-    for (int ty = t.min_y / kTileSize; ty <= t.max_y / kTileSize; ++ty)
-      for (int tx = t.min_x / kTileSize; tx <= t.max_x / kTileSize; ++tx)
-        out.bins[std::size_t(ty) * out.tiles_x + tx].push_back(std::uint32_t(i));
-  }
+  out.plane_stride = std::size_t(frame.planes.stride);
+  const std::size_t tiles = std::size_t(out.tiles_x) * out.tiles_y;
+  pool.run(chunks, [&](int c) {
+    SetupStage::Chunk& chunk = out.chunks[std::size_t(c)];
+    std::size_t begin = std::size_t(c) * kSetupChunk, end = std::min(n, begin + kSetupChunk);
+    chunk.triangles.clear();
+    chunk.triangles.reserve(end - begin);
+    chunk.planes.clear();
+    chunk.planes.reserve((end - begin) * out.plane_stride);
+    for (std::size_t i = begin; i < end; ++i)
+      setup_one(frame, vertices, std::uint32_t(i), chunk.triangles, chunk.planes);
+    chunk.bins.resize(tiles);
+    for (auto& bin : chunk.bins) bin.clear();
+    for (std::size_t i = 0; i < chunk.triangles.size(); ++i) {
+      const TriangleSetup& t = chunk.triangles[i];
+      for (int ty = t.min_y / kTileSize; ty <= t.max_y / kTileSize; ++ty)
+        for (int tx = t.min_x / kTileSize; tx <= t.max_x / kTileSize; ++tx)
+          chunk.bins[std::size_t(ty) * out.tiles_x + tx].push_back(std::uint32_t(i));
+    }
+  });
 }
 
 }  // namespace phong::raster
