@@ -8,6 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev
   libpng-dev libopenexr-dev libosmesa6-dev
+  libdeflate-dev zlib1g-dev
   glmark2-data assimp-testmodels povray-examples
 )
 

@@ -88,15 +88,17 @@ int run_render(const RenderArgs& args) {
   RenderOutput out = render(prepared->input(), [&](int done, int total) { bar.update(done, total); });
   bar.finish();
 
-  PngDepth depth = args.sixteen_bit ? PngDepth::sixteen : PngDepth::eight;
-  auto written = write_image(output, out.color, depth);
+  // The encoders use as many workers as the renderer did; the bytes do not depend on it.
+  WriteOptions write_options{.depth = args.sixteen_bit ? PngDepth::sixteen : PngDepth::eight,
+                             .threads = prepared->settings.threads};
+  auto written = write_image(output, out.color, write_options);
   if (!written) return report_error(written.error().message, kExitFailure);
   const std::pair<const char*, const std::optional<Image>*> extras[] = {
       {"emissive", &out.emissive}, {"ambient", &out.ambient}, {"diffuse", &out.diffuse},
       {"specular", &out.specular}, {"normal", &out.normal},   {"depth", &out.depth}};
   for (const auto& [name, image] : extras) {
     if (!image->has_value()) continue;
-    auto w = write_image(aov_path(output, name), displayable(**image, name, float_output), depth);
+    auto w = write_image(aov_path(output, name), displayable(**image, name, float_output), write_options);
     if (!w) return report_error(w.error().message, kExitFailure);
   }
   if (!args.quiet) {

@@ -1,5 +1,17 @@
+# libdeflate 1.14 (Debian 12) ships no CMake package: found by header and library.
+find_path(PHONG_LIBDEFLATE_INCLUDE_DIR libdeflate.h REQUIRED)
+find_library(PHONG_LIBDEFLATE_LIBRARY deflate REQUIRED)
+find_package(ZLIB REQUIRED)
+
 phong_add_module(image
-  SOURCES atomic_file.cpp compare.cpp png_file.cpp exr_file.cpp
+  SOURCES atomic_file.cpp compare.cpp deflate_pieces.cpp exr_encode.cpp image_writer.cpp
+          png_encode.cpp png_read.cpp
   DEPENDS phong::math
-  PRIVATE_DEPENDS PNG::PNG OpenEXR::OpenEXR
-  TESTS image_test.cpp)
+  PRIVATE_DEPENDS PNG::PNG OpenEXR::OpenEXR ZLIB::ZLIB ${PHONG_LIBDEFLATE_LIBRARY}
+  TESTS image_test.cpp codec_test.cpp deflate_pieces_test.cpp image_fault_test.cpp)
+target_include_directories(phong_image PRIVATE ${PHONG_LIBDEFLATE_INCLUDE_DIR})
+if(TARGET phong_image_tests)
+  # The tests decode with the libraries directly, independently of phong's reader.
+  target_link_libraries(phong_image_tests PRIVATE PNG::PNG OpenEXR::OpenEXR ZLIB::ZLIB ${PHONG_LIBDEFLATE_LIBRARY})
+  target_include_directories(phong_image_tests PRIVATE ${PHONG_LIBDEFLATE_INCLUDE_DIR})
+endif()

@@ -1,15 +1,38 @@
-// Writing a file so that readers see either the old file or the complete new one.
+// Writing a file so that readers see either the old file or the complete new one: the bytes go
+// to a temporary file beside the target, are flushed to disk (fsync), and the temporary is
+// renamed over the target. The file-system calls are a seam so tests can make any one fail.
 #pragma once
 
 #include "phong/result.hpp"
 
+#include <sys/types.h>
+
+#include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <span>
 
 namespace phong {
 
-// Calls write(temp_path), then renames temp_path over path; on any failure removes the temporary.
-Result<bool> write_atomically(const std::filesystem::path& path,
-                              const std::function<Result<bool>(const std::filesystem::path&)>& write);
+// The calls an atomic write makes, with POSIX meanings: -1 and errno on failure.
+struct FileCalls {
+  std::function<int(const char* path)> create;  // open(path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666)
+  std::function<ssize_t(int fd, const void* data, std::size_t size)> write;
+  std::function<int(int fd)> fsync;
+  std::function<int(int fd)> close;
+  std::function<int(const char* from, const char* to)> rename;
+  std::function<int(const char* path)> unlink;
+};
+
+const FileCalls& posix_file_calls();
+
+// The temporary's name: path + ".tmp-<pid>-<n>", in the target's folder so the rename cannot
+// cross file systems, and recognisable should a killed process leave one behind.
+std::filesystem::path temporary_path_for(const std::filesystem::path& path);
+
+// Writes bytes to path atomically. On failure the target is untouched, the temporary is removed,
+// and the error is one line naming path and the system's reason ("...: No space left on device").
+Result<bool> write_atomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes,
+                              const FileCalls& calls = posix_file_calls());
 
 }  // namespace phong

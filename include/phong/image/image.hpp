@@ -1,12 +1,15 @@
 // Float RGB images (linear, as the renderer produced them, row 0 at the top) and their output:
 // PNG (8- or 16-bit, clamped to [0,1] and rounded) and OpenEXR (32-bit float, unclamped).
-// Every write is atomic: a temporary file beside the target, then a rename.
+// Every write is atomic (docs/reliability.md): the old file or the complete new one, never part.
 #pragma once
 
 #include "phong/math/vec.hpp"
 #include "phong/result.hpp"
 
+#include <cstdint>
 #include <filesystem>
+#include <span>
+#include <string>
 #include <vector>
 
 namespace phong {
@@ -26,17 +29,34 @@ enum class PngDepth { eight, sixteen };
 // 8-bit value of a channel: clamped, then rounded to nearest (v * 255 + 0.5), as OpenGL does.
 std::uint8_t to_unorm8(float v);
 
+struct WriteOptions {
+  PngDepth depth = PngDepth::eight;
+  int threads = 0;  // encoding workers, 0 for one per core; the bytes written do not depend on it
+};
+
+// Errors are one line naming the path and the reason, e.g. "out.png: cannot write: No space
+// left on device"; then the path is as it was before and no temporary file is left.
 Result<bool> write_png(const std::filesystem::path& path, const Image& image,
                        PngDepth depth = PngDepth::eight);
 Result<bool> write_exr(const std::filesystem::path& path, const Image& image);
 // PNG or EXR by the path's extension (.png, .exr; case-insensitive).
 Result<bool> write_image(const std::filesystem::path& path, const Image& image,
                          PngDepth depth = PngDepth::eight);
+Result<bool> write_image(const std::filesystem::path& path, const Image& image, const WriteOptions& options);
 bool is_float_format(const std::filesystem::path& path);
 bool is_supported_image_path(const std::filesystem::path& path);
 
-// Reads an 8-bit PNG (grey, RGB, with or without alpha; alpha dropped) into floats, exactly:
-// value / 255. (16-bit files are read through libpng's simplified API, which converts them.)
-Result<Image> read_png(const std::filesystem::path& path);
+// What the PNG reader accepts from untrusted input; larger files fail before allocating.
+struct PngReadLimits {
+  std::uint64_t max_pixels = 8192ull * 8192;  // the renderer's own largest image
+  std::uint64_t max_file_bytes = 1ull << 30;
+};
+
+// Reads a PNG (grey, RGB, with or without alpha; alpha dropped) into floats, exactly: value / 255
+// for 8-bit files, value / 65535 for 16-bit ones. Errors are values naming the file.
+Result<Image> read_png(const std::filesystem::path& path, const PngReadLimits& limits = {});
+// The same from bytes in memory (a fuzz target's entry point); name is what messages call it.
+Result<Image> read_png_bytes(std::span<const std::uint8_t> bytes, const std::string& name,
+                             const PngReadLimits& limits = {});
 
 }  // namespace phong

@@ -1,0 +1,217 @@
+// The PNG and EXR encoders against independent decoders (libpng, OpenEXR), and the PNG reader
+// on untrusted bytes.
+#include "deflate_pieces.hpp"
+#include "encoders.hpp"
+#include "phong/image/image.hpp"
+
+#include <gtest/gtest.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <png.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <random>
+
+namespace phong {
+namespace {
+
+std::filesystem::path temp_path(const std::string& name) {
+  return std::filesystem::path(::testing::TempDir()) / name;
+}
+
+// Smooth shading, a flat background, hard edges and values out of [0,1], as a render has.
+Image rendered_like(int w, int h, unsigned seed) {
+  std::mt19937 rng(seed);
+  Image image(w, h, {0.04f, 0.045f, 0.06f});
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float dx = float(x - w / 2) / float(w), dy = float(y - h / 2) / float(h);
+      if (dx * dx + dy * dy < 0.1f)
+        image.at(x, y) = {0.8f - dx, 0.3f + dy, float(rng() % 1000) / 999.0f * 1.5f - 0.2f};
+    }
+  return image;
+}
+
+std::uint16_t unorm16(float v) {
+  float c = std::isnan(v) ? 0 : std::clamp(v, 0.0f, 1.0f);
+  return std::uint16_t(c * 65535 + 0.5f);
+}
+
+std::vector<std::uint8_t> encode(const Image& image, PngDepth depth, int threads) {
+  auto r = encode_png(image, depth, threads);
+  EXPECT_TRUE(r) << r.error().message;
+  return r ? r.value() : std::vector<std::uint8_t>{};
+}
+
+// Decodes with libpng's row API, independent of the simplified API read_png uses.
+struct Decoded {
+  int width = 0, height = 0, depth = 0;
+  std::vector<std::uint8_t> rows;
+};
+Decoded decode_with_libpng_rows(const std::vector<std::uint8_t>& file) {
+  Decoded d;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  struct Source {
+    const std::vector<std::uint8_t>* bytes;
+    std::size_t at = 0;
+  } source{&file};
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return Decoded{};
+  }
+  png_set_read_fn(png, &source, [](png_structp p, png_bytep out, png_size_t n) {
+    auto* s = static_cast<Source*>(png_get_io_ptr(p));
+    if (s->at + n > s->bytes->size()) png_error(p, "read past the end");
+    std::memcpy(out, s->bytes->data() + s->at, n);
+    s->at += n;
+  });
+  png_read_info(png, info);
+  d.width = int(png_get_image_width(png, info));
+  d.height = int(png_get_image_height(png, info));
+  d.depth = png_get_bit_depth(png, info);
+  std::size_t stride = png_get_rowbytes(png, info);
+  d.rows.resize(stride * std::size_t(d.height));
+  for (int y = 0; y < d.height; ++y) png_read_row(png, d.rows.data() + stride * std::size_t(y), nullptr);
+  png_read_end(png, nullptr);
+  png_destroy_read_struct(&png, &info, nullptr);
+  return d;
+}
+
+TEST(PngEncoder, EightBitFilesDecodeToTheRoundedValuesAtManySizes) {
+  for (auto [w, h] : std::vector<std::pair<int, int>>{{1, 1}, {3, 2}, {1, 500}, {700, 1}, {641, 479}, {1920, 1080}}) {
+    Image image = rendered_like(w, h, 1);
+    image.pixels[0] = {std::numeric_limits<float>::quiet_NaN(), -1, 7};
+    Decoded d = decode_with_libpng_rows(encode(image, PngDepth::eight, 2));
+    ASSERT_EQ(d.width, w);
+    ASSERT_EQ(d.height, h);
+    ASSERT_EQ(d.depth, 8);
+    std::size_t mismatches = 0;
+    for (std::size_t i = 0; i < image.pixels.size(); ++i)
+      for (std::size_t k = 0; k < 3; ++k) mismatches += d.rows[3 * i + k] != to_unorm8(image.pixels[i][k]);
+    EXPECT_EQ(mismatches, 0u) << w << "x" << h;
+    EXPECT_EQ(d.rows[0], 0);  // NaN
+    EXPECT_EQ(d.rows[1], 0);
+    EXPECT_EQ(d.rows[2], 255);
+  }
+}
+
+TEST(PngEncoder, SixteenBitFilesDecodeToTheRoundedValues) {
+  Image image = rendered_like(333, 222, 2);
+  Decoded d = decode_with_libpng_rows(encode(image, PngDepth::sixteen, 2));
+  ASSERT_EQ(d.depth, 16);
+  std::size_t mismatches = 0;
+  for (std::size_t i = 0; i < image.pixels.size(); ++i)
+    for (std::size_t k = 0; k < 3; ++k) {
+      unsigned v = unsigned(d.rows[6 * i + 2 * k]) << 8 | d.rows[6 * i + 2 * k + 1];
+      mismatches += v != unorm16(image.pixels[i][k]);
+    }
+  EXPECT_EQ(mismatches, 0u);
+}
+
+TEST(PngEncoder, WritesTheSameBytesForEveryThreadCount) {
+  Image image = rendered_like(1000, 900, 3);
+  auto one = encode(image, PngDepth::eight, 1);
+  for (int threads : {2, 3, 8}) EXPECT_TRUE(encode(image, PngDepth::eight, threads) == one) << threads;
+}
+
+TEST(PngEncoder, RefusesAnEmptyImage) { EXPECT_FALSE(encode_png(Image(0, 0), PngDepth::eight, 1)); }
+
+TEST(PngReader, ReadsBackWhatWasWrittenAtBothDepths) {
+  Image image = rendered_like(97, 61, 4);
+  auto path8 = temp_path("codec8.png"), path16 = temp_path("codec16.png");
+  ASSERT_TRUE(write_png(path8, image, PngDepth::eight));
+  ASSERT_TRUE(write_png(path16, image, PngDepth::sixteen));
+  auto back8 = read_png(path8);
+  auto back16 = read_png(path16);
+  ASSERT_TRUE(back8) << back8.error().message;
+  ASSERT_TRUE(back16) << back16.error().message;
+  for (std::size_t i = 0; i < image.pixels.size(); ++i)
+    for (std::size_t k = 0; k < 3; ++k) {
+      EXPECT_EQ(to_unorm8(back8.value().pixels[i][k]), to_unorm8(image.pixels[i][k]));
+      EXPECT_EQ(unorm16(back16.value().pixels[i][k]), unorm16(image.pixels[i][k]));
+    }
+}
+
+// A PNG whose header claims the given size, followed by an empty IDAT: no image data at all.
+std::vector<std::uint8_t> header_only_png(std::uint32_t w, std::uint32_t h) {
+  std::vector<std::uint8_t> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+  auto put32 = [&](std::uint32_t v) {
+    for (int s : {24, 16, 8, 0}) out.push_back(std::uint8_t(v >> s));
+  };
+  put32(w);
+  put32(h);
+  for (int b : {8, 2, 0, 0, 0}) out.push_back(std::uint8_t(b));  // 8-bit RGB, no interlace
+  put32(deflate::crc32(0, std::span(out).subspan(12)));
+  std::size_t idat = out.size();
+  put32(0);
+  for (char c : {'I', 'D', 'A', 'T'}) out.push_back(std::uint8_t(c));
+  put32(deflate::crc32(0, std::span(out).subspan(idat + 4)));
+  return out;
+}
+
+TEST(PngReader, RefusesAbsurdSizesBeforeAllocating) {
+  // 900000 x 900000 is within PNG's and libpng's width limits but 2.4 TB of RGB: allocating it
+  // would throw (or abort under ASan), so passing shows the check comes first.
+  auto r = read_png_bytes(header_only_png(900000, 900000), "huge.png");
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("huge.png: 900000x900000 is more than"), std::string::npos) << r.error().message;
+  auto small = read_png_bytes(header_only_png(64, 64), "small.png", PngReadLimits{.max_pixels = 1000});
+  ASSERT_FALSE(small);
+  EXPECT_NE(small.error().message.find("more than the 1000 pixels"), std::string::npos);
+}
+
+TEST(PngReader, ReportsDamageAsAValueAndPrintsNothing) {
+  auto good = encode(rendered_like(200, 100, 5), PngDepth::eight, 1);
+  std::vector<std::vector<std::uint8_t>> damaged = {
+      {}, header_only_png(10, 10), std::vector<std::uint8_t>(good.begin(), good.begin() + good.size() / 2)};
+  auto flipped = good;
+  flipped[good.size() / 2] ^= 0x55;  // inside the image data: a CRC or inflate error
+  damaged.push_back(flipped);
+  for (std::size_t i = 0; i < damaged.size(); ++i) {
+    ::testing::internal::CaptureStderr();
+    auto r = read_png_bytes(damaged[i], "damaged.png");
+    std::string printed = ::testing::internal::GetCapturedStderr();
+    ASSERT_FALSE(r) << i;
+    EXPECT_EQ(r.error().message.rfind("damaged.png: ", 0), 0u) << r.error().message;
+    EXPECT_EQ(printed, "") << i;
+  }
+}
+
+TEST(PngReader, RefusesAFileLargerThanTheLimit) {
+  auto path = temp_path("large_file.png");
+  std::ofstream(path, std::ios::binary) << std::string(5000, 'x');
+  auto r = read_png(path, PngReadLimits{.max_file_bytes = 4096});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("larger than the 4096 bytes"), std::string::npos) << r.error().message;
+}
+
+TEST(ExrEncoder, ReadsBackExactlyWithOpenExr) {
+  Image image = rendered_like(301, 157, 6);
+  image.pixels[5] = {-3.5f, 1e30f, std::numeric_limits<float>::denorm_min()};
+  auto path = temp_path("exact.exr");
+  for (int threads : {1, 2}) {
+    ASSERT_TRUE(write_image(path, image, WriteOptions{.threads = threads}));
+    Imf::InputFile in(path.c_str());
+    auto window = in.header().dataWindow();
+    ASSERT_EQ(window.max.x - window.min.x + 1, 301);
+    ASSERT_EQ(window.max.y - window.min.y + 1, 157);
+    Image back(301, 157);
+    char* base = reinterpret_cast<char*>(back.pixels.data());
+    Imf::FrameBuffer frame;
+    std::size_t xs = sizeof(Color), ys = sizeof(Color) * 301;
+    frame.insert("R", Imf::Slice(Imf::FLOAT, base + offsetof(Color, r), xs, ys));
+    frame.insert("G", Imf::Slice(Imf::FLOAT, base + offsetof(Color, g), xs, ys));
+    frame.insert("B", Imf::Slice(Imf::FLOAT, base + offsetof(Color, b), xs, ys));
+    in.setFrameBuffer(frame);
+    in.readPixels(window.min.y, window.max.y);
+    EXPECT_EQ(std::memcmp(back.pixels.data(), image.pixels.data(), image.pixels.size() * sizeof(Color)), 0);
+  }
+}
+
+}  // namespace
+}  // namespace phong

@@ -1,0 +1,21 @@
+// Images to the bytes of a PNG or OpenEXR file, in memory: the writer then puts them on disk
+// atomically (atomic_file.hpp), so no library ever touches the output path or prints.
+#pragma once
+
+#include "phong/image/image.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace phong {
+
+// Workers to encode with: the given count, or one per core for 0. The bytes never depend on it.
+int encoder_threads(int requested);
+
+// The PNG: IHDR, one IDAT per band of rows (deflated in parallel, one zlib stream), IEND.
+Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads);
+
+// The OpenEXR file: 32-bit float R, G, B, scan lines, ZIP compression per 16 lines.
+Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads);
+
+}  // namespace phong

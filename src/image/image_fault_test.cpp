@@ -1,0 +1,204 @@
+// Fault injection for outputs (docs/reliability.md): every file-system call of a write fails in
+// turn through the FileCalls seam, a real full disk (a tiny tmpfs, as root), and a process killed
+// in the middle of its write. The promise each time: the path holds the old file, intact, or the
+// complete new one; after a clean failure no temporary is left; the error names path and reason.
+#include "image_writer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+namespace phong {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_all(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> names_in(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// A fresh folder holding out.png (or out.exr) with known old content.
+struct Folder {
+  fs::path dir, target;
+  std::string old_bytes = "the previous image, which must survive";
+  explicit Folder(const std::string& name, const std::string& file = "out.png") {
+    dir = fs::path(::testing::TempDir()) / ("fault_" + name + "_" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    target = dir / file;
+    std::ofstream(target, std::ios::binary) << old_bytes;
+  }
+  ~Folder() { fs::remove_all(dir); }
+  void expect_untouched() const {
+    EXPECT_EQ(read_all(target), old_bytes);
+    EXPECT_EQ(names_in(dir), std::vector<std::string>{target.filename().string()}) << "a temporary was left";
+  }
+};
+
+Image noise(int w, int h) {
+  std::mt19937 rng(9);
+  Image image(w, h);
+  for (Color& c : image.pixels) c = {float(rng() % 256) / 255, float(rng() % 256) / 255, float(rng() % 256) / 255};
+  return image;
+}
+
+enum class Step { create, write, fsync, close, rename };
+
+// POSIX calls, except that one step fails with the given errno.
+FileCalls failing_at(Step step, int error) {
+  FileCalls calls = posix_file_calls();
+  auto fail = [error] {
+    errno = error;
+    return -1;
+  };
+  switch (step) {
+    case Step::create: calls.create = [fail](const char*) { return fail(); }; break;
+    case Step::write: calls.write = [fail](int, const void*, std::size_t) { return ssize_t(fail()); }; break;
+    case Step::fsync: calls.fsync = [fail](int) { return fail(); }; break;
+    case Step::close:
+      calls.close = [fail](int fd) {
+        ::close(fd);  // really closed, as Linux does even when close reports an error
+        return fail();
+      };
+      break;
+    case Step::rename: calls.rename = [fail](const char*, const char*) { return fail(); }; break;
+  }
+  return calls;
+}
+
+struct Fault {
+  Step step;
+  int error;
+  const char* what;
+};
+
+TEST(OutputFaults, EachFailingCallLeavesTheOldFileAndNoTemporary) {
+  const Fault faults[] = {{Step::create, EACCES, "cannot create a file beside it"},
+                          {Step::write, ENOSPC, "cannot write"},
+                          {Step::write, EIO, "cannot write"},
+                          {Step::fsync, EIO, "cannot flush to disk"},
+                          {Step::close, EDQUOT, "cannot write"},
+                          {Step::rename, EXDEV, "cannot replace the file"}};
+  for (const char* file : {"out.png", "out.exr"}) {
+    for (const Fault& f : faults) {
+      Folder folder("calls", file);
+      auto r = write_image_with(folder.target, noise(64, 64), {}, failing_at(f.step, f.error));
+      ASSERT_FALSE(r) << f.what;
+      std::string expected = folder.target.string() + ": " + f.what + ": " + std::strerror(f.error);
+      EXPECT_EQ(r.error().message, expected);
+      folder.expect_untouched();
+    }
+  }
+}
+
+TEST(OutputFaults, ShortAndInterruptedWritesStillWriteTheWholeFile) {
+  Folder folder("short");
+  FileCalls calls = posix_file_calls();
+  int call = 0;
+  calls.write = [&call](int fd, const void* data, std::size_t size) -> ssize_t {
+    if (call++ % 2 == 0) {
+      errno = EINTR;
+      return -1;
+    }
+    return ::write(fd, data, std::min<std::size_t>(size, 777));
+  };
+  Image image = noise(50, 40);
+  ASSERT_TRUE(write_image_with(folder.target, image, {}, calls));
+  EXPECT_GT(call, 10);
+  auto back = read_png(folder.target);
+  ASSERT_TRUE(back) << back.error().message;
+  for (std::size_t i = 0; i < image.pixels.size(); ++i)
+    EXPECT_EQ(to_unorm8(back.value().pixels[i].g), to_unorm8(image.pixels[i].g));
+  EXPECT_EQ(names_in(folder.dir).size(), 1u);
+}
+
+TEST(OutputFaults, AProcessKilledInTheMiddleOfItsWriteLeavesTheOldFile) {
+  Folder folder("killed");
+  pid_t child = fork();
+  ASSERT_NE(child, -1);
+  if (child == 0) {
+    // Writes part of the file for real, then dies as a SIGKILL would take it: no cleanup runs.
+    FileCalls calls = posix_file_calls();
+    calls.write = [](int fd, const void* data, std::size_t size) -> ssize_t {
+      if (::write(fd, data, size / 2) < 0) _exit(3);
+      raise(SIGKILL);
+      return -1;
+    };
+    (void)write_image_with(folder.target, noise(256, 256), {}, calls);
+    _exit(4);  // not reached
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "status " << status;
+  EXPECT_EQ(read_all(folder.target), folder.old_bytes);
+  // What the killed process leaves is its temporary, partly written, beside the target.
+  auto names = names_in(folder.dir);
+  ASSERT_EQ(names.size(), 2u);
+  fs::path temporary = folder.dir / (names[0] == "out.png" ? names[1] : names[0]);
+  EXPECT_EQ(temporary.filename().string().rfind("out.png.tmp-" + std::to_string(child) + "-", 0), 0u);
+  EXPECT_GT(fs::file_size(temporary), 0u);
+}
+
+// A tmpfs of a few pages mounted over a fresh folder, where root may mount.
+struct TinyDisk {
+  fs::path dir;
+  bool mounted = false;
+  std::string why_not;
+  explicit TinyDisk(const std::string& size) {
+    dir = fs::path(::testing::TempDir()) / ("tiny_disk_" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    if (geteuid() != 0) {
+      why_not = "needs root to mount a tmpfs (running as uid " + std::to_string(geteuid()) + ")";
+      return;
+    }
+    std::string options = "size=" + size;
+    if (mount("tmpfs", dir.c_str(), "tmpfs", MS_NOSUID | MS_NODEV, options.c_str()) != 0) {
+      why_not = std::string("cannot mount a tmpfs: ") + std::strerror(errno);
+      return;
+    }
+    mounted = true;
+  }
+  ~TinyDisk() {
+    if (mounted) umount2(dir.c_str(), MNT_DETACH);
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+};
+
+TEST(OutputFaults, ARealFullDiskFailsCleanly) {
+  TinyDisk disk("16k");
+  if (!disk.mounted) GTEST_SKIP() << "full-disk test skipped: " << disk.why_not;
+  for (const char* file : {"out.png", "out.exr"}) {
+    fs::path target = disk.dir / file;
+    std::string old_bytes = "old";
+    std::ofstream(target, std::ios::binary) << old_bytes;
+    auto r = write_image(target, noise(200, 200));  // about 120 KB of noise: cannot fit
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().message, target.string() + ": cannot write: " + std::strerror(ENOSPC));
+    EXPECT_EQ(read_all(target), old_bytes);
+    EXPECT_EQ(names_in(disk.dir), std::vector<std::string>{file});
+    fs::remove(target);
+  }
+}
+
+}  // namespace
+}  // namespace phong

@@ -1,0 +1,57 @@
+#include "image_writer.hpp"
+
+#include "encoders.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+namespace phong {
+
+namespace {
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
+
+bool is_float_format(const std::filesystem::path& path) { return lower_extension(path) == ".exr"; }
+
+bool is_supported_image_path(const std::filesystem::path& path) {
+  std::string ext = lower_extension(path);
+  return ext == ".png" || ext == ".exr";
+}
+
+Result<bool> write_image_with(const std::filesystem::path& path, const Image& image,
+                              const WriteOptions& options, const FileCalls& calls) {
+  if (!is_supported_image_path(path)) return Error{path.string() + ": unknown image format (use .png or .exr)"};
+  // Encoded in memory first: the file exists only for the write, fsync and rename.
+  auto bytes = is_float_format(path) ? encode_exr(image, options.threads)
+                                     : encode_png(image, options.depth, options.threads);
+  if (!bytes) return Error{path.string() + ": " + bytes.error().message};
+  return write_atomically(path, bytes.value(), calls);
+}
+
+Result<bool> write_image(const std::filesystem::path& path, const Image& image, const WriteOptions& options) {
+  return write_image_with(path, image, options, posix_file_calls());
+}
+
+Result<bool> write_image(const std::filesystem::path& path, const Image& image, PngDepth depth) {
+  return write_image(path, image, WriteOptions{.depth = depth});
+}
+
+Result<bool> write_png(const std::filesystem::path& path, const Image& image, PngDepth depth) {
+  auto bytes = encode_png(image, depth, 0);
+  if (!bytes) return Error{path.string() + ": " + bytes.error().message};
+  return write_atomically(path, bytes.value());
+}
+
+Result<bool> write_exr(const std::filesystem::path& path, const Image& image) {
+  auto bytes = encode_exr(image, 0);
+  if (!bytes) return Error{path.string() + ": " + bytes.error().message};
+  return write_atomically(path, bytes.value());
+}
+
+}  // namespace phong

@@ -1,0 +1,197 @@
+// PNG writing without libpng: the container is a few fixed chunks, and owning it lets the
+// workers filter and deflate bands of rows at once, and keeps library messages off stderr.
+#include "deflate_pieces.hpp"
+#include "encoders.hpp"
+
+#include <libdeflate.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <system_error>
+#include <thread>
+
+namespace phong {
+
+std::uint8_t to_unorm8(float v) {
+  // v > 0 is false for NaN, so NaN (a bug upstream) becomes 0 and the cast is never UB. The
+  // comparisons map to min/max, so rows of this vectorise.
+  float c = v > 0 ? v : 0;
+  c = c < 1 ? c : 1;
+  return std::uint8_t(c * 255 + 0.5f);
+}
+
+namespace {
+
+std::uint16_t to_unorm16(float v) {
+  float c = v > 0 ? v : 0;
+  c = c < 1 ? c : 1;
+  return std::uint16_t(c * 65535 + 0.5f);
+}
+
+// Bands of about this many filtered bytes are compressed independently: small enough that two
+// to many workers share a 1080p frame evenly, large enough that restarting the 32 KiB window
+// costs under 1% of the file size (measured on the built-in scene).
+constexpr std::size_t kBandBytes = 256 * 1024;
+// libdeflate's level 2: on rendered images as fast as level 1 and smaller (docs/performance.md).
+constexpr int kCompressionLevel = 2;
+// Every row uses the Up filter (PNG filter type 2): one subtraction per byte, which vectorises,
+// where libpng's adaptive choice tries all five filters per row. Measured within 2% of the size
+// of Paeth, the best single filter, on rendered frames.
+constexpr std::uint8_t kFilterUp = 2;
+
+void put_be32(std::uint8_t* out, std::uint32_t v) {
+  out[0] = std::uint8_t(v >> 24);
+  out[1] = std::uint8_t(v >> 16);
+  out[2] = std::uint8_t(v >> 8);
+  out[3] = std::uint8_t(v);
+}
+
+std::size_t row_bytes(const Image& image, PngDepth depth) {
+  return std::size_t(image.width) * (depth == PngDepth::eight ? 3 : 6);
+}
+
+void convert_row(const Image& image, int y, PngDepth depth, std::uint8_t* out) {
+  const Color* row = image.pixels.data() + std::size_t(y) * std::size_t(image.width);
+  std::size_t w = std::size_t(image.width);
+  if (depth == PngDepth::eight) {
+    for (std::size_t x = 0; x < w; ++x) {
+      out[3 * x] = to_unorm8(row[x].r);
+      out[3 * x + 1] = to_unorm8(row[x].g);
+      out[3 * x + 2] = to_unorm8(row[x].b);
+    }
+    return;
+  }
+  for (std::size_t x = 0; x < w; ++x) {
+    const float channels[3] = {row[x].r, row[x].g, row[x].b};
+    for (std::size_t k = 0; k < 3; ++k) {
+      std::uint16_t v = to_unorm16(channels[k]);
+      out[6 * x + 2 * k] = std::uint8_t(v >> 8);  // PNG stores 16-bit samples big-endian
+      out[6 * x + 2 * k + 1] = std::uint8_t(v & 0xff);
+    }
+  }
+}
+
+// One band of rows, filtered and deflated into a complete IDAT chunk.
+struct Band {
+  int first_row = 0, rows = 0;
+  std::vector<std::uint8_t> chunk;  // length, "IDAT", data, CRC
+  std::uint32_t adler = 1;
+  std::size_t raw_size = 0;
+  bool ok = false;
+};
+
+struct BandScratch {
+  std::vector<std::uint8_t> raw, previous, current;
+};
+
+void encode_band(libdeflate_compressor* compressor, const Image& image, PngDepth depth, Band& band,
+                 deflate::PieceRole role, BandScratch& s) {
+  std::size_t stride = row_bytes(image, depth);
+  s.raw.resize((stride + 1) * std::size_t(band.rows));
+  s.previous.assign(stride, 0);
+  s.current.resize(stride);
+  if (band.first_row > 0) convert_row(image, band.first_row - 1, depth, s.previous.data());
+  for (int r = 0; r < band.rows; ++r) {
+    convert_row(image, band.first_row + r, depth, s.current.data());
+    std::uint8_t* out = s.raw.data() + std::size_t(r) * (stride + 1);
+    out[0] = kFilterUp;
+    const std::uint8_t* up = s.previous.data();
+    const std::uint8_t* cur = s.current.data();
+    for (std::size_t i = 0; i < stride; ++i) out[1 + i] = std::uint8_t(cur[i] - up[i]);
+    std::swap(s.previous, s.current);
+  }
+  band.raw_size = s.raw.size();
+  band.adler = deflate::adler32(1, s.raw);
+
+  bool first = band.first_row == 0;
+  std::size_t prefix = 8 + (first ? 2 : 0);
+  band.chunk.assign(prefix, 0);
+  std::memcpy(band.chunk.data() + 4, "IDAT", 4);
+  if (first) std::memcpy(band.chunk.data() + 8, deflate::kZlibHeader, 2);
+  if (!deflate::deflate_piece(compressor, s.raw, role, band.chunk, prefix)) return;
+  put_be32(band.chunk.data(), std::uint32_t(band.chunk.size() - 8));
+  std::uint32_t crc = deflate::crc32(0, std::span(band.chunk).subspan(4));
+  band.chunk.resize(band.chunk.size() + 4);
+  put_be32(band.chunk.data() + band.chunk.size() - 4, crc);
+  band.ok = true;
+}
+
+void append_chunk(std::vector<std::uint8_t>& out, const char type[4], std::span<const std::uint8_t> data) {
+  std::size_t at = out.size();
+  out.resize(at + 12 + data.size());
+  put_be32(out.data() + at, std::uint32_t(data.size()));
+  std::memcpy(out.data() + at + 4, type, 4);
+  if (!data.empty()) std::memcpy(out.data() + at + 8, data.data(), data.size());
+  std::uint32_t crc = deflate::crc32(0, std::span<const std::uint8_t>(out.data() + at + 4, 4 + data.size()));
+  put_be32(out.data() + at + 8 + data.size(), crc);
+}
+
+}  // namespace
+
+int encoder_threads(int requested) {
+  if (requested > 0) return requested;
+  return int(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads) {
+  if (image.width <= 0 || image.height <= 0) return Error{"cannot write an empty image as PNG"};
+  std::size_t stride = row_bytes(image, depth) + 1;
+  int rows_per_band = int(std::max<std::size_t>(1, (kBandBytes + stride - 1) / stride));
+  std::vector<Band> bands((std::size_t(image.height) + std::size_t(rows_per_band) - 1) / std::size_t(rows_per_band));
+  for (std::size_t i = 0; i < bands.size(); ++i) {
+    bands[i].first_row = int(i) * rows_per_band;
+    bands[i].rows = std::min(rows_per_band, image.height - bands[i].first_row);
+  }
+
+  std::atomic<std::size_t> next_band{0};
+  auto work = [&] {
+    std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> compressor(
+        libdeflate_alloc_compressor(kCompressionLevel), &libdeflate_free_compressor);
+    if (!compressor) return;  // its bands stay not ok
+    BandScratch scratch;
+    for (std::size_t i; (i = next_band++) < bands.size();) {
+      auto role = i + 1 == bands.size() ? deflate::PieceRole::last : deflate::PieceRole::middle;
+      encode_band(compressor.get(), image, depth, bands[i], role, scratch);
+    }
+  };
+  {
+    std::vector<std::jthread> helpers;
+    int wanted = std::min(encoder_threads(threads), int(bands.size()));
+    try {
+      for (int t = 1; t < wanted; ++t) helpers.emplace_back(work);
+    } catch (const std::system_error&) {
+      // No more threads to be had: the ones started and this one share the bands.
+    }
+    work();
+  }
+  for (const Band& band : bands)
+    if (!band.ok) return Error{"PNG encoder: out of memory or internal error in deflate"};
+
+  std::vector<std::uint8_t> out;
+  std::size_t total = 8 + 25 + 16 + 12;
+  for (const Band& band : bands) total += band.chunk.size();
+  out.reserve(total);
+  const std::uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  out.insert(out.end(), signature, signature + 8);
+  std::uint8_t header[13] = {};
+  put_be32(header, std::uint32_t(image.width));
+  put_be32(header + 4, std::uint32_t(image.height));
+  header[8] = depth == PngDepth::eight ? 8 : 16;
+  header[9] = 2;  // truecolour RGB; compression, filter method and interlace stay 0
+  append_chunk(out, "IHDR", header);
+  std::uint32_t adler = bands[0].adler;
+  for (const Band& band : bands) {
+    out.insert(out.end(), band.chunk.begin(), band.chunk.end());
+    if (&band != &bands[0]) adler = deflate::adler32_combine(adler, band.adler, band.raw_size);
+  }
+  std::uint8_t checksum[4];
+  put_be32(checksum, adler);  // the zlib stream's trailer, in an IDAT of its own
+  append_chunk(out, "IDAT", checksum);
+  append_chunk(out, "IEND", {});
+  return out;
+}
+
+}  // namespace phong
