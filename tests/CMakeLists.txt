@@ -2,7 +2,8 @@
 find_file(PHONG_BUNNY_OBJ bunny.obj PATHS /usr/share/glmark2/models NO_DEFAULT_PATH REQUIRED)
 find_path(PHONG_ASSIMP_MODELS OBJ/box.obj PATHS /usr/share/assimp/models NO_DEFAULT_PATH REQUIRED)
 
-add_executable(phong_cli_tests cli_test.cpp render_cli_test.cpp)
+add_executable(phong_cli_tests cli_test.cpp render_cli_test.cpp
+  output_cli_test.cpp)
 target_link_libraries(phong_cli_tests PRIVATE phong::image GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(phong_cli_tests PRIVATE
   PHONG_EXE="$<TARGET_FILE:phong>"

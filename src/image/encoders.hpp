@@ -15,7 +15,9 @@ int encoder_threads(int requested);
 // The PNG: IHDR, one IDAT per band of rows (deflated in parallel, one zlib stream), IEND.
 Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads);
 
-// The OpenEXR file: 32-bit float R, G, B, scan lines, ZIP compression per 16 lines.
+// The OpenEXR file: 32-bit float R, G, B, scan lines, PIZ compression (lossless wavelet and
+// Huffman per 32 lines: fewer instructions than ZIP and smaller files on rendered frames,
+// docs/performance.md), blocks compressed on OpenEXR's thread pool.
 Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads);
 
 }  // namespace phong
