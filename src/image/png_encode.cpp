@@ -5,6 +5,10 @@
 
 #include <libdeflate.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <atomic>
 #include <cstring>
@@ -53,24 +57,41 @@ std::size_t row_bytes(const Image& image, PngDepth depth) {
   return std::size_t(image.width) * (depth == PngDepth::eight ? 3 : 6);
 }
 
-void convert_row(const Image& image, int y, PngDepth depth, std::uint8_t* out) {
-  const Color* row = image.pixels.data() + std::size_t(y) * std::size_t(image.width);
-  std::size_t w = std::size_t(image.width);
+// 16 channels at a time, exactly as to_unorm8 (the same multiply, then add, then truncation):
+// GCC 12 does not vectorise the scalar loop (it turns the clamps into branches).
+std::size_t to_unorm8_sse2(const float* in, std::uint8_t* out, std::size_t n) {
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1), scale = _mm_set1_ps(255), half = _mm_set1_ps(0.5f);
+  auto four = [&](const float* p) {
+    // MAXPS returns its second operand when the first is NaN, so NaN becomes 0 as in to_unorm8.
+    __m128 c = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(p), zero), one);
+    return _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(c, scale), half));
+  };
+  for (; i + 16 <= n; i += 16) {
+    __m128i low = _mm_packs_epi32(four(in + i), four(in + i + 4));
+    __m128i high = _mm_packs_epi32(four(in + i + 8), four(in + i + 12));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), _mm_packus_epi16(low, high));
+  }
+#endif
+  return i;
+}
+
+// The row's floats are copied out first so the conversion runs over a plain float array.
+void convert_row(const Image& image, int y, PngDepth depth, std::vector<float>& floats, std::uint8_t* out) {
+  std::size_t w = std::size_t(image.width), n = 3 * w;
+  static_assert(sizeof(Color) == 3 * sizeof(float));
+  floats.resize(n);
+  std::memcpy(floats.data(), image.pixels.data() + std::size_t(y) * w, n * sizeof(float));
+  const float* in = floats.data();
   if (depth == PngDepth::eight) {
-    for (std::size_t x = 0; x < w; ++x) {
-      out[3 * x] = to_unorm8(row[x].r);
-      out[3 * x + 1] = to_unorm8(row[x].g);
-      out[3 * x + 2] = to_unorm8(row[x].b);
-    }
+    for (std::size_t i = to_unorm8_sse2(in, out, n); i < n; ++i) out[i] = to_unorm8(in[i]);
     return;
   }
-  for (std::size_t x = 0; x < w; ++x) {
-    const float channels[3] = {row[x].r, row[x].g, row[x].b};
-    for (std::size_t k = 0; k < 3; ++k) {
-      std::uint16_t v = to_unorm16(channels[k]);
-      out[6 * x + 2 * k] = std::uint8_t(v >> 8);  // PNG stores 16-bit samples big-endian
-      out[6 * x + 2 * k + 1] = std::uint8_t(v & 0xff);
-    }
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint16_t v = to_unorm16(in[i]);
+    out[2 * i] = std::uint8_t(v >> 8);  // PNG stores 16-bit samples big-endian
+    out[2 * i + 1] = std::uint8_t(v & 0xff);
   }
 }
 
@@ -85,6 +106,7 @@ struct Band {
 
 struct BandScratch {
   std::vector<std::uint8_t> raw, previous, current;
+  std::vector<float> floats;
 };
 
 void encode_band(libdeflate_compressor* compressor, const Image& image, PngDepth depth, Band& band,
@@ -93,9 +115,9 @@ void encode_band(libdeflate_compressor* compressor, const Image& image, PngDepth
   s.raw.resize((stride + 1) * std::size_t(band.rows));
   s.previous.assign(stride, 0);
   s.current.resize(stride);
-  if (band.first_row > 0) convert_row(image, band.first_row - 1, depth, s.previous.data());
+  if (band.first_row > 0) convert_row(image, band.first_row - 1, depth, s.floats, s.previous.data());
   for (int r = 0; r < band.rows; ++r) {
-    convert_row(image, band.first_row + r, depth, s.current.data());
+    convert_row(image, band.first_row + r, depth, s.floats, s.current.data());
     std::uint8_t* out = s.raw.data() + std::size_t(r) * (stride + 1);
     out[0] = kFilterUp;
     const std::uint8_t* up = s.previous.data();
