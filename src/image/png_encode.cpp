@@ -20,8 +20,7 @@
 namespace phong {
 
 std::uint8_t to_unorm8(float v) {
-  // v > 0 is false for NaN, so NaN (a bug upstream) becomes 0 and the cast is never UB. The
-  // comparisons map to min/max, so rows of this vectorise.
+  // v > 0 is false for NaN, so NaN (a bug upstream) becomes 0 and the cast is never UB.
   float c = v > 0 ? v : 0;
   c = c < 1 ? c : 1;
   return std::uint8_t(c * 255 + 0.5f);
