@@ -16,6 +16,7 @@ option(PHONG_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(PHONG_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
 include(cmake/warnings.cmake)
+include(cmake/fuzzing.cmake)
 
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
@@ -57,3 +58,5 @@ endif()
 if(PHONG_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+add_subdirectory(fuzz)

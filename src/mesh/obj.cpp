@@ -38,19 +38,24 @@ float read_number(LineScanner& s, const Place& place, const char* what) {
   return *v;
 }
 
+// Colours are light reflected or emitted: a negative component is refused, never clamped.
+float read_colour_component(const Token& t, const Place& place, const char* what) {
+  if (t.empty()) place.fail(t, std::string("missing ") + what);
+  auto v = mesh_detail::parse_float(t.text);
+  if (!v) place.fail(t, "\"" + std::string(t.text) + "\" is not a finite number");
+  if (*v < 0) place.fail(t, "negative colour component " + std::string(t.text));
+  return *v;
+}
+
 // "Kd 0.5" means grey, as MTL defines it; "Kd r g b" a colour.
 Color read_mtl_color(LineScanner& s, const Place& place) {
   Token first = s.next();
   if (first.text == "spectral" || first.text == "xyz")
     place.fail(first, "\"" + std::string(first.text) + "\" colours are not supported; use r g b");
-  auto r = mesh_detail::parse_float(first.text);
-  if (!r) place.fail(first, "\"" + std::string(first.text) + "\" is not a finite number");
-  if (s.at_end()) return splat<Color>(*r);
-  float g = read_number(s, place, "green"), b = read_number(s, place, "blue");
-  Color c{*r, g, b};
-  for (std::size_t i = 0; i < 3; ++i)
-    if (c[i] < 0) place.fail(first, "negative colour component");
-  return c;
+  float r = read_colour_component(first, place, "colour");
+  if (s.at_end()) return splat<Color>(r);
+  float g = read_colour_component(s.next(), place, "green");
+  return {r, g, read_colour_component(s.next(), place, "blue")};
 }
 
 // A material library path must name a file inside the model's folder: no absolute paths and
@@ -62,19 +67,16 @@ bool is_contained_relative_path(const std::filesystem::path& p) {
   return true;
 }
 
-void load_mtl(const std::filesystem::path& path, const MeshLimits& limits,
-              std::vector<MeshMaterial>& materials, std::vector<std::string>& warnings) {
-  auto file = mesh_detail::read_model_file(path, limits.max_file_bytes);
-  if (!file) throw ParseError(file.error().message);
-  const std::string* text = &file.value();
-  if (auto problem = mesh_detail::find_text_encoding_problem(*text))
-    throw ParseError(path.string() + ": " + *problem);
-  LineReader lines(*text);
+void read_mtl(std::string_view text, const std::string& name, std::vector<MeshMaterial>& materials,
+              std::vector<std::string>& warnings) {
+  if (auto problem = mesh_detail::find_text_encoding_problem(text))
+    throw ParseError(name + ": " + *problem);
+  LineReader lines(text);
   std::string_view line;
   MeshMaterial* current = nullptr;
   bool warned_maps = false;
   while (lines.next(line)) {
-    Place place(path.string(), lines.line_number());
+    Place place(name, lines.line_number());
     LineScanner s(line);
     Token key = s.next();
     if (key.empty() || key.text.front() == '#') continue;
@@ -116,6 +118,13 @@ void load_mtl(const std::filesystem::path& path, const MeshLimits& limits,
   }
 }
 
+void load_mtl(const std::filesystem::path& path, const MeshLimits& limits,
+              std::vector<MeshMaterial>& materials, std::vector<std::string>& warnings) {
+  auto file = mesh_detail::read_model_file(path, limits.max_file_bytes);
+  if (!file) throw ParseError(file.error().message);
+  read_mtl(file.value(), path.string(), materials, warnings);
+}
+
 struct Corner {
   std::int64_t v, vn;  // 0-based; vn = -1 when absent
 };
@@ -154,12 +163,26 @@ Corner read_corner(const Token& t, const Place& place, std::size_t v_count, std:
 
 }  // namespace
 
+Result<LoadedMaterials> parse_mtl(std::string_view text, const std::string& name) {
+  LoadedMaterials out;
+  try {
+    read_mtl(text, name, out.materials, out.warnings);
+  } catch (const ParseError& e) {
+    return Error{e.what()};
+  }
+  return out;
+}
+
 Result<LoadedMesh> load_obj(const std::filesystem::path& path, const MeshLimits& limits) {
-  const std::string name = path.string();
   auto file = mesh_detail::read_model_file(path, limits.max_file_bytes);
   if (!file) return file.error();
-  const std::string* text = &file.value();
-  if (auto problem = mesh_detail::find_text_encoding_problem(*text)) return Error{name + ": " + *problem};
+  return parse_obj(file.value(), path.string(), path.parent_path(), limits);
+}
+
+Result<LoadedMesh> parse_obj(std::string_view text, const std::string& name,
+                             const std::optional<std::filesystem::path>& material_folder,
+                             const MeshLimits& limits) {
+  if (auto problem = mesh_detail::find_text_encoding_problem(text)) return Error{name + ": " + *problem};
 
   LoadedMesh out;
   std::vector<Vec3> positions, normals;
@@ -176,7 +199,7 @@ Result<LoadedMesh> load_obj(const std::filesystem::path& path, const MeshLimits&
   bool warned_lines = false;
 
   try {
-    LineReader lines(*text);
+    LineReader lines(text);
     std::string_view line;
     while (lines.next(line)) {
       Place place(name, lines.line_number());
@@ -192,7 +215,9 @@ Result<LoadedMesh> load_obj(const std::filesystem::path& path, const MeshLimits&
           auto fourth = mesh_detail::parse_float(t4.text);
           if (!fourth) place.fail(t4, "\"" + std::string(t4.text) + "\" is not a finite number");
           if (!s.at_end()) {
-            Color c{*fourth, read_number(s, place, "green"), read_number(s, place, "blue")};
+            float red = read_colour_component(t4, place, "red");
+            float green = read_colour_component(s.next(), place, "green");
+            Color c{red, green, read_colour_component(s.next(), place, "blue")};
             colors.resize(positions.size() - 1, Color{1, 1, 1});
             colors.push_back(c);
             ++colored;
@@ -219,9 +244,9 @@ Result<LoadedMesh> load_obj(const std::filesystem::path& path, const MeshLimits&
         if (!is_contained_relative_path(relative))
           place.fail(library_name, "material library \"" + std::string(library_name.text) +
                                "\" is outside the model's folder");
-        std::filesystem::path mtl = path.parent_path() / relative;
+        std::filesystem::path mtl = material_folder.value_or("") / relative;
         std::error_code ec;
-        if (!std::filesystem::exists(mtl, ec))
+        if (!material_folder || !std::filesystem::exists(mtl, ec))
           out.warnings.push_back(place.where() + ": material library \"" + mtl.string() +
                                  "\" not found; its materials get the default");
         else

@@ -151,13 +151,15 @@ class BodyReader {
 }  // namespace
 
 Result<LoadedMesh> load_ply(const std::filesystem::path& path, const MeshLimits& limits) {
-  const std::string name = path.string();
   auto file = mesh_detail::read_model_file(path, limits.max_file_bytes);
   if (!file) return file.error();
-  const std::string* data = &file.value();
+  return parse_ply(file.value(), path.string(), limits);
+}
+
+Result<LoadedMesh> parse_ply(std::string_view data, const std::string& name, const MeshLimits& limits) {
   LoadedMesh out;
   try {
-    std::string_view text(*data);
+    std::string_view text(data);
     std::size_t header_end = text.substr(0, kMaxHeaderBytes).find("end_header");
     if (header_end == std::string_view::npos)
       throw ParseError(name + ": no \"end_header\" in the first 64 KiB: not a PLY file or a broken header");
@@ -257,6 +259,9 @@ Result<LoadedMesh> load_ply(const std::filesystem::path& path, const MeshLimits&
         out.mesh.positions.reserve(e.count);
       }
       if (is_face && ilist < 0) throw ParseError(name + ": the face element has no vertex_indices list");
+      // An element without properties takes no bytes: its count, however large, reads nothing
+      // (looping over 10^19 empty entries would hang).
+      if (e.properties.empty()) continue;
       std::vector<double> values(e.properties.size());
       for (std::uint64_t i = 0; i < e.count; ++i) {
         for (std::size_t k = 0; k < e.properties.size(); ++k) {

@@ -91,34 +91,36 @@ void read_ascii(const std::string& name, std::string_view text, TriangleMesh& me
 }  // namespace
 
 Result<LoadedMesh> load_stl(const std::filesystem::path& path, const MeshLimits& limits) {
-  const std::string name = path.string();
   auto file = mesh_detail::read_model_file(path, limits.max_file_bytes);
   if (!file) return file.error();
-  const std::string* data = &file.value();
+  return parse_stl(file.value(), path.string(), limits);
+}
+
+Result<LoadedMesh> parse_stl(std::string_view data, const std::string& name, const MeshLimits& limits) {
   LoadedMesh out;
   try {
     std::uint32_t declared = 0;
-    if (data->size() >= 84) {
-      declared = std::uint32_t(std::uint8_t((*data)[80])) | std::uint32_t(std::uint8_t((*data)[81])) << 8 |
-                 std::uint32_t(std::uint8_t((*data)[82])) << 16 | std::uint32_t(std::uint8_t((*data)[83])) << 24;
+    if (data.size() >= 84) {
+      declared = std::uint32_t(std::uint8_t(data[80])) | std::uint32_t(std::uint8_t(data[81])) << 8 |
+                 std::uint32_t(std::uint8_t(data[82])) << 16 | std::uint32_t(std::uint8_t(data[83])) << 24;
     }
-    if (data->size() >= 84 && data->size() == 84 + 50 * std::uint64_t(declared)) {
+    if (data.size() >= 84 && data.size() == 84 + 50 * std::uint64_t(declared)) {
       if (declared > limits.max_triangles)
         throw ParseError(name + ": " + std::to_string(declared) + " triangles is over the limit (raise it with --max-triangles)");
-      read_binary(name, *data, declared, out.mesh);
+      read_binary(name, data, declared, out.mesh);
     } else {
-      std::size_t first = data->find_first_not_of(" \t\r\n");
-      if (first == std::string::npos || data->compare(first, 5, "solid") != 0) {
-        if (data->size() >= 84)
-          throw ParseError(name + ": binary STL of " + std::to_string(data->size()) +
+      std::size_t first = data.find_first_not_of(" \t\r\n");
+      if (first == std::string_view::npos || data.compare(first, 5, "solid") != 0) {
+        if (data.size() >= 84)
+          throw ParseError(name + ": binary STL of " + std::to_string(data.size()) +
                            " bytes, but its header declares " + std::to_string(declared) +
                            " triangles (" + std::to_string(84 + 50 * std::uint64_t(declared)) +
                            " bytes): truncated or corrupt");
         throw ParseError(name + ": too short to be an STL file");
       }
-      if (auto problem = mesh_detail::find_text_encoding_problem(*data))
+      if (auto problem = mesh_detail::find_text_encoding_problem(data))
         throw ParseError(name + ": " + *problem);
-      read_ascii(name, *data, out.mesh, limits.max_triangles);
+      read_ascii(name, data, out.mesh, limits.max_triangles);
     }
   } catch (const ParseError& e) {
     return Error{e.what()};

@@ -9,7 +9,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace phong {
@@ -30,6 +32,24 @@ Result<LoadedMesh> load_mesh(const std::filesystem::path& path, const MeshLimits
 Result<LoadedMesh> load_obj(const std::filesystem::path& path, const MeshLimits& limits = {});
 Result<LoadedMesh> load_ply(const std::filesystem::path& path, const MeshLimits& limits = {});
 Result<LoadedMesh> load_stl(const std::filesystem::path& path, const MeshLimits& limits = {});
+
+// The same loaders over bytes already in memory; the load_* functions read the file and call
+// these. `name` is what messages call the data. An OBJ's mtllib files are read from
+// material_folder; without one they are reported as not found.
+Result<LoadedMesh> parse_obj(std::string_view text, const std::string& name,
+                             const std::optional<std::filesystem::path>& material_folder,
+                             const MeshLimits& limits = {});
+Result<LoadedMesh> parse_ply(std::string_view data, const std::string& name,
+                             const MeshLimits& limits = {});
+Result<LoadedMesh> parse_stl(std::string_view data, const std::string& name,
+                             const MeshLimits& limits = {});
+
+struct LoadedMaterials {
+  std::vector<MeshMaterial> materials;  // in file order
+  std::vector<std::string> warnings;
+};
+// A Wavefront material library (what an OBJ's mtllib names).
+Result<LoadedMaterials> parse_mtl(std::string_view text, const std::string& name);
 
 // The Utah teapot, height units high, base at y = 0, from the 32 Bezier patches of a POV-Ray
 // include file (Debian's povray-examples installs teapot.inc); segments per patch edge is

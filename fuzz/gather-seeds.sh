@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Collects seed inputs for every fuzz target into OUT/<target>/ from the repository's test data
+# and Debian's assimp-testmodels (/usr/share/assimp/models), which are not committed here.
+# PLY seeds are split by body format and lose their "ply" and "format" lines, as the PLY targets
+# add those themselves. Files over 256 KiB are skipped: they slow fuzzing and add little.
+# Usage: fuzz/gather-seeds.sh OUT
+set -euo pipefail
+out=${1:?usage: fuzz/gather-seeds.sh OUT}
+repo=$(cd "$(dirname "$0")/.." && pwd)
+assimp=/usr/share/assimp/models
+rm -rf "$out"
+for t in obj mtl ply_ascii ply_binary_little_endian ply_binary_big_endian stl scene png vector image_size; do
+  mkdir -p "$out/$t"
+done
+
+sources=("$repo/tests" "$repo/examples")
+if [ -d "$assimp" ]; then sources+=("$assimp"); else echo "note: $assimp not found (apt install assimp-testmodels); fewer seeds" >&2; fi
+
+# A unique, flat file name for a source path.
+flat() { printf '%s' "${1#/}" | tr '/ ' '__'; }
+
+while IFS= read -r -d '' f; do
+  name=$(flat "$f")
+  lower=$(printf '%s' "$f" | tr 'A-Z' 'a-z')
+  case "$lower" in
+    *.obj) cp "$f" "$out/obj/$name" ;;
+    *.mtl) cp "$f" "$out/mtl/$name" ;;
+    *.stl) cp "$f" "$out/stl/$name" ;;
+    *.json) cp "$f" "$out/scene/$name" ;;
+    *.png) [ "$(stat -c %s "$f")" -le 65536 ] && cp "$f" "$out/png/$name" ;;
+    *.ply)
+      format=$(sed -n '2{s/\r$//;p;q}' "$f" | awk '$1 == "format" {print $2}')
+      case "$format" in
+        ascii | binary_little_endian | binary_big_endian) tail -n +3 "$f" > "$out/ply_$format/$name" ;;
+      esac ;;
+  esac
+done < <(find "${sources[@]}" -type f -size -257k -print0)
+
+for t in "$out"/*; do printf '%s: %s seeds\n' "$(basename "$t")" "$(ls "$t" | wc -l)"; done
