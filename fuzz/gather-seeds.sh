@@ -16,24 +16,22 @@ done
 sources=("$repo/tests" "$repo/examples")
 if [ -d "$assimp" ]; then sources+=("$assimp"); else echo "note: $assimp not found (apt install assimp-testmodels); fewer seeds" >&2; fi
 
-# A unique, flat file name for a source path.
-flat() { printf '%s' "${1#/}" | tr '/ ' '__'; }
-
 while IFS= read -r -d '' f; do
-  name=$(flat "$f")
-  lower=$(printf '%s' "$f" | tr 'A-Z' 'a-z')
-  case "$lower" in
+  name=${f#/}
+  name=${name//\//_}  # a unique, flat file name for the source path
+  case "${f,,}" in
     *.obj) cp "$f" "$out/obj/$name" ;;
     *.mtl) cp "$f" "$out/mtl/$name" ;;
     *.stl) cp "$f" "$out/stl/$name" ;;
     *.json) cp "$f" "$out/scene/$name" ;;
-    *.png) [ "$(stat -c %s "$f")" -le 65536 ] && cp "$f" "$out/png/$name" ;;
+    *.png) cp "$f" "$out/png/$name" ;;
     *.ply)
       format=$(sed -n '2{s/\r$//;p;q}' "$f" | awk '$1 == "format" {print $2}')
       case "$format" in
         ascii | binary_little_endian | binary_big_endian) tail -n +3 "$f" > "$out/ply_$format/$name" ;;
       esac ;;
   esac
-done < <(find "${sources[@]}" -type f -size -257k -print0)
+done < <(find "${sources[@]}" -type f \( \( -size -257k \( -iname '*.obj' -o -iname '*.mtl' -o \
+           -iname '*.stl' -o -iname '*.json' -o -iname '*.ply' \) \) -o \( -size -65k -iname '*.png' \) \) -print0)
 
 for t in "$out"/*; do printf '%s: %s seeds\n' "$(basename "$t")" "$(ls "$t" | wc -l)"; done

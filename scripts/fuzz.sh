@@ -19,6 +19,10 @@ CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=
 cmake --build build-fuzz --target phong_fuzzers --parallel "$(nproc)"
 fuzz/gather-seeds.sh build-fuzz/seeds > /dev/null
 
+# Stack traces with function names and lines in the logs.
+symbolizer=/usr/lib/llvm-14/bin/llvm-symbolizer
+[ -x "$symbolizer" ] && export ASAN_SYMBOLIZER_PATH=$symbolizer
+
 dict_of() { case "$1" in ply_*) echo ply ;; *) echo "$1" ;; esac; }
 max_len_of() {
   case "$1" in

@@ -163,5 +163,64 @@ TEST(LoadMesh, RejectsAnUnknownExtension) {
   EXPECT_NE(error_of("model.fbx", "x").find("phong reads .obj, .ply, .stl"), std::string::npos);
 }
 
+TEST(LoadMesh, RefusesMoreTrianglesThanTheLimitInEveryFormat) {
+  const MeshLimits limits{.max_triangles = 1};
+  const std::string quad_obj = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+  const std::string quad_ply = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+                               "property float y\nproperty float z\nelement face 1\n"
+                               "property list uchar int vertex_indices\nend_header\n"
+                               "0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n";
+  std::string two_stl(84 + 100, '\0');
+  two_stl[80] = 2;
+  for (auto [name, content] : {std::pair{"limit.obj", quad_obj}, {"limit.ply", quad_ply}, {"limit.stl", two_stl}}) {
+    auto r = load_mesh(write_temp(name, content), limits);
+    ASSERT_FALSE(r) << name;
+    EXPECT_NE(r.error().message.find("--max-triangles"), std::string::npos) << r.error().message;
+  }
+}
+
+TEST(LoadMesh, RefusesAFileOverTheByteLimitBeforeReadingIt) {
+  auto r = load_mesh(write_temp("big.obj", std::string(100, '#')), MeshLimits{.max_file_bytes = 99});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("100 bytes is over the limit of 99 (raise it with --max-file-bytes)"),
+            std::string::npos) << r.error().message;
+}
+
+TEST(ParseMesh, ReadsFromMemoryWithTheGivenNameInMessages) {
+  auto r = parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "memory.obj", std::nullopt);
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r.value().mesh.triangle_count(), 1u);
+  auto bad = parse_ply("ply\nformat ascii 1.0\n", "memory.ply");
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().message, "memory.ply: no \"end_header\" in the first 64 KiB: not a PLY file or a broken header");
+  auto materials = parse_mtl("newmtl a\nKd 1 0 0\nnewmtl b\n", "memory.mtl");
+  ASSERT_TRUE(materials) << materials.error().message;
+  ASSERT_EQ(materials.value().materials.size(), 2u);
+  EXPECT_EQ(materials.value().materials[0].material.diffuse, (Color{1, 0, 0}));
+}
+
+TEST(Obj, RefusesNegativeColoursInVerticesAndMaterialsNamingTheComponent) {
+  EXPECT_NE(error_of("negative.obj", "v 0 0 0 1 -0.5 0\n").find("negative.obj:1:11: negative colour component -0.5"),
+            std::string::npos);
+  auto grey = parse_mtl("newmtl m\nKs -50\n", "grey.mtl");
+  ASSERT_FALSE(grey);
+  EXPECT_EQ(grey.error().message, "grey.mtl:2:4: negative colour component -50");
+}
+
+TEST(Ply, ReadsNothingForAnElementWithoutPropertiesHoweverLargeItsCount) {
+  // Found by fuzzing: this count made the binary reader loop 10^19 times over nothing.
+  std::string header = "ply\nformat binary_little_endian 1.0\nelement extra 9000000000000000000\n"
+                       "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                       "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  std::string body(reinterpret_cast<const char*>(xyz), sizeof xyz);
+  body += '\3';
+  std::int32_t indices[3] = {0, 1, 2};
+  body.append(reinterpret_cast<const char*>(indices), sizeof indices);
+  auto r = parse_ply(header + body, "extra.ply");
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r.value().mesh.triangle_count(), 1u);
+}
+
 }  // namespace
 }  // namespace phong

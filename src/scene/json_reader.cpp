@@ -214,7 +214,8 @@ std::optional<Color> ObjectReader::color(std::string_view key) {
   // A single number is grey, as MTL means it.
   if (v->is_number()) {
     double x = v->get<double>();
-    if (!(x >= 0) || !std::isfinite(x)) fail(key, format_number(x) + " is not a colour value >= 0");
+    // 3.4e38 is about the largest float: beyond it the colour would become infinite.
+    if (!(x >= 0) || !(x <= 3.4e38)) fail(key, format_number(x) + " is not a colour value in [0, 3.4e38]");
     return splat<Color>(float(x));
   }
   Color c = read_triple<Color>(*this, key, *v);

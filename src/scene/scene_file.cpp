@@ -2,6 +2,7 @@
 #include "json_reader.hpp"
 #include "phong/scene/scene.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -124,9 +125,12 @@ Light read_light(ObjectReader& r) {
     r.ignore("direction", "a point light shines in every direction");
   } else {
     if (auto direction = r.vec3("direction")) {
-      float len = length(*direction);
+      // Normalised in double: in float, the squares of [3e38, 3e38, 0] overflow (giving a zero
+      // direction) and those of [1e-30, 0, 0] underflow (calling it the zero vector).
+      const Vec3 d = *direction;
+      const double len = std::sqrt(double(d.x) * d.x + double(d.y) * d.y + double(d.z) * d.z);
       if (!(len > 0)) r.fail("direction", "is the zero vector");
-      light.direction = *direction / len;  // documented: any length, normalised here
+      light.direction = {float(d.x / len), float(d.y / len), float(d.z / len)};  // any length, normalised
     }
   }
 

@@ -14,6 +14,22 @@ std::string error_of(std::string_view text) {
   return r ? std::string("(no error)") : r.error().message;
 }
 
+TEST(SceneFile, NormalisesLightDirectionsWhoseSquaresLeaveFloatRange) {
+  // Found by the scene fuzz target's promise check: in float, [3e38, 3e38, 0] became (0, 0, 0)
+  // and [1e-30, 0, 0] was called the zero vector.
+  auto r = parse(R"({"lights": [{"type": "directional", "direction": [3e38, 3e38, 0]},
+                                {"type": "spot", "direction": [1e-30, 0, 0]}]})");
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_NEAR(r.value().lights[0].direction.x, std::sqrt(0.5f), 1e-6f);
+  EXPECT_NEAR(r.value().lights[0].direction.y, std::sqrt(0.5f), 1e-6f);
+  EXPECT_EQ(r.value().lights[1].direction, (Vec3{1, 0, 0}));
+}
+
+TEST(SceneFile, RefusesAGreyColourBeyondFloatRange) {
+  EXPECT_EQ(error_of(R"({"materials": {"m": {"diffuse": 1e300}}})"),
+            "scene.json /materials/m/diffuse: 1e+300 is not a colour value in [0, 3.4e38]");
+}
+
 TEST(SceneFile, LoadsTheRendererIssueExampleAsWritten) {
   auto r = load_scene(PHONG_SOURCE_DIR "/examples/issue-example.json");
   ASSERT_TRUE(r) << r.error().message;

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Builds the raster tests with ThreadSanitizer into build-tsan/ and runs them all, the threaded
+# ones included (one image for thread counts 1, 2, 3 and 8 in every shading mode; a Renderer
+# reused across frames and thread counts). Any data race fails the run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/install-deps.sh
+cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONG_BUILD_BENCHMARKS=OFF \
+  -DCMAKE_CXX_FLAGS="-fsanitize=thread" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" > /dev/null
+cmake --build build-tsan --target phong_raster_tests --parallel "$(nproc)"
+# halt_on_error: a race is a failure, not a warning in a log nobody reads.
+TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" build-tsan/src/raster/phong_raster_tests
