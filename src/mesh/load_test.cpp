@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 
@@ -87,6 +88,52 @@ TEST(Obj, TriangulatesAConcavePolygonInsideItsOutline) {
     area += 0.5 * c.z;
   }
   EXPECT_NEAR(area, 3.0, 1e-6);  // an L of three unit squares: no overlap, no notch
+}
+
+// A comb: teeth of height 1 along x, closed by a bar below; corners counter-clockwise.
+std::vector<Vec3> comb(int teeth_corners) {
+  std::vector<Vec3> p;
+  for (int i = 0; i < teeth_corners; ++i) p.push_back({float(i), i % 2 == 0 ? 0.0f : 1.0f, 0});
+  p.push_back({float(teeth_corners), -5, 0});
+  p.push_back({-1, -5, 0});
+  std::reverse(p.begin(), p.end());
+  return p;
+}
+
+TEST(Triangulate, ClipsASmallConcaveCombExactly) {
+  const std::vector<Vec3> p = comb(61);  // 63 corners: within the work budget
+  std::vector<std::uint32_t> polygon(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) polygon[i] = std::uint32_t(i);
+  std::vector<std::array<std::uint32_t, 3>> out;
+  triangulate_polygon(p, polygon, out);
+  ASSERT_EQ(out.size(), p.size() - 2);
+  double area = 0;
+  for (const auto& t : out) {
+    Vec3 c = cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]);
+    EXPECT_GT(c.z, 0);  // no triangle across a notch
+    area += 0.5 * c.z;
+  }
+  // Shoelace area of the polygon itself.
+  double expected = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3& a = p[i];
+    const Vec3& b = p[(i + 1) % p.size()];
+    expected += 0.5 * (double(a.x) * b.y - double(b.x) * a.y);
+  }
+  EXPECT_NEAR(area, expected, 1e-3);
+}
+
+TEST(Triangulate, FinishesAHugeConcaveCombWithEveryCornerUsed) {
+  // 20002 corners took 12 s of CPU before ear clipping got a work budget; now it is bounded
+  // (the remainder is fanned), and the result is still n - 2 triangles over the polygon's corners.
+  const std::vector<Vec3> p = comb(20000);
+  std::vector<std::uint32_t> polygon(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) polygon[i] = std::uint32_t(i);
+  std::vector<std::array<std::uint32_t, 3>> out;
+  triangulate_polygon(p, polygon, out);
+  ASSERT_EQ(out.size(), p.size() - 2);
+  for (const auto& t : out)
+    for (std::uint32_t i : t) EXPECT_LT(i, p.size());
 }
 
 TEST(Obj, RejectsUtf16) {

@@ -54,15 +54,23 @@ void triangulate_polygon(const std::vector<Vec3>& positions,
   }
   std::vector<std::size_t> remaining(n);
   for (std::size_t i = 0; i < n; ++i) remaining[i] = i;
-  std::size_t guard = 0;
-  while (remaining.size() > 3 && guard < n * n) {
+  // Ear clipping costs up to n^3 corner tests: one 20000-corner comb (a 330 KB OBJ) took 12 s of
+  // CPU. Work stays linear in the corners a file has: past kTestsPerCorner tests a corner, what
+  // is left is finished with a fan, as a self-intersecting polygon is. Polygons of up to 63
+  // corners never reach the budget.
+  constexpr std::size_t kTestsPerCorner = 4096;
+  const std::size_t budget = n * kTestsPerCorner;
+  std::size_t guard = 0, tests = 0;
+  while (remaining.size() > 3 && guard < n * n && tests < budget) {
     bool clipped = false;
-    for (std::size_t k = 0; k < remaining.size(); ++k, ++guard) {
+    for (std::size_t k = 0; k < remaining.size() && tests < budget; ++k, ++guard) {
       std::size_t ia = remaining[(k + remaining.size() - 1) % remaining.size()];
       std::size_t ib = remaining[k];
       std::size_t ic = remaining[(k + 1) % remaining.size()];
+      ++tests;
       if (cross2(flat[ia], flat[ib], flat[ic]) <= 0) continue;  // reflex or flat corner
       bool blocked = false;
+      tests += remaining.size();
       for (std::size_t j : remaining)
         if (j != ia && j != ib && j != ic && inside_or_on(flat[j], flat[ia], flat[ib], flat[ic])) {
           blocked = true;

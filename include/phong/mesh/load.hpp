@@ -58,7 +58,8 @@ Result<TriangleMesh> make_teapot(const std::filesystem::path& patches_file, floa
                                  int segments);
 
 // Splits polygon (indices into positions) into triangles, concave ones included, by ear clipping
-// in the polygon's best-fit plane. Appends to out; a polygon with no area yields a fan.
+// in the polygon's best-fit plane. Appends to out; a polygon with no area yields a fan. Work is
+// bounded by 4096 corner tests a corner: a huge concave polygon past that ends in a fan.
 void triangulate_polygon(const std::vector<Vec3>& positions,
                          const std::vector<std::uint32_t>& polygon,
                          std::vector<std::array<std::uint32_t, 3>>& out);
