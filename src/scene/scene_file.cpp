@@ -257,8 +257,9 @@ Result<Scene> parse_scene(std::string_view text, const std::string& name,
     });
     r.finish();
   } catch (const InputError& e) {
-    return Error{e.what()};
+    return Error{json_detail::printable(e.what())};
   }
+  for (std::string& warning : scene.warnings) warning = json_detail::printable(warning);
   return scene;
 }
 

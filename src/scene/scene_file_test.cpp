@@ -30,6 +30,16 @@ TEST(SceneFile, RefusesAGreyColourBeyondFloatRange) {
             "scene.json /materials/m/diffuse: 1e+300 is not a colour value in [0, 3.4e38]");
 }
 
+TEST(SceneFile, EscapesControlCharactersSoAMessageStaysOneLine) {
+  // Found by the scene fuzz target's one-line check: a quoted string carried its newline.
+  EXPECT_EQ(error_of(R"({"shading": "a\nb\u001b[2J"})"),
+            R"(scene.json /shading: "a\nb\x1b[2J" is not one of flat, gouraud, phong)");
+  auto r = parse(R"({"a\tb": 1})");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r.value().warnings.size(), 1u);
+  EXPECT_EQ(r.value().warnings[0], R"(scene.json /a\tb: unknown key, ignored)");
+}
+
 TEST(SceneFile, LoadsTheRendererIssueExampleAsWritten) {
   auto r = load_scene(PHONG_SOURCE_DIR "/examples/issue-example.json");
   ASSERT_TRUE(r) << r.error().message;
