@@ -24,6 +24,7 @@ endif()
 set(PHONG_SIMD_NATIVE_LANES 1 CACHE STRING "Lanes of the single kernel when not dispatching")
 
 include(cmake/warnings.cmake)
+include(cmake/fuzzing.cmake)
 
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
@@ -70,3 +71,5 @@ endif()
 if(PHONG_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+add_subdirectory(fuzz)

@@ -11,6 +11,7 @@ packages=(
   libdeflate-dev zlib1g-dev
   glmark2-data assimp-testmodels povray-examples
   libfreetype-dev fonts-dejavu-core
+  clang-14 libclang-rt-14-dev llvm-14
 )
 
 missing=()

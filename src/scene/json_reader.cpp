@@ -11,6 +11,24 @@ std::string format_number(double x) {
   return s.str();
 }
 
+std::string printable(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u != 0x7f) out += c;
+    else if (c == '\n') out += "\\n";
+    else if (c == '\t') out += "\\t";
+    else if (c == '\r') out += "\\r";
+    else {
+      const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[u >> 4];
+      out += hex[u & 15];
+    }
+  }
+  return out;
+}
+
 namespace {
 
 std::string describe_range(Range r) {
@@ -214,7 +232,8 @@ std::optional<Color> ObjectReader::color(std::string_view key) {
   // A single number is grey, as MTL means it.
   if (v->is_number()) {
     double x = v->get<double>();
-    if (!(x >= 0) || !std::isfinite(x)) fail(key, format_number(x) + " is not a colour value >= 0");
+    // 3.4e38 is about the largest float: beyond it the colour would become infinite.
+    if (!(x >= 0) || !(x <= 3.4e38)) fail(key, format_number(x) + " is not a colour value in [0, 3.4e38]");
     return splat<Color>(float(x));
   }
   Color c = read_triple<Color>(*this, key, *v);
