@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(PHONG_BUILD_TESTS "Build the unit and command-line tests" ON)
 option(PHONG_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(PHONG_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(PHONG_BUILD_PYTHON "Build the Python module (pybind11, for /usr/bin/python3)" ON)
 
 include(cmake/warnings.cmake)
 
@@ -29,6 +30,15 @@ if(PHONG_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
+# The Python module links the static libraries into a shared object, so they are position
+# independent; -fno-semantic-interposition keeps the inlining a PIE executable gets.
+if(PHONG_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-fno-semantic-interposition)
+  endif()
+endif()
+
 # Modules form a DAG, enforced by target_link_libraries:
 #   math <- lighting <- mesh <- raster (with image),  mesh <- scene,  scene + raster <- frontend
 #   frontend <- report (the JSON objects the CLI, Python and the browser share)
@@ -41,6 +51,9 @@ add_subdirectory(src/scene)
 add_subdirectory(src/frontend)
 add_subdirectory(src/report)
 add_subdirectory(apps/phong)
+if(PHONG_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # The OpenGL reference (docs/conformance.md) needs OSMesa; without it phong builds and tests
 # everything else.

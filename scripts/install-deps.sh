@@ -9,6 +9,8 @@ packages=(
   libcli11-dev nlohmann-json3-dev
   libpng-dev libopenexr-dev libosmesa6-dev
   glmark2-data assimp-testmodels povray-examples
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-distributed
+  openimageio-tools
 )
 
 missing=()

@@ -1,3 +1,3 @@
 phong_add_module(frontend
-  SOURCES frame.cpp
+  SOURCES frame.cpp shading_query.cpp
   DEPENDS phong::scene phong::raster)

@@ -7,6 +7,7 @@ namespace {
 
 std::string source_of(const ObjectSpec& object) {
   if (auto* file = std::get_if<MeshFileSpec>(&object.source)) return file->path.string();
+  if (auto* data = std::get_if<MeshDataSpec>(&object.source)) return data->label;
   return std::string("primitive ") + name_of(std::get<PrimitiveSpec>(object.source).kind);
 }
 

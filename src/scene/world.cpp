@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <numbers>
+#include <optional>
+#include <string>
 #include <unordered_map>
 
 namespace phong {
@@ -49,6 +51,30 @@ void split_vertices_by_material(TriangleMesh& mesh) {
   mesh.triangles = std::move(out.triangles);
 }
 
+// What a loader would refuse in a file: indices out of range, attribute counts that disagree,
+// numbers that are not finite.
+std::optional<std::string> find_mesh_data_problem(const TriangleMesh& mesh) {
+  const std::size_t n = mesh.positions.size();
+  if (!mesh.normals.empty() && mesh.normals.size() != n)
+    return std::to_string(mesh.normals.size()) + " normals for " + std::to_string(n) + " positions";
+  if (!mesh.colors.empty() && mesh.colors.size() != n)
+    return std::to_string(mesh.colors.size()) + " colors for " + std::to_string(n) + " positions";
+  if (!mesh.triangle_materials.empty() || !mesh.materials.empty())
+    return std::string("in-memory meshes carry no materials (give the object a \"material\")");
+  for (std::size_t i = 0; i < n; ++i)
+    if (!all_finite(mesh.positions[i])) return "position " + std::to_string(i) + " is not finite";
+  for (std::size_t i = 0; i < mesh.normals.size(); ++i)
+    if (!all_finite(mesh.normals[i])) return "normal " + std::to_string(i) + " is not finite";
+  for (std::size_t i = 0; i < mesh.colors.size(); ++i)
+    if (!all_finite(mesh.colors[i])) return "color " + std::to_string(i) + " is not finite";
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (std::uint32_t v : mesh.triangles[t])
+      if (v >= n)
+        return "triangle " + std::to_string(t) + ": index " + std::to_string(v) +
+               " out of range (the mesh has " + std::to_string(n) + " vertices)";
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::size_t World::object_of_triangle(std::uint32_t triangle) const {
@@ -76,6 +102,11 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits) {
       if (!loaded) return Error{loaded.error().message + " (scene " + object.pointer + ")"};
       for (auto& w : loaded.value().warnings) world.warnings.push_back(std::move(w));
       mesh = std::move(loaded.value().mesh);
+    } else if (auto* data = std::get_if<MeshDataSpec>(&object.source)) {
+      if (!data->mesh) return Error{scene.file.string() + " " + object.pointer + "/mesh: no mesh"};
+      if (auto problem = find_mesh_data_problem(*data->mesh))
+        return Error{scene.file.string() + " " + object.pointer + "/mesh (" + data->label + "): " + *problem};
+      mesh = *data->mesh;
     } else {
       auto made = make_primitive(std::get<PrimitiveSpec>(object.source));
       if (!made) return Error{made.error().message + " (scene " + object.pointer + ")"};

@@ -9,12 +9,15 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
 namespace phong {
+
+struct TriangleMesh;
 
 struct ImageSettings {
   int width = 1280, height = 720;
@@ -71,8 +74,15 @@ struct MeshFileSpec {
   std::filesystem::path path;  // resolved against the scene file's folder
 };
 
+// A mesh handed over in memory, in object space (the Python module's numpy arrays). Scene files
+// cannot name one; build_world checks it as a loader checks a file.
+struct MeshDataSpec {
+  std::shared_ptr<const TriangleMesh> mesh;
+  std::string label;  // what messages and the pixel probe call it, e.g. "arrays"
+};
+
 struct ObjectSpec {
-  std::variant<MeshFileSpec, PrimitiveSpec> source;
+  std::variant<MeshFileSpec, PrimitiveSpec, MeshDataSpec> source;
   std::optional<std::string> material;  // overrides the file's own materials
   Transform transform;
   float crease_angle_deg = 60;          // for generated normals: sharper edges stay sharp

@@ -1,0 +1,69 @@
+# Type stub of the phong package (the extension phong._phong and its namedtuples).
+import os
+from typing import Any, Iterable, Literal, NamedTuple, Optional, Union, overload
+
+import numpy as np
+import numpy.typing as npt
+
+SceneArg = Union[None, str, os.PathLike[str], dict[str, Any]]
+ArrayLike = npt.ArrayLike
+
+class InputError(ValueError):
+    """Bad input, with the command line's message (file:line:column or a JSON pointer)."""
+
+class InverseLerp(NamedTuple):
+    alpha: npt.NDArray[np.float64]
+    closest: npt.NDArray[np.float64]
+    distance: npt.NDArray[np.float64]
+    degenerate: npt.NDArray[np.str_]
+
+class Barycentric(NamedTuple):
+    coords: npt.NDArray[np.float64]
+    inside: npt.NDArray[np.bool_]
+    point: npt.NDArray[np.float64]
+    degenerate: npt.NDArray[np.str_]
+
+Profile = Literal["notes", "opengl", "mesa"]
+Shading = Literal["flat", "gouraud", "phong"]
+Aov = Literal["emissive", "ambient", "diffuse", "specular", "normal", "depth"]
+
+@overload
+def shade(scene: SceneArg, points: ArrayLike, normals: ArrayLike, eye: ArrayLike,
+          material: Optional[str] = ..., profile: Optional[Profile] = ...,
+          terms: Literal[False] = ..., *, threads: Optional[int] = ...) -> npt.NDArray[np.float32]:
+    """The lighting equation at N points: an (N, 3) float32 array of colours."""
+@overload
+def shade(scene: SceneArg, points: ArrayLike, normals: ArrayLike, eye: ArrayLike,
+          material: Optional[str] = ..., profile: Optional[Profile] = ...,
+          *, terms: Literal[True], threads: Optional[int] = ...) -> dict[str, Any]:
+    """Every term of the equation at N points, named as in `phong shade --json`."""
+
+@overload
+def render(scene: SceneArg = ..., width: Optional[int] = ..., height: Optional[int] = ...,
+           shading: Optional[Shading] = ..., samples: Optional[int] = ...,
+           threads: Optional[int] = ..., aovs: tuple[()] = ...) -> npt.NDArray[np.float32]:
+    """The frame as an (H, W, 3) float32 array, unclamped."""
+@overload
+def render(scene: SceneArg = ..., width: Optional[int] = ..., height: Optional[int] = ...,
+           shading: Optional[Shading] = ..., samples: Optional[int] = ...,
+           threads: Optional[int] = ..., *, aovs: Iterable[Aov]
+           ) -> tuple[npt.NDArray[np.float32], dict[str, npt.NDArray[np.float32]]]:
+    """The frame and the requested AOVs (term images, normal, depth)."""
+
+def explain(scene: SceneArg, x: int, y: int, width: Optional[int] = ...,
+            height: Optional[int] = ..., shading: Optional[Shading] = ...,
+            samples: Optional[int] = ...) -> dict[str, Any]:
+    """The dict of `phong explain --json` for pixel (x, y), row 0 at the top."""
+
+def load_mesh(path: Union[str, os.PathLike[str]],
+              crease_angle_deg: Optional[float] = ...) -> dict[str, Optional[npt.NDArray[Any]]]:
+    """positions (V, 3), normals (V, 3) or None, indices (T, 3) uint32, colors or None."""
+
+def lerp(x1: ArrayLike, x2: ArrayLike, alpha: ArrayLike) -> npt.NDArray[np.float64]:
+    """(1 - alpha) x1 + alpha x2, broadcast over all but the last axis."""
+
+def inverse_lerp(x1: ArrayLike, x2: ArrayLike, u: ArrayLike) -> InverseLerp:
+    """alpha of the point of the line x1 x2 nearest u, that point, the distance, degeneracy."""
+
+def barycentric(a: ArrayLike, b: ArrayLike, c: ArrayLike, p: ArrayLike) -> Barycentric:
+    """Barycentric coordinates of p in triangle abc (2D or 3D)."""

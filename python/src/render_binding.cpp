@@ -1,0 +1,180 @@
+// phong.render and phong.explain: a scene drawn by the renderer, and the pixel probe.
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "phong/frontend/frame.hpp"
+#include "phong/report/report.hpp"
+#include "scene_input.hpp"
+
+#include <pybind11/stl.h>
+
+#include <cstring>
+
+namespace phong::python {
+
+namespace {
+
+// What `phong render` and `phong explain` take as flags, given here as keyword arguments.
+struct FrameOverrides {
+  std::optional<int> width, height;
+  std::optional<std::string> shading;
+  std::optional<int> samples, threads;
+  AovSelection aovs;
+};
+
+Frame prepare_frame(py::handle scene_arg, const FrameOverrides& o, OutputKind output) {
+  Scene scene = read_scene(scene_arg);
+  auto check_size = [](const char* name, int v) {
+    if (v < 1 || v > 65536)
+      throw InputError(std::string(name) + ": " + std::to_string(v) + " is not in [1, 65536]");
+  };
+  if (o.width) {
+    check_size("width", *o.width);
+    scene.image.width = *o.width;
+  }
+  if (o.height) {
+    check_size("height", *o.height);
+    scene.image.height = *o.height;
+  }
+  const std::int64_t max_pixels = SceneLimits{}.max_pixels;
+  if (std::int64_t(scene.image.width) * scene.image.height > max_pixels)
+    throw InputError(std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
+                     " is more than the limit of " + std::to_string(max_pixels) + " pixels");
+  if (o.shading) {
+    auto s = parse_shading(*o.shading);
+    if (!s) throw InputError("shading: \"" + *o.shading + "\" is not one of flat, gouraud, phong");
+    scene.shading = *s;
+  }
+  if (o.samples) {
+    if (*o.samples < 1 || *o.samples > SceneLimits{}.max_samples)
+      throw InputError("samples: " + std::to_string(*o.samples) + " is not in [1, " +
+                       std::to_string(SceneLimits{}.max_samples) + "]");
+    scene.image.samples = *o.samples;
+  }
+  if (o.threads && (*o.threads < 1 || *o.threads > 1024))
+    throw InputError("threads: " + std::to_string(*o.threads) + " is not in [1, 1024]");
+  auto frame = make_frame(std::move(scene), output);
+  if (!frame) throw InputError(frame.error().message);
+  Frame f = std::move(frame).value();
+  warn_all(f.world.warnings);
+  f.settings.threads = o.threads.value_or(0);
+  f.settings.aovs = o.aovs;
+  return f;
+}
+
+AovSelection read_aovs(py::handle names) {
+  AovSelection a;
+  if (py::isinstance<py::str>(names))
+    throw py::type_error("aovs: expected a sequence of names such as (\"diffuse\", \"depth\"), got a str");
+  for (py::handle item : names) {
+    std::string name = py::str(item).cast<std::string>();
+    if (name == "emissive") a.emissive = true;
+    else if (name == "ambient") a.ambient = true;
+    else if (name == "diffuse") a.diffuse = true;
+    else if (name == "specular") a.specular = true;
+    else if (name == "normal") a.normal = true;
+    else if (name == "depth") a.depth = true;
+    else
+      throw InputError("aovs: \"" + name +
+                       "\" is not one of emissive, ambient, diffuse, specular, normal, depth");
+  }
+  return a;
+}
+
+static_assert(sizeof(Color) == 3 * sizeof(float), "Image pixels are packed RGB floats");
+
+py::array_t<float> image_array(const Image& image) {
+  py::array_t<float> out = new_float_array({image.height, image.width, 3});
+  std::memcpy(out.mutable_data(), image.pixels.data(), image.pixels.size() * sizeof(Color));
+  return out;
+}
+
+// Depth is one number a pixel (the renderer repeats it in every channel).
+py::array_t<float> depth_array(const Image& image) {
+  py::array_t<float> out = new_float_array({image.height, image.width});
+  float* p = out.mutable_data();
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) p[i] = image.pixels[i].r;
+  return out;
+}
+
+py::object render_frame(py::handle scene, std::optional<int> width, std::optional<int> height,
+                        std::optional<std::string> shading, std::optional<int> samples,
+                        std::optional<int> threads, py::handle aovs) {
+  FrameOverrides o{width, height, shading, samples, threads, read_aovs(aovs)};
+  Frame frame = prepare_frame(scene, o, OutputKind::floating_point);
+  RenderOutput out;
+  {
+    py::gil_scoped_release release;
+    out = render(frame.input());
+  }
+  py::array_t<float> color = image_array(out.color);
+  if (!o.aovs.any()) return color;
+  py::dict extra;
+  const std::pair<const char*, const std::optional<Image>*> images[] = {
+      {"emissive", &out.emissive}, {"ambient", &out.ambient}, {"diffuse", &out.diffuse},
+      {"specular", &out.specular}, {"normal", &out.normal},   {"depth", &out.depth}};
+  for (const auto& [name, image] : images)
+    if (image->has_value())
+      extra[name] = std::string(name) == "depth" ? depth_array(**image) : image_array(**image);
+  return py::make_tuple(color, extra);
+}
+
+py::object explain_pixel_at(py::handle scene, int x, int y, std::optional<int> width,
+                            std::optional<int> height, std::optional<std::string> shading,
+                            std::optional<int> samples) {
+  FrameOverrides o{width, height, shading, samples, std::nullopt, {}};
+  Frame frame = prepare_frame(scene, o, OutputKind::fixed_point);
+  auto check = [](const char* name, int v, int size) {
+    if (v < 0 || v >= size)
+      throw InputError(std::string(name) + ": " + std::to_string(v) + " is not a pixel in [0, " +
+                       std::to_string(size - 1) + "]");
+  };
+  check("x", x, frame.settings.width);
+  check("y", y, frame.settings.height);
+  std::string text;
+  {
+    py::gil_scoped_release release;
+    text = report::explain_json(frame, report::explain_pixel(frame, x, y));
+  }
+  return py::module_::import("json").attr("loads")(text);
+}
+
+}  // namespace
+
+void bind_render(py::module_& m) {
+  m.def("render", &render_frame, py::arg("scene") = py::none(), py::arg("width") = py::none(),
+        py::arg("height") = py::none(), py::arg("shading") = py::none(),
+        py::arg("samples") = py::none(), py::arg("threads") = py::none(),
+        py::arg("aovs") = py::tuple(),
+        R"doc(render(scene=None, width=None, height=None, shading=None, samples=None, threads=None, aovs=())
+
+Renders the scene with phong's rasterizer and returns the frame as an (H, W, 3) float32
+array, linear and unclamped: the values ``phong render -o out.exr`` writes (row 0 at the
+top). Write it as a PNG with ``numpy.clip(image, 0, 1)`` and rounding (v * 255 + 0.5).
+
+scene     None (the built-in scene), a path to a scene file, or a dict in the scene-file
+          format; an object's "mesh" may be a dict of arrays (see load_mesh).
+width, height, shading ("flat", "gouraud", "phong"), samples (1 to 64): override the
+          scene's, as ``--size``, ``--shading`` and ``--samples`` do.
+threads   worker threads (default one per core); the image is the same for every count.
+aovs      names among "emissive", "ambient", "diffuse", "specular", "normal", "depth".
+          When any is given the result is (image, dict): each term image (H, W, 3), the
+          world-space normal (H, W, 3) and the eye-space depth (H, W), 0 where nothing is.
+
+The frame renders with the GIL released. Raises phong.InputError for a bad scene or option,
+with the command line's message.)doc");
+
+  m.def("explain", &explain_pixel_at, py::arg("scene"), py::arg("x"), py::arg("y"),
+        py::arg("width") = py::none(), py::arg("height") = py::none(),
+        py::arg("shading") = py::none(), py::arg("samples") = py::none(),
+        R"doc(explain(scene, x, y, width=None, height=None, shading=None, samples=None)
+
+The pixel probe: what the renderer draws at the centre of pixel (x, y), row 0 at the top,
+and every term of the lighting there. Returns the dict ``phong explain --json`` prints
+(covered, object, triangle, material, barycentric, position, normal, facing, depth,
+pixel_color, the Gouraud vertex colours under Gouraud shading, and lighting: the breakdown).
+As the command line, the frame is that of a PNG (colours clamped unless the scene says).
+
+Raises phong.InputError for a bad scene or a pixel outside the image.)doc");
+}
+
+}  // namespace phong::python

@@ -1,0 +1,13 @@
+# pytest from Debian (python3-pytest) on the package in build/python, one ctest entry per file
+# so ctest --parallel spreads them. The command line is there to compare against.
+set(PHONG_PYTEST_FILES test_shade.py test_render.py test_interpolation.py test_errors.py
+                       test_examples.py)
+foreach(file ${PHONG_PYTEST_FILES})
+  get_filename_component(name ${file} NAME_WE)
+  add_test(NAME python.${name}
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${file}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(python.${name} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PHONG_EXE=$<TARGET_FILE:phong>;PHONG_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1"
+    TIMEOUT 600)
+endforeach()

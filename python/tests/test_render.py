@@ -1,0 +1,132 @@
+"""phong.render and phong.explain against the command line's EXR, PNG and explain --json;
+scenes carrying meshes as numpy arrays."""
+import json
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+import phong
+from conftest import SOURCE_DIR, cli_json, run_cli, write_scene
+
+BUNNY = "/usr/share/glmark2/models/bunny.obj"
+
+SCENE = {
+    "image": {"width": 96, "height": 64, "background": [0.1, 0.2, 0.3]},
+    "camera": {"eye": [0, 1.5, 4], "target": [0, 0.5, 0]},
+    "lighting": {"profile": "opengl", "global_ambient": [0.1, 0.1, 0.1]},
+    "materials": {"red": {"diffuse": [0.9, 0.1, 0.1], "specular": [1, 1, 1], "shininess": 20},
+                  "floor": {"diffuse": [0.5, 0.5, 0.5], "emissive": [0.05, 0, 0]}},
+    "lights": [{"type": "point", "position": [2, 3, 2], "diffuse": [2, 2, 2]},
+               {"type": "spot", "position": [-1, 3, 1], "direction": [0.3, -1, -0.3],
+                "cutoff_deg": 25, "exponent": 4}],
+    "objects": [{"primitive": "sphere", "radius": 0.6, "material": "red",
+                 "transform": {"translate": [0, 0.6, 0]}},
+                {"primitive": "plane", "size": 6, "material": "floor"}],
+}
+
+
+def assert_equals_exr(image, exr_path, tmp_path):
+    """Every float of image (H, W, 3, row 0 at the top) equals the EXR's: Python writes it as
+    PFM (float32) and OpenImageIO's idiff compares the two with a threshold of 0."""
+    if not shutil.which("idiff"):
+        pytest.skip("idiff (openimageio-tools) is needed to read EXR")
+    height, width, _ = image.shape
+    pfm = tmp_path / (exr_path.stem + ".python.pfm")
+    with open(pfm, "wb") as f:
+        f.write(b"PF\n%d %d\n-1.0\n" % (width, height))  # -1: little-endian
+        f.write(np.ascontiguousarray(image[::-1], dtype="<f4").tobytes())  # bottom row first
+    result = subprocess.run(["idiff", "-fail", "0", "-failpercent", "0", "-warn", "0",
+                             str(exr_path), str(pfm)], capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout + result.stderr
+
+
+def read_png(path):
+    import matplotlib.image
+    return matplotlib.image.imread(str(path))[..., :3]
+
+
+@pytest.mark.parametrize("shading", ["phong", "gouraud", "flat"])
+def test_render_equals_the_command_lines_exr(tmp_path, shading):
+    path = write_scene(tmp_path, SCENE)
+    run_cli("render", path, "-q", "--shading", shading, "-o", tmp_path / "cli.exr")
+    image = phong.render(SCENE, shading=shading)
+    assert image.shape == (64, 96, 3) and image.dtype == np.float32
+    assert image.max() > 1  # unclamped, as the EXR holds it
+    assert_equals_exr(image, tmp_path / "cli.exr", tmp_path)
+
+
+def test_render_clamped_and_rounded_equals_the_command_lines_png(tmp_path):
+    path = write_scene(tmp_path, SCENE)
+    run_cli("render", path, "-q", "-o", tmp_path / "cli.png")
+    image = phong.render(str(path))
+    as_png = np.floor(np.clip(image, 0, 1) * 255 + 0.5) / 255
+    np.testing.assert_array_equal(as_png.astype(np.float32), read_png(tmp_path / "cli.png"))
+
+
+def test_aovs_are_the_command_lines_term_images(tmp_path):
+    path = write_scene(tmp_path, SCENE)
+    run_cli("render", path, "-q", "--aov", "diffuse,specular,depth", "-o", tmp_path / "cli.exr")
+    image, aovs = phong.render(SCENE, aovs=("diffuse", "specular", "depth"))
+    assert sorted(aovs) == ["depth", "diffuse", "specular"]
+    for name in ["diffuse", "specular"]:
+        assert aovs[name].shape == (64, 96, 3)
+        assert_equals_exr(aovs[name], tmp_path / f"cli.{name}.exr", tmp_path)
+    assert aovs["depth"].shape == (64, 96)
+    assert_equals_exr(np.repeat(aovs["depth"][..., None], 3, axis=2),
+                      tmp_path / "cli.depth.exr", tmp_path)
+    assert (aovs["depth"][0, 0] == 0) and aovs["depth"].max() > 0
+
+
+def test_the_image_is_the_same_for_every_thread_count():
+    one = phong.render(SCENE, width=160, height=90, threads=1)
+    two = phong.render(SCENE, width=160, height=90, threads=2)
+    np.testing.assert_array_equal(one, two)
+
+
+def test_size_and_samples_override_the_scenes():
+    image = phong.render(SCENE, width=33, height=17, samples=4)
+    assert image.shape == (17, 33, 3)
+
+
+@pytest.mark.parametrize("shading,pixel", [("phong", (48, 30)), ("gouraud", (50, 28)),
+                                           ("flat", (45, 33)), ("phong", (2, 2))])
+def test_explain_equals_the_command_line(tmp_path, shading, pixel):
+    path = write_scene(tmp_path, SCENE)
+    expected = cli_json("explain", path, *pixel, "--shading", shading)
+    assert phong.explain(SCENE, *pixel, shading=shading) == expected
+    assert phong.explain(path, *pixel, shading=shading) == expected
+
+
+def test_a_mesh_given_as_arrays_renders_as_the_same_mesh_from_its_file():
+    from_file = dict(SCENE, objects=[{"mesh": BUNNY, "material": "red",
+                                      "transform": {"scale": 8, "translate": [0, -0.3, 0]}}])
+    mesh = phong.load_mesh(BUNNY, crease_angle_deg=60)
+    from_arrays = dict(SCENE, objects=[{"mesh": mesh, "material": "red",
+                                        "transform": {"scale": 8, "translate": [0, -0.3, 0]}}])
+    image = phong.render(from_arrays)
+    np.testing.assert_array_equal(image, phong.render(from_file))
+    assert (image != np.float32(0.1)).any()
+    explained = phong.explain(from_arrays, 48, 40)
+    assert explained["covered"] and explained["object_source"] == "arrays"
+
+
+def test_load_mesh_returns_checked_arrays():
+    mesh = phong.load_mesh(BUNNY)
+    assert mesh["positions"].dtype == np.float32 and mesh["positions"].shape[1] == 3
+    assert mesh["indices"].dtype == np.uint32 and mesh["indices"].shape == (69_666, 3)
+    assert mesh["indices"].max() < len(mesh["positions"])
+    np.testing.assert_allclose(np.linalg.norm(mesh["normals"], axis=1), 1, atol=1e-5)
+    raw = phong.load_mesh(BUNNY, crease_angle_deg=None)
+    assert raw["normals"] is None and len(raw["positions"]) == 34_835
+
+
+def test_a_hand_made_mesh_gets_generated_normals_and_its_material():
+    quad = {"positions": np.array([[-1, 0, -1], [1, 0, -1], [1, 0, 1], [-1, 0, 1]], np.float32),
+            "indices": np.array([[0, 2, 1], [0, 3, 2]])}
+    scene = dict(SCENE, objects=[{"mesh": quad, "material": "floor"}])
+    explained = phong.explain(scene, 48, 50)
+    assert explained["covered"] and explained["material"] == "floor"
+    np.testing.assert_allclose(explained["normal"], [0, 1, 0], atol=1e-6)
+    assert explained["object_source"] == "arrays"
