@@ -1,0 +1,31 @@
+# The Phong lab: the library compiled to WebAssembly behind a page (docs/web.md). Built with
+# emcmake by scripts/build-web.sh; the page and the module it loads go to PHONG_WEB_OUTPUT_DIR.
+if(NOT EMSCRIPTEN)
+  message(FATAL_ERROR "PHONG_BUILD_WEB needs emscripten: configure with emcmake (scripts/build-web.sh)")
+endif()
+
+set(PHONG_WEB_OUTPUT_DIR ${CMAKE_BINARY_DIR}/page CACHE PATH "Where index.html and its module go")
+
+# The teapot's patches are read at run time (src/scene); in the browser they come from the
+# module's own file system, embedded at the same path at build time (never committed).
+find_file(PHONG_WEB_TEAPOT_INC teapot.inc PATHS /usr/share/doc/povray/examples/advanced/teapot
+          NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+
+add_executable(phong_lab lab.cpp bindings.cpp unorm8.cpp)
+target_link_libraries(phong_lab PRIVATE phong::report phong::scene phong::frontend phong::raster
+                                        nlohmann_json::nlohmann_json)
+phong_configure_target(phong_lab)
+set_target_properties(phong_lab PROPERTIES SUFFIX ".js" RUNTIME_OUTPUT_DIRECTORY ${PHONG_WEB_OUTPUT_DIR})
+# One file, no fetch of a .wasm or .data at run time; no threads (SharedArrayBuffer would need
+# cross-origin isolation headers that a plain static server does not send); the loaders'
+# exceptions caught (bad input is a value); memory grows up to 2 GiB, and the page's own
+# limits (lab.cpp) keep models well below that.
+target_link_options(phong_lab PRIVATE
+  --bind -fexceptions -sSINGLE_FILE=1 -sMODULARIZE=1 -sEXPORT_NAME=createPhongModule
+  -sENVIRONMENT=web -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=2GB -sFORCE_FILESYSTEM=1
+  "-sEXPORTED_RUNTIME_METHODS=['FS']"
+  "--embed-file=${PHONG_WEB_TEAPOT_INC}@${PHONG_WEB_TEAPOT_INC}")
+
+foreach(page_file index.html lab.js figures.js lab.css)
+  configure_file(page/${page_file} ${PHONG_WEB_OUTPUT_DIR}/${page_file} COPYONLY)
+endforeach()

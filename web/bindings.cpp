@@ -1,0 +1,151 @@
+// The JavaScript face of the Phong lab (embind): text and bytes in, text and bytes out. Every
+// answer that can fail is a JSON envelope, {"value": ...} or {"error": "the loader's message"},
+// which page/lab.js turns into a value or a thrown Error.
+#include "lab.hpp"
+
+#include "phong/report/report.hpp"
+#include "phong/scene/builtin.hpp"
+#include "phong/scene/scene.hpp"
+
+#include <emscripten/bind.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace phong::web {
+
+namespace {
+
+using nlohmann::json;
+
+std::string error_envelope(const std::string& message) { return json{{"error", message}}.dump(); }
+// value_json is JSON text already (the report module's objects).
+std::string value_envelope(const std::string& value_json) { return "{\"value\":" + value_json + "}"; }
+
+// A vector argument as JSON text, e.g. "[1, 0]"; name is used in the message.
+Result<std::vector<double>> read_vector(const std::string& text, const char* name) {
+  auto j = json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_array()) return Error{std::string(name) + " is not an array of numbers"};
+  std::vector<double> v;
+  for (const json& x : j) {
+    if (!x.is_number()) return Error{std::string(name) + " is not an array of numbers"};
+    double d = x.get<double>();
+    if (!std::isfinite(d)) return Error{std::string(name) + " has a number that is not finite"};
+    v.push_back(d);
+  }
+  return v;
+}
+
+template <class Answer, class ToJson>
+std::string answer_envelope(const Result<Answer>& answer, ToJson to_json) {
+  if (!answer) return error_envelope(answer.error().message);
+  return value_envelope(to_json(answer.value(), -1));
+}
+
+std::string lerp(const std::string& x1, const std::string& x2, double alpha) {
+  auto a = read_vector(x1, "x1"), b = read_vector(x2, "x2");
+  if (!a) return error_envelope(a.error().message);
+  if (!b) return error_envelope(b.error().message);
+  if (!std::isfinite(alpha)) return error_envelope("alpha is not finite");
+  return answer_envelope(report::lerp_vectors(a.value(), b.value(), alpha), report::lerp_json);
+}
+
+std::string inverse_lerp(const std::string& x1, const std::string& x2, const std::string& u) {
+  auto a = read_vector(x1, "x1"), b = read_vector(x2, "x2"), c = read_vector(u, "u");
+  for (auto* r : {&a, &b, &c})
+    if (!*r) return error_envelope(r->error().message);
+  return answer_envelope(report::inverse_lerp_vectors(a.value(), b.value(), c.value()),
+                         report::inverse_lerp_json);
+}
+
+std::string barycentric(const std::string& a, const std::string& b, const std::string& c,
+                        const std::string& p) {
+  auto va = read_vector(a, "a"), vb = read_vector(b, "b"), vc = read_vector(c, "c"),
+       vp = read_vector(p, "p");
+  for (auto* r : {&va, &vb, &vc, &vp})
+    if (!*r) return error_envelope(r->error().message);
+  return answer_envelope(report::barycentric_vectors(va.value(), vb.value(), vc.value(), vp.value()),
+                         report::barycentric_json);
+}
+
+std::string builtin_scene() { return std::string(builtin_scene_text()); }
+
+class LabBinding {
+ public:
+  std::string set_scene(const std::string& text) {
+    auto r = lab_.set_scene(text);
+    if (!r) return error_envelope(r.error().message);
+    return json{{"value", {{"warnings", r.value()}}}}.dump();
+  }
+
+  void forget_world() { lab_.forget_world(); }
+
+  // On success the bytes are read with view_pixels() and color_pixels().
+  std::string render(int width, int height, const std::string& shading, const std::string& view,
+                     double difference_scale, int samples) {
+    RenderRequest r;
+    r.width = width;
+    r.height = height;
+    auto mode = parse_shading(shading);
+    if (!mode) return error_envelope("shading \"" + shading + "\" is not flat, gouraud or phong");
+    r.shading = *mode;
+    auto v = parse_view(view);
+    if (!v) return error_envelope("view \"" + view + "\" is not one the page knows");
+    r.view = *v;
+    r.difference_scale = float(difference_scale);
+    r.samples = samples;
+    auto out = lab_.render(r);
+    if (!out) return error_envelope(out.error().message);
+    view_ = out.value();
+    const RenderStats& s = lab_.stats();
+    return json{{"value",
+                 {{"triangles", s.triangles_in},
+                  {"triangles_drawn", s.triangles_drawn},
+                  {"seconds_vertices", s.seconds_vertices},
+                  {"seconds_setup", s.seconds_setup},
+                  {"seconds_raster", s.seconds_raster}}}}
+        .dump();
+  }
+
+  emscripten::val view_pixels() const {
+    return view_ ? emscripten::val(emscripten::typed_memory_view(view_->size(), view_->data()))
+                 : emscripten::val::null();
+  }
+  emscripten::val color_pixels() const {
+    const auto& c = lab_.color_rgba();
+    return emscripten::val(emscripten::typed_memory_view(c.size(), c.data()));
+  }
+
+  std::string explain(int x, int y) const {
+    auto r = lab_.explain(x, y);
+    if (!r) return error_envelope(r.error().message);
+    return value_envelope(r.value());
+  }
+
+ private:
+  Lab lab_;
+  const std::vector<std::uint8_t>* view_ = nullptr;
+};
+
+}  // namespace
+
+}  // namespace phong::web
+
+EMSCRIPTEN_BINDINGS(phong_lab) {
+  using namespace phong::web;
+  emscripten::function("builtinScene", &builtin_scene);
+  emscripten::function("lerp", &lerp);
+  emscripten::function("inverseLerp", &inverse_lerp);
+  emscripten::function("barycentric", &barycentric);
+  emscripten::function("modelDir", emscripten::optional_override([] { return std::string(Lab::model_dir()); }));
+  emscripten::class_<LabBinding>("Lab")
+      .constructor<>()
+      .function("setScene", &LabBinding::set_scene)
+      .function("forgetWorld", &LabBinding::forget_world)
+      .function("render", &LabBinding::render)
+      .function("viewPixels", &LabBinding::view_pixels)
+      .function("colorPixels", &LabBinding::color_pixels)
+      .function("explain", &LabBinding::explain);
+}

@@ -1,0 +1,148 @@
+#include "lab.hpp"
+
+#include "phong/report/report.hpp"
+#include "phong/scene/scene.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace phong::web {
+
+namespace {
+
+// The command line's 8-bit conversion (to_unorm8) for every pixel; with normal_remap the world
+// normal is shown as 0.5 n + 0.5, as `phong render --aov normal` writes it.
+void to_rgba(const Image& image, bool normal_remap, std::vector<std::uint8_t>& out) {
+  out.resize(image.pixels.size() * 4);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+    Color c = image.pixels[i];
+    if (normal_remap) c = 0.5f * c + splat<Color>(0.5f);
+    out[4 * i + 0] = to_unorm8(c.r);
+    out[4 * i + 1] = to_unorm8(c.g);
+    out[4 * i + 2] = to_unorm8(c.b);
+    out[4 * i + 3] = 255;
+  }
+}
+
+// The part of a scene file that build_world reads: equal keys give equal worlds.
+std::string world_key_of(const std::string& scene_json) {
+  auto j = nlohmann::json::parse(scene_json, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return {};
+  nlohmann::json key = {{"objects", j.value("objects", nlohmann::json())},
+                        {"materials", j.value("materials", nlohmann::json())}};
+  return key.dump();
+}
+
+}  // namespace
+
+std::optional<View> parse_view(std::string_view name) {
+  static constexpr std::pair<std::string_view, View> kNames[] = {
+      {"image", View::image},       {"emissive", View::emissive}, {"ambient", View::ambient},
+      {"diffuse", View::diffuse},   {"specular", View::specular}, {"normal", View::normal},
+      {"gouraud", View::gouraud},   {"phong", View::phong},       {"difference", View::difference}};
+  for (auto [n, v] : kNames)
+    if (n == name) return v;
+  return std::nullopt;
+}
+
+Lab::Lab() = default;
+
+Result<std::vector<std::string>> Lab::set_scene(const std::string& scene_json) {
+  auto scene = parse_scene(scene_json, "scene.json", model_dir());
+  if (!scene) return scene.error();
+  std::vector<std::string> warnings = scene.value().warnings;
+  std::string key = world_key_of(scene_json);
+  if (frame_ && !key.empty() && key == world_key_) {
+    // Same objects and materials: a frame of the new scene without objects, and the old world.
+    Scene s = std::move(scene).value();
+    auto objects = std::move(s.objects);
+    s.objects.clear();
+    auto frame = make_frame(std::move(s), OutputKind::fixed_point);
+    if (!frame) return frame.error();
+    frame.value().world = std::move(frame_->world);
+    frame.value().scene.objects = std::move(objects);
+    frame_ = std::move(frame).value();
+    return warnings;
+  }
+  auto frame = make_frame(std::move(scene).value(), OutputKind::fixed_point);
+  if (!frame) return frame.error();
+  for (const std::string& w : frame.value().world.warnings) warnings.push_back(w);
+  frame_ = std::move(frame).value();
+  world_key_ = key;
+  return warnings;
+}
+
+const RenderOutput& Lab::draw(int width, int height, ShadingMode shading, int samples,
+                              AovSelection aovs) {
+  RenderSettings& s = frame_->settings;
+  s.width = width;
+  s.height = height;
+  s.shading = shading;
+  s.samples = samples > 0 ? samples : frame_->scene.image.samples;
+  s.aovs = aovs;
+  s.threads = 1;  // the page's module is built without threads
+  const RenderOutput& out = renderer_.render(frame_->input());
+  stats_ = out.stats;
+  return out;
+}
+
+Result<const std::vector<std::uint8_t>*> Lab::render(const RenderRequest& r) {
+  if (!frame_) return Error{"no scene"};
+  if (r.width < 1 || r.height < 1 || std::int64_t(r.width) * r.height > 4096LL * 4096LL)
+    return Error{std::to_string(r.width) + "x" + std::to_string(r.height) +
+                 " is not a size the page draws (1 to 4096^2 pixels)"};
+  if (r.samples < 0 || r.samples > 64) return Error{"samples must be 1 to 64"};
+
+  if (r.view == View::gouraud || r.view == View::phong || r.view == View::difference) {
+    Image gouraud = draw(r.width, r.height, ShadingMode::gouraud, r.samples, {}).color;
+    const RenderOutput& phong = draw(r.width, r.height, ShadingMode::phong, r.samples, {});
+    to_rgba(phong.color, false, color_rgba_);
+    if (r.view == View::phong) {
+      view_rgba_ = color_rgba_;
+    } else if (r.view == View::gouraud) {
+      to_rgba(gouraud, false, view_rgba_);
+    } else {
+      for (std::size_t i = 0; i < gouraud.pixels.size(); ++i) {
+        Color g = gouraud.pixels[i], p = phong.color.pixels[i];
+        Color d{std::abs(g.r - p.r), std::abs(g.g - p.g), std::abs(g.b - p.b)};
+        gouraud.pixels[i] = r.difference_scale * d;
+      }
+      to_rgba(gouraud, false, view_rgba_);
+    }
+    // The probe explains the Phong frame, the last one drawn.
+    return &view_rgba_;
+  }
+
+  AovSelection aovs;
+  aovs.emissive = r.view == View::emissive;
+  aovs.ambient = r.view == View::ambient;
+  aovs.diffuse = r.view == View::diffuse;
+  aovs.specular = r.view == View::specular;
+  aovs.normal = r.view == View::normal;
+  const RenderOutput& out = draw(r.width, r.height, r.shading, r.samples, aovs);
+  to_rgba(out.color, false, color_rgba_);
+  const std::optional<Image>* aov = nullptr;
+  switch (r.view) {
+    case View::emissive: aov = &out.emissive; break;
+    case View::ambient: aov = &out.ambient; break;
+    case View::diffuse: aov = &out.diffuse; break;
+    case View::specular: aov = &out.specular; break;
+    case View::normal: aov = &out.normal; break;
+    default: break;
+  }
+  if (!aov) return &color_rgba_;
+  to_rgba(**aov, r.view == View::normal, view_rgba_);
+  return &view_rgba_;
+}
+
+Result<std::string> Lab::explain(int x, int y) const {
+  if (!frame_) return Error{"no scene"};
+  const RenderSettings& s = frame_->settings;
+  if (x < 0 || y < 0 || x >= s.width || y >= s.height)
+    return Error{"pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
+                 std::to_string(s.width) + "x" + std::to_string(s.height) + " image"};
+  return report::explain_json(*frame_, report::explain_pixel(*frame_, x, y));
+}
+
+}  // namespace phong::web

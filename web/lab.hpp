@@ -1,0 +1,62 @@
+// The Phong lab's session: one scene made ready to draw, the last frame rendered and its views
+// as RGBA bytes for a canvas. Everything the page shows is computed here by the library; the
+// bindings (bindings.cpp) only pass text and bytes to JavaScript.
+#pragma once
+
+#include "phong/frontend/frame.hpp"
+#include "phong/raster/render.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phong::web {
+
+// What the canvas can show. The terms and the normal are the renderer's AOVs; the difference is
+// |Gouraud - Phong| of the colour images, scaled so Gouraud's error is visible.
+enum class View { image, emissive, ambient, diffuse, specular, normal, gouraud, phong, difference };
+std::optional<View> parse_view(std::string_view name);
+
+struct RenderRequest {
+  int width = 640, height = 360;
+  ShadingMode shading = ShadingMode::phong;
+  View view = View::image;
+  float difference_scale = 8;  // only for View::difference
+  int samples = 0;             // 0: the scene's
+};
+
+class Lab {
+ public:
+  Lab();
+
+  // A scene in the scene-file format; models it names are read relative to model_dir. On an
+  // error the previous scene stays. The world is rebuilt only when objects or materials changed,
+  // so moving the camera or a light costs no tessellation. Returns the loader's warnings.
+  Result<std::vector<std::string>> set_scene(const std::string& scene_json);
+  // After a model file is (re)written: the next set_scene rebuilds the world.
+  void forget_world() { world_key_.clear(); }
+
+  // Renders and returns the view's RGBA bytes, top row first (valid until the next render).
+  Result<const std::vector<std::uint8_t>*> render(const RenderRequest& request);
+  // The colour image's bytes of the last render (for View::difference, of the Phong half).
+  const std::vector<std::uint8_t>& color_rgba() const { return color_rgba_; }
+  const RenderStats& stats() const { return stats_; }
+
+  // `phong explain --json` of a pixel of the last render.
+  Result<std::string> explain(int x, int y) const;
+
+  static const char* model_dir() { return "/models"; }
+
+ private:
+  const RenderOutput& draw(int width, int height, ShadingMode shading, int samples, AovSelection aovs);
+
+  std::optional<Frame> frame_;
+  std::string world_key_;  // the objects and materials the world was built from
+  Renderer renderer_;
+  RenderStats stats_;
+  std::vector<std::uint8_t> view_rgba_, color_rgba_;
+};
+
+}  // namespace phong::web
