@@ -74,8 +74,8 @@ std::string builtin_scene() { return std::string(builtin_scene_text()); }
 
 class LabBinding {
  public:
-  std::string set_scene(const std::string& text) {
-    auto r = lab_.set_scene(text);
+  std::string set_scene(const std::string& text, const std::string& name) {
+    auto r = lab_.set_scene(text, name);
     if (!r) return error_envelope(r.error().message);
     return json{{"value", {{"warnings", r.value()}}}}.dump();
   }
@@ -118,8 +118,16 @@ class LabBinding {
     return emscripten::val(emscripten::typed_memory_view(c.size(), c.data()));
   }
 
-  std::string explain(int x, int y) const {
-    auto r = lab_.explain(x, y);
+  std::string rules() const { return lab_.rules_json(); }
+
+  // shading: "" for the last render's.
+  std::string explain(int x, int y, const std::string& shading) {
+    std::optional<ShadingMode> mode;
+    if (!shading.empty()) {
+      mode = parse_shading(shading);
+      if (!mode) return error_envelope("shading \"" + shading + "\" is not flat, gouraud or phong");
+    }
+    auto r = lab_.explain(x, y, mode);
     if (!r) return error_envelope(r.error().message);
     return value_envelope(r.value());
   }
@@ -147,5 +155,6 @@ EMSCRIPTEN_BINDINGS(phong_lab) {
       .function("render", &LabBinding::render)
       .function("viewPixels", &LabBinding::view_pixels)
       .function("colorPixels", &LabBinding::color_pixels)
+      .function("rules", &LabBinding::rules)
       .function("explain", &LabBinding::explain);
 }

@@ -34,6 +34,10 @@ std::string world_key_of(const std::string& scene_json) {
   return key.dump();
 }
 
+// The command line's limits, lowered to what fits in the module's 2 GiB: about 250 bytes a
+// triangle through the renderer, and the model file itself also lives in memory.
+constexpr MeshLimits kPageLimits{.max_file_bytes = std::uint64_t(256) << 20, .max_triangles = 2'000'000};
+
 }  // namespace
 
 std::optional<View> parse_view(std::string_view name) {
@@ -48,8 +52,8 @@ std::optional<View> parse_view(std::string_view name) {
 
 Lab::Lab() = default;
 
-Result<std::vector<std::string>> Lab::set_scene(const std::string& scene_json) {
-  auto scene = parse_scene(scene_json, "scene.json", model_dir());
+Result<std::vector<std::string>> Lab::set_scene(const std::string& scene_json, const std::string& name) {
+  auto scene = parse_scene(scene_json, name, model_dir());
   if (!scene) return scene.error();
   std::vector<std::string> warnings = scene.value().warnings;
   std::string key = world_key_of(scene_json);
@@ -58,14 +62,14 @@ Result<std::vector<std::string>> Lab::set_scene(const std::string& scene_json) {
     Scene s = std::move(scene).value();
     auto objects = std::move(s.objects);
     s.objects.clear();
-    auto frame = make_frame(std::move(s), OutputKind::fixed_point);
+    auto frame = make_frame(std::move(s), OutputKind::fixed_point, kPageLimits);
     if (!frame) return frame.error();
     frame.value().world = std::move(frame_->world);
     frame.value().scene.objects = std::move(objects);
     frame_ = std::move(frame).value();
     return warnings;
   }
-  auto frame = make_frame(std::move(scene).value(), OutputKind::fixed_point);
+  auto frame = make_frame(std::move(scene).value(), OutputKind::fixed_point, kPageLimits);
   if (!frame) return frame.error();
   for (const std::string& w : frame.value().world.warnings) warnings.push_back(w);
   frame_ = std::move(frame).value();
@@ -136,9 +140,12 @@ Result<const std::vector<std::uint8_t>*> Lab::render(const RenderRequest& r) {
   return &view_rgba_;
 }
 
-Result<std::string> Lab::explain(int x, int y) const {
+std::string Lab::rules_json() const { return frame_ ? report::options_json(frame_->lighting) : "null"; }
+
+Result<std::string> Lab::explain(int x, int y, std::optional<ShadingMode> shading) {
   if (!frame_) return Error{"no scene"};
-  const RenderSettings& s = frame_->settings;
+  RenderSettings& s = frame_->settings;
+  if (shading) s.shading = *shading;
   if (x < 0 || y < 0 || x >= s.width || y >= s.height)
     return Error{"pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
                  std::to_string(s.width) + "x" + std::to_string(s.height) + " image"};

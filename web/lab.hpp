@@ -34,7 +34,8 @@ class Lab {
   // A scene in the scene-file format; models it names are read relative to model_dir. On an
   // error the previous scene stays. The world is rebuilt only when objects or materials changed,
   // so moving the camera or a light costs no tessellation. Returns the loader's warnings.
-  Result<std::vector<std::string>> set_scene(const std::string& scene_json);
+  // `name` is what messages call the text ("scene.json", the opened file's name).
+  Result<std::vector<std::string>> set_scene(const std::string& scene_json, const std::string& name);
   // After a model file is (re)written: the next set_scene rebuilds the world.
   void forget_world() { world_key_.clear(); }
 
@@ -44,8 +45,13 @@ class Lab {
   const std::vector<std::uint8_t>& color_rgba() const { return color_rgba_; }
   const RenderStats& stats() const { return stats_; }
 
-  // `phong explain --json` of a pixel of the last render.
-  Result<std::string> explain(int x, int y) const;
+  // The lighting rules in force (the profile's with the scene's own over them), as `phong
+  // shade --json` prints them under "options".
+  std::string rules_json() const;
+
+  // `phong explain --json` of a pixel of the last render, under its shading or the one given
+  // (the comparison views show both).
+  Result<std::string> explain(int x, int y, std::optional<ShadingMode> shading = std::nullopt);
 
   static const char* model_dir() { return "/models"; }
 

@@ -1,0 +1,797 @@
+// The Phong lab page: controls, views, the pixel probe and window.phongLab (docs/web.md).
+// Every image and every number comes from phong's library (phong_lab.js, bindings.cpp); this
+// file only edits the scene-file object, moves the camera and lays out pixels.
+'use strict';
+
+(() => {
+  const $ = (id) => document.getElementById(id);
+
+  // The library's answers are {"value": ...} or {"error": message}.
+  function unwrap(text) {
+    const r = JSON.parse(text);
+    if (r.error !== undefined) throw new Error(r.error);
+    return r.value;
+  }
+  const clone = (x) => JSON.parse(JSON.stringify(x));
+
+  let module = null;  // the emscripten module
+  let lab = null;     // its Lab: the scene, the renderer, the probe
+  const state = {
+    scene: null,          // the scene-file object the page edits (lights include those off)
+    lightOn: [],          // per light of scene.lights: drawn or not
+    committed: null,      // the last scene text the library accepted
+    width: 640, height: 360,
+    view: 'image', wipe: 0.5, diffScale: 8,
+    dragging: false, dragSmall: true,
+    material: 0, light: 0,
+    lastFrame: null,      // {width, height, shading, view, ms}
+    cursor: null,         // keyboard probe cursor {x, y}
+    sceneName: 'scene.json',
+  };
+
+  // ---------------------------------------------------------------- status and errors
+  function showError(message) {
+    const box = $('error');
+    box.textContent = message;
+    box.hidden = false;
+  }
+  function clearError() { $('error').hidden = true; $('error').textContent = ''; }
+  function setStatus(text) { $('status').textContent = text; }
+
+  // ---------------------------------------------------------------- the scene
+  // The scene as the library and a saved file get it: lights that are off left out, the page's
+  // image size written in, so `phong render saved.json` draws what the page shows.
+  function sceneForLibrary(scene = state.scene, lightOn = state.lightOn) {
+    const s = clone(scene);
+    s.lights = (s.lights || []).filter((_, i) => lightOn[i] !== false);
+    s.image = Object.assign({}, s.image || {}, { width: state.width, height: state.height });
+    return s;
+  }
+
+  // Hands the scene to the library; on an error the previous scene stays, here and there.
+  function commit(scene = state.scene, lightOn = state.lightOn, name = 'scene.json') {
+    const text = JSON.stringify(sceneForLibrary(scene, lightOn), null, 2);
+    let result;
+    try {
+      result = unwrap(lab.setScene(text, name));
+    } catch (e) {
+      showError(e.message);
+      if (state.committed) {  // undo the edit in the page too
+        state.scene = JSON.parse(state.committed.scene);
+        state.lightOn = state.committed.lightOn.slice();
+        buildControls();
+      }
+      throw e;
+    }
+    state.scene = scene;
+    state.lightOn = lightOn.slice();
+    state.committed = { scene: JSON.stringify(scene), lightOn: lightOn.slice() };
+    clearError();
+    if (result.warnings.length) setStatus('Loaded with warnings: ' + result.warnings.join('; '));
+    updateRulesInForce();
+    scheduleRender();
+    return result;
+  }
+
+  function setSceneObject(obj, name = 'scene.json') {
+    if (typeof obj !== 'object' || obj === null || Array.isArray(obj))
+      throw new Error(name + ': a scene is a JSON object');
+    const scene = clone(obj);
+    const on = (scene.lights || []).map(() => true);
+    commit(scene, on, name);
+    if (scene.image && scene.image.samples) $('samples').value = String(scene.image.samples);
+    state.material = 0;
+    state.light = 0;
+    buildControls();
+  }
+
+  // ---------------------------------------------------------------- built-in scenes
+  function builtinScene() { return JSON.parse(module.builtinScene()); }
+
+  function primitiveScene(kind) {
+    const s = builtinScene();
+    const floor = s.objects[0];
+    const objects = {
+      sphere: { primitive: 'sphere', radius: 1, segments: 64, material: 'red_plastic', transform: { translate: [0, 1, 0] } },
+      teapot: { primitive: 'teapot', size: 1.6, segments: 48, material: 'red_plastic', transform: { rotate_deg: [0, -25, 0] } },
+      torus: { primitive: 'torus', radius: 0.9, minor_radius: 0.35, segments: 64, material: 'gold', transform: { translate: [0, 1, 0], rotate_deg: [60, 0, 0] } },
+      cube: { primitive: 'cube', size: 1.4, material: 'jade', transform: { translate: [0, 0.7, 0], rotate_deg: [0, 35, 0] } },
+      plane: { primitive: 'plane', size: 4, segments: 8, material: 'blue_gloss', transform: { translate: [0, 0.01, 0] } },
+    };
+    if (kind === 'gouraud-test') {
+      // A coarse sphere under a narrow spotlight: Gouraud misses the highlight between vertices.
+      s.objects = [floor, { primitive: 'sphere', radius: 1, segments: 12, material: 'blue_gloss', transform: { translate: [0, 1, 0] } }];
+      s.lights = [{ type: 'spot', position: [0.6, 4, 2.5], direction: [-0.15, -1, -0.6], cutoff_deg: 14, exponent: 10,
+                    diffuse: [1, 1, 1], specular: [1, 1, 1] }];
+      s.camera = { eye: [0, 2.2, 5], target: [0, 0.9, 0], up: [0, 1, 0], fov_y_deg: 38 };
+      return s;
+    }
+    s.objects = [floor, objects[kind]];
+    s.camera = { eye: [0, 2.2, 5.2], target: [0, 0.8, 0], up: [0, 1, 0], fov_y_deg: 38 };
+    return s;
+  }
+
+  // ---------------------------------------------------------------- rendering
+  let renderPending = false;
+  function scheduleRender() {
+    if (renderPending) return;
+    renderPending = true;
+    requestAnimationFrame(() => {
+      renderPending = false;
+      try { renderNow({ small: state.dragging && state.dragSmall }); } catch (e) { showError(e.message); }
+    });
+  }
+
+  // The comparison views are two renders in the library; which the canvas composes.
+  const libraryView = { side: 'gouraud', wipe: 'gouraud' };
+  const canvas = () => $('canvas');
+  let smallCanvas = null;
+
+  function renderNow({ small = false } = {}) {
+    const t0 = performance.now();
+    const scale = small ? 2 : 1;
+    const w = Math.max(1, Math.round(state.width / scale)), h = Math.max(1, Math.round(state.height / scale));
+    const shading = state.scene.shading || 'phong';
+    const view = state.view;
+    const stats = unwrap(lab.render(w, h, shading, libraryView[view] || view, state.diffScale, small ? 1 : 0));
+    const viewPixels = lab.viewPixels();
+    const colorPixels = lab.colorPixels();
+
+    const c = canvas();
+    const cw = view === 'side' ? 2 * state.width : state.width;
+    if (c.width !== cw || c.height !== state.height) { c.width = cw; c.height = state.height; }
+    const image = new ImageData(view === 'side' ? 2 * w : w, h);
+    const out = image.data;
+    if (view === 'side') {
+      for (let y = 0; y < h; ++y) {
+        out.set(viewPixels.subarray(y * w * 4, (y + 1) * w * 4), y * 2 * w * 4);
+        out.set(colorPixels.subarray(y * w * 4, (y + 1) * w * 4), (y * 2 * w + w) * 4);
+      }
+    } else if (view === 'wipe') {
+      const cut = Math.round(state.wipe * w);
+      for (let y = 0; y < h; ++y) {
+        const row = y * w * 4;
+        out.set(viewPixels.subarray(row, row + cut * 4), row);
+        out.set(colorPixels.subarray(row + cut * 4, row + w * 4), row + cut * 4);
+      }
+    } else {
+      out.set(viewPixels);
+    }
+    const ctx = c.getContext('2d');
+    if (small) {
+      if (!smallCanvas) smallCanvas = document.createElement('canvas');
+      smallCanvas.width = image.width; smallCanvas.height = image.height;
+      smallCanvas.getContext('2d').putImageData(image, 0, 0);
+      ctx.imageSmoothingEnabled = true;
+      ctx.drawImage(smallCanvas, 0, 0, c.width, c.height);
+    } else {
+      ctx.putImageData(image, 0, 0);
+    }
+    if (view === 'wipe') {
+      ctx.fillStyle = '#fff';
+      ctx.fillRect(Math.round(state.wipe * c.width) - 1, 0, 2, c.height);
+    }
+    const ms = performance.now() - t0;
+    state.lastFrame = { width: w, height: h, shading, view, small, ms };
+    $('frame-time').textContent =
+      `frame: ${ms.toFixed(1)} ms (${(1000 / ms).toFixed(0)} fps) at ${w}×${h}${small ? ', smaller while dragging' : ''}; ` +
+      `${stats.triangles} triangles, ${stats.triangles_drawn} drawn`;
+    $('caption').textContent = captionOf(view, shading);
+    return { width: w, height: h, colorPixels, viewPixels };
+  }
+
+  function captionOf(view, shading) {
+    const names = {
+      image: `The image, ${shading} shading.`,
+      emissive: 'The emissive term I_e alone.',
+      ambient: 'The ambient terms alone: ρ_a I_a,global + Σ A ρ_a I_a,i S_i.',
+      diffuse: 'The diffuse terms alone: Σ S_i SP_i ρ_d I_d,i max(0, l·n).',
+      specular: 'The specular terms alone: Σ S_i SP_i ρ_s I_s,i max(0, h·n)^f (or r·v).',
+      normal: 'The interpolated world-space normal n, shown as 0.5 n + 0.5 (background: grey).',
+      side: 'Left: Gouraud (lit per vertex, colours interpolated). Right: Phong (lit per pixel).',
+      wipe: 'Gouraud left of the line, Phong right of it; move the wipe.',
+      difference: `|Gouraud − Phong| per channel, ×${state.diffScale}: where Gouraud's interpolation misses the lighting.`,
+    };
+    return names[view];
+  }
+
+  // ---------------------------------------------------------------- camera: orbit, pan, zoom
+  const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+  const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+  const mul = (a, k) => [a[0] * k, a[1] * k, a[2] * k];
+  const len = (a) => Math.hypot(a[0], a[1], a[2]);
+  const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+  const norm = (a) => mul(a, 1 / (len(a) || 1));
+
+  function camera() {
+    const c = state.scene.camera || (state.scene.camera = {});
+    c.eye = c.eye || [0, 1.5, 4];
+    c.target = c.target || [0, 0.5, 0];
+    return c;
+  }
+  // The camera orbits its target about the world's y axis (the scenes' up).
+  function orbit(dAzimuth, dElevation) {
+    const c = camera();
+    const off = sub(c.eye, c.target);
+    const r = len(off);
+    let az = Math.atan2(off[0], off[2]);
+    let el = Math.asin(Math.max(-1, Math.min(1, off[1] / r)));
+    az += dAzimuth;
+    el = Math.max(-1.5, Math.min(1.5, el + dElevation));
+    c.eye = add(c.target, [r * Math.cos(el) * Math.sin(az), r * Math.sin(el), r * Math.cos(el) * Math.cos(az)]);
+    cameraChanged();
+  }
+  function zoom(factor) {
+    const c = camera();
+    const off = sub(c.eye, c.target);
+    const r = Math.max(0.05, Math.min(500, len(off) * factor));
+    c.eye = add(c.target, mul(norm(off), r));
+    cameraChanged();
+  }
+  function pan(dx, dy) {
+    const c = camera();
+    const forward = norm(sub(c.target, c.eye));
+    const right = norm(cross(forward, c.up || [0, 1, 0]));
+    const up = cross(right, forward);
+    const r = len(sub(c.eye, c.target));
+    const move = add(mul(right, -dx * r * 0.002), mul(up, dy * r * 0.002));
+    c.eye = add(c.eye, move);
+    c.target = add(c.target, move);
+    cameraChanged();
+  }
+  function cameraChanged() {
+    try { commit(); } catch (e) { /* shown; scene kept */ }
+  }
+
+  function installPointer() {
+    const c = canvas();
+    const pointers = new Map();
+    let start = null, moved = false, pinch = null;
+    c.addEventListener('contextmenu', (e) => e.preventDefault());
+    c.addEventListener('pointerdown', (e) => {
+      c.setPointerCapture(e.pointerId);
+      pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
+      start = { x: e.clientX, y: e.clientY, button: e.button, shift: e.shiftKey };
+      moved = false;
+      if (pointers.size === 2) {
+        const [a, b] = [...pointers.values()];
+        pinch = { d: Math.hypot(a.x - b.x, a.y - b.y), x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 };
+      }
+    });
+    c.addEventListener('pointermove', (e) => {
+      if (!pointers.has(e.pointerId)) return;
+      const last = pointers.get(e.pointerId);
+      const dx = e.clientX - last.x, dy = e.clientY - last.y;
+      pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
+      if (!moved && Math.hypot(e.clientX - start.x, e.clientY - start.y) < 4) return;
+      moved = true;
+      state.dragging = true;
+      if (pointers.size === 2 && pinch) {
+        const [a, b] = [...pointers.values()];
+        const d = Math.hypot(a.x - b.x, a.y - b.y), mx = (a.x + b.x) / 2, my = (a.y + b.y) / 2;
+        if (d > 0) zoom(pinch.d / d);
+        pan(mx - pinch.x, my - pinch.y);
+        pinch = { d, x: mx, y: my };
+      } else if (start.button === 2 || start.shift) {
+        pan(dx, dy);
+      } else {
+        orbit(-dx * 0.01, dy * 0.01);
+      }
+    });
+    const end = (e) => {
+      if (!pointers.has(e.pointerId)) return;
+      pointers.delete(e.pointerId);
+      if (pointers.size < 2) pinch = null;
+      if (pointers.size === 0) {
+        if (!moved && e.type === 'pointerup' && start.button === 0) probeAtClient(e.clientX, e.clientY);
+        if (state.dragging) { state.dragging = false; scheduleRender(); }
+      }
+    };
+    c.addEventListener('pointerup', end);
+    c.addEventListener('pointercancel', end);
+    c.addEventListener('wheel', (e) => {
+      e.preventDefault();
+      state.dragging = true;
+      zoom(Math.exp(e.deltaY * 0.001));
+      clearTimeout(installPointer.wheelTimer);
+      installPointer.wheelTimer = setTimeout(() => { state.dragging = false; scheduleRender(); }, 150);
+    }, { passive: false });
+    c.addEventListener('keydown', (e) => {
+      const step = 0.05;
+      if (e.shiftKey && e.key.startsWith('Arrow')) {
+        const f = state.lastFrame;
+        const cur = state.cursor || { x: state.width >> 1, y: state.height >> 1 };
+        const d = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] }[e.key];
+        cur.x = Math.max(0, Math.min(c.width - 1, cur.x + d[0] * 4));
+        cur.y = Math.max(0, Math.min(c.height - 1, cur.y + d[1] * 4));
+        state.cursor = cur;
+        showCursor();
+        e.preventDefault();
+        return;
+      }
+      const actions = {
+        ArrowLeft: () => orbit(step, 0), ArrowRight: () => orbit(-step, 0),
+        ArrowUp: () => orbit(0, step), ArrowDown: () => orbit(0, -step),
+        '+': () => zoom(0.9), '=': () => zoom(0.9), '-': () => zoom(1.1),
+        Enter: () => { const cur = state.cursor || { x: state.width >> 1, y: state.height >> 1 }; state.cursor = cur; showCursor(); probeCanvasPixel(cur.x, cur.y); },
+      };
+      if (actions[e.key]) { actions[e.key](); e.preventDefault(); }
+    });
+  }
+
+  function showCursor() {
+    const box = $('cursor'), c = canvas(), cur = state.cursor;
+    const k = c.clientWidth / c.width;
+    box.hidden = false;
+    box.style.left = (c.offsetLeft + cur.x * k - 4) + 'px';
+    box.style.top = (c.offsetTop + cur.y * k - 4) + 'px';
+  }
+
+  // ---------------------------------------------------------------- the pixel probe
+  function probeAtClient(clientX, clientY) {
+    const c = canvas(), rect = c.getBoundingClientRect();
+    const x = Math.floor((clientX - rect.left) * c.width / rect.width);
+    const y = Math.floor((clientY - rect.top) * c.height / rect.height);
+    probeCanvasPixel(x, y);
+  }
+
+  // A canvas pixel: in the side-by-side view the left half is Gouraud's, the right Phong's.
+  function probeCanvasPixel(x, y) {
+    let shading = '';
+    if (state.view === 'side') { shading = x >= state.width ? 'phong' : 'gouraud'; x %= state.width; }
+    if (state.view === 'wipe') shading = x < state.wipe * state.width ? 'gouraud' : 'phong';
+    if (state.view === 'difference') shading = 'gouraud';  // its section shows both
+    if (!state.lastFrame || state.lastFrame.small) renderNow();
+    try {
+      const e = unwrap(lab.explain(x, y, shading));
+      showProbe(e);
+      return e;
+    } catch (err) { showError(err.message); return null; }
+  }
+
+  const symbols = {
+    n_dot_l: 'l·n', h_dot_n: 'h·n', r_dot_v: 'r·v', specular_power: '(h·n)^f or (r·v)^f',
+    S: 'S (attenuation)', SP: 'SP (spot factor)', A: 'A (spot on ambient)', beta: 'β (Fresnel)',
+    rho_s_effective: "ρ_s' (with Fresnel)", d: 'd (distance)', l: 'l (to the light)',
+    h: 'h (halfway)', r: 'r (reflected l)', ambient: 'ambient term', diffuse: 'diffuse term',
+    specular: 'specular term', emissive: 'emissive I_e', global_ambient: 'global ambient ρ_a I_a,global',
+    color: 'colour (clamped)', unclamped: 'sum before the clamp', n: 'n (normal)', v: 'v (to the eye)',
+    barycentric: 'barycentric (α, β, γ)', position: 'position x', normal: 'normal n',
+    pixel_color: 'colour drawn', vertex_colors: 'lit vertex colours', interpolated: 'interpolated (Gouraud)',
+    per_pixel: 'lit per pixel (Phong)', error: 'Gouraud − Phong',
+  };
+  const show = (v) => Array.isArray(v)
+    ? (v.length && Array.isArray(v[0]) ? v.map(show).join(', ') : '(' + v.join(', ') + ')')
+    : v === null ? '∞ (directional)' : String(v);
+
+  function table(entries) {
+    const t = document.createElement('table');
+    for (const [k, v] of entries) {
+      if (v !== null && typeof v === 'object' && !Array.isArray(v)) continue;
+      const tr = t.insertRow();
+      const th = document.createElement('th');
+      th.scope = 'row';
+      th.textContent = symbols[k] || k;
+      tr.appendChild(th);
+      tr.insertCell().textContent = show(v);
+    }
+    return t;
+  }
+
+  function showProbe(e) {
+    const body = $('probe-body');
+    body.textContent = '';
+    const head = document.createElement('p');
+    const [px, py] = e.pixel;
+    if (!e.covered) {
+      head.textContent = `Pixel (${px}, ${py}): the background; no triangle covers its centre.`;
+      body.appendChild(head);
+      body.appendChild(table(Object.entries(e)));
+      return;
+    }
+    head.textContent = `Pixel (${px}, ${py}), ${e.shading} shading: object ${e.object} (${e.object_source}), ` +
+                       `triangle ${e.triangle} (${e.triangle_in_object} of its object), material “${e.material}”.`;
+    body.appendChild(head);
+    body.appendChild(table(Object.entries(e).filter(([k]) => !['object', 'object_source', 'material', 'triangle', 'triangle_in_object', 'shading', 'pixel', 'covered'].includes(k))));
+    if (e.gouraud) {
+      const h = document.createElement('h3'); h.textContent = 'Gouraud at this pixel'; body.appendChild(h);
+      body.appendChild(table(Object.entries(e.gouraud)));
+    }
+    const L = e.lighting;
+    const h = document.createElement('h3'); h.textContent = 'The lighting at the interpolated point'; body.appendChild(h);
+    body.appendChild(table(Object.entries(L).filter(([k]) => k !== 'lights' && k !== 'options')));
+    for (const light of L.lights) {
+      const hl = document.createElement('h4');
+      hl.textContent = `Light ${light.index} (${light.type})`;
+      body.appendChild(hl);
+      body.appendChild(table(Object.entries(light).filter(([k]) => k !== 'index' && k !== 'type')));
+    }
+    const ho = document.createElement('h4'); ho.textContent = 'Rules'; body.appendChild(ho);
+    body.appendChild(table(Object.entries(L.options)));
+  }
+
+  // ---------------------------------------------------------------- controls
+  let controlId = 0;
+  function el(tag, props = {}, children = []) {
+    const e = document.createElement(tag);
+    Object.assign(e, props);
+    for (const c of children) e.append(c);
+    return e;
+  }
+
+  // A number: a slider and a box, labelled with the notes' symbol.
+  function numberControl(symbol, name, value, { min, max, step }, onChange) {
+    const id = 'c' + (++controlId);
+    const range = el('input', { type: 'range', id, min, max, step, value: Math.min(max, Math.max(min, value)) });
+    const box = el('input', { type: 'number', min, step, value, className: 'num' });
+    box.setAttribute('aria-label', `${symbol} ${name}`);
+    const label = el('label', { htmlFor: id, className: 'sym' }, [el('span', { className: 'symbol', textContent: symbol }), ' ' + name]);
+    range.addEventListener('input', () => { box.value = range.value; onChange(Number(range.value)); });
+    box.addEventListener('change', () => {
+      const v = Number(box.value);
+      if (!Number.isFinite(v)) return;
+      range.value = v;
+      onChange(v);
+    });
+    return el('div', { className: 'row' }, [label, range, box]);
+  }
+
+  // A colour: a brightness slider (the largest component) and a hue, with the numbers shown.
+  function colorControl(symbol, name, value, max, onChange) {
+    const id = 'c' + (++controlId);
+    let c = (Array.isArray(value) ? value : [value, value, value]).slice();
+    const k0 = Math.max(c[0], c[1], c[2]);
+    let hue = k0 > 0 ? c.map((x) => x / k0) : [1, 1, 1];
+    const range = el('input', { type: 'range', id, min: 0, max, step: 0.01, value: k0 });
+    const picker = el('input', { type: 'color', value: toHex(hue) });
+    picker.setAttribute('aria-label', `${symbol} ${name}: hue`);
+    const shown = el('output', { className: 'rgb' });
+    shown.setAttribute('for', id);
+    const label = el('label', { htmlFor: id, className: 'sym' }, [el('span', { className: 'symbol', textContent: symbol }), ' ' + name]);
+    const update = () => { shown.textContent = '(' + c.map((x) => +x.toFixed(4)).join(', ') + ')'; };
+    const round = (x) => Math.round(x * 10000) / 10000;
+    range.addEventListener('input', () => { const k = Number(range.value); c = hue.map((x) => round(x * k)); update(); onChange(c); });
+    picker.addEventListener('input', () => {
+      hue = fromHex(picker.value);
+      const m = Math.max(...hue);
+      hue = m > 0 ? hue.map((x) => x / m) : [1, 1, 1];
+      const k = Number(range.value);
+      c = hue.map((x) => round(x * k));
+      update(); onChange(c);
+    });
+    update();
+    return el('div', { className: 'row' }, [label, range, picker, shown]);
+  }
+  const toHex = (c) => '#' + c.map((x) => Math.round(Math.max(0, Math.min(1, x)) * 255).toString(16).padStart(2, '0')).join('');
+  const fromHex = (h) => [1, 3, 5].map((i) => parseInt(h.substr(i, 2), 16) / 255);
+
+  function vectorControl(symbol, name, value, onChange) {
+    const v = (value || [0, 0, 0]).slice();
+    const boxes = [0, 1, 2].map((i) => {
+      const b = el('input', { type: 'number', step: 0.1, value: v[i], className: 'num' });
+      b.setAttribute('aria-label', `${symbol} ${name} ${'xyz'[i]}`);
+      b.addEventListener('change', () => { const x = Number(b.value); if (Number.isFinite(x)) { v[i] = x; onChange(v.slice()); } });
+      return b;
+    });
+    return el('div', { className: 'row' }, [el('span', { className: 'sym' }, [el('span', { className: 'symbol', textContent: symbol }), ' ' + name]), ...boxes]);
+  }
+
+  function edit(fn) {
+    fn();
+    try { commit(); } catch (e) { /* shown; scene kept */ }
+  }
+
+  function materialNames() { return Object.keys(state.scene.materials || {}); }
+
+  function buildMaterialControls() {
+    const select = $('material-choice');
+    const names = materialNames();
+    select.textContent = '';
+    names.forEach((n, i) => select.append(el('option', { value: i, textContent: n })));
+    state.material = Math.min(state.material, Math.max(0, names.length - 1));
+    select.value = state.material;
+    const box = $('material-controls');
+    box.textContent = '';
+    if (!names.length) { box.append(el('p', { className: 'hint', textContent: 'This scene names no materials: its models use their own (MTL) or the default.' })); return; }
+    const m = state.scene.materials[names[state.material]];
+    const get = (k, d) => (m[k] !== undefined ? m[k] : d);
+    box.append(
+      colorControl('ρ_a', 'ambient reflectance', get('ambient', 0.2), 1, (c) => edit(() => { m.ambient = c; })),
+      colorControl('ρ_d', 'diffuse reflectance', get('diffuse', 0.8), 1, (c) => edit(() => { m.diffuse = c; })),
+      colorControl('ρ_s', 'specular reflectance', get('specular', 0), 1, (c) => edit(() => { m.specular = c; })),
+      colorControl('I_e', 'emissive', get('emissive', 0), 2, (c) => edit(() => { m.emissive = c; })),
+      numberControl('f', 'shininess', get('shininess', 0), { min: 0, max: 256, step: 1 }, (v) => edit(() => { m.shininess = v; })));
+  }
+
+  const lightDefaults = {
+    point: { position: [2, 3, 2], attenuation: { constant: 1, linear: 0, quadratic: 0 } },
+    spot: { position: [0, 4, 2], direction: [0, -1, -0.4], cutoff_deg: 25, exponent: 10, attenuation: { constant: 1, linear: 0, quadratic: 0 } },
+    directional: { direction: [-0.4, -1, -0.6] },
+  };
+  const applies = {
+    position: ['point', 'spot'], attenuation: ['point', 'spot'], direction: ['directional', 'spot'],
+    cutoff_deg: ['spot'], exponent: ['spot'],
+  };
+
+  function setLightType(light, type) {
+    light.type = type;
+    for (const [k, types] of Object.entries(applies)) if (!types.includes(type)) delete light[k];
+    for (const [k, v] of Object.entries(lightDefaults[type])) if (light[k] === undefined) light[k] = clone(v);
+  }
+
+  function buildLightControls() {
+    const select = $('light-choice');
+    const lights = state.scene.lights || (state.scene.lights = []);
+    select.textContent = '';
+    lights.forEach((l, i) => select.append(el('option', { value: i, textContent: `${i}: ${l.type}${state.lightOn[i] === false ? ' (off)' : ''}` })));
+    state.light = Math.min(state.light, Math.max(0, lights.length - 1));
+    select.value = state.light;
+    $('remove-light').disabled = !lights.length;
+    const box = $('light-controls');
+    box.textContent = '';
+    if (!lights.length) { box.append(el('p', { className: 'hint', textContent: 'No lights: only the emissive and global ambient terms remain.' })); return; }
+    const i = state.light, l = lights[i];
+    const on = el('input', { type: 'checkbox', checked: state.lightOn[i] !== false });
+    on.addEventListener('change', () => {
+      const lightOn = state.lightOn.slice();
+      lightOn[i] = on.checked;
+      try { commit(state.scene, lightOn); } catch (e) { /* shown */ }
+      buildLightControls();
+    });
+    const type = el('select', {}, ['directional', 'point', 'spot'].map((t) => el('option', { value: t, textContent: t })));
+    type.value = l.type;
+    type.addEventListener('change', () => { edit(() => setLightType(l, type.value)); buildLightControls(); });
+    box.append(el('label', { className: 'row' }, [on, ' on']), el('label', { className: 'row' }, ['type ', type]));
+    if (l.type !== 'directional')
+      box.append(vectorControl('p', 'position', l.position || [0, 0, 0], (v) => edit(() => { l.position = v; })));
+    if (l.type !== 'point')
+      box.append(vectorControl('s', 'direction (travel)', l.direction || [0, 0, -1], (v) => edit(() => { l.direction = v; })));
+    const get = (k, d) => (l[k] !== undefined ? l[k] : d);
+    box.append(
+      colorControl('I_a', 'ambient intensity', get('ambient', 0), 2, (c) => edit(() => { l.ambient = c; })),
+      colorControl('I_d', 'diffuse intensity', get('diffuse', 1), 2, (c) => edit(() => { l.diffuse = c; })),
+      colorControl('I_s', 'specular intensity', get('specular', 1), 2, (c) => edit(() => { l.specular = c; })));
+    if (l.type !== 'directional') {
+      const att = () => l.attenuation || (l.attenuation = { constant: 1, linear: 0, quadratic: 0 });
+      const a = att();
+      box.append(
+        numberControl('k_c', 'constant attenuation', a.constant ?? 1, { min: 0, max: 4, step: 0.01 }, (v) => edit(() => { att().constant = v; })),
+        numberControl('k_l', 'linear attenuation', a.linear ?? 0, { min: 0, max: 2, step: 0.005 }, (v) => edit(() => { att().linear = v; })),
+        numberControl('k_q', 'quadratic attenuation', a.quadratic ?? 0, { min: 0, max: 2, step: 0.005 }, (v) => edit(() => { att().quadratic = v; })));
+    }
+    if (l.type === 'spot') {
+      const cone = el('input', { type: 'checkbox', checked: get('cutoff_deg', 180) === 180 });
+      box.append(
+        numberControl('ψ', 'cutoff (degrees, 0 to 90)', Math.min(90, get('cutoff_deg', 180)), { min: 0, max: 90, step: 0.5 },
+                      (v) => edit(() => { l.cutoff_deg = v; cone.checked = false; })),
+        el('label', { className: 'row' }, [cone, ' no cone (cutoff 180)']),
+        numberControl('c', 'spot exponent', get('exponent', 0), { min: 0, max: 128, step: 1 }, (v) => edit(() => { l.exponent = v; })));
+      cone.addEventListener('change', () => { edit(() => { l.cutoff_deg = cone.checked ? 180 : 45; }); buildLightControls(); });
+    }
+  }
+
+  function buildRuleControls() {
+    const L = state.scene.lighting || (state.scene.lighting = {});
+    $('profile').value = L.profile || 'notes';
+    for (const s of document.querySelectorAll('[data-rule]')) {
+      const v = L[s.dataset.rule];
+      s.value = v === undefined ? '' : String(v);
+    }
+    const box = $('global-ambient');
+    box.textContent = '';
+    box.append(colorControl('I_a,global', 'global ambient', L.global_ambient !== undefined ? L.global_ambient : 0.2, 1,
+                            (c) => edit(() => { L.global_ambient = c; })));
+  }
+
+  function updateRulesInForce() {
+    const o = JSON.parse(lab.rules());
+    if (!o) return;
+    $('rules-in-force').textContent = `In force: specular ${o.specular}, Fresnel ${o.fresnel}, viewer ${o.viewer}, ` +
+      `spot on ambient ${o.spot_on_ambient ? 'yes' : 'no'}, strict cone edge ${o.strict_cone_edge ? 'yes' : 'no'}, ` +
+      `two-sided ${o.two_sided ? 'yes' : 'no'}, clamp ${o.clamp ? 'yes' : 'no'}.`;
+  }
+
+  function buildControls() {
+    buildRuleControls();
+    buildMaterialControls();
+    buildLightControls();
+    for (const r of document.querySelectorAll('input[name=shading]')) r.checked = r.value === (state.scene.shading || 'phong');
+  }
+
+  function installStaticControls() {
+    $('view').addEventListener('change', () => {
+      state.view = $('view').value;
+      $('wipe-label').hidden = state.view !== 'wipe';
+      $('diff-label').hidden = state.view !== 'difference';
+      scheduleRender();
+    });
+    $('wipe').addEventListener('input', () => { state.wipe = Number($('wipe').value); scheduleRender(); });
+    $('diff-scale').addEventListener('input', () => {
+      state.diffScale = Number($('diff-scale').value);
+      $('diff-scale-out').textContent = state.diffScale;
+      scheduleRender();
+    });
+    for (const r of document.querySelectorAll('input[name=shading]'))
+      r.addEventListener('change', () => edit(() => { state.scene.shading = r.value; }));
+    $('size').addEventListener('change', () => {
+      const [w, h] = $('size').value.split('x').map(Number);
+      state.width = w; state.height = h;
+      try { commit(); } catch (e) { /* shown */ }
+    });
+    $('samples').addEventListener('change', () => edit(() => {
+      const n = Number($('samples').value);
+      state.scene.image = state.scene.image || {};
+      if (n > 0) state.scene.image.samples = n; else delete state.scene.image.samples;
+    }));
+    $('drag-small').addEventListener('change', () => { state.dragSmall = $('drag-small').checked; });
+    $('profile').addEventListener('change', () => edit(() => { state.scene.lighting.profile = $('profile').value; }));
+    for (const s of document.querySelectorAll('[data-rule]'))
+      s.addEventListener('change', () => edit(() => {
+        const L = state.scene.lighting;
+        if (s.value === '') delete L[s.dataset.rule];
+        else L[s.dataset.rule] = s.value === 'true' ? true : s.value === 'false' ? false : s.value;
+      }));
+    $('material-choice').addEventListener('change', () => { state.material = Number($('material-choice').value); buildMaterialControls(); });
+    $('light-choice').addEventListener('change', () => { state.light = Number($('light-choice').value); buildLightControls(); });
+    $('add-light').addEventListener('click', () => {
+      const lights = state.scene.lights;
+      if (lights.length >= 64) { showError('At most 64 lights (the command line\'s limit).'); return; }
+      const l = { type: 'point', diffuse: [0.8, 0.8, 0.8], specular: [1, 1, 1] };
+      setLightType(l, 'point');
+      lights.push(l);
+      const on = state.lightOn.concat([true]);
+      try { commit(state.scene, on); } catch (e) { lights.pop(); }
+      state.light = lights.length - 1;
+      buildLightControls();
+    });
+    $('remove-light').addEventListener('click', () => {
+      const i = state.light;
+      const lights = state.scene.lights.slice();
+      lights.splice(i, 1);
+      const on = state.lightOn.slice();
+      on.splice(i, 1);
+      const scene = Object.assign(clone(state.scene), { lights });
+      try { commit(scene, on); } catch (e) { /* shown */ }
+      state.light = Math.max(0, i - 1);
+      buildLightControls();
+    });
+    $('scene-choice').addEventListener('change', () => {
+      const v = $('scene-choice').value;
+      try { setSceneObject(v === 'builtin' ? builtinScene() : primitiveScene(v)); } catch (e) { /* shown */ }
+    });
+    $('save-scene').addEventListener('click', () => {
+      const blob = new Blob([savedSceneText()], { type: 'application/json' });
+      const a = el('a', { href: URL.createObjectURL(blob), download: 'phong-lab-scene.json' });
+      document.body.append(a);
+      a.click();
+      a.remove();
+      setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+    });
+    $('scene-file').addEventListener('change', async () => {
+      const f = $('scene-file').files[0];
+      if (f) await openSceneFile(f);
+      $('scene-file').value = '';
+    });
+    $('model-file').addEventListener('change', async () => {
+      await openModelFiles([...$('model-file').files]);
+      $('model-file').value = '';
+    });
+    const drop = $('viewer');
+    drop.addEventListener('dragover', (e) => { e.preventDefault(); drop.classList.add('dropping'); });
+    drop.addEventListener('dragleave', () => drop.classList.remove('dropping'));
+    drop.addEventListener('drop', async (e) => {
+      e.preventDefault();
+      drop.classList.remove('dropping');
+      const files = [...e.dataTransfer.files];
+      const scene = files.find((f) => /\.json$/i.test(f.name));
+      if (scene) await openSceneFile(scene); else await openModelFiles(files);
+    });
+  }
+
+  function savedSceneText() { return JSON.stringify(sceneForLibrary(), null, 2) + '\n'; }
+
+  // ---------------------------------------------------------------- files
+  async function openSceneFile(file) {
+    const text = await file.text();
+    // The library reads the text first, so a syntax error is reported as the command line does.
+    try {
+      unwrap(lab.setScene(text, file.name));
+    } catch (e) {
+      showError(e.message);
+      if (state.committed) unwrap(lab.setScene(JSON.stringify(sceneForLibrary()), state.sceneName));
+      return false;
+    }
+    try { setSceneObject(JSON.parse(text), file.name); } catch (e) { return false; }
+    setStatus(`Opened ${file.name}.`);
+    return true;
+  }
+
+  // Model files go into the module's file system (/models), where scene files' "mesh" paths
+  // are read; a model and its MTL are opened together.
+  async function openModelFiles(files) {
+    const models = files.filter((f) => /\.(obj|ply|stl)$/i.test(f.name));
+    if (!models.length) { showError('Open an .obj (with its .mtl), .ply or .stl file.'); return false; }
+    const dir = module.modelDir();
+    for (const f of files) {
+      const name = f.name.replace(/[\/\\]/g, '_');
+      module.FS.writeFile(dir + '/' + name, new Uint8Array(await f.arrayBuffer()));
+    }
+    lab.forgetWorld();
+    const model = models[0].name.replace(/[\/\\]/g, '_');
+    let scene;
+    try {
+      scene = JSON.parse(unwrap(lab.sceneForModel(model)));
+    } catch (e) {
+      showError(e.message);
+      return false;
+    }
+    try { setSceneObject(scene, model); } catch (e) { return false; }
+    setStatus(`Opened ${model}.`);
+    return true;
+  }
+
+  // ---------------------------------------------------------------- window.phongLab
+  let resolveReady, rejectReady;
+  const ready = new Promise((res, rej) => { resolveReady = res; rejectReady = rej; });
+
+  const api = {
+    ready,
+    setScene(object) { setSceneObject(object); return api.scene(); },
+    scene() { return sceneForLibrary(); },
+    savedSceneText,
+    render({ width, height, shading } = {}) {
+      if (width !== undefined || height !== undefined) {
+        const w = width ?? state.width, h = height ?? state.height;
+        if (!(Number.isInteger(w) && Number.isInteger(h) && w > 0 && h > 0)) throw new Error('width and height are positive integers');
+        state.width = w; state.height = h;
+      }
+      const previous = state.scene.shading;
+      if (shading !== undefined) state.scene.shading = shading;
+      try { commit(); } catch (e) { state.scene.shading = previous; throw e; }
+      for (const r of document.querySelectorAll('input[name=shading]')) r.checked = r.value === (state.scene.shading || 'phong');
+      const f = renderNow();
+      return { width: f.width, height: f.height, rgba: new Uint8ClampedArray(f.colorPixels) };
+    },
+    explain(x, y) {
+      if (!state.lastFrame || state.lastFrame.small) renderNow();
+      return unwrap(lab.explain(x, y, ''));
+    },
+    lerp: (x1, x2, alpha) => unwrap(module.lerp(JSON.stringify(x1), JSON.stringify(x2), alpha)),
+    inverseLerp: (x1, x2, u) => unwrap(module.inverseLerp(JSON.stringify(x1), JSON.stringify(x2), JSON.stringify(u))),
+    barycentric: (a, b, c, p) => unwrap(module.barycentric(JSON.stringify(a), JSON.stringify(b), JSON.stringify(c), JSON.stringify(p))),
+    openModelFiles, openSceneFile,
+    // Renders `frames` frames while orbiting, as a drag does, and returns what they took.
+    measureFrameRate({ frames = 60, small = false } = {}) {
+      const times = [];
+      for (let i = 0; i < frames; ++i) {
+        const t0 = performance.now();
+        orbit(0.01, 0);
+        renderNow({ small });
+        times.push(performance.now() - t0);
+      }
+      times.sort((a, b) => a - b);
+      const total = times.reduce((a, b) => a + b, 0);
+      return { frames, fps: 1000 * frames / total, median_ms: times[frames >> 1], width: state.lastFrame.width, height: state.lastFrame.height };
+    },
+  };
+  window.phongLab = api;
+
+  async function start() {
+    try {
+      module = await createPhongModule();
+      lab = new module.Lab();
+      module.FS.mkdirTree(module.modelDir());
+      installStaticControls();
+      installPointer();
+      window.PhongFigures.install(api);
+      setSceneObject(builtinScene(), '<built-in scene>');
+      renderNow();
+      setStatus('Ready. Drag to orbit, shift-drag to pan, wheel to zoom, click a pixel to explain it.');
+      resolveReady(api);
+    } catch (e) {
+      showError('The library failed to load: ' + e.message);
+      rejectReady(e);
+    }
+  }
+  start();
+})();
