@@ -20,6 +20,14 @@ option(PHONG_BUILD_APPS "Build the phong command line" ON)
 option(PHONG_BUILD_GL_REFERENCE "Build the OpenGL reference when OSMesa is found" ON)
 option(PHONG_IMAGE_CODECS "Read and write PNG and OpenEXR files (needs libpng, OpenEXR)" ON)
 option(PHONG_BUILD_WEB "Build the browser page (configure with emcmake)" OFF)
+# SIMD kernels: on x86-64, one per instruction set with run-time dispatch; elsewhere (or OFF),
+# one kernel for the compiler's own flags, PHONG_SIMD_NATIVE_LANES wide (4 for -msimd128).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  option(PHONG_SIMD_DISPATCH "Build SSE4/AVX2/AVX-512 kernels and pick one at run time" ON)
+else()
+  option(PHONG_SIMD_DISPATCH "Build SSE4/AVX2/AVX-512 kernels and pick one at run time" OFF)
+endif()
+set(PHONG_SIMD_NATIVE_LANES 1 CACHE STRING "Lanes of the single kernel when not dispatching")
 
 include(cmake/warnings.cmake)
 
