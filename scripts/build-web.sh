@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 export NODE_PATH=${NODE_PATH:-/usr/share/nodejs}
 out="$PWD/build-web"
 emcmake cmake -S . -B build-web/cmake -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_CXX_FLAGS="-fexceptions" \
+  -DCMAKE_CXX_FLAGS="-fexceptions -msimd128" -DPHONG_SIMD_DISPATCH=OFF -DPHONG_SIMD_NATIVE_LANES=4 \
   -DPHONG_BUILD_WEB=ON -DPHONG_BUILD_APPS=OFF -DPHONG_BUILD_TESTS=OFF -DPHONG_BUILD_BENCHMARKS=OFF \
   -DPHONG_BUILD_GL_REFERENCE=OFF -DPHONG_IMAGE_CODECS=OFF -DPHONG_WEB_OUTPUT_DIR="$out" "$@"
 cmake --build build-web/cmake --parallel "$(nproc)"

@@ -118,6 +118,12 @@ class LabBinding {
     return emscripten::val(emscripten::typed_memory_view(c.size(), c.data()));
   }
 
+  std::string scene_for_model(const std::string& file_name, int width, int height) const {
+    auto r = lab_.scene_for_model(file_name, width, height);
+    if (!r) return error_envelope(r.error().message);
+    return json{{"value", r.value()}}.dump();
+  }
+
   std::string rules() const { return lab_.rules_json(); }
 
   // shading: "" for the last render's.
@@ -156,5 +162,6 @@ EMSCRIPTEN_BINDINGS(phong_lab) {
       .function("viewPixels", &LabBinding::view_pixels)
       .function("colorPixels", &LabBinding::color_pixels)
       .function("rules", &LabBinding::rules)
+      .function("sceneForModel", &LabBinding::scene_for_model)
       .function("explain", &LabBinding::explain);
 }

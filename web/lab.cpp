@@ -1,5 +1,6 @@
 #include "lab.hpp"
 
+#include "phong/frontend/model_scene.hpp"
 #include "phong/report/report.hpp"
 #include "phong/scene/scene.hpp"
 
@@ -138,6 +139,14 @@ Result<const std::vector<std::uint8_t>*> Lab::render(const RenderRequest& r) {
   if (!aov) return &color_rgba_;
   to_rgba(**aov, r.view == View::normal, view_rgba_);
   return &view_rgba_;
+}
+
+Result<std::string> Lab::scene_for_model(const std::string& file_name, int width, int height) const {
+  ModelSceneOptions options;
+  options.width = width;
+  options.height = height;
+  options.scene_dir = model_dir();
+  return scene_text_for_model(std::filesystem::path(model_dir()) / file_name, options, kPageLimits);
 }
 
 std::string Lab::rules_json() const { return frame_ ? report::options_json(frame_->lighting) : "null"; }

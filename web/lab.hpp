@@ -53,6 +53,10 @@ class Lab {
   // (the comparison views show both).
   Result<std::string> explain(int x, int y, std::optional<ShadingMode> shading = std::nullopt);
 
+  // Scene-file text for a model file of model_dir(): the command line's framing (three-quarter
+  // view, its light rig, the model's materials) for an image of width x height.
+  Result<std::string> scene_for_model(const std::string& file_name, int width, int height) const;
+
   static const char* model_dir() { return "/models"; }
 
  private:

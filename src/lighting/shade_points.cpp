@@ -69,12 +69,18 @@ template <bool kTerms>
   store3(finish_color(sum, o), out.color, i);
 }
 
+// The material as the lanes read it. A template, so that clang does not check the branch
+// for the other lane type (a non-dependent `if constexpr` branch is checked at definition).
+template <class G>
+MaterialOf<G> material_for_lanes(const Material& material) {
+  if constexpr (kIsOneLane<G>) return material;
+  else return broadcast<G>(material);
+}
+
 template <bool kTerms>
 void shade_all(const PointArrays& in, std::size_t count, const Eye& eye, const Material& material,
                std::span<const Light> lights, const LightingOptions& o, const ShadedArrays& out) {
-  MaterialOf<F> m;
-  if constexpr (kN == 1) m = material;
-  else m = broadcast<F>(material);
+  const MaterialOf<F> m = material_for_lanes<F>(material);
   std::size_t i = 0;
   for (; i + kN <= count; i += kN) shade_lanes<kTerms>(in, i, eye, m, lights, o, out);
   if (i == count) return;

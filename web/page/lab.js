@@ -720,7 +720,7 @@
     const model = models[0].name.replace(/[\/\\]/g, '_');
     let scene;
     try {
-      scene = JSON.parse(unwrap(lab.sceneForModel(model)));
+      scene = JSON.parse(unwrap(lab.sceneForModel(model, state.width, state.height)));
     } catch (e) {
       showError(e.message);
       return false;
