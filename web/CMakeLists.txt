@@ -29,3 +29,13 @@ target_link_options(phong_lab PRIVATE
 foreach(page_file index.html lab.js figures.js lab.css)
   configure_file(page/${page_file} ${PHONG_WEB_OUTPUT_DIR}/${page_file} COPYONLY)
 endforeach()
+
+# Emscripten's exceptions are JavaScript calls around every call that may throw: ruinous in the
+# raster loop. Only the loaders and the JSON code throw and catch (bad input is a value made
+# from a caught exception); the maths, lighting and raster modules never do, so they are
+# compiled without exceptions.
+foreach(module phong_math phong_lighting phong_lighting_kernel_native phong_raster phong_image)
+  if(TARGET ${module})
+    target_compile_options(${module} PRIVATE -fno-exceptions)
+  endif()
+endforeach()

@@ -172,7 +172,7 @@
       ctx.fillRect(Math.round(state.wipe * c.width) - 1, 0, 2, c.height);
     }
     const ms = performance.now() - t0;
-    state.lastFrame = { width: w, height: h, shading, view, small, ms };
+    state.lastFrame = { width: w, height: h, shading, view, small, ms, stats };
     $('frame-time').textContent =
       `frame: ${ms.toFixed(1)} ms (${(1000 / ms).toFixed(0)} fps) at ${w}×${h}${small ? ', smaller while dragging' : ''}; ` +
       `${stats.triangles} triangles, ${stats.triangles_drawn} drawn`;
@@ -762,16 +762,23 @@
     openModelFiles, openSceneFile,
     // Renders `frames` frames while orbiting, as a drag does, and returns what they took.
     measureFrameRate({ frames = 60, small = false } = {}) {
-      const times = [];
+      const times = [], sceneTimes = [], libraryTimes = [];
       for (let i = 0; i < frames; ++i) {
         const t0 = performance.now();
         orbit(0.01, 0);
+        const t1 = performance.now();
         renderNow({ small });
-        times.push(performance.now() - t0);
+        const t2 = performance.now();
+        times.push(t2 - t0);
+        sceneTimes.push(t1 - t0);
+        const s = state.lastFrame.stats;
+        libraryTimes.push(1000 * (s.seconds_vertices + s.seconds_setup + s.seconds_raster));
       }
-      times.sort((a, b) => a - b);
+      const median = (v) => v.slice().sort((a, b) => a - b)[v.length >> 1];
       const total = times.reduce((a, b) => a + b, 0);
-      return { frames, fps: 1000 * frames / total, median_ms: times[frames >> 1], width: state.lastFrame.width, height: state.lastFrame.height };
+      return { frames, fps: 1000 * frames / total, median_ms: median(times), median_scene_ms: median(sceneTimes),
+               median_renderer_ms: median(libraryTimes), width: state.lastFrame.width, height: state.lastFrame.height,
+               samples: small ? 1 : (state.scene.image && state.scene.image.samples) || 1 };
     },
   };
   window.phongLab = api;

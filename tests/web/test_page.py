@@ -1,0 +1,290 @@
+#!/usr/bin/python3
+"""Browser tests of the Phong lab (docs/web.md): the page of build-web/ in headless Chromium,
+served on 127.0.0.1 by this test, checked against the command line.
+
+    /usr/bin/python3 tests/web/test_page.py --build-web build-web --phong build/apps/phong/phong \
+        --out build/web-test
+
+Screenshots of the page go to --out, beside the images the command line rendered for the
+comparisons; look at them."""
+
+import argparse
+import json
+import math
+import os
+import sys
+import tempfile
+import time
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import page_session as ps  # noqa: E402
+
+from selenium.webdriver.common.by import By  # noqa: E402
+from selenium.webdriver.common.action_chains import ActionChains  # noqa: E402
+from selenium.webdriver.common.keys import Keys  # noqa: E402
+from selenium.webdriver.support.ui import Select, WebDriverWait  # noqa: E402
+
+ARGS = None
+SIZE = (640, 360)
+
+
+def numbers_close(a, b, tol, path="$"):
+    """Same JSON shape, same strings and booleans, numbers within tol; returns the first
+    difference as text, or None."""
+    if isinstance(a, bool) or isinstance(b, bool):
+        return None if a == b else "%s: %r != %r" % (path, a, b)
+    if isinstance(a, (int, float)) and isinstance(b, (int, float)):
+        return None if math.isclose(a, b, rel_tol=0, abs_tol=tol) else "%s: %r != %r" % (path, a, b)
+    if isinstance(a, dict) and isinstance(b, dict):
+        if set(a) != set(b):
+            return "%s: keys %s != %s" % (path, sorted(a), sorted(b))
+        for k in a:
+            d = numbers_close(a[k], b[k], tol, path + "/" + k)
+            if d:
+                return d
+        return None
+    if isinstance(a, list) and isinstance(b, list):
+        if len(a) != len(b):
+            return "%s: %d != %d items" % (path, len(a), len(b))
+        for i, (x, y) in enumerate(zip(a, b)):
+            d = numbers_close(x, y, tol, "%s/%d" % (path, i))
+            if d:
+                return d
+        return None
+    return None if a == b else "%s: %r != %r" % (path, a, b)
+
+
+class PhongLabPage(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        os.makedirs(ARGS.out, exist_ok=True)
+        cls.downloads = tempfile.mkdtemp(prefix="phong-lab-downloads-")
+        cls.server = ps.PageServer(ARGS.build_web)
+        cls.driver = ps.chromium_driver(cls.downloads)
+
+    @classmethod
+    def tearDownClass(cls):
+        ps.close_driver(cls.driver)
+        cls.server.close()
+
+    def setUp(self):
+        self.driver.get(self.server.url + "index.html")
+        error = ps.wait_ready(self.driver)
+        self.assertIsNone(error, "phongLab.ready rejected")
+        self.driver.get_log("browser")  # start each test with an empty console
+
+    def tearDown(self):
+        self.screenshot(self.id().split(".")[-1])
+        severe = [e for e in self.driver.get_log("browser") if e["level"] == "SEVERE"]
+        self.assertEqual(severe, [], "console errors")
+
+    def screenshot(self, name):
+        self.driver.save_screenshot(os.path.join(ARGS.out, name + ".png"))
+
+    def out(self, name):
+        return os.path.join(ARGS.out, name)
+
+    def cli(self, *args):
+        r = ps.run_cli(ARGS.phong, *args)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return r.stdout
+
+    def error_text(self):
+        box = self.driver.find_element(By.ID, "error")
+        return box.text if box.is_displayed() else ""
+
+    def assert_matches_cli(self, rgba, width, height, cli_args, name):
+        png = self.out(name + ".cli.png")
+        self.cli("render", *cli_args, "--size", "%dx%d" % (width, height), "-q", "-o", png)
+        w, h, cli_rgb = ps.read_png_rgb(png)
+        self.assertEqual((w, h), (width, height))
+        share = ps.share_within_one(ps.rgba_to_rgb(rgba), cli_rgb)
+        self.assertGreaterEqual(share, 0.999, "share of pixels within 1/255 of `phong render`")
+        return share
+
+    def click_canvas_pixel(self, x, y):
+        c = self.driver.find_element(By.ID, "canvas")
+        rect = self.driver.execute_script(
+            "const r = arguments[0].getBoundingClientRect(); return [r.width, r.height, arguments[0].width, arguments[0].height];", c)
+        kx, ky = rect[0] / rect[2], rect[1] / rect[3]
+        dx = int(round((x + 0.5) * kx - rect[0] / 2))
+        dy = int(round((y + 0.5) * ky - rect[1] / 2))
+        ActionChains(self.driver).move_to_element_with_offset(c, dx, dy).click().perform()
+
+    # ------------------------------------------------------------------ the tests
+    def test_loads_with_nothing_from_the_network(self):
+        resources = self.driver.execute_script(
+            "return performance.getEntriesByType('resource').map(e => e.name).concat([location.href]);")
+        for url in resources:
+            self.assertTrue(url.startswith(self.server.url) or url.startswith("data:"), url)
+        self.assertIn("Ready", self.driver.find_element(By.ID, "status").text)
+        self.assertEqual(self.error_text(), "")
+
+    def test_default_view_equals_phong_render(self):
+        w, h, rgba = ps.page_render(self.driver, width=SIZE[0], height=SIZE[1])
+        self.assertEqual((w, h), SIZE)
+        rgb = ps.rgba_to_rgb(rgba)
+        colours = {rgb[i:i + 3] for i in range(0, len(rgb), 3 * 97)}
+        self.assertGreater(len(colours), 200, "the default view looks blank")
+        self.assert_matches_cli(rgba, w, h, [], "default")
+
+    def test_diffuse_zero_makes_the_diffuse_term_black(self):
+        d = self.driver
+        Select(d.find_element(By.ID, "view")).select_by_value("diffuse")
+        d.execute_script("phongLab.render({})")
+        _, _, before = ps.canvas_rgba(d)
+        self.assertGreater(max(ps.rgba_to_rgb(before)), 50, "the diffuse term is black already")
+        materials = Select(d.find_element(By.ID, "material-choice"))
+        for i in range(len(materials.options)):
+            Select(d.find_element(By.ID, "material-choice")).select_by_index(i)
+            # The rho_d slider of the material, from the keyboard: Home is its minimum, 0.
+            rho_d = d.find_element(By.XPATH, "//div[@id='material-controls']//label[contains(., 'diffuse reflectance')]")
+            slider = d.find_element(By.ID, rho_d.get_attribute("for"))
+            slider.send_keys(Keys.HOME)
+        d.execute_script("phongLab.render({})")
+        _, _, after = ps.canvas_rgba(d)
+        self.assertEqual(max(ps.rgba_to_rgb(after)), 0, "the diffuse term is not black")
+        for m in d.execute_script("return Object.values(phongLab.scene().materials)"):
+            self.assertEqual(m["diffuse"], [0, 0, 0])
+
+    def test_clicking_a_pixel_explains_it_as_phong_explain(self):
+        d = self.driver
+        d.execute_script("phongLab.render({width: %d, height: %d})" % SIZE)
+        x, y = 330, 230  # on the teapot
+        self.click_canvas_pixel(x, y)
+        probe = d.find_element(By.ID, "probe-body").text
+        self.assertIn("Pixel (%d, %d)" % (x, y), probe)
+        self.assertIn("red_plastic", probe)
+        self.assertIn("l·n", probe)
+        page = d.execute_script("return phongLab.explain(%d, %d)" % (x, y))
+        cli = json.loads(self.cli("explain", str(x), str(y), "--size", "%dx%d" % SIZE, "--json"))
+        self.assertTrue(cli["covered"])
+        diff = numbers_close(page, cli, 1e-5)
+        self.assertIsNone(diff, "phongLab.explain differs from `phong explain --json`")
+        # Gouraud too, where the probe shows the vertex colours.
+        d.execute_script("phongLab.render({shading: 'gouraud'})")
+        page = d.execute_script("return phongLab.explain(%d, %d)" % (x, y))
+        cli = json.loads(self.cli("explain", str(x), str(y), "--size", "%dx%d" % SIZE, "--shading", "gouraud", "--json"))
+        self.assertIsNone(numbers_close(page, cli, 1e-5))
+
+    def test_interpolation_presets_show_the_notes_values(self):
+        d = self.driver
+        d.find_element(By.CSS_SELECTOR, "[data-preset='inverse-third']").click()
+        text = d.find_element(By.ID, "inverse-out").text
+        self.assertIn("α = 0.333333", text)
+        d.find_element(By.CSS_SELECTOR, "[data-preset='inverse-origin']").click()
+        text = d.find_element(By.ID, "inverse-out").text
+        self.assertIn("α = -0.3", text)
+        self.assertIn("closest point = (0.1, -0.3)", text)
+        d.find_element(By.CSS_SELECTOR, "[data-preset='lerp']").click()
+        self.assertIn("x(α) = (2, 0.333333)", d.find_element(By.ID, "lerp-out").text)
+        d.find_element(By.CSS_SELECTOR, "[data-preset='bary']").click()
+        text = d.find_element(By.ID, "bary-out").text
+        self.assertIn("p = inside", text)
+        # The scripting interface gives the command line's objects.
+        for call, cli in [("phongLab.inverseLerp([1,0],[4,1],[0,0])", ["inverse-lerp", "1,0", "4,1", "0,0"]),
+                          ("phongLab.lerp([1,0],[4,1],2)", ["lerp", "1,0", "4,1", "2"]),
+                          ("phongLab.barycentric([0,0],[4,0],[0,3],[1,1])", ["barycentric", "0,0", "4,0", "0,3", "1,1"]),
+                          ("phongLab.inverseLerp([1,1],[1,1],[0,0])", ["inverse-lerp", "1,1", "1,1", "0,0"])]:
+            page = d.execute_script("return " + call)
+            self.assertIsNone(numbers_close(page, json.loads(self.cli(*cli, "--json")), 1e-12), call)
+        self.assertAlmostEqual(d.execute_script("return phongLab.inverseLerp([1,0],[4,1],[2,1/3]).alpha"), 1 / 3, places=6)
+        d.execute_script("document.getElementById('interpolation').scrollIntoView()")
+
+    def test_an_obj_opened_through_the_file_input_renders(self):
+        d = self.driver
+        model = os.path.join(ARGS.assimp_models, "OBJ", "WusonOBJ.obj")
+        before = d.execute_script("return phongLab.render({}).rgba.length")
+        d.find_element(By.ID, "model-file").send_keys(model)
+        WebDriverWait(d, 60).until(lambda drv: "Opened WusonOBJ.obj" in drv.find_element(By.ID, "status").text
+                                   or self.error_text())
+        self.assertEqual(self.error_text(), "")
+        scene = d.execute_script("return phongLab.scene()")
+        self.assertEqual(scene["objects"][0]["mesh"], "WusonOBJ.obj")
+        w, h, rgba = ps.page_render(d)
+        self.assertEqual(len(rgba), before)
+        rgb = ps.rgba_to_rgb(rgba)
+        background = rgb[:3]
+        covered = sum(1 for i in range(0, len(rgb), 3) if rgb[i:i + 3] != background)
+        self.assertGreater(covered / (w * h), 0.05, "the model covers almost nothing")
+        # The command line renders the same scene, with the model beside the saved file.
+        folder = tempfile.mkdtemp(prefix="phong-lab-model-")
+        os.symlink(model, os.path.join(folder, "WusonOBJ.obj"))
+        with open(os.path.join(folder, "scene.json"), "w") as f:
+            f.write(d.execute_script("return phongLab.savedSceneText()"))
+        self.assert_matches_cli(rgba, w, h, [os.path.join(folder, "scene.json")], "wuson")
+
+    def test_a_malformed_obj_shows_its_error_and_keeps_the_scene(self):
+        d = self.driver
+        _, _, before = ps.page_render(d)
+        folder = tempfile.mkdtemp(prefix="phong-lab-bad-")
+        bad = os.path.join(folder, "broken.obj")
+        with open(bad, "w") as f:
+            f.write("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n")
+        d.find_element(By.ID, "model-file").send_keys(bad)
+        WebDriverWait(d, 30).until(lambda drv: self.error_text())
+        message = self.error_text()
+        cli = ps.run_cli(ARGS.phong, "render", bad, "-o", os.path.join(folder, "x.png"))
+        self.assertEqual(cli.returncode, 2)
+        self.assertIn("broken.obj:4:", message)
+        self.assertIn("broken.obj:4:", cli.stderr)
+        _, _, after = ps.page_render(d)
+        self.assertEqual(before, after, "the previous scene did not stay")
+        # A scene with a bad value: the loader's JSON pointer, and the scene stays.
+        error = d.execute_script(
+            "const s = phongLab.scene(); s.lights[0].cutoff_deg = 135; s.lights[0].type = 'spot';"
+            "try { phongLab.setScene(s); return null; } catch (e) { return e.message; }")
+        self.assertIn("/lights/0/cutoff_deg", error)
+        self.assertIn("/lights/0/cutoff_deg", self.error_text())
+        _, _, again = ps.page_render(d)
+        self.assertEqual(before, again)
+
+    def test_a_saved_scene_renders_the_same_through_the_command_line(self):
+        d = self.driver
+        canvas = d.find_element(By.ID, "canvas")
+        canvas.send_keys(Keys.ARROW_LEFT, Keys.ARROW_LEFT, Keys.ARROW_UP, "+")  # orbit and zoom
+        d.find_element(By.CSS_SELECTOR, "input[name=shading][value=gouraud]").click()
+        Select(d.find_element(By.CSS_SELECTOR, "[data-rule=specular]")).select_by_value("phong")
+        Select(d.find_element(By.ID, "light-choice")).select_by_index(1)
+        d.find_element(By.CSS_SELECTOR, "#light-controls input[type=checkbox]").click()  # light 1 off
+        w, h, rgba = ps.page_render(d)
+        d.find_element(By.ID, "save-scene").click()
+        saved = os.path.join(self.downloads, "phong-lab-scene.json")
+        deadline = time.time() + 20
+        while not os.path.exists(saved) and time.time() < deadline:
+            time.sleep(0.1)
+        self.assertTrue(os.path.exists(saved), "the Save button wrote no file")
+        scene = json.load(open(saved))
+        self.assertEqual(scene["shading"], "gouraud")
+        self.assertEqual(len(scene["lights"]), 3)
+        self.assert_matches_cli(rgba, w, h, [saved], "saved")
+
+    def test_views_and_frame_time_are_shown(self):
+        d = self.driver
+        for view in ["side", "wipe", "difference", "normal", "specular"]:
+            Select(d.find_element(By.ID, "view")).select_by_value(view)
+            d.execute_script("phongLab.render({})")
+            self.screenshot("view-" + view)
+            self.assertIn("ms", d.find_element(By.ID, "frame-time").text)
+        Select(d.find_element(By.ID, "view")).select_by_value("difference")
+        d.execute_script("phongLab.render({})")
+        _, _, diff = ps.canvas_rgba(d)
+        self.assertGreater(max(ps.rgba_to_rgb(diff)), 0, "Gouraud and Phong do not differ anywhere")
+
+
+def main():
+    global ARGS
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--build-web", required=True)
+    parser.add_argument("--phong", required=True)
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--assimp-models", default="/usr/share/assimp/models")
+    ARGS, rest = parser.parse_known_args()
+    ARGS.build_web = os.path.abspath(ARGS.build_web)
+    ARGS.phong = os.path.abspath(ARGS.phong)
+    unittest.main(argv=[sys.argv[0]] + rest, verbosity=2)
+
+
+if __name__ == "__main__":
+    main()
