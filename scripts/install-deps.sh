@@ -9,6 +9,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev
   libpng-dev libopenexr-dev libosmesa6-dev
   glmark2-data assimp-testmodels povray-examples
+  emscripten chromium chromium-driver python3-selenium
 )
 
 missing=()

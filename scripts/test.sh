@@ -4,3 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh -DPHONG_WARNINGS_AS_ERRORS=ON
 ctest --test-dir build --output-on-failure --parallel "$(nproc)"
+# The Phong lab in headless Chromium (docs/web.md): the WebAssembly build, then the browser tests
+# against the command line just built; screenshots in build/web-test/.
+./scripts/build-web.sh
+/usr/bin/python3 tests/web/test_page.py --build-web build-web --phong build/apps/phong/phong --out build/web-test
