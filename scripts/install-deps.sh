@@ -14,6 +14,7 @@ packages=(
   clang-14 libclang-rt-14-dev llvm-14
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-distributed
   openimageio-tools
+  emscripten chromium chromium-driver python3-selenium
 )
 
 missing=()

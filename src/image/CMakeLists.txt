@@ -1,10 +1,17 @@
+# The Image type without files, for the WebAssembly build (no libpng, no OpenEXR): nothing that
+# reads or writes an image file.
+if(NOT PHONG_IMAGE_CODECS)
+  phong_add_module(image SOURCES atomic_file.cpp unorm.cpp DEPENDS phong::math)
+  return()
+endif()
+
 # libdeflate 1.14 (Debian 12) ships no CMake package: found by header and library.
 find_path(PHONG_LIBDEFLATE_INCLUDE_DIR libdeflate.h REQUIRED)
 find_library(PHONG_LIBDEFLATE_LIBRARY deflate REQUIRED)
 find_package(ZLIB REQUIRED)
 
 phong_add_module(image
-  SOURCES atomic_file.cpp compare.cpp deflate_pieces.cpp exr_encode.cpp image_writer.cpp
+  SOURCES atomic_file.cpp unorm.cpp compare.cpp deflate_pieces.cpp exr_encode.cpp image_writer.cpp
           png_encode.cpp png_read.cpp
   DEPENDS phong::math
   PRIVATE_DEPENDS PNG::PNG OpenEXR::OpenEXR ZLIB::ZLIB ${PHONG_LIBDEFLATE_LIBRARY}

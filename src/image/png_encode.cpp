@@ -19,13 +19,6 @@
 
 namespace phong {
 
-std::uint8_t to_unorm8(float v) {
-  // v > 0 is false for NaN, so NaN (a bug upstream) becomes 0 and the cast is never UB.
-  float c = v > 0 ? v : 0;
-  c = c < 1 ? c : 1;
-  return std::uint8_t(c * 255 + 0.5f);
-}
-
 namespace {
 
 std::uint16_t to_unorm16(float v) {
