@@ -15,9 +15,10 @@ int encoder_threads(int requested);
 // The PNG: IHDR, one IDAT per band of rows (deflated in parallel, one zlib stream), IEND.
 Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads);
 
-// The OpenEXR file: 32-bit float R, G, B, scan lines, PIZ compression (lossless wavelet and
-// Huffman per 32 lines: fewer instructions than ZIP and smaller files on rendered frames,
-// docs/performance.md), blocks compressed on OpenEXR's thread pool.
+// The OpenEXR file: 32-bit float R, G, B, scan lines, ZIP compression per 16 lines, blocks
+// compressed on OpenEXR's thread pool. PIZ takes a third fewer instructions and makes 15%
+// smaller files, but measured the same CPU time here, and ZIP is what readers decode fastest
+// and every reader supports (docs/performance.md).
 Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads);
 
 }  // namespace phong

@@ -52,7 +52,7 @@ Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads) {
   try {
     ensure_exr_threads(workers);
     Imf::Header header(image.width, image.height);
-    header.compression() = Imf::PIZ_COMPRESSION;
+    header.compression() = Imf::ZIP_COMPRESSION;
     for (const char* name : {"R", "G", "B"}) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
     MemoryStream stream;
     stream.bytes.reserve(image.pixels.size() * sizeof(Color) / 2);
