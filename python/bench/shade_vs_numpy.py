@@ -5,7 +5,9 @@ viewer, one-sided, spot not on ambient, inclusive cone edge, clamped to [0, 1]).
 
     PYTHONPATH=build/python /usr/bin/python3 python/bench/shade_vs_numpy.py [--points N] [--repeat R]
 
-Prints the median of R runs of each and the largest difference between their values.
+Prints the median of R runs of each, in wall-clock and in CPU seconds (process time: all the
+process's threads; on a machine shared with other jobs the CPU time is the steadier figure), and
+the largest difference between their values and phong.shade's.
 """
 import argparse
 import os
@@ -90,12 +92,13 @@ def numpy_shade(points, normals, eye, dtype):
 
 
 def median_seconds(run, repeat):
-    times = []
+    wall, cpu = [], []
     for _ in range(repeat):
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         result = run()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times), min(times), result
+        wall.append(time.perf_counter() - start)
+        cpu.append(time.process_time() - start_cpu)
+    return statistics.median(wall), statistics.median(cpu), result
 
 
 def main():
@@ -117,18 +120,20 @@ def main():
         ("numpy, float32", lambda: numpy_shade(points, normals, eye, np.float32)),
         ("numpy, float64", lambda: numpy_shade(points, normals, eye, np.float64)),
     ]:
-        median, best, result = median_seconds(run, args.repeat)
-        rows.append((label, median, best, result))
+        wall, cpu, result = median_seconds(run, args.repeat)
+        rows.append((label, wall, cpu, result))
 
     reference = rows[0][3]
     print(f"{args.points} points, 8 lights, median of {args.repeat}; "
           f"{platform.processor() or platform.machine()}, {os.cpu_count()} logical CPUs, "
           f"numpy {np.__version__}")
-    print("| implementation | median s | best s | vs phong.shade | max abs difference |")
-    print("|---|---|---|---|---|")
-    for label, median, best, result in rows:
+    print("| implementation | wall s | CPU s | wall / phong.shade's | CPU / phong.shade's | "
+          "max abs difference |")
+    print("|---|---|---|---|---|---|")
+    for label, wall, cpu, result in rows:
         diff = float(np.max(np.abs(result.astype(np.float64) - reference)))
-        print(f"| {label} | {median:.4f} | {best:.4f} | {median / rows[0][1]:.1f}x | {diff:.2e} |")
+        print(f"| {label} | {wall:.4f} | {cpu:.4f} | {wall / rows[0][1]:.1f}x | "
+              f"{cpu / rows[0][2]:.1f}x | {diff:.2e} |")
 
 
 if __name__ == "__main__":

@@ -3,10 +3,14 @@
 #include "bindings.hpp"
 #include "parallel_rows.hpp"
 #include "phong/frontend/shading_query.hpp"
+#include "phong/lighting/batch.hpp"
 #include "phong/report/report.hpp"
 #include "scene_input.hpp"
 
 #include <pybind11/stl.h>
+
+#include <algorithm>
+#include <span>
 
 namespace phong::python {
 
@@ -63,6 +67,10 @@ void put(float* array, std::size_t i, const V& v) {
   for (std::size_t k = 0; k < V::kSize; ++k) array[V::kSize * i + k] = v[k];
 }
 
+// Points go to the renderer's SIMD kernel (evaluate_lighting_batch) in blocks that stay in
+// cache; each block's points and eyes are made as `phong shade` makes them.
+constexpr std::size_t kBlockRows = 2048;
+
 py::array_t<float> shade_colors(const ShadeInputs& in) {
   const std::size_t n = in.points.size();
   py::array_t<float> out = new_float_array({py::ssize_t(n), 3});
@@ -71,9 +79,20 @@ py::array_t<float> shade_colors(const ShadeInputs& in) {
   {
     py::gil_scoped_release release;
     for_row_chunks(n, in.threads, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i)
-        put(colors, i, evaluate_lighting(query.point(i), query.eye(i), in.material.material,
-                                         in.scene.lights, in.options));
+      std::vector<SurfacePoint> points(kBlockRows);
+      std::vector<Eye> eyes(in.eyes.size() == 1 ? 1 : kBlockRows, query.single_eye);
+      std::vector<Color> block(kBlockRows);
+      for (std::size_t first = begin; first < end; first += kBlockRows) {
+        std::size_t count = std::min(kBlockRows, end - first);
+        for (std::size_t k = 0; k < count; ++k) points[k] = query.point(first + k);
+        if (eyes.size() > 1)
+          for (std::size_t k = 0; k < count; ++k) eyes[k] = query.eye(first + k);
+        evaluate_lighting_batch(std::span(points).first(count),
+                                std::span(eyes).first(eyes.size() == 1 ? 1 : count),
+                                in.material.material, in.scene.lights, in.options,
+                                std::span(block).first(count));
+        for (std::size_t k = 0; k < count; ++k) put(colors, first + k, block[k]);
+      }
     });
   }
   return out;
@@ -228,7 +247,8 @@ terms     False: an (N, 3) float32 array of colours, clamped per the rules.
 
 threads   worker threads (default one per core); the values are the same for every count.
 
-The work runs with the GIL released.
+Colours come from the renderer's SIMD lighting kernel (evaluate_lighting_batch), the terms
+from the breakdown `phong shade` prints; both run with the GIL released.
 Raises phong.InputError (a ValueError) for a bad scene, material or profile; TypeError for a
 wrong dtype and ValueError for a wrong shape or a number that is not finite, naming the
 argument.)doc");
