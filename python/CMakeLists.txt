@@ -35,8 +35,11 @@ endforeach()
 add_custom_target(phong_python_files ALL DEPENDS ${PHONG_PYTHON_COPIES})
 add_dependencies(phong_python phong_python_files)
 
-# The system Python's site-packages (Debian: /usr/local/lib/python3.X/dist-packages).
-set(PHONG_PYTHON_INSTALL_DIR "${Python3_SITEARCH}" CACHE PATH "Where cmake --install puts phong")
+# The system Python's site-packages for locally installed modules, as pip would choose it
+# (Debian: /usr/local/lib/python3.X/dist-packages; /usr/lib/python3 belongs to dpkg).
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+                OUTPUT_VARIABLE PHONG_PYTHON_PLATLIB OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(PHONG_PYTHON_INSTALL_DIR "${PHONG_PYTHON_PLATLIB}" CACHE PATH "Where cmake --install puts phong")
 install(TARGETS phong_python LIBRARY DESTINATION ${PHONG_PYTHON_INSTALL_DIR}/phong)
 install(FILES ${PHONG_PYTHON_COPIES} DESTINATION ${PHONG_PYTHON_INSTALL_DIR}/phong)
 
