@@ -9,7 +9,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace phong {
@@ -31,6 +33,24 @@ Result<LoadedMesh> load_obj(const std::filesystem::path& path, const MeshLimits&
 Result<LoadedMesh> load_ply(const std::filesystem::path& path, const MeshLimits& limits = {});
 Result<LoadedMesh> load_stl(const std::filesystem::path& path, const MeshLimits& limits = {});
 
+// The same loaders over bytes already in memory; the load_* functions read the file and call
+// these. `name` is what messages call the data. An OBJ's mtllib files are read from
+// material_folder; without one they are reported as not found.
+Result<LoadedMesh> parse_obj(std::string_view text, const std::string& name,
+                             const std::optional<std::filesystem::path>& material_folder,
+                             const MeshLimits& limits = {});
+Result<LoadedMesh> parse_ply(std::string_view data, const std::string& name,
+                             const MeshLimits& limits = {});
+Result<LoadedMesh> parse_stl(std::string_view data, const std::string& name,
+                             const MeshLimits& limits = {});
+
+struct LoadedMaterials {
+  std::vector<MeshMaterial> materials;  // in file order
+  std::vector<std::string> warnings;
+};
+// A Wavefront material library (what an OBJ's mtllib names).
+Result<LoadedMaterials> parse_mtl(std::string_view text, const std::string& name);
+
 // The Utah teapot, height units high, base at y = 0, from the 32 Bezier patches of a POV-Ray
 // include file (Debian's povray-examples installs teapot.inc); segments per patch edge is
 // segments / 4. Normals are left to generate_normals.
@@ -38,7 +58,8 @@ Result<TriangleMesh> make_teapot(const std::filesystem::path& patches_file, floa
                                  int segments);
 
 // Splits polygon (indices into positions) into triangles, concave ones included, by ear clipping
-// in the polygon's best-fit plane. Appends to out; a polygon with no area yields a fan.
+// in the polygon's best-fit plane. Appends to out; a polygon with no area yields a fan. Work is
+// bounded by 4096 corner tests a corner: a huge concave polygon past that ends in a fan.
 void triangulate_polygon(const std::vector<Vec3>& positions,
                          const std::vector<std::uint32_t>& polygon,
                          std::vector<std::array<std::uint32_t, 3>>& out);
