@@ -104,7 +104,8 @@ def canvas_rgba(driver):
 
 def read_png_rgb(path):
     """An 8-bit RGB or RGBA, non-interlaced PNG (what `phong render` writes) as RGB bytes."""
-    data = open(path, "rb").read()
+    with open(path, "rb") as f:
+        data = f.read()
     assert data[:8] == b"\x89PNG\r\n\x1a\n", path
     pos, idat, header = 8, b"", None
     while pos < len(data):

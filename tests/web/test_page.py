@@ -11,6 +11,7 @@ comparisons; look at them."""
 import argparse
 import json
 import math
+import re
 import os
 import sys
 import tempfile
@@ -151,10 +152,14 @@ class PhongLabPage(unittest.TestCase):
     def test_clicking_a_pixel_explains_it_as_phong_explain(self):
         d = self.driver
         d.execute_script("phongLab.render({width: %d, height: %d})" % SIZE)
-        x, y = 330, 230  # on the teapot
-        self.click_canvas_pixel(x, y)
+        aim = (330, 230)  # on the teapot
+        self.click_canvas_pixel(*aim)
         probe = d.find_element(By.ID, "probe-body").text
-        self.assertIn("Pixel (%d, %d)" % (x, y), probe)
+        # The pixel the click landed on (Selenium's offsets are whole CSS pixels from the centre).
+        m = re.match(r"Pixel \((\d+), (\d+)\)", probe)
+        self.assertIsNotNone(m, probe[:200])
+        x, y = int(m.group(1)), int(m.group(2))
+        self.assertLessEqual(max(abs(x - aim[0]), abs(y - aim[1])), 1)
         self.assertIn("red_plastic", probe)
         self.assertIn("l·n", probe)
         page = d.execute_script("return phongLab.explain(%d, %d)" % (x, y))
@@ -225,10 +230,14 @@ class PhongLabPage(unittest.TestCase):
         d.find_element(By.ID, "model-file").send_keys(bad)
         WebDriverWait(d, 30).until(lambda drv: self.error_text())
         message = self.error_text()
-        cli = ps.run_cli(ARGS.phong, "render", bad, "-o", os.path.join(folder, "x.png"))
+        scene = os.path.join(folder, "scene.json")
+        with open(scene, "w") as f:
+            json.dump({"objects": [{"mesh": "broken.obj"}]}, f)
+        cli = ps.run_cli(ARGS.phong, "render", scene, "-o", os.path.join(folder, "x.png"))
         self.assertEqual(cli.returncode, 2)
-        self.assertIn("broken.obj:4:", message)
-        self.assertIn("broken.obj:4:", cli.stderr)
+        # The loader's message, place and reason, as the command line prints it.
+        place = re.search(r"broken\.obj:4:\d+: [^(]*", cli.stderr).group(0).strip()
+        self.assertIn(place, message)
         _, _, after = ps.page_render(d)
         self.assertEqual(before, after, "the previous scene did not stay")
         # A scene with a bad value: the loader's JSON pointer, and the scene stays.
@@ -255,7 +264,8 @@ class PhongLabPage(unittest.TestCase):
         while not os.path.exists(saved) and time.time() < deadline:
             time.sleep(0.1)
         self.assertTrue(os.path.exists(saved), "the Save button wrote no file")
-        scene = json.load(open(saved))
+        with open(saved) as f:
+            scene = json.load(f)
         self.assertEqual(scene["shading"], "gouraud")
         self.assertEqual(len(scene["lights"]), 3)
         self.assert_matches_cli(rgba, w, h, [saved], "saved")
