@@ -793,6 +793,7 @@
       window.PhongFigures.install(api);
       setSceneObject(builtinScene(), '<built-in scene>');
       renderNow();
+      probeCanvasPixel(Math.round(state.width * 0.52), Math.round(state.height * 0.6));  // an example
       setStatus('Ready. Drag to orbit, shift-drag to pan, wheel to zoom, click a pixel to explain it.');
       resolveReady(api);
     } catch (e) {
