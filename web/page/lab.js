@@ -26,6 +26,7 @@
     material: 0, light: 0,
     lastFrame: null,      // {width, height, shading, view, ms}
     cursor: null,         // keyboard probe cursor {x, y}
+    probe: null,          // the pixel the probe panel explains {x, y, shading}
     sceneName: 'scene.json',
   };
 
@@ -177,6 +178,7 @@
       `frame: ${ms.toFixed(1)} ms (${(1000 / ms).toFixed(0)} fps) at ${w}×${h}${small ? ', smaller while dragging' : ''}; ` +
       `${stats.triangles} triangles, ${stats.triangles_drawn} drawn`;
     $('caption').textContent = captionOf(view, shading);
+    if (!small && state.probe) explainProbe();  // the panel follows the scene
     return { width: w, height: h, colorPixels, viewPixels };
   }
 
@@ -341,7 +343,14 @@
     if (state.view === 'side') { shading = x >= state.width ? 'phong' : 'gouraud'; x %= state.width; }
     if (state.view === 'wipe') shading = x < state.wipe * state.width ? 'gouraud' : 'phong';
     if (state.view === 'difference') shading = 'gouraud';  // its section shows both
+    state.probe = { x, y, shading };
     if (!state.lastFrame || state.lastFrame.small) renderNow();
+    return explainProbe();
+  }
+
+  function explainProbe() {
+    const { x, y, shading } = state.probe;
+    if (x >= state.lastFrame.width || y >= state.lastFrame.height) { state.probe = null; return null; }
     try {
       const e = unwrap(lab.explain(x, y, shading));
       showProbe(e);
@@ -402,7 +411,9 @@
     body.appendChild(table(Object.entries(L).filter(([k]) => k !== 'lights' && k !== 'options')));
     for (const light of L.lights) {
       const hl = document.createElement('h4');
-      hl.textContent = `Light ${light.index} (${light.type})`;
+      // The library numbers the lights it was given; the page's list also has those turned off.
+      const pageIndex = state.scene.lights.map((_, i) => i).filter((i) => state.lightOn[i] !== false)[light.index];
+      hl.textContent = `Light ${pageIndex ?? light.index} (${light.type})`;
       body.appendChild(hl);
       body.appendChild(table(Object.entries(light).filter(([k]) => k !== 'index' && k !== 'type')));
     }
