@@ -141,7 +141,9 @@
     const c = canvas();
     const cw = view === 'side' ? 2 * state.width : state.width;
     if (c.width !== cw || c.height !== state.height) { c.width = cw; c.height = state.height; }
-    const image = new ImageData(view === 'side' ? 2 * w : w, h);
+    const iw = view === 'side' ? 2 * w : w;
+    if (!renderNow.image || renderNow.image.width !== iw || renderNow.image.height !== h) renderNow.image = new ImageData(iw, h);
+    const image = renderNow.image;
     const out = image.data;
     if (view === 'side') {
       for (let y = 0; y < h; ++y) {
@@ -178,7 +180,12 @@
       `frame: ${ms.toFixed(1)} ms (${(1000 / ms).toFixed(0)} fps) at ${w}×${h}${small ? ', smaller while dragging' : ''}; ` +
       `${stats.triangles} triangles, ${stats.triangles_drawn} drawn`;
     $('caption').textContent = captionOf(view, shading);
-    if (!small && state.probe) explainProbe();  // the panel follows the scene
+    // The panel follows the scene, once the controls have settled (a table is slower to lay
+    // out than a frame to draw).
+    if (!small && state.probe) {
+      clearTimeout(renderNow.probeTimer);
+      renderNow.probeTimer = setTimeout(() => { if (state.probe) explainProbe(); }, 150);
+    }
     return { width: w, height: h, colorPixels, viewPixels };
   }
 
