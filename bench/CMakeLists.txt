@@ -7,7 +7,15 @@ phong_configure_target(phong_render_bench)
 
 if(TARGET phong_gl_reference_lib)
   add_executable(phong_llvmpipe_side_by_side llvmpipe_side_by_side.cpp)
-  target_link_libraries(phong_llvmpipe_side_by_side PRIVATE phong_gl_reference_lib phong::mesh)
+  target_link_libraries(phong_llvmpipe_side_by_side PRIVATE phong_gl_reference_lib phong::frontend phong::mesh)
   target_compile_definitions(phong_llvmpipe_side_by_side PRIVATE PHONG_BUNNY_OBJ="${PHONG_BENCH_BUNNY_OBJ}")
   phong_configure_target(phong_llvmpipe_side_by_side)
 endif()
+
+add_executable(phong_kernel_bench kernel_bench.cpp)
+target_link_libraries(phong_kernel_bench PRIVATE phong::raster benchmark::benchmark)
+phong_configure_target(phong_kernel_bench)
+
+add_executable(phong_scaling_bench scaling_bench.cpp)
+target_link_libraries(phong_scaling_bench PRIVATE phong::raster benchmark::benchmark)
+phong_configure_target(phong_scaling_bench)

@@ -8,7 +8,12 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev
   libpng-dev libopenexr-dev libosmesa6-dev
+  libdeflate-dev zlib1g-dev
   glmark2-data assimp-testmodels povray-examples
+  libfreetype-dev fonts-dejavu-core
+  clang-14 libclang-rt-14-dev llvm-14
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-distributed
+  openimageio-tools
   emscripten chromium chromium-driver python3-selenium
 )
 

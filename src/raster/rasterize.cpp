@@ -149,12 +149,14 @@ struct ResolveContext {
 };
 
 // The Phong entries of the tile, through the lighting kernel, one run of a material at a time.
-void shade_phong_entries(const FrameContext& frame, ShadeEntries& e, bool want_terms) {
+void shade_phong_entries(const FrameContext& frame, ShadeEntries& e, bool want_terms,
+                         NormalForm normal_form = NormalForm::as_given) {
   const DrawInput& in = frame.input;
   const bool has_colors = !in.mesh.colors.empty();
   for (const ShadeEntries::Run& run : e.runs) {
     const std::size_t b = run.begin;
     PointArrays points;
+    points.normal_form = normal_form;
     ShadedArrays out;
     float* terms[4][3];
     for (int k = 0; k < 3; ++k) {
@@ -184,8 +186,6 @@ void resolve_tile(const ResolveContext& r) {
   const int samples = kOneSample ? 1 : int(r.offsets.size());
   const bool want_terms = settings.aovs.any_term();
   const bool phong = settings.shading == ShadingMode::phong;
-  const FragmentParts parts = phong || settings.aovs.normal ? FragmentParts::surface
-                                                            : FragmentParts::weights;
   const bool flat = settings.shading == ShadingMode::flat;
   std::uint32_t cached_triangle = kNoTriangle;  // flat: one colour per triangle
   Color cached_color;
@@ -199,8 +199,9 @@ void resolve_tile(const ResolveContext& r) {
   entry_count.resize(std::size_t(kTileSize) * kTileSize);
 
   // One fragment of triangle t at (x, y), with its coverage weight.
-  auto add = [&](const TriangleSetup& t, double x, double y, float weight) {
-    Fragment f = interpolate_fragment(r.frame, t, x, y, parts);
+  auto add = [&](std::uint32_t index, double x, double y, float weight) {
+    const TriangleSetup& t = r.setups.triangle(index);
+    Fragment f = fragment_at(r.frame, t, r.setups.planes(index), float(x), float(y));
     std::size_t i = entries.add(f, t.facing, weight);
     if (phong) {
       entries.add_to_run(i, f.material);
@@ -224,7 +225,7 @@ void resolve_tile(const ResolveContext& r) {
       first_entry[pixel] = std::uint32_t(entries.count);
       if constexpr (kOneSample) {
         std::uint32_t id = r.buffers.triangle[base];
-        if (id != kNoTriangle) add(r.setups.triangles[id], px + 0.5, py + 0.5, 1.0f);
+        if (id != kNoTriangle) add(id, px + 0.5, py + 0.5, 1.0f);
       } else {
         int group_count = 0;
         for (int s = 0; s < samples; ++s) {
@@ -240,7 +241,7 @@ void resolve_tile(const ResolveContext& r) {
         for (int g = 0; g < group_count; ++g) {
           double x = px + double(groups[g].sum_x) / (double(groups[g].count) * kSubpixel);
           double y = py + double(groups[g].sum_y) / (double(groups[g].count) * kSubpixel);
-          add(r.setups.triangles[groups[g].triangle], x, y, float(groups[g].count));
+          add(groups[g].triangle, x, y, float(groups[g].count));
         }
       }
       entry_count[pixel] = std::uint32_t(entries.count) - first_entry[pixel];
@@ -310,6 +311,79 @@ void resolve_tile(const ResolveContext& r) {
   }
 }
 
+// The common case, specialised per draw: one sample per pixel, no extra images, Phong or
+// Gouraud. A pixel is its triangle's value or the background; attributes come straight from
+// the planes, and Phong pixels go to the lighting kernel in runs of one material.
+template <ShadingMode kMode>
+void resolve_tile_simple(const ResolveContext& r) {
+  const FrameContext& frame = r.frame;
+  const PlaneLayout& layout = frame.planes;
+  const Color background = frame.input.settings.background;
+  const std::uint32_t* visible = r.buffers.triangle.data();
+  auto plane_at = [](const float* planes, int plane, float dx, float dy) {
+    const float* p = planes + 2 + 3 * plane;
+    return p[0] * dx + p[1] * dy + p[2];
+  };
+  if constexpr (kMode == ShadingMode::gouraud) {
+    for (int py = r.tile_y; py <= r.tile_y1; ++py) {
+      Color* row = &r.targets.color->at(0, py);
+      const std::uint32_t* ids = visible + std::size_t(py - r.tile_y) * kTileSize - r.tile_x;
+      for (int px = r.tile_x; px <= r.tile_x1; ++px) {
+        const std::uint32_t id = ids[px];
+        if (id == kNoTriangle) {
+          row[px] = background;
+          continue;
+        }
+        const float* planes = r.setups.planes(id);
+        const float dx = float(px) + 0.5f - planes[0], dy = float(py) + 0.5f - planes[1];
+        const float w = 1 / plane_at(planes, 0, dx, dy);
+        const int c = 1 + layout.color;
+        row[px] = {plane_at(planes, c, dx, dy) * w, plane_at(planes, c + 1, dx, dy) * w,
+                   plane_at(planes, c + 2, dx, dy) * w};
+      }
+    }
+    return;
+  } else {
+    static thread_local ShadeEntries entries;
+    static thread_local std::vector<std::uint32_t> pixel_of;
+    entries.reserve(std::size_t(kTileSize) * kTileSize);
+    pixel_of.resize(std::size_t(kTileSize) * kTileSize);
+    const DrawInput& in = frame.input;
+    const bool per_triangle_material = !in.mesh.triangle_materials.empty();
+    const bool colors = layout.color >= 0;
+    for (int py = r.tile_y; py <= r.tile_y1; ++py) {
+      Color* row = &r.targets.color->at(0, py);
+      const std::uint32_t* ids = visible + std::size_t(py - r.tile_y) * kTileSize - r.tile_x;
+      for (int px = r.tile_x; px <= r.tile_x1; ++px) {
+        const std::uint32_t id = ids[px];
+        if (id == kNoTriangle) {
+          row[px] = background;
+          continue;
+        }
+        const TriangleSetup& t = r.setups.triangle(id);
+        const float* planes = r.setups.planes(id);
+        const float dx = float(px) + 0.5f - planes[0], dy = float(py) + 0.5f - planes[1];
+        const float w = 1 / plane_at(planes, 0, dx, dy);
+        const std::size_t i = entries.count++;
+        const int p = 1 + layout.position, n = 1 + layout.normal;
+        for (int k = 0; k < 3; ++k) {
+          entries.position[k][i] = plane_at(planes, p + k, dx, dy) * w;
+          entries.normal[k][i] = plane_at(planes, n + k, dx, dy);  // normalised in the kernel
+        }
+        if (colors)
+          for (int k = 0; k < 3; ++k)
+            entries.vertex_color[k][i] = plane_at(planes, 1 + layout.color + k, dx, dy) * w;
+        entries.back[i] = t.facing == Facing::back ? 1.0f : 0.0f;
+        entries.add_to_run(i, &in.materials[per_triangle_material ? in.mesh.triangle_materials[t.triangle] : 0]);
+        pixel_of[i] = std::uint32_t(py) * std::uint32_t(frame.viewport.width) + std::uint32_t(px);
+      }
+    }
+    shade_phong_entries(frame, entries, false, NormalForm::interpolated);
+    Color* image = r.targets.color->pixels.data();
+    for (std::size_t i = 0; i < entries.count; ++i) image[pixel_of[i]] = entries.color_of(i);
+  }
+}
+
 }  // namespace
 
 void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
@@ -332,20 +406,29 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
   buffers.triangle.assign(tile_samples, kNoTriangle);
   buffers.depth.assign(tile_samples, 1.0f);  // glClearDepth(1) with GL_LESS
 
-  for (std::uint32_t index : setups.bins[tile]) {
-    const TriangleSetup& t = setups.triangles[index];
-    int x0 = std::max(t.min_x, tile_x), x1 = std::min(t.max_x, tile_x1);
-    int y0 = std::max(t.min_y, tile_y), y1 = std::min(t.max_y, tile_y1);
-    if (x0 > x1 || y0 > y1) continue;
-    if (samples == 1)
-      rasterize_triangle<true>(t, index, x0, y0, x1, y1, tile_x, tile_y, offsets, buffers);
-    else
-      rasterize_triangle<false>(t, index, x0, y0, x1, y1, tile_x, tile_y, offsets, buffers);
+  for (int c = 0; c < setups.chunk_count; ++c) {
+    const SetupStage::Chunk& chunk = setups.chunks[std::size_t(c)];
+    for (std::uint32_t place : chunk.bins[std::size_t(tile)]) {
+      const TriangleSetup& t = chunk.triangles[place];
+      const std::uint32_t id = SetupStage::id_of(c, place);
+      int x0 = std::max(t.min_x, tile_x), x1 = std::min(t.max_x, tile_x1);
+      int y0 = std::max(t.min_y, tile_y), y1 = std::min(t.max_y, tile_y1);
+      if (x0 > x1 || y0 > y1) continue;
+      if (samples == 1)
+        rasterize_triangle<true>(t, id, x0, y0, x1, y1, tile_x, tile_y, offsets, buffers);
+      else
+        rasterize_triangle<false>(t, id, x0, y0, x1, y1, tile_x, tile_y, offsets, buffers);
+    }
   }
 
   const ResolveContext context{frame, vertices, setups, targets, offsets, buffers, tile_x, tile_y,
                                 tile_x1, tile_y1};
-  if (samples == 1)
+  const bool simple = samples == 1 && !settings.aovs.any();
+  if (simple && settings.shading == ShadingMode::phong)
+    resolve_tile_simple<ShadingMode::phong>(context);
+  else if (simple && settings.shading == ShadingMode::gouraud)
+    resolve_tile_simple<ShadingMode::gouraud>(context);
+  else if (samples == 1)
     resolve_tile<true>(context);
   else
     resolve_tile<false>(context);

@@ -45,7 +45,7 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
   start = std::chrono::steady_clock::now();
   SetupStage& setups = buffers_->setups;
   setup_triangles(frame, vertices, setups, pool);
-  out.stats.triangles_drawn = setups.triangles.size();
+  out.stats.triangles_drawn = setups.triangle_count();
   out.stats.seconds_setup = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
@@ -88,7 +88,7 @@ RenderOutput render(const DrawInput& input, const ProgressCallback& progress) {
 }
 
 PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
-  FrameContext frame = make_frame_context(input);
+  FrameContext frame = make_frame_context(input, FrameUse::probe);
   WorkerPool inline_pool(1);
   VertexStage vertices;
   transform_vertices(frame, vertices, inline_pool);
@@ -99,14 +99,17 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
   std::int64_t Y = std::int64_t(y) * kSubpixel + kSubpixel / 2;
   float nearest = 1.0f;
   const TriangleSetup* hit = nullptr;
-  for (const TriangleSetup& t : setups.triangles) {
-    if (x < t.min_x || x > t.max_x || y < t.min_y || y > t.max_y || !covers(t, X, Y)) continue;
-    float z = window_depth(t, X, Y);
-    if (z < nearest) nearest = z, hit = &t;
-  }
+  std::uint32_t hit_id = 0;
+  for (int c = 0; c < setups.chunk_count; ++c)
+    for (std::size_t i = 0; i < setups.chunks[std::size_t(c)].triangles.size(); ++i) {
+      const TriangleSetup& t = setups.chunks[std::size_t(c)].triangles[i];
+      if (x < t.min_x || x > t.max_x || y < t.min_y || y > t.max_y || !covers(t, X, Y)) continue;
+      float z = window_depth(t, X, Y);
+      if (z < nearest) nearest = z, hit = &t, hit_id = SetupStage::id_of(c, i);
+    }
   PixelProbe probe;
   if (!hit) return probe;
-  Fragment f = interpolate_fragment(frame, *hit, x + 0.5, y + 0.5);
+  Fragment f = fragment_at(frame, *hit, setups.planes(hit_id), float(x) + 0.5f, float(y) + 0.5f);
   probe.covered = true;
   probe.triangle = hit->triangle;
   probe.barycentric = f.weights;
