@@ -26,6 +26,7 @@
     material: 0, light: 0,
     lastFrame: null,      // {width, height, shading, view, ms}
     cursor: null,         // keyboard probe cursor {x, y}
+    probe: null,          // the pixel the probe panel explains {x, y, shading}
     sceneName: 'scene.json',
   };
 
@@ -140,7 +141,9 @@
     const c = canvas();
     const cw = view === 'side' ? 2 * state.width : state.width;
     if (c.width !== cw || c.height !== state.height) { c.width = cw; c.height = state.height; }
-    const image = new ImageData(view === 'side' ? 2 * w : w, h);
+    const iw = view === 'side' ? 2 * w : w;
+    if (!renderNow.image || renderNow.image.width !== iw || renderNow.image.height !== h) renderNow.image = new ImageData(iw, h);
+    const image = renderNow.image;
     const out = image.data;
     if (view === 'side') {
       for (let y = 0; y < h; ++y) {
@@ -177,6 +180,12 @@
       `frame: ${ms.toFixed(1)} ms (${(1000 / ms).toFixed(0)} fps) at ${w}×${h}${small ? ', smaller while dragging' : ''}; ` +
       `${stats.triangles} triangles, ${stats.triangles_drawn} drawn`;
     $('caption').textContent = captionOf(view, shading);
+    // The panel follows the scene, once the controls have settled (a table is slower to lay
+    // out than a frame to draw).
+    if (!small && state.probe) {
+      clearTimeout(renderNow.probeTimer);
+      renderNow.probeTimer = setTimeout(() => { if (state.probe) explainProbe(); }, 150);
+    }
     return { width: w, height: h, colorPixels, viewPixels };
   }
 
@@ -341,7 +350,14 @@
     if (state.view === 'side') { shading = x >= state.width ? 'phong' : 'gouraud'; x %= state.width; }
     if (state.view === 'wipe') shading = x < state.wipe * state.width ? 'gouraud' : 'phong';
     if (state.view === 'difference') shading = 'gouraud';  // its section shows both
+    state.probe = { x, y, shading };
     if (!state.lastFrame || state.lastFrame.small) renderNow();
+    return explainProbe();
+  }
+
+  function explainProbe() {
+    const { x, y, shading } = state.probe;
+    if (x >= state.lastFrame.width || y >= state.lastFrame.height) { state.probe = null; return null; }
     try {
       const e = unwrap(lab.explain(x, y, shading));
       showProbe(e);
@@ -402,7 +418,9 @@
     body.appendChild(table(Object.entries(L).filter(([k]) => k !== 'lights' && k !== 'options')));
     for (const light of L.lights) {
       const hl = document.createElement('h4');
-      hl.textContent = `Light ${light.index} (${light.type})`;
+      // The library numbers the lights it was given; the page's list also has those turned off.
+      const pageIndex = state.scene.lights.map((_, i) => i).filter((i) => state.lightOn[i] !== false)[light.index];
+      hl.textContent = `Light ${pageIndex ?? light.index} (${light.type})`;
       body.appendChild(hl);
       body.appendChild(table(Object.entries(light).filter(([k]) => k !== 'index' && k !== 'type')));
     }
@@ -793,6 +811,7 @@
       window.PhongFigures.install(api);
       setSceneObject(builtinScene(), '<built-in scene>');
       renderNow();
+      probeCanvasPixel(Math.round(state.width * 0.52), Math.round(state.height * 0.6));  // an example
       setStatus('Ready. Drag to orbit, shift-drag to pan, wheel to zoom, click a pixel to explain it.');
       resolveReady(api);
     } catch (e) {
