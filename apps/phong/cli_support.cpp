@@ -1,10 +1,10 @@
 #include "cli_support.hpp"
 
+#include "phong/image/atomic_file.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <unistd.h>
 
 namespace phong::cli {
 
@@ -47,25 +47,8 @@ void report_warning(const std::string& message) {
 }
 
 Result<bool> write_text_file(const std::filesystem::path& path, const std::string& text) {
-  std::filesystem::path temporary = path;
-  temporary += ".tmp" + std::to_string(getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      return Error{path.string() + ": cannot write the file"};
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
-    return Error{path.string() + ": cannot write the file (" + ec.message() + ")"};
-  }
-  return true;
+  const auto* bytes = reinterpret_cast<const std::uint8_t*>(text.data());
+  return write_atomically(path, std::span(bytes, text.size()));
 }
 
 }  // namespace phong::cli

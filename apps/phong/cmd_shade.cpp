@@ -3,6 +3,7 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "phong/frontend/frame.hpp"
+#include "phong/frontend/shading_query.hpp"
 #include "phong/report/report.hpp"
 #include "scene_flags.hpp"
 
@@ -40,32 +41,15 @@ int run_shade(const ShadeArgs& args) {
   auto eye = args.eye.empty() ? std::optional(scene->camera.eye) : parse_vec3("--eye", args.eye);
   if (!point || !normal || !eye) return kExitBadInput;
 
-  Material material;
-  std::string material_name = "(default material)";
-  if (!args.material.empty()) {
-    const Material* m = scene->find_material(args.material);
-    if (!m) {
-      std::string known;
-      for (const auto& nm : scene->materials) known += (known.empty() ? "" : ", ") + nm.name;
-      return report_error("--material: no material named \"" + args.material + "\" (the scene has: " +
-                              (known.empty() ? "none" : known) + ")",
-                          kExitBadInput);
-    }
-    material = *m;
-    material_name = args.material;
-  } else if (!scene->materials.empty()) {
-    material = scene->materials.front().material;
-    material_name = scene->materials.front().name;
-  }
+  auto chosen = choose_material(*scene, args.material);
+  if (!chosen) return report_error("--material: " + chosen.error().message, kExitBadInput);
+  const Material& material = chosen.value().material;
+  const std::string& material_name = chosen.value().name;
 
   LightingOptions options = resolve(scene->lighting);
-  // The side the eye sees decides facing; the infinite viewer looks along the scene camera.
-  SurfacePoint p{*point, *normal,
-                 dot(*normal, *eye - *point) < 0 ? Facing::back : Facing::front};
-  CameraView view = camera_view_of(scene->camera);
-  view.eye = *eye;
-  Eye e = eye_of(view);
-  LightingBreakdown b = explain_lighting(p, e, material, scene->lights, options);
+  SurfacePoint p = surface_point_seen_from(*point, *normal, *eye);
+  LightingBreakdown b =
+      explain_lighting(p, eye_at(scene->camera, *eye), material, scene->lights, options);
 
   if (args.json) {
     std::printf("%s\n", report::shade_json(b, scene->lights, options, material_name, 2).c_str());

@@ -1,4 +1,4 @@
-#include "atomic_file.hpp"
+#include "phong/image/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

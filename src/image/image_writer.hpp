@@ -2,7 +2,7 @@
 // fault-injection tests use (image_fault_test.cpp).
 #pragma once
 
-#include "atomic_file.hpp"
+#include "phong/image/atomic_file.hpp"
 #include "phong/image/image.hpp"
 
 namespace phong {
