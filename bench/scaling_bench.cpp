@@ -44,12 +44,12 @@ std::vector<Light> eight_lights() {
   return lights;
 }
 
-// make_sphere(1, n) has 2 n (n - 1) triangles.
+// make_sphere(1, n) has about n^2 triangles (318: 100,488).
 const TriangleMesh& sphere_of_about(int triangles) {
   static std::map<int, std::unique_ptr<TriangleMesh>> cache;
   auto& slot = cache[triangles];
   if (!slot) {
-    int n = int(std::lround(std::sqrt(triangles / 2.0))) + 1;
+    int n = int(std::lround(std::sqrt(double(triangles))));
     slot = std::make_unique<TriangleMesh>(make_sphere(1, n));
     slot->triangle_materials.assign(slot->triangles.size(), 0);
   }

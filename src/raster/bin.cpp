@@ -14,17 +14,26 @@ void setup_one(const FrameContext& frame, const VertexStage& vertices, std::uint
   std::array<ClipVertex, 3> corners{ClipVertex{vertices.clip[tri[0]], {1, 0, 0}},
                                     ClipVertex{vertices.clip[tri[1]], {0, 1, 0}},
                                     ClipVertex{vertices.clip[tri[2]], {0, 0, 1}}};
+  const CullMode cull = frame.input.settings.cull;
+  auto emit = [&](const ClipVertex& a, const ClipVertex& b, const ClipVertex& c) {
+    TriangleSetup& setup = out.emplace_back();
+    if (!setup_triangle(a, b, c, index, frame.viewport, cull, setup)) {
+      out.pop_back();
+      return;
+    }
+    planes.resize(planes.size() + std::size_t(frame.planes.stride));
+    setup_planes(frame, vertices, setup, planes.data() + planes.size() - frame.planes.stride);
+  };
+  // Most triangles lie inside the view volume: no polygon to build (clip_triangle would return
+  // the same three corners).
+  if ((outcode(corners[0].clip) | outcode(corners[1].clip) | outcode(corners[2].clip)) == 0) {
+    emit(corners[0], corners[1], corners[2]);
+    return;
+  }
   ClipPolygon polygon;
   clip_triangle(corners, polygon);
-  const CullMode cull = frame.input.settings.cull;
-  TriangleSetup setup;
   for (int i = 1; i + 1 < polygon.count; ++i)
-    if (setup_triangle(polygon.vertices[0], polygon.vertices[i], polygon.vertices[i + 1], index,
-                       frame.viewport, cull, setup)) {
-      out.push_back(setup);
-      planes.resize(planes.size() + std::size_t(frame.planes.stride));
-      setup_planes(frame, vertices, setup, planes.data() + planes.size() - frame.planes.stride);
-    }
+    emit(polygon.vertices[0], polygon.vertices[i], polygon.vertices[i + 1]);
 }
 
 }  // namespace

@@ -8,19 +8,6 @@ namespace phong::raster {
 
 namespace {
 
-// Signed distance to plane k (inside >= 0): w + x, w - x, w + y, w - y, w + z, w - z.
-inline float plane_distance(const Vec4& c, int k) {
-  float coordinate = k < 2 ? c.x : k < 4 ? c.y : c.z;
-  return (k % 2 == 0) ? c.w + coordinate : c.w - coordinate;
-}
-
-inline int outcode(const Vec4& c) {
-  int code = 0;
-  for (int k = 0; k < 6; ++k)
-    if (plane_distance(c, k) < 0) code |= 1 << k;
-  return code;
-}
-
 ClipVertex intersect(const ClipVertex& a, const ClipVertex& b, float da, float db) {
   float t = da / (da - db);
   ClipVertex out;

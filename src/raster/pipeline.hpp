@@ -100,6 +100,20 @@ class WorkerPool;
 
 void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool& pool);
 
+// Signed distance to plane k (inside >= 0): w + x, w - x, w + y, w - y, w + z, w - z.
+inline float plane_distance(const Vec4& c, int k) {
+  float coordinate = k < 2 ? c.x : k < 4 ? c.y : c.z;
+  return (k % 2 == 0) ? c.w + coordinate : c.w - coordinate;
+}
+
+// Bit k set: outside plane k. A triangle whose corners all have 0 needs no clipping.
+inline int outcode(const Vec4& c) {
+  int code = 0;
+  for (int k = 0; k < 6; ++k)
+    if (plane_distance(c, k) < 0) code |= 1 << k;
+  return code;
+}
+
 void clip_triangle(const std::array<ClipVertex, 3>& triangle, ClipPolygon& out);
 
 // False when the triangle has no area on screen or is culled.
