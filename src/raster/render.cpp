@@ -36,6 +36,7 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
   RenderOutput& out = buffers_->out;
   out.stats = {};
   out.stats.triangles_in = input.mesh.triangles.size();
+  out.stats.simd = frame.kernel->target;
 
   auto start = std::chrono::steady_clock::now();
   VertexStage& vertices = buffers_->vertices;

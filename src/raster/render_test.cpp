@@ -318,7 +318,9 @@ TEST(Render, EverySimdTargetGivesTheSameImage) {
       const Image reference = s.draw().color;
       for (SimdTarget target : supported_simd_targets()) {
         s.settings.simd = target;
-        const Image image = s.draw().color;
+        const RenderOutput out = s.draw();
+        ASSERT_EQ(out.stats.simd, target);
+        const Image& image = out.color;
         ASSERT_EQ(std::memcmp(image.pixels.data(), reference.pixels.data(),
                               reference.pixels.size() * sizeof(Color)), 0)
             << simd_target_name(target) << ", mode " << int(mode) << ", " << samples << " samples";

@@ -62,6 +62,7 @@ struct RenderStats {
   std::size_t triangles_in = 0;
   std::size_t triangles_drawn = 0;  // after clipping (a clipped triangle counts its pieces) and culling
   double seconds_vertices = 0, seconds_setup = 0, seconds_raster = 0;
+  SimdTarget simd = SimdTarget::automatic;  // the lighting kernel the frame used
 };
 
 struct RenderOutput {
