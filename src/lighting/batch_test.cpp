@@ -111,7 +111,17 @@ TEST(LightingBatch, ParsesTheTargetNamesOfPhongSimd) {
   EXPECT_EQ(parse_simd_target("avx512"), SimdTarget::avx512);
   EXPECT_EQ(parse_simd_target("scalar"), SimdTarget::scalar);
   EXPECT_FALSE(parse_simd_target("avx1024").has_value());
-  EXPECT_EQ(supported_simd_targets().front(), SimdTarget::scalar);
+  // A dispatching build lists scalar first; a single-target build (PHONG_SIMD_DISPATCH=OFF)
+  // lists only its own kernel, as automatic.
+  std::vector<SimdTarget> targets = supported_simd_targets();
+  ASSERT_FALSE(targets.empty());
+  if (targets.size() > 1) {
+    EXPECT_EQ(targets.front(), SimdTarget::scalar);
+  }
+  for (SimdTarget t : targets) {
+    EXPECT_EQ(resolve_simd_target(t), t);
+    EXPECT_EQ(lighting_kernel(t).target, t);
+  }
 }
 
 }  // namespace
