@@ -2,7 +2,8 @@
 # Builds the libFuzzer targets (clang-14, ASan + UBSan, fuzz/) into build-fuzz/ and runs each for
 # SECONDS (default 45), one after another on one core. Exits non-zero if any target finds a
 # crash, sanitizer report, hang (10 s), leak, memory blow-up (1 GiB) or broken loader promise;
-# the input is kept in build-fuzz/findings/<target>/. Prints executions and coverage per target.
+# the input is kept in build-fuzz/findings/<target>/. Prints CPU seconds, executions and
+# coverage per target.
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]     e.g. scripts/fuzz.sh 3600 obj scene
 # Corpora grow in build-fuzz/corpus/<target>/ and are reused by the next run.
 set -euo pipefail
@@ -31,17 +32,21 @@ max_len_of() {
 }
 
 failed=()
-summary=$(printf '%-26s %-7s %12s %9s %7s %8s %7s\n' target result executions "exec/s" cov features corpus)
+summary=$(printf '%-26s %-7s %6s %12s %9s %7s %8s %7s\n' target result "cpu s" executions "exec/s" cov features corpus)
 for t in "${targets[@]}"; do
   mkdir -p "build-fuzz/corpus/$t" "build-fuzz/findings/$t" build-fuzz/logs
   log=build-fuzz/logs/$t.log
   echo "fuzz: $t for ${seconds} s"
   status=0
-  ASAN_OPTIONS=abort_on_error=0:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    "build-fuzz/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=1024 \
-    -max_len="$(max_len_of "$t")" -dict="fuzz/dict/$(dict_of "$t").dict" -print_final_stats=1 \
-    -artifact_prefix="build-fuzz/findings/$t/" \
-    "build-fuzz/corpus/$t" "fuzz/seeds/$t" "build-fuzz/seeds/$t" > "$log" 2>&1 || status=$?
+  # CPU seconds the target got (user + system): on a shared machine far less than the wall time.
+  TIMEFORMAT='%U %S'
+  { time ASAN_OPTIONS=abort_on_error=0:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+      "build-fuzz/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=1024 \
+      -max_len="$(max_len_of "$t")" -dict="fuzz/dict/$(dict_of "$t").dict" -print_final_stats=1 \
+      -artifact_prefix="build-fuzz/findings/$t/" \
+      "build-fuzz/corpus/$t" "fuzz/seeds/$t" "build-fuzz/seeds/$t" > "$log" 2>&1 || status=$?; } \
+    2> "build-fuzz/logs/$t.cpu"
+  cpu=$(awk '{printf "%.0f", $1 + $2}' "build-fuzz/logs/$t.cpu")
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
   last=$(grep -E '^#[0-9]+.*cov: ' "$log" | tail -1 || true)
@@ -55,7 +60,7 @@ for t in "${targets[@]}"; do
     echo "fuzz: $t found a problem (exit $status); log: $log" >&2
     grep -E 'ERROR|SUMMARY|broken promise|runtime error|Test unit written' "$log" | head -8 >&2 || true
   fi
-  summary+=$'\n'$(printf '%-26s %-7s %12s %9s %7s %8s %7s' "$t" "$result" "${execs:-?}" "${rate:-?}" \
+  summary+=$'\n'$(printf '%-26s %-7s %6s %12s %9s %7s %8s %7s' "$t" "$result" "${cpu:-?}" "${execs:-?}" "${rate:-?}" \
                     "${cov:-?}" "${ft:-?}" "${corp:-?}")
 done
 
