@@ -38,6 +38,6 @@ phong_add_fuzzer(scene SOURCES scene_fuzzer.cpp DEPENDS phong::scene)
 phong_add_fuzzer(png SOURCES png_fuzzer.cpp DEPENDS phong::image)
 # parse_vector lives with the command line, which is not a library: compile its source here.
 phong_add_fuzzer(vector SOURCES vector_fuzzer.cpp ${PROJECT_SOURCE_DIR}/apps/phong/cli_support.cpp
-                 DEPENDS phong::math nlohmann_json::nlohmann_json
+                 DEPENDS phong::math phong::image phong::report nlohmann_json::nlohmann_json
                  INCLUDES ${PROJECT_SOURCE_DIR}/apps/phong)
 phong_add_fuzzer(image_size SOURCES image_size_fuzzer.cpp DEPENDS phong::frontend)
