@@ -72,15 +72,8 @@ std::optional<AovSelection> parse_aovs(const std::string& list) {
   std::stringstream in(list);
   std::string name;
   while (std::getline(in, name, ',')) {
-    if (name == "emissive") a.emissive = true;
-    else if (name == "ambient") a.ambient = true;
-    else if (name == "diffuse") a.diffuse = true;
-    else if (name == "specular") a.specular = true;
-    else if (name == "normal") a.normal = true;
-    else if (name == "depth") a.depth = true;
-    else {
-      report_error("--aov: \"" + name + "\" is not one of emissive, ambient, diffuse, specular, normal, depth",
-                   kExitBadInput);
+    if (!select_aov(a, name)) {
+      report_error("--aov: \"" + name + "\" is not one of " + kAovNames, kExitBadInput);
       return std::nullopt;
     }
   }

@@ -67,15 +67,8 @@ AovSelection read_aovs(py::handle names) {
     throw py::type_error("aovs: expected a sequence of names such as (\"diffuse\", \"depth\"), got a str");
   for (py::handle item : names) {
     std::string name = py::str(item).cast<std::string>();
-    if (name == "emissive") a.emissive = true;
-    else if (name == "ambient") a.ambient = true;
-    else if (name == "diffuse") a.diffuse = true;
-    else if (name == "specular") a.specular = true;
-    else if (name == "normal") a.normal = true;
-    else if (name == "depth") a.depth = true;
-    else
-      throw InputError("aovs: \"" + name +
-                       "\" is not one of emissive, ambient, diffuse, specular, normal, depth");
+    if (!select_aov(a, name))
+      throw InputError("aovs: \"" + name + "\" is not one of " + kAovNames);
   }
   return a;
 }

@@ -130,4 +130,16 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
   return probe;
 }
 
+bool select_aov(AovSelection& selection, std::string_view name) {
+  bool* flag = name == "emissive"   ? &selection.emissive
+               : name == "ambient"  ? &selection.ambient
+               : name == "diffuse"  ? &selection.diffuse
+               : name == "specular" ? &selection.specular
+               : name == "normal"   ? &selection.normal
+               : name == "depth"    ? &selection.depth
+                                    : nullptr;
+  if (flag) *flag = true;
+  return flag != nullptr;
+}
+
 }  // namespace phong

@@ -15,6 +15,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string_view>
 
 namespace phong {
 
@@ -33,6 +34,11 @@ struct AovSelection {
   bool any_term() const { return emissive || ambient || diffuse || specular; }
   bool any() const { return any_term() || normal || depth; }
 };
+
+// The AOVs by the names the command line and the bindings use.
+inline constexpr const char* kAovNames = "emissive, ambient, diffuse, specular, normal, depth";
+// Turns on the AOV called name; false (and nothing changed) for a name that is not in kAovNames.
+bool select_aov(AovSelection& selection, std::string_view name);
 
 struct RenderSettings {
   int width = 640, height = 480;
