@@ -2,6 +2,8 @@
 // files (glmark2-data, assimp-testmodels) and a golden image.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include "cli_support.hpp"
 #include "phong/image/image.hpp"
 
@@ -14,7 +16,10 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-fs::path temp(const std::string& name) { return fs::path(::testing::TempDir()) / name; }
+// Names carry the process id: two checkouts testing at once on one machine share TempDir().
+fs::path temp(const std::string& name) {
+  return fs::path(::testing::TempDir()) / ("phong-" + std::to_string(::getpid()) + "-" + name);
+}
 
 std::string write_scene(const std::string& name, const std::string& text) {
   fs::path p = temp(name);
