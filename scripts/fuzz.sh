@@ -16,7 +16,7 @@ targets=("$@")
 
 ./scripts/install-deps.sh
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DPHONG_BUILD_FUZZERS=ON -DPHONG_BUILD_TESTS=OFF -DPHONG_BUILD_BENCHMARKS=OFF > /dev/null
+  -DPHONG_BUILD_FUZZERS=ON -DPHONG_BUILD_TESTS=OFF -DPHONG_BUILD_BENCHMARKS=OFF -DPHONG_BUILD_PYTHON=OFF > /dev/null
 cmake --build build-fuzz --target phong_fuzzers --parallel "$(nproc)"
 fuzz/gather-seeds.sh build-fuzz/seeds > /dev/null
 

@@ -6,8 +6,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fsanitize=float-cast-overflow,float-divide-by-zero"
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONG_BUILD_BENCHMARKS=OFF \
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONG_BUILD_BENCHMARKS=OFF -DPHONG_BUILD_PYTHON=OFF \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
 cmake --build build-asan --parallel "$(nproc)"
+# The Python module is left out: an instrumented extension needs the ASan runtime preloaded
+# into the interpreter; its tests run in the Release build.
 # OSMesa's own allocations outlive the process by design; leaks are not what this run checks.
 ASAN_OPTIONS=detect_leaks=0 ctest --test-dir build-asan --output-on-failure --parallel "$(nproc)"
