@@ -162,7 +162,10 @@ template <Detail kDetail = Detail::full, class F>
   } else {
     Vec3T<F> to_light = broadcast<F>(light.position) - x;
     c.d = length(to_light);
-    c.l = select(c.d > F(kCoincidentDistance), to_light * (F(1) / c.d), n);
+    // Both sides of a select are computed in every lane: floor the divisor so the lanes that
+    // take n never divide by zero (for the others the floor is d itself, bit for bit).
+    MaskOf<F> apart = c.d > F(kCoincidentDistance);
+    c.l = select(apart, to_light * (F(1) / select(apart, c.d, F(1))), n);
     c.S = distance_attenuation<F>(light.attenuation, c.d);
   }
   c.SP = spot_factor<F>(light, c.l, o.cone_edge);
