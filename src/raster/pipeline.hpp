@@ -6,6 +6,7 @@
 // Fixed point: 8 sub-pixel bits, so screen positions are multiples of 1/256 pixel.
 #pragma once
 
+#include "lane_kernels.hpp"
 #include "phong/lighting/kernel.hpp"
 #include "phong/raster/render.hpp"
 
@@ -67,6 +68,9 @@ struct TriangleSetup {
   int min_x, min_y, max_x, max_y; // pixel bounds, inclusive, inside the image
   std::uint32_t triangle;
   Facing facing;
+  // Every edge value the lane kernels compute for this triangle fits 32 bits (they step
+  // through its bounds plus one group of lanes); otherwise they use 64-bit lanes.
+  bool narrow_edges;
 };
 
 struct Viewport {
@@ -87,6 +91,7 @@ struct FrameContext {
   Viewport viewport;
   Eye eye_at;
   const LightingKernel* kernel;  // the SIMD target's, for the whole frame
+  const RasterLanes* lanes;      // the same target's
   PlaneLayout planes;
   const Eye& eye() const { return eye_at; }
 };
@@ -202,6 +207,8 @@ inline bool covers(const TriangleSetup& t, std::int64_t X, std::int64_t Y) {
   return (e0 | e1 | e2) >= 0;
 }
 
+// The window depth of a sample, evaluated directly (not stepped) so that the lane kernels, the
+// scalar loop and the pixel probe all round it the same way.
 inline float window_depth(const TriangleSetup& t, std::int64_t X, std::int64_t Y) {
   return float(t.z_a * double(X) + t.z_b * double(Y) + t.z_c);
 }

@@ -16,53 +16,23 @@ struct TileBuffers {
   std::vector<float> depth;
 };
 
-// Coverage and depth of one triangle over part of a tile. kOneSample (the pixel centre only)
-// is the same loop with the sample loop folded away: chosen per draw, never per pixel.
-template <bool kOneSample>
-void rasterize_triangle(const TriangleSetup& t, std::uint32_t index, int x0, int y0, int x1,
-                        int y1, int tile_x, int tile_y,
-                        const std::vector<std::array<int, 2>>& offsets, TileBuffers& buffers) {
-  const int samples = kOneSample ? 1 : int(offsets.size());
-  std::array<std::array<std::int64_t, 3>, kMaxSamples> offset_e;
-  std::array<double, kMaxSamples> offset_z;
-  for (int s = 0; s < samples; ++s) {
-    for (int i = 0; i < 3; ++i) offset_e[s][i] = t.a[i] * offsets[s][0] + t.b[i] * offsets[s][1];
-    offset_z[s] = t.z_a * offsets[s][0] + t.z_b * offsets[s][1];
-  }
-  // Edge values live in scalars, not an array, so they stay in registers across the loop.
-  const std::int64_t step0 = t.a[0] * kSubpixel, step1 = t.a[1] * kSubpixel,
-                     step2 = t.a[2] * kSubpixel;
-  const double z_step_x = t.z_a * double(kSubpixel);
-  float* depth = buffers.depth.data();
-  std::uint32_t* triangle = buffers.triangle.data();
+// Coverage and depth of one triangle for the sample counts the lane kernels do not take (those
+// that do not divide the lane count), one sample at a time, with the same edge and depth
+// formulas (covers, window_depth).
+void rasterize_triangle_by_sample(const TriangleSetup& t, std::uint32_t index, int x0, int y0,
+                                  int x1, int y1, const CoverageBuffer& buffer,
+                                  const std::vector<std::array<int, 2>>& offsets) {
+  const int samples = buffer.samples;
   for (int py = y0; py <= y1; ++py) {
-    const std::int64_t X = std::int64_t(x0) * kSubpixel, Y = std::int64_t(py) * kSubpixel;
-    std::int64_t e0 = t.a[0] * X + t.b[0] * Y + t.c[0] + t.bias[0];
-    std::int64_t e1 = t.a[1] * X + t.b[1] * Y + t.c[1] + t.bias[1];
-    std::int64_t e2 = t.a[2] * X + t.b[2] * Y + t.c[2] + t.bias[2];
-    double z_row = t.z_a * double(X) + t.z_b * double(Y) + t.z_c;
-    if constexpr (kOneSample) {
-      e0 += offset_e[0][0], e1 += offset_e[0][1], e2 += offset_e[0][2];
-      z_row += offset_z[0];
-    }
-    std::size_t base = (std::size_t(py - tile_y) * kTileSize + (x0 - tile_x)) * samples;
+    std::size_t k = (std::size_t(py - buffer.tile_y) * kTileSize + (x0 - buffer.tile_x)) * samples;
     for (int px = x0; px <= x1; ++px) {
-      if constexpr (kOneSample) {
-        if ((e0 | e1 | e2) >= 0) {
-          float z = float(z_row);
-          if (z < depth[base]) depth[base] = z, triangle[base] = index;
-        }
-      } else {
-        for (int s = 0; s < samples; ++s) {
-          if (((e0 + offset_e[s][0]) | (e1 + offset_e[s][1]) | (e2 + offset_e[s][2])) < 0) continue;
-          float z = float(z_row + offset_z[s]);
-          std::size_t k = base + s;
-          if (z < depth[k]) depth[k] = z, triangle[k] = index;
-        }
+      for (int s = 0; s < samples; ++s, ++k) {
+        const std::int64_t X = std::int64_t(px) * kSubpixel + offsets[s][0];
+        const std::int64_t Y = std::int64_t(py) * kSubpixel + offsets[s][1];
+        if (!covers(t, X, Y)) continue;
+        const float z = window_depth(t, X, Y);
+        if (z < buffer.depth[k]) buffer.depth[k] = z, buffer.triangle[k] = index;
       }
-      e0 += step0, e1 += step1, e2 += step2;
-      z_row += z_step_x;
-      base += samples;
     }
   }
 }
@@ -88,9 +58,10 @@ struct ShadeEntries {
   std::vector<Run> runs;
   std::size_t count = 0;
 
+  // Room for n entries, and for the lanes a kernel writes past the last one.
   void reserve(std::size_t n) {
     auto grow = [n](std::vector<float>& v) {
-      if (v.size() < n) v.resize(n);
+      if (v.size() < n + kMaxLanes) v.resize(n + kMaxLanes);
     };
     for (int k = 0; k < 3; ++k) {
       grow(position[k]), grow(normal[k]), grow(vertex_color[k]), grow(color[k]);
@@ -121,11 +92,12 @@ struct ShadeEntries {
         for (std::size_t k = 0; k < 3; ++k) terms[p][k][i] = (*parts[p])[k];
     }
   }
-  // Phong: entry i waits for the kernel, in the run of its material.
-  void add_to_run(std::size_t i, const SurfaceMaterial* m) {
+  // Phong: entries [i, end) wait for the kernel, in the run of their material.
+  void add_to_run(std::size_t i, const SurfaceMaterial* m, std::size_t end) {
     if (runs.empty() || runs.back().material != m || runs.back().end != i) runs.push_back({i, i, m});
-    runs.back().end = i + 1;
+    runs.back().end = end;
   }
+  void add_to_run(std::size_t i, const SurfaceMaterial* m) { add_to_run(i, m, i + 1); }
   Color color_of(std::size_t i) const { return {color[0][i], color[1][i], color[2][i]}; }
   Color term_of(int p, std::size_t i) const {
     return {terms[p][0][i], terms[p][1][i], terms[p][2][i]};
@@ -312,72 +284,73 @@ void resolve_tile(const ResolveContext& r) {
 }
 
 // The common case, specialised per draw: one sample per pixel, no extra images, Phong or
-// Gouraud. A pixel is its triangle's value or the background; attributes come straight from
-// the planes, and Phong pixels go to the lighting kernel in runs of one material.
+// Gouraud. A pixel is its triangle's value or the background. Each row is cut into runs of
+// pixels that show the same triangle; a run's attributes come from its planes in the lanes
+// (RasterLanes::evaluate_planes), and Phong pixels go to the lighting kernel in runs of one
+// material.
 template <ShadingMode kMode>
 void resolve_tile_simple(const ResolveContext& r) {
   const FrameContext& frame = r.frame;
   const PlaneLayout& layout = frame.planes;
   const Color background = frame.input.settings.background;
   const std::uint32_t* visible = r.buffers.triangle.data();
-  auto plane_at = [](const float* planes, int plane, float dx, float dy) {
-    const float* p = planes + 2 + 3 * plane;
-    return p[0] * dx + p[1] * dy + p[2];
-  };
-  if constexpr (kMode == ShadingMode::gouraud) {
-    for (int py = r.tile_y; py <= r.tile_y1; ++py) {
-      Color* row = &r.targets.color->at(0, py);
-      const std::uint32_t* ids = visible + std::size_t(py - r.tile_y) * kTileSize - r.tile_x;
-      for (int px = r.tile_x; px <= r.tile_x1; ++px) {
-        const std::uint32_t id = ids[px];
-        if (id == kNoTriangle) {
-          row[px] = background;
-          continue;
-        }
-        const float* planes = r.setups.planes(id);
-        const float dx = float(px) + 0.5f - planes[0], dy = float(py) + 0.5f - planes[1];
-        const float w = 1 / plane_at(planes, 0, dx, dy);
+  const auto evaluate = frame.lanes->evaluate_planes;
+  static thread_local ShadeEntries entries;
+  static thread_local std::vector<std::uint32_t> pixel_of;
+  entries.reserve(std::size_t(kTileSize) * kTileSize);
+  pixel_of.resize(std::size_t(kTileSize) * kTileSize);
+  const DrawInput& in = frame.input;
+  const bool per_triangle_material = !in.mesh.triangle_materials.empty();
+  const bool colors = layout.color >= 0;
+  for (int py = r.tile_y; py <= r.tile_y1; ++py) {
+    Color* row = &r.targets.color->at(0, py);
+    const std::uint32_t* ids = visible + std::size_t(py - r.tile_y) * kTileSize - r.tile_x;
+    for (int px = r.tile_x; px <= r.tile_x1;) {
+      const std::uint32_t id = ids[px];
+      int end = px + 1;
+      while (end <= r.tile_x1 && ids[end] == id) ++end;
+      const int n = end - px;
+      if (id == kNoTriangle) {
+        for (; px < end; ++px) row[px] = background;
+        continue;
+      }
+      const float* planes = r.setups.planes(id);
+      if constexpr (kMode == ShadingMode::gouraud) {
+        std::array<float, 3 * (kTileSize + kMaxLanes)> rgb;
+        float* channel[3] = {rgb.data(), rgb.data() + kTileSize + kMaxLanes,
+                             rgb.data() + 2 * (kTileSize + kMaxLanes)};
         const int c = 1 + layout.color;
-        row[px] = {plane_at(planes, c, dx, dy) * w, plane_at(planes, c + 1, dx, dy) * w,
-                   plane_at(planes, c + 2, dx, dy) * w};
-      }
-    }
-    return;
-  } else {
-    static thread_local ShadeEntries entries;
-    static thread_local std::vector<std::uint32_t> pixel_of;
-    entries.reserve(std::size_t(kTileSize) * kTileSize);
-    pixel_of.resize(std::size_t(kTileSize) * kTileSize);
-    const DrawInput& in = frame.input;
-    const bool per_triangle_material = !in.mesh.triangle_materials.empty();
-    const bool colors = layout.color >= 0;
-    for (int py = r.tile_y; py <= r.tile_y1; ++py) {
-      Color* row = &r.targets.color->at(0, py);
-      const std::uint32_t* ids = visible + std::size_t(py - r.tile_y) * kTileSize - r.tile_x;
-      for (int px = r.tile_x; px <= r.tile_x1; ++px) {
-        const std::uint32_t id = ids[px];
-        if (id == kNoTriangle) {
-          row[px] = background;
-          continue;
-        }
+        const PlaneOutput outputs[3] = {{c, true, channel[0]}, {c + 1, true, channel[1]},
+                                        {c + 2, true, channel[2]}};
+        evaluate(planes, outputs, 3, px, py, n);
+        for (int j = 0; j < n; ++j) row[px + j] = {channel[0][j], channel[1][j], channel[2][j]};
+      } else {
         const TriangleSetup& t = r.setups.triangle(id);
-        const float* planes = r.setups.planes(id);
-        const float dx = float(px) + 0.5f - planes[0], dy = float(py) + 0.5f - planes[1];
-        const float w = 1 / plane_at(planes, 0, dx, dy);
-        const std::size_t i = entries.count++;
-        const int p = 1 + layout.position, n = 1 + layout.normal;
+        const std::size_t i = entries.count;
+        const int p = 1 + layout.position, nrm = 1 + layout.normal, c = 1 + layout.color;
+        PlaneOutput outputs[9];
+        int count = 0;
         for (int k = 0; k < 3; ++k) {
-          entries.position[k][i] = plane_at(planes, p + k, dx, dy) * w;
-          entries.normal[k][i] = plane_at(planes, n + k, dx, dy);  // normalised in the kernel
+          outputs[count++] = {p + k, true, entries.position[k].data() + i};
+          outputs[count++] = {nrm + k, false, entries.normal[k].data() + i};  // normalised in the kernel
+          if (colors) outputs[count++] = {c + k, true, entries.vertex_color[k].data() + i};
         }
-        if (colors)
-          for (int k = 0; k < 3; ++k)
-            entries.vertex_color[k][i] = plane_at(planes, 1 + layout.color + k, dx, dy) * w;
-        entries.back[i] = t.facing == Facing::back ? 1.0f : 0.0f;
-        entries.add_to_run(i, &in.materials[per_triangle_material ? in.mesh.triangle_materials[t.triangle] : 0]);
-        pixel_of[i] = std::uint32_t(py) * std::uint32_t(frame.viewport.width) + std::uint32_t(px);
+        evaluate(planes, outputs, count, px, py, n);
+        const float back = t.facing == Facing::back ? 1.0f : 0.0f;
+        const std::uint32_t first_pixel =
+            std::uint32_t(py) * std::uint32_t(frame.viewport.width) + std::uint32_t(px);
+        for (int j = 0; j < n; ++j) {
+          entries.back[i + std::size_t(j)] = back;
+          pixel_of[i + std::size_t(j)] = first_pixel + std::uint32_t(j);
+        }
+        entries.add_to_run(i, &in.materials[per_triangle_material ? in.mesh.triangle_materials[t.triangle] : 0],
+                           i + std::size_t(n));
+        entries.count += std::size_t(n);
       }
+      px = end;
     }
+  }
+  if constexpr (kMode == ShadingMode::phong) {
     shade_phong_entries(frame, entries, false, NormalForm::interpolated);
     Color* image = r.targets.color->pixels.data();
     for (std::size_t i = 0; i < entries.count; ++i) image[pixel_of[i]] = entries.color_of(i);
@@ -403,8 +376,15 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
 
   static thread_local TileBuffers buffers;
   const std::size_t tile_samples = std::size_t(kTileSize) * kTileSize * samples;
-  buffers.triangle.assign(tile_samples, kNoTriangle);
-  buffers.depth.assign(tile_samples, 1.0f);  // glClearDepth(1) with GL_LESS
+  // Padded: a group of lanes may reach past the tile's last pixel.
+  buffers.triangle.assign(tile_samples + kMaxLanes, kNoTriangle);
+  buffers.depth.assign(tile_samples + kMaxLanes, 1.0f);  // glClearDepth(1) with GL_LESS
+  const RasterLanes& lanes = *frame.lanes;
+  const bool in_lanes = lanes.covers_samples(samples);
+  static thread_local LanePattern pattern;
+  if (in_lanes) pattern = lane_pattern(lanes.lanes, offsets.data(), samples);
+  const CoverageBuffer coverage{buffers.triangle.data(), buffers.depth.data(), tile_x, tile_y,
+                                samples, &pattern};
 
   for (int c = 0; c < setups.chunk_count; ++c) {
     const SetupStage::Chunk& chunk = setups.chunks[std::size_t(c)];
@@ -414,10 +394,10 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
       int x0 = std::max(t.min_x, tile_x), x1 = std::min(t.max_x, tile_x1);
       int y0 = std::max(t.min_y, tile_y), y1 = std::min(t.max_y, tile_y1);
       if (x0 > x1 || y0 > y1) continue;
-      if (samples == 1)
-        rasterize_triangle<true>(t, id, x0, y0, x1, y1, tile_x, tile_y, offsets, buffers);
+      if (in_lanes)
+        lanes.cover(t, id, x0, y0, x1, y1, coverage);
       else
-        rasterize_triangle<false>(t, id, x0, y0, x1, y1, tile_x, tile_y, offsets, buffers);
+        rasterize_triangle_by_sample(t, id, x0, y0, x1, y1, coverage, offsets);
     }
   }
 

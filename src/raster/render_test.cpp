@@ -1,5 +1,6 @@
 #include "phong/raster/render.hpp"
 
+#include "parallel.hpp"
 #include "pipeline.hpp"
 
 #include <gtest/gtest.h>
@@ -309,8 +310,10 @@ TestScene varied_scene() {
 TEST(Render, EverySimdTargetGivesTheSameImage) {
   // The kernels of every target do the same IEEE operations, so the images are identical; the
   // promise to users is weaker (at most 1/255 on 0.1% of pixels), the test holds the stronger one.
+  // 8 and 16 samples: the lane kernels draw them on the wide targets and the one-sample-at-a-
+  // time loop on the 4-lane ones, so the two coverage paths are checked against each other.
   TestScene s = varied_scene();
-  for (int samples : {1, 4})
+  for (int samples : {1, 4, 8, 16})
     for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
       s.settings.samples = samples;
       s.settings.shading = mode;
@@ -326,6 +329,40 @@ TEST(Render, EverySimdTargetGivesTheSameImage) {
             << simd_target_name(target) << ", mode " << int(mode) << ", " << samples << " samples";
       }
     }
+}
+
+TEST(Render, LargeTrianglesGiveTheSameImageOnEverySimdTarget) {
+  // At this size the floor's triangles are too large for 32-bit edge lanes (narrow_edges is
+  // false), so the 64-bit lanes draw them; at 8 samples the 4-lane targets draw them one sample
+  // at a time instead.
+  TestScene s = varied_scene();
+  s.settings.width = 1800, s.settings.height = 1200;
+  s.settings.shading = ShadingMode::gouraud;
+  {
+    const DrawInput input = s.input();  // the frame refers to it
+    const raster::FrameContext frame = raster::make_frame_context(input);
+    raster::WorkerPool pool(1);
+    raster::VertexStage vertices;
+    raster::transform_vertices(frame, vertices, pool);
+    raster::SetupStage setups;
+    raster::setup_triangles(frame, vertices, setups, pool);
+    int wide = 0;
+    for (int c = 0; c < setups.chunk_count; ++c)
+      for (const raster::TriangleSetup& t : setups.chunks[std::size_t(c)].triangles) wide += !t.narrow_edges;
+    ASSERT_GT(wide, 0);
+  }
+  for (int samples : {1, 8}) {
+    s.settings.samples = samples;
+    s.settings.simd = SimdTarget::scalar;
+    const Image reference = s.draw().color;
+    for (SimdTarget target : supported_simd_targets()) {
+      s.settings.simd = target;
+      const Image image = s.draw().color;
+      ASSERT_EQ(std::memcmp(image.pixels.data(), reference.pixels.data(),
+                            reference.pixels.size() * sizeof(Color)), 0)
+          << simd_target_name(target) << ", " << samples << " samples";
+    }
+  }
 }
 
 TEST(Probe, AgreesWithTheRenderedPixelInEveryModeOnEveryPixel) {

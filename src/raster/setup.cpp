@@ -85,6 +85,14 @@ bool setup_triangle(const ClipVertex& c0, const ClipVertex& c1, const ClipVertex
   out.max_x = int(std::min<std::int64_t>(viewport.width - 1, max_x >> kSubpixelBits));
   out.max_y = int(std::min<std::int64_t>(viewport.height - 1, max_y >> kSubpixelBits));
   if (out.min_x > out.max_x || out.min_y > out.max_y) return false;
+  // The lanes reach at most a group of 16 pixels (and one more step) past the bounds and a
+  // pixel around them; an edge is 0 at its own corners, so |E| <= |a| dX + |b| dY there.
+  constexpr std::int64_t kReachX = 33 * kSubpixel, kReachY = 2 * kSubpixel;
+  const std::int64_t reach_x = max_x - min_x + kReachX, reach_y = max_y - min_y + kReachY;
+  std::int64_t largest_edge = 0;
+  for (int i = 0; i < 3; ++i)
+    largest_edge = std::max(largest_edge, std::abs(out.a[i]) * reach_x + std::abs(out.b[i]) * reach_y + 1);
+  out.narrow_edges = largest_edge < (std::int64_t(1) << 31);
   out.triangle = triangle;
   return true;
 }

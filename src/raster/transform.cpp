@@ -28,8 +28,9 @@ FrameContext make_frame_context(const DrawInput& input, FrameUse use) {
   take(all || gouraud || (phong && vertex_colors && !input.mesh.colors.empty()), layout.color);
   take(all || (gouraud && s.aovs.any_term()), layout.weights);
   layout.stride = 5 + 3 * slots;
-  return {input, clip_from_world, {s.width, s.height}, eye_of(c),
-          &lighting_kernel(s.simd), layout};
+  const LightingKernel& kernel = lighting_kernel(s.simd);
+  return {input, clip_from_world, {s.width, s.height}, eye_of(c), &kernel,
+          &raster_lanes(kernel.target), layout};
 }
 
 namespace {

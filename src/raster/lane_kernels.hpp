@@ -1,0 +1,63 @@
+// The rasterizer's inner loops in SIMD lanes, built once per instruction set like the lighting
+// kernel (src/raster/CMakeLists.txt) and chosen with it: the coverage and depth of a triangle
+// over a rectangle of a tile, and a triangle's planes evaluated along a run of pixels. Both are
+// exact (integer edge functions; IEEE float and double with no fused multiply-add), so every
+// target writes the same bits, and the same bits as the scalar code of the pixel probe.
+#pragma once
+
+#include "phong/lighting/kernel.hpp"
+
+#include <array>
+#include <cstdint>
+
+namespace phong::raster {
+
+struct TriangleSetup;
+
+// The widest lane count of any target: buffers the kernels write are padded by this many
+// entries, because a run's last group of lanes may reach past the run's end.
+inline constexpr int kMaxLanes = 16;
+
+// The samples one group of lanes tests: lane j is sample j % S of the group's pixel j / S, at
+// (dx[j], dy[j]) from the group's first pixel corner, in 1/256 pixel. Made once per tile.
+struct LanePattern {
+  std::array<std::int32_t, kMaxLanes> dx, dy, pixel;
+  int pixels;  // per group: lanes / S
+};
+LanePattern lane_pattern(int lanes, const std::array<int, 2>* offsets, int samples);
+
+// A tile's visibility buffer: per pixel (rows of kTileSize), `samples` consecutive entries.
+struct CoverageBuffer {
+  std::uint32_t* triangle;
+  float* depth;
+  int tile_x, tile_y;
+  int samples;
+  const LanePattern* pattern;
+};
+
+// One plane of a triangle to evaluate (index as in PlaneLayout: 0 is 1/w), divided by the 1/w
+// plane (an attribute) or not (a normal, which is normalised later and needs no w).
+struct PlaneOutput {
+  int plane;
+  bool over_w;
+  float* values;
+};
+
+struct RasterLanes {
+  int lanes;
+  // Coverage and depth (GL_LESS) of triangle t, drawn as `id`, over pixels [x0, x1] x [y0, y1]
+  // of the buffer's tile. Only for sample counts that divide `lanes`.
+  void (*cover)(const TriangleSetup& t, std::uint32_t id, int x0, int y0, int x1, int y1,
+                const CoverageBuffer& buffer);
+  // Each output's plane at the centres of pixels (x + j, y), j < count, into values[j]: what
+  // fragment_at computes for one pixel. Writes up to kMaxLanes - 1 values past count.
+  void (*evaluate_planes)(const float* planes, const PlaneOutput* outputs, int output_count,
+                          int x, int y, int count);
+
+  bool covers_samples(int samples) const { return lanes % samples == 0; }
+};
+
+// The kernels of a resolved target (what resolve_simd_target returned).
+const RasterLanes& raster_lanes(SimdTarget target);
+
+}  // namespace phong::raster
