@@ -11,25 +11,30 @@ constexpr std::size_t kSetupChunk = 8192;
 void setup_one(const FrameContext& frame, const VertexStage& vertices, std::uint32_t index,
                std::vector<TriangleSetup>& out, std::vector<float>& planes) {
   const auto& tri = frame.input.mesh.triangles[index];
-  std::array<ClipVertex, 3> corners{ClipVertex{vertices.clip[tri[0]], {1, 0, 0}},
-                                    ClipVertex{vertices.clip[tri[1]], {0, 1, 0}},
-                                    ClipVertex{vertices.clip[tri[2]], {0, 0, 1}}};
   const CullMode cull = frame.input.settings.cull;
-  auto emit = [&](const ClipVertex& a, const ClipVertex& b, const ClipVertex& c) {
-    TriangleSetup& setup = out.emplace_back();
-    if (!setup_triangle(a, b, c, index, frame.viewport, cull, setup)) {
+  auto keep = [&](bool set_up) {
+    if (!set_up) {
       out.pop_back();
       return;
     }
     planes.resize(planes.size() + std::size_t(frame.planes.stride));
-    setup_planes(frame, vertices, setup, planes.data() + planes.size() - frame.planes.stride);
+    setup_planes(frame, vertices, out.back(), planes.data() + planes.size() - frame.planes.stride);
   };
-  // Most triangles lie inside the view volume: no polygon to build (clip_triangle would return
-  // the same three corners).
-  if ((outcode(corners[0].clip) | outcode(corners[1].clip) | outcode(corners[2].clip)) == 0) {
-    emit(corners[0], corners[1], corners[2]);
+  // Most triangles lie inside the view volume: set up from the vertices' own screen positions,
+  // with no polygon to build (clip_triangle would return the same three corners).
+  if ((vertices.outcode[tri[0]] | vertices.outcode[tri[1]] | vertices.outcode[tri[2]]) == 0) {
+    static constexpr std::array<std::array<float, 3>, 3> kCorners{
+        {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+    keep(setup_triangle({vertices.screen[tri[0]], vertices.screen[tri[1]], vertices.screen[tri[2]]},
+                        kCorners, index, frame.viewport, cull, out.emplace_back()));
     return;
   }
+  std::array<ClipVertex, 3> corners{ClipVertex{vertices.clip[tri[0]], {1, 0, 0}},
+                                    ClipVertex{vertices.clip[tri[1]], {0, 1, 0}},
+                                    ClipVertex{vertices.clip[tri[2]], {0, 0, 1}}};
+  auto emit = [&](const ClipVertex& a, const ClipVertex& b, const ClipVertex& c) {
+    keep(setup_triangle(a, b, c, index, frame.viewport, cull, out.emplace_back()));
+  };
   ClipPolygon polygon;
   clip_triangle(corners, polygon);
   for (int i = 1; i + 1 < polygon.count; ++i)

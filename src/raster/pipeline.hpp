@@ -26,8 +26,19 @@ struct ShadedTerms {
   Color emissive, ambient, diffuse, specular;
 };
 
+// A corner on screen: snapped to the 1/256-pixel grid, with its window depth and 1/w.
+struct ScreenVertex {
+  std::int64_t x, y;  // 1/256 pixel, image space (y down)
+  double z;           // window depth [0, 1]
+  float inv_w;
+};
+
 struct VertexStage {
   std::vector<Vec4> clip;            // clip_from_world * position
+  // Per vertex: its outcode (outside which clip planes), and where it lands on screen when
+  // the outcode is 0; a triangle whose three outcodes are 0 is set up from these directly.
+  std::vector<std::uint8_t> outcode;
+  std::vector<ScreenVertex> screen;
   std::vector<Color> front, back;    // Gouraud: lit colours (back only when two-sided)
   std::vector<ShadedTerms> front_terms, back_terms;  // Gouraud with term AOVs
   // The material of each vertex, kept while the mesh's arrays are the same ones (a Renderer
@@ -121,7 +132,14 @@ inline int outcode(const Vec4& c) {
 
 void clip_triangle(const std::array<ClipVertex, 3>& triangle, ClipPolygon& out);
 
-// False when the triangle has no area on screen or is culled.
+ScreenVertex to_screen(const Vec4& clip, const Viewport& viewport);
+
+// False when the triangle has no area on screen or is culled. The corners on screen and their
+// weights of the original triangle's vertices.
+bool setup_triangle(const std::array<ScreenVertex, 3>& corners,
+                    const std::array<std::array<float, 3>, 3>& weights, std::uint32_t triangle,
+                    const Viewport& viewport, CullMode cull, TriangleSetup& out);
+// The same for a piece of a clipped triangle.
 bool setup_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
                     std::uint32_t triangle, const Viewport& viewport, CullMode cull,
                     TriangleSetup& out);

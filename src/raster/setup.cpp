@@ -10,13 +10,6 @@ namespace phong::raster {
 
 namespace {
 
-struct ScreenVertex {
-  std::int64_t x, y;  // 1/256 pixel, image space (y down)
-  double z;           // window depth [0, 1]
-  float inv_w;
-  std::array<float, 3> weights;
-};
-
 // std::llround (half away from zero) without the library call: the operand is bounded, as
 // clipping keeps |x/w|, |y/w| <= 1, so the sum below is exact except within 2^-54 of a half.
 inline std::int64_t round_to_subpixel(double pixels) {
@@ -25,21 +18,28 @@ inline std::int64_t round_to_subpixel(double pixels) {
   return scaled < 0 ? -magnitude : magnitude;
 }
 
-ScreenVertex to_screen(const ClipVertex& v, const Viewport& vp) {
-  float inv_w = 1 / v.clip.w;
-  double x = (double(v.clip.x) * inv_w + 1) * 0.5 * vp.width;
-  double y = (1 - double(v.clip.y) * inv_w) * 0.5 * vp.height;
-  return {round_to_subpixel(x), round_to_subpixel(y),
-          (double(v.clip.z) * inv_w + 1) * 0.5, inv_w, v.weights};
-}
-
 }  // namespace
+
+ScreenVertex to_screen(const Vec4& clip, const Viewport& vp) {
+  float inv_w = 1 / clip.w;
+  double x = (double(clip.x) * inv_w + 1) * 0.5 * vp.width;
+  double y = (1 - double(clip.y) * inv_w) * 0.5 * vp.height;
+  return {round_to_subpixel(x), round_to_subpixel(y), (double(clip.z) * inv_w + 1) * 0.5, inv_w};
+}
 
 bool setup_triangle(const ClipVertex& c0, const ClipVertex& c1, const ClipVertex& c2,
                     std::uint32_t triangle, const Viewport& viewport, CullMode cull,
                     TriangleSetup& out) {
-  std::array<ScreenVertex, 3> v{to_screen(c0, viewport), to_screen(c1, viewport),
-                                to_screen(c2, viewport)};
+  return setup_triangle({to_screen(c0.clip, viewport), to_screen(c1.clip, viewport),
+                         to_screen(c2.clip, viewport)},
+                        {c0.weights, c1.weights, c2.weights}, triangle, viewport, cull, out);
+}
+
+bool setup_triangle(const std::array<ScreenVertex, 3>& corners,
+                    const std::array<std::array<float, 3>, 3>& weights, std::uint32_t triangle,
+                    const Viewport& viewport, CullMode cull, TriangleSetup& out) {
+  std::array<ScreenVertex, 3> v = corners;
+  std::array<int, 3> corner{0, 1, 2};  // which of the given corners each of v is
   std::int64_t area2 = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[1].y - v[0].y) * (v[2].x - v[0].x);
   if (area2 == 0) return false;
   // Image y points down, so OpenGL's counter-clockwise front faces have negative area here.
@@ -49,6 +49,7 @@ bool setup_triangle(const ClipVertex& c0, const ClipVertex& c1, const ClipVertex
     return false;
   if (area2 < 0) {
     std::swap(v[1], v[2]);
+    std::swap(corner[1], corner[2]);
     area2 = -area2;
   }
   for (int i = 0; i < 3; ++i) {
@@ -65,7 +66,7 @@ bool setup_triangle(const ClipVertex& c0, const ClipVertex& c1, const ClipVertex
     bool top_left = out.a[i] > 0 || (out.a[i] == 0 && out.b[i] < 0);
     out.bias[i] = top_left ? 0 : -1;
     out.inv_w[i] = v[i].inv_w;
-    out.weights[i] = v[i].weights;
+    out.weights[i] = weights[std::size_t(corner[i])];
   }
   out.inv_area2 = 1.0 / double(area2);
   out.z_a = out.z_b = out.z_c = 0;

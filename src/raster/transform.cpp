@@ -99,6 +99,8 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool&
   const TriangleMesh& mesh = in.mesh;
   const std::size_t n = mesh.positions.size();
   out.clip.resize(n);
+  out.outcode.resize(n);
+  out.screen.resize(n);
   // Per-vertex colours: Gouraud, and flat shading from OpenGL's provoking vertex.
   const bool per_vertex_colors = in.settings.shading == ShadingMode::gouraud ||
                        (in.settings.shading == ShadingMode::flat && in.lighting.flat == FlatSource::last_vertex);
@@ -124,8 +126,13 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool&
   pool.run(batches, [&](int batch) {
     std::size_t begin = std::size_t(batch) * kVertexBatch;
     std::size_t end = std::min(n, begin + kVertexBatch);
-    for (std::size_t v = begin; v < end; ++v)
-      out.clip[v] = transform_point(frame.clip_from_world, mesh.positions[v]);
+    for (std::size_t v = begin; v < end; ++v) {
+      const Vec4 clip = transform_point(frame.clip_from_world, mesh.positions[v]);
+      out.clip[v] = clip;
+      const int code = outcode(clip);
+      out.outcode[v] = std::uint8_t(code);
+      if (code == 0) out.screen[v] = to_screen(clip, frame.viewport);
+    }
     if (!per_vertex_colors) return;
     static thread_local VertexArrays a;
     if (a.back.size() < std::size_t(kVertexBatch)) {
