@@ -170,6 +170,13 @@ struct Fragment {
 void setup_planes(const FrameContext& frame, const VertexStage& vertices, const TriangleSetup& t,
                   float* out);
 
+// Plane `plane` of a triangle's planes (0: 1/w, then the attribute slots' planes) at (dx, dy)
+// from their origin.
+inline float plane_at(const float* planes, int plane, float dx, float dy) {
+  const float* p = planes + 2 + 3 * plane;
+  return p[0] * dx + p[1] * dy + p[2];
+}
+
 // The fragment at image position (x, y) in pixels (a pixel's top-left corner is its integer
 // coordinates), from the triangle's planes, in float: 1/w and each attribute/w are linear on
 // screen (perspective-correct interpolation), so an attribute is its plane over the 1/w plane.
@@ -177,10 +184,7 @@ inline Fragment fragment_at(const FrameContext& frame, const TriangleSetup& t,
                             const float* planes, float x, float y) {
   const PlaneLayout& layout = frame.planes;
   const float dx = x - planes[0], dy = y - planes[1];
-  auto at = [&](int plane) {
-    const float* p = planes + 2 + 3 * plane;
-    return p[0] * dx + p[1] * dy + p[2];
-  };
+  auto at = [&](int plane) { return plane_at(planes, plane, dx, dy); };
   auto vector_at = [&](int slot) { return Vec3{at(1 + slot), at(2 + slot), at(3 + slot)}; };
   Fragment f;
   const float w = 1 / at(0);

@@ -283,28 +283,115 @@ void resolve_tile(const ResolveContext& r) {
   }
 }
 
-// The common case, specialised per draw: one sample per pixel, no extra images, Phong or
-// Gouraud. A pixel is its triangle's value or the background. Each row is cut into runs of
+// A pixel whose samples show more than one triangle (or a triangle and the background), in the
+// multi-sample resolve: its entries and how many of its samples are covered.
+struct MixedPixel {
+  std::uint32_t pixel;  // in the image
+  std::uint32_t first_entry, entry_count;
+  int covered;
+};
+inline constexpr std::uint32_t kMixedPixel = 0xfffffffeu;
+
+// The common case, specialised per draw: no extra images, Phong or Gouraud, and a sample
+// pattern centred on the pixel (the samples' mean offset is the centre, so a pixel whose samples
+// all show one triangle is shaded there, as with one sample). Each row is cut into runs of
 // pixels that show the same triangle; a run's attributes come from its planes in the lanes
 // (RasterLanes::evaluate_planes), and Phong pixels go to the lighting kernel in runs of one
-// material.
+// material. With several samples, a pixel whose samples differ is resolved as resolve_tile
+// does it: once per triangle at the mean of its samples, weighted by their count, in the same
+// order of operations, so the image is the same as the general resolve's.
 template <ShadingMode kMode>
 void resolve_tile_simple(const ResolveContext& r) {
   const FrameContext& frame = r.frame;
   const PlaneLayout& layout = frame.planes;
   const Color background = frame.input.settings.background;
+  const int samples = int(r.offsets.size());
   const std::uint32_t* visible = r.buffers.triangle.data();
   const auto evaluate = frame.lanes->evaluate_planes;
   static thread_local ShadeEntries entries;
   static thread_local std::vector<std::uint32_t> pixel_of;
-  entries.reserve(std::size_t(kTileSize) * kTileSize);
-  pixel_of.resize(std::size_t(kTileSize) * kTileSize);
+  static thread_local std::vector<MixedPixel> mixed;
+  const std::size_t most_entries = std::size_t(kTileSize) * kTileSize * samples;
+  entries.reserve(most_entries);
+  pixel_of.resize(most_entries);
+  mixed.clear();
   const DrawInput& in = frame.input;
   const bool per_triangle_material = !in.mesh.triangle_materials.empty();
   const bool colors = layout.color >= 0;
+  auto material_of = [&](const TriangleSetup& t) {
+    return &in.materials[per_triangle_material ? in.mesh.triangle_materials[t.triangle] : 0];
+  };
+  const float inv_samples = 1.0f / float(samples);
+  std::array<std::uint32_t, kTileSize> row_ids;
+  std::array<SampleGroup, kMaxSamples> groups;
+
+  // A pixel of several triangles: each group of samples at its mean position.
+  auto resolve_mixed = [&](int px, int py, const std::uint32_t* ids) {
+    int group_count = 0, covered = 0;
+    for (int s = 0; s < samples; ++s) {
+      const std::uint32_t id = ids[s];
+      if (id == kNoTriangle) continue;
+      ++covered;
+      int g = 0;
+      while (g < group_count && groups[g].triangle != id) ++g;
+      if (g == group_count) groups[group_count++] = {id, 0, 0, 0};
+      groups[g].count++;
+      groups[g].sum_x += r.offsets[s][0];
+      groups[g].sum_y += r.offsets[s][1];
+    }
+    const std::uint32_t pixel = std::uint32_t(py) * std::uint32_t(frame.viewport.width) + std::uint32_t(px);
+    Color acc;
+    for (int g = 0; g < group_count; ++g) {
+      const double x = px + double(groups[g].sum_x) / (double(groups[g].count) * kSubpixel);
+      const double y = py + double(groups[g].sum_y) / (double(groups[g].count) * kSubpixel);
+      const std::uint32_t id = groups[g].triangle;
+      const float* planes = r.setups.planes(id);
+      const float dx = float(x) - planes[0], dy = float(y) - planes[1];
+      const float w = 1 / plane_at(planes, 0, dx, dy);
+      if constexpr (kMode == ShadingMode::gouraud) {
+        const int c = 1 + layout.color;
+        const Color lit{plane_at(planes, c, dx, dy) * w, plane_at(planes, c + 1, dx, dy) * w,
+                        plane_at(planes, c + 2, dx, dy) * w};
+        acc += float(groups[g].count) * lit;
+      } else {
+        const TriangleSetup& t = r.setups.triangle(id);
+        const std::size_t i = entries.count++;
+        const int p = 1 + layout.position, nrm = 1 + layout.normal;
+        for (int k = 0; k < 3; ++k) {
+          entries.position[k][i] = plane_at(planes, p + k, dx, dy) * w;
+          entries.normal[k][i] = plane_at(planes, nrm + k, dx, dy);  // normalised in the kernel
+          if (colors) entries.vertex_color[k][i] = plane_at(planes, 1 + layout.color + k, dx, dy) * w;
+        }
+        entries.back[i] = t.facing == Facing::back ? 1.0f : 0.0f;
+        entries.weight[i] = float(groups[g].count);
+        entries.add_to_run(i, material_of(t));
+        if (g == 0) mixed.push_back({pixel, std::uint32_t(i), 0, covered});
+        mixed.back().entry_count++;
+      }
+    }
+    if constexpr (kMode == ShadingMode::gouraud) {
+      acc += float(samples - covered) * background;
+      r.targets.color->pixels[pixel] = acc * inv_samples;
+    }
+  };
+
   for (int py = r.tile_y; py <= r.tile_y1; ++py) {
     Color* row = &r.targets.color->at(0, py);
-    const std::uint32_t* ids = visible + std::size_t(py - r.tile_y) * kTileSize - r.tile_x;
+    const std::uint32_t* tile_row = visible + std::size_t(py - r.tile_y) * kTileSize * samples;
+    const std::uint32_t* ids;  // per pixel of the row, from tile_x
+    if (samples == 1) {
+      ids = tile_row;
+    } else {
+      for (int px = r.tile_x; px <= r.tile_x1; ++px) {
+        const std::uint32_t* pixel_ids = tile_row + std::size_t(px - r.tile_x) * samples;
+        std::uint32_t id = pixel_ids[0];
+        for (int s = 1; s < samples; ++s)
+          if (pixel_ids[s] != id) id = kMixedPixel;
+        row_ids[std::size_t(px - r.tile_x)] = id;
+      }
+      ids = row_ids.data();
+    }
+    ids -= r.tile_x;
     for (int px = r.tile_x; px <= r.tile_x1;) {
       const std::uint32_t id = ids[px];
       int end = px + 1;
@@ -312,6 +399,11 @@ void resolve_tile_simple(const ResolveContext& r) {
       const int n = end - px;
       if (id == kNoTriangle) {
         for (; px < end; ++px) row[px] = background;
+        continue;
+      }
+      if (id == kMixedPixel) {
+        for (; px < end; ++px)
+          resolve_mixed(px, py, tile_row + std::size_t(px - r.tile_x) * samples);
         continue;
       }
       const float* planes = r.setups.planes(id);
@@ -341,10 +433,10 @@ void resolve_tile_simple(const ResolveContext& r) {
             std::uint32_t(py) * std::uint32_t(frame.viewport.width) + std::uint32_t(px);
         for (int j = 0; j < n; ++j) {
           entries.back[i + std::size_t(j)] = back;
+          entries.weight[i + std::size_t(j)] = 0;  // the pixel's only entry
           pixel_of[i + std::size_t(j)] = first_pixel + std::uint32_t(j);
         }
-        entries.add_to_run(i, &in.materials[per_triangle_material ? in.mesh.triangle_materials[t.triangle] : 0],
-                           i + std::size_t(n));
+        entries.add_to_run(i, material_of(t), i + std::size_t(n));
         entries.count += std::size_t(n);
       }
       px = end;
@@ -353,7 +445,15 @@ void resolve_tile_simple(const ResolveContext& r) {
   if constexpr (kMode == ShadingMode::phong) {
     shade_phong_entries(frame, entries, false, NormalForm::interpolated);
     Color* image = r.targets.color->pixels.data();
-    for (std::size_t i = 0; i < entries.count; ++i) image[pixel_of[i]] = entries.color_of(i);
+    for (std::size_t i = 0; i < entries.count; ++i)
+      if (entries.weight[i] == 0) image[pixel_of[i]] = entries.color_of(i);
+    for (const MixedPixel& m : mixed) {
+      Color acc;
+      for (std::uint32_t i = m.first_entry; i < m.first_entry + m.entry_count; ++i)
+        acc += entries.weight[i] * entries.color_of(i);
+      acc += float(samples - m.covered) * background;
+      image[m.pixel] = acc * inv_samples;
+    }
   }
 }
 
@@ -403,7 +503,12 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
 
   const ResolveContext context{frame, vertices, setups, targets, offsets, buffers, tile_x, tile_y,
                                 tile_x1, tile_y1};
-  const bool simple = samples == 1 && !settings.aovs.any();
+  // The specialised resolve needs the samples centred on the pixel, and a whole pixel of one
+  // triangle to weigh exactly what one sample does (a power of two: (S c) / S == c).
+  int sum_x = 0, sum_y = 0;
+  for (const auto& offset : offsets) sum_x += offset[0], sum_y += offset[1];
+  const bool centred = sum_x == samples * int(kSubpixel) / 2 && sum_y == samples * int(kSubpixel) / 2;
+  const bool simple = centred && (samples & (samples - 1)) == 0 && !settings.aovs.any();
   if (simple && settings.shading == ShadingMode::phong)
     resolve_tile_simple<ShadingMode::phong>(context);
   else if (simple && settings.shading == ShadingMode::gouraud)

@@ -331,6 +331,24 @@ TEST(Render, EverySimdTargetGivesTheSameImage) {
     }
 }
 
+TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesImage) {
+  // Asking for an extra image sends a frame through the general resolve; the colour image must
+  // not change, at one sample and at several (where edge pixels mix triangles).
+  TestScene s = varied_scene();
+  for (int samples : {1, 4, 8})
+    for (ShadingMode mode : {ShadingMode::gouraud, ShadingMode::phong}) {
+      s.settings.samples = samples;
+      s.settings.shading = mode;
+      s.settings.aovs = {};
+      const Image specialised = s.draw().color;
+      s.settings.aovs.normal = true;
+      const Image general = s.draw().color;
+      ASSERT_EQ(std::memcmp(specialised.pixels.data(), general.pixels.data(),
+                            general.pixels.size() * sizeof(Color)), 0)
+          << "mode " << int(mode) << ", " << samples << " samples";
+    }
+}
+
 TEST(Render, LargeTrianglesGiveTheSameImageOnEverySimdTarget) {
   // At this size the floor's triangles are too large for 32-bit edge lanes (narrow_edges is
   // false), so the 64-bit lanes draw them; at 8 samples the 4-lane targets draw them one sample
