@@ -52,7 +52,7 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
   start = std::chrono::steady_clock::now();
   // Every pixel of every image is written by its tile, so reused images need no clearing.
   auto prepare = [&](Image& image) {
-    if (image.width != s.width || image.height != s.height) image = Image(s.width, s.height);
+    if (image.width != s.width || image.height != s.height) image = Image::unfilled(s.width, s.height);
   };
   prepare(out.color);
   auto make = [&](bool wanted, std::optional<Image>& image) -> Image* {
@@ -83,9 +83,16 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
 
 void Renderer::forget_meshes() { buffers_->vertices.vertex_material_of = {}; }
 
+RenderOutput Renderer::release_output() {
+  RenderOutput out = std::move(buffers_->out);
+  buffers_->out = {};  // sizes and all: the next frame makes its images again
+  return out;
+}
+
 RenderOutput render(const DrawInput& input, const ProgressCallback& progress) {
   Renderer renderer;
-  return renderer.render(input, progress);
+  renderer.render(input, progress);
+  return renderer.release_output();
 }
 
 PixelProbe probe_pixel(const DrawInput& input, int x, int y) {

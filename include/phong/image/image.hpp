@@ -9,17 +9,46 @@
 #include <cstdint>
 #include <filesystem>
 #include <span>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace phong {
 
+// An allocator whose resize() leaves new elements unwritten, for pixels that are about to be
+// overwritten: the renderer's tiles write every pixel, on the worker threads, so the memory is
+// neither zeroed first nor first touched by the calling thread alone.
+template <class T>
+struct UnfilledAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UnfilledAllocator<U>;
+  };
+  UnfilledAllocator() = default;
+  template <class U>
+  UnfilledAllocator(const UnfilledAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U*) noexcept {}  // default construction: leave the bytes as they are
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
 struct Image {
   int width = 0, height = 0;
-  std::vector<Color> pixels;  // row-major, top row first
+  std::vector<Color, UnfilledAllocator<Color>> pixels;  // row-major, top row first
 
   Image() = default;
   Image(int w, int h, Color fill = {}) : width(w), height(h), pixels(std::size_t(w) * h, fill) {}
+  // An image whose pixels are not written yet: every one must be set before it is read.
+  static Image unfilled(int w, int h) {
+    Image image;
+    image.width = w, image.height = h;
+    image.pixels.resize(std::size_t(w) * h);
+    return image;
+  }
   Color& at(int x, int y) { return pixels[std::size_t(y) * width + x]; }
   const Color& at(int x, int y) const { return pixels[std::size_t(y) * width + x]; }
 };

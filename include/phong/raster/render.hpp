@@ -97,6 +97,8 @@ class Renderer {
 
   // The output stays valid until the next call.
   const RenderOutput& render(const DrawInput& input, const ProgressCallback& progress = {});
+  // The last frame's output, moved out rather than copied (the next frame allocates anew).
+  RenderOutput release_output();
 
   void forget_meshes();
 
