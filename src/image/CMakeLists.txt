@@ -1,7 +1,7 @@
 # The Image type without files, for the WebAssembly build (no libpng, no OpenEXR): nothing that
 # reads or writes an image file.
 if(NOT PHONG_IMAGE_CODECS)
-  phong_add_module(image SOURCES atomic_file.cpp unorm.cpp DEPENDS phong::math)
+  phong_add_module(image SOURCES atomic_file.cpp pixel_memory.cpp unorm.cpp DEPENDS phong::math)
   return()
 endif()
 
@@ -11,8 +11,8 @@ find_library(PHONG_LIBDEFLATE_LIBRARY deflate REQUIRED)
 find_package(ZLIB REQUIRED)
 
 phong_add_module(image
-  SOURCES atomic_file.cpp unorm.cpp compare.cpp deflate_pieces.cpp exr_encode.cpp image_writer.cpp
-          png_encode.cpp png_read.cpp
+  SOURCES atomic_file.cpp pixel_memory.cpp unorm.cpp compare.cpp deflate_pieces.cpp exr_encode.cpp
+          image_writer.cpp png_encode.cpp png_read.cpp
   DEPENDS phong::math
   PRIVATE_DEPENDS PNG::PNG OpenEXR::OpenEXR ZLIB::ZLIB ${PHONG_LIBDEFLATE_LIBRARY}
   TESTS image_test.cpp codec_test.cpp deflate_pieces_test.cpp image_fault_test.cpp)

@@ -16,9 +16,15 @@
 
 namespace phong {
 
+// Large buffers (2 MiB and more) in transparent huge pages where the system offers them: first
+// touches of small pages are what a one-frame render spent most of its time on (pixel_memory.cpp).
+bool is_large_pixel_buffer(std::size_t bytes);
+void* allocate_large_pixel_buffer(std::size_t bytes);
+void free_large_pixel_buffer(void* p) noexcept;
+
 // An allocator whose resize() leaves new elements unwritten, for pixels that are about to be
 // overwritten: the renderer's tiles write every pixel, on the worker threads, so the memory is
-// neither zeroed first nor first touched by the calling thread alone.
+// neither zeroed first nor first touched by the calling thread alone. Large buffers as above.
 template <class T>
 struct UnfilledAllocator : std::allocator<T> {
   template <class U>
@@ -28,6 +34,15 @@ struct UnfilledAllocator : std::allocator<T> {
   UnfilledAllocator() = default;
   template <class U>
   UnfilledAllocator(const UnfilledAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) {
+    if (is_large_pixel_buffer(n * sizeof(T)))
+      return static_cast<T*>(allocate_large_pixel_buffer(n * sizeof(T)));
+    return std::allocator<T>::allocate(n);
+  }
+  void deallocate(T* p, std::size_t n) noexcept {
+    if (is_large_pixel_buffer(n * sizeof(T))) return free_large_pixel_buffer(p);
+    std::allocator<T>::deallocate(p, n);
+  }
   template <class U>
   void construct(U*) noexcept {}  // default construction: leave the bytes as they are
   template <class U, class... Args>

@@ -1,0 +1,40 @@
+// Memory for large pixel buffers. On this project's virtual machine a first touch of a 4 KiB page
+// costs about 16 us, so a 1920x1080 float image (6,100 pages) cost 100 ms of page faults; in
+// 2 MiB transparent huge pages (Linux, when the system allows them on request) it takes 13
+// faults. Measured in docs/performance.md ("End to end").
+#include "phong/image/image.hpp"
+
+#include <cstdlib>
+#include <new>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace phong {
+
+namespace {
+
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+
+std::size_t rounded_to_huge_pages(std::size_t bytes) {
+  return (bytes + kHugePage - 1) / kHugePage * kHugePage;
+}
+
+}  // namespace
+
+bool is_large_pixel_buffer(std::size_t bytes) { return bytes >= kHugePage; }
+
+void* allocate_large_pixel_buffer(std::size_t bytes) {
+  const std::size_t size = rounded_to_huge_pages(bytes);
+  void* p = std::aligned_alloc(kHugePage, size);
+  if (!p) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  madvise(p, size, MADV_HUGEPAGE);  // a hint: without huge pages the memory works as before
+#endif
+  return p;
+}
+
+void free_large_pixel_buffer(void* p) noexcept { std::free(p); }
+
+}  // namespace phong
