@@ -23,7 +23,8 @@ std::size_t rounded_to_huge_pages(std::size_t bytes) {
 
 }  // namespace
 
-bool is_large_pixel_buffer(std::size_t bytes) { return bytes >= kHugePage; }
+// From 1 MiB: at most half of the last huge page is left unused.
+bool is_large_pixel_buffer(std::size_t bytes) { return bytes >= kHugePage / 2; }
 
 void* allocate_large_pixel_buffer(std::size_t bytes) {
   const std::size_t size = rounded_to_huge_pages(bytes);

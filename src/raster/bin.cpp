@@ -9,7 +9,7 @@ namespace {
 constexpr std::size_t kSetupChunk = 8192;
 
 void setup_one(const FrameContext& frame, const VertexStage& vertices, std::uint32_t index,
-               std::vector<TriangleSetup>& out, std::vector<float>& planes) {
+               StageBuffer<TriangleSetup>& out, StageBuffer<float>& planes) {
   const auto& tri = frame.input.mesh.triangles[index];
   const CullMode cull = frame.input.settings.cull;
   auto keep = [&](bool set_up) {

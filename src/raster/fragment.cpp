@@ -65,7 +65,7 @@ void setup_planes(const FrameContext& frame, const VertexStage& vertices, const 
   attribute_planes(layout.normal, [&](std::uint32_t v, int) { return mesh.normals[v]; });
   if (in.settings.shading == ShadingMode::gouraud) {
     const bool back = t.facing == Facing::back && !vertices.back.empty();
-    const std::vector<Color>& lit = back ? vertices.back : vertices.front;
+    const StageBuffer<Color>& lit = back ? vertices.back : vertices.front;
     attribute_planes(layout.color, [&](std::uint32_t v, int) { return lit[v]; });
   } else if (!mesh.colors.empty()) {
     attribute_planes(layout.color, [&](std::uint32_t v, int) { return mesh.colors[v]; });

@@ -33,14 +33,19 @@ struct ScreenVertex {
   float inv_w;
 };
 
+// Stage buffers every element of which is written before it is read: not zeroed when they
+// grow, and first touched by the worker that fills them (in huge pages when large).
+template <class T>
+using StageBuffer = std::vector<T, UnfilledAllocator<T>>;
+
 struct VertexStage {
-  std::vector<Vec4> clip;            // clip_from_world * position
+  StageBuffer<Vec4> clip;            // clip_from_world * position
   // Per vertex: its outcode (outside which clip planes), and where it lands on screen when
   // the outcode is 0; a triangle whose three outcodes are 0 is set up from these directly.
-  std::vector<std::uint8_t> outcode;
-  std::vector<ScreenVertex> screen;
-  std::vector<Color> front, back;    // Gouraud: lit colours (back only when two-sided)
-  std::vector<ShadedTerms> front_terms, back_terms;  // Gouraud with term AOVs
+  StageBuffer<std::uint8_t> outcode;
+  StageBuffer<ScreenVertex> screen;  // only where the outcode is 0
+  StageBuffer<Color> front, back;    // Gouraud: lit colours (back only when two-sided)
+  StageBuffer<ShadedTerms> front_terms, back_terms;  // Gouraud with term AOVs
   // The material of each vertex, kept while the mesh's arrays are the same ones (a Renderer
   // drawing one mesh frame after frame); a mesh edited in place must come with new arrays
   // or a new Renderer.
@@ -243,8 +248,8 @@ inline float window_depth(const TriangleSetup& t, std::int64_t X, std::int64_t Y
 // 7 pieces each).
 struct SetupStage {
   struct Chunk {
-    std::vector<TriangleSetup> triangles;
-    std::vector<float> planes;                       // frame.planes.stride floats per triangle
+    StageBuffer<TriangleSetup> triangles;
+    StageBuffer<float> planes;                       // frame.planes.stride floats per triangle
     std::vector<std::vector<std::uint32_t>> bins;    // per tile: places in `triangles`
   };
   std::vector<Chunk> chunks;  // kept between frames for their capacity

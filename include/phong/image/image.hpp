@@ -16,7 +16,7 @@
 
 namespace phong {
 
-// Large buffers (2 MiB and more) in transparent huge pages where the system offers them: first
+// Large buffers (1 MiB and more) in transparent huge pages where the system offers them: first
 // touches of small pages are what a one-frame render spent most of its time on (pixel_memory.cpp).
 bool is_large_pixel_buffer(std::size_t bytes);
 void* allocate_large_pixel_buffer(std::size_t bytes);
