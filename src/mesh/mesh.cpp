@@ -55,16 +55,22 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
   for (std::size_t i = 0; i < n_tri; ++i)
     for (int k = 0; k < 3; ++k) corners[fill[mesh.triangles[i][k]]++] = std::uint32_t(i * 3 + k);
 
+  // Each corner's angle once (a vertex's corners are summed once for each of its corners).
+  std::vector<float> angle(n_tri * 3);
+  for (std::size_t i = 0; i < n_tri; ++i)
+    for (int k = 0; k < 3; ++k) angle[i * 3 + std::size_t(k)] = corner_angle(mesh, mesh.triangles[i], k);
+
   const float cos_crease = std::cos(crease_angle_deg * std::numbers::pi_v<float> / 180);
   TriangleMesh out_vertices;  // only positions, normals, colors are used
   out_vertices.positions.reserve(mesh.positions.size());
   const bool has_colors = !mesh.colors.empty();
   std::vector<std::array<std::uint32_t, 3>> triangles = mesh.triangles;
 
+  std::vector<std::pair<Vec3, std::uint32_t>> made;  // (normal, output index) at this vertex
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
     // Each corner's normal: the angle-weighted sum over the vertex's faces within the crease
     // angle of the corner's own face. Corners with equal sums share one output vertex.
-    std::vector<std::pair<Vec3, std::uint32_t>> made;  // (normal, output index) at this vertex
+    made.clear();
     for (std::uint32_t c = first[v]; c < first[v + 1]; ++c) {
       std::uint32_t tri = corners[c] / 3;
       Vec3 own = face_normals[tri];
@@ -72,8 +78,7 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
       for (std::uint32_t d = first[v]; d < first[v + 1]; ++d) {
         std::uint32_t other = corners[d] / 3;
         if (dot(face_normals[other], own) >= cos_crease || other == tri)
-          sum += corner_angle(mesh, mesh.triangles[other], int(corners[d] % 3)) *
-                 face_normals[other];
+          sum += angle[corners[d]] * face_normals[other];
       }
       Vec3 normal = normalize_or_zero(sum);
       std::uint32_t index = 0;
