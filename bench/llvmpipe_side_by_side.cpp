@@ -142,9 +142,13 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
   }
-  // The built-in scene (its own materials and 4 lights) with 4 samples per pixel for phong.
-  // The OpenGL reference draws into OSMesa's single-sampled buffer (it has no multisampled
-  // framebuffer object path), so llvmpipe's figure is at 1 sample: a lower bound on its cost.
+  // The built-in scene (its own materials and 4 lights) at 4 samples per pixel on both sides:
+  // llvmpipe draws into a 4x multisampled framebuffer object, resolved at the end of the frame.
+  gl::GlRenderer gl4(width, height, 4);
+  if (!gl4.ok()) {
+    std::fprintf(stderr, "OpenGL reference, 4 samples: %s\n", gl4.error().c_str());
+    return 1;
+  }
   auto builtin = make_frame(builtin_scene(), OutputKind::fixed_point);
   if (!builtin) {
     std::fprintf(stderr, "built-in scene: %s\n", builtin.error().message.c_str());
@@ -155,23 +159,21 @@ int main(int argc, char** argv) {
     input.settings.width = width, input.settings.height = height;
     input.settings.shading = mode;
     input.settings.threads = threads;
-    DrawInput input_gl = input;
     input.settings.samples = 4;
-    input_gl.settings.samples = 1;
     ours.render(input);
-    gl.draw(input_gl);
+    gl4.draw(input);
     std::vector<double> a, b;
     for (int f = 0; f < frames; ++f) {
       auto t0 = std::chrono::steady_clock::now();
       ours.render(input);
       auto t1 = std::chrono::steady_clock::now();
-      gl.draw(input_gl);
+      gl4.draw(input);
       auto t2 = std::chrono::steady_clock::now();
       a.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
       b.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
     }
     double ma = median(a), mb = median(b);
-    std::printf("%-20s %-8s %10.1f %12.1f %7.2fx  (phong 4 samples, llvmpipe 1)\n",
+    std::printf("%-20s %-8s %10.1f %12.1f %7.2fx  (4 samples each)\n",
                 "built-in 4x", mode == ShadingMode::phong ? "phong" : "gouraud", ma, mb, mb / ma);
   }
   return 0;

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 namespace phong::gl {
@@ -115,9 +116,10 @@ struct GlRenderer::State {
   std::vector<unsigned char> buffer;
   int width = 0, height = 0;
   GLuint program = 0;
+  GLuint multisampled = 0, color = 0, depth = 0;  // the framebuffer object when samples > 1
 };
 
-GlRenderer::GlRenderer(int width, int height) : state_(std::make_unique<State>()) {
+GlRenderer::GlRenderer(int width, int height, int samples) : state_(std::make_unique<State>()) {
   state_->width = width, state_->height = height;
   state_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
   if (!state_->context) {
@@ -138,7 +140,31 @@ GlRenderer::GlRenderer(int width, int height) : state_(std::make_unique<State>()
   glLinkProgram(state_->program);
   GLint linked = 0;
   glGetProgramiv(state_->program, GL_LINK_STATUS, &linked);
-  if (!linked) error_ = "shader program failed to link";
+  if (!linked) {
+    error_ = "shader program failed to link";
+    return;
+  }
+  if (samples > 1) {
+    GLint most = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &most);
+    if (most < samples) {
+      error_ = "this OpenGL offers at most " + std::to_string(most) + " samples per pixel";
+      return;
+    }
+    glGenRenderbuffers(1, &state_->color);
+    glBindRenderbuffer(GL_RENDERBUFFER, state_->color);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    glGenRenderbuffers(1, &state_->depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, state_->depth);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+    glGenFramebuffers(1, &state_->multisampled);
+    glBindFramebuffer(GL_FRAMEBUFFER, state_->multisampled);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, state_->color);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, state_->depth);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      error_ = "the multisampled framebuffer object is incomplete";
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
 }
 
 GlRenderer::~GlRenderer() {
@@ -161,6 +187,10 @@ Image GlRenderer::render(const DrawInput& input) {
 void GlRenderer::draw(const DrawInput& input) {
   const RenderSettings& s = input.settings;
   const int w = state_->width, h = state_->height;
+  if (state_->multisampled) {
+    glBindFramebuffer(GL_FRAMEBUFFER, state_->multisampled);
+    glEnable(GL_MULTISAMPLE);
+  }
   glViewport(0, 0, w, h);
   glDisable(GL_DITHER);  // dithering would add noise to the comparison
   glClearColor(s.background.r, s.background.g, s.background.b, 1);
@@ -277,6 +307,12 @@ void GlRenderer::draw(const DrawInput& input) {
     glDrawElements(GL_TRIANGLES, GLsizei((run_end - run_start) * 3), GL_UNSIGNED_INT,
                    indices + run_start * 3);
     run_start = run_end;
+  }
+  if (state_->multisampled) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, state_->multisampled);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
   glFinish();
 }

@@ -14,8 +14,10 @@ namespace phong::gl {
 
 class GlRenderer {
  public:
-  // One off-screen context of the given size; error() says why if it could not be made.
-  GlRenderer(int width, int height);
+  // One off-screen context of the given size; error() says why if it could not be made. With
+  // samples > 1 it draws into a multisampled framebuffer object and resolves it into OSMesa's
+  // buffer (glBlitFramebuffer) at the end of each draw.
+  GlRenderer(int width, int height, int samples = 1);
   ~GlRenderer();
   GlRenderer(const GlRenderer&) = delete;
   GlRenderer& operator=(const GlRenderer&) = delete;

@@ -16,6 +16,11 @@ int main(int argc, char** argv) {
   app.add_option("--shading", shading, "flat, gouraud or phong")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
   app.add_option("--size", size, "WxH");
+  int samples = 1;
+  app.add_option("--samples", samples,
+                 "samples per pixel: above 1, a multisampled framebuffer object (the scene's own "
+                 "samples are not used, so that comparisons default to one)")
+      ->check(CLI::Range(1, 64));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -56,7 +61,7 @@ int main(int argc, char** argv) {
   }
   const RenderSettings& settings = frame.value().settings;
   DrawInput input = frame.value().input();
-  gl::GlRenderer gl(settings.width, settings.height);
+  gl::GlRenderer gl(settings.width, settings.height, samples);
   if (!gl.ok()) {
     std::fprintf(stderr, "phong_gl_reference: %s\n", gl.error().c_str());
     return 1;
