@@ -81,7 +81,7 @@ struct TriangleSetup {
   double z_a, z_b, z_c;           // window depth = z_a X + z_b Y + z_c
   std::array<float, 3> inv_w;     // 1 / clip w at each corner
   std::array<std::array<float, 3>, 3> weights;  // corner i's weights of the original vertices
-  int min_x, min_y, max_x, max_y; // pixel bounds, inclusive, inside the image
+  int min_x, min_y, max_x, max_y; // pixels whose samples the box can hold, inclusive, inside the image
   std::uint32_t triangle;
   Facing facing;
   // Every edge value the lane kernels compute for this triangle fits 32 bits (they step
@@ -91,6 +91,10 @@ struct TriangleSetup {
 
 struct Viewport {
   int width, height;
+  // The smallest and largest sample offset inside a pixel, in 1/256 pixel, on each axis: setup
+  // bounds a triangle by the pixels whose samples its box can hold (the whole pixel by default).
+  int sample_min_x = 0, sample_max_x = int(kSubpixel) - 1;
+  int sample_min_y = 0, sample_max_y = int(kSubpixel) - 1;
 };
 
 // Which attributes a frame interpolates, as planes in screen space (setup_planes): a triangle's

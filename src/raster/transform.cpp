@@ -28,9 +28,18 @@ FrameContext make_frame_context(const DrawInput& input, FrameUse use) {
   take(all || gouraud || (phong && vertex_colors && !input.mesh.colors.empty()), layout.color);
   take(all || (gouraud && s.aovs.any_term()), layout.weights);
   layout.stride = 5 + 3 * slots;
+  Viewport viewport{s.width, s.height};
+  const auto offsets = sample_offsets(s.samples);
+  viewport.sample_min_x = viewport.sample_min_y = int(kSubpixel);
+  viewport.sample_max_x = viewport.sample_max_y = -1;
+  for (const auto& [x, y] : offsets) {
+    viewport.sample_min_x = std::min(viewport.sample_min_x, x);
+    viewport.sample_max_x = std::max(viewport.sample_max_x, x);
+    viewport.sample_min_y = std::min(viewport.sample_min_y, y);
+    viewport.sample_max_y = std::max(viewport.sample_max_y, y);
+  }
   const LightingKernel& kernel = lighting_kernel(s.simd);
-  return {input, clip_from_world, {s.width, s.height}, eye_of(c), &kernel,
-          &raster_lanes(kernel.target), layout};
+  return {input, clip_from_world, viewport, eye_of(c), &kernel, &raster_lanes(kernel.target), layout};
 }
 
 namespace {
