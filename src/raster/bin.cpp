@@ -12,13 +12,15 @@ void setup_one(const FrameContext& frame, const VertexStage& vertices, std::uint
                StageBuffer<TriangleSetup>& out, StageBuffer<float>& planes) {
   const auto& tri = frame.input.mesh.triangles[index];
   const CullMode cull = frame.input.settings.cull;
+  SetupCorners corners_of_last;
   auto keep = [&](bool set_up) {
     if (!set_up) {
       out.pop_back();
       return;
     }
     planes.resize(planes.size() + std::size_t(frame.planes.stride));
-    setup_planes(frame, vertices, out.back(), planes.data() + planes.size() - frame.planes.stride);
+    setup_planes(frame, vertices, out.back(), corners_of_last,
+                 planes.data() + planes.size() - frame.planes.stride);
   };
   // Most triangles lie inside the view volume: set up from the vertices' own screen positions,
   // with no polygon to build (clip_triangle would return the same three corners).
@@ -26,14 +28,14 @@ void setup_one(const FrameContext& frame, const VertexStage& vertices, std::uint
     static constexpr std::array<std::array<float, 3>, 3> kCorners{
         {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
     keep(setup_triangle({vertices.screen[tri[0]], vertices.screen[tri[1]], vertices.screen[tri[2]]},
-                        kCorners, index, frame.viewport, cull, out.emplace_back()));
+                        kCorners, index, frame.viewport, cull, out.emplace_back(), corners_of_last));
     return;
   }
   std::array<ClipVertex, 3> corners{ClipVertex{vertices.clip[tri[0]], {1, 0, 0}},
                                     ClipVertex{vertices.clip[tri[1]], {0, 1, 0}},
                                     ClipVertex{vertices.clip[tri[2]], {0, 0, 1}}};
   auto emit = [&](const ClipVertex& a, const ClipVertex& b, const ClipVertex& c) {
-    keep(setup_triangle(a, b, c, index, frame.viewport, cull, out.emplace_back()));
+    keep(setup_triangle(a, b, c, index, frame.viewport, cull, out.emplace_back(), corners_of_last));
   };
   ClipPolygon polygon;
   clip_triangle(corners, polygon);

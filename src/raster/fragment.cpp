@@ -20,7 +20,7 @@ Color lighting_with_terms(const SurfacePoint& p, const Eye& eye, const Material&
 }
 
 void setup_planes(const FrameContext& frame, const VertexStage& vertices, const TriangleSetup& t,
-                  float* out) {
+                  const SetupCorners& corners, float* out) {
   const DrawInput& in = frame.input;
   const TriangleMesh& mesh = in.mesh;
   const PlaneLayout& layout = frame.planes;
@@ -40,13 +40,13 @@ void setup_planes(const FrameContext& frame, const VertexStage& vertices, const 
       b += double(t.b[i]) * q[i];
       c += edge_at_origin[i] * q[i];
     }
-    p[0] = float(a * t.inv_area2 * double(kSubpixel));
-    p[1] = float(b * t.inv_area2 * double(kSubpixel));
-    p[2] = float(c * t.inv_area2);
+    p[0] = float(a * corners.inv_area2 * double(kSubpixel));
+    p[1] = float(b * corners.inv_area2 * double(kSubpixel));
+    p[2] = float(c * corners.inv_area2);
   };
   out[0] = float(t.min_x);
   out[1] = float(t.min_y);
-  plane({t.inv_w[0], t.inv_w[1], t.inv_w[2]}, out + 2);
+  plane({corners.inv_w[0], corners.inv_w[1], corners.inv_w[2]}, out + 2);
   // An attribute of the original vertices, at each corner (a corner of a clipped piece carries
   // weights of the original triangle), over w.
   auto attribute_planes = [&](int slot, auto&& vertex_value) {
@@ -55,8 +55,8 @@ void setup_planes(const FrameContext& frame, const VertexStage& vertices, const 
       std::array<double, 3> q;
       for (int i = 0; i < 3; ++i) {
         float corner = 0;
-        for (int v = 0; v < 3; ++v) corner += t.weights[i][v] * vertex_value(tri[v], v)[k];
-        q[i] = double(corner) * t.inv_w[i];
+        for (int v = 0; v < 3; ++v) corner += corners.weights[i][v] * vertex_value(tri[v], v)[k];
+        q[i] = double(corner) * corners.inv_w[i];
       }
       plane(q, out + 2 + 3 * (1 + slot + int(k)));
     }

@@ -77,16 +77,21 @@ struct TriangleSetup {
   // E_i(X, Y) = a_i X + b_i Y + c_i, X and Y in 1/256 pixel, for the edge opposite corner i;
   // positive inside. bias_i is 0 on a top or left edge and -1 otherwise (the fill rule).
   std::array<std::int64_t, 3> a, b, c, bias;
-  double inv_area2;               // 1 / (E_0 + E_1 + E_2), so lambda_i = E_i * inv_area2
   double z_a, z_b, z_c;           // window depth = z_a X + z_b Y + z_c
-  std::array<float, 3> inv_w;     // 1 / clip w at each corner
-  std::array<std::array<float, 3>, 3> weights;  // corner i's weights of the original vertices
   int min_x, min_y, max_x, max_y; // pixels whose samples the box can hold, inclusive, inside the image
   std::uint32_t triangle;
   Facing facing;
   // Every edge value the lane kernels compute for this triangle fits 32 bits (they step
   // through its bounds plus one group of lanes); otherwise they use 64-bit lanes.
   bool narrow_edges;
+};
+
+// What setup_planes needs of a triangle besides its TriangleSetup, and the rasterizer never
+// reads: kept out of TriangleSetup, which every tile the triangle touches reads again.
+struct SetupCorners {
+  double inv_area2;               // 1 / (E_0 + E_1 + E_2), so lambda_i = E_i * inv_area2
+  std::array<float, 3> inv_w;     // 1 / clip w at each corner
+  std::array<std::array<float, 3>, 3> weights;  // corner i's weights of the original vertices
 };
 
 struct Viewport {
@@ -147,11 +152,12 @@ ScreenVertex to_screen(const Vec4& clip, const Viewport& viewport);
 // weights of the original triangle's vertices.
 bool setup_triangle(const std::array<ScreenVertex, 3>& corners,
                     const std::array<std::array<float, 3>, 3>& weights, std::uint32_t triangle,
-                    const Viewport& viewport, CullMode cull, TriangleSetup& out);
+                    const Viewport& viewport, CullMode cull, TriangleSetup& out,
+                    SetupCorners& corners_out);
 // The same for a piece of a clipped triangle.
 bool setup_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
                     std::uint32_t triangle, const Viewport& viewport, CullMode cull,
-                    TriangleSetup& out);
+                    TriangleSetup& out, SetupCorners& corners_out);
 
 // Sample offsets inside a pixel, in 1/256 pixel: the centre for 1 sample, a rotated grid for 4,
 // an n-rooks pattern otherwise.
@@ -177,7 +183,7 @@ struct Fragment {
 
 // The planes of triangle t (frame.planes.stride floats at out), from its corners' values.
 void setup_planes(const FrameContext& frame, const VertexStage& vertices, const TriangleSetup& t,
-                  float* out);
+                  const SetupCorners& corners, float* out);
 
 // Plane `plane` of a triangle's planes (0: 1/w, then the attribute slots' planes) at (dx, dy)
 // from their origin.

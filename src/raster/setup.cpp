@@ -29,15 +29,17 @@ ScreenVertex to_screen(const Vec4& clip, const Viewport& vp) {
 
 bool setup_triangle(const ClipVertex& c0, const ClipVertex& c1, const ClipVertex& c2,
                     std::uint32_t triangle, const Viewport& viewport, CullMode cull,
-                    TriangleSetup& out) {
+                    TriangleSetup& out, SetupCorners& corners_out) {
   return setup_triangle({to_screen(c0.clip, viewport), to_screen(c1.clip, viewport),
                          to_screen(c2.clip, viewport)},
-                        {c0.weights, c1.weights, c2.weights}, triangle, viewport, cull, out);
+                        {c0.weights, c1.weights, c2.weights}, triangle, viewport, cull, out,
+                        corners_out);
 }
 
 bool setup_triangle(const std::array<ScreenVertex, 3>& corners,
                     const std::array<std::array<float, 3>, 3>& weights, std::uint32_t triangle,
-                    const Viewport& viewport, CullMode cull, TriangleSetup& out) {
+                    const Viewport& viewport, CullMode cull, TriangleSetup& out,
+                    SetupCorners& corners_out) {
   std::array<ScreenVertex, 3> v = corners;
   std::array<int, 3> corner{0, 1, 2};  // which of the given corners each of v is
   std::int64_t area2 = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[1].y - v[0].y) * (v[2].x - v[0].x);
@@ -65,19 +67,20 @@ bool setup_triangle(const std::array<ScreenVertex, 3>& corners,
     // top edge instead, a row of pixel centres on a horizontal edge went the other way.
     bool top_left = out.a[i] > 0 || (out.a[i] == 0 && out.b[i] < 0);
     out.bias[i] = top_left ? 0 : -1;
-    out.inv_w[i] = v[i].inv_w;
-    out.weights[i] = weights[std::size_t(corner[i])];
+    corners_out.inv_w[i] = v[i].inv_w;
+    corners_out.weights[i] = weights[std::size_t(corner[i])];
   }
-  out.inv_area2 = 1.0 / double(area2);
+  const double inv_area2 = 1.0 / double(area2);
+  corners_out.inv_area2 = inv_area2;
   out.z_a = out.z_b = out.z_c = 0;
   for (int i = 0; i < 3; ++i) {
     out.z_a += double(out.a[i]) * v[i].z;
     out.z_b += double(out.b[i]) * v[i].z;
     out.z_c += double(out.c[i]) * v[i].z;
   }
-  out.z_a *= out.inv_area2;
-  out.z_b *= out.inv_area2;
-  out.z_c *= out.inv_area2;
+  out.z_a *= inv_area2;
+  out.z_b *= inv_area2;
+  out.z_c *= inv_area2;
 
   std::int64_t min_x = std::min({v[0].x, v[1].x, v[2].x}), max_x = std::max({v[0].x, v[1].x, v[2].x});
   std::int64_t min_y = std::min({v[0].y, v[1].y, v[2].y}), max_y = std::max({v[0].y, v[1].y, v[2].y});
