@@ -41,7 +41,28 @@ struct SampleGroup {
   std::uint32_t triangle;
   int count;
   int sum_x, sum_y;  // of the samples' offsets, 1/256 pixel
+  // Where the group is shaded: the mean of its samples, in image pixels.
+  double mean_x(int px) const { return px + double(sum_x) / (double(count) * kSubpixel); }
+  double mean_y(int py) const { return py + double(sum_y) / (double(count) * kSubpixel); }
 };
+
+// A pixel's samples grouped by the triangle they show, in the order of first appearance;
+// returns the number of groups.
+int group_samples(const std::uint32_t* ids, const std::vector<std::array<int, 2>>& offsets,
+                  std::array<SampleGroup, kMaxSamples>& groups) {
+  int group_count = 0;
+  for (std::size_t s = 0; s < offsets.size(); ++s) {
+    const std::uint32_t id = ids[s];
+    if (id == kNoTriangle) continue;
+    int g = 0;
+    while (g < group_count && groups[g].triangle != id) ++g;
+    if (g == group_count) groups[group_count++] = {id, 0, 0, 0};
+    groups[g].count++;
+    groups[g].sum_x += offsets[s][0];
+    groups[g].sum_y += offsets[s][1];
+  }
+  return group_count;
+}
 
 // What the resolve found to shade in a tile, in pixel order: one entry per pixel and triangle it
 // shows. Phong entries are shaded together afterwards, in SIMD lanes, in runs of one material;
@@ -199,22 +220,9 @@ void resolve_tile(const ResolveContext& r) {
         std::uint32_t id = r.buffers.triangle[base];
         if (id != kNoTriangle) add(id, px + 0.5, py + 0.5, 1.0f);
       } else {
-        int group_count = 0;
-        for (int s = 0; s < samples; ++s) {
-          std::uint32_t id = r.buffers.triangle[base + s];
-          if (id == kNoTriangle) continue;
-          int g = 0;
-          while (g < group_count && groups[g].triangle != id) ++g;
-          if (g == group_count) groups[group_count++] = {id, 0, 0, 0};
-          groups[g].count++;
-          groups[g].sum_x += r.offsets[s][0];
-          groups[g].sum_y += r.offsets[s][1];
-        }
-        for (int g = 0; g < group_count; ++g) {
-          double x = px + double(groups[g].sum_x) / (double(groups[g].count) * kSubpixel);
-          double y = py + double(groups[g].sum_y) / (double(groups[g].count) * kSubpixel);
-          add(groups[g].triangle, x, y, float(groups[g].count));
-        }
+        const int group_count = group_samples(&r.buffers.triangle[base], r.offsets, groups);
+        for (int g = 0; g < group_count; ++g)
+          add(groups[g].triangle, groups[g].mean_x(px), groups[g].mean_y(py), float(groups[g].count));
       }
       entry_count[pixel] = std::uint32_t(entries.count) - first_entry[pixel];
     }
@@ -327,26 +335,16 @@ void resolve_tile_simple(const ResolveContext& r) {
 
   // A pixel of several triangles: each group of samples at its mean position.
   auto resolve_mixed = [&](int px, int py, const std::uint32_t* ids) {
-    int group_count = 0, covered = 0;
-    for (int s = 0; s < samples; ++s) {
-      const std::uint32_t id = ids[s];
-      if (id == kNoTriangle) continue;
-      ++covered;
-      int g = 0;
-      while (g < group_count && groups[g].triangle != id) ++g;
-      if (g == group_count) groups[group_count++] = {id, 0, 0, 0};
-      groups[g].count++;
-      groups[g].sum_x += r.offsets[s][0];
-      groups[g].sum_y += r.offsets[s][1];
-    }
+    const int group_count = group_samples(ids, r.offsets, groups);
+    int covered = 0;
+    for (int g = 0; g < group_count; ++g) covered += groups[g].count;
     const std::uint32_t pixel = std::uint32_t(py) * std::uint32_t(frame.viewport.width) + std::uint32_t(px);
     Color acc;
     for (int g = 0; g < group_count; ++g) {
-      const double x = px + double(groups[g].sum_x) / (double(groups[g].count) * kSubpixel);
-      const double y = py + double(groups[g].sum_y) / (double(groups[g].count) * kSubpixel);
       const std::uint32_t id = groups[g].triangle;
       const float* planes = r.setups.planes(id);
-      const float dx = float(x) - planes[0], dy = float(y) - planes[1];
+      const float dx = float(groups[g].mean_x(px)) - planes[0];
+      const float dy = float(groups[g].mean_y(py)) - planes[1];
       const float w = 1 / plane_at(planes, 0, dx, dy);
       if constexpr (kMode == ShadingMode::gouraud) {
         const int c = 1 + layout.color;
