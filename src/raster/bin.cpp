@@ -2,11 +2,15 @@
 #include "parallel.hpp"
 #include "pipeline.hpp"
 
+#include <algorithm>
+
 namespace phong::raster {
 
 namespace {
 
-constexpr std::size_t kSetupChunk = 8192;
+// Chunks of consecutive triangles: about 8 per worker, so that the workers finish together,
+// and between these sizes (a chunk's triangles are numbered in 16 bits, up to 7 pieces each).
+constexpr std::size_t kSmallestSetupChunk = 1024, kLargestSetupChunk = 8192;
 
 void setup_one(const FrameContext& frame, const VertexStage& vertices, std::uint32_t index,
                StageBuffer<TriangleSetup>& out, StageBuffer<float>& planes) {
@@ -48,8 +52,11 @@ void setup_one(const FrameContext& frame, const VertexStage& vertices, std::uint
 void setup_triangles(const FrameContext& frame, const VertexStage& vertices, SetupStage& out,
                      WorkerPool& pool) {
   const std::size_t n = frame.input.mesh.triangles.size();
-  static_assert(kSetupChunk * 7 <= (std::size_t(1) << SetupStage::kPlaceBits));
-  const int chunks = int((n + kSetupChunk - 1) / kSetupChunk);
+  static_assert(kLargestSetupChunk * 7 <= (std::size_t(1) << SetupStage::kPlaceBits));
+  const std::size_t per_worker = 8 * std::size_t(pool.threads());
+  const std::size_t chunk_size =
+      std::clamp((n + per_worker - 1) / per_worker, kSmallestSetupChunk, kLargestSetupChunk);
+  const int chunks = int((n + chunk_size - 1) / chunk_size);
   out.chunk_count = chunks;
   if (out.chunks.size() < std::size_t(chunks)) out.chunks.resize(std::size_t(chunks));
   out.tiles_x = (frame.viewport.width + kTileSize - 1) / kTileSize;
@@ -58,7 +65,7 @@ void setup_triangles(const FrameContext& frame, const VertexStage& vertices, Set
   const std::size_t tiles = std::size_t(out.tiles_x) * out.tiles_y;
   pool.run(chunks, [&](int c) {
     SetupStage::Chunk& chunk = out.chunks[std::size_t(c)];
-    std::size_t begin = std::size_t(c) * kSetupChunk, end = std::min(n, begin + kSetupChunk);
+    std::size_t begin = std::size_t(c) * chunk_size, end = std::min(n, begin + chunk_size);
     chunk.triangles.clear();
     chunk.triangles.reserve(end - begin);
     chunk.planes.clear();

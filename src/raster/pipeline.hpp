@@ -254,7 +254,7 @@ inline float window_depth(const TriangleSetup& t, std::int64_t X, std::int64_t Y
 // by one task each; for each screen tile, each chunk lists the triangles that may touch it.
 // A tile reads the chunks in order, so its triangles come in submission order (depth ties
 // resolve as OpenGL's GL_LESS does) whatever the thread count. A triangle's id is its chunk
-// and its place there (chunk << 16 | place: a chunk of 8192 triangles clips into at most
+// and its place there (chunk << 16 | place: a chunk of at most 8192 triangles clips into at most
 // 7 pieces each).
 struct SetupStage {
   struct Chunk {

@@ -44,7 +44,9 @@ FrameContext make_frame_context(const DrawInput& input, FrameUse use) {
 
 namespace {
 
-constexpr int kVertexBatch = 4096;
+// Batches of vertices: about 8 per worker, so that the workers finish together, of at most
+// kVertexBatch (the size of a worker's arrays for the lighting kernel) and at least 1024.
+constexpr int kVertexBatch = 4096, kSmallestVertexBatch = 1024;
 
 // Each vertex belongs to one material: assembly splits vertices shared across materials.
 void material_of_vertices(const TriangleMesh& mesh, std::vector<std::uint32_t>& material) {
@@ -131,10 +133,13 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool&
       if (two_sided) out.back_terms.resize(n);
     }
   }
-  int batches = int((n + kVertexBatch - 1) / kVertexBatch);
+  const std::size_t per_worker = 8 * std::size_t(pool.threads());
+  const std::size_t batch_size = std::clamp((n + per_worker - 1) / per_worker,
+                                            std::size_t(kSmallestVertexBatch), std::size_t(kVertexBatch));
+  const int batches = int((n + batch_size - 1) / batch_size);
   pool.run(batches, [&](int batch) {
-    std::size_t begin = std::size_t(batch) * kVertexBatch;
-    std::size_t end = std::min(n, begin + kVertexBatch);
+    std::size_t begin = std::size_t(batch) * batch_size;
+    std::size_t end = std::min(n, begin + batch_size);
     for (std::size_t v = begin; v < end; ++v) {
       const Vec4 clip = transform_point(frame.clip_from_world, mesh.positions[v]);
       out.clip[v] = clip;
