@@ -6,6 +6,7 @@
 # coverage per target.
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]     e.g. scripts/fuzz.sh 3600 obj scene
 # Corpora grow in build-fuzz/corpus/<target>/ and are reused by the next run.
+# PHONG_JOBS sets the build (and test) job count; default: every core.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-45}
@@ -17,7 +18,7 @@ targets=("$@")
 ./scripts/install-deps.sh
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DPHONG_BUILD_FUZZERS=ON -DPHONG_BUILD_TESTS=OFF -DPHONG_BUILD_BENCHMARKS=OFF -DPHONG_BUILD_PYTHON=OFF > /dev/null
-cmake --build build-fuzz --target phong_fuzzers --parallel "$(nproc)"
+cmake --build build-fuzz --target phong_fuzzers --parallel "${PHONG_JOBS:-$(nproc)}"
 fuzz/gather-seeds.sh build-fuzz/seeds > /dev/null
 
 # Stack traces with function names and lines in the logs.
