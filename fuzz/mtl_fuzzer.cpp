@@ -13,5 +13,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   for (const MeshMaterial& m : r.value().materials) fuzz::check_material(m.material);
+  fuzz::check_warnings(r.value().warnings);
   return 0;
 }

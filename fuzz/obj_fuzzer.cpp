@@ -15,5 +15,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   fuzz::check_mesh(r.value().mesh, fuzz::kFuzzMeshLimits);
+  fuzz::check_warnings(r.value().warnings);
   return 0;
 }

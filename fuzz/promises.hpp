@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace phong::fuzz {
 
@@ -35,10 +36,14 @@ inline void check_material(const Material& m) {
   require(std::isfinite(m.shininess) && m.shininess >= 0, "shininess is finite and >= 0");
 }
 
-// Unit within float rounding, or exactly zero ("no orientation").
-inline bool unit_or_zero(const Vec3& n) {
-  if (n.x == 0 && n.y == 0 && n.z == 0) return true;
-  return all_finite(n) && std::abs(length(n) - 1) < 1e-4f;
+// Unit within float rounding.
+inline bool unit(const Vec3& n) { return all_finite(n) && std::abs(length(n) - 1) < 1e-4f; }
+
+// A message quoting the file keeps it printable: no newline, escape or other control character.
+inline bool printable(std::string_view message) {
+  for (char c : message)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return false;
+  return true;
 }
 
 inline void check_mesh(const TriangleMesh& mesh, const MeshLimits& limits) {
@@ -49,7 +54,8 @@ inline void check_mesh(const TriangleMesh& mesh, const MeshLimits& limits) {
     for (std::uint32_t i : t) require(i < n, "every triangle index is in range");
   for (const Vec3& p : mesh.positions) require(all_finite(p), "every position is finite");
   require(mesh.normals.empty() || mesh.normals.size() == n, "normals: none or one per position");
-  for (const Vec3& v : mesh.normals) require(unit_or_zero(v), "every normal is unit or zero");
+  // A file's normals are normalised whatever their finite length, or all generated later.
+  for (const Vec3& v : mesh.normals) require(unit(v), "every normal is unit");
   require(mesh.colors.empty() || mesh.colors.size() == n, "colours: none or one per position");
   for (const Color& c : mesh.colors) require(finite_non_negative(c), "colours are finite and >= 0");
   require(mesh.triangle_materials.empty() || mesh.triangle_materials.size() == mesh.triangles.size(),
@@ -62,7 +68,12 @@ inline void check_mesh(const TriangleMesh& mesh, const MeshLimits& limits) {
 // An error names the input: every message starts with the name the loader was given.
 inline void check_error(const Error& error, std::string_view name) {
   require(std::string_view(error.message).starts_with(name), "an error message names the input");
-  require(error.message.find('\n') == std::string::npos, "an error message is one line");
+  require(printable(error.message), "an error message is one line without control characters");
+}
+
+inline void check_warnings(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings)
+    require(printable(w), "a warning is one line without control characters");
 }
 
 }  // namespace phong::fuzz

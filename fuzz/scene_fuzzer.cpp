@@ -1,6 +1,7 @@
 // libFuzzer target: scene files (JSON, docs/scene-format.md). parse_scene reads no files: mesh
 // paths are only resolved, so the input alone decides what happens.
 #include "promises.hpp"
+#include "phong/math/mat.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -23,6 +24,10 @@ void check_scene(const Scene& s, const SceneLimits& limits) {
   require(c.fov_y_deg > 0 && c.fov_y_deg < 180, "fov_y_deg is in (0, 180)");
   require(std::isfinite(c.far) && c.near > 0 && c.far > c.near, "0 < near < far, finite");
   require(!(c.eye == c.target), "eye and target differ");
+  // What the renderer builds from them: a view rotation of three finite unit rows.
+  const Mat4 view = look_at(c.eye, c.target, c.up);
+  for (int row = 0; row < 3; ++row)
+    require(unit(Vec3{view(row, 0), view(row, 1), view(row, 2)}), "the camera's view rotation is orthonormal");
 
   if (s.lighting.global_ambient)
     require(finite_non_negative(*s.lighting.global_ambient), "global ambient is finite and >= 0");
@@ -76,5 +81,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   fuzz::check_scene(r.value(), limits);
+  fuzz::check_warnings(r.value().warnings);
   return 0;
 }

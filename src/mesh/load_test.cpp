@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 
@@ -267,6 +268,64 @@ TEST(Ply, ReadsNothingForAnElementWithoutPropertiesHoweverLargeItsCount) {
   auto r = parse_ply(header + body, "extra.ply");
   ASSERT_TRUE(r) << r.error().message;
   EXPECT_EQ(r.value().mesh.triangle_count(), 1u);
+}
+
+
+TEST(Obj, EscapesControlCharactersInMessagesAndWarnings) {
+  // An escape sequence in a statement or material name would otherwise reach the terminal.
+  auto warned = parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\n\x1b[2J 1\nusemtl red\x07\nf 1 2 3\n", "esc.obj",
+                          std::nullopt);
+  ASSERT_TRUE(warned) << warned.error().message;
+  const auto& warnings = warned.value().warnings;
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_EQ(warnings[0], "esc.obj:4: unknown statement \"\\x1b[2J\" ignored");
+  EXPECT_EQ(warnings[1], "esc.obj:5: material \"red\\x07\" is not in any material library; using the default");
+  auto failed = parse_obj("v 0 0 0\nf 1 1 \x1b]0;x\x07\n", "esc.obj", std::nullopt);
+  ASSERT_FALSE(failed);
+  EXPECT_EQ(failed.error().message, "esc.obj:2:7: \"\\x1b]0;x\\x07\" is not a vertex index");
+  auto material = parse_mtl("newmtl a\n\x1b[31mKd 1\n", "esc.mtl");
+  ASSERT_TRUE(material);
+  ASSERT_EQ(material.value().warnings.size(), 1u);
+  EXPECT_EQ(material.value().warnings[0], "esc.mtl:2: unknown MTL statement \"\\x1b[31mKd\" ignored");
+  auto ply = parse_ply("ply\nformat \x1b[31m 1.0\nend_header\n", "esc.ply");
+  ASSERT_FALSE(ply);
+  EXPECT_EQ(ply.error().message, "esc.ply:2:8: unknown format \"\\x1b[31m\"");
+  auto stl = parse_stl("solid a\nfacet normal 0 0 1\nouter loop\nvertex 0 \x1b[1m 0\n", "esc.stl");
+  ASSERT_FALSE(stl);
+  EXPECT_EQ(stl.error().message, "esc.stl:4:10: \"\\x1b[1m\" is not a finite number");
+}
+
+TEST(Obj, NormalisesFileNormalsOfAnyFiniteLength) {
+  // In float, the squares of 3e38 overflow and those of 1e-30 underflow: both became zero
+  // normals ("no orientation") or made phong drop the file's normals.
+  auto r = parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 3e38 3e38 0\nvn 0 0 1e-30\nvn 0 -2 0\n"
+                     "f 1//1 2//2 3//3\n", "normals.obj", std::nullopt);
+  ASSERT_TRUE(r) << r.error().message;
+  const auto& normals = r.value().mesh.normals;
+  ASSERT_EQ(normals.size(), 3u);
+  const float h = std::sqrt(0.5f);
+  EXPECT_NEAR(normals[0].x, h, 1e-6f);
+  EXPECT_NEAR(normals[0].y, h, 1e-6f);
+  EXPECT_EQ(normals[0].z, 0.0f);
+  EXPECT_EQ(normals[1], (Vec3{0, 0, 1}));
+  EXPECT_EQ(normals[2], (Vec3{0, -1, 0}));
+  EXPECT_TRUE(r.value().warnings.empty());
+}
+
+TEST(Ply, NormalisesFileNormalsOfAnyFiniteLength) {
+  auto r = parse_ply("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                     "property float z\nproperty float nx\nproperty float ny\nproperty float nz\n"
+                     "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                     "0 0 0 3e38 0 3e38\n1 0 0 1e-30 0 0\n0 1 0 0 0 5\n3 0 1 2\n",
+                     "normals.ply");
+  ASSERT_TRUE(r) << r.error().message;
+  const auto& normals = r.value().mesh.normals;
+  ASSERT_EQ(normals.size(), 3u);
+  const float h = std::sqrt(0.5f);
+  EXPECT_NEAR(normals[0].x, h, 1e-6f);
+  EXPECT_NEAR(normals[0].z, h, 1e-6f);
+  EXPECT_EQ(normals[1], (Vec3{1, 0, 0}));
+  EXPECT_EQ(normals[2], (Vec3{0, 0, 1}));
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // relative indices included), numbers are strict, material libraries stay inside the model's
 // folder, and a failure is an error with file:line:column, never a partial mesh.
 #include "phong/mesh/load.hpp"
+#include "phong/math/normalize_wide.hpp"
 #include "text_scan.hpp"
 
 #include <stdexcept>
@@ -168,8 +169,9 @@ Result<LoadedMaterials> parse_mtl(std::string_view text, const std::string& name
   try {
     read_mtl(text, name, out.materials, out.warnings);
   } catch (const ParseError& e) {
-    return Error{e.what()};
+    return Error{printable(e.what())};
   }
+  for (std::string& warning : out.warnings) warning = printable(warning);
   return out;
 }
 
@@ -179,9 +181,11 @@ Result<LoadedMesh> load_obj(const std::filesystem::path& path, const MeshLimits&
   return parse_obj(file.value(), path.string(), path.parent_path(), limits);
 }
 
-Result<LoadedMesh> parse_obj(std::string_view text, const std::string& name,
-                             const std::optional<std::filesystem::path>& material_folder,
-                             const MeshLimits& limits) {
+namespace {
+
+Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string& name,
+                                       const std::optional<std::filesystem::path>& material_folder,
+                                       const MeshLimits& limits) {
   if (auto problem = mesh_detail::find_text_encoding_problem(text)) return Error{name + ": " + *problem};
 
   LoadedMesh out;
@@ -283,10 +287,12 @@ Result<LoadedMesh> parse_obj(std::string_view text, const std::string& name,
   }
   if (faces.empty()) return Error{name + ": no faces (phong draws triangles; points and lines are not drawn)"};
 
-  // Normals are used only if every corner has one and none is zero; otherwise generated.
+  // Normals are used only if every corner has one and none is zero; otherwise generated. Any
+  // other length is normalised in double (normalize_wide_or_zero), so 3e38 and 1e-30 are unit too.
+  for (Vec3& n : normals) n = normalize_wide_or_zero(n);
   bool use_normals = !normals.empty();
   for (const Corner& c : face_corners)
-    if (c.vn < 0 || !(length(normals[c.vn]) > 0)) use_normals = false;
+    if (c.vn < 0 || normals[c.vn] == Vec3{}) use_normals = false;
   if (!normals.empty() && !use_normals)
     out.warnings.push_back(name + ": some faces have no normal or a zero normal; all normals are generated");
   if (colored > 0 && colored != positions.size()) {
@@ -302,7 +308,7 @@ Result<LoadedMesh> parse_obj(std::string_view text, const std::string& name,
     auto [it, inserted] = vertex_of.try_emplace(key, std::uint32_t(mesh.positions.size()));
     if (inserted) {
       mesh.positions.push_back(positions[c.v]);
-      if (use_normals) mesh.normals.push_back(normalize_or_zero(normals[c.vn]));
+      if (use_normals) mesh.normals.push_back(normals[c.vn]);
       if (!colors.empty()) mesh.colors.push_back(colors[c.v]);
     }
     return it->second;
@@ -325,6 +331,14 @@ Result<LoadedMesh> parse_obj(std::string_view text, const std::string& name,
     mesh.triangle_materials.resize(mesh.triangles.size(), material);
   }
   return out;
+}
+
+}  // namespace
+
+Result<LoadedMesh> parse_obj(std::string_view text, const std::string& name,
+                             const std::optional<std::filesystem::path>& material_folder,
+                             const MeshLimits& limits) {
+  return mesh_detail::with_printable_messages(parse_obj_unescaped(text, name, material_folder, limits));
 }
 
 }  // namespace phong

@@ -2,6 +2,7 @@
 // anything is allocated, the header must end within the first 64 KiB, and every face index is
 // range-checked: a hostile header cannot make phong hang or allocate gigabytes.
 #include "phong/mesh/load.hpp"
+#include "phong/math/normalize_wide.hpp"
 #include "text_scan.hpp"
 
 #include <algorithm>
@@ -156,7 +157,9 @@ Result<LoadedMesh> load_ply(const std::filesystem::path& path, const MeshLimits&
   return parse_ply(file.value(), path.string(), limits);
 }
 
-Result<LoadedMesh> parse_ply(std::string_view data, const std::string& name, const MeshLimits& limits) {
+namespace {
+
+Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string& name, const MeshLimits& limits) {
   LoadedMesh out;
   try {
     std::string_view text(data);
@@ -320,10 +323,14 @@ Result<LoadedMesh> parse_ply(std::string_view data, const std::string& name, con
                            " vertices)");
     for (const auto& p : polygons) triangulate_polygon(out.mesh.positions, p, out.mesh.triangles);
     if (has_normals) {
+      // Normalised in double (normalize_wide_or_zero): in float, the squares of components
+      // near 3e38 overflow and those of 1e-30 underflow, turning such normals into zero.
       bool usable = true;
-      for (const Vec3& n : normals) usable = usable && length(n) > 0;
+      for (Vec3& n : normals) {
+        n = normalize_wide_or_zero(n);
+        usable = usable && n != Vec3{};
+      }
       if (usable) {
-        for (Vec3& n : normals) n = normalize_or_zero(n);
         out.mesh.normals = std::move(normals);
       } else {
         out.warnings.push_back(name + ": some normals are zero; all normals are generated");
@@ -333,6 +340,12 @@ Result<LoadedMesh> parse_ply(std::string_view data, const std::string& name, con
     return Error{e.what()};
   }
   return out;
+}
+
+}  // namespace
+
+Result<LoadedMesh> parse_ply(std::string_view data, const std::string& name, const MeshLimits& limits) {
+  return mesh_detail::with_printable_messages(parse_ply_unescaped(data, name, limits));
 }
 
 }  // namespace phong

@@ -96,7 +96,9 @@ Result<LoadedMesh> load_stl(const std::filesystem::path& path, const MeshLimits&
   return parse_stl(file.value(), path.string(), limits);
 }
 
-Result<LoadedMesh> parse_stl(std::string_view data, const std::string& name, const MeshLimits& limits) {
+namespace {
+
+Result<LoadedMesh> parse_stl_unescaped(std::string_view data, const std::string& name, const MeshLimits& limits) {
   LoadedMesh out;
   try {
     std::uint32_t declared = 0;
@@ -130,13 +132,20 @@ Result<LoadedMesh> parse_stl(std::string_view data, const std::string& name, con
   return out;
 }
 
+}  // namespace
+
+Result<LoadedMesh> parse_stl(std::string_view data, const std::string& name, const MeshLimits& limits) {
+  return mesh_detail::with_printable_messages(parse_stl_unescaped(data, name, limits));
+}
+
 Result<LoadedMesh> load_mesh(const std::filesystem::path& path, const MeshLimits& limits) {
   std::string ext = path.extension().string();
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".obj") return load_obj(path, limits);
   if (ext == ".ply") return load_ply(path, limits);
   if (ext == ".stl") return load_stl(path, limits);
-  return Error{path.string() + ": unknown model format \"" + ext + "\" (phong reads .obj, .ply, .stl)"};
+  return Error{printable(path.string() + ": unknown model format \"" + ext +
+                         "\" (phong reads .obj, .ply, .stl)")};
 }
 
 }  // namespace phong

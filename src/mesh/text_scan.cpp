@@ -6,7 +6,7 @@
 namespace phong::mesh_detail {
 
 Result<std::string> read_model_file(const std::filesystem::path& path, std::uint64_t max_bytes) {
-  const std::string name = path.string();
+  const std::string name = printable(path.string());  // messages only
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) return Error{name + ": is a directory"};
   std::uint64_t size = std::filesystem::file_size(path, ec);

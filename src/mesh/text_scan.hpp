@@ -2,6 +2,7 @@
 // for messages. Numbers are parsed strictly: nan, inf, trailing junk and overflow are errors.
 #pragma once
 
+#include "phong/printable.hpp"
 #include "phong/result.hpp"
 
 #include <charconv>
@@ -93,6 +94,15 @@ inline std::optional<std::int64_t> parse_integer(std::string_view s) {
 struct ParseError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// Messages quote the file (statements, material names), so where a loader returns, their
+// control characters are escaped (phong::printable): one line, nothing that drives a terminal.
+template <class T>
+Result<T> with_printable_messages(Result<T> result) {
+  if (!result) return Error{printable(result.error().message)};
+  for (std::string& warning : result.value().warnings) warning = printable(warning);
+  return result;
+}
 
 // Reads a whole model file, refusing ones over max_bytes; the error names the path.
 Result<std::string> read_model_file(const std::filesystem::path& path, std::uint64_t max_bytes);

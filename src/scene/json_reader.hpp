@@ -4,6 +4,7 @@
 #pragma once
 
 #include "phong/math/vec.hpp"
+#include "phong/printable.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -31,9 +32,8 @@ struct ReadContext {
 Json parse_json_strictly(std::string_view text, const std::string& source);
 
 std::string format_number(double x);
-// Control characters as escapes ("\\n", "\\x1b"): a message quoting a key or string from the
-// file stays one line and cannot drive the terminal.
-std::string printable(std::string_view text);
+// Control characters as escapes: a message quoting a key or string from the file stays one line.
+using phong::printable;
 std::string child_pointer(const std::string& pointer, std::string_view key);
 std::string child_pointer(const std::string& pointer, std::size_t index);
 

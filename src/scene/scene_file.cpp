@@ -1,5 +1,6 @@
 // Reads the scene file format of docs/scene-format.md into a Scene, validating every field.
 #include "json_reader.hpp"
+#include "phong/math/normalize_wide.hpp"
 #include "phong/scene/scene.hpp"
 
 #include <cmath>
@@ -60,9 +61,22 @@ void read_camera(ObjectReader& r, Camera& camera) {
   camera.near = float(r.number("near", kPositive).value_or(camera.near));
   camera.far = float(r.number("far", kPositive).value_or(camera.far));
   if (!(camera.far > camera.near)) r.fail("far", "must be greater than near");
-  Vec3 forward = camera.target - camera.eye;
-  if (!(length(forward) > 0)) r.fail("target", "is the same point as eye");
-  if (!(length(cross(forward, camera.up)) > 1e-6f * length(forward) * length(camera.up)))
+  // The view is built in float (look_at), normalising target - eye with float squares: they
+  // overflow beyond a distance of about 1.8e19 and underflow below about 1e-22, and the view
+  // direction would be zero (every up then "parallel" to it). So the distance is checked first.
+  const Vec3 forward = camera.target - camera.eye;
+  if (forward == Vec3{}) r.fail("target", "is the same point as eye");
+  const Vec3 view = normalize_or_zero(forward);  // as look_at computes it
+  if (!all_finite(view) || view == Vec3{}) {
+    const double distance = std::hypot(double(camera.target.x) - camera.eye.x,
+                                       double(camera.target.y) - camera.eye.y,
+                                       double(camera.target.z) - camera.eye.z);
+    r.fail("target", "is " + json_detail::format_number(distance) +
+                         " from eye; a camera aims across distances of about 1e-22 to 1e19 only");
+  }
+  // Up's length means nothing: normalised in double, so that no length overflows in look_at.
+  camera.up = normalize_wide_or_zero(camera.up);
+  if (!(length(cross(view, camera.up)) > 1e-6f))
     r.fail("up", "is zero or parallel to the view direction");
   r.finish();
 }
@@ -125,12 +139,10 @@ Light read_light(ObjectReader& r) {
     r.ignore("direction", "a point light shines in every direction");
   } else {
     if (auto direction = r.vec3("direction")) {
-      // Normalised in double: in float, the squares of [3e38, 3e38, 0] overflow (giving a zero
-      // direction) and those of [1e-30, 0, 0] underflow (calling it the zero vector).
-      const Vec3 d = *direction;
-      const double len = std::sqrt(double(d.x) * d.x + double(d.y) * d.y + double(d.z) * d.z);
-      if (!(len > 0)) r.fail("direction", "is the zero vector");
-      light.direction = {float(d.x / len), float(d.y / len), float(d.z / len)};  // any length, normalised
+      // Any length, normalised in double: in float, the squares of [3e38, 3e38, 0] overflow
+      // (giving a zero direction) and those of [1e-30, 0, 0] underflow (calling it zero).
+      light.direction = normalize_wide_or_zero(*direction);
+      if (light.direction == Vec3{}) r.fail("direction", "is the zero vector");
     }
   }
 

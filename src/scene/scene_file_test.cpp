@@ -148,6 +148,31 @@ TEST(SceneFile, RejectsADegenerateCamera) {
             "scene.json /camera/up: is zero or parallel to the view direction");
 }
 
+TEST(SceneFile, NamesTheDistanceWhenTheCameraAimsBeyondWhatFloatCanNormalise) {
+  // The view direction is normalised in float: these were all called "up is zero or parallel
+  // to the view direction", whatever up was.
+  const std::string limit = " from eye; a camera aims across distances of about 1e-22 to 1e19 only";
+  EXPECT_EQ(error_of(R"({"camera": {"eye": [0,0,-3e38], "target": [0,0,3e38]}})"),
+            "scene.json /camera/target: is 6e+38" + limit);
+  EXPECT_EQ(error_of(R"({"camera": {"eye": [0,0,0], "target": [0,0,1e20]}})"),
+            "scene.json /camera/target: is 1e+20" + limit);
+  EXPECT_EQ(error_of(R"({"camera": {"eye": [0,0,0], "target": [0,0,1e-30]}})"),
+            "scene.json /camera/target: is 1e-30" + limit);
+  // Far, but within float's reach: aims.
+  auto r = parse(R"({"camera": {"eye": [0,0,1e18], "target": [0,0,0], "far": 1e19}})");
+  EXPECT_TRUE(r) << r.error().message;
+}
+
+TEST(SceneFile, TakesAnUpOfAnyFiniteLength) {
+  // Up's length means nothing; [0, 3e38, 0] used to overflow the parallel test.
+  auto r = parse(R"({"camera": {"eye": [0,0,5], "target": [0,0,0], "up": [0,3e38,0]}})");
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r.value().camera.up, (Vec3{0, 1, 0}));
+  auto tiny = parse(R"({"camera": {"eye": [0,0,5], "target": [0,0,0], "up": [1e-30,0,0]}})");
+  ASSERT_TRUE(tiny) << tiny.error().message;
+  EXPECT_EQ(tiny.value().camera.up, (Vec3{1, 0, 0}));
+}
+
 TEST(SceneFile, ReportsAMissingFile) {
   auto r = load_scene("does/not/exist.json");
   ASSERT_FALSE(r);
