@@ -3,12 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "cli_support.hpp"
+#include "support/tiny_disk.hpp"
 #include "phong/image/image.hpp"
 
 #include <signal.h>
 #include <fcntl.h>
 #include <spawn.h>
-#include <sys/mount.h>
 #include <sys/wait.h>
 
 #include <cerrno>
@@ -32,34 +32,8 @@ std::vector<std::string> names_in(const fs::path& dir) {
   return names;
 }
 
-// A tmpfs of a few pages mounted over a fresh folder, where root may mount.
-struct TinyDisk {
-  fs::path dir;
-  bool mounted = false;
-  std::string why_not;
-  explicit TinyDisk(const std::string& size) {
-    dir = fs::path(::testing::TempDir()) / ("cli_tiny_disk_" + std::to_string(getpid()));
-    fs::create_directories(dir);
-    if (geteuid() != 0) {
-      why_not = "needs root to mount a tmpfs (running as uid " + std::to_string(geteuid()) + ")";
-      return;
-    }
-    std::string options = "size=" + size;
-    if (mount("tmpfs", dir.c_str(), "tmpfs", MS_NOSUID | MS_NODEV, options.c_str()) != 0) {
-      why_not = std::string("cannot mount a tmpfs: ") + std::strerror(errno);
-      return;
-    }
-    mounted = true;
-  }
-  ~TinyDisk() {
-    if (mounted) umount2(dir.c_str(), MNT_DETACH);
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-};
-
 TEST(CliOutputs, AFullDiskExitsOneWithOneMessageNamingThePathAndTheReason) {
-  TinyDisk disk("16k");
+  TinyDisk disk("cli_tiny_disk", "16k");
   if (!disk.mounted) GTEST_SKIP() << "full-disk test skipped: " << disk.why_not;
   for (const char* file : {"out.png", "out.exr"}) {
     fs::path out = disk.dir / file;

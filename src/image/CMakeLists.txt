@@ -21,4 +21,6 @@ if(TARGET phong_image_tests)
   # The tests decode with the libraries directly, independently of phong's reader.
   target_link_libraries(phong_image_tests PRIVATE PNG::PNG OpenEXR::OpenEXR ZLIB::ZLIB ${PHONG_LIBDEFLATE_LIBRARY})
   target_include_directories(phong_image_tests PRIVATE ${PHONG_LIBDEFLATE_INCLUDE_DIR})
+  # The test fixtures shared with the command-line tests (tests/support/: the full-disk tmpfs).
+  target_include_directories(phong_image_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endif()

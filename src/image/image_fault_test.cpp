@@ -3,10 +3,10 @@
 // in the middle of its write. The promise each time: the path holds the old file, intact, or the
 // complete new one; after a clean failure no temporary is left; the error names path and reason.
 #include "image_writer.hpp"
+#include "support/tiny_disk.hpp"
 
 #include <gtest/gtest.h>
 
-#include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -158,34 +158,8 @@ TEST(OutputFaults, AProcessKilledInTheMiddleOfItsWriteLeavesTheOldFile) {
   EXPECT_GT(fs::file_size(temporary), 0u);
 }
 
-// A tmpfs of a few pages mounted over a fresh folder, where root may mount.
-struct TinyDisk {
-  fs::path dir;
-  bool mounted = false;
-  std::string why_not;
-  explicit TinyDisk(const std::string& size) {
-    dir = fs::path(::testing::TempDir()) / ("tiny_disk_" + std::to_string(getpid()));
-    fs::create_directories(dir);
-    if (geteuid() != 0) {
-      why_not = "needs root to mount a tmpfs (running as uid " + std::to_string(geteuid()) + ")";
-      return;
-    }
-    std::string options = "size=" + size;
-    if (mount("tmpfs", dir.c_str(), "tmpfs", MS_NOSUID | MS_NODEV, options.c_str()) != 0) {
-      why_not = std::string("cannot mount a tmpfs: ") + std::strerror(errno);
-      return;
-    }
-    mounted = true;
-  }
-  ~TinyDisk() {
-    if (mounted) umount2(dir.c_str(), MNT_DETACH);
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-};
-
 TEST(OutputFaults, ARealFullDiskFailsCleanly) {
-  TinyDisk disk("16k");
+  test::TinyDisk disk("tiny_disk", "16k");
   if (!disk.mounted) GTEST_SKIP() << "full-disk test skipped: " << disk.why_not;
   for (const char* file : {"out.png", "out.exr"}) {
     fs::path target = disk.dir / file;
