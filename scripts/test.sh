@@ -8,7 +8,8 @@ ctest --test-dir build --output-on-failure --parallel "$(nproc)"
 # against the command line just built; screenshots in build/web-test/.
 ./scripts/build-web.sh
 /usr/bin/python3 tests/web/test_page.py --build-web build-web --phong build/apps/phong/phong --out build/web-test
-# Hardening (docs/reliability.md): every test again under ASan + UBSan. The threaded tests under
-# TSan (scripts/tsan.sh) and the fuzz targets (scripts/fuzz.sh) are run by hand until they have
-# passed once on the merged tree; docs/reliability.md says so.
+# Hardening (docs/reliability.md, which gives the time each adds): every test again under ASan +
+# UBSan, the raster tests (the threaded ones) under TSan, and each fuzz target for 30 s.
 ./scripts/sanitize.sh
+./scripts/tsan.sh
+./scripts/fuzz.sh 30
