@@ -9,7 +9,7 @@ ctest --test-dir build --output-on-failure --parallel "$(nproc)"
 ./scripts/build-web.sh
 /usr/bin/python3 tests/web/test_page.py --build-web build-web --phong build/apps/phong/phong --out build/web-test
 # Hardening (docs/reliability.md, which gives the time each adds): every test again under ASan +
-# UBSan, the raster tests (the threaded ones) under TSan, and each fuzz target for 30 s.
+# UBSan, the raster and image tests (the threaded ones) under TSan, each fuzz target for 30 s.
 ./scripts/sanitize.sh
 ./scripts/tsan.sh
 ./scripts/fuzz.sh 30
