@@ -23,13 +23,25 @@ std::size_t rounded_to_huge_pages(std::size_t bytes) {
 
 }  // namespace
 
-// From 1 MiB: at most half of the last huge page is left unused.
-bool is_large_pixel_buffer(std::size_t bytes) { return bytes >= kHugePage / 2; }
+// From 1 MiB, where the system has huge pages to ask for (at most half of the last huge page is
+// left unused); elsewhere (WebAssembly) every buffer is an ordinary allocation.
+bool is_large_pixel_buffer(std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  return bytes >= kHugePage / 2;
+#else
+  (void)bytes;
+  return false;
+#endif
+}
 
 void* allocate_large_pixel_buffer(std::size_t bytes) {
   const std::size_t size = rounded_to_huge_pages(bytes);
   void* p = std::aligned_alloc(kHugePage, size);
+#if defined(__cpp_exceptions)
   if (!p) throw std::bad_alloc();
+#else
+  if (!p) std::abort();  // what operator new does without exceptions
+#endif
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   madvise(p, size, MADV_HUGEPAGE);  // a hint: without huge pages the memory works as before
 #endif
