@@ -34,7 +34,8 @@ endforeach()
 # raster loop. Only the loaders and the JSON code throw and catch (bad input is a value made
 # from a caught exception); the maths, lighting and raster modules never do, so they are
 # compiled without exceptions.
-foreach(module phong_math phong_lighting phong_lighting_kernel_native phong_raster phong_image)
+foreach(module phong_math phong_lighting phong_lighting_shade_points_native phong_raster
+               phong_raster_lane_kernels_native phong_image)
   if(TARGET ${module})
     target_compile_options(${module} PRIVATE -fno-exceptions)
   endif()
