@@ -96,8 +96,11 @@ struct Band {
   bool ok = false;
 };
 
+// A worker's buffers, reused band after band: a fresh process pays for every page it first
+// touches (about 12 us per 4 KiB page on this project's VM), so the deflate output, sized for the
+// worst case, is made once per worker and each band keeps only its compressed bytes.
 struct BandScratch {
-  std::vector<std::uint8_t> raw, previous, current;
+  std::vector<std::uint8_t> raw, previous, current, chunk;
   std::vector<float> floats;
 };
 
@@ -122,14 +125,16 @@ void encode_band(libdeflate_compressor* compressor, const Image& image, PngDepth
 
   bool first = band.first_row == 0;
   std::size_t prefix = 8 + (first ? 2 : 0);
-  band.chunk.assign(prefix, 0);
-  std::memcpy(band.chunk.data() + 4, "IDAT", 4);
-  if (first) std::memcpy(band.chunk.data() + 8, deflate::kZlibHeader, 2);
-  if (!deflate::deflate_piece(compressor, s.raw, role, band.chunk, prefix)) return;
-  put_be32(band.chunk.data(), std::uint32_t(band.chunk.size() - 8));
-  std::uint32_t crc = deflate::crc32(0, std::span(band.chunk).subspan(4));
-  band.chunk.resize(band.chunk.size() + 4);
-  put_be32(band.chunk.data() + band.chunk.size() - 4, crc);
+  std::vector<std::uint8_t>& chunk = s.chunk;
+  chunk.resize(prefix);
+  std::memcpy(chunk.data() + 4, "IDAT", 4);
+  if (first) std::memcpy(chunk.data() + 8, deflate::kZlibHeader, 2);
+  if (!deflate::deflate_piece(compressor, s.raw, role, chunk, prefix)) return;
+  put_be32(chunk.data(), std::uint32_t(chunk.size() - 8));
+  std::uint32_t crc = deflate::crc32(0, std::span(chunk).subspan(4));
+  band.chunk.resize(chunk.size() + 4);
+  std::memcpy(band.chunk.data(), chunk.data(), chunk.size());
+  put_be32(band.chunk.data() + chunk.size(), crc);
   band.ok = true;
 }
 
