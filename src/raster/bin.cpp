@@ -12,39 +12,93 @@ namespace {
 // and between these sizes (a chunk's triangles are numbered in 16 bits, up to 7 pieces each).
 constexpr std::size_t kSmallestSetupChunk = 1024, kLargestSetupChunk = 8192;
 
+// Appends a chunk's setups and planes to its storage (SetupStage::Chunk), moving them to the
+// chunk's own buffers when clipping makes more pieces than its slice of the shared ones holds.
+class ChunkWriter {
+ public:
+  ChunkWriter(SetupStage::Chunk& chunk, std::size_t plane_stride) : chunk_(chunk), stride_(plane_stride) {}
+
+  // The next setup's place, valid until keep() or the next call.
+  TriangleSetup& next() {
+    if (chunk_.count == chunk_.capacity) grow();
+    return chunk_.triangles[chunk_.count];
+  }
+  float* next_planes() { return chunk_.planes + chunk_.count * stride_; }
+  void keep() { ++chunk_.count; }
+
+ private:
+  void grow() {
+    const std::size_t capacity = std::max<std::size_t>(2 * chunk_.capacity, 64);
+    const bool own = chunk_.triangles == chunk_.own_triangles.data() && !chunk_.own_triangles.empty();
+    if (!own) {
+      chunk_.own_triangles.resize(capacity);
+      chunk_.own_planes.resize(capacity * stride_);
+      std::copy_n(chunk_.triangles, chunk_.count, chunk_.own_triangles.begin());
+      std::copy_n(chunk_.planes, chunk_.count * stride_, chunk_.own_planes.begin());
+    } else {
+      chunk_.own_triangles.resize(capacity);  // keeps the elements it had
+      chunk_.own_planes.resize(capacity * stride_);
+    }
+    chunk_.triangles = chunk_.own_triangles.data();
+    chunk_.planes = chunk_.own_planes.data();
+    chunk_.capacity = capacity;
+  }
+
+  SetupStage::Chunk& chunk_;
+  std::size_t stride_;
+};
+
 void setup_one(const FrameContext& frame, const VertexStage& vertices, std::uint32_t index,
-               StageBuffer<TriangleSetup>& out, StageBuffer<float>& planes) {
+               ChunkWriter& out) {
   const auto& tri = frame.input.mesh.triangles[index];
   const CullMode cull = frame.input.settings.cull;
   SetupCorners corners_of_last;
-  auto keep = [&](bool set_up) {
-    if (!set_up) {
-      out.pop_back();
-      return;
-    }
-    planes.resize(planes.size() + std::size_t(frame.planes.stride));
-    setup_planes(frame, vertices, out.back(), corners_of_last,
-                 planes.data() + planes.size() - frame.planes.stride);
+  auto keep = [&](TriangleSetup& setup, bool set_up) {
+    if (!set_up) return;
+    setup_planes(frame, vertices, setup, corners_of_last, out.next_planes());
+    out.keep();
   };
   // Most triangles lie inside the view volume: set up from the vertices' own screen positions,
   // with no polygon to build (clip_triangle would return the same three corners).
   if ((vertices.outcode[tri[0]] | vertices.outcode[tri[1]] | vertices.outcode[tri[2]]) == 0) {
     static constexpr std::array<std::array<float, 3>, 3> kCorners{
         {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
-    keep(setup_triangle({vertices.screen[tri[0]], vertices.screen[tri[1]], vertices.screen[tri[2]]},
-                        kCorners, index, frame.viewport, cull, out.emplace_back(), corners_of_last));
+    TriangleSetup& setup = out.next();
+    keep(setup, setup_triangle({vertices.screen[tri[0]], vertices.screen[tri[1]], vertices.screen[tri[2]]},
+                               kCorners, index, frame.viewport, cull, setup, corners_of_last));
     return;
   }
   std::array<ClipVertex, 3> corners{ClipVertex{vertices.clip[tri[0]], {1, 0, 0}},
                                     ClipVertex{vertices.clip[tri[1]], {0, 1, 0}},
                                     ClipVertex{vertices.clip[tri[2]], {0, 0, 1}}};
   auto emit = [&](const ClipVertex& a, const ClipVertex& b, const ClipVertex& c) {
-    keep(setup_triangle(a, b, c, index, frame.viewport, cull, out.emplace_back(), corners_of_last));
+    TriangleSetup& setup = out.next();
+    keep(setup, setup_triangle(a, b, c, index, frame.viewport, cull, setup, corners_of_last));
   };
   ClipPolygon polygon;
   clip_triangle(corners, polygon);
   for (int i = 1; i + 1 < polygon.count; ++i)
     emit(polygon.vertices[0], polygon.vertices[i], polygon.vertices[i + 1]);
+}
+
+// Counting sort of the chunk's setups by the tiles their boxes touch, in place order.
+void bin_chunk(SetupStage::Chunk& chunk, int tiles_x, std::size_t tiles) {
+  chunk.bin_start.assign(tiles + 1, 0);
+  auto for_each_tile = [&](const TriangleSetup& t, auto&& visit) {
+    for (int ty = t.min_y / kTileSize; ty <= t.max_y / kTileSize; ++ty)
+      for (int tx = t.min_x / kTileSize; tx <= t.max_x / kTileSize; ++tx)
+        visit(std::size_t(ty) * std::size_t(tiles_x) + std::size_t(tx));
+  };
+  for (const TriangleSetup& t : chunk.setups())
+    for_each_tile(t, [&](std::size_t tile) { ++chunk.bin_start[tile + 1]; });
+  for (std::size_t i = 0; i < tiles; ++i) chunk.bin_start[i + 1] += chunk.bin_start[i];
+  chunk.bin_places.resize(chunk.bin_start[tiles]);
+  // bin_start[t] runs ahead as tile t fills, up to where tile t + 1 begins; shifted back after.
+  for (std::size_t i = 0; i < chunk.count; ++i)
+    for_each_tile(chunk.triangles[i],
+                  [&](std::size_t tile) { chunk.bin_places[chunk.bin_start[tile]++] = std::uint32_t(i); });
+  for (std::size_t i = tiles; i > 0; --i) chunk.bin_start[i] = chunk.bin_start[i - 1];
+  chunk.bin_start[0] = 0;
 }
 
 }  // namespace
@@ -63,23 +117,21 @@ void setup_triangles(const FrameContext& frame, const VertexStage& vertices, Set
   out.tiles_y = (frame.viewport.height + kTileSize - 1) / kTileSize;
   out.plane_stride = std::size_t(frame.planes.stride);
   const std::size_t tiles = std::size_t(out.tiles_x) * out.tiles_y;
+  // Room for a quarter more setups than triangles per chunk: culled triangles make none, most
+  // others one, a triangle clipped by the view volume up to seven.
+  const std::size_t slice = chunk_size + chunk_size / 4;
+  out.shared_triangles.resize(slice * std::size_t(chunks));
+  out.shared_planes.resize(slice * std::size_t(chunks) * out.plane_stride);
   pool.run(chunks, [&](int c) {
     SetupStage::Chunk& chunk = out.chunks[std::size_t(c)];
+    chunk.triangles = out.shared_triangles.data() + std::size_t(c) * slice;
+    chunk.planes = out.shared_planes.data() + std::size_t(c) * slice * out.plane_stride;
+    chunk.count = 0;
+    chunk.capacity = slice;
+    ChunkWriter writer(chunk, out.plane_stride);
     std::size_t begin = std::size_t(c) * chunk_size, end = std::min(n, begin + chunk_size);
-    chunk.triangles.clear();
-    chunk.triangles.reserve(end - begin);
-    chunk.planes.clear();
-    chunk.planes.reserve((end - begin) * out.plane_stride);
-    for (std::size_t i = begin; i < end; ++i)
-      setup_one(frame, vertices, std::uint32_t(i), chunk.triangles, chunk.planes);
-    chunk.bins.resize(tiles);
-    for (auto& bin : chunk.bins) bin.clear();
-    for (std::size_t i = 0; i < chunk.triangles.size(); ++i) {
-      const TriangleSetup& t = chunk.triangles[i];
-      for (int ty = t.min_y / kTileSize; ty <= t.max_y / kTileSize; ++ty)
-        for (int tx = t.min_x / kTileSize; tx <= t.max_x / kTileSize; ++tx)
-          chunk.bins[std::size_t(ty) * out.tiles_x + tx].push_back(std::uint32_t(i));
-    }
+    for (std::size_t i = begin; i < end; ++i) setup_one(frame, vertices, std::uint32_t(i), writer);
+    bin_chunk(chunk, out.tiles_x, tiles);
   });
 }
 

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace phong::raster {
@@ -257,12 +258,29 @@ inline float window_depth(const TriangleSetup& t, std::int64_t X, std::int64_t Y
 // and its place there (chunk << 16 | place: a chunk of at most 8192 triangles clips into at most
 // 7 pieces each).
 struct SetupStage {
+  // A chunk's setups and their planes live in its slice of the stage's shared buffers, which are
+  // large enough for huge pages (a fresh process pays about 12 us per 4 KiB page it first
+  // touches, which made setup most of a cold frame's geometry time); a chunk whose clipped
+  // pieces outgrow its slice moves to buffers of its own.
   struct Chunk {
-    StageBuffer<TriangleSetup> triangles;
-    StageBuffer<float> planes;                       // frame.planes.stride floats per triangle
-    std::vector<std::vector<std::uint32_t>> bins;    // per tile: places in `triangles`
+    TriangleSetup* triangles = nullptr;
+    float* planes = nullptr;
+    std::size_t count = 0, capacity = 0;
+    StageBuffer<TriangleSetup> own_triangles;  // in use only after the slice overflowed
+    StageBuffer<float> own_planes;
+    // The places in `triangles` that touch each tile: those of tile t are
+    // bin_places[bin_start[t], bin_start[t + 1]).
+    StageBuffer<std::uint32_t> bin_start, bin_places;
+
+    std::span<const TriangleSetup> setups() const { return {triangles, count}; }
+    std::span<const std::uint32_t> bin(int tile) const {
+      return std::span(bin_places).subspan(bin_start[std::size_t(tile)],
+                                           bin_start[std::size_t(tile) + 1] - bin_start[std::size_t(tile)]);
+    }
   };
   std::vector<Chunk> chunks;  // kept between frames for their capacity
+  StageBuffer<TriangleSetup> shared_triangles;
+  StageBuffer<float> shared_planes;
   int chunk_count = 0;
   int tiles_x = 0, tiles_y = 0;
   std::size_t plane_stride = 0;
@@ -275,11 +293,11 @@ struct SetupStage {
     return chunks[id >> kPlaceBits].triangles[id & ((1u << kPlaceBits) - 1)];
   }
   const float* planes(std::uint32_t id) const {
-    return chunks[id >> kPlaceBits].planes.data() + (id & ((1u << kPlaceBits) - 1)) * plane_stride;
+    return chunks[id >> kPlaceBits].planes + (id & ((1u << kPlaceBits) - 1)) * plane_stride;
   }
   std::size_t triangle_count() const {
     std::size_t n = 0;
-    for (int c = 0; c < chunk_count; ++c) n += chunks[std::size_t(c)].triangles.size();
+    for (int c = 0; c < chunk_count; ++c) n += chunks[std::size_t(c)].count;
     return n;
   }
 };

@@ -486,7 +486,7 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
 
   for (int c = 0; c < setups.chunk_count; ++c) {
     const SetupStage::Chunk& chunk = setups.chunks[std::size_t(c)];
-    for (std::uint32_t place : chunk.bins[std::size_t(tile)]) {
+    for (std::uint32_t place : chunk.bin(tile)) {
       const TriangleSetup& t = chunk.triangles[place];
       const std::uint32_t id = SetupStage::id_of(c, place);
       int x0 = std::max(t.min_x, tile_x), x1 = std::min(t.max_x, tile_x1);

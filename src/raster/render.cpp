@@ -109,7 +109,7 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
   const TriangleSetup* hit = nullptr;
   std::uint32_t hit_id = 0;
   for (int c = 0; c < setups.chunk_count; ++c)
-    for (std::size_t i = 0; i < setups.chunks[std::size_t(c)].triangles.size(); ++i) {
+    for (std::size_t i = 0; i < setups.chunks[std::size_t(c)].count; ++i) {
       const TriangleSetup& t = setups.chunks[std::size_t(c)].triangles[i];
       if (x < t.min_x || x > t.max_x || y < t.min_y || y > t.max_y || !covers(t, X, Y)) continue;
       float z = window_depth(t, X, Y);

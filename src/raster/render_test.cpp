@@ -367,7 +367,7 @@ TEST(Render, LargeTrianglesGiveTheSameImageOnEverySimdTarget) {
     raster::setup_triangles(frame, vertices, setups, pool);
     int wide = 0;
     for (int c = 0; c < setups.chunk_count; ++c)
-      for (const raster::TriangleSetup& t : setups.chunks[std::size_t(c)].triangles) wide += !t.narrow_edges;
+      for (const raster::TriangleSetup& t : setups.chunks[std::size_t(c)].setups()) wide += !t.narrow_edges;
     ASSERT_GT(wide, 0);
   }
   for (int samples : {1, 8}) {
@@ -381,6 +381,64 @@ TEST(Render, LargeTrianglesGiveTheSameImageOnEverySimdTarget) {
                             reference.pixels.size() * sizeof(Color)), 0)
           << simd_target_name(target) << ", " << samples << " samples";
     }
+  }
+}
+
+// Triangles that each reach in front of the near plane, which cuts every one into two pieces;
+// with `hidden_after_each` triangles behind the camera (clipped away whole) after each of them.
+TestScene near_plane_crossings(int count, int hidden_after_each) {
+  TestScene s;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> spread(-0.4f, 0.4f);
+  auto add = [&](Vec3 a, Vec3 b, Vec3 c) {
+    const auto base = std::uint32_t(s.mesh.positions.size());
+    for (const Vec3& p : {a, b, c}) s.mesh.positions.push_back(p), s.mesh.normals.push_back({0, 0, 1});
+    s.mesh.triangles.push_back({base, base + 1, base + 2});
+  };
+  for (int i = 0; i < count; ++i) {
+    const float x = spread(rng), y = spread(rng);
+    add({x, y, -1}, {x + 0.06f, y + 0.01f, -1}, {0.05f * (x + 0.01f), 0.05f * (y + 0.06f), -0.05f});
+    for (int h = 0; h < hidden_after_each; ++h) add({x, y, 1}, {x + 0.03f, y, 1}, {x, y + 0.03f, 1});
+  }
+  s.materials = {{white_diffuse()}};
+  Light light;
+  light.type = LightType::directional;
+  light.direction = {0.3f, -0.2f, -1};
+  s.lights = {light};
+  s.camera = {{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 60, 0.1f, 100};
+  s.settings.width = 160, s.settings.height = 120;
+  s.settings.threads = 1;
+  return s;
+}
+
+TEST(Setup, AChunkWhosePiecesOutgrowItsSliceGivesTheSameImage) {
+  // 2048 crossings make 4096 pieces in two chunks, more than a chunk's slice of the shared
+  // buffers holds, so each chunk moves to buffers of its own; with three hidden triangles after
+  // each crossing the same pieces are spread over eight chunks that fit their slices.
+  const TestScene crowded = near_plane_crossings(2048, 0);
+  const TestScene spread_out = near_plane_crossings(2048, 3);
+  {
+    const DrawInput input = crowded.input();
+    const raster::FrameContext frame = raster::make_frame_context(input);
+    raster::WorkerPool pool(1);
+    raster::VertexStage vertices;
+    raster::transform_vertices(frame, vertices, pool);
+    raster::SetupStage setups;
+    raster::setup_triangles(frame, vertices, setups, pool);
+    ASSERT_EQ(setups.triangle_count(), 4096u);
+    ASSERT_EQ(setups.chunks[0].triangles, setups.chunks[0].own_triangles.data())
+        << "the slice did not overflow";
+  }
+  for (ShadingMode mode : {ShadingMode::gouraud, ShadingMode::phong}) {
+    TestScene a = crowded, b = spread_out;
+    a.settings.shading = b.settings.shading = mode;
+    const Image expected = b.draw().color, overflowed = a.draw().color;
+    ASSERT_EQ(std::memcmp(expected.pixels.data(), overflowed.pixels.data(),
+                          expected.pixels.size() * sizeof(Color)), 0)
+        << "mode " << int(mode);
+    int lit = 0;
+    for (const Color& c : expected.pixels) lit += c[0] > 0;
+    EXPECT_GT(lit, 1000) << "the crossings should cover much of the image";
   }
 }
 
