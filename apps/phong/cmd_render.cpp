@@ -140,6 +140,7 @@ int run_render(const RenderArgs& args) {
   // The encoders use as many workers as the renderer did; the bytes do not depend on it.
   WriteOptions write_options{.depth = args.sixteen_bit ? PngDepth::sixteen : PngDepth::eight,
                              .threads = prepared->settings.threads};
+  const auto write_start = std::chrono::steady_clock::now();
   auto written = write_image(output, out.color, write_options);
   if (!written) return report_error(written.error().message, kExitFailure);
   const std::pair<const char*, const std::optional<Image>*> extras[] = {
@@ -151,15 +152,17 @@ int run_render(const RenderArgs& args) {
     if (!w) return report_error(w.error().message, kExitFailure);
   }
   if (!args.quiet) {
-    double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto now = std::chrono::steady_clock::now();
+    double total = std::chrono::duration<double>(now - start).count();
+    double write_seconds = std::chrono::duration<double>(now - write_start).count();
     const RenderSettings& s = prepared->settings;
     std::fprintf(stderr,
                  "phong: wrote %s: %dx%d, %d sample%s, %s shading, %zu triangles (%zu drawn), "
-                 "%.3f s (load %.3f, vertices %.3f, setup %.3f, raster %.3f)\n",
+                 "%.3f s (load %.3f, vertices %.3f, setup %.3f, raster %.3f, write %.3f)\n",
                  args.output.c_str(), s.width, s.height, s.samples, s.samples == 1 ? "" : "s",
                  name_of(s.shading), out.stats.triangles_in, out.stats.triangles_drawn, total,
                  load_seconds, out.stats.seconds_vertices, out.stats.seconds_setup,
-                 out.stats.seconds_raster);
+                 out.stats.seconds_raster, write_seconds);
   }
   return kExitOk;
 }

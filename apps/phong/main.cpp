@@ -2,6 +2,7 @@
 // codes of docs/cli.md (0 ok, 1 failure, 2 usage or bad input).
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "process_memory.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -10,6 +11,7 @@
 
 int main(int argc, char** argv) {
   using namespace phong::cli;
+  use_huge_page_heap();
   CLI::App app{"phong: the Phong lighting model, complete, checkable and fast."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "phong 0.1.0");
