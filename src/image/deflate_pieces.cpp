@@ -185,8 +185,8 @@ std::optional<StreamEnd> find_stream_end(std::span<const std::uint8_t> stream) {
   }
 }
 
-bool deflate_piece(libdeflate_compressor* compressor, std::span<const std::uint8_t> raw,
-                   PieceRole role, std::vector<std::uint8_t>& out, std::size_t keep_prefix) {
+bool deflate_with_libdeflate(libdeflate_compressor* compressor, std::span<const std::uint8_t> raw,
+                             PieceRole role, std::vector<std::uint8_t>& out, std::size_t keep_prefix) {
   std::size_t bound = libdeflate_deflate_compress_bound(compressor, raw.size());
   // Room for the empty stored block: at most one byte of header bits and four of LEN, NLEN.
   out.resize(keep_prefix + bound + 5);

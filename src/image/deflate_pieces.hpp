@@ -1,13 +1,23 @@
 // One zlib stream (RFC 1950) made of pieces that are deflated independently, so that workers
-// can compress the pieces of one PNG at the same time with libdeflate.
+// can compress the pieces of one PNG at the same time. Two ways to deflate a piece:
 //
-// libdeflate only makes whole raw deflate streams (RFC 1951), whose last block has BFINAL set:
-// a decoder stops there, so such streams cannot simply be concatenated. A piece that is not the
-// last is therefore walked block by block to find its final block, that block's BFINAL bit is
-// cleared, and an empty stored block (3 header bits, padding to a byte, LEN 0000 NLEN FFFF) is
-// appended so the next piece starts on a byte boundary, as zlib's Z_SYNC_FLUSH does. The next
-// piece does not refer back into this one (it was compressed alone), which deflate allows. The
-// stream's Adler-32 is combined from the pieces' (zlib's adler32_combine).
+// - deflate_runs: one dynamic-Huffman block of literals and matches at distance 1, i.e. runs of
+//   one repeated byte, which is what the filtered rows of a rendered 8-bit frame are mostly
+//   made of (flat background and flat shading filter to runs of zeros). With no search for
+//   longer matches it is several times faster than libdeflate, for files about a fifth larger
+//   (docs/performance.md, "The encoders alone"). It writes its own blocks, so a piece that is
+//   not the last simply ends unmarked.
+// - deflate_with_libdeflate: libdeflate's search, for 16-bit rows, whose noisy low bytes make
+//   runs rare (the run coder's files were 1.9 times larger there). libdeflate only makes whole
+//   raw deflate streams, whose last block has BFINAL set: a decoder stops there, so such streams
+//   cannot simply be concatenated. A piece that is not the last is therefore walked block by
+//   block to find its final block, that block's BFINAL bit is cleared.
+//
+// Either way a piece that is not the last ends with an empty stored block (3 header bits,
+// padding to a byte, LEN 0000 NLEN FFFF), as zlib's Z_SYNC_FLUSH makes, so the next piece
+// starts on a byte boundary. No piece refers back into another (each was compressed alone),
+// which deflate allows. The stream's Adler-32 is combined from the pieces' (zlib's
+// adler32_combine).
 #pragma once
 
 #include <cstddef>
@@ -32,11 +42,14 @@ std::optional<StreamEnd> find_stream_end(std::span<const std::uint8_t> stream);
 
 enum class PieceRole { middle, last };
 
-// Deflates raw into out (replacing its contents after keep_prefix bytes), as a piece of a
-// larger stream: for PieceRole::middle the final block is made non-final and an empty stored
-// block follows. False only on an internal error (libdeflate's output not walkable).
-bool deflate_piece(libdeflate_compressor* compressor, std::span<const std::uint8_t> raw,
-                   PieceRole role, std::vector<std::uint8_t>& out, std::size_t keep_prefix);
+// Both deflate raw into out, replacing its contents after keep_prefix bytes, as a piece of a
+// larger stream: for PieceRole::last the last block is marked final, for PieceRole::middle an
+// empty stored block follows. deflate_with_libdeflate is false only on an internal error
+// (libdeflate's output not walkable).
+void deflate_runs(std::span<const std::uint8_t> raw, PieceRole role, std::vector<std::uint8_t>& out,
+                  std::size_t keep_prefix);
+bool deflate_with_libdeflate(libdeflate_compressor* compressor, std::span<const std::uint8_t> raw,
+                             PieceRole role, std::vector<std::uint8_t>& out, std::size_t keep_prefix);
 
 // The two-byte zlib header phong writes: deflate, 32 KiB window, "fast" level.
 inline constexpr std::uint8_t kZlibHeader[2] = {0x78, 0x5e};

@@ -4,6 +4,7 @@
 #include <libdeflate.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <memory>
 #include <random>
 #include <string>
@@ -17,7 +18,8 @@ using Compressor = std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_f
 Compressor make_compressor(int level) { return {libdeflate_alloc_compressor(level), &libdeflate_free_compressor}; }
 
 // Kinds of data that make libdeflate choose each block type: stored (noise), fixed and
-// dynamic Huffman codes (text, runs, image-like gradients), in sizes across block limits.
+// dynamic Huffman codes (text, runs, image-like gradients), in sizes across block limits; for
+// the run coder: no runs with flat counts, one long run, skewed counts, short runs.
 Bytes sample(const std::string& kind, std::size_t size, unsigned seed) {
   std::mt19937 rng(seed);
   Bytes data(size);
@@ -84,7 +86,7 @@ TEST(FindStreamEnd, NeverReadsOutOfBoundsOnRandomBytes) {
   }
 }
 
-TEST(DeflatePieces, PiecesCompressedAloneMakeOneValidZlibStream) {
+TEST(LibdeflatePieces, PiecesCompressedAloneMakeOneValidZlibStream) {
   for (const char* kind : {"noise", "zeros", "text", "image"}) {
     for (std::size_t piece_size : {1u, 1000u, 65535u, 65536u, 300000u}) {
       for (int level : {1, 2, 9}) {
@@ -97,7 +99,7 @@ TEST(DeflatePieces, PiecesCompressedAloneMakeOneValidZlibStream) {
           std::span<const std::uint8_t> piece(data.data() + at, n);
           Bytes out = {0xAB};  // the prefix kept in front
           auto role = at + n == data.size() ? PieceRole::last : PieceRole::middle;
-          ASSERT_TRUE(deflate_piece(c.get(), piece, role, out, 1));
+          ASSERT_TRUE(deflate_with_libdeflate(c.get(), piece, role, out, 1));
           EXPECT_EQ(out[0], 0xAB);
           stream.insert(stream.end(), out.begin() + 1, out.end());
           adler = at == 0 ? adler32(1, piece) : adler32_combine(adler, adler32(1, piece), n);
@@ -110,6 +112,80 @@ TEST(DeflatePieces, PiecesCompressedAloneMakeOneValidZlibStream) {
       }
     }
   }
+}
+
+// Deflates data in pieces of piece_size into one zlib stream with deflate_runs, as the PNG
+// encoder does for 8-bit rows.
+Bytes deflate_in_pieces(const Bytes& data, std::size_t piece_size) {
+  Bytes stream(kZlibHeader, kZlibHeader + 2);
+  std::uint32_t adler = 1;
+  std::size_t at = 0;
+  do {
+    std::size_t n = std::min(piece_size, data.size() - at);
+    std::span<const std::uint8_t> piece(data.data() + at, n);
+    Bytes out = {0xAB};  // the prefix kept in front
+    auto role = at + n == data.size() ? PieceRole::last : PieceRole::middle;
+    deflate_runs(piece, role, out, 1);
+    EXPECT_EQ(out[0], 0xAB);
+    stream.insert(stream.end(), out.begin() + 1, out.end());
+    adler = at == 0 ? adler32(1, piece) : adler32_combine(adler, adler32(1, piece), n);
+    at += n;
+  } while (at < data.size());
+  for (int shift : {24, 16, 8, 0}) stream.push_back(std::uint8_t(adler >> shift));
+  return stream;
+}
+
+void expect_round_trip(const Bytes& data, std::size_t piece_size, const std::string& what) {
+  Bytes stream = deflate_in_pieces(data, piece_size);
+  int status = 0;
+  Bytes back = inflate_zlib(stream, data.size(), status);
+  EXPECT_EQ(status, Z_STREAM_END) << what;  // zlib checks every code and the Adler-32
+  EXPECT_TRUE(back == data) << what;
+}
+
+TEST(RunDeflate, PiecesCompressedAloneMakeOneValidZlibStream) {
+  for (const char* kind : {"noise", "zeros", "text", "image"})
+    for (std::size_t piece_size : {1u, 1000u, 65535u, 65536u, 300000u})
+      expect_round_trip(sample(kind, piece_size * 3 + 17, 11), piece_size,
+                        std::string(kind) + " in pieces of " + std::to_string(piece_size));
+  expect_round_trip(Bytes{}, 100, "nothing at all");
+  expect_round_trip(Bytes{42}, 100, "one byte");
+}
+
+TEST(RunDeflate, RunsOfEveryLengthDecodeExactly) {
+  // Runs become matches of at most 258; around the multiples of 258 the last matches must still
+  // be at least 3 long. Each run is followed by a different byte.
+  Bytes data;
+  for (std::size_t length = 1; length <= 1100; ++length) data.insert(data.end(), length, std::uint8_t(length % 2 ? 7 : 9));
+  expect_round_trip(data, data.size(), "one piece");
+  expect_round_trip(data, 4099, "pieces cutting through runs");
+}
+
+TEST(RunDeflate, SkewedCountsStillGiveCodesOfAtMostFifteenBits) {
+  // Counts growing like the Fibonacci numbers make an optimal Huffman code about 26 deep; the
+  // encoder must limit it to 15 (zlib rejects longer codes). No two neighbours are equal, so
+  // every byte is a literal.
+  Bytes data;
+  std::uint32_t a = 1, b = 1;
+  for (int symbol = 0; symbol < 27; ++symbol) {
+    data.insert(data.end(), a, std::uint8_t(symbol));
+    std::uint32_t next = a + b;
+    a = b, b = next;
+  }
+  std::mt19937 rng(5);
+  std::shuffle(data.begin(), data.end(), rng);
+  for (std::size_t i = 1; i < data.size(); ++i)
+    if (data[i] == data[i - 1]) data[i] = std::uint8_t(200 + data[i] % 50);
+  expect_round_trip(data, data.size(), "skewed");
+}
+
+TEST(RunDeflate, RunsCostAlmostNothing) {
+  // A flat background filters to zeros: a mebibyte of them is about four thousand matches.
+  Bytes zeros(1 << 20, 0);
+  EXPECT_LT(deflate_in_pieces(zeros, zeros.size()).size(), 2000u);
+  Bytes noise = sample("noise", 1 << 16, 3);
+  EXPECT_LT(deflate_in_pieces(noise, noise.size()).size(), noise.size() * 101 / 100 + 200)
+      << "noise costs at most its own size and the codes";
 }
 
 TEST(DeflatePieces, AdlerCombineEqualsTheChecksumOfTheWhole) {

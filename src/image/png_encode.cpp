@@ -31,8 +31,8 @@ std::uint16_t to_unorm16(float v) {
 // to many workers share a 1080p frame evenly, large enough that restarting the 32 KiB window
 // costs under 1% of the file size (measured on the built-in scene).
 constexpr std::size_t kBandBytes = 256 * 1024;
-// libdeflate's level 2: on rendered images as fast as level 1 and smaller (docs/performance.md).
-constexpr int kCompressionLevel = 2;
+// libdeflate's level for 16-bit rows: level 2 was as fast as level 1 and smaller.
+constexpr int kSixteenBitLevel = 2;
 // Every row uses the Up filter (PNG filter type 2): one subtraction per byte, which vectorises,
 // where libpng's adaptive choice tries all five filters per row. Measured within 2% of the size
 // of Paeth, the best single filter, on rendered frames.
@@ -104,7 +104,8 @@ struct BandScratch {
   std::vector<float> floats;
 };
 
-void encode_band(libdeflate_compressor* compressor, const Image& image, PngDepth depth, Band& band,
+// 8-bit rows by runs (deflate_runs), 16-bit ones by the compressor (deflate_pieces.hpp says why).
+void encode_band(libdeflate_compressor* sixteen_bit_compressor, const Image& image, PngDepth depth, Band& band,
                  deflate::PieceRole role, BandScratch& s) {
   std::size_t stride = row_bytes(image, depth);
   s.raw.resize((stride + 1) * std::size_t(band.rows));
@@ -129,7 +130,10 @@ void encode_band(libdeflate_compressor* compressor, const Image& image, PngDepth
   chunk.resize(prefix);
   std::memcpy(chunk.data() + 4, "IDAT", 4);
   if (first) std::memcpy(chunk.data() + 8, deflate::kZlibHeader, 2);
-  if (!deflate::deflate_piece(compressor, s.raw, role, chunk, prefix)) return;
+  if (depth == PngDepth::eight)
+    deflate::deflate_runs(s.raw, role, chunk, prefix);
+  else if (!deflate::deflate_with_libdeflate(sixteen_bit_compressor, s.raw, role, chunk, prefix))
+    return;
   put_be32(chunk.data(), std::uint32_t(chunk.size() - 8));
   std::uint32_t crc = deflate::crc32(0, std::span(chunk).subspan(4));
   band.chunk.resize(chunk.size() + 4);
@@ -168,8 +172,9 @@ Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth,
   std::atomic<std::size_t> next_band{0};
   auto work = [&] {
     std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> compressor(
-        libdeflate_alloc_compressor(kCompressionLevel), &libdeflate_free_compressor);
-    if (!compressor) return;  // its bands stay not ok
+        depth == PngDepth::sixteen ? libdeflate_alloc_compressor(kSixteenBitLevel) : nullptr,
+        &libdeflate_free_compressor);
+    if (depth == PngDepth::sixteen && !compressor) return;  // its bands stay not ok
     BandScratch scratch;
     for (std::size_t i; (i = next_band++) < bands.size();) {
       auto role = i + 1 == bands.size() ? deflate::PieceRole::last : deflate::PieceRole::middle;
@@ -188,7 +193,6 @@ Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth,
   }
   for (const Band& band : bands)
     if (!band.ok) return Error{"PNG encoder: out of memory or internal error in deflate"};
-
   std::vector<std::uint8_t> out;
   std::size_t total = 8 + 25 + 16 + 12;
   for (const Band& band : bands) total += band.chunk.size();
