@@ -33,6 +33,17 @@ Vec3 orbit_eye(const CameraView& camera, double angle_deg) {
   return camera.target + turned;
 }
 
+// An 8-bit PNG is rendered straight to 8 bits: the same bytes as converting the float image,
+// a quarter of its memory traffic.
+ColorFormat color_format_for(bool float_output, bool sixteen_bit) {
+  return float_output || sixteen_bit ? ColorFormat::linear_float : ColorFormat::unorm8;
+}
+
+Result<bool> write_color(const std::filesystem::path& path, const RenderOutput& out, const WriteOptions& options) {
+  if (out.color8.width > 0) return write_image(path, out.color8, options);
+  return write_image(path, out.color, options);
+}
+
 int run_turntable(const RenderArgs& args) {
   auto start = std::chrono::steady_clock::now();
   auto shard = parse_shard(args.shard);
@@ -45,6 +56,7 @@ int run_turntable(const RenderArgs& args) {
                         kExitBadInput);
   auto prepared = prepare_render(args.flags, false);
   if (!prepared) return kExitBadInput;
+  prepared->settings.color_format = color_format_for(false, args.sixteen_bit);
   auto made = make_frames_dir(args.frames_dir);
   if (!made) return report_error(made.error().message, kExitFailure);
   const CameraView first = prepared->camera;
@@ -54,8 +66,9 @@ int run_turntable(const RenderArgs& args) {
     if (!shard.value().owns(k)) continue;
     prepared->camera.eye = orbit_eye(first, 360.0 * k / args.turntable);
     RenderOutput out = render(prepared->input());
-    auto written = write_png(std::filesystem::path(args.frames_dir) / frame_file_name(k, args.turntable), out.color,
-                             args.sixteen_bit ? PngDepth::sixteen : PngDepth::eight);
+    auto written = write_color(std::filesystem::path(args.frames_dir) / frame_file_name(k, args.turntable), out,
+                               {.depth = args.sixteen_bit ? PngDepth::sixteen : PngDepth::eight,
+                                .threads = prepared->settings.threads});
     if (!written) return report_error(written.error().message, kExitFailure);
     bar.update(++done, to_render);
   }
@@ -131,6 +144,7 @@ int run_render(const RenderArgs& args) {
   auto prepared = prepare_render(args.flags, float_output);
   if (!prepared) return kExitBadInput;
   prepared->settings.aovs = aovs;
+  prepared->settings.color_format = color_format_for(float_output, args.sixteen_bit);
   double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   ProgressBar bar(!args.quiet);
@@ -141,7 +155,7 @@ int run_render(const RenderArgs& args) {
   WriteOptions write_options{.depth = args.sixteen_bit ? PngDepth::sixteen : PngDepth::eight,
                              .threads = prepared->settings.threads};
   const auto write_start = std::chrono::steady_clock::now();
-  auto written = write_image(output, out.color, write_options);
+  auto written = write_color(output, out, write_options);
   if (!written) return report_error(written.error().message, kExitFailure);
   const std::pair<const char*, const std::optional<Image>*> extras[] = {
       {"emissive", &out.emissive}, {"ambient", &out.ambient}, {"diffuse", &out.diffuse},

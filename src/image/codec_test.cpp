@@ -14,6 +14,7 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <limits>
 #include <random>
 
 namespace phong {
@@ -117,6 +118,20 @@ TEST(PngEncoder, WritesTheSameBytesForEveryThreadCount) {
   Image image = rendered_like(1000, 900, 3);
   auto one = encode(image, PngDepth::eight, 1);
   for (int threads : {2, 3, 8}) EXPECT_TRUE(encode(image, PngDepth::eight, threads) == one) << threads;
+}
+
+TEST(PngEncoder, AnEightBitImageGivesTheSameFileAsItsFloatSource) {
+  // What the renderer's ColorFormat::unorm8 hands the writer: to_unorm8 of every channel,
+  // including the clamped values (below 0, above 1) and NaN.
+  Image image = rendered_like(333, 211, 9);
+  image.at(0, 0) = {-0.5f, 1.5f, std::numeric_limits<float>::quiet_NaN()};
+  const Image8 bytes = to_unorm8(image);
+  for (int threads : {1, 3}) {
+    auto from_floats = encode_png(image, PngDepth::eight, threads);
+    auto from_bytes = encode_png(bytes, threads);
+    ASSERT_TRUE(from_floats && from_bytes);
+    EXPECT_TRUE(from_floats.value() == from_bytes.value()) << threads << " threads";
+  }
 }
 
 TEST(PngEncoder, RefusesAnEmptyImage) { EXPECT_FALSE(encode_png(Image(0, 0), PngDepth::eight, 1)); }

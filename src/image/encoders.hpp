@@ -14,6 +14,8 @@ int encoder_threads(int requested);
 
 // The PNG: IHDR, one IDAT per band of rows (deflated in parallel, one zlib stream), IEND.
 Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads);
+// An 8-bit image as an 8-bit PNG: the same bytes as its float source's.
+Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads);
 
 // The OpenEXR file: 32-bit float R, G, B, scan lines, ZIP compression per 16 lines, blocks
 // compressed on OpenEXR's thread pool. PIZ takes a third fewer instructions and makes 15%

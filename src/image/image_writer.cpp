@@ -38,6 +38,14 @@ Result<bool> write_image(const std::filesystem::path& path, const Image& image, 
   return write_image_with(path, image, options, posix_file_calls());
 }
 
+Result<bool> write_image(const std::filesystem::path& path, const Image8& image, const WriteOptions& options) {
+  if (!is_supported_image_path(path) || is_float_format(path))
+    return Error{path.string() + ": an 8-bit image is written as PNG only (use .png)"};
+  auto bytes = encode_png(image, options.threads);
+  if (!bytes) return Error{path.string() + ": " + bytes.error().message};
+  return write_atomically(path, bytes.value());
+}
+
 Result<bool> write_image(const std::filesystem::path& path, const Image& image, PngDepth depth) {
   return write_image(path, image, WriteOptions{.depth = depth});
 }

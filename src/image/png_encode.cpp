@@ -5,10 +5,6 @@
 
 #include <libdeflate.h>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include <algorithm>
 #include <atomic>
 #include <cstring>
@@ -45,47 +41,34 @@ void put_be32(std::uint8_t* out, std::uint32_t v) {
   out[3] = std::uint8_t(v);
 }
 
-std::size_t row_bytes(const Image& image, PngDepth depth) {
-  return std::size_t(image.width) * (depth == PngDepth::eight ? 3 : 6);
-}
+// The rows a PNG is made of: a float image's, converted to 8 or 16 bits, or an 8-bit image's.
+struct RowSource {
+  const Image* floats = nullptr;
+  const Image8* bytes = nullptr;
+  PngDepth depth = PngDepth::eight;
+  int width = 0, height = 0;
 
-// 16 channels at a time, exactly as to_unorm8 (the same multiply, then add, then truncation):
-// GCC 12 does not vectorise the scalar loop (it turns the clamps into branches).
-std::size_t to_unorm8_sse2(const float* in, std::uint8_t* out, std::size_t n) {
-  std::size_t i = 0;
-#if defined(__SSE2__)
-  const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1), scale = _mm_set1_ps(255), half = _mm_set1_ps(0.5f);
-  auto four = [&](const float* p) {
-    // MAXPS returns its second operand when the first is NaN, so NaN becomes 0 as in to_unorm8.
-    __m128 c = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(p), zero), one);
-    return _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(c, scale), half));
-  };
-  for (; i + 16 <= n; i += 16) {
-    __m128i low = _mm_packs_epi32(four(in + i), four(in + i + 4));
-    __m128i high = _mm_packs_epi32(four(in + i + 8), four(in + i + 12));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), _mm_packus_epi16(low, high));
-  }
-#endif
-  return i;
-}
+  std::size_t row_bytes() const { return std::size_t(width) * (depth == PngDepth::eight ? 3 : 6); }
 
-// The row's floats are copied out first so the conversion runs over a plain float array.
-void convert_row(const Image& image, int y, PngDepth depth, std::vector<float>& floats, std::uint8_t* out) {
-  std::size_t w = std::size_t(image.width), n = 3 * w;
-  static_assert(sizeof(Color) == 3 * sizeof(float));
-  floats.resize(n);
-  std::memcpy(floats.data(), image.pixels.data() + std::size_t(y) * w, n * sizeof(float));
-  const float* in = floats.data();
-  if (depth == PngDepth::eight) {
-    for (std::size_t i = to_unorm8_sse2(in, out, n); i < n; ++i) out[i] = to_unorm8(in[i]);
-    return;
+  void row(int y, std::uint8_t* out) const {
+    const std::size_t n = 3 * std::size_t(width);
+    if (bytes) {
+      std::memcpy(out, bytes->row(y), n);
+      return;
+    }
+    static_assert(sizeof(Color) == 3 * sizeof(float));
+    const float* in = reinterpret_cast<const float*>(floats->pixels.data() + std::size_t(y) * std::size_t(width));
+    if (depth == PngDepth::eight) {
+      to_unorm8(in, out, n);
+      return;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint16_t v = to_unorm16(in[i]);
+      out[2 * i] = std::uint8_t(v >> 8);  // PNG stores 16-bit samples big-endian
+      out[2 * i + 1] = std::uint8_t(v & 0xff);
+    }
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint16_t v = to_unorm16(in[i]);
-    out[2 * i] = std::uint8_t(v >> 8);  // PNG stores 16-bit samples big-endian
-    out[2 * i + 1] = std::uint8_t(v & 0xff);
-  }
-}
+};
 
 // One band of rows, filtered and deflated into a complete IDAT chunk.
 struct Band {
@@ -101,19 +84,19 @@ struct Band {
 // worst case, is made once per worker and each band keeps only its compressed bytes.
 struct BandScratch {
   std::vector<std::uint8_t> raw, previous, current, chunk;
-  std::vector<float> floats;
 };
 
 // 8-bit rows by runs (deflate_runs), 16-bit ones by the compressor (deflate_pieces.hpp says why).
-void encode_band(libdeflate_compressor* sixteen_bit_compressor, const Image& image, PngDepth depth, Band& band,
+void encode_band(libdeflate_compressor* sixteen_bit_compressor, const RowSource& rows, Band& band,
                  deflate::PieceRole role, BandScratch& s) {
-  std::size_t stride = row_bytes(image, depth);
+  const PngDepth depth = rows.depth;
+  std::size_t stride = rows.row_bytes();
   s.raw.resize((stride + 1) * std::size_t(band.rows));
   s.previous.assign(stride, 0);
   s.current.resize(stride);
-  if (band.first_row > 0) convert_row(image, band.first_row - 1, depth, s.floats, s.previous.data());
+  if (band.first_row > 0) rows.row(band.first_row - 1, s.previous.data());
   for (int r = 0; r < band.rows; ++r) {
-    convert_row(image, band.first_row + r, depth, s.floats, s.current.data());
+    rows.row(band.first_row + r, s.current.data());
     std::uint8_t* out = s.raw.data() + std::size_t(r) * (stride + 1);
     out[0] = kFilterUp;
     const std::uint8_t* up = s.previous.data();
@@ -152,16 +135,10 @@ void append_chunk(std::vector<std::uint8_t>& out, const char type[4], std::span<
   put_be32(out.data() + at + 8 + data.size(), crc);
 }
 
-}  // namespace
-
-int encoder_threads(int requested) {
-  if (requested > 0) return requested;
-  return int(std::max(1u, std::thread::hardware_concurrency()));
-}
-
-Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads) {
+Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int threads) {
+  const PngDepth depth = image.depth;
   if (image.width <= 0 || image.height <= 0) return Error{"cannot write an empty image as PNG"};
-  std::size_t stride = row_bytes(image, depth) + 1;
+  std::size_t stride = image.row_bytes() + 1;
   int rows_per_band = int(std::max<std::size_t>(1, (kBandBytes + stride - 1) / stride));
   std::vector<Band> bands((std::size_t(image.height) + std::size_t(rows_per_band) - 1) / std::size_t(rows_per_band));
   for (std::size_t i = 0; i < bands.size(); ++i) {
@@ -178,7 +155,7 @@ Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth,
     BandScratch scratch;
     for (std::size_t i; (i = next_band++) < bands.size();) {
       auto role = i + 1 == bands.size() ? deflate::PieceRole::last : deflate::PieceRole::middle;
-      encode_band(compressor.get(), image, depth, bands[i], role, scratch);
+      encode_band(compressor.get(), image, bands[i], role, scratch);
     }
   };
   {
@@ -215,6 +192,21 @@ Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth,
   append_chunk(out, "IDAT", checksum);
   append_chunk(out, "IEND", {});
   return out;
+}
+
+}  // namespace
+
+int encoder_threads(int requested) {
+  if (requested > 0) return requested;
+  return int(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads) {
+  return encode_rows({.floats = &image, .depth = depth, .width = image.width, .height = image.height}, threads);
+}
+
+Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads) {
+  return encode_rows({.bytes = &image, .width = image.width, .height = image.height}, threads);
 }
 
 }  // namespace phong

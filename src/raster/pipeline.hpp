@@ -306,8 +306,20 @@ void setup_triangles(const FrameContext& frame, const VertexStage& vertices, Set
                      WorkerPool& pool);
 
 struct ImageTargets {
-  Image* color;
+  Image* color;    // one of these two, per RenderSettings::color_format
+  Image8* color8;
   Image *emissive, *ambient, *diffuse, *specular, *normal, *depth;  // null when not selected
+};
+
+// Where a tile's resolve writes its colours: straight into the float image, or into a tile
+// buffer that is converted to 8 bits when the tile is done. Image pixel (x, y) is at
+// pixels[index(x, y)].
+struct ColorTarget {
+  Color* pixels;
+  std::size_t stride;
+  int x0, y0;  // the tile's first pixel
+  std::size_t index(int x, int y) const { return std::size_t(y - y0) * stride + std::size_t(x - x0); }
+  Color& at(int x, int y) const { return pixels[index(x, y)]; }
 };
 
 void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,

@@ -14,6 +14,7 @@ constexpr int kMaxSamples = 64;
 struct TileBuffers {
   std::vector<std::uint32_t> triangle;  // per sample: index into SetupStage::triangles
   std::vector<float> depth;
+  std::vector<Color> color;  // the tile's colours before their 8-bit conversion (ColorFormat::unorm8)
 };
 
 // Coverage and depth of one triangle for the sample counts the lane kernels do not take (those
@@ -138,6 +139,7 @@ struct ResolveContext {
   const ImageTargets& targets;
   const std::vector<std::array<int, 2>>& offsets;
   const TileBuffers& buffers;
+  ColorTarget color;
   int tile_x, tile_y, tile_x1, tile_y1;
 };
 
@@ -237,7 +239,7 @@ void resolve_tile(const ResolveContext& r) {
       const std::size_t first = first_entry[pixel], count = entry_count[pixel];
       if constexpr (kOneSample) {
         if (count == 0) {
-          out.color->at(px, py) = settings.background;
+          r.color.at(px, py) = settings.background;
           if (out.emissive) out.emissive->at(px, py) = {};
           if (out.ambient) out.ambient->at(px, py) = {};
           if (out.diffuse) out.diffuse->at(px, py) = {};
@@ -246,7 +248,7 @@ void resolve_tile(const ResolveContext& r) {
           if (out.depth) out.depth->at(px, py) = {};
           continue;
         }
-        out.color->at(px, py) = entries.color_of(first);
+        r.color.at(px, py) = entries.color_of(first);
         if (out.emissive) out.emissive->at(px, py) = entries.term_of(0, first);
         if (out.ambient) out.ambient->at(px, py) = entries.term_of(1, first);
         if (out.diffuse) out.diffuse->at(px, py) = entries.term_of(2, first);
@@ -274,7 +276,7 @@ void resolve_tile(const ResolveContext& r) {
       }
       const float inv_samples = 1.0f / float(samples);
       acc.color += float(samples - covered) * settings.background;
-      out.color->at(px, py) = acc.color * inv_samples;
+      r.color.at(px, py) = acc.color * inv_samples;
       if (out.emissive) out.emissive->at(px, py) = acc.emissive * inv_samples;
       if (out.ambient) out.ambient->at(px, py) = acc.ambient * inv_samples;
       if (out.diffuse) out.diffuse->at(px, py) = acc.diffuse * inv_samples;
@@ -338,7 +340,7 @@ void resolve_tile_simple(const ResolveContext& r) {
     const int group_count = group_samples(ids, r.offsets, groups);
     int covered = 0;
     for (int g = 0; g < group_count; ++g) covered += groups[g].count;
-    const std::uint32_t pixel = std::uint32_t(py) * std::uint32_t(frame.viewport.width) + std::uint32_t(px);
+    const auto pixel = std::uint32_t(r.color.index(px, py));
     Color acc;
     for (int g = 0; g < group_count; ++g) {
       const std::uint32_t id = groups[g].triangle;
@@ -369,12 +371,12 @@ void resolve_tile_simple(const ResolveContext& r) {
     }
     if constexpr (kMode == ShadingMode::gouraud) {
       acc += float(samples - covered) * background;
-      r.targets.color->pixels[pixel] = acc * inv_samples;
+      r.color.pixels[pixel] = acc * inv_samples;
     }
   };
 
   for (int py = r.tile_y; py <= r.tile_y1; ++py) {
-    Color* row = &r.targets.color->at(0, py);
+    Color* row = &r.color.at(r.tile_x, py);  // row[i] is pixel tile_x + i
     const std::uint32_t* tile_row = visible + std::size_t(py - r.tile_y) * kTileSize * samples;
     const std::uint32_t* ids;  // per pixel of the row, from tile_x
     if (samples == 1) {
@@ -396,7 +398,7 @@ void resolve_tile_simple(const ResolveContext& r) {
       while (end <= r.tile_x1 && ids[end] == id) ++end;
       const int n = end - px;
       if (id == kNoTriangle) {
-        for (; px < end; ++px) row[px] = background;
+        for (; px < end; ++px) row[px - r.tile_x] = background;
         continue;
       }
       if (id == kMixedPixel) {
@@ -413,7 +415,8 @@ void resolve_tile_simple(const ResolveContext& r) {
         const PlaneOutput outputs[3] = {{c, true, channel[0]}, {c + 1, true, channel[1]},
                                         {c + 2, true, channel[2]}};
         evaluate(planes, outputs, 3, px, py, n);
-        for (int j = 0; j < n; ++j) row[px + j] = {channel[0][j], channel[1][j], channel[2][j]};
+        Color* run = row + (px - r.tile_x);
+        for (int j = 0; j < n; ++j) run[j] = {channel[0][j], channel[1][j], channel[2][j]};
       } else {
         const TriangleSetup& t = r.setups.triangle(id);
         const std::size_t i = entries.count;
@@ -427,8 +430,7 @@ void resolve_tile_simple(const ResolveContext& r) {
         }
         evaluate(planes, outputs, count, px, py, n);
         const float back = t.facing == Facing::back ? 1.0f : 0.0f;
-        const std::uint32_t first_pixel =
-            std::uint32_t(py) * std::uint32_t(frame.viewport.width) + std::uint32_t(px);
+        const auto first_pixel = std::uint32_t(r.color.index(px, py));
         for (int j = 0; j < n; ++j) {
           entries.back[i + std::size_t(j)] = back;
           entries.weight[i + std::size_t(j)] = 0;  // the pixel's only entry
@@ -442,7 +444,7 @@ void resolve_tile_simple(const ResolveContext& r) {
   }
   if constexpr (kMode == ShadingMode::phong) {
     shade_phong_entries(frame, entries, false, NormalForm::interpolated);
-    Color* image = r.targets.color->pixels.data();
+    Color* image = r.color.pixels;
     for (std::size_t i = 0; i < entries.count; ++i)
       if (entries.weight[i] == 0) image[pixel_of[i]] = entries.color_of(i);
     for (const MixedPixel& m : mixed) {
@@ -499,8 +501,16 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
     }
   }
 
-  const ResolveContext context{frame, vertices, setups, targets, offsets, buffers, tile_x, tile_y,
-                                tile_x1, tile_y1};
+  // Float colours go straight into the image; 8-bit ones through the tile buffer, converted below.
+  ColorTarget color{nullptr, kTileSize, tile_x, tile_y};
+  if (targets.color) {
+    color = {&targets.color->at(tile_x, tile_y), std::size_t(targets.color->width), tile_x, tile_y};
+  } else {
+    buffers.color.resize(std::size_t(kTileSize) * kTileSize);
+    color.pixels = buffers.color.data();
+  }
+  const ResolveContext context{frame, vertices, setups, targets, offsets, buffers, color,
+                                tile_x,  tile_y,   tile_x1, tile_y1};
   // The specialised resolve needs the samples centred on the pixel, and a whole pixel of one
   // triangle to weigh exactly what one sample does (a power of two: (S c) / S == c).
   int sum_x = 0, sum_y = 0;
@@ -515,6 +525,14 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
     resolve_tile<true>(context);
   else
     resolve_tile<false>(context);
+
+  if (targets.color8) {
+    static_assert(sizeof(Color) == 3 * sizeof(float));
+    const auto width = std::size_t(tile_x1 - tile_x + 1);
+    for (int py = tile_y; py <= tile_y1; ++py)
+      to_unorm8(reinterpret_cast<const float*>(&color.at(tile_x, py)),
+                targets.color8->row(py) + 3 * std::size_t(tile_x), 3 * width);
+  }
 }
 
 }  // namespace phong::raster

@@ -54,7 +54,13 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
   auto prepare = [&](Image& image) {
     if (image.width != s.width || image.height != s.height) image = Image::unfilled(s.width, s.height);
   };
-  prepare(out.color);
+  if (s.color_format == ColorFormat::linear_float) {
+    prepare(out.color);
+    out.color8 = {};
+  } else {
+    out.color = {};
+    if (out.color8.width != s.width || out.color8.height != s.height) out.color8 = Image8::unfilled(s.width, s.height);
+  }
   auto make = [&](bool wanted, std::optional<Image>& image) -> Image* {
     if (!wanted) {
       image.reset();
@@ -64,7 +70,9 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
     prepare(*image);
     return &*image;
   };
-  ImageTargets targets{&out.color,
+  const bool float_color = s.color_format == ColorFormat::linear_float;
+  ImageTargets targets{float_color ? &out.color : nullptr,
+                       float_color ? nullptr : &out.color8,
                        make(s.aovs.emissive, out.emissive),
                        make(s.aovs.ambient, out.ambient),
                        make(s.aovs.diffuse, out.diffuse),

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <numbers>
 #include <random>
+#include <string>
 
 namespace phong {
 namespace {
@@ -348,6 +349,37 @@ TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesImage) {
                             general.pixels.size() * sizeof(Color)), 0)
           << "mode " << int(mode) << ", " << samples << " samples";
     }
+}
+
+TEST(Render, EightBitOutputIsTheFloatImageConverted) {
+  // ColorFormat::unorm8 resolves each tile into a buffer and converts it: every byte must be
+  // to_unorm8 of the float image's value, through both resolves (an extra image sends a frame
+  // through the general one), at one sample, at 4 and at 3 (not a power of two: general).
+  TestScene s = varied_scene();
+  s.settings.width = 150, s.settings.height = 97;  // partial tiles on the right and bottom
+  for (int samples : {1, 3, 4})
+    for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong})
+      for (bool with_normals : {false, true}) {
+        s.settings.samples = samples;
+        s.settings.shading = mode;
+        s.settings.aovs = {};
+        s.settings.aovs.normal = with_normals;
+        s.settings.color_format = ColorFormat::linear_float;
+        const RenderOutput floats = s.draw();
+        s.settings.color_format = ColorFormat::unorm8;
+        const RenderOutput bytes = s.draw();
+        const std::string what = "mode " + std::to_string(int(mode)) + ", " + std::to_string(samples) +
+                                 " samples" + (with_normals ? ", with normals" : "");
+        ASSERT_TRUE(bytes.color.pixels.empty()) << what;
+        ASSERT_EQ(bytes.color8.width, s.settings.width) << what;
+        const Image8 expected = to_unorm8(floats.color);
+        ASSERT_TRUE(bytes.color8.bytes == expected.bytes) << what;
+        if (with_normals) {
+          ASSERT_EQ(std::memcmp(bytes.normal->pixels.data(), floats.normal->pixels.data(),
+                                floats.normal->pixels.size() * sizeof(Color)), 0)
+              << what;
+        }
+      }
 }
 
 TEST(Render, LargeTrianglesGiveTheSameImageOnEverySimdTarget) {

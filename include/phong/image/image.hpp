@@ -72,6 +72,26 @@ enum class PngDepth { eight, sixteen };
 
 // 8-bit value of a channel: clamped, then rounded to nearest (v * 255 + 0.5), as OpenGL does.
 std::uint8_t to_unorm8(float v);
+// The same for n values (SSE2 where the build has it, the same results).
+void to_unorm8(const float* in, std::uint8_t* out, std::size_t n);
+
+// An image of 8-bit RGB values, each to_unorm8 of a float channel, as an 8-bit PNG stores
+// them: what the renderer writes when asked for ColorFormat::unorm8 (a quarter of the float
+// image's memory traffic).
+struct Image8 {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t, UnfilledAllocator<std::uint8_t>> bytes;  // 3 per pixel, row-major, top row first
+
+  static Image8 unfilled(int w, int h) {
+    Image8 image;
+    image.width = w, image.height = h;
+    image.bytes.resize(std::size_t(w) * std::size_t(h) * 3);
+    return image;
+  }
+  std::uint8_t* row(int y) { return bytes.data() + std::size_t(y) * std::size_t(width) * 3; }
+  const std::uint8_t* row(int y) const { return bytes.data() + std::size_t(y) * std::size_t(width) * 3; }
+};
+Image8 to_unorm8(const Image& image);
 
 struct WriteOptions {
   PngDepth depth = PngDepth::eight;
@@ -87,6 +107,8 @@ Result<bool> write_exr(const std::filesystem::path& path, const Image& image);
 Result<bool> write_image(const std::filesystem::path& path, const Image& image,
                          PngDepth depth = PngDepth::eight);
 Result<bool> write_image(const std::filesystem::path& path, const Image& image, const WriteOptions& options);
+// An 8-bit image: PNG only, 8-bit (options.depth is ignored), the same file as its float source's.
+Result<bool> write_image(const std::filesystem::path& path, const Image8& image, const WriteOptions& options);
 bool is_float_format(const std::filesystem::path& path);
 bool is_supported_image_path(const std::filesystem::path& path);
 

@@ -40,6 +40,11 @@ inline constexpr const char* kAovNames = "emissive, ambient, diffuse, specular, 
 // Turns on the AOV called name; false (and nothing changed) for a name that is not in kAovNames.
 bool select_aov(AovSelection& selection, std::string_view name);
 
+// How the colour image is kept: linear float (RenderOutput::color), or 8 bits a channel as an
+// 8-bit PNG stores them (RenderOutput::color8: to_unorm8 of the float value, the same bits):
+// a quarter of the float image's memory traffic, and what an OpenGL RGBA8 framebuffer holds.
+enum class ColorFormat { linear_float, unorm8 };
+
 struct RenderSettings {
   int width = 640, height = 480;
   int samples = 1;  // per pixel; 1 is the pixel centre
@@ -51,6 +56,7 @@ struct RenderSettings {
   // The instruction set of the lighting kernels: automatic is PHONG_SIMD if set, else the widest
   // the processor runs. Images are identical for every target (docs/performance.md).
   SimdTarget simd = SimdTarget::automatic;
+  ColorFormat color_format = ColorFormat::linear_float;
 };
 
 // The scene as the rasterizer sees it. The mesh is in world space with unit vertex normals;
@@ -72,7 +78,8 @@ struct RenderStats {
 };
 
 struct RenderOutput {
-  Image color;
+  Image color;    // with ColorFormat::linear_float, else empty
+  Image8 color8;  // with ColorFormat::unorm8, else empty
   // Present when selected: each light's terms summed, as the colour would be without the others;
   // normal is the world-space shading normal (not remapped); depth is eye-space distance along
   // the view axis (0 where nothing was drawn).
