@@ -2,8 +2,9 @@
 // A B A B, with the same thread count for both (LP_NUM_THREADS). Prints the median ms per frame
 // of each and their ratio. Scenes at 1920x1080 with 8 lights (2 directional, 3 point with
 // attenuation 1, 0.05, 0.01, 3 spot with cutoff 30 and exponent 16), shininess 32, depth test
-// and back-face culling on; each in Gouraud and Phong shading.
-//   build/bench/phong_llvmpipe_side_by_side [--threads N] [--frames N]
+// and back-face culling on; each in Gouraud and Phong shading. phong keeps its colour image in
+// 8 bits as llvmpipe's RGBA8 framebuffer does (--color float: in linear float instead).
+//   build/bench/phong_llvmpipe_side_by_side [--threads N] [--frames N] [--color unorm8|float]
 #include "gl_renderer.hpp"
 #include "phong/frontend/frame.hpp"
 #include "phong/mesh/load.hpp"
@@ -87,15 +88,39 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+struct Timing {
+  double phong_ms, llvmpipe_ms;
+};
+
+// Median ms per frame of each, alternating, after a warm-up frame of each (first touches).
+Timing time_both(Renderer& ours, gl::GlRenderer& gl, const DrawInput& input, int frames) {
+  ours.render(input);
+  gl.draw(input);
+  std::vector<double> a, b;
+  for (int f = 0; f < frames; ++f) {
+    auto t0 = std::chrono::steady_clock::now();
+    ours.render(input);
+    auto t1 = std::chrono::steady_clock::now();
+    gl.draw(input);
+    auto t2 = std::chrono::steady_clock::now();
+    a.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    b.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+  }
+  return {median(a), median(b)};
+}
+
 }  // namespace
 }  // namespace phong
 
 int main(int argc, char** argv) {
   using namespace phong;
   int threads = 2, frames = 9;
+  ColorFormat color = ColorFormat::unorm8;
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--color"))
+      color = std::strcmp(argv[i + 1], "float") ? ColorFormat::unorm8 : ColorFormat::linear_float;
   }
   // llvmpipe reads its thread count when the context is made.
   setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
@@ -112,8 +137,9 @@ int main(int argc, char** argv) {
   std::vector<SurfaceMaterial> materials{{material}};
   std::vector<Light> lights = eight_lights();
   LightingOptions lighting = profile_options(Profile::opengl);
-  std::printf("%dx%d, 8 lights, %d threads each (LP_NUM_THREADS=%d), median of %d frames\n",
-              width, height, threads, threads, frames);
+  std::printf("%dx%d, 8 lights, %d threads each (LP_NUM_THREADS=%d), median of %d frames, phong's colour in %s\n",
+              width, height, threads, threads, frames,
+              color == ColorFormat::unorm8 ? "8 bits" : "float");
   std::printf("%-20s %-8s %10s %12s %8s\n", "scene", "shading", "phong ms", "llvmpipe ms", "ratio");
   Renderer ours;
   for (const BenchScene& scene : scenes()) {
@@ -123,22 +149,12 @@ int main(int argc, char** argv) {
       settings.shading = mode;
       settings.cull = CullMode::back;
       settings.threads = threads;
+      settings.color_format = color;
       DrawInput input{scene.mesh, materials, lights, lighting, scene.camera, settings};
-      ours.render(input);  // warm-up: first-touch allocations on both sides
-      gl.draw(input);
-      std::vector<double> a, b;
-      for (int f = 0; f < frames; ++f) {
-        auto t0 = std::chrono::steady_clock::now();
-        ours.render(input);
-        auto t1 = std::chrono::steady_clock::now();
-        gl.draw(input);
-        auto t2 = std::chrono::steady_clock::now();
-        a.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-        b.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
-      }
-      double ma = median(a), mb = median(b);
+      const Timing t = time_both(ours, gl, input, frames);
       std::printf("%-20s %-8s %10.1f %12.1f %7.2fx\n", scene.name.c_str(),
-                  mode == ShadingMode::phong ? "phong" : "gouraud", ma, mb, mb / ma);
+                  mode == ShadingMode::phong ? "phong" : "gouraud", t.phong_ms, t.llvmpipe_ms,
+                  t.llvmpipe_ms / t.phong_ms);
       std::fflush(stdout);
     }
   }
@@ -160,21 +176,11 @@ int main(int argc, char** argv) {
     input.settings.shading = mode;
     input.settings.threads = threads;
     input.settings.samples = 4;
-    ours.render(input);
-    gl4.draw(input);
-    std::vector<double> a, b;
-    for (int f = 0; f < frames; ++f) {
-      auto t0 = std::chrono::steady_clock::now();
-      ours.render(input);
-      auto t1 = std::chrono::steady_clock::now();
-      gl4.draw(input);
-      auto t2 = std::chrono::steady_clock::now();
-      a.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-      b.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
-    }
-    double ma = median(a), mb = median(b);
-    std::printf("%-20s %-8s %10.1f %12.1f %7.2fx  (4 samples each)\n",
-                "built-in 4x", mode == ShadingMode::phong ? "phong" : "gouraud", ma, mb, mb / ma);
+    input.settings.color_format = color;
+    const Timing t = time_both(ours, gl4, input, frames);
+    std::printf("%-20s %-8s %10.1f %12.1f %7.2fx  (4 samples each)\n", "built-in 4x",
+                mode == ShadingMode::phong ? "phong" : "gouraud", t.phong_ms, t.llvmpipe_ms,
+                t.llvmpipe_ms / t.phong_ms);
   }
   return 0;
 }
