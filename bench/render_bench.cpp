@@ -71,6 +71,7 @@ void render_scene(benchmark::State& state, const std::string& name, ShadingMode 
   input.settings.shading = mode;
   input.settings.cull = CullMode::back;
   input.settings.threads = int(state.range(0));
+  input.settings.color_format = ColorFormat::unorm8;  // as an 8-bit framebuffer (and the side by side)
   // One Renderer for all frames, as an application drawing repeatedly would keep (and as an
   // OpenGL context keeps its framebuffer).
   // The first frame (allocation, first touch of the buffers, thread start) is not timed here:

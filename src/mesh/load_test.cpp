@@ -170,6 +170,19 @@ TEST(Ply, RejectsACountTheFileCannotHold) {
   EXPECT_NE(e.find("bytes left can hold (truncated?)"), std::string::npos) << e;
 }
 
+TEST(Ply, RejectsASecondVertexElement) {
+  // Found by the binary PLY fuzzers: a second vertex element without the first one's colours
+  // left fewer colours than positions.
+  std::string e = error_of("twice.ply",
+                           "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                           "property float y\nproperty float z\nproperty uchar red\n"
+                           "property uchar green\nproperty uchar blue\nelement vertex 1\n"
+                           "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+                           "property list uchar int vertex_indices\nend_header\n"
+                           "0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n2 2 2\n3 0 1 3\n");
+  EXPECT_NE(e.find("twice.ply:10:9: a second vertex element"), std::string::npos) << e;
+}
+
 TEST(Ply, RejectsAnOutOfRangeFaceIndex) {
   std::string e = error_of("badindex.ply",
                            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"

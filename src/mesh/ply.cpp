@@ -198,6 +198,11 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
         Token element_name = s.next(), count = s.next();
         auto n = mesh_detail::parse_integer(count.text);
         if (element_name.empty() || !n || *n < 0) fail(count, "element needs a name and a count >= 0");
+        // A second vertex element would add positions without the colours or normals the first
+        // declared (or the other way round), so the arrays would no longer pair up.
+        if (element_name.text == "vertex" &&
+            std::any_of(elements.begin(), elements.end(), [](const Element& e) { return e.name == "vertex"; }))
+          fail(element_name, "a second vertex element (a PLY mesh has one)");
         elements.push_back({std::string(element_name.text), std::uint64_t(*n), {}});
       } else if (key.text == "property") {
         if (elements.empty()) fail(key, "property before any element");
