@@ -4,9 +4,9 @@
 // - deflate_runs: one dynamic-Huffman block of literals and matches at distance 1, i.e. runs of
 //   one repeated byte, which is what the filtered rows of a rendered 8-bit frame are mostly
 //   made of (flat background and flat shading filter to runs of zeros). With no search for
-//   longer matches it is several times faster than libdeflate, for files about a fifth larger
-//   (docs/performance.md, "The encoders alone"). It writes its own blocks, so a piece that is
-//   not the last simply ends unmarked.
+//   longer matches it takes a third of libdeflate's CPU time on rendered frames, for files
+//   about a fifth larger (docs/performance.md, "The encoders alone"). It writes its own
+//   blocks, so a piece that is not the last simply ends without BFINAL.
 // - deflate_with_libdeflate: libdeflate's search, for 16-bit rows, whose noisy low bytes make
 //   runs rare (the run coder's files were 1.9 times larger there). libdeflate only makes whole
 //   raw deflate streams, whose last block has BFINAL set: a decoder stops there, so such streams
