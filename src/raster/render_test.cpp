@@ -32,6 +32,20 @@ struct TestScene {
   RenderOutput draw() const { return render(input()); }
 };
 
+// A scene's frame through the vertex stage and setup on one thread, for the tests that look at
+// the setups themselves.
+struct SetUpScene {
+  explicit SetUpScene(const TestScene& s) : input(s.input()), frame(raster::make_frame_context(input)) {
+    raster::transform_vertices(frame, vertices, pool);
+    raster::setup_triangles(frame, vertices, setups, pool);
+  }
+  const DrawInput input;  // the frame refers to it
+  const raster::FrameContext frame;
+  raster::WorkerPool pool{1};
+  raster::VertexStage vertices;
+  raster::SetupStage setups;
+};
+
 Material white_diffuse() {
   Material m;
   m.ambient = {0, 0, 0};
@@ -390,16 +404,11 @@ TEST(Render, LargeTrianglesGiveTheSameImageOnEverySimdTarget) {
   s.settings.width = 1800, s.settings.height = 1200;
   s.settings.shading = ShadingMode::gouraud;
   {
-    const DrawInput input = s.input();  // the frame refers to it
-    const raster::FrameContext frame = raster::make_frame_context(input);
-    raster::WorkerPool pool(1);
-    raster::VertexStage vertices;
-    raster::transform_vertices(frame, vertices, pool);
-    raster::SetupStage setups;
-    raster::setup_triangles(frame, vertices, setups, pool);
+    const SetUpScene set_up(s);
     int wide = 0;
-    for (int c = 0; c < setups.chunk_count; ++c)
-      for (const raster::TriangleSetup& t : setups.chunks[std::size_t(c)].setups()) wide += !t.narrow_edges;
+    for (int c = 0; c < set_up.setups.chunk_count; ++c)
+      for (const raster::TriangleSetup& t : set_up.setups.chunks[std::size_t(c)].setups())
+        wide += !t.narrow_edges;
     ASSERT_GT(wide, 0);
   }
   for (int samples : {1, 8}) {
@@ -450,15 +459,9 @@ TEST(Setup, AChunkWhosePiecesOutgrowItsSliceGivesTheSameImage) {
   const TestScene crowded = near_plane_crossings(2048, 0);
   const TestScene spread_out = near_plane_crossings(2048, 3);
   {
-    const DrawInput input = crowded.input();
-    const raster::FrameContext frame = raster::make_frame_context(input);
-    raster::WorkerPool pool(1);
-    raster::VertexStage vertices;
-    raster::transform_vertices(frame, vertices, pool);
-    raster::SetupStage setups;
-    raster::setup_triangles(frame, vertices, setups, pool);
-    ASSERT_EQ(setups.triangle_count(), 4096u);
-    ASSERT_EQ(setups.chunks[0].triangles, setups.chunks[0].own_triangles.data())
+    const SetUpScene set_up(crowded);
+    ASSERT_EQ(set_up.setups.triangle_count(), 4096u);
+    ASSERT_EQ(set_up.setups.chunks[0].triangles, set_up.setups.chunks[0].own_triangles.data())
         << "the slice did not overflow";
   }
   for (ShadingMode mode : {ShadingMode::gouraud, ShadingMode::phong}) {
