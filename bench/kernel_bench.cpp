@@ -4,6 +4,7 @@
 //   raster/<target>: a Gouraud frame with no lights (coverage, depth, setup, plane
 //     interpolation and the resolve), nanoseconds per covered pixel, one thread.
 // Run: build/bench/phong_kernel_bench  (docs/performance.md has the figures and the machine).
+#include "bench_lights.hpp"
 #include "phong/lighting/kernel.hpp"
 #include "phong/mesh/mesh.hpp"
 #include "phong/raster/render.hpp"
@@ -16,32 +17,6 @@
 
 namespace phong {
 namespace {
-
-std::vector<Light> eight_lights() {
-  std::vector<Light> lights;
-  for (Vec3 d : {Vec3{-1, -1, -0.5f}, Vec3{1, -0.5f, -1}}) {
-    Light l;
-    l.type = LightType::directional;
-    l.direction = normalize_or_zero(d);
-    lights.push_back(l);
-  }
-  for (Vec3 p : {Vec3{2, 3, 2}, Vec3{-2, 2, 3}, Vec3{0, 3, -3}}) {
-    Light l;
-    l.position = p;
-    l.attenuation = {1, 0.05f, 0.01f};
-    lights.push_back(l);
-  }
-  for (Vec3 p : {Vec3{0, 4, 1}, Vec3{3, 3, 3}, Vec3{-3, 3, 3}}) {
-    Light l;
-    l.type = LightType::spot;
-    l.position = p;
-    l.direction = normalize_or_zero(-p);
-    l.cos_cutoff = cos_deg(30);
-    l.spot_exponent = 16;
-    lights.push_back(l);
-  }
-  return lights;
-}
 
 void lighting_kernel_bench(benchmark::State& state, SimdTarget target) {
   constexpr std::size_t kPoints = 4096;  // a tile's pixels
@@ -59,7 +34,7 @@ void lighting_kernel_bench(benchmark::State& state, SimdTarget target) {
   Material m;
   m.specular = {0.6f, 0.6f, 0.6f};
   m.shininess = 32;
-  const std::vector<Light> lights = eight_lights();
+  const std::vector<Light> lights = bench::eight_lights();
   const LightingOptions o = profile_options(Profile::opengl);
   const LightingKernel& kernel = lighting_kernel(target);
   const Eye eye{{0, 0, 3.2f}, {0, 0, 1}};

@@ -5,6 +5,7 @@
 // and back-face culling on; each in Gouraud and Phong shading. phong keeps its colour image in
 // 8 bits as llvmpipe's RGBA8 framebuffer does (--color float: in linear float instead).
 //   build/bench/phong_llvmpipe_side_by_side [--threads N] [--frames N] [--color unorm8|float]
+#include "bench_lights.hpp"
 #include "gl_renderer.hpp"
 #include "phong/frontend/frame.hpp"
 #include "phong/mesh/load.hpp"
@@ -21,36 +22,6 @@
 
 namespace phong {
 namespace {
-
-std::vector<Light> eight_lights() {
-  std::vector<Light> lights;
-  auto directional = [](Vec3 d, float k) {
-    Light l;
-    l.type = LightType::directional;
-    l.direction = normalize_or_zero(d);
-    l.diffuse = l.specular = {k, k, k};
-    return l;
-  };
-  lights.push_back(directional({-1, -1, -0.5f}, 0.3f));
-  lights.push_back(directional({1, -0.5f, -1}, 0.2f));
-  for (Vec3 p : {Vec3{2, 3, 2}, Vec3{-2, 2, 3}, Vec3{0, 3, -3}}) {
-    Light l;
-    l.position = p;
-    l.attenuation = {1, 0.05f, 0.01f};
-    l.diffuse = l.specular = {0.6f, 0.6f, 0.6f};
-    lights.push_back(l);
-  }
-  for (Vec3 p : {Vec3{0, 4, 1}, Vec3{3, 3, 3}, Vec3{-3, 3, 3}}) {
-    Light l;
-    l.type = LightType::spot;
-    l.position = p;
-    l.direction = normalize_or_zero(Vec3{0, 0, 0} - p);
-    l.cos_cutoff = cos_deg(30);
-    l.spot_exponent = 16;
-    lights.push_back(l);
-  }
-  return lights;
-}
 
 struct BenchScene {
   std::string name;
@@ -135,7 +106,7 @@ int main(int argc, char** argv) {
   material.specular = {0.6f, 0.6f, 0.6f};
   material.shininess = 32;
   std::vector<SurfaceMaterial> materials{{material}};
-  std::vector<Light> lights = eight_lights();
+  std::vector<Light> lights = bench::eight_lights();
   LightingOptions lighting = profile_options(Profile::opengl);
   std::printf("%dx%d, 8 lights, %d threads each (LP_NUM_THREADS=%d), median of %d frames, phong's colour in %s\n",
               width, height, threads, threads, frames,

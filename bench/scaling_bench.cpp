@@ -2,6 +2,7 @@
 // 3840x2160) and with the triangle count (a sphere of 10k to 10M triangles at 1920x1080).
 // 8 lights as in the side-by-side, back faces culled, one Renderer reused (first frame untimed).
 // Run: build/bench/phong_scaling_bench [--threads N is the benchmark's first argument]
+#include "bench_lights.hpp"
 #include "phong/mesh/mesh.hpp"
 #include "phong/raster/render.hpp"
 
@@ -15,34 +16,6 @@
 
 namespace phong {
 namespace {
-
-std::vector<Light> eight_lights() {
-  std::vector<Light> lights;
-  for (Vec3 d : {Vec3{-1, -1, -0.5f}, Vec3{1, -0.5f, -1}}) {
-    Light l;
-    l.type = LightType::directional;
-    l.direction = normalize_or_zero(d);
-    l.diffuse = l.specular = {0.3f, 0.3f, 0.3f};
-    lights.push_back(l);
-  }
-  for (Vec3 p : {Vec3{2, 3, 2}, Vec3{-2, 2, 3}, Vec3{0, 3, -3}}) {
-    Light l;
-    l.position = p;
-    l.attenuation = {1, 0.05f, 0.01f};
-    l.diffuse = l.specular = {0.6f, 0.6f, 0.6f};
-    lights.push_back(l);
-  }
-  for (Vec3 p : {Vec3{0, 4, 1}, Vec3{3, 3, 3}, Vec3{-3, 3, 3}}) {
-    Light l;
-    l.type = LightType::spot;
-    l.position = p;
-    l.direction = normalize_or_zero(-p);
-    l.cos_cutoff = cos_deg(30);
-    l.spot_exponent = 16;
-    lights.push_back(l);
-  }
-  return lights;
-}
 
 // make_sphere(1, n) has about n^2 triangles (318: 100,488).
 const TriangleMesh& sphere_of_about(int triangles) {
@@ -63,7 +36,7 @@ void frame(benchmark::State& state, int width, int height, int triangles) {
   m.specular = {0.6f, 0.6f, 0.6f};
   m.shininess = 32;
   std::vector<SurfaceMaterial> materials{{m}};
-  const std::vector<Light> lights = eight_lights();
+  const std::vector<Light> lights = bench::eight_lights();
   RenderSettings settings;
   settings.width = width, settings.height = height;
   settings.shading = ShadingMode::phong;
