@@ -46,6 +46,28 @@ std::vector<char32_t> decode_utf8(std::string_view text) {
   return out;
 }
 
+// Lays the text out glyph by glyph with the font's kerning: each glyph is loaded with `load`
+// and on_glyph(pen, slot) sees it at its pen position; a glyph that fails to load is skipped.
+// Returns the pen position after the last glyph, the text's width.
+template <class OnGlyph>
+int lay_out(FT_Face face, std::string_view utf8, FT_Int32 load, OnGlyph&& on_glyph) {
+  int pen = 0;
+  FT_UInt previous = 0;
+  for (char32_t cp : decode_utf8(utf8)) {
+    FT_UInt glyph = FT_Get_Char_Index(face, cp);
+    if (previous && glyph && FT_HAS_KERNING(face)) {
+      FT_Vector k;
+      FT_Get_Kerning(face, previous, glyph, FT_KERNING_DEFAULT, &k);
+      pen += int(k.x >> 6);
+    }
+    previous = glyph;
+    if (FT_Load_Glyph(face, glyph, load) != 0) continue;
+    on_glyph(pen, face->glyph);
+    pen += int(face->glyph->advance.x >> 6);
+  }
+  return pen;
+}
+
 }  // namespace
 
 LabelFont::LabelFont(std::unique_ptr<Face> face) : face_(std::move(face)) {}
@@ -67,45 +89,21 @@ Result<LabelFont> LabelFont::open(const std::filesystem::path& file, int pixel_h
 int LabelFont::pixel_height() const { return face_->pixel_height; }
 
 int LabelFont::text_width(std::string_view utf8) const {
-  int pen = 0;
-  FT_UInt previous = 0;
-  for (char32_t cp : decode_utf8(utf8)) {
-    FT_UInt glyph = FT_Get_Char_Index(face_->face, cp);
-    if (previous && glyph && FT_HAS_KERNING(face_->face)) {
-      FT_Vector k;
-      FT_Get_Kerning(face_->face, previous, glyph, FT_KERNING_DEFAULT, &k);
-      pen += int(k.x >> 6);
-    }
-    if (FT_Load_Glyph(face_->face, glyph, FT_LOAD_DEFAULT) == 0) pen += int(face_->face->glyph->advance.x >> 6);
-    previous = glyph;
-  }
-  return pen;
+  return lay_out(face_->face, utf8, FT_LOAD_DEFAULT, [](int, FT_GlyphSlot) {});
 }
 
 void LabelFont::draw(Image& image, int x, int baseline_y, std::string_view utf8, Color color) const {
-  int pen = x;
-  FT_UInt previous = 0;
-  for (char32_t cp : decode_utf8(utf8)) {
-    FT_UInt glyph = FT_Get_Char_Index(face_->face, cp);
-    if (previous && glyph && FT_HAS_KERNING(face_->face)) {
-      FT_Vector k;
-      FT_Get_Kerning(face_->face, previous, glyph, FT_KERNING_DEFAULT, &k);
-      pen += int(k.x >> 6);
-    }
-    previous = glyph;
-    if (FT_Load_Glyph(face_->face, glyph, FT_LOAD_RENDER) != 0) continue;
-    const FT_GlyphSlot slot = face_->face->glyph;
+  lay_out(face_->face, utf8, FT_LOAD_RENDER, [&](int pen, FT_GlyphSlot slot) {
     const FT_Bitmap& bitmap = slot->bitmap;
     for (unsigned row = 0; row < bitmap.rows; ++row)
       for (unsigned column = 0; column < bitmap.width; ++column) {
-        int px = pen + slot->bitmap_left + int(column), py = baseline_y - slot->bitmap_top + int(row);
+        int px = x + pen + slot->bitmap_left + int(column), py = baseline_y - slot->bitmap_top + int(row);
         if (px < 0 || py < 0 || px >= image.width || py >= image.height) continue;
         float coverage = bitmap.buffer[row * unsigned(bitmap.pitch) + column] / 255.0f;
         Color& dst = image.at(px, py);
         dst = (1 - coverage) * dst + coverage * color;
       }
-    pen += int(slot->advance.x >> 6);
-  }
+  });
 }
 
 std::string LabelFont::fit(std::string_view utf8, int max_width) const {
