@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang-14, ASan + UBSan, fuzz/) into build-fuzz/ and runs each for
 # SECONDS (default 45), one after another on one core. Exits non-zero if any target finds a
-# crash, sanitizer report, hang (10 s), leak, memory blow-up (1 GiB) or broken loader promise;
+# crash, sanitizer report, hang (10 s by default), leak, memory blow-up (1 GiB) or broken loader
+# promise;
 # the input is kept in build-fuzz/findings/<target>/. Prints CPU seconds, executions and
 # coverage per target.
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]     e.g. scripts/fuzz.sh 3600 obj scene
 # Corpora grow in build-fuzz/corpus/<target>/ and are reused by the next run.
 # PHONG_JOBS sets the build (and test) job count; default: every core.
+# PHONG_FUZZ_TIMEOUT (seconds, default 10) is libFuzzer's hang limit per input. It is wall-clock
+# time: on a machine shared with other work a fuzzer can wait that long for a core, so long
+# campaigns beside other work use a larger one (e.g. 120) to tell hangs from waiting.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-45}
@@ -42,7 +46,7 @@ for t in "${targets[@]}"; do
   # CPU seconds the target got (user + system): on a shared machine far less than the wall time.
   TIMEFORMAT='%U %S'
   { time ASAN_OPTIONS=abort_on_error=0:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-      "build-fuzz/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=1024 \
+      "build-fuzz/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout="${PHONG_FUZZ_TIMEOUT:-10}" -rss_limit_mb=1024 \
       -max_len="$(max_len_of "$t")" -dict="fuzz/dict/$(dict_of "$t").dict" -print_final_stats=1 \
       -artifact_prefix="build-fuzz/findings/$t/" \
       "build-fuzz/corpus/$t" "fuzz/seeds/$t" "build-fuzz/seeds/$t" > "$log" 2>&1 || status=$?; } \
