@@ -2,9 +2,8 @@
 # Builds the libFuzzer targets (clang-14, ASan + UBSan, fuzz/) into build-fuzz/ and runs each for
 # SECONDS (default 45), one after another on one core. Exits non-zero if any target finds a
 # crash, sanitizer report, hang (10 s by default), leak, memory blow-up (1 GiB) or broken loader
-# promise;
-# the input is kept in build-fuzz/findings/<target>/. Prints CPU seconds, executions and
-# coverage per target.
+# promise; the input is kept in build-fuzz/findings/<target>/. Prints CPU seconds, executions
+# and coverage per target.
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]     e.g. scripts/fuzz.sh 3600 obj scene
 # Corpora grow in build-fuzz/corpus/<target>/ and are reused by the next run.
 # PHONG_JOBS sets the build (and test) job count; default: every core.
