@@ -24,10 +24,13 @@ void check_scene(const Scene& s, const SceneLimits& limits) {
   require(c.fov_y_deg > 0 && c.fov_y_deg < 180, "fov_y_deg is in (0, 180)");
   require(std::isfinite(c.far) && c.near > 0 && c.far > c.near, "0 < near < far, finite");
   require(!(c.eye == c.target), "eye and target differ");
-  // What the renderer builds from them: a view rotation of three finite unit rows.
+  // What the renderer builds from them: a view rotation of three finite unit rows, and a
+  // finite translation.
   const Mat4 view = look_at(c.eye, c.target, c.up);
-  for (int row = 0; row < 3; ++row)
+  for (int row = 0; row < 3; ++row) {
     require(unit(Vec3{view(row, 0), view(row, 1), view(row, 2)}), "the camera's view rotation is orthonormal");
+    require(std::isfinite(view(row, 3)), "the camera's view translation is finite");
+  }
 
   if (s.lighting.global_ambient)
     require(finite_non_negative(*s.lighting.global_ambient), "global ambient is finite and >= 0");

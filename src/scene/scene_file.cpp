@@ -1,5 +1,6 @@
 // Reads the scene file format of docs/scene-format.md into a Scene, validating every field.
 #include "json_reader.hpp"
+#include "phong/math/mat.hpp"
 #include "phong/math/normalize_wide.hpp"
 #include "phong/scene/scene.hpp"
 
@@ -78,6 +79,12 @@ void read_camera(ObjectReader& r, Camera& camera) {
   camera.up = normalize_wide_or_zero(camera.up);
   if (!(length(cross(view, camera.up)) > 1e-6f))
     r.fail("up", "is zero or parallel to the view direction");
+  // The view's translation is the eye in view axes (-dot(axis, eye) in float): an eye near
+  // float's limit can overflow it to infinity, and nothing would be drawn.
+  const Mat4 view_matrix = look_at(camera.eye, camera.target, camera.up);
+  for (int row = 0; row < 3; ++row)
+    if (!std::isfinite(view_matrix(row, 3)))
+      r.fail("eye", "is too far from the origin: its distance along a view axis leaves float's range");
   r.finish();
 }
 

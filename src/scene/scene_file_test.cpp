@@ -163,6 +163,16 @@ TEST(SceneFile, NamesTheDistanceWhenTheCameraAimsBeyondWhatFloatCanNormalise) {
   EXPECT_TRUE(r) << r.error().message;
 }
 
+TEST(SceneFile, RefusesAnEyeWhoseViewTranslationLeavesFloatRange) {
+  // Each coordinate is a float and the target is 1 away, but the eye's distance along the
+  // view's up axis, 0.71 * (3e38 + 3e38), is not a float.
+  EXPECT_EQ(error_of(R"({"camera": {"eye": [3e38,3e38,0], "target": [3e38,3e38,-1], "up": [1,1,0]}})"),
+            "scene.json /camera/eye: is too far from the origin: its distance along a view axis "
+            "leaves float's range");
+  auto r = parse(R"({"camera": {"eye": [3e38,0,0], "target": [3e38,0,-1]}})");
+  EXPECT_TRUE(r) << "one large coordinate stays in range: " << r.error().message;
+}
+
 TEST(SceneFile, TakesAnUpOfAnyFiniteLength) {
   // Up's length means nothing; [0, 3e38, 0] used to overflow the parallel test.
   auto r = parse(R"({"camera": {"eye": [0,0,5], "target": [0,0,0], "up": [0,3e38,0]}})");
