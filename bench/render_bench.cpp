@@ -78,10 +78,21 @@ void render_scene(benchmark::State& state, const std::string& name, ShadingMode 
   // phong_cold_frame_bench and the command line's end-to-end figures measure it.
   Renderer renderer;
   renderer.render(input);
+  RenderStats stages;  // summed over the timed frames
   for (auto _ : state) {
     const RenderOutput& out = renderer.render(input);
     benchmark::DoNotOptimize(out.color.pixels.data());
+    stages.seconds_vertices += out.stats.seconds_vertices;
+    stages.seconds_setup += out.stats.seconds_setup;
+    stages.seconds_raster += out.stats.seconds_raster;
   }
+  // Milliseconds a frame in each stage (wall time, all workers).
+  auto per_frame_ms = [](double seconds) {
+    return benchmark::Counter(1e3 * seconds, benchmark::Counter::kAvgIterations);
+  };
+  state.counters["vertex_ms"] = per_frame_ms(stages.seconds_vertices);
+  state.counters["setup_ms"] = per_frame_ms(stages.seconds_setup);
+  state.counters["raster_ms"] = per_frame_ms(stages.seconds_raster);
   state.counters["triangles"] = double(p.world.mesh.triangle_count());
   state.counters["lights"] = double(p.scene.lights.size());
 }

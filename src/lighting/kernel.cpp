@@ -50,7 +50,10 @@ std::vector<SimdTarget> supported_simd_targets() {
   std::vector<SimdTarget> out{SimdTarget::scalar};
   if (__builtin_cpu_supports("sse4.2")) out.push_back(SimdTarget::sse4);
   if (__builtin_cpu_supports("avx2")) out.push_back(SimdTarget::avx2);
-  if (__builtin_cpu_supports("avx512f")) out.push_back(SimdTarget::avx512);
+  // The AVX-512 target is x86-64-v4's set (byte and word lanes for the raster kernels' packing).
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+      __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl"))
+    out.push_back(SimdTarget::avx512);
   return out;
 #else
   return {SimdTarget::automatic};  // the one target this build was compiled for

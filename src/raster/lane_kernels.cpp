@@ -6,8 +6,11 @@
 // Everything here lives in the target's namespace and calls no inline function of a shared
 // header: code compiled for AVX-512 must never become the copy that other files link to.
 #include "lane_kernels.hpp"
+#include "phong/image/unorm8_rule.hpp"
 #include "phong/math/lanes.hpp"
 #include "pipeline.hpp"
+
+#include <utility>
 
 #ifndef PHONG_SIMD_LANES
 #define PHONG_SIMD_LANES 1
@@ -25,6 +28,7 @@ typedef std::uint32_t Uint32s __attribute__((vector_size(4 * kN)));
 typedef std::int64_t Int64s __attribute__((vector_size(8 * kN)));
 typedef float Floats __attribute__((vector_size(4 * kN)));
 typedef double Doubles __attribute__((vector_size(8 * kN)));
+typedef std::uint8_t Bytes __attribute__((vector_size(4 * kN)));
 
 template <class V>
 V load(const void* p) {
@@ -45,12 +49,29 @@ Int32s iota() {
 
 bool any_lane(Int32s mask) { return any(simd::PHONG_SIMD_TARGET::Mask<kN>{mask}); }
 
+// As fragment_at and plane_at in pipeline.hpp, in lanes: a pixel centre's offset from the
+// planes' origin in float, and a plane a dx + b dy + c there.
+Floats plane_dx(const float* planes, const Int32s& pixel_x) {
+  return __builtin_convertvector(pixel_x, Floats) + 0.5f - planes[0];
+}
+float plane_dy(const float* planes, int pixel_y) { return float(pixel_y) + 0.5f - planes[1]; }
+Floats plane_at(const float* planes, int plane, const Floats& dx, float dy) {
+  const float* p = planes + 2 + 3 * plane;
+  return p[0] * dx + p[1] * dy + p[2];
+}
+
+template <class V>
+V select(const Int32s& mask, const V& yes, const V& no) {
+  return V((Int32s(yes) & mask) | (Int32s(no) & ~mask));
+}
+
 // The edge tests in lanes of `Edges` (32-bit when the triangle is small enough for every value
 // to fit, 64-bit otherwise: TriangleSetup::narrow_edges), the depth in double as
-// window_depth evaluates it, the depth test and the writes masked per lane.
-template <class Edges, class Edge>
-void cover_rows(const TriangleSetup& t, std::uint32_t id, int x0, int y0, int x1, int y1,
-                const CoverageBuffer& buffer) {
+// window_depth evaluates it, the depth test and the writes masked per lane. kColor (one sample
+// per pixel only): the samples that pass take the triangle's colour, not its id.
+template <class Edges, class Edge, bool kColor>
+void cover_rows(const TriangleSetup& t, std::uint32_t id, const float* planes, int x0, int y0,
+                int x1, int y1, const CoverageBuffer& buffer, const ColorPlanes* colors) {
   const LanePattern& pattern = *buffer.pattern;
   const Int32s lane_dx = load<Int32s>(pattern.dx.data()), lane_dy = load<Int32s>(pattern.dy.data());
   const Int32s lane_pixel = load<Int32s>(pattern.pixel.data());
@@ -73,6 +94,7 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, int x0, int y0, int x1
     Edge e[3] = {row[0], row[1], row[2]};
     for (int i = 0; i < 3; ++i) row[i] += row_step[i];
     const Doubles depth_y = t.z_b * (double(std::int64_t(py) * kSubpixel) + lane_y);
+    const float offset_y = kColor ? plane_dy(planes, py) : 0.0f;
     std::size_t base =
         (std::size_t(py - buffer.tile_y) * kTileSize + std::size_t(x0 - buffer.tile_x)) * samples;
     for (int px = x0; px <= x1; px += pattern.pixels, base += kN) {
@@ -84,12 +106,21 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, int x0, int y0, int x1
       const Doubles x = double(std::int64_t(px) * kSubpixel) + lane_x;
       const Floats z = __builtin_convertvector(t.z_a * x + depth_y + t.z_c, Floats);
       float* depth = buffer.depth + base;
-      std::uint32_t* triangle = buffer.triangle + base;
       const Floats old_z = load<Floats>(depth);
       const Int32s nearer = inside & (z < old_z);
-      store(depth, Floats((Int32s(z) & nearer) | (Int32s(old_z) & ~nearer)));
-      const Uint32s old_id = load<Uint32s>(triangle);
-      store(triangle, (triangle_id & Uint32s(nearer)) | (old_id & ~Uint32s(nearer)));
+      store(depth, select(nearer, z, old_z));
+      if constexpr (kColor) {
+        const Floats offset_x = plane_dx(planes, lane_pixel + px);
+        const Floats w = 1.0f / plane_at(planes, 0, offset_x, offset_y);
+        for (int k = 0; k < 3; ++k) {
+          float* channel = colors->channel[k] + base;
+          const Floats value = plane_at(planes, colors->first_plane + k, offset_x, offset_y) * w;
+          store(channel, select(nearer, value, load<Floats>(channel)));
+        }
+      } else {
+        std::uint32_t* triangle = buffer.triangle + base;
+        store(triangle, select(nearer, triangle_id, load<Uint32s>(triangle)));
+      }
     }
   }
 }
@@ -97,25 +128,59 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, int x0, int y0, int x1
 void cover(const TriangleSetup& t, std::uint32_t id, int x0, int y0, int x1, int y1,
            const CoverageBuffer& buffer) {
   if (t.narrow_edges)
-    cover_rows<Int32s, std::int32_t>(t, id, x0, y0, x1, y1, buffer);
+    cover_rows<Int32s, std::int32_t, false>(t, id, nullptr, x0, y0, x1, y1, buffer, nullptr);
   else
-    cover_rows<Int64s, std::int64_t>(t, id, x0, y0, x1, y1, buffer);
+    cover_rows<Int64s, std::int64_t, false>(t, id, nullptr, x0, y0, x1, y1, buffer, nullptr);
+}
+
+void cover_and_color(const TriangleSetup& t, const float* planes, int x0, int y0, int x1, int y1,
+                     const CoverageBuffer& buffer, const ColorPlanes& colors) {
+  if (t.narrow_edges)
+    cover_rows<Int32s, std::int32_t, true>(t, 0, planes, x0, y0, x1, y1, buffer, &colors);
+  else
+    cover_rows<Int64s, std::int64_t, true>(t, 0, planes, x0, y0, x1, y1, buffer, &colors);
+}
+
+// Bytes i of the packed RGB of kN pixels: byte i % 3 of pixel i / 3's 32-bit r | g << 8 | b << 16
+// (the last kN bytes of the vector are not used).
+constexpr int rgb_byte(int i) { return i < 3 * kN ? i / 3 * 4 + i % 3 : 0; }
+template <std::size_t... I>
+Bytes pack_rgb(const Uint32s& pixels, std::index_sequence<I...>) {
+  const Bytes bytes = Bytes(pixels);
+  return __builtin_shufflevector(bytes, bytes, rgb_byte(int(I))...);
+}
+
+void drawn_row_to_unorm8(const float* depth, const ColorPlanes& colors, std::size_t first,
+                         float clear_depth, const Color& background, int count, std::uint8_t* out) {
+  for (int j = 0; j < count; j += kN) {
+    const Int32s drawn = load<Floats>(depth + first + j) < clear_depth;
+    Uint32s pixels{};
+    for (int k = 0; k < 3; ++k) {
+      const Floats value = select(drawn, load<Floats>(colors.channel[k] + first + j), Floats{} + background[k]);
+      pixels |= Uint32s(__builtin_convertvector(unorm8_scaled(value), Int32s)) << (8 * k);
+    }
+    const Bytes rgb = pack_rgb(pixels, std::make_index_sequence<4 * kN>{});
+    std::uint8_t* to = out + 3 * std::size_t(j);
+    // The whole vector where the row has room for it (its unused end is written over by the
+    // next group); the row's last bytes exactly, as the next ones belong to another tile.
+    if (3 * (count - j) >= 4 * kN)
+      store(to, rgb);
+    else if (count - j >= kN)
+      __builtin_memcpy(to, &rgb, 3 * kN);
+    else
+      __builtin_memcpy(to, &rgb, 3 * std::size_t(count - j));
+  }
 }
 
 void evaluate_planes(const float* planes, const PlaneOutput* outputs, int output_count, int x,
                      int y, int count) {
-  // As fragment_at: the offset from the planes' origin in float, each plane a dx + b dy + c.
-  const float dy = float(y) + 0.5f - planes[1];
-  auto plane_at = [&](int plane, const Floats& dx) {
-    const float* p = planes + 2 + 3 * plane;
-    return p[0] * dx + p[1] * dy + p[2];
-  };
+  const float dy = plane_dy(planes, y);
   const Int32s lane = iota();
   for (int j = 0; j < count; j += kN) {
-    const Floats dx = __builtin_convertvector(lane + (x + j), Floats) + 0.5f - planes[0];
-    const Floats w = 1.0f / plane_at(0, dx);
+    const Floats dx = plane_dx(planes, lane + (x + j));
+    const Floats w = 1.0f / plane_at(planes, 0, dx, dy);
     for (int k = 0; k < output_count; ++k) {
-      Floats value = plane_at(outputs[k].plane, dx);
+      Floats value = plane_at(planes, outputs[k].plane, dx, dy);
       if (outputs[k].over_w) value *= w;
       store(outputs[k].values + j, value);
     }
@@ -125,6 +190,6 @@ void evaluate_planes(const float* planes, const PlaneOutput* outputs, int output
 }  // namespace
 
 extern const RasterLanes kRasterLanes;
-const RasterLanes kRasterLanes{kN, cover, evaluate_planes};
+const RasterLanes kRasterLanes{kN, cover, cover_and_color, drawn_row_to_unorm8, evaluate_planes};
 
 }  // namespace phong::raster::PHONG_SIMD_TARGET

@@ -35,6 +35,15 @@ struct CoverageBuffer {
   const LanePattern* pattern;
 };
 
+// A tile's colours drawn as coverage goes (Gouraud at one sample with no extra images: its
+// shading is a plane lookup, so a sample takes its triangle's colour when it passes the depth
+// test and needs no visibility buffer). Per pixel (rows of kTileSize), three planes of floats,
+// padded by kMaxLanes.
+struct ColorPlanes {
+  float* channel[3];
+  int first_plane;  // the triangle's plane of red/w (index as in PlaneLayout: 1 + color)
+};
+
 // One plane of a triangle to evaluate (index as in PlaneLayout: 0 is 1/w), divided by the 1/w
 // plane (an attribute) or not (a normal, which is normalised later and needs no w).
 struct PlaneOutput {
@@ -49,6 +58,16 @@ struct RasterLanes {
   // of the buffer's tile. Only for sample counts that divide `lanes`.
   void (*cover)(const TriangleSetup& t, std::uint32_t id, int x0, int y0, int x1, int y1,
                 const CoverageBuffer& buffer);
+  // The same at one sample per pixel, writing the colour of triangle t (planes: its planes) at
+  // each pixel it wins, as evaluate_planes computes it, instead of its id.
+  void (*cover_and_color)(const TriangleSetup& t, const float* planes, int x0, int y0, int x1,
+                          int y1, const CoverageBuffer& buffer, const ColorPlanes& colors);
+  // The colours cover_and_color drew along `count` pixels of a tile row, in 8 bits (the
+  // conversion of to_unorm8) into out, 3 bytes a pixel: a pixel whose depth is still
+  // clear_depth shows the background.
+  void (*drawn_row_to_unorm8)(const float* depth, const ColorPlanes& colors, std::size_t first,
+                              float clear_depth, const Color& background, int count,
+                              std::uint8_t* out);
   // Each output's plane at the centres of pixels (x + j, y), j < count, into values[j]: what
   // fragment_at computes for one pixel. Writes up to kMaxLanes - 1 values past count.
   void (*evaluate_planes)(const float* planes, const PlaneOutput* outputs, int output_count,

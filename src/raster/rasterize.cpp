@@ -10,11 +10,13 @@ namespace phong::raster {
 namespace {
 
 constexpr int kMaxSamples = 64;
+constexpr float kClearDepth = 1.0f;  // glClearDepth(1) with GL_LESS: no sample keeps it once drawn
 
 struct TileBuffers {
   std::vector<std::uint32_t> triangle;  // per sample: index into SetupStage::triangles
   std::vector<float> depth;
   std::vector<Color> color;  // the tile's colours before their 8-bit conversion (ColorFormat::unorm8)
+  std::vector<float> drawn_colors;  // ColorPlanes' three planes, when colours are drawn with coverage
 };
 
 // Coverage and depth of one triangle for the sample counts the lane kernels do not take (those
@@ -457,6 +459,28 @@ void resolve_tile_simple(const ResolveContext& r) {
   }
 }
 
+// The colours cover_and_color drew into the tile's ColorPlanes, into the image: a pixel no
+// triangle won (its depth still the clear value) shows the background. 8-bit images are
+// written by the lanes, float ones here.
+void resolve_drawn_colors(const ResolveContext& r, const ColorPlanes& colors) {
+  const Color background = r.frame.input.settings.background;
+  const int width = r.tile_x1 - r.tile_x + 1;
+  for (int py = r.tile_y; py <= r.tile_y1; ++py) {
+    const std::size_t first = std::size_t(py - r.tile_y) * kTileSize;
+    if (Image8* image = r.targets.color8) {
+      r.frame.lanes->drawn_row_to_unorm8(r.buffers.depth.data(), colors, first, kClearDepth, background,
+                                         width, image->row(py) + 3 * std::size_t(r.tile_x));
+      continue;
+    }
+    const float* depth = r.buffers.depth.data() + first;
+    const float *red = colors.channel[0] + first, *green = colors.channel[1] + first,
+                *blue = colors.channel[2] + first;
+    Color* row = &r.color.at(r.tile_x, py);
+    for (int i = 0; i < width; ++i)
+      row[i] = depth[i] < kClearDepth ? Color{red[i], green[i], blue[i]} : background;
+  }
+}
+
 }  // namespace
 
 void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
@@ -474,11 +498,23 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
   const int tile_x1 = std::min(tile_x + kTileSize, frame.viewport.width) - 1;
   const int tile_y1 = std::min(tile_y + kTileSize, frame.viewport.height) - 1;
 
+  // Gouraud at one sample with no extra images: a sample's colour is its triangle's planes at
+  // the pixel centre, so the coverage kernel writes it at once and there is no resolve pass.
+  const bool draw_colors = settings.shading == ShadingMode::gouraud && samples == 1 && !settings.aovs.any();
+
   static thread_local TileBuffers buffers;
   const std::size_t tile_samples = std::size_t(kTileSize) * kTileSize * samples;
   // Padded: a group of lanes may reach past the tile's last pixel.
-  buffers.triangle.assign(tile_samples + kMaxLanes, kNoTriangle);
-  buffers.depth.assign(tile_samples + kMaxLanes, 1.0f);  // glClearDepth(1) with GL_LESS
+  if (!draw_colors) buffers.triangle.assign(tile_samples + kMaxLanes, kNoTriangle);
+  buffers.depth.assign(tile_samples + kMaxLanes, kClearDepth);
+  ColorPlanes drawn{};
+  if (draw_colors) {
+    // Not cleared: only the pixels a triangle won are read (resolve_drawn_colors).
+    const std::size_t plane = tile_samples + kMaxLanes;
+    buffers.drawn_colors.resize(3 * plane);
+    for (std::size_t k = 0; k < 3; ++k) drawn.channel[k] = buffers.drawn_colors.data() + k * plane;
+    drawn.first_plane = 1 + frame.planes.color;
+  }
   const RasterLanes& lanes = *frame.lanes;
   const bool in_lanes = lanes.covers_samples(samples);
   static thread_local LanePattern pattern;
@@ -494,7 +530,9 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
       int x0 = std::max(t.min_x, tile_x), x1 = std::min(t.max_x, tile_x1);
       int y0 = std::max(t.min_y, tile_y), y1 = std::min(t.max_y, tile_y1);
       if (x0 > x1 || y0 > y1) continue;
-      if (in_lanes)
+      if (draw_colors)
+        lanes.cover_and_color(t, chunk.planes + place * setups.plane_stride, x0, y0, x1, y1, coverage, drawn);
+      else if (in_lanes)
         lanes.cover(t, id, x0, y0, x1, y1, coverage);
       else
         rasterize_triangle_by_sample(t, id, x0, y0, x1, y1, coverage, offsets);
@@ -517,7 +555,9 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
   for (const auto& offset : offsets) sum_x += offset[0], sum_y += offset[1];
   const bool centred = sum_x == samples * int(kSubpixel) / 2 && sum_y == samples * int(kSubpixel) / 2;
   const bool simple = centred && (samples & (samples - 1)) == 0 && !settings.aovs.any();
-  if (simple && settings.shading == ShadingMode::phong)
+  if (draw_colors)
+    resolve_drawn_colors(context, drawn);
+  else if (simple && settings.shading == ShadingMode::phong)
     resolve_tile_simple<ShadingMode::phong>(context);
   else if (simple && settings.shading == ShadingMode::gouraud)
     resolve_tile_simple<ShadingMode::gouraud>(context);
@@ -526,7 +566,7 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
   else
     resolve_tile<false>(context);
 
-  if (targets.color8) {
+  if (targets.color8 && !draw_colors) {
     static_assert(sizeof(Color) == 3 * sizeof(float));
     const auto width = std::size_t(tile_x1 - tile_x + 1);
     for (int py = tile_y; py <= tile_y1; ++py)
