@@ -18,6 +18,9 @@ inline int resolve_thread_count(int requested) {
   return hw == 0 ? 1 : int(hw);
 }
 
+// threads - 1 worker threads and the caller share each run's tasks. Between runs a worker spins
+// for a short while before it sleeps: on this project's VM a sleeping thread takes 100 us or
+// more to wake (its virtual CPU halts), and a frame's stages follow each other closely.
 class WorkerPool {
  public:
   explicit WorkerPool(int threads);
@@ -28,22 +31,24 @@ class WorkerPool {
   int threads() const { return threads_; }
 
   // Calls task(i) for i in [0, count) and returns when all are done; on_wait(done) is called
-  // on the calling thread about every 100 ms meanwhile.
+  // on the calling thread about every 100 ms meanwhile (between the tasks it runs itself).
   void run(int count, const std::function<void(int)>& task,
            const std::function<void(int)>& on_wait = {});
 
  private:
-  void work();  // one worker's share of the current run
+  void work();                // a worker's share of the current run
+  bool wait_for_run(std::uint64_t seen);  // false when the pool stops
 
   int threads_;
+  bool spin_;  // no more threads than cores: waiting by spinning takes no core from the work
   std::mutex mutex_;
   std::condition_variable wake_, finished_;
   const std::function<void(int)>* task_ = nullptr;
   int count_ = 0;
   std::atomic<int> next_{0}, done_{0};
-  std::uint64_t generation_ = 0;
-  int workers_through_ = 0;  // workers that have finished the current generation
-  bool stop_ = false;
+  std::atomic<std::uint64_t> generation_{0};  // changed under mutex_, read by spinning workers
+  std::atomic<int> workers_through_{0};  // workers that have finished the current generation
+  std::atomic<bool> stop_{false};
   std::vector<std::thread> workers_;
 };
 

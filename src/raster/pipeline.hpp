@@ -261,8 +261,10 @@ struct SetupStage {
   // A chunk's setups and their planes live in its slice of the stage's shared buffers, which are
   // large enough for huge pages (a fresh process pays about 12 us per 4 KiB page it first
   // touches, which made setup most of a cold frame's geometry time); a chunk whose clipped
-  // pieces outgrow its slice moves to buffers of its own.
-  struct Chunk {
+  // pieces outgrow its slice moves to buffers of its own. Each chunk has its own cache lines:
+  // neighbouring chunks are set up at the same time by different workers, and `count` changes
+  // with every triangle.
+  struct alignas(64) Chunk {
     TriangleSetup* triangles = nullptr;
     float* planes = nullptr;
     std::size_t count = 0, capacity = 0;
