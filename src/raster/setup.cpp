@@ -49,6 +49,21 @@ bool setup_triangle(const std::array<ScreenVertex, 3>& corners,
   if ((cull == CullMode::back && out.facing == Facing::back) ||
       (cull == CullMode::front && out.facing == Facing::front))
     return false;
+  std::int64_t min_x = std::min({v[0].x, v[1].x, v[2].x}), max_x = std::max({v[0].x, v[1].x, v[2].x});
+  std::int64_t min_y = std::min({v[0].y, v[1].y, v[2].y}), max_y = std::max({v[0].y, v[1].y, v[2].y});
+  // Pixel p has samples at p * 256 + [sample_min, sample_max]; only pixels with a sample in the
+  // (closed) box can be covered. A box between two rows or columns of samples, as most of a
+  // dense mesh's sub-pixel triangles are, is dropped here, before its edges and planes are made.
+  // (>> rounds towards minus infinity: floor of a division by 256.)
+  auto first_pixel = [](std::int64_t low, int sample_max) {
+    return (low - sample_max + int(kSubpixel) - 1) >> kSubpixelBits;
+  };
+  auto last_pixel = [](std::int64_t high, int sample_min) { return (high - sample_min) >> kSubpixelBits; };
+  out.min_x = int(std::max<std::int64_t>(0, first_pixel(min_x, viewport.sample_max_x)));
+  out.min_y = int(std::max<std::int64_t>(0, first_pixel(min_y, viewport.sample_max_y)));
+  out.max_x = int(std::min<std::int64_t>(viewport.width - 1, last_pixel(max_x, viewport.sample_min_x)));
+  out.max_y = int(std::min<std::int64_t>(viewport.height - 1, last_pixel(max_y, viewport.sample_min_y)));
+  if (out.min_x > out.max_x || out.min_y > out.max_y) return false;
   if (area2 < 0) {
     std::swap(v[1], v[2]);
     std::swap(corner[1], corner[2]);
@@ -82,21 +97,6 @@ bool setup_triangle(const std::array<ScreenVertex, 3>& corners,
   out.z_b *= inv_area2;
   out.z_c *= inv_area2;
 
-  std::int64_t min_x = std::min({v[0].x, v[1].x, v[2].x}), max_x = std::max({v[0].x, v[1].x, v[2].x});
-  std::int64_t min_y = std::min({v[0].y, v[1].y, v[2].y}), max_y = std::max({v[0].y, v[1].y, v[2].y});
-  // Pixel p has samples at p * 256 + [sample_min, sample_max]; only pixels with a sample in the
-  // (closed) box can be covered. A box between two rows or columns of samples, as most of a
-  // dense mesh's sub-pixel triangles are, is dropped here, before its planes are made.
-  // (>> rounds towards minus infinity: floor of a division by 256.)
-  auto first_pixel = [](std::int64_t low, int sample_max) {
-    return (low - sample_max + int(kSubpixel) - 1) >> kSubpixelBits;
-  };
-  auto last_pixel = [](std::int64_t high, int sample_min) { return (high - sample_min) >> kSubpixelBits; };
-  out.min_x = int(std::max<std::int64_t>(0, first_pixel(min_x, viewport.sample_max_x)));
-  out.min_y = int(std::max<std::int64_t>(0, first_pixel(min_y, viewport.sample_max_y)));
-  out.max_x = int(std::min<std::int64_t>(viewport.width - 1, last_pixel(max_x, viewport.sample_min_x)));
-  out.max_y = int(std::min<std::int64_t>(viewport.height - 1, last_pixel(max_y, viewport.sample_min_y)));
-  if (out.min_x > out.max_x || out.min_y > out.max_y) return false;
   // The lanes reach at most a group of 16 pixels (and one more step) past the bounds and a
   // pixel around them; an edge is 0 at its own corners, so |E| <= |a| dX + |b| dY there.
   constexpr std::int64_t kReachX = 33 * kSubpixel, kReachY = 2 * kSubpixel;
