@@ -156,7 +156,8 @@ void drawn_row_to_unorm8(const float* depth, const ColorPlanes& colors, std::siz
     const Int32s drawn = load<Floats>(depth + first + j) < clear_depth;
     Uint32s pixels{};
     for (int k = 0; k < 3; ++k) {
-      const Floats value = select(drawn, load<Floats>(colors.channel[k] + first + j), Floats{} + background[k]);
+      const Floats value =
+          select(drawn, load<Floats>(colors.channel[k] + first + j), Floats{} + background[k]);
       pixels |= Uint32s(__builtin_convertvector(unorm8_scaled(value), Int32s)) << (8 * k);
     }
     const Bytes rgb = pack_rgb(pixels, std::make_index_sequence<4 * kN>{});
