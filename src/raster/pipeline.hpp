@@ -283,6 +283,9 @@ struct SetupStage {
   std::vector<Chunk> chunks;  // kept between frames for their capacity
   StageBuffer<TriangleSetup> shared_triangles;
   StageBuffer<float> shared_planes;
+  // The other set of shared buffers, when frames use two in turn (setup_triangles).
+  StageBuffer<TriangleSetup> previous_triangles;
+  StageBuffer<float> previous_planes;
   int chunk_count = 0;
   int tiles_x = 0, tiles_y = 0;
   std::size_t plane_stride = 0;
