@@ -323,6 +323,25 @@ TestScene varied_scene() {
   return s;
 }
 
+TEST(Render, ARendererSwitchedFromTwoSidedToOneSidedLightingLightsBackFacesOneSided) {
+  // A Renderer keeps its vertex stage between frames: the back faces' colours of a two-sided
+  // frame must not be used by the next, one-sided, one.
+  TestScene s = varied_scene();
+  s.camera = {{0, -3, 4}, {0, 0, 0}, {0, 1, 0}, 45, 0.1f, 100};  // under the floor: its back faces
+  s.settings.shading = ShadingMode::gouraud;
+  s.settings.cull = CullMode::none;
+  const Image one_sided = s.draw().color;
+  Renderer renderer;
+  s.lighting.sides = Sides::two;
+  const Image two_sided = renderer.render(s.input()).color;
+  const std::size_t bytes = one_sided.pixels.size() * sizeof(Color);
+  ASSERT_NE(std::memcmp(two_sided.pixels.data(), one_sided.pixels.data(), bytes), 0)
+      << "the scene must show back faces";
+  s.lighting.sides = Sides::one;
+  const Image again = renderer.render(s.input()).color;
+  EXPECT_EQ(std::memcmp(again.pixels.data(), one_sided.pixels.data(), bytes), 0);
+}
+
 TEST(Render, EverySimdTargetGivesTheSameImage) {
   // The kernels of every target do the same IEEE operations, so the images are identical; the
   // promise to users is weaker (at most 1/255 on 0.1% of pixels), the test holds the stronger one.

@@ -133,6 +133,10 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool&
       if (two_sided) out.back_terms.resize(n);
     }
   }
+  // An empty back array means one-sided lighting to setup and the resolve: a reused Renderer's
+  // back colours from an earlier two-sided frame must not stay.
+  if (!(per_vertex_colors && two_sided)) out.back.clear();
+  if (!(terms && two_sided)) out.back_terms.clear();
   const std::size_t per_worker = 8 * std::size_t(pool.threads());
   const std::size_t batch_size = std::clamp((n + per_worker - 1) / per_worker,
                                             std::size_t(kSmallestVertexBatch), std::size_t(kVertexBatch));
