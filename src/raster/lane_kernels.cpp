@@ -141,7 +141,7 @@ void cover_and_color(const TriangleSetup& t, const float* planes, int x0, int y0
     cover_rows<Int64s, std::int64_t, true>(t, 0, planes, x0, y0, x1, y1, buffer, &colors);
 }
 
-// Bytes i of the packed RGB of kN pixels: byte i % 3 of pixel i / 3's 32-bit r | g << 8 | b << 16
+// Byte i of the packed RGB of kN pixels: byte i % 3 of pixel i / 3's 32-bit r | g << 8 | b << 16
 // (the last kN bytes of the vector are not used).
 constexpr int rgb_byte(int i) { return i < 3 * kN ? i / 3 * 4 + i % 3 : 0; }
 template <std::size_t... I>
