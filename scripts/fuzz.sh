@@ -22,7 +22,10 @@ targets=("$@")
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DPHONG_BUILD_FUZZERS=ON -DPHONG_BUILD_TESTS=OFF -DPHONG_BUILD_BENCHMARKS=OFF -DPHONG_BUILD_PYTHON=OFF > /dev/null
 cmake --build build-fuzz --target phong_fuzzers --parallel "${PHONG_JOBS:-$(nproc)}"
-fuzz/gather-seeds.sh build-fuzz/seeds > /dev/null
+# Seeds in a directory of this run's own: campaigns run several fuzz.sh at once in one tree.
+seeds=$(mktemp -d build-fuzz/seeds.XXXXXX)
+trap 'rm -rf "$seeds"' EXIT
+fuzz/gather-seeds.sh "$seeds" > /dev/null
 
 # Stack traces with function names and lines in the logs.
 symbolizer=/usr/lib/llvm-14/bin/llvm-symbolizer
@@ -48,7 +51,7 @@ for t in "${targets[@]}"; do
       "build-fuzz/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout="${PHONG_FUZZ_TIMEOUT:-10}" -rss_limit_mb=1024 \
       -max_len="$(max_len_of "$t")" -dict="fuzz/dict/$(dict_of "$t").dict" -print_final_stats=1 \
       -artifact_prefix="build-fuzz/findings/$t/" \
-      "build-fuzz/corpus/$t" "fuzz/seeds/$t" "build-fuzz/seeds/$t" > "$log" 2>&1 || status=$?; } \
+      "build-fuzz/corpus/$t" "fuzz/seeds/$t" "$seeds/$t" > "$log" 2>&1 || status=$?; } \
     2> "build-fuzz/logs/$t.cpu"
   cpu=$(awk '{printf "%.0f", $1 + $2}' "build-fuzz/logs/$t.cpu")
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
