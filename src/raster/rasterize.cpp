@@ -539,11 +539,12 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
     }
   }
 
-  // Float colours go straight into the image; 8-bit ones through the tile buffer, converted below.
+  // Float colours go straight into the image; 8-bit ones through the tile buffer, converted below
+  // (drawn colours are converted by resolve_drawn_colors and need no tile buffer).
   ColorTarget color{nullptr, kTileSize, tile_x, tile_y};
   if (targets.color) {
     color = {&targets.color->at(tile_x, tile_y), std::size_t(targets.color->width), tile_x, tile_y};
-  } else {
+  } else if (!draw_colors) {
     buffers.color.resize(std::size_t(kTileSize) * kTileSize);
     color.pixels = buffers.color.data();
   }
