@@ -138,6 +138,61 @@ struct Lanes {
   }
 };
 
+
+// Two groups of lanes worked on side by side as one value of twice the lanes: AVX2 runs the
+// lighting kernel 16 pixels at a time as two registers, so that each long chain of the
+// equation (square root, division, the powers) has a second, independent one to overlap with.
+// (GCC's own 16-lane vectors on AVX2 measured seven times slower: they went through memory.)
+template <class M>
+struct MaskPair {
+  M low, high;
+  friend MaskPair operator&(MaskPair a, MaskPair b) { return {a.low & b.low, a.high & b.high}; }
+  friend MaskPair operator|(MaskPair a, MaskPair b) { return {a.low | b.low, a.high | b.high}; }
+  friend MaskPair operator!(MaskPair a) { return {!a.low, !a.high}; }
+  friend MaskPair both(MaskPair a, MaskPair b) { return a & b; }
+  friend bool any(MaskPair m) { return any(m.low | m.high); }
+};
+
+template <class L>
+struct LanePair {
+  static constexpr int kHalf = L::kCount;
+  static constexpr int kCount = 2 * kHalf;
+  using Mask = MaskPair<decltype(L{} < L{})>;
+  L low, high;
+
+  LanePair() = default;
+  LanePair(float s) : low(s), high(s) {}  // broadcast; implicit, as Lanes'
+  LanePair(L l, L h) : low(l), high(h) {}
+
+  static LanePair load(const float* p) { return {L::load(p), L::load(p + kHalf)}; }
+  void store(float* p) const {
+    low.store(p);
+    high.store(p + kHalf);
+  }
+  float operator[](int i) const { return i < kHalf ? low[i] : high[i - kHalf]; }
+
+  friend LanePair operator+(LanePair a, LanePair b) { return {a.low + b.low, a.high + b.high}; }
+  friend LanePair operator-(LanePair a, LanePair b) { return {a.low - b.low, a.high - b.high}; }
+  friend LanePair operator*(LanePair a, LanePair b) { return {a.low * b.low, a.high * b.high}; }
+  friend LanePair operator/(LanePair a, LanePair b) { return {a.low / b.low, a.high / b.high}; }
+  friend LanePair operator-(LanePair a) { return {-a.low, -a.high}; }
+  friend LanePair& operator+=(LanePair& a, LanePair b) { return a = a + b; }
+  friend LanePair& operator-=(LanePair& a, LanePair b) { return a = a - b; }
+  friend LanePair& operator*=(LanePair& a, LanePair b) { return a = a * b; }
+  friend LanePair& operator/=(LanePair& a, LanePair b) { return a = a / b; }
+  friend Mask operator<(LanePair a, LanePair b) { return {a.low < b.low, a.high < b.high}; }
+  friend Mask operator<=(LanePair a, LanePair b) { return {a.low <= b.low, a.high <= b.high}; }
+  friend Mask operator>(LanePair a, LanePair b) { return {a.low > b.low, a.high > b.high}; }
+  friend Mask operator>=(LanePair a, LanePair b) { return {a.low >= b.low, a.high >= b.high}; }
+  friend Mask operator==(LanePair a, LanePair b) { return {a.low == b.low, a.high == b.high}; }
+  friend Mask operator!=(LanePair a, LanePair b) { return {a.low != b.low, a.high != b.high}; }
+  friend LanePair select(Mask m, LanePair a, LanePair b) {
+    return {select(m.low, a.low, b.low), select(m.high, a.high, b.high)};
+  }
+  friend LanePair sqrt(LanePair a) { return {sqrt(a.low), sqrt(a.high)}; }
+  friend LanePair pow_each(LanePair x, float f) { return {pow_each(x.low, f), pow_each(x.high, f)}; }
+};
+
 }  // namespace simd::PHONG_SIMD_TARGET
 
 // The mask type that comparing two F gives: bool for float.
