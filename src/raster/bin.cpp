@@ -56,9 +56,12 @@ void setup_one(const FrameContext& frame, const VertexStage& vertices, std::uint
                ChunkWriter& out) {
   const auto& tri = frame.input.mesh.triangles[index];
   const CullMode cull = frame.input.settings.cull;
+  const auto& materials = frame.input.mesh.triangle_materials;
+  const std::uint32_t material = materials.empty() ? 0 : materials[index];
   SetupCorners corners_of_last;
   auto keep = [&](TriangleSetup& setup, bool set_up) {
     if (!set_up) return;
+    setup.material = material;
     setup_planes(frame, vertices, setup, corners_of_last, out.next_planes());
     out.keep();
   };

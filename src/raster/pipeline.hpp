@@ -81,6 +81,9 @@ struct TriangleSetup {
   double z_a, z_b, z_c;           // window depth = z_a X + z_b Y + z_c
   int min_x, min_y, max_x, max_y; // pixels whose samples the box can hold, inclusive, inside the image
   std::uint32_t triangle;
+  // Its index into DrawInput::materials, set by setup_triangles: the resolve reads it for every
+  // run of pixels, and reading it through the mesh's own array was a second dependent cache miss.
+  std::uint32_t material;
   Facing facing;
   // Every edge value the lane kernels compute for this triangle fits 32 bits (they step
   // through its bounds plus one group of lanes); otherwise they use 64-bit lanes.
@@ -206,7 +209,7 @@ inline Fragment fragment_at(const FrameContext& frame, const TriangleSetup& t,
   const float w = 1 / at(0);
   f.view_depth = w;
   const DrawInput& in = frame.input;
-  f.material = &in.materials[in.mesh.triangle_materials.empty() ? 0 : in.mesh.triangle_materials[t.triangle]];
+  f.material = &in.materials[t.material];
   if (layout.position >= 0) f.position = vector_at(layout.position) * w;
   if (layout.normal >= 0) f.normal = normalize_or_zero(vector_at(layout.normal));  // w cancels
   if (layout.color >= 0) {

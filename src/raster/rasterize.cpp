@@ -5,12 +5,34 @@
 
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace phong::raster {
 
 namespace {
 
 constexpr int kMaxSamples = 64;
 constexpr float kClearDepth = 1.0f;  // glClearDepth(1) with GL_LESS: no sample keeps it once drawn
+
+// The end of the run of equal triangle ids that starts at ids[begin]: the first index up to
+// last + 1 whose id differs. Four ids at a time: a run's length is hard to predict, so the
+// one-at-a-time loop was a fifth of the Phong resolve, most of it a branch missed per run.
+int run_end(const std::uint32_t* ids, int begin, int last) {
+  const std::uint32_t id = ids[begin];
+  int end = begin + 1;
+#if defined(__SSE2__)
+  const __m128i wanted = _mm_set1_epi32(int(id));
+  for (; end + 4 <= last + 1; end += 4) {
+    const __m128i four = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ids + end));
+    const int same = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(four, wanted)));
+    if (same != 0xf) return end + __builtin_ctz(~unsigned(same));
+  }
+#endif
+  while (end <= last && ids[end] == id) ++end;
+  return end;
+}
 
 struct TileBuffers {
   std::vector<std::uint32_t> triangle;  // per sample: index into SetupStage::triangles
@@ -328,10 +350,9 @@ void resolve_tile_simple(const ResolveContext& r) {
   pixel_of.resize(most_entries);
   mixed.clear();
   const DrawInput& in = frame.input;
-  const bool per_triangle_material = !in.mesh.triangle_materials.empty();
   const bool colors = layout.color >= 0;
   auto material_of = [&](const TriangleSetup& t) {
-    return &in.materials[per_triangle_material ? in.mesh.triangle_materials[t.triangle] : 0];
+    return &in.materials[t.material];
   };
   const float inv_samples = 1.0f / float(samples);
   std::array<std::uint32_t, kTileSize> row_ids;
@@ -396,8 +417,7 @@ void resolve_tile_simple(const ResolveContext& r) {
     ids -= r.tile_x;
     for (int px = r.tile_x; px <= r.tile_x1;) {
       const std::uint32_t id = ids[px];
-      int end = px + 1;
-      while (end <= r.tile_x1 && ids[end] == id) ++end;
+      const int end = run_end(ids, px, r.tile_x1);
       const int n = end - px;
       if (id == kNoTriangle) {
         for (; px < end; ++px) row[px - r.tile_x] = background;
