@@ -16,13 +16,13 @@ namespace {
 
 constexpr int kN = PHONG_SIMD_LANES;
 #if defined(__AVX512F__)
-constexpr bool defined_avx512 = true;
+constexpr bool kHasAvx512 = true;
 #else
-constexpr bool defined_avx512 = false;
+constexpr bool kHasAvx512 = false;
 #endif
 // 16 lanes on a target without 16-lane registers: two groups of 8 side by side (lanes.hpp).
 template <int N>
-using LanesOf = std::conditional_t<N == 16 && !defined_avx512, LanePair<Lanes<8>>, Lanes<N>>;
+using LanesOf = std::conditional_t<N == 16 && !kHasAvx512, LanePair<Lanes<8>>, Lanes<N>>;
 using F = std::conditional_t<kN == 1, float, LanesOf<kN == 1 ? 4 : kN>>;
 
 [[maybe_unused]] inline float load_lanes(const float* p, float*) { return *p; }

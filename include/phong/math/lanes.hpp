@@ -138,7 +138,6 @@ struct Lanes {
   }
 };
 
-
 // Two groups of lanes worked on side by side as one value of twice the lanes: AVX2 runs the
 // lighting kernel 16 pixels at a time as two registers, so that each long chain of the
 // equation (square root, division, the powers) has a second, independent one to overlap with.
