@@ -34,6 +34,19 @@ int run_end(const std::uint32_t* ids, int begin, int last) {
   return end;
 }
 
+// How many places of a bin ahead rasterize_tile fetches a triangle's data.
+constexpr std::size_t kPrefetchAhead = 4;
+
+void prefetch_triangle(const SetupStage::Chunk& chunk, std::uint32_t place,
+                       std::size_t plane_stride) {
+  const char* setup = reinterpret_cast<const char*>(&chunk.triangles[place]);
+  for (std::size_t offset = 0; offset < sizeof(TriangleSetup); offset += 64)
+    __builtin_prefetch(setup + offset);
+  const char* planes = reinterpret_cast<const char*>(chunk.planes + place * plane_stride);
+  __builtin_prefetch(planes);
+  __builtin_prefetch(planes + plane_stride * sizeof(float) - 1);
+}
+
 struct TileBuffers {
   std::vector<std::uint32_t> triangle;  // per sample: index into SetupStage::triangles
   std::vector<float> depth;
@@ -544,7 +557,14 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
 
   for (int c = 0; c < setups.chunk_count; ++c) {
     const SetupStage::Chunk& chunk = setups.chunks[std::size_t(c)];
-    for (std::uint32_t place : chunk.bin(tile)) {
+    const std::span<const std::uint32_t> bin = chunk.bin(tile);
+    for (std::size_t k = 0; k < bin.size(); ++k) {
+      // Setup wrote these triangles long before (megabytes of them for a large mesh), and a
+      // bin's places skip about: fetch the setup and planes of the one a few places on while
+      // this one is drawn, or each triangle begins with a wait on memory.
+      if (k + kPrefetchAhead < bin.size())
+        prefetch_triangle(chunk, bin[k + kPrefetchAhead], setups.plane_stride);
+      const std::uint32_t place = bin[k];
       const TriangleSetup& t = chunk.triangles[place];
       const std::uint32_t id = SetupStage::id_of(c, place);
       int x0 = std::max(t.min_x, tile_x), x1 = std::min(t.max_x, tile_x1);
