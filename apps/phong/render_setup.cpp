@@ -77,7 +77,7 @@ std::optional<PreparedRender> prepare_render(const RenderFlags& flags, const Sce
   if (!flags.cull.empty()) s.cull = *parse_cull(flags.cull);  // CLI11 checked the choice
 
   auto frame = make_frame(std::move(s), float_output ? OutputKind::floating_point : OutputKind::fixed_point,
-                          flags.mesh_limits());
+                          flags.mesh_limits(), source.models.get());
   if (!frame) {
     report_error(frame.error().message, kExitBadInput);
     return std::nullopt;

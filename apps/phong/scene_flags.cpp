@@ -105,7 +105,12 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size, cons
       options.scene_dir = std::filesystem::path(save_scene).parent_path();
       if (options.scene_dir.empty()) options.scene_dir = ".";
     }
-    auto text = scene_text_for_model(path, options, limits);
+    auto model_mesh = source.models->read(path, limits);
+    if (!model_mesh) {
+      report_error(model_mesh.error().message, kExitBadInput);
+      return std::nullopt;
+    }
+    auto text = scene_text_for_mesh(model_mesh.value()->mesh, path, options);
     if (!text) {
       report_error(text.error().message, kExitBadInput);
       return std::nullopt;

@@ -6,9 +6,11 @@
 #include "phong/frontend/scene_edits.hpp"
 #include "phong/mesh/load.hpp"
 #include "phong/scene/scene.hpp"
+#include "phong/scene/world.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -23,6 +25,9 @@ struct SceneSource {
   std::string name;                // for messages: the file, or "<scene for bunny.obj>"
   std::filesystem::path base_dir;  // mesh paths resolve against it
   std::filesystem::path file;      // the scene file or the model; empty for the built-in scene
+  // The model files read so far, shared by the copies of this source: a model is read once
+  // to frame it and draw it, and once for all the frames of a sweep.
+  std::shared_ptr<MeshFiles> models = std::make_shared<MeshFiles>();
 };
 
 struct SceneFlags {

@@ -32,8 +32,9 @@ std::optional<std::pair<int, int>> parse_image_size(std::string_view text) {
   return std::pair{*w, *h};
 }
 
-Result<Frame> make_frame(Scene scene, OutputKind output, const MeshLimits& limits) {
-  auto world = build_world(scene, limits);
+Result<Frame> make_frame(Scene scene, OutputKind output, const MeshLimits& limits,
+                         MeshFiles* files) {
+  auto world = build_world(scene, limits, files);
   if (!world) return world.error();
   Frame f;
   f.world = std::move(world).value();

@@ -258,3 +258,51 @@ TEST(Teapot, SaysWhereItsPatchesComeFromWhenTheFileIsMissing) {
 
 }  // namespace
 }  // namespace phong
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace phong {
+namespace {
+
+TEST(MeshFiles, ReadsAModelOnceForEveryWorldBuiltWithThem) {
+  // The file is removed after the first world: the second must come from what was kept, while
+  // a world built without MeshFiles reads the file again and says it is gone.
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("phong_mesh_files_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path model = dir / "quad.obj";
+  std::ofstream(model) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+  auto scene = parse_scene(R"({"objects": [{"mesh": "quad.obj"}]})", "scene.json", dir);
+  ASSERT_TRUE(scene) << scene.error().message;
+
+  MeshFiles files;
+  auto first = build_world(scene.value(), {}, &files);
+  ASSERT_TRUE(first) << first.error().message;
+  std::filesystem::remove_all(dir);
+  auto second = build_world(scene.value(), {}, &files);
+  ASSERT_TRUE(second) << second.error().message;
+  EXPECT_EQ(second.value().mesh.triangle_count(), 2u);
+  EXPECT_EQ(second.value().mesh.positions, first.value().mesh.positions);
+  auto reread = build_world(scene.value());
+  ASSERT_FALSE(reread);
+  EXPECT_NE(reread.error().message.find("quad.obj"), std::string::npos) << reread.error().message;
+}
+
+TEST(MeshFiles, KeepsNoFailedRead) {
+  MeshFiles files;
+  const std::filesystem::path missing =
+      std::filesystem::temp_directory_path() / ("phong_late_model_" + std::to_string(getpid()) + ".obj");
+  std::filesystem::remove(missing);
+  ASSERT_FALSE(files.read(missing, {}));
+  std::ofstream(missing) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  auto now = files.read(missing, {});
+  std::filesystem::remove(missing);
+  ASSERT_TRUE(now) << now.error().message;
+  EXPECT_EQ(now.value()->mesh.triangle_count(), 1u);
+}
+
+}  // namespace
+}  // namespace phong

@@ -75,6 +75,22 @@ std::optional<std::string> find_mesh_data_problem(const TriangleMesh& mesh) {
   return std::nullopt;
 }
 
+std::filesystem::path key_of(const std::filesystem::path& path) {
+  std::error_code ec;
+  std::filesystem::path key =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
+  return ec ? path : key;
+}
+
+// A copy of what files keeps for path, or (files null) the file read for this world alone.
+Result<LoadedMesh> load_model(const std::filesystem::path& path, const MeshLimits& limits,
+                              MeshFiles* files) {
+  if (!files) return load_mesh(path, limits);
+  auto kept = files->read(path, limits);
+  if (!kept) return kept.error();
+  return *kept.value();
+}
+
 }  // namespace
 
 std::size_t World::object_of_triangle(std::uint32_t triangle) const {
@@ -88,7 +104,16 @@ Mat4 world_from_object(const Transform& t) {
          scaling(t.scale);
 }
 
-Result<World> build_world(const Scene& scene, const MeshLimits& limits) {
+Result<const LoadedMesh*> MeshFiles::read(const std::filesystem::path& path,
+                                          const MeshLimits& limits) {
+  std::filesystem::path key = key_of(path);
+  if (auto it = read_.find(key); it != read_.end()) return &it->second;
+  auto loaded = load_mesh(path, limits);
+  if (!loaded) return loaded.error();
+  return &read_.emplace(std::move(key), std::move(loaded).value()).first->second;
+}
+
+Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFiles* files) {
   World world;
   bool any_colors = false;
   std::vector<TriangleMesh> meshes;
@@ -98,7 +123,7 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits) {
   for (const ObjectSpec& object : scene.objects) {
     TriangleMesh mesh;
     if (auto* file = std::get_if<MeshFileSpec>(&object.source)) {
-      auto loaded = load_mesh(file->path, limits);
+      auto loaded = load_model(file->path, limits, files);
       if (!loaded) return Error{loaded.error().message + " (scene " + object.pointer + ")"};
       for (auto& w : loaded.value().warnings) world.warnings.push_back(std::move(w));
       mesh = std::move(loaded.value().mesh);

@@ -33,8 +33,9 @@ CullMode cull_mode_of(CullFaces cull);
 // "1920x1080" as (width, height), each 1 to 65536; nullopt for anything else.
 std::optional<std::pair<int, int>> parse_image_size(std::string_view text);
 
-// Builds the world (loading every model) and the settings; threads and AOVs stay at their
-// defaults for the caller to set.
-Result<Frame> make_frame(Scene scene, OutputKind output, const MeshLimits& limits = {});
+// Builds the world (loading every model, or taking it from files when given) and the settings;
+// threads and AOVs stay at their defaults for the caller to set.
+Result<Frame> make_frame(Scene scene, OutputKind output, const MeshLimits& limits = {},
+                         MeshFiles* files = nullptr);
 
 }  // namespace phong

@@ -5,6 +5,8 @@
 #include "phong/mesh/load.hpp"
 #include "phong/scene/scene.hpp"
 
+#include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,21 @@ struct World {
 
 Mat4 world_from_object(const Transform& t);
 
-Result<World> build_world(const Scene& scene, const MeshLimits& limits = {});
+// Model files read once and kept, by path, for one command: `phong render bunny.obj` frames the
+// model and then draws it, and a sweep draws many frames of one scene, each from one reading of
+// the file. A file is read under the limits of the first request for it; a failed read is not
+// kept. Not thread-safe.
+class MeshFiles {
+ public:
+  // The mesh of the file at path, read on the first request.
+  Result<const LoadedMesh*> read(const std::filesystem::path& path, const MeshLimits& limits);
+
+ private:
+  std::map<std::filesystem::path, LoadedMesh> read_;  // by weakly canonical absolute path
+};
+
+// files: where the scene's model files are looked up first and kept; null: each is read here.
+Result<World> build_world(const Scene& scene, const MeshLimits& limits = {},
+                          MeshFiles* files = nullptr);
 
 }  // namespace phong
