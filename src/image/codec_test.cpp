@@ -180,6 +180,23 @@ TEST(PngReader, RefusesAbsurdSizesBeforeAllocating) {
   EXPECT_NE(small.error().message.find("more than the 1000 pixels"), std::string::npos);
 }
 
+TEST(PngReader, RefusesAChunkLongerThanTheFileBeforeLibpngAllocatesIt) {
+  // Found by the png fuzz target: libpng allocated the 2 GB a 45-byte file's zTXt chunk claimed.
+  std::vector<std::uint8_t> bytes = header_only_png(3, 3);
+  const std::size_t at = bytes.size();
+  const std::uint8_t claim[] = {0x7f, 0xff, 0xff, 0xf0, 't', 'E', 'X', 't', 1, 2, 3, 4, 5, 6};
+  bytes.insert(bytes.end(), std::begin(claim), std::end(claim));
+  auto r = read_png_bytes(bytes, "long_chunk.png");
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().message, "long_chunk.png: cannot read as PNG: chunk tEXt at byte " + std::to_string(at) +
+                                   " runs past the end of the file: it claims 2147483632 bytes of data and 4 of "
+                                   "CRC, and 6 bytes follow its header");
+  bytes[at + 4] = 0x01;  // a type that is not letters is shown in hex
+  auto r2 = read_png_bytes(bytes, "long_chunk.png");
+  ASSERT_FALSE(r2);
+  EXPECT_NE(r2.error().message.find("chunk 0x01455874 at byte"), std::string::npos) << r2.error().message;
+}
+
 TEST(PngReader, ReportsDamageAsAValueAndPrintsNothing) {
   auto good = encode(rendered_like(200, 100, 5), PngDepth::eight, 1);
   std::vector<std::vector<std::uint8_t>> damaged = {

@@ -1,12 +1,14 @@
 // Reading PNGs handed to `phong compare`: untrusted input. libpng's simplified API keeps its
 // setjmp inside libpng and puts errors and warnings in png_image::message, never on stderr; the
-// size is checked against the limits before anything is allocated.
+// size is checked against the limits before anything is allocated, and every chunk against the
+// bytes the file has.
 #include "phong/image/image.hpp"
 
 #include <png.h>
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace phong {
@@ -25,10 +27,49 @@ struct FileCloser {
   void operator()(FILE* f) const { std::fclose(f); }
 };
 
+// A chunk's type for a message: its four letters, or its bytes in hex when they are not letters
+// (a damaged file's type can be anything, and a message stays one printable line).
+std::string chunk_type_text(const std::uint8_t* type) {
+  std::string text;
+  bool letters = true;
+  for (int i = 0; i < 4; ++i)
+    letters = letters && ((type[i] >= 'A' && type[i] <= 'Z') || (type[i] >= 'a' && type[i] <= 'z'));
+  if (letters) return std::string(type, type + 4);
+  static constexpr char kHex[] = "0123456789abcdef";
+  for (int i = 0; i < 4; ++i) text += {kHex[type[i] >> 4], kHex[type[i] & 15]};
+  return "0x" + text;
+}
+
+// libpng allocates the length a chunk claims before it reads the chunk, so a file of 45 bytes
+// whose zTXt chunk claimed 2 GB made it allocate 2 GB (found by the png fuzz target). Every
+// chunk up to IEND must fit in the bytes after it, which bounds each allocation by the file's
+// size (itself limited). A file that is not a PNG, or ends between chunks, is left to libpng.
+std::optional<std::string> find_chunk_past_the_end(std::span<const std::uint8_t> bytes) {
+  constexpr std::size_t kSignatureBytes = 8, kLengthAndType = 8, kCrc = 4;
+  if (bytes.size() < kSignatureBytes || png_sig_cmp(bytes.data(), 0, kSignatureBytes) != 0)
+    return std::nullopt;
+  std::size_t at = kSignatureBytes;
+  while (bytes.size() - at >= kLengthAndType) {
+    const std::uint8_t* chunk = bytes.data() + at;
+    const std::uint64_t length = std::uint64_t(chunk[0]) << 24 | std::uint64_t(chunk[1]) << 16 |
+                                 std::uint64_t(chunk[2]) << 8 | chunk[3];
+    const std::size_t after = bytes.size() - at - kLengthAndType;
+    if (length + kCrc > after)
+      return "chunk " + chunk_type_text(chunk + 4) + " at byte " + std::to_string(at) +
+             " runs past the end of the file: it claims " + std::to_string(length) +
+             " bytes of data and 4 of CRC, and " + std::to_string(after) + " bytes follow its header";
+    if (chunk_type_text(chunk + 4) == "IEND") return std::nullopt;
+    at += kLengthAndType + std::size_t(length) + kCrc;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 Result<Image> read_png_bytes(std::span<const std::uint8_t> bytes, const std::string& name,
                              const PngReadLimits& limits) {
+  if (auto problem = find_chunk_past_the_end(bytes))
+    return Error{name + ": cannot read as PNG: " + *problem};
   PngImage png;
   if (!png_image_begin_read_from_memory(&png.image, bytes.data(), bytes.size()))
     return Error{name + ": cannot read as PNG: " + png.image.message};
