@@ -191,10 +191,11 @@ TEST(PngReader, RefusesAChunkLongerThanTheFileBeforeLibpngAllocatesIt) {
   EXPECT_EQ(r.error().message, "long_chunk.png: cannot read as PNG: chunk tEXt at byte " + std::to_string(at) +
                                    " runs past the end of the file: it claims 2147483632 bytes of data and 4 of "
                                    "CRC, and 6 bytes follow its header");
-  bytes[at + 4] = 0x01;  // a type that is not letters is shown in hex
+  bytes[at + 4] = 0x01;  // a control byte in the type is escaped: the message stays one line
   auto r2 = read_png_bytes(bytes, "long_chunk.png");
   ASSERT_FALSE(r2);
-  EXPECT_NE(r2.error().message.find("chunk 0x01455874 at byte"), std::string::npos) << r2.error().message;
+  EXPECT_NE(r2.error().message.find("chunk \\x01EXt at byte"), std::string::npos)
+      << r2.error().message;
 }
 
 TEST(PngReader, ReportsDamageAsAValueAndPrintsNothing) {

@@ -3,6 +3,7 @@
 // size is checked against the limits before anything is allocated, and every chunk against the
 // bytes the file has.
 #include "phong/image/image.hpp"
+#include "phong/printable.hpp"
 
 #include <png.h>
 
@@ -10,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace phong {
 
@@ -27,19 +29,6 @@ struct FileCloser {
   void operator()(FILE* f) const { std::fclose(f); }
 };
 
-// A chunk's type for a message: its four letters, or its bytes in hex when they are not letters
-// (a damaged file's type can be anything, and a message stays one printable line).
-std::string chunk_type_text(const std::uint8_t* type) {
-  std::string text;
-  bool letters = true;
-  for (int i = 0; i < 4; ++i)
-    letters = letters && ((type[i] >= 'A' && type[i] <= 'Z') || (type[i] >= 'a' && type[i] <= 'z'));
-  if (letters) return std::string(type, type + 4);
-  static constexpr char kHex[] = "0123456789abcdef";
-  for (int i = 0; i < 4; ++i) text += {kHex[type[i] >> 4], kHex[type[i] & 15]};
-  return "0x" + text;
-}
-
 // libpng allocates the length a chunk claims before it reads the chunk, so a file of 45 bytes
 // whose zTXt chunk claimed 2 GB made it allocate 2 GB (found by the png fuzz target). Every
 // chunk up to IEND must fit in the bytes after it, which bounds each allocation by the file's
@@ -51,14 +40,17 @@ std::optional<std::string> find_chunk_past_the_end(std::span<const std::uint8_t>
   std::size_t at = kSignatureBytes;
   while (bytes.size() - at >= kLengthAndType) {
     const std::uint8_t* chunk = bytes.data() + at;
-    const std::uint64_t length = std::uint64_t(chunk[0]) << 24 | std::uint64_t(chunk[1]) << 16 |
-                                 std::uint64_t(chunk[2]) << 8 | chunk[3];
+    const std::uint64_t length = png_get_uint_32(chunk);
+    // A damaged file's type can be any four bytes: escaped, so the message stays one line.
+    const std::string type =
+        printable(std::string_view(reinterpret_cast<const char*>(chunk + 4), 4));
     const std::size_t after = bytes.size() - at - kLengthAndType;
     if (length + kCrc > after)
-      return "chunk " + chunk_type_text(chunk + 4) + " at byte " + std::to_string(at) +
+      return "chunk " + type + " at byte " + std::to_string(at) +
              " runs past the end of the file: it claims " + std::to_string(length) +
-             " bytes of data and 4 of CRC, and " + std::to_string(after) + " bytes follow its header";
-    if (chunk_type_text(chunk + 4) == "IEND") return std::nullopt;
+             " bytes of data and 4 of CRC, and " + std::to_string(after) +
+             " bytes follow its header";
+    if (type == "IEND") return std::nullopt;
     at += kLengthAndType + std::size_t(length) + kCrc;
   }
   return std::nullopt;
