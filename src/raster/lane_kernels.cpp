@@ -152,6 +152,9 @@ Bytes pack_rgb(const Uint32s& pixels, std::index_sequence<I...>) {
 
 void drawn_row_to_unorm8(const float* depth, const ColorPlanes& colors, std::size_t first,
                          float clear_depth, const Color& background, int count, std::uint8_t* out) {
+  // Each group's vector is stored whole (its unused end written over by the next group) into
+  // the row's bytes here, which then go to the image past the cache.
+  std::uint8_t row[3 * kTileSize + 4 * kMaxLanes];
   for (int j = 0; j < count; j += kN) {
     const Int32s drawn = load<Floats>(depth + first + j) < clear_depth;
     Uint32s pixels{};
@@ -160,17 +163,9 @@ void drawn_row_to_unorm8(const float* depth, const ColorPlanes& colors, std::siz
           select(drawn, load<Floats>(colors.channel[k] + first + j), Floats{} + background[k]);
       pixels |= Uint32s(__builtin_convertvector(unorm8_scaled(value), Int32s)) << (8 * k);
     }
-    const Bytes rgb = pack_rgb(pixels, std::make_index_sequence<4 * kN>{});
-    std::uint8_t* to = out + 3 * std::size_t(j);
-    // The whole vector where the row has room for it (its unused end is written over by the
-    // next group); the row's last bytes exactly, as the next ones belong to another tile.
-    if (3 * (count - j) >= 4 * kN)
-      store(to, rgb);
-    else if (count - j >= kN)
-      __builtin_memcpy(to, &rgb, 3 * kN);
-    else
-      __builtin_memcpy(to, &rgb, 3 * std::size_t(count - j));
+    store(row + 3 * std::size_t(j), pack_rgb(pixels, std::make_index_sequence<4 * kN>{}));
   }
+  copy_past_cache(out, row, 3 * std::size_t(count));
 }
 
 void evaluate_planes(const float* planes, const PlaneOutput* outputs, int output_count, int x,

@@ -319,6 +319,14 @@ struct ImageTargets {
   Image *emissive, *ambient, *diffuse, *specular, *normal, *depth;  // null when not selected
 };
 
+// Copies n bytes of a finished 8-bit image row to `to`, its whole aligned 16-byte pieces with
+// stores that bypass the cache. The frame writes each byte of its image once and reads none
+// back, and an ordinary store first reads the line it writes into: for a 1080p frame, 6 MB
+// read from memory for nothing. A thread ends its tile's copies with end_copies_past_cache(),
+// so they are done before the frame is handed on.
+void copy_past_cache(std::uint8_t* to, const std::uint8_t* from, std::size_t n);
+void end_copies_past_cache();
+
 // Where a tile's resolve writes its colours: straight into the float image, or into a tile
 // buffer that is converted to 8 bits when the tile is done. Image pixel (x, y) is at
 // pixels[index(x, y)].

@@ -610,10 +610,13 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
   if (targets.color8 && !draw_colors) {
     static_assert(sizeof(Color) == 3 * sizeof(float));
     const auto width = std::size_t(tile_x1 - tile_x + 1);
-    for (int py = tile_y; py <= tile_y1; ++py)
-      to_unorm8(reinterpret_cast<const float*>(&color.at(tile_x, py)),
-                targets.color8->row(py) + 3 * std::size_t(tile_x), 3 * width);
+    std::array<std::uint8_t, 3 * kTileSize> row;
+    for (int py = tile_y; py <= tile_y1; ++py) {
+      to_unorm8(reinterpret_cast<const float*>(&color.at(tile_x, py)), row.data(), 3 * width);
+      copy_past_cache(targets.color8->row(py) + 3 * std::size_t(tile_x), row.data(), 3 * width);
+    }
   }
+  if (targets.color8) end_copies_past_cache();
 }
 
 }  // namespace phong::raster
