@@ -21,6 +21,15 @@ struct FrameOverrides {
   AovSelection aovs;
 };
 
+// The model files of the module's renders: a script that renders one model many times (a
+// grader's parameter sweep, a data set's views) reads it once, and again only when the file
+// changes. A few are kept, so a script that walks through many models does not keep them all.
+// Used only with the GIL held.
+MeshFiles& kept_model_files() {
+  static MeshFiles files(4);
+  return files;
+}
+
 Frame prepare_frame(py::handle scene_arg, const FrameOverrides& o, OutputKind output) {
   Scene scene = read_scene(scene_arg);
   auto check_size = [](const char* name, int v) {
@@ -52,7 +61,7 @@ Frame prepare_frame(py::handle scene_arg, const FrameOverrides& o, OutputKind ou
   }
   if (o.threads && (*o.threads < 1 || *o.threads > 1024))
     throw InputError("threads: " + std::to_string(*o.threads) + " is not in [1, 1024]");
-  auto frame = make_frame(std::move(scene), output);
+  auto frame = make_frame(std::move(scene), output, {}, &kept_model_files());
   if (!frame) throw InputError(frame.error().message);
   Frame f = std::move(frame).value();
   warn_all(f.world.warnings);

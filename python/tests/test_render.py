@@ -112,6 +112,22 @@ def test_a_mesh_given_as_arrays_renders_as_the_same_mesh_from_its_file():
     assert explained["covered"] and explained["object_source"] == "arrays"
 
 
+def test_a_model_file_edited_between_renders_is_read_again(tmp_path):
+    # The module keeps the models it has read (a sweep over one model reads it once), but a
+    # kept copy must never outlive an edit of its file.
+    model = tmp_path / "shape.obj"
+    model.write_text("v -1 0 0\nv 1 0 0\nv 0 1.5 0\nf 1 2 3\n")
+    scene = dict(SCENE, objects=[{"mesh": str(model), "material": "red"}])
+    triangle = phong.render(scene)
+    np.testing.assert_array_equal(phong.render(scene), triangle)
+    model.write_text("v -1 0 0\nv 1 0 0\nv 1 1.5 0\nv -1 1.5 0\nf 1 2 3 4\n")
+    quad = phong.render(scene)
+    assert (quad != triangle).any()
+    model.unlink()
+    with pytest.raises(phong.InputError, match="shape.obj"):
+        phong.render(scene)
+
+
 def test_load_mesh_returns_checked_arrays():
     mesh = phong.load_mesh(BUNNY)
     assert mesh["positions"].dtype == np.float32 and mesh["positions"].shape[1] == 3

@@ -267,28 +267,81 @@ TEST(Teapot, SaysWhereItsPatchesComeFromWhenTheFileIsMissing) {
 namespace phong {
 namespace {
 
-TEST(MeshFiles, ReadsAModelOnceForEveryWorldBuiltWithThem) {
-  // The file is removed after the first world: the second must come from what was kept, while
-  // a world built without MeshFiles reads the file again and says it is gone.
+// Overwrites a file with as many bytes of text that is no mesh, and puts back its modification
+// time: to MeshFiles it looks unchanged, so a kept copy shows that the file was not read again.
+void spoil_keeping_size_and_time(const std::filesystem::path& path) {
+  const auto size = std::filesystem::file_size(path);
+  const auto time = std::filesystem::last_write_time(path);
+  std::ofstream(path, std::ios::trunc) << std::string(size, '#');
+  std::filesystem::last_write_time(path, time);
+}
+
+std::filesystem::path fresh_dir(const std::string& name) {
   const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("phong_mesh_files_" + std::to_string(getpid()));
+      std::filesystem::temp_directory_path() / (name + "_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  const std::filesystem::path model = dir / "quad.obj";
-  std::ofstream(model) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+  return dir;
+}
+
+constexpr const char* kQuadObj = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+constexpr const char* kTriangleObj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+
+TEST(MeshFiles, ReadsAModelOnceForEveryWorldBuiltWithThem) {
+  const std::filesystem::path dir = fresh_dir("phong_mesh_files");
+  std::ofstream(dir / "quad.obj") << kQuadObj;
   auto scene = parse_scene(R"({"objects": [{"mesh": "quad.obj"}]})", "scene.json", dir);
   ASSERT_TRUE(scene) << scene.error().message;
 
   MeshFiles files;
   auto first = build_world(scene.value(), {}, &files);
   ASSERT_TRUE(first) << first.error().message;
-  std::filesystem::remove_all(dir);
+  spoil_keeping_size_and_time(dir / "quad.obj");
   auto second = build_world(scene.value(), {}, &files);
   ASSERT_TRUE(second) << second.error().message;
   EXPECT_EQ(second.value().mesh.triangle_count(), 2u);
   EXPECT_EQ(second.value().mesh.positions, first.value().mesh.positions);
+  // The file itself is no longer that quad: a world built without MeshFiles reads it again.
   auto reread = build_world(scene.value());
-  ASSERT_FALSE(reread);
-  EXPECT_NE(reread.error().message.find("quad.obj"), std::string::npos) << reread.error().message;
+  EXPECT_TRUE(!reread || reread.value().mesh.triangle_count() != 2u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(MeshFiles, ReadsAModelAgainWhenTheFileChangesOrGoes) {
+  const std::filesystem::path dir = fresh_dir("phong_mesh_files_edited");
+  const std::filesystem::path model = dir / "model.obj";
+  MeshFiles files;
+  std::ofstream(model) << kTriangleObj;
+  auto before = files.read(model, {});
+  ASSERT_TRUE(before) << before.error().message;
+  EXPECT_EQ(before.value()->mesh.triangle_count(), 1u);
+  std::ofstream(model, std::ios::trunc) << kQuadObj;  // another size: edited
+  auto after = files.read(model, {});
+  ASSERT_TRUE(after) << after.error().message;
+  EXPECT_EQ(after.value()->mesh.triangle_count(), 2u);
+  std::filesystem::remove_all(dir);
+  auto gone = files.read(model, {});
+  ASSERT_FALSE(gone);
+  EXPECT_NE(gone.error().message.find("model.obj"), std::string::npos) << gone.error().message;
+  EXPECT_EQ(files.kept(), 0u);
+}
+
+TEST(MeshFiles, KeepsAtMostItsLimitTheLeastRecentlyUsedGoingFirst) {
+  const std::filesystem::path dir = fresh_dir("phong_mesh_files_limit");
+  for (const char* name : {"a.obj", "b.obj", "c.obj"}) std::ofstream(dir / name) << kTriangleObj;
+  MeshFiles files(2);
+  for (const char* name : {"a.obj", "b.obj", "a.obj", "c.obj"})
+    ASSERT_TRUE(files.read(dir / name, {})) << name;
+  EXPECT_EQ(files.kept(), 2u);
+  // b was used least recently, so c took its place: a is still kept, b must be read again.
+  spoil_keeping_size_and_time(dir / "a.obj");
+  spoil_keeping_size_and_time(dir / "b.obj");
+  auto a = files.read(dir / "a.obj", {});
+  ASSERT_TRUE(a) << a.error().message;
+  EXPECT_EQ(a.value()->mesh.triangle_count(), 1u);
+  auto b = files.read(dir / "b.obj", {});
+  EXPECT_TRUE(!b || b.value()->mesh.triangle_count() != 1u);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(MeshFiles, KeepsNoFailedRead) {

@@ -107,10 +107,31 @@ Mat4 world_from_object(const Transform& t) {
 Result<const LoadedMesh*> MeshFiles::read(const std::filesystem::path& path,
                                           const MeshLimits& limits) {
   std::filesystem::path key = key_of(path);
-  if (auto it = read_.find(key); it != read_.end()) return &it->second;
+  // Size and time before the read: a file changed during the read then differs next time.
+  std::error_code size_error, time_error;
+  const std::uintmax_t size = std::filesystem::file_size(path, size_error);
+  const std::filesystem::file_time_type modified = std::filesystem::last_write_time(path, time_error);
+  const bool known = !size_error && !time_error;
+  if (auto it = read_.find(key); it != read_.end()) {
+    if (known && it->second.size == size && it->second.modified == modified) {
+      it->second.last_use = ++uses_;
+      return &it->second.mesh;
+    }
+    read_.erase(it);
+  }
   auto loaded = load_mesh(path, limits);
   if (!loaded) return loaded.error();
-  return &read_.emplace(std::move(key), std::move(loaded).value()).first->second;
+  if (!known) {  // nothing to check a copy against later: keep it only for this call
+    unchecked_ = std::move(loaded).value();
+    return &unchecked_;
+  }
+  if (most_files_ && read_.size() >= most_files_)
+    read_.erase(std::min_element(read_.begin(), read_.end(), [](const auto& a, const auto& b) {
+      return a.second.last_use < b.second.last_use;
+    }));
+  Kept& kept = read_[std::move(key)];
+  kept = {std::move(loaded).value(), size, modified, ++uses_};
+  return &kept.mesh;
 }
 
 Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFiles* files) {

@@ -5,6 +5,7 @@
 #include "phong/mesh/load.hpp"
 #include "phong/scene/scene.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -25,17 +26,35 @@ struct World {
 
 Mat4 world_from_object(const Transform& t);
 
-// Model files read once and kept, by path, for one command: `phong render bunny.obj` frames the
-// model and then draws it, and a sweep draws many frames of one scene, each from one reading of
-// the file. A file is read under the limits of the first request for it; a failed read is not
-// kept. Not thread-safe.
+// Model files read once and kept, by path: `phong render bunny.obj` frames the model and then
+// draws it, a sweep draws many frames of one scene, and the Python module renders a model again
+// and again, each from one reading of the file. A kept copy is used while the file's size and
+// modification time are what they were when it was read; otherwise (the file was edited,
+// replaced or removed) the file is read again. A file is read under the limits of the request
+// that reads it, and its kept copy then serves later requests whatever their limits (every
+// user so far passes the same ones); a failed read is not kept. Not thread-safe.
 class MeshFiles {
  public:
-  // The mesh of the file at path, read on the first request.
+  // most_files: how many files are kept at most, the least recently used going first (0: no
+  // limit; a command keeps all of its scene's files, a long-lived process a few).
+  explicit MeshFiles(std::size_t most_files = 0) : most_files_(most_files) {}
+
+  // The mesh of the file at path, valid until the next call.
   Result<const LoadedMesh*> read(const std::filesystem::path& path, const MeshLimits& limits);
 
+  std::size_t kept() const { return read_.size(); }
+
  private:
-  std::map<std::filesystem::path, LoadedMesh> read_;  // by weakly canonical absolute path
+  struct Kept {
+    LoadedMesh mesh;
+    std::uintmax_t size = 0;
+    std::filesystem::file_time_type modified{};
+    std::uint64_t last_use = 0;
+  };
+  std::size_t most_files_;
+  std::uint64_t uses_ = 0;
+  std::map<std::filesystem::path, Kept> read_;  // by weakly canonical absolute path
+  LoadedMesh unchecked_;  // a file whose size or time could not be read, for one call
 };
 
 // files: where the scene's model files are looked up first and kept; null: each is read here.
