@@ -303,7 +303,9 @@ TEST(MeshFiles, ReadsAModelOnceForEveryWorldBuiltWithThem) {
   EXPECT_EQ(second.value().mesh.positions, first.value().mesh.positions);
   // The file itself is no longer that quad: a world built without MeshFiles reads it again.
   auto reread = build_world(scene.value());
-  EXPECT_TRUE(!reread || reread.value().mesh.triangle_count() != 2u);
+  ASSERT_FALSE(reread);
+  EXPECT_NE(reread.error().message.find("quad.obj: no faces"), std::string::npos)
+      << reread.error().message;
   std::filesystem::remove_all(dir);
 }
 
@@ -340,7 +342,8 @@ TEST(MeshFiles, KeepsAtMostItsLimitTheLeastRecentlyUsedGoingFirst) {
   ASSERT_TRUE(a) << a.error().message;
   EXPECT_EQ(a.value()->mesh.triangle_count(), 1u);
   auto b = files.read(dir / "b.obj", {});
-  EXPECT_TRUE(!b || b.value()->mesh.triangle_count() != 1u);
+  ASSERT_FALSE(b);
+  EXPECT_NE(b.error().message.find("b.obj: no faces"), std::string::npos) << b.error().message;
   std::filesystem::remove_all(dir);
 }
 
