@@ -211,6 +211,31 @@ TEST(Specular, PhongFallsFasterThanBlinnAwayFromTheMirror) {
             shade_one(kOriginFacingUp, off, m, light, blinn).r);
 }
 
+TEST(Specular, BlinnPowerIsTheShownCosineToTheShininessForEvenAndOddExponents) {
+  // An even whole exponent is raised from the squared cosine, without a square root; what
+  // explain shows must still be cosine^f, and h.n the cosine of the unit h it shows.
+  Material m = diffuse_white();
+  m.specular = {1, 1, 1};
+  Light point;
+  point.position = {1.5f, 2, -0.7f};
+  int checked = 0;
+  for (float shininess : {0.0f, 2.0f, 32.0f, 128.0f, 33.0f, 7.5f, 300.0f})
+    for (int step = -3; step <= 3; ++step) {
+      const float x = 0.3f * float(step);
+      m.shininess = shininess;
+      SurfacePoint p{{x, 0, 0.3f * x}, {0.2f * x, 1, 0.1f}};
+      auto b = explain_lighting(p, kEyeAbove, m, std::span(&point, 1), no_global_ambient());
+      const LightContribution& c = b.lights[0];
+      ASSERT_GT(c.n_dot_l, 0);
+      EXPECT_NEAR(c.specular_cosine, dot(c.h_or_r, b.n), 1e-6f);
+      float expected = std::pow(c.specular_cosine, shininess);
+      EXPECT_NEAR(c.specular_power, expected, 1e-6f + 1e-5f * expected) << shininess << " " << x;
+      EXPECT_GT(c.specular_power, 0);
+      ++checked;
+    }
+  EXPECT_EQ(checked, 7 * 7);
+}
+
 TEST(Specular, IsZeroWhereTheLightIsBehindTheSurface) {
   Material m = diffuse_white();
   m.specular = {1, 1, 1};

@@ -52,8 +52,14 @@ template <bool kTerms>
                                                const Eye& eye, const MaterialOf<F>& uniform,
                                                std::span<const Light> lights,
                                                const LightingOptions& o, const ShadedArrays& out) {
-  MaterialOf<F> m = uniform;
-  if (in.color[0]) m.ambient = m.diffuse = load3<ColorOf<F>>(in.color, i);
+  // A copy of the material only where vertex colours replace its rho_a and rho_d: copying
+  // every group's 48 lanes of colour measured a twentieth of the kernel.
+  MaterialOf<F> with_colors;
+  if (in.color[0]) {
+    with_colors = uniform;
+    with_colors.ambient = with_colors.diffuse = load3<ColorOf<F>>(in.color, i);
+  }
+  const MaterialOf<F>& m = in.color[0] ? with_colors : uniform;
   Vec3T<F> x = load3(in.position, i);
   MaskOf<F> back = in.back ? load(in.back + i) > F(0.5f) : MaskOf<F>{};
   Vec3T<F> eye_position = in.eye_position[0] ? load3(in.eye_position, i)

@@ -111,29 +111,46 @@ template <class F = float>
 [[gnu::always_inline]] inline F power(std::type_identity_t<F> x, float f) {
   if (f >= 0 && f <= 256 && f == float(int(f))) {
     int e = int(f);
-    F result = 1, base = x;
-    while (e) {
-      if (e & 1) result *= base;
+    if (e == 0) return F(1);
+    // The lowest set bit's power starts the product (not 1 times it: one product less on the
+    // chain, the same bits).
+    F base = x;
+    for (; !(e & 1); e >>= 1) base *= base;
+    F result = base;
+    for (e >>= 1; e; e >>= 1) {
       base *= base;
-      e >>= 1;
+      if (e & 1) result *= base;
     }
     return result;
   }
   return pow_each(x, f);
 }
 
-// The spot factor SP of the notes: 0 outside the cone, (-l.s)^c inside; 1 for a non-spot.
+// f is a whole even number in power's exact range: x^f = (x^2)^(f / 2) by squaring.
+inline bool is_even_whole(float f) {
+  return f >= 0 && f <= 256 && f == float(int(f)) && int(f) % 2 == 0;
+}
+
+// The spot factor SP of the notes from cos_phi = -l.s: 0 outside the cone, cos_phi^c inside.
+// For a light that is not a spot it is 1 (the caller need not compute cos_phi for it).
 template <class F = float>
-[[gnu::always_inline]] inline F spot_factor(const Light& light,
-                                            const std::type_identity_t<Vec3T<F>>& l,
-                                            ConeEdge edge) {
+[[gnu::always_inline]] inline F spot_factor_of_cosine(const Light& light,
+                                                      std::type_identity_t<F> cos_phi,
+                                                      ConeEdge edge) {
   if (light.type != LightType::spot || light.cos_cutoff <= -1) return F(1);
-  F cos_phi = -dot(l, broadcast<F>(light.direction));
   MaskOf<F> inside = edge == ConeEdge::inclusive ? cos_phi >= F(light.cos_cutoff)
                                                  : cos_phi > F(light.cos_cutoff);
   // pow(0, 0) = 1: a hard-edged cone at cutoff 90 is full brightness up to the edge.
   F powered = power<F>(select(cos_phi < F(0), F(0), cos_phi), light.spot_exponent);
   return select(inside, powered, F(0));
+}
+
+// The spot factor SP for a unit l (from the point towards the light).
+template <class F = float>
+[[gnu::always_inline]] inline F spot_factor(const Light& light,
+                                            const std::type_identity_t<Vec3T<F>>& l,
+                                            ConeEdge edge) {
+  return spot_factor_of_cosine<F>(light, -dot(l, broadcast<F>(light.direction)), edge);
 }
 
 template <class F = float>
@@ -157,22 +174,37 @@ template <Detail kDetail = Detail::full, class F>
     const Light& light, const Vec3T<F>& x, const Vec3T<F>& n, const Vec3T<F>& v,
     const MaterialOf<F>& m, const LightingOptions& o) {
   LightContributionT<F> c;
+  // l, l.n and -l.s (the spot's cosine): for a point or spot light, l = to_light / d, and the
+  // two dot products are taken with to_light while d's square root and division run, then
+  // scaled by 1 / d. The kernel is bound by the latency of this chain (docs/performance.md):
+  // dotting the unit l would add a product and two sums after the division.
+  F cos_phi = 0;
   if (light.type == LightType::directional) {
     c.l = -broadcast<F>(light.direction);
+    c.n_dot_l = dot(n, c.l);
   } else {
-    Vec3T<F> to_light = broadcast<F>(light.position) - x;
+    const Vec3T<F> to_light = broadcast<F>(light.position) - x;
+    const bool spot = light.type == LightType::spot && light.cos_cutoff > -1;
+    const Vec3T<F> s = broadcast<F>(light.direction);
+    const F n_dot_to_light = dot(n, to_light);
+    const F to_light_dot_s = spot ? dot(to_light, s) : F(0);
     c.d = length(to_light);
     // Both sides of a select are computed in every lane: floor the divisor so the lanes that
     // take n never divide by zero (for the others the floor is d itself, bit for bit).
     MaskOf<F> apart = c.d > F(kCoincidentDistance);
-    c.l = select(apart, to_light * (F(1) / select(apart, c.d, F(1))), n);
-    c.S = distance_attenuation<F>(light.attenuation, c.d);
+    const F inverse_d = F(1) / select(apart, c.d, F(1));
+    c.l = select(apart, to_light * inverse_d, n);
+    c.n_dot_l = select(apart, n_dot_to_light * inverse_d, dot(n, n));
+    if (spot) cos_phi = select(apart, -(to_light_dot_s * inverse_d), -dot(n, s));
+    // Constant attenuation (OpenGL's default) is the same in every lane: no division per lane.
+    const Attenuation& k = light.attenuation;
+    c.S = k.linear == 0 && k.quadratic == 0 ? F(distance_attenuation(k, 0.0f))
+                                            : distance_attenuation<F>(k, c.d);
   }
-  c.SP = spot_factor<F>(light, c.l, o.cone_edge);
+  c.SP = spot_factor_of_cosine<F>(light, cos_phi, o.cone_edge);
   c.A = o.spot_on_ambient == SpotOnAmbient::yes ? c.SP : F(1);
   c.ambient = (c.S * c.A) * (m.ambient * broadcast<F>(light.ambient));
 
-  c.n_dot_l = dot(n, c.l);
   MaskOf<F> lit = c.n_dot_l > F(0);
   if constexpr (kDetail == Detail::terms) {
     lit = both(lit, c.SP != F(0));
@@ -181,10 +213,24 @@ template <Detail kDetail = Detail::full, class F>
   c.diffuse = select(lit, (c.S * c.SP * c.n_dot_l) * (m.diffuse * broadcast<F>(light.diffuse)),
                      ColorOf<F>{});
 
+  // The specular power (h.n)^f or (r.v)^f. For Blinn with an even whole f (nearly every
+  // material) it is taken from the squared cosine, ((l + v).n)^2 / |l + v|^2, raised to f / 2:
+  // no square root and no normalised h on the kernel's longest chain.
+  F squared_cosine = 0;
+  const bool from_square = o.specular == SpecularModel::blinn && is_even_whole(m.shininess);
   if (o.specular == SpecularModel::blinn) {
-    c.h_or_r = normalize_or_zero(c.l + v);  // zero when l = -v: then h.n = 0
-    F cosine = dot(c.h_or_r, n);
-    c.specular_cosine = select(F(0) < cosine, cosine, F(0));
+    const Vec3T<F> sum = c.l + v;  // zero where l = -v: no half vector, h.n = 0
+    const F sum_squared = dot(sum, sum), sum_dot_n = dot(sum, n);
+    const MaskOf<F> towards = both(sum_squared > F(0), sum_dot_n > F(0));
+    if (from_square)
+      squared_cosine = select(towards,
+                              sum_dot_n * sum_dot_n / select(towards, sum_squared, F(1)), F(0));
+    if (kDetail == Detail::full || !from_square) {
+      using std::sqrt;  // or a lane type's own
+      const F length_of_sum = sqrt(sum_squared);
+      c.specular_cosine = select(towards, sum_dot_n / select(towards, length_of_sum, F(1)), F(0));
+    }
+    if constexpr (kDetail == Detail::full) c.h_or_r = normalize_or_zero(sum);
   } else {
     c.h_or_r = reflect_about_normal(c.l, n);
     F cosine = dot(c.h_or_r, v);
@@ -199,7 +245,9 @@ template <Detail kDetail = Detail::full, class F>
     c.rho_s_effective = (F(1) - c.beta) * m.specular + splat<ColorOf<F>>(c.beta);
   }
   if (any(lit)) {
-    c.specular_power = select(lit, power<F>(c.specular_cosine, m.shininess), F(0));
+    c.specular_power = select(lit, from_square ? power<F>(squared_cosine, m.shininess / 2)
+                                               : power<F>(c.specular_cosine, m.shininess),
+                              F(0));
     c.specular = select(lit, (c.S * c.SP * c.specular_power) * (c.rho_s_effective *
                                                                 broadcast<F>(light.specular)),
                         ColorOf<F>{});
