@@ -74,9 +74,13 @@ void render_scene(benchmark::State& state, const std::string& name, ShadingMode 
   input.settings.color_format = ColorFormat::unorm8;  // as an 8-bit framebuffer (and the side by side)
   // One Renderer for all frames, as an application drawing repeatedly would keep (and as an
   // OpenGL context keeps its framebuffer).
-  // The first frame (allocation, first touch of the buffers, thread start) is not timed here:
-  // phong_cold_frame_bench and the command line's end-to-end figures measure it.
+  // The first two frames (allocation, first touch of the buffers, thread start; setup uses two
+  // sets of buffers in turn, so the second frame makes the other set) are not timed here:
+  // phong_cold_frame_bench and the command line's end-to-end figures measure them. (Timing the
+  // second put its page faults into each repetition's first frame: about 15 faults of huge
+  // pages for the 100k sphere, counted with `perf stat -e page-faults`.)
   Renderer renderer;
+  renderer.render(input);
   renderer.render(input);
   RenderStats stages;  // summed over the timed frames
   for (auto _ : state) {
