@@ -106,16 +106,18 @@ void register_all() {
     for (auto [mode, mode_name] : {std::pair{ShadingMode::flat, "flat"},
                                    {ShadingMode::gouraud, "gouraud"},
                                    {ShadingMode::phong, "phong"}})
-      benchmark::RegisterBenchmark((std::string(name) + "/" + mode_name).c_str(),
-                                   [name = std::string(name), mode = mode](benchmark::State& s) {
-                                     render_scene(s, name, mode);
-                                   })
-          ->ArgNames({"threads", "samples"})
-          ->Args({1, 1})
-          ->Args({2, 1})
-          ->Unit(benchmark::kMillisecond)
-          ->UseRealTime()
-          ->MinTime(1.0);
+    {
+      auto* b = benchmark::RegisterBenchmark((std::string(name) + "/" + mode_name).c_str(),
+                                             [name = std::string(name), mode = mode](benchmark::State& s) {
+                                               render_scene(s, name, mode);
+                                             })
+                    ->ArgNames({"threads", "samples"})
+                    ->Args({1, 1})
+                    ->Args({2, 1});
+      // The built-in scene also at its own 4 samples, the side by side's fifth scene.
+      if (std::string(name) == "builtin") b->Args({1, 4})->Args({2, 4});
+      b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+    }
 }
 
 }  // namespace
