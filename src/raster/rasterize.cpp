@@ -339,6 +339,33 @@ struct MixedPixel {
 };
 inline constexpr std::uint32_t kMixedPixel = 0xfffffffeu;
 
+// For `pixels` pixels of a row of the visibility buffer (`samples` ids each): the triangle all
+// of a pixel's samples show, or kMixedPixel. No branch per sample: the loop that compared and
+// branched on each sample was a third of the 4-sample Gouraud resolve (perf, the built-in
+// scene), most pixels not mixed and the branch still missed at every edge.
+void whole_pixel_ids(const std::uint32_t* ids, int samples, int pixels, std::uint32_t* out) {
+#if defined(__SSE2__)
+  if (samples % 4 == 0) {
+    const __m128i zero = _mm_setzero_si128();
+    for (int p = 0; p < pixels; ++p, ids += samples) {
+      const __m128i first = _mm_set1_epi32(int(ids[0]));
+      __m128i differ = zero;
+      for (int s = 0; s < samples; s += 4)
+        differ = _mm_or_si128(differ, _mm_xor_si128(first, _mm_loadu_si128(
+                                                               reinterpret_cast<const __m128i*>(ids + s))));
+      const bool same = _mm_movemask_epi8(_mm_cmpeq_epi32(differ, zero)) == 0xffff;
+      out[p] = same ? ids[0] : kMixedPixel;
+    }
+    return;
+  }
+#endif
+  for (int p = 0; p < pixels; ++p, ids += samples) {
+    std::uint32_t differ = 0;
+    for (int s = 1; s < samples; ++s) differ |= ids[s] ^ ids[0];
+    out[p] = differ == 0 ? ids[0] : kMixedPixel;
+  }
+}
+
 // The common case, specialised per draw: no extra images, Phong or Gouraud, and a sample
 // pattern centred on the pixel (the samples' mean offset is the centre, so a pixel whose samples
 // all show one triangle is shaded there, as with one sample). Each row is cut into runs of
@@ -418,13 +445,7 @@ void resolve_tile_simple(const ResolveContext& r) {
     if (samples == 1) {
       ids = tile_row;
     } else {
-      for (int px = r.tile_x; px <= r.tile_x1; ++px) {
-        const std::uint32_t* pixel_ids = tile_row + std::size_t(px - r.tile_x) * samples;
-        std::uint32_t id = pixel_ids[0];
-        for (int s = 1; s < samples; ++s)
-          if (pixel_ids[s] != id) id = kMixedPixel;
-        row_ids[std::size_t(px - r.tile_x)] = id;
-      }
+      whole_pixel_ids(tile_row, samples, r.tile_x1 - r.tile_x + 1, row_ids.data());
       ids = row_ids.data();
     }
     ids -= r.tile_x;
