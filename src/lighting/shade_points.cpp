@@ -52,8 +52,8 @@ template <bool kTerms>
                                                const Eye& eye, const MaterialOf<F>& uniform,
                                                std::span<const Light> lights,
                                                const LightingOptions& o, const ShadedArrays& out) {
-  // A copy of the material only where vertex colours replace its rho_a and rho_d: copying
-  // every group's 48 lanes of colour measured a twentieth of the kernel.
+  // A copy of the material only where vertex colours replace its rho_a and rho_d: copying its
+  // 768 bytes for every group was 4% of the kernel's samples (perf, phong_kernel_bench).
   MaterialOf<F> with_colors;
   if (in.color[0]) {
     with_colors = uniform;

@@ -341,8 +341,8 @@ inline constexpr std::uint32_t kMixedPixel = 0xfffffffeu;
 
 // For `pixels` pixels of a row of the visibility buffer (`samples` ids each): the triangle all
 // of a pixel's samples show, or kMixedPixel. No branch per sample: the loop that compared and
-// branched on each sample was a third of the 4-sample Gouraud resolve (perf, the built-in
-// scene), most pixels not mixed and the branch still missed at every edge.
+// branched on each sample had nearly half of the 4-sample Gouraud resolve's samples, most of
+// them on its branch (perf, the built-in scene; docs/performance.md, session 9).
 void whole_pixel_ids(const std::uint32_t* ids, int samples, int pixels, std::uint32_t* out) {
 #if defined(__SSE2__)
   if (samples % 4 == 0) {

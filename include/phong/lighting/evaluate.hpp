@@ -107,9 +107,12 @@ inline Vec3T<F> reflect_about_normal(const Vec3T<F>& l, const Vec3T<F>& n) {
 // (nearly every material and spot in practice) go by repeated squaring, several times faster
 // than pow and within a few float ulps of it; 0^0 = 1 as pow has it. f is the same in every
 // lane, so the squaring steps are too.
+// f is a whole exponent that power() raises by repeated squaring: 0 to 256.
+inline bool is_squaring_exponent(float f) { return f >= 0 && f <= 256 && f == float(int(f)); }
+
 template <class F = float>
 [[gnu::always_inline]] inline F power(std::type_identity_t<F> x, float f) {
-  if (f >= 0 && f <= 256 && f == float(int(f))) {
+  if (is_squaring_exponent(f)) {
     int e = int(f);
     if (e == 0) return F(1);
     // The lowest set bit's power starts the product (not 1 times it: one product less on the
@@ -126,9 +129,9 @@ template <class F = float>
   return pow_each(x, f);
 }
 
-// f is a whole even number in power's exact range: x^f = (x^2)^(f / 2) by squaring.
-inline bool is_even_whole(float f) {
-  return f >= 0 && f <= 256 && f == float(int(f)) && int(f) % 2 == 0;
+// An even squaring exponent: x^f = (x^2)^(f / 2).
+inline bool is_even_squaring_exponent(float f) {
+  return is_squaring_exponent(f) && int(f) % 2 == 0;
 }
 
 // The spot factor SP of the notes from cos_phi = -l.s: 0 outside the cone, cos_phi^c inside.
@@ -176,7 +179,7 @@ template <Detail kDetail = Detail::full, class F>
   LightContributionT<F> c;
   // l, l.n and -l.s (the spot's cosine): for a point or spot light, l = to_light / d, and the
   // two dot products are taken with to_light while d's square root and division run, then
-  // scaled by 1 / d. The kernel is bound by the latency of this chain (docs/performance.md):
+  // scaled by 1 / d. The kernel's profile has it waiting on this chain (docs/performance.md):
   // dotting the unit l would add a product and two sums after the division.
   F cos_phi = 0;
   if (light.type == LightType::directional) {
@@ -217,7 +220,7 @@ template <Detail kDetail = Detail::full, class F>
   // material) it is taken from the squared cosine, ((l + v).n)^2 / |l + v|^2, raised to f / 2:
   // no square root and no normalised h on the kernel's longest chain.
   F squared_cosine = 0;
-  const bool from_square = o.specular == SpecularModel::blinn && is_even_whole(m.shininess);
+  const bool from_square = o.specular == SpecularModel::blinn && is_even_squaring_exponent(m.shininess);
   if (o.specular == SpecularModel::blinn) {
     const Vec3T<F> sum = c.l + v;  // zero where l = -v: no half vector, h.n = 0
     const F sum_squared = dot(sum, sum), sum_dot_n = dot(sum, n);
