@@ -77,8 +77,7 @@ void render_scene(benchmark::State& state, const std::string& name, ShadingMode 
   // The first two frames (allocation, first touch of the buffers, thread start; setup uses two
   // sets of buffers in turn, so the second frame makes the other set) are not timed here:
   // phong_cold_frame_bench and the command line's end-to-end figures measure them. (Timing the
-  // second put its page faults into each repetition's first frame: about 15 faults of huge
-  // pages for the 100k sphere, counted with `perf stat -e page-faults`.)
+  // second put the page faults of that second set into each repetition's first timed frame.)
   Renderer renderer;
   renderer.render(input);
   renderer.render(input);

@@ -53,7 +53,9 @@ template <bool kTerms>
                                                std::span<const Light> lights,
                                                const LightingOptions& o, const ShadedArrays& out) {
   // A copy of the material only where vertex colours replace its rho_a and rho_d: copying its
-  // 768 bytes for every group was 4% of the kernel's samples (perf, phong_kernel_bench).
+  // 768 bytes for every group was 4% of the kernel's samples (perf, phong_kernel_bench). The
+  // local is constructed in every group all the same; a std::optional instead measured 8%
+  // slower (lighting/avx2, two alternating runs), so it stays.
   MaterialOf<F> with_colors;
   if (in.color[0]) {
     with_colors = uniform;
