@@ -368,9 +368,10 @@ TEST(Render, EverySimdTargetGivesTheSameImage) {
 
 TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesImage) {
   // Asking for an extra image sends a frame through the general resolve; the colour image must
-  // not change, at one sample and at several (where edge pixels mix triangles).
+  // not change, at one sample and at several (where edge pixels mix triangles). 2 samples take
+  // whole_pixel_ids' plain loop, 4 and 8 its SSE2 one.
   TestScene s = varied_scene();
-  for (int samples : {1, 4, 8})
+  for (int samples : {1, 2, 4, 8})
     for (ShadingMode mode : {ShadingMode::gouraud, ShadingMode::phong}) {
       s.settings.samples = samples;
       s.settings.shading = mode;
