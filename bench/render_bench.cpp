@@ -42,9 +42,12 @@ const Frame& prepared(const std::string& name) {
     scene = builtin_scene();
     scene.image.width = 1920, scene.image.height = 1080;
   } else {
+    // The spheres as the side by side has them: 318 segments make 101k triangles, 1002 make 1M.
+    const std::string segments = name == "sphere1m" ? "1002" : "318";
     std::string objects =
         name == "bunny" ? std::string(R"([{"mesh": ")") + PHONG_BUNNY_OBJ + R"(", "material": "m"}])"
-                        : R"([{"primitive": "sphere", "radius": 1, "segments": 318, "material": "m"}])";
+                        : R"([{"primitive": "sphere", "radius": 1, "segments": )" + segments +
+                              R"(, "material": "m"}])";
     std::string camera = name == "bunny"
                              ? R"({"eye": [0, 0.5, 3.6], "target": [0, 0, 0], "fov_y_deg": 35})"
                              : R"({"eye": [0, 0, 3.2], "target": [0, 0, 0], "fov_y_deg": 40})";
@@ -101,7 +104,7 @@ void render_scene(benchmark::State& state, const std::string& name, ShadingMode 
 }
 
 void register_all() {
-  for (const char* name : {"builtin", "bunny", "sphere100k"})
+  for (const char* name : {"builtin", "bunny", "sphere100k", "sphere1m"})
     for (auto [mode, mode_name] : {std::pair{ShadingMode::flat, "flat"},
                                    {ShadingMode::gouraud, "gouraud"},
                                    {ShadingMode::phong, "phong"}})
