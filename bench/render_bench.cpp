@@ -1,5 +1,5 @@
 // Render times at 1920x1080 with 8 lights (2 directional, 3 point, 3 spot) in each shading
-// mode: the built-in scene, the Stanford bunny (glmark2-data) and a 100k-triangle sphere.
+// mode: the built-in scene, the Stanford bunny (glmark2-data) and spheres of 100k and 1M triangles.
 // Run: build/bench/phong_render_bench  (docs/performance.md has the figures and the machine).
 #include "phong/frontend/frame.hpp"
 #include "phong/scene/builtin.hpp"

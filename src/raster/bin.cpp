@@ -68,11 +68,9 @@ void setup_one(const FrameContext& frame, const VertexStage& vertices, std::uint
   // Most triangles lie inside the view volume: set up from the vertices' own screen positions,
   // with no polygon to build (clip_triangle would return the same three corners).
   if ((vertices.outcode[tri[0]] | vertices.outcode[tri[1]] | vertices.outcode[tri[2]]) == 0) {
-    static constexpr std::array<std::array<float, 3>, 3> kCorners{
-        {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
     TriangleSetup& setup = out.next();
-    keep(setup, setup_triangle({vertices.screen[tri[0]], vertices.screen[tri[1]], vertices.screen[tri[2]]},
-                               kCorners, index, frame.viewport, cull, setup, corners_of_last));
+    keep(setup, setup_triangle(vertices.screen[tri[0]], vertices.screen[tri[1]], vertices.screen[tri[2]],
+                               nullptr, index, frame.viewport, cull, setup, corners_of_last));
     return;
   }
   std::array<ClipVertex, 3> corners{ClipVertex{vertices.clip[tri[0]], {1, 0, 0}},

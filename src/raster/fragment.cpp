@@ -48,18 +48,28 @@ void setup_planes(const FrameContext& frame, const VertexStage& vertices, const 
   out[1] = float(t.min_y);
   plane({corners.inv_w[0], corners.inv_w[1], corners.inv_w[2]}, out + 2);
   // An attribute of the original vertices, at each corner (a corner of a clipped piece carries
-  // weights of the original triangle), over w.
+  // weights of the original triangle), over w. A whole triangle's corner is one vertex: its
+  // value is read, not weighed (the sum of one weight 1 and two 0 was the same value).
   auto attribute_planes = [&](int slot, auto&& vertex_value) {
     if (slot < 0) return;
-    for (std::size_t k = 0; k < 3; ++k) {
-      std::array<double, 3> q;
-      for (int i = 0; i < 3; ++i) {
-        float corner = 0;
-        for (int v = 0; v < 3; ++v) corner += corners.weights[i][v] * vertex_value(tri[v], v)[k];
-        q[i] = double(corner) * corners.inv_w[i];
+    std::array<std::array<float, 3>, 3> at_corner;
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (corners.whole) {
+        const int v = corners.corner[i];
+        const auto value = vertex_value(tri[std::size_t(v)], v);
+        for (std::size_t k = 0; k < 3; ++k) at_corner[i][k] = value[k];
+        continue;
       }
-      plane(q, out + 2 + 3 * (1 + slot + int(k)));
+      for (std::size_t k = 0; k < 3; ++k) {
+        float value = 0;
+        for (int v = 0; v < 3; ++v) value += corners.weights[i][std::size_t(v)] * vertex_value(tri[std::size_t(v)], v)[k];
+        at_corner[i][k] = value;
+      }
     }
+    for (std::size_t k = 0; k < 3; ++k)
+      plane({double(at_corner[0][k]) * corners.inv_w[0], double(at_corner[1][k]) * corners.inv_w[1],
+             double(at_corner[2][k]) * corners.inv_w[2]},
+            out + 2 + 3 * (1 + slot + int(k)));
   };
   attribute_planes(layout.position, [&](std::uint32_t v, int) { return mesh.positions[v]; });
   attribute_planes(layout.normal, [&](std::uint32_t v, int) { return mesh.normals[v]; });

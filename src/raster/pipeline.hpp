@@ -95,7 +95,11 @@ struct TriangleSetup {
 struct SetupCorners {
   double inv_area2;               // 1 / (E_0 + E_1 + E_2), so lambda_i = E_i * inv_area2
   std::array<float, 3> inv_w;     // 1 / clip w at each corner
-  std::array<std::array<float, 3>, 3> weights;  // corner i's weights of the original vertices
+  std::array<int, 3> corner;      // which of the corners given to setup_triangle corner i is
+  // The corners given were the mesh triangle's own vertices 0, 1, 2 (it was not clipped), so
+  // corner i is vertex corner[i]; otherwise corner i's weights of the original vertices are:
+  bool whole;
+  std::array<std::array<float, 3>, 3> weights;
 };
 
 struct Viewport {
@@ -153,9 +157,9 @@ void clip_triangle(const std::array<ClipVertex, 3>& triangle, ClipPolygon& out);
 ScreenVertex to_screen(const Vec4& clip, const Viewport& viewport);
 
 // False when the triangle has no area on screen or is culled. The corners on screen and their
-// weights of the original triangle's vertices.
-bool setup_triangle(const std::array<ScreenVertex, 3>& corners,
-                    const std::array<std::array<float, 3>, 3>& weights, std::uint32_t triangle,
+// weights of the original triangle's vertices (null: they are its vertices 0, 1 and 2).
+bool setup_triangle(const ScreenVertex& c0, const ScreenVertex& c1, const ScreenVertex& c2,
+                    const std::array<std::array<float, 3>, 3>* weights, std::uint32_t triangle,
                     const Viewport& viewport, CullMode cull, TriangleSetup& out,
                     SetupCorners& corners_out);
 // The same for a piece of a clipped triangle.

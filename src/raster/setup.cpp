@@ -30,27 +30,29 @@ ScreenVertex to_screen(const Vec4& clip, const Viewport& vp) {
 bool setup_triangle(const ClipVertex& c0, const ClipVertex& c1, const ClipVertex& c2,
                     std::uint32_t triangle, const Viewport& viewport, CullMode cull,
                     TriangleSetup& out, SetupCorners& corners_out) {
-  return setup_triangle({to_screen(c0.clip, viewport), to_screen(c1.clip, viewport),
-                         to_screen(c2.clip, viewport)},
-                        {c0.weights, c1.weights, c2.weights}, triangle, viewport, cull, out,
+  const std::array<std::array<float, 3>, 3> weights{c0.weights, c1.weights, c2.weights};
+  return setup_triangle(to_screen(c0.clip, viewport), to_screen(c1.clip, viewport),
+                        to_screen(c2.clip, viewport), &weights, triangle, viewport, cull, out,
                         corners_out);
 }
 
-bool setup_triangle(const std::array<ScreenVertex, 3>& corners,
-                    const std::array<std::array<float, 3>, 3>& weights, std::uint32_t triangle,
+bool setup_triangle(const ScreenVertex& c0, const ScreenVertex& c1, const ScreenVertex& c2,
+                    const std::array<std::array<float, 3>, 3>* weights, std::uint32_t triangle,
                     const Viewport& viewport, CullMode cull, TriangleSetup& out,
                     SetupCorners& corners_out) {
-  std::array<ScreenVertex, 3> v = corners;
+  // The corners are read where they are (the vertex stage's own array for a whole triangle),
+  // through pointers that orientation swaps: copying them in was a tenth of a dense mesh's setup.
+  std::array<const ScreenVertex*, 3> v{&c0, &c1, &c2};
   std::array<int, 3> corner{0, 1, 2};  // which of the given corners each of v is
-  std::int64_t area2 = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[1].y - v[0].y) * (v[2].x - v[0].x);
+  std::int64_t area2 = (v[1]->x - v[0]->x) * (v[2]->y - v[0]->y) - (v[1]->y - v[0]->y) * (v[2]->x - v[0]->x);
   if (area2 == 0) return false;
   // Image y points down, so OpenGL's counter-clockwise front faces have negative area here.
   out.facing = area2 < 0 ? Facing::front : Facing::back;
   if ((cull == CullMode::back && out.facing == Facing::back) ||
       (cull == CullMode::front && out.facing == Facing::front))
     return false;
-  std::int64_t min_x = std::min({v[0].x, v[1].x, v[2].x}), max_x = std::max({v[0].x, v[1].x, v[2].x});
-  std::int64_t min_y = std::min({v[0].y, v[1].y, v[2].y}), max_y = std::max({v[0].y, v[1].y, v[2].y});
+  std::int64_t min_x = std::min({c0.x, c1.x, c2.x}), max_x = std::max({c0.x, c1.x, c2.x});
+  std::int64_t min_y = std::min({c0.y, c1.y, c2.y}), max_y = std::max({c0.y, c1.y, c2.y});
   // Pixel p has samples at p * 256 + [sample_min, sample_max]; only pixels with a sample in the
   // (closed) box can be covered. A box between two rows or columns of samples, as most of a
   // dense mesh's sub-pixel triangles are, is dropped here, before its edges and planes are made.
@@ -70,8 +72,8 @@ bool setup_triangle(const std::array<ScreenVertex, 3>& corners,
     area2 = -area2;
   }
   for (int i = 0; i < 3; ++i) {
-    const ScreenVertex& a = v[(i + 1) % 3];
-    const ScreenVertex& b = v[(i + 2) % 3];
+    const ScreenVertex& a = *v[std::size_t((i + 1) % 3)];
+    const ScreenVertex& b = *v[std::size_t((i + 2) % 3)];
     out.a[i] = -(b.y - a.y);
     out.b[i] = b.x - a.x;
     out.c[i] = -(out.a[i] * a.x + out.b[i] * a.y);
@@ -82,16 +84,18 @@ bool setup_triangle(const std::array<ScreenVertex, 3>& corners,
     // top edge instead, a row of pixel centres on a horizontal edge went the other way.
     bool top_left = out.a[i] > 0 || (out.a[i] == 0 && out.b[i] < 0);
     out.bias[i] = top_left ? 0 : -1;
-    corners_out.inv_w[i] = v[i].inv_w;
-    corners_out.weights[i] = weights[std::size_t(corner[i])];
+    corners_out.inv_w[i] = v[std::size_t(i)]->inv_w;
+    if (weights) corners_out.weights[i] = (*weights)[std::size_t(corner[i])];
   }
+  corners_out.corner = corner;
+  corners_out.whole = weights == nullptr;
   const double inv_area2 = 1.0 / double(area2);
   corners_out.inv_area2 = inv_area2;
   out.z_a = out.z_b = out.z_c = 0;
   for (int i = 0; i < 3; ++i) {
-    out.z_a += double(out.a[i]) * v[i].z;
-    out.z_b += double(out.b[i]) * v[i].z;
-    out.z_c += double(out.c[i]) * v[i].z;
+    out.z_a += double(out.a[i]) * v[std::size_t(i)]->z;
+    out.z_b += double(out.b[i]) * v[std::size_t(i)]->z;
+    out.z_c += double(out.c[i]) * v[std::size_t(i)]->z;
   }
   out.z_a *= inv_area2;
   out.z_b *= inv_area2;
