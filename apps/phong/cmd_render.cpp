@@ -62,10 +62,13 @@ int run_turntable(const RenderArgs& args) {
   const CameraView first = prepared->camera;
   ProgressBar bar(!args.quiet, "frames");
   int to_render = shard.value().frames_of(args.turntable), done = 0;
+  // One Renderer for every frame: its buffers, threads and per-mesh tables are made once, not
+  // per frame (a new one per frame took each frame's first-touch page faults again).
+  Renderer renderer;
   for (int k = 0; k < args.turntable; ++k) {
     if (!shard.value().owns(k)) continue;
     prepared->camera.eye = orbit_eye(first, 360.0 * k / args.turntable);
-    RenderOutput out = render(prepared->input());
+    const RenderOutput& out = renderer.render(prepared->input());
     auto written = write_color(std::filesystem::path(args.frames_dir) / frame_file_name(k, args.turntable), out,
                                {.depth = args.sixteen_bit ? PngDepth::sixteen : PngDepth::eight,
                                 .threads = prepared->settings.threads});
