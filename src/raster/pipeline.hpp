@@ -77,18 +77,25 @@ struct ClipPolygon {
 struct TriangleSetup {
   // E_i(X, Y) = a_i X + b_i Y + c_i, X and Y in 1/256 pixel, for the edge opposite corner i;
   // positive inside. bias_i is 0 on a top or left edge and -1 otherwise (the fill rule).
-  std::array<std::int64_t, 3> a, b, c, bias;
+  // a_i and b_i are differences of two corners' coordinates inside the image, so they fit 32
+  // bits (RenderSettings: at most 65536 pixels a side, 2^24 sub-pixels); c_i needs 64. The
+  // narrow types keep the struct at 104 bytes, not 152: a dense mesh writes one per triangle
+  // and every tile it touches reads it again.
+  std::array<std::int64_t, 3> c;
   double z_a, z_b, z_c;           // window depth = z_a X + z_b Y + z_c
+  std::array<std::int32_t, 3> a, b;
   int min_x, min_y, max_x, max_y; // pixels whose samples the box can hold, inclusive, inside the image
   std::uint32_t triangle;
   // Its index into DrawInput::materials, set by setup_triangles: the resolve reads it for every
   // run of pixels, and reading it through the mesh's own array was a second dependent cache miss.
   std::uint32_t material;
   Facing facing;
+  std::array<std::int8_t, 3> bias;
   // Every edge value the lane kernels compute for this triangle fits 32 bits (they step
   // through its bounds plus one group of lanes); otherwise they use 64-bit lanes.
   bool narrow_edges;
 };
+static_assert(sizeof(TriangleSetup) == 104);
 
 // What setup_planes needs of a triangle besides its TriangleSetup, and the rasterizer never
 // reads: kept out of TriangleSetup, which every tile the triangle touches reads again.

@@ -42,6 +42,7 @@ void prefetch_triangle(const SetupStage::Chunk& chunk, std::uint32_t place,
   const char* setup = reinterpret_cast<const char*>(&chunk.triangles[place]);
   for (std::size_t offset = 0; offset < sizeof(TriangleSetup); offset += 64)
     __builtin_prefetch(setup + offset);
+  __builtin_prefetch(setup + sizeof(TriangleSetup) - 1);  // the line its end crosses into
   const char* planes = reinterpret_cast<const char*>(chunk.planes + place * plane_stride);
   __builtin_prefetch(planes);
   __builtin_prefetch(planes + plane_stride * sizeof(float) - 1);

@@ -74,8 +74,8 @@ bool setup_triangle(const ScreenVertex& c0, const ScreenVertex& c1, const Screen
   for (int i = 0; i < 3; ++i) {
     const ScreenVertex& a = *v[std::size_t((i + 1) % 3)];
     const ScreenVertex& b = *v[std::size_t((i + 2) % 3)];
-    out.a[i] = -(b.y - a.y);
-    out.b[i] = b.x - a.x;
+    out.a[i] = std::int32_t(-(b.y - a.y));
+    out.b[i] = std::int32_t(b.x - a.x);
     out.c[i] = -(out.a[i] * a.x + out.b[i] * a.y);
     // Top-left rule in OpenGL's window coordinates (y up), as Mesa's llvmpipe applies it:
     // here, with image y down and the triangle clockwise on screen, a left edge goes up

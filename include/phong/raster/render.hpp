@@ -46,7 +46,7 @@ bool select_aov(AovSelection& selection, std::string_view name);
 enum class ColorFormat { linear_float, unorm8 };
 
 struct RenderSettings {
-  int width = 640, height = 480;
+  int width = 640, height = 480;  // each 1 to 65536 (the scene file and Python check it)
   int samples = 1;  // per pixel; 1 is the pixel centre
   Color background{};
   ShadingMode shading = ShadingMode::phong;
