@@ -1,8 +1,11 @@
-// Setup of every triangle (clipping those that cross the frustum) and binning into tiles.
+// Setup of every triangle (clipping those that cross the frustum) and binning into tiles, and
+// the order of the geometry stages (run_geometry).
 #include "parallel.hpp"
 #include "pipeline.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <utility>
 
 namespace phong::raster {
@@ -28,6 +31,9 @@ class ChunkWriter {
     return chunk_.triangles[chunk_.count];
   }
   float* next_planes() { return chunk_.planes + chunk_.count * stride_; }
+  // Keeps the next setup's corners for finish_setup (a clipped piece's, which its setup cannot
+  // give again).
+  void keep_corners(const SetupCorners& corners) { chunk_.clipped_corners.push_back({chunk_.count, corners}); }
   void keep() { ++chunk_.count; }
 
  private:
@@ -52,8 +58,11 @@ class ChunkWriter {
   std::size_t stride_;
 };
 
-void setup_one(const FrameContext& frame, const VertexStage& vertices, std::uint32_t index,
-               ChunkWriter& out) {
+// Sets up mesh triangle `index` (its pieces, when clipped). With planes_later (the frame lights
+// its vertices), the triangle's vertices are marked in use and a clipped piece's corners kept
+// for finish_setup; otherwise its planes are made here.
+void setup_one(const FrameContext& frame, VertexStage& vertices, std::uint32_t index,
+               bool planes_later, ChunkWriter& out) {
   const auto& tri = frame.input.mesh.triangles[index];
   const CullMode cull = frame.input.settings.cull;
   const auto& materials = frame.input.mesh.triangle_materials;
@@ -62,7 +71,14 @@ void setup_one(const FrameContext& frame, const VertexStage& vertices, std::uint
   auto keep = [&](TriangleSetup& setup, bool set_up) {
     if (!set_up) return;
     setup.material = material;
-    setup_planes(frame, vertices, setup, corners_of_last, out.next_planes());
+    if (planes_later) {
+      // Chunks run at once on different workers and share vertices; each writes the same 1.
+      for (std::uint32_t v : tri)
+        std::atomic_ref<std::uint8_t>(vertices.in_use[v]).store(1, std::memory_order_relaxed);
+      if (!corners_of_last.whole) out.keep_corners(corners_of_last);
+    } else {
+      setup_planes(frame, vertices, setup, corners_of_last, out.next_planes());
+    }
     out.keep();
   };
   // Most triangles lie inside the view volume: set up from the vertices' own screen positions,
@@ -108,8 +124,9 @@ void bin_chunk(SetupStage::Chunk& chunk, int tiles_x, std::size_t tiles) {
 
 }  // namespace
 
-void setup_triangles(const FrameContext& frame, const VertexStage& vertices, SetupStage& out,
+void setup_triangles(const FrameContext& frame, VertexStage& vertices, SetupStage& out,
                      WorkerPool& pool) {
+  const bool planes_later = lights_vertices(frame);
   const std::size_t n = frame.input.mesh.triangles.size();
   static_assert(kLargestSetupChunk * 7 <= (std::size_t(1) << SetupStage::kPlaceBits));
   const std::size_t per_worker = 8 * std::size_t(pool.threads());
@@ -146,11 +163,60 @@ void setup_triangles(const FrameContext& frame, const VertexStage& vertices, Set
     chunk.planes = out.shared_planes.data() + std::size_t(c) * slice * out.plane_stride;
     chunk.count = 0;
     chunk.capacity = slice;
+    chunk.clipped_corners.clear();
     ChunkWriter writer(chunk, out.plane_stride);
     std::size_t begin = std::size_t(c) * chunk_size, end = std::min(n, begin + chunk_size);
-    for (std::size_t i = begin; i < end; ++i) setup_one(frame, vertices, std::uint32_t(i), writer);
+    for (std::size_t i = begin; i < end; ++i)
+      setup_one(frame, vertices, std::uint32_t(i), planes_later, writer);
+    if (!planes_later) bin_chunk(chunk, out.tiles_x, tiles);
+  });
+}
+
+void finish_setup(const FrameContext& frame, const VertexStage& vertices, SetupStage& out,
+                  WorkerPool& pool) {
+  if (!lights_vertices(frame)) return;
+  const std::size_t tiles = std::size_t(out.tiles_x) * out.tiles_y;
+  pool.run(out.chunk_count, [&](int c) {
+    SetupStage::Chunk& chunk = out.chunks[std::size_t(c)];
+    auto clipped = chunk.clipped_corners.begin();
+    for (std::size_t i = 0; i < chunk.count; ++i) {
+      const TriangleSetup& t = chunk.triangles[i];
+      float* planes = chunk.planes + i * out.plane_stride;
+      if (clipped != chunk.clipped_corners.end() && clipped->place == i)
+        setup_planes(frame, vertices, t, (clipped++)->corners, planes);
+      else
+        setup_planes(frame, vertices, t, corners_of_whole(t, frame.input.mesh, vertices), planes);
+    }
     bin_chunk(chunk, out.tiles_x, tiles);
   });
+}
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+GeometryTimes run_geometry(const FrameContext& frame, VertexStage& vertices, SetupStage& setups,
+                           WorkerPool& pool) {
+  GeometryTimes times;
+  auto start = std::chrono::steady_clock::now();
+  transform_vertices(frame, vertices, pool);
+  times.vertices = seconds_since(start);
+  start = std::chrono::steady_clock::now();
+  setup_triangles(frame, vertices, setups, pool);
+  times.setup = seconds_since(start);
+  if (lights_vertices(frame)) {
+    start = std::chrono::steady_clock::now();
+    light_vertices_in_use(frame, vertices, pool);
+    times.vertices += seconds_since(start);
+    start = std::chrono::steady_clock::now();
+    finish_setup(frame, vertices, setups, pool);
+    times.setup += seconds_since(start);
+  }
+  return times;
 }
 
 }  // namespace phong::raster

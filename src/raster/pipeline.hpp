@@ -1,5 +1,5 @@
 // The rasterizer's stages and the structs they hand each other:
-//   transform_vertices -> VertexStage      (clip positions; Gouraud colours per vertex)
+//   transform_vertices -> VertexStage      (clip positions; Gouraud colours per vertex in use)
 //   clip_triangle      -> ClipPolygon      (homogeneous clipping against the view frustum)
 //   setup_triangle     -> TriangleSetup    (fixed-point edge functions, depth plane, bounds)
 //   rasterize_tile + resolve               (coverage and depth per sample, then shading)
@@ -45,8 +45,12 @@ struct VertexStage {
   // the outcode is 0; a triangle whose three outcodes are 0 is set up from these directly.
   StageBuffer<std::uint8_t> outcode;
   StageBuffer<ScreenVertex> screen;  // only where the outcode is 0
-  StageBuffer<Color> front, back;    // Gouraud: lit colours (back only when two-sided)
+  // Lit colours per vertex (Gouraud, and flat shading from the provoking vertex; back only when
+  // two-sided), of the vertices in use only: those of the triangles setup kept (a sphere's
+  // back half, culled, is not lit). in_use is 1 for them.
+  StageBuffer<Color> front, back;
   StageBuffer<ShadedTerms> front_terms, back_terms;  // Gouraud with term AOVs
+  StageBuffer<std::uint8_t> in_use;
   // The material of each vertex, kept while the mesh's arrays are the same ones (a Renderer
   // drawing one mesh frame after frame); a mesh edited in place must come with new arrays
   // or a new Renderer.
@@ -102,7 +106,7 @@ static_assert(sizeof(TriangleSetup) == 104);
 struct SetupCorners {
   double inv_area2;               // 1 / (E_0 + E_1 + E_2), so lambda_i = E_i * inv_area2
   std::array<float, 3> inv_w;     // 1 / clip w at each corner
-  std::array<int, 3> corner;      // which of the corners given to setup_triangle corner i is
+  std::array<std::uint8_t, 3> corner;  // which of the corners given to setup_triangle corner i is
   // The corners given were the mesh triangle's own vertices 0, 1, 2 (it was not clipped), so
   // corner i is vertex corner[i]; otherwise corner i's weights of the original vertices are:
   bool whole;
@@ -143,7 +147,19 @@ FrameContext make_frame_context(const DrawInput& input, FrameUse use = FrameUse:
 
 class WorkerPool;
 
+// Whether the frame lights its vertices (Gouraud, and flat shading from OpenGL's provoking
+// vertex) rather than its pixels.
+inline bool lights_vertices(const FrameContext& frame) {
+  const DrawInput& in = frame.input;
+  return in.settings.shading == ShadingMode::gouraud ||
+         (in.settings.shading == ShadingMode::flat && in.lighting.flat == FlatSource::last_vertex);
+}
+
+// The vertices' positions on screen (and, when the frame lights its vertices, their in_use
+// flags cleared for setup to set).
 void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool& pool);
+// The lit colours of the vertices in use, once setup has marked them.
+void light_vertices_in_use(const FrameContext& frame, VertexStage& out, WorkerPool& pool);
 
 // Signed distance to plane k (inside >= 0): w + x, w - x, w + y, w - y, w + z, w - z.
 inline float plane_distance(const Vec4& c, int k) {
@@ -169,6 +185,10 @@ bool setup_triangle(const ScreenVertex& c0, const ScreenVertex& c1, const Screen
                     const std::array<std::array<float, 3>, 3>* weights, std::uint32_t triangle,
                     const Viewport& viewport, CullMode cull, TriangleSetup& out,
                     SetupCorners& corners_out);
+// The corners setup_triangle gave for t, a whole triangle of the mesh (not a clipped piece),
+// again from t and the vertices: the sum of its edges' c is its doubled area, and it swapped
+// its last two corners when it faced the front (its area was negative).
+SetupCorners corners_of_whole(const TriangleSetup& t, const TriangleMesh& mesh, const VertexStage& vertices);
 // The same for a piece of a clipped triangle.
 bool setup_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
                     std::uint32_t triangle, const Viewport& viewport, CullMode cull,
@@ -284,6 +304,13 @@ struct SetupStage {
     std::size_t count = 0, capacity = 0;
     StageBuffer<TriangleSetup> own_triangles;  // in use only after the slice overflowed
     StageBuffer<float> own_planes;
+    // When the planes wait for the lit vertices (finish_setup): the corners of the setups that
+    // are pieces of clipped triangles, in place order (a whole triangle's come from its setup).
+    struct PieceCorners {
+      std::size_t place;
+      SetupCorners corners;
+    };
+    std::vector<PieceCorners> clipped_corners;
     // The places in `triangles` that touch each tile: those of tile t are
     // bin_places[bin_start[t], bin_start[t + 1]).
     StageBuffer<std::uint32_t> bin_start, bin_places;
@@ -321,8 +348,22 @@ struct SetupStage {
   }
 };
 
-void setup_triangles(const FrameContext& frame, const VertexStage& vertices, SetupStage& out,
+// Setup, planes and bins of every triangle. A frame that lights its vertices needs their lit
+// colours for its planes but lights only the vertices of the triangles setup keeps: then
+// setup_triangles sets up and marks those vertices in use, and finish_setup makes the planes
+// and bins after light_vertices_in_use. Otherwise setup_triangles does all and finish_setup
+// nothing. run_geometry runs the stages in their order.
+void setup_triangles(const FrameContext& frame, VertexStage& vertices, SetupStage& out,
                      WorkerPool& pool);
+void finish_setup(const FrameContext& frame, const VertexStage& vertices, SetupStage& out,
+                  WorkerPool& pool);
+
+// The vertex stage and setup of a frame; seconds of each, vertex lighting counted as vertex.
+struct GeometryTimes {
+  double vertices = 0, setup = 0;
+};
+GeometryTimes run_geometry(const FrameContext& frame, VertexStage& vertices, SetupStage& setups,
+                           WorkerPool& pool);
 
 struct ImageTargets {
   Image* color;    // one of these two, per RenderSettings::color_format

@@ -38,18 +38,14 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
   out.stats.triangles_in = input.mesh.triangles.size();
   out.stats.simd = frame.kernel->target;
 
-  auto start = std::chrono::steady_clock::now();
   VertexStage& vertices = buffers_->vertices;
-  transform_vertices(frame, vertices, pool);
-  out.stats.seconds_vertices = seconds_since(start);
-
-  start = std::chrono::steady_clock::now();
   SetupStage& setups = buffers_->setups;
-  setup_triangles(frame, vertices, setups, pool);
+  const GeometryTimes geometry = run_geometry(frame, vertices, setups, pool);
+  out.stats.seconds_vertices = geometry.vertices;
+  out.stats.seconds_setup = geometry.setup;
   out.stats.triangles_drawn = setups.triangle_count();
-  out.stats.seconds_setup = seconds_since(start);
 
-  start = std::chrono::steady_clock::now();
+  const auto start = std::chrono::steady_clock::now();
   // Every pixel of every image is written by its tile, so reused images need no clearing.
   auto prepare = [&](Image& image) {
     if (image.width != s.width || image.height != s.height) image = Image::unfilled(s.width, s.height);
@@ -107,9 +103,8 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
   FrameContext frame = make_frame_context(input, FrameUse::probe);
   WorkerPool inline_pool(1);
   VertexStage vertices;
-  transform_vertices(frame, vertices, inline_pool);
   SetupStage setups;
-  setup_triangles(frame, vertices, setups, inline_pool);
+  run_geometry(frame, vertices, setups, inline_pool);
   // The pixel centre, as a 1-sample render tests it: same fill rule, same depth test order.
   std::int64_t X = std::int64_t(x) * kSubpixel + kSubpixel / 2;
   std::int64_t Y = std::int64_t(y) * kSubpixel + kSubpixel / 2;

@@ -36,8 +36,7 @@ struct TestScene {
 // the setups themselves.
 struct SetUpScene {
   explicit SetUpScene(const TestScene& s) : input(s.input()), frame(raster::make_frame_context(input)) {
-    raster::transform_vertices(frame, vertices, pool);
-    raster::setup_triangles(frame, vertices, setups, pool);
+    raster::run_geometry(frame, vertices, setups, pool);
   }
   const DrawInput input;  // the frame refers to it
   const raster::FrameContext frame;
@@ -495,6 +494,64 @@ TEST(Setup, AChunkWhosePiecesOutgrowItsSliceGivesTheSameImage) {
     for (const Color& c : expected.pixels) lit += c[0] > 0;
     EXPECT_GT(lit, 1000) << "the crossings should cover much of the image";
   }
+}
+
+TEST(Setup, AWholeTrianglesCornersAreMadeAgainFromItsSetup) {
+  // finish_setup makes a whole triangle's planes from corners_of_whole, not from the corners
+  // setup_triangle gave: they must be the same, for both orientations.
+  TestScene s = varied_scene();
+  s.settings.shading = ShadingMode::gouraud;
+  const SetUpScene set_up(s);
+  const TriangleMesh& mesh = s.mesh;
+  const raster::VertexStage& v = set_up.vertices;
+  int compared[2] = {0, 0};
+  for (std::uint32_t i = 0; i < mesh.triangles.size(); ++i) {
+    const auto& tri = mesh.triangles[i];
+    if (v.outcode[tri[0]] | v.outcode[tri[1]] | v.outcode[tri[2]]) continue;
+    raster::TriangleSetup t;
+    raster::SetupCorners given;
+    if (!raster::setup_triangle(v.screen[tri[0]], v.screen[tri[1]], v.screen[tri[2]], nullptr, i,
+                                set_up.frame.viewport, CullMode::none, t, given))
+      continue;
+    const raster::SetupCorners again = raster::corners_of_whole(t, mesh, v);
+    ASSERT_TRUE(given.whole);
+    ASSERT_EQ(again.inv_area2, given.inv_area2) << "triangle " << i;
+    ASSERT_EQ(again.corner, given.corner) << "triangle " << i;
+    ASSERT_EQ(again.inv_w, given.inv_w) << "triangle " << i;
+    ++compared[t.facing == Facing::front ? 0 : 1];
+  }
+  EXPECT_GT(compared[0], 10);
+  EXPECT_GT(compared[1], 10);
+}
+
+TEST(Render, GouraudMarksForLightingTheVerticesOfTheTrianglesSetUpAndNoOthers) {
+  // The back half of a sphere is culled, so its vertices are not in use and not lit; every
+  // vertex of a triangle drawn is.
+  TestScene s;
+  s.mesh = make_sphere(1, 40);
+  s.materials = {{white_diffuse()}};
+  Light light;
+  light.type = LightType::directional;
+  light.direction = {0, 0, -1};
+  s.lights = {light};
+  s.camera = {{0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 45, 0.1f, 100};
+  s.settings.width = 200, s.settings.height = 150;
+  s.settings.shading = ShadingMode::gouraud;
+  s.settings.cull = CullMode::back;
+  const SetUpScene set_up(s);
+  const raster::VertexStage& v = set_up.vertices;
+  std::vector<bool> drawn(s.mesh.positions.size(), false);
+  for (int c = 0; c < set_up.setups.chunk_count; ++c)
+    for (const raster::TriangleSetup& t : set_up.setups.chunks[std::size_t(c)].setups())
+      for (std::uint32_t k : s.mesh.triangles[t.triangle]) drawn[k] = true;
+  std::size_t in_use = 0, used = 0;
+  for (std::size_t k = 0; k < drawn.size(); ++k) {
+    ASSERT_EQ(bool(v.in_use[k]), bool(drawn[k])) << "vertex " << k;
+    in_use += v.in_use[k] != 0;
+    used += drawn[k];
+  }
+  EXPECT_GT(used, drawn.size() / 5);  // from 3 radii away a third of the sphere faces the camera
+  EXPECT_LT(in_use, drawn.size() / 2) << "the back half should not be in use";
 }
 
 TEST(Probe, AgreesWithTheRenderedPixelInEveryModeOnEveryPixel) {

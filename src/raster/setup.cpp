@@ -43,7 +43,7 @@ bool setup_triangle(const ScreenVertex& c0, const ScreenVertex& c1, const Screen
   // The corners are read where they are (the vertex stage's own array for a whole triangle),
   // through pointers that orientation swaps: copying them in was a tenth of a dense mesh's setup.
   std::array<const ScreenVertex*, 3> v{&c0, &c1, &c2};
-  std::array<int, 3> corner{0, 1, 2};  // which of the given corners each of v is
+  std::array<std::uint8_t, 3> corner{0, 1, 2};  // which of the given corners each of v is
   std::int64_t area2 = (v[1]->x - v[0]->x) * (v[2]->y - v[0]->y) - (v[1]->y - v[0]->y) * (v[2]->x - v[0]->x);
   if (area2 == 0) return false;
   // Image y points down, so OpenGL's counter-clockwise front faces have negative area here.
@@ -111,6 +111,17 @@ bool setup_triangle(const ScreenVertex& c0, const ScreenVertex& c1, const Screen
   out.narrow_edges = largest_edge < (std::int64_t(1) << 31);
   out.triangle = triangle;
   return true;
+}
+
+SetupCorners corners_of_whole(const TriangleSetup& t, const TriangleMesh& mesh, const VertexStage& vertices) {
+  SetupCorners out;
+  out.inv_area2 = 1.0 / double(t.c[0] + t.c[1] + t.c[2]);
+  out.corner = t.facing == Facing::front ? std::array<std::uint8_t, 3>{0, 2, 1}
+                                         : std::array<std::uint8_t, 3>{0, 1, 2};
+  const auto& tri = mesh.triangles[t.triangle];
+  for (std::size_t i = 0; i < 3; ++i) out.inv_w[i] = vertices.screen[tri[out.corner[i]]].inv_w;
+  out.whole = true;
+  return out;
 }
 
 std::vector<std::array<int, 2>> sample_offsets(int samples) {

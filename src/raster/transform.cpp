@@ -1,10 +1,13 @@
-// Vertex stage: clip-space positions, and for Gouraud shading the lit colour of every vertex.
+// Vertex stage: clip-space positions, and for Gouraud shading the lit colour of each vertex
+// of the triangles that setup kept.
 #include "parallel.hpp"
 #include "pipeline.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
+#include <utility>
 
 namespace phong::raster {
 
@@ -61,46 +64,55 @@ struct VertexArrays {
   std::vector<float> position[3], normal[3], color[3], back, lit[3], terms[4][3];
 };
 
-// The lit colours of vertices [begin, end), front or back facing, through the lighting kernel
-// in runs of one material.
+// The lit colours of the vertices listed in `vertex` (a batch's, in order, at most
+// kVertexBatch; their values at the same places of a's arrays), front or back facing, through
+// the lighting kernel in runs of one material, into lit[v] (and terms[v]) for each listed v.
 void light_vertices(const FrameContext& frame, const std::vector<std::uint32_t>& vertex_material,
-                    std::size_t begin, std::size_t end, Facing facing, VertexArrays& a,
+                    std::span<const std::uint32_t> vertex, Facing facing, VertexArrays& a,
                     Color* lit, ShadedTerms* terms) {
   const DrawInput& in = frame.input;
   const TriangleMesh& mesh = in.mesh;
-  const std::size_t n = end - begin;
+  const std::size_t n = vertex.size();
   std::fill_n(a.back.begin(), n, facing == Facing::back ? 1.0f : 0.0f);
   float* term_arrays[4][3];
-  for (std::size_t run = begin; run < end;) {
-    const std::uint32_t material = vertex_material[run];
+  for (std::size_t run = 0; run < n;) {
+    const std::uint32_t material = vertex_material[vertex[run]];
     std::size_t run_end = run + 1;
-    while (run_end < end && vertex_material[run_end] == material) ++run_end;
+    while (run_end < n && vertex_material[vertex[run_end]] == material) ++run_end;
     const SurfaceMaterial& sm = in.materials[material];
-    const std::size_t o = run - begin;
     PointArrays points;
     ShadedArrays out;
     for (int k = 0; k < 3; ++k) {
-      points.position[k] = a.position[k].data() + o;
-      points.normal[k] = a.normal[k].data() + o;
+      points.position[k] = a.position[k].data() + run;
+      points.normal[k] = a.normal[k].data() + run;
       if (sm.vertex_colors == VertexColors::ambient_and_diffuse && !mesh.colors.empty())
-        points.color[k] = a.color[k].data() + o;
-      out.color[k] = a.lit[k].data() + o;
-      for (int p = 0; p < 4; ++p) term_arrays[p][k] = a.terms[p][k].data() + o;
+        points.color[k] = a.color[k].data() + run;
+      out.color[k] = a.lit[k].data() + run;
+      for (int p = 0; p < 4; ++p) term_arrays[p][k] = a.terms[p][k].data() + run;
     }
-    points.back = a.back.data() + o;
+    points.back = a.back.data() + run;
     if (terms) out.terms = term_arrays;
     frame.kernel->shade_points(points, run_end - run, frame.eye(), sm.material, in.lights,
                                in.lighting, out);
     run = run_end;
   }
   for (std::size_t i = 0; i < n; ++i) {
-    lit[i] = {a.lit[0][i], a.lit[1][i], a.lit[2][i]};
+    const std::uint32_t v = vertex[i];
+    lit[v] = {a.lit[0][i], a.lit[1][i], a.lit[2][i]};
     if (terms) {
-      Color* parts[4] = {&terms[i].emissive, &terms[i].ambient, &terms[i].diffuse,
-                         &terms[i].specular};
+      Color* parts[4] = {&terms[v].emissive, &terms[v].ambient, &terms[v].diffuse,
+                         &terms[v].specular};
       for (int p = 0; p < 4; ++p) *parts[p] = {a.terms[p][0][i], a.terms[p][1][i], a.terms[p][2][i]};
     }
   }
+}
+
+// Batches of n vertices (their size, and how many): about 8 per worker.
+std::pair<std::size_t, int> vertex_batches(std::size_t n, const WorkerPool& pool) {
+  const std::size_t per_worker = 8 * std::size_t(pool.threads());
+  const std::size_t batch_size = std::clamp((n + per_worker - 1) / per_worker,
+                                            std::size_t(kSmallestVertexBatch), std::size_t(kVertexBatch));
+  return {batch_size, int((n + batch_size - 1) / batch_size)};
 }
 
 }  // namespace
@@ -112,9 +124,7 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool&
   out.clip.resize(n);
   out.outcode.resize(n);
   out.screen.resize(n);
-  // Per-vertex colours: Gouraud, and flat shading from OpenGL's provoking vertex.
-  const bool per_vertex_colors = in.settings.shading == ShadingMode::gouraud ||
-                       (in.settings.shading == ShadingMode::flat && in.lighting.flat == FlatSource::last_vertex);
+  const bool per_vertex_colors = lights_vertices(frame);
   const bool two_sided = in.lighting.sides == Sides::two;
   const bool terms = per_vertex_colors && in.settings.aovs.any_term();
   if (per_vertex_colors) {
@@ -126,6 +136,7 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool&
       material_of_vertices(mesh, out.vertex_material);
       out.vertex_material_of = key;
     }
+    out.in_use.resize(n);
     out.front.resize(n);
     if (two_sided) out.back.resize(n);
     if (terms) {
@@ -137,11 +148,8 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool&
   // back colours from an earlier two-sided frame must not stay.
   if (!(per_vertex_colors && two_sided)) out.back.clear();
   if (!(terms && two_sided)) out.back_terms.clear();
-  const std::size_t per_worker = 8 * std::size_t(pool.threads());
-  const std::size_t batch_size = std::clamp((n + per_worker - 1) / per_worker,
-                                            std::size_t(kSmallestVertexBatch), std::size_t(kVertexBatch));
-  const int batches = int((n + batch_size - 1) / batch_size);
-  pool.run(batches, [&](int batch) {
+  const auto [batch_size, batches] = vertex_batches(n, pool);
+  pool.run(batches, [&, batch_size = batch_size](int batch) {
     std::size_t begin = std::size_t(batch) * batch_size;
     std::size_t end = std::min(n, begin + batch_size);
     for (std::size_t v = begin; v < end; ++v) {
@@ -151,8 +159,23 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool&
       out.outcode[v] = std::uint8_t(code);
       if (code == 0) out.screen[v] = to_screen(clip, frame.viewport);
     }
-    if (!per_vertex_colors) return;
+    if (per_vertex_colors)
+      std::fill(out.in_use.begin() + std::ptrdiff_t(begin), out.in_use.begin() + std::ptrdiff_t(end), 0);
+  });
+}
+
+void light_vertices_in_use(const FrameContext& frame, VertexStage& out, WorkerPool& pool) {
+  const DrawInput& in = frame.input;
+  const TriangleMesh& mesh = in.mesh;
+  const std::size_t n = mesh.positions.size();
+  const bool two_sided = in.lighting.sides == Sides::two;
+  const bool terms = in.settings.aovs.any_term();
+  const auto [batch_size, batches] = vertex_batches(n, pool);
+  pool.run(batches, [&, batch_size = batch_size](int batch) {
+    std::size_t begin = std::size_t(batch) * batch_size;
+    std::size_t end = std::min(n, begin + batch_size);
     static thread_local VertexArrays a;
+    static thread_local std::vector<std::uint32_t> in_use;
     if (a.back.size() < std::size_t(kVertexBatch)) {
       for (int k = 0; k < 3; ++k) {
         a.position[k].resize(kVertexBatch), a.normal[k].resize(kVertexBatch);
@@ -160,19 +183,25 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool&
         for (auto& term : a.terms) term[k].resize(kVertexBatch);
       }
       a.back.resize(kVertexBatch);
+      in_use.reserve(kVertexBatch);
     }
-    const bool colors = !mesh.colors.empty();
+    in_use.clear();
     for (std::size_t v = begin; v < end; ++v)
+      if (out.in_use[v]) in_use.push_back(std::uint32_t(v));
+    const bool colors = !mesh.colors.empty();
+    for (std::size_t i = 0; i < in_use.size(); ++i) {
+      const std::uint32_t v = in_use[i];
       for (std::size_t k = 0; k < 3; ++k) {
-        a.position[k][v - begin] = mesh.positions[v][k];
-        a.normal[k][v - begin] = mesh.normals[v][k];
-        if (colors) a.color[k][v - begin] = mesh.colors[v][k];
+        a.position[k][i] = mesh.positions[v][k];
+        a.normal[k][i] = mesh.normals[v][k];
+        if (colors) a.color[k][i] = mesh.colors[v][k];
       }
-    light_vertices(frame, out.vertex_material, begin, end, Facing::front, a, &out.front[begin],
-                   terms ? &out.front_terms[begin] : nullptr);
+    }
+    light_vertices(frame, out.vertex_material, in_use, Facing::front, a, out.front.data(),
+                   terms ? out.front_terms.data() : nullptr);
     if (two_sided)
-      light_vertices(frame, out.vertex_material, begin, end, Facing::back, a, &out.back[begin],
-                     terms ? &out.back_terms[begin] : nullptr);
+      light_vertices(frame, out.vertex_material, in_use, Facing::back, a, out.back.data(),
+                     terms ? out.back_terms.data() : nullptr);
   });
 }
 
