@@ -1,5 +1,6 @@
 // Render times at 1920x1080 with 8 lights (2 directional, 3 point, 3 spot) in each shading
-// mode: the built-in scene, the Stanford bunny (glmark2-data) and spheres of 100k and 1M triangles.
+// mode: the built-in scene, the Stanford bunny (glmark2-data), spheres of 100k and 1M triangles
+// and a plane of 100k filling the frame.
 // Run: build/bench/phong_render_bench  (docs/performance.md has the figures and the machine).
 #include "phong/frontend/frame.hpp"
 #include "phong/scene/builtin.hpp"
@@ -43,14 +44,18 @@ const Frame& prepared(const std::string& name) {
     scene.image.width = 1920, scene.image.height = 1080;
   } else {
     // The spheres as the side by side has them: 318 segments make 101k triangles, 1002 make 1M.
+    // plane100k is the side by side's height field without its waves: 224 x 224 cells of a
+    // 4 x 4 plane seen from above, filling the frame with triangles of about 20 pixels.
     const std::string segments = name == "sphere1m" ? "1002" : "318";
     std::string objects =
         name == "bunny" ? std::string(R"([{"mesh": ")") + PHONG_BUNNY_OBJ + R"(", "material": "m"}])"
-                        : R"([{"primitive": "sphere", "radius": 1, "segments": )" + segments +
-                              R"(, "material": "m"}])";
-    std::string camera = name == "bunny"
-                             ? R"({"eye": [0, 0.5, 3.6], "target": [0, 0, 0], "fov_y_deg": 35})"
-                             : R"({"eye": [0, 0, 3.2], "target": [0, 0, 0], "fov_y_deg": 40})";
+        : name == "plane100k"
+            ? std::string(R"([{"primitive": "plane", "size": 4, "segments": 224, "material": "m"}])")
+            : R"([{"primitive": "sphere", "radius": 1, "segments": )" + segments + R"(, "material": "m"}])";
+    std::string camera =
+        name == "bunny"       ? R"({"eye": [0, 0.5, 3.6], "target": [0, 0, 0], "fov_y_deg": 35})"
+        : name == "plane100k" ? R"({"eye": [0, 2.2, 0.001], "target": [0, 0, 0], "up": [0, 0, -1], "fov_y_deg": 50})"
+                              : R"({"eye": [0, 0, 3.2], "target": [0, 0, 0], "fov_y_deg": 40})";
     auto parsed = parse_scene(scene_text(objects, camera), name, ".");
     if (!parsed) {
       std::fprintf(stderr, "%s\n", parsed.error().message.c_str());
@@ -104,7 +109,7 @@ void render_scene(benchmark::State& state, const std::string& name, ShadingMode 
 }
 
 void register_all() {
-  for (const char* name : {"builtin", "bunny", "sphere100k", "sphere1m"})
+  for (const char* name : {"builtin", "bunny", "sphere100k", "sphere1m", "plane100k"})
     for (auto [mode, mode_name] : {std::pair{ShadingMode::flat, "flat"},
                                    {ShadingMode::gouraud, "gouraud"},
                                    {ShadingMode::phong, "phong"}})
