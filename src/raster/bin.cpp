@@ -4,7 +4,6 @@
 #include "pipeline.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <utility>
 
@@ -72,9 +71,9 @@ void setup_one(const FrameContext& frame, VertexStage& vertices, std::uint32_t i
     if (!set_up) return;
     setup.material = material;
     if (planes_later) {
-      // Chunks run at once on different workers and share vertices; each writes the same 1.
-      for (std::uint32_t v : tri)
-        std::atomic_ref<std::uint8_t>(vertices.in_use[v]).store(1, std::memory_order_relaxed);
+      // Chunks run at once on different workers and share vertices; each writes the same 1, as
+      // a relaxed atomic store (the builtin: the WebAssembly build's libc++ has no atomic_ref).
+      for (std::uint32_t v : tri) __atomic_store_n(&vertices.in_use[v], std::uint8_t(1), __ATOMIC_RELAXED);
       if (!corners_of_last.whole) out.keep_corners(corners_of_last);
     } else {
       setup_planes(frame, vertices, setup, corners_of_last, out.next_planes());
