@@ -90,18 +90,50 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, const float* planes, i
   const Doubles lane_y = __builtin_convertvector(lane_dy, Doubles);
   const Uint32s triangle_id = Uint32s{} + id;
   const int samples = buffer.samples;
+  // What changes from one group to the next is stepped where the step is exact: the edges
+  // (integers: one value per edge, added to the lanes' offsets), the lanes' room to the row's
+  // end and, for the colour planes, the pixel centres in float (whole numbers and a half below
+  // 2^23), so every value is the one the direct formula gives (plane_dx). The samples' X in
+  // double is made again, and the edges are not stepped as whole vectors: as loop-carried
+  // vectors of 8 doubles or 8 64-bit integers they went through memory on AVX2 (measured:
+  // 10% slower at 4 samples, where the floor's edges are 64-bit).
+  // Read once: the stores below could alias the pattern.
+  const int group_pixels = pattern.pixels;
+  const Floats centre_step = Floats{} + float(group_pixels);
+  const Floats first_centre = __builtin_convertvector(lane_pixel + x0, Floats) + 0.5f;
+  const Int32s first_room = (x1 - x0) - lane_pixel;  // pixels left in the row, per lane
+  // The colour planes (1/w, then red, green, blue over w), where they and their outputs are,
+  // read once: the stores through the channels could alias the ColorPlanes they come from.
+  constexpr int kColorPlanes = kColor ? 4 : 0;
+  std::array<const float*, kColorPlanes> colour_plane{};
+  std::array<float*, kColorPlanes> channel_of{};
+  for (int k = 0; k < kColorPlanes; ++k) {
+    colour_plane[std::size_t(k)] = planes + 2 + 3 * (k == 0 ? 0 : colors->first_plane + k - 1);
+    if (k > 0) channel_of[std::size_t(k)] = colors->channel[k - 1];
+  }
+  std::array<float, kColorPlanes> dy_term{};  // per row: b dy, added as plane_at adds it
   for (int py = y0; py <= y1; ++py) {
     Edge e[3] = {row[0], row[1], row[2]};
     for (int i = 0; i < 3; ++i) row[i] += row_step[i];
     const Doubles depth_y = t.z_b * (double(std::int64_t(py) * kSubpixel) + lane_y);
-    const float offset_y = kColor ? plane_dy(planes, py) : 0.0f;
+    if constexpr (kColor) {
+      const float offset_y = plane_dy(planes, py);
+      for (std::size_t k = 0; k < kColorPlanes; ++k) dy_term[k] = colour_plane[k][1] * offset_y;
+    }
+    Floats centre = first_centre;
+    Int32s room = first_room;
     std::size_t base =
         (std::size_t(py - buffer.tile_y) * kTileSize + std::size_t(x0 - buffer.tile_x)) * samples;
-    for (int px = x0; px <= x1; px += pattern.pixels, base += kN) {
+    for (int px = x0; px <= x1; px += group_pixels, base += kN) {
       const Edges e0 = e[0] + lane_offset[0], e1 = e[1] + lane_offset[1], e2 = e[2] + lane_offset[2];
       for (int i = 0; i < 3; ++i) e[i] += group_step[i];
-      Int32s inside = __builtin_convertvector((e0 | e1 | e2) >= 0, Int32s);
-      inside &= lane_pixel <= (x1 - px);
+      Int32s inside;
+      if constexpr (sizeof(Edge) == sizeof(std::int32_t))
+        inside = (e0 | e1 | e2 | room) >= 0;  // one sign test for the edges and the row's end
+      else
+        inside = __builtin_convertvector((e0 | e1 | e2) >= 0, Int32s) & (room >= 0);
+      const Floats group_centre = centre;
+      centre += centre_step, room -= group_pixels;
       if (!any_lane(inside)) continue;
       const Doubles x = double(std::int64_t(px) * kSubpixel) + lane_x;
       const Floats z = __builtin_convertvector(t.z_a * x + depth_y + t.z_c, Floats);
@@ -110,12 +142,15 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, const float* planes, i
       const Int32s nearer = inside & (z < old_z);
       store(depth, select(nearer, z, old_z));
       if constexpr (kColor) {
-        const Floats offset_x = plane_dx(planes, lane_pixel + px);
-        const Floats w = 1.0f / plane_at(planes, 0, offset_x, offset_y);
-        for (int k = 0; k < 3; ++k) {
-          float* channel = colors->channel[k] + base;
-          const Floats value = plane_at(planes, colors->first_plane + k, offset_x, offset_y) * w;
-          store(channel, select(nearer, value, load<Floats>(channel)));
+        // plane_at's a dx + b dy + c, in its order, with b dy taken per row.
+        const Floats offset_x = group_centre - planes[0];
+        auto plane_here = [&](std::size_t k) {
+          return colour_plane[k][0] * offset_x + dy_term[k] + colour_plane[k][2];
+        };
+        const Floats w = 1.0f / plane_here(0);
+        for (std::size_t k = 1; k < kColorPlanes; ++k) {
+          float* channel = channel_of[k] + base;
+          store(channel, select(nearer, plane_here(k) * w, load<Floats>(channel)));
         }
       } else {
         std::uint32_t* triangle = buffer.triangle + base;
