@@ -185,9 +185,16 @@ bool setup_triangle(const ScreenVertex& c0, const ScreenVertex& c1, const Screen
                     const std::array<std::array<float, 3>, 3>* weights, std::uint32_t triangle,
                     const Viewport& viewport, CullMode cull, TriangleSetup& out,
                     SetupCorners& corners_out);
+// The order setup takes a triangle's corners in, clockwise on screen (image y down): a front
+// face, counter-clockwise as OpenGL's, has its last two swapped.
+constexpr std::array<std::uint8_t, 3> clockwise_corners(Facing facing) {
+  return facing == Facing::front ? std::array<std::uint8_t, 3>{0, 2, 1}
+                                 : std::array<std::uint8_t, 3>{0, 1, 2};
+}
+
 // The corners setup_triangle gave for t, a whole triangle of the mesh (not a clipped piece),
-// again from t and the vertices: the sum of its edges' c is its doubled area, and it swapped
-// its last two corners when it faced the front (its area was negative).
+// again from t and the vertices: the sum of its edges' c is its doubled area, and its corner
+// order is clockwise_corners of its facing.
 SetupCorners corners_of_whole(const TriangleSetup& t, const TriangleMesh& mesh, const VertexStage& vertices);
 // The same for a piece of a clipped triangle.
 bool setup_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <numeric>
 
 namespace phong::raster {
@@ -40,11 +41,7 @@ bool setup_triangle(const ScreenVertex& c0, const ScreenVertex& c1, const Screen
                     const std::array<std::array<float, 3>, 3>* weights, std::uint32_t triangle,
                     const Viewport& viewport, CullMode cull, TriangleSetup& out,
                     SetupCorners& corners_out) {
-  // The corners are read where they are (the vertex stage's own array for a whole triangle),
-  // through pointers that orientation swaps: copying them in was a tenth of a dense mesh's setup.
-  std::array<const ScreenVertex*, 3> v{&c0, &c1, &c2};
-  std::array<std::uint8_t, 3> corner{0, 1, 2};  // which of the given corners each of v is
-  std::int64_t area2 = (v[1]->x - v[0]->x) * (v[2]->y - v[0]->y) - (v[1]->y - v[0]->y) * (v[2]->x - v[0]->x);
+  std::int64_t area2 = (c1.x - c0.x) * (c2.y - c0.y) - (c1.y - c0.y) * (c2.x - c0.x);
   if (area2 == 0) return false;
   // Image y points down, so OpenGL's counter-clockwise front faces have negative area here.
   out.facing = area2 < 0 ? Facing::front : Facing::back;
@@ -66,11 +63,13 @@ bool setup_triangle(const ScreenVertex& c0, const ScreenVertex& c1, const Screen
   out.max_x = int(std::min<std::int64_t>(viewport.width - 1, last_pixel(max_x, viewport.sample_min_x)));
   out.max_y = int(std::min<std::int64_t>(viewport.height - 1, last_pixel(max_y, viewport.sample_min_y)));
   if (out.min_x > out.max_x || out.min_y > out.max_y) return false;
-  if (area2 < 0) {
-    std::swap(v[1], v[2]);
-    std::swap(corner[1], corner[2]);
-    area2 = -area2;
-  }
+  // The corners are read where they are (the vertex stage's own array for a whole triangle),
+  // through pointers in clockwise order: copying them in showed in the profile, whose samples
+  // piled up on reading the copies back.
+  const std::array<std::uint8_t, 3> corner = clockwise_corners(out.facing);  // v[i] is given corner[i]
+  const std::array<const ScreenVertex*, 3> given{&c0, &c1, &c2};
+  const std::array<const ScreenVertex*, 3> v{given[corner[0]], given[corner[1]], given[corner[2]]};
+  area2 = std::abs(area2);
   for (int i = 0; i < 3; ++i) {
     const ScreenVertex& a = *v[std::size_t((i + 1) % 3)];
     const ScreenVertex& b = *v[std::size_t((i + 2) % 3)];
@@ -116,8 +115,7 @@ bool setup_triangle(const ScreenVertex& c0, const ScreenVertex& c1, const Screen
 SetupCorners corners_of_whole(const TriangleSetup& t, const TriangleMesh& mesh, const VertexStage& vertices) {
   SetupCorners out;
   out.inv_area2 = 1.0 / double(t.c[0] + t.c[1] + t.c[2]);
-  out.corner = t.facing == Facing::front ? std::array<std::uint8_t, 3>{0, 2, 1}
-                                         : std::array<std::uint8_t, 3>{0, 1, 2};
+  out.corner = clockwise_corners(t.facing);
   const auto& tri = mesh.triangles[t.triangle];
   for (std::size_t i = 0; i < 3; ++i) out.inv_w[i] = vertices.screen[tri[out.corner[i]]].inv_w;
   out.whole = true;
