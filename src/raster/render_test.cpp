@@ -53,6 +53,13 @@ Material white_diffuse() {
   return m;
 }
 
+Light directional_light(Vec3 direction) {
+  Light light;
+  light.type = LightType::directional;
+  light.direction = direction;
+  return light;
+}
+
 // A camera straight above the origin looking down, +x to the right and -z up in the image.
 CameraView looking_down(float height, float fov_y_deg) {
   return {{0, height, 0}, {0, 0, 0}, {0, 0, -1}, fov_y_deg, 0.1f, 100};
@@ -62,10 +69,8 @@ TEST(Render, APlaneUnderADirectionalLightHasTheAnalyticValueInEveryMode) {
   TestScene s;
   s.mesh = make_plane(40, 4);
   s.materials = {{white_diffuse()}};
-  Light light;
-  light.type = LightType::directional;
-  light.direction = {-std::sin(kPi / 3), -std::cos(kPi / 3), 0};  // 60 degrees from the normal
-  s.lights = {light};
+  // 60 degrees from the normal
+  s.lights = {directional_light({-std::sin(kPi / 3), -std::cos(kPi / 3), 0})};
   s.camera = looking_down(3, 60);
   s.settings.width = 64, s.settings.height = 48;
   for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
@@ -126,10 +131,7 @@ TEST(Render, ATriangleCrossingTheNearPlaneRenders) {
   TestScene s;
   s.mesh = make_plane(200, 1);  // two triangles reaching far behind the camera
   s.materials = {{white_diffuse()}};
-  Light light;
-  light.type = LightType::directional;
-  light.direction = {0, -1, 0};
-  s.lights = {light};
+  s.lights = {directional_light({0, -1, 0})};
   s.camera = {{0, 1, 0}, {0, 1, -10}, {0, 1, 0}, 60, 0.1f, 1000};
   s.settings.width = 80, s.settings.height = 60;
   s.settings.background = {0.25f, 0, 0};
@@ -461,10 +463,7 @@ TestScene near_plane_crossings(int count, int hidden_after_each) {
     for (int h = 0; h < hidden_after_each; ++h) add({x, y, 1}, {x + 0.03f, y, 1}, {x, y + 0.03f, 1});
   }
   s.materials = {{white_diffuse()}};
-  Light light;
-  light.type = LightType::directional;
-  light.direction = {0.3f, -0.2f, -1};
-  s.lights = {light};
+  s.lights = {directional_light({0.3f, -0.2f, -1})};
   s.camera = {{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 60, 0.1f, 100};
   s.settings.width = 160, s.settings.height = 120;
   s.settings.threads = 1;
@@ -530,10 +529,7 @@ TEST(Render, GouraudMarksForLightingTheVerticesOfTheTrianglesSetUpAndNoOthers) {
   TestScene s;
   s.mesh = make_sphere(1, 40);
   s.materials = {{white_diffuse()}};
-  Light light;
-  light.type = LightType::directional;
-  light.direction = {0, 0, -1};
-  s.lights = {light};
+  s.lights = {directional_light({0, 0, -1})};
   s.camera = {{0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 45, 0.1f, 100};
   s.settings.width = 200, s.settings.height = 150;
   s.settings.shading = ShadingMode::gouraud;
