@@ -286,6 +286,22 @@ inline bool covers(const TriangleSetup& t, std::int64_t X, std::int64_t Y) {
   return (e0 | e1 | e2) >= 0;
 }
 
+// The extent of a pixel's sample offsets, in 1/256 pixel.
+struct SampleExtent {
+  int min_x, max_x, min_y, max_y;
+};
+SampleExtent extent_of(const std::vector<std::array<int, 2>>& offsets);
+
+// A triangle's edges over the samples of the part of its box in one tile, pixels [x0, x1] x
+// [y0, y1]: false when no sample there is inside every edge (the box reaches the tile, the
+// triangle does not), so the part is not stepped through at all. Otherwise `fitted` is the
+// triangle with each edge that every sample of the part is inside made the constant 0 (inside:
+// the test is E >= 0), and narrow_edges decided again for the part alone. A large triangle,
+// whose edges need 64-bit lanes over its whole box, then mostly gets 32-bit ones, and none at
+// all in the tiles it covers whole. The samples found inside are the same ones, bit for bit.
+bool fit_to_tile_part(const TriangleSetup& t, int x0, int y0, int x1, int y1,
+                      const SampleExtent& samples, TriangleSetup& fitted);
+
 // The window depth of a sample, evaluated directly (not stepped) so that the lane kernels, the
 // scalar loop and the pixel probe all round it the same way.
 inline float window_depth(const TriangleSetup& t, std::int64_t X, std::int64_t Y) {

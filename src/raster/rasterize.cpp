@@ -3,6 +3,7 @@
 // centroid of its samples, weighted by its coverage. Tiles write disjoint pixels.
 #include "pipeline.hpp"
 
+#include <bit>
 #include <limits>
 
 #if defined(__SSE2__)
@@ -81,8 +82,17 @@ struct SampleGroup {
   int count;
   int sum_x, sum_y;  // of the samples' offsets, 1/256 pixel
   // Where the group is shaded: the mean of its samples, in image pixels.
-  double mean_x(int px) const { return px + double(sum_x) / (double(count) * kSubpixel); }
-  double mean_y(int py) const { return py + double(sum_y) / (double(count) * kSubpixel); }
+  double mean_x(int px) const { return px + mean_offset(sum_x); }
+  double mean_y(int py) const { return py + mean_offset(sum_y); }
+  // sum / (count * 256) in pixels. For a count that is a power of two (every group of a 4-sample
+  // pixel but one of three) as a product with the exact reciprocal: the quotient's bits without
+  // a division, which was the longest wait of a mixed pixel's resolve (perf).
+  double mean_offset(int sum) const {
+    static constexpr double kReciprocal[] = {1.0 / 256, 1.0 / 512, 1.0 / 1024, 1.0 / 2048, 1.0 / 4096};
+    const auto n = unsigned(count);
+    if ((n & (n - 1)) == 0 && n <= 16) return double(sum) * kReciprocal[std::countr_zero(n)];
+    return double(sum) / (double(count) * kSubpixel);
+  }
 };
 
 // A pixel's samples grouped by the triangle they show, in the order of first appearance;
@@ -346,6 +356,30 @@ inline constexpr std::uint32_t kMixedPixel = 0xfffffffeu;
 // them on its branch (perf, the built-in scene; docs/performance.md, session 9).
 void whole_pixel_ids(const std::uint32_t* ids, int samples, int pixels, std::uint32_t* out) {
 #if defined(__SSE2__)
+  if (samples == 4) {
+    // Four pixels at a time: their ids transposed so that each register holds one sample of
+    // each pixel, compared with the first sample's.
+    const __m128i mixed = _mm_set1_epi32(int(kMixedPixel));
+    int p = 0;
+    for (; p + 4 <= pixels; p += 4, ids += 16) {
+      const __m128i* four = reinterpret_cast<const __m128i*>(ids);
+      const __m128i p0 = _mm_loadu_si128(four), p1 = _mm_loadu_si128(four + 1);
+      const __m128i p2 = _mm_loadu_si128(four + 2), p3 = _mm_loadu_si128(four + 3);
+      const __m128i low01 = _mm_unpacklo_epi32(p0, p1), high01 = _mm_unpackhi_epi32(p0, p1);
+      const __m128i low23 = _mm_unpacklo_epi32(p2, p3), high23 = _mm_unpackhi_epi32(p2, p3);
+      const __m128i s0 = _mm_unpacklo_epi64(low01, low23), s1 = _mm_unpackhi_epi64(low01, low23);
+      const __m128i s2 = _mm_unpacklo_epi64(high01, high23), s3 = _mm_unpackhi_epi64(high01, high23);
+      const __m128i same = _mm_and_si128(_mm_cmpeq_epi32(s0, s1),
+                                         _mm_and_si128(_mm_cmpeq_epi32(s0, s2), _mm_cmpeq_epi32(s0, s3)));
+      const __m128i id = _mm_or_si128(_mm_and_si128(same, s0), _mm_andnot_si128(same, mixed));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(out + p), id);
+    }
+    for (; p < pixels; ++p, ids += 4) {
+      const std::uint32_t differ = (ids[1] ^ ids[0]) | (ids[2] ^ ids[0]) | (ids[3] ^ ids[0]);
+      out[p] = differ == 0 ? ids[0] : kMixedPixel;
+    }
+    return;
+  }
   if (samples % 4 == 0) {
     const __m128i zero = _mm_setzero_si128();
     for (int p = 0; p < pixels; ++p, ids += samples) {
@@ -480,9 +514,11 @@ void resolve_tile_simple(const ResolveContext& r) {
         const int p = 1 + layout.position, nrm = 1 + layout.normal, c = 1 + layout.color;
         PlaneOutput outputs[9];
         int count = 0;
+        // The normals first: they need no 1/w, so they are made while its division runs.
+        for (int k = 0; k < 3; ++k)
+          outputs[count++] = {nrm + k, false, entries.normal[k].data() + i};  // normalised in the kernel
         for (int k = 0; k < 3; ++k) {
           outputs[count++] = {p + k, true, entries.position[k].data() + i};
-          outputs[count++] = {nrm + k, false, entries.normal[k].data() + i};  // normalised in the kernel
           if (colors) outputs[count++] = {c + k, true, entries.vertex_color[k].data() + i};
         }
         evaluate(planes, outputs, count, px, py, n);
@@ -577,6 +613,8 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
   const CoverageBuffer coverage{buffers.triangle.data(), buffers.depth.data(), tile_x, tile_y,
                                 samples, &pattern};
 
+  const SampleExtent extent = extent_of(offsets);
+  TriangleSetup fitted;
   for (int c = 0; c < setups.chunk_count; ++c) {
     const SetupStage::Chunk& chunk = setups.chunks[std::size_t(c)];
     const std::span<const std::uint32_t> bin = chunk.bin(tile);
@@ -592,12 +630,18 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
       int x0 = std::max(t.min_x, tile_x), x1 = std::min(t.max_x, tile_x1);
       int y0 = std::max(t.min_y, tile_y), y1 = std::min(t.max_y, tile_y1);
       if (x0 > x1 || y0 > y1) continue;
+      // A triangle larger than a tile: only its part here, trivially rejected or with the edges
+      // it is wholly inside dropped (fit_to_tile_part). Not for the many small ones that cross
+      // a tile's border: for them the test cost more than it saved (measured).
+      const bool large = t.max_x - t.min_x >= kTileSize || t.max_y - t.min_y >= kTileSize;
+      if (large && !fit_to_tile_part(t, x0, y0, x1, y1, extent, fitted)) continue;
+      const TriangleSetup& part = large ? fitted : t;
       if (draw_colors)
-        lanes.cover_and_color(t, chunk.planes + place * setups.plane_stride, x0, y0, x1, y1, coverage, drawn);
+        lanes.cover_and_color(part, chunk.planes + place * setups.plane_stride, x0, y0, x1, y1, coverage, drawn);
       else if (in_lanes)
-        lanes.cover(t, id, x0, y0, x1, y1, coverage);
+        lanes.cover(part, id, x0, y0, x1, y1, coverage);
       else
-        rasterize_triangle_by_sample(t, id, x0, y0, x1, y1, coverage, offsets);
+        rasterize_triangle_by_sample(part, id, x0, y0, x1, y1, coverage, offsets);
     }
   }
 

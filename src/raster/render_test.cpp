@@ -268,6 +268,76 @@ TEST(FillRule, TrianglesTilingTheImageCoverEachSampleExactlyOnce) {
   }
 }
 
+TEST(Setup, ATilePartOfALargeTriangleKeepsExactlyTheSamplesItCovers) {
+  // Large triangles (up to several times the image) cut into 64-pixel tiles: each tile part is
+  // either rejected, when none of its samples is inside, or fitted with the same samples
+  // inside; edges the whole part is inside become constants, and wide triangles get 32-bit
+  // edges in most parts.
+  const int width = 400, height = 300;
+  raster::Viewport viewport{width, height};
+  std::mt19937 random(11);
+  std::uniform_real_distribution<float> anywhere(-300, 700);
+  auto to_clip = [&](float x, float y) {
+    return raster::ClipVertex{{2 * x / width - 1, 1 - 2 * y / height, 0, 1}, {1, 0, 0}};
+  };
+  int rejected = 0, constant_edges = 0, narrowed = 0, parts = 0;
+  for (int samples : {1, 4}) {
+    const auto offsets = raster::sample_offsets(samples);
+    const raster::SampleExtent extent = raster::extent_of(offsets);
+    for (int trial = 0; trial < 90; ++trial) {
+      std::array<float, 6> v;
+      for (float& c : v) c = anywhere(random);
+      // Now and then corners on pixel centres with a horizontal or vertical edge, whose samples
+      // lie exactly on it: the ties at a part's last row or column.
+      if (trial % 3 != 0) {
+        for (float& c : v) c = std::floor(c) + 0.5f;
+        v[trial % 3 == 1 ? 3 : 2] = v[trial % 3 == 1 ? 1 : 0];
+      }
+      raster::TriangleSetup t;
+      raster::SetupCorners corners;
+      if (!raster::setup_triangle(to_clip(v[0], v[1]), to_clip(v[2], v[3]), to_clip(v[4], v[5]),
+                                  0, viewport, CullMode::none, t, corners))
+        continue;
+      std::vector<std::array<int, 4>> rectangles;  // x0, y0, x1, y1
+      for (int tile_y = 0; tile_y < height; tile_y += raster::kTileSize)
+        for (int tile_x = 0; tile_x < width; tile_x += raster::kTileSize) {
+          const int x0 = std::max(t.min_x, tile_x), x1 = std::min(t.max_x, tile_x + raster::kTileSize - 1);
+          const int y0 = std::max(t.min_y, tile_y), y1 = std::min(t.max_y, tile_y + raster::kTileSize - 1);
+          if (x0 > x1 || y0 > y1) continue;
+          rectangles.push_back({x0, y0, x1, y1});
+          // Also the part's first and last row and column alone (a part can be one row where
+          // a tile begins): where the samples exactly on an edge are all that is inside.
+          rectangles.push_back({x0, y0, x1, y0});
+          rectangles.push_back({x0, y1, x1, y1});
+          rectangles.push_back({x0, y0, x0, y1});
+          rectangles.push_back({x1, y0, x1, y1});
+        }
+      for (auto [x0, y0, x1, y1] : rectangles) {
+        ++parts;
+        raster::TriangleSetup fitted;
+        const bool kept = raster::fit_to_tile_part(t, x0, y0, x1, y1, extent, fitted);
+        rejected += !kept;
+        if (kept) {
+          for (int i = 0; i < 3; ++i) constant_edges += fitted.a[i] == 0 && fitted.b[i] == 0 && fitted.c[i] == 0;
+          narrowed += fitted.narrow_edges && !t.narrow_edges;
+        }
+        for (int py = y0; py <= y1; ++py)
+          for (int px = x0; px <= x1; ++px)
+            for (auto [ox, oy] : offsets) {
+              const std::int64_t X = std::int64_t(px) * raster::kSubpixel + ox;
+              const std::int64_t Y = std::int64_t(py) * raster::kSubpixel + oy;
+              ASSERT_EQ(kept && raster::covers(fitted, X, Y), raster::covers(t, X, Y))
+                  << "trial " << trial << ", sample " << X << "," << Y;
+            }
+      }
+    }
+  }
+  EXPECT_GT(rejected, 0);
+  EXPECT_GT(constant_edges, 0);
+  EXPECT_GT(narrowed, 0);
+  EXPECT_GT(parts, rejected);
+}
+
 TEST(Clip, KeepsATriangleInsideUnchangedAndCutsOneThroughTheNearPlane) {
   raster::ClipPolygon polygon;
   std::array<raster::ClipVertex, 3> inside{raster::ClipVertex{{0, 0, 0, 1}, {1, 0, 0}},
