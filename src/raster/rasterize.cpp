@@ -223,6 +223,35 @@ void shade_phong_entries(const FrameContext& frame, ShadeEntries& e, bool want_t
 
 // Shades each pixel once per triangle it shows. kOneSample: the pixel centre is the only
 // sample, so a pixel is its triangle's colour or the background, with no grouping or weights.
+// Flat shading's one colour per mesh triangle, lit once per tile that shows it rather than once
+// per run of its pixels (scalar: with the bunny's triangles of a few pixels, flat shading was
+// slower than Phong). A small table by triangle number; a clash lights the triangle again.
+class FlatColors {
+ public:
+  struct Entry {
+    std::uint32_t triangle;
+    Color color;
+    ShadedTerms terms;
+  };
+  void clear() {
+    for (Entry& e : entries_) e.triangle = kNoTriangle;
+  }
+  // The colour, and the terms when asked, of setup t's triangle (f: a fragment of it).
+  const Entry& of(const FrameContext& frame, const VertexStage& vertices, const TriangleSetup& t,
+                  const Fragment& f, bool terms) {
+    Entry& e = entries_[t.triangle % entries_.size()];
+    if (e.triangle != t.triangle) {
+      e.triangle = t.triangle;
+      e.terms = {};
+      e.color = shade_fragment(frame, vertices, t, f, terms ? &e.terms : nullptr);
+    }
+    return e;
+  }
+
+ private:
+  std::array<Entry, 512> entries_;
+};
+
 template <bool kOneSample>
 void resolve_tile(const ResolveContext& r) {
   const RenderSettings& settings = r.frame.input.settings;
@@ -230,9 +259,8 @@ void resolve_tile(const ResolveContext& r) {
   const bool want_terms = settings.aovs.any_term();
   const bool phong = settings.shading == ShadingMode::phong;
   const bool flat = settings.shading == ShadingMode::flat;
-  std::uint32_t cached_triangle = kNoTriangle;  // flat: one colour per triangle
-  Color cached_color;
-  ShadedTerms cached_terms{};
+  static thread_local FlatColors flat_colors;
+  if (flat) flat_colors.clear();
 
   static thread_local ShadeEntries entries;
   static thread_local std::vector<std::uint32_t> first_entry, entry_count;
@@ -250,13 +278,13 @@ void resolve_tile(const ResolveContext& r) {
       entries.add_to_run(i, f.material);
       return;
     }
-    ShadedTerms terms{};
-    if (flat && t.triangle == cached_triangle) {
-      entries.set_color(i, cached_color, want_terms ? &cached_terms : nullptr);
+    if (flat) {
+      const FlatColors::Entry& e = flat_colors.of(r.frame, r.vertices, t, f, want_terms);
+      entries.set_color(i, e.color, want_terms ? &e.terms : nullptr);
       return;
     }
+    ShadedTerms terms{};
     Color c = shade_fragment(r.frame, r.vertices, t, f, want_terms ? &terms : nullptr);
-    if (flat) cached_triangle = t.triangle, cached_color = c, cached_terms = terms;
     entries.set_color(i, c, want_terms ? &terms : nullptr);
   };
 
@@ -430,6 +458,13 @@ void resolve_tile_simple(const ResolveContext& r) {
     return &in.materials[t.material];
   };
   const float inv_samples = 1.0f / float(samples);
+  static thread_local FlatColors flat_colors;
+  if constexpr (kMode == ShadingMode::flat) flat_colors.clear();
+  auto flat_color = [&](const TriangleSetup& t) {
+    Fragment f;
+    f.material = material_of(t);  // all that flat shading reads of the fragment
+    return flat_colors.of(frame, r.vertices, t, f, false).color;
+  };
   std::array<std::uint32_t, kTileSize> row_ids;
   std::array<SampleGroup, kMaxSamples> groups;
 
@@ -451,6 +486,8 @@ void resolve_tile_simple(const ResolveContext& r) {
         const Color lit{plane_at(planes, c, dx, dy) * w, plane_at(planes, c + 1, dx, dy) * w,
                         plane_at(planes, c + 2, dx, dy) * w};
         acc += float(groups[g].count) * lit;
+      } else if constexpr (kMode == ShadingMode::flat) {
+        acc += float(groups[g].count) * flat_color(r.setups.triangle(id));
       } else {
         const TriangleSetup& t = r.setups.triangle(id);
         const std::size_t i = entries.count++;
@@ -467,7 +504,7 @@ void resolve_tile_simple(const ResolveContext& r) {
         mixed.back().entry_count++;
       }
     }
-    if constexpr (kMode == ShadingMode::gouraud) {
+    if constexpr (kMode != ShadingMode::phong) {
       acc += float(samples - covered) * background;
       r.color.pixels[pixel] = acc * inv_samples;
     }
@@ -498,7 +535,11 @@ void resolve_tile_simple(const ResolveContext& r) {
         continue;
       }
       const float* planes = r.setups.planes(id);
-      if constexpr (kMode == ShadingMode::gouraud) {
+      if constexpr (kMode == ShadingMode::flat) {
+        const Color c = flat_color(r.setups.triangle(id));
+        Color* run = row + (px - r.tile_x);
+        for (int j = 0; j < n; ++j) run[j] = c;
+      } else if constexpr (kMode == ShadingMode::gouraud) {
         std::array<float, 3 * (kTileSize + kMaxLanes)> rgb;
         float* channel[3] = {rgb.data(), rgb.data() + kTileSize + kMaxLanes,
                              rgb.data() + 2 * (kTileSize + kMaxLanes)};
@@ -668,6 +709,8 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
     resolve_tile_simple<ShadingMode::phong>(context);
   else if (simple && settings.shading == ShadingMode::gouraud)
     resolve_tile_simple<ShadingMode::gouraud>(context);
+  else if (simple && settings.shading == ShadingMode::flat)
+    resolve_tile_simple<ShadingMode::flat>(context);
   else if (samples == 1)
     resolve_tile<true>(context);
   else

@@ -440,20 +440,24 @@ TEST(Render, EverySimdTargetGivesTheSameImage) {
 TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesImage) {
   // Asking for an extra image sends a frame through the general resolve; the colour image must
   // not change, at one sample and at several (where edge pixels mix triangles). 2 samples take
-  // whole_pixel_ids' plain loop, 4 and 8 its SSE2 one.
+  // whole_pixel_ids' plain loop, 4 its four-pixel one, 8 the SSE2 one. Flat shading with
+  // either source of its colour.
   TestScene s = varied_scene();
   for (int samples : {1, 2, 4, 8})
-    for (ShadingMode mode : {ShadingMode::gouraud, ShadingMode::phong}) {
-      s.settings.samples = samples;
-      s.settings.shading = mode;
-      s.settings.aovs = {};
-      const Image specialised = s.draw().color;
-      s.settings.aovs.normal = true;
-      const Image general = s.draw().color;
-      ASSERT_EQ(std::memcmp(specialised.pixels.data(), general.pixels.data(),
-                            general.pixels.size() * sizeof(Color)), 0)
-          << "mode " << int(mode) << ", " << samples << " samples";
-    }
+    for (ShadingMode mode : {ShadingMode::gouraud, ShadingMode::phong, ShadingMode::flat})
+      for (FlatSource flat : {FlatSource::centroid, FlatSource::last_vertex}) {
+        if (mode != ShadingMode::flat && flat != FlatSource::centroid) continue;
+        s.settings.samples = samples;
+        s.settings.shading = mode;
+        s.lighting.flat = flat;
+        s.settings.aovs = {};
+        const Image specialised = s.draw().color;
+        s.settings.aovs.normal = true;
+        const Image general = s.draw().color;
+        ASSERT_EQ(std::memcmp(specialised.pixels.data(), general.pixels.data(),
+                              general.pixels.size() * sizeof(Color)), 0)
+            << "mode " << int(mode) << ", flat source " << int(flat) << ", " << samples << " samples";
+      }
 }
 
 TEST(Render, EightBitOutputIsTheFloatImageConverted) {
