@@ -84,9 +84,10 @@ struct SampleGroup {
   // Where the group is shaded: the mean of its samples, in image pixels.
   double mean_x(int px) const { return px + mean_offset(sum_x); }
   double mean_y(int py) const { return py + mean_offset(sum_y); }
-  // sum / (count * 256) in pixels. For a count that is a power of two (every group of a 4-sample
-  // pixel but one of three) as a product with the exact reciprocal: the quotient's bits without
-  // a division, which was the longest wait of a mixed pixel's resolve (perf).
+  // sum / (count * 256) in pixels. For a count that is a power of two (a group of 1, 2 or 4 of
+  // a 4-sample pixel's samples, not one of 3) as a product with the exact reciprocal: the
+  // quotient's bits without a division, which was the longest wait of a mixed pixel's resolve
+  // (perf).
   double mean_offset(int sum) const {
     static constexpr double kReciprocal[] = {1.0 / 256, 1.0 / 512, 1.0 / 1024, 1.0 / 2048, 1.0 / 4096};
     const auto n = unsigned(count);
@@ -221,8 +222,6 @@ void shade_phong_entries(const FrameContext& frame, ShadeEntries& e, bool want_t
   }
 }
 
-// Shades each pixel once per triangle it shows. kOneSample: the pixel centre is the only
-// sample, so a pixel is its triangle's colour or the background, with no grouping or weights.
 // Flat shading's one colour per mesh triangle, lit once per tile that shows it rather than once
 // per run of its pixels (scalar: with the bunny's triangles of a few pixels, flat shading was
 // slower than Phong). A small table by triangle number; a clash lights the triangle again.
@@ -252,6 +251,8 @@ class FlatColors {
   std::array<Entry, 512> entries_;
 };
 
+// Shades each pixel once per triangle it shows. kOneSample: the pixel centre is the only
+// sample, so a pixel is its triangle's colour or the background, with no grouping or weights.
 template <bool kOneSample>
 void resolve_tile(const ResolveContext& r) {
   const RenderSettings& settings = r.frame.input.settings;
