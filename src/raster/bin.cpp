@@ -207,6 +207,11 @@ GeometryTimes run_geometry(const FrameContext& frame, VertexStage& vertices, Set
   start = std::chrono::steady_clock::now();
   setup_triangles(frame, vertices, setups, pool);
   times.setup = seconds_since(start);
+  if (lights_triangles(frame)) {
+    start = std::chrono::steady_clock::now();
+    light_kept_triangles(frame, setups, pool);
+    times.vertices += seconds_since(start);
+  }
   if (lights_vertices(frame)) {
     start = std::chrono::steady_clock::now();
     light_vertices_in_use(frame, vertices, pool);

@@ -155,6 +155,13 @@ inline bool lights_vertices(const FrameContext& frame) {
          (in.settings.shading == ShadingMode::flat && in.lighting.flat == FlatSource::last_vertex);
 }
 
+// Whether the frame lights each triangle once: flat shading from the centroid, with the face
+// normal (light_kept_triangles).
+inline bool lights_triangles(const FrameContext& frame) {
+  const DrawInput& in = frame.input;
+  return in.settings.shading == ShadingMode::flat && in.lighting.flat == FlatSource::centroid;
+}
+
 // The vertices' positions on screen (and, when the frame lights its vertices, their in_use
 // flags cleared for setup to set).
 void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool& pool);
@@ -350,6 +357,10 @@ struct SetupStage {
   // The other set of shared buffers, when frames use two in turn (setup_triangles).
   StageBuffer<TriangleSetup> previous_triangles;
   StageBuffer<float> previous_planes;
+  // Flat shading from the centroid: the lit colour (and terms, with term AOVs) of each mesh
+  // triangle that setup kept, by its number in the mesh (light_kept_triangles).
+  StageBuffer<Color> flat_color;
+  StageBuffer<ShadedTerms> flat_terms;
   int chunk_count = 0;
   int tiles_x = 0, tiles_y = 0;
   std::size_t plane_stride = 0;
@@ -380,6 +391,12 @@ void setup_triangles(const FrameContext& frame, VertexStage& vertices, SetupStag
                      WorkerPool& pool);
 void finish_setup(const FrameContext& frame, const VertexStage& vertices, SetupStage& out,
                   WorkerPool& pool);
+
+// Flat shading from the centroid (lights_triangles): each kept triangle lit once, at its
+// centroid with its face normal, in the lighting kernel's lanes, into out.flat_color (and
+// flat_terms). The same bits as shade_fragment gives for it (the kernel's lanes are the
+// scalar equation's), which the pixel probe uses.
+void light_kept_triangles(const FrameContext& frame, SetupStage& out, WorkerPool& pool);
 
 // The vertex stage and setup of a frame; seconds of each, vertex lighting counted as vertex.
 struct GeometryTimes {

@@ -222,35 +222,6 @@ void shade_phong_entries(const FrameContext& frame, ShadeEntries& e, bool want_t
   }
 }
 
-// Flat shading's one colour per mesh triangle, lit once per tile that shows it rather than once
-// per run of its pixels (scalar: with the bunny's triangles of a few pixels, flat shading was
-// slower than Phong). A small table by triangle number; a clash lights the triangle again.
-class FlatColors {
- public:
-  struct Entry {
-    std::uint32_t triangle;
-    Color color;
-    ShadedTerms terms;
-  };
-  void clear() {
-    for (Entry& e : entries_) e.triangle = kNoTriangle;
-  }
-  // The colour, and the terms when asked, of setup t's triangle (f: a fragment of it).
-  const Entry& of(const FrameContext& frame, const VertexStage& vertices, const TriangleSetup& t,
-                  const Fragment& f, bool terms) {
-    Entry& e = entries_[t.triangle % entries_.size()];
-    if (e.triangle != t.triangle) {
-      e.triangle = t.triangle;
-      e.terms = {};
-      e.color = shade_fragment(frame, vertices, t, f, terms ? &e.terms : nullptr);
-    }
-    return e;
-  }
-
- private:
-  std::array<Entry, 512> entries_;
-};
-
 // Shades each pixel once per triangle it shows. kOneSample: the pixel centre is the only
 // sample, so a pixel is its triangle's colour or the background, with no grouping or weights.
 template <bool kOneSample>
@@ -259,9 +230,7 @@ void resolve_tile(const ResolveContext& r) {
   const int samples = kOneSample ? 1 : int(r.offsets.size());
   const bool want_terms = settings.aovs.any_term();
   const bool phong = settings.shading == ShadingMode::phong;
-  const bool flat = settings.shading == ShadingMode::flat;
-  static thread_local FlatColors flat_colors;
-  if (flat) flat_colors.clear();
+  const bool flat_lit = lights_triangles(r.frame);  // flat colours from light_kept_triangles
 
   static thread_local ShadeEntries entries;
   static thread_local std::vector<std::uint32_t> first_entry, entry_count;
@@ -279,9 +248,9 @@ void resolve_tile(const ResolveContext& r) {
       entries.add_to_run(i, f.material);
       return;
     }
-    if (flat) {
-      const FlatColors::Entry& e = flat_colors.of(r.frame, r.vertices, t, f, want_terms);
-      entries.set_color(i, e.color, want_terms ? &e.terms : nullptr);
+    if (flat_lit) {
+      entries.set_color(i, r.setups.flat_color[t.triangle],
+                        want_terms ? &r.setups.flat_terms[t.triangle] : nullptr);
       return;
     }
     ShadedTerms terms{};
@@ -459,12 +428,13 @@ void resolve_tile_simple(const ResolveContext& r) {
     return &in.materials[t.material];
   };
   const float inv_samples = 1.0f / float(samples);
-  static thread_local FlatColors flat_colors;
-  if constexpr (kMode == ShadingMode::flat) flat_colors.clear();
+  // Flat: the triangle's colour from light_kept_triangles, or its provoking vertex's.
+  const bool flat_lit = lights_triangles(frame);
   auto flat_color = [&](const TriangleSetup& t) {
+    if (flat_lit) return r.setups.flat_color[t.triangle];
     Fragment f;
     f.material = material_of(t);  // all that flat shading reads of the fragment
-    return flat_colors.of(frame, r.vertices, t, f, false).color;
+    return shade_fragment(frame, r.vertices, t, f, nullptr);
   };
   std::array<std::uint32_t, kTileSize> row_ids;
   std::array<SampleGroup, kMaxSamples> groups;

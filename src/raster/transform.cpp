@@ -64,21 +64,20 @@ struct VertexArrays {
   std::vector<float> position[3], normal[3], color[3], back, lit[3], terms[4][3];
 };
 
-// The lit colours of the vertices listed in `vertex` (a batch's, in order, at most
-// kVertexBatch; their values at the same places of a's arrays), front or back facing, through
-// the lighting kernel in runs of one material, into lit[v] (and terms[v]) for each listed v.
-void light_vertices(const FrameContext& frame, const std::vector<std::uint32_t>& vertex_material,
-                    std::span<const std::uint32_t> vertex, Facing facing, VertexArrays& a,
-                    Color* lit, ShadedTerms* terms) {
+// The lit colours of n points (at most kVertexBatch) whose positions, normals, back flags and
+// (where the material takes them) colours are in a's arrays, through the lighting kernel in
+// runs of one material: point i's material is material_of(i), and its colour (and terms) go
+// to lit(i) (and terms(i)).
+template <class MaterialOf, class Lit, class Terms>
+void light_points(const FrameContext& frame, std::size_t n, MaterialOf&& material_of,
+                  VertexArrays& a, bool with_terms, Lit&& lit, Terms&& terms) {
   const DrawInput& in = frame.input;
   const TriangleMesh& mesh = in.mesh;
-  const std::size_t n = vertex.size();
-  std::fill_n(a.back.begin(), n, facing == Facing::back ? 1.0f : 0.0f);
   float* term_arrays[4][3];
   for (std::size_t run = 0; run < n;) {
-    const std::uint32_t material = vertex_material[vertex[run]];
+    const std::uint32_t material = material_of(run);
     std::size_t run_end = run + 1;
-    while (run_end < n && vertex_material[vertex[run_end]] == material) ++run_end;
+    while (run_end < n && material_of(run_end) == material) ++run_end;
     const SurfaceMaterial& sm = in.materials[material];
     PointArrays points;
     ShadedArrays out;
@@ -91,20 +90,46 @@ void light_vertices(const FrameContext& frame, const std::vector<std::uint32_t>&
       for (int p = 0; p < 4; ++p) term_arrays[p][k] = a.terms[p][k].data() + run;
     }
     points.back = a.back.data() + run;
-    if (terms) out.terms = term_arrays;
+    if (with_terms) out.terms = term_arrays;
     frame.kernel->shade_points(points, run_end - run, frame.eye(), sm.material, in.lights,
                                in.lighting, out);
     run = run_end;
   }
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t v = vertex[i];
-    lit[v] = {a.lit[0][i], a.lit[1][i], a.lit[2][i]};
-    if (terms) {
-      Color* parts[4] = {&terms[v].emissive, &terms[v].ambient, &terms[v].diffuse,
-                         &terms[v].specular};
-      for (int p = 0; p < 4; ++p) *parts[p] = {a.terms[p][0][i], a.terms[p][1][i], a.terms[p][2][i]};
-    }
+    lit(i, Color{a.lit[0][i], a.lit[1][i], a.lit[2][i]});
+    if (with_terms)
+      terms(i, ShadedTerms{{a.terms[0][0][i], a.terms[0][1][i], a.terms[0][2][i]},
+                           {a.terms[1][0][i], a.terms[1][1][i], a.terms[1][2][i]},
+                           {a.terms[2][0][i], a.terms[2][1][i], a.terms[2][2][i]},
+                           {a.terms[3][0][i], a.terms[3][1][i], a.terms[3][2][i]}});
   }
+}
+
+// The lit colours of the vertices listed in `vertex` (a batch's, in order, at most
+// kVertexBatch; their values at the same places of a's arrays), front or back facing, into
+// lit[v] (and terms[v]) for each listed v.
+void light_vertices(const FrameContext& frame, const std::vector<std::uint32_t>& vertex_material,
+                    std::span<const std::uint32_t> vertex, Facing facing, VertexArrays& a,
+                    Color* lit, ShadedTerms* terms) {
+  std::fill_n(a.back.begin(), vertex.size(), facing == Facing::back ? 1.0f : 0.0f);
+  light_points(
+      frame, vertex.size(), [&](std::size_t i) { return vertex_material[vertex[i]]; }, a,
+      terms != nullptr, [&](std::size_t i, const Color& c) { lit[vertex[i]] = c; },
+      [&](std::size_t i, const ShadedTerms& t) { terms[vertex[i]] = t; });
+}
+
+// A worker's arrays for the lighting kernel, kVertexBatch points long.
+VertexArrays& batch_arrays() {
+  static thread_local VertexArrays a;
+  if (a.back.size() < std::size_t(kVertexBatch)) {
+    for (int k = 0; k < 3; ++k) {
+      a.position[k].resize(kVertexBatch), a.normal[k].resize(kVertexBatch);
+      a.color[k].resize(kVertexBatch), a.lit[k].resize(kVertexBatch);
+      for (auto& term : a.terms) term[k].resize(kVertexBatch);
+    }
+    a.back.resize(kVertexBatch);
+  }
+  return a;
 }
 
 // Batches of n vertices (their size, and how many): about 8 per worker.
@@ -174,17 +199,8 @@ void light_vertices_in_use(const FrameContext& frame, VertexStage& out, WorkerPo
   pool.run(batches, [&, batch_size = batch_size](int batch) {
     std::size_t begin = std::size_t(batch) * batch_size;
     std::size_t end = std::min(n, begin + batch_size);
-    static thread_local VertexArrays a;
+    VertexArrays& a = batch_arrays();
     static thread_local std::vector<std::uint32_t> in_use;
-    if (a.back.size() < std::size_t(kVertexBatch)) {
-      for (int k = 0; k < 3; ++k) {
-        a.position[k].resize(kVertexBatch), a.normal[k].resize(kVertexBatch);
-        a.color[k].resize(kVertexBatch), a.lit[k].resize(kVertexBatch);
-        for (auto& term : a.terms) term[k].resize(kVertexBatch);
-      }
-      a.back.resize(kVertexBatch);
-      in_use.reserve(kVertexBatch);
-    }
     in_use.clear();
     for (std::size_t v = begin; v < end; ++v)
       if (out.in_use[v]) in_use.push_back(std::uint32_t(v));
@@ -202,6 +218,51 @@ void light_vertices_in_use(const FrameContext& frame, VertexStage& out, WorkerPo
     if (two_sided)
       light_vertices(frame, out.vertex_material, in_use, Facing::back, a, out.back.data(),
                      terms ? out.back_terms.data() : nullptr);
+  });
+}
+
+void light_kept_triangles(const FrameContext& frame, SetupStage& out, WorkerPool& pool) {
+  const DrawInput& in = frame.input;
+  const TriangleMesh& mesh = in.mesh;
+  const bool terms = in.settings.aovs.any_term();
+  out.flat_color.resize(mesh.triangles.size());
+  if (terms) out.flat_terms.resize(mesh.triangles.size());
+  // By chunk: a mesh triangle is set up by one chunk, its pieces one after another.
+  pool.run(out.chunk_count, [&](int c) {
+    const std::span<const TriangleSetup> setups = out.chunks[std::size_t(c)].setups();
+    VertexArrays& a = batch_arrays();
+    static thread_local std::vector<std::uint32_t> triangle;
+    triangle.clear();
+    auto light_batch = [&] {
+      light_points(
+          frame, triangle.size(),
+          [&](std::size_t i) {
+            return mesh.triangle_materials.empty() ? 0u : mesh.triangle_materials[triangle[i]];
+          },
+          a, terms, [&](std::size_t i, const Color& color) { out.flat_color[triangle[i]] = color; },
+          [&](std::size_t i, const ShadedTerms& t) { out.flat_terms[triangle[i]] = t; });
+      triangle.clear();
+    };
+    for (std::size_t s = 0; s < setups.size(); ++s) {
+      if (s > 0 && setups[s].triangle == setups[s - 1].triangle) continue;
+      // As shade_fragment lights it: the centroid, the face normal (normalised by the
+      // equation), the centroid's vertex colour.
+      const auto& tri = mesh.triangles[setups[s].triangle];
+      const Vec3 p0 = mesh.positions[tri[0]], p1 = mesh.positions[tri[1]], p2 = mesh.positions[tri[2]];
+      const Vec3 centroid = (p0 + p1 + p2) / 3.0f;
+      const Vec3 face_normal = cross(p1 - p0, p2 - p0);
+      const std::size_t i = triangle.size();
+      for (std::size_t k = 0; k < 3; ++k) {
+        a.position[k][i] = centroid[k];
+        a.normal[k][i] = face_normal[k];
+        if (!mesh.colors.empty())
+          a.color[k][i] = ((mesh.colors[tri[0]] + mesh.colors[tri[1]] + mesh.colors[tri[2]]) / 3.0f)[k];
+      }
+      a.back[i] = setups[s].facing == Facing::back ? 1.0f : 0.0f;
+      triangle.push_back(setups[s].triangle);
+      if (triangle.size() == std::size_t(kVertexBatch)) light_batch();
+    }
+    if (!triangle.empty()) light_batch();
   });
 }
 
