@@ -201,6 +201,7 @@ void light_vertices_in_use(const FrameContext& frame, VertexStage& out, WorkerPo
     std::size_t end = std::min(n, begin + batch_size);
     VertexArrays& a = batch_arrays();
     static thread_local std::vector<std::uint32_t> in_use;
+    in_use.reserve(kVertexBatch);  // once per thread: it keeps its capacity
     in_use.clear();
     for (std::size_t v = begin; v < end; ++v)
       if (out.in_use[v]) in_use.push_back(std::uint32_t(v));
@@ -232,6 +233,7 @@ void light_kept_triangles(const FrameContext& frame, SetupStage& out, WorkerPool
     const std::span<const TriangleSetup> setups = out.chunks[std::size_t(c)].setups();
     VertexArrays& a = batch_arrays();
     static thread_local std::vector<std::uint32_t> triangle;
+    triangle.reserve(kVertexBatch);
     triangle.clear();
     auto light_batch = [&] {
       light_points(
