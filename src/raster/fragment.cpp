@@ -87,6 +87,14 @@ void setup_planes(const FrameContext& frame, const VertexStage& vertices, const 
   });
 }
 
+FlatPoint flat_point(const TriangleMesh& mesh, std::uint32_t triangle) {
+  const auto& tri = mesh.triangles[triangle];
+  const Vec3 p0 = mesh.positions[tri[0]], p1 = mesh.positions[tri[1]], p2 = mesh.positions[tri[2]];
+  FlatPoint out{(p0 + p1 + p2) / 3.0f, cross(p1 - p0, p2 - p0), {}};
+  if (!mesh.colors.empty()) out.color = (mesh.colors[tri[0]] + mesh.colors[tri[1]] + mesh.colors[tri[2]]) / 3.0f;
+  return out;
+}
+
 Color shade_fragment(const FrameContext& frame, const VertexStage& vertices,
                      const TriangleSetup& t, const Fragment& f, ShadedTerms* terms) {
   const DrawInput& in = frame.input;
@@ -119,13 +127,11 @@ Color shade_fragment(const FrameContext& frame, const VertexStage& vertices,
         return (back ? vertices.back : vertices.front)[tri[2]];
       }
       // Once per triangle: at its centroid, with its geometric normal and centroid material.
-      Vec3 p0 = mesh.positions[tri[0]], p1 = mesh.positions[tri[1]], p2 = mesh.positions[tri[2]];
-      Vec3 centroid = (p0 + p1 + p2) / 3.0f;
-      Vec3 face_normal = cross(p1 - p0, p2 - p0);
+      const FlatPoint point = flat_point(mesh, t.triangle);
       Material m = f.material->material;
       if (f.material->vertex_colors == VertexColors::ambient_and_diffuse && !mesh.colors.empty())
-        m.ambient = m.diffuse = (mesh.colors[tri[0]] + mesh.colors[tri[1]] + mesh.colors[tri[2]]) / 3.0f;
-      SurfacePoint p{centroid, face_normal, t.facing};
+        m.ambient = m.diffuse = point.color;
+      SurfacePoint p{point.position, point.normal, t.facing};
       return finish_color(lighting_with_terms(p, frame.eye(), m, in.lights, in.lighting, terms),
                           in.lighting);
     }

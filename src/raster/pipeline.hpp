@@ -121,6 +121,9 @@ struct Viewport {
   int sample_min_y = 0, sample_max_y = int(kSubpixel) - 1;
 };
 
+// A viewport of width x height pixels whose sample extent is that of `offsets`.
+Viewport sampled_viewport(int width, int height, const std::vector<std::array<int, 2>>& offsets);
+
 // Which attributes a frame interpolates, as planes in screen space (setup_planes): a triangle's
 // planes are `stride` floats: its origin (x, y in pixels), the plane of 1/w, then three planes
 // (x, y, z or r, g, b) of attribute/w for each slot in use; -1 marks a slot not in use.
@@ -285,29 +288,43 @@ Color lighting_with_terms(const SurfacePoint& p, const Eye& eye, const Material&
 
 namespace phong::raster {
 
-// Whether the sample at (X, Y), in 1/256 pixel, is inside t under the fill rule.
-inline bool covers(const TriangleSetup& t, std::int64_t X, std::int64_t Y) {
-  std::int64_t e0 = t.a[0] * X + t.b[0] * Y + t.c[0] + t.bias[0];
-  std::int64_t e1 = t.a[1] * X + t.b[1] * Y + t.c[1] + t.bias[1];
-  std::int64_t e2 = t.a[2] * X + t.b[2] * Y + t.c[2] + t.bias[2];
-  return (e0 | e1 | e2) >= 0;
+// Edge i of t at (X, Y), in 1/256 pixel, with its fill-rule bias: the sample is inside the
+// edge where this is >= 0.
+inline std::int64_t edge_at(const TriangleSetup& t, std::size_t i, std::int64_t X, std::int64_t Y) {
+  return t.a[i] * X + t.b[i] * Y + t.c[i] + t.bias[i];
 }
 
-// The extent of a pixel's sample offsets, in 1/256 pixel.
-struct SampleExtent {
-  int min_x, max_x, min_y, max_y;
-};
-SampleExtent extent_of(const std::vector<std::array<int, 2>>& offsets);
+// Whether the sample at (X, Y), in 1/256 pixel, is inside t under the fill rule.
+inline bool covers(const TriangleSetup& t, std::int64_t X, std::int64_t Y) {
+  return (edge_at(t, 0, X, Y) | edge_at(t, 1, X, Y) | edge_at(t, 2, X, Y)) >= 0;
+}
+
+// How far past the pixels they draw the lane kernels compute edge values: a group of 16 pixels
+// and one more step past the last column, one row past the last. Every value within that reach
+// must be below kNarrowEdgeLimit in magnitude for the 32-bit lanes (TriangleSetup::narrow_edges).
+inline constexpr int kLaneReachX = 33, kLaneReachY = 2;
+inline constexpr std::int64_t kNarrowEdgeLimit = std::int64_t(1) << 31;
 
 // A triangle's edges over the samples of the part of its box in one tile, pixels [x0, x1] x
-// [y0, y1]: false when no sample there is inside every edge (the box reaches the tile, the
-// triangle does not), so the part is not stepped through at all. Otherwise `fitted` is the
-// triangle with each edge that every sample of the part is inside made the constant 0 (inside:
-// the test is E >= 0), and narrow_edges decided again for the part alone. A large triangle,
-// whose edges need 64-bit lanes over its whole box, then mostly gets 32-bit ones, and none at
-// all in the tiles it covers whole. The samples found inside are the same ones, bit for bit.
+// [y0, y1] (the samples' offsets: the viewport's sample extent): false when no sample there
+// is inside every edge (the box reaches the tile, the triangle does not), so the part is not
+// stepped through at all. Otherwise `fitted` is the triangle with each edge that every sample
+// of the part is inside made the constant 0 (inside: the test is E >= 0), and narrow_edges
+// decided again for the part alone. A large triangle, whose edges need 64-bit lanes over its
+// whole box, then mostly gets 32-bit ones, and only constant edges in the tiles it covers
+// whole. The samples found inside are the same ones, bit for bit.
 bool fit_to_tile_part(const TriangleSetup& t, int x0, int y0, int x1, int y1,
-                      const SampleExtent& samples, TriangleSetup& fitted);
+                      const Viewport& viewport, TriangleSetup& fitted);
+
+// Where flat shading from the centroid lights a mesh triangle: its centroid and face normal
+// (not unit: the equation normalises it) and, for a material that takes vertex colours, the
+// mean of its vertices' colours (zero when the mesh has none). shade_fragment and
+// light_kept_triangles both light it here.
+struct FlatPoint {
+  Vec3 position, normal;
+  Color color;
+};
+FlatPoint flat_point(const TriangleMesh& mesh, std::uint32_t triangle);
 
 // The window depth of a sample, evaluated directly (not stepped) so that the lane kernels, the
 // scalar loop and the pixel probe all round it the same way.

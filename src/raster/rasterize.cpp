@@ -353,12 +353,12 @@ inline constexpr std::uint32_t kMixedPixel = 0xfffffffeu;
 // branched on each sample had nearly half of the 4-sample Gouraud resolve's samples, most of
 // them on its branch (perf, the built-in scene; docs/performance.md, session 9).
 void whole_pixel_ids(const std::uint32_t* ids, int samples, int pixels, std::uint32_t* out) {
+  int p = 0;  // the pixels the SSE2 loops leave go through the plain one
 #if defined(__SSE2__)
   if (samples == 4) {
     // Four pixels at a time: their ids transposed so that each register holds one sample of
     // each pixel, compared with the first sample's.
     const __m128i mixed = _mm_set1_epi32(int(kMixedPixel));
-    int p = 0;
     for (; p + 4 <= pixels; p += 4, ids += 16) {
       const __m128i* four = reinterpret_cast<const __m128i*>(ids);
       const __m128i p0 = _mm_loadu_si128(four), p1 = _mm_loadu_si128(four + 1);
@@ -372,15 +372,9 @@ void whole_pixel_ids(const std::uint32_t* ids, int samples, int pixels, std::uin
       const __m128i id = _mm_or_si128(_mm_and_si128(same, s0), _mm_andnot_si128(same, mixed));
       _mm_storeu_si128(reinterpret_cast<__m128i*>(out + p), id);
     }
-    for (; p < pixels; ++p, ids += 4) {
-      const std::uint32_t differ = (ids[1] ^ ids[0]) | (ids[2] ^ ids[0]) | (ids[3] ^ ids[0]);
-      out[p] = differ == 0 ? ids[0] : kMixedPixel;
-    }
-    return;
-  }
-  if (samples % 4 == 0) {
+  } else if (samples % 4 == 0) {
     const __m128i zero = _mm_setzero_si128();
-    for (int p = 0; p < pixels; ++p, ids += samples) {
+    for (; p < pixels; ++p, ids += samples) {
       const __m128i first = _mm_set1_epi32(int(ids[0]));
       __m128i differ = zero;
       for (int s = 0; s < samples; s += 4)
@@ -389,10 +383,9 @@ void whole_pixel_ids(const std::uint32_t* ids, int samples, int pixels, std::uin
       const bool same = _mm_movemask_epi8(_mm_cmpeq_epi32(differ, zero)) == 0xffff;
       out[p] = same ? ids[0] : kMixedPixel;
     }
-    return;
   }
 #endif
-  for (int p = 0; p < pixels; ++p, ids += samples) {
+  for (; p < pixels; ++p, ids += samples) {
     std::uint32_t differ = 0;
     for (int s = 1; s < samples; ++s) differ |= ids[s] ^ ids[0];
     out[p] = differ == 0 ? ids[0] : kMixedPixel;
@@ -625,7 +618,6 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
   const CoverageBuffer coverage{buffers.triangle.data(), buffers.depth.data(), tile_x, tile_y,
                                 samples, &pattern};
 
-  const SampleExtent extent = extent_of(offsets);
   TriangleSetup fitted;
   for (int c = 0; c < setups.chunk_count; ++c) {
     const SetupStage::Chunk& chunk = setups.chunks[std::size_t(c)];
@@ -646,7 +638,7 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
       // it is wholly inside dropped (fit_to_tile_part). Not for the many small ones that cross
       // a tile's border: for them the test cost more than it saved (measured).
       const bool large = t.max_x - t.min_x >= kTileSize || t.max_y - t.min_y >= kTileSize;
-      if (large && !fit_to_tile_part(t, x0, y0, x1, y1, extent, fitted)) continue;
+      if (large && !fit_to_tile_part(t, x0, y0, x1, y1, frame.viewport, fitted)) continue;
       const TriangleSetup& part = large ? fitted : t;
       if (draw_colors)
         lanes.cover_and_color(part, chunk.planes + place * setups.plane_stride, x0, y0, x1, y1, coverage, drawn);

@@ -283,7 +283,7 @@ TEST(Setup, ATilePartOfALargeTriangleKeepsExactlyTheSamplesItCovers) {
   int rejected = 0, constant_edges = 0, narrowed = 0, parts = 0;
   for (int samples : {1, 4}) {
     const auto offsets = raster::sample_offsets(samples);
-    const raster::SampleExtent extent = raster::extent_of(offsets);
+    const raster::Viewport sampled = raster::sampled_viewport(width, height, offsets);
     for (int trial = 0; trial < 90; ++trial) {
       std::array<float, 6> v;
       for (float& c : v) c = anywhere(random);
@@ -315,7 +315,7 @@ TEST(Setup, ATilePartOfALargeTriangleKeepsExactlyTheSamplesItCovers) {
       for (auto [x0, y0, x1, y1] : rectangles) {
         ++parts;
         raster::TriangleSetup fitted;
-        const bool kept = raster::fit_to_tile_part(t, x0, y0, x1, y1, extent, fitted);
+        const bool kept = raster::fit_to_tile_part(t, x0, y0, x1, y1, sampled, fitted);
         rejected += !kept;
         if (kept) {
           for (int i = 0; i < 3; ++i) constant_edges += fitted.a[i] == 0 && fitted.b[i] == 0 && fitted.c[i] == 0;

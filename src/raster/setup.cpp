@@ -102,12 +102,12 @@ bool setup_triangle(const ScreenVertex& c0, const ScreenVertex& c1, const Screen
 
   // The lanes reach at most a group of 16 pixels (and one more step) past the bounds and a
   // pixel around them; an edge is 0 at its own corners, so |E| <= |a| dX + |b| dY there.
-  constexpr std::int64_t kReachX = 33 * kSubpixel, kReachY = 2 * kSubpixel;
+  constexpr std::int64_t kReachX = kLaneReachX * kSubpixel, kReachY = kLaneReachY * kSubpixel;
   const std::int64_t reach_x = max_x - min_x + kReachX, reach_y = max_y - min_y + kReachY;
   std::int64_t largest_edge = 0;
   for (int i = 0; i < 3; ++i)
     largest_edge = std::max(largest_edge, std::abs(out.a[i]) * reach_x + std::abs(out.b[i]) * reach_y + 1);
-  out.narrow_edges = largest_edge < (std::int64_t(1) << 31);
+  out.narrow_edges = largest_edge < kNarrowEdgeLimit;
   out.triangle = triangle;
   return true;
 }
@@ -122,40 +122,30 @@ SetupCorners corners_of_whole(const TriangleSetup& t, const TriangleMesh& mesh, 
   return out;
 }
 
-SampleExtent extent_of(const std::vector<std::array<int, 2>>& offsets) {
-  SampleExtent e{offsets[0][0], offsets[0][0], offsets[0][1], offsets[0][1]};
-  for (const auto& o : offsets) {
-    e.min_x = std::min(e.min_x, o[0]), e.max_x = std::max(e.max_x, o[0]);
-    e.min_y = std::min(e.min_y, o[1]), e.max_y = std::max(e.max_y, o[1]);
-  }
-  return e;
-}
-
 bool fit_to_tile_part(const TriangleSetup& t, int x0, int y0, int x1, int y1,
-                      const SampleExtent& samples, TriangleSetup& fitted) {
+                      const Viewport& viewport, TriangleSetup& fitted) {
   fitted = t;
-  const std::int64_t X0 = std::int64_t(x0) * kSubpixel + samples.min_x, X1 = std::int64_t(x1) * kSubpixel + samples.max_x;
-  const std::int64_t Y0 = std::int64_t(y0) * kSubpixel + samples.min_y, Y1 = std::int64_t(y1) * kSubpixel + samples.max_y;
-  // Where the lanes compute edge values (setup_triangle: a group of 16 pixels and one more step
-  // past the last column, one row past the last).
-  const std::int64_t reach_x0 = std::int64_t(x0) * kSubpixel, reach_x1 = std::int64_t(x1 + 33) * kSubpixel;
-  const std::int64_t reach_y0 = std::int64_t(y0) * kSubpixel, reach_y1 = std::int64_t(y1 + 2) * kSubpixel;
+  // The part's extreme samples, and the corners of where the lanes compute edge values.
+  const std::int64_t X0 = std::int64_t(x0) * kSubpixel + viewport.sample_min_x;
+  const std::int64_t X1 = std::int64_t(x1) * kSubpixel + viewport.sample_max_x;
+  const std::int64_t Y0 = std::int64_t(y0) * kSubpixel + viewport.sample_min_y;
+  const std::int64_t Y1 = std::int64_t(y1) * kSubpixel + viewport.sample_max_y;
+  const std::int64_t reach_x[2] = {std::int64_t(x0) * kSubpixel, std::int64_t(x1 + kLaneReachX) * kSubpixel};
+  const std::int64_t reach_y[2] = {std::int64_t(y0) * kSubpixel, std::int64_t(y1 + kLaneReachY) * kSubpixel};
   std::int64_t largest = 0;
   for (std::size_t i = 0; i < 3; ++i) {
-    const std::int64_t a = t.a[i], b = t.b[i], c = t.c[i] + t.bias[i];
-    const std::int64_t highest = a * (a > 0 ? X1 : X0) + b * (b > 0 ? Y1 : Y0) + c;
-    if (highest < 0) return false;
-    const std::int64_t lowest = a * (a > 0 ? X0 : X1) + b * (b > 0 ? Y0 : Y1) + c;
-    if (lowest >= 0) {
+    const bool rises_x = t.a[i] > 0, rises_y = t.b[i] > 0;
+    if (edge_at(t, i, rises_x ? X1 : X0, rises_y ? Y1 : Y0) < 0) return false;
+    if (edge_at(t, i, rises_x ? X0 : X1, rises_y ? Y0 : Y1) >= 0) {
       fitted.a[i] = fitted.b[i] = 0;
       fitted.c[i] = 0;
       fitted.bias[i] = 0;
       continue;
     }
-    for (std::int64_t X : {reach_x0, reach_x1})
-      for (std::int64_t Y : {reach_y0, reach_y1}) largest = std::max(largest, std::abs(a * X + b * Y + c));
+    for (std::int64_t X : reach_x)
+      for (std::int64_t Y : reach_y) largest = std::max(largest, std::abs(edge_at(t, i, X, Y)));
   }
-  fitted.narrow_edges = largest < (std::int64_t(1) << 31);
+  fitted.narrow_edges = largest < kNarrowEdgeLimit;
   return true;
 }
 

@@ -31,8 +31,13 @@ FrameContext make_frame_context(const DrawInput& input, FrameUse use) {
   take(all || gouraud || (phong && vertex_colors && !input.mesh.colors.empty()), layout.color);
   take(all || (gouraud && s.aovs.any_term()), layout.weights);
   layout.stride = 5 + 3 * slots;
-  Viewport viewport{s.width, s.height};
-  const auto offsets = sample_offsets(s.samples);
+  const Viewport viewport = sampled_viewport(s.width, s.height, sample_offsets(s.samples));
+  const LightingKernel& kernel = lighting_kernel(s.simd);
+  return {input, clip_from_world, viewport, eye_of(c), &kernel, &raster_lanes(kernel.target), layout};
+}
+
+Viewport sampled_viewport(int width, int height, const std::vector<std::array<int, 2>>& offsets) {
+  Viewport viewport{width, height};
   viewport.sample_min_x = viewport.sample_min_y = int(kSubpixel);
   viewport.sample_max_x = viewport.sample_max_y = -1;
   for (const auto& [x, y] : offsets) {
@@ -41,8 +46,7 @@ FrameContext make_frame_context(const DrawInput& input, FrameUse use) {
     viewport.sample_min_y = std::min(viewport.sample_min_y, y);
     viewport.sample_max_y = std::max(viewport.sample_max_y, y);
   }
-  const LightingKernel& kernel = lighting_kernel(s.simd);
-  return {input, clip_from_world, viewport, eye_of(c), &kernel, &raster_lanes(kernel.target), layout};
+  return viewport;
 }
 
 namespace {
@@ -247,18 +251,12 @@ void light_kept_triangles(const FrameContext& frame, SetupStage& out, WorkerPool
     };
     for (std::size_t s = 0; s < setups.size(); ++s) {
       if (s > 0 && setups[s].triangle == setups[s - 1].triangle) continue;
-      // As shade_fragment lights it: the centroid, the face normal (normalised by the
-      // equation), the centroid's vertex colour.
-      const auto& tri = mesh.triangles[setups[s].triangle];
-      const Vec3 p0 = mesh.positions[tri[0]], p1 = mesh.positions[tri[1]], p2 = mesh.positions[tri[2]];
-      const Vec3 centroid = (p0 + p1 + p2) / 3.0f;
-      const Vec3 face_normal = cross(p1 - p0, p2 - p0);
+      const FlatPoint point = flat_point(mesh, setups[s].triangle);  // as shade_fragment has it
       const std::size_t i = triangle.size();
       for (std::size_t k = 0; k < 3; ++k) {
-        a.position[k][i] = centroid[k];
-        a.normal[k][i] = face_normal[k];
-        if (!mesh.colors.empty())
-          a.color[k][i] = ((mesh.colors[tri[0]] + mesh.colors[tri[1]] + mesh.colors[tri[2]]) / 3.0f)[k];
+        a.position[k][i] = point.position[k];
+        a.normal[k][i] = point.normal[k];
+        a.color[k][i] = point.color[k];
       }
       a.back[i] = setups[s].facing == Facing::back ? 1.0f : 0.0f;
       triangle.push_back(setups[s].triangle);
