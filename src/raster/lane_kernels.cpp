@@ -218,9 +218,27 @@ void evaluate_planes(const float* planes, const PlaneOutput* outputs, int output
   }
 }
 
+void planes_to_unorm8(const float* planes, int first_plane, int x, int y, int count,
+                      std::uint8_t* out) {
+  const float dy = plane_dy(planes, y);
+  const Int32s lane = iota();
+  for (int j = 0; j < count; j += kN) {
+    const Floats dx = plane_dx(planes, lane + (x + j));
+    const Floats w = 1.0f / plane_at(planes, 0, dx, dy);
+    Uint32s pixels{};
+    for (int k = 0; k < 3; ++k) {
+      const Floats value = plane_at(planes, first_plane + k, dx, dy) * w;
+      pixels |= Uint32s(__builtin_convertvector(unorm8_scaled(value), Int32s)) << (8 * k);
+    }
+    // Stored whole: the unused end is written over by the next group or the next run.
+    store(out + 3 * std::size_t(j), pack_rgb(pixels, std::make_index_sequence<4 * kN>{}));
+  }
+}
+
 }  // namespace
 
 extern const RasterLanes kRasterLanes;
-const RasterLanes kRasterLanes{kN, cover, cover_and_color, drawn_row_to_unorm8, evaluate_planes};
+const RasterLanes kRasterLanes{kN, cover, cover_and_color, drawn_row_to_unorm8, evaluate_planes,
+                               planes_to_unorm8};
 
 }  // namespace phong::raster::PHONG_SIMD_TARGET

@@ -72,6 +72,12 @@ struct RasterLanes {
   // fragment_at computes for one pixel. Writes up to kMaxLanes - 1 values past count.
   void (*evaluate_planes)(const float* planes, const PlaneOutput* outputs, int output_count,
                           int x, int y, int count);
+  // The colour of a triangle along `count` pixels of a row from (x, y): its planes first_plane
+  // to first_plane + 2 over 1/w at the pixel centres, as evaluate_planes computes them, in 8
+  // bits (to_unorm8's conversion), 3 bytes a pixel into out. Writes up to 4 kMaxLanes bytes
+  // past the 3 count it fills.
+  void (*planes_to_unorm8)(const float* planes, int first_plane, int x, int y, int count,
+                           std::uint8_t* out);
 
   bool covers_samples(int samples) const { return lanes % samples == 0; }
 };

@@ -3,6 +3,7 @@
 // centroid of its samples, weighted by its coverage. Tiles write disjoint pixels.
 #include "pipeline.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <limits>
 
@@ -392,6 +393,13 @@ void whole_pixel_ids(const std::uint32_t* ids, int samples, int pixels, std::uin
   }
 }
 
+// Whether resolve_tile_simple writes the 8-bit image itself: for an 8-bit image of a Gouraud
+// or flat frame (a Phong frame's colours come back from the lighting kernel pixel by pixel, and
+// go through the tile's float colours).
+bool resolves_to_bytes(const ImageTargets& targets, ShadingMode mode) {
+  return targets.color8 && mode != ShadingMode::phong;
+}
+
 // The common case, specialised per draw: no extra images, Phong or Gouraud, and a sample
 // pattern centred on the pixel (the samples' mean offset is the centre, so a pixel whose samples
 // all show one triangle is shaded there, as with one sample). Each row is cut into runs of
@@ -431,6 +439,18 @@ void resolve_tile_simple(const ResolveContext& r) {
   };
   std::array<std::uint32_t, kTileSize> row_ids;
   std::array<SampleGroup, kMaxSamples> groups;
+  // An 8-bit image of a Gouraud or flat frame gets each row's bytes as its runs are resolved
+  // (resolves_to_bytes), not the tile's float colours for to_unorm8 after: a run of one
+  // triangle goes from its planes to bytes in the lanes.
+  const bool bytes = resolves_to_bytes(r.targets, kMode);
+  std::array<std::uint8_t, 3 * kTileSize + 4 * kMaxLanes> row_bytes;
+  using Bytes3 = std::array<std::uint8_t, 3>;
+  auto bytes_of = [](const Color& c) { return Bytes3{to_unorm8(c.r), to_unorm8(c.g), to_unorm8(c.b)}; };
+  auto put_bytes = [&](int px, int end, const Bytes3& rgb) {
+    for (std::uint8_t* p = row_bytes.data() + 3 * std::size_t(px - r.tile_x); px < end; ++px, p += 3)
+      std::copy_n(rgb.data(), 3, p);
+  };
+  const Bytes3 background_bytes = bytes_of(background);
 
   // A pixel of several triangles: each group of samples at its mean position.
   auto resolve_mixed = [&](int px, int py, const std::uint32_t* ids) {
@@ -470,7 +490,10 @@ void resolve_tile_simple(const ResolveContext& r) {
     }
     if constexpr (kMode != ShadingMode::phong) {
       acc += float(samples - covered) * background;
-      r.color.pixels[pixel] = acc * inv_samples;
+      if (bytes)
+        put_bytes(px, px + 1, bytes_of(acc * inv_samples));
+      else
+        r.color.pixels[pixel] = acc * inv_samples;
     }
   };
 
@@ -490,7 +513,10 @@ void resolve_tile_simple(const ResolveContext& r) {
       const int end = run_end(ids, px, r.tile_x1);
       const int n = end - px;
       if (id == kNoTriangle) {
-        for (; px < end; ++px) row[px - r.tile_x] = background;
+        if (bytes)
+          put_bytes(px, end, background_bytes), px = end;
+        else
+          for (; px < end; ++px) row[px - r.tile_x] = background;
         continue;
       }
       if (id == kMixedPixel) {
@@ -501,9 +527,19 @@ void resolve_tile_simple(const ResolveContext& r) {
       const float* planes = r.setups.planes(id);
       if constexpr (kMode == ShadingMode::flat) {
         const Color c = flat_color(r.setups.triangle(id));
-        Color* run = row + (px - r.tile_x);
-        for (int j = 0; j < n; ++j) run[j] = c;
+        if (bytes) {
+          put_bytes(px, end, bytes_of(c));
+        } else {
+          Color* run = row + (px - r.tile_x);
+          for (int j = 0; j < n; ++j) run[j] = c;
+        }
       } else if constexpr (kMode == ShadingMode::gouraud) {
+        if (bytes) {
+          frame.lanes->planes_to_unorm8(planes, 1 + layout.color, px, py, n,
+                                        row_bytes.data() + 3 * std::size_t(px - r.tile_x));
+          px = end;
+          continue;
+        }
         std::array<float, 3 * (kTileSize + kMaxLanes)> rgb;
         float* channel[3] = {rgb.data(), rgb.data() + kTileSize + kMaxLanes,
                              rgb.data() + 2 * (kTileSize + kMaxLanes)};
@@ -539,6 +575,9 @@ void resolve_tile_simple(const ResolveContext& r) {
       }
       px = end;
     }
+    if (bytes)
+      copy_past_cache(r.targets.color8->row(py) + 3 * std::size_t(r.tile_x), row_bytes.data(),
+                      3 * std::size_t(r.tile_x1 - r.tile_x + 1));
   }
   if constexpr (kMode == ShadingMode::phong) {
     shade_phong_entries(frame, entries, false, NormalForm::interpolated);
@@ -679,7 +718,7 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
   else
     resolve_tile<false>(context);
 
-  if (targets.color8 && !draw_colors) {
+  if (targets.color8 && !draw_colors && !(simple && resolves_to_bytes(targets, settings.shading))) {
     static_assert(sizeof(Color) == 3 * sizeof(float));
     const auto width = std::size_t(tile_x1 - tile_x + 1);
     std::array<std::uint8_t, 3 * kTileSize> row;

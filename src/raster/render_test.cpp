@@ -461,12 +461,13 @@ TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesImage) {
 }
 
 TEST(Render, EightBitOutputIsTheFloatImageConverted) {
-  // ColorFormat::unorm8 resolves each tile into a buffer and converts it: every byte must be
-  // to_unorm8 of the float image's value, through both resolves (an extra image sends a frame
-  // through the general one), at one sample, at 4 and at 3 (not a power of two: general).
+  // Every byte of a ColorFormat::unorm8 image must be to_unorm8 of the float image's value,
+  // through both resolves (an extra image sends a frame through the general one), at one
+  // sample, at 2 and 4 and at 3 (not a power of two: general). The specialised resolve writes
+  // a Gouraud or flat frame's bytes itself, run by run; the others convert the tile's colours.
   TestScene s = varied_scene();
   s.settings.width = 150, s.settings.height = 97;  // partial tiles on the right and bottom
-  for (int samples : {1, 3, 4})
+  for (int samples : {1, 2, 3, 4})
     for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong})
       for (bool with_normals : {false, true}) {
         s.settings.samples = samples;
