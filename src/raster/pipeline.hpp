@@ -132,6 +132,10 @@ struct PlaneLayout {
   int stride = 5;
 };
 
+// What a frame interpolates: what its shading mode and images read (render), or everything
+// (the pixel probe; each plane is computed the same way whichever slots are in use).
+enum class FrameUse { render, probe };
+
 struct FrameContext {
   const DrawInput& input;
   Mat4 clip_from_world;
@@ -140,12 +144,10 @@ struct FrameContext {
   const LightingKernel* kernel;  // the SIMD target's, for the whole frame
   const RasterLanes* lanes;      // the same target's
   PlaneLayout planes;
+  FrameUse use;
   const Eye& eye() const { return eye_at; }
 };
 
-// What a frame interpolates: what its shading mode and images read (render), or everything
-// (the pixel probe; each plane is computed the same way whichever slots are in use).
-enum class FrameUse { render, probe };
 FrameContext make_frame_context(const DrawInput& input, FrameUse use = FrameUse::render);
 
 class WorkerPool;
@@ -159,10 +161,11 @@ inline bool lights_vertices(const FrameContext& frame) {
 }
 
 // Whether the frame lights each triangle once: flat shading from the centroid, with the face
-// normal (light_kept_triangles).
+// normal (light_kept_triangles). The pixel probe lights its one triangle itself.
 inline bool lights_triangles(const FrameContext& frame) {
   const DrawInput& in = frame.input;
-  return in.settings.shading == ShadingMode::flat && in.lighting.flat == FlatSource::centroid;
+  return in.settings.shading == ShadingMode::flat && in.lighting.flat == FlatSource::centroid &&
+         frame.use == FrameUse::render;
 }
 
 // The vertices' positions on screen (and, when the frame lights its vertices, their in_use

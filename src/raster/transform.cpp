@@ -33,7 +33,7 @@ FrameContext make_frame_context(const DrawInput& input, FrameUse use) {
   layout.stride = 5 + 3 * slots;
   const Viewport viewport = sampled_viewport(s.width, s.height, sample_offsets(s.samples));
   const LightingKernel& kernel = lighting_kernel(s.simd);
-  return {input, clip_from_world, viewport, eye_of(c), &kernel, &raster_lanes(kernel.target), layout};
+  return {input, clip_from_world, viewport, eye_of(c), &kernel, &raster_lanes(kernel.target), layout, use};
 }
 
 Viewport sampled_viewport(int width, int height, const std::vector<std::array<int, 2>>& offsets) {
