@@ -328,6 +328,26 @@ TEST(MeshFiles, ReadsAModelAgainWhenTheFileChangesOrGoes) {
   EXPECT_EQ(files.kept(), 0u);
 }
 
+TEST(MeshFiles, ReadsAModelAgainUnderOtherLimits) {
+  // A copy read under the default limits must not serve a request whose limits it breaks.
+  const std::filesystem::path dir = fresh_dir("phong_mesh_files_limits");
+  const std::filesystem::path model = dir / "quad.obj";
+  std::ofstream(model) << kQuadObj;  // 2 triangles
+  MeshFiles files;
+  ASSERT_TRUE(files.read(model, {}));
+  auto strict = files.read(model, {.max_triangles = 1});
+  ASSERT_FALSE(strict);
+  EXPECT_NE(strict.error().message.find("more than 1 triangles"), std::string::npos)
+      << strict.error().message;
+  // Read again under the default limits, it is kept for them: the spoiled file is not read.
+  ASSERT_TRUE(files.read(model, {}));
+  spoil_keeping_size_and_time(model);
+  auto again = files.read(model, {});
+  ASSERT_TRUE(again) << again.error().message;
+  EXPECT_EQ(again.value()->mesh.triangle_count(), 2u);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(MeshFiles, KeepsAtMostItsLimitTheLeastRecentlyUsedGoingFirst) {
   const std::filesystem::path dir = fresh_dir("phong_mesh_files_limit");
   for (const char* name : {"a.obj", "b.obj", "c.obj"}) std::ofstream(dir / name) << kTriangleObj;

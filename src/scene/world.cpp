@@ -113,7 +113,8 @@ Result<const LoadedMesh*> MeshFiles::read(const std::filesystem::path& path,
   const std::filesystem::file_time_type modified = std::filesystem::last_write_time(path, time_error);
   const bool known = !size_error && !time_error;
   if (auto it = read_.find(key); it != read_.end()) {
-    if (known && it->second.size == size && it->second.modified == modified) {
+    if (known && it->second.size == size && it->second.modified == modified &&
+        it->second.limits == limits) {
       it->second.last_use = ++uses_;
       return &it->second.mesh;
     }
@@ -130,7 +131,7 @@ Result<const LoadedMesh*> MeshFiles::read(const std::filesystem::path& path,
       return a.second.last_use < b.second.last_use;
     }));
   Kept& kept = read_[std::move(key)];
-  kept = {std::move(loaded).value(), size, modified, ++uses_};
+  kept = {std::move(loaded).value(), size, modified, limits, ++uses_};
   return &kept.mesh;
 }
 

@@ -20,6 +20,7 @@ struct MeshLimits {
   std::uint64_t max_file_bytes = std::uint64_t(2) << 30;  // 2 GiB
   // About 250 bytes a triangle through the renderer: 20 million stay within 5 GB.
   std::size_t max_triangles = 20'000'000;
+  bool operator==(const MeshLimits&) const = default;
 };
 
 struct LoadedMesh {

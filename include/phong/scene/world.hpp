@@ -29,10 +29,10 @@ Mat4 world_from_object(const Transform& t);
 // Model files read once and kept, by path: `phong render bunny.obj` frames the model and then
 // draws it, a sweep draws many frames of one scene, and the Python module renders a model again
 // and again, each from one reading of the file. A kept copy is used while the file's size and
-// modification time are what they were when it was read; otherwise (the file was edited,
-// replaced or removed) the file is read again. A file is read under the limits of the request
-// that reads it, and its kept copy then serves later requests whatever their limits (every
-// user so far passes the same ones); a failed read is not kept. Not thread-safe.
+// modification time are what they were when it was read, and to requests with the limits it
+// was read under; otherwise (the file was edited, replaced or removed, or the limits differ:
+// a copy read under looser limits may break the new ones) the file is read again, and that
+// copy kept instead. A failed read is not kept. Not thread-safe.
 class MeshFiles {
  public:
   // most_files: how many files are kept at most, the least recently used going first (0: no
@@ -49,6 +49,7 @@ class MeshFiles {
     LoadedMesh mesh;
     std::uintmax_t size = 0;
     std::filesystem::file_time_type modified{};
+    MeshLimits limits;
     std::uint64_t last_use = 0;
   };
   std::size_t most_files_;
