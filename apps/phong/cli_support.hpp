@@ -4,7 +4,7 @@
 
 #include "phong/math/vec.hpp"
 #include "phong/result.hpp"
-#include "phong/report/numbers.hpp"
+#include "phong/math/numbers.hpp"
 
 #include <nlohmann/json.hpp>
 

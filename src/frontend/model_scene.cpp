@@ -1,14 +1,12 @@
 // The scene for one model. It is built as scene-file text and read by the scene reader, like the
 // built-in scene, so what --save-scene writes is exactly what is rendered.
 #include "phong/frontend/model_scene.hpp"
+#include "phong/math/numbers.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <array>
-#include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <numbers>
 
 namespace phong {
@@ -17,17 +15,9 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-// The double whose shortest text is the float's, so the file says 0.1, not 0.10000000149011612.
-// (report::tidy_number does the same, but the report module sits above this one.)
-double tidy(float x) {
-  std::array<char, 32> text{};
-  auto end = std::to_chars(text.data(), text.data() + text.size(), x).ptr;
-  *end = '\0';
-  return std::strtod(text.data(), nullptr);
-}
-
-Json to_json(const Vec3& v) { return Json::array({tidy(v.x), tidy(v.y), tidy(v.z)}); }
-Json to_json(const Color& c) { return Json::array({tidy(c.r), tidy(c.g), tidy(c.b)}); }
+// Each number as the shortest text that reads back as the float (0.1, not 0.10000000149011612).
+Json to_json(const Vec3& v) { return Json::array({tidy_number(v.x), tidy_number(v.y), tidy_number(v.z)}); }
+Json to_json(const Color& c) { return Json::array({tidy_number(c.r), tidy_number(c.g), tidy_number(c.b)}); }
 
 Vec3 from_degrees(float azimuth_deg, float elevation_deg) {
   float a = azimuth_deg * std::numbers::pi_v<float> / 180, e = elevation_deg * std::numbers::pi_v<float> / 180;
@@ -195,8 +185,8 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh, const std::fil
   scene["image"] = {{"width", options.width}, {"height", options.height},
                     {"background", to_json(Color{0.09f, 0.095f, 0.11f})}, {"samples", 4}};
   scene["camera"] = {{"eye", to_json(camera.eye)},       {"target", to_json(camera.target)},
-                     {"up", to_json(camera.up)},         {"fov_y_deg", tidy(camera.fov_y_deg)},
-                     {"near", tidy(camera.near)},        {"far", tidy(camera.far)}};
+                     {"up", to_json(camera.up)},         {"fov_y_deg", tidy_number(camera.fov_y_deg)},
+                     {"near", tidy_number(camera.near)},        {"far", tidy_number(camera.far)}};
   scene["shading"] = "phong";
   scene["lighting"] = {{"profile", "notes"}, {"global_ambient", to_json(Color{0.1f, 0.1f, 0.1f})}};
   bool own_materials = !mesh.materials.empty();

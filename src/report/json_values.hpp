@@ -2,7 +2,7 @@
 #pragma once
 
 #include "phong/lighting/evaluate.hpp"
-#include "phong/report/numbers.hpp"
+#include "phong/math/numbers.hpp"
 
 #include <nlohmann/json.hpp>
 

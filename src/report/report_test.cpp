@@ -1,6 +1,6 @@
 #include "phong/report/report.hpp"
 
-#include "phong/report/numbers.hpp"
+#include "phong/math/numbers.hpp"
 #include "phong/scene/builtin.hpp"
 
 #include <gtest/gtest.h>

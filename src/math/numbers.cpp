@@ -1,4 +1,4 @@
-#include "phong/report/numbers.hpp"
+#include "phong/math/numbers.hpp"
 
 #include <charconv>
 #include <cmath>
