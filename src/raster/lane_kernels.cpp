@@ -185,6 +185,15 @@ Bytes pack_rgb(const Uint32s& pixels, std::index_sequence<I...>) {
   return __builtin_shufflevector(bytes, bytes, rgb_byte(int(I))...);
 }
 
+// kN pixels' red, green and blue in 8 bits (unorm8_scaled, then truncated), 3 bytes a pixel
+// in the first 3 kN bytes.
+Bytes rgb_unorm8(const Floats (&rgb)[3]) {
+  Uint32s pixels{};
+  for (int k = 0; k < 3; ++k)
+    pixels |= Uint32s(__builtin_convertvector(unorm8_scaled(rgb[k]), Int32s)) << (8 * k);
+  return pack_rgb(pixels, std::make_index_sequence<4 * kN>{});
+}
+
 void drawn_row_to_unorm8(const float* depth, const ColorPlanes& colors, std::size_t first,
                          float clear_depth, const Color& background, int count, std::uint8_t* out) {
   // Each group's vector is stored whole (its unused end written over by the next group) into
@@ -192,13 +201,10 @@ void drawn_row_to_unorm8(const float* depth, const ColorPlanes& colors, std::siz
   std::uint8_t row[3 * kTileSize + 4 * kMaxLanes];
   for (int j = 0; j < count; j += kN) {
     const Int32s drawn = load<Floats>(depth + first + j) < clear_depth;
-    Uint32s pixels{};
-    for (int k = 0; k < 3; ++k) {
-      const Floats value =
-          select(drawn, load<Floats>(colors.channel[k] + first + j), Floats{} + background[k]);
-      pixels |= Uint32s(__builtin_convertvector(unorm8_scaled(value), Int32s)) << (8 * k);
-    }
-    store(row + 3 * std::size_t(j), pack_rgb(pixels, std::make_index_sequence<4 * kN>{}));
+    Floats rgb[3];
+    for (int k = 0; k < 3; ++k)
+      rgb[k] = select(drawn, load<Floats>(colors.channel[k] + first + j), Floats{} + background[k]);
+    store(row + 3 * std::size_t(j), rgb_unorm8(rgb));
   }
   copy_past_cache(out, row, 3 * std::size_t(count));
 }
@@ -225,13 +231,10 @@ void planes_to_unorm8(const float* planes, int first_plane, int x, int y, int co
   for (int j = 0; j < count; j += kN) {
     const Floats dx = plane_dx(planes, lane + (x + j));
     const Floats w = 1.0f / plane_at(planes, 0, dx, dy);
-    Uint32s pixels{};
-    for (int k = 0; k < 3; ++k) {
-      const Floats value = plane_at(planes, first_plane + k, dx, dy) * w;
-      pixels |= Uint32s(__builtin_convertvector(unorm8_scaled(value), Int32s)) << (8 * k);
-    }
+    Floats rgb[3];
+    for (int k = 0; k < 3; ++k) rgb[k] = plane_at(planes, first_plane + k, dx, dy) * w;
     // Stored whole: the unused end is written over by the next group or the next run.
-    store(out + 3 * std::size_t(j), pack_rgb(pixels, std::make_index_sequence<4 * kN>{}));
+    store(out + 3 * std::size_t(j), rgb_unorm8(rgb));
   }
 }
 
