@@ -35,15 +35,27 @@ bool spin_until(Done&& done) {
 
 }  // namespace
 
+std::uint64_t range_of(int front, int back) {
+  return std::uint64_t(std::uint32_t(front)) | std::uint64_t(std::uint32_t(back)) << 32;
+}
+int front_of(std::uint64_t range) { return int(std::uint32_t(range)); }
+int back_of(std::uint64_t range) { return int(range >> 32); }
+
 WorkerPool::WorkerPool(int threads)
-    : threads_(std::max(1, threads)), spin_(threads_ <= resolve_thread_count(0)) {
+    : threads_(std::max(1, threads)), spin_(threads_ <= resolve_thread_count(0)),
+      ranges_(std::size_t(threads_)) {
   // A pool of one runs its tasks inline on the caller.
   for (int t = 1; t < threads_; ++t)
-    workers_.emplace_back([this] {
+    workers_.emplace_back([this, t] {
       std::uint64_t seen = 0;
       while (wait_for_run(seen)) {
         seen = generation_.load(std::memory_order_acquire);
-        work();
+        work(t, [] {});
+        {
+          std::lock_guard lock(mutex_);
+          ++workers_through_;
+        }
+        finished_.notify_all();
       }
     });
 }
@@ -66,16 +78,36 @@ bool WorkerPool::wait_for_run(std::uint64_t seen) {
   return !stop_;
 }
 
-void WorkerPool::work() {
-  for (int i = next_++; i < count_; i = next_++) {
+int WorkerPool::take_own(int t) {
+  std::atomic<std::uint64_t>& range = ranges_[std::size_t(t)].front_back;
+  std::uint64_t r = range.load(std::memory_order_relaxed);
+  while (front_of(r) < back_of(r))
+    if (range.compare_exchange_weak(r, range_of(front_of(r) + 1, back_of(r)), std::memory_order_relaxed))
+      return front_of(r);
+  return -1;
+}
+
+int WorkerPool::take_other(int t) {
+  for (int k = 1; k < threads_; ++k) {
+    std::atomic<std::uint64_t>& range = ranges_[std::size_t((t + k) % threads_)].front_back;
+    std::uint64_t r = range.load(std::memory_order_relaxed);
+    while (front_of(r) < back_of(r))
+      if (range.compare_exchange_weak(r, range_of(front_of(r), back_of(r) - 1), std::memory_order_relaxed))
+        return back_of(r) - 1;
+  }
+  return -1;
+}
+
+template <class OnTask>
+void WorkerPool::work(int t, OnTask&& on_task) {
+  for (;;) {
+    int i = take_own(t);
+    if (i < 0) i = take_other(t);
+    if (i < 0) return;
     (*task_)(i);
     ++done_;
+    on_task();
   }
-  {
-    std::lock_guard lock(mutex_);
-    ++workers_through_;
-  }
-  finished_.notify_all();
 }
 
 void WorkerPool::run(int count, const std::function<void(int)>& task,
@@ -88,8 +120,10 @@ void WorkerPool::run(int count, const std::function<void(int)>& task,
   {
     std::lock_guard lock(mutex_);
     task_ = &task;
-    count_ = count;
-    next_ = 0;
+    for (int t = 0; t < threads_; ++t)
+      ranges_[std::size_t(t)].front_back.store(
+          range_of(int(std::int64_t(count) * t / threads_), int(std::int64_t(count) * (t + 1) / threads_)),
+          std::memory_order_relaxed);
     done_ = 0;
     workers_through_ = 0;
     generation_.fetch_add(1, std::memory_order_release);
@@ -104,13 +138,9 @@ void WorkerPool::run(int count, const std::function<void(int)>& task,
       reported = Clock::now();
     }
   };
-  for (int i = next_++; i < count; i = next_++) {
-    task(i);
-    ++done_;
-    report();
-  }
+  work(0, report);
   // Return only once every worker is through this generation, so none can still be reading
-  // task_ or next_ when the next run() resets them.
+  // task_ or the ranges when the next run() resets them.
   const int workers = int(workers_.size());
   auto through = [&] { return workers_through_.load() == workers; };
   if (spin_ && spin_until(through)) {
