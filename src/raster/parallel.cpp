@@ -33,13 +33,14 @@ bool spin_until(Done&& done) {
   }
 }
 
-}  // namespace
-
+// A Range's tasks [front, back) as one 64-bit value, front in the low half.
 std::uint64_t range_of(int front, int back) {
   return std::uint64_t(std::uint32_t(front)) | std::uint64_t(std::uint32_t(back)) << 32;
 }
 int front_of(std::uint64_t range) { return int(std::uint32_t(range)); }
 int back_of(std::uint64_t range) { return int(range >> 32); }
+
+}  // namespace
 
 WorkerPool::WorkerPool(int threads)
     : threads_(std::max(1, threads)), spin_(threads_ <= resolve_thread_count(0)),

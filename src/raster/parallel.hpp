@@ -29,8 +29,8 @@ inline int resolve_thread_count(int requested) {
 // triangles mostly use vertices of nearby numbers), and a stage rewrites buffers the same core
 // wrote the frame before, not lines the other core holds. Taken from one shared counter, the
 // tasks went to either thread in turn, and on this VM the geometry stages on two threads were
-// at times no faster than on one (bunny, Gouraud: setup 2.8 to 3.1 ms on two against 3.4 on
-// one, in runs of whole minutes; 1.75 in the others; docs/performance.md, session 12).
+// at times no faster than on one (bunny, Gouraud: setup 2.8 to 3.4 ms on two against 3.4 on
+// one, for minutes at a time; 1.75 in the others; docs/performance.md, session 12).
 class WorkerPool {
  public:
   explicit WorkerPool(int threads);
