@@ -16,8 +16,12 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 // Each number as the shortest text that reads back as the float (0.1, not 0.10000000149011612).
-Json to_json(const Vec3& v) { return Json::array({tidy_number(v.x), tidy_number(v.y), tidy_number(v.z)}); }
-Json to_json(const Color& c) { return Json::array({tidy_number(c.r), tidy_number(c.g), tidy_number(c.b)}); }
+Json to_json(const Vec3& v) {
+  return Json::array({tidy_number(v.x), tidy_number(v.y), tidy_number(v.z)});
+}
+Json to_json(const Color& c) {
+  return Json::array({tidy_number(c.r), tidy_number(c.g), tidy_number(c.b)});
+}
 
 Vec3 from_degrees(float azimuth_deg, float elevation_deg) {
   float a = azimuth_deg * std::numbers::pi_v<float> / 180, e = elevation_deg * std::numbers::pi_v<float> / 180;
@@ -184,9 +188,12 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh, const std::fil
   Json scene;
   scene["image"] = {{"width", options.width}, {"height", options.height},
                     {"background", to_json(Color{0.09f, 0.095f, 0.11f})}, {"samples", 4}};
-  scene["camera"] = {{"eye", to_json(camera.eye)},       {"target", to_json(camera.target)},
-                     {"up", to_json(camera.up)},         {"fov_y_deg", tidy_number(camera.fov_y_deg)},
-                     {"near", tidy_number(camera.near)},        {"far", tidy_number(camera.far)}};
+  scene["camera"] = {{"eye", to_json(camera.eye)},
+                     {"target", to_json(camera.target)},
+                     {"up", to_json(camera.up)},
+                     {"fov_y_deg", tidy_number(camera.fov_y_deg)},
+                     {"near", tidy_number(camera.near)},
+                     {"far", tidy_number(camera.far)}};
   scene["shading"] = "phong";
   scene["lighting"] = {{"profile", "notes"}, {"global_ambient", to_json(Color{0.1f, 0.1f, 0.1f})}};
   bool own_materials = !mesh.materials.empty();
