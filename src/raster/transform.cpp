@@ -236,33 +236,30 @@ void light_kept_triangles(const FrameContext& frame, SetupStage& out, WorkerPool
   pool.run(out.chunk_count, [&](int c) {
     const std::span<const TriangleSetup> setups = out.chunks[std::size_t(c)].setups();
     VertexArrays& a = batch_arrays();
-    static thread_local std::vector<std::uint32_t> triangle;
-    triangle.reserve(kVertexBatch);
-    triangle.clear();
+    static thread_local std::vector<const TriangleSetup*> batch;  // the first setup of each
+    batch.reserve(kVertexBatch);
+    batch.clear();
     auto light_batch = [&] {
       light_points(
-          frame, triangle.size(),
-          [&](std::size_t i) {
-            return mesh.triangle_materials.empty() ? 0u : mesh.triangle_materials[triangle[i]];
-          },
-          a, terms, [&](std::size_t i, const Color& color) { out.flat_color[triangle[i]] = color; },
-          [&](std::size_t i, const ShadedTerms& t) { out.flat_terms[triangle[i]] = t; });
-      triangle.clear();
+          frame, batch.size(), [&](std::size_t i) { return batch[i]->material; }, a, terms,
+          [&](std::size_t i, const Color& color) { out.flat_color[batch[i]->triangle] = color; },
+          [&](std::size_t i, const ShadedTerms& t) { out.flat_terms[batch[i]->triangle] = t; });
+      batch.clear();
     };
     for (std::size_t s = 0; s < setups.size(); ++s) {
       if (s > 0 && setups[s].triangle == setups[s - 1].triangle) continue;
       const FlatPoint point = flat_point(mesh, setups[s].triangle);  // as shade_fragment has it
-      const std::size_t i = triangle.size();
+      const std::size_t i = batch.size();
       for (std::size_t k = 0; k < 3; ++k) {
         a.position[k][i] = point.position[k];
         a.normal[k][i] = point.normal[k];
         a.color[k][i] = point.color[k];
       }
       a.back[i] = setups[s].facing == Facing::back ? 1.0f : 0.0f;
-      triangle.push_back(setups[s].triangle);
-      if (triangle.size() == std::size_t(kVertexBatch)) light_batch();
+      batch.push_back(&setups[s]);
+      if (batch.size() == std::size_t(kVertexBatch)) light_batch();
     }
-    if (!triangle.empty()) light_batch();
+    if (!batch.empty()) light_batch();
   });
 }
 
