@@ -481,33 +481,38 @@ TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesImage) {
 TEST(Render, EightBitOutputIsTheFloatImageConverted) {
   // Every byte of a ColorFormat::unorm8 image must be to_unorm8 of the float image's value,
   // through both resolves (an extra image sends a frame through the general one), at one
-  // sample, at 2 and 4 and at 3 (not a power of two: general). The specialised resolve writes
-  // a Gouraud or flat frame's bytes itself, run by run; the others convert the tile's colours.
+  // sample, at 2 and 4 and at 3 (not a power of two: general), flat shading with either source
+  // of its colour. The specialised resolve writes a Gouraud or flat frame's bytes itself, run by
+  // run; the others convert the tile's colours.
   TestScene s = varied_scene();
   s.settings.width = 150, s.settings.height = 97;  // partial tiles on the right and bottom
   for (int samples : {1, 2, 3, 4})
     for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong})
-      for (bool with_normals : {false, true}) {
-        s.settings.samples = samples;
-        s.settings.shading = mode;
-        s.settings.aovs = {};
-        s.settings.aovs.normal = with_normals;
-        s.settings.color_format = ColorFormat::linear_float;
-        const RenderOutput floats = s.draw();
-        s.settings.color_format = ColorFormat::unorm8;
-        const RenderOutput bytes = s.draw();
-        const std::string what = "mode " + std::to_string(int(mode)) + ", " + std::to_string(samples) +
-                                 " samples" + (with_normals ? ", with normals" : "");
-        ASSERT_TRUE(bytes.color.pixels.empty()) << what;
-        ASSERT_EQ(bytes.color8.width, s.settings.width) << what;
-        const Image8 expected = to_unorm8(floats.color);
-        ASSERT_TRUE(bytes.color8.bytes == expected.bytes) << what;
-        if (with_normals) {
-          ASSERT_EQ(std::memcmp(bytes.normal->pixels.data(), floats.normal->pixels.data(),
-                                floats.normal->pixels.size() * sizeof(Color)), 0)
-              << what;
+      for (bool with_normals : {false, true})
+        for (FlatSource flat : {FlatSource::centroid, FlatSource::last_vertex}) {
+          if (mode != ShadingMode::flat && flat != FlatSource::centroid) continue;
+          s.settings.samples = samples;
+          s.settings.shading = mode;
+          s.lighting.flat = flat;
+          s.settings.aovs = {};
+          s.settings.aovs.normal = with_normals;
+          s.settings.color_format = ColorFormat::linear_float;
+          const RenderOutput floats = s.draw();
+          s.settings.color_format = ColorFormat::unorm8;
+          const RenderOutput bytes = s.draw();
+          const std::string what = "mode " + std::to_string(int(mode)) + ", " + std::to_string(samples) +
+                                   " samples" + (with_normals ? ", with normals" : "") +
+                                   ", flat source " + std::to_string(int(flat));
+          ASSERT_TRUE(bytes.color.pixels.empty()) << what;
+          ASSERT_EQ(bytes.color8.width, s.settings.width) << what;
+          const Image8 expected = to_unorm8(floats.color);
+          ASSERT_TRUE(bytes.color8.bytes == expected.bytes) << what;
+          if (with_normals) {
+            ASSERT_EQ(std::memcmp(bytes.normal->pixels.data(), floats.normal->pixels.data(),
+                                  floats.normal->pixels.size() * sizeof(Color)), 0)
+                << what;
+          }
         }
-      }
 }
 
 TEST(Render, LargeTrianglesGiveTheSameImageOnEverySimdTarget) {
