@@ -249,10 +249,18 @@ void planes_to_unorm8(const float* planes, int first_plane, int x, int y, int co
   }
 }
 
+void colors_to_unorm8(const float* const (&channel)[3], int count, std::uint8_t* out) {
+  for (int j = 0; j < count; j += kN) {
+    const Floats rgb[3] = {load<Floats>(channel[0] + j), load<Floats>(channel[1] + j),
+                           load<Floats>(channel[2] + j)};
+    store(out + 3 * std::size_t(j), rgb_unorm8(rgb));  // whole, as planes_to_unorm8 stores
+  }
+}
+
 }  // namespace
 
 extern const RasterLanes kRasterLanes;
 const RasterLanes kRasterLanes{kN, cover, cover_and_color, drawn_row_to_unorm8, evaluate_planes,
-                               planes_to_unorm8};
+                               planes_to_unorm8, colors_to_unorm8};
 
 }  // namespace phong::raster::PHONG_SIMD_TARGET

@@ -78,6 +78,10 @@ struct RasterLanes {
   // past the 3 count it fills.
   void (*planes_to_unorm8)(const float* planes, int first_plane, int x, int y, int count,
                            std::uint8_t* out);
+  // `count` colours given as red, green and blue arrays (the lighting kernel's output), in 8
+  // bits (to_unorm8's conversion), 3 bytes each into out. Reads up to kMaxLanes - 1 values past
+  // count in each array and writes up to 4 kMaxLanes bytes past the 3 count it fills.
+  void (*colors_to_unorm8)(const float* const (&channel)[3], int count, std::uint8_t* out);
 
   bool covers_samples(int samples) const { return lanes % samples == 0; }
 };

@@ -393,12 +393,14 @@ void whole_pixel_ids(const std::uint32_t* ids, int samples, int pixels, std::uin
   }
 }
 
-// Whether resolve_tile_simple writes the 8-bit image itself: for an 8-bit image of a Gouraud
-// or flat frame (a Phong frame's colours come back from the lighting kernel pixel by pixel, and
-// go through the tile's float colours).
-bool resolves_to_bytes(const ImageTargets& targets, ShadingMode mode) {
-  return targets.color8 && mode != ShadingMode::phong;
-}
+// A piece of a Phong tile's rows, in pixel order, for an 8-bit image (resolve_tile_simple):
+// `count` pixels from tile pixel `pixel` (rows of kTileSize) that show the background, or a run
+// of one triangle whose entries begin at `what`, or one mixed pixel (kMixedPiece | its index).
+struct PhongPiece {
+  std::uint32_t what;
+  std::uint16_t pixel, count;
+};
+inline constexpr std::uint32_t kBackgroundPiece = 0xffffffffu, kMixedPiece = 0x80000000u;
 
 // The common case, specialised per draw: no extra images, Phong or Gouraud, and a sample
 // pattern centred on the pixel (the samples' mean offset is the centre, so a pixel whose samples
@@ -439,16 +441,29 @@ void resolve_tile_simple(const ResolveContext& r) {
   };
   std::array<std::uint32_t, kTileSize> row_ids;
   std::array<SampleGroup, kMaxSamples> groups;
-  // An 8-bit image of a Gouraud or flat frame gets each row's bytes as its runs are resolved
-  // (resolves_to_bytes), not the tile's float colours for to_unorm8 after: a run of one
-  // triangle goes from its planes to bytes in the lanes.
-  const bool bytes = resolves_to_bytes(r.targets, kMode);
+  // An 8-bit image gets its bytes from here, not from the tile's float colours through
+  // to_unorm8 after. Gouraud and flat write each row's bytes as its runs are resolved: a run of
+  // one triangle goes from its planes to bytes in the lanes. Phong's colours come back from the
+  // kernel after the whole tile, so its rows are listed as pieces in pixel order (PhongPiece)
+  // and written after the kernel in that order: a run's bytes are stored whole from the lanes,
+  // their end past the run written over by the next piece.
+  const bool bytes = r.targets.color8 != nullptr;
+  const bool phong_bytes = kMode == ShadingMode::phong && bytes;
   std::array<std::uint8_t, 3 * kTileSize + 4 * kMaxLanes> row_bytes;
+  static thread_local std::vector<std::uint8_t> tile_bytes;  // rows of kTileSize pixels
+  static thread_local std::vector<PhongPiece> pieces;
+  if (phong_bytes) tile_bytes.resize(3 * std::size_t(kTileSize) * kTileSize + 4 * kMaxLanes);
+  pieces.clear();
+  auto tile_pixel = [&](int px, int py) {
+    return std::uint16_t((py - r.tile_y) * kTileSize + (px - r.tile_x));
+  };
   using Bytes3 = std::array<std::uint8_t, 3>;
   auto bytes_of = [](const Color& c) { return Bytes3{to_unorm8(c.r), to_unorm8(c.g), to_unorm8(c.b)}; };
+  auto fill_bytes = [](std::uint8_t* p, int count, const Bytes3& rgb) {
+    for (; count > 0; --count, p += 3) std::copy_n(rgb.data(), 3, p);
+  };
   auto put_bytes = [&](int px, int end, const Bytes3& rgb) {
-    for (std::uint8_t* p = row_bytes.data() + 3 * std::size_t(px - r.tile_x); px < end; ++px, p += 3)
-      std::copy_n(rgb.data(), 3, p);
+    fill_bytes(row_bytes.data() + 3 * std::size_t(px - r.tile_x), end - px, rgb);
   };
   const Bytes3 background_bytes = bytes_of(background);
 
@@ -484,7 +499,11 @@ void resolve_tile_simple(const ResolveContext& r) {
         entries.back[i] = t.facing == Facing::back ? 1.0f : 0.0f;
         entries.weight[i] = float(groups[g].count);
         entries.add_to_run(i, material_of(t));
-        if (g == 0) mixed.push_back({pixel, std::uint32_t(i), 0, covered});
+        if (g == 0) {
+          if (phong_bytes)
+            pieces.push_back({kMixedPiece | std::uint32_t(mixed.size()), tile_pixel(px, py), 1});
+          mixed.push_back({pixel, std::uint32_t(i), 0, covered});
+        }
         mixed.back().entry_count++;
       }
     }
@@ -513,7 +532,9 @@ void resolve_tile_simple(const ResolveContext& r) {
       const int end = run_end(ids, px, r.tile_x1);
       const int n = end - px;
       if (id == kNoTriangle) {
-        if (bytes)
+        if (phong_bytes)
+          pieces.push_back({kBackgroundPiece, tile_pixel(px, py), std::uint16_t(n)}), px = end;
+        else if (bytes)
           put_bytes(px, end, background_bytes), px = end;
         else
           for (; px < end; ++px) row[px - r.tile_x] = background;
@@ -564,33 +585,59 @@ void resolve_tile_simple(const ResolveContext& r) {
         }
         evaluate(planes, outputs, count, px, py, n);
         const float back = t.facing == Facing::back ? 1.0f : 0.0f;
-        const auto first_pixel = std::uint32_t(r.color.index(px, py));
-        for (int j = 0; j < n; ++j) {
-          entries.back[i + std::size_t(j)] = back;
-          entries.weight[i + std::size_t(j)] = 0;  // the pixel's only entry
-          pixel_of[i + std::size_t(j)] = first_pixel + std::uint32_t(j);
+        std::fill_n(&entries.back[i], n, back);
+        if (phong_bytes) {
+          pieces.push_back({std::uint32_t(i), tile_pixel(px, py), std::uint16_t(n)});
+        } else {
+          const auto first_pixel = std::uint32_t(r.color.index(px, py));
+          for (int j = 0; j < n; ++j) {
+            entries.weight[i + std::size_t(j)] = 0;  // the pixel's only entry
+            pixel_of[i + std::size_t(j)] = first_pixel + std::uint32_t(j);
+          }
         }
         entries.add_to_run(i, material_of(t), i + std::size_t(n));
         entries.count += std::size_t(n);
       }
       px = end;
     }
-    if (bytes)
+    if (bytes && !phong_bytes)
       copy_past_cache(r.targets.color8->row(py) + 3 * std::size_t(r.tile_x), row_bytes.data(),
                       3 * std::size_t(r.tile_x1 - r.tile_x + 1));
   }
   if constexpr (kMode == ShadingMode::phong) {
     shade_phong_entries(frame, entries, false, NormalForm::interpolated);
-    Color* image = r.color.pixels;
-    for (std::size_t i = 0; i < entries.count; ++i)
-      if (entries.weight[i] == 0) image[pixel_of[i]] = entries.color_of(i);
-    for (const MixedPixel& m : mixed) {
+    auto mixed_color = [&](const MixedPixel& m) {
       Color acc;
       for (std::uint32_t i = m.first_entry; i < m.first_entry + m.entry_count; ++i)
         acc += entries.weight[i] * entries.color_of(i);
       acc += float(samples - m.covered) * background;
-      image[m.pixel] = acc * inv_samples;
+      return acc * inv_samples;
+    };
+    if (!phong_bytes) {
+      Color* image = r.color.pixels;
+      for (std::size_t i = 0; i < entries.count; ++i)
+        if (entries.weight[i] == 0) image[pixel_of[i]] = entries.color_of(i);
+      for (const MixedPixel& m : mixed) image[m.pixel] = mixed_color(m);
+      return;
     }
+    const float* const lit[3] = {entries.color[0].data(), entries.color[1].data(),
+                                 entries.color[2].data()};
+    for (const PhongPiece& piece : pieces) {
+      std::uint8_t* out = tile_bytes.data() + 3 * std::size_t(piece.pixel);
+      if (piece.what == kBackgroundPiece) {
+        fill_bytes(out, piece.count, background_bytes);
+      } else if (piece.what & kMixedPiece) {
+        const Bytes3 rgb = bytes_of(mixed_color(mixed[piece.what & ~kMixedPiece]));
+        std::copy_n(rgb.data(), 3, out);
+      } else {
+        const float* const run[3] = {lit[0] + piece.what, lit[1] + piece.what, lit[2] + piece.what};
+        frame.lanes->colors_to_unorm8(run, piece.count, out);
+      }
+    }
+    for (int py = r.tile_y; py <= r.tile_y1; ++py)
+      copy_past_cache(r.targets.color8->row(py) + 3 * std::size_t(r.tile_x),
+                      tile_bytes.data() + 3 * std::size_t(tile_pixel(r.tile_x, py)),
+                      3 * std::size_t(r.tile_x1 - r.tile_x + 1));
   }
 }
 
@@ -688,8 +735,8 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
     }
   }
 
-  // Float colours go straight into the image; 8-bit ones through the tile buffer, converted below
-  // (drawn colours are converted by resolve_drawn_colors and need no tile buffer).
+  // Float colours go straight into the image; 8-bit ones through the tile buffer, converted below,
+  // except where resolve_drawn_colors or the specialised resolve writes the bytes itself.
   ColorTarget color{nullptr, kTileSize, tile_x, tile_y};
   if (targets.color) {
     color = {&targets.color->at(tile_x, tile_y), std::size_t(targets.color->width), tile_x, tile_y};
@@ -718,7 +765,7 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
   else
     resolve_tile<false>(context);
 
-  if (targets.color8 && !draw_colors && !(simple && resolves_to_bytes(targets, settings.shading))) {
+  if (targets.color8 && !draw_colors && !simple) {
     static_assert(sizeof(Color) == 3 * sizeof(float));
     const auto width = std::size_t(tile_x1 - tile_x + 1);
     std::array<std::uint8_t, 3 * kTileSize> row;

@@ -482,8 +482,9 @@ TEST(Render, EightBitOutputIsTheFloatImageConverted) {
   // Every byte of a ColorFormat::unorm8 image must be to_unorm8 of the float image's value,
   // through both resolves (an extra image sends a frame through the general one), at one
   // sample, at 2 and 4 and at 3 (not a power of two: general), flat shading with either source
-  // of its colour. The specialised resolve writes a Gouraud or flat frame's bytes itself, run by
-  // run; the others convert the tile's colours.
+  // of its colour. The specialised resolve writes the bytes itself, run by run (Phong's after
+  // the lighting kernel, in the order of the pieces of its rows); the general one converts the
+  // tile's colours.
   TestScene s = varied_scene();
   s.settings.width = 150, s.settings.height = 97;  // partial tiles on the right and bottom
   for (int samples : {1, 2, 3, 4})
