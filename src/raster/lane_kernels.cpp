@@ -89,13 +89,7 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, const float* planes, i
   const Doubles lane_x = __builtin_convertvector(lane_dx, Doubles);
   const Doubles lane_y = __builtin_convertvector(lane_dy, Doubles);
   const Uint32s triangle_id = Uint32s{} + id;
-  // Read once into locals: the stores below go through memcpy, which may alias anything, so
-  // values left in the setup or the buffer description were loaded again for every group.
   const int samples = buffer.samples;
-  const double z_a = t.z_a, z_b = t.z_b, z_c = t.z_c;
-  float* const depth_of = buffer.depth;
-  std::uint32_t* const triangle_of = buffer.triangle;
-  const int tile_x = buffer.tile_x, tile_y = buffer.tile_y;
   // What changes from one group to the next is stepped where the step is exact: the edges
   // (integers: one value per edge, added to the lanes' offsets), the lanes' room to the row's
   // end and, for the colour planes, the pixel centres in float (whole numbers and a half below
@@ -117,16 +111,11 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, const float* planes, i
     colour_plane[std::size_t(k)] = planes + 2 + 3 * (k == 0 ? 0 : colors->first_plane + k - 1);
     if (k > 0) channel_of[std::size_t(k)] = colors->channel[k - 1];
   }
-  // Their a and c, and the planes' origin, in locals for the same reason as the depth's.
-  std::array<float, kColorPlanes> plane_a{}, plane_c{};
-  for (std::size_t k = 0; k < kColorPlanes; ++k)
-    plane_a[k] = colour_plane[k][0], plane_c[k] = colour_plane[k][2];
-  const float origin_x = kColor ? planes[0] : 0.0f;
   std::array<float, kColorPlanes> dy_term{};  // per row: b dy, added as plane_at adds it
   for (int py = y0; py <= y1; ++py) {
     Edge e[3] = {row[0], row[1], row[2]};
     for (int i = 0; i < 3; ++i) row[i] += row_step[i];
-    const Doubles depth_y = z_b * (double(std::int64_t(py) * kSubpixel) + lane_y);
+    const Doubles depth_y = t.z_b * (double(std::int64_t(py) * kSubpixel) + lane_y);
     if constexpr (kColor) {
       const float offset_y = plane_dy(planes, py);
       for (std::size_t k = 0; k < kColorPlanes; ++k) dy_term[k] = colour_plane[k][1] * offset_y;
@@ -134,7 +123,7 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, const float* planes, i
     Floats centre = first_centre;
     Int32s room = first_room;
     std::size_t base =
-        (std::size_t(py - tile_y) * kTileSize + std::size_t(x0 - tile_x)) * samples;
+        (std::size_t(py - buffer.tile_y) * kTileSize + std::size_t(x0 - buffer.tile_x)) * samples;
     for (int px = x0; px <= x1; px += group_pixels, base += kN) {
       const Edges e0 = e[0] + lane_offset[0], e1 = e[1] + lane_offset[1], e2 = e[2] + lane_offset[2];
       for (int i = 0; i < 3; ++i) e[i] += group_step[i];
@@ -147,16 +136,16 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, const float* planes, i
       centre += centre_step, room -= group_pixels;
       if (!any_lane(inside)) continue;
       const Doubles x = double(std::int64_t(px) * kSubpixel) + lane_x;
-      const Floats z = __builtin_convertvector(z_a * x + depth_y + z_c, Floats);
-      float* depth = depth_of + base;
+      const Floats z = __builtin_convertvector(t.z_a * x + depth_y + t.z_c, Floats);
+      float* depth = buffer.depth + base;
       const Floats old_z = load<Floats>(depth);
       const Int32s nearer = inside & (z < old_z);
       store(depth, select(nearer, z, old_z));
       if constexpr (kColor) {
         // plane_at's a dx + b dy + c, in its order, with b dy taken per row.
-        const Floats offset_x = group_centre - origin_x;
+        const Floats offset_x = group_centre - planes[0];
         auto plane_here = [&](std::size_t k) {
-          return plane_a[k] * offset_x + dy_term[k] + plane_c[k];
+          return colour_plane[k][0] * offset_x + dy_term[k] + colour_plane[k][2];
         };
         const Floats w = 1.0f / plane_here(0);
         for (std::size_t k = 1; k < kColorPlanes; ++k) {
@@ -164,7 +153,7 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, const float* planes, i
           store(channel, select(nearer, plane_here(k) * w, load<Floats>(channel)));
         }
       } else {
-        std::uint32_t* triangle = triangle_of + base;
+        std::uint32_t* triangle = buffer.triangle + base;
         store(triangle, select(nearer, triangle_id, load<Uint32s>(triangle)));
       }
     }
