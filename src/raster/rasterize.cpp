@@ -457,6 +457,22 @@ void resolve_tile_simple(const ResolveContext& r) {
   auto tile_pixel = [&](int px, int py) {
     return std::uint16_t((py - r.tile_y) * kTileSize + (px - r.tile_x));
   };
+  // A piece that follows on from the last one (the next pixels, and for a run the next entries:
+  // the runs of a covered stretch, across rows where the tile is whole) joins it, so that a
+  // stretch is converted in one call, not run by run.
+  auto add_piece = [&](std::uint32_t what, int px, int py, int n) {
+    const std::uint16_t pixel = tile_pixel(px, py);
+    if (!pieces.empty()) {
+      PhongPiece& last = pieces.back();
+      const bool runs = !(what & kMixedPiece) && !(last.what & kMixedPiece) && last.what + last.count == what;
+      const bool backgrounds = what == kBackgroundPiece && last.what == kBackgroundPiece;
+      if (last.pixel + last.count == pixel && (runs || backgrounds)) {
+        last.count = std::uint16_t(last.count + n);
+        return;
+      }
+    }
+    pieces.push_back({what, pixel, std::uint16_t(n)});
+  };
   using Bytes3 = std::array<std::uint8_t, 3>;
   auto bytes_of = [](const Color& c) { return Bytes3{to_unorm8(c.r), to_unorm8(c.g), to_unorm8(c.b)}; };
   auto fill_bytes = [](std::uint8_t* p, int count, const Bytes3& rgb) {
@@ -501,7 +517,7 @@ void resolve_tile_simple(const ResolveContext& r) {
         entries.add_to_run(i, material_of(t));
         if (g == 0) {
           if (phong_bytes)
-            pieces.push_back({kMixedPiece | std::uint32_t(mixed.size()), tile_pixel(px, py), 1});
+            add_piece(kMixedPiece | std::uint32_t(mixed.size()), px, py, 1);
           mixed.push_back({pixel, std::uint32_t(i), 0, covered});
         }
         mixed.back().entry_count++;
@@ -533,7 +549,7 @@ void resolve_tile_simple(const ResolveContext& r) {
       const int n = end - px;
       if (id == kNoTriangle) {
         if (phong_bytes)
-          pieces.push_back({kBackgroundPiece, tile_pixel(px, py), std::uint16_t(n)}), px = end;
+          add_piece(kBackgroundPiece, px, py, n), px = end;
         else if (bytes)
           put_bytes(px, end, background_bytes), px = end;
         else
@@ -587,7 +603,7 @@ void resolve_tile_simple(const ResolveContext& r) {
         const float back = t.facing == Facing::back ? 1.0f : 0.0f;
         std::fill_n(&entries.back[i], n, back);
         if (phong_bytes) {
-          pieces.push_back({std::uint32_t(i), tile_pixel(px, py), std::uint16_t(n)});
+          add_piece(std::uint32_t(i), px, py, n);
         } else {
           const auto first_pixel = std::uint32_t(r.color.index(px, py));
           for (int j = 0; j < n; ++j) {
