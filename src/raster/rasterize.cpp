@@ -402,6 +402,32 @@ struct PhongPiece {
 };
 inline constexpr std::uint32_t kBackgroundPiece = 0xffffffffu, kMixedPiece = 0x80000000u;
 
+// The colours of single pixels (the mixed ones) bound for a buffer of bytes, kept as they are
+// resolved and written after everything else there in one conversion in the lanes: three
+// calls of the scalar to_unorm8 per pixel were about 4% of the built-in scene's 4-sample Gouraud
+// frame. Their writes are exact, so going last they also land after the whole-vector stores of
+// the runs, which reach past a run's end.
+struct LoosePixels {
+  static constexpr std::size_t kMost = std::size_t(kTileSize) * kTileSize;
+  std::array<float, kMost + kMaxLanes> channel[3];
+  std::array<std::uint16_t, kMost> at;  // the pixel's place in the bytes, in pixels
+  std::array<std::uint8_t, 3 * kMost + 4 * kMaxLanes> converted;
+  int count = 0;
+
+  void add(std::uint16_t pixel, const Color& c) {
+    for (std::size_t k = 0; k < 3; ++k) channel[k][std::size_t(count)] = c[k];
+    at[std::size_t(count++)] = pixel;
+  }
+  void write(const RasterLanes& lanes, std::uint8_t* bytes) {
+    if (count == 0) return;
+    const float* const rgb[3] = {channel[0].data(), channel[1].data(), channel[2].data()};
+    lanes.colors_to_unorm8(rgb, count, converted.data());
+    for (std::size_t i = 0; i < std::size_t(count); ++i)
+      std::copy_n(&converted[3 * i], 3, bytes + 3 * std::size_t(at[i]));
+    count = 0;
+  }
+};
+
 // The common case, specialised per draw: no extra images, Phong or Gouraud, and a sample
 // pattern centred on the pixel (the samples' mean offset is the centre, so a pixel whose samples
 // all show one triangle is shaded there, as with one sample). Each row is cut into runs of
@@ -452,6 +478,8 @@ void resolve_tile_simple(const ResolveContext& r) {
   std::array<std::uint8_t, 3 * kTileSize + 4 * kMaxLanes> row_bytes;
   static thread_local std::vector<std::uint8_t> tile_bytes;  // rows of kTileSize pixels
   static thread_local std::vector<PhongPiece> pieces;
+  static thread_local LoosePixels loose;
+  loose.count = 0;
   if (phong_bytes) tile_bytes.resize(3 * std::size_t(kTileSize) * kTileSize + 4 * kMaxLanes);
   pieces.clear();
   auto tile_pixel = [&](int px, int py) {
@@ -526,7 +554,7 @@ void resolve_tile_simple(const ResolveContext& r) {
     if constexpr (kMode != ShadingMode::phong) {
       acc += float(samples - covered) * background;
       if (bytes)
-        put_bytes(px, px + 1, bytes_of(acc * inv_samples));
+        loose.add(std::uint16_t(px - r.tile_x), acc * inv_samples);
       else
         r.color.pixels[pixel] = acc * inv_samples;
     }
@@ -616,9 +644,11 @@ void resolve_tile_simple(const ResolveContext& r) {
       }
       px = end;
     }
-    if (bytes && !phong_bytes)
+    if (bytes && !phong_bytes) {
+      loose.write(*frame.lanes, row_bytes.data());
       copy_past_cache(r.targets.color8->row(py) + 3 * std::size_t(r.tile_x), row_bytes.data(),
                       3 * std::size_t(r.tile_x1 - r.tile_x + 1));
+    }
   }
   if constexpr (kMode == ShadingMode::phong) {
     shade_phong_entries(frame, entries, false, NormalForm::interpolated);
@@ -643,13 +673,13 @@ void resolve_tile_simple(const ResolveContext& r) {
       if (piece.what == kBackgroundPiece) {
         fill_bytes(out, piece.count, background_bytes);
       } else if (piece.what & kMixedPiece) {
-        const Bytes3 rgb = bytes_of(mixed_color(mixed[piece.what & ~kMixedPiece]));
-        std::copy_n(rgb.data(), 3, out);
+        loose.add(piece.pixel, mixed_color(mixed[piece.what & ~kMixedPiece]));
       } else {
         const float* const run[3] = {lit[0] + piece.what, lit[1] + piece.what, lit[2] + piece.what};
         frame.lanes->colors_to_unorm8(run, piece.count, out);
       }
     }
+    loose.write(*frame.lanes, tile_bytes.data());
     for (int py = r.tile_y; py <= r.tile_y1; ++py)
       copy_past_cache(r.targets.color8->row(py) + 3 * std::size_t(r.tile_x),
                       tile_bytes.data() + 3 * std::size_t(tile_pixel(r.tile_x, py)),
