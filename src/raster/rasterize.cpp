@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <bit>
 #include <limits>
+#include <type_traits>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -15,7 +16,6 @@ namespace phong::raster {
 
 namespace {
 
-constexpr int kMaxSamples = 64;
 constexpr float kClearDepth = 1.0f;  // glClearDepth(1) with GL_LESS: no sample keeps it once drawn
 
 // The end of the run of equal triangle ids that starts at ids[begin]: the first index up to
@@ -78,29 +78,55 @@ void rasterize_triangle_by_sample(const TriangleSetup& t, std::uint32_t index, i
   }
 }
 
-struct SampleGroup {
-  std::uint32_t triangle;
-  int count;
-  int sum_x, sum_y;  // of the samples' offsets, 1/256 pixel
-  // Where the group is shaded: the mean of its samples, in image pixels.
-  double mean_x(int px) const { return px + mean_offset(sum_x); }
-  double mean_y(int py) const { return py + mean_offset(sum_y); }
-  // sum / (count * 256) in pixels. For a count that is a power of two (a group of 1, 2 or 4 of
-  // a 4-sample pixel's samples, not one of 3) as a product with the exact reciprocal: the
-  // quotient's bits without a division, which was the longest wait of a mixed pixel's resolve
-  // (perf).
-  double mean_offset(int sum) const {
-    static constexpr double kReciprocal[] = {1.0 / 256, 1.0 / 512, 1.0 / 1024, 1.0 / 2048, 1.0 / 4096};
-    const auto n = unsigned(count);
-    if ((n & (n - 1)) == 0 && n <= 16) return double(sum) * kReciprocal[std::countr_zero(n)];
-    return double(sum) / (double(count) * kSubpixel);
-  }
-};
+}  // namespace
 
-// A pixel's samples grouped by the triangle they show, in the order of first appearance;
-// returns the number of groups.
+#if defined(__SSE2__)
+// group_samples for four samples without a branch per sample: each sample's id is compared
+// with all four at once, giving every sample the count and offset sums of the samples that
+// share its id; a sample leads its group where no earlier sample has that id. The leaders are
+// written in sample order, so the groups are those of the loop below, in the same order.
+static int group_four_samples(const std::uint32_t* ids, const std::vector<std::array<int, 2>>& offsets,
+                       std::array<SampleGroup, kMaxSamples>& groups) {
+  const __m128i id = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ids));
+  const __m128i lane = _mm_setr_epi32(0, 1, 2, 3);
+  __m128i count = _mm_setzero_si128(), sum_x = count, sum_y = count, follows = count;
+  auto each = [&](auto t) {
+    const __m128i same = _mm_cmpeq_epi32(id, _mm_shuffle_epi32(id, t.value * 0x55));
+    count = _mm_sub_epi32(count, same);  // same is -1 where equal
+    sum_x = _mm_add_epi32(sum_x, _mm_and_si128(same, _mm_set1_epi32(offsets[t.value][0])));
+    sum_y = _mm_add_epi32(sum_y, _mm_and_si128(same, _mm_set1_epi32(offsets[t.value][1])));
+    // A sample after t with t's id is not the first of its group.
+    follows = _mm_or_si128(follows, _mm_and_si128(same, _mm_cmpgt_epi32(lane, _mm_set1_epi32(t.value))));
+  };
+  each(std::integral_constant<int, 0>{}), each(std::integral_constant<int, 1>{});
+  each(std::integral_constant<int, 2>{}), each(std::integral_constant<int, 3>{});
+  const __m128i background = _mm_cmpeq_epi32(id, _mm_set1_epi32(int(kNoTriangle)));
+  const int leads = _mm_movemask_ps(_mm_castsi128_ps(_mm_andnot_si128(_mm_or_si128(follows, background),
+                                                                      _mm_set1_epi32(-1))));
+  alignas(16) std::int32_t counts[4], xs[4], ys[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(counts), count);
+  _mm_store_si128(reinterpret_cast<__m128i*>(xs), sum_x);
+  _mm_store_si128(reinterpret_cast<__m128i*>(ys), sum_y);
+  int group_count = 0;
+  for (int s = 0; s < 4; ++s) {  // every sample written, the next place taken only by a leader
+    groups[std::size_t(group_count)] = {ids[s], counts[s], xs[s], ys[s]};
+    group_count += (leads >> s) & 1;
+  }
+  return group_count;
+}
+#endif
+
 int group_samples(const std::uint32_t* ids, const std::vector<std::array<int, 2>>& offsets,
                   std::array<SampleGroup, kMaxSamples>& groups) {
+#if defined(__SSE2__)
+  if (offsets.size() == 4) return group_four_samples(ids, offsets, groups);
+#endif
+  return group_samples_one_by_one(ids, offsets, groups);
+}
+
+int group_samples_one_by_one(const std::uint32_t* ids,
+                             const std::vector<std::array<int, 2>>& offsets,
+                             std::array<SampleGroup, kMaxSamples>& groups) {
   int group_count = 0;
   for (std::size_t s = 0; s < offsets.size(); ++s) {
     const std::uint32_t id = ids[s];
@@ -114,6 +140,8 @@ int group_samples(const std::uint32_t* ids, const std::vector<std::array<int, 2>
   }
   return group_count;
 }
+
+namespace {
 
 // What the resolve found to shade in a tile, in pixel order: one entry per pixel and triangle it
 // shows. Phong entries are shaded together afterwards, in SIMD lanes, in runs of one material;
