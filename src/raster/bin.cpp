@@ -82,7 +82,12 @@ void setup_one(const FrameContext& frame, VertexStage& vertices, std::uint32_t i
   };
   // Most triangles lie inside the view volume: set up from the vertices' own screen positions,
   // with no polygon to build (clip_triangle would return the same three corners).
-  if ((vertices.outcode[tri[0]] | vertices.outcode[tri[1]] | vertices.outcode[tri[2]]) == 0) {
+  const int code0 = vertices.outcode[tri[0]], code1 = vertices.outcode[tri[1]],
+            code2 = vertices.outcode[tri[2]];
+  // Wholly outside one plane of the view volume (much of a height field that runs past the
+  // screen): nothing to clip, as clip_triangle would find after building its corners.
+  if (code0 & code1 & code2) return;
+  if ((code0 | code1 | code2) == 0) {
     TriangleSetup& setup = out.next();
     keep(setup, setup_triangle(vertices.screen[tri[0]], vertices.screen[tri[1]], vertices.screen[tri[2]],
                                nullptr, index, frame.viewport, cull, setup, corners_of_last));
