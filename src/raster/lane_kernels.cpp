@@ -246,10 +246,17 @@ void colors_to_unorm8(const float* const (&channel)[3], int count, std::uint8_t*
   }
 }
 
+void fill(float* out, std::size_t count, float value) {
+  const Floats values = Floats{} + value;
+  std::size_t i = 0;
+  for (; i + kN <= count; i += kN) store(out + i, values);
+  for (; i < count; ++i) out[i] = value;
+}
+
 }  // namespace
 
 extern const RasterLanes kRasterLanes;
 const RasterLanes kRasterLanes{kN, cover, cover_and_color, drawn_row_to_unorm8, evaluate_planes,
-                               planes_to_unorm8, colors_to_unorm8};
+                               planes_to_unorm8, colors_to_unorm8, fill};
 
 }  // namespace phong::raster::PHONG_SIMD_TARGET

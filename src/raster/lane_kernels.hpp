@@ -82,6 +82,10 @@ struct RasterLanes {
   // bits (to_unorm8's conversion), 3 bytes each into out. Reads up to kMaxLanes - 1 values past
   // count in each array and writes up to 4 kMaxLanes bytes past the 3 count it fills.
   void (*colors_to_unorm8)(const float* const (&channel)[3], int count, std::uint8_t* out);
+  // out[0, count) = value, in the widest stores (a tile's depth buffer is cleared per tile: at
+  // 4 samples 64 KiB, which baseline 16-byte stores took 4% of the built-in scene's frame to
+  // write).
+  void (*fill)(float* out, std::size_t count, float value);
 
   bool covers_samples(int samples) const { return lanes % samples == 0; }
 };

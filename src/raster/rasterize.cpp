@@ -762,7 +762,8 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
   const std::size_t tile_samples = std::size_t(kTileSize) * kTileSize * samples;
   // Padded: a group of lanes may reach past the tile's last pixel.
   if (!draw_colors) buffers.triangle.assign(tile_samples + kMaxLanes, kNoTriangle);
-  buffers.depth.assign(tile_samples + kMaxLanes, kClearDepth);
+  buffers.depth.resize(tile_samples + kMaxLanes);
+  frame.lanes->fill(buffers.depth.data(), buffers.depth.size(), kClearDepth);
   ColorPlanes drawn{};
   if (draw_colors) {
     // Not cleared: only the pixels a triangle won are read (resolve_drawn_colors).
