@@ -46,21 +46,15 @@ inline void store3(const ColorOf<F>& c, float* const (&arrays)[3], std::size_t i
   for (int k = 0; k < 3; ++k) store(c[std::size_t(k)], arrays[k] + i);
 }
 
-// The kN points from index i on.
+// The kN points from index i on. with_colors: a copy of the uniform material, whose rho_a and
+// rho_d the points' vertex colours replace here when they have them.
 template <bool kTerms>
 [[gnu::always_inline]] inline void shade_lanes(const PointArrays& in, std::size_t i,
                                                const Eye& eye, const MaterialOf<F>& uniform,
+                                               MaterialOf<F>& with_colors,
                                                std::span<const Light> lights,
                                                const LightingOptions& o, const ShadedArrays& out) {
-  // A copy of the material only where vertex colours replace its rho_a and rho_d: copying its
-  // 768 bytes for every group was 4% of the kernel's samples (perf, phong_kernel_bench). The
-  // local is constructed in every group all the same; a std::optional instead measured 8%
-  // slower (lighting/avx2, two alternating runs), so it stays.
-  MaterialOf<F> with_colors;
-  if (in.color[0]) {
-    with_colors = uniform;
-    with_colors.ambient = with_colors.diffuse = load3<ColorOf<F>>(in.color, i);
-  }
+  if (in.color[0]) with_colors.ambient = with_colors.diffuse = load3<ColorOf<F>>(in.color, i);
   const MaterialOf<F>& m = in.color[0] ? with_colors : uniform;
   Vec3T<F> x = load3(in.position, i);
   MaskOf<F> back = in.back ? load(in.back + i) > F(0.5f) : MaskOf<F>{};
@@ -95,8 +89,11 @@ template <bool kTerms>
 void shade_all(const PointArrays& in, std::size_t count, const Eye& eye, const Material& material,
                std::span<const Light> lights, const LightingOptions& o, const ShadedArrays& out) {
   const MaterialOf<F> m = uniform_material(material, static_cast<F*>(nullptr));
+  // Made once per call, not per group: a local in shade_lanes was constructed for every group,
+  // 768 bytes at 16 lanes, colours or not.
+  MaterialOf<F> with_colors = m;
   std::size_t i = 0;
-  for (; i + kN <= count; i += kN) shade_lanes<kTerms>(in, i, eye, m, lights, o, out);
+  for (; i + kN <= count; i += kN) shade_lanes<kTerms>(in, i, eye, m, with_colors, lights, o, out);
   if (i == count) return;
   // The last, partial group: through arrays of kN values, the unused lanes copies of the last
   // point (so they compute nothing unusual), of which only the used ones are written back.
@@ -127,7 +124,7 @@ void shade_all(const PointArrays& in, std::size_t count, const Eye& eye, const M
       for (int k = 0; k < 3; ++k) tail_terms[t][k] = outputs[3 + 3 * t + k];
     tail_out.terms = tail_terms;
   }
-  shade_lanes<kTerms>(tail, 0, eye, m, lights, o, tail_out);
+  shade_lanes<kTerms>(tail, 0, eye, m, with_colors, lights, o, tail_out);
   for (std::size_t k = 0; k < rest; ++k) {
     for (int c = 0; c < 3; ++c) out.color[c][i + k] = outputs[c][k];
     if (out.terms)
