@@ -78,14 +78,12 @@ void rasterize_triangle_by_sample(const TriangleSetup& t, std::uint32_t index, i
   }
 }
 
-}  // namespace
-
 #if defined(__SSE2__)
 // group_samples for four samples without a branch per sample: each sample's id is compared
 // with all four at once, giving every sample the count and offset sums of the samples that
 // share its id; a sample leads its group where no earlier sample has that id. The leaders are
 // written in sample order, so the groups are those of the loop below, in the same order.
-static int group_four_samples(const std::uint32_t* ids, const std::vector<std::array<int, 2>>& offsets,
+int group_four_samples(const std::uint32_t* ids, const std::vector<std::array<int, 2>>& offsets,
                        std::array<SampleGroup, kMaxSamples>& groups) {
   const __m128i id = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ids));
   const __m128i lane = _mm_setr_epi32(0, 1, 2, 3);
@@ -96,13 +94,14 @@ static int group_four_samples(const std::uint32_t* ids, const std::vector<std::a
     sum_x = _mm_add_epi32(sum_x, _mm_and_si128(same, _mm_set1_epi32(offsets[t.value][0])));
     sum_y = _mm_add_epi32(sum_y, _mm_and_si128(same, _mm_set1_epi32(offsets[t.value][1])));
     // A sample after t with t's id is not the first of its group.
-    follows = _mm_or_si128(follows, _mm_and_si128(same, _mm_cmpgt_epi32(lane, _mm_set1_epi32(t.value))));
+    const __m128i after_t = _mm_cmpgt_epi32(lane, _mm_set1_epi32(t.value));
+    follows = _mm_or_si128(follows, _mm_and_si128(same, after_t));
   };
   each(std::integral_constant<int, 0>{}), each(std::integral_constant<int, 1>{});
   each(std::integral_constant<int, 2>{}), each(std::integral_constant<int, 3>{});
   const __m128i background = _mm_cmpeq_epi32(id, _mm_set1_epi32(int(kNoTriangle)));
-  const int leads = _mm_movemask_ps(_mm_castsi128_ps(_mm_andnot_si128(_mm_or_si128(follows, background),
-                                                                      _mm_set1_epi32(-1))));
+  const __m128i not_leading = _mm_or_si128(follows, background);
+  const int leads = ~_mm_movemask_ps(_mm_castsi128_ps(not_leading)) & 0xf;
   alignas(16) std::int32_t counts[4], xs[4], ys[4];
   _mm_store_si128(reinterpret_cast<__m128i*>(counts), count);
   _mm_store_si128(reinterpret_cast<__m128i*>(xs), sum_x);
@@ -115,6 +114,8 @@ static int group_four_samples(const std::uint32_t* ids, const std::vector<std::a
   return group_count;
 }
 #endif
+
+}  // namespace
 
 int group_samples(const std::uint32_t* ids, const std::vector<std::array<int, 2>>& offsets,
                   std::array<SampleGroup, kMaxSamples>& groups) {
@@ -520,7 +521,8 @@ void resolve_tile_simple(const ResolveContext& r) {
     const std::uint16_t pixel = tile_pixel(px, py);
     if (!pieces.empty()) {
       PhongPiece& last = pieces.back();
-      const bool runs = !(what & kMixedPiece) && !(last.what & kMixedPiece) && last.what + last.count == what;
+      const bool runs = !(what & kMixedPiece) && !(last.what & kMixedPiece) &&
+                        last.what + last.count == what;
       const bool backgrounds = what == kBackgroundPiece && last.what == kBackgroundPiece;
       if (last.pixel + last.count == pixel && (runs || backgrounds)) {
         last.count = std::uint16_t(last.count + n);

@@ -489,7 +489,8 @@ TEST(Render, FourSamplesGroupAsOneByOne) {
     std::uint32_t ids[4];
     for (int s = 0, p = pattern; s < 4; ++s, p /= 5) ids[s] = choices[p % 5];
     const int count = raster::group_samples(ids, offsets, fast);
-    ASSERT_EQ(count, raster::group_samples_one_by_one(ids, offsets, plain)) << "pattern " << pattern;
+    ASSERT_EQ(count, raster::group_samples_one_by_one(ids, offsets, plain))
+        << "pattern " << pattern;
     for (int g = 0; g < count; ++g) {
       ASSERT_EQ(fast[g].triangle, plain[g].triangle) << "pattern " << pattern << ", group " << g;
       ASSERT_EQ(fast[g].count, plain[g].count) << "pattern " << pattern << ", group " << g;
