@@ -372,7 +372,7 @@ void resolve_tile(const ResolveContext& r) {
 // A pixel whose samples show more than one triangle (or a triangle and the background), in the
 // multi-sample resolve: its entries and how many of its samples are covered.
 struct MixedPixel {
-  std::uint32_t pixel;  // in the image
+  std::uint32_t pixel;  // in the colour target (the image, or the tile's colours and bytes)
   std::uint32_t first_entry, entry_count;
   int covered;
 };
@@ -423,13 +423,14 @@ void whole_pixel_ids(const std::uint32_t* ids, int samples, int pixels, std::uin
 }
 
 // A piece of a Phong tile's rows, in pixel order, for an 8-bit image (resolve_tile_simple):
-// `count` pixels from tile pixel `pixel` (rows of kTileSize) that show the background, or a run
-// of one triangle whose entries begin at `what`, or one mixed pixel (kMixedPiece | its index).
+// `count` pixels from tile pixel `pixel` (rows of kTileSize) that show the background, or whole
+// pixels of runs whose entries begin at `what`. Mixed pixels are no pieces: they are written
+// after all the pieces (LoosePixels).
 struct PhongPiece {
   std::uint32_t what;
   std::uint16_t pixel, count;
 };
-inline constexpr std::uint32_t kBackgroundPiece = 0xffffffffu, kMixedPiece = 0x80000000u;
+inline constexpr std::uint32_t kBackgroundPiece = 0xffffffffu;
 
 // The colours of single pixels (the mixed ones) bound for a buffer of bytes, kept as they are
 // resolved and written after everything else there in one conversion in the lanes: three
@@ -505,25 +506,24 @@ void resolve_tile_simple(const ResolveContext& r) {
   const bool bytes = r.targets.color8 != nullptr;
   const bool phong_bytes = kMode == ShadingMode::phong && bytes;
   std::array<std::uint8_t, 3 * kTileSize + 4 * kMaxLanes> row_bytes;
-  static thread_local std::vector<std::uint8_t> tile_bytes;  // rows of kTileSize pixels
+  // Laid out as the tile's float colours, which are the colour target of an 8-bit frame (rows
+  // of kTileSize): pixel (x, y) at 3 r.color.index(x, y).
+  static thread_local std::vector<std::uint8_t> tile_bytes;
   static thread_local std::vector<PhongPiece> pieces;
   static thread_local LoosePixels loose;
   loose.count = 0;
   if (phong_bytes) tile_bytes.resize(3 * std::size_t(kTileSize) * kTileSize + 4 * kMaxLanes);
   pieces.clear();
-  auto tile_pixel = [&](int px, int py) {
-    return std::uint16_t((py - r.tile_y) * kTileSize + (px - r.tile_x));
-  };
   // A piece that follows on from the last one (the next pixels, and for a run the next entries:
   // the runs of a covered stretch, across rows where the tile is whole) joins it, so that a
   // stretch is converted in one call, not run by run.
   auto add_piece = [&](std::uint32_t what, int px, int py, int n) {
-    const std::uint16_t pixel = tile_pixel(px, py);
+    const auto pixel = std::uint16_t(r.color.index(px, py));
     if (!pieces.empty()) {
       PhongPiece& last = pieces.back();
-      const bool runs = !(what & kMixedPiece) && !(last.what & kMixedPiece) &&
-                        last.what + last.count == what;
       const bool backgrounds = what == kBackgroundPiece && last.what == kBackgroundPiece;
+      const bool runs = what != kBackgroundPiece && last.what != kBackgroundPiece &&
+                        last.what + last.count == what;
       if (last.pixel + last.count == pixel && (runs || backgrounds)) {
         last.count = std::uint16_t(last.count + n);
         return;
@@ -573,11 +573,7 @@ void resolve_tile_simple(const ResolveContext& r) {
         entries.back[i] = t.facing == Facing::back ? 1.0f : 0.0f;
         entries.weight[i] = float(groups[g].count);
         entries.add_to_run(i, material_of(t));
-        if (g == 0) {
-          if (phong_bytes)
-            add_piece(kMixedPiece | std::uint32_t(mixed.size()), px, py, 1);
-          mixed.push_back({pixel, std::uint32_t(i), 0, covered});
-        }
+        if (g == 0) mixed.push_back({pixel, std::uint32_t(i), 0, covered});
         mixed.back().entry_count++;
       }
     }
@@ -702,17 +698,16 @@ void resolve_tile_simple(const ResolveContext& r) {
       std::uint8_t* out = tile_bytes.data() + 3 * std::size_t(piece.pixel);
       if (piece.what == kBackgroundPiece) {
         fill_bytes(out, piece.count, background_bytes);
-      } else if (piece.what & kMixedPiece) {
-        loose.add(piece.pixel, mixed_color(mixed[piece.what & ~kMixedPiece]));
       } else {
         const float* const run[3] = {lit[0] + piece.what, lit[1] + piece.what, lit[2] + piece.what};
         frame.lanes->colors_to_unorm8(run, piece.count, out);
       }
     }
+    for (const MixedPixel& m : mixed) loose.add(std::uint16_t(m.pixel), mixed_color(m));
     loose.write(*frame.lanes, tile_bytes.data());
     for (int py = r.tile_y; py <= r.tile_y1; ++py)
       copy_past_cache(r.targets.color8->row(py) + 3 * std::size_t(r.tile_x),
-                      tile_bytes.data() + 3 * std::size_t(tile_pixel(r.tile_x, py)),
+                      tile_bytes.data() + 3 * r.color.index(r.tile_x, py),
                       3 * std::size_t(r.tile_x1 - r.tile_x + 1));
   }
 }
