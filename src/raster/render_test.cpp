@@ -10,6 +10,7 @@
 #include <cstring>
 #include <numbers>
 #include <random>
+#include <initializer_list>
 #include <string>
 
 namespace phong {
@@ -455,13 +456,11 @@ TEST(Render, EverySimdTargetGivesTheSameImage) {
     }
 }
 
-TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesImage) {
-  // Asking for an extra image sends a frame through the general resolve; the colour image must
-  // not change, at one sample and at several (where edge pixels mix triangles). 2 samples take
-  // whole_pixel_ids' plain loop, 4 its four-pixel one, 8 the SSE2 one. Flat shading with
-  // either source of its colour.
-  TestScene s = varied_scene();
-  for (int samples : {1, 2, 4, 8})
+// Every shading mode at each of the sample counts, flat shading with either source of its
+// colour: check() after they are set in s, with what to report if it fails.
+template <class Check>
+void for_each_resolve_case(TestScene& s, std::initializer_list<int> sample_counts, Check&& check) {
+  for (int samples : sample_counts)
     for (ShadingMode mode : {ShadingMode::gouraud, ShadingMode::phong, ShadingMode::flat})
       for (FlatSource flat : {FlatSource::centroid, FlatSource::last_vertex}) {
         if (mode != ShadingMode::flat && flat != FlatSource::centroid) continue;
@@ -469,13 +468,25 @@ TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesImage) {
         s.settings.shading = mode;
         s.lighting.flat = flat;
         s.settings.aovs = {};
-        const Image specialised = s.draw().color;
-        s.settings.aovs.normal = true;
-        const Image general = s.draw().color;
-        ASSERT_EQ(std::memcmp(specialised.pixels.data(), general.pixels.data(),
-                              general.pixels.size() * sizeof(Color)), 0)
-            << "mode " << int(mode) << ", flat source " << int(flat) << ", " << samples << " samples";
+        check("mode " + std::to_string(int(mode)) + ", flat source " + std::to_string(int(flat)) +
+              ", " + std::to_string(samples) + " samples");
       }
+}
+
+TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesImage) {
+  // Asking for an extra image sends a frame through the general resolve; the colour image must
+  // not change, at one sample and at several (where edge pixels mix triangles). 2 samples take
+  // whole_pixel_ids' plain loop, 4 its four-pixel one, 8 the SSE2 one. Flat shading with
+  // either source of its colour.
+  TestScene s = varied_scene();
+  for_each_resolve_case(s, {1, 2, 4, 8}, [&](const std::string& what) {
+    const Image specialised = s.draw().color;
+    s.settings.aovs.normal = true;
+    const Image general = s.draw().color;
+    ASSERT_EQ(std::memcmp(specialised.pixels.data(), general.pixels.data(),
+                          general.pixels.size() * sizeof(Color)), 0)
+        << what;
+  });
 }
 
 TEST(Render, FourSamplesGroupAsOneByOne) {
@@ -509,33 +520,25 @@ TEST(Render, EightBitOutputIsTheFloatImageConverted) {
   // tile's colours.
   TestScene s = varied_scene();
   s.settings.width = 150, s.settings.height = 97;  // partial tiles on the right and bottom
-  for (int samples : {1, 2, 3, 4})
-    for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong})
-      for (bool with_normals : {false, true})
-        for (FlatSource flat : {FlatSource::centroid, FlatSource::last_vertex}) {
-          if (mode != ShadingMode::flat && flat != FlatSource::centroid) continue;
-          s.settings.samples = samples;
-          s.settings.shading = mode;
-          s.lighting.flat = flat;
-          s.settings.aovs = {};
-          s.settings.aovs.normal = with_normals;
-          s.settings.color_format = ColorFormat::linear_float;
-          const RenderOutput floats = s.draw();
-          s.settings.color_format = ColorFormat::unorm8;
-          const RenderOutput bytes = s.draw();
-          const std::string what = "mode " + std::to_string(int(mode)) + ", " + std::to_string(samples) +
-                                   " samples" + (with_normals ? ", with normals" : "") +
-                                   ", flat source " + std::to_string(int(flat));
-          ASSERT_TRUE(bytes.color.pixels.empty()) << what;
-          ASSERT_EQ(bytes.color8.width, s.settings.width) << what;
-          const Image8 expected = to_unorm8(floats.color);
-          ASSERT_TRUE(bytes.color8.bytes == expected.bytes) << what;
-          if (with_normals) {
-            ASSERT_EQ(std::memcmp(bytes.normal->pixels.data(), floats.normal->pixels.data(),
-                                  floats.normal->pixels.size() * sizeof(Color)), 0)
-                << what;
-          }
-        }
+  for_each_resolve_case(s, {1, 2, 3, 4}, [&](const std::string& what_case) {
+    for (bool with_normals : {false, true}) {
+      s.settings.aovs.normal = with_normals;
+      s.settings.color_format = ColorFormat::linear_float;
+      const RenderOutput floats = s.draw();
+      s.settings.color_format = ColorFormat::unorm8;
+      const RenderOutput bytes = s.draw();
+      const std::string what = what_case + (with_normals ? ", with normals" : "");
+      ASSERT_TRUE(bytes.color.pixels.empty()) << what;
+      ASSERT_EQ(bytes.color8.width, s.settings.width) << what;
+      const Image8 expected = to_unorm8(floats.color);
+      ASSERT_TRUE(bytes.color8.bytes == expected.bytes) << what;
+      if (with_normals) {
+        ASSERT_EQ(std::memcmp(bytes.normal->pixels.data(), floats.normal->pixels.data(),
+                              floats.normal->pixels.size() * sizeof(Color)), 0)
+            << what;
+      }
+    }
+  });
 }
 
 TEST(Render, LargeTrianglesGiveTheSameImageOnEverySimdTarget) {
