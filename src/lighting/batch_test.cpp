@@ -107,6 +107,32 @@ TEST(LightingBatch, GivesTheSameBitsOnEveryTarget) {
   }
 }
 
+TEST(LightingBatch, GivesTheSameBitsOnEveryTargetForEveryCountOfPoints) {
+  // Every length of a call's last group: a kernel of register pairs ends with a padded pair or
+  // with one register of it (shade_points.cpp), and both must be the scalar bits.
+  // Before each call, other points through the scalar kernel: a point the target failed to
+  // write would show their colour, not the right one left in the batch's buffers by the call
+  // before.
+  RandomScene s = random_scene(13, 70), other = random_scene(17, 70);
+  LightingOptions o = profile_options(Profile::notes);
+  for (std::size_t count = 1; count <= s.points.size(); ++count) {
+    const std::span<const SurfacePoint> points(s.points.data(), count);
+    std::vector<Color> reference(count), out(count);
+    evaluate_lighting_batch(points, std::span(s.eyes.data(), 1), s.material, s.lights, o,
+                            reference, SimdTarget::scalar);
+    for (SimdTarget target : supported_simd_targets()) {
+      evaluate_lighting_batch(std::span<const SurfacePoint>(other.points.data(), count),
+                              std::span(other.eyes.data(), 1), other.material, other.lights, o,
+                              out, SimdTarget::scalar);
+      evaluate_lighting_batch(points, std::span(s.eyes.data(), 1), s.material, s.lights, o, out,
+                              target);
+      for (std::size_t i = 0; i < count; ++i)
+        ASSERT_EQ(out[i], reference[i])
+            << simd_target_name(target) << ", " << count << " points, point " << i;
+    }
+  }
+}
+
 TEST(LightingBatch, ParsesTheTargetNamesOfPhongSimd) {
   EXPECT_EQ(parse_simd_target("avx512"), SimdTarget::avx512);
   EXPECT_EQ(parse_simd_target("scalar"), SimdTarget::scalar);

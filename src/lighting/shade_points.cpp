@@ -20,90 +20,112 @@ constexpr bool kHasAvx512 = true;
 #else
 constexpr bool kHasAvx512 = false;
 #endif
-// 16 lanes on a target without 16-lane registers: two groups of 8 side by side (lanes.hpp).
+// A pair of registers side by side (lanes.hpp): 16 lanes on AVX2, 32 on AVX-512. The kernel
+// waits on the latency of its chains (square root, divisions, squarings), so a second group's
+// independent chains fill the wait: on AVX-512, 1.9 ns per pixel-light with one register of 16,
+// 1.4 with a pair (docs/performance.md, session 14).
 template <int N>
-using LanesOf = std::conditional_t<N == 16 && !kHasAvx512, LanePair<Lanes<8>>, Lanes<N>>;
+using LanesOf = std::conditional_t<N == 16 && !kHasAvx512, LanePair<Lanes<8>>,
+                                   std::conditional_t<N == 32, LanePair<Lanes<16>>, Lanes<N>>>;
 using F = std::conditional_t<kN == 1, float, LanesOf<kN == 1 ? 4 : kN>>;
 
-[[maybe_unused]] inline float load_lanes(const float* p, float*) { return *p; }
+// A call's last group, when it fills no more than one register of a pair, is shaded with that
+// one (Half), not with a pair of which one half is padding.
 template <class L>
-inline L load_lanes(const float* p, L*) { return L::load(p); }
-inline F load(const float* p) { return load_lanes(p, static_cast<F*>(nullptr)); }
+struct HalfOf {
+  using type = L;
+};
+template <class L>
+struct HalfOf<LanePair<L>> {
+  using type = L;
+};
+using Half = typename HalfOf<F>::type;
+
+template <class L>
+constexpr int lane_count() {
+  if constexpr (std::is_same_v<L, float>) return 1;
+  else return L::kCount;
+}
+
+template <class L>
+inline L load(const float* p) {
+  if constexpr (std::is_same_v<L, float>) return *p;
+  else return L::load(p);
+}
 
 [[maybe_unused]] inline void store(float v, float* p) { *p = v; }
 template <class L>
 inline void store(const L& v, float* p) { v.store(p); }
 
-[[maybe_unused]] inline Material uniform_material(const Material& m, float*) { return m; }
 template <class L>
-inline MaterialLanes<L> uniform_material(const Material& m, L*) { return broadcast<L>(m); }
-
-template <class V = Vec3T<F>>
-inline V load3(const float* const (&arrays)[3], std::size_t i) {
-  return {load(arrays[0] + i), load(arrays[1] + i), load(arrays[2] + i)};
+inline MaterialOf<L> uniform_material(const Material& m) {
+  if constexpr (std::is_same_v<L, float>) return m;
+  else return broadcast<L>(m);
 }
-inline void store3(const ColorOf<F>& c, float* const (&arrays)[3], std::size_t i) {
+
+template <class L, class V = Vec3T<L>>
+inline V load3(const float* const (&arrays)[3], std::size_t i) {
+  return {load<L>(arrays[0] + i), load<L>(arrays[1] + i), load<L>(arrays[2] + i)};
+}
+template <class L>
+inline void store3(const ColorOf<L>& c, float* const (&arrays)[3], std::size_t i) {
   for (int k = 0; k < 3; ++k) store(c[std::size_t(k)], arrays[k] + i);
 }
 
-// The kN points from index i on. with_colors: a copy of the uniform material, whose rho_a and
+// The lanes of L from index i on. with_colors: a copy of the uniform material, whose rho_a and
 // rho_d the points' vertex colours replace here when they have them.
-template <bool kTerms>
+template <class L, bool kTerms>
 [[gnu::always_inline]] inline void shade_lanes(const PointArrays& in, std::size_t i,
-                                               const Eye& eye, const MaterialOf<F>& uniform,
-                                               MaterialOf<F>& with_colors,
+                                               const Eye& eye, const MaterialOf<L>& uniform,
+                                               MaterialOf<L>& with_colors,
                                                std::span<const Light> lights,
                                                const LightingOptions& o, const ShadedArrays& out) {
-  if (in.color[0]) with_colors.ambient = with_colors.diffuse = load3<ColorOf<F>>(in.color, i);
-  const MaterialOf<F>& m = in.color[0] ? with_colors : uniform;
-  Vec3T<F> x = load3(in.position, i);
-  MaskOf<F> back = in.back ? load(in.back + i) > F(0.5f) : MaskOf<F>{};
-  Vec3T<F> eye_position = in.eye_position[0] ? load3(in.eye_position, i)
-                                             : broadcast<F>(eye.position);
-  Vec3T<F> towards = in.towards_viewer[0] ? load3(in.towards_viewer, i)
-                                          : broadcast<F>(eye.towards_viewer);
-  Vec3T<F> normal = load3(in.normal, i);
+  if (in.color[0]) with_colors.ambient = with_colors.diffuse = load3<L, ColorOf<L>>(in.color, i);
+  const MaterialOf<L>& m = in.color[0] ? with_colors : uniform;
+  Vec3T<L> x = load3<L>(in.position, i);
+  MaskOf<L> back = in.back ? load<L>(in.back + i) > L(0.5f) : MaskOf<L>{};
+  Vec3T<L> eye_position = in.eye_position[0] ? load3<L>(in.eye_position, i)
+                                             : broadcast<L>(eye.position);
+  Vec3T<L> towards = in.towards_viewer[0] ? load3<L>(in.towards_viewer, i)
+                                          : broadcast<L>(eye.towards_viewer);
+  Vec3T<L> normal = load3<L>(in.normal, i);
   if (in.normal_form == NormalForm::interpolated) normal = normalize_or_zero(normal);
-  ShadingFrameT<F> frame = shading_frame<F>(x, normal, back, eye_position, towards, o);
-  ColorOf<F> sum;
+  ShadingFrameT<L> frame = shading_frame<L>(x, normal, back, eye_position, towards, o);
+  ColorOf<L> sum;
   if constexpr (kTerms) {
-    ColorOf<F> ambient = m.ambient * broadcast<F>(o.global_ambient), diffuse{}, specular{};
-    sum = sum_lighting<Detail::terms, F>(frame, x, m, lights, o,
-                                         [&](const LightContributionT<F>& c) {
+    ColorOf<L> ambient = m.ambient * broadcast<L>(o.global_ambient), diffuse{}, specular{};
+    sum = sum_lighting<Detail::terms, L>(frame, x, m, lights, o,
+                                         [&](const LightContributionT<L>& c) {
                                            ambient += c.ambient;
                                            diffuse += c.diffuse;
                                            specular += c.specular;
                                          });
-    store3(m.emissive, out.terms[0], i);
-    store3(ambient, out.terms[1], i);
-    store3(diffuse, out.terms[2], i);
-    store3(specular, out.terms[3], i);
+    store3<L>(m.emissive, out.terms[0], i);
+    store3<L>(ambient, out.terms[1], i);
+    store3<L>(diffuse, out.terms[2], i);
+    store3<L>(specular, out.terms[3], i);
   } else {
-    sum = sum_lighting<Detail::terms, F>(frame, x, m, lights, o,
-                                         [](const LightContributionT<F>&) {});
+    sum = sum_lighting<Detail::terms, L>(frame, x, m, lights, o,
+                                         [](const LightContributionT<L>&) {});
   }
-  store3(finish_color(sum, o), out.color, i);
+  store3<L>(finish_color(sum, o), out.color, i);
 }
 
-template <bool kTerms>
-void shade_all(const PointArrays& in, std::size_t count, const Eye& eye, const Material& material,
-               std::span<const Light> lights, const LightingOptions& o, const ShadedArrays& out) {
-  const MaterialOf<F> m = uniform_material(material, static_cast<F*>(nullptr));
-  // Made once per call, not per group: a local in shade_lanes was constructed for every group,
-  // 768 bytes at 16 lanes, colours or not.
-  MaterialOf<F> with_colors = m;
-  std::size_t i = 0;
-  for (; i + kN <= count; i += kN) shade_lanes<kTerms>(in, i, eye, m, with_colors, lights, o, out);
-  if (i == count) return;
-  // The last, partial group: through arrays of kN values, the unused lanes copies of the last
-  // point (so they compute nothing unusual), of which only the used ones are written back.
-  const std::size_t rest = count - i;
-  float inputs[16][kN], outputs[15][kN] = {};
+// The last `rest` points from index i on, fewer than L's lanes: through arrays of a full group
+// of L, the unused lanes copies of the last point (so they compute nothing unusual), of which
+// only the used ones are written back.
+template <class L, bool kTerms>
+void shade_padded(const PointArrays& in, std::size_t i, std::size_t rest, const Eye& eye,
+                  const MaterialOf<L>& m, MaterialOf<L>& with_colors,
+                  std::span<const Light> lights, const LightingOptions& o,
+                  const ShadedArrays& out) {
+  constexpr int kLanesOfL = lane_count<L>();
+  float inputs[16][kLanesOfL], outputs[15][kLanesOfL] = {};
   int next_input = 0;
   auto pad = [&](const float* source) -> const float* {
     if (!source) return nullptr;
     float* lanes = inputs[next_input++];
-    for (std::size_t k = 0; k < std::size_t(kN); ++k) lanes[k] = source[i + std::min(k, rest - 1)];
+    for (std::size_t k = 0; k < std::size_t(kLanesOfL); ++k) lanes[k] = source[i + std::min(k, rest - 1)];
     return lanes;
   };
   PointArrays tail;
@@ -124,13 +146,36 @@ void shade_all(const PointArrays& in, std::size_t count, const Eye& eye, const M
       for (int k = 0; k < 3; ++k) tail_terms[t][k] = outputs[3 + 3 * t + k];
     tail_out.terms = tail_terms;
   }
-  shade_lanes<kTerms>(tail, 0, eye, m, with_colors, lights, o, tail_out);
+  shade_lanes<L, kTerms>(tail, 0, eye, m, with_colors, lights, o, tail_out);
   for (std::size_t k = 0; k < rest; ++k) {
     for (int c = 0; c < 3; ++c) out.color[c][i + k] = outputs[c][k];
     if (out.terms)
       for (int t = 0; t < 4; ++t)
         for (int c = 0; c < 3; ++c) out.terms[t][c][i + k] = outputs[3 + 3 * t + c][k];
   }
+}
+
+template <bool kTerms>
+void shade_all(const PointArrays& in, std::size_t count, const Eye& eye, const Material& material,
+               std::span<const Light> lights, const LightingOptions& o, const ShadedArrays& out) {
+  const MaterialOf<F> m = uniform_material<F>(material);
+  // Made once per call, not per group: a local in shade_lanes was constructed for every group,
+  // 768 bytes at 16 lanes, colours or not.
+  MaterialOf<F> with_colors = m;
+  std::size_t i = 0;
+  for (; i + kN <= count; i += kN) shade_lanes<F, kTerms>(in, i, eye, m, with_colors, lights, o, out);
+  if (i == count) return;
+  // A pair's two halves run side by side, each waiting on its chains less than one group alone
+  // (docs/performance.md): an end of more than half the lanes is one padded pair, a shorter one a
+  // padded half, which does half the work.
+  const std::size_t rest = count - i;
+  if (rest > std::size_t(lane_count<Half>())) {
+    shade_padded<F, kTerms>(in, i, rest, eye, m, with_colors, lights, o, out);
+    return;
+  }
+  const MaterialOf<Half> half_m = uniform_material<Half>(material);
+  MaterialOf<Half> half_with_colors = half_m;
+  shade_padded<Half, kTerms>(in, i, rest, eye, half_m, half_with_colors, lights, o, out);
 }
 
 }  // namespace
