@@ -36,10 +36,13 @@ endfunction()
 # namespace (PHONG_SIMD_TARGET) with its lane count (PHONG_SIMD_LANES): scalar, SSE4, AVX2 and
 # AVX-512 with run-time dispatch, or one build for the compiler's own flags (docs/design.md,
 # "SIMD"). Exact IEEE arithmetic on every target: no contraction into fused multiply-adds.
-# AVX2_LANES n, AVX512_LANES n: the AVX2 and AVX-512 builds' lane counts (default 8 and 16, one
+# SSE4_LANES, AVX2_LANES, AVX512_LANES n: those builds' lane counts (default 4, 8 and 16, one
 # register; twice that is a pair of registers, side by side).
 function(phong_add_simd_kernels name source)
-  cmake_parse_arguments(PARSE_ARGV 2 kernel "" "AVX2_LANES;AVX512_LANES" "")
+  cmake_parse_arguments(PARSE_ARGV 2 kernel "" "SSE4_LANES;AVX2_LANES;AVX512_LANES" "")
+  if(NOT kernel_SSE4_LANES)
+    set(kernel_SSE4_LANES 4)
+  endif()
   if(NOT kernel_AVX2_LANES)
     set(kernel_AVX2_LANES 8)
   endif()
@@ -48,7 +51,7 @@ function(phong_add_simd_kernels name source)
   endif()
   if(PHONG_SIMD_DISPATCH)
     target_compile_definitions(phong_${name} PRIVATE PHONG_SIMD_DISPATCH=1)
-    set(variants "scalar 1" "sse4 4 -msse4.2" "avx2 ${kernel_AVX2_LANES} -mavx2" "avx512 ${kernel_AVX512_LANES} -mavx512f -mavx512bw -mavx512dq -mavx512vl")
+    set(variants "scalar 1" "sse4 ${kernel_SSE4_LANES} -msse4.2" "avx2 ${kernel_AVX2_LANES} -mavx2" "avx512 ${kernel_AVX512_LANES} -mavx512f -mavx512bw -mavx512dq -mavx512vl")
   else()
     target_compile_definitions(phong_${name} PRIVATE PHONG_SIMD_DISPATCH=0)
     set(variants "native ${PHONG_SIMD_NATIVE_LANES}")

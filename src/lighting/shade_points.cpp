@@ -20,13 +20,20 @@ constexpr bool kHasAvx512 = true;
 #else
 constexpr bool kHasAvx512 = false;
 #endif
-// A pair of registers side by side (lanes.hpp): 16 lanes on AVX2, 32 on AVX-512. The kernel
-// waits on the latency of its chains (square root, divisions, squarings), so a second group's
-// independent chains fill the wait: on AVX-512, 1.9 ns per pixel-light with one register of 16,
-// 1.4 with a pair (docs/performance.md, session 14).
+#if defined(__AVX2__)
+constexpr bool kHasAvx2 = true;
+#else
+constexpr bool kHasAvx2 = false;
+#endif
+// A pair of registers side by side (lanes.hpp): 8 lanes on SSE4, 16 on AVX2, 32 on AVX-512.
+// The kernel waits on the latency of its chains (square root, divisions, squarings), so a
+// second group's independent chains fill the wait: on AVX-512, 1.75 to 1.99 ns per pixel-light
+// with one register of 16, 1.20 with a pair (docs/performance.md, session 14).
 template <int N>
-using LanesOf = std::conditional_t<N == 16 && !kHasAvx512, LanePair<Lanes<8>>,
-                                   std::conditional_t<N == 32, LanePair<Lanes<16>>, Lanes<N>>>;
+using LanesOf = std::conditional_t<
+    N == 8 && !kHasAvx2, LanePair<Lanes<4>>,
+    std::conditional_t<N == 16 && !kHasAvx512, LanePair<Lanes<8>>,
+                       std::conditional_t<N == 32, LanePair<Lanes<16>>, Lanes<N>>>>;
 using F = std::conditional_t<kN == 1, float, LanesOf<kN == 1 ? 4 : kN>>;
 
 // A call's last group, when it fills no more than one register of a pair, is shaded with that
