@@ -533,7 +533,14 @@ void resolve_tile_simple(const ResolveContext& r) {
   };
   using Bytes3 = std::array<std::uint8_t, 3>;
   auto bytes_of = [](const Color& c) { return Bytes3{to_unorm8(c.r), to_unorm8(c.g), to_unorm8(c.b)}; };
+  // A stretch of one colour, 16 pixels (48 bytes) a copy: byte by byte, the background of a
+  // model's tiles was an eighth of the Phong resolve's samples (the bunny).
   auto fill_bytes = [](std::uint8_t* p, int count, const Bytes3& rgb) {
+    if (count >= 16) {
+      std::array<std::uint8_t, 48> sixteen;
+      for (std::size_t i = 0; i < 16; ++i) std::copy_n(rgb.data(), 3, &sixteen[3 * i]);
+      for (; count >= 16; count -= 16, p += 48) std::copy_n(sixteen.data(), 48, p);
+    }
     for (; count > 0; --count, p += 3) std::copy_n(rgb.data(), 3, p);
   };
   auto put_bytes = [&](int px, int end, const Bytes3& rgb) {
