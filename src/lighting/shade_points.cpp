@@ -27,8 +27,8 @@ constexpr bool kHasAvx2 = false;
 #endif
 // A pair of registers side by side (lanes.hpp): 8 lanes on SSE4, 16 on AVX2, 32 on AVX-512.
 // The kernel waits on the latency of its chains (square root, divisions, squarings), so a
-// second group's independent chains fill the wait: on AVX-512, 1.75 to 1.99 ns per pixel-light
-// with one register of 16, 1.20 with a pair (docs/performance.md, session 14).
+// second group's independent chains fill the wait: on AVX-512, 1.89 to 2.01 ns per pixel-light
+// with one register of 16, 1.21 to 1.44 with a pair (docs/performance.md, session 14).
 template <int N>
 using LanesOf = std::conditional_t<
     N == 8 && !kHasAvx2, LanePair<Lanes<4>>,
