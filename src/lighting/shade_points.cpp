@@ -50,13 +50,13 @@ using Half = typename HalfOf<F>::type;
 
 template <class L>
 constexpr int lane_count() {
-  if constexpr (std::is_same_v<L, float>) return 1;
+  if constexpr (kIsOneLane<L>) return 1;
   else return L::kCount;
 }
 
 template <class L>
 inline L load(const float* p) {
-  if constexpr (std::is_same_v<L, float>) return *p;
+  if constexpr (kIsOneLane<L>) return *p;
   else return L::load(p);
 }
 
@@ -66,7 +66,7 @@ inline void store(const L& v, float* p) { v.store(p); }
 
 template <class L>
 inline MaterialOf<L> uniform_material(const Material& m) {
-  if constexpr (std::is_same_v<L, float>) return m;
+  if constexpr (kIsOneLane<L>) return m;
   else return broadcast<L>(m);
 }
 

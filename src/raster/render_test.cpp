@@ -8,9 +8,9 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <initializer_list>
 #include <numbers>
 #include <random>
-#include <initializer_list>
 #include <string>
 
 namespace phong {
