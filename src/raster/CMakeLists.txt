@@ -1,6 +1,6 @@
 phong_add_module(raster
   SOURCES parallel.cpp transform.cpp clip.cpp setup.cpp bin.cpp fragment.cpp rasterize.cpp
-          image_rows.cpp lane_dispatch.cpp render.cpp
+          image_rows.cpp lane_dispatch.cpp draw_order.cpp render.cpp
   DEPENDS phong::math phong::lighting phong::mesh phong::image Threads::Threads
   TESTS render_test.cpp)
 

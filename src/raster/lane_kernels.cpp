@@ -68,10 +68,12 @@ V select(const Int32s& mask, const V& yes, const V& no) {
 // The edge tests in lanes of `Edges` (32-bit when the triangle is small enough for every value
 // to fit, 64-bit otherwise: TriangleSetup::narrow_edges), the depth in double as
 // window_depth evaluates it, the depth test and the writes masked per lane. kColor (one sample
-// per pixel only): the samples that pass take the triangle's colour, not its id.
-template <class Edges, class Edge, bool kColor>
-void cover_rows(const TriangleSetup& t, std::uint32_t id, const float* planes, int x0, int y0,
-                int x1, int y1, const CoverageBuffer& buffer, const ColorPlanes* colors) {
+// per pixel only): the samples that pass take the triangle's colour, not its id. kTies: depth
+// ties go to the triangle first in the mesh (CoverageBuffer::submission).
+template <class Edges, class Edge, bool kColor, bool kTies>
+void cover_rows(const TriangleSetup& t, std::uint32_t id, std::uint32_t submission,
+                const float* planes, int x0, int y0, int x1, int y1, const CoverageBuffer& buffer,
+                const ColorPlanes* colors) {
   const LanePattern& pattern = *buffer.pattern;
   const Int32s lane_dx = load<Int32s>(pattern.dx.data()), lane_dy = load<Int32s>(pattern.dy.data());
   const Int32s lane_pixel = load<Int32s>(pattern.pixel.data());
@@ -89,6 +91,7 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, const float* planes, i
   const Doubles lane_x = __builtin_convertvector(lane_dx, Doubles);
   const Doubles lane_y = __builtin_convertvector(lane_dy, Doubles);
   const Uint32s triangle_id = Uint32s{} + id;
+  const Uint32s own_submission = Uint32s{} + submission;
   const int samples = buffer.samples;
   // What changes from one group to the next is stepped where the step is exact: the edges
   // (integers: one value per edge, added to the lanes' offsets), the lanes' room to the row's
@@ -139,7 +142,13 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, const float* planes, i
       const Floats z = __builtin_convertvector(t.z_a * x + depth_y + t.z_c, Floats);
       float* depth = buffer.depth + base;
       const Floats old_z = load<Floats>(depth);
-      const Int32s nearer = inside & (z < old_z);
+      Int32s nearer = inside & (z < old_z);
+      if constexpr (kTies) {
+        std::uint32_t* owner = buffer.submission + base;
+        const Uint32s old_owner = load<Uint32s>(owner);
+        nearer |= inside & (z == old_z) & (z < kClearDepth) & Int32s(own_submission < old_owner);
+        store(owner, select(nearer, own_submission, old_owner));
+      }
       store(depth, select(nearer, z, old_z));
       if constexpr (kColor) {
         // plane_at's a dx + b dy + c, in its order, with b dy taken per row.
@@ -160,20 +169,31 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, const float* planes, i
   }
 }
 
-void cover(const TriangleSetup& t, std::uint32_t id, int x0, int y0, int x1, int y1,
-           const CoverageBuffer& buffer) {
-  if (t.narrow_edges)
-    cover_rows<Int32s, std::int32_t, false>(t, id, nullptr, x0, y0, x1, y1, buffer, nullptr);
+// The kernel for the triangle's edges (narrow_edges) and for the buffer (ties by submission).
+template <bool kColor>
+void cover_with(const TriangleSetup& t, std::uint32_t id, std::uint32_t submission,
+                const float* planes, int x0, int y0, int x1, int y1, const CoverageBuffer& buffer,
+                const ColorPlanes* colors) {
+  const bool ties = buffer.submission != nullptr;
+  if (t.narrow_edges && !ties)
+    cover_rows<Int32s, std::int32_t, kColor, false>(t, id, submission, planes, x0, y0, x1, y1, buffer, colors);
+  else if (t.narrow_edges)
+    cover_rows<Int32s, std::int32_t, kColor, true>(t, id, submission, planes, x0, y0, x1, y1, buffer, colors);
+  else if (!ties)
+    cover_rows<Int64s, std::int64_t, kColor, false>(t, id, submission, planes, x0, y0, x1, y1, buffer, colors);
   else
-    cover_rows<Int64s, std::int64_t, false>(t, id, nullptr, x0, y0, x1, y1, buffer, nullptr);
+    cover_rows<Int64s, std::int64_t, kColor, true>(t, id, submission, planes, x0, y0, x1, y1, buffer, colors);
 }
 
-void cover_and_color(const TriangleSetup& t, const float* planes, int x0, int y0, int x1, int y1,
-                     const CoverageBuffer& buffer, const ColorPlanes& colors) {
-  if (t.narrow_edges)
-    cover_rows<Int32s, std::int32_t, true>(t, 0, planes, x0, y0, x1, y1, buffer, &colors);
-  else
-    cover_rows<Int64s, std::int64_t, true>(t, 0, planes, x0, y0, x1, y1, buffer, &colors);
+void cover(const TriangleSetup& t, std::uint32_t id, std::uint32_t submission, int x0, int y0,
+           int x1, int y1, const CoverageBuffer& buffer) {
+  cover_with<false>(t, id, submission, nullptr, x0, y0, x1, y1, buffer, nullptr);
+}
+
+void cover_and_color(const TriangleSetup& t, const float* planes, std::uint32_t submission,
+                     int x0, int y0, int x1, int y1, const CoverageBuffer& buffer,
+                     const ColorPlanes& colors) {
+  cover_with<true>(t, 0, submission, planes, x0, y0, x1, y1, buffer, &colors);
 }
 
 // Byte i of the packed RGB of kN pixels: byte i % 3 of pixel i / 3's 32-bit r | g << 8 | b << 16

@@ -26,13 +26,23 @@ struct LanePattern {
 };
 LanePattern lane_pattern(int lanes, const std::array<int, 2>* offsets, int samples);
 
+// The depth a tile's samples start at: glClearDepth(1) with GL_LESS, so no sample keeps it
+// once drawn.
+inline constexpr float kClearDepth = 1.0f;
+
 // A tile's visibility buffer: per pixel (rows of kTileSize), `samples` consecutive entries.
+// When the frame draws its triangles in another order than the mesh's (FrameContext::
+// submission), `submission` holds, per sample, the mesh's number of the triangle there, valid
+// where the depth is below kClearDepth (a triangle was drawn): a triangle also takes a sample
+// of equal depth from one later in the mesh. The depth test then gives what GL_LESS gives
+// drawing in the mesh's order, in any order.
 struct CoverageBuffer {
   std::uint32_t* triangle;
   float* depth;
   int tile_x, tile_y;
   int samples;
   const LanePattern* pattern;
+  std::uint32_t* submission = nullptr;
 };
 
 // A tile's colours drawn as coverage goes (Gouraud at one sample with no extra images: its
@@ -55,13 +65,15 @@ struct PlaneOutput {
 struct RasterLanes {
   int lanes;
   // Coverage and depth (GL_LESS) of triangle t, drawn as `id`, over pixels [x0, x1] x [y0, y1]
-  // of the buffer's tile. Only for sample counts that divide `lanes`.
-  void (*cover)(const TriangleSetup& t, std::uint32_t id, int x0, int y0, int x1, int y1,
-                const CoverageBuffer& buffer);
+  // of the buffer's tile; `submission` is its number in the mesh, when the buffer has them.
+  // Only for sample counts that divide `lanes`.
+  void (*cover)(const TriangleSetup& t, std::uint32_t id, std::uint32_t submission, int x0,
+                int y0, int x1, int y1, const CoverageBuffer& buffer);
   // The same at one sample per pixel, writing the colour of triangle t (planes: its planes) at
   // each pixel it wins, as evaluate_planes computes it, instead of its id.
-  void (*cover_and_color)(const TriangleSetup& t, const float* planes, int x0, int y0, int x1,
-                          int y1, const CoverageBuffer& buffer, const ColorPlanes& colors);
+  void (*cover_and_color)(const TriangleSetup& t, const float* planes, std::uint32_t submission,
+                          int x0, int y0, int x1, int y1, const CoverageBuffer& buffer,
+                          const ColorPlanes& colors);
   // The colours cover_and_color drew along `count` pixels of a tile row, in 8 bits (the
   // conversion of to_unorm8) into out, 3 bytes a pixel: a pixel whose depth is still
   // clear_depth shows the background.

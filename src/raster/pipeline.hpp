@@ -68,6 +68,25 @@ struct VertexStage {
   MeshKey vertex_material_of;
 };
 
+// A mesh drawn in an order with more locality than its own (draw_order.cpp): local triangle k
+// is mesh triangle triangle_of[k], local vertex v mesh vertex vertex_of[v] (local_vertex is the
+// inverse). The order, and the copy's triangles, are kept for the mesh's arrays (`of`), as the
+// Renderer keeps what it derives from a mesh's topology; the copy's vertices are copied again
+// every frame.
+struct LocalOrder {
+  VertexStage::MeshKey of;
+  bool decided = false;  // whether the mesh `of` gets an order (in_use), once drawn twice
+  bool in_use = false;
+  std::vector<std::uint32_t> triangle_of, vertex_of, local_vertex;
+  TriangleMesh mesh;
+};
+
+class WorkerPool;
+
+// The copy of `mesh` to draw instead, in `order`, or null to draw the mesh as it is (its first
+// frame, a small mesh, or one whose triangles already come with locality).
+const TriangleMesh* local_mesh_for(const TriangleMesh& mesh, LocalOrder& order, WorkerPool& pool);
+
 struct ClipVertex {
   Vec4 clip;
   std::array<float, 3> weights;  // of the original triangle's three vertices
@@ -146,12 +165,14 @@ struct FrameContext {
   const RasterLanes* lanes;      // the same target's
   PlaneLayout planes;
   FrameUse use;
+  // When the mesh is drawn in a local order: the mesh's own number of each triangle drawn, by
+  // which the depth test breaks ties (of equal depth, the triangle first in the mesh wins, as
+  // drawing in the mesh's order gives). Null when the mesh is drawn in its own order.
+  const std::uint32_t* submission = nullptr;
   const Eye& eye() const { return eye_at; }
 };
 
 FrameContext make_frame_context(const DrawInput& input, FrameUse use = FrameUse::render);
-
-class WorkerPool;
 
 // Whether the frame lights its vertices (Gouraud, and flat shading from OpenGL's provoking
 // vertex) rather than its pixels.

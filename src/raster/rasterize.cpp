@@ -16,8 +16,6 @@ namespace phong::raster {
 
 namespace {
 
-constexpr float kClearDepth = 1.0f;  // glClearDepth(1) with GL_LESS: no sample keeps it once drawn
-
 // The end of the run of equal triangle ids that starts at ids[begin]: the first index up to
 // last + 1 whose id differs. Four ids at a time: a run's length is hard to predict, so the
 // one-at-a-time loop was a fifth of the Phong resolve, most of it a branch missed per run.
@@ -52,6 +50,7 @@ void prefetch_triangle(const SetupStage::Chunk& chunk, std::uint32_t place,
 
 struct TileBuffers {
   std::vector<std::uint32_t> triangle;  // per sample: index into SetupStage::triangles
+  std::vector<std::uint32_t> submission;  // per sample, in a local draw order: CoverageBuffer::submission
   std::vector<float> depth;
   std::vector<Color> color;  // the tile's colours before their 8-bit conversion (ColorFormat::unorm8)
   std::vector<float> drawn_colors;  // ColorPlanes' three planes, when colours are drawn with coverage
@@ -59,9 +58,10 @@ struct TileBuffers {
 
 // Coverage and depth of one triangle for the sample counts the lane kernels do not take (those
 // that do not divide the lane count), one sample at a time, with the same edge and depth
-// formulas (covers, window_depth).
-void rasterize_triangle_by_sample(const TriangleSetup& t, std::uint32_t index, int x0, int y0,
-                                  int x1, int y1, const CoverageBuffer& buffer,
+// formulas (covers, window_depth) and depth test (ties as CoverageBuffer::submission says).
+void rasterize_triangle_by_sample(const TriangleSetup& t, std::uint32_t index,
+                                  std::uint32_t submission, int x0, int y0, int x1, int y1,
+                                  const CoverageBuffer& buffer,
                                   const std::vector<std::array<int, 2>>& offsets) {
   const int samples = buffer.samples;
   for (int py = y0; py <= y1; ++py) {
@@ -72,7 +72,12 @@ void rasterize_triangle_by_sample(const TriangleSetup& t, std::uint32_t index, i
         const std::int64_t Y = std::int64_t(py) * kSubpixel + offsets[s][1];
         if (!covers(t, X, Y)) continue;
         const float z = window_depth(t, X, Y);
-        if (z < buffer.depth[k]) buffer.depth[k] = z, buffer.triangle[k] = index;
+        const bool tie_won = buffer.submission && z == buffer.depth[k] && z < kClearDepth &&
+                             submission < buffer.submission[k];
+        if (!(z < buffer.depth[k] || tie_won)) continue;
+        buffer.depth[k] = z;
+        buffer.triangle[k] = index;
+        if (buffer.submission) buffer.submission[k] = submission;
       }
     }
   }
@@ -780,8 +785,15 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
   const bool in_lanes = lanes.covers_samples(samples);
   static thread_local LanePattern pattern;
   if (in_lanes) pattern = lane_pattern(lanes.lanes, offsets.data(), samples);
+  // In a local draw order, each sample's triangle's number in the mesh breaks depth ties. Not
+  // cleared: it is read only where a triangle was drawn (CoverageBuffer).
+  std::uint32_t* submission = nullptr;
+  if (frame.submission) {
+    buffers.submission.resize(tile_samples + kMaxLanes);
+    submission = buffers.submission.data();
+  }
   const CoverageBuffer coverage{buffers.triangle.data(), buffers.depth.data(), tile_x, tile_y,
-                                samples, &pattern};
+                                samples, &pattern, submission};
 
   TriangleSetup fitted;
   for (int c = 0; c < setups.chunk_count; ++c) {
@@ -805,12 +817,14 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
       const bool large = t.max_x - t.min_x >= kTileSize || t.max_y - t.min_y >= kTileSize;
       if (large && !fit_to_tile_part(t, x0, y0, x1, y1, frame.viewport, fitted)) continue;
       const TriangleSetup& part = large ? fitted : t;
+      const std::uint32_t in_mesh = frame.submission ? frame.submission[t.triangle] : 0;
       if (draw_colors)
-        lanes.cover_and_color(part, chunk.planes + place * setups.plane_stride, x0, y0, x1, y1, coverage, drawn);
+        lanes.cover_and_color(part, chunk.planes + place * setups.plane_stride, in_mesh, x0, y0,
+                              x1, y1, coverage, drawn);
       else if (in_lanes)
-        lanes.cover(part, id, x0, y0, x1, y1, coverage);
+        lanes.cover(part, id, in_mesh, x0, y0, x1, y1, coverage);
       else
-        rasterize_triangle_by_sample(part, id, x0, y0, x1, y1, coverage, offsets);
+        rasterize_triangle_by_sample(part, id, in_mesh, x0, y0, x1, y1, coverage, offsets);
     }
   }
 

@@ -19,6 +19,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 struct Renderer::Buffers {
   VertexStage vertices;
   SetupStage setups;
+  LocalOrder order;
   RenderOutput out;
   std::unique_ptr<WorkerPool> pool;  // kept between frames; remade if the thread count changes
 };
@@ -32,10 +33,15 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
   if (!buffers_->pool || buffers_->pool->threads() != threads)
     buffers_->pool = std::make_unique<WorkerPool>(threads);
   WorkerPool& pool = *buffers_->pool;
-  FrameContext frame = make_frame_context(input);
+  const TriangleMesh* local = local_mesh_for(input.mesh, buffers_->order, pool);
+  const DrawInput local_input{local ? *local : input.mesh, input.materials, input.lights,
+                              input.lighting, input.camera, input.settings};
+  FrameContext frame = make_frame_context(local_input);
+  if (local) frame.submission = buffers_->order.triangle_of.data();
   RenderOutput& out = buffers_->out;
   out.stats = {};
   out.stats.triangles_in = input.mesh.triangles.size();
+  out.stats.local_order = local != nullptr;
   out.stats.simd = frame.kernel->target;
 
   VertexStage& vertices = buffers_->vertices;
@@ -85,7 +91,10 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
   return out;
 }
 
-void Renderer::forget_meshes() { buffers_->vertices.vertex_material_of = {}; }
+void Renderer::forget_meshes() {
+  buffers_->vertices.vertex_material_of = {};
+  buffers_->order.of = {};
+}
 
 RenderOutput Renderer::release_output() {
   RenderOutput out = std::move(buffers_->out);

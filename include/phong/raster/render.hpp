@@ -75,6 +75,9 @@ struct RenderStats {
   std::size_t triangles_drawn = 0;  // after clipping (a clipped triangle counts its pieces) and culling
   double seconds_vertices = 0, seconds_setup = 0, seconds_raster = 0;
   SimdTarget simd = SimdTarget::automatic;  // the lighting kernel the frame used
+  // The mesh's triangles were drawn in an order with more locality than its own (the same
+  // image: docs/design.md, "Draw order").
+  bool local_order = false;
 };
 
 struct RenderOutput {
@@ -92,7 +95,8 @@ using ProgressCallback = std::function<void(int done, int total)>;
 
 // Renders one frame. A Renderer keeps its buffers between frames, so drawing again (a benchmark,
 // an animation, an interactive viewer) allocates nothing; render() is a one-off Renderer.
-// It also keeps tables derived from a mesh's topology (the material of each vertex), recognised
+// It also keeps tables derived from a mesh's topology (the material of each vertex, the order
+// its triangles are drawn in: docs/design.md, "Draw order"), recognised
 // by the addresses and sizes of the mesh's triangle and material arrays: after changing those
 // in place, call forget_meshes() (positions, normals, colours, lights, camera may change freely).
 class Renderer {

@@ -1,0 +1,145 @@
+// A mesh whose triangles come in an order with little locality (a scanned model such as the
+// Stanford bunny: consecutive triangles far apart, their vertices too) is drawn as a copy in a
+// better one: triangles sorted along a Morton curve through their centroids, vertices numbered
+// by first use in that order. Setup then reads vertices that are near in memory, and a tile's
+// triangles are near in the setup buffers. The image is the same: the depth test breaks ties
+// by the mesh's own triangle order (FrameContext::submission), not the order of drawing.
+#include "parallel.hpp"
+#include "pipeline.hpp"
+
+#include <algorithm>
+
+namespace phong::raster {
+
+namespace {
+
+// Below this many triangles a mesh's vertices and setups fit the caches in any order.
+constexpr std::size_t kFewestTrianglesToReorder = 16384;
+// A jump between consecutive triangles' highest vertex numbers larger than this (in vertices:
+// 32 KiB of screen positions) leaves the lines the last triangle read.
+constexpr std::uint32_t kFarJump = 1024;
+// The share of far jumps above which the copy pays: the bunny has 28%, a generated sphere or
+// grid under 1%.
+constexpr double kMostFarJumps = 0.1;
+// Vertices copied per task each frame.
+constexpr std::size_t kGatherChunk = 16384;
+
+bool has_little_locality(const TriangleMesh& mesh) {
+  const auto& triangles = mesh.triangles;
+  if (triangles.size() < kFewestTrianglesToReorder) return false;
+  std::size_t far = 0;
+  std::uint32_t last = 0;
+  for (const auto& t : triangles) {
+    const std::uint32_t highest = std::max({t[0], t[1], t[2]});
+    far += (highest > last ? highest - last : last - highest) > kFarJump;
+    last = highest;
+  }
+  return double(far) > kMostFarJumps * double(triangles.size());
+}
+
+// x's low 10 bits spread to every third bit.
+std::uint32_t spread_bits(std::uint32_t x) {
+  x &= 0x3ff;
+  x = (x | (x << 16)) & 0x30000ff;
+  x = (x | (x << 8)) & 0x300f00f;
+  x = (x | (x << 4)) & 0x30c30c3;
+  x = (x | (x << 2)) & 0x9249249;
+  return x;
+}
+
+// The triangles along a Morton curve of their centroids (10 bits an axis over the mesh's box;
+// ties in mesh order), and the vertices by first use in it, unused ones last.
+void make_order(const TriangleMesh& mesh, LocalOrder& out) {
+  const Bounds box = bounds_of(mesh);
+  const Vec3 extent = box.max - box.min;
+  auto cell = [&](float centre, float low, float size) {
+    if (!(size > 0)) return std::uint32_t(0);
+    const float at = (centre - low) / size * 1023.0f;
+    if (!(at >= 0)) return std::uint32_t(0);  // and NaN
+    return std::uint32_t(std::min(at, 1023.0f));
+  };
+  const std::size_t n = mesh.triangles.size();
+  std::vector<std::uint64_t> keys(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& t = mesh.triangles[i];
+    const Vec3 centre = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0f;
+    const std::uint32_t code = spread_bits(cell(centre.x, box.min.x, extent.x)) |
+                               spread_bits(cell(centre.y, box.min.y, extent.y)) << 1 |
+                               spread_bits(cell(centre.z, box.min.z, extent.z)) << 2;
+    keys[i] = std::uint64_t(code) << 32 | i;
+  }
+  std::sort(keys.begin(), keys.end());
+  out.triangle_of.resize(n);
+  for (std::size_t k = 0; k < n; ++k) out.triangle_of[k] = std::uint32_t(keys[k]);
+  constexpr std::uint32_t kUnnumbered = 0xffffffffu;
+  out.local_vertex.assign(mesh.positions.size(), kUnnumbered);
+  out.vertex_of.clear();
+  out.vertex_of.reserve(mesh.positions.size());
+  for (std::uint32_t triangle : out.triangle_of)
+    for (std::uint32_t v : mesh.triangles[triangle])
+      if (out.local_vertex[v] == kUnnumbered) {
+        out.local_vertex[v] = std::uint32_t(out.vertex_of.size());
+        out.vertex_of.push_back(v);
+      }
+  for (std::uint32_t v = 0; v < out.local_vertex.size(); ++v)
+    if (out.local_vertex[v] == kUnnumbered) {
+      out.local_vertex[v] = std::uint32_t(out.vertex_of.size());
+      out.vertex_of.push_back(v);
+    }
+}
+
+template <class T>
+void gather(const std::vector<T>& from, const std::vector<std::uint32_t>& index_of, std::size_t begin,
+            std::size_t end, std::vector<T>& to) {
+  for (std::size_t i = begin; i < end; ++i) to[i] = from[index_of[i]];
+}
+
+}  // namespace
+
+const TriangleMesh* local_mesh_for(const TriangleMesh& mesh, LocalOrder& order, WorkerPool& pool) {
+  const VertexStage::MeshKey key{mesh.positions.data(), mesh.positions.size(),
+                                 mesh.triangles.data(), mesh.triangles.size(),
+                                 mesh.triangle_materials.data(), mesh.triangle_materials.size()};
+  TriangleMesh& local = order.mesh;
+  // A mesh's first frame draws it as it is: making the order takes longer than it saves in
+  // one frame (the bunny: about 8 ms against 1), so only a mesh drawn again gets one.
+  if (!(key == order.of)) {
+    order.of = key;
+    order.decided = order.in_use = false;
+    return nullptr;
+  }
+  if (!order.decided) {
+    order.decided = true;
+    order.in_use = has_little_locality(mesh);
+    if (order.in_use) {
+      make_order(mesh, order);
+      // The triangles and their materials are kept with the order, as the Renderer keeps what it
+      // derives from them (a change in place needs forget_meshes()).
+      local.triangles.resize(mesh.triangles.size());
+      for (std::size_t k = 0; k < local.triangles.size(); ++k) {
+        const auto& t = mesh.triangles[order.triangle_of[k]];
+        local.triangles[k] = {order.local_vertex[t[0]], order.local_vertex[t[1]], order.local_vertex[t[2]]};
+      }
+      local.triangle_materials.resize(mesh.triangle_materials.empty() ? 0 : mesh.triangles.size());
+      gather(mesh.triangle_materials, order.triangle_of, 0, local.triangle_materials.size(),
+             local.triangle_materials);
+    }
+  }
+  if (!order.in_use) return nullptr;
+  // The vertices' values may change between frames in the same arrays: copied every frame.
+  const std::size_t vertices = mesh.positions.size();
+  local.positions.resize(vertices);
+  local.normals.resize(mesh.normals.empty() ? 0 : vertices);
+  local.colors.resize(mesh.colors.empty() ? 0 : vertices);
+  local.materials = mesh.materials;
+  pool.run(int((vertices + kGatherChunk - 1) / kGatherChunk), [&](int task) {
+    const std::size_t begin = std::size_t(task) * kGatherChunk;
+    const std::size_t end = std::min(vertices, begin + kGatherChunk);
+    gather(mesh.positions, order.vertex_of, begin, end, local.positions);
+    if (!local.normals.empty()) gather(mesh.normals, order.vertex_of, begin, end, local.normals);
+    if (!local.colors.empty()) gather(mesh.colors, order.vertex_of, begin, end, local.colors);
+  });
+  return &local;
+}
+
+}  // namespace phong::raster
