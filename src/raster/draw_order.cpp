@@ -101,9 +101,14 @@ const TriangleMesh* local_mesh_for(const TriangleMesh& mesh, LocalOrder& order, 
                                  mesh.triangles.data(), mesh.triangles.size(),
                                  mesh.triangle_materials.data(), mesh.triangle_materials.size()};
   TriangleMesh& local = order.mesh;
+  // The copy's triangles come from the triangles the order was made for: when those changed in
+  // place (or another mesh took the same addresses), the mesh is taken as a new one. Compared
+  // in full, in order (the bunny: 0.8 MB, a few tens of microseconds).
+  const bool same_triangles = !order.in_use || (mesh.triangles == order.triangles_seen &&
+                                                 mesh.triangle_materials == order.materials_seen);
   // A mesh's first frame draws it as it is: making the order takes longer than it saves in
-  // one frame (the bunny: about 8 ms against 1), so only a mesh drawn again gets one.
-  if (!(key == order.of)) {
+  // one frame (the bunny: about 7 ms against 1.2), so only a mesh drawn again gets one.
+  if (!(key == order.of) || !same_triangles) {
     order.of = key;
     order.decided = order.in_use = false;
     return nullptr;
@@ -113,8 +118,8 @@ const TriangleMesh* local_mesh_for(const TriangleMesh& mesh, LocalOrder& order, 
     order.in_use = has_little_locality(mesh);
     if (order.in_use) {
       make_order(mesh, order);
-      // The triangles and their materials are kept with the order, as the Renderer keeps what it
-      // derives from them (a change in place needs forget_meshes()).
+      order.triangles_seen = mesh.triangles;
+      order.materials_seen = mesh.triangle_materials;
       local.triangles.resize(mesh.triangles.size());
       for (std::size_t k = 0; k < local.triangles.size(); ++k) {
         const auto& t = mesh.triangles[order.triangle_of[k]];

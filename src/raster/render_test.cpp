@@ -484,7 +484,7 @@ TEST(DrawOrder, TiesGoToTheTriangleFirstInTheMeshWhateverOrderItIsDrawnIn) {
       }
 }
 
-TEST(DrawOrder, ARendererDrawsTheVerticesAsTheyAreNowNotAsTheOrderFoundThem) {
+TEST(DrawOrder, ARendererDrawsTheMeshAsItIsNowNotAsTheOrderFoundIt) {
   TestScene s = overlapping_ties_scene(true);
   s.settings.color_format = ColorFormat::unorm8;
   Renderer renderer;
@@ -497,6 +497,17 @@ TEST(DrawOrder, ARendererDrawsTheVerticesAsTheyAreNowNotAsTheOrderFoundThem) {
   const RenderOutput& again = renderer.render(s.input());
   ASSERT_TRUE(again.stats.local_order);
   EXPECT_TRUE(again.color8.bytes == expected.bytes);
+  // The triangles changed in place, without forget_meshes(): each takes its neighbour's first
+  // corner. Drawn as they are now (as a new mesh: in its own order first).
+  for (std::size_t t = 0; t + 1 < s.mesh.triangles.size(); t += 2)
+    std::swap(s.mesh.triangles[t][0], s.mesh.triangles[t + 1][0]);
+  const Image8 rewired = s.draw().color8;
+  ASSERT_FALSE(rewired.bytes == expected.bytes);
+  const RenderOutput& after = renderer.render(s.input());
+  EXPECT_FALSE(after.stats.local_order);
+  EXPECT_TRUE(after.color8.bytes == rewired.bytes);
+  EXPECT_TRUE(renderer.render(s.input()).stats.local_order);
+  EXPECT_TRUE(renderer.render(s.input()).color8.bytes == rewired.bytes);
 }
 
 TEST(Render, ARendererSwitchedFromTwoSidedToOneSidedLightingLightsBackFacesOneSided) {
