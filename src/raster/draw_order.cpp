@@ -8,6 +8,8 @@
 #include "pipeline.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <cstring>
 
 namespace phong::raster {
 
@@ -21,7 +23,7 @@ constexpr std::uint32_t kFarJump = 1024;
 // The share of far jumps above which the copy pays: the bunny has 28%, a generated sphere or
 // grid under 1%.
 constexpr double kMostFarJumps = 0.1;
-// Vertices copied per task each frame.
+// Vertices copied, and triangles compared, per task each frame.
 constexpr std::size_t kGatherChunk = 16384;
 
 bool has_little_locality(const TriangleMesh& mesh) {
@@ -94,6 +96,14 @@ void gather(const std::vector<T>& from, const std::vector<std::uint32_t>& index_
   for (std::size_t i = begin; i < end; ++i) to[i] = from[index_of[i]];
 }
 
+// Whether elements [begin, end) of a and b (both at least `end` long) have the same bytes:
+// one memcmp, where the arrays' == compared triangle by triangle, a call each, and took half
+// the bunny's gain from its local order in the side by side.
+template <class T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b, std::size_t begin, std::size_t end) {
+  return begin >= end || std::memcmp(a.data() + begin, b.data() + begin, (end - begin) * sizeof(T)) == 0;
+}
+
 }  // namespace
 
 const TriangleMesh* local_mesh_for(const TriangleMesh& mesh, LocalOrder& order, WorkerPool& pool) {
@@ -101,18 +111,15 @@ const TriangleMesh* local_mesh_for(const TriangleMesh& mesh, LocalOrder& order, 
                                  mesh.triangles.data(), mesh.triangles.size(),
                                  mesh.triangle_materials.data(), mesh.triangle_materials.size()};
   TriangleMesh& local = order.mesh;
-  // The copy's triangles come from the triangles the order was made for: when those changed in
-  // place (or another mesh took the same addresses), the mesh is taken as a new one. Compared
-  // in full, in order (the bunny: 0.8 MB, a few tens of microseconds).
-  const bool same_triangles = !order.in_use || (mesh.triangles == order.triangles_seen &&
-                                                 mesh.triangle_materials == order.materials_seen);
   // A mesh's first frame draws it as it is: making the order takes longer than it saves in
   // one frame (the bunny: about 7 ms against 1.2), so only a mesh drawn again gets one.
-  if (!(key == order.of) || !same_triangles) {
+  auto as_new_mesh = [&] {
     order.of = key;
     order.decided = order.in_use = false;
     return nullptr;
-  }
+  };
+  if (!(key == order.of)) return as_new_mesh();
+  bool made_now = false;
   if (!order.decided) {
     order.decided = true;
     order.in_use = has_little_locality(mesh);
@@ -128,22 +135,37 @@ const TriangleMesh* local_mesh_for(const TriangleMesh& mesh, LocalOrder& order, 
       local.triangle_materials.resize(mesh.triangle_materials.empty() ? 0 : mesh.triangles.size());
       gather(mesh.triangle_materials, order.triangle_of, 0, local.triangle_materials.size(),
              local.triangle_materials);
+      made_now = true;
     }
   }
   if (!order.in_use) return nullptr;
-  // The vertices' values may change between frames in the same arrays: copied every frame.
-  const std::size_t vertices = mesh.positions.size();
+  // Every frame, on the workers: the vertices' values, which may change between frames in the
+  // same arrays, copied into the local order; and the triangles and their materials compared
+  // with those the order was made from (the sizes are the key's). When those changed in place,
+  // or another mesh took the same addresses, the mesh is taken as a new one.
+  const std::size_t vertices = mesh.positions.size(), triangles = mesh.triangles.size();
   local.positions.resize(vertices);
   local.normals.resize(mesh.normals.empty() ? 0 : vertices);
   local.colors.resize(mesh.colors.empty() ? 0 : vertices);
   local.materials = mesh.materials;
-  pool.run(int((vertices + kGatherChunk - 1) / kGatherChunk), [&](int task) {
+  std::atomic<bool> changed{false};
+  const std::size_t items = std::max(vertices, made_now ? 0 : triangles);
+  pool.run(int((items + kGatherChunk - 1) / kGatherChunk), [&](int task) {
     const std::size_t begin = std::size_t(task) * kGatherChunk;
     const std::size_t end = std::min(vertices, begin + kGatherChunk);
-    gather(mesh.positions, order.vertex_of, begin, end, local.positions);
-    if (!local.normals.empty()) gather(mesh.normals, order.vertex_of, begin, end, local.normals);
-    if (!local.colors.empty()) gather(mesh.colors, order.vertex_of, begin, end, local.colors);
+    if (begin < end) {
+      gather(mesh.positions, order.vertex_of, begin, end, local.positions);
+      if (!local.normals.empty()) gather(mesh.normals, order.vertex_of, begin, end, local.normals);
+      if (!local.colors.empty()) gather(mesh.colors, order.vertex_of, begin, end, local.colors);
+    }
+    if (made_now) return;
+    const std::size_t end_triangle = std::min(triangles, begin + kGatherChunk);
+    const std::size_t end_material = std::min(mesh.triangle_materials.size(), end_triangle);
+    if (!same_bytes(mesh.triangles, order.triangles_seen, begin, end_triangle) ||
+        !same_bytes(mesh.triangle_materials, order.materials_seen, begin, end_material))
+      changed.store(true, std::memory_order_relaxed);
   });
+  if (changed.load()) return as_new_mesh();
   return &local;
 }
 
