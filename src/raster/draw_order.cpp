@@ -139,6 +139,7 @@ const TriangleMesh* local_mesh_for(const TriangleMesh& mesh, LocalOrder& order, 
     }
   }
   if (!order.in_use) return nullptr;
+  // (The copy has no MeshMaterial list: the renderer reads DrawInput::materials.)
   // Every frame, on the workers: the vertices' values, which may change between frames in the
   // same arrays, copied into the local order; and the triangles and their materials compared
   // with those the order was made from (the sizes are the key's). When those changed in place,
@@ -147,7 +148,6 @@ const TriangleMesh* local_mesh_for(const TriangleMesh& mesh, LocalOrder& order, 
   local.positions.resize(vertices);
   local.normals.resize(mesh.normals.empty() ? 0 : vertices);
   local.colors.resize(mesh.colors.empty() ? 0 : vertices);
-  local.materials = mesh.materials;
   std::atomic<bool> changed{false};
   const std::size_t items = std::max(vertices, made_now ? 0 : triangles);
   pool.run(int((items + kGatherChunk - 1) / kGatherChunk), [&](int task) {

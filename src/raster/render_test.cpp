@@ -443,10 +443,15 @@ TestScene overlapping_ties_scene(bool numbered_at_random) {
     }
     s.mesh.triangles.push_back(corners);
   }
+  // Two materials, triangles in turn: each vertex's material (Gouraud's) is its triangle's.
   Material m;
   m.specular = {0.5f, 0.5f, 0.5f};
   m.shininess = 20;
-  s.materials = {{m, VertexColors::ambient_and_diffuse}};
+  Material dull = m;
+  dull.specular = {0.05f, 0.1f, 0.05f};
+  dull.emissive = {0.1f, 0.0f, 0.2f};
+  s.materials = {{m, VertexColors::ambient_and_diffuse}, {dull, VertexColors::ambient_and_diffuse}};
+  for (std::uint32_t t = 0; t < kTriangles; ++t) s.mesh.triangle_materials.push_back(t % 2);
   Light light;
   light.position = {1, 1, 3};
   s.lights = {light};
@@ -485,29 +490,33 @@ TEST(DrawOrder, TiesGoToTheTriangleFirstInTheMeshWhateverOrderItIsDrawnIn) {
 }
 
 TEST(DrawOrder, ARendererDrawsTheMeshAsItIsNowNotAsTheOrderFoundIt) {
-  TestScene s = overlapping_ties_scene(true);
-  s.settings.color_format = ColorFormat::unorm8;
-  Renderer renderer;
-  renderer.render(s.input());
-  ASSERT_TRUE(renderer.render(s.input()).stats.local_order);
-  // The same arrays, changed in place: positions moved, colours changed.
-  for (Vec3& p : s.mesh.positions) p = Vec3{p.y * 0.8f, p.x * 0.8f, 0};
-  for (Color& c : s.mesh.colors) c = Color{c.b, c.r, c.g};
-  const Image8 expected = s.draw().color8;
-  const RenderOutput& again = renderer.render(s.input());
-  ASSERT_TRUE(again.stats.local_order);
-  EXPECT_TRUE(again.color8.bytes == expected.bytes);
-  // The triangles changed in place, without forget_meshes(): each takes its neighbour's first
-  // corner. Drawn as they are now (as a new mesh: in its own order first).
-  for (std::size_t t = 0; t + 1 < s.mesh.triangles.size(); t += 2)
-    std::swap(s.mesh.triangles[t][0], s.mesh.triangles[t + 1][0]);
-  const Image8 rewired = s.draw().color8;
-  ASSERT_FALSE(rewired.bytes == expected.bytes);
-  const RenderOutput& after = renderer.render(s.input());
-  EXPECT_FALSE(after.stats.local_order);
-  EXPECT_TRUE(after.color8.bytes == rewired.bytes);
-  EXPECT_TRUE(renderer.render(s.input()).stats.local_order);
-  EXPECT_TRUE(renderer.render(s.input()).color8.bytes == rewired.bytes);
+  // Gouraud too: its table of each vertex's material is kept for the mesh it draws, here the copy.
+  for (ShadingMode mode : {ShadingMode::phong, ShadingMode::gouraud}) {
+    TestScene s = overlapping_ties_scene(true);
+    s.settings.color_format = ColorFormat::unorm8;
+    s.settings.shading = mode;
+    Renderer renderer;
+    renderer.render(s.input());
+    ASSERT_TRUE(renderer.render(s.input()).stats.local_order);
+    // The same arrays, changed in place: positions moved, colours changed.
+    for (Vec3& p : s.mesh.positions) p = Vec3{p.y * 0.8f, p.x * 0.8f, 0};
+    for (Color& c : s.mesh.colors) c = Color{c.b, c.r, c.g};
+    const Image8 expected = s.draw().color8;
+    const RenderOutput& again = renderer.render(s.input());
+    ASSERT_TRUE(again.stats.local_order);
+    EXPECT_TRUE(again.color8.bytes == expected.bytes) << int(mode);
+    // The triangles changed in place, without forget_meshes(): each takes its neighbour's first
+    // corner. Drawn as they are now (as a new mesh: in its own order first).
+    for (std::size_t t = 0; t + 1 < s.mesh.triangles.size(); t += 2)
+      std::swap(s.mesh.triangles[t][0], s.mesh.triangles[t + 1][0]);
+    const Image8 rewired = s.draw().color8;
+    ASSERT_FALSE(rewired.bytes == expected.bytes);
+    const RenderOutput& after = renderer.render(s.input());
+    EXPECT_FALSE(after.stats.local_order);
+    EXPECT_TRUE(after.color8.bytes == rewired.bytes) << int(mode);
+    EXPECT_TRUE(renderer.render(s.input()).stats.local_order);
+    EXPECT_TRUE(renderer.render(s.input()).color8.bytes == rewired.bytes) << int(mode);
+  }
 }
 
 TEST(Render, ARendererSwitchedFromTwoSidedToOneSidedLightingLightsBackFacesOneSided) {
