@@ -20,8 +20,8 @@ constexpr std::size_t kFewestTrianglesToReorder = 16384;
 // A jump between consecutive triangles' highest vertex numbers larger than this (in vertices:
 // 32 KiB of screen positions) leaves the lines the last triangle read.
 constexpr std::uint32_t kFarJump = 1024;
-// The share of far jumps above which the copy pays: the bunny has 28%, a generated sphere or
-// grid under 1%.
+// The share of far jumps above which the copy pays: the bunny as loaded has 27.8%, the
+// benchmarks' spheres and height field none.
 constexpr double kMostFarJumps = 0.1;
 // Vertices copied, and triangles compared, per task each frame.
 constexpr std::size_t kGatherChunk = 16384;
@@ -49,8 +49,16 @@ std::uint32_t spread_bits(std::uint32_t x) {
   return x;
 }
 
+// to[i] = from[index_of[i]] for i in [begin, end).
+template <class T>
+void gather(const std::vector<T>& from, const std::vector<std::uint32_t>& index_of, std::size_t begin,
+            std::size_t end, std::vector<T>& to) {
+  for (std::size_t i = begin; i < end; ++i) to[i] = from[index_of[i]];
+}
+
 // The triangles along a Morton curve of their centroids (10 bits an axis over the mesh's box;
-// ties in mesh order), and the vertices by first use in it, unused ones last.
+// ties in mesh order), the vertices by first use in it (unused ones last), and the copy's
+// triangles and their materials in that order; with the triangles it was made from.
 void make_order(const TriangleMesh& mesh, LocalOrder& out) {
   const Bounds box = bounds_of(mesh);
   const Vec3 extent = box.max - box.min;
@@ -74,26 +82,28 @@ void make_order(const TriangleMesh& mesh, LocalOrder& out) {
   out.triangle_of.resize(n);
   for (std::size_t k = 0; k < n; ++k) out.triangle_of[k] = std::uint32_t(keys[k]);
   constexpr std::uint32_t kUnnumbered = 0xffffffffu;
-  out.local_vertex.assign(mesh.positions.size(), kUnnumbered);
+  std::vector<std::uint32_t> local_vertex(mesh.positions.size(), kUnnumbered);  // vertex_of's inverse
   out.vertex_of.clear();
   out.vertex_of.reserve(mesh.positions.size());
+  auto number = [&](std::uint32_t v) {
+    if (local_vertex[v] != kUnnumbered) return;
+    local_vertex[v] = std::uint32_t(out.vertex_of.size());
+    out.vertex_of.push_back(v);
+  };
   for (std::uint32_t triangle : out.triangle_of)
-    for (std::uint32_t v : mesh.triangles[triangle])
-      if (out.local_vertex[v] == kUnnumbered) {
-        out.local_vertex[v] = std::uint32_t(out.vertex_of.size());
-        out.vertex_of.push_back(v);
-      }
-  for (std::uint32_t v = 0; v < out.local_vertex.size(); ++v)
-    if (out.local_vertex[v] == kUnnumbered) {
-      out.local_vertex[v] = std::uint32_t(out.vertex_of.size());
-      out.vertex_of.push_back(v);
-    }
-}
+    for (std::uint32_t v : mesh.triangles[triangle]) number(v);
+  for (std::uint32_t v = 0; v < local_vertex.size(); ++v) number(v);
 
-template <class T>
-void gather(const std::vector<T>& from, const std::vector<std::uint32_t>& index_of, std::size_t begin,
-            std::size_t end, std::vector<T>& to) {
-  for (std::size_t i = begin; i < end; ++i) to[i] = from[index_of[i]];
+  TriangleMesh& local = out.mesh;
+  local.triangles.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& t = mesh.triangles[out.triangle_of[k]];
+    local.triangles[k] = {local_vertex[t[0]], local_vertex[t[1]], local_vertex[t[2]]};
+  }
+  local.triangle_materials.resize(mesh.triangle_materials.empty() ? 0 : n);
+  gather(mesh.triangle_materials, out.triangle_of, 0, local.triangle_materials.size(), local.triangle_materials);
+  out.triangles_seen = mesh.triangles;
+  out.materials_seen = mesh.triangle_materials;
 }
 
 // Whether elements [begin, end) of a and b (both at least `end` long) have the same bytes:
@@ -125,16 +135,6 @@ const TriangleMesh* local_mesh_for(const TriangleMesh& mesh, LocalOrder& order, 
     order.in_use = has_little_locality(mesh);
     if (order.in_use) {
       make_order(mesh, order);
-      order.triangles_seen = mesh.triangles;
-      order.materials_seen = mesh.triangle_materials;
-      local.triangles.resize(mesh.triangles.size());
-      for (std::size_t k = 0; k < local.triangles.size(); ++k) {
-        const auto& t = mesh.triangles[order.triangle_of[k]];
-        local.triangles[k] = {order.local_vertex[t[0]], order.local_vertex[t[1]], order.local_vertex[t[2]]};
-      }
-      local.triangle_materials.resize(mesh.triangle_materials.empty() ? 0 : mesh.triangles.size());
-      gather(mesh.triangle_materials, order.triangle_of, 0, local.triangle_materials.size(),
-             local.triangle_materials);
       made_now = true;
     }
   }

@@ -69,15 +69,15 @@ struct VertexStage {
 };
 
 // A mesh drawn in an order with more locality than its own (draw_order.cpp): local triangle k
-// is mesh triangle triangle_of[k], local vertex v mesh vertex vertex_of[v] (local_vertex is the
-// inverse). The order and the copy's triangles are kept while the mesh's arrays (`of`) and its
-// triangles and their materials (as they were: *_seen) stay the same; the copy's vertices are
-// copied again every frame.
+// is mesh triangle triangle_of[k], local vertex v mesh vertex vertex_of[v]. The order and the
+// copy's triangles are kept while the mesh's arrays (`of`) and its triangles and their
+// materials (as they were: *_seen) stay the same; the copy's vertices are copied again every
+// frame.
 struct LocalOrder {
   VertexStage::MeshKey of;
   bool decided = false;  // whether the mesh `of` gets an order (in_use), once drawn twice
   bool in_use = false;
-  std::vector<std::uint32_t> triangle_of, vertex_of, local_vertex;
+  std::vector<std::uint32_t> triangle_of, vertex_of;
   std::vector<std::array<std::uint32_t, 3>> triangles_seen;
   std::vector<std::uint32_t> materials_seen;
   TriangleMesh mesh;
