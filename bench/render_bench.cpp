@@ -93,6 +93,7 @@ void render_scene(benchmark::State& state, const std::string& name, ShadingMode 
   for (auto _ : state) {
     const RenderOutput& out = renderer.render(input);
     benchmark::DoNotOptimize(out.color.pixels.data());
+    stages.triangles_drawn = out.stats.triangles_drawn;
     stages.seconds_vertices += out.stats.seconds_vertices;
     stages.seconds_setup += out.stats.seconds_setup;
     stages.seconds_raster += out.stats.seconds_raster;
@@ -105,6 +106,8 @@ void render_scene(benchmark::State& state, const std::string& name, ShadingMode 
   state.counters["setup_ms"] = per_frame_ms(stages.seconds_setup);
   state.counters["raster_ms"] = per_frame_ms(stages.seconds_raster);
   state.counters["triangles"] = double(p.world.mesh.triangle_count());
+  // What setup kept: not culled, not empty, a sample in its box (clipped pieces counted each).
+  state.counters["drawn"] = double(stages.triangles_drawn);
   state.counters["lights"] = double(p.scene.lights.size());
 }
 

@@ -29,6 +29,11 @@ class ChunkWriter {
     if (chunk_.count == chunk_.capacity) grow();
     return chunk_.triangles[chunk_.count];
   }
+  // The next `count` setups' places, valid until the next call of next() or room().
+  TriangleSetup* room(std::size_t count) {
+    while (chunk_.capacity - chunk_.count < count) grow();
+    return chunk_.triangles + chunk_.count;
+  }
   float* next_planes() { return chunk_.planes + chunk_.count * stride_; }
   // Keeps the next setup's corners for finish_setup (a clipped piece's, which its setup cannot
   // give again).
@@ -57,6 +62,13 @@ class ChunkWriter {
   std::size_t stride_;
 };
 
+// Marks the vertices of a triangle setup kept, for the vertex lighting. Chunks run at once on
+// different workers and share vertices; each writes the same 1, as a relaxed atomic store (the
+// builtin: the WebAssembly build's libc++ has no atomic_ref).
+void mark_in_use(VertexStage& vertices, const std::array<std::uint32_t, 3>& tri) {
+  for (std::uint32_t v : tri) __atomic_store_n(&vertices.in_use[v], std::uint8_t(1), __ATOMIC_RELAXED);
+}
+
 // Sets up mesh triangle `index` (its pieces, when clipped). With planes_later (the frame lights
 // its vertices), the triangle's vertices are marked in use and a clipped piece's corners kept
 // for finish_setup; otherwise its planes are made here.
@@ -71,9 +83,7 @@ void setup_one(const FrameContext& frame, VertexStage& vertices, std::uint32_t i
     if (!set_up) return;
     setup.material = material;
     if (planes_later) {
-      // Chunks run at once on different workers and share vertices; each writes the same 1, as
-      // a relaxed atomic store (the builtin: the WebAssembly build's libc++ has no atomic_ref).
-      for (std::uint32_t v : tri) __atomic_store_n(&vertices.in_use[v], std::uint8_t(1), __ATOMIC_RELAXED);
+      mark_in_use(vertices, tri);
       if (!corners_of_last.whole) out.keep_corners(corners_of_last);
     } else {
       setup_planes(frame, vertices, setup, corners_of_last, out.next_planes());
@@ -106,6 +116,33 @@ void setup_one(const FrameContext& frame, VertexStage& vertices, std::uint32_t i
     emit(polygon.vertices[0], polygon.vertices[i], polygon.vertices[i + 1]);
 }
 
+// Sets up mesh triangles first to first + lanes - 1 as setup_one does, in the lane kernel
+// when none of them is to be clipped (the same setups, bit for bit).
+void setup_in_lanes(const FrameContext& frame, VertexStage& vertices, std::uint32_t first,
+                    bool planes_later, ChunkWriter& out) {
+  const RasterLanes& lanes = *frame.lanes;
+  const TriangleMesh& mesh = frame.input.mesh;
+  const CullMode cull = frame.input.settings.cull;
+  TriangleSetup* place = out.room(std::size_t(lanes.lanes));
+  const int kept = lanes.setup_whole(mesh.triangles.data()->data(), first, vertices.outcode.data(),
+                                     vertices.screen.data(), frame.viewport, cull != CullMode::front,
+                                     cull != CullMode::back, place);
+  if (kept < 0) {
+    for (int k = 0; k < lanes.lanes; ++k) setup_one(frame, vertices, first + std::uint32_t(k), planes_later, out);
+    return;
+  }
+  const auto& materials = mesh.triangle_materials;
+  for (int k = 0; k < kept; ++k) {
+    TriangleSetup& setup = place[k];
+    setup.material = materials.empty() ? 0 : materials[setup.triangle];
+    if (planes_later)
+      mark_in_use(vertices, mesh.triangles[setup.triangle]);
+    else
+      setup_planes(frame, vertices, setup, corners_of_whole(setup, mesh, vertices), out.next_planes());
+    out.keep();
+  }
+}
+
 // Counting sort of the chunk's setups by the tiles their boxes touch, in place order.
 void bin_chunk(SetupStage::Chunk& chunk, int tiles_x, std::size_t tiles) {
   chunk.bin_start.assign(tiles + 1, 0);
@@ -132,6 +169,7 @@ void setup_triangles(const FrameContext& frame, VertexStage& vertices, SetupStag
                      WorkerPool& pool) {
   const bool planes_later = lights_vertices(frame);
   const std::size_t n = frame.input.mesh.triangles.size();
+  const std::size_t lanes = std::size_t(frame.lanes->lanes);
   static_assert(kLargestSetupChunk * 7 <= (std::size_t(1) << SetupStage::kPlaceBits));
   const std::size_t per_worker = 8 * std::size_t(pool.threads());
   const std::size_t chunk_size =
@@ -170,8 +208,10 @@ void setup_triangles(const FrameContext& frame, VertexStage& vertices, SetupStag
     chunk.clipped_corners.clear();
     ChunkWriter writer(chunk, out.plane_stride);
     std::size_t begin = std::size_t(c) * chunk_size, end = std::min(n, begin + chunk_size);
-    for (std::size_t i = begin; i < end; ++i)
-      setup_one(frame, vertices, std::uint32_t(i), planes_later, writer);
+    std::size_t i = begin;
+    for (; i + lanes <= end; i += lanes)
+      setup_in_lanes(frame, vertices, std::uint32_t(i), planes_later, writer);
+    for (; i < end; ++i) setup_one(frame, vertices, std::uint32_t(i), planes_later, writer);
     if (!planes_later) bin_chunk(chunk, out.tiles_x, tiles);
   });
 }

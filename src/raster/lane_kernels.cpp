@@ -273,10 +273,117 @@ void fill(float* out, std::size_t count, float value) {
   for (; i < count; ++i) out[i] = value;
 }
 
+
+// setup_triangle of kN whole triangles at once (RasterLanes::setup_whole). Every value is an
+// integer below 2^53, so double lanes hold the 64-bit products of the scalar setup exactly;
+// the depth plane and 1/area round as the scalar code rounds, operation by operation.
+int setup_whole(const std::uint32_t* corners, std::uint32_t first, const std::uint8_t* outcode,
+                const ScreenVertex* screen, const Viewport& viewport, bool keep_front,
+                bool keep_back, TriangleSetup* out) {
+  // The corners as given, per lane: positions in 1/256 pixel (at most 2^24 in the image, as
+  // the vertex stage rounds them inside the view volume) and window depth.
+  Int32s x[3], y[3];
+  Doubles z[3];
+  Int32s whole;
+  for (int j = 0; j < kN; ++j) {
+    const std::uint32_t* tri = corners + 3 * std::size_t(first + std::uint32_t(j));
+    const int c0 = outcode[tri[0]], c1 = outcode[tri[1]], c2 = outcode[tri[2]];
+    const bool inside = (c0 | c1 | c2) == 0;
+    if (!inside && (c0 & c1 & c2) == 0) return -1;  // to be clipped: the scalar path's
+    whole[j] = inside ? -1 : 0;
+    for (int k = 0; k < 3; ++k) {
+      // A vertex outside has no screen position; its lanes are dropped below (area 0).
+      const ScreenVertex* v = inside ? &screen[tri[k]] : nullptr;
+      x[k][j] = v ? std::int32_t(v->x) : 0;
+      y[k][j] = v ? std::int32_t(v->y) : 0;
+      z[k][j] = v ? v->z : 0.0;
+    }
+  }
+  // Integers below 2^53 in double lanes (lambdas returning vectors would change the ABI).
+#define PHONG_AS_DOUBLES(v) __builtin_convertvector(v, Doubles)
+  const Doubles area2 = PHONG_AS_DOUBLES(x[1] - x[0]) * PHONG_AS_DOUBLES(y[2] - y[0]) -
+                        PHONG_AS_DOUBLES(y[1] - y[0]) * PHONG_AS_DOUBLES(x[2] - x[0]);
+  const Int32s front = __builtin_convertvector(area2 < 0.0, Int32s);
+  const Int32s back = __builtin_convertvector(area2 > 0.0, Int32s);
+  Int32s keep = whole & ((keep_front ? front : Int32s{}) | (keep_back ? back : Int32s{}));
+#define PHONG_LOWEST(a, b) ((a) < (b) ? (a) : (b))
+#define PHONG_HIGHEST(a, b) ((a) > (b) ? (a) : (b))
+  const Int32s min_x = PHONG_LOWEST(PHONG_LOWEST(x[0], x[1]), x[2]), max_x = PHONG_HIGHEST(PHONG_HIGHEST(x[0], x[1]), x[2]);
+  const Int32s min_y = PHONG_LOWEST(PHONG_LOWEST(y[0], y[1]), y[2]), max_y = PHONG_HIGHEST(PHONG_HIGHEST(y[0], y[1]), y[2]);
+  // As setup_triangle: the pixels whose samples the box can hold (>> is floor division).
+  constexpr int kRound = int(kSubpixel) - 1;
+  const Int32s first_x = PHONG_HIGHEST(Int32s{}, (min_x - viewport.sample_max_x + kRound) >> kSubpixelBits);
+  const Int32s first_y = PHONG_HIGHEST(Int32s{}, (min_y - viewport.sample_max_y + kRound) >> kSubpixelBits);
+  const Int32s last_x = PHONG_LOWEST(Int32s{} + (viewport.width - 1), (max_x - viewport.sample_min_x) >> kSubpixelBits);
+  const Int32s last_y = PHONG_LOWEST(Int32s{} + (viewport.height - 1), (max_y - viewport.sample_min_y) >> kSubpixelBits);
+  keep &= (first_x <= last_x) & (first_y <= last_y);
+  if (!any_lane(keep)) return 0;
+  // Clockwise corners: v0 is the first, v1 and v2 swap for a front face (clockwise_corners).
+  const Int32s vx[3] = {x[0], front ? x[2] : x[1], front ? x[1] : x[2]};
+  const Int32s vy[3] = {y[0], front ? y[2] : y[1], front ? y[1] : y[2]};
+  const Int64s front_wide = __builtin_convertvector(front, Int64s);
+  const Doubles vz[3] = {z[0], front_wide ? z[2] : z[1], front_wide ? z[1] : z[2]};
+  Int32s a[3], b[3], bias[3];
+  Doubles c[3];
+  for (int i = 0; i < 3; ++i) {
+    const int p = (i + 1) % 3, q = (i + 2) % 3;
+    a[i] = vy[p] - vy[q];
+    b[i] = vx[q] - vx[p];
+    c[i] = -(PHONG_AS_DOUBLES(a[i]) * PHONG_AS_DOUBLES(vx[p]) + PHONG_AS_DOUBLES(b[i]) * PHONG_AS_DOUBLES(vy[p]));
+    const Int32s top_left = (a[i] > 0) | ((a[i] == 0) & (b[i] < 0));  // the fill rule's
+    bias[i] = ~top_left;  // 0 on a top or left edge, -1 elsewhere
+  }
+  const Doubles inv_area2 = 1.0 / (area2 < 0.0 ? -area2 : area2);
+  Doubles z_plane[3];
+  for (int k = 0; k < 3; ++k) {
+    const Int32s* coefficient = k == 0 ? a : b;
+    Doubles sum = Doubles{};
+    for (int i = 0; i < 3; ++i) sum += (k == 2 ? c[i] : PHONG_AS_DOUBLES(coefficient[i])) * vz[i];
+    z_plane[k] = sum * inv_area2;
+  }
+  // narrow_edges: every edge value within the lanes' reach fits 32 bits.
+  const Doubles reach_x = PHONG_AS_DOUBLES(max_x - min_x) + double(kLaneReachX * kSubpixel);
+  const Doubles reach_y = PHONG_AS_DOUBLES(max_y - min_y) + double(kLaneReachY * kSubpixel);
+  Doubles largest = Doubles{};
+  for (int i = 0; i < 3; ++i) {
+    const Int32s abs_a = a[i] < 0 ? -a[i] : a[i], abs_b = b[i] < 0 ? -b[i] : b[i];
+    const Doubles edge = PHONG_AS_DOUBLES(abs_a) * reach_x + PHONG_AS_DOUBLES(abs_b) * reach_y + 1.0;
+    largest = largest > edge ? largest : edge;
+  }
+  const Int32s narrow = __builtin_convertvector(largest < double(kNarrowEdgeLimit), Int32s);
+  const Int64s c_int[3] = {__builtin_convertvector(c[0], Int64s), __builtin_convertvector(c[1], Int64s),
+                           __builtin_convertvector(c[2], Int64s)};
+#undef PHONG_AS_DOUBLES
+#undef PHONG_LOWEST
+#undef PHONG_HIGHEST
+  int kept = 0;
+  for (int j = 0; j < kN; ++j) {
+    if (!keep[j]) continue;
+    TriangleSetup& t = out[kept++];
+    for (int i = 0; i < 3; ++i) {
+      t.c[i] = c_int[i][j];
+      t.a[i] = a[i][j];
+      t.b[i] = b[i][j];
+      t.bias[i] = std::int8_t(bias[i][j]);
+    }
+    t.z_a = z_plane[0][j];
+    t.z_b = z_plane[1][j];
+    t.z_c = z_plane[2][j];
+    t.min_x = first_x[j];
+    t.min_y = first_y[j];
+    t.max_x = last_x[j];
+    t.max_y = last_y[j];
+    t.triangle = first + std::uint32_t(j);
+    t.facing = front[j] ? Facing::front : Facing::back;
+    t.narrow_edges = narrow[j] != 0;
+  }
+  return kept;
+}
+
 }  // namespace
 
 extern const RasterLanes kRasterLanes;
 const RasterLanes kRasterLanes{kN, cover, cover_and_color, drawn_row_to_unorm8, evaluate_planes,
-                               planes_to_unorm8, colors_to_unorm8, fill};
+                               planes_to_unorm8, colors_to_unorm8, fill, setup_whole};
 
 }  // namespace phong::raster::PHONG_SIMD_TARGET

@@ -13,6 +13,8 @@
 namespace phong::raster {
 
 struct TriangleSetup;
+struct ScreenVertex;
+struct Viewport;
 
 // The widest lane count of any target: buffers the kernels write are padded by this many
 // entries, because a run's last group of lanes may reach past the run's end.
@@ -98,6 +100,15 @@ struct RasterLanes {
   // 4 samples 64 KiB, which baseline 16-byte stores took 4% of the built-in scene's frame to
   // write).
   void (*fill)(float* out, std::size_t count, float value);
+  // setup_triangle of the `lanes` mesh triangles first, first + 1, ... (three vertex numbers
+  // each in `corners`) from the vertex stage's outcodes and screen positions, with the same
+  // bits: the kept ones (a face kept by culling, not empty, a sample in its box) go to out in
+  // order, their `triangle` set and `material` not, and their number is returned. A triangle
+  // wholly outside one plane of the view volume is dropped; when one must be clipped, -1 is
+  // returned and nothing is kept (the scalar path sets the lanes' triangles up).
+  int (*setup_whole)(const std::uint32_t* corners, std::uint32_t first, const std::uint8_t* outcode,
+                     const ScreenVertex* screen, const Viewport& viewport, bool keep_front,
+                     bool keep_back, TriangleSetup* out);
 
   bool covers_samples(int samples) const { return lanes % samples == 0; }
 };

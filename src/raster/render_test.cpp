@@ -753,6 +753,76 @@ TEST(Setup, AWholeTrianglesCornersAreMadeAgainFromItsSetup) {
   EXPECT_GT(compared[1], 10);
 }
 
+TEST(Setup, TheLaneKernelSetsUpWholeTrianglesBitForBitAsTheScalarSetupDoes) {
+  // setup_whole against setup_triangle, field by field, on every target: the sphere's small
+  // triangles (many with no sample in their box, at 1 and 4 samples), the floor running past
+  // the screen (batches with a triangle to clip go to the scalar path), every cull mode, and at
+  // 1800x1200 the floor's triangles too large for 32-bit edges.
+  TestScene s = varied_scene();
+  int batches = 0, clipped_batches = 0, kept = 0, wide = 0, facing[2] = {0, 0};
+  for (int size : {240, 1800})
+    for (int samples : {1, 4})
+      for (CullMode cull : {CullMode::none, CullMode::back, CullMode::front}) {
+        s.settings.width = size, s.settings.height = size * 2 / 3;
+        s.settings.samples = samples;
+        s.settings.cull = cull;
+        const SetUpScene set_up(s);
+        const raster::VertexStage& v = set_up.vertices;
+        const TriangleMesh& mesh = s.mesh;
+        for (SimdTarget target : supported_simd_targets()) {
+          const raster::RasterLanes& lanes = raster::raster_lanes(target);
+          std::vector<raster::TriangleSetup> out(std::size_t(lanes.lanes));
+          for (std::uint32_t first = 0; first + std::uint32_t(lanes.lanes) <= mesh.triangles.size();
+               first += std::uint32_t(lanes.lanes)) {
+            std::vector<raster::TriangleSetup> expected;
+            bool clipped = false;
+            for (std::uint32_t i = first; i < first + std::uint32_t(lanes.lanes); ++i) {
+              const auto& tri = mesh.triangles[i];
+              const int c0 = v.outcode[tri[0]], c1 = v.outcode[tri[1]], c2 = v.outcode[tri[2]];
+              if (c0 & c1 & c2) continue;
+              if (c0 | c1 | c2) {
+                clipped = true;
+                continue;
+              }
+              raster::TriangleSetup t;
+              raster::SetupCorners corners;
+              if (raster::setup_triangle(v.screen[tri[0]], v.screen[tri[1]], v.screen[tri[2]], nullptr,
+                                         i, set_up.frame.viewport, cull, t, corners))
+                expected.push_back(t);
+            }
+            const int count = lanes.setup_whole(mesh.triangles.data()->data(), first, v.outcode.data(),
+                                                v.screen.data(), set_up.frame.viewport,
+                                                cull != CullMode::front, cull != CullMode::back, out.data());
+            ++batches;
+            const std::string what = std::string(simd_target_name(target)) + ", size " +
+                                     std::to_string(size) + ", " + std::to_string(samples) +
+                                     " samples, cull " + std::to_string(int(cull)) + ", from " +
+                                     std::to_string(first);
+            if (clipped) {
+              ASSERT_EQ(count, -1) << what;
+              ++clipped_batches;
+              continue;
+            }
+            ASSERT_EQ(count, int(expected.size())) << what;
+            for (std::size_t k = 0; k < expected.size(); ++k) {
+              out[k].material = expected[k].material = 0;  // set by the caller
+              ASSERT_EQ(std::memcmp(&out[k], &expected[k], sizeof(raster::TriangleSetup)), 0)
+                  << what << ", triangle " << expected[k].triangle;
+              ++kept;
+              wide += !expected[k].narrow_edges;
+              ++facing[expected[k].facing == Facing::front ? 0 : 1];
+            }
+          }
+        }
+      }
+  EXPECT_GT(clipped_batches, 10);
+  EXPECT_GT(batches - clipped_batches, 100);
+  EXPECT_GT(wide, 10);
+  EXPECT_GT(facing[0], 100);
+  EXPECT_GT(facing[1], 100);
+  EXPECT_GT(kept, 1000);
+}
+
 TEST(Render, GouraudMarksForLightingTheVerticesOfTheTrianglesSetUpAndNoOthers) {
   // The back half of a sphere is culled, so its vertices are not in use and not lit; every
   // vertex of a triangle drawn is.
