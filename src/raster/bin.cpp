@@ -116,6 +116,22 @@ void setup_one(const FrameContext& frame, VertexStage& vertices, std::uint32_t i
     emit(polygon.vertices[0], polygon.vertices[i], polygon.vertices[i + 1]);
 }
 
+// The planes of `count` set-up whole triangles, consecutive from `setups`, to `planes` (the
+// frame's stride apart): in the lane kernel unless the frame wants the probe's weights.
+void make_whole_planes(const FrameContext& frame, const VertexStage& vertices,
+                       const TriangleSetup* setups, int count, float* planes) {
+  const TriangleMesh& mesh = frame.input.mesh;
+  const int stride = frame.planes.stride;
+  if (planes_in_lanes(frame)) {
+    frame.lanes->planes_whole(setups, count, mesh.triangles.data()->data(), vertices.screen.data(),
+                              plane_sources(frame, vertices), stride, planes);
+    return;
+  }
+  for (int k = 0; k < count; ++k)
+    setup_planes(frame, vertices, setups[k], corners_of_whole(setups[k], mesh, vertices),
+                 planes + std::size_t(k) * std::size_t(stride));
+}
+
 // Sets up mesh triangles first to first + lanes - 1 as setup_one does, in the lane kernel
 // when none of them is to be clipped (the same setups, bit for bit).
 void setup_in_lanes(const FrameContext& frame, VertexStage& vertices, std::uint32_t first,
@@ -135,12 +151,11 @@ void setup_in_lanes(const FrameContext& frame, VertexStage& vertices, std::uint3
   for (int k = 0; k < kept; ++k) {
     TriangleSetup& setup = place[k];
     setup.material = materials.empty() ? 0 : materials[setup.triangle];
-    if (planes_later)
-      mark_in_use(vertices, mesh.triangles[setup.triangle]);
-    else
-      setup_planes(frame, vertices, setup, corners_of_whole(setup, mesh, vertices), out.next_planes());
-    out.keep();
+    if (planes_later) mark_in_use(vertices, mesh.triangles[setup.triangle]);
   }
+  if (!planes_later)
+    make_whole_planes(frame, vertices, place, kept, out.next_planes());
+  for (int k = 0; k < kept; ++k) out.keep();
 }
 
 // Counting sort of the chunk's setups by the tiles their boxes touch, in place order.
@@ -222,15 +237,17 @@ void finish_setup(const FrameContext& frame, const VertexStage& vertices, SetupS
   const std::size_t tiles = std::size_t(out.tiles_x) * out.tiles_y;
   pool.run(out.chunk_count, [&](int c) {
     SetupStage::Chunk& chunk = out.chunks[std::size_t(c)];
-    auto clipped = chunk.clipped_corners.begin();
-    for (std::size_t i = 0; i < chunk.count; ++i) {
-      const TriangleSetup& t = chunk.triangles[i];
-      float* planes = chunk.planes + i * out.plane_stride;
-      if (clipped != chunk.clipped_corners.end() && clipped->place == i)
-        setup_planes(frame, vertices, t, (clipped++)->corners, planes);
-      else
-        setup_planes(frame, vertices, t, corners_of_whole(t, frame.input.mesh, vertices), planes);
+    // Runs of whole triangles between the clipped pieces.
+    std::size_t i = 0;
+    for (const SetupStage::Chunk::PieceCorners& piece : chunk.clipped_corners) {
+      make_whole_planes(frame, vertices, chunk.triangles + i, int(piece.place - i),
+                        chunk.planes + i * out.plane_stride);
+      setup_planes(frame, vertices, chunk.triangles[piece.place], piece.corners,
+                   chunk.planes + piece.place * out.plane_stride);
+      i = piece.place + 1;
     }
+    make_whole_planes(frame, vertices, chunk.triangles + i, int(chunk.count - i),
+                      chunk.planes + i * out.plane_stride);
     bin_chunk(chunk, out.tiles_x, tiles);
   });
 }

@@ -50,8 +50,7 @@ void setup_planes(const FrameContext& frame, const VertexStage& vertices, const 
   // An attribute of the original vertices, at each corner (a corner of a clipped piece carries
   // weights of the original triangle), over w. A whole triangle's corner is one vertex: its
   // value is read, not weighed (the sum of one weight 1 and two 0 was the same value).
-  auto attribute_planes = [&](int slot, auto&& vertex_value) {
-    if (slot < 0) return;
+  auto attribute_planes = [&](int first_plane, auto&& vertex_value) {
     std::array<std::array<float, 3>, 3> at_corner;
     for (std::size_t i = 0; i < 3; ++i) {
       if (corners.whole) {
@@ -69,22 +68,43 @@ void setup_planes(const FrameContext& frame, const VertexStage& vertices, const 
     for (std::size_t k = 0; k < 3; ++k)
       plane({double(at_corner[0][k]) * corners.inv_w[0], double(at_corner[1][k]) * corners.inv_w[1],
              double(at_corner[2][k]) * corners.inv_w[2]},
-            out + 2 + 3 * (1 + slot + int(k)));
+            out + 2 + 3 * (first_plane + int(k)));
   };
-  attribute_planes(layout.position, [&](std::uint32_t v, int) { return mesh.positions[v]; });
-  attribute_planes(layout.normal, [&](std::uint32_t v, int) { return mesh.normals[v]; });
-  if (in.settings.shading == ShadingMode::gouraud) {
-    const bool back = t.facing == Facing::back && !vertices.back.empty();
-    const StageBuffer<Color>& lit = back ? vertices.back : vertices.front;
-    attribute_planes(layout.color, [&](std::uint32_t v, int) { return lit[v]; });
-  } else if (!mesh.colors.empty()) {
-    attribute_planes(layout.color, [&](std::uint32_t v, int) { return mesh.colors[v]; });
+  const PlaneSources sources = plane_sources(frame, vertices);
+  for (int s = 0; s < sources.slots; ++s) {
+    const PlaneSources::Slot& slot = sources.slot[std::size_t(s)];
+    const float* values = t.facing == Facing::back ? slot.back : slot.front;
+    attribute_planes(slot.first_plane, [&](std::uint32_t v, int) {
+      return std::array<float, 3>{values[3 * v], values[3 * v + 1], values[3 * v + 2]};
+    });
   }
-  attribute_planes(layout.weights, [&](std::uint32_t, int corner) {
-    Vec3 unit;
-    unit[std::size_t(corner)] = 1;
-    return unit;
-  });
+  if (layout.weights >= 0)
+    attribute_planes(1 + layout.weights, [&](std::uint32_t, int corner) {
+      Vec3 unit;
+      unit[std::size_t(corner)] = 1;
+      return unit;
+    });
+}
+
+PlaneSources plane_sources(const FrameContext& frame, const VertexStage& vertices) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(float) && sizeof(Color) == 3 * sizeof(float));
+  const DrawInput& in = frame.input;
+  const TriangleMesh& mesh = in.mesh;
+  const PlaneLayout& layout = frame.planes;
+  PlaneSources out;
+  auto add = [&](int slot, const float* front, const float* back) {
+    if (slot >= 0) out.slot[std::size_t(out.slots++)] = {1 + slot, front, back};
+  };
+  auto floats = [](const auto& values) { return reinterpret_cast<const float*>(values.data()); };
+  add(layout.position, floats(mesh.positions), floats(mesh.positions));
+  add(layout.normal, floats(mesh.normals), floats(mesh.normals));
+  if (in.settings.shading == ShadingMode::gouraud) {
+    const float* front = floats(vertices.front);
+    add(layout.color, front, vertices.back.empty() ? front : floats(vertices.back));
+  } else if (!mesh.colors.empty()) {
+    add(layout.color, floats(mesh.colors), floats(mesh.colors));
+  }
+  return out;
 }
 
 FlatPoint flat_point(const TriangleMesh& mesh, std::uint32_t triangle) {

@@ -380,10 +380,85 @@ int setup_whole(const std::uint32_t* corners, std::uint32_t first, const std::ui
   return kept;
 }
 
+// setup_planes of whole triangles, a register of doubles at a time (RasterLanes::planes_whole;
+// twice as many lanes spilled to the stack). The edges at the planes' origin and the doubled
+// area are integers below 2^53, exact in double; each plane's sums and products round as
+// setup_planes rounds them, in the same order.
+constexpr int kPlaneLanes = kN / 2;
+typedef double PlaneDoubles __attribute__((vector_size(8 * kPlaneLanes)));
+typedef float PlaneFloats __attribute__((vector_size(4 * kPlaneLanes)));
+
+void planes_whole(const TriangleSetup* setups, int count, const std::uint32_t* corners,
+                  const ScreenVertex* screen, const PlaneSources& sources, int stride, float* out) {
+  constexpr int kL = kPlaneLanes;
+  for (int first = 0; first < count; first += kL) {
+    const int n = count - first < kL ? count - first : kL;
+    PlaneDoubles a[3]{}, b[3]{}, edge_at_origin[3]{}, inv_w[3]{}, inv_area2{};
+    std::uint32_t vertex[3][kL];  // corner i's vertex, in clockwise order (clockwise_corners)
+    bool back[kL];
+    for (int j = 0; j < kL; ++j) {
+      // Lanes past the end repeat the last triangle; they are not stored.
+      const TriangleSetup& t = setups[first + (j < n ? j : n - 1)];
+      const std::uint32_t* tri = corners + 3 * std::size_t(t.triangle);
+      const bool front = t.facing == Facing::front;
+      back[j] = !front;
+      vertex[0][j] = tri[0];
+      vertex[1][j] = tri[front ? 2 : 1];
+      vertex[2][j] = tri[front ? 1 : 2];
+      const std::int64_t origin_x = std::int64_t(t.min_x) * kSubpixel;
+      const std::int64_t origin_y = std::int64_t(t.min_y) * kSubpixel;
+      for (int i = 0; i < 3; ++i) {
+        a[i][j] = double(t.a[i]);
+        b[i][j] = double(t.b[i]);
+        edge_at_origin[i][j] = double(t.a[i] * origin_x + t.b[i] * origin_y + t.c[i]);
+        inv_w[i][j] = double(screen[vertex[i][j]].inv_w);
+      }
+      inv_area2[j] = double(t.c[0] + t.c[1] + t.c[2]);  // as corners_of_whole, inverted below
+    }
+    inv_area2 = 1.0 / inv_area2;
+    float* const base = out + std::size_t(first) * std::size_t(stride);
+    for (int j = 0; j < n; ++j) {
+      const TriangleSetup& t = setups[first + j];
+      base[std::size_t(j) * std::size_t(stride)] = float(t.min_x);
+      base[std::size_t(j) * std::size_t(stride) + 1] = float(t.min_y);
+    }
+    // The plane through the corners' values q_i, stored as plane `index` of each triangle.
+    auto plane = [&](const PlaneDoubles (&q)[3], int index) {
+      PlaneDoubles pa = PlaneDoubles{}, pb = PlaneDoubles{}, pc = PlaneDoubles{};
+      for (int i = 0; i < 3; ++i) {
+        pa += a[i] * q[i];
+        pb += b[i] * q[i];
+        pc += edge_at_origin[i] * q[i];
+      }
+      const PlaneFloats coefficients[3] = {
+          __builtin_convertvector(pa * inv_area2 * double(kSubpixel), PlaneFloats),
+          __builtin_convertvector(pb * inv_area2 * double(kSubpixel), PlaneFloats),
+          __builtin_convertvector(pc * inv_area2, PlaneFloats)};
+      float* p = base + 2 + 3 * index;
+      for (int j = 0; j < n; ++j, p += stride)
+        for (int k = 0; k < 3; ++k) p[k] = coefficients[k][j];
+    };
+    plane(inv_w, 0);
+    for (int s = 0; s < sources.slots; ++s) {
+      const PlaneSources::Slot& slot = sources.slot[std::size_t(s)];
+      PlaneDoubles q[3][3];  // component k at corner i
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < kL; ++j) {
+          const float* value = (back[j] ? slot.back : slot.front) + 3 * std::size_t(vertex[i][j]);
+          for (int k = 0; k < 3; ++k) q[k][i][j] = double(value[k]);
+        }
+      for (int k = 0; k < 3; ++k) {
+        for (int i = 0; i < 3; ++i) q[k][i] *= inv_w[i];
+        plane(q[k], slot.first_plane + k);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 extern const RasterLanes kRasterLanes;
 const RasterLanes kRasterLanes{kN, cover, cover_and_color, drawn_row_to_unorm8, evaluate_planes,
-                               planes_to_unorm8, colors_to_unorm8, fill, setup_whole};
+                               planes_to_unorm8, colors_to_unorm8, fill, setup_whole, planes_whole};
 
 }  // namespace phong::raster::PHONG_SIMD_TARGET

@@ -64,6 +64,19 @@ struct PlaneOutput {
   float* values;
 };
 
+// Where setup's attribute planes come from (planes_whole): for each slot the frame interpolates
+// (PlaneLayout), its first plane and the per-vertex values, three floats a vertex: `back` for
+// triangles facing away (two-sided Gouraud), else `front`.
+struct PlaneSources {
+  struct Slot {
+    int first_plane;
+    const float* front;
+    const float* back;
+  };
+  std::array<Slot, 3> slot;
+  int slots = 0;
+};
+
 struct RasterLanes {
   int lanes;
   // Coverage and depth (GL_LESS) of triangle t, drawn as `id`, over pixels [x0, x1] x [y0, y1]
@@ -109,6 +122,12 @@ struct RasterLanes {
   int (*setup_whole)(const std::uint32_t* corners, std::uint32_t first, const std::uint8_t* outcode,
                      const ScreenVertex* screen, const Viewport& viewport, bool keep_front,
                      bool keep_back, TriangleSetup* out);
+  // setup_planes of `count` set-up whole triangles (not clipped pieces), with the same bits: the
+  // planes of setups[k] go to out + k * stride. corners: the mesh's three vertex numbers a
+  // triangle.
+  void (*planes_whole)(const TriangleSetup* setups, int count, const std::uint32_t* corners,
+                       const ScreenVertex* screen, const PlaneSources& sources, int stride,
+                       float* out);
 
   bool covers_samples(int samples) const { return lanes % samples == 0; }
 };

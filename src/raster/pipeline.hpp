@@ -294,6 +294,14 @@ struct Fragment {
   }
 };
 
+// Which per-vertex values a frame's attribute planes interpolate (all but the probe's weights):
+// the mesh's positions, normals and colours, or for Gouraud the lit colours. The rule of
+// setup_planes, and of the lane kernel's planes_whole. The vertex stage's lit colours must be
+// in place (after light_vertices_in_use).
+PlaneSources plane_sources(const FrameContext& frame, const VertexStage& vertices);
+// Whether planes_whole can make the frame's planes: all but the probe's weights.
+inline bool planes_in_lanes(const FrameContext& frame) { return frame.planes.weights < 0; }
+
 // The planes of triangle t (frame.planes.stride floats at out), from its corners' values.
 void setup_planes(const FrameContext& frame, const VertexStage& vertices, const TriangleSetup& t,
                   const SetupCorners& corners, float* out);

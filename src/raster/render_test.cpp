@@ -823,6 +823,59 @@ TEST(Setup, TheLaneKernelSetsUpWholeTrianglesBitForBitAsTheScalarSetupDoes) {
   EXPECT_GT(kept, 1000);
 }
 
+TEST(Setup, TheLaneKernelMakesTheWholeTrianglesPlanesBitForBitAsTheScalarSetupDoes) {
+  // planes_whole against setup_planes on every target, for the planes each mode interpolates:
+  // Phong (positions, normals and the mesh's colours), Gouraud lit on both sides (the lit
+  // colours, from the back ones for triangles facing away), flat.
+  TestScene s = varied_scene();
+  s.settings.cull = CullMode::none;
+  s.lighting.sides = Sides::two;
+  int compared = 0, facing_away = 0;
+  for (ShadingMode mode : {ShadingMode::phong, ShadingMode::gouraud, ShadingMode::flat}) {
+    s.settings.shading = mode;
+    const SetUpScene set_up(s);
+    const raster::FrameContext& frame = set_up.frame;
+    ASSERT_TRUE(raster::planes_in_lanes(frame));
+    const raster::PlaneSources sources = raster::plane_sources(frame, set_up.vertices);
+    ASSERT_EQ(sources.slots, mode == ShadingMode::phong ? 3 : mode == ShadingMode::gouraud ? 1 : 0);
+    if (mode == ShadingMode::gouraud) {
+      ASSERT_NE(sources.slot[0].back, sources.slot[0].front) << "two-sided: back colours";
+    }
+    std::vector<raster::TriangleSetup> whole;
+    for (int c = 0; c < set_up.setups.chunk_count; ++c) {
+      const auto& chunk = set_up.setups.chunks[std::size_t(c)];
+      for (std::size_t i = 0; i < chunk.count; ++i) {
+        const auto& tri = s.mesh.triangles[chunk.triangles[i].triangle];
+        const auto& code = set_up.vertices.outcode;
+        if ((code[tri[0]] | code[tri[1]] | code[tri[2]]) == 0) whole.push_back(chunk.triangles[i]);
+      }
+    }
+    const std::size_t stride = std::size_t(frame.planes.stride);
+    std::vector<float> expected(whole.size() * stride);
+    for (std::size_t k = 0; k < whole.size(); ++k) {
+      raster::setup_planes(frame, set_up.vertices, whole[k],
+                           raster::corners_of_whole(whole[k], s.mesh, set_up.vertices), &expected[k * stride]);
+      facing_away += whole[k].facing == Facing::back;
+    }
+    for (SimdTarget target : supported_simd_targets()) {
+      std::vector<float> planes(expected.size(), -1);
+      // In uneven batches, so that some end part way through a group of lanes.
+      for (std::size_t first = 0, batch = 1; first < whole.size(); first += batch, batch = batch % 23 + 1) {
+        const int count = int(std::min(batch, whole.size() - first));
+        raster::raster_lanes(target).planes_whole(&whole[first], count, s.mesh.triangles.data()->data(),
+                                                  set_up.vertices.screen.data(), sources, int(stride),
+                                                  &planes[first * stride]);
+      }
+      for (std::size_t k = 0; k < whole.size(); ++k)
+        ASSERT_EQ(std::memcmp(&planes[k * stride], &expected[k * stride], stride * sizeof(float)), 0)
+            << simd_target_name(target) << ", mode " << int(mode) << ", triangle " << whole[k].triangle;
+      compared += int(whole.size());
+    }
+  }
+  EXPECT_GT(compared, 1000);
+  EXPECT_GT(facing_away, 100);
+}
+
 TEST(Render, GouraudMarksForLightingTheVerticesOfTheTrianglesSetUpAndNoOthers) {
   // The back half of a sphere is culled, so its vertices are not in use and not lit; every
   // vertex of a triangle drawn is.
