@@ -274,6 +274,50 @@ void fill(float* out, std::size_t count, float value) {
 }
 
 
+// transform_vertices' loop in lanes (RasterLanes::project_vertices): each float and double
+// operation of transform_point, outcode and to_screen, in their order.
+void project_vertices(const float* positions, std::size_t begin, std::size_t end,
+                      const float* m, const Viewport& viewport, Vec4* clip, std::uint8_t* outcode,
+                      ScreenVertex* screen) {
+  const double width = double(viewport.width), height = double(viewport.height);
+  for (std::size_t first = begin; first < end; first += kN) {
+    const int n = end - first < std::size_t(kN) ? int(end - first) : kN;
+    float lanes[3][kN];
+    for (int j = 0; j < kN; ++j) {
+      // Lanes past the end repeat the last vertex; they are not stored.
+      const float* q = positions + 3 * (first + std::size_t(j < n ? j : n - 1));
+      for (int k = 0; k < 3; ++k) lanes[k][j] = q[k];
+    }
+    const Floats p[3] = {load<Floats>(lanes[0]), load<Floats>(lanes[1]), load<Floats>(lanes[2])};
+    Floats c[4];  // x, y, z, w: the columns times x, y, z and 1, summed left to right
+    for (int r = 0; r < 4; ++r) c[r] = ((m[r] * p[0] + m[4 + r] * p[1]) + m[8 + r] * p[2]) + m[12 + r] * 1.0f;
+    const Int32s code = ((c[3] + c[0] < 0.0f) & 1) | ((c[3] - c[0] < 0.0f) & 2) |
+                        ((c[3] + c[1] < 0.0f) & 4) | ((c[3] - c[1] < 0.0f) & 8) |
+                        ((c[3] + c[2] < 0.0f) & 16) | ((c[3] - c[2] < 0.0f) & 32);
+    const Floats inv_w = 1.0f / c[3];
+    const Doubles wide_inv_w = __builtin_convertvector(inv_w, Doubles);
+    const Doubles x = (__builtin_convertvector(c[0], Doubles) * wide_inv_w + 1.0) * 0.5 * width;
+    const Doubles y = (1.0 - __builtin_convertvector(c[1], Doubles) * wide_inv_w) * 0.5 * height;
+    const Doubles z = (__builtin_convertvector(c[2], Doubles) * wide_inv_w + 1.0) * 0.5;
+    // round_to_subpixel: half away from zero. Lanes outside the view volume (whose w may be 0)
+    // are zeroed first, so that no conversion is out of range; they are not stored.
+    const Int64s inside = __builtin_convertvector(code == 0, Int64s);
+    Int64s snapped[2];
+    const Doubles unsnapped[2] = {x, y};
+    for (int k = 0; k < 2; ++k) {
+      const Doubles scaled = inside ? unsnapped[k] * double(kSubpixel) : Doubles{};
+      const Int64s magnitude = __builtin_convertvector((scaled < 0.0 ? -scaled : scaled) + 0.5, Int64s);
+      snapped[k] = scaled < 0.0 ? -magnitude : magnitude;
+    }
+    for (int j = 0; j < n; ++j) {
+      const std::size_t v = first + std::size_t(j);
+      clip[v] = Vec4{c[0][j], c[1][j], c[2][j], c[3][j]};
+      outcode[v] = std::uint8_t(code[j]);
+      if (code[j] == 0) screen[v] = ScreenVertex{snapped[0][j], snapped[1][j], z[j], inv_w[j]};
+    }
+  }
+}
+
 // setup_triangle of kN whole triangles at once (RasterLanes::setup_whole). Every value is an
 // integer below 2^53, so double lanes hold the 64-bit products of the scalar setup exactly;
 // the depth plane and 1/area round as the scalar code rounds, operation by operation.
@@ -459,6 +503,6 @@ void planes_whole(const TriangleSetup* setups, int count, const std::uint32_t* c
 
 extern const RasterLanes kRasterLanes;
 const RasterLanes kRasterLanes{kN, cover, cover_and_color, drawn_row_to_unorm8, evaluate_planes,
-                               planes_to_unorm8, colors_to_unorm8, fill, setup_whole, planes_whole};
+                               planes_to_unorm8, colors_to_unorm8, fill, project_vertices, setup_whole, planes_whole};
 
 }  // namespace phong::raster::PHONG_SIMD_TARGET

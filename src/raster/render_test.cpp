@@ -753,6 +753,57 @@ TEST(Setup, AWholeTrianglesCornersAreMadeAgainFromItsSetup) {
   EXPECT_GT(compared[1], 10);
 }
 
+TEST(Setup, TheLaneKernelProjectsVerticesBitForBitAsTheScalarFormulasDo) {
+  // project_vertices against transform_point, outcode and to_screen on every target: points in
+  // front of the camera, beside the view volume, behind the camera and on the camera's plane
+  // (w = 0), in ranges that end part way through a group of lanes.
+  TestScene s = varied_scene();
+  s.settings.width = 1921, s.settings.height = 1079;
+  // Askew, so that no entry of the matrix is 0 and every sum's order shows.
+  s.camera = {{1.3f, 2.1f, 4.7f}, {0.2f, -0.1f, 0.3f}, {0.1f, 1, 0.2f}, 50, 0.1f, 100};
+  const DrawInput input = s.input();
+  const raster::FrameContext frame = raster::make_frame_context(input);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> spread(-6, 6);
+  std::vector<Vec3> positions;
+  for (int i = 0; i < 5000; ++i) positions.push_back({spread(rng), spread(rng), spread(rng)});
+  // On the camera's plane, where w is 0.
+  const Vec3 forward = normalize_or_zero(s.camera.target - s.camera.eye);
+  for (int i = 0; i < 100; ++i) {
+    const Vec3 p{spread(rng), spread(rng), spread(rng)};
+    positions.push_back(p - forward * dot(p - s.camera.eye, forward));
+  }
+  const std::size_t n = positions.size();
+  int inside = 0, outside = 0;
+  for (SimdTarget target : supported_simd_targets()) {
+    std::vector<Vec4> clip(n);
+    std::vector<std::uint8_t> code(n, 255);
+    std::vector<raster::ScreenVertex> screen(n);
+    for (std::size_t begin = 0, step = 1; begin < n; begin += step, step = step % 37 + 1)
+      raster::raster_lanes(target).project_vertices(&positions.data()->x, begin, std::min(n, begin + step),
+                                                    &frame.clip_from_world.columns[0].x, frame.viewport,
+                                                    clip.data(), code.data(), screen.data());
+    for (std::size_t v = 0; v < n; ++v) {
+      const std::string what = std::string(simd_target_name(target)) + ", vertex " + std::to_string(v);
+      const Vec4 expected = transform_point(frame.clip_from_world, positions[v]);
+      ASSERT_EQ(std::memcmp(&clip[v], &expected, sizeof(Vec4)), 0) << what;
+      ASSERT_EQ(int(code[v]), raster::outcode(expected)) << what;
+      if (code[v] != 0) {
+        ++outside;
+        continue;
+      }
+      const raster::ScreenVertex on_screen = raster::to_screen(expected, frame.viewport);
+      ASSERT_EQ(screen[v].x, on_screen.x) << what;
+      ASSERT_EQ(screen[v].y, on_screen.y) << what;
+      ASSERT_EQ(std::memcmp(&screen[v].z, &on_screen.z, sizeof(double)), 0) << what;
+      ASSERT_EQ(std::memcmp(&screen[v].inv_w, &on_screen.inv_w, sizeof(float)), 0) << what;
+      ++inside;
+    }
+  }
+  EXPECT_GT(inside, 1000);
+  EXPECT_GT(outside, 1000);
+}
+
 TEST(Setup, TheLaneKernelSetsUpWholeTrianglesBitForBitAsTheScalarSetupDoes) {
   // setup_whole against setup_triangle, field by field, on every target: the sphere's small
   // triangles (many with no sample in their box, at 1 and 4 samples), the floor running past

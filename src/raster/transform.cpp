@@ -181,13 +181,10 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool&
   pool.run(batches, [&, batch_size = batch_size](int batch) {
     std::size_t begin = std::size_t(batch) * batch_size;
     std::size_t end = std::min(n, begin + batch_size);
-    for (std::size_t v = begin; v < end; ++v) {
-      const Vec4 clip = transform_point(frame.clip_from_world, mesh.positions[v]);
-      out.clip[v] = clip;
-      const int code = outcode(clip);
-      out.outcode[v] = std::uint8_t(code);
-      if (code == 0) out.screen[v] = to_screen(clip, frame.viewport);
-    }
+    // transform_point, outcode and to_screen of each vertex, in lanes.
+    frame.lanes->project_vertices(&mesh.positions.data()->x, begin, end,
+                                  &frame.clip_from_world.columns[0].x, frame.viewport,
+                                  out.clip.data(), out.outcode.data(), out.screen.data());
     if (per_vertex_colors)
       std::fill(out.in_use.begin() + std::ptrdiff_t(begin), out.in_use.begin() + std::ptrdiff_t(end), 0);
   });
