@@ -273,7 +273,6 @@ void fill(float* out, std::size_t count, float value) {
   for (; i < count; ++i) out[i] = value;
 }
 
-
 // transform_vertices' loop in lanes (RasterLanes::project_vertices): each float and double
 // operation of transform_point, outcode and to_screen, in their order.
 void project_vertices(const float* positions, std::size_t begin, std::size_t end,
@@ -352,14 +351,20 @@ int setup_whole(const std::uint32_t* corners, std::uint32_t first, const std::ui
   Int32s keep = whole & ((keep_front ? front : Int32s{}) | (keep_back ? back : Int32s{}));
 #define PHONG_LOWEST(a, b) ((a) < (b) ? (a) : (b))
 #define PHONG_HIGHEST(a, b) ((a) > (b) ? (a) : (b))
-  const Int32s min_x = PHONG_LOWEST(PHONG_LOWEST(x[0], x[1]), x[2]), max_x = PHONG_HIGHEST(PHONG_HIGHEST(x[0], x[1]), x[2]);
-  const Int32s min_y = PHONG_LOWEST(PHONG_LOWEST(y[0], y[1]), y[2]), max_y = PHONG_HIGHEST(PHONG_HIGHEST(y[0], y[1]), y[2]);
+  const Int32s min_x = PHONG_LOWEST(PHONG_LOWEST(x[0], x[1]), x[2]);
+  const Int32s max_x = PHONG_HIGHEST(PHONG_HIGHEST(x[0], x[1]), x[2]);
+  const Int32s min_y = PHONG_LOWEST(PHONG_LOWEST(y[0], y[1]), y[2]);
+  const Int32s max_y = PHONG_HIGHEST(PHONG_HIGHEST(y[0], y[1]), y[2]);
   // As setup_triangle: the pixels whose samples the box can hold (>> is floor division).
   constexpr int kRound = int(kSubpixel) - 1;
-  const Int32s first_x = PHONG_HIGHEST(Int32s{}, (min_x - viewport.sample_max_x + kRound) >> kSubpixelBits);
-  const Int32s first_y = PHONG_HIGHEST(Int32s{}, (min_y - viewport.sample_max_y + kRound) >> kSubpixelBits);
-  const Int32s last_x = PHONG_LOWEST(Int32s{} + (viewport.width - 1), (max_x - viewport.sample_min_x) >> kSubpixelBits);
-  const Int32s last_y = PHONG_LOWEST(Int32s{} + (viewport.height - 1), (max_y - viewport.sample_min_y) >> kSubpixelBits);
+  const Int32s first_x =
+      PHONG_HIGHEST(Int32s{}, (min_x - viewport.sample_max_x + kRound) >> kSubpixelBits);
+  const Int32s first_y =
+      PHONG_HIGHEST(Int32s{}, (min_y - viewport.sample_max_y + kRound) >> kSubpixelBits);
+  const Int32s last_x =
+      PHONG_LOWEST(Int32s{} + (viewport.width - 1), (max_x - viewport.sample_min_x) >> kSubpixelBits);
+  const Int32s last_y =
+      PHONG_LOWEST(Int32s{} + (viewport.height - 1), (max_y - viewport.sample_min_y) >> kSubpixelBits);
   keep &= (first_x <= last_x) & (first_y <= last_y);
   if (!any_lane(keep)) return 0;
   // Clockwise corners: v0 is the first, v1 and v2 swap for a front face (clockwise_corners).
@@ -373,7 +378,8 @@ int setup_whole(const std::uint32_t* corners, std::uint32_t first, const std::ui
     const int p = (i + 1) % 3, q = (i + 2) % 3;
     a[i] = vy[p] - vy[q];
     b[i] = vx[q] - vx[p];
-    c[i] = -(PHONG_AS_DOUBLES(a[i]) * PHONG_AS_DOUBLES(vx[p]) + PHONG_AS_DOUBLES(b[i]) * PHONG_AS_DOUBLES(vy[p]));
+    c[i] = -(PHONG_AS_DOUBLES(a[i]) * PHONG_AS_DOUBLES(vx[p]) +
+             PHONG_AS_DOUBLES(b[i]) * PHONG_AS_DOUBLES(vy[p]));
     const Int32s top_left = (a[i] > 0) | ((a[i] == 0) & (b[i] < 0));  // the fill rule's
     bias[i] = ~top_left;  // 0 on a top or left edge, -1 elsewhere
   }
@@ -503,6 +509,7 @@ void planes_whole(const TriangleSetup* setups, int count, const std::uint32_t* c
 
 extern const RasterLanes kRasterLanes;
 const RasterLanes kRasterLanes{kN, cover, cover_and_color, drawn_row_to_unorm8, evaluate_planes,
-                               planes_to_unorm8, colors_to_unorm8, fill, project_vertices, setup_whole, planes_whole};
+                               planes_to_unorm8, colors_to_unorm8, fill, project_vertices,
+                               setup_whole, planes_whole};
 
 }  // namespace phong::raster::PHONG_SIMD_TARGET

@@ -181,7 +181,9 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool&
   pool.run(batches, [&, batch_size = batch_size](int batch) {
     std::size_t begin = std::size_t(batch) * batch_size;
     std::size_t end = std::min(n, begin + batch_size);
-    // transform_point, outcode and to_screen of each vertex, in lanes.
+    // transform_point, outcode and to_screen of each vertex, in lanes (the matrix and the
+    // positions as the floats they are made of).
+    static_assert(sizeof(Mat4) == 16 * sizeof(float) && sizeof(Vec3) == 3 * sizeof(float));
     frame.lanes->project_vertices(&mesh.positions.data()->x, begin, end,
                                   &frame.clip_from_world.columns[0].x, frame.viewport,
                                   out.clip.data(), out.outcode.data(), out.screen.data());
