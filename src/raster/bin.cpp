@@ -103,9 +103,11 @@ void setup_one(const FrameContext& frame, VertexStage& vertices, std::uint32_t i
                                nullptr, index, frame.viewport, cull, setup, corners_of_last));
     return;
   }
-  std::array<ClipVertex, 3> corners{ClipVertex{vertices.clip[tri[0]], {1, 0, 0}},
-                                    ClipVertex{vertices.clip[tri[1]], {0, 1, 0}},
-                                    ClipVertex{vertices.clip[tri[2]], {0, 0, 1}}};
+  const auto& positions = frame.input.mesh.positions;
+  auto clip_of = [&](std::uint32_t v) { return transform_point(frame.clip_from_world, positions[v]); };
+  std::array<ClipVertex, 3> corners{ClipVertex{clip_of(tri[0]), {1, 0, 0}},
+                                    ClipVertex{clip_of(tri[1]), {0, 1, 0}},
+                                    ClipVertex{clip_of(tri[2]), {0, 0, 1}}};
   auto emit = [&](const ClipVertex& a, const ClipVertex& b, const ClipVertex& c) {
     TriangleSetup& setup = out.next();
     keep(setup, setup_triangle(a, b, c, index, frame.viewport, cull, setup, corners_of_last));

@@ -276,7 +276,7 @@ void fill(float* out, std::size_t count, float value) {
 // transform_vertices' loop in lanes (RasterLanes::project_vertices): each float and double
 // operation of transform_point, outcode and to_screen, in their order.
 void project_vertices(const float* positions, std::size_t begin, std::size_t end,
-                      const float* m, const Viewport& viewport, Vec4* clip, std::uint8_t* outcode,
+                      const float* m, const Viewport& viewport, std::uint8_t* outcode,
                       ScreenVertex* screen) {
   const double width = double(viewport.width), height = double(viewport.height);
   for (std::size_t first = begin; first < end; first += kN) {
@@ -310,7 +310,6 @@ void project_vertices(const float* positions, std::size_t begin, std::size_t end
     }
     for (int j = 0; j < n; ++j) {
       const std::size_t v = first + std::size_t(j);
-      clip[v] = Vec4{c[0][j], c[1][j], c[2][j], c[3][j]};
       outcode[v] = std::uint8_t(code[j]);
       if (code[j] == 0) screen[v] = ScreenVertex{snapped[0][j], snapped[1][j], z[j], inv_w[j]};
     }

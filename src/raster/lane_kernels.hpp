@@ -113,11 +113,11 @@ struct RasterLanes {
   // 4 samples 64 KiB, which baseline 16-byte stores took 4% of the built-in scene's frame to
   // write).
   void (*fill)(float* out, std::size_t count, float value);
-  // The vertex stage of vertices [begin, end): clip = clip_from_world (16 floats, column-major,
-  // as Mat4) times the position (three floats a vertex), its outcode, and where the outcode is 0
-  // its screen position, as transform_point, outcode and to_screen compute them, bit for bit.
+  // The vertex stage of vertices [begin, end): the outcode of clip_from_world (16 floats,
+  // column-major, as Mat4) times the position (three floats a vertex), and where it is 0 the
+  // screen position, as transform_point, outcode and to_screen compute them, bit for bit.
   void (*project_vertices)(const float* positions, std::size_t begin, std::size_t end,
-                           const float* clip_from_world, const Viewport& viewport, Vec4* clip,
+                           const float* clip_from_world, const Viewport& viewport,
                            std::uint8_t* outcode, ScreenVertex* screen);
   // setup_triangle of the `lanes` mesh triangles first, first + 1, ... (three vertex numbers
   // each in `corners`) from the vertex stage's outcodes and screen positions, with the same

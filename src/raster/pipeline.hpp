@@ -1,5 +1,5 @@
 // The rasterizer's stages and the structs they hand each other:
-//   transform_vertices -> VertexStage      (clip positions; Gouraud colours per vertex in use)
+//   transform_vertices -> VertexStage      (outcodes, screen positions; Gouraud colours per vertex in use)
 //   clip_triangle      -> ClipPolygon      (homogeneous clipping against the view frustum)
 //   setup_triangle     -> TriangleSetup    (fixed-point edge functions, depth plane, bounds)
 //   rasterize_tile + resolve               (coverage and depth per sample, then shading)
@@ -41,9 +41,11 @@ template <class T>
 using StageBuffer = std::vector<T, UnfilledAllocator<T>>;
 
 struct VertexStage {
-  StageBuffer<Vec4> clip;            // clip_from_world * position
   // Per vertex: its outcode (outside which clip planes), and where it lands on screen when
   // the outcode is 0; a triangle whose three outcodes are 0 is set up from these directly.
+  // The clip positions are not kept: the few triangles to clip make their corners' again
+  // (transform_point, the same bits as the vertex stage's lanes), which saves writing 16
+  // bytes a vertex every frame.
   StageBuffer<std::uint8_t> outcode;
   StageBuffer<ScreenVertex> screen;  // only where the outcode is 0
   // Lit colours per vertex (Gouraud, and flat shading from the provoking vertex; back only when

@@ -754,7 +754,7 @@ TEST(Setup, AWholeTrianglesCornersAreMadeAgainFromItsSetup) {
 }
 
 TEST(Setup, TheLaneKernelProjectsVerticesBitForBitAsTheScalarFormulasDo) {
-  // project_vertices against transform_point, outcode and to_screen on every target: points in
+  // project_vertices against outcode and to_screen of transform_point on every target: points in
   // front of the camera, beside the view volume, behind the camera and on the camera's plane
   // (w = 0), in ranges that end part way through a group of lanes.
   TestScene s = varied_scene();
@@ -776,17 +776,15 @@ TEST(Setup, TheLaneKernelProjectsVerticesBitForBitAsTheScalarFormulasDo) {
   const std::size_t n = positions.size();
   int inside = 0, outside = 0;
   for (SimdTarget target : supported_simd_targets()) {
-    std::vector<Vec4> clip(n);
     std::vector<std::uint8_t> code(n, 255);
     std::vector<raster::ScreenVertex> screen(n);
     for (std::size_t begin = 0, step = 1; begin < n; begin += step, step = step % 37 + 1)
       raster::raster_lanes(target).project_vertices(&positions.data()->x, begin, std::min(n, begin + step),
                                                     &frame.clip_from_world.columns[0].x, frame.viewport,
-                                                    clip.data(), code.data(), screen.data());
+                                                    code.data(), screen.data());
     for (std::size_t v = 0; v < n; ++v) {
       const std::string what = std::string(simd_target_name(target)) + ", vertex " + std::to_string(v);
       const Vec4 expected = transform_point(frame.clip_from_world, positions[v]);
-      ASSERT_EQ(std::memcmp(&clip[v], &expected, sizeof(Vec4)), 0) << what;
       ASSERT_EQ(int(code[v]), raster::outcode(expected)) << what;
       if (code[v] != 0) {
         ++outside;

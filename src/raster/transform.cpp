@@ -150,7 +150,6 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool&
   const DrawInput& in = frame.input;
   const TriangleMesh& mesh = in.mesh;
   const std::size_t n = mesh.positions.size();
-  out.clip.resize(n);
   out.outcode.resize(n);
   out.screen.resize(n);
   const bool per_vertex_colors = lights_vertices(frame);
@@ -186,7 +185,7 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool&
     static_assert(sizeof(Mat4) == 16 * sizeof(float) && sizeof(Vec3) == 3 * sizeof(float));
     frame.lanes->project_vertices(&mesh.positions.data()->x, begin, end,
                                   &frame.clip_from_world.columns[0].x, frame.viewport,
-                                  out.clip.data(), out.outcode.data(), out.screen.data());
+                                  out.outcode.data(), out.screen.data());
     if (per_vertex_colors)
       std::fill(out.in_use.begin() + std::ptrdiff_t(begin), out.in_use.begin() + std::ptrdiff_t(end), 0);
   });
