@@ -273,39 +273,51 @@ void fill(float* out, std::size_t count, float value) {
   for (; i < count; ++i) out[i] = value;
 }
 
+// project_vertices and planes_whole work a register of doubles at a time, half the target's
+// lanes: at the full 16 lanes of AVX-512 their vectors of doubles, two registers each, spilled
+// to the stack (measured on the 1M sphere, 2 threads: the planes' setup 9.3 -> 8.2 ms, the
+// vertex stage 1.75 -> 1.25 ms).
+constexpr int kGeometryLanes = kN / 2;
+typedef float GeometryFloats __attribute__((vector_size(4 * kGeometryLanes)));
+typedef double GeometryDoubles __attribute__((vector_size(8 * kGeometryLanes)));
+
 // transform_vertices' loop in lanes (RasterLanes::project_vertices): each float and double
 // operation of transform_point, outcode and to_screen, in their order.
 void project_vertices(const float* positions, std::size_t begin, std::size_t end,
                       const float* m, const Viewport& viewport, std::uint8_t* outcode,
                       ScreenVertex* screen) {
+  constexpr int kL = kGeometryLanes;
+  typedef std::int32_t VertexInts __attribute__((vector_size(4 * kL)));
+  typedef std::int64_t VertexWide __attribute__((vector_size(8 * kL)));
   const double width = double(viewport.width), height = double(viewport.height);
-  for (std::size_t first = begin; first < end; first += kN) {
-    const int n = end - first < std::size_t(kN) ? int(end - first) : kN;
-    float lanes[3][kN];
-    for (int j = 0; j < kN; ++j) {
+  for (std::size_t first = begin; first < end; first += kL) {
+    const int n = end - first < std::size_t(kL) ? int(end - first) : kL;
+    float lanes[3][kL];
+    for (int j = 0; j < kL; ++j) {
       // Lanes past the end repeat the last vertex; they are not stored.
       const float* q = positions + 3 * (first + std::size_t(j < n ? j : n - 1));
       for (int k = 0; k < 3; ++k) lanes[k][j] = q[k];
     }
-    const Floats p[3] = {load<Floats>(lanes[0]), load<Floats>(lanes[1]), load<Floats>(lanes[2])};
-    Floats c[4];  // x, y, z, w: the columns times x, y, z and 1, summed left to right
+    const GeometryFloats p[3] = {load<GeometryFloats>(lanes[0]), load<GeometryFloats>(lanes[1]),
+                               load<GeometryFloats>(lanes[2])};
+    GeometryFloats c[4];  // x, y, z, w: the columns times x, y, z and 1, summed left to right
     for (int r = 0; r < 4; ++r) c[r] = ((m[r] * p[0] + m[4 + r] * p[1]) + m[8 + r] * p[2]) + m[12 + r] * 1.0f;
-    const Int32s code = ((c[3] + c[0] < 0.0f) & 1) | ((c[3] - c[0] < 0.0f) & 2) |
+    const VertexInts code = ((c[3] + c[0] < 0.0f) & 1) | ((c[3] - c[0] < 0.0f) & 2) |
                         ((c[3] + c[1] < 0.0f) & 4) | ((c[3] - c[1] < 0.0f) & 8) |
                         ((c[3] + c[2] < 0.0f) & 16) | ((c[3] - c[2] < 0.0f) & 32);
-    const Floats inv_w = 1.0f / c[3];
-    const Doubles wide_inv_w = __builtin_convertvector(inv_w, Doubles);
-    const Doubles x = (__builtin_convertvector(c[0], Doubles) * wide_inv_w + 1.0) * 0.5 * width;
-    const Doubles y = (1.0 - __builtin_convertvector(c[1], Doubles) * wide_inv_w) * 0.5 * height;
-    const Doubles z = (__builtin_convertvector(c[2], Doubles) * wide_inv_w + 1.0) * 0.5;
+    const GeometryFloats inv_w = 1.0f / c[3];
+    const GeometryDoubles wide_inv_w = __builtin_convertvector(inv_w, GeometryDoubles);
+    const GeometryDoubles x = (__builtin_convertvector(c[0], GeometryDoubles) * wide_inv_w + 1.0) * 0.5 * width;
+    const GeometryDoubles y = (1.0 - __builtin_convertvector(c[1], GeometryDoubles) * wide_inv_w) * 0.5 * height;
+    const GeometryDoubles z = (__builtin_convertvector(c[2], GeometryDoubles) * wide_inv_w + 1.0) * 0.5;
     // round_to_subpixel: half away from zero. Lanes outside the view volume (whose w may be 0)
     // are zeroed first, so that no conversion is out of range; they are not stored.
-    const Int64s inside = __builtin_convertvector(code == 0, Int64s);
-    Int64s snapped[2];
-    const Doubles unsnapped[2] = {x, y};
+    const VertexWide inside = __builtin_convertvector(code == 0, VertexWide);
+    VertexWide snapped[2];
+    const GeometryDoubles unsnapped[2] = {x, y};
     for (int k = 0; k < 2; ++k) {
-      const Doubles scaled = inside ? unsnapped[k] * double(kSubpixel) : Doubles{};
-      const Int64s magnitude = __builtin_convertvector((scaled < 0.0 ? -scaled : scaled) + 0.5, Int64s);
+      const GeometryDoubles scaled = inside ? unsnapped[k] * double(kSubpixel) : GeometryDoubles{};
+      const VertexWide magnitude = __builtin_convertvector((scaled < 0.0 ? -scaled : scaled) + 0.5, VertexWide);
       snapped[k] = scaled < 0.0 ? -magnitude : magnitude;
     }
     for (int j = 0; j < n; ++j) {
@@ -429,20 +441,16 @@ int setup_whole(const std::uint32_t* corners, std::uint32_t first, const std::ui
   return kept;
 }
 
-// setup_planes of whole triangles, a register of doubles at a time (RasterLanes::planes_whole;
-// twice as many lanes spilled to the stack). The edges at the planes' origin and the doubled
-// area are integers below 2^53, exact in double; each plane's sums and products round as
-// setup_planes rounds them, in the same order.
-constexpr int kPlaneLanes = kN / 2;
-typedef double PlaneDoubles __attribute__((vector_size(8 * kPlaneLanes)));
-typedef float PlaneFloats __attribute__((vector_size(4 * kPlaneLanes)));
+// setup_planes of whole triangles, a register of doubles at a time (RasterLanes::planes_whole).
+// The edges at the planes' origin and the doubled area are integers below 2^53, exact in
+// double; each plane's sums and products round as setup_planes rounds them, in the same order.
 
 void planes_whole(const TriangleSetup* setups, int count, const std::uint32_t* corners,
                   const ScreenVertex* screen, const PlaneSources& sources, int stride, float* out) {
-  constexpr int kL = kPlaneLanes;
+  constexpr int kL = kGeometryLanes;
   for (int first = 0; first < count; first += kL) {
     const int n = count - first < kL ? count - first : kL;
-    PlaneDoubles a[3]{}, b[3]{}, edge_at_origin[3]{}, inv_w[3]{}, inv_area2{};
+    GeometryDoubles a[3]{}, b[3]{}, edge_at_origin[3]{}, inv_w[3]{}, inv_area2{};
     std::uint32_t vertex[3][kL];  // corner i's vertex, in clockwise order (clockwise_corners)
     bool back[kL];
     for (int j = 0; j < kL; ++j) {
@@ -472,17 +480,17 @@ void planes_whole(const TriangleSetup* setups, int count, const std::uint32_t* c
       base[std::size_t(j) * std::size_t(stride) + 1] = float(t.min_y);
     }
     // The plane through the corners' values q_i, stored as plane `index` of each triangle.
-    auto plane = [&](const PlaneDoubles (&q)[3], int index) {
-      PlaneDoubles pa = PlaneDoubles{}, pb = PlaneDoubles{}, pc = PlaneDoubles{};
+    auto plane = [&](const GeometryDoubles (&q)[3], int index) {
+      GeometryDoubles pa = GeometryDoubles{}, pb = GeometryDoubles{}, pc = GeometryDoubles{};
       for (int i = 0; i < 3; ++i) {
         pa += a[i] * q[i];
         pb += b[i] * q[i];
         pc += edge_at_origin[i] * q[i];
       }
-      const PlaneFloats coefficients[3] = {
-          __builtin_convertvector(pa * inv_area2 * double(kSubpixel), PlaneFloats),
-          __builtin_convertvector(pb * inv_area2 * double(kSubpixel), PlaneFloats),
-          __builtin_convertvector(pc * inv_area2, PlaneFloats)};
+      const GeometryFloats coefficients[3] = {
+          __builtin_convertvector(pa * inv_area2 * double(kSubpixel), GeometryFloats),
+          __builtin_convertvector(pb * inv_area2 * double(kSubpixel), GeometryFloats),
+          __builtin_convertvector(pc * inv_area2, GeometryFloats)};
       float* p = base + 2 + 3 * index;
       for (int j = 0; j < n; ++j, p += stride)
         for (int k = 0; k < 3; ++k) p[k] = coefficients[k][j];
@@ -490,7 +498,7 @@ void planes_whole(const TriangleSetup* setups, int count, const std::uint32_t* c
     plane(inv_w, 0);
     for (int s = 0; s < sources.slots; ++s) {
       const PlaneSources::Slot& slot = sources.slot[std::size_t(s)];
-      PlaneDoubles q[3][3];  // component k at corner i
+      GeometryDoubles q[3][3];  // component k at corner i
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < kL; ++j) {
           const float* value = (back[j] ? slot.back : slot.front) + 3 * std::size_t(vertex[i][j]);
