@@ -299,17 +299,21 @@ void project_vertices(const float* positions, std::size_t begin, std::size_t end
       for (int k = 0; k < 3; ++k) lanes[k][j] = q[k];
     }
     const GeometryFloats p[3] = {load<GeometryFloats>(lanes[0]), load<GeometryFloats>(lanes[1]),
-                               load<GeometryFloats>(lanes[2])};
+                                 load<GeometryFloats>(lanes[2])};
     GeometryFloats c[4];  // x, y, z, w: the columns times x, y, z and 1, summed left to right
-    for (int r = 0; r < 4; ++r) c[r] = ((m[r] * p[0] + m[4 + r] * p[1]) + m[8 + r] * p[2]) + m[12 + r] * 1.0f;
+    for (int r = 0; r < 4; ++r)
+      c[r] = ((m[r] * p[0] + m[4 + r] * p[1]) + m[8 + r] * p[2]) + m[12 + r] * 1.0f;
     const VertexInts code = ((c[3] + c[0] < 0.0f) & 1) | ((c[3] - c[0] < 0.0f) & 2) |
-                        ((c[3] + c[1] < 0.0f) & 4) | ((c[3] - c[1] < 0.0f) & 8) |
-                        ((c[3] + c[2] < 0.0f) & 16) | ((c[3] - c[2] < 0.0f) & 32);
+                            ((c[3] + c[1] < 0.0f) & 4) | ((c[3] - c[1] < 0.0f) & 8) |
+                            ((c[3] + c[2] < 0.0f) & 16) | ((c[3] - c[2] < 0.0f) & 32);
     const GeometryFloats inv_w = 1.0f / c[3];
     const GeometryDoubles wide_inv_w = __builtin_convertvector(inv_w, GeometryDoubles);
-    const GeometryDoubles x = (__builtin_convertvector(c[0], GeometryDoubles) * wide_inv_w + 1.0) * 0.5 * width;
-    const GeometryDoubles y = (1.0 - __builtin_convertvector(c[1], GeometryDoubles) * wide_inv_w) * 0.5 * height;
-    const GeometryDoubles z = (__builtin_convertvector(c[2], GeometryDoubles) * wide_inv_w + 1.0) * 0.5;
+    const GeometryDoubles x =
+        (__builtin_convertvector(c[0], GeometryDoubles) * wide_inv_w + 1.0) * 0.5 * width;
+    const GeometryDoubles y =
+        (1.0 - __builtin_convertvector(c[1], GeometryDoubles) * wide_inv_w) * 0.5 * height;
+    const GeometryDoubles z =
+        (__builtin_convertvector(c[2], GeometryDoubles) * wide_inv_w + 1.0) * 0.5;
     // round_to_subpixel: half away from zero. Lanes outside the view volume (whose w may be 0)
     // are zeroed first, so that no conversion is out of range; they are not stored.
     const VertexWide inside = __builtin_convertvector(code == 0, VertexWide);
@@ -317,7 +321,8 @@ void project_vertices(const float* positions, std::size_t begin, std::size_t end
     const GeometryDoubles unsnapped[2] = {x, y};
     for (int k = 0; k < 2; ++k) {
       const GeometryDoubles scaled = inside ? unsnapped[k] * double(kSubpixel) : GeometryDoubles{};
-      const VertexWide magnitude = __builtin_convertvector((scaled < 0.0 ? -scaled : scaled) + 0.5, VertexWide);
+      const VertexWide magnitude =
+          __builtin_convertvector((scaled < 0.0 ? -scaled : scaled) + 0.5, VertexWide);
       snapped[k] = scaled < 0.0 ? -magnitude : magnitude;
     }
     for (int j = 0; j < n; ++j) {
