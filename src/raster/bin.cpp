@@ -38,7 +38,7 @@ class ChunkWriter {
   // Keeps the next setup's corners for finish_setup (a clipped piece's, which its setup cannot
   // give again).
   void keep_corners(const SetupCorners& corners) { chunk_.clipped_corners.push_back({chunk_.count, corners}); }
-  void keep() { ++chunk_.count; }
+  void keep(std::size_t count = 1) { chunk_.count += count; }
 
  private:
   void grow() {
@@ -119,14 +119,16 @@ void setup_one(const FrameContext& frame, VertexStage& vertices, std::uint32_t i
 }
 
 // The planes of `count` set-up whole triangles, consecutive from `setups`, to `planes` (the
-// frame's stride apart): in the lane kernel unless the frame wants the probe's weights.
+// frame's stride apart): in the lane kernel, from the frame's plane_sources, unless the frame
+// wants the probe's weights.
 void make_whole_planes(const FrameContext& frame, const VertexStage& vertices,
-                       const TriangleSetup* setups, int count, float* planes) {
+                       const PlaneSources& sources, const TriangleSetup* setups, int count,
+                       float* planes) {
   const TriangleMesh& mesh = frame.input.mesh;
   const int stride = frame.planes.stride;
   if (planes_in_lanes(frame)) {
     frame.lanes->planes_whole(setups, count, mesh.triangles.data()->data(), vertices.screen.data(),
-                              plane_sources(frame, vertices), stride, planes);
+                              sources, stride, planes);
     return;
   }
   for (int k = 0; k < count; ++k)
@@ -136,8 +138,9 @@ void make_whole_planes(const FrameContext& frame, const VertexStage& vertices,
 
 // Sets up mesh triangles first to first + lanes - 1 as setup_one does, in the lane kernel
 // when none of them is to be clipped (the same setups, bit for bit).
+// `sources`: the frame's plane_sources, when the planes are made here (not planes_later).
 void setup_in_lanes(const FrameContext& frame, VertexStage& vertices, std::uint32_t first,
-                    bool planes_later, ChunkWriter& out) {
+                    bool planes_later, const PlaneSources& sources, ChunkWriter& out) {
   const RasterLanes& lanes = *frame.lanes;
   const TriangleMesh& mesh = frame.input.mesh;
   const CullMode cull = frame.input.settings.cull;
@@ -156,8 +159,8 @@ void setup_in_lanes(const FrameContext& frame, VertexStage& vertices, std::uint3
     if (planes_later) mark_in_use(vertices, mesh.triangles[setup.triangle]);
   }
   if (!planes_later)
-    make_whole_planes(frame, vertices, place, kept, out.next_planes());
-  for (int k = 0; k < kept; ++k) out.keep();
+    make_whole_planes(frame, vertices, sources, place, kept, out.next_planes());
+  out.keep(std::size_t(kept));
 }
 
 // Counting sort of the chunk's setups by the tiles their boxes touch, in place order.
@@ -216,6 +219,8 @@ void setup_triangles(const FrameContext& frame, VertexStage& vertices, SetupStag
   }
   out.shared_triangles.resize(slice * std::size_t(chunks));
   out.shared_planes.resize(slice * std::size_t(chunks) * out.plane_stride);
+  // Once a frame, not per batch: with planes_later they wait for the lit colours.
+  const PlaneSources sources = planes_later ? PlaneSources{} : plane_sources(frame, vertices);
   pool.run(chunks, [&](int c) {
     SetupStage::Chunk& chunk = out.chunks[std::size_t(c)];
     chunk.triangles = out.shared_triangles.data() + std::size_t(c) * slice;
@@ -227,7 +232,7 @@ void setup_triangles(const FrameContext& frame, VertexStage& vertices, SetupStag
     std::size_t begin = std::size_t(c) * chunk_size, end = std::min(n, begin + chunk_size);
     std::size_t i = begin;
     for (; i + lanes <= end; i += lanes)
-      setup_in_lanes(frame, vertices, std::uint32_t(i), planes_later, writer);
+      setup_in_lanes(frame, vertices, std::uint32_t(i), planes_later, sources, writer);
     for (; i < end; ++i) setup_one(frame, vertices, std::uint32_t(i), planes_later, writer);
     if (!planes_later) bin_chunk(chunk, out.tiles_x, tiles);
   });
@@ -237,18 +242,19 @@ void finish_setup(const FrameContext& frame, const VertexStage& vertices, SetupS
                   WorkerPool& pool) {
   if (!lights_vertices(frame)) return;
   const std::size_t tiles = std::size_t(out.tiles_x) * out.tiles_y;
+  const PlaneSources sources = plane_sources(frame, vertices);  // the colours are lit now
   pool.run(out.chunk_count, [&](int c) {
     SetupStage::Chunk& chunk = out.chunks[std::size_t(c)];
     // Runs of whole triangles between the clipped pieces.
     std::size_t i = 0;
     for (const SetupStage::Chunk::PieceCorners& piece : chunk.clipped_corners) {
-      make_whole_planes(frame, vertices, chunk.triangles + i, int(piece.place - i),
+      make_whole_planes(frame, vertices, sources, chunk.triangles + i, int(piece.place - i),
                         chunk.planes + i * out.plane_stride);
       setup_planes(frame, vertices, chunk.triangles[piece.place], piece.corners,
                    chunk.planes + piece.place * out.plane_stride);
       i = piece.place + 1;
     }
-    make_whole_planes(frame, vertices, chunk.triangles + i, int(chunk.count - i),
+    make_whole_planes(frame, vertices, sources, chunk.triangles + i, int(chunk.count - i),
                       chunk.planes + i * out.plane_stride);
     bin_chunk(chunk, out.tiles_x, tiles);
   });
