@@ -244,6 +244,42 @@ void evaluate_planes(const float* planes, const PlaneOutput* outputs, int output
   }
 }
 
+template <bool kColors>
+void evaluate_surface_with(const float* planes, const SurfaceOutputs& out, std::size_t at, int x,
+                           int y, int count) {
+  // Read once: the stores could alias `out`.
+  const int normal_plane = out.normal_plane, position_plane = out.position_plane;
+  const int color_plane = out.color_plane;
+  float* normal[3];
+  float* position[3];
+  float* color[3];
+  for (int k = 0; k < 3; ++k) {
+    normal[k] = out.normal[k] + at;
+    position[k] = out.position[k] + at;
+    color[k] = kColors ? out.color[k] + at : nullptr;
+  }
+  const float dy = plane_dy(planes, y);
+  const Int32s lane = iota();
+  for (int j = 0; j < count; j += kN) {
+    const Floats dx = plane_dx(planes, lane + (x + j));
+    const Floats w = 1.0f / plane_at(planes, 0, dx, dy);
+    // The normals first: they need no 1/w, so they are made while its division runs.
+    for (int k = 0; k < 3; ++k) store(normal[k] + j, plane_at(planes, normal_plane + k, dx, dy));
+    for (int k = 0; k < 3; ++k)
+      store(position[k] + j, plane_at(planes, position_plane + k, dx, dy) * w);
+    if constexpr (kColors)
+      for (int k = 0; k < 3; ++k) store(color[k] + j, plane_at(planes, color_plane + k, dx, dy) * w);
+  }
+}
+
+void evaluate_surface(const float* planes, const SurfaceOutputs& out, std::size_t at, int x, int y,
+                      int count) {
+  if (out.color_plane >= 0)
+    evaluate_surface_with<true>(planes, out, at, x, y, count);
+  else
+    evaluate_surface_with<false>(planes, out, at, x, y, count);
+}
+
 void planes_to_unorm8(const float* planes, int first_plane, int x, int y, int count,
                       std::uint8_t* out) {
   const float dy = plane_dy(planes, y);
@@ -521,7 +557,7 @@ void planes_whole(const TriangleSetup* setups, int count, const std::uint32_t* c
 
 extern const RasterLanes kRasterLanes;
 const RasterLanes kRasterLanes{kN, cover, cover_and_color, drawn_row_to_unorm8, evaluate_planes,
-                               planes_to_unorm8, colors_to_unorm8, fill, project_vertices,
-                               setup_whole, planes_whole};
+                               evaluate_surface, planes_to_unorm8, colors_to_unorm8, fill,
+                               project_vertices, setup_whole, planes_whole};
 
 }  // namespace phong::raster::PHONG_SIMD_TARGET

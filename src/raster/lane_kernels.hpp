@@ -64,6 +64,17 @@ struct PlaneOutput {
   float* values;
 };
 
+// Phong's outputs of evaluate_surface, the same for every run of a tile: the planes of the
+// normal (not over w), the position and, when color_plane >= 0, the vertex colour (both over
+// w), three each from the first named (index as in PlaneLayout: 1 + slot); a run's values go
+// to each array from the run's first entry.
+struct SurfaceOutputs {
+  int normal_plane, position_plane, color_plane;
+  float* normal[3];
+  float* position[3];
+  float* color[3];
+};
+
 // Where setup's attribute planes come from (planes_whole): for each slot the frame interpolates
 // (PlaneLayout), its first plane and the per-vertex values, three floats a vertex: `back` for
 // triangles facing away (two-sided Gouraud), else `front`.
@@ -99,6 +110,11 @@ struct RasterLanes {
   // fragment_at computes for one pixel. Writes up to kMaxLanes - 1 values past count.
   void (*evaluate_planes)(const float* planes, const PlaneOutput* outputs, int output_count,
                           int x, int y, int count);
+  // evaluate_planes with the outputs of `out` (the same values), into each array from
+  // entry `at`: with no list of outputs to read and branch on per group of lanes, which for
+  // the runs of a pixel or two of a dense mesh was most of evaluate_planes' time.
+  void (*evaluate_surface)(const float* planes, const SurfaceOutputs& out, std::size_t at, int x,
+                           int y, int count);
   // The colour of a triangle along `count` pixels of a row from (x, y): its planes first_plane
   // to first_plane + 2 over 1/w at the pixel centres, as evaluate_planes computes them, in 8
   // bits (to_unorm8's conversion), 3 bytes a pixel into out. Writes up to 4 kMaxLanes bytes

@@ -502,6 +502,14 @@ void resolve_tile_simple(const ResolveContext& r) {
   };
   std::array<std::uint32_t, kTileSize> row_ids;
   std::array<SampleGroup, kMaxSamples> groups;
+  // Where a Phong run's values go: its entries, from its first (evaluate_surface).
+  SurfaceOutputs surface{1 + layout.normal, 1 + layout.position, colors ? 1 + layout.color : -1,
+                         {}, {}, {}};
+  for (std::size_t k = 0; k < 3; ++k) {
+    surface.normal[k] = entries.normal[k].data();
+    surface.position[k] = entries.position[k].data();
+    surface.color[k] = entries.vertex_color[k].data();
+  }
   // An 8-bit image gets its bytes from here, not from the tile's float colours through
   // to_unorm8 after. Gouraud and flat write each row's bytes as its runs are resolved: a run of
   // one triangle goes from its planes to bytes in the lanes. Phong's colours come back from the
@@ -655,17 +663,8 @@ void resolve_tile_simple(const ResolveContext& r) {
       } else {
         const TriangleSetup& t = r.setups.triangle(id);
         const std::size_t i = entries.count;
-        const int p = 1 + layout.position, nrm = 1 + layout.normal, c = 1 + layout.color;
-        PlaneOutput outputs[9];
-        int count = 0;
-        // The normals first: they need no 1/w, so they are made while its division runs.
-        for (int k = 0; k < 3; ++k)
-          outputs[count++] = {nrm + k, false, entries.normal[k].data() + i};  // normalised in the kernel
-        for (int k = 0; k < 3; ++k) {
-          outputs[count++] = {p + k, true, entries.position[k].data() + i};
-          if (colors) outputs[count++] = {c + k, true, entries.vertex_color[k].data() + i};
-        }
-        evaluate(planes, outputs, count, px, py, n);
+        // (The normals are normalised in the lighting kernel.)
+        frame.lanes->evaluate_surface(planes, surface, i, px, py, n);
         const float back = t.facing == Facing::back ? 1.0f : 0.0f;
         std::fill_n(&entries.back[i], n, back);
         if (phong_bytes) {
