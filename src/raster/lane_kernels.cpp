@@ -380,8 +380,23 @@ int setup_whole(const std::uint32_t* corners, std::uint32_t first, const std::ui
   Int32s x[3], y[3];
   Doubles z[3];
   Int32s whole;
-  for (int j = 0; j < kN; ++j) {
-    const std::uint32_t* tri = corners + 3 * std::size_t(first + std::uint32_t(j));
+  const std::uint32_t* const batch = corners + 3 * std::size_t(first);
+  int codes = 0;
+  for (int v = 0; v < 3 * kN; ++v) codes |= outcode[batch[v]];
+  if (codes == 0) {
+    // Every corner inside the view volume, as in most batches: the lanes filled with no choice
+    // per corner (measured: the 1M sphere's Phong setup, 2 threads, 8.2-8.4 -> 7.3-7.5 ms).
+    whole = Int32s{} - 1;
+    for (int j = 0; j < kN; ++j)
+      for (int k = 0; k < 3; ++k) {
+        const ScreenVertex& v = screen[batch[3 * j + k]];
+        x[k][j] = std::int32_t(v.x);
+        y[k][j] = std::int32_t(v.y);
+        z[k][j] = v.z;
+      }
+  }
+  for (int j = 0; j < kN && codes != 0; ++j) {
+    const std::uint32_t* tri = batch + 3 * j;
     const int c0 = outcode[tri[0]], c1 = outcode[tri[1]], c2 = outcode[tri[2]];
     const bool inside = (c0 | c1 | c2) == 0;
     if (!inside && (c0 & c1 & c2) == 0) return -1;  // to be clipped: the scalar path's
