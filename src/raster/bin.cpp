@@ -167,9 +167,18 @@ void setup_in_lanes(const FrameContext& frame, VertexStage& vertices, std::uint3
 void bin_chunk(SetupStage::Chunk& chunk, int tiles_x, std::size_t tiles) {
   chunk.bin_start.assign(tiles + 1, 0);
   auto for_each_tile = [&](const TriangleSetup& t, auto&& visit) {
-    for (int ty = t.min_y / kTileSize; ty <= t.max_y / kTileSize; ++ty)
-      for (int tx = t.min_x / kTileSize; tx <= t.max_x / kTileSize; ++tx)
-        visit(std::size_t(ty) * std::size_t(tiles_x) + std::size_t(tx));
+    // (Bounds inside the image: not negative.)
+    const unsigned tx0 = unsigned(t.min_x) / kTileSize, tx1 = unsigned(t.max_x) / kTileSize;
+    const unsigned ty0 = unsigned(t.min_y) / kTileSize, ty1 = unsigned(t.max_y) / kTileSize;
+    // Most triangles of a dense mesh lie in one tile: one test for them, not the loops, whose
+    // lines had most of the binning's samples (measured on the 1M sphere, Phong, 2 threads:
+    // setup 7.4-7.5 -> 7.0-7.1 ms; that the loops' branches were missed is a reading).
+    if (tx0 == tx1 && ty0 == ty1) {
+      visit(std::size_t(ty0) * std::size_t(tiles_x) + tx0);
+      return;
+    }
+    for (unsigned ty = ty0; ty <= ty1; ++ty)
+      for (unsigned tx = tx0; tx <= tx1; ++tx) visit(std::size_t(ty) * std::size_t(tiles_x) + tx);
   };
   for (const TriangleSetup& t : chunk.setups())
     for_each_tile(t, [&](std::size_t tile) { ++chunk.bin_start[tile + 1]; });
