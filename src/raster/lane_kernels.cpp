@@ -245,39 +245,38 @@ void evaluate_planes(const float* planes, const PlaneOutput* outputs, int output
 }
 
 template <bool kColors>
-void evaluate_surface_with(const float* planes, const SurfaceOutputs& out, std::size_t at, int x,
-                           int y, int count) {
-  // Read once: the stores could alias `out`.
+void evaluate_surface_with(const SurfaceRun* runs, int run_count, int y, const SurfaceOutputs& out) {
+  // Read once: the stores could alias `out` and the runs.
   const int normal_plane = out.normal_plane, position_plane = out.position_plane;
   const int color_plane = out.color_plane;
-  float* normal[3];
-  float* position[3];
-  float* color[3];
-  for (int k = 0; k < 3; ++k) {
-    normal[k] = out.normal[k] + at;
-    position[k] = out.position[k] + at;
-    color[k] = kColors ? out.color[k] + at : nullptr;
-  }
-  const float dy = plane_dy(planes, y);
+  float* const normal[3] = {out.normal[0], out.normal[1], out.normal[2]};
+  float* const position[3] = {out.position[0], out.position[1], out.position[2]};
+  float* const color[3] = {out.color[0], out.color[1], out.color[2]};
   const Int32s lane = iota();
-  for (int j = 0; j < count; j += kN) {
-    const Floats dx = plane_dx(planes, lane + (x + j));
-    const Floats w = 1.0f / plane_at(planes, 0, dx, dy);
-    // The normals first: they need no 1/w, so they are made while its division runs.
-    for (int k = 0; k < 3; ++k) store(normal[k] + j, plane_at(planes, normal_plane + k, dx, dy));
-    for (int k = 0; k < 3; ++k)
-      store(position[k] + j, plane_at(planes, position_plane + k, dx, dy) * w);
-    if constexpr (kColors)
-      for (int k = 0; k < 3; ++k) store(color[k] + j, plane_at(planes, color_plane + k, dx, dy) * w);
+  for (int r = 0; r < run_count; ++r) {
+    const SurfaceRun run = runs[r];
+    const float* const planes = run.planes;
+    const float dy = plane_dy(planes, y);
+    for (int j = 0; j < run.count; j += kN) {
+      const std::size_t at = run.first_entry + std::size_t(j);
+      const Floats dx = plane_dx(planes, lane + (run.x + j));
+      const Floats w = 1.0f / plane_at(planes, 0, dx, dy);
+      // The normals first: they need no 1/w, so they are made while its division runs.
+      for (int k = 0; k < 3; ++k) store(normal[k] + at, plane_at(planes, normal_plane + k, dx, dy));
+      for (int k = 0; k < 3; ++k)
+        store(position[k] + at, plane_at(planes, position_plane + k, dx, dy) * w);
+      if constexpr (kColors)
+        for (int k = 0; k < 3; ++k)
+          store(color[k] + at, plane_at(planes, color_plane + k, dx, dy) * w);
+    }
   }
 }
 
-void evaluate_surface(const float* planes, const SurfaceOutputs& out, std::size_t at, int x, int y,
-                      int count) {
+void evaluate_surface(const SurfaceRun* runs, int run_count, int y, const SurfaceOutputs& out) {
   if (out.color_plane >= 0)
-    evaluate_surface_with<true>(planes, out, at, x, y, count);
+    evaluate_surface_with<true>(runs, run_count, y, out);
   else
-    evaluate_surface_with<false>(planes, out, at, x, y, count);
+    evaluate_surface_with<false>(runs, run_count, y, out);
 }
 
 void planes_to_unorm8(const float* planes, int first_plane, int x, int y, int count,

@@ -75,6 +75,14 @@ struct SurfaceOutputs {
   float* color[3];
 };
 
+// A run of `count` pixels of a row from x that show the triangle of `planes`, whose values go
+// to the outputs' entries from `first_entry`.
+struct SurfaceRun {
+  const float* planes;
+  int x, count;
+  std::size_t first_entry;
+};
+
 // Where setup's attribute planes come from (planes_whole): for each slot the frame interpolates
 // (PlaneLayout), its first plane and the per-vertex values, three floats a vertex: `back` for
 // triangles facing away (two-sided Gouraud), else `front`.
@@ -110,11 +118,11 @@ struct RasterLanes {
   // fragment_at computes for one pixel. Writes up to kMaxLanes - 1 values past count.
   void (*evaluate_planes)(const float* planes, const PlaneOutput* outputs, int output_count,
                           int x, int y, int count);
-  // evaluate_planes with the outputs of `out` (the same values), into each array from
-  // entry `at`: with no list of outputs to read and branch on per group of lanes, which for
-  // the runs of a pixel or two of a dense mesh was most of evaluate_planes' time.
-  void (*evaluate_surface)(const float* planes, const SurfaceOutputs& out, std::size_t at, int x,
-                           int y, int count);
+  // evaluate_planes of each run of row y with the outputs of `out` (the same values), in
+  // order: with no list of outputs to read and branch on per group of lanes, and one call a
+  // row, not a run (a dense mesh's runs are a pixel or two). Like evaluate_planes, a run writes
+  // up to kMaxLanes - 1 entries past its own, which the runs after it then write over.
+  void (*evaluate_surface)(const SurfaceRun* runs, int run_count, int y, const SurfaceOutputs& out);
   // The colour of a triangle along `count` pixels of a row from (x, y): its planes first_plane
   // to first_plane + 2 over 1/w at the pixel centres, as evaluate_planes computes them, in 8
   // bits (to_unorm8's conversion), 3 bytes a pixel into out. Writes up to 4 kMaxLanes bytes

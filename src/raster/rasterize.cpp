@@ -502,7 +502,9 @@ void resolve_tile_simple(const ResolveContext& r) {
   };
   std::array<std::uint32_t, kTileSize> row_ids;
   std::array<SampleGroup, kMaxSamples> groups;
-  // Where a Phong run's values go: its entries, from its first (evaluate_surface).
+  // A Phong row's runs, and where their values go: their entries (evaluate_surface).
+  std::array<SurfaceRun, kTileSize> row_runs;
+  int row_run_count = 0;
   SurfaceOutputs surface{1 + layout.normal, 1 + layout.position, colors ? 1 + layout.color : -1,
                          {}, {}, {}};
   for (std::size_t k = 0; k < 3; ++k) {
@@ -510,6 +512,13 @@ void resolve_tile_simple(const ResolveContext& r) {
     surface.position[k] = entries.position[k].data();
     surface.color[k] = entries.vertex_color[k].data();
   }
+  // The values of the row's runs so far, in one call (the normals are normalised later, in the
+  // lighting kernel).
+  auto evaluate_row_runs = [&](int py) {
+    if (row_run_count == 0) return;
+    frame.lanes->evaluate_surface(row_runs.data(), row_run_count, py, surface);
+    row_run_count = 0;
+  };
   // An 8-bit image gets its bytes from here, not from the tile's float colours through
   // to_unorm8 after. Gouraud and flat write each row's bytes as its runs are resolved: a run of
   // one triangle goes from its planes to bytes in the lanes. Phong's colours come back from the
@@ -631,6 +640,8 @@ void resolve_tile_simple(const ResolveContext& r) {
         continue;
       }
       if (id == kMixedPixel) {
+        // The runs' whole-vector stores reach past their entries: made before these entries.
+        evaluate_row_runs(py);
         for (; px < end; ++px)
           resolve_mixed(px, py, tile_row + std::size_t(px - r.tile_x) * samples);
         continue;
@@ -663,8 +674,7 @@ void resolve_tile_simple(const ResolveContext& r) {
       } else {
         const TriangleSetup& t = r.setups.triangle(id);
         const std::size_t i = entries.count;
-        // (The normals are normalised in the lighting kernel.)
-        frame.lanes->evaluate_surface(planes, surface, i, px, py, n);
+        row_runs[std::size_t(row_run_count++)] = {planes, px, n, i};  // evaluated after the row
         const float back = t.facing == Facing::back ? 1.0f : 0.0f;
         std::fill_n(&entries.back[i], n, back);
         if (phong_bytes) {
@@ -681,6 +691,7 @@ void resolve_tile_simple(const ResolveContext& r) {
       }
       px = end;
     }
+    evaluate_row_runs(py);
     if (bytes && !phong_bytes) {
       loose.write(*frame.lanes, row_bytes.data());
       copy_past_cache(r.targets.color8->row(py) + 3 * std::size_t(r.tile_x), row_bytes.data(),
