@@ -756,6 +756,29 @@ void resolve_drawn_colors(const ResolveContext& r, const ColorPlanes& colors) {
   }
 }
 
+// Whether no triangle was binned to the tile.
+bool tile_is_empty(const SetupStage& setups, int tile) {
+  for (int c = 0; c < setups.chunk_count; ++c)
+    if (!setups.chunks[std::size_t(c)].bin(tile).empty()) return false;
+  return true;
+}
+
+// Pixels [x0, x1] x [y0, y1] of the colour image (float or 8 bits) as the background.
+void write_background(const Color& background, const ImageTargets& targets, int x0, int y0,
+                      int x1, int y1) {
+  const auto width = std::size_t(x1 - x0 + 1);
+  if (Image* image = targets.color) {
+    for (int y = y0; y <= y1; ++y) std::fill_n(&image->at(x0, y), width, background);
+    return;
+  }
+  const std::uint8_t rgb[3] = {to_unorm8(background.r), to_unorm8(background.g), to_unorm8(background.b)};
+  std::array<std::uint8_t, 3 * kTileSize> row;
+  for (std::size_t i = 0; i < width; ++i) std::copy_n(rgb, 3, &row[3 * i]);
+  for (int y = y0; y <= y1; ++y)
+    copy_past_cache(targets.color8->row(y) + 3 * std::size_t(x0), row.data(), 3 * width);
+  end_copies_past_cache();
+}
+
 }  // namespace
 
 void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
@@ -776,6 +799,20 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
   // Gouraud at one sample with no extra images: a sample's colour is its triangle's planes at
   // the pixel centre, so the coverage kernel writes it at once and there is no resolve pass.
   const bool draw_colors = settings.shading == ShadingMode::gouraud && samples == 1 && !settings.aovs.any();
+  // The specialised resolve needs the samples centred on the pixel, and a whole pixel of one
+  // triangle to weigh exactly what one sample does (a power of two: (S c) / S == c).
+  int sum_x = 0, sum_y = 0;
+  for (const auto& offset : offsets) sum_x += offset[0], sum_y += offset[1];
+  const bool centred = sum_x == samples * int(kSubpixel) / 2 && sum_y == samples * int(kSubpixel) / 2;
+  const bool simple = centred && (samples & (samples - 1)) == 0 && !settings.aovs.any();
+  // A tile no triangle touches (the background around a model) is the background, written at
+  // once: no buffers to clear, no resolve. Where those resolves would write exactly that: the
+  // specialised one and the drawn colours' give an uncovered pixel the background itself (the
+  // general one at several samples averages it over them) and have no extra images.
+  if ((draw_colors || simple) && tile_is_empty(setups, tile)) {
+    write_background(settings.background, targets, tile_x, tile_y, tile_x1, tile_y1);
+    return;
+  }
 
   static thread_local TileBuffers buffers;
   const std::size_t tile_samples = std::size_t(kTileSize) * kTileSize * samples;
@@ -849,12 +886,6 @@ void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
   }
   const ResolveContext context{frame, vertices, setups, targets, offsets, buffers, color,
                                 tile_x,  tile_y,   tile_x1, tile_y1};
-  // The specialised resolve needs the samples centred on the pixel, and a whole pixel of one
-  // triangle to weigh exactly what one sample does (a power of two: (S c) / S == c).
-  int sum_x = 0, sum_y = 0;
-  for (const auto& offset : offsets) sum_x += offset[0], sum_y += offset[1];
-  const bool centred = sum_x == samples * int(kSubpixel) / 2 && sum_y == samples * int(kSubpixel) / 2;
-  const bool simple = centred && (samples & (samples - 1)) == 0 && !settings.aovs.any();
   if (draw_colors)
     resolve_drawn_colors(context, drawn);
   else if (simple && settings.shading == ShadingMode::phong)

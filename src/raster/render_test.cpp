@@ -595,6 +595,34 @@ TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesImage) {
   });
 }
 
+TEST(Render, ATileNoTriangleTouchesShowsTheBackgroundAsTheGeneralResolveDraws) {
+  // The specialised and drawn-colour resolves write a tile with no triangle binned to it as the
+  // background at once; the general resolve (an extra image asked for) goes through coverage.
+  // A wide frame leaves the model's sides uncovered: a whole column of tiles at each end.
+  TestScene s = varied_scene();
+  s.settings.width = 640, s.settings.height = 160;
+  s.settings.background = {0.25f, 0.5f, 0.75f};
+  for (ColorFormat format : {ColorFormat::linear_float, ColorFormat::unorm8}) {
+    s.settings.color_format = format;
+    for_each_resolve_case(s, {1, 4}, [&](const std::string& what) {
+      const RenderOutput specialised = s.draw();
+      s.settings.aovs.normal = true;
+      const RenderOutput general = s.draw();
+      if (format == ColorFormat::linear_float) {
+        for (int y = 0; y < raster::kTileSize; ++y)
+          for (int x = 0; x < raster::kTileSize; ++x)
+            ASSERT_TRUE(general.color.at(x, y) == s.settings.background) << what << ": tile 0 covered";
+        ASSERT_EQ(std::memcmp(specialised.color.pixels.data(), general.color.pixels.data(),
+                              general.color.pixels.size() * sizeof(Color)), 0)
+            << what;
+      } else {
+        EXPECT_EQ(general.color8.row(0)[0], to_unorm8(s.settings.background.r)) << what;
+        ASSERT_TRUE(specialised.color8.bytes == general.color8.bytes) << what << ", 8 bits";
+      }
+    });
+  }
+}
+
 TEST(Render, FourSamplesGroupAsOneByOne) {
   // Every pattern of four samples over four triangles and the background: group_samples' form
   // for four samples must give the groups of the one-by-one loop, in the same order (the
