@@ -380,6 +380,13 @@ int setup_whole(const std::uint32_t* corners, std::uint32_t first, const std::ui
   Doubles z[3];
   Int32s whole;
   const std::uint32_t* const batch = corners + 3 * std::size_t(first);
+  // Lane j's corner k, from its vertex's screen position.
+  auto take = [&](int j, int k) {
+    const ScreenVertex& v = screen[batch[3 * j + k]];
+    x[k][j] = std::int32_t(v.x);
+    y[k][j] = std::int32_t(v.y);
+    z[k][j] = v.z;
+  };
   int codes = 0;
   for (int v = 0; v < 3 * kN; ++v) codes |= outcode[batch[v]];
   if (codes == 0) {
@@ -387,12 +394,7 @@ int setup_whole(const std::uint32_t* corners, std::uint32_t first, const std::ui
     // per corner (measured: the 1M sphere's Phong setup, 2 threads, 8.2-8.4 -> 7.3-7.5 ms).
     whole = Int32s{} - 1;
     for (int j = 0; j < kN; ++j)
-      for (int k = 0; k < 3; ++k) {
-        const ScreenVertex& v = screen[batch[3 * j + k]];
-        x[k][j] = std::int32_t(v.x);
-        y[k][j] = std::int32_t(v.y);
-        z[k][j] = v.z;
-      }
+      for (int k = 0; k < 3; ++k) take(j, k);
   }
   for (int j = 0; j < kN && codes != 0; ++j) {
     const std::uint32_t* tri = batch + 3 * j;
@@ -401,11 +403,13 @@ int setup_whole(const std::uint32_t* corners, std::uint32_t first, const std::ui
     if (!inside && (c0 & c1 & c2) == 0) return -1;  // to be clipped: the scalar path's
     whole[j] = inside ? -1 : 0;
     for (int k = 0; k < 3; ++k) {
+      if (inside) {
+        take(j, k);
+        continue;
+      }
       // A vertex outside has no screen position; its lanes are dropped below (area 0).
-      const ScreenVertex* v = inside ? &screen[tri[k]] : nullptr;
-      x[k][j] = v ? std::int32_t(v->x) : 0;
-      y[k][j] = v ? std::int32_t(v->y) : 0;
-      z[k][j] = v ? v->z : 0.0;
+      x[k][j] = y[k][j] = 0;
+      z[k][j] = 0.0;
     }
   }
   // Integers below 2^53 in double lanes (lambdas returning vectors would change the ABI).

@@ -149,6 +149,20 @@ int group_samples_one_by_one(const std::uint32_t* ids,
 
 namespace {
 
+using Bytes3 = std::array<std::uint8_t, 3>;
+Bytes3 bytes_of(const Color& c) { return {to_unorm8(c.r), to_unorm8(c.g), to_unorm8(c.b)}; }
+
+// `count` pixels of one colour from p, 16 pixels (48 bytes) a copy: byte by byte, the
+// background of a model's tiles was an eighth of the Phong resolve's samples (the bunny).
+void fill_bytes(std::uint8_t* p, int count, const Bytes3& rgb) {
+  if (count >= 16) {
+    std::array<std::uint8_t, 48> sixteen;
+    for (std::size_t i = 0; i < 16; ++i) std::copy_n(rgb.data(), 3, &sixteen[3 * i]);
+    for (; count >= 16; count -= 16, p += 48) std::copy_n(sixteen.data(), 48, p);
+  }
+  for (; count > 0; --count, p += 3) std::copy_n(rgb.data(), 3, p);
+}
+
 // What the resolve found to shade in a tile, in pixel order: one entry per pixel and triangle it
 // shows. Phong entries are shaded together afterwards, in SIMD lanes, in runs of one material;
 // flat and Gouraud entries get their colour at once. Arrays are structures of arrays so that a
@@ -553,18 +567,6 @@ void resolve_tile_simple(const ResolveContext& r) {
     }
     pieces.push_back({what, pixel, std::uint16_t(n)});
   };
-  using Bytes3 = std::array<std::uint8_t, 3>;
-  auto bytes_of = [](const Color& c) { return Bytes3{to_unorm8(c.r), to_unorm8(c.g), to_unorm8(c.b)}; };
-  // A stretch of one colour, 16 pixels (48 bytes) a copy: byte by byte, the background of a
-  // model's tiles was an eighth of the Phong resolve's samples (the bunny).
-  auto fill_bytes = [](std::uint8_t* p, int count, const Bytes3& rgb) {
-    if (count >= 16) {
-      std::array<std::uint8_t, 48> sixteen;
-      for (std::size_t i = 0; i < 16; ++i) std::copy_n(rgb.data(), 3, &sixteen[3 * i]);
-      for (; count >= 16; count -= 16, p += 48) std::copy_n(sixteen.data(), 48, p);
-    }
-    for (; count > 0; --count, p += 3) std::copy_n(rgb.data(), 3, p);
-  };
   auto put_bytes = [&](int px, int end, const Bytes3& rgb) {
     fill_bytes(row_bytes.data() + 3 * std::size_t(px - r.tile_x), end - px, rgb);
   };
@@ -771,9 +773,8 @@ void write_background(const Color& background, const ImageTargets& targets, int 
     for (int y = y0; y <= y1; ++y) std::fill_n(&image->at(x0, y), width, background);
     return;
   }
-  const std::uint8_t rgb[3] = {to_unorm8(background.r), to_unorm8(background.g), to_unorm8(background.b)};
   std::array<std::uint8_t, 3 * kTileSize> row;
-  for (std::size_t i = 0; i < width; ++i) std::copy_n(rgb, 3, &row[3 * i]);
+  fill_bytes(row.data(), int(width), bytes_of(background));
   for (int y = y0; y <= y1; ++y)
     copy_past_cache(targets.color8->row(y) + 3 * std::size_t(x0), row.data(), 3 * width);
   end_copies_past_cache();
