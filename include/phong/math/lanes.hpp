@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <type_traits>
+#include <utility>
 
 #if defined(__SSE2__)
 #include <immintrin.h>
@@ -80,8 +81,16 @@ struct Lanes {
   Raw v;
 
   Lanes() : v(Raw{}) {}
-  Lanes(float s) : v(Raw{} + s) {}  // broadcast; implicit, so formulas read 2 * x
+  // Broadcast; implicit, so formulas read 2 * x. Each lane is s itself: Raw{} + s would be an
+  // addition the compiler must keep (0 + -0 is +0), one more operation on every broadcast of a
+  // value known only at run time (a light's colour, its position).
+  Lanes(float s) : v(splat(s, std::make_integer_sequence<int, N>{})) {}
   explicit Lanes(Raw raw) : v(raw) {}
+
+  template <int... kLane>
+  static Raw splat(float s, std::integer_sequence<int, kLane...>) {
+    return Raw{((void)kLane, s)...};
+  }
 
   static Lanes load(const float* p) {
     Lanes out;
