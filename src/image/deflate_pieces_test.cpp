@@ -188,6 +188,29 @@ TEST(RunDeflate, RunsCostAlmostNothing) {
       << "noise costs at most its own size and the codes";
 }
 
+TEST(RunDeflate, TheShortestRunIsAMatchWhereverItStarts) {
+  // Runs of a byte and kMinMatch (3) copies, after 1 to 8 bytes with no run, so that they start
+  // at every place of the encoder's 8-byte words; beside the same data with the copies made
+  // different bytes, all from the same 200 values. As a match a run's copies cost a few bits,
+  // as literals about as much as the different bytes.
+  Bytes runs, no_runs;
+  for (std::size_t group = 0; group < 4000; ++group) {
+    for (std::size_t k = 0; k <= group % 8; ++k) {
+      const std::uint8_t b = std::uint8_t((group * 7 + k * 13) % 200);
+      runs.push_back(b);
+      no_runs.push_back(b);
+    }
+    const std::size_t value = (group * 11 + 5) % 200;
+    for (std::size_t k = 0; k < 4; ++k) {
+      runs.push_back(std::uint8_t(value));
+      no_runs.push_back(std::uint8_t((value + k * 37) % 200));
+    }
+  }
+  expect_round_trip(runs, runs.size(), "short runs");
+  EXPECT_LT(deflate_in_pieces(runs, runs.size()).size() * 10,
+            deflate_in_pieces(no_runs, no_runs.size()).size() * 8);
+}
+
 TEST(DeflatePieces, AdlerCombineEqualsTheChecksumOfTheWhole) {
   Bytes data = sample("text", 100000, 5);
   std::span<const std::uint8_t> all(data);

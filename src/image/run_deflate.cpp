@@ -156,6 +156,19 @@ std::size_t run_length(const std::uint8_t* data, std::size_t from, std::size_t s
   return i - from;
 }
 
+// The bytes from i on that start no run, up to 8: a byte starts one when the kMinMatch bytes
+// after it are copies of it. Eight positions at once, as the bytes of words (x86 and
+// WebAssembly are little-endian): the lowest zero byte of the OR of the words' differences is
+// the first that starts a run (the zero-byte test may mark bytes above the first, never below).
+inline std::size_t literals_before_run(const std::uint8_t* data, std::size_t i) {
+  static_assert(kMinMatch == 3);
+  std::uint64_t w[4];
+  for (std::size_t k = 0; k < 4; ++k) std::memcpy(&w[k], data + i + k, 8);
+  const std::uint64_t differ = (w[0] ^ w[1]) | (w[0] ^ w[2]) | (w[0] ^ w[3]);
+  const std::uint64_t zero_bytes = (differ - 0x0101010101010101ull) & ~differ & 0x8080808080808080ull;
+  return zero_bytes ? std::size_t(__builtin_ctzll(zero_bytes) >> 3) : 8;
+}
+
 // The piece as literals and distance-1 matches: on_literal(byte), on_match(length). A byte
 // followed by at least kMinMatch copies of itself is a literal and then matches covering the
 // copies (none shorter than kMinMatch).
@@ -164,6 +177,14 @@ void tokenize(std::span<const std::uint8_t> raw, OnLiteral&& on_literal, OnMatch
   const std::uint8_t* data = raw.data();
   const std::size_t size = raw.size();
   for (std::size_t i = 0; i < size;) {
+    // Where the words can be read (8 positions and the kMinMatch bytes after the last), the
+    // bytes that start no run go out as literals with no search for a run after each.
+    if (i + 8 + kMinMatch <= size) {
+      const std::size_t literals = literals_before_run(data, i);
+      for (std::size_t k = 0; k < literals; ++k) on_literal(data[i + k]);
+      i += literals;
+      if (literals == 8) continue;
+    }
     const std::uint8_t b = data[i];
     on_literal(b);
     std::size_t run = run_length(data, i + 1, size, b);
