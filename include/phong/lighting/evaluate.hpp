@@ -206,7 +206,10 @@ template <Detail kDetail = Detail::full, class F>
   }
   c.SP = spot_factor_of_cosine<F>(light, cos_phi, o.cone_edge);
   c.A = o.spot_on_ambient == SpotOnAmbient::yes ? c.SP : F(1);
-  c.ambient = (c.S * c.A) * (m.ambient * broadcast<F>(light.ambient));
+  // A light with no ambient colour (OpenGL's default for every light) adds no ambient term: it
+  // stays 0, with no products per lane.
+  if (!(light.ambient == Color{0, 0, 0}))
+    c.ambient = (c.S * c.A) * (m.ambient * broadcast<F>(light.ambient));
 
   MaskOf<F> lit = c.n_dot_l > F(0);
   if constexpr (kDetail == Detail::terms) {
