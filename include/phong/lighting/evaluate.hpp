@@ -207,7 +207,8 @@ template <Detail kDetail = Detail::full, class F>
   c.SP = spot_factor_of_cosine<F>(light, cos_phi, o.cone_edge);
   c.A = o.spot_on_ambient == SpotOnAmbient::yes ? c.SP : F(1);
   // A light with no ambient colour (OpenGL's default for every light) adds no ambient term: it
-  // stays 0, with no products per lane.
+  // stays +0, with no products per lane (the products gave +0 too, but -0 for a material colour
+  // of -0 or below: only a zero's sign can differ, and the scene reader refuses negative ones).
   if (!(light.ambient == Color{0, 0, 0}))
     c.ambient = (c.S * c.A) * (m.ambient * broadcast<F>(light.ambient));
 
