@@ -161,10 +161,13 @@ std::size_t run_length(const std::uint8_t* data, std::size_t from, std::size_t s
 // WebAssembly are little-endian): the lowest zero byte of the OR of the words' differences is
 // the first that starts a run (the zero-byte test may mark bytes above the first, never below).
 inline std::size_t literals_before_run(const std::uint8_t* data, std::size_t i) {
-  static_assert(kMinMatch == 3);
-  std::uint64_t w[4];
-  for (std::size_t k = 0; k < 4; ++k) std::memcpy(&w[k], data + i + k, 8);
-  const std::uint64_t differ = (w[0] ^ w[1]) | (w[0] ^ w[2]) | (w[0] ^ w[3]);
+  std::uint64_t first, differ = 0;
+  std::memcpy(&first, data + i, 8);
+  for (std::size_t k = 1; k <= std::size_t(kMinMatch); ++k) {
+    std::uint64_t later;
+    std::memcpy(&later, data + i + k, 8);
+    differ |= first ^ later;
+  }
   const std::uint64_t zero_bytes = (differ - 0x0101010101010101ull) & ~differ & 0x8080808080808080ull;
   return zero_bytes ? std::size_t(__builtin_ctzll(zero_bytes) >> 3) : 8;
 }
