@@ -168,6 +168,16 @@ TEST(SpotFactor, CutoffNinetyLightsTheHalfSpaceInFront) {
   EXPECT_EQ(spot_factor(spot, normalize_or_zero(Vec3{1, -0.1f, 0}), ConeEdge::inclusive), 0.0f);
 }
 
+TEST(SpotFactor, AConeWiderThanNinetyGivesNothingBehindTheSpot) {
+  // cos_phi < 0 inside a 120-degree cone: max(0, cos_phi)^c is 0, where cos_phi^c itself
+  // would be positive (c = 2), negative (c = 1) or NaN (c = 1.5).
+  for (float exponent : {1.0f, 2.0f, 1.5f}) {
+    Light spot = spot_above(120, exponent);
+    const Vec3 l = normalize_or_zero(Vec3{1, -0.3f, 0});  // cos_phi = -l.s = -0.29
+    EXPECT_EQ(spot_factor(spot, l, ConeEdge::inclusive), 0.0f) << exponent;
+  }
+}
+
 TEST(SpotFactor, CutoffOneEightyIsNotASpot) {
   Light spot = spot_above(180, 50);
   EXPECT_EQ(spot.cos_cutoff, -1.0f);

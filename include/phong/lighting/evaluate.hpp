@@ -143,8 +143,10 @@ template <class F = float>
   if (light.type != LightType::spot || light.cos_cutoff <= -1) return F(1);
   MaskOf<F> inside = edge == ConeEdge::inclusive ? cos_phi >= F(light.cos_cutoff)
                                                  : cos_phi > F(light.cos_cutoff);
-  // pow(0, 0) = 1: a hard-edged cone at cutoff 90 is full brightness up to the edge.
-  F powered = power<F>(select(cos_phi < F(0), F(0), cos_phi), light.spot_exponent);
+  // pow(0, 0) = 1: a hard-edged cone at cutoff 90 is full brightness up to the edge. A cone
+  // of at most 90 degrees holds no negative cosine (-0 stays -0 either way): no clamp.
+  F base = light.cos_cutoff >= 0 ? cos_phi : select(cos_phi < F(0), F(0), cos_phi);
+  F powered = power<F>(base, light.spot_exponent);
   return select(inside, powered, F(0));
 }
 
@@ -192,13 +194,20 @@ template <Detail kDetail = Detail::full, class F>
     const F n_dot_to_light = dot(n, to_light);
     const F to_light_dot_s = spot ? dot(to_light, s) : F(0);
     c.d = length(to_light);
-    // Both sides of a select are computed in every lane: floor the divisor so the lanes that
-    // take n never divide by zero (for the others the floor is d itself, bit for bit).
-    MaskOf<F> apart = c.d > F(kCoincidentDistance);
-    const F inverse_d = F(1) / select(apart, c.d, F(1));
-    c.l = select(apart, to_light * inverse_d, n);
-    c.n_dot_l = select(apart, n_dot_to_light * inverse_d, dot(n, n));
-    if (spot) cos_phi = select(apart, -(to_light_dot_s * inverse_d), -dot(n, s));
+    const MaskOf<F> apart = c.d > F(kCoincidentDistance);
+    // A light at one of the points is rare: only then are the lanes' l chosen between
+    // to_light / d and n (a test per light and group instead of selects and the dot products
+    // n.n and n.s in every lane; the same bits). The lanes that take n divide by 1, not by 0.
+    const bool all_apart = all(apart);
+    const F inverse_d = F(1) / (all_apart ? c.d : select(apart, c.d, F(1)));
+    c.l = to_light * inverse_d;
+    c.n_dot_l = n_dot_to_light * inverse_d;
+    if (spot) cos_phi = -(to_light_dot_s * inverse_d);
+    if (!all_apart) {
+      c.l = select(apart, c.l, n);
+      c.n_dot_l = select(apart, c.n_dot_l, dot(n, n));
+      if (spot) cos_phi = select(apart, cos_phi, -dot(n, s));
+    }
     // Constant attenuation (OpenGL's default) is the same in every lane: no division per lane.
     const Attenuation& k = light.attenuation;
     c.S = k.linear == 0 && k.quadratic == 0 ? F(distance_attenuation(k, 0.0f))
@@ -229,9 +238,8 @@ template <Detail kDetail = Detail::full, class F>
     const Vec3T<F> sum = c.l + v;  // zero where l = -v: no half vector, h.n = 0
     const F sum_squared = dot(sum, sum), sum_dot_n = dot(sum, n);
     const MaskOf<F> towards = both(sum_squared > F(0), sum_dot_n > F(0));
-    if (from_square)
-      squared_cosine = select(towards,
-                              sum_dot_n * sum_dot_n / select(towards, sum_squared, F(1)), F(0));
+    // Lanes not `towards` may divide by zero: the select drops what they get.
+    if (from_square) squared_cosine = select(towards, sum_dot_n * sum_dot_n / sum_squared, F(0));
     if (kDetail == Detail::full || !from_square) {
       using std::sqrt;  // or a lane type's own
       const F length_of_sum = sqrt(sum_squared);

@@ -23,6 +23,7 @@ namespace phong {
 // The one-lane forms of the lane operations: a mask is a bool.
 inline float select(bool mask, float a, float b) { return mask ? a : b; }
 inline bool any(bool mask) { return mask; }
+inline bool all(bool mask) { return mask; }
 inline bool both(bool a, bool b) { return a && b; }
 inline float pow_each(float x, float f) { return std::pow(x, f); }
 
@@ -71,6 +72,7 @@ struct Mask {
     for (int i = 0; i < N; ++i) bits |= m.v[i];
     return bits != 0;
   }
+  friend bool all(Mask m) { return !any(!m); }
   bool operator[](int i) const { return v[i] != 0; }
 };
 
@@ -159,6 +161,7 @@ struct MaskPair {
   friend MaskPair operator!(MaskPair a) { return {!a.low, !a.high}; }
   friend MaskPair both(MaskPair a, MaskPair b) { return a & b; }
   friend bool any(MaskPair m) { return any(m.low | m.high); }
+  friend bool all(MaskPair m) { return all(m.low & m.high); }
 };
 
 template <class L>
