@@ -95,9 +95,8 @@ template <class L, bool kTerms>
                                              : broadcast<L>(eye.position);
   Vec3T<L> towards = in.towards_viewer[0] ? load3<L>(in.towards_viewer, i)
                                           : broadcast<L>(eye.towards_viewer);
-  Vec3T<L> normal = load3<L>(in.normal, i);
-  if (in.normal_form == NormalForm::interpolated) normal = normalize_or_zero(normal);
-  ShadingFrameT<L> frame = shading_frame<L>(x, normal, back, eye_position, towards, o);
+  ShadingFrameT<L> frame = shading_frame<L>(x, load3<L>(in.normal, i), in.normal_form, back,
+                                            eye_position, towards, o);
   ColorOf<L> sum;
   if constexpr (kTerms) {
     ColorOf<L> ambient = m.ambient * broadcast<L>(o.global_ambient), diffuse{}, specular{};

@@ -122,7 +122,7 @@ Color shade_fragment(const FrameContext& frame, const VertexStage& vertices,
   const auto& tri = mesh.triangles[t.triangle];
   switch (in.settings.shading) {
     case ShadingMode::phong: {
-      SurfacePoint p{f.position, f.normal, t.facing};
+      SurfacePoint p{f.position, f.normal, t.facing, NormalForm::unit};  // fragment_at's
       return finish_color(lighting_with_terms(p, frame.eye(), f.lit_material(), in.lights,
                                               in.lighting, terms),
                           in.lighting);

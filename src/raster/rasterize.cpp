@@ -242,8 +242,10 @@ struct ResolveContext {
 };
 
 // The Phong entries of the tile, through the lighting kernel, one run of a material at a time.
+// normal_form: unit for the normals of fragments (fragment_at normalised them), as_given for
+// the planes' values (evaluate_surface leaves them to the kernel).
 void shade_phong_entries(const FrameContext& frame, ShadeEntries& e, bool want_terms,
-                         NormalForm normal_form = NormalForm::as_given) {
+                         NormalForm normal_form) {
   const DrawInput& in = frame.input;
   const bool has_colors = !in.mesh.colors.empty();
   for (const ShadeEntries::Run& run : e.runs) {
@@ -325,7 +327,7 @@ void resolve_tile(const ResolveContext& r) {
     }
   }
 
-  if (phong) shade_phong_entries(r.frame, entries, want_terms);
+  if (phong) shade_phong_entries(r.frame, entries, want_terms, NormalForm::unit);
 
   const ImageTargets& out = r.targets;
   for (int py = r.tile_y; py <= r.tile_y1; ++py) {
@@ -701,7 +703,7 @@ void resolve_tile_simple(const ResolveContext& r) {
     }
   }
   if constexpr (kMode == ShadingMode::phong) {
-    shade_phong_entries(frame, entries, false, NormalForm::interpolated);
+    shade_phong_entries(frame, entries, false, NormalForm::as_given);
     auto mixed_color = [&](const MixedPixel& m) {
       Color acc;
       for (std::uint32_t i = m.first_entry; i < m.first_entry + m.entry_count; ++i)

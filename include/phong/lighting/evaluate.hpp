@@ -17,10 +17,17 @@ namespace phong {
 
 enum class Facing { front, back };
 
+// How the lighting takes a point's normal. as_given: it need not be unit, and is normalised
+// first (normalize_or_zero). unit: it is normalize_or_zero's result already, as the renderer's
+// interpolated normals and the pixel probe's are, and is used as it is: normalising it again
+// would cost a square root and three divisions per point and move its last bits.
+enum class NormalForm { as_given, unit };
+
 struct SurfacePoint {
   Vec3 position{};
   Vec3 normal{};                 // need not be unit; a zero normal gets no diffuse or specular
   Facing facing = Facing::front; // with Sides::two a back-facing point is lit with -normal
+  NormalForm normal_form = NormalForm::as_given;
 };
 
 struct Eye {
@@ -278,13 +285,14 @@ struct ShadingFrameT {
 };
 using ShadingFrame = ShadingFrameT<float>;
 
-// position, normal (need not be unit), back: the point faces away (per lane); eye_position and
+// position, normal (as `form` says), back: the point faces away (per lane); eye_position and
 // towards_viewer as in Eye.
 template <class F>
 inline ShadingFrameT<F> shading_frame(const Vec3T<F>& position, const Vec3T<F>& normal,
-                                      MaskOf<F> back, const Vec3T<F>& eye_position,
+                                      NormalForm form, MaskOf<F> back,
+                                      const Vec3T<F>& eye_position,
                                       const Vec3T<F>& towards_viewer, const LightingOptions& o) {
-  Vec3T<F> n = normalize_or_zero(normal);
+  Vec3T<F> n = form == NormalForm::unit ? normal : normalize_or_zero(normal);
   MaskOf<F> flip = o.sides == Sides::two ? back : MaskOf<F>{};
   Vec3T<F> v = o.viewer == ViewerModel::local ? normalize_or_zero(eye_position - position)
                                               : towards_viewer;
@@ -293,8 +301,8 @@ inline ShadingFrameT<F> shading_frame(const Vec3T<F>& position, const Vec3T<F>& 
 
 inline ShadingFrame shading_frame(const SurfacePoint& p, const Eye& eye,
                                   const LightingOptions& o) {
-  return shading_frame<float>(p.position, p.normal, p.facing == Facing::back, eye.position,
-                              eye.towards_viewer, o);
+  return shading_frame<float>(p.position, p.normal, p.normal_form, p.facing == Facing::back,
+                              eye.position, eye.towards_viewer, o);
 }
 
 template <class V>

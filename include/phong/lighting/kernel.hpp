@@ -31,9 +31,8 @@ SimdTarget resolve_simd_target(SimdTarget requested);
 // point shares the value: back (1 for a back-facing point, else 0; null: all front), eye_position
 // and towards_viewer (null: the Eye given to the kernel), color (per-point colour replacing the
 // material's ambient and diffuse, as VertexColors::ambient_and_diffuse; null: the material's).
-// A renderer's interpolated normals are normalised before they are handed to the lighting (the
-// pixel probe shows them so); NormalForm::interpolated has the kernel do that step, in lanes.
-enum class NormalForm { as_given, interpolated };
+// normal_form as in SurfacePoint: the renderer's interpolated normals are normalised once,
+// either as they are interpolated (NormalForm::unit) or by the kernel, in lanes (as_given).
 
 struct PointArrays {
   const float* position[3] = {};
