@@ -509,7 +509,10 @@ void planes_whole(const TriangleSetup* setups, int count, const std::uint32_t* c
   constexpr int kL = kGeometryLanes;
   for (int first = 0; first < count; first += kL) {
     const int n = count - first < kL ? count - first : kL;
-    GeometryDoubles a[3]{}, b[3]{}, edge_at_origin[3]{}, inv_w[3]{}, inv_area2{};
+    // The lanes are gathered into plain arrays, every element written, and loaded as vectors
+    // after: vectors value-initialised and then written lane by lane were zeroed first, four
+    // `rep stos` a group, a fifth of this function's time on the 1M sphere.
+    double lane_a[3][kL], lane_b[3][kL], lane_edge[3][kL], lane_inv_w[3][kL], lane_area2[kL];
     std::uint32_t vertex[3][kL];  // corner i's vertex, in clockwise order (clockwise_corners)
     bool back[kL];
     for (int j = 0; j < kL; ++j) {
@@ -524,14 +527,21 @@ void planes_whole(const TriangleSetup* setups, int count, const std::uint32_t* c
       const std::int64_t origin_x = std::int64_t(t.min_x) * kSubpixel;
       const std::int64_t origin_y = std::int64_t(t.min_y) * kSubpixel;
       for (int i = 0; i < 3; ++i) {
-        a[i][j] = double(t.a[i]);
-        b[i][j] = double(t.b[i]);
-        edge_at_origin[i][j] = double(t.a[i] * origin_x + t.b[i] * origin_y + t.c[i]);
-        inv_w[i][j] = double(screen[vertex[i][j]].inv_w);
+        lane_a[i][j] = double(t.a[i]);
+        lane_b[i][j] = double(t.b[i]);
+        lane_edge[i][j] = double(t.a[i] * origin_x + t.b[i] * origin_y + t.c[i]);
+        lane_inv_w[i][j] = double(screen[vertex[i][j]].inv_w);
       }
-      inv_area2[j] = double(t.c[0] + t.c[1] + t.c[2]);  // as corners_of_whole, inverted below
+      lane_area2[j] = double(t.c[0] + t.c[1] + t.c[2]);  // as corners_of_whole, inverted below
     }
-    inv_area2 = 1.0 / inv_area2;
+    GeometryDoubles a[3], b[3], edge_at_origin[3], inv_w[3];
+    for (int i = 0; i < 3; ++i) {
+      a[i] = load<GeometryDoubles>(lane_a[i]);
+      b[i] = load<GeometryDoubles>(lane_b[i]);
+      edge_at_origin[i] = load<GeometryDoubles>(lane_edge[i]);
+      inv_w[i] = load<GeometryDoubles>(lane_inv_w[i]);
+    }
+    const GeometryDoubles inv_area2 = 1.0 / load<GeometryDoubles>(lane_area2);
     float* const base = out + std::size_t(first) * std::size_t(stride);
     for (int j = 0; j < n; ++j) {
       const TriangleSetup& t = setups[first + j];
