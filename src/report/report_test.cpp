@@ -64,5 +64,28 @@ TEST(ExplainReport, DescribesACoveredPixelOfTheBuiltInScene) {
   EXPECT_EQ(j["pixel_color"], j["lighting"]["color"]);  // Phong draws the per-pixel colour
 }
 
+TEST(ExplainReport, GivesThePhongColourTheRendererDrewBitForBit) {
+  // explain_pixel lights the probe's point as the renderer lights the pixel: its normal is
+  // used as the probe normalised it (NormalForm::unit), not normalised a second time.
+  auto frame = make_frame(builtin_scene(), OutputKind::floating_point);
+  ASSERT_TRUE(frame.ok()) << frame.error().message;
+  Frame& f = frame.value();
+  f.settings.width = 64;
+  f.settings.height = 36;
+  f.settings.samples = 1;
+  f.settings.shading = ShadingMode::phong;
+  f.settings.color_format = ColorFormat::linear_float;
+  const Image image = render(f.input()).color;
+  int covered = 0;
+  for (int y = 1; y < f.settings.height; y += 3)
+    for (int x = y % 2; x < f.settings.width; x += 3) {
+      const PixelExplanation e = explain_pixel(f, x, y);
+      if (!e.probe.covered) continue;
+      ++covered;
+      ASSERT_EQ(e.lighting.color, image.at(x, y)) << "pixel " << x << "," << y;
+    }
+  EXPECT_GT(covered, 100);
+}
+
 }  // namespace
 }  // namespace phong::report
