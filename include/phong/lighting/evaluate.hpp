@@ -245,8 +245,11 @@ template <Detail kDetail = Detail::full, class F>
     const Vec3T<F> sum = c.l + v;  // zero where l = -v: no half vector, h.n = 0
     const F sum_squared = dot(sum, sum), sum_dot_n = dot(sum, n);
     const MaskOf<F> towards = both(sum_squared > F(0), sum_dot_n > F(0));
-    // Lanes not `towards` may divide by zero: the select drops what they get.
-    if (from_square) squared_cosine = select(towards, sum_dot_n * sum_dot_n / sum_squared, F(0));
+    // The divisor is floored where the select drops the quotient anyway, so that nothing
+    // divides by zero (the sanitizer build checks float division by zero).
+    if (from_square)
+      squared_cosine = select(towards,
+                              sum_dot_n * sum_dot_n / select(towards, sum_squared, F(1)), F(0));
     if (kDetail == Detail::full || !from_square) {
       using std::sqrt;  // or a lane type's own
       const F length_of_sum = sqrt(sum_squared);
