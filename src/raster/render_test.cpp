@@ -1004,10 +1004,8 @@ TEST(Probe, AgreesWithTheRenderedPixelInEveryModeOnEveryPixel) {
           Color expected = probe.flat;
           if (mode == ShadingMode::gouraud) expected = probe.gouraud;
           if (mode == ShadingMode::phong) {
-            // As explain_pixel: the probe's normal is unit already, used as it is.
-            SurfacePoint p{probe.position, probe.normal, probe.facing, NormalForm::unit};
-            expected = explain_lighting(p, eye_of(s.camera), probe.material.material, s.lights,
-                                        s.lighting).color;
+            expected = explain_lighting(surface_point_of(probe), eye_of(s.camera),
+                                        probe.material.material, s.lights, s.lighting).color;
           }
           ASSERT_EQ(image.at(x, y), expected) << "pixel " << x << "," << y << " mode " << int(mode);
         }

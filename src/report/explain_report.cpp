@@ -26,10 +26,8 @@ PixelExplanation explain_pixel(const Frame& frame, int x, int y) {
   e.material_name = world.material_names[world.mesh.triangle_materials[e.probe.triangle]];
   // Per-pixel lighting at the interpolated surface: the Phong result, and under Gouraud the
   // reference its interpolation approximates.
-  // The probe's normal is normalised already, as the renderer lights it.
-  SurfacePoint point{e.probe.position, e.probe.normal, e.probe.facing, NormalForm::unit};
-  e.lighting = explain_lighting(point, eye_of(frame.camera), e.probe.material.material,
-                                frame.scene.lights, frame.lighting);
+  e.lighting = explain_lighting(surface_point_of(e.probe), eye_of(frame.camera),
+                                e.probe.material.material, frame.scene.lights, frame.lighting);
   switch (frame.settings.shading) {
     case ShadingMode::phong: e.drawn = e.lighting.color; break;
     case ShadingMode::gouraud: e.drawn = e.probe.gouraud; break;

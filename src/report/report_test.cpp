@@ -65,8 +65,8 @@ TEST(ExplainReport, DescribesACoveredPixelOfTheBuiltInScene) {
 }
 
 TEST(ExplainReport, GivesThePhongColourTheRendererDrewBitForBit) {
-  // explain_pixel lights the probe's point as the renderer lights the pixel: its normal is
-  // used as the probe normalised it (NormalForm::unit), not normalised a second time.
+  // explain_pixel lights the probe's point as the renderer lit the pixel: its normal is used
+  // as the probe normalised it (surface_point_of), not normalised a second time.
   auto frame = make_frame(builtin_scene(), OutputKind::floating_point);
   ASSERT_TRUE(frame.ok()) << frame.error().message;
   Frame& f = frame.value();

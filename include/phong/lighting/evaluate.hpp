@@ -25,7 +25,8 @@ enum class NormalForm { as_given, unit };
 
 struct SurfacePoint {
   Vec3 position{};
-  Vec3 normal{};                 // need not be unit; a zero normal gets no diffuse or specular
+  Vec3 normal{};                 // any length unless normal_form is unit; a zero normal gets
+                                 // no diffuse or specular
   Facing facing = Facing::front; // with Sides::two a back-facing point is lit with -normal
   NormalForm normal_form = NormalForm::as_given;
 };

@@ -136,6 +136,12 @@ struct PixelProbe {
 
 PixelProbe probe_pixel(const DrawInput& input, int x, int y);
 
+// The point the lighting sees at a probed pixel, as the renderer lit it: the probe's normal is
+// normalised already and is used as it is (NormalForm::unit), so `explain` gets the pixel's bits.
+inline SurfacePoint surface_point_of(const PixelProbe& probe) {
+  return {probe.position, probe.normal, probe.facing, NormalForm::unit};
+}
+
 // The eye the lighting sees: the camera position (local viewer) and the constant direction
 // towards the viewer (infinite viewer: from the target to the eye).
 Eye eye_of(const CameraView& camera);
