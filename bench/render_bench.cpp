@@ -72,6 +72,17 @@ const Frame& prepared(const std::string& name) {
   return *slot;
 }
 
+// Pixels that show a triangle, from one frame's depth image (0 where nothing was drawn). At one
+// sample a Phong frame lights each of them once; with more, pixels on an edge once per triangle.
+double covered_pixels(Renderer& renderer, DrawInput input) {
+  input.settings.color_format = ColorFormat::linear_float;
+  input.settings.aovs.depth = true;
+  const RenderOutput& out = renderer.render(input);
+  double covered = 0;
+  for (const Color& c : out.depth->pixels) covered += c.r > 0 ? 1 : 0;
+  return covered;
+}
+
 void render_scene(benchmark::State& state, const std::string& name, ShadingMode mode) {
   const Frame& p = prepared(name);
   DrawInput input = p.input();
@@ -87,6 +98,7 @@ void render_scene(benchmark::State& state, const std::string& name, ShadingMode 
   // phong_cold_frame_bench and the command line's end-to-end figures measure them. (Timing the
   // second put the page faults of that second set into each repetition's first timed frame.)
   Renderer renderer;
+  const double covered = covered_pixels(renderer, input);
   renderer.render(input);
   renderer.render(input);
   RenderStats stages;  // summed over the timed frames
@@ -109,6 +121,9 @@ void render_scene(benchmark::State& state, const std::string& name, ShadingMode 
   // What setup kept: not culled, not empty, a sample in its box (clipped pieces counted each).
   state.counters["drawn"] = double(stages.triangles_drawn);
   state.counters["lights"] = double(p.scene.lights.size());
+  // With the kernel's ns per pixel-light (phong_kernel_bench), the lighting a Phong frame needs
+  // at the kernel's in-cache rate: the arithmetic part of the frame (docs/performance.md).
+  state.counters["covered_pixels"] = covered;
 }
 
 void register_all() {
