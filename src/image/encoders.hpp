@@ -9,9 +9,6 @@
 
 namespace phong {
 
-// Workers to encode with: the given count, or one per core for 0. The bytes never depend on it.
-int encoder_threads(int requested);
-
 // The PNG: IHDR, one IDAT per band of rows (deflated in parallel, one zlib stream), IEND.
 Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads);
 // An 8-bit image as an 8-bit PNG: the same bytes as its float source's.

@@ -1,4 +1,5 @@
 #include "encoders.hpp"
+#include "workers.hpp"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>

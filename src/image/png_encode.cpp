@@ -2,6 +2,7 @@
 // workers filter and deflate bands of rows at once, and keeps library messages off stderr.
 #include "deflate_pieces.hpp"
 #include "encoders.hpp"
+#include "workers.hpp"
 
 #include <libdeflate.h>
 
@@ -10,8 +11,6 @@
 #include <cstring>
 #include <memory>
 #include <string>
-#include <system_error>
-#include <thread>
 
 namespace phong {
 
@@ -158,16 +157,7 @@ Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int thread
       encode_band(compressor.get(), image, bands[i], role, scratch);
     }
   };
-  {
-    std::vector<std::jthread> helpers;
-    int wanted = std::min(encoder_threads(threads), int(bands.size()));
-    try {
-      for (int t = 1; t < wanted; ++t) helpers.emplace_back(work);
-    } catch (const std::system_error&) {
-      // No more threads to be had: the ones started and this one share the bands.
-    }
-    work();
-  }
+  run_on_workers(std::min(encoder_threads(threads), int(bands.size())), work);
   for (const Band& band : bands)
     if (!band.ok) return Error{"PNG encoder: out of memory or internal error in deflate"};
   std::vector<std::uint8_t> out;
@@ -195,11 +185,6 @@ Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int thread
 }
 
 }  // namespace
-
-int encoder_threads(int requested) {
-  if (requested > 0) return requested;
-  return int(std::max(1u, std::thread::hardware_concurrency()));
-}
 
 Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads) {
   return encode_rows({.floats = &image, .depth = depth, .width = image.width, .height = image.height}, threads);
