@@ -5,6 +5,7 @@
 #include "phong/image/image.hpp"
 
 #include <gtest/gtest.h>
+#include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
@@ -14,8 +15,9 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
-#include <limits>
 #include <random>
+#include <string>
+#include <utility>
 
 namespace phong {
 namespace {
@@ -244,6 +246,141 @@ TEST(ExrEncoder, ReadsBackExactlyWithOpenExr) {
     in.readPixels(window.min.y, window.max.y);
     EXPECT_EQ(std::memcmp(back.pixels.data(), image.pixels.data(), image.pixels.size() * sizeof(Color)), 0);
   }
+}
+
+// The file as OpenEXR's own reader sees it: the header it parsed and every float.
+struct ExrReadBack {
+  Imf::Header header;
+  Image image;
+};
+ExrReadBack read_with_openexr(const std::vector<std::uint8_t>& file, const std::string& name) {
+  auto path = temp_path(name);
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(file.data()), std::streamsize(file.size()));
+  Imf::InputFile in(path.c_str());
+  auto window = in.header().dataWindow();
+  int w = window.max.x - window.min.x + 1, h = window.max.y - window.min.y + 1;
+  ExrReadBack back{in.header(), Image(w, h, {-7, -7, -7})};
+  char* base = reinterpret_cast<char*>(back.image.pixels.data());
+  Imf::FrameBuffer frame;
+  std::size_t xs = sizeof(Color), ys = sizeof(Color) * std::size_t(w);
+  frame.insert("R", Imf::Slice(Imf::FLOAT, base + offsetof(Color, r), xs, ys));
+  frame.insert("G", Imf::Slice(Imf::FLOAT, base + offsetof(Color, g), xs, ys));
+  frame.insert("B", Imf::Slice(Imf::FLOAT, base + offsetof(Color, b), xs, ys));
+  in.setFrameBuffer(frame);
+  in.readPixels(window.min.y, window.max.y);
+  return back;
+}
+
+std::vector<std::uint8_t> encode_exr_or_fail(const Image& image, int threads) {
+  auto r = encode_exr(image, threads);
+  EXPECT_TRUE(r) << r.error().message;
+  return r ? r.value() : std::vector<std::uint8_t>{};
+}
+
+// Bit for bit, so that NaNs (and -0) compare too.
+bool same_bits(const Image& a, const Image& b) {
+  return a.width == b.width && a.height == b.height &&
+         std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(Color)) == 0;
+}
+
+float from_bits(std::uint32_t bits) {
+  float f;
+  std::memcpy(&f, &bits, 4);
+  return f;
+}
+
+// Every kind of float a render can hold and some it should not, in every channel.
+Image with_special_values(Image image) {
+  const float specials[] = {0.0f, -0.0f, -3.5f, 1e30f, -1e30f, std::numeric_limits<float>::max(),
+                            std::numeric_limits<float>::denorm_min(), -std::numeric_limits<float>::denorm_min(),
+                            std::numeric_limits<float>::min() / 3, std::numeric_limits<float>::infinity(),
+                            -std::numeric_limits<float>::infinity(), from_bits(0x7fc00001u), from_bits(0xffbfffffu)};
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < image.pixels.size(); i += 1 + image.pixels.size() / 40) {
+    Color& c = image.pixels[i];
+    c = {specials[k % std::size(specials)], specials[(k + 1) % std::size(specials)],
+         specials[(k + 2) % std::size(specials)]};
+    ++k;
+  }
+  return image;
+}
+
+TEST(ExrEncoder, OpenExrReadsBackEveryBitAtSizesThatAreNotWholeChunks) {
+  for (auto [w, h] : {std::pair{1, 1}, {17, 3}, {33, 16}, {7, 33}, {1920, 1080}}) {
+    Image image = with_special_values(rendered_like(w, h, unsigned(w * 31 + h)));
+    ExrReadBack back = read_with_openexr(encode_exr_or_fail(image, 2), "sizes.exr");
+    EXPECT_TRUE(same_bits(back.image, image)) << w << "x" << h;
+  }
+}
+
+TEST(ExrEncoder, WritesTheHeaderOpenExrWrites) {
+  ExrReadBack back = read_with_openexr(encode_exr_or_fail(rendered_like(40, 20, 3), 1), "header.exr");
+  const Imf::Header& h = back.header;
+  EXPECT_EQ(h.compression(), Imf::ZIP_COMPRESSION);
+  EXPECT_EQ(h.lineOrder(), Imf::INCREASING_Y);
+  EXPECT_EQ(h.displayWindow(), h.dataWindow());
+  EXPECT_EQ(h.dataWindow().min, Imath::V2i(0, 0));
+  EXPECT_EQ(h.dataWindow().max, Imath::V2i(39, 19));
+  EXPECT_EQ(h.pixelAspectRatio(), 1.0f);
+  EXPECT_EQ(h.screenWindowCenter(), Imath::V2f(0, 0));
+  EXPECT_EQ(h.screenWindowWidth(), 1.0f);
+  std::vector<std::string> names;
+  for (auto c = h.channels().begin(); c != h.channels().end(); ++c) {
+    names.push_back(c.name());
+    EXPECT_EQ(c.channel().type, Imf::FLOAT) << c.name();
+    EXPECT_EQ(c.channel().xSampling, 1);
+    EXPECT_EQ(c.channel().ySampling, 1);
+    EXPECT_FALSE(c.channel().pLinear);
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"B", "G", "R"}));
+}
+
+// The chunks' data sizes, read from the file by the layout (offset table, then per chunk its
+// first line and data size).
+std::vector<std::int32_t> chunk_data_sizes(const std::vector<std::uint8_t>& file, int height) {
+  std::size_t header_end = 8;
+  while (file.at(header_end) != 0) {  // attributes: name, type, size, value
+    header_end += std::strlen(reinterpret_cast<const char*>(&file[header_end])) + 1;
+    header_end += std::strlen(reinterpret_cast<const char*>(&file[header_end])) + 1;
+    std::int32_t size;
+    std::memcpy(&size, &file.at(header_end), 4);
+    header_end += 4 + std::size_t(size);
+  }
+  std::vector<std::int32_t> sizes;
+  for (int i = 0; i < (height + 15) / 16; ++i) {
+    std::uint64_t offset;
+    std::memcpy(&offset, &file.at(header_end + 1 + 8 * std::size_t(i)), 8);
+    std::int32_t line_and_size[2];
+    std::memcpy(line_and_size, &file.at(offset), 8);
+    EXPECT_EQ(line_and_size[0], 16 * i);
+    sizes.push_back(line_and_size[1]);
+  }
+  return sizes;
+}
+
+TEST(ExrEncoder, StoresChunksThatDoNotCompressAsTheyAre) {
+  const int w = 50, h = 37;  // three chunks, the last of 5 lines
+  std::mt19937 rng(12);  // 32-bit draws, any bit pattern a float can have
+  Image noise(w, h);
+  for (Color& c : noise.pixels) c = {from_bits(std::uint32_t(rng())), from_bits(std::uint32_t(rng())), from_bits(std::uint32_t(rng()))};
+  auto file = encode_exr_or_fail(noise, 2);
+  EXPECT_EQ(chunk_data_sizes(file, h), (std::vector<std::int32_t>{16 * w * 12, 16 * w * 12, 5 * w * 12}));
+  EXPECT_TRUE(same_bits(read_with_openexr(file, "noise.exr").image, noise));
+
+  Image flat(w, h, {0.25f, 0.5f, 1.0f});  // the other way, for contrast: every chunk compressed
+  for (std::int32_t size : chunk_data_sizes(encode_exr_or_fail(flat, 2), h)) EXPECT_LT(size, 5 * w * 12);
+}
+
+TEST(ExrEncoder, WritesTheSameBytesForEveryThreadCount) {
+  Image image = with_special_values(rendered_like(301, 157, 8));
+  auto one = encode_exr_or_fail(image, 1);
+  for (int threads : {2, 3, 8}) EXPECT_EQ(encode_exr_or_fail(image, threads), one) << threads;
+}
+
+TEST(ExrEncoder, RefusesAnEmptyImage) {
+  auto r = encode_exr(Image(0, 0), 1);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("empty"), std::string::npos) << r.error().message;
 }
 
 }  // namespace
