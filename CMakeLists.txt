@@ -19,7 +19,7 @@ option(PHONG_BUILD_PYTHON "Build the Python module (pybind11, for /usr/bin/pytho
 # OpenGL reference, the PNG/EXR codecs; PHONG_BUILD_WEB adds the browser page in web/.
 option(PHONG_BUILD_APPS "Build the phong command line" ON)
 option(PHONG_BUILD_GL_REFERENCE "Build the OpenGL reference when OSMesa is found" ON)
-option(PHONG_IMAGE_CODECS "Read and write PNG and OpenEXR files (needs libpng, OpenEXR)" ON)
+option(PHONG_IMAGE_CODECS "Read and write PNG and OpenEXR files (needs libpng, libdeflate)" ON)
 option(PHONG_BUILD_WEB "Build the browser page (configure with emcmake)" OFF)
 # SIMD kernels: on x86-64, one per instruction set with run-time dispatch; elsewhere (or OFF),
 # one kernel for the compiler's own flags, PHONG_SIMD_NATIVE_LANES wide (4 for -msimd128).
@@ -45,7 +45,10 @@ if(PHONG_BUILD_APPS)
 endif()
 if(PHONG_IMAGE_CODECS)
   find_package(PNG REQUIRED)
-  find_package(OpenEXR 3 REQUIRED)
+  # phong writes EXR files itself; the tests read them back with OpenEXR, an independent reader.
+  if(PHONG_BUILD_TESTS)
+    find_package(OpenEXR 3 REQUIRED)
+  endif()
 endif()
 
 if(PHONG_BUILD_TESTS)

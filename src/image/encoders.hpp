@@ -14,10 +14,10 @@ Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth,
 // An 8-bit image as an 8-bit PNG: the same bytes as its float source's.
 Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads);
 
-// The OpenEXR file: 32-bit float R, G, B, scan lines, ZIP compression per 16 lines, blocks
-// compressed on OpenEXR's thread pool. PIZ takes a third fewer instructions and makes 15%
-// smaller files, but measured the same CPU time here, and ZIP is what readers decode fastest
-// and every reader supports (docs/performance.md).
+// The OpenEXR file: 32-bit float R, G, B, scan lines, ZIP compression per 16 lines (libdeflate,
+// exr_zip.hpp), chunks compressed on the workers. PIZ made 15% smaller files than ZIP for the
+// same CPU time with OpenEXR's zlib, but ZIP is what readers decode fastest and every reader
+// supports (docs/performance.md).
 Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads);
 
 }  // namespace phong

@@ -1,76 +1,186 @@
+// OpenEXR writing without OpenEXR: a single-part scan-line file is a header of a few fixed
+// attributes, a table of chunk offsets and the chunks, and owning it lets the workers compress
+// chunks with libdeflate (OpenEXR's zlib took three quarters of a 1080p render's CPU time) and
+// keeps the library, and its start-up cost, out of the command line. The layout is the one
+// OpenEXR's documentation gives ("OpenEXR File Layout"); the tests read it back with OpenEXR.
 #include "encoders.hpp"
+#include "exr_zip.hpp"
 #include "workers.hpp"
 
-#include <ImfChannelList.h>
-#include <ImfFrameBuffer.h>
-#include <ImfHeader.h>
-#include <ImfIO.h>
-#include <ImfOutputFile.h>
-#include <ImfThreading.h>
+#include <libdeflate.h>
 
-#include <cstddef>
+#include <algorithm>
+#include <atomic>
+#include <bit>
 #include <cstring>
-#include <exception>
-#include <mutex>
+#include <limits>
+#include <memory>
+#include <new>
+#include <string_view>
 
 namespace phong {
 
 namespace {
 
-// OpenEXR writes through this into memory (it seeks back to fill in the line offsets), so the
-// file itself is written by write_atomically, and an exception is all the library can report.
-class MemoryStream final : public Imf::OStream {
- public:
-  MemoryStream() : Imf::OStream("<memory>") {}
-  void write(const char c[], int n) override {
-    std::size_t end = position_ + std::size_t(n);
-    if (end > bytes.size()) bytes.resize(end);
-    std::memcpy(bytes.data() + position_, c, std::size_t(n));
-    position_ = end;
-  }
-  std::uint64_t tellp() override { return position_; }
-  void seekp(std::uint64_t pos) override { position_ = std::size_t(pos); }
+static_assert(std::endian::native == std::endian::little, "EXR is little-endian, written by memcpy");
 
-  std::vector<std::uint8_t> bytes;
+// ZIP_COMPRESSION's chunk height: fixed by the format, a reader knows it from the compression.
+constexpr int kLinesPerChunk = 16;
+// libdeflate's level, measured on the built-in scene at 1920x1080 (docs/performance.md, "The
+// encoders alone"): level 1 took 71 ms on 2 threads for a file 2.4% larger than OpenEXR's zlib
+// made, level 2 took a quarter longer for OpenEXR's size, levels 3 to 6 longer still for under
+// 0.1% less.
+constexpr int kZipLevel = 1;
+constexpr std::uint8_t kZipCompression = 3;
+constexpr std::int32_t kPixelTypeFloat = 2;
+constexpr std::uint8_t kIncreasingY = 0;
+// The three channels in the order the file keeps them, alphabetical, with their place in Color.
+struct Channel {
+  const char* name;
+  std::size_t offset;
+};
+constexpr Channel kChannels[3] = {{"B", offsetof(Color, b)}, {"G", offsetof(Color, g)}, {"R", offsetof(Color, r)}};
+
+class ByteWriter {
+ public:
+  explicit ByteWriter(std::vector<std::uint8_t>& out) : out_(out) {}
+  template <class T>
+  void put(T value) {
+    std::size_t at = out_.size();
+    out_.resize(at + sizeof(T));
+    std::memcpy(out_.data() + at, &value, sizeof(T));
+  }
+  void put_name(std::string_view name) {  // a NUL-terminated string
+    out_.insert(out_.end(), name.begin(), name.end());
+    out_.push_back(0);
+  }
+  // An attribute is its name, its type's name, its value's size in bytes and the value.
+  template <class WriteValue>
+  void put_attribute(std::string_view name, std::string_view type, std::int32_t size, WriteValue&& write_value) {
+    put_name(name);
+    put_name(type);
+    put(size);
+    write_value();
+  }
 
  private:
-  std::size_t position_ = 0;
+  std::vector<std::uint8_t>& out_;
 };
 
-// OpenEXR compresses blocks of lines on its global thread pool; its size is process state, so
-// it is set to the largest count asked for and only ever grows.
-void ensure_exr_threads(int threads) {
-  static std::mutex mutex;
-  std::lock_guard lock(mutex);
-  if (threads > 1 && Imf::globalThreadCount() < threads) Imf::setGlobalThreadCount(threads);
+// The magic number, the version field (2, no flags: single part, scan lines, names of at most
+// 31 bytes) and the attributes a reader requires, in OpenEXR's order (by name), then the NUL
+// that ends the header.
+void put_header(ByteWriter& w, int width, int height) {
+  w.put(std::int32_t{20000630});
+  w.put(std::int32_t{2});
+  const std::int32_t channel_bytes = 3 * (2 + 16) + 1;
+  w.put_attribute("channels", "chlist", channel_bytes, [&] {
+    for (const Channel& c : kChannels) {
+      w.put_name(c.name);
+      w.put(kPixelTypeFloat);
+      w.put(std::uint8_t{0});  // pLinear
+      for (int i = 0; i < 3; ++i) w.put(std::uint8_t{0});  // reserved
+      w.put(std::int32_t{1});  // xSampling
+      w.put(std::int32_t{1});  // ySampling
+    }
+    w.put(std::uint8_t{0});
+  });
+  w.put_attribute("compression", "compression", 1, [&] { w.put(kZipCompression); });
+  auto put_window = [&] {
+    for (std::int32_t v : {0, 0, width - 1, height - 1}) w.put(v);
+  };
+  w.put_attribute("dataWindow", "box2i", 16, put_window);
+  w.put_attribute("displayWindow", "box2i", 16, put_window);
+  w.put_attribute("lineOrder", "lineOrder", 1, [&] { w.put(kIncreasingY); });
+  w.put_attribute("pixelAspectRatio", "float", 4, [&] { w.put(1.0f); });
+  w.put_attribute("screenWindowCenter", "v2f", 8, [&] { w.put(0.0f), w.put(0.0f); });
+  w.put_attribute("screenWindowWidth", "float", 4, [&] { w.put(1.0f); });
+  w.put(std::uint8_t{0});
+}
+
+// A chunk's lines as the format keeps them uncompressed: line by line, in each line every
+// channel's values for the whole line, channel after channel.
+void gather_lines(const Image& image, int first_line, int lines, std::vector<std::uint8_t>& raw) {
+  const std::size_t width = std::size_t(image.width);
+  raw.resize(std::size_t(lines) * width * sizeof(Color));
+  float* out = reinterpret_cast<float*>(raw.data());
+  for (int y = first_line; y < first_line + lines; ++y) {
+    const Color* row = image.pixels.data() + std::size_t(y) * width;
+    for (const Channel& c : kChannels) {
+      for (std::size_t x = 0; x < width; ++x)
+        std::memcpy(out + x, reinterpret_cast<const char*>(row + x) + c.offset, sizeof(float));
+      out += width;
+    }
+  }
+}
+
+// A worker's buffers, reused chunk after chunk.
+struct ChunkScratch {
+  std::vector<std::uint8_t> raw;
+  ZipScratch zip;
+};
+
+struct Chunk {
+  // First line, data size, data. Sized for the raw chunk and cut to what was stored, never
+  // zeroed: the compressor writes straight into it, and only the pages it writes are touched.
+  std::vector<std::uint8_t, UnfilledAllocator<std::uint8_t>> stored;
+  bool ok = false;
+};
+
+void encode_chunk(libdeflate_compressor* compressor, const Image& image, int first_line, Chunk& chunk,
+                  ChunkScratch& s) {
+  gather_lines(image, first_line, std::min(kLinesPerChunk, image.height - first_line), s.raw);
+  chunk.stored.resize(8 + s.raw.size());
+  const std::size_t size = zip_chunk(compressor, s.raw, s.zip, std::span(chunk.stored).subspan(8));
+  const std::int32_t header[2] = {first_line, std::int32_t(size)};
+  std::memcpy(chunk.stored.data(), header, 8);
+  chunk.stored.resize(8 + size);
+  chunk.ok = true;
 }
 
 }  // namespace
 
 Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads) {
   if (image.width <= 0 || image.height <= 0) return Error{"cannot write an empty image as EXR"};
-  int workers = encoder_threads(threads);
+  // A chunk's data size is a 32-bit field.
+  if (std::size_t(image.width) * sizeof(Color) * kLinesPerChunk > std::size_t(std::numeric_limits<std::int32_t>::max()))
+    return Error{"cannot write an image " + std::to_string(image.width) + " pixels wide as EXR"};
+  std::vector<Chunk> chunks((std::size_t(image.height) + kLinesPerChunk - 1) / kLinesPerChunk);
+
+  std::atomic<std::size_t> next_chunk{0};
+  auto work = [&] {
+    std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> compressor(
+        libdeflate_alloc_compressor(kZipLevel), &libdeflate_free_compressor);
+    if (!compressor) return;  // its chunks stay not ok
+    try {
+      ChunkScratch scratch;
+      for (std::size_t i; (i = next_chunk++) < chunks.size();)
+        encode_chunk(compressor.get(), image, int(i) * kLinesPerChunk, chunks[i], scratch);
+    } catch (const std::bad_alloc&) {
+      // The chunks this worker had not finished stay not ok.
+    }
+  };
+  run_on_workers(std::min(encoder_threads(threads), int(chunks.size())), work);
+  for (const Chunk& chunk : chunks)
+    if (!chunk.ok) return Error{"EXR encoder: out of memory"};
+
   try {
-    ensure_exr_threads(workers);
-    Imf::Header header(image.width, image.height);
-    header.compression() = Imf::ZIP_COMPRESSION;
-    for (const char* name : {"R", "G", "B"}) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
-    MemoryStream stream;
-    stream.bytes.reserve(image.pixels.size() * sizeof(Color) / 2);
-    {
-      Imf::OutputFile file(stream, header, workers > 1 ? workers : 0);
-      Imf::FrameBuffer frame;
-      char* base = const_cast<char*>(reinterpret_cast<const char*>(image.pixels.data()));
-      std::size_t x_stride = sizeof(Color), y_stride = sizeof(Color) * std::size_t(image.width);
-      frame.insert("R", Imf::Slice(Imf::FLOAT, base + offsetof(Color, r), x_stride, y_stride));
-      frame.insert("G", Imf::Slice(Imf::FLOAT, base + offsetof(Color, g), x_stride, y_stride));
-      frame.insert("B", Imf::Slice(Imf::FLOAT, base + offsetof(Color, b), x_stride, y_stride));
-      file.setFrameBuffer(frame);
-      file.writePixels(image.height);
-    }  // the destructor writes the line offset table
-    return std::move(stream.bytes);
-  } catch (const std::exception& e) {
-    return Error{std::string("OpenEXR: ") + e.what()};
+    std::vector<std::uint8_t> out;
+    ByteWriter w(out);
+    put_header(w, image.width, image.height);
+    // The line offset table: each chunk's position from the start of the file.
+    std::uint64_t offset = out.size() + 8 * chunks.size();
+    std::size_t total = std::size_t(offset);
+    for (const Chunk& chunk : chunks) total += chunk.stored.size();
+    out.reserve(total);
+    for (const Chunk& chunk : chunks) {
+      w.put(offset);
+      offset += chunk.stored.size();
+    }
+    for (const Chunk& chunk : chunks) out.insert(out.end(), chunk.stored.begin(), chunk.stored.end());
+    return out;
+  } catch (const std::bad_alloc&) {
+    return Error{"EXR encoder: out of memory"};
   }
 }
 
