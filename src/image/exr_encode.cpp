@@ -5,6 +5,7 @@
 // OpenEXR's documentation gives ("OpenEXR File Layout"); the tests read it back with OpenEXR.
 #include "encoders.hpp"
 #include "exr_zip.hpp"
+#include "huge_pages.hpp"
 #include "workers.hpp"
 
 #include <libdeflate.h>
@@ -12,9 +13,11 @@
 #include <algorithm>
 #include <atomic>
 #include <bit>
+#include <condition_variable>
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <new>
 #include <string_view>
 
@@ -114,29 +117,56 @@ void gather_lines(const Image& image, int first_line, int lines, std::vector<std
   }
 }
 
-// A worker's buffers, reused chunk after chunk.
+// A worker's buffers, reused chunk after chunk: the chunk's lines, ZIP's, and what is stored.
 struct ChunkScratch {
-  std::vector<std::uint8_t> raw;
+  std::vector<std::uint8_t> raw, stored;
   ZipScratch zip;
 };
 
-struct Chunk {
-  // First line, data size, data. Sized for the raw chunk and cut to what was stored, never
-  // zeroed: the compressor writes straight into it, and only the pages it writes are touched.
-  std::vector<std::uint8_t, UnfilledAllocator<std::uint8_t>> stored;
-  bool ok = false;
-};
-
-void encode_chunk(libdeflate_compressor* compressor, const Image& image, int first_line, Chunk& chunk,
-                  ChunkScratch& s) {
+// The chunk as the file stores it: its first line, its data's size, the data.
+void encode_chunk(libdeflate_compressor* compressor, const Image& image, int first_line, ChunkScratch& s) {
   gather_lines(image, first_line, std::min(kLinesPerChunk, image.height - first_line), s.raw);
-  chunk.stored.resize(8 + s.raw.size());
-  const std::size_t size = zip_chunk(compressor, s.raw, s.zip, std::span(chunk.stored).subspan(8));
+  s.stored.resize(8 + s.raw.size());
+  const std::size_t size = zip_chunk(compressor, s.raw, s.zip, std::span(s.stored).subspan(8));
   const std::int32_t header[2] = {first_line, std::int32_t(size)};
-  std::memcpy(chunk.stored.data(), header, 8);
-  chunk.stored.resize(8 + size);
-  chunk.ok = true;
+  std::memcpy(s.stored.data(), header, 8);
+  s.stored.resize(8 + size);
 }
+
+// The chunks join the file in order, each as soon as the ones before it are in (a worker that
+// finishes early waits for its turn, which is short: chunks are handed out in order and
+// neighbours take about as long). So the bytes never depend on the thread count, and each chunk
+// is copied once, from its worker's buffer while that is still in cache, into a file buffer
+// reserved for the worst case and touched only as far as it is filled.
+class ChunkSequence {
+ public:
+  ChunkSequence(std::vector<std::uint8_t>& file, std::size_t count) : file_(file), offsets_(count) {}
+
+  // Appends chunk i (or, when it could not be made, fails the file) once chunks 0 to i-1 are in.
+  void append(std::size_t i, const std::vector<std::uint8_t>* stored) {
+    std::unique_lock lock(mutex_);
+    turn_.wait(lock, [&] { return appended_ == i; });
+    if (stored && !failed_) {
+      offsets_[i] = file_.size();
+      file_.insert(file_.end(), stored->begin(), stored->end());  // never beyond the reserve
+    } else {
+      failed_ = true;
+    }
+    ++appended_;
+    turn_.notify_all();
+  }
+  // Every chunk in; then offsets() is the line offset table.
+  bool complete() const { return !failed_ && appended_ == offsets_.size(); }
+  const std::vector<std::uint64_t>& offsets() const { return offsets_; }
+
+ private:
+  std::vector<std::uint8_t>& file_;
+  std::vector<std::uint64_t> offsets_;
+  std::mutex mutex_;
+  std::condition_variable turn_;
+  std::size_t appended_ = 0;
+  bool failed_ = false;
+};
 
 }  // namespace
 
@@ -145,40 +175,38 @@ Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads) {
   // A chunk's data size is a 32-bit field.
   if (std::size_t(image.width) * sizeof(Color) * kLinesPerChunk > std::size_t(std::numeric_limits<std::int32_t>::max()))
     return Error{"cannot write an image " + std::to_string(image.width) + " pixels wide as EXR"};
-  std::vector<Chunk> chunks((std::size_t(image.height) + kLinesPerChunk - 1) / kLinesPerChunk);
-
-  std::atomic<std::size_t> next_chunk{0};
-  auto work = [&] {
-    std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> compressor(
-        libdeflate_alloc_compressor(kZipLevel), &libdeflate_free_compressor);
-    if (!compressor) return;  // its chunks stay not ok
-    try {
-      ChunkScratch scratch;
-      for (std::size_t i; (i = next_chunk++) < chunks.size();)
-        encode_chunk(compressor.get(), image, int(i) * kLinesPerChunk, chunks[i], scratch);
-    } catch (const std::bad_alloc&) {
-      // The chunks this worker had not finished stay not ok.
-    }
-  };
-  run_on_workers(std::min(encoder_threads(threads), int(chunks.size())), work);
-  for (const Chunk& chunk : chunks)
-    if (!chunk.ok) return Error{"EXR encoder: out of memory"};
-
+  const std::size_t chunk_count = (std::size_t(image.height) + kLinesPerChunk - 1) / kLinesPerChunk;
+  std::vector<std::uint8_t> file;
   try {
-    std::vector<std::uint8_t> out;
-    ByteWriter w(out);
+    ByteWriter w(file);
     put_header(w, image.width, image.height);
-    // The line offset table: each chunk's position from the start of the file.
-    std::uint64_t offset = out.size() + 8 * chunks.size();
-    std::size_t total = std::size_t(offset);
-    for (const Chunk& chunk : chunks) total += chunk.stored.size();
-    out.reserve(total);
-    for (const Chunk& chunk : chunks) {
-      w.put(offset);
-      offset += chunk.stored.size();
-    }
-    for (const Chunk& chunk : chunks) out.insert(out.end(), chunk.stored.begin(), chunk.stored.end());
-    return out;
+    const std::size_t table_at = file.size();
+    // The worst case: every chunk stored raw. Huge pages asked for before the first touch.
+    file.reserve(table_at + 8 * chunk_count + 8 * chunk_count + image.pixels.size() * sizeof(Color));
+    advise_huge_pages(file.data(), file.capacity());
+    file.resize(table_at + 8 * chunk_count);  // the offset table, filled in below
+
+    ChunkSequence sequence(file, chunk_count);
+    std::atomic<std::size_t> next_chunk{0};
+    auto work = [&] {
+      std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> compressor(
+          libdeflate_alloc_compressor(kZipLevel), &libdeflate_free_compressor);
+      if (!compressor) return;  // the other workers take the chunks; with none, the file fails
+      ChunkScratch scratch;
+      for (std::size_t i; (i = next_chunk++) < chunk_count;) {
+        bool made = true;
+        try {
+          encode_chunk(compressor.get(), image, int(i) * kLinesPerChunk, scratch);
+        } catch (const std::bad_alloc&) {
+          made = false;
+        }
+        sequence.append(i, made ? &scratch.stored : nullptr);
+      }
+    };
+    run_on_workers(std::min(encoder_threads(threads), int(chunk_count)), work);
+    if (!sequence.complete()) return Error{"EXR encoder: out of memory"};
+    std::memcpy(file.data() + table_at, sequence.offsets().data(), 8 * chunk_count);
+    return file;
   } catch (const std::bad_alloc&) {
     return Error{"EXR encoder: out of memory"};
   }

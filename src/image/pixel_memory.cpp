@@ -2,8 +2,10 @@
 // costs about 16 us, so a 1920x1080 float image (6,100 pages) cost 100 ms of page faults; in
 // 2 MiB transparent huge pages (Linux, when the system allows them on request) it takes 13
 // faults. Measured in docs/performance.md ("End to end").
+#include "huge_pages.hpp"
 #include "phong/image/image.hpp"
 
+#include <cstdint>
 #include <cstdlib>
 #include <new>
 
@@ -42,10 +44,19 @@ void* allocate_large_pixel_buffer(std::size_t bytes) {
 #else
   if (!p) std::abort();  // what operator new does without exceptions
 #endif
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  madvise(p, size, MADV_HUGEPAGE);  // a hint: without huge pages the memory works as before
-#endif
+  advise_huge_pages(p, size);
   return p;
+}
+
+void advise_huge_pages(void* p, std::size_t bytes) noexcept {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  const auto begin = (reinterpret_cast<std::uintptr_t>(p) + kHugePage - 1) & ~(kHugePage - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(kHugePage - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
 }
 
 void free_large_pixel_buffer(void* p) noexcept { std::free(p); }
