@@ -11,21 +11,20 @@ namespace phong {
 std::size_t zip_chunk(libdeflate_compressor* compressor, std::span<const std::uint8_t> raw, ZipScratch& scratch,
                       std::span<std::uint8_t> out) {
   const std::size_t n = raw.size();
-  assert(out.size() >= n);
+  assert(n % 2 == 0 && out.size() >= n);
   auto store_as_it_was = [&] {
     std::memcpy(out.data(), raw.data(), n);
     return n;
   };
-  if (n < 2) return store_as_it_was();
+  if (n == 0) return 0;
   scratch.reordered.resize(n);
   scratch.predicted.resize(n);
   std::uint8_t* even = scratch.reordered.data();
-  std::uint8_t* odd = even + (n + 1) / 2;
-  for (std::size_t i = 0; i + 1 < n; i += 2) {
+  std::uint8_t* odd = even + n / 2;
+  for (std::size_t i = 0; i < n; i += 2) {
     even[i / 2] = raw[i];
     odd[i / 2] = raw[i + 1];
   }
-  if (n % 2) even[n / 2] = raw[n - 1];
   // From the reordered bytes, not the predicted ones: a reader adds each difference back to the
   // byte it has just restored.
   const std::uint8_t* t = scratch.reordered.data();

@@ -21,8 +21,9 @@ struct ZipScratch {
   std::vector<std::uint8_t> reordered, predicted;
 };
 
-// Writes the bytes to store for the chunk `raw` to `out`, which has room for raw.size() bytes,
-// and returns how many there are: raw.size() when the chunk is stored as it was.
+// Writes the bytes to store for the chunk `raw` (whole 4-byte floats, so an even count) to `out`,
+// which has room for raw.size() bytes, and returns how many there are: raw.size() when the
+// chunk is stored as it was.
 std::size_t zip_chunk(libdeflate_compressor* compressor, std::span<const std::uint8_t> raw, ZipScratch& scratch,
                       std::span<std::uint8_t> out);
 
