@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds the raster tests with ThreadSanitizer into build-tsan/ and runs them all, the threaded
 # ones included (one image for thread counts 1, 2, 3 and 8 in every shading mode; a Renderer
-# reused across frames and thread counts), then the image tests (the PNG encoder compresses
-# bands on several threads). Any data race fails the run.
+# reused across frames and thread counts), then the image tests (the PNG and EXR encoders
+# compress bands and chunks on several threads). Any data race fails the run.
 # PHONG_JOBS sets the build (and test) job count; default: every core.
 set -euo pipefail
 cd "$(dirname "$0")/.."
