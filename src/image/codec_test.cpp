@@ -9,11 +9,13 @@
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
+#include <ImfOutputFile.h>
 #include <png.h>
 
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <string>
@@ -313,7 +315,7 @@ TEST(ExrEncoder, OpenExrReadsBackEveryBitAtSizesThatAreNotWholeChunks) {
   }
 }
 
-TEST(ExrEncoder, WritesTheHeaderOpenExrWrites) {
+TEST(ExrEncoder, OpenExrReadsTheHeaderAttributesAsWritten) {
   ExrReadBack back = read_with_openexr(encode_exr_or_fail(rendered_like(40, 20, 3), 1), "header.exr");
   const Imf::Header& h = back.header;
   EXPECT_EQ(h.compression(), Imf::ZIP_COMPRESSION);
@@ -335,21 +337,60 @@ TEST(ExrEncoder, WritesTheHeaderOpenExrWrites) {
   EXPECT_EQ(names, (std::vector<std::string>{"B", "G", "R"}));
 }
 
+// Where the header's closing NUL is: after the magic number and version, attributes of name,
+// type, size and value.
+std::size_t header_end(const std::vector<std::uint8_t>& file) {
+  std::size_t at = 8;
+  while (file.at(at) != 0) {
+    at += std::strlen(reinterpret_cast<const char*>(&file[at])) + 1;
+    at += std::strlen(reinterpret_cast<const char*>(&file[at])) + 1;
+    std::int32_t size;
+    std::memcpy(&size, &file.at(at), 4);
+    at += 4 + std::size_t(size);
+  }
+  return at;
+}
+
+std::vector<std::uint8_t> read_file_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The reference: OpenEXR's writer with the attributes a default header has, the same compression
+// and channels. Its header, and the first chunk's offset after it, are byte for byte phong's.
+TEST(ExrEncoder, WritesTheSameHeaderBytesAsOpenExrsOwnWriter) {
+  Image image = rendered_like(33, 20, 4);
+  auto path = temp_path("reference.exr");
+  {
+    Imf::Header header(image.width, image.height);
+    header.compression() = Imf::ZIP_COMPRESSION;
+    for (const char* name : {"R", "G", "B"}) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+    Imf::OutputFile out(path.c_str(), header);
+    Imf::FrameBuffer frame;
+    char* base = reinterpret_cast<char*>(image.pixels.data());
+    std::size_t xs = sizeof(Color), ys = sizeof(Color) * std::size_t(image.width);
+    frame.insert("R", Imf::Slice(Imf::FLOAT, base + offsetof(Color, r), xs, ys));
+    frame.insert("G", Imf::Slice(Imf::FLOAT, base + offsetof(Color, g), xs, ys));
+    frame.insert("B", Imf::Slice(Imf::FLOAT, base + offsetof(Color, b), xs, ys));
+    out.setFrameBuffer(frame);
+    out.writePixels(image.height);
+  }
+  auto reference = read_file_bytes(path);
+  auto ours = encode_exr_or_fail(image, 1);
+  const std::size_t through_first_offset = header_end(reference) + 1 + 8;
+  ASSERT_GE(ours.size(), through_first_offset);
+  EXPECT_EQ(std::vector<std::uint8_t>(ours.begin(), ours.begin() + std::ptrdiff_t(through_first_offset)),
+            std::vector<std::uint8_t>(reference.begin(), reference.begin() + std::ptrdiff_t(through_first_offset)));
+}
+
 // The chunks' data sizes, read from the file by the layout (offset table, then per chunk its
 // first line and data size).
 std::vector<std::int32_t> chunk_data_sizes(const std::vector<std::uint8_t>& file, int height) {
-  std::size_t header_end = 8;
-  while (file.at(header_end) != 0) {  // attributes: name, type, size, value
-    header_end += std::strlen(reinterpret_cast<const char*>(&file[header_end])) + 1;
-    header_end += std::strlen(reinterpret_cast<const char*>(&file[header_end])) + 1;
-    std::int32_t size;
-    std::memcpy(&size, &file.at(header_end), 4);
-    header_end += 4 + std::size_t(size);
-  }
+  const std::size_t table_at = header_end(file) + 1;
   std::vector<std::int32_t> sizes;
   for (int i = 0; i < (height + 15) / 16; ++i) {
     std::uint64_t offset;
-    std::memcpy(&offset, &file.at(header_end + 1 + 8 * std::size_t(i)), 8);
+    std::memcpy(&offset, &file.at(table_at + 8 * std::size_t(i)), 8);
     std::int32_t line_and_size[2];
     std::memcpy(line_and_size, &file.at(offset), 8);
     EXPECT_EQ(line_and_size[0], 16 * i);

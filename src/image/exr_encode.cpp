@@ -57,13 +57,17 @@ class ByteWriter {
     out_.insert(out_.end(), name.begin(), name.end());
     out_.push_back(0);
   }
-  // An attribute is its name, its type's name, its value's size in bytes and the value.
+  // An attribute is its name, its type's name, its value's size in bytes and the value; the
+  // size is measured from what write_value puts.
   template <class WriteValue>
-  void put_attribute(std::string_view name, std::string_view type, std::int32_t size, WriteValue&& write_value) {
+  void put_attribute(std::string_view name, std::string_view type, WriteValue&& write_value) {
     put_name(name);
     put_name(type);
-    put(size);
+    const std::size_t size_at = out_.size();
+    put(std::int32_t{0});
     write_value();
+    const auto size = std::int32_t(out_.size() - size_at - 4);
+    std::memcpy(out_.data() + size_at, &size, 4);
   }
 
  private:
@@ -76,8 +80,7 @@ class ByteWriter {
 void put_header(ByteWriter& w, int width, int height) {
   w.put(std::int32_t{20000630});
   w.put(std::int32_t{2});
-  const std::int32_t channel_bytes = 3 * (2 + 16) + 1;
-  w.put_attribute("channels", "chlist", channel_bytes, [&] {
+  w.put_attribute("channels", "chlist", [&] {
     for (const Channel& c : kChannels) {
       w.put_name(c.name);
       w.put(kPixelTypeFloat);
@@ -86,18 +89,21 @@ void put_header(ByteWriter& w, int width, int height) {
       w.put(std::int32_t{1});  // xSampling
       w.put(std::int32_t{1});  // ySampling
     }
-    w.put(std::uint8_t{0});
+    w.put(std::uint8_t{0});  // the list's end
   });
-  w.put_attribute("compression", "compression", 1, [&] { w.put(kZipCompression); });
+  w.put_attribute("compression", "compression", [&] { w.put(kZipCompression); });
   auto put_window = [&] {
     for (std::int32_t v : {0, 0, width - 1, height - 1}) w.put(v);
   };
-  w.put_attribute("dataWindow", "box2i", 16, put_window);
-  w.put_attribute("displayWindow", "box2i", 16, put_window);
-  w.put_attribute("lineOrder", "lineOrder", 1, [&] { w.put(kIncreasingY); });
-  w.put_attribute("pixelAspectRatio", "float", 4, [&] { w.put(1.0f); });
-  w.put_attribute("screenWindowCenter", "v2f", 8, [&] { w.put(0.0f), w.put(0.0f); });
-  w.put_attribute("screenWindowWidth", "float", 4, [&] { w.put(1.0f); });
+  w.put_attribute("dataWindow", "box2i", put_window);
+  w.put_attribute("displayWindow", "box2i", put_window);
+  w.put_attribute("lineOrder", "lineOrder", [&] { w.put(kIncreasingY); });
+  w.put_attribute("pixelAspectRatio", "float", [&] { w.put(1.0f); });
+  w.put_attribute("screenWindowCenter", "v2f", [&] {
+    w.put(0.0f);
+    w.put(0.0f);
+  });
+  w.put_attribute("screenWindowWidth", "float", [&] { w.put(1.0f); });
   w.put(std::uint8_t{0});
 }
 
