@@ -7,8 +7,14 @@
 #include "cli_support.hpp"
 #include "phong/image/image.hpp"
 
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 namespace phong::test {
 namespace {
@@ -69,6 +75,49 @@ TEST(CliRender, WritesFloatExr) {
   std::string bytes = read_all(out.string());
   ASSERT_GE(bytes.size(), 4u);
   EXPECT_EQ(bytes.substr(0, 4), std::string("\x76\x2f\x31\x01", 4));  // OpenEXR magic
+}
+
+// The command's EXR, read by OpenEXR (not by phong), holds the frame its PNG is made from: the
+// PNG's bytes are the 8-bit rule applied to the float pixels. At one sample a pixel: the
+// lighting's clamp (on for PNG, off for EXR) acts on each sample's colour, which the 8-bit rule
+// clamps anyway, but an edge pixel's mean of clamped samples is not the clamped mean.
+TEST(CliRender, WritesTheFloatFrameThePngIsRoundedFrom) {
+  const int width = 200, height = 113;  // 113 lines: seven whole 16-line chunks and one of 1
+  const std::string size =
+      " --samples 1 --size " + std::to_string(width) + "x" + std::to_string(height);
+  fs::path exr = temp("frame.exr"), png = temp("frame.png");
+  for (const fs::path& out : {exr, png}) {
+    RunResult r = run_phong("render -q -o " + out.string() + size);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  Imf::InputFile in(exr.c_str());
+  const Imath::Box2i window = in.header().dataWindow();
+  ASSERT_EQ(window.max.x - window.min.x + 1, width);
+  ASSERT_EQ(window.max.y - window.min.y + 1, height);
+  std::vector<float> channel[3];
+  Imf::FrameBuffer frame;
+  const char* names[3] = {"R", "G", "B"};
+  for (int c = 0; c < 3; ++c) {
+    channel[c].assign(std::size_t(width) * height, -1.0f);
+    frame.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(channel[c].data()), sizeof(float),
+                                      sizeof(float) * width));
+  }
+  in.setFrameBuffer(frame);
+  in.readPixels(window.min.y, window.max.y);
+  auto rounded = read_png(png);
+  ASSERT_TRUE(rounded) << rounded.error().message;
+  int lit = 0, mismatches = 0;
+  for (std::size_t i = 0; i < std::size_t(width) * height; ++i) {
+    const Color& p = rounded.value().pixels[i];
+    const float png_value[3] = {p.r, p.g, p.b};
+    for (int c = 0; c < 3; ++c) {
+      const float v = channel[c][i];
+      lit += v > 0 ? 1 : 0;
+      if (int(std::lround(png_value[c] * 255)) != int(to_unorm8(v))) ++mismatches;
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(lit, width * height / 4);  // a frame, not a blank
 }
 
 TEST(CliRender, FailsCleanlyAndLeavesNoFileWhenTheOutputCannotBeWritten) {
