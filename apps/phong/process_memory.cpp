@@ -1,6 +1,7 @@
 #include "process_memory.hpp"
 
-#include <cstdint>
+#include "phong/image/image.hpp"
+
 #include <cstdlib>  // also defines __GLIBC__ where the C library is glibc
 
 #if defined(__linux__) && defined(__GLIBC__)
@@ -26,10 +27,8 @@ void use_huge_page_heap() {
   // advice: where the system has no huge pages to give, the heap works as before.
   void* probe = std::malloc(kHugePage);
   if (!probe) return;
-  const auto begin = (reinterpret_cast<std::uintptr_t>(probe) + kHugePage - 1) & ~(kHugePage - 1);
-  const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0)) & ~(kHugePage - 1);
+  advise_huge_pages(probe, std::size_t(static_cast<char*>(sbrk(0)) - static_cast<char*>(probe)));
   std::free(probe);
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
 #endif
 }
 

@@ -5,7 +5,6 @@
 // OpenEXR's documentation gives ("OpenEXR File Layout"); the tests read it back with OpenEXR.
 #include "encoders.hpp"
 #include "exr_zip.hpp"
-#include "huge_pages.hpp"
 #include "workers.hpp"
 
 #include <libdeflate.h>
@@ -19,6 +18,8 @@
 #include <memory>
 #include <mutex>
 #include <new>
+#include <optional>
+#include <span>
 #include <string_view>
 
 namespace phong {
@@ -123,20 +124,23 @@ void gather_lines(const Image& image, int first_line, int lines, std::vector<std
   }
 }
 
-// A worker's buffers, reused chunk after chunk: the chunk's lines, ZIP's, and what is stored.
+// A worker's buffers, reused chunk after chunk: the chunk's lines, ZIP's, and what is stored
+// (sized once for a chunk stored raw and kept so; shrunk to each chunk's size, its regrowth
+// zeroed about 13 MB per 1080p frame).
 struct ChunkScratch {
   std::vector<std::uint8_t> raw, stored;
   ZipScratch zip;
 };
 
-// The chunk as the file stores it: its first line, its data's size, the data.
-void encode_chunk(libdeflate_compressor* compressor, const Image& image, int first_line, ChunkScratch& s) {
+// The chunk as the file stores it (its first line, its data's size, the data), in s.stored.
+std::span<const std::uint8_t> encode_chunk(libdeflate_compressor* compressor, const Image& image,
+                                           int first_line, ChunkScratch& s) {
   gather_lines(image, first_line, std::min(kLinesPerChunk, image.height - first_line), s.raw);
-  s.stored.resize(8 + s.raw.size());
+  if (s.stored.size() < 8 + s.raw.size()) s.stored.resize(8 + s.raw.size());
   const std::size_t size = zip_chunk(compressor, s.raw, s.zip, std::span(s.stored).subspan(8));
   const std::int32_t header[2] = {first_line, std::int32_t(size)};
   std::memcpy(s.stored.data(), header, 8);
-  s.stored.resize(8 + size);
+  return {s.stored.data(), 8 + size};
 }
 
 // The chunks join the file in order, each as soon as the ones before it are in (a worker that
@@ -149,7 +153,7 @@ class ChunkSequence {
   ChunkSequence(std::vector<std::uint8_t>& file, std::size_t count) : file_(file), offsets_(count) {}
 
   // Appends chunk i (or, when it could not be made, fails the file) once chunks 0 to i-1 are in.
-  void append(std::size_t i, const std::vector<std::uint8_t>* stored) {
+  void append(std::size_t i, std::optional<std::span<const std::uint8_t>> stored) {
     std::unique_lock lock(mutex_);
     turn_.wait(lock, [&] { return appended_ == i; });
     if (stored && !failed_) {
@@ -200,13 +204,13 @@ Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads) {
       if (!compressor) return;  // the other workers take the chunks; with none, the file fails
       ChunkScratch scratch;
       for (std::size_t i; (i = next_chunk++) < chunk_count;) {
-        bool made = true;
+        std::optional<std::span<const std::uint8_t>> stored;
         try {
-          encode_chunk(compressor.get(), image, int(i) * kLinesPerChunk, scratch);
+          stored = encode_chunk(compressor.get(), image, int(i) * kLinesPerChunk, scratch);
         } catch (const std::bad_alloc&) {
-          made = false;
+          // stored stays empty: the file fails, once the chunks before this one are in
         }
-        sequence.append(i, made ? &scratch.stored : nullptr);
+        sequence.append(i, stored);
       }
     };
     run_on_workers(std::min(encoder_threads(threads), int(chunk_count)), work);

@@ -2,7 +2,6 @@
 // costs about 16 us, so a 1920x1080 float image (6,100 pages) cost 100 ms of page faults; in
 // 2 MiB transparent huge pages (Linux, when the system allows them on request) it takes 13
 // faults. Measured in docs/performance.md ("End to end").
-#include "huge_pages.hpp"
 #include "phong/image/image.hpp"
 
 #include <cstdint>

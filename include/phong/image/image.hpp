@@ -21,6 +21,10 @@ namespace phong {
 bool is_large_pixel_buffer(std::size_t bytes);
 void* allocate_large_pixel_buffer(std::size_t bytes);
 void free_large_pixel_buffer(void* p) noexcept;
+// Asks for huge pages on the whole 2 MiB pages inside [p, p + bytes), before they are first
+// touched (a buffer not made by allocate_large_pixel_buffer: the EXR file, the command line's
+// heap). Only advice: where the system has none to give (or is not Linux), nothing changes.
+void advise_huge_pages(void* p, std::size_t bytes) noexcept;
 
 // An allocator whose resize() leaves new elements unwritten, for pixels that are about to be
 // overwritten: the renderer's tiles write every pixel, on the worker threads, so the memory is
