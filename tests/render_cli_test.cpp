@@ -6,15 +6,12 @@
 
 #include "cli_support.hpp"
 #include "phong/image/image.hpp"
-
-#include <ImfFrameBuffer.h>
-#include <ImfHeader.h>
-#include <ImfInputFile.h>
+#include "support/openexr_read_back.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <vector>
+#include <utility>
 
 namespace phong::test {
 namespace {
@@ -90,34 +87,22 @@ TEST(CliRender, WritesTheFloatFrameThePngIsRoundedFrom) {
     RunResult r = run_phong("render -q -o " + out.string() + size);
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
-  Imf::InputFile in(exr.c_str());
-  const Imath::Box2i window = in.header().dataWindow();
-  ASSERT_EQ(window.max.x - window.min.x + 1, width);
-  ASSERT_EQ(window.max.y - window.min.y + 1, height);
-  std::vector<float> channel[3];
-  Imf::FrameBuffer frame;
-  const char* names[3] = {"R", "G", "B"};
-  for (int c = 0; c < 3; ++c) {
-    channel[c].assign(std::size_t(width) * height, -1.0f);
-    frame.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(channel[c].data()), sizeof(float),
-                                      sizeof(float) * width));
-  }
-  in.setFrameBuffer(frame);
-  in.readPixels(window.min.y, window.max.y);
+  const Image frame = read_back_with_openexr(exr).image;
+  ASSERT_EQ(frame.width, width);
+  ASSERT_EQ(frame.height, height);
   auto rounded = read_png(png);
   ASSERT_TRUE(rounded) << rounded.error().message;
-  int lit = 0, mismatches = 0;
-  for (std::size_t i = 0; i < std::size_t(width) * height; ++i) {
+  int drawn = 0, mismatches = 0;
+  const Color corner = frame.pixels[0];  // the background, above the floor
+  for (std::size_t i = 0; i < frame.pixels.size(); ++i) {
     const Color& p = rounded.value().pixels[i];
-    const float png_value[3] = {p.r, p.g, p.b};
-    for (int c = 0; c < 3; ++c) {
-      const float v = channel[c][i];
-      lit += v > 0 ? 1 : 0;
-      if (int(std::lround(png_value[c] * 255)) != int(to_unorm8(v))) ++mismatches;
-    }
+    const Color& v = frame.pixels[i];
+    drawn += v.r != corner.r || v.g != corner.g || v.b != corner.b ? 1 : 0;
+    for (auto [exr_value, png_value] : {std::pair{v.r, p.r}, {v.g, p.g}, {v.b, p.b}})
+      if (int(std::lround(png_value * 255)) != int(to_unorm8(exr_value))) ++mismatches;
   }
   EXPECT_EQ(mismatches, 0);
-  EXPECT_GT(lit, width * height / 4);  // a frame, not a blank
+  EXPECT_GT(drawn, width * height / 4);  // a frame, not a blank
 }
 
 TEST(CliRender, FailsCleanlyAndLeavesNoFileWhenTheOutputCannotBeWritten) {

@@ -3,12 +3,11 @@
 #include "deflate_pieces.hpp"
 #include "encoders.hpp"
 #include "phong/image/image.hpp"
+#include "support/openexr_read_back.hpp"
 
 #include <gtest/gtest.h>
 #include <ImfChannelList.h>
-#include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
-#include <ImfInputFile.h>
 #include <ImfOutputFile.h>
 #include <png.h>
 
@@ -233,44 +232,18 @@ TEST(ExrEncoder, ReadsBackExactlyWithOpenExr) {
   auto path = temp_path("exact.exr");
   for (int threads : {1, 2}) {
     ASSERT_TRUE(write_image(path, image, WriteOptions{.threads = threads}));
-    Imf::InputFile in(path.c_str());
-    auto window = in.header().dataWindow();
-    ASSERT_EQ(window.max.x - window.min.x + 1, 301);
-    ASSERT_EQ(window.max.y - window.min.y + 1, 157);
-    Image back(301, 157);
-    char* base = reinterpret_cast<char*>(back.pixels.data());
-    Imf::FrameBuffer frame;
-    std::size_t xs = sizeof(Color), ys = sizeof(Color) * 301;
-    frame.insert("R", Imf::Slice(Imf::FLOAT, base + offsetof(Color, r), xs, ys));
-    frame.insert("G", Imf::Slice(Imf::FLOAT, base + offsetof(Color, g), xs, ys));
-    frame.insert("B", Imf::Slice(Imf::FLOAT, base + offsetof(Color, b), xs, ys));
-    in.setFrameBuffer(frame);
-    in.readPixels(window.min.y, window.max.y);
+    const Image back = test::read_back_with_openexr(path).image;
+    ASSERT_EQ(back.width, 301);
+    ASSERT_EQ(back.height, 157);
     EXPECT_EQ(std::memcmp(back.pixels.data(), image.pixels.data(), image.pixels.size() * sizeof(Color)), 0);
   }
 }
 
-// The file as OpenEXR's own reader sees it: the header it parsed and every float.
-struct ExrReadBack {
-  Imf::Header header;
-  Image image;
-};
-ExrReadBack read_with_openexr(const std::vector<std::uint8_t>& file, const std::string& name) {
+// The encoded file, saved under `name`, as OpenEXR's own reader sees it.
+test::ExrReadBack read_with_openexr(const std::vector<std::uint8_t>& file, const std::string& name) {
   auto path = temp_path(name);
   std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(file.data()), std::streamsize(file.size()));
-  Imf::InputFile in(path.c_str());
-  auto window = in.header().dataWindow();
-  int w = window.max.x - window.min.x + 1, h = window.max.y - window.min.y + 1;
-  ExrReadBack back{in.header(), Image(w, h, {-7, -7, -7})};
-  char* base = reinterpret_cast<char*>(back.image.pixels.data());
-  Imf::FrameBuffer frame;
-  std::size_t xs = sizeof(Color), ys = sizeof(Color) * std::size_t(w);
-  frame.insert("R", Imf::Slice(Imf::FLOAT, base + offsetof(Color, r), xs, ys));
-  frame.insert("G", Imf::Slice(Imf::FLOAT, base + offsetof(Color, g), xs, ys));
-  frame.insert("B", Imf::Slice(Imf::FLOAT, base + offsetof(Color, b), xs, ys));
-  in.setFrameBuffer(frame);
-  in.readPixels(window.min.y, window.max.y);
-  return back;
+  return test::read_back_with_openexr(path);
 }
 
 std::vector<std::uint8_t> encode_exr_or_fail(const Image& image, int threads) {
@@ -310,13 +283,13 @@ Image with_special_values(Image image) {
 TEST(ExrEncoder, OpenExrReadsBackEveryBitAtSizesThatAreNotWholeChunks) {
   for (auto [w, h] : {std::pair{1, 1}, {17, 3}, {33, 16}, {7, 33}, {1920, 1080}}) {
     Image image = with_special_values(rendered_like(w, h, unsigned(w * 31 + h)));
-    ExrReadBack back = read_with_openexr(encode_exr_or_fail(image, 2), "sizes.exr");
+    test::ExrReadBack back = read_with_openexr(encode_exr_or_fail(image, 2), "sizes.exr");
     EXPECT_TRUE(same_bits(back.image, image)) << w << "x" << h;
   }
 }
 
 TEST(ExrEncoder, OpenExrReadsTheHeaderAttributesAsWritten) {
-  ExrReadBack back = read_with_openexr(encode_exr_or_fail(rendered_like(40, 20, 3), 1), "header.exr");
+  test::ExrReadBack back = read_with_openexr(encode_exr_or_fail(rendered_like(40, 20, 3), 1), "header.exr");
   const Imf::Header& h = back.header;
   EXPECT_EQ(h.compression(), Imf::ZIP_COMPRESSION);
   EXPECT_EQ(h.lineOrder(), Imf::INCREASING_Y);
@@ -366,13 +339,7 @@ TEST(ExrEncoder, WritesTheSameHeaderBytesAsOpenExrsOwnWriter) {
     header.compression() = Imf::ZIP_COMPRESSION;
     for (const char* name : {"R", "G", "B"}) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
     Imf::OutputFile out(path.c_str(), header);
-    Imf::FrameBuffer frame;
-    char* base = reinterpret_cast<char*>(image.pixels.data());
-    std::size_t xs = sizeof(Color), ys = sizeof(Color) * std::size_t(image.width);
-    frame.insert("R", Imf::Slice(Imf::FLOAT, base + offsetof(Color, r), xs, ys));
-    frame.insert("G", Imf::Slice(Imf::FLOAT, base + offsetof(Color, g), xs, ys));
-    frame.insert("B", Imf::Slice(Imf::FLOAT, base + offsetof(Color, b), xs, ys));
-    out.setFrameBuffer(frame);
+    out.setFrameBuffer(test::rgb_slices(image));
     out.writePixels(image.height);
   }
   auto reference = read_file_bytes(path);

@@ -1,0 +1,43 @@
+// EXR files read with OpenEXR's own reader, independently of phong's writer (which does not use
+// OpenEXR): for the codec tests and the command-line tests.
+#pragma once
+
+#include "phong/image/image.hpp"
+
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+
+#include <cstddef>
+#include <filesystem>
+
+namespace phong::test {
+
+// An Image's pixels as OpenEXR's R, G and B float slices, for reading into or writing from.
+inline Imf::FrameBuffer rgb_slices(Image& image) {
+  char* base = reinterpret_cast<char*>(image.pixels.data());
+  const std::size_t xs = sizeof(Color), ys = sizeof(Color) * std::size_t(image.width);
+  Imf::FrameBuffer frame;
+  frame.insert("R", Imf::Slice(Imf::FLOAT, base + offsetof(Color, r), xs, ys));
+  frame.insert("G", Imf::Slice(Imf::FLOAT, base + offsetof(Color, g), xs, ys));
+  frame.insert("B", Imf::Slice(Imf::FLOAT, base + offsetof(Color, b), xs, ys));
+  return frame;
+}
+
+// The file as OpenEXR sees it: the header it parsed and every float (a value it did not write
+// stays -7).
+struct ExrReadBack {
+  Imf::Header header;
+  Image image;
+};
+inline ExrReadBack read_back_with_openexr(const std::filesystem::path& path) {
+  Imf::InputFile in(path.c_str());
+  const Imath::Box2i window = in.header().dataWindow();
+  ExrReadBack back{in.header(),
+                   Image(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1, {-7, -7, -7})};
+  in.setFrameBuffer(rgb_slices(back.image));
+  in.readPixels(window.min.y, window.max.y);
+  return back;
+}
+
+}  // namespace phong::test
