@@ -3,10 +3,12 @@
 // range-checked: a hostile header cannot make phong hang or allocate gigabytes.
 #include "phong/mesh/load.hpp"
 #include "phong/math/normalize_wide.hpp"
+#include "phong/math/numbers.hpp"
 #include "text_scan.hpp"
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -149,6 +151,14 @@ class BodyReader {
   std::size_t line_number_;
 };
 
+// A value read from the file, for a message: a whole number exactly, any other in float's
+// shortest form. (Converting to an integer first is undefined outside int64's range, and an
+// ascii file can write 1e19 as a face index or 9223372036854775807 as a list's count.)
+std::string describe_value(double v) {
+  if (std::abs(v) < 0x1p53 && v == std::floor(v)) return std::to_string(std::int64_t(v));
+  return format_number(v);
+}
+
 }  // namespace
 
 Result<LoadedMesh> load_ply(const std::filesystem::path& path, const MeshLimits& limits) {
@@ -280,14 +290,14 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
           }
           double count = body.read(p.count_type);
           if (count < 0 || count > double(kMaxPolygonVertices))
-            body.fail("a list has " + std::to_string(std::int64_t(count)) + " entries");
+            body.fail("a list has " + describe_value(count) + " entries");
           bool is_indices = is_face && int(k) == ilist;
           if (is_indices) polygon.clear();
           for (std::int64_t j = 0; j < std::int64_t(count); ++j) {
             double v = body.read(p.type);
             if (is_indices) {
               if (v < 0 || v != std::floor(v) || v > 4294967294.0)
-                body.fail("face index " + std::to_string(std::int64_t(v)) + " is not a valid index");
+                body.fail("face index " + describe_value(v) + " is not a valid index");
               polygon.push_back(std::uint32_t(v));
             }
           }
