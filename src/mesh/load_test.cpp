@@ -192,6 +192,27 @@ TEST(Ply, RejectsAnOutOfRangeFaceIndex) {
   EXPECT_NE(e.find("vertex index 7 out of range (3 vertices)"), std::string::npos) << e;
 }
 
+TEST(Ply, NamesAFaceIndexThatIsNoIndexAsTheFileWroteIt) {
+  // Found by the ascii PLY fuzzer: 1e19 was converted to int64 for the message, which is
+  // undefined (it printed -9223372036854775808). Whole numbers are named exactly, others as floats.
+  auto error_for_index = [](const std::string& type, const std::string& index) {
+    return error_of("index.ply",
+                    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                    "property float y\nproperty float z\nelement face 1\n"
+                    "property list uchar " + type + " vertex_indices\nend_header\n"
+                    "0 0 0\n1 0 0\n0 1 0\n3 0 1 " + index + "\n");
+  };
+  struct Case {
+    const char *type, *index, *shown;
+  };
+  for (Case c : {Case{"float", "1e19", "1e+19"}, Case{"double", "-1e19", "-1e+19"}, Case{"float", "1.5", "1.5"},
+                 Case{"uint", "4294967295", "4294967295"}, Case{"int", "-3", "-3"}}) {
+    std::string e = error_for_index(c.type, c.index);
+    EXPECT_NE(e.find(std::string("index.ply:13: face index ") + c.shown + " is not a valid index"), std::string::npos)
+        << c.index << ": " << e;
+  }
+}
+
 TEST(Stl, ReadsAsciiAndWeldsCorners) {
   auto r = load_mesh(write_temp("two.stl",
                                 "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
