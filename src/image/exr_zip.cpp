@@ -17,23 +17,20 @@ std::size_t zip_chunk(libdeflate_compressor* compressor, std::span<const std::ui
     return n;
   };
   if (n == 0) return 0;
-  scratch.reordered.resize(n);
+  // Reordered and predicted in one pass over each half: in the reordered bytes, the one before
+  // an even-indexed byte is the even-indexed byte two places back in the chunk, and the one
+  // before the first odd-indexed byte is the last even-indexed.
   scratch.predicted.resize(n);
-  std::uint8_t* even = scratch.reordered.data();
-  std::uint8_t* odd = even + n / 2;
-  for (std::size_t i = 0; i < n; i += 2) {
-    even[i / 2] = raw[i];
-    odd[i / 2] = raw[i + 1];
-  }
-  // From the reordered bytes, not the predicted ones: a reader adds each difference back to the
-  // byte it has just restored.
-  const std::uint8_t* t = scratch.reordered.data();
-  std::uint8_t* p = scratch.predicted.data();
-  p[0] = t[0];
-  for (std::size_t i = 1; i < n; ++i) p[i] = std::uint8_t(t[i] - t[i - 1] + 128);
+  std::uint8_t* const even = scratch.predicted.data();
+  std::uint8_t* const odd = even + n / 2;
+  auto difference = [](std::uint8_t byte, std::uint8_t before) { return std::uint8_t(byte - before + 128); };
+  even[0] = raw[0];
+  for (std::size_t i = 2; i < n; i += 2) even[i / 2] = difference(raw[i], raw[i - 2]);
+  odd[0] = difference(raw[1], raw[n - 2]);
+  for (std::size_t i = 3; i < n; i += 2) odd[i / 2] = difference(raw[i], raw[i - 2]);
   // Room for one byte less than the chunk: libdeflate returns 0 when the stream does not fit,
   // which is exactly when the chunk is stored as it was.
-  std::size_t size = libdeflate_zlib_compress(compressor, p, n, out.data(), n - 1);
+  std::size_t size = libdeflate_zlib_compress(compressor, even, n, out.data(), n - 1);
   return size == 0 ? store_as_it_was() : size;
 }
 

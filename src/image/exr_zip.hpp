@@ -16,9 +16,10 @@ struct libdeflate_compressor;
 
 namespace phong {
 
-// A worker's buffers, reused chunk after chunk (a fresh page costs a fault; see png_encode.cpp).
+// A worker's buffer for the reordered, predicted bytes, reused chunk after chunk (a fresh page
+// costs a fault; see png_encode.cpp).
 struct ZipScratch {
-  std::vector<std::uint8_t> reordered, predicted;
+  std::vector<std::uint8_t> predicted;
 };
 
 // Writes the bytes to store for the chunk `raw` (whole 4-byte floats, so an even count) to `out`,
