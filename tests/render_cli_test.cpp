@@ -75,9 +75,10 @@ TEST(CliRender, WritesFloatExr) {
 }
 
 // The command's EXR, read by OpenEXR (not by phong), holds the frame its PNG is made from: the
-// PNG's bytes are the 8-bit rule applied to the float pixels. At one sample a pixel: the
-// lighting's clamp (on for PNG, off for EXR) acts on each sample's colour, which the 8-bit rule
-// clamps anyway, but an edge pixel's mean of clamped samples is not the clamped mean.
+// PNG's bytes are the 8-bit rule applied to the float pixels. With one sample per pixel only:
+// the lighting's clamp (on for PNG, off for EXR) acts on each sample's colour, which the 8-bit
+// rule clamps anyway, but with several samples an edge pixel's mean of clamped samples is not
+// the clamped mean.
 TEST(CliRender, WritesTheFloatFrameThePngIsRoundedFrom) {
   const int width = 200, height = 113;  // 113 lines: seven whole 16-line chunks and one of 1
   const std::string size =

@@ -124,9 +124,9 @@ void gather_lines(const Image& image, int first_line, int lines, std::vector<std
   }
 }
 
-// A worker's buffers, reused chunk after chunk: the chunk's lines, ZIP's, and what is stored
-// (sized once for a chunk stored raw and kept so; shrunk to each chunk's size, its regrowth
-// zeroed about 13 MB per 1080p frame).
+// A worker's buffers, reused chunk after chunk: the chunk's lines, ZIP's, and what is stored.
+// `stored` is sized once, for a chunk stored raw, and keeps that size: resized to each chunk's
+// own size, it was zeroed again as it grew back (about 13 MB per 1080p frame).
 struct ChunkScratch {
   std::vector<std::uint8_t> raw, stored;
   ZipScratch zip;
