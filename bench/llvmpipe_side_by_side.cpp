@@ -4,10 +4,14 @@
 // attenuation 1, 0.05, 0.01, 3 spot with cutoff 30 and exponent 16), shininess 32, depth test
 // and back-face culling on; each in Gouraud and Phong shading. phong keeps its colour image in
 // 8 bits as llvmpipe's RGBA8 framebuffer does (--color float: in linear float instead).
+// --save DIR also writes phong's last frame of each row there as PNG (8-bit colour) or EXR
+// (float), named after the row, to check that a change to the renderer leaves its images alone.
 //   build/bench/phong_llvmpipe_side_by_side [--threads N] [--frames N] [--color unorm8|float]
+//                                           [--save DIR]
 #include "bench_lights.hpp"
 #include "gl_renderer.hpp"
 #include "phong/frontend/frame.hpp"
+#include "phong/image/image.hpp"
 #include "phong/mesh/load.hpp"
 #include "phong/scene/builtin.hpp"
 
@@ -54,6 +58,25 @@ std::vector<BenchScene> scenes() {
   return out;
 }
 
+// "sphere 100k" and phong shading -> "sphere_100k_phong".
+std::string file_stem(const std::string& scene, ShadingMode mode) {
+  std::string stem = scene;
+  for (char& c : stem)
+    if (c == ' ') c = '_';
+  return stem + (mode == ShadingMode::phong ? "_phong" : "_gouraud");
+}
+
+// phong's frame of `input`, into dir (nothing when dir is empty); false on a write error.
+bool save_frame(Renderer& ours, const DrawInput& input, const std::string& dir, const std::string& stem) {
+  if (dir.empty()) return true;
+  const RenderOutput& out = ours.render(input);
+  const bool bytes = input.settings.color_format == ColorFormat::unorm8;
+  const std::filesystem::path path = std::filesystem::path(dir) / (stem + (bytes ? ".png" : ".exr"));
+  auto written = bytes ? write_image(path, out.color8, WriteOptions{}) : write_image(path, out.color, WriteOptions{});
+  if (!written) std::fprintf(stderr, "%s\n", written.error().message.c_str());
+  return bool(written);
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -87,11 +110,13 @@ int main(int argc, char** argv) {
   using namespace phong;
   int threads = 2, frames = 9;
   ColorFormat color = ColorFormat::unorm8;
+  std::string save_dir;
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--color"))
       color = std::strcmp(argv[i + 1], "float") ? ColorFormat::unorm8 : ColorFormat::linear_float;
+    if (!std::strcmp(argv[i], "--save")) save_dir = argv[i + 1];
   }
   // llvmpipe reads its thread count when the context is made.
   setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
@@ -127,6 +152,7 @@ int main(int argc, char** argv) {
                   mode == ShadingMode::phong ? "phong" : "gouraud", t.phong_ms, t.llvmpipe_ms,
                   t.llvmpipe_ms / t.phong_ms);
       std::fflush(stdout);
+      if (!save_frame(ours, input, save_dir, file_stem(scene.name, mode))) return 1;
     }
   }
   // The built-in scene (its own materials and 4 lights) at 4 samples per pixel on both sides:
@@ -152,6 +178,7 @@ int main(int argc, char** argv) {
     std::printf("%-20s %-8s %10.1f %12.1f %7.2fx  (4 samples each)\n", "built-in 4x",
                 mode == ShadingMode::phong ? "phong" : "gouraud", t.phong_ms, t.llvmpipe_ms,
                 t.llvmpipe_ms / t.phong_ms);
+    if (!save_frame(ours, input, save_dir, file_stem("builtin_4x", mode))) return 1;
   }
   return 0;
 }
