@@ -2,7 +2,7 @@ phong_add_module(raster
   SOURCES parallel.cpp transform.cpp clip.cpp setup.cpp bin.cpp fragment.cpp rasterize.cpp
           image_rows.cpp lane_dispatch.cpp draw_order.cpp render.cpp
   DEPENDS phong::math phong::lighting phong::mesh phong::image Threads::Threads
-  TESTS render_test.cpp)
+  TESTS render_test.cpp vertex_colors_test.cpp)
 
 # The lane kernels, built once per SIMD target as the lighting kernel is (the scalar build
 # uses 4 lanes of the baseline SSE2: lane_kernels.cpp).

@@ -123,7 +123,7 @@ Color shade_fragment(const FrameContext& frame, const VertexStage& vertices,
   switch (in.settings.shading) {
     case ShadingMode::phong: {
       SurfacePoint p{f.position, f.normal, t.facing, NormalForm::unit};  // fragment_at's
-      return finish_color(lighting_with_terms(p, frame.eye(), f.lit_material(), in.lights,
+      return finish_color(lighting_with_terms(p, frame.eye(), material_at(*f.material, mesh, f.vertex_color), in.lights,
                                               in.lighting, terms),
                           in.lighting);
     }
@@ -148,9 +148,7 @@ Color shade_fragment(const FrameContext& frame, const VertexStage& vertices,
       }
       // Once per triangle: at its centroid, with its geometric normal and centroid material.
       const FlatPoint point = flat_point(mesh, t.triangle);
-      Material m = f.material->material;
-      if (f.material->vertex_colors == VertexColors::ambient_and_diffuse && !mesh.colors.empty())
-        m.ambient = m.diffuse = point.color;
+      const Material m = material_at(*f.material, mesh, point.color);
       SurfacePoint p{point.position, point.normal, t.facing};
       return finish_color(lighting_with_terms(p, frame.eye(), m, in.lights, in.lighting, terms),
                           in.lighting);

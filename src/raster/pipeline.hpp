@@ -7,6 +7,7 @@
 #pragma once
 
 #include "lane_kernels.hpp"
+#include "vertex_colors.hpp"
 #include "phong/lighting/kernel.hpp"
 #include "phong/raster/render.hpp"
 
@@ -284,16 +285,9 @@ struct Fragment {
   std::array<float, 3> weights{};  // of the original triangle's vertices, when interpolated
   Vec3 position, normal;           // when interpolated (normal re-normalised)
   const SurfaceMaterial* material = nullptr;
-  Color vertex_color;  // Phong: the mesh's colour here, when the material takes vertex colours
+  Color vertex_color;  // Phong: the mesh's colour here, when it has colours
   Color lit;           // Gouraud: the vertices' lit colours interpolated here
   float view_depth = 0;            // eye-space distance along the view axis (clip w)
-
-  // The material the lighting sees here: vertex colours replace ambient and diffuse.
-  Material lit_material() const {
-    Material m = material->material;
-    if (material->vertex_colors == VertexColors::ambient_and_diffuse) m.ambient = m.diffuse = vertex_color;
-    return m;
-  }
 };
 
 // Which per-vertex values a frame's attribute planes interpolate (all but the probe's weights):
@@ -341,8 +335,6 @@ inline Fragment fragment_at(const FrameContext& frame, const TriangleSetup& t,
     Vec3 k = vector_at(layout.weights) * w;
     f.weights = {k.x, k.y, k.z};
   }
-  if (in.settings.shading == ShadingMode::phong && in.mesh.colors.empty())
-    f.vertex_color = f.material->material.diffuse;  // no colours in the mesh: the material's own
   return f;
 }
 

@@ -247,7 +247,6 @@ struct ResolveContext {
 void shade_phong_entries(const FrameContext& frame, ShadeEntries& e, bool want_terms,
                          NormalForm normal_form) {
   const DrawInput& in = frame.input;
-  const bool has_colors = !in.mesh.colors.empty();
   for (const ShadeEntries::Run& run : e.runs) {
     const std::size_t b = run.begin;
     PointArrays points;
@@ -260,16 +259,11 @@ void shade_phong_entries(const FrameContext& frame, ShadeEntries& e, bool want_t
       out.color[k] = e.color[k].data() + b;
       for (int p = 0; p < 4; ++p) terms[p][k] = e.terms[p][k].data() + b;
     }
-    Material m = run.material->material;
-    if (run.material->vertex_colors == VertexColors::ambient_and_diffuse) {
-      if (has_colors)
-        for (int k = 0; k < 3; ++k) points.color[k] = e.vertex_color[k].data() + b;
-      else
-        m.ambient = m.diffuse;  // no colours in the mesh: the material's own
-    }
+    if (takes_vertex_colors(*run.material, in.mesh))
+      for (int k = 0; k < 3; ++k) points.color[k] = e.vertex_color[k].data() + b;
     points.back = e.back.data() + b;
     if (want_terms) out.terms = terms;
-    frame.kernel->shade_points(points, run.end - b, frame.eye(), m, in.lights, in.lighting, out);
+    frame.kernel->shade_points(points, run.end - b, frame.eye(), run.material->material, in.lights, in.lighting, out);
   }
 }
 

@@ -137,7 +137,7 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
   probe.normal = f.normal;
   probe.facing = hit->facing;
   probe.depth = nearest;
-  probe.material = {f.lit_material(), f.material->vertex_colors};
+  probe.material = {material_at(*f.material, input.mesh, f.vertex_color), f.material->vertex_colors};
   if (input.settings.shading == ShadingMode::gouraud) {
     const auto& tri = input.mesh.triangles[hit->triangle];
     bool back = hit->facing == Facing::back && !vertices.back.empty();

@@ -2,6 +2,7 @@
 
 #include "parallel.hpp"
 #include "pipeline.hpp"
+#include "test_scene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,23 +18,7 @@
 namespace phong {
 namespace {
 
-constexpr float kPi = std::numbers::pi_v<float>;
-
-struct TestScene {
-  TriangleMesh mesh;
-  std::vector<SurfaceMaterial> materials{SurfaceMaterial{}};
-  std::vector<Light> lights;
-  LightingOptions lighting = profile_options(Profile::notes);
-  CameraView camera;
-  RenderSettings settings;
-
-  TestScene() {
-    lighting.global_ambient = {0, 0, 0};
-    lighting.clamp = ColorClamp::none;
-  }
-  DrawInput input() const { return {mesh, materials, lights, lighting, camera, settings}; }
-  RenderOutput draw() const { return render(input()); }
-};
+using namespace testing;
 
 TEST(WorkerPool, RunsEveryTaskExactlyOnceWhateverTheThreadCount) {
   // Each thread takes its own range of tasks from the front and the others' from the back: no
@@ -50,39 +35,6 @@ TEST(WorkerPool, RunsEveryTaskExactlyOnceWhateverTheThreadCount) {
       EXPECT_EQ(runs[std::size_t(count)].load(), 0) << threads << " threads, " << count << " tasks";
     }
   }
-}
-
-// A scene's frame through the vertex stage and setup on one thread, for the tests that look at
-// the setups themselves.
-struct SetUpScene {
-  explicit SetUpScene(const TestScene& s) : input(s.input()), frame(raster::make_frame_context(input)) {
-    raster::run_geometry(frame, vertices, setups, pool);
-  }
-  const DrawInput input;  // the frame refers to it
-  const raster::FrameContext frame;
-  raster::WorkerPool pool{1};
-  raster::VertexStage vertices;
-  raster::SetupStage setups;
-};
-
-Material white_diffuse() {
-  Material m;
-  m.ambient = {0, 0, 0};
-  m.diffuse = {1, 1, 1};
-  m.specular = {0, 0, 0};
-  return m;
-}
-
-Light directional_light(Vec3 direction) {
-  Light light;
-  light.type = LightType::directional;
-  light.direction = direction;
-  return light;
-}
-
-// A camera straight above the origin looking down, +x to the right and -z up in the image.
-CameraView looking_down(float height, float fov_y_deg) {
-  return {{0, height, 0}, {0, 0, 0}, {0, 0, -1}, fov_y_deg, 0.1f, 100};
 }
 
 TEST(Render, APlaneUnderADirectionalLightHasTheAnalyticValueInEveryMode) {

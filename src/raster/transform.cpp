@@ -25,10 +25,10 @@ FrameContext make_frame_context(const DrawInput& input, FrameUse use) {
   const bool phong = s.shading == ShadingMode::phong, gouraud = s.shading == ShadingMode::gouraud;
   bool vertex_colors = false;
   for (const SurfaceMaterial& m : input.materials)
-    vertex_colors |= m.vertex_colors == VertexColors::ambient_and_diffuse;
+    vertex_colors |= takes_vertex_colors(m, input.mesh);
   take(all || phong, layout.position);
   take(all || phong || s.aovs.normal, layout.normal);
-  take(all || gouraud || (phong && vertex_colors && !input.mesh.colors.empty()), layout.color);
+  take(all || gouraud || (phong && vertex_colors), layout.color);
   take(all || (gouraud && s.aovs.any_term()), layout.weights);
   layout.stride = 5 + 3 * slots;
   const Viewport viewport = sampled_viewport(s.width, s.height, sample_offsets(s.samples));
@@ -88,7 +88,7 @@ void light_points(const FrameContext& frame, std::size_t n, MaterialOf&& materia
     for (int k = 0; k < 3; ++k) {
       points.position[k] = a.position[k].data() + run;
       points.normal[k] = a.normal[k].data() + run;
-      if (sm.vertex_colors == VertexColors::ambient_and_diffuse && !mesh.colors.empty())
+      if (takes_vertex_colors(sm, mesh))
         points.color[k] = a.color[k].data() + run;
       out.color[k] = a.lit[k].data() + run;
       for (int p = 0; p < 4; ++p) term_arrays[p][k] = a.terms[p][k].data() + run;
