@@ -2,8 +2,13 @@
 // interpolation of the notes' "Phong interpolation", and the call into the lighting function.
 #include "phong/math/interpolation.hpp"
 #include "pipeline.hpp"
+#include "planes.hpp"
 
 namespace phong::raster {
+
+using PHONG_SIMD_TARGET::offset_from_origin;
+using PHONG_SIMD_TARGET::plane_at;
+using PHONG_SIMD_TARGET::plane_through;
 
 Color lighting_with_terms(const SurfacePoint& p, const Eye& eye, const Material& m,
                           std::span<const Light> lights, const LightingOptions& o,
@@ -30,19 +35,17 @@ void setup_planes(const FrameContext& frame, const VertexStage& vertices, const 
   // coefficients stay small and exact enough.
   const std::int64_t origin_x = std::int64_t(t.min_x) * kSubpixel;
   const std::int64_t origin_y = std::int64_t(t.min_y) * kSubpixel;
-  std::array<double, 3> edge_at_origin;
-  for (int i = 0; i < 3; ++i)
+  double a[3], b[3], edge_at_origin[3];
+  for (int i = 0; i < 3; ++i) {
+    a[i] = double(t.a[i]);
+    b[i] = double(t.b[i]);
     edge_at_origin[i] = double(t.a[i] * origin_x + t.b[i] * origin_y + t.c[i]);
-  auto plane = [&](const std::array<double, 3>& q, float* p) {
-    double a = 0, b = 0, c = 0;
-    for (int i = 0; i < 3; ++i) {
-      a += double(t.a[i]) * q[i];
-      b += double(t.b[i]) * q[i];
-      c += edge_at_origin[i] * q[i];
-    }
-    p[0] = float(a * corners.inv_area2 * double(kSubpixel));
-    p[1] = float(b * corners.inv_area2 * double(kSubpixel));
-    p[2] = float(c * corners.inv_area2);
+  }
+  auto plane = [&](const std::array<double, 3>& values, float* p) {
+    const double q[3] = {values[0], values[1], values[2]};
+    float coefficients[3];
+    plane_through(a, b, edge_at_origin, q, corners.inv_area2, double(kSubpixel), coefficients);
+    for (int k = 0; k < 3; ++k) p[k] = coefficients[k];
   };
   out[0] = float(t.min_x);
   out[1] = float(t.min_y);
@@ -105,6 +108,32 @@ PlaneSources plane_sources(const FrameContext& frame, const VertexStage& vertice
     add(layout.color, floats(mesh.colors), floats(mesh.colors));
   }
   return out;
+}
+
+Fragment fragment_at(const FrameContext& frame, const TriangleSetup& t, const float* planes,
+                     float x, float y) {
+  const PlaneLayout& layout = frame.planes;
+  const float dx = offset_from_origin(x, planes[0]), dy = offset_from_origin(y, planes[1]);
+  auto at = [&](int plane) { return plane_at(planes, plane, dx, dy); };
+  auto vector_at = [&](int slot) { return Vec3{at(1 + slot), at(2 + slot), at(3 + slot)}; };
+  Fragment f;
+  const float w = 1 / at(0);
+  f.view_depth = w;
+  const DrawInput& in = frame.input;
+  f.material = &in.materials[t.material];
+  if (layout.position >= 0) f.position = vector_at(layout.position) * w;
+  if (layout.normal >= 0) f.normal = normalize_or_zero(vector_at(layout.normal));  // w cancels
+  if (layout.color >= 0) {
+    Vec3 c = vector_at(layout.color) * w;
+    Color value{c.x, c.y, c.z};
+    if (in.settings.shading == ShadingMode::gouraud) f.lit = value;
+    else f.vertex_color = value;
+  }
+  if (layout.weights >= 0) {
+    Vec3 k = vector_at(layout.weights) * w;
+    f.weights = {k.x, k.y, k.z};
+  }
+  return f;
 }
 
 FlatPoint flat_point(const TriangleMesh& mesh, std::uint32_t triangle) {

@@ -9,6 +9,7 @@
 #include "phong/image/unorm8_rule.hpp"
 #include "phong/math/lanes.hpp"
 #include "pipeline.hpp"
+#include "planes.hpp"
 
 #include <utility>
 
@@ -49,15 +50,13 @@ Int32s iota() {
 
 bool any_lane(Int32s mask) { return any(simd::PHONG_SIMD_TARGET::Mask<kN>{mask}); }
 
-// As fragment_at and plane_at in pipeline.hpp, in lanes: a pixel centre's offset from the
-// planes' origin in float, and a plane a dx + b dy + c there.
+// A pixel centre's offset from the planes' origin in float (planes.hpp), for a group of lanes'
+// columns and for a row.
 Floats plane_dx(const float* planes, const Int32s& pixel_x) {
-  return __builtin_convertvector(pixel_x, Floats) + 0.5f - planes[0];
+  return offset_from_origin(pixel_centre<Floats>(pixel_x), planes[0]);
 }
-float plane_dy(const float* planes, int pixel_y) { return float(pixel_y) + 0.5f - planes[1]; }
-Floats plane_at(const float* planes, int plane, const Floats& dx, float dy) {
-  const float* p = planes + 2 + 3 * plane;
-  return p[0] * dx + p[1] * dy + p[2];
+float plane_dy(const float* planes, int pixel_y) {
+  return offset_from_origin(pixel_centre<float>(pixel_y), planes[1]);
 }
 
 template <class V>
@@ -103,7 +102,7 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, std::uint32_t submissi
   // Read once: the stores below could alias the pattern.
   const int group_pixels = pattern.pixels;
   const Floats centre_step = Floats{} + float(group_pixels);
-  const Floats first_centre = __builtin_convertvector(lane_pixel + x0, Floats) + 0.5f;
+  const Floats first_centre = pixel_centre<Floats>(lane_pixel + x0);
   const Int32s first_room = (x1 - x0) - lane_pixel;  // pixels left in the row, per lane
   // The colour planes (1/w, then red, green, blue over w), where they and their outputs are,
   // read once: the stores through the channels could alias the ColorPlanes they come from.
@@ -114,7 +113,7 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, std::uint32_t submissi
     colour_plane[std::size_t(k)] = planes + 2 + 3 * (k == 0 ? 0 : colors->first_plane + k - 1);
     if (k > 0) channel_of[std::size_t(k)] = colors->channel[k - 1];
   }
-  std::array<float, kColorPlanes> dy_term{};  // per row: b dy, added as plane_at adds it
+  std::array<float, kColorPlanes> dy_term{};  // per row: the planes' b dy (plane_value)
   for (int py = y0; py <= y1; ++py) {
     Edge e[3] = {row[0], row[1], row[2]};
     for (int i = 0; i < 3; ++i) row[i] += row_step[i];
@@ -152,10 +151,8 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, std::uint32_t submissi
       store(depth, select(nearer, z, old_z));
       if constexpr (kColor) {
         // plane_at's a dx + b dy + c, in its order, with b dy taken per row.
-        const Floats offset_x = group_centre - planes[0];
-        auto plane_here = [&](std::size_t k) {
-          return colour_plane[k][0] * offset_x + dy_term[k] + colour_plane[k][2];
-        };
+        const Floats offset_x = offset_from_origin(group_centre, planes[0]);
+        auto plane_here = [&](std::size_t k) { return plane_value(colour_plane[k], offset_x, dy_term[k]); };
         const Floats w = 1.0f / plane_here(0);
         for (std::size_t k = 1; k < kColorPlanes; ++k) {
           float* channel = channel_of[k] + base;
@@ -550,16 +547,8 @@ void planes_whole(const TriangleSetup* setups, int count, const std::uint32_t* c
     }
     // The plane through the corners' values q_i, stored as plane `index` of each triangle.
     auto plane = [&](const GeometryDoubles (&q)[3], int index) {
-      GeometryDoubles pa = GeometryDoubles{}, pb = GeometryDoubles{}, pc = GeometryDoubles{};
-      for (int i = 0; i < 3; ++i) {
-        pa += a[i] * q[i];
-        pb += b[i] * q[i];
-        pc += edge_at_origin[i] * q[i];
-      }
-      const GeometryFloats coefficients[3] = {
-          __builtin_convertvector(pa * inv_area2 * double(kSubpixel), GeometryFloats),
-          __builtin_convertvector(pb * inv_area2 * double(kSubpixel), GeometryFloats),
-          __builtin_convertvector(pc * inv_area2, GeometryFloats)};
+      GeometryFloats coefficients[3];
+      plane_through(a, b, edge_at_origin, q, inv_area2, double(kSubpixel), coefficients);
       float* p = base + 2 + 3 * index;
       for (int j = 0; j < n; ++j, p += stride)
         for (int k = 0; k < 3; ++k) p[k] = coefficients[k][j];

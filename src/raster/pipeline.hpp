@@ -302,41 +302,11 @@ inline bool planes_in_lanes(const FrameContext& frame) { return frame.planes.wei
 void setup_planes(const FrameContext& frame, const VertexStage& vertices, const TriangleSetup& t,
                   const SetupCorners& corners, float* out);
 
-// Plane `plane` of a triangle's planes (0: 1/w, then the attribute slots' planes) at (dx, dy)
-// from their origin.
-inline float plane_at(const float* planes, int plane, float dx, float dy) {
-  const float* p = planes + 2 + 3 * plane;
-  return p[0] * dx + p[1] * dy + p[2];
-}
-
 // The fragment at image position (x, y) in pixels (a pixel's top-left corner is its integer
-// coordinates), from the triangle's planes, in float: 1/w and each attribute/w are linear on
-// screen (perspective-correct interpolation), so an attribute is its plane over the 1/w plane.
-inline Fragment fragment_at(const FrameContext& frame, const TriangleSetup& t,
-                            const float* planes, float x, float y) {
-  const PlaneLayout& layout = frame.planes;
-  const float dx = x - planes[0], dy = y - planes[1];
-  auto at = [&](int plane) { return plane_at(planes, plane, dx, dy); };
-  auto vector_at = [&](int slot) { return Vec3{at(1 + slot), at(2 + slot), at(3 + slot)}; };
-  Fragment f;
-  const float w = 1 / at(0);
-  f.view_depth = w;
-  const DrawInput& in = frame.input;
-  f.material = &in.materials[t.material];
-  if (layout.position >= 0) f.position = vector_at(layout.position) * w;
-  if (layout.normal >= 0) f.normal = normalize_or_zero(vector_at(layout.normal));  // w cancels
-  if (layout.color >= 0) {
-    Vec3 c = vector_at(layout.color) * w;
-    Color value{c.x, c.y, c.z};
-    if (in.settings.shading == ShadingMode::gouraud) f.lit = value;
-    else f.vertex_color = value;
-  }
-  if (layout.weights >= 0) {
-    Vec3 k = vector_at(layout.weights) * w;
-    f.weights = {k.x, k.y, k.z};
-  }
-  return f;
-}
+// coordinates), from the triangle's planes, in float (planes.hpp): each attribute is its plane
+// over the 1/w plane.
+Fragment fragment_at(const FrameContext& frame, const TriangleSetup& t, const float* planes,
+                     float x, float y);
 
 // The lighting at a fragment by the frame's shading mode. terms, if not null, gets the split.
 Color shade_fragment(const FrameContext& frame, const VertexStage& vertices,

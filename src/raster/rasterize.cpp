@@ -2,6 +2,7 @@
 // then the resolve: each pixel's samples grouped by triangle, each group shaded once at the
 // centroid of its samples, weighted by its coverage. Tiles write disjoint pixels.
 #include "pipeline.hpp"
+#include "planes.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -13,6 +14,9 @@
 #endif
 
 namespace phong::raster {
+
+using PHONG_SIMD_TARGET::offset_from_origin;
+using PHONG_SIMD_TARGET::plane_at;
 
 namespace {
 
@@ -578,8 +582,8 @@ void resolve_tile_simple(const ResolveContext& r) {
     for (int g = 0; g < group_count; ++g) {
       const std::uint32_t id = groups[g].triangle;
       const float* planes = r.setups.planes(id);
-      const float dx = float(groups[g].mean_x(px)) - planes[0];
-      const float dy = float(groups[g].mean_y(py)) - planes[1];
+      const float dx = offset_from_origin(float(groups[g].mean_x(px)), planes[0]);
+      const float dy = offset_from_origin(float(groups[g].mean_y(py)), planes[1]);
       const float w = 1 / plane_at(planes, 0, dx, dy);
       if constexpr (kMode == ShadingMode::gouraud) {
         const int c = 1 + layout.color;
