@@ -2,6 +2,7 @@
 // the order of the geometry stages (run_geometry).
 #include "parallel.hpp"
 #include "pipeline.hpp"
+#include "project.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -104,7 +105,7 @@ void setup_one(const FrameContext& frame, VertexStage& vertices, std::uint32_t i
     return;
   }
   const auto& positions = frame.input.mesh.positions;
-  auto clip_of = [&](std::uint32_t v) { return transform_point(frame.clip_from_world, positions[v]); };
+  auto clip_of = [&](std::uint32_t v) { return PHONG_SIMD_TARGET::clip_position(frame.clip_from_world, positions[v]); };
   std::array<ClipVertex, 3> corners{ClipVertex{clip_of(tri[0]), {1, 0, 0}},
                                     ClipVertex{clip_of(tri[1]), {0, 1, 0}},
                                     ClipVertex{clip_of(tri[2]), {0, 0, 1}}};

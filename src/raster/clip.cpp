@@ -3,10 +3,18 @@
 // render correctly: nothing with w <= 0 survives the near plane.
 #include "phong/math/interpolation.hpp"
 #include "pipeline.hpp"
+#include "project.hpp"
 
 namespace phong::raster {
 
 namespace {
+
+// Signed distance to clip plane k (inside >= 0), in outcode_of's order: w + x, w - x, w + y,
+// w - y, w + z, w - z.
+float plane_distance(const Vec4& c, int k) {
+  float coordinate = k < 2 ? c.x : k < 4 ? c.y : c.z;
+  return (k % 2 == 0) ? c.w + coordinate : c.w - coordinate;
+}
 
 ClipVertex intersect(const ClipVertex& a, const ClipVertex& b, float da, float db) {
   float t = da / (da - db);
@@ -17,6 +25,11 @@ ClipVertex intersect(const ClipVertex& a, const ClipVertex& b, float da, float d
 }
 
 }  // namespace
+
+int outcode(const Vec4& clip) {
+  const float c[4] = {clip.x, clip.y, clip.z, clip.w};
+  return PHONG_SIMD_TARGET::outcode_of(c);
+}
 
 void clip_triangle(const std::array<ClipVertex, 3>& triangle, ClipPolygon& out) {
   int c0 = outcode(triangle[0].clip), c1 = outcode(triangle[1].clip), c2 = outcode(triangle[2].clip);

@@ -10,6 +10,7 @@
 #include "phong/math/lanes.hpp"
 #include "pipeline.hpp"
 #include "planes.hpp"
+#include "project.hpp"
 
 #include <utility>
 
@@ -313,8 +314,7 @@ constexpr int kGeometryLanes = kN / 2;
 typedef float GeometryFloats __attribute__((vector_size(4 * kGeometryLanes)));
 typedef double GeometryDoubles __attribute__((vector_size(8 * kGeometryLanes)));
 
-// transform_vertices' loop in lanes (RasterLanes::project_vertices): each float and double
-// operation of transform_point, outcode and to_screen, in their order.
+// transform_vertices' loop in lanes (RasterLanes::project_vertices): project.hpp's formulas.
 void project_vertices(const float* positions, std::size_t begin, std::size_t end,
                       const float* m, const Viewport& viewport, std::uint8_t* outcode,
                       ScreenVertex* screen) {
@@ -330,33 +330,18 @@ void project_vertices(const float* positions, std::size_t begin, std::size_t end
       const float* q = positions + 3 * (first + std::size_t(j < n ? j : n - 1));
       for (int k = 0; k < 3; ++k) lanes[k][j] = q[k];
     }
-    const GeometryFloats p[3] = {load<GeometryFloats>(lanes[0]), load<GeometryFloats>(lanes[1]),
-                                 load<GeometryFloats>(lanes[2])};
-    GeometryFloats c[4];  // x, y, z, w: the columns times x, y, z and 1, summed left to right
-    for (int r = 0; r < 4; ++r)
-      c[r] = ((m[r] * p[0] + m[4 + r] * p[1]) + m[8 + r] * p[2]) + m[12 + r] * 1.0f;
-    const VertexInts code = ((c[3] + c[0] < 0.0f) & 1) | ((c[3] - c[0] < 0.0f) & 2) |
-                            ((c[3] + c[1] < 0.0f) & 4) | ((c[3] - c[1] < 0.0f) & 8) |
-                            ((c[3] + c[2] < 0.0f) & 16) | ((c[3] - c[2] < 0.0f) & 32);
-    const GeometryFloats inv_w = 1.0f / c[3];
-    const GeometryDoubles wide_inv_w = __builtin_convertvector(inv_w, GeometryDoubles);
-    const GeometryDoubles x =
-        (__builtin_convertvector(c[0], GeometryDoubles) * wide_inv_w + 1.0) * 0.5 * width;
-    const GeometryDoubles y =
-        (1.0 - __builtin_convertvector(c[1], GeometryDoubles) * wide_inv_w) * 0.5 * height;
-    const GeometryDoubles z =
-        (__builtin_convertvector(c[2], GeometryDoubles) * wide_inv_w + 1.0) * 0.5;
-    // round_to_subpixel: half away from zero. Lanes outside the view volume (whose w may be 0)
-    // are zeroed first, so that no conversion is out of range; they are not stored.
+    GeometryFloats c[4];
+    clip_position(m, load<GeometryFloats>(lanes[0]), load<GeometryFloats>(lanes[1]),
+                  load<GeometryFloats>(lanes[2]), c);
+    const VertexInts code = outcode_of(c);
+    GeometryFloats inv_w;
+    GeometryDoubles x, y, z;
+    window_position(c, width, height, inv_w, x, y, z);
+    // Lanes outside the view volume (whose w may be 0) are snapped from 0, so that no conversion
+    // is out of range; they are not stored.
     const VertexWide inside = __builtin_convertvector(code == 0, VertexWide);
-    VertexWide snapped[2];
-    const GeometryDoubles unsnapped[2] = {x, y};
-    for (int k = 0; k < 2; ++k) {
-      const GeometryDoubles scaled = inside ? unsnapped[k] * double(kSubpixel) : GeometryDoubles{};
-      const VertexWide magnitude =
-          __builtin_convertvector((scaled < 0.0 ? -scaled : scaled) + 0.5, VertexWide);
-      snapped[k] = scaled < 0.0 ? -magnitude : magnitude;
-    }
+    const VertexWide snapped[2] = {round_to_subpixel<VertexWide>(inside ? x : GeometryDoubles{}),
+                                   round_to_subpixel<VertexWide>(inside ? y : GeometryDoubles{})};
     for (int j = 0; j < n; ++j) {
       const std::size_t v = first + std::size_t(j);
       outcode[v] = std::uint8_t(code[j]);

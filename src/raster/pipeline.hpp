@@ -7,6 +7,7 @@
 #pragma once
 
 #include "lane_kernels.hpp"
+#include "subpixel.hpp"
 #include "vertex_colors.hpp"
 #include "phong/lighting/kernel.hpp"
 #include "phong/raster/render.hpp"
@@ -19,8 +20,6 @@
 
 namespace phong::raster {
 
-inline constexpr int kSubpixelBits = 8;
-inline constexpr std::int64_t kSubpixel = std::int64_t(1) << kSubpixelBits;
 inline constexpr int kTileSize = 64;
 inline constexpr std::uint32_t kNoTriangle = 0xffffffffu;
 
@@ -45,7 +44,7 @@ struct VertexStage {
   // Per vertex: its outcode (outside which clip planes), and where it lands on screen when
   // the outcode is 0; a triangle whose three outcodes are 0 is set up from these directly.
   // The clip positions are not kept: the few triangles to clip make their corners' again
-  // (transform_point, the same bits as the vertex stage's lanes), which saves writing 16
+  // (clip_position, the same bits as the vertex stage's lanes), which saves writing 16
   // bytes a vertex every frame.
   StageBuffer<std::uint8_t> outcode;
   StageBuffer<ScreenVertex> screen;  // only where the outcode is 0
@@ -201,19 +200,8 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool&
 // The lit colours of the vertices in use, once setup has marked them.
 void light_vertices_in_use(const FrameContext& frame, VertexStage& out, WorkerPool& pool);
 
-// Signed distance to plane k (inside >= 0): w + x, w - x, w + y, w - y, w + z, w - z.
-inline float plane_distance(const Vec4& c, int k) {
-  float coordinate = k < 2 ? c.x : k < 4 ? c.y : c.z;
-  return (k % 2 == 0) ? c.w + coordinate : c.w - coordinate;
-}
-
-// Bit k set: outside plane k. A triangle whose corners all have 0 needs no clipping.
-inline int outcode(const Vec4& c) {
-  int code = 0;
-  for (int k = 0; k < 6; ++k)
-    if (plane_distance(c, k) < 0) code |= 1 << k;
-  return code;
-}
+// Bit k set: outside clip plane k (project.hpp's outcode_of, as the vertex stage's lanes have it).
+int outcode(const Vec4& clip);
 
 void clip_triangle(const std::array<ClipVertex, 3>& triangle, ClipPolygon& out);
 

@@ -1,6 +1,7 @@
 // Triangle setup: snap to the 1/256-pixel grid, orient, cull, and derive the edge functions,
 // fill-rule biases, depth plane and pixel bounds the rasterizer steps through.
 #include "pipeline.hpp"
+#include "project.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,23 +10,13 @@
 
 namespace phong::raster {
 
-namespace {
-
-// std::llround (half away from zero) without the library call: the operand is bounded, as
-// clipping keeps |x/w|, |y/w| <= 1, so the sum below is exact except within 2^-54 of a half.
-inline std::int64_t round_to_subpixel(double pixels) {
-  const double scaled = pixels * double(kSubpixel);
-  const std::int64_t magnitude = std::int64_t(std::abs(scaled) + 0.5);
-  return scaled < 0 ? -magnitude : magnitude;
-}
-
-}  // namespace
-
 ScreenVertex to_screen(const Vec4& clip, const Viewport& vp) {
-  float inv_w = 1 / clip.w;
-  double x = (double(clip.x) * inv_w + 1) * 0.5 * vp.width;
-  double y = (1 - double(clip.y) * inv_w) * 0.5 * vp.height;
-  return {round_to_subpixel(x), round_to_subpixel(y), (double(clip.z) * inv_w + 1) * 0.5, inv_w};
+  using namespace PHONG_SIMD_TARGET;
+  const float c[4] = {clip.x, clip.y, clip.z, clip.w};
+  float inv_w;
+  double x, y, z;
+  window_position(c, double(vp.width), double(vp.height), inv_w, x, y, z);
+  return {round_to_subpixel<std::int64_t>(x), round_to_subpixel<std::int64_t>(y), z, inv_w};
 }
 
 bool setup_triangle(const ClipVertex& c0, const ClipVertex& c1, const ClipVertex& c2,

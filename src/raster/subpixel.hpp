@@ -1,0 +1,13 @@
+// The rasterizer's fixed point: screen positions are multiples of 1/256 pixel, so edge functions
+// are exact integers (the fill rule holds exactly) and a position fits 32 bits in an image of
+// at most 65536 pixels a side (2^24 sub-pixels).
+#pragma once
+
+#include <cstdint>
+
+namespace phong::raster {
+
+inline constexpr int kSubpixelBits = 8;
+inline constexpr std::int64_t kSubpixel = std::int64_t(1) << kSubpixelBits;
+
+}  // namespace phong::raster
