@@ -9,6 +9,7 @@
 #include "phong/image/unorm8_rule.hpp"
 #include "phong/math/lanes.hpp"
 #include "pipeline.hpp"
+#include "coverage.hpp"
 #include "planes.hpp"
 #include "project.hpp"
 
@@ -86,7 +87,7 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, std::uint32_t submissi
     lane_offset[i] = Edge(t.a[i]) * dx + Edge(t.b[i]) * dy;
     group_step[i] = Edge(t.a[i] * kSubpixel * pattern.pixels);
     row_step[i] = Edge(t.b[i] * kSubpixel);
-    row[i] = Edge(t.a[i] * X0 + t.b[i] * Y0 + t.c[i] + t.bias[i]);
+    row[i] = Edge(edge_at(t, std::size_t(i), X0, Y0));
   }
   const Doubles lane_x = __builtin_convertvector(lane_dx, Doubles);
   const Doubles lane_y = __builtin_convertvector(lane_dy, Doubles);
@@ -118,7 +119,8 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, std::uint32_t submissi
   for (int py = y0; py <= y1; ++py) {
     Edge e[3] = {row[0], row[1], row[2]};
     for (int i = 0; i < 3; ++i) row[i] += row_step[i];
-    const Doubles depth_y = t.z_b * (double(std::int64_t(py) * kSubpixel) + lane_y);
+    Doubles depth_y;
+    depth_row_term(t, double(std::int64_t(py) * kSubpixel) + lane_y, depth_y);
     if constexpr (kColor) {
       const float offset_y = plane_dy(planes, py);
       for (std::size_t k = 0; k < kColorPlanes; ++k) dy_term[k] = colour_plane[k][1] * offset_y;
@@ -139,14 +141,14 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, std::uint32_t submissi
       centre += centre_step, room -= group_pixels;
       if (!any_lane(inside)) continue;
       const Doubles x = double(std::int64_t(px) * kSubpixel) + lane_x;
-      const Floats z = __builtin_convertvector(t.z_a * x + depth_y + t.z_c, Floats);
+      const Floats z = window_depth_at<Floats>(t, x, depth_y);
       float* depth = buffer.depth + base;
       const Floats old_z = load<Floats>(depth);
-      Int32s nearer = inside & (z < old_z);
+      Int32s nearer = inside & depth_is_less(z, old_z);
       if constexpr (kTies) {
         std::uint32_t* owner = buffer.submission + base;
         const Uint32s old_owner = load<Uint32s>(owner);
-        nearer |= inside & (z == old_z) & (z < kClearDepth) & Int32s(own_submission < old_owner);
+        nearer |= inside & wins_depth_tie(z, old_z, own_submission, old_owner);
         store(owner, select(nearer, own_submission, old_owner));
       }
       store(depth, select(nearer, z, old_z));

@@ -309,16 +309,7 @@ Color lighting_with_terms(const SurfacePoint& p, const Eye& eye, const Material&
 
 namespace phong::raster {
 
-// Edge i of t at (X, Y), in 1/256 pixel, with its fill-rule bias: the sample is inside the
-// edge where this is >= 0.
-inline std::int64_t edge_at(const TriangleSetup& t, std::size_t i, std::int64_t X, std::int64_t Y) {
-  return t.a[i] * X + t.b[i] * Y + t.c[i] + t.bias[i];
-}
 
-// Whether the sample at (X, Y), in 1/256 pixel, is inside t under the fill rule.
-inline bool covers(const TriangleSetup& t, std::int64_t X, std::int64_t Y) {
-  return (edge_at(t, 0, X, Y) | edge_at(t, 1, X, Y) | edge_at(t, 2, X, Y)) >= 0;
-}
 
 // How far past the pixels they draw the lane kernels compute edge values: a group of 16 pixels
 // and one more step past the last column, one row past the last. Every value within that reach
@@ -347,11 +338,6 @@ struct FlatPoint {
 };
 FlatPoint flat_point(const TriangleMesh& mesh, std::uint32_t triangle);
 
-// The window depth of a sample, evaluated directly (not stepped) so that the lane kernels, the
-// scalar loop and the pixel probe all round it the same way.
-inline float window_depth(const TriangleSetup& t, std::int64_t X, std::int64_t Y) {
-  return float(t.z_a * double(X) + t.z_b * double(Y) + t.z_c);
-}
 
 // All set-up triangles of a frame, in chunks of consecutive mesh triangles set up and binned
 // by one task each; for each screen tile, each chunk lists the triangles that may touch it.

@@ -1,6 +1,7 @@
 // One screen tile: coverage and depth per sample for every triangle binned to it (in order),
 // then the resolve: each pixel's samples grouped by triangle, each group shaded once at the
 // centroid of its samples, weighted by its coverage. Tiles write disjoint pixels.
+#include "coverage.hpp"
 #include "pipeline.hpp"
 #include "planes.hpp"
 
@@ -76,9 +77,10 @@ void rasterize_triangle_by_sample(const TriangleSetup& t, std::uint32_t index,
         const std::int64_t Y = std::int64_t(py) * kSubpixel + offsets[s][1];
         if (!covers(t, X, Y)) continue;
         const float z = window_depth(t, X, Y);
-        const bool tie_won = buffer.submission && z == buffer.depth[k] && z < kClearDepth &&
-                             submission < buffer.submission[k];
-        if (!(z < buffer.depth[k] || tie_won)) continue;
+        const bool tie_won =
+            buffer.submission && PHONG_SIMD_TARGET::wins_depth_tie(z, buffer.depth[k], submission,
+                                                                   buffer.submission[k]);
+        if (!(PHONG_SIMD_TARGET::depth_is_less(z, buffer.depth[k]) || tie_won)) continue;
         buffer.depth[k] = z;
         buffer.triangle[k] = index;
         if (buffer.submission) buffer.submission[k] = submission;

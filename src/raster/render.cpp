@@ -1,5 +1,6 @@
 // The frame: vertex stage, setup and binning, then tiles on worker threads.
 #include "parallel.hpp"
+#include "coverage.hpp"
 #include "pipeline.hpp"
 
 #include <chrono>

@@ -1,5 +1,6 @@
 #include "phong/raster/render.hpp"
 
+#include "coverage.hpp"
 #include "parallel.hpp"
 #include "pipeline.hpp"
 #include "test_scene.hpp"

@@ -1,5 +1,6 @@
 // Triangle setup: snap to the 1/256-pixel grid, orient, cull, and derive the edge functions,
 // fill-rule biases, depth plane and pixel bounds the rasterizer steps through.
+#include "coverage.hpp"
 #include "pipeline.hpp"
 #include "project.hpp"
 

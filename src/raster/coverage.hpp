@@ -1,0 +1,62 @@
+// Coverage and depth of a sample: a triangle's edge functions under the fill rule, its window
+// depth and the depth test (GL_LESS, ties as CoverageBuffer::submission says). Written once
+// over lane types (stage_lanes.hpp) for the lane kernels' coverage, the coverage of sample
+// counts the lanes do not take, the pixel probe and setup's tile fitting, so all agree bit for
+// bit.
+#pragma once
+
+#include "lane_kernels.hpp"
+#include "pipeline.hpp"
+#include "stage_lanes.hpp"
+
+namespace phong::raster::PHONG_SIMD_TARGET {
+
+// Edge i of t at (X, Y), in 1/256 pixel, with its fill-rule bias: the sample is inside the
+// edge where this is >= 0. Exact integers (TriangleSetup's bit budget).
+inline std::int64_t edge_at(const TriangleSetup& t, std::size_t i, std::int64_t X, std::int64_t Y) {
+  return t.a[i] * X + t.b[i] * Y + t.c[i] + t.bias[i];
+}
+
+// Whether the sample at (X, Y), in 1/256 pixel, is inside t under the fill rule.
+inline bool covers(const TriangleSetup& t, std::int64_t X, std::int64_t Y) {
+  return (edge_at(t, 0, X, Y) | edge_at(t, 1, X, Y) | edge_at(t, 2, X, Y)) >= 0;
+}
+
+// The window depth of samples at X (1/256 pixel, as doubles: exact integers) on a row whose
+// depth_row_term is b_y: (z_a X + z_b Y) + z_c in double, rounded to float (F), evaluated
+// directly, never stepped, so that every path rounds it the same way. (b_y is an output
+// parameter: a function returning 4 doubles would change the ABI of an SSE build.)
+template <class D>
+inline void depth_row_term(const TriangleSetup& t, const D& Y, D& b_y) {
+  b_y = t.z_b * Y;
+}
+template <class F, class D>
+inline F window_depth_at(const TriangleSetup& t, const D& X, const D& b_y) {
+  return convert<F>(t.z_a * X + b_y + t.z_c);
+}
+inline float window_depth(const TriangleSetup& t, std::int64_t X, std::int64_t Y) {
+  double b_y;
+  depth_row_term(t, double(Y), b_y);
+  return window_depth_at<float>(t, double(X), b_y);
+}
+
+// The depth test of a sample at depth z over old_z: GL_LESS; where the buffer keeps the mesh's
+// number of each sample's triangle (own, over old_owner), a tie also goes to the triangle first
+// in the mesh, so drawing in any order gives what drawing in the mesh's order gives. A tie with
+// the clear depth is never won: no triangle was drawn there.
+template <class F>
+inline auto depth_is_less(const F& z, const F& old_z) {
+  return z < old_z;
+}
+template <class F, class U>
+inline auto wins_depth_tie(const F& z, const F& old_z, const U& own, const U& old_owner) {
+  return (z == old_z) & (z < kClearDepth) & (own < old_owner);
+}
+
+}  // namespace phong::raster::PHONG_SIMD_TARGET
+
+namespace phong::raster {
+using PHONG_SIMD_TARGET::covers;
+using PHONG_SIMD_TARGET::edge_at;
+using PHONG_SIMD_TARGET::window_depth;
+}  // namespace phong::raster
