@@ -1,6 +1,7 @@
 phong_add_module(raster
-  SOURCES parallel.cpp transform.cpp clip.cpp setup.cpp bin.cpp fragment.cpp rasterize.cpp
-          image_rows.cpp lane_dispatch.cpp draw_order.cpp render.cpp
+  SOURCES parallel.cpp transform.cpp clip.cpp setup.cpp bin.cpp fragment.cpp coverage.cpp
+          sample_groups.cpp shade_entries.cpp resolve_general.cpp resolve_specialised.cpp
+          resolve_drawn.cpp tile.cpp image_rows.cpp lane_dispatch.cpp draw_order.cpp render.cpp
   DEPENDS phong::math phong::lighting phong::mesh phong::image Threads::Threads
   TESTS render_test.cpp vertex_colors_test.cpp)
 

@@ -1,5 +1,6 @@
-// A finished tile's 8-bit rows into the frame's image, past the cache.
-#include "pipeline.hpp"
+// 8-bit pixels: one colour's bytes, runs of them, and a finished tile's rows into the frame's
+// image past the cache.
+#include "resolve.hpp"
 
 #include <cstdint>
 #include <cstring>
@@ -29,6 +30,19 @@ void end_copies_past_cache() {
 #if defined(__SSE2__)
   _mm_sfence();
 #endif
+}
+
+Bytes3 bytes_of(const Color& c) { return {to_unorm8(c.r), to_unorm8(c.g), to_unorm8(c.b)}; }
+
+// `count` pixels of one colour from p, 16 pixels (48 bytes) a copy: byte by byte, the
+// background of a model's tiles was an eighth of the Phong resolve's samples (the bunny).
+void fill_bytes(std::uint8_t* p, int count, const Bytes3& rgb) {
+  if (count >= 16) {
+    std::array<std::uint8_t, 48> sixteen;
+    for (std::size_t i = 0; i < 16; ++i) std::copy_n(rgb.data(), 3, &sixteen[3 * i]);
+    for (; count >= 16; count -= 16, p += 48) std::copy_n(sixteen.data(), 48, p);
+  }
+  for (; count > 0; --count, p += 3) std::copy_n(rgb.data(), 3, p);
 }
 
 }  // namespace phong::raster

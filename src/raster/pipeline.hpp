@@ -233,39 +233,6 @@ bool setup_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex
 // an n-rooks pattern otherwise.
 std::vector<std::array<int, 2>> sample_offsets(int samples);
 
-// The most samples per pixel a frame takes.
-inline constexpr int kMaxSamples = 64;
-
-// The samples of one pixel that show one triangle: where the resolve shades them, and their
-// weight.
-struct SampleGroup {
-  std::uint32_t triangle;
-  int count;
-  int sum_x, sum_y;  // of the samples' offsets, 1/256 pixel
-  // Where the group is shaded: the mean of its samples, in image pixels.
-  double mean_x(int px) const { return px + mean_offset(sum_x); }
-  double mean_y(int py) const { return py + mean_offset(sum_y); }
-  // sum / (count * 256) in pixels. For a count that is a power of two (a group of 1, 2 or 4 of
-  // a 4-sample pixel's samples, not one of 3) as a product with the exact reciprocal: the
-  // quotient's bits without a division, which was the longest wait of a mixed pixel's resolve
-  // (perf).
-  double mean_offset(int sum) const {
-    static constexpr double kReciprocal[] = {1.0 / 256, 1.0 / 512, 1.0 / 1024, 1.0 / 2048, 1.0 / 4096};
-    const auto n = unsigned(count);
-    if ((n & (n - 1)) == 0 && n <= 16) return double(sum) * kReciprocal[std::countr_zero(n)];
-    return double(sum) / (double(count) * kSubpixel);
-  }
-};
-
-// A pixel's samples (ids: the triangle each shows, or kNoTriangle) grouped by triangle, in the
-// order of first appearance; returns the number of groups. Four samples (the common count) go
-// through a form without a branch per sample, which must give what group_samples_one_by_one
-// gives.
-int group_samples(const std::uint32_t* ids, const std::vector<std::array<int, 2>>& offsets,
-                  std::array<SampleGroup, kMaxSamples>& groups);
-int group_samples_one_by_one(const std::uint32_t* ids,
-                             const std::vector<std::array<int, 2>>& offsets,
-                             std::array<SampleGroup, kMaxSamples>& groups);
 
 // The surface at a point of a set-up triangle: interpolated, perspective-correct. The material
 // is referenced, not copied: flat and Gouraud pixels never read it.

@@ -3,6 +3,7 @@
 #include "coverage.hpp"
 #include "parallel.hpp"
 #include "pipeline.hpp"
+#include "sample_groups.hpp"
 #include "test_scene.hpp"
 
 #include <gtest/gtest.h>

@@ -1,0 +1,117 @@
+// The resolve of a tile: after coverage, each pixel's samples to a colour (and the term
+// images). Three forms, chosen per tile: the general one (any sample pattern, the term images),
+// the specialised one (no extra images, a centred sample pattern: runs of pixels in lanes), and
+// the colours drawn with coverage (Gouraud at one sample). What they share is here.
+#pragma once
+
+#include "lane_kernels.hpp"
+#include "pipeline.hpp"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace phong::raster {
+
+// A tile's buffers, kept by each worker across tiles for their capacity.
+struct TileBuffers {
+  std::vector<std::uint32_t> triangle;  // per sample: index into SetupStage::triangles
+  std::vector<std::uint32_t> submission;  // per sample, in a local draw order: CoverageBuffer::submission
+  std::vector<float> depth;
+  std::vector<Color> color;  // the tile's colours before their 8-bit conversion (ColorFormat::unorm8)
+  std::vector<float> drawn_colors;  // ColorPlanes' three planes, when colours are drawn with coverage
+};
+
+struct ResolveContext {
+  const FrameContext& frame;
+  const VertexStage& vertices;
+  const SetupStage& setups;
+  const ImageTargets& targets;
+  const std::vector<std::array<int, 2>>& offsets;
+  const TileBuffers& buffers;
+  ColorTarget color;
+  int tile_x, tile_y, tile_x1, tile_y1;
+};
+
+// A colour in 8 bits a channel (to_unorm8), and `count` pixels of one such colour from p.
+using Bytes3 = std::array<std::uint8_t, 3>;
+Bytes3 bytes_of(const Color& c);
+void fill_bytes(std::uint8_t* p, int count, const Bytes3& rgb);
+
+// What the resolve found to shade in a tile, in pixel order: one entry per pixel and triangle it
+// shows. Phong entries are shaded together afterwards, in SIMD lanes, in runs of one material;
+// flat and Gouraud entries get their colour at once. Arrays are structures of arrays so that a
+// run is contiguous lanes.
+struct ShadeEntries {
+  std::vector<float> position[3], normal[3], back, vertex_color[3];
+  std::vector<float> color[3], terms[4][3];
+  std::vector<float> weight, view_depth;
+  struct Run {
+    std::size_t begin, end;
+    const SurfaceMaterial* material;
+  };
+  std::vector<Run> runs;
+  std::size_t count = 0;
+
+  // Room for n entries, and for the lanes a kernel writes past the last one.
+  void reserve(std::size_t n) {
+    auto grow = [n](std::vector<float>& v) {
+      if (v.size() < n + kMaxLanes) v.resize(n + kMaxLanes);
+    };
+    for (int k = 0; k < 3; ++k) {
+      grow(position[k]), grow(normal[k]), grow(vertex_color[k]), grow(color[k]);
+      for (auto& term : terms) grow(term[k]);
+    }
+    grow(back), grow(weight), grow(view_depth);
+    count = 0;
+    runs.clear();
+  }
+
+  std::size_t add(const Fragment& f, Facing facing, float w) {
+    std::size_t i = count++;
+    for (std::size_t k = 0; k < 3; ++k) {
+      position[k][i] = f.position[k];
+      normal[k][i] = f.normal[k];
+      vertex_color[k][i] = f.vertex_color[k];
+    }
+    back[i] = facing == Facing::back ? 1.0f : 0.0f;
+    weight[i] = w;
+    view_depth[i] = f.view_depth;
+    return i;
+  }
+  void set_color(std::size_t i, const Color& c, const ShadedTerms* t) {
+    for (std::size_t k = 0; k < 3; ++k) color[k][i] = c[k];
+    if (t) {
+      const Color* parts[4] = {&t->emissive, &t->ambient, &t->diffuse, &t->specular};
+      for (int p = 0; p < 4; ++p)
+        for (std::size_t k = 0; k < 3; ++k) terms[p][k][i] = (*parts[p])[k];
+    }
+  }
+  // Phong: entries [i, end) wait for the kernel, in the run of their material.
+  void add_to_run(std::size_t i, const SurfaceMaterial* m, std::size_t end) {
+    if (runs.empty() || runs.back().material != m || runs.back().end != i) runs.push_back({i, i, m});
+    runs.back().end = end;
+  }
+  void add_to_run(std::size_t i, const SurfaceMaterial* m) { add_to_run(i, m, i + 1); }
+  Color color_of(std::size_t i) const { return {color[0][i], color[1][i], color[2][i]}; }
+  Color term_of(int p, std::size_t i) const {
+    return {terms[p][0][i], terms[p][1][i], terms[p][2][i]};
+  }
+};
+
+// The Phong entries of the tile, through the lighting kernel, one run of a material at a time.
+// normal_form: unit for the normals of fragments (fragment_at normalised them), as_given for
+// the planes' values (evaluate_surface leaves them to the kernel).
+void shade_phong_entries(const FrameContext& frame, ShadeEntries& e, bool want_terms,
+                         NormalForm normal_form);
+
+// The general resolve: each pixel's samples grouped by triangle, each group shaded once at the
+// mean of its samples and weighted by its count; every term image.
+void resolve_tile_general(const ResolveContext& r);
+// The specialised resolve (no extra images, a sample pattern centred on the pixel, a power of
+// two samples), in the shading mode of the frame; the same image as the general one.
+void resolve_tile_specialised(const ResolveContext& r);
+// The colours cover_and_color drew into the tile's ColorPlanes, into the image.
+void resolve_drawn_colors(const ResolveContext& r, const ColorPlanes& colors);
+
+}  // namespace phong::raster

@@ -1,0 +1,141 @@
+// The general resolve (resolve.hpp): any sample pattern, every term image.
+#include "resolve.hpp"
+#include "sample_groups.hpp"
+
+namespace phong::raster {
+
+namespace {
+
+struct Accumulated {
+  Color color, emissive, ambient, diffuse, specular;
+  Vec3 normal;
+  float depth = 0;
+};
+
+// Shades each pixel once per triangle it shows. kOneSample: the pixel centre is the only
+// sample, so a pixel is its triangle's colour or the background, with no grouping or weights.
+template <bool kOneSample>
+void resolve_tile(const ResolveContext& r) {
+  const RenderSettings& settings = r.frame.input.settings;
+  const int samples = kOneSample ? 1 : int(r.offsets.size());
+  const bool want_terms = settings.aovs.any_term();
+  const bool phong = settings.shading == ShadingMode::phong;
+  const bool flat_lit = lights_triangles(r.frame);  // flat colours from light_kept_triangles
+
+  static thread_local ShadeEntries entries;
+  static thread_local std::vector<std::uint32_t> first_entry, entry_count;
+  const int width = r.tile_x1 - r.tile_x + 1, height = r.tile_y1 - r.tile_y + 1;
+  entries.reserve(std::size_t(width) * height * samples);
+  first_entry.resize(std::size_t(kTileSize) * kTileSize);
+  entry_count.resize(std::size_t(kTileSize) * kTileSize);
+
+  // One fragment of triangle t at (x, y), with its coverage weight.
+  auto add = [&](std::uint32_t index, double x, double y, float weight) {
+    const TriangleSetup& t = r.setups.triangle(index);
+    Fragment f = fragment_at(r.frame, t, r.setups.planes(index), float(x), float(y));
+    std::size_t i = entries.add(f, t.facing, weight);
+    if (phong) {
+      entries.add_to_run(i, f.material);
+      return;
+    }
+    if (flat_lit) {
+      entries.set_color(i, r.setups.flat_color[t.triangle],
+                        want_terms ? &r.setups.flat_terms[t.triangle] : nullptr);
+      return;
+    }
+    ShadedTerms terms{};
+    Color c = shade_fragment(r.frame, r.vertices, t, f, want_terms ? &terms : nullptr);
+    entries.set_color(i, c, want_terms ? &terms : nullptr);
+  };
+
+  std::array<SampleGroup, kMaxSamples> groups;
+  for (int py = r.tile_y; py <= r.tile_y1; ++py) {
+    for (int px = r.tile_x; px <= r.tile_x1; ++px) {
+      const std::size_t pixel = std::size_t(py - r.tile_y) * kTileSize + (px - r.tile_x);
+      const std::size_t base = pixel * samples;
+      first_entry[pixel] = std::uint32_t(entries.count);
+      if constexpr (kOneSample) {
+        std::uint32_t id = r.buffers.triangle[base];
+        if (id != kNoTriangle) add(id, px + 0.5, py + 0.5, 1.0f);
+      } else {
+        const int group_count = group_samples(&r.buffers.triangle[base], r.offsets, groups);
+        for (int g = 0; g < group_count; ++g)
+          add(groups[g].triangle, groups[g].mean_x(px), groups[g].mean_y(py), float(groups[g].count));
+      }
+      entry_count[pixel] = std::uint32_t(entries.count) - first_entry[pixel];
+    }
+  }
+
+  if (phong) shade_phong_entries(r.frame, entries, want_terms, NormalForm::unit);
+
+  const ImageTargets& out = r.targets;
+  for (int py = r.tile_y; py <= r.tile_y1; ++py) {
+    for (int px = r.tile_x; px <= r.tile_x1; ++px) {
+      const std::size_t pixel = std::size_t(py - r.tile_y) * kTileSize + (px - r.tile_x);
+      const std::size_t first = first_entry[pixel], count = entry_count[pixel];
+      if constexpr (kOneSample) {
+        if (count == 0) {
+          r.color.at(px, py) = settings.background;
+          if (out.emissive) out.emissive->at(px, py) = {};
+          if (out.ambient) out.ambient->at(px, py) = {};
+          if (out.diffuse) out.diffuse->at(px, py) = {};
+          if (out.specular) out.specular->at(px, py) = {};
+          if (out.normal) out.normal->at(px, py) = {};
+          if (out.depth) out.depth->at(px, py) = {};
+          continue;
+        }
+        r.color.at(px, py) = entries.color_of(first);
+        if (out.emissive) out.emissive->at(px, py) = entries.term_of(0, first);
+        if (out.ambient) out.ambient->at(px, py) = entries.term_of(1, first);
+        if (out.diffuse) out.diffuse->at(px, py) = entries.term_of(2, first);
+        if (out.specular) out.specular->at(px, py) = entries.term_of(3, first);
+        if (out.normal)
+          out.normal->at(px, py) = {entries.normal[0][first], entries.normal[1][first],
+                                    entries.normal[2][first]};
+        if (out.depth) out.depth->at(px, py) = splat<Color>(entries.view_depth[first]);
+        continue;
+      }
+      Accumulated acc;
+      int covered = 0;
+      for (std::size_t i = first; i < first + count; ++i) {
+        float weight = entries.weight[i];
+        covered += int(weight);
+        acc.color += weight * entries.color_of(i);
+        if (want_terms) {
+          acc.emissive += weight * entries.term_of(0, i);
+          acc.ambient += weight * entries.term_of(1, i);
+          acc.diffuse += weight * entries.term_of(2, i);
+          acc.specular += weight * entries.term_of(3, i);
+        }
+        acc.normal += weight * Vec3{entries.normal[0][i], entries.normal[1][i], entries.normal[2][i]};
+        acc.depth += weight * entries.view_depth[i];
+      }
+      const float inv_samples = 1.0f / float(samples);
+      acc.color += float(samples - covered) * settings.background;
+      r.color.at(px, py) = acc.color * inv_samples;
+      if (out.emissive) out.emissive->at(px, py) = acc.emissive * inv_samples;
+      if (out.ambient) out.ambient->at(px, py) = acc.ambient * inv_samples;
+      if (out.diffuse) out.diffuse->at(px, py) = acc.diffuse * inv_samples;
+      if (out.specular) out.specular->at(px, py) = acc.specular * inv_samples;
+      // Normal and depth are averaged over the covered samples only: a half-covered edge pixel
+      // has the surface's depth, not half of it.
+      float inv_covered = covered ? 1.0f / float(covered) : 0.0f;
+      if (out.normal) {
+        Vec3 n = acc.normal * inv_covered;
+        out.normal->at(px, py) = {n.x, n.y, n.z};
+      }
+      if (out.depth) out.depth->at(px, py) = splat<Color>(acc.depth * inv_covered);
+    }
+  }
+}
+
+}  // namespace
+
+void resolve_tile_general(const ResolveContext& r) {
+  if (r.offsets.size() == 1)
+    resolve_tile<true>(r);
+  else
+    resolve_tile<false>(r);
+}
+
+}  // namespace phong::raster
