@@ -73,7 +73,7 @@ void mark_in_use(VertexStage& vertices, const std::array<std::uint32_t, 3>& tri)
 // Sets up mesh triangle `index` (its pieces, when clipped). With planes_later (the frame lights
 // its vertices), the triangle's vertices are marked in use and a clipped piece's corners kept
 // for finish_setup; otherwise its planes are made here.
-void setup_one(const FrameContext& frame, VertexStage& vertices, std::uint32_t index,
+void setup_one(const DrawContext& frame, VertexStage& vertices, std::uint32_t index,
                bool planes_later, ChunkWriter& out) {
   const auto& tri = frame.input.mesh.triangles[index];
   const CullMode cull = frame.input.settings.cull;
@@ -85,7 +85,7 @@ void setup_one(const FrameContext& frame, VertexStage& vertices, std::uint32_t i
     setup.material = material;
     if (planes_later) {
       mark_in_use(vertices, tri);
-      if (!corners_of_last.whole) out.keep_corners(corners_of_last);
+      if (!corners_of_last.unclipped) out.keep_corners(corners_of_last);
     } else {
       setup_planes(frame, vertices, setup, corners_of_last, out.next_planes());
     }
@@ -122,31 +122,31 @@ void setup_one(const FrameContext& frame, VertexStage& vertices, std::uint32_t i
 // The planes of `count` set-up whole triangles, consecutive from `setups`, to `planes` (the
 // frame's stride apart): in the lane kernel, from the frame's plane_sources, unless the frame
 // wants the probe's weights.
-void make_whole_planes(const FrameContext& frame, const VertexStage& vertices,
+void make_whole_planes(const DrawContext& frame, const VertexStage& vertices,
                        const PlaneSources& sources, const TriangleSetup* setups, int count,
                        float* planes) {
   const TriangleMesh& mesh = frame.input.mesh;
   const int stride = frame.planes.stride;
   if (planes_in_lanes(frame)) {
-    frame.lanes->planes_whole(setups, count, mesh.triangles.data()->data(), vertices.screen.data(),
+    frame.lanes->planes_of_unclipped(setups, count, mesh.triangles.data()->data(), vertices.screen.data(),
                               sources, stride, planes);
     return;
   }
   for (int k = 0; k < count; ++k)
-    setup_planes(frame, vertices, setups[k], corners_of_whole(setups[k], mesh, vertices),
+    setup_planes(frame, vertices, setups[k], corners_of_unclipped(setups[k], mesh, vertices),
                  planes + std::size_t(k) * std::size_t(stride));
 }
 
 // Sets up mesh triangles first to first + lanes - 1 as setup_one does, in the lane kernel
 // when none of them is to be clipped (the same setups, bit for bit).
 // `sources`: the frame's plane_sources, when the planes are made here (not planes_later).
-void setup_in_lanes(const FrameContext& frame, VertexStage& vertices, std::uint32_t first,
+void setup_in_lanes(const DrawContext& frame, VertexStage& vertices, std::uint32_t first,
                     bool planes_later, const PlaneSources& sources, ChunkWriter& out) {
   const RasterLanes& lanes = *frame.lanes;
   const TriangleMesh& mesh = frame.input.mesh;
   const CullMode cull = frame.input.settings.cull;
   TriangleSetup* place = out.room(std::size_t(lanes.lanes));
-  const int kept = lanes.setup_whole(mesh.triangles.data()->data(), first, vertices.outcode.data(),
+  const int kept = lanes.setup_unclipped(mesh.triangles.data()->data(), first, vertices.outcode.data(),
                                      vertices.screen.data(), frame.viewport, cull != CullMode::front,
                                      cull != CullMode::back, place);
   if (kept < 0) {
@@ -195,7 +195,7 @@ void bin_chunk(SetupStage::Chunk& chunk, int tiles_x, std::size_t tiles) {
 
 }  // namespace
 
-void setup_triangles(const FrameContext& frame, VertexStage& vertices, SetupStage& out,
+void setup_triangles(const DrawContext& frame, VertexStage& vertices, SetupStage& out,
                      WorkerPool& pool) {
   const bool planes_later = lights_vertices(frame);
   const std::size_t n = frame.input.mesh.triangles.size();
@@ -248,7 +248,7 @@ void setup_triangles(const FrameContext& frame, VertexStage& vertices, SetupStag
   });
 }
 
-void finish_setup(const FrameContext& frame, const VertexStage& vertices, SetupStage& out,
+void finish_setup(const DrawContext& frame, const VertexStage& vertices, SetupStage& out,
                   WorkerPool& pool) {
   if (!lights_vertices(frame)) return;
   const std::size_t tiles = std::size_t(out.tiles_x) * out.tiles_y;
@@ -278,7 +278,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-GeometryTimes run_geometry(const FrameContext& frame, VertexStage& vertices, SetupStage& setups,
+GeometryTimes run_geometry(const DrawContext& frame, VertexStage& vertices, SetupStage& setups,
                            WorkerPool& pool) {
   GeometryTimes times;
   auto start = std::chrono::steady_clock::now();

@@ -3,7 +3,7 @@
 // better one: triangles sorted along a Morton curve through their centroids, vertices numbered
 // by first use in that order. Setup then reads vertices that are near in memory, and a tile's
 // triangles are near in the setup buffers. The image is the same: the depth test breaks ties
-// by the mesh's own triangle order (FrameContext::submission), not the order of drawing.
+// by the mesh's own triangle order (DrawContext::submission), not the order of drawing.
 #include "parallel.hpp"
 #include "pipeline.hpp"
 

@@ -24,7 +24,7 @@ Color lighting_with_terms(const SurfacePoint& p, const Eye& eye, const Material&
   });
 }
 
-void setup_planes(const FrameContext& frame, const VertexStage& vertices, const TriangleSetup& t,
+void setup_planes(const DrawContext& frame, const VertexStage& vertices, const TriangleSetup& t,
                   const SetupCorners& corners, float* out) {
   const DrawInput& in = frame.input;
   const TriangleMesh& mesh = in.mesh;
@@ -56,7 +56,7 @@ void setup_planes(const FrameContext& frame, const VertexStage& vertices, const 
   auto attribute_planes = [&](int first_plane, auto&& vertex_value) {
     std::array<std::array<float, 3>, 3> at_corner;
     for (std::size_t i = 0; i < 3; ++i) {
-      if (corners.whole) {
+      if (corners.unclipped) {
         const int v = corners.corner[i];
         const auto value = vertex_value(tri[std::size_t(v)], v);
         for (std::size_t k = 0; k < 3; ++k) at_corner[i][k] = value[k];
@@ -89,7 +89,7 @@ void setup_planes(const FrameContext& frame, const VertexStage& vertices, const 
     });
 }
 
-PlaneSources plane_sources(const FrameContext& frame, const VertexStage& vertices) {
+PlaneSources plane_sources(const DrawContext& frame, const VertexStage& vertices) {
   static_assert(sizeof(Vec3) == 3 * sizeof(float) && sizeof(Color) == 3 * sizeof(float));
   const DrawInput& in = frame.input;
   const TriangleMesh& mesh = in.mesh;
@@ -110,7 +110,7 @@ PlaneSources plane_sources(const FrameContext& frame, const VertexStage& vertice
   return out;
 }
 
-Fragment fragment_at(const FrameContext& frame, const TriangleSetup& t, const float* planes,
+Fragment fragment_at(const DrawContext& frame, const TriangleSetup& t, const float* planes,
                      float x, float y) {
   const PlaneLayout& layout = frame.planes;
   const float dx = offset_from_origin(x, planes[0]), dy = offset_from_origin(y, planes[1]);
@@ -144,7 +144,7 @@ FlatPoint flat_point(const TriangleMesh& mesh, std::uint32_t triangle) {
   return out;
 }
 
-Color shade_fragment(const FrameContext& frame, const VertexStage& vertices,
+Color shade_fragment(const DrawContext& frame, const VertexStage& vertices,
                      const TriangleSetup& t, const Fragment& f, ShadedTerms* terms) {
   const DrawInput& in = frame.input;
   const TriangleMesh& mesh = in.mesh;

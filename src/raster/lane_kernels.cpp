@@ -308,7 +308,7 @@ void fill(float* out, std::size_t count, float value) {
   for (; i < count; ++i) out[i] = value;
 }
 
-// project_vertices and planes_whole work a register of doubles at a time, half the target's
+// project_vertices and planes_of_unclipped work a register of doubles at a time, half the target's
 // lanes: at the full 16 lanes of AVX-512 their vectors of doubles, two registers each, spilled
 // to the stack (measured on the 1M sphere, 2 threads: the planes' setup 9.3 -> 8.2 ms, the
 // vertex stage 1.75 -> 1.25 ms).
@@ -352,10 +352,10 @@ void project_vertices(const float* positions, std::size_t begin, std::size_t end
   }
 }
 
-// setup_triangle of kN whole triangles at once (RasterLanes::setup_whole). Every value is an
+// setup_triangle of kN whole triangles at once (RasterLanes::setup_unclipped). Every value is an
 // integer below 2^53, so double lanes hold the 64-bit products of the scalar setup exactly;
 // the depth plane and 1/area round as the scalar code rounds, operation by operation.
-int setup_whole(const std::uint32_t* corners, std::uint32_t first, const std::uint8_t* outcode,
+int setup_unclipped(const std::uint32_t* corners, std::uint32_t first, const std::uint8_t* outcode,
                 const ScreenVertex* screen, const Viewport& viewport, bool keep_front,
                 bool keep_back, TriangleSetup* out) {
   // The corners as given, per lane: positions in 1/256 pixel (at most 2^24 in the image, as
@@ -484,11 +484,11 @@ int setup_whole(const std::uint32_t* corners, std::uint32_t first, const std::ui
   return kept;
 }
 
-// setup_planes of whole triangles, a register of doubles at a time (RasterLanes::planes_whole).
+// setup_planes of whole triangles, a register of doubles at a time (RasterLanes::planes_of_unclipped).
 // The edges at the planes' origin and the doubled area are integers below 2^53, exact in
 // double; each plane's sums and products round as setup_planes rounds them, in the same order.
 
-void planes_whole(const TriangleSetup* setups, int count, const std::uint32_t* corners,
+void planes_of_unclipped(const TriangleSetup* setups, int count, const std::uint32_t* corners,
                   const ScreenVertex* screen, const PlaneSources& sources, int stride, float* out) {
   constexpr int kL = kGeometryLanes;
   for (int first = 0; first < count; first += kL) {
@@ -516,7 +516,7 @@ void planes_whole(const TriangleSetup* setups, int count, const std::uint32_t* c
         lane_edge[i][j] = double(t.a[i] * origin_x + t.b[i] * origin_y + t.c[i]);
         lane_inv_w[i][j] = double(screen[vertex[i][j]].inv_w);
       }
-      lane_area2[j] = double(t.c[0] + t.c[1] + t.c[2]);  // as corners_of_whole, inverted below
+      lane_area2[j] = double(t.c[0] + t.c[1] + t.c[2]);  // as corners_of_unclipped, inverted below
     }
     GeometryDoubles a[3], b[3], edge_at_origin[3], inv_w[3];
     for (int i = 0; i < 3; ++i) {
@@ -562,6 +562,6 @@ void planes_whole(const TriangleSetup* setups, int count, const std::uint32_t* c
 extern const RasterLanes kRasterLanes;
 const RasterLanes kRasterLanes{kN, cover, cover_and_color, drawn_row_to_unorm8, evaluate_planes,
                                evaluate_surface, planes_to_unorm8, colors_to_unorm8, fill,
-                               project_vertices, setup_whole, planes_whole};
+                               project_vertices, setup_unclipped, planes_of_unclipped};
 
 }  // namespace phong::raster::PHONG_SIMD_TARGET

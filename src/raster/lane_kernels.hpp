@@ -33,7 +33,7 @@ LanePattern lane_pattern(int lanes, const std::array<int, 2>* offsets, int sampl
 inline constexpr float kClearDepth = 1.0f;
 
 // A tile's visibility buffer: per pixel (rows of kTileSize), `samples` consecutive entries.
-// When the frame draws its triangles in another order than the mesh's (FrameContext::
+// When the frame draws its triangles in another order than the mesh's (DrawContext::
 // submission), `submission` holds, per sample, the mesh's number of the triangle there, valid
 // where the depth is below kClearDepth (a triangle was drawn): a triangle also takes a sample
 // of equal depth from one later in the mesh. The depth test then gives what GL_LESS gives
@@ -83,7 +83,7 @@ struct SurfaceRun {
   std::size_t first_entry;
 };
 
-// Where setup's attribute planes come from (planes_whole): for each slot the frame interpolates
+// Where setup's attribute planes come from (planes_of_unclipped): for each slot the frame interpolates
 // (PlaneLayout), its first plane and the per-vertex values, three floats a vertex: `back` for
 // triangles facing away (two-sided Gouraud), else `front`.
 struct PlaneSources {
@@ -149,13 +149,13 @@ struct RasterLanes {
   // order, their `triangle` set and `material` not, and their number is returned. A triangle
   // wholly outside one plane of the view volume is dropped; when one must be clipped, -1 is
   // returned and nothing is kept (the scalar path sets the lanes' triangles up).
-  int (*setup_whole)(const std::uint32_t* corners, std::uint32_t first, const std::uint8_t* outcode,
+  int (*setup_unclipped)(const std::uint32_t* corners, std::uint32_t first, const std::uint8_t* outcode,
                      const ScreenVertex* screen, const Viewport& viewport, bool keep_front,
                      bool keep_back, TriangleSetup* out);
   // setup_planes of `count` set-up whole triangles (not clipped pieces), with the same bits: the
   // planes of setups[k] go to out + k * stride. corners: the mesh's three vertex numbers a
   // triangle.
-  void (*planes_whole)(const TriangleSetup* setups, int count, const std::uint32_t* corners,
+  void (*planes_of_unclipped)(const TriangleSetup* setups, int count, const std::uint32_t* corners,
                        const ScreenVertex* screen, const PlaneSources& sources, int stride,
                        float* out);
 

@@ -133,7 +133,7 @@ struct SetupCorners {
   std::array<std::uint8_t, 3> corner;  // which of the corners given to setup_triangle corner i is
   // The corners given were the mesh triangle's own vertices 0, 1, 2 (it was not clipped), so
   // corner i is vertex corner[i]; otherwise corner i's weights of the original vertices are:
-  bool whole;
+  bool unclipped;
   std::array<std::array<float, 3>, 3> weights;
 };
 
@@ -158,9 +158,9 @@ struct PlaneLayout {
 
 // What a frame interpolates: what its shading mode and images read (render), or everything
 // (the pixel probe; each plane is computed the same way whichever slots are in use).
-enum class FrameUse { render, probe };
+enum class DrawPurpose { render, probe };
 
-struct FrameContext {
+struct DrawContext {
   const DrawInput& input;
   Mat4 clip_from_world;
   Viewport viewport;
@@ -168,7 +168,7 @@ struct FrameContext {
   const LightingKernel* kernel;  // the SIMD target's, for the whole frame
   const RasterLanes* lanes;      // the same target's
   PlaneLayout planes;
-  FrameUse use;
+  DrawPurpose use;
   // When the mesh is drawn in a local order: the mesh's own number of each triangle drawn, by
   // which the depth test breaks ties (of equal depth, the triangle first in the mesh wins, as
   // drawing in the mesh's order gives). Null when the mesh is drawn in its own order.
@@ -176,11 +176,11 @@ struct FrameContext {
   const Eye& eye() const { return eye_at; }
 };
 
-FrameContext make_frame_context(const DrawInput& input, FrameUse use = FrameUse::render);
+DrawContext make_draw_context(const DrawInput& input, DrawPurpose use = DrawPurpose::render);
 
 // Whether the frame lights its vertices (Gouraud, and flat shading from OpenGL's provoking
 // vertex) rather than its pixels.
-inline bool lights_vertices(const FrameContext& frame) {
+inline bool lights_vertices(const DrawContext& frame) {
   const DrawInput& in = frame.input;
   return in.settings.shading == ShadingMode::gouraud ||
          (in.settings.shading == ShadingMode::flat && in.lighting.flat == FlatSource::last_vertex);
@@ -188,17 +188,17 @@ inline bool lights_vertices(const FrameContext& frame) {
 
 // Whether the frame lights each triangle once: flat shading from the centroid, with the face
 // normal (light_kept_triangles). The pixel probe lights its one triangle itself.
-inline bool lights_triangles(const FrameContext& frame) {
+inline bool lights_triangles(const DrawContext& frame) {
   const DrawInput& in = frame.input;
   return in.settings.shading == ShadingMode::flat && in.lighting.flat == FlatSource::centroid &&
-         frame.use == FrameUse::render;
+         frame.use == DrawPurpose::render;
 }
 
 // The vertices' positions on screen (and, when the frame lights its vertices, their in_use
 // flags cleared for setup to set).
-void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool& pool);
+void transform_vertices(const DrawContext& frame, VertexStage& out, WorkerPool& pool);
 // The lit colours of the vertices in use, once setup has marked them.
-void light_vertices_in_use(const FrameContext& frame, VertexStage& out, WorkerPool& pool);
+void light_vertices_in_use(const DrawContext& frame, VertexStage& out, WorkerPool& pool);
 
 // Bit k set: outside clip plane k (project.hpp's outcode_of, as the vertex stage's lanes have it).
 int outcode(const Vec4& clip);
@@ -223,7 +223,7 @@ constexpr std::array<std::uint8_t, 3> clockwise_corners(Facing facing) {
 // The corners setup_triangle gave for t, a whole triangle of the mesh (not a clipped piece),
 // again from t and the vertices: the sum of its edges' c is its doubled area, and its corner
 // order is clockwise_corners of its facing.
-SetupCorners corners_of_whole(const TriangleSetup& t, const TriangleMesh& mesh, const VertexStage& vertices);
+SetupCorners corners_of_unclipped(const TriangleSetup& t, const TriangleMesh& mesh, const VertexStage& vertices);
 // The same for a piece of a clipped triangle.
 bool setup_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
                     std::uint32_t triangle, const Viewport& viewport, CullMode cull,
@@ -247,24 +247,24 @@ struct Fragment {
 
 // Which per-vertex values a frame's attribute planes interpolate (all but the probe's weights):
 // the mesh's positions, normals and colours, or for Gouraud the lit colours. The rule of
-// setup_planes, and of the lane kernel's planes_whole. The vertex stage's lit colours must be
+// setup_planes, and of the lane kernel's planes_of_unclipped. The vertex stage's lit colours must be
 // in place (after light_vertices_in_use).
-PlaneSources plane_sources(const FrameContext& frame, const VertexStage& vertices);
-// Whether planes_whole can make the frame's planes: all but the probe's weights.
-inline bool planes_in_lanes(const FrameContext& frame) { return frame.planes.weights < 0; }
+PlaneSources plane_sources(const DrawContext& frame, const VertexStage& vertices);
+// Whether planes_of_unclipped can make the frame's planes: all but the probe's weights.
+inline bool planes_in_lanes(const DrawContext& frame) { return frame.planes.weights < 0; }
 
 // The planes of triangle t (frame.planes.stride floats at out), from its corners' values.
-void setup_planes(const FrameContext& frame, const VertexStage& vertices, const TriangleSetup& t,
+void setup_planes(const DrawContext& frame, const VertexStage& vertices, const TriangleSetup& t,
                   const SetupCorners& corners, float* out);
 
 // The fragment at image position (x, y) in pixels (a pixel's top-left corner is its integer
 // coordinates), from the triangle's planes, in float (planes.hpp): each attribute is its plane
 // over the 1/w plane.
-Fragment fragment_at(const FrameContext& frame, const TriangleSetup& t, const float* planes,
+Fragment fragment_at(const DrawContext& frame, const TriangleSetup& t, const float* planes,
                      float x, float y);
 
 // The lighting at a fragment by the frame's shading mode. terms, if not null, gets the split.
-Color shade_fragment(const FrameContext& frame, const VertexStage& vertices,
+Color shade_fragment(const DrawContext& frame, const VertexStage& vertices,
                      const TriangleSetup& t, const Fragment& f, ShadedTerms* terms);
 
 // Lighting with its terms separated (the AOVs); the sum is evaluate_lighting's, unclamped.
@@ -378,22 +378,22 @@ struct SetupStage {
 // setup_triangles sets up and marks those vertices in use, and finish_setup makes the planes
 // and bins after light_vertices_in_use. Otherwise setup_triangles does all and finish_setup
 // nothing. run_geometry runs the stages in their order.
-void setup_triangles(const FrameContext& frame, VertexStage& vertices, SetupStage& out,
+void setup_triangles(const DrawContext& frame, VertexStage& vertices, SetupStage& out,
                      WorkerPool& pool);
-void finish_setup(const FrameContext& frame, const VertexStage& vertices, SetupStage& out,
+void finish_setup(const DrawContext& frame, const VertexStage& vertices, SetupStage& out,
                   WorkerPool& pool);
 
 // Flat shading from the centroid (lights_triangles): each kept triangle lit once, at its
 // centroid with its face normal, in the lighting kernel's lanes, into out.flat_color (and
 // flat_terms). The same bits as shade_fragment gives for it (the kernel's lanes are the
 // scalar equation's), which the pixel probe uses.
-void light_kept_triangles(const FrameContext& frame, SetupStage& out, WorkerPool& pool);
+void light_kept_triangles(const DrawContext& frame, SetupStage& out, WorkerPool& pool);
 
 // The vertex stage and setup of a frame; seconds of each, vertex lighting counted as vertex.
 struct GeometryTimes {
   double vertices = 0, setup = 0;
 };
-GeometryTimes run_geometry(const FrameContext& frame, VertexStage& vertices, SetupStage& setups,
+GeometryTimes run_geometry(const DrawContext& frame, VertexStage& vertices, SetupStage& setups,
                            WorkerPool& pool);
 
 struct ImageTargets {
@@ -421,7 +421,7 @@ struct ColorTarget {
   Color& at(int x, int y) const { return pixels[index(x, y)]; }
 };
 
-void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
+void rasterize_tile(const DrawContext& frame, const VertexStage& vertices,
                     const SetupStage& setups, int tile, const ImageTargets& targets);
 
 }  // namespace phong::raster

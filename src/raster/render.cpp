@@ -37,7 +37,7 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
   const TriangleMesh* local = local_mesh_for(input.mesh, buffers_->order, pool);
   const DrawInput local_input{local ? *local : input.mesh, input.materials, input.lights,
                               input.lighting, input.camera, input.settings};
-  FrameContext frame = make_frame_context(local_input);
+  DrawContext frame = make_draw_context(local_input);
   if (local) frame.submission = buffers_->order.triangle_of.data();
   RenderOutput& out = buffers_->out;
   out.stats = {};
@@ -110,7 +110,7 @@ RenderOutput render(const DrawInput& input, const ProgressCallback& progress) {
 }
 
 PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
-  FrameContext frame = make_frame_context(input, FrameUse::probe);
+  DrawContext frame = make_draw_context(input, DrawPurpose::probe);
   WorkerPool inline_pool(1);
   VertexStage vertices;
   SetupStage setups;

@@ -708,7 +708,7 @@ TEST(Setup, AChunkWhosePiecesOutgrowItsSliceGivesTheSameImage) {
 }
 
 TEST(Setup, AWholeTrianglesCornersAreMadeAgainFromItsSetup) {
-  // finish_setup makes a whole triangle's planes from corners_of_whole, not from the corners
+  // finish_setup makes a whole triangle's planes from corners_of_unclipped, not from the corners
   // setup_triangle gave: they must be the same, for both orientations.
   TestScene s = varied_scene();
   s.settings.shading = ShadingMode::gouraud;
@@ -724,8 +724,8 @@ TEST(Setup, AWholeTrianglesCornersAreMadeAgainFromItsSetup) {
     if (!raster::setup_triangle(v.screen[tri[0]], v.screen[tri[1]], v.screen[tri[2]], nullptr, i,
                                 set_up.frame.viewport, CullMode::none, t, given))
       continue;
-    const raster::SetupCorners again = raster::corners_of_whole(t, mesh, v);
-    ASSERT_TRUE(given.whole);
+    const raster::SetupCorners again = raster::corners_of_unclipped(t, mesh, v);
+    ASSERT_TRUE(given.unclipped);
     ASSERT_EQ(again.inv_area2, given.inv_area2) << "triangle " << i;
     ASSERT_EQ(again.corner, given.corner) << "triangle " << i;
     ASSERT_EQ(again.inv_w, given.inv_w) << "triangle " << i;
@@ -744,7 +744,7 @@ TEST(Setup, TheLaneKernelProjectsVerticesBitForBitAsTheScalarFormulasDo) {
   // Askew, so that no entry of the matrix is 0 and every sum's order shows.
   s.camera = {{1.3f, 2.1f, 4.7f}, {0.2f, -0.1f, 0.3f}, {0.1f, 1, 0.2f}, 50, 0.1f, 100};
   const DrawInput input = s.input();
-  const raster::FrameContext frame = raster::make_frame_context(input);
+  const raster::DrawContext frame = raster::make_draw_context(input);
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> spread(-6, 6);
   std::vector<Vec3> positions;
@@ -785,7 +785,7 @@ TEST(Setup, TheLaneKernelProjectsVerticesBitForBitAsTheScalarFormulasDo) {
 }
 
 TEST(Setup, TheLaneKernelSetsUpWholeTrianglesBitForBitAsTheScalarSetupDoes) {
-  // setup_whole against setup_triangle, field by field, on every target: the sphere's small
+  // setup_unclipped against setup_triangle, field by field, on every target: the sphere's small
   // triangles (many with no sample in their box, at 1 and 4 samples), the floor running past
   // the screen (batches with a triangle to clip go to the scalar path), every cull mode, and at
   // 1800x1200 the floor's triangles too large for 32-bit edges.
@@ -821,7 +821,7 @@ TEST(Setup, TheLaneKernelSetsUpWholeTrianglesBitForBitAsTheScalarSetupDoes) {
                                          i, set_up.frame.viewport, cull, t, corners))
                 expected.push_back(t);
             }
-            const int count = lanes.setup_whole(mesh.triangles.data()->data(), first, v.outcode.data(),
+            const int count = lanes.setup_unclipped(mesh.triangles.data()->data(), first, v.outcode.data(),
                                                 v.screen.data(), set_up.frame.viewport,
                                                 cull != CullMode::front, cull != CullMode::back, out.data());
             ++batches;
@@ -855,7 +855,7 @@ TEST(Setup, TheLaneKernelSetsUpWholeTrianglesBitForBitAsTheScalarSetupDoes) {
 }
 
 TEST(Setup, TheLaneKernelMakesTheWholeTrianglesPlanesBitForBitAsTheScalarSetupDoes) {
-  // planes_whole against setup_planes on every target, for the planes each mode interpolates:
+  // planes_of_unclipped against setup_planes on every target, for the planes each mode interpolates:
   // Phong (positions, normals and the mesh's colours), Gouraud lit on both sides (the lit
   // colours, from the back ones for triangles facing away), flat.
   TestScene s = varied_scene();
@@ -865,7 +865,7 @@ TEST(Setup, TheLaneKernelMakesTheWholeTrianglesPlanesBitForBitAsTheScalarSetupDo
   for (ShadingMode mode : {ShadingMode::phong, ShadingMode::gouraud, ShadingMode::flat}) {
     s.settings.shading = mode;
     const SetUpScene set_up(s);
-    const raster::FrameContext& frame = set_up.frame;
+    const raster::DrawContext& frame = set_up.frame;
     ASSERT_TRUE(raster::planes_in_lanes(frame));
     const raster::PlaneSources sources = raster::plane_sources(frame, set_up.vertices);
     ASSERT_EQ(sources.slots, mode == ShadingMode::phong ? 3 : mode == ShadingMode::gouraud ? 1 : 0);
@@ -885,7 +885,7 @@ TEST(Setup, TheLaneKernelMakesTheWholeTrianglesPlanesBitForBitAsTheScalarSetupDo
     std::vector<float> expected(whole.size() * stride);
     for (std::size_t k = 0; k < whole.size(); ++k) {
       raster::setup_planes(frame, set_up.vertices, whole[k],
-                           raster::corners_of_whole(whole[k], s.mesh, set_up.vertices), &expected[k * stride]);
+                           raster::corners_of_unclipped(whole[k], s.mesh, set_up.vertices), &expected[k * stride]);
       facing_away += whole[k].facing == Facing::back;
     }
     for (SimdTarget target : supported_simd_targets()) {
@@ -893,7 +893,7 @@ TEST(Setup, TheLaneKernelMakesTheWholeTrianglesPlanesBitForBitAsTheScalarSetupDo
       // In uneven batches, so that some end part way through a group of lanes.
       for (std::size_t first = 0, batch = 1; first < whole.size(); first += batch, batch = batch % 23 + 1) {
         const int count = int(std::min(batch, whole.size() - first));
-        raster::raster_lanes(target).planes_whole(&whole[first], count, s.mesh.triangles.data()->data(),
+        raster::raster_lanes(target).planes_of_unclipped(&whole[first], count, s.mesh.triangles.data()->data(),
                                                   set_up.vertices.screen.data(), sources, int(stride),
                                                   &planes[first * stride]);
       }

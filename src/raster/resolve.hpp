@@ -23,7 +23,7 @@ struct TileBuffers {
 };
 
 struct ResolveContext {
-  const FrameContext& frame;
+  const DrawContext& frame;
   const VertexStage& vertices;
   const SetupStage& setups;
   const ImageTargets& targets;
@@ -102,7 +102,7 @@ struct ShadeEntries {
 // The Phong entries of the tile, through the lighting kernel, one run of a material at a time.
 // normal_form: unit for the normals of fragments (fragment_at normalised them), as_given for
 // the planes' values (evaluate_surface leaves them to the kernel).
-void shade_phong_entries(const FrameContext& frame, ShadeEntries& e, bool want_terms,
+void shade_phong_entries(const DrawContext& frame, ShadeEntries& e, bool want_terms,
                          NormalForm normal_form);
 
 // The general resolve: each pixel's samples grouped by triangle, each group shaded once at the

@@ -67,7 +67,7 @@ struct LoosePixels {
 // order of operations, so the image is the same as the general resolve's.
 template <ShadingMode kMode>
 void resolve_tile_simple(const ResolveContext& r) {
-  const FrameContext& frame = r.frame;
+  const DrawContext& frame = r.frame;
   const PlaneLayout& layout = frame.planes;
   const Color background = frame.input.settings.background;
   const int samples = int(r.offsets.size());

@@ -79,7 +79,7 @@ bool setup_triangle(const ScreenVertex& c0, const ScreenVertex& c1, const Screen
     if (weights) corners_out.weights[i] = (*weights)[std::size_t(corner[i])];
   }
   corners_out.corner = corner;
-  corners_out.whole = weights == nullptr;
+  corners_out.unclipped = weights == nullptr;
   const double inv_area2 = 1.0 / double(area2);
   corners_out.inv_area2 = inv_area2;
   out.z_a = out.z_b = out.z_c = 0;
@@ -104,13 +104,13 @@ bool setup_triangle(const ScreenVertex& c0, const ScreenVertex& c1, const Screen
   return true;
 }
 
-SetupCorners corners_of_whole(const TriangleSetup& t, const TriangleMesh& mesh, const VertexStage& vertices) {
+SetupCorners corners_of_unclipped(const TriangleSetup& t, const TriangleMesh& mesh, const VertexStage& vertices) {
   SetupCorners out;
   out.inv_area2 = 1.0 / double(t.c[0] + t.c[1] + t.c[2]);
   out.corner = clockwise_corners(t.facing);
   const auto& tri = mesh.triangles[t.triangle];
   for (std::size_t i = 0; i < 3; ++i) out.inv_w[i] = vertices.screen[tri[out.corner[i]]].inv_w;
-  out.whole = true;
+  out.unclipped = true;
   return out;
 }
 

@@ -4,7 +4,7 @@
 
 namespace phong::raster {
 
-void shade_phong_entries(const FrameContext& frame, ShadeEntries& e, bool want_terms,
+void shade_phong_entries(const DrawContext& frame, ShadeEntries& e, bool want_terms,
                          NormalForm normal_form) {
   const DrawInput& in = frame.input;
   for (const ShadeEntries::Run& run : e.runs) {

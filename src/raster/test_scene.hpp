@@ -31,11 +31,11 @@ struct TestScene {
 // A scene's frame through the vertex stage and setup on one thread, for the tests that look at
 // the setups themselves.
 struct SetUpScene {
-  explicit SetUpScene(const TestScene& s) : input(s.input()), frame(raster::make_frame_context(input)) {
+  explicit SetUpScene(const TestScene& s) : input(s.input()), frame(raster::make_draw_context(input)) {
     raster::run_geometry(frame, vertices, setups, pool);
   }
   const DrawInput input;  // the frame refers to it
-  const raster::FrameContext frame;
+  const raster::DrawContext frame;
   raster::WorkerPool pool{1};
   raster::VertexStage vertices;
   raster::SetupStage setups;

@@ -47,7 +47,7 @@ void write_background(const Color& background, const ImageTargets& targets, int 
 
 }  // namespace
 
-void rasterize_tile(const FrameContext& frame, const VertexStage& vertices,
+void rasterize_tile(const DrawContext& frame, const VertexStage& vertices,
                     const SetupStage& setups, int tile, const ImageTargets& targets) {
   const RenderSettings& settings = frame.input.settings;
   static thread_local std::vector<std::array<int, 2>> offsets;

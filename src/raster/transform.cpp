@@ -11,12 +11,12 @@
 
 namespace phong::raster {
 
-FrameContext make_frame_context(const DrawInput& input, FrameUse use) {
+DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
   const CameraView& c = input.camera;
   Mat4 clip_from_world = clip_from_view(c, input.settings.width, input.settings.height) *
                          view_from_world(c);
   const RenderSettings& s = input.settings;
-  const bool all = use == FrameUse::probe;
+  const bool all = use == DrawPurpose::probe;
   PlaneLayout layout;
   int slots = 0;
   auto take = [&](bool wanted, int& slot) {
@@ -73,7 +73,7 @@ struct VertexArrays {
 // runs of one material: point i's material is material_of(i), and its colour (and terms) go
 // to lit(i) (and terms(i)).
 template <class MaterialOf, class Lit, class Terms>
-void light_points(const FrameContext& frame, std::size_t n, MaterialOf&& material_of,
+void light_points(const DrawContext& frame, std::size_t n, MaterialOf&& material_of,
                   VertexArrays& a, bool with_terms, Lit&& lit, Terms&& terms) {
   const DrawInput& in = frame.input;
   const TriangleMesh& mesh = in.mesh;
@@ -112,7 +112,7 @@ void light_points(const FrameContext& frame, std::size_t n, MaterialOf&& materia
 // The lit colours of the vertices listed in `vertex` (a batch's, in order, at most
 // kVertexBatch; their values at the same places of a's arrays), front or back facing, into
 // lit[v] (and terms[v]) for each listed v.
-void light_vertices(const FrameContext& frame, const std::vector<std::uint32_t>& vertex_material,
+void light_vertices(const DrawContext& frame, const std::vector<std::uint32_t>& vertex_material,
                     std::span<const std::uint32_t> vertex, Facing facing, VertexArrays& a,
                     Color* lit, ShadedTerms* terms) {
   std::fill_n(a.back.begin(), vertex.size(), facing == Facing::back ? 1.0f : 0.0f);
@@ -146,7 +146,7 @@ std::pair<std::size_t, int> vertex_batches(std::size_t n, const WorkerPool& pool
 
 }  // namespace
 
-void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool& pool) {
+void transform_vertices(const DrawContext& frame, VertexStage& out, WorkerPool& pool) {
   const DrawInput& in = frame.input;
   const TriangleMesh& mesh = in.mesh;
   const std::size_t n = mesh.positions.size();
@@ -191,7 +191,7 @@ void transform_vertices(const FrameContext& frame, VertexStage& out, WorkerPool&
   });
 }
 
-void light_vertices_in_use(const FrameContext& frame, VertexStage& out, WorkerPool& pool) {
+void light_vertices_in_use(const DrawContext& frame, VertexStage& out, WorkerPool& pool) {
   const DrawInput& in = frame.input;
   const TriangleMesh& mesh = in.mesh;
   const std::size_t n = mesh.positions.size();
@@ -224,7 +224,7 @@ void light_vertices_in_use(const FrameContext& frame, VertexStage& out, WorkerPo
   });
 }
 
-void light_kept_triangles(const FrameContext& frame, SetupStage& out, WorkerPool& pool) {
+void light_kept_triangles(const DrawContext& frame, SetupStage& out, WorkerPool& pool) {
   const DrawInput& in = frame.input;
   const TriangleMesh& mesh = in.mesh;
   const bool terms = in.settings.aovs.any_term();
