@@ -26,12 +26,13 @@ namespace {
 constexpr int kN = PHONG_SIMD_LANES < 4 ? 4 : PHONG_SIMD_LANES;
 static_assert(kN <= kMaxLanes);
 
-typedef std::int32_t Int32s __attribute__((vector_size(4 * kN)));
-typedef std::uint32_t Uint32s __attribute__((vector_size(4 * kN)));
-typedef std::int64_t Int64s __attribute__((vector_size(8 * kN)));
-typedef float Floats __attribute__((vector_size(4 * kN)));
-typedef double Doubles __attribute__((vector_size(8 * kN)));
-typedef std::uint8_t Bytes __attribute__((vector_size(4 * kN)));
+using Vectors = simd::PHONG_SIMD_TARGET::LaneVectors<kN>;
+using Int32s = Vectors::Int32;
+using Uint32s = Vectors::Uint32;
+using Int64s = Vectors::Int64;
+using Floats = Vectors::Float;
+using Doubles = Vectors::Double;
+using Bytes = Vectors::Bytes;
 
 template <class V>
 V load(const void* p) {
@@ -313,16 +314,17 @@ void fill(float* out, std::size_t count, float value) {
 // to the stack (measured on the 1M sphere, 2 threads: the planes' setup 9.3 -> 8.2 ms, the
 // vertex stage 1.75 -> 1.25 ms).
 constexpr int kGeometryLanes = kN / 2;
-typedef float GeometryFloats __attribute__((vector_size(4 * kGeometryLanes)));
-typedef double GeometryDoubles __attribute__((vector_size(8 * kGeometryLanes)));
+using GeometryVectors = simd::PHONG_SIMD_TARGET::LaneVectors<kGeometryLanes>;
+using GeometryFloats = GeometryVectors::Float;
+using GeometryDoubles = GeometryVectors::Double;
 
 // transform_vertices' loop in lanes (RasterLanes::project_vertices): project.hpp's formulas.
 void project_vertices(const float* positions, std::size_t begin, std::size_t end,
                       const float* m, const Viewport& viewport, std::uint8_t* outcode,
                       ScreenVertex* screen) {
   constexpr int kL = kGeometryLanes;
-  typedef std::int32_t VertexInts __attribute__((vector_size(4 * kL)));
-  typedef std::int64_t VertexWide __attribute__((vector_size(8 * kL)));
+  using VertexInts = GeometryVectors::Int32;
+  using VertexWide = GeometryVectors::Int64;
   const double width = double(viewport.width), height = double(viewport.height);
   for (std::size_t first = begin; first < end; first += kL) {
     const int n = end - first < std::size_t(kL) ? int(end - first) : kL;

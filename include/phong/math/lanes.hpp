@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <type_traits>
 #include <utility>
@@ -34,18 +35,52 @@ inline float pow_each(float x, float f) { return std::pow(x, f); }
 #endif
 namespace simd::PHONG_SIMD_TARGET {
 
-// The raw vector types of 4, 8 and 16 lanes (a vector_size that depends on a template
-// parameter is not accepted by GCC 12).
-typedef float Float4 __attribute__((vector_size(16)));
-typedef float Float8 __attribute__((vector_size(32)));
-typedef float Float16 __attribute__((vector_size(64)));
-typedef int Int4 __attribute__((vector_size(16)));
-typedef int Int8 __attribute__((vector_size(32)));
-typedef int Int16 __attribute__((vector_size(64)));
-template <int N> struct RawVectors;
-template <> struct RawVectors<4> { using Float = Float4; using Int = Int4; };
-template <> struct RawVectors<8> { using Float = Float8; using Int = Int8; };
-template <> struct RawVectors<16> { using Float = Float16; using Int = Int16; };
+// The raw vectors of N lanes of each element type the lanes and the rasterizer's stages work
+// in: float and double (attributes, depth, the exact-integer setup), 32- and 64-bit integers
+// (edge functions in fixed point, the masks of float and double comparisons), unsigned 32-bit
+// (triangle ids) and bytes (4 N of them: N packed 8-bit colours). N is also 2 for the vertex
+// stage and setup, which work half a register of doubles at a time. Spelled out per N: a
+// vector_size that depends on a template parameter is not accepted by GCC 12.
+template <int N> struct LaneVectors;
+template <> struct LaneVectors<2> {
+  typedef float Float __attribute__((vector_size(8)));
+  typedef double Double __attribute__((vector_size(16)));
+  typedef std::int32_t Int32 __attribute__((vector_size(8)));
+  typedef std::uint32_t Uint32 __attribute__((vector_size(8)));
+  typedef std::int64_t Int64 __attribute__((vector_size(16)));
+  typedef std::uint8_t Bytes __attribute__((vector_size(8)));
+};
+template <> struct LaneVectors<4> {
+  typedef float Float __attribute__((vector_size(16)));
+  typedef double Double __attribute__((vector_size(32)));
+  typedef std::int32_t Int32 __attribute__((vector_size(16)));
+  typedef std::uint32_t Uint32 __attribute__((vector_size(16)));
+  typedef std::int64_t Int64 __attribute__((vector_size(32)));
+  typedef std::uint8_t Bytes __attribute__((vector_size(16)));
+};
+template <> struct LaneVectors<8> {
+  typedef float Float __attribute__((vector_size(32)));
+  typedef double Double __attribute__((vector_size(64)));
+  typedef std::int32_t Int32 __attribute__((vector_size(32)));
+  typedef std::uint32_t Uint32 __attribute__((vector_size(32)));
+  typedef std::int64_t Int64 __attribute__((vector_size(64)));
+  typedef std::uint8_t Bytes __attribute__((vector_size(32)));
+};
+template <> struct LaneVectors<16> {
+  typedef float Float __attribute__((vector_size(64)));
+  typedef double Double __attribute__((vector_size(128)));
+  typedef std::int32_t Int32 __attribute__((vector_size(64)));
+  typedef std::uint32_t Uint32 __attribute__((vector_size(64)));
+  typedef std::int64_t Int64 __attribute__((vector_size(128)));
+  typedef std::uint8_t Bytes __attribute__((vector_size(64)));
+};
+
+// The vectors Lanes<N> and Mask<N> hold.
+template <int N>
+struct RawVectors {
+  using Float = typename LaneVectors<N>::Float;
+  using Int = typename LaneVectors<N>::Int32;
+};
 
 template <int N>
 struct Mask {
