@@ -1,5 +1,5 @@
 phong_add_module(raster
-  SOURCES parallel.cpp transform.cpp clip.cpp setup.cpp bin.cpp fragment.cpp coverage.cpp
+  SOURCES parallel.cpp draw_context.cpp transform.cpp light_vertices.cpp clip.cpp setup.cpp bin.cpp fragment.cpp coverage.cpp
           sample_groups.cpp shade_entries.cpp resolve_general.cpp resolve_specialised.cpp
           resolve_drawn.cpp tile.cpp image_rows.cpp lane_dispatch.cpp draw_order.cpp render.cpp
   DEPENDS phong::math phong::lighting phong::mesh phong::image Threads::Threads

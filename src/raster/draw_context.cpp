@@ -1,0 +1,66 @@
+// One draw's constants (DrawContext): the camera's matrices, the viewport and its sample extent,
+// which attribute planes the frame interpolates, and the SIMD target's kernels.
+#include "pipeline.hpp"
+#include "vertex_colors.hpp"
+
+#include <algorithm>
+#include <numbers>
+
+namespace phong::raster {
+
+DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
+  const CameraView& c = input.camera;
+  Mat4 clip_from_world = clip_from_view(c, input.settings.width, input.settings.height) *
+                         view_from_world(c);
+  const RenderSettings& s = input.settings;
+  const bool all = use == DrawPurpose::probe;
+  PlaneLayout layout;
+  int slots = 0;
+  auto take = [&](bool wanted, int& slot) {
+    if (wanted) slot = slots, slots += 3;
+  };
+  const bool phong = s.shading == ShadingMode::phong, gouraud = s.shading == ShadingMode::gouraud;
+  bool vertex_colors = false;
+  for (const SurfaceMaterial& m : input.materials)
+    vertex_colors |= takes_vertex_colors(m, input.mesh);
+  take(all || phong, layout.position);
+  take(all || phong || s.aovs.normal, layout.normal);
+  take(all || gouraud || (phong && vertex_colors), layout.color);
+  take(all || (gouraud && s.aovs.any_term()), layout.weights);
+  layout.stride = 5 + 3 * slots;
+  const Viewport viewport = sampled_viewport(s.width, s.height, sample_offsets(s.samples));
+  const LightingKernel& kernel = lighting_kernel(s.simd);
+  return {input, clip_from_world, viewport, eye_of(c), &kernel, &raster_lanes(kernel.target), layout, use};
+}
+
+Viewport sampled_viewport(int width, int height, const std::vector<std::array<int, 2>>& offsets) {
+  Viewport viewport{width, height};
+  viewport.sample_min_x = viewport.sample_min_y = int(kSubpixel);
+  viewport.sample_max_x = viewport.sample_max_y = -1;
+  for (const auto& [x, y] : offsets) {
+    viewport.sample_min_x = std::min(viewport.sample_min_x, x);
+    viewport.sample_max_x = std::max(viewport.sample_max_x, x);
+    viewport.sample_min_y = std::min(viewport.sample_min_y, y);
+    viewport.sample_max_y = std::max(viewport.sample_max_y, y);
+  }
+  return viewport;
+}
+
+}  // namespace phong::raster
+
+namespace phong {
+
+Eye eye_of(const CameraView& camera) {
+  return {camera.eye, normalize_or_zero(camera.eye - camera.target)};
+}
+
+Mat4 view_from_world(const CameraView& camera) {
+  return look_at(camera.eye, camera.target, camera.up);
+}
+
+Mat4 clip_from_view(const CameraView& camera, int width, int height) {
+  float fov = camera.fov_y_deg * std::numbers::pi_v<float> / 180;
+  return perspective(fov, float(width) / float(height), camera.near, camera.far);
+}
+
+}  // namespace phong
