@@ -6,7 +6,9 @@
 #include "phong/raster/render.hpp"
 #include "pipeline.hpp"
 
+#include <initializer_list>
 #include <numbers>
+#include <string>
 
 namespace phong::testing {
 
@@ -14,7 +16,7 @@ inline constexpr float kPi = std::numbers::pi_v<float>;
 
 struct TestScene {
   TriangleMesh mesh;
-  std::vector<SurfaceMaterial> materials{SurfaceMaterial{}};
+  std::vector<SurfaceMaterial> materials = std::vector<SurfaceMaterial>(1);  // one default material
   std::vector<Light> lights;
   LightingOptions lighting = profile_options(Profile::notes);
   CameraView camera;
@@ -59,6 +61,59 @@ inline Light directional_light(Vec3 direction) {
 // A camera straight above the origin looking down, +x to the right and -z up in the image.
 inline CameraView looking_down(float height, float fov_y_deg) {
   return {{0, height, 0}, {0, 0, 0}, {0, 0, -1}, fov_y_deg, 0.1f, 100};
+}
+
+// A lit sphere on a floor with vertex colours, point, spot and directional lights: every term of
+// the equation and every interpolated attribute shows somewhere in the image.
+inline TestScene varied_scene() {
+  TestScene s;
+  s.mesh = make_sphere(1, 40);
+  TriangleMesh plane = make_plane(6, 12);
+  transform_mesh(plane, translation({0, -1, 0}));
+  std::uint32_t base = std::uint32_t(s.mesh.positions.size());
+  s.mesh.positions.insert(s.mesh.positions.end(), plane.positions.begin(), plane.positions.end());
+  s.mesh.normals.insert(s.mesh.normals.end(), plane.normals.begin(), plane.normals.end());
+  for (auto t : plane.triangles) s.mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  for (const Vec3& p : s.mesh.positions)
+    s.mesh.colors.push_back({0.5f + 0.4f * p.x / 3, 0.6f, 0.5f - 0.4f * p.z / 3});
+  s.mesh.triangle_materials.assign(s.mesh.triangles.size(), 0);
+  for (std::size_t t = base / 3; t < s.mesh.triangles.size(); ++t) s.mesh.triangle_materials[t] = 1;
+  Material shiny;
+  shiny.specular = {0.8f, 0.8f, 0.8f};
+  shiny.shininess = 40;
+  Material floor = shiny;
+  floor.shininess = 7.5f;  // fractional: pow
+  s.materials = {{shiny}, {floor, VertexColors::ambient_and_diffuse}};
+  Light a, b, c;
+  a.position = {2, 3, 2};
+  a.attenuation = {1, 0.05f, 0.01f};
+  b.type = LightType::spot, b.position = {0, 4, 0}, b.direction = {0, -1, 0};
+  b.cos_cutoff = cos_deg(25), b.spot_exponent = 8;
+  c.type = LightType::directional, c.direction = normalize_or_zero(Vec3{-1, -1, -1});
+  c.diffuse = c.specular = {0.3f, 0.3f, 0.3f};
+  s.lights = {a, b, c};
+  s.lighting = profile_options(Profile::notes);
+  s.camera = {{0, 1, 4}, {0, 0, 0}, {0, 1, 0}, 45, 0.1f, 100};
+  s.settings.width = 240, s.settings.height = 160;
+  return s;
+}
+
+
+// Every shading mode at each of the sample counts, flat shading with either source of its
+// colour: check() after they are set in s, with what to report if it fails.
+template <class Check>
+inline void for_each_resolve_case(TestScene& s, std::initializer_list<int> sample_counts, Check&& check) {
+  for (int samples : sample_counts)
+    for (ShadingMode mode : {ShadingMode::gouraud, ShadingMode::phong, ShadingMode::flat})
+      for (FlatSource flat : {FlatSource::centroid, FlatSource::last_vertex}) {
+        if (mode != ShadingMode::flat && flat != FlatSource::centroid) continue;
+        s.settings.samples = samples;
+        s.settings.shading = mode;
+        s.lighting.flat = flat;
+        s.settings.aovs = {};
+        check("mode " + std::to_string(int(mode)) + ", flat source " + std::to_string(int(flat)) +
+              ", " + std::to_string(samples) + " samples");
+      }
 }
 
 }  // namespace phong::testing

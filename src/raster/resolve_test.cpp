@@ -1,0 +1,60 @@
+#include "phong/raster/render.hpp"
+
+#include "test_scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+
+namespace phong {
+namespace {
+
+using namespace testing;
+
+TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesImage) {
+  // Asking for an extra image sends a frame through the general resolve; the colour image must
+  // not change, at one sample and at several (where edge pixels mix triangles). 2 samples take
+  // whole_pixel_ids' plain loop, 4 its four-pixel one, 8 the SSE2 one. Flat shading with
+  // either source of its colour.
+  TestScene s = varied_scene();
+  for_each_resolve_case(s, {1, 2, 4, 8}, [&](const std::string& what) {
+    const Image specialised = s.draw().color;
+    s.settings.aovs.normal = true;
+    const Image general = s.draw().color;
+    ASSERT_EQ(std::memcmp(specialised.pixels.data(), general.pixels.data(),
+                          general.pixels.size() * sizeof(Color)), 0)
+        << what;
+  });
+}
+
+TEST(Render, ATileNoTriangleTouchesShowsTheBackgroundAsTheGeneralResolveDraws) {
+  // The specialised and drawn-colour resolves write a tile with no triangle binned to it as the
+  // background at once; the general resolve (an extra image asked for) goes through coverage.
+  // A wide frame leaves the model's sides uncovered: a whole column of tiles at each end.
+  TestScene s = varied_scene();
+  s.settings.width = 640, s.settings.height = 160;
+  s.settings.background = {0.25f, 0.5f, 0.75f};
+  for (ColorFormat format : {ColorFormat::linear_float, ColorFormat::unorm8}) {
+    s.settings.color_format = format;
+    for_each_resolve_case(s, {1, 4}, [&](const std::string& what) {
+      const RenderOutput specialised = s.draw();
+      s.settings.aovs.normal = true;
+      const RenderOutput general = s.draw();
+      if (format == ColorFormat::linear_float) {
+        for (int y = 0; y < raster::kTileSize; ++y)
+          for (int x = 0; x < raster::kTileSize; ++x)
+            ASSERT_TRUE(general.color.at(x, y) == s.settings.background) << what << ": tile 0 covered";
+        ASSERT_EQ(std::memcmp(specialised.color.pixels.data(), general.color.pixels.data(),
+                              general.color.pixels.size() * sizeof(Color)), 0)
+            << what;
+      } else {
+        EXPECT_EQ(general.color8.row(0)[0], to_unorm8(s.settings.background.r)) << what;
+        ASSERT_TRUE(specialised.color8.bytes == general.color8.bytes) << what << ", 8 bits";
+      }
+    });
+  }
+}
+
+}  // namespace
+}  // namespace phong
