@@ -3,6 +3,7 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "process_memory.hpp"
+#include "phong/lighting/kernel.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -15,6 +16,8 @@ int main(int argc, char** argv) {
   CLI::App app{"phong: the Phong lighting model, complete, checkable and fast."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "phong 0.1.0");
+  app.footer("Environment: PHONG_SIMD=" + phong::simd_target_names() +
+             " forces a SIMD target (default: the widest this processor runs).");
   std::vector<Command> commands;
   add_render_command(app, commands);
   add_explain_command(app, commands);

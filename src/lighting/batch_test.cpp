@@ -136,13 +136,27 @@ TEST(LightingBatch, GivesTheSameBitsOnEveryTargetForEveryCountOfPoints) {
 TEST(LightingBatch, ParsesTheTargetNamesOfPhongSimd) {
   EXPECT_EQ(parse_simd_target("avx512"), SimdTarget::avx512);
   EXPECT_EQ(parse_simd_target("scalar"), SimdTarget::scalar);
+  EXPECT_EQ(parse_simd_target("automatic"), SimdTarget::automatic);
   EXPECT_FALSE(parse_simd_target("avx1024").has_value());
+  EXPECT_FALSE(parse_simd_target("").has_value());
+  // Every name of the one list parses back to its target, and the help text lists them all.
+  std::string joined;
+  for (const SimdTargetName& t : kSimdTargets) {
+    EXPECT_EQ(parse_simd_target(t.name), t.target) << t.name;
+    EXPECT_EQ(simd_target_name(t.target), t.name);
+    joined += (joined.empty() ? "" : "|") + std::string(t.name);
+  }
+  EXPECT_EQ(simd_target_names(), joined);
+  EXPECT_EQ(simd_target_names(), "scalar|sse4|avx2|avx512");
+  EXPECT_STREQ(simd_target_name(SimdTarget::automatic), "automatic");
   // A dispatching build lists scalar first; a single-target build (PHONG_SIMD_DISPATCH=OFF)
   // lists only its own kernel, as automatic.
   std::vector<SimdTarget> targets = supported_simd_targets();
   ASSERT_FALSE(targets.empty());
   if (targets.size() > 1) {
     EXPECT_EQ(targets.front(), SimdTarget::scalar);
+    for (std::size_t i = 1; i < targets.size(); ++i)
+      EXPECT_LT(int(targets[i - 1]), int(targets[i])) << "narrowest to widest, as kSimdTargets";
   }
   for (SimdTarget t : targets) {
     EXPECT_EQ(resolve_simd_target(t), t);

@@ -4,56 +4,67 @@
 
 #include <cstdlib>
 
+#if PHONG_SIMD_DISPATCH
+// PHONG_SIMD_EACH_TARGET and PHONG_SIMD_TARGET_NAMES, from cmake/warnings.cmake's list.
+#include "phong_simd_targets.h"
+#endif
+
 namespace phong {
 
 using ShadePointsFn = decltype(LightingKernel::shade_points);
 
 // The per-target kernels (see src/lighting/CMakeLists.txt).
-#define PHONG_DECLARE_KERNEL(target)                                                        \
+#define PHONG_DECLARE_KERNEL(target, ...)                                                   \
   namespace simd::target {                                                                  \
   extern const int kLanes;                                                                  \
   void shade_points(const PointArrays&, std::size_t, const Eye&, const Material&,           \
                     std::span<const Light>, const LightingOptions&, const ShadedArrays&);   \
   }
 #if PHONG_SIMD_DISPATCH
-PHONG_DECLARE_KERNEL(scalar)
-PHONG_DECLARE_KERNEL(sse4)
-PHONG_DECLARE_KERNEL(avx2)
-PHONG_DECLARE_KERNEL(avx512)
+namespace {
+// Whether `names` (space-separated) are kSimdTargets' names, in order.
+constexpr bool are_the_target_names(std::string_view names) {
+  for (const SimdTargetName& t : kSimdTargets) {
+    std::size_t end = names.find(' ');
+    if (names.substr(0, end) != t.name) return false;
+    names = end == std::string_view::npos ? std::string_view() : names.substr(end + 1);
+  }
+  return names.empty();
+}
+}  // namespace
+static_assert(are_the_target_names(PHONG_SIMD_TARGET_NAMES),
+              "cmake/warnings.cmake's PHONG_SIMD_TARGETS and kernel.hpp's kSimdTargets name "
+              "different targets");
+PHONG_SIMD_EACH_TARGET(PHONG_DECLARE_KERNEL)
 #else
 PHONG_DECLARE_KERNEL(native)
 #endif
 #undef PHONG_DECLARE_KERNEL
 
 const char* simd_target_name(SimdTarget target) {
-  switch (target) {
-    case SimdTarget::automatic: return "automatic";
-    case SimdTarget::scalar: return "scalar";
-    case SimdTarget::sse4: return "sse4";
-    case SimdTarget::avx2: return "avx2";
-    case SimdTarget::avx512: return "avx512";
-  }
-  return "unknown";
+  for (const SimdTargetName& t : kSimdTargets)
+    if (t.target == target) return t.name.data();  // the names are literals: NUL-terminated
+  return "automatic";
 }
 
-std::optional<SimdTarget> parse_simd_target(std::string_view name) {
-  for (SimdTarget t : {SimdTarget::automatic, SimdTarget::scalar, SimdTarget::sse4,
-                       SimdTarget::avx2, SimdTarget::avx512})
-    if (name == simd_target_name(t)) return t;
-  return std::nullopt;
+std::string simd_target_names(std::string_view separator) {
+  std::string out;
+  for (const SimdTargetName& t : kSimdTargets) {
+    if (!out.empty()) out += separator;
+    out += t.name;
+  }
+  return out;
 }
 
 std::vector<SimdTarget> supported_simd_targets() {
 #if PHONG_SIMD_DISPATCH
   // GCC's checks include the operating system's support (XSAVE state) for AVX and AVX-512.
   __builtin_cpu_init();
-  std::vector<SimdTarget> out{SimdTarget::scalar};
-  if (__builtin_cpu_supports("sse4.2")) out.push_back(SimdTarget::sse4);
-  if (__builtin_cpu_supports("avx2")) out.push_back(SimdTarget::avx2);
-  // The AVX-512 target is x86-64-v4's set (byte and word lanes for the raster kernels' packing).
-  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-      __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl"))
-    out.push_back(SimdTarget::avx512);
+  std::vector<SimdTarget> out;
+#define PHONG_ADD_IF_RUNS(target, runs) \
+  if (runs) out.push_back(*parse_simd_target(#target));
+  PHONG_SIMD_EACH_TARGET(PHONG_ADD_IF_RUNS)
+#undef PHONG_ADD_IF_RUNS
   return out;
 #else
   return {SimdTarget::automatic};  // the one target this build was compiled for
@@ -75,12 +86,10 @@ SimdTarget resolve_simd_target(SimdTarget requested) {
 
 const LightingKernel& lighting_kernel(SimdTarget target) {
 #if PHONG_SIMD_DISPATCH
-  static const LightingKernel kernels[] = {
-      {SimdTarget::scalar, simd::scalar::kLanes, &simd::scalar::shade_points},
-      {SimdTarget::sse4, simd::sse4::kLanes, &simd::sse4::shade_points},
-      {SimdTarget::avx2, simd::avx2::kLanes, &simd::avx2::shade_points},
-      {SimdTarget::avx512, simd::avx512::kLanes, &simd::avx512::shade_points},
-  };
+#define PHONG_KERNEL_ROW(target, ...) \
+  {*parse_simd_target(#target), simd::target::kLanes, &simd::target::shade_points},
+  static const LightingKernel kernels[] = {PHONG_SIMD_EACH_TARGET(PHONG_KERNEL_ROW)};
+#undef PHONG_KERNEL_ROW
   SimdTarget resolved = resolve_simd_target(target);
   for (const LightingKernel& k : kernels)
     if (k.target == resolved) return k;

@@ -1,15 +1,17 @@
 // The lighting equation for many points at once, in SIMD lanes: the kernel behind the
 // renderer's Phong pixels and Gouraud vertices and behind evaluate_lighting_batch. One kernel
-// per instruction set (scalar, SSE4, AVX2, AVX-512), chosen at run time by what the processor
-// runs, or forced with PHONG_SIMD=scalar|sse4|avx2|avx512. Every target computes the same
-// IEEE operations as evaluate_lighting, so all give the same bits.
+// per instruction set (kSimdTargets below), chosen at run time by what the processor runs, or
+// forced with PHONG_SIMD=<a target's name>. Every target computes the same IEEE operations as
+// evaluate_lighting, so all give the same bits.
 #pragma once
 
 #include "phong/lighting/evaluate.hpp"
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -17,8 +19,35 @@ namespace phong {
 
 enum class SimdTarget { automatic, scalar, sse4, avx2, avx512 };
 
+// The targets of a dispatching build, narrowest first, by the names PHONG_SIMD takes: the one
+// list. Names, parsing and help texts derive from it; cmake/warnings.cmake's PHONG_SIMD_TARGETS
+// (the compiler flags of each build, whose namespace is the name) must list the same names in
+// the same order, which kernel.cpp checks when it compiles.
+struct SimdTargetName {
+  SimdTarget target;
+  std::string_view name;
+};
+inline constexpr std::array<SimdTargetName, 4> kSimdTargets{{{SimdTarget::scalar, "scalar"},
+                                                             {SimdTarget::sse4, "sse4"},
+                                                             {SimdTarget::avx2, "avx2"},
+                                                             {SimdTarget::avx512, "avx512"}}};
+static_assert([] {
+  for (std::size_t i = 0; i < kSimdTargets.size(); ++i)
+    if (kSimdTargets[i].target != SimdTarget(i + 1)) return false;
+  return true;
+}(), "kSimdTargets lists the SimdTargets after automatic, in the enum's order");
+
+// kSimdTargets' names, or "automatic".
 const char* simd_target_name(SimdTarget target);
-std::optional<SimdTarget> parse_simd_target(std::string_view name);  // "scalar", "avx2", ...
+// "automatic", or a name of kSimdTargets ("scalar", "avx2", ...).
+constexpr std::optional<SimdTarget> parse_simd_target(std::string_view name) {
+  if (name == "automatic") return SimdTarget::automatic;
+  for (const SimdTargetName& t : kSimdTargets)
+    if (t.name == name) return t.target;
+  return std::nullopt;
+}
+// kSimdTargets' names joined, e.g. "scalar|sse4|avx2|avx512" (for help texts).
+std::string simd_target_names(std::string_view separator = "|");
 
 // The targets this processor runs, from scalar to the widest.
 std::vector<SimdTarget> supported_simd_targets();
