@@ -2,6 +2,7 @@
 // paths are only resolved, so the input alone decides what happens.
 #include "promises.hpp"
 #include "phong/math/mat.hpp"
+#include "phong/raster/render.hpp"  // kMaxImageSide
 
 #include <cstddef>
 #include <cstdint>
@@ -13,8 +14,9 @@ bool finite(const Vec3& v) { return all_finite(v); }
 
 void check_scene(const Scene& s, const SceneLimits& limits) {
   const ImageSettings& image = s.image;
-  require(image.width >= 1 && image.width <= 65536 && image.height >= 1 && image.height <= 65536,
-          "image size is 1 to 65536 each way");
+  require(image.width >= 1 && image.width <= kMaxImageSide && image.height >= 1 &&
+              image.height <= kMaxImageSide,
+          "image size is 1 to kMaxImageSide each way");
   require(std::int64_t(image.width) * image.height <= limits.max_pixels, "the pixel limit holds");
   require(image.samples >= 1 && image.samples <= limits.max_samples, "samples within limits");
   require(finite_non_negative(image.background), "background is finite and >= 0");

@@ -2,6 +2,7 @@
 #include "json_reader.hpp"
 #include "phong/math/mat.hpp"
 #include "phong/math/normalize_wide.hpp"
+#include "phong/raster/render.hpp"  // kMaxImageSide
 #include "phong/scene/scene.hpp"
 
 #include <cmath>
@@ -42,8 +43,9 @@ std::optional<E> read_optional_enum(ObjectReader& r, std::string_view key,
 }
 
 void read_image(ObjectReader& r, ImageSettings& image, const SceneLimits& limits) {
-  image.width = r.integer("width", {1, 65536}).value_or(image.width);
-  image.height = r.integer("height", {1, 65536}).value_or(image.height);
+  constexpr Range kSide{1, double(kMaxImageSide)};
+  image.width = r.integer("width", kSide).value_or(image.width);
+  image.height = r.integer("height", kSide).value_or(image.height);
   if (std::int64_t(image.width) * image.height > limits.max_pixels)
     r.fail_here(std::to_string(image.width) + "x" + std::to_string(image.height) +
                 " is more than the limit of " + std::to_string(limits.max_pixels) +

@@ -40,13 +40,19 @@ inline constexpr const char* kAovNames = "emissive, ambient, diffuse, specular, 
 // Turns on the AOV called name; false (and nothing changed) for a name that is not in kAovNames.
 bool select_aov(AovSelection& selection, std::string_view name);
 
+// The widest and tallest image, in pixels: up to it the rasterizer's edge coefficients fit 32
+// bits (2^24 sub-pixels a side: src/raster/pipeline.hpp). The one limit on a side: scene files,
+// --size, Python and the page check it (check_frame_overrides, phong/frontend/frame_overrides.hpp)
+// and their messages quote it.
+inline constexpr int kMaxImageSide = 65536;
+
 // How the colour image is kept: linear float (RenderOutput::color), or 8 bits a channel as an
 // 8-bit PNG stores them (RenderOutput::color8: to_unorm8 of the float value, the same bits):
 // a quarter of the float image's memory traffic, and what an OpenGL RGBA8 framebuffer holds.
 enum class ColorFormat { linear_float, unorm8 };
 
 struct RenderSettings {
-  int width = 640, height = 480;  // each 1 to 65536 (the scene file and Python check it)
+  int width = 640, height = 480;  // each 1 to kMaxImageSide (the front ends check it)
   int samples = 1;  // per pixel; 1 is the pixel centre
   Color background{};
   ShadingMode shading = ShadingMode::phong;
