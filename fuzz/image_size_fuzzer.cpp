@@ -1,5 +1,6 @@
-// libFuzzer target: the image size parser ("1920x1080", src/frontend).
-#include "phong/frontend/frame.hpp"
+// libFuzzer target: the image size parser ("1920x1080", src/frontend) and the check every front
+// end's size goes through (check_frame_overrides).
+#include "phong/frontend/frame_overrides.hpp"
 #include "promises.hpp"
 
 #include <cstddef>
@@ -8,11 +9,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace phong;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  auto parsed = parse_image_size(text);
+  auto parsed = parse_size_text(text);
   if (!parsed) return 0;
-  auto [width, height] = *parsed;
-  fuzz::require(width >= 1 && width <= 65536 && height >= 1 && height <= 65536,
-                "each side is 1 to 65536");
   // Accepted text is digits, one 'x', digits: nothing else slips through.
   std::size_t xs = 0;
   for (char c : text) {
@@ -20,5 +18,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     else fuzz::require(c >= '0' && c <= '9', "only digits around the x");
   }
   fuzz::require(xs == 1, "exactly one x");
+  auto [width, height] = *parsed;
+  FrameOverrides o;
+  o.width = width;
+  o.height = height;
+  const bool in_range = width >= 1 && width <= kMaxImageSide && height >= 1 && height <= kMaxImageSide;
+  fuzz::require(check_frame_overrides(o).has_value() != in_range,
+                "the check accepts exactly each side 1 to kMaxImageSide");
   return 0;
 }

@@ -5,8 +5,8 @@ find_path(PHONG_ASSIMP_MODELS OBJ/box.obj PATHS /usr/share/assimp/models NO_DEFA
 add_executable(phong_cli_tests cli_test.cpp render_cli_test.cpp
   output_cli_test.cpp)
 # OpenEXR reads the command's EXR files, independently of phong's writer.
-target_link_libraries(phong_cli_tests PRIVATE phong::image GTest::gtest_main nlohmann_json::nlohmann_json
-                                              OpenEXR::OpenEXR)
+target_link_libraries(phong_cli_tests PRIVATE phong::image phong::frontend GTest::gtest_main
+                                              nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
 target_compile_definitions(phong_cli_tests PRIVATE
   PHONG_EXE="$<TARGET_FILE:phong>"
   PHONG_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes"

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include "cli_support.hpp"
+#include "phong/frontend/frame_overrides.hpp"
 #include "phong/image/image.hpp"
 #include "support/openexr_read_back.hpp"
 
@@ -122,6 +123,47 @@ TEST(CliRender, RejectsBadArgumentsWithExitTwo) {
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
   }
+}
+
+// --size, --samples and --shading are checked by the library (check_frame_overrides), as
+// Python's keyword arguments and the page's are: the same message, word for word, in every
+// command that takes them.
+TEST(CliRender, SizeSamplesAndShadingGiveTheLibrarysMessage) {
+  struct Case {
+    const char* flags;
+    FrameOverrides overrides;
+  };
+  auto sized = [](std::int64_t w, std::int64_t h) {
+    FrameOverrides o;
+    o.width = w;
+    o.height = h;
+    return o;
+  };
+  FrameOverrides no_samples, many_samples, toon;
+  no_samples.samples = 0;
+  many_samples.samples = 65;
+  toon.shading = "toon";
+  const Case cases[] = {{"--size 0x10", sized(0, 10)},
+                        {"--size 10x65537", sized(10, 65537)},
+                        {"--size 99999999999x10", sized(99999999999, 10)},
+                        {"--samples 0", no_samples},
+                        {"--samples 65", many_samples},
+                        {"--shading toon", toon}};
+  for (const Case& c : cases) {
+    auto expected = check_frame_overrides(c.overrides);
+    ASSERT_TRUE(expected.has_value()) << c.flags;
+    for (const char* command : {"render -o x.png", "explain 1 1", "sweep --vary /image/samples=1:2:2 -o x.png"}) {
+      RunResult r = run_phong(std::string(command) + " " + c.flags);
+      EXPECT_EQ(r.exit_code, 2) << command << " " << c.flags;
+      EXPECT_EQ(r.err, "phong: " + expected->message + "\n") << command << " " << c.flags;
+    }
+  }
+  EXPECT_EQ(run_phong("render -o x.png --size 0x10").err, "phong: width: 0 is outside [1, 65536]\n");
+  // Not WxH at all: the command line's own syntax, its own message.
+  EXPECT_EQ(run_phong("render -o x.png --size 10by10").err, "phong: --size: \"10by10\" is not WxH, e.g. 1920x1080\n");
+  // Over the pixel limit: the scene file's message, with the flag that raises the limit.
+  EXPECT_EQ(run_phong("render -o x.png --size 10000x10000").err,
+            "phong: 10000x10000 is more than the limit of 67108864 pixels (raise it with --max-pixels)\n");
 }
 
 TEST(CliRender, RendersTheStanfordBunnyWithASaneCoverage) {

@@ -234,10 +234,12 @@ int run_sweep(const SweepArgs& args) {
   if (!args.output.empty() && !args.assemble) {
     auto first = args.flags.scene.parse(*source, edits_of(0), SceneFlags::Warnings::quiet);
     if (!first) return kExitBadInput;
-    auto size = args.flags.size.empty() ? std::optional(std::pair{first->image.width, first->image.height})
-                                        : parse_image_size(args.flags.size);
-    if (!size) return report_error("--size: \"" + args.flags.size + "\" is not WxH with 1 <= W, H <= 65536", kExitBadInput);
-    if (int code = make_sheet(size->first, size->second); code != kExitOk) return code;
+    auto overrides = args.flags.frame_overrides();
+    if (!overrides) return kExitBadInput;
+    if (int code = make_sheet(int(overrides->width.value_or(first->image.width)),
+                              int(overrides->height.value_or(first->image.height)));
+        code != kExitOk)
+      return code;
   }
 
   ProgressBar bar(!args.quiet, "frames");

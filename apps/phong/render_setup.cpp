@@ -11,12 +11,16 @@ void RenderFlags::add(CLI::App& sub, SceneArgument scene_argument) {
   if (scene_argument == SceneArgument::positional) scene.add_scene_argument(sub);
   else scene.add_limit_flags(sub);
   scene.add_model_flags(sub);
-  sub.add_option("--size", size, "image size WxH, e.g. 1920x1080 (default: the scene's)");
-  sub.add_option("--shading", shading, "flat, gouraud or phong (default: the scene's)")
-      ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+  // The library checks --size, --shading and --samples (frame_overrides), as Python's and the
+  // page's.
+  sub.add_option("--size", size,
+                 "image size WxH, e.g. 1920x1080, each side 1 to " + std::to_string(kMaxImageSide) +
+                     " (default: the scene's)");
+  sub.add_option("--shading", shading, shading_names() + " (default: the scene's)");
   scene.add_lighting_flags(sub);
-  sub.add_option("--samples", samples, "samples per pixel, 1 to 64 (default: the scene's)")
-      ->check(CLI::Range(1, 64));
+  sub.add_option("--samples", samples,
+                 "samples per pixel, 1 to " + std::to_string(SceneLimits{}.max_samples) +
+                     " (default: the scene's)");
   sub.add_option("--threads", threads, "worker threads (default: one per core)")
       ->check(CLI::Range(1, 1024));
   sub.add_option("--cull", cull, "cull none, back or front faces (default: the scene's)")
@@ -34,46 +38,46 @@ MeshLimits RenderFlags::mesh_limits() const {
   return limits;
 }
 
-namespace {
-
-std::optional<std::pair<int, int>> size_flag(const RenderFlags& flags) {
-  if (flags.size.empty()) return std::pair{0, 0};
-  auto size = parse_image_size(flags.size);
-  if (!size) {
-    report_error("--size: \"" + flags.size + "\" is not WxH with 1 <= W, H <= 65536", kExitBadInput);
+std::optional<FrameOverrides> RenderFlags::frame_overrides() const {
+  FrameOverrides o;
+  if (!size.empty()) {
+    auto wh = parse_size_text(size);
+    if (!wh) {
+      report_error("--size: \"" + size + "\" is not WxH, e.g. 1920x1080", kExitBadInput);
+      return std::nullopt;
+    }
+    std::tie(o.width, o.height) = *wh;
+  }
+  if (!shading.empty()) o.shading = shading;
+  o.samples = samples;
+  if (auto e = check_frame_overrides(o, scene.scene_limits())) {
+    report_error(e->message, kExitBadInput);
     return std::nullopt;
   }
-  return size;
+  return o;
 }
 
-}  // namespace
-
 std::optional<SceneSource> open_scene(const RenderFlags& flags) {
-  auto size = size_flag(flags);
-  if (!size) return std::nullopt;
+  auto overrides = flags.frame_overrides();
+  if (!overrides) return std::nullopt;
   ModelSceneOptions defaults;
-  if (size->first == 0) *size = {defaults.width, defaults.height};
-  return flags.scene.open(*size, flags.mesh_limits());
+  // A model is framed for the image's aspect ratio (the sides are checked: they fit an int).
+  return flags.scene.open({int(overrides->width.value_or(defaults.width)), int(overrides->height.value_or(defaults.height))},
+                          flags.mesh_limits());
 }
 
 std::optional<PreparedRender> prepare_render(const RenderFlags& flags, const SceneSource& source,
                                              bool float_output, const std::vector<SceneEdit>& extra,
                                              SceneFlags::Warnings warnings) {
-  auto size = size_flag(flags);
-  if (!size) return std::nullopt;
+  auto overrides = flags.frame_overrides();
+  if (!overrides) return std::nullopt;
   auto scene = flags.scene.parse(source, extra, warnings);
   if (!scene) return std::nullopt;
   Scene& s = *scene;
-  if (size->first != 0) std::tie(s.image.width, s.image.height) = *size;
-  if (std::int64_t(s.image.width) * s.image.height > flags.scene.max_pixels) {
-    report_error(std::to_string(s.image.width) + "x" + std::to_string(s.image.height) +
-                     " is more than the limit of " + std::to_string(flags.scene.max_pixels) +
-                     " pixels (raise it with --max-pixels)",
-                 kExitBadInput);
+  if (auto e = apply_frame_overrides(*overrides, s, flags.scene.scene_limits())) {
+    report_error(e->message, kExitBadInput);
     return std::nullopt;
   }
-  if (!flags.shading.empty()) s.shading = *parse_shading(flags.shading);
-  if (flags.samples > 0) s.image.samples = flags.samples;
   if (!flags.cull.empty()) s.cull = *parse_cull(flags.cull);  // CLI11 checked the choice
 
   auto frame = make_frame(std::move(s), float_output ? OutputKind::floating_point : OutputKind::fixed_point,

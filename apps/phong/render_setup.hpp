@@ -3,6 +3,7 @@
 #pragma once
 
 #include "phong/frontend/frame.hpp"
+#include "phong/frontend/frame_overrides.hpp"
 #include "scene_flags.hpp"
 
 #include <CLI/CLI.hpp>
@@ -14,8 +15,9 @@ namespace phong::cli {
 
 struct RenderFlags {
   SceneFlags scene;
-  std::string size, shading, cull;
-  int samples = 0, threads = 0;
+  std::string size, shading, cull;  // size and shading: empty, or checked by frame_overrides()
+  std::optional<std::int64_t> samples;
+  int threads = 0;
   std::size_t max_triangles = MeshLimits{}.max_triangles;
   std::uint64_t max_file_bytes = MeshLimits{}.max_file_bytes;
 
@@ -25,6 +27,9 @@ struct RenderFlags {
   void add(CLI::App& sub, SceneArgument scene_argument = SceneArgument::positional);
 
   MeshLimits mesh_limits() const;
+  // --size, --shading and --samples, checked by the library (check_frame_overrides); reports the
+  // error and returns nullopt.
+  std::optional<FrameOverrides> frame_overrides() const;
 };
 
 using PreparedRender = Frame;

@@ -2,6 +2,7 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "phong/frontend/frame.hpp"
+#include "phong/frontend/frame_overrides.hpp"
 #include "phong/report/report.hpp"
 #include "scene_input.hpp"
 
@@ -14,10 +15,11 @@ namespace phong::python {
 namespace {
 
 // What `phong render` and `phong explain` take as flags, given here as keyword arguments.
-struct FrameOverrides {
-  std::optional<int> width, height;
-  std::optional<std::string> shading;
-  std::optional<int> samples, threads;
+// Size, shading and samples are the library's FrameOverrides, checked there as the command
+// line's and the page's are.
+struct RenderOptions {
+  FrameOverrides frame;
+  std::optional<int> threads;
   AovSelection aovs;
 };
 
@@ -30,37 +32,11 @@ MeshFiles& kept_model_files() {
   return files;
 }
 
-Frame prepare_frame(py::handle scene_arg, const FrameOverrides& o, OutputKind output) {
+Frame prepare_frame(py::handle scene_arg, const RenderOptions& o, OutputKind output) {
   Scene scene = read_scene(scene_arg);
-  auto check_size = [](const char* name, int v) {
-    if (v < 1 || v > 65536)
-      throw InputError(std::string(name) + ": " + std::to_string(v) + " is not in [1, 65536]");
-  };
-  if (o.width) {
-    check_size("width", *o.width);
-    scene.image.width = *o.width;
-  }
-  if (o.height) {
-    check_size("height", *o.height);
-    scene.image.height = *o.height;
-  }
-  const std::int64_t max_pixels = SceneLimits{}.max_pixels;
-  if (std::int64_t(scene.image.width) * scene.image.height > max_pixels)
-    throw InputError(std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
-                     " is more than the limit of " + std::to_string(max_pixels) + " pixels");
-  if (o.shading) {
-    auto s = parse_shading(*o.shading);
-    if (!s) throw InputError("shading: \"" + *o.shading + "\" is not one of flat, gouraud, phong");
-    scene.shading = *s;
-  }
-  if (o.samples) {
-    if (*o.samples < 1 || *o.samples > SceneLimits{}.max_samples)
-      throw InputError("samples: " + std::to_string(*o.samples) + " is not in [1, " +
-                       std::to_string(SceneLimits{}.max_samples) + "]");
-    scene.image.samples = *o.samples;
-  }
+  if (auto e = apply_frame_overrides(o.frame, scene)) throw InputError(e->message);
   if (o.threads && (*o.threads < 1 || *o.threads > 1024))
-    throw InputError("threads: " + std::to_string(*o.threads) + " is not in [1, 1024]");
+    throw InputError("threads: " + std::to_string(*o.threads) + " is outside [1, 1024]");
   auto frame = make_frame(std::move(scene), output, {}, &kept_model_files());
   if (!frame) throw InputError(frame.error().message);
   Frame f = std::move(frame).value();
@@ -98,10 +74,14 @@ py::array_t<float> depth_array(const Image& image) {
   return out;
 }
 
-py::object render_frame(py::handle scene, std::optional<int> width, std::optional<int> height,
-                        std::optional<std::string> shading, std::optional<int> samples,
+// Sizes and samples as 64-bit numbers, so that the library's check (not pybind11's conversion)
+// refuses one too large for an int, with its message.
+using Number = std::optional<std::int64_t>;
+
+py::object render_frame(py::handle scene, Number width, Number height,
+                        std::optional<std::string> shading, Number samples,
                         std::optional<int> threads, py::handle aovs) {
-  FrameOverrides o{width, height, shading, samples, threads, read_aovs(aovs)};
+  RenderOptions o{{width, height, shading, samples}, threads, read_aovs(aovs)};
   Frame frame = prepare_frame(scene, o, OutputKind::floating_point);
   RenderOutput out;
   {
@@ -120,10 +100,9 @@ py::object render_frame(py::handle scene, std::optional<int> width, std::optiona
   return py::make_tuple(color, extra);
 }
 
-py::object explain_pixel_at(py::handle scene, int x, int y, std::optional<int> width,
-                            std::optional<int> height, std::optional<std::string> shading,
-                            std::optional<int> samples) {
-  FrameOverrides o{width, height, shading, samples, std::nullopt, {}};
+py::object explain_pixel_at(py::handle scene, int x, int y, Number width, Number height,
+                            std::optional<std::string> shading, Number samples) {
+  RenderOptions o{{width, height, shading, samples}, std::nullopt, {}};
   Frame frame = prepare_frame(scene, o, OutputKind::fixed_point);
   auto check = [](const char* name, int v, int size) {
     if (v < 0 || v >= size)

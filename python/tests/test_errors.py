@@ -74,6 +74,28 @@ def test_unknown_material_profile_shading_and_aov():
         phong.explain(None, 8, 0, width=8, height=8)
 
 
+@pytest.mark.parametrize("flags,kwargs", [
+    (["--size", "0x10"], {"width": 0, "height": 10}),
+    (["--size", "10x65537"], {"width": 10, "height": 65537}),
+    (["--size", "99999999999x10"], {"width": 99999999999, "height": 10}),
+    (["--size", "10000x10000"], {"width": 10000, "height": 10000}),
+    (["--samples", "0"], {"samples": 0}),
+    (["--samples", "65"], {"samples": 65}),
+    (["--shading", "toon"], {"shading": "toon"}),
+])
+def test_size_samples_and_shading_give_the_command_lines_message(flags, kwargs, tmp_path):
+    # One check in the library for the three front ends (the page's test says the same).
+    expected = cli_message("render", "-o", tmp_path / "x.png", *flags)
+    with pytest.raises(phong.InputError) as e:
+        phong.render(None, **kwargs)
+    assert str(e.value) == expected
+    with pytest.raises(phong.InputError) as e:
+        phong.explain(None, 0, 0, **kwargs)
+    assert str(e.value) == expected
+    if "width" in kwargs and kwargs["width"] == 0:
+        assert expected == "width: 0 is outside [1, 65536]"
+
+
 @pytest.mark.parametrize("argument,bad,error,message", [
     ("points", np.zeros((4, 2)), ValueError, r"^points: expected shape \(N, 3\), got \(4, 2\)"),
     ("points", np.zeros(3), ValueError, r"^points: expected shape \(N, 3\), got \(3,\)"),

@@ -1,7 +1,5 @@
 #include "phong/frontend/frame.hpp"
 
-#include <charconv>
-
 namespace phong {
 
 CameraView camera_view_of(const Camera& c) {
@@ -15,21 +13,6 @@ CullMode cull_mode_of(CullFaces cull) {
     case CullFaces::front: return CullMode::front;
   }
   return CullMode::none;
-}
-
-std::optional<std::pair<int, int>> parse_image_size(std::string_view text) {
-  auto x = text.find('x');
-  if (x == std::string_view::npos) return std::nullopt;
-  auto number = [](std::string_view digits) -> std::optional<int> {
-    int v = 0;
-    auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
-    if (digits.empty() || ec != std::errc() || end != digits.data() + digits.size() || v < 1 || v > 65536)
-      return std::nullopt;
-    return v;
-  };
-  auto w = number(text.substr(0, x)), h = number(text.substr(x + 1));
-  if (!w || !h) return std::nullopt;
-  return std::pair{*w, *h};
 }
 
 Result<Frame> make_frame(Scene scene, OutputKind output, const MeshLimits& limits,

@@ -116,4 +116,10 @@ const Material* Scene::find_material(std::string_view name) const {
   return nullptr;
 }
 
+std::string shading_names() {
+  std::string out;
+  for (const auto& [mode, name] : kShadings) out += (out.empty() ? "" : ", ") + std::string(name);
+  return out;
+}
+
 }  // namespace phong

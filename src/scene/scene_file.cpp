@@ -46,10 +46,7 @@ void read_image(ObjectReader& r, ImageSettings& image, const SceneLimits& limits
   constexpr Range kSide{1, double(kMaxImageSide)};
   image.width = r.integer("width", kSide).value_or(image.width);
   image.height = r.integer("height", kSide).value_or(image.height);
-  if (std::int64_t(image.width) * image.height > limits.max_pixels)
-    r.fail_here(std::to_string(image.width) + "x" + std::to_string(image.height) +
-                " is more than the limit of " + std::to_string(limits.max_pixels) +
-                " pixels (raise it with --max-pixels)");
+  if (auto problem = find_pixel_limit_problem(image.width, image.height, limits)) r.fail_here(*problem);
   image.background = r.color("background").value_or(image.background);
   image.samples = r.integer("samples", {1, double(limits.max_samples)}).value_or(image.samples);
   r.finish();
@@ -250,7 +247,7 @@ Result<Scene> parse_scene(std::string_view text, const std::string& name,
       ObjectReader section(*v, "/camera", context);
       read_camera(section, scene.camera);
     }
-    scene.shading = read_enum(r, "shading", parse_shading, "flat, gouraud, phong", scene.shading);
+    scene.shading = read_enum(r, "shading", parse_shading, shading_names().c_str(), scene.shading);
     scene.cull = read_enum(r, "cull", parse_cull, "none, back, front", scene.cull);
     if (const Json* v = r.get("lighting")) {
       ObjectReader section(*v, "/lighting", context);
@@ -282,6 +279,15 @@ Result<Scene> parse_scene(std::string_view text, const std::string& name,
   }
   for (std::string& warning : scene.warnings) warning = json_detail::printable(warning);
   return scene;
+}
+
+std::optional<std::string> find_pixel_limit_problem(int width, int height, const SceneLimits& limits) {
+  if (std::int64_t(width) * height <= limits.max_pixels) return std::nullopt;
+  std::string problem = std::to_string(width) + "x" + std::to_string(height) + " is more than the limit of " +
+                        std::to_string(limits.max_pixels) + " pixels";
+  if (!limits.max_pixels_option.empty())
+    problem += " (raise it with " + std::string(limits.max_pixels_option) + ")";
+  return problem;
 }
 
 Result<Scene> load_scene(const std::filesystem::path& file, const SceneLimits& limits) {

@@ -2,6 +2,7 @@
 // `phong render` under the opengl profile: `phong compare` judges the two images.
 #include "gl_renderer.hpp"
 #include "phong/frontend/frame.hpp"
+#include "phong/frontend/frame_overrides.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -13,14 +14,13 @@ int main(int argc, char** argv) {
   std::string scene_path, output, size, shading;
   app.add_option("SCENE", scene_path, "scene file")->required();
   app.add_option("-o,--output", output, "output PNG")->required();
-  app.add_option("--shading", shading, "flat, gouraud or phong")
-      ->check(CLI::IsMember({"flat", "gouraud", "phong"}));
+  // --shading, --size and --samples are checked by the library, as phong's own.
+  app.add_option("--shading", shading, shading_names());
   app.add_option("--size", size, "WxH");
-  int samples = 1;
+  std::optional<std::int64_t> samples;
   app.add_option("--samples", samples,
-                 "samples per pixel: above 1, a multisampled framebuffer object (the scene's own "
-                 "samples are not used, so that comparisons default to one)")
-      ->check(CLI::Range(1, 64));
+                 "samples per pixel (default 1): above 1, a multisampled framebuffer object (the "
+                 "scene's own samples are not used, so that comparisons default to one)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -36,18 +36,25 @@ int main(int argc, char** argv) {
     return 2;
   }
   Scene& s = scene.value();
-  if (!shading.empty()) s.shading = *parse_shading(shading);
+  FrameOverrides overrides;
+  if (!shading.empty()) overrides.shading = shading;
   if (!size.empty()) {
-    auto parsed = parse_image_size(size);
+    auto parsed = parse_size_text(size);
     if (!parsed) {
-      std::fprintf(stderr, "phong_gl_reference: --size: \"%s\" is not WxH with 1 <= W, H <= 65536\n", size.c_str());
+      std::fprintf(stderr, "phong_gl_reference: --size: \"%s\" is not WxH, e.g. 1920x1080\n", size.c_str());
       return 2;
     }
-    std::tie(s.image.width, s.image.height) = *parsed;
+    std::tie(overrides.width, overrides.height) = *parsed;
   }
-  if (std::int64_t(s.image.width) * s.image.height > SceneLimits{}.max_pixels) {
-    std::fprintf(stderr, "phong_gl_reference: %dx%d is more than %lld pixels\n", s.image.width,
-                 s.image.height, static_cast<long long>(SceneLimits{}.max_pixels));
+  // The scene's samples stay (unused here): --samples is the framebuffer's, checked alike.
+  FrameOverrides framebuffer;
+  framebuffer.samples = samples;
+  SceneLimits limits;
+  limits.max_pixels_option = {};  // this tool has no --max-pixels
+  auto problem = check_frame_overrides(framebuffer, limits);
+  if (!problem) problem = apply_frame_overrides(overrides, s, limits);
+  if (problem) {
+    std::fprintf(stderr, "phong_gl_reference: %s\n", problem->message.c_str());
     return 2;
   }
   if (s.lights.size() > 8) {
@@ -61,7 +68,7 @@ int main(int argc, char** argv) {
   }
   const RenderSettings& settings = frame.value().settings;
   DrawInput input = frame.value().input();
-  gl::GlRenderer gl(settings.width, settings.height, samples);
+  gl::GlRenderer gl(settings.width, settings.height, int(samples.value_or(1)));
   if (!gl.ok()) {
     std::fprintf(stderr, "phong_gl_reference: %s\n", gl.error().c_str());
     return 1;

@@ -5,10 +5,6 @@
 #include "phong/raster/render.hpp"
 #include "phong/scene/world.hpp"
 
-#include <optional>
-#include <string_view>
-#include <utility>
-
 namespace phong {
 
 // What the image becomes decides the default clamp: 8- and 16-bit images clamp to [0,1] as
@@ -29,9 +25,6 @@ struct Frame {
 
 CameraView camera_view_of(const Camera& camera);
 CullMode cull_mode_of(CullFaces cull);
-
-// "1920x1080" as (width, height), each 1 to 65536; nullopt for anything else.
-std::optional<std::pair<int, int>> parse_image_size(std::string_view text);
 
 // Builds the world (loading every model, or taking it from files when given) and the settings;
 // threads and AOVs stay at their defaults for the caller to set.

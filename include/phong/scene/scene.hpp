@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -116,7 +117,14 @@ struct SceneLimits {
   int max_samples = 64;
   int max_lights = 64;
   int max_segments = 4096;
+  // What raises max_pixels, named in its message; empty where nothing does (the browser page,
+  // the OpenGL reference).
+  std::string_view max_pixels_option = "--max-pixels";
 };
+
+// The one message of an image over limits.max_pixels, the scene file's and the overrides':
+// "100000x100000 is more than the limit of 67108864 pixels (raise it with --max-pixels)".
+std::optional<std::string> find_pixel_limit_problem(int width, int height, const SceneLimits& limits);
 
 Result<Scene> load_scene(const std::filesystem::path& file, const SceneLimits& limits = {});
 // `name` is what messages call the text (a file name, or "<built-in>").
@@ -141,5 +149,7 @@ const char* name_of(ViewerModel);
 const char* name_of(LightType);
 const char* name_of(PrimitiveKind);
 const char* name_of(CullFaces);
+// Every shading's name, in order: "flat, gouraud, phong" (for messages and help texts).
+std::string shading_names();
 
 }  // namespace phong

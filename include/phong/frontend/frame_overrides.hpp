@@ -1,0 +1,50 @@
+// What the front ends change in a scene before drawing it: the command line's --size, --shading
+// and --samples, Python's width, height, shading and samples, the browser page's size, shading
+// and samples. Each is checked here, once, with one set of limits (kMaxImageSide a side,
+// SceneLimits' samples and pixels) and one form of message, the scene file's with the
+// override's name in place of the file and JSON pointer:
+//   width: 100000 is outside [1, 65536]
+//   samples: 0 is outside [1, 64]
+//   shading: "toon" is not one of flat, gouraud, phong
+//   100000x100000 is more than the limit of 67108864 pixels (raise it with --max-pixels)
+#pragma once
+
+#include "phong/raster/render.hpp"
+#include "phong/scene/scene.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+
+namespace phong {
+
+// 64-bit numbers, so that a width of 2^40 is refused with its own value in the message.
+struct FrameOverrides {
+  std::optional<std::int64_t> width, height;
+  std::optional<std::string> shading;  // a name parse_shading knows
+  std::optional<std::int64_t> samples;
+
+  bool any() const { return width || height || shading || samples; }
+};
+
+// "1920x1080" as (width, height): digits, one 'x', digits, each a number an int64 holds;
+// nullopt for anything else. The sides are not range-checked here: check_frame_overrides is.
+std::optional<std::pair<std::int64_t, std::int64_t>> parse_size_text(std::string_view text);
+
+// The first override that is out of range or unknown; nullopt when all are good.
+std::optional<Error> check_frame_overrides(const FrameOverrides& overrides,
+                                           const SceneLimits& limits = {});
+
+// Checks the overrides, sets them in the image and shading, and checks the image's pixels
+// (its own width or height where the overrides leave it) against limits.max_pixels. Nothing
+// changes when it returns an Error.
+std::optional<Error> apply_frame_overrides(const FrameOverrides& overrides, ImageSettings& image,
+                                           ShadingMode& shading, const SceneLimits& limits = {});
+inline std::optional<Error> apply_frame_overrides(const FrameOverrides& overrides, Scene& scene,
+                                                  const SceneLimits& limits = {}) {
+  return apply_frame_overrides(overrides, scene.image, scene.shading, limits);
+}
+
+}  // namespace phong
