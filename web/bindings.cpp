@@ -11,7 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace phong::web {
@@ -72,6 +74,32 @@ std::string barycentric(const std::string& a, const std::string& b, const std::s
 
 std::string builtin_scene() { return std::string(builtin_scene_text()); }
 
+// A frame's overrides as JSON text, {"width": 640, "height": 360, "shading": "phong",
+// "samples": 4}, each optional: the library checks their values (check_frame_overrides), this
+// only their JSON types.
+Result<FrameOverrides> read_overrides(const std::string& text) {
+  auto j = json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return Error{"the overrides are not a JSON object"};
+  FrameOverrides o;
+  const std::pair<const char*, std::optional<std::int64_t>*> numbers[] = {
+      {"width", &o.width}, {"height", &o.height}, {"samples", &o.samples}};
+  for (auto [key, field] : numbers) {
+    auto v = j.find(key);
+    if (v == j.end() || v->is_null()) continue;
+    if (!v->is_number()) return Error{std::string(key) + ": expected an integer, found " + v->type_name()};
+    double x = v->get<double>();
+    // Whole numbers as large as 2^62 keep their value for the library's message.
+    if (!(x == std::floor(x)) || !(std::abs(x) < 0x1p62))
+      return Error{std::string(key) + ": " + v->dump() + " is not an integer"};
+    *field = std::int64_t(x);
+  }
+  if (auto v = j.find("shading"); v != j.end() && !v->is_null()) {
+    if (!v->is_string()) return Error{std::string("shading: expected a string, found ") + v->type_name()};
+    o.shading = v->get<std::string>();
+  }
+  return o;
+}
+
 class LabBinding {
  public:
   std::string set_scene(const std::string& text, const std::string& name) {
@@ -82,20 +110,25 @@ class LabBinding {
 
   void forget_world() { lab_.forget_world(); }
 
-  // On success the bytes are read with view_pixels() and color_pixels().
-  std::string render(int width, int height, const std::string& shading, const std::string& view,
-                     double difference_scale, int samples) {
+  // What render() would say of these overrides, without drawing: {"value": null} or the error.
+  std::string check(const std::string& overrides) const {
+    auto o = read_overrides(overrides);
+    if (!o) return error_envelope(o.error().message);
+    if (auto e = lab_.check(o.value())) return error_envelope(e->message);
+    return value_envelope("null");
+  }
+
+  // overrides: read_overrides' JSON. On success the bytes are read with view_pixels() and
+  // color_pixels().
+  std::string render(const std::string& overrides, const std::string& view, double difference_scale) {
     RenderRequest r;
-    r.width = width;
-    r.height = height;
-    auto mode = parse_shading(shading);
-    if (!mode) return error_envelope("shading \"" + shading + "\" is not flat, gouraud or phong");
-    r.shading = *mode;
+    auto o = read_overrides(overrides);
+    if (!o) return error_envelope(o.error().message);
+    r.overrides = std::move(o).value();
     auto v = parse_view(view);
     if (!v) return error_envelope("view \"" + view + "\" is not one the page knows");
     r.view = *v;
     r.difference_scale = float(difference_scale);
-    r.samples = samples;
     auto out = lab_.render(r);
     if (!out) return error_envelope(out.error().message);
     view_ = out.value();
@@ -130,8 +163,10 @@ class LabBinding {
   std::string explain(int x, int y, const std::string& shading) {
     std::optional<ShadingMode> mode;
     if (!shading.empty()) {
+      FrameOverrides o;
+      o.shading = shading;
+      if (auto e = check_frame_overrides(o)) return error_envelope(e->message);
       mode = parse_shading(shading);
-      if (!mode) return error_envelope("shading \"" + shading + "\" is not flat, gouraud or phong");
     }
     auto r = lab_.explain(x, y, mode);
     if (!r) return error_envelope(r.error().message);
@@ -158,6 +193,7 @@ EMSCRIPTEN_BINDINGS(phong_lab) {
       .constructor<>()
       .function("setScene", &LabBinding::set_scene)
       .function("forgetWorld", &LabBinding::forget_world)
+      .function("check", &LabBinding::check)
       .function("render", &LabBinding::render)
       .function("viewPixels", &LabBinding::view_pixels)
       .function("colorPixels", &LabBinding::color_pixels)

@@ -78,13 +78,12 @@ Result<std::vector<std::string>> Lab::set_scene(const std::string& scene_json, c
   return warnings;
 }
 
-const RenderOutput& Lab::draw(int width, int height, ShadingMode shading, int samples,
-                              AovSelection aovs) {
+const RenderOutput& Lab::draw(const ImageSettings& image, ShadingMode shading, AovSelection aovs) {
   RenderSettings& s = frame_->settings;
-  s.width = width;
-  s.height = height;
+  s.width = image.width;
+  s.height = image.height;
   s.shading = shading;
-  s.samples = samples > 0 ? samples : frame_->scene.image.samples;
+  s.samples = image.samples;
   s.aovs = aovs;
   s.threads = 1;  // the page's module is built without threads
   const RenderOutput& out = renderer_.render(frame_->input());
@@ -92,16 +91,29 @@ const RenderOutput& Lab::draw(int width, int height, ShadingMode shading, int sa
   return out;
 }
 
-Result<const std::vector<std::uint8_t>*> Lab::render(const RenderRequest& r) {
+Result<Lab::Drawn> Lab::drawn_with(const FrameOverrides& overrides) const {
   if (!frame_) return Error{"no scene"};
-  if (r.width < 1 || r.height < 1 || std::int64_t(r.width) * r.height > 4096LL * 4096LL)
-    return Error{std::to_string(r.width) + "x" + std::to_string(r.height) +
-                 " is not a size the page draws (1 to 4096^2 pixels)"};
-  if (r.samples < 0 || r.samples > 64) return Error{"samples must be 1 to 64"};
+  // A copy: the scene's own image and shading stay, for the next frame's overrides.
+  Drawn d{frame_->scene.image, frame_->scene.shading};
+  if (auto e = apply_frame_overrides(overrides, d.image, d.shading, kPageSceneLimits)) return *e;
+  return d;
+}
+
+std::optional<Error> Lab::check(const FrameOverrides& overrides) const {
+  auto d = drawn_with(overrides);
+  if (!d) return d.error();
+  return std::nullopt;
+}
+
+Result<const std::vector<std::uint8_t>*> Lab::render(const RenderRequest& r) {
+  auto drawn = drawn_with(r.overrides);
+  if (!drawn) return drawn.error();
+  const ImageSettings& image = drawn.value().image;
+  const ShadingMode shading = drawn.value().shading;
 
   if (r.view == View::gouraud || r.view == View::phong || r.view == View::difference) {
-    Image gouraud = draw(r.width, r.height, ShadingMode::gouraud, r.samples, {}).color;
-    const RenderOutput& phong = draw(r.width, r.height, ShadingMode::phong, r.samples, {});
+    Image gouraud = draw(image, ShadingMode::gouraud, {}).color;
+    const RenderOutput& phong = draw(image, ShadingMode::phong, {});
     to_rgba(phong.color, false, color_rgba_);
     if (r.view == View::phong) {
       view_rgba_ = color_rgba_;
@@ -125,7 +137,7 @@ Result<const std::vector<std::uint8_t>*> Lab::render(const RenderRequest& r) {
   aovs.diffuse = r.view == View::diffuse;
   aovs.specular = r.view == View::specular;
   aovs.normal = r.view == View::normal;
-  const RenderOutput& out = draw(r.width, r.height, r.shading, r.samples, aovs);
+  const RenderOutput& out = draw(image, shading, aovs);
   to_rgba(out.color, false, color_rgba_);
   const std::optional<Image>* aov = nullptr;
   switch (r.view) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "phong/frontend/frame.hpp"
+#include "phong/frontend/frame_overrides.hpp"
 #include "phong/raster/render.hpp"
 
 #include <cstdint>
@@ -20,12 +21,19 @@ enum class View { image, emissive, ambient, diffuse, specular, normal, gouraud, 
 std::optional<View> parse_view(std::string_view name);
 
 struct RenderRequest {
-  int width = 640, height = 360;
-  ShadingMode shading = ShadingMode::phong;
+  FrameOverrides overrides;  // size, shading, samples: the scene's where not given
   View view = View::image;
   float difference_scale = 8;  // only for View::difference
-  int samples = 0;             // 0: the scene's
 };
+
+// The page's limits: the command line's, with fewer pixels a frame, so that a frame, its views
+// and their bytes fit in the module's 2 GiB (nothing on the page raises it).
+inline const SceneLimits kPageSceneLimits = [] {
+  SceneLimits limits;
+  limits.max_pixels = 4096LL * 4096LL;
+  limits.max_pixels_option = {};
+  return limits;
+}();
 
 class Lab {
  public:
@@ -39,6 +47,9 @@ class Lab {
   // After a model file is (re)written: the next set_scene rebuilds the world.
   void forget_world() { world_key_.clear(); }
 
+  // The check render() makes of its overrides, against the current scene: the library's
+  // (apply_frame_overrides) with kPageSceneLimits.
+  std::optional<Error> check(const FrameOverrides& overrides) const;
   // Renders and returns the view's RGBA bytes, top row first (valid until the next render).
   Result<const std::vector<std::uint8_t>*> render(const RenderRequest& request);
   // The colour image's bytes of the last render (for View::difference, of the Phong half).
@@ -60,7 +71,13 @@ class Lab {
   static const char* model_dir() { return "/models"; }
 
  private:
-  const RenderOutput& draw(int width, int height, ShadingMode shading, int samples, AovSelection aovs);
+  // What a frame with these overrides draws: the scene's image and shading, overridden.
+  struct Drawn {
+    ImageSettings image;
+    ShadingMode shading;
+  };
+  Result<Drawn> drawn_with(const FrameOverrides& overrides) const;
+  const RenderOutput& draw(const ImageSettings& image, ShadingMode shading, AovSelection aovs);
 
   std::optional<Frame> frame_;
   std::string world_key_;  // the objects and materials the world was built from

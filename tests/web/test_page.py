@@ -270,6 +270,22 @@ class PhongLabPage(unittest.TestCase):
         self.assertEqual(len(scene["lights"]), 3)
         self.assert_matches_cli(rgba, w, h, [saved], "saved")
 
+    def test_a_bad_size_or_shading_gives_the_command_lines_message(self):
+        # The library checks the page's overrides as it checks --size and --shading (and
+        # Python's keyword arguments): the same words, and the page keeps what it had.
+        d = self.driver
+        _, _, before = ps.page_render(d)
+        for call, flags in [("{width: 0, height: 10}", ["--size", "0x10"]),
+                            ("{width: 10, height: 65537}", ["--size", "10x65537"]),
+                            ("{shading: 'toon'}", ["--shading", "toon"])]:
+            error = d.execute_script(
+                "try { phongLab.render(%s); return null; } catch (e) { return e.message; }" % call)
+            cli = ps.run_cli(ARGS.phong, "render", "-q", "-o", self.out("refused.png"), *flags)
+            self.assertEqual(cli.returncode, 2, cli.stderr)
+            self.assertEqual(error, cli.stderr.strip()[len("phong: "):], call)
+        _, _, after = ps.page_render(d)
+        self.assertEqual(before, after, "a refused size changed the page")
+
     def test_views_and_frame_time_are_shown(self):
         d = self.driver
         for view in ["side", "wipe", "difference", "normal", "specular"]:

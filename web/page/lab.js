@@ -134,7 +134,9 @@
     const w = Math.max(1, Math.round(state.width / scale)), h = Math.max(1, Math.round(state.height / scale));
     const shading = state.scene.shading || 'phong';
     const view = state.view;
-    const stats = unwrap(lab.render(w, h, shading, libraryView[view] || view, state.diffScale, small ? 1 : 0));
+    // The size, shading and samples are overrides, which the library checks (as --size does).
+    const overrides = { width: w, height: h, shading, samples: small ? 1 : undefined };
+    const stats = unwrap(lab.render(JSON.stringify(overrides), libraryView[view] || view, state.diffScale));
     const viewPixels = lab.viewPixels();
     const colorPixels = lab.colorPixels();
 
@@ -652,8 +654,7 @@
     $('material-choice').addEventListener('change', () => { state.material = Number($('material-choice').value); buildMaterialControls(); });
     $('light-choice').addEventListener('change', () => { state.light = Number($('light-choice').value); buildLightControls(); });
     $('add-light').addEventListener('click', () => {
-      const lights = state.scene.lights;
-      if (lights.length >= 64) { showError('At most 64 lights (the command line\'s limit).'); return; }
+      const lights = state.scene.lights;  // the library refuses more than its limit, and says so
       const l = { type: 'point', diffuse: [0.8, 0.8, 0.8], specular: [1, 1, 1] };
       setLightType(l, 'point');
       lights.push(l);
@@ -758,11 +759,11 @@
     scene() { return sceneForLibrary(); },
     savedSceneText,
     render({ width, height, shading } = {}) {
-      if (width !== undefined || height !== undefined) {
-        const w = width ?? state.width, h = height ?? state.height;
-        if (!(Number.isInteger(w) && Number.isInteger(h) && w > 0 && h > 0)) throw new Error('width and height are positive integers');
-        state.width = w; state.height = h;
-      }
+      // The library's check and message, as the command line's and Python's; nothing changes
+      // when it refuses.
+      unwrap(lab.check(JSON.stringify({ width, height, shading })));
+      if (width !== undefined) state.width = width;
+      if (height !== undefined) state.height = height;
       const previous = state.scene.shading;
       if (shading !== undefined) state.scene.shading = shading;
       try { commit(); } catch (e) { state.scene.shading = previous; throw e; }
