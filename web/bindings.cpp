@@ -185,6 +185,7 @@ class LabBinding {
 EMSCRIPTEN_BINDINGS(phong_lab) {
   using namespace phong::web;
   emscripten::function("builtinScene", &builtin_scene);
+  emscripten::function("sceneDefaults", emscripten::optional_override([] { return phong::scene_defaults_json(); }));
   emscripten::function("lerp", &lerp);
   emscripten::function("inverseLerp", &inverse_lerp);
   emscripten::function("barycentric", &barycentric);

@@ -1,5 +1,5 @@
 phong_add_module(scene
-  SOURCES builtin_scene.cpp json_reader.cpp names.cpp scene_file.cpp world.cpp
+  SOURCES builtin_scene.cpp json_reader.cpp names.cpp scene_defaults.cpp scene_file.cpp world.cpp
   DEPENDS phong::math phong::lighting phong::mesh
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json
   TESTS scene_file_test.cpp)

@@ -1,6 +1,7 @@
 #include "phong/scene/scene.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 
@@ -378,6 +379,88 @@ TEST(MeshFiles, KeepsNoFailedRead) {
   std::filesystem::remove(missing);
   ASSERT_TRUE(now) << now.error().message;
   EXPECT_EQ(now.value()->mesh.triangle_count(), 1u);
+}
+
+// The defaults the browser page asks for are the reader's: a scene written from them reads back,
+// without a warning, as a scene that leaves everything out.
+TEST(SceneDefaults, AreWhatTheReaderFallsBackOn) {
+  using nlohmann::json;
+  const json d = json::parse(scene_defaults_json());
+  json scene = {{"image", d["image"]},   {"camera", d["camera"]},     {"shading", d["shading"]},
+                {"cull", d["cull"]},     {"lighting", d["lighting"]}, {"materials", {{"m", d["material"]}}},
+                {"lights", json::array()}};
+  for (const char* type : {"directional", "point", "spot"}) scene["lights"].push_back(d["lights"][type]);
+  json object = d["object"];
+  object["primitive"] = "torus";
+  object["material"] = "m";
+  scene["objects"] = {object};
+  auto r = parse(scene.dump());
+  ASSERT_TRUE(r) << r.error().message;
+  const Scene& s = r.value();
+  EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+  const Scene empty;
+  EXPECT_EQ(s.image.width, empty.image.width);
+  EXPECT_EQ(s.image.height, empty.image.height);
+  EXPECT_EQ(s.image.background, empty.image.background);
+  EXPECT_EQ(s.image.samples, empty.image.samples);
+  EXPECT_EQ(s.camera.eye, empty.camera.eye);
+  EXPECT_EQ(s.camera.target, empty.camera.target);
+  EXPECT_EQ(s.camera.up, empty.camera.up);
+  EXPECT_EQ(s.camera.fov_y_deg, empty.camera.fov_y_deg);
+  EXPECT_EQ(s.camera.near, empty.camera.near);
+  EXPECT_EQ(s.camera.far, empty.camera.far);
+  EXPECT_EQ(s.shading, empty.shading);
+  EXPECT_EQ(s.cull, empty.cull);
+  EXPECT_EQ(s.lighting.profile, empty.lighting.profile);
+  const Material m, read = s.materials.at(0).material;
+  EXPECT_EQ(read.ambient, m.ambient);
+  EXPECT_EQ(read.diffuse, m.diffuse);
+  EXPECT_EQ(read.specular, m.specular);
+  EXPECT_EQ(read.emissive, m.emissive);
+  EXPECT_EQ(read.shininess, m.shininess);
+  ASSERT_EQ(s.lights.size(), 3u);
+  for (const Light& l : s.lights) {
+    // Each as the reader builds it from {"type": ...} alone.
+    auto alone = parse(json{{"lights", {{{"type", name_of(l.type)}}}}}.dump());
+    ASSERT_TRUE(alone) << alone.error().message;
+    const Light& a = alone.value().lights.at(0);
+    EXPECT_EQ(l.position, a.position) << name_of(l.type);
+    EXPECT_EQ(l.direction, a.direction) << name_of(l.type);
+    EXPECT_EQ(l.ambient, a.ambient) << name_of(l.type);
+    EXPECT_EQ(l.diffuse, a.diffuse) << name_of(l.type);
+    EXPECT_EQ(l.specular, a.specular) << name_of(l.type);
+    EXPECT_EQ(l.attenuation.constant, a.attenuation.constant) << name_of(l.type);
+    EXPECT_EQ(l.attenuation.linear, a.attenuation.linear) << name_of(l.type);
+    EXPECT_EQ(l.attenuation.quadratic, a.attenuation.quadratic) << name_of(l.type);
+    EXPECT_EQ(l.cos_cutoff, a.cos_cutoff) << name_of(l.type);
+    EXPECT_EQ(l.spot_exponent, a.spot_exponent) << name_of(l.type);
+  }
+  const auto& p = std::get<PrimitiveSpec>(s.objects.at(0).source);
+  const PrimitiveSpec dp;
+  EXPECT_EQ(p.size, dp.size);
+  EXPECT_EQ(p.radius, dp.radius);
+  EXPECT_EQ(p.minor_radius, dp.minor_radius);
+  EXPECT_EQ(p.segments, dp.segments);
+  EXPECT_EQ(s.objects.at(0).crease_angle_deg, ObjectSpec{}.crease_angle_deg);
+}
+
+// Each light type's defaults have exactly the keys that apply to it: any other type's key is
+// one the reader warns about and ignores.
+TEST(SceneDefaults, ListTheKeysThatApplyToEachLightType) {
+  using nlohmann::json;
+  const json lights = json::parse(scene_defaults_json())["lights"];
+  for (const auto& [type, light] : lights.items()) {
+    for (const auto& [other_type, other] : lights.items()) {
+      for (const auto& [key, value] : other.items()) {
+        if (light.contains(key)) continue;
+        json l = light;
+        l[key] = value;
+        auto r = parse(json{{"lights", {l}}}.dump());
+        ASSERT_TRUE(r) << r.error().message;
+        EXPECT_EQ(r.value().warnings.size(), 1u) << type << " with " << other_type << "'s " << key;
+      }
+    }
+  }
 }
 
 }  // namespace

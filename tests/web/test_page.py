@@ -286,6 +286,20 @@ class PhongLabPage(unittest.TestCase):
         _, _, after = ps.page_render(d)
         self.assertEqual(before, after, "a refused size changed the page")
 
+    def test_controls_show_the_librarys_defaults(self):
+        # A material and a spot light that leave everything out: the controls show what the
+        # library draws with (scene_defaults_json), not numbers of the page's own.
+        d = self.driver
+        d.execute_script("phongLab.setScene({materials: {plain: {}}, lights: [{type: 'spot'}],"
+                         " objects: [{primitive: 'sphere', material: 'plain'}]})")
+        rho_d = d.find_element(By.XPATH, "//div[@id='material-controls']//label[contains(., 'diffuse reflectance')]")
+        self.assertAlmostEqual(float(d.find_element(By.ID, rho_d.get_attribute("for")).get_attribute("value")), 0.8)
+        k_c = d.find_element(By.CSS_SELECTOR, "#light-controls input[aria-label='k_c constant attenuation']")
+        self.assertEqual(float(k_c.get_attribute("value")), 1)
+        no_cone = d.find_element(By.XPATH, "//div[@id='light-controls']//label[contains(., 'no cone')]")
+        self.assertIn("cutoff 180", no_cone.text)
+        self.assertTrue(no_cone.find_element(By.TAG_NAME, "input").is_selected())
+
     def test_views_and_frame_time_are_shown(self):
         d = self.driver
         for view in ["side", "wipe", "difference", "normal", "specular"]:

@@ -16,6 +16,9 @@
 
   let module = null;  // the emscripten module
   let lab = null;     // its Lab: the scene, the renderer, the probe
+  // The scene format's defaults, as the library has them (scene_defaults_json): what a key the
+  // scene leaves out means, so that a control shows the value the library draws with.
+  let defaults = null;
   const state = {
     scene: null,          // the scene-file object the page edits (lights include those off)
     lightOn: [],          // per light of scene.lights: drawn or not
@@ -132,7 +135,7 @@
     const t0 = performance.now();
     const scale = small ? 2 : 1;
     const w = Math.max(1, Math.round(state.width / scale)), h = Math.max(1, Math.round(state.height / scale));
-    const shading = state.scene.shading || 'phong';
+    const shading = state.scene.shading || defaults.shading;
     const view = state.view;
     // The size, shading and samples are overrides, which the library checks (as --size does).
     const overrides = { width: w, height: h, shading, samples: small ? 1 : undefined };
@@ -216,8 +219,8 @@
 
   function camera() {
     const c = state.scene.camera || (state.scene.camera = {});
-    c.eye = c.eye || [0, 1.5, 4];
-    c.target = c.target || [0, 0.5, 0];
+    c.eye = c.eye || clone(defaults.camera.eye);
+    c.target = c.target || clone(defaults.camera.target);
     return c;
   }
   // The camera orbits its target about the world's y axis (the scenes' up).
@@ -242,7 +245,7 @@
   function pan(dx, dy) {
     const c = camera();
     const forward = norm(sub(c.target, c.eye));
-    const right = norm(cross(forward, c.up || [0, 1, 0]));
+    const right = norm(cross(forward, c.up || defaults.camera.up));
     const up = cross(right, forward);
     const r = len(sub(c.eye, c.target));
     const move = add(mul(right, -dx * r * 0.002), mul(up, dy * r * 0.002));
@@ -514,29 +517,31 @@
     box.textContent = '';
     if (!names.length) { box.append(el('p', { className: 'hint', textContent: 'This scene names no materials: its models use their own (MTL) or the default.' })); return; }
     const m = state.scene.materials[names[state.material]];
-    const get = (k, d) => (m[k] !== undefined ? m[k] : d);
+    const get = (k) => (m[k] !== undefined ? m[k] : defaults.material[k]);
     box.append(
-      colorControl('ρ_a', 'ambient reflectance', get('ambient', 0.2), 1, (c) => edit(() => { m.ambient = c; })),
-      colorControl('ρ_d', 'diffuse reflectance', get('diffuse', 0.8), 1, (c) => edit(() => { m.diffuse = c; })),
-      colorControl('ρ_s', 'specular reflectance', get('specular', 0), 1, (c) => edit(() => { m.specular = c; })),
-      colorControl('I_e', 'emissive', get('emissive', 0), 2, (c) => edit(() => { m.emissive = c; })),
-      numberControl('f', 'shininess', get('shininess', 0), { min: 0, max: 256, step: 1 }, (v) => edit(() => { m.shininess = v; })));
+      colorControl('ρ_a', 'ambient reflectance', get('ambient'), 1, (c) => edit(() => { m.ambient = c; })),
+      colorControl('ρ_d', 'diffuse reflectance', get('diffuse'), 1, (c) => edit(() => { m.diffuse = c; })),
+      colorControl('ρ_s', 'specular reflectance', get('specular'), 1, (c) => edit(() => { m.specular = c; })),
+      colorControl('I_e', 'emissive', get('emissive'), 2, (c) => edit(() => { m.emissive = c; })),
+      numberControl('f', 'shininess', get('shininess'), { min: 0, max: 256, step: 1 }, (v) => edit(() => { m.shininess = v; })));
   }
 
-  const lightDefaults = {
-    point: { position: [2, 3, 2], attenuation: { constant: 1, linear: 0, quadratic: 0 } },
-    spot: { position: [0, 4, 2], direction: [0, -1, -0.4], cutoff_deg: 25, exponent: 10, attenuation: { constant: 1, linear: 0, quadratic: 0 } },
+  // Where the page places a new light, or one whose type changes (the page's choice, not the
+  // format's defaults: a point light at the origin would sit inside the scene).
+  const lightStart = {
+    point: { position: [2, 3, 2] },
+    spot: { position: [0, 4, 2], direction: [0, -1, -0.4], cutoff_deg: 25, exponent: 10 },
     directional: { direction: [-0.4, -1, -0.6] },
   };
-  const applies = {
-    position: ['point', 'spot'], attenuation: ['point', 'spot'], direction: ['directional', 'spot'],
-    cutoff_deg: ['spot'], exponent: ['spot'],
-  };
+  // The library's light of a type has exactly the keys that apply to it.
+  const lightDefaults = (type) => defaults.lights[type] || {};
+  const lightKeys = () => new Set(Object.values(defaults.lights).flatMap((l) => Object.keys(l)));
 
   function setLightType(light, type) {
     light.type = type;
-    for (const [k, types] of Object.entries(applies)) if (!types.includes(type)) delete light[k];
-    for (const [k, v] of Object.entries(lightDefaults[type])) if (light[k] === undefined) light[k] = clone(v);
+    for (const k of lightKeys()) if (k !== 'type' && !(k in lightDefaults(type))) delete light[k];
+    const start = Object.assign({ attenuation: lightDefaults(type).attenuation }, lightStart[type]);
+    for (const [k, v] of Object.entries(start)) if (k in lightDefaults(type) && light[k] === undefined) light[k] = clone(v);
   }
 
   function buildLightControls() {
@@ -562,44 +567,49 @@
     type.value = l.type;
     type.addEventListener('change', () => { edit(() => setLightType(l, type.value)); buildLightControls(); });
     box.append(el('label', { className: 'row' }, [on, ' on']), el('label', { className: 'row' }, ['type ', type]));
-    if (l.type !== 'directional')
-      box.append(vectorControl('p', 'position', l.position || [0, 0, 0], (v) => edit(() => { l.position = v; })));
-    if (l.type !== 'point')
-      box.append(vectorControl('s', 'direction (travel)', l.direction || [0, 0, -1], (v) => edit(() => { l.direction = v; })));
-    const get = (k, d) => (l[k] !== undefined ? l[k] : d);
+    const D = lightDefaults(l.type);
+    const get = (k) => (l[k] !== undefined ? l[k] : D[k]);
+    if ('position' in D)
+      box.append(vectorControl('p', 'position', get('position'), (v) => edit(() => { l.position = v; })));
+    if ('direction' in D)
+      box.append(vectorControl('s', 'direction (travel)', get('direction'), (v) => edit(() => { l.direction = v; })));
     box.append(
-      colorControl('I_a', 'ambient intensity', get('ambient', 0), 2, (c) => edit(() => { l.ambient = c; })),
-      colorControl('I_d', 'diffuse intensity', get('diffuse', 1), 2, (c) => edit(() => { l.diffuse = c; })),
-      colorControl('I_s', 'specular intensity', get('specular', 1), 2, (c) => edit(() => { l.specular = c; })));
-    if (l.type !== 'directional') {
-      const att = () => l.attenuation || (l.attenuation = { constant: 1, linear: 0, quadratic: 0 });
-      const a = att();
+      colorControl('I_a', 'ambient intensity', get('ambient'), 2, (c) => edit(() => { l.ambient = c; })),
+      colorControl('I_d', 'diffuse intensity', get('diffuse'), 2, (c) => edit(() => { l.diffuse = c; })),
+      colorControl('I_s', 'specular intensity', get('specular'), 2, (c) => edit(() => { l.specular = c; })));
+    if ('attenuation' in D) {
+      const att = () => l.attenuation || (l.attenuation = clone(D.attenuation));
+      const a = Object.assign({}, D.attenuation, att());
       box.append(
-        numberControl('k_c', 'constant attenuation', a.constant ?? 1, { min: 0, max: 4, step: 0.01 }, (v) => edit(() => { att().constant = v; })),
-        numberControl('k_l', 'linear attenuation', a.linear ?? 0, { min: 0, max: 2, step: 0.005 }, (v) => edit(() => { att().linear = v; })),
-        numberControl('k_q', 'quadratic attenuation', a.quadratic ?? 0, { min: 0, max: 2, step: 0.005 }, (v) => edit(() => { att().quadratic = v; })));
+        numberControl('k_c', 'constant attenuation', a.constant, { min: 0, max: 4, step: 0.01 }, (v) => edit(() => { att().constant = v; })),
+        numberControl('k_l', 'linear attenuation', a.linear, { min: 0, max: 2, step: 0.005 }, (v) => edit(() => { att().linear = v; })),
+        numberControl('k_q', 'quadratic attenuation', a.quadratic, { min: 0, max: 2, step: 0.005 }, (v) => edit(() => { att().quadratic = v; })));
     }
-    if (l.type === 'spot') {
-      const cone = el('input', { type: 'checkbox', checked: get('cutoff_deg', 180) === 180 });
+    if ('cutoff_deg' in D) {
+      // The default cutoff, 180, is no cone at all (OpenGL's); a cone is 0 to 90 degrees.
+      const noCone = D.cutoff_deg;
+      const cone = el('input', { type: 'checkbox', checked: get('cutoff_deg') === noCone });
       box.append(
-        numberControl('ψ', 'cutoff (degrees, 0 to 90)', Math.min(90, get('cutoff_deg', 180)), { min: 0, max: 90, step: 0.5 },
+        numberControl('ψ', 'cutoff (degrees, 0 to 90)', Math.min(90, get('cutoff_deg')), { min: 0, max: 90, step: 0.5 },
                       (v) => edit(() => { l.cutoff_deg = v; cone.checked = false; })),
-        el('label', { className: 'row' }, [cone, ' no cone (cutoff 180)']),
-        numberControl('c', 'spot exponent', get('exponent', 0), { min: 0, max: 128, step: 1 }, (v) => edit(() => { l.exponent = v; })));
-      cone.addEventListener('change', () => { edit(() => { l.cutoff_deg = cone.checked ? 180 : 45; }); buildLightControls(); });
+        el('label', { className: 'row' }, [cone, ` no cone (cutoff ${noCone})`]),
+        numberControl('c', 'spot exponent', get('exponent'), { min: 0, max: 128, step: 1 }, (v) => edit(() => { l.exponent = v; })));
+      cone.addEventListener('change', () => { edit(() => { l.cutoff_deg = cone.checked ? noCone : 45; }); buildLightControls(); });
     }
   }
 
   function buildRuleControls() {
     const L = state.scene.lighting || (state.scene.lighting = {});
-    $('profile').value = L.profile || 'notes';
+    $('profile').value = L.profile || defaults.lighting.profile;
     for (const s of document.querySelectorAll('[data-rule]')) {
       const v = L[s.dataset.rule];
       s.value = v === undefined ? '' : String(v);
     }
     const box = $('global-ambient');
     box.textContent = '';
-    box.append(colorControl('I_a,global', 'global ambient', L.global_ambient !== undefined ? L.global_ambient : 0.2, 1,
+    // Left out, it is the profile's: the library's rules in force say which.
+    const inForce = JSON.parse(lab.rules()) || {};
+    box.append(colorControl('I_a,global', 'global ambient', L.global_ambient !== undefined ? L.global_ambient : inForce.global_ambient, 1,
                             (c) => edit(() => { L.global_ambient = c; })));
   }
 
@@ -615,7 +625,7 @@
     buildRuleControls();
     buildMaterialControls();
     buildLightControls();
-    for (const r of document.querySelectorAll('input[name=shading]')) r.checked = r.value === (state.scene.shading || 'phong');
+    for (const r of document.querySelectorAll('input[name=shading]')) r.checked = r.value === (state.scene.shading || defaults.shading);
   }
 
   function installStaticControls() {
@@ -767,7 +777,7 @@
       const previous = state.scene.shading;
       if (shading !== undefined) state.scene.shading = shading;
       try { commit(); } catch (e) { state.scene.shading = previous; throw e; }
-      for (const r of document.querySelectorAll('input[name=shading]')) r.checked = r.value === (state.scene.shading || 'phong');
+      for (const r of document.querySelectorAll('input[name=shading]')) r.checked = r.value === (state.scene.shading || defaults.shading);
       const f = renderNow();
       return { width: f.width, height: f.height, rgba: new Uint8ClampedArray(f.colorPixels) };
     },
@@ -805,6 +815,7 @@
   async function start() {
     try {
       module = await createPhongModule();
+      defaults = JSON.parse(module.sceneDefaults());
       lab = new module.Lab();
       module.FS.mkdirTree(module.modelDir());
       installStaticControls();

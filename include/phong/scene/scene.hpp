@@ -126,6 +126,13 @@ struct SceneLimits {
 // "100000x100000 is more than the limit of 67108864 pixels (raise it with --max-pixels)".
 std::optional<std::string> find_pixel_limit_problem(int width, int height, const SceneLimits& limits);
 
+// The format's defaults (docs/scene-format.md) as one JSON object, from the values the reader
+// falls back on: "image", "camera", "shading", "cull", "lighting" (its profile: the rules are
+// the profile's), "material", "lights" (per type, a light of that type with exactly the keys that
+// apply to it) and "object" (a primitive's size, radius, minor_radius, segments and the
+// crease_angle_deg). For the browser page, which asks for a default rather than restating it.
+std::string scene_defaults_json();
+
 Result<Scene> load_scene(const std::filesystem::path& file, const SceneLimits& limits = {});
 // `name` is what messages call the text (a file name, or "<built-in>").
 Result<Scene> parse_scene(std::string_view text, const std::string& name,
