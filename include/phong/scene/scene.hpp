@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -116,7 +117,21 @@ struct SceneLimits {
   int max_samples = 64;
   int max_lights = 64;
   int max_segments = 4096;
+  // What raises max_pixels, named in its message; empty where nothing does (the browser page,
+  // the OpenGL reference).
+  std::string_view max_pixels_option = "--max-pixels";
 };
+
+// The one message of an image over limits.max_pixels, the scene file's and the overrides':
+// "100000x100000 is more than the limit of 67108864 pixels (raise it with --max-pixels)".
+std::optional<std::string> find_pixel_limit_problem(int width, int height, const SceneLimits& limits);
+
+// The format's defaults (docs/scene-format.md) as one JSON object, from the values the reader
+// falls back on: "image", "camera", "shading", "cull", "lighting" (its profile: the rules are
+// the profile's), "material", "lights" (per type, a light of that type with exactly the keys that
+// apply to it) and "object" (a primitive's size, radius, minor_radius, segments and the
+// crease_angle_deg). For the browser page, which asks for a default rather than restating it.
+std::string scene_defaults_json();
 
 Result<Scene> load_scene(const std::filesystem::path& file, const SceneLimits& limits = {});
 // `name` is what messages call the text (a file name, or "<built-in>").
@@ -141,5 +156,7 @@ const char* name_of(ViewerModel);
 const char* name_of(LightType);
 const char* name_of(PrimitiveKind);
 const char* name_of(CullFaces);
+// Every shading's name, in order: "flat, gouraud, phong" (for messages and help texts).
+std::string shading_names();
 
 }  // namespace phong
