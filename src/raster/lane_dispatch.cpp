@@ -2,17 +2,19 @@
 // kernel's target, so that one PHONG_SIMD choice (or the processor) sets both.
 #include "lane_kernels.hpp"
 
+#if PHONG_SIMD_DISPATCH
+// PHONG_SIMD_EACH_TARGET, from cmake/warnings.cmake's list (the lighting kernel's targets).
+#include "phong_simd_targets.h"
+#endif
+
 namespace phong::raster {
 
-#define PHONG_DECLARE_RASTER_LANES(target) \
-  namespace target {                       \
-  extern const RasterLanes kRasterLanes;   \
+#define PHONG_DECLARE_RASTER_LANES(target, ...) \
+  namespace target {                            \
+  extern const RasterLanes kRasterLanes;        \
   }
 #if PHONG_SIMD_DISPATCH
-PHONG_DECLARE_RASTER_LANES(scalar)
-PHONG_DECLARE_RASTER_LANES(sse4)
-PHONG_DECLARE_RASTER_LANES(avx2)
-PHONG_DECLARE_RASTER_LANES(avx512)
+PHONG_SIMD_EACH_TARGET(PHONG_DECLARE_RASTER_LANES)
 #else
 PHONG_DECLARE_RASTER_LANES(native)
 #endif
@@ -31,12 +33,12 @@ LanePattern lane_pattern(int lanes, const std::array<int, 2>* offsets, int sampl
 
 const RasterLanes& raster_lanes(SimdTarget target) {
 #if PHONG_SIMD_DISPATCH
-  switch (target) {
-    case SimdTarget::sse4: return sse4::kRasterLanes;
-    case SimdTarget::avx2: return avx2::kRasterLanes;
-    case SimdTarget::avx512: return avx512::kRasterLanes;
-    default: return scalar::kRasterLanes;
-  }
+  // The build for the target's name; scalar's for any other (automatic).
+#define PHONG_RASTER_LANES_OF(name, ...) \
+  if (target == parse_simd_target(#name)) return name::kRasterLanes;
+  PHONG_SIMD_EACH_TARGET(PHONG_RASTER_LANES_OF)
+#undef PHONG_RASTER_LANES_OF
+  return scalar::kRasterLanes;
 #else
   (void)target;
   return native::kRasterLanes;

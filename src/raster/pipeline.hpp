@@ -106,7 +106,7 @@ struct TriangleSetup {
   // E_i(X, Y) = a_i X + b_i Y + c_i, X and Y in 1/256 pixel, for the edge opposite corner i;
   // positive inside. bias_i is 0 on a top or left edge and -1 otherwise (the fill rule).
   // a_i and b_i are differences of two corners' coordinates inside the image, so they fit 32
-  // bits (RenderSettings: at most 65536 pixels a side, 2^24 sub-pixels); c_i needs 64. The
+  // bits (RenderSettings: at most kMaxImageSide pixels a side, 2^24 sub-pixels); c_i needs 64. The
   // narrow types keep the struct at 104 bytes, not 152: a dense mesh writes one per triangle
   // and every tile it touches reads it again.
   std::array<std::int64_t, 3> c;
