@@ -10,7 +10,7 @@
 //                                           [--save DIR]
 #include "bench_lights.hpp"
 #include "gl_renderer.hpp"
-#include "phong/frontend/frame.hpp"
+#include "phong/frontend/prepared_scene.hpp"
 #include "phong/image/image.hpp"
 #include "phong/mesh/load.hpp"
 #include "phong/scene/builtin.hpp"
@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "OpenGL reference, 4 samples: %s\n", gl4.error().c_str());
     return 1;
   }
-  auto builtin = make_frame(builtin_scene(), OutputKind::fixed_point);
+  auto builtin = prepare_scene(builtin_scene(), OutputKind::fixed_point);
   if (!builtin) {
     std::fprintf(stderr, "built-in scene: %s\n", builtin.error().message.c_str());
     return 1;

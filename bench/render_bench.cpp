@@ -2,7 +2,7 @@
 // mode: the built-in scene, the Stanford bunny (glmark2-data), spheres of 100k and 1M triangles
 // and a plane of 100k filling the frame.
 // Run: build/bench/phong_render_bench  (docs/performance.md has the figures and the machine).
-#include "phong/frontend/frame.hpp"
+#include "phong/frontend/prepared_scene.hpp"
 #include "phong/scene/builtin.hpp"
 
 #include <benchmark/benchmark.h>
@@ -34,8 +34,8 @@ std::string scene_text(const std::string& objects, const std::string& camera) {
          "\"lights\": " + kEightLights + ", \"objects\": " + objects + "}";
 }
 
-const Frame& prepared(const std::string& name) {
-  static std::map<std::string, std::unique_ptr<Frame>> cache;
+const PreparedScene& prepared(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<PreparedScene>> cache;
   auto& slot = cache[name];
   if (slot) return *slot;
   Scene scene;
@@ -63,12 +63,12 @@ const Frame& prepared(const std::string& name) {
     }
     scene = std::move(parsed).value();
   }
-  auto frame = make_frame(std::move(scene), OutputKind::fixed_point);
+  auto frame = prepare_scene(std::move(scene), OutputKind::fixed_point);
   if (!frame) {
     std::fprintf(stderr, "%s\n", frame.error().message.c_str());
     std::exit(1);
   }
-  slot = std::make_unique<Frame>(std::move(frame).value());
+  slot = std::make_unique<PreparedScene>(std::move(frame).value());
   return *slot;
 }
 
@@ -84,7 +84,7 @@ double covered_pixels(Renderer& renderer, DrawInput input) {
 }
 
 void render_scene(benchmark::State& state, const std::string& name, ShadingMode mode) {
-  const Frame& p = prepared(name);
+  const PreparedScene& p = prepared(name);
   DrawInput input = p.input();
   input.settings.samples = int(state.range(1));
   input.settings.shading = mode;

@@ -1,6 +1,6 @@
 // libFuzzer target: the image size parser ("1920x1080", src/frontend) and the check every front
-// end's size goes through (check_frame_overrides).
-#include "phong/frontend/frame_overrides.hpp"
+// end's size goes through (check_render_overrides).
+#include "phong/frontend/render_overrides.hpp"
 #include "promises.hpp"
 
 #include <cstddef>
@@ -19,11 +19,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   fuzz::require(xs == 1, "exactly one x");
   auto [width, height] = *parsed;
-  FrameOverrides o;
+  RenderOverrides o;
   o.width = width;
   o.height = height;
   const bool in_range = width >= 1 && width <= kMaxImageSide && height >= 1 && height <= kMaxImageSide;
-  fuzz::require(check_frame_overrides(o).has_value() != in_range,
+  fuzz::require(check_render_overrides(o).has_value() != in_range,
                 "the check accepts exactly each side 1 to kMaxImageSide");
   return 0;
 }

@@ -5,7 +5,7 @@
 #include <unistd.h>
 
 #include "cli_support.hpp"
-#include "phong/frontend/frame_overrides.hpp"
+#include "phong/frontend/render_overrides.hpp"
 #include "phong/image/image.hpp"
 #include "support/openexr_read_back.hpp"
 
@@ -125,21 +125,21 @@ TEST(CliRender, RejectsBadArgumentsWithExitTwo) {
   }
 }
 
-// --size, --samples and --shading are checked by the library (check_frame_overrides), as
+// --size, --samples and --shading are checked by the library (check_render_overrides), as
 // Python's keyword arguments and the page's are: the same message, word for word, in every
 // command that takes them.
 TEST(CliRender, SizeSamplesAndShadingGiveTheLibrarysMessage) {
   struct Case {
     const char* flags;
-    FrameOverrides overrides;
+    RenderOverrides overrides;
   };
   auto sized = [](std::int64_t w, std::int64_t h) {
-    FrameOverrides o;
+    RenderOverrides o;
     o.width = w;
     o.height = h;
     return o;
   };
-  FrameOverrides no_samples, many_samples, toon;
+  RenderOverrides no_samples, many_samples, toon;
   no_samples.samples = 0;
   many_samples.samples = 65;
   toon.shading = "toon";
@@ -150,7 +150,7 @@ TEST(CliRender, SizeSamplesAndShadingGiveTheLibrarysMessage) {
                         {"--samples 65", many_samples},
                         {"--shading toon", toon}};
   for (const Case& c : cases) {
-    auto expected = check_frame_overrides(c.overrides);
+    auto expected = check_render_overrides(c.overrides);
     ASSERT_TRUE(expected.has_value()) << c.flags;
     for (const char* command : {"render -o x.png", "explain 1 1", "sweep --vary /image/samples=1:2:2 -o x.png"}) {
       RunResult r = run_phong(std::string(command) + " " + c.flags);

@@ -75,12 +75,12 @@ std::string barycentric(const std::string& a, const std::string& b, const std::s
 std::string builtin_scene() { return std::string(builtin_scene_text()); }
 
 // A frame's overrides as JSON text, {"width": 640, "height": 360, "shading": "phong",
-// "samples": 4}, each optional: the library checks their values (check_frame_overrides), this
+// "samples": 4}, each optional: the library checks their values (check_render_overrides), this
 // only their JSON types.
-Result<FrameOverrides> read_overrides(const std::string& text) {
+Result<RenderOverrides> read_overrides(const std::string& text) {
   auto j = json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return Error{"the overrides are not a JSON object"};
-  FrameOverrides o;
+  RenderOverrides o;
   const std::pair<const char*, std::optional<std::int64_t>*> numbers[] = {
       {"width", &o.width}, {"height", &o.height}, {"samples", &o.samples}};
   for (auto [key, field] : numbers) {
@@ -163,9 +163,9 @@ class LabBinding {
   std::string explain(int x, int y, const std::string& shading) {
     std::optional<ShadingMode> mode;
     if (!shading.empty()) {
-      FrameOverrides o;
+      RenderOverrides o;
       o.shading = shading;
-      if (auto e = check_frame_overrides(o)) return error_envelope(e->message);
+      if (auto e = check_render_overrides(o)) return error_envelope(e->message);
       mode = parse_shading(shading);
     }
     auto r = lab_.explain(x, y, mode);

@@ -63,14 +63,14 @@ Result<std::vector<std::string>> Lab::set_scene(const std::string& scene_json, c
     Scene s = std::move(scene).value();
     auto objects = std::move(s.objects);
     s.objects.clear();
-    auto frame = make_frame(std::move(s), OutputKind::fixed_point, kPageLimits);
+    auto frame = prepare_scene(std::move(s), OutputKind::fixed_point, kPageLimits);
     if (!frame) return frame.error();
     frame.value().world = std::move(frame_->world);
     frame.value().scene.objects = std::move(objects);
     frame_ = std::move(frame).value();
     return warnings;
   }
-  auto frame = make_frame(std::move(scene).value(), OutputKind::fixed_point, kPageLimits);
+  auto frame = prepare_scene(std::move(scene).value(), OutputKind::fixed_point, kPageLimits);
   if (!frame) return frame.error();
   for (const std::string& w : frame.value().world.warnings) warnings.push_back(w);
   frame_ = std::move(frame).value();
@@ -91,15 +91,15 @@ const RenderOutput& Lab::draw(const ImageSettings& image, ShadingMode shading, A
   return out;
 }
 
-Result<Lab::Drawn> Lab::drawn_with(const FrameOverrides& overrides) const {
+Result<Lab::Drawn> Lab::drawn_with(const RenderOverrides& overrides) const {
   if (!frame_) return Error{"no scene"};
   // A copy: the scene's own image and shading stay, for the next frame's overrides.
   Drawn d{frame_->scene.image, frame_->scene.shading};
-  if (auto e = apply_frame_overrides(overrides, d.image, d.shading, kPageSceneLimits)) return *e;
+  if (auto e = apply_render_overrides(overrides, d.image, d.shading, kPageSceneLimits)) return *e;
   return d;
 }
 
-std::optional<Error> Lab::check(const FrameOverrides& overrides) const {
+std::optional<Error> Lab::check(const RenderOverrides& overrides) const {
   auto d = drawn_with(overrides);
   if (!d) return d.error();
   return std::nullopt;

@@ -3,8 +3,8 @@
 // bindings (bindings.cpp) only pass text and bytes to JavaScript.
 #pragma once
 
-#include "phong/frontend/frame.hpp"
-#include "phong/frontend/frame_overrides.hpp"
+#include "phong/frontend/prepared_scene.hpp"
+#include "phong/frontend/render_overrides.hpp"
 #include "phong/raster/render.hpp"
 
 #include <cstdint>
@@ -21,7 +21,7 @@ enum class View { image, emissive, ambient, diffuse, specular, normal, gouraud, 
 std::optional<View> parse_view(std::string_view name);
 
 struct RenderRequest {
-  FrameOverrides overrides;  // size, shading, samples: the scene's where not given
+  RenderOverrides overrides;  // size, shading, samples: the scene's where not given
   View view = View::image;
   float difference_scale = 8;  // only for View::difference
 };
@@ -48,8 +48,8 @@ class Lab {
   void forget_world() { world_key_.clear(); }
 
   // The check render() makes of its overrides, against the current scene: the library's
-  // (apply_frame_overrides) with kPageSceneLimits.
-  std::optional<Error> check(const FrameOverrides& overrides) const;
+  // (apply_render_overrides) with kPageSceneLimits.
+  std::optional<Error> check(const RenderOverrides& overrides) const;
   // Renders and returns the view's RGBA bytes, top row first (valid until the next render).
   Result<const std::vector<std::uint8_t>*> render(const RenderRequest& request);
   // The colour image's bytes of the last render (for View::difference, of the Phong half).
@@ -76,10 +76,10 @@ class Lab {
     ImageSettings image;
     ShadingMode shading;
   };
-  Result<Drawn> drawn_with(const FrameOverrides& overrides) const;
+  Result<Drawn> drawn_with(const RenderOverrides& overrides) const;
   const RenderOutput& draw(const ImageSettings& image, ShadingMode shading, AovSelection aovs);
 
-  std::optional<Frame> frame_;
+  std::optional<PreparedScene> frame_;
   std::string world_key_;  // the objects and materials the world was built from
   Renderer renderer_;
   RenderStats stats_;

@@ -2,7 +2,7 @@
 #include "breakdown_output.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "phong/frontend/frame.hpp"
+#include "phong/frontend/prepared_scene.hpp"
 #include "phong/frontend/shading_query.hpp"
 #include "phong/report/report.hpp"
 #include "scene_flags.hpp"

@@ -38,8 +38,8 @@ MeshLimits RenderFlags::mesh_limits() const {
   return limits;
 }
 
-std::optional<FrameOverrides> RenderFlags::frame_overrides() const {
-  FrameOverrides o;
+std::optional<RenderOverrides> RenderFlags::frame_overrides() const {
+  RenderOverrides o;
   if (!size.empty()) {
     auto wh = parse_size_text(size);
     if (!wh) {
@@ -50,7 +50,7 @@ std::optional<FrameOverrides> RenderFlags::frame_overrides() const {
   }
   if (!shading.empty()) o.shading = shading;
   o.samples = samples;
-  if (auto e = check_frame_overrides(o, scene.scene_limits())) {
+  if (auto e = check_render_overrides(o, scene.scene_limits())) {
     report_error(e->message, kExitBadInput);
     return std::nullopt;
   }
@@ -66,7 +66,7 @@ std::optional<SceneSource> open_scene(const RenderFlags& flags) {
                           flags.mesh_limits());
 }
 
-std::optional<PreparedRender> prepare_render(const RenderFlags& flags, const SceneSource& source,
+std::optional<PreparedScene> prepare_render(const RenderFlags& flags, const SceneSource& source,
                                              bool float_output, const std::vector<SceneEdit>& extra,
                                              SceneFlags::Warnings warnings) {
   auto overrides = flags.frame_overrides();
@@ -74,19 +74,19 @@ std::optional<PreparedRender> prepare_render(const RenderFlags& flags, const Sce
   auto scene = flags.scene.parse(source, extra, warnings);
   if (!scene) return std::nullopt;
   Scene& s = *scene;
-  if (auto e = apply_frame_overrides(*overrides, s, flags.scene.scene_limits())) {
+  if (auto e = apply_render_overrides(*overrides, s, flags.scene.scene_limits())) {
     report_error(e->message, kExitBadInput);
     return std::nullopt;
   }
   if (!flags.cull.empty()) s.cull = *parse_cull(flags.cull);  // CLI11 checked the choice
 
-  auto frame = make_frame(std::move(s), float_output ? OutputKind::floating_point : OutputKind::fixed_point,
+  auto frame = prepare_scene(std::move(s), float_output ? OutputKind::floating_point : OutputKind::fixed_point,
                           flags.mesh_limits(), source.models.get());
   if (!frame) {
     report_error(frame.error().message, kExitBadInput);
     return std::nullopt;
   }
-  Frame p = std::move(frame).value();
+  PreparedScene p = std::move(frame).value();
   if (warnings == SceneFlags::Warnings::print)
     for (const std::string& w : p.world.warnings) report_warning(w);
   if (p.world.mesh.triangle_count() == 0) {
@@ -97,7 +97,7 @@ std::optional<PreparedRender> prepare_render(const RenderFlags& flags, const Sce
   return p;
 }
 
-std::optional<PreparedRender> prepare_render(const RenderFlags& flags, bool float_output) {
+std::optional<PreparedScene> prepare_render(const RenderFlags& flags, bool float_output) {
   auto source = open_scene(flags);
   if (!source) return std::nullopt;
   return prepare_render(flags, *source, float_output);

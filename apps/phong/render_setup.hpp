@@ -2,8 +2,8 @@
 // settings, with flags overriding the scene file.
 #pragma once
 
-#include "phong/frontend/frame.hpp"
-#include "phong/frontend/frame_overrides.hpp"
+#include "phong/frontend/prepared_scene.hpp"
+#include "phong/frontend/render_overrides.hpp"
 #include "scene_flags.hpp"
 
 #include <CLI/CLI.hpp>
@@ -27,12 +27,11 @@ struct RenderFlags {
   void add(CLI::App& sub, SceneArgument scene_argument = SceneArgument::positional);
 
   MeshLimits mesh_limits() const;
-  // --size, --shading and --samples, checked by the library (check_frame_overrides); reports the
+  // --size, --shading and --samples, checked by the library (check_render_overrides); reports the
   // error and returns nullopt.
-  std::optional<FrameOverrides> frame_overrides() const;
+  std::optional<RenderOverrides> frame_overrides() const;
 };
 
-using PreparedRender = Frame;
 
 // Opens SCENE (a model is framed for --size); reports the error and returns nullopt.
 std::optional<SceneSource> open_scene(const RenderFlags& flags);
@@ -40,10 +39,10 @@ std::optional<SceneSource> open_scene(const RenderFlags& flags);
 // Parses the source with the extra edits, applies the flags and builds the world; reports the
 // error and returns nullopt on bad input. float_output says the main image is floating point,
 // which keeps colours unclamped unless the scene says clamp.
-std::optional<PreparedRender> prepare_render(const RenderFlags& flags, const SceneSource& source,
+std::optional<PreparedScene> prepare_render(const RenderFlags& flags, const SceneSource& source,
                                              bool float_output, const std::vector<SceneEdit>& extra = {},
                                              SceneFlags::Warnings warnings = SceneFlags::Warnings::print);
 // open_scene + prepare_render.
-std::optional<PreparedRender> prepare_render(const RenderFlags& flags, bool float_output);
+std::optional<PreparedScene> prepare_render(const RenderFlags& flags, bool float_output);
 
 }  // namespace phong::cli

@@ -1,8 +1,8 @@
 // phong.render and phong.explain: a scene drawn by the renderer, and the pixel probe.
 #include "arrays.hpp"
 #include "bindings.hpp"
-#include "phong/frontend/frame.hpp"
-#include "phong/frontend/frame_overrides.hpp"
+#include "phong/frontend/prepared_scene.hpp"
+#include "phong/frontend/render_overrides.hpp"
 #include "phong/report/report.hpp"
 #include "scene_input.hpp"
 
@@ -15,10 +15,10 @@ namespace phong::python {
 namespace {
 
 // What `phong render` and `phong explain` take as flags, given here as keyword arguments.
-// Size, shading and samples are the library's FrameOverrides, checked there as the command
+// Size, shading and samples are the library's RenderOverrides, checked there as the command
 // line's and the page's are.
 struct RenderOptions {
-  FrameOverrides frame;
+  RenderOverrides frame;
   std::optional<int> threads;
   AovSelection aovs;
 };
@@ -32,14 +32,14 @@ MeshFiles& kept_model_files() {
   return files;
 }
 
-Frame prepare_frame(py::handle scene_arg, const RenderOptions& o, OutputKind output) {
+PreparedScene prepared_scene_of(py::handle scene_arg, const RenderOptions& o, OutputKind output) {
   Scene scene = read_scene(scene_arg);
-  if (auto e = apply_frame_overrides(o.frame, scene)) throw InputError(e->message);
+  if (auto e = apply_render_overrides(o.frame, scene)) throw InputError(e->message);
   if (o.threads && (*o.threads < 1 || *o.threads > 1024))
     throw InputError("threads: " + std::to_string(*o.threads) + " is outside [1, 1024]");
-  auto frame = make_frame(std::move(scene), output, {}, &kept_model_files());
+  auto frame = prepare_scene(std::move(scene), output, {}, &kept_model_files());
   if (!frame) throw InputError(frame.error().message);
-  Frame f = std::move(frame).value();
+  PreparedScene f = std::move(frame).value();
   warn_all(f.world.warnings);
   f.settings.threads = o.threads.value_or(0);
   f.settings.aovs = o.aovs;
@@ -82,7 +82,7 @@ py::object render_frame(py::handle scene, Number width, Number height,
                         std::optional<std::string> shading, Number samples,
                         std::optional<int> threads, py::handle aovs) {
   RenderOptions o{{width, height, shading, samples}, threads, read_aovs(aovs)};
-  Frame frame = prepare_frame(scene, o, OutputKind::floating_point);
+  PreparedScene frame = prepared_scene_of(scene, o, OutputKind::floating_point);
   RenderOutput out;
   {
     py::gil_scoped_release release;
@@ -103,7 +103,7 @@ py::object render_frame(py::handle scene, Number width, Number height,
 py::object explain_pixel_at(py::handle scene, int x, int y, Number width, Number height,
                             std::optional<std::string> shading, Number samples) {
   RenderOptions o{{width, height, shading, samples}, std::nullopt, {}};
-  Frame frame = prepare_frame(scene, o, OutputKind::fixed_point);
+  PreparedScene frame = prepared_scene_of(scene, o, OutputKind::fixed_point);
   auto check = [](const char* name, int v, int size) {
     if (v < 0 || v >= size)
       throw InputError(std::string(name) + ": " + std::to_string(v) + " is not a pixel in [0, " +

@@ -1,6 +1,6 @@
 #include "phong/frontend/shading_query.hpp"
 
-#include "phong/frontend/frame.hpp"
+#include "phong/frontend/prepared_scene.hpp"
 
 namespace phong {
 

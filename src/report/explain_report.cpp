@@ -13,7 +13,7 @@ std::string source_of(const ObjectSpec& object) {
 
 }  // namespace
 
-PixelExplanation explain_pixel(const Frame& frame, int x, int y) {
+PixelExplanation explain_pixel(const PreparedScene& frame, int x, int y) {
   PixelExplanation e;
   e.x = x;
   e.y = y;
@@ -36,7 +36,7 @@ PixelExplanation explain_pixel(const Frame& frame, int x, int y) {
   return e;
 }
 
-std::string explain_json(const Frame& frame, const PixelExplanation& e, int indent) {
+std::string explain_json(const PreparedScene& frame, const PixelExplanation& e, int indent) {
   const ShadingMode shading = frame.settings.shading;
   Json j{{"pixel", {e.x, e.y}}, {"covered", e.probe.covered}, {"shading", name_of(shading)}};
   if (!e.probe.covered) return text_of(j, indent);

@@ -52,7 +52,7 @@ TEST(BarycentricReport, PutsTheCentroidInside) {
 }
 
 TEST(ExplainReport, DescribesACoveredPixelOfTheBuiltInScene) {
-  auto frame = make_frame(builtin_scene(), OutputKind::fixed_point);
+  auto frame = prepare_scene(builtin_scene(), OutputKind::fixed_point);
   ASSERT_TRUE(frame.ok()) << frame.error().message;
   frame.value().settings.width = 64;
   frame.value().settings.height = 36;
@@ -67,9 +67,9 @@ TEST(ExplainReport, DescribesACoveredPixelOfTheBuiltInScene) {
 TEST(ExplainReport, GivesThePhongColourTheRendererDrewBitForBit) {
   // explain_pixel lights the probe's point as the renderer lit the pixel: its normal is used
   // as the probe normalised it (surface_point_of), not normalised a second time.
-  auto frame = make_frame(builtin_scene(), OutputKind::floating_point);
+  auto frame = prepare_scene(builtin_scene(), OutputKind::floating_point);
   ASSERT_TRUE(frame.ok()) << frame.error().message;
-  Frame& f = frame.value();
+  PreparedScene& f = frame.value();
   f.settings.width = 64;
   f.settings.height = 36;
   f.settings.samples = 1;

@@ -40,10 +40,10 @@ class DuplicateKeyCheck {
   bool operator()(int, Json::parse_event_t event, Json& parsed) {
     using Event = Json::parse_event_t;
     switch (event) {
-      case Event::object_start: frames_.push_back({true, {}, {}, 0}); break;
-      case Event::array_start: frames_.push_back({false, {}, {}, 0}); break;
+      case Event::object_start: path_levels_.push_back({true, {}, {}, 0}); break;
+      case Event::array_start: path_levels_.push_back({false, {}, {}, 0}); break;
       case Event::key: {
-        Frame& top = frames_.back();
+        PathLevel& top = path_levels_.back();
         top.key = parsed.get<std::string>();
         if (!top.keys.insert(top.key).second)
           throw InputError(source_ + " " + pointer() + ": duplicate key \"" + top.key + "\"");
@@ -51,7 +51,7 @@ class DuplicateKeyCheck {
       }
       case Event::object_end:
       case Event::array_end:
-        frames_.pop_back();
+        path_levels_.pop_back();
         element_done();
         break;
       case Event::value: element_done(); break;
@@ -60,7 +60,7 @@ class DuplicateKeyCheck {
   }
 
  private:
-  struct Frame {
+  struct PathLevel {
     bool is_object;
     std::set<std::string> keys;
     std::string key;
@@ -68,17 +68,17 @@ class DuplicateKeyCheck {
   };
 
   void element_done() {
-    if (!frames_.empty() && !frames_.back().is_object) ++frames_.back().index;
+    if (!path_levels_.empty() && !path_levels_.back().is_object) ++path_levels_.back().index;
   }
 
   std::string pointer() const {
     std::string p;
-    for (const Frame& f : frames_) p = f.is_object ? child_pointer(p, f.key) : child_pointer(p, f.index);
+    for (const PathLevel& f : path_levels_) p = f.is_object ? child_pointer(p, f.key) : child_pointer(p, f.index);
     return p;
   }
 
   const std::string& source_;
-  std::vector<Frame> frames_;
+  std::vector<PathLevel> path_levels_;
 };
 
 }  // namespace

@@ -1,8 +1,8 @@
 // phong_gl_reference: render a phong scene file with OpenGL (OSMesa), for comparison with
 // `phong render` under the opengl profile: `phong compare` judges the two images.
 #include "gl_renderer.hpp"
-#include "phong/frontend/frame.hpp"
-#include "phong/frontend/frame_overrides.hpp"
+#include "phong/frontend/prepared_scene.hpp"
+#include "phong/frontend/render_overrides.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   Scene& s = scene.value();
-  FrameOverrides overrides;
+  RenderOverrides overrides;
   if (!shading.empty()) overrides.shading = shading;
   if (!size.empty()) {
     auto parsed = parse_size_text(size);
@@ -47,12 +47,12 @@ int main(int argc, char** argv) {
     std::tie(overrides.width, overrides.height) = *parsed;
   }
   // The scene's samples stay (unused here): --samples is the framebuffer's, checked alike.
-  FrameOverrides framebuffer;
+  RenderOverrides framebuffer;
   framebuffer.samples = samples;
   SceneLimits limits;
   limits.max_pixels_option = {};  // this tool has no --max-pixels
-  auto problem = check_frame_overrides(framebuffer, limits);
-  if (!problem) problem = apply_frame_overrides(overrides, s, limits);
+  auto problem = check_render_overrides(framebuffer, limits);
+  if (!problem) problem = apply_render_overrides(overrides, s, limits);
   if (problem) {
     std::fprintf(stderr, "phong_gl_reference: %s\n", problem->message.c_str());
     return 2;
@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "phong_gl_reference: OpenGL has 8 lights; the scene has %zu\n", s.lights.size());
     return 2;
   }
-  auto frame = make_frame(std::move(s), OutputKind::fixed_point);
+  auto frame = prepare_scene(std::move(s), OutputKind::fixed_point);
   if (!frame) {
     std::fprintf(stderr, "phong_gl_reference: %s\n", frame.error().message.c_str());
     return 2;

@@ -42,7 +42,7 @@ bool select_aov(AovSelection& selection, std::string_view name);
 
 // The widest and tallest image, in pixels: up to it the rasterizer's edge coefficients fit 32
 // bits (2^24 sub-pixels a side: src/raster/pipeline.hpp). The one limit on a side: scene files,
-// --size, Python and the page check it (check_frame_overrides, phong/frontend/frame_overrides.hpp)
+// --size, Python and the page check it (check_render_overrides, phong/frontend/render_overrides.hpp)
 // and their messages quote it.
 inline constexpr int kMaxImageSide = 65536;
 

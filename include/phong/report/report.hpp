@@ -4,7 +4,7 @@
 // function returns JSON text; indent < 0 gives one line.
 #pragma once
 
-#include "phong/frontend/frame.hpp"
+#include "phong/frontend/prepared_scene.hpp"
 #include "phong/lighting/evaluate.hpp"
 #include "phong/math/interpolation.hpp"
 #include "phong/result.hpp"
@@ -38,8 +38,8 @@ struct PixelExplanation {
 };
 
 // x, y: a pixel of the frame's image, row 0 at the top (checked by the caller).
-PixelExplanation explain_pixel(const Frame& frame, int x, int y);
-std::string explain_json(const Frame& frame, const PixelExplanation& e, int indent = -1);
+PixelExplanation explain_pixel(const PreparedScene& frame, int x, int y);
+std::string explain_json(const PreparedScene& frame, const PixelExplanation& e, int indent = -1);
 
 // The interpolation toolkit on vectors of 1 to 4 components (2 or 3 for barycentric), all of
 // one dimension. Wrong dimensions are an Error naming the argument ("x2 has 3 components but x1

@@ -11,7 +11,7 @@ namespace phong {
 // OpenGL does, float images keep what the lighting computed (a scene's explicit rule wins).
 enum class OutputKind { fixed_point, floating_point };
 
-struct Frame {
+struct PreparedScene {
   Scene scene;
   World world;
   LightingOptions lighting;
@@ -28,7 +28,7 @@ CullMode cull_mode_of(CullFaces cull);
 
 // Builds the world (loading every model, or taking it from files when given) and the settings;
 // threads and AOVs stay at their defaults for the caller to set.
-Result<Frame> make_frame(Scene scene, OutputKind output, const MeshLimits& limits = {},
+Result<PreparedScene> prepare_scene(Scene scene, OutputKind output, const MeshLimits& limits = {},
                          MeshFiles* files = nullptr);
 
 }  // namespace phong

@@ -1,4 +1,4 @@
-#include "phong/frontend/frame.hpp"
+#include "phong/frontend/prepared_scene.hpp"
 
 namespace phong {
 
@@ -15,11 +15,11 @@ CullMode cull_mode_of(CullFaces cull) {
   return CullMode::none;
 }
 
-Result<Frame> make_frame(Scene scene, OutputKind output, const MeshLimits& limits,
+Result<PreparedScene> prepare_scene(Scene scene, OutputKind output, const MeshLimits& limits,
                          MeshFiles* files) {
   auto world = build_world(scene, limits, files);
   if (!world) return world.error();
-  Frame f;
+  PreparedScene f;
   f.world = std::move(world).value();
   LightingRules rules = scene.lighting;
   if (!rules.clamp) rules.clamp = output == OutputKind::floating_point ? ColorClamp::none : ColorClamp::unit;

@@ -1,4 +1,4 @@
-#include "phong/frontend/frame_overrides.hpp"
+#include "phong/frontend/render_overrides.hpp"
 
 #include <charconv>
 
@@ -29,7 +29,7 @@ std::optional<std::pair<std::int64_t, std::int64_t>> parse_size_text(std::string
   return std::pair{*w, *h};
 }
 
-std::optional<Error> check_frame_overrides(const FrameOverrides& o, const SceneLimits& limits) {
+std::optional<Error> check_render_overrides(const RenderOverrides& o, const SceneLimits& limits) {
   if (o.width)
     if (auto e = outside("width", *o.width, 1, kMaxImageSide)) return e;
   if (o.height)
@@ -41,9 +41,9 @@ std::optional<Error> check_frame_overrides(const FrameOverrides& o, const SceneL
   return std::nullopt;
 }
 
-std::optional<Error> apply_frame_overrides(const FrameOverrides& o, ImageSettings& image,
+std::optional<Error> apply_render_overrides(const RenderOverrides& o, ImageSettings& image,
                                            ShadingMode& shading, const SceneLimits& limits) {
-  if (auto e = check_frame_overrides(o, limits)) return e;
+  if (auto e = check_render_overrides(o, limits)) return e;
   // In range, so they fit an int.
   const int width = int(o.width.value_or(image.width)), height = int(o.height.value_or(image.height));
   if (auto problem = find_pixel_limit_problem(width, height, limits)) return Error{*problem};

@@ -21,7 +21,7 @@
 namespace phong {
 
 // 64-bit numbers, so that a width of 2^40 is refused with its own value in the message.
-struct FrameOverrides {
+struct RenderOverrides {
   std::optional<std::int64_t> width, height;
   std::optional<std::string> shading;  // a name parse_shading knows
   std::optional<std::int64_t> samples;
@@ -30,21 +30,21 @@ struct FrameOverrides {
 };
 
 // "1920x1080" as (width, height): digits, one 'x', digits, each a number an int64 holds;
-// nullopt for anything else. The sides are not range-checked here: check_frame_overrides is.
+// nullopt for anything else. The sides are not range-checked here: check_render_overrides is.
 std::optional<std::pair<std::int64_t, std::int64_t>> parse_size_text(std::string_view text);
 
 // The first override that is out of range or unknown; nullopt when all are good.
-std::optional<Error> check_frame_overrides(const FrameOverrides& overrides,
+std::optional<Error> check_render_overrides(const RenderOverrides& overrides,
                                            const SceneLimits& limits = {});
 
 // Checks the overrides, sets them in the image and shading, and checks the image's pixels
 // (its own width or height where the overrides leave it) against limits.max_pixels. Nothing
 // changes when it returns an Error.
-std::optional<Error> apply_frame_overrides(const FrameOverrides& overrides, ImageSettings& image,
+std::optional<Error> apply_render_overrides(const RenderOverrides& overrides, ImageSettings& image,
                                            ShadingMode& shading, const SceneLimits& limits = {});
-inline std::optional<Error> apply_frame_overrides(const FrameOverrides& overrides, Scene& scene,
+inline std::optional<Error> apply_render_overrides(const RenderOverrides& overrides, Scene& scene,
                                                   const SceneLimits& limits = {}) {
-  return apply_frame_overrides(overrides, scene.image, scene.shading, limits);
+  return apply_render_overrides(overrides, scene.image, scene.shading, limits);
 }
 
 }  // namespace phong
