@@ -1,15 +1,18 @@
 // The rasterizer's lane kernels for one instruction set (see lane_kernels.hpp). Compiled once
 // per target with PHONG_SIMD_TARGET naming its namespace and PHONG_SIMD_LANES its width; the
 // scalar target uses 4 lanes of the baseline SSE2. Built with -ffp-contract=off: each lane must
-// round exactly as the scalar formulas in pipeline.hpp do.
+// round exactly as the scalar paths do, and does, calling the same formulas (project.hpp,
+// planes.hpp, coverage.hpp) with vectors.
 //
-// Everything here lives in the target's namespace and calls no inline function of a shared
-// header: code compiled for AVX-512 must never become the copy that other files link to.
+// Everything here lives in the target's namespace, the formulas' headers included, and calls no
+// inline function of a shared header outside it: code compiled for AVX-512 must never become the
+// copy that other files link to. One file of over 400 lines because the build compiles one
+// source per target and the table at its end (kRasterLanes) gathers its kernels.
+#include "coverage.hpp"
 #include "lane_kernels.hpp"
 #include "phong/image/unorm8_rule.hpp"
 #include "phong/math/lanes.hpp"
 #include "pipeline.hpp"
-#include "coverage.hpp"
 #include "planes.hpp"
 #include "project.hpp"
 

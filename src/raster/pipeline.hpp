@@ -2,15 +2,19 @@
 //   transform_vertices -> VertexStage      (outcodes, screen positions; Gouraud colours per vertex in use)
 //   clip_triangle      -> ClipPolygon      (homogeneous clipping against the view frustum)
 //   setup_triangle     -> TriangleSetup    (fixed-point edge functions, depth plane, bounds)
-//   rasterize_tile + resolve               (coverage and depth per sample, then shading)
-// Fixed point: 8 sub-pixel bits, so screen positions are multiples of 1/256 pixel.
+//   setup_triangles    -> SetupStage       (every triangle set up, its planes, the tiles' bins)
+//   rasterize_tile                         (coverage and depth per sample, then a resolve)
+// Fixed point: 8 sub-pixel bits (subpixel.hpp). The formulas live with their stage (project.hpp,
+// planes.hpp, coverage.hpp, sample_groups.hpp, resolve.hpp); this header is the structs and the
+// stages' entry points, over 400 lines because every stage's hand-over struct is here, in the
+// order the frame runs them, so one file shows the whole pipeline.
 #pragma once
 
 #include "lane_kernels.hpp"
-#include "subpixel.hpp"
-#include "vertex_colors.hpp"
 #include "phong/lighting/kernel.hpp"
 #include "phong/raster/render.hpp"
+#include "subpixel.hpp"
+#include "vertex_colors.hpp"
 
 #include <array>
 #include <bit>

@@ -1,3 +1,5 @@
+// Every key of the scene file and each of its errors (the one reader the command line, Python
+// and the page share), with the exact messages: over 400 lines because the format is.
 #include "phong/scene/scene.hpp"
 
 #include <gtest/gtest.h>
