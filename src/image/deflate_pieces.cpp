@@ -213,6 +213,23 @@ bool deflate_with_libdeflate(libdeflate_compressor* compressor, std::span<const 
   return true;
 }
 
+bool deflate_with_zlib(z_stream_s* z, std::span<const std::uint8_t> raw, PieceRole role,
+                       std::vector<std::uint8_t>& out, std::size_t keep_prefix) {
+  if (deflateReset(z) != Z_OK) return false;
+  // deflateBound assumes Z_FINISH; a sync flush adds at most an empty stored block (5 bytes).
+  const std::size_t bound = deflateBound(z, uLong(raw.size())) + 16;
+  out.resize(keep_prefix + bound);
+  z->next_in = const_cast<Bytef*>(raw.data());
+  z->avail_in = uInt(raw.size());
+  z->next_out = out.data() + keep_prefix;
+  z->avail_out = uInt(bound);
+  const int status = ::deflate(z, role == PieceRole::last ? Z_FINISH : Z_SYNC_FLUSH);
+  const bool done = role == PieceRole::last ? status == Z_STREAM_END : status == Z_OK && z->avail_out > 0;
+  if (!done || z->avail_in != 0) return false;
+  out.resize(keep_prefix + (bound - z->avail_out));
+  return true;
+}
+
 std::uint32_t adler32(std::uint32_t adler, std::span<const std::uint8_t> data) {
   return libdeflate_adler32(adler, data.data(), data.size());
 }

@@ -27,6 +27,7 @@
 #include <vector>
 
 struct libdeflate_compressor;
+struct z_stream_s;
 
 namespace phong::deflate {
 
@@ -50,6 +51,12 @@ void deflate_runs(std::span<const std::uint8_t> raw, PieceRole role, std::vector
                   std::size_t keep_prefix);
 bool deflate_with_libdeflate(libdeflate_compressor* compressor, std::span<const std::uint8_t> raw,
                              PieceRole role, std::vector<std::uint8_t>& out, std::size_t keep_prefix);
+// zlib's deflate of a piece, for comparison (bench/png_deflate_bench.cpp): the stream is raw
+// deflate (deflateInit2 with windowBits -15), reset for each piece so that no piece refers into
+// another; a middle piece ends with Z_SYNC_FLUSH (zlib's own empty stored block), the last with
+// Z_FINISH. False on a zlib error.
+bool deflate_with_zlib(z_stream_s* stream, std::span<const std::uint8_t> raw, PieceRole role,
+                       std::vector<std::uint8_t>& out, std::size_t keep_prefix);
 
 // The two-byte zlib header phong writes: deflate, 32 KiB window, "fast" level.
 inline constexpr std::uint8_t kZlibHeader[2] = {0x78, 0x5e};

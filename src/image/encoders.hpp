@@ -9,10 +9,23 @@
 
 namespace phong {
 
+// The deflate a PNG's bands go through. The writers use `standard`: the run coder for 8-bit
+// rows, libdeflate level 2 for 16-bit ones. The others are there to be measured against it
+// (bench/png_deflate_bench.cpp): libdeflate or zlib (raw deflate, Z_SYNC_FLUSH per band) at a
+// level, zlib with a strategy (Z_RLE is 3) and memLevel.
+struct PngDeflate {
+  enum class Kind { standard, runs, libdeflate, zlib };
+  Kind kind = Kind::standard;
+  int level = 0;
+  int strategy = 0;
+  int mem_level = 8;
+};
+
 // The PNG: IHDR, one IDAT per band of rows (deflated in parallel, one zlib stream), IEND.
-Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads);
+Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads,
+                                             const PngDeflate& how = {});
 // An 8-bit image as an 8-bit PNG: the same bytes as its float source's.
-Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads);
+Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads, const PngDeflate& how = {});
 
 // The OpenEXR file: 32-bit float R, G, B, scan lines, ZIP compression per 16 lines (libdeflate,
 // exr_zip.hpp), chunks compressed on the workers. PIZ made 15% smaller files than ZIP for the

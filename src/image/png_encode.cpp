@@ -5,6 +5,7 @@
 #include "workers.hpp"
 
 #include <libdeflate.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <atomic>
@@ -85,10 +86,55 @@ struct BandScratch {
   std::vector<std::uint8_t> raw, previous, current, chunk;
 };
 
-// 8-bit rows by runs (deflate_runs), 16-bit ones by the compressor (deflate_pieces.hpp says why).
-void encode_band(libdeflate_compressor* sixteen_bit_compressor, const RowSource& rows, Band& band,
-                 deflate::PieceRole role, BandScratch& s) {
-  const PngDepth depth = rows.depth;
+// A worker's deflate, made once and used for each band it takes. 8-bit rows by runs
+// (deflate_runs), 16-bit ones by libdeflate (deflate_pieces.hpp says why), unless told otherwise.
+class BandDeflater {
+ public:
+  BandDeflater(const PngDeflate& how, PngDepth depth) : how_(how) {
+    if (how_.kind == PngDeflate::Kind::standard) {
+      how_.kind = depth == PngDepth::eight ? PngDeflate::Kind::runs : PngDeflate::Kind::libdeflate;
+      how_.level = kSixteenBitLevel;
+    }
+    if (how_.kind == PngDeflate::Kind::libdeflate) {
+      compressor_.reset(libdeflate_alloc_compressor(how_.level));
+      ready_ = compressor_ != nullptr;
+    } else if (how_.kind == PngDeflate::Kind::zlib) {
+      ready_ = deflateInit2(&zlib_, how_.level, Z_DEFLATED, -15, how_.mem_level, how_.strategy) == Z_OK;
+      zlib_open_ = ready_;
+    } else {
+      ready_ = true;
+    }
+  }
+  ~BandDeflater() {
+    if (zlib_open_) deflateEnd(&zlib_);
+  }
+  BandDeflater(const BandDeflater&) = delete;
+  BandDeflater& operator=(const BandDeflater&) = delete;
+
+  bool ready() const { return ready_; }
+  bool deflate(std::span<const std::uint8_t> raw, deflate::PieceRole role, std::vector<std::uint8_t>& out,
+               std::size_t keep_prefix) {
+    switch (how_.kind) {
+      case PngDeflate::Kind::libdeflate:
+        return deflate::deflate_with_libdeflate(compressor_.get(), raw, role, out, keep_prefix);
+      case PngDeflate::Kind::zlib:
+        return deflate::deflate_with_zlib(&zlib_, raw, role, out, keep_prefix);
+      default:
+        deflate::deflate_runs(raw, role, out, keep_prefix);
+        return true;
+    }
+  }
+
+ private:
+  PngDeflate how_;
+  std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> compressor_{
+      nullptr, &libdeflate_free_compressor};
+  z_stream zlib_{};
+  bool zlib_open_ = false, ready_ = false;
+};
+
+void encode_band(BandDeflater& deflater, const RowSource& rows, Band& band, deflate::PieceRole role,
+                 BandScratch& s) {
   std::size_t stride = rows.row_bytes();
   s.raw.resize((stride + 1) * std::size_t(band.rows));
   s.previous.assign(stride, 0);
@@ -112,10 +158,7 @@ void encode_band(libdeflate_compressor* sixteen_bit_compressor, const RowSource&
   chunk.resize(prefix);
   std::memcpy(chunk.data() + 4, "IDAT", 4);
   if (first) std::memcpy(chunk.data() + 8, deflate::kZlibHeader, 2);
-  if (depth == PngDepth::eight)
-    deflate::deflate_runs(s.raw, role, chunk, prefix);
-  else if (!deflate::deflate_with_libdeflate(sixteen_bit_compressor, s.raw, role, chunk, prefix))
-    return;
+  if (!deflater.deflate(s.raw, role, chunk, prefix)) return;
   put_be32(chunk.data(), std::uint32_t(chunk.size() - 8));
   std::uint32_t crc = deflate::crc32(0, std::span(chunk).subspan(4));
   band.chunk.resize(chunk.size() + 4);
@@ -134,7 +177,7 @@ void append_chunk(std::vector<std::uint8_t>& out, const char type[4], std::span<
   put_be32(out.data() + at + 8 + data.size(), crc);
 }
 
-Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int threads) {
+Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int threads, const PngDeflate& how) {
   const PngDepth depth = image.depth;
   if (image.width <= 0 || image.height <= 0) return Error{"cannot write an empty image as PNG"};
   std::size_t stride = image.row_bytes() + 1;
@@ -147,14 +190,12 @@ Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int thread
 
   std::atomic<std::size_t> next_band{0};
   auto work = [&] {
-    std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> compressor(
-        depth == PngDepth::sixteen ? libdeflate_alloc_compressor(kSixteenBitLevel) : nullptr,
-        &libdeflate_free_compressor);
-    if (depth == PngDepth::sixteen && !compressor) return;  // its bands stay not ok
+    BandDeflater deflater(how, depth);
+    if (!deflater.ready()) return;  // its bands stay not ok
     BandScratch scratch;
     for (std::size_t i; (i = next_band++) < bands.size();) {
       auto role = i + 1 == bands.size() ? deflate::PieceRole::last : deflate::PieceRole::middle;
-      encode_band(compressor.get(), image, bands[i], role, scratch);
+      encode_band(deflater, image, bands[i], role, scratch);
     }
   };
   run_on_workers(std::min(encoder_threads(threads), int(bands.size())), work);
@@ -186,12 +227,14 @@ Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int thread
 
 }  // namespace
 
-Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads) {
-  return encode_rows({.floats = &image, .depth = depth, .width = image.width, .height = image.height}, threads);
+Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads,
+                                             const PngDeflate& how) {
+  return encode_rows({.floats = &image, .depth = depth, .width = image.width, .height = image.height}, threads,
+                     how);
 }
 
-Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads) {
-  return encode_rows({.bytes = &image, .width = image.width, .height = image.height}, threads);
+Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads, const PngDeflate& how) {
+  return encode_rows({.bytes = &image, .width = image.width, .height = image.height}, threads, how);
 }
 
 }  // namespace phong
