@@ -12,9 +12,11 @@
 // Each round encodes with every variant in turn (the first variant rotating from round to
 // round), on 1 then 2 threads; it prints the median and fastest wall time of each and the
 // median process CPU time (all threads), then the file size. docs/png-deflate.md has figures.
+#include "deflate_pieces.hpp"
 #include "encoders.hpp"
 #include "phong/image/image.hpp"
 
+#include <libdeflate.h>
 #include <png.h>
 #include <zlib.h>
 
@@ -56,6 +58,9 @@ std::vector<Variant> variants_for(PngDepth depth) {
   }
   v.push_back({"libdeflate 1 + block walker", {.kind = K::libdeflate, .level = 1}});
   if (depth == PngDepth::eight) v.push_back({"libdeflate 2 + block walker", {.kind = K::libdeflate, .level = 2}});
+  // The one libdeflate path that needs no walker: the whole image in one call, one thread.
+  v.push_back({"libdeflate 1, one band", {.kind = K::libdeflate, .level = 1, .one_band = true}});
+  v.push_back({"libdeflate 2, one band", {.kind = K::libdeflate, .level = 2, .one_band = true}});
   return v;
 }
 
@@ -112,6 +117,53 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// The rows Up-filtered into bands as the encoder makes them (about 256 KiB each), for timing
+// the block walker alone.
+std::vector<Bytes> filtered_bands(const Decoded& d) {
+  const std::size_t stride = d.rows.size() / std::size_t(d.height);
+  const int rows_per_band = int(std::max<std::size_t>(1, (256 * 1024 + stride) / (stride + 1)));
+  std::vector<Bytes> bands;
+  for (int first = 0; first < d.height; first += rows_per_band) {
+    Bytes band;
+    for (int y = first; y < std::min(d.height, first + rows_per_band); ++y) {
+      band.push_back(2);
+      const std::uint8_t* cur = d.rows.data() + std::size_t(y) * stride;
+      for (std::size_t i = 0; i < stride; ++i) band.push_back(std::uint8_t(cur[i] - (y ? cur[i - stride] : 0)));
+    }
+    bands.push_back(std::move(band));
+  }
+  return bands;
+}
+
+// One thread: libdeflate on every band, then the walker (deflate::find_stream_end) on each
+// band's output, the median over rounds of each.
+void time_walker(const Decoded& d, int level, int rounds) {
+  std::vector<Bytes> bands = filtered_bands(d);
+  libdeflate_compressor* c = libdeflate_alloc_compressor(level);
+  std::vector<Bytes> streams;
+  std::vector<double> compress, walk;
+  for (int round = 0; round < rounds; ++round) {
+    streams.clear();
+    double t0 = seconds_now();
+    for (const Bytes& b : bands) {
+      Bytes out(libdeflate_deflate_compress_bound(c, b.size()));
+      out.resize(libdeflate_deflate_compress(c, b.data(), b.size(), out.data(), out.size()));
+      streams.push_back(std::move(out));
+    }
+    double t1 = seconds_now();
+    std::size_t found = 0;
+    for (const Bytes& s : streams) found += deflate::find_stream_end(s) ? 1 : 0;
+    double t2 = seconds_now();
+    if (found != streams.size()) std::exit(4);
+    compress.push_back(t1 - t0);
+    walk.push_back(t2 - t1);
+  }
+  libdeflate_free_compressor(c);
+  std::printf("\nlibdeflate %d alone on the %zu bands, 1 thread: %.1f ms; the block walker on its output: %.2f ms "
+              "(medians)\n",
+              level, bands.size(), 1e3 * median(compress), 1e3 * median(walk));
 }
 
 int run(int argc, char** argv) {
@@ -193,6 +245,7 @@ int run(int argc, char** argv) {
                   1e3 * *std::min_element(wall[1][v].begin(), wall[1][v].end()), 1e3 * median(cpu[1][v]), sizes[v],
                   100.0 * (double(sizes[v]) / double(sizes[0]) - 1));
     }
+    time_walker(source, 2, rounds);
     std::fflush(stdout);
   }
   if (!all_valid) return 1;

@@ -12,13 +12,15 @@ namespace phong {
 // The deflate a PNG's bands go through. The writers use `standard`: the run coder for 8-bit
 // rows, libdeflate level 2 for 16-bit ones. The others are there to be measured against it
 // (bench/png_deflate_bench.cpp): libdeflate or zlib (raw deflate, Z_SYNC_FLUSH per band) at a
-// level, zlib with a strategy (Z_RLE is 3) and memLevel.
+// level, zlib with a strategy (Z_RLE is 3) and memLevel; one_band makes the whole image one
+// band, deflated in one call on one thread (so libdeflate's stream needs no walking).
 struct PngDeflate {
   enum class Kind { standard, runs, libdeflate, zlib };
   Kind kind = Kind::standard;
   int level = 0;
   int strategy = 0;
   int mem_level = 8;
+  bool one_band = false;
 };
 
 // The PNG: IHDR, one IDAT per band of rows (deflated in parallel, one zlib stream), IEND.

@@ -88,13 +88,17 @@ struct BandScratch {
 
 // A worker's deflate, made once and used for each band it takes. 8-bit rows by runs
 // (deflate_runs), 16-bit ones by libdeflate (deflate_pieces.hpp says why), unless told otherwise.
+PngDeflate resolved(PngDeflate how, PngDepth depth) {
+  if (how.kind == PngDeflate::Kind::standard) {
+    how.kind = depth == PngDepth::eight ? PngDeflate::Kind::runs : PngDeflate::Kind::libdeflate;
+    how.level = kSixteenBitLevel;
+  }
+  return how;
+}
+
 class BandDeflater {
  public:
-  BandDeflater(const PngDeflate& how, PngDepth depth) : how_(how) {
-    if (how_.kind == PngDeflate::Kind::standard) {
-      how_.kind = depth == PngDepth::eight ? PngDeflate::Kind::runs : PngDeflate::Kind::libdeflate;
-      how_.level = kSixteenBitLevel;
-    }
+  explicit BandDeflater(const PngDeflate& how) : how_(how) {
     if (how_.kind == PngDeflate::Kind::libdeflate) {
       compressor_.reset(libdeflate_alloc_compressor(how_.level));
       ready_ = compressor_ != nullptr;
@@ -177,11 +181,13 @@ void append_chunk(std::vector<std::uint8_t>& out, const char type[4], std::span<
   put_be32(out.data() + at + 8 + data.size(), crc);
 }
 
-Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int threads, const PngDeflate& how) {
+Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int threads, const PngDeflate& asked) {
   const PngDepth depth = image.depth;
+  const PngDeflate how = resolved(asked, depth);
   if (image.width <= 0 || image.height <= 0) return Error{"cannot write an empty image as PNG"};
   std::size_t stride = image.row_bytes() + 1;
-  int rows_per_band = int(std::max<std::size_t>(1, (kBandBytes + stride - 1) / stride));
+  int rows_per_band =
+      how.one_band ? image.height : int(std::max<std::size_t>(1, (kBandBytes + stride - 1) / stride));
   std::vector<Band> bands((std::size_t(image.height) + std::size_t(rows_per_band) - 1) / std::size_t(rows_per_band));
   for (std::size_t i = 0; i < bands.size(); ++i) {
     bands[i].first_row = int(i) * rows_per_band;
@@ -190,7 +196,7 @@ Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int thread
 
   std::atomic<std::size_t> next_band{0};
   auto work = [&] {
-    BandDeflater deflater(how, depth);
+    BandDeflater deflater(how);
     if (!deflater.ready()) return;  // its bands stay not ok
     BandScratch scratch;
     for (std::size_t i; (i = next_band++) < bands.size();) {
