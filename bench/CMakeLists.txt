@@ -19,12 +19,3 @@ phong_configure_target(phong_kernel_bench)
 add_executable(phong_scaling_bench scaling_bench.cpp)
 target_link_libraries(phong_scaling_bench PRIVATE phong::raster benchmark::benchmark)
 phong_configure_target(phong_scaling_bench)
-
-# The PNG encoder's band deflate against zlib and libdeflate (issue 32, docs/png-deflate.md): it
-# reaches into src/image for the encoder's internal choice of deflate, and decodes with libpng.
-if(TARGET phong_image AND PHONG_IMAGE_CODECS)
-  add_executable(phong_png_deflate_bench png_deflate_bench.cpp)
-  target_link_libraries(phong_png_deflate_bench PRIVATE phong::image PNG::PNG ZLIB::ZLIB)
-  target_include_directories(phong_png_deflate_bench PRIVATE ${PROJECT_SOURCE_DIR}/src/image)
-  phong_configure_target(phong_png_deflate_bench)
-endif()

@@ -11,7 +11,7 @@ find_library(PHONG_LIBDEFLATE_LIBRARY deflate REQUIRED)
 find_package(ZLIB REQUIRED)
 
 phong_add_module(image
-  SOURCES atomic_file.cpp pixel_memory.cpp unorm.cpp compare.cpp deflate_pieces.cpp run_deflate.cpp exr_encode.cpp
+  SOURCES atomic_file.cpp pixel_memory.cpp unorm.cpp compare.cpp deflate_pieces.cpp exr_encode.cpp
           image_writer.cpp png_encode.cpp png_read.cpp workers.cpp exr_zip.cpp
   DEPENDS phong::math
   PRIVATE_DEPENDS PNG::PNG ZLIB::ZLIB ${PHONG_LIBDEFLATE_LIBRARY}

@@ -119,8 +119,10 @@ TEST(PngEncoder, SixteenBitFilesDecodeToTheRoundedValues) {
 
 TEST(PngEncoder, WritesTheSameBytesForEveryThreadCount) {
   Image image = rendered_like(1000, 900, 3);
-  auto one = encode(image, PngDepth::eight, 1);
-  for (int threads : {2, 3, 8}) EXPECT_TRUE(encode(image, PngDepth::eight, threads) == one) << threads;
+  for (PngDepth depth : {PngDepth::eight, PngDepth::sixteen}) {
+    auto one = encode(image, depth, 1);
+    for (int threads : {2, 3, 8}) EXPECT_TRUE(encode(image, depth, threads) == one) << threads;
+  }
 }
 
 TEST(PngEncoder, AnEightBitImageGivesTheSameFileAsItsFloatSource) {

@@ -9,25 +9,11 @@
 
 namespace phong {
 
-// The deflate a PNG's bands go through. The writers use `standard`: the run coder for 8-bit
-// rows, libdeflate level 2 for 16-bit ones. The others are there to be measured against it
-// (bench/png_deflate_bench.cpp): libdeflate or zlib (raw deflate, Z_SYNC_FLUSH per band) at a
-// level, zlib with a strategy (Z_RLE is 3) and memLevel; one_band makes the whole image one
-// band, deflated in one call on one thread (so libdeflate's stream needs no walking).
-struct PngDeflate {
-  enum class Kind { standard, runs, libdeflate, zlib };
-  Kind kind = Kind::standard;
-  int level = 0;
-  int strategy = 0;
-  int mem_level = 8;
-  bool one_band = false;
-};
-
-// The PNG: IHDR, one IDAT per band of rows (deflated in parallel, one zlib stream), IEND.
-Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads,
-                                             const PngDeflate& how = {});
+// The PNG: IHDR, one IDAT per band of rows (8-bit rows deflated in parallel by zlib, 16-bit ones
+// as one band by libdeflate; one zlib stream), IEND.
+Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads);
 // An 8-bit image as an 8-bit PNG: the same bytes as its float source's.
-Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads, const PngDeflate& how = {});
+Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads);
 
 // The OpenEXR file: 32-bit float R, G, B, scan lines, ZIP compression per 16 lines (libdeflate,
 // exr_zip.hpp), chunks compressed on the workers. PIZ made 15% smaller files than ZIP for the

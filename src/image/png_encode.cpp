@@ -23,12 +23,18 @@ std::uint16_t to_unorm16(float v) {
   return std::uint16_t(c * 65535 + 0.5f);
 }
 
-// Bands of about this many filtered bytes are compressed independently: small enough that two
-// to many workers share a 1080p frame evenly, large enough that restarting the 32 KiB window
-// costs under 1% of the file size (measured on the built-in scene).
+// 8-bit rows: bands of about this many filtered bytes are compressed independently, small
+// enough that two to many workers share a 1080p frame evenly, large enough that restarting the
+// 32 KiB window costs under 1% of the file size (measured on the built-in scene). 16-bit rows
+// are one band: libdeflate, which cannot continue a stream, deflates them in one call.
 constexpr std::size_t kBandBytes = 256 * 1024;
-// libdeflate's level for 16-bit rows: level 2 was as fast as level 1 and smaller.
-constexpr int kSixteenBitLevel = 2;
+// 8-bit rows by zlib's Z_RLE (matches at distance 1 only: the Up-filtered rows of a rendered
+// frame are mostly runs of zeros); it makes the same stream at every level from 1 to 9, and
+// memLevel 9 was slower for 0.1% smaller files than 8, zlib's default. 16-bit rows, whose noisy
+// low bytes make runs rare, by libdeflate level 1 on one thread: less time end to end than zlib
+// on two for files as small (docs/png-deflate.md has the figures).
+constexpr int kEightBitZlibLevel = 1, kEightBitZlibMemLevel = 8;
+constexpr int kSixteenBitLevel = 1;
 // Every row uses the Up filter (PNG filter type 2): one subtraction per byte, which vectorises,
 // where libpng's adaptive choice tries all five filters per row. Measured within 2% of the size
 // of Paeth, the best single filter, on rendered frames.
@@ -86,27 +92,17 @@ struct BandScratch {
   std::vector<std::uint8_t> raw, previous, current, chunk;
 };
 
-// A worker's deflate, made once and used for each band it takes. 8-bit rows by runs
-// (deflate_runs), 16-bit ones by libdeflate (deflate_pieces.hpp says why), unless told otherwise.
-PngDeflate resolved(PngDeflate how, PngDepth depth) {
-  if (how.kind == PngDeflate::Kind::standard) {
-    how.kind = depth == PngDepth::eight ? PngDeflate::Kind::runs : PngDeflate::Kind::libdeflate;
-    how.level = kSixteenBitLevel;
-  }
-  return how;
-}
-
+// A worker's deflate, made once and used for each band it takes: zlib for 8-bit rows,
+// libdeflate for 16-bit ones (the one band).
 class BandDeflater {
  public:
-  explicit BandDeflater(const PngDeflate& how) : how_(how) {
-    if (how_.kind == PngDeflate::Kind::libdeflate) {
-      compressor_.reset(libdeflate_alloc_compressor(how_.level));
+  explicit BandDeflater(PngDepth depth) : depth_(depth) {
+    if (depth_ == PngDepth::sixteen) {
+      compressor_.reset(libdeflate_alloc_compressor(kSixteenBitLevel));
       ready_ = compressor_ != nullptr;
-    } else if (how_.kind == PngDeflate::Kind::zlib) {
-      ready_ = deflateInit2(&zlib_, how_.level, Z_DEFLATED, -15, how_.mem_level, how_.strategy) == Z_OK;
-      zlib_open_ = ready_;
     } else {
-      ready_ = true;
+      ready_ = deflateInit2(&zlib_, kEightBitZlibLevel, Z_DEFLATED, -15, kEightBitZlibMemLevel, Z_RLE) == Z_OK;
+      zlib_open_ = ready_;
     }
   }
   ~BandDeflater() {
@@ -118,19 +114,13 @@ class BandDeflater {
   bool ready() const { return ready_; }
   bool deflate(std::span<const std::uint8_t> raw, deflate::PieceRole role, std::vector<std::uint8_t>& out,
                std::size_t keep_prefix) {
-    switch (how_.kind) {
-      case PngDeflate::Kind::libdeflate:
-        return deflate::deflate_with_libdeflate(compressor_.get(), raw, role, out, keep_prefix);
-      case PngDeflate::Kind::zlib:
-        return deflate::deflate_with_zlib(&zlib_, raw, role, out, keep_prefix);
-      default:
-        deflate::deflate_runs(raw, role, out, keep_prefix);
-        return true;
-    }
+    if (depth_ == PngDepth::eight) return deflate::deflate_with_zlib(&zlib_, raw, role, out, keep_prefix);
+    return role == deflate::PieceRole::last &&
+           deflate::deflate_whole_with_libdeflate(compressor_.get(), raw, out, keep_prefix);
   }
 
  private:
-  PngDeflate how_;
+  PngDepth depth_;
   std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> compressor_{
       nullptr, &libdeflate_free_compressor};
   z_stream zlib_{};
@@ -181,13 +171,13 @@ void append_chunk(std::vector<std::uint8_t>& out, const char type[4], std::span<
   put_be32(out.data() + at + 8 + data.size(), crc);
 }
 
-Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int threads, const PngDeflate& asked) {
+Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int threads) {
   const PngDepth depth = image.depth;
-  const PngDeflate how = resolved(asked, depth);
   if (image.width <= 0 || image.height <= 0) return Error{"cannot write an empty image as PNG"};
   std::size_t stride = image.row_bytes() + 1;
-  int rows_per_band =
-      how.one_band ? image.height : int(std::max<std::size_t>(1, (kBandBytes + stride - 1) / stride));
+  int rows_per_band = depth == PngDepth::sixteen
+                          ? image.height
+                          : int(std::max<std::size_t>(1, (kBandBytes + stride - 1) / stride));
   std::vector<Band> bands((std::size_t(image.height) + std::size_t(rows_per_band) - 1) / std::size_t(rows_per_band));
   for (std::size_t i = 0; i < bands.size(); ++i) {
     bands[i].first_row = int(i) * rows_per_band;
@@ -196,7 +186,7 @@ Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int thread
 
   std::atomic<std::size_t> next_band{0};
   auto work = [&] {
-    BandDeflater deflater(how);
+    BandDeflater deflater(depth);
     if (!deflater.ready()) return;  // its bands stay not ok
     BandScratch scratch;
     for (std::size_t i; (i = next_band++) < bands.size();) {
@@ -233,14 +223,12 @@ Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int thread
 
 }  // namespace
 
-Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads,
-                                             const PngDeflate& how) {
-  return encode_rows({.floats = &image, .depth = depth, .width = image.width, .height = image.height}, threads,
-                     how);
+Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads) {
+  return encode_rows({.floats = &image, .depth = depth, .width = image.width, .height = image.height}, threads);
 }
 
-Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads, const PngDeflate& how) {
-  return encode_rows({.bytes = &image, .width = image.width, .height = image.height}, threads, how);
+Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads) {
+  return encode_rows({.bytes = &image, .width = image.width, .height = image.height}, threads);
 }
 
 }  // namespace phong
