@@ -9,7 +9,8 @@
 
 namespace phong {
 
-// The PNG: IHDR, one IDAT per band of rows (deflated in parallel, one zlib stream), IEND.
+// The PNG: IHDR, one IDAT per band of rows (8-bit rows deflated in parallel by zlib, 16-bit ones
+// as one band by libdeflate; one zlib stream), IEND.
 Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads);
 // An 8-bit image as an 8-bit PNG: the same bytes as its float source's.
 Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads);

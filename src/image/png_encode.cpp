@@ -5,6 +5,7 @@
 #include "workers.hpp"
 
 #include <libdeflate.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <atomic>
@@ -22,12 +23,18 @@ std::uint16_t to_unorm16(float v) {
   return std::uint16_t(c * 65535 + 0.5f);
 }
 
-// Bands of about this many filtered bytes are compressed independently: small enough that two
-// to many workers share a 1080p frame evenly, large enough that restarting the 32 KiB window
-// costs under 1% of the file size (measured on the built-in scene).
+// 8-bit rows: bands of about this many filtered bytes are compressed independently, small
+// enough that two to many workers share a 1080p frame evenly, large enough that restarting the
+// 32 KiB window costs under 1% of the file size (measured on the built-in scene). 16-bit rows
+// are one band: libdeflate, which cannot continue a stream, deflates them in one call.
 constexpr std::size_t kBandBytes = 256 * 1024;
-// libdeflate's level for 16-bit rows: level 2 was as fast as level 1 and smaller.
-constexpr int kSixteenBitLevel = 2;
+// 8-bit rows by zlib's Z_RLE (matches at distance 1 only: the Up-filtered rows of a rendered
+// frame are mostly runs of zeros); it makes the same stream at every level from 1 to 9, and
+// memLevel 9 was slower for 0.1% smaller files than 8, zlib's default. 16-bit rows, whose noisy
+// low bytes make runs rare, by libdeflate level 1 on one thread: less time end to end than zlib
+// on two for files as small (docs/png-deflate.md has the figures).
+constexpr int kEightBitZlibLevel = 1, kEightBitZlibMemLevel = 8;
+constexpr int kSixteenBitLevel = 1;
 // Every row uses the Up filter (PNG filter type 2): one subtraction per byte, which vectorises,
 // where libpng's adaptive choice tries all five filters per row. Measured within 2% of the size
 // of Paeth, the best single filter, on rendered frames.
@@ -85,10 +92,43 @@ struct BandScratch {
   std::vector<std::uint8_t> raw, previous, current, chunk;
 };
 
-// 8-bit rows by runs (deflate_runs), 16-bit ones by the compressor (deflate_pieces.hpp says why).
-void encode_band(libdeflate_compressor* sixteen_bit_compressor, const RowSource& rows, Band& band,
-                 deflate::PieceRole role, BandScratch& s) {
-  const PngDepth depth = rows.depth;
+// A worker's deflate, made once and used for each band it takes: zlib for 8-bit rows,
+// libdeflate for 16-bit ones (the one band).
+class BandDeflater {
+ public:
+  explicit BandDeflater(PngDepth depth) : depth_(depth) {
+    if (depth_ == PngDepth::sixteen) {
+      compressor_.reset(libdeflate_alloc_compressor(kSixteenBitLevel));
+      ready_ = compressor_ != nullptr;
+    } else {
+      ready_ = deflateInit2(&zlib_, kEightBitZlibLevel, Z_DEFLATED, -15, kEightBitZlibMemLevel, Z_RLE) == Z_OK;
+      zlib_open_ = ready_;
+    }
+  }
+  ~BandDeflater() {
+    if (zlib_open_) deflateEnd(&zlib_);
+  }
+  BandDeflater(const BandDeflater&) = delete;
+  BandDeflater& operator=(const BandDeflater&) = delete;
+
+  bool ready() const { return ready_; }
+  bool deflate(std::span<const std::uint8_t> raw, deflate::PieceRole role, std::vector<std::uint8_t>& out,
+               std::size_t keep_prefix) {
+    if (depth_ == PngDepth::eight) return deflate::deflate_with_zlib(&zlib_, raw, role, out, keep_prefix);
+    return role == deflate::PieceRole::last &&
+           deflate::deflate_whole_with_libdeflate(compressor_.get(), raw, out, keep_prefix);
+  }
+
+ private:
+  PngDepth depth_;
+  std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> compressor_{
+      nullptr, &libdeflate_free_compressor};
+  z_stream zlib_{};
+  bool zlib_open_ = false, ready_ = false;
+};
+
+void encode_band(BandDeflater& deflater, const RowSource& rows, Band& band, deflate::PieceRole role,
+                 BandScratch& s) {
   std::size_t stride = rows.row_bytes();
   s.raw.resize((stride + 1) * std::size_t(band.rows));
   s.previous.assign(stride, 0);
@@ -112,10 +152,7 @@ void encode_band(libdeflate_compressor* sixteen_bit_compressor, const RowSource&
   chunk.resize(prefix);
   std::memcpy(chunk.data() + 4, "IDAT", 4);
   if (first) std::memcpy(chunk.data() + 8, deflate::kZlibHeader, 2);
-  if (depth == PngDepth::eight)
-    deflate::deflate_runs(s.raw, role, chunk, prefix);
-  else if (!deflate::deflate_with_libdeflate(sixteen_bit_compressor, s.raw, role, chunk, prefix))
-    return;
+  if (!deflater.deflate(s.raw, role, chunk, prefix)) return;
   put_be32(chunk.data(), std::uint32_t(chunk.size() - 8));
   std::uint32_t crc = deflate::crc32(0, std::span(chunk).subspan(4));
   band.chunk.resize(chunk.size() + 4);
@@ -138,7 +175,9 @@ Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int thread
   const PngDepth depth = image.depth;
   if (image.width <= 0 || image.height <= 0) return Error{"cannot write an empty image as PNG"};
   std::size_t stride = image.row_bytes() + 1;
-  int rows_per_band = int(std::max<std::size_t>(1, (kBandBytes + stride - 1) / stride));
+  int rows_per_band = depth == PngDepth::sixteen
+                          ? image.height
+                          : int(std::max<std::size_t>(1, (kBandBytes + stride - 1) / stride));
   std::vector<Band> bands((std::size_t(image.height) + std::size_t(rows_per_band) - 1) / std::size_t(rows_per_band));
   for (std::size_t i = 0; i < bands.size(); ++i) {
     bands[i].first_row = int(i) * rows_per_band;
@@ -147,14 +186,12 @@ Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int thread
 
   std::atomic<std::size_t> next_band{0};
   auto work = [&] {
-    std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> compressor(
-        depth == PngDepth::sixteen ? libdeflate_alloc_compressor(kSixteenBitLevel) : nullptr,
-        &libdeflate_free_compressor);
-    if (depth == PngDepth::sixteen && !compressor) return;  // its bands stay not ok
+    BandDeflater deflater(depth);
+    if (!deflater.ready()) return;  // its bands stay not ok
     BandScratch scratch;
     for (std::size_t i; (i = next_band++) < bands.size();) {
       auto role = i + 1 == bands.size() ? deflate::PieceRole::last : deflate::PieceRole::middle;
-      encode_band(compressor.get(), image, bands[i], role, scratch);
+      encode_band(deflater, image, bands[i], role, scratch);
     }
   };
   run_on_workers(std::min(encoder_threads(threads), int(bands.size())), work);
