@@ -30,10 +30,9 @@ static_assert(std::endian::native == std::endian::little, "EXR is little-endian,
 
 // ZIP_COMPRESSION's chunk height: fixed by the format, a reader knows it from the compression.
 constexpr int kLinesPerChunk = 16;
-// libdeflate's level, measured on the built-in scene at 1920x1080 (docs/performance.md, "The
-// encoders alone"): level 1 took 71 ms on 2 threads for a file 2.4% larger than OpenEXR's zlib
-// made, level 2 took a quarter longer for OpenEXR's size, levels 3 to 6 longer still for under
-// 0.1% less.
+// libdeflate's level: 1 makes files a few percent larger than OpenEXR's own zlib in clearly less
+// time than the higher levels, which gain under a tenth of a percent beyond level 2
+// (docs/performance.md, "The EXR encoder").
 constexpr int kZipLevel = 1;
 constexpr std::uint8_t kZipCompression = 3;
 constexpr std::int32_t kPixelTypeFloat = 2;

@@ -1,7 +1,6 @@
-// Memory for large pixel buffers. On this project's virtual machine a first touch of a 4 KiB page
-// costs about 16 us, so a 1920x1080 float image (6,100 pages) cost 100 ms of page faults; in
-// 2 MiB transparent huge pages (Linux, when the system allows them on request) it takes 13
-// faults. Measured in docs/performance.md ("End to end").
+// Memory for large pixel buffers, in 2 MiB transparent huge pages where Linux allows them on
+// request: a first touch of each 4 KiB page is a page fault, and a 1920x1080 float image has
+// about 6,100 of them, against 13 huge pages (docs/performance.md, "End to end").
 #include "phong/image/image.hpp"
 
 #include <cstdint>

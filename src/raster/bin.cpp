@@ -171,9 +171,8 @@ void bin_chunk(SetupStage::Chunk& chunk, int tiles_x, std::size_t tiles) {
     // (Bounds inside the image: not negative.)
     const unsigned tx0 = unsigned(t.min_x) / kTileSize, tx1 = unsigned(t.max_x) / kTileSize;
     const unsigned ty0 = unsigned(t.min_y) / kTileSize, ty1 = unsigned(t.max_y) / kTileSize;
-    // Most triangles of a dense mesh lie in one tile: one test for them, not the loops, whose
-    // lines had most of the binning's samples (measured on the 1M sphere, Phong, 2 threads:
-    // setup 7.4-7.5 -> 7.0-7.1 ms; that the loops' branches were missed is a reading).
+    // Most triangles of a dense mesh lie in one tile: one test for them, not the loops, which
+    // were most of the binning's time.
     if (tx0 == tx1 && ty0 == ty1) {
       visit(std::size_t(ty0) * std::size_t(tiles_x) + tx0);
       return;
@@ -216,8 +215,8 @@ void setup_triangles(const DrawContext& frame, VertexStage& vertices, SetupStage
   const std::size_t slice = chunk_size + chunk_size / 4;
   // Two sets of shared buffers in turn, while they are small: a frame's setup then rewrites what
   // the tiles of the frame before last read, not lines the other cores read a moment ago, each
-  // of which a write must first take back from them (measured: setup of the 100k sphere on two
-  // threads 2.6 ms with one set, 1.8 ms with two; on one thread the same).
+  // of which a write must first take back from them (a third of the setup's time on two
+  // threads, none on one).
   const std::size_t setup_bytes =
       slice * std::size_t(chunks) * (sizeof(TriangleSetup) + out.plane_stride * sizeof(float));
   if (setup_bytes <= kMostDoubleBufferedSetup) {

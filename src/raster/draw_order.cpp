@@ -121,8 +121,8 @@ const TriangleMesh* local_mesh_for(const TriangleMesh& mesh, LocalOrder& order, 
                                  mesh.triangles.data(), mesh.triangles.size(),
                                  mesh.triangle_materials.data(), mesh.triangle_materials.size()};
   TriangleMesh& local = order.mesh;
-  // A mesh's first frame draws it as it is: making the order takes longer than it saves in
-  // one frame (the bunny: about 7 ms against 1.2), so only a mesh drawn again gets one.
+  // A mesh's first frame draws it as it is: making the order takes several times longer than
+  // it saves in one frame, so only a mesh drawn again gets one.
   auto as_new_mesh = [&] {
     order.of = key;
     order.decided = order.in_use = false;

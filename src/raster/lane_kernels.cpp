@@ -103,8 +103,7 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, std::uint32_t submissi
   // end and, for the colour planes, the pixel centres in float (whole numbers and a half below
   // 2^23), so every value is the one the direct formula gives (plane_dx). The samples' X in
   // double is made again, and the edges are not stepped as whole vectors: as loop-carried
-  // vectors of 8 doubles or 8 64-bit integers they went through memory on AVX2 (measured:
-  // 10% slower at 4 samples, where the floor's edges are 64-bit).
+  // vectors of 8 doubles or 8 64-bit integers they go through memory on AVX2.
   // Read once: the stores below could alias the pattern.
   const int group_pixels = pattern.pixels;
   const Floats centre_step = Floats{} + float(group_pixels);
@@ -313,9 +312,8 @@ void fill(float* out, std::size_t count, float value) {
 }
 
 // project_vertices and planes_of_unclipped work a register of doubles at a time, half the target's
-// lanes: at the full 16 lanes of AVX-512 their vectors of doubles, two registers each, spilled
-// to the stack (measured on the 1M sphere, 2 threads: the planes' setup 9.3 -> 8.2 ms, the
-// vertex stage 1.75 -> 1.25 ms).
+// lanes: at the full 16 lanes of AVX-512 their vectors of doubles, two registers each, spill to
+// the stack.
 constexpr int kGeometryLanes = kN / 2;
 using GeometryVectors = simd::PHONG_SIMD_TARGET::LaneVectors<kGeometryLanes>;
 using GeometryFloats = GeometryVectors::Float;
@@ -380,7 +378,7 @@ int setup_unclipped(const std::uint32_t* corners, std::uint32_t first, const std
   for (int v = 0; v < 3 * kN; ++v) codes |= outcode[batch[v]];
   if (codes == 0) {
     // Every corner inside the view volume, as in most batches: the lanes filled with no choice
-    // per corner (measured: the 1M sphere's Phong setup, 2 threads, 8.2-8.4 -> 7.3-7.5 ms).
+    // per corner.
     whole = Int32s{} - 1;
     for (int j = 0; j < kN; ++j)
       for (int k = 0; k < 3; ++k) take(j, k);

@@ -28,9 +28,8 @@ inline int resolve_thread_count(int requested) {
 // setup of a range of triangles reads the vertices the same core transformed (a mesh's
 // triangles mostly use vertices of nearby numbers), and a stage rewrites buffers the same core
 // wrote the frame before, not lines the other core holds. Taken from one shared counter, the
-// tasks went to either thread in turn, and on this VM the geometry stages on two threads were
-// at times no faster than on one (bunny, Gouraud: setup 2.8 to 3.4 ms on two against 3.4 on
-// one, for minutes at a time; 1.75 in the others; docs/performance.md, session 12).
+// tasks went to either thread in turn, and the geometry stages on two threads were at times no
+// faster than on one (see commit f8034df).
 class WorkerPool {
  public:
   explicit WorkerPool(int threads);

@@ -26,8 +26,7 @@ struct SampleGroup {
   double mean_y(int py) const { return py + mean_offset(sum_y); }
   // sum / (count * 256) in pixels. For a count that is a power of two (a group of 1, 2 or 4 of
   // a 4-sample pixel's samples, not one of 3) as a product with the exact reciprocal: the
-  // quotient's bits without a division, which was the longest wait of a mixed pixel's resolve
-  // (perf).
+  // quotient's bits without a division, which was the longest wait of a mixed pixel's resolve.
   double mean_offset(int sum) const {
     static constexpr double kReciprocal[] = {1.0 / 256, 1.0 / 512, 1.0 / 1024, 1.0 / 2048, 1.0 / 4096};
     const auto n = unsigned(count);

@@ -126,7 +126,7 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices,
       if (x0 > x1 || y0 > y1) continue;
       // A triangle larger than a tile: only its part here, trivially rejected or with the edges
       // it is wholly inside dropped (fit_to_tile_part). Not for the many small ones that cross
-      // a tile's border: for them the test cost more than it saved (measured).
+      // a tile's border: for them the test costs more than it saves.
       const bool large = t.max_x - t.min_x >= kTileSize || t.max_y - t.min_y >= kTileSize;
       if (large && !fit_to_tile_part(t, x0, y0, x1, y1, frame.viewport, fitted)) continue;
       const TriangleSetup& part = large ? fitted : t;

@@ -181,7 +181,7 @@ inline F distance_attenuation(const Attenuation& k, std::type_identity_t<F> d) {
 enum class Detail { full, terms };
 
 // Always inlined into the per-pixel loop: called out of line it returns the whole struct through
-// memory (measured: a third of the Phong frame time), inlined only the used terms survive.
+// memory (a third of a Phong frame's time), inlined only the used terms survive.
 template <Detail kDetail = Detail::full, class F>
 [[gnu::always_inline]] inline LightContributionT<F> light_contribution(
     const Light& light, const Vec3T<F>& x, const Vec3T<F>& n, const Vec3T<F>& v,

@@ -187,7 +187,7 @@ struct Lanes {
 // Two groups of lanes worked on side by side as one value of twice the lanes: AVX2 runs the
 // lighting kernel 16 pixels at a time as two registers, so that each long chain of the
 // equation (square root, division, the powers) has a second, independent one to overlap with.
-// (GCC's own 16-lane vectors on AVX2 measured seven times slower: they went through memory.)
+// (GCC's own 16-lane vectors on AVX2 are several times slower: they go through memory.)
 template <class M>
 struct MaskPair {
   M low, high;
