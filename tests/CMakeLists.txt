@@ -40,3 +40,8 @@ if(TARGET phong_gl_reference_lib)
   gtest_discover_tests(phong_conformance_tests TEST_PREFIX "conformance." DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 600)
 endif()
+
+# The per-target SIMD kernels define no symbol another file could link to in their place (issue
+# 32): checked with nm (cmake/simd_kernel_checks.cmake).
+include(${PROJECT_SOURCE_DIR}/cmake/simd_kernel_checks.cmake)
+phong_add_simd_kernel_symbol_test()
