@@ -42,6 +42,7 @@ if(TARGET phong_gl_reference_lib)
 endif()
 
 # The per-target SIMD kernels define no symbol another file could link to in their place (issue
-# 32): checked with nm (cmake/simd_kernel_checks.cmake).
+# 32): optimised in every configuration, and checked with nm (cmake/simd_kernel_checks.cmake).
 include(${PROJECT_SOURCE_DIR}/cmake/simd_kernel_checks.cmake)
+phong_optimise_simd_kernels()
 phong_add_simd_kernel_symbol_test()

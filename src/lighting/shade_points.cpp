@@ -2,9 +2,15 @@
 // PHONG_SIMD_TARGET naming the target's namespace and PHONG_SIMD_LANES its width (1: scalar,
 // the float instantiation of the same template). It holds no formula: it loads lanes, calls
 // the lighting equation of evaluate.hpp over them and stores the results.
+//
+// Code compiled for AVX-512 must never become the copy that other files link to (issue 32):
+// what is defined here lives in the target's namespace, and the shared headers' templates are
+// instantiated only over this target's lane types, so their names are this target's too. The
+// shared helpers those templates call with plain types (is_squaring_exponent, std::span's
+// iterators, ...) would be copies with no such name: they are inlined, the kernel objects being
+// optimised in every build (cmake/simd_kernel_checks.cmake), and the test simd_kernel_symbols
+// fails on any that is not. This file calls none itself (no std::min: a copy of its own).
 #include "phong/lighting/kernel.hpp"
-
-#include <algorithm>
 
 #ifndef PHONG_SIMD_LANES
 #define PHONG_SIMD_LANES 1
@@ -47,6 +53,13 @@ struct HalfOf<LanePair<L>> {
   using type = L;
 };
 using Half = typename HalfOf<F>::type;
+
+// std::min, of this target's own (std::min<std::size_t> would be a copy of a shared header's).
+template <class T>
+constexpr inline const T& lowest(const T& a, const T& b) {
+  if (b < a) return b;
+  return a;
+}
 
 template <class L>
 constexpr int lane_count() {
@@ -131,7 +144,7 @@ void shade_padded(const PointArrays& in, std::size_t i, std::size_t rest, const 
   auto pad = [&](const float* source) -> const float* {
     if (!source) return nullptr;
     float* lanes = inputs[next_input++];
-    for (std::size_t k = 0; k < std::size_t(kLanesOfL); ++k) lanes[k] = source[i + std::min(k, rest - 1)];
+    for (std::size_t k = 0; k < std::size_t(kLanesOfL); ++k) lanes[k] = source[i + lowest(k, rest - 1)];
     return lanes;
   };
   PointArrays tail;
