@@ -95,7 +95,8 @@ function(phong_add_simd_kernel_symbol_test)
     endif()
   endforeach()
   string(REPLACE ";" "," kernel_sources "${kernel_sources}")
+  find_program(PHONG_CXXFILT NAMES c++filt llvm-cxxfilt REQUIRED)
   add_test(NAME simd_kernel_symbols
-           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/simd_kernel_symbols.sh ${CMAKE_NM}
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/simd_kernel_symbols.sh ${CMAKE_NM} ${PHONG_CXXFILT}
                    ${arguments} --libraries ${kernel_sources} ${libraries})
 endfunction()

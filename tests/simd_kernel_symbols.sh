@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The ctest simd_kernel_symbols (issue 32; cmake/simd_kernel_checks.cmake says why):
-#   simd_kernel_symbols.sh NM TARGET=OBJECT... --libraries KERNEL_SOURCES LIBRARY...
+#   simd_kernel_symbols.sh NM CXXFILT TARGET=OBJECT... --libraries KERNEL_SOURCES LIBRARY...
 # Fails when an object compiled for TARGET (sse4, avx2, avx512) defines an external symbol, weak
 # (W, V, u) or not, outside TARGET's world: a name that mentions neither phong::simd::TARGET::
 # nor phong::raster::TARGET::. The linker may keep such a copy for every file of the program.
@@ -10,13 +10,14 @@
 set -euo pipefail
 
 nm=$1
-shift
+cxxfilt=$2
+shift 2
 pairs=()
 while (($#)) && [[ $1 != --libraries ]]; do
   pairs+=("$1")
   shift
 done
-(($# >= 2)) || { echo "usage: $0 NM TARGET=OBJECT... --libraries KERNEL_SOURCES LIBRARY..." >&2; exit 2; }
+(($# >= 2)) || { echo "usage: $0 NM CXXFILT TARGET=OBJECT... --libraries KERNEL_SOURCES LIBRARY..." >&2; exit 2; }
 shift
 kernel_sources=$1
 shift
@@ -27,8 +28,15 @@ libraries=("$@")
 # personality routine for the unwinder; whichever object's copy is kept holds that address.
 harmless='^DW\.ref\.__gxx_personality_v0$'
 
+# AddressSanitizer's one-byte ODR indicator of a global X, __odr_asan.X (GCC) or
+# __odr_asan_gen_X (Clang), is data defined where X is defined: it is taken as X itself.
+instrumented='s/(^|[ \t:])__odr_asan(\.|_gen_)_Z/\1_Z/'
+
 # nm's "address type name" as "type<TAB>name", names demangled.
-symbols() { "$nm" -C --defined-only --extern-only "$@" | sed -E 's/^[0-9a-fA-F]* *([A-Za-z?]) /\1\t/'; }
+symbols() {
+  "$nm" --defined-only --extern-only "$@" | sed -E 's/^[0-9a-fA-F]* *([A-Za-z?]) /\1\t/' |
+    sed -E "$instrumented" | "$cxxfilt"
+}
 
 failed=0
 targets=()
@@ -61,7 +69,7 @@ done
 # The other direction, in the libraries: nm -A gives "library:member:address type name".
 any_world="phong::(simd|raster)::($(IFS='|'; echo "${targets[*]}"))::"
 for library in "${libraries[@]}"; do
-  report=$("$nm" -A -C --defined-only --extern-only "$library" |
+  report=$("$nm" -A --defined-only --extern-only "$library" | sed -E "$instrumented" | "$cxxfilt" |
            awk -v library="$library:" -v kernels=",$kernel_sources," -v world="$any_world" '
              index($0, library) == 1 {
                rest = substr($0, length(library) + 1)
