@@ -17,10 +17,10 @@
 
 # The kernel objects of the instruction sets beyond the baseline, in `out`: every OBJECT library
 # with PHONG_SIMD_TARGET=<target> among its definitions, except scalar and native. Those two are
-# compiled for the instruction set every other file is compiled for (scalar: x86-64's baseline;
-# native: the compiler's own flags, one kernel, no dispatch), so their copies are the other
-# files' copies; the one flag they add, -ffp-contract=off, forbids fused multiply-adds, which
-# that instruction set does not have.
+# compiled for the instruction set of every other file (scalar: x86-64's baseline; native: the
+# compiler's own flags, the one kernel of a build without dispatch), so whichever copy the
+# linker keeps runs wherever the program runs. (Their one extra flag, -ffp-contract=off, changes
+# no instruction set; on x86-64's baseline, which has no fused multiply-add, no code either.)
 function(phong_simd_kernel_objects out)
   set(found)
   set(directories ${PROJECT_SOURCE_DIR})
@@ -51,8 +51,10 @@ endfunction()
 # header that the lighting equation or the raster kernels call (phong::is_squaring_exponent,
 # std::span::begin, std::array::operator[], ...) is emitted out of line, as a weak symbol,
 # compiled for the target (the test below lists them); -Og and -Os still leave some. Inlined,
-# they leave no copy. Release (-O3) and RelWithDebInfo (-O2) are unchanged, and so is every
-# other object of a Debug build, the scalar kernels included. Results do not change: the
+# they leave no copy. That is still the inliner's choice (an ASan build's -O2 left one until
+# shade_points.cpp forced it): the test checks it in every build whose ctest runs, Release,
+# Debug and the sanitizers'. Release (-O3) and RelWithDebInfo (-O2) are unchanged, and so is
+# every other object of a Debug build, the scalar kernels included. Results do not change: the
 # kernels are exact IEEE arithmetic with -ffp-contract=off at every level, and the tests compare
 # them with scalar bit for bit. It also avoids GCC 12's internal compiler error at -O0 on
 # lane_kernels.cpp's AVX-512 build (__builtin_convertvector from 16 ints to 16 doubles).
@@ -97,6 +99,6 @@ function(phong_add_simd_kernel_symbol_test)
   string(REPLACE ";" "," kernel_sources "${kernel_sources}")
   find_program(PHONG_CXXFILT NAMES c++filt llvm-cxxfilt REQUIRED)
   add_test(NAME simd_kernel_symbols
-           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/simd_kernel_symbols.sh ${CMAKE_NM} ${PHONG_CXXFILT}
-                   ${arguments} --libraries ${kernel_sources} ${libraries})
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/simd_kernel_symbols.sh ${CMAKE_NM}
+                   ${PHONG_CXXFILT} ${arguments} --libraries ${kernel_sources} ${libraries})
 endfunction()

@@ -17,7 +17,8 @@ while (($#)) && [[ $1 != --libraries ]]; do
   pairs+=("$1")
   shift
 done
-(($# >= 2)) || { echo "usage: $0 NM CXXFILT TARGET=OBJECT... --libraries KERNEL_SOURCES LIBRARY..." >&2; exit 2; }
+usage="usage: $0 NM CXXFILT TARGET=OBJECT... --libraries KERNEL_SOURCES LIBRARY..."
+(($# >= 2)) || { echo "$usage" >&2; exit 2; }
 shift
 kernel_sources=$1
 shift
@@ -26,7 +27,7 @@ libraries=("$@")
 # The one symbol allowed outside every world: DW.ref.__gxx_personality_v0, a weak hidden data
 # word (no code) that every object with exception tables defines alike, the address of the C++
 # personality routine for the unwinder; whichever object's copy is kept holds that address.
-harmless='^DW\.ref\.__gxx_personality_v0$'
+harmless='^DW[.]ref[.]__gxx_personality_v0$'
 
 # AddressSanitizer's one-byte ODR indicator of a global X, __odr_asan.X (GCC) or
 # __odr_asan_gen_X (Clang), is data defined where X is defined: it is taken as X itself.
