@@ -1,9 +1,9 @@
 # The per-target SIMD kernels of phong_add_simd_kernels (cmake/warnings.cmake): which object
-# libraries they are, how they are compiled in a build that would not optimise them, and the
-# test that none of them defines a symbol the linker could take for another file's copy.
+# libraries they are, and the test that none of them defines a symbol the linker could take for
+# another file's copy (phong_add_simd_kernels compiles them optimised in every configuration).
 # Included from tests/CMakeLists.txt, once src/ has made every kernel.
 #
-# The hazard (issue 32): an object compiled with -msse4.2, -mavx2 or -mavx512f that emits an
+# The hazard: an object compiled with -msse4.2, -mavx2 or -mavx512f that emits an
 # inline function or template instantiation of a shared header out of line (phong::select,
 # std::span<phong::Light const>::begin, ...) emits a weak (COMDAT) symbol; the linker keeps one
 # copy of each for the whole program, and if it keeps the AVX-512 one, every file calling it
@@ -44,27 +44,6 @@ function(phong_simd_kernel_objects out)
     endforeach()
   endwhile()
   set(${out} ${found} PARENT_SCOPE)
-endfunction()
-
-# The kernel objects are optimised (-O2) in every configuration that would not optimise them
-# (Debug; MinSizeRel's -Os too). At -O0 nothing is inlined: every inline function of a shared
-# header that the lighting equation or the raster kernels call (phong::is_squaring_exponent,
-# std::span::begin, std::array::operator[], ...) is emitted out of line, as a weak symbol,
-# compiled for the target (the test below lists them); -Og and -Os still leave some. Inlined,
-# they leave no copy. That is still the inliner's choice (an ASan build's -O2 left one until
-# shade_points.cpp forced it): the test checks it in every build whose ctest runs, Release,
-# Debug and the sanitizers'. Release (-O3) and RelWithDebInfo (-O2) are unchanged, and so is
-# every other object of a Debug build, the scalar kernels included. Results do not change: the
-# kernels are exact IEEE arithmetic with -ffp-contract=off at every level, and the tests compare
-# them with scalar bit for bit. It also avoids GCC 12's internal compiler error at -O0 on
-# lane_kernels.cpp's AVX-512 build (__builtin_convertvector from 16 ints to 16 doubles).
-# (Its place is phong_add_simd_kernels; until it moves there it is applied from here.)
-function(phong_optimise_simd_kernels)
-  phong_simd_kernel_objects(objects)
-  foreach(objects_target IN LISTS objects)
-    target_compile_options(${objects_target} PRIVATE
-                           $<$<NOT:$<CONFIG:Release,RelWithDebInfo>>:-O2>)
-  endforeach()
 endfunction()
 
 # The test, simd_kernel_symbols (tests/simd_kernel_symbols.sh): nm on this build's kernel

@@ -118,6 +118,22 @@ function(phong_add_simd_kernels name source)
     target_include_directories(${objects} PRIVATE ${PROJECT_SOURCE_DIR}/include)
     target_compile_definitions(${objects} PRIVATE PHONG_SIMD_TARGET=${target} PHONG_SIMD_LANES=${lanes})
     target_compile_options(${objects} PRIVATE -ffp-contract=off ${variant})
+    # The kernels beyond the baseline are optimised (-O2) in every configuration that would not
+    # optimise them (Debug; MinSizeRel's -Os too). At -O0 nothing is inlined: every inline function
+    # of a shared header that the lighting equation or the raster kernels call
+    # (phong::is_squaring_exponent, std::span::begin, std::array::operator[], ...) is emitted out of
+    # line, as a weak symbol, compiled for the target (cmake/simd_kernel_checks.cmake's test finds
+    # them); -Og and -Os still leave some. Inlined, they leave no copy. That is still the inliner's
+    # choice (an ASan build's -O2 left one until evaluate.hpp forced it): the test checks it in
+    # every build whose ctest runs, Release, Debug and the sanitizers'. Release (-O3) and
+    # RelWithDebInfo (-O2) are unchanged, and so is every other object of a Debug build, the scalar
+    # kernels included. Results do not change: the kernels are exact IEEE arithmetic with
+    # -ffp-contract=off at every level, and the tests compare them with scalar bit for bit. It also
+    # avoids GCC 12's internal compiler error at -O0 on lane_kernels.cpp's AVX-512 build
+    # (__builtin_convertvector from 16 ints to 16 doubles).
+    if(variant)
+      target_compile_options(${objects} PRIVATE $<$<NOT:$<CONFIG:Release,RelWithDebInfo>>:-O2>)
+    endif()
     set_target_properties(${objects} PROPERTIES POSITION_INDEPENDENT_CODE ON)
     phong_configure_target(${objects})
     target_sources(phong_${name} PRIVATE $<TARGET_OBJECTS:${objects}>)

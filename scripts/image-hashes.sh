@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Renders a fixed set of images with every SIMD target and prints one "target case sha256" line
-# each: run it before and after a change to the renderer that must not change its images, and
-# diff the two outputs. The cases: the built-in scene in each shading at 1, 4, 16, 17 and 64
+# Renders a fixed set of images with every SIMD target and prints one "target case hash" line
+# each, the hash of the decoded pixels (oiiotool's SHA-1, so an encoder change does not show):
+# run it before and after a change to the renderer that must not change its images, and diff
+# the two outputs. The cases: the built-in scene in each shading at 1, 4, 16, 17 and 64
 # samples (every resolve and coverage path), with the term images, in float, in 16 bits, under
 # each rule set; the example scenes and models; the side-by-side benchmark's scenes at 1080p.
 #   scripts/image-hashes.sh [BUILD_DIR] > hashes.txt
@@ -12,6 +13,9 @@ phong=$build/apps/phong/phong
 bench=$build/bench/phong_llvmpipe_side_by_side
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+
+# The SHA-1 of an image's pixels, as oiiotool (openimageio-tools) decodes them.
+pixel_hash() { oiiotool --hash --info "$1" | sed -n 's/.*SHA-1: //p' | cut -c1-16; }
 
 cases=()
 for shading in flat gouraud phong; do
@@ -43,13 +47,13 @@ for target in scalar sse4 avx2 avx512; do
       continue
     fi
     for file in "$work/$target-$name"*; do
-      echo "$target $(basename "$file" | sed "s/^$target-//") $(sha256sum < "$file" | cut -c1-16)"
+      echo "$target $(basename "$file" | sed "s/^$target-//") $(pixel_hash "$file")"
     done
     rm -f "$work/$target-$name"*
   done
   mkdir -p "$work/bench-$target"
   PHONG_SIMD=$target "$bench" --frames 1 --save "$work/bench-$target" > /dev/null
   for file in "$work/bench-$target"/*; do
-    echo "$target bench/$(basename "$file") $(sha256sum < "$file" | cut -c1-16)"
+    echo "$target bench/$(basename "$file") $(pixel_hash "$file")"
   done
 done

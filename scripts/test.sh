@@ -4,7 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh -DPHONG_WARNINGS_AS_ERRORS=ON
 ctest --test-dir build --output-on-failure --parallel "$(nproc)"
-# Debug (issue 32): every test again at -O0 with assertions on, into build-debug/, the SSE4,
+# Debug: every test again at -O0 with assertions on, into build-debug/, the SSE4,
 # AVX2 and AVX-512 kernels excepted (optimised in every build: cmake/simd_kernel_checks.cmake),
 # and simd_kernel_symbols on this build's kernel objects. No benchmarks: no test runs them.
 cmake -S . -B build-debug -G Ninja -DCMAKE_BUILD_TYPE=Debug -DPHONG_WARNINGS_AS_ERRORS=ON \

@@ -41,8 +41,7 @@ if(TARGET phong_gl_reference_lib)
                        PROPERTIES TIMEOUT 600)
 endif()
 
-# The per-target SIMD kernels define no symbol another file could link to in their place (issue
-# 32): optimised in every configuration, and checked with nm (cmake/simd_kernel_checks.cmake).
+# The per-target SIMD kernels define no symbol another file could link to in their place:
+# optimised in every configuration, and checked with nm (cmake/simd_kernel_checks.cmake).
 include(${PROJECT_SOURCE_DIR}/cmake/simd_kernel_checks.cmake)
-phong_optimise_simd_kernels()
 phong_add_simd_kernel_symbol_test()

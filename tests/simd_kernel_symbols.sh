@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The ctest simd_kernel_symbols (issue 32; cmake/simd_kernel_checks.cmake says why):
+# The ctest simd_kernel_symbols (cmake/simd_kernel_checks.cmake says why):
 #   simd_kernel_symbols.sh NM CXXFILT TARGET=OBJECT... --libraries KERNEL_SOURCES LIBRARY...
 # Fails when an object compiled for TARGET (sse4, avx2, avx512) defines an external symbol, weak
 # (W, V, u) or not, outside TARGET's world: a name that mentions neither phong::simd::TARGET::

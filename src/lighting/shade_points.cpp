@@ -3,24 +3,13 @@
 // the float instantiation of the same template). It holds no formula: it loads lanes, calls
 // the lighting equation of evaluate.hpp over them and stores the results.
 //
-// Code compiled for AVX-512 must never become the copy that other files link to (issue 32):
+// Code compiled for AVX-512 must never become the copy that other files link to:
 // what is defined here lives in the target's namespace, and the shared headers' templates are
 // instantiated only over this target's lane types, so their names are this target's too. The
 // shared helpers those templates call with plain types (is_squaring_exponent, std::span's
 // iterators, ...) would be copies with no such name: they are inlined, the kernel objects being
 // optimised in every build (cmake/simd_kernel_checks.cmake), and the test simd_kernel_symbols
 // fails on any that is not. This file calls none itself (no std::min: a copy of its own).
-
-// The helpers of plain floats that the equation calls, always inlined here whatever the
-// inliner's limits: the equation, inlined whole, is near them, and AddressSanitizer's
-// instrumentation left is_squaring_exponent out of line in the AVX2 kernel at -O2. Declared
-// before the headers define them (an attribute must precede the definition); the same
-// functions, the attribute only added, so the same results.
-namespace phong {
-[[gnu::always_inline]] inline bool is_squaring_exponent(float f);
-[[gnu::always_inline]] inline bool is_even_squaring_exponent(float f);
-[[gnu::always_inline]] inline float select(bool mask, float a, float b);
-}  // namespace phong
 
 #include "phong/lighting/kernel.hpp"
 

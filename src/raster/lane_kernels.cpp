@@ -4,10 +4,12 @@
 // round exactly as the scalar paths do, and does, calling the same formulas (project.hpp,
 // planes.hpp, coverage.hpp) with vectors.
 //
-// Everything here lives in the target's namespace, the formulas' headers included, and calls no
-// inline function of a shared header outside it: code compiled for AVX-512 must never become the
-// copy that other files link to. One file of over 400 lines because the build compiles one
-// source per target and the table at its end (kRasterLanes) gathers its kernels.
+// Everything here lives in the target's namespace, the formulas' headers included: code
+// compiled for AVX-512 must never become the copy that other files link to. What it calls of
+// shared headers with plain types (std::array's operator[], ...) is inlined, the kernels being
+// optimised in every build, and the test simd_kernel_symbols fails on any copy left. One file
+// of over 400 lines because the build compiles one source per target and the table at its end
+// (kRasterLanes) gathers its kernels.
 #include "coverage.hpp"
 #include "lane_kernels.hpp"
 #include "phong/image/unorm8_rule.hpp"

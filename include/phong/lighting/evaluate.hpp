@@ -115,8 +115,10 @@ inline Vec3T<F> reflect_about_normal(const Vec3T<F>& l, const Vec3T<F>& n) {
 // (nearly every material and spot in practice) go by repeated squaring, several times faster
 // than pow and within a few float ulps of it; 0^0 = 1 as pow has it. f is the same in every
 // lane, so the squaring steps are too.
-// f is a whole exponent that power() raises by repeated squaring: 0 to 256.
-inline bool is_squaring_exponent(float f) { return f >= 0 && f <= 256 && f == float(int(f)); }
+// f is a whole exponent that power() raises by repeated squaring: 0 to 256. Always inlined,
+// as is_even_squaring_exponent: the SIMD kernels call them, and an out-of-line copy compiled
+// for a kernel's instruction set must never be the one other files link to.
+[[gnu::always_inline]] inline bool is_squaring_exponent(float f) { return f >= 0 && f <= 256 && f == float(int(f)); }
 
 template <class F = float>
 [[gnu::always_inline]] inline F power(std::type_identity_t<F> x, float f) {
@@ -138,7 +140,7 @@ template <class F = float>
 }
 
 // An even squaring exponent: x^f = (x^2)^(f / 2).
-inline bool is_even_squaring_exponent(float f) {
+[[gnu::always_inline]] inline bool is_even_squaring_exponent(float f) {
   return is_squaring_exponent(f) && int(f) % 2 == 0;
 }
 

@@ -21,8 +21,10 @@
 
 namespace phong {
 
-// The one-lane forms of the lane operations: a mask is a bool.
-inline float select(bool mask, float a, float b) { return mask ? a : b; }
+// The one-lane forms of the lane operations: a mask is a bool. select is always inlined: the
+// SIMD kernels call it, and an out-of-line copy compiled for their instruction set must never
+// be the one other files link to.
+[[gnu::always_inline]] inline float select(bool mask, float a, float b) { return mask ? a : b; }
 inline bool any(bool mask) { return mask; }
 inline bool all(bool mask) { return mask; }
 inline bool both(bool a, bool b) { return a && b; }
