@@ -64,24 +64,32 @@ constexpr inline const T& lowest(const T& a, const T& b) {
 
 template <class L>
 constexpr int lane_count() {
-  if constexpr (kIsOneLane<L>) return 1;
-  else return L::kCount;
+  if constexpr (kIsOneLane<L>)
+    return 1;
+  else
+    return L::kCount;
 }
 
 template <class L>
 inline L load(const float* p) {
-  if constexpr (kIsOneLane<L>) return *p;
-  else return L::load(p);
+  if constexpr (kIsOneLane<L>)
+    return *p;
+  else
+    return L::load(p);
 }
 
 [[maybe_unused]] inline void store(float v, float* p) { *p = v; }
 template <class L>
-inline void store(const L& v, float* p) { v.store(p); }
+inline void store(const L& v, float* p) {
+  v.store(p);
+}
 
 template <class L>
 inline MaterialOf<L> uniform_material(const Material& m) {
-  if constexpr (kIsOneLane<L>) return m;
-  else return broadcast<L>(m);
+  if constexpr (kIsOneLane<L>)
+    return m;
+  else
+    return broadcast<L>(m);
 }
 
 template <class L, class V = Vec3T<L>>
@@ -96,8 +104,8 @@ inline void store3(const ColorOf<L>& c, float* const (&arrays)[3], std::size_t i
 // The lanes of L from index i on. with_colors: a copy of the uniform material, whose rho_a and
 // rho_d the points' vertex colours replace here when they have them.
 template <class L, bool kTerms>
-[[gnu::always_inline]] inline void shade_lanes(const PointArrays& in, std::size_t i,
-                                               const Eye& eye, const MaterialOf<L>& uniform,
+[[gnu::always_inline]] inline void shade_lanes(const PointArrays& in, std::size_t i, const Eye& eye,
+                                               const MaterialOf<L>& uniform,
                                                MaterialOf<L>& with_colors,
                                                std::span<const Light> lights,
                                                const LightingOptions& o, const ShadedArrays& out) {
@@ -105,16 +113,16 @@ template <class L, bool kTerms>
   const MaterialOf<L>& m = in.color[0] ? with_colors : uniform;
   Vec3T<L> x = load3<L>(in.position, i);
   MaskOf<L> back = in.back ? load<L>(in.back + i) > L(0.5f) : MaskOf<L>{};
-  Vec3T<L> eye_position = in.eye_position[0] ? load3<L>(in.eye_position, i)
-                                             : broadcast<L>(eye.position);
-  Vec3T<L> towards = in.towards_viewer[0] ? load3<L>(in.towards_viewer, i)
-                                          : broadcast<L>(eye.towards_viewer);
-  ShadingFrameT<L> frame = shading_frame<L>(x, load3<L>(in.normal, i), in.normal_form, back,
-                                            eye_position, towards, o);
+  Vec3T<L> eye_position =
+      in.eye_position[0] ? load3<L>(in.eye_position, i) : broadcast<L>(eye.position);
+  Vec3T<L> towards =
+      in.towards_viewer[0] ? load3<L>(in.towards_viewer, i) : broadcast<L>(eye.towards_viewer);
+  ShadingVectorsT<L> vectors =
+      shading_vectors<L>(x, load3<L>(in.normal, i), in.normal_form, back, eye_position, towards, o);
   ColorOf<L> sum;
   if constexpr (kTerms) {
     ColorOf<L> ambient = m.ambient * broadcast<L>(o.global_ambient), diffuse{}, specular{};
-    sum = sum_lighting<Detail::terms, L>(frame, x, m, lights, o,
+    sum = sum_lighting<Detail::terms, L>(vectors, x, m, lights, o,
                                          [&](const LightContributionT<L>& c) {
                                            ambient += c.ambient;
                                            diffuse += c.diffuse;
@@ -125,7 +133,7 @@ template <class L, bool kTerms>
     store3<L>(diffuse, out.terms[2], i);
     store3<L>(specular, out.terms[3], i);
   } else {
-    sum = sum_lighting<Detail::terms, L>(frame, x, m, lights, o,
+    sum = sum_lighting<Detail::terms, L>(vectors, x, m, lights, o,
                                          [](const LightContributionT<L>&) {});
   }
   store3<L>(finish_color(sum, o), out.color, i);
@@ -136,16 +144,16 @@ template <class L, bool kTerms>
 // only the used ones are written back.
 template <class L, bool kTerms>
 void shade_padded(const PointArrays& in, std::size_t i, std::size_t rest, const Eye& eye,
-                  const MaterialOf<L>& m, MaterialOf<L>& with_colors,
-                  std::span<const Light> lights, const LightingOptions& o,
-                  const ShadedArrays& out) {
+                  const MaterialOf<L>& m, MaterialOf<L>& with_colors, std::span<const Light> lights,
+                  const LightingOptions& o, const ShadedArrays& out) {
   constexpr int kLanesOfL = lane_count<L>();
   float inputs[16][kLanesOfL], outputs[15][kLanesOfL] = {};
   int next_input = 0;
   auto pad = [&](const float* source) -> const float* {
     if (!source) return nullptr;
     float* lanes = inputs[next_input++];
-    for (std::size_t k = 0; k < std::size_t(kLanesOfL); ++k) lanes[k] = source[i + lowest(k, rest - 1)];
+    for (std::size_t k = 0; k < std::size_t(kLanesOfL); ++k)
+      lanes[k] = source[i + lowest(k, rest - 1)];
     return lanes;
   };
   PointArrays tail;
@@ -183,7 +191,8 @@ void shade_all(const PointArrays& in, std::size_t count, const Eye& eye, const M
   // 768 bytes at 16 lanes, colours or not.
   MaterialOf<F> with_colors = m;
   std::size_t i = 0;
-  for (; i + kN <= count; i += kN) shade_lanes<F, kTerms>(in, i, eye, m, with_colors, lights, o, out);
+  for (; i + kN <= count; i += kN)
+    shade_lanes<F, kTerms>(in, i, eye, m, with_colors, lights, o, out);
   if (i == count) return;
   // A pair's two halves run side by side, each waiting on its chains less than one group alone
   // (docs/performance.md): an end of more than half the lanes is one padded pair, a shorter one a

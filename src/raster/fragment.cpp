@@ -13,9 +13,10 @@ using PHONG_SIMD_TARGET::plane_through;
 Color lighting_with_terms(const SurfacePoint& p, const Eye& eye, const Material& m,
                           std::span<const Light> lights, const LightingOptions& o,
                           ShadedTerms* terms) {
-  ShadingFrame f = shading_frame(p, eye, o);
+  ShadingVectors f = shading_vectors(p, eye, o);
   if (!terms)
-    return sum_lighting<Detail::terms>(f, p.position, m, lights, o, [](const LightContribution&) {});
+    return sum_lighting<Detail::terms>(f, p.position, m, lights, o,
+                                       [](const LightContribution&) {});
   *terms = {m.emissive, m.ambient * o.global_ambient, {}, {}};
   return sum_lighting<Detail::terms>(f, p.position, m, lights, o, [&](const LightContribution& c) {
     terms->ambient += c.ambient;
@@ -64,7 +65,8 @@ void setup_planes(const DrawContext& frame, const VertexStage& vertices, const T
       }
       for (std::size_t k = 0; k < 3; ++k) {
         float value = 0;
-        for (int v = 0; v < 3; ++v) value += corners.weights[i][std::size_t(v)] * vertex_value(tri[std::size_t(v)], v)[k];
+        for (int v = 0; v < 3; ++v)
+          value += corners.weights[i][std::size_t(v)] * vertex_value(tri[std::size_t(v)], v)[k];
         at_corner[i][k] = value;
       }
     }
@@ -110,8 +112,8 @@ PlaneSources plane_sources(const DrawContext& frame, const VertexStage& vertices
   return out;
 }
 
-Fragment fragment_at(const DrawContext& frame, const TriangleSetup& t, const float* planes,
-                     float x, float y) {
+Fragment fragment_at(const DrawContext& frame, const TriangleSetup& t, const float* planes, float x,
+                     float y) {
   const PlaneLayout& layout = frame.planes;
   const float dx = offset_from_origin(x, planes[0]), dy = offset_from_origin(y, planes[1]);
   auto at = [&](int plane) { return plane_at(planes, plane, dx, dy); };
@@ -126,8 +128,10 @@ Fragment fragment_at(const DrawContext& frame, const TriangleSetup& t, const flo
   if (layout.color >= 0) {
     Vec3 c = vector_at(layout.color) * w;
     Color value{c.x, c.y, c.z};
-    if (in.settings.shading == ShadingMode::gouraud) f.lit = value;
-    else f.vertex_color = value;
+    if (in.settings.shading == ShadingMode::gouraud)
+      f.lit = value;
+    else
+      f.vertex_color = value;
   }
   if (layout.weights >= 0) {
     Vec3 k = vector_at(layout.weights) * w;
@@ -140,21 +144,23 @@ FlatPoint flat_point(const TriangleMesh& mesh, std::uint32_t triangle) {
   const auto& tri = mesh.triangles[triangle];
   const Vec3 p0 = mesh.positions[tri[0]], p1 = mesh.positions[tri[1]], p2 = mesh.positions[tri[2]];
   FlatPoint out{(p0 + p1 + p2) / 3.0f, cross(p1 - p0, p2 - p0), {}};
-  if (!mesh.colors.empty()) out.color = (mesh.colors[tri[0]] + mesh.colors[tri[1]] + mesh.colors[tri[2]]) / 3.0f;
+  if (!mesh.colors.empty())
+    out.color = (mesh.colors[tri[0]] + mesh.colors[tri[1]] + mesh.colors[tri[2]]) / 3.0f;
   return out;
 }
 
-Color shade_fragment(const DrawContext& frame, const VertexStage& vertices,
-                     const TriangleSetup& t, const Fragment& f, ShadedTerms* terms) {
+Color shade_fragment(const DrawContext& frame, const VertexStage& vertices, const TriangleSetup& t,
+                     const Fragment& f, ShadedTerms* terms) {
   const DrawInput& in = frame.input;
   const TriangleMesh& mesh = in.mesh;
   const auto& tri = mesh.triangles[t.triangle];
   switch (in.settings.shading) {
     case ShadingMode::phong: {
       SurfacePoint p{f.position, f.normal, t.facing, NormalForm::unit};  // fragment_at's
-      return finish_color(lighting_with_terms(p, frame.eye(), material_at(*f.material, mesh, f.vertex_color), in.lights,
-                                              in.lighting, terms),
-                          in.lighting);
+      return finish_color(
+          lighting_with_terms(p, frame.eye(), material_at(*f.material, mesh, f.vertex_color),
+                              in.lights, in.lighting, terms),
+          in.lighting);
     }
     case ShadingMode::gouraud: {
       bool back = t.facing == Facing::back && !vertices.back.empty();

@@ -25,9 +25,9 @@ enum class NormalForm { as_given, unit };
 
 struct SurfacePoint {
   Vec3 position{};
-  Vec3 normal{};                 // any length unless normal_form is unit; a zero normal gets
-                                 // no diffuse or specular
-  Facing facing = Facing::front; // with Sides::two a back-facing point is lit with -normal
+  Vec3 normal{};                  // any length unless normal_form is unit; a zero normal gets
+                                  // no diffuse or specular
+  Facing facing = Facing::front;  // with Sides::two a back-facing point is lit with -normal
   NormalForm normal_form = NormalForm::as_given;
 };
 
@@ -52,13 +52,17 @@ using ColorOf = std::conditional_t<kIsOneLane<F>, Color, Vec3T<F>>;
 // A point's constant (a light's colour, the eye) as every lane's value.
 template <class F>
 inline ColorOf<F> broadcast(const Color& c) {
-  if constexpr (kIsOneLane<F>) return c;
-  else return {F(c.r), F(c.g), F(c.b)};
+  if constexpr (kIsOneLane<F>)
+    return c;
+  else
+    return {F(c.r), F(c.g), F(c.b)};
 }
 template <class F>
 inline Vec3T<F> broadcast(const Vec3& p) {
-  if constexpr (kIsOneLane<F>) return p;
-  else return {F(p.x), F(p.y), F(p.z)};
+  if constexpr (kIsOneLane<F>)
+    return p;
+  else
+    return {F(p.x), F(p.y), F(p.z)};
 }
 
 // Everything about one light at one point: the terms of the equation and their ingredients.
@@ -66,14 +70,14 @@ template <class F>
 struct LightContributionT {
   Vec3T<F> l{};
   F d = std::numeric_limits<float>::infinity();  // infinite for a directional light
-  F S = 1;                     // distance attenuation
-  F SP = 1;                    // spot factor
-  F A = 1;                     // the spot factor as applied to ambient (1 or SP)
+  F S = 1;                                       // distance attenuation
+  F SP = 1;                                      // spot factor
+  F A = 1;                                       // the spot factor as applied to ambient (1 or SP)
   F n_dot_l = 0;
-  Vec3T<F> h_or_r{};           // h (Blinn) or r (Phong), per the options
-  F specular_cosine = 0;       // max(0, h.n) or max(0, r.v)
-  F specular_power = 0;        // specular_cosine^f, 0 where l.n <= 0
-  F beta = 0;                  // Schlick's (1 - cos)^5; 0 without Fresnel
+  Vec3T<F> h_or_r{};             // h (Blinn) or r (Phong), per the options
+  F specular_cosine = 0;         // max(0, h.n) or max(0, r.v)
+  F specular_power = 0;          // specular_cosine^f, 0 where l.n <= 0
+  F beta = 0;                    // Schlick's (1 - cos)^5; 0 without Fresnel
   ColorOf<F> rho_s_effective{};  // rho_s, or (1 - beta) rho_s + beta
   ColorOf<F> ambient{}, diffuse{}, specular{};
 };
@@ -83,10 +87,10 @@ struct LightingBreakdown {
   Vec3 n{}, v{};
   bool normal_flipped = false;  // two-sided lighting of a back face
   Color emissive{};
-  Color global_ambient{};       // rho_a * I_a_global
+  Color global_ambient{};  // rho_a * I_a_global
   std::vector<LightContribution> lights;
   Color unclamped{};
-  Color color{};                // the result, clamped per the options
+  Color color{};  // the result, clamped per the options
 };
 
 // A material whose colours may differ per lane (vertex colours replace rho_a and rho_d); the
@@ -118,7 +122,9 @@ inline Vec3T<F> reflect_about_normal(const Vec3T<F>& l, const Vec3T<F>& n) {
 // f is a whole exponent that power() raises by repeated squaring: 0 to 256. Always inlined,
 // as is_even_squaring_exponent: the SIMD kernels call them, and an out-of-line copy compiled
 // for a kernel's instruction set must never be the one other files link to.
-[[gnu::always_inline]] inline bool is_squaring_exponent(float f) { return f >= 0 && f <= 256 && f == float(int(f)); }
+[[gnu::always_inline]] inline bool is_squaring_exponent(float f) {
+  return f >= 0 && f <= 256 && f == float(int(f));
+}
 
 template <class F = float>
 [[gnu::always_inline]] inline F power(std::type_identity_t<F> x, float f) {
@@ -151,8 +157,8 @@ template <class F = float>
                                                       std::type_identity_t<F> cos_phi,
                                                       ConeEdge edge) {
   if (light.type != LightType::spot || light.cos_cutoff <= -1) return F(1);
-  MaskOf<F> inside = edge == ConeEdge::inclusive ? cos_phi >= F(light.cos_cutoff)
-                                                 : cos_phi > F(light.cos_cutoff);
+  MaskOf<F> inside =
+      edge == ConeEdge::inclusive ? cos_phi >= F(light.cos_cutoff) : cos_phi > F(light.cos_cutoff);
   // pow(0, 0) = 1: a hard-edged cone at cutoff 90 is full brightness up to the edge. A cone
   // of at most 90 degrees holds no negative cosine (-0 stays -0 either way): no clamp.
   F base = light.cos_cutoff >= 0 ? cos_phi : select(cos_phi < F(0), F(0), cos_phi);
@@ -171,8 +177,8 @@ template <class F = float>
 template <class F = float>
 inline F distance_attenuation(const Attenuation& k, std::type_identity_t<F> d) {
   F denominator = F(k.constant) + F(k.linear) * d + F(k.quadratic) * d * d;
-  return F(1) / select(denominator < F(kMinAttenuationDenominator),
-                       F(kMinAttenuationDenominator), denominator);
+  return F(1) / select(denominator < F(kMinAttenuationDenominator), F(kMinAttenuationDenominator),
+                       denominator);
 }
 
 // How much of a contribution to compute. `full` fills every field for the breakdown; `terms`
@@ -243,7 +249,8 @@ template <Detail kDetail = Detail::full, class F>
   // material) it is taken from the squared cosine, ((l + v).n)^2 / |l + v|^2, raised to f / 2:
   // no square root and no normalised h on the kernel's longest chain.
   F squared_cosine = 0;
-  const bool from_square = o.specular == SpecularModel::blinn && is_even_squaring_exponent(m.shininess);
+  const bool from_square =
+      o.specular == SpecularModel::blinn && is_even_squaring_exponent(m.shininess);
   if (o.specular == SpecularModel::blinn) {
     const Vec3T<F> sum = c.l + v;  // zero where l = -v: no half vector, h.n = 0
     const F sum_squared = dot(sum, sum), sum_dot_n = dot(sum, n);
@@ -251,8 +258,8 @@ template <Detail kDetail = Detail::full, class F>
     // The divisor is floored where the select drops the quotient anyway, so that nothing
     // divides by zero (the sanitizer build checks float division by zero).
     if (from_square)
-      squared_cosine = select(towards,
-                              sum_dot_n * sum_dot_n / select(towards, sum_squared, F(1)), F(0));
+      squared_cosine =
+          select(towards, sum_dot_n * sum_dot_n / select(towards, sum_squared, F(1)), F(0));
     if (kDetail == Detail::full || !from_square) {
       using std::sqrt;  // or a lane type's own
       const F length_of_sum = sqrt(sum_squared);
@@ -273,42 +280,44 @@ template <Detail kDetail = Detail::full, class F>
     c.rho_s_effective = (F(1) - c.beta) * m.specular + splat<ColorOf<F>>(c.beta);
   }
   if (any(lit)) {
-    c.specular_power = select(lit, from_square ? power<F>(squared_cosine, m.shininess / 2)
-                                               : power<F>(c.specular_cosine, m.shininess),
+    c.specular_power = select(lit,
+                              from_square ? power<F>(squared_cosine, m.shininess / 2)
+                                          : power<F>(c.specular_cosine, m.shininess),
                               F(0));
-    c.specular = select(lit, (c.S * c.SP * c.specular_power) * (c.rho_s_effective *
-                                                                broadcast<F>(light.specular)),
-                        ColorOf<F>{});
+    c.specular = select(
+        lit, (c.S * c.SP * c.specular_power) * (c.rho_s_effective * broadcast<F>(light.specular)),
+        ColorOf<F>{});
   }
   return c;
 }
 
 // The normal and view vector the equation uses at a point, after two-sided flipping.
 template <class F>
-struct ShadingFrameT {
+struct ShadingVectorsT {
   Vec3T<F> n, v;
   MaskOf<F> flipped;
 };
-using ShadingFrame = ShadingFrameT<float>;
+using ShadingVectors = ShadingVectorsT<float>;
 
 // position, normal (as `form` says), back: the point faces away (per lane); eye_position and
 // towards_viewer as in Eye.
 template <class F>
-inline ShadingFrameT<F> shading_frame(const Vec3T<F>& position, const Vec3T<F>& normal,
-                                      NormalForm form, MaskOf<F> back,
-                                      const Vec3T<F>& eye_position,
-                                      const Vec3T<F>& towards_viewer, const LightingOptions& o) {
+inline ShadingVectorsT<F> shading_vectors(const Vec3T<F>& position, const Vec3T<F>& normal,
+                                          NormalForm form, MaskOf<F> back,
+                                          const Vec3T<F>& eye_position,
+                                          const Vec3T<F>& towards_viewer,
+                                          const LightingOptions& o) {
   Vec3T<F> n = form == NormalForm::unit ? normal : normalize_or_zero(normal);
   MaskOf<F> flip = o.sides == Sides::two ? back : MaskOf<F>{};
-  Vec3T<F> v = o.viewer == ViewerModel::local ? normalize_or_zero(eye_position - position)
-                                              : towards_viewer;
+  Vec3T<F> v =
+      o.viewer == ViewerModel::local ? normalize_or_zero(eye_position - position) : towards_viewer;
   return {select(flip, -n, n), v, flip};
 }
 
-inline ShadingFrame shading_frame(const SurfacePoint& p, const Eye& eye,
-                                  const LightingOptions& o) {
-  return shading_frame<float>(p.position, p.normal, p.normal_form, p.facing == Facing::back,
-                              eye.position, eye.towards_viewer, o);
+inline ShadingVectors shading_vectors(const SurfacePoint& p, const Eye& eye,
+                                      const LightingOptions& o) {
+  return shading_vectors<float>(p.position, p.normal, p.normal_form, p.facing == Facing::back,
+                                eye.position, eye.towards_viewer, o);
 }
 
 template <class V>
@@ -319,7 +328,7 @@ inline V finish_color(const V& unclamped, const LightingOptions& o) {
 // I = I_e + rho_a I_a_global + sum_i (ambient_i + diffuse_i + specular_i), unclamped.
 // on_light(c) sees each light's contribution: a no-op for rendering, a recorder for explain.
 template <Detail kDetail, class F, class OnLight>
-ColorOf<F> sum_lighting(const ShadingFrameT<F>& f, const Vec3T<F>& x, const MaterialOf<F>& m,
+ColorOf<F> sum_lighting(const ShadingVectorsT<F>& f, const Vec3T<F>& x, const MaterialOf<F>& m,
                         std::span<const Light> lights, const LightingOptions& o,
                         OnLight&& on_light) {
   ColorOf<F> sum = m.emissive + m.ambient * broadcast<F>(o.global_ambient);
@@ -333,7 +342,7 @@ ColorOf<F> sum_lighting(const ShadingFrameT<F>& f, const Vec3T<F>& x, const Mate
 
 inline Color evaluate_lighting(const SurfacePoint& p, const Eye& eye, const Material& m,
                                std::span<const Light> lights, const LightingOptions& o) {
-  ShadingFrame f = shading_frame(p, eye, o);
+  ShadingVectors f = shading_vectors(p, eye, o);
   return finish_color(sum_lighting<Detail::terms, float>(f, p.position, m, lights, o,
                                                          [](const LightContribution&) {}),
                       o);
