@@ -30,7 +30,8 @@ void lighting_kernel_bench(benchmark::State& state, SimdTarget target) {
   PointArrays points;
   ShadedArrays shaded;
   for (int k = 0; k < 3; ++k)
-    points.position[k] = p[k].data(), points.normal[k] = n[k].data(), shaded.color[k] = out[k].data();
+    points.position[k] = p[k].data(), points.normal[k] = n[k].data(),
+    shaded.color[k] = out[k].data();
   Material m;
   m.specular = {0.6f, 0.6f, 0.6f};
   m.shininess = 32;
@@ -42,9 +43,9 @@ void lighting_kernel_bench(benchmark::State& state, SimdTarget target) {
     kernel.shade_points(points, kPoints, eye, m, lights, o, shaded);
     benchmark::DoNotOptimize(out[0].data());
   }
-  state.counters["ns_per_pixel_light"] = benchmark::Counter(
-      double(state.iterations()) * kPoints * double(lights.size()),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_pixel_light"] =
+      benchmark::Counter(double(state.iterations()) * kPoints * double(lights.size()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["lanes"] = kernel.lanes;
 }
 
@@ -65,8 +66,9 @@ void raster_bench(benchmark::State& state, SimdTarget target) {
   double covered = 0;
   for (const Color& c : first.color.pixels) covered += c.r != -1 ? 1 : 0;
   for (auto _ : state) benchmark::DoNotOptimize(renderer.render(input).color.pixels.data());
-  state.counters["ns_per_covered_pixel"] = benchmark::Counter(
-      double(state.iterations()) * covered, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_covered_pixel"] =
+      benchmark::Counter(double(state.iterations()) * covered,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["covered_pixels"] = covered;
 }
 

@@ -47,7 +47,9 @@ std::vector<BenchScene> scenes() {
   out.push_back({"sphere 100k", make_sphere(1, 318), front});
   out.push_back({"sphere 1M", make_sphere(1, 1002), front});
   // Seen from straight above, the 4 x 4 field fills the 16:9 frame.
-  out.push_back({"height field 100k", height_field(224), {{0, 2.2f, 0.001f}, {0, 0, 0}, {0, 0, -1}, 50, 0.1f, 100}});
+  out.push_back({"height field 100k",
+                 height_field(224),
+                 {{0, 2.2f, 0.001f}, {0, 0, 0}, {0, 0, -1}, 50, 0.1f, 100}});
   auto bunny = load_mesh(PHONG_BUNNY_OBJ);
   if (bunny) {
     TriangleMesh m = bunny.value().mesh;
@@ -67,12 +69,15 @@ std::string file_stem(const std::string& scene, ShadingMode mode) {
 }
 
 // phong's frame of `input`, into dir (nothing when dir is empty); false on a write error.
-bool save_frame(Renderer& ours, const DrawInput& input, const std::string& dir, const std::string& stem) {
+bool save_frame(Renderer& ours, const DrawInput& input, const std::string& dir,
+                const std::string& stem) {
   if (dir.empty()) return true;
   const RenderOutput& out = ours.render(input);
   const bool bytes = input.settings.color_format == ColorFormat::unorm8;
-  const std::filesystem::path path = std::filesystem::path(dir) / (stem + (bytes ? ".png" : ".exr"));
-  auto written = bytes ? write_image(path, out.color8, WriteOptions{}) : write_image(path, out.color, WriteOptions{});
+  const std::filesystem::path path =
+      std::filesystem::path(dir) / (stem + (bytes ? ".png" : ".exr"));
+  auto written = bytes ? write_image(path, out.color8, WriteOptions{})
+                       : write_image(path, out.color, WriteOptions{});
   if (!written) std::fprintf(stderr, "%s\n", written.error().message.c_str());
   return bool(written);
 }
@@ -133,9 +138,10 @@ int main(int argc, char** argv) {
   std::vector<SurfaceMaterial> materials{{material}};
   std::vector<Light> lights = bench::eight_lights();
   LightingOptions lighting = profile_options(Profile::opengl);
-  std::printf("%dx%d, 8 lights, %d threads each (LP_NUM_THREADS=%d), median of %d frames, phong's colour in %s\n",
-              width, height, threads, threads, frames,
-              color == ColorFormat::unorm8 ? "8 bits" : "float");
+  std::printf(
+      "%dx%d, 8 lights, %d threads each (LP_NUM_THREADS=%d), median of %d frames, phong's colour "
+      "in %s\n",
+      width, height, threads, threads, frames, color == ColorFormat::unorm8 ? "8 bits" : "float");
   std::printf("%-20s %-8s %10s %12s %8s\n", "scene", "shading", "phong ms", "llvmpipe ms", "ratio");
   Renderer ours;
   for (const BenchScene& scene : scenes()) {

@@ -48,14 +48,18 @@ const PreparedScene& prepared(const std::string& name) {
     // 4 x 4 plane seen from above, filling the frame with triangles of about 20 pixels.
     const std::string segments = name == "sphere1m" ? "1002" : "318";
     std::string objects =
-        name == "bunny" ? std::string(R"([{"mesh": ")") + PHONG_BUNNY_OBJ + R"(", "material": "m"}])"
+        name == "bunny"
+            ? std::string(R"([{"mesh": ")") + PHONG_BUNNY_OBJ + R"(", "material": "m"}])"
         : name == "plane100k"
-            ? std::string(R"([{"primitive": "plane", "size": 4, "segments": 224, "material": "m"}])")
-            : R"([{"primitive": "sphere", "radius": 1, "segments": )" + segments + R"(, "material": "m"}])";
+            ? std::string(
+                  R"([{"primitive": "plane", "size": 4, "segments": 224, "material": "m"}])")
+            : R"([{"primitive": "sphere", "radius": 1, "segments": )" + segments +
+                  R"(, "material": "m"}])";
     std::string camera =
-        name == "bunny"       ? R"({"eye": [0, 0.5, 3.6], "target": [0, 0, 0], "fov_y_deg": 35})"
-        : name == "plane100k" ? R"({"eye": [0, 2.2, 0.001], "target": [0, 0, 0], "up": [0, 0, -1], "fov_y_deg": 50})"
-                              : R"({"eye": [0, 0, 3.2], "target": [0, 0, 0], "fov_y_deg": 40})";
+        name == "bunny" ? R"({"eye": [0, 0.5, 3.6], "target": [0, 0, 0], "fov_y_deg": 35})"
+        : name == "plane100k"
+            ? R"({"eye": [0, 2.2, 0.001], "target": [0, 0, 0], "up": [0, 0, -1], "fov_y_deg": 50})"
+            : R"({"eye": [0, 0, 3.2], "target": [0, 0, 0], "fov_y_deg": 40})";
     auto parsed = parse_scene(scene_text(objects, camera), name, ".");
     if (!parsed) {
       std::fprintf(stderr, "%s\n", parsed.error().message.c_str());
@@ -90,7 +94,8 @@ void render_scene(benchmark::State& state, const std::string& name, ShadingMode 
   input.settings.shading = mode;
   input.settings.cull = CullMode::back;
   input.settings.threads = int(state.range(0));
-  input.settings.color_format = ColorFormat::unorm8;  // as an 8-bit framebuffer (and the side by side)
+  input.settings.color_format =
+      ColorFormat::unorm8;  // as an 8-bit framebuffer (and the side by side)
   // One Renderer for all frames, as an application drawing repeatedly would keep (and as an
   // OpenGL context keeps its framebuffer).
   // The first two frames (allocation, first touch of the buffers, thread start; setup uses two
@@ -130,15 +135,14 @@ void register_all() {
   for (const char* name : {"builtin", "bunny", "sphere100k", "sphere1m", "plane100k"})
     for (auto [mode, mode_name] : {std::pair{ShadingMode::flat, "flat"},
                                    {ShadingMode::gouraud, "gouraud"},
-                                   {ShadingMode::phong, "phong"}})
-    {
-      auto* b = benchmark::RegisterBenchmark((std::string(name) + "/" + mode_name).c_str(),
-                                             [name = std::string(name), mode = mode](benchmark::State& s) {
-                                               render_scene(s, name, mode);
-                                             })
-                    ->ArgNames({"threads", "samples"})
-                    ->Args({1, 1})
-                    ->Args({2, 1});
+                                   {ShadingMode::phong, "phong"}}) {
+      auto* b =
+          benchmark::RegisterBenchmark((std::string(name) + "/" + mode_name).c_str(),
+                                       [name = std::string(name), mode = mode](
+                                           benchmark::State& s) { render_scene(s, name, mode); })
+              ->ArgNames({"threads", "samples"})
+              ->Args({1, 1})
+              ->Args({2, 1});
       // The built-in scene also at its own 4 samples, the side by side's fifth scene.
       if (std::string(name) == "builtin") b->Args({1, 4})->Args({2, 4});
       b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);

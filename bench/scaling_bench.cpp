@@ -52,15 +52,24 @@ void frame(benchmark::State& state, int width, int height, int triangles) {
 }
 
 void register_all() {
-  const std::pair<int, int> sizes[] = {{640, 360}, {1280, 720}, {1920, 1080}, {2560, 1440}, {3840, 2160}};
+  const std::pair<int, int> sizes[] = {
+      {640, 360}, {1280, 720}, {1920, 1080}, {2560, 1440}, {3840, 2160}};
   for (auto [w, h] : sizes)
     benchmark::RegisterBenchmark(("pixels/" + std::to_string(w) + "x" + std::to_string(h)).c_str(),
                                  [w = w, h = h](benchmark::State& s) { frame(s, w, h, 100000); })
-        ->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->ArgName("threads")
+        ->Arg(1)
+        ->Arg(2)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   for (int t : {10000, 100000, 1000000, 3000000, 10000000})
     benchmark::RegisterBenchmark(("triangles/" + std::to_string(t)).c_str(),
                                  [t](benchmark::State& s) { frame(s, 1920, 1080, t); })
-        ->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->ArgName("threads")
+        ->Arg(1)
+        ->Arg(2)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
 }
 
 }  // namespace

@@ -14,15 +14,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Accepted text is digits, one 'x', digits: nothing else slips through.
   std::size_t xs = 0;
   for (char c : text) {
-    if (c == 'x') ++xs;
-    else fuzz::require(c >= '0' && c <= '9', "only digits around the x");
+    if (c == 'x')
+      ++xs;
+    else
+      fuzz::require(c >= '0' && c <= '9', "only digits around the x");
   }
   fuzz::require(xs == 1, "exactly one x");
   auto [width, height] = *parsed;
   RenderOverrides o;
   o.width = width;
   o.height = height;
-  const bool in_range = width >= 1 && width <= kMaxImageSide && height >= 1 && height <= kMaxImageSide;
+  const bool in_range =
+      width >= 1 && width <= kMaxImageSide && height >= 1 && height <= kMaxImageSide;
   fuzz::require(check_render_overrides(o).has_value() != in_range,
                 "the check accepts exactly each side 1 to kMaxImageSide");
   return 0;

@@ -41,7 +41,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::require(image.pixels.size() == std::size_t(image.width) * std::size_t(image.height),
                 "pixel count is width x height");
   for (const Color& c : image.pixels)
-    fuzz::require(all_finite(c) && c.r >= 0 && c.r <= 1 && c.g >= 0 && c.g <= 1 && c.b >= 0 && c.b <= 1,
-                  "every channel is in [0, 1]");
+    fuzz::require(
+        all_finite(c) && c.r >= 0 && c.r <= 1 && c.g >= 0 && c.g <= 1 && c.b >= 0 && c.b <= 1,
+        "every channel is in [0, 1]");
   return 0;
 }

@@ -58,8 +58,9 @@ inline void check_mesh(const TriangleMesh& mesh, const MeshLimits& limits) {
   for (const Vec3& v : mesh.normals) require(unit(v), "every normal is unit");
   require(mesh.colors.empty() || mesh.colors.size() == n, "colours: none or one per position");
   for (const Color& c : mesh.colors) require(finite_non_negative(c), "colours are finite and >= 0");
-  require(mesh.triangle_materials.empty() || mesh.triangle_materials.size() == mesh.triangles.size(),
-          "triangle materials: none or one per triangle");
+  require(
+      mesh.triangle_materials.empty() || mesh.triangle_materials.size() == mesh.triangles.size(),
+      "triangle materials: none or one per triangle");
   for (std::uint32_t m : mesh.triangle_materials)
     require(m < mesh.materials.size(), "every triangle material index is in range");
   for (const MeshMaterial& m : mesh.materials) check_material(m.material);

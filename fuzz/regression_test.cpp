@@ -28,7 +28,9 @@ std::string read_text(const std::filesystem::path& path) {
 
 // The reader a user's file of this kind goes through; "loads" when it succeeds.
 std::string outcome_of(const std::string& reader, const std::filesystem::path& input) {
-  auto message = [](const auto& result) { return result ? std::string("loads") : result.error().message; };
+  auto message = [](const auto& result) {
+    return result ? std::string("loads") : result.error().message;
+  };
   if (reader == "mesh") return message(load_mesh(input));
   if (reader == "mtl") return message(parse_mtl(read_text(input), input.string()));
   if (reader == "scene") return message(load_scene(input));
@@ -51,7 +53,8 @@ TEST_P(FuzzRegression, GivesTheExpectedOutcome) {
   const std::filesystem::path input = kRegressions / GetParam();
   const std::string reader = GetParam().begin()->string();
   std::string expected = read_text(input.string() + ".expected");
-  while (!expected.empty() && (expected.back() == '\n' || expected.back() == '\r')) expected.pop_back();
+  while (!expected.empty() && (expected.back() == '\n' || expected.back() == '\r'))
+    expected.pop_back();
   ASSERT_FALSE(expected.empty()) << "no " << input.string() << ".expected";
   for (auto at = expected.find("{file}"); at != std::string::npos; at = expected.find("{file}"))
     expected.replace(at, 6, input.string());
@@ -65,7 +68,8 @@ std::string test_name(const ::testing::TestParamInfo<std::filesystem::path>& inf
   return name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Findings, FuzzRegression, ::testing::ValuesIn(regression_inputs()), test_name);
+INSTANTIATE_TEST_SUITE_P(Findings, FuzzRegression, ::testing::ValuesIn(regression_inputs()),
+                         test_name);
 
 }  // namespace
 }  // namespace phong

@@ -1,8 +1,8 @@
 // libFuzzer target: scene files (JSON, docs/scene-format.md). parse_scene reads no files: mesh
 // paths are only resolved, so the input alone decides what happens.
-#include "promises.hpp"
 #include "phong/math/mat.hpp"
 #include "phong/raster/render.hpp"  // kMaxImageSide
+#include "promises.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -30,7 +30,8 @@ void check_scene(const Scene& s, const SceneLimits& limits) {
   // finite translation.
   const Mat4 view = look_at(c.eye, c.target, c.up);
   for (int row = 0; row < 3; ++row) {
-    require(unit(Vec3{view(row, 0), view(row, 1), view(row, 2)}), "the camera's view rotation is orthonormal");
+    require(unit(Vec3{view(row, 0), view(row, 1), view(row, 2)}),
+            "the camera's view rotation is orthonormal");
     require(std::isfinite(view(row, 3)), "the camera's view translation is finite");
   }
 
@@ -60,7 +61,8 @@ void check_scene(const Scene& s, const SceneLimits& limits) {
     if (o.material) require(s.find_material(*o.material) != nullptr, "object materials exist");
     require(o.crease_angle_deg >= 0 && o.crease_angle_deg <= 180, "crease angle in [0, 180]");
     const Transform& t = o.transform;
-    require(finite(t.translate) && finite(t.rotate_deg) && finite(t.scale), "transforms are finite");
+    require(finite(t.translate) && finite(t.rotate_deg) && finite(t.scale),
+            "transforms are finite");
     require(t.scale.x != 0 && t.scale.y != 0 && t.scale.z != 0, "no scale factor is 0");
     if (const auto* p = std::get_if<PrimitiveSpec>(&o.source)) {
       require(std::isfinite(p->size) && p->size > 0 && std::isfinite(p->radius) && p->radius > 0 &&

@@ -3,11 +3,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <array>
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace phong::test {
 
@@ -32,15 +32,16 @@ inline std::string read_all(const std::string& path) {
 inline RunResult run_phong(const std::string& args) {
   static int counter = 0;
   // Tests run in parallel processes: the pid keeps their stderr files apart.
-  std::string err_path = ::testing::TempDir() + "phong_stderr_" + std::to_string(getpid()) +
-                         "_" + std::to_string(counter++);
+  std::string err_path = ::testing::TempDir() + "phong_stderr_" + std::to_string(getpid()) + "_" +
+                         std::to_string(counter++);
   std::string command = std::string(PHONG_EXE) + " " + args + " 2>" + err_path + " </dev/null";
   RunResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
   std::array<char, 4096> buffer;
   std::size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    r.out.append(buffer.data(), n);
   int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.err = read_all(err_path);

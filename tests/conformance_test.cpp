@@ -92,14 +92,15 @@ ConformanceScene random_scene(unsigned seed) {
   for (int i = 0; i < light_count && i < 8; ++i) {
     Light light;
     int type = int(unit(r) * 3);
-    light.type = type == 0 ? LightType::directional : type == 1 ? LightType::point : LightType::spot;
+    light.type = type == 0   ? LightType::directional
+                 : type == 1 ? LightType::point
+                             : LightType::spot;
     light.ambient = random_color(r, 0, 0.15f);
     light.diffuse = random_color(r, 0.1f, 0.8f);
     light.specular = random_color(r, 0.1f, 0.8f);
     light.position = {6 * unit(r) - 3, 1 + 3 * unit(r), 6 * unit(r) - 3};
     light.direction = normalize_or_zero(Vec3{unit(r) - 0.5f, -0.2f - unit(r), unit(r) - 0.5f});
-    if (unit(r) < 0.6f)
-      light.attenuation = {1, 0.2f * unit(r), 0.1f * unit(r)};
+    if (unit(r) < 0.6f) light.attenuation = {1, 0.2f * unit(r), 0.1f * unit(r)};
     if (light.type == LightType::spot) {
       light.direction = normalize_or_zero(Vec3{0, 0, 0} - light.position +
                                           Vec3{unit(r) - 0.5f, 0, unit(r) - 0.5f});
@@ -113,7 +114,8 @@ ConformanceScene random_scene(unsigned seed) {
   s.lighting.sides = unit(r) < 0.4f ? Sides::two : Sides::one;
   s.cull = unit(r) < 0.3f ? CullMode::back : CullMode::none;
   float azimuth = 6.28f * unit(r), height = 0.3f + 2.5f * unit(r);
-  s.camera = {{4 * std::sin(azimuth), height, 4 * std::cos(azimuth)}, {0, 0, 0}, {0, 1, 0}, 50, 0.1f, 50};
+  s.camera = {
+      {4 * std::sin(azimuth), height, 4 * std::cos(azimuth)}, {0, 0, 0}, {0, 1, 0}, 50, 0.1f, 50};
   return s;
 }
 
@@ -181,7 +183,8 @@ std::pair<Image, Image> surface_images(const ConformanceScene& s, RenderSettings
     std::uint32_t code = std::uint32_t(t + 1);
     Material m;
     m.ambient = m.diffuse = m.specular = {};
-    m.emissive = {float(code & 255) / 255, float((code >> 8) & 255) / 255, float((code >> 16) & 255) / 255};
+    m.emissive = {float(code & 255) / 255, float((code >> 8) & 255) / 255,
+                  float((code >> 16) & 255) / 255};
     materials[t] = {m};
     ids.triangle_materials[t] = std::uint32_t(t);
   }
@@ -206,12 +209,14 @@ std::size_t hide_ties(const DrawInput& input, Image& ours, Image& theirs, const 
   for (std::size_t i = 0; i < ours.pixels.size(); ++i) {
     int d = 0;
     for (std::size_t k = 0; k < 3; ++k)
-      d = std::max(d, std::abs(int(to_unorm8(ours.pixels[i][k])) - int(to_unorm8(theirs.pixels[i][k]))));
+      d = std::max(
+          d, std::abs(int(to_unorm8(ours.pixels[i][k])) - int(to_unorm8(theirs.pixels[i][k]))));
     if (d <= 1 || surfaces.pixels[i] == Color{}) continue;
     PixelProbe probe = probe_pixel(input, int(i % kSize), int(i / kSize));
     if (!probe.covered) continue;
-    LightingBreakdown b = explain_lighting({probe.position, probe.normal, probe.facing}, eye_of(input.camera),
-                                           probe.material.material, input.lights, input.lighting);
+    LightingBreakdown b =
+        explain_lighting({probe.position, probe.normal, probe.facing}, eye_of(input.camera),
+                         probe.material.material, input.lights, input.lighting);
     bool tie = false;
     for (std::size_t l = 0; l < b.lights.size(); ++l) {
       const Light& light = input.lights[l];
@@ -247,10 +252,14 @@ void check(const ConformanceScene& s, ShadingMode mode, gl::GlRenderer& gl) {
   if (mode == ShadingMode::phong) ties = hide_ties(input, ours, theirs, our_surfaces);
   ImageComparison c = compare_images_by_surface(ours, theirs, our_surfaces, their_surfaces);
   Thresholds t = mode == ShadingMode::phong ? Thresholds{0.995, 4} : Thresholds{0.999, 3};
-  const char* mode_name = mode == ShadingMode::flat ? "flat" : mode == ShadingMode::gouraud ? "gouraud" : "phong";
-  std::printf("conformance %-28s %-8s coverage mismatch %.4f%%, within 1/255 %.4f%%, largest %d/255, ties %zu\n",
-              s.name.c_str(), mode_name, 100 * c.coverage_mismatch_share(), 100 * c.within_one_share(),
-              c.largest_difference, ties);
+  const char* mode_name = mode == ShadingMode::flat      ? "flat"
+                          : mode == ShadingMode::gouraud ? "gouraud"
+                                                         : "phong";
+  std::printf(
+      "conformance %-28s %-8s coverage mismatch %.4f%%, within 1/255 %.4f%%, largest %d/255, ties "
+      "%zu\n",
+      s.name.c_str(), mode_name, 100 * c.coverage_mismatch_share(), 100 * c.within_one_share(),
+      c.largest_difference, ties);
   bool pass = c.coverage_mismatch_share() <= 0.001 && c.within_one_share() >= t.min_within_one &&
               c.largest_difference <= t.max_difference;
   if (!pass) {
@@ -261,13 +270,15 @@ void check(const ConformanceScene& s, ShadingMode mode, gl::GlRenderer& gl) {
     for (std::size_t i = 0; i < ours.pixels.size(); ++i) {
       int d = 0;
       for (std::size_t k = 0; k < 3; ++k)
-        d = std::max(d, std::abs(int(to_unorm8(ours.pixels[i][k])) - int(to_unorm8(theirs.pixels[i][k]))));
+        d = std::max(
+            d, std::abs(int(to_unorm8(ours.pixels[i][k])) - int(to_unorm8(theirs.pixels[i][k]))));
       if (d > worst_d && same_surface(our_surfaces, their_surfaces, i)) worst_d = d, worst = i;
     }
     int x = int(worst % kSize), y = int(worst / kSize);
     PixelProbe probe = probe_pixel(input, x, y);
-    LightingBreakdown b = explain_lighting({probe.position, probe.normal, probe.facing}, eye_of(s.camera),
-                                           probe.material.material, s.lights, s.lighting);
+    LightingBreakdown b =
+        explain_lighting({probe.position, probe.normal, probe.facing}, eye_of(s.camera),
+                         probe.material.material, s.lights, s.lighting);
     std::printf("  worst pixel (%d, %d) off by %d:", x, y, worst_d);
     for (const auto& l : b.lights) std::printf(" [l.n %.5f SP %.4f]", l.n_dot_l, l.SP);
     std::printf("\n");
@@ -293,14 +304,16 @@ TEST_F(OpenGLConformance, SeededRandomScenesMatchOpenGL) {
   ASSERT_TRUE(gl.ok()) << gl.error();
   for (unsigned seed = 1; seed <= kSeeds; ++seed) {
     ConformanceScene s = random_scene(seed);
-    for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) check(s, mode, gl);
+    for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong})
+      check(s, mode, gl);
   }
 }
 
 TEST_F(OpenGLConformance, EdgeScenesMatchOpenGL) {
   ASSERT_TRUE(gl.ok()) << gl.error();
   for (const ConformanceScene& s : edge_scenes())
-    for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) check(s, mode, gl);
+    for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong})
+      check(s, mode, gl);
 }
 
 }  // namespace

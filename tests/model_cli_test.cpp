@@ -25,7 +25,8 @@ fs::path fresh_dir(const std::string& name) {
 
 // Runs phong in dir; returns the exit code and what it printed on both streams.
 std::pair<int, std::string> run_in(const fs::path& dir, const std::string& args) {
-  std::string command = "cd '" + dir.string() + "' && " + PHONG_EXE + " " + args + " 2>&1 </dev/null";
+  std::string command =
+      "cd '" + dir.string() + "' && " + PHONG_EXE + " " + args + " 2>&1 </dev/null";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return {-1, "popen failed"};
   std::string said;
@@ -56,11 +57,13 @@ Coverage coverage_of(const Image& image) {
         x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
       }
   c.share = double(covered) / (double(image.width) * image.height);
-  c.touches_border = covered > 0 && (x0 == 0 || y0 == 0 || x1 == image.width - 1 || y1 == image.height - 1);
+  c.touches_border =
+      covered > 0 && (x0 == 0 || y0 == 0 || x1 == image.width - 1 || y1 == image.height - 1);
   return c;
 }
 
-void expect_model_in_frame(const std::string& model, const std::string& flags, const fs::path& out) {
+void expect_model_in_frame(const std::string& model, const std::string& flags,
+                           const fs::path& out) {
   RunResult r = run_phong("render -q " + model + " " + flags + " -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << model << "\n" << r.err;
   auto image = read_png(out);
@@ -73,7 +76,8 @@ void expect_model_in_frame(const std::string& model, const std::string& flags, c
 
 TEST(CliModel, RendersTheBunnyInsideTheFrameFromEveryView) {
   fs::path dir = fresh_dir("views");
-  for (const char* view : {"three-quarter", "front", "back", "left", "right", "top", "bottom", "iso"})
+  for (const char* view :
+       {"three-quarter", "front", "back", "left", "right", "top", "bottom", "iso"})
     expect_model_in_frame(PHONG_BUNNY_OBJ, std::string("--size 200x150 --samples 1 --view ") + view,
                           dir / (std::string(view) + ".png"));
   expect_model_in_frame(PHONG_BUNNY_OBJ, "--size 120x300 --samples 1", dir / "tall.png");
@@ -122,9 +126,11 @@ TEST(CliModel, UsesTheModelsMtlMaterials) {
 TEST(CliModel, ValidateAndExplainTakeAModel) {
   RunResult v = run_phong(std::string("validate ") + PHONG_BUNNY_OBJ);
   ASSERT_EQ(v.exit_code, 0) << v.err;
-  EXPECT_NE(v.out.find("(a model; the scene made for it, three-quarter view)"), std::string::npos) << v.out;
+  EXPECT_NE(v.out.find("(a model; the scene made for it, three-quarter view)"), std::string::npos)
+      << v.out;
   EXPECT_NE(v.out.find("69666 triangles"), std::string::npos) << v.out;
-  RunResult e = run_phong(std::string("explain ") + PHONG_BUNNY_OBJ + " 100 75 --size 200x150 --json");
+  RunResult e =
+      run_phong(std::string("explain ") + PHONG_BUNNY_OBJ + " 100 75 --size 200x150 --json");
   ASSERT_EQ(e.exit_code, 0) << e.err;
   EXPECT_TRUE(json::parse(e.out)["covered"].get<bool>());  // the image centre is on the bunny
 }
@@ -133,8 +139,9 @@ TEST(CliModel, SavedSceneRendersTheSameImage) {
   fs::path dir = fresh_dir("save");
   fs::path scene = dir / "sub" / "bunny.json";
   fs::create_directories(scene.parent_path());
-  RunResult a = run_phong(std::string("render -q ") + PHONG_BUNNY_OBJ + " --size 160x120 --view left --save-scene " +
-                          scene.string() + " -o " + (dir / "direct.png").string());
+  RunResult a = run_phong(std::string("render -q ") + PHONG_BUNNY_OBJ +
+                          " --size 160x120 --view left --save-scene " + scene.string() + " -o " +
+                          (dir / "direct.png").string());
   ASSERT_EQ(a.exit_code, 0) << a.err;
   json saved = json::parse(read_all(scene.string()));
   EXPECT_EQ(saved["image"]["width"], 160);
@@ -160,9 +167,10 @@ TEST(CliModel, SavesASceneInTheWorkingFolderWithARelativeMeshPath) {
 TEST(CliSet, ChangesValuesAsTheIssueWritesThem) {
   fs::path dir = fresh_dir("set");
   fs::path scene = dir / "s.json";
-  RunResult r = run_phong(std::string("render ") + PHONG_BUNNY_OBJ +
-                          " --set /materials/model/shininess=64 --set /lights/0/diffuse=[1,0,0] --save-scene " +
-                          scene.string());
+  RunResult r = run_phong(
+      std::string("render ") + PHONG_BUNNY_OBJ +
+      " --set /materials/model/shininess=64 --set /lights/0/diffuse=[1,0,0] --save-scene " +
+      scene.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   json saved = json::parse(read_all(scene.string()));
   EXPECT_EQ(saved["materials"]["model"]["shininess"], 64);
@@ -176,7 +184,8 @@ TEST(CliSet, ReachesShadeAndExplain) {
   json d = json::parse(s.out)["lights"][0]["diffuse"];
   EXPECT_EQ(d[0], 0.0);
   EXPECT_NEAR(d[1].get<double>(), 0.25, 1e-6);  // Lambert at 60 degrees from the light: half of 0.5
-  RunResult e = run_phong("explain " + scene + " 80 45 --size 160x90 --set /image/background=[1,0,0] --json");
+  RunResult e =
+      run_phong("explain " + scene + " 80 45 --size 160x90 --set /image/background=[1,0,0] --json");
   ASSERT_EQ(e.exit_code, 0) << e.err;
   RunResult v = run_phong("validate " + scene + " --set /image/width=33");
   EXPECT_NE(v.out.find("image: 33x"), std::string::npos) << v.out;
@@ -192,22 +201,38 @@ TEST(CliBadInput, ExitsTwoNamingTheArgument) {
   std::string empty_obj = dir + "/empty.obj";
   std::ofstream(empty_obj) << "v 0 0 0\nv 1 0 0\n";
   const BadCase cases[] = {
-      {"render " + scene + " -o x.png --set /lights/4/diffuse=[1,0,0]", "--set /lights/4/diffuse=[1,0,0]: /lights/4 names nothing"},
-      {"render " + scene + " -o x.png --set /camera/fovy=30", "--set /camera/fovy=30: " + scene + " /camera/fovy: unknown key"},
-      {"render " + scene + " -o x.png --set /camera/fov_y_deg=wide", "--set /camera/fov_y_deg=wide: the value \"wide\" is not JSON"},
-      {"render " + scene + " -o x.png --set '/camera/fov_y_deg=\"wide\"'", "--set /camera/fov_y_deg=\"wide\": " + scene + " /camera/fov_y_deg: expected a number"},
-      {"shade " + scene + " --set /materials/white/shininess=-2", "--set /materials/white/shininess=-2: " + scene + " /materials/white/shininess: -2 is outside"},
-      {"sweep " + scene + " -o x.png --vary /camera/fov_y_deg=ten:40:3", "--vary /camera/fov_y_deg=ten:40:3: FROM \"ten\" is not a number"},
-      {"sweep " + scene + " -o x.png --vary /camera/fov_y_deg=10:40:0", "--vary /camera/fov_y_deg=10:40:0: COUNT \"0\""},
-      {"sweep " + scene + " -o x.png --vary /camera/fov_y_deg=10:40:2.5", "--vary /camera/fov_y_deg=10:40:2.5: COUNT \"2.5\""},
-      {"sweep " + scene + " -o x.png --vary /image/samples=1:16:3", "--vary /image/samples=1:16:3: " + scene + " /image/samples: 8.5 is not an integer"},
-      {"sweep " + scene + " -o x.png --vary /camera/fov_y_deg=10:40", "--vary /camera/fov_y_deg=10:40: expected POINTER=FROM:TO:COUNT"},
-      {"sweep " + scene + " -o x.png --vary /camera/fov_y_deg=10:40:50 --vary /materials/white/shininess=1:9:50",
+      {"render " + scene + " -o x.png --set /lights/4/diffuse=[1,0,0]",
+       "--set /lights/4/diffuse=[1,0,0]: /lights/4 names nothing"},
+      {"render " + scene + " -o x.png --set /camera/fovy=30",
+       "--set /camera/fovy=30: " + scene + " /camera/fovy: unknown key"},
+      {"render " + scene + " -o x.png --set /camera/fov_y_deg=wide",
+       "--set /camera/fov_y_deg=wide: the value \"wide\" is not JSON"},
+      {"render " + scene + " -o x.png --set '/camera/fov_y_deg=\"wide\"'",
+       "--set /camera/fov_y_deg=\"wide\": " + scene + " /camera/fov_y_deg: expected a number"},
+      {"shade " + scene + " --set /materials/white/shininess=-2",
+       "--set /materials/white/shininess=-2: " + scene +
+           " /materials/white/shininess: -2 is outside"},
+      {"sweep " + scene + " -o x.png --vary /camera/fov_y_deg=ten:40:3",
+       "--vary /camera/fov_y_deg=ten:40:3: FROM \"ten\" is not a number"},
+      {"sweep " + scene + " -o x.png --vary /camera/fov_y_deg=10:40:0",
+       "--vary /camera/fov_y_deg=10:40:0: COUNT \"0\""},
+      {"sweep " + scene + " -o x.png --vary /camera/fov_y_deg=10:40:2.5",
+       "--vary /camera/fov_y_deg=10:40:2.5: COUNT \"2.5\""},
+      {"sweep " + scene + " -o x.png --vary /image/samples=1:16:3",
+       "--vary /image/samples=1:16:3: " + scene + " /image/samples: 8.5 is not an integer"},
+      {"sweep " + scene + " -o x.png --vary /camera/fov_y_deg=10:40",
+       "--vary /camera/fov_y_deg=10:40: expected POINTER=FROM:TO:COUNT"},
+      {"sweep " + scene +
+           " -o x.png --vary /camera/fov_y_deg=10:40:50 --vary /materials/white/shininess=1:9:50",
        "--vary /materials/white/shininess=1:9:50: the sweep would have more than 1000 frames"},
-      {"sweep " + scene + " --frames " + dir + " --vary /camera/fov_y_deg=10:40:3 --shard 3/3", "--shard 3/3: I must be less than N"},
-      {"sweep " + scene + " --frames " + dir + " --vary /camera/fov_y_deg=10:40:3 --shard 1/0", "--shard: \"1/0\" is not I/N"},
-      {"render " + scene + " --turntable 4 --frames " + dir + " --shard 5/2", "--shard 5/2: I must be less than N"},
-      {"render car.fbx -o x.png", "car.fbx: phong reads scene files (.json) and models (.obj, .ply, .stl)"},
+      {"sweep " + scene + " --frames " + dir + " --vary /camera/fov_y_deg=10:40:3 --shard 3/3",
+       "--shard 3/3: I must be less than N"},
+      {"sweep " + scene + " --frames " + dir + " --vary /camera/fov_y_deg=10:40:3 --shard 1/0",
+       "--shard: \"1/0\" is not I/N"},
+      {"render " + scene + " --turntable 4 --frames " + dir + " --shard 5/2",
+       "--shard 5/2: I must be less than N"},
+      {"render car.fbx -o x.png",
+       "car.fbx: phong reads scene files (.json) and models (.obj, .ply, .stl)"},
       {"render " + empty_obj + " -o x.png", "empty.obj"},
   };
   for (const BadCase& c : cases) {
@@ -229,14 +254,15 @@ TEST(CliBadInput, AnEmptyModelIsNotABlackImage) {
 }
 
 // A small sweep of the test plane: 2 x 3 frames of 96x64 (no shrinking on the sheet).
-const std::string kSweep = " --size 96x64 --samples 1 --vary /materials/white/diffuse=[1,0,0]:[0,0,1]:2"
-                           " --vary /lights/0/direction=[-1,-1,0]:[1,-1,0]:3";
+const std::string kSweep =
+    " --size 96x64 --samples 1 --vary /materials/white/diffuse=[1,0,0]:[0,0,1]:2"
+    " --vary /lights/0/direction=[-1,-1,0]:[1,-1,0]:3";
 
 TEST(CliSweep, WritesOneLabelledCellPerCombination) {
   fs::path dir = fresh_dir("sweep");
   std::string scene = PHONG_TEST_SCENES "/plane_sixty_degrees.json";
-  RunResult r = run_phong("sweep -q " + scene + kSweep + " -o " + (dir / "sheet.png").string() + " --frames " +
-                          (dir / "frames").string());
+  RunResult r = run_phong("sweep -q " + scene + kSweep + " -o " + (dir / "sheet.png").string() +
+                          " --frames " + (dir / "frames").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   json manifest = json::parse(read_all((dir / "frames" / "sweep.json").string()));
   ASSERT_EQ(manifest["frames"].size(), 6u);
@@ -256,7 +282,8 @@ TEST(CliSweep, WritesOneLabelledCellPerCombination) {
     // The cell is the frame, pixel for pixel.
     for (int y = 0; y < 64; y += 7)
       for (int x = 0; x < 96; x += 5)
-        ASSERT_EQ(sheet.value().at(layout.cell_x(k) + x, layout.cell_y(k) + y).r, frame.value().at(x, y).r);
+        ASSERT_EQ(sheet.value().at(layout.cell_x(k) + x, layout.cell_y(k) + y).r,
+                  frame.value().at(x, y).r);
     // Each of the two label lines under it has ink.
     for (int line = 0; line < 2; ++line) {
       int ink = 0;
@@ -268,29 +295,32 @@ TEST(CliSweep, WritesOneLabelledCellPerCombination) {
     }
   }
   // Different values make different images.
-  EXPECT_NE(read_all((dir / "frames" / "frame_0000.png").string()), read_all((dir / "frames" / "frame_0005.png").string()));
+  EXPECT_NE(read_all((dir / "frames" / "frame_0000.png").string()),
+            read_all((dir / "frames" / "frame_0005.png").string()));
 }
 
 TEST(CliSweep, TheShardsTogetherAreTheWholeSweepBitForBit) {
   fs::path dir = fresh_dir("shards");
   std::string scene = PHONG_TEST_SCENES "/plane_sixty_degrees.json";
-  RunResult whole = run_phong("sweep -q " + scene + kSweep + " -o " + (dir / "whole.png").string() + " --frames " +
-                              (dir / "whole").string());
+  RunResult whole = run_phong("sweep -q " + scene + kSweep + " -o " + (dir / "whole.png").string() +
+                              " --frames " + (dir / "whole").string());
   ASSERT_EQ(whole.exit_code, 0) << whole.err;
   for (int i = 0; i < 4; ++i) {
-    RunResult part = run_phong("sweep -q " + scene + kSweep + " --frames " + (dir / "parts").string() + " --shard " +
-                               std::to_string(i) + "/4");
+    RunResult part = run_phong("sweep -q " + scene + kSweep + " --frames " +
+                               (dir / "parts").string() + " --shard " + std::to_string(i) + "/4");
     ASSERT_EQ(part.exit_code, 0) << part.err;
   }
   std::set<std::string> whole_files, part_files;
-  for (const auto& e : fs::directory_iterator(dir / "whole")) whole_files.insert(e.path().filename().string());
-  for (const auto& e : fs::directory_iterator(dir / "parts")) part_files.insert(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(dir / "whole"))
+    whole_files.insert(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(dir / "parts"))
+    part_files.insert(e.path().filename().string());
   EXPECT_EQ(whole_files, part_files);
   EXPECT_EQ(whole_files.size(), 7u);  // six frames and sweep.json
   for (const std::string& f : whole_files)
     EXPECT_EQ(read_all((dir / "whole" / f).string()), read_all((dir / "parts" / f).string())) << f;
-  RunResult sheet = run_phong("sweep -q " + scene + kSweep + " --assemble --frames " + (dir / "parts").string() +
-                              " -o " + (dir / "assembled.png").string());
+  RunResult sheet = run_phong("sweep -q " + scene + kSweep + " --assemble --frames " +
+                              (dir / "parts").string() + " -o " + (dir / "assembled.png").string());
   ASSERT_EQ(sheet.exit_code, 0) << sheet.err;
   EXPECT_EQ(read_all((dir / "whole.png").string()), read_all((dir / "assembled.png").string()));
 }
@@ -298,11 +328,13 @@ TEST(CliSweep, TheShardsTogetherAreTheWholeSweepBitForBit) {
 TEST(CliTurntable, OrbitsFromTheScenesOwnView) {
   fs::path dir = fresh_dir("turntable");
   std::string model = PHONG_BUNNY_OBJ;
-  RunResult still = run_phong("render -q " + model + " --size 96x72 --samples 1 -o " + (dir / "still.png").string());
+  RunResult still = run_phong("render -q " + model + " --size 96x72 --samples 1 -o " +
+                              (dir / "still.png").string());
   ASSERT_EQ(still.exit_code, 0) << still.err;
   for (const char* shard : {"0/2", "1/2"}) {
-    RunResult r = run_phong("render -q " + model + " --size 96x72 --samples 1 --turntable 4 --frames " +
-                            (dir / "frames").string() + " --shard " + shard);
+    RunResult r =
+        run_phong("render -q " + model + " --size 96x72 --samples 1 --turntable 4 --frames " +
+                  (dir / "frames").string() + " --shard " + shard);
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   std::set<std::string> frames;
@@ -312,7 +344,8 @@ TEST(CliTurntable, OrbitsFromTheScenesOwnView) {
     frames.insert(read_all(f.string()));
   }
   EXPECT_EQ(frames.size(), 4u);  // four different views
-  EXPECT_EQ(read_all((dir / "frames" / "frame_0000.png").string()), read_all((dir / "still.png").string()));
+  EXPECT_EQ(read_all((dir / "frames" / "frame_0000.png").string()),
+            read_all((dir / "still.png").string()));
 }
 
 // Every example runs as shipped, from a working directory that is not its own.
@@ -323,10 +356,11 @@ TEST(CliExamples, EveryExampleRendersFromAnyFolder) {
     if (e.is_directory()) continue;  // examples/python/ has its own tests
     std::string ext = e.path().extension().string();
     if (ext == ".mtl") continue;  // the materials of an example .obj, not a file to run
-    ASSERT_TRUE(ext == ".json" || ext == ".obj" || ext == ".ply" || ext == ".stl") << e.path() << ": what runs it?";
+    ASSERT_TRUE(ext == ".json" || ext == ".obj" || ext == ".ply" || ext == ".stl")
+        << e.path() << ": what runs it?";
     fs::path out = dir / (e.path().filename().string() + ".png");
-    auto [code, said] = run_in(dir, "render -q " + e.path().string() + " --size 160x90 --samples 1 -o " +
-                                        out.filename().string());
+    auto [code, said] = run_in(dir, "render -q " + e.path().string() +
+                                        " --size 160x90 --samples 1 -o " + out.filename().string());
     EXPECT_EQ(code, 0) << e.path() << "\n" << said;
     EXPECT_TRUE(said.empty()) << e.path() << " warns:\n" << said;
     EXPECT_TRUE(fs::exists(out)) << out;

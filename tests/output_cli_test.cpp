@@ -3,11 +3,11 @@
 #include <gtest/gtest.h>
 
 #include "cli_support.hpp"
-#include "support/tiny_disk.hpp"
 #include "phong/image/image.hpp"
+#include "support/tiny_disk.hpp"
 
-#include <signal.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -73,7 +73,8 @@ TEST(CliOutputs, ARenderKilledAtAnyMomentLeavesTheOldImageOrTheCompleteNewOne) {
   std::string old_bytes = read_all(out.string());
   int left_temporaries = 0, replaced = 0;
   for (int delay_ms = 0; delay_ms <= 600; delay_ms += 50) {
-    pid_t pid = spawn_phong({"render", "-q", "-o", out.string(), "--size", "1280x720", "--samples", "1"});
+    pid_t pid =
+        spawn_phong({"render", "-q", "-o", out.string(), "--size", "1280x720", "--samples", "1"});
     ASSERT_GT(pid, 0);
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
     kill(pid, SIGKILL);

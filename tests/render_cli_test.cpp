@@ -116,9 +116,9 @@ TEST(CliRender, FailsCleanlyAndLeavesNoFileWhenTheOutputCannotBeWritten) {
 }
 
 TEST(CliRender, RejectsBadArgumentsWithExitTwo) {
-  for (const char* args : {"render -o x.bmp", "render -o x.png --size 10by10",
-                           "render -o x.png --aov shadows", "render -o x.png --samples 0",
-                           "render -o x.png --size 100000x100000"}) {
+  for (const char* args :
+       {"render -o x.bmp", "render -o x.png --size 10by10", "render -o x.png --aov shadows",
+        "render -o x.png --samples 0", "render -o x.png --size 100000x100000"}) {
     RunResult r = run_phong(args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
@@ -152,18 +152,22 @@ TEST(CliRender, SizeSamplesAndShadingGiveTheLibrarysMessage) {
   for (const Case& c : cases) {
     auto expected = check_render_overrides(c.overrides);
     ASSERT_TRUE(expected.has_value()) << c.flags;
-    for (const char* command : {"render -o x.png", "explain 1 1", "sweep --vary /image/samples=1:2:2 -o x.png"}) {
+    for (const char* command :
+         {"render -o x.png", "explain 1 1", "sweep --vary /image/samples=1:2:2 -o x.png"}) {
       RunResult r = run_phong(std::string(command) + " " + c.flags);
       EXPECT_EQ(r.exit_code, 2) << command << " " << c.flags;
       EXPECT_EQ(r.err, "phong: " + expected->message + "\n") << command << " " << c.flags;
     }
   }
-  EXPECT_EQ(run_phong("render -o x.png --size 0x10").err, "phong: width: 0 is outside [1, 65536]\n");
+  EXPECT_EQ(run_phong("render -o x.png --size 0x10").err,
+            "phong: width: 0 is outside [1, 65536]\n");
   // Not WxH at all: the command line's own syntax, its own message.
-  EXPECT_EQ(run_phong("render -o x.png --size 10by10").err, "phong: --size: \"10by10\" is not WxH, e.g. 1920x1080\n");
+  EXPECT_EQ(run_phong("render -o x.png --size 10by10").err,
+            "phong: --size: \"10by10\" is not WxH, e.g. 1920x1080\n");
   // Over the pixel limit: the scene file's message, with the flag that raises the limit.
   EXPECT_EQ(run_phong("render -o x.png --size 10000x10000").err,
-            "phong: 10000x10000 is more than the limit of 67108864 pixels (raise it with --max-pixels)\n");
+            "phong: 10000x10000 is more than the limit of 67108864 pixels (raise it with "
+            "--max-pixels)\n");
 }
 
 TEST(CliRender, RendersTheStanfordBunnyWithASaneCoverage) {
@@ -172,7 +176,8 @@ TEST(CliRender, RendersTheStanfordBunnyWithASaneCoverage) {
     "camera": {"eye": [0, 0.5, 3.6], "target": [0, 0, 0], "fov_y_deg": 35},
     "lighting": {"global_ambient": [0.2, 0.2, 0.2]},
     "lights": [{"type": "point", "position": [2, 3, 3]}],
-    "objects": [{"mesh": ")" + std::string(PHONG_BUNNY_OBJ) + R"("}]})");
+    "objects": [{"mesh": ")" + std::string(PHONG_BUNNY_OBJ) +
+                                                    R"("}]})");
   fs::path out = temp("bunny.png");
   RunResult r = run_phong("render -q " + scene + " -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -195,8 +200,8 @@ TEST(CliModels, EveryAssimpTestModelLoadsOrIsRejectedWithAMessage) {
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
     if (ext != ".obj" && ext != ".ply" && ext != ".stl") continue;
     ++files;
-    std::string scene = write_scene("model.json", "{\"objects\": [{\"mesh\": \"" +
-                                                      entry.path().string() + "\"}]}");
+    std::string scene =
+        write_scene("model.json", "{\"objects\": [{\"mesh\": \"" + entry.path().string() + "\"}]}");
     RunResult r = run_phong("validate " + scene);
     ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 2) << entry.path() << ": " << r.exit_code;
     if (r.exit_code == 2) {
@@ -220,9 +225,10 @@ TEST(CliModels, RejectsTheKnownMalformedFiles) {
 }
 
 TEST(CliModels, LoadsTheGoodOnes) {
-  for (const char* file : {"OBJ/spider.obj", "OBJ/concave_polygon.obj", "OBJ/cube_with_vertexcolors.obj",
-                           "PLY/cube_binary.ply", "PLY/float-color.ply", "STL/Spider_binary.stl",
-                           "STL/triangle_with_two_solids.stl"}) {
+  for (const char* file :
+       {"OBJ/spider.obj", "OBJ/concave_polygon.obj", "OBJ/cube_with_vertexcolors.obj",
+        "PLY/cube_binary.ply", "PLY/float-color.ply", "STL/Spider_binary.stl",
+        "STL/triangle_with_two_solids.stl"}) {
     std::string scene = write_scene("good.json", std::string("{\"objects\": [{\"mesh\": \"") +
                                                      PHONG_ASSIMP_MODELS + "/" + file + "\"}]}");
     RunResult r = run_phong("validate " + scene);
@@ -282,7 +288,8 @@ TEST(Golden, BuiltInSceneMatchesItsGoldenImage) {
   int worst = 0;
   for (std::size_t i = 0; i < got.value().pixels.size(); ++i)
     for (std::size_t k = 0; k < 3; ++k) {
-      int d = std::abs(int(to_unorm8(got.value().pixels[i][k])) - int(to_unorm8(want.value().pixels[i][k])));
+      int d = std::abs(int(to_unorm8(got.value().pixels[i][k])) -
+                       int(to_unorm8(want.value().pixels[i][k])));
       worst = std::max(worst, d);
       within += d <= 1;
       ++channels;

@@ -24,12 +24,15 @@ using nlohmann::json;
 
 std::string error_envelope(const std::string& message) { return json{{"error", message}}.dump(); }
 // value_json is JSON text already (the report module's objects).
-std::string value_envelope(const std::string& value_json) { return "{\"value\":" + value_json + "}"; }
+std::string value_envelope(const std::string& value_json) {
+  return "{\"value\":" + value_json + "}";
+}
 
 // A vector argument as JSON text, e.g. "[1, 0]"; name is used in the message.
 Result<std::vector<double>> read_vector(const std::string& text, const char* name) {
   auto j = json::parse(text, nullptr, false);
-  if (j.is_discarded() || !j.is_array()) return Error{std::string(name) + " is not an array of numbers"};
+  if (j.is_discarded() || !j.is_array())
+    return Error{std::string(name) + " is not an array of numbers"};
   std::vector<double> v;
   for (const json& x : j) {
     if (!x.is_number()) return Error{std::string(name) + " is not an array of numbers"};
@@ -68,8 +71,9 @@ std::string barycentric(const std::string& a, const std::string& b, const std::s
        vp = read_vector(p, "p");
   for (auto* r : {&va, &vb, &vc, &vp})
     if (!*r) return error_envelope(r->error().message);
-  return answer_envelope(report::barycentric_vectors(va.value(), vb.value(), vc.value(), vp.value()),
-                         report::barycentric_json);
+  return answer_envelope(
+      report::barycentric_vectors(va.value(), vb.value(), vc.value(), vp.value()),
+      report::barycentric_json);
 }
 
 std::string builtin_scene() { return std::string(builtin_scene_text()); }
@@ -86,7 +90,8 @@ Result<RenderOverrides> read_overrides(const std::string& text) {
   for (auto [key, field] : numbers) {
     auto v = j.find(key);
     if (v == j.end() || v->is_null()) continue;
-    if (!v->is_number()) return Error{std::string(key) + ": expected an integer, found " + v->type_name()};
+    if (!v->is_number())
+      return Error{std::string(key) + ": expected an integer, found " + v->type_name()};
     double x = v->get<double>();
     // Whole numbers as large as 2^62 keep their value for the library's message.
     if (!(x == std::floor(x)) || !(std::abs(x) < 0x1p62))
@@ -94,7 +99,8 @@ Result<RenderOverrides> read_overrides(const std::string& text) {
     *field = std::int64_t(x);
   }
   if (auto v = j.find("shading"); v != j.end() && !v->is_null()) {
-    if (!v->is_string()) return Error{std::string("shading: expected a string, found ") + v->type_name()};
+    if (!v->is_string())
+      return Error{std::string("shading: expected a string, found ") + v->type_name()};
     o.shading = v->get<std::string>();
   }
   return o;
@@ -120,7 +126,8 @@ class LabBinding {
 
   // overrides: read_overrides' JSON. On success the bytes are read with view_pixels() and
   // color_pixels().
-  std::string render(const std::string& overrides, const std::string& view, double difference_scale) {
+  std::string render(const std::string& overrides, const std::string& view,
+                     double difference_scale) {
     RenderRequest r;
     auto o = read_overrides(overrides);
     if (!o) return error_envelope(o.error().message);
@@ -185,11 +192,13 @@ class LabBinding {
 EMSCRIPTEN_BINDINGS(phong_lab) {
   using namespace phong::web;
   emscripten::function("builtinScene", &builtin_scene);
-  emscripten::function("sceneDefaults", emscripten::optional_override([] { return phong::scene_defaults_json(); }));
+  emscripten::function("sceneDefaults",
+                       emscripten::optional_override([] { return phong::scene_defaults_json(); }));
   emscripten::function("lerp", &lerp);
   emscripten::function("inverseLerp", &inverse_lerp);
   emscripten::function("barycentric", &barycentric);
-  emscripten::function("modelDir", emscripten::optional_override([] { return std::string(Lab::model_dir()); }));
+  emscripten::function("modelDir",
+                       emscripten::optional_override([] { return std::string(Lab::model_dir()); }));
   emscripten::class_<LabBinding>("Lab")
       .constructor<>()
       .function("setScene", &LabBinding::set_scene)

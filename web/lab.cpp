@@ -37,15 +37,16 @@ std::string world_key_of(const std::string& scene_json) {
 
 // The command line's limits, lowered to what fits in the module's 2 GiB: about 250 bytes a
 // triangle through the renderer, and the model file itself also lives in memory.
-constexpr MeshLimits kPageLimits{.max_file_bytes = std::uint64_t(256) << 20, .max_triangles = 2'000'000};
+constexpr MeshLimits kPageLimits{.max_file_bytes = std::uint64_t(256) << 20,
+                                 .max_triangles = 2'000'000};
 
 }  // namespace
 
 std::optional<View> parse_view(std::string_view name) {
   static constexpr std::pair<std::string_view, View> kNames[] = {
-      {"image", View::image},       {"emissive", View::emissive}, {"ambient", View::ambient},
-      {"diffuse", View::diffuse},   {"specular", View::specular}, {"normal", View::normal},
-      {"gouraud", View::gouraud},   {"phong", View::phong},       {"difference", View::difference}};
+      {"image", View::image},     {"emissive", View::emissive}, {"ambient", View::ambient},
+      {"diffuse", View::diffuse}, {"specular", View::specular}, {"normal", View::normal},
+      {"gouraud", View::gouraud}, {"phong", View::phong},       {"difference", View::difference}};
   for (auto [n, v] : kNames)
     if (n == name) return v;
   return std::nullopt;
@@ -53,7 +54,8 @@ std::optional<View> parse_view(std::string_view name) {
 
 Lab::Lab() = default;
 
-Result<std::vector<std::string>> Lab::set_scene(const std::string& scene_json, const std::string& name) {
+Result<std::vector<std::string>> Lab::set_scene(const std::string& scene_json,
+                                                const std::string& name) {
   auto scene = parse_scene(scene_json, name, model_dir());
   if (!scene) return scene.error();
   std::vector<std::string> warnings = scene.value().warnings;
@@ -153,7 +155,8 @@ Result<const std::vector<std::uint8_t>*> Lab::render(const RenderRequest& r) {
   return &view_rgba_;
 }
 
-Result<std::string> Lab::scene_for_model(const std::string& file_name, int width, int height) const {
+Result<std::string> Lab::scene_for_model(const std::string& file_name, int width,
+                                         int height) const {
   ModelSceneOptions options;
   options.width = width;
   options.height = height;
@@ -161,7 +164,9 @@ Result<std::string> Lab::scene_for_model(const std::string& file_name, int width
   return scene_text_for_model(std::filesystem::path(model_dir()) / file_name, options, kPageLimits);
 }
 
-std::string Lab::rules_json() const { return frame_ ? report::options_json(frame_->lighting) : "null"; }
+std::string Lab::rules_json() const {
+  return frame_ ? report::options_json(frame_->lighting) : "null";
+}
 
 Result<std::string> Lab::explain(int x, int y, std::optional<ShadingMode> shading) {
   if (!frame_) return Error{"no scene"};

@@ -43,7 +43,8 @@ class Lab {
   // error the previous scene stays. The world is rebuilt only when objects or materials changed,
   // so moving the camera or a light costs no tessellation. Returns the loader's warnings.
   // `name` is what messages call the text ("scene.json", the opened file's name).
-  Result<std::vector<std::string>> set_scene(const std::string& scene_json, const std::string& name);
+  Result<std::vector<std::string>> set_scene(const std::string& scene_json,
+                                             const std::string& name);
   // After a model file is (re)written: the next set_scene rebuilds the world.
   void forget_world() { world_key_.clear(); }
 

@@ -37,17 +37,18 @@ std::string describe_light(const Light& light) {
 }  // namespace
 
 void print_options(const LightingOptions& o) {
-  std::printf("rules: specular %s (%s), fresnel %s, spot on ambient %s, cone edge %s, "
-              "viewer %s, %s, %s\n",
-              name_of(o.specular), spec_cosine_name(o), name_of(o.fresnel),
-              o.spot_on_ambient == SpotOnAmbient::yes ? "yes (A = SP)" : "no (A = 1)",
-              o.cone_edge == ConeEdge::inclusive ? ">=" : ">", name_of(o.viewer),
-              o.sides == Sides::two ? "two-sided" : "one-sided",
-              o.clamp == ColorClamp::unit ? "clamped to [0,1]" : "unclamped");
+  std::printf(
+      "rules: specular %s (%s), fresnel %s, spot on ambient %s, cone edge %s, "
+      "viewer %s, %s, %s\n",
+      name_of(o.specular), spec_cosine_name(o), name_of(o.fresnel),
+      o.spot_on_ambient == SpotOnAmbient::yes ? "yes (A = SP)" : "no (A = 1)",
+      o.cone_edge == ConeEdge::inclusive ? ">=" : ">", name_of(o.viewer),
+      o.sides == Sides::two ? "two-sided" : "one-sided",
+      o.clamp == ColorClamp::unit ? "clamped to [0,1]" : "unclamped");
 }
 
-void print_breakdown(const LightingBreakdown& b, std::span<const Light> lights,
-                     const Material& m, const LightingOptions& o) {
+void print_breakdown(const LightingBreakdown& b, std::span<const Light> lights, const Material& m,
+                     const LightingOptions& o) {
   std::printf("n = %s%s, v = %s\n", format(b.n).c_str(),
               b.normal_flipped ? " (flipped: two-sided back face)" : "", format(b.v).c_str());
   std::printf("material: rho_a = %s, rho_d = %s, rho_s = %s, f = %s, I_e = %s\n\n",

@@ -10,7 +10,7 @@
 namespace phong::cli {
 
 void print_options(const LightingOptions& o);
-void print_breakdown(const LightingBreakdown& b, std::span<const Light> lights,
-                     const Material& m, const LightingOptions& o);
+void print_breakdown(const LightingBreakdown& b, std::span<const Light> lights, const Material& m,
+                     const LightingOptions& o);
 
 }  // namespace phong::cli

@@ -13,8 +13,8 @@ ParsedVector parse_vector(const std::string& text) {
   std::size_t start = 0;
   while (true) {
     std::size_t comma = text.find(',', start);
-    std::string part = text.substr(start, comma == std::string::npos ? std::string::npos
-                                                                     : comma - start);
+    std::string part =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     // from_chars rejects a leading '+', which people write; accept it.
     std::string_view digits = part;
     if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
@@ -26,8 +26,8 @@ ParsedVector parse_vector(const std::string& text) {
       return out;
     }
     if (!std::isfinite(value)) {
-      out.error = "\"" + text + "\": component " + std::to_string(out.values.size() + 1) +
-                  " is not finite";
+      out.error =
+          "\"" + text + "\": component " + std::to_string(out.values.size() + 1) + " is not finite";
       return out;
     }
     out.values.push_back(value);

@@ -2,9 +2,9 @@
 // The command line is the only part of phong that prints.
 #pragma once
 
+#include "phong/math/numbers.hpp"
 #include "phong/math/vec.hpp"
 #include "phong/result.hpp"
-#include "phong/math/numbers.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -17,8 +17,8 @@ namespace phong::cli {
 
 // Documented in docs/cli.md.
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;     // anything that is not the user's input
-inline constexpr int kExitBadInput = 2;    // usage errors and bad input files
+inline constexpr int kExitFailure = 1;   // anything that is not the user's input
+inline constexpr int kExitBadInput = 2;  // usage errors and bad input files
 
 using Json = nlohmann::ordered_json;
 

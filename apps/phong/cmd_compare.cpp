@@ -26,7 +26,8 @@ int run_compare(const CompareArgs& args) {
   if (a.value().width != b.value().width || a.value().height != b.value().height)
     return report_error(args.a + " is " + std::to_string(a.value().width) + "x" +
                             std::to_string(a.value().height) + " but " + args.b + " is " +
-                            std::to_string(b.value().width) + "x" + std::to_string(b.value().height),
+                            std::to_string(b.value().width) + "x" +
+                            std::to_string(b.value().height),
                         kExitBadInput);
   std::optional<Color> background;
   if (!args.background.empty()) {
@@ -59,8 +60,10 @@ int run_compare(const CompareArgs& args) {
     std::printf("within 1/255 where both cover: %.4f%% of %zu\n", 100 * r.within_one_share(),
                 r.both_covered);
     std::printf("largest difference: %d/255\n", r.largest_difference);
-    if (std::isinf(r.psnr_db)) std::printf("PSNR: infinite (identical)\n");
-    else std::printf("PSNR: %.2f dB\n", r.psnr_db);
+    if (std::isinf(r.psnr_db))
+      std::printf("PSNR: infinite (identical)\n");
+    else
+      std::printf("PSNR: %.2f dB\n", r.psnr_db);
     std::printf("%s\n", pass ? "pass" : "FAIL");
   }
   return pass ? kExitOk : kExitFailure;
@@ -78,9 +81,11 @@ void add_compare_command(CLI::App& app, std::vector<Command>& commands) {
   sub->add_option("--background", args->background,
                   "r,g,b of the background, to count coverage (default: every pixel covered)");
   sub->add_option("--max-coverage-mismatch", args->max_coverage_mismatch,
-                  "largest share of pixels covered in only one image")->capture_default_str();
+                  "largest share of pixels covered in only one image")
+      ->capture_default_str();
   sub->add_option("--min-within-one", args->min_within_one,
-                  "smallest share of both-covered pixels within 1/255")->capture_default_str();
+                  "smallest share of both-covered pixels within 1/255")
+      ->capture_default_str();
   sub->add_option("--max-difference", args->max_difference, "largest difference allowed, in 1/255")
       ->capture_default_str();
   sub->add_flag("--json", args->json, "print a JSON object");

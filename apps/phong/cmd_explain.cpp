@@ -61,9 +61,10 @@ int run_explain(ExplainArgs args) {
   std::printf("object %zu (%s), triangle %u (%u of the object), %s face, material \"%s\"\n",
               e.object, e.object_source.c_str(), probe.triangle, e.triangle_in_object,
               probe.facing == Facing::front ? "front" : "back", e.material_name.c_str());
-  std::printf("barycentric (perspective-correct) %s, window depth %s\n",
-              format(std::vector<double>(probe.barycentric.begin(), probe.barycentric.end())).c_str(),
-              format(probe.depth).c_str());
+  std::printf(
+      "barycentric (perspective-correct) %s, window depth %s\n",
+      format(std::vector<double>(probe.barycentric.begin(), probe.barycentric.end())).c_str(),
+      format(probe.depth).c_str());
   std::printf("interpolated position x = %s, normal n = %s\n", format(probe.position).c_str(),
               format(probe.normal).c_str());
   const LightingBreakdown& b = e.lighting;

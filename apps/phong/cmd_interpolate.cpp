@@ -17,9 +17,9 @@ struct VectorArgs {
 
 // Parses every argument as a vector of one shared dimension within [min_dim, max_dim].
 std::optional<std::vector<std::vector<double>>> parse_all(const std::vector<std::string>& texts,
-                                                         const std::vector<const char*>& names,
-                                                         std::size_t min_dim,
-                                                         std::size_t max_dim) {
+                                                          const std::vector<const char*>& names,
+                                                          std::size_t min_dim,
+                                                          std::size_t max_dim) {
   std::vector<std::vector<double>> out;
   for (std::size_t i = 0; i < texts.size(); ++i) {
     ParsedVector p = parse_vector(texts[i]);
@@ -36,8 +36,8 @@ std::optional<std::vector<std::vector<double>>> parse_all(const std::vector<std:
     }
     if (!out.empty() && p.values.size() != out.front().size()) {
       report_error(std::string(names[i]) + ": \"" + texts[i] + "\" has " +
-                       std::to_string(p.values.size()) + " components but " + names[0] +
-                       " has " + std::to_string(out.front().size()),
+                       std::to_string(p.values.size()) + " components but " + names[0] + " has " +
+                       std::to_string(out.front().size()),
                    kExitBadInput);
       return std::nullopt;
     }
@@ -57,7 +57,8 @@ int run_lerp(const VectorArgs& args) {
                         kExitBadInput);
   double alpha = alpha_parsed.values[0];
   // The dimensions were checked with the arguments' own texts above.
-  const std::vector<double> point = report::lerp_vectors((*ends)[0], (*ends)[1], alpha).value().point;
+  const std::vector<double> point =
+      report::lerp_vectors((*ends)[0], (*ends)[1], alpha).value().point;
   if (args.json) {
     print_json(report::lerp_json({point}));
   } else {
@@ -75,14 +76,13 @@ int run_inverse_lerp(const VectorArgs& args) {
   if (!v) return kExitBadInput;
   const report::InverseLerpAnswer a =
       report::inverse_lerp_vectors((*v)[0], (*v)[1], (*v)[2]).value();
-  if (a.degeneracy != Degeneracy::none) report_warning(std::string(describe(a.degeneracy)) +
-                                                       ": alpha is taken as 0, closest as X1");
+  if (a.degeneracy != Degeneracy::none)
+    report_warning(std::string(describe(a.degeneracy)) + ": alpha is taken as 0, closest as X1");
   if (args.json) {
     print_json(report::inverse_lerp_json(a));
   } else {
     std::printf("alpha = (u - x1).(x2 - x1) / |x2 - x1|^2 = %s\n", format(a.alpha).c_str());
-    std::printf("closest point on the line: lerp(x1, x2, alpha) = %s\n",
-                format(a.closest).c_str());
+    std::printf("closest point on the line: lerp(x1, x2, alpha) = %s\n", format(a.closest).c_str());
     std::printf("distance from u to the line: %s%s\n", format(a.distance).c_str(),
                 a.distance > 0 ? " (u is off the line)" : " (u is on the line)");
   }

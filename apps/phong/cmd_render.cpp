@@ -39,7 +39,8 @@ ColorFormat color_format_for(bool float_output, bool sixteen_bit) {
   return float_output || sixteen_bit ? ColorFormat::linear_float : ColorFormat::unorm8;
 }
 
-Result<bool> write_color(const std::filesystem::path& path, const RenderOutput& out, const WriteOptions& options) {
+Result<bool> write_color(const std::filesystem::path& path, const RenderOutput& out,
+                         const WriteOptions& options) {
   if (out.color8.width > 0) return write_image(path, out.color8, options);
   return write_image(path, out.color, options);
 }
@@ -48,11 +49,14 @@ int run_turntable(const RenderArgs& args) {
   auto start = std::chrono::steady_clock::now();
   auto shard = parse_shard(args.shard);
   if (!shard) return report_error(shard.error().message, kExitBadInput);
-  if (args.frames_dir.empty()) return report_error("--turntable N needs --frames DIR", kExitBadInput);
-  if (!args.output.empty()) return report_error("--turntable writes --frames DIR, not -o", kExitBadInput);
+  if (args.frames_dir.empty())
+    return report_error("--turntable N needs --frames DIR", kExitBadInput);
+  if (!args.output.empty())
+    return report_error("--turntable writes --frames DIR, not -o", kExitBadInput);
   if (args.turntable > args.max_frames)
-    return report_error("--turntable " + std::to_string(args.turntable) + ": more than the limit of " +
-                            std::to_string(args.max_frames) + " frames (raise it with --max-frames)",
+    return report_error("--turntable " + std::to_string(args.turntable) +
+                            ": more than the limit of " + std::to_string(args.max_frames) +
+                            " frames (raise it with --max-frames)",
                         kExitBadInput);
   auto prepared = prepare_render(args.flags, false);
   if (!prepared) return kExitBadInput;
@@ -69,16 +73,17 @@ int run_turntable(const RenderArgs& args) {
     if (!shard.value().owns(k)) continue;
     prepared->camera.eye = orbit_eye(first, 360.0 * k / args.turntable);
     const RenderOutput& out = renderer.render(prepared->input());
-    auto written = write_color(std::filesystem::path(args.frames_dir) / frame_file_name(k, args.turntable), out,
-                               {.depth = args.sixteen_bit ? PngDepth::sixteen : PngDepth::eight,
-                                .threads = prepared->settings.threads});
+    auto written = write_color(
+        std::filesystem::path(args.frames_dir) / frame_file_name(k, args.turntable), out,
+        {.depth = args.sixteen_bit ? PngDepth::sixteen : PngDepth::eight,
+         .threads = prepared->settings.threads});
     if (!written) return report_error(written.error().message, kExitFailure);
     bar.update(++done, to_render);
   }
   bar.finish();
   if (!args.quiet)
-    std::fprintf(stderr, "phong: wrote %d of %d turntable frames to %s, %.3f s\n", done, args.turntable,
-                 args.frames_dir.c_str(),
+    std::fprintf(stderr, "phong: wrote %d of %d turntable frames to %s, %.3f s\n", done,
+                 args.turntable, args.frames_dir.c_str(),
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return kExitOk;
 }
@@ -125,7 +130,8 @@ Image displayable(const Image& image, const std::string& name, bool float_output
 int run_render(const RenderArgs& args) {
   if (args.turntable > 0) return run_turntable(args);
   if (!args.frames_dir.empty() || args.shard != "0/1")
-    return report_error("--frames and --shard belong to --turntable N (or to phong sweep)", kExitBadInput);
+    return report_error("--frames and --shard belong to --turntable N (or to phong sweep)",
+                        kExitBadInput);
   if (args.output.empty()) {
     if (!args.flags.scene.save_scene.empty()) {
       // Only the scene was asked for.
@@ -148,10 +154,12 @@ int run_render(const RenderArgs& args) {
   if (!prepared) return kExitBadInput;
   prepared->settings.aovs = aovs;
   prepared->settings.color_format = color_format_for(float_output, args.sixteen_bit);
-  double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  double load_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   ProgressBar bar(!args.quiet);
-  RenderOutput out = render(prepared->input(), [&](int done, int total) { bar.update(done, total); });
+  RenderOutput out =
+      render(prepared->input(), [&](int done, int total) { bar.update(done, total); });
   bar.finish();
 
   // The encoders use as many workers as the renderer did; the bytes do not depend on it.
@@ -165,7 +173,8 @@ int run_render(const RenderArgs& args) {
       {"specular", &out.specular}, {"normal", &out.normal},   {"depth", &out.depth}};
   for (const auto& [name, image] : extras) {
     if (!image->has_value()) continue;
-    auto w = write_image(aov_path(output, name), displayable(**image, name, float_output), write_options);
+    auto w = write_image(aov_path(output, name), displayable(**image, name, float_output),
+                         write_options);
     if (!w) return report_error(w.error().message, kExitFailure);
   }
   if (!args.quiet) {
@@ -188,17 +197,21 @@ int run_render(const RenderArgs& args) {
 
 void add_render_command(CLI::App& app, std::vector<Command>& commands) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* sub = app.add_subcommand("render", "Render a scene (or the built-in one) to PNG or EXR.");
+  CLI::App* sub =
+      app.add_subcommand("render", "Render a scene (or the built-in one) to PNG or EXR.");
   args->flags.add(*sub);
   sub->add_option("-o,--output", args->output, "output image, .png (8-bit) or .exr (float)");
-  sub->add_option("--aov", args->aovs,
-                  "also write these beside the image: emissive,ambient,diffuse,specular,normal,depth");
+  sub->add_option(
+      "--aov", args->aovs,
+      "also write these beside the image: emissive,ambient,diffuse,specular,normal,depth");
   sub->add_flag("--16bit", args->sixteen_bit, "write 16-bit PNG");
   sub->add_flag("-q,--quiet", args->quiet, "no progress bar and no summary line");
-  sub->add_option("--turntable", args->turntable, "render N frames with the camera orbiting its target")
+  sub->add_option("--turntable", args->turntable,
+                  "render N frames with the camera orbiting its target")
       ->check(CLI::PositiveNumber);
   sub->add_option("--frames", args->frames_dir, "with --turntable: the folder for frame_NNNN.png");
-  sub->add_option("--shard", args->shard, "with --turntable: I/N, render only frames k with k % N == I");
+  sub->add_option("--shard", args->shard,
+                  "with --turntable: I/N, render only frames k with k % N == I");
   sub->add_option("--max-frames", args->max_frames, "refuse turntables with more frames")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

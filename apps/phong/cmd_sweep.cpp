@@ -46,7 +46,8 @@ struct Vary {
     for (std::size_t i = 0; i < v.size(); ++i) {
       if (i) out += separator;
       // Whole values are written whole, so integer fields (samples, segments) accept them.
-      out += v[i] == std::round(v[i]) && std::abs(v[i]) < 1e9 ? std::to_string(std::llround(v[i])) : format(v[i]);
+      out += v[i] == std::round(v[i]) && std::abs(v[i]) < 1e9 ? std::to_string(std::llround(v[i]))
+                                                              : format(v[i]);
     }
     return out + (array ? "]" : "");
   }
@@ -75,18 +76,25 @@ Result<Vary> parse_vary(const std::string& text) {
   v.argument = "--vary " + text;
   auto equals = text.find('=');
   auto last_colon = text.rfind(':');
-  auto first_colon = last_colon == std::string::npos || last_colon == 0 ? std::string::npos : text.rfind(':', last_colon - 1);
-  if (equals == std::string::npos || equals == 0 || first_colon == std::string::npos || first_colon < equals)
-    return Error{v.argument + ": expected POINTER=FROM:TO:COUNT, e.g. /materials/red/shininess=1:128:8"};
+  auto first_colon = last_colon == std::string::npos || last_colon == 0
+                         ? std::string::npos
+                         : text.rfind(':', last_colon - 1);
+  if (equals == std::string::npos || equals == 0 || first_colon == std::string::npos ||
+      first_colon < equals)
+    return Error{v.argument +
+                 ": expected POINTER=FROM:TO:COUNT, e.g. /materials/red/shininess=1:128:8"};
   v.pointer = text.substr(0, equals);
-  if (v.pointer.front() != '/') return Error{v.argument + ": \"" + v.pointer + "\" is not a JSON pointer (like /lights/0/diffuse)"};
+  if (v.pointer.front() != '/')
+    return Error{v.argument + ": \"" + v.pointer +
+                 "\" is not a JSON pointer (like /lights/0/diffuse)"};
   std::string from = text.substr(equals + 1, first_colon - equals - 1);
   std::string to = text.substr(first_colon + 1, last_colon - first_colon - 1);
   std::string count = text.substr(last_colon + 1);
   bool from_array = false, to_array = false;
   auto f = numbers_of(from, from_array);
   auto t = numbers_of(to, to_array);
-  if (!f) return Error{v.argument + ": FROM \"" + from + "\" is not a number or an array of numbers"};
+  if (!f)
+    return Error{v.argument + ": FROM \"" + from + "\" is not a number or an array of numbers"};
   if (!t) return Error{v.argument + ": TO \"" + to + "\" is not a number or an array of numbers"};
   if (from_array != to_array || f->size() != t->size())
     return Error{v.argument + ": FROM and TO must both be numbers or arrays of one length"};
@@ -116,7 +124,8 @@ std::vector<int> digits_of(int k, const std::vector<Vary>& varies) {
 // What a PNG frame holds, so that a sheet assembled from frame files equals one made directly.
 Image as_stored(const Image& image) {
   Image out = image;
-  for (Color& c : out.pixels) c = {to_unorm8(c.r) / 255.0f, to_unorm8(c.g) / 255.0f, to_unorm8(c.b) / 255.0f};
+  for (Color& c : out.pixels)
+    c = {to_unorm8(c.r) / 255.0f, to_unorm8(c.g) / 255.0f, to_unorm8(c.b) / 255.0f};
   return out;
 }
 
@@ -135,7 +144,8 @@ Json manifest(const std::vector<Vary>& varies, int total, const std::string& sce
   for (int k = 0; k < total; ++k) {
     Json values = Json::object();
     std::vector<int> d = digits_of(k, varies);
-    for (std::size_t i = 0; i < varies.size(); ++i) values[varies[i].pointer] = Json::parse(varies[i].text(d[i], ","));
+    for (std::size_t i = 0; i < varies.size(); ++i)
+      values[varies[i].pointer] = Json::parse(varies[i].text(d[i], ","));
     m["frames"].push_back({{"index", k}, {"file", frame_file_name(k, total)}, {"values", values}});
   }
   return m;
@@ -147,17 +157,21 @@ int run_sweep(const SweepArgs& args) {
   if (!shard) return report_error(shard.error().message, kExitBadInput);
   bool sharded = shard.value().count > 1;
   if (sharded && !args.output.empty())
-    return report_error("--shard renders part of the sweep, so it writes --frames only; make the sheet "
-                        "afterwards with --assemble --frames DIR -o SHEET",
-                        kExitBadInput);
-  if (sharded && args.frames_dir.empty()) return report_error("--shard needs --frames DIR", kExitBadInput);
+    return report_error(
+        "--shard renders part of the sweep, so it writes --frames only; make the sheet "
+        "afterwards with --assemble --frames DIR -o SHEET",
+        kExitBadInput);
+  if (sharded && args.frames_dir.empty())
+    return report_error("--shard needs --frames DIR", kExitBadInput);
   if (args.assemble && (args.frames_dir.empty() || args.output.empty() || sharded))
-    return report_error("--assemble reads --frames DIR and writes -o SHEET, unsharded", kExitBadInput);
+    return report_error("--assemble reads --frames DIR and writes -o SHEET, unsharded",
+                        kExitBadInput);
   if (args.output.empty() && args.frames_dir.empty())
     return report_error("sweep needs -o SHEET, --frames DIR, or both", kExitBadInput);
   if (!args.output.empty() && !is_supported_image_path(args.output))
     return report_error("-o: \"" + args.output + "\" must end in .png or .exr", kExitBadInput);
-  if (args.varies.empty()) return report_error("sweep needs at least one --vary POINTER=FROM:TO:COUNT", kExitBadInput);
+  if (args.varies.empty())
+    return report_error("sweep needs at least one --vary POINTER=FROM:TO:COUNT", kExitBadInput);
 
   std::vector<Vary> varies;
   std::int64_t total = 1;
@@ -166,7 +180,8 @@ int run_sweep(const SweepArgs& args) {
     if (!v) return report_error(v.error().message, kExitBadInput);
     total *= v.value().count;
     if (total > args.max_frames)
-      return report_error(v.value().argument + ": the sweep would have more than " + std::to_string(args.max_frames) +
+      return report_error(v.value().argument + ": the sweep would have more than " +
+                              std::to_string(args.max_frames) +
                               " frames, the limit (raise it with --max-frames)",
                           kExitBadInput);
     varies.push_back(std::move(v).value());
@@ -182,7 +197,8 @@ int run_sweep(const SweepArgs& args) {
   auto labels_of = [&](int k) {
     std::vector<std::string> labels;
     std::vector<int> d = digits_of(k, varies);
-    for (std::size_t i = 0; i < varies.size(); ++i) labels.push_back(varies[i].pointer + " = " + varies[i].text(d[i], ", "));
+    for (std::size_t i = 0; i < varies.size(); ++i)
+      labels.push_back(varies[i].pointer + " = " + varies[i].text(d[i], ", "));
     return labels;
   };
 
@@ -190,7 +206,8 @@ int run_sweep(const SweepArgs& args) {
   if (!source) return kExitBadInput;
   // Every frame is checked before any is rendered: a bad value stops the sweep at once.
   for (int k = 0; k < frames; ++k)
-    if (!args.flags.scene.parse(*source, edits_of(k), SceneFlags::Warnings::quiet)) return kExitBadInput;
+    if (!args.flags.scene.parse(*source, edits_of(k), SceneFlags::Warnings::quiet))
+      return kExitBadInput;
 
   if (!args.frames_dir.empty() && !args.assemble) {
     auto made = make_frames_dir(args.frames_dir);
@@ -200,9 +217,9 @@ int run_sweep(const SweepArgs& args) {
   std::optional<ContactSheet> sheet;
   int frame_width = 0, frame_height = 0;
   auto make_sheet = [&](int w, int h) -> int {
-    SheetLayout layout = layout_sheet(frames, w, h, int(varies.size()),
-                                      args.columns > 0 ? args.columns : default_columns(varies, frames),
-                                      args.cell_width);
+    SheetLayout layout = layout_sheet(
+        frames, w, h, int(varies.size()),
+        args.columns > 0 ? args.columns : default_columns(varies, frames), args.cell_width);
     if (std::int64_t(layout.width) * layout.height > args.flags.scene.max_pixels)
       return report_error("the contact sheet would be " + std::to_string(layout.width) + "x" +
                               std::to_string(layout.height) + ", more than the limit of " +
@@ -222,9 +239,10 @@ int run_sweep(const SweepArgs& args) {
       if (int code = make_sheet(stored.width, stored.height); code != kExitOk) return code;
     }
     if (stored.width != frame_width || stored.height != frame_height)
-      return report_error("frame " + std::to_string(k) + " is " + std::to_string(stored.width) + "x" +
-                              std::to_string(stored.height) + ", frame 0 " + std::to_string(frame_width) + "x" +
-                              std::to_string(frame_height) + ": a contact sheet needs frames of one size",
+      return report_error("frame " + std::to_string(k) + " is " + std::to_string(stored.width) +
+                              "x" + std::to_string(stored.height) + ", frame 0 " +
+                              std::to_string(frame_width) + "x" + std::to_string(frame_height) +
+                              ": a contact sheet needs frames of one size",
                           kExitBadInput);
     sheet->place(k, stored, labels_of(k));
     return kExitOk;
@@ -247,15 +265,20 @@ int run_sweep(const SweepArgs& args) {
   for (int k = 0; k < frames; ++k) {
     if (!shard.value().owns(k)) continue;
     std::filesystem::path frame_file =
-        args.frames_dir.empty() ? std::filesystem::path() : std::filesystem::path(args.frames_dir) / frame_file_name(k, frames);
+        args.frames_dir.empty()
+            ? std::filesystem::path()
+            : std::filesystem::path(args.frames_dir) / frame_file_name(k, frames);
     Image stored;
     if (args.assemble) {
       auto read = read_png(frame_file);
-      if (!read) return report_error("--assemble: " + read.error().message + " (has every shard finished?)", kExitBadInput);
+      if (!read)
+        return report_error("--assemble: " + read.error().message + " (has every shard finished?)",
+                            kExitBadInput);
       stored = std::move(read).value();
     } else {
-      auto prepared = prepare_render(args.flags, *source, false, edits_of(k),
-                                     k == shard.value().index ? SceneFlags::Warnings::print : SceneFlags::Warnings::quiet);
+      auto prepared = prepare_render(
+          args.flags, *source, false, edits_of(k),
+          k == shard.value().index ? SceneFlags::Warnings::print : SceneFlags::Warnings::quiet);
       if (!prepared) return kExitBadInput;
       stored = as_stored(render(prepared->input()).color);
       if (!frame_file.empty()) {
@@ -280,15 +303,17 @@ int run_sweep(const SweepArgs& args) {
     if (!written) return report_error(written.error().message, kExitFailure);
   }
   if (!args.quiet) {
-    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::string what;
     if (sheet)
       what = "wrote " + args.output + ": " + std::to_string(frames) + " cells, " +
-             std::to_string(sheet->layout().columns) + " columns x " + std::to_string(sheet->layout().rows) +
-             " rows";
+             std::to_string(sheet->layout().columns) + " columns x " +
+             std::to_string(sheet->layout().rows) + " rows";
     if (!args.frames_dir.empty() && !args.assemble)
-      what += std::string(what.empty() ? "wrote " : "; ") + std::to_string(done) + " of " + std::to_string(frames) +
-              " frames to " + args.frames_dir + (sharded ? " (shard " + args.shard + ")" : "");
+      what += std::string(what.empty() ? "wrote " : "; ") + std::to_string(done) + " of " +
+              std::to_string(frames) + " frames to " + args.frames_dir +
+              (sharded ? " (shard " + args.shard + ")" : "");
     std::fprintf(stderr, "phong: %s, %.3f s\n", what.c_str(), seconds);
   }
   return kExitOk;
@@ -301,19 +326,25 @@ void add_sweep_command(CLI::App& app, std::vector<Command>& commands) {
   CLI::App* sub = app.add_subcommand(
       "sweep", "Render every combination of varied scene values into a labelled contact sheet.");
   args->flags.add(*sub);
-  sub->add_option("--vary", args->varies,
-                  "POINTER=FROM:TO:COUNT: COUNT values from FROM to TO (numbers or arrays); repeatable")
+  sub->add_option(
+         "--vary", args->varies,
+         "POINTER=FROM:TO:COUNT: COUNT values from FROM to TO (numbers or arrays); repeatable")
       ->allow_extra_args(false);
   sub->add_option("-o,--output", args->output, "the contact sheet, .png or .exr");
-  sub->add_option("--frames", args->frames_dir, "also write every frame to this folder, frame_NNNN.png");
-  sub->add_option("--shard", args->shard, "I/N: render only frames k with k % N == I (needs --frames)");
-  sub->add_flag("--assemble", args->assemble, "make the sheet from the frames in --frames instead of rendering");
+  sub->add_option("--frames", args->frames_dir,
+                  "also write every frame to this folder, frame_NNNN.png");
+  sub->add_option("--shard", args->shard,
+                  "I/N: render only frames k with k % N == I (needs --frames)");
+  sub->add_flag("--assemble", args->assemble,
+                "make the sheet from the frames in --frames instead of rendering");
   sub->add_option("--max-frames", args->max_frames, "refuse sweeps with more frames")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  sub->add_option("--columns", args->columns, "cells per row of the sheet (default: the last --vary's count)")
+  sub->add_option("--columns", args->columns,
+                  "cells per row of the sheet (default: the last --vary's count)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--cell-width", args->cell_width, "frames wider than this are shrunk on the sheet")
+  sub->add_option("--cell-width", args->cell_width,
+                  "frames wider than this are shrunk on the sheet")
       ->check(CLI::Range(16, 4096))
       ->capture_default_str();
   sub->add_option("--font", args->font, "label font file (default: DejaVu Sans)");

@@ -44,7 +44,8 @@ int run_validate(const RenderFlags& flags) {
 void add_validate_command(CLI::App& app, std::vector<Command>& commands) {
   auto flags = std::make_shared<RenderFlags>();
   CLI::App* sub = app.add_subcommand(
-      "validate", "Load a scene and its models, print counts, bounds and warnings; render nothing.");
+      "validate",
+      "Load a scene and its models, print counts, bounds and warnings; render nothing.");
   flags->add(*sub);
   commands.push_back({sub, [flags] { return run_validate(*flags); }});
 }

@@ -11,7 +11,8 @@ Result<Shard> parse_shard(const std::string& text) {
   auto number = [](std::string_view digits) -> std::optional<int> {
     int v = 0;
     auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
-    if (digits.empty() || ec != std::errc() || end != digits.data() + digits.size()) return std::nullopt;
+    if (digits.empty() || ec != std::errc() || end != digits.data() + digits.size())
+      return std::nullopt;
     return v;
   };
   std::optional<int> i, n;
@@ -39,7 +40,8 @@ Result<bool> make_frames_dir(const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
-    return Error{"--frames " + dir.string() + ": cannot create the folder" + (ec ? " (" + ec.message() + ")" : "")};
+    return Error{"--frames " + dir.string() + ": cannot create the folder" +
+                 (ec ? " (" + ec.message() + ")" : "")};
   return true;
 }
 

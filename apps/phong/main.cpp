@@ -2,8 +2,8 @@
 // codes of docs/cli.md (0 ok, 1 failure, 2 usage or bad input).
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "process_memory.hpp"
 #include "phong/lighting/kernel.hpp"
+#include "process_memory.hpp"
 
 #include <CLI/CLI.hpp>
 

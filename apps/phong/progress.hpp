@@ -1,9 +1,9 @@
 // A progress bar on stderr, only when stderr is a terminal and the work has run a while.
 #pragma once
 
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
-#include <unistd.h>
 
 namespace phong::cli {
 
@@ -21,9 +21,12 @@ class ProgressBar {
     shown_ = true;
     constexpr int kWidth = 40;
     int filled = int(double(done) / total * kWidth);
-    std::fprintf(stderr, "\r[%.*s%*s] ", filled, "########################################", kWidth - filled, "");
-    if (unit_) std::fprintf(stderr, "%d/%d %s", done, total, unit_);
-    else std::fprintf(stderr, "%3d%%", int(100.0 * done / total));
+    std::fprintf(stderr, "\r[%.*s%*s] ", filled, "########################################",
+                 kWidth - filled, "");
+    if (unit_)
+      std::fprintf(stderr, "%d/%d %s", done, total, unit_);
+    else
+      std::fprintf(stderr, "%3d%%", int(100.0 * done / total));
     std::fflush(stderr);
   }
 

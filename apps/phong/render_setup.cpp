@@ -8,8 +8,10 @@
 namespace phong::cli {
 
 void RenderFlags::add(CLI::App& sub, SceneArgument scene_argument) {
-  if (scene_argument == SceneArgument::positional) scene.add_scene_argument(sub);
-  else scene.add_limit_flags(sub);
+  if (scene_argument == SceneArgument::positional)
+    scene.add_scene_argument(sub);
+  else
+    scene.add_limit_flags(sub);
   scene.add_model_flags(sub);
   // The library checks --size, --shading and --samples (frame_overrides), as Python's and the
   // page's.
@@ -62,13 +64,14 @@ std::optional<SceneSource> open_scene(const RenderFlags& flags) {
   if (!overrides) return std::nullopt;
   ModelSceneOptions defaults;
   // A model is framed for the image's aspect ratio (the sides are checked: they fit an int).
-  return flags.scene.open({int(overrides->width.value_or(defaults.width)), int(overrides->height.value_or(defaults.height))},
+  return flags.scene.open({int(overrides->width.value_or(defaults.width)),
+                           int(overrides->height.value_or(defaults.height))},
                           flags.mesh_limits());
 }
 
 std::optional<PreparedScene> prepare_render(const RenderFlags& flags, const SceneSource& source,
-                                             bool float_output, const std::vector<SceneEdit>& extra,
-                                             SceneFlags::Warnings warnings) {
+                                            bool float_output, const std::vector<SceneEdit>& extra,
+                                            SceneFlags::Warnings warnings) {
   auto overrides = flags.frame_overrides();
   if (!overrides) return std::nullopt;
   auto scene = flags.scene.parse(source, extra, warnings);
@@ -80,8 +83,9 @@ std::optional<PreparedScene> prepare_render(const RenderFlags& flags, const Scen
   }
   if (!flags.cull.empty()) s.cull = *parse_cull(flags.cull);  // CLI11 checked the choice
 
-  auto frame = prepare_scene(std::move(s), float_output ? OutputKind::floating_point : OutputKind::fixed_point,
-                          flags.mesh_limits(), source.models.get());
+  auto frame = prepare_scene(std::move(s),
+                             float_output ? OutputKind::floating_point : OutputKind::fixed_point,
+                             flags.mesh_limits(), source.models.get());
   if (!frame) {
     report_error(frame.error().message, kExitBadInput);
     return std::nullopt;

@@ -32,16 +32,16 @@ struct RenderFlags {
   std::optional<RenderOverrides> frame_overrides() const;
 };
 
-
 // Opens SCENE (a model is framed for --size); reports the error and returns nullopt.
 std::optional<SceneSource> open_scene(const RenderFlags& flags);
 
 // Parses the source with the extra edits, applies the flags and builds the world; reports the
 // error and returns nullopt on bad input. float_output says the main image is floating point,
 // which keeps colours unclamped unless the scene says clamp.
-std::optional<PreparedScene> prepare_render(const RenderFlags& flags, const SceneSource& source,
-                                             bool float_output, const std::vector<SceneEdit>& extra = {},
-                                             SceneFlags::Warnings warnings = SceneFlags::Warnings::print);
+std::optional<PreparedScene> prepare_render(
+    const RenderFlags& flags, const SceneSource& source, bool float_output,
+    const std::vector<SceneEdit>& extra = {},
+    SceneFlags::Warnings warnings = SceneFlags::Warnings::print);
 // open_scene + prepare_render.
 std::optional<PreparedScene> prepare_render(const RenderFlags& flags, bool float_output);
 

@@ -49,9 +49,11 @@ void SceneFlags::add_limit_flags(CLI::App& sub) {
 }
 
 void SceneFlags::add_model_flags(CLI::App& sub) {
-  sub.add_option("--view", view, std::string("for a model: the view, one of ") + kViewPresetNames +
-                                     " (default three-quarter)");
-  sub.add_option("--save-scene", save_scene, "for a model: also write the scene made for it (JSON)");
+  sub.add_option("--view", view,
+                 std::string("for a model: the view, one of ") + kViewPresetNames +
+                     " (default three-quarter)");
+  sub.add_option("--save-scene", save_scene,
+                 "for a model: also write the scene made for it (JSON)");
 }
 
 void SceneFlags::add_lighting_flags(CLI::App& sub) {
@@ -72,18 +74,21 @@ SceneLimits SceneFlags::scene_limits() const {
   return limits;
 }
 
-std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size, const MeshLimits& limits) const {
+std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
+                                            const MeshLimits& limits) const {
   SceneSource source;
   std::filesystem::path path(scene_path);
   bool model = !scene_path.empty() && is_model_path(path);
   if (!model && !view.empty()) {
-    report_error("--view frames a model (.obj, .ply, .stl); a scene file keeps its own camera "
-                 "(change it with --set /camera/eye=[x,y,z])",
-                 kExitBadInput);
+    report_error(
+        "--view frames a model (.obj, .ply, .stl); a scene file keeps its own camera "
+        "(change it with --set /camera/eye=[x,y,z])",
+        kExitBadInput);
     return std::nullopt;
   }
   if (!model && !save_scene.empty()) {
-    report_error("--save-scene writes the scene made for a model; SCENE is not a model", kExitBadInput);
+    report_error("--save-scene writes the scene made for a model; SCENE is not a model",
+                 kExitBadInput);
     return std::nullopt;
   }
   if (scene_path.empty()) {
@@ -140,8 +145,9 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size, cons
     source.base_dir = path.parent_path();
     source.file = path;
   } else {
-    report_error(scene_path + ": phong reads scene files (.json) and models (" + kModelExtensions + ")",
-                 kExitBadInput);
+    report_error(
+        scene_path + ": phong reads scene files (.json) and models (" + kModelExtensions + ")",
+        kExitBadInput);
     return std::nullopt;
   }
 
@@ -154,7 +160,8 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size, cons
       return std::nullopt;
     }
     // The saved scene must read back: check it before writing it.
-    auto scene = parse_scene_with_edits(source.text, source.name, source.base_dir, *edits, scene_limits());
+    auto scene =
+        parse_scene_with_edits(source.text, source.name, source.base_dir, *edits, scene_limits());
     if (!scene) {
       report_error(scene.error().message, kExitBadInput);
       return std::nullopt;
@@ -168,12 +175,14 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size, cons
   return source;
 }
 
-std::optional<Scene> SceneFlags::parse(const SceneSource& source, const std::vector<SceneEdit>& extra,
+std::optional<Scene> SceneFlags::parse(const SceneSource& source,
+                                       const std::vector<SceneEdit>& extra,
                                        Warnings warnings) const {
   auto edits = parse_edits(sets);
   if (!edits) return std::nullopt;
   edits->insert(edits->end(), extra.begin(), extra.end());
-  auto parsed = parse_scene_with_edits(source.text, source.name, source.base_dir, *edits, scene_limits());
+  auto parsed =
+      parse_scene_with_edits(source.text, source.name, source.base_dir, *edits, scene_limits());
   if (!parsed) {
     report_error(parsed.error().message, kExitBadInput);
     return std::nullopt;

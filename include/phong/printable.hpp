@@ -12,10 +12,14 @@ inline std::string printable(std::string_view text) {
   out.reserve(text.size());
   for (char c : text) {
     auto u = static_cast<unsigned char>(c);
-    if (u >= 0x20 && u != 0x7f) out += c;  // bytes >= 0x80 too: UTF-8 stays readable
-    else if (c == '\n') out += "\\n";
-    else if (c == '\t') out += "\\t";
-    else if (c == '\r') out += "\\r";
+    if (u >= 0x20 && u != 0x7f)
+      out += c;  // bytes >= 0x80 too: UTF-8 stays readable
+    else if (c == '\n')
+      out += "\\n";
+    else if (c == '\t')
+      out += "\\t";
+    else if (c == '\r')
+      out += "\\r";
     else {
       const char* hex = "0123456789abcdef";
       out += "\\x";

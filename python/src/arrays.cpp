@@ -23,8 +23,8 @@ py::array to_array(py::handle value, const std::string& name, const char* dtype)
     return numpy().attr("asarray")(value, dtype).cast<py::array>();
   } catch (py::error_already_set& e) {
     throw py::type_error(name + ": expected an array of " + dtype + ", got " +
-                         py::str(py::type::of(value).attr("__name__")).cast<std::string>() +
-                         " (" + e.what() + ")");
+                         py::str(py::type::of(value).attr("__name__")).cast<std::string>() + " (" +
+                         e.what() + ")");
   }
 }
 
@@ -46,8 +46,7 @@ void copy_rows(const py::array& a, std::size_t n, bool single, const std::string
 
 std::string shape_text(const py::array& a) {
   std::string s = "(";
-  for (py::ssize_t i = 0; i < a.ndim(); ++i)
-    s += (i ? ", " : "") + std::to_string(a.shape(i));
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
   return s + (a.ndim() == 1 ? ",)" : ")");
 }
 
@@ -67,12 +66,15 @@ std::vector<Vec3> read_vec3_rows(py::handle value, const std::string& name, Sing
                           std::to_string(*rows));
   std::vector<Vec3> out(n);
   py::array dense = numpy().attr("ascontiguousarray")(a);
-  if (a.dtype().is(py::dtype::of<float>())) copy_rows<float>(dense, n, one, name, out);
-  else copy_rows<double>(dense, n, one, name, out);
+  if (a.dtype().is(py::dtype::of<float>()))
+    copy_rows<float>(dense, n, one, name, out);
+  else
+    copy_rows<double>(dense, n, one, name, out);
   return out;
 }
 
-std::vector<std::array<std::uint32_t, 3>> read_index_rows(py::handle value, const std::string& name) {
+std::vector<std::array<std::uint32_t, 3>> read_index_rows(py::handle value,
+                                                          const std::string& name) {
   py::array a = to_array(value, name, "int64");
   if (a.dtype().kind() != 'i' && a.dtype().kind() != 'u')
     throw py::type_error(name + ": expected an integer array of shape (T, 3), got dtype " +
@@ -80,7 +82,8 @@ std::vector<std::array<std::uint32_t, 3>> read_index_rows(py::handle value, cons
   if (!(a.ndim() == 2 && a.shape(1) == 3))
     throw py::value_error(name + ": expected shape (T, 3), got " + shape_text(a));
   // Every integer dtype fits in int64 except uint64 above 2^63, which is out of range anyway.
-  py::array_t<std::int64_t> wide = numpy().attr("asarray")(a, "int64").cast<py::array_t<std::int64_t>>();
+  py::array_t<std::int64_t> wide =
+      numpy().attr("asarray")(a, "int64").cast<py::array_t<std::int64_t>>();
   if (a.dtype().kind() == 'u' && a.itemsize() == 8 && a.size() > 0 &&
       numpy().attr("max")(a).cast<std::uint64_t>() > std::numeric_limits<std::uint32_t>::max())
     throw py::value_error(name + ": indices must be below 2^32");

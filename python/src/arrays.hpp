@@ -25,7 +25,8 @@ std::vector<Vec3> read_vec3_rows(py::handle value, const std::string& name, Sing
                                  std::optional<std::size_t> rows = std::nullopt);
 
 // Index triples from an integer array of shape (T, 3), each in [0, 2^32).
-std::vector<std::array<std::uint32_t, 3>> read_index_rows(py::handle value, const std::string& name);
+std::vector<std::array<std::uint32_t, 3>> read_index_rows(py::handle value,
+                                                          const std::string& name);
 
 // Any array-like as float64 (for the interpolation toolkit, which computes in double).
 py::array_t<double> as_float64(py::handle value, const std::string& name);

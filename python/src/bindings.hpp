@@ -6,8 +6,8 @@
 namespace phong::python {
 
 void bind_shade(pybind11::module_& m);
-void bind_render(pybind11::module_& m);       // render, explain
-void bind_mesh(pybind11::module_& m);         // load_mesh
+void bind_render(pybind11::module_& m);  // render, explain
+void bind_mesh(pybind11::module_& m);    // load_mesh
 void bind_interpolation(pybind11::module_& m);
 
 }  // namespace phong::python

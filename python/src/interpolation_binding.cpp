@@ -89,15 +89,20 @@ void check_dimensions(F&& call) {
   if (!r) throw py::value_error(r.error().message);
 }
 
-py::array_t<double> new_double_array(std::vector<py::ssize_t> leading, std::optional<std::size_t> dim) {
+py::array_t<double> new_double_array(std::vector<py::ssize_t> leading,
+                                     std::optional<std::size_t> dim) {
   if (dim) leading.push_back(py::ssize_t(*dim));
   return py::array_t<double>(leading);
 }
 
-py::array degeneracy_array(const std::vector<Degeneracy>& d, const std::vector<py::ssize_t>& shape) {
+py::array degeneracy_array(const std::vector<Degeneracy>& d,
+                           const std::vector<py::ssize_t>& shape) {
   py::list names;
   for (Degeneracy x : d) names.append(x == Degeneracy::none ? "" : describe(x));
-  return numpy().attr("array")(names, "str").attr("reshape")(py::tuple(py::cast(shape))).cast<py::array>();
+  return numpy()
+      .attr("array")(names, "str")
+      .attr("reshape")(py::tuple(py::cast(shape)))
+      .cast<py::array>();
 }
 
 py::object lerp_arrays(py::handle x1, py::handle x2, py::handle alpha) {

@@ -21,7 +21,8 @@ py::object rows_array(const std::vector<T>& rows) {
 }
 
 py::dict load_mesh_arrays(py::handle path_arg, std::optional<float> crease_angle_deg) {
-  std::string path = py::str(py::module_::import("os").attr("fspath")(path_arg)).cast<std::string>();
+  std::string path =
+      py::str(py::module_::import("os").attr("fspath")(path_arg)).cast<std::string>();
   if (crease_angle_deg && !(*crease_angle_deg >= 0 && *crease_angle_deg <= 180))
     throw InputError("crease_angle_deg: " + std::to_string(*crease_angle_deg) +
                      " is not in [0, 180]");
@@ -38,9 +39,11 @@ py::dict load_mesh_arrays(py::handle path_arg, std::optional<float> crease_angle
   py::dict out;
   out["positions"] = rows_array(mesh.positions);
   out["normals"] = mesh.normals.empty() ? py::none() : rows_array(mesh.normals);
-  py::array_t<std::uint32_t> indices(std::vector<py::ssize_t>{py::ssize_t(mesh.triangles.size()), 3});
+  py::array_t<std::uint32_t> indices(
+      std::vector<py::ssize_t>{py::ssize_t(mesh.triangles.size()), 3});
   if (!mesh.triangles.empty())
-    std::memcpy(indices.mutable_data(), mesh.triangles.data(), mesh.triangles.size() * 3 * sizeof(std::uint32_t));
+    std::memcpy(indices.mutable_data(), mesh.triangles.data(),
+                mesh.triangles.size() * 3 * sizeof(std::uint32_t));
   out["indices"] = indices;
   out["colors"] = mesh.colors.empty() ? py::none() : rows_array(mesh.colors);
   return out;

@@ -49,11 +49,11 @@ PreparedScene prepared_scene_of(py::handle scene_arg, const RenderOptions& o, Ou
 AovSelection read_aovs(py::handle names) {
   AovSelection a;
   if (py::isinstance<py::str>(names))
-    throw py::type_error("aovs: expected a sequence of names such as (\"diffuse\", \"depth\"), got a str");
+    throw py::type_error(
+        "aovs: expected a sequence of names such as (\"diffuse\", \"depth\"), got a str");
   for (py::handle item : names) {
     std::string name = py::str(item).cast<std::string>();
-    if (!select_aov(a, name))
-      throw InputError("aovs: \"" + name + "\" is not one of " + kAovNames);
+    if (!select_aov(a, name)) throw InputError("aovs: \"" + name + "\" is not one of " + kAovNames);
   }
   return a;
 }
@@ -122,11 +122,12 @@ py::object explain_pixel_at(py::handle scene, int x, int y, Number width, Number
 }  // namespace
 
 void bind_render(py::module_& m) {
-  m.def("render", &render_frame, py::arg("scene") = py::none(), py::arg("width") = py::none(),
-        py::arg("height") = py::none(), py::arg("shading") = py::none(),
-        py::arg("samples") = py::none(), py::arg("threads") = py::none(),
-        py::arg("aovs") = py::tuple(),
-        R"doc(render(scene=None, width=None, height=None, shading=None, samples=None, threads=None, aovs=())
+  m.def(
+      "render", &render_frame, py::arg("scene") = py::none(), py::arg("width") = py::none(),
+      py::arg("height") = py::none(), py::arg("shading") = py::none(),
+      py::arg("samples") = py::none(), py::arg("threads") = py::none(),
+      py::arg("aovs") = py::tuple(),
+      R"doc(render(scene=None, width=None, height=None, shading=None, samples=None, threads=None, aovs=())
 
 Renders the scene with phong's rasterizer and returns the frame as an (H, W, 3) float32
 array, linear and unclamped: the values ``phong render -o out.exr`` writes (row 0 at the

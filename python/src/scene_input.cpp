@@ -19,8 +19,9 @@ constexpr const char* kArraysPlaceholder = "<arrays>";
 
 std::shared_ptr<TriangleMesh> read_mesh_arrays(py::handle value, const std::string& name) {
   if (!py::isinstance<py::dict>(value))
-    throw py::type_error(name + ": expected a file name or a dict with positions, indices and "
-                                "optional normals and colors");
+    throw py::type_error(name +
+                         ": expected a file name or a dict with positions, indices and "
+                         "optional normals and colors");
   auto d = py::reinterpret_borrow<py::dict>(value);
   for (auto item : d) {
     std::string key = py::str(item.first).cast<std::string>();
@@ -35,7 +36,8 @@ std::shared_ptr<TriangleMesh> read_mesh_arrays(py::handle value, const std::stri
   std::size_t vertices = mesh->positions.size();
   mesh->triangles = read_index_rows(d["indices"], name + "['indices']");
   if (d.contains("normals") && !d["normals"].is_none())
-    mesh->normals = read_vec3_rows(d["normals"], name + "['normals']", SingleRow::refused, vertices);
+    mesh->normals =
+        read_vec3_rows(d["normals"], name + "['normals']", SingleRow::refused, vertices);
   if (d.contains("colors") && !d["colors"].is_none()) {
     auto colors = read_vec3_rows(d["colors"], name + "['colors']", SingleRow::refused, vertices);
     for (const Vec3& c : colors) mesh->colors.push_back({c.x, c.y, c.z});

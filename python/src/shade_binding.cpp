@@ -87,10 +87,9 @@ py::array_t<float> shade_colors(const ShadeInputs& in) {
         for (std::size_t k = 0; k < count; ++k) points[k] = query.point(first + k);
         if (eyes.size() > 1)
           for (std::size_t k = 0; k < count; ++k) eyes[k] = query.eye(first + k);
-        evaluate_lighting_batch(std::span(points).first(count),
-                                std::span(eyes).first(eyes.size() == 1 ? 1 : count),
-                                in.material.material, in.scene.lights, in.options,
-                                std::span(block).first(count));
+        evaluate_lighting_batch(
+            std::span(points).first(count), std::span(eyes).first(eyes.size() == 1 ? 1 : count),
+            in.material.material, in.scene.lights, in.options, std::span(block).first(count));
         for (std::size_t k = 0; k < count; ++k) put(colors, first + k, block[k]);
       }
     });
@@ -100,16 +99,16 @@ py::array_t<float> shade_colors(const ShadeInputs& in) {
 
 // The arrays of one light's terms, named as in `phong shade --json`.
 struct LightArrays {
-  py::array_t<float> l, d, S, SP, A, n_dot_l, h_or_r, cosine, power, beta, rho_s, ambient,
-      diffuse, specular;
+  py::array_t<float> l, d, S, SP, A, n_dot_l, h_or_r, cosine, power, beta, rho_s, ambient, diffuse,
+      specular;
 };
 
 py::dict shade_terms(const ShadeInputs& in) {
   const auto n = py::ssize_t(in.points.size());
   auto vec3 = [n] { return new_float_array({n, 3}); };
   auto scalar = [n] { return new_float_array({n}); };
-  py::array_t<float> color = vec3(), unclamped = vec3(), emissive = vec3(),
-                     global_ambient = vec3(), nn = vec3(), vv = vec3();
+  py::array_t<float> color = vec3(), unclamped = vec3(), emissive = vec3(), global_ambient = vec3(),
+                     nn = vec3(), vv = vec3();
   py::array_t<bool> flipped(std::vector<py::ssize_t>{n});
   std::vector<LightArrays> lights;
   for (std::size_t k = 0; k < in.scene.lights.size(); ++k)
@@ -122,11 +121,11 @@ py::dict shade_terms(const ShadeInputs& in) {
   };
   std::vector<LightPointers> lp;
   for (LightArrays& a : lights)
-    lp.push_back({a.l.mutable_data(), a.d.mutable_data(), a.S.mutable_data(),
-                  a.SP.mutable_data(), a.A.mutable_data(), a.n_dot_l.mutable_data(),
-                  a.h_or_r.mutable_data(), a.cosine.mutable_data(), a.power.mutable_data(),
-                  a.beta.mutable_data(), a.rho_s.mutable_data(), a.ambient.mutable_data(),
-                  a.diffuse.mutable_data(), a.specular.mutable_data()});
+    lp.push_back({a.l.mutable_data(), a.d.mutable_data(), a.S.mutable_data(), a.SP.mutable_data(),
+                  a.A.mutable_data(), a.n_dot_l.mutable_data(), a.h_or_r.mutable_data(),
+                  a.cosine.mutable_data(), a.power.mutable_data(), a.beta.mutable_data(),
+                  a.rho_s.mutable_data(), a.ambient.mutable_data(), a.diffuse.mutable_data(),
+                  a.specular.mutable_data()});
   float *p_color = color.mutable_data(), *p_unclamped = unclamped.mutable_data(),
         *p_emissive = emissive.mutable_data(), *p_global = global_ambient.mutable_data(),
         *p_n = nn.mutable_data(), *p_v = vv.mutable_data();
@@ -209,8 +208,8 @@ void bind_shade(py::module_& m) {
   m.def(
       "shade",
       [](py::handle scene, py::handle points, py::handle normals, py::handle eye,
-         std::optional<std::string> material, std::optional<std::string> profile,
-         bool terms, std::optional<int> threads) -> py::object {
+         std::optional<std::string> material, std::optional<std::string> profile, bool terms,
+         std::optional<int> threads) -> py::object {
         if (threads && (*threads < 1 || *threads > 1024))
           throw InputError("threads: " + std::to_string(*threads) + " is not in [1, 1024]");
         ShadeInputs in = read_shade_inputs(scene, points, normals, eye, material, profile);
@@ -219,8 +218,8 @@ void bind_shade(py::module_& m) {
         return shade_colors(in);
       },
       py::arg("scene"), py::arg("points"), py::arg("normals"), py::arg("eye"),
-      py::arg("material") = py::none(), py::arg("profile") = py::none(),
-      py::arg("terms") = false, py::kw_only(), py::arg("threads") = py::none(),
+      py::arg("material") = py::none(), py::arg("profile") = py::none(), py::arg("terms") = false,
+      py::kw_only(), py::arg("threads") = py::none(),
       R"doc(shade(scene, points, normals, eye, material=None, profile=None, terms=False, *, threads=None)
 
 The lighting equation at N surface points at once, exactly as ``phong shade`` evaluates it

@@ -24,7 +24,8 @@ Json to_json(const Color& c) {
 }
 
 Vec3 from_degrees(float azimuth_deg, float elevation_deg) {
-  float a = azimuth_deg * std::numbers::pi_v<float> / 180, e = elevation_deg * std::numbers::pi_v<float> / 180;
+  float a = azimuth_deg * std::numbers::pi_v<float> / 180,
+        e = elevation_deg * std::numbers::pi_v<float> / 180;
   return {std::sin(a) * std::cos(e), std::sin(e), std::cos(a) * std::cos(e)};
 }
 
@@ -55,7 +56,8 @@ Vec3 facing_flat_model(const TriangleMesh& mesh, Vec3 toward_eye) {
   Vec3 normal{};
   float largest = 0;
   for (const auto& t : mesh.triangles) {
-    Vec3 c = cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]]);
+    Vec3 c = cross(mesh.positions[t[1]] - mesh.positions[t[0]],
+                   mesh.positions[t[2]] - mesh.positions[t[0]]);
     if (length(c) > largest) largest = length(c), normal = c / length(c);
   }
   if (!(largest > 0)) return toward_eye;
@@ -88,12 +90,15 @@ constexpr RigLight kRig[] = {
     {{0.2f, 0.7f, -1.0f}, {0.35f, 0.35f, 0.38f}, {0.4f, 0.4f, 0.4f}},
 };
 
-std::string mesh_path_text(const std::filesystem::path& model, const std::filesystem::path& scene_dir) {
+std::string mesh_path_text(const std::filesystem::path& model,
+                           const std::filesystem::path& scene_dir) {
   std::error_code ec;
-  std::filesystem::path absolute = std::filesystem::weakly_canonical(std::filesystem::absolute(model, ec), ec);
+  std::filesystem::path absolute =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(model, ec), ec);
   if (ec) absolute = model;
   if (scene_dir.empty()) return absolute.string();
-  std::filesystem::path dir = std::filesystem::weakly_canonical(std::filesystem::absolute(scene_dir, ec), ec);
+  std::filesystem::path dir =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(scene_dir, ec), ec);
   if (ec) return absolute.string();
   std::filesystem::path relative = absolute.lexically_relative(dir);
   return relative.empty() ? absolute.string() : relative.generic_string();
@@ -153,7 +158,8 @@ Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, flo
     for (std::uint32_t v : triangle) {
       Vec3 q = mesh.positions[v] - centre;
       float z = dot(q, back);
-      distance = std::max({distance, z + std::abs(dot(q, right)) / tan_x, z + std::abs(dot(q, up)) / tan_y});
+      distance = std::max(
+          {distance, z + std::abs(dot(q, right)) / tan_x, z + std::abs(dot(q, up)) / tan_y});
       nearest_ahead = std::max(nearest_ahead, z);
       farthest_behind = std::min(farthest_behind, z);
     }
@@ -170,7 +176,8 @@ Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, flo
   return camera;
 }
 
-Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh, const std::filesystem::path& model,
+Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
+                                        const std::filesystem::path& model,
                                         const ModelSceneOptions& options) {
   if (mesh.triangle_count() == 0)
     return Error{model.string() + ": has no triangles, so there is nothing to render"};
@@ -186,28 +193,32 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh, const std::fil
   Vec3 up = cross(right, -back);
 
   Json scene;
-  scene["image"] = {{"width", options.width}, {"height", options.height},
-                    {"background", to_json(Color{0.09f, 0.095f, 0.11f})}, {"samples", 4}};
-  scene["camera"] = {{"eye", to_json(camera.eye)},
-                     {"target", to_json(camera.target)},
-                     {"up", to_json(camera.up)},
-                     {"fov_y_deg", tidy_number(camera.fov_y_deg)},
-                     {"near", tidy_number(camera.near)},
-                     {"far", tidy_number(camera.far)}};
+  scene["image"] = {{"width", options.width},
+                    {"height", options.height},
+                    {"background", to_json(Color{0.09f, 0.095f, 0.11f})},
+                    {"samples", 4}};
+  scene["camera"] = {
+      {"eye", to_json(camera.eye)},       {"target", to_json(camera.target)},
+      {"up", to_json(camera.up)},         {"fov_y_deg", tidy_number(camera.fov_y_deg)},
+      {"near", tidy_number(camera.near)}, {"far", tidy_number(camera.far)}};
   scene["shading"] = "phong";
   scene["lighting"] = {{"profile", "notes"}, {"global_ambient", to_json(Color{0.1f, 0.1f, 0.1f})}};
   bool own_materials = !mesh.materials.empty();
   if (!own_materials) {
-    scene["materials"] = {{"model", {{"ambient", to_json(Color{0.55f, 0.55f, 0.57f})},
-                                     {"diffuse", to_json(Color{0.7f, 0.7f, 0.72f})},
-                                     {"specular", to_json(Color{0.35f, 0.35f, 0.35f})},
-                                     {"shininess", 32}}}};
+    scene["materials"] = {{"model",
+                           {{"ambient", to_json(Color{0.55f, 0.55f, 0.57f})},
+                            {"diffuse", to_json(Color{0.7f, 0.7f, 0.72f})},
+                            {"specular", to_json(Color{0.35f, 0.35f, 0.35f})},
+                            {"shininess", 32}}}};
   }
   Json lights = Json::array();
   for (const RigLight& l : kRig) {
-    Vec3 from = normalize_or_zero(l.from_camera.x * right + l.from_camera.y * up + l.from_camera.z * back);
-    lights.push_back({{"type", "directional"}, {"direction", to_json(-from)},
-                      {"diffuse", to_json(l.diffuse)}, {"specular", to_json(l.specular)}});
+    Vec3 from =
+        normalize_or_zero(l.from_camera.x * right + l.from_camera.y * up + l.from_camera.z * back);
+    lights.push_back({{"type", "directional"},
+                      {"direction", to_json(-from)},
+                      {"diffuse", to_json(l.diffuse)},
+                      {"specular", to_json(l.specular)}});
   }
   scene["lights"] = lights;
   Json object = {{"mesh", mesh_path_text(model, options.scene_dir)}};
@@ -217,7 +228,8 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh, const std::fil
 }
 
 Result<std::string> scene_text_for_model(const std::filesystem::path& model,
-                                         const ModelSceneOptions& options, const MeshLimits& limits) {
+                                         const ModelSceneOptions& options,
+                                         const MeshLimits& limits) {
   if (!is_model_path(model))
     return Error{model.string() + ": not a model phong reads (it reads " + kModelExtensions + ")"};
   auto loaded = load_mesh(model, limits);
@@ -230,7 +242,8 @@ namespace {
 Result<Scene> parse_model_scene(Result<std::string> text, const std::filesystem::path& model,
                                 const ModelSceneOptions& options) {
   if (!text) return text.error();
-  return parse_scene(text.value(), "<scene for " + model.filename().string() + ">", options.scene_dir);
+  return parse_scene(text.value(), "<scene for " + model.filename().string() + ">",
+                     options.scene_dir);
 }
 
 }  // namespace

@@ -24,9 +24,9 @@ Vec3 ndc_of(const Camera& c, float aspect, const Vec3& p) {
 
 TEST(FrameCamera, KeepsEveryVertexInsideTheMarginFromEveryView) {
   TriangleMesh box = off_centre_box();
-  for (ViewPreset view : {ViewPreset::three_quarter, ViewPreset::front, ViewPreset::back,
-                          ViewPreset::left, ViewPreset::right, ViewPreset::top, ViewPreset::bottom,
-                          ViewPreset::iso}) {
+  for (ViewPreset view :
+       {ViewPreset::three_quarter, ViewPreset::front, ViewPreset::back, ViewPreset::left,
+        ViewPreset::right, ViewPreset::top, ViewPreset::bottom, ViewPreset::iso}) {
     for (float aspect : {0.5f, 4.0f / 3, 2.5f}) {
       Camera c = frame_camera(box, view, aspect);
       float widest = 0;
@@ -63,7 +63,8 @@ TEST(FrameCamera, TurnsTheGenericViewsTowardsAFlatModelsFace) {
   Vec3 across = normalize_or_zero(cross(along, Vec3{0, 1, 0}));
   TriangleMesh square;
   for (float s : {-1.0f, 1.0f})
-    for (float t : {-1.0f, 1.0f}) square.positions.push_back(Vec3{3, 1, 2} + s * along + t * across);
+    for (float t : {-1.0f, 1.0f})
+      square.positions.push_back(Vec3{3, 1, 2} + s * along + t * across);
   square.triangles = {{0, 1, 3}, {0, 3, 2}};
   Vec3 normal = normalize_or_zero(cross(along, across));
   for (ViewPreset view : {ViewPreset::three_quarter, ViewPreset::iso}) {
@@ -126,8 +127,9 @@ TEST(SceneForModel, NamesTheFormatsItReads) {
 }
 
 TEST(ViewPreset, NamesRoundTrip) {
-  for (ViewPreset v : {ViewPreset::three_quarter, ViewPreset::front, ViewPreset::back, ViewPreset::left,
-                       ViewPreset::right, ViewPreset::top, ViewPreset::bottom, ViewPreset::iso})
+  for (ViewPreset v :
+       {ViewPreset::three_quarter, ViewPreset::front, ViewPreset::back, ViewPreset::left,
+        ViewPreset::right, ViewPreset::top, ViewPreset::bottom, ViewPreset::iso})
     EXPECT_EQ(parse_view_preset(name_of(v)), v);
   EXPECT_FALSE(parse_view_preset("side"));
 }

@@ -16,13 +16,14 @@ CullMode cull_mode_of(CullFaces cull) {
 }
 
 Result<PreparedScene> prepare_scene(Scene scene, OutputKind output, const MeshLimits& limits,
-                         MeshFiles* files) {
+                                    MeshFiles* files) {
   auto world = build_world(scene, limits, files);
   if (!world) return world.error();
   PreparedScene f;
   f.world = std::move(world).value();
   LightingRules rules = scene.lighting;
-  if (!rules.clamp) rules.clamp = output == OutputKind::floating_point ? ColorClamp::none : ColorClamp::unit;
+  if (!rules.clamp)
+    rules.clamp = output == OutputKind::floating_point ? ColorClamp::none : ColorClamp::unit;
   f.lighting = resolve(rules);
   f.camera = camera_view_of(scene.camera);
   f.settings.width = scene.image.width;

@@ -6,10 +6,11 @@ namespace phong {
 
 namespace {
 
-std::optional<Error> outside(const char* name, std::int64_t value, std::int64_t min, std::int64_t max) {
+std::optional<Error> outside(const char* name, std::int64_t value, std::int64_t min,
+                             std::int64_t max) {
   if (value >= min && value <= max) return std::nullopt;
-  return Error{std::string(name) + ": " + std::to_string(value) + " is outside [" + std::to_string(min) +
-               ", " + std::to_string(max) + "]"};
+  return Error{std::string(name) + ": " + std::to_string(value) + " is outside [" +
+               std::to_string(min) + ", " + std::to_string(max) + "]"};
 }
 
 }  // namespace
@@ -19,7 +20,8 @@ std::optional<std::pair<std::int64_t, std::int64_t>> parse_size_text(std::string
   if (x == std::string_view::npos) return std::nullopt;
   auto number = [](std::string_view digits) -> std::optional<std::int64_t> {
     std::int64_t v = 0;
-    if (digits.empty() || digits.front() < '0' || digits.front() > '9') return std::nullopt;  // no sign
+    if (digits.empty() || digits.front() < '0' || digits.front() > '9')
+      return std::nullopt;  // no sign
     auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
     if (ec != std::errc() || end != digits.data() + digits.size()) return std::nullopt;
     return v;
@@ -42,10 +44,11 @@ std::optional<Error> check_render_overrides(const RenderOverrides& o, const Scen
 }
 
 std::optional<Error> apply_render_overrides(const RenderOverrides& o, ImageSettings& image,
-                                           ShadingMode& shading, const SceneLimits& limits) {
+                                            ShadingMode& shading, const SceneLimits& limits) {
   if (auto e = check_render_overrides(o, limits)) return e;
   // In range, so they fit an int.
-  const int width = int(o.width.value_or(image.width)), height = int(o.height.value_or(image.height));
+  const int width = int(o.width.value_or(image.width)),
+            height = int(o.height.value_or(image.height));
   if (auto problem = find_pixel_limit_problem(width, height, limits)) return Error{*problem};
   image.width = width;
   image.height = height;

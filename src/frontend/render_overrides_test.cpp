@@ -26,9 +26,11 @@ TEST(RenderOverrides, EachSideIsOneToTheLimitOfTheRasterizer) {
   EXPECT_EQ(message_of(size(10, kMaxImageSide + 1)), "height: 65537 is outside [1, 65536]");
   EXPECT_EQ(message_of(size(-3, 10)), "width: -3 is outside [1, 65536]");
   // Too large for an int, and still named with its own value.
-  EXPECT_EQ(message_of(size(std::int64_t(1) << 40, 1)), "width: 1099511627776 is outside [1, 65536]");
+  EXPECT_EQ(message_of(size(std::int64_t(1) << 40, 1)),
+            "width: 1099511627776 is outside [1, 65536]");
   // The message quotes the constant, whatever it is.
-  EXPECT_NE(message_of(size(0, 1)).find("[1, " + std::to_string(kMaxImageSide) + "]"), std::string::npos);
+  EXPECT_NE(message_of(size(0, 1)).find("[1, " + std::to_string(kMaxImageSide) + "]"),
+            std::string::npos);
 }
 
 TEST(RenderOverrides, SamplesAndShadingAreTheSceneFilesRules) {
@@ -66,7 +68,8 @@ TEST(RenderOverrides, ApplyingSetsTheSceneAndChecksItsPixels) {
   big.image.height = 10000;
   auto e = apply_render_overrides(size(10000, 10000), big);
   ASSERT_TRUE(e.has_value());
-  EXPECT_EQ(e->message, "10000x10000 is more than the limit of 67108864 pixels (raise it with --max-pixels)");
+  EXPECT_EQ(e->message,
+            "10000x10000 is more than the limit of 67108864 pixels (raise it with --max-pixels)");
   RenderOverrides wide;
   wide.width = 10000;
   e = apply_render_overrides(wide, big);
@@ -103,9 +106,10 @@ TEST(RenderOverrides, TheSceneFileSaysTheSameOfItsImage) {
 
 TEST(RenderOverrides, SizeTextIsDigitsAnXAndDigits) {
   EXPECT_EQ(parse_size_text("1920x1080"), std::pair(std::int64_t(1920), std::int64_t(1080)));
-  EXPECT_EQ(parse_size_text("0x0"), std::pair(std::int64_t(0), std::int64_t(0)));  // the check's to refuse
-  for (const char* bad : {"", "x", "10", "10x", "x10", "10by10", "10x10x10", "-1x10", "+1x10", " 1x1",
-                          "1x1 ", "1.5x2", "99999999999999999999x1"})
+  EXPECT_EQ(parse_size_text("0x0"),
+            std::pair(std::int64_t(0), std::int64_t(0)));  // the check's to refuse
+  for (const char* bad : {"", "x", "10", "10x", "x10", "10by10", "10x10x10", "-1x10", "+1x10",
+                          " 1x1", "1x1 ", "1.5x2", "99999999999999999999x1"})
     EXPECT_FALSE(parse_size_text(bad).has_value()) << bad;
 }
 

@@ -41,7 +41,8 @@ std::string pointer_of(const std::vector<std::string>& tokens, std::size_t count
 }
 
 std::optional<std::size_t> array_index(const std::string& token) {
-  if (token.empty() || token.size() > 9 || (token.size() > 1 && token[0] == '0')) return std::nullopt;
+  if (token.empty() || token.size() > 9 || (token.size() > 1 && token[0] == '0'))
+    return std::nullopt;
   for (char c : token)
     if (c < '0' || c > '9') return std::nullopt;
   return std::stoul(token);
@@ -50,12 +51,15 @@ std::optional<std::size_t> array_index(const std::string& token) {
 // Applies one edit to doc; the reason on failure.
 std::optional<std::string> apply_edit(Json& doc, const SceneEdit& edit) {
   auto tokens = tokens_of(edit.pointer);
-  if (!tokens || tokens->empty()) return "\"" + edit.pointer + "\" is not a JSON pointer to a value (like /materials/red/shininess)";
+  if (!tokens || tokens->empty())
+    return "\"" + edit.pointer +
+           "\" is not a JSON pointer to a value (like /materials/red/shininess)";
   Json value;
   try {
     value = Json::parse(edit.value_json);
   } catch (const Json::exception&) {
-    return "the value \"" + edit.value_json + "\" is not JSON (a string needs its quotes: '/shading=\"flat\"')";
+    return "the value \"" + edit.value_json +
+           "\" is not JSON (a string needs its quotes: '/shading=\"flat\"')";
   }
   Json* here = &doc;
   for (std::size_t i = 0; i < tokens->size(); ++i) {
@@ -68,7 +72,8 @@ std::optional<std::string> apply_edit(Json& doc, const SceneEdit& edit) {
         // A new material is a whole object: a missing one on the way is a typo, not a wish.
         bool may_create = last || pointer_of(*tokens, i) != "/materials";
         if (!may_create)
-          return pointer_of(*tokens, i + 1) + " names nothing: the scene has no material \"" + token + "\"";
+          return pointer_of(*tokens, i + 1) + " names nothing: the scene has no material \"" +
+                 token + "\"";
         if (!last) (*here)[token] = Json::object();
       }
       if (last) {
@@ -82,8 +87,10 @@ std::optional<std::string> apply_edit(Json& doc, const SceneEdit& edit) {
         return pointer_of(*tokens, i + 1) + " names nothing: " + where + " is " + describe(*here) +
                (here->empty() ? "" : " (indices 0 to " + std::to_string(here->size() - 1) + ")");
       if (last) {
-        if (*index == here->size()) here->push_back(value);
-        else (*here)[*index] = value;
+        if (*index == here->size())
+          here->push_back(value);
+        else
+          (*here)[*index] = value;
         return std::nullopt;
       }
       here = &(*here)[*index];
@@ -113,9 +120,11 @@ Result<SceneEdit> parse_scene_edit(std::string_view text, std::string_view flag)
   auto equals = text.find('=');
   if (equals == std::string_view::npos || equals == 0)
     return Error{argument + ": expected POINTER=VALUE, e.g. /materials/red/shininess=64"};
-  SceneEdit edit{std::string(text.substr(0, equals)), std::string(text.substr(equals + 1)), argument};
+  SceneEdit edit{std::string(text.substr(0, equals)), std::string(text.substr(equals + 1)),
+                 argument};
   if (edit.pointer.front() != '/' || !tokens_of(edit.pointer))
-    return Error{argument + ": \"" + edit.pointer + "\" is not a JSON pointer (like /lights/0/diffuse)"};
+    return Error{argument + ": \"" + edit.pointer +
+                 "\" is not a JSON pointer (like /lights/0/diffuse)"};
   if (!Json::accept(edit.value_json))
     return Error{argument + ": the value \"" + edit.value_json +
                  "\" is not JSON (numbers as 64, vectors as [1,0,0], names in quotes: '\"flat\"')"};
@@ -137,7 +146,8 @@ Result<std::string> apply_scene_edits(std::string_view scene_text, const std::st
 
 Result<Scene> parse_scene_with_edits(std::string_view scene_text, const std::string& name,
                                      const std::filesystem::path& base_dir,
-                                     const std::vector<SceneEdit>& edits, const SceneLimits& limits) {
+                                     const std::vector<SceneEdit>& edits,
+                                     const SceneLimits& limits) {
   if (edits.empty()) return parse_scene(scene_text, name, base_dir, limits);
   auto text = apply_scene_edits(scene_text, name, edits);
   if (!text) return text.error();
@@ -155,15 +165,18 @@ Result<Scene> parse_scene_with_edits(std::string_view scene_text, const std::str
       if (is_about(warning, name, edit)) {
         std::string what = warning;
         const std::string unknown = ": unknown key, ignored";
-        if (what.size() > unknown.size() && what.compare(what.size() - unknown.size(), unknown.size(), unknown) == 0)
-          what.replace(what.size() - unknown.size(), unknown.size(), ": unknown key (the scene format has no such value)");
+        if (what.size() > unknown.size() &&
+            what.compare(what.size() - unknown.size(), unknown.size(), unknown) == 0)
+          what.replace(what.size() - unknown.size(), unknown.size(),
+                       ": unknown key (the scene format has no such value)");
         return Error{edit.argument + ": " + what};
       }
   return scene;
 }
 
 Result<Scene> load_scene_with_edits(const std::filesystem::path& file,
-                                    const std::vector<SceneEdit>& edits, const SceneLimits& limits) {
+                                    const std::vector<SceneEdit>& edits,
+                                    const SceneLimits& limits) {
   auto unedited = load_scene(file, limits);
   if (!unedited || edits.empty()) return unedited;
   // load_scene has checked the file's size and syntax; read it again for its text.

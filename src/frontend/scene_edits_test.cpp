@@ -56,44 +56,55 @@ TEST(SceneEdits, LaterEditsWin) {
 
 TEST(SceneEdits, RefuseAnIndexPastTheEnd) {
   EXPECT_EQ(error_of({edit("/lights/7/diffuse=[1,0,0]")}),
-            "--set /lights/7/diffuse=[1,0,0]: /lights/7 names nothing: /lights is an array of 2 (indices 0 to 1)");
+            "--set /lights/7/diffuse=[1,0,0]: /lights/7 names nothing: /lights is an array of 2 "
+            "(indices 0 to 1)");
 }
 
 TEST(SceneEdits, RefuseAMaterialThatIsNotThere) {
-  EXPECT_NE(error_of({edit("/materials/blue/shininess=3")}).find("names nothing: the scene has no material \"blue\""),
+  EXPECT_NE(error_of({edit("/materials/blue/shininess=3")})
+                .find("names nothing: the scene has no material \"blue\""),
             std::string::npos);
 }
 
 TEST(SceneEdits, RefuseAnUnknownKey) {
-  EXPECT_EQ(error_of({edit("/camera/fovy=30")}), "--set /camera/fovy=30: s.json /camera/fovy: unknown key (the scene format has no such value)");
-  EXPECT_NE(error_of({edit("/camerra/fov_y_deg=30")}).find("s.json /camerra: unknown key"), std::string::npos);
+  EXPECT_EQ(error_of({edit("/camera/fovy=30")}),
+            "--set /camera/fovy=30: s.json /camera/fovy: unknown key (the scene format has no such "
+            "value)");
+  EXPECT_NE(error_of({edit("/camerra/fov_y_deg=30")}).find("s.json /camerra: unknown key"),
+            std::string::npos);
 }
 
 TEST(SceneEdits, RefuseAValueTheSceneIgnores) {
-  EXPECT_NE(error_of({edit("/lights/1/position=[0,1,0]")}).find("--set /lights/1/position=[0,1,0]: s.json /lights/1/position: ignored"),
+  EXPECT_NE(error_of({edit("/lights/1/position=[0,1,0]")})
+                .find("--set /lights/1/position=[0,1,0]: s.json /lights/1/position: ignored"),
             std::string::npos);
 }
 
 TEST(SceneEdits, ReportAWrongTypeWithTheReadersMessage) {
   std::string e = error_of({edit(R"(/materials/red/shininess="shiny")")});
-  EXPECT_EQ(e.rfind("--set /materials/red/shininess=\"shiny\": s.json /materials/red/shininess:", 0), 0u) << e;
+  EXPECT_EQ(
+      e.rfind("--set /materials/red/shininess=\"shiny\": s.json /materials/red/shininess:", 0), 0u)
+      << e;
   EXPECT_NE(error_of({edit("/materials/red/shininess=-1")}).find("is outside"), std::string::npos);
 }
 
 TEST(SceneEdits, RefuseDescendingIntoANumber) {
   EXPECT_EQ(error_of({edit("/materials/red/shininess/x=1")}),
-            "--set /materials/red/shininess/x=1: /materials/red/shininess/x names nothing: /materials/red/shininess is a number");
+            "--set /materials/red/shininess/x=1: /materials/red/shininess/x names nothing: "
+            "/materials/red/shininess is a number");
 }
 
 TEST(SceneEditParsing, RefusesTextThatIsNotAnAssignment) {
   EXPECT_FALSE(parse_scene_edit("shininess", "--set"));
-  EXPECT_FALSE(parse_scene_edit("materials/red=1", "--set"));   // not a pointer
-  EXPECT_FALSE(parse_scene_edit("/shading=flat", "--set"));     // not JSON: needs quotes
+  EXPECT_FALSE(parse_scene_edit("materials/red=1", "--set"));  // not a pointer
+  EXPECT_FALSE(parse_scene_edit("/shading=flat", "--set"));    // not JSON: needs quotes
   auto e = parse_scene_edit("/shading=\"flat\"", "--set");
   ASSERT_TRUE(e);
   EXPECT_EQ(e.value().pointer, "/shading");
   EXPECT_EQ(e.value().value_json, "\"flat\"");
-  EXPECT_NE(parse_scene_edit("/x=[1,", "--set").error().message.find("--set /x=[1,: the value \"[1,\" is not JSON"),
+  EXPECT_NE(parse_scene_edit("/x=[1,", "--set")
+                .error()
+                .message.find("--set /x=[1,: the value \"[1,\" is not JSON"),
             std::string::npos);
 }
 

@@ -12,8 +12,8 @@ Result<ChosenMaterial> choose_material(const Scene& scene, std::string_view name
   if (const Material* m = scene.find_material(name)) return ChosenMaterial{*m, std::string(name)};
   std::string known;
   for (const NamedMaterial& nm : scene.materials) known += (known.empty() ? "" : ", ") + nm.name;
-  return Error{"no material named \"" + std::string(name) + "\" (the scene has: " +
-               (known.empty() ? "none" : known) + ")"};
+  return Error{"no material named \"" + std::string(name) +
+               "\" (the scene has: " + (known.empty() ? "none" : known) + ")"};
 }
 
 SurfacePoint surface_point_seen_from(const Vec3& position, const Vec3& normal, const Vec3& eye) {

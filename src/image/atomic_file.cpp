@@ -60,8 +60,8 @@ std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
   return temp;
 }
 
-Result<bool> write_atomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes,
-                              const FileCalls& calls) {
+Result<bool> write_atomically(const std::filesystem::path& path,
+                              std::span<const std::uint8_t> bytes, const FileCalls& calls) {
   std::filesystem::path temp = temporary_path_for(path);
   int fd = retry_on_interrupt([&] { return calls.create(temp.c_str()); });
   if (fd < 0) return failure(path, "cannot create a file beside it", errno);
@@ -74,7 +74,8 @@ Result<bool> write_atomically(const std::filesystem::path& path, std::span<const
   };
   if (int error = write_all(calls, fd, bytes)) return abandon("cannot write", error);
   // Flushed before the rename, so that after a crash the name never points at missing data.
-  if (retry_on_interrupt([&] { return calls.fsync(fd); }) != 0) return abandon("cannot flush to disk", errno);
+  if (retry_on_interrupt([&] { return calls.fsync(fd); }) != 0)
+    return abandon("cannot flush to disk", errno);
   int closed = calls.close(fd);
   fd = -1;
   // close can report a deferred write error (NFS, quota): the file may be incomplete. Its EINTR

@@ -5,10 +5,10 @@
 #include "phong/image/image.hpp"
 #include "support/openexr_read_back.hpp"
 
-#include <gtest/gtest.h>
 #include <ImfChannelList.h>
 #include <ImfHeader.h>
 #include <ImfOutputFile.h>
+#include <gtest/gtest.h>
 #include <png.h>
 
 #include <cmath>
@@ -80,14 +80,16 @@ Decoded decode_with_libpng_rows(const std::vector<std::uint8_t>& file) {
   d.depth = png_get_bit_depth(png, info);
   std::size_t stride = png_get_rowbytes(png, info);
   d.rows.resize(stride * std::size_t(d.height));
-  for (int y = 0; y < d.height; ++y) png_read_row(png, d.rows.data() + stride * std::size_t(y), nullptr);
+  for (int y = 0; y < d.height; ++y)
+    png_read_row(png, d.rows.data() + stride * std::size_t(y), nullptr);
   png_read_end(png, nullptr);
   png_destroy_read_struct(&png, &info, nullptr);
   return d;
 }
 
 TEST(PngEncoder, EightBitFilesDecodeToTheRoundedValuesAtManySizes) {
-  for (auto [w, h] : std::vector<std::pair<int, int>>{{1, 1}, {3, 2}, {1, 500}, {700, 1}, {641, 479}, {1920, 1080}}) {
+  for (auto [w, h] : std::vector<std::pair<int, int>>{
+           {1, 1}, {3, 2}, {1, 500}, {700, 1}, {641, 479}, {1920, 1080}}) {
     Image image = rendered_like(w, h, 1);
     image.pixels[0] = {std::numeric_limits<float>::quiet_NaN(), -1, 7};
     Decoded d = decode_with_libpng_rows(encode(image, PngDepth::eight, 2));
@@ -96,7 +98,8 @@ TEST(PngEncoder, EightBitFilesDecodeToTheRoundedValuesAtManySizes) {
     ASSERT_EQ(d.depth, 8);
     std::size_t mismatches = 0;
     for (std::size_t i = 0; i < image.pixels.size(); ++i)
-      for (std::size_t k = 0; k < 3; ++k) mismatches += d.rows[3 * i + k] != to_unorm8(image.pixels[i][k]);
+      for (std::size_t k = 0; k < 3; ++k)
+        mismatches += d.rows[3 * i + k] != to_unorm8(image.pixels[i][k]);
     EXPECT_EQ(mismatches, 0u) << w << "x" << h;
     EXPECT_EQ(d.rows[0], 0);  // NaN
     EXPECT_EQ(d.rows[1], 0);
@@ -159,7 +162,8 @@ TEST(PngReader, ReadsBackWhatWasWrittenAtBothDepths) {
 
 // A PNG whose header claims the given size, followed by an empty IDAT: no image data at all.
 std::vector<std::uint8_t> header_only_png(std::uint32_t w, std::uint32_t h) {
-  std::vector<std::uint8_t> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+  std::vector<std::uint8_t> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n',
+                                   0,    0,   0,   13,  'I',  'H',  'D',  'R'};
   auto put32 = [&](std::uint32_t v) {
     for (int s : {24, 16, 8, 0}) out.push_back(std::uint8_t(v >> s));
   };
@@ -179,8 +183,10 @@ TEST(PngReader, RefusesAbsurdSizesBeforeAllocating) {
   // would throw (or abort under ASan), so passing shows the check comes first.
   auto r = read_png_bytes(header_only_png(900000, 900000), "huge.png");
   ASSERT_FALSE(r);
-  EXPECT_NE(r.error().message.find("huge.png: 900000x900000 is more than"), std::string::npos) << r.error().message;
-  auto small = read_png_bytes(header_only_png(64, 64), "small.png", PngReadLimits{.max_pixels = 1000});
+  EXPECT_NE(r.error().message.find("huge.png: 900000x900000 is more than"), std::string::npos)
+      << r.error().message;
+  auto small =
+      read_png_bytes(header_only_png(64, 64), "small.png", PngReadLimits{.max_pixels = 1000});
   ASSERT_FALSE(small);
   EXPECT_NE(small.error().message.find("more than the 1000 pixels"), std::string::npos);
 }
@@ -193,9 +199,10 @@ TEST(PngReader, RefusesAChunkLongerThanTheFileBeforeLibpngAllocatesIt) {
   bytes.insert(bytes.end(), std::begin(claim), std::end(claim));
   auto r = read_png_bytes(bytes, "long_chunk.png");
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error().message, "long_chunk.png: cannot read as PNG: chunk tEXt at byte " + std::to_string(at) +
-                                   " runs past the end of the file: it claims 2147483632 bytes of data and 4 of "
-                                   "CRC, and 6 bytes follow its header");
+  EXPECT_EQ(r.error().message,
+            "long_chunk.png: cannot read as PNG: chunk tEXt at byte " + std::to_string(at) +
+                " runs past the end of the file: it claims 2147483632 bytes of data and 4 of "
+                "CRC, and 6 bytes follow its header");
   bytes[at + 4] = 0x01;  // a control byte in the type is escaped: the message stays one line
   auto r2 = read_png_bytes(bytes, "long_chunk.png");
   ASSERT_FALSE(r2);
@@ -206,7 +213,9 @@ TEST(PngReader, RefusesAChunkLongerThanTheFileBeforeLibpngAllocatesIt) {
 TEST(PngReader, ReportsDamageAsAValueAndPrintsNothing) {
   auto good = encode(rendered_like(200, 100, 5), PngDepth::eight, 1);
   std::vector<std::vector<std::uint8_t>> damaged = {
-      {}, header_only_png(10, 10), std::vector<std::uint8_t>(good.begin(), good.begin() + good.size() / 2)};
+      {},
+      header_only_png(10, 10),
+      std::vector<std::uint8_t>(good.begin(), good.begin() + good.size() / 2)};
   auto flipped = good;
   flipped[good.size() / 2] ^= 0x55;  // inside the image data: a CRC or inflate error
   damaged.push_back(flipped);
@@ -225,7 +234,8 @@ TEST(PngReader, RefusesAFileLargerThanTheLimit) {
   std::ofstream(path, std::ios::binary) << std::string(5000, 'x');
   auto r = read_png(path, PngReadLimits{.max_file_bytes = 4096});
   ASSERT_FALSE(r);
-  EXPECT_NE(r.error().message.find("larger than the 4096 bytes"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("larger than the 4096 bytes"), std::string::npos)
+      << r.error().message;
 }
 
 TEST(ExrEncoder, ReadsBackExactlyWithOpenExr) {
@@ -237,14 +247,18 @@ TEST(ExrEncoder, ReadsBackExactlyWithOpenExr) {
     const Image back = test::read_back_with_openexr(path).image;
     ASSERT_EQ(back.width, 301);
     ASSERT_EQ(back.height, 157);
-    EXPECT_EQ(std::memcmp(back.pixels.data(), image.pixels.data(), image.pixels.size() * sizeof(Color)), 0);
+    EXPECT_EQ(
+        std::memcmp(back.pixels.data(), image.pixels.data(), image.pixels.size() * sizeof(Color)),
+        0);
   }
 }
 
 // The encoded file, saved under `name`, as OpenEXR's own reader sees it.
-test::ExrReadBack read_with_openexr(const std::vector<std::uint8_t>& file, const std::string& name) {
+test::ExrReadBack read_with_openexr(const std::vector<std::uint8_t>& file,
+                                    const std::string& name) {
   auto path = temp_path(name);
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(file.data()), std::streamsize(file.size()));
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(file.data()), std::streamsize(file.size()));
   return test::read_back_with_openexr(path);
 }
 
@@ -268,10 +282,19 @@ float from_bits(std::uint32_t bits) {
 
 // Every kind of float a render can hold and some it should not, in every channel.
 Image with_special_values(Image image) {
-  const float specials[] = {0.0f, -0.0f, -3.5f, 1e30f, -1e30f, std::numeric_limits<float>::max(),
-                            std::numeric_limits<float>::denorm_min(), -std::numeric_limits<float>::denorm_min(),
-                            std::numeric_limits<float>::min() / 3, std::numeric_limits<float>::infinity(),
-                            -std::numeric_limits<float>::infinity(), from_bits(0x7fc00001u), from_bits(0xffbfffffu)};
+  const float specials[] = {0.0f,
+                            -0.0f,
+                            -3.5f,
+                            1e30f,
+                            -1e30f,
+                            std::numeric_limits<float>::max(),
+                            std::numeric_limits<float>::denorm_min(),
+                            -std::numeric_limits<float>::denorm_min(),
+                            std::numeric_limits<float>::min() / 3,
+                            std::numeric_limits<float>::infinity(),
+                            -std::numeric_limits<float>::infinity(),
+                            from_bits(0x7fc00001u),
+                            from_bits(0xffbfffffu)};
   std::size_t k = 0;
   for (std::size_t i = 0; i < image.pixels.size(); i += 1 + image.pixels.size() / 40) {
     Color& c = image.pixels[i];
@@ -291,7 +314,8 @@ TEST(ExrEncoder, OpenExrReadsBackEveryBitAtSizesThatAreNotWholeChunks) {
 }
 
 TEST(ExrEncoder, OpenExrReadsTheHeaderAttributesAsWritten) {
-  test::ExrReadBack back = read_with_openexr(encode_exr_or_fail(rendered_like(40, 20, 3), 1), "header.exr");
+  test::ExrReadBack back =
+      read_with_openexr(encode_exr_or_fail(rendered_like(40, 20, 3), 1), "header.exr");
   const Imf::Header& h = back.header;
   EXPECT_EQ(h.compression(), Imf::ZIP_COMPRESSION);
   EXPECT_EQ(h.lineOrder(), Imf::INCREASING_Y);
@@ -339,7 +363,8 @@ TEST(ExrEncoder, WritesTheSameHeaderBytesAsOpenExrsOwnWriter) {
   {
     Imf::Header header(image.width, image.height);
     header.compression() = Imf::ZIP_COMPRESSION;
-    for (const char* name : {"R", "G", "B"}) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+    for (const char* name : {"R", "G", "B"})
+      header.channels().insert(name, Imf::Channel(Imf::FLOAT));
     Imf::OutputFile out(path.c_str(), header);
     out.setFrameBuffer(test::rgb_slices(image));
     out.writePixels(image.height);
@@ -348,8 +373,10 @@ TEST(ExrEncoder, WritesTheSameHeaderBytesAsOpenExrsOwnWriter) {
   auto ours = encode_exr_or_fail(image, 1);
   const std::size_t through_first_offset = header_end(reference) + 1 + 8;
   ASSERT_GE(ours.size(), through_first_offset);
-  EXPECT_EQ(std::vector<std::uint8_t>(ours.begin(), ours.begin() + std::ptrdiff_t(through_first_offset)),
-            std::vector<std::uint8_t>(reference.begin(), reference.begin() + std::ptrdiff_t(through_first_offset)));
+  EXPECT_EQ(
+      std::vector<std::uint8_t>(ours.begin(), ours.begin() + std::ptrdiff_t(through_first_offset)),
+      std::vector<std::uint8_t>(reference.begin(),
+                                reference.begin() + std::ptrdiff_t(through_first_offset)));
 }
 
 // The chunks' data sizes, read from the file by the layout (offset table, then per chunk its
@@ -370,15 +397,19 @@ std::vector<std::int32_t> chunk_data_sizes(const std::vector<std::uint8_t>& file
 
 TEST(ExrEncoder, StoresChunksThatDoNotCompressAsTheyAre) {
   const int w = 50, h = 37;  // three chunks, the last of 5 lines
-  std::mt19937 rng(12);  // 32-bit draws, any bit pattern a float can have
+  std::mt19937 rng(12);      // 32-bit draws, any bit pattern a float can have
   Image noise(w, h);
-  for (Color& c : noise.pixels) c = {from_bits(std::uint32_t(rng())), from_bits(std::uint32_t(rng())), from_bits(std::uint32_t(rng()))};
+  for (Color& c : noise.pixels)
+    c = {from_bits(std::uint32_t(rng())), from_bits(std::uint32_t(rng())),
+         from_bits(std::uint32_t(rng()))};
   auto file = encode_exr_or_fail(noise, 2);
-  EXPECT_EQ(chunk_data_sizes(file, h), (std::vector<std::int32_t>{16 * w * 12, 16 * w * 12, 5 * w * 12}));
+  EXPECT_EQ(chunk_data_sizes(file, h),
+            (std::vector<std::int32_t>{16 * w * 12, 16 * w * 12, 5 * w * 12}));
   EXPECT_TRUE(same_bits(read_with_openexr(file, "noise.exr").image, noise));
 
   Image flat(w, h, {0.25f, 0.5f, 1.0f});  // the other way, for contrast: every chunk compressed
-  for (std::int32_t size : chunk_data_sizes(encode_exr_or_fail(flat, 2), h)) EXPECT_LT(size, 5 * w * 12);
+  for (std::int32_t size : chunk_data_sizes(encode_exr_or_fail(flat, 2), h))
+    EXPECT_LT(size, 5 * w * 12);
 }
 
 TEST(ExrEncoder, WritesTheSameBytesForEveryThreadCount) {

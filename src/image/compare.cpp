@@ -36,7 +36,8 @@ ImageComparison compare_with(const Image& a, const Image& b, CoverageOf&& covera
     }
   }
   double mse = r.pixels ? squared_error / (3.0 * double(r.pixels)) : 0;
-  r.psnr_db = mse > 0 ? 10 * std::log10(255.0 * 255.0 / mse) : std::numeric_limits<double>::infinity();
+  r.psnr_db =
+      mse > 0 ? 10 * std::log10(255.0 * 255.0 / mse) : std::numeric_limits<double>::infinity();
   return r;
 }
 
@@ -51,7 +52,8 @@ bool same_bytes(const Color& x, const Color& y) {
 ImageComparison compare_images(const Image& a, const Image& b, std::optional<Color> background) {
   return compare_with(a, b, [&](std::size_t i) {
     if (!background) return Coverage{true, true, true};
-    return Coverage{!same_bytes(a.pixels[i], *background), !same_bytes(b.pixels[i], *background), true};
+    return Coverage{!same_bytes(a.pixels[i], *background), !same_bytes(b.pixels[i], *background),
+                    true};
   });
 }
 

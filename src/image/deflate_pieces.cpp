@@ -16,18 +16,20 @@ bool deflate_with_zlib(z_stream_s* z, std::span<const std::uint8_t> raw, PieceRo
   z->next_out = out.data() + keep_prefix;
   z->avail_out = uInt(bound);
   const int status = ::deflate(z, role == PieceRole::last ? Z_FINISH : Z_SYNC_FLUSH);
-  const bool done = role == PieceRole::last ? status == Z_STREAM_END : status == Z_OK && z->avail_out > 0;
+  const bool done =
+      role == PieceRole::last ? status == Z_STREAM_END : status == Z_OK && z->avail_out > 0;
   if (!done || z->avail_in != 0) return false;
   out.resize(keep_prefix + (bound - z->avail_out));
   return true;
 }
 
-bool deflate_whole_with_libdeflate(libdeflate_compressor* compressor, std::span<const std::uint8_t> raw,
+bool deflate_whole_with_libdeflate(libdeflate_compressor* compressor,
+                                   std::span<const std::uint8_t> raw,
                                    std::vector<std::uint8_t>& out, std::size_t keep_prefix) {
   const std::size_t bound = libdeflate_deflate_compress_bound(compressor, raw.size());
   out.resize(keep_prefix + bound);
-  const std::size_t size =
-      libdeflate_deflate_compress(compressor, raw.data(), raw.size(), out.data() + keep_prefix, bound);
+  const std::size_t size = libdeflate_deflate_compress(compressor, raw.data(), raw.size(),
+                                                       out.data() + keep_prefix, bound);
   out.resize(keep_prefix + size);
   return size != 0;
 }

@@ -28,7 +28,8 @@ bool deflate_with_zlib(z_stream_s* stream, std::span<const std::uint8_t> raw, Pi
                        std::vector<std::uint8_t>& out, std::size_t keep_prefix);
 // raw as one whole raw deflate stream, its last block final, after keep_prefix bytes of out.
 // False only when libdeflate fails (it cannot, given its bound).
-bool deflate_whole_with_libdeflate(libdeflate_compressor* compressor, std::span<const std::uint8_t> raw,
+bool deflate_whole_with_libdeflate(libdeflate_compressor* compressor,
+                                   std::span<const std::uint8_t> raw,
                                    std::vector<std::uint8_t>& out, std::size_t keep_prefix);
 
 // The two-byte zlib header phong writes: deflate, 32 KiB window, "fast" level.

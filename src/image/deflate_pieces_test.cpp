@@ -20,10 +20,14 @@ Bytes sample(const std::string& kind, std::size_t size, unsigned seed) {
   std::mt19937 rng(seed);
   Bytes data(size);
   for (std::size_t i = 0; i < size; ++i) {
-    if (kind == "noise") data[i] = std::uint8_t(rng());
-    else if (kind == "zeros") data[i] = 0;
-    else if (kind == "text") data[i] = std::uint8_t("the quick brown fox jumps "[rng() % 26]);
-    else data[i] = std::uint8_t((i / 3) % 7 == 0 ? rng() % 4 : (i * 7 / 1000) % 256);  // "image"
+    if (kind == "noise")
+      data[i] = std::uint8_t(rng());
+    else if (kind == "zeros")
+      data[i] = 0;
+    else if (kind == "text")
+      data[i] = std::uint8_t("the quick brown fox jumps "[rng() % 26]);
+    else
+      data[i] = std::uint8_t((i / 3) % 7 == 0 ? rng() % 4 : (i * 7 / 1000) % 256);  // "image"
   }
   return data;
 }
@@ -58,7 +62,8 @@ Bytes deflate_in_pieces(const Bytes& data, std::size_t piece_size, int level, in
     EXPECT_TRUE(deflate_with_zlib(&z, piece, role, out, 1));
     EXPECT_EQ(out[0], 0xAB);
     if (role == PieceRole::middle) {  // the sync flush's empty stored block, on a byte boundary
-      EXPECT_TRUE(out.size() >= 5 && std::equal(out.end() - 4, out.end(), Bytes{0x00, 0x00, 0xff, 0xff}.begin()));
+      EXPECT_TRUE(out.size() >= 5 &&
+                  std::equal(out.end() - 4, out.end(), Bytes{0x00, 0x00, 0xff, 0xff}.begin()));
     }
     stream.insert(stream.end(), out.begin() + 1, out.end());
     adler = at == 0 ? adler32(1, piece) : adler32_combine(adler, adler32(1, piece), n);
@@ -79,8 +84,10 @@ TEST(DeflatePieces, ZlibPiecesCompressedAloneMakeOneValidZlibStream) {
         Bytes stream = deflate_in_pieces(data, piece_size, 1, strategy);
         int status = 0;
         Bytes back = inflate_zlib(stream, data.size(), status);
-        EXPECT_EQ(status, Z_STREAM_END) << kind << " pieces of " << piece_size << " strategy " << strategy;
-        EXPECT_TRUE(back == data) << kind << " pieces of " << piece_size << " strategy " << strategy;
+        EXPECT_EQ(status, Z_STREAM_END)
+            << kind << " pieces of " << piece_size << " strategy " << strategy;
+        EXPECT_TRUE(back == data) << kind << " pieces of " << piece_size << " strategy "
+                                  << strategy;
       }
   for (const Bytes& data : {Bytes{}, Bytes{42}}) {
     int status = 0;
@@ -126,7 +133,8 @@ TEST(DeflatePieces, AdlerCombineEqualsTheChecksumOfTheWhole) {
   Bytes data = sample("text", 100000, 5);
   std::span<const std::uint8_t> all(data);
   std::uint32_t whole = adler32(1, all);
-  std::uint32_t combined = adler32_combine(adler32(1, all.first(33333)), adler32(1, all.subspan(33333)), 100000 - 33333);
+  std::uint32_t combined =
+      adler32_combine(adler32(1, all.first(33333)), adler32(1, all.subspan(33333)), 100000 - 33333);
   EXPECT_EQ(combined, whole);
   EXPECT_EQ(whole, std::uint32_t(::adler32(1, data.data(), uInt(data.size()))));
 }

@@ -26,7 +26,8 @@ namespace phong {
 
 namespace {
 
-static_assert(std::endian::native == std::endian::little, "EXR is little-endian, written by memcpy");
+static_assert(std::endian::native == std::endian::little,
+              "EXR is little-endian, written by memcpy");
 
 // ZIP_COMPRESSION's chunk height: fixed by the format, a reader knows it from the compression.
 constexpr int kLinesPerChunk = 16;
@@ -42,7 +43,8 @@ struct Channel {
   const char* name;
   std::size_t offset;
 };
-constexpr Channel kChannels[3] = {{"B", offsetof(Color, b)}, {"G", offsetof(Color, g)}, {"R", offsetof(Color, r)}};
+constexpr Channel kChannels[3] = {
+    {"B", offsetof(Color, b)}, {"G", offsetof(Color, g)}, {"R", offsetof(Color, r)}};
 
 class ByteWriter {
  public:
@@ -84,10 +86,10 @@ void put_header(ByteWriter& w, int width, int height) {
     for (const Channel& c : kChannels) {
       w.put_name(c.name);
       w.put(kPixelTypeFloat);
-      w.put(std::uint8_t{0});  // pLinear
+      w.put(std::uint8_t{0});                              // pLinear
       for (int i = 0; i < 3; ++i) w.put(std::uint8_t{0});  // reserved
-      w.put(std::int32_t{1});  // xSampling
-      w.put(std::int32_t{1});  // ySampling
+      w.put(std::int32_t{1});                              // xSampling
+      w.put(std::int32_t{1});                              // ySampling
     }
     w.put(std::uint8_t{0});  // the list's end
   });
@@ -149,7 +151,8 @@ std::span<const std::uint8_t> encode_chunk(libdeflate_compressor* compressor, co
 // reserved for the worst case and touched only as far as it is filled.
 class ChunkSequence {
  public:
-  ChunkSequence(std::vector<std::uint8_t>& file, std::size_t count) : file_(file), offsets_(count) {}
+  ChunkSequence(std::vector<std::uint8_t>& file, std::size_t count)
+      : file_(file), offsets_(count) {}
 
   // Appends chunk i (or, when it could not be made, fails the file) once chunks 0 to i-1 are in.
   void append(std::size_t i, std::optional<std::span<const std::uint8_t>> stored) {
@@ -182,7 +185,8 @@ class ChunkSequence {
 Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads) {
   if (image.width <= 0 || image.height <= 0) return Error{"cannot write an empty image as EXR"};
   // A chunk's data size is a 32-bit field.
-  if (std::size_t(image.width) * sizeof(Color) * kLinesPerChunk > std::size_t(std::numeric_limits<std::int32_t>::max()))
+  if (std::size_t(image.width) * sizeof(Color) * kLinesPerChunk >
+      std::size_t(std::numeric_limits<std::int32_t>::max()))
     return Error{"cannot write an image " + std::to_string(image.width) + " pixels wide as EXR"};
   const std::size_t chunk_count = (std::size_t(image.height) + kLinesPerChunk - 1) / kLinesPerChunk;
   std::vector<std::uint8_t> file;
@@ -191,7 +195,8 @@ Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads) {
     put_header(w, image.width, image.height);
     const std::size_t table_at = file.size();
     // The worst case: every chunk stored raw. Huge pages asked for before the first touch.
-    file.reserve(table_at + 8 * chunk_count + 8 * chunk_count + image.pixels.size() * sizeof(Color));
+    file.reserve(table_at + 8 * chunk_count + 8 * chunk_count +
+                 image.pixels.size() * sizeof(Color));
     advise_huge_pages(file.data(), file.capacity());
     file.resize(table_at + 8 * chunk_count);  // the offset table, filled in below
 

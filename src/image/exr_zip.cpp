@@ -8,8 +8,8 @@
 
 namespace phong {
 
-std::size_t zip_chunk(libdeflate_compressor* compressor, std::span<const std::uint8_t> raw, ZipScratch& scratch,
-                      std::span<std::uint8_t> out) {
+std::size_t zip_chunk(libdeflate_compressor* compressor, std::span<const std::uint8_t> raw,
+                      ZipScratch& scratch, std::span<std::uint8_t> out) {
   const std::size_t n = raw.size();
   assert(n % 2 == 0 && out.size() >= n);
   auto store_as_it_was = [&] {
@@ -23,7 +23,9 @@ std::size_t zip_chunk(libdeflate_compressor* compressor, std::span<const std::ui
   scratch.predicted.resize(n);
   std::uint8_t* const even = scratch.predicted.data();
   std::uint8_t* const odd = even + n / 2;
-  auto difference = [](std::uint8_t byte, std::uint8_t before) { return std::uint8_t(byte - before + 128); };
+  auto difference = [](std::uint8_t byte, std::uint8_t before) {
+    return std::uint8_t(byte - before + 128);
+  };
   even[0] = raw[0];
   for (std::size_t i = 2; i < n; i += 2) even[i / 2] = difference(raw[i], raw[i - 2]);
   odd[0] = difference(raw[1], raw[n - 2]);

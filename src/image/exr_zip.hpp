@@ -25,7 +25,7 @@ struct ZipScratch {
 // Writes the bytes to store for the chunk `raw` (whole 4-byte floats, so an even count) to `out`,
 // which has room for raw.size() bytes, and returns how many there are: raw.size() when the
 // chunk is stored as it was.
-std::size_t zip_chunk(libdeflate_compressor* compressor, std::span<const std::uint8_t> raw, ZipScratch& scratch,
-                      std::span<std::uint8_t> out);
+std::size_t zip_chunk(libdeflate_compressor* compressor, std::span<const std::uint8_t> raw,
+                      ZipScratch& scratch, std::span<std::uint8_t> out);
 
 }  // namespace phong

@@ -50,14 +50,16 @@ struct Folder {
   ~Folder() { fs::remove_all(dir); }
   void expect_untouched() const {
     EXPECT_EQ(read_all(target), old_bytes);
-    EXPECT_EQ(names_in(dir), std::vector<std::string>{target.filename().string()}) << "a temporary was left";
+    EXPECT_EQ(names_in(dir), std::vector<std::string>{target.filename().string()})
+        << "a temporary was left";
   }
 };
 
 Image noise(int w, int h) {
   std::mt19937 rng(9);
   Image image(w, h);
-  for (Color& c : image.pixels) c = {float(rng() % 256) / 255, float(rng() % 256) / 255, float(rng() % 256) / 255};
+  for (Color& c : image.pixels)
+    c = {float(rng() % 256) / 255, float(rng() % 256) / 255, float(rng() % 256) / 255};
   return image;
 }
 
@@ -72,7 +74,9 @@ FileCalls failing_at(Step step, int error) {
   };
   switch (step) {
     case Step::create: calls.create = [fail](const char*) { return fail(); }; break;
-    case Step::write: calls.write = [fail](int, const void*, std::size_t) { return ssize_t(fail()); }; break;
+    case Step::write:
+      calls.write = [fail](int, const void*, std::size_t) { return ssize_t(fail()); };
+      break;
     case Step::fsync: calls.fsync = [fail](int) { return fail(); }; break;
     case Step::close:
       calls.close = [fail](int fd) {
@@ -154,7 +158,8 @@ TEST(OutputFaults, AProcessKilledInTheMiddleOfItsWriteLeavesTheOldFile) {
   auto names = names_in(folder.dir);
   ASSERT_EQ(names.size(), 2u);
   fs::path temporary = folder.dir / (names[0] == "out.png" ? names[1] : names[0]);
-  EXPECT_EQ(temporary.filename().string().rfind("out.png.tmp-" + std::to_string(child) + "-", 0), 0u);
+  EXPECT_EQ(temporary.filename().string().rfind("out.png.tmp-" + std::to_string(child) + "-", 0),
+            0u);
   EXPECT_GT(fs::file_size(temporary), 0u);
 }
 

@@ -77,12 +77,12 @@ namespace {
 TEST(Compare, CountsCoverageAgreementAndTheLargestDifference) {
   Color bg{0, 0, 1};
   Image a(4, 1, bg), b(4, 1, bg);
-  a.pixels[0] = b.pixels[0] = {0.5f, 0.5f, 0.5f};       // same
+  a.pixels[0] = b.pixels[0] = {0.5f, 0.5f, 0.5f};  // same
   a.pixels[1] = {0.5f, 0.5f, 0.5f};
-  b.pixels[1] = {0.5f + 1.0f / 255, 0.5f, 0.5f};          // one step apart
+  b.pixels[1] = {0.5f + 1.0f / 255, 0.5f, 0.5f};  // one step apart
   a.pixels[2] = {0.2f, 0.2f, 0.2f};
-  b.pixels[2] = {0.2f + 3.0f / 255, 0.2f, 0.2f};          // three steps apart
-  a.pixels[3] = {1, 1, 1};                                // covered only in a
+  b.pixels[2] = {0.2f + 3.0f / 255, 0.2f, 0.2f};  // three steps apart
+  a.pixels[3] = {1, 1, 1};                        // covered only in a
   ImageComparison r = compare_images(a, b, bg);
   EXPECT_EQ(r.coverage_mismatch, 1u);
   EXPECT_EQ(r.both_covered, 3u);

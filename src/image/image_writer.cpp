@@ -11,7 +11,8 @@ namespace {
 
 std::string lower_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
   return ext;
 }
 
@@ -26,7 +27,8 @@ bool is_supported_image_path(const std::filesystem::path& path) {
 
 Result<bool> write_image_with(const std::filesystem::path& path, const Image& image,
                               const WriteOptions& options, const FileCalls& calls) {
-  if (!is_supported_image_path(path)) return Error{path.string() + ": unknown image format (use .png or .exr)"};
+  if (!is_supported_image_path(path))
+    return Error{path.string() + ": unknown image format (use .png or .exr)"};
   // Encoded in memory first: the file exists only for the write, fsync and rename.
   auto bytes = is_float_format(path) ? encode_exr(image, options.threads)
                                      : encode_png(image, options.depth, options.threads);
@@ -34,11 +36,13 @@ Result<bool> write_image_with(const std::filesystem::path& path, const Image& im
   return write_atomically(path, bytes.value(), calls);
 }
 
-Result<bool> write_image(const std::filesystem::path& path, const Image& image, const WriteOptions& options) {
+Result<bool> write_image(const std::filesystem::path& path, const Image& image,
+                         const WriteOptions& options) {
   return write_image_with(path, image, options, posix_file_calls());
 }
 
-Result<bool> write_image(const std::filesystem::path& path, const Image8& image, const WriteOptions& options) {
+Result<bool> write_image(const std::filesystem::path& path, const Image8& image,
+                         const WriteOptions& options) {
   if (!is_supported_image_path(path) || is_float_format(path))
     return Error{path.string() + ": an 8-bit image is written as PNG only (use .png)"};
   auto bytes = encode_png(image, options.threads);

@@ -63,7 +63,8 @@ struct RowSource {
       return;
     }
     static_assert(sizeof(Color) == 3 * sizeof(float));
-    const float* in = reinterpret_cast<const float*>(floats->pixels.data() + std::size_t(y) * std::size_t(width));
+    const float* in =
+        reinterpret_cast<const float*>(floats->pixels.data() + std::size_t(y) * std::size_t(width));
     if (depth == PngDepth::eight) {
       to_unorm8(in, out, n);
       return;
@@ -101,7 +102,8 @@ class BandDeflater {
       compressor_.reset(libdeflate_alloc_compressor(kSixteenBitLevel));
       ready_ = compressor_ != nullptr;
     } else {
-      ready_ = deflateInit2(&zlib_, kEightBitZlibLevel, Z_DEFLATED, -15, kEightBitZlibMemLevel, Z_RLE) == Z_OK;
+      ready_ = deflateInit2(&zlib_, kEightBitZlibLevel, Z_DEFLATED, -15, kEightBitZlibMemLevel,
+                            Z_RLE) == Z_OK;
       zlib_open_ = ready_;
     }
   }
@@ -112,9 +114,10 @@ class BandDeflater {
   BandDeflater& operator=(const BandDeflater&) = delete;
 
   bool ready() const { return ready_; }
-  bool deflate(std::span<const std::uint8_t> raw, deflate::PieceRole role, std::vector<std::uint8_t>& out,
-               std::size_t keep_prefix) {
-    if (depth_ == PngDepth::eight) return deflate::deflate_with_zlib(&zlib_, raw, role, out, keep_prefix);
+  bool deflate(std::span<const std::uint8_t> raw, deflate::PieceRole role,
+               std::vector<std::uint8_t>& out, std::size_t keep_prefix) {
+    if (depth_ == PngDepth::eight)
+      return deflate::deflate_with_zlib(&zlib_, raw, role, out, keep_prefix);
     return role == deflate::PieceRole::last &&
            deflate::deflate_whole_with_libdeflate(compressor_.get(), raw, out, keep_prefix);
   }
@@ -161,13 +164,15 @@ void encode_band(BandDeflater& deflater, const RowSource& rows, Band& band, defl
   band.ok = true;
 }
 
-void append_chunk(std::vector<std::uint8_t>& out, const char type[4], std::span<const std::uint8_t> data) {
+void append_chunk(std::vector<std::uint8_t>& out, const char type[4],
+                  std::span<const std::uint8_t> data) {
   std::size_t at = out.size();
   out.resize(at + 12 + data.size());
   put_be32(out.data() + at, std::uint32_t(data.size()));
   std::memcpy(out.data() + at + 4, type, 4);
   if (!data.empty()) std::memcpy(out.data() + at + 8, data.data(), data.size());
-  std::uint32_t crc = deflate::crc32(0, std::span<const std::uint8_t>(out.data() + at + 4, 4 + data.size()));
+  std::uint32_t crc =
+      deflate::crc32(0, std::span<const std::uint8_t>(out.data() + at + 4, 4 + data.size()));
   put_be32(out.data() + at + 8 + data.size(), crc);
 }
 
@@ -178,7 +183,8 @@ Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int thread
   int rows_per_band = depth == PngDepth::sixteen
                           ? image.height
                           : int(std::max<std::size_t>(1, (kBandBytes + stride - 1) / stride));
-  std::vector<Band> bands((std::size_t(image.height) + std::size_t(rows_per_band) - 1) / std::size_t(rows_per_band));
+  std::vector<Band> bands((std::size_t(image.height) + std::size_t(rows_per_band) - 1) /
+                          std::size_t(rows_per_band));
   for (std::size_t i = 0; i < bands.size(); ++i) {
     bands[i].first_row = int(i) * rows_per_band;
     bands[i].rows = std::min(rows_per_band, image.height - bands[i].first_row);
@@ -224,7 +230,8 @@ Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int thread
 }  // namespace
 
 Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads) {
-  return encode_rows({.floats = &image, .depth = depth, .width = image.width, .height = image.height}, threads);
+  return encode_rows(
+      {.floats = &image, .depth = depth, .width = image.width, .height = image.height}, threads);
 }
 
 Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads) {

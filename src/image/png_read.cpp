@@ -67,8 +67,9 @@ Result<Image> read_png_bytes(std::span<const std::uint8_t> bytes, const std::str
     return Error{name + ": cannot read as PNG: " + png.image.message};
   std::uint64_t pixels = std::uint64_t(png.image.width) * png.image.height;
   if (pixels > limits.max_pixels)
-    return Error{name + ": " + std::to_string(png.image.width) + "x" + std::to_string(png.image.height) +
-                 " is more than the " + std::to_string(limits.max_pixels) + " pixels phong reads"};
+    return Error{name + ": " + std::to_string(png.image.width) + "x" +
+                 std::to_string(png.image.height) + " is more than the " +
+                 std::to_string(limits.max_pixels) + " pixels phong reads"};
   // 16-bit files are read as 16-bit: libpng's 8-bit conversion of them is not a plain rescale
   // (it treats 16-bit data as linear and encodes it as sRGB).
   bool sixteen = (png.image.format & PNG_FORMAT_FLAG_LINEAR) != 0;
@@ -81,21 +82,24 @@ Result<Image> read_png_bytes(std::span<const std::uint8_t> bytes, const std::str
       return Error{name + ": cannot read as PNG: " + png.image.message};
     image = Image(int(png.image.width), int(png.image.height));
     for (std::size_t i = 0; i < image.pixels.size(); ++i)
-      image.pixels[i] = {buffer[3 * i] / 65535.0f, buffer[3 * i + 1] / 65535.0f, buffer[3 * i + 2] / 65535.0f};
+      image.pixels[i] = {buffer[3 * i] / 65535.0f, buffer[3 * i + 1] / 65535.0f,
+                         buffer[3 * i + 2] / 65535.0f};
   } else {
     std::vector<std::uint8_t> buffer(samples);
     if (!png_image_finish_read(&png.image, nullptr, buffer.data(), 0, nullptr))
       return Error{name + ": cannot read as PNG: " + png.image.message};
     image = Image(int(png.image.width), int(png.image.height));
     for (std::size_t i = 0; i < image.pixels.size(); ++i)
-      image.pixels[i] = {buffer[3 * i] / 255.0f, buffer[3 * i + 1] / 255.0f, buffer[3 * i + 2] / 255.0f};
+      image.pixels[i] = {buffer[3 * i] / 255.0f, buffer[3 * i + 1] / 255.0f,
+                         buffer[3 * i + 2] / 255.0f};
   }
   return image;
 }
 
 Result<Image> read_png(const std::filesystem::path& path, const PngReadLimits& limits) {
   std::unique_ptr<FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
-  if (!file) return Error{path.string() + ": cannot open: " + std::generic_category().message(errno)};
+  if (!file)
+    return Error{path.string() + ": cannot open: " + std::generic_category().message(errno)};
   // Read up to one byte past the limit, so a pipe or device of unknown size is bounded too.
   std::vector<std::uint8_t> bytes;
   std::size_t chunk = 1 << 20;

@@ -37,7 +37,8 @@ void to_unorm8(const float* in, std::uint8_t* out, std::size_t n) {
 Image8 to_unorm8(const Image& image) {
   static_assert(sizeof(Color) == 3 * sizeof(float));
   Image8 out = Image8::unfilled(image.width, image.height);
-  to_unorm8(reinterpret_cast<const float*>(image.pixels.data()), out.bytes.data(), out.bytes.size());
+  to_unorm8(reinterpret_cast<const float*>(image.pixels.data()), out.bytes.data(),
+            out.bytes.size());
   return out;
 }
 

@@ -36,7 +36,8 @@ void evaluate_lighting_batch(std::span<const SurfacePoint> points, std::span<con
     const std::size_t count = std::min(kBlock, points.size() - begin);
     for (std::size_t i = 0; i < count; ++i) {
       const SurfacePoint& p = points[begin + i];
-      for (std::size_t k = 0; k < 3; ++k) position[k][i] = p.position[k], normal[k][i] = p.normal[k];
+      for (std::size_t k = 0; k < 3; ++k)
+        position[k][i] = p.position[k], normal[k][i] = p.normal[k];
       back[i] = p.facing == Facing::back ? 1.0f : 0.0f;
       if (eye_per_point) {
         const Eye& e = eyes[begin + i];
@@ -45,7 +46,8 @@ void evaluate_lighting_batch(std::span<const SurfacePoint> points, std::span<con
       }
     }
     kernel.shade_points(in, count, eyes[0], m, lights, o, shaded);
-    for (std::size_t i = 0; i < count; ++i) out[begin + i] = {color[0][i], color[1][i], color[2][i]};
+    for (std::size_t i = 0; i < count; ++i)
+      out[begin + i] = {color[0][i], color[1][i], color[2][i]};
   }
 }
 

@@ -24,7 +24,8 @@ RandomScene random_scene(unsigned seed, std::size_t count) {
     Vec3 p{u(rng), u(rng), u(rng)};
     Vec3 n = i % 17 == 0 ? Vec3{} : Vec3{u(rng), u(rng), u(rng)};  // some zero normals
     s.points.push_back({p, n, i % 3 == 0 ? Facing::back : Facing::front});
-    s.eyes.push_back({{u(rng) * 5, u(rng) * 5, 4 + u(rng)}, normalize_or_zero(Vec3{u(rng), u(rng), 1})});
+    s.eyes.push_back(
+        {{u(rng) * 5, u(rng) * 5, 4 + u(rng)}, normalize_or_zero(Vec3{u(rng), u(rng), 1})});
   }
   Light directional;
   directional.type = LightType::directional;
@@ -76,14 +77,14 @@ TEST(LightingBatch, EqualsEvaluateLightingPerPointOnEveryTarget) {
   for (SimdTarget target : supported_simd_targets())
     for (const LightingOptions& o : every_rule_set())
       for (bool eye_per_point : {false, true}) {
-        std::span<const Eye> eyes = eye_per_point ? std::span<const Eye>(s.eyes)
-                                                  : std::span<const Eye>(s.eyes.data(), 1);
+        std::span<const Eye> eyes =
+            eye_per_point ? std::span<const Eye>(s.eyes) : std::span<const Eye>(s.eyes.data(), 1);
         std::vector<Color> out(s.points.size());
         evaluate_lighting_batch(s.points, eyes, s.material, s.lights, o, out, target);
         float worst = 0;
         for (std::size_t i = 0; i < s.points.size(); ++i) {
-          Color expected = evaluate_lighting(s.points[i], eyes[eye_per_point ? i : 0],
-                                             s.material, s.lights, o);
+          Color expected =
+              evaluate_lighting(s.points[i], eyes[eye_per_point ? i : 0], s.material, s.lights, o);
           for (std::size_t k = 0; k < 3; ++k)
             worst = std::max(worst, std::abs(out[i][k] - expected[k]));
         }
@@ -97,8 +98,8 @@ TEST(LightingBatch, GivesTheSameBitsOnEveryTarget) {
   RandomScene s = random_scene(11, 333);
   LightingOptions o = profile_options(Profile::notes);
   std::vector<Color> reference(s.points.size()), out(s.points.size());
-  evaluate_lighting_batch(s.points, std::span(s.eyes.data(), 1), s.material, s.lights, o,
-                          reference, SimdTarget::scalar);
+  evaluate_lighting_batch(s.points, std::span(s.eyes.data(), 1), s.material, s.lights, o, reference,
+                          SimdTarget::scalar);
   for (SimdTarget target : supported_simd_targets()) {
     evaluate_lighting_batch(s.points, std::span(s.eyes.data(), 1), s.material, s.lights, o, out,
                             target);
@@ -118,12 +119,12 @@ TEST(LightingBatch, GivesTheSameBitsOnEveryTargetForEveryCountOfPoints) {
   for (std::size_t count = 1; count <= s.points.size(); ++count) {
     const std::span<const SurfacePoint> points(s.points.data(), count);
     std::vector<Color> reference(count), out(count);
-    evaluate_lighting_batch(points, std::span(s.eyes.data(), 1), s.material, s.lights, o,
-                            reference, SimdTarget::scalar);
+    evaluate_lighting_batch(points, std::span(s.eyes.data(), 1), s.material, s.lights, o, reference,
+                            SimdTarget::scalar);
     for (SimdTarget target : supported_simd_targets()) {
       evaluate_lighting_batch(std::span<const SurfacePoint>(other.points.data(), count),
-                              std::span(other.eyes.data(), 1), other.material, other.lights, o,
-                              out, SimdTarget::scalar);
+                              std::span(other.eyes.data(), 1), other.material, other.lights, o, out,
+                              SimdTarget::scalar);
       evaluate_lighting_batch(points, std::span(s.eyes.data(), 1), s.material, s.lights, o, out,
                               target);
       for (std::size_t i = 0; i < count; ++i)

@@ -102,8 +102,8 @@ TEST(Attenuation, AppliesToAmbientDiffuseAndSpecular) {
   light.position = {0, 2, 0};
   light.ambient = {1, 1, 1};
   light.attenuation = {0, 0, 1};  // S = 1/4 at d = 2
-  auto b = explain_lighting(kOriginFacingUp, kEyeAbove, m, std::span(&light, 1),
-                            no_global_ambient());
+  auto b =
+      explain_lighting(kOriginFacingUp, kEyeAbove, m, std::span(&light, 1), no_global_ambient());
   ASSERT_EQ(b.lights.size(), 1u);
   EXPECT_FLOAT_EQ(b.lights[0].S, 0.25f);
   EXPECT_FLOAT_EQ(b.lights[0].ambient.r, 0.25f);
@@ -127,8 +127,8 @@ TEST(SpotFactor, WithExponentZeroInsideTheConeIsTheUnattenuatedValue) {
 TEST(SpotFactor, IsZeroOutsideTheCone) {
   Light spot = spot_above(10, 0);
   SurfacePoint p{{3, 0, 0}, {0, 1, 0}};  // 31 degrees off the axis
-  auto b = explain_lighting(p, kEyeAbove, diffuse_white(), std::span(&spot, 1),
-                            no_global_ambient());
+  auto b =
+      explain_lighting(p, kEyeAbove, diffuse_white(), std::span(&spot, 1), no_global_ambient());
   EXPECT_EQ(b.lights[0].SP, 0.0f);
   EXPECT_EQ(b.color, (Color{}));
 }
@@ -298,8 +298,8 @@ TEST(EdgeCases, ALightAtTheShadedPointGivesAFiniteResult) {
   light.attenuation = {0, 1, 0};  // 1/(kl d) is infinite at d = 0 without the floor
   Material m = diffuse_white();
   m.specular = {1, 1, 1};
-  auto b = explain_lighting(kOriginFacingUp, kEyeAbove, m, std::span(&light, 1),
-                            no_global_ambient());
+  auto b =
+      explain_lighting(kOriginFacingUp, kEyeAbove, m, std::span(&light, 1), no_global_ambient());
   EXPECT_TRUE(all_finite(b.unclamped));
   EXPECT_EQ(b.lights[0].l, kOriginFacingUp.normal);
   EXPECT_FLOAT_EQ(b.lights[0].S, 1 / kMinAttenuationDenominator);

@@ -14,11 +14,11 @@ namespace phong {
 using ShadePointsFn = decltype(LightingKernel::shade_points);
 
 // The per-target kernels (see src/lighting/CMakeLists.txt).
-#define PHONG_DECLARE_KERNEL(target, ...)                                                   \
-  namespace simd::target {                                                                  \
-  extern const int kLanes;                                                                  \
-  void shade_points(const PointArrays&, std::size_t, const Eye&, const Material&,           \
-                    std::span<const Light>, const LightingOptions&, const ShadedArrays&);   \
+#define PHONG_DECLARE_KERNEL(target, ...)                                                 \
+  namespace simd::target {                                                                \
+  extern const int kLanes;                                                                \
+  void shade_points(const PointArrays&, std::size_t, const Eye&, const Material&,         \
+                    std::span<const Light>, const LightingOptions&, const ShadedArrays&); \
   }
 #if PHONG_SIMD_DISPATCH
 namespace {

@@ -37,7 +37,8 @@ std::optional<std::string> find_attenuation_problem(const Attenuation& k) {
 
 std::optional<std::string> find_light_problem(const Light& light) {
   if (light.type != LightType::directional)
-    if (auto problem = find_attenuation_problem(light.attenuation)) return "attenuation: " + *problem;
+    if (auto problem = find_attenuation_problem(light.attenuation))
+      return "attenuation: " + *problem;
   if (light.type != LightType::point && !(std::abs(length(light.direction) - 1) < 1e-4f))
     return "direction is not a unit vector";
   return std::nullopt;

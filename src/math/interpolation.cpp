@@ -25,7 +25,8 @@ double dot_d(const V& a, const V& b) {
 
 // The triangle has no area: the nearest point on its longest edge stands in for p's projection.
 template <FloatVector V>
-BarycentricT<ScalarOf<V>> barycentric_of_degenerate(const V& a, const V& b, const V& c, const V& p) {
+BarycentricT<ScalarOf<V>> barycentric_of_degenerate(const V& a, const V& b, const V& c,
+                                                    const V& p) {
   const V* vertices[3] = {&a, &b, &c};
   int best = -1;
   double best_length = 0;
@@ -75,13 +76,11 @@ Barycentric barycentric(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3&
   return barycentric_any(a, b, c, p);
 }
 
-BarycentricT<double> barycentric(const Vec2d& a, const Vec2d& b, const Vec2d& c,
-                                 const Vec2d& p) {
+BarycentricT<double> barycentric(const Vec2d& a, const Vec2d& b, const Vec2d& c, const Vec2d& p) {
   return barycentric_any(a, b, c, p);
 }
 
-BarycentricT<double> barycentric(const Vec3d& a, const Vec3d& b, const Vec3d& c,
-                                 const Vec3d& p) {
+BarycentricT<double> barycentric(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& p) {
   return barycentric_any(a, b, c, p);
 }
 

@@ -17,9 +17,7 @@ Mat3 transpose(const Mat3& m) {
   return out;
 }
 
-float determinant(const Mat3& m) {
-  return dot(m.columns[0], cross(m.columns[1], m.columns[2]));
-}
+float determinant(const Mat3& m) { return dot(m.columns[0], cross(m.columns[1], m.columns[2])); }
 
 Mat3 inverse(const Mat3& m) {
   // Rows of the inverse are the cross products of column pairs, divided by the determinant.

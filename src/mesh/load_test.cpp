@@ -29,8 +29,8 @@ TEST(Obj, ReadsAQuadAsTwoTriangles) {
 }
 
 TEST(Obj, ResolvesNegativeIndicesAndSlashForms) {
-  auto r = load_mesh(write_temp("neg.obj",
-                                "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf -3/1/1 -2/1/1 -1/1/1\n"));
+  auto r = load_mesh(write_temp(
+      "neg.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf -3/1/1 -2/1/1 -1/1/1\n"));
   ASSERT_TRUE(r) << r.error().message;
   EXPECT_EQ(r.value().mesh.triangles[0], (std::array<std::uint32_t, 3>{0, 1, 2}));
   ASSERT_EQ(r.value().mesh.normals.size(), 3u);
@@ -54,7 +54,8 @@ TEST(Obj, RejectsNaNInsteadOfReadingZero) {
 }
 
 TEST(Obj, ReadsVertexColours) {
-  auto r = load_mesh(write_temp("colour.obj", "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nf 1 2 3\n"));
+  auto r =
+      load_mesh(write_temp("colour.obj", "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nf 1 2 3\n"));
   ASSERT_TRUE(r);
   ASSERT_EQ(r.value().mesh.colors.size(), 3u);
   EXPECT_EQ(r.value().mesh.colors[1], (Color{0, 1, 0}));
@@ -62,7 +63,8 @@ TEST(Obj, ReadsVertexColours) {
 
 TEST(Obj, ReadsAGreyMtlColourFromOneValue) {
   write_temp("grey.mtl", "newmtl g\nKd 0.5\nKs 0.25 0.5 1\nNs 20\n");
-  auto r = load_mesh(write_temp("grey.obj", "mtllib grey.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl g\nf 1 2 3\n"));
+  auto r = load_mesh(
+      write_temp("grey.obj", "mtllib grey.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl g\nf 1 2 3\n"));
   ASSERT_TRUE(r) << r.error().message;
   ASSERT_EQ(r.value().mesh.materials.size(), 1u);
   EXPECT_EQ(r.value().mesh.materials[0].material.diffuse, (Color{0.5f, 0.5f, 0.5f}));
@@ -77,8 +79,8 @@ TEST(Obj, RefusesAMaterialLibraryOutsideTheModelsFolder) {
 
 TEST(Obj, TriangulatesAConcavePolygonInsideItsOutline) {
   // An L shape: a fan from vertex 1 would put a triangle across the notch.
-  auto r = load_mesh(write_temp("ell.obj",
-                                "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nf 1 2 3 4 5 6\n"));
+  auto r = load_mesh(write_temp(
+      "ell.obj", "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nf 1 2 3 4 5 6\n"));
   ASSERT_TRUE(r);
   const TriangleMesh& m = r.value().mesh;
   ASSERT_EQ(m.triangle_count(), 4u);
@@ -143,7 +145,8 @@ TEST(Obj, RejectsUtf16) {
 }
 
 TEST(Obj, RejectsAFileWithNoFaces) {
-  EXPECT_NE(error_of("points.obj", "v 0 0 0\nv 1 1 1\np 1 2\n").find("no faces"), std::string::npos);
+  EXPECT_NE(error_of("points.obj", "v 0 0 0\nv 1 1 1\np 1 2\n").find("no faces"),
+            std::string::npos);
 }
 
 TEST(Ply, ReadsAsciiWithColours) {
@@ -199,25 +202,31 @@ TEST(Ply, NamesAFaceIndexThatIsNoIndexAsTheFileWroteIt) {
     return error_of("index.ply",
                     "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
                     "property float y\nproperty float z\nelement face 1\n"
-                    "property list uchar " + type + " vertex_indices\nend_header\n"
-                    "0 0 0\n1 0 0\n0 1 0\n3 0 1 " + index + "\n");
+                    "property list uchar " +
+                        type +
+                        " vertex_indices\nend_header\n"
+                        "0 0 0\n1 0 0\n0 1 0\n3 0 1 " +
+                        index + "\n");
   };
   struct Case {
     const char *type, *index, *shown;
   };
-  for (Case c : {Case{"float", "1e19", "1e+19"}, Case{"double", "-1e19", "-1e+19"}, Case{"float", "1.5", "1.5"},
-                 Case{"uint", "4294967295", "4294967295"}, Case{"int", "-3", "-3"}}) {
+  for (Case c : {Case{"float", "1e19", "1e+19"}, Case{"double", "-1e19", "-1e+19"},
+                 Case{"float", "1.5", "1.5"}, Case{"uint", "4294967295", "4294967295"},
+                 Case{"int", "-3", "-3"}}) {
     std::string e = error_for_index(c.type, c.index);
-    EXPECT_NE(e.find(std::string("index.ply:13: face index ") + c.shown + " is not a valid index"), std::string::npos)
+    EXPECT_NE(e.find(std::string("index.ply:13: face index ") + c.shown + " is not a valid index"),
+              std::string::npos)
         << c.index << ": " << e;
   }
 }
 
 TEST(Stl, ReadsAsciiAndWeldsCorners) {
-  auto r = load_mesh(write_temp("two.stl",
-                                "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
-                                "vertex 0 1 0\nendloop\nendfacet\nfacet normal 0 0 1\nouter loop\n"
-                                "vertex 1 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n"));
+  auto r = load_mesh(
+      write_temp("two.stl",
+                 "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+                 "vertex 0 1 0\nendloop\nendfacet\nfacet normal 0 0 1\nouter loop\n"
+                 "vertex 1 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n"));
   ASSERT_TRUE(r) << r.error().message;
   EXPECT_EQ(r.value().mesh.triangle_count(), 2u);
   EXPECT_EQ(r.value().mesh.vertex_count(), 4u);
@@ -248,13 +257,15 @@ TEST(LoadMesh, RejectsAnUnknownExtension) {
 TEST(LoadMesh, RefusesMoreTrianglesThanTheLimitInEveryFormat) {
   const MeshLimits limits{.max_triangles = 1};
   const std::string quad_obj = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
-  const std::string quad_ply = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
-                               "property float y\nproperty float z\nelement face 1\n"
-                               "property list uchar int vertex_indices\nend_header\n"
-                               "0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n";
+  const std::string quad_ply =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 1\n"
+      "property list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n";
   std::string two_stl(84 + 100, '\0');
   two_stl[80] = 2;
-  for (auto [name, content] : {std::pair{"limit.obj", quad_obj}, {"limit.ply", quad_ply}, {"limit.stl", two_stl}}) {
+  for (auto [name, content] :
+       {std::pair{"limit.obj", quad_obj}, {"limit.ply", quad_ply}, {"limit.stl", two_stl}}) {
     auto r = load_mesh(write_temp(name, content), limits);
     ASSERT_FALSE(r) << name;
     EXPECT_NE(r.error().message.find("--max-triangles"), std::string::npos) << r.error().message;
@@ -262,10 +273,13 @@ TEST(LoadMesh, RefusesMoreTrianglesThanTheLimitInEveryFormat) {
 }
 
 TEST(LoadMesh, RefusesAFileOverTheByteLimitBeforeReadingIt) {
-  auto r = load_mesh(write_temp("big.obj", std::string(100, '#')), MeshLimits{.max_file_bytes = 99});
+  auto r =
+      load_mesh(write_temp("big.obj", std::string(100, '#')), MeshLimits{.max_file_bytes = 99});
   ASSERT_FALSE(r);
-  EXPECT_NE(r.error().message.find("100 bytes is over the limit of 99 (raise it with --max-file-bytes)"),
-            std::string::npos) << r.error().message;
+  EXPECT_NE(
+      r.error().message.find("100 bytes is over the limit of 99 (raise it with --max-file-bytes)"),
+      std::string::npos)
+      << r.error().message;
 }
 
 TEST(ParseMesh, ReadsFromMemoryWithTheGivenNameInMessages) {
@@ -274,7 +288,8 @@ TEST(ParseMesh, ReadsFromMemoryWithTheGivenNameInMessages) {
   EXPECT_EQ(r.value().mesh.triangle_count(), 1u);
   auto bad = parse_ply("ply\nformat ascii 1.0\n", "memory.ply");
   ASSERT_FALSE(bad);
-  EXPECT_EQ(bad.error().message, "memory.ply: no \"end_header\" in the first 64 KiB: not a PLY file or a broken header");
+  EXPECT_EQ(bad.error().message,
+            "memory.ply: no \"end_header\" in the first 64 KiB: not a PLY file or a broken header");
   auto materials = parse_mtl("newmtl a\nKd 1 0 0\nnewmtl b\n", "memory.mtl");
   ASSERT_TRUE(materials) << materials.error().message;
   ASSERT_EQ(materials.value().materials.size(), 2u);
@@ -282,7 +297,8 @@ TEST(ParseMesh, ReadsFromMemoryWithTheGivenNameInMessages) {
 }
 
 TEST(Obj, RefusesNegativeColoursInVerticesAndMaterialsNamingTheComponent) {
-  EXPECT_NE(error_of("negative.obj", "v 0 0 0 1 -0.5 0\n").find("negative.obj:1:11: negative colour component -0.5"),
+  EXPECT_NE(error_of("negative.obj", "v 0 0 0 1 -0.5 0\n")
+                .find("negative.obj:1:11: negative colour component -0.5"),
             std::string::npos);
   auto grey = parse_mtl("newmtl m\nKs -50\n", "grey.mtl");
   ASSERT_FALSE(grey);
@@ -291,9 +307,10 @@ TEST(Obj, RefusesNegativeColoursInVerticesAndMaterialsNamingTheComponent) {
 
 TEST(Ply, ReadsNothingForAnElementWithoutPropertiesHoweverLargeItsCount) {
   // Found by fuzzing: this count made the binary reader loop 10^19 times over nothing.
-  std::string header = "ply\nformat binary_little_endian 1.0\nelement extra 9000000000000000000\n"
-                       "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                       "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement extra 9000000000000000000\n"
+      "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
   float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
   std::string body(reinterpret_cast<const char*>(xyz), sizeof xyz);
   body += '\3';
@@ -304,23 +321,24 @@ TEST(Ply, ReadsNothingForAnElementWithoutPropertiesHoweverLargeItsCount) {
   EXPECT_EQ(r.value().mesh.triangle_count(), 1u);
 }
 
-
 TEST(Obj, EscapesControlCharactersInMessagesAndWarnings) {
   // An escape sequence in a statement or material name would otherwise reach the terminal.
-  auto warned = parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\n\x1b[2J 1\nusemtl red\x07\nf 1 2 3\n", "esc.obj",
-                          std::nullopt);
+  auto warned = parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\n\x1b[2J 1\nusemtl red\x07\nf 1 2 3\n",
+                          "esc.obj", std::nullopt);
   ASSERT_TRUE(warned) << warned.error().message;
   const auto& warnings = warned.value().warnings;
   ASSERT_EQ(warnings.size(), 2u);
   EXPECT_EQ(warnings[0], "esc.obj:4: unknown statement \"\\x1b[2J\" ignored");
-  EXPECT_EQ(warnings[1], "esc.obj:5: material \"red\\x07\" is not in any material library; using the default");
+  EXPECT_EQ(warnings[1],
+            "esc.obj:5: material \"red\\x07\" is not in any material library; using the default");
   auto failed = parse_obj("v 0 0 0\nf 1 1 \x1b]0;x\x07\n", "esc.obj", std::nullopt);
   ASSERT_FALSE(failed);
   EXPECT_EQ(failed.error().message, "esc.obj:2:7: \"\\x1b]0;x\\x07\" is not a vertex index");
   auto material = parse_mtl("newmtl a\n\x1b[31mKd 1\n", "esc.mtl");
   ASSERT_TRUE(material);
   ASSERT_EQ(material.value().warnings.size(), 1u);
-  EXPECT_EQ(material.value().warnings[0], "esc.mtl:2: unknown MTL statement \"\\x1b[31mKd\" ignored");
+  EXPECT_EQ(material.value().warnings[0],
+            "esc.mtl:2: unknown MTL statement \"\\x1b[31mKd\" ignored");
   auto ply = parse_ply("ply\nformat \x1b[31m 1.0\nend_header\n", "esc.ply");
   ASSERT_FALSE(ply);
   EXPECT_EQ(ply.error().message, "esc.ply:2:8: unknown format \"\\x1b[31m\"");
@@ -332,8 +350,10 @@ TEST(Obj, EscapesControlCharactersInMessagesAndWarnings) {
 TEST(Obj, NormalisesFileNormalsOfAnyFiniteLength) {
   // In float, the squares of 3e38 overflow and those of 1e-30 underflow: both became zero
   // normals ("no orientation") or made phong drop the file's normals.
-  auto r = parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 3e38 3e38 0\nvn 0 0 1e-30\nvn 0 -2 0\n"
-                     "f 1//1 2//2 3//3\n", "normals.obj", std::nullopt);
+  auto r = parse_obj(
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 3e38 3e38 0\nvn 0 0 1e-30\nvn 0 -2 0\n"
+      "f 1//1 2//2 3//3\n",
+      "normals.obj", std::nullopt);
   ASSERT_TRUE(r) << r.error().message;
   const auto& normals = r.value().mesh.normals;
   ASSERT_EQ(normals.size(), 3u);
@@ -347,11 +367,12 @@ TEST(Obj, NormalisesFileNormalsOfAnyFiniteLength) {
 }
 
 TEST(Ply, NormalisesFileNormalsOfAnyFiniteLength) {
-  auto r = parse_ply("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                     "property float z\nproperty float nx\nproperty float ny\nproperty float nz\n"
-                     "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
-                     "0 0 0 3e38 0 3e38\n1 0 0 1e-30 0 0\n0 1 0 0 0 5\n3 0 1 2\n",
-                     "normals.ply");
+  auto r = parse_ply(
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nproperty float nx\nproperty float ny\nproperty float nz\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0 3e38 0 3e38\n1 0 0 1e-30 0 0\n0 1 0 0 0 5\n3 0 1 2\n",
+      "normals.ply");
   ASSERT_TRUE(r) << r.error().message;
   const auto& normals = r.value().mesh.normals;
   ASSERT_EQ(normals.size(), 3u);

@@ -58,7 +58,8 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
   // Each corner's angle once (a vertex's corners are summed once for each of its corners).
   std::vector<float> angle(n_tri * 3);
   for (std::size_t i = 0; i < n_tri; ++i)
-    for (int k = 0; k < 3; ++k) angle[i * 3 + std::size_t(k)] = corner_angle(mesh, mesh.triangles[i], k);
+    for (int k = 0; k < 3; ++k)
+      angle[i * 3 + std::size_t(k)] = corner_angle(mesh, mesh.triangles[i], k);
 
   const float cos_crease = std::cos(crease_angle_deg * std::numbers::pi_v<float> / 180);
   TriangleMesh out_vertices;  // only positions, normals, colors are used

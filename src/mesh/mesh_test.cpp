@@ -48,8 +48,9 @@ TEST(Primitives, CubeHasTwelveTrianglesAndAreaSixSSquared) {
 TEST(Primitives, SphereHasNoDegenerateTriangles) {
   TriangleMesh s = make_sphere(1, 8);
   for (const auto& t : s.triangles)
-    EXPECT_GT(length(cross(s.positions[t[1]] - s.positions[t[0]],
-                           s.positions[t[2]] - s.positions[t[0]])), 0);
+    EXPECT_GT(
+        length(cross(s.positions[t[1]] - s.positions[t[0]], s.positions[t[2]] - s.positions[t[0]])),
+        0);
 }
 
 TEST(GenerateNormals, SmoothsASphereToItsRadialDirection) {
@@ -87,7 +88,8 @@ TEST(GenerateNormals, WeightsByAngleSoSplittingAFaceChangesNothing) {
   // same normal as if the split face were one triangle.
   TriangleMesh m;
   m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.5f, 0.5f, 0}, {0, 0, 1}};
-  m.triangles = {{0, 1, 3}, {0, 3, 2}, {0, 4, 1}};  // z = 0 face (+z) split at 3, y = 0 face (+y) whole
+  m.triangles = {
+      {0, 1, 3}, {0, 3, 2}, {0, 4, 1}};  // z = 0 face (+z) split at 3, y = 0 face (+y) whole
   generate_normals(m, 180);
   Vec3 n0 = m.normals[0];
   Vec3 expected = normalize_or_zero(Vec3{0, 0, 1} * (std::numbers::pi_v<float> / 2) +

@@ -1,8 +1,8 @@
 // Wavefront OBJ and MTL, written for untrusted input: every index is range-checked (negative,
 // relative indices included), numbers are strict, material libraries stay inside the model's
 // folder, and a failure is an error with file:line:column, never a partial mesh.
-#include "phong/mesh/load.hpp"
 #include "phong/math/normalize_wide.hpp"
+#include "phong/mesh/load.hpp"
 #include "text_scan.hpp"
 
 #include <stdexcept>
@@ -11,8 +11,8 @@
 namespace phong {
 
 using mesh_detail::LineReader;
-using mesh_detail::ParseError;
 using mesh_detail::LineScanner;
+using mesh_detail::ParseError;
 using mesh_detail::Token;
 
 namespace {
@@ -90,10 +90,14 @@ void read_mtl(std::string_view text, const std::string& name, std::vector<MeshMa
     }
     if (!current) place.fail(key, "\"" + std::string(key.text) + "\" before any newmtl");
     Material& m = current->material;
-    if (key.text == "Ka") m.ambient = read_mtl_color(s, place);
-    else if (key.text == "Kd") m.diffuse = read_mtl_color(s, place);
-    else if (key.text == "Ks") m.specular = read_mtl_color(s, place);
-    else if (key.text == "Ke") m.emissive = read_mtl_color(s, place);
+    if (key.text == "Ka")
+      m.ambient = read_mtl_color(s, place);
+    else if (key.text == "Kd")
+      m.diffuse = read_mtl_color(s, place);
+    else if (key.text == "Ks")
+      m.specular = read_mtl_color(s, place);
+    else if (key.text == "Ke")
+      m.emissive = read_mtl_color(s, place);
     else if (key.text == "Ns") {
       float ns = read_number(s, place, "shininess");
       if (ns < 0) place.fail(key, "negative shininess");
@@ -139,8 +143,8 @@ Corner read_corner(const Token& t, const Place& place, std::size_t v_count, std:
   std::size_t start = 0;
   while (n < 3) {
     std::size_t slash = text.find('/', start);
-    parts[n++] = text.substr(start, slash == std::string_view::npos ? std::string_view::npos
-                                                                    : slash - start);
+    parts[n++] = text.substr(
+        start, slash == std::string_view::npos ? std::string_view::npos : slash - start);
     if (slash == std::string_view::npos) break;
     start = slash + 1;
     if (n == 3) place.fail(t, "\"" + std::string(text) + "\" has more than three indices");
@@ -186,17 +190,18 @@ namespace {
 Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string& name,
                                        const std::optional<std::filesystem::path>& material_folder,
                                        const MeshLimits& limits) {
-  if (auto problem = mesh_detail::find_text_encoding_problem(text)) return Error{name + ": " + *problem};
+  if (auto problem = mesh_detail::find_text_encoding_problem(text))
+    return Error{name + ": " + *problem};
 
   LoadedMesh out;
   std::vector<Vec3> positions, normals;
   std::vector<Color> colors;
   std::size_t vt_count = 0, colored = 0;
-  std::vector<Corner> face_corners;  // all faces' corners, flattened
+  std::vector<Corner> face_corners;                          // all faces' corners, flattened
   std::vector<std::pair<std::size_t, std::uint32_t>> faces;  // (corner count, material)
   std::vector<MeshMaterial> library;
   std::unordered_map<std::string, std::uint32_t> used_materials;  // name -> index in out
-  constexpr std::uint32_t kNoMaterial = 0xffffffffu;  // faces before any usemtl
+  constexpr std::uint32_t kNoMaterial = 0xffffffffu;              // faces before any usemtl
   std::uint32_t current_material = kNoMaterial;
   bool any_material = false;
   std::size_t triangle_estimate = 0;
@@ -228,15 +233,17 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
           }
         }
       } else if (key.text == "vn") {
-        normals.push_back({read_number(s, place, "x"), read_number(s, place, "y"),
-                           read_number(s, place, "z")});
+        normals.push_back(
+            {read_number(s, place, "x"), read_number(s, place, "y"), read_number(s, place, "z")});
       } else if (key.text == "vt") {
         ++vt_count;
       } else if (key.text == "f") {
         std::size_t count = 0;
         for (Token t = s.next(); !t.empty(); t = s.next(), ++count)
           face_corners.push_back(read_corner(t, place, positions.size(), vt_count, normals.size()));
-        if (count < 3) place.fail(key, "a face needs at least 3 vertices, this one has " + std::to_string(count));
+        if (count < 3)
+          place.fail(key,
+                     "a face needs at least 3 vertices, this one has " + std::to_string(count));
         faces.push_back({count, current_material});
         triangle_estimate += count - 2;
         if (triangle_estimate > limits.max_triangles)
@@ -247,7 +254,7 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
         std::filesystem::path relative(std::string(library_name.text));
         if (!is_contained_relative_path(relative))
           place.fail(library_name, "material library \"" + std::string(library_name.text) +
-                               "\" is outside the model's folder");
+                                       "\" is outside the model's folder");
         std::filesystem::path mtl = material_folder.value_or("") / relative;
         std::error_code ec;
         if (!material_folder || !std::filesystem::exists(mtl, ec))
@@ -257,7 +264,8 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
           load_mtl(mtl, limits, library, out.warnings);
       } else if (key.text == "usemtl") {
         std::string material(s.rest().text);
-        auto [it, inserted] = used_materials.try_emplace(material, std::uint32_t(out.mesh.materials.size()));
+        auto [it, inserted] =
+            used_materials.try_emplace(material, std::uint32_t(out.mesh.materials.size()));
         if (inserted) {
           Material m;
           bool found = false;
@@ -285,7 +293,8 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
   } catch (const ParseError& e) {
     return Error{e.what()};
   }
-  if (faces.empty()) return Error{name + ": no faces (phong draws triangles; points and lines are not drawn)"};
+  if (faces.empty())
+    return Error{name + ": no faces (phong draws triangles; points and lines are not drawn)"};
 
   // Normals are used only if every corner has one and none is zero; otherwise generated. Any
   // other length is normalised in double (normalize_wide_or_zero), so 3e38 and 1e-30 are unit too.
@@ -294,7 +303,8 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
   for (const Corner& c : face_corners)
     if (c.vn < 0 || normals[c.vn] == Vec3{}) use_normals = false;
   if (!normals.empty() && !use_normals)
-    out.warnings.push_back(name + ": some faces have no normal or a zero normal; all normals are generated");
+    out.warnings.push_back(
+        name + ": some faces have no normal or a zero normal; all normals are generated");
   if (colored > 0 && colored != positions.size()) {
     out.warnings.push_back(name + ": only some vertices have colours; the rest are white");
     colors.resize(positions.size(), Color{1, 1, 1});
@@ -318,7 +328,8 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
   std::vector<std::uint32_t> polygon;
   for (auto [count, material] : faces) {
     polygon.clear();
-    for (std::size_t k = 0; k < count; ++k) polygon.push_back(output_vertex(face_corners[next_corner++]));
+    for (std::size_t k = 0; k < count; ++k)
+      polygon.push_back(output_vertex(face_corners[next_corner++]));
     triangulate_polygon(mesh.positions, polygon, mesh.triangles);
     if (!any_material) continue;
     if (material == kNoMaterial) {
@@ -338,7 +349,8 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
 Result<LoadedMesh> parse_obj(std::string_view text, const std::string& name,
                              const std::optional<std::filesystem::path>& material_folder,
                              const MeshLimits& limits) {
-  return mesh_detail::with_printable_messages(parse_obj_unescaped(text, name, material_folder, limits));
+  return mesh_detail::with_printable_messages(
+      parse_obj_unescaped(text, name, material_folder, limits));
 }
 
 }  // namespace phong

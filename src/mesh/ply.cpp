@@ -1,9 +1,9 @@
 // PLY, ascii and binary (either byte order). Counts are checked against the bytes left before
 // anything is allocated, the header must end within the first 64 KiB, and every face index is
 // range-checked: a hostile header cannot make phong hang or allocate gigabytes.
-#include "phong/mesh/load.hpp"
 #include "phong/math/normalize_wide.hpp"
 #include "phong/math/numbers.hpp"
+#include "phong/mesh/load.hpp"
 #include "text_scan.hpp"
 
 #include <algorithm>
@@ -15,8 +15,8 @@
 namespace phong {
 
 using mesh_detail::LineReader;
-using mesh_detail::ParseError;
 using mesh_detail::LineScanner;
+using mesh_detail::ParseError;
 using mesh_detail::Token;
 
 namespace {
@@ -41,9 +41,13 @@ std::optional<Type> parse_type(std::string_view s) {
 
 std::size_t size_of(Type t) {
   switch (t) {
-    case Type::int8: case Type::uint8: return 1;
-    case Type::int16: case Type::uint16: return 2;
-    case Type::int32: case Type::uint32: case Type::float32: return 4;
+    case Type::int8:
+    case Type::uint8: return 1;
+    case Type::int16:
+    case Type::uint16: return 2;
+    case Type::int32:
+    case Type::uint32:
+    case Type::float32: return 4;
     case Type::float64: return 8;
   }
   return 1;
@@ -67,7 +71,11 @@ class BodyReader {
  public:
   BodyReader(std::string_view body, std::size_t body_offset, Format format, const std::string& file,
              std::size_t first_line)
-      : body_(body), offset_(body_offset), format_(format), file_(file), lines_(body),
+      : body_(body),
+        offset_(body_offset),
+        format_(format),
+        file_(file),
+        lines_(body),
         line_number_(first_line) {}
 
   double read(Type type) {
@@ -81,19 +89,41 @@ class BodyReader {
       for (std::size_t i = 0; i < n / 2; ++i) std::swap(bytes[i], bytes[n - 1 - i]);
     pos_ += n;
     switch (type) {
-      case Type::int8: { std::int8_t v; std::memcpy(&v, bytes, 1); return v; }
+      case Type::int8: {
+        std::int8_t v;
+        std::memcpy(&v, bytes, 1);
+        return v;
+      }
       case Type::uint8: return bytes[0];
-      case Type::int16: { std::int16_t v; std::memcpy(&v, bytes, 2); return v; }
-      case Type::uint16: { std::uint16_t v; std::memcpy(&v, bytes, 2); return v; }
-      case Type::int32: { std::int32_t v; std::memcpy(&v, bytes, 4); return v; }
-      case Type::uint32: { std::uint32_t v; std::memcpy(&v, bytes, 4); return v; }
+      case Type::int16: {
+        std::int16_t v;
+        std::memcpy(&v, bytes, 2);
+        return v;
+      }
+      case Type::uint16: {
+        std::uint16_t v;
+        std::memcpy(&v, bytes, 2);
+        return v;
+      }
+      case Type::int32: {
+        std::int32_t v;
+        std::memcpy(&v, bytes, 4);
+        return v;
+      }
+      case Type::uint32: {
+        std::uint32_t v;
+        std::memcpy(&v, bytes, 4);
+        return v;
+      }
       case Type::float32: {
-        float v; std::memcpy(&v, bytes, 4);
+        float v;
+        std::memcpy(&v, bytes, 4);
         if (!std::isfinite(v)) fail("a value is not a finite number");
         return v;
       }
       case Type::float64: {
-        double v; std::memcpy(&v, bytes, 8);
+        double v;
+        std::memcpy(&v, bytes, 8);
         if (!std::isfinite(v) || std::abs(v) > 3.4e38) fail("a value is not a finite float");
         return v;
       }
@@ -169,13 +199,15 @@ Result<LoadedMesh> load_ply(const std::filesystem::path& path, const MeshLimits&
 
 namespace {
 
-Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string& name, const MeshLimits& limits) {
+Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string& name,
+                                       const MeshLimits& limits) {
   LoadedMesh out;
   try {
     std::string_view text(data);
     std::size_t header_end = text.substr(0, kMaxHeaderBytes).find("end_header");
     if (header_end == std::string_view::npos)
-      throw ParseError(name + ": no \"end_header\" in the first 64 KiB: not a PLY file or a broken header");
+      throw ParseError(
+          name + ": no \"end_header\" in the first 64 KiB: not a PLY file or a broken header");
     std::size_t body_start = text.find('\n', header_end);
     body_start = body_start == std::string_view::npos ? text.size() : body_start + 1;
 
@@ -199,19 +231,25 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
       if (key.empty() || key.text == "comment" || key.text == "obj_info") continue;
       if (key.text == "format") {
         Token f = s.next();
-        if (f.text == "ascii") format = Format::ascii;
-        else if (f.text == "binary_little_endian") format = Format::binary_little;
-        else if (f.text == "binary_big_endian") format = Format::binary_big;
-        else fail(f, "unknown format \"" + std::string(f.text) + "\"");
+        if (f.text == "ascii")
+          format = Format::ascii;
+        else if (f.text == "binary_little_endian")
+          format = Format::binary_little;
+        else if (f.text == "binary_big_endian")
+          format = Format::binary_big;
+        else
+          fail(f, "unknown format \"" + std::string(f.text) + "\"");
         saw_format = true;
       } else if (key.text == "element") {
         Token element_name = s.next(), count = s.next();
         auto n = mesh_detail::parse_integer(count.text);
-        if (element_name.empty() || !n || *n < 0) fail(count, "element needs a name and a count >= 0");
+        if (element_name.empty() || !n || *n < 0)
+          fail(count, "element needs a name and a count >= 0");
         // A second vertex element would add positions without the colours or normals the first
         // declared (or the other way round), so the arrays would no longer pair up.
         if (element_name.text == "vertex" &&
-            std::any_of(elements.begin(), elements.end(), [](const Element& e) { return e.name == "vertex"; }))
+            std::any_of(elements.begin(), elements.end(),
+                        [](const Element& e) { return e.name == "vertex"; }))
           fail(element_name, "a second vertex element (a PLY mesh has one)");
         elements.push_back({std::string(element_name.text), std::uint64_t(*n), {}});
       } else if (key.text == "property") {
@@ -222,7 +260,8 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
           Token ct = s.next(), it = s.next();
           auto count_type = parse_type(ct.text), item_type = parse_type(it.text);
           if (!count_type || !item_type) fail(ct, "unknown list types");
-          if (*count_type == Type::float32 || *count_type == Type::float64) fail(ct, "a list count must be an integer type");
+          if (*count_type == Type::float32 || *count_type == Type::float64)
+            fail(ct, "a list count must be an integer type");
           p.is_list = true, p.count_type = *count_type, p.type = *item_type;
         } else {
           auto type = parse_type(t.text);
@@ -252,31 +291,50 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
     for (const Element& e : elements) {
       // The smallest size an element can have, to check its count against the bytes left.
       std::uint64_t min_bytes = 0;
-      for (const Property& p : e.properties) min_bytes += p.is_list ? size_of(p.count_type) : size_of(p.type);
+      for (const Property& p : e.properties)
+        min_bytes += p.is_list ? size_of(p.count_type) : size_of(p.type);
       if (format == Format::ascii) min_bytes = std::max<std::uint64_t>(1, e.properties.size()) * 2;
       if (min_bytes > 0 && e.count > body.bytes_left() / min_bytes)
         throw ParseError(name + ": element \"" + e.name + "\" declares " + std::to_string(e.count) +
                          " entries, more than the " + std::to_string(body.bytes_left()) +
                          " bytes left can hold (truncated?)");
       bool is_vertex = e.name == "vertex", is_face = e.name == "face";
-      int ix = -1, iy = -1, iz = -1, inx = -1, iny = -1, inz = -1, ir = -1, ig = -1, ib = -1, ilist = -1;
+      int ix = -1, iy = -1, iz = -1, inx = -1, iny = -1, inz = -1, ir = -1, ig = -1, ib = -1,
+          ilist = -1;
       for (std::size_t k = 0; k < e.properties.size(); ++k) {
         const std::string& n = e.properties[k].name;
         int kk = int(k);
-        if (n == "x") ix = kk; else if (n == "y") iy = kk; else if (n == "z") iz = kk;
-        else if (n == "nx") inx = kk; else if (n == "ny") iny = kk; else if (n == "nz") inz = kk;
-        else if (n == "red" || n == "r") ir = kk; else if (n == "green" || n == "g") ig = kk;
-        else if (n == "blue" || n == "b") ib = kk;
-        else if ((n == "vertex_indices" || n == "vertex_index") && e.properties[k].is_list) ilist = kk;
+        if (n == "x")
+          ix = kk;
+        else if (n == "y")
+          iy = kk;
+        else if (n == "z")
+          iz = kk;
+        else if (n == "nx")
+          inx = kk;
+        else if (n == "ny")
+          iny = kk;
+        else if (n == "nz")
+          inz = kk;
+        else if (n == "red" || n == "r")
+          ir = kk;
+        else if (n == "green" || n == "g")
+          ig = kk;
+        else if (n == "blue" || n == "b")
+          ib = kk;
+        else if ((n == "vertex_indices" || n == "vertex_index") && e.properties[k].is_list)
+          ilist = kk;
       }
       if (is_vertex) {
-        if (ix < 0 || iy < 0 || iz < 0) throw ParseError(name + ": the vertex element has no x, y, z");
+        if (ix < 0 || iy < 0 || iz < 0)
+          throw ParseError(name + ": the vertex element has no x, y, z");
         has_vertex = true;
         has_normals = inx >= 0 && iny >= 0 && inz >= 0;
         has_colors = ir >= 0 && ig >= 0 && ib >= 0;
         out.mesh.positions.reserve(e.count);
       }
-      if (is_face && ilist < 0) throw ParseError(name + ": the face element has no vertex_indices list");
+      if (is_face && ilist < 0)
+        throw ParseError(name + ": the face element has no vertex_indices list");
       // An element without properties takes no bytes: its count, however large, reads nothing
       // (looping over 10^19 empty entries would hang).
       if (e.properties.empty()) continue;
@@ -313,13 +371,15 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
         body.end_element();
         if (is_vertex) {
           out.mesh.positions.push_back({float(values[ix]), float(values[iy]), float(values[iz])});
-          if (has_normals) normals.push_back({float(values[inx]), float(values[iny]), float(values[inz])});
+          if (has_normals)
+            normals.push_back({float(values[inx]), float(values[iny]), float(values[inz])});
           if (has_colors) {
             // Integer colours are 0..255 (or 0..65535); float colours are 0..1.
             auto channel = [&](int k) {
               Type t = e.properties[k].type;
-              double scale = t == Type::uint8 || t == Type::int8 ? 255.0
-                             : t == Type::uint16 || t == Type::int16 ? 65535.0 : 1.0;
+              double scale = t == Type::uint8 || t == Type::int8     ? 255.0
+                             : t == Type::uint16 || t == Type::int16 ? 65535.0
+                                                                     : 1.0;
               return float(std::clamp(values[k] / scale, 0.0, 1e30));
             };
             out.mesh.colors.push_back({channel(ir), channel(ig), channel(ib)});
@@ -328,14 +388,15 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
       }
     }
     if (!has_vertex) throw ParseError(name + ": no vertex element");
-    if (polygons.empty()) throw ParseError(name + ": no faces (phong draws triangles; point clouds are not drawn)");
+    if (polygons.empty())
+      throw ParseError(name + ": no faces (phong draws triangles; point clouds are not drawn)");
     const std::size_t vertex_count = out.mesh.positions.size();
     for (std::size_t f = 0; f < polygons.size(); ++f)
       for (std::uint32_t index : polygons[f])
         if (index >= vertex_count)
           throw ParseError(name + ": face " + std::to_string(f) + ": vertex index " +
-                           std::to_string(index) + " out of range (" + std::to_string(vertex_count) +
-                           " vertices)");
+                           std::to_string(index) + " out of range (" +
+                           std::to_string(vertex_count) + " vertices)");
     for (const auto& p : polygons) triangulate_polygon(out.mesh.positions, p, out.mesh.triangles);
     if (has_normals) {
       // Normalised in double (normalize_wide_or_zero): in float, the squares of components
@@ -359,7 +420,8 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
 
 }  // namespace
 
-Result<LoadedMesh> parse_ply(std::string_view data, const std::string& name, const MeshLimits& limits) {
+Result<LoadedMesh> parse_ply(std::string_view data, const std::string& name,
+                             const MeshLimits& limits) {
   return mesh_detail::with_printable_messages(parse_ply_unescaped(data, name, limits));
 }
 

@@ -10,15 +10,16 @@
 namespace phong {
 
 using mesh_detail::LineReader;
-using mesh_detail::ParseError;
 using mesh_detail::LineScanner;
+using mesh_detail::ParseError;
 using mesh_detail::Token;
 
 namespace {
 
 float little_float(const char* p) {
   std::uint32_t bits = std::uint32_t(std::uint8_t(p[0])) | std::uint32_t(std::uint8_t(p[1])) << 8 |
-                       std::uint32_t(std::uint8_t(p[2])) << 16 | std::uint32_t(std::uint8_t(p[3])) << 24;
+                       std::uint32_t(std::uint8_t(p[2])) << 16 |
+                       std::uint32_t(std::uint8_t(p[3])) << 24;
   float v;
   std::memcpy(&v, &bits, 4);
   return v;
@@ -33,7 +34,8 @@ void read_binary(const std::string& name, std::string_view data, std::uint32_t c
       Vec3 p{little_float(record + 12 + corner * 12), little_float(record + 16 + corner * 12),
              little_float(record + 20 + corner * 12)};
       if (!all_finite(p))
-        throw ParseError(name + ": byte " + std::to_string(84 + std::size_t(t) * 50 + 12 + corner * 12) +
+        throw ParseError(name + ": byte " +
+                         std::to_string(84 + std::size_t(t) * 50 + 12 + corner * 12) +
                          ": triangle " + std::to_string(t) + " has a non-finite vertex");
       mesh.positions.push_back(p);
     }
@@ -56,8 +58,10 @@ void read_ascii(const std::string& name, std::string_view text, TriangleMesh& me
                        std::to_string(t.column) + ": " + reason);
     };
     if (key.empty()) continue;
-    if (key.text == "solid") saw_solid = true;
-    else if (!saw_solid) fail(key, "not an STL file: expected \"solid\"");
+    if (key.text == "solid")
+      saw_solid = true;
+    else if (!saw_solid)
+      fail(key, "not an STL file: expected \"solid\"");
     else if (key.text == "facet" || key.text == "endfacet" || key.text == "endsolid") {
       if (in_loop) fail(key, "\"" + std::string(key.text) + "\" inside a loop");
     } else if (key.text == "outer") {
@@ -80,7 +84,8 @@ void read_ascii(const std::string& name, std::string_view text, TriangleMesh& me
       std::uint32_t base = std::uint32_t(mesh.positions.size() - 3);
       mesh.triangles.push_back({base, base + 1, base + 2});
       if (mesh.triangles.size() > max_triangles)
-        fail(key, "more than " + std::to_string(max_triangles) + " triangles (raise the limit with --max-triangles)");
+        fail(key, "more than " + std::to_string(max_triangles) +
+                      " triangles (raise the limit with --max-triangles)");
     } else {
       fail(key, "unexpected \"" + std::string(key.text) + "\"");
     }
@@ -98,17 +103,20 @@ Result<LoadedMesh> load_stl(const std::filesystem::path& path, const MeshLimits&
 
 namespace {
 
-Result<LoadedMesh> parse_stl_unescaped(std::string_view data, const std::string& name, const MeshLimits& limits) {
+Result<LoadedMesh> parse_stl_unescaped(std::string_view data, const std::string& name,
+                                       const MeshLimits& limits) {
   LoadedMesh out;
   try {
     std::uint32_t declared = 0;
     if (data.size() >= 84) {
-      declared = std::uint32_t(std::uint8_t(data[80])) | std::uint32_t(std::uint8_t(data[81])) << 8 |
-                 std::uint32_t(std::uint8_t(data[82])) << 16 | std::uint32_t(std::uint8_t(data[83])) << 24;
+      declared =
+          std::uint32_t(std::uint8_t(data[80])) | std::uint32_t(std::uint8_t(data[81])) << 8 |
+          std::uint32_t(std::uint8_t(data[82])) << 16 | std::uint32_t(std::uint8_t(data[83])) << 24;
     }
     if (data.size() >= 84 && data.size() == 84 + 50 * std::uint64_t(declared)) {
       if (declared > limits.max_triangles)
-        throw ParseError(name + ": " + std::to_string(declared) + " triangles is over the limit (raise it with --max-triangles)");
+        throw ParseError(name + ": " + std::to_string(declared) +
+                         " triangles is over the limit (raise it with --max-triangles)");
       read_binary(name, data, declared, out.mesh);
     } else {
       std::size_t first = data.find_first_not_of(" \t\r\n");
@@ -134,7 +142,8 @@ Result<LoadedMesh> parse_stl_unescaped(std::string_view data, const std::string&
 
 }  // namespace
 
-Result<LoadedMesh> parse_stl(std::string_view data, const std::string& name, const MeshLimits& limits) {
+Result<LoadedMesh> parse_stl(std::string_view data, const std::string& name,
+                             const MeshLimits& limits) {
   return mesh_detail::with_printable_messages(parse_stl_unescaped(data, name, limits));
 }
 

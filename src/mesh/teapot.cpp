@@ -16,8 +16,10 @@ using Patch = std::array<Vec3, 16>;  // row-major 4 x 4 control points
 // Reads every "bicubic_patch { ... <x, y, z> x 16 ... }" of a POV-Ray include file.
 Result<std::vector<Patch>> read_patches(const std::filesystem::path& path) {
   auto file = mesh_detail::read_model_file(path, 1 << 20);
-  if (!file) return Error{file.error().message + " (the teapot primitive reads its patches from "
-                                                 "Debian's povray-examples package)"};
+  if (!file)
+    return Error{file.error().message +
+                 " (the teapot primitive reads its patches from "
+                 "Debian's povray-examples package)"};
   const std::string& text = file.value();
   std::vector<Patch> patches;
   std::size_t at = 0;
@@ -37,11 +39,14 @@ Result<std::vector<Patch>> read_patches(const std::filesystem::path& path) {
         return s;
       };
       auto x = mesh_detail::parse_float(trim(triple.substr(0, c1)));
-      auto y = c1 == std::string_view::npos ? std::nullopt : mesh_detail::parse_float(trim(triple.substr(c1 + 1, c2 - c1 - 1)));
-      auto z = c2 == std::string_view::npos ? std::nullopt : mesh_detail::parse_float(trim(triple.substr(c2 + 1)));
+      auto y = c1 == std::string_view::npos
+                   ? std::nullopt
+                   : mesh_detail::parse_float(trim(triple.substr(c1 + 1, c2 - c1 - 1)));
+      auto z = c2 == std::string_view::npos ? std::nullopt
+                                            : mesh_detail::parse_float(trim(triple.substr(c2 + 1)));
       if (!x || !y || !z)
-        return Error{path.string() + ": patch " + std::to_string(patches.size()) +
-                     ": \"<" + std::string(triple) + ">\" is not a point"};
+        return Error{path.string() + ": patch " + std::to_string(patches.size()) + ": \"<" +
+                     std::string(triple) + ">\" is not a point"};
       point = {*x, *y, *z};
       at = close + 1;
     }
@@ -100,7 +105,8 @@ Result<TriangleMesh> make_teapot(const std::filesystem::path& patches_file, floa
   }
   weld_identical_positions(mesh);
   // Patches that meet at the lid's knob and the bottom's centre collapse rows to a point.
-  std::erase_if(mesh.triangles, [](const auto& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; });
+  std::erase_if(mesh.triangles,
+                [](const auto& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; });
   return mesh;
 }
 

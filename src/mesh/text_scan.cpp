@@ -23,8 +23,8 @@ Result<std::string> read_model_file(const std::filesystem::path& path, std::uint
 }
 
 std::optional<std::string> find_text_encoding_problem(std::string_view text) {
-  if (text.size() >= 2 && ((text[0] == '\xff' && text[1] == '\xfe') ||
-                           (text[0] == '\xfe' && text[1] == '\xff')))
+  if (text.size() >= 2 &&
+      ((text[0] == '\xff' && text[1] == '\xfe') || (text[0] == '\xfe' && text[1] == '\xff')))
     return "the file is UTF-16; save it as UTF-8 or ASCII";
   std::size_t probe = std::min<std::size_t>(text.size(), 4096);
   for (std::size_t i = 0; i < probe; ++i)

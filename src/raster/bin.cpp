@@ -23,7 +23,8 @@ constexpr std::size_t kMostDoubleBufferedSetup = std::size_t(64) << 20;
 // chunk's own buffers when clipping makes more pieces than its slice of the shared ones holds.
 class ChunkWriter {
  public:
-  ChunkWriter(SetupStage::Chunk& chunk, std::size_t plane_stride) : chunk_(chunk), stride_(plane_stride) {}
+  ChunkWriter(SetupStage::Chunk& chunk, std::size_t plane_stride)
+      : chunk_(chunk), stride_(plane_stride) {}
 
   // The next setup's place, valid until keep() or the next call.
   TriangleSetup& next() {
@@ -38,13 +39,16 @@ class ChunkWriter {
   float* next_planes() { return chunk_.planes + chunk_.count * stride_; }
   // Keeps the next setup's corners for finish_setup (a clipped piece's, which its setup cannot
   // give again).
-  void keep_corners(const SetupCorners& corners) { chunk_.clipped_corners.push_back({chunk_.count, corners}); }
+  void keep_corners(const SetupCorners& corners) {
+    chunk_.clipped_corners.push_back({chunk_.count, corners});
+  }
   void keep(std::size_t count = 1) { chunk_.count += count; }
 
  private:
   void grow() {
     const std::size_t capacity = std::max<std::size_t>(2 * chunk_.capacity, 64);
-    const bool own = chunk_.triangles == chunk_.own_triangles.data() && !chunk_.own_triangles.empty();
+    const bool own =
+        chunk_.triangles == chunk_.own_triangles.data() && !chunk_.own_triangles.empty();
     if (!own) {
       chunk_.own_triangles.resize(capacity);
       chunk_.own_planes.resize(capacity * stride_);
@@ -67,7 +71,8 @@ class ChunkWriter {
 // different workers and share vertices; each writes the same 1, as a relaxed atomic store (the
 // builtin: the WebAssembly build's libc++ has no atomic_ref).
 void mark_in_use(VertexStage& vertices, const std::array<std::uint32_t, 3>& tri) {
-  for (std::uint32_t v : tri) __atomic_store_n(&vertices.in_use[v], std::uint8_t(1), __ATOMIC_RELAXED);
+  for (std::uint32_t v : tri)
+    __atomic_store_n(&vertices.in_use[v], std::uint8_t(1), __ATOMIC_RELAXED);
 }
 
 // Sets up mesh triangle `index` (its pieces, when clipped). With planes_later (the frame lights
@@ -100,12 +105,15 @@ void setup_one(const DrawContext& frame, VertexStage& vertices, std::uint32_t in
   if (code0 & code1 & code2) return;
   if ((code0 | code1 | code2) == 0) {
     TriangleSetup& setup = out.next();
-    keep(setup, setup_triangle(vertices.screen[tri[0]], vertices.screen[tri[1]], vertices.screen[tri[2]],
-                               nullptr, index, frame.viewport, cull, setup, corners_of_last));
+    keep(setup,
+         setup_triangle(vertices.screen[tri[0]], vertices.screen[tri[1]], vertices.screen[tri[2]],
+                        nullptr, index, frame.viewport, cull, setup, corners_of_last));
     return;
   }
   const auto& positions = frame.input.mesh.positions;
-  auto clip_of = [&](std::uint32_t v) { return PHONG_SIMD_TARGET::clip_position(frame.clip_from_world, positions[v]); };
+  auto clip_of = [&](std::uint32_t v) {
+    return PHONG_SIMD_TARGET::clip_position(frame.clip_from_world, positions[v]);
+  };
   std::array<ClipVertex, 3> corners{ClipVertex{clip_of(tri[0]), {1, 0, 0}},
                                     ClipVertex{clip_of(tri[1]), {0, 1, 0}},
                                     ClipVertex{clip_of(tri[2]), {0, 0, 1}}};
@@ -128,8 +136,8 @@ void make_whole_planes(const DrawContext& frame, const VertexStage& vertices,
   const TriangleMesh& mesh = frame.input.mesh;
   const int stride = frame.planes.stride;
   if (planes_in_lanes(frame)) {
-    frame.lanes->planes_of_unclipped(setups, count, mesh.triangles.data()->data(), vertices.screen.data(),
-                              sources, stride, planes);
+    frame.lanes->planes_of_unclipped(setups, count, mesh.triangles.data()->data(),
+                                     vertices.screen.data(), sources, stride, planes);
     return;
   }
   for (int k = 0; k < count; ++k)
@@ -146,11 +154,12 @@ void setup_in_lanes(const DrawContext& frame, VertexStage& vertices, std::uint32
   const TriangleMesh& mesh = frame.input.mesh;
   const CullMode cull = frame.input.settings.cull;
   TriangleSetup* place = out.room(std::size_t(lanes.lanes));
-  const int kept = lanes.setup_unclipped(mesh.triangles.data()->data(), first, vertices.outcode.data(),
-                                     vertices.screen.data(), frame.viewport, cull != CullMode::front,
-                                     cull != CullMode::back, place);
+  const int kept = lanes.setup_unclipped(
+      mesh.triangles.data()->data(), first, vertices.outcode.data(), vertices.screen.data(),
+      frame.viewport, cull != CullMode::front, cull != CullMode::back, place);
   if (kept < 0) {
-    for (int k = 0; k < lanes.lanes; ++k) setup_one(frame, vertices, first + std::uint32_t(k), planes_later, out);
+    for (int k = 0; k < lanes.lanes; ++k)
+      setup_one(frame, vertices, first + std::uint32_t(k), planes_later, out);
     return;
   }
   const auto& materials = mesh.triangle_materials;
@@ -159,8 +168,7 @@ void setup_in_lanes(const DrawContext& frame, VertexStage& vertices, std::uint32
     setup.material = materials.empty() ? 0 : materials[setup.triangle];
     if (planes_later) mark_in_use(vertices, mesh.triangles[setup.triangle]);
   }
-  if (!planes_later)
-    make_whole_planes(frame, vertices, sources, place, kept, out.next_planes());
+  if (!planes_later) make_whole_planes(frame, vertices, sources, place, kept, out.next_planes());
   out.keep(std::size_t(kept));
 }
 
@@ -186,8 +194,9 @@ void bin_chunk(SetupStage::Chunk& chunk, int tiles_x, std::size_t tiles) {
   chunk.bin_places.resize(chunk.bin_start[tiles]);
   // bin_start[t] runs ahead as tile t fills, up to where tile t + 1 begins; shifted back after.
   for (std::size_t i = 0; i < chunk.count; ++i)
-    for_each_tile(chunk.triangles[i],
-                  [&](std::size_t tile) { chunk.bin_places[chunk.bin_start[tile]++] = std::uint32_t(i); });
+    for_each_tile(chunk.triangles[i], [&](std::size_t tile) {
+      chunk.bin_places[chunk.bin_start[tile]++] = std::uint32_t(i);
+    });
   for (std::size_t i = tiles; i > 0; --i) chunk.bin_start[i] = chunk.bin_start[i - 1];
   chunk.bin_start[0] = 0;
 }

@@ -32,7 +32,8 @@ int outcode(const Vec4& clip) {
 }
 
 void clip_triangle(const std::array<ClipVertex, 3>& triangle, ClipPolygon& out) {
-  int c0 = outcode(triangle[0].clip), c1 = outcode(triangle[1].clip), c2 = outcode(triangle[2].clip);
+  int c0 = outcode(triangle[0].clip), c1 = outcode(triangle[1].clip),
+      c2 = outcode(triangle[2].clip);
   if (c0 & c1 & c2) {  // all outside one plane
     out.count = 0;
     return;

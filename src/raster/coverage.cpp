@@ -4,8 +4,8 @@
 
 namespace phong::raster {
 
-void cover_by_sample(const TriangleSetup& t, std::uint32_t index, std::uint32_t submission,
-                     int x0, int y0, int x1, int y1, const CoverageBuffer& buffer,
+void cover_by_sample(const TriangleSetup& t, std::uint32_t index, std::uint32_t submission, int x0,
+                     int y0, int x1, int y1, const CoverageBuffer& buffer,
                      const std::vector<std::array<int, 2>>& offsets) {
   const int samples = buffer.samples;
   for (int py = y0; py <= y1; ++py) {
@@ -17,8 +17,8 @@ void cover_by_sample(const TriangleSetup& t, std::uint32_t index, std::uint32_t 
         if (!covers(t, X, Y)) continue;
         const float z = window_depth(t, X, Y);
         const bool tie_won =
-            buffer.submission && PHONG_SIMD_TARGET::wins_depth_tie(z, buffer.depth[k], submission,
-                                                                   buffer.submission[k]);
+            buffer.submission &&
+            PHONG_SIMD_TARGET::wins_depth_tie(z, buffer.depth[k], submission, buffer.submission[k]);
         if (!(PHONG_SIMD_TARGET::depth_is_less(z, buffer.depth[k]) || tie_won)) continue;
         buffer.depth[k] = z;
         buffer.triangle[k] = index;

@@ -41,7 +41,8 @@ TEST(FillRule, TrianglesTilingTheImageCoverEachSampleExactlyOnce) {
       raster::SetupCorners corners;
       auto a = rim[k], b = rim[(k + 1) % 12];
       if (raster::setup_triangle(to_clip(cx, cy), to_clip(a.first, a.second),
-                                 to_clip(b.first, b.second), 0, viewport, CullMode::none, t, corners))
+                                 to_clip(b.first, b.second), 0, viewport, CullMode::none, t,
+                                 corners))
         setups.push_back(t);
     }
     for (int py = 0; py < height; ++py)

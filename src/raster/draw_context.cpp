@@ -10,8 +10,8 @@ namespace phong::raster {
 
 DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
   const CameraView& c = input.camera;
-  Mat4 clip_from_world = clip_from_view(c, input.settings.width, input.settings.height) *
-                         view_from_world(c);
+  Mat4 clip_from_world =
+      clip_from_view(c, input.settings.width, input.settings.height) * view_from_world(c);
   const RenderSettings& s = input.settings;
   const bool all = use == DrawPurpose::probe;
   PlaneLayout layout;
@@ -30,7 +30,9 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
   layout.stride = 5 + 3 * slots;
   const Viewport viewport = sampled_viewport(s.width, s.height, sample_offsets(s.samples));
   const LightingKernel& kernel = lighting_kernel(s.simd);
-  return {input, clip_from_world, viewport, eye_of(c), &kernel, &raster_lanes(kernel.target), layout, use};
+  return {
+      input, clip_from_world, viewport, eye_of(c), &kernel, &raster_lanes(kernel.target), layout,
+      use};
 }
 
 Viewport sampled_viewport(int width, int height, const std::vector<std::array<int, 2>>& offsets) {

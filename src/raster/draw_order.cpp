@@ -51,8 +51,8 @@ std::uint32_t spread_bits(std::uint32_t x) {
 
 // to[i] = from[index_of[i]] for i in [begin, end).
 template <class T>
-void gather(const std::vector<T>& from, const std::vector<std::uint32_t>& index_of, std::size_t begin,
-            std::size_t end, std::vector<T>& to) {
+void gather(const std::vector<T>& from, const std::vector<std::uint32_t>& index_of,
+            std::size_t begin, std::size_t end, std::vector<T>& to) {
   for (std::size_t i = begin; i < end; ++i) to[i] = from[index_of[i]];
 }
 
@@ -82,7 +82,8 @@ void make_order(const TriangleMesh& mesh, LocalOrder& out) {
   out.triangle_of.resize(n);
   for (std::size_t k = 0; k < n; ++k) out.triangle_of[k] = std::uint32_t(keys[k]);
   constexpr std::uint32_t kUnnumbered = 0xffffffffu;
-  std::vector<std::uint32_t> local_vertex(mesh.positions.size(), kUnnumbered);  // vertex_of's inverse
+  std::vector<std::uint32_t> local_vertex(mesh.positions.size(),
+                                          kUnnumbered);  // vertex_of's inverse
   out.vertex_of.clear();
   out.vertex_of.reserve(mesh.positions.size());
   auto number = [&](std::uint32_t v) {
@@ -101,7 +102,8 @@ void make_order(const TriangleMesh& mesh, LocalOrder& out) {
     local.triangles[k] = {local_vertex[t[0]], local_vertex[t[1]], local_vertex[t[2]]};
   }
   local.triangle_materials.resize(mesh.triangle_materials.empty() ? 0 : n);
-  gather(mesh.triangle_materials, out.triangle_of, 0, local.triangle_materials.size(), local.triangle_materials);
+  gather(mesh.triangle_materials, out.triangle_of, 0, local.triangle_materials.size(),
+         local.triangle_materials);
   out.triangles_seen = mesh.triangles;
   out.materials_seen = mesh.triangle_materials;
 }
@@ -110,15 +112,17 @@ void make_order(const TriangleMesh& mesh, LocalOrder& out) {
 // one memcmp, where the arrays' == compared triangle by triangle, a call each, and took half
 // the bunny's gain from its local order in the side by side.
 template <class T>
-bool same_bytes(const std::vector<T>& a, const std::vector<T>& b, std::size_t begin, std::size_t end) {
-  return begin >= end || std::memcmp(a.data() + begin, b.data() + begin, (end - begin) * sizeof(T)) == 0;
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b, std::size_t begin,
+                std::size_t end) {
+  return begin >= end ||
+         std::memcmp(a.data() + begin, b.data() + begin, (end - begin) * sizeof(T)) == 0;
 }
 
 }  // namespace
 
 const TriangleMesh* local_mesh_for(const TriangleMesh& mesh, LocalOrder& order, WorkerPool& pool) {
-  const VertexStage::MeshKey key{mesh.positions.data(), mesh.positions.size(),
-                                 mesh.triangles.data(), mesh.triangles.size(),
+  const VertexStage::MeshKey key{mesh.positions.data(),          mesh.positions.size(),
+                                 mesh.triangles.data(),          mesh.triangles.size(),
                                  mesh.triangle_materials.data(), mesh.triangle_materials.size()};
   TriangleMesh& local = order.mesh;
   // A mesh's first frame draws it as it is: making the order takes several times longer than

@@ -81,9 +81,10 @@ TEST(DrawOrder, TiesGoToTheTriangleFirstInTheMeshWhateverOrderItIsDrawnIn) {
           const RenderOutput& drawn = renderer.render(at_random.input());
           ASSERT_EQ(drawn.stats.local_order, second);
           ASSERT_EQ(std::memcmp(drawn.color.pixels.data(), expected.color.pixels.data(),
-                                expected.color.pixels.size() * sizeof(Color)), 0)
-              << "mode " << int(mode) << ", " << samples << " samples, "
-              << simd_target_name(target) << ", frame " << (second ? 2 : 1);
+                                expected.color.pixels.size() * sizeof(Color)),
+                    0)
+              << "mode " << int(mode) << ", " << samples << " samples, " << simd_target_name(target)
+              << ", frame " << (second ? 2 : 1);
         }
       }
 }

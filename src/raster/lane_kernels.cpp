@@ -10,8 +10,8 @@
 // optimised in every build, and the test simd_kernel_symbols fails on any copy left. One file
 // of over 400 lines because the build compiles one source per target and the table at its end
 // (kRasterLanes) gathers its kernels.
-#include "coverage.hpp"
 #include "lane_kernels.hpp"
+#include "coverage.hpp"
 #include "phong/image/unorm8_rule.hpp"
 #include "phong/math/lanes.hpp"
 #include "pipeline.hpp"
@@ -135,7 +135,8 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, std::uint32_t submissi
     std::size_t base =
         (std::size_t(py - buffer.tile_y) * kTileSize + std::size_t(x0 - buffer.tile_x)) * samples;
     for (int px = x0; px <= x1; px += group_pixels, base += kN) {
-      const Edges e0 = e[0] + lane_offset[0], e1 = e[1] + lane_offset[1], e2 = e[2] + lane_offset[2];
+      const Edges e0 = e[0] + lane_offset[0], e1 = e[1] + lane_offset[1],
+                  e2 = e[2] + lane_offset[2];
       for (int i = 0; i < 3; ++i) e[i] += group_step[i];
       Int32s inside;
       if constexpr (sizeof(Edge) == sizeof(std::int32_t))
@@ -160,7 +161,9 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, std::uint32_t submissi
       if constexpr (kColor) {
         // plane_at's a dx + b dy + c, in its order, with b dy taken per row.
         const Floats offset_x = offset_from_origin(group_centre, planes[0]);
-        auto plane_here = [&](std::size_t k) { return plane_value(colour_plane[k], offset_x, dy_term[k]); };
+        auto plane_here = [&](std::size_t k) {
+          return plane_value(colour_plane[k], offset_x, dy_term[k]);
+        };
         const Floats w = 1.0f / plane_here(0);
         for (std::size_t k = 1; k < kColorPlanes; ++k) {
           float* channel = channel_of[k] + base;
@@ -181,13 +184,17 @@ void cover_with(const TriangleSetup& t, std::uint32_t id, std::uint32_t submissi
                 const ColorPlanes* colors) {
   const bool ties = buffer.submission != nullptr;
   if (t.narrow_edges && !ties)
-    cover_rows<Int32s, std::int32_t, kColor, false>(t, id, submission, planes, x0, y0, x1, y1, buffer, colors);
+    cover_rows<Int32s, std::int32_t, kColor, false>(t, id, submission, planes, x0, y0, x1, y1,
+                                                    buffer, colors);
   else if (t.narrow_edges)
-    cover_rows<Int32s, std::int32_t, kColor, true>(t, id, submission, planes, x0, y0, x1, y1, buffer, colors);
+    cover_rows<Int32s, std::int32_t, kColor, true>(t, id, submission, planes, x0, y0, x1, y1,
+                                                   buffer, colors);
   else if (!ties)
-    cover_rows<Int64s, std::int64_t, kColor, false>(t, id, submission, planes, x0, y0, x1, y1, buffer, colors);
+    cover_rows<Int64s, std::int64_t, kColor, false>(t, id, submission, planes, x0, y0, x1, y1,
+                                                    buffer, colors);
   else
-    cover_rows<Int64s, std::int64_t, kColor, true>(t, id, submission, planes, x0, y0, x1, y1, buffer, colors);
+    cover_rows<Int64s, std::int64_t, kColor, true>(t, id, submission, planes, x0, y0, x1, y1,
+                                                   buffer, colors);
 }
 
 void cover(const TriangleSetup& t, std::uint32_t id, std::uint32_t submission, int x0, int y0,
@@ -195,8 +202,8 @@ void cover(const TriangleSetup& t, std::uint32_t id, std::uint32_t submission, i
   cover_with<false>(t, id, submission, nullptr, x0, y0, x1, y1, buffer, nullptr);
 }
 
-void cover_and_color(const TriangleSetup& t, const float* planes, std::uint32_t submission,
-                     int x0, int y0, int x1, int y1, const CoverageBuffer& buffer,
+void cover_and_color(const TriangleSetup& t, const float* planes, std::uint32_t submission, int x0,
+                     int y0, int x1, int y1, const CoverageBuffer& buffer,
                      const ColorPlanes& colors) {
   cover_with<true>(t, 0, submission, planes, x0, y0, x1, y1, buffer, &colors);
 }
@@ -250,7 +257,8 @@ void evaluate_planes(const float* planes, const PlaneOutput* outputs, int output
 }
 
 template <bool kColors>
-void evaluate_surface_with(const SurfaceRun* runs, int run_count, int y, const SurfaceOutputs& out) {
+void evaluate_surface_with(const SurfaceRun* runs, int run_count, int y,
+                           const SurfaceOutputs& out) {
   // Read once: the stores could alias `out` and the runs.
   const int normal_plane = out.normal_plane, position_plane = out.position_plane;
   const int color_plane = out.color_plane;
@@ -322,9 +330,8 @@ using GeometryFloats = GeometryVectors::Float;
 using GeometryDoubles = GeometryVectors::Double;
 
 // transform_vertices' loop in lanes (RasterLanes::project_vertices): project.hpp's formulas.
-void project_vertices(const float* positions, std::size_t begin, std::size_t end,
-                      const float* m, const Viewport& viewport, std::uint8_t* outcode,
-                      ScreenVertex* screen) {
+void project_vertices(const float* positions, std::size_t begin, std::size_t end, const float* m,
+                      const Viewport& viewport, std::uint8_t* outcode, ScreenVertex* screen) {
   constexpr int kL = kGeometryLanes;
   using VertexInts = GeometryVectors::Int32;
   using VertexWide = GeometryVectors::Int64;
@@ -361,8 +368,8 @@ void project_vertices(const float* positions, std::size_t begin, std::size_t end
 // integer below 2^53, so double lanes hold the 64-bit products of the scalar setup exactly;
 // the depth plane and 1/area round as the scalar code rounds, operation by operation.
 int setup_unclipped(const std::uint32_t* corners, std::uint32_t first, const std::uint8_t* outcode,
-                const ScreenVertex* screen, const Viewport& viewport, bool keep_front,
-                bool keep_back, TriangleSetup* out) {
+                    const ScreenVertex* screen, const Viewport& viewport, bool keep_front,
+                    bool keep_back, TriangleSetup* out) {
   // The corners as given, per lane: positions in 1/256 pixel (at most 2^24 in the image, as
   // the vertex stage rounds them inside the view volume) and window depth.
   Int32s x[3], y[3];
@@ -420,10 +427,10 @@ int setup_unclipped(const std::uint32_t* corners, std::uint32_t first, const std
       PHONG_HIGHEST(Int32s{}, (min_x - viewport.sample_max_x + kRound) >> kSubpixelBits);
   const Int32s first_y =
       PHONG_HIGHEST(Int32s{}, (min_y - viewport.sample_max_y + kRound) >> kSubpixelBits);
-  const Int32s last_x =
-      PHONG_LOWEST(Int32s{} + (viewport.width - 1), (max_x - viewport.sample_min_x) >> kSubpixelBits);
-  const Int32s last_y =
-      PHONG_LOWEST(Int32s{} + (viewport.height - 1), (max_y - viewport.sample_min_y) >> kSubpixelBits);
+  const Int32s last_x = PHONG_LOWEST(Int32s{} + (viewport.width - 1),
+                                     (max_x - viewport.sample_min_x) >> kSubpixelBits);
+  const Int32s last_y = PHONG_LOWEST(Int32s{} + (viewport.height - 1),
+                                     (max_y - viewport.sample_min_y) >> kSubpixelBits);
   keep &= (first_x <= last_x) & (first_y <= last_y);
   if (!any_lane(keep)) return 0;
   // Clockwise corners: v0 is the first, v1 and v2 swap for a front face (clockwise_corners).
@@ -456,11 +463,13 @@ int setup_unclipped(const std::uint32_t* corners, std::uint32_t first, const std
   Doubles largest = Doubles{};
   for (int i = 0; i < 3; ++i) {
     const Int32s abs_a = a[i] < 0 ? -a[i] : a[i], abs_b = b[i] < 0 ? -b[i] : b[i];
-    const Doubles edge = PHONG_AS_DOUBLES(abs_a) * reach_x + PHONG_AS_DOUBLES(abs_b) * reach_y + 1.0;
+    const Doubles edge =
+        PHONG_AS_DOUBLES(abs_a) * reach_x + PHONG_AS_DOUBLES(abs_b) * reach_y + 1.0;
     largest = largest > edge ? largest : edge;
   }
   const Int32s narrow = __builtin_convertvector(largest < double(kNarrowEdgeLimit), Int32s);
-  const Int64s c_int[3] = {__builtin_convertvector(c[0], Int64s), __builtin_convertvector(c[1], Int64s),
+  const Int64s c_int[3] = {__builtin_convertvector(c[0], Int64s),
+                           __builtin_convertvector(c[1], Int64s),
                            __builtin_convertvector(c[2], Int64s)};
 #undef PHONG_AS_DOUBLES
 #undef PHONG_LOWEST
@@ -489,12 +498,14 @@ int setup_unclipped(const std::uint32_t* corners, std::uint32_t first, const std
   return kept;
 }
 
-// setup_planes of whole triangles, a register of doubles at a time (RasterLanes::planes_of_unclipped).
-// The edges at the planes' origin and the doubled area are integers below 2^53, exact in
-// double; each plane's sums and products round as setup_planes rounds them, in the same order.
+// setup_planes of whole triangles, a register of doubles at a time
+// (RasterLanes::planes_of_unclipped). The edges at the planes' origin and the doubled area are
+// integers below 2^53, exact in double; each plane's sums and products round as setup_planes rounds
+// them, in the same order.
 
 void planes_of_unclipped(const TriangleSetup* setups, int count, const std::uint32_t* corners,
-                  const ScreenVertex* screen, const PlaneSources& sources, int stride, float* out) {
+                         const ScreenVertex* screen, const PlaneSources& sources, int stride,
+                         float* out) {
   constexpr int kL = kGeometryLanes;
   for (int first = 0; first < count; first += kL) {
     const int n = count - first < kL ? count - first : kL;
@@ -538,7 +549,7 @@ void planes_of_unclipped(const TriangleSetup* setups, int count, const std::uint
       base[std::size_t(j) * std::size_t(stride) + 1] = float(t.min_y);
     }
     // The plane through the corners' values q_i, stored as plane `index` of each triangle.
-    auto plane = [&](const GeometryDoubles (&q)[3], int index) {
+    auto plane = [&](const GeometryDoubles(&q)[3], int index) {
       GeometryFloats coefficients[3];
       plane_through(a, b, edge_at_origin, q, inv_area2, double(kSubpixel), coefficients);
       float* p = base + 2 + 3 * index;
@@ -565,8 +576,17 @@ void planes_of_unclipped(const TriangleSetup* setups, int count, const std::uint
 }  // namespace
 
 extern const RasterLanes kRasterLanes;
-const RasterLanes kRasterLanes{kN, cover, cover_and_color, drawn_row_to_unorm8, evaluate_planes,
-                               evaluate_surface, planes_to_unorm8, colors_to_unorm8, fill,
-                               project_vertices, setup_unclipped, planes_of_unclipped};
+const RasterLanes kRasterLanes{kN,
+                               cover,
+                               cover_and_color,
+                               drawn_row_to_unorm8,
+                               evaluate_planes,
+                               evaluate_surface,
+                               planes_to_unorm8,
+                               colors_to_unorm8,
+                               fill,
+                               project_vertices,
+                               setup_unclipped,
+                               planes_of_unclipped};
 
 }  // namespace phong::raster::PHONG_SIMD_TARGET

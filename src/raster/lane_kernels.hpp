@@ -83,9 +83,9 @@ struct SurfaceRun {
   std::size_t first_entry;
 };
 
-// Where setup's attribute planes come from (planes_of_unclipped): for each slot the frame interpolates
-// (PlaneLayout), its first plane and the per-vertex values, three floats a vertex: `back` for
-// triangles facing away (two-sided Gouraud), else `front`.
+// Where setup's attribute planes come from (planes_of_unclipped): for each slot the frame
+// interpolates (PlaneLayout), its first plane and the per-vertex values, three floats a vertex:
+// `back` for triangles facing away (two-sided Gouraud), else `front`.
 struct PlaneSources {
   struct Slot {
     int first_plane;
@@ -101,8 +101,8 @@ struct RasterLanes {
   // Coverage and depth (GL_LESS) of triangle t, drawn as `id`, over pixels [x0, x1] x [y0, y1]
   // of the buffer's tile; `submission` is its number in the mesh, when the buffer has them.
   // Only for sample counts that divide `lanes`.
-  void (*cover)(const TriangleSetup& t, std::uint32_t id, std::uint32_t submission, int x0,
-                int y0, int x1, int y1, const CoverageBuffer& buffer);
+  void (*cover)(const TriangleSetup& t, std::uint32_t id, std::uint32_t submission, int x0, int y0,
+                int x1, int y1, const CoverageBuffer& buffer);
   // The same at one sample per pixel, writing the colour of triangle t (planes: its planes) at
   // each pixel it wins, as evaluate_planes computes it, instead of its id.
   void (*cover_and_color)(const TriangleSetup& t, const float* planes, std::uint32_t submission,
@@ -116,8 +116,8 @@ struct RasterLanes {
                               std::uint8_t* out);
   // Each output's plane at the centres of pixels (x + j, y), j < count, into values[j]: what
   // fragment_at computes for one pixel. Writes up to kMaxLanes - 1 values past count.
-  void (*evaluate_planes)(const float* planes, const PlaneOutput* outputs, int output_count,
-                          int x, int y, int count);
+  void (*evaluate_planes)(const float* planes, const PlaneOutput* outputs, int output_count, int x,
+                          int y, int count);
   // evaluate_planes of each run of row y with the outputs of `out` (the same values), in
   // order: with no list of outputs to read and branch on per group of lanes, and one call a
   // row, not a run (a dense mesh's runs are a pixel or two). Like evaluate_planes, a run writes
@@ -149,15 +149,16 @@ struct RasterLanes {
   // order, their `triangle` set and `material` not, and their number is returned. A triangle
   // wholly outside one plane of the view volume is dropped; when one must be clipped, -1 is
   // returned and nothing is kept (the scalar path sets the lanes' triangles up).
-  int (*setup_unclipped)(const std::uint32_t* corners, std::uint32_t first, const std::uint8_t* outcode,
-                     const ScreenVertex* screen, const Viewport& viewport, bool keep_front,
-                     bool keep_back, TriangleSetup* out);
+  int (*setup_unclipped)(const std::uint32_t* corners, std::uint32_t first,
+                         const std::uint8_t* outcode, const ScreenVertex* screen,
+                         const Viewport& viewport, bool keep_front, bool keep_back,
+                         TriangleSetup* out);
   // setup_planes of `count` set-up whole triangles (not clipped pieces), with the same bits: the
   // planes of setups[k] go to out + k * stride. corners: the mesh's three vertex numbers a
   // triangle.
   void (*planes_of_unclipped)(const TriangleSetup* setups, int count, const std::uint32_t* corners,
-                       const ScreenVertex* screen, const PlaneSources& sources, int stride,
-                       float* out);
+                              const ScreenVertex* screen, const PlaneSources& sources, int stride,
+                              float* out);
 
   bool covers_samples(int samples) const { return lanes % samples == 0; }
 };

@@ -41,11 +41,12 @@ TEST(Setup, TheLaneKernelProjectsVerticesBitForBitAsTheScalarFormulasDo) {
     std::vector<std::uint8_t> code(n, 255);
     std::vector<raster::ScreenVertex> screen(n);
     for (std::size_t begin = 0, step = 1; begin < n; begin += step, step = step % 37 + 1)
-      raster::raster_lanes(target).project_vertices(&positions.data()->x, begin, std::min(n, begin + step),
-                                                    &frame.clip_from_world.columns[0].x, frame.viewport,
-                                                    code.data(), screen.data());
+      raster::raster_lanes(target).project_vertices(
+          &positions.data()->x, begin, std::min(n, begin + step),
+          &frame.clip_from_world.columns[0].x, frame.viewport, code.data(), screen.data());
     for (std::size_t v = 0; v < n; ++v) {
-      const std::string what = std::string(simd_target_name(target)) + ", vertex " + std::to_string(v);
+      const std::string what =
+          std::string(simd_target_name(target)) + ", vertex " + std::to_string(v);
       const Vec4 expected = transform_point(frame.clip_from_world, positions[v]);
       ASSERT_EQ(int(code[v]), raster::outcode(expected)) << what;
       if (code[v] != 0) {
@@ -97,13 +98,13 @@ TEST(Setup, TheLaneKernelSetsUpWholeTrianglesBitForBitAsTheScalarSetupDoes) {
               }
               raster::TriangleSetup t;
               raster::SetupCorners corners;
-              if (raster::setup_triangle(v.screen[tri[0]], v.screen[tri[1]], v.screen[tri[2]], nullptr,
-                                         i, set_up.frame.viewport, cull, t, corners))
+              if (raster::setup_triangle(v.screen[tri[0]], v.screen[tri[1]], v.screen[tri[2]],
+                                         nullptr, i, set_up.frame.viewport, cull, t, corners))
                 expected.push_back(t);
             }
-            const int count = lanes.setup_unclipped(mesh.triangles.data()->data(), first, v.outcode.data(),
-                                                v.screen.data(), set_up.frame.viewport,
-                                                cull != CullMode::front, cull != CullMode::back, out.data());
+            const int count = lanes.setup_unclipped(
+                mesh.triangles.data()->data(), first, v.outcode.data(), v.screen.data(),
+                set_up.frame.viewport, cull != CullMode::front, cull != CullMode::back, out.data());
             ++batches;
             const std::string what = std::string(simd_target_name(target)) + ", size " +
                                      std::to_string(size) + ", " + std::to_string(samples) +
@@ -135,9 +136,9 @@ TEST(Setup, TheLaneKernelSetsUpWholeTrianglesBitForBitAsTheScalarSetupDoes) {
 }
 
 TEST(Setup, TheLaneKernelMakesTheWholeTrianglesPlanesBitForBitAsTheScalarSetupDoes) {
-  // planes_of_unclipped against setup_planes on every target, for the planes each mode interpolates:
-  // Phong (positions, normals and the mesh's colours), Gouraud lit on both sides (the lit
-  // colours, from the back ones for triangles facing away), flat.
+  // planes_of_unclipped against setup_planes on every target, for the planes each mode
+  // interpolates: Phong (positions, normals and the mesh's colours), Gouraud lit on both sides (the
+  // lit colours, from the back ones for triangles facing away), flat.
   TestScene s = varied_scene();
   s.settings.cull = CullMode::none;
   s.lighting.sides = Sides::two;
@@ -165,21 +166,25 @@ TEST(Setup, TheLaneKernelMakesTheWholeTrianglesPlanesBitForBitAsTheScalarSetupDo
     std::vector<float> expected(whole.size() * stride);
     for (std::size_t k = 0; k < whole.size(); ++k) {
       raster::setup_planes(frame, set_up.vertices, whole[k],
-                           raster::corners_of_unclipped(whole[k], s.mesh, set_up.vertices), &expected[k * stride]);
+                           raster::corners_of_unclipped(whole[k], s.mesh, set_up.vertices),
+                           &expected[k * stride]);
       facing_away += whole[k].facing == Facing::back;
     }
     for (SimdTarget target : supported_simd_targets()) {
       std::vector<float> planes(expected.size(), -1);
       // In uneven batches, so that some end part way through a group of lanes.
-      for (std::size_t first = 0, batch = 1; first < whole.size(); first += batch, batch = batch % 23 + 1) {
+      for (std::size_t first = 0, batch = 1; first < whole.size();
+           first += batch, batch = batch % 23 + 1) {
         const int count = int(std::min(batch, whole.size() - first));
-        raster::raster_lanes(target).planes_of_unclipped(&whole[first], count, s.mesh.triangles.data()->data(),
-                                                  set_up.vertices.screen.data(), sources, int(stride),
-                                                  &planes[first * stride]);
+        raster::raster_lanes(target).planes_of_unclipped(
+            &whole[first], count, s.mesh.triangles.data()->data(), set_up.vertices.screen.data(),
+            sources, int(stride), &planes[first * stride]);
       }
       for (std::size_t k = 0; k < whole.size(); ++k)
-        ASSERT_EQ(std::memcmp(&planes[k * stride], &expected[k * stride], stride * sizeof(float)), 0)
-            << simd_target_name(target) << ", mode " << int(mode) << ", triangle " << whole[k].triangle;
+        ASSERT_EQ(std::memcmp(&planes[k * stride], &expected[k * stride], stride * sizeof(float)),
+                  0)
+            << simd_target_name(target) << ", mode " << int(mode) << ", triangle "
+            << whole[k].triangle;
       compared += int(whole.size());
     }
   }

@@ -38,8 +38,7 @@ void light_points(const DrawContext& frame, std::size_t n, MaterialOf&& material
     for (int k = 0; k < 3; ++k) {
       points.position[k] = a.position[k].data() + run;
       points.normal[k] = a.normal[k].data() + run;
-      if (takes_vertex_colors(sm, mesh))
-        points.color[k] = a.color[k].data() + run;
+      if (takes_vertex_colors(sm, mesh)) points.color[k] = a.color[k].data() + run;
       out.color[k] = a.lit[k].data() + run;
       for (int p = 0; p < 4; ++p) term_arrays[p][k] = a.terms[p][k].data() + run;
     }

@@ -43,7 +43,8 @@ int back_of(std::uint64_t range) { return int(range >> 32); }
 }  // namespace
 
 WorkerPool::WorkerPool(int threads)
-    : threads_(std::max(1, threads)), spin_(threads_ <= resolve_thread_count(0)),
+    : threads_(std::max(1, threads)),
+      spin_(threads_ <= resolve_thread_count(0)),
       ranges_(std::size_t(threads_)) {
   // A pool of one runs its tasks inline on the caller.
   for (int t = 1; t < threads_; ++t)
@@ -83,7 +84,8 @@ int WorkerPool::take_own(int t) {
   std::atomic<std::uint64_t>& range = ranges_[std::size_t(t)].front_back;
   std::uint64_t r = range.load(std::memory_order_relaxed);
   while (front_of(r) < back_of(r))
-    if (range.compare_exchange_weak(r, range_of(front_of(r) + 1, back_of(r)), std::memory_order_relaxed))
+    if (range.compare_exchange_weak(r, range_of(front_of(r) + 1, back_of(r)),
+                                    std::memory_order_relaxed))
       return front_of(r);
   return -1;
 }
@@ -93,7 +95,8 @@ int WorkerPool::take_other(int t) {
     std::atomic<std::uint64_t>& range = ranges_[std::size_t((t + k) % threads_)].front_back;
     std::uint64_t r = range.load(std::memory_order_relaxed);
     while (front_of(r) < back_of(r))
-      if (range.compare_exchange_weak(r, range_of(front_of(r), back_of(r) - 1), std::memory_order_relaxed))
+      if (range.compare_exchange_weak(r, range_of(front_of(r), back_of(r) - 1),
+                                      std::memory_order_relaxed))
         return back_of(r) - 1;
   }
   return -1;
@@ -123,7 +126,8 @@ void WorkerPool::run(int count, const std::function<void(int)>& task,
     task_ = &task;
     for (int t = 0; t < threads_; ++t)
       ranges_[std::size_t(t)].front_back.store(
-          range_of(int(std::int64_t(count) * t / threads_), int(std::int64_t(count) * (t + 1) / threads_)),
+          range_of(int(std::int64_t(count) * t / threads_),
+                   int(std::int64_t(count) * (t + 1) / threads_)),
           std::memory_order_relaxed);
     done_ = 0;
     workers_through_ = 0;

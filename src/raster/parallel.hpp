@@ -49,8 +49,8 @@ class WorkerPool {
   // on_task() is called after each task.
   template <class OnTask>
   void work(int t, OnTask&& on_task);
-  int take_own(int t);        // the next task of range t, from its front, or -1
-  int take_other(int t);      // a task from the back of another range, or -1
+  int take_own(int t);                    // the next task of range t, from its front, or -1
+  int take_other(int t);                  // a task from the back of another range, or -1
   bool wait_for_run(std::uint64_t seen);  // false when the pool stops
 
   // A range of tasks [front, back), front in the low 32 bits: taken from either end at once.
@@ -66,7 +66,7 @@ class WorkerPool {
   std::vector<Range> ranges_;  // one per thread
   std::atomic<int> done_{0};
   std::atomic<std::uint64_t> generation_{0};  // changed under mutex_, read by spinning workers
-  std::atomic<int> workers_through_{0};  // workers that have finished the current generation
+  std::atomic<int> workers_through_{0};       // workers that have finished the current generation
   std::atomic<bool> stop_{false};
   std::vector<std::thread> workers_;
 };

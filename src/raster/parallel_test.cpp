@@ -20,9 +20,11 @@ TEST(WorkerPool, RunsEveryTaskExactlyOnceWhateverTheThreadCount) {
     for (int count : {0, 1, 2, 5, 17, 1000}) {
       std::vector<std::atomic<int>> runs(std::size_t(count) + 1);
       for (int round = 0; round < 3; ++round)
-        pool.run(count, [&](int i) { runs[std::size_t(i)].fetch_add(1, std::memory_order_relaxed); });
+        pool.run(count,
+                 [&](int i) { runs[std::size_t(i)].fetch_add(1, std::memory_order_relaxed); });
       for (int i = 0; i < count; ++i)
-        ASSERT_EQ(runs[std::size_t(i)].load(), 3) << threads << " threads, " << count << " tasks, task " << i;
+        ASSERT_EQ(runs[std::size_t(i)].load(), 3)
+            << threads << " threads, " << count << " tasks, task " << i;
       EXPECT_EQ(runs[std::size_t(count)].load(), 0) << threads << " threads, " << count << " tasks";
     }
   }

@@ -1,6 +1,6 @@
 // The rasterizer's stages and the structs they hand each other:
-//   transform_vertices -> VertexStage      (outcodes, screen positions; Gouraud colours per vertex in use)
-//   clip_triangle      -> ClipPolygon      (homogeneous clipping against the view frustum)
+//   transform_vertices -> VertexStage      (outcodes, screen positions; Gouraud colours per vertex
+//   in use) clip_triangle      -> ClipPolygon      (homogeneous clipping against the view frustum)
 //   setup_triangle     -> TriangleSetup    (fixed-point edge functions, depth plane, bounds)
 //   setup_triangles    -> SetupStage       (every triangle set up, its planes, the tiles' bins)
 //   rasterize_tile                         (coverage and depth per sample, then a resolve)
@@ -62,7 +62,7 @@ struct VertexStage {
   // drawing one mesh frame after frame); a mesh edited in place must come with new arrays
   // or a new Renderer.
   struct MeshKey {
-    const void *positions = nullptr;
+    const void* positions = nullptr;
     std::size_t position_count = 0;
     const void* triangles = nullptr;
     std::size_t triangle_count = 0;
@@ -114,9 +114,10 @@ struct TriangleSetup {
   // narrow types keep the struct at 104 bytes, not 152: a dense mesh writes one per triangle
   // and every tile it touches reads it again.
   std::array<std::int64_t, 3> c;
-  double z_a, z_b, z_c;           // window depth = z_a X + z_b Y + z_c
+  double z_a, z_b, z_c;  // window depth = z_a X + z_b Y + z_c
   std::array<std::int32_t, 3> a, b;
-  int min_x, min_y, max_x, max_y; // pixels whose samples the box can hold, inclusive, inside the image
+  int min_x, min_y, max_x,
+      max_y;  // pixels whose samples the box can hold, inclusive, inside the image
   std::uint32_t triangle;
   // Its index into DrawInput::materials, set by setup_triangles: the resolve reads it for every
   // run of pixels, and reading it through the mesh's own array was a second dependent cache miss.
@@ -132,8 +133,8 @@ static_assert(sizeof(TriangleSetup) == 104);
 // What setup_planes needs of a triangle besides its TriangleSetup, and the rasterizer never
 // reads: kept out of TriangleSetup, which every tile the triangle touches reads again.
 struct SetupCorners {
-  double inv_area2;               // 1 / (E_0 + E_1 + E_2), so lambda_i = E_i * inv_area2
-  std::array<float, 3> inv_w;     // 1 / clip w at each corner
+  double inv_area2;                    // 1 / (E_0 + E_1 + E_2), so lambda_i = E_i * inv_area2
+  std::array<float, 3> inv_w;          // 1 / clip w at each corner
   std::array<std::uint8_t, 3> corner;  // which of the corners given to setup_triangle corner i is
   // The corners given were the mesh triangle's own vertices 0, 1, 2 (it was not clipped), so
   // corner i is vertex corner[i]; otherwise corner i's weights of the original vertices are:
@@ -227,7 +228,8 @@ constexpr std::array<std::uint8_t, 3> clockwise_corners(Facing facing) {
 // The corners setup_triangle gave for t, a whole triangle of the mesh (not a clipped piece),
 // again from t and the vertices: the sum of its edges' c is its doubled area, and its corner
 // order is clockwise_corners of its facing.
-SetupCorners corners_of_unclipped(const TriangleSetup& t, const TriangleMesh& mesh, const VertexStage& vertices);
+SetupCorners corners_of_unclipped(const TriangleSetup& t, const TriangleMesh& mesh,
+                                  const VertexStage& vertices);
 // The same for a piece of a clipped triangle.
 bool setup_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
                     std::uint32_t triangle, const Viewport& viewport, CullMode cull,
@@ -237,22 +239,21 @@ bool setup_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex
 // an n-rooks pattern otherwise.
 std::vector<std::array<int, 2>> sample_offsets(int samples);
 
-
 // The surface at a point of a set-up triangle: interpolated, perspective-correct. The material
 // is referenced, not copied: flat and Gouraud pixels never read it.
 struct Fragment {
   std::array<float, 3> weights{};  // of the original triangle's vertices, when interpolated
   Vec3 position, normal;           // when interpolated (normal re-normalised)
   const SurfaceMaterial* material = nullptr;
-  Color vertex_color;  // Phong: the mesh's colour here, when it has colours
-  Color lit;           // Gouraud: the vertices' lit colours interpolated here
-  float view_depth = 0;            // eye-space distance along the view axis (clip w)
+  Color vertex_color;    // Phong: the mesh's colour here, when it has colours
+  Color lit;             // Gouraud: the vertices' lit colours interpolated here
+  float view_depth = 0;  // eye-space distance along the view axis (clip w)
 };
 
 // Which per-vertex values a frame's attribute planes interpolate (all but the probe's weights):
 // the mesh's positions, normals and colours, or for Gouraud the lit colours. The rule of
-// setup_planes, and of the lane kernel's planes_of_unclipped. The vertex stage's lit colours must be
-// in place (after light_vertices_in_use).
+// setup_planes, and of the lane kernel's planes_of_unclipped. The vertex stage's lit colours must
+// be in place (after light_vertices_in_use).
 PlaneSources plane_sources(const DrawContext& frame, const VertexStage& vertices);
 // Whether planes_of_unclipped can make the frame's planes: all but the probe's weights.
 inline bool planes_in_lanes(const DrawContext& frame) { return frame.planes.weights < 0; }
@@ -264,12 +265,12 @@ void setup_planes(const DrawContext& frame, const VertexStage& vertices, const T
 // The fragment at image position (x, y) in pixels (a pixel's top-left corner is its integer
 // coordinates), from the triangle's planes, in float (planes.hpp): each attribute is its plane
 // over the 1/w plane.
-Fragment fragment_at(const DrawContext& frame, const TriangleSetup& t, const float* planes,
-                     float x, float y);
+Fragment fragment_at(const DrawContext& frame, const TriangleSetup& t, const float* planes, float x,
+                     float y);
 
 // The lighting at a fragment by the frame's shading mode. terms, if not null, gets the split.
-Color shade_fragment(const DrawContext& frame, const VertexStage& vertices,
-                     const TriangleSetup& t, const Fragment& f, ShadedTerms* terms);
+Color shade_fragment(const DrawContext& frame, const VertexStage& vertices, const TriangleSetup& t,
+                     const Fragment& f, ShadedTerms* terms);
 
 // Lighting with its terms separated (the AOVs); the sum is evaluate_lighting's, unclamped.
 Color lighting_with_terms(const SurfacePoint& p, const Eye& eye, const Material& m,
@@ -279,8 +280,6 @@ Color lighting_with_terms(const SurfacePoint& p, const Eye& eye, const Material&
 }  // namespace phong::raster
 
 namespace phong::raster {
-
-
 
 // How far past the pixels they draw the lane kernels compute edge values: a group of 16 pixels
 // and one more step past the last column, one row past the last. Every value within that reach
@@ -308,7 +307,6 @@ struct FlatPoint {
   Color color;
 };
 FlatPoint flat_point(const TriangleMesh& mesh, std::uint32_t triangle);
-
 
 // All set-up triangles of a frame, in chunks of consecutive mesh triangles set up and binned
 // by one task each; for each screen tile, each chunk lists the triangles that may touch it.
@@ -342,8 +340,9 @@ struct SetupStage {
 
     std::span<const TriangleSetup> setups() const { return {triangles, count}; }
     std::span<const std::uint32_t> bin(int tile) const {
-      return std::span(bin_places).subspan(bin_start[std::size_t(tile)],
-                                           bin_start[std::size_t(tile) + 1] - bin_start[std::size_t(tile)]);
+      return std::span(bin_places)
+          .subspan(bin_start[std::size_t(tile)],
+                   bin_start[std::size_t(tile) + 1] - bin_start[std::size_t(tile)]);
     }
   };
   std::vector<Chunk> chunks;  // kept between frames for their capacity
@@ -401,7 +400,7 @@ GeometryTimes run_geometry(const DrawContext& frame, VertexStage& vertices, Setu
                            WorkerPool& pool);
 
 struct ImageTargets {
-  Image* color;    // one of these two, per RenderSettings::color_format
+  Image* color;  // one of these two, per RenderSettings::color_format
   Image8* color8;
   Image *emissive, *ambient, *diffuse, *specular, *normal, *depth;  // null when not selected
 };
@@ -421,11 +420,13 @@ struct ColorTarget {
   Color* pixels;
   std::size_t stride;
   int x0, y0;  // the tile's first pixel
-  std::size_t index(int x, int y) const { return std::size_t(y - y0) * stride + std::size_t(x - x0); }
+  std::size_t index(int x, int y) const {
+    return std::size_t(y - y0) * stride + std::size_t(x - x0);
+  }
   Color& at(int x, int y) const { return pixels[index(x, y)]; }
 };
 
-void rasterize_tile(const DrawContext& frame, const VertexStage& vertices,
-                    const SetupStage& setups, int tile, const ImageTargets& targets);
+void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const SetupStage& setups,
+                    int tile, const ImageTargets& targets);
 
 }  // namespace phong::raster

@@ -3,7 +3,8 @@
 // first pixel corner), and a pixel gets an attribute as its plane over the 1/w plane
 // (perspective-correct interpolation). The plane through a triangle's corner values and the
 // plane at a point, written once over lane types (stage_lanes.hpp) for setup_planes and the
-// lane kernels' planes_of_unclipped, for fragment_at, the resolves and the lane kernels' evaluators.
+// lane kernels' planes_of_unclipped, for fragment_at, the resolves and the lane kernels'
+// evaluators.
 #pragma once
 
 #include "stage_lanes.hpp"

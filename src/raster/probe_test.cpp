@@ -34,7 +34,8 @@ TEST(Probe, AgreesWithTheRenderedPixelInEveryModeOnEveryPixel) {
           if (mode == ShadingMode::gouraud) expected = probe.gouraud;
           if (mode == ShadingMode::phong) {
             expected = explain_lighting(surface_point_of(probe), eye_of(s.camera),
-                                        probe.material.material, s.lights, s.lighting).color;
+                                        probe.material.material, s.lights, s.lighting)
+                           .color;
           }
           ASSERT_EQ(image.at(x, y), expected) << "pixel " << x << "," << y << " mode " << int(mode);
         }

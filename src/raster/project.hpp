@@ -14,7 +14,8 @@ namespace phong::raster::PHONG_SIMD_TARGET {
 // right, as Mat4 * Vec4 sums its columns.
 template <class F>
 inline void clip_position(const float* m, const F& x, const F& y, const F& z, F (&clip)[4]) {
-  for (int r = 0; r < 4; ++r) clip[r] = ((m[r] * x + m[4 + r] * y) + m[8 + r] * z) + m[12 + r] * 1.0f;
+  for (int r = 0; r < 4; ++r)
+    clip[r] = ((m[r] * x + m[4 + r] * y) + m[8 + r] * z) + m[12 + r] * 1.0f;
 }
 
 inline Vec4 clip_position(const Mat4& clip_from_world, const Vec3& p) {

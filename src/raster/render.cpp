@@ -1,6 +1,6 @@
 // The frame: vertex stage, setup and binning, then tiles on worker threads.
-#include "parallel.hpp"
 #include "coverage.hpp"
+#include "parallel.hpp"
 #include "pipeline.hpp"
 
 #include <chrono>
@@ -35,8 +35,12 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
     buffers_->pool = std::make_unique<WorkerPool>(threads);
   WorkerPool& pool = *buffers_->pool;
   const TriangleMesh* local = local_mesh_for(input.mesh, buffers_->order, pool);
-  const DrawInput local_input{local ? *local : input.mesh, input.materials, input.lights,
-                              input.lighting, input.camera, input.settings};
+  const DrawInput local_input{local ? *local : input.mesh,
+                              input.materials,
+                              input.lights,
+                              input.lighting,
+                              input.camera,
+                              input.settings};
   DrawContext frame = make_draw_context(local_input);
   if (local) frame.submission = buffers_->order.triangle_of.data();
   RenderOutput& out = buffers_->out;
@@ -55,14 +59,16 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
   const auto start = std::chrono::steady_clock::now();
   // Every pixel of every image is written by its tile, so reused images need no clearing.
   auto prepare = [&](Image& image) {
-    if (image.width != s.width || image.height != s.height) image = Image::unfilled(s.width, s.height);
+    if (image.width != s.width || image.height != s.height)
+      image = Image::unfilled(s.width, s.height);
   };
   if (s.color_format == ColorFormat::linear_float) {
     prepare(out.color);
     out.color8 = {};
   } else {
     out.color = {};
-    if (out.color8.width != s.width || out.color8.height != s.height) out.color8 = Image8::unfilled(s.width, s.height);
+    if (out.color8.width != s.width || out.color8.height != s.height)
+      out.color8 = Image8::unfilled(s.width, s.height);
   }
   auto make = [&](bool wanted, std::optional<Image>& image) -> Image* {
     if (!wanted) {
@@ -74,19 +80,15 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
     return &*image;
   };
   const bool float_color = s.color_format == ColorFormat::linear_float;
-  ImageTargets targets{float_color ? &out.color : nullptr,
-                       float_color ? nullptr : &out.color8,
-                       make(s.aovs.emissive, out.emissive),
-                       make(s.aovs.ambient, out.ambient),
-                       make(s.aovs.diffuse, out.diffuse),
-                       make(s.aovs.specular, out.specular),
-                       make(s.aovs.normal, out.normal),
-                       make(s.aovs.depth, out.depth)};
+  ImageTargets targets{float_color ? &out.color : nullptr,  float_color ? nullptr : &out.color8,
+                       make(s.aovs.emissive, out.emissive), make(s.aovs.ambient, out.ambient),
+                       make(s.aovs.diffuse, out.diffuse),   make(s.aovs.specular, out.specular),
+                       make(s.aovs.normal, out.normal),     make(s.aovs.depth, out.depth)};
   const int tiles = setups.tiles_x * setups.tiles_y;
   std::function<void(int)> on_wait;
   if (progress) on_wait = [&](int done) { progress(done, tiles); };
-  pool.run(tiles, [&](int tile) { rasterize_tile(frame, vertices, setups, tile, targets); },
-           on_wait);
+  pool.run(
+      tiles, [&](int tile) { rasterize_tile(frame, vertices, setups, tile, targets); }, on_wait);
   if (progress) progress(tiles, tiles);
   out.stats.seconds_raster = seconds_since(start);
   return out;
@@ -138,11 +140,13 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
   probe.normal = f.normal;
   probe.facing = hit->facing;
   probe.depth = nearest;
-  probe.material = {material_at(*f.material, input.mesh, f.vertex_color), f.material->vertex_colors};
+  probe.material = {material_at(*f.material, input.mesh, f.vertex_color),
+                    f.material->vertex_colors};
   if (input.settings.shading == ShadingMode::gouraud) {
     const auto& tri = input.mesh.triangles[hit->triangle];
     bool back = hit->facing == Facing::back && !vertices.back.empty();
-    for (int i = 0; i < 3; ++i) probe.vertex_colors[i] = (back ? vertices.back : vertices.front)[tri[i]];
+    for (int i = 0; i < 3; ++i)
+      probe.vertex_colors[i] = (back ? vertices.back : vertices.front)[tri[i]];
     probe.gouraud = shade_fragment(frame, vertices, *hit, f, nullptr);
   }
   if (input.settings.shading == ShadingMode::flat)

@@ -88,8 +88,8 @@ TEST(Render, ATriangleCrossingTheNearPlaneRenders) {
   Image image = s.draw().color;
   for (const Color& c : image.pixels) ASSERT_TRUE(all_finite(c));
   for (int x = 0; x < 80; ++x) {
-    EXPECT_FLOAT_EQ(image.at(x, 59).r, 1.0f) << x;   // floor right under the camera
-    EXPECT_FLOAT_EQ(image.at(x, 0).r, 0.25f) << x;   // sky
+    EXPECT_FLOAT_EQ(image.at(x, 59).r, 1.0f) << x;  // floor right under the camera
+    EXPECT_FLOAT_EQ(image.at(x, 0).r, 0.25f) << x;  // sky
   }
 }
 
@@ -101,7 +101,8 @@ TEST(Render, GivesTheSameImageForEveryThreadCount) {
   std::uint32_t base = std::uint32_t(s.mesh.positions.size());
   s.mesh.positions.insert(s.mesh.positions.end(), plane.positions.begin(), plane.positions.end());
   s.mesh.normals.insert(s.mesh.normals.end(), plane.normals.begin(), plane.normals.end());
-  for (auto t : plane.triangles) s.mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  for (auto t : plane.triangles)
+    s.mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
   Material m;
   m.specular = {0.8f, 0.8f, 0.8f};
   m.shininess = 40;
@@ -122,10 +123,12 @@ TEST(Render, GivesTheSameImageForEveryThreadCount) {
       s.settings.threads = threads;
       RenderOutput other = s.draw();
       ASSERT_EQ(std::memcmp(reference.color.pixels.data(), other.color.pixels.data(),
-                            reference.color.pixels.size() * sizeof(Color)), 0)
+                            reference.color.pixels.size() * sizeof(Color)),
+                0)
           << threads << " threads, mode " << int(mode);
       ASSERT_EQ(std::memcmp(reference.diffuse->pixels.data(), other.diffuse->pixels.data(),
-                            reference.diffuse->pixels.size() * sizeof(Color)), 0);
+                            reference.diffuse->pixels.size() * sizeof(Color)),
+                0);
     }
   }
 }
@@ -144,7 +147,8 @@ TEST(Render, ARendererReusedAcrossFramesAndThreadCountsGivesTheSameImage) {
     s.settings.threads = threads;
     const RenderOutput& out = renderer.render(s.input());
     ASSERT_EQ(std::memcmp(out.color.pixels.data(), reference.pixels.data(),
-                          reference.pixels.size() * sizeof(Color)), 0)
+                          reference.pixels.size() * sizeof(Color)),
+              0)
         << threads << " threads";
   }
 }
@@ -173,7 +177,6 @@ TEST(Render, TermImagesSumToTheColour) {
     ASSERT_NEAR(sum.g, out.color.pixels[i].g, 1e-5f);
   }
 }
-
 
 TEST(Render, ARendererSwitchedFromTwoSidedToOneSidedLightingLightsBackFacesOneSided) {
   // A Renderer keeps its vertex stage between frames: the back faces' colours of a two-sided
@@ -212,12 +215,12 @@ TEST(Render, EverySimdTargetGivesTheSameImage) {
         ASSERT_EQ(out.stats.simd, target);
         const Image& image = out.color;
         ASSERT_EQ(std::memcmp(image.pixels.data(), reference.pixels.data(),
-                              reference.pixels.size() * sizeof(Color)), 0)
+                              reference.pixels.size() * sizeof(Color)),
+                  0)
             << simd_target_name(target) << ", mode " << int(mode) << ", " << samples << " samples";
       }
     }
 }
-
 
 TEST(Render, EightBitOutputIsTheFloatImageConverted) {
   // Every byte of a ColorFormat::unorm8 image must be to_unorm8 of the float image's value,
@@ -242,7 +245,8 @@ TEST(Render, EightBitOutputIsTheFloatImageConverted) {
       ASSERT_TRUE(bytes.color8.bytes == expected.bytes) << what;
       if (with_normals) {
         ASSERT_EQ(std::memcmp(bytes.normal->pixels.data(), floats.normal->pixels.data(),
-                              floats.normal->pixels.size() * sizeof(Color)), 0)
+                              floats.normal->pixels.size() * sizeof(Color)),
+                  0)
             << what;
       }
     }
@@ -272,7 +276,8 @@ TEST(Render, LargeTrianglesGiveTheSameImageOnEverySimdTarget) {
       s.settings.simd = target;
       const Image image = s.draw().color;
       ASSERT_EQ(std::memcmp(image.pixels.data(), reference.pixels.data(),
-                            reference.pixels.size() * sizeof(Color)), 0)
+                            reference.pixels.size() * sizeof(Color)),
+                0)
           << simd_target_name(target) << ", " << samples << " samples";
     }
   }

@@ -16,10 +16,13 @@ namespace phong::raster {
 // A tile's buffers, kept by each worker across tiles for their capacity.
 struct TileBuffers {
   std::vector<std::uint32_t> triangle;  // per sample: index into SetupStage::triangles
-  std::vector<std::uint32_t> submission;  // per sample, in a local draw order: CoverageBuffer::submission
+  std::vector<std::uint32_t>
+      submission;  // per sample, in a local draw order: CoverageBuffer::submission
   std::vector<float> depth;
-  std::vector<Color> color;  // the tile's colours before their 8-bit conversion (ColorFormat::unorm8)
-  std::vector<float> drawn_colors;  // ColorPlanes' three planes, when colours are drawn with coverage
+  std::vector<Color>
+      color;  // the tile's colours before their 8-bit conversion (ColorFormat::unorm8)
+  std::vector<float>
+      drawn_colors;  // ColorPlanes' three planes, when colours are drawn with coverage
 };
 
 struct ResolveContext {
@@ -89,7 +92,8 @@ struct ShadeEntries {
   }
   // Phong: entries [i, end) wait for the kernel, in the run of their material.
   void add_to_run(std::size_t i, const SurfaceMaterial* m, std::size_t end) {
-    if (runs.empty() || runs.back().material != m || runs.back().end != i) runs.push_back({i, i, m});
+    if (runs.empty() || runs.back().material != m || runs.back().end != i)
+      runs.push_back({i, i, m});
     runs.back().end = end;
   }
   void add_to_run(std::size_t i, const SurfaceMaterial* m) { add_to_run(i, m, i + 1); }

@@ -9,8 +9,9 @@ void resolve_drawn_colors(const ResolveContext& r, const ColorPlanes& colors) {
   for (int py = r.tile_y; py <= r.tile_y1; ++py) {
     const std::size_t first = std::size_t(py - r.tile_y) * kTileSize;
     if (Image8* image = r.targets.color8) {
-      r.frame.lanes->drawn_row_to_unorm8(r.buffers.depth.data(), colors, first, kClearDepth, background,
-                                         width, image->row(py) + 3 * std::size_t(r.tile_x));
+      r.frame.lanes->drawn_row_to_unorm8(r.buffers.depth.data(), colors, first, kClearDepth,
+                                         background, width,
+                                         image->row(py) + 3 * std::size_t(r.tile_x));
       continue;
     }
     const float* depth = r.buffers.depth.data() + first;

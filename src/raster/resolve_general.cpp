@@ -60,7 +60,8 @@ void resolve_tile(const ResolveContext& r) {
       } else {
         const int group_count = group_samples(&r.buffers.triangle[base], r.offsets, groups);
         for (int g = 0; g < group_count; ++g)
-          add(groups[g].triangle, groups[g].mean_x(px), groups[g].mean_y(py), float(groups[g].count));
+          add(groups[g].triangle, groups[g].mean_x(px), groups[g].mean_y(py),
+              float(groups[g].count));
       }
       entry_count[pixel] = std::uint32_t(entries.count) - first_entry[pixel];
     }
@@ -107,7 +108,8 @@ void resolve_tile(const ResolveContext& r) {
           acc.diffuse += weight * entries.term_of(2, i);
           acc.specular += weight * entries.term_of(3, i);
         }
-        acc.normal += weight * Vec3{entries.normal[0][i], entries.normal[1][i], entries.normal[2][i]};
+        acc.normal +=
+            weight * Vec3{entries.normal[0][i], entries.normal[1][i], entries.normal[2][i]};
         acc.depth += weight * entries.view_depth[i];
       }
       const float inv_samples = 1.0f / float(samples);

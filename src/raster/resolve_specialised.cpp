@@ -82,9 +82,7 @@ void resolve_tile_simple(const ResolveContext& r) {
   mixed.clear();
   const DrawInput& in = frame.input;
   const bool colors = layout.color >= 0;
-  auto material_of = [&](const TriangleSetup& t) {
-    return &in.materials[t.material];
-  };
+  auto material_of = [&](const TriangleSetup& t) { return &in.materials[t.material]; };
   const float inv_samples = 1.0f / float(samples);
   // Flat: the triangle's colour from light_kept_triangles, or its provoking vertex's.
   const bool flat_lit = lights_triangles(frame);
@@ -99,8 +97,8 @@ void resolve_tile_simple(const ResolveContext& r) {
   // A Phong row's runs, and where their values go: their entries (evaluate_surface).
   std::array<SurfaceRun, kTileSize> row_runs;
   int row_run_count = 0;
-  SurfaceOutputs surface{1 + layout.normal, 1 + layout.position, colors ? 1 + layout.color : -1,
-                         {}, {}, {}};
+  SurfaceOutputs surface{
+      1 + layout.normal, 1 + layout.position, colors ? 1 + layout.color : -1, {}, {}, {}};
   for (std::size_t k = 0; k < 3; ++k) {
     surface.normal[k] = entries.normal[k].data();
     surface.position[k] = entries.position[k].data();
@@ -179,7 +177,8 @@ void resolve_tile_simple(const ResolveContext& r) {
         for (int k = 0; k < 3; ++k) {
           entries.position[k][i] = plane_at(planes, p + k, dx, dy) * w;
           entries.normal[k][i] = plane_at(planes, nrm + k, dx, dy);  // normalised in the kernel
-          if (colors) entries.vertex_color[k][i] = plane_at(planes, 1 + layout.color + k, dx, dy) * w;
+          if (colors)
+            entries.vertex_color[k][i] = plane_at(planes, 1 + layout.color + k, dx, dy) * w;
         }
         entries.back[i] = t.facing == Facing::back ? 1.0f : 0.0f;
         entries.weight[i] = float(groups[g].count);
@@ -248,8 +247,8 @@ void resolve_tile_simple(const ResolveContext& r) {
         float* channel[3] = {rgb.data(), rgb.data() + kTileSize + kMaxLanes,
                              rgb.data() + 2 * (kTileSize + kMaxLanes)};
         const int c = 1 + layout.color;
-        const PlaneOutput outputs[3] = {{c, true, channel[0]}, {c + 1, true, channel[1]},
-                                        {c + 2, true, channel[2]}};
+        const PlaneOutput outputs[3] = {
+            {c, true, channel[0]}, {c + 1, true, channel[1]}, {c + 2, true, channel[2]}};
         evaluate(planes, outputs, 3, px, py, n);
         Color* run = row + (px - r.tile_x);
         for (int j = 0; j < n; ++j) run[j] = {channel[0][j], channel[1][j], channel[2][j]};

@@ -23,7 +23,8 @@ TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesImage) {
     s.settings.aovs.normal = true;
     const Image general = s.draw().color;
     ASSERT_EQ(std::memcmp(specialised.pixels.data(), general.pixels.data(),
-                          general.pixels.size() * sizeof(Color)), 0)
+                          general.pixels.size() * sizeof(Color)),
+              0)
         << what;
   });
 }
@@ -44,9 +45,11 @@ TEST(Render, ATileNoTriangleTouchesShowsTheBackgroundAsTheGeneralResolveDraws) {
       if (format == ColorFormat::linear_float) {
         for (int y = 0; y < raster::kTileSize; ++y)
           for (int x = 0; x < raster::kTileSize; ++x)
-            ASSERT_TRUE(general.color.at(x, y) == s.settings.background) << what << ": tile 0 covered";
+            ASSERT_TRUE(general.color.at(x, y) == s.settings.background)
+                << what << ": tile 0 covered";
         ASSERT_EQ(std::memcmp(specialised.color.pixels.data(), general.color.pixels.data(),
-                              general.color.pixels.size() * sizeof(Color)), 0)
+                              general.color.pixels.size() * sizeof(Color)),
+                  0)
             << what;
       } else {
         EXPECT_EQ(general.color8.row(0)[0], to_unorm8(s.settings.background.r)) << what;

@@ -93,9 +93,10 @@ void whole_pixel_ids(const std::uint32_t* ids, int samples, int pixels, std::uin
       const __m128i low01 = _mm_unpacklo_epi32(p0, p1), high01 = _mm_unpackhi_epi32(p0, p1);
       const __m128i low23 = _mm_unpacklo_epi32(p2, p3), high23 = _mm_unpackhi_epi32(p2, p3);
       const __m128i s0 = _mm_unpacklo_epi64(low01, low23), s1 = _mm_unpackhi_epi64(low01, low23);
-      const __m128i s2 = _mm_unpacklo_epi64(high01, high23), s3 = _mm_unpackhi_epi64(high01, high23);
-      const __m128i same = _mm_and_si128(_mm_cmpeq_epi32(s0, s1),
-                                         _mm_and_si128(_mm_cmpeq_epi32(s0, s2), _mm_cmpeq_epi32(s0, s3)));
+      const __m128i s2 = _mm_unpacklo_epi64(high01, high23),
+                    s3 = _mm_unpackhi_epi64(high01, high23);
+      const __m128i same = _mm_and_si128(
+          _mm_cmpeq_epi32(s0, s1), _mm_and_si128(_mm_cmpeq_epi32(s0, s2), _mm_cmpeq_epi32(s0, s3)));
       const __m128i id = _mm_or_si128(_mm_and_si128(same, s0), _mm_andnot_si128(same, mixed));
       _mm_storeu_si128(reinterpret_cast<__m128i*>(out + p), id);
     }
@@ -105,8 +106,9 @@ void whole_pixel_ids(const std::uint32_t* ids, int samples, int pixels, std::uin
       const __m128i first = _mm_set1_epi32(int(ids[0]));
       __m128i differ = zero;
       for (int s = 0; s < samples; s += 4)
-        differ = _mm_or_si128(differ, _mm_xor_si128(first, _mm_loadu_si128(
-                                                               reinterpret_cast<const __m128i*>(ids + s))));
+        differ = _mm_or_si128(
+            differ,
+            _mm_xor_si128(first, _mm_loadu_si128(reinterpret_cast<const __m128i*>(ids + s))));
       const bool same = _mm_movemask_epi8(_mm_cmpeq_epi32(differ, zero)) == 0xffff;
       out[p] = same ? ids[0] : kMixedPixel;
     }

@@ -28,7 +28,8 @@ struct SampleGroup {
   // a 4-sample pixel's samples, not one of 3) as a product with the exact reciprocal: the
   // quotient's bits without a division, which was the longest wait of a mixed pixel's resolve.
   double mean_offset(int sum) const {
-    static constexpr double kReciprocal[] = {1.0 / 256, 1.0 / 512, 1.0 / 1024, 1.0 / 2048, 1.0 / 4096};
+    static constexpr double kReciprocal[] = {1.0 / 256, 1.0 / 512, 1.0 / 1024, 1.0 / 2048,
+                                             1.0 / 4096};
     const auto n = unsigned(count);
     if ((n & (n - 1)) == 0 && n <= 16) return double(sum) * kReciprocal[std::countr_zero(n)];
     return double(sum) / (double(count) * kSubpixel);

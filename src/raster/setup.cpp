@@ -49,16 +49,21 @@ bool setup_triangle(const ScreenVertex& c0, const ScreenVertex& c1, const Screen
   auto first_pixel = [](std::int64_t low, int sample_max) {
     return (low - sample_max + int(kSubpixel) - 1) >> kSubpixelBits;
   };
-  auto last_pixel = [](std::int64_t high, int sample_min) { return (high - sample_min) >> kSubpixelBits; };
+  auto last_pixel = [](std::int64_t high, int sample_min) {
+    return (high - sample_min) >> kSubpixelBits;
+  };
   out.min_x = int(std::max<std::int64_t>(0, first_pixel(min_x, viewport.sample_max_x)));
   out.min_y = int(std::max<std::int64_t>(0, first_pixel(min_y, viewport.sample_max_y)));
-  out.max_x = int(std::min<std::int64_t>(viewport.width - 1, last_pixel(max_x, viewport.sample_min_x)));
-  out.max_y = int(std::min<std::int64_t>(viewport.height - 1, last_pixel(max_y, viewport.sample_min_y)));
+  out.max_x =
+      int(std::min<std::int64_t>(viewport.width - 1, last_pixel(max_x, viewport.sample_min_x)));
+  out.max_y =
+      int(std::min<std::int64_t>(viewport.height - 1, last_pixel(max_y, viewport.sample_min_y)));
   if (out.min_x > out.max_x || out.min_y > out.max_y) return false;
   // The corners are read where they are (the vertex stage's own array for a whole triangle),
   // through pointers in clockwise order: copying them in showed in the profile, whose samples
   // piled up on reading the copies back.
-  const std::array<std::uint8_t, 3> corner = clockwise_corners(out.facing);  // v[i] is given corner[i]
+  const std::array<std::uint8_t, 3> corner =
+      clockwise_corners(out.facing);  // v[i] is given corner[i]
   const std::array<const ScreenVertex*, 3> given{&c0, &c1, &c2};
   const std::array<const ScreenVertex*, 3> v{given[corner[0]], given[corner[1]], given[corner[2]]};
   area2 = std::abs(area2);
@@ -98,13 +103,15 @@ bool setup_triangle(const ScreenVertex& c0, const ScreenVertex& c1, const Screen
   const std::int64_t reach_x = max_x - min_x + kReachX, reach_y = max_y - min_y + kReachY;
   std::int64_t largest_edge = 0;
   for (int i = 0; i < 3; ++i)
-    largest_edge = std::max(largest_edge, std::abs(out.a[i]) * reach_x + std::abs(out.b[i]) * reach_y + 1);
+    largest_edge =
+        std::max(largest_edge, std::abs(out.a[i]) * reach_x + std::abs(out.b[i]) * reach_y + 1);
   out.narrow_edges = largest_edge < kNarrowEdgeLimit;
   out.triangle = triangle;
   return true;
 }
 
-SetupCorners corners_of_unclipped(const TriangleSetup& t, const TriangleMesh& mesh, const VertexStage& vertices) {
+SetupCorners corners_of_unclipped(const TriangleSetup& t, const TriangleMesh& mesh,
+                                  const VertexStage& vertices) {
   SetupCorners out;
   out.inv_area2 = 1.0 / double(t.c[0] + t.c[1] + t.c[2]);
   out.corner = clockwise_corners(t.facing);
@@ -122,8 +129,10 @@ bool fit_to_tile_part(const TriangleSetup& t, int x0, int y0, int x1, int y1,
   const std::int64_t X1 = std::int64_t(x1) * kSubpixel + viewport.sample_max_x;
   const std::int64_t Y0 = std::int64_t(y0) * kSubpixel + viewport.sample_min_y;
   const std::int64_t Y1 = std::int64_t(y1) * kSubpixel + viewport.sample_max_y;
-  const std::int64_t reach_x[2] = {std::int64_t(x0) * kSubpixel, std::int64_t(x1 + kLaneReachX) * kSubpixel};
-  const std::int64_t reach_y[2] = {std::int64_t(y0) * kSubpixel, std::int64_t(y1 + kLaneReachY) * kSubpixel};
+  const std::int64_t reach_x[2] = {std::int64_t(x0) * kSubpixel,
+                                   std::int64_t(x1 + kLaneReachX) * kSubpixel};
+  const std::int64_t reach_y[2] = {std::int64_t(y0) * kSubpixel,
+                                   std::int64_t(y1 + kLaneReachY) * kSubpixel};
   std::int64_t largest = 0;
   for (std::size_t i = 0; i < 3; ++i) {
     const bool rises_x = t.a[i] > 0, rises_y = t.b[i] > 0;

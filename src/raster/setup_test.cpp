@@ -42,14 +42,16 @@ TEST(Setup, ATilePartOfALargeTriangleKeepsExactlyTheSamplesItCovers) {
       }
       raster::TriangleSetup t;
       raster::SetupCorners corners;
-      if (!raster::setup_triangle(to_clip(v[0], v[1]), to_clip(v[2], v[3]), to_clip(v[4], v[5]),
-                                  0, viewport, CullMode::none, t, corners))
+      if (!raster::setup_triangle(to_clip(v[0], v[1]), to_clip(v[2], v[3]), to_clip(v[4], v[5]), 0,
+                                  viewport, CullMode::none, t, corners))
         continue;
       std::vector<std::array<int, 4>> rectangles;  // x0, y0, x1, y1
       for (int tile_y = 0; tile_y < height; tile_y += raster::kTileSize)
         for (int tile_x = 0; tile_x < width; tile_x += raster::kTileSize) {
-          const int x0 = std::max(t.min_x, tile_x), x1 = std::min(t.max_x, tile_x + raster::kTileSize - 1);
-          const int y0 = std::max(t.min_y, tile_y), y1 = std::min(t.max_y, tile_y + raster::kTileSize - 1);
+          const int x0 = std::max(t.min_x, tile_x),
+                    x1 = std::min(t.max_x, tile_x + raster::kTileSize - 1);
+          const int y0 = std::max(t.min_y, tile_y),
+                    y1 = std::min(t.max_y, tile_y + raster::kTileSize - 1);
           if (x0 > x1 || y0 > y1) continue;
           rectangles.push_back({x0, y0, x1, y1});
           // Also the part's first and last row and column alone (a part can be one row where
@@ -65,7 +67,8 @@ TEST(Setup, ATilePartOfALargeTriangleKeepsExactlyTheSamplesItCovers) {
         const bool kept = raster::fit_to_tile_part(t, x0, y0, x1, y1, sampled, fitted);
         rejected += !kept;
         if (kept) {
-          for (int i = 0; i < 3; ++i) constant_edges += fitted.a[i] == 0 && fitted.b[i] == 0 && fitted.c[i] == 0;
+          for (int i = 0; i < 3; ++i)
+            constant_edges += fitted.a[i] == 0 && fitted.b[i] == 0 && fitted.c[i] == 0;
           narrowed += fitted.narrow_edges && !t.narrow_edges;
         }
         for (int py = y0; py <= y1; ++py)
@@ -85,7 +88,6 @@ TEST(Setup, ATilePartOfALargeTriangleKeepsExactlyTheSamplesItCovers) {
   EXPECT_GT(parts, rejected);
 }
 
-
 // Triangles that each reach in front of the near plane, which cuts every one into two pieces;
 // with `hidden_after_each` triangles behind the camera (clipped away whole) after each of them.
 TestScene near_plane_crossings(int count, int hidden_after_each) {
@@ -94,13 +96,15 @@ TestScene near_plane_crossings(int count, int hidden_after_each) {
   std::uniform_real_distribution<float> spread(-0.4f, 0.4f);
   auto add = [&](Vec3 a, Vec3 b, Vec3 c) {
     const auto base = std::uint32_t(s.mesh.positions.size());
-    for (const Vec3& p : {a, b, c}) s.mesh.positions.push_back(p), s.mesh.normals.push_back({0, 0, 1});
+    for (const Vec3& p : {a, b, c})
+      s.mesh.positions.push_back(p), s.mesh.normals.push_back({0, 0, 1});
     s.mesh.triangles.push_back({base, base + 1, base + 2});
   };
   for (int i = 0; i < count; ++i) {
     const float x = spread(rng), y = spread(rng);
     add({x, y, -1}, {x + 0.06f, y + 0.01f, -1}, {0.05f * (x + 0.01f), 0.05f * (y + 0.06f), -0.05f});
-    for (int h = 0; h < hidden_after_each; ++h) add({x, y, 1}, {x + 0.03f, y, 1}, {x, y + 0.03f, 1});
+    for (int h = 0; h < hidden_after_each; ++h)
+      add({x, y, 1}, {x + 0.03f, y, 1}, {x, y + 0.03f, 1});
   }
   s.materials = {{white_diffuse()}};
   s.lights = {directional_light({0.3f, -0.2f, -1})};
@@ -127,7 +131,8 @@ TEST(Setup, AChunkWhosePiecesOutgrowItsSliceGivesTheSameImage) {
     a.settings.shading = b.settings.shading = mode;
     const Image expected = b.draw().color, overflowed = a.draw().color;
     ASSERT_EQ(std::memcmp(expected.pixels.data(), overflowed.pixels.data(),
-                          expected.pixels.size() * sizeof(Color)), 0)
+                          expected.pixels.size() * sizeof(Color)),
+              0)
         << "mode " << int(mode);
     int lit = 0;
     for (const Color& c : expected.pixels) lit += c[0] > 0;

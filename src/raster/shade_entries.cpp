@@ -23,7 +23,8 @@ void shade_phong_entries(const DrawContext& frame, ShadeEntries& e, bool want_te
       for (int k = 0; k < 3; ++k) points.color[k] = e.vertex_color[k].data() + b;
     points.back = e.back.data() + b;
     if (want_terms) out.terms = terms;
-    frame.kernel->shade_points(points, run.end - b, frame.eye(), run.material->material, in.lights, in.lighting, out);
+    frame.kernel->shade_points(points, run.end - b, frame.eye(), run.material->material, in.lights,
+                               in.lighting, out);
   }
 }
 

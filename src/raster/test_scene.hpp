@@ -33,7 +33,8 @@ struct TestScene {
 // A scene's frame through the vertex stage and setup on one thread, for the tests that look at
 // the setups themselves.
 struct SetUpScene {
-  explicit SetUpScene(const TestScene& s) : input(s.input()), frame(raster::make_draw_context(input)) {
+  explicit SetUpScene(const TestScene& s)
+      : input(s.input()), frame(raster::make_draw_context(input)) {
     raster::run_geometry(frame, vertices, setups, pool);
   }
   const DrawInput input;  // the frame refers to it
@@ -73,7 +74,8 @@ inline TestScene varied_scene() {
   std::uint32_t base = std::uint32_t(s.mesh.positions.size());
   s.mesh.positions.insert(s.mesh.positions.end(), plane.positions.begin(), plane.positions.end());
   s.mesh.normals.insert(s.mesh.normals.end(), plane.normals.begin(), plane.normals.end());
-  for (auto t : plane.triangles) s.mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  for (auto t : plane.triangles)
+    s.mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
   for (const Vec3& p : s.mesh.positions)
     s.mesh.colors.push_back({0.5f + 0.4f * p.x / 3, 0.6f, 0.5f - 0.4f * p.z / 3});
   s.mesh.triangle_materials.assign(s.mesh.triangles.size(), 0);
@@ -98,11 +100,11 @@ inline TestScene varied_scene() {
   return s;
 }
 
-
 // Every shading mode at each of the sample counts, flat shading with either source of its
 // colour: check() after they are set in s, with what to report if it fails.
 template <class Check>
-inline void for_each_resolve_case(TestScene& s, std::initializer_list<int> sample_counts, Check&& check) {
+inline void for_each_resolve_case(TestScene& s, std::initializer_list<int> sample_counts,
+                                  Check&& check) {
   for (int samples : sample_counts)
     for (ShadingMode mode : {ShadingMode::gouraud, ShadingMode::phong, ShadingMode::flat})
       for (FlatSource flat : {FlatSource::centroid, FlatSource::last_vertex}) {

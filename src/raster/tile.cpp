@@ -31,8 +31,8 @@ bool tile_is_empty(const SetupStage& setups, int tile) {
 }
 
 // Pixels [x0, x1] x [y0, y1] of the colour image (float or 8 bits) as the background.
-void write_background(const Color& background, const ImageTargets& targets, int x0, int y0,
-                      int x1, int y1) {
+void write_background(const Color& background, const ImageTargets& targets, int x0, int y0, int x1,
+                      int y1) {
   const auto width = std::size_t(x1 - x0 + 1);
   if (Image* image = targets.color) {
     for (int y = y0; y <= y1; ++y) std::fill_n(&image->at(x0, y), width, background);
@@ -47,8 +47,8 @@ void write_background(const Color& background, const ImageTargets& targets, int 
 
 }  // namespace
 
-void rasterize_tile(const DrawContext& frame, const VertexStage& vertices,
-                    const SetupStage& setups, int tile, const ImageTargets& targets) {
+void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const SetupStage& setups,
+                    int tile, const ImageTargets& targets) {
   const RenderSettings& settings = frame.input.settings;
   static thread_local std::vector<std::array<int, 2>> offsets;
   static thread_local int offsets_for = 0;
@@ -64,12 +64,14 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices,
 
   // Gouraud at one sample with no extra images: a sample's colour is its triangle's planes at
   // the pixel centre, so the coverage kernel writes it at once and there is no resolve pass.
-  const bool draw_colors = settings.shading == ShadingMode::gouraud && samples == 1 && !settings.aovs.any();
+  const bool draw_colors =
+      settings.shading == ShadingMode::gouraud && samples == 1 && !settings.aovs.any();
   // The specialised resolve needs the samples centred on the pixel, and a whole pixel of one
   // triangle to weigh exactly what one sample does (a power of two: (S c) / S == c).
   int sum_x = 0, sum_y = 0;
   for (const auto& offset : offsets) sum_x += offset[0], sum_y += offset[1];
-  const bool centred = sum_x == samples * int(kSubpixel) / 2 && sum_y == samples * int(kSubpixel) / 2;
+  const bool centred =
+      sum_x == samples * int(kSubpixel) / 2 && sum_y == samples * int(kSubpixel) / 2;
   const bool simple = centred && (samples & (samples - 1)) == 0 && !settings.aovs.any();
   // A tile no triangle touches (the background around a model) is the background, written at
   // once: no buffers to clear, no resolve. Where those resolves would write exactly that: the
@@ -105,8 +107,8 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices,
     buffers.submission.resize(tile_samples + kMaxLanes);
     submission = buffers.submission.data();
   }
-  const CoverageBuffer coverage{buffers.triangle.data(), buffers.depth.data(), tile_x, tile_y,
-                                samples, &pattern, submission};
+  const CoverageBuffer coverage{
+      buffers.triangle.data(), buffers.depth.data(), tile_x, tile_y, samples, &pattern, submission};
 
   TriangleSetup fitted;
   for (int c = 0; c < setups.chunk_count; ++c) {
@@ -132,8 +134,8 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices,
       const TriangleSetup& part = large ? fitted : t;
       const std::uint32_t in_mesh = frame.submission ? frame.submission[t.triangle] : 0;
       if (draw_colors)
-        lanes.cover_and_color(part, chunk.planes + place * setups.plane_stride, in_mesh, x0, y0,
-                              x1, y1, coverage, drawn);
+        lanes.cover_and_color(part, chunk.planes + place * setups.plane_stride, in_mesh, x0, y0, x1,
+                              y1, coverage, drawn);
       else if (in_lanes)
         lanes.cover(part, id, in_mesh, x0, y0, x1, y1, coverage);
       else
@@ -150,8 +152,8 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices,
     buffers.color.resize(std::size_t(kTileSize) * kTileSize);
     color.pixels = buffers.color.data();
   }
-  const ResolveContext context{frame, vertices, setups, targets, offsets, buffers, color,
-                                tile_x,  tile_y,   tile_x1, tile_y1};
+  const ResolveContext context{frame, vertices, setups, targets, offsets, buffers,
+                               color, tile_x,   tile_y, tile_x1, tile_y1};
   if (draw_colors)
     resolve_drawn_colors(context, drawn);
   else if (simple)

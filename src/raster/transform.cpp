@@ -31,9 +31,9 @@ void transform_vertices(const DrawContext& frame, VertexStage& out, WorkerPool& 
   const bool terms = per_vertex_colors && in.settings.aovs.any_term();
   if (per_vertex_colors) {
     // Built once per mesh: a Renderer drawing the same mesh again reuses it.
-    VertexStage::MeshKey key{mesh.positions.data(), mesh.positions.size(), mesh.triangles.data(),
-                             mesh.triangles.size(), mesh.triangle_materials.data(),
-                             mesh.triangle_materials.size()};
+    VertexStage::MeshKey key{mesh.positions.data(),          mesh.positions.size(),
+                             mesh.triangles.data(),          mesh.triangles.size(),
+                             mesh.triangle_materials.data(), mesh.triangle_materials.size()};
     if (!(key == out.vertex_material_of)) {
       material_of_vertices(mesh, out.vertex_material);
       out.vertex_material_of = key;
@@ -61,7 +61,8 @@ void transform_vertices(const DrawContext& frame, VertexStage& out, WorkerPool& 
                                   &frame.clip_from_world.columns[0].x, frame.viewport,
                                   out.outcode.data(), out.screen.data());
     if (per_vertex_colors)
-      std::fill(out.in_use.begin() + std::ptrdiff_t(begin), out.in_use.begin() + std::ptrdiff_t(end), 0);
+      std::fill(out.in_use.begin() + std::ptrdiff_t(begin),
+                out.in_use.begin() + std::ptrdiff_t(end), 0);
   });
 }
 

@@ -16,7 +16,8 @@ inline bool takes_vertex_colors(const SurfaceMaterial& m, const TriangleMesh& me
 
 // The reflectances lit at a point of material m whose interpolated vertex colour is `color`
 // (read only when the rule above takes it).
-inline Material material_at(const SurfaceMaterial& m, const TriangleMesh& mesh, const Color& color) {
+inline Material material_at(const SurfaceMaterial& m, const TriangleMesh& mesh,
+                            const Color& color) {
   Material out = m.material;
   if (takes_vertex_colors(m, mesh)) out.ambient = out.diffuse = color;
   return out;

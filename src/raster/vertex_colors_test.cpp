@@ -67,7 +67,8 @@ TEST(VertexColors, AMaterialThatIgnoresThemKeepsItsOwnReflectances) {
   const Material lit = raster::material_at({m, VertexColors::ignored}, mesh, Color{1, 0, 0});
   EXPECT_EQ(lit.ambient, m.ambient);
   EXPECT_EQ(lit.diffuse, m.diffuse);
-  const Material taken = raster::material_at({m, VertexColors::ambient_and_diffuse}, mesh, Color{1, 0, 0});
+  const Material taken =
+      raster::material_at({m, VertexColors::ambient_and_diffuse}, mesh, Color{1, 0, 0});
   EXPECT_EQ(taken.ambient, (Color{1, 0, 0}));
   EXPECT_EQ(taken.diffuse, (Color{1, 0, 0}));
 }

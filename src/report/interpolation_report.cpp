@@ -84,10 +84,9 @@ Result<BarycentricAnswer> barycentric_vectors(const Values& a, const Values& b, 
   if (auto e = check_dimensions({{"a", a}, {"b", b}, {"c", c}, {"p", p}}, 2, 3)) return *e;
   std::size_t dim = a.size();
   BarycentricT<double> coords =
-      dim == 2 ? barycentric(to_vec<Vec2d>(a), to_vec<Vec2d>(b), to_vec<Vec2d>(c),
-                             to_vec<Vec2d>(p))
-               : barycentric(to_vec<Vec3d>(a), to_vec<Vec3d>(b), to_vec<Vec3d>(c),
-                             to_vec<Vec3d>(p));
+      dim == 2
+          ? barycentric(to_vec<Vec2d>(a), to_vec<Vec2d>(b), to_vec<Vec2d>(c), to_vec<Vec2d>(p))
+          : barycentric(to_vec<Vec3d>(a), to_vec<Vec3d>(b), to_vec<Vec3d>(c), to_vec<Vec3d>(p));
   Values point = with_vectors(dim, [&](auto zero) {
     using V = decltype(zero);
     return to_values(interpolate(coords.coords, to_vec<V>(a), to_vec<V>(b), to_vec<V>(c)), dim);

@@ -14,20 +14,20 @@ std::string format_number(double x) {
 namespace {
 
 std::string describe_range(Range r) {
-  return std::string(r.min_open ? "(" : "[") + format_number(r.min) + ", " +
-         format_number(r.max) + "]";
+  return std::string(r.min_open ? "(" : "[") + format_number(r.min) + ", " + format_number(r.max) +
+         "]";
 }
 
-const char* type_name(const Json& v) {
-  return v.type_name();
-}
+const char* type_name(const Json& v) { return v.type_name(); }
 
 // Line and column (both from 1) of a byte offset, for syntax errors.
 std::pair<std::size_t, std::size_t> line_column(std::string_view text, std::size_t byte) {
   std::size_t line = 1, column = 1;
   for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') ++line, column = 1;
-    else ++column;
+    if (text[i] == '\n')
+      ++line, column = 1;
+    else
+      ++column;
   }
   return {line, column};
 }
@@ -73,7 +73,8 @@ class DuplicateKeyCheck {
 
   std::string pointer() const {
     std::string p;
-    for (const PathLevel& f : path_levels_) p = f.is_object ? child_pointer(p, f.key) : child_pointer(p, f.index);
+    for (const PathLevel& f : path_levels_)
+      p = f.is_object ? child_pointer(p, f.key) : child_pointer(p, f.index);
     return p;
   }
 
@@ -104,9 +105,12 @@ Json parse_json_strictly(std::string_view text, const std::string& source) {
 std::string child_pointer(const std::string& pointer, std::string_view key) {
   std::string escaped;
   for (char c : key) {
-    if (c == '~') escaped += "~0";
-    else if (c == '/') escaped += "~1";
-    else escaped += c;
+    if (c == '~')
+      escaped += "~0";
+    else if (c == '/')
+      escaped += "~1";
+    else
+      escaped += c;
   }
   return pointer + "/" + escaped;
 }
@@ -117,8 +121,7 @@ std::string child_pointer(const std::string& pointer, std::size_t index) {
 
 ObjectReader::ObjectReader(const Json& value, std::string pointer, ReadContext& context)
     : value_(value), pointer_(std::move(pointer)), context_(context) {
-  if (!value_.is_object())
-    fail_here(std::string("expected an object, found ") + type_name(value_));
+  if (!value_.is_object()) fail_here(std::string("expected an object, found ") + type_name(value_));
 }
 
 bool ObjectReader::has(std::string_view key) const { return value_.contains(key); }
@@ -215,7 +218,8 @@ std::optional<Color> ObjectReader::color(std::string_view key) {
   if (v->is_number()) {
     double x = v->get<double>();
     // 3.4e38 is about the largest float: beyond it the colour would become infinite.
-    if (!(x >= 0) || !(x <= 3.4e38)) fail(key, format_number(x) + " is not a colour value in [0, 3.4e38]");
+    if (!(x >= 0) || !(x <= 3.4e38))
+      fail(key, format_number(x) + " is not a colour value in [0, 3.4e38]");
     return splat<Color>(float(x));
   }
   Color c = read_triple<Color>(*this, key, *v);
@@ -225,13 +229,16 @@ std::optional<Color> ObjectReader::color(std::string_view key) {
 }
 
 void ObjectReader::ignore(std::string_view key, std::string_view why) {
-  if (get(key)) context_.warnings->push_back(context_.source + " " + pointer_of(key) + ": ignored, " + std::string(why));
+  if (get(key))
+    context_.warnings->push_back(context_.source + " " + pointer_of(key) + ": ignored, " +
+                                 std::string(why));
 }
 
 void ObjectReader::finish() {
   for (const auto& [key, _] : value_.items())
     if (!known_.contains(key))
-      context_.warnings->push_back(context_.source + " " + pointer_of(key) + ": unknown key, ignored");
+      context_.warnings->push_back(context_.source + " " + pointer_of(key) +
+                                   ": unknown key, ignored");
 }
 
 }  // namespace phong::json_detail

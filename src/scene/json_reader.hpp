@@ -24,7 +24,7 @@ struct InputError : std::runtime_error {
 };
 
 struct ReadContext {
-  std::string source;                 // file name, for messages
+  std::string source;  // file name, for messages
   std::vector<std::string>* warnings;
 };
 

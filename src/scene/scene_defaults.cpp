@@ -51,9 +51,9 @@ std::string scene_defaults_json() {
                 {"height", s.image.height},
                 {"background", triple(s.image.background)},
                 {"samples", s.image.samples}};
-  j["camera"] = {{"eye", triple(s.camera.eye)},       {"target", triple(s.camera.target)},
-                 {"up", triple(s.camera.up)},         {"fov_y_deg", number(s.camera.fov_y_deg)},
-                 {"near", number(s.camera.near)},     {"far", number(s.camera.far)}};
+  j["camera"] = {{"eye", triple(s.camera.eye)},   {"target", triple(s.camera.target)},
+                 {"up", triple(s.camera.up)},     {"fov_y_deg", number(s.camera.fov_y_deg)},
+                 {"near", number(s.camera.near)}, {"far", number(s.camera.far)}};
   j["shading"] = name_of(s.shading);
   j["cull"] = name_of(s.cull);
   // The rules beyond the profile are the profile's (profile_options).

@@ -46,7 +46,8 @@ void read_image(ObjectReader& r, ImageSettings& image, const SceneLimits& limits
   constexpr Range kSide{1, double(kMaxImageSide)};
   image.width = r.integer("width", kSide).value_or(image.width);
   image.height = r.integer("height", kSide).value_or(image.height);
-  if (auto problem = find_pixel_limit_problem(image.width, image.height, limits)) r.fail_here(*problem);
+  if (auto problem = find_pixel_limit_problem(image.width, image.height, limits))
+    r.fail_here(*problem);
   image.background = r.color("background").value_or(image.background);
   image.samples = r.integer("samples", {1, double(limits.max_samples)}).value_or(image.samples);
   r.finish();
@@ -68,9 +69,9 @@ void read_camera(ObjectReader& r, Camera& camera) {
   if (forward == Vec3{}) r.fail("target", "is the same point as eye");
   const Vec3 view = normalize_or_zero(forward);  // as look_at computes it
   if (!all_finite(view) || view == Vec3{}) {
-    const double distance = std::hypot(double(camera.target.x) - camera.eye.x,
-                                       double(camera.target.y) - camera.eye.y,
-                                       double(camera.target.z) - camera.eye.z);
+    const double distance =
+        std::hypot(double(camera.target.x) - camera.eye.x, double(camera.target.y) - camera.eye.y,
+                   double(camera.target.z) - camera.eye.z);
     r.fail("target", "is " + json_detail::format_number(distance) +
                          " from eye; a camera aims across distances of about 1e-22 to 1e19 only");
   }
@@ -83,7 +84,8 @@ void read_camera(ObjectReader& r, Camera& camera) {
   const Mat4 view_matrix = look_at(camera.eye, camera.target, camera.up);
   for (int row = 0; row < 3; ++row)
     if (!std::isfinite(view_matrix(row, 3)))
-      r.fail("eye", "is too far from the origin: its distance along a view axis leaves float's range");
+      r.fail("eye",
+             "is too far from the origin: its distance along a view axis leaves float's range");
   r.finish();
 }
 
@@ -155,8 +157,8 @@ Light read_light(ObjectReader& r) {
   if (light.type == LightType::spot) {
     if (auto cutoff = r.number("cutoff_deg", {0, 180})) {
       if (*cutoff > 90 && *cutoff != 180)
-        r.fail("cutoff_deg", json_detail::format_number(*cutoff) +
-                                 " is outside [0,90] and is not 180");
+        r.fail("cutoff_deg",
+               json_detail::format_number(*cutoff) + " is outside [0,90] and is not 180");
       light.cos_cutoff = cos_deg(float(*cutoff));
     }
     light.spot_exponent = float(r.number("exponent", {0, 128}).value_or(0));
@@ -187,8 +189,8 @@ Transform read_transform(ObjectReader& r) {
   return t;
 }
 
-ObjectSpec read_object(ObjectReader& r, const std::filesystem::path& base_dir,
-                       const Scene& scene, const SceneLimits& limits) {
+ObjectSpec read_object(ObjectReader& r, const std::filesystem::path& base_dir, const Scene& scene,
+                       const SceneLimits& limits) {
   ObjectSpec object;
   object.pointer = r.pointer();
   bool has_mesh = r.has("mesh"), has_primitive = r.has("primitive");
@@ -200,7 +202,8 @@ ObjectSpec read_object(ObjectReader& r, const std::filesystem::path& base_dir,
     object.source = MeshFileSpec{base_dir / path};
   } else {
     PrimitiveSpec p;
-    p.kind = read_enum(r, "primitive", parse_primitive, "plane, cube, sphere, torus, teapot", p.kind);
+    p.kind =
+        read_enum(r, "primitive", parse_primitive, "plane, cube, sphere, torus, teapot", p.kind);
     p.size = float(r.number("size", kPositive).value_or(p.size));
     p.radius = float(r.number("radius", kPositive).value_or(p.radius));
     p.minor_radius = float(r.number("minor_radius", kPositive).value_or(p.minor_radius));
@@ -264,8 +267,8 @@ Result<Scene> parse_scene(std::string_view text, const std::string& name,
     }
     for_each_element(r, "lights", [&](const Json& v, const std::string& pointer) {
       if (scene.lights.size() >= std::size_t(limits.max_lights))
-        throw InputError(name + " " + pointer + ": more than " +
-                         std::to_string(limits.max_lights) + " lights");
+        throw InputError(name + " " + pointer + ": more than " + std::to_string(limits.max_lights) +
+                         " lights");
       ObjectReader lr(v, pointer, context);
       scene.lights.push_back(read_light(lr));
     });
@@ -281,10 +284,12 @@ Result<Scene> parse_scene(std::string_view text, const std::string& name,
   return scene;
 }
 
-std::optional<std::string> find_pixel_limit_problem(int width, int height, const SceneLimits& limits) {
+std::optional<std::string> find_pixel_limit_problem(int width, int height,
+                                                    const SceneLimits& limits) {
   if (std::int64_t(width) * height <= limits.max_pixels) return std::nullopt;
-  std::string problem = std::to_string(width) + "x" + std::to_string(height) + " is more than the limit of " +
-                        std::to_string(limits.max_pixels) + " pixels";
+  std::string problem = std::to_string(width) + "x" + std::to_string(height) +
+                        " is more than the limit of " + std::to_string(limits.max_pixels) +
+                        " pixels";
   if (!limits.max_pixels_option.empty())
     problem += " (raise it with " + std::string(limits.max_pixels_option) + ")";
   return problem;

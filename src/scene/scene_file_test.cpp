@@ -51,7 +51,7 @@ TEST(SceneFile, LoadsTheRendererIssueExampleAsWritten) {
   EXPECT_EQ(s.image.samples, 4);
   EXPECT_EQ(s.shading, ShadingMode::phong);
   ASSERT_EQ(s.materials.size(), 2u);
-  EXPECT_EQ(s.materials[0].name, "red_plastic");  // file order is kept
+  EXPECT_EQ(s.materials[0].name, "red_plastic");                          // file order is kept
   EXPECT_EQ(s.materials[1].material.ambient, (Color{0.2f, 0.2f, 0.2f}));  // default
   ASSERT_EQ(s.lights.size(), 3u);
   EXPECT_EQ(s.lights[0].type, LightType::directional);
@@ -82,9 +82,10 @@ TEST(SceneFile, AcceptsCutoffNinetyAndOneEighty) {
 }
 
 TEST(SceneFile, RejectsAllZeroAttenuation) {
-  EXPECT_EQ(error_of(R"({"lights": [{"type": "point", "attenuation":
+  EXPECT_EQ(
+      error_of(R"({"lights": [{"type": "point", "attenuation":
                          {"constant": 0, "linear": 0, "quadratic": 0}}]})"),
-            "scene.json /lights/0/attenuation: constant, linear and quadratic are all 0, so S = 1/0");
+      "scene.json /lights/0/attenuation: constant, linear and quadratic are all 0, so S = 1/0");
 }
 
 TEST(SceneFile, RejectsNegativeColoursAndNamesTheChannel) {
@@ -169,9 +170,10 @@ TEST(SceneFile, NamesTheDistanceWhenTheCameraAimsBeyondWhatFloatCanNormalise) {
 TEST(SceneFile, RefusesAnEyeWhoseViewTranslationLeavesFloatRange) {
   // Each coordinate is a float and the target is 1 away, but the eye's distance along the
   // view's up axis, 0.71 * (3e38 + 3e38), is not a float.
-  EXPECT_EQ(error_of(R"({"camera": {"eye": [3e38,3e38,0], "target": [3e38,3e38,-1], "up": [1,1,0]}})"),
-            "scene.json /camera/eye: is too far from the origin: its distance along a view axis "
-            "leaves float's range");
+  EXPECT_EQ(
+      error_of(R"({"camera": {"eye": [3e38,3e38,0], "target": [3e38,3e38,-1], "up": [1,1,0]}})"),
+      "scene.json /camera/eye: is too far from the origin: its distance along a view axis "
+      "leaves float's range");
   auto r = parse(R"({"camera": {"eye": [3e38,0,0], "target": [3e38,0,-1]}})");
   EXPECT_TRUE(r) << "one large coordinate stays in range: " << r.error().message;
 }
@@ -243,7 +245,8 @@ TEST(Teapot, IsBuiltFromItsBezierPatchesWithTheLidFacingUp) {
   auto world = build_world(scene.value());
   ASSERT_TRUE(world) << world.error().message;
   const TriangleMesh& m = world.value().mesh;
-  EXPECT_EQ(m.triangle_count(), 32u * 8 * 8 * 2 - 64);  // 32 patches of 8 x 8 cells, poles collapsed
+  EXPECT_EQ(m.triangle_count(),
+            32u * 8 * 8 * 2 - 64);  // 32 patches of 8 x 8 cells, poles collapsed
   Bounds b = bounds_of(m);
   EXPECT_NEAR(b.min.y, 0.0f, 1e-4f);
   EXPECT_NEAR(b.max.y, 2.0f, 1e-4f);
@@ -372,8 +375,8 @@ TEST(MeshFiles, KeepsAtMostItsLimitTheLeastRecentlyUsedGoingFirst) {
 
 TEST(MeshFiles, KeepsNoFailedRead) {
   MeshFiles files;
-  const std::filesystem::path missing =
-      std::filesystem::temp_directory_path() / ("phong_late_model_" + std::to_string(getpid()) + ".obj");
+  const std::filesystem::path missing = std::filesystem::temp_directory_path() /
+                                        ("phong_late_model_" + std::to_string(getpid()) + ".obj");
   std::filesystem::remove(missing);
   ASSERT_FALSE(files.read(missing, {}));
   std::ofstream(missing) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
@@ -388,10 +391,12 @@ TEST(MeshFiles, KeepsNoFailedRead) {
 TEST(SceneDefaults, AreWhatTheReaderFallsBackOn) {
   using nlohmann::json;
   const json d = json::parse(scene_defaults_json());
-  json scene = {{"image", d["image"]},   {"camera", d["camera"]},     {"shading", d["shading"]},
-                {"cull", d["cull"]},     {"lighting", d["lighting"]}, {"materials", {{"m", d["material"]}}},
+  json scene = {{"image", d["image"]},       {"camera", d["camera"]},
+                {"shading", d["shading"]},   {"cull", d["cull"]},
+                {"lighting", d["lighting"]}, {"materials", {{"m", d["material"]}}},
                 {"lights", json::array()}};
-  for (const char* type : {"directional", "point", "spot"}) scene["lights"].push_back(d["lights"][type]);
+  for (const char* type : {"directional", "point", "spot"})
+    scene["lights"].push_back(d["lights"][type]);
   json object = d["object"];
   object["primitive"] = "torus";
   object["material"] = "m";

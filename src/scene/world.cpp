@@ -110,7 +110,8 @@ Result<const LoadedMesh*> MeshFiles::read(const std::filesystem::path& path,
   // Size and time before the read: a file changed during the read then differs next time.
   std::error_code size_error, time_error;
   const std::uintmax_t size = std::filesystem::file_size(path, size_error);
-  const std::filesystem::file_time_type modified = std::filesystem::last_write_time(path, time_error);
+  const std::filesystem::file_time_type modified =
+      std::filesystem::last_write_time(path, time_error);
   const bool known = !size_error && !time_error;
   if (auto it = read_.find(key); it != read_.end()) {
     if (known && it->second.size == size && it->second.modified == modified &&
@@ -152,7 +153,8 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
     } else if (auto* data = std::get_if<MeshDataSpec>(&object.source)) {
       if (!data->mesh) return Error{scene.file.string() + " " + object.pointer + "/mesh: no mesh"};
       if (auto problem = find_mesh_data_problem(*data->mesh))
-        return Error{scene.file.string() + " " + object.pointer + "/mesh (" + data->label + "): " + *problem};
+        return Error{scene.file.string() + " " + object.pointer + "/mesh (" + data->label +
+                     "): " + *problem};
       mesh = *data->mesh;
     } else {
       auto made = make_primitive(std::get<PrimitiveSpec>(object.source));
@@ -167,7 +169,8 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
     if (mesh.normals.empty()) generate_normals(mesh, object.crease_angle_deg);
 
     // Materials: the scene's override, else the file's own, else the default.
-    VertexColors vc = mesh.colors.empty() ? VertexColors::ignored : VertexColors::ambient_and_diffuse;
+    VertexColors vc =
+        mesh.colors.empty() ? VertexColors::ignored : VertexColors::ambient_and_diffuse;
     std::vector<SurfaceMaterial> materials;
     std::vector<std::string> names;
     if (object.material) {
@@ -213,7 +216,8 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
       std::uint32_t local = mesh.triangle_materials.empty() ? 0 : mesh.triangle_materials[t];
       out.triangle_materials.push_back(material_base + local);
     }
-    world.materials.insert(world.materials.end(), object_materials[i].begin(), object_materials[i].end());
+    world.materials.insert(world.materials.end(), object_materials[i].begin(),
+                           object_materials[i].end());
     world.material_names.insert(world.material_names.end(), object_material_names[i].begin(),
                                 object_material_names[i].end());
   }

@@ -47,14 +47,17 @@ Result<ContactSheet> ContactSheet::create(const SheetLayout& layout, const Sheet
 }
 
 ContactSheet::ContactSheet(SheetLayout layout, LabelFont font, const SheetOptions& options)
-    : layout_(layout), font_(std::move(font)), text_(options.text),
+    : layout_(layout),
+      font_(std::move(font)),
+      text_(options.text),
       image_(layout.width, layout.height, options.background) {}
 
 void ContactSheet::place(int index, const Image& frame, const std::vector<std::string>& labels) {
   Image cell = shrink_image(frame, layout_.shrink);
   int x0 = layout_.cell_x(index), y0 = layout_.cell_y(index);
   for (int y = 0; y < std::min(cell.height, layout_.cell_height); ++y)
-    for (int x = 0; x < std::min(cell.width, layout_.cell_width); ++x) image_.at(x0 + x, y0 + y) = cell.at(x, y);
+    for (int x = 0; x < std::min(cell.width, layout_.cell_width); ++x)
+      image_.at(x0 + x, y0 + y) = cell.at(x, y);
   // Baselines leave room for descenders under each line.
   int baseline = y0 + layout_.cell_height + layout_.gap / 2 + layout_.font_pixels;
   for (std::size_t i = 0; i < labels.size() && int(i) < layout_.label_lines; ++i) {

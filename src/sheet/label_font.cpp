@@ -27,7 +27,11 @@ std::vector<char32_t> decode_utf8(std::string_view text) {
   std::vector<char32_t> out;
   for (std::size_t i = 0; i < text.size();) {
     auto byte = static_cast<unsigned char>(text[i]);
-    int extra = byte < 0x80 ? 0 : (byte >> 5) == 6 ? 1 : (byte >> 4) == 14 ? 2 : (byte >> 3) == 30 ? 3 : -1;
+    int extra = byte < 0x80         ? 0
+                : (byte >> 5) == 6  ? 1
+                : (byte >> 4) == 14 ? 2
+                : (byte >> 3) == 30 ? 3
+                                    : -1;
     if (extra < 0 || i + std::size_t(extra) >= text.size()) {
       out.push_back(0xFFFD);
       ++i;
@@ -79,9 +83,11 @@ Result<LabelFont> LabelFont::open(const std::filesystem::path& file, int pixel_h
   auto face = std::make_unique<Face>();
   if (FT_Init_FreeType(&face->library) != 0) return Error{"FreeType failed to start"};
   if (FT_New_Face(face->library, file.c_str(), 0, &face->face) != 0)
-    return Error{file.string() + ": cannot open the label font (install fonts-dejavu-core, or pass --font FILE)"};
+    return Error{file.string() +
+                 ": cannot open the label font (install fonts-dejavu-core, or pass --font FILE)"};
   if (FT_Set_Pixel_Sizes(face->face, 0, FT_UInt(pixel_height)) != 0)
-    return Error{file.string() + ": the font has no " + std::to_string(pixel_height) + " pixel size"};
+    return Error{file.string() + ": the font has no " + std::to_string(pixel_height) +
+                 " pixel size"};
   face->pixel_height = pixel_height;
   return LabelFont(std::move(face));
 }
@@ -92,12 +98,14 @@ int LabelFont::text_width(std::string_view utf8) const {
   return lay_out(face_->face, utf8, FT_LOAD_DEFAULT, [](int, FT_GlyphSlot) {});
 }
 
-void LabelFont::draw(Image& image, int x, int baseline_y, std::string_view utf8, Color color) const {
+void LabelFont::draw(Image& image, int x, int baseline_y, std::string_view utf8,
+                     Color color) const {
   lay_out(face_->face, utf8, FT_LOAD_RENDER, [&](int pen, FT_GlyphSlot slot) {
     const FT_Bitmap& bitmap = slot->bitmap;
     for (unsigned row = 0; row < bitmap.rows; ++row)
       for (unsigned column = 0; column < bitmap.width; ++column) {
-        int px = x + pen + slot->bitmap_left + int(column), py = baseline_y - slot->bitmap_top + int(row);
+        int px = x + pen + slot->bitmap_left + int(column),
+            py = baseline_y - slot->bitmap_top + int(row);
         if (px < 0 || py < 0 || px >= image.width || py >= image.height) continue;
         float coverage = bitmap.buffer[row * unsigned(bitmap.pitch) + column] / 255.0f;
         Color& dst = image.at(px, py);

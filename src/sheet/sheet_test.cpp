@@ -69,7 +69,8 @@ TEST(LabelFont, FitKeepsTheEndOfALongLabel) {
 TEST(LabelFont, ReportsAMissingFile) {
   auto font = LabelFont::open("no-such-font.ttf", 14);
   ASSERT_FALSE(font);
-  EXPECT_NE(font.error().message.find("no-such-font.ttf: cannot open the label font"), std::string::npos);
+  EXPECT_NE(font.error().message.find("no-such-font.ttf: cannot open the label font"),
+            std::string::npos);
 }
 
 TEST(ContactSheet, LabelsEveryCell) {
@@ -77,13 +78,14 @@ TEST(ContactSheet, LabelsEveryCell) {
   SheetOptions options;
   auto sheet = ContactSheet::create(l, options);
   ASSERT_TRUE(sheet) << sheet.error().message;
-  for (int i = 0; i < 4; ++i) sheet.value().place(i, Image(64, 48, {1, 0, 0}), {"v = " + std::to_string(i)});
+  for (int i = 0; i < 4; ++i)
+    sheet.value().place(i, Image(64, 48, {1, 0, 0}), {"v = " + std::to_string(i)});
   const Image& img = sheet.value().image();
   for (int i = 0; i < 4; ++i) {
     EXPECT_EQ(img.at(l.cell_x(i) + 10, l.cell_y(i) + 10).r, 1);
     int label_top = l.cell_y(i) + l.cell_height;
-    EXPECT_GT(ink_in(img, l.cell_x(i), label_top, l.cell_x(i) + l.cell_width, label_top + l.line_height + l.gap,
-                     options.background),
+    EXPECT_GT(ink_in(img, l.cell_x(i), label_top, l.cell_x(i) + l.cell_width,
+                     label_top + l.line_height + l.gap, options.background),
               20)
         << "cell " << i;
   }

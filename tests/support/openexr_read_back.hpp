@@ -33,8 +33,8 @@ struct ExrReadBack {
 inline ExrReadBack read_back_with_openexr(const std::filesystem::path& path) {
   Imf::InputFile in(path.c_str());
   const Imath::Box2i window = in.header().dataWindow();
-  ExrReadBack back{in.header(),
-                   Image(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1, {-7, -7, -7})};
+  ExrReadBack back{in.header(), Image(window.max.x - window.min.x + 1,
+                                      window.max.y - window.min.y + 1, {-7, -7, -7})};
   in.setFrameBuffer(rgb_slices(back.image));
   in.readPixels(window.min.y, window.max.y);
   return back;

@@ -241,7 +241,8 @@ void GlRenderer::draw(const DrawInput& input) {
     if (light.type == LightType::spot && light.cos_cutoff > -1) {
       GLfloat d[3] = {light.direction.x, light.direction.y, light.direction.z};
       glLightfv(id, GL_SPOT_DIRECTION, d);
-      glLightf(id, GL_SPOT_CUTOFF, float(std::acos(double(light.cos_cutoff)) * 180 / std::numbers::pi));
+      glLightf(id, GL_SPOT_CUTOFF,
+               float(std::acos(double(light.cos_cutoff)) * 180 / std::numbers::pi));
       glLightf(id, GL_SPOT_EXPONENT, light.spot_exponent);
     } else {
       glLightf(id, GL_SPOT_CUTOFF, 180);  // cutoff 180 is "not a spot"
@@ -255,7 +256,8 @@ void GlRenderer::draw(const DrawInput& input) {
   if (per_pixel) {
     glUseProgram(state_->program);
     glUniform1i(glGetUniformLocation(state_->program, "light_count"), light_count);
-    glUniform1i(glGetUniformLocation(state_->program, "local_viewer"), o.viewer == ViewerModel::local);
+    glUniform1i(glGetUniformLocation(state_->program, "local_viewer"),
+                o.viewer == ViewerModel::local);
     glUniform1i(glGetUniformLocation(state_->program, "two_sided"), o.sides == Sides::two);
   } else {
     glUseProgram(0);
@@ -282,7 +284,8 @@ void GlRenderer::draw(const DrawInput& input) {
            (mesh.triangle_materials.empty() || mesh.triangle_materials[run_end] == m))
       ++run_end;
     const SurfaceMaterial& sm = input.materials[m];
-    bool vertex_colors = sm.vertex_colors == VertexColors::ambient_and_diffuse && !mesh.colors.empty();
+    bool vertex_colors =
+        sm.vertex_colors == VertexColors::ambient_and_diffuse && !mesh.colors.empty();
     if (vertex_colors) {
       glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
       glEnable(GL_COLOR_MATERIAL);
@@ -298,10 +301,14 @@ void GlRenderer::draw(const DrawInput& input) {
       GLuint p = state_->program;
       glUniform1i(glGetUniformLocation(p, "color_material"), vertex_colors);
       const Material& mm = sm.material;
-      glUniform3f(glGetUniformLocation(p, "material_ambient"), mm.ambient.r, mm.ambient.g, mm.ambient.b);
-      glUniform3f(glGetUniformLocation(p, "material_diffuse"), mm.diffuse.r, mm.diffuse.g, mm.diffuse.b);
-      glUniform3f(glGetUniformLocation(p, "material_specular"), mm.specular.r, mm.specular.g, mm.specular.b);
-      glUniform3f(glGetUniformLocation(p, "material_emission"), mm.emissive.r, mm.emissive.g, mm.emissive.b);
+      glUniform3f(glGetUniformLocation(p, "material_ambient"), mm.ambient.r, mm.ambient.g,
+                  mm.ambient.b);
+      glUniform3f(glGetUniformLocation(p, "material_diffuse"), mm.diffuse.r, mm.diffuse.g,
+                  mm.diffuse.b);
+      glUniform3f(glGetUniformLocation(p, "material_specular"), mm.specular.r, mm.specular.g,
+                  mm.specular.b);
+      glUniform3f(glGetUniformLocation(p, "material_emission"), mm.emissive.r, mm.emissive.g,
+                  mm.emissive.b);
       glUniform1f(glGetUniformLocation(p, "material_shininess"), mm.shininess);
     }
     glDrawElements(GL_TRIANGLES, GLsizei((run_end - run_start) * 3), GL_UNSIGNED_INT,

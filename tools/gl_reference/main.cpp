@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
   if (!size.empty()) {
     auto parsed = parse_size_text(size);
     if (!parsed) {
-      std::fprintf(stderr, "phong_gl_reference: --size: \"%s\" is not WxH, e.g. 1920x1080\n", size.c_str());
+      std::fprintf(stderr, "phong_gl_reference: --size: \"%s\" is not WxH, e.g. 1920x1080\n",
+                   size.c_str());
       return 2;
     }
     std::tie(overrides.width, overrides.height) = *parsed;
@@ -58,7 +59,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (s.lights.size() > 8) {
-    std::fprintf(stderr, "phong_gl_reference: OpenGL has 8 lights; the scene has %zu\n", s.lights.size());
+    std::fprintf(stderr, "phong_gl_reference: OpenGL has 8 lights; the scene has %zu\n",
+                 s.lights.size());
     return 2;
   }
   auto frame = prepare_scene(std::move(s), OutputKind::fixed_point);

@@ -68,8 +68,8 @@ inline to_chars_result to_chars(char* first, char* last, float value) {
     int exponent = std::atoi(p + 1);
     std::string scientific = sign + mantissa.substr(0, 1) +
                              (mantissa.size() > 1 ? "." + mantissa.substr(1) : "") + "e" +
-                             (exponent < 0 ? "-" : "+") +
-                             (std::abs(exponent) < 10 ? "0" : "") + std::to_string(std::abs(exponent));
+                             (exponent < 0 ? "-" : "+") + (std::abs(exponent) < 10 ? "0" : "") +
+                             std::to_string(std::abs(exponent));
     std::string fixed;
     int n = int(mantissa.size());
     if (exponent >= 0) {

@@ -20,7 +20,8 @@ enum class ViewPreset { three_quarter, front, back, left, right, top, bottom, is
 
 std::optional<ViewPreset> parse_view_preset(std::string_view name);  // "front", "3/4" is not one
 const char* name_of(ViewPreset view);
-inline constexpr const char* kViewPresetNames = "three-quarter, front, back, left, right, top, bottom, iso";
+inline constexpr const char* kViewPresetNames =
+    "three-quarter, front, back, left, right, top, bottom, iso";
 
 // .obj, .ply or .stl, in any letter case: what load_mesh reads.
 bool is_model_path(const std::filesystem::path& path);
@@ -40,7 +41,8 @@ Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, flo
 
 // The scene as scene-file text (docs/scene-format.md): what --save-scene writes and what the
 // other functions parse. An empty mesh, or one with no extent, is an Error naming the file.
-Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh, const std::filesystem::path& model,
+Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
+                                        const std::filesystem::path& model,
                                         const ModelSceneOptions& options = {});
 Result<std::string> scene_text_for_model(const std::filesystem::path& model,
                                          const ModelSceneOptions& options = {},

@@ -29,6 +29,6 @@ CullMode cull_mode_of(CullFaces cull);
 // Builds the world (loading every model, or taking it from files when given) and the settings;
 // threads and AOVs stay at their defaults for the caller to set.
 Result<PreparedScene> prepare_scene(Scene scene, OutputKind output, const MeshLimits& limits = {},
-                         MeshFiles* files = nullptr);
+                                    MeshFiles* files = nullptr);
 
 }  // namespace phong

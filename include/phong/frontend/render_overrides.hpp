@@ -35,15 +35,15 @@ std::optional<std::pair<std::int64_t, std::int64_t>> parse_size_text(std::string
 
 // The first override that is out of range or unknown; nullopt when all are good.
 std::optional<Error> check_render_overrides(const RenderOverrides& overrides,
-                                           const SceneLimits& limits = {});
+                                            const SceneLimits& limits = {});
 
 // Checks the overrides, sets them in the image and shading, and checks the image's pixels
 // (its own width or height where the overrides leave it) against limits.max_pixels. Nothing
 // changes when it returns an Error.
 std::optional<Error> apply_render_overrides(const RenderOverrides& overrides, ImageSettings& image,
-                                           ShadingMode& shading, const SceneLimits& limits = {});
+                                            ShadingMode& shading, const SceneLimits& limits = {});
 inline std::optional<Error> apply_render_overrides(const RenderOverrides& overrides, Scene& scene,
-                                                  const SceneLimits& limits = {}) {
+                                                   const SceneLimits& limits = {}) {
   return apply_render_overrides(overrides, scene.image, scene.shading, limits);
 }
 

@@ -16,7 +16,8 @@ namespace phong {
 
 // The calls an atomic write makes, with POSIX meanings: -1 and errno on failure.
 struct FileCalls {
-  std::function<int(const char* path)> create;  // open(path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666)
+  std::function<int(const char* path)>
+      create;  // open(path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666)
   std::function<ssize_t(int fd, const void* data, std::size_t size)> write;
   std::function<int(int fd)> fsync;
   std::function<int(int fd)> close;
@@ -32,7 +33,8 @@ std::filesystem::path temporary_path_for(const std::filesystem::path& path);
 
 // Writes bytes to path atomically. On failure the target is untouched, the temporary is removed,
 // and the error is one line naming path and the system's reason ("...: No space left on device").
-Result<bool> write_atomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes,
+Result<bool> write_atomically(const std::filesystem::path& path,
+                              std::span<const std::uint8_t> bytes,
                               const FileCalls& calls = posix_file_calls());
 
 }  // namespace phong

@@ -13,13 +13,17 @@ struct ImageComparison {
   std::size_t pixels = 0;
   std::size_t coverage_mismatch = 0;  // covered in one image, background in the other
   std::size_t both_covered = 0;
-  std::size_t within_one = 0;         // of both_covered: every channel within 1/255
-  int largest_difference = 0;         // in 1/255 steps, over both_covered
-  double psnr_db = 0;                 // over all pixels, 8-bit; infinite when identical
-  Image difference;                   // |a - b| per channel, scaled by 16 so small errors show
+  std::size_t within_one = 0;  // of both_covered: every channel within 1/255
+  int largest_difference = 0;  // in 1/255 steps, over both_covered
+  double psnr_db = 0;          // over all pixels, 8-bit; infinite when identical
+  Image difference;            // |a - b| per channel, scaled by 16 so small errors show
 
-  double coverage_mismatch_share() const { return pixels ? double(coverage_mismatch) / double(pixels) : 0; }
-  double within_one_share() const { return both_covered ? double(within_one) / double(both_covered) : 1; }
+  double coverage_mismatch_share() const {
+    return pixels ? double(coverage_mismatch) / double(pixels) : 0;
+  }
+  double within_one_share() const {
+    return both_covered ? double(within_one) / double(both_covered) : 1;
+  }
 };
 
 // Without a background every pixel counts as covered in both. Images must be the same size.

@@ -8,8 +8,8 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <span>
 #include <memory>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -84,7 +84,8 @@ void to_unorm8(const float* in, std::uint8_t* out, std::size_t n);
 // image's memory traffic).
 struct Image8 {
   int width = 0, height = 0;
-  std::vector<std::uint8_t, UnfilledAllocator<std::uint8_t>> bytes;  // 3 per pixel, row-major, top row first
+  std::vector<std::uint8_t, UnfilledAllocator<std::uint8_t>>
+      bytes;  // 3 per pixel, row-major, top row first
 
   static Image8 unfilled(int w, int h) {
     Image8 image;
@@ -93,7 +94,9 @@ struct Image8 {
     return image;
   }
   std::uint8_t* row(int y) { return bytes.data() + std::size_t(y) * std::size_t(width) * 3; }
-  const std::uint8_t* row(int y) const { return bytes.data() + std::size_t(y) * std::size_t(width) * 3; }
+  const std::uint8_t* row(int y) const {
+    return bytes.data() + std::size_t(y) * std::size_t(width) * 3;
+  }
 };
 Image8 to_unorm8(const Image& image);
 
@@ -110,9 +113,11 @@ Result<bool> write_exr(const std::filesystem::path& path, const Image& image);
 // PNG or EXR by the path's extension (.png, .exr; case-insensitive).
 Result<bool> write_image(const std::filesystem::path& path, const Image& image,
                          PngDepth depth = PngDepth::eight);
-Result<bool> write_image(const std::filesystem::path& path, const Image& image, const WriteOptions& options);
+Result<bool> write_image(const std::filesystem::path& path, const Image& image,
+                         const WriteOptions& options);
 // An 8-bit image: PNG only, 8-bit (options.depth is ignored), the same file as its float source's.
-Result<bool> write_image(const std::filesystem::path& path, const Image8& image, const WriteOptions& options);
+Result<bool> write_image(const std::filesystem::path& path, const Image8& image,
+                         const WriteOptions& options);
 bool is_float_format(const std::filesystem::path& path);
 bool is_supported_image_path(const std::filesystem::path& path);
 

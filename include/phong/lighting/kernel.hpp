@@ -31,11 +31,13 @@ inline constexpr std::array<SimdTargetName, 4> kSimdTargets{{{SimdTarget::scalar
                                                              {SimdTarget::sse4, "sse4"},
                                                              {SimdTarget::avx2, "avx2"},
                                                              {SimdTarget::avx512, "avx512"}}};
-static_assert([] {
-  for (std::size_t i = 0; i < kSimdTargets.size(); ++i)
-    if (kSimdTargets[i].target != SimdTarget(i + 1)) return false;
-  return true;
-}(), "kSimdTargets lists the SimdTargets after automatic, in the enum's order");
+static_assert(
+    [] {
+      for (std::size_t i = 0; i < kSimdTargets.size(); ++i)
+        if (kSimdTargets[i].target != SimdTarget(i + 1)) return false;
+      return true;
+    }(),
+    "kSimdTargets lists the SimdTargets after automatic, in the enum's order");
 
 // kSimdTargets' names, or "automatic".
 const char* simd_target_name(SimdTarget target);
@@ -84,8 +86,8 @@ struct LightingKernel {
   SimdTarget target;
   int lanes;
   void (*shade_points)(const PointArrays& points, std::size_t count, const Eye& eye,
-                       const Material& m, std::span<const Light> lights,
-                       const LightingOptions& o, const ShadedArrays& out);
+                       const Material& m, std::span<const Light> lights, const LightingOptions& o,
+                       const ShadedArrays& out);
 };
 
 // The kernel of a target (resolved first: automatic, or one this processor cannot run, gives

@@ -19,23 +19,23 @@ struct Attenuation {
 
 struct Light {
   LightType type = LightType::point;
-  Vec3 position{};               // point and spot lights
-  Vec3 direction{0, 0, -1};      // unit; directional and spot lights
-  Color ambient{0, 0, 0};        // I_a
-  Color diffuse{1, 1, 1};        // I_d
-  Color specular{1, 1, 1};       // I_s
-  Attenuation attenuation{};     // ignored for directional lights (S = 1 at infinity)
-  float cos_cutoff = -1;         // spot: cos psi; -1 is psi = 180 degrees, i.e. no cone
-  float spot_exponent = 0;       // spot: c >= 0; 0 is a hard-edged cone of constant brightness
+  Vec3 position{};            // point and spot lights
+  Vec3 direction{0, 0, -1};   // unit; directional and spot lights
+  Color ambient{0, 0, 0};     // I_a
+  Color diffuse{1, 1, 1};     // I_d
+  Color specular{1, 1, 1};    // I_s
+  Attenuation attenuation{};  // ignored for directional lights (S = 1 at infinity)
+  float cos_cutoff = -1;      // spot: cos psi; -1 is psi = 180 degrees, i.e. no cone
+  float spot_exponent = 0;    // spot: c >= 0; 0 is a hard-edged cone of constant brightness
 };
 
 // OpenGL's default material (OpenGL 2.1, table 6.10); the notes give none.
 struct Material {
-  Color ambient{0.2f, 0.2f, 0.2f};   // rho_a
-  Color diffuse{0.8f, 0.8f, 0.8f};   // rho_d
-  Color specular{0, 0, 0};           // rho_s
-  Color emissive{0, 0, 0};           // I_e
-  float shininess = 0;               // f >= 0
+  Color ambient{0.2f, 0.2f, 0.2f};  // rho_a
+  Color diffuse{0.8f, 0.8f, 0.8f};  // rho_d
+  Color specular{0, 0, 0};          // rho_s
+  Color emissive{0, 0, 0};          // I_e
+  float shininess = 0;              // f >= 0
 };
 
 // How a material meets per-vertex colours (OBJ "v x y z r g b", PLY red/green/blue): as
@@ -47,15 +47,18 @@ struct SurfaceMaterial {
   VertexColors vertex_colors = VertexColors::ignored;
 };
 
-enum class SpecularModel { blinn, phong };             // max(0,h.n)^f, or max(0,r.v)^f
-enum class Fresnel { none, schlick, schlick_view };    // rho_s, or Schlick with beta from l.n or v.n
-enum class SpotOnAmbient { no, yes };                  // A_i = 1 (the notes) or A_i = SP_i (OpenGL)
-enum class ConeEdge { inclusive, exclusive };          // -l.s >= cos psi (spec) or > (Mesa)
-enum class ViewerModel { local, infinite };            // v = normalize(eye - x), or constant
-enum class Sides { one, two };                         // two: back faces lit with the flipped normal
-enum class ColorClamp { unit, none };                  // clamp the result to [0,1], or keep it
-enum class FlatSource { centroid, last_vertex };       // flat: lit at the centroid with the face
-                                                       // normal, or OpenGL's provoking vertex
+enum class SpecularModel { blinn, phong };           // max(0,h.n)^f, or max(0,r.v)^f
+enum class Fresnel { none, schlick, schlick_view };  // rho_s, or Schlick with beta from l.n or v.n
+enum class SpotOnAmbient { no, yes };                // A_i = 1 (the notes) or A_i = SP_i (OpenGL)
+enum class ConeEdge { inclusive, exclusive };        // -l.s >= cos psi (spec) or > (Mesa)
+enum class ViewerModel { local, infinite };          // v = normalize(eye - x), or constant
+enum class Sides { one, two };                       // two: back faces lit with the flipped normal
+enum class ColorClamp { unit, none };                // clamp the result to [0,1], or keep it
+enum class FlatSource {
+  centroid,
+  last_vertex
+};  // flat: lit at the centroid with the face
+    // normal, or OpenGL's provoking vertex
 
 struct LightingOptions {
   SpecularModel specular = SpecularModel::blinn;

@@ -43,8 +43,10 @@ namespace simd::PHONG_SIMD_TARGET {
 // (triangle ids) and bytes (4 N of them: N packed 8-bit colours). N is also 2 for the vertex
 // stage and setup, which work half a register of doubles at a time. Spelled out per N: a
 // vector_size that depends on a template parameter is not accepted by GCC 12.
-template <int N> struct LaneVectors;
-template <> struct LaneVectors<2> {
+template <int N>
+struct LaneVectors;
+template <>
+struct LaneVectors<2> {
   typedef float Float __attribute__((vector_size(8)));
   typedef double Double __attribute__((vector_size(16)));
   typedef std::int32_t Int32 __attribute__((vector_size(8)));
@@ -52,7 +54,8 @@ template <> struct LaneVectors<2> {
   typedef std::int64_t Int64 __attribute__((vector_size(16)));
   typedef std::uint8_t Bytes __attribute__((vector_size(8)));
 };
-template <> struct LaneVectors<4> {
+template <>
+struct LaneVectors<4> {
   typedef float Float __attribute__((vector_size(16)));
   typedef double Double __attribute__((vector_size(32)));
   typedef std::int32_t Int32 __attribute__((vector_size(16)));
@@ -60,7 +63,8 @@ template <> struct LaneVectors<4> {
   typedef std::int64_t Int64 __attribute__((vector_size(32)));
   typedef std::uint8_t Bytes __attribute__((vector_size(16)));
 };
-template <> struct LaneVectors<8> {
+template <>
+struct LaneVectors<8> {
   typedef float Float __attribute__((vector_size(32)));
   typedef double Double __attribute__((vector_size(64)));
   typedef std::int32_t Int32 __attribute__((vector_size(32)));
@@ -68,7 +72,8 @@ template <> struct LaneVectors<8> {
   typedef std::int64_t Int64 __attribute__((vector_size(64)));
   typedef std::uint8_t Bytes __attribute__((vector_size(32)));
 };
-template <> struct LaneVectors<16> {
+template <>
+struct LaneVectors<16> {
   typedef float Float __attribute__((vector_size(64)));
   typedef double Double __attribute__((vector_size(128)));
   typedef std::int32_t Int32 __attribute__((vector_size(64)));
@@ -164,7 +169,9 @@ struct Lanes {
 
   friend Lanes sqrt(Lanes a) {
 #if defined(__AVX512F__)
-    if constexpr (N == 16) return Lanes(Raw(_mm512_maskz_sqrt_ps(0xffff, __m512(a.v))));  // not _mm512_sqrt_ps: GCC 12 warns about its undefined source
+    if constexpr (N == 16)
+      return Lanes(Raw(_mm512_maskz_sqrt_ps(
+          0xffff, __m512(a.v))));  // not _mm512_sqrt_ps: GCC 12 warns about its undefined source
 #endif
 #if defined(__AVX__)
     if constexpr (N == 8) return Lanes(Raw(_mm256_sqrt_ps(__m256(a.v))));
@@ -238,7 +245,9 @@ struct LanePair {
     return {select(m.low, a.low, b.low), select(m.high, a.high, b.high)};
   }
   friend LanePair sqrt(LanePair a) { return {sqrt(a.low), sqrt(a.high)}; }
-  friend LanePair pow_each(LanePair x, float f) { return {pow_each(x.low, f), pow_each(x.high, f)}; }
+  friend LanePair pow_each(LanePair x, float f) {
+    return {pow_each(x.low, f), pow_each(x.high, f)};
+  }
 };
 
 }  // namespace simd::PHONG_SIMD_TARGET

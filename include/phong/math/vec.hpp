@@ -153,8 +153,7 @@ inline V normalize_or_zero(const V& a) {
   if constexpr (std::is_floating_point_v<ScalarOf<V>>)
     return len > 0 ? a / len : V{};
   else  // lanes compute both sides: divide the zero-length ones by 1, not by 0
-    return select(len > ScalarOf<V>(0), a / select(len > ScalarOf<V>(0), len, ScalarOf<V>(1)),
-                  V{});
+    return select(len > ScalarOf<V>(0), a / select(len > ScalarOf<V>(0), len, ScalarOf<V>(1)), V{});
 }
 
 template <FloatVector V>

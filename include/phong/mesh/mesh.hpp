@@ -20,8 +20,8 @@ struct MeshMaterial {
 
 struct TriangleMesh {
   std::vector<Vec3> positions;
-  std::vector<Vec3> normals;   // empty (to be generated) or one per position
-  std::vector<Color> colors;   // empty or one per position: per-vertex diffuse and ambient
+  std::vector<Vec3> normals;  // empty (to be generated) or one per position
+  std::vector<Color> colors;  // empty or one per position: per-vertex diffuse and ambient
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<std::uint32_t> triangle_materials;  // empty or one per triangle, into materials
   std::vector<MeshMaterial> materials;            // the file's own (MTL), if any
@@ -52,9 +52,9 @@ void weld_identical_positions(TriangleMesh& mesh);
 void transform_mesh(TriangleMesh& mesh, const Mat4& world_from_object);
 
 // Built-in primitives, centred on the origin.
-TriangleMesh make_plane(float size, int segments);          // in y = 0, facing +y
-TriangleMesh make_cube(float size);                         // flat faces
-TriangleMesh make_sphere(float radius, int segments);       // segments around, segments/2 rings
+TriangleMesh make_plane(float size, int segments);     // in y = 0, facing +y
+TriangleMesh make_cube(float size);                    // flat faces
+TriangleMesh make_sphere(float radius, int segments);  // segments around, segments/2 rings
 TriangleMesh make_torus(float radius, float minor_radius, int segments);  // around +y
 
 }  // namespace phong

@@ -42,8 +42,8 @@ bool select_aov(AovSelection& selection, std::string_view name);
 
 // The widest and tallest image, in pixels: up to it the rasterizer's edge coefficients fit 32
 // bits (2^24 sub-pixels a side: src/raster/pipeline.hpp). The one limit on a side: scene files,
-// --size, Python and the page check it (check_render_overrides, phong/frontend/render_overrides.hpp)
-// and their messages quote it.
+// --size, Python and the page check it (check_render_overrides,
+// phong/frontend/render_overrides.hpp) and their messages quote it.
 inline constexpr int kMaxImageSide = 65536;
 
 // How the colour image is kept: linear float (RenderOutput::color), or 8 bits a channel as an
@@ -53,7 +53,7 @@ enum class ColorFormat { linear_float, unorm8 };
 
 struct RenderSettings {
   int width = 640, height = 480;  // each 1 to kMaxImageSide (the front ends check it)
-  int samples = 1;  // per pixel; 1 is the pixel centre
+  int samples = 1;                // per pixel; 1 is the pixel centre
   Color background{};
   ShadingMode shading = ShadingMode::phong;
   CullMode cull = CullMode::none;
@@ -78,7 +78,8 @@ struct DrawInput {
 
 struct RenderStats {
   std::size_t triangles_in = 0;
-  std::size_t triangles_drawn = 0;  // after clipping (a clipped triangle counts its pieces) and culling
+  std::size_t triangles_drawn =
+      0;  // after clipping (a clipped triangle counts its pieces) and culling
   double seconds_vertices = 0, seconds_setup = 0, seconds_raster = 0;
   SimdTarget simd = SimdTarget::automatic;  // the lighting kernel the frame used
   // The mesh's triangles were drawn in an order with more locality than its own (the same
@@ -129,15 +130,15 @@ RenderOutput render(const DrawInput& input, const ProgressCallback& progress = {
 // What `phong explain` shows about one pixel centre.
 struct PixelProbe {
   bool covered = false;
-  std::uint32_t triangle = 0;                 // index into the mesh's triangles
-  std::array<float, 3> barycentric{};         // perspective-correct, of the original triangle
-  Vec3 position{}, normal{};                  // interpolated, world space (normal re-normalised)
+  std::uint32_t triangle = 0;          // index into the mesh's triangles
+  std::array<float, 3> barycentric{};  // perspective-correct, of the original triangle
+  Vec3 position{}, normal{};           // interpolated, world space (normal re-normalised)
   Facing facing = Facing::front;
-  float depth = 0;                            // window depth in [0, 1]
-  SurfaceMaterial material{};                 // interpolated (vertex colours applied)
-  std::array<Color, 3> vertex_colors{};       // Gouraud: the lit, clamped colours at the vertices
-  Color gouraud{};                            // Gouraud: their interpolation at the pixel
-  Color flat{};                               // flat: the triangle's colour
+  float depth = 0;                       // window depth in [0, 1]
+  SurfaceMaterial material{};            // interpolated (vertex colours applied)
+  std::array<Color, 3> vertex_colors{};  // Gouraud: the lit, clamped colours at the vertices
+  Color gouraud{};                       // Gouraud: their interpolation at the pixel
+  Color flat{};                          // flat: the triangle's colour
 };
 
 PixelProbe probe_pixel(const DrawInput& input, int x, int y);

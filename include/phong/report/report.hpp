@@ -21,20 +21,19 @@ std::string options_json(const LightingOptions& o, int indent = -1);
 
 // `phong shade --json`: every term at one point; material_name is shown as "material".
 std::string shade_json(const LightingBreakdown& b, std::span<const Light> lights,
-                       const LightingOptions& o, const std::string& material_name,
-                       int indent = -1);
+                       const LightingOptions& o, const std::string& material_name, int indent = -1);
 
 // What the renderer drew at one pixel centre and why: the probe of the rasterizer, the object
 // and material it belongs to, and the per-pixel lighting breakdown at the interpolated point.
 struct PixelExplanation {
   int x = 0, y = 0;
-  PixelProbe probe;                 // probe.covered false: the background shows
-  std::size_t object = 0;           // index into the scene's objects
-  std::string object_source;        // the model file, or "primitive sphere"
+  PixelProbe probe;           // probe.covered false: the background shows
+  std::size_t object = 0;     // index into the scene's objects
+  std::string object_source;  // the model file, or "primitive sphere"
   std::uint32_t triangle_in_object = 0;
   std::string material_name;
-  LightingBreakdown lighting;       // per-pixel lighting at the probe's point (Phong's colour)
-  Color drawn{};                    // what the shading mode drew there
+  LightingBreakdown lighting;  // per-pixel lighting at the probe's point (Phong's colour)
+  Color drawn{};               // what the shading mode drew there
 };
 
 // x, y: a pixel of the frame's image, row 0 at the top (checked by the caller).

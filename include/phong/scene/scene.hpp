@@ -57,7 +57,7 @@ LightingRules overlay(LightingRules base, const LightingRules& over, bool profil
 
 struct Transform {
   Vec3 translate{};
-  Vec3 rotate_deg{};   // applied x, then y, then z
+  Vec3 rotate_deg{};  // applied x, then y, then z
   Vec3 scale{1, 1, 1};
 };
 
@@ -65,10 +65,10 @@ enum class PrimitiveKind { plane, cube, sphere, torus, teapot };
 
 struct PrimitiveSpec {
   PrimitiveKind kind = PrimitiveKind::sphere;
-  float size = 1;          // plane: side length; cube: edge length; teapot: height
-  float radius = 1;        // sphere, torus (major radius)
+  float size = 1;              // plane: side length; cube: edge length; teapot: height
+  float radius = 1;            // sphere, torus (major radius)
   float minor_radius = 0.25f;  // torus
-  int segments = 32;       // tessellation around; rings follow from it
+  int segments = 32;           // tessellation around; rings follow from it
 };
 
 struct MeshFileSpec {
@@ -86,8 +86,8 @@ struct ObjectSpec {
   std::variant<MeshFileSpec, PrimitiveSpec, MeshDataSpec> source;
   std::optional<std::string> material;  // overrides the file's own materials
   Transform transform;
-  float crease_angle_deg = 60;          // for generated normals: sharper edges stay sharp
-  std::string pointer;                  // e.g. "/objects/2", for messages
+  float crease_angle_deg = 60;  // for generated normals: sharper edges stay sharp
+  std::string pointer;          // e.g. "/objects/2", for messages
 };
 
 struct NamedMaterial {
@@ -105,7 +105,7 @@ struct Scene {
   std::vector<NamedMaterial> materials;  // in file order
   std::vector<Light> lights;
   std::vector<ObjectSpec> objects;
-  std::vector<std::string> warnings;     // unknown keys and ignored fields, with their places
+  std::vector<std::string> warnings;  // unknown keys and ignored fields, with their places
 
   const Material* find_material(std::string_view name) const;
 };
@@ -124,7 +124,8 @@ struct SceneLimits {
 
 // The one message of an image over limits.max_pixels, the scene file's and the overrides':
 // "100000x100000 is more than the limit of 67108864 pixels (raise it with --max-pixels)".
-std::optional<std::string> find_pixel_limit_problem(int width, int height, const SceneLimits& limits);
+std::optional<std::string> find_pixel_limit_problem(int width, int height,
+                                                    const SceneLimits& limits);
 
 // The format's defaults (docs/scene-format.md) as one JSON object, from the values the reader
 // falls back on: "image", "camera", "shading", "cull", "lighting" (its profile: the rules are

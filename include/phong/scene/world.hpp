@@ -14,9 +14,9 @@
 namespace phong {
 
 struct World {
-  TriangleMesh mesh;                          // world space, unit normals, one material per triangle
-  std::vector<SurfaceMaterial> materials;     // indexed by mesh.triangle_materials
-  std::vector<std::string> material_names;    // for messages and the pixel probe
+  TriangleMesh mesh;                        // world space, unit normals, one material per triangle
+  std::vector<SurfaceMaterial> materials;   // indexed by mesh.triangle_materials
+  std::vector<std::string> material_names;  // for messages and the pixel probe
   std::vector<std::uint32_t> object_first_triangle;  // object i owns [first[i], first[i + 1])
   std::vector<std::string> warnings;
 

@@ -40,8 +40,8 @@ class LabelFont {
 };
 
 struct SheetOptions {
-  int columns = 0;         // 0: as many as the last varied value has (or about square)
-  int cell_width = 320;    // frames wider than this are shrunk by the smallest whole factor
+  int columns = 0;       // 0: as many as the last varied value has (or about square)
+  int cell_width = 320;  // frames wider than this are shrunk by the smallest whole factor
   std::filesystem::path font = default_label_font();
   Color background{0.12f, 0.12f, 0.13f};
   Color text{0.92f, 0.92f, 0.92f};
@@ -49,11 +49,11 @@ struct SheetOptions {
 
 struct SheetLayout {
   int cells = 0, columns = 1, rows = 1;
-  int shrink = 1;                   // frame pixels per cell pixel, each way
+  int shrink = 1;  // frame pixels per cell pixel, each way
   int cell_width = 0, cell_height = 0;
   int label_lines = 0, font_pixels = 0, line_height = 0;
-  int gap = 0;                      // between cells and around the sheet
-  int width = 0, height = 0;        // the whole sheet
+  int gap = 0;                // between cells and around the sheet
+  int width = 0, height = 0;  // the whole sheet
 
   int cell_x(int index) const { return gap + (index % columns) * (cell_width + gap); }
   int cell_y(int index) const {
@@ -61,8 +61,8 @@ struct SheetLayout {
   }
 };
 
-SheetLayout layout_sheet(int cells, int frame_width, int frame_height, int label_lines,
-                         int columns, int cell_width);
+SheetLayout layout_sheet(int cells, int frame_width, int frame_height, int label_lines, int columns,
+                         int cell_width);
 
 // Shrinks by a whole factor, each cell pixel the mean of the frame pixels it covers.
 Image shrink_image(const Image& frame, int factor);
