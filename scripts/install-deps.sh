@@ -11,7 +11,7 @@ packages=(
   libdeflate-dev zlib1g-dev
   glmark2-data assimp-testmodels povray-examples
   libfreetype-dev fonts-dejavu-core
-  clang-14 libclang-rt-14-dev llvm-14
+  clang-14 libclang-rt-14-dev llvm-14 clang-format-14
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-distributed
   openimageio-tools hyperfine
   emscripten chromium chromium-driver python3-selenium

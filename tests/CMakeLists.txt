@@ -45,3 +45,13 @@ endif()
 # optimised in every configuration, and checked with nm (cmake/simd_kernel_checks.cmake).
 include(${PROJECT_SOURCE_DIR}/cmake/simd_kernel_checks.cmake)
 phong_add_simd_kernel_symbol_test()
+
+# Every C++ file the repository holds is laid out as .clang-format says (clang-format 14, Debian
+# 12's; another version lays some lines out differently, so the check needs this one).
+find_program(PHONG_CLANG_FORMAT NAMES clang-format-14)
+find_program(PHONG_GIT NAMES git)
+if(PHONG_CLANG_FORMAT AND PHONG_GIT AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  add_test(NAME clang_format
+           COMMAND bash -c "'${PHONG_GIT}' ls-files -z '*.cpp' '*.hpp' '*.h' | xargs -0 '${PHONG_CLANG_FORMAT}' --dry-run --Werror"
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
