@@ -107,12 +107,22 @@ TEST(CliRender, WritesTheFloatFrameThePngIsRoundedFrom) {
   EXPECT_GT(drawn, width * height / 4);  // a frame, not a blank
 }
 
-TEST(CliRender, FailsCleanlyAndLeavesNoFileWhenTheOutputCannotBeWritten) {
-  fs::path out = temp("no_such_folder/out.png");
-  RunResult r = run_phong("render -q -o " + out.string() + " --size 32x32");
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("out.png"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(out.parent_path()));
+TEST(CliRender, RefusesAnOutputItCouldNotWriteBeforeRendering) {
+  // A frame that would take minutes: the only way out with exit 2 is the check before the
+  // render (a write that fails after it exits 1).
+  const fs::path missing = temp("no_such_folder");
+  fs::path out = missing / "out.png";
+  RunResult r = run_phong("render -q -o " + out.string() + " --size 8192x8192 --samples 64");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "phong: -o: cannot write \"" + out.string() + "\": " + missing.string() +
+                       ": No such file or directory\n");
+  EXPECT_FALSE(fs::exists(missing));
+  // A file where the folder should be.
+  const fs::path file = temp("a_file");
+  std::ofstream(file) << "x";
+  r = run_phong("render -q -o " + (file / "out.png").string() + " --size 32x32");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(file.string() + ": Not a directory"), std::string::npos) << r.err;
 }
 
 TEST(CliRender, RejectsBadArgumentsWithExitTwo) {

@@ -1,6 +1,7 @@
 #include "phong/image/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -17,6 +18,20 @@ std::string reason(int error) { return std::generic_category().message(error); }
 Result<bool> failure(const std::filesystem::path& path, const std::string& what, int error) {
   return Error{path.string() + ": " + what + ": " + reason(error)};
 }
+
+}  // namespace
+
+std::optional<std::string> folder_refuses_files(const std::filesystem::path& path) {
+  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
+  struct stat info {};
+  if (::stat(folder.c_str(), &info) != 0) return folder.string() + ": " + reason(errno);
+  if (!S_ISDIR(info.st_mode)) return folder.string() + ": " + reason(ENOTDIR);
+  // Creating a file needs write and search permission on its folder.
+  if (::access(folder.c_str(), W_OK | X_OK) != 0) return folder.string() + ": " + reason(errno);
+  return std::nullopt;
+}
+
+namespace {
 
 template <class Call>
 auto retry_on_interrupt(Call&& call) {

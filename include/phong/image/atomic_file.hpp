@@ -10,7 +10,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <span>
+#include <string>
 
 namespace phong {
 
@@ -30,6 +32,12 @@ const FileCalls& posix_file_calls();
 // The temporary's name: path + ".tmp-<pid>-<n>", in the target's folder so the rename cannot
 // cross file systems, and recognisable should a killed process leave one behind.
 std::filesystem::path temporary_path_for(const std::filesystem::path& path);
+
+// Why an atomic write to path could not create its temporary, checked before any work that would
+// produce the bytes: the folder path names ("." for a bare name) does not exist, is not a
+// folder, or this process may not create files in it. One line naming the folder and the
+// system's reason; nothing when the folder takes new files.
+std::optional<std::string> folder_refuses_files(const std::filesystem::path& path);
 
 // Writes bytes to path atomically. On failure the target is untouched, the temporary is removed,
 // and the error is one line naming path and the system's reason ("...: No space left on device").
