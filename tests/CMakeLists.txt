@@ -31,6 +31,20 @@ add_dependencies(phong_model_cli_tests phong)
 phong_configure_target(phong_model_cli_tests)
 gtest_discover_tests(phong_model_cli_tests DISCOVERY_TIMEOUT 30)
 
+if(TARGET phong_gl_reference)
+  add_executable(phong_gl_reference_cli_tests gl_reference_cli_test.cpp)
+  target_link_libraries(phong_gl_reference_cli_tests PRIVATE GTest::gtest_main
+                                                             nlohmann_json::nlohmann_json)
+  target_compile_definitions(phong_gl_reference_cli_tests PRIVATE
+    PHONG_EXE="$<TARGET_FILE:phong>"
+    PHONG_GL_REFERENCE_EXE="$<TARGET_FILE:phong_gl_reference>"
+    PHONG_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
+    PHONG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  add_dependencies(phong_gl_reference_cli_tests phong phong_gl_reference)
+  phong_configure_target(phong_gl_reference_cli_tests)
+  gtest_discover_tests(phong_gl_reference_cli_tests DISCOVERY_TIMEOUT 30)
+endif()
+
 if(TARGET phong_gl_reference_lib)
   add_executable(phong_conformance_tests conformance_test.cpp)
   target_link_libraries(phong_conformance_tests PRIVATE phong_gl_reference_lib phong::raster phong::mesh

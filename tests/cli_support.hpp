@@ -29,12 +29,12 @@ inline std::string read_all(const std::string& path) {
 }
 
 // args are passed through the shell: quote anything with spaces.
-inline RunResult run_phong(const std::string& args) {
+inline RunResult run_program(const std::string& program, const std::string& args) {
   static int counter = 0;
   // Tests run in parallel processes: the pid keeps their stderr files apart.
   std::string err_path = ::testing::TempDir() + "phong_stderr_" + std::to_string(getpid()) + "_" +
                          std::to_string(counter++);
-  std::string command = std::string(PHONG_EXE) + " " + args + " 2>" + err_path + " </dev/null";
+  std::string command = program + " " + args + " 2>" + err_path + " </dev/null";
   RunResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -48,6 +48,8 @@ inline RunResult run_phong(const std::string& args) {
   std::remove(err_path.c_str());
   return r;
 }
+
+inline RunResult run_phong(const std::string& args) { return run_program(PHONG_EXE, args); }
 
 inline std::string scene(const std::string& name) {
   return std::string(PHONG_TEST_SCENES) + "/" + name;

@@ -58,6 +58,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "phong_gl_reference: %s\n", problem->message.c_str());
     return 2;
   }
+  // phong draws the scene's own samples; this tool one unless asked, since OpenGL's multisample
+  // pattern and resolve are not phong's, and only one-sample images agree pixel for pixel.
+  if (!samples && s.image.samples > 1)
+    std::fprintf(stderr,
+                 "phong_gl_reference: note: the scene asks for %d samples; this draws 1, which "
+                 "matches phong only at one sample: compare with phong render --samples 1\n",
+                 s.image.samples);
   if (s.lights.size() > 8) {
     std::fprintf(stderr, "phong_gl_reference: OpenGL has 8 lights; the scene has %zu\n",
                  s.lights.size());
