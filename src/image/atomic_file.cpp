@@ -78,6 +78,10 @@ std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
 Result<bool> write_atomically(const std::filesystem::path& path,
                               std::span<const std::uint8_t> bytes, const FileCalls& calls) {
   std::filesystem::path temp = temporary_path_for(path);
+  // A file written over keeps its permissions (a 0600 image stays 0600); a new one gets the
+  // umask's.
+  struct stat old {};
+  const bool replaces = ::stat(path.c_str(), &old) == 0 && S_ISREG(old.st_mode);
   int fd = retry_on_interrupt([&] { return calls.create(temp.c_str()); });
   if (fd < 0) return failure(path, "cannot create a file beside it", errno);
 
@@ -87,6 +91,8 @@ Result<bool> write_atomically(const std::filesystem::path& path,
     calls.unlink(temp.c_str());
     return failure(path, what, error);
   };
+  if (replaces && ::fchmod(fd, old.st_mode & 07777) != 0)
+    return abandon("cannot keep its permissions", errno);
   if (int error = write_all(calls, fd, bytes)) return abandon("cannot write", error);
   // Flushed before the rename, so that after a crash the name never points at missing data.
   if (retry_on_interrupt([&] { return calls.fsync(fd); }) != 0)

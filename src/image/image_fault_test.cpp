@@ -114,6 +114,17 @@ TEST(OutputFaults, EachFailingCallLeavesTheOldFileAndNoTemporary) {
   }
 }
 
+TEST(OutputFaults, AFileWrittenOverKeepsItsPermissions) {
+  for (fs::perms mode : {fs::perms::owner_read | fs::perms::owner_write,
+                         fs::perms::owner_all | fs::perms::group_read}) {
+    Folder folder("mode");
+    fs::permissions(folder.target, mode);
+    ASSERT_TRUE(write_image_with(folder.target, noise(8, 8), {}, posix_file_calls()));
+    EXPECT_EQ(fs::status(folder.target).permissions(), mode);
+    EXPECT_NE(read_all(folder.target), folder.old_bytes);
+  }
+}
+
 TEST(OutputFaults, ShortAndInterruptedWritesStillWriteTheWholeFile) {
   Folder folder("short");
   FileCalls calls = posix_file_calls();
