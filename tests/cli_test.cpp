@@ -2,6 +2,9 @@
 
 #include "cli_support.hpp"
 
+#include <cstdlib>
+#include <utility>
+
 namespace phong::test {
 namespace {
 
@@ -70,6 +73,49 @@ TEST(CliUsage, ExitsTwoWithOneLineOnStderr) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
     EXPECT_EQ(r.err.rfind("phong: ", 0), 0u) << r.err;
   }
+}
+
+TEST(CliUsage, AMistypedCommandIsNamedWithTheNearestOne) {
+  RunResult r = run_phong("rendr -o x.png");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err,
+            "phong: \"rendr\" is not a command (did you mean render?); phong --help lists them\n");
+  r = run_phong("xyzzy");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "phong: \"xyzzy\" is not a command; phong --help lists them\n");
+}
+
+TEST(CliUsage, CountsOfZeroOrLessAreNamedInAFewWords) {
+  // CLI11's own check printed its range up to DBL_MAX, 309 digits.
+  for (const auto& [args, what] :
+       {std::pair{"render --turntable 0 -o x.png", "--turntable: \"0\""},
+        std::pair{"render --max-pixels -3 -o x.png", "--max-pixels: \"-3\""},
+        std::pair{"render --max-frames 1.5 --turntable 2 -o x.png", "--max-frames: \"1.5\""}}) {
+    RunResult r = run_phong(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(r.err, std::string("phong: ") + what +
+                         " is not a whole number of 1 or more (run with --help for usage)\n")
+        << args;
+  }
+}
+
+TEST(CliUsage, SixteenBitsWithAnExrIsRefused) {
+  RunResult r = run_phong("render -q --16bit -o x.exr --size 8x8");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "phong: --16bit is for PNG: \"x.exr\" is EXR, which is float\n");
+}
+
+TEST(CliUsage, APhongSimdThatNamesNoTargetIsWarnedAbout) {
+  RunResult r = run_phong("lerp 1,0 4,1 0.5");
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.err, "");
+  setenv("PHONG_SIMD", "bogus", 1);
+  r = run_phong("lerp 1,0 4,1 0.5");
+  unsetenv("PHONG_SIMD");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.err,
+            "phong: warning: PHONG_SIMD=bogus names no SIMD target (scalar, sse4, avx2, avx512 or "
+            "automatic): the widest this processor runs is used\n");
 }
 
 TEST(CliUsage, HelpOnEverySubcommandExitsZero) {

@@ -299,6 +299,17 @@ TEST(CliSweep, WritesOneLabelledCellPerCombination) {
             read_all((dir / "frames" / "frame_0005.png").string()));
 }
 
+TEST(CliSweep, AFontThatDoesNotLoadIsBadInput) {
+  fs::path dir = fresh_dir("sweep_font");
+  std::string scene = PHONG_TEST_SCENES "/plane_sixty_degrees.json";
+  const std::string font = (dir / "no_such_font.ttf").string();
+  RunResult r = run_phong("sweep -q " + scene + kSweep + " -o " + (dir / "sheet.png").string() +
+                          " --font " + font);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("phong: " + font + ": ", 0), 0u) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "sheet.png"));
+}
+
 TEST(CliSweep, TheShardsTogetherAreTheWholeSweepBitForBit) {
   fs::path dir = fresh_dir("shards");
   std::string scene = PHONG_TEST_SCENES "/plane_sixty_degrees.json";

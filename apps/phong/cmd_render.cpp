@@ -1,4 +1,5 @@
 // phong render: the main job. Scene in, PNG or EXR out, optionally one image per term.
+#include "argument_checks.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "frame_batch.hpp"
@@ -154,6 +155,9 @@ int run_render(const RenderArgs& args) {
     aovs = *parsed;
   }
   bool float_output = is_float_format(output);
+  if (args.sixteen_bit && float_output)
+    return report_error("--16bit is for PNG: \"" + args.output + "\" is EXR, which is float",
+                        kExitBadInput);
   auto start = std::chrono::steady_clock::now();
   auto prepared = prepare_render(args.flags, float_output);
   if (!prepared) return kExitBadInput;
@@ -213,12 +217,12 @@ void add_render_command(CLI::App& app, std::vector<Command>& commands) {
   sub->add_flag("-q,--quiet", args->quiet, "no progress bar and no summary line");
   sub->add_option("--turntable", args->turntable,
                   "render N frames with the camera orbiting its target")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_whole_number());
   sub->add_option("--frames", args->frames_dir, "with --turntable: the folder for frame_NNNN.png");
   sub->add_option("--shard", args->shard,
                   "with --turntable: I/N, render only frames k with k % N == I");
   sub->add_option("--max-frames", args->max_frames, "refuse turntables with more frames")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_whole_number())
       ->capture_default_str();
   commands.push_back({sub, [args] { return run_render(*args); }});
 }

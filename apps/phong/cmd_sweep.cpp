@@ -1,5 +1,6 @@
 // phong sweep: one scene, values varied by JSON pointer, every combination rendered; a labelled
 // contact sheet, the frames as files, or one shard of them for a batch system.
+#include "argument_checks.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "frame_batch.hpp"
@@ -229,7 +230,10 @@ int run_sweep(const SweepArgs& args) {
     SheetOptions options;
     if (!args.font.empty()) options.font = args.font;
     auto created = ContactSheet::create(layout, options);
-    if (!created) return report_error(created.error().message, kExitFailure);
+    // A --font that does not load is the user's input; the default font failing is not.
+    if (!created)
+      return report_error(created.error().message,
+                          args.font.empty() ? kExitFailure : kExitBadInput);
     sheet.emplace(std::move(created).value());
     frame_width = w, frame_height = h;
     return kExitOk;
@@ -338,11 +342,11 @@ void add_sweep_command(CLI::App& app, std::vector<Command>& commands) {
   sub->add_flag("--assemble", args->assemble,
                 "make the sheet from the frames in --frames instead of rendering");
   sub->add_option("--max-frames", args->max_frames, "refuse sweeps with more frames")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_whole_number())
       ->capture_default_str();
   sub->add_option("--columns", args->columns,
                   "cells per row of the sheet (default: the last --vary's count)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_whole_number());
   sub->add_option("--cell-width", args->cell_width,
                   "frames wider than this are shrunk on the sheet")
       ->check(CLI::Range(16, 4096))

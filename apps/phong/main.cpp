@@ -1,5 +1,6 @@
 // phong: the command line. Parses arguments, runs one subcommand, maps failures to the exit
 // codes of docs/cli.md (0 ok, 1 failure, 2 usage or bad input).
+#include "argument_checks.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "phong/lighting/kernel.hpp"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   add_shade_command(app, commands);
   add_interpolation_commands(app, commands);
 
+  if (auto unknown = unknown_command(app, argc, argv)) return report_error(*unknown, kExitBadInput);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -44,6 +46,7 @@ int main(int argc, char** argv) {
     return report_error(what + " (run with --help for usage)", kExitBadInput);
   }
 
+  if (auto warning = unknown_simd_target()) report_warning(*warning);
   try {
     for (const Command& c : commands)
       if (c.app->parsed()) return c.run();

@@ -1,5 +1,6 @@
 #include "render_setup.hpp"
 
+#include "argument_checks.hpp"
 #include "cli_support.hpp"
 #include "phong/frontend/model_scene.hpp"
 
@@ -28,9 +29,9 @@ void RenderFlags::add(CLI::App& sub, SceneArgument scene_argument) {
   sub.add_option("--cull", cull, "cull none, back or front faces (default: the scene's)")
       ->check(CLI::IsMember({"none", "back", "front"}));
   sub.add_option("--max-triangles", max_triangles, "refuse scenes with more triangles")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_whole_number());
   sub.add_option("--max-file-bytes", max_file_bytes, "refuse model files larger than this")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_whole_number());
 }
 
 MeshLimits RenderFlags::mesh_limits() const {

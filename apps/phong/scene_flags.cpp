@@ -1,5 +1,6 @@
 #include "scene_flags.hpp"
 
+#include "argument_checks.hpp"
 #include "cli_support.hpp"
 #include "phong/frontend/model_scene.hpp"
 #include "phong/scene/builtin.hpp"
@@ -40,7 +41,7 @@ void SceneFlags::add_scene_argument(CLI::App& sub) {
 
 void SceneFlags::add_limit_flags(CLI::App& sub) {
   sub.add_option("--max-pixels", max_pixels, "refuse images larger than this many pixels")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_whole_number());
   sub.add_option("--set", sets,
                  "POINTER=VALUE: change a scene value by JSON pointer, VALUE in JSON "
                  "(--set /materials/red/shininess=64); repeatable")
