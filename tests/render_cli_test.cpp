@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <utility>
 
 namespace phong::test {
@@ -123,6 +124,27 @@ TEST(CliRender, RefusesAnOutputItCouldNotWriteBeforeRendering) {
   r = run_phong("render -q -o " + (file / "out.png").string() + " --size 32x32");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(file.string() + ": Not a directory"), std::string::npos) << r.err;
+}
+
+TEST(CliRender, DrawsWithTheThreadsTheSystemGivesWhenItRefusesMore) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "the sanitizers' shadow memory needs more address space than the limit leaves";
+#else
+  // 600 threads' stacks (8 MiB each) do not fit in 4 GB of address space: std::thread throws
+  // after a few hundred, which ended the process with SIGABRT.
+  const fs::path few = temp("threads_limited.png"), one = temp("threads_one.png");
+  RunResult r =
+      run_program("bash", "-c 'ulimit -v 4000000; exec " + std::string(PHONG_EXE) +
+                              " render -q --threads 600 --size 96x64 -o " + few.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_phong("render -q --threads 1 --size 96x64 -o " + one.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream a(few, std::ios::binary), b(one, std::ios::binary);
+  const std::string bytes_a{std::istreambuf_iterator<char>(a), {}};
+  const std::string bytes_b{std::istreambuf_iterator<char>(b), {}};
+  EXPECT_FALSE(bytes_a.empty());
+  EXPECT_EQ(bytes_a, bytes_b) << "the image depends on how many threads started";
+#endif
 }
 
 TEST(CliRender, RejectsBadArgumentsWithExitTwo) {

@@ -1,6 +1,7 @@
 #include "parallel.hpp"
 
 #include <chrono>
+#include <system_error>
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
@@ -47,19 +48,29 @@ WorkerPool::WorkerPool(int threads)
       spin_(threads_ <= resolve_thread_count(0)),
       ranges_(std::size_t(threads_)) {
   // A pool of one runs its tasks inline on the caller.
-  for (int t = 1; t < threads_; ++t)
-    workers_.emplace_back([this, t] {
-      std::uint64_t seen = 0;
-      while (wait_for_run(seen)) {
-        seen = generation_.load(std::memory_order_acquire);
-        work(t, [] {});
-        {
-          std::lock_guard lock(mutex_);
-          ++workers_through_;
+  for (int t = 1; t < threads_; ++t) {
+    try {
+      workers_.emplace_back([this, t] {
+        std::uint64_t seen = 0;
+        while (wait_for_run(seen)) {
+          seen = generation_.load(std::memory_order_acquire);
+          work(t, [] {});
+          {
+            std::lock_guard lock(mutex_);
+            ++workers_through_;
+          }
+          finished_.notify_all();
         }
-        finished_.notify_all();
-      }
-    });
+      });
+    } catch (const std::system_error&) {
+      // The system gives no more threads (a limit on processes or on address space): the pool
+      // works with those that started, the caller among them. The workers read the count only
+      // in a run, which no run has published yet; the images do not depend on it.
+      threads_ = t;
+      spin_ = threads_ <= resolve_thread_count(0);
+      break;
+    }
+  }
 }
 
 WorkerPool::~WorkerPool() {
