@@ -336,6 +336,29 @@ TEST(CliSweep, TheShardsTogetherAreTheWholeSweepBitForBit) {
   EXPECT_EQ(read_all((dir / "whole.png").string()), read_all((dir / "assembled.png").string()));
 }
 
+TEST(CliSweep, AssemblingWithOtherVaryValuesThanTheFramesIsRefused) {
+  fs::path dir = fresh_dir("assemble_other");
+  std::string scene = PHONG_TEST_SCENES "/plane_sixty_degrees.json";
+  RunResult r = run_phong("sweep -q " + scene + kSweep + " --frames " + (dir / "frames").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The same counts, other values: the frames would fit and the labels would lie.
+  const std::string other =
+      " --size 96x64 --samples 1 --vary /materials/white/diffuse=[0,1,0]:[0,0,1]:2"
+      " --vary /lights/0/direction=[-1,-1,0]:[1,-1,0]:3";
+  const fs::path sheet = dir / "sheet.png";
+  r = run_phong("sweep -q " + scene + other + " --assemble --frames " + (dir / "frames").string() +
+                " -o " + sheet.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("were rendered with other --vary values"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(sheet));
+  // A folder with no sweep.json.
+  fs::remove(dir / "frames" / "sweep.json");
+  r = run_phong("sweep -q " + scene + kSweep + " --assemble --frames " + (dir / "frames").string() +
+                " -o " + sheet.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("sweep.json: not a sweep's list of frames"), std::string::npos) << r.err;
+}
+
 TEST(CliTurntable, OrbitsFromTheScenesOwnView) {
   fs::path dir = fresh_dir("turntable");
   std::string model = PHONG_BUNNY_OBJ;

@@ -12,6 +12,8 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <memory>
 
 namespace phong::cli {
@@ -209,6 +211,28 @@ int run_sweep(const SweepArgs& args) {
   for (int k = 0; k < frames; ++k)
     if (!args.flags.scene.parse(*source, edits_of(k), SceneFlags::Warnings::quiet))
       return kExitBadInput;
+
+  // The frames to assemble were rendered from these --vary arguments: sweep.json says which
+  // (a sheet labelled with other values would show the wrong values under the images).
+  if (args.assemble) {
+    const std::filesystem::path listed = std::filesystem::path(args.frames_dir) / "sweep.json";
+    std::ifstream in(listed, std::ios::binary);
+    const std::string text{std::istreambuf_iterator<char>(in), {}};
+    const Json found = Json::parse(text, nullptr, false);
+    if (!in || found.is_discarded() || !found.is_object())
+      return report_error("--assemble: " + listed.string() +
+                              ": not a sweep's list of frames (was the sweep rendered with "
+                              "--frames " +
+                              args.frames_dir + "?)",
+                          kExitBadInput);
+    const Json expected = manifest(varies, frames, source->name);
+    if (found.value("vary", Json()) != expected["vary"] ||
+        found.value("frames", Json()) != expected["frames"])
+      return report_error("--assemble: the frames in " + args.frames_dir +
+                              " were rendered with other --vary values (" + listed.string() +
+                              "): assemble with the --vary arguments they were rendered with",
+                          kExitBadInput);
+  }
 
   if (!args.frames_dir.empty() && !args.assemble) {
     auto made = make_frames_dir(args.frames_dir);
