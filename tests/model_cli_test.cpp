@@ -83,6 +83,60 @@ TEST(CliModel, RendersTheBunnyInsideTheFrameFromEveryView) {
   expect_model_in_frame(PHONG_BUNNY_OBJ, "--size 120x300 --samples 1", dir / "tall.png");
 }
 
+// The covered pixels' bounding box, width over height.
+double covered_aspect(const Image& image) {
+  int x0 = image.width, y0 = image.height, x1 = -1, y1 = -1;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      if (!is_background(image.at(x, y)))
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  return x1 < x0 ? 0 : double(x1 - x0 + 1) / double(y1 - y0 + 1);
+}
+
+TEST(CliModel, UpTurnsAModelWhoseUpIsAnotherAxis) {
+  // A post ten times taller along one axis than wide: seen front on, it stands only when that
+  // axis is taken as up.
+  fs::path dir = fresh_dir("up");
+  for (const auto& [axis, up] : {std::pair{2, "+Z"}, std::pair{0, "-X"}, std::pair{1, "+Y"}}) {
+    const fs::path post = dir / ("post_" + std::to_string(axis) + ".obj");
+    {
+      std::ofstream obj(post);
+      for (int corner = 0; corner < 8; ++corner) {
+        float p[3] = {0.1f * float(corner & 1), 0.1f * float(corner >> 1 & 1),
+                      0.1f * float(corner >> 2 & 1)};
+        p[axis] *= 10;
+        obj << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
+      }
+      obj << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+    }
+    const fs::path standing = dir / ("standing_" + std::to_string(axis) + ".png");
+    RunResult r = run_phong("render -q " + post.string() +
+                            " --two-sided --cull none --view front "
+                            "--size 200x200 --samples 1 --up " +
+                            up + " -o " + standing.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    auto image = read_png(standing);
+    ASSERT_TRUE(image) << image.error().message;
+    EXPECT_LT(covered_aspect(image.value()), 0.3) << up;  // tall and narrow
+  }
+  // Without --up a Z-up post lies on its side (seen from the left: along the image).
+  const fs::path lying = dir / "lying.png";
+  RunResult r = run_phong("render -q " + (dir / "post_2.obj").string() +
+                          " --two-sided --cull none --view left --size 200x200 --samples 1 -o " +
+                          lying.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto image = read_png(lying);
+  ASSERT_TRUE(image);
+  EXPECT_GT(covered_aspect(image.value()), 3.0);
+  // What --up takes, and what it refuses.
+  r = run_phong("render -q " + (dir / "post_2.obj").string() + " --up Z+ -o " + lying.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "phong: --up: \"Z+\" is not one of +X, -X, +Y, -Y, +Z, -Z\n");
+  r = run_phong("render -q --up +Z -o " + lying.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--up turns a model"), std::string::npos) << r.err;
+}
+
 TEST(CliModel, RendersEveryTestModelThatLoadsInsideTheFrame) {
   fs::path dir = fresh_dir("assimp");
   int rendered = 0;

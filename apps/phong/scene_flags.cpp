@@ -53,6 +53,9 @@ void SceneFlags::add_model_flags(CLI::App& sub) {
   sub.add_option("--view", view,
                  std::string("for a model: the view, one of ") + kViewPresetNames +
                      " (default three-quarter)");
+  sub.add_option("--up", up,
+                 std::string("for a model: which of its axes points up, one of ") + kUpAxisNames +
+                     " (default +Y; many STL files are +Z)");
   sub.add_option("--save-scene", save_scene,
                  "for a model: also write the scene made for it (JSON)");
 }
@@ -80,6 +83,13 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
   SceneSource source;
   std::filesystem::path path(scene_path);
   bool model = !scene_path.empty() && is_model_path(path);
+  if (!model && !up.empty()) {
+    report_error(
+        "--up turns a model (.obj, .ply, .stl); a scene file turns its objects with "
+        "their transform (/objects/N/transform/rotate_deg)",
+        kExitBadInput);
+    return std::nullopt;
+  }
   if (!model && !view.empty()) {
     report_error(
         "--view frames a model (.obj, .ply, .stl); a scene file keeps its own camera "
@@ -105,6 +115,14 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
         return std::nullopt;
       }
       options.view = *v;
+    }
+    if (!up.empty()) {
+      auto u = parse_up_axis(up);
+      if (!u) {
+        report_error("--up: \"" + up + "\" is not one of " + kUpAxisNames, kExitBadInput);
+        return std::nullopt;
+      }
+      options.up = *u;
     }
     std::tie(options.width, options.height) = model_size;
     if (!save_scene.empty()) {

@@ -2,6 +2,7 @@
 // built-in scene, so what --save-scene writes is exactly what is rendered.
 #include "phong/frontend/model_scene.hpp"
 #include "phong/math/numbers.hpp"
+#include "phong/scene/world.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -138,6 +139,34 @@ bool is_model_path(const std::filesystem::path& path) {
   return ext == ".obj" || ext == ".ply" || ext == ".stl";
 }
 
+std::optional<UpAxis> parse_up_axis(std::string_view name) {
+  if (name.empty() || name.size() > 2) return std::nullopt;
+  const bool minus = name.size() == 2 && name[0] == '-';
+  if (name.size() == 2 && name[0] != '-' && name[0] != '+') return std::nullopt;
+  switch (name.back()) {
+    case 'x':
+    case 'X': return minus ? UpAxis::minus_x : UpAxis::plus_x;
+    case 'y':
+    case 'Y': return minus ? UpAxis::minus_y : UpAxis::plus_y;
+    case 'z':
+    case 'Z': return minus ? UpAxis::minus_z : UpAxis::plus_z;
+    default: return std::nullopt;
+  }
+}
+
+Vec3 rotation_to_y_up(UpAxis up) {
+  // About x by -90 degrees takes +Z to +Y, by 90 -Z; about z by 90 takes +X to +Y.
+  switch (up) {
+    case UpAxis::plus_y: return {0, 0, 0};
+    case UpAxis::minus_y: return {180, 0, 0};
+    case UpAxis::plus_z: return {-90, 0, 0};
+    case UpAxis::minus_z: return {90, 0, 0};
+    case UpAxis::plus_x: return {0, 0, 90};
+    case UpAxis::minus_x: return {0, 0, -90};
+  }
+  return {};
+}
+
 Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, float fov_y_deg) {
   Bounds bounds = bounds_of(mesh);
   Vec3 centre = 0.5f * (bounds.min + bounds.max);
@@ -187,7 +216,16 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
     return Error{model.string() + ": its triangles span no space (all vertices at one point)"};
 
   float aspect = float(options.width) / float(options.height);
-  Camera camera = frame_camera(mesh, options.view, aspect);
+  // Framed as it will be drawn: turned by the object's transform, as the world turns it.
+  Transform turn;
+  turn.rotate_deg = rotation_to_y_up(options.up);
+  const bool turned = options.up != UpAxis::plus_y;
+  TriangleMesh turned_mesh;
+  if (turned) {
+    turned_mesh = mesh;
+    transform_mesh(turned_mesh, world_from_object(turn));
+  }
+  Camera camera = frame_camera(turned ? turned_mesh : mesh, options.view, aspect);
   Vec3 back = normalize_or_zero(camera.eye - camera.target);
   Vec3 right = normalize_or_zero(cross(-back, camera.up));
   Vec3 up = cross(right, -back);
@@ -223,6 +261,7 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
   scene["lights"] = lights;
   Json object = {{"mesh", mesh_path_text(model, options.scene_dir)}};
   if (!own_materials) object["material"] = "model";
+  if (turned) object["transform"] = {{"rotate_deg", to_json(turn.rotate_deg)}};
   scene["objects"] = Json::array({object});
   return scene.dump(2) + "\n";
 }

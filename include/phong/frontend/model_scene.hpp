@@ -23,12 +23,22 @@ const char* name_of(ViewPreset view);
 inline constexpr const char* kViewPresetNames =
     "three-quarter, front, back, left, right, top, bottom, iso";
 
+// Which of the model's axes points up (f3d's --up): many CAD and 3D-printing files (STL above
+// all) are Z-up, where phong, OpenGL and glTF are Y-up. The made scene rotates the model so that
+// axis is +Y: rotate_deg of the object's transform, which --save-scene writes.
+enum class UpAxis { plus_y, minus_y, plus_z, minus_z, plus_x, minus_x };
+std::optional<UpAxis> parse_up_axis(std::string_view name);  // "+Y", "-z", "Z" (= +Z), ...
+inline constexpr const char* kUpAxisNames = "+X, -X, +Y, -Y, +Z, -Z";
+// The rotation (degrees about x, y, z, as Transform::rotate_deg) that takes `up` to +Y.
+Vec3 rotation_to_y_up(UpAxis up);
+
 // .obj, .ply or .stl, in any letter case: what load_mesh reads.
 bool is_model_path(const std::filesystem::path& path);
 inline constexpr const char* kModelExtensions = ".obj, .ply, .stl";
 
 struct ModelSceneOptions {
   ViewPreset view = ViewPreset::three_quarter;
+  UpAxis up = UpAxis::plus_y;
   int width = 1024, height = 768;  // the framing depends on the aspect ratio
   // The mesh path is written relative to this folder (where the scene file will be saved);
   // empty: written absolute.
