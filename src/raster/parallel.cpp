@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <system_error>
+#include <utility>
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
@@ -41,6 +42,22 @@ std::uint64_t range_of(int front, int back) {
 int front_of(std::uint64_t range) { return int(std::uint32_t(range)); }
 int back_of(std::uint64_t range) { return int(range >> 32); }
 
+// Starts one more thread running body; false when the system gives no more (std::thread throws
+// std::system_error). A build without exceptions (WebAssembly) has no such failure to catch.
+template <class Body>
+bool start_thread(std::vector<std::thread>& threads, Body&& body) {
+#if defined(__cpp_exceptions)
+  try {
+    threads.emplace_back(std::forward<Body>(body));
+  } catch (const std::system_error&) {
+    return false;
+  }
+#else
+  threads.emplace_back(std::forward<Body>(body));
+#endif
+  return true;
+}
+
 }  // namespace
 
 WorkerPool::WorkerPool(int threads)
@@ -49,20 +66,19 @@ WorkerPool::WorkerPool(int threads)
       ranges_(std::size_t(threads_)) {
   // A pool of one runs its tasks inline on the caller.
   for (int t = 1; t < threads_; ++t) {
-    try {
-      workers_.emplace_back([this, t] {
-        std::uint64_t seen = 0;
-        while (wait_for_run(seen)) {
-          seen = generation_.load(std::memory_order_acquire);
-          work(t, [] {});
-          {
-            std::lock_guard lock(mutex_);
-            ++workers_through_;
-          }
-          finished_.notify_all();
+    const bool started = start_thread(workers_, [this, t] {
+      std::uint64_t seen = 0;
+      while (wait_for_run(seen)) {
+        seen = generation_.load(std::memory_order_acquire);
+        work(t, [] {});
+        {
+          std::lock_guard lock(mutex_);
+          ++workers_through_;
         }
-      });
-    } catch (const std::system_error&) {
+        finished_.notify_all();
+      }
+    });
+    if (!started) {
       // The system gives no more threads (a limit on processes or on address space): the pool
       // works with those that started, the caller among them. The workers read the count only
       // in a run, which no run has published yet; the images do not depend on it.
