@@ -41,45 +41,15 @@ namespace simd::PHONG_SIMD_TARGET {
 // in: float and double (attributes, depth, the exact-integer setup), 32- and 64-bit integers
 // (edge functions in fixed point, the masks of float and double comparisons), unsigned 32-bit
 // (triangle ids) and bytes (4 N of them: N packed 8-bit colours). N is also 2 for the vertex
-// stage and setup, which work half a register of doubles at a time. Spelled out per N: a
-// vector_size that depends on a template parameter is not accepted by GCC 12.
+// stage and setup, which work half a register of doubles at a time.
 template <int N>
-struct LaneVectors;
-template <>
-struct LaneVectors<2> {
-  typedef float Float __attribute__((vector_size(8)));
-  typedef double Double __attribute__((vector_size(16)));
-  typedef std::int32_t Int32 __attribute__((vector_size(8)));
-  typedef std::uint32_t Uint32 __attribute__((vector_size(8)));
-  typedef std::int64_t Int64 __attribute__((vector_size(16)));
-  typedef std::uint8_t Bytes __attribute__((vector_size(8)));
-};
-template <>
-struct LaneVectors<4> {
-  typedef float Float __attribute__((vector_size(16)));
-  typedef double Double __attribute__((vector_size(32)));
-  typedef std::int32_t Int32 __attribute__((vector_size(16)));
-  typedef std::uint32_t Uint32 __attribute__((vector_size(16)));
-  typedef std::int64_t Int64 __attribute__((vector_size(32)));
-  typedef std::uint8_t Bytes __attribute__((vector_size(16)));
-};
-template <>
-struct LaneVectors<8> {
-  typedef float Float __attribute__((vector_size(32)));
-  typedef double Double __attribute__((vector_size(64)));
-  typedef std::int32_t Int32 __attribute__((vector_size(32)));
-  typedef std::uint32_t Uint32 __attribute__((vector_size(32)));
-  typedef std::int64_t Int64 __attribute__((vector_size(64)));
-  typedef std::uint8_t Bytes __attribute__((vector_size(32)));
-};
-template <>
-struct LaneVectors<16> {
-  typedef float Float __attribute__((vector_size(64)));
-  typedef double Double __attribute__((vector_size(128)));
-  typedef std::int32_t Int32 __attribute__((vector_size(64)));
-  typedef std::uint32_t Uint32 __attribute__((vector_size(64)));
-  typedef std::int64_t Int64 __attribute__((vector_size(128)));
-  typedef std::uint8_t Bytes __attribute__((vector_size(64)));
+struct LaneVectors {
+  typedef float Float __attribute__((vector_size(4 * N)));
+  typedef double Double __attribute__((vector_size(8 * N)));
+  typedef std::int32_t Int32 __attribute__((vector_size(4 * N)));
+  typedef std::uint32_t Uint32 __attribute__((vector_size(4 * N)));
+  typedef std::int64_t Int64 __attribute__((vector_size(8 * N)));
+  typedef std::uint8_t Bytes __attribute__((vector_size(4 * N)));
 };
 
 // The vectors Lanes<N> and Mask<N> hold.
