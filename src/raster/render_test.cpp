@@ -95,14 +95,7 @@ TEST(Render, ATriangleCrossingTheNearPlaneRenders) {
 
 TEST(Render, GivesTheSameImageForEveryThreadCount) {
   TestScene s;
-  s.mesh = make_sphere(1, 64);
-  TriangleMesh plane = make_plane(6, 16);
-  transform_mesh(plane, translation({0, -1, 0}));
-  std::uint32_t base = std::uint32_t(s.mesh.positions.size());
-  s.mesh.positions.insert(s.mesh.positions.end(), plane.positions.begin(), plane.positions.end());
-  s.mesh.normals.insert(s.mesh.normals.end(), plane.normals.begin(), plane.normals.end());
-  for (auto t : plane.triangles)
-    s.mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  s.mesh = sphere_on_floor(64, 16);
   Material m;
   m.specular = {0.8f, 0.8f, 0.8f};
   m.shininess = 40;

@@ -64,22 +64,32 @@ inline CameraView looking_down(float height, float fov_y_deg) {
   return {{0, height, 0}, {0, 0, 0}, {0, 0, -1}, fov_y_deg, 0.1f, 100};
 }
 
+// A unit sphere of `segments` resting on a 6 x 6 floor of `cells` cells a side, at y = -1: the
+// floor's triangles follow the sphere's in the mesh.
+inline TriangleMesh sphere_on_floor(int segments, int cells) {
+  TriangleMesh mesh = make_sphere(1, segments);
+  TriangleMesh floor = make_plane(6, cells);
+  transform_mesh(floor, translation({0, -1, 0}));
+  const auto base = std::uint32_t(mesh.positions.size());
+  mesh.positions.insert(mesh.positions.end(), floor.positions.begin(), floor.positions.end());
+  mesh.normals.insert(mesh.normals.end(), floor.normals.begin(), floor.normals.end());
+  for (auto t : floor.triangles) mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  return mesh;
+}
+
 // A lit sphere on a floor with vertex colours, point, spot and directional lights: every term of
 // the equation and every interpolated attribute shows somewhere in the image.
 inline TestScene varied_scene() {
   TestScene s;
-  s.mesh = make_sphere(1, 40);
-  TriangleMesh plane = make_plane(6, 12);
-  transform_mesh(plane, translation({0, -1, 0}));
-  std::uint32_t base = std::uint32_t(s.mesh.positions.size());
-  s.mesh.positions.insert(s.mesh.positions.end(), plane.positions.begin(), plane.positions.end());
-  s.mesh.normals.insert(s.mesh.normals.end(), plane.normals.begin(), plane.normals.end());
-  for (auto t : plane.triangles)
-    s.mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  s.mesh = sphere_on_floor(40, 12);
   for (const Vec3& p : s.mesh.positions)
     s.mesh.colors.push_back({0.5f + 0.4f * p.x / 3, 0.6f, 0.5f - 0.4f * p.z / 3});
+  // Material 1 (vertex colours, a fractional exponent) from a third of the sphere's vertex count
+  // on: most of the sphere and the floor, so both materials meet on the sphere too.
+  const std::size_t sphere_vertices = make_sphere(1, 40).positions.size();
   s.mesh.triangle_materials.assign(s.mesh.triangles.size(), 0);
-  for (std::size_t t = base / 3; t < s.mesh.triangles.size(); ++t) s.mesh.triangle_materials[t] = 1;
+  for (std::size_t t = sphere_vertices / 3; t < s.mesh.triangles.size(); ++t)
+    s.mesh.triangle_materials[t] = 1;
   Material shiny;
   shiny.specular = {0.8f, 0.8f, 0.8f};
   shiny.shininess = 40;
