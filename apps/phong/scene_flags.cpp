@@ -12,6 +12,21 @@ namespace phong::cli {
 
 namespace {
 
+// A flag's value, when given, through its parser into out; false, with the message that names the
+// flag and its choices, when the parser refuses it.
+template <class T, class Parse>
+bool read_choice(const char* flag, const std::string& text, Parse&& parse, const char* choices,
+                 T& out) {
+  if (text.empty()) return true;
+  const std::optional<T> value = parse(text);
+  if (!value) {
+    report_error(std::string(flag) + ": \"" + text + "\" is not one of " + choices, kExitBadInput);
+    return false;
+  }
+  out = *value;
+  return true;
+}
+
 bool has_extension(const std::filesystem::path& path, std::string_view wanted) {
   std::string ext = path.extension().string();
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
@@ -108,22 +123,9 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
     source.base_dir = ".";
   } else if (model) {
     ModelSceneOptions options;
-    if (!view.empty()) {
-      auto v = parse_view_preset(view);
-      if (!v) {
-        report_error("--view: \"" + view + "\" is not one of " + kViewPresetNames, kExitBadInput);
-        return std::nullopt;
-      }
-      options.view = *v;
-    }
-    if (!up.empty()) {
-      auto u = parse_up_axis(up);
-      if (!u) {
-        report_error("--up: \"" + up + "\" is not one of " + kUpAxisNames, kExitBadInput);
-        return std::nullopt;
-      }
-      options.up = *u;
-    }
+    if (!read_choice("--view", view, parse_view_preset, kViewPresetNames, options.view) ||
+        !read_choice("--up", up, parse_up_axis, kUpAxisNames, options.up))
+      return std::nullopt;
     std::tie(options.width, options.height) = model_size;
     if (!save_scene.empty()) {
       options.scene_dir = std::filesystem::path(save_scene).parent_path();
