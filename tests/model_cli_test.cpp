@@ -390,6 +390,18 @@ TEST(CliSweep, TheShardsTogetherAreTheWholeSweepBitForBit) {
   EXPECT_EQ(read_all((dir / "whole.png").string()), read_all((dir / "assembled.png").string()));
 }
 
+TEST(CliSweep, RefusesASheetItCouldNotWriteBeforeRendering) {
+  fs::path dir = fresh_dir("sweep_unwritable");
+  std::string scene = PHONG_TEST_SCENES "/plane_sixty_degrees.json";
+  const fs::path missing = dir / "no_such_folder";
+  RunResult r = run_phong("sweep -q " + scene + kSweep + " -o " + (missing / "sheet.png").string() +
+                          " --frames " + (dir / "frames").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "phong: -o: cannot write \"" + (missing / "sheet.png").string() +
+                       "\": " + missing.string() + ": No such file or directory\n");
+  EXPECT_FALSE(fs::exists(dir / "frames")) << "frames rendered for a sheet it could not write";
+}
+
 TEST(CliSweep, AssemblingWithOtherVaryValuesThanTheFramesIsRefused) {
   fs::path dir = fresh_dir("assemble_other");
   std::string scene = PHONG_TEST_SCENES "/plane_sixty_degrees.json";

@@ -1,6 +1,7 @@
 #include "cli_support.hpp"
 
 #include "phong/image/atomic_file.hpp"
+#include "phong/image/image.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -40,6 +41,13 @@ ParsedVector parse_vector(const std::string& text) {
 int report_error(const std::string& message, int exit_code) {
   std::fprintf(stderr, "phong: %s\n", message.c_str());
   return exit_code;
+}
+
+std::optional<std::string> output_image_problem(const std::string& output) {
+  if (!is_supported_image_path(output)) return "-o: \"" + output + "\" must end in .png or .exr";
+  if (auto refused = folder_refuses_files(output))
+    return "-o: cannot write \"" + output + "\": " + *refused;
+  return std::nullopt;
 }
 
 void report_warning(const std::string& message) {

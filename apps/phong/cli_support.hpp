@@ -41,6 +41,11 @@ std::string format(const V& v) {
 int report_error(const std::string& message, int exit_code);
 void report_warning(const std::string& message);
 
+// What is wrong with `-o OUTPUT` for an image, found before any rendering (which can take
+// minutes): not .png or .exr, or a folder that does not exist or takes no new files. The one
+// line to report, or nothing.
+std::optional<std::string> output_image_problem(const std::string& output);
+
 // Writes text to a temporary file beside path and renames it over path, so a failed run never
 // leaves half a file (as the image writers do).
 Result<bool> write_text_file(const std::filesystem::path& path, const std::string& text);

@@ -6,8 +6,6 @@
 #include "progress.hpp"
 #include "render_setup.hpp"
 
-#include "phong/image/atomic_file.hpp"
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -143,11 +141,8 @@ int run_render(const RenderArgs& args) {
     return report_error("render needs -o OUT (.png or .exr)", kExitBadInput);
   }
   std::filesystem::path output(args.output);
-  if (!is_supported_image_path(output))
-    return report_error("-o: \"" + args.output + "\" must end in .png or .exr", kExitBadInput);
-  // Before the render, which can take minutes: an image it could not write is found now.
-  if (auto refused = folder_refuses_files(output))
-    return report_error("-o: cannot write \"" + args.output + "\": " + *refused, kExitBadInput);
+  if (auto problem = output_image_problem(args.output))
+    return report_error(*problem, kExitBadInput);
   AovSelection aovs;
   if (!args.aovs.empty()) {
     auto parsed = parse_aovs(args.aovs);

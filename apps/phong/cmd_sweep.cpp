@@ -171,8 +171,9 @@ int run_sweep(const SweepArgs& args) {
                         kExitBadInput);
   if (args.output.empty() && args.frames_dir.empty())
     return report_error("sweep needs -o SHEET, --frames DIR, or both", kExitBadInput);
-  if (!args.output.empty() && !is_supported_image_path(args.output))
-    return report_error("-o: \"" + args.output + "\" must end in .png or .exr", kExitBadInput);
+  if (!args.output.empty())
+    if (auto problem = output_image_problem(args.output))
+      return report_error(*problem, kExitBadInput);
   if (args.varies.empty())
     return report_error("sweep needs at least one --vary POINTER=FROM:TO:COUNT", kExitBadInput);
 
