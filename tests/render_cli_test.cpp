@@ -130,11 +130,12 @@ TEST(CliRender, DrawsWithTheThreadsTheSystemGivesWhenItRefusesMore) {
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
   GTEST_SKIP() << "the sanitizers' shadow memory needs more address space than the limit leaves";
 #else
-  // 600 threads' stacks (8 MiB each) do not fit in 4 GB of address space: std::thread throws
-  // after a few hundred, which ended the process with SIGABRT.
+  // 600 threads' stacks (8 MiB each, set here so that no other default lets them all fit) do
+  // not fit in 4 GB of address space: std::thread throws after a few hundred, which ended the
+  // process with SIGABRT.
   const fs::path few = temp("threads_limited.png"), one = temp("threads_one.png");
   RunResult r =
-      run_program("bash", "-c 'ulimit -v 4000000; exec " + std::string(PHONG_EXE) +
+      run_program("bash", "-c 'ulimit -s 8192; ulimit -v 4000000; exec " + std::string(PHONG_EXE) +
                               " render -q --threads 600 --size 96x64 -o " + few.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = run_phong("render -q --threads 1 --size 96x64 -o " + one.string());
