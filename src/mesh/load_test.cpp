@@ -61,6 +61,47 @@ TEST(Obj, ReadsVertexColours) {
   EXPECT_EQ(r.value().mesh.colors[1], (Color{0, 1, 0}));
 }
 
+TEST(Obj, ReadsTextureCoordinatesAndSplitsAVertexAtAUvSeam) {
+  // Two triangles share vertices 1 and 3, but vertex 3 has another uv in the second: a seam.
+  auto r = load_mesh(write_temp("uv.obj",
+                                "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                                "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvt 0.5 0.25 0.7\nvn 0 0 1\n"
+                                "f 1/1/1 2/2/1 3/3/1\nf 1/1 3/5 4/4\n"));
+  ASSERT_TRUE(r) << r.error().message;
+  const TriangleMesh& mesh = r.value().mesh;
+  ASSERT_EQ(mesh.uvs.size(), mesh.positions.size());
+  EXPECT_EQ(mesh.positions.size(), 5u);  // 4 positions, vertex 3 twice
+  const auto& second = mesh.triangles[1];
+  EXPECT_EQ(mesh.uvs[second[1]].x, 0.5f);
+  EXPECT_EQ(mesh.uvs[second[1]].y, 0.25f);  // the w of "vt u v w" is not used
+  EXPECT_EQ(mesh.positions[second[1]], (Vec3{1, 1, 0}));
+  EXPECT_EQ(mesh.uvs[mesh.triangles[0][2]].x, 1.0f);
+}
+
+TEST(Obj, GivesCornersWithoutATextureCoordinateZeroAndSaysSo) {
+  auto r = load_mesh(write_temp("some_uv.obj",
+                                "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+                                "vt 0.5\nf 1/1 2/1 3/1\nf 2 4 3\n"));
+  ASSERT_TRUE(r) << r.error().message;
+  const TriangleMesh& mesh = r.value().mesh;
+  ASSERT_EQ(mesh.uvs.size(), mesh.positions.size());
+  EXPECT_EQ(mesh.uvs[mesh.triangles[0][0]].x, 0.5f);  // "vt u": v is 0
+  EXPECT_EQ(mesh.uvs[mesh.triangles[0][0]].y, 0.0f);
+  EXPECT_EQ(mesh.uvs[mesh.triangles[1][1]].x, 0.0f);
+  ASSERT_EQ(r.value().warnings.size(), 1u);
+  EXPECT_NE(r.value().warnings[0].find("3 face corners have no texture coordinate"),
+            std::string::npos)
+      << r.value().warnings[0];
+}
+
+TEST(Obj, RejectsATextureCoordinateIndexOutOfRangeWithLineAndColumn) {
+  std::string e = error_of("vt_range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/2\n");
+  EXPECT_NE(e.find("vt_range.obj:5:11: texture coordinate index 2 out of range (1 texture "
+                   "coordinate so far)"),
+            std::string::npos)
+      << e;
+}
+
 TEST(Obj, ReadsAGreyMtlColourFromOneValue) {
   write_temp("grey.mtl", "newmtl g\nKd 0.5\nKs 0.25 0.5 1\nNs 20\n");
   auto r = load_mesh(
@@ -159,6 +200,22 @@ TEST(Ply, ReadsAsciiWithColours) {
   ASSERT_TRUE(r) << r.error().message;
   EXPECT_EQ(r.value().mesh.triangle_count(), 1u);
   EXPECT_EQ(r.value().mesh.colors[0], (Color{1, 0, 0}));
+}
+
+TEST(Ply, ReadsTextureCoordinatesByEachNameExportersUse) {
+  for (auto [u, v] : {std::pair{"u", "v"}, {"s", "t"}, {"texture_u", "texture_v"}}) {
+    auto r = load_mesh(write_temp(
+        "uv.ply", std::string("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                              "property float y\nproperty float z\nproperty float ") +
+                      u + "\nproperty float " + v +
+                      "\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                      "0 0 0 0 0\n1 0 0 1 0\n0 1 0 0.25 0.75\n3 0 1 2\n"));
+    ASSERT_TRUE(r) << r.error().message;
+    const TriangleMesh& mesh = r.value().mesh;
+    ASSERT_EQ(mesh.uvs.size(), 3u) << u;
+    EXPECT_EQ(mesh.uvs[2].x, 0.25f);
+    EXPECT_EQ(mesh.uvs[2].y, 0.75f);
+  }
 }
 
 TEST(Ply, RejectsAHeaderWithoutEndHeaderInsteadOfHanging) {

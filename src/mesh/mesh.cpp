@@ -62,9 +62,9 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
       angle[i * 3 + std::size_t(k)] = corner_angle(mesh, mesh.triangles[i], k);
 
   const float cos_crease = std::cos(crease_angle_deg * std::numbers::pi_v<float> / 180);
-  TriangleMesh out_vertices;  // only positions, normals, colors are used
+  mesh.normals.clear();       // made again below, one per output vertex
+  TriangleMesh out_vertices;  // only the per-vertex arrays are used
   out_vertices.positions.reserve(mesh.positions.size());
-  const bool has_colors = !mesh.colors.empty();
   std::vector<std::array<std::uint32_t, 3>> triangles = mesh.triangles;
 
   std::vector<std::pair<Vec3, std::uint32_t>> made;  // (normal, output index) at this vertex
@@ -88,9 +88,8 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
         if (n == normal) index = i, found = true;
       if (!found) {
         index = std::uint32_t(out_vertices.positions.size());
-        out_vertices.positions.push_back(mesh.positions[v]);
+        append_vertex(mesh, std::uint32_t(v), out_vertices);
         out_vertices.normals.push_back(normal);
-        if (has_colors) out_vertices.colors.push_back(mesh.colors[v]);
         made.push_back({normal, index});
       }
       triangles[tri][corners[c] % 3] = index;
@@ -99,38 +98,49 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
   mesh.positions = std::move(out_vertices.positions);
   mesh.normals = std::move(out_vertices.normals);
   mesh.colors = std::move(out_vertices.colors);
+  mesh.uvs = std::move(out_vertices.uvs);
   mesh.triangles = std::move(triangles);
 }
 
 void weld_identical_positions(TriangleMesh& mesh) {
+  using Key = std::array<std::uint32_t, 5>;  // the bits of x, y, z, s, t
   struct BitsHash {
-    std::size_t operator()(const std::array<std::uint32_t, 3>& k) const {
+    std::size_t operator()(const Key& k) const {
       return (std::size_t(k[0]) * 73856093u) ^ (std::size_t(k[1]) * 19349663u) ^
-             (std::size_t(k[2]) * 83492791u);
+             (std::size_t(k[2]) * 83492791u) ^ (std::size_t(k[3]) * 2654435761u) ^
+             (std::size_t(k[4]) * 40503u);
     }
   };
-  std::unordered_map<std::array<std::uint32_t, 3>, std::uint32_t, BitsHash> index_of;
+  auto bits = [](float x) {
+    x = x == 0 ? 0.0f : x;  // -0 == 0
+    std::uint32_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return b;
+  };
+  std::unordered_map<Key, std::uint32_t, BitsHash> index_of;
   std::vector<std::uint32_t> remap(mesh.positions.size());
-  std::vector<Vec3> positions;
-  std::vector<Color> colors;
+  mesh.normals.clear();
+  TriangleMesh welded;
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-    std::array<std::uint32_t, 3> key;
-    for (std::size_t i = 0; i < 3; ++i) {
-      float x = mesh.positions[v][i] == 0 ? 0.0f : mesh.positions[v][i];  // -0 == 0
-      std::memcpy(&key[i], &x, sizeof x);
-    }
-    auto [it, inserted] = index_of.try_emplace(key, std::uint32_t(positions.size()));
-    if (inserted) {
-      positions.push_back(mesh.positions[v]);
-      if (!mesh.colors.empty()) colors.push_back(mesh.colors[v]);
-    }
+    const Vec3& p = mesh.positions[v];
+    const Vec2 uv = mesh.uvs.empty() ? Vec2{} : mesh.uvs[v];
+    const Key key{bits(p.x), bits(p.y), bits(p.z), bits(uv.x), bits(uv.y)};
+    auto [it, inserted] = index_of.try_emplace(key, std::uint32_t(welded.positions.size()));
+    if (inserted) append_vertex(mesh, std::uint32_t(v), welded);
     remap[v] = it->second;
   }
   for (auto& t : mesh.triangles)
     for (auto& v : t) v = remap[v];
-  mesh.positions = std::move(positions);
-  mesh.colors = std::move(colors);
-  mesh.normals.clear();
+  mesh.positions = std::move(welded.positions);
+  mesh.colors = std::move(welded.colors);
+  mesh.uvs = std::move(welded.uvs);
+}
+
+void append_vertex(const TriangleMesh& from, std::uint32_t v, TriangleMesh& to) {
+  to.positions.push_back(from.positions[v]);
+  if (!from.normals.empty()) to.normals.push_back(from.normals[v]);
+  if (!from.colors.empty()) to.colors.push_back(from.colors[v]);
+  if (!from.uvs.empty()) to.uvs.push_back(from.uvs[v]);
 }
 
 void transform_mesh(TriangleMesh& mesh, const Mat4& world_from_object) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -64,6 +65,7 @@ TEST(GenerateNormals, SmoothsASphereToItsRadialDirection) {
 
 TEST(GenerateNormals, KeepsTheCubesEdgesSharpBelowTheCreaseAngle) {
   TriangleMesh cube = make_cube(1);
+  cube.uvs.clear();  // its faces' uvs differ at every corner: welded, they would stay split
   weld_identical_positions(cube);
   EXPECT_EQ(cube.vertex_count(), 8u);
   generate_normals(cube, 60);
@@ -76,6 +78,7 @@ TEST(GenerateNormals, KeepsTheCubesEdgesSharpBelowTheCreaseAngle) {
 
 TEST(GenerateNormals, SmoothsTheCubeAboveTheCreaseAngle) {
   TriangleMesh cube = make_cube(1);
+  cube.uvs.clear();  // its faces' uvs differ at every corner: welded, they would stay split
   weld_identical_positions(cube);
   generate_normals(cube, 100);
   EXPECT_EQ(cube.vertex_count(), 8u);
@@ -102,6 +105,58 @@ TEST(TransformMesh, KeepsFrontsFrontUnderAMirror) {
   TriangleMesh s = make_sphere(1, 8);
   transform_mesh(s, scaling({-1, 1, 1}));
   expect_outward_winding(s);
+}
+
+}  // namespace
+}  // namespace phong
+
+namespace phong {
+namespace {
+
+TEST(Primitives, CarryTextureCoordinatesInTheUnitSquare) {
+  for (const TriangleMesh& mesh :
+       {make_plane(2, 4), make_cube(1), make_sphere(1, 16), make_torus(1, 0.25f, 16)}) {
+    ASSERT_EQ(mesh.uvs.size(), mesh.positions.size());
+    float lowest = 1, highest = 0;
+    for (const Vec2& uv : mesh.uvs)
+      lowest = std::min({lowest, uv.x, uv.y}), highest = std::max({highest, uv.x, uv.y});
+    EXPECT_EQ(lowest, 0.0f);
+    EXPECT_EQ(highest, 1.0f);
+  }
+}
+
+TEST(Primitives, PlaneShowsThePictureUprightToACameraLookingAlongMinusZ) {
+  // The picture's top (t = 1) is the far edge (-z), its left (s = 0) is -x.
+  TriangleMesh plane = make_plane(2, 1);
+  for (std::size_t v = 0; v < plane.positions.size(); ++v) {
+    EXPECT_EQ(plane.uvs[v].x, (plane.positions[v].x + 1) / 2);
+    EXPECT_EQ(plane.uvs[v].y, (1 - plane.positions[v].z) / 2);
+  }
+}
+
+TEST(GenerateNormals, CarriesTheUvsOfTheVerticesItSplits) {
+  TriangleMesh cube = make_cube(1);
+  cube.normals.clear();
+  generate_normals(cube, 30);
+  ASSERT_EQ(cube.uvs.size(), cube.positions.size());
+  TriangleMesh fresh = make_cube(1);
+  for (std::size_t t = 0; t < cube.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(cube.uvs[cube.triangles[t][k]].x, fresh.uvs[fresh.triangles[t][k]].x);
+      EXPECT_EQ(cube.uvs[cube.triangles[t][k]].y, fresh.uvs[fresh.triangles[t][k]].y);
+    }
+}
+
+TEST(WeldIdenticalPositions, KeepsAUvSeamSplit) {
+  TriangleMesh mesh;
+  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0}, {0, 1, 0}, {-1, 0, 0}};
+  mesh.uvs = {{0, 0}, {1, 0}, {0, 1}, {0, 0}, {0.5f, 1}, {1, 1}};
+  mesh.triangles = {{0, 1, 2}, {3, 4, 5}};
+  weld_identical_positions(mesh);
+  EXPECT_EQ(mesh.positions.size(), 5u);  // vertex 3 joins vertex 0; 4 differs from 2 in uv
+  EXPECT_EQ(mesh.triangles[1][0], 0u);
+  ASSERT_EQ(mesh.uvs.size(), 5u);
+  EXPECT_EQ(mesh.uvs[mesh.triangles[1][1]].x, 0.5f);
 }
 
 }  // namespace

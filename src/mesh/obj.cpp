@@ -131,7 +131,7 @@ void load_mtl(const std::filesystem::path& path, const MeshLimits& limits,
 }
 
 struct Corner {
-  std::int64_t v, vn;  // 0-based; vn = -1 when absent
+  std::int64_t v, vt, vn;  // 0-based; vt, vn = -1 when absent
 };
 
 // "7", "7/2", "7//3", "7/2/3", with negative indices counting back from the latest.
@@ -159,9 +159,9 @@ Corner read_corner(const Token& t, const Place& place, std::size_t v_count, std:
                         std::to_string(count) + " " + (count == 1 ? what : plural) + " so far)");
     return index;
   };
-  Corner c{resolve(parts[0], v_count, "vertex", "vertices"), -1};
+  Corner c{resolve(parts[0], v_count, "vertex", "vertices"), -1, -1};
   if (n >= 2 && !parts[1].empty())
-    resolve(parts[1], vt_count, "texture coordinate", "texture coordinates");
+    c.vt = resolve(parts[1], vt_count, "texture coordinate", "texture coordinates");
   if (n >= 3 && !parts[2].empty()) c.vn = resolve(parts[2], vn_count, "normal", "normals");
   return c;
 }
@@ -196,7 +196,8 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
   LoadedMesh out;
   std::vector<Vec3> positions, normals;
   std::vector<Color> colors;
-  std::size_t vt_count = 0, colored = 0;
+  std::vector<Vec2> uvs;
+  std::size_t colored = 0;
   std::vector<Corner> face_corners;                          // all faces' corners, flattened
   std::vector<std::pair<std::size_t, std::uint32_t>> faces;  // (corner count, material)
   std::vector<MeshMaterial> library;
@@ -236,11 +237,15 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
         normals.push_back(
             {read_number(s, place, "x"), read_number(s, place, "y"), read_number(s, place, "z")});
       } else if (key.text == "vt") {
-        ++vt_count;
+        // "vt u [v [w]]": v defaults to 0; w (a 3D texture's) is not used.
+        Vec2 uv{read_number(s, place, "u"), 0};
+        if (!s.at_end()) uv.y = read_number(s, place, "v");
+        uvs.push_back(uv);
       } else if (key.text == "f") {
         std::size_t count = 0;
         for (Token t = s.next(); !t.empty(); t = s.next(), ++count)
-          face_corners.push_back(read_corner(t, place, positions.size(), vt_count, normals.size()));
+          face_corners.push_back(
+              read_corner(t, place, positions.size(), uvs.size(), normals.size()));
         if (count < 3)
           place.fail(key,
                      "a face needs at least 3 vertices, this one has " + std::to_string(count));
@@ -305,21 +310,44 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
   if (!normals.empty() && !use_normals)
     out.warnings.push_back(
         name + ": some faces have no normal or a zero normal; all normals are generated");
+  // Texture coordinates are used if any corner has one; a corner without gets (0, 0), as
+  // OpenGL's default texture coordinate.
+  bool use_uvs = false;
+  std::size_t corners_without_uv = 0;
+  for (const Corner& c : face_corners) {
+    use_uvs = use_uvs || c.vt >= 0;
+    corners_without_uv += c.vt < 0;
+  }
+  if (use_uvs && corners_without_uv > 0)
+    out.warnings.push_back(name + ": " + std::to_string(corners_without_uv) +
+                           " face corners have no texture coordinate; they get (0, 0)");
   if (colored > 0 && colored != positions.size()) {
     out.warnings.push_back(name + ": only some vertices have colours; the rest are white");
     colors.resize(positions.size(), Color{1, 1, 1});
   }
 
-  // One output vertex per distinct (position, normal) pair the faces use.
+  // One output vertex per distinct (position, uv, normal) the faces use.
   TriangleMesh& mesh = out.mesh;
-  std::unordered_map<std::uint64_t, std::uint32_t> vertex_of;
-  auto output_vertex = [&](const Corner& c) {
-    std::uint64_t key = std::uint64_t(c.v) << 32 | std::uint64_t(use_normals ? c.vn + 1 : 0);
-    auto [it, inserted] = vertex_of.try_emplace(key, std::uint32_t(mesh.positions.size()));
+  struct CornerHash {
+    std::size_t operator()(const Corner& c) const {
+      return std::size_t(c.v) * 73856093u ^ std::size_t(c.vt + 1) * 19349663u ^
+             std::size_t(c.vn + 1) * 83492791u;
+    }
+  };
+  struct CornerEqual {
+    bool operator()(const Corner& a, const Corner& b) const {
+      return a.v == b.v && a.vt == b.vt && a.vn == b.vn;
+    }
+  };
+  std::unordered_map<Corner, std::uint32_t, CornerHash, CornerEqual> vertex_of;
+  auto output_vertex = [&](Corner c) {
+    if (!use_normals) c.vn = -1;
+    auto [it, inserted] = vertex_of.try_emplace(c, std::uint32_t(mesh.positions.size()));
     if (inserted) {
       mesh.positions.push_back(positions[c.v]);
       if (use_normals) mesh.normals.push_back(normals[c.vn]);
       if (!colors.empty()) mesh.colors.push_back(colors[c.v]);
+      if (use_uvs) mesh.uvs.push_back(c.vt >= 0 ? uvs[c.vt] : Vec2{});
     }
     return it->second;
   };

@@ -284,7 +284,7 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
 
     BodyReader body(text.substr(body_start), body_start, format, name, lines.line_number());
     std::vector<Vec3> normals;
-    bool has_vertex = false, has_normals = false, has_colors = false;
+    bool has_vertex = false, has_normals = false, has_colors = false, has_uvs = false;
     std::vector<std::uint32_t> polygon;
     std::vector<std::vector<std::uint32_t>> polygons;
     std::size_t triangle_estimate = 0;
@@ -300,7 +300,7 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
                          " bytes left can hold (truncated?)");
       bool is_vertex = e.name == "vertex", is_face = e.name == "face";
       int ix = -1, iy = -1, iz = -1, inx = -1, iny = -1, inz = -1, ir = -1, ig = -1, ib = -1,
-          ilist = -1;
+          is = -1, it = -1, ilist = -1;
       for (std::size_t k = 0; k < e.properties.size(); ++k) {
         const std::string& n = e.properties[k].name;
         int kk = int(k);
@@ -322,6 +322,11 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
           ig = kk;
         else if (n == "blue" || n == "b")
           ib = kk;
+        // Texture coordinates, by the names exporters use.
+        else if (n == "u" || n == "s" || n == "texture_u" || n == "texture_s")
+          is = kk;
+        else if (n == "v" || n == "t" || n == "texture_v" || n == "texture_t")
+          it = kk;
         else if ((n == "vertex_indices" || n == "vertex_index") && e.properties[k].is_list)
           ilist = kk;
       }
@@ -331,6 +336,7 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
         has_vertex = true;
         has_normals = inx >= 0 && iny >= 0 && inz >= 0;
         has_colors = ir >= 0 && ig >= 0 && ib >= 0;
+        has_uvs = is >= 0 && it >= 0;
         out.mesh.positions.reserve(e.count);
       }
       if (is_face && ilist < 0)
@@ -373,6 +379,7 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
           out.mesh.positions.push_back({float(values[ix]), float(values[iy]), float(values[iz])});
           if (has_normals)
             normals.push_back({float(values[inx]), float(values[iny]), float(values[inz])});
+          if (has_uvs) out.mesh.uvs.push_back({float(values[is]), float(values[it])});
           if (has_colors) {
             // Integer colours are 0..255 (or 0..65535); float colours are 0..1.
             auto channel = [&](int k) {

@@ -10,15 +10,19 @@ namespace {
 constexpr float kPi = std::numbers::pi_v<float>;
 
 // A (columns+1) x (rows+1) grid of vertices from f(u, v) -> (position, normal), u and v in
-// [0,1], two counter-clockwise triangles per cell (as seen from where the normals point).
+// [0,1], two counter-clockwise triangles per cell (as seen from where the normals point). The
+// texture coordinates are (u, 1 - v): row 0 is the picture's top. The last column repeats the
+// first's positions with s = 1, so a closed surface's seam is split and the picture wraps once.
 template <class F>
 TriangleMesh make_grid(int columns, int rows, F&& f) {
   TriangleMesh mesh;
   for (int j = 0; j <= rows; ++j)
     for (int i = 0; i <= columns; ++i) {
-      auto [p, n] = f(float(i) / float(columns), float(j) / float(rows));
+      const float u = float(i) / float(columns), v = float(j) / float(rows);
+      auto [p, n] = f(u, v);
       mesh.positions.push_back(p);
       mesh.normals.push_back(n);
+      mesh.uvs.push_back({u, 1 - v});
     }
   auto at = [&](int i, int j) { return std::uint32_t(j * (columns + 1) + i); };
   for (int j = 0; j < rows; ++j)
@@ -37,7 +41,8 @@ struct VertexOut {
 
 TriangleMesh make_plane(float size, int segments) {
   float h = size / 2;
-  // u runs along +x, v along +z: (i, j+1) is nearer +z, so the winding faces +y.
+  // u runs along +x, v along +z: (i, j+1) is nearer +z, so the winding faces +y, and the
+  // picture's top is at -z (upright to a camera looking along -z).
   return make_grid(segments, segments, [h](float u, float v) {
     return VertexOut{{-h + 2 * h * u, 0, -h + 2 * h * v}, {0, 1, 0}};
   });
@@ -53,9 +58,11 @@ TriangleMesh make_cube(float size) {
       Vec3 s = axes[(axis + 1) % 3], t = axes[(axis + 2) % 3];
       if (sign < 0) std::swap(s, t);  // keep s x t = n so the quad winds counter-clockwise
       std::uint32_t base = std::uint32_t(mesh.positions.size());
+      // The picture once per face, s along the face's s axis and t along its t.
       for (auto [a, b] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
         mesh.positions.push_back(h * (n + float(a) * s + float(b) * t));
         mesh.normals.push_back(n);
+        mesh.uvs.push_back({float(a + 1) / 2, float(b + 1) / 2});
       }
       mesh.triangles.push_back({base, base + 1, base + 2});
       mesh.triangles.push_back({base, base + 2, base + 3});

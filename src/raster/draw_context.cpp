@@ -16,8 +16,8 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
   const bool all = use == DrawPurpose::probe;
   PlaneLayout layout;
   int slots = 0;
-  auto take = [&](bool wanted, int& slot) {
-    if (wanted) slot = slots, slots += 3;
+  auto take = [&](bool wanted, int& slot, int planes = 3) {
+    if (wanted) slot = slots, slots += planes;
   };
   const bool phong = s.shading == ShadingMode::phong, gouraud = s.shading == ShadingMode::gouraud;
   bool vertex_colors = false;
@@ -27,6 +27,7 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
   take(all || phong || s.aovs.normal, layout.normal);
   take(all || gouraud || (phong && vertex_colors), layout.color);
   take(all || (gouraud && s.aovs.any_term()), layout.weights);
+  take(all && !input.mesh.uvs.empty(), layout.uv, 2);
   layout.stride = 5 + 3 * slots;
   const Viewport viewport = sampled_viewport(s.width, s.height, sample_offsets(s.samples));
   const LightingKernel& kernel = lighting_kernel(s.simd);

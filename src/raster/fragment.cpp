@@ -54,23 +54,24 @@ void setup_planes(const DrawContext& frame, const VertexStage& vertices, const T
   // An attribute of the original vertices, at each corner (a corner of a clipped piece carries
   // weights of the original triangle), over w. A whole triangle's corner is one vertex: its
   // value is read, not weighed (the sum of one weight 1 and two 0 was the same value).
-  auto attribute_planes = [&](int first_plane, auto&& vertex_value) {
+  // vertex_value(v, corner)[k] for k < components.
+  auto attribute_planes = [&](int first_plane, int components, auto&& vertex_value) {
     std::array<std::array<float, 3>, 3> at_corner;
     for (std::size_t i = 0; i < 3; ++i) {
       if (corners.unclipped) {
         const int v = corners.corner[i];
         const auto value = vertex_value(tri[std::size_t(v)], v);
-        for (std::size_t k = 0; k < 3; ++k) at_corner[i][k] = value[k];
+        for (std::size_t k = 0; k < std::size_t(components); ++k) at_corner[i][k] = value[k];
         continue;
       }
-      for (std::size_t k = 0; k < 3; ++k) {
+      for (std::size_t k = 0; k < std::size_t(components); ++k) {
         float value = 0;
         for (int v = 0; v < 3; ++v)
           value += corners.weights[i][std::size_t(v)] * vertex_value(tri[std::size_t(v)], v)[k];
         at_corner[i][k] = value;
       }
     }
-    for (std::size_t k = 0; k < 3; ++k)
+    for (std::size_t k = 0; k < std::size_t(components); ++k)
       plane({double(at_corner[0][k]) * corners.inv_w[0], double(at_corner[1][k]) * corners.inv_w[1],
              double(at_corner[2][k]) * corners.inv_w[2]},
             out + 2 + 3 * (first_plane + int(k)));
@@ -79,12 +80,12 @@ void setup_planes(const DrawContext& frame, const VertexStage& vertices, const T
   for (int s = 0; s < sources.slots; ++s) {
     const PlaneSources::Slot& slot = sources.slot[std::size_t(s)];
     const float* values = t.facing == Facing::back ? slot.back : slot.front;
-    attribute_planes(slot.first_plane, [&](std::uint32_t v, int) {
-      return std::array<float, 3>{values[3 * v], values[3 * v + 1], values[3 * v + 2]};
-    });
+    const std::size_t n = std::size_t(slot.components);
+    attribute_planes(slot.first_plane, slot.components,
+                     [&](std::uint32_t v, int) { return values + n * v; });
   }
   if (layout.weights >= 0)
-    attribute_planes(1 + layout.weights, [&](std::uint32_t, int corner) {
+    attribute_planes(1 + layout.weights, 3, [&](std::uint32_t, int corner) {
       Vec3 unit;
       unit[std::size_t(corner)] = 1;
       return unit;
@@ -97,8 +98,8 @@ PlaneSources plane_sources(const DrawContext& frame, const VertexStage& vertices
   const TriangleMesh& mesh = in.mesh;
   const PlaneLayout& layout = frame.planes;
   PlaneSources out;
-  auto add = [&](int slot, const float* front, const float* back) {
-    if (slot >= 0) out.slot[std::size_t(out.slots++)] = {1 + slot, front, back};
+  auto add = [&](int slot, const float* front, const float* back, int components = 3) {
+    if (slot >= 0) out.slot[std::size_t(out.slots++)] = {1 + slot, front, back, components};
   };
   auto floats = [](const auto& values) { return reinterpret_cast<const float*>(values.data()); };
   add(layout.position, floats(mesh.positions), floats(mesh.positions));
@@ -109,6 +110,8 @@ PlaneSources plane_sources(const DrawContext& frame, const VertexStage& vertices
   } else if (!mesh.colors.empty()) {
     add(layout.color, floats(mesh.colors), floats(mesh.colors));
   }
+  static_assert(sizeof(Vec2) == 2 * sizeof(float));
+  if (!mesh.uvs.empty()) add(layout.uv, floats(mesh.uvs), floats(mesh.uvs), 2);
   return out;
 }
 
@@ -137,6 +140,7 @@ Fragment fragment_at(const DrawContext& frame, const TriangleSetup& t, const flo
     Vec3 k = vector_at(layout.weights) * w;
     f.weights = {k.x, k.y, k.z};
   }
+  if (layout.uv >= 0) f.uv = {at(1 + layout.uv) * w, at(2 + layout.uv) * w};
   return f;
 }
 

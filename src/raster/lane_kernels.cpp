@@ -560,12 +560,14 @@ void planes_of_unclipped(const TriangleSetup* setups, int count, const std::uint
     for (int s = 0; s < sources.slots; ++s) {
       const PlaneSources::Slot& slot = sources.slot[std::size_t(s)];
       GeometryDoubles q[3][3];  // component k at corner i
+      const int components = slot.components;
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < kL; ++j) {
-          const float* value = (back[j] ? slot.back : slot.front) + 3 * std::size_t(vertex[i][j]);
-          for (int k = 0; k < 3; ++k) q[k][i][j] = double(value[k]);
+          const float* value = (back[j] ? slot.back : slot.front) +
+                               std::size_t(components) * std::size_t(vertex[i][j]);
+          for (int k = 0; k < components; ++k) q[k][i][j] = double(value[k]);
         }
-      for (int k = 0; k < 3; ++k) {
+      for (int k = 0; k < components; ++k) {
         for (int i = 0; i < 3; ++i) q[k][i] *= inv_w[i];
         plane(q[k], slot.first_plane + k);
       }

@@ -84,15 +84,16 @@ struct SurfaceRun {
 };
 
 // Where setup's attribute planes come from (planes_of_unclipped): for each slot the frame
-// interpolates (PlaneLayout), its first plane and the per-vertex values, three floats a vertex:
-// `back` for triangles facing away (two-sided Gouraud), else `front`.
+// interpolates (PlaneLayout), its first plane and the per-vertex values, `components` floats a
+// vertex: `back` for triangles facing away (two-sided Gouraud), else `front`.
 struct PlaneSources {
   struct Slot {
     int first_plane;
     const float* front;
     const float* back;
+    int components = 3;  // floats a vertex, one plane each: 3, or 2 for the uv
   };
-  std::array<Slot, 3> slot;
+  std::array<Slot, 4> slot;
   int slots = 0;
 };
 

@@ -154,10 +154,11 @@ struct Viewport {
 Viewport sampled_viewport(int width, int height, const std::vector<std::array<int, 2>>& offsets);
 
 // Which attributes a frame interpolates, as planes in screen space (setup_planes): a triangle's
-// planes are `stride` floats: its origin (x, y in pixels), the plane of 1/w, then three planes
-// (x, y, z or r, g, b) of attribute/w for each slot in use; -1 marks a slot not in use.
+// planes are `stride` floats: its origin (x, y in pixels), the plane of 1/w, then the planes of
+// attribute/w for each slot in use (three: x, y, z or r, g, b; the uv two: s, t), three floats
+// a plane; a slot is its first plane's number less one, -1 for a slot not in use.
 struct PlaneLayout {
-  int position = -1, normal = -1, color = -1, weights = -1;
+  int position = -1, normal = -1, color = -1, weights = -1, uv = -1;
   int stride = 5;
 };
 
@@ -247,6 +248,7 @@ struct Fragment {
   const SurfaceMaterial* material = nullptr;
   Color vertex_color;    // Phong: the mesh's colour here, when it has colours
   Color lit;             // Gouraud: the vertices' lit colours interpolated here
+  Vec2 uv;               // when interpolated
   float view_depth = 0;  // eye-space distance along the view axis (clip w)
 };
 

@@ -138,6 +138,7 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
   probe.barycentric = f.weights;
   probe.position = f.position;
   probe.normal = f.normal;
+  probe.uv = f.uv;
   probe.facing = hit->facing;
   probe.depth = nearest;
   probe.material = {material_at(*f.material, input.mesh, f.vertex_color),

@@ -37,9 +37,7 @@ void split_vertices_by_material(TriangleMesh& mesh) {
       std::uint64_t key = std::uint64_t(v) << 32 | mesh.triangle_materials[t];
       auto [it, inserted] = index_of.try_emplace(key, std::uint32_t(out.positions.size()));
       if (inserted) {
-        out.positions.push_back(mesh.positions[v]);
-        out.normals.push_back(mesh.normals[v]);
-        if (!mesh.colors.empty()) out.colors.push_back(mesh.colors[v]);
+        append_vertex(mesh, v, out);
       }
       tri[k] = it->second;
     }
@@ -48,6 +46,7 @@ void split_vertices_by_material(TriangleMesh& mesh) {
   mesh.positions = std::move(out.positions);
   mesh.normals = std::move(out.normals);
   mesh.colors = std::move(out.colors);
+  mesh.uvs = std::move(out.uvs);
   mesh.triangles = std::move(out.triangles);
 }
 
@@ -59,6 +58,8 @@ std::optional<std::string> find_mesh_data_problem(const TriangleMesh& mesh) {
     return std::to_string(mesh.normals.size()) + " normals for " + std::to_string(n) + " positions";
   if (!mesh.colors.empty() && mesh.colors.size() != n)
     return std::to_string(mesh.colors.size()) + " colors for " + std::to_string(n) + " positions";
+  if (!mesh.uvs.empty() && mesh.uvs.size() != n)
+    return std::to_string(mesh.uvs.size()) + " uvs for " + std::to_string(n) + " positions";
   if (!mesh.triangle_materials.empty() || !mesh.materials.empty())
     return std::string("in-memory meshes carry no materials (give the object a \"material\")");
   for (std::size_t i = 0; i < n; ++i)
@@ -67,6 +68,8 @@ std::optional<std::string> find_mesh_data_problem(const TriangleMesh& mesh) {
     if (!all_finite(mesh.normals[i])) return "normal " + std::to_string(i) + " is not finite";
   for (std::size_t i = 0; i < mesh.colors.size(); ++i)
     if (!all_finite(mesh.colors[i])) return "color " + std::to_string(i) + " is not finite";
+  for (std::size_t i = 0; i < mesh.uvs.size(); ++i)
+    if (!all_finite(mesh.uvs[i])) return "uv " + std::to_string(i) + " is not finite";
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
     for (std::uint32_t v : mesh.triangles[t])
       if (v >= n)
@@ -138,7 +141,7 @@ Result<const LoadedMesh*> MeshFiles::read(const std::filesystem::path& path,
 
 Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFiles* files) {
   World world;
-  bool any_colors = false;
+  bool any_colors = false, any_uvs = false;
   std::vector<TriangleMesh> meshes;
   std::vector<std::vector<SurfaceMaterial>> object_materials;
   std::vector<std::vector<std::string>> object_material_names;
@@ -193,6 +196,7 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
       return Error{scene.file.string() + " " + object.pointer + "/transform: is singular"};
     transform_mesh(mesh, m);
     any_colors = any_colors || !mesh.colors.empty();
+    any_uvs = any_uvs || !mesh.uvs.empty();
     meshes.push_back(std::move(mesh));
     object_materials.push_back(std::move(materials));
     object_material_names.push_back(std::move(names));
@@ -209,6 +213,12 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
     if (any_colors) {
       if (mesh.colors.empty()) mesh.colors.assign(mesh.positions.size(), Color{1, 1, 1});
       out.colors.insert(out.colors.end(), mesh.colors.begin(), mesh.colors.end());
+    }
+    if (any_uvs) {
+      // An object without uvs samples its maps (if any) at (0, 0), as OpenGL does with the
+      // texture coordinate's default.
+      if (mesh.uvs.empty()) mesh.uvs.assign(mesh.positions.size(), Vec2{});
+      out.uvs.insert(out.uvs.end(), mesh.uvs.begin(), mesh.uvs.end());
     }
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
       const auto& tri = mesh.triangles[t];

@@ -22,6 +22,9 @@ struct TriangleMesh {
   std::vector<Vec3> positions;
   std::vector<Vec3> normals;  // empty (to be generated) or one per position
   std::vector<Color> colors;  // empty or one per position: per-vertex diffuse and ambient
+  // Empty or one per position: texture coordinates (s, t), as OpenGL's: (0, 0) is the picture's
+  // bottom-left corner and 1 spans it once (OBJ vt, PLY u v).
+  std::vector<Vec2> uvs;
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<std::uint32_t> triangle_materials;  // empty or one per triangle, into materials
   std::vector<MeshMaterial> materials;            // the file's own (MTL), if any
@@ -29,6 +32,10 @@ struct TriangleMesh {
   std::size_t vertex_count() const { return positions.size(); }
   std::size_t triangle_count() const { return triangles.size(); }
 };
+
+// Appends vertex v of `from` to `to`: its position and each per-vertex attribute `from` has
+// (normal, colour, uv), so a loader or a pass that splits vertices carries all of them.
+void append_vertex(const TriangleMesh& from, std::uint32_t v, TriangleMesh& to);
 
 struct Bounds {
   Vec3 min{}, max{};
@@ -44,7 +51,8 @@ Bounds bounds_of(const TriangleMesh& mesh);
 // "no orientation".
 void generate_normals(TriangleMesh& mesh, float crease_angle_deg);
 
-// Merges vertices with bit-identical positions (STL stores each triangle's corners separately).
+// Merges vertices with bit-identical positions (STL stores each triangle's corners separately)
+// and uvs: a uv seam stays split.
 void weld_identical_positions(TriangleMesh& mesh);
 
 // Applies a world_from_object transform to positions and normals (normals re-normalised, and

@@ -133,6 +133,7 @@ struct PixelProbe {
   std::uint32_t triangle = 0;          // index into the mesh's triangles
   std::array<float, 3> barycentric{};  // perspective-correct, of the original triangle
   Vec3 position{}, normal{};           // interpolated, world space (normal re-normalised)
+  Vec2 uv{};                           // interpolated, when the mesh has texture coordinates
   Facing facing = Facing::front;
   float depth = 0;                       // window depth in [0, 1]
   SurfaceMaterial material{};            // interpolated (vertex colours applied)
