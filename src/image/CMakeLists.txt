@@ -12,7 +12,7 @@ find_package(ZLIB REQUIRED)
 
 phong_add_module(image
   SOURCES atomic_file.cpp pixel_memory.cpp unorm.cpp compare.cpp deflate_pieces.cpp exr_encode.cpp
-          image_writer.cpp png_encode.cpp png_read.cpp workers.cpp exr_zip.cpp
+          image_writer.cpp png_chunks.cpp png_encode.cpp png_read.cpp workers.cpp exr_zip.cpp
   DEPENDS phong::math
   PRIVATE_DEPENDS PNG::PNG ZLIB::ZLIB ${PHONG_LIBDEFLATE_LIBRARY}
   TESTS image_test.cpp codec_test.cpp deflate_pieces_test.cpp image_fault_test.cpp)

@@ -3,15 +3,13 @@
 // size is checked against the limits before anything is allocated, and every chunk against the
 // bytes the file has.
 #include "phong/image/image.hpp"
-#include "phong/printable.hpp"
+#include "phong/image/png_chunks.hpp"
 
 #include <png.h>
 
 #include <cstdio>
 #include <memory>
-#include <optional>
 #include <string>
-#include <string_view>
 
 namespace phong {
 
@@ -29,38 +27,11 @@ struct FileCloser {
   void operator()(FILE* f) const { std::fclose(f); }
 };
 
-// libpng allocates the length a chunk claims before it reads the chunk, so a file of 45 bytes
-// whose zTXt chunk claimed 2 GB made it allocate 2 GB (found by the png fuzz target). Every
-// chunk up to IEND must fit in the bytes after it, which bounds each allocation by the file's
-// size (itself limited). A file that is not a PNG, or ends between chunks, is left to libpng.
-std::optional<std::string> find_chunk_past_the_end(std::span<const std::uint8_t> bytes) {
-  constexpr std::size_t kSignatureBytes = 8, kLengthAndType = 8, kCrc = 4;
-  if (bytes.size() < kSignatureBytes || png_sig_cmp(bytes.data(), 0, kSignatureBytes) != 0)
-    return std::nullopt;
-  std::size_t at = kSignatureBytes;
-  while (bytes.size() - at >= kLengthAndType) {
-    const std::uint8_t* chunk = bytes.data() + at;
-    const std::uint64_t length = png_get_uint_32(chunk);
-    // A damaged file's type can be any four bytes: escaped, so the message stays one line.
-    const std::string type =
-        printable(std::string_view(reinterpret_cast<const char*>(chunk + 4), 4));
-    const std::size_t after = bytes.size() - at - kLengthAndType;
-    if (length + kCrc > after)
-      return "chunk " + type + " at byte " + std::to_string(at) +
-             " runs past the end of the file: it claims " + std::to_string(length) +
-             " bytes of data and 4 of CRC, and " + std::to_string(after) +
-             " bytes follow its header";
-    if (type == "IEND") return std::nullopt;
-    at += kLengthAndType + std::size_t(length) + kCrc;
-  }
-  return std::nullopt;
-}
-
 }  // namespace
 
 Result<Image> read_png_bytes(std::span<const std::uint8_t> bytes, const std::string& name,
                              const PngReadLimits& limits) {
-  if (auto problem = find_chunk_past_the_end(bytes))
+  if (auto problem = find_png_chunk_past_the_end(bytes))
     return Error{name + ": cannot read as PNG: " + *problem};
   PngImage png;
   if (!png_image_begin_read_from_memory(&png.image, bytes.data(), bytes.size()))
