@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev
-  libpng-dev libopenexr-dev libosmesa6-dev
+  libpng-dev libjpeg62-turbo-dev libopenexr-dev libosmesa6-dev
   libdeflate-dev zlib1g-dev
   glmark2-data assimp-testmodels povray-examples
   libfreetype-dev fonts-dejavu-core
