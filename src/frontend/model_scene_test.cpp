@@ -90,7 +90,7 @@ TEST(SceneForMesh, UsesTheDefaultMaterialAndThreeLights) {
 
 TEST(SceneForMesh, KeepsTheModelsOwnMaterials) {
   TriangleMesh box = off_centre_box();
-  box.materials.push_back({"red", Material{}});
+  box.materials.push_back({"red", Material{}, std::nullopt});
   auto scene = scene_for_mesh(box, "box.obj");
   ASSERT_TRUE(scene);
   EXPECT_TRUE(scene.value().materials.empty());

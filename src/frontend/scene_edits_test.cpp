@@ -30,7 +30,7 @@ std::string error_of(std::vector<SceneEdit> edits) {
 TEST(SceneEdits, ChangeANumberAndAColour) {
   auto s = edited({edit("/materials/red/shininess=64"), edit("/lights/0/diffuse=[1,0,0]")});
   ASSERT_TRUE(s) << s.error().message;
-  EXPECT_EQ(s.value().find_material("red")->shininess, 64);
+  EXPECT_EQ(s.value().find_material("red")->material.shininess, 64);
   EXPECT_EQ(s.value().lights[0].diffuse.r, 1);
   EXPECT_EQ(s.value().lights[0].diffuse.g, 0);
 }
@@ -51,7 +51,7 @@ TEST(SceneEdits, AppendALight) {
 TEST(SceneEdits, LaterEditsWin) {
   auto s = edited({edit("/materials/red/shininess=2"), edit("/materials/red/shininess=3")});
   ASSERT_TRUE(s);
-  EXPECT_EQ(s.value().find_material("red")->shininess, 3);
+  EXPECT_EQ(s.value().find_material("red")->material.shininess, 3);
 }
 
 TEST(SceneEdits, RefuseAnIndexPastTheEnd) {

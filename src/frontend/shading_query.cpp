@@ -9,7 +9,8 @@ Result<ChosenMaterial> choose_material(const Scene& scene, std::string_view name
     if (scene.materials.empty()) return ChosenMaterial{Material{}, "(default material)"};
     return ChosenMaterial{scene.materials.front().material, scene.materials.front().name};
   }
-  if (const Material* m = scene.find_material(name)) return ChosenMaterial{*m, std::string(name)};
+  if (const NamedMaterial* m = scene.find_material(name))
+    return ChosenMaterial{m->material, std::string(name)};
   std::string known;
   for (const NamedMaterial& nm : scene.materials) known += (known.empty() ? "" : ", ") + nm.name;
   return Error{"no material named \"" + std::string(name) +

@@ -1,6 +1,6 @@
 phong_add_module(lighting
   SOURCES light.cpp evaluate.cpp kernel.cpp batch.cpp
-  DEPENDS phong::math
+  DEPENDS phong::math phong::texture
   TESTS evaluate_test.cpp batch_test.cpp)
 
 # The lighting kernel, built once per SIMD target (scalar: F = float).

@@ -11,8 +11,9 @@ LightingOptions profile_options(Profile profile) {
     case Profile::notes: break;
     case Profile::opengl:
       o.spot_on_ambient = SpotOnAmbient::yes;
-      o.viewer = ViewerModel::infinite;  // GL_LIGHT_MODEL_LOCAL_VIEWER defaults to GL_FALSE
-      o.flat = FlatSource::last_vertex;  // GL_FLAT takes the provoking (last) vertex's colour
+      o.viewer = ViewerModel::infinite;     // GL_LIGHT_MODEL_LOCAL_VIEWER defaults to GL_FALSE
+      o.flat = FlatSource::last_vertex;     // GL_FLAT takes the provoking (last) vertex's colour
+      o.texturing = TextureRule::modulate;  // GL_TEXTURE_ENV_MODE GL_MODULATE
       break;
     case Profile::mesa:
       o = profile_options(Profile::opengl);

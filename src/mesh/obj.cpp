@@ -1,10 +1,12 @@
 // Wavefront OBJ and MTL, written for untrusted input: every index is range-checked (negative,
 // relative indices included), numbers are strict, material libraries stay inside the model's
 // folder, and a failure is an error with file:line:column, never a partial mesh.
+#include "mtl_map.hpp"
 #include "phong/math/normalize_wide.hpp"
 #include "phong/mesh/load.hpp"
 #include "text_scan.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -59,15 +61,6 @@ Color read_mtl_color(LineScanner& s, const Place& place) {
   return {r, g, read_colour_component(s.next(), place, "blue")};
 }
 
-// A material library path must name a file inside the model's folder: no absolute paths and
-// no "..", so a model cannot make phong read /etc/passwd.
-bool is_contained_relative_path(const std::filesystem::path& p) {
-  if (p.is_absolute() || p.has_root_name()) return false;
-  for (const auto& part : p)
-    if (part == "..") return false;
-  return true;
-}
-
 void read_mtl(std::string_view text, const std::string& name, std::vector<MeshMaterial>& materials,
               std::vector<std::string>& warnings) {
   if (auto problem = mesh_detail::find_text_encoding_problem(text))
@@ -75,7 +68,8 @@ void read_mtl(std::string_view text, const std::string& name, std::vector<MeshMa
   LineReader lines(text);
   std::string_view line;
   MeshMaterial* current = nullptr;
-  bool warned_maps = false;
+  const std::filesystem::path folder = std::filesystem::path(name).parent_path();
+  std::vector<std::string> warned_options, warned_maps;  // each warned once a library
   while (lines.next(line)) {
     Place place(name, lines.line_number());
     LineScanner s(line);
@@ -84,7 +78,7 @@ void read_mtl(std::string_view text, const std::string& name, std::vector<MeshMa
     if (key.text == "newmtl") {
       // An empty name is what some exporters write for an unnamed material; "usemtl" with no
       // name then selects it.
-      materials.push_back({std::string(s.rest().text), Material{}});
+      materials.push_back({std::string(s.rest().text), Material{}, std::nullopt});
       current = &materials.back();
       continue;
     }
@@ -111,11 +105,23 @@ void read_mtl(std::string_view text, const std::string& name, std::vector<MeshMa
       if (*model == 1) m.specular = Color{};
     } else if (key.text == "d" || key.text == "Tr" || key.text == "Tf" || key.text == "Ni") {
       // Transparency and refraction are outside the Phong model phong renders.
+    } else if (key.text == "map_Kd") {
+      mesh_detail::MapStatement map = mesh_detail::read_map_statement(s, folder, place.where());
+      if (map.problem) warnings.push_back(*map.problem);
+      for (const std::string& option : map.unapplied) {
+        if (std::find(warned_options.begin(), warned_options.end(), option) != warned_options.end())
+          continue;
+        warned_options.push_back(option);
+        warnings.push_back(place.where() + ": map option " + option + " is not applied");
+      }
+      if (map.map) current->diffuse_map = std::move(map.map);
     } else if (key.text.starts_with("map_") || key.text == "bump" || key.text == "disp" ||
-               key.text == "decal" || key.text == "refl") {
-      if (!warned_maps)
-        warnings.push_back(place.where() + ": texture maps are ignored (phong shades untextured)");
-      warned_maps = true;
+               key.text == "decal" || key.text == "refl" || key.text == "norm") {
+      const std::string statement(key.text);
+      if (std::find(warned_maps.begin(), warned_maps.end(), statement) == warned_maps.end())
+        warnings.push_back(place.where() + ": " + statement +
+                           " is not applied (phong applies map_Kd)");
+      warned_maps.push_back(statement);
     } else {
       warnings.push_back(place.where() + ": unknown MTL statement \"" + std::string(key.text) +
                          "\" ignored");
@@ -257,7 +263,7 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
       } else if (key.text == "mtllib") {
         Token library_name = s.rest();
         std::filesystem::path relative(std::string(library_name.text));
-        if (!is_contained_relative_path(relative))
+        if (!mesh_detail::is_contained_relative_path(relative))
           place.fail(library_name, "material library \"" + std::string(library_name.text) +
                                        "\" is outside the model's folder");
         std::filesystem::path mtl = material_folder.value_or("") / relative;
@@ -273,13 +279,13 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
             used_materials.try_emplace(material, std::uint32_t(out.mesh.materials.size()));
         if (inserted) {
           Material m;
-          bool found = false;
+          const MeshMaterial* found = nullptr;
           for (const MeshMaterial& candidate : library)
-            if (candidate.name == material) m = candidate.material, found = true;
+            if (candidate.name == material) found = &candidate;
           if (!found)
             out.warnings.push_back(place.where() + ": material \"" + material +
                                    "\" is not in any material library; using the default");
-          out.mesh.materials.push_back({material, m});
+          out.mesh.materials.push_back(found ? *found : MeshMaterial{material, m, std::nullopt});
         }
         current_material = it->second;
         any_material = true;
@@ -363,7 +369,7 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
     if (material == kNoMaterial) {
       if (default_material == kNoMaterial) {
         default_material = std::uint32_t(mesh.materials.size());
-        mesh.materials.push_back({"(default)", Material{}});
+        mesh.materials.push_back({"(default)", Material{}, std::nullopt});
       }
       material = default_material;
     }

@@ -1,6 +1,7 @@
 // One draw's constants (DrawContext): the camera's matrices, the viewport and its sample extent,
 // which attribute planes the frame interpolates, and the SIMD target's kernels.
 #include "pipeline.hpp"
+#include "texturing.hpp"
 #include "vertex_colors.hpp"
 
 #include <algorithm>
@@ -26,14 +27,22 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
   take(all || phong, layout.position);
   take(all || phong || s.aovs.normal, layout.normal);
   take(all || gouraud || (phong && vertex_colors), layout.color);
-  take(all || (gouraud && s.aovs.any_term()), layout.weights);
-  take(all && !input.mesh.uvs.empty(), layout.uv, 2);
+  const bool maps = frame_samples_maps(input);
+  const LightingOptions& o = input.lighting;
+  const bool parts =
+      maps && !(o.texturing == TextureRule::modulate && o.specular_color == SpecularColor::single);
+  const bool keeps_terms = s.aovs.any_term() || (parts && !phong);
+  take(all || (gouraud && keeps_terms), layout.weights);
+  take((all || maps) && !input.mesh.uvs.empty(), layout.uv, 2);
   layout.stride = 5 + 3 * slots;
   const Viewport viewport = sampled_viewport(s.width, s.height, sample_offsets(s.samples));
   const LightingKernel& kernel = lighting_kernel(s.simd);
-  return {
+  DrawContext frame{
       input, clip_from_world, viewport, eye_of(c), &kernel, &raster_lanes(kernel.target), layout,
       use};
+  frame.samples_maps = maps;
+  frame.keeps_terms = keeps_terms;
+  return frame;
 }
 
 Viewport sampled_viewport(int width, int height, const std::vector<std::array<int, 2>>& offsets) {

@@ -92,7 +92,7 @@ void light_vertices_in_use(const DrawContext& frame, VertexStage& out, WorkerPoo
   const TriangleMesh& mesh = in.mesh;
   const std::size_t n = mesh.positions.size();
   const bool two_sided = in.lighting.sides == Sides::two;
-  const bool terms = in.settings.aovs.any_term();
+  const bool terms = frame.keeps_terms;
   const auto [batch_size, batches] = vertex_batches(n, pool);
   pool.run(batches, [&, batch_size = batch_size](int batch) {
     std::size_t begin = std::size_t(batch) * batch_size;
@@ -123,7 +123,7 @@ void light_vertices_in_use(const DrawContext& frame, VertexStage& out, WorkerPoo
 void light_kept_triangles(const DrawContext& frame, SetupStage& out, WorkerPool& pool) {
   const DrawInput& in = frame.input;
   const TriangleMesh& mesh = in.mesh;
-  const bool terms = in.settings.aovs.any_term();
+  const bool terms = frame.keeps_terms;
   out.flat_color.resize(mesh.triangles.size());
   if (terms) out.flat_terms.resize(mesh.triangles.size());
   // By chunk: a mesh triangle is set up by one chunk, its pieces one after another.

@@ -175,6 +175,12 @@ struct DrawContext {
   const RasterLanes* lanes;      // the same target's
   PlaneLayout planes;
   DrawPurpose use;
+  // A material has a texture map (frame_samples_maps): the frame interpolates uvs and takes the
+  // general resolve, which samples them per pixel.
+  bool samples_maps = false;
+  // The vertex and triangle stages keep the equation's terms: for the term images, or for a
+  // textured frame whose texel meets only part of the colour (textured_parts).
+  bool keeps_terms = false;
   // When the mesh is drawn in a local order: the mesh's own number of each triangle drawn, by
   // which the depth test breaks ties (of equal depth, the triangle first in the mesh wins, as
   // drawing in the mesh's order gives). Null when the mesh is drawn in its own order.

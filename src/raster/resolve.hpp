@@ -48,6 +48,9 @@ void fill_bytes(std::uint8_t* p, int count, const Bytes3& rgb);
 struct ShadeEntries {
   std::vector<float> position[3], normal[3], back, vertex_color[3];
   std::vector<float> color[3], terms[4][3];
+  // A textured material's entries: the diffuse map's texel, and (Phong under the reflectance
+  // rule) the rho_a and rho_d it makes.
+  std::vector<float> texel[3], ambient[3], diffuse[3];
   std::vector<float> weight, view_depth;
   struct Run {
     std::size_t begin, end;
@@ -63,6 +66,7 @@ struct ShadeEntries {
     };
     for (int k = 0; k < 3; ++k) {
       grow(position[k]), grow(normal[k]), grow(vertex_color[k]), grow(color[k]);
+      grow(texel[k]), grow(ambient[k]), grow(diffuse[k]);
       for (auto& term : terms) grow(term[k]);
     }
     grow(back), grow(weight), grow(view_depth);
@@ -82,6 +86,10 @@ struct ShadeEntries {
     view_depth[i] = f.view_depth;
     return i;
   }
+  void set_texel(std::size_t i, const Color& c) {
+    for (std::size_t k = 0; k < 3; ++k) texel[k][i] = c[k];
+  }
+  Color texel_of(std::size_t i) const { return {texel[0][i], texel[1][i], texel[2][i]}; }
   void set_color(std::size_t i, const Color& c, const ShadedTerms* t) {
     for (std::size_t k = 0; k < 3; ++k) color[k][i] = c[k];
     if (t) {
@@ -101,9 +109,17 @@ struct ShadeEntries {
   Color term_of(int p, std::size_t i) const {
     return {terms[p][0][i], terms[p][1][i], terms[p][2][i]};
   }
+  ShadedTerms terms_of(std::size_t i) const {
+    return {term_of(0, i), term_of(1, i), term_of(2, i), term_of(3, i)};
+  }
 };
 
-// The Phong entries of the tile, through the lighting kernel, one run of a material at a time.
+// The colour and terms of a fragment lit without its texel (flat, Gouraud), with the texel.
+void texture_lit_color(const LightingOptions& o, const Color& texel, Color& color,
+                       ShadedTerms* terms);
+
+// The Phong entries of the tile, through the lighting kernel, one run of a material at a time
+// (a textured material's with its entries' texels: set_texel).
 // normal_form: unit for the normals of fragments (fragment_at normalised them), as_given for
 // the planes' values (evaluate_surface leaves them to the kernel).
 void shade_phong_entries(const DrawContext& frame, ShadeEntries& e, bool want_terms,

@@ -1,6 +1,7 @@
 // The general resolve (resolve.hpp): any sample pattern, every term image.
 #include "resolve.hpp"
 #include "sample_groups.hpp"
+#include "texturing.hpp"
 
 namespace phong::raster {
 
@@ -21,6 +22,9 @@ void resolve_tile(const ResolveContext& r) {
   const bool want_terms = settings.aovs.any_term();
   const bool phong = settings.shading == ShadingMode::phong;
   const bool flat_lit = lights_triangles(r.frame);  // flat colours from light_kept_triangles
+  const bool maps = r.frame.samples_maps;
+  const LightingOptions& o = r.frame.input.lighting;
+  const bool parts = r.frame.keeps_terms;  // flat and Gouraud keep terms for textured_parts
 
   static thread_local ShadeEntries entries;
   static thread_local std::vector<std::uint32_t> first_entry, entry_count;
@@ -32,19 +36,30 @@ void resolve_tile(const ResolveContext& r) {
   // One fragment of triangle t at (x, y), with its coverage weight.
   auto add = [&](std::uint32_t index, double x, double y, float weight) {
     const TriangleSetup& t = r.setups.triangle(index);
-    Fragment f = fragment_at(r.frame, t, r.setups.planes(index), float(x), float(y));
+    const float* planes = r.setups.planes(index);
+    Fragment f = fragment_at(r.frame, t, planes, float(x), float(y));
     std::size_t i = entries.add(f, t.facing, weight);
+    const TextureMap& map = f.material->maps.diffuse;
+    const bool mapped = maps && map;
+    Color texel;
+    if (mapped) {
+      texel = sample_map(map, uv_footprint(r.frame, planes, float(x), float(y))).texel.color;
+      entries.set_texel(i, texel);
+    }
     if (phong) {
       entries.add_to_run(i, f.material);
       return;
     }
-    if (flat_lit) {
-      entries.set_color(i, r.setups.flat_color[t.triangle],
-                        want_terms ? &r.setups.flat_terms[t.triangle] : nullptr);
-      return;
-    }
+    const bool with_terms = want_terms || (mapped && parts);
     ShadedTerms terms{};
-    Color c = shade_fragment(r.frame, r.vertices, t, f, want_terms ? &terms : nullptr);
+    Color c;
+    if (flat_lit) {
+      c = r.setups.flat_color[t.triangle];
+      if (with_terms) terms = r.setups.flat_terms[t.triangle];
+    } else {
+      c = shade_fragment(r.frame, r.vertices, t, f, with_terms ? &terms : nullptr);
+    }
+    if (mapped) texture_lit_color(o, texel, c, with_terms ? &terms : nullptr);
     entries.set_color(i, c, want_terms ? &terms : nullptr);
   };
 

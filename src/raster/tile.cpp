@@ -64,15 +64,16 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const
 
   // Gouraud at one sample with no extra images: a sample's colour is its triangle's planes at
   // the pixel centre, so the coverage kernel writes it at once and there is no resolve pass.
-  const bool draw_colors =
-      settings.shading == ShadingMode::gouraud && samples == 1 && !settings.aovs.any();
+  const bool draw_colors = settings.shading == ShadingMode::gouraud && samples == 1 &&
+                           !settings.aovs.any() && !frame.samples_maps;
   // The specialised resolve needs the samples centred on the pixel, and a whole pixel of one
   // triangle to weigh exactly what one sample does (a power of two: (S c) / S == c).
   int sum_x = 0, sum_y = 0;
   for (const auto& offset : offsets) sum_x += offset[0], sum_y += offset[1];
   const bool centred =
       sum_x == samples * int(kSubpixel) / 2 && sum_y == samples * int(kSubpixel) / 2;
-  const bool simple = centred && (samples & (samples - 1)) == 0 && !settings.aovs.any();
+  const bool simple =
+      centred && (samples & (samples - 1)) == 0 && !settings.aovs.any() && !frame.samples_maps;
   // A tile no triangle touches (the background around a model) is the background, written at
   // once: no buffers to clear, no resolve. Where those resolves would write exactly that: the
   // specialised one and the drawn colours' give an uncovered pixel the background itself (the

@@ -28,7 +28,7 @@ void transform_vertices(const DrawContext& frame, VertexStage& out, WorkerPool& 
   out.screen.resize(n);
   const bool per_vertex_colors = lights_vertices(frame);
   const bool two_sided = in.lighting.sides == Sides::two;
-  const bool terms = per_vertex_colors && in.settings.aovs.any_term();
+  const bool terms = per_vertex_colors && frame.keeps_terms;
   if (per_vertex_colors) {
     // Built once per mesh: a Renderer drawing the same mesh again reuses it.
     VertexStage::MeshKey key{mesh.positions.data(),          mesh.positions.size(),

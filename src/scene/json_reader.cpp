@@ -184,14 +184,16 @@ std::optional<std::string> ObjectReader::string(std::string_view key) {
 
 namespace {
 
+// An array of V::kSize finite floats.
 template <class V>
-V read_triple(const ObjectReader& reader, std::string_view key, const Json& v) {
-  if (!v.is_array() || v.size() != 3)
-    reader.fail(key, std::string("expected an array of 3 numbers, found ") +
+V read_numbers(const ObjectReader& reader, std::string_view key, const Json& v) {
+  constexpr std::size_t n = V::kSize;
+  if (!v.is_array() || v.size() != n)
+    reader.fail(key, "expected an array of " + std::to_string(n) + " numbers, found " +
                          (v.is_array() ? "an array of " + std::to_string(v.size())
                                        : std::string(type_name(v))));
   V out;
-  for (std::size_t i = 0; i < 3; ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     if (!v[i].is_number())
       reader.fail_at(child_pointer(reader.pointer_of(key), i),
                      std::string("expected a number, found ") + type_name(v[i]));
@@ -208,7 +210,13 @@ V read_triple(const ObjectReader& reader, std::string_view key, const Json& v) {
 std::optional<Vec3> ObjectReader::vec3(std::string_view key) {
   const Json* v = get(key);
   if (!v) return std::nullopt;
-  return read_triple<Vec3>(*this, key, *v);
+  return read_numbers<Vec3>(*this, key, *v);
+}
+
+std::optional<Vec2> ObjectReader::vec2(std::string_view key) {
+  const Json* v = get(key);
+  if (!v) return std::nullopt;
+  return read_numbers<Vec2>(*this, key, *v);
 }
 
 std::optional<Color> ObjectReader::color(std::string_view key) {
@@ -222,7 +230,7 @@ std::optional<Color> ObjectReader::color(std::string_view key) {
       fail(key, format_number(x) + " is not a colour value in [0, 3.4e38]");
     return splat<Color>(float(x));
   }
-  Color c = read_triple<Color>(*this, key, *v);
+  Color c = read_numbers<Color>(*this, key, *v);
   for (std::size_t i = 0; i < 3; ++i)
     if (c[i] < 0) fail_at(child_pointer(pointer_of(key), i), format_number(c[i]) + " is negative");
   return c;

@@ -57,6 +57,7 @@ class ObjectReader {
   std::optional<bool> boolean(std::string_view key);
   std::optional<std::string> string(std::string_view key);
   std::optional<Vec3> vec3(std::string_view key);
+  std::optional<Vec2> vec2(std::string_view key);
   std::optional<Color> color(std::string_view key);  // each channel >= 0, finite
 
   // Keys that are valid here but ignored in this case, warned about with a reason.

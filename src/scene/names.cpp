@@ -35,6 +35,15 @@ constexpr NameTable<CullFaces, 3> kCulls{
     {{CullFaces::none, "none"}, {CullFaces::back, "back"}, {CullFaces::front, "front"}}};
 constexpr NameTable<FlatSource, 2> kFlatSources{
     {{FlatSource::centroid, "centroid"}, {FlatSource::last_vertex, "last_vertex"}}};
+constexpr NameTable<TextureRule, 2> kTextureRules{
+    {{TextureRule::reflectance, "reflectance"}, {TextureRule::modulate, "modulate"}}};
+constexpr NameTable<TextureWrap, 3> kTextureWraps{
+    {{TextureWrap::repeat, "repeat"},
+     {TextureWrap::clamp_to_edge, "clamp_to_edge"},
+     {TextureWrap::mirrored_repeat, "mirrored_repeat"}}};
+constexpr NameTable<TextureFilter, 3> kTextureFilters{{{TextureFilter::nearest, "nearest"},
+                                                       {TextureFilter::bilinear, "bilinear"},
+                                                       {TextureFilter::trilinear, "trilinear"}}};
 
 template <class E, std::size_t N>
 std::optional<E> find_by_name(const NameTable<E, N>& table, std::string_view name) {
@@ -78,6 +87,18 @@ const char* name_of(ViewerModel v) { return find_name(kViewers, v); }
 const char* name_of(LightType v) { return find_name(kLightTypes, v); }
 const char* name_of(PrimitiveKind v) { return find_name(kPrimitives, v); }
 const char* name_of(CullFaces v) { return find_name(kCulls, v); }
+const char* name_of(TextureRule v) { return find_name(kTextureRules, v); }
+const char* name_of(TextureWrap v) { return find_name(kTextureWraps, v); }
+const char* name_of(TextureFilter v) { return find_name(kTextureFilters, v); }
+std::optional<TextureRule> parse_texture_rule(std::string_view s) {
+  return find_by_name(kTextureRules, s);
+}
+std::optional<TextureWrap> parse_texture_wrap(std::string_view s) {
+  return find_by_name(kTextureWraps, s);
+}
+std::optional<TextureFilter> parse_texture_filter(std::string_view s) {
+  return find_by_name(kTextureFilters, s);
+}
 
 LightingOptions resolve(const LightingRules& rules) {
   LightingOptions o = profile_options(rules.profile);
@@ -90,6 +111,8 @@ LightingOptions resolve(const LightingRules& rules) {
   if (rules.clamp) o.clamp = *rules.clamp;
   if (rules.flat) o.flat = *rules.flat;
   if (rules.global_ambient) o.global_ambient = *rules.global_ambient;
+  if (rules.texturing) o.texturing = *rules.texturing;
+  if (rules.specular_color) o.specular_color = *rules.specular_color;
   return o;
 }
 
@@ -107,12 +130,14 @@ LightingRules overlay(LightingRules base, const LightingRules& over, bool profil
   take(base.clamp, over.clamp);
   take(base.flat, over.flat);
   take(base.global_ambient, over.global_ambient);
+  take(base.texturing, over.texturing);
+  take(base.specular_color, over.specular_color);
   return base;
 }
 
-const Material* Scene::find_material(std::string_view name) const {
+const NamedMaterial* Scene::find_material(std::string_view name) const {
   for (const NamedMaterial& m : materials)
-    if (m.name == name) return &m.material;
+    if (m.name == name) return &m;
   return nullptr;
 }
 

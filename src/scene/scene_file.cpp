@@ -102,18 +102,52 @@ void read_lighting(ObjectReader& r, LightingRules& rules) {
     rules.cone_edge = *strict ? ConeEdge::exclusive : ConeEdge::inclusive;
   if (auto clamp = r.boolean("clamp")) rules.clamp = *clamp ? ColorClamp::unit : ColorClamp::none;
   rules.flat = read_optional_enum(r, "flat_source", parse_flat_source, "centroid, last_vertex");
+  rules.texturing = read_optional_enum(r, "texturing", parse_texture_rule, "reflectance, modulate");
+  if (auto separate = r.boolean("separate_specular"))
+    rules.specular_color = *separate ? SpecularColor::separate : SpecularColor::single;
   r.finish();
 }
 
-Material read_material(ObjectReader& r) {
-  Material m;
+// A map: its image's path (relative to the scene file's folder), or an object with the image
+// and how it is sampled.
+std::optional<TextureMapRef> read_map(ObjectReader& r, std::string_view key,
+                                      const std::filesystem::path& base_dir) {
+  const Json* v = r.get(key);
+  if (!v) return std::nullopt;
+  TextureMapRef map;
+  map.where = r.context().source + " " + r.pointer_of(key);
+  if (v->is_string()) {
+    map.image = base_dir / v->get<std::string>();
+    return map;
+  }
+  ObjectReader mr(*v, r.pointer_of(key), r.context());
+  auto image = mr.string("image");
+  if (!image) mr.fail_here("missing \"image\" (the texture's file)");
+  map.image = base_dir / *image;
+  const char* wraps = "repeat, clamp_to_edge, mirrored_repeat";
+  const TextureWrap wrap = read_enum(mr, "wrap", parse_texture_wrap, wraps, TextureWrap::repeat);
+  map.sampler.wrap_s = read_enum(mr, "wrap_s", parse_texture_wrap, wraps, wrap);
+  map.sampler.wrap_t = read_enum(mr, "wrap_t", parse_texture_wrap, wraps, wrap);
+  map.sampler.filter = read_enum(mr, "filter", parse_texture_filter, "nearest, bilinear, trilinear",
+                                 map.sampler.filter);
+  map.scale = mr.vec2("scale").value_or(map.scale);
+  map.offset = mr.vec2("offset").value_or(map.offset);
+  mr.finish();
+  return map;
+}
+
+NamedMaterial read_material(ObjectReader& r, const std::string& name,
+                            const std::filesystem::path& base_dir) {
+  NamedMaterial named{name, {}, std::nullopt};
+  Material& m = named.material;
   m.ambient = r.color("ambient").value_or(m.ambient);
   m.diffuse = r.color("diffuse").value_or(m.diffuse);
   m.specular = r.color("specular").value_or(m.specular);
   m.emissive = r.color("emissive").value_or(m.emissive);
   m.shininess = float(r.number("shininess", {0, 1e4}).value_or(m.shininess));
+  named.diffuse_map = read_map(r, "diffuse_map", base_dir);
   r.finish();
-  return m;
+  return named;
 }
 
 Light read_light(ObjectReader& r) {
@@ -261,7 +295,7 @@ Result<Scene> parse_scene(std::string_view text, const std::string& name,
       for (const auto& [material_name, value] : v->items()) {
         ObjectReader mr(value, section.pointer_of(material_name), context);
         section.get(material_name);
-        scene.materials.push_back({material_name, read_material(mr)});
+        scene.materials.push_back(read_material(mr, material_name, base_dir));
       }
       section.finish();
     }

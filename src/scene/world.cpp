@@ -12,6 +12,18 @@ namespace {
 
 float radians(float degrees) { return degrees * std::numbers::pi_v<float> / 180; }
 
+TextureMap read_map(const std::optional<TextureMapRef>& ref, TextureCache& textures,
+                    std::vector<std::string>& warnings) {
+  if (!ref) return {};
+  auto texture = textures.load(ref->image);
+  if (!texture) {
+    warnings.push_back(ref->where + ": texture " + texture.error().message +
+                       "; the material's own colour is used");
+    return {};
+  }
+  return {texture.value(), ref->sampler, ref->scale, ref->offset, ref->image.string()};
+}
+
 Result<TriangleMesh> make_primitive(const PrimitiveSpec& p) {
   switch (p.kind) {
     case PrimitiveKind::plane: return make_plane(p.size, p.segments);
@@ -139,7 +151,10 @@ Result<const LoadedMesh*> MeshFiles::read(const std::filesystem::path& path,
   return &kept.mesh;
 }
 
-Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFiles* files) {
+Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFiles* files,
+                          TextureCache* textures) {
+  TextureCache own_textures;
+  if (!textures) textures = &own_textures;
   World world;
   bool any_colors = false, any_uvs = false;
   std::vector<TriangleMesh> meshes;
@@ -177,12 +192,14 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
     std::vector<SurfaceMaterial> materials;
     std::vector<std::string> names;
     if (object.material) {
-      materials.push_back({*scene.find_material(*object.material), vc});
+      const NamedMaterial& named = *scene.find_material(*object.material);
+      materials.push_back(
+          {named.material, vc, {read_map(named.diffuse_map, *textures, world.warnings)}});
       names.push_back(*object.material);
       mesh.triangle_materials.clear();
     } else if (!mesh.materials.empty()) {
       for (const MeshMaterial& m : mesh.materials) {
-        materials.push_back({m.material, vc});
+        materials.push_back({m.material, vc, {read_map(m.diffuse_map, *textures, world.warnings)}});
         names.push_back(m.name);
       }
       if (materials.size() > 1) split_vertices_by_material(mesh);

@@ -4,7 +4,9 @@
 #pragma once
 
 #include "phong/math/vec.hpp"
+#include "phong/texture/texture.hpp"
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -42,9 +44,30 @@ struct Material {
 // OpenGL's GL_COLOR_MATERIAL with GL_AMBIENT_AND_DIFFUSE, the colour replaces rho_a and rho_d.
 enum class VertexColors { ignored, ambient_and_diffuse };
 
+// A picture on a material: the texture, how it is sampled, and where a vertex's uv falls on it:
+// (s, t) = uv * scale + offset (MTL's -s and -o).
+struct TextureMap {
+  std::shared_ptr<const Texture> texture;  // null: no map
+  SamplerSettings sampler;
+  Vec2 scale{1, 1}, offset{0, 0};
+  std::string source;  // the file, for messages and `explain`
+  explicit operator bool() const { return texture != nullptr; }
+  Vec2 coordinates_of(const Vec2& uv) const {
+    return {uv.x * scale.x + offset.x, uv.y * scale.y + offset.y};
+  }
+};
+
+// The maps a material carries. diffuse (MTL map_Kd, a scene file's diffuse_map): its texel T
+// scales rho_a and rho_d, as LightingOptions::texturing says (docs/lighting.md).
+struct SurfaceMaps {
+  TextureMap diffuse;
+  bool any() const { return bool(diffuse); }
+};
+
 struct SurfaceMaterial {
   Material material;
   VertexColors vertex_colors = VertexColors::ignored;
+  SurfaceMaps maps{};
 };
 
 enum class SpecularModel { blinn, phong };           // max(0,h.n)^f, or max(0,r.v)^f
@@ -60,6 +83,14 @@ enum class FlatSource {
 };  // flat: lit at the centroid with the face
     // normal, or OpenGL's provoking vertex
 
+// How a texel T enters the equation (docs/lighting.md). reflectance (the notes): T is part of
+// the material where the equation is evaluated, rho_a T and rho_d T. modulate (OpenGL's
+// GL_MODULATE): T multiplies the lit, clamped colour.
+enum class TextureRule { reflectance, modulate };
+// GL_LIGHT_MODEL_COLOR_CONTROL: one colour (GL_SINGLE_COLOR), or the specular term kept apart
+// and added after texturing (GL_SEPARATE_SPECULAR_COLOR).
+enum class SpecularColor { single, separate };
+
 struct LightingOptions {
   SpecularModel specular = SpecularModel::blinn;
   Fresnel fresnel = Fresnel::none;
@@ -70,6 +101,8 @@ struct LightingOptions {
   ColorClamp clamp = ColorClamp::unit;
   FlatSource flat = FlatSource::centroid;
   Color global_ambient{0.2f, 0.2f, 0.2f};  // I_a_global, OpenGL's default
+  TextureRule texturing = TextureRule::reflectance;
+  SpecularColor specular_color = SpecularColor::single;
 };
 
 // Where the equation is evaluated (the notes' "Gouraud interpolation" and "Phong interpolation").

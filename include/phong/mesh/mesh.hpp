@@ -8,14 +8,27 @@
 
 #include <array>
 #include <cstdint>
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace phong {
 
+// A texture map as a model file names it, before its image is read: the image's path (resolved
+// against the naming file's folder), the sampling and uv transform its options give, and where
+// it is named ("spider.mtl:10"), for messages.
+struct TextureMapRef {
+  std::filesystem::path image;
+  SamplerSettings sampler;
+  Vec2 scale{1, 1}, offset{0, 0};
+  std::string where;
+};
+
 struct MeshMaterial {
   std::string name;
   Material material;
+  std::optional<TextureMapRef> diffuse_map = std::nullopt;  // MTL map_Kd
 };
 
 struct TriangleMesh {

@@ -5,6 +5,7 @@
 
 #include "phong/lighting/light.hpp"
 #include "phong/math/vec.hpp"
+#include "phong/mesh/mesh.hpp"
 #include "phong/result.hpp"
 
 #include <cstdint>
@@ -48,6 +49,8 @@ struct LightingRules {
   std::optional<ColorClamp> clamp;
   std::optional<FlatSource> flat;
   std::optional<Color> global_ambient;
+  std::optional<TextureRule> texturing;
+  std::optional<SpecularColor> specular_color;
 };
 
 // The profile's options with every explicit rule applied over them.
@@ -93,6 +96,7 @@ struct ObjectSpec {
 struct NamedMaterial {
   std::string name;
   Material material;
+  std::optional<TextureMapRef> diffuse_map = std::nullopt;  // "diffuse_map": image and sampling
 };
 
 struct Scene {
@@ -107,7 +111,7 @@ struct Scene {
   std::vector<ObjectSpec> objects;
   std::vector<std::string> warnings;  // unknown keys and ignored fields, with their places
 
-  const Material* find_material(std::string_view name) const;
+  const NamedMaterial* find_material(std::string_view name) const;
 };
 
 // Limits that keep a hostile file from eating the machine; the command line can raise them.
@@ -149,6 +153,9 @@ std::optional<LightType> parse_light_type(std::string_view);
 std::optional<PrimitiveKind> parse_primitive(std::string_view);
 std::optional<CullFaces> parse_cull(std::string_view);
 std::optional<FlatSource> parse_flat_source(std::string_view);
+std::optional<TextureRule> parse_texture_rule(std::string_view);
+std::optional<TextureWrap> parse_texture_wrap(std::string_view);
+std::optional<TextureFilter> parse_texture_filter(std::string_view);
 const char* name_of(Profile);
 const char* name_of(ShadingMode);
 const char* name_of(SpecularModel);
@@ -157,6 +164,9 @@ const char* name_of(ViewerModel);
 const char* name_of(LightType);
 const char* name_of(PrimitiveKind);
 const char* name_of(CullFaces);
+const char* name_of(TextureRule);
+const char* name_of(TextureWrap);
+const char* name_of(TextureFilter);
 // Every shading's name, in order: "flat, gouraud, phong" (for messages and help texts).
 std::string shading_names();
 

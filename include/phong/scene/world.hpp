@@ -59,7 +59,10 @@ class MeshFiles {
 };
 
 // files: where the scene's model files are looked up first and kept; null: each is read here.
+// textures: the same for the images of texture maps. A map whose image cannot be read is a
+// warning naming where the map is named and the image; the material keeps its own colour (as
+// Blender's importer does).
 Result<World> build_world(const Scene& scene, const MeshLimits& limits = {},
-                          MeshFiles* files = nullptr);
+                          MeshFiles* files = nullptr, TextureCache* textures = nullptr);
 
 }  // namespace phong

@@ -1,0 +1,46 @@
+// Texture maps in the rasterizer: the uv at a pixel and its footprint over the pixel's 2x2 quad,
+// a map's texel there, and how a texel enters a colour by the frame's rules
+// (LightingOptions::texturing and specular_color; docs/lighting.md).
+#pragma once
+
+#include "pipeline.hpp"
+
+namespace phong::raster {
+
+// Whether the frame samples maps: a material has one. A mesh without uvs samples every map at
+// uv (0, 0), as OpenGL does with its default texture coordinate.
+bool frame_samples_maps(const DrawInput& input);
+
+// The uv at a point of a triangle, and its derivatives across the 2x2 pixel quad holding the
+// point's pixel, as llvmpipe takes them: the quad's right pixel centre minus its left, its lower
+// minus its upper (uv per pixel). A quad pixel the triangle does not cover still has its plane
+// values (the helper pixels of a GPU).
+struct UvFootprint {
+  Vec2 uv, d_dx, d_dy;
+};
+UvFootprint uv_footprint(const DrawContext& frame, const float* planes, float x, float y);
+
+// A map's texel at a footprint: its texture coordinates (the map's scale and offset applied),
+// level of detail and filtered value.
+struct MapSample {
+  Vec2 st;
+  float lod = 0;
+  Texel texel;
+};
+MapSample sample_map(const TextureMap& map, const UvFootprint& at);
+
+// How the diffuse map's texel T meets colours lit without it (flat and Gouraud, which light
+// before any pixel exists, and Phong under the modulate rule): the colour is split into a part
+// T multiplies and a part added after, each clamped (as OpenGL clamps its primary and secondary
+// colours). modulate: all of it is multiplied (GL_SINGLE_COLOR), or all but the specular term
+// (GL_SEPARATE_SPECULAR_COLOR). reflectance: T scales rho_a and rho_d, so their terms are
+// multiplied and the emissive and specular terms added.
+struct TexturedParts {
+  Color multiplied, added;
+};
+TexturedParts textured_parts(const ShadedTerms& terms, const LightingOptions& o);
+inline Color apply_texel(const TexturedParts& parts, const Color& texel, const LightingOptions& o) {
+  return finish_color(parts.multiplied * texel + parts.added, o);
+}
+
+}  // namespace phong::raster
