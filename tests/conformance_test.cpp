@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
+#include <optional>
 #include <random>
 
 namespace phong {
@@ -37,6 +38,11 @@ void append(TriangleMesh& into, TriangleMesh part, std::uint32_t material) {
   std::uint32_t base = std::uint32_t(into.positions.size());
   into.positions.insert(into.positions.end(), part.positions.begin(), part.positions.end());
   into.normals.insert(into.normals.end(), part.normals.begin(), part.normals.end());
+  // uvs where both have them (every primitive has; the bunny has none, and is never textured)
+  if (into.uvs.size() + part.uvs.size() == into.positions.size())
+    into.uvs.insert(into.uvs.end(), part.uvs.begin(), part.uvs.end());
+  else
+    into.uvs.clear();
   for (auto t : part.triangles) {
     into.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
     into.triangle_materials.push_back(material);
@@ -203,8 +209,31 @@ std::pair<Image, Image> surface_images(const ConformanceScene& s, RenderSettings
 // excluded from the colour comparison and counted: each differing pixel is probed, and hidden
 // (set equal in both images) only when the probe shows the tie.
 constexpr float kTieWidth = 1e-3f;
+// GL_NEAREST has a switch too: the texel changes where s w (or t h) passes a whole number. The
+// two renderers interpolate uv with different roundings: on the textured floor, whose far end
+// is 768 texels from its near one, they are up to 0.011 texel apart (1.5e-5 of the span; the
+// test TexelChoicesDifferOnlyAtTexelEdges measures it). A pixel within kTexelTieWidth of a texel
+// edge is a tie of the texel chosen.
+constexpr float kTexelTieWidth = 0.02f;
 
-std::size_t hide_ties(const DrawInput& input, Image& ours, Image& theirs, const Image& surfaces) {
+float distance_to_texel_edge(const TextureMap& map, const Vec2& uv) {
+  const Vec2 st = map.coordinates_of(uv);
+  const TextureLevel& level = map.texture->levels[0];
+  auto to_edge = [](float texels) { return std::abs(texels - std::round(texels)); };
+  return std::min(to_edge(st.x * float(level.width)), to_edge(st.y * float(level.height)));
+}
+
+bool is_texel_tie(const PixelProbe& probe, const DrawInput& input) {
+  const std::uint32_t m =
+      input.mesh.triangle_materials.empty() ? 0 : input.mesh.triangle_materials[probe.triangle];
+  const TextureMap& map = input.materials[m].maps.diffuse;
+  if (!map || map.sampler.filter != TextureFilter::nearest) return false;
+  return distance_to_texel_edge(map, probe.uv) < kTexelTieWidth;
+}
+
+// lighting: per-pixel lighting, whose switches are ties too.
+std::size_t hide_ties(const DrawInput& input, Image& ours, Image& theirs, const Image& surfaces,
+                      bool lighting) {
   std::size_t ties = 0;
   for (std::size_t i = 0; i < ours.pixels.size(); ++i) {
     int d = 0;
@@ -214,6 +243,12 @@ std::size_t hide_ties(const DrawInput& input, Image& ours, Image& theirs, const 
     if (d <= 1 || surfaces.pixels[i] == Color{}) continue;
     PixelProbe probe = probe_pixel(input, int(i % kSize), int(i / kSize));
     if (!probe.covered) continue;
+    if (is_texel_tie(probe, input)) {
+      theirs.pixels[i] = ours.pixels[i];
+      ++ties;
+      continue;
+    }
+    if (!lighting) continue;
     LightingBreakdown b =
         explain_lighting({probe.position, probe.normal, probe.facing}, eye_of(input.camera),
                          probe.material.material, input.lights, input.lighting);
@@ -238,7 +273,9 @@ bool same_surface(const Image& a, const Image& b, std::size_t i) {
   return true;
 }
 
-void check(const ConformanceScene& s, ShadingMode mode, gl::GlRenderer& gl) {
+// thresholds: the shading's own (above) unless given.
+void check(const ConformanceScene& s, ShadingMode mode, gl::GlRenderer& gl,
+           std::optional<Thresholds> thresholds = std::nullopt) {
   RenderSettings settings;
   settings.width = settings.height = kSize;
   settings.background = kBackground;
@@ -249,9 +286,10 @@ void check(const ConformanceScene& s, ShadingMode mode, gl::GlRenderer& gl) {
   Image theirs = gl.render(input);
   auto [our_surfaces, their_surfaces] = surface_images(s, settings, gl);
   std::size_t ties = 0;
-  if (mode == ShadingMode::phong) ties = hide_ties(input, ours, theirs, our_surfaces);
+  ties = hide_ties(input, ours, theirs, our_surfaces, mode == ShadingMode::phong);
   ImageComparison c = compare_images_by_surface(ours, theirs, our_surfaces, their_surfaces);
-  Thresholds t = mode == ShadingMode::phong ? Thresholds{0.995, 4} : Thresholds{0.999, 3};
+  Thresholds t =
+      thresholds.value_or(mode == ShadingMode::phong ? Thresholds{0.995, 4} : Thresholds{0.999, 3});
   const char* mode_name = mode == ShadingMode::flat      ? "flat"
                           : mode == ShadingMode::gouraud ? "gouraud"
                                                          : "phong";
@@ -314,6 +352,139 @@ TEST_F(OpenGLConformance, EdgeScenesMatchOpenGL) {
   for (const ConformanceScene& s : edge_scenes())
     for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong})
       check(s, mode, gl);
+}
+
+// A picture with sharp and smooth detail: a checker of 8-texel squares over a smooth colour
+// wave, every channel in [0.25, 1] (a texel of 0 would hide the lighting it multiplies).
+std::shared_ptr<const Texture> test_picture(int size) {
+  std::vector<std::uint8_t> rgba(std::size_t(size) * size * 4);
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const bool dark = ((x / 8) + (y / 8)) % 2 == 1;
+      const float wave_x = 0.5f + 0.5f * std::sin(float(x) * 0.21f);
+      const float wave_y = 0.5f + 0.5f * std::cos(float(y) * 0.13f);
+      const float channel[3] = {0.35f + 0.65f * wave_x, 0.35f + 0.65f * wave_y,
+                                dark ? 0.3f : 0.95f};
+      std::uint8_t* p = &rgba[(std::size_t(y) * size + x) * 4];
+      for (int k = 0; k < 3; ++k)
+        p[k] = std::uint8_t(std::lround((dark ? 0.7f : 1.0f) * channel[k] * 255));
+      p[3] = 255;
+    }
+  return std::make_shared<const Texture>(make_texture(size, size, rgba));
+}
+
+// A textured floor seen at a low angle (magnified in front, minified far off: every mip level)
+// and a textured sphere, lit by a point light, a spot and a directional light.
+ConformanceScene textured_scene(const SamplerSettings& sampler, SpecularColor specular_color) {
+  ConformanceScene s;
+  s.name = std::string("textured_") +
+           (sampler.filter == TextureFilter::nearest    ? "nearest"
+            : sampler.filter == TextureFilter::bilinear ? "bilinear"
+                                                        : "trilinear") +
+           (sampler.wrap_s == TextureWrap::repeat ? "_repeat" : "_clamp") +
+           (specular_color == SpecularColor::separate ? "_separate" : "_single");
+  static const std::shared_ptr<const Texture> picture = test_picture(128);
+  Material ball;
+  ball.ambient = {0.2f, 0.2f, 0.25f};
+  ball.diffuse = {0.9f, 0.8f, 0.7f};
+  ball.specular = {0.6f, 0.6f, 0.6f};
+  ball.shininess = 24;
+  Material floor;
+  floor.diffuse = {0.8f, 0.8f, 0.8f};
+  floor.specular = {0.3f, 0.3f, 0.3f};
+  floor.shininess = 10;
+  TextureMap on_floor{picture, sampler, {6, 6}, {0, 0}, "picture"};
+  TextureMap on_ball{picture, sampler, {2, 1}, {0, 0}, "picture"};
+  if (sampler.wrap_s == TextureWrap::clamp_to_edge)
+    on_floor.scale = {1.5f, 1.5f}, on_floor.offset = {-0.25f, -0.25f};
+  s.materials.push_back({ball, VertexColors::ignored, {on_ball}});
+  s.materials.push_back({floor, VertexColors::ignored, {on_floor}});
+  TriangleMesh sphere = make_sphere(0.8f, 32);
+  transform_mesh(sphere, translation({0.6f, -0.2f, 0.5f}));
+  append(s.mesh, sphere, 0);
+  TriangleMesh plane = make_plane(12, 24);
+  transform_mesh(plane, translation({0, -1.0f, -3}));
+  append(s.mesh, plane, 1);
+  Light point;
+  point.position = {-1.5f, 2, 2};
+  point.diffuse = {0.7f, 0.7f, 0.6f};
+  point.specular = {0.6f, 0.6f, 0.6f};
+  point.attenuation = {1, 0.05f, 0.02f};
+  Light spot;
+  spot.type = LightType::spot;
+  spot.position = {1.5f, 3, -1};
+  spot.direction = normalize_or_zero(Vec3{-0.3f, -1, -0.4f});
+  spot.cos_cutoff = cos_deg(35);
+  spot.spot_exponent = 4;
+  spot.diffuse = {0.4f, 0.4f, 0.5f};
+  Light sun;
+  sun.type = LightType::directional;
+  sun.direction = normalize_or_zero(Vec3{0.4f, -1, -0.3f});
+  sun.diffuse = {0.3f, 0.3f, 0.3f};
+  sun.specular = {0.3f, 0.3f, 0.3f};
+  s.lights = {point, spot, sun};
+  s.lighting.specular_color = specular_color;
+  s.lighting.global_ambient = {0.15f, 0.15f, 0.15f};
+  s.camera = {{0, 0.6f, 3.2f}, {0, -0.6f, -2}, {0, 1, 0}, 50, 0.1f, 50};
+  return s;
+}
+
+TEST_F(OpenGLConformance, TexturedScenesMatchOpenGLsModulate) {
+  ASSERT_TRUE(gl.ok()) << gl.error();
+  for (TextureFilter filter :
+       {TextureFilter::nearest, TextureFilter::bilinear, TextureFilter::trilinear})
+    for (TextureWrap wrap : {TextureWrap::repeat, TextureWrap::clamp_to_edge})
+      for (SpecularColor specular : {SpecularColor::single, SpecularColor::separate}) {
+        const ConformanceScene s = textured_scene({wrap, wrap, filter}, specular);
+        // The textures issue's thresholds in every shading: 99.9% within 1/255, and every pixel
+        // beyond it a tie (none is more than 3/255 off).
+        for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong})
+          check(s, mode, gl, Thresholds{0.999, 3});
+      }
+}
+
+// The texel GL_NEAREST picks, seen directly: the floor and ball unlit, emitting white, with a
+// ramp texture whose red and green are the texel's column and row, so each pixel's colour names
+// the texel each renderer chose. Where they differ, the pixel is within kTexelTieWidth of a
+// texel edge (what the tie rule above assumes), on at most 0.1% of the pixels.
+TEST_F(OpenGLConformance, TexelChoicesDifferOnlyAtTexelEdges) {
+  ASSERT_TRUE(gl.ok()) << gl.error();
+  ConformanceScene s = textured_scene(
+      {TextureWrap::repeat, TextureWrap::repeat, TextureFilter::nearest}, SpecularColor::single);
+  std::vector<std::uint8_t> rgba(128 * 128 * 4);
+  for (int y = 0; y < 128; ++y)
+    for (int x = 0; x < 128; ++x) {
+      std::uint8_t* p = &rgba[std::size_t(y * 128 + x) * 4];
+      p[0] = std::uint8_t(2 * x), p[1] = std::uint8_t(2 * y), p[2] = 0, p[3] = 255;
+    }
+  const auto ramp = std::make_shared<const Texture>(make_texture(128, 128, rgba));
+  for (SurfaceMaterial& m : s.materials) {
+    m.maps.diffuse.texture = ramp;
+    m.material.ambient = m.material.diffuse = m.material.specular = {};
+    m.material.emissive = {1, 1, 1};
+  }
+  s.lights.clear();
+  RenderSettings settings;
+  settings.width = settings.height = kSize;
+  DrawInput input{s.mesh, s.materials, s.lights, s.lighting, s.camera, settings};
+  const Image ours = render(input).color, theirs = gl.render(input);
+  int differing = 0;
+  float farthest = 0;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      const Color a = ours.at(x, y), b = theirs.at(x, y);
+      if (to_unorm8(a.r) == to_unorm8(b.r) && to_unorm8(a.g) == to_unorm8(b.g)) continue;
+      const PixelProbe probe = probe_pixel(input, x, y);
+      ASSERT_TRUE(probe.covered) << "(" << x << ", " << y << ")";
+      ++differing;
+      const SurfaceMaterial& m = s.materials[s.mesh.triangle_materials[probe.triangle]];
+      const float d = distance_to_texel_edge(m.maps.diffuse, probe.uv);
+      farthest = std::max(farthest, d);
+      EXPECT_LT(d, kTexelTieWidth) << "(" << x << ", " << y << ")";
+    }
+  std::printf("texel choices: %d of %d pixels differ, each within %.4f texel of an edge\n",
+              differing, kSize * kSize, farthest);
+  EXPECT_LE(differing, kSize * kSize / 1000);
 }
 
 }  // namespace

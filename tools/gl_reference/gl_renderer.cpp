@@ -25,6 +25,7 @@ void main() {
   p_eye = vec3(gl_ModelViewMatrix * gl_Vertex);
   n_eye = gl_NormalMatrix * gl_Normal;
   vertex_color = gl_Color;
+  gl_TexCoord[0] = gl_TextureMatrix[0] * gl_MultiTexCoord0;
   gl_Position = ftransform();
 })";
 
@@ -40,6 +41,9 @@ uniform bool color_material;
 // glMaterial changes between glBegin/glEnd pairs (measured: every triangle took the first).
 uniform vec3 material_ambient, material_diffuse, material_specular, material_emission;
 uniform float material_shininess;
+// The diffuse map as GL_MODULATE applies it (separate_specular: GL_SEPARATE_SPECULAR_COLOR).
+uniform bool textured, separate_specular;
+uniform sampler2D diffuse_map;
 void main() {
   vec3 n = normalize(n_eye);
   bool back = two_sided && !gl_FrontFacing;
@@ -51,6 +55,7 @@ void main() {
   vec3 specular = material_specular;
   float shininess = material_shininess;
   vec3 c = material_emission + ambient * gl_LightModel.ambient.rgb;
+  vec3 secondary = vec3(0.0);
   for (int i = 0; i < 8; ++i) {
     if (i >= light_count) break;
     vec4 position = gl_LightSource[i].position;
@@ -78,11 +83,17 @@ void main() {
       term += n_dot_l * diffuse * gl_LightSource[i].diffuse.rgb;
       float n_dot_h = max(dot(n, normalize(l + v)), 0.0);
       float power = shininess == 0.0 ? 1.0 : pow(n_dot_h, shininess);
-      term += power * specular * gl_LightSource[i].specular.rgb;
+      vec3 specular_term = power * specular * gl_LightSource[i].specular.rgb;
+      if (separate_specular)
+        secondary += attenuation * spot * specular_term;
+      else
+        term += specular_term;
     }
     c += attenuation * spot * term;
   }
-  gl_FragColor = vec4(clamp(c, 0.0, 1.0), 1.0);
+  c = clamp(c, 0.0, 1.0);
+  if (textured) c *= texture2D(diffuse_map, gl_TexCoord[0].st).rgb;
+  gl_FragColor = vec4(clamp(c + clamp(secondary, 0.0, 1.0), 0.0, 1.0), 1.0);
 })";
 
 GLuint compile(GLenum kind, const char* source, std::string& error) {
@@ -107,6 +118,38 @@ void set_color(GLenum face, GLenum which, const Color& c) {
 void set_light_color(GLenum light, GLenum which, const Color& c) {
   GLfloat v[4] = {c.r, c.g, c.b, 1};
   glLightfv(light, which, v);
+}
+
+GLint gl_wrap(TextureWrap wrap) {
+  switch (wrap) {
+    case TextureWrap::repeat: return GL_REPEAT;
+    case TextureWrap::clamp_to_edge: return GL_CLAMP_TO_EDGE;
+    case TextureWrap::mirrored_repeat: return GL_MIRRORED_REPEAT;
+  }
+  return GL_REPEAT;
+}
+
+// A texture object holding phong's own mip levels (not glGenerateMipmap's), so the two sample
+// the same texels.
+GLuint upload(const TextureMap& map) {
+  GLuint name = 0;
+  glGenTextures(1, &name);
+  glBindTexture(GL_TEXTURE_2D, name);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const Texture& t = *map.texture;
+  const bool mips = map.sampler.filter == TextureFilter::trilinear;
+  const std::size_t levels = mips ? t.levels.size() : 1;
+  for (std::size_t l = 0; l < levels; ++l)
+    glTexImage2D(GL_TEXTURE_2D, GLint(l), GL_RGBA8, t.levels[l].width, t.levels[l].height, 0,
+                 GL_RGBA, GL_UNSIGNED_BYTE, t.levels[l].rgba.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(levels) - 1);
+  const bool nearest = map.sampler.filter == TextureFilter::nearest;
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, nearest ? GL_NEAREST : GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
+                  nearest ? GL_NEAREST : (mips ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, gl_wrap(map.sampler.wrap_s));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(map.sampler.wrap_t));
+  return name;
 }
 
 }  // namespace
@@ -218,6 +261,10 @@ void GlRenderer::draw(const DrawInput& input) {
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, global);
   glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, o.viewer == ViewerModel::local);
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, o.sides == Sides::two);
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, o.specular_color == SpecularColor::separate
+                                                  ? GL_SEPARATE_SPECULAR_COLOR
+                                                  : GL_SINGLE_COLOR);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   const int light_count = int(std::min<std::size_t>(8, input.lights.size()));
   for (int i = 0; i < 8; ++i) glDisable(GLenum(GL_LIGHT0 + i));
   for (int i = 0; i < light_count; ++i) {
@@ -259,6 +306,9 @@ void GlRenderer::draw(const DrawInput& input) {
     glUniform1i(glGetUniformLocation(state_->program, "local_viewer"),
                 o.viewer == ViewerModel::local);
     glUniform1i(glGetUniformLocation(state_->program, "two_sided"), o.sides == Sides::two);
+    glUniform1i(glGetUniformLocation(state_->program, "separate_specular"),
+                o.specular_color == SpecularColor::separate);
+    glUniform1i(glGetUniformLocation(state_->program, "diffuse_map"), 0);
   } else {
     glUseProgram(0);
   }
@@ -275,6 +325,14 @@ void GlRenderer::draw(const DrawInput& input) {
   } else {
     glDisableClientState(GL_COLOR_ARRAY);
   }
+  if (!mesh.uvs.empty()) {
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, sizeof(Vec2), mesh.uvs.data());
+  } else {
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    glMultiTexCoord2f(GL_TEXTURE0, 0, 0);
+  }
+  std::vector<GLuint> textures;
   const std::uint32_t* indices = mesh.triangles.empty() ? nullptr : mesh.triangles[0].data();
   std::size_t run_start = 0;
   while (run_start < mesh.triangles.size()) {
@@ -297,7 +355,20 @@ void GlRenderer::draw(const DrawInput& input) {
     set_color(GL_FRONT_AND_BACK, GL_SPECULAR, sm.material.specular);
     set_color(GL_FRONT_AND_BACK, GL_EMISSION, sm.material.emissive);
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, sm.material.shininess);
+    const TextureMap& map = sm.maps.diffuse;
+    if (map) {
+      textures.push_back(upload(map));
+      glMatrixMode(GL_TEXTURE);  // (s, t) = uv * scale + offset
+      glLoadIdentity();
+      glTranslatef(map.offset.x, map.offset.y, 0);
+      glScalef(map.scale.x, map.scale.y, 1);
+      glMatrixMode(GL_MODELVIEW);
+      if (!per_pixel) glEnable(GL_TEXTURE_2D);
+    } else {
+      glDisable(GL_TEXTURE_2D);
+    }
     if (per_pixel) {
+      glUniform1i(glGetUniformLocation(state_->program, "textured"), bool(map));
       GLuint p = state_->program;
       glUniform1i(glGetUniformLocation(p, "color_material"), vertex_colors);
       const Material& mm = sm.material;
@@ -315,6 +386,7 @@ void GlRenderer::draw(const DrawInput& input) {
                    indices + run_start * 3);
     run_start = run_end;
   }
+  glDisable(GL_TEXTURE_2D);
   if (state_->multisampled) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, state_->multisampled);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
@@ -322,6 +394,7 @@ void GlRenderer::draw(const DrawInput& input) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
   glFinish();
+  if (!textures.empty()) glDeleteTextures(GLsizei(textures.size()), textures.data());
 }
 
 }  // namespace phong::gl
