@@ -73,6 +73,7 @@ inline TriangleMesh sphere_on_floor(int segments, int cells) {
   const auto base = std::uint32_t(mesh.positions.size());
   mesh.positions.insert(mesh.positions.end(), floor.positions.begin(), floor.positions.end());
   mesh.normals.insert(mesh.normals.end(), floor.normals.begin(), floor.normals.end());
+  mesh.uvs.insert(mesh.uvs.end(), floor.uvs.begin(), floor.uvs.end());
   for (auto t : floor.triangles) mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
   return mesh;
 }
