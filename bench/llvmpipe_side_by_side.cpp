@@ -4,10 +4,13 @@
 // attenuation 1, 0.05, 0.01, 3 spot with cutoff 30 and exponent 16), shininess 32, depth test
 // and back-face culling on; each in Gouraud and Phong shading. phong keeps its colour image in
 // 8 bits as llvmpipe's RGBA8 framebuffer does (--color float: in linear float instead).
+// The textured rows put a 1024 x 1024 picture, trilinear (GL_LINEAR_MIPMAP_LINEAR), on the
+// bunny (uvs from a projection around its vertical axis) and the 1M sphere, modulating.
 // --save DIR also writes phong's last frame of each row there as PNG (8-bit colour) or EXR
 // (float), named after the row, to check that a change to the renderer leaves its images alone.
+// --rows TEXT runs only the rows whose scene name contains TEXT.
 //   build/bench/phong_llvmpipe_side_by_side [--threads N] [--frames N] [--color unorm8|float]
-//                                           [--save DIR]
+//                                           [--save DIR] [--rows TEXT]
 #include "bench_lights.hpp"
 #include "gl_renderer.hpp"
 #include "phong/frontend/prepared_scene.hpp"
@@ -21,6 +24,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -31,7 +36,33 @@ struct BenchScene {
   std::string name;
   TriangleMesh mesh;
   CameraView camera;
+  bool textured = false;
 };
+
+// A 1024 x 1024 picture: colour waves under a checker of 32-texel squares.
+std::shared_ptr<const Texture> bench_picture() {
+  constexpr int kSide = 1024;
+  std::vector<std::uint8_t> rgba(std::size_t(kSide) * kSide * 4);
+  for (int y = 0; y < kSide; ++y)
+    for (int x = 0; x < kSide; ++x) {
+      const bool dark = ((x / 32) + (y / 32)) % 2 == 1;
+      std::uint8_t* p = &rgba[(std::size_t(y) * kSide + std::size_t(x)) * 4];
+      p[0] = std::uint8_t(128 + 100 * std::sin(float(x) * 0.02f));
+      p[1] = std::uint8_t(128 + 100 * std::cos(float(y) * 0.03f));
+      p[2] = dark ? 60 : 220;
+      p[3] = 255;
+    }
+  return std::make_shared<const Texture>(make_texture(kSide, kSide, rgba));
+}
+
+// uvs around the vertical axis: s the angle, t the height (the bunny has none of its own).
+void project_uvs(TriangleMesh& m) {
+  const Bounds b = bounds_of(m);
+  m.uvs.clear();
+  for (const Vec3& p : m.positions)
+    m.uvs.push_back({0.5f + std::atan2(p.x, p.z) / (2 * std::numbers::pi_v<float>),
+                     (p.y - b.min.y) / (b.max.y - b.min.y)});
+}
 
 TriangleMesh height_field(int cells) {
   TriangleMesh m = make_plane(4, cells);
@@ -55,7 +86,11 @@ std::vector<BenchScene> scenes() {
     TriangleMesh m = bunny.value().mesh;
     generate_normals(m, 60);
     out.push_back({"bunny 70k", m, {{0, 0.5f, 3.6f}, {0, 0, 0}, {0, 1, 0}, 35, 0.1f, 100}});
+    project_uvs(m);
+    out.push_back(
+        {"textured bunny 70k", m, {{0, 0.5f, 3.6f}, {0, 0, 0}, {0, 1, 0}, 35, 0.1f, 100}, true});
   }
+  out.push_back({"textured sphere 1M", make_sphere(1, 1002), front, true});
   for (BenchScene& s : out) s.mesh.triangle_materials.assign(s.mesh.triangles.size(), 0);
   return out;
 }
@@ -115,13 +150,14 @@ int main(int argc, char** argv) {
   using namespace phong;
   int threads = 2, frames = 9;
   ColorFormat color = ColorFormat::unorm8;
-  std::string save_dir;
+  std::string save_dir, rows;
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--color"))
       color = std::strcmp(argv[i + 1], "float") ? ColorFormat::unorm8 : ColorFormat::linear_float;
     if (!std::strcmp(argv[i], "--save")) save_dir = argv[i + 1];
+    if (!std::strcmp(argv[i], "--rows")) rows = argv[i + 1];
   }
   // llvmpipe reads its thread count when the context is made.
   setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
@@ -136,6 +172,8 @@ int main(int argc, char** argv) {
   material.specular = {0.6f, 0.6f, 0.6f};
   material.shininess = 32;
   std::vector<SurfaceMaterial> materials{{material}};
+  std::vector<SurfaceMaterial> textured_materials{
+      {material, VertexColors::ignored, {{bench_picture(), {}, {2, 1}, {0, 0}, "picture"}}}};
   std::vector<Light> lights = bench::eight_lights();
   LightingOptions lighting = profile_options(Profile::opengl);
   std::printf(
@@ -145,6 +183,7 @@ int main(int argc, char** argv) {
   std::printf("%-20s %-8s %10s %12s %8s\n", "scene", "shading", "phong ms", "llvmpipe ms", "ratio");
   Renderer ours;
   for (const BenchScene& scene : scenes()) {
+    if (scene.name.find(rows) == std::string::npos) continue;
     for (ShadingMode mode : {ShadingMode::gouraud, ShadingMode::phong}) {
       RenderSettings settings;
       settings.width = width, settings.height = height;
@@ -152,7 +191,9 @@ int main(int argc, char** argv) {
       settings.cull = CullMode::back;
       settings.threads = threads;
       settings.color_format = color;
-      DrawInput input{scene.mesh, materials, lights, lighting, scene.camera, settings};
+      DrawInput input{scene.mesh,   scene.textured ? textured_materials : materials,
+                      lights,       lighting,
+                      scene.camera, settings};
       const Timing t = time_both(ours, gl, input, frames);
       std::printf("%-20s %-8s %10.1f %12.1f %7.2fx\n", scene.name.c_str(),
                   mode == ShadingMode::phong ? "phong" : "gouraud", t.phong_ms, t.llvmpipe_ms,
@@ -163,6 +204,7 @@ int main(int argc, char** argv) {
   }
   // The built-in scene (its own materials and 4 lights) at 4 samples per pixel on both sides:
   // llvmpipe draws into a 4x multisampled framebuffer object, resolved at the end of the frame.
+  if (std::string("built-in 4x").find(rows) == std::string::npos) return 0;
   gl::GlRenderer gl4(width, height, 4);
   if (!gl4.ok()) {
     std::fprintf(stderr, "OpenGL reference, 4 samples: %s\n", gl4.error().c_str());

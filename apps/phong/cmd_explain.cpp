@@ -67,6 +67,15 @@ int run_explain(ExplainArgs args) {
       format(probe.depth).c_str());
   std::printf("interpolated position x = %s, normal n = %s\n", format(probe.position).c_str(),
               format(probe.normal).c_str());
+  if (!prepared->world.mesh.uvs.empty())
+    std::printf("interpolated uv %s\n", format(probe.uv).c_str());
+  if (const auto& map = probe.diffuse_map) {
+    std::printf("diffuse map %s: st %s, level of detail %s, texel T = %s (alpha %s)\n",
+                map->source.c_str(), format(map->st).c_str(), format(map->lod).c_str(),
+                format(map->texel.color).c_str(), format(map->texel.alpha).c_str());
+    std::printf("  %s; drawn %s\n", report::texture_rule_text(prepared->lighting).c_str(),
+                format(e.drawn).c_str());
+  }
   const LightingBreakdown& b = e.lighting;
   if (s.shading == ShadingMode::gouraud) {
     std::printf("\nGouraud: lit colours at the three vertices %s %s %s\n",

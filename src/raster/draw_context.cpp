@@ -28,9 +28,7 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
   take(all || phong || s.aovs.normal, layout.normal);
   take(all || gouraud || (phong && vertex_colors), layout.color);
   const bool maps = frame_samples_maps(input);
-  const LightingOptions& o = input.lighting;
-  const bool parts =
-      maps && !(o.texturing == TextureRule::modulate && o.specular_color == SpecularColor::single);
+  const bool parts = maps && splits_textured_color(input.lighting);
   const bool keeps_terms = s.aovs.any_term() || (parts && !phong);
   take(all || (gouraud && keeps_terms), layout.weights);
   take((all || maps) && !input.mesh.uvs.empty(), layout.uv, 2);

@@ -27,10 +27,8 @@ namespace phong::raster {
 inline constexpr int kTileSize = 64;
 inline constexpr std::uint32_t kNoTriangle = 0xffffffffu;
 
-// The terms of the equation at a point, for the AOV images.
-struct ShadedTerms {
-  Color emissive, ambient, diffuse, specular;
-};
+// The terms of the equation at a point, for the AOV images and textured_color.
+using ShadedTerms = LightingTerms;
 
 // A corner on screen: snapped to the 1/256-pixel grid, with its window depth and 1/w.
 struct ScreenVertex {
@@ -179,7 +177,7 @@ struct DrawContext {
   // general resolve, which samples them per pixel.
   bool samples_maps = false;
   // The vertex and triangle stages keep the equation's terms: for the term images, or for a
-  // textured frame whose texel meets only part of the colour (textured_parts).
+  // textured frame whose texel meets only part of the colour (textured_color).
   bool keeps_terms = false;
   // When the mesh is drawn in a local order: the mesh's own number of each triangle drawn, by
   // which the depth test breaks ties (of equal depth, the triangle first in the mesh wins, as

@@ -2,6 +2,8 @@
 #include "coverage.hpp"
 #include "parallel.hpp"
 #include "pipeline.hpp"
+#include "resolve.hpp"
+#include "texturing.hpp"
 
 #include <chrono>
 
@@ -143,15 +145,34 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
   probe.depth = nearest;
   probe.material = {material_at(*f.material, input.mesh, f.vertex_color),
                     f.material->vertex_colors};
+  const std::optional<MapSample> sample =
+      diffuse_texel(frame, *f.material, setups.planes(hit_id), float(x) + 0.5f, float(y) + 0.5f);
+  if (sample) {
+    probe.diffuse_map =
+        MapProbe{f.material->maps.diffuse.source, sample->st, sample->lod, sample->texel};
+    if (input.lighting.texturing == TextureRule::reflectance) {
+      Material& m = probe.material.material;
+      m.ambient = m.ambient * sample->texel.color;
+      m.diffuse = m.diffuse * sample->texel.color;
+    }
+  }
+  // Flat and Gouraud colours as the resolve makes them (resolve_general.cpp).
+  auto vertex_or_triangle_color = [&] {
+    const bool with_terms = sample && frame.keeps_terms;
+    ShadedTerms terms{};
+    Color c = shade_fragment(frame, vertices, *hit, f, with_terms ? &terms : nullptr);
+    if (sample)
+      texture_lit_color(input.lighting, sample->texel.color, c, with_terms ? &terms : nullptr);
+    return c;
+  };
   if (input.settings.shading == ShadingMode::gouraud) {
     const auto& tri = input.mesh.triangles[hit->triangle];
     bool back = hit->facing == Facing::back && !vertices.back.empty();
     for (int i = 0; i < 3; ++i)
       probe.vertex_colors[i] = (back ? vertices.back : vertices.front)[tri[i]];
-    probe.gouraud = shade_fragment(frame, vertices, *hit, f, nullptr);
+    probe.gouraud = vertex_or_triangle_color();
   }
-  if (input.settings.shading == ShadingMode::flat)
-    probe.flat = shade_fragment(frame, vertices, *hit, f, nullptr);
+  if (input.settings.shading == ShadingMode::flat) probe.flat = vertex_or_triangle_color();
   return probe;
 }
 

@@ -39,13 +39,11 @@ void resolve_tile(const ResolveContext& r) {
     const float* planes = r.setups.planes(index);
     Fragment f = fragment_at(r.frame, t, planes, float(x), float(y));
     std::size_t i = entries.add(f, t.facing, weight);
-    const TextureMap& map = f.material->maps.diffuse;
-    const bool mapped = maps && map;
-    Color texel;
-    if (mapped) {
-      texel = sample_map(map, uv_footprint(r.frame, planes, float(x), float(y))).texel.color;
-      entries.set_texel(i, texel);
-    }
+    const std::optional<MapSample> sample =
+        maps ? diffuse_texel(r.frame, *f.material, planes, float(x), float(y)) : std::nullopt;
+    const bool mapped = sample.has_value();
+    const Color texel = mapped ? sample->texel.color : Color{};
+    if (mapped) entries.set_texel(i, texel);
     if (phong) {
       entries.add_to_run(i, f.material);
       return;

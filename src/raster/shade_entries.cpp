@@ -7,12 +7,8 @@ namespace phong::raster {
 
 void texture_lit_color(const LightingOptions& o, const Color& texel, Color& color,
                        ShadedTerms* terms) {
-  if (!terms) {  // modulate, one colour: the lit colour times the texel
-    color = finish_color(color * texel, o);
-    return;
-  }
-  const TexturedParts parts = textured_parts(*terms, o);
-  color = apply_texel(parts, texel, o);
+  color = textured_color(color, terms, texel, o);
+  if (!terms) return;
   // The term images show each term as it entered the colour: times the texel where multiplied.
   const bool emissive = o.texturing == TextureRule::modulate;
   const bool specular = emissive && o.specular_color == SpecularColor::single;
@@ -48,7 +44,7 @@ void modulate_run(const LightingOptions& o, ShadeEntries& e, std::size_t begin, 
     Color c = e.color_of(i);
     ShadedTerms terms = e.terms_of(i);
     texture_lit_color(o, e.texel_of(i), c,
-                      o.specular_color == SpecularColor::separate || want_terms ? &terms : nullptr);
+                      want_terms || splits_textured_color(o) ? &terms : nullptr);
     e.set_color(i, c, want_terms ? &terms : nullptr);
   }
 }
@@ -83,8 +79,7 @@ void shade_phong_entries(const DrawContext& frame, ShadeEntries& e, bool want_te
     }
     points.back = e.back.data() + b;
     const bool modulated = mapped && !reflectance;
-    const bool run_terms =
-        want_terms || (modulated && in.lighting.specular_color == SpecularColor::separate);
+    const bool run_terms = want_terms || (modulated && splits_textured_color(in.lighting));
     if (run_terms) out.terms = terms;
     frame.kernel->shade_points(points, run.end - b, frame.eye(), run.material->material, in.lights,
                                in.lighting, out);

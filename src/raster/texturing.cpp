@@ -41,12 +41,33 @@ MapSample sample_map(const TextureMap& map, const UvFootprint& at) {
   return out;
 }
 
-TexturedParts textured_parts(const ShadedTerms& t, const LightingOptions& o) {
-  if (o.texturing == TextureRule::reflectance)
-    return {finish_color(t.ambient + t.diffuse, o), finish_color(t.emissive + t.specular, o)};
-  if (o.specular_color == SpecularColor::separate)
-    return {finish_color(t.emissive + t.ambient + t.diffuse, o), finish_color(t.specular, o)};
-  return {finish_color(t.emissive + t.ambient + t.diffuse + t.specular, o), {}};
+std::optional<MapSample> diffuse_texel(const DrawContext& frame, const SurfaceMaterial& material,
+                                       const float* planes, float x, float y) {
+  if (!frame.samples_maps || !material.maps.diffuse) return std::nullopt;
+  return sample_map(material.maps.diffuse, uv_footprint(frame, planes, x, y));
 }
 
 }  // namespace phong::raster
+
+namespace phong {
+
+bool splits_textured_color(const LightingOptions& o) {
+  return !(o.texturing == TextureRule::modulate && o.specular_color == SpecularColor::single);
+}
+
+Color textured_color(const Color& lit, const LightingTerms* terms, const Color& texel,
+                     const LightingOptions& o) {
+  if (!splits_textured_color(o)) return finish_color(lit * texel, o);
+  const LightingTerms& t = *terms;
+  Color multiplied, added;
+  if (o.texturing == TextureRule::reflectance) {
+    multiplied = finish_color(t.ambient + t.diffuse, o);
+    added = finish_color(t.emissive + t.specular, o);
+  } else {
+    multiplied = finish_color(t.emissive + t.ambient + t.diffuse, o);
+    added = finish_color(t.specular, o);
+  }
+  return finish_color(multiplied * texel + added, o);
+}
+
+}  // namespace phong

@@ -29,18 +29,8 @@ struct MapSample {
 };
 MapSample sample_map(const TextureMap& map, const UvFootprint& at);
 
-// How the diffuse map's texel T meets colours lit without it (flat and Gouraud, which light
-// before any pixel exists, and Phong under the modulate rule): the colour is split into a part
-// T multiplies and a part added after, each clamped (as OpenGL clamps its primary and secondary
-// colours). modulate: all of it is multiplied (GL_SINGLE_COLOR), or all but the specular term
-// (GL_SEPARATE_SPECULAR_COLOR). reflectance: T scales rho_a and rho_d, so their terms are
-// multiplied and the emissive and specular terms added.
-struct TexturedParts {
-  Color multiplied, added;
-};
-TexturedParts textured_parts(const ShadedTerms& terms, const LightingOptions& o);
-inline Color apply_texel(const TexturedParts& parts, const Color& texel, const LightingOptions& o) {
-  return finish_color(parts.multiplied * texel + parts.added, o);
-}
+// The diffuse map's texel at a fragment, when the frame samples maps and its material has one.
+std::optional<MapSample> diffuse_texel(const DrawContext& frame, const SurfaceMaterial& material,
+                                       const float* planes, float x, float y);
 
 }  // namespace phong::raster

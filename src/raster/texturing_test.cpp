@@ -42,7 +42,7 @@ bool same_bits(const Image& a, const Image& b) {
 TEST(Texturing, AWhiteMapChangesNoBitWhereTheTexelOnlyMultiplies) {
   for (Profile profile : {Profile::notes, Profile::opengl})
     for (ShadingMode mode : {ShadingMode::phong, ShadingMode::gouraud, ShadingMode::flat}) {
-      // Flat and Gouraud under the notes' rule add the texel's parts apart (textured_parts):
+      // Flat and Gouraud under the notes' rule add the texel's parts apart (textured_color):
       // other sums, other last bits.
       if (profile == Profile::notes && mode != ShadingMode::phong) continue;
       TestScene s = varied_scene();

@@ -33,7 +33,34 @@ PixelExplanation explain_pixel(const PreparedScene& frame, int x, int y) {
     case ShadingMode::gouraud: e.drawn = e.probe.gouraud; break;
     case ShadingMode::flat: e.drawn = e.probe.flat; break;
   }
+  // Under the reflectance rule the probe's material has the texel in it already; under
+  // GL_MODULATE the texel meets the lit colour, as the renderer's Phong pixels have it.
+  if (e.probe.diffuse_map && frame.lighting.texturing == TextureRule::modulate &&
+      frame.settings.shading == ShadingMode::phong) {
+    const LightingTerms terms = terms_of(e.lighting);
+    e.drawn =
+        textured_color(e.lighting.color, &terms, e.probe.diffuse_map->texel.color, frame.lighting);
+  }
   return e;
+}
+
+LightingTerms terms_of(const LightingBreakdown& b) {
+  LightingTerms t{b.emissive, b.global_ambient, {}, {}};
+  for (const LightContribution& c : b.lights) {
+    t.ambient += c.ambient;
+    t.diffuse += c.diffuse;
+    t.specular += c.specular;
+  }
+  return t;
+}
+
+std::string texture_rule_text(const LightingOptions& o) {
+  if (o.texturing == TextureRule::reflectance)
+    return "reflectance: the texel T scales rho_a and rho_d before lighting";
+  if (o.specular_color == SpecularColor::separate)
+    return "modulate: the lit colour without its specular term times T, the specular term added "
+           "after (GL_SEPARATE_SPECULAR_COLOR)";
+  return "modulate: the lit colour times T (GL_MODULATE)";
 }
 
 std::string explain_json(const PreparedScene& frame, const PixelExplanation& e, int indent) {
@@ -53,6 +80,16 @@ std::string explain_json(const PreparedScene& frame, const PixelExplanation& e, 
   j["facing"] = probe.facing == Facing::front ? "front" : "back";
   j["depth"] = tidy_number(probe.depth);
   j["pixel_color"] = json_of(e.drawn);
+  if (!frame.world.mesh.uvs.empty()) j["uv"] = json_of(probe.uv);
+  if (const auto& map = probe.diffuse_map) {
+    j["diffuse_map"] = {{"image", map->source},
+                        {"st", json_of(map->st)},
+                        {"lod", tidy_number(map->lod)},
+                        {"texel", json_of(map->texel.color)},
+                        {"alpha", tidy_number(map->texel.alpha)},
+                        {"rule", name_of(frame.lighting.texturing)},
+                        {"applied", texture_rule_text(frame.lighting)}};
+  }
   if (shading == ShadingMode::gouraud) {
     Json vertex_colors = Json::array();
     for (const Color& c : probe.vertex_colors) vertex_colors.push_back(json_of(c));

@@ -1,10 +1,14 @@
 #include "phong/report/report.hpp"
 
+#include "phong/image/image.hpp"
 #include "phong/math/numbers.hpp"
 #include "phong/scene/builtin.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
 
 namespace phong::report {
 namespace {
@@ -85,6 +89,65 @@ TEST(ExplainReport, GivesThePhongColourTheRendererDrewBitForBit) {
       ASSERT_EQ(e.lighting.color, image.at(x, y)) << "pixel " << x << "," << y;
     }
   EXPECT_GT(covered, 100);
+}
+
+// A scene file with a textured sphere on a textured floor, its picture written beside it.
+Result<PreparedScene> textured_frame(const std::string& lighting) {
+  const std::filesystem::path dir(::testing::TempDir());
+  Image picture(32, 32);
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x)
+      picture.at(x, y) = {float(x) / 31, float(y) / 31, (x / 4 + y / 4) % 2 ? 0.9f : 0.2f};
+  if (!write_png(dir / "picture.png", picture)) return Error{"cannot write the picture"};
+  const std::string text = R"({
+    "image": {"width": 48, "height": 32},
+    "camera": {"eye": [0, 1.2, 3.5], "target": [0, 0, 0]},
+    "lighting": )" + lighting +
+                           R"(,
+    "materials": {
+      "ball": {"diffuse": [0.9, 0.8, 0.7], "specular": [0.7, 0.7, 0.7], "shininess": 20,
+               "diffuse_map": {"image": "picture.png", "scale": [3, 2], "filter": "trilinear"}},
+      "floor": {"diffuse": 0.8, "diffuse_map": {"image": "picture.png", "filter": "nearest",
+                                                "wrap": "clamp_to_edge"}}},
+    "lights": [{"type": "point", "position": [2, 3, 2], "specular": [1, 1, 1]},
+               {"type": "directional", "direction": [-0.3, -1, -0.2], "diffuse": 0.4}],
+    "objects": [{"primitive": "sphere", "radius": 0.8, "segments": 24, "material": "ball"},
+                {"primitive": "plane", "size": 5, "material": "floor",
+                 "transform": {"translate": [0, -0.8, 0]}}]})";
+  auto scene = parse_scene(text, "textured.json", dir);
+  if (!scene) return scene.error();
+  return prepare_scene(scene.value(), OutputKind::floating_point);
+}
+
+TEST(ExplainReport, GivesTheTexturedColourTheRendererDrewBitForBit) {
+  for (const char* lighting : {R"({"profile": "notes"})", R"({"profile": "opengl"})",
+                               R"({"profile": "opengl", "separate_specular": true})"})
+    for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
+      auto frame = textured_frame(lighting);
+      ASSERT_TRUE(frame.ok()) << frame.error().message;
+      PreparedScene& f = frame.value();
+      f.settings.shading = mode;
+      f.settings.samples = 1;
+      f.settings.color_format = ColorFormat::linear_float;
+      const Image image = render(f.input()).color;
+      int textured = 0;
+      for (int y = 0; y < f.settings.height; ++y)
+        for (int x = (y % 2); x < f.settings.width; x += 2) {
+          const PixelExplanation e = explain_pixel(f, x, y);
+          if (!e.probe.covered) continue;
+          ASSERT_TRUE(e.probe.diffuse_map.has_value());
+          ++textured;
+          ASSERT_EQ(e.drawn, image.at(x, y))
+              << lighting << ", mode " << int(mode) << ", pixel " << x << "," << y;
+        }
+      EXPECT_GT(textured, 200);
+      const PixelExplanation e = explain_pixel(f, 24, 16);
+      const json j = json::parse(explain_json(f, e));
+      EXPECT_EQ(j["diffuse_map"]["image"],
+                (std::filesystem::path(::testing::TempDir()) / "picture.png").string());
+      EXPECT_EQ(j["pixel_color"].size(), 3u);
+      EXPECT_EQ(j["diffuse_map"]["rule"], name_of(f.lighting.texturing));
+    }
 }
 
 }  // namespace

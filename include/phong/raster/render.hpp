@@ -127,6 +127,32 @@ class Renderer {
 
 RenderOutput render(const DrawInput& input, const ProgressCallback& progress = {});
 
+// The terms of the equation at a point, unclamped: emissive, ambient (the global ambient's
+// included), diffuse, specular.
+struct LightingTerms {
+  Color emissive, ambient, diffuse, specular;
+};
+
+// The colour of a point lit without its diffuse map's texel, with it (docs/lighting.md): flat
+// and Gouraud light before any pixel exists, and OpenGL's GL_MODULATE multiplies the lit colour.
+// lit: the lit colour (clamped per the options). With one colour (SpecularColor::single) under
+// modulate, the texel multiplies it. Otherwise the colour is split into a part the texel
+// multiplies and a part added after, from its terms, each clamped as OpenGL clamps its primary
+// and secondary colours: modulate multiplies all but the specular term; reflectance (the notes)
+// multiplies the ambient and diffuse terms, whose rho_a and rho_d the texel scales, and adds the
+// emissive and specular ones.
+bool splits_textured_color(const LightingOptions& o);  // whether textured_color reads terms
+Color textured_color(const Color& lit, const LightingTerms* terms, const Color& texel,
+                     const LightingOptions& o);
+
+// A map at a probed pixel: where it was sampled, at what level of detail, and what it gave.
+struct MapProbe {
+  std::string source;  // the image file
+  Vec2 st{};           // texture coordinates: the uv with the map's scale and offset
+  float lod = 0;       // lambda: <= 0 magnifies, 1 is the first smaller level
+  Texel texel{};
+};
+
 // What `phong explain` shows about one pixel centre.
 struct PixelProbe {
   bool covered = false;
@@ -135,11 +161,13 @@ struct PixelProbe {
   Vec3 position{}, normal{};           // interpolated, world space (normal re-normalised)
   Vec2 uv{};                           // interpolated, when the mesh has texture coordinates
   Facing facing = Facing::front;
-  float depth = 0;                       // window depth in [0, 1]
-  SurfaceMaterial material{};            // interpolated (vertex colours applied)
+  float depth = 0;  // window depth in [0, 1]
+  // Interpolated (vertex colours applied, and under the reflectance rule the diffuse map's texel).
+  SurfaceMaterial material{};
+  std::optional<MapProbe> diffuse_map;   // when the material has one
   std::array<Color, 3> vertex_colors{};  // Gouraud: the lit, clamped colours at the vertices
-  Color gouraud{};                       // Gouraud: their interpolation at the pixel
-  Color flat{};                          // flat: the triangle's colour
+  Color gouraud{};                       // Gouraud: their interpolation at the pixel (textured)
+  Color flat{};                          // flat: the triangle's colour (textured)
 };
 
 PixelProbe probe_pixel(const DrawInput& input, int x, int y);

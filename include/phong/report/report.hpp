@@ -38,6 +38,10 @@ struct PixelExplanation {
 
 // x, y: a pixel of the frame's image, row 0 at the top (checked by the caller).
 PixelExplanation explain_pixel(const PreparedScene& frame, int x, int y);
+// The breakdown's terms summed over its lights, as the renderer's term images have them.
+LightingTerms terms_of(const LightingBreakdown& b);
+// Where a diffuse map's texel enters the colour under the options' rule, in one sentence.
+std::string texture_rule_text(const LightingOptions& o);
 std::string explain_json(const PreparedScene& frame, const PixelExplanation& e, int indent = -1);
 
 // The interpolation toolkit on vectors of 1 to 4 components (2 or 3 for barycentric), all of
