@@ -172,12 +172,10 @@ int run_render(const RenderArgs& args) {
   const auto write_start = std::chrono::steady_clock::now();
   auto written = write_color(output, out, write_options);
   if (!written) return report_error(written.error().message, kExitFailure);
-  const std::pair<const char*, const std::optional<Image>*> extras[] = {
-      {"emissive", &out.emissive}, {"ambient", &out.ambient}, {"diffuse", &out.diffuse},
-      {"specular", &out.specular}, {"normal", &out.normal},   {"depth", &out.depth}};
-  for (const auto& [name, image] : extras) {
-    if (!image->has_value()) continue;
-    auto w = write_image(aov_path(output, name), displayable(**image, name, float_output),
+  for (const AovSlot& slot : kAovSlots) {
+    const std::optional<Image>& image = out.*slot.image;
+    if (!image) continue;
+    auto w = write_image(aov_path(output, slot.name), displayable(*image, slot.name, float_output),
                          write_options);
     if (!w) return report_error(w.error().message, kExitFailure);
   }

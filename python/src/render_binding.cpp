@@ -91,12 +91,10 @@ py::object render_frame(py::handle scene, Number width, Number height,
   py::array_t<float> color = image_array(out.color);
   if (!o.aovs.any()) return color;
   py::dict extra;
-  const std::pair<const char*, const std::optional<Image>*> images[] = {
-      {"emissive", &out.emissive}, {"ambient", &out.ambient}, {"diffuse", &out.diffuse},
-      {"specular", &out.specular}, {"normal", &out.normal},   {"depth", &out.depth}};
-  for (const auto& [name, image] : images)
-    if (image->has_value())
-      extra[name] = std::string(name) == "depth" ? depth_array(**image) : image_array(**image);
+  for (const AovSlot& slot : kAovSlots)
+    if (const std::optional<Image>& image = out.*slot.image)
+      extra[slot.name] =
+          std::string(slot.name) == "depth" ? depth_array(*image) : image_array(*image);
   return py::make_tuple(color, extra);
 }
 

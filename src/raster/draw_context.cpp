@@ -31,7 +31,7 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
   const bool parts = maps && splits_textured_color(input.lighting);
   const bool keeps_terms = s.aovs.any_term() || (parts && !phong);
   take(all || (gouraud && keeps_terms), layout.weights);
-  take((all || maps) && !input.mesh.uvs.empty(), layout.uv, 2);
+  take((all || maps || s.aovs.uv) && !input.mesh.uvs.empty(), layout.uv, 2);
   layout.stride = 5 + 3 * slots;
   const Viewport viewport = sampled_viewport(s.width, s.height, sample_offsets(s.samples));
   const LightingKernel& kernel = lighting_kernel(s.simd);

@@ -408,7 +408,8 @@ GeometryTimes run_geometry(const DrawContext& frame, VertexStage& vertices, Setu
 struct ImageTargets {
   Image* color;  // one of these two, per RenderSettings::color_format
   Image8* color8;
-  Image *emissive, *ambient, *diffuse, *specular, *normal, *depth;  // null when not selected
+  Image *emissive, *ambient, *diffuse, *specular, *normal, *depth, *uv,
+      *albedo;  // null when not selected
 };
 
 // Copies n bytes of a finished 8-bit image row to `to`, its whole aligned 16-byte pieces with

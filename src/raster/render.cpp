@@ -82,10 +82,16 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
     return &*image;
   };
   const bool float_color = s.color_format == ColorFormat::linear_float;
-  ImageTargets targets{float_color ? &out.color : nullptr,  float_color ? nullptr : &out.color8,
-                       make(s.aovs.emissive, out.emissive), make(s.aovs.ambient, out.ambient),
-                       make(s.aovs.diffuse, out.diffuse),   make(s.aovs.specular, out.specular),
-                       make(s.aovs.normal, out.normal),     make(s.aovs.depth, out.depth)};
+  ImageTargets targets{float_color ? &out.color : nullptr,
+                       float_color ? nullptr : &out.color8,
+                       make(s.aovs.emissive, out.emissive),
+                       make(s.aovs.ambient, out.ambient),
+                       make(s.aovs.diffuse, out.diffuse),
+                       make(s.aovs.specular, out.specular),
+                       make(s.aovs.normal, out.normal),
+                       make(s.aovs.depth, out.depth),
+                       make(s.aovs.uv, out.uv),
+                       make(s.aovs.albedo, out.albedo)};
   const int tiles = setups.tiles_x * setups.tiles_y;
   std::function<void(int)> on_wait;
   if (progress) on_wait = [&](int done) { progress(done, tiles); };
@@ -177,15 +183,12 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
 }
 
 bool select_aov(AovSelection& selection, std::string_view name) {
-  bool* flag = name == "emissive"   ? &selection.emissive
-               : name == "ambient"  ? &selection.ambient
-               : name == "diffuse"  ? &selection.diffuse
-               : name == "specular" ? &selection.specular
-               : name == "normal"   ? &selection.normal
-               : name == "depth"    ? &selection.depth
-                                    : nullptr;
-  if (flag) *flag = true;
-  return flag != nullptr;
+  for (const AovSlot& slot : kAovSlots)
+    if (name == slot.name) {
+      selection.*slot.selected = true;
+      return true;
+    }
+  return false;
 }
 
 }  // namespace phong

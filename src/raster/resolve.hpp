@@ -51,6 +51,7 @@ struct ShadeEntries {
   // A textured material's entries: the diffuse map's texel, and (Phong under the reflectance
   // rule) the rho_a and rho_d it makes.
   std::vector<float> texel[3], ambient[3], diffuse[3];
+  std::vector<float> uv[2], albedo[3];  // for the uv and albedo images
   std::vector<float> weight, view_depth;
   struct Run {
     std::size_t begin, end;
@@ -66,7 +67,8 @@ struct ShadeEntries {
     };
     for (int k = 0; k < 3; ++k) {
       grow(position[k]), grow(normal[k]), grow(vertex_color[k]), grow(color[k]);
-      grow(texel[k]), grow(ambient[k]), grow(diffuse[k]);
+      grow(texel[k]), grow(ambient[k]), grow(diffuse[k]), grow(albedo[k]);
+      if (k < 2) grow(uv[k]);
       for (auto& term : terms) grow(term[k]);
     }
     grow(back), grow(weight), grow(view_depth);
@@ -90,6 +92,12 @@ struct ShadeEntries {
     for (std::size_t k = 0; k < 3; ++k) texel[k][i] = c[k];
   }
   Color texel_of(std::size_t i) const { return {texel[0][i], texel[1][i], texel[2][i]}; }
+  void set_uv_and_albedo(std::size_t i, const Vec2& st, const Color& rho_d) {
+    uv[0][i] = st.x, uv[1][i] = st.y;
+    for (std::size_t k = 0; k < 3; ++k) albedo[k][i] = rho_d[k];
+  }
+  Color uv_of(std::size_t i) const { return {uv[0][i], uv[1][i], 0}; }
+  Color albedo_of(std::size_t i) const { return {albedo[0][i], albedo[1][i], albedo[2][i]}; }
   void set_color(std::size_t i, const Color& c, const ShadedTerms* t) {
     for (std::size_t k = 0; k < 3; ++k) color[k][i] = c[k];
     if (t) {

@@ -2,13 +2,14 @@
 #include "resolve.hpp"
 #include "sample_groups.hpp"
 #include "texturing.hpp"
+#include "vertex_colors.hpp"
 
 namespace phong::raster {
 
 namespace {
 
 struct Accumulated {
-  Color color, emissive, ambient, diffuse, specular;
+  Color color, emissive, ambient, diffuse, specular, uv, albedo;
   Vec3 normal;
   float depth = 0;
 };
@@ -24,7 +25,8 @@ void resolve_tile(const ResolveContext& r) {
   const bool flat_lit = lights_triangles(r.frame);  // flat colours from light_kept_triangles
   const bool maps = r.frame.samples_maps;
   const LightingOptions& o = r.frame.input.lighting;
-  const bool parts = r.frame.keeps_terms;  // flat and Gouraud keep terms for textured_parts
+  const bool parts = r.frame.keeps_terms;  // flat and Gouraud keep terms for textured_color
+  const bool uv_and_albedo = settings.aovs.uv || settings.aovs.albedo;
 
   static thread_local ShadeEntries entries;
   static thread_local std::vector<std::uint32_t> first_entry, entry_count;
@@ -44,6 +46,10 @@ void resolve_tile(const ResolveContext& r) {
     const bool mapped = sample.has_value();
     const Color texel = mapped ? sample->texel.color : Color{};
     if (mapped) entries.set_texel(i, texel);
+    if (uv_and_albedo) {
+      const Color rho_d = material_at(*f.material, r.frame.input.mesh, f.vertex_color).diffuse;
+      entries.set_uv_and_albedo(i, f.uv, mapped ? rho_d * texel : rho_d);
+    }
     if (phong) {
       entries.add_to_run(i, f.material);
       return;
@@ -96,6 +102,8 @@ void resolve_tile(const ResolveContext& r) {
           if (out.specular) out.specular->at(px, py) = {};
           if (out.normal) out.normal->at(px, py) = {};
           if (out.depth) out.depth->at(px, py) = {};
+          if (out.uv) out.uv->at(px, py) = {};
+          if (out.albedo) out.albedo->at(px, py) = {};
           continue;
         }
         r.color.at(px, py) = entries.color_of(first);
@@ -107,6 +115,8 @@ void resolve_tile(const ResolveContext& r) {
           out.normal->at(px, py) = {entries.normal[0][first], entries.normal[1][first],
                                     entries.normal[2][first]};
         if (out.depth) out.depth->at(px, py) = splat<Color>(entries.view_depth[first]);
+        if (out.uv) out.uv->at(px, py) = entries.uv_of(first);
+        if (out.albedo) out.albedo->at(px, py) = entries.albedo_of(first);
         continue;
       }
       Accumulated acc;
@@ -124,6 +134,10 @@ void resolve_tile(const ResolveContext& r) {
         acc.normal +=
             weight * Vec3{entries.normal[0][i], entries.normal[1][i], entries.normal[2][i]};
         acc.depth += weight * entries.view_depth[i];
+        if (uv_and_albedo) {
+          acc.uv += weight * entries.uv_of(i);
+          acc.albedo += weight * entries.albedo_of(i);
+        }
       }
       const float inv_samples = 1.0f / float(samples);
       acc.color += float(samples - covered) * settings.background;
@@ -140,6 +154,8 @@ void resolve_tile(const ResolveContext& r) {
         out.normal->at(px, py) = {n.x, n.y, n.z};
       }
       if (out.depth) out.depth->at(px, py) = splat<Color>(acc.depth * inv_covered);
+      if (out.uv) out.uv->at(px, py) = acc.uv * inv_covered;
+      if (out.albedo) out.albedo->at(px, py) = acc.albedo * inv_covered;
     }
   }
 }

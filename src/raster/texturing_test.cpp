@@ -142,6 +142,29 @@ TEST(Texturing, TheProbeReportsTheInterpolatedUv) {
   EXPECT_GT(probe.uv.y, 0.5f);  // above the centre: -z
 }
 
+TEST(Texturing, TheUvAndAlbedoImagesShowTheCoordinatesAndTheTexturedReflectance) {
+  TestScene s;
+  s.mesh = make_plane(2, 1);
+  s.camera = testing::looking_down(2, 53.13f);
+  s.settings.width = s.settings.height = 32;
+  s.materials[0].material.diffuse = {0.5f, 1, 1};
+  const auto texture = flat_texture(255, 128, 0);
+  s.materials[0].maps.diffuse = map_of(texture);
+  s.settings.aovs.uv = s.settings.aovs.albedo = true;
+  const RenderOutput out = s.draw();
+  ASSERT_TRUE(out.uv && out.albedo);
+  const Color texel = sample_texture(*texture, {}, 0.5f, 0.5f, 0).color;
+  for (int y = 0; y < 32; y += 5)
+    for (int x = 0; x < 32; x += 5) {
+      const PixelProbe probe = probe_pixel(s.input(), x, y);
+      ASSERT_TRUE(probe.covered);
+      EXPECT_EQ(out.uv->at(x, y), (Color{probe.uv.x, probe.uv.y, 0}));
+      EXPECT_EQ(out.albedo->at(x, y), (Color{0.5f, 1, 1} * texel));
+    }
+  EXPECT_LT(out.uv->at(1, 30).r, 0.1f);  // bottom left: s near 0, t near 0
+  EXPECT_LT(out.uv->at(1, 30).g, 0.1f);
+}
+
 TEST(Texturing, AMinifiedMapIsFilteredFromItsSmallerLevels) {
   // Far off, the checker's stripes average out: trilinear gives a smoother image than nearest,
   // which aliases. Measured as the mean difference between neighbouring pixels in the far half.

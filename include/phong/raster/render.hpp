@@ -10,6 +10,7 @@
 #include "phong/lighting/kernel.hpp"
 #include "phong/mesh/mesh.hpp"
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -28,15 +29,18 @@ struct CameraView {
 enum class CullMode { none, back, front };
 
 // Extra images, one per term of the equation, so a student sees what each contributes.
+// uv: the interpolated texture coordinates (s, t, 0); albedo: rho_d where it is drawn, the
+// diffuse map's texel and vertex colours in it.
 struct AovSelection {
   bool emissive = false, ambient = false, diffuse = false, specular = false;
-  bool normal = false, depth = false;
+  bool normal = false, depth = false, uv = false, albedo = false;
   bool any_term() const { return emissive || ambient || diffuse || specular; }
-  bool any() const { return any_term() || normal || depth; }
+  bool any() const { return any_term() || normal || depth || uv || albedo; }
 };
 
 // The AOVs by the names the command line and the bindings use.
-inline constexpr const char* kAovNames = "emissive, ambient, diffuse, specular, normal, depth";
+inline constexpr const char* kAovNames =
+    "emissive, ambient, diffuse, specular, normal, depth, uv, albedo";
 // Turns on the AOV called name; false (and nothing changed) for a name that is not in kAovNames.
 bool select_aov(AovSelection& selection, std::string_view name);
 
@@ -93,9 +97,27 @@ struct RenderOutput {
   // Present when selected: each light's terms summed, as the colour would be without the others;
   // normal is the world-space shading normal (not remapped); depth is eye-space distance along
   // the view axis (0 where nothing was drawn).
-  std::optional<Image> emissive, ambient, diffuse, specular, normal, depth;
+  std::optional<Image> emissive, ambient, diffuse, specular, normal, depth, uv, albedo;
   RenderStats stats;
 };
+
+// Each AOV's name (as kAovNames has them), its flag and its image: what the command line and
+// the bindings list.
+struct AovSlot {
+  const char* name;
+  bool AovSelection::*selected;
+  std::optional<Image> RenderOutput::*image;
+};
+inline constexpr std::array<AovSlot, 8> kAovSlots{{
+    {"emissive", &AovSelection::emissive, &RenderOutput::emissive},
+    {"ambient", &AovSelection::ambient, &RenderOutput::ambient},
+    {"diffuse", &AovSelection::diffuse, &RenderOutput::diffuse},
+    {"specular", &AovSelection::specular, &RenderOutput::specular},
+    {"normal", &AovSelection::normal, &RenderOutput::normal},
+    {"depth", &AovSelection::depth, &RenderOutput::depth},
+    {"uv", &AovSelection::uv, &RenderOutput::uv},
+    {"albedo", &AovSelection::albedo, &RenderOutput::albedo},
+}};
 
 // progress(done, total) is called from the calling thread, at most every 100 ms.
 using ProgressCallback = std::function<void(int done, int total)>;
