@@ -68,8 +68,8 @@ def test_unknown_material_profile_shading_and_aov():
         phong.shade(None, POINTS, NORMALS, EYE, profile="directx")
     with pytest.raises(phong.InputError, match=r'^shading: "toon"'):
         phong.render(None, 8, 8, shading="toon")
-    with pytest.raises(phong.InputError, match=r'^aovs: "albedo" is not one of'):
-        phong.render(None, 8, 8, aovs=["albedo"])
+    with pytest.raises(phong.InputError, match=r'^aovs: "roughness" is not one of'):
+        phong.render(None, 8, 8, aovs=["roughness"])
     with pytest.raises(phong.InputError, match=r"^x: 8 is not a pixel in \[0, 7\]"):
         phong.explain(None, 8, 0, width=8, height=8)
 
