@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
-# Rewrites the golden images from the current build. Run after an intended change to the
-# renderer, then open the images and check them before committing.
+# Rewrites the golden images from the current build (the cases of tests/render_cli_test.cpp's
+# Golden test). Run after an intended change to the renderer, then open the images and check
+# them before committing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./build/apps/phong/phong render -q -o tests/golden/builtin_320x180.png --size 320x180
-echo "wrote tests/golden/builtin_320x180.png: look at it before committing"
+phong=./build/apps/phong/phong
+"$phong" render -q -o tests/golden/builtin_320x180.png --size 320x180
+"$phong" render -q -o tests/golden/textured_primitives_320x180.png tests/scenes/textured_primitives.json
+"$phong" render -q -o tests/golden/spider_320x240.png /usr/share/assimp/models/OBJ/spider.obj --size 320x240
+echo "wrote tests/golden/*.png: look at them before committing"

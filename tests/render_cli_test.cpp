@@ -307,28 +307,48 @@ TEST(CliValidate, PrintsCountsForTheBuiltInScene) {
   EXPECT_NE(r.out.find("total: "), std::string::npos);
 }
 
-// Golden image of the built-in scene. Tolerance: 99.9% of channels within 1/255 and none over
-// 2/255, for compilers and libm versions that round the last float bit differently.
-// Regenerate with scripts/regenerate-goldens.sh after an intended change, and look at it.
-TEST(Golden, BuiltInSceneMatchesItsGoldenImage) {
-  fs::path out = temp("golden_check.png");
-  ASSERT_EQ(run_phong("render -q -o " + out.string() + " --size 320x180").exit_code, 0);
-  auto got = read_png(out);
-  auto want = read_png(std::string(PHONG_GOLDEN_DIR) + "/builtin_320x180.png");
-  ASSERT_TRUE(got && want);
-  ASSERT_EQ(got.value().pixels.size(), want.value().pixels.size());
-  std::size_t within = 0, channels = 0;
-  int worst = 0;
-  for (std::size_t i = 0; i < got.value().pixels.size(); ++i)
-    for (std::size_t k = 0; k < 3; ++k) {
-      int d = std::abs(int(to_unorm8(got.value().pixels[i][k])) -
-                       int(to_unorm8(want.value().pixels[i][k])));
-      worst = std::max(worst, d);
-      within += d <= 1;
-      ++channels;
-    }
-  EXPECT_GE(double(within) / double(channels), 0.999);
-  EXPECT_LE(worst, 2);
+// Golden images: the built-in scene, textured primitives (tests/scenes/textured_primitives.json:
+// every primitive's uvs, trilinear and repeated maps) and the textured model of
+// assimp-testmodels (spider.obj, its MTL's map_Kd JPEGs named with Windows separators).
+// Tolerance: 99.9% of channels within 1/255 and none over 2/255, for compilers and libm versions
+// that round the last float bit differently. Regenerate with scripts/regenerate-goldens.sh after
+// an intended change, and look at them.
+struct GoldenCase {
+  const char* golden;
+  std::string arguments;
+};
+
+std::vector<GoldenCase> golden_cases() {
+  return {
+      {"builtin_320x180.png", "--size 320x180"},
+      {"textured_primitives_320x180.png",
+       std::string(PHONG_TEST_SCENES) + "/textured_primitives.json"},
+      {"spider_320x240.png", std::string(PHONG_ASSIMP_MODELS) + "/OBJ/spider.obj --size 320x240"}};
+}
+
+TEST(Golden, ImagesMatchTheirGoldenImages) {
+  for (const GoldenCase& c : golden_cases()) {
+    fs::path out = temp(std::string("golden_") + c.golden);
+    const auto run = run_phong("render -q -o " + out.string() + " " + c.arguments);
+    ASSERT_EQ(run.exit_code, 0) << c.golden;
+    EXPECT_EQ(run.err.find("not applied"), std::string::npos) << run.err;
+    auto got = read_png(out);
+    auto want = read_png(std::string(PHONG_GOLDEN_DIR) + "/" + c.golden);
+    ASSERT_TRUE(got && want) << c.golden;
+    ASSERT_EQ(got.value().pixels.size(), want.value().pixels.size()) << c.golden;
+    std::size_t within = 0, channels = 0;
+    int worst = 0;
+    for (std::size_t i = 0; i < got.value().pixels.size(); ++i)
+      for (std::size_t k = 0; k < 3; ++k) {
+        int d = std::abs(int(to_unorm8(got.value().pixels[i][k])) -
+                         int(to_unorm8(want.value().pixels[i][k])));
+        worst = std::max(worst, d);
+        within += d <= 1;
+        ++channels;
+      }
+    EXPECT_GE(double(within) / double(channels), 0.999) << c.golden;
+    EXPECT_LE(worst, 2) << c.golden;
+  }
 }
 
 }  // namespace
