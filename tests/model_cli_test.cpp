@@ -177,6 +177,51 @@ TEST(CliModel, UsesTheModelsMtlMaterials) {
   EXPECT_NE(v.out.find("materials: 0"), std::string::npos) << v.out;  // none made up by the scene
 }
 
+// A textured quad: an OBJ whose MTL's map_Kd names `image` with a Windows separator.
+void write_textured_quad(const fs::path& dir, const std::string& image) {
+  std::ofstream(dir / "quad.obj") << "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+                                     "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl pic\n"
+                                     "f 1/1 2/2 3/3 4/4\n";
+  std::ofstream(dir / "quad.mtl") << "newmtl pic\nKd 1 1 1\nmap_Kd -blendu on .\\" << image << "\n";
+}
+
+TEST(CliModel, DrawsAnObjsDiffuseMapAndWarnsOnceOfAnOptionItDoesNotApply) {
+  const fs::path dir = fresh_dir("textured");
+  Image red_left(2, 1);
+  red_left.at(0, 0) = {1, 0, 0};
+  red_left.at(1, 0) = {0, 0, 1};
+  ASSERT_TRUE(write_png(dir / "pic.png", red_left));
+  write_textured_quad(dir, "pic.png");
+  auto [code, said] = run_in(dir, "render quad.obj --size 64x64 -o quad.png");
+  ASSERT_EQ(code, 0) << said;
+  EXPECT_NE(said.find("quad.mtl:3: map option -blendu is not applied"), std::string::npos) << said;
+  auto image = read_png(dir / "quad.png");
+  ASSERT_TRUE(image);
+  const Color left = image.value().at(20, 32), right = image.value().at(44, 32);
+  EXPECT_GT(left.r, 2 * left.b) << "the picture's red half is on the left";
+  EXPECT_GT(right.b, 2 * right.r);
+}
+
+TEST(CliModel, AMissingOrBrokenTextureIsAWarningNamingTheMtlLineAndStrictMakesItAnError) {
+  const fs::path dir = fresh_dir("missing_texture");
+  write_textured_quad(dir, "nowhere.png");
+  auto [code, said] = run_in(dir, "render quad.obj --size 32x32 -o quad.png");
+  EXPECT_EQ(code, 0) << said;
+  EXPECT_NE(said.find("quad.mtl:3: texture "), std::string::npos) << said;
+  EXPECT_NE(said.find("nowhere.png"), std::string::npos) << said;
+  EXPECT_NE(said.find("the material's own colour is used"), std::string::npos) << said;
+  EXPECT_TRUE(fs::exists(dir / "quad.png"));
+
+  std::ofstream(dir / "garbage.png") << "this is not a picture";
+  write_textured_quad(dir, "garbage.png");
+  auto [strict_code, strict_said] = run_in(dir, "render quad.obj --strict -o strict.png");
+  EXPECT_EQ(strict_code, 2) << strict_said;
+  EXPECT_NE(strict_said.find("garbage.png"), std::string::npos) << strict_said;
+  EXPECT_NE(strict_said.find("--strict: 2 warnings"), std::string::npos)
+      << strict_said;  // -blendu too
+  EXPECT_FALSE(fs::exists(dir / "strict.png"));
+}
+
 TEST(CliModel, ValidateAndExplainTakeAModel) {
   RunResult v = run_phong(std::string("validate ") + PHONG_BUNNY_OBJ);
   ASSERT_EQ(v.exit_code, 0) << v.err;

@@ -28,6 +28,9 @@ void RenderFlags::add(CLI::App& sub, SceneArgument scene_argument) {
       ->check(CLI::Range(1, 1024));
   sub.add_option("--cull", cull, "cull none, back or front faces (default: the scene's)")
       ->check(CLI::IsMember({"none", "back", "front"}));
+  sub.add_flag("--strict", strict,
+               "treat warnings about the scene, its models and their texture images as errors "
+               "(exit 2)");
   sub.add_option("--max-triangles", max_triangles, "refuse scenes with more triangles")
       ->check(positive_whole_number());
   sub.add_option("--max-file-bytes", max_file_bytes, "refuse model files larger than this")
@@ -94,6 +97,13 @@ std::optional<PreparedScene> prepare_render(const RenderFlags& flags, const Scen
   PreparedScene p = std::move(frame).value();
   if (warnings == SceneFlags::Warnings::print)
     for (const std::string& w : p.world.warnings) report_warning(w);
+  if (flags.strict && (!p.scene.warnings.empty() || !p.world.warnings.empty())) {
+    const std::size_t n = p.scene.warnings.size() + p.world.warnings.size();
+    report_error(source.name + ": --strict: " + std::to_string(n) +
+                     (n == 1 ? " warning" : " warnings") + " (above)",
+                 kExitBadInput);
+    return std::nullopt;
+  }
   if (p.world.mesh.triangle_count() == 0) {
     report_error(source.name + ": nothing to render: its objects have no triangles", kExitBadInput);
     return std::nullopt;

@@ -18,6 +18,7 @@ struct RenderFlags {
   std::string size, shading, cull;  // size and shading: empty, or checked by frame_overrides()
   std::optional<std::int64_t> samples;
   int threads = 0;
+  bool strict = false;  // a warning about the scene, its models or their images is an error
   std::size_t max_triangles = MeshLimits{}.max_triangles;
   std::uint64_t max_file_bytes = MeshLimits{}.max_file_bytes;
 

@@ -17,8 +17,11 @@ TextureMap read_map(const std::optional<TextureMapRef>& ref, TextureCache& textu
   if (!ref) return {};
   auto texture = textures.load(ref->image);
   if (!texture) {
-    warnings.push_back(ref->where + ": texture " + texture.error().message +
-                       "; the material's own colour is used");
+    // Once: every object of a scene material names its map again.
+    const std::string warning =
+        ref->where + ": texture " + texture.error().message + "; the material's own colour is used";
+    if (std::find(warnings.begin(), warnings.end(), warning) == warnings.end())
+      warnings.push_back(warning);
     return {};
   }
   return {texture.value(), ref->sampler, ref->scale, ref->offset, ref->image.string()};
