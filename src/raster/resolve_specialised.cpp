@@ -3,6 +3,7 @@
 #include "planes.hpp"
 #include "resolve.hpp"
 #include "sample_groups.hpp"
+#include "texturing.hpp"
 
 #include <algorithm>
 
@@ -182,6 +183,10 @@ void resolve_tile_simple(const ResolveContext& r) {
         }
         entries.back[i] = t.facing == Facing::back ? 1.0f : 0.0f;
         entries.weight[i] = float(groups[g].count);
+        if (const auto sample = diffuse_texel(frame, *material_of(t), planes,
+                                              float(groups[g].mean_x(px)),
+                                              float(groups[g].mean_y(py))))
+          entries.set_texel(i, sample->texel.color);
         entries.add_to_run(i, material_of(t));
         if (g == 0) mixed.push_back({pixel, std::uint32_t(i), 0, covered});
         mixed.back().entry_count++;
@@ -268,6 +273,13 @@ void resolve_tile_simple(const ResolveContext& r) {
           }
         }
         entries.add_to_run(i, material_of(t), i + std::size_t(n));
+        // The texels the kernel's run needs (shade_phong_entries), at the pixel centres.
+        if (frame.samples_maps && material_of(t)->maps.diffuse)
+          for (int j = 0; j < n; ++j)
+            entries.set_texel(i + std::size_t(j),
+                              diffuse_texel(frame, *material_of(t), planes, float(px + j) + 0.5f,
+                                            float(py) + 0.5f)
+                                  ->texel.color);
         entries.count += std::size_t(n);
       }
       px = end;
