@@ -53,6 +53,15 @@ if(TARGET phong_gl_reference_lib)
   phong_configure_target(phong_conformance_tests)
   gtest_discover_tests(phong_conformance_tests TEST_PREFIX "conformance." DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 600)
+
+  # The texture sampler against llvmpipe's (docs/textures.md).
+  add_executable(phong_texture_conformance_tests texture_conformance_test.cpp)
+  target_link_libraries(phong_texture_conformance_tests PRIVATE phong::texture GTest::gtest_main
+                                                                ${PHONG_OSMESA_LIBRARY})
+  target_include_directories(phong_texture_conformance_tests PRIVATE ${PHONG_OSMESA_INCLUDE_DIR})
+  phong_configure_target(phong_texture_conformance_tests)
+  gtest_discover_tests(phong_texture_conformance_tests TEST_PREFIX "texture_conformance."
+                       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
 
 # The per-target SIMD kernels define no symbol another file could link to in their place:
