@@ -134,7 +134,7 @@ Result<Texture> decode_png(std::span<const std::uint8_t> bytes, const std::strin
   std::vector<png_bytep> rows(s.height);
   for (std::size_t j = 0; j < rows.size(); ++j) rows[j] = rgba.data() + j * s.width * 4;
   if (!png_read_pixels(s, rows.data())) return Error{failed + s.message};
-  return make_texture(int(s.width), int(s.height), rgba, s.source_channels);
+  return make_texture(int(s.width), int(s.height), std::move(rgba), s.source_channels);
 }
 
 // ---- JPEG
@@ -230,7 +230,7 @@ Result<Texture> decode_jpeg(std::span<const std::uint8_t> bytes, const std::stri
   if (s->info.output_width != width || s->info.output_height != height ||
       s->info.output_components != 4)
     return Error{failed + "unexpected output size"};
-  return make_texture(int(width), int(height), rgba, space == JCS_GRAYSCALE ? 1 : 3);
+  return make_texture(int(width), int(height), std::move(rgba), space == JCS_GRAYSCALE ? 1 : 3);
 }
 
 }  // namespace

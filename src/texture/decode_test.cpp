@@ -38,6 +38,7 @@ struct PngSpec {
   std::vector<png_byte> trns = {};  // palette alpha
   bool grey_trns = false;
   png_color_16 trns_colour{};
+  bool interlaced = false;
 };
 
 void append_to(png_structp png, png_bytep data, png_size_t length) {
@@ -56,15 +57,17 @@ std::vector<std::uint8_t> write_png(const PngSpec& spec) {
   }
   png_set_write_fn(png, &out, append_to, nullptr);
   png_set_IHDR(png, info, png_uint_32(spec.width), png_uint_32(spec.height), spec.bit_depth,
-               spec.color_type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
+               spec.color_type, spec.interlaced ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   if (!spec.palette.empty()) png_set_PLTE(png, info, spec.palette.data(), int(spec.palette.size()));
   if (!spec.trns.empty()) png_set_tRNS(png, info, spec.trns.data(), int(spec.trns.size()), nullptr);
   if (spec.grey_trns) png_set_tRNS(png, info, nullptr, 0, &spec.trns_colour);
   png_write_info(png, info);
   const std::size_t row = spec.samples.size() / std::size_t(spec.height);
+  std::vector<png_bytep> rows;
   for (int j = 0; j < spec.height; ++j)
-    png_write_row(png, spec.samples.data() + std::size_t(j) * row);
+    rows.push_back(const_cast<png_bytep>(spec.samples.data()) + std::size_t(j) * row);
+  png_write_image(png, rows.data());  // all seven passes when interlaced
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   return out;
@@ -178,6 +181,18 @@ TEST(DecodePng, ReadsRgbaSixteenBitsUnpremultiplied) {
                                  .samples = samples}));
   EXPECT_EQ(t.source_channels, 4);
   EXPECT_EQ(file_texel(t, 0, 0), (Rgba{255, 128, 0, 0}));  // alpha 0 keeps its colour
+}
+
+TEST(DecodePng, ReadsAnInterlacedFile) {
+  std::vector<std::uint8_t> samples;
+  for (int j = 0; j < 9; ++j)
+    for (int i = 0; i < 11; ++i)
+      samples.insert(samples.end(), {std::uint8_t(i * 20), std::uint8_t(j * 25), 7});
+  Texture t =
+      decoded(write_png({.width = 11, .height = 9, .samples = samples, .interlaced = true}));
+  ASSERT_EQ(t.levels.size(), 4u);
+  for (int j = 0; j < 9; ++j)
+    for (int i = 0; i < 11; ++i) EXPECT_EQ(file_texel(t, i, j), (Rgba{i * 20, j * 25, 7, 255}));
 }
 
 TEST(DecodePng, RefusesATruncatedFile) {

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace phong {
 
@@ -82,7 +81,7 @@ int mip_level_count(int width, int height) {
   return levels;
 }
 
-Texture make_texture(int width, int height, std::span<const std::uint8_t> rgba_top_first,
+Texture make_texture(int width, int height, std::vector<std::uint8_t>&& rgba_top_first,
                      int source_channels) {
   assert(width >= 1 && height >= 1 && width <= kMaxTextureSide && height <= kMaxTextureSide);
   assert(std::uint64_t(width) * std::uint64_t(height) <= kMaxTextureTexels);
@@ -94,15 +93,23 @@ Texture make_texture(int width, int height, std::span<const std::uint8_t> rgba_t
   TextureLevel base;
   base.width = width;
   base.height = height;
-  base.rgba.resize(rgba_top_first.size());
+  base.rgba = std::move(rgba_top_first);
   const std::size_t row = std::size_t(width) * 4;
-  for (int j = 0; j < height; ++j)
-    std::memcpy(base.rgba.data() + std::size_t(j) * row,
-                rgba_top_first.data() + std::size_t(height - 1 - j) * row, row);
+  for (int j = 0, k = height - 1; j < k; ++j, --k)
+    std::swap_ranges(base.rgba.begin() + std::ptrdiff_t(std::size_t(j) * row),
+                     base.rgba.begin() + std::ptrdiff_t(std::size_t(j + 1) * row),
+                     base.rgba.begin() + std::ptrdiff_t(std::size_t(k) * row));
   texture.levels.push_back(std::move(base));
   while (texture.levels.back().width > 1 || texture.levels.back().height > 1)
     texture.levels.push_back(halve(texture.levels.back()));
   return texture;
+}
+
+Texture make_texture(int width, int height, std::span<const std::uint8_t> rgba_top_first,
+                     int source_channels) {
+  return make_texture(width, height,
+                      std::vector<std::uint8_t>(rgba_top_first.begin(), rgba_top_first.end()),
+                      source_channels);
 }
 
 }  // namespace phong

@@ -62,6 +62,9 @@ int mip_level_count(int width, int height);
 // [1, kMaxTextureSide] with at most kMaxTextureTexels, rgba_top_first.size() == 4 * width * height.
 Texture make_texture(int width, int height, std::span<const std::uint8_t> rgba_top_first,
                      int source_channels = 4);
+// The same, flipping the rows in place: no copy of level 0 (the decoders hand theirs over).
+Texture make_texture(int width, int height, std::vector<std::uint8_t>&& rgba_top_first,
+                     int source_channels = 4);
 
 // Lambda from the derivatives of (s, t) across a 2x2 pixel quad, in texture-coordinate units per
 // pixel (d/dx: the quad's right pixel minus its left, d/dy: between its rows). As llvmpipe computes
