@@ -4,7 +4,7 @@
 if(PHONG_BUILD_TESTS)
   add_executable(phong_fuzz_regression_tests regression_test.cpp)
   target_link_libraries(phong_fuzz_regression_tests PRIVATE phong::mesh phong::scene phong::image
-                                                            GTest::gtest_main)
+                                                            phong::texture GTest::gtest_main)
   target_compile_definitions(phong_fuzz_regression_tests PRIVATE
     PHONG_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/regressions")
   phong_configure_target(phong_fuzz_regression_tests)
@@ -36,6 +36,7 @@ endforeach()
 phong_add_fuzzer(stl SOURCES stl_fuzzer.cpp DEPENDS phong::mesh)
 phong_add_fuzzer(scene SOURCES scene_fuzzer.cpp DEPENDS phong::scene)
 phong_add_fuzzer(png SOURCES png_fuzzer.cpp DEPENDS phong::image)
+phong_add_fuzzer(texture SOURCES texture_fuzzer.cpp DEPENDS phong::texture)
 # parse_vector lives with the command line, which is not a library: compile its source here.
 phong_add_fuzzer(vector SOURCES vector_fuzzer.cpp ${PROJECT_SOURCE_DIR}/apps/phong/cli_support.cpp
                  DEPENDS phong::math phong::image phong::report nlohmann_json::nlohmann_json

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Writes the binary seeds in fuzz/seeds/ (PLY bodies in both byte orders, binary STL, small
-PNGs of every colour type). The text seeds beside them are written by hand. Run from anywhere:
-/usr/bin/python3 fuzz/make_seeds.py"""
+PNGs of every colour type, small JPEGs for the texture target). The text seeds beside them are
+written by hand. Run from anywhere: /usr/bin/python3 fuzz/make_seeds.py (the JPEGs need Pillow,
+Debian's python3-pil; without it they are left as they are)"""
 import pathlib
 import struct
 import zlib
@@ -83,6 +84,35 @@ def main():
         png(4, 1, 3, 2, [b"\x1b"], extra_chunks=plte_chunk([(0, 0, 0), (255, 0, 0), (0, 255, 0), (0, 0, 255)])))
     (SEEDS / "png" / "interlaced_3x3.png").write_bytes(
         png(3, 3, 0, 8, [b"\x00\x80\xff"] * 3, interlace=1))
+    texture_seeds()
+
+
+def trns_chunk(alphas):
+    data = bytes(alphas)
+    return struct.pack(">I", len(data)) + b"tRNS" + data + struct.pack(">I", zlib.crc32(b"tRNS" + data))
+
+
+def texture_seeds():
+    """The texture decoders take PNG and JPEG: the PNG seeds, a palette with tRNS, and JPEGs of
+    each kind libjpeg-turbo reads differently (grey, colour, progressive, CMYK)."""
+    out = SEEDS / "texture"
+    out.mkdir(exist_ok=True)
+    for p in (SEEDS / "png").iterdir():
+        (out / p.name).write_bytes(p.read_bytes())
+    (out / "palette_trns_3x1.png").write_bytes(
+        png(3, 1, 3, 8, [b"\x00\x01\x02"],
+            extra_chunks=plte_chunk([(255, 0, 0), (0, 128, 0), (1, 2, 3)]) + trns_chunk([0, 77])))
+    try:
+        from PIL import Image
+    except ImportError:
+        return
+    grey = Image.linear_gradient("L").resize((16, 16))
+    grey.save(out / "grey_16x16.jpg", quality=75)
+    colour = Image.merge("RGB", (grey, grey.rotate(90), grey.rotate(180)))
+    colour.save(out / "rgb_16x16.jpg", quality=90)
+    colour.save(out / "rgb_progressive_16x16.jpg", quality=90, progressive=True)
+    colour.save(out / "rgb_420_16x16.jpg", quality=50, subsampling=2)
+    colour.convert("CMYK").save(out / "cmyk_16x16.jpg", quality=75)
 
 
 if __name__ == "__main__":

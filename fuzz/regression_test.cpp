@@ -4,6 +4,7 @@
 #include "phong/image/image.hpp"
 #include "phong/mesh/load.hpp"
 #include "phong/scene/scene.hpp"
+#include "phong/texture/texture.hpp"
 
 #include <gtest/gtest.h>
 
@@ -35,6 +36,7 @@ std::string outcome_of(const std::string& reader, const std::filesystem::path& i
   if (reader == "mtl") return message(parse_mtl(read_text(input), input.string()));
   if (reader == "scene") return message(load_scene(input));
   if (reader == "png") return message(read_png(input));
+  if (reader == "texture") return message(load_texture(input));
   return "unknown reader folder " + reader;
 }
 

@@ -14,7 +14,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-45}
 [ $# -gt 0 ] && shift
-all_targets=(obj mtl ply_ascii ply_binary_little_endian ply_binary_big_endian stl scene png vector image_size)
+all_targets=(obj mtl ply_ascii ply_binary_little_endian ply_binary_big_endian stl scene png texture vector image_size)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${all_targets[@]}")
 
