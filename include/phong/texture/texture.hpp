@@ -7,10 +7,10 @@
 #include "phong/math/vec.hpp"
 #include "phong/result.hpp"
 
-#include <bit>
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -281,11 +281,15 @@ inline RgbaF bilinearf(const TextureLevel& level, const SamplerSettings& sampler
 inline Texel to_texel(const RgbaF& v) { return {{v.c[0], v.c[1], v.c[2]}, v.c[3]}; }
 inline Texel to_texel(const Rgba8& v) { return to_texel(to_float(v)); }
 
-// fast_log2 of llvmpipe (lp_build_fast_log2): exponent - 1 + mantissa in [1, 2).
+// fast_log2 of llvmpipe (lp_build_fast_log2): exponent - 1 + mantissa in [1, 2). memcpy, not
+// std::bit_cast, which emscripten 3.1.6's libc++ lacks; both compile to a register move.
 inline float fast_log2(float x) {
-  const std::uint32_t bits = std::bit_cast<std::uint32_t>(x);
+  std::uint32_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
   const int exponent = static_cast<int>((bits >> 23) & 0xffu) - 128;
-  const float mantissa = std::bit_cast<float>((bits & 0x7fffffu) | 0x3f800000u);
+  const std::uint32_t mantissa_bits = (bits & 0x7fffffu) | 0x3f800000u;
+  float mantissa;
+  std::memcpy(&mantissa, &mantissa_bits, sizeof mantissa);
   return float(exponent) + mantissa;
 }
 
