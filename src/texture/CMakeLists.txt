@@ -16,6 +16,6 @@ phong_add_module(texture
   PRIVATE_DEPENDS phong::image PNG::PNG JPEG::JPEG
   TESTS sampler_test.cpp decode_test.cpp)
 if(TARGET phong_texture_tests)
-  # The tests write their PNG fixtures with libpng directly, independently of phong.
-  target_link_libraries(phong_texture_tests PRIVATE PNG::PNG ZLIB::ZLIB)
+  # The tests write their PNG and JPEG fixtures with the libraries directly.
+  target_link_libraries(phong_texture_tests PRIVATE PNG::PNG ZLIB::ZLIB JPEG::JPEG)
 endif()

@@ -36,16 +36,6 @@ void copy_message(char (&to)[kMessageBytes], const char* from) {
   std::snprintf(to, kMessageBytes, "%s", from);
 }
 
-std::optional<std::string> over_the_limits(std::uint64_t width, std::uint64_t height) {
-  const std::string size = std::to_string(width) + "x" + std::to_string(height);
-  if (width == 0 || height == 0) return size + " has no texels";
-  if (width > std::uint64_t(kMaxTextureSide) || height > std::uint64_t(kMaxTextureSide))
-    return size + " is over the texture limit of " + std::to_string(kMaxTextureSide) + " a side";
-  if (width * height > kMaxTextureTexels)
-    return size + " is over the texture limit of " + std::to_string(kMaxTextureTexels) + " texels";
-  return std::nullopt;
-}
-
 // ---- PNG
 
 struct PngState {  // plain C data only (see the top of the file)
@@ -117,8 +107,8 @@ Result<Texture> decode_png(std::span<const std::uint8_t> bytes, const std::strin
   // IHDR is the first chunk (libpng refuses a file where it is not): its size is checked before
   // libpng reads anything, as the chunks between it and the pixels can be large.
   if (bytes.size() >= 24 && std::memcmp(bytes.data() + 12, "IHDR", 4) == 0)
-    if (auto problem =
-            over_the_limits(png_get_uint_32(bytes.data() + 16), png_get_uint_32(bytes.data() + 20)))
+    if (auto problem = texture_size_problem(png_get_uint_32(bytes.data() + 16),
+                                            png_get_uint_32(bytes.data() + 20)))
       return Error{name + ": " + *problem};
   PngState s;
   s.data = bytes.data();
@@ -129,7 +119,7 @@ Result<Texture> decode_png(std::span<const std::uint8_t> bytes, const std::strin
   s.info = png_create_info_struct(s.png);
   if (!s.info) return Error{failed + "out of memory"};
   if (!png_read_header(s)) return Error{failed + s.message};
-  if (auto problem = over_the_limits(s.width, s.height)) return Error{name + ": " + *problem};
+  if (auto problem = texture_size_problem(s.width, s.height)) return Error{name + ": " + *problem};
   std::vector<std::uint8_t> rgba(std::size_t(s.width) * s.height * 4);
   std::vector<png_bytep> rows(s.height);
   for (std::size_t j = 0; j < rows.size(); ++j) rows[j] = rgba.data() + j * s.width * 4;
@@ -218,7 +208,7 @@ Result<Texture> decode_jpeg(std::span<const std::uint8_t> bytes, const std::stri
   const J_COLOR_SPACE space = s->info.jpeg_color_space;
   if (space == JCS_CMYK || space == JCS_YCCK)
     return Error{name + ": a CMYK JPEG, which phong does not read as a texture"};
-  if (auto problem = over_the_limits(s->info.image_width, s->info.image_height))
+  if (auto problem = texture_size_problem(s->info.image_width, s->info.image_height))
     return Error{name + ": " + *problem};
   const std::size_t width = s->info.image_width, height = s->info.image_height;
   std::vector<std::uint8_t> rgba(width * height * 4);

@@ -3,6 +3,11 @@
 #include <gtest/gtest.h>
 #include <png.h>
 #include <zlib.h>
+// jpeglib.h needs size_t and FILE declared before it.
+#include <cstddef>
+#include <cstdio>
+
+#include <jpeglib.h>
 
 #include <array>
 #include <cstring>
@@ -262,6 +267,71 @@ TEST(DecodeTexture, RefusesWhatIsNeitherPngNorJpeg) {
   ASSERT_FALSE(j);
   EXPECT_TRUE(j.error().message.starts_with("junk.jpg: cannot read as JPEG: "))
       << j.error().message;
+}
+
+// A JPEG written by libjpeg itself, at quality 100, from rows top first.
+std::vector<std::uint8_t> write_jpeg(int width, int height, int components, J_COLOR_SPACE space,
+                                     std::vector<std::uint8_t> samples) {
+  jpeg_compress_struct c;
+  jpeg_error_mgr errors;
+  c.err = jpeg_std_error(&errors);
+  jpeg_create_compress(&c);
+  unsigned char* out = nullptr;
+  unsigned long size = 0;
+  jpeg_mem_dest(&c, &out, &size);
+  c.image_width = JDIMENSION(width);
+  c.image_height = JDIMENSION(height);
+  c.input_components = components;
+  c.in_color_space = space;
+  jpeg_set_defaults(&c);
+  jpeg_set_quality(&c, 100, TRUE);
+  jpeg_start_compress(&c, TRUE);
+  for (int j = 0; j < height; ++j) {
+    JSAMPROW row = samples.data() + std::size_t(j) * std::size_t(width * components);
+    jpeg_write_scanlines(&c, &row, 1);
+  }
+  jpeg_finish_compress(&c);
+  std::vector<std::uint8_t> bytes(out, out + size);
+  std::free(out);
+  jpeg_destroy_compress(&c);
+  return bytes;
+}
+
+TEST(DecodeJpeg, ReadsGreyAsGrey) {
+  std::vector<std::uint8_t> samples;
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 16; ++i) samples.push_back(std::uint8_t(i * 8 + j * 4));
+  auto r = decode_texture(write_jpeg(16, 16, 1, JCS_GRAYSCALE, samples), "grey.jpg");
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r.value().source_channels, 1);
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 16; ++i) {
+      const Rgba t = file_texel(r.value(), i, j);
+      EXPECT_NEAR(t[0], i * 8 + j * 4, 2) << i << ", " << j;  // quality 100 is nearly lossless
+      EXPECT_EQ(t[1], t[0]);
+      EXPECT_EQ(t[2], t[0]);
+      EXPECT_EQ(t[3], 255);
+    }
+}
+
+TEST(DecodeJpeg, ReadsColourAsRgb) {
+  std::vector<std::uint8_t> samples;
+  for (int k = 0; k < 16 * 16; ++k) samples.insert(samples.end(), {200, 40, 90});
+  auto r = decode_texture(write_jpeg(16, 16, 3, JCS_RGB, samples), "colour.jpg");
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r.value().source_channels, 3);
+  const Rgba t = file_texel(r.value(), 5, 9);
+  EXPECT_NEAR(t[0], 200, 2);
+  EXPECT_NEAR(t[1], 40, 2);
+  EXPECT_NEAR(t[2], 90, 2);
+  EXPECT_EQ(t[3], 255);
+}
+
+TEST(DecodeJpeg, RefusesCmyk) {
+  auto r = decode_texture(write_jpeg(8, 8, 4, JCS_CMYK, std::vector<std::uint8_t>(8 * 8 * 4, 9)),
+                          "print.jpg");
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().message, "print.jpg: a CMYK JPEG, which phong does not read as a texture");
 }
 
 std::filesystem::path spider_texture() { return kAssimpModels / "OBJ/SpiderTex.jpg"; }

@@ -74,6 +74,16 @@ TEST(MipChain, OddSidesWeighEveryTexelByTheAreaItCovers) {
   EXPECT_EQ(five.levels[1].rgba[4], 220);  // (0.5 * 100 + 250 + 250) / 2.5
 }
 
+TEST(TextureSize, IsCheckedAgainstTheDocumentedLimits) {
+  EXPECT_FALSE(texture_size_problem(16384, 4096));
+  EXPECT_FALSE(texture_size_problem(1, 1));
+  EXPECT_EQ(texture_size_problem(16385, 1).value_or(""),
+            "16385x1 is over the texture limit of 16384 a side");
+  EXPECT_EQ(texture_size_problem(8193, 8192).value_or(""),
+            "8193x8192 is over the texture limit of 67108864 texels");
+  EXPECT_EQ(texture_size_problem(0, 5).value_or(""), "0x5 has no texels");
+}
+
 TEST(MakeTexture, StoresRowsFromTheBottomUp) {
   Texture texture = grey_texture(1, 2, {10, 20});  // 10 on top
   EXPECT_EQ(texture.levels[0].rgba[0], 20);

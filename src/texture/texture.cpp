@@ -75,6 +75,16 @@ TextureLevel halve(const TextureLevel& from) {
 
 }  // namespace
 
+std::optional<std::string> texture_size_problem(std::uint64_t width, std::uint64_t height) {
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  if (width == 0 || height == 0) return size + " has no texels";
+  if (width > std::uint64_t(kMaxTextureSide) || height > std::uint64_t(kMaxTextureSide))
+    return size + " is over the texture limit of " + std::to_string(kMaxTextureSide) + " a side";
+  if (width * height > kMaxTextureTexels)
+    return size + " is over the texture limit of " + std::to_string(kMaxTextureTexels) + " texels";
+  return std::nullopt;
+}
+
 int mip_level_count(int width, int height) {
   int side = std::max(width, height), levels = 1;
   while (side > 1) side /= 2, ++levels;
@@ -83,8 +93,8 @@ int mip_level_count(int width, int height) {
 
 Texture make_texture(int width, int height, std::vector<std::uint8_t>&& rgba_top_first,
                      int source_channels) {
-  assert(width >= 1 && height >= 1 && width <= kMaxTextureSide && height <= kMaxTextureSide);
-  assert(std::uint64_t(width) * std::uint64_t(height) <= kMaxTextureTexels);
+  assert(width >= 1 && height >= 1 &&
+         !texture_size_problem(std::uint64_t(width), std::uint64_t(height)));
   assert(rgba_top_first.size() == std::size_t(width) * std::size_t(height) * 4);
   assert(source_channels >= 1 && source_channels <= 4);
   Texture texture;

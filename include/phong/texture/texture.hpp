@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -54,12 +55,17 @@ inline constexpr int kMaxTextureSide = 16384;
 inline constexpr std::uint64_t kMaxTextureTexels = 1ull << 26;
 inline constexpr std::uint64_t kMaxTextureFileBytes = 256ull << 20;
 
+// Why a texture of this size cannot be made ("20000x20000 is over the texture limit of 16384 a
+// side"), or nothing: the check the decoders make from a file's header, for callers of
+// make_texture with sizes from elsewhere (the browser).
+std::optional<std::string> texture_size_problem(std::uint64_t width, std::uint64_t height);
+
 // The levels a complete mip chain of this size has: floor(log2(max side)) + 1.
 int mip_level_count(int width, int height);
 
 // From RGBA8 rows, TOP row first (as image files and the browser give them): flips to t-up order
 // and builds the mip chain (a box filter: docs/textures.md). width and height in
-// [1, kMaxTextureSide] with at most kMaxTextureTexels, rgba_top_first.size() == 4 * width * height.
+// within the limits (texture_size_problem), rgba_top_first.size() == 4 * width * height.
 Texture make_texture(int width, int height, std::span<const std::uint8_t> rgba_top_first,
                      int source_channels = 4);
 // The same, flipping the rows in place: no copy of level 0 (the decoders hand theirs over).
