@@ -19,3 +19,7 @@ phong_configure_target(phong_kernel_bench)
 add_executable(phong_scaling_bench scaling_bench.cpp)
 target_link_libraries(phong_scaling_bench PRIVATE phong::raster benchmark::benchmark)
 phong_configure_target(phong_scaling_bench)
+
+add_executable(phong_texture_bench texture_bench.cpp)
+target_link_libraries(phong_texture_bench PRIVATE phong::texture benchmark::benchmark)
+phong_configure_target(phong_texture_bench)
