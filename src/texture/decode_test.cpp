@@ -13,6 +13,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <thread>
 
 namespace phong {
 namespace {
@@ -44,6 +45,7 @@ struct PngSpec {
   bool grey_trns = false;
   png_color_16 trns_colour{};
   bool interlaced = false;
+  double gamma = 0;  // a gAMA chunk when not 0
 };
 
 void append_to(png_structp png, png_bytep data, png_size_t length) {
@@ -67,6 +69,7 @@ std::vector<std::uint8_t> write_png(const PngSpec& spec) {
   if (!spec.palette.empty()) png_set_PLTE(png, info, spec.palette.data(), int(spec.palette.size()));
   if (!spec.trns.empty()) png_set_tRNS(png, info, spec.trns.data(), int(spec.trns.size()), nullptr);
   if (spec.grey_trns) png_set_tRNS(png, info, nullptr, 0, &spec.trns_colour);
+  if (spec.gamma != 0) png_set_gAMA(png, info, spec.gamma);
   png_write_info(png, info);
   const std::size_t row = spec.samples.size() / std::size_t(spec.height);
   std::vector<png_bytep> rows;
@@ -186,6 +189,16 @@ TEST(DecodePng, ReadsRgbaSixteenBitsUnpremultiplied) {
                                  .samples = samples}));
   EXPECT_EQ(t.source_channels, 4);
   EXPECT_EQ(file_texel(t, 0, 0), (Rgba{255, 128, 0, 0}));  // alpha 0 keeps its colour
+}
+
+TEST(DecodePng, IgnoresGammaAsOpenGlDoes) {
+  Texture t = decoded(write_png({.width = 2,
+                                 .height = 1,
+                                 .color_type = PNG_COLOR_TYPE_GRAY,
+                                 .samples = {60, 200},
+                                 .gamma = 1.0}));
+  EXPECT_EQ(file_texel(t, 0, 0), (Rgba{60, 60, 60, 255}));
+  EXPECT_EQ(file_texel(t, 1, 0), (Rgba{200, 200, 200, 255}));
 }
 
 TEST(DecodePng, ReadsAnInterlacedFile) {
@@ -425,6 +438,26 @@ TEST(LoadTexture, NamesAMissingFile) {
   auto r = load_texture("no/such/texture.png");
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().message, "no/such/texture.png: cannot open: No such file or directory");
+}
+
+TEST(TextureCache, GivesEveryThreadTheOneDecode) {
+  const std::filesystem::path path = temp_path("shared.png");
+  write_bytes(
+      path,
+      write_png({.width = 3, .height = 2, .samples = std::vector<std::uint8_t>(3 * 2 * 3, 40)}));
+  TextureCache cache;
+  std::vector<const Texture*> seen(8);
+  {
+    std::vector<std::jthread> threads;
+    for (std::size_t i = 0; i < seen.size(); ++i)
+      threads.emplace_back([&, i] {
+        auto r = cache.load(path);
+        seen[i] = r ? r.value().get() : nullptr;
+      });
+  }
+  ASSERT_NE(seen[0], nullptr);
+  for (const Texture* t : seen) EXPECT_EQ(t, seen[0]);
+  EXPECT_EQ(cache.size(), 1u);
 }
 
 TEST(TextureCache, DecodesAFileOnceHoweverItIsNamed) {

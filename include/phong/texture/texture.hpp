@@ -79,13 +79,14 @@ Texture make_texture(int width, int height, std::vector<std::uint8_t>&& rgba_top
 // (w ds/dx)^2 + (h dt/dx)^2 and the same in y, lambda = 0.5 * fast_log2(rho^2), where fast_log2
 // (lp_bld_arit.c lp_build_fast_log2) is the float's exponent - 1 plus its mantissa in [1, 2): a
 // piecewise-linear log2, exact at powers of two.
-float level_of_detail(const Texture& texture, float ds_dx, float dt_dx, float ds_dy, float dt_dy);
+inline float level_of_detail(const Texture& texture, float ds_dx, float dt_dx, float ds_dy,
+                             float dt_dy);
 
 // The filtered texel at (s, t) at level of detail lod (lod <= 0: magnification). Bilinear and
 // nearest read level 0 only; trilinear blends levels floor(lod) and floor(lod) + 1, clamped to
 // the chain. Any float is accepted (NaN and infinities give some texel of the texture).
-Texel sample_texture(const Texture& texture, const SamplerSettings& sampler, float s, float t,
-                     float lod);
+inline Texel sample_texture(const Texture& texture, const SamplerSettings& sampler, float s,
+                            float t, float lod);
 
 // Files: PNG (grey, grey+alpha, RGB, RGBA, palette, tRNS, 1 to 16 bits; 16-bit rounded to 8 as a
 // GL_RGBA8 texture stores it; gAMA, sRGB and iCCP ignored, as GL ignores them) or JPEG (grey or
