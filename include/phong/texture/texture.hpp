@@ -64,21 +64,23 @@ std::optional<std::string> texture_size_problem(std::uint64_t width, std::uint64
 int mip_level_count(int width, int height);
 
 // From RGBA8 rows, TOP row first (as image files and the browser give them): flips to t-up order
-// and builds the mip chain (a box filter: docs/textures.md). width and height in
-// within the limits (texture_size_problem), rgba_top_first.size() == 4 * width * height.
+// and builds the mip chain (a box filter: docs/textures.md). width and height within the limits
+// (texture_size_problem), rgba_top_first.size() == 4 * width * height.
 Texture make_texture(int width, int height, std::span<const std::uint8_t> rgba_top_first,
                      int source_channels = 4);
 // The same, flipping the rows in place: no copy of level 0 (the decoders hand theirs over).
 Texture make_texture(int width, int height, std::vector<std::uint8_t>&& rgba_top_first,
                      int source_channels = 4);
 
-// Lambda from the derivatives of (s, t) across a 2x2 pixel quad, in texture-coordinate units per
-// pixel (d/dx: the quad's right pixel minus its left, d/dy: between its rows). As llvmpipe computes
-// it by default (Mesa 22.3, gallivm/lp_bld_sample.c lp_build_rho and lp_build_lod_selector, with
-// GALLIVM_PERF unset: no rho approximation, no brilinear): rho^2 = the larger of
-// (w ds/dx)^2 + (h dt/dx)^2 and the same in y, lambda = 0.5 * fast_log2(rho^2), where fast_log2
-// (lp_bld_arit.c lp_build_fast_log2) is the float's exponent - 1 plus its mantissa in [1, 2): a
-// piecewise-linear log2, exact at powers of two.
+// Lambda from the derivatives of (s, t) across a 2x2 pixel quad (quads at even columns and rows
+// of a top-down image, as phong's), in texture-coordinate units per pixel: d/dx from the quad's
+// upper-left pixel to the one on its right, d/dy from it to the one below; all four pixels of the
+// quad use the quad's lambda. As llvmpipe computes it by default (Mesa 22.3,
+// gallivm/lp_bld_sample.c lp_build_rho and lp_build_lod_selector, with GALLIVM_PERF unset: no rho
+// approximation, no brilinear): rho^2 = the larger of (w ds/dx)^2 + (h dt/dx)^2 and the same in
+// y, lambda = 0.5 * fast_log2(rho^2), where fast_log2 (lp_bld_arit.c lp_build_fast_log2) is the
+// float's exponent - 1 plus its mantissa in [1, 2): a piecewise-linear log2, exact at powers of
+// two.
 inline float level_of_detail(const Texture& texture, float ds_dx, float dt_dx, float ds_dy,
                              float dt_dy);
 
