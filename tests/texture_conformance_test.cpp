@@ -32,9 +32,19 @@ struct Clip {
 };
 
 // The quad: clip position C0 + u Cu + v Cv for (u, v) in [0, 1]^2, a trapezoid whose far edge
-// (v = 1) is 12 times as far away as its near one; (s, t) = kStart + kSpan (u, v).
+// (v = 1) is 12 times as far away as its near one.
 constexpr Clip kC0{-0.95, -0.95, 1}, kCu{1.9, 0, 0}, kCv{0, 11.75, 11};
-constexpr double kStart = -0.25, kSpan = 1.5;
+
+// (s, t) = (su u + sv v + s0, tu u + tv v + t0): straight, from -0.25 to 1.25 along each side, or
+// turned by 30 degrees about the quad's centre, so that the derivatives mix s and t.
+struct TexCoords {
+  double su, sv, s0, tu, tv, t0;
+  std::array<double, 2> at(double u, double v) const {
+    return {su * u + sv * v + s0, tu * u + tv * v + t0};
+  }
+};
+constexpr TexCoords kStraight{1.5, 0, -0.25, 0, 1.5, -0.25};
+constexpr TexCoords kTurned{1.299038, -0.75, 0.225481, 0.75, 1.299038, -0.524519};
 
 Clip clip_at(double u, double v) {
   return {kC0.x + u * kCu.x + v * kCv.x, kC0.y + u * kCu.y + v * kCv.y,
@@ -56,12 +66,13 @@ struct Inverse {
       }
   }
   // Texture coordinates at the centre of window pixel (px, py), py counted from the bottom.
-  std::array<float, 2> st(int px, int py) const {
+  std::array<float, 2> st(const TexCoords& coords, int px, int py) const {
     const double xn = (px + 0.5) / kSize * 2 - 1, yn = (py + 0.5) / kSize * 2 - 1;
     const double h[3] = {m[0][0] * xn + m[0][1] * yn + m[0][2],
                          m[1][0] * xn + m[1][1] * yn + m[1][2],
                          m[2][0] * xn + m[2][1] * yn + m[2][2]};
-    return {float(kStart + kSpan * h[0] / h[2]), float(kStart + kSpan * h[1] / h[2])};
+    const auto st = coords.at(h[0] / h[2], h[1] / h[2]);
+    return {float(st[0]), float(st[1])};
   }
 };
 
@@ -94,14 +105,15 @@ GLint gl_wrap(TextureWrap wrap) {
   return GL_MIRRORED_REPEAT;
 }
 
-void draw_quad() {
+void draw_quad(const TexCoords& coords) {
   const double corners[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   const int order[6] = {0, 1, 2, 0, 2, 3};
   glBegin(GL_TRIANGLES);
   for (int k : order) {
     const double u = corners[k][0], v = corners[k][1];
     const Clip c = clip_at(u, v);
-    glTexCoord2d(kStart + kSpan * u, kStart + kSpan * v);
+    const auto st = coords.at(u, v);
+    glTexCoord2d(st[0], st[1]);
     glVertex4d(c.x, c.y, 0, c.w);
   }
   glEnd();
@@ -129,7 +141,7 @@ const std::vector<bool>& coverage() {
     prepare_frame();
     glDisable(GL_TEXTURE_2D);
     glColor4f(1, 1, 1, 1);
-    draw_quad();
+    draw_quad(kStraight);
     std::vector<bool> mask(std::size_t(kSize) * kSize);
     for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = gl().buffer[i * 4] == 255;
     return mask;
@@ -137,7 +149,8 @@ const std::vector<bool>& coverage() {
   return covered;
 }
 
-void render_with_gl(const Texture& texture, const SamplerSettings& sampler) {
+void render_with_gl(const Texture& texture, const SamplerSettings& sampler,
+                    const TexCoords& coords) {
   prepare_frame();
   GLuint name = 0;
   glGenTextures(1, &name);
@@ -158,7 +171,7 @@ void render_with_gl(const Texture& texture, const SamplerSettings& sampler) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(sampler.wrap_t));
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   glEnable(GL_TEXTURE_2D);
-  draw_quad();
+  draw_quad(coords);
   glDisable(GL_TEXTURE_2D);
   glDeleteTextures(1, &name);
 }
@@ -174,6 +187,7 @@ struct Case {
   std::string name;
   Texture texture;
   SamplerSettings sampler;
+  TexCoords coords;
 };
 
 struct Figures {
@@ -190,18 +204,19 @@ struct Worst {
 Figures compare(const Case& c, std::vector<Worst>& worst) {
   static const Inverse inverse;
   const std::vector<bool>& covered = coverage();  // drawn first: it uses the same buffer
-  render_with_gl(c.texture, c.sampler);
+  render_with_gl(c.texture, c.sampler, c.coords);
   Figures f;
   for (int py = 0; py < kSize; ++py)
     for (int px = 0; px < kSize; ++px) {
       if (!covered[std::size_t(py) * kSize + px]) continue;
-      const auto [s, t] = inverse.st(px, py);
+      const auto [s, t] = inverse.st(c.coords, px, py);
       // llvmpipe's quads start at even rows of its top-down framebuffer, the upper row of each
       // pair here; d/dx and d/dy are taken from that quad's upper-left pixel
       // (lp_build_packed_ddx_ddy_twocoord).
       const int x0 = px & ~1, y_upper = (py & ~1) + 1;
-      const auto base = inverse.st(x0, y_upper), right = inverse.st(x0 + 1, y_upper),
-                 below = inverse.st(x0, y_upper - 1);
+      const auto base = inverse.st(c.coords, x0, y_upper),
+                 right = inverse.st(c.coords, x0 + 1, y_upper),
+                 below = inverse.st(c.coords, x0, y_upper - 1);
       const float lod = level_of_detail(c.texture, right[0] - base[0], right[1] - base[1],
                                         below[0] - base[0], below[1] - base[1]);
       const Texel texel = sample_texture(c.texture, c.sampler, s, t, lod);
@@ -239,12 +254,16 @@ std::vector<Case> make_cases() {
       {"clamp", TextureWrap::clamp_to_edge, TextureWrap::clamp_to_edge},
       {"mirrored", TextureWrap::mirrored_repeat, TextureWrap::mirrored_repeat},
       {"repeat_s_mirrored_t", TextureWrap::repeat, TextureWrap::mirrored_repeat}};
-  for (const auto& [texture_name, texture] : textures)
-    for (const auto& [filter_name, filter] : filters)
-      for (const auto& [wrap_name, wrap_s, wrap_t] : wraps)
-        all.push_back({std::string(texture_name) + "_" + filter_name + "_" + wrap_name,
-                       texture,
-                       {.wrap_s = wrap_s, .wrap_t = wrap_t, .filter = filter}});
+  const std::pair<const char*, TexCoords> mappings[] = {{"", kStraight}, {"_turned", kTurned}};
+  for (const auto& [mapping_name, coords] : mappings)
+    for (const auto& [texture_name, texture] : textures)
+      for (const auto& [filter_name, filter] : filters)
+        for (const auto& [wrap_name, wrap_s, wrap_t] : wraps)
+          all.push_back(
+              {std::string(texture_name) + "_" + filter_name + "_" + wrap_name + mapping_name,
+               texture,
+               {.wrap_s = wrap_s, .wrap_t = wrap_t, .filter = filter},
+               coords});
   return all;
 }
 
