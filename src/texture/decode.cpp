@@ -4,6 +4,7 @@
 // pixel buffer, the clean-up of the library's state) lives in the caller, which the jump never
 // crosses. Neither library prints: errors and warnings are kept as messages.
 #include "phong/image/png_chunks.hpp"
+#include "phong/printable.hpp"
 #include "phong/texture/texture.hpp"
 
 #include <png.h>
@@ -225,16 +226,21 @@ Result<Texture> decode_jpeg(std::span<const std::uint8_t> bytes, const std::stri
 
 }  // namespace
 
+// Messages are one line whatever the file's name or the libraries' text: control characters
+// escaped.
 Result<Texture> decode_texture(std::span<const std::uint8_t> bytes, const std::string& name) {
   static constexpr std::uint8_t kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (bytes.size() >= 8 && std::memcmp(bytes.data(), kPng, 8) == 0) return decode_png(bytes, name);
-  if (bytes.size() >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff)
-    return decode_jpeg(bytes, name);
-  return Error{name + ": not a PNG or JPEG file"};
+  Result<Texture> texture = Error{name + ": not a PNG or JPEG file"};
+  if (bytes.size() >= 8 && std::memcmp(bytes.data(), kPng, 8) == 0)
+    texture = decode_png(bytes, name);
+  else if (bytes.size() >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff)
+    texture = decode_jpeg(bytes, name);
+  if (!texture) return Error{printable(texture.error().message)};
+  return texture;
 }
 
 Result<Texture> load_texture(const std::filesystem::path& path) {
-  const std::string name = path.string();
+  const std::string name = printable(path.string());
   struct Closer {
     void operator()(std::FILE* f) const { std::fclose(f); }
   };
@@ -255,7 +261,7 @@ Result<Texture> load_texture(const std::filesystem::path& path) {
   if (bytes.size() > kMaxTextureFileBytes)
     return Error{name + ": larger than the " + std::to_string(kMaxTextureFileBytes) +
                  " bytes phong reads as a texture"};
-  return decode_texture(bytes, name);
+  return decode_texture(bytes, path.string());
 }
 
 }  // namespace phong

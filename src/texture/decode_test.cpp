@@ -434,6 +434,12 @@ TEST(DecodeTexture, ReadsEveryRealPngAndJpegOnThisMachineAtItsHeadersSize) {
   if (files == 0) GTEST_SKIP() << "no assimp-testmodels or glmark2-data";
 }
 
+TEST(DecodeTexture, EscapesControlCharactersSoAMessageStaysOneLine) {
+  auto r = decode_texture(std::vector<std::uint8_t>{1, 2, 3}, "evil\n\x1b[31m.png");
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().message, "evil\\n\\x1b[31m.png: not a PNG or JPEG file");
+}
+
 TEST(LoadTexture, NamesAMissingFile) {
   auto r = load_texture("no/such/texture.png");
   ASSERT_FALSE(r);
