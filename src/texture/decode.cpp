@@ -4,6 +4,7 @@
 // pixel buffer, the clean-up of the library's state) lives in the caller, which the jump never
 // crosses. Neither library prints: errors and warnings are kept as messages.
 #include "phong/image/png_chunks.hpp"
+#include "phong/printable.hpp"
 #include "phong/texture/texture.hpp"
 
 #include <png.h>
@@ -34,16 +35,6 @@ constexpr long kJpegMemoryBytes = 512l << 20;
 
 void copy_message(char (&to)[kMessageBytes], const char* from) {
   std::snprintf(to, kMessageBytes, "%s", from);
-}
-
-std::optional<std::string> over_the_limits(std::uint64_t width, std::uint64_t height) {
-  const std::string size = std::to_string(width) + "x" + std::to_string(height);
-  if (width == 0 || height == 0) return size + " has no texels";
-  if (width > std::uint64_t(kMaxTextureSide) || height > std::uint64_t(kMaxTextureSide))
-    return size + " is over the texture limit of " + std::to_string(kMaxTextureSide) + " a side";
-  if (width * height > kMaxTextureTexels)
-    return size + " is over the texture limit of " + std::to_string(kMaxTextureTexels) + " texels";
-  return std::nullopt;
 }
 
 // ---- PNG
@@ -117,8 +108,8 @@ Result<Texture> decode_png(std::span<const std::uint8_t> bytes, const std::strin
   // IHDR is the first chunk (libpng refuses a file where it is not): its size is checked before
   // libpng reads anything, as the chunks between it and the pixels can be large.
   if (bytes.size() >= 24 && std::memcmp(bytes.data() + 12, "IHDR", 4) == 0)
-    if (auto problem =
-            over_the_limits(png_get_uint_32(bytes.data() + 16), png_get_uint_32(bytes.data() + 20)))
+    if (auto problem = texture_size_problem(png_get_uint_32(bytes.data() + 16),
+                                            png_get_uint_32(bytes.data() + 20)))
       return Error{name + ": " + *problem};
   PngState s;
   s.data = bytes.data();
@@ -129,12 +120,12 @@ Result<Texture> decode_png(std::span<const std::uint8_t> bytes, const std::strin
   s.info = png_create_info_struct(s.png);
   if (!s.info) return Error{failed + "out of memory"};
   if (!png_read_header(s)) return Error{failed + s.message};
-  if (auto problem = over_the_limits(s.width, s.height)) return Error{name + ": " + *problem};
+  if (auto problem = texture_size_problem(s.width, s.height)) return Error{name + ": " + *problem};
   std::vector<std::uint8_t> rgba(std::size_t(s.width) * s.height * 4);
   std::vector<png_bytep> rows(s.height);
   for (std::size_t j = 0; j < rows.size(); ++j) rows[j] = rgba.data() + j * s.width * 4;
   if (!png_read_pixels(s, rows.data())) return Error{failed + s.message};
-  return make_texture(int(s.width), int(s.height), rgba, s.source_channels);
+  return make_texture(int(s.width), int(s.height), std::move(rgba), s.source_channels);
 }
 
 // ---- JPEG
@@ -218,7 +209,7 @@ Result<Texture> decode_jpeg(std::span<const std::uint8_t> bytes, const std::stri
   const J_COLOR_SPACE space = s->info.jpeg_color_space;
   if (space == JCS_CMYK || space == JCS_YCCK)
     return Error{name + ": a CMYK JPEG, which phong does not read as a texture"};
-  if (auto problem = over_the_limits(s->info.image_width, s->info.image_height))
+  if (auto problem = texture_size_problem(s->info.image_width, s->info.image_height))
     return Error{name + ": " + *problem};
   const std::size_t width = s->info.image_width, height = s->info.image_height;
   std::vector<std::uint8_t> rgba(width * height * 4);
@@ -230,21 +221,26 @@ Result<Texture> decode_jpeg(std::span<const std::uint8_t> bytes, const std::stri
   if (s->info.output_width != width || s->info.output_height != height ||
       s->info.output_components != 4)
     return Error{failed + "unexpected output size"};
-  return make_texture(int(width), int(height), rgba, space == JCS_GRAYSCALE ? 1 : 3);
+  return make_texture(int(width), int(height), std::move(rgba), space == JCS_GRAYSCALE ? 1 : 3);
 }
 
 }  // namespace
 
+// Messages are one line whatever the file's name or the libraries' text: control characters
+// escaped.
 Result<Texture> decode_texture(std::span<const std::uint8_t> bytes, const std::string& name) {
   static constexpr std::uint8_t kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (bytes.size() >= 8 && std::memcmp(bytes.data(), kPng, 8) == 0) return decode_png(bytes, name);
-  if (bytes.size() >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff)
-    return decode_jpeg(bytes, name);
-  return Error{name + ": not a PNG or JPEG file"};
+  Result<Texture> texture = Error{name + ": not a PNG or JPEG file"};
+  if (bytes.size() >= 8 && std::memcmp(bytes.data(), kPng, 8) == 0)
+    texture = decode_png(bytes, name);
+  else if (bytes.size() >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff)
+    texture = decode_jpeg(bytes, name);
+  if (!texture) return Error{printable(texture.error().message)};
+  return texture;
 }
 
 Result<Texture> load_texture(const std::filesystem::path& path) {
-  const std::string name = path.string();
+  const std::string name = printable(path.string());
   struct Closer {
     void operator()(std::FILE* f) const { std::fclose(f); }
   };
@@ -265,7 +261,7 @@ Result<Texture> load_texture(const std::filesystem::path& path) {
   if (bytes.size() > kMaxTextureFileBytes)
     return Error{name + ": larger than the " + std::to_string(kMaxTextureFileBytes) +
                  " bytes phong reads as a texture"};
-  return decode_texture(bytes, name);
+  return decode_texture(bytes, path.string());
 }
 
 }  // namespace phong
