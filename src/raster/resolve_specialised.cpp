@@ -183,9 +183,9 @@ void resolve_tile_simple(const ResolveContext& r) {
         }
         entries.back[i] = t.facing == Facing::back ? 1.0f : 0.0f;
         entries.weight[i] = float(groups[g].count);
-        if (const auto sample = diffuse_texel(frame, *material_of(t), planes,
-                                              float(groups[g].mean_x(px)),
-                                              float(groups[g].mean_y(py))))
+        if (const auto sample =
+                diffuse_texel(frame, *material_of(t), planes, float(groups[g].mean_x(px)),
+                              float(groups[g].mean_y(py))))
           entries.set_texel(i, sample->texel.color);
         entries.add_to_run(i, material_of(t));
         if (g == 0) mixed.push_back({pixel, std::uint32_t(i), 0, covered});
