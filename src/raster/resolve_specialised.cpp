@@ -274,12 +274,11 @@ void resolve_tile_simple(const ResolveContext& r) {
         }
         entries.add_to_run(i, material_of(t), i + std::size_t(n));
         // The texels the kernel's run needs (shade_phong_entries), at the pixel centres.
-        if (frame.samples_maps && material_of(t)->maps.diffuse)
-          for (int j = 0; j < n; ++j)
-            entries.set_texel(i + std::size_t(j),
-                              diffuse_texel(frame, *material_of(t), planes, float(px + j) + 0.5f,
-                                            float(py) + 0.5f)
-                                  ->texel.color);
+        if (frame.samples_maps && material_of(t)->maps.diffuse) {
+          float* const texel[3] = {&entries.texel[0][i], &entries.texel[1][i],
+                                   &entries.texel[2][i]};
+          diffuse_texels_of_run(frame, material_of(t)->maps.diffuse, planes, px, py, n, texel);
+        }
         entries.count += std::size_t(n);
       }
       px = end;

@@ -16,20 +16,60 @@ bool frame_samples_maps(const DrawInput& input) {
   return false;
 }
 
+namespace {
+
+Vec2 uv_at(int slot, const float* planes, float x, float y) {
+  const float dx = offset_from_origin(x, planes[0]), dy = offset_from_origin(y, planes[1]);
+  const float w = 1 / plane_at(planes, 0, dx, dy);
+  return {plane_at(planes, 1 + slot, dx, dy) * w, plane_at(planes, 2 + slot, dx, dy) * w};
+}
+
+// The uvs a quad's derivatives are taken from: its upper-left pixel centre (qx, qy), the one
+// right of it and the one below. Pixels (2i, 2j) to (2i + 1, 2j + 1) make a quad.
+struct QuadUvs {
+  Vec2 corner, right, below;
+};
+QuadUvs quad_uvs(int slot, const float* planes, float qx, float qy) {
+  return {uv_at(slot, planes, qx, qy), uv_at(slot, planes, qx + 1, qy),
+          uv_at(slot, planes, qx, qy + 1)};
+}
+
+UvFootprint footprint(const QuadUvs& q, const Vec2& uv) {
+  return {uv,
+          {q.right.x - q.corner.x, q.right.y - q.corner.y},
+          {q.below.x - q.corner.x, q.below.y - q.corner.y}};
+}
+
+}  // namespace
+
 UvFootprint uv_footprint(const DrawContext& frame, const float* planes, float x, float y) {
   const int slot = frame.planes.uv;
   if (slot < 0) return {};
-  auto uv_at = [&](float px, float py) {
-    const float dx = offset_from_origin(px, planes[0]), dy = offset_from_origin(py, planes[1]);
-    const float w = 1 / plane_at(planes, 0, dx, dy);
-    return Vec2{plane_at(planes, 1 + slot, dx, dy) * w, plane_at(planes, 2 + slot, dx, dy) * w};
-  };
-  // The quad's upper-left pixel centre: pixels (2i, 2j) to (2i + 1, 2j + 1) make a quad.
   const float qx = 2 * std::floor(x / 2) + 0.5f, qy = 2 * std::floor(y / 2) + 0.5f;
-  const Vec2 corner = uv_at(qx, qy), right = uv_at(qx + 1, qy), below = uv_at(qx, qy + 1);
-  return {uv_at(x, y),
-          {right.x - corner.x, right.y - corner.y},
-          {below.x - corner.x, below.y - corner.y}};
+  return footprint(quad_uvs(slot, planes, qx, qy), uv_at(slot, planes, x, y));
+}
+
+void diffuse_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes,
+                           int px, int py, int n, float* const (&texel)[3]) {
+  const int slot = frame.planes.uv;
+  const bool top_row = py % 2 == 0;
+  const float centre_y = float(py) + 0.5f, qy = float(py - py % 2) + 0.5f;
+  QuadUvs q{};
+  for (int j = 0; j < n; ++j) {
+    const int x = px + j;
+    const bool left = x % 2 == 0;
+    UvFootprint at{};
+    if (slot >= 0) {
+      // A pixel centre at one of the quad's three points has its uv already: the same
+      // arithmetic at the same point.
+      if (left || j == 0) q = quad_uvs(slot, planes, float(x - x % 2) + 0.5f, qy);
+      const Vec2 uv = top_row ? (left ? q.corner : q.right)
+                              : (left ? q.below : uv_at(slot, planes, float(x) + 0.5f, centre_y));
+      at = footprint(q, uv);
+    }
+    const Color c = sample_map(map, at).texel.color;
+    for (std::size_t k = 0; k < 3; ++k) texel[k][j] = c[k];
+  }
 }
 
 MapSample sample_map(const TextureMap& map, const UvFootprint& at) {

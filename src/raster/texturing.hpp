@@ -33,4 +33,14 @@ MapSample sample_map(const TextureMap& map, const UvFootprint& at);
 std::optional<MapSample> diffuse_texel(const DrawContext& frame, const SurfaceMaterial& material,
                                        const float* planes, float x, float y);
 
+// The same texels at the centres of n pixels of row py from px, into texel[k][0..n): the quad's
+// uvs are taken once for both of its pixels in the row, each value as diffuse_texel has it.
+void diffuse_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes,
+                           int px, int py, int n, float* const (&texel)[3]);
+
+// The same texels at the centres of n pixels of row py from px, into texel[k][0..n): the quad's
+// uvs are taken once for both of its pixels in the row, each value as diffuse_texel has it.
+void diffuse_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes,
+                           int px, int py, int n, float* const (&texel)[3]);
+
 }  // namespace phong::raster
