@@ -85,6 +85,14 @@ void resolve_tile_simple(const ResolveContext& r) {
   const bool colors = layout.color >= 0;
   auto material_of = [&](const TriangleSetup& t) { return &in.materials[t.material]; };
   const float inv_samples = 1.0f / float(samples);
+  // Flat and Gouraud colours with a texture meet their texel here when it only multiplies them
+  // (tile.cpp sends the other textured frames to the general resolve): as texture_lit_color.
+  const LightingOptions& lighting = in.lighting;
+  auto textured_at = [&](const Color& lit, const TriangleSetup& t, const float* planes, float x,
+                         float y) {
+    const auto sample = diffuse_texel(frame, *material_of(t), planes, x, y);
+    return sample ? textured_color(lit, nullptr, sample->texel.color, lighting) : lit;
+  };
   // Flat: the triangle's colour from light_kept_triangles, or its provoking vertex's.
   const bool flat_lit = lights_triangles(frame);
   auto flat_color = [&](const TriangleSetup& t) {
@@ -168,9 +176,14 @@ void resolve_tile_simple(const ResolveContext& r) {
         const int c = 1 + layout.color;
         const Color lit{plane_at(planes, c, dx, dy) * w, plane_at(planes, c + 1, dx, dy) * w,
                         plane_at(planes, c + 2, dx, dy) * w};
-        acc += float(groups[g].count) * lit;
+        acc += float(groups[g].count) * textured_at(lit, r.setups.triangle(id), planes,
+                                                    float(groups[g].mean_x(px)),
+                                                    float(groups[g].mean_y(py)));
       } else if constexpr (kMode == ShadingMode::flat) {
-        acc += float(groups[g].count) * flat_color(r.setups.triangle(id));
+        const TriangleSetup& t = r.setups.triangle(id);
+        acc += float(groups[g].count) * textured_at(flat_color(t), t, planes,
+                                                    float(groups[g].mean_x(px)),
+                                                    float(groups[g].mean_y(py)));
       } else {
         const TriangleSetup& t = r.setups.triangle(id);
         const std::size_t i = entries.count++;
@@ -233,6 +246,43 @@ void resolve_tile_simple(const ResolveContext& r) {
         continue;
       }
       const float* planes = r.setups.planes(id);
+      // A textured flat or Gouraud run: its colours, then each with its texel, as floats.
+      const TriangleSetup& run_triangle = r.setups.triangle(id);
+      if (kMode != ShadingMode::phong && frame.samples_maps &&
+          material_of(run_triangle)->maps.diffuse) {
+        std::array<float, 3 * (kTileSize + kMaxLanes)> rgb, texels;
+        float* channel[3] = {rgb.data(), rgb.data() + kTileSize + kMaxLanes,
+                             rgb.data() + 2 * (kTileSize + kMaxLanes)};
+        float* const texel[3] = {texels.data(), texels.data() + kTileSize + kMaxLanes,
+                                 texels.data() + 2 * (kTileSize + kMaxLanes)};
+        if constexpr (kMode == ShadingMode::gouraud) {
+          const int c = 1 + layout.color;
+          const PlaneOutput outputs[3] = {
+              {c, true, channel[0]}, {c + 1, true, channel[1]}, {c + 2, true, channel[2]}};
+          evaluate(planes, outputs, 3, px, py, n);
+        } else {
+          const Color c = flat_color(run_triangle);
+          for (std::size_t k = 0; k < 3; ++k) std::fill_n(channel[k], n, c[k]);
+        }
+        diffuse_texels_of_run(frame, material_of(run_triangle)->maps.diffuse, planes, px, py, n,
+                              texel);
+        for (int j = 0; j < n; ++j) {
+          const Color lit{channel[0][j], channel[1][j], channel[2][j]};
+          const Color c =
+              textured_color(lit, nullptr, {texel[0][j], texel[1][j], texel[2][j]}, lighting);
+          for (std::size_t k = 0; k < 3; ++k) channel[k][j] = c[k];
+        }
+        if (bytes) {
+          const float* const rgb_in[3] = {channel[0], channel[1], channel[2]};
+          frame.lanes->colors_to_unorm8(rgb_in, n,
+                                        row_bytes.data() + 3 * std::size_t(px - r.tile_x));
+        } else {
+          Color* run = row + (px - r.tile_x);
+          for (int j = 0; j < n; ++j) run[j] = {channel[0][j], channel[1][j], channel[2][j]};
+        }
+        px = end;
+        continue;
+      }
       if constexpr (kMode == ShadingMode::flat) {
         const Color c = flat_color(r.setups.triangle(id));
         if (bytes) {

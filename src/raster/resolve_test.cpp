@@ -29,6 +29,40 @@ TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesImage) {
   });
 }
 
+TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesTexturedImage) {
+  // The same with a trilinear map on every material, under both rule sets and with separate
+  // specular (which sends flat and Gouraud to the general resolve), in float and 8 bits.
+  std::vector<std::uint8_t> rgba;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x)
+      rgba.insert(rgba.end(), {std::uint8_t(8 * x), std::uint8_t(8 * y),
+                               std::uint8_t((x / 4 + y / 4) % 2 ? 240 : 30), 255});
+  const auto texture = std::make_shared<const Texture>(make_texture(32, 32, rgba));
+  TestScene s = varied_scene();
+  for (SurfaceMaterial& m : s.materials) m.maps.diffuse = {texture, {}, {4, 4}, {0, 0}, "test"};
+  for (Profile profile : {Profile::notes, Profile::opengl})
+    for (SpecularColor specular : {SpecularColor::single, SpecularColor::separate})
+      for (ColorFormat format : {ColorFormat::linear_float, ColorFormat::unorm8}) {
+        s.lighting = profile_options(profile);
+        s.lighting.specular_color = specular;
+        s.settings.color_format = format;
+        for_each_resolve_case(s, {1, 4}, [&](const std::string& what) {
+          const RenderOutput specialised = s.draw();
+          s.settings.aovs.normal = true;
+          const RenderOutput general = s.draw();
+          const std::string where = what + ", profile " + std::to_string(int(profile)) +
+                                    ", specular colour " + std::to_string(int(specular));
+          if (format == ColorFormat::unorm8)
+            ASSERT_TRUE(specialised.color8.bytes == general.color8.bytes) << where << ", 8 bits";
+          else
+            ASSERT_EQ(std::memcmp(specialised.color.pixels.data(), general.color.pixels.data(),
+                                  general.color.pixels.size() * sizeof(Color)),
+                      0)
+                << where;
+        });
+      }
+}
+
 TEST(Render, ATileNoTriangleTouchesShowsTheBackgroundAsTheGeneralResolveDraws) {
   // The specialised and drawn-colour resolves write a tile with no triangle binned to it as the
   // background at once; the general resolve (an extra image asked for) goes through coverage.

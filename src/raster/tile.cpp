@@ -72,10 +72,11 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const
   for (const auto& offset : offsets) sum_x += offset[0], sum_y += offset[1];
   const bool centred =
       sum_x == samples * int(kSubpixel) / 2 && sum_y == samples * int(kSubpixel) / 2;
-  // Textured frames take it in Phong shading, whose texels meet the colour in the kernel's runs;
-  // Gouraud and flat write their colours from the planes.
-  const bool simple = centred && (samples & (samples - 1)) == 0 && !settings.aovs.any() &&
-                      (!frame.samples_maps || settings.shading == ShadingMode::phong);
+  // Textured frames take it in Phong shading, whose texels meet the colour in the kernel's runs,
+  // and in flat and Gouraud where the texel only multiplies the colour (no terms to keep).
+  const bool simple =
+      centred && (samples & (samples - 1)) == 0 && !settings.aovs.any() &&
+      (!frame.samples_maps || settings.shading == ShadingMode::phong || !frame.keeps_terms);
   // A tile no triangle touches (the background around a model) is the background, written at
   // once: no buffers to clear, no resolve. Where those resolves would write exactly that: the
   // specialised one and the drawn colours' give an uncovered pixel the background itself (the
