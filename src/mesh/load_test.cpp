@@ -102,6 +102,25 @@ TEST(Obj, RejectsATextureCoordinateIndexOutOfRangeWithLineAndColumn) {
       << e;
 }
 
+TEST(Mtl, ReadsNsZeroWithASpecularColourAsNoHighlightAndSaysSo) {
+  // 3ds Max's exports (assimp's regr01.mtl) say Ns 0 with Ks 0.9: (h.n)^0 = 1 would light every
+  // lit point with the whole Ks, drawing the model white.
+  auto r = parse_mtl(
+      "newmtl base\nKs 0.9 0.9 0.9\nNs 0\nnewmtl matte\nNs 0\n"
+      "newmtl shiny\nNs 0\nKs 0.5\nNs 20\n",
+      "max.mtl");
+  ASSERT_TRUE(r) << r.error().message;
+  const auto& m = r.value().materials;
+  ASSERT_EQ(m.size(), 3u);
+  EXPECT_EQ(m[0].material.specular, Color{});
+  EXPECT_EQ(m[1].material.specular, Color{});             // nothing to change: no warning
+  EXPECT_EQ(m[2].material.specular, splat<Color>(0.5f));  // its Ns is 20 in the end
+  ASSERT_EQ(r.value().warnings.size(), 1u);
+  EXPECT_EQ(r.value().warnings[0],
+            "max.mtl:1: material \"base\" has Ns 0 with a specular colour: read as no highlight "
+            "(Ks 0)");
+}
+
 TEST(Obj, ReadsAGreyMtlColourFromOneValue) {
   write_temp("grey.mtl", "newmtl g\nKd 0.5\nKs 0.25 0.5 1\nNs 20\n");
   auto r = load_mesh(

@@ -68,18 +68,31 @@ void read_mtl(std::string_view text, const std::string& name, std::vector<MeshMa
   LineReader lines(text);
   std::string_view line;
   MeshMaterial* current = nullptr;
+  std::string current_place;  // its newmtl line
   const std::filesystem::path folder = std::filesystem::path(name).parent_path();
   std::vector<std::string> warned_options, warned_maps;  // each warned once a library
+  // "Ns 0" with a specular colour (3ds Max writes it for no gloss) would make (h.n)^0 = 1 light
+  // every lit point with the whole Ks: read as no highlight, as Blender's importer makes such a
+  // material fully rough (docs/scene-format.md).
+  auto finish_material = [&] {
+    const Material& m = current->material;
+    if (m.shininess != 0 || m.specular == Color{}) return;
+    warnings.push_back(current_place + ": material \"" + current->name +
+                       "\" has Ns 0 with a specular colour: read as no highlight (Ks 0)");
+    current->material.specular = Color{};
+  };
   while (lines.next(line)) {
     Place place(name, lines.line_number());
     LineScanner s(line);
     Token key = s.next();
     if (key.empty() || key.text.front() == '#') continue;
     if (key.text == "newmtl") {
+      if (current) finish_material();
       // An empty name is what some exporters write for an unnamed material; "usemtl" with no
       // name then selects it.
       materials.push_back({std::string(s.rest().text), Material{}, std::nullopt});
       current = &materials.back();
+      current_place = place.where();
       continue;
     }
     if (!current) place.fail(key, "\"" + std::string(key.text) + "\" before any newmtl");
@@ -127,6 +140,7 @@ void read_mtl(std::string_view text, const std::string& name, std::vector<MeshMa
                          "\" ignored");
     }
   }
+  if (current) finish_material();
 }
 
 void load_mtl(const std::filesystem::path& path, const MeshLimits& limits,
@@ -266,7 +280,7 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
         if (!mesh_detail::is_contained_relative_path(relative))
           place.fail(library_name, "material library \"" + std::string(library_name.text) +
                                        "\" is outside the model's folder");
-        std::filesystem::path mtl = material_folder.value_or("") / relative;
+        std::filesystem::path mtl = (material_folder.value_or("") / relative).lexically_normal();
         std::error_code ec;
         if (!material_folder || !std::filesystem::exists(mtl, ec))
           out.warnings.push_back(place.where() + ": material library \"" + mtl.string() +
