@@ -44,6 +44,7 @@ bool is_background(const Color& c) {
 
 struct Coverage {
   double share = 0;
+  double extent = 0;  // of the covered pixels' box: the larger of its shares of width and height
   bool touches_border = false;
 };
 
@@ -57,6 +58,8 @@ Coverage coverage_of(const Image& image) {
         x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
       }
   c.share = double(covered) / (double(image.width) * image.height);
+  if (covered > 0)
+    c.extent = std::max(double(x1 - x0 + 1) / image.width, double(y1 - y0 + 1) / image.height);
   c.touches_border =
       covered > 0 && (x0 == 0 || y0 == 0 || x1 == image.width - 1 || y1 == image.height - 1);
   return c;
@@ -69,7 +72,9 @@ void expect_model_in_frame(const std::string& model, const std::string& flags,
   auto image = read_png(out);
   ASSERT_TRUE(image) << image.error().message;
   Coverage c = coverage_of(image.value());
-  EXPECT_GT(c.share, 0.05) << model << " " << flags;
+  // Framed: the model's box spans much of the frame (a ring covers little of its own box).
+  EXPECT_GT(c.extent, 0.5) << model << " " << flags;
+  EXPECT_GT(c.share, 0.01) << model << " " << flags;
   EXPECT_LT(c.share, 0.95) << model << " " << flags;
   EXPECT_FALSE(c.touches_border) << model << " " << flags;
 }

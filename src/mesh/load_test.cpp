@@ -137,6 +137,55 @@ TEST(Obj, RefusesAMaterialLibraryOutsideTheModelsFolder) {
   EXPECT_NE(e.find("outside the model's folder"), std::string::npos) << e;
 }
 
+// Each triangle's signed area seen from +z, summed, and whether all wind the same way.
+struct Winding {
+  double area = 0;
+  bool all_counter_clockwise = true;
+};
+Winding winding_of(const TriangleMesh& m) {
+  Winding w;
+  for (const auto& t : m.triangles) {
+    const Vec3 a = m.positions[t[0]], b = m.positions[t[1]], c = m.positions[t[2]];
+    const double z = (double(b.x) - a.x) * (double(c.y) - a.y) - (double(b.y) - a.y) * (c.x - a.x);
+    w.area += z / 2;
+    if (z < 0) w.all_counter_clockwise = false;
+  }
+  return w;
+}
+
+TEST(Obj, TriangulatesAPolygonWithAHoleJoinedByABridgeAsARing) {
+  // A 4 x 4 square, a bridge from its corner 1 to the 2 x 2 hole's corner 5, the hole walked
+  // clockwise, and back over the bridge: 12 units of area, every triangle counter-clockwise.
+  auto r = load_mesh(write_temp("keyhole.obj",
+                                "v -2 -2 0\nv 2 -2 0\nv 2 2 0\nv -2 2 0\n"
+                                "v -1 -1 0\nv -1 1 0\nv 1 1 0\nv 1 -1 0\n"
+                                "f 1 2 3 4 1 5 6 7 8 5\n"));
+  ASSERT_TRUE(r) << r.error().message;
+  const Winding w = winding_of(r.value().mesh);
+  EXPECT_DOUBLE_EQ(w.area, 12);
+  EXPECT_TRUE(w.all_counter_clockwise);
+  EXPECT_EQ(r.value().mesh.triangle_count(), 8u);  // 10 corners
+}
+
+TEST(Obj, TriangulatesAssimpsRingPolygonWithOneWinding) {
+  // concave_polygon.obj: one 66-corner face, a ring whose bridge repeats two corners. Drawn as
+  // a fan it was a solid disc of mixed windings.
+  auto r = load_mesh(std::string(PHONG_ASSIMP_MODELS) + "/OBJ/concave_polygon.obj");
+  ASSERT_TRUE(r) << r.error().message;
+  TriangleMesh& mesh = r.value().mesh;
+  generate_normals(mesh, 60);
+  Vec3 first{};
+  int agreeing = 0;
+  for (const auto& t : mesh.triangles) {
+    const Vec3 n = cross(mesh.positions[t[1]] - mesh.positions[t[0]],
+                         mesh.positions[t[2]] - mesh.positions[t[0]]);
+    if (length(n) == 0) continue;
+    if (first == Vec3{}) first = n;
+    agreeing += dot(n, first) > 0 ? 1 : -1;
+  }
+  EXPECT_EQ(std::size_t(agreeing), mesh.triangle_count());
+}
+
 TEST(Obj, TriangulatesAConcavePolygonInsideItsOutline) {
   // An L shape: a fan from vertex 1 would put a triangle across the notch.
   auto r = load_mesh(write_temp(

@@ -1,5 +1,5 @@
 // Ear clipping of a planar polygon, so concave OBJ faces triangulate correctly (a fan would
-// cover the notch).
+// cover the notch), holes joined by bridge edges included.
 #include "phong/mesh/load.hpp"
 
 #include <cmath>
@@ -71,8 +71,14 @@ void triangulate_polygon(const std::vector<Vec3>& positions,
       if (cross2(flat[ia], flat[ib], flat[ic]) <= 0) continue;  // reflex or flat corner
       bool blocked = false;
       tests += remaining.size();
+      // A corner repeated in the polygon (a hole joined to the outline by a bridge edge walked
+      // both ways: OBJ's "f 1 2 3 4 1 5 6 7 8 5") lies on the ear's corner, not inside it.
+      auto is_ear_corner = [&](const Vec2d& q) {
+        return q == flat[ia] || q == flat[ib] || q == flat[ic];
+      };
       for (std::size_t j : remaining)
-        if (j != ia && j != ib && j != ic && inside_or_on(flat[j], flat[ia], flat[ib], flat[ic])) {
+        if (j != ia && j != ib && j != ic && !is_ear_corner(flat[j]) &&
+            inside_or_on(flat[j], flat[ia], flat[ib], flat[ic])) {
           blocked = true;
           break;
         }
