@@ -46,16 +46,44 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
     face_normals[i] = normalize_or_zero(cross(mesh.positions[t[1]] - mesh.positions[t[0]],
                                               mesh.positions[t[2]] - mesh.positions[t[0]]));
   }
-  // Corners grouped by vertex (counting sort: vertex -> list of (triangle, corner)).
-  std::vector<std::uint32_t> first(mesh.positions.size() + 1, 0);
+  // A vertex's place: vertices at bit-identical positions share one, so that faces meeting at a
+  // uv or colour seam (where a loader split a vertex for its other attributes) are smoothed
+  // together. Without those attributes a mesh's vertices are its places.
+  const std::size_t n_vertices = mesh.positions.size();
+  std::vector<std::uint32_t> place_of(n_vertices);
+  std::size_t n_places = 0;
+  if (mesh.uvs.empty() && mesh.colors.empty()) {
+    for (std::size_t v = 0; v < n_vertices; ++v) place_of[v] = std::uint32_t(v);
+    n_places = n_vertices;
+  } else {
+    struct BitsHash {
+      std::size_t operator()(const std::array<std::uint32_t, 3>& k) const {
+        return (std::size_t(k[0]) * 73856093u) ^ (std::size_t(k[1]) * 19349663u) ^
+               (std::size_t(k[2]) * 83492791u);
+      }
+    };
+    std::unordered_map<std::array<std::uint32_t, 3>, std::uint32_t, BitsHash> place_at;
+    for (std::size_t v = 0; v < n_vertices; ++v) {
+      std::array<std::uint32_t, 3> key;
+      for (std::size_t i = 0; i < 3; ++i) {
+        const float x = mesh.positions[v][i] == 0 ? 0.0f : mesh.positions[v][i];  // -0 == 0
+        std::memcpy(&key[i], &x, sizeof x);
+      }
+      place_of[v] = place_at.try_emplace(key, std::uint32_t(place_at.size())).first->second;
+    }
+    n_places = place_at.size();
+  }
+  // Corners grouped by place (counting sort: place -> list of (triangle, corner)).
+  std::vector<std::uint32_t> first(n_places + 1, 0);
   for (const auto& t : mesh.triangles)
-    for (std::uint32_t v : t) ++first[v + 1];
-  for (std::size_t v = 0; v < mesh.positions.size(); ++v) first[v + 1] += first[v];
+    for (std::uint32_t v : t) ++first[place_of[v] + 1];
+  for (std::size_t p = 0; p < n_places; ++p) first[p + 1] += first[p];
   std::vector<std::uint32_t> corners(n_tri * 3), fill(first.begin(), first.end() - 1);
   for (std::size_t i = 0; i < n_tri; ++i)
-    for (int k = 0; k < 3; ++k) corners[fill[mesh.triangles[i][k]]++] = std::uint32_t(i * 3 + k);
+    for (int k = 0; k < 3; ++k)
+      corners[fill[place_of[mesh.triangles[i][k]]]++] = std::uint32_t(i * 3 + k);
 
-  // Each corner's angle once (a vertex's corners are summed once for each of its corners).
+  // Each corner's angle once (a place's corners are summed once for each of its corners).
   std::vector<float> angle(n_tri * 3);
   for (std::size_t i = 0; i < n_tri; ++i)
     for (int k = 0; k < 3; ++k)
@@ -64,19 +92,26 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
   const float cos_crease = std::cos(crease_angle_deg * std::numbers::pi_v<float> / 180);
   mesh.normals.clear();       // made again below, one per output vertex
   TriangleMesh out_vertices;  // only the per-vertex arrays are used
-  out_vertices.positions.reserve(mesh.positions.size());
+  out_vertices.positions.reserve(n_vertices);
   std::vector<std::array<std::uint32_t, 3>> triangles = mesh.triangles;
 
-  std::vector<std::pair<Vec3, std::uint32_t>> made;  // (normal, output index) at this vertex
-  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-    // Each corner's normal: the angle-weighted sum over the vertex's faces within the crease
-    // angle of the corner's own face. Corners with equal sums share one output vertex.
+  struct Made {
+    std::uint32_t vertex;
+    Vec3 normal;
+    std::uint32_t index;  // in the output
+  };
+  std::vector<Made> made;  // at this place
+  for (std::size_t p = 0; p < n_places; ++p) {
+    // Each corner's normal: the angle-weighted sum over the place's faces within the crease
+    // angle of the corner's own face. Corners of one vertex with equal sums share one output
+    // vertex.
     made.clear();
-    for (std::uint32_t c = first[v]; c < first[v + 1]; ++c) {
+    for (std::uint32_t c = first[p]; c < first[p + 1]; ++c) {
       std::uint32_t tri = corners[c] / 3;
+      const std::uint32_t v = mesh.triangles[tri][corners[c] % 3];
       Vec3 own = face_normals[tri];
       Vec3 sum{};
-      for (std::uint32_t d = first[v]; d < first[v + 1]; ++d) {
+      for (std::uint32_t d = first[p]; d < first[p + 1]; ++d) {
         std::uint32_t other = corners[d] / 3;
         if (dot(face_normals[other], own) >= cos_crease || other == tri)
           sum += angle[corners[d]] * face_normals[other];
@@ -84,13 +119,13 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
       Vec3 normal = normalize_or_zero(sum);
       std::uint32_t index = 0;
       bool found = false;
-      for (const auto& [n, i] : made)
-        if (n == normal) index = i, found = true;
+      for (const Made& m : made)
+        if (m.vertex == v && m.normal == normal) index = m.index, found = true;
       if (!found) {
         index = std::uint32_t(out_vertices.positions.size());
-        append_vertex(mesh, std::uint32_t(v), out_vertices);
+        append_vertex(mesh, v, out_vertices);
         out_vertices.normals.push_back(normal);
-        made.push_back({normal, index});
+        made.push_back({v, normal, index});
       }
       triangles[tri][corners[c] % 3] = index;
     }

@@ -147,6 +147,25 @@ TEST(GenerateNormals, CarriesTheUvsOfTheVerticesItSplits) {
     }
 }
 
+TEST(GenerateNormals, SmoothsAcrossAUvSeam) {
+  // The sphere's seam (s = 0 and s = 1) has two vertices at each position: both get one normal,
+  // the whole ring's, not each the normal of its own side's faces.
+  TriangleMesh sphere = make_sphere(1, 12);
+  sphere.normals.clear();
+  generate_normals(sphere, 60);
+  ASSERT_EQ(sphere.uvs.size(), sphere.positions.size());
+  int twins = 0;
+  for (std::size_t a = 0; a < sphere.positions.size(); ++a)
+    for (std::size_t b = a + 1; b < sphere.positions.size(); ++b) {
+      if (!(sphere.positions[a] == sphere.positions[b]) || std::abs(sphere.positions[a].y) == 1)
+        continue;
+      ++twins;
+      EXPECT_EQ(sphere.normals[a], sphere.normals[b]) << a << " and " << b;
+      EXPECT_GT(dot(sphere.normals[a], normalize_or_zero(sphere.positions[a])), 0.96f);
+    }
+  EXPECT_EQ(twins, 5);  // the seam's vertices between the poles
+}
+
 TEST(WeldIdenticalPositions, KeepsAUvSeamSplit) {
   TriangleMesh mesh;
   mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0}, {0, 1, 0}, {-1, 0, 0}};

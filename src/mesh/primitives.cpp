@@ -37,6 +37,12 @@ struct VertexOut {
   Vec3 position, normal;
 };
 
+// sin and cos of the turn fraction t (of 2 pi), exact at t = 1 as at t = 0: a closed surface's
+// seam vertices (s = 0 and s = 1) are then at bit-identical positions (sin(2 pi) in float is
+// -1.7e-7), so generate_normals smooths across the seam and the surface is watertight.
+float wrapped_sin(float t) { return t == 0 || t == 1 ? 0 : std::sin(t * 2 * kPi); }
+float wrapped_cos(float t) { return t == 0 || t == 1 ? 1 : std::cos(t * 2 * kPi); }
+
 }  // namespace
 
 TriangleMesh make_plane(float size, int segments) {
@@ -74,11 +80,11 @@ TriangleMesh make_sphere(float radius, int segments) {
   int rings = std::max(2, segments / 2);
   // v from the north pole (0) to the south pole (1), u around +y.
   TriangleMesh mesh = make_grid(segments, rings, [radius](float u, float v) {
-    float theta = v * kPi, phi = u * 2 * kPi;
+    float theta = v * kPi;
     // Exact poles: sin(pi) in float is 8.7e-8, which would leave slivers instead of a point.
     float sin_theta = v == 0 || v == 1 ? 0 : std::sin(theta);
     float cos_theta = v == 0 ? 1 : v == 1 ? -1 : std::cos(theta);
-    Vec3 n{sin_theta * std::sin(phi), cos_theta, sin_theta * std::cos(phi)};
+    Vec3 n{sin_theta * wrapped_sin(u), cos_theta, sin_theta * wrapped_cos(u)};
     return VertexOut{radius * n, n};
   });
   // The rows at the poles collapse to points: drop their zero-area triangles.
@@ -94,9 +100,8 @@ TriangleMesh make_sphere(float radius, int segments) {
 TriangleMesh make_torus(float radius, float minor_radius, int segments) {
   int tube = std::max(3, segments / 2);
   return make_grid(segments, tube, [=](float u, float v) {
-    float phi = u * 2 * kPi, theta = -v * 2 * kPi;
-    Vec3 ring{std::sin(phi), 0, std::cos(phi)};
-    Vec3 n = std::cos(theta) * ring + Vec3{0, std::sin(theta), 0};
+    Vec3 ring{wrapped_sin(u), 0, wrapped_cos(u)};
+    Vec3 n = wrapped_cos(v) * ring + Vec3{0, -wrapped_sin(v), 0};
     return VertexOut{radius * ring + minor_radius * n, n};
   });
 }

@@ -59,9 +59,10 @@ struct Bounds {
 Bounds bounds_of(const TriangleMesh& mesh);
 
 // Angle-weighted vertex normals. Faces meeting at a vertex at more than crease_angle_deg are not
-// smoothed together: that vertex is split, one copy per smooth group. Degenerate triangles
-// contribute nothing; a vertex with no usable face gets (0, 0, 0), which the lighting treats as
-// "no orientation".
+// smoothed together: that vertex is split, one copy per smooth group. Vertices at the same
+// position (split for their uvs or colours: a texture seam) are smoothed as one. Degenerate
+// triangles contribute nothing; a vertex with no usable face gets (0, 0, 0), which the lighting
+// treats as "no orientation".
 void generate_normals(TriangleMesh& mesh, float crease_angle_deg);
 
 // Merges vertices with bit-identical positions (STL stores each triangle's corners separately)
