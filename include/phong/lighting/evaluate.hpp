@@ -116,9 +116,10 @@ inline Vec3T<F> reflect_about_normal(const Vec3T<F>& l, const Vec3T<F>& n) {
 }
 
 // x^f for x in [0, 1], as the specular and spot exponents need it. Whole exponents up to 256
-// (nearly every material and spot in practice) go by repeated squaring, several times faster
-// than pow and within a few float ulps of it; 0^0 = 1 as pow has it. f is the same in every
-// lane, so the squaring steps are too.
+// (nearly every material and spot in practice) go by repeated squaring, within a few float ulps
+// of pow; 0^0 = 1 as pow has it. f is the same in every lane, so the squaring steps are too.
+// Any other exponent goes by fast_pow (phong/math/fast_pow.hpp): exp2 and log2 as polynomials,
+// in lanes, the same bits for one point and on every target.
 // f is a whole exponent that power() raises by repeated squaring: 0 to 256. Always inlined,
 // as is_even_squaring_exponent: the SIMD kernels call them, and an out-of-line copy compiled
 // for a kernel's instruction set must never be the one other files link to.
@@ -142,7 +143,7 @@ template <class F = float>
     }
     return result;
   }
-  return pow_each(x, f);
+  return fast_pow(x, f);
 }
 
 // An even squaring exponent: x^f = (x^2)^(f / 2).

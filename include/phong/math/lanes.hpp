@@ -6,6 +6,8 @@
 // scalar code computes for that point, on every target.
 #pragma once
 
+#include "phong/math/fast_pow.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -28,7 +30,6 @@ namespace phong {
 inline bool any(bool mask) { return mask; }
 inline bool all(bool mask) { return mask; }
 inline bool both(bool a, bool b) { return a && b; }
-inline float pow_each(float x, float f) { return std::pow(x, f); }
 
 // Each instruction set gets its own namespace: code built for AVX-512 must never be what an
 // SSE-only build links against (one definition rule across the per-target object files).
@@ -156,11 +157,7 @@ struct Lanes {
     return a;
   }
 
-  // x^f lane by lane with the library's pow: the rare fractional exponents, exactly as scalar.
-  friend Lanes pow_each(Lanes x, float f) {
-    for (int i = 0; i < N; ++i) x.v[i] = std::pow(x.v[i], f);
-    return x;
-  }
+  friend Lanes fast_pow(Lanes x, float f) { return Lanes(phong::fast_pow(x.v, f)); }
 };
 
 // Two groups of lanes worked on side by side as one value of twice the lanes: AVX2 runs the
@@ -215,8 +212,8 @@ struct LanePair {
     return {select(m.low, a.low, b.low), select(m.high, a.high, b.high)};
   }
   friend LanePair sqrt(LanePair a) { return {sqrt(a.low), sqrt(a.high)}; }
-  friend LanePair pow_each(LanePair x, float f) {
-    return {pow_each(x.low, f), pow_each(x.high, f)};
+  friend LanePair fast_pow(LanePair x, float f) {
+    return {fast_pow(x.low, f), fast_pow(x.high, f)};
   }
 };
 

@@ -1,0 +1,109 @@
+// x^f for x in [0, 1] and an exponent f > 0 (the specular and spot exponents the squaring path
+// does not take), as 2^(f log2 x) with polynomials: one formula for a float and for GCC vectors
+// of floats, so every lane of every SIMD target gives the bits the one-point code gives.
+// Error against pow in double (fast_pow_test.cpp, docs/lighting.md): at most 2 + 1.9 |log2 x^f|
+// ulps for a normal result, 2 ulps at 1 ulp below 1 or above, at most 1.1e-7 absolute.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <type_traits>
+
+namespace phong {
+namespace fast_pow_detail {
+
+// The 32-bit integers shaped as T: one for a float, a vector of as many for a vector of floats.
+template <class T>
+struct IntsOf {
+  typedef std::int32_t Int __attribute__((vector_size(sizeof(T))));
+  typedef std::uint32_t Uint __attribute__((vector_size(sizeof(T))));
+};
+template <>
+struct IntsOf<float> {
+  using Int = std::int32_t;
+  using Uint = std::uint32_t;
+};
+
+// mask ? a : b, as bits for vectors. Every helper here is always inlined: the SIMD kernels
+// instantiate them for vector types that another target's kernels share (a vector of 4 floats is
+// one type for SSE2 and SSE4), and no out-of-line copy may be compiled for a kernel's target.
+template <class T, class M>
+[[gnu::always_inline]] inline T pick(M mask, T a, T b) {
+  if constexpr (std::is_same_v<M, bool>) {
+    return mask ? a : b;
+  } else {
+    using Int = typename IntsOf<T>::Int;
+    return std::bit_cast<T>(Int((mask & std::bit_cast<Int>(a)) | (~mask & std::bit_cast<Int>(b))));
+  }
+}
+
+template <class T>
+[[gnu::always_inline]] inline T splat(float s) {
+  if constexpr (std::is_same_v<T, float>)
+    return s;
+  else
+    return T{} + s;  // a constant: folded, and no constant here is -0
+}
+
+template <class T, class I>
+[[gnu::always_inline]] inline T to_float(I i) {
+  if constexpr (std::is_same_v<T, float>)
+    return float(i);
+  else
+    return __builtin_convertvector(i, T);
+}
+
+template <class T>
+[[gnu::always_inline]] inline typename IntsOf<T>::Int to_int(T x) {
+  if constexpr (std::is_same_v<T, float>)
+    return std::int32_t(x);
+  else
+    return __builtin_convertvector(x, typename IntsOf<T>::Int);
+}
+
+}  // namespace fast_pow_detail
+
+// T is float or a GCC vector of floats (a lane type's raw vector). Only additions,
+// multiplications, one division, comparisons and bit operations, each IEEE-exact, none fused.
+template <class T>
+requires(!std::is_class_v<T>) [[gnu::always_inline]] inline T fast_pow(T x, float f) {
+  using namespace fast_pow_detail;
+  using Int = typename IntsOf<T>::Int;
+  using Uint = typename IntsOf<T>::Uint;
+  // A subnormal x is scaled into the normal range (exactly) and its exponent corrected after.
+  const auto subnormal = x < 0x1p-126f;
+  const Uint bits = std::bit_cast<Uint>(pick(subnormal, x * 0x1p24f, x));
+  // x = 2^e m with m in [sqrt(1/2), sqrt(2)): the exponent field of x / sqrt(1/2), from the bits
+  // less sqrt(1/2)'s (unsigned: a negative or NaN lane, later discarded, wraps, as in vectors).
+  const Int e = std::bit_cast<Int>(bits - 0x3f3504f3u) >> 23;
+  const T m = std::bit_cast<T>(Uint(bits - (std::bit_cast<Uint>(e) << 23)));
+  const T exponent = to_float<T>(e) - pick(subnormal, splat<T>(24), splat<T>(0));
+  // log2 m = log2((1 + s) / (1 - s)) with s = (m - 1) / (m + 1), |s| <= 0.172: an odd
+  // polynomial in s (minimax relative error 7e-10). m - 1 is exact.
+  const T t = m - 1.0f;
+  const T s = t / (t + 2.0f);
+  const T z = s * s;
+  const T log2_m = s * (2.88539008f + z * (0.961798848f + z * (0.576714385f + z * 0.431735856f)));
+  T y = f * (exponent + log2_m);
+  // Below -151 every result rounds to 0; the clamps also keep a NaN or huge lane's integer
+  // conversion defined (x above 1 only in discarded lanes).
+  y = pick(y > -151.0f, y, splat<T>(-151));
+  y = pick(y < 128.0f, y, splat<T>(128));
+  // 2^y = 2^n 2^r: n the nearest integer (the magic constant's ulp is 1), r in [-0.5, 0.5]
+  // exactly, 2^r a polynomial (minimax relative error 2e-9) that is 1 at r = 0: 1^f is 1.
+  const T n = (y + 0x1.8p23f) - 0x1.8p23f;
+  const T r = y - n;
+  const T p =
+      1.0f + r * (0.693147203f +
+                  r * (0.240226479f +
+                       r * (0.0555033247f +
+                            r * (0.00961843738f + r * (0.00133988757f + r * 0.000153533585f)))));
+  // 2^n as two normal factors, so a subnormal result is rounded once, by the last product.
+  const Int whole = to_int(n);
+  const Int half = whole >> 1;
+  const T scale_a = std::bit_cast<T>(Int((half + 127) << 23));
+  const T scale_b = std::bit_cast<T>(Int((whole - half + 127) << 23));
+  return pick(x == 0.0f, splat<T>(0), p * scale_a * scale_b);
+}
+
+}  // namespace phong
