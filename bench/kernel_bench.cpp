@@ -1,6 +1,8 @@
 // Micro-benchmarks of the two inner loops, per SIMD target:
 //   lighting/<target>: the lighting kernel, nanoseconds per pixel-light (8 lights of every kind,
 //     Blinn, shininess 32, points spread over a lit sphere: the Phong pixel's work);
+//   lighting_fractional/<target>: the same with shininess 37.3 and spot exponents 5.7, the
+//     exponents the squaring path does not take (fast_pow);
 //   raster/<target>: a Gouraud frame with no lights (coverage, depth, setup, plane
 //     interpolation and the resolve), nanoseconds per covered pixel, one thread.
 // Run: build/bench/phong_kernel_bench  (docs/performance.md has the figures and the machine).
@@ -18,7 +20,11 @@
 namespace phong {
 namespace {
 
-void lighting_kernel_bench(benchmark::State& state, SimdTarget target) {
+struct Exponents {
+  float shininess, spot;
+};
+
+void lighting_kernel_bench(benchmark::State& state, SimdTarget target, Exponents exponents) {
   constexpr std::size_t kPoints = 4096;  // a tile's pixels
   std::vector<float> p[3], n[3], out[3];
   for (int k = 0; k < 3; ++k) p[k].resize(kPoints), n[k].resize(kPoints), out[k].resize(kPoints);
@@ -34,8 +40,10 @@ void lighting_kernel_bench(benchmark::State& state, SimdTarget target) {
     shaded.color[k] = out[k].data();
   Material m;
   m.specular = {0.6f, 0.6f, 0.6f};
-  m.shininess = 32;
-  const std::vector<Light> lights = bench::eight_lights();
+  m.shininess = exponents.shininess;
+  std::vector<Light> lights = bench::eight_lights();
+  for (Light& l : lights)
+    if (l.type == LightType::spot) l.spot_exponent = exponents.spot;
   const LightingOptions o = profile_options(Profile::opengl);
   const LightingKernel& kernel = lighting_kernel(target);
   const Eye eye{{0, 0, 3.2f}, {0, 0, 1}};
@@ -75,7 +83,11 @@ void raster_bench(benchmark::State& state, SimdTarget target) {
 void register_all() {
   for (SimdTarget target : supported_simd_targets()) {
     std::string name = simd_target_name(target);
-    benchmark::RegisterBenchmark(("lighting/" + name).c_str(), lighting_kernel_bench, target)
+    benchmark::RegisterBenchmark(("lighting/" + name).c_str(), lighting_kernel_bench, target,
+                                 Exponents{32, 16})
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("lighting_fractional/" + name).c_str(), lighting_kernel_bench,
+                                 target, Exponents{37.3f, 5.7f})
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("raster/" + name).c_str(), raster_bench, target)
         ->Unit(benchmark::kMillisecond);  // one thread, on the caller: CPU time is its time

@@ -2,7 +2,9 @@
 // A B A B, with the same thread count for both (LP_NUM_THREADS). Prints the median ms per frame
 // of each and their ratio. Scenes at 1920x1080 with 8 lights (2 directional, 3 point with
 // attenuation 1, 0.05, 0.01, 3 spot with cutoff 30 and exponent 16), shininess 32, depth test
-// and back-face culling on; each in Gouraud and Phong shading. phong keeps its colour image in
+// and back-face culling on; each in Gouraud and Phong shading. The bunny has a second row with
+// fractional exponents (shininess 37.3, spot exponents 5.7: fast_pow, not repeated squaring),
+// which llvmpipe's pow takes at the same cost. phong keeps its colour image in
 // 8 bits as llvmpipe's RGBA8 framebuffer does (--color float: in linear float instead).
 // --save DIR also writes phong's last frame of each row there as PNG (8-bit colour) or EXR
 // (float), named after the row, to check that a change to the renderer leaves its images alone.
@@ -31,6 +33,7 @@ struct BenchScene {
   std::string name;
   TriangleMesh mesh;
   CameraView camera;
+  float shininess = 32, spot_exponent = 16;
 };
 
 TriangleMesh height_field(int cells) {
@@ -54,17 +57,20 @@ std::vector<BenchScene> scenes() {
   if (bunny) {
     TriangleMesh m = bunny.value().mesh;
     generate_normals(m, 60);
-    out.push_back({"bunny 70k", m, {{0, 0.5f, 3.6f}, {0, 0, 0}, {0, 1, 0}, 35, 0.1f, 100}});
+    const CameraView camera{{0, 0.5f, 3.6f}, {0, 0, 0}, {0, 1, 0}, 35, 0.1f, 100};
+    out.push_back({"bunny 70k", m, camera});
+    out.push_back({"bunny f 37.3, 5.7", m, camera, 37.3f, 5.7f});
   }
   for (BenchScene& s : out) s.mesh.triangle_materials.assign(s.mesh.triangles.size(), 0);
   return out;
 }
 
-// "sphere 100k" and phong shading -> "sphere_100k_phong".
+// "sphere 100k" and phong shading -> "sphere_100k_phong"; "bunny f 37.3, 5.7" ->
+// "bunny_f_37.3_5.7".
 std::string file_stem(const std::string& scene, ShadingMode mode) {
-  std::string stem = scene;
-  for (char& c : stem)
-    if (c == ' ') c = '_';
+  std::string stem;
+  for (char c : scene)
+    if (c != ',') stem += c == ' ' ? '_' : c;
   return stem + (mode == ShadingMode::phong ? "_phong" : "_gouraud");
 }
 
@@ -134,9 +140,6 @@ int main(int argc, char** argv) {
   Material material;
   material.diffuse = {0.8f, 0.3f, 0.2f};
   material.specular = {0.6f, 0.6f, 0.6f};
-  material.shininess = 32;
-  std::vector<SurfaceMaterial> materials{{material}};
-  std::vector<Light> lights = bench::eight_lights();
   LightingOptions lighting = profile_options(Profile::opengl);
   std::printf(
       "%dx%d, 8 lights, %d threads each (LP_NUM_THREADS=%d), median of %d frames, phong's colour "
@@ -145,6 +148,11 @@ int main(int argc, char** argv) {
   std::printf("%-20s %-8s %10s %12s %8s\n", "scene", "shading", "phong ms", "llvmpipe ms", "ratio");
   Renderer ours;
   for (const BenchScene& scene : scenes()) {
+    material.shininess = scene.shininess;
+    std::vector<SurfaceMaterial> materials{{material}};
+    std::vector<Light> lights = bench::eight_lights();
+    for (Light& l : lights)
+      if (l.type == LightType::spot) l.spot_exponent = scene.spot_exponent;
     for (ShadingMode mode : {ShadingMode::gouraud, ShadingMode::phong}) {
       RenderSettings settings;
       settings.width = width, settings.height = height;
