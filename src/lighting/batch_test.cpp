@@ -46,7 +46,7 @@ RandomScene random_scene(unsigned seed, std::size_t count) {
   spot.cos_cutoff = cos_deg(40);
   spot.spot_exponent = 16;
   s.lights.push_back(spot);
-  spot.spot_exponent = 2.5f;  // fractional: pow, lane by lane
+  spot.spot_exponent = 2.5f;  // fractional: fast_pow
   spot.cos_cutoff = cos_deg(90);
   s.lights.push_back(spot);
   s.material.specular = {0.6f, 0.5f, 0.4f};
@@ -94,18 +94,25 @@ TEST(LightingBatch, EqualsEvaluateLightingPerPointOnEveryTarget) {
 
 TEST(LightingBatch, GivesTheSameBitsOnEveryTarget) {
   // Every target performs the same IEEE operations (no fused multiply-add, no approximations),
-  // so the results are identical, not merely close.
+  // so the results are identical, not merely close: for whole shininess, odd and even, and for
+  // fractional and large ones (fast_pow), with Blinn (from the squared cosine) and Phong.
   RandomScene s = random_scene(11, 333);
-  LightingOptions o = profile_options(Profile::notes);
-  std::vector<Color> reference(s.points.size()), out(s.points.size());
-  evaluate_lighting_batch(s.points, std::span(s.eyes.data(), 1), s.material, s.lights, o, reference,
-                          SimdTarget::scalar);
-  for (SimdTarget target : supported_simd_targets()) {
-    evaluate_lighting_batch(s.points, std::span(s.eyes.data(), 1), s.material, s.lights, o, out,
-                            target);
-    for (std::size_t i = 0; i < out.size(); ++i)
-      ASSERT_EQ(out[i], reference[i]) << simd_target_name(target) << " point " << i;
-  }
+  for (float shininess : {32.0f, 33.0f, 37.3f, 96.078431f, 300.0f, 1000.3f})
+    for (SpecularModel model : {SpecularModel::blinn, SpecularModel::phong}) {
+      s.material.shininess = shininess;
+      LightingOptions o = profile_options(Profile::notes);
+      o.specular = model;
+      std::vector<Color> reference(s.points.size()), out(s.points.size());
+      evaluate_lighting_batch(s.points, std::span(s.eyes.data(), 1), s.material, s.lights, o,
+                              reference, SimdTarget::scalar);
+      for (SimdTarget target : supported_simd_targets()) {
+        evaluate_lighting_batch(s.points, std::span(s.eyes.data(), 1), s.material, s.lights, o, out,
+                                target);
+        for (std::size_t i = 0; i < out.size(); ++i)
+          ASSERT_EQ(out[i], reference[i])
+              << simd_target_name(target) << " point " << i << " shininess " << shininess;
+      }
+    }
 }
 
 TEST(LightingBatch, GivesTheSameBitsOnEveryTargetForEveryCountOfPoints) {

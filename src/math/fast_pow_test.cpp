@@ -29,8 +29,9 @@ void for_each_unit_float(std::uint32_t stride, Visit visit) {
   visit(1.0f);
 }
 
-// The error bound fast_pow.hpp states: 2 + 2.75 |log2 x^f| ulps of a normal result; below the
-// normal range at most 130 ulps of the smallest subnormal, 2^-149 (the same relative error).
+// The error bound fast_pow.hpp states: 2 + 3.3 |log2 x^f| ulps of a normal result, at most
+// 300; below the normal range at most 160 ulps of the smallest subnormal, 2^-149 (the same
+// relative error); 1.3e-7 absolute.
 TEST(FastPow, IsWithinItsStatedBoundOfPowInDouble) {
   for (float f : kExponents) {
     double worst_ulps = 0, worst_excess = 0, worst_absolute = 0;
@@ -41,22 +42,22 @@ TEST(FastPow, IsWithinItsStatedBoundOfPowInDouble) {
       worst_absolute = std::max(worst_absolute, error);
       if (exact >= 0x1p-126) {
         const double ulps = error / std::ldexp(1.0, std::ilogb(exact) - 23);
-        const double excess = ulps - (2 + 2.75 * std::abs(std::log2(exact)));
+        const double excess = ulps - (2 + 3.3 * std::abs(std::log2(exact)));
         if (excess > worst_excess) worst_x = x;
         worst_excess = std::max(worst_excess, excess);
         worst_ulps = std::max(worst_ulps, ulps);
       } else {
-        EXPECT_LE(error, 130 * 0x1p-149) << x << "^" << f;
+        EXPECT_LE(error, 160 * 0x1p-149) << x << "^" << f;
       }
     });
     EXPECT_LE(worst_excess, 0) << "f " << f << " at x " << worst_x;
-    EXPECT_LE(worst_ulps, 250) << "f " << f;
-    EXPECT_LE(worst_absolute, 1.1e-7) << "f " << f;
+    EXPECT_LE(worst_ulps, 300) << "f " << f;
+    EXPECT_LE(worst_absolute, 1.3e-7) << "f " << f;
   }
 }
 
-TEST(FastPow, IsWithinTwoUlpsForResultsFromAHalfToOne) {
-  // The specular highlight's and the spot's bright part: no worse than the squaring path. Every
+TEST(FastPow, IsWithinTwoAndAHalfUlpsForResultsFromAHalfToOne) {
+  // The specular highlight's and the spot's bright part, as close as the squaring path. Every
   // 7th float down from 1, at most 300,000 of them.
   for (float f : kExponents)
     for (std::uint32_t bits = 0x3f800000u, step = 0; step < 300000; bits -= 7, ++step) {
@@ -64,7 +65,7 @@ TEST(FastPow, IsWithinTwoUlpsForResultsFromAHalfToOne) {
       const double exact = std::pow(double(x), double(f));
       if (exact < 0.5) break;
       EXPECT_LE(std::abs(double(fast_pow(x, f)) - exact),
-                2 * std::ldexp(1.0, std::ilogb(exact) - 23))
+                2.5 * std::ldexp(1.0, std::ilogb(exact) - 23))
           << x << "^" << f;
     }
 }

@@ -121,7 +121,7 @@ inline Vec3T<F> reflect_about_normal(const Vec3T<F>& l, const Vec3T<F>& n) {
 // Any other exponent goes by fast_pow (phong/math/fast_pow.hpp): exp2 and log2 as polynomials,
 // in lanes, the same bits for one point and on every target.
 // f is a whole exponent that power() raises by repeated squaring: 0 to 256. Always inlined,
-// as is_even_squaring_exponent: the SIMD kernels call them, and an out-of-line copy compiled
+// as is_half_exponent_of_square: the SIMD kernels call them, and an out-of-line copy compiled
 // for a kernel's instruction set must never be the one other files link to.
 [[gnu::always_inline]] inline bool is_squaring_exponent(float f) {
   return f >= 0 && f <= 256 && f == float(int(f));
@@ -146,9 +146,10 @@ template <class F = float>
   return fast_pow(x, f);
 }
 
-// An even squaring exponent: x^f = (x^2)^(f / 2).
-[[gnu::always_inline]] inline bool is_even_squaring_exponent(float f) {
-  return is_squaring_exponent(f) && int(f) % 2 == 0;
+// An exponent that x^f = (x^2)^(f / 2) takes without a square root: every one but an odd
+// squaring exponent (whose half is not whole, and would go by fast_pow instead).
+[[gnu::always_inline]] inline bool is_half_exponent_of_square(float f) {
+  return !is_squaring_exponent(f) || int(f) % 2 == 0;
 }
 
 // The spot factor SP of the notes from cos_phi = -l.s: 0 outside the cone, cos_phi^c inside.
@@ -162,6 +163,8 @@ template <class F = float>
       edge == ConeEdge::inclusive ? cos_phi >= F(light.cos_cutoff) : cos_phi > F(light.cos_cutoff);
   // pow(0, 0) = 1: a hard-edged cone at cutoff 90 is full brightness up to the edge. A cone
   // of at most 90 degrees holds no negative cosine (-0 stays -0 either way): no clamp.
+  // Lanes all outside the cone skip the power (fast_pow's is several times the squarings').
+  if (!any(inside)) return F(0);
   F base = light.cos_cutoff >= 0 ? cos_phi : select(cos_phi < F(0), F(0), cos_phi);
   F powered = power<F>(base, light.spot_exponent);
   return select(inside, powered, F(0));
@@ -246,12 +249,12 @@ template <Detail kDetail = Detail::full, class F>
   c.diffuse = select(lit, (c.S * c.SP * c.n_dot_l) * (m.diffuse * broadcast<F>(light.diffuse)),
                      ColorOf<F>{});
 
-  // The specular power (h.n)^f or (r.v)^f. For Blinn with an even whole f (nearly every
-  // material) it is taken from the squared cosine, ((l + v).n)^2 / |l + v|^2, raised to f / 2:
-  // no square root and no normalised h on the kernel's longest chain.
+  // The specular power (h.n)^f or (r.v)^f. For Blinn with any f but an odd whole one it is
+  // taken from the squared cosine, ((l + v).n)^2 / |l + v|^2, raised to f / 2: no square root
+  // and no normalised h on the kernel's longest chain.
   F squared_cosine = 0;
   const bool from_square =
-      o.specular == SpecularModel::blinn && is_even_squaring_exponent(m.shininess);
+      o.specular == SpecularModel::blinn && is_half_exponent_of_square(m.shininess);
   if (o.specular == SpecularModel::blinn) {
     const Vec3T<F> sum = c.l + v;  // zero where l = -v: no half vector, h.n = 0
     const F sum_squared = dot(sum, sum), sum_dot_n = dot(sum, n);

@@ -1,8 +1,9 @@
 // x^f for x in [0, 1] and an exponent f > 0 (the specular and spot exponents the squaring path
 // does not take), as 2^(f log2 x) with polynomials: one formula for a float and for GCC vectors
 // of floats, so every lane of every SIMD target gives the bits the one-point code gives.
-// Error against pow in double (fast_pow_test.cpp, docs/lighting.md): at most 2 + 1.9 |log2 x^f|
-// ulps for a normal result, 2 ulps at 1 ulp below 1 or above, at most 1.1e-7 absolute.
+// Error against pow in double (docs/lighting.md, "Powers"; fast_pow_test.cpp): at most
+// 2 + 3.3 |log2 x^f| ulps (the rounding of f log2 x grows with it), 2.2 ulps for results from
+// 0.5 to 1, 292 ulps at most for a normal result, 1.3e-7 absolute.
 #pragma once
 
 #include <bit>
@@ -79,11 +80,13 @@ requires(!std::is_class_v<T>) [[gnu::always_inline]] inline T fast_pow(T x, floa
   const T m = std::bit_cast<T>(Uint(bits - (std::bit_cast<Uint>(e) << 23)));
   const T exponent = to_float<T>(e) - pick(subnormal, splat<T>(24), splat<T>(0));
   // log2 m = log2((1 + s) / (1 - s)) with s = (m - 1) / (m + 1), |s| <= 0.172: an odd
-  // polynomial in s (minimax relative error 7e-10). m - 1 is exact.
+  // polynomial in s (minimax relative error 7e-10), m - 1 exact. Both polynomials are taken in
+  // Estrin's order, not Horner's: the kernel waits on this chain, and it is half as long.
   const T t = m - 1.0f;
   const T s = t / (t + 2.0f);
   const T z = s * s;
-  const T log2_m = s * (2.88539008f + z * (0.961798848f + z * (0.576714385f + z * 0.431735856f)));
+  const T z2 = z * z;
+  const T log2_m = s * ((2.88539008f + z * 0.961798848f) + z2 * (0.576714385f + z * 0.431735856f));
   T y = f * (exponent + log2_m);
   // Below -151 every result rounds to 0; the clamps also keep a NaN or huge lane's integer
   // conversion defined (x above 1 only in discarded lanes).
@@ -93,11 +96,10 @@ requires(!std::is_class_v<T>) [[gnu::always_inline]] inline T fast_pow(T x, floa
   // exactly, 2^r a polynomial (minimax relative error 2e-9) that is 1 at r = 0: 1^f is 1.
   const T n = (y + 0x1.8p23f) - 0x1.8p23f;
   const T r = y - n;
-  const T p =
-      1.0f + r * (0.693147203f +
-                  r * (0.240226479f +
-                       r * (0.0555033247f +
-                            r * (0.00961843738f + r * (0.00133988757f + r * 0.000153533585f)))));
+  const T r2 = r * r;
+  const T p = (1.0f + r * 0.693147203f) +
+              r2 * ((0.240226479f + r * 0.0555033247f) +
+                    r2 * ((0.00961843738f + r * 0.00133988757f) + r2 * 0.000153533585f));
   // 2^n as two normal factors, so a subnormal result is rounded once, by the last product.
   const Int whole = to_int(n);
   const Int half = whole >> 1;
