@@ -6,7 +6,6 @@
 // 0.5 to 1, 292 ulps at most for a normal result, 1.3e-7 absolute.
 #pragma once
 
-#include <bit>
 #include <cstdint>
 #include <type_traits>
 
@@ -25,6 +24,12 @@ struct IntsOf<float> {
   using Uint = std::uint32_t;
 };
 
+// std::bit_cast, which the WebAssembly build's libc++ (Emscripten 3.1.6) lacks.
+template <class To, class From>
+[[gnu::always_inline]] inline To bits_as(From from) {
+  return __builtin_bit_cast(To, from);
+}
+
 // mask ? a : b, as bits for vectors. Every helper here is always inlined: the SIMD kernels
 // instantiate them for vector types that another target's kernels share (a vector of 4 floats is
 // one type for SSE2 and SSE4), and no out-of-line copy may be compiled for a kernel's target.
@@ -34,7 +39,7 @@ template <class T, class M>
     return mask ? a : b;
   } else {
     using Int = typename IntsOf<T>::Int;
-    return std::bit_cast<T>(Int((mask & std::bit_cast<Int>(a)) | (~mask & std::bit_cast<Int>(b))));
+    return bits_as<T>(Int((mask & bits_as<Int>(a)) | (~mask & bits_as<Int>(b))));
   }
 }
 
@@ -73,11 +78,11 @@ requires(!std::is_class_v<T>) [[gnu::always_inline]] inline T fast_pow(T x, floa
   using Uint = typename IntsOf<T>::Uint;
   // A subnormal x is scaled into the normal range (exactly) and its exponent corrected after.
   const auto subnormal = x < 0x1p-126f;
-  const Uint bits = std::bit_cast<Uint>(pick(subnormal, x * 0x1p24f, x));
+  const Uint bits = bits_as<Uint>(pick(subnormal, x * 0x1p24f, x));
   // x = 2^e m with m in [sqrt(1/2), sqrt(2)): the exponent field of x / sqrt(1/2), from the bits
   // less sqrt(1/2)'s (unsigned: a negative or NaN lane, later discarded, wraps, as in vectors).
-  const Int e = std::bit_cast<Int>(bits - 0x3f3504f3u) >> 23;
-  const T m = std::bit_cast<T>(Uint(bits - (std::bit_cast<Uint>(e) << 23)));
+  const Int e = bits_as<Int>(bits - 0x3f3504f3u) >> 23;
+  const T m = bits_as<T>(Uint(bits - (bits_as<Uint>(e) << 23)));
   const T exponent = to_float<T>(e) - pick(subnormal, splat<T>(24), splat<T>(0));
   // log2 m = log2((1 + s) / (1 - s)) with s = (m - 1) / (m + 1), |s| <= 0.172: an odd
   // polynomial in s (minimax relative error 7e-10), m - 1 exact. Both polynomials are taken in
@@ -103,8 +108,8 @@ requires(!std::is_class_v<T>) [[gnu::always_inline]] inline T fast_pow(T x, floa
   // 2^n as two normal factors, so a subnormal result is rounded once, by the last product.
   const Int whole = to_int(n);
   const Int half = whole >> 1;
-  const T scale_a = std::bit_cast<T>(Int((half + 127) << 23));
-  const T scale_b = std::bit_cast<T>(Int((whole - half + 127) << 23));
+  const T scale_a = bits_as<T>(Int((half + 127) << 23));
+  const T scale_b = bits_as<T>(Int((whole - half + 127) << 23));
   return pick(x == 0.0f, splat<T>(0), p * scale_a * scale_b);
 }
 
