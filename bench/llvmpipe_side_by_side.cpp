@@ -2,7 +2,9 @@
 // A B A B, with the same thread count for both (LP_NUM_THREADS). Prints the median ms per frame
 // of each and their ratio. Scenes at 1920x1080 with 8 lights (2 directional, 3 point with
 // attenuation 1, 0.05, 0.01, 3 spot with cutoff 30 and exponent 16), shininess 32, depth test
-// and back-face culling on; each in Gouraud and Phong shading. phong keeps its colour image in
+// and back-face culling on; each in Gouraud and Phong shading. The bunny has a second row with
+// fractional exponents (shininess 37.3, spot exponents 5.7: fast_pow, not repeated squaring),
+// which llvmpipe's pow takes at the same cost. phong keeps its colour image in
 // 8 bits as llvmpipe's RGBA8 framebuffer does (--color float: in linear float instead).
 // The textured rows put a 1024 x 1024 picture, trilinear (GL_LINEAR_MIPMAP_LINEAR), on the
 // bunny (uvs from a projection around its vertical axis) and the 1M sphere, modulating.
@@ -36,6 +38,7 @@ struct BenchScene {
   std::string name;
   TriangleMesh mesh;
   CameraView camera;
+  float shininess = 32, spot_exponent = 16;
   bool textured = false;
 };
 
@@ -85,21 +88,23 @@ std::vector<BenchScene> scenes() {
   if (bunny) {
     TriangleMesh m = bunny.value().mesh;
     generate_normals(m, 60);
-    out.push_back({"bunny 70k", m, {{0, 0.5f, 3.6f}, {0, 0, 0}, {0, 1, 0}, 35, 0.1f, 100}});
+    const CameraView camera{{0, 0.5f, 3.6f}, {0, 0, 0}, {0, 1, 0}, 35, 0.1f, 100};
+    out.push_back({"bunny 70k", m, camera});
+    out.push_back({"bunny f 37.3, 5.7", m, camera, 37.3f, 5.7f});
     project_uvs(m);
-    out.push_back(
-        {"textured bunny 70k", m, {{0, 0.5f, 3.6f}, {0, 0, 0}, {0, 1, 0}, 35, 0.1f, 100}, true});
+    out.push_back({"textured bunny 70k", m, camera, 32, 16, true});
   }
-  out.push_back({"textured sphere 1M", make_sphere(1, 1002), front, true});
+  out.push_back({"textured sphere 1M", make_sphere(1, 1002), front, 32, 16, true});
   for (BenchScene& s : out) s.mesh.triangle_materials.assign(s.mesh.triangles.size(), 0);
   return out;
 }
 
-// "sphere 100k" and phong shading -> "sphere_100k_phong".
+// "sphere 100k" and phong shading -> "sphere_100k_phong"; "bunny f 37.3, 5.7" ->
+// "bunny_f_37.3_5.7".
 std::string file_stem(const std::string& scene, ShadingMode mode) {
-  std::string stem = scene;
-  for (char& c : stem)
-    if (c == ' ') c = '_';
+  std::string stem;
+  for (char c : scene)
+    if (c != ',') stem += c == ' ' ? '_' : c;
   return stem + (mode == ShadingMode::phong ? "_phong" : "_gouraud");
 }
 
@@ -170,11 +175,7 @@ int main(int argc, char** argv) {
   Material material;
   material.diffuse = {0.8f, 0.3f, 0.2f};
   material.specular = {0.6f, 0.6f, 0.6f};
-  material.shininess = 32;
-  std::vector<SurfaceMaterial> materials{{material}};
-  std::vector<SurfaceMaterial> textured_materials{
-      {material, VertexColors::ignored, {{bench_picture(), {}, {2, 1}, {0, 0}, "picture"}}}};
-  std::vector<Light> lights = bench::eight_lights();
+  const TextureMap picture{bench_picture(), {}, {2, 1}, {0, 0}, "picture"};
   LightingOptions lighting = profile_options(Profile::opengl);
   std::printf(
       "%dx%d, 8 lights, %d threads each (LP_NUM_THREADS=%d), median of %d frames, phong's colour "
@@ -184,6 +185,12 @@ int main(int argc, char** argv) {
   Renderer ours;
   for (const BenchScene& scene : scenes()) {
     if (scene.name.find(rows) == std::string::npos) continue;
+    material.shininess = scene.shininess;
+    std::vector<SurfaceMaterial> materials{{material}};
+    if (scene.textured) materials[0].maps.diffuse = picture;
+    std::vector<Light> lights = bench::eight_lights();
+    for (Light& l : lights)
+      if (l.type == LightType::spot) l.spot_exponent = scene.spot_exponent;
     for (ShadingMode mode : {ShadingMode::gouraud, ShadingMode::phong}) {
       RenderSettings settings;
       settings.width = width, settings.height = height;
@@ -191,9 +198,7 @@ int main(int argc, char** argv) {
       settings.cull = CullMode::back;
       settings.threads = threads;
       settings.color_format = color;
-      DrawInput input{scene.mesh,   scene.textured ? textured_materials : materials,
-                      lights,       lighting,
-                      scene.camera, settings};
+      DrawInput input{scene.mesh, materials, lights, lighting, scene.camera, settings};
       const Timing t = time_both(ours, gl, input, frames);
       std::printf("%-20s %-8s %10.1f %12.1f %7.2fx\n", scene.name.c_str(),
                   mode == ShadingMode::phong ? "phong" : "gouraud", t.phong_ms, t.llvmpipe_ms,
