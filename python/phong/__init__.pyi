@@ -57,7 +57,8 @@ def explain(scene: SceneArg, x: int, y: int, width: Optional[int] = ...,
 
 def load_mesh(path: Union[str, os.PathLike[str]],
               crease_angle_deg: Optional[float] = ...) -> dict[str, Optional[npt.NDArray[Any]]]:
-    """positions (V, 3), normals (V, 3) or None, indices (T, 3) uint32, colors or None."""
+    """positions (V, 3), normals (V, 3) or None, indices (T, 3) uint32, colors (V, 3) or None,
+    uvs (V, 2) or None."""
 
 def lerp(x1: ArrayLike, x2: ArrayLike, alpha: ArrayLike) -> npt.NDArray[np.float64]:
     """(1 - alpha) x1 + alpha x2, broadcast over all but the last axis."""

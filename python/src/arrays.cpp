@@ -28,18 +28,50 @@ py::array to_array(py::handle value, const std::string& name, const char* dtype)
   }
 }
 
-// a is C-contiguous with n rows of 3.
-template <class T>
+// a is C-contiguous with n rows of Row::kSize.
+template <class T, class Row>
 void copy_rows(const py::array& a, std::size_t n, bool single, const std::string& name,
-               std::vector<Vec3>& out) {
+               std::vector<Row>& out) {
+  constexpr std::size_t k = Row::kSize;
   const T* data = static_cast<const T*>(a.data());
   for (std::size_t i = 0; i < n; ++i) {
-    const T* row = data + 3 * i;
-    if (!std::isfinite(row[0]) || !std::isfinite(row[1]) || !std::isfinite(row[2]))
-      throw py::value_error(name + (single ? "" : "[" + std::to_string(i) + "]") +
-                            ": is not finite");
-    out[i] = Vec3{float(row[0]), float(row[1]), float(row[2])};
+    const T* row = data + k * i;
+    for (std::size_t c = 0; c < k; ++c) {
+      if (!std::isfinite(row[c]))
+        throw py::value_error(name + (single ? "" : "[" + std::to_string(i) + "]") +
+                              ": is not finite");
+      out[i][c] = float(row[c]);
+    }
   }
+}
+
+// Rows of Row::kSize numbers: read_vec3_rows and read_vec2_rows.
+template <class Row>
+std::vector<Row> read_rows(py::handle value, const std::string& name, SingleRow single,
+                           std::optional<std::size_t> rows) {
+  constexpr auto k = py::ssize_t(Row::kSize);
+  const std::string columns = std::to_string(k);
+  py::array a = to_array(value, name, "float64");
+  const std::string expected = single == SingleRow::allowed
+                                   ? "(N, " + columns + ") or (" + columns + ",)"
+                                   : "(N, " + columns + ")";
+  if (!is_float_array(a))
+    throw py::type_error(name + ": expected a float32 or float64 array of shape " + expected +
+                         ", got dtype " + dtype_text(a));
+  bool one = single == SingleRow::allowed && a.ndim() == 1 && a.shape(0) == k;
+  if (!one && !(a.ndim() == 2 && a.shape(1) == k))
+    throw py::value_error(name + ": expected shape " + expected + ", got " + shape_text(a));
+  std::size_t n = one ? 1 : std::size_t(a.shape(0));
+  if (!one && rows && n != *rows)
+    throw py::value_error(name + ": has " + std::to_string(n) + " rows but points has " +
+                          std::to_string(*rows));
+  std::vector<Row> out(n);
+  py::array dense = numpy().attr("ascontiguousarray")(a);
+  if (a.dtype().is(py::dtype::of<float>()))
+    copy_rows<float>(dense, n, one, name, out);
+  else
+    copy_rows<double>(dense, n, one, name, out);
+  return out;
 }
 
 }  // namespace
@@ -52,25 +84,12 @@ std::string shape_text(const py::array& a) {
 
 std::vector<Vec3> read_vec3_rows(py::handle value, const std::string& name, SingleRow single,
                                  std::optional<std::size_t> rows) {
-  py::array a = to_array(value, name, "float64");
-  const char* expected = single == SingleRow::allowed ? "(N, 3) or (3,)" : "(N, 3)";
-  if (!is_float_array(a))
-    throw py::type_error(name + ": expected a float32 or float64 array of shape " + expected +
-                         ", got dtype " + dtype_text(a));
-  bool one = single == SingleRow::allowed && a.ndim() == 1 && a.shape(0) == 3;
-  if (!one && !(a.ndim() == 2 && a.shape(1) == 3))
-    throw py::value_error(name + ": expected shape " + expected + ", got " + shape_text(a));
-  std::size_t n = one ? 1 : std::size_t(a.shape(0));
-  if (!one && rows && n != *rows)
-    throw py::value_error(name + ": has " + std::to_string(n) + " rows but points has " +
-                          std::to_string(*rows));
-  std::vector<Vec3> out(n);
-  py::array dense = numpy().attr("ascontiguousarray")(a);
-  if (a.dtype().is(py::dtype::of<float>()))
-    copy_rows<float>(dense, n, one, name, out);
-  else
-    copy_rows<double>(dense, n, one, name, out);
-  return out;
+  return read_rows<Vec3>(value, name, single, rows);
+}
+
+std::vector<Vec2> read_vec2_rows(py::handle value, const std::string& name,
+                                 std::optional<std::size_t> rows) {
+  return read_rows<Vec2>(value, name, SingleRow::refused, rows);
 }
 
 std::vector<std::array<std::uint32_t, 3>> read_index_rows(py::handle value,

@@ -24,6 +24,10 @@ enum class SingleRow { refused, allowed };  // allowed: (3,) is one row for ever
 std::vector<Vec3> read_vec3_rows(py::handle value, const std::string& name, SingleRow single,
                                  std::optional<std::size_t> rows = std::nullopt);
 
+// Rows of 2 numbers (texture coordinates) from a float32/float64 array of shape (N, 2).
+std::vector<Vec2> read_vec2_rows(py::handle value, const std::string& name,
+                                 std::optional<std::size_t> rows = std::nullopt);
+
 // Index triples from an integer array of shape (T, 3), each in [0, 2^32).
 std::vector<std::array<std::uint32_t, 3>> read_index_rows(py::handle value,
                                                           const std::string& name);

@@ -14,8 +14,8 @@ namespace {
 
 template <class T>
 py::object rows_array(const std::vector<T>& rows) {
-  static_assert(sizeof(T) == 3 * sizeof(float), "packed rows of three floats");
-  py::array_t<float> out = new_float_array({py::ssize_t(rows.size()), 3});
+  static_assert(sizeof(T) == T::kSize * sizeof(float), "packed rows of floats");
+  py::array_t<float> out = new_float_array({py::ssize_t(rows.size()), py::ssize_t(T::kSize)});
   if (!rows.empty()) std::memcpy(out.mutable_data(), rows.data(), rows.size() * sizeof(T));
   return out;
 }
@@ -46,6 +46,7 @@ py::dict load_mesh_arrays(py::handle path_arg, std::optional<float> crease_angle
                 mesh.triangles.size() * 3 * sizeof(std::uint32_t));
   out["indices"] = indices;
   out["colors"] = mesh.colors.empty() ? py::none() : rows_array(mesh.colors);
+  out["uvs"] = mesh.uvs.empty() ? py::none() : rows_array(mesh.uvs);
   return out;
 }
 
@@ -64,10 +65,13 @@ normals    (V, 3) float32, unit; a file without normals gets them generated as a
            None if the file has none and crease_angle_deg is None
 indices    (T, 3) uint32, counter-clockwise triangles
 colors     (V, 3) float32 per-vertex colours, or None
+uvs        (V, 2) float32 texture coordinates (s, t), (0, 0) the image's bottom-left corner
+           (OBJ vt, PLY u v), or None
 
 The dict is what a scene object's "mesh" may be instead of a file name:
-``{"objects": [{"mesh": phong.load_mesh("bunny.obj"), "material": "red"}]}``. The file's
-own (MTL) materials are not part of it. Raises phong.InputError with the loader's message
+``{"objects": [{"mesh": phong.load_mesh("bunny.obj"), "material": "red"}]}``; a scene
+material's "diffuse_map" is sampled at its uvs. The file's own (MTL) materials, and their
+maps, are not part of it. Raises phong.InputError with the loader's message
 ("file:line:column: reason").)doc");
 }
 

@@ -21,13 +21,14 @@ std::shared_ptr<TriangleMesh> read_mesh_arrays(py::handle value, const std::stri
   if (!py::isinstance<py::dict>(value))
     throw py::type_error(name +
                          ": expected a file name or a dict with positions, indices and "
-                         "optional normals and colors");
+                         "optional normals, colors and uvs");
   auto d = py::reinterpret_borrow<py::dict>(value);
   for (auto item : d) {
     std::string key = py::str(item.first).cast<std::string>();
-    if (key != "positions" && key != "indices" && key != "normals" && key != "colors")
+    if (key != "positions" && key != "indices" && key != "normals" && key != "colors" &&
+        key != "uvs")
       throw py::value_error(name + ": unknown key \"" + key +
-                            "\" (expected positions, indices, normals, colors)");
+                            "\" (expected positions, indices, normals, colors, uvs)");
   }
   if (!d.contains("positions") || !d.contains("indices"))
     throw py::value_error(name + ": needs \"positions\" (V, 3) and \"indices\" (T, 3)");
@@ -42,6 +43,8 @@ std::shared_ptr<TriangleMesh> read_mesh_arrays(py::handle value, const std::stri
     auto colors = read_vec3_rows(d["colors"], name + "['colors']", SingleRow::refused, vertices);
     for (const Vec3& c : colors) mesh->colors.push_back({c.x, c.y, c.z});
   }
+  if (d.contains("uvs") && !d["uvs"].is_none())
+    mesh->uvs = read_vec2_rows(d["uvs"], name + "['uvs']", vertices);
   return mesh;
 }
 

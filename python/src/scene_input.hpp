@@ -1,8 +1,8 @@
 // The `scene` argument of every function: None (the built-in scene), a path to a scene file, or
 // a dict in the scene-file format. A dict is written out as JSON text and parsed by the library,
 // so its errors are the command line's, with JSON pointers ("scene /lights/0/cutoff_deg: ...").
-// An object's "mesh" may be a dict of arrays (positions, indices, optional normals and colors,
-// as load_mesh returns them) instead of a file name.
+// An object's "mesh" may be a dict of arrays (positions, indices, optional normals, colors and
+// uvs, as load_mesh returns them) instead of a file name.
 #pragma once
 
 #include "phong/scene/scene.hpp"

@@ -146,3 +146,107 @@ def test_a_hand_made_mesh_gets_generated_normals_and_its_material():
     assert explained["covered"] and explained["material"] == "floor"
     np.testing.assert_allclose(explained["normal"], [0, 1, 0], atol=1e-6)
     assert explained["object_source"] == "arrays"
+
+
+def write_png(path, rows):
+    """An 8-bit RGB PNG of rows (H, W, 3) uint8, top row first, written with zlib alone so the
+    test does not read its input through the code it tests."""
+    import struct
+    import zlib
+    rows = np.asarray(rows, np.uint8)
+    height, width, _ = rows.shape
+    raw = b"".join(b"\0" + rows[y].tobytes() for y in range(height))  # filter type 0 per row
+
+    def chunk(kind, data):
+        return (struct.pack(">I", len(data)) + kind + data
+                + struct.pack(">I", zlib.crc32(kind + data) & 0xffffffff))
+    path.write_bytes(b"\x89PNG\r\n\x1a\n"
+                     + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0))
+                     + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
+    return path
+
+
+def checker_png(tmp_path, name="checker.png"):
+    """An 8x8 checkerboard of two colours, 2x2 texels a square."""
+    a, b = [230, 200, 40], [30, 60, 200]
+    rows = [[a if (x // 2 + y // 2) % 2 == 0 else b for x in range(8)] for y in range(8)]
+    return write_png(tmp_path / name, rows)
+
+
+def textured_scene(image):
+    scene = json.loads(json.dumps(SCENE))
+    scene["materials"]["floor"]["diffuse_map"] = {"image": str(image), "filter": "nearest",
+                                                  "scale": [3, 3]}
+    scene["materials"]["red"]["diffuse_map"] = str(image)
+    return scene
+
+
+def test_a_textured_scene_equals_the_command_lines_exr(tmp_path):
+    scene = textured_scene(checker_png(tmp_path))
+    path = write_scene(tmp_path, scene)
+    run_cli("render", path, "-q", "-o", tmp_path / "cli.exr")
+    image = phong.render(scene)
+    assert_equals_exr(image, tmp_path / "cli.exr", tmp_path)
+    # The map shows: the floor under the checker's two colours is no longer one grey.
+    plain = phong.render(SCENE)
+    changed = (image != plain).any(axis=2)
+    assert changed.mean() > 0.5, "the texture changed few pixels"
+    floor = image[56:64, :, :]
+    assert (floor[..., 2] > floor[..., 0]).any() and (floor[..., 0] > floor[..., 2]).any()
+    explained = phong.explain(scene, 48, 60)
+    assert explained["material"] == "floor"
+    assert explained["diffuse_map"]["image"].endswith("checker.png")
+
+
+def test_a_map_whose_image_is_missing_warns_and_keeps_the_colour(tmp_path):
+    missing = tmp_path / "nowhere.png"
+    scene = json.loads(json.dumps(SCENE))
+    scene["materials"]["floor"]["diffuse_map"] = str(missing)
+    with pytest.warns(UserWarning, match="nowhere.png"):
+        image = phong.render(scene)
+    np.testing.assert_array_equal(image, phong.render(SCENE))
+
+
+QUAD_OBJ = """v -2 0 2
+v 2 0 2
+v 2 0 -2
+v -2 0 -2
+vt 0 0
+vt 1 0
+vt 1 1
+vt 0 1
+f 1/1 2/2 3/3 4/4
+"""
+
+
+def test_load_mesh_returns_the_uvs_and_arrays_take_them(tmp_path):
+    model = tmp_path / "quad.obj"
+    model.write_text(QUAD_OBJ)
+    mesh = phong.load_mesh(model)
+    assert mesh["uvs"].dtype == np.float32 and mesh["uvs"].shape == (len(mesh["positions"]), 2)
+    # Each vertex keeps its own (s, t): the corner at x = 2, z = -2 is (1, 1).
+    corner = np.flatnonzero((mesh["positions"][:, 0] == 2) & (mesh["positions"][:, 2] == -2))
+    np.testing.assert_array_equal(mesh["uvs"][corner], [[1, 1]] * len(corner))
+    assert phong.load_mesh(BUNNY)["uvs"] is None
+    # A textured material on the arrays samples at their uvs, as on the file.
+    scene = textured_scene(checker_png(tmp_path))
+    from_file = dict(scene, objects=[{"mesh": str(model), "material": "floor"}])
+    from_arrays = dict(scene, objects=[{"mesh": mesh, "material": "floor"}])
+    image = phong.render(from_arrays)
+    np.testing.assert_array_equal(image, phong.render(from_file))
+    without_uvs = dict(mesh, uvs=None)
+    untextured = phong.render(dict(scene, objects=[{"mesh": without_uvs, "material": "floor"}]))
+    assert (image != untextured).any(), "the uvs changed nothing"
+
+
+def test_uvs_of_the_wrong_shape_are_refused():
+    quad = {"positions": np.zeros((3, 3), np.float32), "indices": np.array([[0, 1, 2]]),
+            "uvs": np.zeros((3, 3), np.float32)}
+    with pytest.raises(ValueError, match=r"\['uvs'\]: expected shape \(N, 2\), got \(3, 3\)"):
+        phong.render(dict(SCENE, objects=[{"mesh": quad}]))
+    quad["uvs"] = np.zeros((2, 2), np.float32)
+    with pytest.raises(ValueError, match=r"\['uvs'\]: has 2 rows"):
+        phong.render(dict(SCENE, objects=[{"mesh": quad}]))
+    quad["uvs"] = np.array([[0, 0], [1, 0], [np.nan, 1]], np.float32)
+    with pytest.raises(ValueError, match=r"\['uvs'\]\[2\]: is not finite"):
+        phong.render(dict(SCENE, objects=[{"mesh": quad}]))
