@@ -116,6 +116,18 @@ class LabBinding {
 
   void forget_world() { lab_.forget_world(); }
 
+  // An image the page decoded for the texture maps: rgba is a Uint8Array (embind's std::string
+  // takes its bytes), width x height RGBA8 pixels, top row first. {"value": null} or the error.
+  std::string add_image(const std::string& file_name, int width, int height,
+                        const std::string& rgba) {
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(rgba.data());
+    if (auto e = lab_.add_image(file_name, width, height, {bytes, rgba.size()}))
+      return error_envelope(e->message);
+    return value_envelope("null");
+  }
+  void clear_images() { lab_.clear_images(); }
+  int image_count() const { return int(lab_.image_count()); }
+
   // What render() would say of these overrides, without drawing: {"value": null} or the error.
   std::string check(const std::string& overrides) const {
     auto o = read_overrides(overrides);
@@ -203,6 +215,9 @@ EMSCRIPTEN_BINDINGS(phong_lab) {
       .constructor<>()
       .function("setScene", &LabBinding::set_scene)
       .function("forgetWorld", &LabBinding::forget_world)
+      .function("addImage", &LabBinding::add_image)
+      .function("clearImages", &LabBinding::clear_images)
+      .function("imageCount", &LabBinding::image_count)
       .function("check", &LabBinding::check)
       .function("render", &LabBinding::render)
       .function("viewPixels", &LabBinding::view_pixels)

@@ -70,14 +70,32 @@ Result<std::vector<std::string>> Lab::set_scene(const std::string& scene_json,
     frame.value().world = std::move(frame_->world);
     frame.value().scene.objects = std::move(objects);
     frame_ = std::move(frame).value();
+    // The world's warnings hold for as long as it is drawn (a map without its image).
+    for (const std::string& w : frame_->world.warnings) warnings.push_back(w);
     return warnings;
   }
-  auto frame = prepare_scene(std::move(scene).value(), OutputKind::fixed_point, kPageLimits);
+  // The model files kept while the maps are resolved: each is read once for both steps.
+  MeshFiles files;
+  auto frame =
+      prepare_scene(std::move(scene).value(), OutputKind::fixed_point, kPageLimits, &files);
   if (!frame) return frame.error();
+  attach_dropped_images(frame.value().scene, kPageLimits, files, images_, frame.value().world);
   for (const std::string& w : frame.value().world.warnings) warnings.push_back(w);
   frame_ = std::move(frame).value();
   world_key_ = key;
   return warnings;
+}
+
+std::optional<Error> Lab::add_image(const std::string& file_name, int width, int height,
+                                    std::span<const std::uint8_t> rgba_top_first) {
+  if (auto e = images_.add(file_name, width, height, rgba_top_first)) return e;
+  forget_world();
+  return std::nullopt;
+}
+
+void Lab::clear_images() {
+  images_.clear();
+  forget_world();
 }
 
 const RenderOutput& Lab::draw(const ImageSettings& image, ShadingMode shading, AovSelection aovs) {

@@ -3,6 +3,7 @@
 // bindings (bindings.cpp) only pass text and bytes to JavaScript.
 #pragma once
 
+#include "dropped_images.hpp"
 #include "phong/frontend/prepared_scene.hpp"
 #include "phong/frontend/render_overrides.hpp"
 #include "phong/raster/render.hpp"
@@ -10,6 +11,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -41,12 +43,20 @@ class Lab {
 
   // A scene in the scene-file format; models it names are read relative to model_dir. On an
   // error the previous scene stays. The world is rebuilt only when objects or materials changed,
-  // so moving the camera or a light costs no tessellation. Returns the loader's warnings.
+  // so moving the camera or a light costs no tessellation. Returns the loader's warnings and the
+  // world's (which hold while it is drawn).
   // `name` is what messages call the text ("scene.json", the opened file's name).
   Result<std::vector<std::string>> set_scene(const std::string& scene_json,
                                              const std::string& name);
   // After a model file is (re)written: the next set_scene rebuilds the world.
   void forget_world() { world_key_.clear(); }
+
+  // Images for the texture maps of the models and scenes set next, by file name (the world is
+  // rebuilt at the next set_scene): dropped_images.hpp.
+  std::optional<Error> add_image(const std::string& file_name, int width, int height,
+                                 std::span<const std::uint8_t> rgba_top_first);
+  void clear_images();
+  std::size_t image_count() const { return images_.size(); }
 
   // The check render() makes of its overrides, against the current scene: the library's
   // (apply_render_overrides) with kPageSceneLimits.
@@ -81,6 +91,7 @@ class Lab {
   const RenderOutput& draw(const ImageSettings& image, ShadingMode shading, AovSelection aovs);
 
   std::optional<PreparedScene> frame_;
+  DroppedImages images_;
   std::string world_key_;  // the objects and materials the world was built from
   Renderer renderer_;
   RenderStats stats_;

@@ -220,6 +220,89 @@ class PhongLabPage(unittest.TestCase):
             f.write(d.execute_script("return phongLab.savedSceneText()"))
         self.assert_matches_cli(rgba, w, h, [os.path.join(folder, "scene.json")], "wuson")
 
+    # The spider of assimp-testmodels: an OBJ, its MTL (five materials, each with a map_Kd
+    # written with Windows separators, ".\\SpiderTex.jpg") and the five JPEGs.
+    SPIDER_IMAGES = ["wal67ar_small.jpg", "wal69ar_small.jpg", "SpiderTex.jpg", "drkwood2.jpg",
+                     "engineflare1.jpg"]
+
+    def spider_files(self, images):
+        folder = os.path.join(ARGS.assimp_models, "OBJ")
+        files = [os.path.join(folder, n) for n in ["spider.obj", "spider.mtl"] + images]
+        if not all(os.path.exists(f) for f in files):
+            self.skipTest("the spider of assimp-testmodels is not installed")
+        return files
+
+    def open_files(self, files, status):
+        d = self.driver
+        d.execute_script("document.getElementById('status').textContent = ''")  # not the last open's
+        d.find_element(By.ID, "model-file").send_keys("\n".join(files))
+        WebDriverWait(d, 60).until(lambda drv: status in drv.find_element(By.ID, "status").text
+                                   or self.error_text())
+        self.assertEqual(self.error_text(), "")
+
+    def warnings_shown(self):
+        return [li.text for li in self.driver.find_elements(By.CSS_SELECTOR, "#warnings li")]
+
+    def cli_beside(self, files, name):
+        """The page's saved scene beside links to the files, as `phong render` reads them."""
+        folder = tempfile.mkdtemp(prefix="phong-lab-%s-" % name)
+        for f in files:
+            os.symlink(f, os.path.join(folder, os.path.basename(f)))
+        with open(os.path.join(folder, "scene.json"), "w") as f:
+            f.write(self.driver.execute_script("return phongLab.savedSceneText()"))
+        return os.path.join(folder, "scene.json")
+
+    def test_an_obj_dropped_with_its_mtl_and_images_is_drawn_textured(self):
+        d = self.driver
+        files = self.spider_files(self.SPIDER_IMAGES)
+        self.open_files(files, "Opened spider.obj")
+        # The loader's own warning (the spider's normals are generated) stays; none of a map.
+        self.assertEqual([w for w in self.warnings_shown() if "image" in w or "texture" in w], [])
+        w, h, rgba = ps.page_render(d, width=SIZE[0], height=SIZE[1])
+        scene = self.cli_beside(files, "spider")
+        share = self.assert_matches_cli(rgba, w, h, [scene], "spider")
+        _, _, cli_rgb = ps.read_png_rgb(self.out("spider.cli.png"))
+        rgb = ps.rgba_to_rgb(rgba)
+        same = sum(1 for i in range(0, len(rgb), 3) if rgb[i:i + 3] == cli_rgb[i:i + 3])
+        print("\n  textured spider: %.4f of pixels within 1/255 of `phong render`, %.4f identical"
+              % (share, same / (w * h)))
+        # The same model without its images: the materials' own colours, a different picture.
+        self.open_files(files[:2], "Opened spider.obj")
+        _, _, plain = ps.page_render(d)
+        plain_rgb = ps.rgba_to_rgb(plain)
+        changed = sum(1 for i in range(0, len(rgb), 3) if rgb[i:i + 3] != plain_rgb[i:i + 3])
+        self.assertGreater(changed / (w * h), 0.05, "the textures changed almost nothing")
+
+    def test_a_map_whose_image_was_not_opened_is_a_warning_naming_its_line(self):
+        d = self.driver
+        files = self.spider_files([n for n in self.SPIDER_IMAGES if n != "SpiderTex.jpg"])
+        self.open_files(files, "Opened spider.obj")
+        with open(files[1]) as f:
+            line = next(i for i, text in enumerate(f, 1) if "SpiderTex.jpg" in text)
+        warnings = [w for w in self.warnings_shown() if "image" in w or "texture" in w]
+        self.assertEqual(len(warnings), 1, warnings)
+        self.assertIn("spider.mtl:%d" % line, warnings[0])
+        self.assertIn("SpiderTex.jpg", warnings[0])
+        self.assertTrue(d.find_element(By.ID, "warnings").is_displayed())
+        # That material keeps its own colour, as the command line draws it without the file
+        # (which warns of the same line).
+        w, h, rgba = ps.page_render(d, width=SIZE[0], height=SIZE[1])
+        scene = self.cli_beside(files, "spider-missing")
+        r = ps.run_cli(ARGS.phong, "render", scene, "--size", "%dx%d" % (w, h),
+                       "-o", self.out("spider-missing.cli.png"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("spider.mtl:%d" % line, r.stderr)
+        _, _, cli_rgb = ps.read_png_rgb(self.out("spider-missing.cli.png"))
+        self.assertGreaterEqual(ps.share_within_one(ps.rgba_to_rgb(rgba), cli_rgb), 0.999)
+        # The image opened alone afterwards: the warning goes, and the map is drawn.
+        spider_tex = os.path.join(os.path.dirname(files[0]), "SpiderTex.jpg")
+        self.open_files([spider_tex], "Opened 1 image")
+        self.assertEqual([w for w in self.warnings_shown() if "image" in w], [])
+        _, _, textured = ps.page_render(d)
+        self.assertNotEqual(textured, rgba)
+        self.assert_matches_cli(textured, w, h, [self.cli_beside(self.spider_files(self.SPIDER_IMAGES), "spider-late")],
+                                "spider-late")
+
     def test_a_malformed_obj_shows_its_error_and_keeps_the_scene(self):
         d = self.driver
         _, _, before = ps.page_render(d)

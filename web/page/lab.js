@@ -40,6 +40,14 @@
     box.hidden = false;
   }
   function clearError() { $('error').hidden = true; $('error').textContent = ''; }
+  // The library's warnings for the scene drawn (a texture map whose image was not opened, an
+  // MTL statement not applied, ...), one a line, until the next scene replaces them.
+  function showWarnings(warnings) {
+    const box = $('warnings');
+    box.textContent = '';
+    for (const w of warnings) box.append(el('li', { textContent: w }));
+    box.hidden = !warnings.length;
+  }
   function setStatus(text) { $('status').textContent = text; }
 
   // ---------------------------------------------------------------- the scene
@@ -71,7 +79,8 @@
     state.lightOn = lightOn.slice();
     state.committed = { scene: JSON.stringify(scene), lightOn: lightOn.slice() };
     clearError();
-    if (result.warnings.length) setStatus('Loaded with warnings: ' + result.warnings.join('; '));
+    showWarnings(result.warnings);
+    if (result.warnings.length) setStatus(`Loaded with ${result.warnings.length} warning(s), listed below.`);
     updateRulesInForce();
     scheduleRender();
     return result;
@@ -713,7 +722,14 @@
       drop.classList.remove('dropping');
       const files = [...e.dataTransfer.files];
       const scene = files.find((f) => /\.json$/i.test(f.name));
-      if (scene) await openSceneFile(scene); else await openModelFiles(files);
+      if (scene) {
+        // The images its materials' diffuse_map name may come with it.
+        if (files.some((f) => imagePattern.test(f.name))) lab.clearImages();
+        const problems = await addImages(files);
+        if (await openSceneFile(scene) && problems.length) showWarnings(problems.concat(warningsShown()));
+      } else {
+        await openModelFiles(files);
+      }
     });
   }
 
@@ -735,13 +751,55 @@
     return true;
   }
 
+  // Images for texture maps: the browser decodes them (what it can show, it can decode) to
+  // RGBA8 rows, top row first, and hands the bytes to the library, which matches them to the
+  // maps by file name and says which maps found no image. Returns the images it could not
+  // decode, as warnings.
+  const imagePattern = /\.(png|jpe?g|gif|webp|bmp)$/i;
+  async function decodeImage(file) {
+    // No colour-space conversion and no premultiplication: the file's own 8-bit values, as the
+    // command line's decoders give them (a canvas keeps premultiplied pixels, exact where
+    // alpha is 255).
+    const bitmap = await createImageBitmap(file, { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
+    const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+    const ctx = canvas.getContext('2d', { willReadFrequently: true });
+    ctx.drawImage(bitmap, 0, 0);
+    bitmap.close();
+    return ctx.getImageData(0, 0, canvas.width, canvas.height);
+  }
+  async function addImages(files) {
+    const problems = [];
+    for (const f of files.filter((f) => imagePattern.test(f.name))) {
+      let image;
+      try {
+        image = await decodeImage(f);
+      } catch (e) {
+        problems.push(`${f.name}: the browser could not decode this image (${e.message})`);
+        continue;
+      }
+      try { unwrap(lab.addImage(f.name, image.width, image.height, image.data)); } catch (e) { problems.push(e.message); }
+    }
+    return problems;
+  }
+
   // Model files go into the module's file system (/models), where scene files' "mesh" paths
-  // are read; a model and its MTL are opened together.
+  // are read; a model, its MTL and the images its maps name are opened together. A model
+  // replaces the images of the one before; images opened alone are added to them, for the
+  // model drawn.
   async function openModelFiles(files) {
     const models = files.filter((f) => /\.(obj|ply|stl)$/i.test(f.name));
-    if (!models.length) { showError('Open an .obj (with its .mtl), .ply or .stl file.'); return false; }
+    const images = files.filter((f) => imagePattern.test(f.name));
+    if (!models.length && images.length && state.committed) {
+      const problems = await addImages(images);
+      try { commit(); } catch (e) { return false; }
+      const warnings = problems.concat(warningsShown());
+      showWarnings(warnings);
+      setStatus(`Opened ${images.length} image(s)${warnings.length ? `, with ${warnings.length} warning(s), listed below` : ''}.`);
+      return true;
+    }
+    if (!models.length) { showError('Open an .obj (with its .mtl and images), .ply or .stl file.'); return false; }
     const dir = module.modelDir();
-    for (const f of files) {
+    for (const f of files.filter((f) => !imagePattern.test(f.name))) {
       const name = f.name.replace(/[\/\\]/g, '_');
       module.FS.writeFile(dir + '/' + name, new Uint8Array(await f.arrayBuffer()));
     }
@@ -754,10 +812,16 @@
       showError(e.message);
       return false;
     }
+    // Only a model that loads replaces the images (the scene drawn keeps its own otherwise).
+    lab.clearImages();
+    const problems = await addImages(images);
     try { setSceneObject(scene, model); } catch (e) { return false; }
-    setStatus(`Opened ${model}.`);
+    const warnings = problems.concat(warningsShown());
+    showWarnings(warnings);
+    setStatus(`Opened ${model}${warnings.length ? `, with ${warnings.length} warning(s), listed below` : ''}.`);
     return true;
   }
+  function warningsShown() { return [...$('warnings').children].map((li) => li.textContent); }
 
   // ---------------------------------------------------------------- window.phongLab
   let resolveReady, rejectReady;
