@@ -13,10 +13,12 @@ import json
 import math
 import re
 import os
+import struct
 import sys
 import tempfile
 import time
 import unittest
+import zlib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import page_session as ps  # noqa: E402
@@ -28,6 +30,20 @@ from selenium.webdriver.support.ui import Select, WebDriverWait  # noqa: E402
 
 ARGS = None
 SIZE = (640, 360)
+
+
+def write_checker_png(path):
+    """A 16x16 RGB PNG, 4x4 texels a square of two colours, written with zlib alone."""
+    a, b = bytes([230, 200, 40]), bytes([30, 60, 200])
+    rows = b"".join(b"\0" + b"".join(a if (x // 4 + y // 4) % 2 == 0 else b for x in range(16))
+                    for y in range(16))
+
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+    with open(path, "wb") as f:
+        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 16, 16, 8, 2, 0, 0, 0))
+                + chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
+    return path
 
 
 def numbers_close(a, b, tol, path="$"):
@@ -302,6 +318,32 @@ class PhongLabPage(unittest.TestCase):
         self.assertNotEqual(textured, rgba)
         self.assert_matches_cli(textured, w, h, [self.cli_beside(self.spider_files(self.SPIDER_IMAGES), "spider-late")],
                                 "spider-late")
+
+    def test_an_image_opened_alone_serves_a_scene_materials_diffuse_map(self):
+        # A PNG (decoded by the browser, where the command line uses libpng) named in another
+        # letter case than the file, on every material of the built-in scene.
+        d = self.driver
+        folder = tempfile.mkdtemp(prefix="phong-lab-checker-")
+        png = write_checker_png(os.path.join(folder, "Checker.PNG"))
+        self.open_files([png], "Opened 1 image")
+        d.execute_script(
+            "const s = phongLab.scene();"
+            "for (const m of Object.values(s.materials))"
+            "  m.diffuse_map = {image: 'checker.png', filter: 'nearest', scale: [4, 4]};"
+            "phongLab.setScene(s);")
+        self.assertEqual([w for w in self.warnings_shown() if "image" in w or "texture" in w], [])
+        w, h, rgba = ps.page_render(d, width=SIZE[0], height=SIZE[1])
+        os.symlink(png, os.path.join(folder, "checker.png"))
+        scene = os.path.join(folder, "scene.json")
+        with open(scene, "w") as f:
+            f.write(d.execute_script("return phongLab.savedSceneText()"))
+        self.assert_matches_cli(rgba, w, h, [scene], "checker")
+        d.execute_script(
+            "const s = phongLab.scene();"
+            "for (const m of Object.values(s.materials)) delete m.diffuse_map;"
+            "phongLab.setScene(s);")
+        _, _, plain = ps.page_render(d)
+        self.assertNotEqual(plain, rgba, "the map changed nothing")
 
     def test_a_malformed_obj_shows_its_error_and_keeps_the_scene(self):
         d = self.driver
