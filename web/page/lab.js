@@ -79,8 +79,12 @@
     state.lightOn = lightOn.slice();
     state.committed = { scene: JSON.stringify(scene), lightOn: lightOn.slice() };
     clearError();
-    showWarnings(result.warnings);
-    if (result.warnings.length) setStatus(`Loaded with ${result.warnings.length} warning(s), listed below.`);
+    // Every edit commits (a drag many times a second): the list and the status change only
+    // when the warnings do.
+    if (result.warnings.join('\n') !== warningsShown().join('\n')) {
+      showWarnings(result.warnings);
+      if (result.warnings.length) setStatus(`Loaded with ${result.warnings.length} warning(s), listed below.`);
+    }
     updateRulesInForce();
     scheduleRender();
     return result;
@@ -723,8 +727,8 @@
       const files = [...e.dataTransfer.files];
       const scene = files.find((f) => /\.json$/i.test(f.name));
       if (scene) {
-        // The images its materials' diffuse_map name may come with it.
-        if (files.some((f) => imagePattern.test(f.name))) lab.clearImages();
+        // The images its materials' diffuse_map name may come with it: added to those opened
+        // before (by name), so a scene the library refuses leaves the one drawn as it was.
         const problems = await addImages(files);
         if (await openSceneFile(scene) && problems.length) showWarnings(problems.concat(warningsShown()));
       } else {
