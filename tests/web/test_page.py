@@ -256,6 +256,25 @@ class PhongLabPage(unittest.TestCase):
                                    or self.error_text())
         self.assertEqual(self.error_text(), "")
 
+    def drop_files(self, files, status):
+        """Drops the files on the image as a user does: File objects from a file input of the
+        test's own (no handler of the page's), in a DataTransfer, on the viewer's drop handler."""
+        d = self.driver
+        d.execute_script(
+            "const i = document.createElement('input'); i.type = 'file'; i.multiple = true;"
+            "i.id = 'test-drop-source'; i.hidden = true; document.body.append(i);"
+            "document.getElementById('status').textContent = '';")
+        d.find_element(By.ID, "test-drop-source").send_keys("\n".join(files))
+        d.execute_script(
+            "const dt = new DataTransfer();"
+            "for (const f of document.getElementById('test-drop-source').files) dt.items.add(f);"
+            "document.getElementById('viewer').dispatchEvent("
+            "  new DragEvent('drop', {dataTransfer: dt, bubbles: true, cancelable: true}));"
+            "document.getElementById('test-drop-source').remove();")
+        WebDriverWait(d, 60).until(lambda drv: status in drv.find_element(By.ID, "status").text
+                                   or self.error_text())
+        self.assertEqual(self.error_text(), "")
+
     def warnings_shown(self):
         return [li.text for li in self.driver.find_elements(By.CSS_SELECTOR, "#warnings li")]
 
@@ -271,7 +290,7 @@ class PhongLabPage(unittest.TestCase):
     def test_an_obj_dropped_with_its_mtl_and_images_is_drawn_textured(self):
         d = self.driver
         files = self.spider_files(self.SPIDER_IMAGES)
-        self.open_files(files, "Opened spider.obj")
+        self.drop_files(files, "Opened spider.obj")
         # The loader's own warning (the spider's normals are generated) stays; none of a map.
         self.assertEqual([w for w in self.warnings_shown() if "image" in w or "texture" in w], [])
         w, h, rgba = ps.page_render(d, width=SIZE[0], height=SIZE[1])
@@ -282,6 +301,26 @@ class PhongLabPage(unittest.TestCase):
         same = sum(1 for i in range(0, len(rgb), 3) if rgb[i:i + 3] == cli_rgb[i:i + 3])
         print("\n  textured spider: %.4f of pixels within 1/255 of `phong render`, %.4f identical"
               % (share, same / (w * h)))
+        # The probe on textured pixels: the command line's texture coordinates, level of detail
+        # and texel (the page names the map's image by its file alone and the model by its path
+        # in the module's file system; the command line by their paths).
+        bg = rgb[:3]
+        probed = 0
+        for y in range(40, h, 37):
+            for x in range(20, w, 41):
+                if rgb[3 * (y * w + x):3 * (y * w + x) + 3] == bg:
+                    continue
+                page = d.execute_script("return phongLab.explain(%d, %d)" % (x, y))
+                if not page.get("diffuse_map"):
+                    continue
+                cli = json.loads(self.cli("explain", scene, str(x), str(y), "--size", "%dx%d" % SIZE, "--json"))
+                self.assertEqual(os.path.basename(cli["diffuse_map"]["image"]), page["diffuse_map"]["image"])
+                cli["diffuse_map"]["image"] = page["diffuse_map"]["image"]
+                self.assertEqual(os.path.basename(cli["object_source"]), os.path.basename(page["object_source"]))
+                cli["object_source"] = page["object_source"]
+                self.assertIsNone(numbers_close(page, cli, 1e-5), (x, y))
+                probed += 1
+        self.assertGreater(probed, 5, "too few textured pixels probed")
         # The same model without its images: the materials' own colours, a different picture.
         self.open_files(files[:2], "Opened spider.obj")
         _, _, plain = ps.page_render(d)
