@@ -384,6 +384,21 @@ class PhongLabPage(unittest.TestCase):
         _, _, plain = ps.page_render(d)
         self.assertNotEqual(plain, rgba, "the map changed nothing")
 
+    def test_a_scene_file_dropped_with_its_image_is_drawn_textured(self):
+        d = self.driver
+        folder = tempfile.mkdtemp(prefix="phong-lab-scene-image-")
+        png = write_checker_png(os.path.join(folder, "checker.png"))
+        scene = d.execute_script("return phongLab.scene()")
+        for m in scene["materials"].values():
+            m["diffuse_map"] = {"image": "checker.png", "scale": [3, 3]}
+        path = os.path.join(folder, "textured.json")
+        with open(path, "w") as f:
+            json.dump(scene, f)
+        self.drop_files([path, png], "Opened textured.json")
+        self.assertEqual([w for w in self.warnings_shown() if "image" in w or "texture" in w], [])
+        w, h, rgba = ps.page_render(d, width=SIZE[0], height=SIZE[1])
+        self.assert_matches_cli(rgba, w, h, [path], "scene-image")
+
     def test_a_malformed_obj_shows_its_error_and_keeps_the_scene(self):
         d = self.driver
         _, _, before = ps.page_render(d)
