@@ -3,11 +3,17 @@
 #include <gtest/gtest.h>
 #include <png.h>
 #include <zlib.h>
+// jpeglib.h needs size_t and FILE declared before it.
+#include <cstddef>
+#include <cstdio>
+
+#include <jpeglib.h>
 
 #include <array>
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <thread>
 
 namespace phong {
 namespace {
@@ -38,6 +44,8 @@ struct PngSpec {
   std::vector<png_byte> trns = {};  // palette alpha
   bool grey_trns = false;
   png_color_16 trns_colour{};
+  bool interlaced = false;
+  double gamma = 0;  // a gAMA chunk when not 0
 };
 
 void append_to(png_structp png, png_bytep data, png_size_t length) {
@@ -56,15 +64,18 @@ std::vector<std::uint8_t> write_png(const PngSpec& spec) {
   }
   png_set_write_fn(png, &out, append_to, nullptr);
   png_set_IHDR(png, info, png_uint_32(spec.width), png_uint_32(spec.height), spec.bit_depth,
-               spec.color_type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
+               spec.color_type, spec.interlaced ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   if (!spec.palette.empty()) png_set_PLTE(png, info, spec.palette.data(), int(spec.palette.size()));
   if (!spec.trns.empty()) png_set_tRNS(png, info, spec.trns.data(), int(spec.trns.size()), nullptr);
   if (spec.grey_trns) png_set_tRNS(png, info, nullptr, 0, &spec.trns_colour);
+  if (spec.gamma != 0) png_set_gAMA(png, info, spec.gamma);
   png_write_info(png, info);
   const std::size_t row = spec.samples.size() / std::size_t(spec.height);
+  std::vector<png_bytep> rows;
   for (int j = 0; j < spec.height; ++j)
-    png_write_row(png, spec.samples.data() + std::size_t(j) * row);
+    rows.push_back(const_cast<png_bytep>(spec.samples.data()) + std::size_t(j) * row);
+  png_write_image(png, rows.data());  // all seven passes when interlaced
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   return out;
@@ -180,6 +191,28 @@ TEST(DecodePng, ReadsRgbaSixteenBitsUnpremultiplied) {
   EXPECT_EQ(file_texel(t, 0, 0), (Rgba{255, 128, 0, 0}));  // alpha 0 keeps its colour
 }
 
+TEST(DecodePng, IgnoresGammaAsOpenGlDoes) {
+  Texture t = decoded(write_png({.width = 2,
+                                 .height = 1,
+                                 .color_type = PNG_COLOR_TYPE_GRAY,
+                                 .samples = {60, 200},
+                                 .gamma = 1.0}));
+  EXPECT_EQ(file_texel(t, 0, 0), (Rgba{60, 60, 60, 255}));
+  EXPECT_EQ(file_texel(t, 1, 0), (Rgba{200, 200, 200, 255}));
+}
+
+TEST(DecodePng, ReadsAnInterlacedFile) {
+  std::vector<std::uint8_t> samples;
+  for (int j = 0; j < 9; ++j)
+    for (int i = 0; i < 11; ++i)
+      samples.insert(samples.end(), {std::uint8_t(i * 20), std::uint8_t(j * 25), 7});
+  Texture t =
+      decoded(write_png({.width = 11, .height = 9, .samples = samples, .interlaced = true}));
+  ASSERT_EQ(t.levels.size(), 4u);
+  for (int j = 0; j < 9; ++j)
+    for (int i = 0; i < 11; ++i) EXPECT_EQ(file_texel(t, i, j), (Rgba{i * 20, j * 25, 7, 255}));
+}
+
 TEST(DecodePng, RefusesATruncatedFile) {
   std::vector<std::uint8_t> bytes =
       write_png({.width = 16, .height = 16, .samples = std::vector<std::uint8_t>(16 * 16 * 3, 90)});
@@ -247,6 +280,71 @@ TEST(DecodeTexture, RefusesWhatIsNeitherPngNorJpeg) {
   ASSERT_FALSE(j);
   EXPECT_TRUE(j.error().message.starts_with("junk.jpg: cannot read as JPEG: "))
       << j.error().message;
+}
+
+// A JPEG written by libjpeg itself, at quality 100, from rows top first.
+std::vector<std::uint8_t> write_jpeg(int width, int height, int components, J_COLOR_SPACE space,
+                                     std::vector<std::uint8_t> samples) {
+  jpeg_compress_struct c;
+  jpeg_error_mgr errors;
+  c.err = jpeg_std_error(&errors);
+  jpeg_create_compress(&c);
+  unsigned char* out = nullptr;
+  unsigned long size = 0;
+  jpeg_mem_dest(&c, &out, &size);
+  c.image_width = JDIMENSION(width);
+  c.image_height = JDIMENSION(height);
+  c.input_components = components;
+  c.in_color_space = space;
+  jpeg_set_defaults(&c);
+  jpeg_set_quality(&c, 100, TRUE);
+  jpeg_start_compress(&c, TRUE);
+  for (int j = 0; j < height; ++j) {
+    JSAMPROW row = samples.data() + std::size_t(j) * std::size_t(width * components);
+    jpeg_write_scanlines(&c, &row, 1);
+  }
+  jpeg_finish_compress(&c);
+  std::vector<std::uint8_t> bytes(out, out + size);
+  std::free(out);
+  jpeg_destroy_compress(&c);
+  return bytes;
+}
+
+TEST(DecodeJpeg, ReadsGreyAsGrey) {
+  std::vector<std::uint8_t> samples;
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 16; ++i) samples.push_back(std::uint8_t(i * 8 + j * 4));
+  auto r = decode_texture(write_jpeg(16, 16, 1, JCS_GRAYSCALE, samples), "grey.jpg");
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r.value().source_channels, 1);
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 16; ++i) {
+      const Rgba t = file_texel(r.value(), i, j);
+      EXPECT_NEAR(t[0], i * 8 + j * 4, 2) << i << ", " << j;  // quality 100 is nearly lossless
+      EXPECT_EQ(t[1], t[0]);
+      EXPECT_EQ(t[2], t[0]);
+      EXPECT_EQ(t[3], 255);
+    }
+}
+
+TEST(DecodeJpeg, ReadsColourAsRgb) {
+  std::vector<std::uint8_t> samples;
+  for (int k = 0; k < 16 * 16; ++k) samples.insert(samples.end(), {200, 40, 90});
+  auto r = decode_texture(write_jpeg(16, 16, 3, JCS_RGB, samples), "colour.jpg");
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r.value().source_channels, 3);
+  const Rgba t = file_texel(r.value(), 5, 9);
+  EXPECT_NEAR(t[0], 200, 2);
+  EXPECT_NEAR(t[1], 40, 2);
+  EXPECT_NEAR(t[2], 90, 2);
+  EXPECT_EQ(t[3], 255);
+}
+
+TEST(DecodeJpeg, RefusesCmyk) {
+  auto r = decode_texture(write_jpeg(8, 8, 4, JCS_CMYK, std::vector<std::uint8_t>(8 * 8 * 4, 9)),
+                          "print.jpg");
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().message, "print.jpg: a CMYK JPEG, which phong does not read as a texture");
 }
 
 std::filesystem::path spider_texture() { return kAssimpModels / "OBJ/SpiderTex.jpg"; }
@@ -336,10 +434,36 @@ TEST(DecodeTexture, ReadsEveryRealPngAndJpegOnThisMachineAtItsHeadersSize) {
   if (files == 0) GTEST_SKIP() << "no assimp-testmodels or glmark2-data";
 }
 
+TEST(DecodeTexture, EscapesControlCharactersSoAMessageStaysOneLine) {
+  auto r = decode_texture(std::vector<std::uint8_t>{1, 2, 3}, "evil\n\x1b[31m.png");
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().message, "evil\\n\\x1b[31m.png: not a PNG or JPEG file");
+}
+
 TEST(LoadTexture, NamesAMissingFile) {
   auto r = load_texture("no/such/texture.png");
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().message, "no/such/texture.png: cannot open: No such file or directory");
+}
+
+TEST(TextureCache, GivesEveryThreadTheOneDecode) {
+  const std::filesystem::path path = temp_path("shared.png");
+  write_bytes(
+      path,
+      write_png({.width = 3, .height = 2, .samples = std::vector<std::uint8_t>(3 * 2 * 3, 40)}));
+  TextureCache cache;
+  std::vector<const Texture*> seen(8);
+  {
+    std::vector<std::jthread> threads;
+    for (std::size_t i = 0; i < seen.size(); ++i)
+      threads.emplace_back([&, i] {
+        auto r = cache.load(path);
+        seen[i] = r ? r.value().get() : nullptr;
+      });
+  }
+  ASSERT_NE(seen[0], nullptr);
+  for (const Texture* t : seen) EXPECT_EQ(t, seen[0]);
+  EXPECT_EQ(cache.size(), 1u);
 }
 
 TEST(TextureCache, DecodesAFileOnceHoweverItIsNamed) {

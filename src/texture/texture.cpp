@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace phong {
 
@@ -76,16 +75,26 @@ TextureLevel halve(const TextureLevel& from) {
 
 }  // namespace
 
+std::optional<std::string> texture_size_problem(std::uint64_t width, std::uint64_t height) {
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  if (width == 0 || height == 0) return size + " has no texels";
+  if (width > std::uint64_t(kMaxTextureSide) || height > std::uint64_t(kMaxTextureSide))
+    return size + " is over the texture limit of " + std::to_string(kMaxTextureSide) + " a side";
+  if (width * height > kMaxTextureTexels)
+    return size + " is over the texture limit of " + std::to_string(kMaxTextureTexels) + " texels";
+  return std::nullopt;
+}
+
 int mip_level_count(int width, int height) {
   int side = std::max(width, height), levels = 1;
   while (side > 1) side /= 2, ++levels;
   return levels;
 }
 
-Texture make_texture(int width, int height, std::span<const std::uint8_t> rgba_top_first,
+Texture make_texture(int width, int height, std::vector<std::uint8_t>&& rgba_top_first,
                      int source_channels) {
-  assert(width >= 1 && height >= 1 && width <= kMaxTextureSide && height <= kMaxTextureSide);
-  assert(std::uint64_t(width) * std::uint64_t(height) <= kMaxTextureTexels);
+  assert(width >= 1 && height >= 1 &&
+         !texture_size_problem(std::uint64_t(width), std::uint64_t(height)));
   assert(rgba_top_first.size() == std::size_t(width) * std::size_t(height) * 4);
   assert(source_channels >= 1 && source_channels <= 4);
   Texture texture;
@@ -94,15 +103,23 @@ Texture make_texture(int width, int height, std::span<const std::uint8_t> rgba_t
   TextureLevel base;
   base.width = width;
   base.height = height;
-  base.rgba.resize(rgba_top_first.size());
+  base.rgba = std::move(rgba_top_first);
   const std::size_t row = std::size_t(width) * 4;
-  for (int j = 0; j < height; ++j)
-    std::memcpy(base.rgba.data() + std::size_t(j) * row,
-                rgba_top_first.data() + std::size_t(height - 1 - j) * row, row);
+  for (int j = 0, k = height - 1; j < k; ++j, --k)
+    std::swap_ranges(base.rgba.begin() + std::ptrdiff_t(std::size_t(j) * row),
+                     base.rgba.begin() + std::ptrdiff_t(std::size_t(j + 1) * row),
+                     base.rgba.begin() + std::ptrdiff_t(std::size_t(k) * row));
   texture.levels.push_back(std::move(base));
   while (texture.levels.back().width > 1 || texture.levels.back().height > 1)
     texture.levels.push_back(halve(texture.levels.back()));
   return texture;
+}
+
+Texture make_texture(int width, int height, std::span<const std::uint8_t> rgba_top_first,
+                     int source_channels) {
+  return make_texture(width, height,
+                      std::vector<std::uint8_t>(rgba_top_first.begin(), rgba_top_first.end()),
+                      source_channels);
 }
 
 }  // namespace phong

@@ -7,14 +7,15 @@
 #include "phong/math/vec.hpp"
 #include "phong/result.hpp"
 
-#include <bit>
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -54,29 +55,40 @@ inline constexpr int kMaxTextureSide = 16384;
 inline constexpr std::uint64_t kMaxTextureTexels = 1ull << 26;
 inline constexpr std::uint64_t kMaxTextureFileBytes = 256ull << 20;
 
+// Why a texture of this size cannot be made ("20000x20000 is over the texture limit of 16384 a
+// side"), or nothing: the check the decoders make from a file's header, for callers of
+// make_texture with sizes from elsewhere (the browser).
+std::optional<std::string> texture_size_problem(std::uint64_t width, std::uint64_t height);
+
 // The levels a complete mip chain of this size has: floor(log2(max side)) + 1.
 int mip_level_count(int width, int height);
 
 // From RGBA8 rows, TOP row first (as image files and the browser give them): flips to t-up order
-// and builds the mip chain (a box filter: docs/textures.md). width and height in
-// [1, kMaxTextureSide] with at most kMaxTextureTexels, rgba_top_first.size() == 4 * width * height.
+// and builds the mip chain (a box filter: docs/textures.md). width and height within the limits
+// (texture_size_problem), rgba_top_first.size() == 4 * width * height.
 Texture make_texture(int width, int height, std::span<const std::uint8_t> rgba_top_first,
                      int source_channels = 4);
+// The same, flipping the rows in place: no copy of level 0 (the decoders hand theirs over).
+Texture make_texture(int width, int height, std::vector<std::uint8_t>&& rgba_top_first,
+                     int source_channels = 4);
 
-// Lambda from the derivatives of (s, t) across a 2x2 pixel quad, in texture-coordinate units per
-// pixel (d/dx: the quad's right pixel minus its left, d/dy: between its rows). As llvmpipe computes
-// it by default (Mesa 22.3, gallivm/lp_bld_sample.c lp_build_rho and lp_build_lod_selector, with
-// GALLIVM_PERF unset: no rho approximation, no brilinear): rho^2 = the larger of
-// (w ds/dx)^2 + (h dt/dx)^2 and the same in y, lambda = 0.5 * fast_log2(rho^2), where fast_log2
-// (lp_bld_arit.c lp_build_fast_log2) is the float's exponent - 1 plus its mantissa in [1, 2): a
-// piecewise-linear log2, exact at powers of two.
-float level_of_detail(const Texture& texture, float ds_dx, float dt_dx, float ds_dy, float dt_dy);
+// Lambda from the derivatives of (s, t) across a 2x2 pixel quad (quads at even columns and rows
+// of a top-down image, as phong's), in texture-coordinate units per pixel: d/dx from the quad's
+// upper-left pixel to the one on its right, d/dy from it to the one below; all four pixels of the
+// quad use the quad's lambda. As llvmpipe computes it by default (Mesa 22.3,
+// gallivm/lp_bld_sample.c lp_build_rho and lp_build_lod_selector, with GALLIVM_PERF unset: no rho
+// approximation, no brilinear): rho^2 = the larger of (w ds/dx)^2 + (h dt/dx)^2 and the same in
+// y, lambda = 0.5 * fast_log2(rho^2), where fast_log2 (lp_bld_arit.c lp_build_fast_log2) is the
+// float's exponent - 1 plus its mantissa in [1, 2): a piecewise-linear log2, exact at powers of
+// two.
+inline float level_of_detail(const Texture& texture, float ds_dx, float dt_dx, float ds_dy,
+                             float dt_dy);
 
 // The filtered texel at (s, t) at level of detail lod (lod <= 0: magnification). Bilinear and
 // nearest read level 0 only; trilinear blends levels floor(lod) and floor(lod) + 1, clamped to
 // the chain. Any float is accepted (NaN and infinities give some texel of the texture).
-Texel sample_texture(const Texture& texture, const SamplerSettings& sampler, float s, float t,
-                     float lod);
+inline Texel sample_texture(const Texture& texture, const SamplerSettings& sampler, float s,
+                            float t, float lod);
 
 // Files: PNG (grey, grey+alpha, RGB, RGBA, palette, tRNS, 1 to 16 bits; 16-bit rounded to 8 as a
 // GL_RGBA8 texture stores it; gAMA, sRGB and iCCP ignored, as GL ignores them) or JPEG (grey or
@@ -278,11 +290,15 @@ inline RgbaF bilinearf(const TextureLevel& level, const SamplerSettings& sampler
 inline Texel to_texel(const RgbaF& v) { return {{v.c[0], v.c[1], v.c[2]}, v.c[3]}; }
 inline Texel to_texel(const Rgba8& v) { return to_texel(to_float(v)); }
 
-// fast_log2 of llvmpipe (lp_build_fast_log2): exponent - 1 + mantissa in [1, 2).
+// fast_log2 of llvmpipe (lp_build_fast_log2): exponent - 1 + mantissa in [1, 2). memcpy, not
+// std::bit_cast, which emscripten 3.1.6's libc++ lacks; both compile to a register move.
 inline float fast_log2(float x) {
-  const std::uint32_t bits = std::bit_cast<std::uint32_t>(x);
+  std::uint32_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
   const int exponent = static_cast<int>((bits >> 23) & 0xffu) - 128;
-  const float mantissa = std::bit_cast<float>((bits & 0x7fffffu) | 0x3f800000u);
+  const std::uint32_t mantissa_bits = (bits & 0x7fffffu) | 0x3f800000u;
+  float mantissa;
+  std::memcpy(&mantissa, &mantissa_bits, sizeof mantissa);
   return float(exponent) + mantissa;
 }
 
