@@ -16,5 +16,3 @@ target_include_directories(nlohmann_json::nlohmann_json INTERFACE ${phong_json_i
 # loaders and the report module use; every translation unit sees the stand-in of web/compat (a no-op where the
 # library has its own).
 add_compile_options("SHELL:-include ${PROJECT_SOURCE_DIR}/web/compat/charconv_float.hpp")
-# Nor std::bit_cast, which the texture sampler uses (web/compat/bit_cast.hpp, the same way).
-add_compile_options("SHELL:-include ${PROJECT_SOURCE_DIR}/web/compat/bit_cast.hpp")

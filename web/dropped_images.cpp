@@ -99,9 +99,12 @@ void attach_dropped_images(const Scene& scene, const MeshLimits& limits, MeshFil
     }
     std::shared_ptr<const Texture> texture = images.find(ref->image);
     if (!texture) {
-      world.warnings.push_back(ref->where + ": image \"" + ref->image.filename().string() +
-                               "\" was not opened with the model; the material's own colour "
-                               "is used");
+      // Once, as build_world warns: every object of a scene material names its map again.
+      const std::string missing = ref->where + ": image \"" + ref->image.filename().string() +
+                                  "\" was not opened with the model; the material's own "
+                                  "colour is used";
+      if (std::find(world.warnings.begin(), world.warnings.end(), missing) == world.warnings.end())
+        world.warnings.push_back(missing);
       continue;
     }
     world.materials[k].maps.diffuse = {texture, ref->sampler, ref->scale, ref->offset,
