@@ -83,7 +83,9 @@ void attach_dropped_images(const Scene& scene, const MeshLimits& limits, MeshFil
     world.warnings.push_back(refs.error().message + "; no texture maps are applied");
     return;
   }
-  // A scene without objects has build_world's one default material, and no maps.
+  // A scene without objects has build_world's one default material, and no maps; otherwise
+  // there is one reference per material, or this walk and build_world's disagree (a bug).
+  assert(refs.value().empty() || refs.value().size() == world.materials.size());
   if (refs.value().size() != world.materials.size()) return;
   for (std::size_t k = 0; k < world.materials.size(); ++k) {
     const TextureMapRef* ref = refs.value()[k];
@@ -101,7 +103,7 @@ void attach_dropped_images(const Scene& scene, const MeshLimits& limits, MeshFil
     if (!texture) {
       // Once, as build_world warns: every object of a scene material names its map again.
       const std::string missing = ref->where + ": image \"" + ref->image.filename().string() +
-                                  "\" was not opened with the model; the material's own "
+                                  "\" is not among the images opened; the material's own "
                                   "colour is used";
       if (std::find(world.warnings.begin(), world.warnings.end(), missing) == world.warnings.end())
         world.warnings.push_back(missing);
