@@ -13,10 +13,12 @@ import json
 import math
 import re
 import os
+import struct
 import sys
 import tempfile
 import time
 import unittest
+import zlib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import page_session as ps  # noqa: E402
@@ -28,6 +30,20 @@ from selenium.webdriver.support.ui import Select, WebDriverWait  # noqa: E402
 
 ARGS = None
 SIZE = (640, 360)
+
+
+def write_checker_png(path):
+    """A 16x16 RGB PNG, 4x4 texels a square of two colours, written with zlib alone."""
+    a, b = bytes([230, 200, 40]), bytes([30, 60, 200])
+    rows = b"".join(b"\0" + b"".join(a if (x // 4 + y // 4) % 2 == 0 else b for x in range(16))
+                    for y in range(16))
+
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+    with open(path, "wb") as f:
+        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 16, 16, 8, 2, 0, 0, 0))
+                + chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
+    return path
 
 
 def numbers_close(a, b, tol, path="$"):
@@ -219,6 +235,169 @@ class PhongLabPage(unittest.TestCase):
         with open(os.path.join(folder, "scene.json"), "w") as f:
             f.write(d.execute_script("return phongLab.savedSceneText()"))
         self.assert_matches_cli(rgba, w, h, [os.path.join(folder, "scene.json")], "wuson")
+
+    # The spider of assimp-testmodels: an OBJ, its MTL (five materials, each with a map_Kd
+    # written with Windows separators, ".\\SpiderTex.jpg") and the five JPEGs.
+    SPIDER_IMAGES = ["wal67ar_small.jpg", "wal69ar_small.jpg", "SpiderTex.jpg", "drkwood2.jpg",
+                     "engineflare1.jpg"]
+
+    def spider_files(self, images):
+        folder = os.path.join(ARGS.assimp_models, "OBJ")
+        files = [os.path.join(folder, n) for n in ["spider.obj", "spider.mtl"] + images]
+        if not all(os.path.exists(f) for f in files):
+            self.skipTest("the spider of assimp-testmodels is not installed")
+        return files
+
+    def open_files(self, files, status):
+        d = self.driver
+        d.execute_script("document.getElementById('status').textContent = ''")  # not the last open's
+        d.find_element(By.ID, "model-file").send_keys("\n".join(files))
+        WebDriverWait(d, 60).until(lambda drv: status in drv.find_element(By.ID, "status").text
+                                   or self.error_text())
+        self.assertEqual(self.error_text(), "")
+
+    def drop_files(self, files, status):
+        """Drops the files on the image as a user does: File objects from a file input of the
+        test's own (no handler of the page's), in a DataTransfer, on the viewer's drop handler."""
+        d = self.driver
+        d.execute_script(
+            "const i = document.createElement('input'); i.type = 'file'; i.multiple = true;"
+            "i.id = 'test-drop-source'; i.hidden = true; document.body.append(i);"
+            "document.getElementById('status').textContent = '';")
+        d.find_element(By.ID, "test-drop-source").send_keys("\n".join(files))
+        d.execute_script(
+            "const dt = new DataTransfer();"
+            "for (const f of document.getElementById('test-drop-source').files) dt.items.add(f);"
+            "document.getElementById('viewer').dispatchEvent("
+            "  new DragEvent('drop', {dataTransfer: dt, bubbles: true, cancelable: true}));"
+            "document.getElementById('test-drop-source').remove();")
+        WebDriverWait(d, 60).until(lambda drv: status in drv.find_element(By.ID, "status").text
+                                   or self.error_text())
+        self.assertEqual(self.error_text(), "")
+
+    def warnings_shown(self):
+        return [li.text for li in self.driver.find_elements(By.CSS_SELECTOR, "#warnings li")]
+
+    def cli_beside(self, files, name):
+        """The page's saved scene beside links to the files, as `phong render` reads them."""
+        folder = tempfile.mkdtemp(prefix="phong-lab-%s-" % name)
+        for f in files:
+            os.symlink(f, os.path.join(folder, os.path.basename(f)))
+        with open(os.path.join(folder, "scene.json"), "w") as f:
+            f.write(self.driver.execute_script("return phongLab.savedSceneText()"))
+        return os.path.join(folder, "scene.json")
+
+    def test_an_obj_dropped_with_its_mtl_and_images_is_drawn_textured(self):
+        d = self.driver
+        files = self.spider_files(self.SPIDER_IMAGES)
+        self.drop_files(files, "Opened spider.obj")
+        # The loader's own warning (the spider's normals are generated) stays; none of a map.
+        self.assertEqual([w for w in self.warnings_shown() if "image" in w or "texture" in w], [])
+        w, h, rgba = ps.page_render(d, width=SIZE[0], height=SIZE[1])
+        scene = self.cli_beside(files, "spider")
+        share = self.assert_matches_cli(rgba, w, h, [scene], "spider")
+        _, _, cli_rgb = ps.read_png_rgb(self.out("spider.cli.png"))
+        rgb = ps.rgba_to_rgb(rgba)
+        same = sum(1 for i in range(0, len(rgb), 3) if rgb[i:i + 3] == cli_rgb[i:i + 3])
+        print("\n  textured spider: %.4f of pixels within 1/255 of `phong render`, %.4f identical"
+              % (share, same / (w * h)))
+        # The probe on textured pixels: the command line's texture coordinates, level of detail
+        # and texel (the page names the map's image by its file alone and the model by its path
+        # in the module's file system; the command line by their paths).
+        bg = rgb[:3]
+        probed = 0
+        for y in range(40, h, 37):
+            for x in range(20, w, 41):
+                if rgb[3 * (y * w + x):3 * (y * w + x) + 3] == bg:
+                    continue
+                page = d.execute_script("return phongLab.explain(%d, %d)" % (x, y))
+                if not page.get("diffuse_map"):
+                    continue
+                cli = json.loads(self.cli("explain", scene, str(x), str(y), "--size", "%dx%d" % SIZE, "--json"))
+                self.assertEqual(os.path.basename(cli["diffuse_map"]["image"]), page["diffuse_map"]["image"])
+                cli["diffuse_map"]["image"] = page["diffuse_map"]["image"]
+                self.assertEqual(os.path.basename(cli["object_source"]), os.path.basename(page["object_source"]))
+                cli["object_source"] = page["object_source"]
+                self.assertIsNone(numbers_close(page, cli, 1e-5), (x, y))
+                probed += 1
+        self.assertGreater(probed, 5, "too few textured pixels probed")
+        # The same model without its images: the materials' own colours, a different picture.
+        self.open_files(files[:2], "Opened spider.obj")
+        _, _, plain = ps.page_render(d)
+        plain_rgb = ps.rgba_to_rgb(plain)
+        changed = sum(1 for i in range(0, len(rgb), 3) if rgb[i:i + 3] != plain_rgb[i:i + 3])
+        self.assertGreater(changed / (w * h), 0.05, "the textures changed almost nothing")
+
+    def test_a_map_whose_image_was_not_opened_is_a_warning_naming_its_line(self):
+        d = self.driver
+        files = self.spider_files([n for n in self.SPIDER_IMAGES if n != "SpiderTex.jpg"])
+        self.open_files(files, "Opened spider.obj")
+        with open(files[1]) as f:
+            line = next(i for i, text in enumerate(f, 1) if "SpiderTex.jpg" in text)
+        warnings = [w for w in self.warnings_shown() if "image" in w or "texture" in w]
+        self.assertEqual(len(warnings), 1, warnings)
+        self.assertIn("spider.mtl:%d" % line, warnings[0])
+        self.assertIn("SpiderTex.jpg", warnings[0])
+        self.assertTrue(d.find_element(By.ID, "warnings").is_displayed())
+        # That material keeps its own colour, as the command line draws it without the file
+        # (which warns of the same line).
+        w, h, rgba = ps.page_render(d, width=SIZE[0], height=SIZE[1])
+        scene = self.cli_beside(files, "spider-missing")
+        r = ps.run_cli(ARGS.phong, "render", scene, "--size", "%dx%d" % (w, h),
+                       "-o", self.out("spider-missing.cli.png"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("spider.mtl:%d" % line, r.stderr)
+        _, _, cli_rgb = ps.read_png_rgb(self.out("spider-missing.cli.png"))
+        self.assertGreaterEqual(ps.share_within_one(ps.rgba_to_rgb(rgba), cli_rgb), 0.999)
+        # The image opened alone afterwards: the warning goes, and the map is drawn.
+        spider_tex = os.path.join(os.path.dirname(files[0]), "SpiderTex.jpg")
+        self.open_files([spider_tex], "Opened 1 image")
+        self.assertEqual([w for w in self.warnings_shown() if "image" in w], [])
+        _, _, textured = ps.page_render(d)
+        self.assertNotEqual(textured, rgba)
+        self.assert_matches_cli(textured, w, h, [self.cli_beside(self.spider_files(self.SPIDER_IMAGES), "spider-late")],
+                                "spider-late")
+
+    def test_an_image_opened_alone_serves_a_scene_materials_diffuse_map(self):
+        # A PNG (decoded by the browser, where the command line uses libpng) named in another
+        # letter case than the file, on every material of the built-in scene.
+        d = self.driver
+        folder = tempfile.mkdtemp(prefix="phong-lab-checker-")
+        png = write_checker_png(os.path.join(folder, "Checker.PNG"))
+        self.open_files([png], "Opened 1 image")
+        d.execute_script(
+            "const s = phongLab.scene();"
+            "for (const m of Object.values(s.materials))"
+            "  m.diffuse_map = {image: 'checker.png', filter: 'nearest', scale: [4, 4]};"
+            "phongLab.setScene(s);")
+        self.assertEqual([w for w in self.warnings_shown() if "image" in w or "texture" in w], [])
+        w, h, rgba = ps.page_render(d, width=SIZE[0], height=SIZE[1])
+        os.symlink(png, os.path.join(folder, "checker.png"))
+        scene = os.path.join(folder, "scene.json")
+        with open(scene, "w") as f:
+            f.write(d.execute_script("return phongLab.savedSceneText()"))
+        self.assert_matches_cli(rgba, w, h, [scene], "checker")
+        d.execute_script(
+            "const s = phongLab.scene();"
+            "for (const m of Object.values(s.materials)) delete m.diffuse_map;"
+            "phongLab.setScene(s);")
+        _, _, plain = ps.page_render(d)
+        self.assertNotEqual(plain, rgba, "the map changed nothing")
+
+    def test_a_scene_file_dropped_with_its_image_is_drawn_textured(self):
+        d = self.driver
+        folder = tempfile.mkdtemp(prefix="phong-lab-scene-image-")
+        png = write_checker_png(os.path.join(folder, "checker.png"))
+        scene = d.execute_script("return phongLab.scene()")
+        for m in scene["materials"].values():
+            m["diffuse_map"] = {"image": "checker.png", "scale": [3, 3]}
+        path = os.path.join(folder, "textured.json")
+        with open(path, "w") as f:
+            json.dump(scene, f)
+        self.drop_files([path, png], "Opened textured.json")
+        self.assertEqual([w for w in self.warnings_shown() if "image" in w or "texture" in w], [])
+        w, h, rgba = ps.page_render(d, width=SIZE[0], height=SIZE[1])
+        self.assert_matches_cli(rgba, w, h, [path], "scene-image")
 
     def test_a_malformed_obj_shows_its_error_and_keeps_the_scene(self):
         d = self.driver
