@@ -1,7 +1,6 @@
-// Images the page was given with a model, decoded by the browser (RGBA8, top row first), and the
-// step that gives a built world's materials the textures their maps name. The web build reads no
-// image files (PHONG_IMAGE_CODECS is OFF), so build_world leaves every map empty with a warning;
-// attach_dropped_images then fills each map from the image of the same file name.
+// Images the page was given with a model, decoded by the browser (RGBA8, top row first), as the
+// source of build_world's textures: the web build reads no image files (PHONG_IMAGE_CODECS is
+// OFF), so each map takes the image of the same file name.
 #pragma once
 
 #include "phong/scene/world.hpp"
@@ -27,21 +26,14 @@ class DroppedImages {
   void clear() { by_name_.clear(); }
   std::size_t size() const { return by_name_.size(); }
 
-  // The image a map names: matched by file name alone, in any letter case (the folders of a
-  // map's path are those of the machine that wrote the MTL; the page has only file names).
-  std::shared_ptr<const Texture> find(const std::filesystem::path& image) const;
+  // A cache whose images are these (a copy of them), for build_world: a map finds the image
+  // of its path's file name, in any letter case (the folders of a map's path are those of the
+  // machine that wrote the MTL; the page has only file names). A map whose image was not given
+  // keeps its material's colour, with build_world's warning naming the map's line and the image.
+  TextureCache texture_cache() const;
 
  private:
   std::map<std::string, std::shared_ptr<const Texture>> by_name_;  // lower-case file name
 };
-
-// Resolves the maps of a world that build_world made from scene, reading each map's reference
-// where build_world did (the scene's named material, else the model file's MTL material, both
-// in build_world's order; files must hold the scene's model files, as prepare_scene left them).
-// A map whose image was given gets its texture, and build_world's "cannot read" warning for it
-// is dropped; a map whose image was not given keeps the material's colour, with a warning that
-// names the map's line and the image.
-void attach_dropped_images(const Scene& scene, const MeshLimits& limits, MeshFiles& files,
-                           const DroppedImages& images, World& world);
 
 }  // namespace phong::web

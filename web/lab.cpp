@@ -74,12 +74,10 @@ Result<std::vector<std::string>> Lab::set_scene(const std::string& scene_json,
     for (const std::string& w : frame_->world.warnings) warnings.push_back(w);
     return warnings;
   }
-  // The model files kept while the maps are resolved: each is read once for both steps.
-  MeshFiles files;
-  auto frame =
-      prepare_scene(std::move(scene).value(), OutputKind::fixed_point, kPageLimits, &files);
+  TextureCache textures = images_.texture_cache();
+  auto frame = prepare_scene(std::move(scene).value(), OutputKind::fixed_point, kPageLimits,
+                             nullptr, &textures);
   if (!frame) return frame.error();
-  attach_dropped_images(frame.value().scene, kPageLimits, files, images_, frame.value().world);
   for (const std::string& w : frame.value().world.warnings) warnings.push_back(w);
   frame_ = std::move(frame).value();
   world_key_ = key;

@@ -16,8 +16,8 @@ CullMode cull_mode_of(CullFaces cull) {
 }
 
 Result<PreparedScene> prepare_scene(Scene scene, OutputKind output, const MeshLimits& limits,
-                                    MeshFiles* files) {
-  auto world = build_world(scene, limits, files);
+                                    MeshFiles* files, TextureCache* textures) {
+  auto world = build_world(scene, limits, files, textures);
   if (!world) return world.error();
   PreparedScene f;
   f.world = std::move(world).value();

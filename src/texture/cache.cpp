@@ -10,6 +10,7 @@ Result<std::shared_ptr<const Texture>> TextureCache::load(const std::filesystem:
   const std::lock_guard<std::mutex> lock(mutex_);
   auto found = entries_.find(key.string());
   if (found != entries_.end()) return found->second;
+  if (source_) return entries_.emplace(key.string(), source_(path)).first->second;
   Result<Texture> loaded = load_texture(path);
   Result<std::shared_ptr<const Texture>> entry =
       loaded ? Result<std::shared_ptr<const Texture>>(

@@ -302,8 +302,8 @@ class PhongLabPage(unittest.TestCase):
         print("\n  textured spider: %.4f of pixels within 1/255 of `phong render`, %.4f identical"
               % (share, same / (w * h)))
         # The probe on textured pixels: the command line's texture coordinates, level of detail
-        # and texel (the page names the map's image by its file alone and the model by its path
-        # in the module's file system; the command line by their paths).
+        # and texel (the page names the map's image and the model by their paths in the module's
+        # file system; the command line by their paths on disk).
         bg = rgb[:3]
         probed = 0
         for y in range(40, h, 37):
@@ -314,7 +314,8 @@ class PhongLabPage(unittest.TestCase):
                 if not page.get("diffuse_map"):
                     continue
                 cli = json.loads(self.cli("explain", scene, str(x), str(y), "--size", "%dx%d" % SIZE, "--json"))
-                self.assertEqual(os.path.basename(cli["diffuse_map"]["image"]), page["diffuse_map"]["image"])
+                self.assertEqual(os.path.basename(cli["diffuse_map"]["image"]),
+                                 os.path.basename(page["diffuse_map"]["image"]))
                 cli["diffuse_map"]["image"] = page["diffuse_map"]["image"]
                 self.assertEqual(os.path.basename(cli["object_source"]), os.path.basename(page["object_source"]))
                 cli["object_source"] = page["object_source"]

@@ -26,9 +26,10 @@ struct PreparedScene {
 CameraView camera_view_of(const Camera& camera);
 CullMode cull_mode_of(CullFaces cull);
 
-// Builds the world (loading every model, or taking it from files when given) and the settings;
-// threads and AOVs stay at their defaults for the caller to set.
+// Builds the world (loading every model and texture image, or taking them from files and
+// textures when given: build_world) and the settings; threads and AOVs stay at their defaults
+// for the caller to set.
 Result<PreparedScene> prepare_scene(Scene scene, OutputKind output, const MeshLimits& limits = {},
-                                    MeshFiles* files = nullptr);
+                                    MeshFiles* files = nullptr, TextureCache* textures = nullptr);
 
 }  // namespace phong

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -102,10 +103,19 @@ Result<Texture> decode_texture(std::span<const std::uint8_t> bytes, const std::s
 // weakly_canonical path. Thread-safe: one load at a time.
 class TextureCache {
  public:
+  // Where the images come from instead of files: the browser page has the images dropped with a
+  // model (and reads no files), which a map finds by its file name. Its answer for a path, the
+  // texture or the reason there is none, is the cache's.
+  using Source =
+      std::function<Result<std::shared_ptr<const Texture>>(const std::filesystem::path&)>;
+  TextureCache() = default;
+  explicit TextureCache(Source source) : source_(std::move(source)) {}
+
   Result<std::shared_ptr<const Texture>> load(const std::filesystem::path& path);
   std::size_t size() const;  // files loaded or refused so far
 
  private:
+  Source source_;
   mutable std::mutex mutex_;
   std::map<std::string, Result<std::shared_ptr<const Texture>>> entries_;
 };
