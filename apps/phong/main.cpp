@@ -3,6 +3,7 @@
 #include "argument_checks.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "phong/image/atomic_file.hpp"
 #include "phong/lighting/kernel.hpp"
 #include "process_memory.hpp"
 
@@ -14,6 +15,7 @@
 int main(int argc, char** argv) {
   using namespace phong::cli;
   use_huge_page_heap();
+  phong::remove_temporaries_on_signals();
   CLI::App app{"phong: the Phong lighting model, complete, checkable and fast."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "phong 0.1.0");

@@ -4,8 +4,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <array>
 #include <atomic>
 #include <cerrno>
+#include <csignal>
+#include <cstring>
 #include <string>
 #include <system_error>
 
@@ -56,6 +59,92 @@ int write_all(const FileCalls& calls, int fd, std::span<const std::uint8_t> byte
 
 }  // namespace
 
+namespace {
+
+// The temporaries of the writes under way, for a signal handler to remove: fixed slots of
+// fixed-size names, so the handler neither allocates nor locks. A slot is taken (its name
+// written, then `used` set) by the writing thread and freed by it; the handler reads the slots
+// whose `used` it sees set. A write whose temporary finds no free slot (more than kSlots at
+// once), or whose name does not fit, is not removed on a signal: the next write to the same
+// path removes it as stale.
+struct LiveTemporaries {
+  static constexpr std::size_t kSlots = 64, kLongest = 4096;
+  struct Slot {
+    std::atomic<bool> used{false};
+    std::atomic<bool> taken{false};
+    char path[kLongest];
+  };
+  std::array<Slot, kSlots> slots;
+
+  int add(const std::filesystem::path& path) {
+    const std::string& name = path.native();
+    if (name.size() >= kLongest) return -1;
+    for (std::size_t i = 0; i < kSlots; ++i) {
+      bool expected = false;
+      if (!slots[i].taken.compare_exchange_strong(expected, true)) continue;
+      std::memcpy(slots[i].path, name.c_str(), name.size() + 1);
+      slots[i].used.store(true, std::memory_order_release);
+      return int(i);
+    }
+    return -1;
+  }
+  void remove(int slot) {
+    if (slot < 0) return;
+    slots[std::size_t(slot)].used.store(false, std::memory_order_release);
+    slots[std::size_t(slot)].taken.store(false, std::memory_order_release);
+  }
+};
+
+LiveTemporaries& live_temporaries() {
+  static LiveTemporaries live;
+  return live;
+}
+
+// A process that no longer runs: its pid names no process (a running one, or one of another
+// user, which kill may not signal, is left alone).
+bool has_ended(pid_t pid) { return ::kill(pid, 0) != 0 && errno == ESRCH; }
+
+// Removes path.tmp-<pid>-<n> files of ended processes beside path.
+void remove_stale_temporaries(const std::filesystem::path& path) {
+  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
+  const std::string prefix = path.filename().string() + ".tmp-";
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end;
+       it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string rest = name.substr(prefix.size());  // <pid>-<n>
+    const std::size_t dash = rest.find('-');
+    if (dash == 0 || dash == std::string::npos ||
+        rest.find_first_not_of("0123456789-") != std::string::npos)
+      continue;
+    const long pid = std::strtol(rest.substr(0, dash).c_str(), nullptr, 10);
+    if (pid > 0 && pid != long(getpid()) && has_ended(pid_t(pid)))
+      std::filesystem::remove(it->path(), ec), ec.clear();
+  }
+}
+
+extern "C" void remove_temporaries_and_end(int signal_number) {
+  remove_live_temporaries();
+  std::signal(signal_number, SIG_DFL);
+  std::raise(signal_number);
+}
+
+}  // namespace
+
+void remove_live_temporaries() noexcept {
+  for (LiveTemporaries::Slot& slot : live_temporaries().slots)
+    if (slot.used.load(std::memory_order_acquire)) ::unlink(slot.path);
+}
+
+void remove_temporaries_on_signals() {
+  live_temporaries();  // made now, not first in a handler
+  struct sigaction action {};
+  action.sa_handler = remove_temporaries_and_end;
+  sigemptyset(&action.sa_mask);
+  for (int signal_number : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(signal_number, &action, nullptr);
+}
+
 const FileCalls& posix_file_calls() {
   static const FileCalls calls{
       [](const char* path) { return ::open(path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666); },
@@ -77,18 +166,26 @@ std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
 
 Result<bool> write_atomically(const std::filesystem::path& path,
                               std::span<const std::uint8_t> bytes, const FileCalls& calls) {
+  remove_stale_temporaries(path);
   std::filesystem::path temp = temporary_path_for(path);
   // A file written over keeps its permissions (a 0600 image stays 0600); a new one gets the
   // umask's.
   struct stat old {};
   const bool replaces = ::stat(path.c_str(), &old) == 0 && S_ISREG(old.st_mode);
+  // Known to the signal handlers before it exists: a signal between the two finds no file.
+  const int slot = live_temporaries().add(temp);
   int fd = retry_on_interrupt([&] { return calls.create(temp.c_str()); });
-  if (fd < 0) return failure(path, "cannot create a file beside it", errno);
+  if (fd < 0) {
+    const int error = errno;
+    live_temporaries().remove(slot);
+    return failure(path, "cannot create a file beside it", error);
+  }
 
   // Whatever fails next, the temporary goes and the target stays as it was.
   auto abandon = [&](const std::string& what, int error) {
     if (fd >= 0) calls.close(fd);
     calls.unlink(temp.c_str());
+    live_temporaries().remove(slot);
     return failure(path, what, error);
   };
   if (replaces && ::fchmod(fd, old.st_mode & 07777) != 0)
@@ -104,6 +201,7 @@ Result<bool> write_atomically(const std::filesystem::path& path,
   if (closed != 0 && errno != EINTR) return abandon("cannot write", errno);
   if (retry_on_interrupt([&] { return calls.rename(temp.c_str(), path.c_str()); }) != 0)
     return abandon("cannot replace the file", errno);
+  live_temporaries().remove(slot);
   return true;
 }
 

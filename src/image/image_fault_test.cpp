@@ -174,6 +174,55 @@ TEST(OutputFaults, AProcessKilledInTheMiddleOfItsWriteLeavesTheOldFile) {
   EXPECT_GT(fs::file_size(temporary), 0u);
 }
 
+TEST(OutputFaults, SigintAndSigtermDuringAWriteRemoveItsTemporary) {
+  for (int signal_number : {SIGINT, SIGTERM}) {
+    Folder folder("signalled");
+    pid_t child = fork();
+    ASSERT_NE(child, -1);
+    if (child == 0) {
+      remove_temporaries_on_signals();
+      // Writes part of the file, then waits (as a large EXR on a slow disk does) to be signalled.
+      FileCalls calls = posix_file_calls();
+      calls.write = [](int fd, const void* data, std::size_t size) -> ssize_t {
+        if (::write(fd, data, size / 2) < 0) _exit(3);
+        for (;;) pause();
+      };
+      (void)write_image_with(folder.target, noise(256, 256), {}, calls);
+      _exit(4);  // not reached
+    }
+    // The temporary appears, partly written; then the signal.
+    bool written = false;
+    for (int tries = 0; tries < 2000 && !written; ++tries) {
+      for (const std::string& name : names_in(folder.dir))
+        if (name != "out.png" && fs::file_size(folder.dir / name) > 0) written = true;
+      if (!written) usleep(1000);
+    }
+    ASSERT_TRUE(written) << "the child's temporary did not appear";
+    ASSERT_EQ(kill(child, signal_number), 0);
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal_number) << "status " << status;
+    folder.expect_untouched();
+  }
+}
+
+TEST(OutputFaults, AWriteRemovesTheTemporariesOfEndedProcessesOnly) {
+  Folder folder("stale");
+  // An ended process's pid: a child that has exited and been waited for.
+  pid_t ended = fork();
+  ASSERT_NE(ended, -1);
+  if (ended == 0) _exit(0);
+  ASSERT_EQ(waitpid(ended, nullptr, 0), ended);
+  const fs::path stale = folder.dir / ("out.png.tmp-" + std::to_string(ended) + "-0");
+  const fs::path running = folder.dir / ("out.png.tmp-" + std::to_string(getppid()) + "-0");
+  const fs::path other = folder.dir / ("other.png.tmp-" + std::to_string(ended) + "-0");
+  for (const fs::path& p : {stale, running, other}) std::ofstream(p) << "left behind";
+  ASSERT_TRUE(write_image_with(folder.target, noise(8, 8), {}, posix_file_calls()));
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_TRUE(fs::exists(running));  // its process may still be writing it
+  EXPECT_TRUE(fs::exists(other));    // another file's
+}
+
 TEST(OutputFaults, ARealFullDiskFailsCleanly) {
   test::TinyDisk disk("tiny_disk", "16k");
   if (!disk.mounted) GTEST_SKIP() << "full-disk test skipped: " << disk.why_not;

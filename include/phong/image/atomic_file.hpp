@@ -41,8 +41,17 @@ std::optional<std::string> folder_refuses_files(const std::filesystem::path& pat
 
 // Writes bytes to path atomically. On failure the target is untouched, the temporary is removed,
 // and the error is one line naming path and the system's reason ("...: No space left on device").
+// Temporaries a killed process left beside path (path.tmp-<pid>-<n> of a process that no longer
+// runs) are removed first.
 Result<bool> write_atomically(const std::filesystem::path& path,
                               std::span<const std::uint8_t> bytes,
                               const FileCalls& calls = posix_file_calls());
+
+// Removes the temporaries of the writes under way in this process. Async-signal-safe: for a
+// SIGINT or SIGTERM handler, which then ends the process (remove_temporaries_on_signals).
+void remove_live_temporaries() noexcept;
+// Installs handlers for SIGINT, SIGTERM and SIGHUP that remove the live temporaries and then end
+// the process as the signal would have (the command line calls it once, first thing).
+void remove_temporaries_on_signals();
 
 }  // namespace phong
