@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <random>
+#include <string>
 
 namespace phong {
 namespace {
@@ -264,6 +267,126 @@ TEST(LevelOfDetail, IsZeroForOneTexelAPixelAndOneForTwo) {
 TEST(LevelOfDetail, IsVeryNegativeForNoChange) {
   Texture texture = noise_texture(4, 4, 4);
   EXPECT_LT(level_of_detail(texture, 0, 0, 0, 0), -60.0f);
+}
+
+TEST(LerpPairs, IsLlvmpipesEightBitLerpOnTwoChannelsAtOnce) {
+  namespace sampling = simd::PHONG_SIMD_TARGET::sampling;
+  for (std::uint32_t w = 0; w < 256; ++w)
+    for (int a = 0; a < 256; ++a)
+      for (int b = 0; b < 256; ++b) {
+        // The other field holds b and a swapped: a carry out of the low one would show there.
+        const std::uint32_t pa = std::uint32_t(a) | std::uint32_t(b) << 16;
+        const std::uint32_t pb = std::uint32_t(b) | std::uint32_t(a) << 16;
+        const std::uint32_t got = sampling::lerp8_pairs(pa, pb, w);
+        ASSERT_EQ(int(got & 0xffff), sampling::lerp8(a, b, int(w))) << a << " " << b << " " << w;
+        ASSERT_EQ(int(got >> 16), sampling::lerp8(b, a, int(w))) << a << " " << b << " " << w;
+      }
+}
+
+// Four lanes of the sampler against four scalar samples, bit for bit, every channel.
+void expect_lanes_match_scalar(const Texture& texture, const SamplerSettings& settings,
+                               const float (&s)[4], const float (&t)[4], const float (&lod)[4],
+                               const std::string& what) {
+  namespace sampling = simd::PHONG_SIMD_TARGET::sampling;
+  using Floats = simd::PHONG_SIMD_TARGET::LaneVectors<4>::Float;
+  Floats vs, vt, vlod;
+  std::memcpy(&vs, s, sizeof vs);
+  std::memcpy(&vt, t, sizeof vt);
+  std::memcpy(&vlod, lod, sizeof vlod);
+  const sampling::RgbaF<Floats> lanes = sampling::sample(texture, settings, vs, vt, vlod);
+  for (int k = 0; k < 4; ++k) {
+    const Texel one = sample_texture(texture, settings, s[k], t[k], lod[k]);
+    const float expected[4] = {one.color.r, one.color.g, one.color.b, one.alpha};
+    for (int c = 0; c < 4; ++c) {
+      const float got = lanes.c[c][k];
+      ASSERT_EQ(std::memcmp(&got, &expected[c], sizeof got), 0)
+          << what << " lane " << k << " channel " << c << ": s " << s[k] << " t " << t[k] << " lod "
+          << lod[k] << ": " << got << " != " << expected[c];
+    }
+  }
+}
+
+TEST(SamplerLanes, GiveTheScalarSamplersBitsForEveryFilterAndWrap) {
+  // Power-of-two and odd sizes, a texture of one texel; coordinates from far outside [0, 1],
+  // near texel borders and special values; levels of detail across the chain and beyond it,
+  // different in each lane (each lane its own mip levels).
+  const Texture textures[] = {noise_texture(64, 64, 1), noise_texture(37, 29, 2),
+                              noise_texture(1, 1, 3), noise_texture(256, 4, 4)};
+  const float specials[] = {0.0f,
+                            -0.0f,
+                            1.0f,
+                            -1.0f,
+                            0.5f,
+                            1e-9f,
+                            -1e-9f,
+                            2.0f,
+                            -2.0f,
+                            3e7f,
+                            -3e7f,
+                            std::numeric_limits<float>::infinity(),
+                            -std::numeric_limits<float>::infinity(),
+                            std::numeric_limits<float>::quiet_NaN(),
+                            std::numeric_limits<float>::max(),
+                            std::numeric_limits<float>::denorm_min()};
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> near(-2.5f, 2.5f), far(-1e4f, 1e4f), lods(-3, 12);
+  std::uniform_int_distribution<int> special(0, int(std::size(specials)) - 1), kind(0, 9);
+  auto coordinate = [&] {
+    const int k = kind(random);
+    if (k == 0) return specials[special(random)];
+    if (k == 1) return far(random);
+    if (k == 2) return std::round(near(random) * 64) / 64;  // on texel borders of 64 and less
+    return near(random);
+  };
+  auto level = [&] {
+    const int k = kind(random);
+    if (k == 0) return specials[special(random)];
+    if (k == 1) return std::round(lods(random));  // whole levels: no blend
+    return lods(random);
+  };
+  const TextureWrap wraps[] = {TextureWrap::repeat, TextureWrap::clamp_to_edge,
+                               TextureWrap::mirrored_repeat};
+  for (const Texture& texture : textures)
+    for (TextureFilter filter :
+         {TextureFilter::nearest, TextureFilter::bilinear, TextureFilter::trilinear})
+      for (TextureWrap wrap_s : wraps)
+        for (TextureWrap wrap_t : wraps) {
+          const SamplerSettings settings{.wrap_s = wrap_s, .wrap_t = wrap_t, .filter = filter};
+          const std::string what = std::to_string(texture.levels[0].width) + "x" +
+                                   std::to_string(texture.levels[0].height) + " filter " +
+                                   std::to_string(int(filter)) + " wraps " +
+                                   std::to_string(int(wrap_s)) + "," + std::to_string(int(wrap_t));
+          for (int i = 0; i < 3000; ++i) {
+            float s[4], t[4], lod[4];
+            for (int k = 0; k < 4; ++k) s[k] = coordinate(), t[k] = coordinate(), lod[k] = level();
+            if (i % 3 == 0)  // every lane at one level, as most groups of pixels are
+              for (float& l : lod) l = lod[0];
+            expect_lanes_match_scalar(texture, settings, s, t, lod, what);
+          }
+        }
+}
+
+TEST(SamplerLanes, GiveTheScalarLevelOfDetail) {
+  namespace sampling = simd::PHONG_SIMD_TARGET::sampling;
+  using Floats = simd::PHONG_SIMD_TARGET::LaneVectors<4>::Float;
+  const Texture texture = noise_texture(37, 29, 2);
+  std::mt19937 random(8);
+  std::uniform_real_distribution<float> exponent(-30, 10), value(-1, 1);
+  for (int i = 0; i < 20000; ++i) {
+    float d[4][4];
+    for (auto& lane : d)
+      for (float& v : lane) v = value(random) * std::exp2(exponent(random));
+    Floats v[4];
+    for (int k = 0; k < 4; ++k)
+      for (int lane = 0; lane < 4; ++lane) v[k][lane] = d[lane][k];
+    const Floats lanes = sampling::level_of_detail(37.0f, 29.0f, v[0], v[1], v[2], v[3]);
+    for (int lane = 0; lane < 4; ++lane) {
+      const float expected =
+          level_of_detail(texture, d[lane][0], d[lane][1], d[lane][2], d[lane][3]);
+      const float got = lanes[lane];
+      ASSERT_EQ(std::memcmp(&got, &expected, sizeof got), 0) << got << " != " << expected;
+    }
+  }
 }
 
 }  // namespace
