@@ -5,7 +5,8 @@ phong_add_module(raster
   DEPENDS phong::math phong::lighting phong::texture phong::mesh phong::image Threads::Threads
   TESTS parallel_test.cpp render_test.cpp coverage_test.cpp setup_test.cpp clip_test.cpp
         draw_order_test.cpp resolve_test.cpp sample_groups_test.cpp lane_kernels_test.cpp
-        light_vertices_test.cpp probe_test.cpp vertex_colors_test.cpp texturing_test.cpp)
+        light_vertices_test.cpp probe_test.cpp vertex_colors_test.cpp texturing_test.cpp
+        texels_of_run_test.cpp)
 
 # The lane kernels, built once per SIMD target as the lighting kernel is (the scalar build
 # uses 4 lanes of the baseline SSE2: lane_kernels.cpp).

@@ -14,6 +14,7 @@
 #include "coverage.hpp"
 #include "phong/image/unorm8_rule.hpp"
 #include "phong/math/lanes.hpp"
+#include "phong/texture/sample_lanes.hpp"
 #include "pipeline.hpp"
 #include "planes.hpp"
 #include "project.hpp"
@@ -575,6 +576,61 @@ void planes_of_unclipped(const TriangleSetup* setups, int count, const std::uint
   }
 }
 
+// texels_of_run (RasterLanes): texturing.cpp's uv_at, footprint and sample_map over a group of
+// pixels. A quad's points are its upper-left pixel centre, the one right of it and the one
+// below; a pixel centre at one of them takes that point's uv (the scalar code reuses it: the
+// same arithmetic at the same point).
+void texels_of_run(const TextureMap& map, const float* planes, int uv_plane, int x, int y,
+                   int count, float* const (&texel)[3]) {
+  namespace sampling = simd::PHONG_SIMD_TARGET::sampling;
+  const Texture& texture = *map.texture;
+  const SamplerSettings sampler = map.sampler;
+  const float w0 = float(texture.levels[0].width), h0 = float(texture.levels[0].height);
+  const float scale_s = map.scale.x, scale_t = map.scale.y;
+  const float offset_s = map.offset.x, offset_t = map.offset.y;
+  float* const out[3] = {texel[0], texel[1], texel[2]};  // read once: the stores may alias
+  const bool top_row = y % 2 == 0;
+  const float qy = float(y - y % 2) + 0.5f, centre_y = float(y) + 0.5f;
+  struct Uv {
+    Floats u, v;
+  };
+  auto uv_at = [&](const Floats& px, float py) {
+    const Floats dx = offset_from_origin(px, planes[0]);
+    const float dy = offset_from_origin(py, planes[1]);
+    const Floats w = 1.0f / plane_at(planes, 0, dx, dy);
+    return Uv{plane_at(planes, uv_plane, dx, dy) * w, plane_at(planes, uv_plane + 1, dx, dy) * w};
+  };
+  const Int32s lane = iota();
+  for (int j = 0; j < count; j += kN) {
+    Uv corner{}, right{}, below{}, uv{};
+    if (uv_plane >= 0) {
+      const Int32s column = lane + (x + j);
+      const Int32s left = (column & 1) == 0;
+      const Floats qx = pixel_centre<Floats>(column & ~1);
+      corner = uv_at(qx, qy);
+      right = uv_at(qx + 1.0f, qy);
+      below = uv_at(qx, qy + 1.0f);
+      if (top_row) {
+        uv = {left ? corner.u : right.u, left ? corner.v : right.v};
+      } else {
+        const Uv here = uv_at(pixel_centre<Floats>(column), centre_y);
+        uv = {left ? below.u : here.u, left ? below.v : here.v};
+      }
+    }
+    const Floats s = uv.u * scale_s + offset_s, t = uv.v * scale_t + offset_t;
+    const Floats lod = sampling::level_of_detail(
+        w0, h0, (right.u - corner.u) * scale_s, (right.v - corner.v) * scale_t,
+        (below.u - corner.u) * scale_s, (below.v - corner.v) * scale_t);
+    const sampling::RgbaF<Floats> c = sampling::sample(texture, sampler, s, t, lod);
+    if (count - j >= kN) {
+      for (int k = 0; k < 3; ++k) store(out[k] + j, c.c[k]);
+    } else {
+      for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < count - j; ++i) out[k][j + i] = c.c[k][i];
+    }
+  }
+}
+
 }  // namespace
 
 extern const RasterLanes kRasterLanes;
@@ -589,6 +645,7 @@ const RasterLanes kRasterLanes{kN,
                                fill,
                                project_vertices,
                                setup_unclipped,
-                               planes_of_unclipped};
+                               planes_of_unclipped,
+                               texels_of_run};
 
 }  // namespace phong::raster::PHONG_SIMD_TARGET

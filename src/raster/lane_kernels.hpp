@@ -161,6 +161,14 @@ struct RasterLanes {
                               const ScreenVertex* screen, const PlaneSources& sources, int stride,
                               float* out);
 
+  // The diffuse texels of `count` pixels of row y from x of one triangle (its planes; uv_plane:
+  // the plane of u/w, v/w the next, as PlaneLayout numbers them, or -1: no uvs, every pixel at
+  // uv (0, 0)), as scalar_texels_of_run (texturing.hpp) computes them, bit for bit: the uv at
+  // each pixel centre, the derivatives across its 2x2 quad, the map's coordinates, level of
+  // detail and filtered texel (sample_lanes.hpp); red, green and blue into texel[k][0, count).
+  void (*texels_of_run)(const TextureMap& map, const float* planes, int uv_plane, int x, int y,
+                        int count, float* const (&texel)[3]);
+
   bool covers_samples(int samples) const { return lanes % samples == 0; }
 };
 

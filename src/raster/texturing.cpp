@@ -1,6 +1,7 @@
 // Texture maps in the rasterizer (texturing.hpp).
 #include "texturing.hpp"
 
+#include "lane_kernels.hpp"
 #include "planes.hpp"
 
 #include <cmath>
@@ -51,6 +52,12 @@ UvFootprint uv_footprint(const DrawContext& frame, const float* planes, float x,
 
 void diffuse_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes,
                            int px, int py, int n, float* const (&texel)[3]) {
+  const int slot = frame.planes.uv;
+  frame.lanes->texels_of_run(map, planes, slot < 0 ? -1 : 1 + slot, px, py, n, texel);
+}
+
+void scalar_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes,
+                          int px, int py, int n, float* const (&texel)[3]) {
   const int slot = frame.planes.uv;
   const bool top_row = py % 2 == 0;
   const float centre_y = float(py) + 0.5f, qy = float(py - py % 2) + 0.5f;

@@ -33,14 +33,13 @@ MapSample sample_map(const TextureMap& map, const UvFootprint& at);
 std::optional<MapSample> diffuse_texel(const DrawContext& frame, const SurfaceMaterial& material,
                                        const float* planes, float x, float y);
 
-// The same texels at the centres of n pixels of row py from px, into texel[k][0..n): the quad's
-// uvs are taken once for both of its pixels in the row, each value as diffuse_texel has it.
+// The same texels at the centres of n pixels of row py from px, into texel[k][0..n), each value
+// as diffuse_texel has it: in the frame's SIMD lanes (RasterLanes::texels_of_run).
 void diffuse_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes,
                            int px, int py, int n, float* const (&texel)[3]);
-
-// The same texels at the centres of n pixels of row py from px, into texel[k][0..n): the quad's
-// uvs are taken once for both of its pixels in the row, each value as diffuse_texel has it.
-void diffuse_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes,
-                           int px, int py, int n, float* const (&texel)[3]);
+// The same one pixel at a time with the scalar sampler, a quad's uvs taken once for both of its
+// pixels in the row: the reference the lanes are tested against.
+void scalar_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes,
+                          int px, int py, int n, float* const (&texel)[3]);
 
 }  // namespace phong::raster
