@@ -270,6 +270,16 @@ struct OneLevel {
     if constexpr (std::is_arithmetic_v<I>) {
       return texel_word(rgba, index);
     } else {
+      // The gather instructions where there are some: GCC makes none of the loop below.
+#if defined(__AVX512F__)
+      if constexpr (sizeof(I) == 64)  // masked: GCC 12 warns of the unmasked one's source
+        return U(
+            _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), 0xffff, __m512i(index), rgba, 4));
+#endif
+#if defined(__AVX2__)
+      if constexpr (sizeof(I) == 32)
+        return U(_mm256_i32gather_epi32(reinterpret_cast<const int*>(rgba), __m256i(index), 4));
+#endif
       U out;
       for (int k = 0; k < int(sizeof(I) / 4); ++k) out[k] = texel_word(rgba, index[k]);
       return out;
@@ -408,22 +418,30 @@ template <class F>
     // lp_build_sample_mipmap (AoS): the fraction truncated to 8 bits; the second level is read
     // only when that weight is not 0 (a weight of 0 leaves a lane's value as it is).
     Pairs<U> v;
-    with_levels<F>(texture, level, [&](const auto& near) { v = bilinear8(near, sampler, s, t); });
+    with_levels<F>(
+        texture, level, [&](const auto& near) __attribute__((always_inline)) {
+          v = bilinear8(near, sampler, s, t);
+        });
     const I weight = convert<I>(fraction * 256.0f);
     if (any_lane(weight > 0))
-      with_levels<F>(texture, next, [&](const auto& far) {
-        v = lerp8_pairs(v, bilinear8(far, sampler, s, t), convert<U>(weight));
-      });
+      with_levels<F>(
+          texture, next, [&](const auto& far) __attribute__((always_inline)) {
+            v = lerp8_pairs(v, bilinear8(far, sampler, s, t), convert<U>(weight));
+          });
     return to_float<F>(v);
   }
   RgbaF<F> v;
-  with_levels<F>(texture, level, [&](const auto& near) { v = bilinearf(near, sampler, s, t); });
+  with_levels<F>(
+      texture, level, [&](const auto& near) __attribute__((always_inline)) {
+        v = bilinearf(near, sampler, s, t);
+      });
   const auto blends = fraction > 0.0f;
   if (any_lane(blends))
-    with_levels<F>(texture, next, [&](const auto& far) {
-      const RgbaF<F> f = bilinearf(far, sampler, s, t);
-      for (int c = 0; c < 4; ++c) v.c[c] = blends ? lerpf(v.c[c], f.c[c], fraction) : v.c[c];
-    });
+    with_levels<F>(
+        texture, next, [&](const auto& far) __attribute__((always_inline)) {
+          const RgbaF<F> f = bilinearf(far, sampler, s, t);
+          for (int c = 0; c < 4; ++c) v.c[c] = blends ? lerpf(v.c[c], f.c[c], fraction) : v.c[c];
+        });
   return v;
 }
 
