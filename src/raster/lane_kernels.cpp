@@ -576,13 +576,16 @@ void planes_of_unclipped(const TriangleSetup* setups, int count, const std::uint
   }
 }
 
-// texels_of_run (RasterLanes): texturing.cpp's uv_at, footprint and sample_map over a group of
-// pixels. A quad's points are its upper-left pixel centre, the one right of it and the one
+// texels_of_run (RasterLanes): texturing.cpp's uv_at, footprint and sample_map over groups of
+// kL pixels. A quad's points are its upper-left pixel centre, the one right of it and the one
 // below; a pixel centre at one of them takes that point's uv (the scalar code reuses it: the
 // same arithmetic at the same point).
-void texels_of_run(const TextureMap& map, const float* planes, int uv_plane, int x, int y,
-                   int count, float* const (&texel)[3]) {
+template <int kL>
+void texels_in_groups(const TextureMap& map, const float* planes, int uv_plane, int x, int y,
+                      int count, float* const (&texel)[3]) {
   namespace sampling = simd::PHONG_SIMD_TARGET::sampling;
+  using GroupFloats = typename simd::PHONG_SIMD_TARGET::LaneVectors<kL>::Float;
+  using GroupInts = typename simd::PHONG_SIMD_TARGET::LaneVectors<kL>::Int32;
   const Texture& texture = *map.texture;
   const SamplerSettings sampler = map.sampler;
   const float w0 = float(texture.levels[0].width), h0 = float(texture.levels[0].height);
@@ -592,43 +595,59 @@ void texels_of_run(const TextureMap& map, const float* planes, int uv_plane, int
   const bool top_row = y % 2 == 0;
   const float qy = float(y - y % 2) + 0.5f, centre_y = float(y) + 0.5f;
   struct Uv {
-    Floats u, v;
+    GroupFloats u, v;
   };
-  auto uv_at = [&](const Floats& px, float py) {
-    const Floats dx = offset_from_origin(px, planes[0]);
+  auto uv_at = [&](const GroupFloats& px, float py) {
+    const GroupFloats dx = offset_from_origin(px, planes[0]);
     const float dy = offset_from_origin(py, planes[1]);
-    const Floats w = 1.0f / plane_at(planes, 0, dx, dy);
+    const GroupFloats w = 1.0f / plane_at(planes, 0, dx, dy);
     return Uv{plane_at(planes, uv_plane, dx, dy) * w, plane_at(planes, uv_plane + 1, dx, dy) * w};
   };
-  const Int32s lane = iota();
-  for (int j = 0; j < count; j += kN) {
+  GroupInts lane;
+  for (int k = 0; k < kL; ++k) lane[k] = k;
+  for (int j = 0; j < count; j += kL) {
     Uv corner{}, right{}, below{}, uv{};
     if (uv_plane >= 0) {
-      const Int32s column = lane + (x + j);
-      const Int32s left = (column & 1) == 0;
-      const Floats qx = pixel_centre<Floats>(column & ~1);
+      const GroupInts column = lane + (x + j);
+      const GroupInts left = (column & 1) == 0;
+      const GroupFloats qx = pixel_centre<GroupFloats>(column & ~1);
       corner = uv_at(qx, qy);
       right = uv_at(qx + 1.0f, qy);
       below = uv_at(qx, qy + 1.0f);
       if (top_row) {
         uv = {left ? corner.u : right.u, left ? corner.v : right.v};
       } else {
-        const Uv here = uv_at(pixel_centre<Floats>(column), centre_y);
+        const Uv here = uv_at(pixel_centre<GroupFloats>(column), centre_y);
         uv = {left ? below.u : here.u, left ? below.v : here.v};
       }
     }
-    const Floats s = uv.u * scale_s + offset_s, t = uv.v * scale_t + offset_t;
-    const Floats lod = sampling::level_of_detail(
+    const GroupFloats s = uv.u * scale_s + offset_s, t = uv.v * scale_t + offset_t;
+    const GroupFloats lod = sampling::level_of_detail(
         w0, h0, (right.u - corner.u) * scale_s, (right.v - corner.v) * scale_t,
         (below.u - corner.u) * scale_s, (below.v - corner.v) * scale_t);
-    const sampling::RgbaF<Floats> c = sampling::sample(texture, sampler, s, t, lod);
-    if (count - j >= kN) {
+    const sampling::RgbaF<GroupFloats> c = sampling::sample(texture, sampler, s, t, lod);
+    if (count - j >= kL) {
       for (int k = 0; k < 3; ++k) store(out[k] + j, c.c[k]);
     } else {
       for (int k = 0; k < 3; ++k)
         for (int i = 0; i < count - j; ++i) out[k][j + i] = c.c[k][i];
     }
   }
+}
+
+// Whole groups of the target's lanes, then the run's end in the narrowest group that holds it:
+// a dense mesh's runs are a pixel or two, which 16 lanes would sample 8 to 16 times over.
+void texels_of_run(const TextureMap& map, const float* planes, int uv_plane, int x, int y,
+                   int count, float* const (&texel)[3]) {
+  const int whole = count / kN * kN, rest = count - whole;
+  if (whole > 0) texels_in_groups<kN>(map, planes, uv_plane, x, y, whole, texel);
+  if (rest == 0) return;
+  float* const end[3] = {texel[0] + whole, texel[1] + whole, texel[2] + whole};
+  if constexpr (kN > 4)
+    if (rest <= 4) return texels_in_groups<4>(map, planes, uv_plane, x + whole, y, rest, end);
+  if constexpr (kN > 8)
+    if (rest <= 8) return texels_in_groups<8>(map, planes, uv_plane, x + whole, y, rest, end);
+  texels_in_groups<kN>(map, planes, uv_plane, x + whole, y, rest, end);
 }
 
 }  // namespace

@@ -279,6 +279,8 @@ struct OneLevel {
 #if defined(__AVX2__)
       if constexpr (sizeof(I) == 32)
         return U(_mm256_i32gather_epi32(reinterpret_cast<const int*>(rgba), __m256i(index), 4));
+      if constexpr (sizeof(I) == 16)
+        return U(_mm_i32gather_epi32(reinterpret_cast<const int*>(rgba), __m128i(index), 4));
 #endif
       U out;
       for (int k = 0; k < int(sizeof(I) / 4); ++k) out[k] = texel_word(rgba, index[k]);
