@@ -220,6 +220,17 @@ template <class U>
   return {lerp8_pairs(a.rb, b.rb, w), lerp8_pairs(a.ga, b.ga, w)};
 }
 
+// One sample's texel in 8 bits a channel: the scalar form, whose per-channel lerp8s GCC puts in
+// one SSE register (faster than lerp8_pairs in general registers, the same values).
+struct Rgba8 {
+  int c[4];
+};
+[[gnu::always_inline]] inline Rgba8 lerp8_pairs(const Rgba8& a, const Rgba8& b, std::uint32_t w) {
+  Rgba8 out;
+  for (int k = 0; k < 4; ++k) out.c[k] = lerp8(a.c[k], b.c[k], int(w));
+  return out;
+}
+
 template <class F>
 struct RgbaF {
   F c[4];
@@ -237,6 +248,12 @@ template <class F, class U>
            convert<F>(convert<IntOf<F>>(v.ga & 255u)) * kInv255,
            convert<F>(convert<IntOf<F>>(v.rb >> 16)) * kInv255,
            convert<F>(convert<IntOf<F>>(v.ga >> 16)) * kInv255}};
+}
+
+template <class F>
+[[gnu::always_inline]] inline RgbaF<F> to_float(const Rgba8& v) {
+  return {{float(v.c[0]) * kInv255, float(v.c[1]) * kInv255, float(v.c[2]) * kInv255,
+           float(v.c[3]) * kInv255}};
 }
 
 template <class F>
@@ -265,6 +282,10 @@ struct OneLevel {
         height(I{} + level.height),
         rgba(level.rgba.data()),
         row(level.width) {}
+  // Texel (i, j)'s bytes (one lane).
+  [[gnu::always_inline]] const std::uint8_t* texel(int i, int j) const {
+    return rgba + (std::size_t(j) * std::size_t(row) + std::size_t(i)) * 4;
+  }
   [[gnu::always_inline]] U fetch(const I& i, const I& j) const {
     const I index = j * row + i;
     if constexpr (std::is_arithmetic_v<I>) {
@@ -345,10 +366,21 @@ template <class F, class Level>
   using U = UintOf<F>;
   const auto x = fixed_taps(s, level.width, sampler.wrap_s);
   const auto y = fixed_taps(t, level.height, sampler.wrap_t);
-  const U wx = convert<U>(x.weight), wy = convert<U>(y.weight);
-  const Pairs<U> p00 = pairs_of(level.fetch(x.i0, y.i0)), p01 = pairs_of(level.fetch(x.i1, y.i0));
-  const Pairs<U> p10 = pairs_of(level.fetch(x.i0, y.i1)), p11 = pairs_of(level.fetch(x.i1, y.i1));
-  return lerp8_pairs(lerp8_pairs(p00, p01, wx), lerp8_pairs(p10, p11, wx), wy);
+  if constexpr (std::is_arithmetic_v<U>) {
+    const std::uint8_t* p00 = level.texel(x.i0, y.i0);
+    const std::uint8_t* p01 = level.texel(x.i1, y.i0);
+    const std::uint8_t* p10 = level.texel(x.i0, y.i1);
+    const std::uint8_t* p11 = level.texel(x.i1, y.i1);
+    Rgba8 out;
+    for (int c = 0; c < 4; ++c)
+      out.c[c] = lerp8(lerp8(p00[c], p01[c], x.weight), lerp8(p10[c], p11[c], x.weight), y.weight);
+    return out;
+  } else {
+    const U wx = convert<U>(x.weight), wy = convert<U>(y.weight);
+    const Pairs<U> p00 = pairs_of(level.fetch(x.i0, y.i0)), p01 = pairs_of(level.fetch(x.i1, y.i0));
+    const Pairs<U> p10 = pairs_of(level.fetch(x.i0, y.i1)), p11 = pairs_of(level.fetch(x.i1, y.i1));
+    return lerp8_pairs(lerp8_pairs(p00, p01, wx), lerp8_pairs(p10, p11, wx), wy);
+  }
 }
 
 template <class F, class Level>
@@ -419,7 +451,7 @@ template <class F>
   if (fixed_point) {
     // lp_build_sample_mipmap (AoS): the fraction truncated to 8 bits; the second level is read
     // only when that weight is not 0 (a weight of 0 leaves a lane's value as it is).
-    Pairs<U> v;
+    std::conditional_t<std::is_arithmetic_v<U>, Rgba8, Pairs<U>> v;
     with_levels<F>(
         texture, level, [&](const auto& near) __attribute__((always_inline)) {
           v = bilinear8(near, sampler, s, t);
