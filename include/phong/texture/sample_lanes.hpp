@@ -191,8 +191,8 @@ template <class F, class I>
 }
 
 // llvmpipe's 8-bit lerp (lp_build_lerp_simple, LP_BLD_LERP_PRESCALED_WEIGHTS, on x86 with SSSE3:
-// pmulhrsw): a + round((b - a) w / 256), the rounding half up. The definition; the sampler
-// computes it as lerp8_pairs.
+// pmulhrsw): a + round((b - a) w / 256), the rounding half up. One sample's lerps (Rgba8);
+// lanes compute it as lerp8_pairs.
 inline int lerp8(int a, int b, int w) { return a + ((w * (b - a) + 128) >> 8); }
 
 // lerp8 of two channels at once, each in a 16-bit field of a 32-bit word (bits 0-7 and 16-23),
