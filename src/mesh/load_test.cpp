@@ -172,8 +172,7 @@ TEST(Obj, TriangulatesAssimpsRingPolygonWithOneWinding) {
   // a fan it was a solid disc of mixed windings.
   auto r = load_mesh(std::string(PHONG_ASSIMP_MODELS) + "/OBJ/concave_polygon.obj");
   ASSERT_TRUE(r) << r.error().message;
-  TriangleMesh& mesh = r.value().mesh;
-  generate_normals(mesh, 60);
+  const TriangleMesh& mesh = r.value().mesh;
   Vec3 first{};
   int agreeing = 0;
   for (const auto& t : mesh.triangles) {
