@@ -91,9 +91,15 @@ Result<TriangleMesh> make_teapot(const std::filesystem::path& patches_file, floa
   TriangleMesh mesh;
   for (const Patch& patch : patches.value()) {
     std::uint32_t base = std::uint32_t(mesh.positions.size());
+    // Each patch carries the whole picture, upright: s around the body, t up it (as
+    // glutSolidTeapot's texture coordinates do, patch by patch), so the body wraps it four
+    // times. The seams between patches split their vertices (weld keeps differing uvs apart).
     for (int i = 0; i <= n; ++i)
-      for (int j = 0; j <= n; ++j)
-        mesh.positions.push_back(place(bezier(patch, float(i) / float(n), float(j) / float(n))));
+      for (int j = 0; j <= n; ++j) {
+        const float u = float(i) / float(n), v = float(j) / float(n);
+        mesh.positions.push_back(place(bezier(patch, u, v)));
+        mesh.uvs.push_back({v, 1 - u});
+      }
     auto at = [&](int i, int j) { return base + std::uint32_t(i * (n + 1) + j); };
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) {
@@ -104,9 +110,12 @@ Result<TriangleMesh> make_teapot(const std::filesystem::path& patches_file, floa
       }
   }
   weld_identical_positions(mesh);
-  // Patches that meet at the lid's knob and the bottom's centre collapse rows to a point.
-  std::erase_if(mesh.triangles,
-                [](const auto& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; });
+  // Patches that meet at the lid's knob and the bottom's centre collapse rows to a point (whose
+  // vertices stay apart by their uvs).
+  const auto& at = mesh.positions;
+  std::erase_if(mesh.triangles, [&](const auto& t) {
+    return at[t[0]] == at[t[1]] || at[t[1]] == at[t[2]] || at[t[0]] == at[t[2]];
+  });
   return mesh;
 }
 

@@ -256,6 +256,41 @@ TEST(Teapot, IsBuiltFromItsBezierPatchesWithTheLidFacingUp) {
   EXPECT_GT(m.normals[top].y, 0.9f);  // the knob's top faces up: patches wind outwards
 }
 
+TEST(Teapot, CarriesTheWholePictureOnEachPatchAndStaysSmoothAcrossTheSeams) {
+  auto scene = parse_scene(R"({"objects": [{"primitive": "teapot", "size": 2, "segments": 32}]})",
+                           "scene.json", ".");
+  ASSERT_TRUE(scene);
+  auto world = build_world(scene.value());
+  ASSERT_TRUE(world) << world.error().message;
+  const TriangleMesh& m = world.value().mesh;
+  ASSERT_EQ(m.uvs.size(), m.positions.size());
+  int corners = 0;  // vertices at a patch corner: s and t each 0 or 1
+  for (const Vec2& uv : m.uvs) {
+    EXPECT_GE(uv.x, 0.0f);
+    EXPECT_LE(uv.x, 1.0f);
+    EXPECT_GE(uv.y, 0.0f);
+    EXPECT_LE(uv.y, 1.0f);
+    corners += (uv.x == 0 || uv.x == 1) && (uv.y == 0 || uv.y == 1);
+  }
+  EXPECT_GE(corners, 32 * 4 - 64);  // the poles' collapsed rows share corners
+  // A seam splits vertices by their uvs, not the surface: every corner gets the normal it gets
+  // with the uvs taken away and the vertices welded by position alone.
+  auto bare = make_teapot(PHONG_TEAPOT_PATCHES, 2, 32);
+  ASSERT_TRUE(bare) << bare.error().message;
+  TriangleMesh welded = std::move(bare.value());
+  const std::size_t split_vertices = welded.positions.size();
+  welded.uvs.clear();
+  weld_identical_positions(welded);
+  EXPECT_LT(welded.positions.size(), split_vertices);  // the seams had split vertices
+  generate_normals(welded, scene.value().objects[0].crease_angle_deg);
+  ASSERT_EQ(welded.triangles.size(), m.triangles.size());
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    for (std::size_t k = 0; k < 3; ++k)
+      EXPECT_LT(length(m.normals[m.triangles[t][k]] - welded.normals[welded.triangles[t][k]]),
+                1e-6f)
+          << "triangle " << t << " corner " << k;
+}
+
 TEST(Teapot, SaysWhereItsPatchesComeFromWhenTheFileIsMissing) {
   auto r = make_teapot("no/such/teapot.inc", 1, 16);
   ASSERT_FALSE(r);
