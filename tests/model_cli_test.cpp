@@ -207,6 +207,36 @@ TEST(CliModel, DrawsAnObjsDiffuseMapAndWarnsOnceOfAnOptionItDoesNotApply) {
   EXPECT_GT(right.b, 2 * right.r);
 }
 
+TEST(CliModel, AppliesAnObjsEmissiveMapAndExplainShowsItsTexel) {
+  // A black quad that glows with its map_Ke picture, map_Ks taking its highlight away.
+  const fs::path dir = fresh_dir("emissive_map");
+  Image red_left(8, 1);  // wide halves: bilinear filtering blends only near the middle and ends
+  for (int x = 0; x < 8; ++x) red_left.at(x, 0) = x < 4 ? Color{1, 0, 0} : Color{0, 0, 1};
+  ASSERT_TRUE(write_png(dir / "pic.png", red_left));
+  Image black(1, 1);
+  ASSERT_TRUE(write_png(dir / "black.png", black));
+  std::ofstream(dir / "quad.obj") << "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+                                     "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl glow\n"
+                                     "f 1/1 2/2 3/3 4/4\n";
+  std::ofstream(dir / "quad.mtl")
+      << "newmtl glow\nKa 0 0 0\nKd 0 0 0\nKs 1 1 1\nNs 10\nKe 1 1 1\nmap_Ke pic.png\n"
+         "map_Ks black.png\n";
+  auto [code, said] = run_in(dir, "render quad.obj --view front --size 64x64 -o quad.png");
+  ASSERT_EQ(code, 0) << said;
+  EXPECT_EQ(said.find("not applied"), std::string::npos) << said;
+  auto image = read_png(dir / "quad.png");
+  ASSERT_TRUE(image);
+  const Color left = image.value().at(20, 32), right = image.value().at(44, 32);
+  EXPECT_NEAR(left.r, 1, 1 / 255.0) << "the picture's red half glows on the left";
+  EXPECT_NEAR(left.b, 0, 1 / 255.0);
+  EXPECT_NEAR(right.b, 1, 1 / 255.0);
+  auto [explain_code, text] = run_in(dir, "explain quad.obj 20 32 --view front --size 64x64");
+  ASSERT_EQ(explain_code, 0) << text;
+  EXPECT_NE(text.find("emissive map"), std::string::npos) << text;
+  EXPECT_NE(text.find("the texel scales I_e before lighting"), std::string::npos) << text;
+  EXPECT_NE(text.find("specular map"), std::string::npos) << text;
+}
+
 TEST(CliModel, AMissingOrBrokenTextureIsAWarningNamingTheMtlLineAndStrictMakesItAnError) {
   const fs::path dir = fresh_dir("missing_texture");
   write_textured_quad(dir, "nowhere.png");

@@ -69,13 +69,17 @@ int run_explain(ExplainArgs args) {
               format(probe.normal).c_str());
   if (!prepared->world.mesh.uvs.empty())
     std::printf("interpolated uv %s\n", format(probe.uv).c_str());
-  if (const auto& map = probe.diffuse_map) {
-    std::printf("diffuse map %s: st %s, level of detail %s, texel T = %s (alpha %s)\n",
-                map->source.c_str(), format(map->st).c_str(), format(map->lod).c_str(),
-                format(map->texel.color).c_str(), format(map->texel.alpha).c_str());
-    std::printf("  %s; drawn %s\n", report::texture_rule_text(prepared->lighting).c_str(),
-                format(e.drawn).c_str());
-  }
+  bool any_map = false;
+  for (MapSlot slot : kMapSlots)
+    if (const auto& map = probe.maps[slot]) {
+      std::printf("%s map %s: st %s, level of detail %s, texel %s = %s (alpha %s)\n",
+                  map_slot_name(slot), map->source.c_str(), format(map->st).c_str(),
+                  format(map->lod).c_str(), slot == MapSlot::diffuse ? "T" : "T'",
+                  format(map->texel.color).c_str(), format(map->texel.alpha).c_str());
+      std::printf("  %s\n", report::map_rule_text(slot, prepared->lighting).c_str());
+      any_map = true;
+    }
+  if (any_map) std::printf("  drawn %s\n", format(e.drawn).c_str());
   const LightingBreakdown& b = e.lighting;
   if (s.shading == ShadingMode::gouraud) {
     std::printf("\nGouraud: lit colours at the three vertices %s %s %s\n",

@@ -112,7 +112,11 @@ template <class L, bool kTerms>
   if (in.color[0]) with_colors.ambient = with_colors.diffuse = load3<L, ColorOf<L>>(in.color, i);
   if (in.ambient[0]) with_colors.ambient = load3<L, ColorOf<L>>(in.ambient, i);
   if (in.diffuse[0]) with_colors.diffuse = load3<L, ColorOf<L>>(in.diffuse, i);
-  const MaterialOf<L>& m = in.color[0] || in.ambient[0] || in.diffuse[0] ? with_colors : uniform;
+  if (in.specular[0]) with_colors.specular = load3<L, ColorOf<L>>(in.specular, i);
+  if (in.emissive[0]) with_colors.emissive = load3<L, ColorOf<L>>(in.emissive, i);
+  const bool per_point =
+      in.color[0] || in.ambient[0] || in.diffuse[0] || in.specular[0] || in.emissive[0];
+  const MaterialOf<L>& m = per_point ? with_colors : uniform;
   Vec3T<L> x = load3<L>(in.position, i);
   MaskOf<L> back = in.back ? load<L>(in.back + i) > L(0.5f) : MaskOf<L>{};
   Vec3T<L> eye_position =
@@ -149,7 +153,7 @@ void shade_padded(const PointArrays& in, std::size_t i, std::size_t rest, const 
                   const MaterialOf<L>& m, MaterialOf<L>& with_colors, std::span<const Light> lights,
                   const LightingOptions& o, const ShadedArrays& out) {
   constexpr int kLanesOfL = lane_count<L>();
-  float inputs[22][kLanesOfL], outputs[15][kLanesOfL] = {};
+  float inputs[28][kLanesOfL], outputs[15][kLanesOfL] = {};
   int next_input = 0;
   auto pad = [&](const float* source) -> const float* {
     if (!source) return nullptr;
@@ -168,6 +172,8 @@ void shade_padded(const PointArrays& in, std::size_t i, std::size_t rest, const 
     tail.color[k] = pad(in.color[k]);
     tail.ambient[k] = pad(in.ambient[k]);
     tail.diffuse[k] = pad(in.diffuse[k]);
+    tail.specular[k] = pad(in.specular[k]);
+    tail.emissive[k] = pad(in.emissive[k]);
   }
   tail.back = pad(in.back);
   float* tail_terms[4][3];

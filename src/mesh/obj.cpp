@@ -51,6 +51,15 @@ float read_colour_component(const Token& t, const Place& place, const char* what
 }
 
 // "Kd 0.5" means grey, as MTL defines it; "Kd r g b" a colour.
+// The MTL statements phong applies as maps, and what each scales.
+std::optional<MapSlot> slot_of_map_statement(std::string_view key) {
+  if (key == "map_Kd") return MapSlot::diffuse;
+  if (key == "map_Ka") return MapSlot::ambient;
+  if (key == "map_Ks") return MapSlot::specular;
+  if (key == "map_Ke") return MapSlot::emissive;
+  return std::nullopt;
+}
+
 Color read_mtl_color(LineScanner& s, const Place& place) {
   Token first = s.next();
   if (first.text == "spectral" || first.text == "xyz")
@@ -118,7 +127,7 @@ void read_mtl(std::string_view text, const std::string& name, std::vector<MeshMa
       if (*model == 1) m.specular = Color{};
     } else if (key.text == "d" || key.text == "Tr" || key.text == "Tf" || key.text == "Ni") {
       // Transparency and refraction are outside the Phong model phong renders.
-    } else if (key.text == "map_Kd") {
+    } else if (const std::optional<MapSlot> slot = slot_of_map_statement(key.text)) {
       mesh_detail::MapStatement map = mesh_detail::read_map_statement(s, folder, place.where());
       if (map.problem) warnings.push_back(*map.problem);
       for (const std::string& option : map.unapplied) {
@@ -127,13 +136,13 @@ void read_mtl(std::string_view text, const std::string& name, std::vector<MeshMa
         warned_options.push_back(option);
         warnings.push_back(place.where() + ": map option " + option + " is not applied");
       }
-      if (map.map) current->diffuse_map = std::move(map.map);
+      if (map.map) current->maps[*slot] = std::move(map.map);
     } else if (key.text.starts_with("map_") || key.text == "bump" || key.text == "disp" ||
                key.text == "decal" || key.text == "refl" || key.text == "norm") {
       const std::string statement(key.text);
       if (std::find(warned_maps.begin(), warned_maps.end(), statement) == warned_maps.end())
         warnings.push_back(place.where() + ": " + statement +
-                           " is not applied (phong applies map_Kd)");
+                           " is not applied (phong applies map_Kd, map_Ka, map_Ks, map_Ke)");
       warned_maps.push_back(statement);
     } else {
       warnings.push_back(place.where() + ": unknown MTL statement \"" + std::string(key.text) +

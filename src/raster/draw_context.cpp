@@ -28,7 +28,10 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
   take(all || phong || s.aovs.normal, layout.normal);
   take(all || gouraud || (phong && vertex_colors), layout.color);
   const bool maps = frame_samples_maps(input);
-  const bool parts = maps && splits_textured_color(input.lighting);
+  bool scales_terms = false;  // a map other than a diffuse one: its texel meets only its term
+  for (const SurfaceMaterial& m : input.materials)
+    scales_terms = scales_terms || m.maps.scales_terms();
+  const bool parts = maps && (scales_terms || splits_textured_color(input.lighting));
   const bool keeps_terms = s.aovs.any_term() || (parts && !phong);
   take(all || (gouraud && keeps_terms), layout.weights);
   take((all || maps || s.aovs.uv) && !input.mesh.uvs.empty(), layout.uv, 2);

@@ -151,24 +151,22 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
   probe.depth = nearest;
   probe.material = {material_at(*f.material, input.mesh, f.vertex_color),
                     f.material->vertex_colors};
-  const std::optional<MapSample> sample =
-      diffuse_texel(frame, *f.material, setups.planes(hit_id), float(x) + 0.5f, float(y) + 0.5f);
-  if (sample) {
-    probe.diffuse_map =
-        MapProbe{f.material->maps.diffuse.source, sample->st, sample->lod, sample->texel};
-    if (input.lighting.texturing == TextureRule::reflectance) {
-      Material& m = probe.material.material;
-      m.ambient = m.ambient * sample->texel.color;
-      m.diffuse = m.diffuse * sample->texel.color;
-    }
-  }
+  const MapSamples samples =
+      map_samples(frame, *f.material, setups.planes(hit_id), float(x) + 0.5f, float(y) + 0.5f);
+  const MapTexels texels = texels_of(samples);
+  for (MapSlot slot : kMapSlots)
+    if (const auto& sample = samples[slot])
+      probe.maps[slot] =
+          MapProbe{f.material->maps[slot].source, sample->st, sample->lod, sample->texel};
+  probe.material.material =
+      material_before_lighting(probe.material.material, texels, input.lighting.texturing);
   // Flat and Gouraud colours as the resolve makes them (resolve_general.cpp).
+  const bool mapped = frame.samples_maps && f.material->maps.any();
   auto vertex_or_triangle_color = [&] {
-    const bool with_terms = sample && frame.keeps_terms;
+    const bool with_terms = mapped && frame.keeps_terms;
     ShadedTerms terms{};
     Color c = shade_fragment(frame, vertices, *hit, f, with_terms ? &terms : nullptr);
-    if (sample)
-      texture_lit_color(input.lighting, sample->texel.color, c, with_terms ? &terms : nullptr);
+    if (mapped) texture_lit_color(input.lighting, texels, c, with_terms ? &terms : nullptr);
     return c;
   };
   if (input.settings.shading == ShadingMode::gouraud) {

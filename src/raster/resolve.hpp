@@ -48,9 +48,9 @@ void fill_bytes(std::uint8_t* p, int count, const Bytes3& rgb);
 struct ShadeEntries {
   std::vector<float> position[3], normal[3], back, vertex_color[3];
   std::vector<float> color[3], terms[4][3];
-  // A textured material's entries: the diffuse map's texel, and (Phong under the reflectance
-  // rule) the rho_a and rho_d it makes.
-  std::vector<float> texel[3], ambient[3], diffuse[3];
+  // A textured material's entries: its maps' texels, and (Phong) the reflectances they make
+  // before lighting (texel_before_lighting), both by map slot.
+  std::vector<float> texel[4][3], reflectance[4][3];
   std::vector<float> uv[2], albedo[3];  // for the uv and albedo images
   std::vector<float> weight, view_depth;
   struct Run {
@@ -67,7 +67,8 @@ struct ShadeEntries {
     };
     for (int k = 0; k < 3; ++k) {
       grow(position[k]), grow(normal[k]), grow(vertex_color[k]), grow(color[k]);
-      grow(texel[k]), grow(ambient[k]), grow(diffuse[k]), grow(albedo[k]);
+      for (int slot = 0; slot < 4; ++slot) grow(texel[slot][k]), grow(reflectance[slot][k]);
+      grow(albedo[k]);
       if (k < 2) grow(uv[k]);
       for (auto& term : terms) grow(term[k]);
     }
@@ -88,10 +89,15 @@ struct ShadeEntries {
     view_depth[i] = f.view_depth;
     return i;
   }
-  void set_texel(std::size_t i, const Color& c) {
-    for (std::size_t k = 0; k < 3; ++k) texel[k][i] = c[k];
+  void set_texels(std::size_t i, const MapTexels& texels) {
+    for (MapSlot slot : kMapSlots)
+      if (const auto& c = texels[slot])
+        for (std::size_t k = 0; k < 3; ++k) texel[std::size_t(slot)][k][i] = (*c)[k];
   }
-  Color texel_of(std::size_t i) const { return {texel[0][i], texel[1][i], texel[2][i]}; }
+  Color texel_of(MapSlot slot, std::size_t i) const {
+    const auto& t = texel[std::size_t(slot)];
+    return {t[0][i], t[1][i], t[2][i]};
+  }
   void set_uv_and_albedo(std::size_t i, const Vec2& st, const Color& rho_d) {
     uv[0][i] = st.x, uv[1][i] = st.y;
     for (std::size_t k = 0; k < 3; ++k) albedo[k][i] = rho_d[k];
@@ -122,12 +128,14 @@ struct ShadeEntries {
   }
 };
 
-// The colour and terms of a fragment lit without its texel (flat, Gouraud), with the texel.
-void texture_lit_color(const LightingOptions& o, const Color& texel, Color& color,
+// The colour and terms of a fragment lit without the texels (flat and Gouraud: all of its maps';
+// Phong: the diffuse map's under modulate), with them (textured_color). terms: needed when
+// splits_textured_color says so.
+void texture_lit_color(const LightingOptions& o, const MapTexels& texels, Color& color,
                        ShadedTerms* terms);
 
 // The Phong entries of the tile, through the lighting kernel, one run of a material at a time
-// (a textured material's with its entries' texels: set_texel).
+// (a textured material's with its entries' texels: set_texels).
 // normal_form: unit for the normals of fragments (fragment_at normalised them), as_given for
 // the planes' values (evaluate_surface leaves them to the kernel).
 void shade_phong_entries(const DrawContext& frame, ShadeEntries& e, bool want_terms,

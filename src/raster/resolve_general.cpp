@@ -41,14 +41,14 @@ void resolve_tile(const ResolveContext& r) {
     const float* planes = r.setups.planes(index);
     Fragment f = fragment_at(r.frame, t, planes, float(x), float(y));
     std::size_t i = entries.add(f, t.facing, weight);
-    const std::optional<MapSample> sample =
-        maps ? diffuse_texel(r.frame, *f.material, planes, float(x), float(y)) : std::nullopt;
-    const bool mapped = sample.has_value();
-    const Color texel = mapped ? sample->texel.color : Color{};
-    if (mapped) entries.set_texel(i, texel);
+    const MapTexels texels =
+        maps ? texels_of(map_samples(r.frame, *f.material, planes, float(x), float(y)))
+             : MapTexels{};
+    const bool mapped = f.material->maps.any() && maps;
+    if (mapped) entries.set_texels(i, texels);
     if (uv_and_albedo) {
       const Color rho_d = material_at(*f.material, r.frame.input.mesh, f.vertex_color).diffuse;
-      entries.set_uv_and_albedo(i, f.uv, mapped ? rho_d * texel : rho_d);
+      entries.set_uv_and_albedo(i, f.uv, texels.diffuse ? rho_d * *texels.diffuse : rho_d);
     }
     if (phong) {
       entries.add_to_run(i, f.material);
@@ -63,7 +63,7 @@ void resolve_tile(const ResolveContext& r) {
     } else {
       c = shade_fragment(r.frame, r.vertices, t, f, with_terms ? &terms : nullptr);
     }
-    if (mapped) texture_lit_color(o, texel, c, with_terms ? &terms : nullptr);
+    if (mapped) texture_lit_color(o, texels, c, with_terms ? &terms : nullptr);
     entries.set_color(i, c, want_terms ? &terms : nullptr);
   };
 

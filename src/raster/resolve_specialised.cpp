@@ -90,7 +90,7 @@ void resolve_tile_simple(const ResolveContext& r) {
   const LightingOptions& lighting = in.lighting;
   auto textured_at = [&](const Color& lit, const TriangleSetup& t, const float* planes, float x,
                          float y) {
-    const auto sample = diffuse_texel(frame, *material_of(t), planes, x, y);
+    const auto sample = map_samples(frame, *material_of(t), planes, x, y).diffuse;
     return sample ? textured_color(lit, nullptr, sample->texel.color, lighting) : lit;
   };
   // Flat: the triangle's colour from light_kept_triangles, or its provoking vertex's.
@@ -196,10 +196,9 @@ void resolve_tile_simple(const ResolveContext& r) {
         }
         entries.back[i] = t.facing == Facing::back ? 1.0f : 0.0f;
         entries.weight[i] = float(groups[g].count);
-        if (const auto sample =
-                diffuse_texel(frame, *material_of(t), planes, float(groups[g].mean_x(px)),
-                              float(groups[g].mean_y(py))))
-          entries.set_texel(i, sample->texel.color);
+        entries.set_texels(
+            i, texels_of(map_samples(frame, *material_of(t), planes, float(groups[g].mean_x(px)),
+                                     float(groups[g].mean_y(py)))));
         entries.add_to_run(i, material_of(t));
         if (g == 0) mixed.push_back({pixel, std::uint32_t(i), 0, covered});
         mixed.back().entry_count++;
@@ -264,8 +263,7 @@ void resolve_tile_simple(const ResolveContext& r) {
           const Color c = flat_color(run_triangle);
           for (std::size_t k = 0; k < 3; ++k) std::fill_n(channel[k], n, c[k]);
         }
-        diffuse_texels_of_run(frame, material_of(run_triangle)->maps.diffuse, planes, px, py, n,
-                              texel);
+        map_texels_of_run(frame, material_of(run_triangle)->maps.diffuse, planes, px, py, n, texel);
         for (int j = 0; j < n; ++j) {
           const Color lit{channel[0][j], channel[1][j], channel[2][j]};
           const Color c =
@@ -324,11 +322,13 @@ void resolve_tile_simple(const ResolveContext& r) {
         }
         entries.add_to_run(i, material_of(t), i + std::size_t(n));
         // The texels the kernel's run needs (shade_phong_entries), at the pixel centres.
-        if (frame.samples_maps && material_of(t)->maps.diffuse) {
-          float* const texel[3] = {&entries.texel[0][i], &entries.texel[1][i],
-                                   &entries.texel[2][i]};
-          diffuse_texels_of_run(frame, material_of(t)->maps.diffuse, planes, px, py, n, texel);
-        }
+        if (frame.samples_maps)
+          for (MapSlot slot : kMapSlots)
+            if (const TextureMap& map = material_of(t)->maps[slot]) {
+              auto& channels = entries.texel[std::size_t(slot)];
+              float* const texel[3] = {&channels[0][i], &channels[1][i], &channels[2][i]};
+              map_texels_of_run(frame, map, planes, px, py, n, texel);
+            }
         entries.count += std::size_t(n);
       }
       px = end;

@@ -5,46 +5,64 @@
 
 namespace phong::raster {
 
-void texture_lit_color(const LightingOptions& o, const Color& texel, Color& color,
+void texture_lit_color(const LightingOptions& o, const MapTexels& texels, Color& color,
                        ShadedTerms* terms) {
-  color = textured_color(color, terms, texel, o);
+  color = textured_color(color, terms, texels, o);
   if (!terms) return;
-  // The term images show each term as it entered the colour: times the texel where multiplied.
-  const bool emissive = o.texturing == TextureRule::modulate;
-  const bool specular = emissive && o.specular_color == SpecularColor::single;
-  terms->ambient = terms->ambient * texel;
-  terms->diffuse = terms->diffuse * texel;
-  if (emissive) terms->emissive = terms->emissive * texel;
-  if (specular) terms->specular = terms->specular * texel;
+  // The term images show each term as it entered the colour: times its texels.
+  if (texels.ambient) terms->ambient = terms->ambient * *texels.ambient;
+  if (texels.specular) terms->specular = terms->specular * *texels.specular;
+  if (texels.emissive) terms->emissive = terms->emissive * *texels.emissive;
+  if (!texels.diffuse) return;
+  const Color& t = *texels.diffuse;
+  const bool modulate = o.texturing == TextureRule::modulate;
+  PerMapSlot<bool> has;
+  for (MapSlot slot : kMapSlots) has[slot] = texels[slot].has_value();
+  const bool ambient_by_diffuse =
+      modulate || texel_before_lighting(MapSlot::ambient, has, o.texturing) == MapSlot::diffuse;
+  if (ambient_by_diffuse) terms->ambient = terms->ambient * t;
+  terms->diffuse = terms->diffuse * t;
+  if (modulate) terms->emissive = terms->emissive * t;
+  if (modulate && o.specular_color == SpecularColor::single) terms->specular = terms->specular * t;
 }
 
 namespace {
 
-// A textured run under the reflectance rule: each entry's rho_a and rho_d, the material's (or
-// the vertex colour's) times its texel.
-void reflectances_of_run(const SurfaceMaterial& m, const TriangleMesh& mesh, ShadeEntries& e,
-                         std::size_t begin, std::size_t end) {
+// A textured Phong run: each entry's reflectances that texels scale before lighting
+// (texel_before_lighting), the material's (or for rho_a and rho_d the vertex colour's) times the
+// texel. Returns which it made.
+PerMapSlot<bool> reflectances_of_run(const SurfaceMaterial& m, const PerMapSlot<bool>& has,
+                                     TextureRule rule, const TriangleMesh& mesh, ShadeEntries& e,
+                                     std::size_t begin, std::size_t end) {
   const bool vertex_colors = takes_vertex_colors(m, mesh);
-  for (int k = 0; k < 3; ++k) {
-    const float ambient = m.material.ambient[std::size_t(k)];
-    const float diffuse = m.material.diffuse[std::size_t(k)];
-    for (std::size_t i = begin; i < end; ++i) {
-      const float texel = e.texel[k][i];
-      e.ambient[k][i] = (vertex_colors ? e.vertex_color[k][i] : ambient) * texel;
-      e.diffuse[k][i] = (vertex_colors ? e.vertex_color[k][i] : diffuse) * texel;
+  PerMapSlot<bool> made;
+  for (MapSlot slot : kMapSlots) {
+    const std::optional<MapSlot> from = texel_before_lighting(slot, has, rule);
+    if (!from) continue;
+    made[slot] = true;
+    const Color& uniform = reflectance_of(m.material, slot);
+    const bool per_vertex = vertex_colors && (slot == MapSlot::diffuse || slot == MapSlot::ambient);
+    for (int k = 0; k < 3; ++k) {
+      const float* texel = e.texel[std::size_t(*from)][k].data();
+      float* out = e.reflectance[std::size_t(slot)][k].data();
+      const float value = uniform[std::size_t(k)];
+      for (std::size_t i = begin; i < end; ++i)
+        out[i] = (per_vertex ? e.vertex_color[k][i] : value) * texel[i];
     }
   }
+  return made;
 }
 
 // A textured run under the modulate rule, after the kernel: each colour (and its terms) with
-// its texel; the terms are there (the run was shaded with them).
+// its diffuse texel; the terms are there (the run was shaded with them).
 void modulate_run(const LightingOptions& o, ShadeEntries& e, std::size_t begin, std::size_t end,
                   bool want_terms) {
   for (std::size_t i = begin; i < end; ++i) {
     Color c = e.color_of(i);
     ShadedTerms terms = e.terms_of(i);
-    texture_lit_color(o, e.texel_of(i), c,
-                      want_terms || splits_textured_color(o) ? &terms : nullptr);
+    MapTexels texels;
+    texels.diffuse = e.texel_of(MapSlot::diffuse, i);
+    texture_lit_color(o, texels, c, want_terms || splits_textured_color(o) ? &terms : nullptr);
     e.set_color(i, c, want_terms ? &terms : nullptr);
   }
 }
@@ -66,19 +84,21 @@ void shade_phong_entries(const DrawContext& frame, ShadeEntries& e, bool want_te
       out.color[k] = e.color[k].data() + b;
       for (int p = 0; p < 4; ++p) terms[p][k] = e.terms[p][k].data() + b;
     }
-    const bool mapped = frame.samples_maps && run.material->maps.diffuse;
-    const bool reflectance = mapped && in.lighting.texturing == TextureRule::reflectance;
-    if (reflectance) {
-      reflectances_of_run(*run.material, in.mesh, e, b, run.end);
-      for (int k = 0; k < 3; ++k) {
-        points.ambient[k] = e.ambient[k].data() + b;
-        points.diffuse[k] = e.diffuse[k].data() + b;
-      }
-    } else if (takes_vertex_colors(*run.material, in.mesh)) {
-      for (int k = 0; k < 3; ++k) points.color[k] = e.vertex_color[k].data() + b;
+    const PerMapSlot<bool> has = sampled_maps(frame, *run.material);
+    const PerMapSlot<bool> made =
+        reflectances_of_run(*run.material, has, in.lighting.texturing, in.mesh, e, b, run.end);
+    // The kernel takes a vertex colour as rho_a and rho_d, then any reflectance array over it.
+    for (int k = 0; k < 3; ++k) {
+      if (takes_vertex_colors(*run.material, in.mesh))
+        points.color[k] = e.vertex_color[k].data() + b;
+      const float** reflectances[] = {points.diffuse, points.ambient, points.specular,
+                                      points.emissive};  // kMapSlots' order
+      for (MapSlot slot : kMapSlots)
+        if (made[slot])
+          reflectances[std::size_t(slot)][k] = e.reflectance[std::size_t(slot)][k].data() + b;
     }
     points.back = e.back.data() + b;
-    const bool modulated = mapped && !reflectance;
+    const bool modulated = has.diffuse && in.lighting.texturing == TextureRule::modulate;
     const bool run_terms = want_terms || (modulated && splits_textured_color(in.lighting));
     if (run_terms) out.terms = terms;
     frame.kernel->shade_points(points, run.end - b, frame.eye(), run.material->material, in.lights,

@@ -50,8 +50,8 @@ UvFootprint uv_footprint(const DrawContext& frame, const float* planes, float x,
   return footprint(quad_uvs(slot, planes, qx, qy), uv_at(slot, planes, x, y));
 }
 
-void diffuse_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes,
-                           int px, int py, int n, float* const (&texel)[3]) {
+void map_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes, int px,
+                       int py, int n, float* const (&texel)[3]) {
   const int slot = frame.planes.uv;
   frame.lanes->texels_of_run(map, planes, slot < 0 ? -1 : 1 + slot, px, py, n, texel);
 }
@@ -88,33 +88,89 @@ MapSample sample_map(const TextureMap& map, const UvFootprint& at) {
   return out;
 }
 
-std::optional<MapSample> diffuse_texel(const DrawContext& frame, const SurfaceMaterial& material,
-                                       const float* planes, float x, float y) {
-  if (!frame.samples_maps || !material.maps.diffuse) return std::nullopt;
-  return sample_map(material.maps.diffuse, uv_footprint(frame, planes, x, y));
+PerMapSlot<bool> sampled_maps(const DrawContext& frame, const SurfaceMaterial& material) {
+  PerMapSlot<bool> has;
+  if (frame.samples_maps)
+    for (MapSlot slot : kMapSlots) has[slot] = bool(material.maps[slot]);
+  return has;
+}
+
+MapSamples map_samples(const DrawContext& frame, const SurfaceMaterial& material,
+                       const float* planes, float x, float y) {
+  MapSamples out;
+  if (!frame.samples_maps || !material.maps.any()) return out;
+  const UvFootprint at = uv_footprint(frame, planes, x, y);
+  for (MapSlot slot : kMapSlots)
+    if (const TextureMap& map = material.maps[slot]) out[slot] = sample_map(map, at);
+  return out;
+}
+
+MapTexels texels_of(const MapSamples& samples) {
+  MapTexels texels;
+  for (MapSlot slot : kMapSlots)
+    if (samples[slot]) texels[slot] = samples[slot]->texel.color;
+  return texels;
 }
 
 }  // namespace phong::raster
 
 namespace phong {
 
-bool splits_textured_color(const LightingOptions& o) {
-  return !(o.texturing == TextureRule::modulate && o.specular_color == SpecularColor::single);
+std::optional<MapSlot> texel_before_lighting(MapSlot reflectance, const PerMapSlot<bool>& has,
+                                             TextureRule rule) {
+  if (has[reflectance] && (reflectance != MapSlot::diffuse || rule == TextureRule::reflectance))
+    return reflectance;
+  if (reflectance == MapSlot::ambient && has.diffuse && rule == TextureRule::reflectance)
+    return MapSlot::diffuse;
+  return std::nullopt;
 }
 
-Color textured_color(const Color& lit, const LightingTerms* terms, const Color& texel,
+namespace {
+
+PerMapSlot<bool> slots_of(const MapTexels& texels) {
+  PerMapSlot<bool> has;
+  for (MapSlot slot : kMapSlots) has[slot] = texels[slot].has_value();
+  return has;
+}
+
+}  // namespace
+
+Material material_before_lighting(Material m, const MapTexels& texels, TextureRule rule) {
+  const PerMapSlot<bool> has = slots_of(texels);
+  for (MapSlot slot : kMapSlots)
+    if (const auto from = texel_before_lighting(slot, has, rule))
+      reflectance_of(m, slot) = reflectance_of(m, slot) * *texels[*from];
+  return m;
+}
+
+bool splits_textured_color(const LightingOptions& o, const MapTexels& texels) {
+  const bool scales_terms = texels.ambient || texels.specular || texels.emissive;
+  return scales_terms ||
+         !(o.texturing == TextureRule::modulate && o.specular_color == SpecularColor::single);
+}
+
+Color textured_color(const Color& lit, const LightingTerms* terms, const MapTexels& texels,
                      const LightingOptions& o) {
-  if (!splits_textured_color(o)) return finish_color(lit * texel, o);
-  const LightingTerms& t = *terms;
+  const Color diffuse_texel = texels.diffuse.value_or(Color{1, 1, 1});
+  if (!splits_textured_color(o, texels)) return finish_color(lit * diffuse_texel, o);
+  LightingTerms t = *terms;
+  if (texels.ambient) t.ambient = t.ambient * *texels.ambient;
+  if (texels.specular) t.specular = t.specular * *texels.specular;
+  if (texels.emissive) t.emissive = t.emissive * *texels.emissive;
   Color multiplied, added;
   if (o.texturing == TextureRule::reflectance) {
-    multiplied = finish_color(t.ambient + t.diffuse, o);
-    added = finish_color(t.emissive + t.specular, o);
-  } else {
+    const bool ambient_by_diffuse =
+        texel_before_lighting(MapSlot::ambient, slots_of(texels), o.texturing) == MapSlot::diffuse;
+    multiplied = finish_color(ambient_by_diffuse ? t.ambient + t.diffuse : t.diffuse, o);
+    added = finish_color(
+        ambient_by_diffuse ? t.emissive + t.specular : t.emissive + t.ambient + t.specular, o);
+  } else if (o.specular_color == SpecularColor::separate) {
     multiplied = finish_color(t.emissive + t.ambient + t.diffuse, o);
     added = finish_color(t.specular, o);
+  } else {
+    multiplied = finish_color(t.emissive + t.ambient + t.diffuse + t.specular, o);
   }
-  return finish_color(multiplied * texel + added, o);
+  return finish_color(multiplied * diffuse_texel + added, o);
 }
 
 }  // namespace phong

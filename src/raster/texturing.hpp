@@ -29,14 +29,18 @@ struct MapSample {
 };
 MapSample sample_map(const TextureMap& map, const UvFootprint& at);
 
-// The diffuse map's texel at a fragment, when the frame samples maps and its material has one.
-std::optional<MapSample> diffuse_texel(const DrawContext& frame, const SurfaceMaterial& material,
-                                       const float* planes, float x, float y);
+// The texels of a fragment's maps, those its material has when the frame samples maps.
+using MapSamples = PerMapSlot<std::optional<MapSample>>;
+MapSamples map_samples(const DrawContext& frame, const SurfaceMaterial& material,
+                       const float* planes, float x, float y);
+MapTexels texels_of(const MapSamples& samples);
+// Whether a frame's material has maps it samples, by slot.
+PerMapSlot<bool> sampled_maps(const DrawContext& frame, const SurfaceMaterial& material);
 
-// The same texels at the centres of n pixels of row py from px, into texel[k][0..n), each value
-// as diffuse_texel has it: in the frame's SIMD lanes (RasterLanes::texels_of_run).
-void diffuse_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes,
-                           int px, int py, int n, float* const (&texel)[3]);
+// A map's texels at the centres of n pixels of row py from px, into texel[k][0..n), each value
+// as map_samples has it: in the frame's SIMD lanes (RasterLanes::texels_of_run).
+void map_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes, int px,
+                       int py, int n, float* const (&texel)[3]);
 // The same one pixel at a time with the scalar sampler, a quad's uvs taken once for both of its
 // pixels in the row: the reference the lanes are tested against.
 void scalar_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes,

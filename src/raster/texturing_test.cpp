@@ -127,6 +127,109 @@ TEST(Texturing, ATexturedFrameIsTheSameForEveryThreadCountAndSimdTarget) {
     }
 }
 
+// Ambient, specular and emissive maps scale their reflectance before lighting under every
+// rule. A white one changes no bit in Phong shading, where the texel is the reflectance's factor.
+TEST(Texturing, AWhiteAmbientSpecularOrEmissiveMapChangesNoBitInPhongShading) {
+  for (Profile profile : {Profile::notes, Profile::opengl})
+    for (MapSlot slot : {MapSlot::ambient, MapSlot::specular, MapSlot::emissive}) {
+      TestScene s = varied_scene();
+      s.lighting = profile_options(profile);
+      for (SurfaceMaterial& m : s.materials) m.material.emissive = {0.1f, 0.05f, 0};
+      const Image plain = s.draw().color;
+      for (SurfaceMaterial& m : s.materials) m.maps[slot] = map_of(flat_texture(255, 255, 255));
+      EXPECT_TRUE(same_bits(s.draw().color, plain))
+          << "profile " << int(profile) << ", " << map_slot_name(slot);
+    }
+}
+
+// A grey texel T of such a map is the material with that reflectance times T: bit for bit in
+// Phong shading (the kernel lights each point with it). Flat and Gouraud light without it and
+// the texel meets the term after (textured_color), from terms interpolated as the term images
+// are: the sum of the scaled material's term images, within rounding of the sums (no clamping,
+// so the sums before and after the texel are the same numbers).
+TEST(Texturing, AnAmbientSpecularOrEmissiveTexelScalesItsReflectance) {
+  const auto grey = flat_texture(128, 128, 128);
+  const float t = sample_texture(*grey, {}, 0.5f, 0.5f, 0).color.r;
+  for (Profile profile : {Profile::notes, Profile::opengl})
+    for (ShadingMode mode : {ShadingMode::phong, ShadingMode::gouraud, ShadingMode::flat})
+      for (MapSlot slot : {MapSlot::ambient, MapSlot::specular, MapSlot::emissive}) {
+        TestScene s = varied_scene();
+        s.materials[1].vertex_colors = VertexColors::ignored;
+        s.lighting = profile_options(profile);
+        s.lighting.clamp = ColorClamp::none;
+        s.settings.shading = mode;
+        for (SurfaceMaterial& m : s.materials) m.material.emissive = {0.1f, 0.05f, 0.2f};
+        TestScene scaled = s;
+        for (SurfaceMaterial& m : scaled.materials)
+          reflectance_of(m.material, slot) = reflectance_of(m.material, slot) * t;
+        for (SurfaceMaterial& m : s.materials) m.maps[slot] = map_of(grey);
+        const Image textured = s.draw().color;
+        const std::string what = "profile " + std::to_string(int(profile)) + ", mode " +
+                                 std::to_string(int(mode)) + ", " + map_slot_name(slot);
+        if (mode == ShadingMode::phong) {
+          EXPECT_TRUE(same_bits(textured, scaled.draw().color)) << what;
+          continue;
+        }
+        AovSelection& terms = scaled.settings.aovs;
+        terms.emissive = terms.ambient = terms.diffuse = terms.specular = true;
+        const RenderOutput expected = scaled.draw();
+        float worst = 0;
+        for (std::size_t i = 0; i < textured.pixels.size(); ++i)
+          for (std::size_t k = 0; k < 3; ++k) {
+            const float sum = expected.emissive->pixels[i][k] + expected.ambient->pixels[i][k] +
+                              expected.diffuse->pixels[i][k] + expected.specular->pixels[i][k];
+            if (expected.color.pixels[i] != s.settings.background)
+              worst = std::max(worst, std::abs(textured.pixels[i][k] - sum));
+          }
+        EXPECT_LT(worst, 1e-6f) << what;  // values up to about 2.2: a few units in the last place
+      }
+}
+
+// With an ambient map the diffuse map scales rho_d alone under the notes' rule: a black ambient
+// map takes the ambient light away, and the image is the material's with rho_a = 0 and rho_d T.
+TEST(Texturing, AnAmbientMapTakesRhoAFromTheDiffuseMapUnderTheNotes) {
+  TestScene s = varied_scene();
+  s.materials[1].vertex_colors = VertexColors::ignored;
+  const auto grey = flat_texture(128, 128, 128);
+  const float t = sample_texture(*grey, {}, 0.5f, 0.5f, 0).color.r;
+  TestScene scaled = s;
+  for (SurfaceMaterial& m : scaled.materials) {
+    m.material.ambient = {};
+    m.material.diffuse = m.material.diffuse * t;
+  }
+  for (SurfaceMaterial& m : s.materials) {
+    m.maps.diffuse = map_of(grey);
+    m.maps.ambient = map_of(flat_texture(0, 0, 0));
+  }
+  EXPECT_TRUE(same_bits(s.draw().color, scaled.draw().color));
+}
+
+TEST(Texturing, FramesWithEveryKindOfMapAreTheSameForEveryThreadCountAndSimdTarget) {
+  TestScene s = varied_scene();
+  for (SurfaceMaterial& m : s.materials) {
+    m.material.emissive = {0.1f, 0.05f, 0.2f};
+    m.maps.diffuse = map_of(picture());
+    m.maps.specular = map_of(picture());
+    m.maps.specular.scale = {1, 2};
+    m.maps.emissive = map_of(picture());
+    m.maps.emissive.offset = {0.5f, 0.25f};
+  }
+  for (Profile profile : {Profile::notes, Profile::opengl})
+    for (ShadingMode mode : {ShadingMode::phong, ShadingMode::gouraud, ShadingMode::flat}) {
+      s.lighting = profile_options(profile);
+      s.settings.shading = mode;
+      s.settings.threads = 1;
+      s.settings.simd = SimdTarget::scalar;
+      const Image reference = s.draw().color;
+      for (SimdTarget target : supported_simd_targets())
+        for (int threads : {1, 3}) {
+          s.settings.simd = target, s.settings.threads = threads;
+          EXPECT_TRUE(same_bits(s.draw().color, reference))
+              << simd_target_name(target) << ", " << threads << " threads, mode " << int(mode);
+        }
+    }
+}
+
 TEST(Texturing, TheProbeReportsTheInterpolatedUv) {
   // A 2 x 2 plane filling the view from above: uv (x + 1) / 2 and (1 - z) / 2 at each point.
   TestScene s;

@@ -35,11 +35,11 @@ PixelExplanation explain_pixel(const PreparedScene& frame, int x, int y) {
   }
   // Under the reflectance rule the probe's material has the texel in it already; under
   // GL_MODULATE the texel meets the lit colour, as the renderer's Phong pixels have it.
-  if (e.probe.diffuse_map && frame.lighting.texturing == TextureRule::modulate &&
+  if (e.probe.maps.diffuse && frame.lighting.texturing == TextureRule::modulate &&
       frame.settings.shading == ShadingMode::phong) {
     const LightingTerms terms = terms_of(e.lighting);
     e.drawn =
-        textured_color(e.lighting.color, &terms, e.probe.diffuse_map->texel.color, frame.lighting);
+        textured_color(e.lighting.color, &terms, e.probe.maps.diffuse->texel.color, frame.lighting);
   }
   return e;
 }
@@ -54,9 +54,20 @@ LightingTerms terms_of(const LightingBreakdown& b) {
   return t;
 }
 
+std::string map_rule_text(MapSlot slot, const LightingOptions& o) {
+  switch (slot) {
+    case MapSlot::diffuse: return texture_rule_text(o);
+    case MapSlot::ambient: return "the texel scales rho_a before lighting";
+    case MapSlot::specular: return "the texel scales rho_s before lighting";
+    case MapSlot::emissive: return "the texel scales I_e before lighting";
+  }
+  return {};
+}
+
 std::string texture_rule_text(const LightingOptions& o) {
   if (o.texturing == TextureRule::reflectance)
-    return "reflectance: the texel T scales rho_a and rho_d before lighting";
+    return "reflectance: the texel T scales rho_d, and rho_a without an ambient map, before "
+           "lighting";
   if (o.specular_color == SpecularColor::separate)
     return "modulate: the lit colour without its specular term times T, the specular term added "
            "after (GL_SEPARATE_SPECULAR_COLOR)";
@@ -81,15 +92,16 @@ std::string explain_json(const PreparedScene& frame, const PixelExplanation& e, 
   j["depth"] = tidy_number(probe.depth);
   j["pixel_color"] = json_of(e.drawn);
   if (!frame.world.mesh.uvs.empty()) j["uv"] = json_of(probe.uv);
-  if (const auto& map = probe.diffuse_map) {
-    j["diffuse_map"] = {{"image", map->source},
-                        {"st", json_of(map->st)},
-                        {"lod", tidy_number(map->lod)},
-                        {"texel", json_of(map->texel.color)},
-                        {"alpha", tidy_number(map->texel.alpha)},
-                        {"rule", name_of(frame.lighting.texturing)},
-                        {"applied", texture_rule_text(frame.lighting)}};
-  }
+  for (MapSlot slot : kMapSlots)
+    if (const auto& map = probe.maps[slot])
+      j[std::string(map_slot_name(slot)) + "_map"] = {
+          {"image", map->source},
+          {"st", json_of(map->st)},
+          {"lod", tidy_number(map->lod)},
+          {"texel", json_of(map->texel.color)},
+          {"alpha", tidy_number(map->texel.alpha)},
+          {"rule", name_of(frame.lighting.texturing)},
+          {"applied", map_rule_text(slot, frame.lighting)}};
   if (shading == ShadingMode::gouraud) {
     Json vertex_colors = Json::array();
     for (const Color& c : probe.vertex_colors) vertex_colors.push_back(json_of(c));

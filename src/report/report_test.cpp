@@ -106,9 +106,13 @@ Result<PreparedScene> textured_frame(const std::string& lighting) {
                            R"(,
     "materials": {
       "ball": {"diffuse": [0.9, 0.8, 0.7], "specular": [0.7, 0.7, 0.7], "shininess": 20,
-               "diffuse_map": {"image": "picture.png", "scale": [3, 2], "filter": "trilinear"}},
+               "emissive": [0.2, 0.1, 0.3],
+               "diffuse_map": {"image": "picture.png", "scale": [3, 2], "filter": "trilinear"},
+               "specular_map": {"image": "picture.png", "offset": [0.5, 0]},
+               "emissive_map": {"image": "picture.png", "filter": "nearest"}},
       "floor": {"diffuse": 0.8, "diffuse_map": {"image": "picture.png", "filter": "nearest",
-                                                "wrap": "clamp_to_edge"}}},
+                                                "wrap": "clamp_to_edge"},
+                "ambient_map": {"image": "picture.png", "scale": [2, 2]}}},
     "lights": [{"type": "point", "position": [2, 3, 2], "specular": [1, 1, 1]},
                {"type": "directional", "direction": [-0.3, -1, -0.2], "diffuse": 0.4}],
     "objects": [{"primitive": "sphere", "radius": 0.8, "segments": 24, "material": "ball"},
@@ -135,7 +139,7 @@ TEST(ExplainReport, GivesTheTexturedColourTheRendererDrewBitForBit) {
         for (int x = (y % 2); x < f.settings.width; x += 2) {
           const PixelExplanation e = explain_pixel(f, x, y);
           if (!e.probe.covered) continue;
-          ASSERT_TRUE(e.probe.diffuse_map.has_value());
+          ASSERT_TRUE(e.probe.maps.diffuse.has_value());
           ++textured;
           ASSERT_EQ(e.drawn, image.at(x, y))
               << lighting << ", mode " << int(mode) << ", pixel " << x << "," << y;
@@ -147,6 +151,8 @@ TEST(ExplainReport, GivesTheTexturedColourTheRendererDrewBitForBit) {
                 (std::filesystem::path(::testing::TempDir()) / "picture.png").string());
       EXPECT_EQ(j["pixel_color"].size(), 3u);
       EXPECT_EQ(j["diffuse_map"]["rule"], name_of(f.lighting.texturing));
+      EXPECT_EQ(j["specular_map"]["applied"], "the texel scales rho_s before lighting");
+      EXPECT_TRUE(j.contains("emissive_map"));
     }
 }
 

@@ -145,7 +145,8 @@ NamedMaterial read_material(ObjectReader& r, const std::string& name,
   m.specular = r.color("specular").value_or(m.specular);
   m.emissive = r.color("emissive").value_or(m.emissive);
   m.shininess = float(r.number("shininess", {0, 1e4}).value_or(m.shininess));
-  named.diffuse_map = read_map(r, "diffuse_map", base_dir);
+  for (MapSlot slot : kMapSlots)
+    named.maps[slot] = read_map(r, std::string(map_slot_name(slot)) + "_map", base_dir);
   r.finish();
   return named;
 }

@@ -62,7 +62,8 @@ SimdTarget resolve_simd_target(SimdTarget requested);
 // point shares the value: back (1 for a back-facing point, else 0; null: all front), eye_position
 // and towards_viewer (null: the Eye given to the kernel), color (per-point colour replacing the
 // material's ambient and diffuse, as VertexColors::ambient_and_diffuse; null: the material's),
-// ambient and diffuse (per-point rho_a and rho_d, a textured material's; each replaces color's).
+// ambient, diffuse, specular, emissive (per-point rho_a, rho_d, rho_s, I_e: a textured
+// material's; ambient and diffuse each replace color's).
 // normal_form as in SurfacePoint: the renderer's interpolated normals are normalised once,
 // either as they are interpolated (NormalForm::unit) or by the kernel, in lanes (as_given).
 
@@ -76,6 +77,8 @@ struct PointArrays {
   const float* color[3] = {};
   const float* ambient[3] = {};
   const float* diffuse[3] = {};
+  const float* specular[3] = {};
+  const float* emissive[3] = {};
 };
 
 // The results: color clamped per the options; terms (emissive, ambient, diffuse, specular,

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace phong {
 
@@ -57,11 +58,58 @@ struct TextureMap {
   }
 };
 
-// The maps a material carries. diffuse (MTL map_Kd, a scene file's diffuse_map): its texel T
-// scales rho_a and rho_d, as LightingOptions::texturing says (docs/lighting.md).
-struct SurfaceMaps {
-  TextureMap diffuse;
-  bool any() const { return bool(diffuse); }
+// What a map scales, one per reflectance of the equation (docs/lighting.md). diffuse (MTL
+// map_Kd, a scene file's diffuse_map): its texel T scales rho_d, and rho_a when there is no
+// ambient map, as LightingOptions::texturing says. ambient, specular, emissive (map_Ka, map_Ks,
+// map_Ke): their texels scale rho_a, rho_s and I_e before lighting, under every rule.
+enum class MapSlot { diffuse, ambient, specular, emissive };
+inline constexpr MapSlot kMapSlots[] = {MapSlot::diffuse, MapSlot::ambient, MapSlot::specular,
+                                        MapSlot::emissive};
+constexpr const char* map_slot_name(MapSlot s) {
+  switch (s) {
+    case MapSlot::diffuse: return "diffuse";
+    case MapSlot::ambient: return "ambient";
+    case MapSlot::specular: return "specular";
+    case MapSlot::emissive: return "emissive";
+  }
+  return "";
+}
+
+// The reflectance of a material a map slot scales: rho_d, rho_a, rho_s or I_e.
+inline const Color& reflectance_of(const Material& m, MapSlot s) {
+  switch (s) {
+    case MapSlot::ambient: return m.ambient;
+    case MapSlot::specular: return m.specular;
+    case MapSlot::emissive: return m.emissive;
+    case MapSlot::diffuse: break;
+  }
+  return m.diffuse;
+}
+inline Color& reflectance_of(Material& m, MapSlot s) {
+  return const_cast<Color&>(reflectance_of(std::as_const(m), s));
+}
+
+// A set of one thing per map slot (the maps, their references in a file, their probes), with
+// the slot as index: each rule over the slots is written once, for every kind of set.
+template <class T>
+struct PerMapSlot {
+  T diffuse{}, ambient{}, specular{}, emissive{};
+  T& operator[](MapSlot s) { return const_cast<T&>(std::as_const(*this)[s]); }
+  const T& operator[](MapSlot s) const {
+    switch (s) {
+      case MapSlot::ambient: return ambient;
+      case MapSlot::specular: return specular;
+      case MapSlot::emissive: return emissive;
+      case MapSlot::diffuse: break;
+    }
+    return diffuse;
+  }
+};
+
+struct SurfaceMaps : PerMapSlot<TextureMap> {
+  bool any() const { return bool(diffuse) || bool(ambient) || bool(specular) || bool(emissive); }
+  // Maps other than the diffuse one: they scale terms before lighting.
+  bool scales_terms() const { return bool(ambient) || bool(specular) || bool(emissive); }
 };
 
 struct SurfaceMaterial {

@@ -28,7 +28,7 @@ struct TextureMapRef {
 struct MeshMaterial {
   std::string name;
   Material material;
-  std::optional<TextureMapRef> diffuse_map = std::nullopt;  // MTL map_Kd
+  PerMapSlot<std::optional<TextureMapRef>> maps{};  // MTL map_Kd, map_Ka, map_Ks, map_Ke
 };
 
 struct TriangleMesh {

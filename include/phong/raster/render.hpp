@@ -155,17 +155,39 @@ struct LightingTerms {
   Color emissive, ambient, diffuse, specular;
 };
 
-// The colour of a point lit without its diffuse map's texel, with it (docs/lighting.md): flat
+// The texels of a point's maps, by slot: those its material has.
+using MapTexels = PerMapSlot<std::optional<Color>>;
+
+// Which map's texel scales a reflectance (rho_a, rho_d, rho_s, I_e, by its slot) before lighting
+// (docs/lighting.md): each map its own reflectance, under every rule; under the reflectance rule
+// (the notes) the diffuse map's also rho_d, and rho_a when there is no ambient map, as
+// GL_COLOR_MATERIAL's GL_AMBIENT_AND_DIFFUSE would. Under modulate the diffuse map's texel
+// meets the lit colour instead (textured_color).
+std::optional<MapSlot> texel_before_lighting(MapSlot reflectance, const PerMapSlot<bool>& has,
+                                             TextureRule rule);
+// The material with those texels in it: Phong shading lights each point with it.
+Material material_before_lighting(Material m, const MapTexels& texels, TextureRule rule);
+
+// The colour of a point lit without the texels of `texels`, with them (docs/lighting.md): flat
 // and Gouraud light before any pixel exists, and OpenGL's GL_MODULATE multiplies the lit colour.
-// lit: the lit colour (clamped per the options). With one colour (SpecularColor::single) under
-// modulate, the texel multiplies it. Otherwise the colour is split into a part the texel
-// multiplies and a part added after, from its terms, each clamped as OpenGL clamps its primary
-// and secondary colours: modulate multiplies all but the specular term; reflectance (the notes)
-// multiplies the ambient and diffuse terms, whose rho_a and rho_d the texel scales, and adds the
-// emissive and specular ones.
-bool splits_textured_color(const LightingOptions& o);  // whether textured_color reads terms
-Color textured_color(const Color& lit, const LightingTerms* terms, const Color& texel,
+// lit: the lit colour (clamped per the options). The ambient, specular and emissive texels (flat
+// and Gouraud have them; Phong put them in before lighting) scale their terms. Then, with one
+// colour (SpecularColor::single) under modulate and no such texels, the diffuse texel multiplies
+// the colour. Otherwise the colour is split into a part the diffuse texel multiplies and a part
+// added after, from its terms, each clamped as OpenGL clamps its primary and secondary colours:
+// modulate multiplies all but the specular term; reflectance (the notes) multiplies the diffuse
+// term and the ambient one when the diffuse texel scales rho_a (texel_before_lighting), and adds
+// the others.
+bool splits_textured_color(const LightingOptions& o,
+                           const MapTexels& texels = {});  // whether textured_color reads terms
+Color textured_color(const Color& lit, const LightingTerms* terms, const MapTexels& texels,
                      const LightingOptions& o);
+inline Color textured_color(const Color& lit, const LightingTerms* terms,
+                            const Color& diffuse_texel, const LightingOptions& o) {
+  MapTexels texels;
+  texels.diffuse = diffuse_texel;
+  return textured_color(lit, terms, texels, o);
+}
 
 // A map at a probed pixel: where it was sampled, at what level of detail, and what it gave.
 struct MapProbe {
@@ -184,12 +206,13 @@ struct PixelProbe {
   Vec2 uv{};                           // interpolated, when the mesh has texture coordinates
   Facing facing = Facing::front;
   float depth = 0;  // window depth in [0, 1]
-  // Interpolated (vertex colours applied, and under the reflectance rule the diffuse map's texel).
+  // Interpolated, vertex colours applied, with the texels that scale it before lighting
+  // (material_before_lighting).
   SurfaceMaterial material{};
-  std::optional<MapProbe> diffuse_map;   // when the material has one
-  std::array<Color, 3> vertex_colors{};  // Gouraud: the lit, clamped colours at the vertices
-  Color gouraud{};                       // Gouraud: their interpolation at the pixel (textured)
-  Color flat{};                          // flat: the triangle's colour (textured)
+  PerMapSlot<std::optional<MapProbe>> maps{};  // those the material has
+  std::array<Color, 3> vertex_colors{};        // Gouraud: the lit, clamped colours at the vertices
+  Color gouraud{};  // Gouraud: their interpolation at the pixel (textured)
+  Color flat{};     // flat: the triangle's colour (textured)
 };
 
 PixelProbe probe_pixel(const DrawInput& input, int x, int y);

@@ -42,6 +42,8 @@ PixelExplanation explain_pixel(const PreparedScene& frame, int x, int y);
 LightingTerms terms_of(const LightingBreakdown& b);
 // Where a diffuse map's texel enters the colour under the options' rule, in one sentence.
 std::string texture_rule_text(const LightingOptions& o);
+// Where a map's texel enters the colour (the diffuse map's: texture_rule_text), in one sentence.
+std::string map_rule_text(MapSlot slot, const LightingOptions& o);
 std::string explain_json(const PreparedScene& frame, const PixelExplanation& e, int indent = -1);
 
 // The interpolation toolkit on vectors of 1 to 4 components (2 or 3 for barycentric), all of

@@ -96,7 +96,8 @@ struct ObjectSpec {
 struct NamedMaterial {
   std::string name;
   Material material;
-  std::optional<TextureMapRef> diffuse_map = std::nullopt;  // "diffuse_map": image and sampling
+  // "diffuse_map", "ambient_map", "specular_map", "emissive_map": image and sampling
+  PerMapSlot<std::optional<TextureMapRef>> maps{};
 };
 
 struct Scene {
