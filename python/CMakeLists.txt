@@ -16,13 +16,15 @@ endif()
 
 set(PHONG_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/phong)
 pybind11_add_module(phong_python MODULE
-  src/module.cpp src/arrays.cpp src/scene_input.cpp src/shade_binding.cpp
+  src/module.cpp src/arrays.cpp src/strided_rows.cpp src/scene_input.cpp src/shade_binding.cpp
   src/render_binding.cpp src/mesh_binding.cpp src/interpolation_binding.cpp)
 target_link_libraries(phong_python PRIVATE phong::report phong::frontend)
 set_target_properties(phong_python PROPERTIES
   OUTPUT_NAME _phong
   LIBRARY_OUTPUT_DIRECTORY ${PHONG_PYTHON_PACKAGE_DIR})
 phong_configure_target(phong_python)
+# phong.__version__: the top-level project()'s version, as `phong --version` prints it.
+target_compile_definitions(phong_python PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
 
 # The pure-Python files sit beside the extension, so build/python is importable as it is.
 set(PHONG_PYTHON_FILES __init__.py __init__.pyi py.typed)
@@ -35,11 +37,16 @@ endforeach()
 add_custom_target(phong_python_files ALL DEPENDS ${PHONG_PYTHON_COPIES})
 add_dependencies(phong_python phong_python_files)
 
-# The system Python's site-packages for locally installed modules, as pip would choose it
-# (Debian: /usr/local/lib/python3.X/dist-packages; /usr/lib/python3 belongs to dpkg).
-execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
-                OUTPUT_VARIABLE PHONG_PYTHON_PLATLIB OUTPUT_STRIP_TRAILING_WHITESPACE)
-set(PHONG_PYTHON_INSTALL_DIR "${PHONG_PYTHON_PLATLIB}" CACHE PATH "Where cmake --install puts phong")
+# Where pip would put a module for this Python, relative to the install prefix, so that
+# `cmake --install build --prefix DIR` puts it under DIR: Debian's interpreter installs local
+# modules in /usr/local/lib/python3.X/dist-packages (its "posix_local" scheme; /usr/lib/python3
+# belongs to dpkg), so the default prefix /usr/local gives that folder; a venv's interpreter
+# gives lib/python3.X/site-packages under its own prefix.
+execute_process(COMMAND ${Python3_EXECUTABLE} -c
+  "import os, sys, sysconfig; local = sysconfig.get_default_scheme() == 'posix_local'; print(os.path.relpath(sysconfig.get_path('platlib'), '/usr/local' if local else sys.prefix))"
+  OUTPUT_VARIABLE PHONG_PYTHON_PLATLIB OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(PHONG_PYTHON_INSTALL_DIR "${PHONG_PYTHON_PLATLIB}" CACHE PATH
+    "Where cmake --install puts phong (relative: under the install prefix)")
 install(TARGETS phong_python LIBRARY DESTINATION ${PHONG_PYTHON_INSTALL_DIR}/phong)
 install(FILES ${PHONG_PYTHON_COPIES} DESTINATION ${PHONG_PYTHON_INSTALL_DIR}/phong)
 

@@ -13,6 +13,7 @@ packages=(
   libfreetype-dev fonts-dejavu-core
   clang-14 libclang-rt-14-dev llvm-14 clang-format-14
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-distributed
+  python3-pip python3-venv python3-setuptools python3-wheel python3-build
   openimageio-tools hyperfine
   emscripten chromium chromium-driver python3-selenium
 )

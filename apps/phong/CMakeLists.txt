@@ -5,6 +5,8 @@ add_executable(phong
 target_link_libraries(phong PRIVATE phong::math phong::lighting phong::scene phong::raster phong::image phong::frontend phong::report
                                     phong::sheet CLI11::CLI11 nlohmann_json::nlohmann_json)
 phong_configure_target(phong)
+# The version is written once, in the top-level project(); Python's phong.__version__ is it too.
+target_compile_definitions(phong PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
 
 # `cmake --install build` puts phong in <prefix>/bin (/usr/local/bin by default), on PATH.
 include(GNUInstallDirs)

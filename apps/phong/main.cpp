@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   phong::remove_temporaries_on_signals();
   CLI::App app{"phong: the Phong lighting model, complete, checkable and fast."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "phong 0.1.0");
+  app.set_version_flag("--version", "phong " PHONG_VERSION);
   app.footer("Environment: PHONG_SIMD=" + phong::simd_target_names() +
              " forces a SIMD target (default: the widest this processor runs).");
   std::vector<Command> commands;

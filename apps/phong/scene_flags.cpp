@@ -3,10 +3,6 @@
 #include "argument_checks.hpp"
 #include "cli_support.hpp"
 #include "phong/frontend/model_scene.hpp"
-#include "phong/scene/builtin.hpp"
-
-#include <fstream>
-#include <sstream>
 
 namespace phong::cli {
 
@@ -25,12 +21,6 @@ bool read_choice(const char* flag, const std::string& text, Parse&& parse, const
   }
   out = *value;
   return true;
-}
-
-bool has_extension(const std::filesystem::path& path, std::string_view wanted) {
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return ext == wanted;
 }
 
 std::optional<std::vector<SceneEdit>> parse_edits(const std::vector<std::string>& sets) {
@@ -95,7 +85,6 @@ SceneLimits SceneFlags::scene_limits() const {
 
 std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
                                             const MeshLimits& limits) const {
-  SceneSource source;
   std::filesystem::path path(scene_path);
   bool model = !scene_path.empty() && is_model_path(path);
   if (!model && !up.empty()) {
@@ -117,12 +106,8 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
                  kExitBadInput);
     return std::nullopt;
   }
-  if (scene_path.empty()) {
-    source.text = builtin_scene_text();
-    source.name = "<built-in scene>";
-    source.base_dir = ".";
-  } else if (model) {
-    ModelSceneOptions options;
+  ModelSceneOptions options;
+  if (model) {
     if (!read_choice("--view", view, parse_view_preset, kViewPresetNames, options.view) ||
         !read_choice("--up", up, parse_up_axis, kUpAxisNames, options.up))
       return std::nullopt;
@@ -131,46 +116,13 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
       options.scene_dir = std::filesystem::path(save_scene).parent_path();
       if (options.scene_dir.empty()) options.scene_dir = ".";
     }
-    auto model_mesh = source.models->read(path, limits);
-    if (!model_mesh) {
-      report_error(model_mesh.error().message, kExitBadInput);
-      return std::nullopt;
-    }
-    auto text = scene_text_for_mesh(model_mesh.value()->mesh, path, options);
-    if (!text) {
-      report_error(text.error().message, kExitBadInput);
-      return std::nullopt;
-    }
-    source.kind = SceneSource::Kind::model;
-    source.text = std::move(text).value();
-    source.name = "<scene for " + path.filename().string() + ">";
-    source.base_dir = options.scene_dir;
-    source.file = path;
-  } else if (has_extension(path, ".json")) {
-    // load_scene checks size and syntax and reports mistakes with line and column.
-    auto checked = load_scene(path, scene_limits());
-    if (!checked) {
-      report_error(checked.error().message, kExitBadInput);
-      return std::nullopt;
-    }
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (!in) {
-      report_error(path.string() + ": cannot read the scene file", kExitBadInput);
-      return std::nullopt;
-    }
-    source.kind = SceneSource::Kind::file;
-    source.text = text.str();
-    source.name = path.string();
-    source.base_dir = path.parent_path();
-    source.file = path;
-  } else {
-    report_error(
-        scene_path + ": phong reads scene files (.json) and models (" + kModelExtensions + ")",
-        kExitBadInput);
+  }
+  auto opened = open_scene_source(path, options, limits, scene_limits());
+  if (!opened) {
+    report_error(opened.error().message, kExitBadInput);
     return std::nullopt;
   }
+  SceneSource source = std::move(opened).value();
 
   if (!save_scene.empty()) {
     auto edits = parse_edits(sets);
@@ -202,14 +154,12 @@ std::optional<Scene> SceneFlags::parse(const SceneSource& source,
   auto edits = parse_edits(sets);
   if (!edits) return std::nullopt;
   edits->insert(edits->end(), extra.begin(), extra.end());
-  auto parsed =
-      parse_scene_with_edits(source.text, source.name, source.base_dir, *edits, scene_limits());
+  auto parsed = parse_scene_source(source, *edits, scene_limits());
   if (!parsed) {
     report_error(parsed.error().message, kExitBadInput);
     return std::nullopt;
   }
   Scene scene = std::move(parsed).value();
-  if (source.kind == SceneSource::Kind::file) scene.file = source.file;
   if (warnings == Warnings::print)
     for (const std::string& w : scene.warnings) report_warning(w);
 

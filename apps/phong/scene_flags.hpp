@@ -4,6 +4,7 @@
 #pragma once
 
 #include "phong/frontend/scene_edits.hpp"
+#include "phong/frontend/scene_source.hpp"
 #include "phong/mesh/load.hpp"
 #include "phong/scene/scene.hpp"
 #include "phong/scene/world.hpp"
@@ -18,17 +19,7 @@
 
 namespace phong::cli {
 
-// Scene-file text ready for edits: what every command reads, whatever SCENE was.
-struct SceneSource {
-  enum class Kind { builtin, file, model } kind = Kind::builtin;
-  std::string text;
-  std::string name;                // for messages: the file, or "<scene for bunny.obj>"
-  std::filesystem::path base_dir;  // mesh paths resolve against it
-  std::filesystem::path file;      // the scene file or the model; empty for the built-in scene
-  // The model files read so far, shared by the copies of this source: a model is read once
-  // to frame it and draw it, and once for all the frames of a sweep.
-  std::shared_ptr<MeshFiles> models = std::make_shared<MeshFiles>();
-};
+using phong::SceneSource;
 
 struct SceneFlags {
   std::string scene_path;  // empty: the built-in scene

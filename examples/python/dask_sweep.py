@@ -39,25 +39,33 @@ def turntable_scene(frame, frames, size):
     }
 
 
-def render_frame(frame, frames, size, out_dir, crash_once=None):
-    """Runs on a worker: renders one frame and writes it atomically; returns its path."""
+def readable_by_others():
+    """The mode a plain open() would give a new file: 0666 less the umask (0644 by default)."""
+    umask = os.umask(0)
+    os.umask(umask)
+    return 0o666 & ~umask
+
+
+def render_frame(scene, path, crash=False):
+    """Runs on a worker: renders one scene dict and writes it atomically; returns its path."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.image
 
     import phong
 
-    if crash_once is not None and frame == crash_once:
-        marker = os.path.join(out_dir, f".crashed-{frame}")
+    out_dir, name = os.path.split(path)
+    if crash:
+        marker = os.path.join(out_dir, ".crashed-" + name)
         if not os.path.exists(marker):
             open(marker, "w").close()
             os._exit(1)  # the worker dies mid-task; the scheduler gives the frame to another
-    image = phong.render(turntable_scene(frame, frames, size), threads=1)
+    image = phong.render(scene, threads=1)
     pixels = np.floor(np.clip(image, 0, 1) * 255 + 0.5).astype(np.uint8)
-    path = os.path.join(out_dir, f"frame_{frame:04d}.png")
-    fd, temporary = tempfile.mkstemp(dir=out_dir, prefix=f".frame_{frame:04d}-", suffix=".png")
+    fd, temporary = tempfile.mkstemp(dir=out_dir, prefix="." + name + "-", suffix=".png")
     os.close(fd)
     try:
+        os.chmod(temporary, readable_by_others())  # mkstemp makes it 0600
         matplotlib.image.imsave(temporary, pixels, format="png")
         os.replace(temporary, path)
     except BaseException:
@@ -94,10 +102,13 @@ def main():
                                dashboard_address=None)
         client = Client(cluster)
     try:
-        # pure=False: each call is its own task; a task lost with its worker is run again.
-        futures = [client.submit(render_frame, i, args.frames, args.size, out_dir,
-                                 args.crash_once, pure=False, key=f"frame-{i}")
-                   for i in range(args.frames)]
+        # One task per scene dict. pure=False: each call is its own task; a task lost with its
+        # worker is run again.
+        scenes = [turntable_scene(i, args.frames, args.size) for i in range(args.frames)]
+        paths = [os.path.join(out_dir, f"frame_{i:04d}.png") for i in range(args.frames)]
+        crashes = [i == args.crash_once for i in range(args.frames)]
+        futures = client.map(render_frame, scenes, paths, crashes, pure=False,
+                             key=[f"frame-{i}" for i in range(args.frames)])
         wait(futures)
         paths = client.gather(futures)
     finally:

@@ -39,11 +39,19 @@ def to_display(image):
     return np.floor(np.clip(image, 0, 1) * 255 + 0.5).astype(np.uint8)
 
 
+def readable_by_others():
+    """The mode a plain open() would give a new file: 0666 less the umask (0644 by default)."""
+    umask = os.umask(0)
+    os.umask(umask)
+    return 0o666 & ~umask
+
+
 def save_atomically(figure, path):
     folder = os.path.dirname(os.path.abspath(path))
     fd, temporary = tempfile.mkstemp(dir=folder, prefix=".sweep-", suffix=".png")
     os.close(fd)
     try:
+        os.chmod(temporary, readable_by_others())  # mkstemp makes it 0600
         figure.savefig(temporary, format="png", dpi=100)
         os.replace(temporary, path)
     except BaseException:

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """phong.shade on 1 million points with 8 lights, side by side with a straightforward numpy
 implementation of the same equation (the notes' profile: Blinn specular, no Fresnel, local
-viewer, one-sided, spot not on ambient, inclusive cone edge, clamped to [0, 1]).
+viewer, one-sided, spot not on ambient, inclusive cone edge, clamped to [0, 1]), in one run
+with whole exponents (shininess 40, spot exponent 6) and fractional ones (40.5, 6.5).
 
     PYTHONPATH=build/python /usr/bin/python3 python/bench/shade_vs_numpy.py [--points N] [--repeat R]
 
@@ -19,12 +20,15 @@ import numpy as np
 
 import phong
 
+# (material shininess, spot exponent): whole ones go by repeated squaring in phong's kernel,
+# fractional ones by its exp2/log2 polynomials; numpy's ** is the same pow for both.
+EXPONENTS = {"whole (40, 6)": (40.0, 6.0), "fractional (40.5, 6.5)": (40.5, 6.5)}
 MATERIAL = {"ambient": [0.2, 0.1, 0.05], "diffuse": [0.7, 0.4, 0.2], "specular": [0.5, 0.5, 0.5],
-            "emissive": [0.02, 0.01, 0.0], "shininess": 40}
+            "emissive": [0.02, 0.01, 0.0]}
 GLOBAL_AMBIENT = [0.1, 0.1, 0.1]
 
 
-def eight_lights():
+def eight_lights(spot_exponent):
     lights = []
     for k in range(8):
         angle = 2 * np.pi * k / 8
@@ -40,14 +44,15 @@ def eight_lights():
         else:
             lights.append({"type": "spot", "position": position,
                            "direction": [-position[0], -position[1], -position[2]],
-                           "cutoff_deg": 40, "exponent": 6, "diffuse": colour,
+                           "cutoff_deg": 40, "exponent": spot_exponent, "diffuse": colour,
                            "attenuation": {"constant": 1, "linear": 0.05, "quadratic": 0}})
     return lights
 
 
-def scene():
+def scene(shininess, spot_exponent):
     return {"lighting": {"profile": "notes", "global_ambient": GLOBAL_AMBIENT},
-            "materials": {"m": MATERIAL}, "lights": eight_lights()}
+            "materials": {"m": dict(MATERIAL, shininess=shininess)},
+            "lights": eight_lights(spot_exponent)}
 
 
 def normalize_or_zero(v):
@@ -55,14 +60,14 @@ def normalize_or_zero(v):
     return np.where(length > 0, v / np.where(length > 0, length, 1), 0)
 
 
-def numpy_shade(points, normals, eye, dtype):
+def numpy_shade(points, normals, eye, dtype, shininess, spot_exponent):
     """The equation of docs/lighting.md in plain numpy, written for this benchmark."""
     f = lambda x: np.asarray(x, dtype=dtype)
     p, n, e = f(points), normalize_or_zero(f(normals)), f(eye)
     v = normalize_or_zero(e - p)
-    m = {k: f(x) for k, x in MATERIAL.items()}
+    m = {k: f(x) for k, x in dict(MATERIAL, shininess=shininess).items()}
     color = np.broadcast_to(m["emissive"] + m["ambient"] * f(GLOBAL_AMBIENT), p.shape).copy()
-    for light in eight_lights():
+    for light in eight_lights(spot_exponent):
         ambient_i = f(light.get("ambient", [0, 0, 0]))
         diffuse_i = f(light.get("diffuse", [1, 1, 1]))
         specular_i = f(light.get("specular", [1, 1, 1]))
@@ -111,29 +116,32 @@ def main():
     points = rng.uniform(-1, 1, (args.points, 3)).astype(np.float32)
     normals = rng.normal(size=(args.points, 3)).astype(np.float32)
     eye = np.float32([0.3, 1.5, 4])
-    s = scene()
-
-    rows = []
-    for label, run in [
-        ("phong.shade (one thread per core)", lambda: phong.shade(s, points, normals, eye, "m")),
-        ("phong.shade (threads=1)", lambda: phong.shade(s, points, normals, eye, "m", threads=1)),
-        ("numpy, float32", lambda: numpy_shade(points, normals, eye, np.float32)),
-        ("numpy, float64", lambda: numpy_shade(points, normals, eye, np.float64)),
-    ]:
-        wall, cpu, result = median_seconds(run, args.repeat)
-        rows.append((label, wall, cpu, result))
-
-    reference = rows[0][3]
     print(f"{args.points} points, 8 lights, median of {args.repeat}; "
           f"{platform.processor() or platform.machine()}, {os.cpu_count()} logical CPUs, "
-          f"numpy {np.__version__}")
-    print("| implementation | wall s | CPU s | wall / phong.shade's | CPU / phong.shade's | "
-          "max abs difference |")
-    print("|---|---|---|---|---|---|")
-    for label, wall, cpu, result in rows:
-        diff = float(np.max(np.abs(result.astype(np.float64) - reference)))
-        print(f"| {label} | {wall:.4f} | {cpu:.4f} | {wall / rows[0][1]:.1f}x | "
-              f"{cpu / rows[0][2]:.1f}x | {diff:.2e} |")
+          f"numpy {np.__version__}, load average {os.getloadavg()[0]:.1f} at the start")
+    print("| exponents | implementation | wall s | CPU s | wall / phong.shade's | "
+          "CPU / phong.shade's | max abs difference |")
+    print("|---|---|---|---|---|---|---|")
+    for name, (shininess, spot_exponent) in EXPONENTS.items():
+        s = scene(shininess, spot_exponent)
+        rows = []
+        for label, run in [
+            ("phong.shade (one thread per core)",
+             lambda: phong.shade(s, points, normals, eye, "m")),
+            ("phong.shade (threads=1)",
+             lambda: phong.shade(s, points, normals, eye, "m", threads=1)),
+            ("numpy, float32",
+             lambda: numpy_shade(points, normals, eye, np.float32, shininess, spot_exponent)),
+            ("numpy, float64",
+             lambda: numpy_shade(points, normals, eye, np.float64, shininess, spot_exponent)),
+        ]:
+            wall, cpu, result = median_seconds(run, args.repeat)
+            rows.append((label, wall, cpu, result))
+        reference = rows[0][3]
+        for label, wall, cpu, result in rows:
+            diff = float(np.max(np.abs(result.astype(np.float64) - reference)))
+            print(f"| {name} | {label} | {wall:.4f} | {cpu:.4f} | {wall / rows[0][1]:.1f}x | "
+                  f"{cpu / rows[0][2]:.1f}x | {diff:.2e} |")
 
 
 if __name__ == "__main__":

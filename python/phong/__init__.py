@@ -15,8 +15,35 @@ Barycentric = _namedtuple("Barycentric", ["coords", "inside", "point", "degenera
 Barycentric.__doc__ = ("The answer of barycentric: coords (alpha, beta, gamma), inside, the "
                        "point they give, and degenerate (\"\" or why).")
 
-from ._phong import (InputError, barycentric, explain, inverse_lerp, lerp, load_mesh, render,
-                     shade)
+from . import _phong
+from ._phong import InputError
+
+__version__ = _phong.__version__  # as `phong --version` prints it
+
+
+# pybind11 (before 3.0) makes functions that cannot be pickled ("cannot pickle 'PyCapsule'
+# object"), and process pools and Dask pickle the function they run. So each public function is
+# a plain Python function that calls the extension's: pickle stores it as "phong.render", and a
+# worker finds it by importing phong. The docstring is the extension's.
+def _exported(name):
+    native = getattr(_phong, name)
+
+    def call(*args, **kwargs):
+        return native(*args, **kwargs)
+
+    call.__name__ = call.__qualname__ = name
+    call.__module__ = __name__
+    call.__doc__ = native.__doc__
+    return call
+
+
+shade = _exported("shade")
+render = _exported("render")
+explain = _exported("explain")
+load_mesh = _exported("load_mesh")
+lerp = _exported("lerp")
+inverse_lerp = _exported("inverse_lerp")
+barycentric = _exported("barycentric")
 
 __all__ = ["InputError", "InverseLerp", "Barycentric", "shade", "render", "explain",
            "load_mesh", "lerp", "inverse_lerp", "barycentric"]

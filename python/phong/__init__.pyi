@@ -8,6 +8,8 @@ import numpy.typing as npt
 SceneArg = Union[None, str, os.PathLike[str], dict[str, Any]]
 ArrayLike = npt.ArrayLike
 
+__version__: str
+
 class InputError(ValueError):
     """Bad input, with the command line's message (file:line:column or a JSON pointer)."""
 
@@ -25,34 +27,46 @@ class Barycentric(NamedTuple):
 
 Profile = Literal["notes", "opengl", "mesa"]
 Shading = Literal["flat", "gouraud", "phong"]
+View = Literal["three-quarter", "front", "back", "left", "right", "top", "bottom", "iso"]
 Aov = Literal["emissive", "ambient", "diffuse", "specular", "normal", "depth"]
+
+NanPolicy = Literal["raise", "propagate"]
 
 @overload
 def shade(scene: SceneArg, points: ArrayLike, normals: ArrayLike, eye: ArrayLike,
           material: Optional[str] = ..., profile: Optional[Profile] = ...,
-          terms: Literal[False] = ..., *, threads: Optional[int] = ...) -> npt.NDArray[np.float32]:
-    """The lighting equation at N points: an (N, 3) float32 array of colours."""
+          terms: Literal[False] = ..., *, threads: Optional[int] = ...,
+          diffuse: Optional[ArrayLike] = ..., specular: Optional[ArrayLike] = ...,
+          shininess: Optional[ArrayLike] = ..., nan_policy: NanPolicy = ...
+          ) -> npt.NDArray[np.float32]:
+    """The lighting equation at points (..., 3): a float32 array of colours (..., 3)."""
 @overload
 def shade(scene: SceneArg, points: ArrayLike, normals: ArrayLike, eye: ArrayLike,
           material: Optional[str] = ..., profile: Optional[Profile] = ...,
-          *, terms: Literal[True], threads: Optional[int] = ...) -> dict[str, Any]:
-    """Every term of the equation at N points, named as in `phong shade --json`."""
+          *, terms: Literal[True], threads: Optional[int] = ...,
+          diffuse: Optional[ArrayLike] = ..., specular: Optional[ArrayLike] = ...,
+          shininess: Optional[ArrayLike] = ..., nan_policy: NanPolicy = ...) -> dict[str, Any]:
+    """Every term of the equation at the points, named as in `phong shade --json`."""
 
 @overload
 def render(scene: SceneArg = ..., width: Optional[int] = ..., height: Optional[int] = ...,
            shading: Optional[Shading] = ..., samples: Optional[int] = ...,
-           threads: Optional[int] = ..., aovs: tuple[()] = ...) -> npt.NDArray[np.float32]:
+           threads: Optional[int] = ..., aovs: tuple[()] = ..., *, view: Optional[View] = ...,
+           up: Optional[str] = ..., set: Optional[dict[str, Any]] = ...
+           ) -> npt.NDArray[np.float32]:
     """The frame as an (H, W, 3) float32 array, unclamped."""
 @overload
 def render(scene: SceneArg = ..., width: Optional[int] = ..., height: Optional[int] = ...,
            shading: Optional[Shading] = ..., samples: Optional[int] = ...,
-           threads: Optional[int] = ..., *, aovs: Iterable[Aov]
+           threads: Optional[int] = ..., *, aovs: Iterable[Aov], view: Optional[View] = ...,
+           up: Optional[str] = ..., set: Optional[dict[str, Any]] = ...
            ) -> tuple[npt.NDArray[np.float32], dict[str, npt.NDArray[np.float32]]]:
     """The frame and the requested AOVs (term images, normal, depth)."""
 
 def explain(scene: SceneArg, x: int, y: int, width: Optional[int] = ...,
             height: Optional[int] = ..., shading: Optional[Shading] = ...,
-            samples: Optional[int] = ...) -> dict[str, Any]:
+            samples: Optional[int] = ..., *, view: Optional[View] = ...,
+            up: Optional[str] = ..., set: Optional[dict[str, Any]] = ...) -> dict[str, Any]:
     """The dict of `phong explain --json` for pixel (x, y), row 0 at the top."""
 
 def load_mesh(path: Union[str, os.PathLike[str]],

@@ -9,8 +9,12 @@ namespace {
 
 py::module_ numpy() { return py::module_::import("numpy"); }
 
+// By value, not by identity: an array that went through pickle (multiprocessing, Dask, joblib)
+// carries a dtype object of its own that equals numpy's float64 without being it.
+bool has_dtype_of(const py::array& a, const py::dtype& wanted) { return a.dtype().equal(wanted); }
+
 bool is_float_array(const py::array& a) {
-  return a.dtype().is(py::dtype::of<float>()) || a.dtype().is(py::dtype::of<double>());
+  return has_dtype_of(a, py::dtype::of<float>()) || has_dtype_of(a, py::dtype::of<double>());
 }
 
 std::string dtype_text(const py::array& a) { return py::str(a.dtype()).cast<std::string>(); }
@@ -67,7 +71,7 @@ std::vector<Row> read_rows(py::handle value, const std::string& name, SingleRow 
                           std::to_string(*rows));
   std::vector<Row> out(n);
   py::array dense = numpy().attr("ascontiguousarray")(a);
-  if (a.dtype().is(py::dtype::of<float>()))
+  if (has_dtype_of(a, py::dtype::of<float>()))
     copy_rows<float>(dense, n, one, name, out);
   else
     copy_rows<double>(dense, n, one, name, out);

@@ -12,6 +12,7 @@ PYBIND11_MODULE(_phong, m) {
   py::options options;
   options.disable_function_signatures();
   m.doc() = "phong: the classic Phong lighting model (C++ library bindings).";
+  m.attr("__version__") = PHONG_VERSION;
   py::register_exception<phong::python::InputError>(m, "InputError", PyExc_ValueError);
   m.attr("InputError").attr("__doc__") =
       "Bad input, with the command line's message (file:line:column or a JSON pointer).";

@@ -1,6 +1,7 @@
 // phong.render and phong.explain: a scene drawn by the renderer, and the pixel probe.
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "phong/frontend/model_scene.hpp"
 #include "phong/frontend/prepared_scene.hpp"
 #include "phong/frontend/render_overrides.hpp"
 #include "phong/report/report.hpp"
@@ -21,23 +22,21 @@ struct RenderOptions {
   RenderOverrides frame;
   std::optional<int> threads;
   AovSelection aovs;
+  SceneReading reading;  // view, up, set
 };
 
-// The model files of the module's renders: a script that renders one model many times (a
-// grader's parameter sweep, a data set's views) reads it once, and again only when the file
-// changes. A few are kept, so a script that walks through many models does not keep them all.
-// Used only with the GIL held.
-MeshFiles& kept_model_files() {
-  static MeshFiles files(4);
-  return files;
-}
-
-PreparedScene prepared_scene_of(py::handle scene_arg, const RenderOptions& o, OutputKind output) {
-  Scene scene = read_scene(scene_arg);
+PreparedScene prepared_scene_of(py::handle scene_arg, RenderOptions o, OutputKind output) {
+  if (auto e = check_render_overrides(o.frame)) throw InputError(e->message);
+  // A model is framed for the image's aspect ratio, as `phong render --size` frames it (the
+  // sides were checked: they fit an int).
+  ModelSceneOptions defaults;
+  o.reading.model_size = {int(o.frame.width.value_or(defaults.width)),
+                          int(o.frame.height.value_or(defaults.height))};
+  Scene scene = read_scene(scene_arg, o.reading);
   if (auto e = apply_render_overrides(o.frame, scene)) throw InputError(e->message);
   if (o.threads && (*o.threads < 1 || *o.threads > 1024))
     throw InputError("threads: " + std::to_string(*o.threads) + " is outside [1, 1024]");
-  auto frame = prepare_scene(std::move(scene), output, {}, &kept_model_files());
+  auto frame = prepare_scene(std::move(scene), output, {}, kept_model_files().get());
   if (!frame) throw InputError(frame.error().message);
   PreparedScene f = std::move(frame).value();
   warn_all(f.world.warnings);
@@ -78,10 +77,20 @@ py::array_t<float> depth_array(const Image& image) {
 // refuses one too large for an int, with its message.
 using Number = std::optional<std::int64_t>;
 
+SceneReading scene_reading(std::optional<std::string> view, std::optional<std::string> up,
+                           py::handle set) {
+  return {std::move(view), std::move(up), {}, read_scene_edits(set)};
+}
+
 py::object render_frame(py::handle scene, Number width, Number height,
                         std::optional<std::string> shading, Number samples,
-                        std::optional<int> threads, py::handle aovs) {
-  RenderOptions o{{width, height, shading, samples}, threads, read_aovs(aovs)};
+                        std::optional<int> threads, py::handle aovs,
+                        std::optional<std::string> view, std::optional<std::string> up,
+                        py::handle set) {
+  RenderOptions o{{width, height, shading, samples},
+                  threads,
+                  read_aovs(aovs),
+                  scene_reading(std::move(view), std::move(up), set)};
   PreparedScene frame = prepared_scene_of(scene, o, OutputKind::floating_point);
   RenderOutput out;
   {
@@ -99,8 +108,13 @@ py::object render_frame(py::handle scene, Number width, Number height,
 }
 
 py::object explain_pixel_at(py::handle scene, int x, int y, Number width, Number height,
-                            std::optional<std::string> shading, Number samples) {
-  RenderOptions o{{width, height, shading, samples}, std::nullopt, {}};
+                            std::optional<std::string> shading, Number samples,
+                            std::optional<std::string> view, std::optional<std::string> up,
+                            py::handle set) {
+  RenderOptions o{{width, height, shading, samples},
+                  std::nullopt,
+                  {},
+                  scene_reading(std::move(view), std::move(up), set)};
   PreparedScene frame = prepared_scene_of(scene, o, OutputKind::fixed_point);
   auto check = [](const char* name, int v, int size) {
     if (v < 0 || v >= size)
@@ -124,35 +138,50 @@ void bind_render(py::module_& m) {
       "render", &render_frame, py::arg("scene") = py::none(), py::arg("width") = py::none(),
       py::arg("height") = py::none(), py::arg("shading") = py::none(),
       py::arg("samples") = py::none(), py::arg("threads") = py::none(),
-      py::arg("aovs") = py::tuple(),
-      R"doc(render(scene=None, width=None, height=None, shading=None, samples=None, threads=None, aovs=())
+      py::arg("aovs") = py::tuple(), py::kw_only(), py::arg("view") = py::none(),
+      py::arg("up") = py::none(), py::arg("set") = py::none(),
+      R"doc(render(scene=None, width=None, height=None, shading=None, samples=None, threads=None, aovs=(), *, view=None, up=None, set=None)
 
 Renders the scene with phong's rasterizer and returns the frame as an (H, W, 3) float32
 array, linear and unclamped: the values ``phong render -o out.exr`` writes (row 0 at the
 top). Write it as a PNG with ``numpy.clip(image, 0, 1)`` and rounding (v * 255 + 0.5).
 
-scene     None (the built-in scene), a path to a scene file, or a dict in the scene-file
-          format; an object's "mesh" may be a dict of arrays (see load_mesh).
+scene     None (the built-in scene), a path to a scene file, a path to a model (.obj,
+          .ply, .stl), or a dict in the scene-file format; an object's "mesh" may be a dict
+          of arrays (see load_mesh). A model, or {"objects": [{"mesh": "bunny.obj"}]} with
+          nothing else in it, is drawn as ``phong render bunny.obj`` draws it: the camera
+          framed on the model for the image's aspect ratio, the three-light rig, the
+          model's MTL materials or the default one.
 width, height, shading ("flat", "gouraud", "phong"), samples (1 to 64): override the
           scene's, as ``--size``, ``--shading`` and ``--samples`` do.
 threads   worker threads (default one per core); the image is the same for every count.
 aovs      names among "emissive", "ambient", "diffuse", "specular", "normal", "depth".
           When any is given the result is (image, dict): each term image (H, W, 3), the
           world-space normal (H, W, 3) and the eye-space depth (H, W), 0 where nothing is.
+view      for a model: the view it is framed from, one of three-quarter (default), front,
+          back, left, right, top, bottom, iso (``--view``).
+up        for a model: which of its axes points up, +Y (default), -Y, +Z, -Z, +X, -X
+          (``--up``; many STL files are +Z).
+set       {JSON pointer: value}: changes scene values before the scene is read, in order, as
+          ``--set POINTER=VALUE`` does, e.g. {"/materials/model/shininess": 64,
+          "/camera/fov_y_deg": 20}; a model's made scene can be changed too.
 
 The frame renders with the GIL released. Raises phong.InputError for a bad scene or option,
 with the command line's message.)doc");
 
-  m.def("explain", &explain_pixel_at, py::arg("scene"), py::arg("x"), py::arg("y"),
-        py::arg("width") = py::none(), py::arg("height") = py::none(),
-        py::arg("shading") = py::none(), py::arg("samples") = py::none(),
-        R"doc(explain(scene, x, y, width=None, height=None, shading=None, samples=None)
+  m.def(
+      "explain", &explain_pixel_at, py::arg("scene"), py::arg("x"), py::arg("y"),
+      py::arg("width") = py::none(), py::arg("height") = py::none(),
+      py::arg("shading") = py::none(), py::arg("samples") = py::none(), py::kw_only(),
+      py::arg("view") = py::none(), py::arg("up") = py::none(), py::arg("set") = py::none(),
+      R"doc(explain(scene, x, y, width=None, height=None, shading=None, samples=None, *, view=None, up=None, set=None)
 
 The pixel probe: what the renderer draws at the centre of pixel (x, y), row 0 at the top,
 and every term of the lighting there. Returns the dict ``phong explain --json`` prints
 (covered, object, triangle, material, barycentric, position, normal, facing, depth,
 pixel_color, the Gouraud vertex colours under Gouraud shading, and lighting: the breakdown).
 As the command line, the frame is that of a PNG (colours clamped unless the scene says).
+scene, view, up and set are as render's.
 
 Raises phong.InputError for a bad scene or a pixel outside the image.)doc");
 }

@@ -11,6 +11,10 @@ PHONG_EXE = os.environ.get("PHONG_EXE", "")
 SOURCE_DIR = Path(os.environ.get("PHONG_SOURCE_DIR", Path(__file__).resolve().parents[2]))
 
 
+def pytest_configure(config):
+    config.addinivalue_line("markers", "slow: runs pip, build or cmake (test_packaging.py)")
+
+
 def run_cli(*args, check=True):
     """Runs the phong command line; returns the CompletedProcess (text)."""
     if not PHONG_EXE:

@@ -97,12 +97,16 @@ def test_size_samples_and_shading_give_the_command_lines_message(flags, kwargs, 
 
 
 @pytest.mark.parametrize("argument,bad,error,message", [
-    ("points", np.zeros((4, 2)), ValueError, r"^points: expected shape \(N, 3\), got \(4, 2\)"),
-    ("points", np.zeros(3), ValueError, r"^points: expected shape \(N, 3\), got \(3,\)"),
-    ("points", np.zeros((4, 3), np.int32), TypeError, r"^points: expected a float32 or float64"),
-    ("normals", np.zeros((5, 3)), ValueError, r"^normals: has 5 rows but points has 4"),
-    ("normals", np.zeros((4, 3), np.float16), TypeError, r"^normals: .*got dtype float16"),
-    ("eye", np.zeros((2, 2, 3)), ValueError, r"^eye: expected shape \(N, 3\) or \(3,\)"),
+    ("points", np.zeros((4, 2)), ValueError,
+     r"^points: expected shape \(3,\), \(N, 3\) or \(\.\.\., 3\), got \(4, 2\)"),
+    ("points", np.float64(1.0), ValueError, r"^points: expected shape .*, got \(\)"),
+    ("points", np.zeros((4, 3), bool), TypeError,
+     r"^points: expected a float or integer array, got dtype bool"),
+    ("normals", np.zeros((5, 3)), ValueError,
+     r"^normals: shape \(5, 3\) does not broadcast with points \(4, 3\)"),
+    ("normals", np.zeros((4, 3), complex), TypeError, r"^normals: .*got dtype complex128"),
+    ("eye", np.zeros((2, 2, 3)), ValueError,
+     r"^eye: shape \(2, 2, 3\) does not broadcast with points, normals \(4, 3\)"),
     ("eye", np.float32([0, np.nan, 1]), ValueError, r"^eye: is not finite"),
     ("points", "not numbers", TypeError, r"^points:"),
 ])

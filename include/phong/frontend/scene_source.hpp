@@ -1,0 +1,45 @@
+// What every front end reads as a scene, whatever it was given: a scene file, a model file
+// (.obj, .ply, .stl) for which a scene is made (model_scene.hpp), or the built-in scene, as
+// scene-file text ready for --set edits. The command line, the Python module and the page call
+// these, so `phong render bunny.obj` and `phong.render("bunny.obj")` make the same scene.
+#pragma once
+
+#include "phong/frontend/model_scene.hpp"
+#include "phong/frontend/scene_edits.hpp"
+#include "phong/scene/scene.hpp"
+#include "phong/scene/world.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace phong {
+
+struct SceneSource {
+  enum class Kind { builtin, file, model } kind = Kind::builtin;
+  std::string text;
+  std::string name;                // for messages: the file, or "<scene for bunny.obj>"
+  std::filesystem::path base_dir;  // mesh paths resolve against it
+  std::filesystem::path file;      // the scene file or the model; empty for the built-in scene
+  // The model files read so far, shared by the copies of this source: a model is read once
+  // to frame it and draw it, and once for all the frames of a sweep.
+  std::shared_ptr<MeshFiles> models = std::make_shared<MeshFiles>();
+};
+
+// The source for path: empty is the built-in scene, a model path (is_model_path) a scene made
+// by scene_text_for_mesh with model_options, a .json path that scene file (checked by
+// load_scene, so its mistakes carry line and column). models: where the model is read and kept
+// (null: a new MeshFiles of the source's own). Anything else is an Error naming the path.
+Result<SceneSource> open_scene_source(const std::filesystem::path& path,
+                                      const ModelSceneOptions& model_options = {},
+                                      const MeshLimits& mesh_limits = {},
+                                      const SceneLimits& scene_limits = {},
+                                      std::shared_ptr<MeshFiles> models = nullptr);
+
+// The source's scene with the edits applied in order (parse_scene_with_edits); a scene file's
+// Scene::file is the file.
+Result<Scene> parse_scene_source(const SceneSource& source, const std::vector<SceneEdit>& edits,
+                                 const SceneLimits& limits = {});
+
+}  // namespace phong

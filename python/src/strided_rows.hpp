@@ -1,0 +1,103 @@
+// The arguments of phong.shade as numpy users give them: any real dtype (float32, float64, the
+// integers), any shape (..., 3) that broadcasts with the others (a (3,) normal or eye is one
+// for every point, (1, 3) against (N, 3), (H, W, 3) images of points), read in place through
+// the array's strides, with no copy. Checked with the GIL held; read on any thread without it,
+// so the conversion of a large call runs on the worker threads.
+#pragma once
+
+#include "phong/math/vec.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phong::python {
+
+namespace py = pybind11;
+
+using Shape = std::vector<py::ssize_t>;
+
+// Rows of `columns` numbers (3, or 1 for a number a point) over the call's points.
+class StridedRows {
+ public:
+  StridedRows() = default;
+
+  // Each value rounded to float (float64 to nearest, as numpy's astype(float32)); false when
+  // one of the row's values is not finite.
+  bool read(std::size_t row, float* out) const {
+    const char* p = data_ + py::ssize_t(row) * row_stride_;
+    bool finite = true;
+    for (int c = 0; c < columns_; ++c) {
+      out[c] = value(p + c * column_stride_);
+      finite &= std::isfinite(out[c]);
+    }
+    return finite;
+  }
+  bool read(std::size_t row, Vec3& out) const { return read(row, &out.x); }
+
+  bool given() const { return data_ != nullptr; }
+  // The same row for every point: (3,), (1, 3), or broadcast along every axis.
+  bool single() const { return row_stride_ == 0; }
+  // "normals[4]" or "normals[2, 7]": the argument's own index of the call's point row, or
+  // "normals" when it has one row.
+  std::string name_of_row(std::size_t row) const;
+
+  // value as an array with shape (..., columns) (columns 1: shape (...)), broadcast to the
+  // call's leading shape `points` (its shape without the trailing 3).
+  static StridedRows view(py::handle value, const std::string& name, int columns,
+                          const Shape& points);
+
+ private:
+  template <class T>
+  static float as_float(const char* p) {
+    T v;
+    std::memcpy(&v, p, sizeof v);  // numpy allows unaligned arrays
+    return float(v);
+  }
+  float value(const char* p) const {
+    switch (type_) {
+      case Type::f32: return as_float<float>(p);
+      case Type::f64: return as_float<double>(p);
+      case Type::i8: return as_float<std::int8_t>(p);
+      case Type::i16: return as_float<std::int16_t>(p);
+      case Type::i32: return as_float<std::int32_t>(p);
+      case Type::i64: return as_float<std::int64_t>(p);
+      case Type::u8: return as_float<std::uint8_t>(p);
+      case Type::u16: return as_float<std::uint16_t>(p);
+      case Type::u32: return as_float<std::uint32_t>(p);
+      case Type::u64: return as_float<std::uint64_t>(p);
+    }
+    return 0;
+  }
+
+  enum class Type { f32, f64, i8, i16, i32, i64, u8, u16, u32, u64 };
+  py::array keep_;  // the array the pointer reads
+  const char* data_ = nullptr;
+  py::ssize_t row_stride_ = 0, column_stride_ = 0;
+  int columns_ = 3;
+  Type type_ = Type::f64;
+  std::string name_;
+  Shape own_leading_;     // the argument's own leading shape
+  Shape points_leading_;  // the call's
+};
+
+// The argument as a numeric array, for its shape: a list or tuple through numpy.asarray; a
+// TypeError naming it for anything that is not real numbers.
+py::array numeric_array(py::handle value, const std::string& name);
+
+// The leading shape of an argument of shape (..., 3): a ValueError naming it otherwise.
+Shape leading_shape_of_rows(const py::array& a, const std::string& name);
+
+// numpy's broadcasting of two leading shapes; a ValueError naming the argument that does not
+// fit ("normals: shape (5, 3) does not broadcast with points (4, 3)").
+Shape broadcast_shapes(const Shape& so_far, const Shape& next, const std::string& next_name,
+                       const std::string& next_shape_text, const std::string& so_far_text);
+
+}  // namespace phong::python
