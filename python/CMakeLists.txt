@@ -17,7 +17,7 @@ endif()
 set(PHONG_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/phong)
 pybind11_add_module(phong_python MODULE
   src/module.cpp src/arrays.cpp src/strided_rows.cpp src/scene_input.cpp src/shade_binding.cpp
-  src/render_binding.cpp src/mesh_binding.cpp src/interpolation_binding.cpp)
+  src/render_binding.cpp src/camera_argument.cpp src/mesh_binding.cpp src/interpolation_binding.cpp)
 target_link_libraries(phong_python PRIVATE phong::report phong::frontend)
 set_target_properties(phong_python PROPERTIES
   OUTPUT_NAME _phong

@@ -52,16 +52,26 @@ def shade(scene: SceneArg, points: ArrayLike, normals: ArrayLike, eye: ArrayLike
 def render(scene: SceneArg = ..., width: Optional[int] = ..., height: Optional[int] = ...,
            shading: Optional[Shading] = ..., samples: Optional[int] = ...,
            threads: Optional[int] = ..., aovs: tuple[()] = ..., *, view: Optional[View] = ...,
-           up: Optional[str] = ..., set: Optional[dict[str, Any]] = ...
+           up: Optional[str] = ..., set: Optional[dict[str, Any]] = ...,
+           camera: Optional[dict[str, Any]] = ..., with_camera: Literal[False] = ...
            ) -> npt.NDArray[np.float32]:
     """The frame as an (H, W, 3) float32 array, unclamped."""
 @overload
 def render(scene: SceneArg = ..., width: Optional[int] = ..., height: Optional[int] = ...,
            shading: Optional[Shading] = ..., samples: Optional[int] = ...,
            threads: Optional[int] = ..., *, aovs: Iterable[Aov], view: Optional[View] = ...,
-           up: Optional[str] = ..., set: Optional[dict[str, Any]] = ...
+           up: Optional[str] = ..., set: Optional[dict[str, Any]] = ...,
+           camera: Optional[dict[str, Any]] = ..., with_camera: Literal[False] = ...
            ) -> tuple[npt.NDArray[np.float32], dict[str, npt.NDArray[np.float32]]]:
     """The frame and the requested AOVs (term images, normal, depth)."""
+@overload
+def render(scene: SceneArg = ..., width: Optional[int] = ..., height: Optional[int] = ...,
+           shading: Optional[Shading] = ..., samples: Optional[int] = ...,
+           threads: Optional[int] = ..., aovs: Iterable[Aov] = ..., *,
+           view: Optional[View] = ..., up: Optional[str] = ...,
+           set: Optional[dict[str, Any]] = ..., camera: Optional[dict[str, Any]] = ...,
+           with_camera: Literal[True]) -> tuple[Any, ...]:
+    """(image, camera), or (image, aovs, camera) when AOVs are asked for."""
 
 def explain(scene: SceneArg, x: int, y: int, width: Optional[int] = ...,
             height: Optional[int] = ..., shading: Optional[Shading] = ...,

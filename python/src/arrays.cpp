@@ -67,7 +67,7 @@ std::vector<Row> read_rows(py::handle value, const std::string& name, SingleRow 
     throw py::value_error(name + ": expected shape " + expected + ", got " + shape_text(a));
   std::size_t n = one ? 1 : std::size_t(a.shape(0));
   if (!one && rows && n != *rows)
-    throw py::value_error(name + ": has " + std::to_string(n) + " rows but points has " +
+    throw py::value_error(name + ": has " + std::to_string(n) + " rows but positions has " +
                           std::to_string(*rows));
   std::vector<Row> out(n);
   py::array dense = numpy().attr("ascontiguousarray")(a);

@@ -20,7 +20,8 @@ namespace py = pybind11;
 enum class SingleRow { refused, allowed };  // allowed: (3,) is one row for every point
 
 // Rows of 3 numbers from a float32/float64 array of shape (N, 3), or (3,) where allowed (then
-// one row is returned). A list or tuple is read as float64. rows: the N the caller needs.
+// one row is returned). A list or tuple is read as float64. rows: the N the caller needs, the
+// mesh's count of positions (a mismatch says "has 2 rows but positions has 3").
 std::vector<Vec3> read_vec3_rows(py::handle value, const std::string& name, SingleRow single,
                                  std::optional<std::size_t> rows = std::nullopt);
 

@@ -1,6 +1,7 @@
 // phong.render and phong.explain: a scene drawn by the renderer, and the pixel probe.
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "camera_argument.hpp"
 #include "phong/frontend/model_scene.hpp"
 #include "phong/frontend/prepared_scene.hpp"
 #include "phong/frontend/render_overrides.hpp"
@@ -23,6 +24,7 @@ struct RenderOptions {
   std::optional<int> threads;
   AovSelection aovs;
   SceneReading reading;  // view, up, set
+  py::object camera = py::none();
 };
 
 PreparedScene prepared_scene_of(py::handle scene_arg, RenderOptions o, OutputKind output) {
@@ -34,6 +36,7 @@ PreparedScene prepared_scene_of(py::handle scene_arg, RenderOptions o, OutputKin
                           int(o.frame.height.value_or(defaults.height))};
   Scene scene = read_scene(scene_arg, o.reading);
   if (auto e = apply_render_overrides(o.frame, scene)) throw InputError(e->message);
+  if (!o.camera.is_none()) apply_camera_argument(o.camera, scene);
   if (o.threads && (*o.threads < 1 || *o.threads > 1024))
     throw InputError("threads: " + std::to_string(*o.threads) + " is outside [1, 1024]");
   auto frame = prepare_scene(std::move(scene), output, {}, kept_model_files().get());
@@ -86,11 +89,12 @@ py::object render_frame(py::handle scene, Number width, Number height,
                         std::optional<std::string> shading, Number samples,
                         std::optional<int> threads, py::handle aovs,
                         std::optional<std::string> view, std::optional<std::string> up,
-                        py::handle set) {
+                        py::handle set, py::object camera, bool with_camera) {
   RenderOptions o{{width, height, shading, samples},
                   threads,
                   read_aovs(aovs),
-                  scene_reading(std::move(view), std::move(up), set)};
+                  scene_reading(std::move(view), std::move(up), set),
+                  camera};
   PreparedScene frame = prepared_scene_of(scene, o, OutputKind::floating_point);
   RenderOutput out;
   {
@@ -98,13 +102,17 @@ py::object render_frame(py::handle scene, Number width, Number height,
     out = render(frame.input());
   }
   py::array_t<float> color = image_array(out.color);
-  if (!o.aovs.any()) return color;
+  py::object used = py::none();
+  if (with_camera)
+    used = camera_dict(frame.scene.camera, frame.settings.width, frame.settings.height,
+                       axes_of_camera_argument(camera));
+  if (!o.aovs.any()) return with_camera ? py::object(py::make_tuple(color, used)) : color;
   py::dict extra;
   for (const AovSlot& slot : kAovSlots)
     if (const std::optional<Image>& image = out.*slot.image)
       extra[slot.name] =
           std::string(slot.name) == "depth" ? depth_array(*image) : image_array(*image);
-  return py::make_tuple(color, extra);
+  return with_camera ? py::make_tuple(color, extra, used) : py::make_tuple(color, extra);
 }
 
 py::object explain_pixel_at(py::handle scene, int x, int y, Number width, Number height,
@@ -139,8 +147,9 @@ void bind_render(py::module_& m) {
       py::arg("height") = py::none(), py::arg("shading") = py::none(),
       py::arg("samples") = py::none(), py::arg("threads") = py::none(),
       py::arg("aovs") = py::tuple(), py::kw_only(), py::arg("view") = py::none(),
-      py::arg("up") = py::none(), py::arg("set") = py::none(),
-      R"doc(render(scene=None, width=None, height=None, shading=None, samples=None, threads=None, aovs=(), *, view=None, up=None, set=None)
+      py::arg("up") = py::none(), py::arg("set") = py::none(), py::arg("camera") = py::none(),
+      py::arg("with_camera") = false,
+      R"doc(render(scene=None, width=None, height=None, shading=None, samples=None, threads=None, aovs=(), *, view=None, up=None, set=None, camera=None, with_camera=False)
 
 Renders the scene with phong's rasterizer and returns the frame as an (H, W, 3) float32
 array, linear and unclamped: the values ``phong render -o out.exr`` writes (row 0 at the
@@ -165,6 +174,16 @@ up        for a model: which of its axes points up, +Y (default), -Y, +Z, -Z, +X
 set       {JSON pointer: value}: changes scene values before the scene is read, in order, as
           ``--set POINTER=VALUE`` does, e.g. {"/materials/model/shininess": 64,
           "/camera/fov_y_deg": 20}; a model's made scene can be changed too.
+camera    a dict that replaces the scene's camera, as computer-vision tools write one:
+          intrinsics "K" (3x3) or "fx", "fy", "cx", "cy" (pixels; the top-left pixel's centre
+          is (0, 0)), a pose "world_from_camera" (4x4) with its "convention": "opencv" (x
+          right, y down, z forward) or "opengl" (x right, y up, z backward), "near", "far".
+          What is not given is the scene's. phong's projection is centred with square
+          pixels: fx = fy, cx = (width - 1) / 2, cy = (height - 1) / 2; others, and
+          "projection": "orthographic", are an InputError.
+with_camera  True: also return the camera used, as such a dict (K, fx, fy, cx, cy,
+          world_from_camera in the given convention, OpenCV's by default, near, far, width,
+          height, projection): (image, camera), or (image, aovs, camera) with AOVs.
 
 The frame renders with the GIL released. Raises phong.InputError for a bad scene or option,
 with the command line's message.)doc");

@@ -131,7 +131,7 @@ def test_bad_mesh_arrays():
         phong.render({"objects": [{"mesh": {"positions": positions, "indices": [[0, 1, 3]]}}]})
     with pytest.raises(ValueError, match=r"\['indices'\]\[0\]: index -1"):
         phong.render({"objects": [{"mesh": {"positions": positions, "indices": [[0, 1, -1]]}}]})
-    with pytest.raises(ValueError, match=r"\['normals'\]: has 2 rows"):
+    with pytest.raises(ValueError, match=r"\['normals'\]: has 2 rows but positions has 3"):
         phong.render({"objects": [{"mesh": {"positions": positions, "indices": [[0, 1, 2]],
                                             "normals": np.zeros((2, 3))}}]})
     with pytest.raises(ValueError, match=r"needs \"positions\""):

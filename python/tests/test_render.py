@@ -245,7 +245,7 @@ def test_uvs_of_the_wrong_shape_are_refused():
     with pytest.raises(ValueError, match=r"\['uvs'\]: expected shape \(N, 2\), got \(3, 3\)"):
         phong.render(dict(SCENE, objects=[{"mesh": quad}]))
     quad["uvs"] = np.zeros((2, 2), np.float32)
-    with pytest.raises(ValueError, match=r"\['uvs'\]: has 2 rows"):
+    with pytest.raises(ValueError, match=r"\['uvs'\]: has 2 rows but positions has "):
         phong.render(dict(SCENE, objects=[{"mesh": quad}]))
     quad["uvs"] = np.array([[0, 0], [1, 0], [np.nan, 1]], np.float32)
     with pytest.raises(ValueError, match=r"\['uvs'\]\[2\]: is not finite"):
