@@ -1,6 +1,5 @@
 // phong explain: the pixel probe. What the renderer drew at one pixel centre, and every term of
 // the lighting there; under Gouraud also the vertex colours and what per-pixel lighting gives.
-#include "breakdown_output.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "phong/report/report.hpp"
@@ -51,46 +50,7 @@ int run_explain(ExplainArgs args) {
     std::printf("%s\n", report::explain_json(*prepared, e, 2).c_str());
     return kExitOk;
   }
-  const PixelProbe& probe = e.probe;
-  if (!probe.covered) {
-    std::printf("pixel (%d, %d): background %s: no triangle covers its centre\n", *x, *y,
-                format(s.background).c_str());
-    return kExitOk;
-  }
-  std::printf("pixel (%d, %d), %s shading\n", *x, *y, name_of(s.shading));
-  std::printf("object %zu (%s), triangle %u (%u of the object), %s face, material \"%s\"\n",
-              e.object, e.object_source.c_str(), probe.triangle, e.triangle_in_object,
-              probe.facing == Facing::front ? "front" : "back", e.material_name.c_str());
-  std::printf(
-      "barycentric (perspective-correct) %s, window depth %s\n",
-      format(std::vector<double>(probe.barycentric.begin(), probe.barycentric.end())).c_str(),
-      format(probe.depth).c_str());
-  std::printf("interpolated position x = %s, normal n = %s\n", format(probe.position).c_str(),
-              format(probe.normal).c_str());
-  if (!prepared->world.mesh.uvs.empty())
-    std::printf("interpolated uv %s\n", format(probe.uv).c_str());
-  if (const auto& map = probe.diffuse_map) {
-    std::printf("diffuse map %s: st %s, level of detail %s, texel T = %s (alpha %s)\n",
-                map->source.c_str(), format(map->st).c_str(), format(map->lod).c_str(),
-                format(map->texel.color).c_str(), format(map->texel.alpha).c_str());
-    std::printf("  %s; drawn %s\n", report::texture_rule_text(prepared->lighting).c_str(),
-                format(e.drawn).c_str());
-  }
-  const LightingBreakdown& b = e.lighting;
-  if (s.shading == ShadingMode::gouraud) {
-    std::printf("\nGouraud: lit colours at the three vertices %s %s %s\n",
-                format(probe.vertex_colors[0]).c_str(), format(probe.vertex_colors[1]).c_str(),
-                format(probe.vertex_colors[2]).c_str());
-    std::printf("interpolated here: %s; per-pixel lighting gives %s; Gouraud error %s\n",
-                format(probe.gouraud).c_str(), format(b.color).c_str(),
-                format(probe.gouraud - b.color).c_str());
-  } else if (s.shading == ShadingMode::flat) {
-    std::printf("\nflat: the triangle's colour (lit once at its centroid) is %s\n",
-                format(probe.flat).c_str());
-  }
-  std::printf("\nper-pixel lighting at this point:\n");
-  print_options(prepared->lighting);
-  print_breakdown(b, prepared->scene.lights, probe.material.material, prepared->lighting);
+  std::fputs(report::explain_text(*prepared, e).c_str(), stdout);
   return kExitOk;
 }
 

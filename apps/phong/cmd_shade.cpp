@@ -1,5 +1,4 @@
 // phong shade: the lighting equation at one surface point, every term shown.
-#include "breakdown_output.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "phong/frontend/prepared_scene.hpp"
@@ -58,9 +57,9 @@ int run_shade(const ShadeArgs& args) {
   std::printf("scene: %s, material: %s, profile: %s\n",
               args.scene.scene_path.empty() ? "<built-in>" : args.scene.scene_path.c_str(),
               material_name.c_str(), name_of(scene->lighting.profile));
-  print_options(options);
+  std::fputs(report::options_text(options).c_str(), stdout);
   std::printf("x = %s, eye = %s\n", format(*point).c_str(), format(*eye).c_str());
-  print_breakdown(b, scene->lights, material, options);
+  std::fputs(report::breakdown_text(b, scene->lights, material, options).c_str(), stdout);
   return kExitOk;
 }
 

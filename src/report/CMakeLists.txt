@@ -1,5 +1,5 @@
 phong_add_module(report
-  SOURCES lighting_report.cpp explain_report.cpp interpolation_report.cpp
+  SOURCES lighting_report.cpp explain_report.cpp breakdown_text.cpp interpolation_report.cpp
   DEPENDS phong::math phong::lighting phong::frontend
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json
   TESTS report_test.cpp)

@@ -68,6 +68,37 @@ TEST(ExplainReport, DescribesACoveredPixelOfTheBuiltInScene) {
   EXPECT_EQ(j["pixel_color"], j["lighting"]["color"]);  // Phong draws the per-pixel colour
 }
 
+TEST(ExplainText, SaysWhyFlatShadingsTermsDifferFromTheColourDrawn) {
+  auto frame = prepare_scene(builtin_scene(), OutputKind::fixed_point);
+  ASSERT_TRUE(frame.ok()) << frame.error().message;
+  frame.value().settings.width = 64;
+  frame.value().settings.height = 36;
+  frame.value().settings.shading = ShadingMode::flat;
+  PixelExplanation e = explain_pixel(frame.value(), 32, 18);
+  ASSERT_TRUE(e.probe.covered);
+  const std::string text = explain_text(frame.value(), e);
+  EXPECT_EQ(text.rfind("pixel (32, 18), flat shading\n", 0), 0u) << text;
+  EXPECT_NE(text.find("flat: the triangle's colour (lit once at its centroid) is " +
+                      format_numbers(e.probe.flat)),
+            std::string::npos)
+      << text;
+  // The per-pixel breakdown follows, one block per light, with the rules it was lit under.
+  EXPECT_NE(text.find(options_text(frame.value().lighting)), std::string::npos);
+  EXPECT_NE(text.find("\nlight 3: spot at "), std::string::npos);
+}
+
+TEST(ExplainText, NamesTheBackgroundWhereNoTriangleIs) {
+  auto frame = prepare_scene(builtin_scene(), OutputKind::fixed_point);
+  ASSERT_TRUE(frame.ok()) << frame.error().message;
+  frame.value().settings.width = 64;
+  frame.value().settings.height = 36;
+  PixelExplanation e = explain_pixel(frame.value(), 0, 0);
+  ASSERT_FALSE(e.probe.covered);
+  EXPECT_EQ(explain_text(frame.value(), e), "pixel (0, 0): background " +
+                                                format_numbers(frame.value().settings.background) +
+                                                ": no triangle covers its centre\n");
+}
+
 TEST(ExplainReport, GivesThePhongColourTheRendererDrewBitForBit) {
   // explain_pixel lights the probe's point as the renderer lit the pixel: its normal is used
   // as the probe normalised it (surface_point_of), not normalised a second time.

@@ -44,6 +44,14 @@ LightingTerms terms_of(const LightingBreakdown& b);
 std::string texture_rule_text(const LightingOptions& o);
 std::string explain_json(const PreparedScene& frame, const PixelExplanation& e, int indent = -1);
 
+// The text forms, as `phong shade` and `phong explain` print them and the browser lab's probe
+// shows them: the rules on one line; the breakdown as formulas with their numbers, a table a
+// student can check line by line; the whole probe (explain_text ends with the breakdown).
+std::string options_text(const LightingOptions& o);
+std::string breakdown_text(const LightingBreakdown& b, std::span<const Light> lights,
+                           const Material& m, const LightingOptions& o);
+std::string explain_text(const PreparedScene& frame, const PixelExplanation& e);
+
 // The interpolation toolkit on vectors of 1 to 4 components (2 or 3 for barycentric), all of
 // one dimension. Wrong dimensions are an Error naming the argument ("x2 has 3 components but x1
 // has 2"); the answers carry the toolkit's degeneracy rules.
