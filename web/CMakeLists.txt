@@ -11,17 +11,19 @@ set(PHONG_WEB_OUTPUT_DIR ${CMAKE_BINARY_DIR}/page CACHE PATH "Where index.html a
 find_file(PHONG_WEB_TEAPOT_INC teapot.inc PATHS /usr/share/doc/povray/examples/advanced/teapot
           NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH REQUIRED)
 
-add_executable(phong_lab lab.cpp dropped_images.cpp bindings.cpp)
+add_executable(phong_lab lab.cpp lighting_curves.cpp dropped_images.cpp bindings.cpp)
 target_link_libraries(phong_lab PRIVATE phong::report phong::scene phong::frontend phong::raster
                                         nlohmann_json::nlohmann_json)
 phong_configure_target(phong_lab)
 set_target_properties(phong_lab PROPERTIES SUFFIX ".js" RUNTIME_OUTPUT_DIRECTORY ${PHONG_WEB_OUTPUT_DIR})
-# One file, no fetch of a .wasm or .data at run time; no threads (SharedArrayBuffer would need
-# cross-origin isolation headers that a plain static server does not send); the loaders'
-# exceptions caught (bad input is a value); memory grows up to 2 GiB, and the page's own
-# limits (lab.cpp) keep models well below that.
+# The WebAssembly as its own file, phong_lab.wasm beside phong_lab.js, which the browser
+# compiles while it downloads (WebAssembly.instantiateStreaming; the server must send it as
+# application/wasm), with the teapot's patches embedded in it (no .data file); no threads
+# (SharedArrayBuffer would need cross-origin isolation headers that a plain static server does
+# not send); the loaders' exceptions caught (bad input is a value); memory grows up to 2 GiB,
+# and the page's own limits (lab.cpp) keep models well below that.
 target_link_options(phong_lab PRIVATE
-  --bind -fexceptions -sSINGLE_FILE=1 -sMODULARIZE=1 -sEXPORT_NAME=createPhongModule
+  --bind -fexceptions -sMODULARIZE=1 -sEXPORT_NAME=createPhongModule
   -sENVIRONMENT=web -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=2GB -sFORCE_FILESYSTEM=1
   "-sEXPORTED_RUNTIME_METHODS=['FS']"
   "--embed-file=${PHONG_WEB_TEAPOT_INC}@${PHONG_WEB_TEAPOT_INC}")

@@ -106,6 +106,15 @@ Result<RenderOverrides> read_overrides(const std::string& text) {
   return o;
 }
 
+// "" (the last render's), or a shading the library checks as --shading.
+Result<std::optional<ShadingMode>> read_shading(const std::string& shading) {
+  if (shading.empty()) return std::optional<ShadingMode>();
+  RenderOverrides o;
+  o.shading = shading;
+  if (auto e = check_render_overrides(o)) return *e;
+  return parse_shading(shading);
+}
+
 class LabBinding {
  public:
   std::string set_scene(const std::string& text, const std::string& name) {
@@ -180,16 +189,41 @@ class LabBinding {
 
   // shading: "" for the last render's.
   std::string explain(int x, int y, const std::string& shading) {
-    std::optional<ShadingMode> mode;
-    if (!shading.empty()) {
-      RenderOverrides o;
-      o.shading = shading;
-      if (auto e = check_render_overrides(o)) return error_envelope(e->message);
-      mode = parse_shading(shading);
-    }
-    auto r = lab_.explain(x, y, mode);
+    auto mode = read_shading(shading);
+    if (!mode) return error_envelope(mode.error().message);
+    auto r = lab_.explain(x, y, mode.value());
     if (!r) return error_envelope(r.error().message);
     return value_envelope(r.value());
+  }
+  std::string explain_text(int x, int y, const std::string& shading) {
+    auto mode = read_shading(shading);
+    if (!mode) return error_envelope(mode.error().message);
+    auto r = lab_.explain_text(x, y, mode.value());
+    if (!r) return error_envelope(r.error().message);
+    return json{{"value", r.value()}}.dump();
+  }
+  std::string curves(int x, int y, const std::string& shading) {
+    auto mode = read_shading(shading);
+    if (!mode) return error_envelope(mode.error().message);
+    auto r = lab_.curves(x, y, mode.value());
+    if (!r) return error_envelope(r.error().message);
+    return value_envelope(r.value());
+  }
+
+  // points: JSON [[x, y, z], ...] in world space; answers [[px, py] or null, ...].
+  std::string project(const std::string& points) const {
+    auto j = json::parse(points, nullptr, false);
+    if (j.is_discarded() || !j.is_array()) return error_envelope("points is not an array");
+    std::vector<Vec3> world;
+    for (const json& p : j) {
+      auto v = read_vector(p.dump(), "a point");
+      if (!v) return error_envelope(v.error().message);
+      if (v.value().size() != 3) return error_envelope("a point has 3 components");
+      world.push_back({float(v.value()[0]), float(v.value()[1]), float(v.value()[2])});
+    }
+    json out = json::array();
+    for (const auto& p : lab_.project(world)) out.push_back(p ? json{(*p)[0], (*p)[1]} : json());
+    return json{{"value", out}}.dump();
   }
 
  private:
@@ -224,5 +258,8 @@ EMSCRIPTEN_BINDINGS(phong_lab) {
       .function("colorPixels", &LabBinding::color_pixels)
       .function("rules", &LabBinding::rules)
       .function("sceneForModel", &LabBinding::scene_for_model)
-      .function("explain", &LabBinding::explain);
+      .function("explain", &LabBinding::explain)
+      .function("explainText", &LabBinding::explain_text)
+      .function("curves", &LabBinding::curves)
+      .function("project", &LabBinding::project);
 }

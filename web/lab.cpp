@@ -1,5 +1,7 @@
 #include "lab.hpp"
 
+#include "lighting_curves.hpp"
+
 #include "phong/frontend/model_scene.hpp"
 #include "phong/report/report.hpp"
 #include "phong/scene/scene.hpp"
@@ -184,14 +186,62 @@ std::string Lab::rules_json() const {
   return frame_ ? report::options_json(frame_->lighting) : "null";
 }
 
-Result<std::string> Lab::explain(int x, int y, std::optional<ShadingMode> shading) {
+Result<report::PixelExplanation> Lab::explanation(int x, int y,
+                                                  std::optional<ShadingMode> shading) {
   if (!frame_) return Error{"no scene"};
   RenderSettings& s = frame_->settings;
   if (shading) s.shading = *shading;
   if (x < 0 || y < 0 || x >= s.width || y >= s.height)
     return Error{"pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
                  std::to_string(s.width) + "x" + std::to_string(s.height) + " image"};
-  return report::explain_json(*frame_, report::explain_pixel(*frame_, x, y));
+  return report::explain_pixel(*frame_, x, y);
+}
+
+Result<std::string> Lab::explain(int x, int y, std::optional<ShadingMode> shading) {
+  auto e = explanation(x, y, shading);
+  if (!e) return e.error();
+  return report::explain_json(*frame_, e.value());
+}
+
+Result<std::string> Lab::explain_text(int x, int y, std::optional<ShadingMode> shading) {
+  auto e = explanation(x, y, shading);
+  if (!e) return e.error();
+  return report::explain_text(*frame_, e.value());
+}
+
+Result<std::string> Lab::curves(int x, int y, std::optional<ShadingMode> shading) {
+  auto e = explanation(x, y, shading);
+  if (!e) return e.error();
+  const report::PixelExplanation& p = e.value();
+  std::string out = "[";
+  if (p.probe.covered) {
+    const auto& lights = frame_->scene.lights;
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      if (i) out += ",";
+      out += curves_json(lighting_curves(lights[i], p.probe.material.material, frame_->lighting,
+                                         p.lighting.lights[i], p.lighting.n, p.lighting.v));
+    }
+  }
+  return out + "]";
+}
+
+std::vector<std::optional<std::array<double, 2>>> Lab::project(std::span<const Vec3> points) const {
+  std::vector<std::optional<std::array<double, 2>>> out;
+  if (!frame_) return out;
+  const RenderSettings& s = frame_->settings;
+  const Mat4 clip_from_world =
+      clip_from_view(frame_->camera, s.width, s.height) * view_from_world(frame_->camera);
+  for (const Vec3& p : points) {
+    const Vec4 c = clip_from_world * Vec4{p.x, p.y, p.z, 1};
+    if (!(c.w > 0)) {
+      out.push_back(std::nullopt);
+      continue;
+    }
+    // The viewport transform of OpenGL (2.1, section 2.11), as the vertex stage places corners.
+    out.push_back(std::array<double, 2>{(double(c.x) / c.w + 1) * 0.5 * s.width,
+                                        (1 - double(c.y) / c.w) * 0.5 * s.height});
+  }
+  return out;
 }
 
 }  // namespace phong::web

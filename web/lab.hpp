@@ -7,7 +7,9 @@
 #include "phong/frontend/prepared_scene.hpp"
 #include "phong/frontend/render_overrides.hpp"
 #include "phong/raster/render.hpp"
+#include "phong/report/report.hpp"
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -74,6 +76,16 @@ class Lab {
   // `phong explain --json` of a pixel of the last render, under its shading or the one given
   // (the comparison views show both).
   Result<std::string> explain(int x, int y, std::optional<ShadingMode> shading = std::nullopt);
+  // `phong explain`'s text form of the same pixel (report::explain_text).
+  Result<std::string> explain_text(int x, int y, std::optional<ShadingMode> shading = std::nullopt);
+  // The curves of each light's factors at the pixel with the probe's values marked
+  // (lighting_curves.hpp): a JSON array per light of the last render's scene, in its order.
+  Result<std::string> curves(int x, int y, std::optional<ShadingMode> shading = std::nullopt);
+
+  // Where world points land on the last render's image, in pixels (x right, y down, pixel
+  // (i, j) covers [i, i + 1) x [j, j + 1)), with the scene's camera; a point behind the eye
+  // has no place (nullopt).
+  std::vector<std::optional<std::array<double, 2>>> project(std::span<const Vec3> points) const;
 
   // Scene-file text for a model file of model_dir(): the command line's framing (three-quarter
   // view, its light rig, the model's materials) for an image of width x height.
@@ -88,6 +100,7 @@ class Lab {
     ShadingMode shading;
   };
   Result<Drawn> drawn_with(const RenderOverrides& overrides) const;
+  Result<report::PixelExplanation> explanation(int x, int y, std::optional<ShadingMode> shading);
   const RenderOutput& draw(const ImageSettings& image, ShadingMode shading, AovSelection aovs);
 
   std::optional<PreparedScene> frame_;

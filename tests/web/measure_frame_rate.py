@@ -3,10 +3,12 @@
 Orbits the camera as a drag does and renders each frame with the library, as the page does:
 the built-in scene, the same with its model's largest image on every material, then a textured
 model opened with its MTL and images as a user drops them (the spider of assimp-testmodels by
-default), and the same model without its images.
+default), and the same model without its images. With --load-runs N, first: N fresh loads of
+the page (the browser's cache off), each its time to "ready" and the rate of its first 20
+frames after it (the built-in scene, 640x360, 4 samples, Phong).
 
     /usr/bin/python3 tests/web/measure_frame_rate.py --build-web build-web [--frames 60] \\
-        [--model spider.obj spider.mtl *.jpg]"""
+        [--load-runs 5] [--model spider.obj spider.mtl *.jpg]"""
 
 import argparse
 import glob
@@ -42,6 +44,27 @@ def measure(driver, args, label, cases):
             print("%-22s %-32s %-8s %s" % (label, name, shading, json.dumps(best)))
 
 
+def measure_loads(driver, server, runs):
+    driver.execute_cdp_cmd("Network.enable", {})
+    driver.execute_cdp_cmd("Network.setCacheDisabled", {"cacheDisabled": True})
+    for i in range(runs):
+        driver.get("about:blank")
+        driver.get(server.url + "index.html")
+        error = ps.wait_ready(driver)
+        if error:
+            sys.exit("phongLab.ready: " + error)
+        # Right after "ready": the first 20 frames, as a user's first drag draws them.
+        first = driver.execute_script("return phongLab.measureFrameRate({frames: 20})")
+        ready_ms = driver.execute_script("return phongLab.readyAt")
+        sizes = driver.execute_script(
+            "return performance.getEntriesByType('resource').filter(e => /phong_lab/.test(e.name))"
+            ".map(e => [e.name.split('/').pop(), e.encodedBodySize])")
+        print("load %d: ready at %.0f ms, first 20 frames %.1f fps (median %.1f ms) at %dx%d, "
+              "%d samples; %s" % (i + 1, ready_ms, first["fps"], first["median_ms"], first["width"],
+                                  first["height"], first["samples"], sizes))
+    driver.execute_cdp_cmd("Network.setCacheDisabled", {"cacheDisabled": False})
+
+
 def open_files(driver, files):
     models = [f for f in files if not f.lower().endswith(IMAGE_EXTENSIONS)]
     name = os.path.basename(models[0]) if models else "%d image" % len(files)
@@ -62,6 +85,7 @@ def main():
     parser.add_argument("--build-web", required=True)
     parser.add_argument("--frames", type=int, default=60)
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--load-runs", type=int, default=0)
     parser.add_argument("--model", nargs="*", help="a model with its MTL and images "
                         "(default: the spider of assimp-testmodels, when installed)")
     args = parser.parse_args()
@@ -76,6 +100,8 @@ def main():
         if error:
             sys.exit("phongLab.ready: " + error)
         print("user agent:", driver.execute_script("return navigator.userAgent"))
+        if args.load_runs:
+            measure_loads(driver, server, args.load_runs)
         measure(driver, args, "built-in scene",
                 [("640x360, 4 samples", {"samples": 4, "small": False}),
                  ("640x360, 1 sample", {"samples": 1, "small": False}),

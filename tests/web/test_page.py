@@ -172,12 +172,12 @@ class PhongLabPage(unittest.TestCase):
         self.click_canvas_pixel(*aim)
         probe = d.find_element(By.ID, "probe-body").text
         # The pixel the click landed on (Selenium's offsets are whole CSS pixels from the centre).
-        m = re.match(r"Pixel \((\d+), (\d+)\)", probe)
+        m = re.match(r"pixel \((\d+), (\d+)\)", probe)
         self.assertIsNotNone(m, probe[:200])
         x, y = int(m.group(1)), int(m.group(2))
         self.assertLessEqual(max(abs(x - aim[0]), abs(y - aim[1])), 1)
         self.assertIn("red_plastic", probe)
-        self.assertIn("l·n", probe)
+        self.assertIn("l.n = ", probe)
         page = d.execute_script("return phongLab.explain(%d, %d)" % (x, y))
         cli = json.loads(self.cli("explain", str(x), str(y), "--size", "%dx%d" % SIZE, "--json"))
         self.assertTrue(cli["covered"])
@@ -491,6 +491,399 @@ class PhongLabPage(unittest.TestCase):
         d.execute_script("phongLab.render({})")
         _, _, diff = ps.canvas_rgba(d)
         self.assertGreater(max(ps.rgba_to_rgb(diff)), 0, "Gouraud and Phong do not differ anywhere")
+
+    # ------------------------------------------------------------------ teaching: nothing misleads
+    def rect_of(self, element):
+        return self.driver.execute_script(
+            "const r = arguments[0].getBoundingClientRect();"
+            "return {left: r.left, top: r.top, right: r.right, bottom: r.bottom, width: r.width,"
+            "        height: r.height, inner_height: innerHeight, inner_width: innerWidth};", element)
+
+    def change_last_control_of_the_panel(self):
+        """Scrolls the last light's last slider (the spot's exponent) into view and moves it from
+        the keyboard, as a user does."""
+        d = self.driver
+        lights = Select(d.find_element(By.ID, "light-choice"))
+        lights.select_by_index(len(lights.options) - 1)  # the default scene's spotlight
+        slider = d.find_elements(By.CSS_SELECTOR, "#light-controls input[type=range]")[-1]
+        d.execute_script("arguments[0].scrollIntoView({block: 'end'})", slider)
+        slider.send_keys(Keys.ARROW_RIGHT, Keys.ARROW_RIGHT)
+        time.sleep(0.3)  # the frame and the probe after it
+        return slider
+
+    def assert_image_in_view(self):
+        canvas = self.rect_of(self.driver.find_element(By.ID, "canvas"))
+        self.assertGreaterEqual(canvas["top"], 0, "the image scrolled above the window")
+        self.assertLessEqual(canvas["bottom"], canvas["inner_height"] + 0.5, "the image is below the window")
+        return canvas
+
+    def test_the_image_stays_in_view_while_the_controls_change(self):
+        d = self.driver
+        try:
+            for size in [(1400, 900), (800, 600)]:
+                d.set_window_size(*size)
+                d.get(self.server.url + "index.html")
+                self.assertIsNone(ps.wait_ready(d))
+                box = self.change_last_control_of_the_panel()
+                self.assertEqual(d.execute_script("return phongLab.scene().lights[3].exponent"), 22)
+                self.screenshot("in-view-%dx%d" % size)
+                canvas = self.assert_image_in_view()
+                # The control changed is not under the image either.
+                r = self.rect_of(box)
+                under = d.execute_script("return document.elementFromPoint(arguments[0], arguments[1])",
+                                         (r["left"] + r["right"]) / 2, (r["top"] + r["bottom"]) / 2)
+                self.assertEqual(under, box, "the control is hidden at %dx%d" % size)
+                if size == (800, 600):
+                    # One column: the controls under the image and as wide as the window; the
+                    # image as large as its share of the window's height (45%) allows.
+                    controls = self.rect_of(d.find_element(By.ID, "controls"))
+                    self.assertLess(controls["left"], canvas["left"] + 40, "the columns did not collapse")
+                    self.assertGreater(controls["width"], 0.9 * canvas["inner_width"] - 40)
+                    self.assertAlmostEqual(canvas["height"], 0.45 * canvas["inner_height"], delta=1)
+        finally:
+            d.set_window_size(1500, 1500)
+
+    def test_the_barycentric_swatch_and_triangle_show_the_interpolated_colour(self):
+        d = self.driver
+        d.find_element(By.CSS_SELECTOR, "[data-preset='bary']").click()
+        handle = d.find_element(By.CSS_SELECTOR, "#fig-bary [data-point='p']")
+        for keys in [[], [Keys.ARROW_RIGHT] * 7 + [Keys.ARROW_UP] * 4]:
+            if keys:
+                handle.send_keys(*keys)
+            p = d.execute_script("return [+arguments[0].getAttribute('cx'), -arguments[0].getAttribute('cy')]", handle)
+            coords = d.execute_script("return phongLab.barycentric([0,0],[4,0],[0,3],arguments[0]).coords", p)
+            colours = {"a": [1, 0.15, 0.1], "b": [0.1, 0.85, 0.2], "c": [0.15, 0.3, 1]}
+            expected = [round(255 * max(0, min(1, sum(w * colours[k][i] for w, k in zip(coords, "abc")))))
+                        for i in range(3)]
+            fill = d.execute_script("return getComputedStyle(document.getElementById('bary-swatch')).fill")
+            self.assertEqual(fill, "rgb(%d, %d, %d)" % tuple(expected), p)
+        # The triangle itself is drawn in the interpolated colours: many, from a's red to c's blue.
+        fills = set(d.execute_script(
+            "return [...document.querySelectorAll('#fig-bary .gouraud-triangle polygon')].map(e => getComputedStyle(e).fill)"))
+        self.assertGreater(len(fills), 50)
+        d.execute_script("document.getElementById('fig-bary').scrollIntoView()")
+
+    def cli_text(self, x, y, *flags):
+        return self.cli("explain", str(x), str(y), "--size", "%dx%d" % SIZE, *flags)
+
+    def probe_text(self):
+        return self.driver.execute_script("return document.getElementById('probe-text').textContent")
+
+    def test_the_probe_text_is_phong_explains(self):
+        d = self.driver
+        d.execute_script("phongLab.render({width: %d, height: %d})" % SIZE)
+        for shading in ["phong", "gouraud", "flat"]:
+            d.find_element(By.CSS_SELECTOR, "input[name=shading][value=%s]" % shading).click()
+            for x, y in [(330, 230), (100, 330), (5, 5)]:  # the teapot, the floor, the background
+                self.click_canvas_pixel(x, y)
+                m = re.match(r"pixel \((\d+), (\d+)\)", self.probe_text())
+                self.assertIsNotNone(m, self.probe_text()[:100])
+                px, py = int(m.group(1)), int(m.group(2))
+                self.assertEqual(self.probe_text(), self.cli_text(px, py, "--shading", shading), (shading, px, py))
+        # Flat shading says why the terms at the pixel's own normal do not add up to the colour drawn.
+        self.click_canvas_pixel(330, 230)
+        self.assertIn("flat: the triangle's colour (lit once at its centroid) is", self.probe_text())
+        self.screenshot("probe-text-flat")
+
+    def test_the_probe_text_of_a_textured_pixel_shows_its_uv_level_and_texel(self):
+        d = self.driver
+        folder = tempfile.mkdtemp(prefix="phong-lab-probe-texture-")
+        png = write_checker_png(os.path.join(folder, "checker.png"))
+        self.open_files([png], "Opened 1 image")
+        d.execute_script(
+            "const s = phongLab.scene();"
+            "for (const m of Object.values(s.materials)) m.diffuse_map = {image: 'checker.png', scale: [4, 4]};"
+            "phongLab.setScene(s); phongLab.render({width: %d, height: %d});" % SIZE)
+        scene = os.path.join(folder, "scene.json")
+        with open(scene, "w") as f:
+            f.write(d.execute_script("return phongLab.savedSceneText()"))
+        self.click_canvas_pixel(330, 230)
+        text = self.probe_text()
+        px, py = map(int, re.match(r"pixel \((\d+), (\d+)\)", text).groups())
+        cli = self.cli("explain", scene, str(px), str(py), "--size", "%dx%d" % SIZE)
+        # The map's image is named by its path: in the module's file system, and on disk.
+        same_path = lambda t: re.sub(r"diffuse map \S*checker\.png:", "diffuse map checker.png:", t)
+        self.assertIn("interpolated uv", text)
+        self.assertRegex(text, r"diffuse map \S*checker\.png: st .*, level of detail .*, texel T = ")
+        self.assertEqual(same_path(text), same_path(cli))
+
+    def test_lamp_markers_follow_their_lights(self):
+        d = self.driver
+        lamp = (1, 0.85, 0.6)
+
+        def lamp_pixel(light):
+            pos = d.execute_script("return phongLab.scene().lights[%d].position" % light)
+            x, y = d.execute_script("return phongLab.project([arguments[0]])[0]", pos)
+            self.assertTrue(0 <= x < SIZE[0] and 0 <= y < SIZE[1], (light, x, y))
+            _, _, rgba = ps.page_render(d)
+            i = 4 * (int(y) * SIZE[0] + int(x))
+            return rgba[i:i + 3]
+
+        d.execute_script("phongLab.render({width: %d, height: %d})" % SIZE)
+        self.assertEqual(tuple(lamp_pixel(1)), tuple(round(255 * c) for c in lamp))
+        Select(d.find_element(By.ID, "light-choice")).select_by_index(1)
+        x_box = d.find_element(By.CSS_SELECTOR, "#light-controls input[aria-label='p position x']")
+        x_box.clear()
+        x_box.send_keys("-1.2", Keys.TAB)
+        self.assertEqual(tuple(lamp_pixel(1)), tuple(round(255 * c) for c in lamp), "the marker stayed behind")
+        markers = [o for o in d.execute_script("return phongLab.scene().objects") if o.get("material") == "lamp"]
+        self.assertIn([-1.2, 2.1, 1.6], [o["transform"]["translate"] for o in markers])
+        self.assertEqual(len(markers), 2)
+        # A light turned off takes its marker with it.
+        d.find_element(By.CSS_SELECTOR, "#light-controls input[type=checkbox]").click()
+        markers = [o for o in d.execute_script("return phongLab.scene().objects") if o.get("material") == "lamp"]
+        self.assertEqual(len(markers), 1)
+        # The one-primitive scenes show the lamps of their lights.
+        Select(d.find_element(By.ID, "scene-choice")).select_by_value("sphere")
+        for light in [1, 2]:
+            self.assertEqual(tuple(lamp_pixel(light)), tuple(round(255 * c) for c in lamp), light)
+
+    def selected_material(self):
+        return Select(self.driver.find_element(By.ID, "material-choice")).first_selected_option.text
+
+    def test_the_material_controls_follow_the_object_clicked(self):
+        d = self.driver
+        self.assertEqual(self.selected_material(), "red_plastic")  # the teapot, probed at the start
+        Select(d.find_element(By.ID, "scene-choice")).select_by_value("gouraud-test")
+        self.assertEqual(self.selected_material(), "blue_gloss", "the controls do not edit the sphere drawn")
+        self.click_canvas_pixel(40, 350)
+        self.assertEqual(d.execute_script("return phongLab.explain(40, 350).material"), "floor")
+        self.assertEqual(self.selected_material(), "floor")
+        # An edit there changes the object clicked.
+        _, _, before = ps.page_render(d)
+        rho_d = d.find_element(By.XPATH, "//div[@id='material-controls']//label[contains(., 'diffuse reflectance')]")
+        d.find_element(By.ID, rho_d.get_attribute("for")).send_keys(Keys.HOME)
+        _, _, after = ps.page_render(d)
+        self.assertNotEqual(before, after)
+        self.assertEqual(d.execute_script("return phongLab.scene().materials.floor.diffuse"), [0, 0, 0])
+
+    def test_the_fresnel_scene_shows_fresnel(self):
+        d = self.driver
+        Select(d.find_element(By.ID, "scene-choice")).select_by_value("fresnel")
+        self.assertIn("Fresnel schlick", d.find_element(By.ID, "rules-in-force").text)
+        _, _, schlick = ps.page_render(d, width=SIZE[0], height=SIZE[1])
+        self.screenshot("fresnel-schlick")
+        Select(d.find_element(By.CSS_SELECTOR, "[data-rule=fresnel]")).select_by_value("none")
+        _, _, none = ps.page_render(d)
+        a, b = ps.rgba_to_rgb(schlick), ps.rgba_to_rgb(none)
+        largest = max(abs(x - y) for x, y in zip(a, b))
+        changed = sum(1 for i in range(0, len(a), 3) if max(abs(a[i + k] - b[i + k]) for k in range(3)) > 8) / (len(a) // 3)
+        print("\n  Fresnel scene: largest change %d/255, %.3f of pixels changed by more than 8/255" % (largest, changed))
+        self.assertGreater(largest, 60)
+        self.assertGreater(changed, 0.05)
+
+    def probed_pixel(self):
+        """The pixel the probe explains (a click lands on a whole CSS pixel near the one aimed at)."""
+        return tuple(map(int, re.match(r"pixel \((\d+), (\d+)\)", self.probe_text()).groups()))
+
+    def test_a_click_leaves_a_mark_on_the_image(self):
+        d = self.driver
+        cursor = d.find_element(By.ID, "cursor")
+        self.click_canvas_pixel(200, 100)
+        x, y = self.probed_pixel()
+        self.assertTrue(cursor.is_displayed())
+        c = self.rect_of(d.find_element(By.ID, "canvas"))
+        m = self.rect_of(cursor)
+        k = c["width"] / SIZE[0]
+        # The mark's centre is the probed pixel's centre.
+        self.assertLessEqual(abs((m["left"] + m["right"]) / 2 - (c["left"] + (x + 0.5) * k)), 0.75)
+        self.assertLessEqual(abs((m["top"] + m["bottom"]) / 2 - (c["top"] + (y + 0.5) * k)), 0.75)
+
+    # ------------------------------------------------------------------ teaching: vectors and curves
+    def test_the_arrows_end_where_the_probes_vectors_project(self):
+        d = self.driver
+        d.execute_script("phongLab.render({width: %d, height: %d})" % SIZE)
+        self.click_canvas_pixel(330, 230)
+        px, py = self.probed_pixel()
+        e = d.execute_script("return phongLab.explain(%d, %d)" % (px, py))
+        self.assertTrue(e["covered"])
+        lines = d.execute_script(
+            "return [...document.querySelectorAll('#vectors line')].map(l => ({vector: l.dataset.vector,"
+            " light: l.dataset.light, length: +l.dataset.length, x1: +l.getAttribute('x1'), y1: +l.getAttribute('y1'),"
+            " x2: +l.getAttribute('x2'), y2: +l.getAttribute('y2')}))")
+        lights = e["lighting"]["lights"]
+        self.assertEqual(len(lines), 2 + 2 * len(lights))
+        for line in lines:
+            # Every arrow starts at the probed point, which the camera puts on the pixel's centre.
+            self.assertAlmostEqual(line["x1"], px + 0.5, delta=0.02)
+            self.assertAlmostEqual(line["y1"], py + 0.5, delta=0.02)
+            vector = (e["lighting"][line["vector"]] if line["light"] == ""
+                      else lights[int(line["light"])][line["vector"]])
+            end = [p + line["length"] * v for p, v in zip(e["position"], vector)]
+            x, y = d.execute_script("return phongLab.project([arguments[0]])[0]", end)
+            self.assertAlmostEqual(line["x2"], x, delta=1e-3, msg=line)
+            self.assertAlmostEqual(line["y2"], y, delta=1e-3, msg=line)
+        self.assertEqual(sorted({l["vector"] for l in lines}), ["h", "l", "n", "v"])
+        # The notes' r under Phong's rule; a light's arrows toggled off.
+        Select(d.find_element(By.CSS_SELECTOR, "[data-rule=specular]")).select_by_value("phong")
+        self.click_canvas_pixel(330, 230)
+        d.find_element(By.CSS_SELECTOR, "#vector-toggles input[data-light='1']").click()
+        shown = d.execute_script("return [...document.querySelectorAll('#vectors line')].map(l => l.dataset.vector + l.dataset.light)")
+        self.assertIn("r0", shown)
+        self.assertNotIn("h0", shown)
+        self.assertFalse([v for v in shown if v.endswith("1")], shown)
+        self.screenshot("vectors")
+
+    def test_each_curve_marks_the_probes_value(self):
+        d = self.driver
+        d.execute_script("phongLab.render({width: %d, height: %d})" % SIZE)
+        Select(d.find_element(By.CSS_SELECTOR, "[data-rule=fresnel]")).select_by_value("schlick")
+        self.click_canvas_pixel(330, 230)
+        px, py = self.probed_pixel()
+        e = d.execute_script("return phongLab.explain(%d, %d)" % (px, py))
+        curves = d.execute_script("return phongLab.curves(%d, %d)" % (px, py))
+        blinn = e["lighting"]["options"]["specular"] == "blinn"
+        marked = 0
+        for light, per_light in zip(e["lighting"]["lights"], curves):
+            by_name = {c["name"]: c for c in per_light}
+            expected = {"fresnel": light["beta"]}
+            if light["n_dot_l"] > 0:
+                expected["blinn lobe" if blinn else "phong lobe"] = light["specular_power"]
+            if light["type"] != "directional":
+                expected["attenuation"] = light["S"]
+                self.assertAlmostEqual(by_name["attenuation"]["mark"][0], light["d"], places=5)
+            if light["type"] == "spot":
+                expected["spot"] = light["SP"]
+            self.assertIsNone(by_name["phong lobe" if blinn else "blinn lobe"]["mark"])
+            for name, value in expected.items():
+                mark = by_name[name]["mark"]
+                self.assertIsNotNone(mark, (light["index"], name))
+                self.assertEqual(mark[1], value, (light["index"], name))
+                # The mark is on the curve: the library's value of the curve at the mark's x.
+                self.assertAlmostEqual(by_name[name]["curve_at_mark"], value, delta=1e-4 + 1e-4 * abs(value))
+                marked += 1
+        self.assertGreaterEqual(marked, 8)
+        # The page draws each light's marks at those values.
+        for i in range(len(curves)):
+            Select(d.find_element(By.ID, "curve-light")).select_by_value(str(i))
+            drawn = d.execute_script(
+                "return [...document.querySelectorAll('#curve-plots svg')].map(s => [s.dataset.curve,"
+                " s.querySelector('circle.mark') ? +s.querySelector('circle.mark').dataset.y : null])")
+            self.assertEqual(drawn, [[c["name"], c["mark"][1] if c["mark"] else None] for c in curves[i]])
+        Select(d.find_element(By.ID, "curve-light")).select_by_value("3")
+        d.execute_script("document.getElementById('curves').scrollIntoView()")
+        self.screenshot("curves")
+
+    # ------------------------------------------------------------------ teaching: entry, undo, links
+    def test_a_colour_is_entered_exactly(self):
+        d = self.driver
+        for i, x in enumerate(["0.6", "0.3", "0.1"]):
+            f = d.find_element(By.CSS_SELECTOR, "#material-controls input[aria-label='ρ_d diffuse reflectance %s']" % "RGB"[i])
+            f.clear()
+            f.send_keys(x, Keys.TAB)
+        self.assertEqual(d.execute_script("return phongLab.scene().materials.red_plastic.diffuse"), [0.6, 0.3, 0.1])
+        rho_d = d.find_element(By.XPATH, "//div[@id='material-controls']//label[contains(., 'diffuse reflectance')]")
+        self.assertEqual(float(d.find_element(By.ID, rho_d.get_attribute("for")).get_attribute("value")), 0.6)
+
+    def test_undo_and_reset_restore_the_pixels(self):
+        d = self.driver
+        _, _, opened = ps.page_render(d)
+        d.find_element(By.CSS_SELECTOR, "input[name=shading][value=gouraud]").click()
+        time.sleep(0.5)  # a new burst of edits
+        d.find_element(By.ID, "canvas").send_keys(Keys.ARROW_LEFT)
+        _, _, edited = ps.page_render(d)
+        self.assertNotEqual(opened, edited)
+        d.find_element(By.ID, "undo").click()
+        self.assertEqual(d.execute_script("return phongLab.scene().shading"), "gouraud")
+        d.find_element(By.ID, "undo").click()
+        _, _, undone = ps.page_render(d)
+        self.assertEqual(undone, opened)
+        d.find_element(By.CSS_SELECTOR, "input[name=shading][value=flat]").click()
+        d.find_element(By.ID, "reset").click()
+        _, _, reset = ps.page_render(d)
+        self.assertEqual(reset, opened)
+
+    def test_a_link_reproduces_the_whole_state(self):
+        d = self.driver
+        d.find_element(By.ID, "canvas").send_keys(Keys.ARROW_LEFT, Keys.ARROW_UP, "+")
+        Select(d.find_element(By.ID, "scene-choice")).select_by_value("gouraud-test")
+        d.find_element(By.CSS_SELECTOR, "input[name=shading][value=gouraud]").click()
+        Select(d.find_element(By.CSS_SELECTOR, "[data-rule=specular]")).select_by_value("phong")
+        d.find_element(By.CSS_SELECTOR, "#material-controls input[aria-label='ρ_d diffuse reflectance R']").send_keys(Keys.CONTROL, "a", "0.55", Keys.TAB)
+        Select(d.find_element(By.ID, "view")).select_by_value("side")
+        d.execute_script("phongLab.render({})")
+        _, _, before = ps.canvas_rgba(d)
+        scene_before = d.execute_script("return phongLab.savedSceneText()")
+        d.find_element(By.ID, "make-link").click()
+        link = d.find_element(By.ID, "link").get_attribute("value")
+        self.assertTrue(link.startswith(self.server.url + "index.html#lab="), link[:80])
+        d.get("about:blank")
+        d.get(link)
+        self.assertIsNone(ps.wait_ready(d))
+        d.execute_script("phongLab.render({})")
+        _, _, after = ps.canvas_rgba(d)
+        self.assertEqual(d.execute_script("return phongLab.savedSceneText()"), scene_before)
+        self.assertEqual(Select(d.find_element(By.ID, "view")).first_selected_option.get_attribute("value"), "side")
+        self.assertEqual(len(after), len(before))
+        self.assertTrue(after == before, "the link's page draws other pixels")
+
+    # ------------------------------------------------------------------ teaching: comparisons, dragging
+    def test_flat_gouraud_phong_side_by_side_with_labels(self):
+        d = self.driver
+        Select(d.find_element(By.ID, "view")).select_by_value("three")
+        d.execute_script("phongLab.render({width: %d, height: %d})" % SIZE)
+        w, h, rgba = ps.canvas_rgba(d)
+        self.assertEqual((w, h), (3 * SIZE[0], SIZE[1]))
+        for k, shading in enumerate(["flat", "gouraud", "phong"]):
+            _, _, cli_rgb = (None, None, None)
+            png = self.out("three-%s.cli.png" % shading)
+            self.cli("render", "--size", "%dx%d" % SIZE, "--shading", shading, "-q", "-o", png)
+            _, _, cli_rgb = ps.read_png_rgb(png)
+            third = b"".join(rgba[4 * (y * w + k * SIZE[0]):4 * (y * w + (k + 1) * SIZE[0])] for y in range(h))
+            self.assertGreaterEqual(ps.share_within_one(ps.rgba_to_rgb(third), cli_rgb), 0.999, shading)
+        labels = [e.text for e in d.find_elements(By.CSS_SELECTOR, "#panel-labels .panel-label")]
+        self.assertEqual(labels, ["flat", "Gouraud", "Phong"])
+        # A click on a third explains it under that third's shading.
+        self.click_canvas_pixel(SIZE[0] + 330, 230)
+        self.assertIn("gouraud shading", self.probe_text())
+        Select(d.find_element(By.ID, "view")).select_by_value("side")
+        d.execute_script("phongLab.render({})")
+        labels = [e.text for e in d.find_elements(By.CSS_SELECTOR, "#panel-labels .panel-label")]
+        self.assertEqual(labels, ["Gouraud", "Phong"])
+
+    def test_the_tessellation_slider_shrinks_gourauds_miss(self):
+        d = self.driver
+        Select(d.find_element(By.ID, "scene-choice")).select_by_value("gouraud-test")
+        slider = d.find_element(By.ID, "tessellation")
+        self.assertTrue(slider.is_displayed())
+        Select(d.find_element(By.ID, "view")).select_by_value("difference")
+
+        def miss():
+            """|Gouraud - Phong| summed over the sphere's disc on the image (the floor's own
+            miss under the spot does not change)."""
+            d.execute_script("phongLab.render({width: %d, height: %d})" % SIZE)
+            (cx, cy), (tx, ty) = d.execute_script("return phongLab.project([[0, 1, 0], [0, 2, 0]])")
+            r = 0.9 * math.hypot(tx - cx, ty - cy)
+            _, _, rgba = ps.canvas_rgba(d)
+            return sum(sum(rgba[4 * (y * SIZE[0] + x):4 * (y * SIZE[0] + x) + 3])
+                       for y in range(SIZE[1]) for x in range(SIZE[0])
+                       if math.hypot(x + 0.5 - cx, y + 0.5 - cy) < r)
+        coarse = miss()
+        d.execute_script("const s = arguments[0]; s.value = 64; s.dispatchEvent(new Event('input'))", slider)
+        self.assertEqual(d.execute_script("return phongLab.scene().objects[1].segments"), 64)
+        fine = miss()
+        self.assertLess(fine, coarse / 2, "more segments did not shrink |Gouraud - Phong|")
+
+    def test_a_light_dragged_in_the_image_follows_the_pointer(self):
+        d = self.driver
+        d.execute_script("phongLab.render({width: %d, height: %d})" % SIZE)
+        before = d.execute_script("return phongLab.project([phongLab.scene().lights[1].position])[0]")
+        c = d.find_element(By.ID, "canvas")
+        r = self.rect_of(c)
+        k = r["width"] / SIZE[0]
+        ox = int(round(before[0] * k - r["width"] / 2))
+        oy = int(round(before[1] * k - r["height"] / 2))
+        ActionChains(d).move_to_element_with_offset(c, ox, oy).click_and_hold() \
+            .move_by_offset(10, 0).move_by_offset(30, -20).release().perform()
+        d.execute_script("phongLab.render({})")
+        after = d.execute_script("return phongLab.project([phongLab.scene().lights[1].position])[0]")
+        self.assertAlmostEqual(after[0] - before[0], 40 / k, delta=1.5)
+        self.assertAlmostEqual(after[1] - before[1], -20 / k, delta=1.5)
+        # Its lamp marker went with it; the camera did not move.
+        markers = [o["transform"]["translate"] for o in d.execute_script("return phongLab.scene().objects")
+                   if o.get("material") == "lamp"]
+        self.assertIn(d.execute_script("return phongLab.scene().lights[1].position"), markers)
+        self.assertEqual(d.execute_script("return phongLab.scene().camera.eye"), [0, 2.2, 6.2])
 
 
 def main():

@@ -124,17 +124,42 @@ window.PhongFigures = (() => {
     const baryOut = document.getElementById('bary-out');
     const colours = { a: [1, 0.15, 0.1], b: [0.1, 0.85, 0.2], c: [0.15, 0.3, 1] };
     const css = (c) => `rgb(${c.map((x) => Math.round(255 * Math.max(0, Math.min(1, x)))).join(',')})`;
+    // Gouraud on one triangle: each small triangle of a subdivision is filled with the colour at
+    // its centroid, the vertex colours weighted by the library's coordinates of that point.
+    const kSubdivisions = 12;
+    const gouraud = (coords) => [0, 1, 2].map((i) => coords[0] * colours.a[i] + coords[1] * colours.b[i] + coords[2] * colours.c[i]);
+    const fill = (node, colour) => { node.style.fill = css(colour); return node; };
+    function shadedTriangle(layer, p) {
+      const n = kSubdivisions;
+      const at = (i, j) => [0, 1].map((k) => p.a[k] + (i / n) * (p.b[k] - p.a[k]) + (j / n) * (p.c[k] - p.a[k]));
+      const g = svgEl('g', { class: 'gouraud-triangle' });
+      const piece = (q) => {
+        const centroid = [0, 1].map((k) => (q[0][k] + q[1][k] + q[2][k]) / 3);
+        const coords = lab.barycentric(p.a, p.b, p.c, centroid).coords;
+        // A hair's outline of the same colour hides the seams between the pieces.
+        const t = svgEl('polygon', { points: q.map((v) => `${sx(v)},${sy(v)}`).join(' '), class: 'piece' });
+        t.style.stroke = css(gouraud(coords));
+        g.append(fill(t, gouraud(coords)));
+      };
+      for (let i = 0; i < n; ++i)
+        for (let j = 0; i + j < n; ++j) {
+          piece([at(i, j), at(i + 1, j), at(i, j + 1)]);
+          if (i + j + 1 < n) piece([at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)]);
+        }
+      layer.append(g);
+    }
     const baryFig = figure(document.querySelector('#fig-bary svg'), { a: [0, 0], b: [4, 0], c: [0, 3], p: [1, 1] }, (layer, p) => {
       layer.textContent = '';
+      try { shadedTriangle(layer, p); } catch (e) { /* a degenerate triangle: its outline only */ }
       layer.append(svgEl('polygon', { points: [p.a, p.b, p.c].map((q) => `${sx(q)},${sy(q)}`).join(' '), class: 'triangle' }));
-      for (const k of ['a', 'b', 'c']) dot(layer, p[k], 'vertex', 0.2), layer.lastChild.setAttribute('fill', css(colours[k]));
+      for (const k of ['a', 'b', 'c']) { dot(layer, p[k], 'vertex', 0.2); fill(layer.lastChild, colours[k]); }
       try {
         const r = lab.barycentric(p.a, p.b, p.c, p.p);
         const [al, be, ga] = r.coords;
-        // Gouraud on one triangle: the vertex colours weighted by the library's coordinates.
-        const colour = [0, 1, 2].map((i) => al * colours.a[i] + be * colours.b[i] + ga * colours.c[i]);
+        const colour = gouraud(r.coords);
         dot(layer, p.p, 'result swatch', 0.22);
-        layer.lastChild.setAttribute('fill', css(colour));
+        fill(layer.lastChild, colour);
+        layer.lastChild.id = 'bary-swatch';
         const rows = [['α (of a)', fmt(al), 'answer'], ['β (of b)', fmt(be), 'answer'], ['γ (of c)', fmt(ga), 'answer'],
           ['α + β + γ', fmt(al + be + ga)], ['p', r.inside ? 'inside' : 'outside', r.inside ? 'answer' : 'warning'],
           ['α a + β b + γ c', fmt(r.point)], ['colour α c_a + β c_b + γ c_c', fmt(colour.map((x) => Math.round(x * 1000) / 1000))]];

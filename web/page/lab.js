@@ -27,6 +27,8 @@
     view: 'image', wipe: 0.5, diffScale: 8,
     dragging: false, dragSmall: true,
     material: 0, light: 0,
+    undo: [],             // snapshots to go back to, the latest last
+    opened: null,         // the snapshot of the scene as it was opened, for Reset
     lastFrame: null,      // {width, height, shading, view, ms}
     cursor: null,         // keyboard probe cursor {x, y}
     probe: null,          // the pixel the probe panel explains {x, y, shading}
@@ -55,9 +57,63 @@
   // image size written in, so `phong render saved.json` draws what the page shows.
   function sceneForLibrary(scene = state.scene, lightOn = state.lightOn) {
     const s = clone(scene);
+    placeLampMarkers(s, lightOn);
     s.lights = (s.lights || []).filter((_, i) => lightOn[i] !== false);
     s.image = Object.assign({}, s.image || {}, { width: state.width, height: state.height });
     return s;
+  }
+
+  // ---------------------------------------------------------------- undo, reset and links
+  // What the page shows, as plain data: the scene it edits (with the lights that are off and
+  // the lamp markers' lights) and the view. A link carries it; undo and reset restore it.
+  function snapshot() {
+    return { scene: clone(state.scene), lightOn: state.lightOn.slice(), lampOwners: (state.lampOwners || []).slice(),
+             view: state.view, width: state.width, height: state.height, wipe: state.wipe, diffScale: state.diffScale };
+  }
+  function restore(snap) {
+    state.lampOwners = snap.lampOwners.slice();
+    state.view = snap.view; state.width = snap.width; state.height = snap.height;
+    state.wipe = snap.wipe; state.diffScale = snap.diffScale;
+    $('view').value = state.view;
+    $('wipe').value = state.wipe;
+    $('diff-scale').value = state.diffScale;
+    $('diff-scale-out').textContent = state.diffScale;
+    $('wipe-label').hidden = state.view !== 'wipe';
+    $('diff-label').hidden = state.view !== 'difference';
+    if ([...$('size').options].some((o) => o.value === `${state.width}x${state.height}`)) $('size').value = `${state.width}x${state.height}`;
+    const samples = snap.scene.image && snap.scene.image.samples;
+    $('samples').value = samples && [...$('samples').options].some((o) => o.value === String(samples)) ? String(samples) : '0';
+    state.restoring = true;
+    try { commit(clone(snap.scene), snap.lightOn.slice()); } finally { state.restoring = false; }
+    buildControls();
+  }
+  // A burst of edits (a drag, a slider held down) is one step to undo: the state before it.
+  const kUndoBurstMs = 400;
+  function rememberForUndo() {
+    if (state.restoring || !state.committed) return;
+    const now = performance.now();
+    if (state.lastEditAt && now - state.lastEditAt < kUndoBurstMs) { state.lastEditAt = now; return; }
+    state.lastEditAt = now;
+    state.undo.push(state.committedSnapshot);
+    if (state.undo.length > 200) state.undo.shift();
+    $('undo').disabled = false;
+  }
+  function undo() {
+    const snap = state.undo.pop();
+    $('undo').disabled = !state.undo.length;
+    if (snap) restore(snap);
+  }
+  // The state as URL text: JSON, UTF-8, base64url, after "#lab=".
+  function linkOf(snap) {
+    const bytes = new TextEncoder().encode(JSON.stringify(snap));
+    let text = '';
+    for (let i = 0; i < bytes.length; i += 32768) text += String.fromCharCode.apply(null, bytes.subarray(i, i + 32768));
+    return location.href.split('#')[0] + '#lab=' + btoa(text).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+  }
+  function snapshotOfLink(hash) {
+    const b64 = hash.slice('#lab='.length).replace(/-/g, '+').replace(/_/g, '/');
+    const text = atob(b64 + '='.repeat((4 - b64.length % 4) % 4));
+    return JSON.parse(new TextDecoder().decode(Uint8Array.from(text, (ch) => ch.charCodeAt(0))));
   }
 
   // Hands the scene to the library; on an error the previous scene stays, here and there.
@@ -75,9 +131,11 @@
       }
       throw e;
     }
+    rememberForUndo();
     state.scene = scene;
     state.lightOn = lightOn.slice();
     state.committed = { scene: JSON.stringify(scene), lightOn: lightOn.slice() };
+    state.committedSnapshot = snapshot();
     clearError();
     // Every edit commits (a drag many times a second): the list and the status change only
     // when the warnings do.
@@ -95,11 +153,37 @@
       throw new Error(name + ': a scene is a JSON object');
     const scene = clone(obj);
     const on = (scene.lights || []).map(() => true);
-    commit(scene, on, name);
+    const owners = state.lampOwners;
+    state.lampOwners = findLampMarkers(scene);
+    try { commit(scene, on, name); } catch (e) { state.lampOwners = owners; throw e; }
     if (scene.image && scene.image.samples) $('samples').value = String(scene.image.samples);
     state.material = 0;
     state.light = 0;
+    state.opened = snapshot();
     buildControls();
+  }
+
+  // A lamp marker: a small sphere (radius at most 0.2) translated to exactly a point or spot
+  // light's position when the scene is opened, as the default scene's glowing spheres are. It
+  // is that light's: it moves with the light and is left out while the light is off. Returns
+  // the light's index per object (or -1).
+  function findLampMarkers(scene) {
+    const lights = scene.lights || [];
+    return (scene.objects || []).map((o) => {
+      const t = o.transform && o.transform.translate;
+      if (o.primitive !== 'sphere' || !t || !(o.radius <= 0.2) || o.transform.rotate_deg || o.transform.scale) return -1;
+      return lights.findIndex((l) => l.position && l.position.every((x, k) => x === t[k]));
+    });
+  }
+  function placeLampMarkers(s, lightOn) {
+    const owners = state.lampOwners || [];
+    s.objects = (s.objects || []).filter((o, i) => {
+      const light = owners[i] >= 0 ? s.lights[owners[i]] : null;
+      if (!light) return true;
+      if (lightOn[owners[i]] === false || !light.position) return false;
+      o.transform.translate = light.position.slice();
+      return true;
+    });
   }
 
   // ---------------------------------------------------------------- built-in scenes
@@ -115,6 +199,20 @@
       cube: { primitive: 'cube', size: 1.4, material: 'jade', transform: { translate: [0, 0.7, 0], rotate_deg: [0, 35, 0] } },
       plane: { primitive: 'plane', size: 4, segments: 8, material: 'blue_gloss', transform: { translate: [0, 0.01, 0] } },
     };
+    const lamps = s.objects.filter((o) => o.material === 'lamp');
+    if (kind === 'fresnel') {
+      // Schlick's Fresnel shows where rho_s is small, as a dielectric's (0.04): a dark glossy
+      // floor seen at a grazing angle with a low light behind it, whose reflection
+      // rho_s' = (1 - beta) rho_s + beta brightens towards the horizon. Compare Fresnel none.
+      s.materials.dielectric = { ambient: [0.02, 0.02, 0.03], diffuse: [0.05, 0.06, 0.08], specular: [0.04, 0.04, 0.04], shininess: 24 };
+      s.objects = [{ primitive: 'plane', size: 30, segments: 8, material: 'dielectric' },
+                   { primitive: 'sphere', radius: 0.8, segments: 48, material: 'dielectric', transform: { translate: [0, 0.8, 0] } },
+                   { primitive: 'sphere', radius: 0.15, segments: 16, material: 'lamp', transform: { translate: [0, 0.9, -9] } }];
+      s.lights = [{ type: 'point', position: [0, 0.9, -9], diffuse: [1, 0.95, 0.85], specular: [1, 0.95, 0.85] }];
+      s.lighting = { profile: 'notes', global_ambient: [0.02, 0.02, 0.02], fresnel: 'schlick' };
+      s.camera = { eye: [0, 0.7, 7], target: [0, 0.4, 0], up: [0, 1, 0], fov_y_deg: 40 };
+      return s;
+    }
     if (kind === 'gouraud-test') {
       // A coarse sphere under a narrow spotlight: Gouraud misses the highlight between vertices.
       s.objects = [floor, { primitive: 'sphere', radius: 1, segments: 12, material: 'blue_gloss', transform: { translate: [0, 1, 0] } }];
@@ -123,8 +221,9 @@
       s.camera = { eye: [0, 2.2, 5], target: [0, 0.9, 0], up: [0, 1, 0], fov_y_deg: 38 };
       return s;
     }
-    s.objects = [floor, objects[kind]];
-    s.camera = { eye: [0, 2.2, 5.2], target: [0, 0.8, 0], up: [0, 1, 0], fov_y_deg: 38 };
+    s.objects = [floor, objects[kind], ...lamps];
+    // Far enough back that the default scene's two lamps are in the picture.
+    s.camera = { eye: [0, 2.3, 6.4], target: [0, 0.8, 0], up: [0, 1, 0], fov_y_deg: 40 };
     return s;
   }
 
@@ -140,7 +239,10 @@
   }
 
   // The comparison views are two renders in the library; which the canvas composes.
-  const libraryView = { side: 'gouraud', wipe: 'gouraud' };
+  const libraryView = { side: 'gouraud', wipe: 'gouraud', three: 'image' };
+  // The shading of each panel of the side-by-side views, left to right.
+  const panelShadings = { side: ['gouraud', 'phong'], three: ['flat', 'gouraud', 'phong'] };
+  const panelsOf = (view) => (panelShadings[view] || [null]).length;
   const canvas = () => $('canvas');
   let smallCanvas = null;
 
@@ -152,18 +254,31 @@
     const view = state.view;
     // The size, shading and samples are overrides, which the library checks (as --size does).
     const overrides = { width: w, height: h, shading, samples: small ? 1 : undefined };
-    const stats = unwrap(lab.render(JSON.stringify(overrides), libraryView[view] || view, state.diffScale));
+    // The three shadings side by side: three frames of the library, flat, Gouraud, Phong last.
+    const thirds = [];
+    if (view === 'three')
+      for (const mode of panelShadings.three.slice(0, 2)) {
+        unwrap(lab.render(JSON.stringify(Object.assign({}, overrides, { shading: mode })), 'image', 1));
+        thirds.push(lab.viewPixels().slice());
+      }
+    const own = view === 'three' ? Object.assign({}, overrides, { shading: 'phong' }) : overrides;
+    const stats = unwrap(lab.render(JSON.stringify(own), libraryView[view] || view, state.diffScale));
     const viewPixels = lab.viewPixels();
     const colorPixels = lab.colorPixels();
+    if (view === 'three') thirds.push(colorPixels);
 
     const c = canvas();
-    const cw = view === 'side' ? 2 * state.width : state.width;
+    const panels = panelsOf(view);
+    const cw = panels * state.width;
     if (c.width !== cw || c.height !== state.height) { c.width = cw; c.height = state.height; }
-    const iw = view === 'side' ? 2 * w : w;
+    const iw = panels * w;
     if (!renderNow.image || renderNow.image.width !== iw || renderNow.image.height !== h) renderNow.image = new ImageData(iw, h);
     const image = renderNow.image;
     const out = image.data;
-    if (view === 'side') {
+    if (view === 'three') {
+      for (let y = 0; y < h; ++y)
+        thirds.forEach((pixels, k) => out.set(pixels.subarray(y * w * 4, (y + 1) * w * 4), (y * 3 * w + k * w) * 4));
+    } else if (view === 'side') {
       for (let y = 0; y < h; ++y) {
         out.set(viewPixels.subarray(y * w * 4, (y + 1) * w * 4), y * 2 * w * 4);
         out.set(colorPixels.subarray(y * w * 4, (y + 1) * w * 4), (y * 2 * w + w) * 4);
@@ -188,6 +303,7 @@
     } else {
       ctx.putImageData(image, 0, 0);
     }
+    showPanelLabels(view);
     if (view === 'wipe') {
       ctx.fillStyle = '#fff';
       ctx.fillRect(Math.round(state.wipe * c.width) - 1, 0, 2, c.height);
@@ -198,6 +314,8 @@
       `frame: ${ms.toFixed(1)} ms (${(1000 / ms).toFixed(0)} fps) at ${w}×${h}${small ? ', smaller while dragging' : ''}; ` +
       `${stats.triangles} triangles, ${stats.triangles_drawn} drawn`;
     $('caption').textContent = captionOf(view, shading);
+    // The arrows are the last probe's until it is explained again (after the frame, below).
+    if (small) $('vectors').textContent = ''; else drawVectors();
     // The panel follows the scene, once the controls have settled (a table is slower to lay
     // out than a frame to draw).
     if (!small && state.probe) {
@@ -205,6 +323,23 @@
       renderNow.probeTimer = setTimeout(() => { if (state.probe) explainProbe(); }, 150);
     }
     return { width: w, height: h, colorPixels, viewPixels };
+  }
+
+  // Each half (or third) of a side-by-side view labelled with its shading, over the image.
+  function showPanelLabels(view) {
+    const box = $('panel-labels');
+    box.style.width = canvas().clientWidth + 'px';
+    const names = view === 'wipe' ? ['Gouraud', 'Phong'] : (panelShadings[view] || []).map((m) => ({ flat: 'flat', gouraud: 'Gouraud', phong: 'Phong' })[m]);
+    const key = view + names.join();
+    if (box.dataset.key === key) return;
+    box.dataset.key = key;
+    box.textContent = '';
+    names.forEach((name, k) => {
+      const label = el('span', { className: 'panel-label', textContent: name });
+      label.style.left = view === 'wipe' ? (k === 0 ? '0.4em' : 'auto') : `calc(${(100 * k) / names.length}% + 0.4em)`;
+      if (view === 'wipe' && k === 1) label.style.right = '0.4em';
+      box.append(label);
+    });
   }
 
   function captionOf(view, shading) {
@@ -216,6 +351,7 @@
       specular: 'The specular terms alone: Σ S_i SP_i ρ_s I_s,i max(0, h·n)^f (or r·v).',
       normal: 'The interpolated world-space normal n, shown as 0.5 n + 0.5 (background: grey).',
       side: 'Left: Gouraud (lit per vertex, colours interpolated). Right: Phong (lit per pixel).',
+      three: 'Flat (lit once per triangle, at its centroid) | Gouraud (lit per vertex, interpolated) | Phong (lit per pixel).',
       wipe: 'Gouraud left of the line, Phong right of it; move the wipe.',
       difference: `|Gouraud − Phong| per channel, ×${state.diffScale}: where Gouraud's interpolation misses the lighting.`,
     };
@@ -280,6 +416,7 @@
       pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
       start = { x: e.clientX, y: e.clientY, button: e.button, shift: e.shiftKey };
       moved = false;
+      if (e.button === 0 && !e.shiftKey && pointers.size === 1) start.light = lightUnder(e.clientX, e.clientY);
       if (pointers.size === 2) {
         const [a, b] = [...pointers.values()];
         pinch = { d: Math.hypot(a.x - b.x, a.y - b.y), x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 };
@@ -293,7 +430,9 @@
       if (!moved && Math.hypot(e.clientX - start.x, e.clientY - start.y) < 4) return;
       moved = true;
       state.dragging = true;
-      if (pointers.size === 2 && pinch) {
+      if (start.light) {
+        dragLight(start.light, e.clientX - start.x, e.clientY - start.y);
+      } else if (pointers.size === 2 && pinch) {
         const [a, b] = [...pointers.values()];
         const d = Math.hypot(a.x - b.x, a.y - b.y), mx = (a.x + b.x) / 2, my = (a.y + b.y) / 2;
         if (d > 0) zoom(pinch.d / d);
@@ -312,6 +451,7 @@
       if (pointers.size === 0) {
         if (!moved && e.type === 'pointerup' && start.button === 0) probeAtClient(e.clientX, e.clientY);
         if (state.dragging) { state.dragging = false; scheduleRender(); }
+        if (start.light && moved) buildLightControls();
       }
     };
     c.addEventListener('pointerup', end);
@@ -346,12 +486,46 @@
     });
   }
 
+  // ---------------------------------------------------------------- dragging a light
+  // A point or spot light (on) whose position the camera puts within 10 CSS pixels of the
+  // pointer: {index, position (where it was), panel}, or null.
+  function lightUnder(clientX, clientY) {
+    const c = canvas(), rect = c.getBoundingClientRect(), k = c.width / rect.width;
+    const x = (clientX - rect.left) * k, y = (clientY - rect.top) * k;
+    const lights = state.scene.lights || [];
+    const placed = lights.map((l) => (l.position && state.lightOn[lights.indexOf(l)] !== false ? l.position : null));
+    const where = unwrap(lab.project(JSON.stringify(placed.map((p) => p || [0, 0, 0]))));
+    const panel = Math.floor(x / state.width);
+    let best = null;
+    placed.forEach((p, i) => {
+      if (!p || !where[i]) return;
+      const d = Math.hypot(where[i][0] + panel * state.width - x, where[i][1] - y) / k;
+      if (d <= 10 && (!best || d < best.d)) best = { index: i, position: p.slice(), d };
+    });
+    return best;
+  }
+  // The light moves in the plane through where it was, parallel to the image, so that it stays
+  // under the pointer: dx, dy CSS pixels from where the drag began.
+  function dragLight(drag, dx, dy) {
+    const cam = camera(), c = canvas(), k = c.width / c.getBoundingClientRect().width;
+    const forward = norm(sub(cam.target, cam.eye));
+    const right = norm(cross(forward, cam.up || defaults.camera.up));
+    const up = cross(right, forward);
+    const depth = Math.abs(sub(drag.position, cam.eye).reduce((a, x, i) => a + x * forward[i], 0));
+    const fov = (cam.fov_y_deg || defaults.camera.fov_y_deg) * Math.PI / 180;
+    const perPixel = 2 * depth * Math.tan(fov / 2) / state.height;
+    const light = state.scene.lights[drag.index];
+    light.position = add(drag.position, add(mul(right, dx * k * perPixel), mul(up, -dy * k * perPixel)));
+    try { commit(); } catch (e) { /* shown; scene kept */ }
+  }
+
   function showCursor() {
     const box = $('cursor'), c = canvas(), cur = state.cursor;
     const k = c.clientWidth / c.width;
     box.hidden = false;
-    box.style.left = (c.offsetLeft + cur.x * k - 4) + 'px';
-    box.style.top = (c.offsetTop + cur.y * k - 4) + 'px';
+    // The box (9 px with its border) centred on the pixel's centre.
+    box.style.left = (c.offsetLeft + (cur.x + 0.5) * k - 4.5) + 'px';
+    box.style.top = (c.offsetTop + (cur.y + 0.5) * k - 4.5) + 'px';
   }
 
   // ---------------------------------------------------------------- the pixel probe
@@ -363,22 +537,31 @@
   }
 
   // A canvas pixel: in the side-by-side view the left half is Gouraud's, the right Phong's.
-  function probeCanvasPixel(x, y) {
+  function probeCanvasPixel(x, y, { selectMaterial = true } = {}) {
+    state.cursor = { x, y };  // the mark on the image, of the keyboard's cursor and of a click
+    showCursor();
     let shading = '';
-    if (state.view === 'side') { shading = x >= state.width ? 'phong' : 'gouraud'; x %= state.width; }
+    if (panelShadings[state.view]) { shading = panelShadings[state.view][Math.floor(x / state.width)] || 'phong'; x %= state.width; }
     if (state.view === 'wipe') shading = x < state.wipe * state.width ? 'gouraud' : 'phong';
     if (state.view === 'difference') shading = 'gouraud';  // its section shows both
     state.probe = { x, y, shading };
     if (!state.lastFrame || state.lastFrame.small) renderNow();
-    return explainProbe();
+    const e = explainProbe();
+    // The Material controls edit what was clicked: the probed object's material, when the
+    // scene names it (a model's own MTL materials are not the scene's).
+    if (e && e.covered && selectMaterial) {
+      const i = materialNames().indexOf(e.material);
+      if (i >= 0 && i !== state.material) { state.material = i; buildMaterialControls(); }
+    }
+    return e;
   }
 
   function explainProbe() {
     const { x, y, shading } = state.probe;
-    if (x >= state.lastFrame.width || y >= state.lastFrame.height) { state.probe = null; return null; }
+    if (x >= state.lastFrame.width || y >= state.lastFrame.height) { state.probe = null; state.explained = null; drawVectors(); return null; }
     try {
       const e = unwrap(lab.explain(x, y, shading));
-      showProbe(e);
+      showProbe(e, unwrap(lab.explainText(x, y, shading)));
       return e;
     } catch (err) { showError(err.message); return null; }
   }
@@ -412,9 +595,21 @@
     return t;
   }
 
-  function showProbe(e) {
+  // The probe as `phong explain` prints it (report::explain_text: the formulas with their numbers,
+  // the table's digits rounded to six), then every value of `phong explain --json` in full.
+  function showProbe(e, text) {
+    state.explained = e;
+    drawVectors();
+    drawCurves();
     const body = $('probe-body');
     body.textContent = '';
+    body.append(el('pre', { id: 'probe-text', textContent: text }));
+    const full = el('details', { id: 'probe-full' }, [el('summary', { textContent: 'Every value in full (phong explain --json)' })]);
+    body.append(full);
+    showProbeValues(e, full);
+  }
+
+  function showProbeValues(e, body) {
     const head = document.createElement('p');
     const [px, py] = e.pixel;
     if (!e.covered) {
@@ -446,6 +641,134 @@
     body.appendChild(table(Object.entries(L.options)));
   }
 
+  // ---------------------------------------------------------------- the vectors at the probed point
+  // n and v, and per light l and h (or r), as arrows from the probed point x to x + L * vector,
+  // projected by the library with the scene's camera; L is a fifth of the eye's distance, so
+  // the arrows keep their size on the screen as the camera zooms.
+  const NS = 'http://www.w3.org/2000/svg';
+  const svgEl = (tag, attrs = {}) => {
+    const e = document.createElementNS(NS, tag);
+    for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+    return e;
+  };
+  const lightColours = ['#ffd27a', '#ff7a6b', '#7ab8ff', '#9dff8a', '#e59bff', '#7affea'];
+  const subscript = (i) => String(i).split('').map((d) => '₀₁₂₃₄₅₆₇₈₉'[d]).join('');
+  state.vectorsOff = new Set();  // the lights whose vectors the toggles hide
+
+  function vectorArrows(e) {
+    const L = e.lighting, x = e.position;
+    const eye = camera().eye;
+    const length = 0.2 * len(sub(eye, x));
+    const arrows = [{ name: 'n', label: 'n', vector: L.n, light: null, colour: '#ffffff' },
+                    { name: 'v', label: 'v', vector: L.v, light: null, colour: '#bbbbbb' }];
+    for (const light of L.lights) {
+      if (state.vectorsOff.has(light.index)) continue;
+      const colour = lightColours[light.index % lightColours.length];
+      arrows.push({ name: 'l', label: 'l' + subscript(light.index), vector: light.l, light: light.index, colour });
+      const hr = light.h ? 'h' : 'r';
+      arrows.push({ name: hr, label: hr + subscript(light.index), vector: light[hr], light: light.index, colour });
+    }
+    return { x, length, arrows };
+  }
+
+  function drawVectors() {
+    const svg = $('vectors'), c = canvas(), e = state.explained;
+    svg.textContent = '';
+    svg.setAttribute('width', c.clientWidth);
+    svg.setAttribute('height', c.clientHeight);
+    svg.setAttribute('viewBox', `0 0 ${c.width} ${c.height}`);
+    svg.style.left = c.offsetLeft + 'px';
+    svg.style.top = c.offsetTop + 'px';
+    buildVectorToggles(e);
+    if (!e || !e.covered || state.view === 'wipe') return;
+    const { x, length, arrows } = vectorArrows(e);
+    const ends = arrows.map((a) => add(x, mul(a.vector, length)));
+    const placed = unwrap(lab.project(JSON.stringify([x, ...ends])));
+    // In the side-by-side view the probed half is the one the arrows go on.
+    const dx = panelShadings[state.view] ? Math.max(0, panelShadings[state.view].indexOf(state.probe.shading)) * state.width : 0;
+    const from = placed[0];
+    if (!from) return;
+    const defs = svgEl('defs');
+    svg.append(defs);
+    arrows.forEach((a, i) => {
+      const to = placed[i + 1];
+      if (!to) return;
+      const id = 'arrow-' + i;
+      const head = svgEl('marker', { id, viewBox: '0 0 10 10', refX: 9, refY: 5, markerWidth: 6, markerHeight: 6, orient: 'auto-start-reverse' });
+      head.append(svgEl('path', { d: 'M0,0 L10,5 L0,10 z', fill: a.colour }));
+      defs.append(head);
+      svg.append(svgEl('line', { x1: from[0] + dx, y1: from[1], x2: to[0] + dx, y2: to[1], stroke: a.colour,
+                                 'marker-end': `url(#${id})`, 'data-vector': a.name, 'data-light': a.light === null ? '' : a.light,
+                                 'data-length': length }));
+      const label = svgEl('text', { x: to[0] + dx + 4, y: to[1] - 4, fill: a.colour });
+      label.textContent = a.label;
+      svg.append(label);
+    });
+  }
+
+  function buildVectorToggles(e) {
+    const box = $('vector-toggles');
+    const lights = e && e.covered ? e.lighting.lights : [];
+    const key = lights.map((l) => l.index).join(',');
+    if (box.dataset.key === key) return;
+    box.dataset.key = key;
+    box.textContent = '';
+    if (!lights.length) return;
+    box.append('Vectors at the probe (n, v and per light l and h or r):');
+    for (const light of lights) {
+      const on = el('input', { type: 'checkbox', checked: !state.vectorsOff.has(light.index) });
+      on.dataset.light = light.index;
+      on.addEventListener('change', () => {
+        if (on.checked) state.vectorsOff.delete(light.index); else state.vectorsOff.add(light.index);
+        drawVectors();
+      });
+      const swatch = el('span', { textContent: '■ ' });
+      swatch.style.color = lightColours[light.index % lightColours.length];
+      box.append(el('label', {}, [on, ' ', swatch, `light ${light.index} (${light.type})`]));
+    }
+  }
+
+  // ---------------------------------------------------------------- the curves
+  // Each factor of the chosen light against its angle or distance, sampled by the library's
+  // lighting code (web/lighting_curves.cpp), with the probed point's value marked.
+  function drawCurves() {
+    const e = state.explained, box = $('curve-plots'), select = $('curve-light');
+    box.textContent = '';
+    const lights = e && e.covered ? e.lighting.lights : [];
+    const key = lights.map((l) => l.index + l.type).join(',');
+    if (select.dataset.key !== key) {
+      select.dataset.key = key;
+      const chosen = select.value;
+      select.textContent = '';
+      for (const l of lights) select.append(el('option', { value: l.index, textContent: `${l.index}: ${l.type}` }));
+      // A light that reaches the point first: its curves have marks.
+      const lit = lights.find((l) => l.n_dot_l > 0 && l.SP > 0);
+      select.value = lights.some((l) => String(l.index) === chosen) ? chosen : String(lit ? lit.index : 0);
+    }
+    if (!lights.length) { box.append(el('p', { className: 'hint', textContent: 'Probe a lit pixel to see its light\'s curves.' })); return; }
+    const { x, y, shading } = state.probe;
+    const curves = unwrap(lab.curves(x, y, shading))[Number(select.value)];
+    for (const c of curves) box.append(plotCurve(c));
+  }
+
+  function plotCurve(c) {
+    const W = 200, H = 120, xMax = c.samples[c.samples.length - 1][0];
+    const yMax = Math.max(1e-6, ...c.samples.map((p) => p[1]), c.mark ? c.mark[1] : 0);
+    const px = (x) => (x / xMax) * W, py = (y) => H - (y / yMax) * H;
+    const svg = svgEl('svg', { viewBox: `-4 -6 ${W + 8} ${H + 12}`, role: 'img', 'aria-label': c.y_label + ' against ' + c.x_label, 'data-curve': c.name });
+    svg.append(svgEl('line', { class: 'axis', x1: 0, y1: H, x2: W, y2: H }), svgEl('line', { class: 'axis', x1: 0, y1: 0, x2: 0, y2: H }));
+    const colour = c.name.startsWith('blinn') ? '#7ab8ff' : c.name.startsWith('phong') ? '#ff9a6b' : '#e6e6ea';
+    svg.append(svgEl('polyline', { points: c.samples.map((p) => `${px(p[0])},${py(p[1])}`).join(' '), stroke: colour }));
+    let markText = 'the probed point is not on this curve (the rule is not in force, or the light does not reach it)';
+    if (c.mark) {
+      svg.append(svgEl('circle', { class: 'mark', cx: px(c.mark[0]), cy: py(c.mark[1]), r: 4, 'data-x': c.mark[0], 'data-y': c.mark[1] }));
+      markText = `probe: ${+c.mark[0].toPrecision(4)} → ${+c.mark[1].toPrecision(4)}`;
+    }
+    const caption = el('figcaption', {}, [el('strong', { textContent: c.name }), `: ${c.y_label} against ${c.x_label}, 0 to ${+xMax.toPrecision(3)}; top ${+yMax.toPrecision(3)}. `,
+                                        el('span', { className: 'mark-text', textContent: markText })]);
+    return el('figure', {}, [svg, caption]);
+  }
+
   // ---------------------------------------------------------------- controls
   let controlId = 0;
   function el(tag, props = {}, children = []) {
@@ -472,7 +795,8 @@
     return el('div', { className: 'row' }, [label, range, box]);
   }
 
-  // A colour: a brightness slider (the largest component) and a hue, with the numbers shown.
+  // A colour: a brightness slider (the largest component) and a hue, and the three components
+  // as number fields for exact entry.
   function colorControl(symbol, name, value, max, onChange) {
     const id = 'c' + (++controlId);
     let c = (Array.isArray(value) ? value : [value, value, value]).slice();
@@ -481,10 +805,24 @@
     const range = el('input', { type: 'range', id, min: 0, max, step: 0.01, value: k0 });
     const picker = el('input', { type: 'color', value: toHex(hue) });
     picker.setAttribute('aria-label', `${symbol} ${name}: hue`);
-    const shown = el('output', { className: 'rgb' });
-    shown.setAttribute('for', id);
+    const fields = [0, 1, 2].map((i) => {
+      const f = el('input', { type: 'number', min: 0, step: 0.01, className: 'num component' });
+      f.setAttribute('aria-label', `${symbol} ${name} ${'RGB'[i]}`);
+      f.addEventListener('change', () => {
+        const x = Number(f.value);
+        if (!Number.isFinite(x) || f.value === '') return;
+        c = c.slice();
+        c[i] = x;
+        const k = Math.max(c[0], c[1], c[2]);
+        if (k > 0) hue = c.map((y) => y / k);
+        range.value = k;
+        picker.value = toHex(hue);
+        onChange(c);
+      });
+      return f;
+    });
     const label = el('label', { htmlFor: id, className: 'sym' }, [el('span', { className: 'symbol', textContent: symbol }), ' ' + name]);
-    const update = () => { shown.textContent = '(' + c.map((x) => +x.toFixed(4)).join(', ') + ')'; };
+    const update = () => { fields.forEach((f, i) => { f.value = +c[i].toFixed(4); }); };
     const round = (x) => Math.round(x * 10000) / 10000;
     range.addEventListener('input', () => { const k = Number(range.value); c = hue.map((x) => round(x * k)); update(); onChange(c); });
     picker.addEventListener('input', () => {
@@ -496,7 +834,7 @@
       update(); onChange(c);
     });
     update();
-    return el('div', { className: 'row' }, [label, range, picker, shown]);
+    return el('div', { className: 'row' }, [label, range, picker, el('span', { className: 'components' }, fields)]);
   }
   const toHex = (c) => '#' + c.map((x) => Math.round(Math.max(0, Math.min(1, x)) * 255).toString(16).padStart(2, '0')).join('');
   const fromHex = (h) => [1, 3, 5].map((i) => parseInt(h.substr(i, 2), 16) / 255);
@@ -643,9 +981,12 @@
 
   function installStaticControls() {
     $('view').addEventListener('change', () => {
+      state.lastEditAt = 0;
+      rememberForUndo();
       state.view = $('view').value;
       $('wipe-label').hidden = state.view !== 'wipe';
       $('diff-label').hidden = state.view !== 'difference';
+      state.committedSnapshot = snapshot();
       scheduleRender();
     });
     $('wipe').addEventListener('input', () => { state.wipe = Number($('wipe').value); scheduleRender(); });
@@ -675,6 +1016,21 @@
         else L[s.dataset.rule] = s.value === 'true' ? true : s.value === 'false' ? false : s.value;
       }));
     $('material-choice').addEventListener('change', () => { state.material = Number($('material-choice').value); buildMaterialControls(); });
+    $('curve-light').addEventListener('change', drawCurves);
+    $('tessellation').addEventListener('input', () => edit(() => {
+      const n = Number($('tessellation').value);
+      state.scene.objects[Number($('tessellation').dataset.object)].segments = n;
+      $('tessellation-out').textContent = n;
+    }));
+    $('undo').addEventListener('click', undo);
+    $('reset').addEventListener('click', () => { if (state.opened) { state.lastEditAt = 0; rememberForUndo(); restore(state.opened); } });
+    $('make-link').addEventListener('click', () => {
+      const link = linkOf(snapshot());
+      history.replaceState(null, '', link);
+      $('link').value = link;
+      $('link').hidden = false;
+      $('link').select();
+    });
     $('light-choice').addEventListener('change', () => { state.light = Number($('light-choice').value); buildLightControls(); });
     $('add-light').addEventListener('click', () => {
       const lights = state.scene.lights;  // the library refuses more than its limit, and says so
@@ -692,14 +1048,31 @@
       lights.splice(i, 1);
       const on = state.lightOn.slice();
       on.splice(i, 1);
-      const scene = Object.assign(clone(state.scene), { lights });
-      try { commit(scene, on); } catch (e) { /* shown */ }
+      // The light's marker goes with it; the others keep their lights.
+      const owners = state.lampOwners || [];
+      const objects = (state.scene.objects || []).filter((_, k) => owners[k] !== i);
+      const keptOwners = owners.filter((o) => o !== i).map((o) => (o > i ? o - 1 : o));
+      const scene = Object.assign(clone(state.scene), { lights, objects });
+      const before = state.lampOwners;
+      state.lampOwners = keptOwners;
+      try { commit(scene, on); } catch (e) { state.lampOwners = before; }
       state.light = Math.max(0, i - 1);
       buildLightControls();
     });
     $('scene-choice').addEventListener('change', () => {
       const v = $('scene-choice').value;
-      try { setSceneObject(v === 'builtin' ? builtinScene() : primitiveScene(v)); } catch (e) { /* shown */ }
+      try { setSceneObject(v === 'builtin' ? builtinScene() : primitiveScene(v)); } catch (e) { return; /* shown */ }
+      // The weak spot's sphere has a tessellation slider: Gouraud's miss shrinks as it grows.
+      const sphere = v === 'gouraud-test' ? 1 : -1;
+      $('tessellation-label').hidden = sphere < 0;
+      if (sphere >= 0) {
+        $('tessellation').dataset.object = sphere;
+        $('tessellation').value = state.scene.objects[sphere].segments;
+        $('tessellation-out').textContent = $('tessellation').value;
+      }
+      // The probe, and the Material controls, start on what the image's centre shows.
+      renderNow();
+      probeCanvasPixel(state.width >> 1, Math.round(state.height * 0.55));
     });
     $('save-scene').addEventListener('click', () => {
       const blob = new Blob([savedSceneText()], { type: 'application/json' });
@@ -836,6 +1209,8 @@
     setScene(object) { setSceneObject(object); return api.scene(); },
     scene() { return sceneForLibrary(); },
     savedSceneText,
+    link: () => linkOf(snapshot()),
+    undo,
     render({ width, height, shading } = {}) {
       // The library's check and message, as the command line's and Python's; nothing changes
       // when it refuses.
@@ -853,6 +1228,18 @@
       if (!state.lastFrame || state.lastFrame.small) renderNow();
       return unwrap(lab.explain(x, y, ''));
     },
+    // `phong explain`'s text form of a pixel of the last frame.
+    explainText(x, y) {
+      if (!state.lastFrame || state.lastFrame.small) renderNow();
+      return unwrap(lab.explainText(x, y, ''));
+    },
+    // The curves of each light at a pixel of the last frame, the probe's values marked.
+    curves(x, y) {
+      if (!state.lastFrame || state.lastFrame.small) renderNow();
+      return unwrap(lab.curves(x, y, ''));
+    },
+    // World points to pixels of the last frame, with the scene's camera (null: behind the eye).
+    project: (points) => unwrap(lab.project(JSON.stringify(points))),
     lerp: (x1, x2, alpha) => unwrap(module.lerp(JSON.stringify(x1), JSON.stringify(x2), alpha)),
     inverseLerp: (x1, x2, u) => unwrap(module.inverseLerp(JSON.stringify(x1), JSON.stringify(x2), JSON.stringify(u))),
     barycentric: (a, b, c, p) => unwrap(module.barycentric(JSON.stringify(a), JSON.stringify(b), JSON.stringify(c), JSON.stringify(p))),
@@ -890,9 +1277,15 @@
       installPointer();
       window.PhongFigures.install(api);
       setSceneObject(builtinScene(), '<built-in scene>');
+      // A link's state over the default scene: its scene, lights and view.
+      if (location.hash.startsWith('#lab=')) {
+        try { restore(snapshotOfLink(location.hash)); } catch (e) { showError('The link does not hold a state the page can show: ' + e.message); }
+        state.undo = [];
+      }
       renderNow();
       probeCanvasPixel(Math.round(state.width * 0.52), Math.round(state.height * 0.6));  // an example
       setStatus('Ready. Drag to orbit, shift-drag to pan, wheel to zoom, click a pixel to explain it.');
+      api.readyAt = performance.now();  // ms from the start of the page's navigation
       resolveReady(api);
     } catch (e) {
       showError('The library failed to load: ' + e.message);
