@@ -99,6 +99,12 @@ class PhongLabPage(unittest.TestCase):
     def screenshot(self, name):
         self.driver.save_screenshot(os.path.join(ARGS.out, name + ".png"))
 
+    def element_screenshot(self, element_id, name):
+        """A figure of docs/web.md: one part of the page, as web-NAME.png in --out."""
+        element = self.driver.find_element(By.ID, element_id)
+        self.driver.execute_script("arguments[0].scrollIntoView({block: 'start'})", element)
+        element.screenshot(os.path.join(ARGS.out, "web-%s.png" % name))
+
     def out(self, name):
         return os.path.join(ARGS.out, name)
 
@@ -134,7 +140,12 @@ class PhongLabPage(unittest.TestCase):
         resources = self.driver.execute_script(
             "return performance.getEntriesByType('resource').map(e => e.name).concat([location.href]);")
         for url in resources:
-            self.assertTrue(url.startswith(self.server.url) or url.startswith("data:"), url)
+            self.assertTrue(url.startswith(self.server.url), url)
+        # The WebAssembly is its own file, not base64 inside the script.
+        sizes = dict(self.driver.execute_script(
+            "return performance.getEntriesByType('resource').map(e => [e.name.split('/').pop(), e.encodedBodySize])"))
+        self.assertGreater(sizes["phong_lab.wasm"], 500000)
+        self.assertLess(sizes["phong_lab.js"], 300000)
         self.assertIn("Ready", self.driver.find_element(By.ID, "status").text)
         self.assertEqual(self.error_text(), "")
 
@@ -526,7 +537,7 @@ class PhongLabPage(unittest.TestCase):
                 self.assertIsNone(ps.wait_ready(d))
                 box = self.change_last_control_of_the_panel()
                 self.assertEqual(d.execute_script("return phongLab.scene().lights[3].exponent"), 22)
-                self.screenshot("in-view-%dx%d" % size)
+                self.screenshot("web-in-view-%dx%d" % size)
                 canvas = self.assert_image_in_view()
                 # The control changed is not under the image either.
                 r = self.rect_of(box)
@@ -561,7 +572,7 @@ class PhongLabPage(unittest.TestCase):
         fills = set(d.execute_script(
             "return [...document.querySelectorAll('#fig-bary .gouraud-triangle polygon')].map(e => getComputedStyle(e).fill)"))
         self.assertGreater(len(fills), 50)
-        d.execute_script("document.getElementById('fig-bary').scrollIntoView()")
+        self.element_screenshot("fig-bary", "barycentric")
 
     def cli_text(self, x, y, *flags):
         return self.cli("explain", str(x), str(y), "--size", "%dx%d" % SIZE, *flags)
@@ -583,7 +594,7 @@ class PhongLabPage(unittest.TestCase):
         # Flat shading says why the terms at the pixel's own normal do not add up to the colour drawn.
         self.click_canvas_pixel(330, 230)
         self.assertIn("flat: the triangle's colour (lit once at its centroid) is", self.probe_text())
-        self.screenshot("probe-text-flat")
+        self.element_screenshot("probe", "probe-flat")
 
     def test_the_probe_text_of_a_textured_pixel_shows_its_uv_level_and_texel(self):
         d = self.driver
@@ -662,9 +673,10 @@ class PhongLabPage(unittest.TestCase):
         Select(d.find_element(By.ID, "scene-choice")).select_by_value("fresnel")
         self.assertIn("Fresnel schlick", d.find_element(By.ID, "rules-in-force").text)
         _, _, schlick = ps.page_render(d, width=SIZE[0], height=SIZE[1])
-        self.screenshot("fresnel-schlick")
+        self.element_screenshot("viewer", "fresnel-schlick")
         Select(d.find_element(By.CSS_SELECTOR, "[data-rule=fresnel]")).select_by_value("none")
         _, _, none = ps.page_render(d)
+        self.element_screenshot("viewer", "fresnel-none")
         a, b = ps.rgba_to_rgb(schlick), ps.rgba_to_rgb(none)
         largest = max(abs(x - y) for x, y in zip(a, b))
         changed = sum(1 for i in range(0, len(a), 3) if max(abs(a[i + k] - b[i + k]) for k in range(3)) > 8) / (len(a) // 3)
@@ -723,6 +735,7 @@ class PhongLabPage(unittest.TestCase):
         self.assertNotIn("h0", shown)
         self.assertFalse([v for v in shown if v.endswith("1")], shown)
         self.screenshot("vectors")
+        self.element_screenshot("viewer", "vectors")
 
     def test_each_curve_marks_the_probes_value(self):
         d = self.driver
@@ -760,9 +773,8 @@ class PhongLabPage(unittest.TestCase):
                 "return [...document.querySelectorAll('#curve-plots svg')].map(s => [s.dataset.curve,"
                 " s.querySelector('circle.mark') ? +s.querySelector('circle.mark').dataset.y : null])")
             self.assertEqual(drawn, [[c["name"], c["mark"][1] if c["mark"] else None] for c in curves[i]])
-        Select(d.find_element(By.ID, "curve-light")).select_by_value("3")
-        d.execute_script("document.getElementById('curves').scrollIntoView()")
-        self.screenshot("curves")
+        Select(d.find_element(By.ID, "curve-light")).select_by_value("2")
+        self.element_screenshot("curves", "curves")
 
     # ------------------------------------------------------------------ teaching: entry, undo, links
     def test_a_colour_is_entered_exactly(self):
@@ -833,6 +845,7 @@ class PhongLabPage(unittest.TestCase):
             self.assertGreaterEqual(ps.share_within_one(ps.rgba_to_rgb(third), cli_rgb), 0.999, shading)
         labels = [e.text for e in d.find_elements(By.CSS_SELECTOR, "#panel-labels .panel-label")]
         self.assertEqual(labels, ["flat", "Gouraud", "Phong"])
+        self.element_screenshot("viewer", "three")
         # A click on a third explains it under that third's shading.
         self.click_canvas_pixel(SIZE[0] + 330, 230)
         self.assertIn("gouraud shading", self.probe_text())

@@ -316,6 +316,7 @@
     $('caption').textContent = captionOf(view, shading);
     // The arrows are the last probe's until it is explained again (after the frame, below).
     if (small) $('vectors').textContent = ''; else drawVectors();
+    if (state.cursor) showCursor();  // the canvas may have changed size (a side-by-side view)
     // The panel follows the scene, once the controls have settled (a table is slower to lay
     // out than a frame to draw).
     if (!small && state.probe) {
@@ -1267,6 +1268,18 @@
   };
   window.phongLab = api;
 
+  // The browser compiles the module's code fast first, then again, optimised, for the functions
+  // that run hot. Frames drawn before "ready" (each shading, small, then the frame itself) make
+  // the renderer's functions hot, so the first frames after it run at full speed.
+  const kWarmUpFrames = { small: 6, full: 2 };
+  function warmUp() {
+    const modes = ['phong', 'gouraud', 'flat'];
+    for (let i = 0; i < kWarmUpFrames.small; ++i)
+      unwrap(lab.render(JSON.stringify({ width: 320, height: 180, shading: modes[i % 3], samples: 1 }), 'image', 1));
+    const own = { width: state.width, height: state.height, shading: state.scene.shading || defaults.shading };
+    for (let i = 0; i < kWarmUpFrames.full; ++i) unwrap(lab.render(JSON.stringify(own), 'image', 1));
+  }
+
   async function start() {
     try {
       module = await createPhongModule();
@@ -1282,6 +1295,7 @@
         try { restore(snapshotOfLink(location.hash)); } catch (e) { showError('The link does not hold a state the page can show: ' + e.message); }
         state.undo = [];
       }
+      warmUp();
       renderNow();
       probeCanvasPixel(Math.round(state.width * 0.52), Math.round(state.height * 0.6));  // an example
       setStatus('Ready. Drag to orbit, shift-drag to pan, wheel to zoom, click a pixel to explain it.');
