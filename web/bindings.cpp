@@ -147,8 +147,9 @@ class LabBinding {
 
   // overrides: read_overrides' JSON. On success the bytes are read with view_pixels() and
   // color_pixels().
-  std::string render(const std::string& overrides, const std::string& view,
-                     double difference_scale) {
+  // overlay: "" or "wireframe".
+  std::string render(const std::string& overrides, const std::string& view, double difference_scale,
+                     const std::string& overlay) {
     RenderRequest r;
     auto o = read_overrides(overrides);
     if (!o) return error_envelope(o.error().message);
@@ -157,6 +158,10 @@ class LabBinding {
     if (!v) return error_envelope("view \"" + view + "\" is not one the page knows");
     r.view = *v;
     r.difference_scale = float(difference_scale);
+    if (overlay == "wireframe")
+      r.overlay = Overlay::wireframe;
+    else if (!overlay.empty())
+      return error_envelope("overlay \"" + overlay + "\" is not one the page knows");
     auto out = lab_.render(r);
     if (!out) return error_envelope(out.error().message);
     view_ = out.value();

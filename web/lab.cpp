@@ -1,6 +1,7 @@
 #include "lab.hpp"
 
 #include "lighting_curves.hpp"
+#include "wireframe.hpp"
 
 #include "phong/frontend/model_scene.hpp"
 #include "phong/report/report.hpp"
@@ -131,9 +132,20 @@ Result<const std::vector<std::uint8_t>*> Lab::render(const RenderRequest& r) {
   const ImageSettings& image = drawn.value().image;
   const ShadingMode shading = drawn.value().shading;
 
+  AovSelection aovs;
+  aovs.depth = r.overlay == Overlay::wireframe;
+  // The overlay goes on a copy of the view's bytes: color_rgba() stays the image.
+  auto overlaid = [&](const std::vector<std::uint8_t>* bytes,
+                      const RenderOutput& out) -> const std::vector<std::uint8_t>* {
+    if (r.overlay == Overlay::none) return bytes;
+    if (bytes != &view_rgba_) view_rgba_ = *bytes;
+    draw_wireframe(frame_->world.mesh, frame_->camera, *out.depth, view_rgba_);
+    return &view_rgba_;
+  };
+
   if (r.view == View::gouraud || r.view == View::phong || r.view == View::difference) {
     Image gouraud = draw(image, ShadingMode::gouraud, {}).color;
-    const RenderOutput& phong = draw(image, ShadingMode::phong, {});
+    const RenderOutput& phong = draw(image, ShadingMode::phong, aovs);
     to_rgba(phong.color, false, color_rgba_);
     if (r.view == View::phong) {
       view_rgba_ = color_rgba_;
@@ -148,10 +160,9 @@ Result<const std::vector<std::uint8_t>*> Lab::render(const RenderRequest& r) {
       to_rgba(gouraud, false, view_rgba_);
     }
     // The probe explains the Phong frame, the last one drawn.
-    return &view_rgba_;
+    return overlaid(&view_rgba_, phong);
   }
 
-  AovSelection aovs;
   aovs.emissive = r.view == View::emissive;
   aovs.ambient = r.view == View::ambient;
   aovs.diffuse = r.view == View::diffuse;
@@ -168,9 +179,9 @@ Result<const std::vector<std::uint8_t>*> Lab::render(const RenderRequest& r) {
     case View::normal: aov = &out.normal; break;
     default: break;
   }
-  if (!aov) return &color_rgba_;
+  if (!aov) return overlaid(&color_rgba_, out);
   to_rgba(**aov, r.view == View::normal, view_rgba_);
-  return &view_rgba_;
+  return overlaid(&view_rgba_, out);
 }
 
 Result<std::string> Lab::scene_for_model(const std::string& file_name, int width,

@@ -24,10 +24,14 @@ namespace phong::web {
 enum class View { image, emissive, ambient, diffuse, specular, normal, gouraud, phong, difference };
 std::optional<View> parse_view(std::string_view name);
 
+// Drawn over the view's bytes: the triangles' edges where they are in front (wireframe.hpp).
+enum class Overlay { none, wireframe };
+
 struct RenderRequest {
   RenderOverrides overrides;  // size, shading, samples: the scene's where not given
   View view = View::image;
   float difference_scale = 8;  // only for View::difference
+  Overlay overlay = Overlay::none;
 };
 
 // The page's limits: the command line's, with fewer pixels a frame, so that a frame, its views

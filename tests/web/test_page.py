@@ -898,6 +898,49 @@ class PhongLabPage(unittest.TestCase):
         self.assertIn(d.execute_script("return phongLab.scene().lights[1].position"), markers)
         self.assertEqual(d.execute_script("return phongLab.scene().camera.eye"), [0, 2.2, 6.2])
 
+    def test_the_wireframe_is_drawn_where_the_edges_are_in_front(self):
+        d = self.driver
+        Select(d.find_element(By.ID, "scene-choice")).select_by_value("cube")
+        _, _, plain = ps.page_render(d, width=SIZE[0], height=SIZE[1])
+        _, _, canvas_plain = ps.canvas_rgba(d)
+        d.find_element(By.ID, "wireframe").click()
+        _, _, image = ps.page_render(d)
+        self.assertEqual(image, plain, "the overlay changed the image itself")
+        _, _, wired = ps.canvas_rgba(d)
+
+        def share_drawn(a, b):
+            points = [[a[k] + (b[k] - a[k]) * (0.15 + 0.7 * i / 40) for k in range(3)] for i in range(41)]
+            placed = d.execute_script("return phongLab.project(arguments[0])", points)
+            drawn = [wired[4 * (int(y) * SIZE[0] + int(x)):4 * (int(y) * SIZE[0] + int(x)) + 3]
+                     != canvas_plain[4 * (int(y) * SIZE[0] + int(x)):4 * (int(y) * SIZE[0] + int(x)) + 3]
+                     for x, y in placed]
+            return sum(drawn) / len(drawn), placed
+        # The cube of the scene (size 1.4, on the floor, turned 35 degrees about y): its corners,
+        # for either sense of the turn; the one whose top edges are drawn is the scene's.
+        cube = d.execute_script("return phongLab.scene().objects[1]")
+        self.assertEqual((cube["size"], cube["transform"]["rotate_deg"]), (1.4, [0, 35, 0]))
+
+        def corners(sense):
+            a = math.radians(35) * sense
+            return {(sx, sy, sz): [0.7 * sx * math.cos(a) + 0.7 * sz * math.sin(a), 0.7 + 0.7 * sy,
+                                   -0.7 * sx * math.sin(a) + 0.7 * sz * math.cos(a)]
+                    for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)}
+        top = lambda c: [(c[(x, 1, z)], c[(x2, 1, z2)]) for (x, z), (x2, z2) in
+                         [((-1, -1), (1, -1)), ((1, -1), (1, 1)), ((1, 1), (-1, 1)), ((-1, 1), (-1, -1))]]
+        c = max([corners(1), corners(-1)], key=lambda c: sum(share_drawn(a, b)[0] for a, b in top(c)))
+        for a, b in top(c):
+            self.assertGreater(share_drawn(a, b)[0], 0.8, "a top edge of the cube is not drawn")
+        # The bottom edge farthest from the camera is behind the cube: not drawn.
+        bottom = [(c[(x, -1, z)], c[(x2, -1, z2)]) for (x, z), (x2, z2) in
+                  [((-1, -1), (1, -1)), ((1, -1), (1, 1)), ((1, 1), (-1, 1)), ((-1, 1), (-1, -1))]]
+        back = min(bottom, key=lambda e: e[0][2] + e[1][2])
+        hidden, placed = share_drawn(*back)
+        for x, y in placed[::10]:
+            self.assertEqual(d.execute_script("return phongLab.explain(%d, %d).object" % (int(x), int(y))), 1)
+        print("\n  wireframe: %.2f of the cube's hidden back bottom edge drawn" % hidden)
+        self.assertLess(hidden, 0.2)
+        self.element_screenshot("viewer", "wireframe")
+
 
 def main():
     global ARGS

@@ -254,18 +254,19 @@
     const view = state.view;
     // The size, shading and samples are overrides, which the library checks (as --size does).
     const overrides = { width: w, height: h, shading, samples: small ? 1 : undefined };
+    const overlay = state.wireframe ? 'wireframe' : '';
     // The three shadings side by side: three frames of the library, flat, Gouraud, Phong last.
     const thirds = [];
     if (view === 'three')
       for (const mode of panelShadings.three.slice(0, 2)) {
-        unwrap(lab.render(JSON.stringify(Object.assign({}, overrides, { shading: mode })), 'image', 1));
+        unwrap(lab.render(JSON.stringify(Object.assign({}, overrides, { shading: mode })), 'image', 1, overlay));
         thirds.push(lab.viewPixels().slice());
       }
     const own = view === 'three' ? Object.assign({}, overrides, { shading: 'phong' }) : overrides;
-    const stats = unwrap(lab.render(JSON.stringify(own), libraryView[view] || view, state.diffScale));
+    const stats = unwrap(lab.render(JSON.stringify(own), libraryView[view] || view, state.diffScale, overlay));
     const viewPixels = lab.viewPixels();
     const colorPixels = lab.colorPixels();
-    if (view === 'three') thirds.push(colorPixels);
+    if (view === 'three') thirds.push(viewPixels);  // with the overlay, if any
 
     const c = canvas();
     const panels = panelsOf(view);
@@ -1009,6 +1010,7 @@
       if (n > 0) state.scene.image.samples = n; else delete state.scene.image.samples;
     }));
     $('drag-small').addEventListener('change', () => { state.dragSmall = $('drag-small').checked; });
+    $('wireframe').addEventListener('change', () => { state.wireframe = $('wireframe').checked; scheduleRender(); });
     $('profile').addEventListener('change', () => edit(() => { state.scene.lighting.profile = $('profile').value; }));
     for (const s of document.querySelectorAll('[data-rule]'))
       s.addEventListener('change', () => edit(() => {
@@ -1275,9 +1277,9 @@
   function warmUp() {
     const modes = ['phong', 'gouraud', 'flat'];
     for (let i = 0; i < kWarmUpFrames.small; ++i)
-      unwrap(lab.render(JSON.stringify({ width: 320, height: 180, shading: modes[i % 3], samples: 1 }), 'image', 1));
+      unwrap(lab.render(JSON.stringify({ width: 320, height: 180, shading: modes[i % 3], samples: 1 }), 'image', 1, ''));
     const own = { width: state.width, height: state.height, shading: state.scene.shading || defaults.shading };
-    for (let i = 0; i < kWarmUpFrames.full; ++i) unwrap(lab.render(JSON.stringify(own), 'image', 1));
+    for (let i = 0; i < kWarmUpFrames.full; ++i) unwrap(lab.render(JSON.stringify(own), 'image', 1, ''));
   }
 
   async function start() {
