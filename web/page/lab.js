@@ -687,7 +687,8 @@
     const ends = arrows.map((a) => add(x, mul(a.vector, length)));
     const placed = unwrap(lab.project(JSON.stringify([x, ...ends])));
     // In the side-by-side view the probed half is the one the arrows go on.
-    const dx = panelShadings[state.view] ? Math.max(0, panelShadings[state.view].indexOf(state.probe.shading)) * state.width : 0;
+    const probed = state.probe.shading || state.scene.shading || defaults.shading;
+    const dx = panelShadings[state.view] ? Math.max(0, panelShadings[state.view].indexOf(probed)) * state.width : 0;
     const from = placed[0];
     if (!from) return;
     const defs = svgEl('defs');
@@ -1073,9 +1074,10 @@
         $('tessellation').value = state.scene.objects[sphere].segments;
         $('tessellation-out').textContent = $('tessellation').value;
       }
-      // The probe, and the Material controls, start on what the image's centre shows.
+      // The probe, and the Material controls, start on what the image's centre shows (in the
+      // Fresnel scene, on the floor's grazing reflection).
       renderNow();
-      probeCanvasPixel(state.width >> 1, Math.round(state.height * 0.55));
+      probeCanvasPixel(state.width >> 1, Math.round(state.height * (v === 'fresnel' ? 0.8 : 0.55)));
     });
     $('save-scene').addEventListener('click', () => {
       const blob = new Blob([savedSceneText()], { type: 'application/json' });
