@@ -1,5 +1,8 @@
 #include "lab.hpp"
 
+#include "lighting_curves.hpp"
+#include "wireframe.hpp"
+
 #include "phong/frontend/model_scene.hpp"
 #include "phong/report/report.hpp"
 #include "phong/scene/scene.hpp"
@@ -129,9 +132,20 @@ Result<const std::vector<std::uint8_t>*> Lab::render(const RenderRequest& r) {
   const ImageSettings& image = drawn.value().image;
   const ShadingMode shading = drawn.value().shading;
 
+  AovSelection aovs;
+  aovs.depth = r.overlay == Overlay::wireframe;
+  // The overlay goes on a copy of the view's bytes: color_rgba() stays the image.
+  auto overlaid = [&](const std::vector<std::uint8_t>* bytes,
+                      const RenderOutput& out) -> const std::vector<std::uint8_t>* {
+    if (r.overlay == Overlay::none) return bytes;
+    if (bytes != &view_rgba_) view_rgba_ = *bytes;
+    draw_wireframe(frame_->world.mesh, frame_->camera, *out.depth, view_rgba_);
+    return &view_rgba_;
+  };
+
   if (r.view == View::gouraud || r.view == View::phong || r.view == View::difference) {
     Image gouraud = draw(image, ShadingMode::gouraud, {}).color;
-    const RenderOutput& phong = draw(image, ShadingMode::phong, {});
+    const RenderOutput& phong = draw(image, ShadingMode::phong, aovs);
     to_rgba(phong.color, false, color_rgba_);
     if (r.view == View::phong) {
       view_rgba_ = color_rgba_;
@@ -146,10 +160,9 @@ Result<const std::vector<std::uint8_t>*> Lab::render(const RenderRequest& r) {
       to_rgba(gouraud, false, view_rgba_);
     }
     // The probe explains the Phong frame, the last one drawn.
-    return &view_rgba_;
+    return overlaid(&view_rgba_, phong);
   }
 
-  AovSelection aovs;
   aovs.emissive = r.view == View::emissive;
   aovs.ambient = r.view == View::ambient;
   aovs.diffuse = r.view == View::diffuse;
@@ -166,9 +179,9 @@ Result<const std::vector<std::uint8_t>*> Lab::render(const RenderRequest& r) {
     case View::normal: aov = &out.normal; break;
     default: break;
   }
-  if (!aov) return &color_rgba_;
+  if (!aov) return overlaid(&color_rgba_, out);
   to_rgba(**aov, r.view == View::normal, view_rgba_);
-  return &view_rgba_;
+  return overlaid(&view_rgba_, out);
 }
 
 Result<std::string> Lab::scene_for_model(const std::string& file_name, int width,
@@ -184,14 +197,62 @@ std::string Lab::rules_json() const {
   return frame_ ? report::options_json(frame_->lighting) : "null";
 }
 
-Result<std::string> Lab::explain(int x, int y, std::optional<ShadingMode> shading) {
+Result<report::PixelExplanation> Lab::explanation(int x, int y,
+                                                  std::optional<ShadingMode> shading) {
   if (!frame_) return Error{"no scene"};
   RenderSettings& s = frame_->settings;
   if (shading) s.shading = *shading;
   if (x < 0 || y < 0 || x >= s.width || y >= s.height)
     return Error{"pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
                  std::to_string(s.width) + "x" + std::to_string(s.height) + " image"};
-  return report::explain_json(*frame_, report::explain_pixel(*frame_, x, y));
+  return report::explain_pixel(*frame_, x, y);
+}
+
+Result<std::string> Lab::explain(int x, int y, std::optional<ShadingMode> shading) {
+  auto e = explanation(x, y, shading);
+  if (!e) return e.error();
+  return report::explain_json(*frame_, e.value());
+}
+
+Result<std::string> Lab::explain_text(int x, int y, std::optional<ShadingMode> shading) {
+  auto e = explanation(x, y, shading);
+  if (!e) return e.error();
+  return report::explain_text(*frame_, e.value());
+}
+
+Result<std::string> Lab::curves(int x, int y, std::optional<ShadingMode> shading) {
+  auto e = explanation(x, y, shading);
+  if (!e) return e.error();
+  const report::PixelExplanation& p = e.value();
+  std::string out = "[";
+  if (p.probe.covered) {
+    const auto& lights = frame_->scene.lights;
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      if (i) out += ",";
+      out += curves_json(lighting_curves(lights[i], p.probe.material.material, frame_->lighting,
+                                         p.lighting.lights[i], p.lighting.n, p.lighting.v));
+    }
+  }
+  return out + "]";
+}
+
+std::vector<std::optional<std::array<double, 2>>> Lab::project(std::span<const Vec3> points) const {
+  std::vector<std::optional<std::array<double, 2>>> out;
+  if (!frame_) return out;
+  const RenderSettings& s = frame_->settings;
+  const Mat4 clip_from_world =
+      clip_from_view(frame_->camera, s.width, s.height) * view_from_world(frame_->camera);
+  for (const Vec3& p : points) {
+    const Vec4 c = clip_from_world * Vec4{p.x, p.y, p.z, 1};
+    if (!(c.w > 0)) {
+      out.push_back(std::nullopt);
+      continue;
+    }
+    // The viewport transform of OpenGL (2.1, section 2.11), as the vertex stage places corners.
+    out.push_back(std::array<double, 2>{(double(c.x) / c.w + 1) * 0.5 * s.width,
+                                        (1 - double(c.y) / c.w) * 0.5 * s.height});
+  }
+  return out;
 }
 
 }  // namespace phong::web

@@ -7,7 +7,9 @@
 #include "phong/frontend/prepared_scene.hpp"
 #include "phong/frontend/render_overrides.hpp"
 #include "phong/raster/render.hpp"
+#include "phong/report/report.hpp"
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -22,10 +24,14 @@ namespace phong::web {
 enum class View { image, emissive, ambient, diffuse, specular, normal, gouraud, phong, difference };
 std::optional<View> parse_view(std::string_view name);
 
+// Drawn over the view's bytes: the triangles' edges where they are in front (wireframe.hpp).
+enum class Overlay { none, wireframe };
+
 struct RenderRequest {
   RenderOverrides overrides;  // size, shading, samples: the scene's where not given
   View view = View::image;
   float difference_scale = 8;  // only for View::difference
+  Overlay overlay = Overlay::none;
 };
 
 // The page's limits: the command line's, with fewer pixels a frame, so that a frame, its views
@@ -74,6 +80,16 @@ class Lab {
   // `phong explain --json` of a pixel of the last render, under its shading or the one given
   // (the comparison views show both).
   Result<std::string> explain(int x, int y, std::optional<ShadingMode> shading = std::nullopt);
+  // `phong explain`'s text form of the same pixel (report::explain_text).
+  Result<std::string> explain_text(int x, int y, std::optional<ShadingMode> shading = std::nullopt);
+  // The curves of each light's factors at the pixel with the probe's values marked
+  // (lighting_curves.hpp): a JSON array per light of the last render's scene, in its order.
+  Result<std::string> curves(int x, int y, std::optional<ShadingMode> shading = std::nullopt);
+
+  // Where world points land on the last render's image, in pixels (x right, y down, pixel
+  // (i, j) covers [i, i + 1) x [j, j + 1)), with the scene's camera; a point behind the eye
+  // has no place (nullopt).
+  std::vector<std::optional<std::array<double, 2>>> project(std::span<const Vec3> points) const;
 
   // Scene-file text for a model file of model_dir(): the command line's framing (three-quarter
   // view, its light rig, the model's materials) for an image of width x height.
@@ -88,6 +104,7 @@ class Lab {
     ShadingMode shading;
   };
   Result<Drawn> drawn_with(const RenderOverrides& overrides) const;
+  Result<report::PixelExplanation> explanation(int x, int y, std::optional<ShadingMode> shading);
   const RenderOutput& draw(const ImageSettings& image, ShadingMode shading, AovSelection aovs);
 
   std::optional<PreparedScene> frame_;
