@@ -307,6 +307,29 @@ TEST(CliValidate, PrintsCountsForTheBuiltInScene) {
   EXPECT_NE(r.out.find("total: "), std::string::npos);
 }
 
+// Every model of assimp-testmodels whose MTL names a map is drawn with it: the pictures load
+// (no warning that a material's own colour is used), and the image centre shows a texel.
+TEST(TexturedModels, EveryTexturedObjOfAssimpTestmodelsDrawsItsMaps) {
+  std::vector<std::string> textured;
+  for (const auto& entry : fs::directory_iterator(fs::path(PHONG_ASSIMP_MODELS) / "OBJ")) {
+    if (entry.path().extension() != ".obj") continue;
+    fs::path mtl = entry.path();
+    mtl.replace_extension(".mtl");
+    if (!fs::exists(mtl) || read_all(mtl.string()).find("map_K") == std::string::npos) continue;
+    textured.push_back(entry.path().filename().string());
+    const std::string model = "'" + entry.path().string() + "'";
+    const auto run = run_phong("render -o " + temp("textured_model.png").string() + " " + model +
+                               " --size 160x120");
+    ASSERT_EQ(run.exit_code, 0) << model << ": " << run.err;
+    EXPECT_EQ(run.err.find("own colour is used"), std::string::npos) << model << ": " << run.err;
+    const auto centre = run_phong("explain " + model + " 80 60 --size 160x120 --json");
+    ASSERT_EQ(centre.exit_code, 0) << centre.err;
+    const json j = json::parse(centre.out);
+    EXPECT_TRUE(j.contains("diffuse_map")) << model << ": " << centre.out;
+  }
+  EXPECT_NE(std::find(textured.begin(), textured.end(), "spider.obj"), textured.end());
+}
+
 // Golden images: the built-in scene, textured primitives (tests/scenes/textured_primitives.json:
 // every primitive's uvs, trilinear and repeated maps) and the textured model of
 // assimp-testmodels (spider.obj, its MTL's map_Kd JPEGs named with Windows separators).
