@@ -108,9 +108,8 @@ TEST(Texturing, SeparateSpecularAddsTheSpecularTermAfterTheTexel) {
   EXPECT_GT(brightest, 0.5f);  // the highlight is there
 }
 
-TEST(Texturing, ATexturedFrameIsTheSameForEveryThreadCountAndSimdTarget) {
-  TestScene s = varied_scene();
-  for (SurfaceMaterial& m : s.materials) m.maps.diffuse = map_of(picture());
+// Under both rules and in every shading, the image of one thread on the scalar target.
+void expect_the_same_for_every_thread_count_and_target(TestScene s) {
   for (Profile profile : {Profile::notes, Profile::opengl})
     for (ShadingMode mode : {ShadingMode::phong, ShadingMode::gouraud, ShadingMode::flat}) {
       s.lighting = profile_options(profile);
@@ -125,6 +124,12 @@ TEST(Texturing, ATexturedFrameIsTheSameForEveryThreadCountAndSimdTarget) {
               << simd_target_name(target) << ", " << threads << " threads, mode " << int(mode);
         }
     }
+}
+
+TEST(Texturing, ATexturedFrameIsTheSameForEveryThreadCountAndSimdTarget) {
+  TestScene s = varied_scene();
+  for (SurfaceMaterial& m : s.materials) m.maps.diffuse = map_of(picture());
+  expect_the_same_for_every_thread_count_and_target(s);
 }
 
 // Ambient, specular and emissive maps scale their reflectance before lighting under every
@@ -214,20 +219,7 @@ TEST(Texturing, FramesWithEveryKindOfMapAreTheSameForEveryThreadCountAndSimdTarg
     m.maps.emissive = map_of(picture());
     m.maps.emissive.offset = {0.5f, 0.25f};
   }
-  for (Profile profile : {Profile::notes, Profile::opengl})
-    for (ShadingMode mode : {ShadingMode::phong, ShadingMode::gouraud, ShadingMode::flat}) {
-      s.lighting = profile_options(profile);
-      s.settings.shading = mode;
-      s.settings.threads = 1;
-      s.settings.simd = SimdTarget::scalar;
-      const Image reference = s.draw().color;
-      for (SimdTarget target : supported_simd_targets())
-        for (int threads : {1, 3}) {
-          s.settings.simd = target, s.settings.threads = threads;
-          EXPECT_TRUE(same_bits(s.draw().color, reference))
-              << simd_target_name(target) << ", " << threads << " threads, mode " << int(mode);
-        }
-    }
+  expect_the_same_for_every_thread_count_and_target(s);
 }
 
 TEST(Texturing, TheProbeReportsTheInterpolatedUv) {
