@@ -98,9 +98,15 @@ py::object render_frame(py::handle scene, Number width, Number height,
   PreparedScene frame = prepared_scene_of(scene, o, OutputKind::floating_point);
   RenderOutput out;
   {
+    // A Ctrl-C (or another signal with a Python handler) is looked for between tiles: the
+    // frame stops there and the handler's exception is raised.
     py::gil_scoped_release release;
-    out = render(frame.input());
+    out = render(frame.input(), {}, [] {
+      py::gil_scoped_acquire hold;
+      return PyErr_CheckSignals() != 0;
+    });
   }
+  if (out.stats.cancelled) throw py::error_already_set();
   py::array_t<float> color = image_array(out.color);
   py::object used = py::none();
   if (with_camera)

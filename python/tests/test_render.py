@@ -250,3 +250,32 @@ def test_uvs_of_the_wrong_shape_are_refused():
     quad["uvs"] = np.array([[0, 0], [1, 0], [np.nan, 1]], np.float32)
     with pytest.raises(ValueError, match=r"\['uvs'\]\[2\]: is not finite"):
         phong.render(dict(SCENE, objects=[{"mesh": quad}]))
+
+
+def test_ctrl_c_interrupts_a_long_render():
+    # 64 samples a pixel of a 3000x3000 frame of the built-in scene take seconds: the frame is
+    # surely still being drawn when Ctrl-C comes, and stops at the next tiles.
+    import _thread
+    import threading
+    import time
+
+    sent = []
+
+    def interrupt():
+        time.sleep(0.3)
+        sent.append(time.monotonic())
+        _thread.interrupt_main()
+
+    threading.Thread(target=interrupt).start()
+    returned = False
+    start = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        phong.render(None, width=3000, height=3000, samples=64)
+        returned = True  # the frame ended before Ctrl-C came: it lands in the sleep instead
+        time.sleep(10)
+    raised = time.monotonic()
+    assert not returned and sent and raised - start > 0.3
+    # The documented bound is 100 ms; a loaded test machine gets a wider margin.
+    assert raised - sent[0] < 0.5, raised - sent[0]
+    # The module renders again after it.
+    assert phong.render(None, width=32, height=18).shape == (18, 32, 3)

@@ -131,7 +131,7 @@ int WorkerPool::take_other(int t) {
 
 template <class OnTask>
 void WorkerPool::work(int t, OnTask&& on_task) {
-  for (;;) {
+  while (!abandoned_.load(std::memory_order_relaxed)) {
     int i = take_own(t);
     if (i < 0) i = take_other(t);
     if (i < 0) return;
@@ -141,12 +141,20 @@ void WorkerPool::work(int t, OnTask&& on_task) {
   }
 }
 
-void WorkerPool::run(int count, const std::function<void(int)>& task,
-                     const std::function<void(int)>& on_wait) {
-  if (count <= 0) return;
+bool WorkerPool::run(int count, const std::function<void(int)>& task,
+                     const std::function<bool(int)>& on_wait) {
+  if (count <= 0) return true;
+  constexpr auto kWaitReport = std::chrono::milliseconds(20);
   if (workers_.empty()) {
-    for (int i = 0; i < count; ++i) task(i);
-    return;
+    Clock::time_point reported = Clock::now();
+    for (int i = 0; i < count; ++i) {
+      if (on_wait && Clock::now() - reported >= kWaitReport) {
+        if (!on_wait(i)) return false;
+        reported = Clock::now();
+      }
+      task(i);
+    }
+    return true;
   }
   {
     std::lock_guard lock(mutex_);
@@ -158,6 +166,7 @@ void WorkerPool::run(int count, const std::function<void(int)>& task,
           std::memory_order_relaxed);
     done_ = 0;
     workers_through_ = 0;
+    abandoned_ = false;
     generation_.fetch_add(1, std::memory_order_release);
   }
   wake_.notify_all();
@@ -165,8 +174,8 @@ void WorkerPool::run(int count, const std::function<void(int)>& task,
   // The caller takes tasks too, reporting progress between them.
   Clock::time_point reported = Clock::now();
   auto report = [&] {
-    if (on_wait && Clock::now() - reported >= std::chrono::milliseconds(100)) {
-      on_wait(done_);
+    if (on_wait && Clock::now() - reported >= kWaitReport) {
+      if (!on_wait(done_)) abandoned_ = true;
       reported = Clock::now();
     }
   };
@@ -175,19 +184,18 @@ void WorkerPool::run(int count, const std::function<void(int)>& task,
   // task_ or the ranges when the next run() resets them.
   const int workers = int(workers_.size());
   auto through = [&] { return workers_through_.load() == workers; };
-  if (spin_ && spin_until(through)) {
-    task_ = nullptr;
-    return;
-  }
-  std::unique_lock lock(mutex_);
-  while (!finished_.wait_for(lock, std::chrono::milliseconds(100), through)) {
-    if (on_wait) {
-      lock.unlock();
-      on_wait(done_);
-      lock.lock();
+  if (!(spin_ && spin_until(through))) {
+    std::unique_lock lock(mutex_);
+    while (!finished_.wait_for(lock, kWaitReport, through)) {
+      if (on_wait) {
+        lock.unlock();
+        if (!on_wait(done_)) abandoned_ = true;
+        lock.lock();
+      }
     }
   }
   task_ = nullptr;
+  return done_ == count;
 }
 
 }  // namespace phong::raster

@@ -40,9 +40,11 @@ class WorkerPool {
   int threads() const { return threads_; }
 
   // Calls task(i) for i in [0, count) and returns when all are done; on_wait(done) is called
-  // on the calling thread about every 100 ms meanwhile (between the tasks it runs itself).
-  void run(int count, const std::function<void(int)>& task,
-           const std::function<void(int)>& on_wait = {});
+  // on the calling thread about every 20 ms meanwhile (between the tasks it runs itself). When
+  // on_wait returns false no more tasks are started: run returns once those under way are done,
+  // false when some were never run.
+  bool run(int count, const std::function<void(int)>& task,
+           const std::function<bool(int)>& on_wait = {});
 
  private:
   // Thread t's share of the current run: its own range, then what it can take of the others'.
@@ -68,6 +70,7 @@ class WorkerPool {
   std::atomic<std::uint64_t> generation_{0};  // changed under mutex_, read by spinning workers
   std::atomic<int> workers_through_{0};       // workers that have finished the current generation
   std::atomic<bool> stop_{false};
+  std::atomic<bool> abandoned_{false};  // the current run starts no more tasks
   std::vector<std::thread> workers_;
 };
 

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
+#include <thread>
 
 namespace phong {
 namespace {
@@ -27,6 +29,32 @@ TEST(WorkerPool, RunsEveryTaskExactlyOnceWhateverTheThreadCount) {
             << threads << " threads, " << count << " tasks, task " << i;
       EXPECT_EQ(runs[std::size_t(count)].load(), 0) << threads << " threads, " << count << " tasks";
     }
+  }
+}
+
+TEST(WorkerPool, StopsStartingTasksWhenItsWaitSaysSoAndRunsAgainAfter) {
+  // Tasks of 2 ms; the caller's wait says stop at its first report (about 20 ms in): the run
+  // returns false well before the 500 tasks' second, having run each task at most once, and the
+  // next run on the same pool runs them all.
+  for (int threads : {1, 2, 3}) {
+    raster::WorkerPool pool(threads);
+    constexpr int kCount = 500;
+    std::vector<std::atomic<int>> runs(kCount);
+    auto task = [&](int i) {
+      runs[std::size_t(i)].fetch_add(1, std::memory_order_relaxed);
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    };
+    const bool finished = pool.run(kCount, task, [](int) { return false; });
+    EXPECT_FALSE(finished) << threads << " threads";
+    int ran = 0;
+    for (const auto& r : runs) {
+      EXPECT_LE(r.load(), 1);
+      ran += r.load();
+    }
+    EXPECT_LT(ran, kCount / 2) << threads << " threads";
+    for (auto& r : runs) r = 0;
+    EXPECT_TRUE(pool.run(kCount / 10, task, [](int) { return true; }));
+    for (int i = 0; i < kCount / 10; ++i) EXPECT_EQ(runs[std::size_t(i)].load(), 1);
   }
 }
 

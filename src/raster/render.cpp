@@ -30,7 +30,8 @@ struct Renderer::Buffers {
 Renderer::Renderer() : buffers_(std::make_unique<Buffers>()) {}
 Renderer::~Renderer() = default;
 
-const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallback& progress) {
+const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallback& progress,
+                                     const StopCheck& stop) {
   const RenderSettings& s = input.settings;
   const int threads = resolve_thread_count(s.threads);
   if (!buffers_->pool || buffers_->pool->threads() != threads)
@@ -93,11 +94,20 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
                        make(s.aovs.uv, out.uv),
                        make(s.aovs.albedo, out.albedo)};
   const int tiles = setups.tiles_x * setups.tiles_y;
-  std::function<void(int)> on_wait;
-  if (progress) on_wait = [&](int done) { progress(done, tiles); };
-  pool.run(
+  std::function<bool(int)> on_wait;
+  auto reported = std::chrono::steady_clock::now();
+  if (progress || stop)
+    on_wait = [&](int done) {
+      if (progress &&
+          std::chrono::steady_clock::now() - reported >= std::chrono::milliseconds(100)) {
+        progress(done, tiles);
+        reported = std::chrono::steady_clock::now();
+      }
+      return !(stop && stop());
+    };
+  out.stats.cancelled = !pool.run(
       tiles, [&](int tile) { rasterize_tile(frame, vertices, setups, tile, targets); }, on_wait);
-  if (progress) progress(tiles, tiles);
+  if (progress && !out.stats.cancelled) progress(tiles, tiles);
   out.stats.seconds_raster = seconds_since(start);
   return out;
 }
@@ -113,9 +123,10 @@ RenderOutput Renderer::release_output() {
   return out;
 }
 
-RenderOutput render(const DrawInput& input, const ProgressCallback& progress) {
+RenderOutput render(const DrawInput& input, const ProgressCallback& progress,
+                    const StopCheck& stop) {
   Renderer renderer;
-  renderer.render(input, progress);
+  renderer.render(input, progress, stop);
   return renderer.release_output();
 }
 

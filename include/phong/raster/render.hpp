@@ -89,6 +89,7 @@ struct RenderStats {
   // The mesh's triangles were drawn in an order with more locality than its own (the same
   // image: docs/design.md, "Draw order").
   bool local_order = false;
+  bool cancelled = false;  // stopped by its StopCheck before every tile was drawn
 };
 
 struct RenderOutput {
@@ -121,6 +122,10 @@ inline constexpr std::array<AovSlot, 8> kAovSlots{{
 
 // progress(done, total) is called from the calling thread, at most every 100 ms.
 using ProgressCallback = std::function<void(int done, int total)>;
+// stop() is called from the calling thread about every 20 ms while a frame's tiles are drawn
+// (a Ctrl-C seen between them, for instance); when it returns true no more tiles are started and
+// the frame ends with RenderStats::cancelled, its images incomplete.
+using StopCheck = std::function<bool()>;
 
 // Renders one frame. A Renderer keeps its buffers between frames, so drawing again (a benchmark,
 // an animation, an interactive viewer) allocates nothing; render() is a one-off Renderer.
@@ -136,7 +141,8 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // The output stays valid until the next call.
-  const RenderOutput& render(const DrawInput& input, const ProgressCallback& progress = {});
+  const RenderOutput& render(const DrawInput& input, const ProgressCallback& progress = {},
+                             const StopCheck& stop = {});
   // The last frame's output, moved out rather than copied (the next frame allocates anew).
   RenderOutput release_output();
 
@@ -147,7 +153,8 @@ class Renderer {
   std::unique_ptr<Buffers> buffers_;
 };
 
-RenderOutput render(const DrawInput& input, const ProgressCallback& progress = {});
+RenderOutput render(const DrawInput& input, const ProgressCallback& progress = {},
+                    const StopCheck& stop = {});
 
 // The terms of the equation at a point, unclamped: emissive, ambient (the global ambient's
 // included), diffuse, specular.
