@@ -191,7 +191,7 @@ with_camera  True: also return the camera used, as such a dict (K, fx, fy, cx, c
           world_from_camera in the given convention, OpenCV's by default, near, far, width,
           height, projection): (image, camera), or (image, aovs, camera) with AOVs.
 
-The frame renders with the GIL released. Raises phong.InputError for a bad scene or option,
+The frame renders with the GIL released; Ctrl-C stops it between tiles (KeyboardInterrupt). Raises phong.InputError for a bad scene or option,
 with the command line's message.)doc");
 
   m.def(
