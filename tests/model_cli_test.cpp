@@ -357,6 +357,21 @@ TEST(CliBadInput, AnEmptyModelIsNotABlackImage) {
   EXPECT_FALSE(fs::exists(dir / "x.png"));
 }
 
+TEST(CliBadInput, AGigabyteModelThatCannotBeWhatItsHeaderSaysIsRefusedNamingTheFile) {
+  fs::path dir = fresh_dir("garbage");
+  fs::path stl = dir / "garbage.stl";
+  std::ofstream(stl, std::ios::binary) << std::string(80, 'x') << std::string("\x07\0\0\0", 4);
+  fs::resize_file(stl, std::uintmax_t(1) << 30);  // sparse: no disk for the zeros
+  RunResult r = run_phong("render " + stl.string() + " -o " + (dir / "x.png").string());
+  fs::remove(stl);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(stl.string() + ": binary STL of 1073741824 bytes, but its header declares "
+                                      "7 triangles (434 bytes): truncated or corrupt"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
+
 // A small sweep of the test plane: 2 x 3 frames of 96x64 (no shrinking on the sheet).
 const std::string kSweep =
     " --size 96x64 --samples 1 --vary /materials/white/diffuse=[1,0,0]:[0,0,1]:2"

@@ -1,5 +1,5 @@
 phong_add_module(mesh
-  SOURCES mesh.cpp mtl_map.cpp primitives.cpp text_scan.cpp triangulate.cpp obj.cpp ply.cpp stl.cpp teapot.cpp
+  SOURCES mesh.cpp vertex_welder.cpp mtl_map.cpp primitives.cpp text_scan.cpp triangulate.cpp obj.cpp ply.cpp stl.cpp teapot.cpp
   DEPENDS phong::math phong::lighting
   TESTS mesh_test.cpp load_test.cpp)
 if(TARGET phong_mesh_tests)

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <fstream>
 
+#include <sys/resource.h>
+
 namespace phong {
 namespace {
 
@@ -372,6 +374,111 @@ TEST(Stl, RejectsATruncatedBinaryFile) {
   std::string data(84 + 30, '\0');
   data[80] = 2;
   EXPECT_NE(error_of("short.stl", data).find("truncated or corrupt"), std::string::npos);
+}
+
+// A file of `size` bytes that starts with `start` and is zeros after it, written sparse (the
+// zeros take no disk), for refusals that must come before the file is read whole.
+std::filesystem::path write_sparse(const std::string& name, const std::string& start,
+                                   std::uintmax_t size) {
+  auto path = write_temp(name, start);
+  std::filesystem::resize_file(path, size);
+  return path;
+}
+
+std::uint64_t peak_resident_bytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return std::uint64_t(usage.ru_maxrss) * 1024;
+}
+
+constexpr std::uintmax_t kGiB = std::uintmax_t(1) << 30;
+
+// Each refusal is made from the file's start and size: reading the gigabyte first would raise
+// the process's peak resident memory by about that much.
+TEST(LoadMesh, RefusesAGigabyteFileFromItsStartInEveryFormat) {
+  std::string stl_header(84, ' ');
+  stl_header.replace(80, 4, std::string("\x07\0\0\0", 4));  // 7 triangles: 434 bytes
+  const std::string ply_header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 200000000\nproperty float x\n"
+      "property float y\nproperty float z\nend_header\n";  // 2.4 GB of vertices
+  struct Case {
+    std::string name, start, message;
+  };
+  const Case cases[] = {
+      {"garbage.stl", stl_header,
+       "garbage.stl: binary STL of 1073741824 bytes, but its header declares 7 triangles (434 "
+       "bytes): truncated or corrupt"},
+      {"garbage.ply", ply_header,
+       "garbage.ply: element \"vertex\" declares 200000000 entries, more than the"},
+      {"garbage.obj", "", "garbage.obj: the file contains NUL bytes"},
+      {"no_header.ply", "plywood\n", "no_header.ply: no \"end_header\" in the first 64 KiB"},
+  };
+  for (const Case& c : cases) {
+    auto path = write_sparse(c.name, c.start, kGiB);
+    const std::uint64_t peak_before = peak_resident_bytes();
+    auto r = load_mesh(path);
+    const std::uint64_t growth = peak_resident_bytes() - peak_before;
+    std::filesystem::remove(path);
+    ASSERT_FALSE(r) << c.name;
+    EXPECT_NE(r.error().message.find(c.message), std::string::npos) << r.error().message;
+    EXPECT_LT(growth, kGiB / 16) << c.name << " was read before it was refused";
+  }
+}
+
+TEST(Ply, RefusesMoreFacesThanTheTriangleLimitFromTheHeader) {
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 5\n"
+      "property list uchar int vertex_indices\nend_header\n";
+  auto r = load_mesh(write_temp("five_faces.ply", header + std::string(36 + 5 * 13, '\0')),
+                     MeshLimits{.max_triangles = 4});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("five_faces.ply: 5 faces is over the limit of 4 triangles"),
+            std::string::npos)
+      << r.error().message;
+}
+
+TEST(Ply, ReadsMixedPolygonsInFileOrder) {
+  // A triangle, a quad, then a triangle: 4 triangles, the quad's two between the others.
+  auto r = load_mesh(write_temp("mixed.ply",
+                                "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\n"
+                                "property float y\nproperty float z\nelement face 3\n"
+                                "property list uchar int vertex_indices\nend_header\n"
+                                "0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 2 0\n"
+                                "3 0 1 2\n4 0 1 2 3\n3 2 1 4\n"));
+  ASSERT_TRUE(r) << r.error().message;
+  const auto& t = r.value().mesh.triangles;
+  ASSERT_EQ(t.size(), 4u);
+  EXPECT_EQ(t[0], (std::array<std::uint32_t, 3>{0, 1, 2}));
+  EXPECT_EQ(t[3], (std::array<std::uint32_t, 3>{2, 1, 4}));
+  for (int k : {1, 2})
+    for (std::uint32_t v : t[k]) EXPECT_LE(v, 3u);
+}
+
+TEST(Ply, NamesTheFaceOfAnOutOfRangeIndexPastPolygonsOfOtherSizes) {
+  std::string e = error_of("far.ply",
+                           "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+                           "property float y\nproperty float z\nelement face 3\n"
+                           "property list uchar int vertex_indices\nend_header\n"
+                           "0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n3 0 1 2\n3 0 9 2\n");
+  EXPECT_NE(e.find("far.ply: face 2: vertex index 9 out of range (4 vertices)"), std::string::npos)
+      << e;
+}
+
+TEST(Stl, WeldsABinaryFilesCornersAsAnAsciiFilesZeroAndMinusZeroAsOne) {
+  // Two triangles sharing an edge; the second writes one shared corner's x as -0.
+  std::string data(84 + 100, '\0');
+  data[80] = 2;
+  const float first[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0}, second[9] = {1, 0, 0, 1, 1, 0, -0.0f, 1, 0};
+  std::memcpy(data.data() + 84 + 12, first, sizeof first);
+  std::memcpy(data.data() + 84 + 50 + 12, second, sizeof second);
+  auto r = load_mesh(write_temp("shared.stl", data));
+  ASSERT_TRUE(r) << r.error().message;
+  const TriangleMesh& m = r.value().mesh;
+  EXPECT_EQ(m.vertex_count(), 4u);
+  ASSERT_EQ(m.triangle_count(), 2u);
+  EXPECT_EQ(m.triangles[0], (std::array<std::uint32_t, 3>{0, 1, 2}));
+  EXPECT_EQ(m.triangles[1], (std::array<std::uint32_t, 3>{1, 3, 2}));
 }
 
 TEST(LoadMesh, RejectsAnUnknownExtension) {

@@ -1,4 +1,5 @@
 #include "phong/mesh/mesh.hpp"
+#include "vertex_welder.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -138,31 +139,14 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
 }
 
 void weld_identical_positions(TriangleMesh& mesh) {
-  using Key = std::array<std::uint32_t, 5>;  // the bits of x, y, z, s, t
-  struct BitsHash {
-    std::size_t operator()(const Key& k) const {
-      return (std::size_t(k[0]) * 73856093u) ^ (std::size_t(k[1]) * 19349663u) ^
-             (std::size_t(k[2]) * 83492791u) ^ (std::size_t(k[3]) * 2654435761u) ^
-             (std::size_t(k[4]) * 40503u);
-    }
-  };
-  auto bits = [](float x) {
-    x = x == 0 ? 0.0f : x;  // -0 == 0
-    std::uint32_t b;
-    std::memcpy(&b, &x, sizeof b);
-    return b;
-  };
-  std::unordered_map<Key, std::uint32_t, BitsHash> index_of;
+  mesh_detail::VertexWelder welder(mesh.positions.size() / 2);
   std::vector<std::uint32_t> remap(mesh.positions.size());
   mesh.normals.clear();
   TriangleMesh welded;
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-    const Vec3& p = mesh.positions[v];
     const Vec2 uv = mesh.uvs.empty() ? Vec2{} : mesh.uvs[v];
-    const Key key{bits(p.x), bits(p.y), bits(p.z), bits(uv.x), bits(uv.y)};
-    auto [it, inserted] = index_of.try_emplace(key, std::uint32_t(welded.positions.size()));
-    if (inserted) append_vertex(mesh, std::uint32_t(v), welded);
-    remap[v] = it->second;
+    remap[v] = welder.find_or_add(welded.positions, welded.uvs, mesh.positions[v], uv);
+    if (remap[v] == welded.positions.size()) append_vertex(mesh, std::uint32_t(v), welded);
   }
   for (auto& t : mesh.triangles)
     for (auto& v : t) v = remap[v];

@@ -200,6 +200,12 @@ Result<LoadedMaterials> parse_mtl(std::string_view text, const std::string& name
 }
 
 Result<LoadedMesh> load_obj(const std::filesystem::path& path, const MeshLimits& limits) {
+  // A binary file is refused from its start, before the rest is read.
+  auto start = mesh_detail::read_model_file_start(path, limits.max_file_bytes,
+                                                  mesh_detail::kEncodingProbeBytes);
+  if (!start) return start.error();
+  if (auto problem = mesh_detail::find_text_encoding_problem(start.value().bytes))
+    return Error{printable(path.string() + ": " + *problem)};
   auto file = mesh_detail::read_model_file(path, limits.max_file_bytes);
   if (!file) return file.error();
   return parse_obj(file.value(), path.string(), path.parent_path(), limits);

@@ -189,9 +189,138 @@ std::string describe_value(double v) {
   return format_number(v);
 }
 
+struct Header {
+  Format format = Format::ascii;
+  std::vector<Element> elements;
+  std::size_t body_start = 0;  // the byte after end_header's line
+  std::size_t lines = 0;       // the header's
+  std::vector<std::string> warnings;
+};
+
+// The header, from the file's start (its first kMaxHeaderBytes are enough).
+Header read_header(std::string_view text, const std::string& name) {
+  Header header;
+  std::size_t header_end = text.substr(0, kMaxHeaderBytes).find("end_header");
+  if (header_end == std::string_view::npos)
+    throw ParseError(name +
+                     ": no \"end_header\" in the first 64 KiB: not a PLY file or a broken header");
+  std::size_t body_start = text.find('\n', header_end);
+  header.body_start = body_start == std::string_view::npos ? text.size() : body_start + 1;
+
+  LineReader lines(text.substr(0, header.body_start));
+  std::string_view line;
+  std::vector<Element>& elements = header.elements;
+  bool saw_magic = false, saw_format = false;
+  while (lines.next(line)) {
+    auto fail = [&](const Token& t, const std::string& reason) {
+      throw ParseError(name + ":" + std::to_string(lines.line_number()) + ":" +
+                       std::to_string(t.column) + ": " + reason);
+    };
+    LineScanner s(line);
+    Token key = s.next();
+    if (!saw_magic) {
+      if (key.text != "ply") fail(key, "not a PLY file (it does not start with \"ply\")");
+      saw_magic = true;
+      continue;
+    }
+    if (key.empty() || key.text == "comment" || key.text == "obj_info") continue;
+    if (key.text == "format") {
+      Token f = s.next();
+      if (f.text == "ascii")
+        header.format = Format::ascii;
+      else if (f.text == "binary_little_endian")
+        header.format = Format::binary_little;
+      else if (f.text == "binary_big_endian")
+        header.format = Format::binary_big;
+      else
+        fail(f, "unknown format \"" + std::string(f.text) + "\"");
+      saw_format = true;
+    } else if (key.text == "element") {
+      Token element_name = s.next(), count = s.next();
+      auto n = mesh_detail::parse_integer(count.text);
+      if (element_name.empty() || !n || *n < 0)
+        fail(count, "element needs a name and a count >= 0");
+      // A second vertex element would add positions without the colours or normals the first
+      // declared (or the other way round), so the arrays would no longer pair up.
+      if (element_name.text == "vertex" &&
+          std::any_of(elements.begin(), elements.end(),
+                      [](const Element& e) { return e.name == "vertex"; }))
+        fail(element_name, "a second vertex element (a PLY mesh has one)");
+      elements.push_back({std::string(element_name.text), std::uint64_t(*n), {}});
+    } else if (key.text == "property") {
+      if (elements.empty()) fail(key, "property before any element");
+      Token t = s.next();
+      Property p;
+      if (t.text == "list") {
+        Token ct = s.next(), it = s.next();
+        auto count_type = parse_type(ct.text), item_type = parse_type(it.text);
+        if (!count_type || !item_type) fail(ct, "unknown list types");
+        if (*count_type == Type::float32 || *count_type == Type::float64)
+          fail(ct, "a list count must be an integer type");
+        p.is_list = true, p.count_type = *count_type, p.type = *item_type;
+      } else {
+        auto type = parse_type(t.text);
+        if (!type) fail(t, "unknown property type \"" + std::string(t.text) + "\"");
+        p.type = *type;
+      }
+      Token property_name = s.next();
+      if (property_name.empty()) fail(property_name, "property without a name");
+      p.name = std::string(property_name.text);
+      elements.back().properties.push_back(p);
+    } else if (key.text == "end_header") {
+      break;
+    } else {
+      // Some exporters write free text without "comment" (Blender 2.47: "Created by ...").
+      header.warnings.push_back(name + ":" + std::to_string(lines.line_number()) +
+                                ": header line without a keyword, taken as a comment");
+    }
+  }
+  if (!saw_format) throw ParseError(name + ": the header has no format line");
+  header.lines = lines.line_number();
+  return header;
+}
+
+// The fewest bytes an entry of e can take: binary, each value's size (a list's count alone);
+// ascii, a character and a separator a value.
+std::uint64_t least_bytes_of_entry(const Element& e, Format format) {
+  if (format == Format::ascii) return std::max<std::size_t>(1, e.properties.size()) * 2;
+  std::uint64_t bytes = 0;
+  for (const Property& p : e.properties)
+    bytes += p.is_list ? size_of(p.count_type) : size_of(p.type);
+  return bytes;
+}
+
+// Refuses a header whose elements together cannot fit in body_bytes, or whose faces (each at
+// least one triangle) are over the limit: decided from the header and the file's size alone.
+void check_counts(const Header& header, std::uint64_t body_bytes, const std::string& name,
+                  const MeshLimits& limits) {
+  std::uint64_t bytes_left = body_bytes;
+  for (const Element& e : header.elements) {
+    if (e.properties.empty()) continue;  // takes no bytes, however large its count
+    const std::uint64_t least = least_bytes_of_entry(e, header.format);
+    if (e.count > bytes_left / least)
+      throw ParseError(name + ": element \"" + e.name + "\" declares " + std::to_string(e.count) +
+                       " entries, more than the " + std::to_string(bytes_left) +
+                       " bytes left can hold (truncated?)");
+    bytes_left -= e.count * least;
+    if (e.name == "face" && e.count > limits.max_triangles)
+      throw ParseError(name + ": " + std::to_string(e.count) + " faces is over the limit of " +
+                       std::to_string(limits.max_triangles) +
+                       " triangles (raise it with --max-triangles)");
+  }
+}
+
 }  // namespace
 
 Result<LoadedMesh> load_ply(const std::filesystem::path& path, const MeshLimits& limits) {
+  auto start = mesh_detail::read_model_file_start(path, limits.max_file_bytes, kMaxHeaderBytes);
+  if (!start) return start.error();
+  try {
+    const Header header = read_header(start.value().bytes, path.string());
+    check_counts(header, start.value().size - header.body_start, path.string(), limits);
+  } catch (const ParseError& e) {
+    return Error{printable(e.what())};
+  }
   auto file = mesh_detail::read_model_file(path, limits.max_file_bytes);
   if (!file) return file.error();
   return parse_ply(file.value(), path.string(), limits);
@@ -204,100 +333,26 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
   LoadedMesh out;
   try {
     std::string_view text(data);
-    std::size_t header_end = text.substr(0, kMaxHeaderBytes).find("end_header");
-    if (header_end == std::string_view::npos)
-      throw ParseError(
-          name + ": no \"end_header\" in the first 64 KiB: not a PLY file or a broken header");
-    std::size_t body_start = text.find('\n', header_end);
-    body_start = body_start == std::string_view::npos ? text.size() : body_start + 1;
+    Header header = read_header(text, name);
+    const Format format = header.format;
+    const std::vector<Element>& elements = header.elements;
+    const std::size_t body_start = header.body_start;
+    out.warnings = std::move(header.warnings);
+    check_counts(header, text.size() - body_start, name, limits);
 
-    LineReader lines(text.substr(0, body_start));
-    std::string_view line;
-    Format format = Format::ascii;
-    std::vector<Element> elements;
-    bool saw_magic = false, saw_format = false;
-    while (lines.next(line)) {
-      auto fail = [&](const Token& t, const std::string& reason) {
-        throw ParseError(name + ":" + std::to_string(lines.line_number()) + ":" +
-                         std::to_string(t.column) + ": " + reason);
-      };
-      LineScanner s(line);
-      Token key = s.next();
-      if (!saw_magic) {
-        if (key.text != "ply") fail(key, "not a PLY file (it does not start with \"ply\")");
-        saw_magic = true;
-        continue;
-      }
-      if (key.empty() || key.text == "comment" || key.text == "obj_info") continue;
-      if (key.text == "format") {
-        Token f = s.next();
-        if (f.text == "ascii")
-          format = Format::ascii;
-        else if (f.text == "binary_little_endian")
-          format = Format::binary_little;
-        else if (f.text == "binary_big_endian")
-          format = Format::binary_big;
-        else
-          fail(f, "unknown format \"" + std::string(f.text) + "\"");
-        saw_format = true;
-      } else if (key.text == "element") {
-        Token element_name = s.next(), count = s.next();
-        auto n = mesh_detail::parse_integer(count.text);
-        if (element_name.empty() || !n || *n < 0)
-          fail(count, "element needs a name and a count >= 0");
-        // A second vertex element would add positions without the colours or normals the first
-        // declared (or the other way round), so the arrays would no longer pair up.
-        if (element_name.text == "vertex" &&
-            std::any_of(elements.begin(), elements.end(),
-                        [](const Element& e) { return e.name == "vertex"; }))
-          fail(element_name, "a second vertex element (a PLY mesh has one)");
-        elements.push_back({std::string(element_name.text), std::uint64_t(*n), {}});
-      } else if (key.text == "property") {
-        if (elements.empty()) fail(key, "property before any element");
-        Token t = s.next();
-        Property p;
-        if (t.text == "list") {
-          Token ct = s.next(), it = s.next();
-          auto count_type = parse_type(ct.text), item_type = parse_type(it.text);
-          if (!count_type || !item_type) fail(ct, "unknown list types");
-          if (*count_type == Type::float32 || *count_type == Type::float64)
-            fail(ct, "a list count must be an integer type");
-          p.is_list = true, p.count_type = *count_type, p.type = *item_type;
-        } else {
-          auto type = parse_type(t.text);
-          if (!type) fail(t, "unknown property type \"" + std::string(t.text) + "\"");
-          p.type = *type;
-        }
-        Token property_name = s.next();
-        if (property_name.empty()) fail(property_name, "property without a name");
-        p.name = std::string(property_name.text);
-        elements.back().properties.push_back(p);
-      } else if (key.text == "end_header") {
-        break;
-      } else {
-        // Some exporters write free text without "comment" (Blender 2.47: "Created by ...").
-        out.warnings.push_back(name + ":" + std::to_string(lines.line_number()) +
-                               ": header line without a keyword, taken as a comment");
-      }
-    }
-    if (!saw_format) throw ParseError(name + ": the header has no format line");
-
-    BodyReader body(text.substr(body_start), body_start, format, name, lines.line_number());
+    BodyReader body(text.substr(body_start), body_start, format, name, header.lines);
     std::vector<Vec3> normals;
     bool has_vertex = false, has_normals = false, has_colors = false, has_uvs = false;
-    std::vector<std::uint32_t> polygon;
-    std::vector<std::vector<std::uint32_t>> polygons;
+    // The faces' corners one after another, and their sizes as runs of equal ones (a triangle
+    // mesh has one run): no allocation per face.
+    std::vector<std::uint32_t> corners;
+    struct PolygonRun {
+      std::uint32_t size = 0;
+      std::uint64_t count = 0;
+    };
+    std::vector<PolygonRun> runs;
     std::size_t triangle_estimate = 0;
     for (const Element& e : elements) {
-      // The smallest size an element can have, to check its count against the bytes left.
-      std::uint64_t min_bytes = 0;
-      for (const Property& p : e.properties)
-        min_bytes += p.is_list ? size_of(p.count_type) : size_of(p.type);
-      if (format == Format::ascii) min_bytes = std::max<std::uint64_t>(1, e.properties.size()) * 2;
-      if (min_bytes > 0 && e.count > body.bytes_left() / min_bytes)
-        throw ParseError(name + ": element \"" + e.name + "\" declares " + std::to_string(e.count) +
-                         " entries, more than the " + std::to_string(body.bytes_left()) +
-                         " bytes left can hold (truncated?)");
       bool is_vertex = e.name == "vertex", is_face = e.name == "face";
       int ix = -1, iy = -1, iz = -1, inx = -1, iny = -1, inz = -1, ir = -1, ig = -1, ib = -1,
           is = -1, it = -1, ilist = -1;
@@ -341,6 +396,13 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
       }
       if (is_face && ilist < 0)
         throw ParseError(name + ": the face element has no vertex_indices list");
+      if (is_face) {
+        // Most faces are triangles; never more than the bytes left can hold.
+        const std::uint64_t item =
+            format == Format::ascii ? 2 : size_of(e.properties[std::size_t(ilist)].type);
+        corners.reserve(corners.size() +
+                        std::min<std::uint64_t>(e.count * 3, body.bytes_left() / item));
+      }
       // An element without properties takes no bytes: its count, however large, reads nothing
       // (looping over 10^19 empty entries would hang).
       if (e.properties.empty()) continue;
@@ -356,22 +418,23 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
           if (count < 0 || count > double(kMaxPolygonVertices))
             body.fail("a list has " + describe_value(count) + " entries");
           bool is_indices = is_face && int(k) == ilist;
-          if (is_indices) polygon.clear();
           for (std::int64_t j = 0; j < std::int64_t(count); ++j) {
             double v = body.read(p.type);
             if (is_indices) {
               if (v < 0 || v != std::floor(v) || v > 4294967294.0)
                 body.fail("face index " + describe_value(v) + " is not a valid index");
-              polygon.push_back(std::uint32_t(v));
+              corners.push_back(std::uint32_t(v));
             }
           }
           if (is_indices) {
-            if (polygon.size() < 3) body.fail("a face has fewer than 3 vertices");
-            triangle_estimate += polygon.size() - 2;
+            const auto size = std::uint32_t(count);
+            if (size < 3) body.fail("a face has fewer than 3 vertices");
+            triangle_estimate += size - 2;
             if (triangle_estimate > limits.max_triangles)
               body.fail("more than " + std::to_string(limits.max_triangles) +
                         " triangles (raise the limit with --max-triangles)");
-            polygons.push_back(polygon);
+            if (runs.empty() || runs.back().size != size) runs.push_back({size, 0});
+            ++runs.back().count;
           }
         }
         body.end_element();
@@ -395,16 +458,32 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
       }
     }
     if (!has_vertex) throw ParseError(name + ": no vertex element");
-    if (polygons.empty())
+    if (runs.empty())
       throw ParseError(name + ": no faces (phong draws triangles; point clouds are not drawn)");
     const std::size_t vertex_count = out.mesh.positions.size();
-    for (std::size_t f = 0; f < polygons.size(); ++f)
-      for (std::uint32_t index : polygons[f])
-        if (index >= vertex_count)
-          throw ParseError(name + ": face " + std::to_string(f) + ": vertex index " +
-                           std::to_string(index) + " out of range (" +
-                           std::to_string(vertex_count) + " vertices)");
-    for (const auto& p : polygons) triangulate_polygon(out.mesh.positions, p, out.mesh.triangles);
+    for (std::size_t c = 0; c < corners.size(); ++c)
+      if (corners[c] >= vertex_count) {
+        std::size_t face = 0, first_corner = 0;
+        for (const PolygonRun& run : runs) {
+          const std::size_t run_corners = std::size_t(run.size) * run.count;
+          if (c < first_corner + run_corners) {
+            face += (c - first_corner) / run.size;
+            break;
+          }
+          face += run.count, first_corner += run_corners;
+        }
+        throw ParseError(name + ": face " + std::to_string(face) + ": vertex index " +
+                         std::to_string(corners[c]) + " out of range (" +
+                         std::to_string(vertex_count) + " vertices)");
+      }
+    out.mesh.triangles.reserve(triangle_estimate);
+    std::vector<std::uint32_t> polygon;
+    const std::uint32_t* corner = corners.data();
+    for (const PolygonRun& run : runs)
+      for (std::uint64_t f = 0; f < run.count; ++f, corner += run.size) {
+        polygon.assign(corner, corner + run.size);
+        triangulate_polygon(out.mesh.positions, polygon, out.mesh.triangles);
+      }
     if (has_normals) {
       // Normalised in double (normalize_wide_or_zero): in float, the squares of components
       // near 3e38 overflow and those of 1e-30 underflow, turning such normals into zero.

@@ -3,8 +3,11 @@
 // each triangle's corners separately: they are welded so normals can be smoothed.
 #include "phong/mesh/load.hpp"
 #include "text_scan.hpp"
+#include "vertex_welder.hpp"
 
+#include <algorithm>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 
 namespace phong {
@@ -25,24 +28,47 @@ float little_float(const char* p) {
   return v;
 }
 
-void read_binary(const std::string& name, std::string_view data, std::uint32_t count,
-                 TriangleMesh& mesh) {
-  mesh.positions.reserve(std::size_t(count) * 3);
-  for (std::uint32_t t = 0; t < count; ++t) {
-    const char* record = data.data() + 84 + std::size_t(t) * 50;
-    for (int corner = 0; corner < 3; ++corner) {
-      Vec3 p{little_float(record + 12 + corner * 12), little_float(record + 16 + corner * 12),
-             little_float(record + 20 + corner * 12)};
-      if (!all_finite(p))
-        throw ParseError(name + ": byte " +
-                         std::to_string(84 + std::size_t(t) * 50 + 12 + corner * 12) +
-                         ": triangle " + std::to_string(t) + " has a non-finite vertex");
-      mesh.positions.push_back(p);
-    }
-    std::uint32_t base = t * 3;
-    mesh.triangles.push_back({base, base + 1, base + 2});
+// Binary triangle records (50 bytes: a normal, three corners, an attribute word), a run at a
+// time, so that a file is read in pieces and never held whole. Welds as it reads
+// (weld_identical_positions' rule, through the same VertexWelder): the corners are never all
+// held unwelded either.
+class BinaryReader {
+ public:
+  static constexpr std::size_t kRecordBytes = 50;
+
+  BinaryReader(const std::string& name, std::uint32_t count, TriangleMesh& mesh)
+      : name_(name), mesh_(mesh), welder_(count / 2) {
+    // A closed mesh has about half as many vertices as triangles.
+    mesh.triangles.reserve(count);
+    mesh.positions.reserve(count / 2);
   }
-}
+
+  // Whole records, the ones after those read so far.
+  void read(std::string_view records) {
+    for (std::size_t at = 0; at + kRecordBytes <= records.size(); at += kRecordBytes, ++next_) {
+      const char* record = records.data() + at;
+      std::array<std::uint32_t, 3> triangle;
+      for (int corner = 0; corner < 3; ++corner) {
+        Vec3 p{little_float(record + 12 + corner * 12), little_float(record + 16 + corner * 12),
+               little_float(record + 20 + corner * 12)};
+        if (!all_finite(p))
+          throw ParseError(name_ + ": byte " +
+                           std::to_string(84 + std::size_t(next_) * 50 + 12 + corner * 12) +
+                           ": triangle " + std::to_string(next_) + " has a non-finite vertex");
+        triangle[corner] = welder_.find_or_add(mesh_.positions, no_uvs_, p, Vec2{});
+        if (triangle[corner] == mesh_.positions.size()) mesh_.positions.push_back(p);
+      }
+      mesh_.triangles.push_back(triangle);
+    }
+  }
+
+ private:
+  const std::string& name_;
+  TriangleMesh& mesh_;
+  mesh_detail::VertexWelder welder_;
+  const std::vector<Vec2> no_uvs_;
+  std::uint32_t next_ = 0;
+};
 
 void read_ascii(const std::string& name, std::string_view text, TriangleMesh& mesh,
                 std::size_t max_triangles) {
@@ -93,12 +119,79 @@ void read_ascii(const std::string& name, std::string_view text, TriangleMesh& me
   if (in_loop) throw ParseError(name + ": the file ends inside a facet");
 }
 
+// How many bytes of a file's start decide what it is: the binary header (80 bytes and the
+// count), or the text's "solid" after any blank space and the encoding probe.
+constexpr std::size_t kStartBytes = std::max<std::size_t>(84, mesh_detail::kEncodingProbeBytes);
+
+struct StlKind {
+  bool binary = false;
+  std::uint32_t declared = 0;  // the binary header's triangle count
+};
+
+// What a file of `size` bytes starting with `start` (its first kStartBytes, or all of it) is;
+// a file that is neither, or a binary one over the triangle limit, is refused here, before the
+// rest is read.
+StlKind kind_of(std::string_view start, std::uint64_t size, const std::string& name,
+                const MeshLimits& limits) {
+  std::uint32_t declared = 0;
+  if (size >= 84)
+    declared =
+        std::uint32_t(std::uint8_t(start[80])) | std::uint32_t(std::uint8_t(start[81])) << 8 |
+        std::uint32_t(std::uint8_t(start[82])) << 16 | std::uint32_t(std::uint8_t(start[83])) << 24;
+  if (size >= 84 && size == 84 + 50 * std::uint64_t(declared)) {
+    if (declared > limits.max_triangles)
+      throw ParseError(name + ": " + std::to_string(declared) +
+                       " triangles is over the limit (raise it with --max-triangles)");
+    return {true, declared};
+  }
+  std::size_t first = start.find_first_not_of(" \t\r\n");
+  // A start that is all blank space (only possible in a text file) is decided by the rest.
+  const bool blank_start = first == std::string_view::npos && start.size() < size;
+  if (!blank_start && (first == std::string_view::npos || start.compare(first, 5, "solid") != 0)) {
+    if (size >= 84)
+      throw ParseError(name + ": binary STL of " + std::to_string(size) +
+                       " bytes, but its header declares " + std::to_string(declared) +
+                       " triangles (" + std::to_string(84 + 50 * std::uint64_t(declared)) +
+                       " bytes): truncated or corrupt");
+    throw ParseError(name + ": too short to be an STL file");
+  }
+  if (auto problem = mesh_detail::find_text_encoding_problem(start))
+    throw ParseError(name + ": " + *problem);
+  return {false, declared};
+}
+
 }  // namespace
 
 Result<LoadedMesh> load_stl(const std::filesystem::path& path, const MeshLimits& limits) {
-  auto file = mesh_detail::read_model_file(path, limits.max_file_bytes);
-  if (!file) return file.error();
-  return parse_stl(file.value(), path.string(), limits);
+  auto start = mesh_detail::read_model_file_start(path, limits.max_file_bytes, kStartBytes);
+  if (!start) return start.error();
+  const std::string name = path.string();
+  LoadedMesh out;
+  try {
+    const StlKind kind = kind_of(start.value().bytes, start.value().size, name, limits);
+    if (!kind.binary) {
+      auto file = mesh_detail::read_model_file(path, limits.max_file_bytes);
+      if (!file) return file.error();
+      return parse_stl(file.value(), name, limits);
+    }
+    // A binary file in pieces of 64Ki records (3.2 MB).
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(84);
+    BinaryReader reader(name, kind.declared, out.mesh);
+    std::string piece;
+    for (std::uint64_t left = kind.declared; left > 0;) {
+      const std::size_t records = std::size_t(std::min<std::uint64_t>(left, 1 << 16));
+      piece.resize(records * BinaryReader::kRecordBytes);
+      in.read(piece.data(), std::streamsize(piece.size()));
+      if (!in) throw ParseError(name + ": cannot read the whole file");
+      reader.read(piece);
+      left -= records;
+    }
+  } catch (const ParseError& e) {
+    return Error{printable(e.what())};
+  }
+  if (out.mesh.triangles.empty()) return Error{printable(name + ": no triangles")};
+  return out;
 }
 
 namespace {
@@ -107,36 +200,17 @@ Result<LoadedMesh> parse_stl_unescaped(std::string_view data, const std::string&
                                        const MeshLimits& limits) {
   LoadedMesh out;
   try {
-    std::uint32_t declared = 0;
-    if (data.size() >= 84) {
-      declared =
-          std::uint32_t(std::uint8_t(data[80])) | std::uint32_t(std::uint8_t(data[81])) << 8 |
-          std::uint32_t(std::uint8_t(data[82])) << 16 | std::uint32_t(std::uint8_t(data[83])) << 24;
-    }
-    if (data.size() >= 84 && data.size() == 84 + 50 * std::uint64_t(declared)) {
-      if (declared > limits.max_triangles)
-        throw ParseError(name + ": " + std::to_string(declared) +
-                         " triangles is over the limit (raise it with --max-triangles)");
-      read_binary(name, data, declared, out.mesh);
+    const StlKind kind = kind_of(data.substr(0, kStartBytes), data.size(), name, limits);
+    if (kind.binary) {
+      BinaryReader(name, kind.declared, out.mesh).read(data.substr(84));
     } else {
-      std::size_t first = data.find_first_not_of(" \t\r\n");
-      if (first == std::string_view::npos || data.compare(first, 5, "solid") != 0) {
-        if (data.size() >= 84)
-          throw ParseError(name + ": binary STL of " + std::to_string(data.size()) +
-                           " bytes, but its header declares " + std::to_string(declared) +
-                           " triangles (" + std::to_string(84 + 50 * std::uint64_t(declared)) +
-                           " bytes): truncated or corrupt");
-        throw ParseError(name + ": too short to be an STL file");
-      }
-      if (auto problem = mesh_detail::find_text_encoding_problem(data))
-        throw ParseError(name + ": " + *problem);
       read_ascii(name, data, out.mesh, limits.max_triangles);
+      weld_identical_positions(out.mesh);
     }
   } catch (const ParseError& e) {
     return Error{e.what()};
   }
   if (out.mesh.triangles.empty()) return Error{name + ": no triangles"};
-  weld_identical_positions(out.mesh);
   return out;
 }
 

@@ -109,7 +109,19 @@ Result<T> with_printable_messages(Result<T> result) {
 // Reads a whole model file, refusing ones over max_bytes; the error names the path.
 Result<std::string> read_model_file(const std::filesystem::path& path, std::uint64_t max_bytes);
 
-// UTF-16 or other binary text is refused up front rather than misparsed.
+// A model file's size and its first bytes (at most count), with read_model_file's checks: what
+// a loader refuses a file from before reading it whole (an STL's declared triangle count, a
+// PLY's header, a text file's encoding).
+struct ModelFileStart {
+  std::uint64_t size = 0;
+  std::string bytes;
+};
+Result<ModelFileStart> read_model_file_start(const std::filesystem::path& path,
+                                             std::uint64_t max_bytes, std::size_t count);
+
+// UTF-16 or other binary text is refused up front rather than misparsed; only the first
+// kEncodingProbeBytes are looked at, so a file's start is enough to decide.
+constexpr std::size_t kEncodingProbeBytes = 4096;
 std::optional<std::string> find_text_encoding_problem(std::string_view text);
 
 }  // namespace phong::mesh_detail
