@@ -10,6 +10,7 @@ packages=(
   libpng-dev libjpeg62-turbo-dev libopenexr-dev libosmesa6-dev
   libdeflate-dev zlib1g-dev
   glmark2-data assimp-testmodels povray-examples
+  libassimp-dev
   libfreetype-dev fonts-dejavu-core
   clang-14 libclang-rt-14-dev llvm-14 clang-format-14
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-distributed
