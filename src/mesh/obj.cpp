@@ -19,9 +19,10 @@ using mesh_detail::Token;
 
 namespace {
 
+// Made for every line: it refers to the file's name (which outlives it) rather than copying it.
 class Place {
  public:
-  Place(std::string file, std::size_t line) : file_(std::move(file)), line_(line) {}
+  Place(const std::string& file, std::size_t line) : file_(file), line_(line) {}
   [[noreturn]] void fail(const Token& at, const std::string& reason) const {
     throw ParseError(file_ + ":" + std::to_string(line_) + ":" + std::to_string(at.column) + ": " +
                      reason);
@@ -29,7 +30,7 @@ class Place {
   std::string where() const { return file_ + ":" + std::to_string(line_); }
 
  private:
-  std::string file_;
+  const std::string& file_;
   std::size_t line_;
 };
 
@@ -366,8 +367,22 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
     }
   };
   std::unordered_map<Corner, std::uint32_t, CornerHash, CornerEqual> vertex_of;
+  // Corners that are positions alone (no uvs, no normals used) are told apart by their position,
+  // in an array: the same output, in the same order, without a map node per vertex.
+  constexpr std::uint32_t kNotYet = 0xffffffffu;
+  std::vector<std::uint32_t> vertex_of_position;
+  if (!use_normals && !use_uvs) vertex_of_position.assign(positions.size(), kNotYet);
   auto output_vertex = [&](Corner c) {
     if (!use_normals) c.vn = -1;
+    if (!vertex_of_position.empty()) {
+      std::uint32_t& vertex = vertex_of_position[std::size_t(c.v)];
+      if (vertex == kNotYet) {
+        vertex = std::uint32_t(mesh.positions.size());
+        mesh.positions.push_back(positions[c.v]);
+        if (!colors.empty()) mesh.colors.push_back(colors[c.v]);
+      }
+      return vertex;
+    }
     auto [it, inserted] = vertex_of.try_emplace(c, std::uint32_t(mesh.positions.size()));
     if (inserted) {
       mesh.positions.push_back(positions[c.v]);

@@ -66,6 +66,14 @@ struct Element {
   std::vector<Property> properties;
 };
 
+// A value read from the file, for a message: a whole number exactly, any other in float's
+// shortest form. (Converting to an integer first is undefined outside int64's range, and an
+// ascii file can write 1e19 as a face index or 9223372036854775807 as a list's count.)
+std::string describe_value(double v) {
+  if (std::abs(v) < 0x1p53 && v == std::floor(v)) return std::to_string(std::int64_t(v));
+  return format_number(v);
+}
+
 // Reads values from the body, ascii or binary, with positions for messages.
 class BodyReader {
  public:
@@ -131,6 +139,30 @@ class BodyReader {
     return 0;
   }
 
+  // Appends n face indices of `type`, each a whole number in [0, 4294967294]. 4-byte integers in
+  // the machine's byte order, the common case, are copied without going through double.
+  void read_indices(Type type, std::size_t n, std::vector<std::uint32_t>& out) {
+    const bool native =
+        format_ != Format::ascii &&
+        (format_ == Format::binary_little) == (std::endian::native == std::endian::little);
+    if (native && (type == Type::int32 || type == Type::uint32) && n * 4 <= bytes_left()) {
+      for (std::size_t j = 0; j < n; ++j) {
+        std::uint32_t v;
+        std::memcpy(&v, body_.data() + pos_, 4);
+        pos_ += 4;
+        const double value = type == Type::int32 ? double(std::int32_t(v)) : double(v);
+        if (value < 0 || value > 4294967294.0) fail_index(value);
+        out.push_back(v);
+      }
+      return;
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      const double v = read(type);
+      if (v < 0 || v != std::floor(v) || v > 4294967294.0) fail_index(v);
+      out.push_back(std::uint32_t(v));
+    }
+  }
+
   // Ascii files put each element on its own line.
   void end_element() {
     if (format_ == Format::ascii && !scanner_.at_end())
@@ -139,6 +171,10 @@ class BodyReader {
   }
 
   std::uint64_t bytes_left() const { return body_.size() - std::min(body_.size(), pos_); }
+
+  [[noreturn]] void fail_index(double v) const {
+    fail("face index " + describe_value(v) + " is not a valid index");
+  }
 
   [[noreturn]] void fail(const std::string& reason) const {
     if (format_ == Format::ascii)
@@ -180,14 +216,6 @@ class BodyReader {
   bool have_line_ = false;
   std::size_t line_number_;
 };
-
-// A value read from the file, for a message: a whole number exactly, any other in float's
-// shortest form. (Converting to an integer first is undefined outside int64's range, and an
-// ascii file can write 1e19 as a face index or 9223372036854775807 as a list's count.)
-std::string describe_value(double v) {
-  if (std::abs(v) < 0x1p53 && v == std::floor(v)) return std::to_string(std::int64_t(v));
-  return format_number(v);
-}
 
 struct Header {
   Format format = Format::ascii;
@@ -418,14 +446,10 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
           if (count < 0 || count > double(kMaxPolygonVertices))
             body.fail("a list has " + describe_value(count) + " entries");
           bool is_indices = is_face && int(k) == ilist;
-          for (std::int64_t j = 0; j < std::int64_t(count); ++j) {
-            double v = body.read(p.type);
-            if (is_indices) {
-              if (v < 0 || v != std::floor(v) || v > 4294967294.0)
-                body.fail("face index " + describe_value(v) + " is not a valid index");
-              corners.push_back(std::uint32_t(v));
-            }
-          }
+          if (is_indices)
+            body.read_indices(p.type, std::size_t(count), corners);
+          else
+            for (std::int64_t j = 0; j < std::int64_t(count); ++j) body.read(p.type);
           if (is_indices) {
             const auto size = std::uint32_t(count);
             if (size < 3) body.fail("a face has fewer than 3 vertices");
@@ -481,6 +505,10 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
     const std::uint32_t* corner = corners.data();
     for (const PolygonRun& run : runs)
       for (std::uint64_t f = 0; f < run.count; ++f, corner += run.size) {
+        if (run.size == 3) {  // what triangulate_polygon makes of a triangle, without a copy
+          out.mesh.triangles.push_back({corner[0], corner[1], corner[2]});
+          continue;
+        }
         polygon.assign(corner, corner + run.size);
         triangulate_polygon(out.mesh.positions, polygon, out.mesh.triangles);
       }
