@@ -1,8 +1,11 @@
 #include "phong/frontend/model_scene.hpp"
+#include "phong/frontend/prepared_scene.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <fstream>
 
 namespace phong {
 namespace {
@@ -118,6 +121,44 @@ TEST(SceneTextForMesh, WritesTheMeshPathRelativeToTheSceneFolder) {
   auto text = scene_text_for_mesh(off_centre_box(), "/data/models/box.obj", options);
   ASSERT_TRUE(text);
   EXPECT_NE(text.value().find("\"../models/box.obj\""), std::string::npos) << text.value();
+}
+
+// Bytes this process has read from files and pipes so far (Linux's /proc/self/io, rchar).
+std::uint64_t bytes_read_so_far() {
+  std::ifstream io("/proc/self/io");
+  std::string key;
+  std::uint64_t value = 0;
+  while (io >> key >> value)
+    if (key == "rchar:") return value;
+  return 0;
+}
+
+// What `phong render model.stl` does (apps/phong/scene_flags.cpp, render_setup.cpp): the model
+// is read into MeshFiles to frame it, and the world is built from the same MeshFiles.
+TEST(SceneForMesh, FramesAndDrawsAModelFromOneReadingOfItsFile) {
+  constexpr std::uint32_t kTriangles = 80'000;  // 4 MB
+  std::string stl(84 + 50 * std::size_t(kTriangles), '\0');
+  std::memcpy(stl.data() + 80, &kTriangles, 4);
+  for (std::uint32_t t = 0; t < kTriangles; ++t) {
+    const float x = float(t % 400), y = float(t / 400);
+    const float corners[9] = {x, y, 0, x + 1, y, 0, x, y + 1, 0.5f};
+    std::memcpy(stl.data() + 84 + 50 * std::size_t(t) + 12, corners, sizeof corners);
+  }
+  const auto path = std::filesystem::path(::testing::TempDir()) / "read_once.stl";
+  std::ofstream(path, std::ios::binary) << stl;
+
+  const std::uint64_t before = bytes_read_so_far();
+  MeshFiles files;
+  auto model = files.read(path, {});
+  ASSERT_TRUE(model) << model.error().message;
+  auto scene = scene_for_mesh(model.value()->mesh, path, ModelSceneOptions{});
+  ASSERT_TRUE(scene) << scene.error().message;
+  auto prepared = prepare_scene(std::move(scene).value(), OutputKind::fixed_point, {}, &files);
+  const std::uint64_t read = bytes_read_so_far() - before;
+  ASSERT_TRUE(prepared) << prepared.error().message;
+  EXPECT_EQ(prepared.value().world.mesh.triangle_count(), kTriangles);
+  EXPECT_GE(read, stl.size());
+  EXPECT_LT(read, stl.size() + stl.size() / 2) << "the model was read more than once";
 }
 
 TEST(SceneForModel, NamesTheFormatsItReads) {
