@@ -54,6 +54,12 @@ std::uint32_t VertexWelder::find_or_add(const std::vector<Vec3>& positions,
   return recent.index;
 }
 
+void VertexWelder::prefetch(const Vec3& p, const Vec2& uv) const {
+  const std::uint64_t hash = hash_of(key_of<Key>(p, uv));
+  if (recent_[hash >> (64 - kRecentBits)].key == key_of<Key>(p, uv)) return;
+  __builtin_prefetch(&slots_[hash & (slots_.size() - 1)]);
+}
+
 std::uint32_t VertexWelder::find_or_add_in_table(const std::vector<Vec3>& positions,
                                                  const std::vector<Vec2>& uvs, const Key& key,
                                                  std::uint64_t hash) {

@@ -25,6 +25,10 @@ class VertexWelder {
   std::uint32_t find_or_add(const std::vector<Vec3>& positions, const std::vector<Vec2>& uvs,
                             const Vec3& p, const Vec2& uv);
 
+  // Starts fetching the table slot where find_or_add will look for p and uv: called for the
+  // corners of a few triangles ahead, their cache misses overlap instead of coming one by one.
+  void prefetch(const Vec3& p, const Vec2& uv) const;
+
  private:
   static constexpr std::uint32_t kEmpty = 0xffffffffu;
   using Key = std::array<std::uint32_t, 5>;  // the bits of x, y, z, s, t
