@@ -46,7 +46,7 @@ class BinaryReader {
   // Whole records, the ones after those read so far.
   void read(std::string_view records) {
     // The welder's slots for the corners 32 triangles ahead are fetched while this one is
-    // welded (1.5 to 2x faster on a 10M-triangle file; 16 ahead is slower, 64 no faster).
+    // welded: far enough for the fetch to arrive, near enough to stay in the cache.
     constexpr std::size_t kAhead = 32 * kRecordBytes;
     for (std::size_t at = 0; at + kRecordBytes <= records.size(); at += kRecordBytes, ++next_) {
       if (at + kAhead + kRecordBytes <= records.size())
