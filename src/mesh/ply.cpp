@@ -371,8 +371,10 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
     BodyReader body(text.substr(body_start), body_start, format, name, header.lines);
     std::vector<Vec3> normals;
     bool has_vertex = false, has_normals = false, has_colors = false, has_uvs = false;
-    // The faces' corners one after another, and their sizes as runs of equal ones (a triangle
-    // mesh has one run): no allocation per face.
+    // While every face is a triangle, faces go straight into the mesh's triangles. From the
+    // first other polygon on, the faces' corners one after another, and their sizes as runs of
+    // equal ones: no allocation per face either way.
+    bool only_triangles = true;
     std::vector<std::uint32_t> corners;
     struct PolygonRun {
       std::uint32_t size = 0;
@@ -428,8 +430,11 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
         // Most faces are triangles; never more than the bytes left can hold.
         const std::uint64_t item =
             format == Format::ascii ? 2 : size_of(e.properties[std::size_t(ilist)].type);
-        corners.reserve(corners.size() +
-                        std::min<std::uint64_t>(e.count * 3, body.bytes_left() / item));
+        const std::uint64_t most = std::min<std::uint64_t>(e.count * 3, body.bytes_left() / item);
+        if (only_triangles)
+          out.mesh.triangles.reserve(out.mesh.triangles.size() + most / 3);
+        else
+          corners.reserve(corners.size() + most);
       }
       // An element without properties takes no bytes: its count, however large, reads nothing
       // (looping over 10^19 empty entries would hang).
@@ -457,6 +462,22 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
             if (triangle_estimate > limits.max_triangles)
               body.fail("more than " + std::to_string(limits.max_triangles) +
                         " triangles (raise the limit with --max-triangles)");
+            if (only_triangles && size == 3) {
+              out.mesh.triangles.push_back({corners[0], corners[1], corners[2]});
+              corners.clear();
+              continue;
+            }
+            if (only_triangles) {  // the first other polygon: the triangles so far become corners
+              only_triangles = false;
+              std::vector<std::uint32_t> earlier;
+              earlier.reserve(3 * out.mesh.triangles.size() + corners.size());
+              for (const auto& t : out.mesh.triangles)
+                earlier.insert(earlier.end(), t.begin(), t.end());
+              earlier.insert(earlier.end(), corners.begin(), corners.end());
+              corners = std::move(earlier);
+              if (!out.mesh.triangles.empty()) runs.push_back({3, out.mesh.triangles.size()});
+              out.mesh.triangles = {};
+            }
             if (runs.empty() || runs.back().size != size) runs.push_back({size, 0});
             ++runs.back().count;
           }
@@ -482,9 +503,15 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
       }
     }
     if (!has_vertex) throw ParseError(name + ": no vertex element");
-    if (runs.empty())
+    if (runs.empty() && out.mesh.triangles.empty())
       throw ParseError(name + ": no faces (phong draws triangles; point clouds are not drawn)");
     const std::size_t vertex_count = out.mesh.positions.size();
+    for (std::size_t f = 0; f < out.mesh.triangles.size(); ++f)  // read as they were: all triangles
+      for (std::uint32_t index : out.mesh.triangles[f])
+        if (index >= vertex_count)
+          throw ParseError(name + ": face " + std::to_string(f) + ": vertex index " +
+                           std::to_string(index) + " out of range (" +
+                           std::to_string(vertex_count) + " vertices)");
     for (std::size_t c = 0; c < corners.size(); ++c)
       if (corners[c] >= vertex_count) {
         std::size_t face = 0, first_corner = 0;
@@ -500,7 +527,7 @@ Result<LoadedMesh> parse_ply_unescaped(std::string_view data, const std::string&
                          std::to_string(corners[c]) + " out of range (" +
                          std::to_string(vertex_count) + " vertices)");
       }
-    out.mesh.triangles.reserve(triangle_estimate);
+    if (!only_triangles) out.mesh.triangles.reserve(triangle_estimate);
     std::vector<std::uint32_t> polygon;
     const std::uint32_t* corner = corners.data();
     for (const PolygonRun& run : runs)
