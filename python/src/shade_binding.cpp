@@ -50,7 +50,10 @@ constexpr float kMaxShininess = 1e4f;  // the scene file's limit (docs/scene-for
 
 std::string shape_text(const Shape& shape) {
   std::string s = "(";
-  for (std::size_t i = 0; i < shape.size(); ++i) s += (i ? ", " : "") + std::to_string(shape[i]);
+  for (std::size_t i = 0; i < shape.size(); ++i) {
+    if (i) s += ", ";
+    s += std::to_string(shape[i]);
+  }
   return s + (shape.size() == 1 ? ",)" : ")");
 }
 
