@@ -237,6 +237,34 @@ TEST(CliModel, AppliesAnObjsEmissiveMapAndExplainShowsItsTexel) {
   EXPECT_NE(text.find("specular map"), std::string::npos) << text;
 }
 
+TEST(CliModel, ReadsAnObjsMapBumpAsANormalMapWithItsStrength) {
+  // A quad facing the camera, lit from its right at a grazing angle: a normal map tilting its
+  // normals to the right (+s) lights it more, the more with -bm 1 than -bm 0.2.
+  const fs::path dir = fresh_dir("normal_map");
+  Image tilted(1, 1);
+  tilted.at(0, 0) = {0.8f, 0.5f, 0.8f};
+  ASSERT_TRUE(write_png(dir / "tilted.png", tilted));
+  std::ofstream(dir / "quad.obj") << "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+                                     "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nusemtl m\n"
+                                     "f 1/1/1 2/2/1 3/3/1 4/4/1\n";
+  const std::string light = R"({"objects": [{"mesh": "quad.obj"}], "camera": {"eye": [0, 0, 3]},
+      "lights": [{"type": "directional", "direction": [-1, 0, -0.2]}]})";
+  std::ofstream(dir / "scene.json") << light;
+  auto brightness = [&](const std::string& statement) {
+    std::ofstream(dir / "quad.mtl") << "newmtl m\nKd 1 1 1\n" << statement << "\n";
+    auto [code, text] = run_in(dir, "explain scene.json 32 32 --size 64x64 --json");
+    EXPECT_EQ(code, 0) << text;
+    const json j = json::parse(text);
+    EXPECT_EQ(j.contains("normal_map"), !statement.empty()) << text;
+    return j["pixel_color"][0].get<double>();
+  };
+  const double plain = brightness(""), weak = brightness("map_Bump -bm 0.2 tilted.png"),
+               strong = brightness("map_Bump -bm 1 tilted.png");
+  EXPECT_GT(weak, plain + 0.01);
+  EXPECT_GT(strong, weak + 0.05);
+  EXPECT_NEAR(brightness("norm tilted.png"), strong, 1e-6);
+}
+
 TEST(CliModel, AMissingOrBrokenTextureIsAWarningNamingTheMtlLineAndStrictMakesItAnError) {
   const fs::path dir = fresh_dir("missing_texture");
   write_textured_quad(dir, "nowhere.png");

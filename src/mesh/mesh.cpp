@@ -138,6 +138,39 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
   mesh.triangles = std::move(triangles);
 }
 
+void tangent_frames(const TriangleMesh& mesh, std::vector<Vec3>& tangents,
+                    std::vector<Vec3>& bitangents) {
+  const std::size_t n = mesh.positions.size();
+  std::vector<Vec3> along_s(n), along_t(n);
+  for (const auto& tri : mesh.triangles) {
+    const Vec3 e1 = mesh.positions[tri[1]] - mesh.positions[tri[0]];
+    const Vec3 e2 = mesh.positions[tri[2]] - mesh.positions[tri[0]];
+    const Vec2 a = mesh.uvs[tri[0]], b = mesh.uvs[tri[1]], c = mesh.uvs[tri[2]];
+    const float s1 = b.x - a.x, t1 = b.y - a.y, s2 = c.x - a.x, t2 = c.y - a.y;
+    // e1 = s1 S + t1 T and e2 = s2 S + t2 T, solved for S and T times the uv determinant, so
+    // that each triangle weighs by its area in uv.
+    const float det = s1 * t2 - s2 * t1;
+    if (!(std::abs(det) > 0)) continue;
+    const float sign = det > 0 ? 1.0f : -1.0f;
+    const Vec3 s_dir = (t2 * e1 - t1 * e2) * sign, t_dir = (s1 * e2 - s2 * e1) * sign;
+    for (std::uint32_t v : tri) along_s[v] += s_dir, along_t[v] += t_dir;
+  }
+  tangents.resize(n);
+  bitangents.resize(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    const Vec3 normal = normalize_or_zero(mesh.normals[v]);
+    Vec3 t = along_s[v] - dot(along_s[v], normal) * normal;
+    if (!(length(t) > 1e-20f)) {
+      // No uv direction here: any direction across the normal, so the map still tilts it.
+      const Vec3 axis = std::abs(normal.x) < 0.9f ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+      t = axis - dot(axis, normal) * normal;
+    }
+    tangents[v] = normalize_or_zero(t);
+    const Vec3 b = cross(normal, tangents[v]);
+    bitangents[v] = dot(b, along_t[v]) < 0 ? -b : b;
+  }
+}
+
 void weld_identical_positions(TriangleMesh& mesh) {
   mesh_detail::VertexWelder welder(mesh.positions.size() / 2);
   std::vector<std::uint32_t> remap(mesh.positions.size());

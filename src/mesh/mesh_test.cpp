@@ -54,6 +54,32 @@ TEST(Primitives, SphereHasNoDegenerateTriangles) {
         0);
 }
 
+TEST(TangentFrames, FollowTheUvsAndTurnWhereTheyAreMirrored) {
+  // The plane faces +y with s along +x and t along -z: tangent +x, bitangent -z (= n x t).
+  TriangleMesh plane = make_plane(2, 2);
+  std::vector<Vec3> tangents, bitangents;
+  tangent_frames(plane, tangents, bitangents);
+  ASSERT_EQ(tangents.size(), plane.positions.size());
+  for (std::size_t v = 0; v < tangents.size(); ++v) {
+    EXPECT_NEAR(tangents[v].x, 1, 1e-6f);
+    EXPECT_NEAR(bitangents[v].z, -1, 1e-6f);
+  }
+  // Mirrored in s: the tangent turns to -x, and the bitangent, negated n x t, stays -z.
+  for (Vec2& uv : plane.uvs) uv.x = 1 - uv.x;
+  tangent_frames(plane, tangents, bitangents);
+  for (std::size_t v = 0; v < tangents.size(); ++v) {
+    EXPECT_NEAR(tangents[v].x, -1, 1e-6f);
+    EXPECT_NEAR(bitangents[v].z, -1, 1e-6f);
+  }
+  // A sphere's tangents lie across its normals and are unit.
+  const TriangleMesh sphere = make_sphere(1, 16);
+  tangent_frames(sphere, tangents, bitangents);
+  for (std::size_t v = 0; v < tangents.size(); ++v) {
+    EXPECT_NEAR(length(tangents[v]), 1, 1e-5f) << v;
+    EXPECT_NEAR(dot(tangents[v], sphere.normals[v]), 0, 1e-5f) << v;
+  }
+}
+
 TEST(GenerateNormals, SmoothsASphereToItsRadialDirection) {
   TriangleMesh s = make_sphere(1, 32);
   s.normals.clear();

@@ -23,13 +23,14 @@ struct OptionShape {
   bool applied;
 };
 
-// -s, -o and -clamp change where and how the map is sampled; the others are read and skipped.
+// -s, -o and -clamp change where and how the map is sampled, -bm a normal map's strength; the
+// others are read and skipped.
 constexpr std::array<OptionShape, 12> kOptions{{{"-s", 1, 3, true},
                                                 {"-o", 1, 3, true},
                                                 {"-clamp", 1, 1, true},
                                                 {"-blendu", 1, 1, false},
                                                 {"-blendv", 1, 1, false},
-                                                {"-bm", 1, 1, false},
+                                                {"-bm", 1, 1, true},
                                                 {"-boost", 1, 1, false},
                                                 {"-cc", 1, 1, false},
                                                 {"-mm", 2, 2, false},
@@ -90,6 +91,8 @@ MapStatement read_map_statement(LineScanner& s, const std::filesystem::path& fol
       map.scale = {number(0, 1), number(1, 1)};
     } else if (shape->name == "-o") {
       map.offset = {number(0, 0), number(1, 0)};
+    } else if (shape->name == "-bm") {
+      map.strength = number(0, 1);
     } else {  // -clamp on|off
       if (values[0].text != "on" && values[0].text != "off") {
         out.problem = where + ":" + std::to_string(values[0].column) +

@@ -61,6 +61,10 @@ std::optional<MapSlot> slot_of_map_statement(std::string_view key) {
   return std::nullopt;
 }
 
+bool is_normal_map_statement(std::string_view key) {
+  return key == "norm" || key == "bump" || key == "map_Bump" || key == "map_bump";
+}
+
 Color read_mtl_color(LineScanner& s, const Place& place) {
   Token first = s.next();
   if (first.text == "spectral" || first.text == "xyz")
@@ -128,7 +132,10 @@ void read_mtl(std::string_view text, const std::string& name, std::vector<MeshMa
       if (*model == 1) m.specular = Color{};
     } else if (key.text == "d" || key.text == "Tr" || key.text == "Tf" || key.text == "Ni") {
       // Transparency and refraction are outside the Phong model phong renders.
-    } else if (const std::optional<MapSlot> slot = slot_of_map_statement(key.text)) {
+    } else if (const std::optional<MapSlot> slot = slot_of_map_statement(key.text);
+               slot || is_normal_map_statement(key.text)) {
+      // norm, bump and map_Bump are read as tangent-space normal maps, as Blender's exporter
+      // writes one (map_Bump -bm).
       mesh_detail::MapStatement map = mesh_detail::read_map_statement(s, folder, place.where());
       if (map.problem) warnings.push_back(*map.problem);
       for (const std::string& option : map.unapplied) {
@@ -137,13 +144,14 @@ void read_mtl(std::string_view text, const std::string& name, std::vector<MeshMa
         warned_options.push_back(option);
         warnings.push_back(place.where() + ": map option " + option + " is not applied");
       }
-      if (map.map) current->maps[*slot] = std::move(map.map);
-    } else if (key.text.starts_with("map_") || key.text == "bump" || key.text == "disp" ||
-               key.text == "decal" || key.text == "refl" || key.text == "norm") {
+      if (map.map) (slot ? current->maps[*slot] : current->normal_map) = std::move(map.map);
+    } else if (key.text.starts_with("map_") || key.text == "disp" || key.text == "decal" ||
+               key.text == "refl" || key.text == "norm") {
       const std::string statement(key.text);
       if (std::find(warned_maps.begin(), warned_maps.end(), statement) == warned_maps.end())
-        warnings.push_back(place.where() + ": " + statement +
-                           " is not applied (phong applies map_Kd, map_Ka, map_Ks, map_Ke)");
+        warnings.push_back(
+            place.where() + ": " + statement +
+            " is not applied (phong applies map_Kd, map_Ka, map_Ks, map_Ke and normal maps)");
       warned_maps.push_back(statement);
     } else {
       warnings.push_back(place.where() + ": unknown MTL statement \"" + std::string(key.text) +

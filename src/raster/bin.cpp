@@ -290,6 +290,8 @@ GeometryTimes run_geometry(const DrawContext& frame, VertexStage& vertices, Setu
                            WorkerPool& pool) {
   GeometryTimes times;
   auto start = std::chrono::steady_clock::now();
+  if (frame.planes.tangent >= 0)
+    tangent_frames(frame.input.mesh, vertices.tangents, vertices.bitangents);
   transform_vertices(frame, vertices, pool);
   times.vertices = seconds_since(start);
   start = std::chrono::steady_clock::now();

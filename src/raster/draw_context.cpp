@@ -35,6 +35,15 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
   const bool keeps_terms = s.aovs.any_term() || (parts && !phong);
   take(all || (gouraud && keeps_terms), layout.weights);
   take((all || maps || s.aovs.uv) && !input.mesh.uvs.empty(), layout.uv, 2);
+  // A normal map needs the vertices' tangent frames, from their normals and uvs.
+  bool normal_maps = false;
+  for (const SurfaceMaterial& m : input.materials) normal_maps = normal_maps || bool(m.maps.normal);
+  const std::size_t vertices = input.mesh.positions.size();
+  if (phong && normal_maps && input.mesh.uvs.size() == vertices &&
+      input.mesh.normals.size() == vertices) {
+    take(true, layout.tangent);
+    take(true, layout.bitangent);
+  }
   layout.stride = 5 + 3 * slots;
   const Viewport viewport = sampled_viewport(s.width, s.height, sample_offsets(s.samples));
   const LightingKernel& kernel = lighting_kernel(s.simd);

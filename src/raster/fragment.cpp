@@ -112,6 +112,8 @@ PlaneSources plane_sources(const DrawContext& frame, const VertexStage& vertices
   }
   static_assert(sizeof(Vec2) == 2 * sizeof(float));
   if (!mesh.uvs.empty()) add(layout.uv, floats(mesh.uvs), floats(mesh.uvs), 2);
+  add(layout.tangent, floats(vertices.tangents), floats(vertices.tangents));
+  add(layout.bitangent, floats(vertices.bitangents), floats(vertices.bitangents));
   return out;
 }
 
@@ -141,6 +143,8 @@ Fragment fragment_at(const DrawContext& frame, const TriangleSetup& t, const flo
     f.weights = {k.x, k.y, k.z};
   }
   if (layout.uv >= 0) f.uv = {at(1 + layout.uv) * w, at(2 + layout.uv) * w};
+  if (layout.tangent >= 0) f.tangent = vector_at(layout.tangent) * w;
+  if (layout.bitangent >= 0) f.bitangent = vector_at(layout.bitangent) * w;
   return f;
 }
 

@@ -56,6 +56,8 @@ struct VertexStage {
   StageBuffer<Color> front, back;
   StageBuffer<ShadedTerms> front_terms, back_terms;  // Gouraud with term AOVs
   StageBuffer<std::uint8_t> in_use;
+  // Phong with a normal map: each vertex's tangent frame (tangent_frames), made each frame.
+  std::vector<Vec3> tangents, bitangents;
   // The material of each vertex, kept while the mesh's arrays are the same ones (a Renderer
   // drawing one mesh frame after frame); a mesh edited in place must come with new arrays
   // or a new Renderer.
@@ -157,6 +159,7 @@ Viewport sampled_viewport(int width, int height, const std::vector<std::array<in
 // a plane; a slot is its first plane's number less one, -1 for a slot not in use.
 struct PlaneLayout {
   int position = -1, normal = -1, color = -1, weights = -1, uv = -1;
+  int tangent = -1, bitangent = -1;  // Phong with a normal map: the vertices' tangent frames
   int stride = 5;
 };
 
@@ -250,10 +253,11 @@ struct Fragment {
   std::array<float, 3> weights{};  // of the original triangle's vertices, when interpolated
   Vec3 position, normal;           // when interpolated (normal re-normalised)
   const SurfaceMaterial* material = nullptr;
-  Color vertex_color;    // Phong: the mesh's colour here, when it has colours
-  Color lit;             // Gouraud: the vertices' lit colours interpolated here
-  Vec2 uv;               // when interpolated
-  float view_depth = 0;  // eye-space distance along the view axis (clip w)
+  Color vertex_color;       // Phong: the mesh's colour here, when it has colours
+  Color lit;                // Gouraud: the vertices' lit colours interpolated here
+  Vec2 uv;                  // when interpolated
+  Vec3 tangent, bitangent;  // when interpolated (a normal map's tangent frame)
+  float view_depth = 0;     // eye-space distance along the view axis (clip w)
 };
 
 // Which per-vertex values a frame's attribute planes interpolate (all but the probe's weights):

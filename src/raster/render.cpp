@@ -171,6 +171,13 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
           MapProbe{f.material->maps[slot].source, sample->st, sample->lod, sample->texel};
   probe.material.material =
       material_before_lighting(probe.material.material, texels, input.lighting.texturing);
+  if (const auto normal = normal_map_sample(frame, *f.material, setups.planes(hit_id),
+                                            float(x) + 0.5f, float(y) + 0.5f)) {
+    probe.normal_map =
+        MapProbe{f.material->maps.normal.source, normal->st, normal->lod, normal->texel};
+    probe.normal = mapped_normal(f.normal, f.tangent, f.bitangent, normal->texel.color,
+                                 f.material->maps.normal_strength);
+  }
   // Flat and Gouraud colours as the resolve makes them (resolve_general.cpp).
   const bool mapped = frame.samples_maps && f.material->maps.any();
   auto vertex_or_triangle_color = [&] {

@@ -51,6 +51,8 @@ struct ShadeEntries {
   // A textured material's entries: its maps' texels, and (Phong) the reflectances they make
   // before lighting (texel_before_lighting), both by map slot.
   std::vector<float> texel[4][3], reflectance[4][3];
+  // A normal-mapped material's entries (Phong): the tangent frame and the normal map's texel.
+  std::vector<float> tangent[3], bitangent[3], normal_texel[3];
   std::vector<float> uv[2], albedo[3];  // for the uv and albedo images
   std::vector<float> weight, view_depth;
   struct Run {
@@ -68,7 +70,7 @@ struct ShadeEntries {
     for (int k = 0; k < 3; ++k) {
       grow(position[k]), grow(normal[k]), grow(vertex_color[k]), grow(color[k]);
       for (int slot = 0; slot < 4; ++slot) grow(texel[slot][k]), grow(reflectance[slot][k]);
-      grow(albedo[k]);
+      grow(albedo[k]), grow(tangent[k]), grow(bitangent[k]), grow(normal_texel[k]);
       if (k < 2) grow(uv[k]);
       for (auto& term : terms) grow(term[k]);
     }
@@ -93,6 +95,10 @@ struct ShadeEntries {
     for (MapSlot slot : kMapSlots)
       if (const auto& c = texels[slot])
         for (std::size_t k = 0; k < 3; ++k) texel[std::size_t(slot)][k][i] = (*c)[k];
+  }
+  void set_normal_map(std::size_t i, const Vec3& t, const Vec3& b, const Color& c) {
+    for (std::size_t k = 0; k < 3; ++k)
+      tangent[k][i] = t[k], bitangent[k][i] = b[k], normal_texel[k][i] = c[k];
   }
   Color texel_of(MapSlot slot, std::size_t i) const {
     const auto& t = texel[std::size_t(slot)];

@@ -51,6 +51,8 @@ void resolve_tile(const ResolveContext& r) {
       entries.set_uv_and_albedo(i, f.uv, texels.diffuse ? rho_d * *texels.diffuse : rho_d);
     }
     if (phong) {
+      if (const auto normal = normal_map_sample(r.frame, *f.material, planes, float(x), float(y)))
+        entries.set_normal_map(i, f.tangent, f.bitangent, normal->texel.color);
       entries.add_to_run(i, f.material);
       return;
     }

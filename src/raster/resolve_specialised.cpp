@@ -196,9 +196,17 @@ void resolve_tile_simple(const ResolveContext& r) {
         }
         entries.back[i] = t.facing == Facing::back ? 1.0f : 0.0f;
         entries.weight[i] = float(groups[g].count);
-        entries.set_texels(
-            i, texels_of(map_samples(frame, *material_of(t), planes, float(groups[g].mean_x(px)),
-                                     float(groups[g].mean_y(py)))));
+        const float mx = float(groups[g].mean_x(px)), my = float(groups[g].mean_y(py));
+        entries.set_texels(i, texels_of(map_samples(frame, *material_of(t), planes, mx, my)));
+        if (const auto normal = normal_map_sample(frame, *material_of(t), planes, mx, my)) {
+          auto vector_at = [&](int slot) {
+            return Vec3{plane_at(planes, 1 + slot, dx, dy), plane_at(planes, 2 + slot, dx, dy),
+                        plane_at(planes, 3 + slot, dx, dy)} *
+                   w;
+          };
+          entries.set_normal_map(i, vector_at(layout.tangent), vector_at(layout.bitangent),
+                                 normal->texel.color);
+        }
         entries.add_to_run(i, material_of(t));
         if (g == 0) mixed.push_back({pixel, std::uint32_t(i), 0, covered});
         mixed.back().entry_count++;
@@ -329,6 +337,18 @@ void resolve_tile_simple(const ResolveContext& r) {
               float* const texel[3] = {&channels[0][i], &channels[1][i], &channels[2][i]};
               map_texels_of_run(frame, map, planes, px, py, n, texel);
             }
+        // A normal map's texels and the tangent frames it turns the normals in.
+        if (layout.tangent >= 0 && material_of(t)->maps.normal) {
+          float* const texel[3] = {&entries.normal_texel[0][i], &entries.normal_texel[1][i],
+                                   &entries.normal_texel[2][i]};
+          map_texels_of_run(frame, material_of(t)->maps.normal, planes, px, py, n, texel);
+          const int tp = 1 + layout.tangent, bp = 1 + layout.bitangent;
+          const PlaneOutput frames[6] = {
+              {tp, true, &entries.tangent[0][i]},       {tp + 1, true, &entries.tangent[1][i]},
+              {tp + 2, true, &entries.tangent[2][i]},   {bp, true, &entries.bitangent[0][i]},
+              {bp + 1, true, &entries.bitangent[1][i]}, {bp + 2, true, &entries.bitangent[2][i]}};
+          evaluate(planes, frames, 6, px, py, n);
+        }
         entries.count += std::size_t(n);
       }
       px = end;

@@ -31,7 +31,8 @@ TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesImage) {
 
 TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesTexturedImage) {
   // The same with a trilinear map on every material, under both rule sets and with separate
-  // specular (which sends flat and Gouraud to the general resolve), in float and 8 bits.
+  // specular (which sends flat and Gouraud to the general resolve), in float and 8 bits; the
+  // picture is a normal map too (Phong).
   std::vector<std::uint8_t> rgba;
   for (int y = 0; y < 32; ++y)
     for (int x = 0; x < 32; ++x)
@@ -39,7 +40,11 @@ TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesTexturedImage) {
                                std::uint8_t((x / 4 + y / 4) % 2 ? 240 : 30), 255});
   const auto texture = std::make_shared<const Texture>(make_texture(32, 32, rgba));
   TestScene s = varied_scene();
-  for (SurfaceMaterial& m : s.materials) m.maps.diffuse = {texture, {}, {4, 4}, {0, 0}, "test"};
+  for (SurfaceMaterial& m : s.materials) {
+    m.maps.diffuse = {texture, {}, {4, 4}, {0, 0}, "test"};
+    m.maps.normal = {texture, {}, {2, 3}, {0, 0}, "test"};
+    m.maps.normal_strength = 0.7f;
+  }
   for (Profile profile : {Profile::notes, Profile::opengl})
     for (SpecularColor specular : {SpecularColor::single, SpecularColor::separate})
       for (ColorFormat format : {ColorFormat::linear_float, ColorFormat::unorm8}) {

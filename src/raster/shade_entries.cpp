@@ -53,6 +53,22 @@ PerMapSlot<bool> reflectances_of_run(const SurfaceMaterial& m, const PerMapSlot<
   return made;
 }
 
+// A normal-mapped run: each entry's normal, made unit as fragment_at makes it (so the probe gets
+// the same bits), turned by its texel in its tangent frame (mapped_normal). The normals are unit
+// after it.
+void map_normals_of_run(const SurfaceMaterial& m, NormalForm form, ShadeEntries& e,
+                        std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
+    Vec3 n{e.normal[0][i], e.normal[1][i], e.normal[2][i]};
+    if (form == NormalForm::as_given) n = normalize_or_zero(n);
+    const Vec3 t{e.tangent[0][i], e.tangent[1][i], e.tangent[2][i]};
+    const Vec3 b{e.bitangent[0][i], e.bitangent[1][i], e.bitangent[2][i]};
+    const Color texel{e.normal_texel[0][i], e.normal_texel[1][i], e.normal_texel[2][i]};
+    n = mapped_normal(n, t, b, texel, m.maps.normal_strength);
+    for (std::size_t k = 0; k < 3; ++k) e.normal[k][i] = n[k];
+  }
+}
+
 // A textured run under the modulate rule, after the kernel: each colour (and its terms) with
 // its diffuse texel; the terms are there (the run was shaded with them).
 void modulate_run(const LightingOptions& o, ShadeEntries& e, std::size_t begin, std::size_t end,
@@ -83,6 +99,10 @@ void shade_phong_entries(const DrawContext& frame, ShadeEntries& e, bool want_te
       points.normal[k] = e.normal[k].data() + b;
       out.color[k] = e.color[k].data() + b;
       for (int p = 0; p < 4; ++p) terms[p][k] = e.terms[p][k].data() + b;
+    }
+    if (frame.planes.tangent >= 0 && run.material->maps.normal) {
+      map_normals_of_run(*run.material, normal_form, e, b, run.end);
+      points.normal_form = NormalForm::unit;
     }
     const PerMapSlot<bool> has = sampled_maps(frame, *run.material);
     const PerMapSlot<bool> made =

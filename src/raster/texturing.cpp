@@ -105,6 +105,13 @@ MapSamples map_samples(const DrawContext& frame, const SurfaceMaterial& material
   return out;
 }
 
+std::optional<MapSample> normal_map_sample(const DrawContext& frame,
+                                           const SurfaceMaterial& material, const float* planes,
+                                           float x, float y) {
+  if (frame.planes.tangent < 0 || !material.maps.normal) return std::nullopt;
+  return sample_map(material.maps.normal, uv_footprint(frame, planes, x, y));
+}
+
 MapTexels texels_of(const MapSamples& samples) {
   MapTexels texels;
   for (MapSlot slot : kMapSlots)
@@ -115,6 +122,15 @@ MapTexels texels_of(const MapSamples& samples) {
 }  // namespace phong::raster
 
 namespace phong {
+
+Vec3 mapped_normal(const Vec3& n, const Vec3& tangent, const Vec3& bitangent, const Color& texel,
+                   float strength) {
+  const Vec3 t = normalize_or_zero(tangent), b = normalize_or_zero(bitangent);
+  const float x = (2 * texel.r - 1) * strength, y = (2 * texel.g - 1) * strength,
+              z = 2 * texel.b - 1;
+  const Vec3 mapped = normalize_or_zero(x * t + y * b + z * n);
+  return length(mapped) > 0 ? mapped : n;
+}
 
 std::optional<MapSlot> texel_before_lighting(MapSlot reflectance, const PerMapSlot<bool>& has,
                                              TextureRule rule) {

@@ -37,6 +37,12 @@ MapTexels texels_of(const MapSamples& samples);
 // Whether a frame's material has maps it samples, by slot.
 PerMapSlot<bool> sampled_maps(const DrawContext& frame, const SurfaceMaterial& material);
 
+// The normal map's texel at a fragment, when the frame draws its material's normal map (Phong
+// shading, with the tangent frames: PlaneLayout::tangent).
+std::optional<MapSample> normal_map_sample(const DrawContext& frame,
+                                           const SurfaceMaterial& material, const float* planes,
+                                           float x, float y);
+
 // A map's texels at the centres of n pixels of row py from px, into texel[k][0..n), each value
 // as map_samples has it: in the frame's SIMD lanes (RasterLanes::texels_of_run).
 void map_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes, int px,

@@ -218,8 +218,49 @@ TEST(Texturing, FramesWithEveryKindOfMapAreTheSameForEveryThreadCountAndSimdTarg
     m.maps.specular.scale = {1, 2};
     m.maps.emissive = map_of(picture());
     m.maps.emissive.offset = {0.5f, 0.25f};
+    m.maps.normal = map_of(picture());
+    m.maps.normal_strength = 0.5f;
   }
   expect_the_same_for_every_thread_count_and_target(s);
+}
+
+// A normal map turns the normal in the tangent frame: on a plane facing +y whose s runs along +x
+// (its tangent), lit from +x at a grazing angle, a map tilting the normals towards +x lights it
+// more than the plain plane, one tilting them towards -x less, under Phong shading; flat and
+// Gouraud shading do not apply it.
+TEST(Texturing, ANormalMapTiltsTheNormalInTheTangentFrame) {
+  TestScene s;
+  s.mesh = make_plane(2, 4);
+  s.camera = testing::looking_down(2, 53.13f);
+  s.settings.width = s.settings.height = 32;
+  s.materials[0].material = testing::white_diffuse();
+  s.lights = {testing::directional_light(normalize_or_zero(Vec3{-1, -0.3f, 0}))};
+  auto mean_red = [&](const std::shared_ptr<const Texture>& map, ShadingMode mode) {
+    s.settings.shading = mode;
+    s.materials[0].maps.normal = map ? map_of(map) : TextureMap{};
+    const Image image = s.draw().color;
+    double sum = 0;
+    for (const Color& c : image.pixels) sum += c.r;
+    return sum / double(image.pixels.size());
+  };
+  const auto towards_plus_x = flat_texture(200, 128, 200),
+             towards_minus_x = flat_texture(56, 128, 200);
+  const double plain = mean_red(nullptr, ShadingMode::phong);
+  EXPECT_GT(mean_red(towards_plus_x, ShadingMode::phong), plain + 0.1);
+  EXPECT_LT(mean_red(towards_minus_x, ShadingMode::phong), plain - 0.1);
+  // (A textured Gouraud frame adds its terms apart, textured_color: the last bits may differ.)
+  EXPECT_NEAR(mean_red(towards_plus_x, ShadingMode::gouraud),
+              mean_red(nullptr, ShadingMode::gouraud), 1e-6);
+  // The probe gives the mapped normal: (2 T - 1) in the frame (+x, -z, +y), made unit.
+  s.settings.shading = ShadingMode::phong;
+  s.materials[0].maps.normal = map_of(towards_plus_x);
+  const PixelProbe probe = probe_pixel(s.input(), 16, 16);
+  ASSERT_TRUE(probe.covered && probe.normal_map);
+  const Color t = probe.normal_map->texel.color;
+  const Vec3 expected = normalize_or_zero(Vec3{2 * t.r - 1, 2 * t.b - 1, -(2 * t.g - 1)});
+  EXPECT_NEAR(probe.normal.x, expected.x, 1e-5f);
+  EXPECT_NEAR(probe.normal.y, expected.y, 1e-5f);
+  EXPECT_NEAR(probe.normal.z, expected.z, 1e-5f);
 }
 
 TEST(Texturing, TheProbeReportsTheInterpolatedUv) {

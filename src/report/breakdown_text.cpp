@@ -154,6 +154,12 @@ std::string explain_text(const PreparedScene& frame, const PixelExplanation& e) 
       append(out, "  %s\n", map_rule_text(slot, frame.lighting).c_str());
       any_map = true;
     }
+  if (const auto& map = probe.normal_map)
+    append(out,
+           "normal map %s: st %s, level of detail %s, texel %s: n above is the texel's "
+           "(2 T - 1) in the tangent frame\n",
+           map->source.c_str(), f(map->st).c_str(), f(map->lod).c_str(),
+           f(map->texel.color).c_str());
   if (any_map) append(out, "  drawn %s\n", f(e.drawn).c_str());
   const LightingBreakdown& b = e.lighting;
   if (s.shading == ShadingMode::gouraud) {

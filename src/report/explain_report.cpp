@@ -102,6 +102,12 @@ std::string explain_json(const PreparedScene& frame, const PixelExplanation& e, 
           {"alpha", tidy_number(map->texel.alpha)},
           {"rule", name_of(frame.lighting.texturing)},
           {"applied", map_rule_text(slot, frame.lighting)}};
+  if (const auto& map = probe.normal_map)
+    j["normal_map"] = {{"image", map->source},
+                       {"st", json_of(map->st)},
+                       {"lod", tidy_number(map->lod)},
+                       {"texel", json_of(map->texel.color)},
+                       {"applied", "the normal n is the texel's (2 T - 1) in the tangent frame"}};
   if (shading == ShadingMode::gouraud) {
     Json vertex_colors = Json::array();
     for (const Color& c : probe.vertex_colors) vertex_colors.push_back(json_of(c));

@@ -110,8 +110,9 @@ void read_lighting(ObjectReader& r, LightingRules& rules) {
 
 // A map: its image's path (relative to the scene file's folder), or an object with the image
 // and how it is sampled.
+// normal: a normal map, whose object may say its "strength".
 std::optional<TextureMapRef> read_map(ObjectReader& r, std::string_view key,
-                                      const std::filesystem::path& base_dir) {
+                                      const std::filesystem::path& base_dir, bool normal = false) {
   const Json* v = r.get(key);
   if (!v) return std::nullopt;
   TextureMapRef map;
@@ -132,6 +133,7 @@ std::optional<TextureMapRef> read_map(ObjectReader& r, std::string_view key,
                                  map.sampler.filter);
   map.scale = mr.vec2("scale").value_or(map.scale);
   map.offset = mr.vec2("offset").value_or(map.offset);
+  if (normal) map.strength = float(mr.number("strength", {0, 100}).value_or(map.strength));
   mr.finish();
   return map;
 }
@@ -147,6 +149,7 @@ NamedMaterial read_material(ObjectReader& r, const std::string& name,
   m.shininess = float(r.number("shininess", {0, 1e4}).value_or(m.shininess));
   for (MapSlot slot : kMapSlots)
     named.maps[slot] = read_map(r, std::string(map_slot_name(slot)) + "_map", base_dir);
+  named.normal_map = read_map(r, "normal_map", base_dir, true);
   r.finish();
   return named;
 }

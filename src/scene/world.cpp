@@ -27,10 +27,13 @@ TextureMap read_map(const std::optional<TextureMapRef>& ref, TextureCache& textu
   return {texture.value(), ref->sampler, ref->scale, ref->offset, ref->image.string()};
 }
 
-SurfaceMaps read_maps(const PerMapSlot<std::optional<TextureMapRef>>& refs, TextureCache& textures,
+SurfaceMaps read_maps(const PerMapSlot<std::optional<TextureMapRef>>& refs,
+                      const std::optional<TextureMapRef>& normal, TextureCache& textures,
                       std::vector<std::string>& warnings) {
   SurfaceMaps maps;
   for (MapSlot slot : kMapSlots) maps[slot] = read_map(refs[slot], textures, warnings);
+  maps.normal = read_map(normal, textures, warnings);
+  if (normal) maps.normal_strength = normal->strength;
   return maps;
 }
 
@@ -203,12 +206,14 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
     std::vector<std::string> names;
     if (object.material) {
       const NamedMaterial& named = *scene.find_material(*object.material);
-      materials.push_back({named.material, vc, read_maps(named.maps, *textures, world.warnings)});
+      materials.push_back(
+          {named.material, vc, read_maps(named.maps, named.normal_map, *textures, world.warnings)});
       names.push_back(*object.material);
       mesh.triangle_materials.clear();
     } else if (!mesh.materials.empty()) {
       for (const MeshMaterial& m : mesh.materials) {
-        materials.push_back({m.material, vc, read_maps(m.maps, *textures, world.warnings)});
+        materials.push_back(
+            {m.material, vc, read_maps(m.maps, m.normal_map, *textures, world.warnings)});
         names.push_back(m.name);
       }
       if (materials.size() > 1) split_vertices_by_material(mesh);

@@ -106,8 +106,15 @@ struct PerMapSlot {
   }
 };
 
+// normal: a tangent-space normal map (MTL norm, bump, map_Bump; a scene file's normal_map), its
+// texel the normal in the vertices' tangent frame, its tilt scaled by normal_strength; applied
+// under Phong shading (docs/lighting.md).
 struct SurfaceMaps : PerMapSlot<TextureMap> {
-  bool any() const { return bool(diffuse) || bool(ambient) || bool(specular) || bool(emissive); }
+  TextureMap normal{};
+  float normal_strength = 1;
+  bool any() const {
+    return bool(diffuse) || bool(ambient) || bool(specular) || bool(emissive) || bool(normal);
+  }
   // Maps other than the diffuse one: they scale terms before lighting.
   bool scales_terms() const { return bool(ambient) || bool(specular) || bool(emissive); }
 };

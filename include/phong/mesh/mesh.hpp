@@ -22,13 +22,15 @@ struct TextureMapRef {
   std::filesystem::path image;
   SamplerSettings sampler;
   Vec2 scale{1, 1}, offset{0, 0};
+  float strength = 1;  // a normal map's: its tilt (x and y) scaled, MTL's -bm
   std::string where;
 };
 
 struct MeshMaterial {
   std::string name;
   Material material;
-  PerMapSlot<std::optional<TextureMapRef>> maps{};  // MTL map_Kd, map_Ka, map_Ks, map_Ke
+  PerMapSlot<std::optional<TextureMapRef>> maps{};         // MTL map_Kd, map_Ka, map_Ks, map_Ke
+  std::optional<TextureMapRef> normal_map = std::nullopt;  // MTL norm, bump, map_Bump
 };
 
 struct TriangleMesh {
@@ -64,6 +66,15 @@ Bounds bounds_of(const TriangleMesh& mesh);
 // triangles contribute nothing; a vertex with no usable face gets (0, 0, 0), which the lighting
 // treats as "no orientation".
 void generate_normals(TriangleMesh& mesh, float crease_angle_deg);
+
+// The tangent frame of each vertex for a tangent-space normal map (MikkTSpace's idea, not its
+// code): each triangle's directions of increasing s and t, from its edges and uvs, summed at its
+// corners weighted by the triangle's area in uv; at each vertex the s direction is made
+// orthogonal to the normal (Gram-Schmidt) and unit, and the t direction is n x tangent, negated
+// where the uvs are mirrored. A vertex without usable uvs gets a tangent perpendicular to its
+// normal. Needs normals and uvs (one per position); tangents and bitangents get one per position.
+void tangent_frames(const TriangleMesh& mesh, std::vector<Vec3>& tangents,
+                    std::vector<Vec3>& bitangents);
 
 // Merges vertices with bit-identical positions (STL stores each triangle's corners separately)
 // and uvs: a uv seam stays split.

@@ -175,6 +175,12 @@ std::optional<MapSlot> texel_before_lighting(MapSlot reflectance, const PerMapSl
 // The material with those texels in it: Phong shading lights each point with it.
 Material material_before_lighting(Material m, const MapTexels& texels, TextureRule rule);
 
+// The normal a tangent-space normal map gives at a point (docs/lighting.md): the texel's
+// (2 T - 1) in the frame of the unit normal n and the interpolated tangent and bitangent (made
+// unit), its x and y scaled by strength, made unit. Phong shading lights the point with it.
+Vec3 mapped_normal(const Vec3& n, const Vec3& tangent, const Vec3& bitangent, const Color& texel,
+                   float strength);
+
 // The colour of a point lit without the texels of `texels`, with them (docs/lighting.md): flat
 // and Gouraud light before any pixel exists, and OpenGL's GL_MODULATE multiplies the lit colour.
 // lit: the lit colour (clamped per the options). The ambient, specular and emissive texels (flat
@@ -217,9 +223,10 @@ struct PixelProbe {
   // (material_before_lighting).
   SurfaceMaterial material{};
   PerMapSlot<std::optional<MapProbe>> maps{};  // those the material has
-  std::array<Color, 3> vertex_colors{};        // Gouraud: the lit, clamped colours at the vertices
-  Color gouraud{};  // Gouraud: their interpolation at the pixel (textured)
-  Color flat{};     // flat: the triangle's colour (textured)
+  std::optional<MapProbe> normal_map;    // Phong, when the material has one (normal: the mapped)
+  std::array<Color, 3> vertex_colors{};  // Gouraud: the lit, clamped colours at the vertices
+  Color gouraud{};                       // Gouraud: their interpolation at the pixel (textured)
+  Color flat{};                          // flat: the triangle's colour (textured)
 };
 
 PixelProbe probe_pixel(const DrawInput& input, int x, int y);

@@ -98,6 +98,7 @@ struct NamedMaterial {
   Material material;
   // "diffuse_map", "ambient_map", "specular_map", "emissive_map": image and sampling
   PerMapSlot<std::optional<TextureMapRef>> maps{};
+  std::optional<TextureMapRef> normal_map = std::nullopt;  // "normal_map", with "strength"
 };
 
 struct Scene {
