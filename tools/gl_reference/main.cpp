@@ -78,12 +78,13 @@ int main(int argc, char** argv) {
   const RenderSettings& settings = frame.value().settings;
   DrawInput input = frame.value().input();
   // OpenGL's fixed function has one texture for the diffuse colour (GL_MODULATE) and none for
-  // the other reflectances: drawn without them, the image is not phong's.
+  // the other reflectances or the normal: drawn without them, the image is not phong's.
   for (const SurfaceMaterial& m : input.materials)
-    if (m.maps.scales_terms()) {
+    if (m.maps.scales_terms() || m.maps.normal) {
       std::fprintf(stderr,
-                   "phong_gl_reference: note: a material has an ambient, specular or emissive "
-                   "map, which OpenGL's fixed function has no place for: drawn without them\n");
+                   "phong_gl_reference: note: a material has an ambient, specular, emissive or "
+                   "normal map, which OpenGL's fixed function has no place for: drawn without "
+                   "them\n");
       break;
     }
   gl::GlRenderer gl(settings.width, settings.height, int(samples.value_or(1)));
