@@ -179,7 +179,7 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
                                  f.material->maps.normal_strength);
   }
   // Flat and Gouraud colours as the resolve makes them (resolve_general.cpp).
-  const bool mapped = frame.samples_maps && f.material->maps.any();
+  const bool mapped = frame.samples_maps && f.material->maps.reflectance_maps();
   auto vertex_or_triangle_color = [&] {
     const bool with_terms = mapped && frame.keeps_terms;
     ShadedTerms terms{};

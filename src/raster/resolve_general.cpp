@@ -44,7 +44,7 @@ void resolve_tile(const ResolveContext& r) {
     const MapTexels texels =
         maps ? texels_of(map_samples(r.frame, *f.material, planes, float(x), float(y)))
              : MapTexels{};
-    const bool mapped = f.material->maps.any() && maps;
+    const bool mapped = maps && f.material->maps.reflectance_maps();
     if (mapped) entries.set_texels(i, texels);
     if (uv_and_albedo) {
       const Color rho_d = material_at(*f.material, r.frame.input.mesh, f.vertex_color).diffuse;

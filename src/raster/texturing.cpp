@@ -12,8 +12,10 @@ using PHONG_SIMD_TARGET::offset_from_origin;
 using PHONG_SIMD_TARGET::plane_at;
 
 bool frame_samples_maps(const DrawInput& input) {
+  // A normal map is drawn under Phong shading only: flat and Gouraud frames do not sample it.
+  const bool phong = input.settings.shading == ShadingMode::phong;
   for (const SurfaceMaterial& m : input.materials)
-    if (m.maps.any()) return true;
+    if (m.maps.reflectance_maps() || (phong && m.maps.normal)) return true;
   return false;
 }
 

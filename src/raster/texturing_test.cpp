@@ -248,9 +248,8 @@ TEST(Texturing, ANormalMapTiltsTheNormalInTheTangentFrame) {
   const double plain = mean_red(nullptr, ShadingMode::phong);
   EXPECT_GT(mean_red(towards_plus_x, ShadingMode::phong), plain + 0.1);
   EXPECT_LT(mean_red(towards_minus_x, ShadingMode::phong), plain - 0.1);
-  // (A textured Gouraud frame adds its terms apart, textured_color: the last bits may differ.)
-  EXPECT_NEAR(mean_red(towards_plus_x, ShadingMode::gouraud),
-              mean_red(nullptr, ShadingMode::gouraud), 1e-6);
+  EXPECT_EQ(mean_red(towards_plus_x, ShadingMode::gouraud),
+            mean_red(nullptr, ShadingMode::gouraud));
   // The probe gives the mapped normal: (2 T - 1) in the frame (+x, -z, +y), made unit.
   s.settings.shading = ShadingMode::phong;
   s.materials[0].maps.normal = map_of(towards_plus_x);

@@ -115,6 +115,8 @@ struct SurfaceMaps : PerMapSlot<TextureMap> {
   bool any() const {
     return bool(diffuse) || bool(ambient) || bool(specular) || bool(emissive) || bool(normal);
   }
+  // The maps of the four reflectances: their texels meet the colour in every shading.
+  bool reflectance_maps() const { return bool(diffuse) || scales_terms(); }
   // Maps other than the diffuse one: they scale terms before lighting.
   bool scales_terms() const { return bool(ambient) || bool(specular) || bool(emissive); }
 };
