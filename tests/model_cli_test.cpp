@@ -394,7 +394,7 @@ TEST(CliBadInput, ExitsTwoNamingTheArgument) {
       {"render " + scene + " --turntable 4 --frames " + dir + " --shard 5/2",
        "--shard 5/2: I must be less than N"},
       {"render car.fbx -o x.png",
-       "car.fbx: phong reads scene files (.json) and models (.obj, .ply, .stl)"},
+       "car.fbx: phong reads scene files (.json) and models (.obj, .ply, .stl, .gltf, .glb)"},
       {"render " + empty_obj + " -o x.png", "empty.obj"},
   };
   for (const BadCase& c : cases) {

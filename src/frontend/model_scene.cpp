@@ -136,7 +136,7 @@ const char* name_of(ViewPreset view) {
 bool is_model_path(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".obj" || ext == ".ply" || ext == ".stl";
+  return ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".gltf" || ext == ".glb";
 }
 
 std::optional<UpAxis> parse_up_axis(std::string_view name) {

@@ -236,8 +236,9 @@ Result<LoadedMesh> load_mesh(const std::filesystem::path& path, const MeshLimits
   if (ext == ".obj") return load_obj(path, limits);
   if (ext == ".ply") return load_ply(path, limits);
   if (ext == ".stl") return load_stl(path, limits);
+  if (ext == ".gltf" || ext == ".glb") return load_gltf(path, limits);
   return Error{printable(path.string() + ": unknown model format \"" + ext +
-                         "\" (phong reads .obj, .ply, .stl)")};
+                         "\" (phong reads .obj, .ply, .stl, .gltf, .glb)")};
 }
 
 }  // namespace phong

@@ -1,6 +1,6 @@
 phong_add_module(scene
-  SOURCES builtin_scene.cpp json_reader.cpp names.cpp scene_defaults.cpp scene_file.cpp world.cpp
-  DEPENDS phong::math phong::lighting phong::mesh
+  SOURCES builtin_scene.cpp names.cpp scene_defaults.cpp scene_file.cpp world.cpp
+  DEPENDS phong::math phong::lighting phong::mesh phong::json
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json
   TESTS scene_file_test.cpp)
 if(TARGET phong_scene_tests)

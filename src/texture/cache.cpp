@@ -20,6 +20,21 @@ Result<std::shared_ptr<const Texture>> TextureCache::load(const std::filesystem:
   return entry;
 }
 
+Result<std::shared_ptr<const Texture>> TextureCache::load_embedded(
+    const std::string& name, std::span<const std::uint8_t> bytes) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  // The key cannot be a file's: those are canonical paths, this one has a '#'.
+  const std::string key = "embedded:" + name;
+  auto found = entries_.find(key);
+  if (found != entries_.end()) return found->second;
+  Result<Texture> decoded = decode_texture(bytes, name);
+  Result<std::shared_ptr<const Texture>> entry =
+      decoded ? Result<std::shared_ptr<const Texture>>(
+                    std::make_shared<const Texture>(std::move(decoded).value()))
+              : Result<std::shared_ptr<const Texture>>(decoded.error());
+  return entries_.emplace(key, entry).first->second;
+}
+
 std::size_t TextureCache::size() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   return entries_.size();

@@ -32,9 +32,9 @@ inline constexpr const char* kUpAxisNames = "+X, -X, +Y, -Y, +Z, -Z";
 // The rotation (degrees about x, y, z, as Transform::rotate_deg) that takes `up` to +Y.
 Vec3 rotation_to_y_up(UpAxis up);
 
-// .obj, .ply or .stl, in any letter case: what load_mesh reads.
+// .obj, .ply, .stl, .gltf or .glb, in any letter case: what load_mesh reads.
 bool is_model_path(const std::filesystem::path& path);
-inline constexpr const char* kModelExtensions = ".obj, .ply, .stl";
+inline constexpr const char* kModelExtensions = ".obj, .ply, .stl, .gltf, .glb";
 
 struct ModelSceneOptions {
   ViewPreset view = ViewPreset::three_quarter;

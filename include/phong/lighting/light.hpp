@@ -15,10 +15,19 @@ namespace phong {
 
 enum class LightType { directional, point, spot };
 
-// S = 1 / (constant + linear d + quadratic d^2); not all three may be zero.
+// S = 1 / (constant + linear d + quadratic d^2); not all three may be zero. A range > 0 ends
+// the light there smoothly, as KHR_lights_punctual recommends: S is multiplied by
+// clamp(1 - (d / range)^4, 0, 1), so it reaches 0 at d = range.
 struct Attenuation {
   float constant = 1, linear = 0, quadratic = 0;
+  float range = 0;  // 0: no end
 };
+
+// How a spot's brightness falls off inside its cone. exponent (the notes, OpenGL):
+// SP = cos_phi^c. blend (KHR_lights_punctual): SP = t^2 with
+// t = clamp((cos_phi - cos psi) / (cos_inner - cos psi), 0, 1): full inside the inner cone, 0 at
+// the cutoff.
+enum class SpotFalloff { exponent, blend };
 
 struct Light {
   LightType type = LightType::point;
@@ -30,6 +39,8 @@ struct Light {
   Attenuation attenuation{};  // ignored for directional lights (S = 1 at infinity)
   float cos_cutoff = -1;      // spot: cos psi; -1 is psi = 180 degrees, i.e. no cone
   float spot_exponent = 0;    // spot: c >= 0; 0 is a hard-edged cone of constant brightness
+  SpotFalloff spot_falloff = SpotFalloff::exponent;
+  float cos_inner = 1;  // spot, blend: cos of the inner cone's angle, > cos_cutoff
 };
 
 // OpenGL's default material (OpenGL 2.1, table 6.10); the notes give none.

@@ -1,7 +1,9 @@
-// Loading model files: Wavefront OBJ (+ MTL), PLY (ascii and binary) and STL (ascii and
-// binary), chosen by extension. Every index, count and number is checked; a bad file gives an
-// Error "file:line:column: reason" (binary formats: "file: byte N: reason"), never a partial
-// mesh. Loaded meshes may lack normals (TriangleMesh::normals empty): the caller generates them.
+// Loading model files: Wavefront OBJ (+ MTL), PLY (ascii and binary), STL (ascii and binary) and
+// glTF 2.0 (.gltf with its buffers and images, .glb), chosen by extension. Every index, count and
+// number is checked; a bad file gives an Error "file:line:column: reason" (binary formats:
+// "file: byte N: reason"; glTF: "file /accessors/3/count: reason", a JSON pointer), never a
+// partial mesh. Loaded meshes may lack normals (TriangleMesh::normals empty): the caller
+// generates them.
 #pragma once
 
 #include "phong/mesh/mesh.hpp"
@@ -23,9 +25,33 @@ struct MeshLimits {
   bool operator==(const MeshLimits&) const = default;
 };
 
+// A camera a model file places (glTF's cameras, through its nodes): world space, looking down
+// the camera's own -z with its +y up, as OpenGL's eye space.
+enum class ProjectionKind { perspective, orthographic };
+struct ModelCamera {
+  std::string name;     // the file's, or "camera N"
+  std::string pointer;  // "/cameras/0", for messages
+  Mat4 world_from_camera;
+  ProjectionKind projection = ProjectionKind::perspective;
+  float fov_y_deg = 45;                   // perspective
+  std::optional<float> aspect;            // perspective: width / height, when the file gives one
+  float half_width = 1, half_height = 1;  // orthographic: xmag, ymag
+  float near = 0.1f;
+  std::optional<float> far;  // none: infinite (a perspective camera may leave it out)
+};
+
+// A light a model file places (KHR_lights_punctual), already in the equation's terms.
+struct ModelLight {
+  std::string name;     // the file's, or "light N"
+  std::string pointer;  // "/extensions/KHR_lights_punctual/lights/0"
+  Light light;
+};
+
 struct LoadedMesh {
   TriangleMesh mesh;
   std::vector<std::string> warnings;  // things ignored, with their places
+  std::vector<ModelCamera> cameras;   // in the order of the file's nodes that place them
+  std::vector<ModelLight> lights;
 };
 
 Result<LoadedMesh> load_mesh(const std::filesystem::path& path, const MeshLimits& limits = {});
@@ -33,6 +59,7 @@ Result<LoadedMesh> load_mesh(const std::filesystem::path& path, const MeshLimits
 Result<LoadedMesh> load_obj(const std::filesystem::path& path, const MeshLimits& limits = {});
 Result<LoadedMesh> load_ply(const std::filesystem::path& path, const MeshLimits& limits = {});
 Result<LoadedMesh> load_stl(const std::filesystem::path& path, const MeshLimits& limits = {});
+Result<LoadedMesh> load_gltf(const std::filesystem::path& path, const MeshLimits& limits = {});
 
 // The same loaders over bytes already in memory; the load_* functions read the file and call
 // these. `name` is what messages call the data. An OBJ's mtllib files are read from
@@ -44,6 +71,11 @@ Result<LoadedMesh> parse_ply(std::string_view data, const std::string& name,
                              const MeshLimits& limits = {});
 Result<LoadedMesh> parse_stl(std::string_view data, const std::string& name,
                              const MeshLimits& limits = {});
+// .gltf text or .glb bytes (told apart by the GLB magic); its buffer and image files are read
+// from folder; without one, only data: URIs and the GLB's own chunk can be read.
+Result<LoadedMesh> parse_gltf(std::string_view data, const std::string& name,
+                              const std::optional<std::filesystem::path>& folder,
+                              const MeshLimits& limits = {});
 
 struct LoadedMaterials {
   std::vector<MeshMaterial> materials;  // in file order

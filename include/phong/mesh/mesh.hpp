@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,9 +18,12 @@ namespace phong {
 
 // A texture map as a model file names it, before its image is read: the image's path (resolved
 // against the naming file's folder), the sampling and uv transform its options give, and where
-// it is named ("spider.mtl:10"), for messages.
+// it is named ("spider.mtl:10"), for messages. An image inside the model file (a .glb's buffer
+// view, a data: URI) comes with its encoded bytes, and image is then its name for the texture
+// cache and messages ("Box.glb#/images/0").
 struct TextureMapRef {
   std::filesystem::path image;
+  std::shared_ptr<const std::vector<std::uint8_t>> embedded = nullptr;
   SamplerSettings sampler;
   Vec2 scale{1, 1}, offset{0, 0};
   float strength = 1;  // a normal map's: its tilt (x and y) scaled, MTL's -bm
@@ -31,6 +35,7 @@ struct MeshMaterial {
   Material material;
   PerMapSlot<std::optional<TextureMapRef>> maps{};         // MTL map_Kd, map_Ka, map_Ks, map_Ke
   std::optional<TextureMapRef> normal_map = std::nullopt;  // MTL norm, bump, map_Bump
+  Sides sides = Sides::one;  // two: the file asks for both faces lit (glTF doubleSided)
 };
 
 struct TriangleMesh {

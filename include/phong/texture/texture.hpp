@@ -112,6 +112,9 @@ class TextureCache {
   explicit TextureCache(Source source) : source_(std::move(source)) {}
 
   Result<std::shared_ptr<const Texture>> load(const std::filesystem::path& path);
+  // An image a model file holds (a .glb's buffer view, a data: URI), decoded once under name.
+  Result<std::shared_ptr<const Texture>> load_embedded(const std::string& name,
+                                                       std::span<const std::uint8_t> bytes);
   std::size_t size() const;  // files loaded or refused so far
 
  private:

@@ -1,0 +1,35 @@
+// glTF 2.0's physically based materials as the Phong model's (docs/lighting.md, "glTF
+// materials"): the one mapping the glTF loader applies to every material it reads, public so that
+// the documentation's contact sheet and the tests call the same function. Colours are linear.
+#pragma once
+
+#include "phong/lighting/light.hpp"
+
+namespace phong {
+
+// A glTF material's factors (pbrMetallicRoughness, emissive, KHR_materials_emissive_strength,
+// KHR_materials_specular), with the spec's defaults.
+struct PbrMaterial {
+  Color base_color{1, 1, 1};
+  float metallic = 1, roughness = 1;
+  Color emissive{0, 0, 0};
+  float emissive_strength = 1;
+  // KHR_materials_specular: the dielectric reflectance at normal incidence is
+  // min(0.04 specular_color, 1) specular_factor.
+  Color specular_color{1, 1, 1};
+  float specular_factor = 1;
+};
+
+// The Blinn-Phong exponent of a roughness: with alpha = roughness^2, n = 2 / alpha^2 - 2 (the
+// exponent whose lobe has the Beckmann distribution's width), at most kMaxPbrShininess (a
+// roughness of 0 would be infinite).
+inline constexpr float kMaxPbrShininess = 4096;
+float shininess_from_roughness(float roughness);
+
+// rho_d = rho_a = base colour (1 - metallic); rho_s = F0 (n + 8) / 8 with
+// F0 = mix(dielectric F0, base colour, metallic): the normalised Blinn-Phong lobe's peak, in the
+// Phong model's units, where a light's intensity already stands for pi times its irradiance;
+// I_e = emissive x strength; f = shininess_from_roughness(roughness).
+Material phong_material_from_pbr(const PbrMaterial& pbr);
+
+}  // namespace phong

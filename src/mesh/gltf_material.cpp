@@ -1,0 +1,283 @@
+// glTF 2.0 materials (section 3.9), textures and samplers (3.8), and KHR_lights_punctual, in
+// the Phong model's terms: the mapping is phong_material_from_pbr's, written down in
+// docs/lighting.md.
+#include "gltf_material.hpp"
+
+#include "phong/mesh/gltf.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace phong {
+
+float shininess_from_roughness(float roughness) {
+  const float alpha = roughness * roughness;
+  const float alpha_squared = alpha * alpha;
+  if (!(alpha_squared > 2 / (kMaxPbrShininess + 2))) return kMaxPbrShininess;
+  return std::max(2 / alpha_squared - 2, 0.0f);
+}
+
+Material phong_material_from_pbr(const PbrMaterial& pbr) {
+  const float metallic = std::clamp(pbr.metallic, 0.0f, 1.0f);
+  const float roughness = std::clamp(pbr.roughness, 0.0f, 1.0f);
+  const Color dielectric = Color{std::min(0.04f * pbr.specular_color.r, 1.0f),
+                                 std::min(0.04f * pbr.specular_color.g, 1.0f),
+                                 std::min(0.04f * pbr.specular_color.b, 1.0f)} *
+                           pbr.specular_factor;
+  const Color f0 = dielectric * (1 - metallic) + pbr.base_color * metallic;
+  Material m;
+  m.diffuse = pbr.base_color * (1 - metallic);
+  m.ambient = m.diffuse;
+  m.shininess = shininess_from_roughness(roughness);
+  m.specular = f0 * ((m.shininess + 8) / 8);
+  m.emissive = pbr.emissive * pbr.emissive_strength;
+  return m;
+}
+
+namespace gltf_detail {
+
+namespace {
+
+using json_detail::child_pointer;
+
+Color color_of(const std::vector<double>& v) { return {float(v[0]), float(v[1]), float(v[2])}; }
+
+// Section 3.8.3 (the GL enums).
+TextureWrap wrap_of(const Document& doc, const Json& sampler, const std::string& pointer,
+                    std::string_view key) {
+  switch (unsigned_of(doc, sampler, pointer, key, 10497)) {
+    case 33071: return TextureWrap::clamp_to_edge;
+    case 33648: return TextureWrap::mirrored_repeat;
+    case 10497: return TextureWrap::repeat;
+    default: doc.fail(child_pointer(pointer, key), "is not a glTF wrap mode");
+  }
+}
+
+// phong's three filters: a mipmapped minification filter (or none given, where viewers
+// mipmap) is trilinear; LINEAR bilinear; NEAREST nearest.
+TextureFilter filter_of(const Document& doc, const Json& sampler, const std::string& pointer) {
+  switch (unsigned_of(doc, sampler, pointer, "minFilter", 9987)) {
+    case 9728: return TextureFilter::nearest;
+    case 9729: return TextureFilter::bilinear;
+    case 9984:
+    case 9985:
+    case 9986:
+    case 9987: return TextureFilter::trilinear;
+    default: doc.fail(child_pointer(pointer, "minFilter"), "is not a glTF filter");
+  }
+}
+
+}  // namespace
+
+std::optional<TextureMapRef> MaterialMapper::read_texture(const Json& info,
+                                                          const std::string& pointer) {
+  if (info.is_null()) return std::nullopt;
+  if (!info.is_object()) doc_.fail(pointer, "expected a textureInfo object");
+  const std::size_t texture =
+      index_of(doc_, "textures", member(info, "index"), child_pointer(pointer, "index"));
+  const std::string tp = child_pointer("/textures", texture);
+  const Json& t = doc_.root["textures"][texture];
+  std::uint64_t tex_coord = unsigned_of(doc_, info, pointer, "texCoord", 0);
+  const Json& transform = member(member(info, "extensions"), "KHR_texture_transform");
+  const std::string xp =
+      child_pointer(child_pointer(pointer, "extensions"), "KHR_texture_transform");
+  if (!transform.is_null() && transform.contains("texCoord"))
+    tex_coord = unsigned_of(doc_, transform, xp, "texCoord", 0);
+  if (tex_coord != 0) {
+    doc_.warn(pointer, "a map on TEXCOORD_" + std::to_string(tex_coord) +
+                           " is not drawn (phong draws maps on TEXCOORD_0)");
+    return std::nullopt;
+  }
+  if (!t.contains("source")) {
+    doc_.warn(tp, "a texture without a source (PNG or JPEG image) is not drawn");
+    return std::nullopt;
+  }
+  const std::size_t image = index_of(doc_, "images", t["source"], child_pointer(tp, "source"));
+  const std::string ip = child_pointer("/images", image);
+  const Json& img = doc_.root["images"][image];
+
+  TextureMapRef ref;
+  ref.where = doc_.name + " " + pointer;
+  if (t.contains("sampler")) {
+    const std::size_t sampler =
+        index_of(doc_, "samplers", t["sampler"], child_pointer(tp, "sampler"));
+    const std::string sp = child_pointer("/samplers", sampler);
+    const Json& s = doc_.root["samplers"][sampler];
+    ref.sampler.wrap_s = wrap_of(doc_, s, sp, "wrapS");
+    ref.sampler.wrap_t = wrap_of(doc_, s, sp, "wrapT");
+    ref.sampler.filter = filter_of(doc_, s, sp);
+  }
+  if (!transform.is_null()) {
+    if (!transform.is_object()) doc_.fail(xp, "expected an object");
+    const std::vector<double> offset = numbers_of(doc_, transform, xp, "offset", 2, {0, 0});
+    const std::vector<double> scale = numbers_of(doc_, transform, xp, "scale", 2, {1, 1});
+    if (number_of(doc_, transform, xp, "rotation", 0) != 0)
+      doc_.warn(child_pointer(xp, "rotation"), "a texture transform's rotation is not applied");
+    // glTF's v runs down the picture, phong's t up (t = 1 - v): v' = o + s v becomes
+    // t' = s t + (1 - o - s).
+    ref.scale = {float(scale[0]), float(scale[1])};
+    ref.offset = {float(offset[0]), float(1 - offset[1] - scale[1])};
+  }
+  if (std::optional<std::string> uri = string_of(doc_, img, ip, "uri")) {
+    const std::string up = child_pointer(ip, "uri");
+    if (is_data_uri(*uri)) {
+      ref.image = doc_.name + "#" + ip;
+      ref.embedded =
+          std::make_shared<const std::vector<std::uint8_t>>(read_uri(doc_, *uri, up, limits_));
+    } else {
+      ref.image = path_of_uri(doc_, *uri, up);
+    }
+  } else if (img.contains("bufferView")) {
+    const std::size_t view =
+        index_of(doc_, "bufferViews", img["bufferView"], child_pointer(ip, "bufferView"));
+    std::span<const std::uint8_t> bytes = buffer_view_bytes(doc_, view);
+    ref.image = doc_.name + "#" + ip;
+    ref.embedded = std::make_shared<const std::vector<std::uint8_t>>(bytes.begin(), bytes.end());
+  } else {
+    doc_.fail(ip, "has neither a uri nor a bufferView");
+  }
+  return ref;
+}
+
+MeshMaterial MaterialMapper::read_material(std::size_t index) {
+  const std::string mp = child_pointer("/materials", index);
+  const Json& m = doc_.root["materials"][index];
+  MeshMaterial out;
+  out.name = name_of(m, "material " + std::to_string(index));
+  PbrMaterial pbr;
+  const std::string pp = child_pointer(mp, "pbrMetallicRoughness");
+  const Json& p = member(m, "pbrMetallicRoughness");
+  const Json& extensions = member(m, "extensions");
+  const std::string ep = child_pointer(mp, "extensions");
+  if (!p.is_null()) {
+    if (!p.is_object()) doc_.fail(pp, "expected an object");
+    const std::vector<double> base = numbers_of(doc_, p, pp, "baseColorFactor", 4, {1, 1, 1, 1});
+    pbr.base_color = color_of(base);
+    pbr.metallic = float(number_of(doc_, p, pp, "metallicFactor", 1));
+    pbr.roughness = float(number_of(doc_, p, pp, "roughnessFactor", 1));
+    out.maps.diffuse =
+        read_texture(member(p, "baseColorTexture"), child_pointer(pp, "baseColorTexture"));
+    if (p.contains("metallicRoughnessTexture"))
+      doc_.warn(child_pointer(pp, "metallicRoughnessTexture"),
+                "is not sampled: the metallic and roughness factors hold everywhere");
+  }
+  pbr.emissive = color_of(numbers_of(doc_, m, mp, "emissiveFactor", 3, {0, 0, 0}));
+  const Json& strength = member(extensions, "KHR_materials_emissive_strength");
+  if (strength.is_object())
+    pbr.emissive_strength =
+        float(number_of(doc_, strength, child_pointer(ep, "KHR_materials_emissive_strength"),
+                        "emissiveStrength", 1));
+  const Json& specular = member(extensions, "KHR_materials_specular");
+  if (specular.is_object()) {
+    const std::string sp = child_pointer(ep, "KHR_materials_specular");
+    pbr.specular_factor = float(number_of(doc_, specular, sp, "specularFactor", 1));
+    pbr.specular_color =
+        color_of(numbers_of(doc_, specular, sp, "specularColorFactor", 3, {1, 1, 1}));
+    if (specular.contains("specularTexture") || specular.contains("specularColorTexture"))
+      doc_.warn(sp, "specular textures are not sampled: the factors hold everywhere");
+  }
+  out.material = phong_material_from_pbr(pbr);
+  out.maps.emissive =
+      read_texture(member(m, "emissiveTexture"), child_pointer(mp, "emissiveTexture"));
+  if (const Json& normal = member(m, "normalTexture"); !normal.is_null()) {
+    out.normal_map = read_texture(normal, child_pointer(mp, "normalTexture"));
+    if (out.normal_map)
+      out.normal_map->strength =
+          float(number_of(doc_, normal, child_pointer(mp, "normalTexture"), "scale", 1));
+  }
+  if (m.contains("occlusionTexture"))
+    doc_.warn(child_pointer(mp, "occlusionTexture"), "is not applied to the ambient term");
+  if (member(extensions, "KHR_materials_unlit").is_object()) {
+    // Unlit: the base colour is the colour, whatever the lights (as emission).
+    out.material = Material{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, pbr.base_color, 0};
+    out.maps.emissive = out.maps.diffuse;
+    out.maps.diffuse = std::nullopt;
+    out.normal_map = std::nullopt;
+  }
+  const std::optional<std::string> alpha = string_of(doc_, m, mp, "alphaMode");
+  if (alpha && *alpha != "OPAQUE") {
+    if (*alpha != "MASK" && *alpha != "BLEND")
+      doc_.fail(child_pointer(mp, "alphaMode"), "\"" + *alpha + "\" is not OPAQUE, MASK or BLEND");
+    doc_.warn(child_pointer(mp, "alphaMode"), *alpha + " is drawn opaque");
+  }
+  if (m.contains("doubleSided")) {
+    if (!m["doubleSided"].is_boolean())
+      doc_.fail(child_pointer(mp, "doubleSided"), "expected true or false");
+    if (m["doubleSided"].get<bool>()) out.sides = Sides::two;
+  }
+  return out;
+}
+
+std::uint32_t MaterialMapper::slot_of(std::optional<std::size_t> material,
+                                      std::vector<MeshMaterial>& materials) {
+  if (!material) {
+    if (!default_slot_) {
+      default_slot_ = std::uint32_t(materials.size());
+      MeshMaterial m;
+      m.name = "model";
+      materials.push_back(std::move(m));
+    }
+    return *default_slot_;
+  }
+  if (slots_.empty()) slots_.resize(count_of(doc_, "materials"));
+  if (!slots_[*material]) {
+    slots_[*material] = std::uint32_t(materials.size());
+    materials.push_back(read_material(*material));
+  }
+  return *slots_[*material];
+}
+
+ModelLight read_punctual_light(const Document& doc, const Json& l, const std::string& pointer) {
+  ModelLight out;
+  out.pointer = pointer;
+  out.name = name_of(l, "");
+  const std::optional<std::string> type = string_of(doc, l, pointer, "type");
+  Light& light = out.light;
+  if (type == "directional")
+    light.type = LightType::directional;
+  else if (type == "point")
+    light.type = LightType::point;
+  else if (type == "spot")
+    light.type = LightType::spot;
+  else
+    doc.fail(child_pointer(pointer, "type"), "expected \"directional\", \"point\" or \"spot\"");
+  const Color color = color_of(numbers_of(doc, l, pointer, "color", 3, {1, 1, 1}));
+  if (color.r < 0 || color.g < 0 || color.b < 0)
+    doc.fail(child_pointer(pointer, "color"), "a colour channel is negative");
+  const double intensity = number_of(doc, l, pointer, "intensity", 1);
+  if (intensity < 0) doc.fail(child_pointer(pointer, "intensity"), "is negative");
+  // candela (point, spot) or lux (directional) over pi: the radiance a white Lambertian
+  // surface reflects at 1 m (or under the sun), which the equation's rho_d (n.l) I_d is.
+  light.diffuse = color * float(intensity / std::numbers::pi);
+  light.specular = light.diffuse;
+  light.ambient = {0, 0, 0};
+  if (light.type != LightType::directional) {
+    light.attenuation = {0, 0, 1};
+    if (l.contains("range")) {
+      const double range = number_of(doc, l, pointer, "range", 0);
+      if (!(range > 0)) doc.fail(child_pointer(pointer, "range"), "must be more than 0");
+      light.attenuation.range = float(range);
+    }
+  }
+  if (light.type == LightType::spot) {
+    const std::string sp = child_pointer(pointer, "spot");
+    const Json& spot = member(l, "spot");
+    if (!spot.is_null() && !spot.is_object()) doc.fail(sp, "expected an object");
+    const Json& s = spot.is_null() ? Json::object() : spot;
+    const double inner = number_of(doc, s, sp, "innerConeAngle", 0);
+    const double outer = number_of(doc, s, sp, "outerConeAngle", std::numbers::pi / 4);
+    if (!(outer > 0 && outer <= std::numbers::pi / 2))
+      doc.fail(child_pointer(sp, "outerConeAngle"), "must be in (0, pi/2]");
+    if (!(inner >= 0 && inner < outer))
+      doc.fail(child_pointer(sp, "innerConeAngle"), "must be in [0, outerConeAngle)");
+    light.cos_cutoff = float(std::cos(outer));
+    light.cos_inner = float(std::cos(inner));
+    light.spot_falloff = SpotFalloff::blend;
+  }
+  return out;
+}
+
+}  // namespace gltf_detail
+
+}  // namespace phong
