@@ -31,6 +31,17 @@ add_dependencies(phong_model_cli_tests phong)
 phong_configure_target(phong_model_cli_tests)
 gtest_discover_tests(phong_model_cli_tests DISCOVERY_TIMEOUT 30)
 
+# glTF assets through the command line: KHR_lights_punctual, the assimp-testmodels files.
+add_executable(phong_gltf_cli_tests gltf_cli_test.cpp)
+target_link_libraries(phong_gltf_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(phong_gltf_cli_tests PRIVATE
+  PHONG_EXE="$<TARGET_FILE:phong>"
+  PHONG_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
+  PHONG_ASSIMP_MODELS="${PHONG_ASSIMP_MODELS}")
+add_dependencies(phong_gltf_cli_tests phong)
+phong_configure_target(phong_gltf_cli_tests)
+gtest_discover_tests(phong_gltf_cli_tests DISCOVERY_TIMEOUT 30)
+
 if(TARGET phong_gl_reference)
   add_executable(phong_gl_reference_cli_tests gl_reference_cli_test.cpp)
   target_link_libraries(phong_gl_reference_cli_tests PRIVATE GTest::gtest_main

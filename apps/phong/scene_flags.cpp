@@ -58,6 +58,9 @@ void SceneFlags::add_model_flags(CLI::App& sub) {
   sub.add_option("--view", view,
                  std::string("for a model: the view, one of ") + kViewPresetNames +
                      " (default three-quarter)");
+  sub.add_option("--camera", camera,
+                 "for a model that places cameras (glTF): the one to look through, by name or "
+                 "index (default: the first; --view frames the model instead)");
   sub.add_option("--up", up,
                  std::string("for a model: which of its axes points up, one of ") + kUpAxisNames +
                      " (default +Y; many STL files are +Z)");
@@ -112,6 +115,16 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
         !read_choice("--up", up, parse_up_axis, kUpAxisNames, options.up))
       return std::nullopt;
     std::tie(options.width, options.height) = model_size;
+    if (!view.empty() && !camera.empty()) {
+      report_error(
+          "--view frames the model and --camera looks through one of its cameras: "
+          "give one of them",
+          kExitBadInput);
+      return std::nullopt;
+    }
+    options.camera_source =
+        view.empty() ? ModelCameraSource::file_if_any : ModelCameraSource::framed;
+    options.camera = camera;
     if (!save_scene.empty()) {
       options.scene_dir = std::filesystem::path(save_scene).parent_path();
       if (options.scene_dir.empty()) options.scene_dir = ".";

@@ -26,8 +26,8 @@ struct SceneFlags {
   std::string profile, specular, fresnel, viewer;
   bool two_sided = false;
   std::int64_t max_pixels = SceneLimits{}.max_pixels;
-  std::vector<std::string> sets;     // --set POINTER=VALUE, in order
-  std::string view, up, save_scene;  // for a model only
+  std::vector<std::string> sets;             // --set POINTER=VALUE, in order
+  std::string view, up, save_scene, camera;  // for a model only
 
   void add_scene_argument(CLI::App& sub);  // SCENE, and the limit and --set flags
   void add_limit_flags(CLI::App& sub);     // --max-pixels and --set

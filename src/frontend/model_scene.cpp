@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <numbers>
 
@@ -205,9 +206,80 @@ Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, flo
   return camera;
 }
 
+namespace {
+
+Json light_json(const Light& l) {
+  Json j = {{"type", name_of(l.type)},
+            {"diffuse", to_json(l.diffuse)},
+            {"specular", to_json(l.specular)}};
+  if (!(l.ambient == Color{0, 0, 0})) j["ambient"] = to_json(l.ambient);
+  if (l.type != LightType::directional) {
+    j["position"] = to_json(l.position);
+    j["attenuation"] = {{"constant", tidy_number(l.attenuation.constant)},
+                        {"linear", tidy_number(l.attenuation.linear)},
+                        {"quadratic", tidy_number(l.attenuation.quadratic)}};
+    if (l.attenuation.range > 0) j["attenuation"]["range"] = tidy_number(l.attenuation.range);
+  }
+  if (l.type != LightType::point) j["direction"] = to_json(l.direction);
+  if (l.type == LightType::spot) {
+    auto degrees = [](float cosine) {
+      return tidy_number(float(std::acos(double(cosine)) * 180 / std::numbers::pi));
+    };
+    j["cutoff_deg"] = degrees(l.cos_cutoff);
+    if (l.spot_falloff == SpotFalloff::blend)
+      j["inner_cutoff_deg"] = degrees(l.cos_inner);
+    else
+      j["exponent"] = tidy_number(l.spot_exponent);
+  }
+  return j;
+}
+
+// The file camera options choose, if any: by name, else by index, else the first.
+Result<const ModelCamera*> chosen_camera(std::span<const ModelCamera> cameras,
+                                         const std::filesystem::path& model,
+                                         const ModelSceneOptions& options) {
+  if (options.camera_source == ModelCameraSource::framed) return nullptr;
+  if (options.camera.empty()) return cameras.empty() ? nullptr : &cameras[0];
+  for (const ModelCamera& c : cameras)
+    if (c.name == options.camera) return &c;
+  std::size_t index = 0;
+  auto [end, ec] =
+      std::from_chars(options.camera.data(), options.camera.data() + options.camera.size(), index);
+  if (ec == std::errc() && end == options.camera.data() + options.camera.size() &&
+      index < cameras.size())
+    return &cameras[index];
+  std::string names;
+  for (const ModelCamera& c : cameras) names += (names.empty() ? "" : ", ") + c.name;
+  return Error{model.string() + ": has no camera \"" + options.camera + "\" (" +
+               (cameras.empty() ? std::string("it has none") : "it has " + names) + ")"};
+}
+
+// The file's camera as a scene camera: its eye, its -z as the view direction, its +y up; an
+// infinite far plane ends past the model's bounds.
+Camera camera_from_file(const ModelCamera& c, const TriangleMesh& mesh) {
+  const Mat4& m = c.world_from_camera;
+  Vec4 eye = transform_point(m, {0, 0, 0});
+  Vec4 forward = m * Vec4{0, 0, -1, 0}, up = m * Vec4{0, 1, 0, 0};
+  Camera camera;
+  camera.eye = {eye.x, eye.y, eye.z};
+  const Vec3 ahead = normalize_or_zero(Vec3{forward.x, forward.y, forward.z});
+  camera.up = normalize_or_zero(Vec3{up.x, up.y, up.z});
+  Bounds bounds = bounds_of(mesh);
+  const Vec3 centre = 0.5f * (bounds.min + bounds.max);
+  const float radius = 0.5f * length(bounds.max - bounds.min);
+  camera.target = camera.eye + std::max(dot(centre - camera.eye, ahead), radius) * ahead;
+  camera.fov_y_deg = c.fov_y_deg;
+  camera.near = c.near;
+  camera.far = c.far.value_or(std::max(2 * (length(centre - camera.eye) + radius), 2 * c.near));
+  return camera;
+}
+
+}  // namespace
+
 Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
                                         const std::filesystem::path& model,
-                                        const ModelSceneOptions& options) {
+                                        const ModelSceneOptions& options,
+                                        const ModelPlacements& placed) {
   if (mesh.triangle_count() == 0)
     return Error{model.string() + ": has no triangles, so there is nothing to render"};
   Bounds bounds = bounds_of(mesh);
@@ -225,7 +297,14 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
     turned_mesh = mesh;
     transform_mesh(turned_mesh, world_from_object(turn));
   }
-  Camera camera = frame_camera(turned ? turned_mesh : mesh, options.view, aspect);
+  auto file_camera = chosen_camera(placed.cameras, model, options);
+  if (!file_camera) return file_camera.error();
+  if (file_camera.value() && file_camera.value()->projection != ProjectionKind::perspective)
+    return Error{model.string() + " " + file_camera.value()->pointer +
+                 ": an orthographic camera, which phong does not draw yet (give --view)"};
+  Camera camera = file_camera.value()
+                      ? camera_from_file(*file_camera.value(), mesh)
+                      : frame_camera(turned ? turned_mesh : mesh, options.view, aspect);
   Vec3 back = normalize_or_zero(camera.eye - camera.target);
   Vec3 right = normalize_or_zero(cross(-back, camera.up));
   Vec3 up = cross(right, -back);
@@ -241,6 +320,9 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
       {"near", tidy_number(camera.near)}, {"far", tidy_number(camera.far)}};
   scene["shading"] = "phong";
   scene["lighting"] = {{"profile", "notes"}, {"global_ambient", to_json(Color{0.1f, 0.1f, 0.1f})}};
+  if (std::any_of(mesh.materials.begin(), mesh.materials.end(),
+                  [](const MeshMaterial& m) { return m.sides == Sides::two; }))
+    scene["lighting"]["two_sided"] = true;
   bool own_materials = !mesh.materials.empty();
   if (!own_materials) {
     scene["materials"] = {{"model",
@@ -250,7 +332,9 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
                             {"shininess", 32}}}};
   }
   Json lights = Json::array();
-  for (const RigLight& l : kRig) {
+  for (const ModelLight& l : placed.lights) lights.push_back(light_json(l.light));
+  for (const RigLight& l :
+       placed.lights.empty() ? std::span<const RigLight>(kRig) : std::span<const RigLight>()) {
     Vec3 from =
         normalize_or_zero(l.from_camera.x * right + l.from_camera.y * up + l.from_camera.z * back);
     lights.push_back({{"type", "directional"},
@@ -273,7 +357,8 @@ Result<std::string> scene_text_for_model(const std::filesystem::path& model,
     return Error{model.string() + ": not a model phong reads (it reads " + kModelExtensions + ")"};
   auto loaded = load_mesh(model, limits);
   if (!loaded) return loaded.error();
-  return scene_text_for_mesh(loaded.value().mesh, model, options);
+  const LoadedMesh& m = loaded.value();
+  return scene_text_for_mesh(m.mesh, model, options, {m.cameras, m.lights});
 }
 
 namespace {

@@ -32,7 +32,8 @@ Result<SceneSource> open_scene_source(const std::filesystem::path& path,
   } else if (is_model_path(path)) {
     auto model_mesh = source.models->read(path, mesh_limits);
     if (!model_mesh) return model_mesh.error();
-    auto text = scene_text_for_mesh(model_mesh.value()->mesh, path, model_options);
+    const LoadedMesh& model = *model_mesh.value();
+    auto text = scene_text_for_mesh(model.mesh, path, model_options, {model.cameras, model.lights});
     if (!text) return text.error();
     source.kind = SceneSource::Kind::model;
     source.text = std::move(text).value();

@@ -33,6 +33,7 @@ float cos_deg(float degrees) {
 std::optional<std::string> find_attenuation_problem(const Attenuation& k) {
   if (k.constant == 0 && k.linear == 0 && k.quadratic == 0)
     return "constant, linear and quadratic are all 0, so S = 1/0";
+  if (!(k.range >= 0) || !std::isfinite(k.range)) return "range is not a distance >= 0";
   return std::nullopt;
 }
 
@@ -42,6 +43,9 @@ std::optional<std::string> find_light_problem(const Light& light) {
       return "attenuation: " + *problem;
   if (light.type != LightType::point && !(std::abs(length(light.direction) - 1) < 1e-4f))
     return "direction is not a unit vector";
+  if (light.type == LightType::spot && light.spot_falloff == SpotFalloff::blend &&
+      !(light.cos_cutoff >= 0 && light.cos_inner > light.cos_cutoff && light.cos_inner <= 1))
+    return "a blended cone needs 0 <= inner cone < cutoff <= 90 degrees";
   return std::nullopt;
 }
 

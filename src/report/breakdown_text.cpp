@@ -58,7 +58,10 @@ std::string describe_light(const Light& light) {
     case LightType::point: return "point at " + f(light.position);
     case LightType::spot:
       return "spot at " + f(light.position) + ", axis s = " + f(light.direction) +
-             ", cos(cutoff) = " + f(light.cos_cutoff) + ", exponent c = " + f(light.spot_exponent);
+             ", cos(cutoff) = " + f(light.cos_cutoff) +
+             (light.spot_falloff == SpotFalloff::blend
+                  ? ", cos(inner) = " + f(light.cos_inner)
+                  : ", exponent c = " + f(light.spot_exponent));
   }
   return "?";
 }
@@ -93,13 +96,20 @@ std::string breakdown_text(const LightingBreakdown& b, std::span<const Light> li
     const LightContribution& c = b.lights[i];
     append(out, "\nlight %zu: %s\n", i, describe_light(lights[i]).c_str());
     if (std::isfinite(c.d))
-      append(out, "  l = %s, d = %s, S = 1/(kc + kl d + kq d^2) = %s\n", f(c.l).c_str(),
-             f(c.d).c_str(), f(c.S).c_str());
+      append(out, "  l = %s, d = %s, S = 1/(kc + kl d + kq d^2)%s = %s\n", f(c.l).c_str(),
+             f(c.d).c_str(),
+             lights[i].attenuation.range > 0
+                 ? (" * max(0, 1 - (d/" + f(lights[i].attenuation.range) + ")^4)").c_str()
+                 : "",
+             f(c.S).c_str());
     else
       append(out, "  l = %s, at infinity: S = 1\n", f(c.l).c_str());
     append(out, "  SP = %s%s, A = %s\n", f(c.SP).c_str(),
            lights[i].type == LightType::spot && lights[i].cos_cutoff > -1
-               ? (c.SP == 0 ? " (outside the cone)" : " = (-l.s)^c")
+               ? (c.SP == 0 ? " (outside the cone)"
+                  : lights[i].spot_falloff == SpotFalloff::blend
+                      ? " = clamp((-l.s - cos(cutoff)) / (cos(inner) - cos(cutoff)), 0, 1)^2"
+                      : " = (-l.s)^c")
                : " (not a spot)",
            f(c.A).c_str());
     append(out, "  l.n = %s%s\n", f(c.n_dot_l).c_str(),

@@ -176,6 +176,7 @@ Light read_light(ObjectReader& r) {
       a.constant = float(kr.number("constant", kNonNegative).value_or(a.constant));
       a.linear = float(kr.number("linear", kNonNegative).value_or(a.linear));
       a.quadratic = float(kr.number("quadratic", kNonNegative).value_or(a.quadratic));
+      a.range = float(kr.number("range", {0, 3.4e38, true}).value_or(a.range));
       if (auto problem = find_attenuation_problem(a)) kr.fail_here(*problem);
       kr.finish();
     }
@@ -200,9 +201,19 @@ Light read_light(ObjectReader& r) {
       light.cos_cutoff = cos_deg(float(*cutoff));
     }
     light.spot_exponent = float(r.number("exponent", {0, 128}).value_or(0));
+    if (auto inner = r.number("inner_cutoff_deg", {0, 90})) {
+      if (r.has("exponent"))
+        r.fail("inner_cutoff_deg", "and exponent are two falloffs of a cone: give one of them");
+      if (!(light.cos_cutoff >= 0 && cos_deg(float(*inner)) > light.cos_cutoff))
+        r.fail("inner_cutoff_deg", json_detail::format_number(*inner) +
+                                       " is not less than the cutoff_deg (at most 90)");
+      light.spot_falloff = SpotFalloff::blend;
+      light.cos_inner = cos_deg(float(*inner));
+    }
   } else {
     r.ignore("cutoff_deg", "only a spot light has a cone");
     r.ignore("exponent", "only a spot light has a cone");
+    r.ignore("inner_cutoff_deg", "only a spot light has a cone");
   }
   r.finish();
   return light;

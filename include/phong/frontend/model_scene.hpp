@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -36,8 +37,14 @@ Vec3 rotation_to_y_up(UpAxis up);
 bool is_model_path(const std::filesystem::path& path);
 inline constexpr const char* kModelExtensions = ".obj, .ply, .stl, .gltf, .glb";
 
+// Where the made scene's camera comes from when the model file places cameras (glTF): the
+// file's (the first, or the one `camera` names), or framed from `view` as for any model.
+enum class ModelCameraSource { file_if_any, framed };
+
 struct ModelSceneOptions {
   ViewPreset view = ViewPreset::three_quarter;
+  ModelCameraSource camera_source = ModelCameraSource::file_if_any;
+  std::string camera;  // a file camera's name or index (--camera); empty: the first
   UpAxis up = UpAxis::plus_y;
   int width = 1024, height = 768;  // the framing depends on the aspect ratio
   // The mesh path is written relative to this folder (where the scene file will be saved);
@@ -51,9 +58,17 @@ Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, flo
 
 // The scene as scene-file text (docs/scene-format.md): what --save-scene writes and what the
 // other functions parse. An empty mesh, or one with no extent, is an Error naming the file.
+// What a model file places besides its mesh (glTF's cameras and lights, and its materials'
+// sides): with lights, the made scene has them instead of the rig; a double-sided material
+// makes the lighting two-sided.
+struct ModelPlacements {
+  std::span<const ModelCamera> cameras;
+  std::span<const ModelLight> lights;
+};
 Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
                                         const std::filesystem::path& model,
-                                        const ModelSceneOptions& options = {});
+                                        const ModelSceneOptions& options = {},
+                                        const ModelPlacements& placed = {});
 Result<std::string> scene_text_for_model(const std::filesystem::path& model,
                                          const ModelSceneOptions& options = {},
                                          const MeshLimits& limits = {});

@@ -1,7 +1,7 @@
 // What every front end reads as a scene, whatever it was given: a scene file, a model file
-// (.obj, .ply, .stl) for which a scene is made (model_scene.hpp), or the built-in scene, as
-// scene-file text ready for --set edits. The command line, the Python module and the page call
-// these, so `phong render bunny.obj` and `phong.render("bunny.obj")` make the same scene.
+// (.obj, .ply, .stl, .gltf, .glb) for which a scene is made (model_scene.hpp), or the built-in
+// scene, as scene-file text ready for --set edits. The command line, the Python module and the page
+// call these, so `phong render bunny.obj` and `phong.render("bunny.obj")` make the same scene.
 #pragma once
 
 #include "phong/frontend/model_scene.hpp"

@@ -165,6 +165,15 @@ template <class F = float>
   // of at most 90 degrees holds no negative cosine (-0 stays -0 either way): no clamp.
   // Lanes all outside the cone skip the power (fast_pow's is several times the squarings').
   if (!any(inside)) return F(0);
+  if (light.spot_falloff == SpotFalloff::blend) {
+    // KHR_lights_punctual's recommended blend: (cos_phi - cos psi) / (cos_inner - cos psi),
+    // clamped to [0, 1], squared. The scene reader and the glTF loader keep cos_inner above
+    // cos psi, so the scale is finite.
+    const float scale = 1 / (light.cos_inner - light.cos_cutoff);
+    F t = (cos_phi - F(light.cos_cutoff)) * F(scale);
+    t = select(t > F(1), F(1), select(t < F(0), F(0), t));
+    return select(inside, t * t, F(0));
+  }
   F base = light.cos_cutoff >= 0 ? cos_phi : select(cos_phi < F(0), F(0), cos_phi);
   F powered = power<F>(base, light.spot_exponent);
   return select(inside, powered, F(0));
@@ -178,11 +187,19 @@ template <class F = float>
   return spot_factor_of_cosine<F>(light, -dot(l, broadcast<F>(light.direction)), edge);
 }
 
+// S = 1 / (kc + kl d + kq d^2), and with a range, times clamp(1 - (d / range)^4, 0, 1).
 template <class F = float>
 inline F distance_attenuation(const Attenuation& k, std::type_identity_t<F> d) {
   F denominator = F(k.constant) + F(k.linear) * d + F(k.quadratic) * d * d;
-  return F(1) / select(denominator < F(kMinAttenuationDenominator), F(kMinAttenuationDenominator),
-                       denominator);
+  F S = F(1) / select(denominator < F(kMinAttenuationDenominator), F(kMinAttenuationDenominator),
+                      denominator);
+  if (k.range > 0) {
+    const F ratio = d * F(1 / k.range);
+    const F ratio_squared = ratio * ratio;
+    const F window = F(1) - ratio_squared * ratio_squared;  // at most 1: no upper clamp
+    S *= select(window < F(0), F(0), window);
+  }
+  return S;
 }
 
 // How much of a contribution to compute. `full` fills every field for the breakdown; `terms`
@@ -230,8 +247,8 @@ template <Detail kDetail = Detail::full, class F>
     }
     // Constant attenuation (OpenGL's default) is the same in every lane: no division per lane.
     const Attenuation& k = light.attenuation;
-    c.S = k.linear == 0 && k.quadratic == 0 ? F(distance_attenuation(k, 0.0f))
-                                            : distance_attenuation<F>(k, c.d);
+    c.S = k.linear == 0 && k.quadratic == 0 && k.range == 0 ? F(distance_attenuation(k, 0.0f))
+                                                            : distance_attenuation<F>(k, c.d);
   }
   c.SP = spot_factor_of_cosine<F>(light, cos_phi, o.cone_edge);
   c.A = o.spot_on_ambient == SpotOnAmbient::yes ? c.SP : F(1);
