@@ -9,7 +9,7 @@ out=${1:?usage: fuzz/gather-seeds.sh OUT}
 repo=$(cd "$(dirname "$0")/.." && pwd)
 assimp=/usr/share/assimp/models
 rm -rf "$out"
-for t in obj mtl ply_ascii ply_binary_little_endian ply_binary_big_endian stl scene png texture vector image_size; do
+for t in obj mtl ply_ascii ply_binary_little_endian ply_binary_big_endian stl gltf glb scene png texture vector image_size; do
   mkdir -p "$out/$t"
 done
 
@@ -24,6 +24,8 @@ while IFS= read -r -d '' f; do
     *.mtl) cp "$f" "$out/mtl/$name" ;;
     *.stl) cp "$f" "$out/stl/$name" ;;
     *.json) cp "$f" "$out/scene/$name" ;;
+    *.gltf) cp "$f" "$out/gltf/$name" ;;
+    *.glb) tail -c +13 "$f" > "$out/glb/$name" ;;  # the target writes the 12-byte header
     *.png) cp "$f" "$out/png/$name"; cp "$f" "$out/texture/$name" ;;
     *.jpg | *.jpeg) cp "$f" "$out/texture/$name" ;;
     *.ply)
@@ -33,6 +35,6 @@ while IFS= read -r -d '' f; do
       esac ;;
   esac
 done < <(find "${sources[@]}" -type f \( \( -size -257k \( -iname '*.obj' -o -iname '*.mtl' -o \
-           -iname '*.stl' -o -iname '*.json' -o -iname '*.ply' \) \) -o \( -size -65k \( -iname '*.png' -o -iname '*.jpg' -o -iname '*.jpeg' \) \) \) -print0)
+           -iname '*.stl' -o -iname '*.json' -o -iname '*.ply' -o -iname '*.gltf' -o -iname '*.glb' \) \) -o \( -size -65k \( -iname '*.png' -o -iname '*.jpg' -o -iname '*.jpeg' \) \) \) -print0)
 
 for t in "$out"/*; do printf '%s: %s seeds\n' "$(basename "$t")" "$(ls "$t" | wc -l)"; done

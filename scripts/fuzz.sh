@@ -14,7 +14,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-45}
 [ $# -gt 0 ] && shift
-all_targets=(obj mtl ply_ascii ply_binary_little_endian ply_binary_big_endian stl scene png texture vector image_size)
+all_targets=(obj mtl ply_ascii ply_binary_little_endian ply_binary_big_endian stl gltf glb scene png texture vector image_size)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${all_targets[@]}")
 
@@ -31,7 +31,7 @@ fuzz/gather-seeds.sh "$seeds" > /dev/null
 symbolizer=/usr/lib/llvm-14/bin/llvm-symbolizer
 [ -x "$symbolizer" ] && export ASAN_SYMBOLIZER_PATH=$symbolizer
 
-dict_of() { case "$1" in ply_*) echo ply ;; *) echo "$1" ;; esac; }
+dict_of() { case "$1" in ply_*) echo ply ;; glb) echo gltf ;; *) echo "$1" ;; esac; }
 max_len_of() {
   case "$1" in
     vector) echo 256 ;; image_size) echo 64 ;; mtl | scene) echo 16384 ;; *) echo 65536 ;;

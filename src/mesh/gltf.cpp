@@ -93,6 +93,9 @@ class AssetReader {
     check_tree();
     walk(roots);
     finish_mesh();
+    if (out_.mesh.triangles.empty())
+      throw InputError(doc_.name + ": its scene has no triangles to draw" +
+                       (out_.warnings.empty() ? std::string() : " (" + out_.warnings[0] + ")"));
   }
 
  private:
@@ -101,7 +104,12 @@ class AssetReader {
   LoadedMesh& out_;
   gltf_detail::MaterialMapper materials_;
   std::vector<std::optional<std::vector<Piece>>> meshes_;  // each mesh read once, on first use
-  std::vector<std::pair<Piece*, Mat4>> instances_;
+  struct Instance {
+    Piece* piece;
+    Mat4 world_from_mesh;
+    std::string pointer;  // the node's
+  };
+  std::vector<Instance> instances_;
   std::size_t triangles_ = 0, vertices_ = 0;
 
   std::size_t max_vertices() const { return limits_.max_triangles * 3; }
@@ -235,7 +243,7 @@ class AssetReader {
       if (triangles_ > limits_.max_triangles || vertices_ > max_vertices())
         doc_.fail(pointer, "the scene's instances have more than the limit of " +
                                std::to_string(limits_.max_triangles) + " triangles");
-      instances_.emplace_back(&piece, world);
+      instances_.push_back({&piece, world, pointer});
     }
   }
 
@@ -323,10 +331,17 @@ class AssetReader {
     if (attributes.contains("NORMAL")) {
       auto normals = attribute(attributes, attributes_pointer, "NORMAL", {3}, n);
       mesh.normals.resize(n);
-      for (std::size_t i = 0; i < n; ++i) {
-        Vec3 v{normals.values[3 * i], normals.values[3 * i + 1], normals.values[3 * i + 2]};
-        float len = length(v);
-        mesh.normals[i] = len > 0 ? v / len : Vec3{};
+      for (std::size_t i = 0; i < n && !mesh.normals.empty(); ++i) {
+        const Vec3 v{normals.values[3 * i], normals.values[3 * i + 1], normals.values[3 * i + 2]};
+        mesh.normals[i] = normalize_or_zero(v);
+        if (!(length(mesh.normals[i]) > 0.5f)) {
+          // A normal of no direction (or one whose square overflows): the primitive is drawn
+          // as if it had none, flat, rather than with one vertex unlit.
+          doc_.warn(child_pointer(attributes_pointer, "NORMAL"),
+                    "element " + std::to_string(i) +
+                        " has no direction; the primitive is drawn with flat normals");
+          mesh.normals.clear();
+        }
       }
     }
     if (attributes.contains("TEXCOORD_0")) {
@@ -340,8 +355,12 @@ class AssetReader {
       auto colors = attribute(attributes, attributes_pointer, "COLOR_0", {3, 4}, n);
       mesh.colors.resize(n);
       const std::size_t k = std::size_t(colors.components);
-      for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t i = 0; i < n; ++i) {
         mesh.colors[i] = {colors.values[k * i], colors.values[k * i + 1], colors.values[k * i + 2]};
+        if (mesh.colors[i].r < 0 || mesh.colors[i].g < 0 || mesh.colors[i].b < 0)
+          doc_.fail(child_pointer(attributes_pointer, "COLOR_0"),
+                    "element " + std::to_string(i) + " has a negative channel");
+      }
       piece.has_colors = true;
     }
     if (primitive.contains("material"))
@@ -374,13 +393,15 @@ class AssetReader {
   }
 
   // Section 3.7.2.1: without normals, a primitive is flat-shaded: each triangle gets its own
-  // corners with its face normal.
+  // corners with its face normal. A triangle of no area (no normal) covers nothing and is left
+  // out.
   static void make_flat(TriangleMesh& mesh) {
     TriangleMesh flat;
     flat.positions.reserve(mesh.triangles.size() * 3);
     for (const auto& tri : mesh.triangles) {
       const Vec3 n = normalize_or_zero(cross(mesh.positions[tri[1]] - mesh.positions[tri[0]],
                                              mesh.positions[tri[2]] - mesh.positions[tri[0]]));
+      if (!(length(n) > 0.5f)) continue;
       const std::uint32_t first = std::uint32_t(flat.positions.size());
       for (std::uint32_t v : tri) {
         append_vertex(mesh, v, flat);
@@ -465,15 +486,25 @@ class AssetReader {
   void finish_mesh() {
     TriangleMesh& mesh = out_.mesh;
     const bool any_uvs = std::any_of(instances_.begin(), instances_.end(),
-                                     [](const auto& i) { return !i.first->mesh.uvs.empty(); });
+                                     [](const Instance& i) { return !i.piece->mesh.uvs.empty(); });
     const bool any_colors = std::any_of(instances_.begin(), instances_.end(),
-                                        [](const auto& i) { return i.first->has_colors; });
+                                        [](const Instance& i) { return i.piece->has_colors; });
     mesh.positions.reserve(vertices_);
     mesh.normals.reserve(vertices_);
     mesh.triangles.reserve(triangles_);
-    for (auto& [piece, world] : instances_) {
+    for (auto& [piece, world, pointer] : instances_) {
+      const float volume = determinant(upper_left(world));
+      if (!(std::abs(volume) > 0) || !std::isfinite(volume)) {
+        doc_.warn(pointer, "its transform flattens or breaks its mesh, which is not drawn");
+        continue;
+      }
       TriangleMesh placed = piece->mesh;
       transform_mesh(placed, world);
+      for (const Vec3& p : placed.positions)
+        if (!all_finite(p)) doc_.fail(pointer, "its transform takes a vertex to infinity");
+      for (const Vec3& n : placed.normals)
+        if (!all_finite(n) || !(length(n) > 0.5f))
+          doc_.fail(pointer, "its transform leaves a normal with no direction");
       const std::uint32_t material = materials_.slot_of(piece->material, out_.mesh.materials);
       const Color base = out_.mesh.materials[material].material.diffuse;
       const std::uint32_t first = std::uint32_t(mesh.positions.size());

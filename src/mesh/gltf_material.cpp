@@ -43,6 +43,29 @@ using json_detail::child_pointer;
 
 Color color_of(const std::vector<double>& v) { return {float(v[0]), float(v[1]), float(v[2])}; }
 
+// The spec's factor ranges, checked rather than clamped (a value outside is a broken file).
+double factor_of(const Document& doc, const Json& object, const std::string& pointer,
+                 std::string_view key, double fallback, double max = 1) {
+  const double x = number_of(doc, object, pointer, key, fallback);
+  if (!(x >= 0 && x <= max))
+    doc.fail(child_pointer(pointer, key), json_detail::format_number(x) + " is outside [0, " +
+                                              json_detail::format_number(max) + "]");
+  return x;
+}
+
+std::vector<double> factors_of(const Document& doc, const Json& object, const std::string& pointer,
+                               std::string_view key, std::vector<double> fallback, double max = 1) {
+  std::vector<double> v = numbers_of(doc, object, pointer, key, fallback.size(), fallback);
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!(v[i] >= 0 && v[i] <= max))
+      doc.fail(child_pointer(child_pointer(pointer, key), i),
+               json_detail::format_number(v[i]) + " is outside [0, " +
+                   json_detail::format_number(max) + "]");
+  return v;
+}
+
+constexpr double kUnbounded = 3.4e38;
+
 // Section 3.8.3 (the GL enums).
 TextureWrap wrap_of(const Document& doc, const Json& sampler, const std::string& pointer,
                     std::string_view key) {
@@ -152,28 +175,28 @@ MeshMaterial MaterialMapper::read_material(std::size_t index) {
   const std::string ep = child_pointer(mp, "extensions");
   if (!p.is_null()) {
     if (!p.is_object()) doc_.fail(pp, "expected an object");
-    const std::vector<double> base = numbers_of(doc_, p, pp, "baseColorFactor", 4, {1, 1, 1, 1});
+    const std::vector<double> base = factors_of(doc_, p, pp, "baseColorFactor", {1, 1, 1, 1});
     pbr.base_color = color_of(base);
-    pbr.metallic = float(number_of(doc_, p, pp, "metallicFactor", 1));
-    pbr.roughness = float(number_of(doc_, p, pp, "roughnessFactor", 1));
+    pbr.metallic = float(factor_of(doc_, p, pp, "metallicFactor", 1));
+    pbr.roughness = float(factor_of(doc_, p, pp, "roughnessFactor", 1));
     out.maps.diffuse =
         read_texture(member(p, "baseColorTexture"), child_pointer(pp, "baseColorTexture"));
     if (p.contains("metallicRoughnessTexture"))
       doc_.warn(child_pointer(pp, "metallicRoughnessTexture"),
                 "is not sampled: the metallic and roughness factors hold everywhere");
   }
-  pbr.emissive = color_of(numbers_of(doc_, m, mp, "emissiveFactor", 3, {0, 0, 0}));
+  pbr.emissive = color_of(factors_of(doc_, m, mp, "emissiveFactor", {0, 0, 0}));
   const Json& strength = member(extensions, "KHR_materials_emissive_strength");
   if (strength.is_object())
     pbr.emissive_strength =
-        float(number_of(doc_, strength, child_pointer(ep, "KHR_materials_emissive_strength"),
-                        "emissiveStrength", 1));
+        float(factor_of(doc_, strength, child_pointer(ep, "KHR_materials_emissive_strength"),
+                        "emissiveStrength", 1, kUnbounded));
   const Json& specular = member(extensions, "KHR_materials_specular");
   if (specular.is_object()) {
     const std::string sp = child_pointer(ep, "KHR_materials_specular");
-    pbr.specular_factor = float(number_of(doc_, specular, sp, "specularFactor", 1));
+    pbr.specular_factor = float(factor_of(doc_, specular, sp, "specularFactor", 1));
     pbr.specular_color =
-        color_of(numbers_of(doc_, specular, sp, "specularColorFactor", 3, {1, 1, 1}));
+        color_of(factors_of(doc_, specular, sp, "specularColorFactor", {1, 1, 1}, kUnbounded));
     if (specular.contains("specularTexture") || specular.contains("specularColorTexture"))
       doc_.warn(sp, "specular textures are not sampled: the factors hold everywhere");
   }
