@@ -15,7 +15,7 @@ float shininess_from_roughness(float roughness) {
   const float alpha = roughness * roughness;
   const float alpha_squared = alpha * alpha;
   if (!(alpha_squared > 2 / (kMaxPbrShininess + 2))) return kMaxPbrShininess;
-  return std::max(2 / alpha_squared - 2, 0.0f);
+  return std::max(2 / alpha_squared - 2, kMinPbrShininess);
 }
 
 Material phong_material_from_pbr(const PbrMaterial& pbr) {

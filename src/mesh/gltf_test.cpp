@@ -284,7 +284,7 @@ TEST(GltfMaterials, MapMetallicRoughnessToThePhongTerms) {
   EXPECT_EQ(m.diffuse, (Color{0, 0, 0}));
   EXPECT_FLOAT_EQ(m.specular.g, 0.25f * 38 / 8);
   EXPECT_EQ(shininess_from_roughness(0), kMaxPbrShininess);
-  EXPECT_EQ(shininess_from_roughness(1), 0);
+  EXPECT_EQ(shininess_from_roughness(1), kMinPbrShininess);  // 2 / 1 - 2 = 0, floored
 }
 
 TEST(GltfFiles, BinaryAndEmbeddedBoxesLoadTheSame) {

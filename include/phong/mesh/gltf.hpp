@@ -21,9 +21,13 @@ struct PbrMaterial {
 };
 
 // The Blinn-Phong exponent of a roughness: with alpha = roughness^2, n = 2 / alpha^2 - 2 (the
-// exponent whose lobe has the Beckmann distribution's width), at most kMaxPbrShininess (a
-// roughness of 0 would be infinite).
+// exponent whose lobe has the Beckmann distribution's width), within [kMinPbrShininess,
+// kMaxPbrShininess]. At most 4096: a roughness of 0 would be infinite. At least 8: the
+// equation's specular term has no l.n factor, so a wide lobe ends in a hard edge where l.n
+// reaches 0 (n = 0 at roughness 1 lit the whole lit side with F0, a disc with a sharp rim on
+// docs/images/gltf-pbr-grid.png); (h.n)^8 is down to 6% of its peak there.
 inline constexpr float kMaxPbrShininess = 4096;
+inline constexpr float kMinPbrShininess = 8;
 float shininess_from_roughness(float roughness);
 
 // rho_d = rho_a = base colour (1 - metallic); rho_s = F0 (n + 8) / 8 with
