@@ -36,6 +36,7 @@ add_executable(phong_gltf_cli_tests gltf_cli_test.cpp)
 target_link_libraries(phong_gltf_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(phong_gltf_cli_tests PRIVATE
   PHONG_EXE="$<TARGET_FILE:phong>"
+  PHONG_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   PHONG_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
   PHONG_ASSIMP_MODELS="${PHONG_ASSIMP_MODELS}")
 add_dependencies(phong_gltf_cli_tests phong)

@@ -226,5 +226,44 @@ TEST(GltfFiles, LooksThroughTheFilesCameraUnlessAViewIsGiven) {
   EXPECT_EQ(both.exit_code, 2);
 }
 
+// A model's own materials are in the scene made for it, by name: --set reaches them (here the
+// ambient reflectance, which the global ambient term shows directly).
+TEST(ModelMaterials, SetReachesAModelsOwnMaterialsByName) {
+  struct Case {
+    std::string model, material;
+    int x, y;
+  };
+  const Case cases[] = {
+      {kGltf + "/BoxTextured-glTF-Binary/BoxTextured.glb", "Texture", 80, 60},
+      {std::string(PHONG_EXAMPLES_DIR) + "/two-materials.obj", "brick", 80, 60},
+  };
+  for (const Case& c : cases) {
+    auto before = run_phong("explain " + c.model + " " + std::to_string(c.x) + " " +
+                            std::to_string(c.y) + " --size 160x120 --json");
+    ASSERT_EQ(before.exit_code, 0) << before.err;
+    const Json b = Json::parse(before.out);
+    ASSERT_EQ(b["material"], c.material) << c.model;
+    auto after = run_phong("explain " + c.model + " " + std::to_string(c.x) + " " +
+                           std::to_string(c.y) + " --size 160x120 --json --set '/materials/" +
+                           c.material + "/ambient=[0.5,0.25,0.125]'");
+    ASSERT_EQ(after.exit_code, 0) << after.err;
+    const Json a = Json::parse(after.out);
+    const Json save = Json::parse(run_phong("validate " + c.model + " --save-scene " +
+                                            ::testing::TempDir() + "model_materials.json")
+                                              .exit_code == 0
+                                      ? read_all(::testing::TempDir() + "model_materials.json")
+                                      : std::string("{}"));
+    const Json& original = save["materials"][c.material]["ambient"];
+    ASSERT_TRUE(original.is_array()) << save.dump();
+    const double wanted[3] = {0.5, 0.25, 0.125};
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(
+          a["lighting"]["global_ambient"][k].get<double>(),
+          b["lighting"]["global_ambient"][k].get<double>() * wanted[k] / original[k].get<double>(),
+          1e-6)
+          << c.model << " channel " << k;
+  }
+}
+
 }  // namespace
 }  // namespace phong::test

@@ -179,7 +179,8 @@ TEST(CliModel, UsesTheModelsMtlMaterials) {
   EXPECT_GT(red, 1000);
   EXPECT_GT(blue, 500);
   RunResult v = run_phong("validate " + model);
-  EXPECT_NE(v.out.find("materials: 0"), std::string::npos) << v.out;  // none made up by the scene
+  // The model's own two, listed by name for --set; none made up by the scene.
+  EXPECT_NE(v.out.find("materials: 2"), std::string::npos) << v.out;
 }
 
 // A textured quad: an OBJ whose MTL's map_Kd names `image` with a Windows separator.
@@ -579,7 +580,7 @@ TEST(CliExamples, EveryExampleRendersFromAnyFolder) {
     if (e.is_directory()) continue;  // examples/python/ has its own tests
     std::string ext = e.path().extension().string();
     if (ext == ".mtl") continue;  // the materials of an example .obj, not a file to run
-    ASSERT_TRUE(ext == ".json" || ext == ".obj" || ext == ".ply" || ext == ".stl")
+    ASSERT_TRUE(ext == ".json" || ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".gltf")
         << e.path() << ": what runs it?";
     fs::path out = dir / (e.path().filename().string() + ".png");
     auto [code, said] = run_in(dir, "render -q " + e.path().string() +

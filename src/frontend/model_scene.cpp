@@ -324,7 +324,23 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
                   [](const MeshMaterial& m) { return m.sides == Sides::two; }))
     scene["lighting"]["two_sided"] = true;
   bool own_materials = !mesh.materials.empty();
-  if (!own_materials) {
+  if (own_materials) {
+    // The model's materials by name, as read: the world takes a scene material named as one
+    // of the model's in its place, so --set /materials/NAME/... and --vary edit them. A name
+    // the file gives twice is left out (an edit could not say which it means).
+    Json named = Json::object();
+    for (const MeshMaterial& m : mesh.materials) {
+      const auto same = [&](const MeshMaterial& other) { return other.name == m.name; };
+      if (std::count_if(mesh.materials.begin(), mesh.materials.end(), same) != 1) continue;
+      if (m.material.shininess > 1e4f) continue;  // past the scene format's range: kept as read
+      named[m.name] = {{"ambient", to_json(m.material.ambient)},
+                       {"diffuse", to_json(m.material.diffuse)},
+                       {"specular", to_json(m.material.specular)},
+                       {"emissive", to_json(m.material.emissive)},
+                       {"shininess", tidy_number(m.material.shininess)}};
+    }
+    if (!named.empty()) scene["materials"] = named;
+  } else {
     scene["materials"] = {{"model",
                            {{"ambient", to_json(Color{0.55f, 0.55f, 0.57f})},
                             {"diffuse", to_json(Color{0.7f, 0.7f, 0.72f})},

@@ -96,7 +96,11 @@ TEST(SceneForMesh, KeepsTheModelsOwnMaterials) {
   box.materials.push_back({"red", Material{}, std::nullopt});
   auto scene = scene_for_mesh(box, "box.obj");
   ASSERT_TRUE(scene);
-  EXPECT_TRUE(scene.value().materials.empty());
+  // Listed by name, as read, so that --set reaches them; the object still draws the file's.
+  ASSERT_EQ(scene.value().materials.size(), 1u);
+  EXPECT_EQ(scene.value().materials[0].name, "red");
+  EXPECT_EQ(scene.value().materials[0].material.diffuse, Material{}.diffuse);
+  EXPECT_EQ(scene.value().materials[0].material.ambient, Material{}.ambient);
   EXPECT_FALSE(scene.value().objects[0].material.has_value());
 }
 

@@ -213,8 +213,18 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
       mesh.triangle_materials.clear();
     } else if (!mesh.materials.empty()) {
       for (const MeshMaterial& m : mesh.materials) {
+        // A scene material of the same name replaces the file's colours, and its maps if it
+        // names any: the scene made for a model lists the model's materials so that --set
+        // reaches them.
+        const NamedMaterial* named = scene.find_material(m.name);
+        const bool named_maps =
+            named && (named->normal_map ||
+                      std::any_of(std::begin(kMapSlots), std::end(kMapSlots),
+                                  [&](MapSlot slot) { return bool(named->maps[slot]); }));
         materials.push_back(
-            {m.material, vc, read_maps(m.maps, m.normal_map, *textures, world.warnings)});
+            {named ? named->material : m.material, vc,
+             named_maps ? read_maps(named->maps, named->normal_map, *textures, world.warnings)
+                        : read_maps(m.maps, m.normal_map, *textures, world.warnings)});
         names.push_back(m.name);
       }
       if (materials.size() > 1) split_vertices_by_material(mesh);

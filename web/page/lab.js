@@ -1169,7 +1169,7 @@
   // replaces the images of the one before; images opened alone are added to them, for the
   // model drawn.
   async function openModelFiles(files) {
-    const models = files.filter((f) => /\.(obj|ply|stl)$/i.test(f.name));
+    const models = files.filter((f) => /\.(obj|ply|stl|gltf|glb)$/i.test(f.name));
     const images = files.filter((f) => imagePattern.test(f.name));
     if (!models.length && images.length && state.committed) {
       const problems = await addImages(images);
@@ -1179,7 +1179,7 @@
       setStatus(`Opened ${images.length} image(s)${warnings.length ? `, with ${warnings.length} warning(s), listed below` : ''}.`);
       return true;
     }
-    if (!models.length) { showError('Open an .obj (with its .mtl and images), .ply or .stl file.'); return false; }
+    if (!models.length) { showError('Open an .obj (with its .mtl and images), .ply, .stl, .gltf (with its .bin and images) or .glb file.'); return false; }
     const dir = module.modelDir();
     for (const f of files.filter((f) => !imagePattern.test(f.name))) {
       const name = f.name.replace(/[\/\\]/g, '_');
