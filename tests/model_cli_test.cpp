@@ -314,6 +314,27 @@ TEST(CliModel, SavedSceneRendersTheSameImage) {
   EXPECT_EQ(read_all((dir / "direct.png").string()), read_all((dir / "saved.png").string()));
 }
 
+TEST(CliModel, SavedOrthographicSceneRendersTheSameImage) {
+  fs::path dir = fresh_dir("save_ortho");
+  fs::path scene = dir / "bunny.json";
+  RunResult a = run_phong(std::string("render -q ") + PHONG_BUNNY_OBJ +
+                          " --size 160x120 --set '/camera/projection=\"orthographic\"' "
+                          "--set /camera/ortho_height=0.25 --save-scene " +
+                          scene.string() + " -o " + (dir / "direct.png").string());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  json saved = json::parse(read_all(scene.string()));
+  EXPECT_EQ(saved["camera"]["projection"], "orthographic");
+  EXPECT_EQ(saved["camera"]["ortho_height"], 0.25);
+  RunResult b = run_phong("render -q " + scene.string() + " -o " + (dir / "saved.png").string());
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(read_all((dir / "direct.png").string()), read_all((dir / "saved.png").string()));
+  // Not the perspective picture: the projection was applied.
+  RunResult c = run_phong(std::string("render -q ") + PHONG_BUNNY_OBJ + " --size 160x120 -o " +
+                          (dir / "perspective.png").string());
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_NE(read_all((dir / "direct.png").string()), read_all((dir / "perspective.png").string()));
+}
+
 TEST(CliModel, SavesASceneInTheWorkingFolderWithARelativeMeshPath) {
   fs::path dir = fresh_dir("save_here");
   fs::copy_file(PHONG_EXAMPLES_DIR "/two-materials.obj", dir / "cube.obj");

@@ -59,14 +59,29 @@ void apply_camera_argument(py::handle camera, Scene& scene) {
     if (!is_camera_key(key))
       throw InputError("camera: unknown key \"" + key + "\" (expected " + kCameraKeys + ")");
   }
+  Camera base = scene.camera;
   if (d.contains("projection")) {
-    std::string projection = py::str(d["projection"]).cast<std::string>();
-    if (projection == "orthographic")
+    std::string name = py::str(d["projection"]).cast<std::string>();
+    auto projection = parse_projection(name);
+    if (!projection)
+      throw InputError("camera: projection \"" + name + "\" is not perspective or orthographic");
+    // A camera made orthographic here needs its extent: the scene's perspective one says nothing
+    // about it.
+    const bool extent_given =
+        d.contains("ortho_height") || d.contains("K") || d.contains("fx") || d.contains("fy");
+    if (*projection == Projection::orthographic && base.projection != *projection && !extent_given)
       throw InputError(
-          "camera: projection \"orthographic\" is not supported: phong's rasterizer projects in "
-          "perspective only");
-    if (projection != "perspective")
-      throw InputError("camera: projection \"" + projection + "\" is not perspective");
+          "camera: projection \"orthographic\" needs its extent: ortho_height (world units the "
+          "image spans vertically) or K, fx, fy (pixels per world unit)");
+    base.projection = *projection;
+  }
+  if (d.contains("ortho_height")) {
+    if (base.projection != Projection::orthographic)
+      throw InputError("camera: ortho_height is for \"projection\": \"orthographic\"");
+    base.ortho_height = number_argument(d["ortho_height"], "ortho_height");
+    if (!(base.ortho_height > 0))
+      throw InputError("camera: ortho_height must be positive, got " +
+                       std::to_string(base.ortho_height));
   }
   const int width = scene.image.width, height = scene.image.height;
   for (const char* side : {"width", "height"})
@@ -88,7 +103,7 @@ void apply_camera_argument(py::handle camera, Scene& scene) {
         "camera: world_from_camera needs its convention named: \"opencv\" (x right, y down, z "
         "forward) or \"opengl\" (x right, y up, z backward)");
   }
-  PinholeCamera p = pinhole_of(scene.camera, width, height, axes);
+  PinholeCamera p = pinhole_of(base, width, height, axes);
   // K, fx, fy, cx, cy: each may be given, K and the numbers both (as with_camera returns them)
   // when they agree.
   if (d.contains("K")) {
@@ -106,18 +121,26 @@ void apply_camera_argument(py::handle camera, Scene& scene) {
       throw InputError(std::string("camera: ") + name + " and K disagree");
     *value = v;
   }
+  const float from_k = focal_length_of(base, height);  // ortho_height's, when given
+  if (d.contains("ortho_height") && std::abs(p.fy - from_k) > 1e-5f * from_k)
+    throw InputError("camera: ortho_height " + std::to_string(base.ortho_height) +
+                     " and fy disagree (fy = height / ortho_height)");
   if (d.contains("world_from_camera")) {
     auto u = matrix_argument(d["world_from_camera"], "world_from_camera", 4).unchecked<2>();
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) p.world_from_camera(r, c) = float(u(r, c));
   }
-  auto made = camera_of(p, width, height, scene.camera);
+  auto made = camera_of(p, width, height, base);
   if (!made) throw InputError("camera: " + made.error().message);
   scene.camera = made.value();
   if (d.contains("near")) scene.camera.near = number_argument(d["near"], "near");
   if (d.contains("far")) scene.camera.far = number_argument(d["far"], "far");
-  if (!(scene.camera.near > 0) || !(scene.camera.far > scene.camera.near))
-    throw InputError("camera: near and far must satisfy 0 < near < far");
+  // As a scene file has them: an orthographic view may start at the eye.
+  const bool orthographic = scene.camera.projection == Projection::orthographic;
+  if (!(orthographic ? scene.camera.near >= 0 : scene.camera.near > 0) ||
+      !(scene.camera.far > scene.camera.near))
+    throw InputError(orthographic ? "camera: near and far must satisfy 0 <= near < far"
+                                  : "camera: near and far must satisfy 0 < near < far");
 }
 
 py::dict camera_dict(const Camera& camera, int width, int height, CameraAxes axes) {
@@ -131,7 +154,8 @@ py::dict camera_dict(const Camera& camera, int width, int height, CameraAxes axe
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) pm(r, c) = p.world_from_camera(r, c);
   py::dict d;
-  d["projection"] = "perspective";
+  d["projection"] = name_of(camera.projection);
+  if (camera.projection == Projection::orthographic) d["ortho_height"] = camera.ortho_height;
   d["width"] = width;
   d["height"] = height;
   d["K"] = k;

@@ -12,7 +12,8 @@ namespace phong::python {
 namespace py = pybind11;
 
 inline constexpr const char* kCameraKeys =
-    "projection, K, fx, fy, cx, cy, world_from_camera, convention, near, far, width, height";
+    "projection, ortho_height, K, fx, fy, cx, cy, world_from_camera, convention, near, far, "
+    "width, height";
 
 // Replaces the scene's camera by camera (a dict with kCameraKeys) for the scene's image size;
 // what the dict does not give stays the scene's. InputError or TypeError/ValueError naming the

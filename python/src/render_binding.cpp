@@ -183,13 +183,16 @@ set       {JSON pointer: value}: changes scene values before the scene is read, 
 camera    a dict that replaces the scene's camera, as computer-vision tools write one:
           intrinsics "K" (3x3) or "fx", "fy", "cx", "cy" (pixels; the top-left pixel's centre
           is (0, 0)), a pose "world_from_camera" (4x4) with its "convention": "opencv" (x
-          right, y down, z forward) or "opengl" (x right, y up, z backward), "near", "far".
+          right, y down, z forward) or "opengl" (x right, y up, z backward), "near", "far",
+          "projection": "perspective" or "orthographic" (then "ortho_height", the world units
+          the image spans vertically, or K's fx = fy in pixels per world unit).
           What is not given is the scene's. phong's projection is centred with square
-          pixels: fx = fy, cx = (width - 1) / 2, cy = (height - 1) / 2; others, and
-          "projection": "orthographic", are an InputError.
+          pixels: fx = fy, cx = (width - 1) / 2, cy = (height - 1) / 2; others are an
+          InputError.
 with_camera  True: also return the camera used, as such a dict (K, fx, fy, cx, cy,
           world_from_camera in the given convention, OpenCV's by default, near, far, width,
-          height, projection): (image, camera), or (image, aovs, camera) with AOVs.
+          height, projection, ortho_height for an orthographic one): (image, camera), or
+          (image, aovs, camera) with AOVs.
 
 The frame renders with the GIL released; Ctrl-C stops it between tiles (KeyboardInterrupt). Raises phong.InputError for a bad scene or option,
 with the command line's message.)doc");

@@ -92,8 +92,8 @@ def test_cameras_the_projection_cannot_draw_are_refused():
     skewed[1, 1] *= 1.2
     with pytest.raises(phong.InputError, match="pixels are square"):
         phong.render(SCENE, camera={"K": skewed})
-    with pytest.raises(phong.InputError, match="orthographic.*perspective only"):
-        phong.render(SCENE, camera={"projection": "orthographic"})
+    with pytest.raises(phong.InputError, match="is not perspective or orthographic"):
+        phong.render(SCENE, camera={"projection": "fisheye"})
     with pytest.raises(phong.InputError, match="needs its convention named"):
         phong.render(SCENE, camera={"world_from_camera": np.eye(4)})
     with pytest.raises(phong.InputError, match="not orthonormal"):
@@ -105,3 +105,84 @@ def test_cameras_the_projection_cannot_draw_are_refused():
         phong.render(SCENE, camera={"K": np.eye(4)})
     with pytest.raises(phong.InputError, match="width 320 is not the image's"):
         phong.render(SCENE, camera={"width": 320})
+
+
+def orthographic_sphere(distance, projection="orthographic"):
+    """A sphere of radius 0.5 seen from `distance` along +z by a camera 2 units tall."""
+    return {"image": {"width": 120, "height": 100, "samples": 1},
+            "camera": {"eye": [0, 0, distance], "target": [0, 0, 0], "projection": projection,
+                       "ortho_height": 2, "fov_y_deg": 30, "near": 0.1,
+                       "far": distance + 5},
+            "lights": [{"type": "directional", "direction": [0, 0, -1]}],
+            "objects": [{"primitive": "sphere", "radius": 0.5, "segments": 256}]}
+
+
+def silhouette_radius(scene):
+    """The radius in pixels of a circle with the area the sphere covers (pixel centres counted:
+    an edge pixel is in as often as out)."""
+    _, aovs = phong.render(scene, aovs=["depth"])
+    covered = aovs["depth"] > 0
+    return np.sqrt(covered.sum() / np.pi)
+
+
+def test_an_orthographic_spheres_silhouette_keeps_its_radius_at_any_distance():
+    # 100 pixels for 2 units: a radius of 0.5 is 25 pixels, the same 2 or 40 units away. (Whole
+    # pixels counted: the circle's area is known to about its perimeter, 157 pixels, times the
+    # mean half-pixel error, so to a fraction of a pixel in the radius.)
+    radii = [silhouette_radius(orthographic_sphere(d)) for d in (2, 6, 40)]
+    np.testing.assert_allclose(radii, 25, atol=0.25)
+    assert max(radii) - min(radii) < 0.05, radii
+    # A perspective camera shrinks it with distance: what the test would see if the projection
+    # were not applied.
+    near, far = (silhouette_radius(orthographic_sphere(d, "perspective")) for d in (2, 6))
+    assert near > 2 * far
+
+
+def test_an_orthographic_depth_is_the_distance_along_the_view_axis():
+    scene = orthographic_sphere(6)
+    _, aovs = phong.render(dict(scene, image={"width": 120, "height": 100}), aovs=["depth"])
+    # The sphere's nearest point is 5.5 from the eye, at the image centre.
+    assert abs(aovs["depth"][49:51, 59:61].min() - 5.5) < 1e-3
+    x = (np.arange(120) - 59.5) / 50
+    y = (np.arange(100) - 49.5) / 50
+    r2 = x[None, :] ** 2 + y[:, None] ** 2
+    inside = r2 < 0.2  # well inside the silhouette: the tessellation is within 1e-4 of it
+    expected = 6 - np.sqrt(0.25 - r2[inside])
+    np.testing.assert_allclose(aovs["depth"][inside], expected, atol=2e-3)
+
+
+def test_the_orthographic_probe_equals_the_render():
+    scene = orthographic_sphere(3)
+    scene["lighting"] = {"clamp": True}
+    scene["lights"] = [{"type": "point", "position": [1, 2, 3]}]
+    image = phong.render(scene)
+    for x, y in [(60, 50), (45, 38), (70, 64), (84, 50), (5, 5)]:
+        explained = phong.explain(scene, x, y)
+        if not explained["covered"]:
+            assert (x, y) == (5, 5)
+            continue
+        np.testing.assert_array_equal(np.float32(explained["pixel_color"]), image[y, x])
+
+
+def test_an_orthographic_camera_goes_in_and_comes_back():
+    scene = orthographic_sphere(6)
+    image, camera = phong.render(scene, with_camera=True)
+    assert camera["projection"] == "orthographic" and camera["ortho_height"] == 2
+    assert camera["fx"] == camera["fy"] == 50  # pixels per world unit: 100 / 2
+    # The affine K maps a camera-space point without dividing by its depth.
+    pose = camera["world_from_camera"]
+    point = np.linalg.inv(pose) @ np.array([0.5, 0.25, 0, 1])
+    u, v, _ = camera["K"] @ np.append(point[:2], 1)
+    assert (u, v) == (59.5 + 25, 49.5 - 12.5)
+    again = phong.render(orthographic_sphere(6, "perspective"), camera=camera)
+    difference = np.max(np.abs(again - image), axis=-1)
+    assert np.mean(difference > 1e-4) < 0.01
+    # ortho_height and K both make one; they must agree.
+    wide = phong.render(scene, camera={"projection": "orthographic", "ortho_height": 4})
+    assert (wide.max(axis=-1) > 0.2).sum() < (image.max(axis=-1) > 0.2).sum() / 3
+    with pytest.raises(phong.InputError, match="needs its extent"):
+        phong.render(SCENE, camera={"projection": "orthographic"})
+    with pytest.raises(phong.InputError, match="ortho_height 3.* and fy disagree"):
+        phong.render(scene, camera={"ortho_height": 3, "K": camera["K"]})
+    with pytest.raises(phong.InputError, match="ortho_height is for"):
+        phong.render(SCENE, camera={"ortho_height": 3})

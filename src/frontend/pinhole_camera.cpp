@@ -42,11 +42,16 @@ std::optional<CameraAxes> parse_camera_axes(std::string_view name) {
   return std::nullopt;
 }
 
+float focal_length_of(const Camera& camera, int height) {
+  if (camera.projection == Projection::orthographic) return float(height) / camera.ortho_height;
+  return float(height) / 2 / std::tan(camera.fov_y_deg / kDegrees / 2);
+}
+
 PinholeCamera pinhole_of(const Camera& camera, int width, int height, CameraAxes axes) {
   PinholeCamera p;
   p.axes = axes;
-  const float f = float(height) / 2 / std::tan(camera.fov_y_deg / kDegrees / 2);
-  p.fx = p.fy = f;
+  p.projection = camera.projection;
+  p.fx = p.fy = focal_length_of(camera, height);
   p.cx = (float(width) - 1) / 2;
   p.cy = (float(height) - 1) / 2;
   Frame frame = frame_of(camera);
@@ -90,7 +95,11 @@ Result<Camera> camera_of(const PinholeCamera& p, int width, int height, const Ca
   c.eye = column3(m, 3);
   c.target = c.eye - backward;
   c.up = up;
-  c.fov_y_deg = 2 * std::atan(float(height) / 2 / p.fy) * kDegrees;
+  c.projection = p.projection;
+  if (p.projection == Projection::orthographic)
+    c.ortho_height = float(height) / p.fy;
+  else
+    c.fov_y_deg = 2 * std::atan(float(height) / 2 / p.fy) * kDegrees;
   return c;
 }
 

@@ -55,6 +55,21 @@ TEST(CameraOf, ReadsBackTheCameraItCameFrom) {
   }
 }
 
+TEST(PinholeOf, GivesAnOrthographicCameraItsPixelsPerWorldUnit) {
+  Camera c = some_camera();
+  c.projection = Projection::orthographic;
+  c.ortho_height = 4;
+  PinholeCamera p = pinhole_of(c, 640, 360);
+  EXPECT_EQ(p.projection, Projection::orthographic);
+  EXPECT_EQ(p.fy, 90);  // 360 pixels over 4 units
+  EXPECT_EQ(p.fx, p.fy);
+  auto back = camera_of(p, 640, 360, Camera{});
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_EQ(back.value().projection, Projection::orthographic);
+  EXPECT_EQ(back.value().ortho_height, 4);
+  EXPECT_EQ(back.value().fov_y_deg, Camera{}.fov_y_deg);  // the other projection's, kept
+}
+
 TEST(CameraOf, RefusesWhatTheProjectionCannotDraw) {
   PinholeCamera p = pinhole_of(some_camera(), 200, 100);
   PinholeCamera off = p;

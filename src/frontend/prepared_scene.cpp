@@ -3,7 +3,7 @@
 namespace phong {
 
 CameraView camera_view_of(const Camera& c) {
-  return {c.eye, c.target, c.up, c.fov_y_deg, c.near, c.far};
+  return {c.eye, c.target, c.up, c.fov_y_deg, c.near, c.far, c.projection, c.ortho_height};
 }
 
 CullMode cull_mode_of(CullFaces cull) {

@@ -92,4 +92,13 @@ Mat4 perspective(float fov_y_radians, float aspect, float near, float far) {
   return m;
 }
 
+Mat4 orthographic(float height, float aspect, float near, float far) {
+  Mat4 m;
+  m(0, 0) = 2 / (height * aspect);
+  m(1, 1) = 2 / height;
+  m(2, 2) = 2 / (near - far);
+  m(2, 3) = (far + near) / (near - far);
+  return m;
+}
+
 }  // namespace phong

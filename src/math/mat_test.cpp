@@ -33,6 +33,20 @@ TEST(Perspective, MapsNearAndFarToMinusOneAndOne) {
   EXPECT_NEAR(project(clip_from_view, {0, 5, -5}).y, 1, 1e-6);
 }
 
+TEST(Orthographic, MapsItsExtentToTheUnitSquareWhateverTheDistance) {
+  Mat4 clip_from_view = orthographic(4, 2, 1, 11);
+  EXPECT_NEAR(project(clip_from_view, {0, 0, -1}).z, -1, 1e-6);
+  EXPECT_NEAR(project(clip_from_view, {0, 0, -11}).z, 1, 1e-6);
+  EXPECT_NEAR(project(clip_from_view, {0, 0, -6}).z, 0, 1e-6);
+  // 4 units tall, 8 wide: the corner (4, 2) lands on (1, 1) at any depth, with w = 1.
+  for (float z : {-1.0f, -5.0f, -11.0f}) {
+    const Vec4 c = clip_from_view * Vec4{4, 2, z, 1};
+    EXPECT_NEAR(c.x, 1, 1e-6);
+    EXPECT_NEAR(c.y, 1, 1e-6);
+    EXPECT_EQ(c.w, 1);
+  }
+}
+
 TEST(Rotation, QuarterTurnAboutYTakesXToMinusZ) {
   Mat4 r = rotation_y(std::numbers::pi_v<float> / 2);
   expect_near(project(r, {1, 0, 0}), {0, 0, -1});

@@ -81,8 +81,11 @@ Mat4 view_from_world(const CameraView& camera) {
 }
 
 Mat4 clip_from_view(const CameraView& camera, int width, int height) {
+  const float aspect = float(width) / float(height);
+  if (camera.projection == Projection::orthographic)
+    return orthographic(camera.ortho_height, aspect, camera.near, camera.far);
   float fov = camera.fov_y_deg * std::numbers::pi_v<float> / 180;
-  return perspective(fov, float(width) / float(height), camera.near, camera.far);
+  return perspective(fov, aspect, camera.near, camera.far);
 }
 
 }  // namespace phong

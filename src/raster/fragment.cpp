@@ -1,5 +1,6 @@
 // From a point on a set-up triangle to its surface and its colour: the perspective-correct
 // interpolation of the notes' "Phong interpolation", and the call into the lighting function.
+#include "coverage.hpp"
 #include "phong/math/interpolation.hpp"
 #include "pipeline.hpp"
 #include "planes.hpp"
@@ -125,8 +126,19 @@ Fragment fragment_at(const DrawContext& frame, const TriangleSetup& t, const flo
   auto vector_at = [&](int slot) { return Vec3{at(1 + slot), at(2 + slot), at(3 + slot)}; };
   Fragment f;
   const float w = 1 / at(0);
-  f.view_depth = w;
   const DrawInput& in = frame.input;
+  // Clip w is the distance under a perspective projection; an orthographic one keeps w at 1, and
+  // its window depth (the depth test's plane, here at (x, y)) is linear in the distance:
+  // glOrtho's depth row, inverted.
+  const CameraView& camera = in.camera;
+  if (camera.projection == Projection::orthographic) {
+    double depth_y;
+    PHONG_SIMD_TARGET::depth_row_term(t, double(y) * kSubpixel, depth_y);
+    const float z = PHONG_SIMD_TARGET::window_depth_at<float>(t, double(x) * kSubpixel, depth_y);
+    f.view_depth = float(camera.near + double(z) * (double(camera.far) - camera.near));
+  } else {
+    f.view_depth = w;
+  }
   f.material = &in.materials[t.material];
   if (layout.position >= 0) f.position = vector_at(layout.position) * w;
   if (layout.normal >= 0) f.normal = normalize_or_zero(vector_at(layout.normal));  // w cancels

@@ -257,7 +257,7 @@ struct Fragment {
   Color lit;                // Gouraud: the vertices' lit colours interpolated here
   Vec2 uv;                  // when interpolated
   Vec3 tangent, bitangent;  // when interpolated (a normal map's tangent frame)
-  float view_depth = 0;     // eye-space distance along the view axis (clip w)
+  float view_depth = 0;     // eye-space distance along the view axis
 };
 
 // Which per-vertex values a frame's attribute planes interpolate (all but the probe's weights):

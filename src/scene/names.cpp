@@ -22,6 +22,8 @@ constexpr NameTable<Fresnel, 3> kFresnels{{{Fresnel::none, "none"},
                                            {Fresnel::schlick_view, "schlick-view"}}};
 constexpr NameTable<ViewerModel, 2> kViewers{
     {{ViewerModel::local, "local"}, {ViewerModel::infinite, "infinite"}}};
+constexpr NameTable<Projection, 2> kProjections{
+    {{Projection::perspective, "perspective"}, {Projection::orthographic, "orthographic"}}};
 constexpr NameTable<LightType, 3> kLightTypes{{{LightType::directional, "directional"},
                                                {LightType::point, "point"},
                                                {LightType::spot, "spot"}}};
@@ -68,6 +70,9 @@ std::optional<SpecularModel> parse_specular(std::string_view s) {
 }
 std::optional<Fresnel> parse_fresnel(std::string_view s) { return find_by_name(kFresnels, s); }
 std::optional<ViewerModel> parse_viewer(std::string_view s) { return find_by_name(kViewers, s); }
+std::optional<Projection> parse_projection(std::string_view s) {
+  return find_by_name(kProjections, s);
+}
 std::optional<LightType> parse_light_type(std::string_view s) {
   return find_by_name(kLightTypes, s);
 }
@@ -84,6 +89,7 @@ const char* name_of(ShadingMode v) { return find_name(kShadings, v); }
 const char* name_of(SpecularModel v) { return find_name(kSpeculars, v); }
 const char* name_of(Fresnel v) { return find_name(kFresnels, v); }
 const char* name_of(ViewerModel v) { return find_name(kViewers, v); }
+const char* name_of(Projection v) { return find_name(kProjections, v); }
 const char* name_of(LightType v) { return find_name(kLightTypes, v); }
 const char* name_of(PrimitiveKind v) { return find_name(kPrimitives, v); }
 const char* name_of(CullFaces v) { return find_name(kCulls, v); }

@@ -51,9 +51,15 @@ std::string scene_defaults_json() {
                 {"height", s.image.height},
                 {"background", triple(s.image.background)},
                 {"samples", s.image.samples}};
-  j["camera"] = {{"eye", triple(s.camera.eye)},   {"target", triple(s.camera.target)},
-                 {"up", triple(s.camera.up)},     {"fov_y_deg", number(s.camera.fov_y_deg)},
-                 {"near", number(s.camera.near)}, {"far", number(s.camera.far)}};
+  // No ortho_height: an orthographic camera's default follows from its eye, target and
+  // fov_y_deg (read_camera), and a perspective one warns that it ignores one.
+  j["camera"] = {{"eye", triple(s.camera.eye)},
+                 {"target", triple(s.camera.target)},
+                 {"up", triple(s.camera.up)},
+                 {"projection", name_of(s.camera.projection)},
+                 {"fov_y_deg", number(s.camera.fov_y_deg)},
+                 {"near", number(s.camera.near)},
+                 {"far", number(s.camera.far)}};
   j["shading"] = name_of(s.shading);
   j["cull"] = name_of(s.cull);
   // The rules beyond the profile are the profile's (profile_options).

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 namespace phong {
@@ -57,9 +58,16 @@ void read_camera(ObjectReader& r, Camera& camera) {
   camera.eye = r.vec3("eye").value_or(camera.eye);
   camera.target = r.vec3("target").value_or(camera.target);
   camera.up = r.vec3("up").value_or(camera.up);
+  camera.projection =
+      read_enum(r, "projection", parse_projection, "perspective, orthographic", camera.projection);
+  const bool orthographic = camera.projection == Projection::orthographic;
   camera.fov_y_deg = float(r.number("fov_y_deg", {0, 180, true}).value_or(camera.fov_y_deg));
   if (camera.fov_y_deg >= 180) r.fail("fov_y_deg", "must be less than 180");
-  camera.near = float(r.number("near", kPositive).value_or(camera.near));
+  const auto ortho_height = orthographic ? r.number("ortho_height", kPositive) : std::nullopt;
+  if (!orthographic) r.ignore("ortho_height", "a perspective camera's extent is its fov_y_deg");
+  // An orthographic view may start at the eye (glTF's znear 0); a perspective one cannot.
+  camera.near =
+      float(r.number("near", orthographic ? kNonNegative : kPositive).value_or(camera.near));
   camera.far = float(r.number("far", kPositive).value_or(camera.far));
   if (!(camera.far > camera.near)) r.fail("far", "must be greater than near");
   // The view is built in float (look_at), normalising target - eye with float squares: they
@@ -74,6 +82,16 @@ void read_camera(ObjectReader& r, Camera& camera) {
                    double(camera.target.z) - camera.eye.z);
     r.fail("target", "is " + json_detail::format_number(distance) +
                          " from eye; a camera aims across distances of about 1e-22 to 1e19 only");
+  }
+  // Without its own extent, an orthographic view frames the target's plane as the perspective
+  // view of fov_y_deg does, so switching the projection keeps the target's size.
+  if (orthographic) {
+    const double tan_half = std::tan(double(camera.fov_y_deg) * std::numbers::pi / 360);
+    const float height =
+        float(ortho_height ? *ortho_height : 2 * double(length(forward)) * tan_half);
+    if (!(height > 0) || !std::isfinite(height))
+      r.fail("ortho_height", "must be a positive float (from 1e-38 to 3.4e38)");
+    camera.ortho_height = height;
   }
   // Up's length means nothing: normalised in double, so that no length overflows in look_at.
   camera.up = normalize_wide_or_zero(camera.up);

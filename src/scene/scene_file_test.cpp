@@ -152,6 +152,46 @@ TEST(SceneFile, RejectsADegenerateCamera) {
             "scene.json /camera/up: is zero or parallel to the view direction");
 }
 
+TEST(SceneFile, ReadsAnOrthographicCameraWithItsExtent) {
+  auto r = parse(
+      R"({"camera": {"projection": "orthographic", "ortho_height": 2.5, "near": 0, "far": 9}})");
+  ASSERT_TRUE(r) << r.error().message;
+  const Camera& c = r.value().camera;
+  EXPECT_EQ(c.projection, Projection::orthographic);
+  EXPECT_EQ(c.ortho_height, 2.5f);
+  EXPECT_EQ(c.near, 0);  // an orthographic view may start at the eye (glTF's znear 0)
+  EXPECT_EQ(c.far, 9);
+  EXPECT_TRUE(r.value().warnings.empty());
+}
+
+TEST(SceneFile, FramesTheTargetsPlaneAsThePerspectiveViewWhenNoExtentIsGiven) {
+  // 3 units from the target with a 90 degree field of view: the perspective view spans 6 there.
+  auto r = parse(R"({"camera": {"projection": "orthographic", "eye": [0,0,3], "target": [0,0,0],
+                                "fov_y_deg": 90}})");
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_NEAR(r.value().camera.ortho_height, 6, 1e-5);
+}
+
+TEST(SceneFile, RefusesAPerspectiveNearOfZeroAndABadExtent) {
+  EXPECT_EQ(error_of(R"({"camera": {"near": 0}})"),
+            "scene.json /camera/near: 0 is outside (0, 3.4e+38]");
+  EXPECT_EQ(error_of(R"({"camera": {"projection": "fisheye"}})"),
+            "scene.json /camera/projection: \"fisheye\" is not one of perspective, orthographic");
+  EXPECT_EQ(error_of(R"({"camera": {"projection": "orthographic", "ortho_height": 0}})"),
+            "scene.json /camera/ortho_height: 0 is outside (0, 3.4e+38]");
+  EXPECT_EQ(error_of(R"({"camera": {"projection": "orthographic", "ortho_height": 1e-300}})"),
+            "scene.json /camera/ortho_height: must be a positive float (from 1e-38 to 3.4e38)");
+}
+
+TEST(SceneFile, WarnsThatAPerspectiveCameraIgnoresAnOrthographicExtent) {
+  auto r = parse(R"({"camera": {"ortho_height": 2}})");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r.value().warnings.size(), 1u);
+  EXPECT_EQ(r.value().warnings[0],
+            "scene.json /camera/ortho_height: ignored, a perspective camera's extent is its "
+            "fov_y_deg");
+}
+
 TEST(SceneFile, NamesTheDistanceWhenTheCameraAimsBeyondWhatFloatCanNormalise) {
   // The view direction is normalised in float: these were all called "up is zero or parallel
   // to the view direction", whatever up was.
@@ -448,6 +488,7 @@ TEST(SceneDefaults, AreWhatTheReaderFallsBackOn) {
   EXPECT_EQ(s.camera.eye, empty.camera.eye);
   EXPECT_EQ(s.camera.target, empty.camera.target);
   EXPECT_EQ(s.camera.up, empty.camera.up);
+  EXPECT_EQ(s.camera.projection, empty.camera.projection);
   EXPECT_EQ(s.camera.fov_y_deg, empty.camera.fov_y_deg);
   EXPECT_EQ(s.camera.near, empty.camera.near);
   EXPECT_EQ(s.camera.far, empty.camera.far);

@@ -62,7 +62,13 @@ Mat4 rotation_z(float radians);
 
 // gluLookAt: view space has the eye at the origin looking down -z, y up.
 Mat4 look_at(const Vec3& eye, const Vec3& target, const Vec3& up);
+// How a camera maps view space to clip space: one of the two matrices below.
+enum class Projection { perspective, orthographic };
+
 // gluPerspective: maps view space to clip space, depth [-1, 1] from near to far.
 Mat4 perspective(float fov_y_radians, float aspect, float near, float far);
+// glOrtho centred on the view axis: a view `height` world units tall and aspect * height wide,
+// depth [-1, 1] from near to far; w stays 1.
+Mat4 orthographic(float height, float aspect, float near, float far);
 
 }  // namespace phong

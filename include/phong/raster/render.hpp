@@ -20,10 +20,14 @@
 
 namespace phong {
 
+// A look-at camera; fov_y_deg is read under the perspective projection, ortho_height (world
+// units the image spans vertically) under the orthographic one.
 struct CameraView {
   Vec3 eye{0, 0, 5}, target{0, 0, 0}, up{0, 1, 0};
   float fov_y_deg = 45;
   float near = 0.1f, far = 100;
+  Projection projection = Projection::perspective;
+  float ortho_height = 2;
 };
 
 enum class CullMode { none, back, front };

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "phong/lighting/light.hpp"
+#include "phong/math/mat.hpp"
 #include "phong/math/vec.hpp"
 #include "phong/mesh/mesh.hpp"
 #include "phong/result.hpp"
@@ -27,12 +28,17 @@ struct ImageSettings {
   int samples = 1;  // supersamples per pixel
 };
 
+// glTF's cameras map onto it: perspective yfov (radians) is fov_y_deg, orthographic 2 ymag is
+// ortho_height (the width follows the image's aspect ratio, as a perspective one's does), znear
+// and zfar are near and far.
 struct Camera {
   Vec3 eye{0, 1.5f, 4};
   Vec3 target{0, 0.5f, 0};
   Vec3 up{0, 1, 0};
-  float fov_y_deg = 40;
-  float near = 0.1f, far = 100;
+  float fov_y_deg = 40;          // perspective: the vertical field of view
+  float near = 0.1f, far = 100;  // distances along the view axis; perspective needs near > 0
+  Projection projection = Projection::perspective;
+  float ortho_height = 2;  // orthographic: the world units the image spans vertically
 };
 
 enum class CullFaces { none, back, front };
@@ -148,6 +154,7 @@ Result<Scene> parse_scene(std::string_view text, const std::string& name,
 // Names as they are written in scene files and on the command line.
 std::optional<Profile> parse_profile(std::string_view);
 std::optional<ShadingMode> parse_shading(std::string_view);
+std::optional<Projection> parse_projection(std::string_view);  // "perspective", "orthographic"
 std::optional<SpecularModel> parse_specular(std::string_view);
 std::optional<Fresnel> parse_fresnel(std::string_view);
 std::optional<ViewerModel> parse_viewer(std::string_view);
@@ -163,6 +170,7 @@ const char* name_of(ShadingMode);
 const char* name_of(SpecularModel);
 const char* name_of(Fresnel);
 const char* name_of(ViewerModel);
+const char* name_of(Projection);
 const char* name_of(LightType);
 const char* name_of(PrimitiveKind);
 const char* name_of(CullFaces);
