@@ -111,12 +111,13 @@ std::filesystem::path aov_path(const std::filesystem::path& main, const std::str
   return p;
 }
 
-// For an 8- or 16-bit image the normal is remapped from [-1,1] to [0,1] and the depth scaled
-// from the nearest to the farthest drawn pixel; EXR keeps the raw values.
+// For an 8- or 16-bit image the normals are remapped from [-1,1] to [0,1] and the depth scaled
+// from the nearest to the farthest drawn pixel; EXR keeps the raw values (the ids' whole
+// numbers among them).
 Image displayable(const Image& image, const std::string& name, bool float_output) {
   if (float_output) return image;
   Image out = image;
-  if (name == "normal") {
+  if (name == "normal" || name == "camera_normal") {
     for (Color& c : out.pixels) c = 0.5f * c + splat<Color>(0.5f);
   } else if (name == "depth") {
     float lo = INFINITY, hi = 0;

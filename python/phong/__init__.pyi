@@ -28,7 +28,8 @@ class Barycentric(NamedTuple):
 Profile = Literal["notes", "opengl", "mesa"]
 Shading = Literal["flat", "gouraud", "phong"]
 View = Literal["three-quarter", "front", "back", "left", "right", "top", "bottom", "iso"]
-Aov = Literal["emissive", "ambient", "diffuse", "specular", "normal", "depth"]
+Aov = Literal["emissive", "ambient", "diffuse", "specular", "normal", "depth", "uv", "albedo",
+              "window_depth", "coverage", "object_id", "material_id", "camera_normal"]
 
 NanPolicy = Literal["raise", "propagate"]
 
@@ -63,7 +64,8 @@ def render(scene: SceneArg = ..., width: Optional[int] = ..., height: Optional[i
            up: Optional[str] = ..., set: Optional[dict[str, Any]] = ...,
            camera: Optional[dict[str, Any]] = ..., with_camera: Literal[False] = ...
            ) -> tuple[npt.NDArray[np.float32], dict[str, npt.NDArray[np.float32]]]:
-    """The frame and the requested AOVs (term images, normal, depth)."""
+    """The frame and the requested AOVs (term images, normals, depths, coverage, ids; with
+    material_id also "material_names")."""
 @overload
 def render(scene: SceneArg = ..., width: Optional[int] = ..., height: Optional[int] = ...,
            shading: Optional[Shading] = ..., samples: Optional[int] = ...,

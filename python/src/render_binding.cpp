@@ -68,12 +68,23 @@ py::array_t<float> image_array(const Image& image) {
   return out;
 }
 
-// Depth is one number a pixel (the renderer repeats it in every channel).
-py::array_t<float> depth_array(const Image& image) {
-  py::array_t<float> out = new_float_array({image.height, image.width});
-  float* p = out.mutable_data();
-  for (std::size_t i = 0; i < image.pixels.size(); ++i) p[i] = image.pixels[i].r;
+// One number a pixel (the renderer repeats it in every channel), as T: an id is a whole number,
+// exact in the float it is kept in (RenderOutput).
+template <class T>
+py::array_t<T> one_value_array(const Image& image) {
+  py::array_t<T> out(std::vector<py::ssize_t>{image.height, image.width});
+  T* p = out.mutable_data();
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) p[i] = T(image.pixels[i].r);
   return out;
+}
+
+py::object aov_array(const Image& image, AovValues values) {
+  switch (values) {
+    case AovValues::three: return image_array(image);
+    case AovValues::one: return one_value_array<float>(image);
+    case AovValues::id: return one_value_array<std::uint32_t>(image);
+  }
+  return py::none();
 }
 
 // Sizes and samples as 64-bit numbers, so that the library's check (not pybind11's conversion)
@@ -116,8 +127,9 @@ py::object render_frame(py::handle scene, Number width, Number height,
   py::dict extra;
   for (const AovSlot& slot : kAovSlots)
     if (const std::optional<Image>& image = out.*slot.image)
-      extra[slot.name] =
-          std::string(slot.name) == "depth" ? depth_array(*image) : image_array(*image);
+      extra[slot.name] = aov_array(*image, slot.values);
+  // What material_id k names: the frame's material k - 1.
+  if (o.aovs.material_id) extra["material_names"] = py::cast(frame.world.material_names);
   return with_camera ? py::make_tuple(color, extra, used) : py::make_tuple(color, extra);
 }
 
@@ -170,9 +182,16 @@ scene     None (the built-in scene), a path to a scene file, a path to a model (
 width, height, shading ("flat", "gouraud", "phong"), samples (1 to 64): override the
           scene's, as ``--size``, ``--shading`` and ``--samples`` do.
 threads   worker threads (default one per core); the image is the same for every count.
-aovs      names among "emissive", "ambient", "diffuse", "specular", "normal", "depth".
-          When any is given the result is (image, dict): each term image (H, W, 3), the
-          world-space normal (H, W, 3) and the eye-space depth (H, W), 0 where nothing is.
+aovs      names among "emissive", "ambient", "diffuse", "specular", "normal", "depth", "uv",
+          "albedo", "window_depth", "coverage", "object_id", "material_id",
+          "camera_normal". When any is given the result is (image, dict): each term image
+          (H, W, 3), the world-space normal (H, W, 3), the depth along the view axis (H, W),
+          0 where nothing is; window_depth (H, W) in [0, 1], 1 where nothing is; coverage
+          (H, W), the fraction of the pixel's samples covered; object_id and material_id
+          (H, W) uint32, 1 + the index of the scene's object and of the frame's material
+          (named by the dict's "material_names") covering most of the pixel's samples, 0
+          where nothing is; camera_normal (H, W, 3), the normal in OpenGL's camera axes (x
+          right, y up, z towards the viewer).
 view      for a model: the view it is framed from, one of three-quarter (default), front,
           back, left, right, top, bottom, iso (``--view``).
 up        for a model: which of its axes points up, +Y (default), -Y, +Z, -Z, +X, -X

@@ -2,7 +2,7 @@
 # so ctest --parallel spreads them. The command line is there to compare against.
 set(PHONG_PYTEST_FILES test_shade.py test_render.py test_interpolation.py test_errors.py
                        test_examples.py test_processes.py test_models.py
-                       test_shade_numpy.py test_cameras.py)
+                       test_shade_numpy.py test_cameras.py test_data_aovs.py)
 foreach(file ${PHONG_PYTEST_FILES})
   get_filename_component(name ${file} NAME_WE)
   add_test(NAME python.${name}

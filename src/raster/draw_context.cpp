@@ -25,7 +25,7 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
   for (const SurfaceMaterial& m : input.materials)
     vertex_colors |= takes_vertex_colors(m, input.mesh);
   take(all || phong, layout.position);
-  take(all || phong || s.aovs.normal, layout.normal);
+  take(all || phong || s.aovs.normal || s.aovs.camera_normal, layout.normal);
   take(all || gouraud || (phong && vertex_colors), layout.color);
   const bool maps = frame_samples_maps(input);
   bool scales_terms = false;  // a map other than a diffuse one: its texel meets only its term

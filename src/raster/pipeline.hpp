@@ -414,6 +414,9 @@ struct ImageTargets {
   Image8* color8;
   Image *emissive, *ambient, *diffuse, *specular, *normal, *depth, *uv,
       *albedo;  // null when not selected
+  // The data-set images (resolve_tile_data); normal is made for camera_normal too.
+  Image *window_depth = nullptr, *coverage = nullptr, *object_id = nullptr, *material_id = nullptr,
+        *camera_normal = nullptr;
 };
 
 // Copies n bytes of a finished 8-bit image row to `to`, its whole aligned 16-byte pieces with

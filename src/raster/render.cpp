@@ -43,7 +43,8 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
                               input.lights,
                               input.lighting,
                               input.camera,
-                              input.settings};
+                              input.settings,
+                              input.object_first_triangle};
   DrawContext frame = make_draw_context(local_input);
   if (local) frame.submission = buffers_->order.triangle_of.data();
   RenderOutput& out = buffers_->out;
@@ -89,10 +90,15 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
                        make(s.aovs.ambient, out.ambient),
                        make(s.aovs.diffuse, out.diffuse),
                        make(s.aovs.specular, out.specular),
-                       make(s.aovs.normal, out.normal),
+                       make(s.aovs.normal || s.aovs.camera_normal, out.normal),
                        make(s.aovs.depth, out.depth),
                        make(s.aovs.uv, out.uv),
-                       make(s.aovs.albedo, out.albedo)};
+                       make(s.aovs.albedo, out.albedo),
+                       make(s.aovs.window_depth, out.window_depth),
+                       make(s.aovs.coverage, out.coverage),
+                       make(s.aovs.object_id, out.object_id),
+                       make(s.aovs.material_id, out.material_id),
+                       make(s.aovs.camera_normal, out.camera_normal)};
   const int tiles = setups.tiles_x * setups.tiles_y;
   std::function<bool(int)> on_wait;
   auto reported = std::chrono::steady_clock::now();
@@ -108,6 +114,7 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
   out.stats.cancelled = !pool.run(
       tiles, [&](int tile) { rasterize_tile(frame, vertices, setups, tile, targets); }, on_wait);
   if (progress && !out.stats.cancelled) progress(tiles, tiles);
+  if (!s.aovs.normal) out.normal.reset();  // made for camera_normal only
   out.stats.seconds_raster = seconds_since(start);
   return out;
 }

@@ -153,6 +153,10 @@ void resolve_tile_general(const ResolveContext& r);
 // The specialised resolve (no extra images, a sample pattern centred on the pixel, a power of
 // two samples), in the shading mode of the frame; the same image as the general one.
 void resolve_tile_specialised(const ResolveContext& r);
+// After the general resolve: the tile's data-set images (RenderOutput: window depth, coverage,
+// object and material ids) from its visibility and depth buffers, and the camera-space normals
+// from the normals it wrote.
+void resolve_tile_data(const ResolveContext& r);
 // The colours cover_and_color drew into the tile's ColorPlanes, into the image.
 void resolve_drawn_colors(const ResolveContext& r, const ColorPlanes& colors);
 

@@ -164,6 +164,7 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const
     resolve_tile_specialised(context);
   else
     resolve_tile_general(context);
+  if (settings.aovs.any_data() || settings.aovs.camera_normal) resolve_tile_data(context);
 
   if (targets.color8 && !draw_colors && !simple) {
     static_assert(sizeof(Color) == 3 * sizeof(float));

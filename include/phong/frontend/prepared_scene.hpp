@@ -19,7 +19,13 @@ struct PreparedScene {
   RenderSettings settings;
 
   DrawInput input() const {
-    return {world.mesh, world.materials, scene.lights, lighting, camera, settings};
+    return {world.mesh,
+            world.materials,
+            scene.lights,
+            lighting,
+            camera,
+            settings,
+            world.object_first_triangle};
   }
 };
 

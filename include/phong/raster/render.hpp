@@ -34,17 +34,24 @@ enum class CullMode { none, back, front };
 
 // Extra images, one per term of the equation, so a student sees what each contributes.
 // uv: the interpolated texture coordinates (s, t, 0); albedo: rho_d where it is drawn, the
-// diffuse map's texel and vertex colours in it.
+// diffuse map's texel and vertex colours in it. The data-set images (RenderOutput) besides.
 struct AovSelection {
   bool emissive = false, ambient = false, diffuse = false, specular = false;
   bool normal = false, depth = false, uv = false, albedo = false;
+  bool window_depth = false, coverage = false, object_id = false, material_id = false;
+  bool camera_normal = false;
   bool any_term() const { return emissive || ambient || diffuse || specular; }
-  bool any() const { return any_term() || normal || depth || uv || albedo; }
+  // The images resolve_tile_data writes after the tile's resolve.
+  bool any_data() const { return window_depth || coverage || object_id || material_id; }
+  bool any() const {
+    return any_term() || normal || depth || uv || albedo || any_data() || camera_normal;
+  }
 };
 
 // The AOVs by the names the command line and the bindings use.
 inline constexpr const char* kAovNames =
-    "emissive, ambient, diffuse, specular, normal, depth, uv, albedo";
+    "emissive, ambient, diffuse, specular, normal, depth, uv, albedo, window_depth, coverage, "
+    "object_id, material_id, camera_normal";
 // Turns on the AOV called name; false (and nothing changed) for a name that is not in kAovNames.
 bool select_aov(AovSelection& selection, std::string_view name);
 
@@ -82,6 +89,9 @@ struct DrawInput {
   LightingOptions lighting;
   CameraView camera;
   RenderSettings settings;
+  // For the object_id image: object i owns triangles [first[i], first[i + 1]) (World's
+  // object_first_triangle); empty: the whole mesh is object 1.
+  std::span<const std::uint32_t> object_first_triangle = {};
 };
 
 struct RenderStats {
@@ -101,27 +111,45 @@ struct RenderOutput {
   Image8 color8;  // with ColorFormat::unorm8, else empty
   // Present when selected: each light's terms summed, as the colour would be without the others;
   // normal is the world-space shading normal (not remapped); depth is eye-space distance along
-  // the view axis (0 where nothing was drawn).
+  // the view axis (0 where nothing was drawn). Normal, depth, uv, albedo and window depth are
+  // averages over the pixel's covered samples; the one-channel images hold their value in all
+  // three channels.
   std::optional<Image> emissive, ambient, diffuse, specular, normal, depth, uv, albedo;
+  // The data-set images. window_depth: the depth test's [0, 1] (1, the clear depth, where nothing
+  // was drawn); coverage: the fraction of the pixel's samples a triangle covers; object_id and
+  // material_id: 1 + the index of the object (DrawInput::object_first_triangle) and of the
+  // material (DrawInput::materials) of the triangle that covers most of the pixel's samples (of
+  // equal counts, the one its first such sample shows), 0 where nothing was drawn, whole numbers
+  // exact in float up to 2^24; camera_normal: the normal image turned into eye space (OpenGL's
+  // axes: x right, y up, z towards the viewer).
+  std::optional<Image> window_depth, coverage, object_id, material_id, camera_normal;
   RenderStats stats;
 };
 
 // Each AOV's name (as kAovNames has them), its flag and its image: what the command line and
 // the bindings list.
+// What an AOV's pixels hold: three channels, one value (in all three), or a whole-number id.
+enum class AovValues { three, one, id };
 struct AovSlot {
   const char* name;
   bool AovSelection::*selected;
   std::optional<Image> RenderOutput::*image;
+  AovValues values;
 };
-inline constexpr std::array<AovSlot, 8> kAovSlots{{
-    {"emissive", &AovSelection::emissive, &RenderOutput::emissive},
-    {"ambient", &AovSelection::ambient, &RenderOutput::ambient},
-    {"diffuse", &AovSelection::diffuse, &RenderOutput::diffuse},
-    {"specular", &AovSelection::specular, &RenderOutput::specular},
-    {"normal", &AovSelection::normal, &RenderOutput::normal},
-    {"depth", &AovSelection::depth, &RenderOutput::depth},
-    {"uv", &AovSelection::uv, &RenderOutput::uv},
-    {"albedo", &AovSelection::albedo, &RenderOutput::albedo},
+inline constexpr std::array<AovSlot, 13> kAovSlots{{
+    {"emissive", &AovSelection::emissive, &RenderOutput::emissive, AovValues::three},
+    {"ambient", &AovSelection::ambient, &RenderOutput::ambient, AovValues::three},
+    {"diffuse", &AovSelection::diffuse, &RenderOutput::diffuse, AovValues::three},
+    {"specular", &AovSelection::specular, &RenderOutput::specular, AovValues::three},
+    {"normal", &AovSelection::normal, &RenderOutput::normal, AovValues::three},
+    {"depth", &AovSelection::depth, &RenderOutput::depth, AovValues::one},
+    {"uv", &AovSelection::uv, &RenderOutput::uv, AovValues::three},
+    {"albedo", &AovSelection::albedo, &RenderOutput::albedo, AovValues::three},
+    {"window_depth", &AovSelection::window_depth, &RenderOutput::window_depth, AovValues::one},
+    {"coverage", &AovSelection::coverage, &RenderOutput::coverage, AovValues::one},
+    {"object_id", &AovSelection::object_id, &RenderOutput::object_id, AovValues::id},
+    {"material_id", &AovSelection::material_id, &RenderOutput::material_id, AovValues::id},
+    {"camera_normal", &AovSelection::camera_normal, &RenderOutput::camera_normal, AovValues::three},
 }};
 
 // progress(done, total) is called from the calling thread, at most every 100 ms.
