@@ -24,7 +24,8 @@ void RenderFlags::add(CLI::App& sub, SceneArgument scene_argument) {
   sub.add_option("--samples", samples,
                  "samples per pixel, 1 to " + std::to_string(SceneLimits{}.max_samples) +
                      " (default: the scene's)");
-  sub.add_option("--threads", threads, "worker threads (default: one per core)")
+  sub.add_option("--threads", threads,
+                 "worker threads (default: one per core, one below 1048576 samples a frame)")
       ->check(CLI::Range(1, 1024));
   sub.add_option("--cull", cull, "cull none, back or front faces (default: the scene's)")
       ->check(CLI::IsMember({"none", "back", "front"}));

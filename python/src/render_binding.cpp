@@ -181,7 +181,9 @@ scene     None (the built-in scene), a path to a scene file, a path to a model (
           model's MTL materials or the default one.
 width, height, shading ("flat", "gouraud", "phong"), samples (1 to 64): override the
           scene's, as ``--size``, ``--shading`` and ``--samples`` do.
-threads   worker threads (default one per core); the image is the same for every count.
+threads   worker threads (default one per core, and one below 2^20 samples a frame, about
+          640x360 at 4 samples, where a second thread does not pay); the image is the same
+          for every count.
 aovs      names among "emissive", "ambient", "diffuse", "specular", "normal", "depth", "uv",
           "albedo", "window_depth", "coverage", "object_id", "material_id",
           "camera_normal". When any is given the result is (image, dict): each term image

@@ -5,6 +5,7 @@
 #include "resolve.hpp"
 #include "texturing.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 namespace phong {
@@ -33,7 +34,7 @@ Renderer::~Renderer() = default;
 const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallback& progress,
                                      const StopCheck& stop) {
   const RenderSettings& s = input.settings;
-  const int threads = resolve_thread_count(s.threads);
+  const int threads = s.threads > 0 ? s.threads : default_render_threads(input);
   if (!buffers_->pool || buffers_->pool->threads() != threads)
     buffers_->pool = std::make_unique<WorkerPool>(threads);
   WorkerPool& pool = *buffers_->pool;
@@ -49,6 +50,7 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
   if (local) frame.submission = buffers_->order.triangle_of.data();
   RenderOutput& out = buffers_->out;
   out.stats = {};
+  out.stats.threads = threads;
   out.stats.triangles_in = input.mesh.triangles.size();
   out.stats.local_order = local != nullptr;
   out.stats.simd = frame.kernel->target;
@@ -203,6 +205,12 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
   }
   if (input.settings.shading == ShadingMode::flat) probe.flat = vertex_or_triangle_color();
   return probe;
+}
+
+int default_render_threads(const DrawInput& input) {
+  const RenderSettings& s = input.settings;
+  const std::int64_t samples = std::int64_t(s.width) * s.height * std::max(s.samples, 1);
+  return samples < kThreadedSamples ? 1 : raster::resolve_thread_count(0);
 }
 
 bool select_aov(AovSelection& selection, std::string_view name) {

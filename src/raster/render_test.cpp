@@ -9,6 +9,7 @@
 #include <cstring>
 #include <numbers>
 #include <string>
+#include <thread>
 
 namespace phong {
 namespace {
@@ -124,6 +125,24 @@ TEST(Render, GivesTheSameImageForEveryThreadCount) {
                 0);
     }
   }
+}
+
+TEST(Render, DrawsASmallFrameOnOneThreadByDefaultAndALargeOneOnEveryCore) {
+  TestScene s;
+  s.mesh = sphere_on_floor(32, 4);
+  s.lights = {directional_light({0, -1, 0})};
+  s.camera = looking_down(4, 60);
+  // 640x360 at 4 samples is under the threshold ...
+  s.settings.width = 640, s.settings.height = 360, s.settings.samples = 4;
+  ASSERT_LT(640 * 360 * 4, kThreadedSamples);
+  EXPECT_EQ(s.draw().stats.threads, 1);
+  // ... 1280x720 at 4 samples over it: one thread per hardware thread.
+  s.settings.width = 1280, s.settings.height = 720;
+  const int hardware = int(std::max(1u, std::thread::hardware_concurrency()));
+  EXPECT_EQ(s.draw().stats.threads, hardware);
+  // A count asked for is the count used.
+  s.settings.width = 64, s.settings.height = 36, s.settings.threads = 3;
+  EXPECT_EQ(s.draw().stats.threads, 3);
 }
 
 TEST(Render, ARendererReusedAcrossFramesAndThreadCountsGivesTheSameImage) {

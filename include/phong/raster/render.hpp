@@ -73,7 +73,7 @@ struct RenderSettings {
   ShadingMode shading = ShadingMode::phong;
   CullMode cull = CullMode::none;
   AovSelection aovs{};
-  int threads = 0;  // 0: one per hardware thread
+  int threads = 0;  // 0: default_render_threads
   // The instruction set of the lighting kernels: automatic is PHONG_SIMD if set, else the widest
   // the processor runs. Images are identical for every target (docs/performance.md).
   SimdTarget simd = SimdTarget::automatic;
@@ -95,6 +95,7 @@ struct DrawInput {
 };
 
 struct RenderStats {
+  int threads = 0;  // the frame's worker threads, the caller among them
   std::size_t triangles_in = 0;
   std::size_t triangles_drawn =
       0;  // after clipping (a clipped triangle counts its pieces) and culling
@@ -187,6 +188,14 @@ class Renderer {
 
 RenderOutput render(const DrawInput& input, const ProgressCallback& progress = {},
                     const StopCheck& stop = {});
+
+// A frame of fewer samples (width x height x samples) is drawn on the calling thread alone by
+// default: there a second thread's hand-offs between the frame's stages cost more than it saves
+// (measured: docs/performance.md, "Threads for small frames"); 640x360 at 4 samples is under it.
+inline constexpr std::int64_t kThreadedSamples = std::int64_t(1) << 20;
+// The threads a frame of RenderSettings::threads 0 is drawn with: one below kThreadedSamples,
+// one per hardware thread from it.
+int default_render_threads(const DrawInput& input);
 
 // The terms of the equation at a point, unclamped: emissive, ambient (the global ambient's
 // included), diffuse, specular.
