@@ -257,7 +257,7 @@ struct Fragment {
   Color lit;                // Gouraud: the vertices' lit colours interpolated here
   Vec2 uv;                  // when interpolated
   Vec3 tangent, bitangent;  // when interpolated (a normal map's tangent frame)
-  float view_depth = 0;     // eye-space distance along the view axis (clip w)
+  float view_depth = 0;     // eye-space distance along the view axis
 };
 
 // Which per-vertex values a frame's attribute planes interpolate (all but the probe's weights):
@@ -414,6 +414,9 @@ struct ImageTargets {
   Image8* color8;
   Image *emissive, *ambient, *diffuse, *specular, *normal, *depth, *uv,
       *albedo;  // null when not selected
+  // The data-set images (resolve_tile_data); normal is made for camera_normal too.
+  Image *window_depth = nullptr, *coverage = nullptr, *object_id = nullptr, *material_id = nullptr,
+        *camera_normal = nullptr;
 };
 
 // Copies n bytes of a finished 8-bit image row to `to`, its whole aligned 16-byte pieces with
