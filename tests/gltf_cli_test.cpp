@@ -217,6 +217,13 @@ TEST(GltfFiles, LooksThroughTheFilesCameraUnlessAViewIsGiven) {
   const Json scene = Json::parse(read_all(::testing::TempDir() + "cameras.json"));
   EXPECT_EQ(scene["camera"]["eye"], (Json{0.5, 0.5, 3}));
   EXPECT_NEAR(scene["camera"]["fov_y_deg"].get<double>(), 0.7 * 180 / std::numbers::pi, 1e-4);
+  auto ortho =
+      run_phong("render " + file + " -o " + out + " --size 64x64 --camera 1 --save-scene " +
+                ::testing::TempDir() + "cameras_ortho.json");
+  ASSERT_EQ(ortho.exit_code, 0) << ortho.err;
+  const Json ortho_scene = Json::parse(read_all(::testing::TempDir() + "cameras_ortho.json"));
+  EXPECT_EQ(ortho_scene["camera"]["projection"], "orthographic");
+  EXPECT_EQ(ortho_scene["camera"]["ortho_height"], 2);  // 2 ymag
   auto missing = run_phong("render " + file + " -o " + out + " --camera nope");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("has no camera \"nope\" (it has camera 0, camera 1)"),

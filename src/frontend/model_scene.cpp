@@ -269,6 +269,10 @@ Camera camera_from_file(const ModelCamera& c, const TriangleMesh& mesh) {
   const float radius = 0.5f * length(bounds.max - bounds.min);
   camera.target = camera.eye + std::max(dot(centre - camera.eye, ahead), radius) * ahead;
   camera.fov_y_deg = c.fov_y_deg;
+  camera.projection = c.projection;
+  // The image's aspect ratio decides the width, as it does for a perspective camera's
+  // aspectRatio: ymag is kept, xmag follows.
+  camera.ortho_height = 2 * c.half_height;
   camera.near = c.near;
   camera.far = c.far.value_or(std::max(2 * (length(centre - camera.eye) + radius), 2 * c.near));
   return camera;
@@ -299,9 +303,6 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
   }
   auto file_camera = chosen_camera(placed.cameras, model, options);
   if (!file_camera) return file_camera.error();
-  if (file_camera.value() && file_camera.value()->projection != ProjectionKind::perspective)
-    return Error{model.string() + " " + file_camera.value()->pointer +
-                 ": an orthographic camera, which phong does not draw yet (give --view)"};
   Camera camera = file_camera.value()
                       ? camera_from_file(*file_camera.value(), mesh)
                       : frame_camera(turned ? turned_mesh : mesh, options.view, aspect);
@@ -318,6 +319,11 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
       {"eye", to_json(camera.eye)},       {"target", to_json(camera.target)},
       {"up", to_json(camera.up)},         {"fov_y_deg", tidy_number(camera.fov_y_deg)},
       {"near", tidy_number(camera.near)}, {"far", tidy_number(camera.far)}};
+  if (camera.projection == Projection::orthographic) {
+    scene["camera"]["projection"] = "orthographic";
+    scene["camera"]["ortho_height"] = tidy_number(camera.ortho_height);
+    scene["camera"].erase("fov_y_deg");
+  }
   scene["shading"] = "phong";
   scene["lighting"] = {{"profile", "notes"}, {"global_ambient", to_json(Color{0.1f, 0.1f, 0.1f})}};
   if (std::any_of(mesh.materials.begin(), mesh.materials.end(),

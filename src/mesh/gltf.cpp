@@ -447,7 +447,7 @@ class AssetReader {
       const std::string op = child_pointer(cp, "orthographic");
       const Json& o = member(c, "orthographic");
       if (!o.is_object()) doc_.fail(op, "is missing");
-      camera.projection = ProjectionKind::orthographic;
+      camera.projection = Projection::orthographic;
       camera.half_width = positive(o, op, "xmag", std::nullopt);
       camera.half_height = positive(o, op, "ymag", std::nullopt);
       camera.far = positive(o, op, "zfar", std::nullopt);

@@ -27,12 +27,11 @@ struct MeshLimits {
 
 // A camera a model file places (glTF's cameras, through its nodes): world space, looking down
 // the camera's own -z with its +y up, as OpenGL's eye space.
-enum class ProjectionKind { perspective, orthographic };
 struct ModelCamera {
   std::string name;     // the file's, or "camera N"
   std::string pointer;  // "/cameras/0", for messages
   Mat4 world_from_camera;
-  ProjectionKind projection = ProjectionKind::perspective;
+  Projection projection = Projection::perspective;
   float fov_y_deg = 45;                   // perspective
   std::optional<float> aspect;            // perspective: width / height, when the file gives one
   float half_width = 1, half_height = 1;  // orthographic: xmag, ymag
