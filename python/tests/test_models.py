@@ -104,3 +104,24 @@ def test_bad_model_arguments_name_the_argument(wedge):
         phong.render(wedge, set=["/image/width=4"])
     with pytest.raises(phong.InputError, match="missing.obj"):
         phong.render("missing.obj")
+
+
+GLTF2 = "/usr/share/assimp/models/glTF2"
+
+
+@pytest.mark.parametrize("model", ["BoxTextured-glTF-Binary/BoxTextured.glb",
+                                   "cameras/Cameras.gltf"])
+def test_a_gltf_asset_renders_as_the_command_line_renders_it(tmp_path, model):
+    path = f"{GLTF2}/{model}"
+    image = phong.render(path, width=64, height=48)
+    assert image.std() > 0.01
+    assert_equals_exr(image, cli_exr(tmp_path, path, "--size", "64x48"), tmp_path)
+
+
+def test_load_mesh_reads_a_glb_with_its_texture_coordinates():
+    mesh = phong.load_mesh(f"{GLTF2}/BoxTextured-glTF-Binary/BoxTextured.glb")
+    assert mesh["positions"].shape == (24, 3)
+    assert mesh["indices"].shape == (12, 3)
+    assert mesh["uvs"].shape == (24, 2)
+    # glTF's v runs down the picture; phong's t up: t = 1 - v stays within [0, 1] here.
+    assert mesh["uvs"][:, 1].min() >= 0 and mesh["uvs"][:, 1].max() <= 1
