@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_support.hpp"
+#include "support/base64.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -15,22 +16,6 @@ namespace {
 
 using Json = nlohmann::json;
 namespace fs = std::filesystem;
-
-std::string base64(const std::vector<std::uint8_t>& bytes) {
-  static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
-    std::uint32_t v = std::uint32_t(bytes[i]) << 16;
-    if (n > 1) v |= std::uint32_t(bytes[i + 1]) << 8;
-    if (n > 2) v |= bytes[i + 2];
-    out += kDigits[v >> 18 & 63];
-    out += kDigits[v >> 12 & 63];
-    out += n > 1 ? kDigits[v >> 6 & 63] : '=';
-    out += n > 2 ? kDigits[v & 63] : '=';
-  }
-  return out;
-}
 
 // A 10 x 10 floor at y = 0 facing up, a camera 6 above looking down, and one light.
 fs::path write_lit_floor(const std::string& name, const Json& light, const Json& light_node) {

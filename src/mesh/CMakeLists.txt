@@ -9,4 +9,6 @@ if(TARGET phong_mesh_tests)
   find_path(PHONG_ASSIMP_MODELS OBJ/box.obj PATHS /usr/share/assimp/models NO_DEFAULT_PATH REQUIRED)
   target_compile_definitions(phong_mesh_tests PRIVATE PHONG_ASSIMP_MODELS="${PHONG_ASSIMP_MODELS}")
   target_link_libraries(phong_mesh_tests PRIVATE nlohmann_json::nlohmann_json)
+  # The test fixtures shared with the command-line tests (tests/support/: base64 for data: URIs).
+  target_include_directories(phong_mesh_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endif()
