@@ -187,7 +187,9 @@ class AssetReader {
   }
 
   // Each node has at most one parent (children_flags), so the graph is a forest unless a chain
-  // of parents loops: following parents from any node must reach a root within n steps.
+  // of parents loops. Each node's chain is followed until it meets a root or a node already
+  // known to reach one; meeting the chain itself is a cycle. Every node is on one chain only
+  // once: linear in the nodes, however deep the tree.
   void check_tree() {
     const std::size_t n = gltf_detail::count_of(doc_, "nodes");
     std::vector<std::optional<std::size_t>> parent(n);
@@ -196,13 +198,20 @@ class AssetReader {
       const Json& children = member(doc_.root["nodes"][i], "children");
       for (std::size_t k = 0; k < children.size(); ++k) parent[children[k].get<std::size_t>()] = i;
     }
+    enum class Mark : std::uint8_t { unknown, on_chain, reaches_root };
+    std::vector<Mark> mark(n, Mark::unknown);
+    std::vector<std::size_t> chain;
     for (std::size_t i = 0; i < n; ++i) {
-      std::size_t at = i, steps = 0;
-      while (parent[at]) {
-        at = *parent[at];
-        if (++steps > n || at == i)
-          doc_.fail(child_pointer("/nodes", i), "is its own ancestor (the node tree has a cycle)");
+      chain.clear();
+      std::optional<std::size_t> at = i;
+      while (at && mark[*at] == Mark::unknown) {
+        mark[*at] = Mark::on_chain;
+        chain.push_back(*at);
+        at = parent[*at];
       }
+      if (at && mark[*at] == Mark::on_chain)
+        doc_.fail(child_pointer("/nodes", *at), "is its own ancestor (the node tree has a cycle)");
+      for (std::size_t c : chain) mark[c] = Mark::reaches_root;
     }
   }
 
