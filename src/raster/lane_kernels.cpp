@@ -18,7 +18,9 @@
 #include "pipeline.hpp"
 #include "planes.hpp"
 #include "project.hpp"
+#include "uv_footprint.hpp"
 
+#include <algorithm>
 #include <utility>
 
 #ifndef PHONG_SIMD_LANES
@@ -576,78 +578,96 @@ void planes_of_unclipped(const TriangleSetup* setups, int count, const std::uint
   }
 }
 
-// texels_of_run (RasterLanes): texturing.cpp's uv_at, footprint and sample_map over groups of
-// kL pixels. A quad's points are its upper-left pixel centre, the one right of it and the one
-// below; a pixel centre at one of them takes that point's uv (the scalar code reuses it: the
-// same arithmetic at the same point).
+// texels_of_runs (RasterLanes): uv_footprint.hpp's formulas over a group of kL lanes, filled
+// from the runs' pixels from pixel `offset` of runs[first] on. A lane's planes are its run's:
+// the origin and the planes of 1/w, u/w and v/w, laid out as a triangle's planes (0, 1, 2) so
+// that the formulas read them as they read one triangle's. The lanes past `count` take the
+// first run's planes at the columns after its pixel (valid values, never stored). A pixel centre at
+// one of its quad's three points takes that point's uv (the scalar code reuses it: the same
+// arithmetic at the same point).
 template <int kL>
-void texels_in_groups(const TextureMap& map, const float* planes, int uv_plane, int x, int y,
-                      int count, float* const (&texel)[3]) {
-  namespace sampling = simd::PHONG_SIMD_TARGET::sampling;
+void texels_of_group(const TextureMap& map, const PixelRun* runs, int& first, int& offset,
+                     int count, int uv_plane, int y, float* const (&out)[3]) {
   using GroupFloats = typename simd::PHONG_SIMD_TARGET::LaneVectors<kL>::Float;
   using GroupInts = typename simd::PHONG_SIMD_TARGET::LaneVectors<kL>::Int32;
-  const Texture& texture = *map.texture;
-  const SamplerSettings sampler = map.sampler;
-  const float w0 = float(texture.levels[0].width), h0 = float(texture.levels[0].height);
-  const float scale_s = map.scale.x, scale_t = map.scale.y;
-  const float offset_s = map.offset.x, offset_t = map.offset.y;
-  float* const out[3] = {texel[0], texel[1], texel[2]};  // read once: the stores may alias
-  const bool top_row = y % 2 == 0;
-  const float qy = float(y - y % 2) + 0.5f, centre_y = float(y) + 0.5f;
-  struct Uv {
-    GroupFloats u, v;
-  };
-  auto uv_at = [&](const GroupFloats& px, float py) {
-    const GroupFloats dx = offset_from_origin(px, planes[0]);
-    const float dy = offset_from_origin(py, planes[1]);
-    const GroupFloats w = 1.0f / plane_at(planes, 0, dx, dy);
-    return Uv{plane_at(planes, uv_plane, dx, dy) * w, plane_at(planes, uv_plane + 1, dx, dy) * w};
-  };
+  constexpr int kCoefficients = 2 + 3 * 3;
   GroupInts lane;
   for (int k = 0; k < kL; ++k) lane[k] = k;
-  for (int j = 0; j < count; j += kL) {
-    Uv corner{}, right{}, below{}, uv{};
-    if (uv_plane >= 0) {
-      const GroupInts column = lane + (x + j);
-      const GroupInts left = (column & 1) == 0;
-      const GroupFloats qx = pixel_centre<GroupFloats>(column & ~1);
-      corner = uv_at(qx, qy);
-      right = uv_at(qx + 1.0f, qy);
-      below = uv_at(qx, qy + 1.0f);
-      if (top_row) {
-        uv = {left ? corner.u : right.u, left ? corner.v : right.v};
-      } else {
-        const Uv here = uv_at(pixel_centre<GroupFloats>(column), centre_y);
-        uv = {left ? below.u : here.u, left ? below.v : here.v};
-      }
-    }
-    const GroupFloats s = uv.u * scale_s + offset_s, t = uv.v * scale_t + offset_t;
-    const GroupFloats lod = sampling::level_of_detail(
-        w0, h0, (right.u - corner.u) * scale_s, (right.v - corner.v) * scale_t,
-        (below.u - corner.u) * scale_s, (below.v - corner.v) * scale_t);
-    const sampling::RgbaF<GroupFloats> c = sampling::sample(texture, sampler, s, t, lod);
-    if (count - j >= kL) {
-      for (int k = 0; k < 3; ++k) store(out[k] + j, c.c[k]);
+  GroupInts column{};
+  GroupFloats planes[kCoefficients]{};
+  // The coefficients of the run's planes that the lanes read, in `planes`' layout.
+  auto coefficient = [uv_plane](const float* p, int c) {
+    if (c < 2) return p[c];
+    const int plane = (c - 2) / 3, k = (c - 2) % 3;
+    return p[2 + 3 * (plane == 0 ? 0 : uv_plane + plane - 1) + k];
+  };
+  for (int filled = 0; filled < count;) {
+    const PixelRun& run = runs[first];
+    const int take = std::min(run.count - offset, count - filled);
+    if (filled == 0) {
+      column = lane + (run.x + offset);
+      if (uv_plane >= 0)
+        for (int c = 0; c < kCoefficients; ++c)
+          planes[c] = GroupFloats{} + coefficient(run.planes, c);
     } else {
-      for (int k = 0; k < 3; ++k)
-        for (int i = 0; i < count - j; ++i) out[k][j + i] = c.c[k][i];
+      const GroupInts in_run = (lane >= filled) & (lane < filled + take);
+      column = in_run ? lane + (run.x + offset - filled) : column;
+      if (uv_plane >= 0)
+        for (int c = 0; c < kCoefficients; ++c)
+          planes[c] = in_run ? GroupFloats{} + coefficient(run.planes, c) : planes[c];
     }
+    filled += take;
+    offset += take;
+    if (offset == run.count) ++first, offset = 0;
+  }
+  PHONG_SIMD_TARGET::FootprintOf<GroupFloats> at{};
+  if (uv_plane >= 0) {
+    const bool top_row = y % 2 == 0;
+    const float qy = float(y - y % 2) + 0.5f, centre_y = float(y) + 0.5f;
+    const GroupInts left = (column & 1) == 0;
+    const auto q =
+        PHONG_SIMD_TARGET::quad_uvs(planes, 1, pixel_centre<GroupFloats>(column & ~1), qy);
+    PHONG_SIMD_TARGET::UvOf<GroupFloats> uv;
+    if (top_row) {
+      uv = {left ? q.corner.u : q.right.u, left ? q.corner.v : q.right.v};
+    } else {
+      const auto here =
+          PHONG_SIMD_TARGET::uv_at(planes, 1, pixel_centre<GroupFloats>(column), centre_y);
+      uv = {left ? q.below.u : here.u, left ? q.below.v : here.v};
+    }
+    at = PHONG_SIMD_TARGET::footprint(q, uv);
+  }
+  const auto c = PHONG_SIMD_TARGET::sample_map_at(map, at).texel;
+  if (count == kL) {
+    for (int k = 0; k < 3; ++k) store(out[k], c.c[k]);
+  } else {
+    for (int k = 0; k < 3; ++k)
+      for (int i = 0; i < count; ++i) out[k][i] = c.c[k][i];
   }
 }
 
-// Whole groups of the target's lanes, then the run's end in the narrowest group that holds it:
-// a dense mesh's runs are a pixel or two, which 16 lanes would sample 8 to 16 times over.
-void texels_of_run(const TextureMap& map, const float* planes, int uv_plane, int x, int y,
-                   int count, float* const (&texel)[3]) {
-  const int whole = count / kN * kN, rest = count - whole;
-  if (whole > 0) texels_in_groups<kN>(map, planes, uv_plane, x, y, whole, texel);
-  if (rest == 0) return;
-  float* const end[3] = {texel[0] + whole, texel[1] + whole, texel[2] + whole};
-  if constexpr (kN > 4)
-    if (rest <= 4) return texels_in_groups<4>(map, planes, uv_plane, x + whole, y, rest, end);
-  if constexpr (kN > 8)
-    if (rest <= 8) return texels_in_groups<8>(map, planes, uv_plane, x + whole, y, rest, end);
-  texels_in_groups<kN>(map, planes, uv_plane, x + whole, y, rest, end);
+// Whole groups of the target's lanes, then the last pixels in the narrowest group that holds
+// them.
+void texels_of_runs(const TextureMap& map, const PixelRun* runs, int run_count, int uv_plane, int y,
+                    float* const (&texel)[3]) {
+  int total = 0;
+  for (int r = 0; r < run_count; ++r) total += runs[r].count;
+  float* const base[3] = {texel[0], texel[1], texel[2]};  // read once: the stores may alias
+  int first = 0, offset = 0;
+  for (int done = 0; done < total;) {
+    const int rest = total - done;
+    float* const out[3] = {base[0] + done, base[1] + done, base[2] + done};
+    if (rest >= kN) {
+      texels_of_group<kN>(map, runs, first, offset, kN, uv_plane, y, out);
+      done += kN;
+      continue;
+    }
+    if constexpr (kN > 4)
+      if (rest <= 4) return texels_of_group<4>(map, runs, first, offset, rest, uv_plane, y, out);
+    if constexpr (kN > 8)
+      if (rest <= 8) return texels_of_group<8>(map, runs, first, offset, rest, uv_plane, y, out);
+    return texels_of_group<kN>(map, runs, first, offset, rest, uv_plane, y, out);
+  }
 }
 
 }  // namespace
@@ -665,6 +685,6 @@ const RasterLanes kRasterLanes{kN,
                                project_vertices,
                                setup_unclipped,
                                planes_of_unclipped,
-                               texels_of_run};
+                               texels_of_runs};
 
 }  // namespace phong::raster::PHONG_SIMD_TARGET

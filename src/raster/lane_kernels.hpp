@@ -83,6 +83,12 @@ struct SurfaceRun {
   std::size_t first_entry;
 };
 
+// A run of `count` pixels of a row from x that show the triangle of `planes`.
+struct PixelRun {
+  const float* planes;
+  int x, count;
+};
+
 // Where setup's attribute planes come from (planes_of_unclipped): for each slot the frame
 // interpolates (PlaneLayout), its first plane and the per-vertex values, `components` floats a
 // vertex: `back` for triangles facing away (two-sided Gouraud), else `front`.
@@ -161,13 +167,16 @@ struct RasterLanes {
                               const ScreenVertex* screen, const PlaneSources& sources, int stride,
                               float* out);
 
-  // The diffuse texels of `count` pixels of row y from x of one triangle (its planes; uv_plane:
-  // the plane of u/w, v/w the next, as PlaneLayout numbers them, or -1: no uvs, every pixel at
-  // uv (0, 0)), as scalar_texels_of_run (texturing.hpp) computes them, bit for bit: the uv at
-  // each pixel centre, the derivatives across its 2x2 quad, the map's coordinates, level of
-  // detail and filtered texel (sample_lanes.hpp); red, green and blue into texel[k][0, count).
-  void (*texels_of_run)(const TextureMap& map, const float* planes, int uv_plane, int x, int y,
-                        int count, float* const (&texel)[3]);
+  // A map's texels at the pixel centres of runs of row y, each run of its own triangle's planes
+  // (uv_plane: the plane of u/w, v/w the next, as PlaneLayout numbers them, or -1: no uvs,
+  // every pixel at uv (0, 0)), as scalar_texels_of_run (texturing.hpp) computes each run's, bit
+  // for bit: the uv at each pixel centre, the derivatives across its 2x2 quad, the map's
+  // coordinates, level of detail and filtered texel (uv_footprint.hpp). The runs' pixels go one
+  // after another, red, green and blue into texel[k][0, total), and nothing past them. A group
+  // of lanes is filled across runs, each lane reading its own triangle's planes: a dense mesh's
+  // runs are a pixel or two.
+  void (*texels_of_runs)(const TextureMap& map, const PixelRun* runs, int run_count, int uv_plane,
+                         int y, float* const (&texel)[3]);
 
   bool covers_samples(int samples) const { return lanes % samples == 0; }
 };

@@ -12,24 +12,25 @@
 namespace phong::raster::PHONG_SIMD_TARGET {
 
 // A plane's value at dx pixels right of its origin, its b dy term given: (a dx + b dy) + c,
-// in that order, in float. p: the plane's three coefficients.
-template <class F>
-inline F plane_value(const float* p, const F& dx, float b_dy) {
+// in that order, in float. p: the plane's three coefficients, floats (one triangle's) or lanes
+// of them (each lane its own triangle's: a group of lanes filled across runs).
+template <class F, class P, class B>
+inline F plane_value(const P* p, const F& dx, const B& b_dy) {
   return p[0] * dx + b_dy + p[2];
 }
 
 // Plane `plane` of a triangle's planes (0: 1/w, then the attribute slots' planes) at (dx, dy)
-// pixels from their origin (planes[0], planes[1]).
-template <class F>
-inline F plane_at(const float* planes, int plane, const F& dx, float dy) {
-  const float* p = planes + 2 + 3 * plane;
+// pixels from their origin (planes[0], planes[1]); P and dy as plane_value's coefficients.
+template <class F, class P, class D>
+inline F plane_at(const P* planes, int plane, const F& dx, const D& dy) {
+  const P* p = planes + 2 + 3 * plane;
   return plane_value(p, dx, p[1] * dy);
 }
 
 // The offset of image position x (pixels, a pixel's top-left corner at its integer coordinates)
-// from the planes' origin coordinate `origin`.
-template <class F>
-inline F offset_from_origin(const F& x, float origin) {
+// from the planes' origin coordinate `origin` (a float, or lanes of them).
+template <class F, class O>
+inline auto offset_from_origin(const F& x, const O& origin) {
   return x - origin;
 }
 

@@ -58,6 +58,32 @@ struct LoosePixels {
   }
 };
 
+// A row's runs that sample one map, their texels taken in one call (map_texels_of_runs: the
+// lanes filled across runs, where a dense mesh's runs of a pixel or two each took a group of
+// their own), into consecutive places from `out`.
+struct TexelBatch {
+  const TextureMap* map = nullptr;
+  std::array<PixelRun, kTileSize> runs;
+  int count = 0, pixels = 0;
+  float* out[3];
+
+  void flush(const DrawContext& frame, int py) {
+    if (count > 0) map_texels_of_runs(frame, *map, runs.data(), count, py, out);
+    count = 0, pixels = 0;
+  }
+  // The run's texels go to texel[k][0, run.count) (taken at the next flush).
+  void add(const DrawContext& frame, int py, const TextureMap& m, const PixelRun& run,
+           float* const (&texel)[3]) {
+    if (count > 0 && (map != &m || texel[0] != out[0] + pixels)) flush(frame, py);
+    if (count == 0) {
+      map = &m;
+      for (int k = 0; k < 3; ++k) out[k] = texel[k];
+    }
+    runs[std::size_t(count++)] = run;
+    pixels += run.count;
+  }
+};
+
 // The common case, specialised per draw: no extra images, Phong or Gouraud, and a sample
 // pattern centred on the pixel (the samples' mean offset is the centre, so a pixel whose samples
 // all show one triangle is shaded there, as with one sample). Each row is cut into runs of
@@ -115,7 +141,10 @@ void resolve_tile_simple(const ResolveContext& r) {
   }
   // The values of the row's runs so far, in one call (the normals are normalised later, in the
   // lighting kernel).
+  // Phong's texels by map slot, then the normal map's (index 4): taken with the row's values.
+  std::array<TexelBatch, 5> texel_batches;
   auto evaluate_row_runs = [&](int py) {
+    for (TexelBatch& b : texel_batches) b.flush(frame, py);
     if (row_run_count == 0) return;
     frame.lanes->evaluate_surface(row_runs.data(), row_run_count, py, surface);
     row_run_count = 0;
@@ -158,6 +187,52 @@ void resolve_tile_simple(const ResolveContext& r) {
     fill_bytes(row_bytes.data() + 3 * std::size_t(px - r.tile_x), end - px, rgb);
   };
   const Bytes3 background_bytes = bytes_of(background);
+
+  // A flat or Gouraud row's textured runs: their colours and texels one run after another (the
+  // bytes converted in one call, then copied to the runs' places: a conversion's stores reach
+  // past its end, over the pixels after the run, which are written already).
+  struct TexturedRow {
+    struct Run {
+      int px, count, at;
+    };
+    std::array<float, kTileSize + kMaxLanes> lit[3], texel[3];
+    std::array<std::uint8_t, 3 * kTileSize + 4 * kMaxLanes> bytes;
+    std::array<Run, kTileSize> runs;
+    int run_count = 0, pixels = 0;
+    TexelBatch batch;
+  };
+  static thread_local TexturedRow textured;
+  textured.run_count = 0, textured.pixels = 0, textured.batch.count = 0, textured.batch.pixels = 0;
+  auto finish_textured_row = [&](int py, Color* row) {
+    if (textured.run_count == 0) return;
+    textured.batch.flush(frame, py);
+    float* const channel[3] = {textured.lit[0].data(), textured.lit[1].data(),
+                               textured.lit[2].data()};
+    for (int j = 0; j < textured.pixels; ++j) {
+      const Color lit{channel[0][j], channel[1][j], channel[2][j]};
+      const Color texel{textured.texel[0][std::size_t(j)], textured.texel[1][std::size_t(j)],
+                        textured.texel[2][std::size_t(j)]};
+      const Color c = textured_color(lit, nullptr, texel, lighting);
+      for (std::size_t k = 0; k < 3; ++k) channel[k][j] = c[k];
+    }
+    const auto* runs = textured.runs.data();
+    if (bytes) {
+      const float* const rgb[3] = {channel[0], channel[1], channel[2]};
+      frame.lanes->colors_to_unorm8(rgb, textured.pixels, textured.bytes.data());
+      for (int i = 0; i < textured.run_count; ++i)
+        std::copy_n(&textured.bytes[3 * std::size_t(runs[i].at)], 3 * std::size_t(runs[i].count),
+                    row_bytes.data() + 3 * std::size_t(runs[i].px - r.tile_x));
+    } else {
+      for (int i = 0; i < textured.run_count; ++i) {
+        Color* run = row + (runs[i].px - r.tile_x);
+        for (int j = 0; j < runs[i].count; ++j) {
+          const int e = runs[i].at + j;
+          run[j] = {channel[0][e], channel[1][e], channel[2][e]};
+        }
+      }
+    }
+    textured.run_count = 0, textured.pixels = 0;
+  };
 
   // A pixel of several triangles: each group of samples at its mean position.
   auto resolve_mixed = [&](int px, int py, const std::uint32_t* ids) {
@@ -253,15 +328,18 @@ void resolve_tile_simple(const ResolveContext& r) {
         continue;
       }
       const float* planes = r.setups.planes(id);
-      // A textured flat or Gouraud run: its colours, then each with its texel, as floats.
+      // A textured flat or Gouraud run: its colours now, its texels with the row's other
+      // textured runs' (finish_textured_row).
       const TriangleSetup& run_triangle = r.setups.triangle(id);
       if (kMode != ShadingMode::phong && frame.samples_maps &&
           material_of(run_triangle)->maps.diffuse) {
-        std::array<float, 3 * (kTileSize + kMaxLanes)> rgb, texels;
-        float* channel[3] = {rgb.data(), rgb.data() + kTileSize + kMaxLanes,
-                             rgb.data() + 2 * (kTileSize + kMaxLanes)};
-        float* const texel[3] = {texels.data(), texels.data() + kTileSize + kMaxLanes,
-                                 texels.data() + 2 * (kTileSize + kMaxLanes)};
+        const int at = textured.pixels;
+        float* const channel[3] = {&textured.lit[0][std::size_t(at)],
+                                   &textured.lit[1][std::size_t(at)],
+                                   &textured.lit[2][std::size_t(at)]};
+        float* const texel[3] = {&textured.texel[0][std::size_t(at)],
+                                 &textured.texel[1][std::size_t(at)],
+                                 &textured.texel[2][std::size_t(at)]};
         if constexpr (kMode == ShadingMode::gouraud) {
           const int c = 1 + layout.color;
           const PlaneOutput outputs[3] = {
@@ -271,21 +349,10 @@ void resolve_tile_simple(const ResolveContext& r) {
           const Color c = flat_color(run_triangle);
           for (std::size_t k = 0; k < 3; ++k) std::fill_n(channel[k], n, c[k]);
         }
-        map_texels_of_run(frame, material_of(run_triangle)->maps.diffuse, planes, px, py, n, texel);
-        for (int j = 0; j < n; ++j) {
-          const Color lit{channel[0][j], channel[1][j], channel[2][j]};
-          const Color c =
-              textured_color(lit, nullptr, {texel[0][j], texel[1][j], texel[2][j]}, lighting);
-          for (std::size_t k = 0; k < 3; ++k) channel[k][j] = c[k];
-        }
-        if (bytes) {
-          const float* const rgb_in[3] = {channel[0], channel[1], channel[2]};
-          frame.lanes->colors_to_unorm8(rgb_in, n,
-                                        row_bytes.data() + 3 * std::size_t(px - r.tile_x));
-        } else {
-          Color* run = row + (px - r.tile_x);
-          for (int j = 0; j < n; ++j) run[j] = {channel[0][j], channel[1][j], channel[2][j]};
-        }
+        textured.batch.add(frame, py, material_of(run_triangle)->maps.diffuse, {planes, px, n},
+                           texel);
+        textured.runs[std::size_t(textured.run_count++)] = {px, n, at};
+        textured.pixels += n;
         px = end;
         continue;
       }
@@ -335,13 +402,13 @@ void resolve_tile_simple(const ResolveContext& r) {
             if (const TextureMap& map = material_of(t)->maps[slot]) {
               auto& channels = entries.texel[std::size_t(slot)];
               float* const texel[3] = {&channels[0][i], &channels[1][i], &channels[2][i]};
-              map_texels_of_run(frame, map, planes, px, py, n, texel);
+              texel_batches[std::size_t(slot)].add(frame, py, map, {planes, px, n}, texel);
             }
         // A normal map's texels and the tangent frames it turns the normals in.
         if (layout.tangent >= 0 && material_of(t)->maps.normal) {
           float* const texel[3] = {&entries.normal_texel[0][i], &entries.normal_texel[1][i],
                                    &entries.normal_texel[2][i]};
-          map_texels_of_run(frame, material_of(t)->maps.normal, planes, px, py, n, texel);
+          texel_batches[4].add(frame, py, material_of(t)->maps.normal, {planes, px, n}, texel);
           const int tp = 1 + layout.tangent, bp = 1 + layout.bitangent;
           const PlaneOutput frames[6] = {
               {tp, true, &entries.tangent[0][i]},       {tp + 1, true, &entries.tangent[1][i]},
@@ -354,6 +421,7 @@ void resolve_tile_simple(const ResolveContext& r) {
       px = end;
     }
     evaluate_row_runs(py);
+    if constexpr (kMode != ShadingMode::phong) finish_textured_row(py, row);
     if (bytes && !phong_bytes) {
       loose.write(*frame.lanes, row_bytes.data());
       copy_past_cache(r.targets.color8->row(py) + 3 * std::size_t(r.tile_x), row_bytes.data(),

@@ -2,14 +2,13 @@
 #include "texturing.hpp"
 
 #include "lane_kernels.hpp"
-#include "planes.hpp"
+#include "uv_footprint.hpp"
 
 #include <cmath>
 
 namespace phong::raster {
 
-using PHONG_SIMD_TARGET::offset_from_origin;
-using PHONG_SIMD_TARGET::plane_at;
+namespace lanes = PHONG_SIMD_TARGET;
 
 bool frame_samples_maps(const DrawInput& input) {
   // A normal map is drawn under Phong shading only: flat and Gouraud frames do not sample it.
@@ -21,26 +20,16 @@ bool frame_samples_maps(const DrawInput& input) {
 
 namespace {
 
-Vec2 uv_at(int slot, const float* planes, float x, float y) {
-  const float dx = offset_from_origin(x, planes[0]), dy = offset_from_origin(y, planes[1]);
-  const float w = 1 / plane_at(planes, 0, dx, dy);
-  return {plane_at(planes, 1 + slot, dx, dy) * w, plane_at(planes, 2 + slot, dx, dy) * w};
+Vec2 vec2_of(const lanes::UvOf<float>& uv) { return {uv.u, uv.v}; }
+lanes::UvOf<float> uv_of(const Vec2& v) { return {v.x, v.y}; }
+
+lanes::QuadUvsOf<float> quad_uvs_at(int slot, const float* planes, float qx, float qy) {
+  return lanes::quad_uvs(planes, 1 + slot, qx, qy);
 }
 
-// The uvs a quad's derivatives are taken from: its upper-left pixel centre (qx, qy), the one
-// right of it and the one below. Pixels (2i, 2j) to (2i + 1, 2j + 1) make a quad.
-struct QuadUvs {
-  Vec2 corner, right, below;
-};
-QuadUvs quad_uvs(int slot, const float* planes, float qx, float qy) {
-  return {uv_at(slot, planes, qx, qy), uv_at(slot, planes, qx + 1, qy),
-          uv_at(slot, planes, qx, qy + 1)};
-}
-
-UvFootprint footprint(const QuadUvs& q, const Vec2& uv) {
-  return {uv,
-          {q.right.x - q.corner.x, q.right.y - q.corner.y},
-          {q.below.x - q.corner.x, q.below.y - q.corner.y}};
+UvFootprint footprint_of(const lanes::QuadUvsOf<float>& q, const lanes::UvOf<float>& uv) {
+  const lanes::FootprintOf<float> f = lanes::footprint(q, uv);
+  return {vec2_of(f.uv), vec2_of(f.d_dx), vec2_of(f.d_dy)};
 }
 
 }  // namespace
@@ -49,13 +38,13 @@ UvFootprint uv_footprint(const DrawContext& frame, const float* planes, float x,
   const int slot = frame.planes.uv;
   if (slot < 0) return {};
   const float qx = 2 * std::floor(x / 2) + 0.5f, qy = 2 * std::floor(y / 2) + 0.5f;
-  return footprint(quad_uvs(slot, planes, qx, qy), uv_at(slot, planes, x, y));
+  return footprint_of(quad_uvs_at(slot, planes, qx, qy), lanes::uv_at(planes, 1 + slot, x, y));
 }
 
-void map_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes, int px,
-                       int py, int n, float* const (&texel)[3]) {
+void map_texels_of_runs(const DrawContext& frame, const TextureMap& map, const PixelRun* runs,
+                        int run_count, int py, float* const (&texel)[3]) {
   const int slot = frame.planes.uv;
-  frame.lanes->texels_of_run(map, planes, slot < 0 ? -1 : 1 + slot, px, py, n, texel);
+  frame.lanes->texels_of_runs(map, runs, run_count, slot < 0 ? -1 : 1 + slot, py, texel);
 }
 
 void scalar_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes,
@@ -63,7 +52,7 @@ void scalar_texels_of_run(const DrawContext& frame, const TextureMap& map, const
   const int slot = frame.planes.uv;
   const bool top_row = py % 2 == 0;
   const float centre_y = float(py) + 0.5f, qy = float(py - py % 2) + 0.5f;
-  QuadUvs q{};
+  lanes::QuadUvsOf<float> q{};
   for (int j = 0; j < n; ++j) {
     const int x = px + j;
     const bool left = x % 2 == 0;
@@ -71,10 +60,11 @@ void scalar_texels_of_run(const DrawContext& frame, const TextureMap& map, const
     if (slot >= 0) {
       // A pixel centre at one of the quad's three points has its uv already: the same
       // arithmetic at the same point.
-      if (left || j == 0) q = quad_uvs(slot, planes, float(x - x % 2) + 0.5f, qy);
-      const Vec2 uv = top_row ? (left ? q.corner : q.right)
-                              : (left ? q.below : uv_at(slot, planes, float(x) + 0.5f, centre_y));
-      at = footprint(q, uv);
+      if (left || j == 0) q = quad_uvs_at(slot, planes, float(x - x % 2) + 0.5f, qy);
+      const lanes::UvOf<float> uv =
+          top_row ? (left ? q.corner : q.right)
+                  : (left ? q.below : lanes::uv_at(planes, 1 + slot, float(x) + 0.5f, centre_y));
+      at = footprint_of(q, uv);
     }
     const Color c = sample_map(map, at).texel.color;
     for (std::size_t k = 0; k < 3; ++k) texel[k][j] = c[k];
@@ -82,11 +72,12 @@ void scalar_texels_of_run(const DrawContext& frame, const TextureMap& map, const
 }
 
 MapSample sample_map(const TextureMap& map, const UvFootprint& at) {
+  const lanes::MapSampleOf<float> m = lanes::sample_map_at(
+      map, lanes::FootprintOf<float>{uv_of(at.uv), uv_of(at.d_dx), uv_of(at.d_dy)});
   MapSample out;
-  out.st = map.coordinates_of(at.uv);
-  out.lod = level_of_detail(*map.texture, at.d_dx.x * map.scale.x, at.d_dx.y * map.scale.y,
-                            at.d_dy.x * map.scale.x, at.d_dy.y * map.scale.y);
-  out.texel = sample_texture(*map.texture, map.sampler, out.st.x, out.st.y, out.lod);
+  out.st = {m.s, m.t};
+  out.lod = m.lod;
+  out.texel = {{m.texel.c[0], m.texel.c[1], m.texel.c[2]}, m.texel.c[3]};
   return out;
 }
 

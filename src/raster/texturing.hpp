@@ -43,10 +43,11 @@ std::optional<MapSample> normal_map_sample(const DrawContext& frame,
                                            const SurfaceMaterial& material, const float* planes,
                                            float x, float y);
 
-// A map's texels at the centres of n pixels of row py from px, into texel[k][0..n), each value
-// as map_samples has it: in the frame's SIMD lanes (RasterLanes::texels_of_run).
-void map_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes, int px,
-                       int py, int n, float* const (&texel)[3]);
+// A map's texels at the centres of a row's runs of pixels (row py; each run its triangle's),
+// into texel[k]: the runs' pixels one after another from texel[k][0], each value as map_samples
+// has it. In the frame's SIMD lanes, filled across runs (RasterLanes::texels_of_runs).
+void map_texels_of_runs(const DrawContext& frame, const TextureMap& map, const PixelRun* runs,
+                        int run_count, int py, float* const (&texel)[3]);
 // The same one pixel at a time with the scalar sampler, a quad's uvs taken once for both of its
 // pixels in the row: the reference the lanes are tested against.
 void scalar_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes,
