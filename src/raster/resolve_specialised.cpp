@@ -6,6 +6,7 @@
 #include "texturing.hpp"
 
 #include <algorithm>
+#include <cassert>
 
 namespace phong::raster {
 
@@ -205,6 +206,7 @@ void resolve_tile_simple(const ResolveContext& r) {
   textured.run_count = 0, textured.pixels = 0, textured.batch.count = 0, textured.batch.pixels = 0;
   auto finish_textured_row = [&](int py, Color* row) {
     if (textured.run_count == 0) return;
+    assert(!splits_textured_color(lighting));  // the general resolve's frames (draw_context.cpp)
     textured.batch.flush(frame, py);
     float* const channel[3] = {textured.lit[0].data(), textured.lit[1].data(),
                                textured.lit[2].data()};
@@ -212,7 +214,7 @@ void resolve_tile_simple(const ResolveContext& r) {
       const Color lit{channel[0][j], channel[1][j], channel[2][j]};
       const Color texel{textured.texel[0][std::size_t(j)], textured.texel[1][std::size_t(j)],
                         textured.texel[2][std::size_t(j)]};
-      const Color c = textured_color(lit, nullptr, texel, lighting);
+      const Color c = modulated_color(lit, texel, lighting);
       for (std::size_t k = 0; k < 3; ++k) channel[k][j] = c[k];
     }
     const auto* runs = textured.runs.data();

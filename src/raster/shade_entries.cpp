@@ -73,12 +73,18 @@ void map_normals_of_run(const SurfaceMaterial& m, NormalForm form, ShadeEntries&
 // its diffuse texel; the terms are there (the run was shaded with them).
 void modulate_run(const LightingOptions& o, ShadeEntries& e, std::size_t begin, std::size_t end,
                   bool want_terms) {
+  const bool splits = splits_textured_color(o);
+  if (!splits && !want_terms) {
+    for (std::size_t i = begin; i < end; ++i)
+      e.set_color(i, modulated_color(e.color_of(i), e.texel_of(MapSlot::diffuse, i), o), nullptr);
+    return;
+  }
   for (std::size_t i = begin; i < end; ++i) {
     Color c = e.color_of(i);
     ShadedTerms terms = e.terms_of(i);
     MapTexels texels;
     texels.diffuse = e.texel_of(MapSlot::diffuse, i);
-    texture_lit_color(o, texels, c, want_terms || splits_textured_color(o) ? &terms : nullptr);
+    texture_lit_color(o, texels, c, &terms);
     e.set_color(i, c, want_terms ? &terms : nullptr);
   }
 }

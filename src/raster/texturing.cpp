@@ -161,7 +161,7 @@ bool splits_textured_color(const LightingOptions& o, const MapTexels& texels) {
 Color textured_color(const Color& lit, const LightingTerms* terms, const MapTexels& texels,
                      const LightingOptions& o) {
   const Color diffuse_texel = texels.diffuse.value_or(Color{1, 1, 1});
-  if (!splits_textured_color(o, texels)) return finish_color(lit * diffuse_texel, o);
+  if (!splits_textured_color(o, texels)) return raster::modulated_color(lit, diffuse_texel, o);
   LightingTerms t = *terms;
   if (texels.ambient) t.ambient = t.ambient * *texels.ambient;
   if (texels.specular) t.specular = t.specular * *texels.specular;

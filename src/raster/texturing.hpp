@@ -43,6 +43,13 @@ std::optional<MapSample> normal_map_sample(const DrawContext& frame,
                                            const SurfaceMaterial& material, const float* planes,
                                            float x, float y);
 
+// textured_color where the diffuse texel only multiplies (!splits_textured_color: modulate, one
+// colour, no ambient, specular or emissive texels), inline for the loops over a run's pixels.
+inline Color modulated_color(const Color& lit, const Color& diffuse_texel,
+                             const LightingOptions& o) {
+  return finish_color(lit * diffuse_texel, o);
+}
+
 // A map's texels at the centres of a row's runs of pixels (row py; each run its triangle's),
 // into texel[k]: the runs' pixels one after another from texel[k][0], each value as map_samples
 // has it. In the frame's SIMD lanes, filled across runs (RasterLanes::texels_of_runs).
