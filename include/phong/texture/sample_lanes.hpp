@@ -329,7 +329,30 @@ struct LaneLevels {
     }
   }
   [[gnu::always_inline]] U fetch(const I& i, const I& j) const {
-    const I index = j * width + i;
+    const I index = j * width + i;  // of a texel: at least 0
+    // The gathers with 64-bit addresses where there are some: each lane's level is a block of
+    // its own, which 32-bit offsets from one base could not reach. GCC makes none of the loop.
+#if defined(__AVX2__)
+    if constexpr (kN == 16 || kN == 8 || kN == 4) {
+      using Offsets = std::uint32_t __attribute__((vector_size(16)));
+      using Addresses = std::uint64_t __attribute__((vector_size(32)));
+      // Lanes [first, first + 4): the addresses of their texels, gathered.
+      auto four = [&](int first) __attribute__((always_inline)) {
+        Offsets offset;
+        Addresses base;
+        for (int k = 0; k < 4; ++k) offset[k] = std::uint32_t(index[first + k]);
+        std::memcpy(&base, rgba + first, sizeof base);
+        const Addresses at = base + __builtin_convertvector(offset, Addresses) * 4u;
+        return _mm256_i64gather_epi32(static_cast<const int*>(nullptr), __m256i(at), 1);
+      };
+      U out;
+      for (int q = 0; q < kN / 4; ++q) {
+        const __m128i words = four(4 * q);
+        std::memcpy(reinterpret_cast<char*>(&out) + 16 * q, &words, sizeof words);
+      }
+      return out;
+    }
+#endif
     U out;
     for (int k = 0; k < kN; ++k) out[k] = texel_word(rgba[k], index[k]);
     return out;
