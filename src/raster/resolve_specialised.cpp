@@ -66,7 +66,7 @@ struct TexelBatch {
   const TextureMap* map = nullptr;
   std::array<PixelRun, kTileSize> runs;
   int count = 0, pixels = 0;
-  float* out[3];
+  float* out[3] = {};
 
   void flush(const DrawContext& frame, int py) {
     if (count > 0) map_texels_of_runs(frame, *map, runs.data(), count, py, out);

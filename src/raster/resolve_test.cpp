@@ -68,6 +68,36 @@ TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesTexturedImage) {
       }
 }
 
+TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesImageWhereOneMaterialIsTextured) {
+  // Textured runs between untextured ones in a row: a row's texels are taken together, and its
+  // textured bytes copied to their places after the untextured runs' wider stores.
+  std::vector<std::uint8_t> rgba;
+  for (int i = 0; i < 16 * 16; ++i)
+    rgba.insert(rgba.end(), {std::uint8_t(17 * (i % 16)), std::uint8_t(i), 200, 255});
+  const auto texture = std::make_shared<const Texture>(make_texture(16, 16, rgba));
+  TestScene s = varied_scene();
+  ASSERT_EQ(s.materials.size(), 2u);
+  s.materials[1].maps.diffuse = {texture, {}, {3, 5}, {0, 0}, "test"};
+  s.lighting = profile_options(Profile::opengl);  // the texel only multiplies: flat and Gouraud too
+  for (ColorFormat format : {ColorFormat::linear_float, ColorFormat::unorm8}) {
+    s.settings.color_format = format;
+    for_each_resolve_case(s, {1, 4}, [&](const std::string& what) {
+      s.settings.aovs.normal = false;
+      const RenderOutput specialised = s.draw();
+      s.settings.aovs.normal = true;
+      const RenderOutput general = s.draw();
+      s.settings.aovs.normal = false;
+      if (format == ColorFormat::unorm8)
+        ASSERT_TRUE(specialised.color8.bytes == general.color8.bytes) << what << ", 8 bits";
+      else
+        ASSERT_EQ(std::memcmp(specialised.color.pixels.data(), general.color.pixels.data(),
+                              general.color.pixels.size() * sizeof(Color)),
+                  0)
+            << what;
+    });
+  }
+}
+
 TEST(Render, ATileNoTriangleTouchesShowsTheBackgroundAsTheGeneralResolveDraws) {
   // The specialised and drawn-colour resolves write a tile with no triangle binned to it as the
   // background at once; the general resolve (an extra image asked for) goes through coverage.

@@ -55,8 +55,9 @@ inline Color modulated_color(const Color& lit, const Color& diffuse_texel,
 // has it. In the frame's SIMD lanes, filled across runs (RasterLanes::texels_of_runs).
 void map_texels_of_runs(const DrawContext& frame, const TextureMap& map, const PixelRun* runs,
                         int run_count, int py, float* const (&texel)[3]);
-// The same one pixel at a time with the scalar sampler, a quad's uvs taken once for both of its
-// pixels in the row: the reference the lanes are tested against.
+// The same for one run (n pixels of row py from px, of the triangle of `planes`), one pixel at a
+// time with the scalar sampler, a quad's uvs taken once for both of its pixels in the row: the
+// reference the lanes are tested against.
 void scalar_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes,
                           int px, int py, int n, float* const (&texel)[3]);
 
