@@ -216,8 +216,8 @@ constexpr float kTieWidth = 1e-3f;
 // edge is a tie of the texel chosen.
 constexpr float kTexelTieWidth = 0.02f;
 
-float distance_to_texel_edge(const TextureMap& map, const Vec2& uv) {
-  const Vec2 st = map.coordinates_of(uv);
+// st: the probe's texture coordinates (the map's transform applied), as the render sampled.
+float distance_to_texel_edge(const TextureMap& map, const Vec2& st) {
   const TextureLevel& level = map.texture->levels[0];
   auto to_edge = [](float texels) { return std::abs(texels - std::round(texels)); };
   return std::min(to_edge(st.x * float(level.width)), to_edge(st.y * float(level.height)));
@@ -227,8 +227,8 @@ bool is_texel_tie(const PixelProbe& probe, const DrawInput& input) {
   const std::uint32_t m =
       input.mesh.triangle_materials.empty() ? 0 : input.mesh.triangle_materials[probe.triangle];
   const TextureMap& map = input.materials[m].maps.diffuse;
-  if (!map || map.sampler.filter != TextureFilter::nearest) return false;
-  return distance_to_texel_edge(map, probe.uv) < kTexelTieWidth;
+  if (!map || map.sampler.filter != TextureFilter::nearest || !probe.maps.diffuse) return false;
+  return distance_to_texel_edge(map, probe.maps.diffuse->st) < kTexelTieWidth;
 }
 
 // lighting: per-pixel lighting, whose switches are ties too.
@@ -478,7 +478,8 @@ TEST_F(OpenGLConformance, TexelChoicesDifferOnlyAtTexelEdges) {
       ASSERT_TRUE(probe.covered) << "(" << x << ", " << y << ")";
       ++differing;
       const SurfaceMaterial& m = s.materials[s.mesh.triangle_materials[probe.triangle]];
-      const float d = distance_to_texel_edge(m.maps.diffuse, probe.uv);
+      ASSERT_TRUE(probe.maps.diffuse) << "(" << x << ", " << y << ")";
+      const float d = distance_to_texel_edge(m.maps.diffuse, probe.maps.diffuse->st);
       farthest = std::max(farthest, d);
       EXPECT_LT(d, kTexelTieWidth) << "(" << x << ", " << y << ")";
     }

@@ -332,7 +332,9 @@ TEST(TexturedModels, EveryTexturedObjOfAssimpTestmodelsDrawsItsMaps) {
 
 // Golden images: the built-in scene, textured primitives (tests/scenes/textured_primitives.json:
 // every primitive's uvs, trilinear and repeated maps) and the textured model of
-// assimp-testmodels (spider.obj, its MTL's map_Kd JPEGs named with Windows separators).
+// assimp-testmodels (spider.obj, its MTL's map_Kd JPEGs named with Windows separators), and
+// glTF assets of it: the textured box as a .glb, the 2CylinderEngine, and the
+// KHR_texture_transform test (offsets, rotation, scale: every arrow on its green marker).
 // Tolerance: 99.9% of channels within 1/255 and none over 2/255, for compilers and libm versions
 // that round the last float bit differently. Regenerate with scripts/regenerate-goldens.sh after
 // an intended change, and look at them.
@@ -346,7 +348,16 @@ std::vector<GoldenCase> golden_cases() {
       {"builtin_320x180.png", "--size 320x180"},
       {"textured_primitives_320x180.png",
        std::string(PHONG_TEST_SCENES) + "/textured_primitives.json"},
-      {"spider_320x240.png", std::string(PHONG_ASSIMP_MODELS) + "/OBJ/spider.obj --size 320x240"}};
+      {"spider_320x240.png", std::string(PHONG_ASSIMP_MODELS) + "/OBJ/spider.obj --size 320x240"},
+      {"box_textured_glb_320x240.png",
+       std::string(PHONG_ASSIMP_MODELS) +
+           "/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb --size 320x240"},
+      {"two_cylinder_engine_320x240.png",
+       std::string(PHONG_ASSIMP_MODELS) +
+           "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb --size 320x240"},
+      {"texture_transform_320x240.png",
+       std::string(PHONG_ASSIMP_MODELS) +
+           "/glTF2/textureTransform/TextureTransformTest.gltf --view front --size 320x240"}};
 }
 
 TEST(Golden, ImagesMatchTheirGoldenImages) {

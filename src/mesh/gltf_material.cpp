@@ -133,14 +133,18 @@ std::optional<TextureMapRef> MaterialMapper::read_texture(const Json& info,
   }
   if (!transform.is_null()) {
     if (!transform.is_object()) doc_.fail(xp, "expected an object");
-    const std::vector<double> offset = numbers_of(doc_, transform, xp, "offset", 2, {0, 0});
-    const std::vector<double> scale = numbers_of(doc_, transform, xp, "scale", 2, {1, 1});
-    if (number_of(doc_, transform, xp, "rotation", 0) != 0)
-      doc_.warn(child_pointer(xp, "rotation"), "a texture transform's rotation is not applied");
-    // glTF's v runs down the picture, phong's t up (t = 1 - v): v' = o + s v becomes
-    // t' = s t + (1 - o - s).
-    ref.scale = {float(scale[0]), float(scale[1])};
-    ref.offset = {float(offset[0]), float(1 - offset[1] - scale[1])};
+    const std::vector<double> o = numbers_of(doc_, transform, xp, "offset", 2, {0, 0});
+    const std::vector<double> k = numbers_of(doc_, transform, xp, "scale", 2, {1, 1});
+    const double r = number_of(doc_, transform, xp, "rotation", 0);
+    // uv' = T R S uv with R turning (1, 0) towards (cos r, -sin r): u' = o_u + cos k_u u +
+    // sin k_v v, v' = o_v - sin k_u u + cos k_v v. That is the direction the extension's test
+    // model (TextureTransformTest's arrows) and three.js take; the README's matrix turns the
+    // other way. glTF's v runs down the picture and phong's t up: put v = 1 - t in and take
+    // t' = 1 - v'.
+    const double c = std::cos(r), s = std::sin(r);
+    ref.scale = {float(c * k[0]), float(c * k[1])};
+    ref.cross = {float(-s * k[1]), float(s * k[0])};
+    ref.offset = {float(o[0] + s * k[1]), float(1 - o[1] - c * k[1])};
   }
   if (std::optional<std::string> uri = string_of(doc_, img, ip, "uri")) {
     const std::string up = child_pointer(ip, "uri");

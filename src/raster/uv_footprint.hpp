@@ -66,11 +66,24 @@ template <class F>
   const Texture& texture = *map.texture;
   const float scale_s = map.scale.x, scale_t = map.scale.y;
   MapSampleOf<F> out;
-  out.s = at.uv.u * scale_s + map.offset.x;
-  out.t = at.uv.v * scale_t + map.offset.y;
-  out.lod = sampling::level_of_detail(
-      float(texture.levels[0].width), float(texture.levels[0].height), at.d_dx.u * scale_s,
-      at.d_dx.v * scale_t, at.d_dy.u * scale_s, at.d_dy.v * scale_t);
+  const float width = float(texture.levels[0].width), height = float(texture.levels[0].height);
+  if (!map.rotates()) {
+    out.s = at.uv.u * scale_s + map.offset.x;
+    out.t = at.uv.v * scale_t + map.offset.y;
+    out.lod = sampling::level_of_detail(width, height, at.d_dx.u * scale_s, at.d_dx.v * scale_t,
+                                        at.d_dy.u * scale_s, at.d_dy.v * scale_t);
+  } else {
+    // The general affine map (a per-map choice: without cross terms the products above stay
+    // the same bits): the coordinates and their derivatives alike.
+    const float cross_s = map.cross.x, cross_t = map.cross.y;
+    auto s_of = [&](const F& u, const F& v) { return u * scale_s + v * cross_s; };
+    auto t_of = [&](const F& u, const F& v) { return u * cross_t + v * scale_t; };
+    out.s = s_of(at.uv.u, at.uv.v) + map.offset.x;
+    out.t = t_of(at.uv.u, at.uv.v) + map.offset.y;
+    out.lod = sampling::level_of_detail(width, height, s_of(at.d_dx.u, at.d_dx.v),
+                                        t_of(at.d_dx.u, at.d_dx.v), s_of(at.d_dy.u, at.d_dy.v),
+                                        t_of(at.d_dy.u, at.d_dy.v));
+  }
   out.texel = sampling::sample(texture, map.sampler, out.s, out.t, out.lod);
   return out;
 }

@@ -25,7 +25,7 @@ TextureMap read_map(const std::optional<TextureMapRef>& ref, TextureCache& textu
       warnings.push_back(warning);
     return {};
   }
-  return {texture.value(), ref->sampler, ref->scale, ref->offset, ref->image.string()};
+  return {texture.value(), ref->sampler, ref->scale, ref->offset, ref->image.string(), ref->cross};
 }
 
 SurfaceMaps read_maps(const PerMapSlot<std::optional<TextureMapRef>>& refs,

@@ -57,16 +57,16 @@ struct Material {
 enum class VertexColors { ignored, ambient_and_diffuse };
 
 // A picture on a material: the texture, how it is sampled, and where a vertex's uv falls on it:
-// (s, t) = uv * scale + offset (MTL's -s and -o).
+// s = scale.x u + cross.x v + offset.x, t = cross.y u + scale.y v + offset.y (MTL's -s and -o;
+// the cross terms are a rotation's, KHR_texture_transform's).
 struct TextureMap {
   std::shared_ptr<const Texture> texture;  // null: no map
   SamplerSettings sampler;
   Vec2 scale{1, 1}, offset{0, 0};
   std::string source;  // the file, for messages and `explain`
+  Vec2 cross{0, 0};
   explicit operator bool() const { return texture != nullptr; }
-  Vec2 coordinates_of(const Vec2& uv) const {
-    return {uv.x * scale.x + offset.x, uv.y * scale.y + offset.y};
-  }
+  bool rotates() const { return !(cross.x == 0 && cross.y == 0); }
 };
 
 // What a map scales, one per reflectance of the equation (docs/lighting.md). diffuse (MTL

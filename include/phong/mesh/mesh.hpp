@@ -26,6 +26,7 @@ struct TextureMapRef {
   std::shared_ptr<const std::vector<std::uint8_t>> embedded = nullptr;
   SamplerSettings sampler;
   Vec2 scale{1, 1}, offset{0, 0};
+  Vec2 cross{0, 0};    // a rotation's cross terms, as TextureMap's
   float strength = 1;  // a normal map's: its tilt (x and y) scaled, MTL's -bm
   std::string where;
 };
