@@ -17,7 +17,7 @@ namespace phong::fuzz {
 
 // The limits the mesh targets load with: small enough that the limit checks are reachable from
 // inputs of a few kilobytes.
-inline constexpr MeshLimits kFuzzMeshLimits{.max_file_bytes = 1 << 20, .max_triangles = 1 << 16};
+inline const MeshLimits kFuzzMeshLimits{.max_file_bytes = 1 << 20, .max_triangles = 1 << 16};
 
 inline void require(bool holds, const char* promise) {
   if (holds) return;

@@ -297,6 +297,39 @@ TEST(CliModel, ValidateAndExplainTakeAModel) {
   EXPECT_TRUE(json::parse(e.out)["covered"].get<bool>());  // the image centre is on the bunny
 }
 
+TEST(CliModel, ReadsAMaterialFromASiblingFolderAndConfineRefusesItNamingThePath) {
+  const fs::path dir = fresh_dir("confine");
+  fs::create_directories(dir / "upload");
+  std::ofstream(dir / "red.mtl") << "newmtl red\nKd 1 0 0\n";
+  std::ofstream(dir / "upload/m.obj")
+      << "mtllib ..\\red.mtl\nv -1 -1 0\nv 1 -1 0\nv 0 1 0\nusemtl red\nf 1 2 3\n";
+  auto [code, said] = run_in(dir, "render upload/m.obj --size 64x64 --view front -o red.png");
+  ASSERT_EQ(code, 0) << said;
+  auto image = read_png(dir / "red.png");
+  ASSERT_TRUE(image);
+  const Color centre = image.value().at(32, 36);
+  EXPECT_GT(centre.r, 4 * centre.g) << "the sibling folder's red material is used";
+
+  auto [refused, message] =
+      run_in(dir, "render upload/m.obj --confine upload --size 64x64 -o refused.png");
+  EXPECT_EQ(refused, 2) << message;
+  EXPECT_NE(
+      message.find("upload/m.obj:1:8: material library \"..\\red.mtl\" resolves to \"" +
+                   (fs::canonical(dir) / "red.mtl").string() + "\", outside the confined folder"),
+      std::string::npos)
+      << message;
+  EXPECT_FALSE(fs::exists(dir / "refused.png"));
+
+  auto [outside, said_outside] =
+      run_in(dir / "upload", "validate ../upload/m.obj --confine ../red.mtl");
+  EXPECT_EQ(outside, 2) << said_outside;
+  EXPECT_NE(said_outside.find("--confine"), std::string::npos) << said_outside;
+  auto [scene, said_scene] = run_in(dir, std::string("render --confine upload -o x.png ") +
+                                             PHONG_TEST_SCENES + "/plane_sixty_degrees.json");
+  EXPECT_EQ(scene, 2) << said_scene;
+  EXPECT_NE(said_scene.find("--confine reads a model"), std::string::npos) << said_scene;
+}
+
 TEST(CliModel, SavedSceneRendersTheSameImage) {
   fs::path dir = fresh_dir("save");
   fs::path scene = dir / "sub" / "bunny.json";

@@ -40,8 +40,8 @@ std::string world_key_of(const std::string& scene_json) {
 
 // The command line's limits, lowered to what fits in the module's 2 GiB: about 250 bytes a
 // triangle through the renderer, and the model file itself also lives in memory.
-constexpr MeshLimits kPageLimits{.max_file_bytes = std::uint64_t(256) << 20,
-                                 .max_triangles = 2'000'000};
+const MeshLimits kPageLimits{.max_file_bytes = std::uint64_t(256) << 20,
+                             .max_triangles = 2'000'000};
 
 }  // namespace
 

@@ -35,12 +35,17 @@ void RenderFlags::add(CLI::App& sub, SceneArgument scene_argument) {
       ->check(positive_whole_number());
   sub.add_option("--max-file-bytes", max_file_bytes, "refuse model files larger than this")
       ->check(positive_whole_number());
+  sub.add_option("--confine", confine,
+                 "for a model from an untrusted source: refuse it, and every file it names, "
+                 "unless it resolves (through symlinks too) inside this folder")
+      ->check(CLI::ExistingDirectory);
 }
 
 MeshLimits RenderFlags::mesh_limits() const {
   MeshLimits limits;
   limits.max_triangles = max_triangles;
   limits.max_file_bytes = max_file_bytes;
+  if (!confine.empty()) limits.paths.confine = std::filesystem::path(confine);
   return limits;
 }
 
@@ -66,6 +71,15 @@ std::optional<RenderOverrides> RenderFlags::frame_overrides() const {
 std::optional<SceneSource> open_scene(const RenderFlags& flags) {
   auto overrides = flags.frame_overrides();
   if (!overrides) return std::nullopt;
+  // A scene file's own paths (its texture images) are not checked against the folder, so one
+  // is not taken: what a service renders from an upload is the model.
+  if (!flags.confine.empty() && !is_model_path(flags.scene.scene_path)) {
+    report_error("--confine reads a model (.obj, .ply, .stl); SCENE is " +
+                     (flags.scene.scene_path.empty() ? std::string("the built-in scene")
+                                                     : "\"" + flags.scene.scene_path + "\""),
+                 kExitBadInput);
+    return std::nullopt;
+  }
   ModelSceneOptions defaults;
   // A model is framed for the image's aspect ratio (the sides are checked: they fit an int).
   return flags.scene.open({int(overrides->width.value_or(defaults.width)),

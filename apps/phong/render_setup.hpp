@@ -21,6 +21,7 @@ struct RenderFlags {
   bool strict = false;  // a warning about the scene, its models or their images is an error
   std::size_t max_triangles = MeshLimits{}.max_triangles;
   std::uint64_t max_file_bytes = MeshLimits{}.max_file_bytes;
+  std::string confine;  // empty: a model's paths are read wherever they lead
 
   // Whether SCENE is this flag set's positional, or the command takes it in its own list
   // (`explain [SCENE] X Y`).

@@ -1,7 +1,7 @@
 phong_add_module(mesh
-  SOURCES mesh.cpp vertex_welder.cpp mtl_map.cpp primitives.cpp text_scan.cpp triangulate.cpp obj.cpp ply.cpp stl.cpp teapot.cpp
+  SOURCES mesh.cpp vertex_welder.cpp model_paths.cpp mtl_map.cpp primitives.cpp text_scan.cpp triangulate.cpp obj.cpp ply.cpp stl.cpp teapot.cpp
   DEPENDS phong::math phong::lighting
-  TESTS mesh_test.cpp load_test.cpp)
+  TESTS mesh_test.cpp load_test.cpp model_paths_test.cpp)
 if(TARGET phong_mesh_tests)
   # Real files nobody here wrote (Debian's assimp-testmodels), for the loaders' tests.
   find_path(PHONG_ASSIMP_MODELS OBJ/box.obj PATHS /usr/share/assimp/models NO_DEFAULT_PATH REQUIRED)

@@ -134,11 +134,6 @@ TEST(Obj, ReadsAGreyMtlColourFromOneValue) {
   EXPECT_EQ(r.value().mesh.materials[0].material.shininess, 20);
 }
 
-TEST(Obj, RefusesAMaterialLibraryOutsideTheModelsFolder) {
-  std::string e = error_of("escape.obj", "mtllib ../../../etc/passwd\nv 0 0 0\n");
-  EXPECT_NE(e.find("outside the model's folder"), std::string::npos) << e;
-}
-
 // Each triangle's signed area seen from +z, summed, and whether all wind the same way.
 struct Winding {
   double area = 0;

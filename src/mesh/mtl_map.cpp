@@ -2,6 +2,8 @@
 // "mtl" format, Alias|Wavefront Advanced Visualizer manual, appendix B1).
 #include "mtl_map.hpp"
 
+#include "model_paths.hpp"
+
 #include <algorithm>
 #include <array>
 #include <string_view>
@@ -41,7 +43,7 @@ constexpr std::array<OptionShape, 12> kOptions{{{"-s", 1, 3, true},
 }  // namespace
 
 MapStatement read_map_statement(LineScanner& s, const std::filesystem::path& folder,
-                                const std::string& where) {
+                                const ModelPathPolicy& paths, const std::string& where) {
   MapStatement out;
   TextureMapRef map;
   map.where = where;
@@ -106,15 +108,11 @@ MapStatement read_map_statement(LineScanner& s, const std::filesystem::path& fol
     }
   }
   Token file = s.rest();
-  std::string path(file.text);
-  std::replace(path.begin(), path.end(), '\\', '/');
-  const std::filesystem::path relative = std::filesystem::path(path).lexically_normal();
-  if (!is_contained_relative_path(relative)) {
-    out.problem = where + ":" + std::to_string(file.column) + ": image \"" +
-                  std::string(file.text) + "\" is outside the model's folder; the map is not used";
-    return out;
-  }
-  map.image = folder / relative;
+  auto image = resolve_model_reference(folder, file.text, paths);
+  if (!image)
+    throw ParseError(where + ":" + std::to_string(file.column) + ": image " +
+                     image.error().message);
+  map.image = std::move(image).value();
   out.map = std::move(map);
   return out;
 }

@@ -2,6 +2,7 @@
 // .\wood.jpg"): their options and image path, as real files write them.
 #pragma once
 
+#include "phong/mesh/load.hpp"
 #include "phong/mesh/mesh.hpp"
 #include "text_scan.hpp"
 
@@ -12,8 +13,8 @@
 
 namespace phong::mesh_detail {
 
-// A path a model names must be inside the model's folder: relative, without "..", so a model
-// cannot make phong read /etc/passwd.
+// Relative, without "..": the rule before ModelPathPolicy (model_paths.hpp, which replaces
+// it), kept until every loader resolves its paths there.
 bool is_contained_relative_path(const std::filesystem::path& p);
 
 // The map a statement names, or why it names none (a warning: the material keeps its colour).
@@ -24,9 +25,10 @@ struct MapStatement {
   std::vector<std::string> unapplied;
 };
 
-// s is past the statement's keyword. Backslashes are folder separators (Windows exporters
-// write ".\SpiderTex.jpg"); the path is resolved against `folder`, the library's own.
+// s is past the statement's keyword. The image path is resolved against `folder`, the
+// library's own, by resolve_model_reference; a path the policy refuses throws ParseError
+// (the model is refused, not drawn without the map).
 MapStatement read_map_statement(LineScanner& s, const std::filesystem::path& folder,
-                                const std::string& where);
+                                const ModelPathPolicy& paths, const std::string& where);
 
 }  // namespace phong::mesh_detail

@@ -1,6 +1,7 @@
 // Wavefront OBJ and MTL, written for untrusted input: every index is range-checked (negative,
-// relative indices included), numbers are strict, material libraries stay inside the model's
-// folder, and a failure is an error with file:line:column, never a partial mesh.
+// relative indices included), numbers are strict, the files it names are resolved by
+// model_paths.hpp's rule, and a failure is an error with file:line:column, never a partial mesh.
+#include "model_paths.hpp"
 #include "mtl_map.hpp"
 #include "phong/math/normalize_wide.hpp"
 #include "phong/mesh/load.hpp"
@@ -75,8 +76,8 @@ Color read_mtl_color(LineScanner& s, const Place& place) {
   return {r, g, read_colour_component(s.next(), place, "blue")};
 }
 
-void read_mtl(std::string_view text, const std::string& name, std::vector<MeshMaterial>& materials,
-              std::vector<std::string>& warnings) {
+void read_mtl(std::string_view text, const std::string& name, const ModelPathPolicy& paths,
+              std::vector<MeshMaterial>& materials, std::vector<std::string>& warnings) {
   if (auto problem = mesh_detail::find_text_encoding_problem(text))
     throw ParseError(name + ": " + *problem);
   LineReader lines(text);
@@ -136,7 +137,8 @@ void read_mtl(std::string_view text, const std::string& name, std::vector<MeshMa
                slot || is_normal_map_statement(key.text)) {
       // norm, bump and map_Bump are read as tangent-space normal maps, as Blender's exporter
       // writes one (map_Bump -bm).
-      mesh_detail::MapStatement map = mesh_detail::read_map_statement(s, folder, place.where());
+      mesh_detail::MapStatement map =
+          mesh_detail::read_map_statement(s, folder, paths, place.where());
       if (map.problem) warnings.push_back(*map.problem);
       for (const std::string& option : map.unapplied) {
         if (std::find(warned_options.begin(), warned_options.end(), option) != warned_options.end())
@@ -165,7 +167,7 @@ void load_mtl(const std::filesystem::path& path, const MeshLimits& limits,
               std::vector<MeshMaterial>& materials, std::vector<std::string>& warnings) {
   auto file = mesh_detail::read_model_file(path, limits.max_file_bytes);
   if (!file) throw ParseError(file.error().message);
-  read_mtl(file.value(), path.string(), materials, warnings);
+  read_mtl(file.value(), path.string(), limits.paths, materials, warnings);
 }
 
 struct Corner {
@@ -209,7 +211,7 @@ Corner read_corner(const Token& t, const Place& place, std::size_t v_count, std:
 Result<LoadedMaterials> parse_mtl(std::string_view text, const std::string& name) {
   LoadedMaterials out;
   try {
-    read_mtl(text, name, out.materials, out.warnings);
+    read_mtl(text, name, ModelPathPolicy{}, out.materials, out.warnings);
   } catch (const ParseError& e) {
     return Error{printable(e.what())};
   }
@@ -218,6 +220,8 @@ Result<LoadedMaterials> parse_mtl(std::string_view text, const std::string& name
 }
 
 Result<LoadedMesh> load_obj(const std::filesystem::path& path, const MeshLimits& limits) {
+  if (auto refusal = mesh_detail::refuse_model_file(path, limits.paths))
+    return Error{printable(refusal->message)};
   // A binary file is refused from its start, before the rest is read.
   auto start = mesh_detail::read_model_file_start(path, limits.max_file_bytes,
                                                   mesh_detail::kEncodingProbeBytes);
@@ -300,13 +304,23 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
                               " triangles (raise the limit with --max-triangles)");
       } else if (key.text == "mtllib") {
         Token library_name = s.rest();
-        std::filesystem::path relative(std::string(library_name.text));
-        if (!mesh_detail::is_contained_relative_path(relative))
-          place.fail(library_name, "material library \"" + std::string(library_name.text) +
-                                       "\" is outside the model's folder");
-        std::filesystem::path mtl = (material_folder.value_or("") / relative).lexically_normal();
+        if (library_name.empty()) {
+          out.warnings.push_back(place.where() + ": mtllib names no file; ignored");
+          continue;
+        }
+        if (!material_folder) {
+          out.warnings.push_back(place.where() + ": material library \"" +
+                                 std::string(library_name.text) +
+                                 "\" not read (no folder to read it from); its materials get the "
+                                 "default");
+          continue;
+        }
+        auto resolved =
+            mesh_detail::resolve_model_reference(*material_folder, library_name.text, limits.paths);
+        if (!resolved) place.fail(library_name, "material library " + resolved.error().message);
+        const std::filesystem::path& mtl = resolved.value();
         std::error_code ec;
-        if (!material_folder || !std::filesystem::exists(mtl, ec))
+        if (!std::filesystem::exists(mtl, ec))
           out.warnings.push_back(place.where() + ": material library \"" + mtl.string() +
                                  "\" not found; its materials get the default");
         else

@@ -16,10 +16,21 @@
 
 namespace phong {
 
+// Where the files a model names (an OBJ's mtllib, texture maps, glTF buffers and images) may
+// be. Without confine, a relative path is read wherever it leads when the file exists, as
+// Blender and three.js read a sibling folder's "../textures/wood.jpg"; an absolute one too.
+// With confine (a service rendering untrusted uploads), the model file and every file it names
+// must resolve, through symlinks, inside that folder, or the load fails naming the path.
+struct ModelPathPolicy {
+  std::optional<std::filesystem::path> confine;
+  bool operator==(const ModelPathPolicy&) const = default;
+};
+
 struct MeshLimits {
   std::uint64_t max_file_bytes = std::uint64_t(2) << 30;  // 2 GiB
   // About 250 bytes a triangle through the renderer: 20 million stay within 5 GB.
   std::size_t max_triangles = 20'000'000;
+  ModelPathPolicy paths = {};
   bool operator==(const MeshLimits&) const = default;
 };
 
