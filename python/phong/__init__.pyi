@@ -53,16 +53,16 @@ def render(scene: SceneArg = ..., width: Optional[int] = ..., height: Optional[i
            shading: Optional[Shading] = ..., samples: Optional[int] = ...,
            threads: Optional[int] = ..., aovs: tuple[()] = ..., *, view: Optional[View] = ...,
            up: Optional[str] = ..., set: Optional[dict[str, Any]] = ...,
-           camera: Optional[dict[str, Any]] = ..., with_camera: Literal[False] = ...
-           ) -> npt.NDArray[np.float32]:
+           camera: Optional[dict[str, Any]] = ..., with_camera: Literal[False] = ...,
+           confine: Optional[Union[str, os.PathLike[str]]] = ...) -> npt.NDArray[np.float32]:
     """The frame as an (H, W, 3) float32 array, unclamped."""
 @overload
 def render(scene: SceneArg = ..., width: Optional[int] = ..., height: Optional[int] = ...,
            shading: Optional[Shading] = ..., samples: Optional[int] = ...,
            threads: Optional[int] = ..., *, aovs: Iterable[Aov], view: Optional[View] = ...,
            up: Optional[str] = ..., set: Optional[dict[str, Any]] = ...,
-           camera: Optional[dict[str, Any]] = ..., with_camera: Literal[False] = ...
-           ) -> tuple[npt.NDArray[np.float32], dict[str, npt.NDArray[np.float32]]]:
+           camera: Optional[dict[str, Any]] = ..., with_camera: Literal[False] = ...,
+           confine: Optional[Union[str, os.PathLike[str]]] = ...) -> tuple[npt.NDArray[np.float32], dict[str, npt.NDArray[np.float32]]]:
     """The frame and the requested AOVs (term images, normal, depth)."""
 @overload
 def render(scene: SceneArg = ..., width: Optional[int] = ..., height: Optional[int] = ...,
@@ -70,17 +70,21 @@ def render(scene: SceneArg = ..., width: Optional[int] = ..., height: Optional[i
            threads: Optional[int] = ..., aovs: Iterable[Aov] = ..., *,
            view: Optional[View] = ..., up: Optional[str] = ...,
            set: Optional[dict[str, Any]] = ..., camera: Optional[dict[str, Any]] = ...,
-           with_camera: Literal[True]) -> tuple[Any, ...]:
+           with_camera: Literal[True],
+           confine: Optional[Union[str, os.PathLike[str]]] = ...) -> tuple[Any, ...]:
     """(image, camera), or (image, aovs, camera) when AOVs are asked for."""
 
 def explain(scene: SceneArg, x: int, y: int, width: Optional[int] = ...,
             height: Optional[int] = ..., shading: Optional[Shading] = ...,
             samples: Optional[int] = ..., *, view: Optional[View] = ...,
-            up: Optional[str] = ..., set: Optional[dict[str, Any]] = ...) -> dict[str, Any]:
+            up: Optional[str] = ..., set: Optional[dict[str, Any]] = ...,
+            confine: Optional[Union[str, os.PathLike[str]]] = ...) -> dict[str, Any]:
     """The dict of `phong explain --json` for pixel (x, y), row 0 at the top."""
 
 def load_mesh(path: Union[str, os.PathLike[str]],
-              crease_angle_deg: Optional[float] = ...) -> dict[str, Optional[npt.NDArray[Any]]]:
+              crease_angle_deg: Optional[float] = ..., *,
+              confine: Optional[Union[str, os.PathLike[str]]] = ...
+              ) -> dict[str, Optional[npt.NDArray[Any]]]:
     """positions (V, 3), normals (V, 3) or None, indices (T, 3) uint32, colors (V, 3) or None,
     uvs (V, 2) or None."""
 

@@ -20,16 +20,19 @@ py::object rows_array(const std::vector<T>& rows) {
   return out;
 }
 
-py::dict load_mesh_arrays(py::handle path_arg, std::optional<float> crease_angle_deg) {
+py::dict load_mesh_arrays(py::handle path_arg, std::optional<float> crease_angle_deg,
+                          py::handle confine) {
   std::string path =
       py::str(py::module_::import("os").attr("fspath")(path_arg)).cast<std::string>();
   if (crease_angle_deg && !(*crease_angle_deg >= 0 && *crease_angle_deg <= 180))
     throw InputError("crease_angle_deg: " + std::to_string(*crease_angle_deg) +
                      " is not in [0, 180]");
+  MeshLimits limits;
+  limits.paths = read_confine(confine);
   Result<LoadedMesh> loaded = Error{};
   {
     py::gil_scoped_release release;
-    loaded = load_mesh(path);
+    loaded = load_mesh(path, limits);
     if (loaded && loaded.value().mesh.normals.empty() && crease_angle_deg)
       generate_normals(loaded.value().mesh, *crease_angle_deg);
   }
@@ -54,7 +57,8 @@ py::dict load_mesh_arrays(py::handle path_arg, std::optional<float> crease_angle
 
 void bind_mesh(py::module_& m) {
   m.def("load_mesh", &load_mesh_arrays, py::arg("path"), py::arg("crease_angle_deg") = 60.0f,
-        R"doc(load_mesh(path, crease_angle_deg=60.0)
+        py::kw_only(), py::arg("confine") = py::none(),
+        R"doc(load_mesh(path, crease_angle_deg=60.0, *, confine=None)
 
 Loads an OBJ, PLY or STL file with phong's loaders (every index and number checked) and
 returns a dict of arrays:
@@ -71,7 +75,8 @@ uvs        (V, 2) float32 texture coordinates (s, t), (0, 0) the image's bottom-
 The dict is what a scene object's "mesh" may be instead of a file name:
 ``{"objects": [{"mesh": phong.load_mesh("bunny.obj"), "material": "red"}]}``; a scene
 material's "diffuse_map" is sampled at its uvs. The file's own (MTL) materials, and their
-maps, are not part of it. Raises phong.InputError with the loader's message
+maps, are not part of it. confine is render's: the file, and the MTL libraries it reads, must
+resolve inside that folder. Raises phong.InputError with the loader's message
 ("file:line:column: reason").)doc");
 }
 

@@ -39,7 +39,7 @@ PreparedScene prepared_scene_of(py::handle scene_arg, RenderOptions o, OutputKin
   if (!o.camera.is_none()) apply_camera_argument(o.camera, scene);
   if (o.threads && (*o.threads < 1 || *o.threads > 1024))
     throw InputError("threads: " + std::to_string(*o.threads) + " is outside [1, 1024]");
-  auto frame = prepare_scene(std::move(scene), output, {}, kept_model_files().get());
+  auto frame = prepare_scene(std::move(scene), output, o.reading.limits, kept_model_files().get());
   if (!frame) throw InputError(frame.error().message);
   PreparedScene f = std::move(frame).value();
   warn_all(f.world.warnings);
@@ -81,19 +81,21 @@ py::array_t<float> depth_array(const Image& image) {
 using Number = std::optional<std::int64_t>;
 
 SceneReading scene_reading(std::optional<std::string> view, std::optional<std::string> up,
-                           py::handle set) {
-  return {std::move(view), std::move(up), {}, read_scene_edits(set)};
+                           py::handle set, py::handle confine) {
+  SceneReading reading{std::move(view), std::move(up), {}, read_scene_edits(set)};
+  reading.limits.paths = read_confine(confine);
+  return reading;
 }
 
 py::object render_frame(py::handle scene, Number width, Number height,
                         std::optional<std::string> shading, Number samples,
                         std::optional<int> threads, py::handle aovs,
                         std::optional<std::string> view, std::optional<std::string> up,
-                        py::handle set, py::object camera, bool with_camera) {
+                        py::handle set, py::object camera, bool with_camera, py::handle confine) {
   RenderOptions o{{width, height, shading, samples},
                   threads,
                   read_aovs(aovs),
-                  scene_reading(std::move(view), std::move(up), set),
+                  scene_reading(std::move(view), std::move(up), set, confine),
                   camera};
   PreparedScene frame = prepared_scene_of(scene, o, OutputKind::floating_point);
   RenderOutput out;
@@ -124,11 +126,11 @@ py::object render_frame(py::handle scene, Number width, Number height,
 py::object explain_pixel_at(py::handle scene, int x, int y, Number width, Number height,
                             std::optional<std::string> shading, Number samples,
                             std::optional<std::string> view, std::optional<std::string> up,
-                            py::handle set) {
+                            py::handle set, py::handle confine) {
   RenderOptions o{{width, height, shading, samples},
                   std::nullopt,
                   {},
-                  scene_reading(std::move(view), std::move(up), set)};
+                  scene_reading(std::move(view), std::move(up), set, confine)};
   PreparedScene frame = prepared_scene_of(scene, o, OutputKind::fixed_point);
   auto check = [](const char* name, int v, int size) {
     if (v < 0 || v >= size)
@@ -154,8 +156,8 @@ void bind_render(py::module_& m) {
       py::arg("samples") = py::none(), py::arg("threads") = py::none(),
       py::arg("aovs") = py::tuple(), py::kw_only(), py::arg("view") = py::none(),
       py::arg("up") = py::none(), py::arg("set") = py::none(), py::arg("camera") = py::none(),
-      py::arg("with_camera") = false,
-      R"doc(render(scene=None, width=None, height=None, shading=None, samples=None, threads=None, aovs=(), *, view=None, up=None, set=None, camera=None, with_camera=False)
+      py::arg("with_camera") = false, py::arg("confine") = py::none(),
+      R"doc(render(scene=None, width=None, height=None, shading=None, samples=None, threads=None, aovs=(), *, view=None, up=None, set=None, camera=None, with_camera=False, confine=None)
 
 Renders the scene with phong's rasterizer and returns the frame as an (H, W, 3) float32
 array, linear and unclamped: the values ``phong render -o out.exr`` writes (row 0 at the
@@ -190,6 +192,9 @@ camera    a dict that replaces the scene's camera, as computer-vision tools writ
 with_camera  True: also return the camera used, as such a dict (K, fx, fy, cx, cy,
           world_from_camera in the given convention, OpenCV's by default, near, far, width,
           height, projection): (image, camera), or (image, aovs, camera) with AOVs.
+confine   for a model from an untrusted source, a folder: the model and every file it names
+          (MTL libraries, texture images) must resolve inside it, through symlinks too, or
+          InputError names the path (``--confine``); a scene that is not a model is refused.
 
 The frame renders with the GIL released; Ctrl-C stops it between tiles (KeyboardInterrupt). Raises phong.InputError for a bad scene or option,
 with the command line's message.)doc");
@@ -199,14 +204,15 @@ with the command line's message.)doc");
       py::arg("width") = py::none(), py::arg("height") = py::none(),
       py::arg("shading") = py::none(), py::arg("samples") = py::none(), py::kw_only(),
       py::arg("view") = py::none(), py::arg("up") = py::none(), py::arg("set") = py::none(),
-      R"doc(explain(scene, x, y, width=None, height=None, shading=None, samples=None, *, view=None, up=None, set=None)
+      py::arg("confine") = py::none(),
+      R"doc(explain(scene, x, y, width=None, height=None, shading=None, samples=None, *, view=None, up=None, set=None, confine=None)
 
 The pixel probe: what the renderer draws at the centre of pixel (x, y), row 0 at the top,
 and every term of the lighting there. Returns the dict ``phong explain --json`` prints
 (covered, object, triangle, material, barycentric, position, normal, facing, depth,
 pixel_color, the Gouraud vertex colours under Gouraud shading, and lighting: the breakdown).
 As the command line, the frame is that of a PNG (colours clamped unless the scene says).
-scene, view, up and set are as render's.
+scene, view, up, set and confine are as render's.
 
 Raises phong.InputError for a bad scene or a pixel outside the image.)doc");
 }

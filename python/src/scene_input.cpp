@@ -133,7 +133,7 @@ Scene read_model_scene(const std::string& path, const SceneReading& reading) {
                              ViewPreset::three_quarter);
   options.up = read_choice("up", reading.up, parse_up_axis, kUpAxisNames, UpAxis::plus_y);
   std::tie(options.width, options.height) = reading.model_size;
-  auto source = open_scene_source(path, options, {}, {}, kept_model_files());
+  auto source = open_scene_source(path, options, reading.limits, {}, kept_model_files());
   if (!source) throw InputError(source.error().message);
   auto scene = parse_scene_source(source.value(), reading.edits);
   if (!scene) throw InputError(scene.error().message);
@@ -141,6 +141,9 @@ Scene read_model_scene(const std::string& path, const SceneReading& reading) {
 }
 
 void refuse_model_options(const SceneReading& reading) {
+  // A scene's own paths (its texture images) are not checked against the folder.
+  if (reading.limits.paths.confine)
+    throw InputError("confine: reads a model (.obj, .ply, .stl); the scene is not one");
   if (reading.view)
     throw InputError(
         "view: frames a model (.obj, .ply, .stl); a scene keeps its own camera (change it "
@@ -156,6 +159,17 @@ void refuse_model_options(const SceneReading& reading) {
 std::shared_ptr<MeshFiles> kept_model_files() {
   static auto files = std::make_shared<MeshFiles>(4);
   return files;
+}
+
+ModelPathPolicy read_confine(py::handle confine) {
+  ModelPathPolicy policy;
+  if (confine.is_none()) return policy;
+  const std::string folder = path_text(confine);
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec))
+    throw InputError("confine: \"" + folder + "\" is not a folder");
+  policy.confine = folder;
+  return policy;
 }
 
 std::vector<SceneEdit> read_scene_edits(py::handle set) {

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "phong/frontend/scene_edits.hpp"
+#include "phong/mesh/load.hpp"
 #include "phong/scene/scene.hpp"
 #include "phong/scene/world.hpp"
 
@@ -31,12 +32,16 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The command line's --view, --up and --set, as keyword arguments.
+// The command line's --view, --up, --set and --confine, as keyword arguments.
 struct SceneReading {
   std::optional<std::string> view, up;        // for a model only, as --view and --up
   std::pair<int, int> model_size{1024, 768};  // a model is framed for this aspect ratio
   std::vector<SceneEdit> edits;               // set={pointer: value}, in the dict's order
+  MeshLimits limits = {};                     // confine= as paths.confine, for a model only
 };
+
+// confine=None or a folder (str or os.PathLike), as --confine DIR.
+ModelPathPolicy read_confine(py::handle confine);
 
 // set={"/materials/red/shininess": 64, ...}: each value is written as JSON, as --set takes it.
 std::vector<SceneEdit> read_scene_edits(py::handle set);

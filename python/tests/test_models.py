@@ -104,3 +104,26 @@ def test_bad_model_arguments_name_the_argument(wedge):
         phong.render(wedge, set=["/image/width=4"])
     with pytest.raises(phong.InputError, match="missing.obj"):
         phong.render("missing.obj")
+
+
+def test_confine_refuses_a_model_that_names_a_file_outside_the_folder(tmp_path):
+    (tmp_path / "upload").mkdir()
+    (tmp_path / "red.mtl").write_text("newmtl red\nKd 1 0 0\n")
+    model = tmp_path / "upload" / "m.obj"
+    model.write_text("mtllib ..\\red.mtl\n" + WEDGE_OBJ.replace("f 1 2 5", "usemtl red\nf 1 2 5"))
+    # Without confine the sibling folder's library is read, as Blender and three.js read it.
+    assert phong.load_mesh(model, None)["positions"].shape == (5, 3)
+    image = phong.render(model, width=32, height=24, up="+Z")
+    assert image.shape == (24, 32, 3)
+    refused = r'material library "\.\.\\red\.mtl" resolves to .*red\.mtl", outside the confined folder'
+    with pytest.raises(phong.InputError, match=refused):
+        phong.render(model, width=32, height=24, confine=tmp_path / "upload")
+    with pytest.raises(phong.InputError, match=refused):
+        phong.explain(model, 1, 1, width=32, height=24, confine=tmp_path / "upload")
+    with pytest.raises(phong.InputError, match=refused):
+        phong.load_mesh(model, confine=tmp_path / "upload")
+    assert phong.load_mesh(model, None, confine=tmp_path)["positions"].shape == (5, 3)
+    with pytest.raises(phong.InputError, match="confine: reads a model"):
+        phong.render(None, confine=tmp_path)
+    with pytest.raises(phong.InputError, match="is not a folder"):
+        phong.render(model, confine=tmp_path / "red.mtl")
