@@ -47,6 +47,27 @@ TEST(CliOutputs, AFullDiskExitsOneWithOneMessageNamingThePathAndTheReason) {
   }
 }
 
+TEST(CliOutputs, AFullDiskLeavesTheOldImageAndItsAovsTogether) {
+  // 48 KiB: the 200x150 image (about 23 KB) fits beside the three old files, its diffuse AOV
+  // (about 21 KB) does not fit as well.
+  TinyDisk disk("cli_tiny_disk_set", "48k");
+  if (!disk.mounted) GTEST_SKIP() << "full-disk test skipped: " << disk.why_not;
+  const std::vector<std::string> set{"a.diffuse.png", "a.normal.png", "a.png"};
+  for (const std::string& file : set) std::ofstream(disk.dir / file) << "old " << file;
+  const std::string render =
+      "render -q --size 200x150 --samples 1 -o " + (disk.dir / "a.png").string();
+  RunResult r = run_phong(render + " --aov diffuse,normal");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+  for (const std::string& file : set)
+    EXPECT_EQ(read_all((disk.dir / file).string()), "old " + file) << file;
+  EXPECT_EQ(names_in(disk.dir), set) << "a temporary was left";
+  // The image alone fits: the set failed on its AOV, and still nothing of it appeared.
+  RunResult alone = run_phong(render);
+  EXPECT_EQ(alone.exit_code, 0) << alone.err;
+  EXPECT_NE(read_all((disk.dir / "a.png").string()), "old a.png");
+}
+
 pid_t spawn_phong(const std::vector<std::string>& args) {
   std::vector<char*> argv;
   std::string exe = PHONG_EXE;

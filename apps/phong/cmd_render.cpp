@@ -3,6 +3,8 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "frame_batch.hpp"
+#include "phong/image/atomic_file.hpp"
+#include "phong/image/image.hpp"
 #include "progress.hpp"
 #include "render_setup.hpp"
 
@@ -40,10 +42,18 @@ ColorFormat color_format_for(bool float_output, bool sixteen_bit) {
   return float_output || sixteen_bit ? ColorFormat::linear_float : ColorFormat::unorm8;
 }
 
+Result<std::vector<std::uint8_t>> encode_color(const std::filesystem::path& path,
+                                               const RenderOutput& out,
+                                               const WriteOptions& options) {
+  if (out.color8.width > 0) return encode_image(path, out.color8, options);
+  return encode_image(path, out.color, options);
+}
+
 Result<bool> write_color(const std::filesystem::path& path, const RenderOutput& out,
                          const WriteOptions& options) {
-  if (out.color8.width > 0) return write_image(path, out.color8, options);
-  return write_image(path, out.color, options);
+  auto bytes = encode_color(path, out, options);
+  if (!bytes) return bytes.error();
+  return write_atomically(path, bytes.value());
 }
 
 int run_turntable(const RenderArgs& args) {
@@ -170,15 +180,23 @@ int run_render(const RenderArgs& args) {
   WriteOptions write_options{.depth = args.sixteen_bit ? PngDepth::sixteen : PngDepth::eight,
                              .threads = prepared->settings.threads};
   const auto write_start = std::chrono::steady_clock::now();
-  auto written = write_color(output, out, write_options);
-  if (!written) return report_error(written.error().message, kExitFailure);
+  // The image and its AOVs appear together or not at all: a full disk leaves the old set.
+  AtomicFileSet files;
+  auto encoded = encode_color(output, out, write_options);
+  if (!encoded) return report_error(encoded.error().message, kExitFailure);
+  if (auto added = files.add(output, encoded.value()); !added)
+    return report_error(added.error().message, kExitFailure);
   for (const AovSlot& slot : kAovSlots) {
     const std::optional<Image>& image = out.*slot.image;
     if (!image) continue;
-    auto w = write_image(aov_path(output, slot.name), displayable(*image, slot.name, float_output),
-                         write_options);
-    if (!w) return report_error(w.error().message, kExitFailure);
+    const std::filesystem::path path = aov_path(output, slot.name);
+    auto bytes = encode_image(path, displayable(*image, slot.name, float_output), write_options);
+    if (!bytes) return report_error(bytes.error().message, kExitFailure);
+    if (auto added = files.add(path, bytes.value()); !added)
+      return report_error(added.error().message, kExitFailure);
   }
+  if (auto committed = files.commit(); !committed)
+    return report_error(committed.error().message, kExitFailure);
   if (!args.quiet) {
     const auto now = std::chrono::steady_clock::now();
     double total = std::chrono::duration<double>(now - start).count();

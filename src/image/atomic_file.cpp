@@ -11,6 +11,7 @@
 #include <cstring>
 #include <string>
 #include <system_error>
+#include <vector>
 
 namespace phong {
 
@@ -153,6 +154,7 @@ const FileCalls& posix_file_calls() {
       [](int fd) { return ::close(fd); },
       [](const char* from, const char* to) { return ::rename(from, to); },
       [](const char* path) { return ::unlink(path); },
+      [](const char* existing, const char* new_path) { return ::link(existing, new_path); },
   };
   return calls;
 }
@@ -164,8 +166,22 @@ std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
   return temp;
 }
 
-Result<bool> write_atomically(const std::filesystem::path& path,
-                              std::span<const std::uint8_t> bytes, const FileCalls& calls) {
+AtomicFileSet::AtomicFileSet(const FileCalls& calls) : calls_(calls) {}
+
+AtomicFileSet::~AtomicFileSet() { abandon(); }
+
+void AtomicFileSet::abandon() noexcept {
+  for (Staged& s : staged_) {
+    if (!s.temporary.empty()) calls_.unlink(s.temporary.c_str());
+    if (!s.backup.empty()) calls_.unlink(s.backup.c_str());
+    live_temporaries().remove(s.slot);
+    live_temporaries().remove(s.backup_slot);
+  }
+  staged_.clear();
+}
+
+Result<bool> AtomicFileSet::add(const std::filesystem::path& path,
+                                std::span<const std::uint8_t> bytes) {
   remove_stale_temporaries(path);
   std::filesystem::path temp = temporary_path_for(path);
   // A file written over keeps its permissions (a 0600 image stays 0600); a new one gets the
@@ -174,35 +190,89 @@ Result<bool> write_atomically(const std::filesystem::path& path,
   const bool replaces = ::stat(path.c_str(), &old) == 0 && S_ISREG(old.st_mode);
   // Known to the signal handlers before it exists: a signal between the two finds no file.
   const int slot = live_temporaries().add(temp);
-  int fd = retry_on_interrupt([&] { return calls.create(temp.c_str()); });
+  int fd = retry_on_interrupt([&] { return calls_.create(temp.c_str()); });
   if (fd < 0) {
     const int error = errno;
     live_temporaries().remove(slot);
+    abandon();
     return failure(path, "cannot create a file beside it", error);
   }
 
-  // Whatever fails next, the temporary goes and the target stays as it was.
-  auto abandon = [&](const std::string& what, int error) {
-    if (fd >= 0) calls.close(fd);
-    calls.unlink(temp.c_str());
+  // Whatever fails next, the temporaries go and the targets stay as they were.
+  auto fail = [&](const std::string& what, int error) {
+    if (fd >= 0) calls_.close(fd);
+    calls_.unlink(temp.c_str());
     live_temporaries().remove(slot);
+    abandon();
     return failure(path, what, error);
   };
   if (replaces && ::fchmod(fd, old.st_mode & 07777) != 0)
-    return abandon("cannot keep its permissions", errno);
-  if (int error = write_all(calls, fd, bytes)) return abandon("cannot write", error);
+    return fail("cannot keep its permissions", errno);
+  if (int error = write_all(calls_, fd, bytes)) return fail("cannot write", error);
   // Flushed before the rename, so that after a crash the name never points at missing data.
-  if (retry_on_interrupt([&] { return calls.fsync(fd); }) != 0)
-    return abandon("cannot flush to disk", errno);
-  int closed = calls.close(fd);
+  if (retry_on_interrupt([&] { return calls_.fsync(fd); }) != 0)
+    return fail("cannot flush to disk", errno);
+  int closed = calls_.close(fd);
   fd = -1;
   // close can report a deferred write error (NFS, quota): the file may be incomplete. Its EINTR
   // is not retried: Linux has closed the descriptor already.
-  if (closed != 0 && errno != EINTR) return abandon("cannot write", errno);
-  if (retry_on_interrupt([&] { return calls.rename(temp.c_str(), path.c_str()); }) != 0)
-    return abandon("cannot replace the file", errno);
-  live_temporaries().remove(slot);
+  if (closed != 0 && errno != EINTR) return fail("cannot write", errno);
+  staged_.push_back({path, std::move(temp), {}, slot, -1});
   return true;
+}
+
+Result<bool> AtomicFileSet::commit() {
+  // One file needs no way back: a failed rename leaves its old file.
+  const bool several = staged_.size() > 1;
+  std::vector<bool> had_old(staged_.size(), false);
+  for (std::size_t i = 0; several && i < staged_.size(); ++i) {
+    Staged& s = staged_[i];
+    struct stat info {};
+    if (::lstat(s.target.c_str(), &info) != 0 || S_ISDIR(info.st_mode)) continue;
+    had_old[i] = true;
+    if (!calls_.link) continue;
+    std::filesystem::path backup = temporary_path_for(s.target);
+    const int slot = live_temporaries().add(backup);
+    if (calls_.link(s.target.c_str(), backup.c_str()) == 0) {
+      s.backup = std::move(backup);
+      s.backup_slot = slot;
+    } else {
+      live_temporaries().remove(slot);
+    }
+  }
+  for (std::size_t i = 0; i < staged_.size(); ++i) {
+    Staged& s = staged_[i];
+    if (retry_on_interrupt([&] { return calls_.rename(s.temporary.c_str(), s.target.c_str()); }) !=
+        0) {
+      const int error = errno;
+      for (std::size_t j = 0; j < i; ++j) {  // the ones renamed go back
+        Staged& done = staged_[j];
+        if (!done.backup.empty()) {
+          if (calls_.rename(done.backup.c_str(), done.target.c_str()) == 0) done.backup.clear();
+        } else if (!had_old[j]) {
+          calls_.unlink(done.target.c_str());
+        }
+      }
+      const std::filesystem::path target = s.target;
+      abandon();
+      return failure(target, "cannot replace the file", error);
+    }
+    s.temporary.clear();
+  }
+  for (Staged& s : staged_) {
+    if (!s.backup.empty()) calls_.unlink(s.backup.c_str());
+    s.backup.clear();
+  }
+  abandon();  // frees the slots; nothing is left to remove
+  return true;
+}
+
+Result<bool> write_atomically(const std::filesystem::path& path,
+                              std::span<const std::uint8_t> bytes, const FileCalls& calls) {
+  AtomicFileSet set(calls);
+  auto added = set.add(path, bytes);
+  if (!added) return added;
+  return set.commit();
 }
 
 }  // namespace phong

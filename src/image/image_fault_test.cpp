@@ -239,5 +239,113 @@ TEST(OutputFaults, ARealFullDiskFailsCleanly) {
   }
 }
 
+// Three targets with old content, for a set written over them.
+struct OldSet {
+  fs::path dir;
+  std::vector<fs::path> targets;
+  explicit OldSet(const std::string& name) {
+    dir = fs::path(::testing::TempDir()) / ("fault_set_" + name + "_" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    for (const char* file : {"a.png", "a.diffuse.png", "a.normal.png"}) {
+      targets.push_back(dir / file);
+      std::ofstream(targets.back(), std::ios::binary) << "old " << file;
+    }
+  }
+  ~OldSet() { fs::remove_all(dir); }
+  void expect_untouched() const {
+    for (const fs::path& t : targets) EXPECT_EQ(read_all(t), "old " + t.filename().string()) << t;
+    EXPECT_EQ(names_in(dir).size(), targets.size()) << "a temporary was left";
+  }
+};
+
+std::vector<std::uint8_t> bytes_of(const std::string& text) { return {text.begin(), text.end()}; }
+
+TEST(OutputSets, AppearAllTogether) {
+  OldSet set("together");
+  AtomicFileSet files;
+  for (const fs::path& t : set.targets) ASSERT_TRUE(files.add(t, bytes_of("new")));
+  for (const fs::path& t : set.targets) EXPECT_EQ(read_all(t), "old " + t.filename().string());
+  ASSERT_TRUE(files.commit());
+  for (const fs::path& t : set.targets) EXPECT_EQ(read_all(t), "new");
+  EXPECT_EQ(names_in(set.dir).size(), 3u);
+}
+
+TEST(OutputSets, AFailedWriteOfOneFileLeavesEveryOldFileAndNoTemporary) {
+  OldSet set("failed_write");
+  int writes = 0;
+  FileCalls calls = posix_file_calls();
+  calls.write = [&](int fd, const void* data, std::size_t size) -> ssize_t {
+    if (++writes == 2) {  // the second file's
+      errno = ENOSPC;
+      return -1;
+    }
+    return ::write(fd, data, size);
+  };
+  AtomicFileSet files(calls);
+  ASSERT_TRUE(files.add(set.targets[0], bytes_of("new")));
+  auto r = files.add(set.targets[1], bytes_of("new"));
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().message,
+            set.targets[1].string() + ": cannot write: " + std::strerror(ENOSPC));
+  set.expect_untouched();
+}
+
+TEST(OutputSets, AFailedRenamePutsBackTheFilesAlreadyRenamed) {
+  OldSet set("failed_rename");
+  const fs::path fresh = set.dir / "a.depth.png";  // no old file: it must not appear
+  int renames = 0;
+  FileCalls calls = posix_file_calls();
+  calls.rename = [&](const char* from, const char* to) {
+    // The third of the set's renames fails; the put-back renames after it succeed.
+    if (++renames == 3) {
+      errno = EIO;
+      return -1;
+    }
+    return ::rename(from, to);
+  };
+  AtomicFileSet files(calls);
+  ASSERT_TRUE(files.add(fresh, bytes_of("new")));
+  for (const fs::path& t : set.targets) ASSERT_TRUE(files.add(t, bytes_of("new")));
+  auto r = files.commit();
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().message,
+            set.targets[1].string() + ": cannot replace the file: " + std::strerror(EIO));
+  EXPECT_FALSE(fs::exists(fresh));
+  set.expect_untouched();
+}
+
+TEST(OutputSets, ASetNotCommittedLeavesNoTemporary) {
+  OldSet set("abandoned");
+  {
+    AtomicFileSet files;
+    for (const fs::path& t : set.targets) ASSERT_TRUE(files.add(t, bytes_of("new")));
+  }
+  set.expect_untouched();
+}
+
+TEST(OutputSets, ARealFullDiskLeavesTheWholeOldSet) {
+  test::TinyDisk disk("tiny_disk_set", "64k");
+  if (!disk.mounted) GTEST_SKIP() << "full-disk test skipped: " << disk.why_not;
+  std::vector<fs::path> targets;
+  for (const char* file : {"a.png", "a.diffuse.png", "a.normal.png"}) {
+    targets.push_back(disk.dir / file);
+    std::ofstream(targets.back(), std::ios::binary) << "old";
+  }
+  // About 30 KB of noise each: the first fits on the disk, the three do not.
+  const Image image = noise(100, 100);
+  auto bytes = encode_image(targets[0], image, {});
+  ASSERT_TRUE(bytes);
+  ASSERT_GT(bytes.value().size(), 20000u);
+  AtomicFileSet files;
+  Result<bool> r = true;
+  for (const fs::path& t : targets)
+    if (r = files.add(t, bytes.value()); !r) break;
+  ASSERT_FALSE(r) << "the disk took all three";
+  EXPECT_NE(r.error().message.find(std::strerror(ENOSPC)), std::string::npos) << r.error().message;
+  for (const fs::path& t : targets) EXPECT_EQ(read_all(t), "old") << t;
+  EXPECT_EQ(names_in(disk.dir).size(), 3u);
+}
+
 }  // namespace
 }  // namespace phong

@@ -25,14 +25,30 @@ bool is_supported_image_path(const std::filesystem::path& path) {
   return ext == ".png" || ext == ".exr";
 }
 
-Result<bool> write_image_with(const std::filesystem::path& path, const Image& image,
-                              const WriteOptions& options, const FileCalls& calls) {
+Result<std::vector<std::uint8_t>> encode_image(const std::filesystem::path& path,
+                                               const Image& image, const WriteOptions& options) {
   if (!is_supported_image_path(path))
     return Error{path.string() + ": unknown image format (use .png or .exr)"};
-  // Encoded in memory first: the file exists only for the write, fsync and rename.
   auto bytes = is_float_format(path) ? encode_exr(image, options.threads)
                                      : encode_png(image, options.depth, options.threads);
   if (!bytes) return Error{path.string() + ": " + bytes.error().message};
+  return bytes;
+}
+
+Result<std::vector<std::uint8_t>> encode_image(const std::filesystem::path& path,
+                                               const Image8& image, const WriteOptions& options) {
+  if (!is_supported_image_path(path) || is_float_format(path))
+    return Error{path.string() + ": an 8-bit image is written as PNG only (use .png)"};
+  auto bytes = encode_png(image, options.threads);
+  if (!bytes) return Error{path.string() + ": " + bytes.error().message};
+  return bytes;
+}
+
+Result<bool> write_image_with(const std::filesystem::path& path, const Image& image,
+                              const WriteOptions& options, const FileCalls& calls) {
+  // Encoded in memory first: the file exists only for the write, fsync and rename.
+  auto bytes = encode_image(path, image, options);
+  if (!bytes) return bytes.error();
   return write_atomically(path, bytes.value(), calls);
 }
 
@@ -43,10 +59,8 @@ Result<bool> write_image(const std::filesystem::path& path, const Image& image,
 
 Result<bool> write_image(const std::filesystem::path& path, const Image8& image,
                          const WriteOptions& options) {
-  if (!is_supported_image_path(path) || is_float_format(path))
-    return Error{path.string() + ": an 8-bit image is written as PNG only (use .png)"};
-  auto bytes = encode_png(image, options.threads);
-  if (!bytes) return Error{path.string() + ": " + bytes.error().message};
+  auto bytes = encode_image(path, image, options);
+  if (!bytes) return bytes.error();
   return write_atomically(path, bytes.value());
 }
 

@@ -13,6 +13,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace phong {
 
@@ -25,6 +26,7 @@ struct FileCalls {
   std::function<int(int fd)> close;
   std::function<int(const char* from, const char* to)> rename;
   std::function<int(const char* path)> unlink;
+  std::function<int(const char* existing, const char* new_path)> link = {};
 };
 
 const FileCalls& posix_file_calls();
@@ -46,6 +48,36 @@ std::optional<std::string> folder_refuses_files(const std::filesystem::path& pat
 Result<bool> write_atomically(const std::filesystem::path& path,
                               std::span<const std::uint8_t> bytes,
                               const FileCalls& calls = posix_file_calls());
+
+// Files that appear together or not at all (an image and its AOVs). add() writes each file's
+// bytes to a temporary beside it and flushes it; commit() renames them all over their targets.
+// When an add() or the commit() fails, every temporary is removed and every target is as it was:
+// commit() keeps a hard link to each file it replaces until all are renamed, and renames those
+// back over the targets (removing the new files that had no old one) if a rename fails. Where
+// the file system has no hard links, a target whose link fails is replaced without one, so a
+// later rename failure leaves it new. A set destroyed uncommitted removes its temporaries.
+// Errors are write_atomically's, naming the file.
+class AtomicFileSet {
+ public:
+  explicit AtomicFileSet(const FileCalls& calls = posix_file_calls());
+  ~AtomicFileSet();
+  AtomicFileSet(const AtomicFileSet&) = delete;
+  AtomicFileSet& operator=(const AtomicFileSet&) = delete;
+
+  Result<bool> add(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
+  Result<bool> commit();
+
+ private:
+  struct Staged {
+    std::filesystem::path target, temporary, backup;  // backup: empty until commit links one
+    int slot = -1;         // the temporary's slot for the signal handlers
+    int backup_slot = -1;  // the backup's
+  };
+  void abandon() noexcept;
+
+  const FileCalls& calls_;
+  std::vector<Staged> staged_;
+};
 
 // Removes the temporaries of the writes under way in this process. Async-signal-safe: for a
 // SIGINT or SIGTERM handler, which then ends the process (remove_temporaries_on_signals).

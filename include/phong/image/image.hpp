@@ -118,6 +118,12 @@ Result<bool> write_image(const std::filesystem::path& path, const Image& image,
 // An 8-bit image: PNG only, 8-bit (options.depth is ignored), the same file as its float source's.
 Result<bool> write_image(const std::filesystem::path& path, const Image8& image,
                          const WriteOptions& options);
+// The bytes write_image puts at path, for files written together (AtomicFileSet,
+// phong/image/atomic_file.hpp): an image and its AOVs appear all at once or not at all.
+Result<std::vector<std::uint8_t>> encode_image(const std::filesystem::path& path,
+                                               const Image& image, const WriteOptions& options);
+Result<std::vector<std::uint8_t>> encode_image(const std::filesystem::path& path,
+                                               const Image8& image, const WriteOptions& options);
 bool is_float_format(const std::filesystem::path& path);
 bool is_supported_image_path(const std::filesystem::path& path);
 
