@@ -330,6 +330,45 @@ TEST(CliModel, ReadsAMaterialFromASiblingFolderAndConfineRefusesItNamingThePath)
   EXPECT_NE(said_scene.find("--confine reads a model"), std::string::npos) << said_scene;
 }
 
+// The camera of the scene phong makes for the bunny with these flags, as --save-scene writes it.
+json saved_camera(const fs::path& dir, const std::string& name, const std::string& flags) {
+  const fs::path scene = dir / (name + ".json");
+  RunResult r = run_phong(std::string("render ") + PHONG_BUNNY_OBJ + " " + flags +
+                          " --save-scene " + scene.string());
+  EXPECT_EQ(r.exit_code, 0) << flags << "\n" << r.err;
+  return json::parse(read_all(scene.string()))["camera"];
+}
+
+Vec3 vec3_of(const json& j) { return {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()}; }
+
+TEST(CliModel, AzimuthElevationAndZoomMoveTheFramedCamera) {
+  const fs::path dir = fresh_dir("orbit");
+  const json right = saved_camera(dir, "right", "--view right");
+  const json turned = saved_camera(dir, "turned", "--view front --azimuth 90");
+  const Vec3 target = vec3_of(right["target"]);
+  const float distance = length(vec3_of(right["eye"]) - target);
+  EXPECT_LT(length(vec3_of(turned["eye"]) - vec3_of(right["eye"])), 1e-4f * distance)
+      << "--view front --azimuth 90 is the right view";
+  const json above = saved_camera(dir, "above", "--view front --elevation 90");
+  const json top = saved_camera(dir, "top", "--view top");
+  EXPECT_LT(length(vec3_of(above["eye"]) - vec3_of(top["eye"])), 1e-4f * distance);
+  EXPECT_LT(length(vec3_of(above["up"]) - vec3_of(top["up"])), 1e-5f);
+  const json zoomed = saved_camera(dir, "zoomed", "--view right --zoom 2");
+  EXPECT_NEAR(length(vec3_of(zoomed["eye"]) - target), distance / 2, 1e-5f * distance);
+
+  // Rendered: zoomed in, the bunny covers more of the image than framed.
+  RunResult framed = run_phong(std::string("render -q ") + PHONG_BUNNY_OBJ +
+                               " --size 96x72 --samples 1 -o " + (dir / "framed.png").string());
+  RunResult closer =
+      run_phong(std::string("render -q ") + PHONG_BUNNY_OBJ +
+                " --size 96x72 --samples 1 --zoom 1.5 -o " + (dir / "closer.png").string());
+  ASSERT_EQ(framed.exit_code, 0) << framed.err;
+  ASSERT_EQ(closer.exit_code, 0) << closer.err;
+  auto a = read_png(dir / "framed.png"), b = read_png(dir / "closer.png");
+  ASSERT_TRUE(a && b);
+  EXPECT_GT(coverage_of(b.value()).share, 1.8 * coverage_of(a.value()).share);
+}
+
 TEST(CliModel, SavedSceneRendersTheSameImage) {
   fs::path dir = fresh_dir("save");
   fs::path scene = dir / "sub" / "bunny.json";
@@ -426,6 +465,10 @@ TEST(CliBadInput, ExitsTwoNamingTheArgument) {
        "--shard: \"1/0\" is not I/N"},
       {"render " + scene + " --turntable 4 --frames " + dir + " --shard 5/2",
        "--shard 5/2: I must be less than N"},
+      {"render " + scene + " -o x.png --azimuth 10",
+       "--azimuth turns a model's view (.obj, .ply, .stl); a scene file keeps its own camera"},
+      {"render " + empty_obj + " -o x.png --zoom 0", "--zoom: 0 is not in [0.01, 100]"},
+      {"render " + empty_obj + " -o x.png --elevation nan", "--elevation: nan is not a finite"},
       {"render car.fbx -o x.png",
        "car.fbx: phong reads scene files (.json) and models (.obj, .ply, .stl)"},
       {"render " + empty_obj + " -o x.png", "empty.obj"},

@@ -61,6 +61,15 @@ void SceneFlags::add_model_flags(CLI::App& sub) {
   sub.add_option("--up", up,
                  std::string("for a model: which of its axes points up, one of ") + kUpAxisNames +
                      " (default +Y; many STL files are +Z)");
+  sub.add_option("--azimuth", azimuth,
+                 "for a model: turn the view DEG about its up axis (right-handed: positive moves "
+                 "the eye to the right)");
+  sub.add_option("--elevation", elevation,
+                 "for a model: then turn the view DEG towards its up axis (positive: from above)");
+  sub.add_option("--zoom", zoom,
+                 "for a model: FACTOR closer than the framed distance (2: the model twice as "
+                 "large), " +
+                     format_number(kMinZoom) + " to " + format_number(kMaxZoom));
   sub.add_option("--save-scene", save_scene,
                  "for a model: also write the scene made for it (JSON)");
 }
@@ -101,6 +110,16 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
         kExitBadInput);
     return std::nullopt;
   }
+  for (const auto& [flag, given] :
+       {std::pair{"--azimuth", azimuth.has_value()},
+        std::pair{"--elevation", elevation.has_value()}, std::pair{"--zoom", zoom.has_value()}})
+    if (!model && given) {
+      report_error(std::string(flag) +
+                       " turns a model's view (.obj, .ply, .stl); a scene file keeps its own "
+                       "camera (change it with --set /camera/eye=[x,y,z])",
+                   kExitBadInput);
+      return std::nullopt;
+    }
   if (!model && !save_scene.empty()) {
     report_error("--save-scene writes the scene made for a model; SCENE is not a model",
                  kExitBadInput);
@@ -112,6 +131,11 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
         !read_choice("--up", up, parse_up_axis, kUpAxisNames, options.up))
       return std::nullopt;
     std::tie(options.width, options.height) = model_size;
+    options.orbit = {azimuth.value_or(0), elevation.value_or(0), zoom.value_or(1)};
+    if (auto problem = find_view_orbit_problem(options.orbit)) {
+      report_error("--" + *problem, kExitBadInput);
+      return std::nullopt;
+    }
     if (!save_scene.empty()) {
       options.scene_dir = std::filesystem::path(save_scene).parent_path();
       if (options.scene_dir.empty()) options.scene_dir = ".";

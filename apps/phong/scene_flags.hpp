@@ -26,12 +26,13 @@ struct SceneFlags {
   std::string profile, specular, fresnel, viewer;
   bool two_sided = false;
   std::int64_t max_pixels = SceneLimits{}.max_pixels;
-  std::vector<std::string> sets;     // --set POINTER=VALUE, in order
-  std::string view, up, save_scene;  // for a model only
+  std::vector<std::string> sets;                  // --set POINTER=VALUE, in order
+  std::string view, up, save_scene;               // for a model only
+  std::optional<float> azimuth, elevation, zoom;  // for a model only: ViewOrbit
 
   void add_scene_argument(CLI::App& sub);  // SCENE, and the limit and --set flags
   void add_limit_flags(CLI::App& sub);     // --max-pixels and --set
-  void add_model_flags(CLI::App& sub);     // --view, --save-scene
+  void add_model_flags(CLI::App& sub);     // --view, --up, --azimuth, ..., --save-scene
   void add_lighting_flags(CLI::App& sub);
 
   // Reads SCENE: a scene file, a model (framed for an image of model_size) or the built-in

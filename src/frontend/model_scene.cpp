@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <numbers>
 
@@ -167,7 +168,20 @@ Vec3 rotation_to_y_up(UpAxis up) {
   return {};
 }
 
-Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, float fov_y_deg) {
+std::optional<std::string> find_view_orbit_problem(const ViewOrbit& orbit) {
+  if (!std::isfinite(orbit.azimuth_deg))
+    return "azimuth: " + format_number(orbit.azimuth_deg) + " is not a finite angle";
+  if (!std::isfinite(orbit.elevation_deg))
+    return "elevation: " + format_number(orbit.elevation_deg) + " is not a finite angle";
+  if (!(orbit.zoom >= kMinZoom && orbit.zoom <= kMaxZoom))
+    return "zoom: " + format_number(orbit.zoom) + " is not in [" + format_number(kMinZoom) + ", " +
+           format_number(kMaxZoom) + "]";
+  return std::nullopt;
+}
+
+Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, float fov_y_deg,
+                    const ViewOrbit& orbit) {
+  assert(!find_view_orbit_problem(orbit));
   Bounds bounds = bounds_of(mesh);
   Vec3 centre = 0.5f * (bounds.min + bounds.max);
   float radius = 0.5f * length(bounds.max - bounds.min);
@@ -177,6 +191,22 @@ Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, flo
   Vec3 back = d.toward_eye;
   Vec3 right = normalize_or_zero(cross(-back, d.up));
   Vec3 up = cross(right, -back);
+  if (orbit.azimuth_deg != 0 || orbit.elevation_deg != 0) {
+    // Turned in double, each angle's frame rotated as a whole (back, right and up stay one
+    // orthonormal frame); the elevation turn is about the azimuth-turned right axis.
+    const double a = double(orbit.azimuth_deg) * std::numbers::pi / 180,
+                 e = double(orbit.elevation_deg) * std::numbers::pi / 180;
+    auto turn = [](Vec3 v, Vec3 toward, double angle) {
+      return Vec3{float(std::cos(angle) * v.x + std::sin(angle) * toward.x),
+                  float(std::cos(angle) * v.y + std::sin(angle) * toward.y),
+                  float(std::cos(angle) * v.z + std::sin(angle) * toward.z)};
+    };
+    const Vec3 turned_back = turn(back, right, a);
+    back = normalize_or_zero(turn(turned_back, up, e));
+    up = normalize_or_zero(turn(up, -turned_back, e));
+    right = normalize_or_zero(cross(-back, up));
+    d.up = up;
+  }
   float tan_y = std::tan(fov_y_deg * std::numbers::pi_v<float> / 360) * kFill;
   float tan_x = tan_y * aspect;
 
@@ -192,7 +222,7 @@ Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, flo
       nearest_ahead = std::max(nearest_ahead, z);
       farthest_behind = std::min(farthest_behind, z);
     }
-  distance = std::max(distance, nearest_ahead + 0.01f * radius);
+  distance = std::max(distance, nearest_ahead + 0.01f * radius) / orbit.zoom;
 
   Camera camera;
   camera.target = centre;
@@ -225,7 +255,8 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
     turned_mesh = mesh;
     transform_mesh(turned_mesh, world_from_object(turn));
   }
-  Camera camera = frame_camera(turned ? turned_mesh : mesh, options.view, aspect);
+  Camera camera =
+      frame_camera(turned ? turned_mesh : mesh, options.view, aspect, 30, options.orbit);
   Vec3 back = normalize_or_zero(camera.eye - camera.target);
   Vec3 right = normalize_or_zero(cross(-back, camera.up));
   Vec3 up = cross(right, -back);

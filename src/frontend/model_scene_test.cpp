@@ -80,6 +80,68 @@ TEST(FrameCamera, TurnsTheGenericViewsTowardsAFlatModelsFace) {
   EXPECT_FLOAT_EQ(top.eye.y, top.target.y);
 }
 
+Vec3 toward_eye_of(const Camera& c) { return normalize_or_zero(c.eye - c.target); }
+
+void expect_near(const Vec3& a, const Vec3& b, const char* what) {
+  EXPECT_NEAR(a.x, b.x, 1e-6f) << what;
+  EXPECT_NEAR(a.y, b.y, 1e-6f) << what;
+  EXPECT_NEAR(a.z, b.z, 1e-6f) << what;
+}
+
+TEST(FrameCamera, AnOrbitFromTheFrontReachesTheOtherAxisViews) {
+  // A cube frames alike from every axis: the orbits land on the named views' directions.
+  TriangleMesh cube = make_cube(1);
+  auto from_front = [&](float azimuth, float elevation) {
+    return frame_camera(cube, ViewPreset::front, 1, 30, {azimuth, elevation, 1});
+  };
+  const Camera right = frame_camera(cube, ViewPreset::right, 1);
+  const Camera top = frame_camera(cube, ViewPreset::top, 1);
+  const Camera back = frame_camera(cube, ViewPreset::back, 1);
+  expect_near(toward_eye_of(from_front(90, 0)), toward_eye_of(right), "azimuth 90: right");
+  expect_near(toward_eye_of(from_front(180, 0)), toward_eye_of(back), "azimuth 180: back");
+  expect_near(toward_eye_of(from_front(0, 90)), toward_eye_of(top), "elevation 90: top");
+  // Over the top the up axis turns with the eye: the top view's up, not a degenerate one.
+  expect_near(from_front(0, 90).up, top.up, "elevation 90: top's up");
+  // The documented three-quarter view is 35 degrees right of the front and 25 above.
+  expect_near(toward_eye_of(from_front(35, 25)),
+              toward_eye_of(frame_camera(cube, ViewPreset::three_quarter, 1)), "35, 25");
+}
+
+TEST(FrameCamera, AnOrbitKeepsEveryVertexInsideTheMargin) {
+  TriangleMesh box = off_centre_box();
+  for (float azimuth : {-170.0f, -30.0f, 45.0f, 400.0f})
+    for (float elevation : {-80.0f, 10.0f, 89.0f, 135.0f}) {
+      Camera c = frame_camera(box, ViewPreset::three_quarter, 1.5f, 30, {azimuth, elevation, 1});
+      for (const Vec3& p : box.positions) {
+        Vec3 ndc = ndc_of(c, 1.5f, p);
+        EXPECT_LE(std::abs(ndc.x), 0.851f) << azimuth << " " << elevation;
+        EXPECT_LE(std::abs(ndc.y), 0.851f) << azimuth << " " << elevation;
+      }
+    }
+}
+
+TEST(FrameCamera, ZoomDividesTheFramedDistance) {
+  // At the origin, so the eye's coordinates hold the distance exactly (at the off-centre box's
+  // x = 40 a float position is only good to 4e-6).
+  TriangleMesh box = make_cube(1);
+  const Camera framed = frame_camera(box, ViewPreset::left, 1);
+  const Camera zoomed = frame_camera(box, ViewPreset::left, 1, 30, {0, 0, 2});
+  EXPECT_FLOAT_EQ(length(zoomed.eye - zoomed.target), length(framed.eye - framed.target) / 2);
+  EXPECT_GT(zoomed.near, 0);
+  // Closer than the model's own depth (zoom 100 puts the eye inside it): a near plane still.
+  const Camera inside = frame_camera(box, ViewPreset::left, 1, 30, {0, 0, 100});
+  EXPECT_GT(inside.near, 0);
+  EXPECT_GT(inside.far, inside.near);
+}
+
+TEST(ViewOrbit, NamesTheFieldThatCannotFrameAView) {
+  EXPECT_FALSE(find_view_orbit_problem({}));
+  EXPECT_EQ(find_view_orbit_problem({0, 0, 0}), "zoom: 0 is not in [0.01, 100]");
+  EXPECT_EQ(find_view_orbit_problem({0, 0, 101}), "zoom: 101 is not in [0.01, 100]");
+  EXPECT_EQ(find_view_orbit_problem({NAN, 0, 1}), "azimuth: nan is not a finite angle");
+  EXPECT_EQ(find_view_orbit_problem({0, INFINITY, 1}), "elevation: inf is not a finite angle");
+}
+
 TEST(SceneForMesh, UsesTheDefaultMaterialAndThreeLights) {
   auto scene = scene_for_mesh(off_centre_box(), "box.obj");
   ASSERT_TRUE(scene) << scene.error().message;

@@ -36,18 +36,35 @@ Vec3 rotation_to_y_up(UpAxis up);
 bool is_model_path(const std::filesystem::path& path);
 inline constexpr const char* kModelExtensions = ".obj, .ply, .stl";
 
+// The view turned and moved in (f3d's camera azimuth, elevation and zoom): azimuth_deg turns
+// the eye about the view's up axis through the model's centre, right-handed (from the front, 35
+// is the three-quarter view's turn to the right), then elevation_deg turns it towards that up
+// axis (and the up axis with it, so every angle is a view); the model is framed from there, and
+// the distance then divided by zoom (2: twice as close).
+struct ViewOrbit {
+  float azimuth_deg = 0, elevation_deg = 0;
+  float zoom = 1;
+};
+inline constexpr float kMinZoom = 0.01f, kMaxZoom = 100;
+// Why the orbit cannot frame a view ("zoom: 0 is not in [0.01, 100]"), naming the field; nothing
+// when it can.
+std::optional<std::string> find_view_orbit_problem(const ViewOrbit& orbit);
+
 struct ModelSceneOptions {
   ViewPreset view = ViewPreset::three_quarter;
   UpAxis up = UpAxis::plus_y;
+  ViewOrbit orbit = {};
   int width = 1024, height = 768;  // the framing depends on the aspect ratio
   // The mesh path is written relative to this folder (where the scene file will be saved);
   // empty: written absolute.
   std::filesystem::path scene_dir;
 };
 
-// The camera that shows every vertex of mesh from view: aimed at the centre of its bounds, far
-// enough back that the model fills at most 85% of the image's half-width and half-height.
-Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, float fov_y_deg = 30);
+// The camera that shows every vertex of mesh from view (turned by orbit): aimed at the centre of
+// its bounds, far enough back that the model fills at most 85% of the image's half-width and
+// half-height, then orbit.zoom times closer. The orbit must have no problem.
+Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, float fov_y_deg = 30,
+                    const ViewOrbit& orbit = {});
 
 // The scene as scene-file text (docs/scene-format.md): what --save-scene writes and what the
 // other functions parse. An empty mesh, or one with no extent, is an Error naming the file.
