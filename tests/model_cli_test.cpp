@@ -398,6 +398,22 @@ TEST(CliModel, SavesASceneInTheWorkingFolderWithARelativeMeshPath) {
   EXPECT_EQ(code2, 0) << said2;
 }
 
+TEST(CliModel, SavesTheBuiltInSceneAsAStartingPointThatRendersTheSameImage) {
+  fs::path dir = fresh_dir("save_builtin");
+  const std::string flags = " --size 96x54 --set /image/samples=1";
+  auto [code, said] = run_in(dir, "render -q" + flags + " --save-scene start.json -o direct.png");
+  ASSERT_EQ(code, 0) << said;
+  EXPECT_EQ(json::parse(read_all((dir / "start.json").string()))["image"]["samples"], 1);
+  auto [code2, said2] = run_in(dir, "render -q start.json --size 96x54 -o saved.png");
+  ASSERT_EQ(code2, 0) << said2;
+  EXPECT_EQ(read_all((dir / "direct.png").string()), read_all((dir / "saved.png").string()));
+  // A scene file is not saved again: it is the user's file already.
+  auto [code3, said3] = run_in(dir, "render start.json --save-scene again.json");
+  EXPECT_EQ(code3, 2) << said3;
+  EXPECT_NE(said3.find("SCENE is a scene file (copy it instead)"), std::string::npos) << said3;
+  EXPECT_FALSE(fs::exists(dir / "again.json"));
+}
+
 TEST(CliSet, ChangesValuesAsTheIssueWritesThem) {
   fs::path dir = fresh_dir("set");
   fs::path scene = dir / "s.json";

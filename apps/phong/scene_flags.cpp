@@ -71,7 +71,8 @@ void SceneFlags::add_model_flags(CLI::App& sub) {
                  "large), " +
                      format_number(kMinZoom) + " to " + format_number(kMaxZoom));
   sub.add_option("--save-scene", save_scene,
-                 "for a model: also write the scene made for it (JSON)");
+                 "for a model or the built-in scene: also write that scene (JSON), --set "
+                 "applied, as a starting point to edit");
 }
 
 void SceneFlags::add_lighting_flags(CLI::App& sub) {
@@ -120,9 +121,12 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
                    kExitBadInput);
       return std::nullopt;
     }
-  if (!model && !save_scene.empty()) {
-    report_error("--save-scene writes the scene made for a model; SCENE is not a model",
-                 kExitBadInput);
+  // A scene file is the user's already (and its relative paths would not follow a copy).
+  if (!model && !scene_path.empty() && !save_scene.empty()) {
+    report_error(
+        "--save-scene writes the scene made for a model or the built-in scene; SCENE is a scene "
+        "file (copy it instead)",
+        kExitBadInput);
     return std::nullopt;
   }
   ModelSceneOptions options;

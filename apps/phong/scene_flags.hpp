@@ -36,7 +36,8 @@ struct SceneFlags {
   void add_lighting_flags(CLI::App& sub);
 
   // Reads SCENE: a scene file, a model (framed for an image of model_size) or the built-in
-  // scene. Writes --save-scene. nullopt after an error has been reported.
+  // scene. Writes --save-scene (for a model or the built-in scene). nullopt after an error has
+  // been reported.
   std::optional<SceneSource> open(std::pair<int, int> model_size, const MeshLimits& limits) const;
   // The scene with --set and then extra applied, and the lighting flags; prints the scene's
   // warnings if asked. nullopt after an error has been reported.
