@@ -369,6 +369,42 @@ TEST(CliModel, AzimuthElevationAndZoomMoveTheFramedCamera) {
   EXPECT_GT(coverage_of(b.value()).share, 1.8 * coverage_of(a.value()).share);
 }
 
+TEST(CliModel, ValidateAndRenderPrintJsonForBatchJobs) {
+  RunResult v = run_phong(std::string("validate --json --view front ") + PHONG_BUNNY_OBJ);
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  const json summary = json::parse(v.out);
+  EXPECT_EQ(summary["triangles"], 69666);
+  ASSERT_EQ(summary["objects"].size(), 1u);
+  EXPECT_EQ(summary["objects"][0]["triangles"], 69666);
+  EXPECT_EQ(summary["lights"]["directional"], 3);
+  EXPECT_LT(summary["bounds"]["min"][1].get<double>(), summary["bounds"]["max"][1].get<double>());
+  // The front view's eye is straight in front of the target.
+  EXPECT_EQ(summary["camera"]["eye"][0], summary["camera"]["target"][0]);
+  EXPECT_TRUE(summary["warnings"].is_array());
+
+  const fs::path dir = fresh_dir("json");
+  const fs::path out = dir / "bunny.png";
+  RunResult r = run_phong(std::string("render -q --json --size 96x72 --aov depth -o ") +
+                          out.string() + " " + PHONG_BUNNY_OBJ);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json report = json::parse(r.out);
+  EXPECT_EQ(report["written"], json::array({out.string(), (dir / "bunny.depth.png").string()}));
+  EXPECT_EQ(report["image"]["width"], 96);
+  EXPECT_GT(report["triangles_drawn"].get<int>(), 1000);
+  EXPECT_LE(report["triangles_drawn"].get<int>(), 69666);
+  EXPECT_GT(report["seconds"]["total"].get<double>(), 0);
+  EXPECT_LE(report["seconds"]["raster"].get<double>(), report["seconds"]["total"].get<double>());
+  EXPECT_EQ(
+      report["camera"],
+      json::parse(
+          run_phong(std::string("validate --json --size 96x72 ") + PHONG_BUNNY_OBJ).out)["camera"])
+      << "the camera validate reports is the one rendered";
+
+  RunResult both = run_phong("render --json -o -");
+  EXPECT_EQ(both.exit_code, 2) << both.err;
+  EXPECT_NE(both.err.find("--json prints on standard output"), std::string::npos) << both.err;
+}
+
 TEST(CliModel, SavedSceneRendersTheSameImage) {
   fs::path dir = fresh_dir("save");
   fs::path scene = dir / "sub" / "bunny.json";

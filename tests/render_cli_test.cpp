@@ -67,6 +67,48 @@ TEST(CliRender, WritesEachRequestedTermBesideTheImage) {
     EXPECT_TRUE(fs::exists(temp(std::string("terms.") + term + ".png"))) << term;
 }
 
+bool is_jpeg_file(const std::string& bytes) {
+  return bytes.size() > 4 && bytes.compare(0, 3, "\xff\xd8\xff") == 0 &&
+         bytes.compare(bytes.size() - 2, 2, "\xff\xd9") == 0;
+}
+
+TEST(CliRender, WritesJpegWithItsAovsAndAQualityThatSetsItsSize) {
+  fs::path fine = temp("fine.jpg"), coarse = temp("coarse.jpeg");
+  RunResult r =
+      run_phong("render -q --size 160x90 -o " + fine.string() + " --quality 95 --aov diffuse");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  RunResult c = run_phong("render -q --size 160x90 -o " + coarse.string() + " --quality 20");
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const std::string fine_bytes = read_all(fine.string()), coarse_bytes = read_all(coarse.string());
+  EXPECT_TRUE(is_jpeg_file(fine_bytes));
+  EXPECT_TRUE(is_jpeg_file(coarse_bytes));
+  EXPECT_TRUE(is_jpeg_file(read_all(temp("fine.diffuse.jpg").string())));
+  EXPECT_LT(coarse_bytes.size() * 2, fine_bytes.size());
+  const std::pair<const char*, const char*> refused[] = {
+      {"render -o x.png --quality 80", "--quality is for JPEG: \"x.png\" is not .jpg or .jpeg"},
+      {"render -o x.jpg --16bit", "--16bit is for PNG: \"x.jpg\" is JPEG, which is 8-bit"},
+      {"render -o x.jpg --quality 0", "--quality"},
+      {"render -o x.jpg --quality 101", "--quality"}};
+  for (const auto& [args, message] : refused) {
+    RunResult bad = run_phong(args);
+    EXPECT_EQ(bad.exit_code, 2) << args << ": " << bad.err;
+    EXPECT_NE(bad.err.find(message), std::string::npos) << args << ": " << bad.err;
+  }
+}
+
+TEST(CliRender, WritesAPngToStandardOutputForAPipe) {
+  fs::path file = temp("piped_reference.png");
+  RunResult to_file = run_phong("render -q --size 64x36 --samples 1 -o " + file.string());
+  ASSERT_EQ(to_file.exit_code, 0) << to_file.err;
+  RunResult piped = run_phong("render --size 64x36 --samples 1 -o -");
+  ASSERT_EQ(piped.exit_code, 0) << piped.err;
+  EXPECT_EQ(piped.out, read_all(file.string())) << "the same PNG as -o FILE";
+  EXPECT_NE(piped.err.find("phong: wrote standard output: 64x36"), std::string::npos) << piped.err;
+  RunResult aovs = run_phong("render -o - --aov diffuse");
+  EXPECT_EQ(aovs.exit_code, 2) << aovs.err;
+  EXPECT_NE(aovs.err.find("-o - names no file"), std::string::npos) << aovs.err;
+}
+
 TEST(CliRender, WritesFloatExr) {
   fs::path out = temp("float.exr");
   RunResult r = run_phong("render -q -o " + out.string() + " --size 64x36");

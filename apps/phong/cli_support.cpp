@@ -44,7 +44,8 @@ int report_error(const std::string& message, int exit_code) {
 }
 
 std::optional<std::string> output_image_problem(const std::string& output) {
-  if (!is_supported_image_path(output)) return "-o: \"" + output + "\" must end in .png or .exr";
+  if (!is_supported_image_path(output))
+    return "-o: \"" + output + "\" must end in .png, .exr or .jpg";
   if (auto refused = folder_refuses_files(output))
     return "-o: cannot write \"" + output + "\": " + *refused;
   return std::nullopt;

@@ -42,7 +42,7 @@ int report_error(const std::string& message, int exit_code);
 void report_warning(const std::string& message);
 
 // What is wrong with `-o OUTPUT` for an image, found before any rendering (which can take
-// minutes): not .png or .exr, or a folder that does not exist or takes no new files. The one
+// minutes): not .png, .exr or .jpg, or a folder that does not exist or takes no new files. The one
 // line to report, or nothing.
 std::optional<std::string> output_image_problem(const std::string& output);
 

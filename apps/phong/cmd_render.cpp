@@ -1,8 +1,9 @@
-// phong render: the main job. Scene in, PNG or EXR out, optionally one image per term.
+// phong render: the main job. Scene in, PNG, EXR or JPEG out, optionally one image per term.
 #include "argument_checks.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "frame_batch.hpp"
+#include "json_summary.hpp"
 #include "phong/image/atomic_file.hpp"
 #include "phong/image/image.hpp"
 #include "progress.hpp"
@@ -14,6 +15,8 @@
 #include <memory>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace phong::cli {
 
 namespace {
@@ -22,7 +25,8 @@ struct RenderArgs {
   RenderFlags flags;
   std::string output;
   std::string aovs;
-  bool sixteen_bit = false, quiet = false;
+  bool sixteen_bit = false, quiet = false, json = false;
+  std::optional<int> quality;  // JPEG's
   int turntable = 0, max_frames = kDefaultMaxFrames;
   std::string frames_dir, shard = "0/1";
 };
@@ -35,6 +39,10 @@ Vec3 orbit_eye(const CameraView& camera, double angle_deg) {
   Vec3 turned = std::cos(a) * v + std::sin(a) * cross(k, v) + (1 - std::cos(a)) * dot(k, v) * k;
   return camera.target + turned;
 }
+
+// What -o - is encoded as (its extension chooses PNG) and what a message about its encoding
+// calls it.
+constexpr const char* kStdoutImageName = "<standard output>.png";
 
 // An 8-bit PNG is rendered straight to 8 bits: the same bytes as converting the float image,
 // a quarter of its memory traffic.
@@ -139,6 +147,9 @@ Image displayable(const Image& image, const std::string& name, bool float_output
 }
 
 int run_render(const RenderArgs& args) {
+  if (args.json && args.turntable > 0)
+    return report_error("--json describes one image; --turntable writes --frames DIR",
+                        kExitBadInput);
   if (args.turntable > 0) return run_turntable(args);
   if (!args.frames_dir.empty() || args.shard != "0/1")
     return report_error("--frames and --shard belong to --turntable N (or to phong sweep)",
@@ -148,10 +159,22 @@ int run_render(const RenderArgs& args) {
       // Only the scene was asked for.
       return open_scene(args.flags) ? kExitOk : kExitBadInput;
     }
-    return report_error("render needs -o OUT (.png or .exr)", kExitBadInput);
+    return report_error("render needs -o OUT (.png, .exr or .jpg)", kExitBadInput);
   }
-  std::filesystem::path output(args.output);
-  if (auto problem = output_image_problem(args.output))
+  // -o - is a PNG on standard output, for a pipe; the summary and warnings stay on stderr.
+  const bool to_stdout = args.output == "-";
+  if (to_stdout && ::isatty(STDOUT_FILENO))
+    return report_error(
+        "-o -: standard output is a terminal; pipe it (phong render -o - | display)",
+        kExitBadInput);
+  if (to_stdout && args.json)
+    return report_error("--json prints on standard output, where -o - writes the image",
+                        kExitBadInput);
+  if (to_stdout && !args.aovs.empty())
+    return report_error("--aov writes files beside -o OUT; -o - names no file to put them beside",
+                        kExitBadInput);
+  const std::filesystem::path output(to_stdout ? std::string(kStdoutImageName) : args.output);
+  if (auto problem = to_stdout ? std::nullopt : output_image_problem(args.output))
     return report_error(*problem, kExitBadInput);
   AovSelection aovs;
   if (!args.aovs.empty()) {
@@ -163,8 +186,16 @@ int run_render(const RenderArgs& args) {
   if (args.sixteen_bit && float_output)
     return report_error("--16bit is for PNG: \"" + args.output + "\" is EXR, which is float",
                         kExitBadInput);
+  if (args.sixteen_bit && is_jpeg_format(output))
+    return report_error("--16bit is for PNG: \"" + args.output + "\" is JPEG, which is 8-bit",
+                        kExitBadInput);
+  if (args.quality && !is_jpeg_format(output))
+    return report_error("--quality is for JPEG: \"" + args.output + "\" is not .jpg or .jpeg",
+                        kExitBadInput);
   auto start = std::chrono::steady_clock::now();
-  auto prepared = prepare_render(args.flags, float_output);
+  auto source = open_scene(args.flags);
+  if (!source) return kExitBadInput;
+  auto prepared = prepare_render(args.flags, *source, float_output);
   if (!prepared) return kExitBadInput;
   prepared->settings.aovs = aovs;
   prepared->settings.color_format = color_format_for(float_output, args.sixteen_bit);
@@ -178,13 +209,17 @@ int run_render(const RenderArgs& args) {
 
   // The encoders use as many workers as the renderer did; the bytes do not depend on it.
   WriteOptions write_options{.depth = args.sixteen_bit ? PngDepth::sixteen : PngDepth::eight,
-                             .threads = prepared->settings.threads};
+                             .threads = prepared->settings.threads,
+                             .quality = args.quality.value_or(WriteOptions{}.quality)};
   const auto write_start = std::chrono::steady_clock::now();
   // The image and its AOVs appear together or not at all: a full disk leaves the old set.
   AtomicFileSet files;
   auto encoded = encode_color(output, out, write_options);
   if (!encoded) return report_error(encoded.error().message, kExitFailure);
-  if (auto added = files.add(output, encoded.value()); !added)
+  if (to_stdout) {
+    if (auto written = write_to_descriptor(STDOUT_FILENO, encoded.value(), "-o -"); !written)
+      return report_error(written.error().message, kExitFailure);
+  } else if (auto added = files.add(output, encoded.value()); !added)
     return report_error(added.error().message, kExitFailure);
   for (const AovSlot& slot : kAovSlots) {
     const std::optional<Image>& image = out.*slot.image;
@@ -197,18 +232,33 @@ int run_render(const RenderArgs& args) {
   }
   if (auto committed = files.commit(); !committed)
     return report_error(committed.error().message, kExitFailure);
+  const auto now = std::chrono::steady_clock::now();
+  const double total = std::chrono::duration<double>(now - start).count();
+  const double write_seconds = std::chrono::duration<double>(now - write_start).count();
+  if (args.json) {
+    Json j = scene_summary_json(describe(*source, args.flags.scene.view), *prepared);
+    Json written = Json::array({args.output});
+    for (const AovSlot& slot : kAovSlots)
+      if (out.*slot.image) written.push_back(aov_path(output, slot.name).string());
+    j["written"] = written;
+    j["triangles_drawn"] = out.stats.triangles_drawn;
+    j["seconds"] = {{"total", total},
+                    {"load", load_seconds},
+                    {"vertices", out.stats.seconds_vertices},
+                    {"setup", out.stats.seconds_setup},
+                    {"raster", out.stats.seconds_raster},
+                    {"write", write_seconds}};
+    std::printf("%s\n", j.dump(2).c_str());
+  }
   if (!args.quiet) {
-    const auto now = std::chrono::steady_clock::now();
-    double total = std::chrono::duration<double>(now - start).count();
-    double write_seconds = std::chrono::duration<double>(now - write_start).count();
     const RenderSettings& s = prepared->settings;
     std::fprintf(stderr,
                  "phong: wrote %s: %dx%d, %d sample%s, %s shading, %zu triangles (%zu drawn), "
                  "%.3f s (load %.3f, vertices %.3f, setup %.3f, raster %.3f, write %.3f)\n",
-                 args.output.c_str(), s.width, s.height, s.samples, s.samples == 1 ? "" : "s",
-                 name_of(s.shading), out.stats.triangles_in, out.stats.triangles_drawn, total,
-                 load_seconds, out.stats.seconds_vertices, out.stats.seconds_setup,
-                 out.stats.seconds_raster, write_seconds);
+                 to_stdout ? "standard output" : args.output.c_str(), s.width, s.height, s.samples,
+                 s.samples == 1 ? "" : "s", name_of(s.shading), out.stats.triangles_in,
+                 out.stats.triangles_drawn, total, load_seconds, out.stats.seconds_vertices,
+                 out.stats.seconds_setup, out.stats.seconds_raster, write_seconds);
   }
   return kExitOk;
 }
@@ -218,14 +268,23 @@ int run_render(const RenderArgs& args) {
 void add_render_command(CLI::App& app, std::vector<Command>& commands) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* sub =
-      app.add_subcommand("render", "Render a scene (or the built-in one) to PNG or EXR.");
+      app.add_subcommand("render", "Render a scene (or the built-in one) to PNG, EXR or JPEG.");
   args->flags.add(*sub);
-  sub->add_option("-o,--output", args->output, "output image, .png (8-bit) or .exr (float)");
+  sub->add_option("-o,--output", args->output,
+                  "output image, .png (8-bit), .exr (float) or .jpg (8-bit, lossy)");
   sub->add_option(
       "--aov", args->aovs,
       "also write these beside the image: emissive,ambient,diffuse,specular,normal,depth");
   sub->add_flag("--16bit", args->sixteen_bit, "write 16-bit PNG");
+  sub->add_option("--quality", args->quality,
+                  "JPEG quality, " + std::to_string(kMinJpegQuality) + " to " +
+                      std::to_string(kMaxJpegQuality) + " (default " +
+                      std::to_string(WriteOptions{}.quality) + ")")
+      ->check(CLI::Range(kMinJpegQuality, kMaxJpegQuality));
   sub->add_flag("-q,--quiet", args->quiet, "no progress bar and no summary line");
+  sub->add_flag("--json", args->json,
+                "also print one JSON object on stdout: validate's, the files written, the "
+                "triangles drawn and the seconds of each stage");
   sub->add_option("--turntable", args->turntable,
                   "render N frames with the camera orbiting its target")
       ->check(positive_whole_number());

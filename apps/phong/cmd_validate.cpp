@@ -1,6 +1,7 @@
 // phong validate: load everything a render would, report what is there, render nothing.
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "json_summary.hpp"
 #include "render_setup.hpp"
 
 #include <cstdio>
@@ -10,11 +11,22 @@ namespace phong::cli {
 
 namespace {
 
-int run_validate(const RenderFlags& flags) {
+struct ValidateArgs {
+  RenderFlags flags;
+  bool json = false;
+};
+
+int run_validate(const ValidateArgs& args) {
+  const RenderFlags& flags = args.flags;
   auto source = open_scene(flags);
   if (!source) return kExitBadInput;
   auto prepared = prepare_render(flags, *source, false);
   if (!prepared) return kExitBadInput;
+  if (args.json) {
+    std::printf("%s\n",
+                scene_summary_json(describe(*source, flags.scene.view), *prepared).dump(2).c_str());
+    return kExitOk;
+  }
   const Scene& s = prepared->scene;
   const World& w = prepared->world;
   std::printf("scene: %s\n", describe(*source, flags.scene.view).c_str());
@@ -26,9 +38,7 @@ int run_validate(const RenderFlags& flags) {
   std::printf(" (%d directional, %d point, %d spot)\n", counts[0], counts[1], counts[2]);
   for (std::size_t i = 0; i < s.objects.size(); ++i) {
     std::uint32_t first = w.object_first_triangle[i], last = w.object_first_triangle[i + 1];
-    Bounds b;
-    for (std::uint32_t t = first; t < last; ++t)
-      for (std::uint32_t v : w.mesh.triangles[t]) b.add(w.mesh.positions[v]);
+    const Bounds b = object_bounds(w, i);
     std::printf("object %zu: %u triangles, bounds %s to %s\n", i, last - first,
                 format(b.min).c_str(), format(b.max).c_str());
   }
@@ -42,12 +52,14 @@ int run_validate(const RenderFlags& flags) {
 }  // namespace
 
 void add_validate_command(CLI::App& app, std::vector<Command>& commands) {
-  auto flags = std::make_shared<RenderFlags>();
+  auto args = std::make_shared<ValidateArgs>();
   CLI::App* sub = app.add_subcommand(
       "validate",
       "Load a scene and its models, print counts, bounds and warnings; render nothing.");
-  flags->add(*sub);
-  commands.push_back({sub, [flags] { return run_validate(*flags); }});
+  args->flags.add(*sub);
+  sub->add_flag("--json", args->json,
+                "print one JSON object: counts, bounds, the camera, the warnings");
+  commands.push_back({sub, [args] { return run_validate(*args); }});
 }
 
 }  // namespace phong::cli

@@ -166,6 +166,13 @@ std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
   return temp;
 }
 
+Result<bool> write_to_descriptor(int fd, std::span<const std::uint8_t> bytes,
+                                 const std::string& name) {
+  if (int error = write_all(posix_file_calls(), fd, bytes))
+    return Error{name + ": cannot write: " + reason(error)};
+  return true;
+}
+
 AtomicFileSet::AtomicFileSet(const FileCalls& calls) : calls_(calls) {}
 
 AtomicFileSet::~AtomicFileSet() { abandon(); }

@@ -21,4 +21,8 @@ Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads);
 // supports (docs/performance.md).
 Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads);
 
+// A baseline JPEG (libjpeg-turbo's defaults: 4:2:0 chroma, Huffman tables of the standard) of
+// an 8-bit image; quality as WriteOptions::quality.
+Result<std::vector<std::uint8_t>> encode_jpeg(const Image8& image, int quality);
+
 }  // namespace phong

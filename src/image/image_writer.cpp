@@ -20,15 +20,25 @@ std::string lower_extension(const std::filesystem::path& path) {
 
 bool is_float_format(const std::filesystem::path& path) { return lower_extension(path) == ".exr"; }
 
+bool is_jpeg_format(const std::filesystem::path& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".jpg" || ext == ".jpeg";
+}
+
 bool is_supported_image_path(const std::filesystem::path& path) {
   std::string ext = lower_extension(path);
-  return ext == ".png" || ext == ".exr";
+  return ext == ".png" || ext == ".exr" || is_jpeg_format(path);
 }
 
 Result<std::vector<std::uint8_t>> encode_image(const std::filesystem::path& path,
                                                const Image& image, const WriteOptions& options) {
   if (!is_supported_image_path(path))
-    return Error{path.string() + ": unknown image format (use .png or .exr)"};
+    return Error{path.string() + ": unknown image format (use .png, .exr or .jpg)"};
+  if (is_jpeg_format(path)) {
+    if (options.depth != PngDepth::eight)
+      return Error{path.string() + ": a JPEG is 8-bit (use .png for 16 bits)"};
+    return encode_image(path, to_unorm8(image), options);
+  }
   auto bytes = is_float_format(path) ? encode_exr(image, options.threads)
                                      : encode_png(image, options.depth, options.threads);
   if (!bytes) return Error{path.string() + ": " + bytes.error().message};
@@ -38,8 +48,9 @@ Result<std::vector<std::uint8_t>> encode_image(const std::filesystem::path& path
 Result<std::vector<std::uint8_t>> encode_image(const std::filesystem::path& path,
                                                const Image8& image, const WriteOptions& options) {
   if (!is_supported_image_path(path) || is_float_format(path))
-    return Error{path.string() + ": an 8-bit image is written as PNG only (use .png)"};
-  auto bytes = encode_png(image, options.threads);
+    return Error{path.string() + ": an 8-bit image is written as PNG or JPEG (use .png or .jpg)"};
+  auto bytes = is_jpeg_format(path) ? encode_jpeg(image, options.quality)
+                                    : encode_png(image, options.threads);
   if (!bytes) return Error{path.string() + ": " + bytes.error().message};
   return bytes;
 }

@@ -79,6 +79,11 @@ class AtomicFileSet {
   std::vector<Staged> staged_;
 };
 
+// Writes all of bytes to an open descriptor (standard output for `-o -`), continuing after
+// short writes and EINTR; the error names `name` and the system's reason.
+Result<bool> write_to_descriptor(int fd, std::span<const std::uint8_t> bytes,
+                                 const std::string& name);
+
 // Removes the temporaries of the writes under way in this process. Async-signal-safe: for a
 // SIGINT or SIGTERM handler, which then ends the process (remove_temporaries_on_signals).
 void remove_live_temporaries() noexcept;

@@ -100,9 +100,11 @@ struct Image8 {
 };
 Image8 to_unorm8(const Image& image);
 
+inline constexpr int kMinJpegQuality = 1, kMaxJpegQuality = 100;
 struct WriteOptions {
   PngDepth depth = PngDepth::eight;
-  int threads = 0;  // encoding workers, 0 for one per core; the bytes written do not depend on it
+  int threads = 0;   // encoding workers, 0 for one per core; the bytes written do not depend on it
+  int quality = 90;  // JPEG's, kMinJpegQuality to kMaxJpegQuality (libjpeg's scale)
 };
 
 // Errors are one line naming the path and the reason, e.g. "out.png: cannot write: No space
@@ -110,12 +112,14 @@ struct WriteOptions {
 Result<bool> write_png(const std::filesystem::path& path, const Image& image,
                        PngDepth depth = PngDepth::eight);
 Result<bool> write_exr(const std::filesystem::path& path, const Image& image);
-// PNG or EXR by the path's extension (.png, .exr; case-insensitive).
+// PNG, EXR or JPEG by the path's extension (.png, .exr, .jpg or .jpeg; case-insensitive). JPEG
+// is 8-bit (options.depth must be eight) and lossy: a preview, not a frame to measure.
 Result<bool> write_image(const std::filesystem::path& path, const Image& image,
                          PngDepth depth = PngDepth::eight);
 Result<bool> write_image(const std::filesystem::path& path, const Image& image,
                          const WriteOptions& options);
-// An 8-bit image: PNG only, 8-bit (options.depth is ignored), the same file as its float source's.
+// An 8-bit image: PNG (8-bit; options.depth is ignored) or JPEG, the same file as its float
+// source's.
 Result<bool> write_image(const std::filesystem::path& path, const Image8& image,
                          const WriteOptions& options);
 // The bytes write_image puts at path, for files written together (AtomicFileSet,
@@ -125,6 +129,7 @@ Result<std::vector<std::uint8_t>> encode_image(const std::filesystem::path& path
 Result<std::vector<std::uint8_t>> encode_image(const std::filesystem::path& path,
                                                const Image8& image, const WriteOptions& options);
 bool is_float_format(const std::filesystem::path& path);
+bool is_jpeg_format(const std::filesystem::path& path);
 bool is_supported_image_path(const std::filesystem::path& path);
 
 // What the PNG reader accepts from untrusted input; larger files fail before allocating.
