@@ -63,7 +63,8 @@ TEST(AtomicWrite, ReplacesAnExistingFileAndLeavesNoTemporary) {
 TEST(WriteImage, RejectsAnUnknownExtension) {
   auto r = write_image(temp_path("out.bmp"), Image(1, 1));
   ASSERT_FALSE(r);
-  EXPECT_NE(r.error().message.find(".png or .exr"), std::string::npos);
+  EXPECT_NE(r.error().message.find("(use .png, .exr or .jpg)"), std::string::npos)
+      << r.error().message;
 }
 
 }  // namespace
