@@ -405,6 +405,22 @@ TEST(CliModel, ValidateAndRenderPrintJsonForBatchJobs) {
   EXPECT_NE(both.err.find("--json prints on standard output"), std::string::npos) << both.err;
 }
 
+TEST(CliModel, AnOrbitFramesAGltfModelInsteadOfLookingThroughItsCamera) {
+  const fs::path dir = fresh_dir("orbit_gltf");
+  const std::string file = PHONG_ASSIMP_MODELS "/glTF2/cameras/Cameras.gltf";
+  RunResult r =
+      run_phong("render " + file + " --azimuth 20 --save-scene " + (dir / "orbit.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Not the file's first camera (its eye is at (0.5, 0.5, 3)): the framed one, turned.
+  EXPECT_NE(json::parse(read_all((dir / "orbit.json").string()))["camera"]["eye"],
+            json::array({0.5, 0.5, 3}));
+  RunResult both = run_phong("render " + file + " -o x.png --camera 0 --zoom 2");
+  EXPECT_EQ(both.exit_code, 2) << both.err;
+  EXPECT_NE(both.err.find("--azimuth, --elevation and --zoom move the framed camera"),
+            std::string::npos)
+      << both.err;
+}
+
 TEST(CliModel, SavedSceneRendersTheSameImage) {
   fs::path dir = fresh_dir("save");
   fs::path scene = dir / "sub" / "bunny.json";
@@ -522,7 +538,7 @@ TEST(CliBadInput, ExitsTwoNamingTheArgument) {
       {"render " + empty_obj + " -o x.png --zoom 0", "--zoom: 0 is not in [0.01, 100]"},
       {"render " + empty_obj + " -o x.png --elevation nan", "--elevation: nan is not a finite"},
       {"render car.fbx -o x.png",
-       "car.fbx: phong reads scene files (.json) and models (.obj, .ply, .stl)"},
+       "car.fbx: phong reads scene files (.json) and models (.obj, .ply, .stl, .gltf, .glb)"},
       {"render " + empty_obj + " -o x.png", "empty.obj"},
   };
   for (const BadCase& c : cases) {

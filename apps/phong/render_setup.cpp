@@ -74,7 +74,7 @@ std::optional<SceneSource> open_scene(const RenderFlags& flags) {
   // A scene file's own paths (its texture images) are not checked against the folder, so one
   // is not taken: what a service renders from an upload is the model.
   if (!flags.confine.empty() && !is_model_path(flags.scene.scene_path)) {
-    report_error("--confine reads a model (.obj, .ply, .stl); SCENE is " +
+    report_error(std::string("--confine reads a model (") + kModelExtensions + "); SCENE is " +
                      (flags.scene.scene_path.empty() ? std::string("the built-in scene")
                                                      : "\"" + flags.scene.scene_path + "\""),
                  kExitBadInput);

@@ -58,6 +58,9 @@ void SceneFlags::add_model_flags(CLI::App& sub) {
   sub.add_option("--view", view,
                  std::string("for a model: the view, one of ") + kViewPresetNames +
                      " (default three-quarter)");
+  sub.add_option("--camera", camera,
+                 "for a model that places cameras (glTF): the one to look through, by name or "
+                 "index (default: the first; --view frames the model instead)");
   sub.add_option("--up", up,
                  std::string("for a model: which of its axes points up, one of ") + kUpAxisNames +
                      " (default +Y; many STL files are +Z)");
@@ -140,6 +143,25 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
       report_error("--" + *problem, kExitBadInput);
       return std::nullopt;
     }
+    if (!view.empty() && !camera.empty()) {
+      report_error(
+          "--view frames the model and --camera looks through one of its cameras: "
+          "give one of them",
+          kExitBadInput);
+      return std::nullopt;
+    }
+    // An orbit moves the framed camera: it frames the model, as --view does.
+    const bool orbited = azimuth || elevation || zoom;
+    if (orbited && !camera.empty()) {
+      report_error(
+          "--azimuth, --elevation and --zoom move the framed camera and --camera looks through "
+          "one of the model's cameras: give one of them",
+          kExitBadInput);
+      return std::nullopt;
+    }
+    options.camera_source =
+        view.empty() && !orbited ? ModelCameraSource::file_if_any : ModelCameraSource::framed;
+    options.camera = camera;
     if (!save_scene.empty()) {
       options.scene_dir = std::filesystem::path(save_scene).parent_path();
       if (options.scene_dir.empty()) options.scene_dir = ".";

@@ -27,7 +27,7 @@ struct SceneFlags {
   bool two_sided = false;
   std::int64_t max_pixels = SceneLimits{}.max_pixels;
   std::vector<std::string> sets;                  // --set POINTER=VALUE, in order
-  std::string view, up, save_scene;               // for a model only
+  std::string view, up, save_scene, camera;       // for a model only
   std::optional<float> azimuth, elevation, zoom;  // for a model only: ViewOrbit
 
   void add_scene_argument(CLI::App& sub);  // SCENE, and the limit and --set flags

@@ -143,7 +143,8 @@ Scene read_model_scene(const std::string& path, const SceneReading& reading) {
 void refuse_model_options(const SceneReading& reading) {
   // A scene's own paths (its texture images) are not checked against the folder.
   if (reading.limits.paths.confine)
-    throw InputError("confine: reads a model (.obj, .ply, .stl); the scene is not one");
+    throw InputError(std::string("confine: reads a model (") + kModelExtensions +
+                     "); the scene is not one");
   if (reading.view)
     throw InputError(
         "view: frames a model (.obj, .ply, .stl); a scene keeps its own camera (change it "

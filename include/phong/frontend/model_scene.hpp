@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -32,9 +33,13 @@ inline constexpr const char* kUpAxisNames = "+X, -X, +Y, -Y, +Z, -Z";
 // The rotation (degrees about x, y, z, as Transform::rotate_deg) that takes `up` to +Y.
 Vec3 rotation_to_y_up(UpAxis up);
 
-// .obj, .ply or .stl, in any letter case: what load_mesh reads.
+// .obj, .ply, .stl, .gltf or .glb, in any letter case: what load_mesh reads.
 bool is_model_path(const std::filesystem::path& path);
-inline constexpr const char* kModelExtensions = ".obj, .ply, .stl";
+inline constexpr const char* kModelExtensions = ".obj, .ply, .stl, .gltf, .glb";
+
+// Where the made scene's camera comes from when the model file places cameras (glTF): the
+// file's (the first, or the one `camera` names), or framed from `view` as for any model.
+enum class ModelCameraSource { file_if_any, framed };
 
 // The view turned and moved in (f3d's camera azimuth, elevation and zoom): azimuth_deg turns
 // the eye about the view's up axis through the model's centre, right-handed (from the front, 35
@@ -52,6 +57,8 @@ std::optional<std::string> find_view_orbit_problem(const ViewOrbit& orbit);
 
 struct ModelSceneOptions {
   ViewPreset view = ViewPreset::three_quarter;
+  ModelCameraSource camera_source = ModelCameraSource::file_if_any;
+  std::string camera;  // a file camera's name or index (--camera); empty: the first
   UpAxis up = UpAxis::plus_y;
   ViewOrbit orbit = {};
   int width = 1024, height = 768;  // the framing depends on the aspect ratio
@@ -68,9 +75,17 @@ Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, flo
 
 // The scene as scene-file text (docs/scene-format.md): what --save-scene writes and what the
 // other functions parse. An empty mesh, or one with no extent, is an Error naming the file.
+// What a model file places besides its mesh (glTF's cameras and lights, and its materials'
+// sides): with lights, the made scene has them instead of the rig; a double-sided material
+// makes the lighting two-sided.
+struct ModelPlacements {
+  std::span<const ModelCamera> cameras;
+  std::span<const ModelLight> lights;
+};
 Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
                                         const std::filesystem::path& model,
-                                        const ModelSceneOptions& options = {});
+                                        const ModelSceneOptions& options = {},
+                                        const ModelPlacements& placed = {});
 Result<std::string> scene_text_for_model(const std::filesystem::path& model,
                                          const ModelSceneOptions& options = {},
                                          const MeshLimits& limits = {});
