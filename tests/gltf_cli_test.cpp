@@ -217,6 +217,13 @@ TEST(GltfFiles, LooksThroughTheFilesCameraUnlessAViewIsGiven) {
   const Json scene = Json::parse(read_all(::testing::TempDir() + "cameras.json"));
   EXPECT_EQ(scene["camera"]["eye"], (Json{0.5, 0.5, 3}));
   EXPECT_NEAR(scene["camera"]["fov_y_deg"].get<double>(), 0.7 * 180 / std::numbers::pi, 1e-4);
+  auto ortho =
+      run_phong("render " + file + " -o " + out + " --size 64x64 --camera 1 --save-scene " +
+                ::testing::TempDir() + "cameras_ortho.json");
+  ASSERT_EQ(ortho.exit_code, 0) << ortho.err;
+  const Json ortho_scene = Json::parse(read_all(::testing::TempDir() + "cameras_ortho.json"));
+  EXPECT_EQ(ortho_scene["camera"]["projection"], "orthographic");
+  EXPECT_EQ(ortho_scene["camera"]["ortho_height"], 2);  // 2 ymag
   auto missing = run_phong("render " + file + " -o " + out + " --camera nope");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("has no camera \"nope\" (it has camera 0, camera 1)"),
@@ -224,6 +231,45 @@ TEST(GltfFiles, LooksThroughTheFilesCameraUnlessAViewIsGiven) {
       << missing.err;
   auto both = run_phong("render " + file + " -o " + out + " --camera 0 --view front");
   EXPECT_EQ(both.exit_code, 2);
+}
+
+// A model's own materials are in the scene made for it, by name: --set reaches them (here the
+// ambient reflectance, which the global ambient term shows directly).
+TEST(ModelMaterials, SetReachesAModelsOwnMaterialsByName) {
+  struct Case {
+    std::string model, material;
+    int x, y;
+  };
+  const Case cases[] = {
+      {kGltf + "/BoxTextured-glTF-Binary/BoxTextured.glb", "Texture", 80, 60},
+      {std::string(PHONG_EXAMPLES_DIR) + "/two-materials.obj", "brick", 80, 60},
+  };
+  for (const Case& c : cases) {
+    auto before = run_phong("explain " + c.model + " " + std::to_string(c.x) + " " +
+                            std::to_string(c.y) + " --size 160x120 --json");
+    ASSERT_EQ(before.exit_code, 0) << before.err;
+    const Json b = Json::parse(before.out);
+    ASSERT_EQ(b["material"], c.material) << c.model;
+    auto after = run_phong("explain " + c.model + " " + std::to_string(c.x) + " " +
+                           std::to_string(c.y) + " --size 160x120 --json --set '/materials/" +
+                           c.material + "/ambient=[0.5,0.25,0.125]'");
+    ASSERT_EQ(after.exit_code, 0) << after.err;
+    const Json a = Json::parse(after.out);
+    const Json save = Json::parse(run_phong("validate " + c.model + " --save-scene " +
+                                            ::testing::TempDir() + "model_materials.json")
+                                              .exit_code == 0
+                                      ? read_all(::testing::TempDir() + "model_materials.json")
+                                      : std::string("{}"));
+    const Json& original = save["materials"][c.material]["ambient"];
+    ASSERT_TRUE(original.is_array()) << save.dump();
+    const double wanted[3] = {0.5, 0.25, 0.125};
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(
+          a["lighting"]["global_ambient"][k].get<double>(),
+          b["lighting"]["global_ambient"][k].get<double>() * wanted[k] / original[k].get<double>(),
+          1e-6)
+          << c.model << " channel " << k;
+  }
 }
 
 }  // namespace

@@ -179,7 +179,8 @@ TEST(CliModel, UsesTheModelsMtlMaterials) {
   EXPECT_GT(red, 1000);
   EXPECT_GT(blue, 500);
   RunResult v = run_phong("validate " + model);
-  EXPECT_NE(v.out.find("materials: 0"), std::string::npos) << v.out;  // none made up by the scene
+  // The model's own two, listed by name for --set; none made up by the scene.
+  EXPECT_NE(v.out.find("materials: 2"), std::string::npos) << v.out;
 }
 
 // A textured quad: an OBJ whose MTL's map_Kd names `image` with a Windows separator.
@@ -436,6 +437,27 @@ TEST(CliModel, SavedSceneRendersTheSameImage) {
   RunResult b = run_phong("render -q " + scene.string() + " -o " + (dir / "saved.png").string());
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_EQ(read_all((dir / "direct.png").string()), read_all((dir / "saved.png").string()));
+}
+
+TEST(CliModel, SavedOrthographicSceneRendersTheSameImage) {
+  fs::path dir = fresh_dir("save_ortho");
+  fs::path scene = dir / "bunny.json";
+  RunResult a = run_phong(std::string("render -q ") + PHONG_BUNNY_OBJ +
+                          " --size 160x120 --set '/camera/projection=\"orthographic\"' "
+                          "--set /camera/ortho_height=0.25 --save-scene " +
+                          scene.string() + " -o " + (dir / "direct.png").string());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  json saved = json::parse(read_all(scene.string()));
+  EXPECT_EQ(saved["camera"]["projection"], "orthographic");
+  EXPECT_EQ(saved["camera"]["ortho_height"], 0.25);
+  RunResult b = run_phong("render -q " + scene.string() + " -o " + (dir / "saved.png").string());
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(read_all((dir / "direct.png").string()), read_all((dir / "saved.png").string()));
+  // Not the perspective picture: the projection was applied.
+  RunResult c = run_phong(std::string("render -q ") + PHONG_BUNNY_OBJ + " --size 160x120 -o " +
+                          (dir / "perspective.png").string());
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_NE(read_all((dir / "direct.png").string()), read_all((dir / "perspective.png").string()));
 }
 
 TEST(CliModel, SavesASceneInTheWorkingFolderWithARelativeMeshPath) {
@@ -723,7 +745,7 @@ TEST(CliExamples, EveryExampleRendersFromAnyFolder) {
     if (e.is_directory()) continue;  // examples/python/ has its own tests
     std::string ext = e.path().extension().string();
     if (ext == ".mtl") continue;  // the materials of an example .obj, not a file to run
-    ASSERT_TRUE(ext == ".json" || ext == ".obj" || ext == ".ply" || ext == ".stl")
+    ASSERT_TRUE(ext == ".json" || ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".gltf")
         << e.path() << ": what runs it?";
     fs::path out = dir / (e.path().filename().string() + ".png");
     auto [code, said] = run_in(dir, "render -q " + e.path().string() +

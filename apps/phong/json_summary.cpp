@@ -43,6 +43,16 @@ Json scene_summary_json(const std::string& described, const PreparedScene& prepa
   for (const std::string& warning : s.warnings) warnings.push_back(warning);
   for (const std::string& warning : w.warnings) warnings.push_back(warning);
   const Camera& c = s.camera;
+  Json camera = {{"projection", name_of(c.projection)},
+                 {"eye", vector_json(c.eye)},
+                 {"target", vector_json(c.target)},
+                 {"up", vector_json(c.up)}};
+  if (c.projection == Projection::orthographic)
+    camera["ortho_height"] = tidy_number(c.ortho_height);
+  else
+    camera["fov_y_deg"] = tidy_number(c.fov_y_deg);
+  camera["near"] = tidy_number(c.near);
+  camera["far"] = tidy_number(c.far);
   return {{"scene", described},
           {"image",
            {{"width", s.image.width}, {"height", s.image.height}, {"samples", s.image.samples}}},
@@ -54,13 +64,7 @@ Json scene_summary_json(const std::string& described, const PreparedScene& prepa
           {"triangles", w.mesh.triangle_count()},
           {"vertices", w.mesh.vertex_count()},
           {"bounds", bounds_json(bounds_of(w.mesh))},
-          {"camera",
-           {{"eye", vector_json(c.eye)},
-            {"target", vector_json(c.target)},
-            {"up", vector_json(c.up)},
-            {"fov_y_deg", tidy_number(c.fov_y_deg)},
-            {"near", tidy_number(c.near)},
-            {"far", tidy_number(c.far)}}},
+          {"camera", camera},
           {"warnings", warnings}};
 }
 

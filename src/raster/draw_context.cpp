@@ -25,7 +25,7 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
   for (const SurfaceMaterial& m : input.materials)
     vertex_colors |= takes_vertex_colors(m, input.mesh);
   take(all || phong, layout.position);
-  take(all || phong || s.aovs.normal, layout.normal);
+  take(all || phong || s.aovs.normal || s.aovs.camera_normal, layout.normal);
   take(all || gouraud || (phong && vertex_colors), layout.color);
   const bool maps = frame_samples_maps(input);
   bool scales_terms = false;  // a map other than a diffuse one: its texel meets only its term
@@ -81,8 +81,11 @@ Mat4 view_from_world(const CameraView& camera) {
 }
 
 Mat4 clip_from_view(const CameraView& camera, int width, int height) {
+  const float aspect = float(width) / float(height);
+  if (camera.projection == Projection::orthographic)
+    return orthographic(camera.ortho_height, aspect, camera.near, camera.far);
   float fov = camera.fov_y_deg * std::numbers::pi_v<float> / 180;
-  return perspective(fov, float(width) / float(height), camera.near, camera.far);
+  return perspective(fov, aspect, camera.near, camera.far);
 }
 
 }  // namespace phong

@@ -5,6 +5,7 @@
 #include "resolve.hpp"
 #include "texturing.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 namespace phong {
@@ -33,7 +34,7 @@ Renderer::~Renderer() = default;
 const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallback& progress,
                                      const StopCheck& stop) {
   const RenderSettings& s = input.settings;
-  const int threads = resolve_thread_count(s.threads);
+  const int threads = s.threads > 0 ? s.threads : default_render_threads(input);
   if (!buffers_->pool || buffers_->pool->threads() != threads)
     buffers_->pool = std::make_unique<WorkerPool>(threads);
   WorkerPool& pool = *buffers_->pool;
@@ -43,11 +44,13 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
                               input.lights,
                               input.lighting,
                               input.camera,
-                              input.settings};
+                              input.settings,
+                              input.object_first_triangle};
   DrawContext frame = make_draw_context(local_input);
   if (local) frame.submission = buffers_->order.triangle_of.data();
   RenderOutput& out = buffers_->out;
   out.stats = {};
+  out.stats.threads = threads;
   out.stats.triangles_in = input.mesh.triangles.size();
   out.stats.local_order = local != nullptr;
   out.stats.simd = frame.kernel->target;
@@ -89,10 +92,15 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
                        make(s.aovs.ambient, out.ambient),
                        make(s.aovs.diffuse, out.diffuse),
                        make(s.aovs.specular, out.specular),
-                       make(s.aovs.normal, out.normal),
+                       make(s.aovs.normal || s.aovs.camera_normal, out.normal),
                        make(s.aovs.depth, out.depth),
                        make(s.aovs.uv, out.uv),
-                       make(s.aovs.albedo, out.albedo)};
+                       make(s.aovs.albedo, out.albedo),
+                       make(s.aovs.window_depth, out.window_depth),
+                       make(s.aovs.coverage, out.coverage),
+                       make(s.aovs.object_id, out.object_id),
+                       make(s.aovs.material_id, out.material_id),
+                       make(s.aovs.camera_normal, out.camera_normal)};
   const int tiles = setups.tiles_x * setups.tiles_y;
   std::function<bool(int)> on_wait;
   auto reported = std::chrono::steady_clock::now();
@@ -108,6 +116,7 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
   out.stats.cancelled = !pool.run(
       tiles, [&](int tile) { rasterize_tile(frame, vertices, setups, tile, targets); }, on_wait);
   if (progress && !out.stats.cancelled) progress(tiles, tiles);
+  if (!s.aovs.normal) out.normal.reset();  // made for camera_normal only
   out.stats.seconds_raster = seconds_since(start);
   return out;
 }
@@ -196,6 +205,12 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
   }
   if (input.settings.shading == ShadingMode::flat) probe.flat = vertex_or_triangle_color();
   return probe;
+}
+
+int default_render_threads(const DrawInput& input) {
+  const RenderSettings& s = input.settings;
+  const std::int64_t samples = std::int64_t(s.width) * s.height * std::max(s.samples, 1);
+  return samples < kThreadedSamples ? 1 : raster::resolve_thread_count(0);
 }
 
 bool select_aov(AovSelection& selection, std::string_view name) {
