@@ -298,6 +298,130 @@ TEST(CliModel, ValidateAndExplainTakeAModel) {
   EXPECT_TRUE(json::parse(e.out)["covered"].get<bool>());  // the image centre is on the bunny
 }
 
+TEST(CliModel, ReadsAMaterialFromASiblingFolderAndConfineRefusesItNamingThePath) {
+  const fs::path dir = fresh_dir("confine");
+  fs::create_directories(dir / "upload");
+  std::ofstream(dir / "red.mtl") << "newmtl red\nKd 1 0 0\n";
+  std::ofstream(dir / "upload/m.obj")
+      << "mtllib ..\\red.mtl\nv -1 -1 0\nv 1 -1 0\nv 0 1 0\nusemtl red\nf 1 2 3\n";
+  auto [code, said] = run_in(dir, "render upload/m.obj --size 64x64 --view front -o red.png");
+  ASSERT_EQ(code, 0) << said;
+  auto image = read_png(dir / "red.png");
+  ASSERT_TRUE(image);
+  const Color centre = image.value().at(32, 36);
+  EXPECT_GT(centre.r, 4 * centre.g) << "the sibling folder's red material is used";
+
+  auto [refused, message] =
+      run_in(dir, "render upload/m.obj --confine upload --size 64x64 -o refused.png");
+  EXPECT_EQ(refused, 2) << message;
+  EXPECT_NE(
+      message.find("upload/m.obj:1:8: material library \"..\\red.mtl\" resolves to \"" +
+                   (fs::canonical(dir) / "red.mtl").string() + "\", outside the confined folder"),
+      std::string::npos)
+      << message;
+  EXPECT_FALSE(fs::exists(dir / "refused.png"));
+
+  auto [outside, said_outside] =
+      run_in(dir / "upload", "validate ../upload/m.obj --confine ../red.mtl");
+  EXPECT_EQ(outside, 2) << said_outside;
+  EXPECT_NE(said_outside.find("--confine"), std::string::npos) << said_outside;
+  auto [scene, said_scene] = run_in(dir, std::string("render --confine upload -o x.png ") +
+                                             PHONG_TEST_SCENES + "/plane_sixty_degrees.json");
+  EXPECT_EQ(scene, 2) << said_scene;
+  EXPECT_NE(said_scene.find("--confine reads a model"), std::string::npos) << said_scene;
+}
+
+// The camera of the scene phong makes for the bunny with these flags, as --save-scene writes it.
+json saved_camera(const fs::path& dir, const std::string& name, const std::string& flags) {
+  const fs::path scene = dir / (name + ".json");
+  RunResult r = run_phong(std::string("render ") + PHONG_BUNNY_OBJ + " " + flags +
+                          " --save-scene " + scene.string());
+  EXPECT_EQ(r.exit_code, 0) << flags << "\n" << r.err;
+  return json::parse(read_all(scene.string()))["camera"];
+}
+
+Vec3 vec3_of(const json& j) { return {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()}; }
+
+TEST(CliModel, AzimuthElevationAndZoomMoveTheFramedCamera) {
+  const fs::path dir = fresh_dir("orbit");
+  const json right = saved_camera(dir, "right", "--view right");
+  const json turned = saved_camera(dir, "turned", "--view front --azimuth 90");
+  const Vec3 target = vec3_of(right["target"]);
+  const float distance = length(vec3_of(right["eye"]) - target);
+  EXPECT_LT(length(vec3_of(turned["eye"]) - vec3_of(right["eye"])), 1e-4f * distance)
+      << "--view front --azimuth 90 is the right view";
+  const json above = saved_camera(dir, "above", "--view front --elevation 90");
+  const json top = saved_camera(dir, "top", "--view top");
+  EXPECT_LT(length(vec3_of(above["eye"]) - vec3_of(top["eye"])), 1e-4f * distance);
+  EXPECT_LT(length(vec3_of(above["up"]) - vec3_of(top["up"])), 1e-5f);
+  const json zoomed = saved_camera(dir, "zoomed", "--view right --zoom 2");
+  EXPECT_NEAR(length(vec3_of(zoomed["eye"]) - target), distance / 2, 1e-5f * distance);
+
+  // Rendered: zoomed in, the bunny covers more of the image than framed.
+  RunResult framed = run_phong(std::string("render -q ") + PHONG_BUNNY_OBJ +
+                               " --size 96x72 --samples 1 -o " + (dir / "framed.png").string());
+  RunResult closer =
+      run_phong(std::string("render -q ") + PHONG_BUNNY_OBJ +
+                " --size 96x72 --samples 1 --zoom 1.5 -o " + (dir / "closer.png").string());
+  ASSERT_EQ(framed.exit_code, 0) << framed.err;
+  ASSERT_EQ(closer.exit_code, 0) << closer.err;
+  auto a = read_png(dir / "framed.png"), b = read_png(dir / "closer.png");
+  ASSERT_TRUE(a && b);
+  EXPECT_GT(coverage_of(b.value()).share, 1.8 * coverage_of(a.value()).share);
+}
+
+TEST(CliModel, ValidateAndRenderPrintJsonForBatchJobs) {
+  RunResult v = run_phong(std::string("validate --json --view front ") + PHONG_BUNNY_OBJ);
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  const json summary = json::parse(v.out);
+  EXPECT_EQ(summary["triangles"], 69666);
+  ASSERT_EQ(summary["objects"].size(), 1u);
+  EXPECT_EQ(summary["objects"][0]["triangles"], 69666);
+  EXPECT_EQ(summary["lights"]["directional"], 3);
+  EXPECT_LT(summary["bounds"]["min"][1].get<double>(), summary["bounds"]["max"][1].get<double>());
+  // The front view's eye is straight in front of the target.
+  EXPECT_EQ(summary["camera"]["eye"][0], summary["camera"]["target"][0]);
+  EXPECT_TRUE(summary["warnings"].is_array());
+
+  const fs::path dir = fresh_dir("json");
+  const fs::path out = dir / "bunny.png";
+  RunResult r = run_phong(std::string("render -q --json --size 96x72 --aov depth -o ") +
+                          out.string() + " " + PHONG_BUNNY_OBJ);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json report = json::parse(r.out);
+  EXPECT_EQ(report["written"], json::array({out.string(), (dir / "bunny.depth.png").string()}));
+  EXPECT_EQ(report["image"]["width"], 96);
+  EXPECT_GT(report["triangles_drawn"].get<int>(), 1000);
+  EXPECT_LE(report["triangles_drawn"].get<int>(), 69666);
+  EXPECT_GT(report["seconds"]["total"].get<double>(), 0);
+  EXPECT_LE(report["seconds"]["raster"].get<double>(), report["seconds"]["total"].get<double>());
+  EXPECT_EQ(
+      report["camera"],
+      json::parse(
+          run_phong(std::string("validate --json --size 96x72 ") + PHONG_BUNNY_OBJ).out)["camera"])
+      << "the camera validate reports is the one rendered";
+
+  RunResult both = run_phong("render --json -o -");
+  EXPECT_EQ(both.exit_code, 2) << both.err;
+  EXPECT_NE(both.err.find("--json prints on standard output"), std::string::npos) << both.err;
+}
+
+TEST(CliModel, AnOrbitFramesAGltfModelInsteadOfLookingThroughItsCamera) {
+  const fs::path dir = fresh_dir("orbit_gltf");
+  const std::string file = PHONG_ASSIMP_MODELS "/glTF2/cameras/Cameras.gltf";
+  RunResult r =
+      run_phong("render " + file + " --azimuth 20 --save-scene " + (dir / "orbit.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Not the file's first camera (its eye is at (0.5, 0.5, 3)): the framed one, turned.
+  EXPECT_NE(json::parse(read_all((dir / "orbit.json").string()))["camera"]["eye"],
+            json::array({0.5, 0.5, 3}));
+  RunResult both = run_phong("render " + file + " -o x.png --camera 0 --zoom 2");
+  EXPECT_EQ(both.exit_code, 2) << both.err;
+  EXPECT_NE(both.err.find("--azimuth, --elevation and --zoom move the framed camera"),
+            std::string::npos)
+      << both.err;
+}
+
 TEST(CliModel, SavedSceneRendersTheSameImage) {
   fs::path dir = fresh_dir("save");
   fs::path scene = dir / "sub" / "bunny.json";
@@ -346,6 +470,22 @@ TEST(CliModel, SavesASceneInTheWorkingFolderWithARelativeMeshPath) {
   fs::create_directories(dir / "elsewhere");
   auto [code2, said2] = run_in(dir / "elsewhere", "render -q ../cube.json --size 64x48 -o x.png");
   EXPECT_EQ(code2, 0) << said2;
+}
+
+TEST(CliModel, SavesTheBuiltInSceneAsAStartingPointThatRendersTheSameImage) {
+  fs::path dir = fresh_dir("save_builtin");
+  const std::string flags = " --size 96x54 --set /image/samples=1";
+  auto [code, said] = run_in(dir, "render -q" + flags + " --save-scene start.json -o direct.png");
+  ASSERT_EQ(code, 0) << said;
+  EXPECT_EQ(json::parse(read_all((dir / "start.json").string()))["image"]["samples"], 1);
+  auto [code2, said2] = run_in(dir, "render -q start.json --size 96x54 -o saved.png");
+  ASSERT_EQ(code2, 0) << said2;
+  EXPECT_EQ(read_all((dir / "direct.png").string()), read_all((dir / "saved.png").string()));
+  // A scene file is not saved again: it is the user's file already.
+  auto [code3, said3] = run_in(dir, "render start.json --save-scene again.json");
+  EXPECT_EQ(code3, 2) << said3;
+  EXPECT_NE(said3.find("SCENE is a scene file (copy it instead)"), std::string::npos) << said3;
+  EXPECT_FALSE(fs::exists(dir / "again.json"));
 }
 
 TEST(CliSet, ChangesValuesAsTheIssueWritesThem) {
@@ -415,6 +555,10 @@ TEST(CliBadInput, ExitsTwoNamingTheArgument) {
        "--shard: \"1/0\" is not I/N"},
       {"render " + scene + " --turntable 4 --frames " + dir + " --shard 5/2",
        "--shard 5/2: I must be less than N"},
+      {"render " + scene + " -o x.png --azimuth 10",
+       "--azimuth turns a model's view (.obj, .ply, .stl); a scene file keeps its own camera"},
+      {"render " + empty_obj + " -o x.png --zoom 0", "--zoom: 0 is not in [0.01, 100]"},
+      {"render " + empty_obj + " -o x.png --elevation nan", "--elevation: nan is not a finite"},
       {"render car.fbx -o x.png",
        "car.fbx: phong reads scene files (.json) and models (.obj, .ply, .stl, .gltf, .glb)"},
       {"render " + empty_obj + " -o x.png", "empty.obj"},

@@ -64,8 +64,18 @@ void SceneFlags::add_model_flags(CLI::App& sub) {
   sub.add_option("--up", up,
                  std::string("for a model: which of its axes points up, one of ") + kUpAxisNames +
                      " (default +Y; many STL files are +Z)");
+  sub.add_option("--azimuth", azimuth,
+                 "for a model: turn the view DEG about its up axis (right-handed: positive moves "
+                 "the eye to the right)");
+  sub.add_option("--elevation", elevation,
+                 "for a model: then turn the view DEG towards its up axis (positive: from above)");
+  sub.add_option("--zoom", zoom,
+                 "for a model: FACTOR closer than the framed distance (2: the model twice as "
+                 "large), " +
+                     format_number(kMinZoom) + " to " + format_number(kMaxZoom));
   sub.add_option("--save-scene", save_scene,
-                 "for a model: also write the scene made for it (JSON)");
+                 "for a model or the built-in scene: also write that scene (JSON), --set "
+                 "applied, as a starting point to edit");
 }
 
 void SceneFlags::add_lighting_flags(CLI::App& sub) {
@@ -104,9 +114,22 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
         kExitBadInput);
     return std::nullopt;
   }
-  if (!model && !save_scene.empty()) {
-    report_error("--save-scene writes the scene made for a model; SCENE is not a model",
-                 kExitBadInput);
+  for (const auto& [flag, given] :
+       {std::pair{"--azimuth", azimuth.has_value()},
+        std::pair{"--elevation", elevation.has_value()}, std::pair{"--zoom", zoom.has_value()}})
+    if (!model && given) {
+      report_error(std::string(flag) +
+                       " turns a model's view (.obj, .ply, .stl); a scene file keeps its own "
+                       "camera (change it with --set /camera/eye=[x,y,z])",
+                   kExitBadInput);
+      return std::nullopt;
+    }
+  // A scene file is the user's already (and its relative paths would not follow a copy).
+  if (!model && !scene_path.empty() && !save_scene.empty()) {
+    report_error(
+        "--save-scene writes the scene made for a model or the built-in scene; SCENE is a scene "
+        "file (copy it instead)",
+        kExitBadInput);
     return std::nullopt;
   }
   ModelSceneOptions options;
@@ -115,6 +138,11 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
         !read_choice("--up", up, parse_up_axis, kUpAxisNames, options.up))
       return std::nullopt;
     std::tie(options.width, options.height) = model_size;
+    options.orbit = {azimuth.value_or(0), elevation.value_or(0), zoom.value_or(1)};
+    if (auto problem = find_view_orbit_problem(options.orbit)) {
+      report_error("--" + *problem, kExitBadInput);
+      return std::nullopt;
+    }
     if (!view.empty() && !camera.empty()) {
       report_error(
           "--view frames the model and --camera looks through one of its cameras: "
@@ -122,8 +150,17 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
           kExitBadInput);
       return std::nullopt;
     }
+    // An orbit moves the framed camera: it frames the model, as --view does.
+    const bool orbited = azimuth || elevation || zoom;
+    if (orbited && !camera.empty()) {
+      report_error(
+          "--azimuth, --elevation and --zoom move the framed camera and --camera looks through "
+          "one of the model's cameras: give one of them",
+          kExitBadInput);
+      return std::nullopt;
+    }
     options.camera_source =
-        view.empty() ? ModelCameraSource::file_if_any : ModelCameraSource::framed;
+        view.empty() && !orbited ? ModelCameraSource::file_if_any : ModelCameraSource::framed;
     options.camera = camera;
     if (!save_scene.empty()) {
       options.scene_dir = std::filesystem::path(save_scene).parent_path();
