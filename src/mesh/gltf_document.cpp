@@ -1,7 +1,7 @@
 // The glTF container (GLB chunks), its buffers and accessors (glTF 2.0 sections 3.6 and 4.4).
 #include "gltf_document.hpp"
 
-#include "mtl_map.hpp"
+#include "model_paths.hpp"
 #include "text_scan.hpp"
 
 #include <algorithm>
@@ -437,13 +437,10 @@ std::filesystem::path path_of_uri(const Document& doc, const std::string& uri,
   if (!decoded) doc.fail(pointer, "\"" + uri + "\" has a bad percent escape");
   if (decoded->find("://") != std::string::npos)
     doc.fail(pointer, "\"" + uri + "\" is not a relative path (phong reads no URLs)");
-  std::string text = *decoded;
-  std::replace(text.begin(), text.end(), '\\', '/');
-  const std::filesystem::path relative(text);
-  if (!mesh_detail::is_contained_relative_path(relative))
-    doc.fail(pointer, "\"" + uri + "\" is outside the model's folder");
   if (!doc.folder) doc.fail(pointer, "\"" + uri + "\": this asset was given without its folder");
-  return (*doc.folder / relative).lexically_normal();
+  auto path = mesh_detail::resolve_model_reference(*doc.folder, *decoded, doc.paths);
+  if (!path) doc.fail(pointer, path.error().message);
+  return std::move(path).value();
 }
 
 std::vector<std::uint8_t> read_uri(const Document& doc, const std::string& uri,
@@ -472,6 +469,7 @@ Document read_document(std::string_view data, const std::string& name,
   doc.name = name;
   doc.folder = folder;
   doc.warnings = &warnings;
+  doc.paths = limits.paths;
   std::optional<std::string_view> binary;
   std::string_view json = data;
   if (data.size() >= 4 && little_endian_u32(data, 0) == kGlbMagic) {

@@ -25,14 +25,15 @@ struct Document {
   Json root;
   std::vector<std::vector<std::uint8_t>> buffers;  // /buffers/i, exactly byteLength bytes each
   std::vector<std::string>* warnings = nullptr;
+  ModelPathPolicy paths;  // where the URIs of files beside the asset may lead
 
   [[noreturn]] void fail(const std::string& pointer, const std::string& reason) const;
   void warn(const std::string& pointer, const std::string& reason) const;
 };
 
 // Parses .gltf text or a .glb container (told apart by the magic "glTF") and reads its buffers:
-// the GLB's BIN chunk, data: URIs (base64) and files beside the asset (percent-decoded URIs,
-// within the folder as a model's other references are). Only asset.version 2.x is read.
+// the GLB's BIN chunk, data: URIs (base64) and files the URIs name (percent-decoded, resolved
+// as every path inside a model file is: model_paths.hpp). Only asset.version 2.x is read.
 Document read_document(std::string_view data, const std::string& name,
                        const std::optional<std::filesystem::path>& folder, const MeshLimits& limits,
                        std::vector<std::string>& warnings);
@@ -86,7 +87,8 @@ std::span<const std::uint8_t> buffer_view_bytes(const Document& doc, std::size_t
 // The bytes a URI names: a data: URI decoded, or a file beside the asset (error if none).
 std::vector<std::uint8_t> read_uri(const Document& doc, const std::string& uri,
                                    const std::string& pointer, const MeshLimits& limits);
-// The file a relative URI names, percent-decoded and resolved against the asset's folder.
+// The file a relative URI names, percent-decoded and resolved against the asset's folder under
+// the document's path policy.
 std::filesystem::path path_of_uri(const Document& doc, const std::string& uri,
                                   const std::string& pointer);
 bool is_data_uri(std::string_view uri);

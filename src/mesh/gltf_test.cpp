@@ -226,6 +226,33 @@ TEST(Glb, RefusesAChunkLongerThanTheFile) {
       << r.error().message;
 }
 
+// Buffer URIs follow the rule of every path inside a model file (model_paths.hpp): a sibling
+// folder's file is read; under a confine folder it is refused, naming the URI's place.
+TEST(Gltf, ReadsABufferBesideItsFolderUnlessConfined) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(::testing::TempDir()) / "gltf_paths";
+  fs::remove_all(root);
+  fs::create_directories(root / "asset");
+  fs::create_directories(root / "data");
+  Asset a = one_triangle();
+  std::ofstream(root / "data" / "triangle.bin", std::ios::binary)
+      .write(reinterpret_cast<const char*>(a.bin.data()), std::streamsize(a.bin.size()));
+  Json r = a.root;
+  r["buffers"] = Json::array({{{"byteLength", a.bin.size()}, {"uri", "..%2Fdata/triangle.bin"}}});
+  std::ofstream(root / "asset" / "t.gltf") << r.dump();
+  auto loaded = load_mesh(root / "asset" / "t.gltf");
+  ASSERT_TRUE(loaded) << loaded.error().message;
+  EXPECT_EQ(loaded.value().mesh.triangle_count(), 1u);
+  MeshLimits confined;
+  confined.paths.confine = root / "asset";
+  auto refused = load_mesh(root / "asset" / "t.gltf", confined);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("t.gltf /buffers/0/uri: "), std::string::npos)
+      << refused.error().message;
+  EXPECT_NE(refused.error().message.find("triangle.bin"), std::string::npos)
+      << refused.error().message;
+}
+
 TEST(GltfLights, BecomeTheEquationsLightsAtTheirNodes) {
   Asset a = one_triangle();
   a.root["extensions"]["KHR_lights_punctual"]["lights"] =

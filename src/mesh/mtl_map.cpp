@@ -10,13 +10,6 @@
 
 namespace phong::mesh_detail {
 
-bool is_contained_relative_path(const std::filesystem::path& p) {
-  if (p.is_absolute() || p.has_root_name()) return false;
-  for (const auto& part : p)
-    if (part == "..") return false;
-  return true;
-}
-
 namespace {
 
 struct OptionShape {

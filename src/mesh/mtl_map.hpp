@@ -13,10 +13,6 @@
 
 namespace phong::mesh_detail {
 
-// Relative, without "..": the rule before ModelPathPolicy (model_paths.hpp, which replaces
-// it), kept until every loader resolves its paths there.
-bool is_contained_relative_path(const std::filesystem::path& p);
-
 // The map a statement names, or why it names none (a warning: the material keeps its colour).
 // unapplied: the options read but not applied (-blendu, -bm, -mm, ...), for a warning each.
 struct MapStatement {
