@@ -298,6 +298,21 @@ class PhongLabPage(unittest.TestCase):
             f.write(self.driver.execute_script("return phongLab.savedSceneText()"))
         return os.path.join(folder, "scene.json")
 
+    def test_a_gltf_dropped_with_its_buffer_and_image_is_drawn_textured(self):
+        d = self.driver
+        folder = os.path.join(ARGS.assimp_models, "glTF2", "BoxTextured-glTF")
+        files = [os.path.join(folder, n) for n in
+                 ["BoxTextured.gltf", "BoxTextured0.bin", "CesiumLogoFlat.png"]]
+        if not all(os.path.exists(f) for f in files):
+            self.skipTest("the glTF box of assimp-testmodels is not installed")
+        self.drop_files(files, "Opened BoxTextured.gltf")
+        self.assertEqual([w for w in self.warnings_shown() if "image" in w or "texture" in w], [])
+        w, h, rgba = ps.page_render(d, width=SIZE[0], height=SIZE[1])
+        self.assert_matches_cli(rgba, w, h, [self.cli_beside(files, "box")], "box")
+        rgb = ps.rgba_to_rgb(rgba)
+        colours = {tuple(rgb[i:i + 3]) for i in range(0, len(rgb), 3)}
+        self.assertGreater(len(colours), 100, "the box is not textured")
+
     def test_an_obj_dropped_with_its_mtl_and_images_is_drawn_textured(self):
         d = self.driver
         files = self.spider_files(self.SPIDER_IMAGES)
