@@ -373,6 +373,9 @@ class AssetReader {
       }
       piece.has_colors = true;
     }
+    if (attributes.contains("TANGENT"))
+      doc_.warn(child_pointer(attributes_pointer, "TANGENT"),
+                "is not read: a normal map's tangents come from the uvs (docs/lighting.md)");
     if (primitive.contains("material"))
       piece.material =
           index_of(doc_, "materials", primitive["material"], child_pointer(pointer, "material"));

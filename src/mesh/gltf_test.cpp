@@ -300,6 +300,48 @@ TEST(GltfMaterials, MapMetallicRoughnessToThePhongTerms) {
   EXPECT_EQ(shininess_from_roughness(1), kMinPbrShininess);  // 2 / 1 - 2 = 0, floored
 }
 
+TEST(GltfMaterials, ReadTheirExtensionsIntoThePhongTerms) {
+  Asset a = one_triangle();
+  a.root["materials"] = Json::array(
+      {{{"name", "glow"},
+        {"emissiveFactor", {1, 0.5, 0}},
+        {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 4}}}}}},
+       {{"name", "flat"},
+        {"pbrMetallicRoughness", {{"baseColorFactor", {0.2, 0.4, 0.6, 1}}}},
+        {"extensions", {{"KHR_materials_unlit", Json::object()}}}},
+       {{"name", "tinted"},
+        {"pbrMetallicRoughness", {{"metallicFactor", 0}, {"roughnessFactor", 1}}},
+        {"extensions",
+         {{"KHR_materials_specular",
+           {{"specularFactor", 0.5}, {"specularColorFactor", {2, 1, 0}}}}}}}});
+  a.root["meshes"][0]["primitives"] = Json::array();
+  for (int m = 0; m < 3; ++m)
+    a.root["meshes"][0]["primitives"].push_back(
+        {{"attributes", {{"POSITION", 0}}}, {"material", m}});
+  auto r = parse(a);
+  ASSERT_TRUE(r) << r.error().message;
+  const auto& materials = r.value().mesh.materials;
+  ASSERT_EQ(materials.size(), 3u);
+  EXPECT_EQ(materials[0].material.emissive, (Color{4, 2, 0}));
+  EXPECT_EQ(materials[1].material.emissive, (Color{0.2f, 0.4f, 0.6f}));  // unlit: the base colour
+  EXPECT_EQ(materials[1].material.diffuse, (Color{0, 0, 0}));
+  EXPECT_EQ(materials[1].material.specular, (Color{0, 0, 0}));
+  // F0 = min(0.04 specularColorFactor, 1) specularFactor, times (f + 8) / 8 at the floor f = 8.
+  EXPECT_FLOAT_EQ(materials[2].material.specular.r, 0.08f * 0.5f * 2);
+  EXPECT_FLOAT_EQ(materials[2].material.specular.g, 0.04f * 0.5f * 2);
+  EXPECT_EQ(materials[2].material.specular.b, 0);
+}
+
+TEST(GltfMaterials, RefuseFactorsOutsideTheSpecsRanges) {
+  Asset a = one_triangle();
+  a.root["materials"] = Json::array({{{"pbrMetallicRoughness", {{"metallicFactor", 1.5}}}}});
+  a.root["meshes"][0]["primitives"][0]["material"] = 0;
+  EXPECT_NE(
+      error_of(a).find("/materials/0/pbrMetallicRoughness/metallicFactor: 1.5 is outside [0, 1]"),
+      std::string::npos)
+      << error_of(a);
+}
+
 TEST(GltfFiles, BinaryAndEmbeddedBoxesLoadTheSame) {
   auto glb = load_mesh(kModels + "BoxTextured-glTF-Binary/BoxTextured.glb");
   auto embedded = load_mesh(kModels + "BoxTextured-glTF-Embedded/BoxTextured.gltf");
