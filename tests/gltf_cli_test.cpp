@@ -218,6 +218,34 @@ TEST(GltfFiles, LooksThroughTheFilesCameraUnlessAViewIsGiven) {
   EXPECT_EQ(both.exit_code, 2);
 }
 
+// --ortho frames a model with an orthographic camera: what the perspective one spans at the
+// model's centre, from the same eye.
+TEST(ModelCamera, OrthoFramesTheModelOrthographically) {
+  const std::string model = std::string(PHONG_EXAMPLES_DIR) + "/two-materials.obj";
+  const std::string dir = ::testing::TempDir();
+  ASSERT_EQ(run_phong("validate " + model + " --save-scene " + dir + "persp.json").exit_code, 0);
+  auto r = run_phong("render " + model + " --ortho --size 96x72 -o " + dir + "ortho.png" +
+                     " --save-scene " + dir + "ortho.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json persp = Json::parse(read_all(dir + "persp.json"))["camera"];
+  const Json ortho = Json::parse(read_all(dir + "ortho.json"))["camera"];
+  EXPECT_EQ(ortho["projection"], "orthographic");
+  EXPECT_EQ(ortho["eye"], persp["eye"]);
+  double distance = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double d = persp["target"][k].get<double>() - persp["eye"][k].get<double>();
+    distance += d * d;
+  }
+  const double height =
+      2 * std::sqrt(distance) * std::tan(persp["fov_y_deg"].get<double>() * std::numbers::pi / 360);
+  EXPECT_NEAR(ortho["ortho_height"].get<double>(), height, 1e-4 * height);
+  EXPECT_EQ(
+      run_phong("render " + kGltf + "/cameras/Cameras.gltf --ortho --camera 0 -o " + dir + "x.png")
+          .exit_code,
+      2);
+  EXPECT_EQ(run_phong("render --ortho -o " + dir + "x.png").exit_code, 2);  // not a model
+}
+
 // A model's own materials are in the scene made for it, by name: --set reaches them (here the
 // ambient reflectance, which the global ambient term shows directly).
 TEST(ModelMaterials, SetReachesAModelsOwnMaterialsByName) {

@@ -417,7 +417,7 @@ TEST(CliModel, AnOrbitFramesAGltfModelInsteadOfLookingThroughItsCamera) {
             json::array({0.5, 0.5, 3}));
   RunResult both = run_phong("render " + file + " -o x.png --camera 0 --zoom 2");
   EXPECT_EQ(both.exit_code, 2) << both.err;
-  EXPECT_NE(both.err.find("--azimuth, --elevation and --zoom move the framed camera"),
+  EXPECT_NE(both.err.find("--azimuth, --elevation, --zoom and --ortho change the framed camera"),
             std::string::npos)
       << both.err;
 }
@@ -556,7 +556,8 @@ TEST(CliBadInput, ExitsTwoNamingTheArgument) {
       {"render " + scene + " --turntable 4 --frames " + dir + " --shard 5/2",
        "--shard 5/2: I must be less than N"},
       {"render " + scene + " -o x.png --azimuth 10",
-       "--azimuth turns a model's view (.obj, .ply, .stl); a scene file keeps its own camera"},
+       "--azimuth changes a model's camera (.obj, .ply, .stl, .gltf, .glb); a scene file keeps its "
+       "own camera"},
       {"render " + empty_obj + " -o x.png --zoom 0", "--zoom: 0 is not in [0.01, 100]"},
       {"render " + empty_obj + " -o x.png --elevation nan", "--elevation: nan is not a finite"},
       {"render car.fbx -o x.png",

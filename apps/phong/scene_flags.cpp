@@ -40,7 +40,8 @@ std::optional<std::vector<SceneEdit>> parse_edits(const std::vector<std::string>
 
 void SceneFlags::add_scene_argument(CLI::App& sub) {
   sub.add_option("SCENE", scene_path,
-                 "scene file (.json) or model (.obj, .ply, .stl); the built-in scene if omitted");
+                 std::string("scene file (.json) or model (") + kModelExtensions +
+                     "); the built-in scene if omitted");
   add_limit_flags(sub);
 }
 
@@ -64,6 +65,9 @@ void SceneFlags::add_model_flags(CLI::App& sub) {
   sub.add_option("--up", up,
                  std::string("for a model: which of its axes points up, one of ") + kUpAxisNames +
                      " (default +Y; many STL files are +Z)");
+  sub.add_flag("--ortho", ortho,
+               "for a model: an orthographic camera, framed from the view as the perspective "
+               "one is (its height what that view spans at the model's centre)");
   sub.add_option("--azimuth", azimuth,
                  "for a model: turn the view DEG about its up axis (right-handed: positive moves "
                  "the eye to the right)");
@@ -101,26 +105,27 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
   std::filesystem::path path(scene_path);
   bool model = !scene_path.empty() && is_model_path(path);
   if (!model && !up.empty()) {
-    report_error(
-        "--up turns a model (.obj, .ply, .stl); a scene file turns its objects with "
-        "their transform (/objects/N/transform/rotate_deg)",
-        kExitBadInput);
+    report_error(std::string("--up turns a model (") + kModelExtensions +
+                     "); a scene file turns its objects with their transform "
+                     "(/objects/N/transform/rotate_deg)",
+                 kExitBadInput);
     return std::nullopt;
   }
   if (!model && !view.empty()) {
     report_error(
-        "--view frames a model (.obj, .ply, .stl); a scene file keeps its own camera "
-        "(change it with --set /camera/eye=[x,y,z])",
+        std::string("--view frames a model (") + kModelExtensions +
+            "); a scene file keeps its own camera (change it with --set /camera/eye=[x,y,z])",
         kExitBadInput);
     return std::nullopt;
   }
   for (const auto& [flag, given] :
        {std::pair{"--azimuth", azimuth.has_value()},
-        std::pair{"--elevation", elevation.has_value()}, std::pair{"--zoom", zoom.has_value()}})
+        std::pair{"--elevation", elevation.has_value()}, std::pair{"--zoom", zoom.has_value()},
+        std::pair{"--ortho", ortho}})
     if (!model && given) {
-      report_error(std::string(flag) +
-                       " turns a model's view (.obj, .ply, .stl); a scene file keeps its own "
-                       "camera (change it with --set /camera/eye=[x,y,z])",
+      report_error(std::string(flag) + " changes a model's camera (" + kModelExtensions +
+                       "); a scene file keeps its own camera (change it with --set "
+                       "/camera/eye=[x,y,z] or /camera/projection)",
                    kExitBadInput);
       return std::nullopt;
     }
@@ -150,18 +155,20 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
           kExitBadInput);
       return std::nullopt;
     }
-    // An orbit moves the framed camera: it frames the model, as --view does.
-    const bool orbited = azimuth || elevation || zoom;
+    // An orbit moves the framed camera, --ortho projects it: it frames the model, as --view
+    // does.
+    const bool orbited = azimuth || elevation || zoom || ortho;
     if (orbited && !camera.empty()) {
       report_error(
-          "--azimuth, --elevation and --zoom move the framed camera and --camera looks through "
-          "one of the model's cameras: give one of them",
+          "--azimuth, --elevation, --zoom and --ortho change the framed camera and --camera "
+          "looks through one of the model's cameras: give one of them",
           kExitBadInput);
       return std::nullopt;
     }
     options.camera_source =
         view.empty() && !orbited ? ModelCameraSource::file_if_any : ModelCameraSource::framed;
     options.camera = camera;
+    options.projection = ortho ? Projection::orthographic : Projection::perspective;
     if (!save_scene.empty()) {
       options.scene_dir = std::filesystem::path(save_scene).parent_path();
       if (options.scene_dir.empty()) options.scene_dir = ".";

@@ -29,6 +29,7 @@ struct SceneFlags {
   std::vector<std::string> sets;                  // --set POINTER=VALUE, in order
   std::string view, up, save_scene, camera;       // for a model only
   std::optional<float> azimuth, elevation, zoom;  // for a model only: ViewOrbit
+  bool ortho = false;                             // for a model only: an orthographic camera
 
   void add_scene_argument(CLI::App& sub);  // SCENE, and the limit and --set flags
   void add_limit_flags(CLI::App& sub);     // --max-pixels and --set

@@ -146,13 +146,13 @@ void refuse_model_options(const SceneReading& reading) {
     throw InputError(std::string("confine: reads a model (") + kModelExtensions +
                      "); the scene is not one");
   if (reading.view)
-    throw InputError(
-        "view: frames a model (.obj, .ply, .stl); a scene keeps its own camera (change it "
-        "with set={\"/camera/eye\": [x, y, z]})");
+    throw InputError(std::string("view: frames a model (") + kModelExtensions +
+                     "); a scene keeps its own camera (change it with "
+                     "set={\"/camera/eye\": [x, y, z]})");
   if (reading.up)
-    throw InputError(
-        "up: turns a model (.obj, .ply, .stl); a scene turns its objects with their "
-        "transform (set={\"/objects/0/transform/rotate_deg\": [x, y, z]})");
+    throw InputError(std::string("up: turns a model (") + kModelExtensions +
+                     "); a scene turns its objects with their transform "
+                     "(set={\"/objects/0/transform/rotate_deg\": [x, y, z]})");
 }
 
 }  // namespace

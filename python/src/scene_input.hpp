@@ -3,9 +3,9 @@
 // so its errors are the command line's, with JSON pointers ("scene /lights/0/cutoff_deg: ...").
 // An object's "mesh" may be a dict of arrays (positions, indices, optional normals, colors and
 // uvs, as load_mesh returns them) instead of a file name.
-// A path to a model (.obj, .ply, .stl), or the dict {"objects": [{"mesh": "bunny.obj"}]} that
-// names nothing else, is the scene `phong render bunny.obj` makes for it (framing, light rig,
-// view and up), from the library's open_scene_source as the command line's.
+// A path to a model (.obj, .ply, .stl, .gltf, .glb), or the dict {"objects": [{"mesh":
+// "bunny.obj"}]} that names nothing else, is the scene `phong render bunny.obj` makes for it
+// (framing, light rig, view and up), from the library's open_scene_source as the command line's.
 #pragma once
 
 #include "phong/frontend/scene_edits.hpp"

@@ -336,6 +336,11 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
   Camera camera = file_camera.value() ? camera_from_file(*file_camera.value(), mesh)
                                       : frame_camera(turned ? turned_mesh : mesh, options.view,
                                                      aspect, 30, options.orbit);
+  if (!file_camera.value() && options.projection == Projection::orthographic) {
+    camera.projection = Projection::orthographic;
+    camera.ortho_height = 2 * length(camera.target - camera.eye) *
+                          std::tan(camera.fov_y_deg * std::numbers::pi_v<float> / 360);
+  }
   Vec3 back = normalize_or_zero(camera.eye - camera.target);
   Vec3 right = normalize_or_zero(cross(-back, camera.up));
   Vec3 up = cross(right, -back);

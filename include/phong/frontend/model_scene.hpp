@@ -61,6 +61,9 @@ struct ModelSceneOptions {
   std::string camera;  // a file camera's name or index (--camera); empty: the first
   UpAxis up = UpAxis::plus_y;
   ViewOrbit orbit = {};
+  // The framed camera's projection (--ortho): an orthographic one spans, vertically, what the
+  // perspective one framed from the same view spans at the model's centre.
+  Projection projection = Projection::perspective;
   int width = 1024, height = 768;  // the framing depends on the aspect ratio
   // The mesh path is written relative to this folder (where the scene file will be saved);
   // empty: written absolute.
@@ -73,8 +76,6 @@ struct ModelSceneOptions {
 Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, float fov_y_deg = 30,
                     const ViewOrbit& orbit = {});
 
-// The scene as scene-file text (docs/scene-format.md): what --save-scene writes and what the
-// other functions parse. An empty mesh, or one with no extent, is an Error naming the file.
 // What a model file places besides its mesh (glTF's cameras and lights, and its materials'
 // sides): with lights, the made scene has them instead of the rig; a double-sided material
 // makes the lighting two-sided.
@@ -82,6 +83,9 @@ struct ModelPlacements {
   std::span<const ModelCamera> cameras;
   std::span<const ModelLight> lights;
 };
+
+// The scene as scene-file text (docs/scene-format.md): what --save-scene writes and what the
+// other functions parse. An empty mesh, or one with no extent, is an Error naming the file.
 Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
                                         const std::filesystem::path& model,
                                         const ModelSceneOptions& options = {},
