@@ -205,6 +205,10 @@ MeshMaterial MaterialMapper::read_material(std::size_t index) {
       doc_.warn(sp, "specular textures are not sampled: the factors hold everywhere");
   }
   out.material = phong_material_from_pbr(pbr);
+  // A full metal's F0 is its base colour, texture included: the base texture scales rho_s
+  // (rho_d is 0). Partly metallic F0 = mix(0.04, base, metallic) is no product of a texel and a
+  // constant, so there the texture scales rho_d alone.
+  if (pbr.metallic == 1 && out.maps.diffuse) out.maps.specular = out.maps.diffuse;
   out.maps.emissive =
       read_texture(member(m, "emissiveTexture"), child_pointer(mp, "emissiveTexture"));
   if (const Json& normal = member(m, "normalTexture"); !normal.is_null()) {
@@ -219,7 +223,7 @@ MeshMaterial MaterialMapper::read_material(std::size_t index) {
     // Unlit: the base colour is the colour, whatever the lights (as emission).
     out.material = Material{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, pbr.base_color, 0};
     out.maps.emissive = out.maps.diffuse;
-    out.maps.diffuse = std::nullopt;
+    out.maps.diffuse = out.maps.specular = std::nullopt;
     out.normal_map = std::nullopt;
   }
   const std::optional<std::string> alpha = string_of(doc_, m, mp, "alphaMode");

@@ -332,6 +332,26 @@ TEST(GltfMaterials, ReadTheirExtensionsIntoThePhongTerms) {
   EXPECT_EQ(materials[2].material.specular.b, 0);
 }
 
+TEST(GltfMaterials, AFullMetalsBaseTextureScalesItsSpecularToo) {
+  Asset a = one_triangle();
+  a.root["images"] = Json::array({{{"uri", "data:image/png;base64,AAAA"}}});
+  a.root["textures"] = Json::array({{{"source", 0}}});
+  a.root["materials"] = Json::array(
+      {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}, {"metallicFactor", 1}}}},
+       {{"pbrMetallicRoughness",
+         {{"baseColorTexture", {{"index", 0}}}, {"metallicFactor", 0.5}}}}});
+  a.root["meshes"][0]["primitives"] =
+      Json::array({{{"attributes", {{"POSITION", 0}}}, {"material", 0}},
+                   {{"attributes", {{"POSITION", 0}}}, {"material", 1}}});
+  auto r = parse(a);
+  ASSERT_TRUE(r) << r.error().message;
+  const auto& materials = r.value().mesh.materials;
+  ASSERT_EQ(materials.size(), 2u);
+  EXPECT_TRUE(materials[0].maps.specular);
+  EXPECT_TRUE(materials[0].maps.diffuse);
+  EXPECT_FALSE(materials[1].maps.specular);
+}
+
 TEST(GltfMaterials, RefuseFactorsOutsideTheSpecsRanges) {
   Asset a = one_triangle();
   a.root["materials"] = Json::array({{{"pbrMetallicRoughness", {{"metallicFactor", 1.5}}}}});
