@@ -515,7 +515,11 @@
     const up = cross(right, forward);
     const depth = Math.abs(sub(drag.position, cam.eye).reduce((a, x, i) => a + x * forward[i], 0));
     const fov = (cam.fov_y_deg || defaults.camera.fov_y_deg) * Math.PI / 180;
-    const perPixel = 2 * depth * Math.tan(fov / 2) / state.height;
+    // An orthographic camera spans ortho_height whatever the depth (without one, the scene
+    // reader takes what the perspective view spans at the target).
+    const span = cam.projection !== 'orthographic' ? 2 * depth * Math.tan(fov / 2)
+      : cam.ortho_height || 2 * Math.hypot(...sub(cam.target, cam.eye)) * Math.tan(fov / 2);
+    const perPixel = span / state.height;
     const light = state.scene.lights[drag.index];
     light.position = add(drag.position, add(mul(right, dx * k * perPixel), mul(up, -dy * k * perPixel)));
     try { commit(); } catch (e) { /* shown; scene kept */ }
