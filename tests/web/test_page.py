@@ -913,6 +913,24 @@ class PhongLabPage(unittest.TestCase):
         self.assertIn(d.execute_script("return phongLab.scene().lights[1].position"), markers)
         self.assertEqual(d.execute_script("return phongLab.scene().camera.eye"), [0, 2.2, 6.2])
 
+    def test_a_light_dragged_under_an_orthographic_camera_follows_the_pointer(self):
+        d = self.driver
+        d.execute_script("const s = phongLab.scene(); s.camera.projection = 'orthographic';"
+                         "s.camera.ortho_height = 5; phongLab.setScene(s);"
+                         "phongLab.render({width: %d, height: %d})" % SIZE)
+        before = d.execute_script("return phongLab.project([phongLab.scene().lights[1].position])[0]")
+        c = d.find_element(By.ID, "canvas")
+        r = self.rect_of(c)
+        k = r["width"] / SIZE[0]
+        ox = int(round(before[0] * k - r["width"] / 2))
+        oy = int(round(before[1] * k - r["height"] / 2))
+        ActionChains(d).move_to_element_with_offset(c, ox, oy).click_and_hold() \
+            .move_by_offset(10, 0).move_by_offset(30, -20).release().perform()
+        d.execute_script("phongLab.render({})")
+        after = d.execute_script("return phongLab.project([phongLab.scene().lights[1].position])[0]")
+        self.assertAlmostEqual(after[0] - before[0], 40 / k, delta=1.5)
+        self.assertAlmostEqual(after[1] - before[1], -20 / k, delta=1.5)
+
     def test_the_wireframe_is_drawn_where_the_edges_are_in_front(self):
         d = self.driver
         Select(d.find_element(By.ID, "scene-choice")).select_by_value("cube")
