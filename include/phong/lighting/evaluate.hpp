@@ -188,8 +188,11 @@ template <class F = float>
 }
 
 // S = 1 / (kc + kl d + kq d^2), and with a range, times clamp(1 - (d / range)^4, 0, 1).
+// Always inlined, as the spot factor: an out-of-line copy compiled for a kernel's instruction
+// set must never be the one other files link to (cmake/simd_kernel_checks.cmake).
 template <class F = float>
-inline F distance_attenuation(const Attenuation& k, std::type_identity_t<F> d) {
+[[gnu::always_inline]] inline F distance_attenuation(const Attenuation& k,
+                                                     std::type_identity_t<F> d) {
   F denominator = F(k.constant) + F(k.linear) * d + F(k.quadratic) * d * d;
   F S = F(1) / select(denominator < F(kMinAttenuationDenominator), F(kMinAttenuationDenominator),
                       denominator);
