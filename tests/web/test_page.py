@@ -892,9 +892,10 @@ class PhongLabPage(unittest.TestCase):
         fine = miss()
         self.assertLess(fine, coarse / 2, "more segments did not shrink |Gouraud - Phong|")
 
-    def test_a_light_dragged_in_the_image_follows_the_pointer(self):
+    def drag_light_and_check_it_follows(self):
+        """Drags light 1 by (40, -20) CSS pixels from where it is drawn; its projection must
+        move by as many image pixels."""
         d = self.driver
-        d.execute_script("phongLab.render({width: %d, height: %d})" % SIZE)
         before = d.execute_script("return phongLab.project([phongLab.scene().lights[1].position])[0]")
         c = d.find_element(By.ID, "canvas")
         r = self.rect_of(c)
@@ -907,6 +908,11 @@ class PhongLabPage(unittest.TestCase):
         after = d.execute_script("return phongLab.project([phongLab.scene().lights[1].position])[0]")
         self.assertAlmostEqual(after[0] - before[0], 40 / k, delta=1.5)
         self.assertAlmostEqual(after[1] - before[1], -20 / k, delta=1.5)
+
+    def test_a_light_dragged_in_the_image_follows_the_pointer(self):
+        d = self.driver
+        d.execute_script("phongLab.render({width: %d, height: %d})" % SIZE)
+        self.drag_light_and_check_it_follows()
         # Its lamp marker went with it; the camera did not move.
         markers = [o["transform"]["translate"] for o in d.execute_script("return phongLab.scene().objects")
                    if o.get("material") == "lamp"]
@@ -918,18 +924,7 @@ class PhongLabPage(unittest.TestCase):
         d.execute_script("const s = phongLab.scene(); s.camera.projection = 'orthographic';"
                          "s.camera.ortho_height = 5; phongLab.setScene(s);"
                          "phongLab.render({width: %d, height: %d})" % SIZE)
-        before = d.execute_script("return phongLab.project([phongLab.scene().lights[1].position])[0]")
-        c = d.find_element(By.ID, "canvas")
-        r = self.rect_of(c)
-        k = r["width"] / SIZE[0]
-        ox = int(round(before[0] * k - r["width"] / 2))
-        oy = int(round(before[1] * k - r["height"] / 2))
-        ActionChains(d).move_to_element_with_offset(c, ox, oy).click_and_hold() \
-            .move_by_offset(10, 0).move_by_offset(30, -20).release().perform()
-        d.execute_script("phongLab.render({})")
-        after = d.execute_script("return phongLab.project([phongLab.scene().lights[1].position])[0]")
-        self.assertAlmostEqual(after[0] - before[0], 40 / k, delta=1.5)
-        self.assertAlmostEqual(after[1] - before[1], -20 / k, delta=1.5)
+        self.drag_light_and_check_it_follows()
 
     def test_the_wireframe_is_drawn_where_the_edges_are_in_front(self):
         d = self.driver
