@@ -252,9 +252,7 @@ Json light_json(const Light& l) {
   }
   if (l.type != LightType::point) j["direction"] = to_json(l.direction);
   if (l.type == LightType::spot) {
-    auto degrees = [](float cosine) {
-      return tidy_number(float(std::acos(double(cosine)) * 180 / std::numbers::pi));
-    };
+    auto degrees = [](float cosine) { return tidy_number(float(degrees_of_cos(cosine))); };
     j["cutoff_deg"] = degrees(l.cos_cutoff);
     if (l.spot_falloff == SpotFalloff::blend)
       j["inner_cutoff_deg"] = degrees(l.cos_inner);

@@ -30,6 +30,8 @@ float cos_deg(float degrees) {
   return float(std::cos(double(degrees) * std::numbers::pi / 180.0));
 }
 
+double degrees_of_cos(float cosine) { return std::acos(double(cosine)) * 180 / std::numbers::pi; }
+
 std::optional<std::string> find_attenuation_problem(const Attenuation& k) {
   if (k.constant == 0 && k.linear == 0 && k.quadratic == 0)
     return "constant, linear and quadratic are all 0, so S = 1/0";

@@ -80,7 +80,6 @@ Vec3 direction_of(const Mat4& m, const Vec3& d) {
 struct Piece {
   TriangleMesh mesh;                    // its own triangles, material not yet assigned
   std::optional<std::size_t> material;  // the file's material index
-  bool has_colors = false;
 };
 
 class AssetReader {
@@ -90,8 +89,9 @@ class AssetReader {
 
   void read() {
     warn_extensions();
-    std::vector<std::size_t> roots = scene_roots();
-    check_tree();
+    const std::vector<std::optional<std::size_t>> parents = node_parents();
+    check_tree(parents);
+    std::vector<std::size_t> roots = scene_roots(parents);
     walk(roots);
     finish_mesh();
     if (out_.mesh.triangles.empty())
@@ -138,7 +138,7 @@ class AssetReader {
     }
   }
 
-  std::vector<std::size_t> scene_roots() {
+  std::vector<std::size_t> scene_roots(const std::vector<std::optional<std::size_t>>& parents) {
     const std::size_t scenes = gltf_detail::count_of(doc_, "scenes");
     std::optional<std::size_t> scene;
     if (doc_.root.contains("scene"))
@@ -148,9 +148,8 @@ class AssetReader {
     std::vector<std::size_t> roots;
     if (!scene) {
       // No scene at all: the spec leaves it to the viewer; draw every node no other names.
-      std::vector<bool> is_child = children_flags();
-      for (std::size_t i = 0; i < is_child.size(); ++i)
-        if (!is_child[i]) roots.push_back(i);
+      for (std::size_t i = 0; i < parents.size(); ++i)
+        if (!parents[i]) roots.push_back(i);
       if (!roots.empty()) doc_.warn("", "the asset has no scene: every root node is drawn");
       return roots;
     }
@@ -165,9 +164,10 @@ class AssetReader {
     return roots;
   }
 
-  std::vector<bool> children_flags() {
+  // Each node's parent, checked: every child an index of /nodes, no node a child twice.
+  std::vector<std::optional<std::size_t>> node_parents() {
     const std::size_t n = gltf_detail::count_of(doc_, "nodes");
-    std::vector<bool> is_child(n, false);
+    std::vector<std::optional<std::size_t>> parent(n);
     for (std::size_t i = 0; i < n; ++i) {
       const std::string pointer = child_pointer("/nodes", i);
       const Json& node = doc_.root["nodes"][i];
@@ -178,27 +178,21 @@ class AssetReader {
       for (std::size_t k = 0; k < children.size(); ++k) {
         const std::string at = child_pointer(child_pointer(pointer, "children"), k);
         const std::size_t child = index_of(doc_, "nodes", children[k], at);
-        if (is_child[child])
+        if (parent[child])
           doc_.fail(at, "node " + std::to_string(child) +
                             " is a child twice (a node has at most one parent)");
-        is_child[child] = true;
+        parent[child] = i;
       }
     }
-    return is_child;
+    return parent;
   }
 
-  // Each node has at most one parent (children_flags), so the graph is a forest unless a chain
+  // Each node has at most one parent (node_parents), so the graph is a forest unless a chain
   // of parents loops. Each node's chain is followed until it meets a root or a node already
   // known to reach one; meeting the chain itself is a cycle. Every node is on one chain only
   // once: linear in the nodes, however deep the tree.
-  void check_tree() {
-    const std::size_t n = gltf_detail::count_of(doc_, "nodes");
-    std::vector<std::optional<std::size_t>> parent(n);
-    children_flags();
-    for (std::size_t i = 0; i < n; ++i) {
-      const Json& children = member(doc_.root["nodes"][i], "children");
-      for (std::size_t k = 0; k < children.size(); ++k) parent[children[k].get<std::size_t>()] = i;
-    }
+  void check_tree(const std::vector<std::optional<std::size_t>>& parent) {
+    const std::size_t n = parent.size();
     enum class Mark : std::uint8_t { unknown, on_chain, reaches_root };
     std::vector<Mark> mark(n, Mark::unknown);
     std::vector<std::size_t> chain;
@@ -371,7 +365,6 @@ class AssetReader {
           doc_.fail(child_pointer(attributes_pointer, "COLOR_0"),
                     "element " + std::to_string(i) + " has a negative channel");
       }
-      piece.has_colors = true;
     }
     if (attributes.contains("TANGENT"))
       doc_.warn(child_pointer(attributes_pointer, "TANGENT"),
@@ -500,8 +493,9 @@ class AssetReader {
     TriangleMesh& mesh = out_.mesh;
     const bool any_uvs = std::any_of(instances_.begin(), instances_.end(),
                                      [](const Instance& i) { return !i.piece->mesh.uvs.empty(); });
-    const bool any_colors = std::any_of(instances_.begin(), instances_.end(),
-                                        [](const Instance& i) { return i.piece->has_colors; });
+    const bool any_colors =
+        std::any_of(instances_.begin(), instances_.end(),
+                    [](const Instance& i) { return !i.piece->mesh.colors.empty(); });
     mesh.positions.reserve(vertices_);
     mesh.normals.reserve(vertices_);
     mesh.triangles.reserve(triangles_);

@@ -33,7 +33,7 @@ Json light_defaults(LightType type) {
                         {"linear", number(l.attenuation.linear)},
                         {"quadratic", number(l.attenuation.quadratic)}};
   if (type == LightType::spot) {
-    j["cutoff_deg"] = number(std::acos(double(l.cos_cutoff)) * 180 / std::numbers::pi);
+    j["cutoff_deg"] = number(degrees_of_cos(l.cos_cutoff));
     j["exponent"] = number(l.spot_exponent);
   }
   return j;

@@ -192,6 +192,9 @@ LightingOptions profile_options(Profile profile);
 // cos of an angle given in degrees, exact at 0, 90 and 180 so that cone tests at those cutoffs
 // are exact ties rather than rounding accidents.
 float cos_deg(float degrees);
+// The angle in degrees of a cosine (cos_deg's inverse, in double): how a stored cone is written
+// back to a scene file.
+double degrees_of_cos(float cosine);
 
 // Checks what a single field's range cannot: returns the reason a light is unusable, if any.
 // The scene loader reports these at the field's place; library users can call them directly.
