@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <set>
 
 namespace phong::test {
 namespace {
@@ -160,12 +161,14 @@ TEST(GltfFiles, EveryTestModelRendersOrIsRefusedNamingItself) {
   const std::string out = ::testing::TempDir() + "gltf_each.png";
   int rendered = 0;
   for (const std::string& file : files) {
-    // Points and lines only: nothing to draw (a warning says they are skipped).
-    const bool only_lines = file.find("Mesh_PrimitiveMode_0") != std::string::npos &&
-                            file.find("_04") == std::string::npos &&
-                            file.find("_05") == std::string::npos &&
-                            file.find("_06") == std::string::npos;
-    const bool refuse = only_lines || file.find("Mesh_PrimitiveMode_10") != std::string::npos ||
+    // The asset generator's modes 0 to 3 (points, lines, loops, strips) drawn with and without
+    // indices: nothing to draw (a warning says they are skipped).
+    static const std::set<std::string> only_points_or_lines = {"00", "01", "02", "03",
+                                                               "07", "08", "09", "10"};
+    const std::string mode_prefix = "Mesh_PrimitiveMode/Mesh_PrimitiveMode_";
+    const std::size_t at = file.find(mode_prefix);
+    const bool refuse = (at != std::string::npos && only_points_or_lines.count(file.substr(
+                                                        at + mode_prefix.size(), 2)) == 1) ||
                         std::find(refused.begin(), refused.end(), file) != refused.end();
     auto r = run_phong("render '" + kGltf + "/" + file + "' -o " + out + " --size 64x48");
     if (refuse) {
