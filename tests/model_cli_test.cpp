@@ -680,6 +680,32 @@ TEST(CliSweep, TheShardsTogetherAreTheWholeSweepBitForBit) {
   EXPECT_EQ(read_all((dir / "whole.png").string()), read_all((dir / "assembled.png").string()));
 }
 
+TEST(CliSweep, SrgbFramesAssembleIntoTheSheetTheSweepMakes) {
+  // The frames hold sRGB levels; read back, each stands for the light it encodes, and the sheet
+  // encodes that light to the same levels again.
+  fs::path dir = fresh_dir("sweep_srgb");
+  std::string scene = PHONG_TEST_SCENES "/plane_sixty_degrees.json";
+  RunResult whole =
+      run_phong("sweep -q " + scene + kSweep + " --encoding srgb -o " +
+                (dir / "whole.png").string() + " --frames " + (dir / "frames").string());
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  const std::string frame = read_all((dir / "frames" / "frame_0000.png").string());
+  EXPECT_NE(frame.substr(0, 64).find("sRGB"), std::string::npos);
+  EXPECT_NE(read_all((dir / "whole.png").string()).substr(0, 64).find("sRGB"), std::string::npos);
+  const std::string listed = read_all((dir / "frames" / "sweep.json").string());
+  EXPECT_NE(listed.find("\"encoding\": \"srgb\""), std::string::npos) << listed;
+  // Assembled without --encoding: the frames' sweep.json says how they were written.
+  RunResult sheet =
+      run_phong("sweep -q " + scene + kSweep + " --assemble --frames " + (dir / "frames").string() +
+                " -o " + (dir / "assembled.png").string());
+  ASSERT_EQ(sheet.exit_code, 0) << sheet.err;
+  EXPECT_EQ(read_all((dir / "whole.png").string()), read_all((dir / "assembled.png").string()));
+  RunResult linear =
+      run_phong("sweep -q " + scene + kSweep + " -o " + (dir / "linear.png").string());
+  ASSERT_EQ(linear.exit_code, 0) << linear.err;
+  EXPECT_NE(read_all((dir / "linear.png").string()), read_all((dir / "whole.png").string()));
+}
+
 TEST(CliSweep, RefusesASheetItCouldNotWriteBeforeRendering) {
   fs::path dir = fresh_dir("sweep_unwritable");
   std::string scene = PHONG_TEST_SCENES "/plane_sixty_degrees.json";

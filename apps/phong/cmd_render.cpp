@@ -44,10 +44,11 @@ Vec3 orbit_eye(const CameraView& camera, double angle_deg) {
 // calls it.
 constexpr const char* kStdoutImageName = "<standard output>.png";
 
-// An 8-bit PNG is rendered straight to 8 bits: the same bytes as converting the float image,
-// a quarter of its memory traffic.
-ColorFormat color_format_for(bool float_output, bool sixteen_bit) {
-  return float_output || sixteen_bit ? ColorFormat::linear_float : ColorFormat::unorm8;
+// An 8-bit PNG is rendered straight to 8 bits, encoded as the scene says: the same bytes as
+// converting the float image, a quarter of its memory traffic.
+ColorFormat color_format_for(bool float_output, bool sixteen_bit, ColorEncoding encoding) {
+  if (float_output || sixteen_bit) return ColorFormat::linear_float;
+  return encoding == ColorEncoding::srgb ? ColorFormat::srgb8 : ColorFormat::unorm8;
 }
 
 Result<std::vector<std::uint8_t>> encode_color(const std::filesystem::path& path,
@@ -79,7 +80,8 @@ int run_turntable(const RenderArgs& args) {
                         kExitBadInput);
   auto prepared = prepare_render(args.flags, false);
   if (!prepared) return kExitBadInput;
-  prepared->settings.color_format = color_format_for(false, args.sixteen_bit);
+  const ColorEncoding encoding = prepared->scene.image.encoding;
+  prepared->settings.color_format = color_format_for(false, args.sixteen_bit, encoding);
   auto made = make_frames_dir(args.frames_dir);
   if (!made) return report_error(made.error().message, kExitFailure);
   const CameraView first = prepared->camera;
@@ -95,7 +97,8 @@ int run_turntable(const RenderArgs& args) {
     auto written = write_color(
         std::filesystem::path(args.frames_dir) / frame_file_name(k, args.turntable), out,
         {.depth = args.sixteen_bit ? PngDepth::sixteen : PngDepth::eight,
-         .threads = prepared->settings.threads});
+         .threads = prepared->settings.threads,
+         .encoding = encoding});
     if (!written) return report_error(written.error().message, kExitFailure);
     bar.update(++done, to_render);
   }
@@ -199,7 +202,8 @@ int run_render(const RenderArgs& args) {
   auto prepared = prepare_render(args.flags, *source, float_output);
   if (!prepared) return kExitBadInput;
   prepared->settings.aovs = aovs;
-  prepared->settings.color_format = color_format_for(float_output, args.sixteen_bit);
+  const ColorEncoding encoding = prepared->scene.image.encoding;
+  prepared->settings.color_format = color_format_for(float_output, args.sixteen_bit, encoding);
   double load_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -211,7 +215,8 @@ int run_render(const RenderArgs& args) {
   // The encoders use as many workers as the renderer did; the bytes do not depend on it.
   WriteOptions write_options{.depth = args.sixteen_bit ? PngDepth::sixteen : PngDepth::eight,
                              .threads = prepared->settings.threads,
-                             .quality = args.quality.value_or(WriteOptions{}.quality)};
+                             .quality = args.quality.value_or(WriteOptions{}.quality),
+                             .encoding = encoding};
   const auto write_start = std::chrono::steady_clock::now();
   // The image and its AOVs appear together or not at all: a full disk leaves the old set.
   AtomicFileSet files;
@@ -226,7 +231,10 @@ int run_render(const RenderArgs& args) {
     const std::optional<Image>& image = out.*slot.image;
     if (!image) continue;
     const std::filesystem::path path = aov_path(output, slot.name);
-    auto bytes = encode_image(path, displayable(*image, slot.name, float_output), write_options);
+    // The AOVs are data (terms, normals, depths): written linear whatever the colour's encoding.
+    WriteOptions data_options = write_options;
+    data_options.encoding = ColorEncoding::linear;
+    auto bytes = encode_image(path, displayable(*image, slot.name, float_output), data_options);
     if (!bytes) return report_error(bytes.error().message, kExitFailure);
     if (auto added = files.add(path, bytes.value()); !added)
       return report_error(added.error().message, kExitFailure);

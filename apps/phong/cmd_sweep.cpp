@@ -124,12 +124,31 @@ std::vector<int> digits_of(int k, const std::vector<Vary>& varies) {
   return d;
 }
 
-// What a PNG frame holds, so that a sheet assembled from frame files equals one made directly.
-Image as_stored(const Image& image) {
+// The light an 8-bit level of a frame file stands for.
+float light_of_level(int level, ColorEncoding encoding) {
+  return encoding == ColorEncoding::srgb ? srgb8_decoded()[std::size_t(level)]
+                                         : float(level) / 255.0f;
+}
+
+// What a PNG frame holds, as light, so that a sheet assembled from frame files equals one made
+// directly: each channel's 8-bit level, encoded as the frames are (writing it again gives that
+// level: srgb8_of_linear of a level's light is the level).
+Image as_stored(const Image& image, ColorEncoding encoding) {
   Image out = image;
-  for (Color& c : out.pixels)
-    c = {to_unorm8(c.r) / 255.0f, to_unorm8(c.g) / 255.0f, to_unorm8(c.b) / 255.0f};
+  auto stored = [&](float v) {
+    return light_of_level(encoding == ColorEncoding::srgb ? srgb8_of_linear(v) : to_unorm8(v),
+                          encoding);
+  };
+  for (Color& c : out.pixels) c = {stored(c.r), stored(c.g), stored(c.b)};
   return out;
+}
+
+// A frame file read back (read_png's level / 255) as light.
+Image light_of_frame(Image frame, ColorEncoding encoding) {
+  if (encoding == ColorEncoding::linear) return frame;
+  auto light = [&](float v) { return light_of_level(int(std::lround(v * 255.0f)), encoding); };
+  for (Color& c : frame.pixels) c = {light(c.r), light(c.g), light(c.b)};
+  return frame;
 }
 
 int default_columns(const std::vector<Vary>& varies, int total) {
@@ -138,9 +157,11 @@ int default_columns(const std::vector<Vary>& varies, int total) {
   return int(std::ceil(std::sqrt(double(total))));
 }
 
-Json manifest(const std::vector<Vary>& varies, int total, const std::string& scene_name) {
+Json manifest(const std::vector<Vary>& varies, int total, const std::string& scene_name,
+              ColorEncoding encoding) {
   Json m;
   m["scene"] = scene_name;
+  m["encoding"] = name_of(encoding);
   m["vary"] = Json::array();
   for (const Vary& v : varies) m["vary"].push_back({{"pointer", v.pointer}, {"count", v.count}});
   m["frames"] = Json::array();
@@ -213,6 +234,19 @@ int run_sweep(const SweepArgs& args) {
     if (!args.flags.scene.parse(*source, edits_of(k), SceneFlags::Warnings::quiet))
       return kExitBadInput;
 
+  // How the frames and the sheet hold the colour: the scene's (its first frame's) or
+  // --encoding; frames to assemble say in their sweep.json how they were written.
+  ColorEncoding encoding = ColorEncoding::linear;
+  std::optional<Scene> first;
+  std::optional<RenderOverrides> overrides;
+  if (!args.assemble) {
+    first = args.flags.scene.parse(*source, edits_of(0), SceneFlags::Warnings::quiet);
+    overrides = args.flags.frame_overrides();
+    if (!first || !overrides) return kExitBadInput;
+    encoding =
+        overrides->encoding ? *parse_color_encoding(*overrides->encoding) : first->image.encoding;
+  }
+
   // The frames to assemble were rendered from these --vary arguments: sweep.json says which
   // (a sheet labelled with other values would show the wrong values under the images).
   if (args.assemble) {
@@ -226,7 +260,14 @@ int run_sweep(const SweepArgs& args) {
                               "--frames " +
                               args.frames_dir + "?)",
                           kExitBadInput);
-    const Json expected = manifest(varies, frames, source->name);
+    const std::optional<ColorEncoding> written =
+        parse_color_encoding(found.value("encoding", std::string("linear")));
+    if (!written)
+      return report_error(
+          "--assemble: " + listed.string() + ": \"encoding\" is not one of linear, srgb",
+          kExitBadInput);
+    encoding = *written;
+    const Json expected = manifest(varies, frames, source->name, encoding);
     if (found.value("vary", Json()) != expected["vary"] ||
         found.value("frames", Json()) != expected["frames"])
       return report_error("--assemble: the frames in " + args.frames_dir +
@@ -278,16 +319,11 @@ int run_sweep(const SweepArgs& args) {
   };
 
   // The sheet's size is known before anything is rendered: refuse an oversized one at once.
-  if (!args.output.empty() && !args.assemble) {
-    auto first = args.flags.scene.parse(*source, edits_of(0), SceneFlags::Warnings::quiet);
-    if (!first) return kExitBadInput;
-    auto overrides = args.flags.frame_overrides();
-    if (!overrides) return kExitBadInput;
+  if (!args.output.empty() && !args.assemble)
     if (int code = make_sheet(int(overrides->width.value_or(first->image.width)),
                               int(overrides->height.value_or(first->image.height)));
         code != kExitOk)
       return code;
-  }
 
   ProgressBar bar(!args.quiet, "frames");
   int to_render = shard.value().frames_of(frames), done = 0;
@@ -303,15 +339,15 @@ int run_sweep(const SweepArgs& args) {
       if (!read)
         return report_error("--assemble: " + read.error().message + " (has every shard finished?)",
                             kExitBadInput);
-      stored = std::move(read).value();
+      stored = light_of_frame(std::move(read).value(), encoding);
     } else {
       auto prepared = prepare_render(
           args.flags, *source, false, edits_of(k),
           k == shard.value().index ? SceneFlags::Warnings::print : SceneFlags::Warnings::quiet);
       if (!prepared) return kExitBadInput;
-      stored = as_stored(render(prepared->input()).color);
+      stored = as_stored(render(prepared->input()).color, encoding);
       if (!frame_file.empty()) {
-        auto written = write_png(frame_file, stored);
+        auto written = write_image(frame_file, stored, WriteOptions{.encoding = encoding});
         if (!written) return report_error(written.error().message, kExitFailure);
       }
     }
@@ -324,11 +360,11 @@ int run_sweep(const SweepArgs& args) {
   if (!args.frames_dir.empty() && !args.assemble) {
     // Every shard writes the same list of all frames, so any of them may be the last.
     auto written = write_text_file(std::filesystem::path(args.frames_dir) / "sweep.json",
-                                   manifest(varies, frames, source->name).dump(2) + "\n");
+                                   manifest(varies, frames, source->name, encoding).dump(2) + "\n");
     if (!written) return report_error(written.error().message, kExitFailure);
   }
   if (sheet) {
-    auto written = write_image(args.output, sheet->image());
+    auto written = write_image(args.output, sheet->image(), WriteOptions{.encoding = encoding});
     if (!written) return report_error(written.error().message, kExitFailure);
   }
   if (!args.quiet) {

@@ -14,8 +14,8 @@ void RenderFlags::add(CLI::App& sub, SceneArgument scene_argument) {
   else
     scene.add_limit_flags(sub);
   scene.add_model_flags(sub);
-  // The library checks --size, --shading and --samples (frame_overrides), as Python's and the
-  // page's.
+  // The library checks --size, --shading, --samples and --encoding (frame_overrides), as
+  // Python's and the page's.
   sub.add_option("--size", size,
                  "image size WxH, e.g. 1920x1080, each side 1 to " + std::to_string(kMaxImageSide) +
                      " (default: the scene's)");
@@ -24,6 +24,10 @@ void RenderFlags::add(CLI::App& sub, SceneArgument scene_argument) {
   sub.add_option("--samples", samples,
                  "samples per pixel, 1 to " + std::to_string(SceneLimits{}.max_samples) +
                      " (default: the scene's)");
+  sub.add_option("--encoding", encoding,
+                 "how PNG and JPEG files hold the colour: linear (the equation's values, as "
+                 "OpenGL's framebuffer) or srgb (sRGB-encoded, with the PNG's sRGB chunk); "
+                 "default: the scene's, srgb for a glTF model, else linear; EXR is linear");
   sub.add_option("--threads", threads,
                  "worker threads (default: one per core, one below 1048576 samples a frame)")
       ->check(CLI::Range(1, 1024));
@@ -61,6 +65,7 @@ std::optional<RenderOverrides> RenderFlags::frame_overrides() const {
     std::tie(o.width, o.height) = *wh;
   }
   if (!shading.empty()) o.shading = shading;
+  if (!encoding.empty()) o.encoding = encoding;
   o.samples = samples;
   if (auto e = check_render_overrides(o, scene.scene_limits())) {
     report_error(e->message, kExitBadInput);

@@ -135,10 +135,24 @@ const char* name_of(ViewPreset view) {
   return "?";
 }
 
-bool is_model_path(const std::filesystem::path& path) {
+namespace {
+
+std::string lower_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+}  // namespace
+
+bool is_model_path(const std::filesystem::path& path) {
+  const std::string ext = lower_extension(path);
   return ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".gltf" || ext == ".glb";
+}
+
+bool is_gltf_path(const std::filesystem::path& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".gltf" || ext == ".glb";
 }
 
 std::optional<UpAxis> parse_up_axis(std::string_view name) {
@@ -343,11 +357,20 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
   Vec3 right = normalize_or_zero(cross(-back, camera.up));
   Vec3 up = cross(right, -back);
 
+  // glTF's factors and decoded textures are linear light, shown sRGB-encoded by the glTF
+  // viewers (Khronos' sample viewer, three.js, f3d); other models keep the linear default. The
+  // background is the light that shows as the same grey either way.
+  const bool srgb = is_gltf_path(model);
+  const Color background{0.09f, 0.095f, 0.11f};
+  const Color shown =
+      srgb ? Color{srgb_decode(background.r), srgb_decode(background.g), srgb_decode(background.b)}
+           : background;
   Json scene;
   scene["image"] = {{"width", options.width},
                     {"height", options.height},
-                    {"background", to_json(Color{0.09f, 0.095f, 0.11f})},
+                    {"background", to_json(shown)},
                     {"samples", 4}};
+  if (srgb) scene["image"]["encoding"] = "srgb";
   scene["camera"] = {
       {"eye", to_json(camera.eye)},       {"target", to_json(camera.target)},
       {"up", to_json(camera.up)},         {"fov_y_deg", tidy_number(camera.fov_y_deg)},

@@ -40,6 +40,8 @@ std::optional<Error> check_render_overrides(const RenderOverrides& o, const Scen
     return Error{"shading: \"" + *o.shading + "\" is not one of " + shading_names()};
   if (o.samples)
     if (auto e = outside("samples", *o.samples, 1, limits.max_samples)) return e;
+  if (o.encoding && !parse_color_encoding(*o.encoding))
+    return Error{"encoding: \"" + *o.encoding + "\" is not one of linear, srgb"};
   return std::nullopt;
 }
 
@@ -54,6 +56,7 @@ std::optional<Error> apply_render_overrides(const RenderOverrides& o, ImageSetti
   image.height = height;
   if (o.shading) shading = *parse_shading(*o.shading);
   if (o.samples) image.samples = int(*o.samples);
+  if (o.encoding) image.encoding = *parse_color_encoding(*o.encoding);
   return std::nullopt;
 }
 

@@ -37,10 +37,11 @@ Result<std::vector<std::uint8_t>> encode_image(const std::filesystem::path& path
   if (is_jpeg_format(path)) {
     if (options.depth != PngDepth::eight)
       return Error{path.string() + ": a JPEG is 8-bit (use .png for 16 bits)"};
-    return encode_image(path, to_unorm8(image), options);
+    return encode_image(path, to_unorm8(image, options.encoding), options);
   }
-  auto bytes = is_float_format(path) ? encode_exr(image, options.threads)
-                                     : encode_png(image, options.depth, options.threads);
+  auto bytes = is_float_format(path)
+                   ? encode_exr(image, options.threads)
+                   : encode_png(image, options.depth, options.threads, options.encoding);
   if (!bytes) return Error{path.string() + ": " + bytes.error().message};
   return bytes;
 }
@@ -50,7 +51,7 @@ Result<std::vector<std::uint8_t>> encode_image(const std::filesystem::path& path
   if (!is_supported_image_path(path) || is_float_format(path))
     return Error{path.string() + ": an 8-bit image is written as PNG or JPEG (use .png or .jpg)"};
   auto bytes = is_jpeg_format(path) ? encode_jpeg(image, options.quality)
-                                    : encode_png(image, options.threads);
+                                    : encode_png(image, options.threads, options.encoding);
   if (!bytes) return Error{path.string() + ": " + bytes.error().message};
   return bytes;
 }

@@ -2,6 +2,7 @@
 // workers filter and deflate bands of rows at once, and keeps library messages off stderr.
 #include "deflate_pieces.hpp"
 #include "encoders.hpp"
+#include "phong/math/srgb.hpp"
 #include "workers.hpp"
 
 #include <libdeflate.h>
@@ -53,6 +54,8 @@ struct RowSource {
   const Image8* bytes = nullptr;
   PngDepth depth = PngDepth::eight;
   int width = 0, height = 0;
+  // The file's values: a float image is encoded so; an 8-bit image already is.
+  ColorEncoding encoding = ColorEncoding::linear;
 
   std::size_t row_bytes() const { return std::size_t(width) * (depth == PngDepth::eight ? 3 : 6); }
 
@@ -65,12 +68,16 @@ struct RowSource {
     static_assert(sizeof(Color) == 3 * sizeof(float));
     const float* in =
         reinterpret_cast<const float*>(floats->pixels.data() + std::size_t(y) * std::size_t(width));
+    const bool srgb = encoding == ColorEncoding::srgb;
     if (depth == PngDepth::eight) {
-      to_unorm8(in, out, n);
+      if (srgb)
+        to_srgb8(in, out, n);
+      else
+        to_unorm8(in, out, n);
       return;
     }
     for (std::size_t i = 0; i < n; ++i) {
-      std::uint16_t v = to_unorm16(in[i]);
+      std::uint16_t v = to_unorm16(srgb ? srgb_encode(in[i]) : in[i]);
       out[2 * i] = std::uint8_t(v >> 8);  // PNG stores 16-bit samples big-endian
       out[2 * i + 1] = std::uint8_t(v & 0xff);
     }
@@ -204,7 +211,7 @@ Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int thread
   for (const Band& band : bands)
     if (!band.ok) return Error{"PNG encoder: out of memory or internal error in deflate"};
   std::vector<std::uint8_t> out;
-  std::size_t total = 8 + 25 + 16 + 12;
+  std::size_t total = 8 + 25 + 13 + 16 + 44 + 16 + 12;
   for (const Band& band : bands) total += band.chunk.size();
   out.reserve(total);
   const std::uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
@@ -215,6 +222,19 @@ Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int thread
   header[8] = depth == PngDepth::eight ? 8 : 16;
   header[9] = 2;  // truecolour RGB; compression, filter method and interlace stay 0
   append_chunk(out, "IHDR", header);
+  if (image.encoding == ColorEncoding::srgb) {
+    // The sRGB chunk (rendering intent perceptual), with the gAMA and cHRM values the PNG
+    // specification (11.3.3.5) gives for it, for readers that know only those.
+    const std::uint8_t intent[1] = {0};
+    append_chunk(out, "sRGB", intent);
+    std::uint8_t gamma[4];
+    put_be32(gamma, 45455);
+    append_chunk(out, "gAMA", gamma);
+    const std::uint32_t chromaticities[8] = {31270, 32900, 64000, 33000, 30000, 60000, 15000, 6000};
+    std::uint8_t chrm[32];
+    for (int k = 0; k < 8; ++k) put_be32(chrm + 4 * k, chromaticities[k]);
+    append_chunk(out, "cHRM", chrm);
+  }
   std::uint32_t adler = bands[0].adler;
   for (const Band& band : bands) {
     out.insert(out.end(), band.chunk.begin(), band.chunk.end());
@@ -229,13 +249,21 @@ Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int thread
 
 }  // namespace
 
-Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads) {
-  return encode_rows(
-      {.floats = &image, .depth = depth, .width = image.width, .height = image.height}, threads);
+Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads,
+                                             ColorEncoding encoding) {
+  return encode_rows({.floats = &image,
+                      .depth = depth,
+                      .width = image.width,
+                      .height = image.height,
+                      .encoding = encoding},
+                     threads);
 }
 
-Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads) {
-  return encode_rows({.bytes = &image, .width = image.width, .height = image.height}, threads);
+Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads,
+                                             ColorEncoding encoding) {
+  return encode_rows(
+      {.bytes = &image, .width = image.width, .height = image.height, .encoding = encoding},
+      threads);
 }
 
 }  // namespace phong

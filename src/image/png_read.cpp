@@ -33,6 +33,8 @@ Result<Image> read_png_bytes(std::span<const std::uint8_t> bytes, const std::str
                              const PngReadLimits& limits) {
   if (auto problem = find_png_chunk_past_the_end(bytes))
     return Error{name + ": cannot read as PNG: " + *problem};
+  const std::optional<std::vector<std::uint8_t>> stored_values = without_color_chunks(bytes);
+  if (stored_values) bytes = *stored_values;
   PngImage png;
   if (!png_image_begin_read_from_memory(&png.image, bytes.data(), bytes.size()))
     return Error{name + ": cannot read as PNG: " + png.image.message};

@@ -34,11 +34,14 @@ void to_unorm8(const float* in, std::uint8_t* out, std::size_t n) {
   for (; i < n; ++i) out[i] = to_unorm8(in[i]);
 }
 
-Image8 to_unorm8(const Image& image) {
+Image8 to_unorm8(const Image& image, ColorEncoding encoding) {
   static_assert(sizeof(Color) == 3 * sizeof(float));
   Image8 out = Image8::unfilled(image.width, image.height);
-  to_unorm8(reinterpret_cast<const float*>(image.pixels.data()), out.bytes.data(),
-            out.bytes.size());
+  const auto* in = reinterpret_cast<const float*>(image.pixels.data());
+  if (encoding == ColorEncoding::srgb)
+    to_srgb8(in, out.bytes.data(), out.bytes.size());
+  else
+    to_unorm8(in, out.bytes.data(), out.bytes.size());
   return out;
 }
 

@@ -94,7 +94,8 @@ TextureFilter filter_of(const Document& doc, const Json& sampler, const std::str
 }  // namespace
 
 std::optional<TextureMapRef> MaterialMapper::read_texture(const Json& info,
-                                                          const std::string& pointer) {
+                                                          const std::string& pointer,
+                                                          ColorEncoding encoding) {
   if (info.is_null()) return std::nullopt;
   if (!info.is_object()) doc_.fail(pointer, "expected a textureInfo object");
   const std::size_t texture =
@@ -122,6 +123,7 @@ std::optional<TextureMapRef> MaterialMapper::read_texture(const Json& info,
 
   TextureMapRef ref;
   ref.where = doc_.name + " " + pointer;
+  ref.encoding = encoding;
   if (t.contains("sampler")) {
     const std::size_t sampler =
         index_of(doc_, "samplers", t["sampler"], child_pointer(tp, "sampler"));
@@ -183,8 +185,8 @@ MeshMaterial MaterialMapper::read_material(std::size_t index) {
     pbr.base_color = color_of(base);
     pbr.metallic = float(factor_of(doc_, p, pp, "metallicFactor", 1));
     pbr.roughness = float(factor_of(doc_, p, pp, "roughnessFactor", 1));
-    out.maps.diffuse =
-        read_texture(member(p, "baseColorTexture"), child_pointer(pp, "baseColorTexture"));
+    out.maps.diffuse = read_texture(member(p, "baseColorTexture"),
+                                    child_pointer(pp, "baseColorTexture"), ColorEncoding::srgb);
     if (p.contains("metallicRoughnessTexture"))
       doc_.warn(child_pointer(pp, "metallicRoughnessTexture"),
                 "is not sampled: the metallic and roughness factors hold everywhere");
@@ -209,10 +211,11 @@ MeshMaterial MaterialMapper::read_material(std::size_t index) {
   // (rho_d is 0). Partly metallic F0 = mix(0.04, base, metallic) is no product of a texel and a
   // constant, so there the texture scales rho_d alone.
   if (pbr.metallic == 1 && out.maps.diffuse) out.maps.specular = out.maps.diffuse;
-  out.maps.emissive =
-      read_texture(member(m, "emissiveTexture"), child_pointer(mp, "emissiveTexture"));
+  out.maps.emissive = read_texture(member(m, "emissiveTexture"),
+                                   child_pointer(mp, "emissiveTexture"), ColorEncoding::srgb);
   if (const Json& normal = member(m, "normalTexture"); !normal.is_null()) {
-    out.normal_map = read_texture(normal, child_pointer(mp, "normalTexture"));
+    out.normal_map =
+        read_texture(normal, child_pointer(mp, "normalTexture"), ColorEncoding::linear);
     if (out.normal_map)
       out.normal_map->strength =
           float(number_of(doc_, normal, child_pointer(mp, "normalTexture"), "scale", 1));

@@ -27,7 +27,9 @@ class MaterialMapper {
   std::optional<std::uint32_t> default_slot_;
 
   MeshMaterial read_material(std::size_t index);
-  std::optional<TextureMapRef> read_texture(const Json& info, const std::string& pointer);
+  // encoding: srgb for the colour textures (base colour, emissive), linear for data (normals).
+  std::optional<TextureMapRef> read_texture(const Json& info, const std::string& pointer,
+                                            ColorEncoding encoding);
 };
 
 // A light of /extensions/KHR_lights_punctual/lights: its colour x intensity / pi as the Phong

@@ -34,6 +34,11 @@ void end_copies_past_cache() {
 
 Bytes3 bytes_of(const Color& c) { return {to_unorm8(c.r), to_unorm8(c.g), to_unorm8(c.b)}; }
 
+Bytes3 bytes_of(const Color& c, ColorEncoding encoding) {
+  if (encoding == ColorEncoding::linear) return bytes_of(c);
+  return {srgb8_of_linear(c.r), srgb8_of_linear(c.g), srgb8_of_linear(c.b)};
+}
+
 // `count` pixels of one colour from p, 16 pixels (48 bytes) a copy: byte by byte, the
 // background of a model's tiles was an eighth of the Phong resolve's samples (the bunny).
 void fill_bytes(std::uint8_t* p, int count, const Bytes3& rgb) {

@@ -417,6 +417,10 @@ struct ImageTargets {
   // The data-set images (resolve_tile_data); normal is made for camera_normal too.
   Image *window_depth = nullptr, *coverage = nullptr, *object_id = nullptr, *material_id = nullptr,
         *camera_normal = nullptr;
+  // color8's bytes: to_unorm8 of the colour (linear), or srgb8_of_linear (ColorFormat::srgb8).
+  // An sRGB frame's tiles resolve to float and are encoded when done: the specialised resolves
+  // and the drawn colours write linear bytes only.
+  ColorEncoding color8_encoding = ColorEncoding::linear;
 };
 
 // Copies n bytes of a finished 8-bit image row to `to`, its whole aligned 16-byte pieces with

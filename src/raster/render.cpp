@@ -101,6 +101,7 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
                        make(s.aovs.object_id, out.object_id),
                        make(s.aovs.material_id, out.material_id),
                        make(s.aovs.camera_normal, out.camera_normal)};
+  if (s.color_format == ColorFormat::srgb8) targets.color8_encoding = ColorEncoding::srgb;
   const int tiles = setups.tiles_x * setups.tiles_y;
   std::function<bool(int)> on_wait;
   auto reported = std::chrono::steady_clock::now();

@@ -235,7 +235,8 @@ TEST(Render, EverySimdTargetGivesTheSameImage) {
 }
 
 TEST(Render, EightBitOutputIsTheFloatImageConverted) {
-  // Every byte of a ColorFormat::unorm8 image must be to_unorm8 of the float image's value,
+  // Every byte of a ColorFormat::unorm8 image must be to_unorm8 of the float image's value (of
+  // a ColorFormat::srgb8 one, srgb8_of_linear of it),
   // through both resolves (an extra image sends a frame through the general one), at one
   // sample, at 2 and 4 and at 3 (not a power of two: general), flat shading with either source
   // of its colour. The specialised resolve writes the bytes itself, run by run (Phong's after
@@ -244,24 +245,27 @@ TEST(Render, EightBitOutputIsTheFloatImageConverted) {
   TestScene s = varied_scene();
   s.settings.width = 150, s.settings.height = 97;  // partial tiles on the right and bottom
   for_each_resolve_case(s, {1, 2, 3, 4}, [&](const std::string& what_case) {
-    for (bool with_normals : {false, true}) {
-      s.settings.aovs.normal = with_normals;
-      s.settings.color_format = ColorFormat::linear_float;
-      const RenderOutput floats = s.draw();
-      s.settings.color_format = ColorFormat::unorm8;
-      const RenderOutput bytes = s.draw();
-      const std::string what = what_case + (with_normals ? ", with normals" : "");
-      ASSERT_TRUE(bytes.color.pixels.empty()) << what;
-      ASSERT_EQ(bytes.color8.width, s.settings.width) << what;
-      const Image8 expected = to_unorm8(floats.color);
-      ASSERT_TRUE(bytes.color8.bytes == expected.bytes) << what;
-      if (with_normals) {
-        ASSERT_EQ(std::memcmp(bytes.normal->pixels.data(), floats.normal->pixels.data(),
-                              floats.normal->pixels.size() * sizeof(Color)),
-                  0)
-            << what;
+    for (bool with_normals : {false, true})
+      for (ColorEncoding encoding : {ColorEncoding::linear, ColorEncoding::srgb}) {
+        s.settings.aovs.normal = with_normals;
+        s.settings.color_format = ColorFormat::linear_float;
+        const RenderOutput floats = s.draw();
+        s.settings.color_format =
+            encoding == ColorEncoding::srgb ? ColorFormat::srgb8 : ColorFormat::unorm8;
+        const RenderOutput bytes = s.draw();
+        const std::string what = what_case + (with_normals ? ", with normals" : "") +
+                                 (encoding == ColorEncoding::srgb ? ", sRGB" : "");
+        ASSERT_TRUE(bytes.color.pixels.empty()) << what;
+        ASSERT_EQ(bytes.color8.width, s.settings.width) << what;
+        const Image8 expected = to_unorm8(floats.color, encoding);
+        ASSERT_TRUE(bytes.color8.bytes == expected.bytes) << what;
+        if (with_normals) {
+          ASSERT_EQ(std::memcmp(bytes.normal->pixels.data(), floats.normal->pixels.data(),
+                                floats.normal->pixels.size() * sizeof(Color)),
+                    0)
+              << what;
+        }
       }
-    }
   });
 }
 

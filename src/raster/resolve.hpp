@@ -39,6 +39,8 @@ struct ResolveContext {
 // A colour in 8 bits a channel (to_unorm8), and `count` pixels of one such colour from p.
 using Bytes3 = std::array<std::uint8_t, 3>;
 Bytes3 bytes_of(const Color& c);
+// The same encoded as ImageTargets::color8_encoding says.
+Bytes3 bytes_of(const Color& c, ColorEncoding encoding);
 void fill_bytes(std::uint8_t* p, int count, const Bytes3& rgb);
 
 // What the resolve found to shade in a tile, in pixel order: one entry per pixel and triangle it

@@ -156,7 +156,8 @@ void resolve_tile_simple(const ResolveContext& r) {
   // kernel after the whole tile, so its rows are listed as pieces in pixel order (PhongPiece)
   // and written after the kernel in that order: a run's bytes are stored whole from the lanes,
   // their end past the run written over by the next piece.
-  const bool bytes = r.targets.color8 != nullptr;
+  const bool bytes =
+      r.targets.color8 != nullptr && r.targets.color8_encoding == ColorEncoding::linear;
   const bool phong_bytes = kMode == ShadingMode::phong && bytes;
   std::array<std::uint8_t, 3 * kTileSize + 4 * kMaxLanes> row_bytes;
   // Laid out as the tile's float colours, which are the colour target of an 8-bit frame (rows

@@ -47,7 +47,8 @@ TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesTexturedImage) {
   }
   for (Profile profile : {Profile::notes, Profile::opengl})
     for (SpecularColor specular : {SpecularColor::single, SpecularColor::separate})
-      for (ColorFormat format : {ColorFormat::linear_float, ColorFormat::unorm8}) {
+      for (ColorFormat format :
+           {ColorFormat::linear_float, ColorFormat::unorm8, ColorFormat::srgb8}) {
         s.lighting = profile_options(profile);
         s.lighting.specular_color = specular;
         s.settings.color_format = format;
@@ -57,7 +58,7 @@ TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesTexturedImage) {
           const RenderOutput general = s.draw();
           const std::string where = what + ", profile " + std::to_string(int(profile)) +
                                     ", specular colour " + std::to_string(int(specular));
-          if (format == ColorFormat::unorm8)
+          if (format != ColorFormat::linear_float)
             ASSERT_TRUE(specialised.color8.bytes == general.color8.bytes) << where << ", 8 bits";
           else
             ASSERT_EQ(std::memcmp(specialised.color.pixels.data(), general.color.pixels.data(),
@@ -74,12 +75,15 @@ TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesImageWhereOneMaterialIs
   std::vector<std::uint8_t> rgba;
   for (int i = 0; i < 16 * 16; ++i)
     rgba.insert(rgba.end(), {std::uint8_t(17 * (i % 16)), std::uint8_t(i), 200, 255});
-  const auto texture = std::make_shared<const Texture>(make_texture(16, 16, rgba));
+  // sRGB-encoded: the texels decoded in the lanes (a gather from the table), and the frame in
+  // both 8-bit encodings.
+  const auto texture = std::make_shared<const Texture>(
+      with_encoding(make_texture(16, 16, rgba), ColorEncoding::srgb));
   TestScene s = varied_scene();
   ASSERT_EQ(s.materials.size(), 2u);
   s.materials[1].maps.diffuse = {texture, {}, {3, 5}, {0, 0}, "test"};
   s.lighting = profile_options(Profile::opengl);  // the texel only multiplies: flat and Gouraud too
-  for (ColorFormat format : {ColorFormat::linear_float, ColorFormat::unorm8}) {
+  for (ColorFormat format : {ColorFormat::linear_float, ColorFormat::unorm8, ColorFormat::srgb8}) {
     s.settings.color_format = format;
     for_each_resolve_case(s, {1, 4}, [&](const std::string& what) {
       s.settings.aovs.normal = false;
@@ -87,7 +91,7 @@ TEST(Render, TheSpecialisedResolveGivesTheGeneralResolvesImageWhereOneMaterialIs
       s.settings.aovs.normal = true;
       const RenderOutput general = s.draw();
       s.settings.aovs.normal = false;
-      if (format == ColorFormat::unorm8)
+      if (format != ColorFormat::linear_float)
         ASSERT_TRUE(specialised.color8.bytes == general.color8.bytes) << what << ", 8 bits";
       else
         ASSERT_EQ(std::memcmp(specialised.color.pixels.data(), general.color.pixels.data(),
@@ -105,7 +109,7 @@ TEST(Render, ATileNoTriangleTouchesShowsTheBackgroundAsTheGeneralResolveDraws) {
   TestScene s = varied_scene();
   s.settings.width = 640, s.settings.height = 160;
   s.settings.background = {0.25f, 0.5f, 0.75f};
-  for (ColorFormat format : {ColorFormat::linear_float, ColorFormat::unorm8}) {
+  for (ColorFormat format : {ColorFormat::linear_float, ColorFormat::unorm8, ColorFormat::srgb8}) {
     s.settings.color_format = format;
     for_each_resolve_case(s, {1, 4}, [&](const std::string& what) {
       const RenderOutput specialised = s.draw();
@@ -121,7 +125,11 @@ TEST(Render, ATileNoTriangleTouchesShowsTheBackgroundAsTheGeneralResolveDraws) {
                   0)
             << what;
       } else {
-        EXPECT_EQ(general.color8.row(0)[0], to_unorm8(s.settings.background.r)) << what;
+        EXPECT_EQ(general.color8.row(0)[0], format == ColorFormat::srgb8
+                                                ? srgb8_of_linear(s.settings.background.r)
+                                                : to_unorm8(s.settings.background.r))
+            << what;
+        EXPECT_EQ(specialised.color8.row(0)[0], general.color8.row(0)[0]) << what;
         ASSERT_TRUE(specialised.color8.bytes == general.color8.bytes) << what << ", 8 bits";
       }
     });

@@ -39,7 +39,7 @@ void write_background(const Color& background, const ImageTargets& targets, int 
     return;
   }
   std::array<std::uint8_t, 3 * kTileSize> row;
-  fill_bytes(row.data(), int(width), bytes_of(background));
+  fill_bytes(row.data(), int(width), bytes_of(background, targets.color8_encoding));
   for (int y = y0; y <= y1; ++y)
     copy_past_cache(targets.color8->row(y) + 3 * std::size_t(x0), row.data(), 3 * width);
   end_copies_past_cache();
@@ -64,8 +64,9 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const
 
   // Gouraud at one sample with no extra images: a sample's colour is its triangle's planes at
   // the pixel centre, so the coverage kernel writes it at once and there is no resolve pass.
+  const bool srgb8 = targets.color8 && targets.color8_encoding == ColorEncoding::srgb;
   const bool draw_colors = settings.shading == ShadingMode::gouraud && samples == 1 &&
-                           !settings.aovs.any() && !frame.samples_maps;
+                           !settings.aovs.any() && !frame.samples_maps && !srgb8;
   // The specialised resolve needs the samples centred on the pixel, and a whole pixel of one
   // triangle to weigh exactly what one sample does (a power of two: (S c) / S == c).
   int sum_x = 0, sum_y = 0;
@@ -166,12 +167,16 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const
     resolve_tile_general(context);
   if (settings.aovs.any_data() || settings.aovs.camera_normal) resolve_tile_data(context);
 
-  if (targets.color8 && !draw_colors && !simple) {
+  if (targets.color8 && !draw_colors && (!simple || srgb8)) {
     static_assert(sizeof(Color) == 3 * sizeof(float));
     const auto width = std::size_t(tile_x1 - tile_x + 1);
     std::array<std::uint8_t, 3 * kTileSize> row;
     for (int py = tile_y; py <= tile_y1; ++py) {
-      to_unorm8(reinterpret_cast<const float*>(&color.at(tile_x, py)), row.data(), 3 * width);
+      const auto* floats = reinterpret_cast<const float*>(&color.at(tile_x, py));
+      if (srgb8)
+        to_srgb8(floats, row.data(), 3 * width);
+      else
+        to_unorm8(floats, row.data(), 3 * width);
       copy_past_cache(targets.color8->row(py) + 3 * std::size_t(tile_x), row.data(), 3 * width);
     }
   }

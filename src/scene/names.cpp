@@ -46,6 +46,8 @@ constexpr NameTable<TextureWrap, 3> kTextureWraps{
 constexpr NameTable<TextureFilter, 3> kTextureFilters{{{TextureFilter::nearest, "nearest"},
                                                        {TextureFilter::bilinear, "bilinear"},
                                                        {TextureFilter::trilinear, "trilinear"}}};
+constexpr NameTable<ColorEncoding, 2> kColorEncodings{
+    {{ColorEncoding::linear, "linear"}, {ColorEncoding::srgb, "srgb"}}};
 
 template <class E, std::size_t N>
 std::optional<E> find_by_name(const NameTable<E, N>& table, std::string_view name) {
@@ -96,6 +98,7 @@ const char* name_of(CullFaces v) { return find_name(kCulls, v); }
 const char* name_of(TextureRule v) { return find_name(kTextureRules, v); }
 const char* name_of(TextureWrap v) { return find_name(kTextureWraps, v); }
 const char* name_of(TextureFilter v) { return find_name(kTextureFilters, v); }
+const char* name_of(ColorEncoding v) { return find_name(kColorEncodings, v); }
 std::optional<TextureRule> parse_texture_rule(std::string_view s) {
   return find_by_name(kTextureRules, s);
 }
@@ -104,6 +107,9 @@ std::optional<TextureWrap> parse_texture_wrap(std::string_view s) {
 }
 std::optional<TextureFilter> parse_texture_filter(std::string_view s) {
   return find_by_name(kTextureFilters, s);
+}
+std::optional<ColorEncoding> parse_color_encoding(std::string_view s) {
+  return find_by_name(kColorEncodings, s);
 }
 
 LightingOptions resolve(const LightingRules& rules) {

@@ -50,7 +50,8 @@ std::string scene_defaults_json() {
   j["image"] = {{"width", s.image.width},
                 {"height", s.image.height},
                 {"background", triple(s.image.background)},
-                {"samples", s.image.samples}};
+                {"samples", s.image.samples},
+                {"encoding", name_of(s.image.encoding)}};
   // No ortho_height: an orthographic camera's default follows from its eye, target and
   // fov_y_deg (read_camera), and a perspective one warns that it ignores one.
   j["camera"] = {{"eye", triple(s.camera.eye)},

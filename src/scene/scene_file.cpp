@@ -51,6 +51,7 @@ void read_image(ObjectReader& r, ImageSettings& image, const SceneLimits& limits
     r.fail_here(*problem);
   image.background = r.color("background").value_or(image.background);
   image.samples = r.integer("samples", {1, double(limits.max_samples)}).value_or(image.samples);
+  image.encoding = read_enum(r, "encoding", parse_color_encoding, "linear, srgb", image.encoding);
   r.finish();
 }
 
@@ -151,6 +152,7 @@ std::optional<TextureMapRef> read_map(ObjectReader& r, std::string_view key,
                                  map.sampler.filter);
   map.scale = mr.vec2("scale").value_or(map.scale);
   map.offset = mr.vec2("offset").value_or(map.offset);
+  map.encoding = read_enum(mr, "encoding", parse_color_encoding, "linear, srgb", map.encoding);
   if (normal) map.strength = float(mr.number("strength", {0, 100}).value_or(map.strength));
   mr.finish();
   return map;

@@ -15,8 +15,9 @@ float radians(float degrees) { return degrees * std::numbers::pi_v<float> / 180;
 TextureMap read_map(const std::optional<TextureMapRef>& ref, TextureCache& textures,
                     std::vector<std::string>& warnings) {
   if (!ref) return {};
-  auto texture = ref->embedded ? textures.load_embedded(ref->image.string(), *ref->embedded)
-                               : textures.load(ref->image);
+  auto texture = ref->embedded
+                     ? textures.load_embedded(ref->image.string(), *ref->embedded, ref->encoding)
+                     : textures.load(ref->image, ref->encoding);
   if (!texture) {
     // Once: every object of a scene material names its map again.
     const std::string warning =

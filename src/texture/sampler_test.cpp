@@ -37,6 +37,10 @@ SamplerSettings sampler(TextureFilter filter, TextureWrap wrap = TextureWrap::re
   return {.wrap_s = wrap, .wrap_t = wrap, .filter = filter};
 }
 
+const char* name_of_encoding(const Texture& texture) {
+  return texture.encoding == ColorEncoding::srgb ? "sRGB " : "";
+}
+
 float red(const Texture& texture, const SamplerSettings& settings, float s, float t,
           float lod = 0) {
   return sample_texture(texture, settings, s, t, lod).color.r;
@@ -75,6 +79,47 @@ TEST(MipChain, OddSidesWeighEveryTexelByTheAreaItCovers) {
   ASSERT_EQ(five.levels[1].width, 2);
   EXPECT_EQ(five.levels[1].rgba[0], 20);   // (0 + 0 + 0.5 * 100) / 2.5
   EXPECT_EQ(five.levels[1].rgba[4], 220);  // (0.5 * 100 + 250 + 250) / 2.5
+}
+
+TEST(SrgbTexture, DecodesEachTexelBeforeFiltering) {
+  // 188 encodes about half the light; the mean of black and white is half the light, which
+  // filtering the encoded values (127.5) would make a fifth.
+  const Texture texture = with_encoding(grey_texture(2, 1, {0, 255}), ColorEncoding::srgb);
+  const Texture level = with_encoding(grey_texture(1, 1, {188}), ColorEncoding::srgb);
+  for (TextureWrap wrap :
+       {TextureWrap::repeat, TextureWrap::clamp_to_edge, TextureWrap::mirrored_repeat}) {
+    EXPECT_NEAR(
+        red(texture, sampler(TextureFilter::bilinear, TextureWrap::clamp_to_edge), 0.5f, 0.5f),
+        0.5f, 1e-6f);
+    for (TextureFilter filter :
+         {TextureFilter::nearest, TextureFilter::bilinear, TextureFilter::trilinear})
+      EXPECT_EQ(red(level, sampler(filter, wrap), 0.3f, 0.6f), srgb8_decoded()[188]);
+  }
+  EXPECT_NEAR(srgb8_decoded()[188], 0.5029f, 1e-4f);
+}
+
+TEST(SrgbTexture, KeepsAlphaLinear) {
+  const Texture texture =
+      with_encoding(texture_of(1, 1, {188, 188, 188, 188}), ColorEncoding::srgb);
+  const Texel texel = sample_texture(texture, sampler(TextureFilter::bilinear), 0.5f, 0.5f, 0);
+  EXPECT_EQ(texel.color.g, srgb8_decoded()[188]);
+  EXPECT_EQ(texel.alpha, 188 * kStep);
+}
+
+TEST(SrgbTexture, AveragesLightInItsMipChain) {
+  // A black and white checker: its 1x1 level holds half the light, 188 encoded (a linear
+  // texture's box filter gives 128, a fifth of the light when decoded).
+  const Texture linear = grey_texture(2, 2, {0, 255, 255, 0});
+  const Texture srgb = with_encoding(linear, ColorEncoding::srgb);
+  EXPECT_EQ(srgb.encoding, ColorEncoding::srgb);
+  ASSERT_EQ(srgb.levels.size(), 2u);
+  EXPECT_EQ(linear.levels[1].rgba[0], 128);
+  EXPECT_EQ(srgb.levels[1].rgba[0], 188);
+  EXPECT_EQ(srgb.levels[1].rgba[3], 255);
+  EXPECT_EQ(srgb.levels[0].rgba, linear.levels[0].rgba);  // level 0 as stored
+  const Texture again = with_encoding(srgb, ColorEncoding::srgb);
+  EXPECT_EQ(again.levels[1].rgba, srgb.levels[1].rgba);
+  EXPECT_EQ(with_encoding(srgb, ColorEncoding::linear).levels[1].rgba[0], 128);
 }
 
 TEST(TextureSize, IsCheckedAgainstTheDocumentedLimits) {
@@ -310,8 +355,12 @@ TEST(SamplerLanes, GiveTheScalarSamplersBitsForEveryFilterAndWrap) {
   // Power-of-two and odd sizes, a texture of one texel; coordinates from far outside [0, 1],
   // near texel borders and special values; levels of detail across the chain and beyond it,
   // different in each lane (each lane its own mip levels).
-  const Texture textures[] = {noise_texture(64, 64, 1), noise_texture(37, 29, 2),
-                              noise_texture(1, 1, 3), noise_texture(256, 4, 4)};
+  const Texture textures[] = {noise_texture(64, 64, 1),
+                              noise_texture(37, 29, 2),
+                              noise_texture(1, 1, 3),
+                              noise_texture(256, 4, 4),
+                              with_encoding(noise_texture(64, 64, 5), ColorEncoding::srgb),
+                              with_encoding(noise_texture(37, 29, 6), ColorEncoding::srgb)};
   const float specials[] = {0.0f,
                             -0.0f,
                             1.0f,
@@ -352,7 +401,8 @@ TEST(SamplerLanes, GiveTheScalarSamplersBitsForEveryFilterAndWrap) {
       for (TextureWrap wrap_s : wraps)
         for (TextureWrap wrap_t : wraps) {
           const SamplerSettings settings{.wrap_s = wrap_s, .wrap_t = wrap_t, .filter = filter};
-          const std::string what = std::to_string(texture.levels[0].width) + "x" +
+          const std::string what = std::string(name_of_encoding(texture)) +
+                                   std::to_string(texture.levels[0].width) + "x" +
                                    std::to_string(texture.levels[0].height) + " filter " +
                                    std::to_string(int(filter)) + " wraps " +
                                    std::to_string(int(wrap_s)) + "," + std::to_string(int(wrap_t));

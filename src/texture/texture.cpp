@@ -2,6 +2,7 @@
 #include "phong/texture/texture.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace phong {
@@ -33,12 +34,27 @@ std::vector<Taps> box_taps(int from, int to) {
   return taps;
 }
 
-TextureLevel halve(const TextureLevel& from) {
+// What the box filter averages: the stored values of a linear texture; for an sRGB one the
+// light its colour channels stand for, encoded again after (alpha is linear in both).
+struct ChannelLight {
+  const std::array<float, 256>* decoded = nullptr;  // srgb8_decoded() for an sRGB texture
+
+  double of(std::uint8_t value, int c) const {
+    return decoded && c < 3 ? double((*decoded)[value]) : double(value);
+  }
+  std::uint8_t level(double sum, int c) const {
+    if (decoded && c < 3) return srgb8_of_linear(float(sum));
+    // The weights sum to 1 up to rounding: the result stays in [0, 255].
+    return std::uint8_t(std::clamp(std::lround(sum), 0L, 255L));
+  }
+};
+
+TextureLevel halve(const TextureLevel& from, const ChannelLight& light) {
   TextureLevel to;
   to.width = std::max(1, from.width / 2);
   to.height = std::max(1, from.height / 2);
   to.rgba.resize(std::size_t(to.width) * std::size_t(to.height) * 4);
-  if (from.width % 2 == 0 && from.height % 2 == 0) {
+  if (!light.decoded && from.width % 2 == 0 && from.height % 2 == 0) {
     // The mean of four, rounded half up: exact in integers.
     for (int j = 0; j < to.height; ++j)
       for (int i = 0; i < to.width; ++i) {
@@ -61,16 +77,20 @@ TextureLevel halve(const TextureLevel& from) {
         for (int a = 0; a < x.count; ++a) {
           const std::uint8_t* p = texture_detail::texel_at(from, x.first + a, y.first + b);
           const double w = x.weight[a] * y.weight[b];
-          for (int c = 0; c < 4; ++c) sum[c] += w * p[c];
+          for (int c = 0; c < 4; ++c) sum[c] += w * light.of(p[c], c);
         }
       std::uint8_t* out = to.rgba.data() + (std::size_t(j) * to.width + i) * 4;
-      for (int c = 0; c < 4; ++c) {
-        // The weights sum to 1 up to rounding: the result stays in [0, 255].
-        const long v = std::lround(sum[c]);
-        out[c] = std::uint8_t(std::clamp(v, 0L, 255L));
-      }
+      for (int c = 0; c < 4; ++c) out[c] = light.level(sum[c], c);
     }
   return to;
+}
+
+// Levels 1 on from level 0, as the texture's encoding says.
+void build_mip_chain(Texture& texture) {
+  const ChannelLight light{texture.encoding == ColorEncoding::srgb ? &srgb8_decoded() : nullptr};
+  texture.levels.resize(1);
+  while (texture.levels.back().width > 1 || texture.levels.back().height > 1)
+    texture.levels.push_back(halve(texture.levels.back(), light));
 }
 
 }  // namespace
@@ -110,8 +130,7 @@ Texture make_texture(int width, int height, std::vector<std::uint8_t>&& rgba_top
                      base.rgba.begin() + std::ptrdiff_t(std::size_t(j + 1) * row),
                      base.rgba.begin() + std::ptrdiff_t(std::size_t(k) * row));
   texture.levels.push_back(std::move(base));
-  while (texture.levels.back().width > 1 || texture.levels.back().height > 1)
-    texture.levels.push_back(halve(texture.levels.back()));
+  build_mip_chain(texture);
   return texture;
 }
 
@@ -120,6 +139,17 @@ Texture make_texture(int width, int height, std::span<const std::uint8_t> rgba_t
   return make_texture(width, height,
                       std::vector<std::uint8_t>(rgba_top_first.begin(), rgba_top_first.end()),
                       source_channels);
+}
+
+Texture with_encoding(const Texture& texture, ColorEncoding encoding) {
+  if (texture.encoding == encoding) return texture;
+  Texture out;
+  out.source_channels = texture.source_channels;
+  out.encoding = encoding;
+  out.levels.reserve(texture.levels.size());
+  out.levels.push_back(texture.levels.front());
+  build_mip_chain(out);
+  return out;
 }
 
 }  // namespace phong

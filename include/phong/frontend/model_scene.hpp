@@ -35,6 +35,8 @@ Vec3 rotation_to_y_up(UpAxis up);
 
 // .obj, .ply, .stl, .gltf or .glb, in any letter case: what load_mesh reads.
 bool is_model_path(const std::filesystem::path& path);
+// .gltf or .glb, in any letter case.
+bool is_gltf_path(const std::filesystem::path& path);
 inline constexpr const char* kModelExtensions = ".obj, .ply, .stl, .gltf, .glb";
 
 // Where the made scene's camera comes from when the model file places cameras (glTF): the

@@ -25,8 +25,9 @@ struct RenderOverrides {
   std::optional<std::int64_t> width, height;
   std::optional<std::string> shading;  // a name parse_shading knows
   std::optional<std::int64_t> samples;
+  std::optional<std::string> encoding = std::nullopt;  // parse_color_encoding's: linear, srgb
 
-  bool any() const { return width || height || shading || samples; }
+  bool any() const { return width || height || shading || samples || encoding; }
 };
 
 // "1920x1080" as (width, height): digits, one 'x', digits, each a number an int64 holds;

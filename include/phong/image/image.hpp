@@ -3,6 +3,7 @@
 // Every write is atomic (docs/reliability.md): the old file or the complete new one, never part.
 #pragma once
 
+#include "phong/math/srgb.hpp"
 #include "phong/math/vec.hpp"
 #include "phong/result.hpp"
 
@@ -98,13 +99,19 @@ struct Image8 {
     return bytes.data() + std::size_t(y) * std::size_t(width) * 3;
   }
 };
-Image8 to_unorm8(const Image& image);
+// encoding srgb: each byte srgb8_of_linear of its channel (phong/math/srgb.hpp) instead.
+Image8 to_unorm8(const Image& image, ColorEncoding encoding = ColorEncoding::linear);
 
 inline constexpr int kMinJpegQuality = 1, kMaxJpegQuality = 100;
 struct WriteOptions {
   PngDepth depth = PngDepth::eight;
   int threads = 0;   // encoding workers, 0 for one per core; the bytes written do not depend on it
   int quality = 90;  // JPEG's, kMinJpegQuality to kMaxJpegQuality (libjpeg's scale)
+  // How a PNG's or JPEG's colour values are encoded: a float Image (linear light) is encoded so
+  // as it is written; an Image8 already holds values so encoded (ColorFormat::srgb8). An sRGB
+  // PNG carries the sRGB chunk; a linear one no colour chunk (docs/cli.md says why). EXR files
+  // are linear whatever this says.
+  ColorEncoding encoding = ColorEncoding::linear;
 };
 
 // Errors are one line naming the path and the reason, e.g. "out.png: cannot write: No space
@@ -139,7 +146,8 @@ struct PngReadLimits {
 };
 
 // Reads a PNG (grey, RGB, with or without alpha; alpha dropped) into floats, exactly: value / 255
-// for 8-bit files, value / 65535 for 16-bit ones. Errors are values naming the file.
+// for 8-bit files, value / 65535 for 16-bit ones, whatever colour space its chunks name (an
+// sRGB file gives its encoded values). Errors are values naming the file.
 Result<Image> read_png(const std::filesystem::path& path, const PngReadLimits& limits = {});
 // The same from bytes in memory (a fuzz target's entry point); name is what messages call it.
 Result<Image> read_png_bytes(std::span<const std::uint8_t> bytes, const std::string& name,

@@ -6,6 +6,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace phong {
 
@@ -15,5 +16,11 @@ namespace phong {
 // size. The problem, worded for "NAME: cannot read as PNG: ...", or nothing; a file that is not
 // a PNG, or ends between chunks, is left to libpng.
 std::optional<std::string> find_png_chunk_past_the_end(std::span<const std::uint8_t> bytes);
+
+// The file without its colour-space chunks (gAMA, cHRM, sRGB, iCCP), or nothing when it has none:
+// libpng's simplified reader converts a file's values by them (an sRGB 16-bit file is read as
+// linear light through a 2.2 power), where phong's reader gives the stored values. For a file
+// find_png_chunk_past_the_end found whole.
+std::optional<std::vector<std::uint8_t>> without_color_chunks(std::span<const std::uint8_t> bytes);
 
 }  // namespace phong

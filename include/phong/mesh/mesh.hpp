@@ -28,6 +28,9 @@ struct TextureMapRef {
   Vec2 scale{1, 1}, offset{0, 0};
   Vec2 cross{0, 0};    // a rotation's cross terms, as TextureMap's
   float strength = 1;  // a normal map's: its tilt (x and y) scaled, MTL's -bm
+  // How the picture's RGB values are read: srgb for glTF's base colour and emissive textures,
+  // linear (as stored) for MTL maps, data textures and scene maps unless they say otherwise.
+  ColorEncoding encoding = ColorEncoding::linear;
   std::string where;
 };
 

@@ -63,8 +63,10 @@ inline constexpr int kMaxImageSide = 65536;
 
 // How the colour image is kept: linear float (RenderOutput::color), or 8 bits a channel as an
 // 8-bit PNG stores them (RenderOutput::color8: to_unorm8 of the float value, the same bits):
-// a quarter of the float image's memory traffic, and what an OpenGL RGBA8 framebuffer holds.
-enum class ColorFormat { linear_float, unorm8 };
+// a quarter of the float image's memory traffic, and what an OpenGL RGBA8 framebuffer holds),
+// or 8 bits sRGB-encoded (RenderOutput::color8: srgb8_of_linear of the float value, as an sRGB
+// PNG stores it and as OpenGL's GL_FRAMEBUFFER_SRGB writes an sRGB framebuffer).
+enum class ColorFormat { linear_float, unorm8, srgb8 };
 
 struct RenderSettings {
   int width = 640, height = 480;  // each 1 to kMaxImageSide (the front ends check it)
@@ -109,7 +111,7 @@ struct RenderStats {
 
 struct RenderOutput {
   Image color;    // with ColorFormat::linear_float, else empty
-  Image8 color8;  // with ColorFormat::unorm8, else empty
+  Image8 color8;  // with ColorFormat::unorm8 or srgb8, else empty
   // Present when selected: each light's terms summed, as the colour would be without the others;
   // normal is the world-space shading normal (not remapped); depth is eye-space distance along
   // the view axis (0 where nothing was drawn). Normal, depth, uv, albedo and window depth are

@@ -26,6 +26,9 @@ struct ImageSettings {
   int width = 1280, height = 720;
   Color background{0.05f, 0.05f, 0.08f};
   int samples = 1;  // supersamples per pixel
+  // How 8- and 16-bit files hold the colour (docs/cli.md, --encoding): linear for scene files, as
+  // OpenGL's framebuffer; srgb in the scene made for a glTF model, as glTF viewers show it.
+  ColorEncoding encoding = ColorEncoding::linear;
 };
 
 // glTF's cameras map onto it: perspective yfov (radians) is fov_y_deg, orthographic 2 ymag is
@@ -165,6 +168,7 @@ std::optional<FlatSource> parse_flat_source(std::string_view);
 std::optional<TextureRule> parse_texture_rule(std::string_view);
 std::optional<TextureWrap> parse_texture_wrap(std::string_view);
 std::optional<TextureFilter> parse_texture_filter(std::string_view);
+std::optional<ColorEncoding> parse_color_encoding(std::string_view);  // "linear", "srgb"
 const char* name_of(Profile);
 const char* name_of(ShadingMode);
 const char* name_of(SpecularModel);
@@ -177,6 +181,7 @@ const char* name_of(CullFaces);
 const char* name_of(TextureRule);
 const char* name_of(TextureWrap);
 const char* name_of(TextureFilter);
+const char* name_of(ColorEncoding);
 // Every shading's name, in order: "flat, gouraud, phong" (for messages and help texts).
 std::string shading_names();
 

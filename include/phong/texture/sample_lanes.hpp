@@ -256,6 +256,38 @@ template <class F>
            float(v.c[3]) * kInv255}};
 }
 
+// table[index] in each lane: a gather where there is one (GCC makes none of the loop).
+template <class F, class I>
+[[gnu::always_inline]] inline F table_lookup(const float* table, const I& index) {
+  if constexpr (std::is_arithmetic_v<I>) {
+    return table[index];
+  } else {
+#if defined(__AVX512F__)
+    if constexpr (sizeof(I) == 64)
+      return F(_mm512_mask_i32gather_ps(_mm512_setzero_ps(), 0xffff, __m512i(index), table, 4));
+#endif
+#if defined(__AVX2__)
+    if constexpr (sizeof(I) == 32) return F(_mm256_i32gather_ps(table, __m256i(index), 4));
+    if constexpr (sizeof(I) == 16) return F(_mm_i32gather_ps(table, __m128i(index), 4));
+#endif
+    F out;
+    for (int k = 0; k < int(sizeof(I) / 4); ++k) out[k] = table[index[k]];
+    return out;
+  }
+}
+
+// Channel c of a texel word as the light it stands for: value / 255 for a linear texture; for
+// an sRGB one its colour channels through the transfer function (srgb8_decoded, the table
+// passed in), before any filtering, as GL_SRGB8_ALPHA8 textures are (GL 2.1 section 3.8.15);
+// alpha is always linear.
+template <ColorEncoding kEncoding, class F, class U>
+[[gnu::always_inline]] inline F texel_channel(const U& word, int c, const float* srgb) {
+  if constexpr (kEncoding == ColorEncoding::srgb) {
+    if (c < 3) return table_lookup<F>(srgb, convert<IntOf<F>>((word >> (8 * c)) & 255u));
+  }
+  return channel_of<F>(word, c);
+}
+
 template <class F>
 [[gnu::always_inline]] inline F lerpf(const F& a, const F& b, const F& w) {
   return a + w * (b - a);
@@ -406,17 +438,31 @@ template <class F, class Level>
   }
 }
 
-template <class F, class Level>
+// GL_NEAREST in float: the texel's channels as texel_channel gives them.
+template <ColorEncoding kEncoding, class F, class Level>
+[[gnu::always_inline]] inline RgbaF<F> nearestf(const Level& level, const SamplerSettings& sampler,
+                                                const F& s, const F& t, const float* srgb) {
+  const auto word = level.fetch(nearest_index(s, level.width, sampler.wrap_s),
+                                nearest_index(t, level.height, sampler.wrap_t));
+  RgbaF<F> out;
+  for (int c = 0; c < 4; ++c) out.c[c] = texel_channel<kEncoding, F>(word, c, srgb);
+  return out;
+}
+
+template <ColorEncoding kEncoding, class F, class Level>
 [[gnu::always_inline]] inline RgbaF<F> bilinearf(const Level& level, const SamplerSettings& sampler,
-                                                 const F& s, const F& t) {
+                                                 const F& s, const F& t, const float* srgb) {
   const auto x = float_taps(s, level.width, sampler.wrap_s);
   const auto y = float_taps(t, level.height, sampler.wrap_t);
   const auto p00 = level.fetch(x.i0, y.i0), p01 = level.fetch(x.i1, y.i0);
   const auto p10 = level.fetch(x.i0, y.i1), p11 = level.fetch(x.i1, y.i1);
   RgbaF<F> out;
   for (int c = 0; c < 4; ++c)
-    out.c[c] = lerpf(lerpf(channel_of<F>(p00, c), channel_of<F>(p01, c), x.weight),
-                     lerpf(channel_of<F>(p10, c), channel_of<F>(p11, c), x.weight), y.weight);
+    out.c[c] = lerpf(lerpf(texel_channel<kEncoding, F>(p00, c, srgb),
+                           texel_channel<kEncoding, F>(p01, c, srgb), x.weight),
+                     lerpf(texel_channel<kEncoding, F>(p10, c, srgb),
+                           texel_channel<kEncoding, F>(p11, c, srgb), x.weight),
+                     y.weight);
   return out;
 }
 
@@ -443,21 +489,51 @@ template <class F>
   return 0.5f * fast_log2(rho_x > rho_y ? rho_x : rho_y);
 }
 
-// sample_texture (texture.hpp) in lanes: each lane's RGBA at its (s, t, lod).
+// Trilinear filtering in float (llvmpipe's SoA path): level floor(lod) and the next, blended by
+// the fraction; texels decoded as kEncoding says before any filtering.
+template <ColorEncoding kEncoding, class F>
+[[gnu::always_inline]] inline RgbaF<F> trilinearf(const Texture& texture,
+                                                  const SamplerSettings& sampler, const F& s,
+                                                  const F& t, const IntOf<F>& level,
+                                                  const IntOf<F>& next, const F& fraction,
+                                                  const float* srgb) {
+  RgbaF<F> v;
+  with_levels<F>(
+      texture, level, [&](const auto& near) __attribute__((always_inline)) {
+        v = bilinearf<kEncoding>(near, sampler, s, t, srgb);
+      });
+  const auto blends = fraction > 0.0f;
+  if (any_lane(blends))
+    with_levels<F>(
+        texture, next, [&](const auto& far) __attribute__((always_inline)) {
+          const RgbaF<F> f = bilinearf<kEncoding>(far, sampler, s, t, srgb);
+          for (int c = 0; c < 4; ++c) v.c[c] = blends ? lerpf(v.c[c], f.c[c], fraction) : v.c[c];
+        });
+  return v;
+}
+
+// sample_texture (texture.hpp) in lanes: each lane's RGBA at its (s, t, lod). An sRGB texture
+// takes the float path whatever its wraps: its texels are decoded to linear light first, which
+// the 8-bit fixed point cannot hold.
 template <class F>
 [[gnu::always_inline]] inline RgbaF<F> sample(const Texture& texture,
                                               const SamplerSettings& sampler, const F& s,
                                               const F& t, const F& lod) {
   using I = IntOf<F>;
   using U = UintOf<F>;
-  const bool fixed_point = sampler.wrap_s != TextureWrap::mirrored_repeat &&
+  const bool srgb = texture.encoding == ColorEncoding::srgb;
+  const float* table = srgb ? srgb8_decoded().data() : nullptr;
+  const bool fixed_point = !srgb && sampler.wrap_s != TextureWrap::mirrored_repeat &&
                            sampler.wrap_t != TextureWrap::mirrored_repeat;
   const OneLevel<F> base(texture.levels[0]);
   switch (sampler.filter) {
-    case TextureFilter::nearest: return to_float<F>(nearest8(base, sampler, s, t));
+    case TextureFilter::nearest:
+      return srgb ? nearestf<ColorEncoding::srgb>(base, sampler, s, t, table)
+                  : to_float<F>(nearest8(base, sampler, s, t));
     case TextureFilter::bilinear:
-      return fixed_point ? to_float<F>(bilinear8(base, sampler, s, t))
-                         : bilinearf(base, sampler, s, t);
+      if (fixed_point) return to_float<F>(bilinear8(base, sampler, s, t));
+      return srgb ? bilinearf<ColorEncoding::srgb>(base, sampler, s, t, table)
+                  : bilinearf<ColorEncoding::linear>(base, sampler, s, t, table);
     case TextureFilter::trilinear: break;
   }
   // lp_build_lod_selector (lp_build_ifloor_fract) and lp_build_linear_mip_levels: level
@@ -487,19 +563,10 @@ template <class F>
           });
     return to_float<F>(v);
   }
-  RgbaF<F> v;
-  with_levels<F>(
-      texture, level, [&](const auto& near) __attribute__((always_inline)) {
-        v = bilinearf(near, sampler, s, t);
-      });
-  const auto blends = fraction > 0.0f;
-  if (any_lane(blends))
-    with_levels<F>(
-        texture, next, [&](const auto& far) __attribute__((always_inline)) {
-          const RgbaF<F> f = bilinearf(far, sampler, s, t);
-          for (int c = 0; c < 4; ++c) v.c[c] = blends ? lerpf(v.c[c], f.c[c], fraction) : v.c[c];
-        });
-  return v;
+  return srgb
+             ? trilinearf<ColorEncoding::srgb>(texture, sampler, s, t, level, next, fraction, table)
+             : trilinearf<ColorEncoding::linear>(texture, sampler, s, t, level, next, fraction,
+                                                 table);
 }
 
 }  // namespace phong::simd::PHONG_SIMD_TARGET::sampling

@@ -1,9 +1,11 @@
 // Textures: RGBA8 mip chains and the sampler that filters them as OpenGL does (GL 2.1 section
 // 3.8.8), with the arithmetic of Mesa's llvmpipe (docs/textures.md). Texture coordinates (s, t):
-// 0..1 spans the image once, t = 0 is its bottom row. Texels are used as stored (value / 255).
+// 0..1 spans the image once, t = 0 is its bottom row. A linear texture's texels are used as
+// stored (value / 255); an sRGB one's colour channels are decoded to linear light first.
 // The level of detail lambda is log2 of texels per pixel: <= 0 magnifies, 1 halves.
 #pragma once
 
+#include "phong/math/srgb.hpp"
 #include "phong/math/vec.hpp"
 #include "phong/result.hpp"
 
@@ -43,6 +45,9 @@ struct TextureLevel {
 struct Texture {
   std::vector<TextureLevel> levels;  // [0] full size, then halved (floor, at least 1) down to 1x1
   int source_channels = 4;           // 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA (what the file had)
+  // srgb: the RGB values are sRGB-encoded (glTF's colour textures); the sampler decodes them to
+  // linear light before filtering, and the mip chain averages light, not encoded values.
+  ColorEncoding encoding = ColorEncoding::linear;
   bool has_alpha() const { return source_channels == 2 || source_channels == 4; }
 };
 
@@ -72,6 +77,11 @@ Texture make_texture(int width, int height, std::span<const std::uint8_t> rgba_t
 // The same, flipping the rows in place: no copy of level 0 (the decoders hand theirs over).
 Texture make_texture(int width, int height, std::vector<std::uint8_t>&& rgba_top_first,
                      int source_channels = 4);
+
+// The same picture with its RGB values read as `encoding` says: level 0 as it is, the mip chain
+// built again (for srgb, averaging in linear light). A texture already so encoded is returned as
+// it is.
+Texture with_encoding(const Texture& texture, ColorEncoding encoding);
 
 // Lambda from the derivatives of (s, t) across a 2x2 pixel quad (quads at even columns and rows
 // of a top-down image, as phong's), in texture-coordinate units per pixel: d/dx from the quad's
@@ -111,13 +121,23 @@ class TextureCache {
   TextureCache() = default;
   explicit TextureCache(Source source) : source_(std::move(source)) {}
 
-  Result<std::shared_ptr<const Texture>> load(const std::filesystem::path& path);
+  // encoding: how the picture's RGB values are read (with_encoding); a file read both ways is
+  // decoded once.
+  Result<std::shared_ptr<const Texture>> load(const std::filesystem::path& path,
+                                              ColorEncoding encoding = ColorEncoding::linear);
   // An image a model file holds (a .glb's buffer view, a data: URI), decoded once under name.
-  Result<std::shared_ptr<const Texture>> load_embedded(const std::string& name,
-                                                       std::span<const std::uint8_t> bytes);
-  std::size_t size() const;  // files loaded or refused so far
+  Result<std::shared_ptr<const Texture>> load_embedded(
+      const std::string& name, std::span<const std::uint8_t> bytes,
+      ColorEncoding encoding = ColorEncoding::linear);
+  std::size_t size() const;  // entries made so far: a file's linear and sRGB readings count apart
 
  private:
+  using Entry = Result<std::shared_ptr<const Texture>>;
+  // The entry under key, made by make() the first time (the mutex held).
+  Entry linear_entry(const std::string& key, const std::function<Entry()>& make);
+  Entry encoded_entry(const std::string& key, ColorEncoding encoding,
+                      const std::function<Entry()>& make);
+
   Source source_;
   mutable std::mutex mutex_;
   std::map<std::string, Result<std::shared_ptr<const Texture>>> entries_;
