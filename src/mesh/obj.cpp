@@ -3,6 +3,7 @@
 // model_paths.hpp's rule, and a failure is an error with file:line:column, never a partial mesh.
 #include "model_paths.hpp"
 #include "mtl_map.hpp"
+#include "obj_numbers.hpp"
 #include "phong/math/normalize_wide.hpp"
 #include "phong/mesh/load.hpp"
 #include "text_scan.hpp"
@@ -38,7 +39,7 @@ class Place {
 float read_number(LineScanner& s, const Place& place, const char* what) {
   Token t = s.next();
   if (t.empty()) place.fail(t, std::string("missing ") + what);
-  auto v = mesh_detail::parse_float(t.text);
+  auto v = mesh_detail::parse_obj_float(t.text);
   if (!v) place.fail(t, "\"" + std::string(t.text) + "\" is not a finite number");
   return *v;
 }
@@ -46,7 +47,7 @@ float read_number(LineScanner& s, const Place& place, const char* what) {
 // Colours are light reflected or emitted: a negative component is refused, never clamped.
 float read_colour_component(const Token& t, const Place& place, const char* what) {
   if (t.empty()) place.fail(t, std::string("missing ") + what);
-  auto v = mesh_detail::parse_float(t.text);
+  auto v = mesh_detail::parse_obj_float(t.text);
   if (!v) place.fail(t, "\"" + std::string(t.text) + "\" is not a finite number");
   if (*v < 0) place.fail(t, "negative colour component " + std::string(t.text));
   return *v;
@@ -191,7 +192,7 @@ Corner read_corner(const Token& t, const Place& place, std::size_t v_count, std:
   }
   auto resolve = [&](std::string_view s, std::size_t count, const char* what,
                      const char* plural) -> std::int64_t {
-    auto i = mesh_detail::parse_integer(s);
+    auto i = mesh_detail::parse_obj_integer(s);
     if (!i) place.fail(t, "\"" + std::string(s) + "\" is not a " + what + " index");
     std::int64_t index = *i > 0 ? *i - 1 : std::int64_t(count) + *i;
     if (*i == 0 || index < 0 || index >= std::int64_t(count))
@@ -205,6 +206,107 @@ Corner read_corner(const Token& t, const Place& place, std::size_t v_count, std:
   if (n >= 3 && !parts[2].empty()) c.vn = resolve(parts[2], vn_count, "normal", "normals");
   return c;
 }
+
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+const char* skip_blanks(const char* p, const char* end) {
+  while (p != end && is_blank(*p)) ++p;
+  return p;
+}
+
+// The two statements a big OBJ is made of, in their plain spellings, read without tokens:
+// "v x y z" with plain decimals and nothing after, and "f" with plain corners ("7", "7/2",
+// "7//3", "7/2/3") all in range. Any other line, or one of these spelt otherwise, is read token
+// by token, which reads the same mesh from it or fails naming the place.
+std::optional<Vec3> plain_position(std::string_view line) {
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  if (line.size() < 2 || p[0] != 'v' || !is_blank(p[1])) return std::nullopt;
+  ++p;
+  Vec3 position;
+  for (std::size_t axis = 0; axis < 3; ++axis) {
+    if (p == end || !is_blank(*p)) return std::nullopt;
+    p = mesh_detail::scan_plain_float(skip_blanks(p, end), end, position[axis]);
+    if (!p) return std::nullopt;
+  }
+  if (skip_blanks(p, end) != end) return std::nullopt;
+  return position;
+}
+
+// Appends the face's corners and says true, or appends nothing and says false.
+bool read_plain_face(std::string_view line, std::size_t v_count, std::size_t vt_count,
+                     std::size_t vn_count, std::vector<Corner>& corners) {
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  if (line.size() < 2 || p[0] != 'f' || !is_blank(p[1])) return false;
+  const std::size_t first = corners.size();
+  auto refuse = [&] {
+    corners.resize(first);
+    return false;
+  };
+  auto index = [&](std::size_t count, std::int64_t& out) {
+    std::int64_t i = 0;
+    p = mesh_detail::scan_plain_integer(p, end, i);
+    if (!p) return false;
+    out = i > 0 ? i - 1 : std::int64_t(count) + i;
+    return i != 0 && out >= 0 && out < std::int64_t(count);
+  };
+  for (p = skip_blanks(p + 1, end); p != end; p = skip_blanks(p, end)) {
+    Corner c{0, -1, -1};
+    if (!index(v_count, c.v)) return refuse();
+    if (p != end && *p == '/') {
+      ++p;
+      if (p != end && *p != '/' && !index(vt_count, c.vt)) return refuse();
+      if (p != end && *p == '/' && (++p, !index(vn_count, c.vn))) return refuse();
+    }
+    if (p != end && !is_blank(*p)) return refuse();
+    corners.push_back(c);
+  }
+  return true;
+}
+
+// The distinct corners (position, uv and normal indices) faces use, numbered in the order they
+// first appear: the output vertices. Most positions are used with one uv and normal only, so a
+// corner is looked for first in its position's slot, which holds the first corner numbered with
+// that position, and only the others in a map.
+class CornerNumbering {
+ public:
+  explicit CornerNumbering(std::size_t positions = 0) : first_of_position_(positions, kNone) {}
+  void add_position() { first_of_position_.push_back(kNone); }
+
+  // c's number; corners().size() before the call when c is new.
+  std::uint32_t number(const Corner& c) {
+    std::uint32_t& first = first_of_position_[std::size_t(c.v)];
+    if (first == kNone) return first = append(c);
+    const Corner& known = corners_[first];
+    if (known.vt == c.vt && known.vn == c.vn) return first;
+    auto [it, inserted] = others_.try_emplace(c, std::uint32_t(corners_.size()));
+    if (inserted) append(c);
+    return it->second;
+  }
+  const std::vector<Corner>& corners() const { return corners_; }
+
+ private:
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+  struct Hash {
+    std::size_t operator()(const Corner& c) const {
+      return std::size_t(c.v) * 73856093u ^ std::size_t(c.vt + 1) * 19349663u ^
+             std::size_t(c.vn + 1) * 83492791u;
+    }
+  };
+  struct Equal {
+    bool operator()(const Corner& a, const Corner& b) const {
+      return a.v == b.v && a.vt == b.vt && a.vn == b.vn;
+    }
+  };
+  std::uint32_t append(const Corner& c) {
+    corners_.push_back(c);
+    return std::uint32_t(corners_.size() - 1);
+  }
+  std::vector<std::uint32_t> first_of_position_;
+  std::vector<Corner> corners_;
+  std::unordered_map<Corner, std::uint32_t, Hash, Equal> others_;
+};
 
 }  // namespace
 
@@ -242,12 +344,20 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
     return Error{name + ": " + *problem};
 
   LoadedMesh out;
+  TriangleMesh& mesh = out.mesh;
   std::vector<Vec3> positions, normals;
   std::vector<Color> colors;
   std::vector<Vec2> uvs;
   std::size_t colored = 0;
-  std::vector<Corner> face_corners;                          // all faces' corners, flattened
-  std::vector<std::pair<std::size_t, std::uint32_t>> faces;  // (corner count, material)
+  // The faces are numbered and triangulated as they are read, with every corner's normal
+  // index kept; whether the normals are used is known at the end only (below).
+  CornerNumbering numbering;
+  bool every_corner_has_normal = true, any_corner_has_uv = false;
+  std::size_t corners_without_uv = 0, face_count = 0;
+  std::vector<std::uint32_t> polygon;
+  // (first triangle, material) where the faces' material changes; applied at the end, when it
+  // is known whether any usemtl names one.
+  std::vector<std::pair<std::size_t, std::uint32_t>> material_runs;
   std::vector<MeshMaterial> library;
   std::unordered_map<std::string, std::uint32_t> used_materials;  // name -> index in out
   constexpr std::uint32_t kNoMaterial = 0xffffffffu;              // faces before any usemtl
@@ -256,21 +366,61 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
   std::size_t triangle_estimate = 0;
   bool warned_lines = false;
 
+  std::vector<Corner> face;
+  auto add_face = [&](const Place& place, const Token& key) {
+    if (face.size() < 3)
+      place.fail(key,
+                 "a face needs at least 3 vertices, this one has " + std::to_string(face.size()));
+    triangle_estimate += face.size() - 2;
+    if (triangle_estimate > limits.max_triangles)
+      place.fail(key, "more than " + std::to_string(limits.max_triangles) +
+                          " triangles (raise the limit with --max-triangles)");
+    ++face_count;
+    polygon.clear();
+    for (const Corner& c : face) {
+      every_corner_has_normal = every_corner_has_normal && c.vn >= 0;
+      any_corner_has_uv = any_corner_has_uv || c.vt >= 0;
+      corners_without_uv += c.vt < 0;
+      const std::uint32_t vertex = numbering.number(c);
+      if (vertex == mesh.positions.size()) mesh.positions.push_back(positions[std::size_t(c.v)]);
+      polygon.push_back(vertex);
+    }
+    if (material_runs.empty() || material_runs.back().second != current_material)
+      material_runs.push_back({mesh.triangles.size(), current_material});
+    triangulate_polygon(mesh.positions, polygon, mesh.triangles);
+  };
+
   try {
     LineReader lines(text);
     std::string_view line;
     while (lines.next(line)) {
+      if (std::optional<Vec3> p = plain_position(line)) {
+        positions.push_back(*p);
+        numbering.add_position();
+        continue;
+      }
       Place place(name, lines.line_number());
+      face.clear();
+      if (read_plain_face(line, positions.size(), uvs.size(), normals.size(), face)) {
+        add_face(place, Token{line.substr(0, 1), 1});
+        continue;
+      }
       LineScanner s(line);
       Token key = s.next();
       if (key.empty() || key.text.front() == '#') continue;
-      if (key.text == "v") {
+      if (key.text == "f") {
+        face.clear();
+        for (Token t = s.next(); !t.empty(); t = s.next())
+          face.push_back(read_corner(t, place, positions.size(), uvs.size(), normals.size()));
+        add_face(place, key);
+      } else if (key.text == "v") {
         Vec3 p{read_number(s, place, "x"), read_number(s, place, "y"), read_number(s, place, "z")};
         positions.push_back(p);
+        numbering.add_position();
         if (!s.at_end()) {
           // "v x y z r g b" carries a colour; "v x y z w" a weight, which phong ignores.
           Token t4 = s.next();
-          auto fourth = mesh_detail::parse_float(t4.text);
+          auto fourth = mesh_detail::parse_obj_float(t4.text);
           if (!fourth) place.fail(t4, "\"" + std::string(t4.text) + "\" is not a finite number");
           if (!s.at_end()) {
             float red = read_colour_component(t4, place, "red");
@@ -289,19 +439,6 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
         Vec2 uv{read_number(s, place, "u"), 0};
         if (!s.at_end()) uv.y = read_number(s, place, "v");
         uvs.push_back(uv);
-      } else if (key.text == "f") {
-        std::size_t count = 0;
-        for (Token t = s.next(); !t.empty(); t = s.next(), ++count)
-          face_corners.push_back(
-              read_corner(t, place, positions.size(), uvs.size(), normals.size()));
-        if (count < 3)
-          place.fail(key,
-                     "a face needs at least 3 vertices, this one has " + std::to_string(count));
-        faces.push_back({count, current_material});
-        triangle_estimate += count - 2;
-        if (triangle_estimate > limits.max_triangles)
-          place.fail(key, "more than " + std::to_string(limits.max_triangles) +
-                              " triangles (raise the limit with --max-triangles)");
       } else if (key.text == "mtllib") {
         Token library_name = s.rest();
         if (library_name.empty()) {
@@ -356,26 +493,21 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
   } catch (const ParseError& e) {
     return Error{e.what()};
   }
-  if (faces.empty())
+  if (face_count == 0)
     return Error{name + ": no faces (phong draws triangles; points and lines are not drawn)"};
 
   // Normals are used only if every corner has one and none is zero; otherwise generated. Any
   // other length is normalised in double (normalize_wide_or_zero), so 3e38 and 1e-30 are unit too.
   for (Vec3& n : normals) n = normalize_wide_or_zero(n);
-  bool use_normals = !normals.empty();
-  for (const Corner& c : face_corners)
-    if (c.vn < 0 || normals[c.vn] == Vec3{}) use_normals = false;
+  bool use_normals = !normals.empty() && every_corner_has_normal;
+  for (const Corner& c : numbering.corners())
+    if (use_normals && normals[c.vn] == Vec3{}) use_normals = false;
   if (!normals.empty() && !use_normals)
     out.warnings.push_back(
         name + ": some faces have no normal or a zero normal; all normals are generated");
   // Texture coordinates are used if any corner has one; a corner without gets (0, 0), as
   // OpenGL's default texture coordinate.
-  bool use_uvs = false;
-  std::size_t corners_without_uv = 0;
-  for (const Corner& c : face_corners) {
-    use_uvs = use_uvs || c.vt >= 0;
-    corners_without_uv += c.vt < 0;
-  }
+  const bool use_uvs = any_corner_has_uv;
   if (use_uvs && corners_without_uv > 0)
     out.warnings.push_back(name + ": " + std::to_string(corners_without_uv) +
                            " face corners have no texture coordinate; they get (0, 0)");
@@ -384,62 +516,55 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
     colors.resize(positions.size(), Color{1, 1, 1});
   }
 
-  // One output vertex per distinct (position, uv, normal) the faces use.
-  TriangleMesh& mesh = out.mesh;
-  struct CornerHash {
-    std::size_t operator()(const Corner& c) const {
-      return std::size_t(c.v) * 73856093u ^ std::size_t(c.vt + 1) * 19349663u ^
-             std::size_t(c.vn + 1) * 83492791u;
-    }
-  };
-  struct CornerEqual {
-    bool operator()(const Corner& a, const Corner& b) const {
-      return a.v == b.v && a.vt == b.vt && a.vn == b.vn;
-    }
-  };
-  std::unordered_map<Corner, std::uint32_t, CornerHash, CornerEqual> vertex_of;
-  // Corners that are positions alone (no uvs, no normals used) are told apart by their position,
-  // in an array: the same output, in the same order, without a map node per vertex.
-  constexpr std::uint32_t kNotYet = 0xffffffffu;
-  std::vector<std::uint32_t> vertex_of_position;
-  if (!use_normals && !use_uvs) vertex_of_position.assign(positions.size(), kNotYet);
-  auto output_vertex = [&](Corner c) {
-    if (!use_normals) c.vn = -1;
-    if (!vertex_of_position.empty()) {
-      std::uint32_t& vertex = vertex_of_position[std::size_t(c.v)];
-      if (vertex == kNotYet) {
-        vertex = std::uint32_t(mesh.positions.size());
-        mesh.positions.push_back(positions[c.v]);
-        if (!colors.empty()) mesh.colors.push_back(colors[c.v]);
+  // One output vertex per distinct (position, uv, normal) the faces use, in the order they
+  // first appear. Without normals, corners that differ in their normal only are one vertex:
+  // numbered again without it. A corner's first appearance is its first numbered corner's
+  // (the list is in the order of first appearance), so the order is that of numbering the
+  // corners themselves without their normals.
+  const std::vector<Corner>* vertices = &numbering.corners();
+  CornerNumbering without_normals;
+  const bool any_normal_index =
+      std::any_of(vertices->begin(), vertices->end(), [](const Corner& c) { return c.vn >= 0; });
+  if (!use_normals && any_normal_index) {
+    without_normals = CornerNumbering(positions.size());
+    std::vector<std::uint32_t> renumbered(vertices->size());
+    for (std::size_t i = 0; i < vertices->size(); ++i)
+      renumbered[i] = without_normals.number({(*vertices)[i].v, (*vertices)[i].vt, -1});
+    for (auto& t : mesh.triangles)
+      for (std::uint32_t& v : t) v = renumbered[v];
+    vertices = &without_normals.corners();
+    mesh.positions.clear();
+    for (const Corner& c : *vertices) mesh.positions.push_back(positions[c.v]);
+  }
+  if (use_normals) {
+    mesh.normals.reserve(vertices->size());
+    for (const Corner& c : *vertices) mesh.normals.push_back(normals[c.vn]);
+  }
+  if (!colors.empty()) {
+    mesh.colors.reserve(vertices->size());
+    for (const Corner& c : *vertices) mesh.colors.push_back(colors[c.v]);
+  }
+  if (use_uvs) {
+    mesh.uvs.reserve(vertices->size());
+    for (const Corner& c : *vertices) mesh.uvs.push_back(c.vt >= 0 ? uvs[c.vt] : Vec2{});
+  }
+
+  if (any_material) {
+    std::uint32_t default_material = kNoMaterial;
+    mesh.triangle_materials.reserve(mesh.triangles.size());
+    for (std::size_t run = 0; run < material_runs.size(); ++run) {
+      std::uint32_t material = material_runs[run].second;
+      if (material == kNoMaterial) {
+        if (default_material == kNoMaterial) {
+          default_material = std::uint32_t(mesh.materials.size());
+          mesh.materials.push_back({"(default)", Material{}, std::nullopt});
+        }
+        material = default_material;
       }
-      return vertex;
+      const std::size_t end =
+          run + 1 < material_runs.size() ? material_runs[run + 1].first : mesh.triangles.size();
+      mesh.triangle_materials.resize(end, material);
     }
-    auto [it, inserted] = vertex_of.try_emplace(c, std::uint32_t(mesh.positions.size()));
-    if (inserted) {
-      mesh.positions.push_back(positions[c.v]);
-      if (use_normals) mesh.normals.push_back(normals[c.vn]);
-      if (!colors.empty()) mesh.colors.push_back(colors[c.v]);
-      if (use_uvs) mesh.uvs.push_back(c.vt >= 0 ? uvs[c.vt] : Vec2{});
-    }
-    return it->second;
-  };
-  std::uint32_t default_material = kNoMaterial;
-  std::size_t next_corner = 0;
-  std::vector<std::uint32_t> polygon;
-  for (auto [count, material] : faces) {
-    polygon.clear();
-    for (std::size_t k = 0; k < count; ++k)
-      polygon.push_back(output_vertex(face_corners[next_corner++]));
-    triangulate_polygon(mesh.positions, polygon, mesh.triangles);
-    if (!any_material) continue;
-    if (material == kNoMaterial) {
-      if (default_material == kNoMaterial) {
-        default_material = std::uint32_t(mesh.materials.size());
-        mesh.materials.push_back({"(default)", Material{}, std::nullopt});
-      }
-      material = default_material;
-    }
-    mesh.triangle_materials.resize(mesh.triangles.size(), material);
   }
   return out;
 }
