@@ -3,8 +3,8 @@
 // each triangle's corners separately: they are welded so normals can be smoothed.
 #include "model_paths.hpp"
 #include "phong/mesh/load.hpp"
+#include "stl_weld.hpp"
 #include "text_scan.hpp"
-#include "vertex_welder.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -31,8 +31,8 @@ float little_float(const char* p) {
 
 // Binary triangle records (50 bytes: a normal, three corners, an attribute word), a run at a
 // time, so that a file is read in pieces and never held whole. Welds as it reads
-// (weld_identical_positions' rule, through the same VertexWelder): the corners are never all
-// held unwelded either.
+// (weld_identical_positions' rule, through StlWelder): the corners are never all held unwelded
+// either.
 class BinaryReader {
  public:
   static constexpr std::size_t kRecordBytes = 50;
@@ -53,8 +53,7 @@ class BinaryReader {
       if (at + kAhead + kRecordBytes <= records.size())
         for (int corner = 0; corner < 3; ++corner) {
           const char* ahead = records.data() + at + kAhead + 12 + corner * 12;
-          welder_.prefetch({little_float(ahead), little_float(ahead + 4), little_float(ahead + 8)},
-                           Vec2{});
+          welder_.prefetch({little_float(ahead), little_float(ahead + 4), little_float(ahead + 8)});
         }
       const char* record = records.data() + at;
       std::array<std::uint32_t, 3> triangle;
@@ -65,8 +64,7 @@ class BinaryReader {
           throw ParseError(name_ + ": byte " +
                            std::to_string(84 + std::size_t(next_) * 50 + 12 + corner * 12) +
                            ": triangle " + std::to_string(next_) + " has a non-finite vertex");
-        triangle[corner] = welder_.find_or_add(mesh_.positions, no_uvs_, p, Vec2{});
-        if (triangle[corner] == mesh_.positions.size()) mesh_.positions.push_back(p);
+        triangle[corner] = welder_.find_or_add(mesh_.positions, p);
       }
       mesh_.triangles.push_back(triangle);
     }
@@ -75,8 +73,7 @@ class BinaryReader {
  private:
   const std::string& name_;
   TriangleMesh& mesh_;
-  mesh_detail::VertexWelder welder_;
-  const std::vector<Vec2> no_uvs_;
+  mesh_detail::StlWelder welder_;
   std::uint32_t next_ = 0;
 };
 
