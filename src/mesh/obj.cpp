@@ -265,6 +265,26 @@ bool read_plain_face(std::string_view line, std::size_t v_count, std::size_t vt_
   return true;
 }
 
+// How many lines start "v " and "f ", from a first pass over the line starts that takes a
+// small part of the reading's time: the big arrays are allocated once, at about their size,
+// rather than grown by doubling, each step copying them and faulting in fresh pages.
+struct LineCounts {
+  std::size_t positions = 0, faces = 0;
+};
+LineCounts count_position_and_face_lines(std::string_view text) {
+  LineCounts counts;
+  for (std::size_t at = 0; at + 1 < text.size();) {
+    if (is_blank(text[at + 1])) {
+      counts.positions += text[at] == 'v';
+      counts.faces += text[at] == 'f';
+    }
+    const std::size_t end = text.find('\n', at);
+    if (end == std::string_view::npos) break;
+    at = end + 1;
+  }
+  return counts;
+}
+
 // The distinct corners (position, uv and normal indices) faces use, numbered in the order they
 // first appear: the output vertices. Most positions are used with one uv and normal only, so a
 // corner is looked for first in its position's slot, which holds the first corner numbered with
@@ -273,6 +293,10 @@ class CornerNumbering {
  public:
   explicit CornerNumbering(std::size_t positions = 0) : first_of_position_(positions, kNone) {}
   void add_position() { first_of_position_.push_back(kNone); }
+  void reserve(std::size_t positions, std::size_t corners) {
+    first_of_position_.reserve(positions);
+    corners_.reserve(corners);
+  }
 
   // c's number; corners().size() before the call when c is new.
   std::uint32_t number(const Corner& c) {
@@ -352,6 +376,13 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
   // The faces are numbered and triangulated as they are read, with every corner's normal
   // index kept; whether the normals are used is known at the end only (below).
   CornerNumbering numbering;
+  {
+    const LineCounts expected = count_position_and_face_lines(text);
+    positions.reserve(expected.positions);
+    numbering.reserve(expected.positions, expected.positions);
+    mesh.positions.reserve(expected.positions);
+    mesh.triangles.reserve(expected.faces);
+  }
   bool every_corner_has_normal = true, any_corner_has_uv = false;
   std::size_t corners_without_uv = 0, face_count = 0;
   std::vector<std::uint32_t> polygon;
