@@ -377,11 +377,18 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
   // index kept; whether the normals are used is known at the end only (below).
   CornerNumbering numbering;
   {
-    const LineCounts expected = count_position_and_face_lines(text);
-    positions.reserve(expected.positions);
-    numbering.reserve(expected.positions, expected.positions);
-    mesh.positions.reserve(expected.positions);
-    mesh.triangles.reserve(expected.faces);
+    // Counted lines are not yet read ones: what a file of "v" or "f" alone would reserve is
+    // bounded by the triangle limit (at most three new vertices a triangle), and the output
+    // vertices by the corners the faces can have.
+    const LineCounts counted = count_position_and_face_lines(text);
+    const std::size_t most_vertices = 3 * limits.max_triangles;
+    const std::size_t expected_positions = std::min(counted.positions, most_vertices);
+    const std::size_t expected_vertices =
+        std::min(expected_positions, 3 * std::min(counted.faces, limits.max_triangles));
+    positions.reserve(expected_positions);
+    numbering.reserve(expected_positions, expected_vertices);
+    mesh.positions.reserve(expected_vertices);
+    mesh.triangles.reserve(std::min(counted.faces, limits.max_triangles));
   }
   bool every_corner_has_normal = true, any_corner_has_uv = false;
   std::size_t corners_without_uv = 0, face_count = 0;
