@@ -3,7 +3,7 @@
 // the order they first appear. Specialised for positions alone, which is all an STL has: each
 // slot of the open-addressing table holds the position's bits beside its index, so a look-up
 // touches one cache line, where VertexWelder's index-only slots need a second miss in the kept
-// positions (three quarters of a 10M-triangle file's time).
+// positions.
 #pragma once
 
 #include "phong/math/vec.hpp"
