@@ -41,7 +41,11 @@
     box.textContent = message;
     box.hidden = false;
   }
-  function clearError() { $('error').hidden = true; $('error').textContent = ''; }
+  // Only when shown: every commit (a drag's frame) clears it, and a write to the page makes the
+  // browser lay it out again.
+  function clearError() { if (!$('error').hidden || $('error').textContent) { $('error').hidden = true; $('error').textContent = ''; } }
+  // Writes text only when it changes, for what every frame sets (the same reason).
+  function setText(element, text) { if (element.textContent !== text) element.textContent = text; }
   // The library's warnings for the scene drawn (a texture map whose image was not opened, an
   // MTL statement not applied, ...), one a line, until the next scene replaces them.
   function showWarnings(warnings) {
@@ -245,6 +249,17 @@
   const panelsOf = (view) => (panelShadings[view] || [null]).length;
   const canvas = () => $('canvas');
   let smallCanvas = null;
+  // The canvas's size on the page and place in its box, read once and again only when they
+  // change (the ResizeObserver in installPointer, or a new canvas size): read after a frame's
+  // writes to the page, they would make the browser lay it out again in every frame.
+  let canvasLayout = null;
+  function layoutOfCanvas() {
+    if (!canvasLayout) {
+      const c = canvas();
+      canvasLayout = { width: c.clientWidth, height: c.clientHeight, left: c.offsetLeft, top: c.offsetTop };
+    }
+    return canvasLayout;
+  }
 
   function renderNow({ small = false } = {}) {
     const t0 = performance.now();
@@ -271,7 +286,7 @@
     const c = canvas();
     const panels = panelsOf(view);
     const cw = panels * state.width;
-    if (c.width !== cw || c.height !== state.height) { c.width = cw; c.height = state.height; }
+    if (c.width !== cw || c.height !== state.height) { c.width = cw; c.height = state.height; canvasLayout = null; }
     const iw = panels * w;
     if (!renderNow.image || renderNow.image.width !== iw || renderNow.image.height !== h) renderNow.image = new ImageData(iw, h);
     const image = renderNow.image;
@@ -314,7 +329,7 @@
     $('frame-time').textContent =
       `frame: ${ms.toFixed(1)} ms (${(1000 / ms).toFixed(0)} fps) at ${w}×${h}${small ? ', smaller while dragging' : ''}; ` +
       `${stats.triangles} triangles, ${stats.triangles_drawn} drawn`;
-    $('caption').textContent = captionOf(view, shading);
+    setText($('caption'), captionOf(view, shading));
     // The arrows are the last probe's until it is explained again (after the frame, below).
     if (small) $('vectors').textContent = ''; else drawVectors();
     if (state.cursor) showCursor();  // the canvas may have changed size (a side-by-side view)
@@ -330,7 +345,7 @@
   // Each half (or third) of a side-by-side view labelled with its shading, over the image.
   function showPanelLabels(view) {
     const box = $('panel-labels');
-    box.style.width = canvas().clientWidth + 'px';
+    box.style.width = layoutOfCanvas().width + 'px';
     const names = view === 'wipe' ? ['Gouraud', 'Phong'] : (panelShadings[view] || []).map((m) => ({ flat: 'flat', gouraud: 'Gouraud', phong: 'Phong' })[m]);
     const key = view + names.join();
     if (box.dataset.key === key) return;
@@ -410,6 +425,15 @@
 
   function installPointer() {
     const c = canvas();
+    // A new size of the canvas on the page (the window's, the one-column layout's): read again,
+    // and what is drawn over the canvas follows it.
+    new ResizeObserver(() => {
+      canvasLayout = null;
+      if (!state.lastFrame) return;
+      showPanelLabels(state.view);
+      if (state.cursor) showCursor();
+      if (!state.lastFrame.small) drawVectors();
+    }).observe(c);
     const pointers = new Map();
     let start = null, moved = false, pinch = null;
     c.addEventListener('contextmenu', (e) => e.preventDefault());
@@ -526,12 +550,12 @@
   }
 
   function showCursor() {
-    const box = $('cursor'), c = canvas(), cur = state.cursor;
-    const k = c.clientWidth / c.width;
+    const box = $('cursor'), c = canvas(), cur = state.cursor, at = layoutOfCanvas();
+    const k = at.width / c.width;
     box.hidden = false;
     // The box (9 px with its border) centred on the pixel's centre.
-    box.style.left = (c.offsetLeft + (cur.x + 0.5) * k - 4.5) + 'px';
-    box.style.top = (c.offsetTop + (cur.y + 0.5) * k - 4.5) + 'px';
+    box.style.left = (at.left + (cur.x + 0.5) * k - 4.5) + 'px';
+    box.style.top = (at.top + (cur.y + 0.5) * k - 4.5) + 'px';
   }
 
   // ---------------------------------------------------------------- the pixel probe
@@ -678,13 +702,17 @@
   }
 
   function drawVectors() {
-    const svg = $('vectors'), c = canvas(), e = state.explained;
-    svg.textContent = '';
-    svg.setAttribute('width', c.clientWidth);
-    svg.setAttribute('height', c.clientHeight);
-    svg.setAttribute('viewBox', `0 0 ${c.width} ${c.height}`);
-    svg.style.left = c.offsetLeft + 'px';
-    svg.style.top = c.offsetTop + 'px';
+    const svg = $('vectors'), c = canvas(), e = state.explained, at = layoutOfCanvas();
+    if (svg.firstChild) svg.textContent = '';
+    const place = [at.width, at.height, `0 0 ${c.width} ${c.height}`, at.left + 'px', at.top + 'px'];
+    if (svg.dataset.place !== place.join()) {
+      svg.dataset.place = place.join();
+      svg.setAttribute('width', place[0]);
+      svg.setAttribute('height', place[1]);
+      svg.setAttribute('viewBox', place[2]);
+      svg.style.left = place[3];
+      svg.style.top = place[4];
+    }
     buildVectorToggles(e);
     if (!e || !e.covered || state.view === 'wipe') return;
     const { x, length, arrows } = vectorArrows(e);
@@ -974,9 +1002,9 @@
   function updateRulesInForce() {
     const o = JSON.parse(lab.rules());
     if (!o) return;
-    $('rules-in-force').textContent = `In force: specular ${o.specular}, Fresnel ${o.fresnel}, viewer ${o.viewer}, ` +
+    setText($('rules-in-force'), `In force: specular ${o.specular}, Fresnel ${o.fresnel}, viewer ${o.viewer}, ` +
       `spot on ambient ${o.spot_on_ambient ? 'yes' : 'no'}, strict cone edge ${o.strict_cone_edge ? 'yes' : 'no'}, ` +
-      `two-sided ${o.two_sided ? 'yes' : 'no'}, clamp ${o.clamp ? 'yes' : 'no'}.`;
+      `two-sided ${o.two_sided ? 'yes' : 'no'}, clamp ${o.clamp ? 'yes' : 'no'}.`);
   }
 
   function buildControls() {
