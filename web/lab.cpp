@@ -29,6 +29,22 @@ void to_rgba(const Image& image, bool normal_remap, std::vector<std::uint8_t>& o
   }
 }
 
+// The renderer's 8-bit colours (ColorFormat::unorm8: to_unorm8 of the float image, the same
+// bits as the conversion above) with an opaque alpha: the frame's colours never exist in float,
+// a quarter of the memory traffic, and no conversion a pixel after the frame.
+void to_rgba(const Image8& image, std::vector<std::uint8_t>& out) {
+  const std::size_t pixels = std::size_t(image.width) * std::size_t(image.height);
+  out.resize(pixels * 4);
+  const std::uint8_t* in = image.bytes.data();
+  std::uint8_t* o = out.data();
+  for (std::size_t i = 0; i < pixels; ++i, in += 3, o += 4) {
+    o[0] = in[0];
+    o[1] = in[1];
+    o[2] = in[2];
+    o[3] = 255;
+  }
+}
+
 // The part of a scene file that build_world reads: equal keys give equal worlds.
 std::string world_key_of(const std::string& scene_json) {
   auto j = nlohmann::json::parse(scene_json, nullptr, false);
@@ -99,13 +115,15 @@ void Lab::clear_images() {
   forget_world();
 }
 
-const RenderOutput& Lab::draw(const ImageSettings& image, ShadingMode shading, AovSelection aovs) {
+const RenderOutput& Lab::draw(const ImageSettings& image, ShadingMode shading, AovSelection aovs,
+                              ColorFormat color_format) {
   RenderSettings& s = frame_->settings;
   s.width = image.width;
   s.height = image.height;
   s.shading = shading;
   s.samples = image.samples;
   s.aovs = aovs;
+  s.color_format = color_format;
   s.threads = 1;  // the page's module is built without threads
   const RenderOutput& out = renderer_.render(frame_->input());
   stats_ = out.stats;
@@ -143,23 +161,24 @@ Result<const std::vector<std::uint8_t>*> Lab::render(const RenderRequest& r) {
     return &view_rgba_;
   };
 
-  if (r.view == View::gouraud || r.view == View::phong || r.view == View::difference) {
-    Image gouraud = draw(image, ShadingMode::gouraud, {}).color;
-    const RenderOutput& phong = draw(image, ShadingMode::phong, aovs);
-    to_rgba(phong.color, false, color_rgba_);
-    if (r.view == View::phong) {
-      view_rgba_ = color_rgba_;
-    } else if (r.view == View::gouraud) {
-      to_rgba(gouraud, false, view_rgba_);
-    } else {
-      for (std::size_t i = 0; i < gouraud.pixels.size(); ++i) {
-        Color g = gouraud.pixels[i], p = phong.color.pixels[i];
-        Color d{std::abs(g.r - p.r), std::abs(g.g - p.g), std::abs(g.b - p.b)};
-        gouraud.pixels[i] = r.difference_scale * d;
-      }
-      to_rgba(gouraud, false, view_rgba_);
-    }
+  if (r.view == View::gouraud || r.view == View::phong) {
+    to_rgba(draw(image, ShadingMode::gouraud, {}, ColorFormat::unorm8).color8, view_rgba_);
+    const RenderOutput& phong = draw(image, ShadingMode::phong, aovs, ColorFormat::unorm8);
+    to_rgba(phong.color8, color_rgba_);
+    if (r.view == View::phong) view_rgba_ = color_rgba_;
     // The probe explains the Phong frame, the last one drawn.
+    return overlaid(&view_rgba_, phong);
+  }
+  if (r.view == View::difference) {  // of the float colours
+    Image gouraud = draw(image, ShadingMode::gouraud, {}, ColorFormat::linear_float).color;
+    const RenderOutput& phong = draw(image, ShadingMode::phong, aovs, ColorFormat::linear_float);
+    to_rgba(phong.color, false, color_rgba_);
+    for (std::size_t i = 0; i < gouraud.pixels.size(); ++i) {
+      Color g = gouraud.pixels[i], p = phong.color.pixels[i];
+      Color d{std::abs(g.r - p.r), std::abs(g.g - p.g), std::abs(g.b - p.b)};
+      gouraud.pixels[i] = r.difference_scale * d;
+    }
+    to_rgba(gouraud, false, view_rgba_);
     return overlaid(&view_rgba_, phong);
   }
 
@@ -168,8 +187,8 @@ Result<const std::vector<std::uint8_t>*> Lab::render(const RenderRequest& r) {
   aovs.diffuse = r.view == View::diffuse;
   aovs.specular = r.view == View::specular;
   aovs.normal = r.view == View::normal;
-  const RenderOutput& out = draw(image, shading, aovs);
-  to_rgba(out.color, false, color_rgba_);
+  const RenderOutput& out = draw(image, shading, aovs, ColorFormat::unorm8);
+  to_rgba(out.color8, color_rgba_);
   const std::optional<Image>* aov = nullptr;
   switch (r.view) {
     case View::emissive: aov = &out.emissive; break;

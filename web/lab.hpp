@@ -105,7 +105,8 @@ class Lab {
   };
   Result<Drawn> drawn_with(const RenderOverrides& overrides) const;
   Result<report::PixelExplanation> explanation(int x, int y, std::optional<ShadingMode> shading);
-  const RenderOutput& draw(const ImageSettings& image, ShadingMode shading, AovSelection aovs);
+  const RenderOutput& draw(const ImageSettings& image, ShadingMode shading, AovSelection aovs,
+                           ColorFormat color_format);
 
   std::optional<PreparedScene> frame_;
   DroppedImages images_;
