@@ -5,7 +5,10 @@ the built-in scene, the same with its model's largest image on every material, t
 model opened with its MTL and images as a user drops them (the spider of assimp-testmodels by
 default), and the same model without its images. With --load-runs N, first: N fresh loads of
 the page (the browser's cache off), each its time to "ready" and the rate of its first 20
-frames after it (the built-in scene, 640x360, 4 samples, Phong).
+frames after it (the built-in scene, 640x360, 4 samples, Phong). Beside each rate, the page's
+main thread's CPU time a frame and its layouts a frame (Chromium's Performance metrics
+ThreadTime and LayoutCount over the same frames): on a machine that others load, the wall
+time swings with them, the CPU time much less.
 
     /usr/bin/python3 tests/web/measure_frame_rate.py --build-web build-web [--frames 60] \\
         [--load-runs 5] [--model spider.obj spider.mtl *.jpg]"""
@@ -26,6 +29,20 @@ SPIDER = "/usr/share/assimp/models/OBJ/spider"
 IMAGE_EXTENSIONS = (".png", ".jpg", ".jpeg", ".gif", ".webp", ".bmp")
 
 
+def page_metrics(driver):
+    return {m["name"]: m["value"] for m in driver.execute_cdp_cmd("Performance.getMetrics", {})["metrics"]}
+
+
+def timed_frames(driver, request):
+    """phongLab.measureFrameRate(request) with the main thread's CPU ms and layouts a frame."""
+    before = page_metrics(driver)
+    r = driver.execute_script("return phongLab.measureFrameRate(arguments[0])", request)
+    after = page_metrics(driver)
+    r["cpu_ms_per_frame"] = round(1000 * (after["ThreadTime"] - before["ThreadTime"]) / r["frames"], 1)
+    r["layouts_per_frame"] = round((after["LayoutCount"] - before["LayoutCount"]) / r["frames"], 2)
+    return r
+
+
 def measure(driver, args, label, cases):
     for name, case in cases:
         for shading in ["phong", "gouraud"]:
@@ -37,8 +54,7 @@ def measure(driver, args, label, cases):
                 shading, case["samples"])
             best = None
             for _ in range(args.repeats):
-                r = driver.execute_script("return phongLab.measureFrameRate(arguments[0])",
-                                          {"frames": args.frames, "small": case["small"]})
+                r = timed_frames(driver, {"frames": args.frames, "small": case["small"]})
                 if best is None or r["fps"] > best["fps"]:
                     best = r
             print("%-22s %-32s %-8s %s" % (label, name, shading, json.dumps(best)))
@@ -54,14 +70,15 @@ def measure_loads(driver, server, runs):
         if error:
             sys.exit("phongLab.ready: " + error)
         # Right after "ready": the first 20 frames, as a user's first drag draws them.
-        first = driver.execute_script("return phongLab.measureFrameRate({frames: 20})")
+        first = timed_frames(driver, {"frames": 20})
         ready_ms = driver.execute_script("return phongLab.readyAt")
         sizes = driver.execute_script(
             "return performance.getEntriesByType('resource').filter(e => /phong_lab/.test(e.name))"
             ".map(e => [e.name.split('/').pop(), e.encodedBodySize])")
-        print("load %d: ready at %.0f ms, first 20 frames %.1f fps (median %.1f ms) at %dx%d, "
-              "%d samples; %s" % (i + 1, ready_ms, first["fps"], first["median_ms"], first["width"],
-                                  first["height"], first["samples"], sizes))
+        print("load %d: ready at %.0f ms, first 20 frames %.1f fps (median %.1f ms, renderer %.1f ms, "
+              "CPU %.1f ms a frame) at %dx%d, %d samples; %s"
+              % (i + 1, ready_ms, first["fps"], first["median_ms"], first["median_renderer_ms"],
+                 first["cpu_ms_per_frame"], first["width"], first["height"], first["samples"], sizes))
     driver.execute_cdp_cmd("Network.setCacheDisabled", {"cacheDisabled": False})
 
 
@@ -99,6 +116,7 @@ def main():
         error = ps.wait_ready(driver)
         if error:
             sys.exit("phongLab.ready: " + error)
+        driver.execute_cdp_cmd("Performance.enable", {"timeDomain": "threadTicks"})
         print("user agent:", driver.execute_script("return navigator.userAgent"))
         if args.load_runs:
             measure_loads(driver, server, args.load_runs)
