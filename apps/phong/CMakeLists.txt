@@ -1,6 +1,6 @@
 add_executable(phong
   main.cpp process_memory.cpp cli_support.cpp argument_checks.cpp scene_flags.cpp frame_batch.cpp
-  render_setup.cpp json_summary.cpp cmd_compare.cpp cmd_explain.cpp cmd_interpolate.cpp cmd_render.cpp cmd_shade.cpp
+  render_setup.cpp json_summary.cpp progress.cpp cmd_compare.cpp cmd_explain.cpp cmd_interpolate.cpp cmd_render.cpp cmd_shade.cpp
   cmd_sweep.cpp cmd_validate.cpp)
 target_link_libraries(phong PRIVATE phong::math phong::lighting phong::scene phong::raster phong::image phong::frontend phong::report
                                     phong::sheet CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -26,6 +26,7 @@ struct RenderArgs {
   std::string output;
   std::string aovs;
   bool sixteen_bit = false, quiet = false, json = false;
+  ProgressMode progress = ProgressMode::bar;
   std::optional<int> quality;  // JPEG's
   int turntable = 0, max_frames = kDefaultMaxFrames;
   std::string frames_dir, shard = "0/1";
@@ -83,8 +84,9 @@ int run_turntable(const RenderArgs& args) {
   auto made = make_frames_dir(args.frames_dir);
   if (!made) return report_error(made.error().message, kExitFailure);
   const CameraView first = prepared->camera;
-  ProgressBar bar(!args.quiet, "frames");
+  Progress progress(args.progress, args.quiet, "frames");
   int to_render = shard.value().frames_of(args.turntable), done = 0;
+  progress.start(to_render);
   // One Renderer for every frame: its buffers, threads and per-mesh tables are made once, not
   // per frame (a new one per frame took each frame's first-touch page faults again).
   Renderer renderer;
@@ -97,9 +99,9 @@ int run_turntable(const RenderArgs& args) {
         {.depth = args.sixteen_bit ? PngDepth::sixteen : PngDepth::eight,
          .threads = prepared->settings.threads});
     if (!written) return report_error(written.error().message, kExitFailure);
-    bar.update(++done, to_render);
+    progress.update(++done, to_render, k);
   }
-  bar.finish();
+  progress.finish();
   if (!args.quiet)
     std::fprintf(stderr, "phong: wrote %d of %d turntable frames to %s, %.3f s\n", done,
                  args.turntable, args.frames_dir.c_str(),
@@ -203,10 +205,10 @@ int run_render(const RenderArgs& args) {
   double load_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  ProgressBar bar(!args.quiet);
+  Progress progress(args.progress, args.quiet, "tiles");
   RenderOutput out =
-      render(prepared->input(), [&](int done, int total) { bar.update(done, total); });
-  bar.finish();
+      render(prepared->input(), [&](int done, int total) { progress.update(done, total); });
+  progress.finish();
 
   // The encoders use as many workers as the renderer did; the bytes do not depend on it.
   WriteOptions write_options{.depth = args.sixteen_bit ? PngDepth::sixteen : PngDepth::eight,
@@ -283,6 +285,7 @@ void add_render_command(CLI::App& app, std::vector<Command>& commands) {
                       std::to_string(WriteOptions{}.quality) + ")")
       ->check(CLI::Range(kMinJpegQuality, kMaxJpegQuality));
   sub->add_flag("-q,--quiet", args->quiet, "no progress bar and no summary line");
+  add_progress_option(*sub, args->progress);
   sub->add_flag("--json", args->json,
                 "also print one JSON object on stdout: validate's, the files written, the "
                 "triangles drawn and the seconds of each stage");

@@ -26,6 +26,7 @@ struct SweepArgs {
   std::string output, frames_dir, shard = "0/1", font;
   int max_frames = kDefaultMaxFrames, columns = 0, cell_width = SheetOptions{}.cell_width;
   bool assemble = false, quiet = false;
+  ProgressMode progress = ProgressMode::bar;
 };
 
 // POINTER=FROM:TO:COUNT; FROM and TO numbers or arrays of numbers of one length.
@@ -289,8 +290,9 @@ int run_sweep(const SweepArgs& args) {
       return code;
   }
 
-  ProgressBar bar(!args.quiet, "frames");
+  Progress progress(args.progress, args.quiet, "frames");
   int to_render = shard.value().frames_of(frames), done = 0;
+  progress.start(to_render);
   for (int k = 0; k < frames; ++k) {
     if (!shard.value().owns(k)) continue;
     std::filesystem::path frame_file =
@@ -317,9 +319,9 @@ int run_sweep(const SweepArgs& args) {
     }
     if (!args.output.empty())
       if (int code = add_to_sheet(k, stored); code != kExitOk) return code;
-    bar.update(++done, to_render);
+    progress.update(++done, to_render, k);
   }
-  bar.finish();
+  progress.finish();
 
   if (!args.frames_dir.empty() && !args.assemble) {
     // Every shard writes the same list of all frames, so any of them may be the last.
@@ -378,6 +380,7 @@ void add_sweep_command(CLI::App& app, std::vector<Command>& commands) {
       ->capture_default_str();
   sub->add_option("--font", args->font, "label font file (default: DejaVu Sans)");
   sub->add_flag("-q,--quiet", args->quiet, "no progress bar and no summary line");
+  add_progress_option(*sub, args->progress);
   commands.push_back({sub, [args] { return run_sweep(*args); }});
 }
 

@@ -1,42 +1,41 @@
-// A progress bar on stderr, only when stderr is a terminal and the work has run a while.
+// Progress on stderr: a bar for a person at a terminal, or one JSON object a line for a program
+// that runs phong (--progress json; docs/cli.md fixes the line's keys).
 #pragma once
 
-#include <unistd.h>
+#include <CLI/CLI.hpp>
+
 #include <chrono>
-#include <cstdio>
+#include <optional>
+#include <string>
 
 namespace phong::cli {
 
-class ProgressBar {
+enum class ProgressMode { bar, json, none };
+
+// --progress bar|json|none into mode (default bar: drawn only on a terminal, silenced by -q).
+void add_progress_option(CLI::App& sub, ProgressMode& mode);
+
+class Progress {
  public:
-  // unit: null shows a percentage; "frames" shows "3/24 frames".
-  explicit ProgressBar(bool enabled, const char* unit = nullptr)
-      : enabled_(enabled && isatty(STDERR_FILENO)), unit_(unit) {}
-  ~ProgressBar() { finish(); }
+  // unit: what done and total count, "tiles" of one image or "frames" of a sweep or turntable.
+  // quiet (-q) silences the bar; json lines are asked for by name and are written regardless.
+  Progress(ProgressMode mode, bool quiet, const char* unit);
+  ~Progress() { finish(); }
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
 
-  void update(int done, int total) {
-    if (!enabled_ || total <= 0) return;
-    auto elapsed = std::chrono::steady_clock::now() - start_;
-    if (!shown_ && elapsed < std::chrono::milliseconds(500)) return;  // quick work: no bar
-    shown_ = true;
-    constexpr int kWidth = 40;
-    int filled = int(double(done) / total * kWidth);
-    std::fprintf(stderr, "\r[%.*s%*s] ", filled, "########################################",
-                 kWidth - filled, "");
-    if (unit_)
-      std::fprintf(stderr, "%d/%d %s", done, total, unit_);
-    else
-      std::fprintf(stderr, "%3d%%", int(100.0 * done / total));
-    std::fflush(stderr);
-  }
-
-  void finish() {
-    if (shown_) std::fprintf(stderr, "\r%*s\r", 72, "");
-    shown_ = false;
-  }
+  // The work of total has started: a json line with done 0.
+  void start(int total);
+  // done of total finished; frame: the index of the frame just finished, for frames.
+  void update(int done, int total, std::optional<int> frame = std::nullopt);
+  // Clears the bar (json needs no end: its last line has done == total).
+  void finish();
 
  private:
-  bool enabled_;
+  void json_line(int done, int total, std::optional<int> frame) const;
+  void draw_bar(int done, int total);
+
+  ProgressMode mode_;
   const char* unit_;
   bool shown_ = false;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
