@@ -7,14 +7,16 @@
 namespace phong::cli {
 
 void add_progress_option(CLI::App& sub, ProgressMode& mode) {
-  sub.add_option("--progress", mode,
-                 "bar (on a terminal, after half a second; the default), json (one JSON object "
-                 "a line on stderr: unit, done, total, seconds) or none")
-      ->transform(
-          CLI::CheckedTransformer(std::map<std::string, ProgressMode>{{"bar", ProgressMode::bar},
-                                                                      {"json", ProgressMode::json},
-                                                                      {"none", ProgressMode::none}},
-                                  CLI::ignore_case));
+  sub.add_option_function<std::string>(
+         "--progress",
+         [&mode](const std::string& name) {
+           mode = name == "json"   ? ProgressMode::json
+                  : name == "none" ? ProgressMode::none
+                                   : ProgressMode::bar;
+         },
+         "bar (on a terminal, after half a second; the default), json (one JSON object a line "
+         "on stderr: progress, done, total, seconds, frame) or none")
+      ->check(CLI::IsMember({"bar", "json", "none"}));
 }
 
 Progress::Progress(ProgressMode mode, bool quiet, const char* unit) : mode_(mode), unit_(unit) {
