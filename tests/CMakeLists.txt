@@ -18,7 +18,7 @@ phong_configure_target(phong_cli_tests)
 gtest_discover_tests(phong_cli_tests DISCOVERY_TIMEOUT 30)
 
 # Models, --set, sweeps, shards, turntables and the examples (issue 10).
-add_executable(phong_model_cli_tests model_cli_test.cpp)
+add_executable(phong_model_cli_tests model_cli_test.cpp viewer_cli_test.cpp)
 target_link_libraries(phong_model_cli_tests PRIVATE phong::image phong::sheet GTest::gtest_main
                                                     nlohmann_json::nlohmann_json)
 target_compile_definitions(phong_model_cli_tests PRIVATE

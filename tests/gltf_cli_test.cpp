@@ -131,6 +131,24 @@ const std::string kGltf = std::string(PHONG_ASSIMP_MODELS) + "/glTF2";
 
 // Every glTF 2.0 file of assimp-testmodels: the ones the spec calls invalid (or that need an
 // extension phong does not read) exit 2 naming the file; the rest render.
+// Drawn with other models, a glTF file's lights light them all, in place of the rig; with
+// none placing lights, the rig.
+TEST(GltfLights, ASeveralModelSceneHasTheLightsItsModelsPlace) {
+  const fs::path lit = write_lit_floor(
+      "lights_several.gltf", {{"type", "point"}, {"intensity", 10}}, {{"translation", {0, 2, 0}}});
+  auto lights_of = [](const std::string& models) {
+    auto r = run_phong("validate " + models + " --json");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return Json::parse(r.out, nullptr, false)["lights"];
+  };
+  const std::string box = std::string(PHONG_ASSIMP_MODELS) + "/OBJ/box.obj";
+  const Json with = lights_of(box + " " + lit.string());
+  EXPECT_EQ(with["point"], 1) << with;
+  EXPECT_EQ(with["directional"], 0) << with;
+  const Json without = lights_of(box + " " + box);
+  EXPECT_EQ(without["directional"], 3) << without;
+}
+
 TEST(GltfFiles, EveryTestModelRendersOrIsRefusedNamingItself) {
   const std::vector<std::string> refused = {
       "BoxTextured-glTF-techniqueWebGL/BoxTextured.gltf",  // requires KHR_technique_webgl

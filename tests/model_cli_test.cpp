@@ -328,7 +328,8 @@ TEST(CliModel, ReadsAMaterialFromASiblingFolderAndConfineRefusesItNamingThePath)
   auto [scene, said_scene] = run_in(dir, std::string("render --confine upload -o x.png ") +
                                              PHONG_TEST_SCENES + "/plane_sixty_degrees.json");
   EXPECT_EQ(scene, 2) << said_scene;
-  EXPECT_NE(said_scene.find("--confine reads a model"), std::string::npos) << said_scene;
+  EXPECT_NE(said_scene.find("scene file \""), std::string::npos) << said_scene;
+  EXPECT_NE(said_scene.find("outside the confined folder"), std::string::npos) << said_scene;
 }
 
 // The camera of the scene phong makes for the bunny with these flags, as --save-scene writes it.

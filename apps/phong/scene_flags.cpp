@@ -42,6 +42,9 @@ void SceneFlags::add_scene_argument(CLI::App& sub) {
   sub.add_option("SCENE", scene_path,
                  std::string("scene file (.json) or model (") + kModelExtensions +
                      "); the built-in scene if omitted");
+  sub.add_option("MODELS", more_models,
+                 "more models, drawn with the first at their own coordinates and framed "
+                 "together");
   add_limit_flags(sub);
 }
 
@@ -77,6 +80,10 @@ void SceneFlags::add_model_flags(CLI::App& sub) {
                  "for a model: FACTOR closer than the framed distance (2: the model twice as "
                  "large), " +
                      format_number(kMinZoom) + " to " + format_number(kMaxZoom));
+  sub.add_option("--fit", fit,
+                 "OBJECT: move the camera along its view axis to frame one object (its index "
+                 "in the scene, as validate lists them, or its model's file name) or all; its "
+                 "direction and lens are kept");
   sub.add_option("--save-scene", save_scene,
                  "for a model or the built-in scene: also write that scene (JSON), --set "
                  "applied, as a starting point to edit");
@@ -137,6 +144,27 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
         kExitBadInput);
     return std::nullopt;
   }
+  if (!fit.empty() && !save_scene.empty()) {
+    report_error(
+        "--fit places the camera once the scene is built, after --save-scene has written it: "
+        "save without --fit (or set /camera in the saved scene)",
+        kExitBadInput);
+    return std::nullopt;
+  }
+  if (!more_models.empty() && !model) {
+    report_error("\"" + more_models.front() +
+                     "\" is drawn with SCENE, which must then be a model (" + kModelExtensions +
+                     "): " +
+                     (scene_path.empty() ? std::string("none was given")
+                                         : "\"" + scene_path + "\" is not one"),
+                 kExitBadInput);
+    return std::nullopt;
+  }
+  if (!more_models.empty() && !camera.empty()) {
+    report_error("--camera looks through one model's camera; several models are framed together",
+                 kExitBadInput);
+    return std::nullopt;
+  }
   ModelSceneOptions options;
   if (model) {
     if (!read_choice("--view", view, parse_view_preset, kViewPresetNames, options.view) ||
@@ -174,7 +202,10 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
       if (options.scene_dir.empty()) options.scene_dir = ".";
     }
   }
-  auto opened = open_scene_source(path, options, limits, scene_limits());
+  std::vector<std::filesystem::path> models{path};
+  models.insert(models.end(), more_models.begin(), more_models.end());
+  auto opened = more_models.empty() ? open_scene_source(path, options, limits, scene_limits())
+                                    : open_models_source(models, options, limits);
   if (!opened) {
     report_error(opened.error().message, kExitBadInput);
     return std::nullopt;
@@ -242,9 +273,14 @@ std::string describe(const SceneSource& source, const std::string& view) {
   switch (source.kind) {
     case SceneSource::Kind::builtin: return "<built-in>";
     case SceneSource::Kind::file: return source.file.string();
-    case SceneSource::Kind::model:
-      return source.file.string() + " (a model; the scene made for it, " +
+    case SceneSource::Kind::model: {
+      std::string files = source.file.string();
+      for (const std::filesystem::path& more : source.more_models) files += ", " + more.string();
+      return files +
+             (source.more_models.empty() ? " (a model; the scene made for it, "
+                                         : " (models; the scene made for them, ") +
              (view.empty() ? "three-quarter" : view) + " view)";
+    }
   }
   return source.name;
 }

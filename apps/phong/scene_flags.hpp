@@ -22,7 +22,8 @@ namespace phong::cli {
 using phong::SceneSource;
 
 struct SceneFlags {
-  std::string scene_path;  // empty: the built-in scene
+  std::string scene_path;                // empty: the built-in scene
+  std::vector<std::string> more_models;  // drawn with the model scene_path, framed together
   std::string profile, specular, fresnel, viewer;
   bool two_sided = false;
   std::int64_t max_pixels = SceneLimits{}.max_pixels;
@@ -30,6 +31,7 @@ struct SceneFlags {
   std::string view, up, save_scene, camera;       // for a model only
   std::optional<float> azimuth, elevation, zoom;  // for a model only: ViewOrbit
   bool ortho = false;                             // for a model only: an orthographic camera
+  std::string fit;  // --fit all|N|FILE: the camera fitted to those objects; empty: as it is
 
   void add_scene_argument(CLI::App& sub);  // SCENE, and the limit and --set flags
   void add_limit_flags(CLI::App& sub);     // --max-pixels and --set

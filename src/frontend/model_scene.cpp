@@ -180,6 +180,47 @@ std::optional<std::string> find_view_orbit_problem(const ViewOrbit& orbit) {
   return std::nullopt;
 }
 
+namespace {
+
+Bounds bounds_of_triangles(const TriangleMesh& mesh, std::uint32_t first, std::uint32_t last) {
+  Bounds b;
+  for (std::uint32_t t = first; t < last; ++t)
+    for (std::uint32_t v : mesh.triangles[t]) b.add(mesh.positions[v]);
+  return b;
+}
+
+// Moves the eye along back (right and up: the image's axes) from camera.target until every vertex
+// of triangles [first, last) lies within kFill of the image's half-width and half-height (for
+// camera.fov_y_deg), then zoom times closer (radius: half the diagonal of their bounds); near and
+// far from those vertices.
+void place_on_view_axis(Camera& camera, const TriangleMesh& mesh, std::uint32_t first,
+                        std::uint32_t last, float radius, Vec3 back, Vec3 right, Vec3 up,
+                        float aspect, float zoom) {
+  float tan_y = std::tan(camera.fov_y_deg * std::numbers::pi_v<float> / 360) * kFill;
+  float tan_x = tan_y * aspect;
+
+  // A vertex at q = p - target is in view when |q.right| <= (distance - q.back) tan_x, and
+  // likewise up: each vertex sets a least distance; the farthest of them frames them all.
+  float distance = 0, nearest_ahead = -INFINITY, farthest_behind = INFINITY;
+  for (std::uint32_t t = first; t < last; ++t)
+    for (std::uint32_t v : mesh.triangles[t]) {
+      Vec3 q = mesh.positions[v] - camera.target;
+      float z = dot(q, back);
+      distance = std::max(
+          {distance, z + std::abs(dot(q, right)) / tan_x, z + std::abs(dot(q, up)) / tan_y});
+      nearest_ahead = std::max(nearest_ahead, z);
+      farthest_behind = std::min(farthest_behind, z);
+    }
+  distance = std::max(distance, nearest_ahead + 0.01f * radius) / zoom;
+
+  camera.eye = camera.target + distance * back;
+  float closest = distance - nearest_ahead, farthest = distance - farthest_behind;
+  camera.near = std::max(0.5f * closest, 1e-4f * farthest);
+  camera.far = 1.5f * farthest;
+}
+
+}  // namespace
+
 Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, float fov_y_deg,
                     const ViewOrbit& orbit) {
   assert(!find_view_orbit_problem(orbit));
@@ -208,32 +249,48 @@ Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, flo
     right = normalize_or_zero(cross(-back, up));
     d.up = up;
   }
-  float tan_y = std::tan(fov_y_deg * std::numbers::pi_v<float> / 360) * kFill;
-  float tan_x = tan_y * aspect;
-
-  // A vertex at q = p - centre is in view when |q.right| <= (distance - q.back) tan_x, and
-  // likewise up: each vertex sets a least distance; the farthest of them frames them all.
-  float distance = 0, nearest_ahead = -INFINITY, farthest_behind = INFINITY;
-  for (const auto& triangle : mesh.triangles)
-    for (std::uint32_t v : triangle) {
-      Vec3 q = mesh.positions[v] - centre;
-      float z = dot(q, back);
-      distance = std::max(
-          {distance, z + std::abs(dot(q, right)) / tan_x, z + std::abs(dot(q, up)) / tan_y});
-      nearest_ahead = std::max(nearest_ahead, z);
-      farthest_behind = std::min(farthest_behind, z);
-    }
-  distance = std::max(distance, nearest_ahead + 0.01f * radius) / orbit.zoom;
-
   Camera camera;
   camera.target = centre;
-  camera.eye = centre + distance * back;
   camera.up = d.up;
   camera.fov_y_deg = fov_y_deg;
-  float closest = distance - nearest_ahead, farthest = distance - farthest_behind;
-  camera.near = std::max(0.5f * closest, 1e-4f * farthest);
-  camera.far = 1.5f * farthest;
+  place_on_view_axis(camera, mesh, 0, std::uint32_t(mesh.triangle_count()), radius, back, right, up,
+                     aspect, orbit.zoom);
   return camera;
+}
+
+Camera fit_camera(const Camera& camera, const TriangleMesh& world, std::uint32_t first,
+                  std::uint32_t last, float aspect, float zoom) {
+  Bounds bounds = bounds_of_triangles(world, first, last);
+  Vec3 back = normalize_or_zero(camera.eye - camera.target);
+  Vec3 right = normalize_or_zero(cross(-back, camera.up));
+  Vec3 up = cross(right, -back);
+  Camera fitted = camera;
+  fitted.target = 0.5f * (bounds.min + bounds.max);
+  place_on_view_axis(fitted, world, first, last, 0.5f * length(bounds.max - bounds.min), back,
+                     right, up, aspect, zoom);
+  if (camera.projection == Projection::orthographic) {
+    // What the object spans across the view, 85% of the image's height (or width).
+    float half_height = 0;
+    for (std::uint32_t t = first; t < last; ++t)
+      for (std::uint32_t v : world.triangles[t]) {
+        Vec3 q = world.positions[v] - fitted.target;
+        half_height =
+            std::max({half_height, std::abs(dot(q, up)), std::abs(dot(q, right)) / aspect});
+      }
+    fitted.ortho_height = std::max(2 * half_height / kFill / zoom, 1e-6f);
+  }
+  // Near and far keep every object ahead of the eye in view, not only the fitted one.
+  float closest = INFINITY, farthest = 0;
+  for (const auto& triangle : world.triangles)
+    for (std::uint32_t v : triangle) {
+      float depth = dot(fitted.eye - world.positions[v], back);
+      if (depth > 0) closest = std::min(closest, depth), farthest = std::max(farthest, depth);
+    }
+  if (farthest > 0) {
+    fitted.near = std::max(0.5f * closest, 1e-4f * farthest);
+    fitted.far = 1.5f * farthest;
+  }
+  return fitted;
 }
 
 namespace {
@@ -312,28 +369,48 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
                                         const std::filesystem::path& model,
                                         const ModelSceneOptions& options,
                                         const ModelPlacements& placed) {
-  if (mesh.triangle_count() == 0)
-    return Error{model.string() + ": has no triangles, so there is nothing to render"};
-  Bounds bounds = bounds_of(mesh);
-  float extent = length(bounds.max - bounds.min);
-  if (!(extent > 0) || !std::isfinite(extent))
-    return Error{model.string() + ": its triangles span no space (all vertices at one point)"};
+  const ModelInScene one[] = {{&mesh, model, placed}};
+  return scene_text_for_meshes(one, options);
+}
+
+Result<std::string> scene_text_for_meshes(std::span<const ModelInScene> models,
+                                          const ModelSceneOptions& options) {
+  for (const ModelInScene& m : models) {
+    if (m.mesh->triangle_count() == 0)
+      return Error{m.path.string() + ": has no triangles, so there is nothing to render"};
+    Bounds bounds = bounds_of(*m.mesh);
+    float extent = length(bounds.max - bounds.min);
+    if (!(extent > 0) || !std::isfinite(extent))
+      return Error{m.path.string() + ": its triangles span no space (all vertices at one point)"};
+  }
+  if (models.empty()) return Error{"no model to make a scene for"};
+  const bool several = models.size() > 1;
 
   float aspect = float(options.width) / float(options.height);
-  // Framed as it will be drawn: turned by the object's transform, as the world turns it.
+  // Framed as they will be drawn: turned by the objects' transform, as the world turns them;
+  // several models together, each at its own coordinates.
   Transform turn;
   turn.rotate_deg = rotation_to_y_up(options.up);
   const bool turned = options.up != UpAxis::plus_y;
-  TriangleMesh turned_mesh;
-  if (turned) {
-    turned_mesh = mesh;
-    transform_mesh(turned_mesh, world_from_object(turn));
+  TriangleMesh together;
+  if (turned || several) {
+    for (const ModelInScene& m : models) {
+      const std::uint32_t base = std::uint32_t(together.positions.size());
+      together.positions.insert(together.positions.end(), m.mesh->positions.begin(),
+                                m.mesh->positions.end());
+      for (const auto& t : m.mesh->triangles)
+        together.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+    }
+    if (turned) transform_mesh(together, world_from_object(turn));
   }
-  auto file_camera = chosen_camera(placed.cameras, model, options);
+  const TriangleMesh& framed = turned || several ? together : *models[0].mesh;
+  // The file's cameras look at one model: several are framed.
+  Result<const ModelCamera*> file_camera = nullptr;
+  if (!several) file_camera = chosen_camera(models[0].placed.cameras, models[0].path, options);
   if (!file_camera) return file_camera.error();
-  Camera camera = file_camera.value() ? camera_from_file(*file_camera.value(), mesh)
-                                      : frame_camera(turned ? turned_mesh : mesh, options.view,
-                                                     aspect, 30, options.orbit);
+  Camera camera = file_camera.value()
+                      ? camera_from_file(*file_camera.value(), *models[0].mesh)
+                      : frame_camera(framed, options.view, aspect, 30, options.orbit);
   if (!file_camera.value() && options.projection == Projection::orthographic) {
     camera.projection = Projection::orthographic;
     camera.ortho_height = 2 * length(camera.target - camera.eye) *
@@ -359,37 +436,48 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
   }
   scene["shading"] = "phong";
   scene["lighting"] = {{"profile", "notes"}, {"global_ambient", to_json(Color{0.1f, 0.1f, 0.1f})}};
-  if (std::any_of(mesh.materials.begin(), mesh.materials.end(),
-                  [](const MeshMaterial& m) { return m.sides == Sides::two; }))
+  std::vector<const MeshMaterial*> all_materials;
+  for (const ModelInScene& m : models)
+    for (const MeshMaterial& material : m.mesh->materials) all_materials.push_back(&material);
+  if (std::any_of(all_materials.begin(), all_materials.end(),
+                  [](const MeshMaterial* m) { return m->sides == Sides::two; }))
     scene["lighting"]["two_sided"] = true;
-  bool own_materials = !mesh.materials.empty();
-  if (own_materials) {
-    // The model's materials by name, as read: the world takes a scene material named as one
-    // of the model's in its place, so --set /materials/NAME/... and --vary edit them. A name
-    // the file gives twice is left out (an edit could not say which it means).
-    Json named = Json::object();
-    for (const MeshMaterial& m : mesh.materials) {
-      const auto same = [&](const MeshMaterial& other) { return other.name == m.name; };
-      if (std::count_if(mesh.materials.begin(), mesh.materials.end(), same) != 1) continue;
-      if (m.material.shininess > 1e4f) continue;  // past the scene format's range: kept as read
-      named[m.name] = {{"ambient", to_json(m.material.ambient)},
-                       {"diffuse", to_json(m.material.diffuse)},
-                       {"specular", to_json(m.material.specular)},
-                       {"emissive", to_json(m.material.emissive)},
-                       {"shininess", tidy_number(m.material.shininess)}};
+  const bool any_own = !all_materials.empty();
+  const bool all_own = std::all_of(models.begin(), models.end(), [](const ModelInScene& m) {
+    return !m.mesh->materials.empty();
+  });
+  Json named = Json::object();
+  if (any_own) {
+    // The models' materials by name, as read: the world takes a scene material named as one
+    // of a model's in its place, so --set /materials/NAME/... and --vary edit them. A name
+    // given twice (in one file or by two models) is left out (an edit could not say which it
+    // means).
+    for (const MeshMaterial* m : all_materials) {
+      const auto same = [&](const MeshMaterial* other) { return other->name == m->name; };
+      if (std::count_if(all_materials.begin(), all_materials.end(), same) != 1) continue;
+      if (m->material.shininess > 1e4f) continue;  // past the scene format's range: kept as read
+      named[m->name] = {{"ambient", to_json(m->material.ambient)},
+                        {"diffuse", to_json(m->material.diffuse)},
+                        {"specular", to_json(m->material.specular)},
+                        {"emissive", to_json(m->material.emissive)},
+                        {"shininess", tidy_number(m->material.shininess)}};
     }
-    if (!named.empty()) scene["materials"] = named;
-  } else {
-    scene["materials"] = {{"model",
-                           {{"ambient", to_json(Color{0.55f, 0.55f, 0.57f})},
-                            {"diffuse", to_json(Color{0.7f, 0.7f, 0.72f})},
-                            {"specular", to_json(Color{0.35f, 0.35f, 0.35f})},
-                            {"shininess", 32}}}};
   }
+  if (!all_own && !named.contains("model"))
+    named["model"] = {{"ambient", to_json(Color{0.55f, 0.55f, 0.57f})},
+                      {"diffuse", to_json(Color{0.7f, 0.7f, 0.72f})},
+                      {"specular", to_json(Color{0.35f, 0.35f, 0.35f})},
+                      {"shininess", 32}};
+  if (!named.empty()) scene["materials"] = named;
   Json lights = Json::array();
-  for (const ModelLight& l : placed.lights) lights.push_back(light_json(l.light));
+  bool placed_lights = false;
+  for (const ModelInScene& m : models)
+    for (const ModelLight& l : m.placed.lights) {
+      lights.push_back(light_json(l.light));
+      placed_lights = true;
+    }
   for (const RigLight& l :
-       placed.lights.empty() ? std::span<const RigLight>(kRig) : std::span<const RigLight>()) {
+       placed_lights ? std::span<const RigLight>() : std::span<const RigLight>(kRig)) {
     Vec3 from =
         normalize_or_zero(l.from_camera.x * right + l.from_camera.y * up + l.from_camera.z * back);
     lights.push_back({{"type", "directional"},
@@ -398,10 +486,14 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
                       {"specular", to_json(l.specular)}});
   }
   scene["lights"] = lights;
-  Json object = {{"mesh", mesh_path_text(model, options.scene_dir)}};
-  if (!own_materials) object["material"] = "model";
-  if (turned) object["transform"] = {{"rotate_deg", to_json(turn.rotate_deg)}};
-  scene["objects"] = Json::array({object});
+  Json objects = Json::array();
+  for (const ModelInScene& m : models) {
+    Json object = {{"mesh", mesh_path_text(m.path, options.scene_dir)}};
+    if (m.mesh->materials.empty()) object["material"] = "model";
+    if (turned) object["transform"] = {{"rotate_deg", to_json(turn.rotate_deg)}};
+    objects.push_back(object);
+  }
+  scene["objects"] = objects;
   return scene.dump(2) + "\n";
 }
 

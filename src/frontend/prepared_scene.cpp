@@ -1,5 +1,7 @@
 #include "phong/frontend/prepared_scene.hpp"
 
+#include "phong/frontend/scene_source.hpp"
+
 namespace phong {
 
 CameraView camera_view_of(const Camera& c) {
@@ -17,6 +19,7 @@ CullMode cull_mode_of(CullFaces cull) {
 
 Result<PreparedScene> prepare_scene(Scene scene, OutputKind output, const MeshLimits& limits,
                                     MeshFiles* files, TextureCache* textures) {
+  if (auto refused = find_unconfined_scene_path(scene, limits.paths)) return *refused;
   auto world = build_world(scene, limits, files, textures);
   if (!world) return world.error();
   PreparedScene f;

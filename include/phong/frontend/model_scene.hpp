@@ -76,6 +76,14 @@ struct ModelSceneOptions {
 Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, float fov_y_deg = 30,
                     const ViewOrbit& orbit = {});
 
+// camera fitted to triangles [first, last) of world (one object's, or all): its view direction,
+// up and lens kept, aimed at the centre of their bounds and moved along its view axis until they
+// fill at most 85% of the image's half-width and half-height (frame_camera's rule), then zoom
+// times closer; an orthographic camera's ortho_height spans them likewise. Near and far keep
+// every triangle of world ahead of the eye in view. The range must hold a triangle.
+Camera fit_camera(const Camera& camera, const TriangleMesh& world, std::uint32_t first,
+                  std::uint32_t last, float aspect, float zoom = 1);
+
 // What a model file places besides its mesh (glTF's cameras and lights, and its materials'
 // sides): with lights, the made scene has them instead of the rig; a double-sided material
 // makes the lighting two-sided.
@@ -90,6 +98,18 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
                                         const std::filesystem::path& model,
                                         const ModelSceneOptions& options = {},
                                         const ModelPlacements& placed = {});
+// Several models in one scene, each an object at its own coordinates (turned by options.up),
+// framed together from options.view; their materials listed by name (a name two of them give
+// is left out, each keeping its own), the default "model" material for those without any, and
+// the lights the models place (glTF), else the rig. The files' cameras are not looked through.
+// One model gives scene_text_for_mesh's text.
+struct ModelInScene {
+  const TriangleMesh* mesh = nullptr;
+  std::filesystem::path path;
+  ModelPlacements placed = {};
+};
+Result<std::string> scene_text_for_meshes(std::span<const ModelInScene> models,
+                                          const ModelSceneOptions& options = {});
 Result<std::string> scene_text_for_model(const std::filesystem::path& model,
                                          const ModelSceneOptions& options = {},
                                          const MeshLimits& limits = {});

@@ -11,6 +11,8 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,7 @@ struct SceneSource {
   std::string name;                // for messages: the file, or "<scene for bunny.obj>"
   std::filesystem::path base_dir;  // mesh paths resolve against it
   std::filesystem::path file;      // the scene file or the model; empty for the built-in scene
+  std::vector<std::filesystem::path> more_models;  // drawn with the model `file`, in order
   // The model files read so far, shared by the copies of this source: a model is read once
   // to frame it and draw it, and once for all the frames of a sweep.
   std::shared_ptr<MeshFiles> models = std::make_shared<MeshFiles>();
@@ -36,6 +39,20 @@ Result<SceneSource> open_scene_source(const std::filesystem::path& path,
                                       const MeshLimits& mesh_limits = {},
                                       const SceneLimits& scene_limits = {},
                                       std::shared_ptr<MeshFiles> models = nullptr);
+
+// Several models drawn together in one scene made for them (scene_text_for_meshes), each read
+// into models (null: a new MeshFiles); one path is open_scene_source's scene for that model.
+// A path that is not a model is an Error naming it.
+Result<SceneSource> open_models_source(std::span<const std::filesystem::path> paths,
+                                       const ModelSceneOptions& model_options = {},
+                                       const MeshLimits& mesh_limits = {},
+                                       std::shared_ptr<MeshFiles> models = nullptr);
+
+// With policy.confine: the first of the scene's own paths (its objects' model files, its
+// materials' texture images) that resolves outside the folder, through symlinks too, as an
+// Error naming the scene file and the value's JSON pointer; nothing when all lie inside or
+// nothing is confined. What the model files name is checked by their loaders.
+std::optional<Error> find_unconfined_scene_path(const Scene& scene, const ModelPathPolicy& policy);
 
 // The source's scene with the edits applied in order (parse_scene_with_edits); a scene file's
 // Scene::file is the file.
