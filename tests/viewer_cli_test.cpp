@@ -407,6 +407,47 @@ TEST(CliSeveralModels, EachKeepsItsMaterialsAndANameTwoGiveIsLeftOut) {
   EXPECT_EQ(read_all((dir / "direct.png").string()), read_all((dir / "again.png").string()));
 }
 
+TEST(CliSeveralModels, AGridPlacesThemSideBySideStandingOnTheFloor) {
+  const std::string models = std::string(PHONG_BUNNY_OBJ) + " " + model("STL/Spider_binary.stl") +
+                             " " + model("OBJ/box.obj") + " --up +Z --layout grid";
+  const json grid = validated(models);
+  ASSERT_EQ(grid["objects"].size(), 3u);
+  for (const json& o : grid["objects"])
+    EXPECT_NEAR(o["bounds"]["min"][1].get<float>(), 0, 1e-5) << "standing on y = 0: " << o;
+  // No two footprints (x and z extents) overlap.
+  for (int a = 0; a < 3; ++a)
+    for (int b = a + 1; b < 3; ++b) {
+      const json &p = grid["objects"][a]["bounds"], &q = grid["objects"][b]["bounds"];
+      const bool apart_x = p["max"][0].get<float>() < q["min"][0].get<float>() ||
+                           q["max"][0].get<float>() < p["min"][0].get<float>();
+      const bool apart_z = p["max"][2].get<float>() < q["min"][2].get<float>() ||
+                           q["max"][2].get<float>() < p["min"][2].get<float>();
+      EXPECT_TRUE(apart_x || apart_z) << a << " and " << b;
+    }
+  // The saved scene carries the moves: it draws the same image.
+  const fs::path dir = fresh_dir("grid");
+  RunResult direct =
+      run_phong("render " + models + " --size 96x64 -q -o " + (dir / "direct.png").string() +
+                " --save-scene " + (dir / "grid.json").string());
+  ASSERT_EQ(direct.exit_code, 0) << direct.err;
+  RunResult again = run_phong("render " + (dir / "grid.json").string() + " --size 96x64 -q -o " +
+                              (dir / "again.png").string());
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(read_all((dir / "direct.png").string()), read_all((dir / "again.png").string()));
+  // One model has nothing to lay out: the grid leaves its scene as it was.
+  EXPECT_EQ(validated(std::string(PHONG_BUNNY_OBJ) + " --layout grid")["camera"],
+            validated(PHONG_BUNNY_OBJ)["camera"]);
+
+  RunResult bad_layout = run_phong("validate " + std::string(PHONG_BUNNY_OBJ) + " " +
+                                   PHONG_BUNNY_OBJ + " --layout row");
+  EXPECT_EQ(bad_layout.exit_code, 2);
+  EXPECT_NE(bad_layout.err.find("--layout: \"row\" is not one of as-is, grid"), std::string::npos)
+      << bad_layout.err;
+  RunResult file = run_phong("validate " + scene("plane_sixty_degrees.json") + " --layout grid");
+  EXPECT_EQ(file.exit_code, 2);
+  EXPECT_NE(file.err.find("--layout places several models"), std::string::npos) << file.err;
+}
+
 TEST(CliSeveralModels, ASceneFileOrACameraWithSeveralModelsExitsTwo) {
   const fs::path dir = fresh_dir("several_bad");
   const std::string out = " -o " + (dir / "x.png").string();

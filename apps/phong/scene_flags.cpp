@@ -80,6 +80,9 @@ void SceneFlags::add_model_flags(CLI::App& sub) {
                  "for a model: FACTOR closer than the framed distance (2: the model twice as "
                  "large), " +
                      format_number(kMinZoom) + " to " + format_number(kMaxZoom));
+  sub.add_option("--layout", layout,
+                 "for several models: as-is (each at its own coordinates, the default) or grid "
+                 "(side by side, each standing on y = 0)");
   sub.add_option("--fit", fit,
                  "OBJECT: move the camera along its view axis to frame one object (its index "
                  "in the scene, as validate lists them, or its model's file name) or all; its "
@@ -160,6 +163,12 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
                  kExitBadInput);
     return std::nullopt;
   }
+  if (!layout.empty() && !model) {
+    report_error(std::string("--layout places several models (") + kModelExtensions +
+                     "); a scene file places its objects with their transforms",
+                 kExitBadInput);
+    return std::nullopt;
+  }
   if (!more_models.empty() && !camera.empty()) {
     report_error("--camera looks through one model's camera; several models are framed together",
                  kExitBadInput);
@@ -168,7 +177,8 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
   ModelSceneOptions options;
   if (model) {
     if (!read_choice("--view", view, parse_view_preset, kViewPresetNames, options.view) ||
-        !read_choice("--up", up, parse_up_axis, kUpAxisNames, options.up))
+        !read_choice("--up", up, parse_up_axis, kUpAxisNames, options.up) ||
+        !read_choice("--layout", layout, parse_model_layout, "as-is, grid", options.layout))
       return std::nullopt;
     std::tie(options.width, options.height) = model_size;
     options.orbit = {azimuth.value_or(0), elevation.value_or(0), zoom.value_or(1)};

@@ -27,10 +27,10 @@ struct SceneFlags {
   std::string profile, specular, fresnel, viewer;
   bool two_sided = false;
   std::int64_t max_pixels = SceneLimits{}.max_pixels;
-  std::vector<std::string> sets;                  // --set POINTER=VALUE, in order
-  std::string view, up, save_scene, camera;       // for a model only
-  std::optional<float> azimuth, elevation, zoom;  // for a model only: ViewOrbit
-  bool ortho = false;                             // for a model only: an orthographic camera
+  std::vector<std::string> sets;                     // --set POINTER=VALUE, in order
+  std::string view, up, save_scene, camera, layout;  // for a model only
+  std::optional<float> azimuth, elevation, zoom;     // for a model only: ViewOrbit
+  bool ortho = false;                                // for a model only: an orthographic camera
   std::string fit;  // --fit all|N|FILE: the camera fitted to those objects; empty: as it is
 
   void add_scene_argument(CLI::App& sub);  // SCENE, and the limit and --set flags

@@ -141,6 +141,12 @@ bool is_model_path(const std::filesystem::path& path) {
   return ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".gltf" || ext == ".glb";
 }
 
+std::optional<ModelLayout> parse_model_layout(std::string_view name) {
+  if (name == "as-is") return ModelLayout::as_is;
+  if (name == "grid") return ModelLayout::grid;
+  return std::nullopt;
+}
+
 std::optional<UpAxis> parse_up_axis(std::string_view name) {
   if (name.empty() || name.size() > 2) return std::nullopt;
   const bool minus = name.size() == 2 && name[0] == '-';
@@ -365,6 +371,39 @@ Camera camera_from_file(const ModelCamera& c, const TriangleMesh& mesh) {
 
 }  // namespace
 
+namespace {
+
+// Where --layout grid moves each model (already turned up, its positions in order in turned):
+// cells in rows along +x, rows one behind the other along -z, as near square as they come; each
+// cell as wide and deep as the largest model's footprint and a quarter more, the model centred
+// in it and standing on y = 0, the grid centred on the origin.
+std::vector<Vec3> grid_moves(std::span<const ModelInScene> models, const TriangleMesh& turned) {
+  std::vector<Bounds> bounds(models.size());
+  std::size_t first = 0;
+  float cell = 0;
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const std::size_t count = models[i].mesh->positions.size();
+    for (std::size_t v = first; v < first + count; ++v) bounds[i].add(turned.positions[v]);
+    first += count;
+    const Vec3 size = bounds[i].max - bounds[i].min;
+    cell = std::max({cell, size.x, size.z});
+  }
+  cell *= 1.25f;
+  const int columns = int(std::ceil(std::sqrt(double(models.size()))));
+  const int rows = int((models.size() + std::size_t(columns) - 1) / std::size_t(columns));
+  std::vector<Vec3> moves;
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const int column = int(i) % columns, row = int(i) / columns;
+    const Vec3 place{(float(column) - 0.5f * float(columns - 1)) * cell, 0,
+                     (0.5f * float(rows - 1) - float(row)) * cell};
+    const Bounds& b = bounds[i];
+    moves.push_back(place - Vec3{0.5f * (b.min.x + b.max.x), b.min.y, 0.5f * (b.min.z + b.max.z)});
+  }
+  return moves;
+}
+
+}  // namespace
+
 Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
                                         const std::filesystem::path& model,
                                         const ModelSceneOptions& options,
@@ -402,6 +441,18 @@ Result<std::string> scene_text_for_meshes(std::span<const ModelInScene> models,
         together.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
     }
     if (turned) transform_mesh(together, world_from_object(turn));
+  }
+  // --layout grid: each model moved (after its turn) to a cell of its own.
+  const std::vector<Vec3> moves = several && options.layout == ModelLayout::grid
+                                      ? grid_moves(models, together)
+                                      : std::vector<Vec3>(models.size());
+  if (several && options.layout == ModelLayout::grid) {
+    std::size_t first = 0;
+    for (std::size_t i = 0; i < models.size(); ++i) {
+      const std::size_t count = models[i].mesh->positions.size();
+      for (std::size_t v = first; v < first + count; ++v) together.positions[v] += moves[i];
+      first += count;
+    }
   }
   const TriangleMesh& framed = turned || several ? together : *models[0].mesh;
   // The file's cameras look at one model: several are framed.
@@ -491,6 +542,8 @@ Result<std::string> scene_text_for_meshes(std::span<const ModelInScene> models,
     Json object = {{"mesh", mesh_path_text(m.path, options.scene_dir)}};
     if (m.mesh->materials.empty()) object["material"] = "model";
     if (turned) object["transform"] = {{"rotate_deg", to_json(turn.rotate_deg)}};
+    const Vec3 move = moves[std::size_t(&m - models.data())];
+    if (!(move == Vec3{})) object["transform"]["translate"] = to_json(move);
     objects.push_back(object);
   }
   scene["objects"] = objects;

@@ -55,12 +55,19 @@ inline constexpr float kMinZoom = 0.01f, kMaxZoom = 100;
 // when it can.
 std::optional<std::string> find_view_orbit_problem(const ViewOrbit& orbit);
 
+// Where several models go (--layout): each at its own coordinates, or side by side on a grid
+// (rows along +x, one behind the other along -z, each model centred in its cell and standing on
+// y = 0), sizes kept.
+enum class ModelLayout { as_is, grid };
+std::optional<ModelLayout> parse_model_layout(std::string_view name);  // "as-is", "grid"
+
 struct ModelSceneOptions {
   ViewPreset view = ViewPreset::three_quarter;
   ModelCameraSource camera_source = ModelCameraSource::file_if_any;
   std::string camera;  // a file camera's name or index (--camera); empty: the first
   UpAxis up = UpAxis::plus_y;
   ViewOrbit orbit = {};
+  ModelLayout layout = ModelLayout::as_is;  // for several models
   // The framed camera's projection (--ortho): an orthographic one spans, vertically, what the
   // perspective one framed from the same view spans at the model's centre.
   Projection projection = Projection::perspective;
@@ -98,7 +105,7 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
                                         const std::filesystem::path& model,
                                         const ModelSceneOptions& options = {},
                                         const ModelPlacements& placed = {});
-// Several models in one scene, each an object at its own coordinates (turned by options.up),
+// Several models in one scene, each an object placed by options.layout (turned by options.up),
 // framed together from options.view; their materials listed by name (a name two of them give
 // is left out, each keeping its own), the default "model" material for those without any, and
 // the lights the models place (glTF), else the rig. The files' cameras are not looked through.
