@@ -227,6 +227,26 @@ TEST(CliFit, AModelsFitIsItsFramingAndZoomStillApplies) {
   EXPECT_NEAR(d_zoomed, d_framed / 2, 1e-3 * d_framed);
 }
 
+TEST(CliFit, TheSavedSceneHoldsTheFittedCameraAndDrawsTheSameImage) {
+  const fs::path dir = fresh_dir("fit_saved");
+  const std::string models = std::string(PHONG_BUNNY_OBJ) + " " + model("OBJ/box.obj") +
+                             " --layout grid --view front --size 96x64";
+  for (const std::string& ortho : {std::string(), std::string(" --ortho")}) {
+    SCOPED_TRACE(ortho);
+    RunResult direct =
+        run_phong("render " + models + ortho + " --fit box.obj -q -o " +
+                  (dir / "direct.png").string() + " --save-scene " + (dir / "fit.json").string());
+    ASSERT_EQ(direct.exit_code, 0) << direct.err;
+    RunResult again = run_phong("render " + (dir / "fit.json").string() + " -q -o " +
+                                (dir / "again.png").string());
+    ASSERT_EQ(again.exit_code, 0) << again.err;
+    EXPECT_EQ(read_all((dir / "direct.png").string()), read_all((dir / "again.png").string()));
+    const json saved = json::parse(read_all((dir / "fit.json").string()), nullptr, false);
+    const json unfitted = camera_of(models + ortho);
+    EXPECT_NE(saved["camera"]["target"], unfitted["target"]) << "the fit is saved";
+  }
+}
+
 TEST(CliFit, AnObjectTheSceneDoesNotHaveExitsTwoNamingTheArgument) {
   const fs::path dir = fresh_dir("fit_bad");
   const std::string scene = two_object_scene(dir).string();
@@ -238,12 +258,7 @@ TEST(CliFit, AnObjectTheSceneDoesNotHaveExitsTwoNamingTheArgument) {
   EXPECT_EQ(name.exit_code, 2);
   EXPECT_NE(name.err.find("--fit teapot.obj: no object"), std::string::npos) << name.err;
   EXPECT_NE(name.err.find("its models: bunny.obj"), std::string::npos) << name.err;
-  RunResult saved = run_phong(std::string("render ") + PHONG_BUNNY_OBJ +
-                              " --fit all --save-scene " + (dir / "s.json").string());
-  EXPECT_EQ(saved.exit_code, 2);
-  EXPECT_NE(saved.err.find("--fit"), std::string::npos) << saved.err;
   EXPECT_FALSE(fs::exists(dir / "x.png"));
-  EXPECT_FALSE(fs::exists(dir / "s.json"));
 }
 
 // An upload folder holding a scene, and a real model outside it.

@@ -4,49 +4,9 @@
 #include "cli_support.hpp"
 #include "phong/frontend/model_scene.hpp"
 
-#include <charconv>
 #include <cstdio>
 
 namespace phong::cli {
-
-namespace {
-
-// The objects --fit names: all, an index into the scene's objects, or the file name (or path as
-// the scene gives it) of exactly one object's model. nullopt after the error has been reported.
-std::optional<std::pair<std::size_t, std::size_t>> objects_to_fit(const std::string& fit,
-                                                                  const Scene& scene) {
-  const std::size_t count = scene.objects.size();
-  if (fit == "all") return std::pair{std::size_t(0), count};
-  std::size_t index = 0;
-  auto [end, ec] = std::from_chars(fit.data(), fit.data() + fit.size(), index);
-  if (ec == std::errc() && end == fit.data() + fit.size()) {
-    if (index < count) return std::pair{index, index + 1};
-    report_error("--fit " + fit + ": the scene has " + std::to_string(count) +
-                     (count == 1 ? " object (index 0)"
-                                 : " objects (indices 0 to " + std::to_string(count - 1) + ")"),
-                 kExitBadInput);
-    return std::nullopt;
-  }
-  std::vector<std::size_t> named;
-  std::string models;
-  for (std::size_t i = 0; i < count; ++i)
-    if (const auto* file = std::get_if<MeshFileSpec>(&scene.objects[i].source)) {
-      models += (models.empty() ? "" : ", ") + file->path.filename().string();
-      if (file->path.filename() == fit || file->path == fit) named.push_back(i);
-    }
-  if (named.size() == 1) return std::pair{named[0], named[0] + 1};
-  report_error("--fit " + fit + ": " +
-                   (named.empty() ? "no object is all, an index or a model named so (" +
-                                        (models.empty() ? std::string("the scene has no models")
-                                                        : "its models: " + models) +
-                                        ")"
-                                  : std::to_string(named.size()) +
-                                        " objects draw a model of that name: give the index"),
-               kExitBadInput);
-  return std::nullopt;
-}
-
-}  // namespace
 
 void RenderFlags::add(CLI::App& sub, SceneArgument scene_argument) {
   if (scene_argument == SceneArgument::positional)
@@ -155,19 +115,9 @@ std::optional<PreparedScene> prepare_render(const RenderFlags& flags, const Scen
     return std::nullopt;
   }
   if (!flags.scene.fit.empty()) {
-    auto objects = objects_to_fit(flags.scene.fit, p.scene);
-    if (!objects) return std::nullopt;
-    const std::uint32_t first = p.world.object_first_triangle[objects->first],
-                        last = p.world.object_first_triangle[objects->second];
-    if (first == last) {
-      report_error("--fit " + flags.scene.fit + ": " + p.scene.objects[objects->first].pointer +
-                       " has no triangles to frame",
-                   kExitBadInput);
-      return std::nullopt;
-    }
-    p.scene.camera = fit_camera(p.scene.camera, p.world.mesh, first, last,
-                                float(p.settings.width) / float(p.settings.height),
-                                flags.scene.zoom.value_or(1));
+    auto fitted = flags.scene.fitted_camera(p.scene, p.world);
+    if (!fitted) return std::nullopt;
+    p.scene.camera = *fitted;
     p.camera = camera_view_of(p.scene.camera);
   }
   p.settings.threads = flags.threads;

@@ -3,6 +3,9 @@
 #include "argument_checks.hpp"
 #include "cli_support.hpp"
 #include "phong/frontend/model_scene.hpp"
+#include "phong/frontend/prepared_scene.hpp"
+
+#include <charconv>
 
 namespace phong::cli {
 
@@ -34,6 +37,41 @@ std::optional<std::vector<SceneEdit>> parse_edits(const std::vector<std::string>
     edits.push_back(std::move(e).value());
   }
   return edits;
+}
+
+// The objects --fit names: all, an index into the scene's objects, or the file name (or path as
+// the scene gives it) of exactly one object's model. nullopt after the error has been reported.
+std::optional<std::pair<std::size_t, std::size_t>> objects_to_fit(const std::string& fit,
+                                                                  const Scene& scene) {
+  const std::size_t count = scene.objects.size();
+  if (fit == "all") return std::pair{std::size_t(0), count};
+  std::size_t index = 0;
+  auto [end, ec] = std::from_chars(fit.data(), fit.data() + fit.size(), index);
+  if (ec == std::errc() && end == fit.data() + fit.size()) {
+    if (index < count) return std::pair{index, index + 1};
+    report_error("--fit " + fit + ": the scene has " + std::to_string(count) +
+                     (count == 1 ? " object (index 0)"
+                                 : " objects (indices 0 to " + std::to_string(count - 1) + ")"),
+                 kExitBadInput);
+    return std::nullopt;
+  }
+  std::vector<std::size_t> named;
+  std::string models;
+  for (std::size_t i = 0; i < count; ++i)
+    if (const auto* file = std::get_if<MeshFileSpec>(&scene.objects[i].source)) {
+      models += (models.empty() ? "" : ", ") + file->path.filename().string();
+      if (file->path.filename() == fit || file->path == fit) named.push_back(i);
+    }
+  if (named.size() == 1) return std::pair{named[0], named[0] + 1};
+  report_error("--fit " + fit + ": " +
+                   (named.empty() ? "no object is all, an index or a model named so (" +
+                                        (models.empty() ? std::string("the scene has no models")
+                                                        : "its models: " + models) +
+                                        ")"
+                                  : std::to_string(named.size()) +
+                                        " objects draw a model of that name: give the index"),
+               kExitBadInput);
+  return std::nullopt;
 }
 
 }  // namespace
@@ -104,6 +142,21 @@ void SceneFlags::add_lighting_flags(CLI::App& sub) {
   sub.add_flag("--two-sided", two_sided, "light back faces with the flipped normal");
 }
 
+std::optional<Camera> SceneFlags::fitted_camera(const Scene& scene, const World& world) const {
+  auto objects = objects_to_fit(fit, scene);
+  if (!objects) return std::nullopt;
+  const std::uint32_t first = world.object_first_triangle[objects->first],
+                      last = world.object_first_triangle[objects->second];
+  if (first == last) {
+    report_error("--fit " + fit + ": " + scene.objects[objects->first].pointer +
+                     " has no triangles to frame",
+                 kExitBadInput);
+    return std::nullopt;
+  }
+  return fit_camera(scene.camera, world.mesh, first, last,
+                    float(scene.image.width) / float(scene.image.height), zoom.value_or(1));
+}
+
 SceneLimits SceneFlags::scene_limits() const {
   SceneLimits limits;
   limits.max_pixels = max_pixels;
@@ -144,13 +197,6 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
     report_error(
         "--save-scene writes the scene made for a model or the built-in scene; SCENE is a scene "
         "file (copy it instead)",
-        kExitBadInput);
-    return std::nullopt;
-  }
-  if (!fit.empty() && !save_scene.empty()) {
-    report_error(
-        "--fit places the camera once the scene is built, after --save-scene has written it: "
-        "save without --fit (or set /camera in the saved scene)",
         kExitBadInput);
     return std::nullopt;
   }
@@ -225,6 +271,34 @@ std::optional<SceneSource> SceneFlags::open(std::pair<int, int> model_size,
   if (!save_scene.empty()) {
     auto edits = parse_edits(sets);
     if (!edits) return std::nullopt;
+    if (!fit.empty()) {
+      // The fitted camera is saved as edits of /camera, so the file draws what --fit draws.
+      auto scene =
+          parse_scene_with_edits(source.text, source.name, source.base_dir, *edits, scene_limits());
+      if (!scene) {
+        report_error(scene.error().message, kExitBadInput);
+        return std::nullopt;
+      }
+      auto prepared =
+          prepare_scene(scene.value(), OutputKind::fixed_point, limits, source.models.get());
+      if (!prepared) {
+        report_error(prepared.error().message, kExitBadInput);
+        return std::nullopt;
+      }
+      auto fitted = fitted_camera(prepared.value().scene, prepared.value().world);
+      if (!fitted) return std::nullopt;
+      auto vec = [](const Vec3& v) {
+        return Json::array({tidy_number(v.x), tidy_number(v.y), tidy_number(v.z)}).dump();
+      };
+      const std::string why = "--fit " + fit;
+      edits->push_back({"/camera/eye", vec(fitted->eye), why});
+      edits->push_back({"/camera/target", vec(fitted->target), why});
+      edits->push_back({"/camera/near", Json(tidy_number(fitted->near)).dump(), why});
+      edits->push_back({"/camera/far", Json(tidy_number(fitted->far)).dump(), why});
+      if (fitted->projection == Projection::orthographic)
+        edits->push_back(
+            {"/camera/ortho_height", Json(tidy_number(fitted->ortho_height)).dump(), why});
+    }
     auto edited = apply_scene_edits(source.text, source.name, *edits);
     if (!edited) {
       report_error(edited.error().message, kExitBadInput);

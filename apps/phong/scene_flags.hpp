@@ -51,6 +51,9 @@ struct SceneFlags {
   std::optional<Scene> load() const;
 
   SceneLimits scene_limits() const;
+  // The scene's camera fitted (fit_camera) to the objects --fit names, for the scene's image;
+  // nullopt after an error has been reported.
+  std::optional<Camera> fitted_camera(const Scene& scene, const World& world) const;
 };
 
 // What a command says it read: "scene.json", "<built-in>", or "bunny.obj (a model, ...)".
