@@ -29,9 +29,9 @@ void to_rgba(const Image& image, bool normal_remap, std::vector<std::uint8_t>& o
   }
 }
 
-// The renderer's 8-bit colours (ColorFormat::unorm8: to_unorm8 of the float image, the same
-// bits as the conversion above) with an opaque alpha: the frame's colours never exist in float,
-// a quarter of the memory traffic, and no conversion a pixel after the frame.
+// The renderer's 8-bit colours (ColorFormat::unorm8 or srgb8: the bytes the command line's PNG
+// holds) with an opaque alpha: the frame's colours never exist in float, a quarter of the
+// memory traffic, and no conversion a pixel after the frame.
 void to_rgba(const Image8& image, std::vector<std::uint8_t>& out) {
   const std::size_t pixels = std::size_t(image.width) * std::size_t(image.height);
   out.resize(pixels * 4);
@@ -150,6 +150,10 @@ Result<const std::vector<std::uint8_t>*> Lab::render(const RenderRequest& r) {
   const ImageSettings& image = drawn.value().image;
   const ShadingMode shading = drawn.value().shading;
 
+  // The colour frames encoded as the command line writes the scene's PNG (sRGB for a dropped
+  // glTF model); the difference and the terms stay linear, as data.
+  const ColorFormat colors =
+      image.encoding == ColorEncoding::srgb ? ColorFormat::srgb8 : ColorFormat::unorm8;
   AovSelection aovs;
   aovs.depth = r.overlay == Overlay::wireframe;
   // The overlay goes on a copy of the view's bytes: color_rgba() stays the image.
@@ -162,8 +166,8 @@ Result<const std::vector<std::uint8_t>*> Lab::render(const RenderRequest& r) {
   };
 
   if (r.view == View::gouraud || r.view == View::phong) {
-    to_rgba(draw(image, ShadingMode::gouraud, {}, ColorFormat::unorm8).color8, view_rgba_);
-    const RenderOutput& phong = draw(image, ShadingMode::phong, aovs, ColorFormat::unorm8);
+    to_rgba(draw(image, ShadingMode::gouraud, {}, colors).color8, view_rgba_);
+    const RenderOutput& phong = draw(image, ShadingMode::phong, aovs, colors);
     to_rgba(phong.color8, color_rgba_);
     if (r.view == View::phong) view_rgba_ = color_rgba_;
     // The probe explains the Phong frame, the last one drawn.
@@ -187,7 +191,7 @@ Result<const std::vector<std::uint8_t>*> Lab::render(const RenderRequest& r) {
   aovs.diffuse = r.view == View::diffuse;
   aovs.specular = r.view == View::specular;
   aovs.normal = r.view == View::normal;
-  const RenderOutput& out = draw(image, shading, aovs, ColorFormat::unorm8);
+  const RenderOutput& out = draw(image, shading, aovs, colors);
   to_rgba(out.color8, color_rgba_);
   const std::optional<Image>* aov = nullptr;
   switch (r.view) {

@@ -41,8 +41,8 @@ void RenderFlags::add(CLI::App& sub, SceneArgument scene_argument) {
   sub.add_option("--max-file-bytes", max_file_bytes, "refuse model files larger than this")
       ->check(positive_whole_number());
   sub.add_option("--confine", confine,
-                 "for a model from an untrusted source: refuse it, and every file it names, "
-                 "unless it resolves (through symlinks too) inside this folder")
+                 "for a model or scene file from an untrusted source: refuse it, and every file "
+                 "it names, unless it resolves (through symlinks too) inside this folder")
       ->check(CLI::ExistingDirectory);
 }
 
@@ -77,15 +77,6 @@ std::optional<RenderOverrides> RenderFlags::frame_overrides() const {
 std::optional<SceneSource> open_scene(const RenderFlags& flags) {
   auto overrides = flags.frame_overrides();
   if (!overrides) return std::nullopt;
-  // A scene file's own paths (its texture images) are not checked against the folder, so one
-  // is not taken: what a service renders from an upload is the model.
-  if (!flags.confine.empty() && !is_model_path(flags.scene.scene_path)) {
-    report_error(std::string("--confine reads a model (") + kModelExtensions + "); SCENE is " +
-                     (flags.scene.scene_path.empty() ? std::string("the built-in scene")
-                                                     : "\"" + flags.scene.scene_path + "\""),
-                 kExitBadInput);
-    return std::nullopt;
-  }
   ModelSceneOptions defaults;
   // A model is framed for the image's aspect ratio (the sides are checked: they fit an int).
   return flags.scene.open({int(overrides->width.value_or(defaults.width)),
@@ -127,6 +118,12 @@ std::optional<PreparedScene> prepare_render(const RenderFlags& flags, const Scen
   if (p.world.mesh.triangle_count() == 0) {
     report_error(source.name + ": nothing to render: its objects have no triangles", kExitBadInput);
     return std::nullopt;
+  }
+  if (!flags.scene.fit.empty()) {
+    auto fitted = flags.scene.fitted_camera(p.scene, p.world);
+    if (!fitted) return std::nullopt;
+    p.scene.camera = *fitted;
+    p.camera = camera_view_of(p.scene.camera);
   }
   p.settings.threads = flags.threads;
   return p;

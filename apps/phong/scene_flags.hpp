@@ -22,14 +22,16 @@ namespace phong::cli {
 using phong::SceneSource;
 
 struct SceneFlags {
-  std::string scene_path;  // empty: the built-in scene
+  std::string scene_path;                // empty: the built-in scene
+  std::vector<std::string> more_models;  // drawn with the model scene_path, framed together
   std::string profile, specular, fresnel, viewer;
   bool two_sided = false;
   std::int64_t max_pixels = SceneLimits{}.max_pixels;
-  std::vector<std::string> sets;                  // --set POINTER=VALUE, in order
-  std::string view, up, save_scene, camera;       // for a model only
-  std::optional<float> azimuth, elevation, zoom;  // for a model only: ViewOrbit
-  bool ortho = false;                             // for a model only: an orthographic camera
+  std::vector<std::string> sets;                     // --set POINTER=VALUE, in order
+  std::string view, up, save_scene, camera, layout;  // for a model only
+  std::optional<float> azimuth, elevation, zoom;     // for a model only: ViewOrbit
+  bool ortho = false;                                // for a model only: an orthographic camera
+  std::string fit;  // --fit all|N|FILE: the camera fitted to those objects; empty: as it is
 
   void add_scene_argument(CLI::App& sub);  // SCENE, and the limit and --set flags
   void add_limit_flags(CLI::App& sub);     // --max-pixels and --set
@@ -49,6 +51,9 @@ struct SceneFlags {
   std::optional<Scene> load() const;
 
   SceneLimits scene_limits() const;
+  // The scene's camera fitted (fit_camera) to the objects --fit names, for the scene's image;
+  // nullopt after an error has been reported.
+  std::optional<Camera> fitted_camera(const Scene& scene, const World& world) const;
 };
 
 // What a command says it read: "scene.json", "<built-in>", or "bunny.obj (a model, ...)".

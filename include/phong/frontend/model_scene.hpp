@@ -57,12 +57,19 @@ inline constexpr float kMinZoom = 0.01f, kMaxZoom = 100;
 // when it can.
 std::optional<std::string> find_view_orbit_problem(const ViewOrbit& orbit);
 
+// Where several models go (--layout): each at its own coordinates, or side by side on a grid
+// (rows along +x, one behind the other along -z, each model centred in its cell and standing on
+// y = 0), sizes kept.
+enum class ModelLayout { as_is, grid };
+std::optional<ModelLayout> parse_model_layout(std::string_view name);  // "as-is", "grid"
+
 struct ModelSceneOptions {
   ViewPreset view = ViewPreset::three_quarter;
   ModelCameraSource camera_source = ModelCameraSource::file_if_any;
   std::string camera;  // a file camera's name or index (--camera); empty: the first
   UpAxis up = UpAxis::plus_y;
   ViewOrbit orbit = {};
+  ModelLayout layout = ModelLayout::as_is;  // for several models
   // The framed camera's projection (--ortho): an orthographic one spans, vertically, what the
   // perspective one framed from the same view spans at the model's centre.
   Projection projection = Projection::perspective;
@@ -78,6 +85,14 @@ struct ModelSceneOptions {
 Camera frame_camera(const TriangleMesh& mesh, ViewPreset view, float aspect, float fov_y_deg = 30,
                     const ViewOrbit& orbit = {});
 
+// camera fitted to triangles [first, last) of world (one object's, or all): its view direction,
+// up and lens kept, aimed at the centre of their bounds and moved along its view axis until they
+// fill at most 85% of the image's half-width and half-height (frame_camera's rule), then zoom
+// times closer; an orthographic camera's ortho_height spans them likewise. Near and far keep
+// every triangle of world ahead of the eye in view. The range must hold a triangle.
+Camera fit_camera(const Camera& camera, const TriangleMesh& world, std::uint32_t first,
+                  std::uint32_t last, float aspect, float zoom = 1);
+
 // What a model file places besides its mesh (glTF's cameras and lights, and its materials'
 // sides): with lights, the made scene has them instead of the rig; a double-sided material
 // makes the lighting two-sided.
@@ -92,6 +107,18 @@ Result<std::string> scene_text_for_mesh(const TriangleMesh& mesh,
                                         const std::filesystem::path& model,
                                         const ModelSceneOptions& options = {},
                                         const ModelPlacements& placed = {});
+// Several models in one scene, each an object placed by options.layout (turned by options.up),
+// framed together from options.view; their materials listed by name (a name two of them give
+// is left out, each keeping its own), the default "model" material for those without any, and
+// the lights the models place (glTF), else the rig. The files' cameras are not looked through.
+// One model gives scene_text_for_mesh's text.
+struct ModelInScene {
+  const TriangleMesh* mesh = nullptr;
+  std::filesystem::path path;
+  ModelPlacements placed = {};
+};
+Result<std::string> scene_text_for_meshes(std::span<const ModelInScene> models,
+                                          const ModelSceneOptions& options = {});
 Result<std::string> scene_text_for_model(const std::filesystem::path& model,
                                          const ModelSceneOptions& options = {},
                                          const MeshLimits& limits = {});
