@@ -3,7 +3,7 @@
 #include "phong/scene/builtin.hpp"
 
 // The one confine rule of model files' paths (phong_mesh's), applied to a scene file's too.
-#include "../mesh/model_paths.hpp"
+#include "phong/mesh/model_paths.hpp"
 
 #include <cctype>
 #include <fstream>
@@ -36,7 +36,7 @@ Result<SceneSource> open_scene_source(const std::filesystem::path& path,
     return open_models_source({&path, 1}, model_options, mesh_limits, std::move(source.models));
   } else if (has_extension(path, ".json")) {
     if (mesh_limits.paths.confine) {
-      auto inside = mesh_detail::resolve_model_reference({}, path.string(), mesh_limits.paths);
+      auto inside = resolve_model_reference({}, path.string(), mesh_limits.paths);
       if (!inside) return Error{"scene file " + inside.error().message};
     }
     auto checked = load_scene(path, scene_limits);
@@ -95,8 +95,7 @@ std::optional<Error> find_unconfined_scene_path(const Scene& scene, const ModelP
   const std::string file = scene.file.empty() ? std::string("the scene") : scene.file.string();
   for (const ObjectSpec& object : scene.objects)
     if (const auto* mesh = std::get_if<MeshFileSpec>(&object.source))
-      if (auto inside = mesh_detail::resolve_model_reference({}, mesh->path.string(), policy);
-          !inside)
+      if (auto inside = resolve_model_reference({}, mesh->path.string(), policy); !inside)
         return Error{file + " " + object.pointer + "/mesh: " + inside.error().message};
   for (const NamedMaterial& material : scene.materials) {
     std::vector<const TextureMapRef*> maps;
@@ -105,7 +104,7 @@ std::optional<Error> find_unconfined_scene_path(const Scene& scene, const ModelP
     if (material.normal_map) maps.push_back(&*material.normal_map);
     for (const TextureMapRef* map : maps) {
       if (map->image.empty()) continue;  // embedded: no file
-      auto inside = mesh_detail::resolve_model_reference({}, map->image.string(), policy);
+      auto inside = resolve_model_reference({}, map->image.string(), policy);
       if (!inside) return Error{map->where + ": " + inside.error().message};
     }
   }

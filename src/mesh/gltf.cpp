@@ -4,8 +4,8 @@
 // (gltf_material.cpp), and the cameras and KHR_lights_punctual lights the nodes place.
 #include "gltf_document.hpp"
 #include "gltf_material.hpp"
-#include "model_paths.hpp"
 #include "phong/mesh/load.hpp"
+#include "phong/mesh/model_paths.hpp"
 #include "text_scan.hpp"
 
 #include <algorithm>
@@ -551,7 +551,7 @@ Result<LoadedMesh> parse_gltf(std::string_view data, const std::string& name,
 }
 
 Result<LoadedMesh> load_gltf(const std::filesystem::path& path, const MeshLimits& limits) {
-  if (auto refusal = mesh_detail::refuse_model_file(path, limits.paths))
+  if (auto refusal = refuse_model_file(path, limits.paths))
     return Error{printable(refusal->message)};
   auto file = mesh_detail::read_model_file(path, limits.max_file_bytes);
   if (!file) return file.error();

@@ -1,7 +1,7 @@
 // The glTF container (GLB chunks), its buffers and accessors (glTF 2.0 sections 3.6 and 4.4).
 #include "gltf_document.hpp"
 
-#include "model_paths.hpp"
+#include "phong/mesh/model_paths.hpp"
 #include "text_scan.hpp"
 
 #include <algorithm>
@@ -438,7 +438,7 @@ std::filesystem::path path_of_uri(const Document& doc, const std::string& uri,
   if (decoded->find("://") != std::string::npos)
     doc.fail(pointer, "\"" + uri + "\" is not a relative path (phong reads no URLs)");
   if (!doc.folder) doc.fail(pointer, "\"" + uri + "\": this asset was given without its folder");
-  auto path = mesh_detail::resolve_model_reference(*doc.folder, *decoded, doc.paths);
+  auto path = resolve_model_reference(*doc.folder, *decoded, doc.paths);
   if (!path) doc.fail(pointer, path.error().message);
   return std::move(path).value();
 }

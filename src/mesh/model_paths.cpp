@@ -1,11 +1,11 @@
 // Paths inside model files (model_paths.hpp).
-#include "model_paths.hpp"
+#include "phong/mesh/model_paths.hpp"
 
 #include <algorithm>
 #include <string>
 #include <system_error>
 
-namespace phong::mesh_detail {
+namespace phong {
 namespace {
 
 namespace fs = std::filesystem;
@@ -61,4 +61,4 @@ std::optional<Error> refuse_model_file(const fs::path& path, const ModelPathPoli
   return checked.error();
 }
 
-}  // namespace phong::mesh_detail
+}  // namespace phong

@@ -1,5 +1,5 @@
 // The paths inside model files (model_paths.hpp), through the OBJ and MTL loaders that use them.
-#include "model_paths.hpp"
+#include "phong/mesh/model_paths.hpp"
 
 #include "phong/mesh/load.hpp"
 
@@ -152,13 +152,13 @@ TEST(ModelPaths, RefusesAModelFileOutsideTheConfinedFolderInEveryFormat) {
 
 TEST(ModelPaths, ResolvesAgainstTheNamingFilesFolder) {
   const ModelPathPolicy none;
-  auto joined = mesh_detail::resolve_model_reference("a/b", "..\\c\\.\\d.png", none);
+  auto joined = resolve_model_reference("a/b", "..\\c\\.\\d.png", none);
   ASSERT_TRUE(joined);
   EXPECT_EQ(joined.value(), fs::path("a/c/d.png"));
-  auto absolute = mesh_detail::resolve_model_reference("a/b", "/x/y.png", none);
+  auto absolute = resolve_model_reference("a/b", "/x/y.png", none);
   ASSERT_TRUE(absolute);
   EXPECT_EQ(absolute.value(), fs::path("/x/y.png"));
-  EXPECT_FALSE(mesh_detail::resolve_model_reference("a", std::string("x\0y", 3), none));
+  EXPECT_FALSE(resolve_model_reference("a", std::string("x\0y", 3), none));
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 // "mtl" format, Alias|Wavefront Advanced Visualizer manual, appendix B1).
 #include "mtl_map.hpp"
 
-#include "model_paths.hpp"
+#include "phong/mesh/model_paths.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,11 +1,11 @@
 // Wavefront OBJ and MTL, written for untrusted input: every index is range-checked (negative,
 // relative indices included), numbers are strict, the files it names are resolved by
 // model_paths.hpp's rule, and a failure is an error with file:line:column, never a partial mesh.
-#include "model_paths.hpp"
 #include "mtl_map.hpp"
 #include "obj_numbers.hpp"
 #include "phong/math/normalize_wide.hpp"
 #include "phong/mesh/load.hpp"
+#include "phong/mesh/model_paths.hpp"
 #include "text_scan.hpp"
 
 #include <algorithm>
@@ -346,7 +346,7 @@ Result<LoadedMaterials> parse_mtl(std::string_view text, const std::string& name
 }
 
 Result<LoadedMesh> load_obj(const std::filesystem::path& path, const MeshLimits& limits) {
-  if (auto refusal = mesh_detail::refuse_model_file(path, limits.paths))
+  if (auto refusal = refuse_model_file(path, limits.paths))
     return Error{printable(refusal->message)};
   // A binary file is refused from its start, before the rest is read.
   auto start = mesh_detail::read_model_file_start(path, limits.max_file_bytes,
@@ -490,8 +490,7 @@ Result<LoadedMesh> parse_obj_unescaped(std::string_view text, const std::string&
                                  "default");
           continue;
         }
-        auto resolved =
-            mesh_detail::resolve_model_reference(*material_folder, library_name.text, limits.paths);
+        auto resolved = resolve_model_reference(*material_folder, library_name.text, limits.paths);
         if (!resolved) place.fail(library_name, "material library " + resolved.error().message);
         const std::filesystem::path& mtl = resolved.value();
         std::error_code ec;

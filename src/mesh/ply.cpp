@@ -1,10 +1,10 @@
 // PLY, ascii and binary (either byte order). Counts are checked against the bytes left before
 // anything is allocated, the header must end within the first 64 KiB, and every face index is
 // range-checked: a hostile header cannot make phong hang or allocate gigabytes.
-#include "model_paths.hpp"
 #include "phong/math/normalize_wide.hpp"
 #include "phong/math/numbers.hpp"
 #include "phong/mesh/load.hpp"
+#include "phong/mesh/model_paths.hpp"
 #include "text_scan.hpp"
 
 #include <algorithm>
@@ -342,7 +342,7 @@ void check_counts(const Header& header, std::uint64_t body_bytes, const std::str
 }  // namespace
 
 Result<LoadedMesh> load_ply(const std::filesystem::path& path, const MeshLimits& limits) {
-  if (auto refusal = mesh_detail::refuse_model_file(path, limits.paths))
+  if (auto refusal = refuse_model_file(path, limits.paths))
     return Error{printable(refusal->message)};
   auto start = mesh_detail::read_model_file_start(path, limits.max_file_bytes, kMaxHeaderBytes);
   if (!start) return start.error();

@@ -1,8 +1,8 @@
 // STL, binary and ascii. Binary is recognised by its size (84 + 50 n bytes for the n triangles
 // its header declares), not by the word "solid", which binary exporters also write. STL stores
 // each triangle's corners separately: they are welded so normals can be smoothed.
-#include "model_paths.hpp"
 #include "phong/mesh/load.hpp"
+#include "phong/mesh/model_paths.hpp"
 #include "stl_weld.hpp"
 #include "text_scan.hpp"
 
@@ -170,7 +170,7 @@ StlKind kind_of(std::string_view start, std::uint64_t size, const std::string& n
 }  // namespace
 
 Result<LoadedMesh> load_stl(const std::filesystem::path& path, const MeshLimits& limits) {
-  if (auto refusal = mesh_detail::refuse_model_file(path, limits.paths))
+  if (auto refusal = refuse_model_file(path, limits.paths))
     return Error{printable(refusal->message)};
   auto start = mesh_detail::read_model_file_start(path, limits.max_file_bytes, kStartBytes);
   if (!start) return start.error();

@@ -1,5 +1,6 @@
 // Finds the vertex with a position's and uv's bits among those already kept (-0 as 0), for
-// weld_identical_positions and the binary STL reader, which welds as it reads. An open-addressing
+// weld_identical_positions (the binary STL reader has its own, stl_weld.hpp, whose slots hold
+// the positions too, by the same rule). An open-addressing
 // table of indices into the kept arrays (4 to 16 bytes a vertex, where a node-based map takes
 // about 60, and no allocation per vertex), behind a small cache of the vertices found last:
 // files list neighbouring triangles near each other, so most corners are found there without

@@ -1,6 +1,6 @@
 // The one rule for the paths inside model files (an OBJ's mtllib, MTL texture maps, glTF
 // buffer and image URIs): how the text a file writes becomes a path, and where it may lead
-// (ModelPathPolicy, phong/mesh/load.hpp).
+// (ModelPathPolicy, phong/mesh/load.hpp): the loaders' rule, and the scene files' under --confine.
 #pragma once
 
 #include "phong/mesh/load.hpp"
@@ -10,7 +10,7 @@
 #include <optional>
 #include <string_view>
 
-namespace phong::mesh_detail {
+namespace phong {
 
 // The path `referenced` (as the model file writes it, already URI-decoded for glTF) names,
 // against `folder`, the folder of the file that names it. Backslashes are folder separators
@@ -28,4 +28,4 @@ Result<std::filesystem::path> resolve_model_reference(const std::filesystem::pat
 std::optional<Error> refuse_model_file(const std::filesystem::path& path,
                                        const ModelPathPolicy& policy);
 
-}  // namespace phong::mesh_detail
+}  // namespace phong
