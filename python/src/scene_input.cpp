@@ -140,11 +140,8 @@ Scene read_model_scene(const std::string& path, const SceneReading& reading) {
   return std::move(scene).value();
 }
 
+// confine holds for scenes as for models: prepare_scene checks every path a scene names.
 void refuse_model_options(const SceneReading& reading) {
-  // A scene's own paths (its texture images) are not checked against the folder.
-  if (reading.limits.paths.confine)
-    throw InputError(std::string("confine: reads a model (") + kModelExtensions +
-                     "); the scene is not one");
   if (reading.view)
     throw InputError(std::string("view: frames a model (") + kModelExtensions +
                      "); a scene keeps its own camera (change it with "

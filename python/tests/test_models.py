@@ -123,8 +123,13 @@ def test_confine_refuses_a_model_that_names_a_file_outside_the_folder(tmp_path):
     with pytest.raises(phong.InputError, match=refused):
         phong.load_mesh(model, confine=tmp_path / "upload")
     assert phong.load_mesh(model, None, confine=tmp_path)["positions"].shape == (5, 3)
-    with pytest.raises(phong.InputError, match="confine: reads a model"):
-        phong.render(None, confine=tmp_path)
+    # A scene's paths are held to the folder too: the built-in scene names none.
+    assert phong.render(None, width=16, height=9, confine=tmp_path).shape == (9, 16, 3)
+    (tmp_path / "outside.obj").write_text(WEDGE_OBJ)
+    scene = {"objects": [{"mesh": str(tmp_path / "outside.obj")}]}
+    assert phong.render(scene, width=16, height=9, confine=tmp_path).shape == (9, 16, 3)
+    with pytest.raises(phong.InputError, match=r'outside\.obj", outside the confined folder'):
+        phong.render(scene, width=16, height=9, confine=tmp_path / "upload")
     with pytest.raises(phong.InputError, match="is not a folder"):
         phong.render(model, confine=tmp_path / "red.mtl")
 
