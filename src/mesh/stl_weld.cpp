@@ -1,4 +1,5 @@
 #include "stl_weld.hpp"
+#include "vertex_welder.hpp"
 
 #include <cstdlib>
 #include <cstring>
@@ -10,13 +11,6 @@
 namespace phong::mesh_detail {
 
 namespace {
-
-std::uint32_t bits(float x) {
-  x = x == 0 ? 0.0f : x;  // -0 == 0
-  std::uint32_t b;
-  std::memcpy(&b, &x, sizeof b);
-  return b;
-}
 
 // MurmurHash3's 64-bit finaliser over the three words: the table's low bits and the recent
 // cache's high bits depend on every bit of the position.
@@ -56,7 +50,7 @@ StlWelder::StlWelder(std::size_t expected_vertices) : recent_(std::size_t(1) << 
 }
 
 std::uint32_t StlWelder::find_or_add(std::vector<Vec3>& positions, const Vec3& p) {
-  const std::uint32_t x = bits(p.x), y = bits(p.y), z = bits(p.z);
+  const std::uint32_t x = weld_bits(p.x), y = weld_bits(p.y), z = weld_bits(p.z);
   const std::uint64_t hash = hash_of(x, y, z);
   Slot& recent = recent_[hash >> (64 - kRecentBits)];
   if (recent.index != kEmpty && recent.x == x && recent.y == y && recent.z == z)
@@ -76,7 +70,7 @@ std::uint32_t StlWelder::find_or_add(std::vector<Vec3>& positions, const Vec3& p
 }
 
 void StlWelder::prefetch(const Vec3& p) const {
-  const std::uint32_t x = bits(p.x), y = bits(p.y), z = bits(p.z);
+  const std::uint32_t x = weld_bits(p.x), y = weld_bits(p.y), z = weld_bits(p.z);
   const std::uint64_t hash = hash_of(x, y, z);
   const Slot& recent = recent_[hash >> (64 - kRecentBits)];
   if (recent.index != kEmpty && recent.x == x && recent.y == y && recent.z == z) return;

@@ -6,13 +6,6 @@ namespace phong::mesh_detail {
 
 namespace {
 
-std::uint32_t bits(float x) {
-  x = x == 0 ? 0.0f : x;  // -0 == 0
-  std::uint32_t b;
-  std::memcpy(&b, &x, sizeof b);
-  return b;
-}
-
 // MurmurHash3's 64-bit finaliser, after each word: the table's low bits and the cache's high
 // bits then depend on every bit of the vertex.
 std::uint64_t mix(std::uint64_t h) {
@@ -32,7 +25,7 @@ std::uint64_t hash_of(const Key& k) {
 
 template <class Key>
 Key key_of(const Vec3& p, const Vec2& uv) {
-  return {bits(p.x), bits(p.y), bits(p.z), bits(uv.x), bits(uv.y)};
+  return {weld_bits(p.x), weld_bits(p.y), weld_bits(p.z), weld_bits(uv.x), weld_bits(uv.y)};
 }
 
 }  // namespace

@@ -11,9 +11,19 @@
 
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace phong::mesh_detail {
+
+// The bits a coordinate is welded by: its own, with -0 as 0 (the two compare equal, and a file
+// may write either for one vertex).
+inline std::uint32_t weld_bits(float x) {
+  x = x == 0 ? 0.0f : x;
+  std::uint32_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
 
 class VertexWelder {
  public:

@@ -55,10 +55,7 @@ def canvases(folder):
     server = ps.PageServer(os.path.abspath(folder))
     driver = ps.chromium_driver("/tmp")
     try:
-        driver.get(server.url + "index.html")
-        error = ps.wait_ready(driver)
-        if error:
-            sys.exit("%s: phongLab.ready: %s" % (folder, error))
+        ps.open_ready_page(driver, server, "%s: phongLab.ready" % folder)
         out = {}
         for case in cases():
             view, width, height, data = driver.execute_script(DRAW_JS, *case)

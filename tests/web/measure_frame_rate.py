@@ -112,10 +112,7 @@ def main():
     server = ps.PageServer(os.path.abspath(args.build_web))
     driver = ps.chromium_driver("/tmp")
     try:
-        driver.get(server.url + "index.html")
-        error = ps.wait_ready(driver)
-        if error:
-            sys.exit("phongLab.ready: " + error)
+        ps.open_ready_page(driver, server)
         driver.execute_cdp_cmd("Performance.enable", {"timeDomain": "threadTicks"})
         print("user agent:", driver.execute_script("return navigator.userAgent"))
         if args.load_runs:

@@ -9,6 +9,7 @@ import os
 import shutil
 import struct
 import subprocess
+import sys
 import tempfile
 import threading
 import zlib
@@ -75,6 +76,14 @@ def wait_ready(driver):
         "const wait = () => window.phongLab ? phongLab.ready.then(() => done(null), e => done(String(e)))"
         "                                   : setTimeout(wait, 50);"
         "wait();")
+
+
+def open_ready_page(driver, server, what="phongLab.ready"):
+    """Loads the page and waits for it to be ready; exits naming what failed if it is not."""
+    driver.get(server.url + "index.html")
+    error = wait_ready(driver)
+    if error:
+        sys.exit("%s: %s" % (what, error))
 
 
 # The page's RGBA as bytes, through base64 (a plain array of a million numbers is slow).

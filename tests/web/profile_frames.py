@@ -26,10 +26,7 @@ def main():
     server = ps.PageServer(os.path.abspath(args.build_web))
     driver = ps.chromium_driver("/tmp")
     try:
-        driver.get(server.url + "index.html")
-        error = ps.wait_ready(driver)
-        if error:
-            sys.exit("phongLab.ready: " + error)
+        ps.open_ready_page(driver, server)
         driver.execute_script("phongLab.measureFrameRate({frames: 20})")  # past the tier-up
         driver.execute_cdp_cmd("Profiler.enable", {})
         driver.execute_cdp_cmd("Profiler.setSamplingInterval", {"interval": 200})  # microseconds
