@@ -1,5 +1,6 @@
 // The command line as a model viewer driven by programs and people (issue 38): progress lines
-// for programs, fitting the camera to an object, --confine over scene files, several models.
+// for programs, fitting the camera to an object, --confine over scene files, several models,
+// overlays.
 #include <gtest/gtest.h>
 
 #include "cli_support.hpp"
@@ -485,6 +486,70 @@ TEST(CliSeveralModels, ASceneFileOrACameraWithSeveralModelsExitsTwo) {
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("nothere.obj"), std::string::npos) << missing.err;
   EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
+
+// Pixels of a and b (the same size) that differ, and how many of them lie in the lower-left
+// corner's box of side `corner`.
+struct Differences {
+  int all = 0, in_corner = 0;
+};
+Differences differences(const Image& a, const Image& b, int corner) {
+  Differences d;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      if (!(a.at(x, y) == b.at(x, y))) {
+        ++d.all;
+        d.in_corner += x < corner && y >= a.height - corner;
+      }
+  return d;
+}
+
+TEST(CliOverlay, DrawsTheWireframeAndTheAxesOverTheImageAndWritesNothingElse) {
+  const fs::path dir = fresh_dir("overlay");
+  const std::string box = model("OBJ/box.obj"), size = " --size 160x120 -q";
+  ASSERT_EQ(run_phong("render " + box + size + " -o " + (dir / "plain.png").string()).exit_code, 0);
+  for (const char* what : {"wireframe", "axes", "wireframe,axes"})
+    ASSERT_EQ(run_phong("render " + box + size + " --overlay " + what + " -o " +
+                        (dir / (std::string(what) + ".png")).string())
+                  .exit_code,
+              0)
+        << what;
+  const Image plain = read_png(dir / "plain.png").value();
+  // The axes: in the lower-left corner only (8 + 16 + 16 + 8 pixels at this size, and a margin).
+  const Differences axes = differences(plain, read_png(dir / "axes.png").value(), 50);
+  EXPECT_GT(axes.in_corner, 20);
+  EXPECT_EQ(axes.all, axes.in_corner);
+  // The wireframe: the cube's edges, across the image.
+  const Differences wires = differences(plain, read_png(dir / "wireframe.png").value(), 50);
+  EXPECT_GT(wires.all, 200);
+  EXPECT_GT(wires.all, 5 * wires.in_corner);
+  const Differences both = differences(plain, read_png(dir / "wireframe,axes.png").value(), 50);
+  EXPECT_GE(both.all, wires.all);
+  // The depth image the wireframe needs is not a file the user asked for.
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  EXPECT_EQ(names.size(), 4u);
+  ASSERT_EQ(run_phong("render " + box + size + " --overlay wireframe --aov depth -o " +
+                      (dir / "with_depth.png").string())
+                .exit_code,
+            0);
+  EXPECT_TRUE(fs::exists(dir / "with_depth.depth.png"));
+}
+
+TEST(CliOverlay, RefusesWhatItCannotDrawOn) {
+  const fs::path dir = fresh_dir("overlay_bad");
+  const std::string out = " -o " + (dir / "x.png").string();
+  auto unknown = run_phong("render -q --overlay grid" + out);
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(unknown.err, "phong: --overlay: \"grid\" is not one of wireframe, axes\n");
+  auto exr = run_phong("render -q --overlay axes -o " + (dir / "x.exr").string());
+  EXPECT_EQ(exr.exit_code, 2);
+  EXPECT_NE(exr.err.find("--overlay draws on 8-bit images"), std::string::npos) << exr.err;
+  EXPECT_EQ(run_phong("render -q --overlay axes --16bit" + out).exit_code, 2);
+  EXPECT_EQ(run_phong("render -q --overlay axes --turntable 3 --frames " + (dir / "f").string())
+                .exit_code,
+            2);
+  EXPECT_TRUE(fs::is_empty(dir));
 }
 
 }  // namespace

@@ -11,8 +11,8 @@ set(PHONG_WEB_OUTPUT_DIR ${CMAKE_BINARY_DIR}/page CACHE PATH "Where index.html a
 find_file(PHONG_WEB_TEAPOT_INC teapot.inc PATHS /usr/share/doc/povray/examples/advanced/teapot
           NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH REQUIRED)
 
-add_executable(phong_lab lab.cpp lighting_curves.cpp wireframe.cpp dropped_images.cpp bindings.cpp)
-target_link_libraries(phong_lab PRIVATE phong::report phong::scene phong::frontend phong::raster
+add_executable(phong_lab lab.cpp lighting_curves.cpp dropped_images.cpp bindings.cpp)
+target_link_libraries(phong_lab PRIVATE phong::report phong::scene phong::frontend phong::raster phong::overlay
                                         nlohmann_json::nlohmann_json)
 phong_configure_target(phong_lab)
 set_target_properties(phong_lab PROPERTIES SUFFIX ".js" RUNTIME_OUTPUT_DIRECTORY ${PHONG_WEB_OUTPUT_DIR})

@@ -1,7 +1,7 @@
 #include "lab.hpp"
 
 #include "lighting_curves.hpp"
-#include "wireframe.hpp"
+#include "phong/overlay/overlay.hpp"
 
 #include "phong/frontend/model_scene.hpp"
 #include "phong/report/report.hpp"
@@ -161,7 +161,8 @@ Result<const std::vector<std::uint8_t>*> Lab::render(const RenderRequest& r) {
                       const RenderOutput& out) -> const std::vector<std::uint8_t>* {
     if (r.overlay == Overlay::none) return bytes;
     if (bytes != &view_rgba_) view_rgba_ = *bytes;
-    draw_wireframe(frame_->world.mesh, frame_->camera, *out.depth, view_rgba_);
+    draw_wireframe(frame_->world.mesh, frame_->camera, *out.depth,
+                   {view_rgba_.data(), out.depth->width, out.depth->height, 4});
     return &view_rgba_;
   };
 

@@ -6,6 +6,7 @@
 #include "json_summary.hpp"
 #include "phong/image/atomic_file.hpp"
 #include "phong/image/image.hpp"
+#include "phong/overlay/overlay.hpp"
 #include "progress.hpp"
 #include "render_setup.hpp"
 
@@ -25,6 +26,7 @@ struct RenderArgs {
   RenderFlags flags;
   std::string output;
   std::string aovs;
+  std::string overlays;  // --overlay: wireframe, axes
   bool sixteen_bit = false, quiet = false, json = false;
   ProgressMode progress = ProgressMode::bar;
   std::optional<int> quality;  // JPEG's
@@ -152,7 +154,33 @@ Image displayable(const Image& image, const std::string& name, bool float_output
   return out;
 }
 
+// --overlay's list: what to draw over the finished 8-bit image.
+struct Overlays {
+  bool wireframe = false, axes = false;
+};
+inline constexpr const char* kOverlayNames = "wireframe, axes";
+
+std::optional<Overlays> parse_overlays(const std::string& list) {
+  Overlays o;
+  std::stringstream in(list);
+  std::string name;
+  while (std::getline(in, name, ',')) {
+    if (name == "wireframe")
+      o.wireframe = true;
+    else if (name == "axes")
+      o.axes = true;
+    else {
+      report_error("--overlay: \"" + name + "\" is not one of " + kOverlayNames, kExitBadInput);
+      return std::nullopt;
+    }
+  }
+  return o;
+}
+
 int run_render(const RenderArgs& args) {
+  if (!args.overlays.empty() && args.turntable > 0)
+    return report_error("--overlay draws on one image; --turntable writes --frames DIR",
+                        kExitBadInput);
   if (args.json && args.turntable > 0)
     return report_error("--json describes one image; --turntable writes --frames DIR",
                         kExitBadInput);
@@ -188,7 +216,17 @@ int run_render(const RenderArgs& args) {
     if (!parsed) return kExitBadInput;
     aovs = *parsed;
   }
+  Overlays overlays;
+  if (!args.overlays.empty()) {
+    auto parsed = parse_overlays(args.overlays);
+    if (!parsed) return kExitBadInput;
+    overlays = *parsed;
+  }
   bool float_output = is_float_format(output);
+  if (!args.overlays.empty() && (float_output || args.sixteen_bit))
+    return report_error("--overlay draws on 8-bit images (.png, .jpg); \"" + args.output +
+                            "\" is " + (float_output ? "EXR, which is float" : "16-bit"),
+                        kExitBadInput);
   if (args.sixteen_bit && float_output)
     return report_error("--16bit is for PNG: \"" + args.output + "\" is EXR, which is float",
                         kExitBadInput);
@@ -204,6 +242,9 @@ int run_render(const RenderArgs& args) {
   auto prepared = prepare_render(args.flags, *source, float_output);
   if (!prepared) return kExitBadInput;
   prepared->settings.aovs = aovs;
+  // The wireframe is hidden where the frame's depth shows a surface in front: the depth image
+  // is made for it, and written only when --aov asks for it.
+  if (overlays.wireframe) prepared->settings.aovs.depth = true;
   const ColorEncoding encoding = prepared->scene.image.encoding;
   prepared->settings.color_format = color_format_for(float_output, args.sixteen_bit, encoding);
   double load_seconds =
@@ -213,6 +254,13 @@ int run_render(const RenderArgs& args) {
   RenderOutput out =
       render(prepared->input(), [&](int done, int total) { progress.update(done, total); });
   progress.finish();
+  if (overlays.wireframe || overlays.axes) {
+    const PixelBytes pixels{out.color8.bytes.data(), out.color8.width, out.color8.height, 3};
+    if (overlays.wireframe)
+      draw_wireframe(prepared->world.mesh, prepared->camera, *out.depth, pixels);
+    if (overlays.axes) draw_axes(prepared->camera, pixels);
+  }
+  if (!aovs.depth) out.depth.reset();  // made for the wireframe alone: not a file to write
 
   // The encoders use as many workers as the renderer did; the bytes do not depend on it.
   WriteOptions write_options{.depth = args.sixteen_bit ? PngDepth::sixteen : PngDepth::eight,
@@ -286,6 +334,9 @@ void add_render_command(CLI::App& app, std::vector<Command>& commands) {
   sub->add_option(
       "--aov", args->aovs,
       "also write these beside the image: emissive,ambient,diffuse,specular,normal,depth");
+  sub->add_option("--overlay", args->overlays,
+                  "draw over the 8-bit image: wireframe (the triangles' edges where they are in "
+                  "view), axes (the world's x, y, z in the lower-left corner, red, green, blue)");
   sub->add_flag("--16bit", args->sixteen_bit, "write 16-bit PNG");
   sub->add_option("--quality", args->quality,
                   "JPEG quality, " + std::to_string(kMinJpegQuality) + " to " +

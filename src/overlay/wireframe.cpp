@@ -1,9 +1,11 @@
-#include "wireframe.hpp"
+// The wireframe overlay (phong/overlay/overlay.hpp).
+#include "phong/overlay/overlay.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
-namespace phong::web {
+namespace phong {
 
 namespace {
 
@@ -18,12 +20,13 @@ struct Placed {
 }  // namespace
 
 void draw_wireframe(const TriangleMesh& mesh, const CameraView& camera, const Image& depth,
-                    std::vector<std::uint8_t>& rgba) {
+                    PixelBytes pixels) {
+  assert(pixels.width == depth.width && pixels.height == depth.height);
   const int width = depth.width, height = depth.height;
   const Mat4 eye_from_world = view_from_world(camera);
   const Mat4 clip_from_world = clip_from_view(camera, width, height) * eye_from_world;
-  // Where a world point lands, as Lab::project places it, and its eye-space depth (the depth
-  // AOV's measure: distance along the view axis).
+  // Where a world point lands (the viewport transform of the pixel centres), and its eye-space
+  // depth (the depth AOV's measure: distance along the view axis).
   auto place = [&](const Vec3& p) {
     const Vec4 c = clip_from_world * Vec4{p.x, p.y, p.z, 1};
     const Vec4 e = eye_from_world * Vec4{p.x, p.y, p.z, 1};
@@ -56,7 +59,8 @@ void draw_wireframe(const TriangleMesh& mesh, const CameraView& camera, const Im
       if (x < 0 || y < 0 || x >= width || y >= height) continue;
       const double drawn = deepest_near(x, y);
       if (drawn <= 0 || p.eye_depth > drawn * 1.01) continue;
-      std::uint8_t* px = &rgba[4 * (std::size_t(y) * width + x)];
+      std::uint8_t* px =
+          pixels.data + std::size_t(pixels.channels) * (std::size_t(y) * std::size_t(width) + x);
       for (int c = 0; c < 3; ++c) px[c] = std::uint8_t((px[c] + kWire[c]) / 2);
     }
   };
@@ -64,4 +68,4 @@ void draw_wireframe(const TriangleMesh& mesh, const CameraView& camera, const Im
     for (int i = 0; i < 3; ++i) edge(mesh.positions[tri[i]], mesh.positions[tri[(i + 1) % 3]]);
 }
 
-}  // namespace phong::web
+}  // namespace phong
