@@ -2,6 +2,8 @@
 // is its own entry, made from the linear one (the same picture, its mip chain built again).
 #include "phong/texture/texture.hpp"
 
+#include <string>
+
 namespace phong {
 namespace {
 
@@ -12,8 +14,9 @@ Entry entry_of(Result<Texture> texture) {
                  : Entry(texture.error());
 }
 
-const char* suffix_of(ColorEncoding encoding) {
-  return encoding == ColorEncoding::srgb ? "#srgb" : "";
+// After a NUL, which no path or embedded image's name holds: no file's key can equal it.
+std::string suffix_of(ColorEncoding encoding) {
+  return encoding == ColorEncoding::srgb ? std::string(1, '\0') + "srgb" : std::string();
 }
 
 }  // namespace

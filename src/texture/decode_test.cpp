@@ -485,5 +485,28 @@ TEST(TextureCache, DecodesAFileOnceHoweverItIsNamed) {
   EXPECT_EQ(cache.size(), 2u);
 }
 
+TEST(TextureCache, ReadsAFileAsSrgbFromItsOneDecode) {
+  const std::filesystem::path dir = temp_path("cache_srgb");
+  std::filesystem::create_directories(dir);
+  // A 2x1 black and white picture: its 1x1 level is 128 read linear, 188 (half the light) sRGB.
+  write_bytes(
+      dir / "bw.png",
+      write_png({.width = 2, .height = 1, .color_type = PNG_COLOR_TYPE_GRAY, .samples = {0, 255}}));
+  TextureCache cache;
+  auto linear = cache.load(dir / "bw.png");
+  auto srgb = cache.load(dir / "bw.png", ColorEncoding::srgb);
+  ASSERT_TRUE(linear && srgb);
+  EXPECT_EQ(linear.value()->encoding, ColorEncoding::linear);
+  EXPECT_EQ(srgb.value()->encoding, ColorEncoding::srgb);
+  EXPECT_EQ(srgb.value()->levels[0].rgba, linear.value()->levels[0].rgba);
+  EXPECT_EQ(linear.value()->levels[1].rgba[0], 128);
+  EXPECT_EQ(srgb.value()->levels[1].rgba[0], 188);
+  EXPECT_EQ(cache.load(dir / "bw.png", ColorEncoding::srgb).value().get(), srgb.value().get());
+  EXPECT_EQ(cache.size(), 2u);
+  // A file that fails fails both ways, with one entry.
+  EXPECT_FALSE(cache.load(dir / "missing.png", ColorEncoding::srgb));
+  EXPECT_EQ(cache.size(), 3u);
+}
+
 }  // namespace
 }  // namespace phong
