@@ -85,7 +85,7 @@ struct Piece {
 class AssetReader {
  public:
   AssetReader(const Document& doc, const MeshLimits& limits, LoadedMesh& out)
-      : doc_(doc), limits_(limits), out_(out), materials_(doc, limits, out.warnings) {}
+      : doc_(doc), limits_(limits), out_(out), materials_(doc, limits) {}
 
   void read() {
     warn_extensions();

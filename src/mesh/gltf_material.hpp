@@ -13,8 +13,8 @@ namespace phong::gltf_detail {
 // first used; a primitive without a material gets phong's default model material.
 class MaterialMapper {
  public:
-  MaterialMapper(const Document& doc, const MeshLimits& limits, std::vector<std::string>& warnings)
-      : doc_(doc), limits_(limits), warnings_(warnings) {}
+  // Warnings go to the document's (Document::warn), with their JSON pointers.
+  MaterialMapper(const Document& doc, const MeshLimits& limits) : doc_(doc), limits_(limits) {}
 
   // The index into materials of the file's material (or the default), added on first use.
   std::uint32_t slot_of(std::optional<std::size_t> material, std::vector<MeshMaterial>& materials);
@@ -22,7 +22,6 @@ class MaterialMapper {
  private:
   const Document& doc_;
   const MeshLimits& limits_;
-  std::vector<std::string>& warnings_;
   std::vector<std::optional<std::uint32_t>> slots_;
   std::optional<std::uint32_t> default_slot_;
 
