@@ -1,12 +1,14 @@
 // Runs the phong executable the way a user does and captures what it prints.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 #include <unistd.h>
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 namespace phong::test {
@@ -16,6 +18,16 @@ struct RunResult {
   std::string out;  // stdout
   std::string err;  // stderr
 };
+
+// An empty folder for one test, TempDir/<suite>_<pid>/<name>: the pid keeps runs of the test
+// binaries side by side apart.
+inline std::filesystem::path fresh_test_dir(const std::string& suite, const std::string& name) {
+  const std::filesystem::path p =
+      std::filesystem::path(::testing::TempDir()) / (suite + "_" + std::to_string(getpid())) / name;
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
+}
 
 inline std::string read_all(const std::string& path) {
   std::string text;

@@ -16,12 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-fs::path fresh_dir(const std::string& name) {
-  fs::path p = fs::path(::testing::TempDir()) / ("model_cli_" + std::to_string(getpid())) / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+fs::path fresh_dir(const std::string& name) { return fresh_test_dir("model_cli", name); }
 
 // Runs phong in dir; returns the exit code and what it printed on both streams.
 std::pair<int, std::string> run_in(const fs::path& dir, const std::string& args) {

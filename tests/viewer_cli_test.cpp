@@ -17,12 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-fs::path fresh_dir(const std::string& name) {
-  fs::path p = fs::path(::testing::TempDir()) / ("viewer_cli_" + std::to_string(getpid())) / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+fs::path fresh_dir(const std::string& name) { return fresh_test_dir("viewer_cli", name); }
 
 std::string model(const std::string& relative) {
   return std::string(PHONG_ASSIMP_MODELS) + "/" + relative;

@@ -230,18 +230,20 @@ int run_sweep(const SweepArgs& args) {
 
   auto source = open_scene(args.flags);
   if (!source) return kExitBadInput;
-  // Every frame is checked before any is rendered: a bad value stops the sweep at once.
-  for (int k = 0; k < frames; ++k)
-    if (!args.flags.scene.parse(*source, edits_of(k), SceneFlags::Warnings::quiet))
-      return kExitBadInput;
+  // Every frame is checked before any is rendered: a bad value stops the sweep at once. The
+  // first frame's scene is kept: its image size and encoding are the sheet's.
+  std::optional<Scene> first;
+  for (int k = 0; k < frames; ++k) {
+    auto scene = args.flags.scene.parse(*source, edits_of(k), SceneFlags::Warnings::quiet);
+    if (!scene) return kExitBadInput;
+    if (k == 0) first = std::move(scene);
+  }
 
   // How the frames and the sheet hold the colour: the scene's (its first frame's) or
   // --encoding; frames to assemble say in their sweep.json how they were written.
   ColorEncoding encoding = ColorEncoding::linear;
-  std::optional<Scene> first;
   std::optional<RenderOverrides> overrides;
   if (!args.assemble) {
-    first = args.flags.scene.parse(*source, edits_of(0), SceneFlags::Warnings::quiet);
     overrides = args.flags.frame_overrides();
     if (!first || !overrides) return kExitBadInput;
     encoding =
