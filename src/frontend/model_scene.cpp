@@ -537,6 +537,13 @@ Result<std::string> scene_text_for_meshes(std::span<const ModelInScene> models,
                         {"specular", to_json(m->material.specular)},
                         {"emissive", to_json(m->material.emissive)},
                         {"shininess", tidy_number(m->material.shininess)}};
+      // Written whenever it is not the default: the scene's material takes the file's place,
+      // its alpha included.
+      if (m->alpha != SurfaceAlpha{}) {
+        named[m->name]["alpha"] = tidy_number(m->alpha.alpha);
+        named[m->name]["alpha_mode"] = name_of(m->alpha.mode);
+        named[m->name]["alpha_cutoff"] = tidy_number(m->alpha.cutoff);
+      }
     }
   }
   if (!all_own && !named.contains("model"))

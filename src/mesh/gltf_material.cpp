@@ -183,6 +183,7 @@ MeshMaterial MaterialMapper::read_material(std::size_t index) {
     if (!p.is_object()) doc_.fail(pp, "expected an object");
     const std::vector<double> base = factors_of(doc_, p, pp, "baseColorFactor", {1, 1, 1, 1});
     pbr.base_color = color_of(base);
+    out.alpha.alpha = float(base[3]);
     pbr.metallic = float(factor_of(doc_, p, pp, "metallicFactor", 1));
     pbr.roughness = float(factor_of(doc_, p, pp, "roughnessFactor", 1));
     out.maps.diffuse = read_texture(member(p, "baseColorTexture"),
@@ -230,11 +231,15 @@ MeshMaterial MaterialMapper::read_material(std::size_t index) {
     out.normal_map = std::nullopt;
   }
   const std::optional<std::string> alpha = string_of(doc_, m, mp, "alphaMode");
-  if (alpha && *alpha != "OPAQUE") {
-    if (*alpha != "MASK" && *alpha != "BLEND")
+  if (alpha) {
+    if (*alpha == "MASK")
+      out.alpha.mode = AlphaMode::mask;
+    else if (*alpha == "BLEND")
+      out.alpha.mode = AlphaMode::blend;
+    else if (*alpha != "OPAQUE")
       doc_.fail(child_pointer(mp, "alphaMode"), "\"" + *alpha + "\" is not OPAQUE, MASK or BLEND");
-    doc_.warn(child_pointer(mp, "alphaMode"), *alpha + " is drawn opaque");
   }
+  out.alpha.cutoff = float(factor_of(doc_, m, mp, "alphaCutoff", 0.5, kUnbounded));
   if (m.contains("doubleSided")) {
     if (!m["doubleSided"].is_boolean())
       doc_.fail(child_pointer(mp, "doubleSided"), "expected true or false");

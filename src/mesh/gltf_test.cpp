@@ -352,6 +352,30 @@ TEST(GltfMaterials, AFullMetalsBaseTextureScalesItsSpecularToo) {
   EXPECT_FALSE(materials[1].maps.specular);
 }
 
+TEST(GltfMaterials, KeepTheirAlphaModeCutoffAndBaseAlpha) {
+  Asset a = one_triangle();
+  a.root["materials"] = Json::array(
+      {{{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.3}}}}, {"alphaMode", "BLEND"}},
+       {{"alphaMode", "MASK"}, {"alphaCutoff", 0.25}},
+       {{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.3}}}}}});
+  a.root["meshes"][0]["primitives"] = Json::array();
+  for (int m = 0; m < 3; ++m)
+    a.root["meshes"][0]["primitives"].push_back(
+        {{"attributes", {{"POSITION", 0}}}, {"material", m}});
+  auto r = parse(a);
+  ASSERT_TRUE(r) << r.error().message;
+  const auto& materials = r.value().mesh.materials;
+  ASSERT_EQ(materials.size(), 3u);
+  EXPECT_EQ(materials[0].alpha, (SurfaceAlpha{AlphaMode::blend, 0.3f, 0.5f}));
+  EXPECT_EQ(materials[1].alpha, (SurfaceAlpha{AlphaMode::mask, 1, 0.25f}));
+  EXPECT_EQ(materials[2].alpha.mode, AlphaMode::opaque);  // the default mode: alpha is not used
+  EXPECT_TRUE(r.value().warnings.empty()) << r.value().warnings.front();
+  a.root["materials"][1]["alphaMode"] = "CLIP";
+  EXPECT_NE(error_of(a).find("/materials/1/alphaMode: \"CLIP\" is not OPAQUE, MASK or BLEND"),
+            std::string::npos)
+      << error_of(a);
+}
+
 TEST(GltfMaterials, RefuseFactorsOutsideTheSpecsRanges) {
   Asset a = one_triangle();
   a.root["materials"] = Json::array({{{"pbrMetallicRoughness", {{"metallicFactor", 1.5}}}}});

@@ -123,6 +123,35 @@ TEST(Mtl, ReadsNsZeroWithASpecularColourAsNoHighlightAndSaysSo) {
             "(Ks 0)");
 }
 
+TEST(Mtl, ReadsDissolveAndTransparencyAsAlphaAndBlendsSeeThroughMaterials) {
+  auto r = parse_mtl(
+      "newmtl solid\nd 1.0\nnewmtl glass\nd 0.25\nnewmtl tr\nTr 0.75\n"
+      "newmtl halo\nd -halo 0.5\nnewmtl leaves\nmap_d leaves_alpha.png\n",
+      "alpha.mtl");
+  ASSERT_TRUE(r) << r.error().message;
+  const auto& m = r.value().materials;
+  ASSERT_EQ(m.size(), 5u);
+  EXPECT_EQ(m[0].alpha.mode, AlphaMode::opaque);
+  EXPECT_EQ(m[1].alpha.mode, AlphaMode::blend);
+  EXPECT_FLOAT_EQ(m[1].alpha.alpha, 0.25f);
+  EXPECT_EQ(m[2].alpha.mode, AlphaMode::blend);
+  EXPECT_FLOAT_EQ(m[2].alpha.alpha, 0.25f);
+  EXPECT_FLOAT_EQ(m[3].alpha.alpha, 0.5f);
+  EXPECT_EQ(m[4].alpha.mode, AlphaMode::blend);
+  EXPECT_FLOAT_EQ(m[4].alpha.alpha, 1.0f);
+  ASSERT_TRUE(m[4].alpha_map);
+  EXPECT_EQ(m[4].alpha_map->image.filename(), "leaves_alpha.png");
+  ASSERT_EQ(r.value().warnings.size(), 1u);
+  EXPECT_EQ(r.value().warnings[0], "alpha.mtl:8: d -halo is not applied (read as d)");
+}
+
+TEST(Mtl, RefusesADissolveOutsideZeroToOne) {
+  auto r = parse_mtl("newmtl m\nd 1.5\n", "d.mtl");
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("d.mtl:2:3: d must be 0 to 1"), std::string::npos)
+      << r.error().message;
+}
+
 TEST(Obj, ReadsAGreyMtlColourFromOneValue) {
   write_temp("grey.mtl", "newmtl g\nKd 0.5\nKs 0.25 0.5 1\nNs 20\n");
   auto r = load_mesh(

@@ -91,6 +91,10 @@ void read_mtl(std::string_view text, const std::string& name, const ModelPathPol
   // every lit point with the whole Ks: read as no highlight, as Blender's importer makes such a
   // material fully rough (docs/scene-format.md).
   auto finish_material = [&] {
+    // A material that says it is see-through (d < 1, Tr > 0, map_d) is blended, as Blender's
+    // importer makes it.
+    SurfaceAlpha& alpha = current->alpha;
+    alpha.mode = alpha.alpha < 1 || current->alpha_map ? AlphaMode::blend : AlphaMode::opaque;
     const Material& m = current->material;
     if (m.shininess != 0 || m.specular == Color{}) return;
     warnings.push_back(current_place + ": material \"" + current->name +
@@ -132,8 +136,23 @@ void read_mtl(std::string_view text, const std::string& name, const ModelPathPol
       // illum 0: colour only, no lighting: shown as emission of Kd. 1: no specular.
       if (*model == 0) m.emissive = m.diffuse, m.ambient = m.diffuse = m.specular = Color{};
       if (*model == 1) m.specular = Color{};
-    } else if (key.text == "d" || key.text == "Tr" || key.text == "Tf" || key.text == "Ni") {
-      // Transparency and refraction are outside the Phong model phong renders.
+    } else if (key.text == "d" || key.text == "Tr") {
+      // Dissolve, and its complement Tr (transparency, as some exporters write it).
+      Token t = s.next();
+      if (t.text == "-halo") {
+        warnings.push_back(place.where() + ": d -halo is not applied (read as d)");
+        t = s.next();
+      }
+      float value = read_colour_component(t, place, key.text == "d" ? "dissolve" : "transparency");
+      if (value > 1) place.fail(t, std::string(key.text) + " must be 0 to 1");
+      current->alpha.alpha = key.text == "d" ? value : 1 - value;
+    } else if (key.text == "Tf" || key.text == "Ni") {
+      // Transmission filter and refraction are outside the Phong model phong renders.
+    } else if (key.text == "map_d") {
+      mesh_detail::MapStatement map =
+          mesh_detail::read_map_statement(s, folder, paths, place.where());
+      if (map.problem) warnings.push_back(*map.problem);
+      if (map.map) current->alpha_map = std::move(map.map);
     } else if (const std::optional<MapSlot> slot = slot_of_map_statement(key.text);
                slot || is_normal_map_statement(key.text)) {
       // norm, bump and map_Bump are read as tangent-space normal maps, as Blender's exporter
@@ -152,9 +171,9 @@ void read_mtl(std::string_view text, const std::string& name, const ModelPathPol
                key.text == "refl" || key.text == "norm") {
       const std::string statement(key.text);
       if (std::find(warned_maps.begin(), warned_maps.end(), statement) == warned_maps.end())
-        warnings.push_back(
-            place.where() + ": " + statement +
-            " is not applied (phong applies map_Kd, map_Ka, map_Ks, map_Ke and normal maps)");
+        warnings.push_back(place.where() + ": " + statement +
+                           " is not applied (phong applies map_Kd, map_Ka, map_Ks, map_Ke, map_d "
+                           "and normal maps)");
       warned_maps.push_back(statement);
     } else {
       warnings.push_back(place.where() + ": unknown MTL statement \"" + std::string(key.text) +

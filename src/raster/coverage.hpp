@@ -61,11 +61,23 @@ using PHONG_SIMD_TARGET::covers;
 using PHONG_SIMD_TARGET::edge_at;
 using PHONG_SIMD_TARGET::window_depth;
 
+// The alpha test of an alpha-tested material's triangle (AlphaMode::mask): its fragment passes at
+// a pixel where surface_alpha at the pixel centre is at least the cutoff. One test a pixel for
+// all the samples it covers there, as OpenGL tests a multisampled fragment once.
+struct AlphaTest {
+  const DrawContext& frame;
+  const SurfaceMaterial& material;
+  const float* planes;
+  bool passes(int px, int py) const;
+};
+
 // Coverage and depth (GL_LESS) of triangle t, drawn as `index`, over pixels [x0, x1] x [y0, y1]
 // of the buffer's tile, one sample at a time with the formulas above: for the sample counts the
-// lane kernels do not take (those that do not divide the lane count; RasterLanes::cover).
+// lane kernels do not take (those that do not divide the lane count; RasterLanes::cover), and for
+// alpha-tested triangles (`test`: pixels that fail it are left as they were).
 void cover_by_sample(const TriangleSetup& t, std::uint32_t index, std::uint32_t submission, int x0,
                      int y0, int x1, int y1, const CoverageBuffer& buffer,
-                     const std::vector<std::array<int, 2>>& offsets);
+                     const std::vector<std::array<int, 2>>& offsets,
+                     const AlphaTest* test = nullptr);
 
 }  // namespace phong::raster

@@ -34,7 +34,14 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
   const bool parts = maps && (scales_terms || splits_textured_color(input.lighting));
   const bool keeps_terms = s.aovs.any_term() || (parts && !phong);
   take(all || (gouraud && keeps_terms), layout.weights);
-  take((all || maps || s.aovs.uv) && !input.mesh.uvs.empty(), layout.uv, 2);
+  // Alpha: where a material is not opaque, its fragments are tested or blended (SurfaceAlpha).
+  bool any_mask = false, any_blend = false, opacity_maps = false;
+  for (const SurfaceMaterial& m : input.materials) {
+    any_mask = any_mask || m.alpha.mode == AlphaMode::mask;
+    any_blend = any_blend || m.alpha.mode == AlphaMode::blend;
+    opacity_maps = opacity_maps || (m.alpha.mode != AlphaMode::opaque && m.maps.opacity);
+  }
+  take((all || maps || opacity_maps || s.aovs.uv) && !input.mesh.uvs.empty(), layout.uv, 2);
   // A normal map needs the vertices' tangent frames, from their normals and uvs.
   bool normal_maps = false;
   for (const SurfaceMaterial& m : input.materials) normal_maps = normal_maps || bool(m.maps.normal);
@@ -52,6 +59,8 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
       use};
   frame.samples_maps = maps;
   frame.keeps_terms = keeps_terms;
+  frame.alpha_tests = any_mask;
+  frame.blends = any_blend;
   return frame;
 }
 

@@ -182,6 +182,10 @@ struct DrawContext {
   // The vertex and triangle stages keep the equation's terms: for the term images, or for a
   // textured frame whose texel meets only part of the colour (textured_color).
   bool keeps_terms = false;
+  // A material is alpha-tested (AlphaMode::mask: its triangles are covered where their alpha
+  // passes) or blended (AlphaMode::blend: its triangles are left out of coverage and drawn over
+  // the resolved tile, blend_tile). Either takes the general resolve.
+  bool alpha_tests = false, blends = false;
   // When the mesh is drawn in a local order: the mesh's own number of each triangle drawn, by
   // which the depth test breaks ties (of equal depth, the triangle first in the mesh wins, as
   // drawing in the mesh's order gives). Null when the mesh is drawn in its own order.

@@ -149,6 +149,20 @@ void texture_lit_color(const LightingOptions& o, const MapTexels& texels, Color&
 void shade_phong_entries(const DrawContext& frame, ShadeEntries& e, bool want_terms,
                          NormalForm normal_form);
 
+// Adds a fragment of a set-up triangle to a tile's entries, as the general resolve and
+// blend_tile do: one fragment of triangle `index` at (x, y), in pixels, with its weight. A Phong
+// entry waits in its material's run for shade_phong_entries; a flat or Gouraud one gets its
+// colour (and terms, with want_terms) at once. Returns the entry's index.
+struct AddFragment {
+  AddFragment(const ResolveContext& r, ShadeEntries& entries, bool want_terms, bool uv_and_albedo);
+  std::size_t operator()(std::uint32_t index, double x, double y, float weight) const;
+
+ private:
+  const ResolveContext& r_;
+  ShadeEntries& entries_;
+  bool want_terms_, uv_and_albedo_, phong_, flat_lit_, maps_, parts_;
+};
+
 // The general resolve: each pixel's samples grouped by triangle, each group shaded once at the
 // mean of its samples and weighted by its count; every term image.
 void resolve_tile_general(const ResolveContext& r);
@@ -159,6 +173,9 @@ void resolve_tile_specialised(const ResolveContext& r);
 // object and material ids) from its visibility and depth buffers, and the camera-space normals
 // from the normals it wrote.
 void resolve_tile_data(const ResolveContext& r);
+// After the general resolve: the blended triangles binned to the tile (AlphaMode::blend), back to
+// front, over its colours (docs/textures.md, "Alpha").
+void blend_tile(const ResolveContext& r);
 // The colours cover_and_color drew into the tile's ColorPlanes, into the image.
 void resolve_drawn_colors(const ResolveContext& r, const ColorPlanes& colors);
 

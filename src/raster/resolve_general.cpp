@@ -6,6 +6,51 @@
 
 namespace phong::raster {
 
+AddFragment::AddFragment(const ResolveContext& r, ShadeEntries& entries, bool want_terms,
+                         bool uv_and_albedo)
+    : r_(r),
+      entries_(entries),
+      want_terms_(want_terms),
+      uv_and_albedo_(uv_and_albedo),
+      phong_(r.frame.input.settings.shading == ShadingMode::phong),
+      flat_lit_(lights_triangles(r.frame)),
+      maps_(r.frame.samples_maps),
+      parts_(r.frame.keeps_terms) {}
+
+std::size_t AddFragment::operator()(std::uint32_t index, double x, double y, float weight) const {
+  const TriangleSetup& t = r_.setups.triangle(index);
+  const float* planes = r_.setups.planes(index);
+  Fragment f = fragment_at(r_.frame, t, planes, float(x), float(y));
+  std::size_t i = entries_.add(f, t.facing, weight);
+  const MapTexels texels =
+      maps_ ? texels_of(map_samples(r_.frame, *f.material, planes, float(x), float(y)))
+            : MapTexels{};
+  const bool mapped = maps_ && f.material->maps.reflectance_maps();
+  if (mapped) entries_.set_texels(i, texels);
+  if (uv_and_albedo_) {
+    const Color rho_d = material_at(*f.material, r_.frame.input.mesh, f.vertex_color).diffuse;
+    entries_.set_uv_and_albedo(i, f.uv, texels.diffuse ? rho_d * *texels.diffuse : rho_d);
+  }
+  if (phong_) {
+    if (const auto normal = normal_map_sample(r_.frame, *f.material, planes, float(x), float(y)))
+      entries_.set_normal_map(i, f.tangent, f.bitangent, normal->texel.color);
+    entries_.add_to_run(i, f.material);
+    return i;
+  }
+  const bool with_terms = want_terms_ || (mapped && parts_);
+  ShadedTerms terms{};
+  Color c;
+  if (flat_lit_) {
+    c = r_.setups.flat_color[t.triangle];
+    if (with_terms) terms = r_.setups.flat_terms[t.triangle];
+  } else {
+    c = shade_fragment(r_.frame, r_.vertices, t, f, with_terms ? &terms : nullptr);
+  }
+  if (mapped) texture_lit_color(r_.frame.input.lighting, texels, c, with_terms ? &terms : nullptr);
+  entries_.set_color(i, c, want_terms_ ? &terms : nullptr);
+  return i;
+}
+
 namespace {
 
 struct Accumulated {
@@ -22,10 +67,6 @@ void resolve_tile(const ResolveContext& r) {
   const int samples = kOneSample ? 1 : int(r.offsets.size());
   const bool want_terms = settings.aovs.any_term();
   const bool phong = settings.shading == ShadingMode::phong;
-  const bool flat_lit = lights_triangles(r.frame);  // flat colours from light_kept_triangles
-  const bool maps = r.frame.samples_maps;
-  const LightingOptions& o = r.frame.input.lighting;
-  const bool parts = r.frame.keeps_terms;  // flat and Gouraud keep terms for textured_color
   const bool uv_and_albedo = settings.aovs.uv || settings.aovs.albedo;
 
   static thread_local ShadeEntries entries;
@@ -35,39 +76,7 @@ void resolve_tile(const ResolveContext& r) {
   first_entry.resize(std::size_t(kTileSize) * kTileSize);
   entry_count.resize(std::size_t(kTileSize) * kTileSize);
 
-  // One fragment of triangle t at (x, y), with its coverage weight.
-  auto add = [&](std::uint32_t index, double x, double y, float weight) {
-    const TriangleSetup& t = r.setups.triangle(index);
-    const float* planes = r.setups.planes(index);
-    Fragment f = fragment_at(r.frame, t, planes, float(x), float(y));
-    std::size_t i = entries.add(f, t.facing, weight);
-    const MapTexels texels =
-        maps ? texels_of(map_samples(r.frame, *f.material, planes, float(x), float(y)))
-             : MapTexels{};
-    const bool mapped = maps && f.material->maps.reflectance_maps();
-    if (mapped) entries.set_texels(i, texels);
-    if (uv_and_albedo) {
-      const Color rho_d = material_at(*f.material, r.frame.input.mesh, f.vertex_color).diffuse;
-      entries.set_uv_and_albedo(i, f.uv, texels.diffuse ? rho_d * *texels.diffuse : rho_d);
-    }
-    if (phong) {
-      if (const auto normal = normal_map_sample(r.frame, *f.material, planes, float(x), float(y)))
-        entries.set_normal_map(i, f.tangent, f.bitangent, normal->texel.color);
-      entries.add_to_run(i, f.material);
-      return;
-    }
-    const bool with_terms = want_terms || (mapped && parts);
-    ShadedTerms terms{};
-    Color c;
-    if (flat_lit) {
-      c = r.setups.flat_color[t.triangle];
-      if (with_terms) terms = r.setups.flat_terms[t.triangle];
-    } else {
-      c = shade_fragment(r.frame, r.vertices, t, f, with_terms ? &terms : nullptr);
-    }
-    if (mapped) texture_lit_color(o, texels, c, with_terms ? &terms : nullptr);
-    entries.set_color(i, c, want_terms ? &terms : nullptr);
-  };
+  const AddFragment add(r, entries, want_terms, uv_and_albedo);
 
   std::array<SampleGroup, kMaxSamples> groups;
   for (int py = r.tile_y; py <= r.tile_y1; ++py) {

@@ -105,6 +105,22 @@ std::optional<MapSample> normal_map_sample(const DrawContext& frame,
   return sample_map(material.maps.normal, uv_footprint(frame, planes, x, y));
 }
 
+float surface_alpha(const DrawContext& frame, const SurfaceMaterial& material, const float* planes,
+                    float x, float y) {
+  float a = material.alpha.alpha;
+  const TextureMap& diffuse = material.maps.diffuse;
+  const TextureMap& opacity = material.maps.opacity;
+  const bool diffuse_alpha = frame.samples_maps && diffuse && diffuse.texture->has_alpha();
+  if (!diffuse_alpha && !opacity) return a;
+  const UvFootprint at = uv_footprint(frame, planes, x, y);
+  if (diffuse_alpha) a *= sample_map(diffuse, at).texel.alpha;
+  if (opacity) {
+    const Texel t = sample_map(opacity, at).texel;
+    a *= opacity.texture->has_alpha() ? t.alpha : t.color.r;
+  }
+  return a;
+}
+
 MapTexels texels_of(const MapSamples& samples) {
   MapTexels texels;
   for (MapSlot slot : kMapSlots)

@@ -37,6 +37,12 @@ MapTexels texels_of(const MapSamples& samples);
 // Whether a frame's material has maps it samples, by slot.
 PerMapSlot<bool> sampled_maps(const DrawContext& frame, const SurfaceMaterial& material);
 
+// The surface's alpha at a fragment (SurfaceAlpha): the material's alpha times the diffuse
+// map's texel alpha (where its picture has alpha) and the opacity map's texel, each sampled as
+// the colour maps are, with the level of detail of the pixel's quad.
+float surface_alpha(const DrawContext& frame, const SurfaceMaterial& material, const float* planes,
+                    float x, float y);
+
 // The normal map's texel at a fragment, when the frame draws its material's normal map (Phong
 // shading, with the tangent frames: PlaneLayout::tangent).
 std::optional<MapSample> normal_map_sample(const DrawContext& frame,

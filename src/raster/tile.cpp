@@ -65,8 +65,9 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const
   // Gouraud at one sample with no extra images: a sample's colour is its triangle's planes at
   // the pixel centre, so the coverage kernel writes it at once and there is no resolve pass.
   const bool srgb8 = targets.color8 && targets.color8_encoding == ColorEncoding::srgb;
+  const bool alpha = frame.alpha_tests || frame.blends;  // the general resolve's, and blend_tile
   const bool draw_colors = settings.shading == ShadingMode::gouraud && samples == 1 &&
-                           !settings.aovs.any() && !frame.samples_maps && !srgb8;
+                           !settings.aovs.any() && !frame.samples_maps && !srgb8 && !alpha;
   // The specialised resolve needs the samples centred on the pixel, and a whole pixel of one
   // triangle to weigh exactly what one sample does (a power of two: (S c) / S == c).
   int sum_x = 0, sum_y = 0;
@@ -76,7 +77,7 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const
   // Textured frames take it in Phong shading, whose texels meet the colour in the kernel's runs,
   // and in flat and Gouraud where the texel only multiplies the colour (no terms to keep).
   const bool simple =
-      centred && (samples & (samples - 1)) == 0 && !settings.aovs.any() &&
+      centred && (samples & (samples - 1)) == 0 && !settings.aovs.any() && !alpha &&
       (!frame.samples_maps || settings.shading == ShadingMode::phong || !frame.keeps_terms);
   // A tile no triangle touches (the background around a model) is the background, written at
   // once: no buffers to clear, no resolve. Where those resolves would write exactly that: the
@@ -138,6 +139,15 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const
       if (large && !fit_to_tile_part(t, x0, y0, x1, y1, frame.viewport, fitted)) continue;
       const TriangleSetup& part = large ? fitted : t;
       const std::uint32_t in_mesh = frame.submission ? frame.submission[t.triangle] : 0;
+      if (alpha) {
+        const SurfaceMaterial& m = frame.input.materials[t.material];
+        if (m.alpha.mode == AlphaMode::blend) continue;  // drawn by blend_tile
+        if (m.alpha.mode == AlphaMode::mask) {
+          const AlphaTest test{frame, m, chunk.planes + place * setups.plane_stride};
+          cover_by_sample(part, id, in_mesh, x0, y0, x1, y1, coverage, offsets, &test);
+          continue;
+        }
+      }
       if (draw_colors)
         lanes.cover_and_color(part, chunk.planes + place * setups.plane_stride, in_mesh, x0, y0, x1,
                               y1, coverage, drawn);
@@ -165,6 +175,7 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const
     resolve_tile_specialised(context);
   else
     resolve_tile_general(context);
+  if (frame.blends) blend_tile(context);
   if (settings.aovs.any_data() || settings.aovs.camera_normal) resolve_tile_data(context);
 
   if (targets.color8 && !draw_colors && (!simple || srgb8)) {

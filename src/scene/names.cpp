@@ -48,6 +48,8 @@ constexpr NameTable<TextureFilter, 3> kTextureFilters{{{TextureFilter::nearest, 
                                                        {TextureFilter::trilinear, "trilinear"}}};
 constexpr NameTable<ColorEncoding, 2> kColorEncodings{
     {{ColorEncoding::linear, "linear"}, {ColorEncoding::srgb, "srgb"}}};
+constexpr NameTable<AlphaMode, 3> kAlphaModes{
+    {{AlphaMode::opaque, "opaque"}, {AlphaMode::mask, "mask"}, {AlphaMode::blend, "blend"}}};
 
 template <class E, std::size_t N>
 std::optional<E> find_by_name(const NameTable<E, N>& table, std::string_view name) {
@@ -99,6 +101,7 @@ const char* name_of(TextureRule v) { return find_name(kTextureRules, v); }
 const char* name_of(TextureWrap v) { return find_name(kTextureWraps, v); }
 const char* name_of(TextureFilter v) { return find_name(kTextureFilters, v); }
 const char* name_of(ColorEncoding v) { return find_name(kColorEncodings, v); }
+const char* name_of(AlphaMode v) { return find_name(kAlphaModes, v); }
 std::optional<TextureRule> parse_texture_rule(std::string_view s) {
   return find_by_name(kTextureRules, s);
 }
@@ -110,6 +113,9 @@ std::optional<TextureFilter> parse_texture_filter(std::string_view s) {
 }
 std::optional<ColorEncoding> parse_color_encoding(std::string_view s) {
   return find_by_name(kColorEncodings, s);
+}
+std::optional<AlphaMode> parse_alpha_mode(std::string_view s) {
+  return find_by_name(kAlphaModes, s);
 }
 
 LightingOptions resolve(const LightingRules& rules) {

@@ -44,6 +44,7 @@ Json light_defaults(LightType type) {
 std::string scene_defaults_json() {
   const Scene s;
   const Material m;
+  const SurfaceAlpha a;
   const PrimitiveSpec p;
   const ObjectSpec o;
   Json j;
@@ -65,11 +66,10 @@ std::string scene_defaults_json() {
   j["cull"] = name_of(s.cull);
   // The rules beyond the profile are the profile's (profile_options).
   j["lighting"] = {{"profile", name_of(s.lighting.profile)}};
-  j["material"] = {{"ambient", triple(m.ambient)},
-                   {"diffuse", triple(m.diffuse)},
-                   {"specular", triple(m.specular)},
-                   {"emissive", triple(m.emissive)},
-                   {"shininess", number(m.shininess)}};
+  j["material"] = {{"ambient", triple(m.ambient)},     {"diffuse", triple(m.diffuse)},
+                   {"specular", triple(m.specular)},   {"emissive", triple(m.emissive)},
+                   {"shininess", number(m.shininess)}, {"alpha", number(a.alpha)},
+                   {"alpha_mode", name_of(a.mode)},    {"alpha_cutoff", number(a.cutoff)}};
   j["lights"] = Json::object();
   for (LightType t : {LightType::directional, LightType::point, LightType::spot})
     j["lights"][name_of(t)] = light_defaults(t);

@@ -170,6 +170,13 @@ NamedMaterial read_material(ObjectReader& r, const std::string& name,
   for (MapSlot slot : kMapSlots)
     named.maps[slot] = read_map(r, std::string(map_slot_name(slot)) + "_map", base_dir);
   named.normal_map = read_map(r, "normal_map", base_dir, true);
+  SurfaceAlpha& a = named.alpha;
+  a.alpha = float(r.number("alpha", {0, 1}).value_or(a.alpha));
+  a.cutoff = float(r.number("alpha_cutoff", {0, 1}).value_or(a.cutoff));
+  named.alpha_map = read_map(r, "alpha_map", base_dir);
+  // Without a mode, a material that says it is see-through is blended.
+  const AlphaMode implied = a.alpha < 1 || named.alpha_map ? AlphaMode::blend : AlphaMode::opaque;
+  a.mode = read_enum(r, "alpha_mode", parse_alpha_mode, "opaque, mask, blend", implied);
   r.finish();
   return named;
 }

@@ -128,6 +128,28 @@ TEST(SceneFile, RejectsUnknownEnumValuesListingTheChoices) {
             "scene.json /shading: \"toon\" is not one of flat, gouraud, phong");
 }
 
+TEST(SceneFile, ReadsAMaterialsAlphaAndBlendsItWhenItSaysItIsSeeThrough) {
+  auto r = parse(R"({"materials": {
+      "glass": {"alpha": 0.3},
+      "leaf": {"alpha_mode": "mask", "alpha_cutoff": 0.4, "alpha_map": "leaf.png"},
+      "cut": {"alpha_map": "leaf.png"},
+      "solid": {"alpha": 0.3, "alpha_mode": "opaque"}}})");
+  ASSERT_TRUE(r) << r.error().message;
+  const Scene& s = r.value();
+  const NamedMaterial *glass = s.find_material("glass"), *leaf = s.find_material("leaf"),
+                      *cut = s.find_material("cut"), *solid = s.find_material("solid");
+  EXPECT_EQ(glass->alpha, (SurfaceAlpha{AlphaMode::blend, 0.3f, 0.5f}));
+  EXPECT_EQ(leaf->alpha, (SurfaceAlpha{AlphaMode::mask, 1, 0.4f}));
+  ASSERT_TRUE(leaf->alpha_map);
+  EXPECT_EQ(leaf->alpha_map->image.filename(), "leaf.png");
+  EXPECT_EQ(cut->alpha.mode, AlphaMode::blend);
+  EXPECT_EQ(solid->alpha.mode, AlphaMode::opaque);
+  EXPECT_EQ(error_of(R"({"materials": {"m": {"alpha_mode": "clip"}}})"),
+            "scene.json /materials/m/alpha_mode: \"clip\" is not one of opaque, mask, blend");
+  EXPECT_NE(error_of(R"({"materials": {"m": {"alpha": 1.5}}})").find("/materials/m/alpha"),
+            std::string::npos);
+}
+
 TEST(SceneFile, WarnsAboutUnknownAndIgnoredKeys) {
   auto r = parse(R"({"colour": 1, "lights": [{"type": "point", "cutoff_deg": 20}]})");
   ASSERT_TRUE(r);
@@ -498,6 +520,7 @@ TEST(SceneDefaults, AreWhatTheReaderFallsBackOn) {
   const Material m, read = s.materials.at(0).material;
   EXPECT_EQ(read.ambient, m.ambient);
   EXPECT_EQ(read.diffuse, m.diffuse);
+  EXPECT_EQ(s.materials.at(0).alpha, SurfaceAlpha{});
   EXPECT_EQ(read.specular, m.specular);
   EXPECT_EQ(read.emissive, m.emissive);
   EXPECT_EQ(read.shininess, m.shininess);

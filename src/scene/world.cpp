@@ -29,13 +29,15 @@ TextureMap read_map(const std::optional<TextureMapRef>& ref, TextureCache& textu
   return {texture.value(), ref->sampler, ref->scale, ref->offset, ref->image.string(), ref->cross};
 }
 
-SurfaceMaps read_maps(const PerMapSlot<std::optional<TextureMapRef>>& refs,
-                      const std::optional<TextureMapRef>& normal, TextureCache& textures,
+// The maps a material names (a scene's NamedMaterial or a model file's MeshMaterial).
+template <class NamingMaterial>
+SurfaceMaps read_maps(const NamingMaterial& m, TextureCache& textures,
                       std::vector<std::string>& warnings) {
   SurfaceMaps maps;
-  for (MapSlot slot : kMapSlots) maps[slot] = read_map(refs[slot], textures, warnings);
-  maps.normal = read_map(normal, textures, warnings);
-  if (normal) maps.normal_strength = normal->strength;
+  for (MapSlot slot : kMapSlots) maps[slot] = read_map(m.maps[slot], textures, warnings);
+  maps.normal = read_map(m.normal_map, textures, warnings);
+  if (m.normal_map) maps.normal_strength = m.normal_map->strength;
+  maps.opacity = read_map(m.alpha_map, textures, warnings);
   return maps;
 }
 
@@ -209,7 +211,7 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
     if (object.material) {
       const NamedMaterial& named = *scene.find_material(*object.material);
       materials.push_back(
-          {named.material, vc, read_maps(named.maps, named.normal_map, *textures, world.warnings)});
+          {named.material, vc, read_maps(named, *textures, world.warnings), named.alpha});
       names.push_back(*object.material);
       mesh.triangle_materials.clear();
     } else if (!mesh.materials.empty()) {
@@ -219,13 +221,13 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
         // reaches them.
         const NamedMaterial* named = scene.find_material(m.name);
         const bool named_maps =
-            named && (named->normal_map ||
+            named && (named->normal_map || named->alpha_map ||
                       std::any_of(std::begin(kMapSlots), std::end(kMapSlots),
                                   [&](MapSlot slot) { return bool(named->maps[slot]); }));
-        materials.push_back(
-            {named ? named->material : m.material, vc,
-             named_maps ? read_maps(named->maps, named->normal_map, *textures, world.warnings)
-                        : read_maps(m.maps, m.normal_map, *textures, world.warnings)});
+        materials.push_back({named ? named->material : m.material, vc,
+                             named_maps ? read_maps(*named, *textures, world.warnings)
+                                        : read_maps(m, *textures, world.warnings),
+                             named ? named->alpha : m.alpha});
         names.push_back(m.name);
       }
       if (materials.size() > 1) split_vertices_by_material(mesh);

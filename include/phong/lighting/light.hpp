@@ -120,11 +120,15 @@ struct PerMapSlot {
 // normal: a tangent-space normal map (MTL norm, bump, map_Bump; a scene file's normal_map), its
 // texel the normal in the vertices' tangent frame, its tilt scaled by normal_strength; applied
 // under Phong shading (docs/lighting.md).
+// opacity: a scalar map of the surface's alpha (MTL map_d, a scene file's alpha_map): its texel's
+// alpha where its picture has one, else its first channel.
 struct SurfaceMaps : PerMapSlot<TextureMap> {
   TextureMap normal{};
   float normal_strength = 1;
+  TextureMap opacity{};
   bool any() const {
-    return bool(diffuse) || bool(ambient) || bool(specular) || bool(emissive) || bool(normal);
+    return bool(diffuse) || bool(ambient) || bool(specular) || bool(emissive) || bool(normal) ||
+           bool(opacity);
   }
   // The maps of the four reflectances: their texels meet the colour in every shading.
   bool reflectance_maps() const { return bool(diffuse) || scales_terms(); }
@@ -132,10 +136,25 @@ struct SurfaceMaps : PerMapSlot<TextureMap> {
   bool scales_terms() const { return bool(ambient) || bool(specular) || bool(emissive); }
 };
 
+// How a surface's alpha a is used (docs/textures.md, "Alpha"): a = alpha x the diffuse map's
+// texel alpha x the opacity map's texel, at the fragment. opaque: ignored (glTF's OPAQUE, OpenGL
+// without GL_BLEND). mask: the fragment is drawn where a >= cutoff and is not there otherwise
+// (glTF's MASK, OpenGL's alpha test GL_GEQUAL). blend: drawn over what is behind it with weight a
+// (glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)), after the opaque surfaces, back to front,
+// without writing depth.
+enum class AlphaMode { opaque, mask, blend };
+struct SurfaceAlpha {
+  AlphaMode mode = AlphaMode::opaque;
+  float alpha = 1;  // MTL d (1 - Tr), glTF baseColorFactor's fourth value, a scene's "alpha"
+  float cutoff = 0.5f;
+  bool operator==(const SurfaceAlpha&) const = default;
+};
+
 struct SurfaceMaterial {
   Material material;
   VertexColors vertex_colors = VertexColors::ignored;
   SurfaceMaps maps{};
+  SurfaceAlpha alpha{};
 };
 
 enum class SpecularModel { blinn, phong };           // max(0,h.n)^f, or max(0,r.v)^f

@@ -40,6 +40,8 @@ struct MeshMaterial {
   PerMapSlot<std::optional<TextureMapRef>> maps{};         // MTL map_Kd, map_Ka, map_Ks, map_Ke
   std::optional<TextureMapRef> normal_map = std::nullopt;  // MTL norm, bump, map_Bump
   Sides sides = Sides::one;  // two: the file asks for both faces lit (glTF doubleSided)
+  SurfaceAlpha alpha{};      // MTL d, Tr; glTF alphaMode, alphaCutoff, baseColorFactor's alpha
+  std::optional<TextureMapRef> alpha_map = std::nullopt;  // MTL map_d
 };
 
 struct TriangleMesh {

@@ -108,6 +108,8 @@ struct NamedMaterial {
   // "diffuse_map", "ambient_map", "specular_map", "emissive_map": image and sampling
   PerMapSlot<std::optional<TextureMapRef>> maps{};
   std::optional<TextureMapRef> normal_map = std::nullopt;  // "normal_map", with "strength"
+  SurfaceAlpha alpha{};                                    // "alpha", "alpha_mode", "alpha_cutoff"
+  std::optional<TextureMapRef> alpha_map = std::nullopt;   // "alpha_map"
 };
 
 struct Scene {
@@ -169,6 +171,7 @@ std::optional<TextureRule> parse_texture_rule(std::string_view);
 std::optional<TextureWrap> parse_texture_wrap(std::string_view);
 std::optional<TextureFilter> parse_texture_filter(std::string_view);
 std::optional<ColorEncoding> parse_color_encoding(std::string_view);  // "linear", "srgb"
+std::optional<AlphaMode> parse_alpha_mode(std::string_view);          // "opaque", "mask", "blend"
 const char* name_of(Profile);
 const char* name_of(ShadingMode);
 const char* name_of(SpecularModel);
@@ -182,6 +185,7 @@ const char* name_of(TextureRule);
 const char* name_of(TextureWrap);
 const char* name_of(TextureFilter);
 const char* name_of(ColorEncoding);
+const char* name_of(AlphaMode);
 // Every shading's name, in order: "flat, gouraud, phong" (for messages and help texts).
 std::string shading_names();
 
