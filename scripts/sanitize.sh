@@ -7,7 +7,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fsanitize=float-cast-overflow,float-divide-by-zero"
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONG_BUILD_BENCHMARKS=OFF -DPHONG_BUILD_PYTHON=OFF \
+# Debug at -O1: assertions on (no NDEBUG), the one build of CI that checks them, and optimised
+# less than -O2, as the sanitized build is CI's longest step (docs/reliability.md). The SIMD
+# kernels beyond the baseline are -O2 in every build (cmake/warnings.cmake).
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+  -DPHONG_BUILD_BENCHMARKS=OFF -DPHONG_BUILD_PYTHON=OFF \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
 cmake --build build-asan --parallel "${PHONG_JOBS:-$(nproc)}"
 # The Python module is left out: an instrumented extension needs the ASan runtime preloaded

@@ -4,19 +4,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh -DPHONG_WARNINGS_AS_ERRORS=ON
 ctest --test-dir build --output-on-failure --parallel "$(nproc)"
-# Debug: every test again at -O0 with assertions on, into build-debug/, the SSE4,
-# AVX2 and AVX-512 kernels excepted (optimised in every build: cmake/simd_kernel_checks.cmake),
-# and simd_kernel_symbols on this build's kernel objects. No benchmarks: no test runs them.
-cmake -S . -B build-debug -G Ninja -DCMAKE_BUILD_TYPE=Debug -DPHONG_WARNINGS_AS_ERRORS=ON \
-  -DPHONG_BUILD_BENCHMARKS=OFF
-cmake --build build-debug --parallel "$(nproc)"
-ctest --test-dir build-debug --output-on-failure --parallel "$(nproc)"
 # The Phong lab in headless Chromium (docs/web.md): the WebAssembly build, then the browser tests
 # against the command line just built; screenshots in build/web-test/.
 ./scripts/build-web.sh
 /usr/bin/python3 tests/web/test_page.py --build-web build-web --phong build/apps/phong/phong --out build/web-test
-# Hardening (docs/reliability.md, which gives the time each adds): every test again under ASan +
-# UBSan, the raster and image tests (the threaded ones) under TSan, each fuzz target for 30 s.
+# Hardening (docs/reliability.md, which gives the time each adds): every test again with
+# assertions on under ASan + UBSan, the raster and image tests (the threaded ones) under TSan,
+# each fuzz target for 30 s.
 ./scripts/sanitize.sh
 ./scripts/tsan.sh
 ./scripts/fuzz.sh 30

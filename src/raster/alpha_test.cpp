@@ -134,6 +134,27 @@ TEST(Alpha, AnAlphaTestedSurfaceIsCutOutWhereItsTexelAlphaFailsAndShowsWhatIsBeh
   }
 }
 
+TEST(Alpha, TheProbeFindsTheSurfaceAsTheRenderCoversItAndCountsTheBlendedOnesOverIt) {
+  TestScene s = squares_scene();
+  SurfaceMaterial cutout = glowing({1, 1, 1}, {AlphaMode::mask, 1.0f, 0.5f});
+  cutout.maps.diffuse = {half_transparent(), {}, {1, 1}, {0, 0}, "half"};
+  s.materials = {glowing({0.5f, 0.5f, 0.5f}), cutout, glowing({1, 0, 0}, {AlphaMode::blend, 0.5f})};
+  add_square(s.mesh, -1, 1, 0.5f, 1);      // triangles 0, 1: the cut-out, in front
+  add_square(s.mesh, -1.5f, 1.5f, -1, 0);  // 2, 3: opaque, behind
+  add_square(s.mesh, -1.5f, 1.5f, 1, 2);   // 4, 5: blended, nearest
+  const int y = s.settings.height / 2;
+  const PixelProbe cut = probe_pixel(s.input(), int((-0.6f + 2) / 4 * 64), y);
+  ASSERT_TRUE(cut.covered);
+  EXPECT_GE(cut.triangle, 2u);  // the square behind: the cut-out is not there
+  EXPECT_LE(cut.triangle, 3u);
+  EXPECT_EQ(cut.blended_in_front, 1);
+  const PixelProbe kept = probe_pixel(s.input(), int((0.6f + 2) / 4 * 64), y);
+  ASSERT_TRUE(kept.covered);
+  EXPECT_LE(kept.triangle, 1u);
+  EXPECT_EQ(kept.material.alpha.mode, AlphaMode::mask);
+  EXPECT_FLOAT_EQ(kept.alpha, 1);
+}
+
 TEST(Alpha, AnOpaqueMaterialIgnoresItsAlpha) {
   TestScene s = squares_scene();
   s.materials = {glowing({0.5f, 0.5f, 0.5f})};

@@ -152,14 +152,25 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
   float nearest = 1.0f;
   const TriangleSetup* hit = nullptr;
   std::uint32_t hit_id = 0;
+  std::vector<float> blended;  // the depths of the blended triangles covering the centre
   for (int c = 0; c < setups.chunk_count; ++c)
     for (std::size_t i = 0; i < setups.chunks[std::size_t(c)].count; ++i) {
       const TriangleSetup& t = setups.chunks[std::size_t(c)].triangles[i];
       if (x < t.min_x || x > t.max_x || y < t.min_y || y > t.max_y || !covers(t, X, Y)) continue;
       float z = window_depth(t, X, Y);
-      if (z < nearest) nearest = z, hit = &t, hit_id = SetupStage::id_of(c, i);
+      const SurfaceMaterial& m = input.materials[t.material];
+      const std::uint32_t id = SetupStage::id_of(c, i);
+      if (m.alpha.mode == AlphaMode::blend) {
+        blended.push_back(z);
+        continue;
+      }
+      if (m.alpha.mode == AlphaMode::mask && !AlphaTest{frame, m, setups.planes(id)}.passes(x, y))
+        continue;
+      if (z < nearest) nearest = z, hit = &t, hit_id = id;
     }
   PixelProbe probe;
+  probe.blended_in_front =
+      int(std::count_if(blended.begin(), blended.end(), [&](float z) { return z < nearest; }));
   if (!hit) return probe;
   Fragment f = fragment_at(frame, *hit, setups.planes(hit_id), float(x) + 0.5f, float(y) + 0.5f);
   probe.covered = true;
@@ -171,7 +182,11 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
   probe.facing = hit->facing;
   probe.depth = nearest;
   probe.material = {material_at(*f.material, input.mesh, f.vertex_color),
-                    f.material->vertex_colors};
+                    f.material->vertex_colors,
+                    {},
+                    f.material->alpha};
+  probe.alpha =
+      surface_alpha(frame, *f.material, setups.planes(hit_id), float(x) + 0.5f, float(y) + 0.5f);
   const MapSamples samples =
       map_samples(frame, *f.material, setups.planes(hit_id), float(x) + 0.5f, float(y) + 0.5f);
   const MapTexels texels = texels_of(samples);

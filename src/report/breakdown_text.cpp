@@ -142,6 +142,8 @@ std::string explain_text(const PreparedScene& frame, const PixelExplanation& e) 
   if (!probe.covered) {
     append(out, "pixel (%d, %d): background %s: no triangle covers its centre\n", e.x, e.y,
            f(s.background).c_str());
+    if (probe.blended_in_front > 0)
+      append(out, "  under %d blended surface(s), drawn over it\n", probe.blended_in_front);
     return out;
   }
   append(out, "pixel (%d, %d), %s shading\n", e.x, e.y, name_of(s.shading));
@@ -171,6 +173,12 @@ std::string explain_text(const PreparedScene& frame, const PixelExplanation& e) 
            map->source.c_str(), f(map->st).c_str(), f(map->lod).c_str(),
            f(map->texel.color).c_str());
   if (any_map) append(out, "  drawn %s\n", f(e.drawn).c_str());
+  if (probe.material.alpha.mode != AlphaMode::opaque)
+    append(out, "alpha %s: %s\n", f(probe.alpha).c_str(),
+           alpha_rule_text(probe.material.alpha).c_str());
+  if (probe.blended_in_front > 0)
+    append(out, "under %d blended surface(s): the pixel's colour is theirs drawn over this one's\n",
+           probe.blended_in_front);
   const LightingBreakdown& b = e.lighting;
   if (s.shading == ShadingMode::gouraud) {
     append(out, "\nGouraud: lit colours at the three vertices %s %s %s\n",

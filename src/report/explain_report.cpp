@@ -74,10 +74,28 @@ std::string texture_rule_text(const LightingOptions& o) {
   return "modulate: the lit colour times T (GL_MODULATE)";
 }
 
+std::string alpha_rule_text(const SurfaceAlpha& a) {
+  switch (a.mode) {
+    case AlphaMode::opaque: return "opaque: alpha is not used";
+    case AlphaMode::mask:
+      return "mask: the surface is drawn where alpha >= " + format_number(a.cutoff) +
+             " and cut out elsewhere";
+    case AlphaMode::blend:
+      return "blend: drawn over what is behind it with weight alpha, after the opaque surfaces";
+  }
+  return {};
+}
+
 std::string explain_json(const PreparedScene& frame, const PixelExplanation& e, int indent) {
   const ShadingMode shading = frame.settings.shading;
   Json j{{"pixel", {e.x, e.y}}, {"covered", e.probe.covered}, {"shading", name_of(shading)}};
+  // The pixel's colour has these blended surfaces over the one explained (or the background).
+  if (e.probe.blended_in_front > 0) j["blended_in_front"] = e.probe.blended_in_front;
   if (!e.probe.covered) return text_of(j, indent);
+  if (e.probe.material.alpha.mode != AlphaMode::opaque)
+    j["alpha"] = {{"value", tidy_number(e.probe.alpha)},
+                  {"mode", name_of(e.probe.material.alpha.mode)},
+                  {"applied", alpha_rule_text(e.probe.material.alpha)}};
   const PixelProbe& probe = e.probe;
   j["object"] = e.object;
   j["object_source"] = e.object_source;

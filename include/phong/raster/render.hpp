@@ -270,6 +270,11 @@ struct PixelProbe {
   std::array<Color, 3> vertex_colors{};  // Gouraud: the lit, clamped colours at the vertices
   Color gouraud{};                       // Gouraud: their interpolation at the pixel (textured)
   Color flat{};                          // flat: the triangle's colour (textured)
+  // The surface's alpha at the pixel centre (SurfaceAlpha; its mode is material.alpha's). The
+  // probe finds the surface as the render covers it: blended triangles are not it and cut-out
+  // fragments are not there; blended_in_front counts the blended triangles over it.
+  float alpha = 1;
+  int blended_in_front = 0;
 };
 
 PixelProbe probe_pixel(const DrawInput& input, int x, int y);
