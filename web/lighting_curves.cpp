@@ -75,7 +75,10 @@ double fresnel_at(double deg, Fresnel rule, const Material& m, LightingOptions o
 
 template <class F>
 Curve sampled(std::string name, std::string x_label, std::string y_label, double x_max, F at) {
-  Curve c{std::move(name), std::move(x_label), std::move(y_label), {}, std::nullopt, 0};
+  Curve c;
+  c.name = std::move(name);
+  c.x_label = std::move(x_label);
+  c.y_label = std::move(y_label);
   for (int i = 0; i < kSamples; ++i) {
     const double x = x_max * i / (kSamples - 1);
     c.samples.push_back({x, at(x)});
@@ -118,6 +121,8 @@ std::vector<Curve> lighting_curves(const Light& light, const Material& m, const 
     auto at = [&](double deg) { return spot_at(deg, light, m, o); };
     Curve sp =
         sampled("spot", "angle phi between -l and the axis s (degrees)", "SP = (-l.s)^c", 90, at);
+    sp.cutoff_deg = angle_deg(light.cos_cutoff);
+    sp.exponent = light.spot_exponent;
     const double cos_phi = -double(dot(c.l, light.direction));
     if (angle_deg(cos_phi) <= 90) mark(sp, angle_deg(cos_phi), c.SP, at);
     curves.push_back(std::move(sp));
@@ -153,6 +158,8 @@ std::string curves_json(const std::vector<Curve>& curves) {
       j["mark"] = {c.mark->x, tidy_number(float(c.mark->y))};
       j["curve_at_mark"] = tidy_number(float(c.curve_at_mark));
     }
+    if (c.cutoff_deg) j["cutoff_deg"] = tidy_number(float(*c.cutoff_deg));
+    if (c.exponent) j["exponent"] = tidy_number(float(*c.exponent));
     out.push_back(std::move(j));
   }
   return out.dump();

@@ -23,6 +23,9 @@ struct Curve {
   std::vector<CurvePoint> samples;
   std::optional<CurvePoint> mark;  // the probe's value (y) where the probed point is (x)
   double curve_at_mark = 0;        // the curve's own value at mark->x, from the library
+  // The spot curve's cone: its cutoff psi (SP is 0 beyond it) and exponent c, to draw and name.
+  std::optional<double> cutoff_deg = std::nullopt;
+  std::optional<double> exponent = std::nullopt;
 };
 
 // The curves of one light at a probed point: c is the probe's contribution of that light

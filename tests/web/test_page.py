@@ -583,6 +583,18 @@ class PhongLabPage(unittest.TestCase):
                         for i in range(3)]
             fill = d.execute_script("return getComputedStyle(document.getElementById('bary-swatch')).fill")
             self.assertEqual(fill, "rgb(%d, %d, %d)" % tuple(expected), p)
+            # And it is the colour seen at p: the ring between p's handle (radius 0.13, its
+            # stroke to 0.145) and the swatch's white stroke (0.2 to 0.24, the element's box).
+            swatch = d.find_element(By.ID, "bary-swatch")
+            d.execute_script("arguments[0].blur(); arguments[1].scrollIntoView({block: 'center'})", handle, swatch)
+            png = self.out("bary-swatch.png")
+            swatch.screenshot(png)
+            w, h, rgb = ps.read_png_rgb(png)
+            for dx, dy in [(1, 0), (-1, 0), (0, 1), (0, -1)]:
+                x = int(w / 2 + dx * 0.72 * w / 2)
+                y = int(h / 2 + dy * 0.72 * h / 2)
+                seen = rgb[3 * (y * w + x):3 * (y * w + x) + 3]
+                self.assertLessEqual(max(abs(a - b) for a, b in zip(seen, expected)), 2, (p, dx, dy, list(seen)))
         # The triangle itself is drawn in the interpolated colours: many, from a's red to c's blue.
         fills = set(d.execute_script(
             "return [...document.querySelectorAll('#fig-bary .gouraud-triangle polygon')].map(e => getComputedStyle(e).fill)"))
@@ -610,6 +622,40 @@ class PhongLabPage(unittest.TestCase):
         self.click_canvas_pixel(330, 230)
         self.assertIn("flat: the triangle's colour (lit once at its centroid) is", self.probe_text())
         self.element_screenshot("probe", "probe-flat")
+
+    def test_the_probe_gives_every_value_in_full_on_demand(self):
+        # The text rounds the table's digits to six; the fold under it has each value as
+        # `phong explain --json` has it, closed until asked for.
+        d = self.driver
+        d.execute_script("phongLab.render({width: %d, height: %d})" % SIZE)
+        self.click_canvas_pixel(330, 230)
+        px, py = self.probed_pixel()
+        fold = d.find_element(By.ID, "probe-full")
+        self.assertEqual(fold.tag_name, "details")
+        self.assertFalse(d.execute_script("return arguments[0].open", fold))
+        fold.find_element(By.TAG_NAME, "summary").click()
+        self.assertTrue(d.execute_script("return arguments[0].open", fold))
+        cli = json.loads(self.cli("explain", str(px), str(py), "--size", "%dx%d" % SIZE, "--json"))
+        # Each light's table: its rows' symbols and values as shown.
+        tables = d.execute_script(
+            "return [...arguments[0].querySelectorAll('h4')].filter(h => h.textContent.startsWith('Light '))"
+            ".map(h => Object.fromEntries([...h.nextElementSibling.rows].map(r => [r.cells[0].textContent, r.cells[1].textContent])))",
+            fold)
+        page = d.execute_script("return phongLab.explain(%d, %d)" % (px, py))
+        self.assertIsNone(numbers_close(page, cli, 1e-5))
+        lights = page["lighting"]["lights"]
+        self.assertEqual(len(tables), len(lights))
+        rows = {"n_dot_l": "l·n", "S": "S (attenuation)", "SP": "SP (spot factor)",
+                "specular_power": "(h·n)^f or (r·v)^f", "beta": "β (Fresnel)"}
+        longer = 0
+        for light, shown in zip(lights, tables):
+            for key, row in rows.items():
+                # The number as the library's JSON has it: every digit.
+                full = d.execute_script("return String(arguments[0])", light[key])
+                self.assertEqual(shown[row], full, (light["index"], key))
+                longer += len(full.lstrip("-").replace(".", "").lstrip("0")) > 6
+        self.assertGreater(longer, 0, "no value has more digits than the text shows")
+        self.element_screenshot("probe", "probe-full")
 
     def test_the_probe_text_of_a_textured_pixel_shows_its_uv_level_and_texel(self):
         d = self.driver
@@ -727,9 +773,16 @@ class PhongLabPage(unittest.TestCase):
         lines = d.execute_script(
             "return [...document.querySelectorAll('#vectors line')].map(l => ({vector: l.dataset.vector,"
             " light: l.dataset.light, length: +l.dataset.length, x1: +l.getAttribute('x1'), y1: +l.getAttribute('y1'),"
-            " x2: +l.getAttribute('x2'), y2: +l.getAttribute('y2')}))")
+            " x2: +l.getAttribute('x2'), y2: +l.getAttribute('y2'), label: l.nextElementSibling.textContent,"
+            " label_x: +l.nextElementSibling.getAttribute('x'), label_y: +l.nextElementSibling.getAttribute('y')}))")
         lights = e["lighting"]["lights"]
         self.assertEqual(len(lines), 2 + 2 * len(lights))
+        subscript = lambda i: "".join("₀₁₂₃₄₅₆₇₈₉"[int(c)] for c in i)
+        for line in lines:
+            # Labelled with the notes' symbol (a light's with its index), beside the arrow's head.
+            self.assertEqual(line["label"], line["vector"] + subscript(line["light"]), line)
+            self.assertAlmostEqual(line["label_x"], line["x2"] + 4, delta=1e-6)
+            self.assertAlmostEqual(line["label_y"], line["y2"] - 4, delta=1e-6)
         for line in lines:
             # Every arrow starts at the probed point, which the camera puts on the pixel's centre.
             self.assertAlmostEqual(line["x1"], px + 0.5, delta=0.02)
@@ -741,16 +794,19 @@ class PhongLabPage(unittest.TestCase):
             self.assertAlmostEqual(line["x2"], x, delta=1e-3, msg=line)
             self.assertAlmostEqual(line["y2"], y, delta=1e-3, msg=line)
         self.assertEqual(sorted({l["vector"] for l in lines}), ["h", "l", "n", "v"])
-        # The notes' r under Phong's rule; a light's arrows toggled off.
+        # A light's arrows toggled off (Blinn's h, the default rule: the figure of docs/web.md).
+        shown = lambda: d.execute_script("return [...document.querySelectorAll('#vectors line')].map(l => l.dataset.vector + l.dataset.light)")
+        d.find_element(By.CSS_SELECTOR, "#vector-toggles input[data-light='1']").click()
+        self.assertFalse([v for v in shown() if v.endswith("1")], shown())
+        self.assertIn("h0", shown())
+        self.element_screenshot("viewer", "vectors")
+        # The notes' r under Phong's rule; light 1's arrows stay hidden.
         Select(d.find_element(By.CSS_SELECTOR, "[data-rule=specular]")).select_by_value("phong")
         self.click_canvas_pixel(330, 230)
-        d.find_element(By.CSS_SELECTOR, "#vector-toggles input[data-light='1']").click()
-        shown = d.execute_script("return [...document.querySelectorAll('#vectors line')].map(l => l.dataset.vector + l.dataset.light)")
-        self.assertIn("r0", shown)
-        self.assertNotIn("h0", shown)
-        self.assertFalse([v for v in shown if v.endswith("1")], shown)
+        self.assertIn("r0", shown())
+        self.assertNotIn("h0", shown())
+        self.assertFalse([v for v in shown() if v.endswith("1")], shown())
         self.screenshot("vectors")
-        self.element_screenshot("viewer", "vectors")
 
     def test_each_curve_marks_the_probes_value(self):
         d = self.driver
@@ -791,6 +847,72 @@ class PhongLabPage(unittest.TestCase):
         Select(d.find_element(By.ID, "curve-light")).select_by_value("2")
         self.element_screenshot("curves", "curves")
 
+    def drawn_curves(self):
+        """What the page plots for the light chosen: per curve its name, the mark's value, the
+        cutoff line's angle and the caption."""
+        return self.driver.execute_script(
+            "return [...document.querySelectorAll('#curve-plots figure')].map(f => {"
+            " const s = f.querySelector('svg'), m = s.querySelector('circle.mark'), c = s.querySelector('line.cutoff');"
+            " return {name: s.dataset.curve, mark: m ? +m.dataset.y : null, cutoff: c ? +c.dataset.x : null,"
+            "         caption: f.querySelector('figcaption').textContent}; })")
+
+    def test_the_curves_follow_the_controls(self):
+        # Live: the lobes for the material's current f, the spot factor for the light's cutoff
+        # and exponent, and the marks the probe's values after an edit.
+        d = self.driver
+        d.execute_script("phongLab.render({width: %d, height: %d})" % SIZE)
+        self.click_canvas_pixel(330, 230)
+        px, py = self.probed_pixel()
+        self.assertEqual(d.execute_script("return phongLab.explain(%d, %d).material" % (px, py)), "red_plastic")
+        spot_index = 3  # the default scene's spot: cutoff 24 degrees, exponent 20
+
+        def check(f, c):
+            curves = d.execute_script("return phongLab.curves(%d, %d)" % (px, py))
+            e = d.execute_script("return phongLab.explain(%d, %d)" % (px, py))
+            light = e["lighting"]["lights"][spot_index]
+            self.assertEqual(light["type"], "spot")
+            by_name = {k["name"]: k for k in curves[spot_index]}
+            for x, y in by_name["blinn lobe"]["samples"]:
+                self.assertAlmostEqual(y, math.cos(math.radians(x / 2)) ** f, delta=1e-5, msg=("blinn", f, x))
+            for x, y in by_name["phong lobe"]["samples"]:
+                self.assertAlmostEqual(y, max(0, math.cos(math.radians(x))) ** f, delta=1e-5, msg=("phong", f, x))
+            spot = by_name["spot"]
+            self.assertAlmostEqual(spot["cutoff_deg"], 24, delta=1e-4)
+            self.assertEqual(spot["exponent"], c)
+            for x, y in spot["samples"]:
+                if x < 24 - 0.1:
+                    self.assertAlmostEqual(y, math.cos(math.radians(x)) ** c, delta=1e-5, msg=("spot", c, x))
+                elif x > 24 + 0.1:
+                    self.assertEqual(y, 0, ("spot beyond the cutoff", x))
+            if light["n_dot_l"] > 0:
+                self.assertEqual(by_name["blinn lobe"]["mark"][1], light["specular_power"])
+            self.assertEqual(spot["mark"][1], light["SP"])
+            # What the page draws: the marks at those values, the cutoff line at psi, c named.
+            Select(d.find_element(By.ID, "curve-light")).select_by_value(str(spot_index))
+            drawn = self.drawn_curves()
+            self.assertEqual([(k["name"], k["mark"]) for k in drawn],
+                             [(k["name"], k["mark"][1] if k["mark"] else None) for k in curves[spot_index]])
+            spot_drawn = next(k for k in drawn if k["name"] == "spot")
+            self.assertAlmostEqual(spot_drawn["cutoff"], 24, delta=1e-4)
+            self.assertIn("Cutoff ψ = 24°, exponent c = %g." % c, spot_drawn["caption"])
+            return light
+        before = check(48, 20)  # red_plastic's f, the spot's c
+        for field, value in [("#material-controls input[aria-label='f shininess']", "8")]:
+            box = d.find_element(By.CSS_SELECTOR, field)
+            box.clear()
+            box.send_keys(value, Keys.TAB)
+        Select(d.find_element(By.ID, "light-choice")).select_by_index(spot_index)
+        box = d.find_element(By.CSS_SELECTOR, "#light-controls input[aria-label='c spot exponent']")
+        box.clear()
+        box.send_keys("5", Keys.TAB)
+        self.assertEqual(d.execute_script("return phongLab.scene().materials.red_plastic.shininess"), 8)
+        self.assertEqual(d.execute_script("return phongLab.scene().lights[%d].exponent" % spot_index), 5)
+        # The probe is explained again after the frame: the page's curves follow.
+        WebDriverWait(d, 10).until(lambda drv: any("exponent c = 5." in k["caption"] for k in self.drawn_curves()))
+        after = check(8, 5)
+        self.assertNotEqual(before["SP"], after["SP"])
+        self.element_screenshot("curves", "curves-spot")
+
     # ------------------------------------------------------------------ teaching: entry, undo, links
     def test_a_colour_is_entered_exactly(self):
         d = self.driver
@@ -801,6 +923,38 @@ class PhongLabPage(unittest.TestCase):
         self.assertEqual(d.execute_script("return phongLab.scene().materials.red_plastic.diffuse"), [0.6, 0.3, 0.1])
         rho_d = d.find_element(By.XPATH, "//div[@id='material-controls']//label[contains(., 'diffuse reflectance')]")
         self.assertEqual(float(d.find_element(By.ID, rho_d.get_attribute("for")).get_attribute("value")), 0.6)
+
+    def test_every_colour_and_vector_has_three_number_fields(self):
+        d = self.driver
+
+        def fields(box, name, axes):
+            return [d.find_element(By.CSS_SELECTOR, "#%s input[type=number][aria-label='%s %s']" % (box, name, a))
+                    for a in axes]
+
+        def enter(boxes, values):
+            for f, x in zip(boxes, values):
+                f.send_keys(Keys.CONTROL, "a", Keys.NULL, x, Keys.TAB)  # NULL lets go of CONTROL
+        for name in ["ρ_a ambient reflectance", "ρ_d diffuse reflectance", "ρ_s specular reflectance", "I_e emissive"]:
+            self.assertEqual(len(fields("material-controls", name, "RGB")), 3)
+        enter(fields("material-controls", "ρ_s specular reflectance", "RGB"), ["0.25", "0.5", "0.75"])
+        enter(fields("material-controls", "I_e emissive", "RGB"), ["0.01", "0.02", "0.03"])
+        m = d.execute_script("return phongLab.scene().materials.red_plastic")
+        self.assertEqual((m["specular"], m["emissive"]), ([0.25, 0.5, 0.75], [0.01, 0.02, 0.03]))
+        # The spotlight: its position and direction, and its three intensities.
+        Select(d.find_element(By.ID, "light-choice")).select_by_index(3)
+        enter(fields("light-controls", "p position", "xyz"), ["0.5", "4.5", "1.25"])
+        enter(fields("light-controls", "s direction (travel)", "xyz"), ["0", "-1", "-0.2"])
+        for name, values in [("I_a ambient intensity", ["0.1", "0.2", "0.3"]),
+                             ("I_d diffuse intensity", ["0.6", "0.3", "0.1"]),
+                             ("I_s specular intensity", ["1.5", "1.25", "1"])]:
+            enter(fields("light-controls", name, "RGB"), values)
+        light = d.execute_script("return phongLab.scene().lights[3]")
+        self.assertEqual([light[k] for k in ["position", "direction", "ambient", "diffuse", "specular"]],
+                         [[0.5, 4.5, 1.25], [0, -1, -0.2], [0.1, 0.2, 0.3], [0.6, 0.3, 0.1], [1.5, 1.25, 1]])
+        # The global ambient too.
+        enter(fields("global-ambient", "I_a,global global ambient", "RGB"), ["0.05", "0.1", "0.15"])
+        self.assertEqual(d.execute_script("return phongLab.scene().lighting.global_ambient"), [0.05, 0.1, 0.15])
+        self.element_screenshot("controls", "exact-entry")
 
     def test_undo_and_reset_restore_the_pixels(self):
         d = self.driver
@@ -822,11 +976,14 @@ class PhongLabPage(unittest.TestCase):
 
     def test_a_link_reproduces_the_whole_state(self):
         d = self.driver
-        d.find_element(By.ID, "canvas").send_keys(Keys.ARROW_LEFT, Keys.ARROW_UP, "+")
         Select(d.find_element(By.ID, "scene-choice")).select_by_value("gouraud-test")
+        eye = d.execute_script("return phongLab.scene().camera.eye")
+        d.find_element(By.ID, "canvas").send_keys(Keys.ARROW_LEFT, Keys.ARROW_UP, "+")  # the scene's own view, moved
+        self.assertNotEqual(d.execute_script("return phongLab.scene().camera.eye"), eye)
         d.find_element(By.CSS_SELECTOR, "input[name=shading][value=gouraud]").click()
         Select(d.find_element(By.CSS_SELECTOR, "[data-rule=specular]")).select_by_value("phong")
-        d.find_element(By.CSS_SELECTOR, "#material-controls input[aria-label='ρ_d diffuse reflectance R']").send_keys(Keys.CONTROL, "a", "0.55", Keys.TAB)
+        d.find_element(By.CSS_SELECTOR, "#material-controls input[aria-label='ρ_d diffuse reflectance R']").send_keys(Keys.CONTROL, "a", Keys.NULL, "0.55", Keys.TAB)
+        self.assertEqual(d.execute_script("return phongLab.scene().materials.blue_gloss.diffuse[0]"), 0.55)
         Select(d.find_element(By.ID, "view")).select_by_value("side")
         d.execute_script("phongLab.render({})")
         _, _, before = ps.canvas_rgba(d)
@@ -843,6 +1000,49 @@ class PhongLabPage(unittest.TestCase):
         self.assertEqual(Select(d.find_element(By.ID, "view")).first_selected_option.get_attribute("value"), "side")
         self.assertEqual(len(after), len(before))
         self.assertTrue(after == before, "the link's page draws other pixels")
+
+    def open_link(self):
+        d = self.driver
+        d.find_element(By.ID, "make-link").click()
+        link = d.find_element(By.ID, "link").get_attribute("value")
+        d.get("about:blank")
+        d.get(link)
+        self.assertIsNone(ps.wait_ready(d))
+
+    def overlay_state(self):
+        """What is drawn over the image and beside it: the arrows, the probe's text, the curves."""
+        return self.driver.execute_script(
+            "return {arrows: [...document.querySelectorAll('#vectors line')].map(l => [l.dataset.vector, l.dataset.light,"
+            "  l.getAttribute('x1'), l.getAttribute('y1'), l.getAttribute('x2'), l.getAttribute('y2')]),"
+            " probe: document.getElementById('probe-text').textContent,"
+            " curveLight: document.getElementById('curve-light').value,"
+            " wireframe: document.getElementById('wireframe').checked,"
+            " lights: [...document.getElementById('light-choice').options].map(o => o.textContent)}")
+
+    def test_a_link_carries_the_lights_off_the_wireframe_and_the_probe(self):
+        # A teacher's exercise: a light off, the wireframe on, |Gouraud - Phong| at x16, the probe
+        # on a pixel with one light's arrows hidden and another light's curves shown.
+        d = self.driver
+        d.execute_script("phongLab.render({width: %d, height: %d})" % SIZE)
+        Select(d.find_element(By.ID, "light-choice")).select_by_index(1)
+        d.find_element(By.CSS_SELECTOR, "#light-controls input[type=checkbox]").click()  # light 1 off
+        d.find_element(By.ID, "wireframe").click()
+        Select(d.find_element(By.ID, "view")).select_by_value("difference")
+        d.execute_script("const s = document.getElementById('diff-scale'); s.value = 16; s.dispatchEvent(new Event('input'))")
+        d.execute_script("phongLab.render({})")
+        self.click_canvas_pixel(330, 230)
+        d.find_element(By.CSS_SELECTOR, "#vector-toggles input[data-light='0']").click()
+        Select(d.find_element(By.ID, "curve-light")).select_by_value("2")
+        _, _, before = ps.canvas_rgba(d)
+        state = self.overlay_state()
+        self.assertEqual(state["lights"][1], "1: point (off)")
+        self.assertFalse([a for a in state["arrows"] if a[1] == "0"])
+        self.open_link()
+        d.execute_script("phongLab.render({})")
+        _, _, after = ps.canvas_rgba(d)
+        self.assertTrue(after == before, "the link's page draws other pixels")
+        self.assertEqual(self.overlay_state(), state)
+        self.assertEqual(d.execute_script("return document.getElementById('diff-scale').value"), "16")
 
     # ------------------------------------------------------------------ teaching: comparisons, dragging
     def test_flat_gouraud_phong_side_by_side_with_labels(self):

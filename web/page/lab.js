@@ -114,6 +114,13 @@
     for (let i = 0; i < bytes.length; i += 32768) text += String.fromCharCode.apply(null, bytes.subarray(i, i + 32768));
     return location.href.split('#')[0] + '#lab=' + btoa(text).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
   }
+  // A link carries what the page draws over the image too: the wireframe, the probe (its mark,
+  // its vectors and the light whose curves are shown) and the lights whose arrows are hidden.
+  // Undo and reset leave these as they are.
+  function linkState() {
+    return Object.assign(snapshot(), { wireframe: state.wireframe, probe: state.probe ? state.probedAt : null,
+                                       vectorsOff: [...state.vectorsOff], curveLight: $('curve-light').value });
+  }
   function snapshotOfLink(hash) {
     const b64 = hash.slice('#lab='.length).replace(/-/g, '+').replace(/_/g, '/');
     const text = atob(b64 + '='.repeat((4 - b64.length % 4) % 4));
@@ -569,6 +576,7 @@
   // A canvas pixel: in the side-by-side view the left half is Gouraud's, the right Phong's.
   function probeCanvasPixel(x, y, { selectMaterial = true } = {}) {
     state.cursor = { x, y };  // the mark on the image, of the keyboard's cursor and of a click
+    state.probedAt = [x, y];  // the canvas's pixel, for a link
     showCursor();
     let shading = '';
     if (panelShadings[state.view]) { shading = panelShadings[state.view][Math.floor(x / state.width)] || 'phong'; x %= state.width; }
@@ -794,12 +802,20 @@
     svg.append(svgEl('line', { class: 'axis', x1: 0, y1: H, x2: W, y2: H }), svgEl('line', { class: 'axis', x1: 0, y1: 0, x2: 0, y2: H }));
     const colour = c.name.startsWith('blinn') ? '#7ab8ff' : c.name.startsWith('phong') ? '#ff9a6b' : '#e6e6ea';
     svg.append(svgEl('polyline', { points: c.samples.map((p) => `${px(p[0])},${py(p[1])}`).join(' '), stroke: colour }));
+    // The spot's cone: SP is 0 beyond the cutoff psi.
+    if (c.cutoff_deg !== undefined && c.cutoff_deg <= xMax) {
+      svg.append(svgEl('line', { class: 'cutoff', x1: px(c.cutoff_deg), y1: 0, x2: px(c.cutoff_deg), y2: H, 'data-x': c.cutoff_deg }));
+      const psi = svgEl('text', { class: 'cutoff-label', x: px(c.cutoff_deg) + 3, y: 10 });
+      psi.textContent = 'ψ';
+      svg.append(psi);
+    }
     let markText = 'the probed point is not on this curve (the rule is not in force, or the light does not reach it)';
     if (c.mark) {
       svg.append(svgEl('circle', { class: 'mark', cx: px(c.mark[0]), cy: py(c.mark[1]), r: 4, 'data-x': c.mark[0], 'data-y': c.mark[1] }));
       markText = `probe: ${+c.mark[0].toPrecision(4)} → ${+c.mark[1].toPrecision(4)}`;
     }
-    const caption = el('figcaption', {}, [el('strong', { textContent: c.name }), `: ${c.y_label} against ${c.x_label}, 0 to ${+xMax.toPrecision(3)}; top ${+yMax.toPrecision(3)}. `,
+    const cone = c.cutoff_deg === undefined ? '' : ` Cutoff ψ = ${+c.cutoff_deg.toPrecision(4)}°, exponent c = ${c.exponent}.`;
+    const caption = el('figcaption', {}, [el('strong', { textContent: c.name }), `: ${c.y_label} against ${c.x_label}, 0 to ${+xMax.toPrecision(3)}; top ${+yMax.toPrecision(3)}.${cone} `,
                                         el('span', { className: 'mark-text', textContent: markText })]);
     return el('figure', {}, [svg, caption]);
   }
@@ -1061,7 +1077,7 @@
     $('undo').addEventListener('click', undo);
     $('reset').addEventListener('click', () => { if (state.opened) { state.lastEditAt = 0; rememberForUndo(); restore(state.opened); } });
     $('make-link').addEventListener('click', () => {
-      const link = linkOf(snapshot());
+      const link = linkOf(linkState());
       history.replaceState(null, '', link);
       $('link').value = link;
       $('link').hidden = false;
@@ -1246,7 +1262,7 @@
     setScene(object) { setSceneObject(object); return api.scene(); },
     scene() { return sceneForLibrary(); },
     savedSceneText,
-    link: () => linkOf(snapshot()),
+    link: () => linkOf(linkState()),
     undo,
     render({ width, height, shading } = {}) {
       // The library's check and message, as the command line's and Python's; nothing changes
@@ -1327,13 +1343,24 @@
       window.PhongFigures.install(api);
       setSceneObject(builtinScene(), '<built-in scene>');
       // A link's state over the default scene: its scene, lights and view.
+      let linked = null;
       if (location.hash.startsWith('#lab=')) {
-        try { restore(snapshotOfLink(location.hash)); } catch (e) { showError('The link does not hold a state the page can show: ' + e.message); }
+        try {
+          linked = snapshotOfLink(location.hash);
+          restore(linked);
+          state.wireframe = $('wireframe').checked = !!linked.wireframe;
+          state.vectorsOff = new Set(linked.vectorsOff || []);
+        } catch (e) { linked = null; showError('The link does not hold a state the page can show: ' + e.message); }
         state.undo = [];
       }
       warmUp();
       renderNow();
-      probeCanvasPixel(Math.round(state.width * 0.52), Math.round(state.height * 0.6));  // an example
+      if (linked && linked.probe) {
+        probeCanvasPixel(linked.probe[0], linked.probe[1]);
+        if ([...$('curve-light').options].some((o) => o.value === linked.curveLight)) { $('curve-light').value = linked.curveLight; drawCurves(); }
+      } else if (!linked || linked.probe === undefined) {
+        probeCanvasPixel(Math.round(state.width * 0.52), Math.round(state.height * 0.6));  // an example
+      }
       setStatus('Ready. Drag to orbit, shift-drag to pan, wheel to zoom, click a pixel to explain it.');
       api.readyAt = performance.now();  // ms from the start of the page's navigation
       resolveReady(api);
