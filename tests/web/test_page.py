@@ -554,6 +554,9 @@ class PhongLabPage(unittest.TestCase):
                 self.assertEqual(d.execute_script("return phongLab.scene().lights[3].exponent"), 22)
                 self.screenshot("web-in-view-%dx%d" % size)
                 canvas = self.assert_image_in_view()
+                # Nothing widens the page past the window (which would scroll the image sideways).
+                self.assertLessEqual(d.execute_script("return document.documentElement.scrollWidth"),
+                                     d.execute_script("return document.documentElement.clientWidth"), size)
                 # The control changed is not under the image either.
                 r = self.rect_of(box)
                 under = d.execute_script("return document.elementFromPoint(arguments[0], arguments[1])",
