@@ -650,14 +650,19 @@ class PhongLabPage(unittest.TestCase):
         self.assertEqual(len(tables), len(lights))
         rows = {"n_dot_l": "l·n", "S": "S (attenuation)", "SP": "SP (spot factor)",
                 "specular_power": "(h·n)^f or (r·v)^f", "beta": "β (Fresnel)"}
-        longer = 0
         for light, shown in zip(lights, tables):
             for key, row in rows.items():
                 # The number as the library's JSON has it: every digit.
                 full = d.execute_script("return String(arguments[0])", light[key])
                 self.assertEqual(shown[row], full, (light["index"], key))
-                longer += len(full.lstrip("-").replace(".", "").lstrip("0")) > 6
-        self.assertGreater(longer, 0, "no value has more digits than the text shows")
+        # The colour, which the text's table rounds to six digits, in full.
+        colour = d.execute_script(
+            "const t = [...arguments[0].querySelectorAll('table')].find(t => [...t.rows].some(r => r.cells[0].textContent === 'colour (clamped)'));"
+            "return [...t.rows].find(r => r.cells[0].textContent === 'colour (clamped)').cells[1].textContent", fold)
+        full = d.execute_script("return '(' + arguments[0].map(String).join(', ') + ')'", page["lighting"]["color"])
+        self.assertEqual(colour, full)
+        rounded = [x for x in full.strip("()").split(", ") if x not in self.probe_text()]
+        self.assertTrue(rounded, "the text shows the colour in full already: %s" % full)
         self.element_screenshot("probe", "probe-full")
 
     def test_the_probe_text_of_a_textured_pixel_shows_its_uv_level_and_texel(self):
