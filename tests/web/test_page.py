@@ -1072,10 +1072,37 @@ class PhongLabPage(unittest.TestCase):
         # A click on a third explains it under that third's shading.
         self.click_canvas_pixel(SIZE[0] + 330, 230)
         self.assertIn("gouraud shading", self.probe_text())
+        px, py = self.probed_pixel()
+        self.assert_probe_marked(SIZE[0] + px, py)
+        # Another view keeps the probe on that pixel: in the half that shows its shading (the
+        # mark and the arrows there), or in the image, explained as the image's shading.
         Select(d.find_element(By.ID, "view")).select_by_value("side")
         d.execute_script("phongLab.render({})")
         labels = [e.text for e in d.find_elements(By.CSS_SELECTOR, "#panel-labels .panel-label")]
         self.assertEqual(labels, ["Gouraud", "Phong"])
+        self.assertEqual(self.probed_pixel(), (px, py))
+        self.assertIn("gouraud shading", self.probe_text())
+        self.assert_probe_marked(px, py)
+        self.element_screenshot("viewer", "side")
+        Select(d.find_element(By.ID, "view")).select_by_value("image")
+        d.execute_script("phongLab.render({})")
+        self.assertEqual(self.probed_pixel(), (px, py))
+        self.assertIn("phong shading", self.probe_text())
+        self.assert_probe_marked(px, py)
+
+    def assert_probe_marked(self, x, y):
+        """The probe's mark is centred on canvas pixel (x, y), and its arrows start there."""
+        d = self.driver
+        c = self.rect_of(d.find_element(By.ID, "canvas"))
+        m = self.rect_of(d.find_element(By.ID, "cursor"))
+        k = c["width"] / d.execute_script("return document.getElementById('canvas').width")
+        self.assertLessEqual(abs((m["left"] + m["right"]) / 2 - (c["left"] + (x + 0.5) * k)), 0.75)
+        self.assertLessEqual(abs((m["top"] + m["bottom"]) / 2 - (c["top"] + (y + 0.5) * k)), 0.75)
+        starts = d.execute_script("return [...document.querySelectorAll('#vectors line')].map(l => [+l.getAttribute('x1'), +l.getAttribute('y1')])")
+        self.assertTrue(starts)
+        for sx, sy in starts:
+            self.assertAlmostEqual(sx, x + 0.5, delta=0.02)
+            self.assertAlmostEqual(sy, y + 0.5, delta=0.02)
 
     def test_the_tessellation_slider_shrinks_gourauds_miss(self):
         d = self.driver
@@ -1095,9 +1122,11 @@ class PhongLabPage(unittest.TestCase):
                        for y in range(SIZE[1]) for x in range(SIZE[0])
                        if math.hypot(x + 0.5 - cx, y + 0.5 - cy) < r)
         coarse = miss()
+        self.element_screenshot("viewer", "weak-spot-12")
         d.execute_script("const s = arguments[0]; s.value = 64; s.dispatchEvent(new Event('input'))", slider)
         self.assertEqual(d.execute_script("return phongLab.scene().objects[1].segments"), 64)
         fine = miss()
+        self.element_screenshot("viewer", "weak-spot-64")
         self.assertLess(fine, coarse / 2, "more segments did not shrink |Gouraud - Phong|")
 
     def drag_light_and_check_it_follows(self):

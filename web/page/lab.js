@@ -594,6 +594,17 @@
     return e;
   }
 
+  // A new view: the probe's pixel again, in the panel that shows the probed shading (or in the
+  // image), so that its mark, its arrows and its text stay on one point of one image.
+  function probeAgainInView() {
+    if (!state.probe) return;
+    const { x, y, shading } = state.probe;
+    const panels = panelShadings[state.view];
+    const k = panels ? Math.max(0, panels.indexOf(shading || state.scene.shading || defaults.shading)) : 0;
+    renderNow();
+    probeCanvasPixel(x + k * state.width, y, { selectMaterial: false });
+  }
+
   function explainProbe() {
     const { x, y, shading } = state.probe;
     if (x >= state.lastFrame.width || y >= state.lastFrame.height) { state.probe = null; state.explained = null; drawVectors(); return null; }
@@ -1038,6 +1049,7 @@
       $('wipe-label').hidden = state.view !== 'wipe';
       $('diff-label').hidden = state.view !== 'difference';
       state.committedSnapshot = snapshot();
+      probeAgainInView();
       scheduleRender();
     });
     $('wipe').addEventListener('input', () => { state.wipe = Number($('wipe').value); scheduleRender(); });
