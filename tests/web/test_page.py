@@ -981,6 +981,19 @@ class PhongLabPage(unittest.TestCase):
         d.find_element(By.ID, "reset").click()
         _, _, reset = ps.page_render(d)
         self.assertEqual(reset, opened)
+        # A view undone takes the probe with it: on Phong's half of the side-by-side view, then
+        # on the same pixel of the image.
+        d.execute_script("phongLab.render({width: %d, height: %d})" % SIZE)
+        Select(d.find_element(By.ID, "view")).select_by_value("side")
+        d.execute_script("phongLab.render({})")
+        self.click_canvas_pixel(SIZE[0] + 330, 230)
+        px, py = self.probed_pixel()
+        self.assert_probe_marked(SIZE[0] + px, py)
+        d.find_element(By.ID, "undo").click()
+        self.assertEqual(Select(d.find_element(By.ID, "view")).first_selected_option.get_attribute("value"), "image")
+        d.execute_script("phongLab.render({})")
+        self.assertEqual(self.probed_pixel(), (px, py))
+        self.assert_probe_marked(px, py)
 
     def test_a_link_reproduces_the_whole_state(self):
         d = self.driver

@@ -90,6 +90,7 @@
     state.restoring = true;
     try { commit(clone(snap.scene), snap.lightOn.slice()); } finally { state.restoring = false; }
     buildControls();
+    probeAgainInView();
   }
   // A burst of edits (a drag, a slider held down) is one step to undo: the state before it.
   const kUndoBurstMs = 400;
