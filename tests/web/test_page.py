@@ -985,7 +985,9 @@ class PhongLabPage(unittest.TestCase):
         # on the same pixel of the image.
         d.execute_script("phongLab.render({width: %d, height: %d})" % SIZE)
         Select(d.find_element(By.ID, "view")).select_by_value("side")
-        d.execute_script("phongLab.render({})")
+        # (No phongLab.render here: it commits, and on a loaded machine more than 0.4 s after the
+        # change of view it would be an undo step of its own.)
+        WebDriverWait(d, 10).until(lambda drv: drv.execute_script("return document.getElementById('canvas').width") == 2 * SIZE[0])
         self.click_canvas_pixel(SIZE[0] + 330, 230)
         px, py = self.probed_pixel()
         self.assert_probe_marked(SIZE[0] + px, py)
