@@ -3,9 +3,9 @@ find_file(PHONG_BUNNY_OBJ bunny.obj PATHS /usr/share/glmark2/models NO_DEFAULT_P
 find_path(PHONG_ASSIMP_MODELS OBJ/box.obj PATHS /usr/share/assimp/models NO_DEFAULT_PATH REQUIRED)
 
 add_executable(phong_cli_tests cli_test.cpp render_cli_test.cpp
-  output_cli_test.cpp encoding_cli_test.cpp)
+  output_cli_test.cpp encoding_cli_test.cpp background_cli_test.cpp)
 # OpenEXR reads the command's EXR files, independently of phong's writer.
-target_link_libraries(phong_cli_tests PRIVATE phong::image phong::frontend GTest::gtest_main
+target_link_libraries(phong_cli_tests PRIVATE phong::image phong::texture phong::frontend GTest::gtest_main
                                               nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
 target_compile_definitions(phong_cli_tests PRIVATE
   PHONG_EXE="$<TARGET_FILE:phong>"

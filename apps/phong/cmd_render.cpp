@@ -102,7 +102,8 @@ int run_turntable(const RenderArgs& args) {
         std::filesystem::path(args.frames_dir) / frame_file_name(k, args.turntable), out,
         {.depth = args.sixteen_bit ? PngDepth::sixteen : PngDepth::eight,
          .threads = prepared->settings.threads,
-         .encoding = encoding});
+         .encoding = encoding,
+         .alpha = out.alpha ? &*out.alpha : nullptr});
     if (!written) return report_error(written.error().message, kExitFailure);
     progress.update(++done, to_render, k);
   }
@@ -242,6 +243,10 @@ int run_render(const RenderArgs& args) {
   auto prepared = prepare_render(args.flags, *source, float_output);
   if (!prepared) return kExitBadInput;
   prepared->settings.aovs = aovs;
+  if (prepared->settings.transparent_background && is_jpeg_format(output))
+    return report_error("a transparent background needs .png or .exr: \"" + args.output +
+                            "\" is JPEG, which has no alpha channel",
+                        kExitBadInput);
   // The wireframe is hidden where the frame's depth shows a surface in front: the depth image
   // is made for it, and written only when --aov asks for it.
   if (overlays.wireframe) prepared->settings.aovs.depth = true;
@@ -266,7 +271,8 @@ int run_render(const RenderArgs& args) {
   WriteOptions write_options{.depth = args.sixteen_bit ? PngDepth::sixteen : PngDepth::eight,
                              .threads = prepared->settings.threads,
                              .quality = args.quality.value_or(WriteOptions{}.quality),
-                             .encoding = encoding};
+                             .encoding = encoding,
+                             .alpha = out.alpha ? &*out.alpha : nullptr};
   const auto write_start = std::chrono::steady_clock::now();
   // The image and its AOVs appear together or not at all: a full disk leaves the old set.
   AtomicFileSet files;
@@ -284,6 +290,7 @@ int run_render(const RenderArgs& args) {
     // The AOVs are data (terms, normals, depths): written linear whatever the colour's encoding.
     WriteOptions data_options = write_options;
     data_options.encoding = ColorEncoding::linear;
+    data_options.alpha = nullptr;
     auto bytes = encode_image(path, displayable(*image, slot.name, float_output), data_options);
     if (!bytes) return report_error(bytes.error().message, kExitFailure);
     if (auto added = files.add(path, bytes.value()); !added)

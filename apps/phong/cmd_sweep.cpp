@@ -248,6 +248,14 @@ int run_sweep(const SweepArgs& args) {
     if (!first || !overrides) return kExitBadInput;
     encoding =
         overrides->encoding ? *parse_color_encoding(*overrides->encoding) : first->image.encoding;
+    const bool transparent = overrides->background
+                                 ? parse_background_text(*overrides->background)->transparent
+                                 : first->image.transparent_background;
+    if (transparent)
+      return report_error(
+          "a sweep draws its frames over a background (the contact sheet has no "
+          "alpha): give --background R,G,B",
+          kExitBadInput);
   }
 
   // The frames to assemble were rendered from these --vary arguments: sweep.json says which

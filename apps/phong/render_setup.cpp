@@ -14,7 +14,8 @@ void RenderFlags::add(CLI::App& sub, SceneArgument scene_argument) {
   else
     scene.add_limit_flags(sub);
   scene.add_model_flags(sub);
-  // The library checks --size, --shading, --samples and --encoding (frame_overrides), as
+  // The library checks --size, --shading, --samples, --encoding and --background
+  // (frame_overrides), as
   // Python's and the page's.
   sub.add_option("--size", size,
                  "image size WxH, e.g. 1920x1080, each side 1 to " + std::to_string(kMaxImageSide) +
@@ -28,6 +29,9 @@ void RenderFlags::add(CLI::App& sub, SceneArgument scene_argument) {
                  "how PNG and JPEG files hold the colour: linear (the equation's values, as "
                  "OpenGL's framebuffer) or srgb (sRGB-encoded, with the PNG's sRGB chunk); "
                  "default: the scene's, srgb for a glTF model, else linear; EXR is linear");
+  sub.add_option("--background", background,
+                 "r,g,b (linear, 0 and up), or transparent: no background, an RGBA PNG with "
+                 "straight alpha or an EXR with an A channel (default: the scene's)");
   sub.add_option("--threads", threads,
                  "worker threads (default: one per core, one below 1048576 samples a frame)")
       ->check(CLI::Range(1, 1024));
@@ -66,6 +70,7 @@ std::optional<RenderOverrides> RenderFlags::frame_overrides() const {
   }
   if (!shading.empty()) o.shading = shading;
   if (!encoding.empty()) o.encoding = encoding;
+  if (!background.empty()) o.background = background;
   o.samples = samples;
   if (auto e = check_render_overrides(o, scene.scene_limits())) {
     report_error(e->message, kExitBadInput);

@@ -15,8 +15,8 @@ namespace phong::cli {
 
 struct RenderFlags {
   SceneFlags scene;
-  // size, shading and encoding: empty, or checked by frame_overrides()
-  std::string size, shading, cull, encoding;
+  // size, shading, encoding and background: empty, or checked by frame_overrides()
+  std::string size, shading, cull, encoding, background;
   std::optional<std::int64_t> samples;
   int threads = 0;
   bool strict = false;  // a warning about the scene, its models or their images is an error
@@ -30,7 +30,8 @@ struct RenderFlags {
   void add(CLI::App& sub, SceneArgument scene_argument = SceneArgument::positional);
 
   MeshLimits mesh_limits() const;
-  // --size, --shading, --samples and --encoding, checked by the library (check_render_overrides);
+  // --size, --shading, --samples, --encoding and --background, checked by the library
+  // (check_render_overrides);
   // reports the error and returns nullopt.
   std::optional<RenderOverrides> frame_overrides() const;
 };

@@ -33,6 +33,7 @@ Result<PreparedScene> prepare_scene(Scene scene, OutputKind output, const MeshLi
   f.settings.height = scene.image.height;
   f.settings.samples = scene.image.samples;
   f.settings.background = scene.image.background;
+  f.settings.transparent_background = scene.image.transparent_background;
   f.settings.shading = scene.shading;
   f.settings.cull = cull_mode_of(scene.cull);
   f.scene = std::move(scene);

@@ -1,6 +1,8 @@
 #include "phong/frontend/render_overrides.hpp"
 
+#include <array>
 #include <charconv>
+#include <cmath>
 
 namespace phong {
 
@@ -42,7 +44,28 @@ std::optional<Error> check_render_overrides(const RenderOverrides& o, const Scen
     if (auto e = outside("samples", *o.samples, 1, limits.max_samples)) return e;
   if (o.encoding && !parse_color_encoding(*o.encoding))
     return Error{"encoding: \"" + *o.encoding + "\" is not one of linear, srgb"};
+  if (o.background && !parse_background_text(*o.background))
+    return Error{"background: \"" + *o.background +
+                 "\" is not r,g,b (three numbers >= 0) or transparent"};
   return std::nullopt;
+}
+
+std::optional<BackgroundText> parse_background_text(std::string_view text) {
+  if (text == "transparent") return BackgroundText{true, {}};
+  std::array<float, 3> rgb{};
+  std::size_t at = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::size_t end = k < 2 ? text.find(',', at) : text.size();
+    if (end == std::string_view::npos) return std::nullopt;
+    const std::string_view part = text.substr(at, end - at);
+    float v = 0;
+    const auto [last, error] = std::from_chars(part.data(), part.data() + part.size(), v);
+    if (error != std::errc() || last != part.data() + part.size() || !std::isfinite(v) || v < 0)
+      return std::nullopt;
+    rgb[k] = v;
+    at = end + 1;
+  }
+  return BackgroundText{false, {rgb[0], rgb[1], rgb[2]}};
 }
 
 std::optional<Error> apply_render_overrides(const RenderOverrides& o, ImageSettings& image,
@@ -57,6 +80,11 @@ std::optional<Error> apply_render_overrides(const RenderOverrides& o, ImageSetti
   if (o.shading) shading = *parse_shading(*o.shading);
   if (o.samples) image.samples = int(*o.samples);
   if (o.encoding) image.encoding = *parse_color_encoding(*o.encoding);
+  if (o.background) {
+    const BackgroundText b = *parse_background_text(*o.background);
+    image.transparent_background = b.transparent;
+    if (!b.transparent) image.background = b.color;
+  }
   return std::nullopt;
 }
 

@@ -11,12 +11,14 @@ namespace phong {
 
 // The PNG: IHDR, for sRGB values sRGB, gAMA and cHRM, one IDAT per band of rows (8-bit rows
 // deflated in parallel by zlib, 16-bit ones as one band by libdeflate; one zlib stream), IEND.
-// encoding: the file's values (WriteOptions::encoding).
+// encoding: the file's values (WriteOptions::encoding). alpha: an RGBA file (WriteOptions::alpha).
 Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads,
-                                             ColorEncoding encoding = ColorEncoding::linear);
+                                             ColorEncoding encoding = ColorEncoding::linear,
+                                             const Image* alpha = nullptr);
 // An 8-bit image as an 8-bit PNG: the same bytes as its float source's.
 Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads,
-                                             ColorEncoding encoding = ColorEncoding::linear);
+                                             ColorEncoding encoding = ColorEncoding::linear,
+                                             const Image* alpha = nullptr);
 
 // The OpenEXR file: 32-bit float R, G, B, scan lines, ZIP compression per 16 lines (libdeflate,
 // exr_zip.hpp), chunks compressed on the workers. PIZ made 15% smaller files than ZIP for the

@@ -37,11 +37,15 @@ Result<std::vector<std::uint8_t>> encode_image(const std::filesystem::path& path
   if (is_jpeg_format(path)) {
     if (options.depth != PngDepth::eight)
       return Error{path.string() + ": a JPEG is 8-bit (use .png for 16 bits)"};
+    if (options.alpha)
+      return Error{path.string() + ": a JPEG has no alpha channel (use .png or .exr)"};
     return encode_image(path, to_unorm8(image, options.encoding), options);
   }
-  auto bytes = is_float_format(path)
-                   ? encode_exr(image, options.threads)
-                   : encode_png(image, options.depth, options.threads, options.encoding);
+  if (is_float_format(path) && options.alpha)
+    return Error{path.string() + ": an EXR with alpha is not written yet (use .png)"};
+  auto bytes = is_float_format(path) ? encode_exr(image, options.threads)
+                                     : encode_png(image, options.depth, options.threads,
+                                                  options.encoding, options.alpha);
   if (!bytes) return Error{path.string() + ": " + bytes.error().message};
   return bytes;
 }
@@ -50,8 +54,11 @@ Result<std::vector<std::uint8_t>> encode_image(const std::filesystem::path& path
                                                const Image8& image, const WriteOptions& options) {
   if (!is_supported_image_path(path) || is_float_format(path))
     return Error{path.string() + ": an 8-bit image is written as PNG or JPEG (use .png or .jpg)"};
-  auto bytes = is_jpeg_format(path) ? encode_jpeg(image, options.quality)
-                                    : encode_png(image, options.threads, options.encoding);
+  if (is_jpeg_format(path) && options.alpha)
+    return Error{path.string() + ": a JPEG has no alpha channel (use .png or .exr)"};
+  auto bytes = is_jpeg_format(path)
+                   ? encode_jpeg(image, options.quality)
+                   : encode_png(image, options.threads, options.encoding, options.alpha);
   if (!bytes) return Error{path.string() + ": " + bytes.error().message};
   return bytes;
 }

@@ -56,10 +56,34 @@ struct RowSource {
   int width = 0, height = 0;
   // The file's values: a float image is encoded so; an 8-bit image already is.
   ColorEncoding encoding = ColorEncoding::linear;
+  // An RGBA file's alpha (its red channel), linear whatever the colour's encoding.
+  const Image* alpha = nullptr;
 
-  std::size_t row_bytes() const { return std::size_t(width) * (depth == PngDepth::eight ? 3 : 6); }
+  int channels() const { return alpha ? 4 : 3; }
+  std::size_t sample_bytes() const { return depth == PngDepth::eight ? 1 : 2; }
+  std::size_t row_bytes() const { return std::size_t(width) * channels() * sample_bytes(); }
 
   void row(int y, std::uint8_t* out) const {
+    if (!alpha) return rgb_row(y, out);
+    // The RGB row at the end of the RGBA one, then spread from the front (each pixel moves to a
+    // place at or after its own, so no byte is overwritten before it is read).
+    const std::size_t pixel = 3 * sample_bytes(), spread = 4 * sample_bytes();
+    std::uint8_t* rgb = out + std::size_t(width) * sample_bytes();
+    rgb_row(y, rgb);
+    const Color* a = alpha->pixels.data() + std::size_t(y) * std::size_t(width);
+    for (std::size_t x = 0; x < std::size_t(width); ++x) {
+      std::memmove(out + x * spread, rgb + x * pixel, pixel);
+      if (depth == PngDepth::eight) {
+        to_unorm8(&a[x].r, out + x * spread + 3, 1);
+      } else {
+        const std::uint16_t v = to_unorm16(a[x].r);
+        out[x * spread + 6] = std::uint8_t(v >> 8);
+        out[x * spread + 7] = std::uint8_t(v & 0xff);
+      }
+    }
+  }
+
+  void rgb_row(int y, std::uint8_t* out) const {
     const std::size_t n = 3 * std::size_t(width);
     if (bytes) {
       std::memcpy(out, bytes->row(y), n);
@@ -220,7 +244,7 @@ Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int thread
   put_be32(header, std::uint32_t(image.width));
   put_be32(header + 4, std::uint32_t(image.height));
   header[8] = depth == PngDepth::eight ? 8 : 16;
-  header[9] = 2;  // truecolour RGB; compression, filter method and interlace stay 0
+  header[9] = image.alpha ? 6 : 2;  // truecolour RGB or RGBA; compression, filter, interlace 0
   append_chunk(out, "IHDR", header);
   if (image.encoding == ColorEncoding::srgb) {
     // The sRGB chunk (rendering intent perceptual), with the gAMA and cHRM values the PNG
@@ -250,20 +274,28 @@ Result<std::vector<std::uint8_t>> encode_rows(const RowSource& image, int thread
 }  // namespace
 
 Result<std::vector<std::uint8_t>> encode_png(const Image& image, PngDepth depth, int threads,
-                                             ColorEncoding encoding) {
+                                             ColorEncoding encoding, const Image* alpha) {
+  if (alpha && (alpha->width != image.width || alpha->height != image.height))
+    return Error{"the alpha image is not the colour image's size"};
   return encode_rows({.floats = &image,
                       .depth = depth,
                       .width = image.width,
                       .height = image.height,
-                      .encoding = encoding},
+                      .encoding = encoding,
+                      .alpha = alpha},
                      threads);
 }
 
 Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads,
-                                             ColorEncoding encoding) {
-  return encode_rows(
-      {.bytes = &image, .width = image.width, .height = image.height, .encoding = encoding},
-      threads);
+                                             ColorEncoding encoding, const Image* alpha) {
+  if (alpha && (alpha->width != image.width || alpha->height != image.height))
+    return Error{"the alpha image is not the colour image's size"};
+  return encode_rows({.bytes = &image,
+                      .width = image.width,
+                      .height = image.height,
+                      .encoding = encoding,
+                      .alpha = alpha},
+                     threads);
 }
 
 }  // namespace phong

@@ -1,6 +1,7 @@
 // Blended surfaces over a resolved tile (resolve.hpp's blend_tile): the triangles of blended
 // materials are left out of coverage (rasterize_tile), then drawn here over the tile's colours,
 // back to front, each tested against the opaque surfaces' depth and writing none of its own.
+// Over no background, the colours are then made straight (straight_colors).
 #include "coverage.hpp"
 #include "resolve.hpp"
 #include "texturing.hpp"
@@ -110,7 +111,20 @@ void blend_tile(const ResolveContext& r) {
     const float weight = alpha * float(f.count) * inv_samples;
     Color& behind = r.color.at(f.px, f.py);
     behind = (1 - weight) * behind + weight * entries.color_of(i);
+    if (Image* coverage = r.targets.alpha) {
+      Color& a = coverage->at(f.px, f.py);
+      a = splat<Color>(a.r + weight * (1 - a.r));
+    }
   }
+}
+
+void straight_colors(const ResolveContext& r) {
+  for (int py = r.tile_y; py <= r.tile_y1; ++py)
+    for (int px = r.tile_x; px <= r.tile_x1; ++px) {
+      const float a = r.targets.alpha->at(px, py).r;
+      Color& c = r.color.at(px, py);
+      c = a > 0 ? c * (1 / a) : Color{};
+    }
 }
 
 }  // namespace phong::raster

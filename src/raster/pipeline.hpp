@@ -425,6 +425,10 @@ struct ImageTargets {
   // An sRGB frame's tiles resolve to float and are encoded when done: the specialised resolves
   // and the drawn colours write linear bytes only.
   ColorEncoding color8_encoding = ColorEncoding::linear;
+  // RenderSettings::transparent_background: the general resolve writes coverage here and the
+  // colour over a black background, blend_tile adds its surfaces, and the tile divides the
+  // colour by it (straight_colors).
+  Image* alpha = nullptr;
 };
 
 // Copies n bytes of a finished 8-bit image row to `to`, its whole aligned 16-byte pieces with

@@ -102,6 +102,7 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
                        make(s.aovs.material_id, out.material_id),
                        make(s.aovs.camera_normal, out.camera_normal)};
   if (s.color_format == ColorFormat::srgb8) targets.color8_encoding = ColorEncoding::srgb;
+  targets.alpha = make(s.transparent_background, out.alpha);
   const int tiles = setups.tiles_x * setups.tiles_y;
   std::function<bool(int)> on_wait;
   auto reported = std::chrono::steady_clock::now();

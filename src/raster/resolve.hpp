@@ -176,6 +176,9 @@ void resolve_tile_data(const ResolveContext& r);
 // After the general resolve: the blended triangles binned to the tile (AlphaMode::blend), back to
 // front, over its colours (docs/textures.md, "Alpha").
 void blend_tile(const ResolveContext& r);
+// Over no background (ImageTargets::alpha), after blend_tile: the tile's colours, made over
+// black, divided by their alpha (straight alpha, as PNG and OpenEXR readers expect it).
+void straight_colors(const ResolveContext& r);
 // The colours cover_and_color drew into the tile's ColorPlanes, into the image.
 void resolve_drawn_colors(const ResolveContext& r, const ColorPlanes& colors);
 

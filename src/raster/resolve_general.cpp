@@ -105,8 +105,9 @@ void resolve_tile(const ResolveContext& r) {
       const std::size_t pixel = std::size_t(py - r.tile_y) * kTileSize + (px - r.tile_x);
       const std::size_t first = first_entry[pixel], count = entry_count[pixel];
       if constexpr (kOneSample) {
+        if (out.alpha) out.alpha->at(px, py) = splat<Color>(count == 0 ? 0.0f : 1.0f);
         if (count == 0) {
-          r.color.at(px, py) = settings.background;
+          r.color.at(px, py) = out.alpha ? Color{} : settings.background;
           if (out.emissive) out.emissive->at(px, py) = {};
           if (out.ambient) out.ambient->at(px, py) = {};
           if (out.diffuse) out.diffuse->at(px, py) = {};
@@ -151,7 +152,10 @@ void resolve_tile(const ResolveContext& r) {
         }
       }
       const float inv_samples = 1.0f / float(samples);
-      acc.color += float(samples - covered) * settings.background;
+      if (out.alpha)
+        out.alpha->at(px, py) = splat<Color>(float(covered) * inv_samples);
+      else
+        acc.color += float(samples - covered) * settings.background;
       r.color.at(px, py) = acc.color * inv_samples;
       if (out.emissive) out.emissive->at(px, py) = acc.emissive * inv_samples;
       if (out.ambient) out.ambient->at(px, py) = acc.ambient * inv_samples;

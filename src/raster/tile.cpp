@@ -65,7 +65,8 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const
   // Gouraud at one sample with no extra images: a sample's colour is its triangle's planes at
   // the pixel centre, so the coverage kernel writes it at once and there is no resolve pass.
   const bool srgb8 = targets.color8 && targets.color8_encoding == ColorEncoding::srgb;
-  const bool alpha = frame.alpha_tests || frame.blends;  // the general resolve's, and blend_tile
+  // The general resolve's, with blend_tile and straight_colors.
+  const bool alpha = frame.alpha_tests || frame.blends || targets.alpha;
   const bool draw_colors = settings.shading == ShadingMode::gouraud && samples == 1 &&
                            !settings.aovs.any() && !frame.samples_maps && !srgb8 && !alpha;
   // The specialised resolve needs the samples centred on the pixel, and a whole pixel of one
@@ -176,6 +177,7 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const
   else
     resolve_tile_general(context);
   if (frame.blends) blend_tile(context);
+  if (targets.alpha) straight_colors(context);
   if (settings.aovs.any_data() || settings.aovs.camera_normal) resolve_tile_data(context);
 
   if (targets.color8 && !draw_colors && (!simple || srgb8)) {

@@ -49,7 +49,13 @@ void read_image(ObjectReader& r, ImageSettings& image, const SceneLimits& limits
   image.height = r.integer("height", kSide).value_or(image.height);
   if (auto problem = find_pixel_limit_problem(image.width, image.height, limits))
     r.fail_here(*problem);
-  image.background = r.color("background").value_or(image.background);
+  if (const Json* b = r.get("background"); b && b->is_string()) {
+    if (b->get<std::string>() != "transparent")
+      r.fail("background", "expected a colour or \"transparent\"");
+    image.transparent_background = true;
+  } else {
+    image.background = r.color("background").value_or(image.background);
+  }
   image.samples = r.integer("samples", {1, double(limits.max_samples)}).value_or(image.samples);
   image.encoding = read_enum(r, "encoding", parse_color_encoding, "linear, srgb", image.encoding);
   r.finish();

@@ -25,10 +25,19 @@ struct RenderOverrides {
   std::optional<std::int64_t> width, height;
   std::optional<std::string> shading;  // a name parse_shading knows
   std::optional<std::int64_t> samples;
-  std::optional<std::string> encoding = std::nullopt;  // parse_color_encoding's: linear, srgb
+  std::optional<std::string> encoding = std::nullopt;    // parse_color_encoding's: linear, srgb
+  std::optional<std::string> background = std::nullopt;  // parse_background_text's
 
-  bool any() const { return width || height || shading || samples || encoding; }
+  bool any() const { return width || height || shading || samples || encoding || background; }
 };
+
+// A background given as text: "transparent" (none), or "r,g,b", three finite numbers >= 0;
+// nullopt for anything else.
+struct BackgroundText {
+  bool transparent = false;
+  Color color{};
+};
+std::optional<BackgroundText> parse_background_text(std::string_view text);
 
 // "1920x1080" as (width, height): digits, one 'x', digits, each a number an int64 holds;
 // nullopt for anything else. The sides are not range-checked here: check_render_overrides is.

@@ -112,6 +112,9 @@ struct WriteOptions {
   // PNG carries the sRGB chunk; a linear one no colour chunk (docs/cli.md says why). EXR files
   // are linear whatever this says.
   ColorEncoding encoding = ColorEncoding::linear;
+  // Not null: the colour is straight (not multiplied by alpha) and this image (its red channel,
+  // the colour's size) is its alpha: an RGBA PNG, an EXR with an A channel. JPEG has no alpha.
+  const Image* alpha = nullptr;
 };
 
 // Errors are one line naming the path and the reason, e.g. "out.png: cannot write: No space

@@ -80,6 +80,10 @@ struct RenderSettings {
   // the processor runs. Images are identical for every target (docs/performance.md).
   SimdTarget simd = SimdTarget::automatic;
   ColorFormat color_format = ColorFormat::linear_float;
+  // No background: RenderOutput::alpha is each pixel's coverage by the surfaces (the blended ones
+  // by their alpha), and the colour is the surfaces' alone, straight (not multiplied by alpha;
+  // 0 where nothing was drawn). `background` is not used.
+  bool transparent_background = false;
 };
 
 // The scene as the rasterizer sees it. The mesh is in world space with unit vertex normals;
@@ -126,6 +130,8 @@ struct RenderOutput {
   // exact in float up to 2^24; camera_normal: the normal image turned into eye space (OpenGL's
   // axes: x right, y up, z towards the viewer).
   std::optional<Image> window_depth, coverage, object_id, material_id, camera_normal;
+  // With RenderSettings::transparent_background: the colour's alpha, in all three channels.
+  std::optional<Image> alpha;
   RenderStats stats;
 };
 

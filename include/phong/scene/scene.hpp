@@ -25,6 +25,9 @@ struct TriangleMesh;
 struct ImageSettings {
   int width = 1280, height = 720;
   Color background{0.05f, 0.05f, 0.08f};
+  // "background": "transparent": no background; the image has an alpha channel (RGBA PNG, EXR
+  // with A) and `background` is not used.
+  bool transparent_background = false;
   int samples = 1;  // supersamples per pixel
   // How 8- and 16-bit files hold the colour (docs/cli.md, --encoding): linear for scene files, as
   // OpenGL's framebuffer; srgb in the scene made for a glTF model, as glTF viewers show it.
