@@ -313,6 +313,42 @@ TEST(ExrEncoder, OpenExrReadsBackEveryBitAtSizesThatAreNotWholeChunks) {
   }
 }
 
+// Ids past 2^24, where a float channel would round them (2^24 + 1 to 2^24), and the largest.
+TEST(ExrEncoder, WritesIdsAsAUintChannelOpenExrReadsBackExactly) {
+  for (auto [w, h] : {std::pair{1, 1}, {37, 17}, {300, 40}}) {
+    IdImage ids = IdImage::unfilled(w, h);
+    std::mt19937 rng{unsigned(w)};
+    for (std::uint32_t& id : ids.ids) id = std::uint32_t(rng());
+    ids.ids[0] = (1u << 24) + 1;
+    if (ids.ids.size() > 2) ids.ids[1] = 0xffffffffu, ids.ids[2] = 0;
+    auto path = temp_path("ids.exr");
+    auto file = encode_image(path, ids, WriteOptions{.threads = 2});
+    ASSERT_TRUE(file) << file.error().message;
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(file.value().data()),
+               std::streamsize(file.value().size()));
+    const test::ExrIdReadBack back = test::read_ids_with_openexr(path);
+    const Imf::ChannelList& channels = back.header.channels();
+    ASSERT_NE(channels.findChannel("id"), nullptr);
+    EXPECT_EQ(channels.findChannel("id")->type, Imf::UINT);
+    int count = 0;
+    for (auto c = channels.begin(); c != channels.end(); ++c) ++count;
+    EXPECT_EQ(count, 1);
+    EXPECT_EQ(back.header.compression(), Imf::ZIP_COMPRESSION);
+    ASSERT_EQ(back.image.width, w);
+    ASSERT_EQ(back.image.height, h);
+    EXPECT_TRUE(back.image.ids == ids.ids) << w << "x" << h;
+    EXPECT_EQ(back.image.ids[0], (1u << 24) + 1);
+  }
+}
+
+TEST(ExrEncoder, RefusesToWriteIdsToAnythingButExr) {
+  auto r = encode_image("ids.png", IdImage::unfilled(2, 2), WriteOptions{});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("ids.png: an id image is written as EXR"), std::string::npos)
+      << r.error().message;
+}
+
 TEST(ExrEncoder, OpenExrReadsTheHeaderAttributesAsWritten) {
   test::ExrReadBack back =
       read_with_openexr(encode_exr_or_fail(rendered_like(40, 20, 3), 1), "header.exr");

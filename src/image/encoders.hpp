@@ -23,6 +23,8 @@ Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads,
 // same CPU time with OpenEXR's zlib, but ZIP is what readers decode fastest and every reader
 // supports (docs/performance.md).
 Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads);
+// The same layout with one channel, "id", of OpenEXR's UINT pixel type (32-bit unsigned).
+Result<std::vector<std::uint8_t>> encode_exr(const IdImage& image, int threads);
 
 // A baseline JPEG (libjpeg-turbo's defaults: 4:2:0 chroma, Huffman tables of the standard) of
 // an 8-bit image; quality as WriteOptions::quality.

@@ -36,15 +36,30 @@ constexpr int kLinesPerChunk = 16;
 // (docs/performance.md, "The EXR encoder").
 constexpr int kZipLevel = 1;
 constexpr std::uint8_t kZipCompression = 3;
+// OpenEXR's pixel types: both 4 bytes a value.
+constexpr std::int32_t kPixelTypeUint = 0;
 constexpr std::int32_t kPixelTypeFloat = 2;
 constexpr std::uint8_t kIncreasingY = 0;
-// The three channels in the order the file keeps them, alphabetical, with their place in Color.
+// A channel as the file lists it; its values are 4 bytes each, from `offset` in each pixel of
+// `stride` bytes.
 struct Channel {
   const char* name;
+  std::int32_t pixel_type;
   std::size_t offset;
 };
-constexpr Channel kChannels[3] = {
-    {"B", offsetof(Color, b)}, {"G", offsetof(Color, g)}, {"R", offsetof(Color, r)}};
+// The colour's three channels in the order the file keeps them (alphabetical).
+constexpr Channel kColorChannels[3] = {{"B", kPixelTypeFloat, offsetof(Color, b)},
+                                       {"G", kPixelTypeFloat, offsetof(Color, g)},
+                                       {"R", kPixelTypeFloat, offsetof(Color, r)}};
+constexpr Channel kIdChannels[1] = {{"id", kPixelTypeUint, 0}};
+
+// The pixels a file is made from: rows of `stride`-byte pixels, each with its channels' values.
+struct ExrPixels {
+  int width = 0, height = 0;
+  const std::uint8_t* bytes = nullptr;  // row-major, top row first
+  std::size_t stride = 0;
+  std::span<const Channel> channels;
+};
 
 class ByteWriter {
  public:
@@ -79,13 +94,14 @@ class ByteWriter {
 // The magic number, the version field (2, no flags: single part, scan lines, names of at most
 // 31 bytes) and the attributes a reader requires, in OpenEXR's order (by name), then the NUL
 // that ends the header.
-void put_header(ByteWriter& w, int width, int height) {
+void put_header(ByteWriter& w, const ExrPixels& pixels) {
+  const int width = pixels.width, height = pixels.height;
   w.put(std::int32_t{20000630});
   w.put(std::int32_t{2});
   w.put_attribute("channels", "chlist", [&] {
-    for (const Channel& c : kChannels) {
+    for (const Channel& c : pixels.channels) {
       w.put_name(c.name);
-      w.put(kPixelTypeFloat);
+      w.put(c.pixel_type);
       w.put(std::uint8_t{0});                              // pLinear
       for (int i = 0; i < 3; ++i) w.put(std::uint8_t{0});  // reserved
       w.put(std::int32_t{1});                              // xSampling
@@ -111,16 +127,17 @@ void put_header(ByteWriter& w, int width, int height) {
 
 // A chunk's lines as the format keeps them uncompressed: line by line, in each line every
 // channel's values for the whole line, channel after channel.
-void gather_lines(const Image& image, int first_line, int lines, std::vector<std::uint8_t>& raw) {
-  const std::size_t width = std::size_t(image.width);
-  raw.resize(std::size_t(lines) * width * sizeof(Color));
-  float* out = reinterpret_cast<float*>(raw.data());
+void gather_lines(const ExrPixels& pixels, int first_line, int lines,
+                  std::vector<std::uint8_t>& raw) {
+  const std::size_t width = std::size_t(pixels.width);
+  raw.resize(std::size_t(lines) * width * pixels.channels.size() * 4);
+  std::uint8_t* out = raw.data();
   for (int y = first_line; y < first_line + lines; ++y) {
-    const Color* row = image.pixels.data() + std::size_t(y) * width;
-    for (const Channel& c : kChannels) {
+    const std::uint8_t* row = pixels.bytes + std::size_t(y) * width * pixels.stride;
+    for (const Channel& c : pixels.channels) {
       for (std::size_t x = 0; x < width; ++x)
-        std::memcpy(out + x, reinterpret_cast<const char*>(row + x) + c.offset, sizeof(float));
-      out += width;
+        std::memcpy(out + 4 * x, row + x * pixels.stride + c.offset, 4);
+      out += 4 * width;
     }
   }
 }
@@ -134,9 +151,10 @@ struct ChunkScratch {
 };
 
 // The chunk as the file stores it (its first line, its data's size, the data), in s.stored.
-std::span<const std::uint8_t> encode_chunk(libdeflate_compressor* compressor, const Image& image,
-                                           int first_line, ChunkScratch& s) {
-  gather_lines(image, first_line, std::min(kLinesPerChunk, image.height - first_line), s.raw);
+std::span<const std::uint8_t> encode_chunk(libdeflate_compressor* compressor,
+                                           const ExrPixels& pixels, int first_line,
+                                           ChunkScratch& s) {
+  gather_lines(pixels, first_line, std::min(kLinesPerChunk, pixels.height - first_line), s.raw);
   if (s.stored.size() < 8 + s.raw.size()) s.stored.resize(8 + s.raw.size());
   const std::size_t size = zip_chunk(compressor, s.raw, s.zip, std::span(s.stored).subspan(8));
   const std::int32_t header[2] = {first_line, std::int32_t(size)};
@@ -180,23 +198,22 @@ class ChunkSequence {
   bool failed_ = false;
 };
 
-}  // namespace
-
-Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads) {
-  if (image.width <= 0 || image.height <= 0) return Error{"cannot write an empty image as EXR"};
+Result<std::vector<std::uint8_t>> encode_pixels(const ExrPixels& pixels, int threads) {
+  if (pixels.width <= 0 || pixels.height <= 0) return Error{"cannot write an empty image as EXR"};
+  const std::size_t line_bytes = std::size_t(pixels.width) * pixels.channels.size() * 4;
   // A chunk's data size is a 32-bit field.
-  if (std::size_t(image.width) * sizeof(Color) * kLinesPerChunk >
-      std::size_t(std::numeric_limits<std::int32_t>::max()))
-    return Error{"cannot write an image " + std::to_string(image.width) + " pixels wide as EXR"};
-  const std::size_t chunk_count = (std::size_t(image.height) + kLinesPerChunk - 1) / kLinesPerChunk;
+  if (line_bytes * kLinesPerChunk > std::size_t(std::numeric_limits<std::int32_t>::max()))
+    return Error{"cannot write an image " + std::to_string(pixels.width) + " pixels wide as EXR"};
+  const std::size_t chunk_count =
+      (std::size_t(pixels.height) + kLinesPerChunk - 1) / kLinesPerChunk;
   std::vector<std::uint8_t> file;
   try {
     ByteWriter w(file);
-    put_header(w, image.width, image.height);
+    put_header(w, pixels);
     const std::size_t table_at = file.size();
     // The worst case: every chunk stored raw. Huge pages asked for before the first touch.
     file.reserve(table_at + 8 * chunk_count + 8 * chunk_count +
-                 image.pixels.size() * sizeof(Color));
+                 line_bytes * std::size_t(pixels.height));
     advise_huge_pages(file.data(), file.capacity());
     file.resize(table_at + 8 * chunk_count);  // the offset table, filled in below
 
@@ -210,7 +227,7 @@ Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads) {
       for (std::size_t i; (i = next_chunk++) < chunk_count;) {
         std::optional<std::span<const std::uint8_t>> stored;
         try {
-          stored = encode_chunk(compressor.get(), image, int(i) * kLinesPerChunk, scratch);
+          stored = encode_chunk(compressor.get(), pixels, int(i) * kLinesPerChunk, scratch);
         } catch (const std::bad_alloc&) {
           // stored stays empty: the file fails, once the chunks before this one are in
         }
@@ -224,6 +241,22 @@ Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads) {
   } catch (const std::bad_alloc&) {
     return Error{"EXR encoder: out of memory"};
   }
+}
+
+}  // namespace
+
+Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads) {
+  return encode_pixels(
+      {image.width, image.height, reinterpret_cast<const std::uint8_t*>(image.pixels.data()),
+       sizeof(Color), kColorChannels},
+      threads);
+}
+
+Result<std::vector<std::uint8_t>> encode_exr(const IdImage& image, int threads) {
+  return encode_pixels(
+      {image.width, image.height, reinterpret_cast<const std::uint8_t*>(image.ids.data()),
+       sizeof(std::uint32_t), kIdChannels},
+      threads);
 }
 
 }  // namespace phong

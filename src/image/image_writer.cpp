@@ -56,6 +56,17 @@ Result<std::vector<std::uint8_t>> encode_image(const std::filesystem::path& path
   return bytes;
 }
 
+Result<std::vector<std::uint8_t>> encode_image(const std::filesystem::path& path,
+                                               const IdImage& image, const WriteOptions& options) {
+  if (!is_float_format(path))
+    return Error{path.string() +
+                 ": an id image is written as EXR (use .exr), the format that "
+                 "keeps 32-bit whole numbers"};
+  auto bytes = encode_exr(image, options.threads);
+  if (!bytes) return Error{path.string() + ": " + bytes.error().message};
+  return bytes;
+}
+
 Result<bool> write_image_with(const std::filesystem::path& path, const Image& image,
                               const WriteOptions& options, const FileCalls& calls) {
   // Encoded in memory first: the file exists only for the write, fsync and rename.

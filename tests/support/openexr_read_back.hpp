@@ -8,6 +8,7 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <filesystem>
 
@@ -36,6 +37,27 @@ inline ExrReadBack read_back_with_openexr(const std::filesystem::path& path) {
   ExrReadBack back{in.header(), Image(window.max.x - window.min.x + 1,
                                       window.max.y - window.min.y + 1, {-7, -7, -7})};
   in.setFrameBuffer(rgb_slices(back.image));
+  in.readPixels(window.min.y, window.max.y);
+  return back;
+}
+
+// An id image's file (one channel "id", OpenEXR's UINT) as OpenEXR reads it: the header and the
+// channel's values as 32-bit unsigned (a value it did not write stays 0xdeadbeef).
+struct ExrIdReadBack {
+  Imf::Header header;
+  IdImage image;
+};
+inline ExrIdReadBack read_ids_with_openexr(const std::filesystem::path& path) {
+  Imf::InputFile in(path.c_str());
+  const Imath::Box2i window = in.header().dataWindow();
+  ExrIdReadBack back{in.header(), IdImage::unfilled(window.max.x - window.min.x + 1,
+                                                    window.max.y - window.min.y + 1)};
+  std::fill(back.image.ids.begin(), back.image.ids.end(), 0xdeadbeefu);
+  Imf::FrameBuffer frame;
+  frame.insert("id", Imf::Slice(Imf::UINT, reinterpret_cast<char*>(back.image.ids.data()),
+                                sizeof(std::uint32_t),
+                                sizeof(std::uint32_t) * std::size_t(back.image.width)));
+  in.setFrameBuffer(frame);
   in.readPixels(window.min.y, window.max.y);
   return back;
 }

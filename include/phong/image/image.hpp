@@ -1,5 +1,6 @@
 // Float RGB images (linear, as the renderer produced them, row 0 at the top) and their output:
-// PNG (8- or 16-bit, clamped to [0,1] and rounded) and OpenEXR (32-bit float, unclamped).
+// PNG (8- or 16-bit, clamped to [0,1] and rounded) and OpenEXR (32-bit float, unclamped; id
+// images as 32-bit unsigned whole numbers).
 // Every write is atomic (docs/reliability.md): the old file or the complete new one, never part.
 #pragma once
 
@@ -73,6 +74,22 @@ struct Image {
   const Color& at(int x, int y) const { return pixels[std::size_t(y) * width + x]; }
 };
 
+// Whole numbers a pixel (the renderer's object, instance and material ids), kept as uint32 so
+// that every id is exact (a float holds whole numbers exactly only up to 2^24).
+struct IdImage {
+  int width = 0, height = 0;
+  std::vector<std::uint32_t, UnfilledAllocator<std::uint32_t>> ids;  // row-major, top row first
+
+  static IdImage unfilled(int w, int h) {
+    IdImage image;
+    image.width = w, image.height = h;
+    image.ids.resize(std::size_t(w) * std::size_t(h));
+    return image;
+  }
+  std::uint32_t& at(int x, int y) { return ids[std::size_t(y) * std::size_t(width) + x]; }
+  std::uint32_t at(int x, int y) const { return ids[std::size_t(y) * std::size_t(width) + x]; }
+};
+
 enum class PngDepth { eight, sixteen };
 
 // 8-bit value of a channel: clamped, then rounded to nearest (v * 255 + 0.5), as OpenGL does.
@@ -135,6 +152,10 @@ Result<std::vector<std::uint8_t>> encode_image(const std::filesystem::path& path
                                                const Image& image, const WriteOptions& options);
 Result<std::vector<std::uint8_t>> encode_image(const std::filesystem::path& path,
                                                const Image8& image, const WriteOptions& options);
+// An id image as an OpenEXR file of one UINT channel, "id" (the only format that keeps
+// uint32 whole); the path must name an .exr.
+Result<std::vector<std::uint8_t>> encode_image(const std::filesystem::path& path,
+                                               const IdImage& image, const WriteOptions& options);
 bool is_float_format(const std::filesystem::path& path);
 bool is_jpeg_format(const std::filesystem::path& path);
 bool is_supported_image_path(const std::filesystem::path& path);
