@@ -7,9 +7,13 @@
 #include "cli_support.hpp"
 #include "phong/frontend/render_overrides.hpp"
 #include "phong/image/image.hpp"
+#include "support/base64.hpp"
 #include "support/openexr_read_back.hpp"
 
+#include <ImfChannelList.h>
+
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -65,6 +69,84 @@ TEST(CliRender, WritesEachRequestedTermBesideTheImage) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* term : {"emissive", "ambient", "diffuse", "specular", "normal", "depth"})
     EXPECT_TRUE(fs::exists(temp(std::string("terms.") + term + ".png"))) << term;
+}
+
+// A glTF asset placing one unit square (in z = 0, facing +z) twice, at x = -0.8 and x = 0.8.
+std::string square_placed_twice() {
+  const float xyz[] = {-0.5f, -0.5f, 0, 0.5f, -0.5f, 0, 0.5f, 0.5f, 0, -0.5f, 0.5f, 0};
+  const std::uint16_t indices[] = {0, 1, 2, 0, 2, 3};
+  std::vector<std::uint8_t> bin(sizeof xyz + sizeof indices);
+  std::memcpy(bin.data(), xyz, sizeof xyz);
+  std::memcpy(bin.data() + sizeof xyz, indices, sizeof indices);
+  const json asset = {
+      {"asset", {{"version", "2.0"}}},
+      {"buffers",
+       {{{"byteLength", bin.size()},
+         {"uri", "data:application/octet-stream;base64," + base64(bin)}}}},
+      {"bufferViews",
+       {{{"buffer", 0}, {"byteLength", sizeof xyz}},
+        {{"buffer", 0}, {"byteOffset", sizeof xyz}, {"byteLength", sizeof indices}}}},
+      {"accessors",
+       {{{"bufferView", 0},
+         {"componentType", 5126},
+         {"type", "VEC3"},
+         {"count", 4},
+         {"min", {-0.5, -0.5, 0}},
+         {"max", {0.5, 0.5, 0}}},
+        {{"bufferView", 1}, {"componentType", 5123}, {"type", "SCALAR"}, {"count", 6}}}},
+      {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}}}}}}},
+      {"nodes",
+       {{{"mesh", 0}, {"translation", {-0.8, 0, 0}}}, {{"mesh", 0}, {"translation", {0.8, 0, 0}}}}},
+      {"scenes", {{{"nodes", {0, 1}}}}}};
+  return asset.dump();
+}
+
+// The glTF's two placements of its square are one object and two instances; the scene's plane
+// is the next object and instance. 80 x 60 pixels of 0.05 world units, pixel (x, y) centred at
+// ((x - 39.5) / 20, (29.5 - y) / 20).
+TEST(CliRender, WritesIdsAsUintExrChannelsNumberingInstances) {
+  const std::string gltf = write_scene("twice.gltf", square_placed_twice());
+  const std::string scene = write_scene("ids.json", R"({
+    "image": {"width": 80, "height": 60},
+    "camera": {"eye": [0, 0, 5], "target": [0, 0, 0], "projection": "orthographic",
+               "ortho_height": 3},
+    "materials": {"red": {"diffuse": [0.8, 0.1, 0.1]}},
+    "lights": [{"type": "directional", "direction": [0, 0, -1]}],
+    "objects": [{"mesh": ")" + gltf + R"("},
+                {"primitive": "plane", "size": 0.6, "material": "red",
+                 "transform": {"rotate_deg": [90, 0, 0], "translate": [0, 1.1, 0]}}]})");
+  const fs::path out = temp("ids.exr");
+  RunResult r = run_phong("render -q " + scene + " --aov object_id,instance_id,material_id -o " +
+                          out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto ids = [&](const char* name) {
+    const ExrIdReadBack back = read_ids_with_openexr(temp(std::string("ids.") + name + ".exr"));
+    const Imf::Channel* channel = back.header.channels().findChannel("id");
+    EXPECT_TRUE(channel && channel->type == Imf::UINT) << name;
+    EXPECT_EQ(back.image.width, 80);
+    return back.image;
+  };
+  const IdImage objects = ids("object_id"), instances = ids("instance_id"),
+                materials = ids("material_id");
+  // The left square, the right one, the plane, the background.
+  const int xs[] = {24, 56, 40, 40}, ys[] = {30, 30, 7, 30};
+  const std::uint32_t object_of[] = {1, 1, 2, 0}, instance_of[] = {1, 2, 3, 0};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(objects.at(xs[i], ys[i]), object_of[i]) << i;
+    EXPECT_EQ(instances.at(xs[i], ys[i]), instance_of[i]) << i;
+  }
+  EXPECT_EQ(materials.at(24, 30), materials.at(56, 30));  // one mesh, one material
+  EXPECT_NE(materials.at(24, 30), materials.at(40, 7));
+  EXPECT_NE(materials.at(40, 7), 0u);
+  EXPECT_EQ(materials.at(40, 30), 0u);
+
+  // A PNG holds no 32-bit whole numbers: there the id image is a mask of what was drawn.
+  const fs::path png = temp("ids.png");
+  ASSERT_EQ(run_phong("render -q " + scene + " --aov instance_id -o " + png.string()).exit_code, 0);
+  auto mask = read_png(temp("ids.instance_id.png"));
+  ASSERT_TRUE(mask) << mask.error().message;
+  EXPECT_EQ(mask.value().at(56, 30).r, 1.0f);
+  EXPECT_EQ(mask.value().at(40, 30).r, 0.0f);
 }
 
 bool is_jpeg_file(const std::string& bytes) {

@@ -137,8 +137,7 @@ std::filesystem::path aov_path(const std::filesystem::path& main, const std::str
 }
 
 // For an 8- or 16-bit image the normals are remapped from [-1,1] to [0,1] and the depth scaled
-// from the nearest to the farthest drawn pixel; EXR keeps the raw values (the ids' whole
-// numbers among them).
+// from the nearest to the farthest drawn pixel; EXR keeps the raw values.
 Image displayable(const Image& image, const std::string& name, bool float_output) {
   if (float_output) return image;
   Image out = image;
@@ -151,6 +150,15 @@ Image displayable(const Image& image, const std::string& name, bool float_output
     for (Color& c : out.pixels)
       c = c.r > 0 && hi > lo ? splat<Color>(1 - (c.r - lo) / (hi - lo)) : Color{};
   }
+  return out;
+}
+
+// An id image as a PNG or JPEG shows where something was drawn (white) and where not (black);
+// the ids themselves need EXR's 32-bit whole numbers.
+Image id_mask(const IdImage& ids) {
+  Image out(ids.width, ids.height);
+  for (std::size_t i = 0; i < ids.ids.size(); ++i)
+    if (ids.ids[i] != 0) out.pixels[i] = splat<Color>(1);
   return out;
 }
 
@@ -278,13 +286,16 @@ int run_render(const RenderArgs& args) {
   } else if (auto added = files.add(output, encoded.value()); !added)
     return report_error(added.error().message, kExitFailure);
   for (const AovSlot& slot : kAovSlots) {
-    const std::optional<Image>& image = out.*slot.image;
-    if (!image) continue;
+    if (!slot.present_in(out)) continue;
     const std::filesystem::path path = aov_path(output, slot.name);
     // The AOVs are data (terms, normals, depths): written linear whatever the colour's encoding.
     WriteOptions data_options = write_options;
     data_options.encoding = ColorEncoding::linear;
-    auto bytes = encode_image(path, displayable(*image, slot.name, float_output), data_options);
+    auto bytes = slot.values != AovValues::id
+                     ? encode_image(path, displayable(*(out.*slot.image), slot.name, float_output),
+                                    data_options)
+                 : float_output ? encode_image(path, *(out.*slot.ids), data_options)
+                                : encode_image(path, id_mask(*(out.*slot.ids)), data_options);
     if (!bytes) return report_error(bytes.error().message, kExitFailure);
     if (auto added = files.add(path, bytes.value()); !added)
       return report_error(added.error().message, kExitFailure);
@@ -298,7 +309,7 @@ int run_render(const RenderArgs& args) {
     Json j = scene_summary_json(describe(*source, args.flags.scene.view), *prepared);
     Json written = Json::array({args.output});
     for (const AovSlot& slot : kAovSlots)
-      if (out.*slot.image) written.push_back(aov_path(output, slot.name).string());
+      if (slot.present_in(out)) written.push_back(aov_path(output, slot.name).string());
     j["written"] = written;
     j["triangles_drawn"] = out.stats.triangles_drawn;
     j["seconds"] = {{"total", total},

@@ -29,7 +29,8 @@ Profile = Literal["notes", "opengl", "mesa"]
 Shading = Literal["flat", "gouraud", "phong"]
 View = Literal["three-quarter", "front", "back", "left", "right", "top", "bottom", "iso"]
 Aov = Literal["emissive", "ambient", "diffuse", "specular", "normal", "depth", "uv", "albedo",
-              "window_depth", "coverage", "object_id", "material_id", "camera_normal"]
+              "window_depth", "coverage", "object_id", "instance_id", "material_id",
+              "camera_normal"]
 
 NanPolicy = Literal["raise", "propagate"]
 
@@ -64,9 +65,10 @@ def render(scene: SceneArg = ..., width: Optional[int] = ..., height: Optional[i
            up: Optional[str] = ..., set: Optional[dict[str, Any]] = ...,
            camera: Optional[dict[str, Any]] = ..., with_camera: Literal[False] = ...,
            confine: Optional[Union[str, os.PathLike[str]]] = ...
-           ) -> tuple[npt.NDArray[np.float32], dict[str, npt.NDArray[np.float32]]]:
-    """The frame and the requested AOVs (term images, normals, depths, coverage, ids; with
-    material_id also "material_names")."""
+           ) -> tuple[npt.NDArray[np.float32], dict[str, Any]]:
+    """The frame and the requested AOVs (term images, normals, depths and coverage as float32,
+    ids as uint32; with material_id also "material_names", with instance_id
+    "instance_objects")."""
 @overload
 def render(scene: SceneArg = ..., width: Optional[int] = ..., height: Optional[int] = ...,
            shading: Optional[Shading] = ..., samples: Optional[int] = ...,

@@ -68,21 +68,25 @@ py::array_t<float> image_array(const Image& image) {
   return out;
 }
 
-// One number a pixel (the renderer repeats it in every channel), as T: an id is a whole number,
-// exact in the float it is kept in (RenderOutput).
-template <class T>
-py::array_t<T> one_value_array(const Image& image) {
-  py::array_t<T> out(std::vector<py::ssize_t>{image.height, image.width});
-  T* p = out.mutable_data();
-  for (std::size_t i = 0; i < image.pixels.size(); ++i) p[i] = T(image.pixels[i].r);
+// One number a pixel (the renderer repeats it in every channel).
+py::array_t<float> one_value_array(const Image& image) {
+  py::array_t<float> out(std::vector<py::ssize_t>{image.height, image.width});
+  float* p = out.mutable_data();
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) p[i] = image.pixels[i].r;
   return out;
 }
 
-py::object aov_array(const Image& image, AovValues values) {
-  switch (values) {
-    case AovValues::three: return image_array(image);
-    case AovValues::one: return one_value_array<float>(image);
-    case AovValues::id: return one_value_array<std::uint32_t>(image);
+py::array_t<std::uint32_t> id_array(const IdImage& image) {
+  py::array_t<std::uint32_t> out(std::vector<py::ssize_t>{image.height, image.width});
+  std::memcpy(out.mutable_data(), image.ids.data(), image.ids.size() * sizeof(std::uint32_t));
+  return out;
+}
+
+py::object aov_array(const RenderOutput& out, const AovSlot& slot) {
+  switch (slot.values) {
+    case AovValues::three: return image_array(*(out.*slot.image));
+    case AovValues::one: return one_value_array(*(out.*slot.image));
+    case AovValues::id: return id_array(*(out.*slot.ids));
   }
   return py::none();
 }
@@ -128,10 +132,14 @@ py::object render_frame(py::handle scene, Number width, Number height,
   if (!o.aovs.any()) return with_camera ? py::object(py::make_tuple(color, used)) : color;
   py::dict extra;
   for (const AovSlot& slot : kAovSlots)
-    if (const std::optional<Image>& image = out.*slot.image)
-      extra[slot.name] = aov_array(*image, slot.values);
-  // What material_id k names: the frame's material k - 1.
+    if (slot.present_in(out)) extra[slot.name] = aov_array(out, slot);
+  // What material_id k names: the frame's material k - 1; instance k: the object it places.
   if (o.aovs.material_id) extra["material_names"] = py::cast(frame.world.material_names);
+  if (o.aovs.instance_id) {
+    std::vector<std::uint32_t> object_ids;
+    for (std::uint32_t object : frame.world.instance_objects) object_ids.push_back(object + 1);
+    extra["instance_objects"] = py::cast(object_ids);
+  }
   return with_camera ? py::make_tuple(color, extra, used) : py::make_tuple(color, extra);
 }
 
@@ -187,15 +195,17 @@ threads   worker threads (default one per core, and one below 2^20 samples a fra
           640x360 at 4 samples, where a second thread does not pay); the image is the same
           for every count.
 aovs      names among "emissive", "ambient", "diffuse", "specular", "normal", "depth", "uv",
-          "albedo", "window_depth", "coverage", "object_id", "material_id",
+          "albedo", "window_depth", "coverage", "object_id", "instance_id", "material_id",
           "camera_normal". When any is given the result is (image, dict): each term image
           (H, W, 3), the world-space normal (H, W, 3), the depth along the view axis (H, W),
           0 where nothing is; window_depth (H, W) in [0, 1], 1 where nothing is; coverage
-          (H, W), the fraction of the pixel's samples covered; object_id and material_id
-          (H, W) uint32, 1 + the index of the scene's object and of the frame's material
-          (named by the dict's "material_names") covering most of the pixel's samples, 0
-          where nothing is; camera_normal (H, W, 3), the normal in OpenGL's camera axes (x
-          right, y up, z towards the viewer).
+          (H, W), the fraction of the pixel's samples covered; object_id, instance_id and
+          material_id (H, W) uint32, 0 where nothing is: 1 + the index of the scene's object,
+          of the instance (one placement of a mesh: an object, or each node of a glTF model
+          that places a mesh; the dict's "instance_objects"[k - 1] is instance k's object
+          id) and of the frame's material (named by the dict's "material_names") covering
+          most of the pixel's samples (docs/cli.md, "Ids"); camera_normal (H, W, 3), the
+          normal in OpenGL's camera axes (x right, y up, z towards the viewer).
 view      for a model: the view it is framed from, one of three-quarter (default), front,
           back, left, right, top, bottom, iso (``--view``).
 up        for a model: which of its axes points up, +Y (default), -Y, +Z, -Z, +X, -X

@@ -1,6 +1,12 @@
-"""The data-set images of render(aovs=...): depth and window depth, coverage, object and material
-ids, camera-space normals, on scenes whose values are known, and the command line's EXRs."""
+"""The data-set images of render(aovs=...): depth and window depth, coverage, object, instance and
+material ids, camera-space normals, on scenes whose values are known, and the command line's EXRs."""
+import base64
+import json
+import shutil
+import subprocess
+
 import numpy as np
+import pytest
 
 import phong
 from conftest import run_cli, write_scene
@@ -51,6 +57,51 @@ def test_two_objects_have_their_ids_and_materials():
     assert abs(int((ids == 1).sum()) - 400) <= 40 and abs(int((ids == 2).sum()) - 400) <= 40
 
 
+def square_placed_twice(tmp_path):
+    """A glTF asset whose one mesh, a unit square facing +z, two nodes place at x = -0.8 and 0.8."""
+    xyz = np.array([[-0.5, -0.5, 0], [0.5, -0.5, 0], [0.5, 0.5, 0], [-0.5, 0.5, 0]], "<f4")
+    indices = np.array([0, 1, 2, 0, 2, 3], "<u2")
+    data = xyz.tobytes() + indices.tobytes()
+    asset = {
+        "asset": {"version": "2.0"},
+        "buffers": [{"byteLength": len(data), "uri": "data:application/octet-stream;base64,"
+                     + base64.b64encode(data).decode()}],
+        "bufferViews": [{"buffer": 0, "byteLength": xyz.nbytes},
+                        {"buffer": 0, "byteOffset": xyz.nbytes, "byteLength": indices.nbytes}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": 4,
+                       "min": [-0.5, -0.5, 0], "max": [0.5, 0.5, 0]},
+                      {"bufferView": 1, "componentType": 5123, "type": "SCALAR", "count": 6}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+        "nodes": [{"mesh": 0, "translation": [-0.8, 0, 0]},
+                  {"mesh": 0, "translation": [0.8, 0, 0]}],
+        "scenes": [{"nodes": [0, 1]}]}
+    path = tmp_path / "twice.gltf"
+    path.write_text(json.dumps(asset))
+    return path
+
+
+def instanced_scene(tmp_path):
+    """The glTF's two squares (object 1) and a scene plane above them (object 2)."""
+    return scene([{"mesh": str(square_placed_twice(tmp_path))}, plane(0, 0, 0.6, "red") | {
+        "transform": {"rotate_deg": [90, 0, 0], "translate": [0, 1.1, 0]}}])
+
+
+def test_a_mesh_two_nodes_place_is_one_object_and_two_instances(tmp_path):
+    _, aovs = phong.render(instanced_scene(tmp_path),
+                           aovs=["object_id", "instance_id", "material_id"])
+    objects, instances, materials = aovs["object_id"], aovs["instance_id"], aovs["material_id"]
+    assert objects.dtype == instances.dtype == materials.dtype == np.uint32
+    # The left square, the right one, the plane, the background between them.
+    at = [(30, 24), (30, 56), (7, 40), (30, 40)]
+    assert [objects[p] for p in at] == [1, 1, 2, 0]
+    assert [instances[p] for p in at] == [1, 2, 3, 0]
+    assert aovs["instance_objects"] == [1, 1, 2]  # each instance's object id
+    assert materials[at[0]] == materials[at[1]] != materials[at[2]]
+    assert aovs["material_names"][materials[at[2]] - 1] == "red" and materials[at[3]] == 0
+    # Each square is 20 x 20 pixels, the plane 12 x 12.
+    assert [int((instances == k).sum()) for k in (1, 2, 3)] == [400, 400, 144]
+
+
 def test_a_half_covered_edge_pixel_has_half_coverage():
     # The plane's left edge at x = -0.5 + 1/40: the middle of pixel column 30 (x from -0.5 to
     # -0.45). 4 samples (the rotated grid) put two each side of a pixel's middle.
@@ -77,15 +128,41 @@ def test_camera_normals_are_the_normals_in_camera_axes():
     assert not aovs["camera_normal"][0, 0].any()  # nothing drawn there
 
 
+def read_uint_exr(path):
+    """The one UINT channel of an EXR as OpenImageIO's oiiotool reads it, (H, W) uint32."""
+    if not shutil.which("oiiotool"):
+        pytest.skip("oiiotool (openimageio-tools) is needed to read EXR")
+    info = subprocess.run(["oiiotool", "--info", "-v", str(path)], capture_output=True,
+                          text=True, check=True).stdout
+    assert "uint" in info and "id" in info, info  # the file's type, not a conversion
+    dump = subprocess.run(["oiiotool", "--dumpdata", str(path)], capture_output=True, text=True,
+                          check=True).stdout
+    pixels = {}
+    for line in dump.splitlines():
+        line = line.strip()
+        if line.startswith("Pixel ("):
+            where, value = line[len("Pixel ("):].split("):")
+            x, y = map(int, where.split(","))
+            pixels[y, x] = int(value.split()[0])
+    height, width = max(pixels)[0] + 1, max(x for _, x in pixels) + 1
+    out = np.zeros((height, width), np.uint32)
+    for (y, x), value in pixels.items():
+        out[y, x] = value
+    return out
+
+
 def test_the_data_images_are_the_command_lines_exrs(tmp_path):
-    objects = [plane(-0.8, 0, 1, "blue"), plane(0.8, -1, 1, "red")]
-    s = scene(objects, samples=4)
-    names = ["window_depth", "coverage", "object_id", "material_id", "camera_normal"]
+    s = instanced_scene(tmp_path)
+    s["image"]["samples"] = 4
+    floats = ["window_depth", "coverage", "camera_normal"]
+    ids = ["object_id", "instance_id", "material_id"]
     path = write_scene(tmp_path, s)
-    run_cli("render", path, "-q", "--aov", ",".join(names), "-o", tmp_path / "cli.exr")
-    _, aovs = phong.render(s, aovs=names)
-    for name in names:
-        image = aovs[name].astype(np.float32)
+    run_cli("render", path, "-q", "--aov", ",".join(floats + ids), "-o", tmp_path / "cli.exr")
+    _, aovs = phong.render(s, aovs=floats + ids)
+    for name in floats:
+        image = aovs[name]
         if image.ndim == 2:
             image = np.repeat(image[..., None], 3, axis=2)
         assert_equals_exr(image, tmp_path / f"cli.{name}.exr", tmp_path)
+    for name in ids:
+        np.testing.assert_array_equal(read_uint_exr(tmp_path / f"cli.{name}.exr"), aovs[name])

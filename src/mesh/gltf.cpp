@@ -108,9 +108,11 @@ class AssetReader {
   struct Instance {
     Piece* piece;
     Mat4 world_from_mesh;
-    std::string pointer;  // the node's
+    std::string pointer;    // the node's
+    std::size_t placement;  // the node's place among those naming a mesh, in the walk
   };
-  std::vector<Instance> instances_;
+  std::vector<Instance> instances_;  // one per primitive of each placement
+  std::size_t placements_ = 0;
   std::size_t triangles_ = 0, vertices_ = 0;
 
   std::size_t max_vertices() const { return limits_.max_triangles * 3; }
@@ -247,8 +249,9 @@ class AssetReader {
       if (triangles_ > limits_.max_triangles || vertices_ > max_vertices())
         doc_.fail(pointer, "the scene's instances have more than the limit of " +
                                std::to_string(limits_.max_triangles) + " triangles");
-      instances_.push_back({&piece, world, pointer});
+      instances_.push_back({&piece, world, pointer, placements_});
     }
+    ++placements_;
   }
 
   std::vector<Piece> read_mesh(std::size_t mesh) {
@@ -499,7 +502,14 @@ class AssetReader {
     mesh.positions.reserve(vertices_);
     mesh.normals.reserve(vertices_);
     mesh.triangles.reserve(triangles_);
-    for (auto& [piece, world, pointer] : instances_) {
+    // Each placement's first triangle (one not drawn owns none), then the end.
+    std::vector<std::uint32_t>& first_triangle = out_.instance_first_triangle;
+    auto begin_placements_to = [&](std::size_t placement) {
+      while (first_triangle.size() <= placement)
+        first_triangle.push_back(std::uint32_t(mesh.triangles.size()));
+    };
+    for (auto& [piece, world, pointer, placement] : instances_) {
+      begin_placements_to(placement);
       const float volume = determinant(upper_left(world));
       if (!(std::abs(volume) > 0) || !std::isfinite(volume)) {
         doc_.warn(pointer, "its transform flattens or breaks its mesh, which is not drawn");
@@ -529,6 +539,7 @@ class AssetReader {
         mesh.triangle_materials.push_back(material);
       }
     }
+    begin_placements_to(placements_);
   }
 };
 

@@ -108,6 +108,24 @@ TEST(Gltf, DrawsAMeshOncePerNodeThatNamesIt) {
   EXPECT_EQ(m.positions[m.triangles[1][0]], (Vec3{0, 7, 0}));
 }
 
+TEST(Gltf, NumbersEachNodesPlacementOfAMeshAsAnInstance) {
+  Asset a = one_triangle();
+  const Json primitive = a.root["meshes"][0]["primitives"][0];
+  a.root["meshes"][0]["primitives"].push_back(primitive);  // two primitives: one instance
+  a.root["nodes"] = Json::array({{{"children", {1, 2, 3}}},
+                                 {{"mesh", 0}, {"translation", {5, 0, 0}}},
+                                 {{"mesh", 0}, {"scale", {0, 1, 1}}},  // flat: not drawn
+                                 {{"mesh", 0}, {"translation", {0, 7, 0}}}});
+  a.root["scenes"] = Json::array({{{"nodes", {0}}}});
+  auto r = parse(a);
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_EQ(r.value().mesh.triangle_count(), 4u);
+  // Nodes 1, 2 and 3 place mesh 0: instances 0 (triangles 0, 1), 1 (none), 2 (2, 3).
+  EXPECT_EQ(r.value().instance_first_triangle, (std::vector<std::uint32_t>{0, 2, 2, 4}));
+  const TriangleMesh& m = r.value().mesh;
+  EXPECT_EQ(m.positions[m.triangles[2][0]], (Vec3{0, 7, 0}));
+}
+
 TEST(Gltf, RotatesByTheNodesQuaternion) {
   Asset a = one_triangle();
   // 90 degrees about +z: x goes to y.

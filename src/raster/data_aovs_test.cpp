@@ -1,5 +1,5 @@
-// The data-set images (RenderOutput): depth and window depth, coverage, object and material ids,
-// camera-space normals, on scenes whose values are known.
+// The data-set images (RenderOutput): depth and window depth, coverage, object, instance and
+// material ids, camera-space normals, on scenes whose values are known.
 #include "phong/raster/render.hpp"
 
 #include "test_scene.hpp"
@@ -88,19 +88,19 @@ TEST(DataAovs, TwoObjectsHaveTheirIdsAndMaterialsAndTheBackgroundZero) {
     input.object_first_triangle = first;
     const RenderOutput out = render(input);
     // Columns 3 and 4 are half covered (checked below), 7 is background.
-    const float objects[8] = {1, 1, 1, 0, 0, 2, 3, 0};
-    const float materials[8] = {2, 2, 2, 0, 0, 1, 2, 0};
+    const std::uint32_t objects[8] = {1, 1, 1, 0, 0, 2, 3, 0};
+    const std::uint32_t materials[8] = {2, 2, 2, 0, 0, 1, 2, 0};
     for (int y = 0; y < 8; ++y)
       for (int x : {0, 1, 2, 5, 6, 7}) {
-        EXPECT_EQ(out.object_id->at(x, y).r, objects[x]) << x << "," << y << " at " << samples;
-        EXPECT_EQ(out.material_id->at(x, y).r, materials[x]) << x << "," << y;
+        EXPECT_EQ(out.object_id->at(x, y), objects[x]) << x << "," << y << " at " << samples;
+        EXPECT_EQ(out.material_id->at(x, y), materials[x]) << x << "," << y;
       }
     // Column 3 is half object 1 (x < -0.5), half background, and column 4 half background,
     // half object 2: the object has each.
     if (samples == 4)
       for (int y = 0; y < 8; ++y) {
-        EXPECT_EQ(out.object_id->at(3, y).r, 1) << y;
-        EXPECT_EQ(out.object_id->at(4, y).r, 2) << y;
+        EXPECT_EQ(out.object_id->at(3, y), 1) << y;
+        EXPECT_EQ(out.object_id->at(4, y), 2) << y;
       }
   }
 }
@@ -110,7 +110,50 @@ TEST(DataAovs, WithoutObjectsTheWholeMeshIsObjectOne) {
   add_quad(s.mesh, -40, 40, 0, 0);
   s.settings.aovs.object_id = true;
   const RenderOutput out = s.draw();
-  EXPECT_EQ(out.object_id->at(3, 3).r, 1);
+  EXPECT_EQ(out.object_id->at(3, 3), 1);
+  s.settings.aovs.instance_id = true;
+  EXPECT_EQ(s.draw().instance_id->at(3, 3), 1);  // and instance 1
+}
+
+TEST(DataAovs, InstancesAreNumberedApartFromObjects) {
+  TestScene s = pixel_grid(Projection::orthographic);
+  add_quad(s.mesh, -4, -2, 0, 0);  // object 1: instances 1 and 2
+  add_quad(s.mesh, -2, 0, 0, 0);
+  add_quad(s.mesh, 0, 4, 0, 1);  // object 2: instance 3
+  const std::uint32_t objects[] = {0, 4, 6}, instances[] = {0, 2, 4, 6};
+  s.settings.aovs.object_id = s.settings.aovs.instance_id = true;
+  DrawInput input = s.input();
+  input.object_first_triangle = objects;
+  input.instance_first_triangle = instances;
+  const RenderOutput out = render(input);
+  const std::uint32_t object_of[8] = {1, 1, 1, 1, 2, 2, 2, 2},
+                      instance_of[8] = {1, 1, 2, 2, 3, 3, 3, 3};
+  for (int x = 0; x < 8; ++x) {
+    EXPECT_EQ(out.object_id->at(x, 5), object_of[x]) << x;
+    EXPECT_EQ(out.instance_id->at(x, 5), instance_of[x]) << x;
+  }
+  EXPECT_FALSE(out.material_id);  // not asked for
+}
+
+// A float holds whole numbers exactly only up to 2^24: 2^24 + 1 would come out as 2^24.
+TEST(DataAovs, IdsAbove2To24AreExact) {
+  TestScene s = pixel_grid(Projection::orthographic);
+  add_quad(s.mesh, -4, 0, 0, 0);
+  add_quad(s.mesh, 0, 4, 0, 0);
+  // 2^24 + 1 objects (instances) own no triangle, then the quads are the next two.
+  const std::uint32_t big = (1u << 24) + 1;
+  std::vector<std::uint32_t> first(big, 0);
+  first.push_back(2);
+  first.push_back(4);
+  s.settings.aovs.object_id = s.settings.aovs.instance_id = true;
+  DrawInput input = s.input();
+  input.object_first_triangle = first;
+  input.instance_first_triangle = first;
+  const RenderOutput out = render(input);
+  EXPECT_EQ(out.object_id->at(1, 1), big);
+  EXPECT_EQ(out.object_id->at(6, 1), big + 1);
+  EXPECT_EQ(out.instance_id->at(1, 1), big);
+  EXPECT_EQ(out.instance_id->at(6, 1), big + 1);
 }
 
 TEST(DataAovs, CameraNormalsAreTheNormalsInEyeSpace) {

@@ -415,8 +415,8 @@ struct ImageTargets {
   Image *emissive, *ambient, *diffuse, *specular, *normal, *depth, *uv,
       *albedo;  // null when not selected
   // The data-set images (resolve_tile_data); normal is made for camera_normal too.
-  Image *window_depth = nullptr, *coverage = nullptr, *object_id = nullptr, *material_id = nullptr,
-        *camera_normal = nullptr;
+  Image *window_depth = nullptr, *coverage = nullptr, *camera_normal = nullptr;
+  IdImage *object_id = nullptr, *instance_id = nullptr, *material_id = nullptr;
   // color8's bytes: to_unorm8 of the colour (linear), or srgb8_of_linear (ColorFormat::srgb8).
   // An sRGB frame's tiles resolve to float and are encoded when done: the specialised resolves
   // and the drawn colours write linear bytes only.

@@ -45,7 +45,8 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
                               input.lighting,
                               input.camera,
                               input.settings,
-                              input.object_first_triangle};
+                              input.object_first_triangle,
+                              input.instance_first_triangle};
   DrawContext frame = make_draw_context(local_input);
   if (local) frame.submission = buffers_->order.triangle_of.data();
   RenderOutput& out = buffers_->out;
@@ -85,6 +86,15 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
     prepare(*image);
     return &*image;
   };
+  auto make_ids = [&](bool wanted, std::optional<IdImage>& image) -> IdImage* {
+    if (!wanted) {
+      image.reset();
+      return nullptr;
+    }
+    if (!image || image->width != s.width || image->height != s.height)
+      image = IdImage::unfilled(s.width, s.height);
+    return &*image;
+  };
   const bool float_color = s.color_format == ColorFormat::linear_float;
   ImageTargets targets{float_color ? &out.color : nullptr,
                        float_color ? nullptr : &out.color8,
@@ -98,9 +108,10 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
                        make(s.aovs.albedo, out.albedo),
                        make(s.aovs.window_depth, out.window_depth),
                        make(s.aovs.coverage, out.coverage),
-                       make(s.aovs.object_id, out.object_id),
-                       make(s.aovs.material_id, out.material_id),
-                       make(s.aovs.camera_normal, out.camera_normal)};
+                       make(s.aovs.camera_normal, out.camera_normal),
+                       make_ids(s.aovs.object_id, out.object_id),
+                       make_ids(s.aovs.instance_id, out.instance_id),
+                       make_ids(s.aovs.material_id, out.material_id)};
   if (s.color_format == ColorFormat::srgb8) targets.color8_encoding = ColorEncoding::srgb;
   const int tiles = setups.tiles_x * setups.tiles_y;
   std::function<bool(int)> on_wait;

@@ -11,8 +11,9 @@ namespace phong::raster {
 
 namespace {
 
-// 1 + the object owning mesh triangle `triangle`: first holds each object's first triangle.
-std::uint32_t object_id_of(std::span<const std::uint32_t> first, std::uint32_t triangle) {
+// 1 + the object (or instance) owning mesh triangle `triangle`: first holds each one's first
+// triangle.
+std::uint32_t id_of_owner(std::span<const std::uint32_t> first, std::uint32_t triangle) {
   if (first.empty()) return 1;
   const auto owner = std::upper_bound(first.begin(), first.end(), triangle);
   return std::uint32_t(owner - first.begin());  // first[0] is 0: at least 1
@@ -55,7 +56,7 @@ void resolve_tile_data(const ResolveContext& r) {
   }
   if (!in.settings.aovs.any_data()) return;
   const int samples = int(r.offsets.size());
-  std::array<std::uint32_t, kMaxSamples> objects{}, materials{};
+  std::array<std::uint32_t, kMaxSamples> objects{}, instances{}, materials{};
   for (int py = r.tile_y; py <= r.tile_y1; ++py)
     for (int px = r.tile_x; px <= r.tile_x1; ++px) {
       const std::size_t base =
@@ -66,7 +67,7 @@ void resolve_tile_data(const ResolveContext& r) {
       float depth_sum = 0;
       for (int k = 0; k < samples; ++k) {
         const auto s = std::size_t(k);
-        objects[s] = materials[s] = 0;
+        objects[s] = instances[s] = materials[s] = 0;
         if (ids[k] == kNoTriangle) continue;
         ++covered;
         depth_sum += depth[k];
@@ -74,17 +75,17 @@ void resolve_tile_data(const ResolveContext& r) {
         // In a local draw order, t.triangle is its place in that order.
         const std::uint32_t in_mesh =
             r.frame.submission ? r.frame.submission[t.triangle] : t.triangle;
-        objects[s] = object_id_of(in.object_first_triangle, in_mesh);
+        if (out.object_id) objects[s] = id_of_owner(in.object_first_triangle, in_mesh);
+        if (out.instance_id) instances[s] = id_of_owner(in.instance_first_triangle, in_mesh);
         materials[s] = t.material + 1;
       }
       if (out.window_depth)
         out.window_depth->at(px, py) =
             splat<Color>(covered ? depth_sum / float(covered) : kClearDepth);
       if (out.coverage) out.coverage->at(px, py) = splat<Color>(float(covered) / float(samples));
-      if (out.object_id)
-        out.object_id->at(px, py) = splat<Color>(float(most_shown(objects, samples)));
-      if (out.material_id)
-        out.material_id->at(px, py) = splat<Color>(float(most_shown(materials, samples)));
+      if (out.object_id) out.object_id->at(px, py) = most_shown(objects, samples);
+      if (out.instance_id) out.instance_id->at(px, py) = most_shown(instances, samples);
+      if (out.material_id) out.material_id->at(px, py) = most_shown(materials, samples);
     }
 }
 

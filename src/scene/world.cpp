@@ -175,14 +175,18 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
   std::vector<TriangleMesh> meshes;
   std::vector<std::vector<SurfaceMaterial>> object_materials;
   std::vector<std::vector<std::string>> object_material_names;
+  std::vector<std::vector<std::uint32_t>> object_instances;  // each one's first triangles
   std::size_t total_triangles = 0;
   for (const ObjectSpec& object : scene.objects) {
     TriangleMesh mesh;
+    // The triangles the object's instances begin at, in its mesh; one instance if none.
+    std::vector<std::uint32_t> instances;
     if (auto* file = std::get_if<MeshFileSpec>(&object.source)) {
       auto loaded = load_model(file->path, limits, files);
       if (!loaded) return Error{loaded.error().message + " (scene " + object.pointer + ")"};
       for (auto& w : loaded.value().warnings) world.warnings.push_back(std::move(w));
       mesh = std::move(loaded.value().mesh);
+      instances = std::move(loaded.value().instance_first_triangle);
     } else if (auto* data = std::get_if<MeshDataSpec>(&object.source)) {
       if (!data->mesh) return Error{scene.file.string() + " " + object.pointer + "/mesh: no mesh"};
       if (auto problem = find_mesh_data_problem(*data->mesh))
@@ -243,6 +247,9 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
     meshes.push_back(std::move(mesh));
     object_materials.push_back(std::move(materials));
     object_material_names.push_back(std::move(names));
+    if (!instances.empty()) instances.pop_back();  // the end: the next object's first triangle
+    if (instances.empty()) instances.push_back(0);
+    object_instances.push_back(std::move(instances));
   }
 
   TriangleMesh& out = world.mesh;
@@ -251,6 +258,10 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
     std::uint32_t vertex_base = std::uint32_t(out.positions.size());
     std::uint32_t material_base = std::uint32_t(world.materials.size());
     world.object_first_triangle.push_back(std::uint32_t(out.triangles.size()));
+    for (std::uint32_t first : object_instances[i]) {
+      world.instance_first_triangle.push_back(std::uint32_t(out.triangles.size()) + first);
+      world.instance_objects.push_back(std::uint32_t(i));
+    }
     out.positions.insert(out.positions.end(), mesh.positions.begin(), mesh.positions.end());
     out.normals.insert(out.normals.end(), mesh.normals.begin(), mesh.normals.end());
     if (any_colors) {
@@ -275,6 +286,7 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
                                 object_material_names[i].end());
   }
   world.object_first_triangle.push_back(std::uint32_t(out.triangles.size()));
+  world.instance_first_triangle.push_back(std::uint32_t(out.triangles.size()));
   if (world.materials.empty()) world.materials.push_back({Material{}, VertexColors::ignored});
   return world;
 }

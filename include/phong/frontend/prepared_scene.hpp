@@ -25,7 +25,8 @@ struct PreparedScene {
             lighting,
             camera,
             settings,
-            world.object_first_triangle};
+            world.object_first_triangle,
+            world.instance_first_triangle};
   }
 };
 

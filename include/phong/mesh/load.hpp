@@ -62,6 +62,10 @@ struct LoadedMesh {
   std::vector<std::string> warnings;  // things ignored, with their places
   std::vector<ModelCamera> cameras;   // in the order of the file's nodes that place them
   std::vector<ModelLight> lights;
+  // A file whose nodes place meshes (glTF): placement i, the i-th node naming a mesh in the
+  // walk of the scene's tree (depth first, children in order), owns triangles
+  // [first[i], first[i + 1]) (empty for one not drawn). Empty: the mesh is drawn once.
+  std::vector<std::uint32_t> instance_first_triangle;
 };
 
 Result<LoadedMesh> load_mesh(const std::filesystem::path& path, const MeshLimits& limits = {});

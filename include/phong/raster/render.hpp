@@ -38,11 +38,13 @@ enum class CullMode { none, back, front };
 struct AovSelection {
   bool emissive = false, ambient = false, diffuse = false, specular = false;
   bool normal = false, depth = false, uv = false, albedo = false;
-  bool window_depth = false, coverage = false, object_id = false, material_id = false;
+  bool window_depth = false, coverage = false, object_id = false, instance_id = false,
+       material_id = false;
   bool camera_normal = false;
   bool any_term() const { return emissive || ambient || diffuse || specular; }
+  bool any_id() const { return object_id || instance_id || material_id; }
   // The images resolve_tile_data writes after the tile's resolve.
-  bool any_data() const { return window_depth || coverage || object_id || material_id; }
+  bool any_data() const { return window_depth || coverage || any_id(); }
   bool any() const {
     return any_term() || normal || depth || uv || albedo || any_data() || camera_normal;
   }
@@ -51,7 +53,7 @@ struct AovSelection {
 // The AOVs by the names the command line and the bindings use.
 inline constexpr const char* kAovNames =
     "emissive, ambient, diffuse, specular, normal, depth, uv, albedo, window_depth, coverage, "
-    "object_id, material_id, camera_normal";
+    "object_id, instance_id, material_id, camera_normal";
 // Turns on the AOV called name; false (and nothing changed) for a name that is not in kAovNames.
 bool select_aov(AovSelection& selection, std::string_view name);
 
@@ -92,8 +94,10 @@ struct DrawInput {
   CameraView camera;
   RenderSettings settings;
   // For the object_id image: object i owns triangles [first[i], first[i + 1]) (World's
-  // object_first_triangle); empty: the whole mesh is object 1.
+  // object_first_triangle); empty: the whole mesh is object 1. The same for instance_id
+  // (World's instance_first_triangle).
   std::span<const std::uint32_t> object_first_triangle = {};
+  std::span<const std::uint32_t> instance_first_triangle = {};
 };
 
 struct RenderStats {
@@ -119,13 +123,14 @@ struct RenderOutput {
   // three channels.
   std::optional<Image> emissive, ambient, diffuse, specular, normal, depth, uv, albedo;
   // The data-set images. window_depth: the depth test's [0, 1] (1, the clear depth, where nothing
-  // was drawn); coverage: the fraction of the pixel's samples a triangle covers; object_id and
-  // material_id: 1 + the index of the object (DrawInput::object_first_triangle) and of the
-  // material (DrawInput::materials) of the triangle that covers most of the pixel's samples (of
-  // equal counts, the one its first such sample shows), 0 where nothing was drawn, whole numbers
-  // exact in float up to 2^24; camera_normal: the normal image turned into eye space (OpenGL's
-  // axes: x right, y up, z towards the viewer).
-  std::optional<Image> window_depth, coverage, object_id, material_id, camera_normal;
+  // was drawn); coverage: the fraction of the pixel's samples a triangle covers; camera_normal:
+  // the normal image turned into eye space (OpenGL's axes: x right, y up, z towards the viewer).
+  std::optional<Image> window_depth, coverage, camera_normal;
+  // object_id, instance_id and material_id: 1 + the index of the object, of the instance
+  // (DrawInput::object_first_triangle, instance_first_triangle) and of the material
+  // (DrawInput::materials) of the triangle that covers most of the pixel's samples (of equal
+  // counts, the one its first such sample shows), 0 where nothing was drawn.
+  std::optional<IdImage> object_id, instance_id, material_id;
   RenderStats stats;
 };
 
@@ -136,23 +141,28 @@ enum class AovValues { three, one, id };
 struct AovSlot {
   const char* name;
   bool AovSelection::*selected;
-  std::optional<Image> RenderOutput::*image;
   AovValues values;
+  std::optional<Image> RenderOutput::*image = nullptr;  // three and one
+  std::optional<IdImage> RenderOutput::*ids = nullptr;  // id
+  bool present_in(const RenderOutput& out) const {
+    return values == AovValues::id ? bool(out.*ids) : bool(out.*image);
+  }
 };
-inline constexpr std::array<AovSlot, 13> kAovSlots{{
-    {"emissive", &AovSelection::emissive, &RenderOutput::emissive, AovValues::three},
-    {"ambient", &AovSelection::ambient, &RenderOutput::ambient, AovValues::three},
-    {"diffuse", &AovSelection::diffuse, &RenderOutput::diffuse, AovValues::three},
-    {"specular", &AovSelection::specular, &RenderOutput::specular, AovValues::three},
-    {"normal", &AovSelection::normal, &RenderOutput::normal, AovValues::three},
-    {"depth", &AovSelection::depth, &RenderOutput::depth, AovValues::one},
-    {"uv", &AovSelection::uv, &RenderOutput::uv, AovValues::three},
-    {"albedo", &AovSelection::albedo, &RenderOutput::albedo, AovValues::three},
-    {"window_depth", &AovSelection::window_depth, &RenderOutput::window_depth, AovValues::one},
-    {"coverage", &AovSelection::coverage, &RenderOutput::coverage, AovValues::one},
-    {"object_id", &AovSelection::object_id, &RenderOutput::object_id, AovValues::id},
-    {"material_id", &AovSelection::material_id, &RenderOutput::material_id, AovValues::id},
-    {"camera_normal", &AovSelection::camera_normal, &RenderOutput::camera_normal, AovValues::three},
+inline constexpr std::array<AovSlot, 14> kAovSlots{{
+    {"emissive", &AovSelection::emissive, AovValues::three, &RenderOutput::emissive},
+    {"ambient", &AovSelection::ambient, AovValues::three, &RenderOutput::ambient},
+    {"diffuse", &AovSelection::diffuse, AovValues::three, &RenderOutput::diffuse},
+    {"specular", &AovSelection::specular, AovValues::three, &RenderOutput::specular},
+    {"normal", &AovSelection::normal, AovValues::three, &RenderOutput::normal},
+    {"depth", &AovSelection::depth, AovValues::one, &RenderOutput::depth},
+    {"uv", &AovSelection::uv, AovValues::three, &RenderOutput::uv},
+    {"albedo", &AovSelection::albedo, AovValues::three, &RenderOutput::albedo},
+    {"window_depth", &AovSelection::window_depth, AovValues::one, &RenderOutput::window_depth},
+    {"coverage", &AovSelection::coverage, AovValues::one, &RenderOutput::coverage},
+    {"object_id", &AovSelection::object_id, AovValues::id, nullptr, &RenderOutput::object_id},
+    {"instance_id", &AovSelection::instance_id, AovValues::id, nullptr, &RenderOutput::instance_id},
+    {"material_id", &AovSelection::material_id, AovValues::id, nullptr, &RenderOutput::material_id},
+    {"camera_normal", &AovSelection::camera_normal, AovValues::three, &RenderOutput::camera_normal},
 }};
 
 // progress(done, total) is called from the calling thread, at most every 100 ms.

@@ -18,6 +18,11 @@ struct World {
   std::vector<SurfaceMaterial> materials;   // indexed by mesh.triangle_materials
   std::vector<std::string> material_names;  // for messages and the pixel probe
   std::vector<std::uint32_t> object_first_triangle;  // object i owns [first[i], first[i + 1])
+  // The same for the instances, each one placement of a mesh: an object is one, except a model
+  // file whose nodes place meshes (glTF), which is one per such node (LoadedMesh), in the
+  // objects' order. The id images number them (docs/cli.md, "Ids").
+  std::vector<std::uint32_t> instance_first_triangle;
+  std::vector<std::uint32_t> instance_objects;  // each instance's object (index into objects)
   std::vector<std::string> warnings;
 
   // The object (index into Scene::objects) that a triangle came from.
