@@ -1,5 +1,5 @@
 """phong.shade as numpy users call it: broadcasting shapes, integer arrays, per-point materials,
-NaN rows named or propagated, and Ctrl-C during a long call."""
+NaN rows named or propagated, Ctrl-C during a long call, and the GIL released through a large one."""
 import _thread
 import threading
 import time
@@ -182,3 +182,29 @@ def test_ctrl_c_interrupts_a_long_call():
     assert not returned and sent and raised - start > 0.3
     # The documented bound is 100 ms; a loaded test machine gets a wider margin.
     assert raised - sent[0] < 0.5, raised - sent[0]
+
+
+def test_another_thread_runs_while_a_large_call_converts_and_shades():
+    # The GIL is released for the whole call, input conversion included: a Python thread keeps
+    # running throughout. Converting these 4M strided float64 rows while holding the GIL (on
+    # one thread, with temporaries, as the module once did: about 0.3 s) would stop it for
+    # longer than the bound; a loaded machine's scheduling gaps measure about 20 ms.
+    wide = np.random.default_rng(4).uniform(-1, 1, (4_000_000, 6))
+    points = wide[:, :3]
+    span = []
+
+    def call():
+        start = time.monotonic()
+        phong.shade(SCENE, points, [0, 1, 0], EYE, threads=1)
+        span.extend([start, time.monotonic()])
+
+    worker = threading.Thread(target=call)
+    ticks = []
+    worker.start()
+    while worker.is_alive():
+        ticks.append(time.monotonic())
+    worker.join()
+    start, end = span
+    inside = [t for t in ticks if start <= t <= end]
+    longest = float(np.diff([start, *inside, end]).max())
+    assert longest < 0.2, f"this thread stopped for {longest:.3f} s of a {end - start:.3f} s call"
