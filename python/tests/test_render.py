@@ -1,6 +1,7 @@
 """phong.render and phong.explain against the command line's EXR, PNG and explain --json;
 scenes carrying meshes as numpy arrays."""
 import json
+import os
 import shutil
 import subprocess
 
@@ -83,6 +84,20 @@ def test_the_image_is_the_same_for_every_thread_count():
     one = phong.render(SCENE, width=160, height=90, threads=1)
     two = phong.render(SCENE, width=160, height=90, threads=2)
     np.testing.assert_array_equal(one, two)
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self/task"), reason="counts threads in /proc")
+def test_a_small_frame_is_drawn_on_the_calling_thread_and_a_large_one_on_more():
+    from test_shade_numpy import most_threads_during
+
+    def small_frames():  # 640x360 at 4 samples: under 2^20 samples a frame
+        for _ in range(5):
+            phong.render(SCENE, width=640, height=360, samples=4)
+
+    assert most_threads_during(small_frames) == 0
+    if (os.cpu_count() or 1) > 1:  # the count can see threads: a larger frame's workers
+        large = most_threads_during(lambda: phong.render(SCENE, width=1280, height=720, samples=4))
+        assert large >= 1
 
 
 def test_size_and_samples_override_the_scenes():

@@ -1,6 +1,7 @@
 """phong.shade as numpy users call it: broadcasting shapes, integer arrays, per-point materials,
 NaN rows named or propagated, Ctrl-C during a long call, and the GIL released through a large one."""
 import _thread
+import os
 import threading
 import time
 
@@ -208,3 +209,29 @@ def test_another_thread_runs_while_a_large_call_converts_and_shades():
     inside = [t for t in ticks if start <= t <= end]
     longest = float(np.diff([start, *inside, end]).max())
     assert longest < 0.2, f"this thread stopped for {longest:.3f} s of a {end - start:.3f} s call"
+
+
+def most_threads_during(call):
+    """The most threads this process had beside its own while call ran on a new one (/proc)."""
+    before = len(os.listdir("/proc/self/task"))
+    worker = threading.Thread(target=call)
+    worker.start()
+    most = before + 1
+    while worker.is_alive():
+        most = max(most, len(os.listdir("/proc/self/task")))
+    worker.join()
+    return most - before - 1
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self/task"), reason="counts threads in /proc")
+def test_a_small_call_starts_no_threads_and_a_large_one_does():
+    points, normals = queries(20_000, seed=11)  # under 2 x 16384 rows: the calling thread
+
+    def small_calls():
+        for _ in range(200):
+            phong.shade(SCENE, points, normals, EYE)
+
+    assert most_threads_during(small_calls) == 0
+    if (os.cpu_count() or 1) > 1:  # the count can see threads: a large call's workers
+        many, normals = queries(2_000_000, seed=12)
+        assert most_threads_during(lambda: phong.shade(SCENE, many, normals, EYE)) >= 2
