@@ -40,25 +40,29 @@ constexpr std::uint8_t kZipCompression = 3;
 constexpr std::int32_t kPixelTypeUint = 0;
 constexpr std::int32_t kPixelTypeFloat = 2;
 constexpr std::uint8_t kIncreasingY = 0;
-// A channel as the file lists it; its values are 4 bytes each, from `offset` in each pixel of
-// `stride` bytes.
+// A channel as the file lists it; its values are 4 bytes each, from `offset` in each pixel.
 struct Channel {
   const char* name;
   std::int32_t pixel_type;
   std::size_t offset;
 };
-// The colour's three channels in the order the file keeps them (alphabetical).
+// The two kinds of image a file is made from: the colour's three float channels in the order
+// the file keeps them (alphabetical), or an id image's one.
 constexpr Channel kColorChannels[3] = {{"B", kPixelTypeFloat, offsetof(Color, b)},
                                        {"G", kPixelTypeFloat, offsetof(Color, g)},
                                        {"R", kPixelTypeFloat, offsetof(Color, r)}};
 constexpr Channel kIdChannels[1] = {{"id", kPixelTypeUint, 0}};
+enum class Layout { color, id };
 
-// The pixels a file is made from: rows of `stride`-byte pixels, each with its channels' values.
+std::span<const Channel> channels_of(Layout layout) {
+  if (layout == Layout::color) return kColorChannels;
+  return kIdChannels;
+}
+
 struct ExrPixels {
   int width = 0, height = 0;
-  const std::uint8_t* bytes = nullptr;  // row-major, top row first
-  std::size_t stride = 0;
-  std::span<const Channel> channels;
+  const std::uint8_t* bytes = nullptr;  // row-major, top row first: Color or std::uint32_t
+  Layout layout = Layout::color;
 };
 
 class ByteWriter {
@@ -99,7 +103,7 @@ void put_header(ByteWriter& w, const ExrPixels& pixels) {
   w.put(std::int32_t{20000630});
   w.put(std::int32_t{2});
   w.put_attribute("channels", "chlist", [&] {
-    for (const Channel& c : pixels.channels) {
+    for (const Channel& c : channels_of(pixels.layout)) {
       w.put_name(c.name);
       w.put(c.pixel_type);
       w.put(std::uint8_t{0});                              // pLinear
@@ -126,20 +130,29 @@ void put_header(ByteWriter& w, const ExrPixels& pixels) {
 }
 
 // A chunk's lines as the format keeps them uncompressed: line by line, in each line every
-// channel's values for the whole line, channel after channel.
-void gather_lines(const ExrPixels& pixels, int first_line, int lines,
-                  std::vector<std::uint8_t>& raw) {
+// channel's values for the whole line, channel after channel. The pixel's size and channels
+// are constants of each layout, so the copies compile to fixed strided loads.
+template <std::size_t kPixelBytes, const auto& kChannels>
+void gather_lines_of(const ExrPixels& pixels, int first_line, int lines, std::uint8_t* out) {
   const std::size_t width = std::size_t(pixels.width);
-  raw.resize(std::size_t(lines) * width * pixels.channels.size() * 4);
-  std::uint8_t* out = raw.data();
   for (int y = first_line; y < first_line + lines; ++y) {
-    const std::uint8_t* row = pixels.bytes + std::size_t(y) * width * pixels.stride;
-    for (const Channel& c : pixels.channels) {
+    const std::uint8_t* row = pixels.bytes + std::size_t(y) * width * kPixelBytes;
+    for (const Channel& c : kChannels) {
       for (std::size_t x = 0; x < width; ++x)
-        std::memcpy(out + 4 * x, row + x * pixels.stride + c.offset, 4);
+        std::memcpy(out + 4 * x, row + x * kPixelBytes + c.offset, 4);
       out += 4 * width;
     }
   }
+}
+
+void gather_lines(const ExrPixels& pixels, int first_line, int lines,
+                  std::vector<std::uint8_t>& raw) {
+  raw.resize(std::size_t(lines) * std::size_t(pixels.width) * channels_of(pixels.layout).size() *
+             4);
+  if (pixels.layout == Layout::color)
+    gather_lines_of<sizeof(Color), kColorChannels>(pixels, first_line, lines, raw.data());
+  else
+    gather_lines_of<sizeof(std::uint32_t), kIdChannels>(pixels, first_line, lines, raw.data());
 }
 
 // A worker's buffers, reused chunk after chunk: the chunk's lines, ZIP's, and what is stored.
@@ -200,7 +213,7 @@ class ChunkSequence {
 
 Result<std::vector<std::uint8_t>> encode_pixels(const ExrPixels& pixels, int threads) {
   if (pixels.width <= 0 || pixels.height <= 0) return Error{"cannot write an empty image as EXR"};
-  const std::size_t line_bytes = std::size_t(pixels.width) * pixels.channels.size() * 4;
+  const std::size_t line_bytes = std::size_t(pixels.width) * channels_of(pixels.layout).size() * 4;
   // A chunk's data size is a 32-bit field.
   if (line_bytes * kLinesPerChunk > std::size_t(std::numeric_limits<std::int32_t>::max()))
     return Error{"cannot write an image " + std::to_string(pixels.width) + " pixels wide as EXR"};
@@ -246,17 +259,15 @@ Result<std::vector<std::uint8_t>> encode_pixels(const ExrPixels& pixels, int thr
 }  // namespace
 
 Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads) {
-  return encode_pixels(
-      {image.width, image.height, reinterpret_cast<const std::uint8_t*>(image.pixels.data()),
-       sizeof(Color), kColorChannels},
-      threads);
+  return encode_pixels({image.width, image.height,
+                        reinterpret_cast<const std::uint8_t*>(image.pixels.data()), Layout::color},
+                       threads);
 }
 
 Result<std::vector<std::uint8_t>> encode_exr(const IdImage& image, int threads) {
-  return encode_pixels(
-      {image.width, image.height, reinterpret_cast<const std::uint8_t*>(image.ids.data()),
-       sizeof(std::uint32_t), kIdChannels},
-      threads);
+  return encode_pixels({image.width, image.height,
+                        reinterpret_cast<const std::uint8_t*>(image.ids.data()), Layout::id},
+                       threads);
 }
 
 }  // namespace phong
