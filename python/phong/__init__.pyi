@@ -68,7 +68,7 @@ def render(scene: SceneArg = ..., width: Optional[int] = ..., height: Optional[i
            ) -> tuple[npt.NDArray[np.float32], dict[str, Any]]:
     """The frame and the requested AOVs (term images, normals, depths and coverage as float32,
     ids as uint32; with material_id also "material_names", with instance_id
-    "instance_objects")."""
+    "instance_objects" and "instance_nodes")."""
 @overload
 def render(scene: SceneArg = ..., width: Optional[int] = ..., height: Optional[int] = ...,
            shading: Optional[Shading] = ..., samples: Optional[int] = ...,

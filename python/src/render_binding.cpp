@@ -139,6 +139,10 @@ py::object render_frame(py::handle scene, Number width, Number height,
     std::vector<std::uint32_t> object_ids;
     for (std::uint32_t object : frame.world.instance_objects) object_ids.push_back(object + 1);
     extra["instance_objects"] = py::cast(object_ids);
+    py::list nodes;
+    for (const std::string& node : frame.world.instance_nodes)
+      nodes.append(node.empty() ? py::object(py::none()) : py::object(py::str(node)));
+    extra["instance_nodes"] = nodes;
   }
   return with_camera ? py::make_tuple(color, extra, used) : py::make_tuple(color, extra);
 }
@@ -203,9 +207,10 @@ aovs      names among "emissive", "ambient", "diffuse", "specular", "normal", "d
           material_id (H, W) uint32, 0 where nothing is: 1 + the index of the scene's object,
           of the instance (one placement of a mesh: an object, or each node of a glTF model
           that places a mesh; the dict's "instance_objects"[k - 1] is instance k's object
-          id) and of the frame's material (named by the dict's "material_names") covering
-          most of the pixel's samples (docs/cli.md, "Ids"); camera_normal (H, W, 3), the
-          normal in OpenGL's camera axes (x right, y up, z towards the viewer).
+          id, "instance_nodes"[k - 1] its glTF node, "/nodes/3", or None) and of the
+          frame's material (named by the dict's "material_names") covering most of the
+          pixel's samples (docs/cli.md, "Ids"); camera_normal (H, W, 3), the normal in
+          OpenGL's camera axes (x right, y up, z towards the viewer).
 view      for a model: the view it is framed from, one of three-quarter (default), front,
           back, left, right, top, bottom, iso (``--view``).
 up        for a model: which of its axes points up, +Y (default), -Y, +Z, -Z, +X, -X

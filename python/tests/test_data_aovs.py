@@ -96,6 +96,7 @@ def test_a_mesh_two_nodes_place_is_one_object_and_two_instances(tmp_path):
     assert [objects[p] for p in at] == [1, 1, 2, 0]
     assert [instances[p] for p in at] == [1, 2, 3, 0]
     assert aovs["instance_objects"] == [1, 1, 2]  # each instance's object id
+    assert aovs["instance_nodes"] == ["/nodes/0", "/nodes/1", None]  # and its glTF node
     assert materials[at[0]] == materials[at[1]] != materials[at[2]]
     assert aovs["material_names"][materials[at[2]] - 1] == "red" and materials[at[3]] == 0
     # Each square is 20 x 20 pixels, the plane 12 x 12.

@@ -508,8 +508,10 @@ class AssetReader {
       while (first_triangle.size() <= placement)
         first_triangle.push_back(std::uint32_t(mesh.triangles.size()));
     };
+    out_.instance_nodes.resize(placements_);
     for (auto& [piece, world, pointer, placement] : instances_) {
       begin_placements_to(placement);
+      out_.instance_nodes[placement] = pointer;
       const float volume = determinant(upper_left(world));
       if (!(std::abs(volume) > 0) || !std::isfinite(volume)) {
         doc_.warn(pointer, "its transform flattens or breaks its mesh, which is not drawn");

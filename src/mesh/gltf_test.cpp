@@ -122,6 +122,8 @@ TEST(Gltf, NumbersEachNodesPlacementOfAMeshAsAnInstance) {
   ASSERT_EQ(r.value().mesh.triangle_count(), 4u);
   // Nodes 1, 2 and 3 place mesh 0: instances 0 (triangles 0, 1), 1 (none), 2 (2, 3).
   EXPECT_EQ(r.value().instance_first_triangle, (std::vector<std::uint32_t>{0, 2, 2, 4}));
+  EXPECT_EQ(r.value().instance_nodes,
+            (std::vector<std::string>{"/nodes/1", "/nodes/2", "/nodes/3"}));
   const TriangleMesh& m = r.value().mesh;
   EXPECT_EQ(m.positions[m.triangles[2][0]], (Vec3{0, 7, 0}));
 }

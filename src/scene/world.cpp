@@ -176,17 +176,20 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
   std::vector<std::vector<SurfaceMaterial>> object_materials;
   std::vector<std::vector<std::string>> object_material_names;
   std::vector<std::vector<std::uint32_t>> object_instances;  // each one's first triangles
+  std::vector<std::vector<std::string>> object_instance_nodes;
   std::size_t total_triangles = 0;
   for (const ObjectSpec& object : scene.objects) {
     TriangleMesh mesh;
     // The triangles the object's instances begin at, in its mesh; one instance if none.
     std::vector<std::uint32_t> instances;
+    std::vector<std::string> instance_nodes;
     if (auto* file = std::get_if<MeshFileSpec>(&object.source)) {
       auto loaded = load_model(file->path, limits, files);
       if (!loaded) return Error{loaded.error().message + " (scene " + object.pointer + ")"};
       for (auto& w : loaded.value().warnings) world.warnings.push_back(std::move(w));
       mesh = std::move(loaded.value().mesh);
       instances = std::move(loaded.value().instance_first_triangle);
+      instance_nodes = std::move(loaded.value().instance_nodes);
     } else if (auto* data = std::get_if<MeshDataSpec>(&object.source)) {
       if (!data->mesh) return Error{scene.file.string() + " " + object.pointer + "/mesh: no mesh"};
       if (auto problem = find_mesh_data_problem(*data->mesh))
@@ -249,7 +252,9 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
     object_material_names.push_back(std::move(names));
     if (!instances.empty()) instances.pop_back();  // the end: the next object's first triangle
     if (instances.empty()) instances.push_back(0);
+    instance_nodes.resize(instances.size());
     object_instances.push_back(std::move(instances));
+    object_instance_nodes.push_back(std::move(instance_nodes));
   }
 
   TriangleMesh& out = world.mesh;
@@ -258,9 +263,11 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
     std::uint32_t vertex_base = std::uint32_t(out.positions.size());
     std::uint32_t material_base = std::uint32_t(world.materials.size());
     world.object_first_triangle.push_back(std::uint32_t(out.triangles.size()));
-    for (std::uint32_t first : object_instances[i]) {
-      world.instance_first_triangle.push_back(std::uint32_t(out.triangles.size()) + first);
+    for (std::size_t k = 0; k < object_instances[i].size(); ++k) {
+      world.instance_first_triangle.push_back(std::uint32_t(out.triangles.size()) +
+                                              object_instances[i][k]);
       world.instance_objects.push_back(std::uint32_t(i));
+      world.instance_nodes.push_back(std::move(object_instance_nodes[i][k]));
     }
     out.positions.insert(out.positions.end(), mesh.positions.begin(), mesh.positions.end());
     out.normals.insert(out.normals.end(), mesh.normals.begin(), mesh.normals.end());

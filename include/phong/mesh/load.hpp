@@ -66,6 +66,7 @@ struct LoadedMesh {
   // walk of the scene's tree (depth first, children in order), owns triangles
   // [first[i], first[i + 1]) (empty for one not drawn). Empty: the mesh is drawn once.
   std::vector<std::uint32_t> instance_first_triangle;
+  std::vector<std::string> instance_nodes;  // each placement's node, as a JSON pointer
 };
 
 Result<LoadedMesh> load_mesh(const std::filesystem::path& path, const MeshLimits& limits = {});

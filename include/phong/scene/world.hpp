@@ -23,6 +23,7 @@ struct World {
   // objects' order. The id images number them (docs/cli.md, "Ids").
   std::vector<std::uint32_t> instance_first_triangle;
   std::vector<std::uint32_t> instance_objects;  // each instance's object (index into objects)
+  std::vector<std::string> instance_nodes;      // its glTF node ("/nodes/3"); "" for an object
   std::vector<std::string> warnings;
 
   // The object (index into Scene::objects) that a triangle came from.
