@@ -4,6 +4,7 @@
 
 #include "cli_support.hpp"
 #include "phong/texture/texture.hpp"
+#include "support/openexr_read_back.hpp"
 
 #include <string>
 
@@ -62,6 +63,30 @@ TEST(CliBackground, AColourReplacesTheScenesAndSixteenBitsKeepTheAlpha) {
   ASSERT_GT(bytes.size(), 26u);
   EXPECT_EQ(int(std::uint8_t(bytes[24])), 16);  // IHDR's bit depth
   EXPECT_EQ(int(std::uint8_t(bytes[25])), 6);   // and colour type: RGBA
+}
+
+TEST(CliBackground, TransparentWritesAnExrWithAnAChannelThatIsThePngsAlpha) {
+  const std::string exr = temp("clear.exr"), png = temp("clear_too.png");
+  ASSERT_EQ(run_phong("render" + kSize + " --background transparent -o " + exr).exit_code, 0);
+  ASSERT_EQ(run_phong("render" + kSize + " --background transparent -o " + png).exit_code, 0);
+  const std::optional<Image> alpha = read_alpha_with_openexr(exr);
+  ASSERT_TRUE(alpha);
+  const Texture p = read_back(png);
+  const TextureLevel& level = p.levels[0];
+  ASSERT_EQ(level.width, alpha->width);
+  ASSERT_EQ(level.height, alpha->height);
+  for (int y = 0; y < alpha->height; ++y)
+    for (int x = 0; x < alpha->width; ++x) {
+      // The texture's rows run from the bottom, the EXR's from the top.
+      const std::size_t i = (std::size_t(level.height - 1 - y) * level.width + x) * 4 + 3;
+      ASSERT_EQ(level.rgba[i], to_unorm8(alpha->at(x, y).r)) << x << ", " << y;
+    }
+  const std::optional<Image> opaque_alpha = [&] {
+    const std::string solid = temp("solid.exr");
+    EXPECT_EQ(run_phong("render" + kSize + " -o " + solid).exit_code, 0);
+    return read_alpha_with_openexr(solid);
+  }();
+  EXPECT_FALSE(opaque_alpha);  // over a background: R, G and B only
 }
 
 TEST(CliBackground, RefusesWhatCannotHoldItWithExitTwo) {

@@ -24,7 +24,9 @@ Result<std::vector<std::uint8_t>> encode_png(const Image8& image, int threads,
 // exr_zip.hpp), chunks compressed on the workers. PIZ made 15% smaller files than ZIP for the
 // same CPU time with OpenEXR's zlib, but ZIP is what readers decode fastest and every reader
 // supports (docs/performance.md).
-Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads);
+// alpha: an A channel too (WriteOptions::alpha; A, B, G, R, the file's alphabetical order).
+Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads,
+                                             const Image* alpha = nullptr);
 // The same layout with one channel, "id", of OpenEXR's UINT pixel type (32-bit unsigned).
 Result<std::vector<std::uint8_t>> encode_exr(const IdImage& image, int threads);
 

@@ -52,10 +52,19 @@ constexpr Channel kColorChannels[3] = {{"B", kPixelTypeFloat, offsetof(Color, b)
                                        {"G", kPixelTypeFloat, offsetof(Color, g)},
                                        {"R", kPixelTypeFloat, offsetof(Color, r)}};
 constexpr Channel kIdChannels[1] = {{"id", kPixelTypeUint, 0}};
-enum class Layout { color, id };
+// A colour with its alpha (WriteOptions::alpha), gathered into one pixel for the chunks.
+struct ColorAlpha {
+  float r, g, b, a;
+};
+constexpr Channel kColorAlphaChannels[4] = {{"A", kPixelTypeFloat, offsetof(ColorAlpha, a)},
+                                            {"B", kPixelTypeFloat, offsetof(ColorAlpha, b)},
+                                            {"G", kPixelTypeFloat, offsetof(ColorAlpha, g)},
+                                            {"R", kPixelTypeFloat, offsetof(ColorAlpha, r)}};
+enum class Layout { color, id, color_alpha };
 
 std::span<const Channel> channels_of(Layout layout) {
   if (layout == Layout::color) return kColorChannels;
+  if (layout == Layout::color_alpha) return kColorAlphaChannels;
   return kIdChannels;
 }
 
@@ -151,6 +160,8 @@ void gather_lines(const ExrPixels& pixels, int first_line, int lines,
              4);
   if (pixels.layout == Layout::color)
     gather_lines_of<sizeof(Color), kColorChannels>(pixels, first_line, lines, raw.data());
+  else if (pixels.layout == Layout::color_alpha)
+    gather_lines_of<sizeof(ColorAlpha), kColorAlphaChannels>(pixels, first_line, lines, raw.data());
   else
     gather_lines_of<sizeof(std::uint32_t), kIdChannels>(pixels, first_line, lines, raw.data());
 }
@@ -258,9 +269,21 @@ Result<std::vector<std::uint8_t>> encode_pixels(const ExrPixels& pixels, int thr
 
 }  // namespace
 
-Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads) {
+Result<std::vector<std::uint8_t>> encode_exr(const Image& image, int threads, const Image* alpha) {
+  if (!alpha)
+    return encode_pixels(
+        {image.width, image.height, reinterpret_cast<const std::uint8_t*>(image.pixels.data()),
+         Layout::color},
+        threads);
+  if (alpha->width != image.width || alpha->height != image.height)
+    return Error{"the alpha image is not the colour image's size"};
+  std::vector<ColorAlpha> pixels(image.pixels.size());
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    const Color& c = image.pixels[i];
+    pixels[i] = {c.r, c.g, c.b, alpha->pixels[i].r};
+  }
   return encode_pixels({image.width, image.height,
-                        reinterpret_cast<const std::uint8_t*>(image.pixels.data()), Layout::color},
+                        reinterpret_cast<const std::uint8_t*>(pixels.data()), Layout::color_alpha},
                        threads);
 }
 

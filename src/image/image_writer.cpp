@@ -41,9 +41,7 @@ Result<std::vector<std::uint8_t>> encode_image(const std::filesystem::path& path
       return Error{path.string() + ": a JPEG has no alpha channel (use .png or .exr)"};
     return encode_image(path, to_unorm8(image, options.encoding), options);
   }
-  if (is_float_format(path) && options.alpha)
-    return Error{path.string() + ": an EXR with alpha is not written yet (use .png)"};
-  auto bytes = is_float_format(path) ? encode_exr(image, options.threads)
+  auto bytes = is_float_format(path) ? encode_exr(image, options.threads, options.alpha)
                                      : encode_png(image, options.depth, options.threads,
                                                   options.encoding, options.alpha);
   if (!bytes) return Error{path.string() + ": " + bytes.error().message};

@@ -4,6 +4,7 @@
 
 #include "phong/image/image.hpp"
 
+#include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
@@ -11,6 +12,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 
 namespace phong::test {
 
@@ -39,6 +41,21 @@ inline ExrReadBack read_back_with_openexr(const std::filesystem::path& path) {
   in.setFrameBuffer(rgb_slices(back.image));
   in.readPixels(window.min.y, window.max.y);
   return back;
+}
+
+// An EXR's A channel as OpenEXR reads it, in each pixel's r (a value it did not write stays -7);
+// nullopt when the file has no A channel.
+inline std::optional<Image> read_alpha_with_openexr(const std::filesystem::path& path) {
+  Imf::InputFile in(path.c_str());
+  if (!in.header().channels().findChannel("A")) return std::nullopt;
+  const Imath::Box2i window = in.header().dataWindow();
+  Image alpha(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1, {-7, -7, -7});
+  Imf::FrameBuffer frame;
+  frame.insert("A", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(alpha.pixels.data()),
+                               sizeof(Color), sizeof(Color) * std::size_t(alpha.width)));
+  in.setFrameBuffer(frame);
+  in.readPixels(window.min.y, window.max.y);
+  return alpha;
 }
 
 // An id image's file (one channel "id", OpenEXR's UINT) as OpenEXR reads it: the header and the
