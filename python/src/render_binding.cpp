@@ -68,6 +68,17 @@ py::array_t<float> image_array(const Image& image) {
   return out;
 }
 
+// A transparent frame (RenderSettings::transparent_background): straight RGB and its alpha.
+py::array_t<float> rgba_array(const Image& image, const Image& alpha) {
+  py::array_t<float> out = new_float_array({image.height, image.width, 4});
+  float* p = out.mutable_data();
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+    const Color& c = image.pixels[i];
+    p[4 * i] = c.r, p[4 * i + 1] = c.g, p[4 * i + 2] = c.b, p[4 * i + 3] = alpha.pixels[i].r;
+  }
+  return out;
+}
+
 // One number a pixel (the renderer repeats it in every channel).
 py::array_t<float> one_value_array(const Image& image) {
   py::array_t<float> out(std::vector<py::ssize_t>{image.height, image.width});
@@ -124,7 +135,7 @@ py::object render_frame(py::handle scene, Number width, Number height,
     });
   }
   if (out.stats.cancelled) throw py::error_already_set();
-  py::array_t<float> color = image_array(out.color);
+  py::array_t<float> color = out.alpha ? rgba_array(out.color, *out.alpha) : image_array(out.color);
   py::object used = py::none();
   if (with_camera)
     used = camera_dict(frame.scene.camera, frame.settings.width, frame.settings.height,
@@ -234,6 +245,10 @@ with_camera  True: also return the camera used, as such a dict (K, fx, fy, cx, c
 confine   for a model from an untrusted source, a folder: the model and every file it names
           (MTL libraries, texture images) must resolve inside it, through symlinks too, or
           InputError names the path (``--confine``); a scene that is not a model is refused.
+
+The image is (H, W, 3) float32, linear; a scene whose image.background is "transparent"
+gives (H, W, 4): the colour straight (not multiplied by alpha) and its alpha, the pixel's
+coverage by the surfaces (blended ones by their alpha).
 
 The frame renders with the GIL released; Ctrl-C stops it between tiles (KeyboardInterrupt). Raises phong.InputError for a bad scene or option,
 with the command line's message.)doc");

@@ -66,6 +66,28 @@ def test_render_clamped_and_rounded_equals_the_command_lines_png(tmp_path):
     np.testing.assert_array_equal(as_png.astype(np.float32), read_png(tmp_path / "cli.png"))
 
 
+def test_a_transparent_frame_is_rgba_as_the_command_lines_png(tmp_path):
+    scene = json.loads(json.dumps(SCENE))
+    scene["image"]["background"] = "transparent"
+    scene["image"]["samples"] = 4
+    scene["materials"]["red"]["alpha"] = 0.5  # blended: the floor shows through it
+    # Clamped, as the PNG's colours are: the float frame otherwise averages and blends values
+    # above 1 (the highlight's 2.1) that the PNG's clamped ones do not have.
+    scene["lighting"]["clamp"] = True
+    path = write_scene(tmp_path, scene)
+    run_cli("render", path, "-q", "-o", tmp_path / "cli.png")
+    image = phong.render(str(path))
+    assert image.shape == (64, 96, 4) and image.dtype == np.float32
+    alpha = image[..., 3]
+    assert alpha.min() == 0 and alpha.max() == 1  # the sky, and the floor
+    assert ((alpha > 0) & (alpha < 1)).any()  # the sphere's edge against the sky
+    import matplotlib.image
+    png = matplotlib.image.imread(str(tmp_path / "cli.png"))
+    assert png.shape == (64, 96, 4)
+    as_png = np.floor(np.clip(image, 0, 1) * 255 + 0.5) / 255
+    np.testing.assert_array_equal(as_png.astype(np.float32), png)
+
+
 def test_aovs_are_the_command_lines_term_images(tmp_path):
     path = write_scene(tmp_path, SCENE)
     run_cli("render", path, "-q", "--aov", "diffuse,specular,depth", "-o", tmp_path / "cli.exr")

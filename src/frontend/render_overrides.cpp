@@ -2,7 +2,6 @@
 
 #include <array>
 #include <charconv>
-#include <cmath>
 
 namespace phong {
 
@@ -58,11 +57,11 @@ std::optional<BackgroundText> parse_background_text(std::string_view text) {
     const std::size_t end = k < 2 ? text.find(',', at) : text.size();
     if (end == std::string_view::npos) return std::nullopt;
     const std::string_view part = text.substr(at, end - at);
-    float v = 0;
+    double v = 0;  // double: the one from_chars for floating point every build's library has
     const auto [last, error] = std::from_chars(part.data(), part.data() + part.size(), v);
-    if (error != std::errc() || last != part.data() + part.size() || !std::isfinite(v) || v < 0)
+    if (error != std::errc() || last != part.data() + part.size() || !(v >= 0 && v <= 3.4e38))
       return std::nullopt;
-    rgb[k] = v;
+    rgb[k] = float(v);
     at = end + 1;
   }
   return BackgroundText{false, {rgb[0], rgb[1], rgb[2]}};
