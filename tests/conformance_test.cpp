@@ -429,6 +429,47 @@ ConformanceScene textured_scene(const SamplerSettings& sampler, SpecularColor sp
   return s;
 }
 
+// Alpha (docs/textures.md): a textured floor, a lit sphere blended over it (OpenGL: GL_BLEND
+// with GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, no depth writes, drawn after the opaque triangles,
+// back to front) and a quad cut out by its texture's alpha (OpenGL: glAlphaFunc(GL_GEQUAL)),
+// its texels taken GL_NEAREST so that each fragment's alpha is 0 or its material's.
+ConformanceScene alpha_scene() {
+  ConformanceScene s = textured_scene(
+      {TextureWrap::repeat, TextureWrap::repeat, TextureFilter::trilinear}, SpecularColor::single);
+  s.name = "alpha";
+  s.materials[0].alpha = {AlphaMode::blend, 0.5f};  // the ball
+  std::vector<std::uint8_t> rgba;
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) {
+      const bool hole = (x / 4 + y / 4) % 2 == 0;
+      rgba.insert(rgba.end(), {std::uint8_t(40 + 12 * x), std::uint8_t(200 - 8 * y), 120,
+                               std::uint8_t(hole ? 0 : 255)});
+    }
+  static const auto holes = std::make_shared<const Texture>(make_texture(16, 16, rgba));
+  Material leaf;
+  leaf.diffuse = {0.9f, 0.9f, 0.9f};
+  leaf.specular = {0.2f, 0.2f, 0.2f};
+  leaf.shininess = 8;
+  TextureMap map{holes,
+                 {TextureWrap::clamp_to_edge, TextureWrap::clamp_to_edge, TextureFilter::nearest},
+                 {1, 1},
+                 {0, 0},
+                 "holes"};
+  s.materials.push_back({leaf, VertexColors::ignored, {map}, {AlphaMode::mask, 0.8f, 0.5f}});
+  TriangleMesh quad = make_plane(1.6f, 1);
+  transform_mesh(
+      quad, translation({-0.7f, 0.1f, -0.2f}) * rotation_x(80 * std::numbers::pi_v<float> / 180));
+  append(s.mesh, quad, 2);
+  return s;
+}
+
+TEST_F(OpenGLConformance, BlendedAndCutOutSurfacesMatchOpenGL) {
+  ASSERT_TRUE(gl.ok()) << gl.error();
+  const ConformanceScene s = alpha_scene();
+  for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong})
+    check(s, mode, gl, Thresholds{0.999, 3});
+}
+
 TEST_F(OpenGLConformance, TexturedScenesMatchOpenGLsModulate) {
   ASSERT_TRUE(gl.ok()) << gl.error();
   for (TextureFilter filter :

@@ -5,6 +5,7 @@
 #include <GL/glext.h>
 #include <GL/osmesa.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -44,6 +45,9 @@ uniform float material_shininess;
 // The diffuse map as GL_MODULATE applies it (separate_specular: GL_SEPARATE_SPECULAR_COLOR).
 uniform bool textured, separate_specular;
 uniform sampler2D diffuse_map;
+// Alpha: the diffuse alpha times the texel's (GL_MODULATE), tested as glAlphaFunc(GL_GEQUAL).
+uniform float material_alpha, alpha_cutoff;
+uniform bool alpha_test;
 void main() {
   vec3 n = normalize(n_eye);
   bool back = two_sided && !gl_FrontFacing;
@@ -92,8 +96,14 @@ void main() {
     c += attenuation * spot * term;
   }
   c = clamp(c, 0.0, 1.0);
-  if (textured) c *= texture2D(diffuse_map, gl_TexCoord[0].st).rgb;
-  gl_FragColor = vec4(clamp(c + clamp(secondary, 0.0, 1.0), 0.0, 1.0), 1.0);
+  float alpha = material_alpha;
+  if (textured) {
+    vec4 texel = texture2D(diffuse_map, gl_TexCoord[0].st);
+    c *= texel.rgb;
+    alpha *= texel.a;
+  }
+  if (alpha_test && alpha < alpha_cutoff) discard;
+  gl_FragColor = vec4(clamp(c + clamp(secondary, 0.0, 1.0), 0.0, 1.0), alpha);
 })";
 
 GLuint compile(GLenum kind, const char* source, std::string& error) {
@@ -110,9 +120,35 @@ GLuint compile(GLenum kind, const char* source, std::string& error) {
   return shader;
 }
 
-void set_color(GLenum face, GLenum which, const Color& c) {
-  GLfloat v[4] = {c.r, c.g, c.b, 1};
+void set_color(GLenum face, GLenum which, const Color& c, float alpha = 1) {
+  GLfloat v[4] = {c.r, c.g, c.b, alpha};
   glMaterialfv(face, which, v);
+}
+
+// A material's alpha as OpenGL's lighting carries it: the diffuse colour's fourth value (the lit
+// colour's alpha), 1 where phong does not use it.
+float alpha_of(const SurfaceMaterial& m) {
+  return m.alpha.mode == AlphaMode::opaque ? 1.0f : m.alpha.alpha;
+}
+
+// Blended triangles in the order phong draws them (docs/textures.md, "Alpha"): by the centroid
+// along the view axis, the far first, ties in mesh order.
+std::vector<std::uint32_t> blended_back_to_front(const DrawInput& input) {
+  const TriangleMesh& mesh = input.mesh;
+  std::vector<std::pair<float, std::uint32_t>> keyed;
+  const Vec3 axis = normalize_or_zero(input.camera.target - input.camera.eye);
+  for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+    const std::uint32_t m = mesh.triangle_materials.empty() ? 0 : mesh.triangle_materials[t];
+    if (input.materials[m].alpha.mode != AlphaMode::blend) continue;
+    const auto& [i, j, k] = mesh.triangles[t];
+    const Vec3 centroid = (mesh.positions[i] + mesh.positions[j] + mesh.positions[k]) / 3.0f;
+    keyed.push_back({dot(centroid - input.camera.eye, axis), t});
+  }
+  std::stable_sort(keyed.begin(), keyed.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<std::uint32_t> order;
+  for (const auto& [depth, t] : keyed) order.push_back(t);
+  return order;
 }
 
 void set_light_color(GLenum light, GLenum which, const Color& c) {
@@ -333,15 +369,8 @@ void GlRenderer::draw(const DrawInput& input) {
     glMultiTexCoord2f(GL_TEXTURE0, 0, 0);
   }
   std::vector<GLuint> textures;
-  const std::uint32_t* indices = mesh.triangles.empty() ? nullptr : mesh.triangles[0].data();
-  std::size_t run_start = 0;
-  while (run_start < mesh.triangles.size()) {
-    std::uint32_t m = mesh.triangle_materials.empty() ? 0 : mesh.triangle_materials[run_start];
-    std::size_t run_end = run_start + 1;
-    while (run_end < mesh.triangles.size() &&
-           (mesh.triangle_materials.empty() || mesh.triangle_materials[run_end] == m))
-      ++run_end;
-    const SurfaceMaterial& sm = input.materials[m];
+  // The triangles of one material, as GL_TRIANGLES indices.
+  auto draw_run = [&](const SurfaceMaterial& sm, const std::uint32_t* indices, std::size_t count) {
     bool vertex_colors =
         sm.vertex_colors == VertexColors::ambient_and_diffuse && !mesh.colors.empty();
     if (vertex_colors) {
@@ -350,11 +379,19 @@ void GlRenderer::draw(const DrawInput& input) {
     } else {
       glDisable(GL_COLOR_MATERIAL);
     }
+    const float alpha = alpha_of(sm);
     set_color(GL_FRONT_AND_BACK, GL_AMBIENT, sm.material.ambient);
-    set_color(GL_FRONT_AND_BACK, GL_DIFFUSE, sm.material.diffuse);
+    set_color(GL_FRONT_AND_BACK, GL_DIFFUSE, sm.material.diffuse, alpha);
     set_color(GL_FRONT_AND_BACK, GL_SPECULAR, sm.material.specular);
     set_color(GL_FRONT_AND_BACK, GL_EMISSION, sm.material.emissive);
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, sm.material.shininess);
+    const bool alpha_test = sm.alpha.mode == AlphaMode::mask;
+    if (alpha_test) {
+      glEnable(GL_ALPHA_TEST);
+      glAlphaFunc(GL_GEQUAL, sm.alpha.cutoff);
+    } else {
+      glDisable(GL_ALPHA_TEST);
+    }
     const TextureMap& map = sm.maps.diffuse;
     if (map) {
       textures.push_back(upload(map));
@@ -381,11 +418,53 @@ void GlRenderer::draw(const DrawInput& input) {
       glUniform3f(glGetUniformLocation(p, "material_emission"), mm.emissive.r, mm.emissive.g,
                   mm.emissive.b);
       glUniform1f(glGetUniformLocation(p, "material_shininess"), mm.shininess);
+      glUniform1f(glGetUniformLocation(p, "material_alpha"), alpha);
+      glUniform1i(glGetUniformLocation(p, "alpha_test"), alpha_test);
+      glUniform1f(glGetUniformLocation(p, "alpha_cutoff"), sm.alpha.cutoff);
     }
-    glDrawElements(GL_TRIANGLES, GLsizei((run_end - run_start) * 3), GL_UNSIGNED_INT,
-                   indices + run_start * 3);
+    glDrawElements(GL_TRIANGLES, GLsizei(count * 3), GL_UNSIGNED_INT, indices);
+  };
+  auto material_of = [&](std::size_t t) {
+    return mesh.triangle_materials.empty() ? 0u : mesh.triangle_materials[t];
+  };
+  auto blended = [&](std::size_t t) {
+    return input.materials[material_of(t)].alpha.mode == AlphaMode::blend;
+  };
+  // The opaque and alpha-tested triangles in mesh order, in runs that share a material...
+  const std::uint32_t* indices = mesh.triangles.empty() ? nullptr : mesh.triangles[0].data();
+  std::size_t run_start = 0;
+  while (run_start < mesh.triangles.size()) {
+    if (blended(run_start)) {
+      ++run_start;
+      continue;
+    }
+    const std::uint32_t m = material_of(run_start);
+    std::size_t run_end = run_start + 1;
+    while (run_end < mesh.triangles.size() && material_of(run_end) == m && !blended(run_end))
+      ++run_end;
+    draw_run(input.materials[m], indices + run_start * 3, run_end - run_start);
     run_start = run_end;
   }
+  // ...then the blended ones back to front over them, testing depth and writing none.
+  const std::vector<std::uint32_t> order = blended_back_to_front(input);
+  if (!order.empty()) {
+    std::vector<std::uint32_t> sorted;
+    for (std::uint32_t t : order)
+      sorted.insert(sorted.end(), mesh.triangles[t].begin(), mesh.triangles[t].end());
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    for (std::size_t k = 0; k < order.size();) {
+      const std::uint32_t m = material_of(order[k]);
+      std::size_t end = k + 1;
+      while (end < order.size() && material_of(order[end]) == m) ++end;
+      draw_run(input.materials[m], sorted.data() + k * 3, end - k);
+      k = end;
+    }
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
+  glDisable(GL_ALPHA_TEST);
   glDisable(GL_TEXTURE_2D);
   if (state_->multisampled) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, state_->multisampled);
