@@ -320,6 +320,14 @@ TEST(GltfMaterials, MapMetallicRoughnessToThePhongTerms) {
   EXPECT_EQ(shininess_from_roughness(1), kMinPbrShininess);  // 2 / 1 - 2 = 0, floored
 }
 
+// The asset's triangle drawn once with each of its materials, one primitive each.
+void draw_with_each_material(Asset& a) {
+  a.root["meshes"][0]["primitives"] = Json::array();
+  for (std::size_t m = 0; m < a.root["materials"].size(); ++m)
+    a.root["meshes"][0]["primitives"].push_back(
+        {{"attributes", {{"POSITION", 0}}}, {"material", m}});
+}
+
 TEST(GltfMaterials, ReadTheirExtensionsIntoThePhongTerms) {
   Asset a = one_triangle();
   a.root["materials"] = Json::array(
@@ -334,10 +342,7 @@ TEST(GltfMaterials, ReadTheirExtensionsIntoThePhongTerms) {
         {"extensions",
          {{"KHR_materials_specular",
            {{"specularFactor", 0.5}, {"specularColorFactor", {2, 1, 0}}}}}}}});
-  a.root["meshes"][0]["primitives"] = Json::array();
-  for (int m = 0; m < 3; ++m)
-    a.root["meshes"][0]["primitives"].push_back(
-        {{"attributes", {{"POSITION", 0}}}, {"material", m}});
+  draw_with_each_material(a);
   auto r = parse(a);
   ASSERT_TRUE(r) << r.error().message;
   const auto& materials = r.value().mesh.materials;
@@ -378,10 +383,7 @@ TEST(GltfMaterials, KeepTheirAlphaModeCutoffAndBaseAlpha) {
       {{{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.3}}}}, {"alphaMode", "BLEND"}},
        {{"alphaMode", "MASK"}, {"alphaCutoff", 0.25}},
        {{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.3}}}}}});
-  a.root["meshes"][0]["primitives"] = Json::array();
-  for (int m = 0; m < 3; ++m)
-    a.root["meshes"][0]["primitives"].push_back(
-        {{"attributes", {{"POSITION", 0}}}, {"material", m}});
+  draw_with_each_material(a);
   auto r = parse(a);
   ASSERT_TRUE(r) << r.error().message;
   const auto& materials = r.value().mesh.materials;
