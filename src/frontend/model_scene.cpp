@@ -81,6 +81,7 @@ Vec3 facing_flat_model(const TriangleMesh& mesh, Vec3 toward_eye) {
 constexpr float kFill = 0.85f;
 
 struct RigLight {
+  const char* name;  // what --set calls it: /lights/key/diffuse
   Vec3 from_camera;  // where the light comes from: x right, y up, z towards the viewer
   Color diffuse, specular;
 };
@@ -88,9 +89,9 @@ struct RigLight {
 // Key light from the upper left in front, a cool fill from the right, a rim light from behind
 // above; all directional, so the rig does not depend on the model's size.
 constexpr RigLight kRig[] = {
-    {{-0.6f, 0.8f, 0.7f}, {0.85f, 0.82f, 0.78f}, {0.8f, 0.8f, 0.8f}},
-    {{0.9f, 0.15f, 0.5f}, {0.22f, 0.25f, 0.3f}, {0.05f, 0.05f, 0.05f}},
-    {{0.2f, 0.7f, -1.0f}, {0.35f, 0.35f, 0.38f}, {0.4f, 0.4f, 0.4f}},
+    {"key", {-0.6f, 0.8f, 0.7f}, {0.85f, 0.82f, 0.78f}, {0.8f, 0.8f, 0.8f}},
+    {"fill", {0.9f, 0.15f, 0.5f}, {0.22f, 0.25f, 0.3f}, {0.05f, 0.05f, 0.05f}},
+    {"rim", {0.2f, 0.7f, -1.0f}, {0.35f, 0.35f, 0.38f}, {0.4f, 0.4f, 0.4f}},
 };
 
 std::string mesh_path_text(const std::filesystem::path& model,
@@ -556,14 +557,17 @@ Result<std::string> scene_text_for_meshes(std::span<const ModelInScene> models,
   bool placed_lights = false;
   for (const ModelInScene& m : models)
     for (const ModelLight& l : m.placed.lights) {
-      lights.push_back(light_json(l.light));
+      Json light = light_json(l.light);
+      light["name"] = l.name;  // the file's, or "light N": --set /lights/NAME/... reaches it
+      lights.push_back(std::move(light));
       placed_lights = true;
     }
   for (const RigLight& l :
        placed_lights ? std::span<const RigLight>() : std::span<const RigLight>(kRig)) {
     Vec3 from =
         normalize_or_zero(l.from_camera.x * right + l.from_camera.y * up + l.from_camera.z * back);
-    lights.push_back({{"type", "directional"},
+    lights.push_back({{"name", l.name},
+                      {"type", "directional"},
                       {"direction", to_json(-from)},
                       {"diffuse", to_json(l.diffuse)},
                       {"specular", to_json(l.specular)}});

@@ -151,6 +151,8 @@ TEST(SceneForMesh, UsesTheDefaultMaterialAndThreeLights) {
   ASSERT_EQ(scene.value().objects.size(), 1u);
   EXPECT_EQ(scene.value().objects[0].material, "model");
   EXPECT_EQ(scene.value().lights.size(), 3u);
+  // Named, so that --set /lights/key/diffuse reaches one.
+  EXPECT_EQ(scene.value().light_names, (std::vector<std::string>{"key", "fill", "rim"}));
 }
 
 TEST(SceneForMesh, KeepsTheModelsOwnMaterials) {

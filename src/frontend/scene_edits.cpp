@@ -2,6 +2,8 @@
 // that caused them by the pointer in their message ("scene.json /lights/0/diffuse: ...").
 #include "phong/frontend/scene_edits.hpp"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -83,6 +85,23 @@ std::optional<std::string> apply_edit(Json& doc, const SceneEdit& edit) {
       here = &(*here)[token];
     } else if (here->is_array()) {
       auto index = token == "-" ? std::optional(here->size()) : array_index(token);
+      if (!index && !token.empty()) {
+        // Not a number: the element whose "name" it is (a light by its name).
+        std::vector<std::size_t> named;
+        for (std::size_t k = 0; k < here->size(); ++k) {
+          const Json& element = (*here)[k];
+          if (element.is_object() && element.contains("name") && element["name"] == token)
+            named.push_back(k);
+        }
+        if (named.size() > 1)
+          return pointer_of(*tokens, i + 1) + " names nothing: " + where + " has " +
+                 std::to_string(named.size()) + " elements named \"" + token + "\" (use an index)";
+        if (named.size() == 1) index = named[0];
+        if (named.empty() && !array_index(token) && token != "-" &&
+            std::none_of(token.begin(), token.end(), [](char c) { return c >= '0' && c <= '9'; }))
+          return pointer_of(*tokens, i + 1) + " names nothing: " + where +
+                 " has no element named \"" + token + "\"";
+      }
       if (!index || *index > here->size() || (*index == here->size() && !last))
         return pointer_of(*tokens, i + 1) + " names nothing: " + where + " is " + describe(*here) +
                (here->empty() ? "" : " (indices 0 to " + std::to_string(here->size() - 1) + ")");

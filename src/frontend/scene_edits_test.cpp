@@ -35,6 +35,29 @@ TEST(SceneEdits, ChangeANumberAndAColour) {
   EXPECT_EQ(s.value().lights[0].diffuse.g, 0);
 }
 
+TEST(SceneEdits, ReachALightByItsName) {
+  constexpr std::string_view named = R"({
+    "lights": [{"name": "key", "type": "point", "position": [1, 2, 3]},
+               {"name": "rim", "type": "directional", "direction": [0, -1, 0]},
+               {"name": "twin", "type": "directional"}, {"name": "twin", "type": "directional"}],
+    "objects": [{"primitive": "sphere"}]
+  })";
+  auto s = parse_scene_with_edits(named, "s.json", ".", {edit("/lights/rim/diffuse=[0,1,0]")});
+  ASSERT_TRUE(s) << s.error().message;
+  EXPECT_EQ(s.value().lights[1].diffuse, (Color{0, 1, 0}));
+  EXPECT_EQ(s.value().light_names[0], "key");
+  auto unknown = parse_scene_with_edits(named, "s.json", ".", {edit("/lights/fill/diffuse=1")});
+  ASSERT_FALSE(unknown);
+  EXPECT_NE(unknown.error().message.find("/lights/fill names nothing: /lights has no element "
+                                         "named \"fill\""),
+            std::string::npos)
+      << unknown.error().message;
+  auto twice = parse_scene_with_edits(named, "s.json", ".", {edit("/lights/twin/diffuse=1")});
+  ASSERT_FALSE(twice);
+  EXPECT_NE(twice.error().message.find("2 elements named \"twin\""), std::string::npos)
+      << twice.error().message;
+}
+
 TEST(SceneEdits, AddAKeyTheFileLeftOut) {
   auto s = edited({edit("/image/width=320"), edit("/camera/fov_y_deg=20")});
   ASSERT_TRUE(s) << s.error().message;

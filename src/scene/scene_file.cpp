@@ -352,6 +352,8 @@ Result<Scene> parse_scene(std::string_view text, const std::string& name,
         throw InputError(name + " " + pointer + ": more than " + std::to_string(limits.max_lights) +
                          " lights");
       ObjectReader lr(v, pointer, context);
+      // A label, by which --set reaches the light (/lights/key/diffuse); no rule of lighting.
+      scene.light_names.push_back(lr.string("name").value_or(""));
       scene.lights.push_back(read_light(lr));
     });
     for_each_element(r, "objects", [&](const Json& v, const std::string& pointer) {

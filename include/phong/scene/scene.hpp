@@ -124,6 +124,7 @@ struct Scene {
   LightingRules lighting;
   std::vector<NamedMaterial> materials;  // in file order
   std::vector<Light> lights;
+  std::vector<std::string> light_names;  // each light's "name", "" for one without
   std::vector<ObjectSpec> objects;
   std::vector<std::string> warnings;  // unknown keys and ignored fields, with their places
 
