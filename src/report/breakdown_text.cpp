@@ -140,8 +140,10 @@ std::string explain_text(const PreparedScene& frame, const PixelExplanation& e) 
   const RenderSettings& s = frame.settings;
   const PixelProbe& probe = e.probe;
   if (!probe.covered) {
+    const std::string background =
+        s.transparent_background ? "none (transparent)" : f(s.background);
     append(out, "pixel (%d, %d): background %s: no triangle covers its centre\n", e.x, e.y,
-           f(s.background).c_str());
+           background.c_str());
     if (probe.blended_in_front > 0)
       append(out, "  under %d blended surface(s), drawn over it\n", probe.blended_in_front);
     return out;

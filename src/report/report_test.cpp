@@ -97,6 +97,9 @@ TEST(ExplainText, NamesTheBackgroundWhereNoTriangleIs) {
   EXPECT_EQ(explain_text(frame.value(), e), "pixel (0, 0): background " +
                                                 format_numbers(frame.value().settings.background) +
                                                 ": no triangle covers its centre\n");
+  frame.value().settings.transparent_background = true;
+  EXPECT_EQ(explain_text(frame.value(), e),
+            "pixel (0, 0): background none (transparent): no triangle covers its centre\n");
 }
 
 TEST(ExplainReport, GivesThePhongColourTheRendererDrewBitForBit) {
