@@ -203,6 +203,28 @@ TEST(CliModel, DrawsAnObjsDiffuseMapAndWarnsOnceOfAnOptionItDoesNotApply) {
   EXPECT_GT(right.b, 2 * right.r);
 }
 
+TEST(CliModel, BlendsAnObjsSeeThroughMaterialAndSetChangesItsAlpha) {
+  // A red quad of dissolve 0.5 over a blue background: the scene made for the model keeps the
+  // MTL's alpha in its material of that name, so the quad blends, and --set reaches it.
+  const fs::path dir = fresh_dir("dissolve");
+  std::ofstream(dir / "quad.obj") << "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+                                     "usemtl glass\nf 1 2 3 4\n";
+  std::ofstream(dir / "quad.mtl") << "newmtl glass\nKa 0 0 0\nKd 0 0 0\nKs 0 0 0\nKe 1 0 0\n"
+                                     "d 0.5\n";
+  const std::string flags = " --size 32x32 --samples 1 --background 0,0,1 -q";
+  auto [code, said] = run_in(dir, "render quad.obj" + flags + " -o half.png");
+  ASSERT_EQ(code, 0) << said;
+  auto [opaque_code, opaque_said] =
+      run_in(dir, "render quad.obj" + flags + " --set /materials/glass/alpha=1 -o whole.png");
+  ASSERT_EQ(opaque_code, 0) << opaque_said;
+  auto half = read_png(dir / "half.png"), whole = read_png(dir / "whole.png");
+  ASSERT_TRUE(half && whole);
+  const Color blended = half.value().at(16, 16), red = whole.value().at(16, 16);
+  EXPECT_NEAR(blended.r, 0.5f, 1.0f / 255) << "half the quad's red";
+  EXPECT_NEAR(blended.b, 0.5f, 1.0f / 255) << "half the background's blue";
+  EXPECT_EQ(red, (Color{1, 0, 0}));
+}
+
 TEST(CliModel, AppliesAnObjsEmissiveMapAndExplainShowsItsTexel) {
   // A black quad that glows with its map_Ke picture, map_Ks taking its highlight away.
   const fs::path dir = fresh_dir("emissive_map");
