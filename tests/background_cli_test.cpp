@@ -69,7 +69,7 @@ TEST(CliBackground, TransparentWritesAnExrWithAnAChannelThatIsThePngsAlpha) {
   const std::string exr = temp("clear.exr"), png = temp("clear_too.png");
   ASSERT_EQ(run_phong("render" + kSize + " --background transparent -o " + exr).exit_code, 0);
   ASSERT_EQ(run_phong("render" + kSize + " --background transparent -o " + png).exit_code, 0);
-  const std::optional<Image> alpha = read_alpha_with_openexr(exr);
+  const std::optional<Image> alpha = read_back_with_openexr(exr).alpha;
   ASSERT_TRUE(alpha);
   const Texture p = read_back(png);
   const TextureLevel& level = p.levels[0];
@@ -84,7 +84,7 @@ TEST(CliBackground, TransparentWritesAnExrWithAnAChannelThatIsThePngsAlpha) {
   const std::optional<Image> opaque_alpha = [&] {
     const std::string solid = temp("solid.exr");
     EXPECT_EQ(run_phong("render" + kSize + " -o " + solid).exit_code, 0);
-    return read_alpha_with_openexr(solid);
+    return read_back_with_openexr(solid).alpha;
   }();
   EXPECT_FALSE(opaque_alpha);  // over a background: R, G and B only
 }

@@ -85,22 +85,23 @@ std::optional<std::string> apply_edit(Json& doc, const SceneEdit& edit) {
       here = &(*here)[token];
     } else if (here->is_array()) {
       auto index = token == "-" ? std::optional(here->size()) : array_index(token);
-      if (!index && !token.empty()) {
-        // Not a number: the element whose "name" it is (a light by its name).
+      if (!index) {
+        // Not an index: the element whose "name" it is (a light by its name, "light 2" too).
         std::vector<std::size_t> named;
         for (std::size_t k = 0; k < here->size(); ++k) {
           const Json& element = (*here)[k];
           if (element.is_object() && element.contains("name") && element["name"] == token)
             named.push_back(k);
         }
+        const bool digits =
+            std::all_of(token.begin(), token.end(), [](char c) { return c >= '0' && c <= '9'; });
         if (named.size() > 1)
           return pointer_of(*tokens, i + 1) + " names nothing: " + where + " has " +
                  std::to_string(named.size()) + " elements named \"" + token + "\" (use an index)";
-        if (named.size() == 1) index = named[0];
-        if (named.empty() && !array_index(token) && token != "-" &&
-            std::none_of(token.begin(), token.end(), [](char c) { return c >= '0' && c <= '9'; }))
+        if (named.empty() && !digits)  // digits ("07") get the indices below
           return pointer_of(*tokens, i + 1) + " names nothing: " + where +
                  " has no element named \"" + token + "\"";
+        if (named.size() == 1) index = named[0];
       }
       if (!index || *index > here->size() || (*index == here->size() && !last))
         return pointer_of(*tokens, i + 1) + " names nothing: " + where + " is " + describe(*here) +

@@ -39,13 +39,19 @@ TEST(SceneEdits, ReachALightByItsName) {
   constexpr std::string_view named = R"({
     "lights": [{"name": "key", "type": "point", "position": [1, 2, 3]},
                {"name": "rim", "type": "directional", "direction": [0, -1, 0]},
-               {"name": "twin", "type": "directional"}, {"name": "twin", "type": "directional"}],
+               {"name": "twin", "type": "directional"}, {"name": "twin", "type": "directional"},
+               {"name": "light 4", "type": "directional"}],
     "objects": [{"primitive": "sphere"}]
   })";
   auto s = parse_scene_with_edits(named, "s.json", ".", {edit("/lights/rim/diffuse=[0,1,0]")});
   ASSERT_TRUE(s) << s.error().message;
   EXPECT_EQ(s.value().lights[1].diffuse, (Color{0, 1, 0}));
   EXPECT_EQ(s.value().light_names[0], "key");
+  // A name with a digit in it (a glTF light the file left unnamed is "light N").
+  auto numbered =
+      parse_scene_with_edits(named, "s.json", ".", {edit("/lights/light 4/diffuse=[0,0,1]")});
+  ASSERT_TRUE(numbered) << numbered.error().message;
+  EXPECT_EQ(numbered.value().lights[4].diffuse, (Color{0, 0, 1}));
   auto unknown = parse_scene_with_edits(named, "s.json", ".", {edit("/lights/fill/diffuse=1")});
   ASSERT_FALSE(unknown);
   EXPECT_NE(unknown.error().message.find("/lights/fill names nothing: /lights has no element "

@@ -12,9 +12,9 @@ namespace phong::raster {
 
 namespace {
 
-// A blended triangle binned to the tile, with where it is in the back-to-front order: its mesh
-// triangle's centroid along the view axis (the far first), then the mesh's order (the pieces of
-// a clipped triangle share the key and keep the order setup made them in).
+// A blended triangle binned to the tile, with where it is in the back-to-front order:
+// blend_order_depth of its mesh triangle, then the mesh's order (the pieces of a clipped
+// triangle share the key and keep the order setup made them in).
 struct BlendedTriangle {
   float depth;
   std::uint32_t in_mesh, id;
@@ -24,14 +24,6 @@ bool drawn_before(const BlendedTriangle& a, const BlendedTriangle& b) {
   if (a.depth != b.depth) return a.depth > b.depth;
   if (a.in_mesh != b.in_mesh) return a.in_mesh < b.in_mesh;
   return a.id < b.id;
-}
-
-float centroid_depth(const DrawContext& frame, std::uint32_t triangle) {
-  const TriangleMesh& mesh = frame.input.mesh;
-  const auto& [i, j, k] = mesh.triangles[triangle];
-  const Vec3 centroid = (mesh.positions[i] + mesh.positions[j] + mesh.positions[k]) / 3.0f;
-  const CameraView& camera = frame.input.camera;
-  return dot(centroid - camera.eye, normalize_or_zero(camera.target - camera.eye));
 }
 
 // One pixel of a blended triangle: its samples inside the triangle and in front of the opaque
@@ -55,7 +47,8 @@ void blend_tile(const ResolveContext& r) {
       const TriangleSetup& t = chunk.triangles[place];
       if (frame.input.materials[t.material].alpha.mode != AlphaMode::blend) continue;
       const std::uint32_t in_mesh = frame.submission ? frame.submission[t.triangle] : t.triangle;
-      order.push_back({centroid_depth(frame, t.triangle), in_mesh, SetupStage::id_of(c, place)});
+      order.push_back({blend_order_depth(frame.input.mesh, frame.input.camera, t.triangle), in_mesh,
+                       SetupStage::id_of(c, place)});
     }
   }
   if (order.empty()) return;
@@ -128,3 +121,14 @@ void straight_colors(const ResolveContext& r) {
 }
 
 }  // namespace phong::raster
+
+namespace phong {
+
+float blend_order_depth(const TriangleMesh& mesh, const CameraView& camera,
+                        std::uint32_t triangle) {
+  const auto& [i, j, k] = mesh.triangles[triangle];
+  const Vec3 centroid = (mesh.positions[i] + mesh.positions[j] + mesh.positions[k]) / 3.0f;
+  return dot(centroid - camera.eye, normalize_or_zero(camera.target - camera.eye));
+}
+
+}  // namespace phong

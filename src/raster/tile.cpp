@@ -130,6 +130,9 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const
       const std::uint32_t place = bin[k];
       const TriangleSetup& t = chunk.triangles[place];
       const std::uint32_t id = SetupStage::id_of(c, place);
+      const SurfaceMaterial* alpha_material = alpha ? &frame.input.materials[t.material] : nullptr;
+      if (alpha_material && alpha_material->alpha.mode == AlphaMode::blend)
+        continue;  // drawn by blend_tile
       int x0 = std::max(t.min_x, tile_x), x1 = std::min(t.max_x, tile_x1);
       int y0 = std::max(t.min_y, tile_y), y1 = std::min(t.max_y, tile_y1);
       if (x0 > x1 || y0 > y1) continue;
@@ -140,16 +143,10 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const
       if (large && !fit_to_tile_part(t, x0, y0, x1, y1, frame.viewport, fitted)) continue;
       const TriangleSetup& part = large ? fitted : t;
       const std::uint32_t in_mesh = frame.submission ? frame.submission[t.triangle] : 0;
-      if (alpha) {
-        const SurfaceMaterial& m = frame.input.materials[t.material];
-        if (m.alpha.mode == AlphaMode::blend) continue;  // drawn by blend_tile
-        if (m.alpha.mode == AlphaMode::mask) {
-          const AlphaTest test{frame, m, chunk.planes + place * setups.plane_stride};
-          cover_by_sample(part, id, in_mesh, x0, y0, x1, y1, coverage, offsets, &test);
-          continue;
-        }
-      }
-      if (draw_colors)
+      if (alpha_material && alpha_material->alpha.mode == AlphaMode::mask) {
+        const AlphaTest test{frame, *alpha_material, chunk.planes + place * setups.plane_stride};
+        cover_by_sample(part, id, in_mesh, x0, y0, x1, y1, coverage, offsets, &test);
+      } else if (draw_colors)
         lanes.cover_and_color(part, chunk.planes + place * setups.plane_stride, in_mesh, x0, y0, x1,
                               y1, coverage, drawn);
       else if (in_lanes)

@@ -28,34 +28,26 @@ inline Imf::FrameBuffer rgb_slices(Image& image) {
 }
 
 // The file as OpenEXR sees it: the header it parsed and every float (a value it did not write
-// stays -7).
+// stays -7); its A channel in each pixel's r of `alpha`, when it has one.
 struct ExrReadBack {
   Imf::Header header;
   Image image;
+  std::optional<Image> alpha;
 };
 inline ExrReadBack read_back_with_openexr(const std::filesystem::path& path) {
   Imf::InputFile in(path.c_str());
   const Imath::Box2i window = in.header().dataWindow();
-  ExrReadBack back{in.header(), Image(window.max.x - window.min.x + 1,
-                                      window.max.y - window.min.y + 1, {-7, -7, -7})};
-  in.setFrameBuffer(rgb_slices(back.image));
-  in.readPixels(window.min.y, window.max.y);
-  return back;
-}
-
-// An EXR's A channel as OpenEXR reads it, in each pixel's r (a value it did not write stays -7);
-// nullopt when the file has no A channel.
-inline std::optional<Image> read_alpha_with_openexr(const std::filesystem::path& path) {
-  Imf::InputFile in(path.c_str());
-  if (!in.header().channels().findChannel("A")) return std::nullopt;
-  const Imath::Box2i window = in.header().dataWindow();
-  Image alpha(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1, {-7, -7, -7});
-  Imf::FrameBuffer frame;
-  frame.insert("A", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(alpha.pixels.data()),
-                               sizeof(Color), sizeof(Color) * std::size_t(alpha.width)));
+  const int width = window.max.x - window.min.x + 1, height = window.max.y - window.min.y + 1;
+  ExrReadBack back{in.header(), Image(width, height, {-7, -7, -7}), std::nullopt};
+  Imf::FrameBuffer frame = rgb_slices(back.image);
+  if (in.header().channels().findChannel("A")) {
+    back.alpha.emplace(width, height, Color{-7, -7, -7});
+    frame.insert("A", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(back.alpha->pixels.data()),
+                                 sizeof(Color), sizeof(Color) * std::size_t(width)));
+  }
   in.setFrameBuffer(frame);
   in.readPixels(window.min.y, window.max.y);
-  return alpha;
+  return back;
 }
 
 // An id image's file (one channel "id", OpenEXR's UINT) as OpenEXR reads it: the header and the

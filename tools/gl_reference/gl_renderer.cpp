@@ -131,18 +131,14 @@ float alpha_of(const SurfaceMaterial& m) {
   return m.alpha.mode == AlphaMode::opaque ? 1.0f : m.alpha.alpha;
 }
 
-// Blended triangles in the order phong draws them (docs/textures.md, "Alpha"): by the centroid
-// along the view axis, the far first, ties in mesh order.
+// Blended triangles in the order phong draws them (blend_order_depth, ties in mesh order).
 std::vector<std::uint32_t> blended_back_to_front(const DrawInput& input) {
   const TriangleMesh& mesh = input.mesh;
   std::vector<std::pair<float, std::uint32_t>> keyed;
-  const Vec3 axis = normalize_or_zero(input.camera.target - input.camera.eye);
   for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
     const std::uint32_t m = mesh.triangle_materials.empty() ? 0 : mesh.triangle_materials[t];
-    if (input.materials[m].alpha.mode != AlphaMode::blend) continue;
-    const auto& [i, j, k] = mesh.triangles[t];
-    const Vec3 centroid = (mesh.positions[i] + mesh.positions[j] + mesh.positions[k]) / 3.0f;
-    keyed.push_back({dot(centroid - input.camera.eye, axis), t});
+    if (input.materials[m].alpha.mode == AlphaMode::blend)
+      keyed.push_back({blend_order_depth(mesh, input.camera, t), t});
   }
   std::stable_sort(keyed.begin(), keyed.end(),
                    [](const auto& a, const auto& b) { return a.first > b.first; });

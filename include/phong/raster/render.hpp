@@ -305,6 +305,11 @@ inline SurfacePoint surface_point_of(const PixelProbe& probe) {
 // towards the viewer (infinite viewer: from the target to the eye).
 Eye eye_of(const CameraView& camera);
 
+// Where a blended triangle comes in the order blended surfaces are drawn (docs/textures.md,
+// "Alpha"), by phong and by the OpenGL reference: its centroid's distance along the view axis,
+// the far first; equal ones in mesh order.
+float blend_order_depth(const TriangleMesh& mesh, const CameraView& camera, std::uint32_t triangle);
+
 // Pixel-centre-to-world helpers shared with the command line.
 Mat4 view_from_world(const CameraView& camera);
 Mat4 clip_from_view(const CameraView& camera, int width, int height);
