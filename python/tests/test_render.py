@@ -118,8 +118,12 @@ def test_a_small_frame_is_drawn_on_the_calling_thread_and_a_large_one_on_more():
 
     assert most_threads_during(small_frames) == 0
     if (os.cpu_count() or 1) > 1:  # the count can see threads: a larger frame's workers
-        large = most_threads_during(lambda: phong.render(SCENE, width=1280, height=720, samples=4))
-        assert large >= 1
+
+        def large_frames():  # 0.1 s or more each, so the counting thread is scheduled during
+            for _ in range(3):  # one even when the other tests keep every core busy
+                phong.render(SCENE, width=1920, height=1080, samples=16)
+
+        assert most_threads_during(large_frames) >= 1
 
 
 def test_size_and_samples_override_the_scenes():
