@@ -102,6 +102,9 @@ std::optional<Error> find_unconfined_scene_path(const Scene& scene, const ModelP
     for (MapSlot slot : kMapSlots)
       if (material.maps[slot]) maps.push_back(&*material.maps[slot]);
     if (material.normal_map) maps.push_back(&*material.normal_map);
+    if (material.alpha_map) maps.push_back(&*material.alpha_map);
+    for (PixelMap p : kPixelMaps)
+      if (material.pixel_maps[p]) maps.push_back(&*material.pixel_maps[p]);
     for (const TextureMapRef* map : maps) {
       if (map->image.empty()) continue;  // embedded: no file
       auto inside = resolve_model_reference({}, map->image.string(), policy);

@@ -1,5 +1,5 @@
 phong_add_module(lighting
-  SOURCES light.cpp evaluate.cpp kernel.cpp batch.cpp
+  SOURCES light.cpp evaluate.cpp kernel.cpp batch.cpp pbr.cpp
   DEPENDS phong::math phong::texture
   TESTS evaluate_test.cpp batch_test.cpp)
 

@@ -141,6 +141,57 @@ TEST(LightingBatch, GivesTheSameBitsOnEveryTargetForEveryCountOfPoints) {
   }
 }
 
+TEST(LightingKernel, AnExponentPerPointGivesEachPointTheBitsOfItsOwnExponent) {
+  // A shininess map gives every point its own f (PointArrays::shininess): each lane picks as the
+  // equation does with one exponent (squaring for whole f to 256, odd ones from h.n itself under
+  // Blinn, fast_pow for the rest), so a point's colour is the bits one point of that exponent
+  // gets alone. Exponents of every kind side by side in each group, every count of points.
+  RandomScene s = random_scene(19, 77);
+  const float kinds[] = {0, 1, 2, 3, 31, 32, 37.3f, 96.078431f, 255, 256, 257, 300, 1000.3f, 0.5f};
+  std::vector<float> shininess(s.points.size());
+  for (std::size_t i = 0; i < shininess.size(); ++i)
+    shininess[i] = kinds[(i * 5) % std::size(kinds)];
+  std::vector<float> position[3], normal[3], back, color[3];
+  for (int k = 0; k < 3; ++k) {
+    for (const SurfacePoint& p : s.points) {
+      position[k].push_back(p.position[std::size_t(k)]);
+      normal[k].push_back(p.normal[std::size_t(k)]);
+    }
+    color[k].resize(s.points.size());
+  }
+  for (const SurfacePoint& p : s.points) back.push_back(p.facing == Facing::back ? 1.0f : 0.0f);
+  PointArrays in;
+  ShadedArrays out;
+  for (int k = 0; k < 3; ++k) {
+    in.position[k] = position[k].data();
+    in.normal[k] = normal[k].data();
+    out.color[k] = color[k].data();
+  }
+  in.back = back.data();
+  in.shininess = shininess.data();
+  for (SpecularModel model : {SpecularModel::blinn, SpecularModel::phong}) {
+    LightingOptions o = profile_options(Profile::notes);
+    o.specular = model;
+    std::vector<Color> reference(s.points.size());
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+      Material m = s.material;
+      m.shininess = shininess[i];
+      Color one;
+      evaluate_lighting_batch(std::span(&s.points[i], 1), std::span(s.eyes.data(), 1), m, s.lights,
+                              o, std::span(&one, 1), SimdTarget::scalar);
+      reference[i] = one;
+    }
+    for (SimdTarget target : supported_simd_targets())
+      for (std::size_t count : {s.points.size(), std::size_t(5), std::size_t(23)}) {
+        lighting_kernel(target).shade_points(in, count, s.eyes[0], s.material, s.lights, o, out);
+        for (std::size_t i = 0; i < count; ++i)
+          ASSERT_EQ((Color{color[0][i], color[1][i], color[2][i]}), reference[i])
+              << simd_target_name(target) << " point " << i << " of " << count << ", f "
+              << shininess[i] << (model == SpecularModel::blinn ? " Blinn" : " Phong");
+      }
+  }
+}
+
 TEST(LightingBatch, ParsesTheTargetNamesOfPhongSimd) {
   EXPECT_EQ(parse_simd_target("avx512"), SimdTarget::avx512);
   EXPECT_EQ(parse_simd_target("scalar"), SimdTarget::scalar);

@@ -114,8 +114,16 @@ template <class L, bool kTerms>
   if (in.diffuse[0]) with_colors.diffuse = load3<L, ColorOf<L>>(in.diffuse, i);
   if (in.specular[0]) with_colors.specular = load3<L, ColorOf<L>>(in.specular, i);
   if (in.emissive[0]) with_colors.emissive = load3<L, ColorOf<L>>(in.emissive, i);
-  const bool per_point =
-      in.color[0] || in.ambient[0] || in.diffuse[0] || in.specular[0] || in.emissive[0];
+  if constexpr (!kIsOneLane<L>) {
+    if (in.shininess) {
+      with_colors.shininess_lanes = load<L>(in.shininess + i);
+      with_colors.shininess_varies = true;
+    }
+  } else {
+    if (in.shininess) with_colors.shininess = *(in.shininess + i);
+  }
+  const bool per_point = in.color[0] || in.ambient[0] || in.diffuse[0] || in.specular[0] ||
+                         in.emissive[0] || in.shininess;
   const MaterialOf<L>& m = per_point ? with_colors : uniform;
   Vec3T<L> x = load3<L>(in.position, i);
   MaskOf<L> back = in.back ? load<L>(in.back + i) > L(0.5f) : MaskOf<L>{};
@@ -153,7 +161,7 @@ void shade_padded(const PointArrays& in, std::size_t i, std::size_t rest, const 
                   const MaterialOf<L>& m, MaterialOf<L>& with_colors, std::span<const Light> lights,
                   const LightingOptions& o, const ShadedArrays& out) {
   constexpr int kLanesOfL = lane_count<L>();
-  float inputs[28][kLanesOfL], outputs[15][kLanesOfL] = {};
+  float inputs[29][kLanesOfL], outputs[15][kLanesOfL] = {};
   int next_input = 0;
   auto pad = [&](const float* source) -> const float* {
     if (!source) return nullptr;
@@ -176,6 +184,7 @@ void shade_padded(const PointArrays& in, std::size_t i, std::size_t rest, const 
     tail.emissive[k] = pad(in.emissive[k]);
   }
   tail.back = pad(in.back);
+  tail.shininess = pad(in.shininess);
   float* tail_terms[4][3];
   ShadedArrays tail_out;
   for (int k = 0; k < 3; ++k) tail_out.color[k] = outputs[k];

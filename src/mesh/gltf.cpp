@@ -114,6 +114,7 @@ class AssetReader {
   std::vector<Instance> instances_;  // one per primitive of each placement
   std::size_t placements_ = 0;
   std::size_t triangles_ = 0, vertices_ = 0;
+  bool warned_colors_under_map_ = false;
 
   std::size_t max_vertices() const { return limits_.max_triangles * 3; }
 
@@ -526,6 +527,13 @@ class AssetReader {
           doc_.fail(pointer, "its transform leaves a normal with no direction");
       const std::uint32_t material = materials_.slot_of(piece->material, out_.mesh.materials);
       const Color base = out_.mesh.materials[material].material.diffuse;
+      if (!placed.colors.empty() && out_.mesh.materials[material].pbr &&
+          !warned_colors_under_map_) {
+        doc_.warn(pointer,
+                  "COLOR_0 is not applied under Phong shading, where its material's "
+                  "metallicRoughnessTexture sets the reflectances at each pixel");
+        warned_colors_under_map_ = true;
+      }
       const std::uint32_t first = std::uint32_t(mesh.positions.size());
       for (std::size_t v = 0; v < placed.positions.size(); ++v) {
         mesh.positions.push_back(placed.positions[v]);

@@ -3,37 +3,13 @@
 // docs/lighting.md.
 #include "gltf_material.hpp"
 
-#include "phong/mesh/gltf.hpp"
+#include "phong/lighting/pbr.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace phong {
-
-float shininess_from_roughness(float roughness) {
-  const float alpha = roughness * roughness;
-  const float alpha_squared = alpha * alpha;
-  if (!(alpha_squared > 2 / (kMaxPbrShininess + 2))) return kMaxPbrShininess;
-  return std::max(2 / alpha_squared - 2, kMinPbrShininess);
-}
-
-Material phong_material_from_pbr(const PbrMaterial& pbr) {
-  const float metallic = std::clamp(pbr.metallic, 0.0f, 1.0f);
-  const float roughness = std::clamp(pbr.roughness, 0.0f, 1.0f);
-  const Color dielectric = Color{std::min(0.04f * pbr.specular_color.r, 1.0f),
-                                 std::min(0.04f * pbr.specular_color.g, 1.0f),
-                                 std::min(0.04f * pbr.specular_color.b, 1.0f)} *
-                           pbr.specular_factor;
-  const Color f0 = dielectric * (1 - metallic) + pbr.base_color * metallic;
-  Material m;
-  m.diffuse = pbr.base_color * (1 - metallic);
-  m.ambient = m.diffuse;
-  m.shininess = shininess_from_roughness(roughness);
-  m.specular = f0 * ((m.shininess + 8) / 8);
-  m.emissive = pbr.emissive * pbr.emissive_strength;
-  return m;
-}
 
 namespace gltf_detail {
 
@@ -188,9 +164,10 @@ MeshMaterial MaterialMapper::read_material(std::size_t index) {
     pbr.roughness = float(factor_of(doc_, p, pp, "roughnessFactor", 1));
     out.maps.diffuse = read_texture(member(p, "baseColorTexture"),
                                     child_pointer(pp, "baseColorTexture"), ColorEncoding::srgb);
-    if (p.contains("metallicRoughnessTexture"))
-      doc_.warn(child_pointer(pp, "metallicRoughnessTexture"),
-                "is not sampled: the metallic and roughness factors hold everywhere");
+    // Metallic in blue, roughness in green, linear (section 3.9.2).
+    out.pixel_maps.metallic_roughness =
+        read_texture(member(p, "metallicRoughnessTexture"),
+                     child_pointer(pp, "metallicRoughnessTexture"), ColorEncoding::linear);
   }
   pbr.emissive = color_of(factors_of(doc_, m, mp, "emissiveFactor", {0, 0, 0}));
   const Json& strength = member(extensions, "KHR_materials_emissive_strength");
@@ -208,10 +185,14 @@ MeshMaterial MaterialMapper::read_material(std::size_t index) {
       doc_.warn(sp, "specular textures are not sampled: the factors hold everywhere");
   }
   out.material = phong_material_from_pbr(pbr);
-  // A full metal's F0 is its base colour, texture included: the base texture scales rho_s
-  // (rho_d is 0). Partly metallic F0 = mix(0.04, base, metallic) is no product of a texel and a
-  // constant, so there the texture scales rho_d alone.
-  if (pbr.metallic == 1 && out.maps.diffuse) out.maps.specular = out.maps.diffuse;
+  // With a metallic-roughness map the mapping is taken at each pixel, the base texture in it
+  // (material_at_pixel). Without one, a full metal's F0 is its base colour, texture included:
+  // the base texture scales rho_s (rho_d is 0). Partly metallic F0 = mix(0.04, base, metallic)
+  // is no product of a texel and a constant, so there the texture scales rho_d alone.
+  if (out.pixel_maps.metallic_roughness)
+    out.pbr = pbr;
+  else if (pbr.metallic == 1 && out.maps.diffuse)
+    out.maps.specular = out.maps.diffuse;
   out.maps.emissive = read_texture(member(m, "emissiveTexture"),
                                    child_pointer(mp, "emissiveTexture"), ColorEncoding::srgb);
   if (const Json& normal = member(m, "normalTexture"); !normal.is_null()) {
@@ -221,14 +202,21 @@ MeshMaterial MaterialMapper::read_material(std::size_t index) {
       out.normal_map->strength =
           float(number_of(doc_, normal, child_pointer(mp, "normalTexture"), "scale", 1));
   }
-  if (m.contains("occlusionTexture"))
-    doc_.warn(child_pointer(mp, "occlusionTexture"), "is not applied to the ambient term");
+  if (const Json& occlusion = member(m, "occlusionTexture"); !occlusion.is_null()) {
+    // Occlusion in red, linear; rho_a x (1 + strength (red - 1)) (section 3.9.4).
+    const std::string op = child_pointer(mp, "occlusionTexture");
+    out.pixel_maps.occlusion = read_texture(occlusion, op, ColorEncoding::linear);
+    if (out.pixel_maps.occlusion)
+      out.pixel_maps.occlusion->strength = float(factor_of(doc_, occlusion, op, "strength", 1));
+  }
   if (member(extensions, "KHR_materials_unlit").is_object()) {
     // Unlit: the base colour is the colour, whatever the lights (as emission).
     out.material = Material{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, pbr.base_color, 0};
     out.maps.emissive = out.maps.diffuse;
     out.maps.diffuse = out.maps.specular = std::nullopt;
     out.normal_map = std::nullopt;
+    out.pixel_maps = {};
+    out.pbr = std::nullopt;
   }
   const std::optional<std::string> alpha = string_of(doc_, m, mp, "alphaMode");
   if (alpha) {

@@ -1,4 +1,4 @@
-#include "phong/mesh/gltf.hpp"
+#include "phong/lighting/pbr.hpp"
 #include "phong/mesh/load.hpp"
 
 #include <gtest/gtest.h>
@@ -375,6 +375,41 @@ TEST(GltfMaterials, AFullMetalsBaseTextureScalesItsSpecularToo) {
   EXPECT_TRUE(materials[0].maps.specular);
   EXPECT_TRUE(materials[0].maps.diffuse);
   EXPECT_FALSE(materials[1].maps.specular);
+}
+
+TEST(GltfMaterials, ReadTheirMetallicRoughnessAndOcclusionTexturesAsPixelMaps) {
+  // The metallic-roughness texture keeps the factors for the mapping at each pixel (and the
+  // full metal's base texture is then not its specular map: the mapping takes it); the occlusion
+  // texture keeps its strength. Both are data, read linear; neither is warned about.
+  Asset a = one_triangle();
+  a.root["images"] = Json::array({{{"uri", "data:image/png;base64,AAAA"}}});
+  a.root["textures"] = Json::array({{{"source", 0}}});
+  a.root["materials"] = Json::array({{{"pbrMetallicRoughness",
+                                       {{"baseColorTexture", {{"index", 0}}},
+                                        {"metallicFactor", 1},
+                                        {"roughnessFactor", 0.25},
+                                        {"metallicRoughnessTexture", {{"index", 0}}}}},
+                                      {"occlusionTexture", {{"index", 0}, {"strength", 0.75}}}}});
+  a.root["meshes"][0]["primitives"][0]["material"] = 0;
+  auto r = parse(a);
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_TRUE(r.value().warnings.empty()) << r.value().warnings.front();
+  const MeshMaterial& m = r.value().mesh.materials.at(0);
+  ASSERT_TRUE(m.pbr.has_value());
+  EXPECT_EQ(m.pbr->metallic, 1);
+  EXPECT_EQ(m.pbr->roughness, 0.25f);
+  ASSERT_TRUE(m.pixel_maps.metallic_roughness.has_value());
+  EXPECT_EQ(m.pixel_maps.metallic_roughness->encoding, ColorEncoding::linear);
+  EXPECT_FALSE(m.maps.specular);
+  ASSERT_TRUE(m.pixel_maps.occlusion.has_value());
+  EXPECT_EQ(m.pixel_maps.occlusion->strength, 0.75f);
+  EXPECT_EQ(m.pixel_maps.occlusion->encoding, ColorEncoding::linear);
+  a.root["materials"][0]["occlusionTexture"]["strength"] = 1.5;
+  auto refused = parse(a);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("/materials/0/occlusionTexture/strength"),
+            std::string::npos)
+      << refused.error().message;
 }
 
 TEST(GltfMaterials, KeepTheirAlphaModeCutoffAndBaseAlpha) {

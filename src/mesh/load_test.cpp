@@ -145,6 +145,20 @@ TEST(Mtl, ReadsDissolveAndTransparencyAsAlphaAndBlendsSeeThroughMaterials) {
   EXPECT_EQ(r.value().warnings[0], "alpha.mtl:8: d -halo is not applied (read as d)");
 }
 
+TEST(Mtl, ReadsMapNsAsAShininessMapWithItsOptions) {
+  auto r =
+      parse_mtl("newmtl rough\nNs 96.078431\nmap_Ns -s 2 2 1 -imfchan l gloss.png\n", "ns.mtl");
+  ASSERT_TRUE(r) << r.error().message;
+  const MeshMaterial& m = r.value().materials.at(0);
+  ASSERT_TRUE(m.pixel_maps.shininess);
+  EXPECT_EQ(m.pixel_maps.shininess->image.filename(), "gloss.png");
+  EXPECT_EQ(m.pixel_maps.shininess->scale, (Vec2{2, 2}));
+  EXPECT_FLOAT_EQ(m.material.shininess, 96.078431f);
+  // The option phong does not apply is warned about; map_Ns itself no longer is.
+  ASSERT_EQ(r.value().warnings.size(), 1u);
+  EXPECT_NE(r.value().warnings[0].find("-imfchan"), std::string::npos) << r.value().warnings[0];
+}
+
 TEST(Mtl, RefusesADissolveOutsideZeroToOne) {
   auto r = parse_mtl("newmtl m\nd 1.5\n", "d.mtl");
   ASSERT_FALSE(r);

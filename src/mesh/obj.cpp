@@ -154,9 +154,9 @@ void read_mtl(std::string_view text, const std::string& name, const ModelPathPol
       if (map.problem) warnings.push_back(*map.problem);
       if (map.map) current->alpha_map = std::move(map.map);
     } else if (const std::optional<MapSlot> slot = slot_of_map_statement(key.text);
-               slot || is_normal_map_statement(key.text)) {
+               slot || is_normal_map_statement(key.text) || key.text == "map_Ns") {
       // norm, bump and map_Bump are read as tangent-space normal maps, as Blender's exporter
-      // writes one (map_Bump -bm).
+      // writes one (map_Bump -bm); map_Ns scales Ns at each pixel (PixelMaps::shininess).
       mesh_detail::MapStatement map =
           mesh_detail::read_map_statement(s, folder, paths, place.where());
       if (map.problem) warnings.push_back(*map.problem);
@@ -166,14 +166,17 @@ void read_mtl(std::string_view text, const std::string& name, const ModelPathPol
         warned_options.push_back(option);
         warnings.push_back(place.where() + ": map option " + option + " is not applied");
       }
-      if (map.map) (slot ? current->maps[*slot] : current->normal_map) = std::move(map.map);
+      if (map.map)
+        (slot                   ? current->maps[*slot]
+         : key.text == "map_Ns" ? current->pixel_maps.shininess
+                                : current->normal_map) = std::move(map.map);
     } else if (key.text.starts_with("map_") || key.text == "disp" || key.text == "decal" ||
                key.text == "refl" || key.text == "norm") {
       const std::string statement(key.text);
       if (std::find(warned_maps.begin(), warned_maps.end(), statement) == warned_maps.end())
         warnings.push_back(place.where() + ": " + statement +
-                           " is not applied (phong applies map_Kd, map_Ka, map_Ks, map_Ke, map_d "
-                           "and normal maps)");
+                           " is not applied (phong applies map_Kd, map_Ka, map_Ks, map_Ke, map_Ns, "
+                           "map_d and normal maps)");
       warned_maps.push_back(statement);
     } else {
       warnings.push_back(place.where() + ": unknown MTL statement \"" + std::string(key.text) +

@@ -61,6 +61,7 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
   frame.keeps_terms = keeps_terms;
   frame.alpha_tests = any_mask;
   frame.blends = any_blend;
+  frame.pixel_maps = frame_has_pixel_maps(input);
   return frame;
 }
 

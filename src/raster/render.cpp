@@ -206,8 +206,17 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
     if (const auto& sample = samples[slot])
       probe.maps[slot] =
           MapProbe{f.material->maps[slot].source, sample->st, sample->lod, sample->texel};
+  const PixelMapSamples pixel_samples = pixel_map_samples(frame, *f.material, setups.planes(hit_id),
+                                                          float(x) + 0.5f, float(y) + 0.5f);
+  for (PixelMap m : kPixelMaps)
+    if (const auto& sample = pixel_samples[m])
+      probe.pixel_maps[m] =
+          MapProbe{f.material->maps.pixel[m].source, sample->st, sample->lod, sample->texel};
   probe.material.material =
-      material_before_lighting(probe.material.material, texels, input.lighting.texturing);
+      frame.pixel_maps && f.material->maps.pixel.any()
+          ? material_at_pixel(probe.material.material, *f.material, texels,
+                              texels_of(pixel_samples), input.lighting.texturing)
+          : material_before_lighting(probe.material.material, texels, input.lighting.texturing);
   if (const auto normal = normal_map_sample(frame, *f.material, setups.planes(hit_id),
                                             float(x) + 0.5f, float(y) + 0.5f)) {
     probe.normal_map =

@@ -55,6 +55,9 @@ struct ShadeEntries {
   std::vector<float> texel[4][3], reflectance[4][3];
   // A normal-mapped material's entries (Phong): the tangent frame and the normal map's texel.
   std::vector<float> tangent[3], bitangent[3], normal_texel[3];
+  // A pixel-mapped material's entries (Phong): the pixel maps' texels by PixelMap, and the
+  // exponent each entry is lit with (material_at_pixel).
+  std::vector<float> pixel_texel[3][3], shininess;
   std::vector<float> uv[2], albedo[3];  // for the uv and albedo images
   std::vector<float> weight, view_depth;
   struct Run {
@@ -73,10 +76,11 @@ struct ShadeEntries {
       grow(position[k]), grow(normal[k]), grow(vertex_color[k]), grow(color[k]);
       for (int slot = 0; slot < 4; ++slot) grow(texel[slot][k]), grow(reflectance[slot][k]);
       grow(albedo[k]), grow(tangent[k]), grow(bitangent[k]), grow(normal_texel[k]);
+      for (auto& map : pixel_texel) grow(map[k]);
       if (k < 2) grow(uv[k]);
       for (auto& term : terms) grow(term[k]);
     }
-    grow(back), grow(weight), grow(view_depth);
+    grow(back), grow(weight), grow(view_depth), grow(shininess);
     count = 0;
     runs.clear();
   }
@@ -97,6 +101,11 @@ struct ShadeEntries {
     for (MapSlot slot : kMapSlots)
       if (const auto& c = texels[slot])
         for (std::size_t k = 0; k < 3; ++k) texel[std::size_t(slot)][k][i] = (*c)[k];
+  }
+  void set_pixel_texels(std::size_t i, const PixelTexels& texels) {
+    for (PixelMap m : kPixelMaps)
+      if (const auto& c = texels[m])
+        for (std::size_t k = 0; k < 3; ++k) pixel_texel[std::size_t(m)][k][i] = (*c)[k];
   }
   void set_normal_map(std::size_t i, const Vec3& t, const Vec3& b, const Color& c) {
     for (std::size_t k = 0; k < 3; ++k)

@@ -34,6 +34,9 @@ std::size_t AddFragment::operator()(std::uint32_t index, double x, double y, flo
   if (phong_) {
     if (const auto normal = normal_map_sample(r_.frame, *f.material, planes, float(x), float(y)))
       entries_.set_normal_map(i, f.tangent, f.bitangent, normal->texel.color);
+    if (r_.frame.pixel_maps)
+      entries_.set_pixel_texels(
+          i, texels_of(pixel_map_samples(r_.frame, *f.material, planes, float(x), float(y))));
     entries_.add_to_run(i, f.material);
     return i;
   }

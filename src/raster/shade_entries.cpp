@@ -53,6 +53,32 @@ PerMapSlot<bool> reflectances_of_run(const SurfaceMaterial& m, const PerMapSlot<
   return made;
 }
 
+// A pixel-mapped run: each entry's reflectances and exponent, from its material's
+// (material_at, vertex colours applied) with its texels, by material_at_pixel, as the probe
+// takes them.
+void materials_of_pixel_mapped_run(const SurfaceMaterial& m, const PerMapSlot<bool>& has,
+                                   TextureRule rule, const TriangleMesh& mesh, ShadeEntries& e,
+                                   std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
+    MapTexels texels;
+    for (MapSlot slot : kMapSlots)
+      if (has[slot]) texels[slot] = e.texel_of(slot, i);
+    PixelTexels pixel;
+    for (PixelMap p : kPixelMaps)
+      if (m.maps.pixel[p]) {
+        const auto& t = e.pixel_texel[std::size_t(p)];
+        pixel[p] = Color{t[0][i], t[1][i], t[2][i]};
+      }
+    const Color vertex_color{e.vertex_color[0][i], e.vertex_color[1][i], e.vertex_color[2][i]};
+    const Material lit =
+        material_at_pixel(material_at(m, mesh, vertex_color), m, texels, pixel, rule);
+    for (MapSlot slot : kMapSlots)
+      for (std::size_t k = 0; k < 3; ++k)
+        e.reflectance[std::size_t(slot)][k][i] = reflectance_of(lit, slot)[k];
+    e.shininess[i] = lit.shininess;
+  }
+}
+
 // A normal-mapped run: each entry's normal, made unit as fragment_at makes it (so the probe gets
 // the same bits), turned by its texel in its tangent frame (mapped_normal). The normals are unit
 // after it.
@@ -111,11 +137,19 @@ void shade_phong_entries(const DrawContext& frame, ShadeEntries& e, bool want_te
       points.normal_form = NormalForm::unit;
     }
     const PerMapSlot<bool> has = sampled_maps(frame, *run.material);
-    const PerMapSlot<bool> made =
-        reflectances_of_run(*run.material, has, in.lighting.texturing, in.mesh, e, b, run.end);
+    const bool pixel_mapped = frame.pixel_maps && run.material->maps.pixel.any();
+    PerMapSlot<bool> made;
+    if (pixel_mapped) {
+      materials_of_pixel_mapped_run(*run.material, has, in.lighting.texturing, in.mesh, e, b,
+                                    run.end);
+      made = {true, true, true, true};
+      points.shininess = e.shininess.data() + b;
+    } else {
+      made = reflectances_of_run(*run.material, has, in.lighting.texturing, in.mesh, e, b, run.end);
+    }
     // The kernel takes a vertex colour as rho_a and rho_d, then any reflectance array over it.
     for (int k = 0; k < 3; ++k) {
-      if (takes_vertex_colors(*run.material, in.mesh))
+      if (takes_vertex_colors(*run.material, in.mesh) && !pixel_mapped)
         points.color[k] = e.vertex_color[k].data() + b;
       const float** reflectances[] = {points.diffuse, points.ambient, points.specular,
                                       points.emissive};  // kMapSlots' order

@@ -14,7 +14,14 @@ bool frame_samples_maps(const DrawInput& input) {
   // A normal map is drawn under Phong shading only: flat and Gouraud frames do not sample it.
   const bool phong = input.settings.shading == ShadingMode::phong;
   for (const SurfaceMaterial& m : input.materials)
-    if (m.maps.reflectance_maps() || (phong && m.maps.normal)) return true;
+    if (m.maps.reflectance_maps() || (phong && (m.maps.normal || m.maps.pixel.any()))) return true;
+  return false;
+}
+
+bool frame_has_pixel_maps(const DrawInput& input) {
+  if (input.settings.shading != ShadingMode::phong) return false;
+  for (const SurfaceMaterial& m : input.materials)
+    if (m.maps.pixel.any()) return true;
   return false;
 }
 
@@ -98,6 +105,23 @@ MapSamples map_samples(const DrawContext& frame, const SurfaceMaterial& material
   return out;
 }
 
+PixelMapSamples pixel_map_samples(const DrawContext& frame, const SurfaceMaterial& material,
+                                  const float* planes, float x, float y) {
+  PixelMapSamples out;
+  if (!frame.pixel_maps || !material.maps.pixel.any()) return out;
+  const UvFootprint at = uv_footprint(frame, planes, x, y);
+  for (PixelMap m : kPixelMaps)
+    if (const TextureMap& map = material.maps.pixel[m]) out[m] = sample_map(map, at);
+  return out;
+}
+
+PixelTexels texels_of(const PixelMapSamples& samples) {
+  PixelTexels texels;
+  for (PixelMap m : kPixelMaps)
+    if (samples[m]) texels[m] = samples[m]->texel.color;
+  return texels;
+}
+
 std::optional<MapSample> normal_map_sample(const DrawContext& frame,
                                            const SurfaceMaterial& material, const float* planes,
                                            float x, float y) {
@@ -165,6 +189,29 @@ Material material_before_lighting(Material m, const MapTexels& texels, TextureRu
   for (MapSlot slot : kMapSlots)
     if (const auto from = texel_before_lighting(slot, has, rule))
       reflectance_of(m, slot) = reflectance_of(m, slot) * *texels[*from];
+  return m;
+}
+
+Material material_at_pixel(Material m, const SurfaceMaterial& s, const MapTexels& texels,
+                           const PixelTexels& pixel, TextureRule rule) {
+  if (pixel.metallic_roughness && s.pbr) {
+    PbrMaterial pbr = *s.pbr;
+    if (rule == TextureRule::reflectance && texels.diffuse)
+      pbr.base_color = pbr.base_color * *texels.diffuse;
+    pbr.metallic *= pixel.metallic_roughness->b;
+    pbr.roughness *= pixel.metallic_roughness->g;
+    const Material mapped = phong_material_from_pbr(pbr);
+    m.ambient = mapped.ambient;
+    m.diffuse = mapped.diffuse;
+    m.specular = mapped.specular;
+    m.shininess = mapped.shininess;
+    if (texels.emissive) m.emissive = m.emissive * *texels.emissive;
+  } else {
+    m = material_before_lighting(m, texels, rule);
+  }
+  if (pixel.shininess) m.shininess *= pixel.shininess->r;
+  if (pixel.occlusion)
+    m.ambient = m.ambient * (1 + s.maps.pixel.occlusion_strength * (pixel.occlusion->r - 1));
   return m;
 }
 

@@ -10,6 +10,9 @@ namespace phong::raster {
 // Whether the frame samples maps: a material has one. A mesh without uvs samples every map at
 // uv (0, 0), as OpenGL does with its default texture coordinate.
 bool frame_samples_maps(const DrawInput& input);
+// Whether a Phong frame's material has maps that change it per pixel (PixelMaps): the frame
+// takes the general resolve, whose fragments sample them.
+bool frame_has_pixel_maps(const DrawInput& input);
 
 // The uv at a point of a triangle, and its derivatives across the 2x2 pixel quad holding the
 // point's pixel, as llvmpipe takes them: the quad's right pixel centre minus its left, its lower
@@ -42,6 +45,12 @@ PerMapSlot<bool> sampled_maps(const DrawContext& frame, const SurfaceMaterial& m
 // the colour maps are, with the level of detail of the pixel's quad.
 float surface_alpha(const DrawContext& frame, const SurfaceMaterial& material, const float* planes,
                     float x, float y);
+
+// The texels of a fragment's pixel maps, those its material has when the frame draws them.
+using PixelMapSamples = PerPixelMap<std::optional<MapSample>>;
+PixelMapSamples pixel_map_samples(const DrawContext& frame, const SurfaceMaterial& material,
+                                  const float* planes, float x, float y);
+PixelTexels texels_of(const PixelMapSamples& samples);
 
 // The normal map's texel at a fragment, when the frame draws its material's normal map (Phong
 // shading, with the tangent frames: PlaneLayout::tangent).

@@ -168,6 +168,14 @@ std::string explain_text(const PreparedScene& frame, const PixelExplanation& e) 
       append(out, "  %s\n", map_rule_text(slot, frame.lighting).c_str());
       any_map = true;
     }
+  for (PixelMap m : kPixelMaps)
+    if (const auto& map = probe.pixel_maps[m]) {
+      append(out, "%s map %s: st %s, level of detail %s, texel %s\n", pixel_map_name(m),
+             map->source.c_str(), f(map->st).c_str(), f(map->lod).c_str(),
+             f(map->texel.color).c_str());
+      append(out, "  %s\n", pixel_map_rule_text(m).c_str());
+      any_map = true;
+    }
   if (const auto& map = probe.normal_map)
     append(out,
            "normal map %s: st %s, level of detail %s, texel %s: n above is the texel's "

@@ -64,6 +64,17 @@ std::string map_rule_text(MapSlot slot, const LightingOptions& o) {
   return {};
 }
 
+std::string pixel_map_rule_text(PixelMap map) {
+  switch (map) {
+    case PixelMap::shininess: return "f is the material's times the texel's red, before lighting";
+    case PixelMap::metallic_roughness:
+      return "metallic = metallicFactor x blue, roughness = roughnessFactor x green: rho_a, rho_d, "
+             "rho_s and f are the glTF mapping's of them at this pixel, before lighting";
+    case PixelMap::occlusion: return "rho_a times 1 + strength (red - 1), before lighting";
+  }
+  return {};
+}
+
 std::string texture_rule_text(const LightingOptions& o) {
   if (o.texturing == TextureRule::reflectance)
     return "reflectance: the texel T scales rho_d, and rho_a without an ambient map, before "
@@ -120,6 +131,13 @@ std::string explain_json(const PreparedScene& frame, const PixelExplanation& e, 
           {"alpha", tidy_number(map->texel.alpha)},
           {"rule", name_of(frame.lighting.texturing)},
           {"applied", map_rule_text(slot, frame.lighting)}};
+  for (PixelMap m : kPixelMaps)
+    if (const auto& map = probe.pixel_maps[m])
+      j[std::string(pixel_map_name(m)) + "_map"] = {{"image", map->source},
+                                                    {"st", json_of(map->st)},
+                                                    {"lod", tidy_number(map->lod)},
+                                                    {"texel", json_of(map->texel.color)},
+                                                    {"applied", pixel_map_rule_text(m)}};
   if (const auto& map = probe.normal_map)
     j["normal_map"] = {{"image", map->source},
                        {"st", json_of(map->st)},

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 namespace phong::report {
 namespace {
@@ -189,6 +190,54 @@ TEST(ExplainReport, GivesTheTexturedColourTheRendererDrewBitForBit) {
       EXPECT_EQ(j["specular_map"]["applied"], "the texel scales rho_s before lighting");
       EXPECT_TRUE(j.contains("emissive_map"));
     }
+}
+
+TEST(ExplainReport, GivesThePixelMappedColourTheRendererDrewBitForBit) {
+  // Maps that change the material per pixel (metallic-roughness with the ball's factors,
+  // occlusion, shininess), on the textured scene: each pixel's material from material_at_pixel,
+  // its exponent per lane in the kernel, and explain's one point of that material agree to the
+  // bit, under both texture rules, Blinn and Phong's r.v.
+  for (const char* lighting :
+       {R"({"profile": "notes"})", R"({"profile": "notes", "specular": "phong"})",
+        R"({"profile": "opengl", "separate_specular": true})"}) {
+    auto frame = textured_frame(lighting);
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    PreparedScene& f = frame.value();
+    f.settings.samples = 1;
+    f.settings.color_format = ColorFormat::linear_float;
+    SurfaceMaterial& ball = f.world.materials[0];
+    SurfaceMaterial& floor = f.world.materials[1];
+    PbrMaterial pbr;
+    pbr.base_color = {0.9f, 0.6f, 0.3f};
+    pbr.metallic = 0.8f;
+    pbr.roughness = 0.7f;
+    ball.pbr = pbr;
+    ball.material = phong_material_from_pbr(pbr);
+    ball.maps.pixel.metallic_roughness = ball.maps.diffuse;
+    ball.maps.pixel.occlusion = ball.maps.specular;
+    ball.maps.pixel.occlusion_strength = 0.7f;
+    floor.maps.pixel.shininess = floor.maps.ambient;
+    floor.material.shininess = 37.3f;
+    floor.material.specular = {0.5f, 0.5f, 0.5f};
+    const Image image = render(f.input()).color;
+    int mapped = 0;
+    std::set<float> exponents;
+    for (int y = 0; y < f.settings.height; ++y)
+      for (int x = 0; x < f.settings.width; ++x) {
+        const PixelExplanation e = explain_pixel(f, x, y);
+        if (!e.probe.covered) continue;
+        const bool on_ball = e.probe.pixel_maps.metallic_roughness.has_value();
+        ASSERT_TRUE(on_ball || e.probe.pixel_maps.shininess.has_value());
+        ++mapped;
+        exponents.insert(e.probe.material.material.shininess);
+        ASSERT_EQ(e.drawn, image.at(x, y)) << lighting << ", pixel " << x << "," << y;
+      }
+    EXPECT_GT(mapped, 400);
+    EXPECT_GT(exponents.size(), 100u) << "the exponent differs from pixel to pixel";
+    const json j = json::parse(explain_json(f, explain_pixel(f, 24, 16)));
+    EXPECT_TRUE(j.contains("metallic_roughness_map")) << j.dump();
+    EXPECT_TRUE(j.contains("occlusion_map"));
+  }
 }
 
 }  // namespace

@@ -135,9 +135,11 @@ void read_lighting(ObjectReader& r, LightingRules& rules) {
 
 // A map: its image's path (relative to the scene file's folder), or an object with the image
 // and how it is sampled.
-// normal: a normal map, whose object may say its "strength".
+// A map whose object may say its "strength" (a normal map's tilt, up to 100; an occlusion
+// map's, up to 1) has most_strength > 0.
 std::optional<TextureMapRef> read_map(ObjectReader& r, std::string_view key,
-                                      const std::filesystem::path& base_dir, bool normal = false) {
+                                      const std::filesystem::path& base_dir,
+                                      double most_strength = 0) {
   const Json* v = r.get(key);
   if (!v) return std::nullopt;
   TextureMapRef map;
@@ -159,7 +161,8 @@ std::optional<TextureMapRef> read_map(ObjectReader& r, std::string_view key,
   map.scale = mr.vec2("scale").value_or(map.scale);
   map.offset = mr.vec2("offset").value_or(map.offset);
   map.encoding = read_enum(mr, "encoding", parse_color_encoding, "linear, srgb", map.encoding);
-  if (normal) map.strength = float(mr.number("strength", {0, 100}).value_or(map.strength));
+  if (most_strength > 0)
+    map.strength = float(mr.number("strength", {0, most_strength}).value_or(map.strength));
   mr.finish();
   return map;
 }
@@ -175,7 +178,9 @@ NamedMaterial read_material(ObjectReader& r, const std::string& name,
   m.shininess = float(r.number("shininess", {0, 1e4}).value_or(m.shininess));
   for (MapSlot slot : kMapSlots)
     named.maps[slot] = read_map(r, std::string(map_slot_name(slot)) + "_map", base_dir);
-  named.normal_map = read_map(r, "normal_map", base_dir, true);
+  named.normal_map = read_map(r, "normal_map", base_dir, 100);
+  named.pixel_maps.shininess = read_map(r, "shininess_map", base_dir);
+  named.pixel_maps.occlusion = read_map(r, "occlusion_map", base_dir, 1);
   SurfaceAlpha& a = named.alpha;
   a.alpha = float(r.number("alpha", {0, 1}).value_or(a.alpha));
   a.cutoff = float(r.number("alpha_cutoff", {0, 1}).value_or(a.cutoff));

@@ -128,6 +128,22 @@ TEST(SceneFile, RejectsUnknownEnumValuesListingTheChoices) {
             "scene.json /shading: \"toon\" is not one of flat, gouraud, phong");
 }
 
+TEST(SceneFile, ReadsShininessAndOcclusionMapsWithTheOcclusionsStrength) {
+  auto r = parse(R"({"materials": {"m": {"shininess": 40, "shininess_map": "gloss.png",
+      "occlusion_map": {"image": "ao.png", "strength": 0.6, "filter": "bilinear"}}}})");
+  ASSERT_TRUE(r) << r.error().message;
+  const NamedMaterial* m = r.value().find_material("m");
+  ASSERT_TRUE(m->pixel_maps.shininess && m->pixel_maps.occlusion);
+  EXPECT_EQ(m->pixel_maps.shininess->image.filename(), "gloss.png");
+  EXPECT_EQ(m->pixel_maps.occlusion->image.filename(), "ao.png");
+  EXPECT_FLOAT_EQ(m->pixel_maps.occlusion->strength, 0.6f);
+  EXPECT_EQ(m->pixel_maps.occlusion->sampler.filter, TextureFilter::bilinear);
+  EXPECT_NE(error_of(R"({"materials": {"m": {"occlusion_map": {"image": "ao.png",
+      "strength": 2}}}})")
+                .find("/materials/m/occlusion_map/strength"),
+            std::string::npos);
+}
+
 TEST(SceneFile, ReadsAMaterialsAlphaAndBlendsItWhenItSaysItIsSeeThrough) {
   auto r = parse(R"({"materials": {
       "glass": {"alpha": 0.3},

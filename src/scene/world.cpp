@@ -1,5 +1,7 @@
 #include "phong/scene/world.hpp"
 
+#include "phong/math/numbers.hpp"
+
 #include <algorithm>
 #include <numbers>
 #include <optional>
@@ -38,7 +40,31 @@ SurfaceMaps read_maps(const NamingMaterial& m, TextureCache& textures,
   maps.normal = read_map(m.normal_map, textures, warnings);
   if (m.normal_map) maps.normal_strength = m.normal_map->strength;
   maps.opacity = read_map(m.alpha_map, textures, warnings);
+  for (PixelMap p : kPixelMaps) maps.pixel[p] = read_map(m.pixel_maps[p], textures, warnings);
+  if (m.pixel_maps.occlusion) maps.pixel.occlusion_strength = m.pixel_maps.occlusion->strength;
   return maps;
+}
+
+template <class NamingMaterial>
+bool names_maps(const NamingMaterial& m) {
+  return m.normal_map || m.alpha_map ||
+         std::any_of(std::begin(kMapSlots), std::end(kMapSlots),
+                     [&](MapSlot slot) { return bool(m.maps[slot]); }) ||
+         std::any_of(std::begin(kPixelMaps), std::end(kPixelMaps),
+                     [&](PixelMap p) { return bool(m.pixel_maps[p]); });
+}
+
+// Whether a scene's material still says what the scene made for a model (model_scene.cpp)
+// wrote for the model's material, number for number as written (tidy_number) and read back:
+// then the model's metallic-roughness factors still hold; edited colours are lit as given.
+bool as_written_for(const Material& model, const Material& scene) {
+  const auto same = [](float written, float read) { return float(tidy_number(written)) == read; };
+  const auto same_color = [&](const Color& a, const Color& b) {
+    return same(a.r, b.r) && same(a.g, b.g) && same(a.b, b.b);
+  };
+  return same_color(model.ambient, scene.ambient) && same_color(model.diffuse, scene.diffuse) &&
+         same_color(model.specular, scene.specular) && same_color(model.emissive, scene.emissive) &&
+         same(model.shininess, scene.shininess);
 }
 
 Result<TriangleMesh> make_primitive(const PrimitiveSpec& p) {
@@ -227,14 +253,22 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
         // names any: the scene made for a model lists the model's materials so that --set
         // reaches them.
         const NamedMaterial* named = scene.find_material(m.name);
-        const bool named_maps =
-            named && (named->normal_map || named->alpha_map ||
-                      std::any_of(std::begin(kMapSlots), std::end(kMapSlots),
-                                  [&](MapSlot slot) { return bool(named->maps[slot]); }));
-        materials.push_back({named ? named->material : m.material, vc,
-                             named_maps ? read_maps(*named, *textures, world.warnings)
-                                        : read_maps(m, *textures, world.warnings),
-                             named ? named->alpha : m.alpha});
+        const bool named_maps = named && names_maps(*named);
+        SurfaceMaterial surface{named ? named->material : m.material, vc,
+                                named_maps ? read_maps(*named, *textures, world.warnings)
+                                           : read_maps(m, *textures, world.warnings),
+                                named ? named->alpha : m.alpha};
+        // A metallic-roughness map sets the reflectances per pixel from the model's factors:
+        // kept while the scene's colours are the model's, left out (said) once edited.
+        if (m.pbr && !named_maps) {
+          if (!named || as_written_for(m.material, named->material))
+            surface.pbr = m.pbr;
+          else if (surface.maps.pixel.metallic_roughness)
+            world.warnings.push_back("material \"" + m.name +
+                                     "\": its colours were set, so its metallic-roughness map is "
+                                     "not applied");
+        }
+        materials.push_back(std::move(surface));
         names.push_back(m.name);
       }
       if (materials.size() > 1) split_vertices_by_material(mesh);

@@ -93,20 +93,38 @@ struct LightingBreakdown {
   Color color{};  // the result, clamped per the options
 };
 
-// A material whose colours may differ per lane (vertex colours replace rho_a and rho_d); the
-// exponent is the same for every lane, as a batch never mixes materials.
+// A material whose colours may differ per lane (vertex colours replace rho_a and rho_d, maps
+// make reflectances per point). The exponent is one for every lane (a batch never mixes
+// materials), or, where a map makes one per point (PointArrays::shininess), per lane:
+// shininess_lanes with shininess_varies.
 template <class F>
 struct MaterialLanes {
   ColorOf<F> ambient, diffuse, specular, emissive;
   float shininess = 0;
+  F shininess_lanes{};
+  bool shininess_varies = false;
 };
+
+// Whether a material's exponent differs per lane (never for one point's Material).
+template <class M>
+[[gnu::always_inline]] inline bool exponent_per_lane(const M& m) {
+  if constexpr (std::is_same_v<M, Material>)
+    return false;
+  else
+    return m.shininess_varies;
+}
 template <class F>
 using MaterialOf = std::conditional_t<kIsOneLane<F>, Material, MaterialLanes<F>>;
 
 template <class F>
 inline MaterialLanes<F> broadcast(const Material& m) {
-  return {broadcast<F>(m.ambient), broadcast<F>(m.diffuse), broadcast<F>(m.specular),
-          broadcast<F>(m.emissive), m.shininess};
+  return {broadcast<F>(m.ambient),
+          broadcast<F>(m.diffuse),
+          broadcast<F>(m.specular),
+          broadcast<F>(m.emissive),
+          m.shininess,
+          F(m.shininess),
+          false};
 }
 
 // r = 2 (l.n) n - l: l mirrored about the unit normal n.
@@ -272,9 +290,12 @@ template <Detail kDetail = Detail::full, class F>
   // The specular power (h.n)^f or (r.v)^f. For Blinn with any f but an odd whole one it is
   // taken from the squared cosine, ((l + v).n)^2 / |l + v|^2, raised to f / 2: no square root
   // and no normalised h on the kernel's longest chain.
+  // With an exponent per lane both cosines are taken, and each lane picks as one exponent would
+  // (blinn_power_per_lane).
   F squared_cosine = 0;
+  const bool per_lane = exponent_per_lane(m);
   const bool from_square =
-      o.specular == SpecularModel::blinn && is_half_exponent_of_square(m.shininess);
+      o.specular == SpecularModel::blinn && (per_lane || is_half_exponent_of_square(m.shininess));
   if (o.specular == SpecularModel::blinn) {
     const Vec3T<F> sum = c.l + v;  // zero where l = -v: no half vector, h.n = 0
     const F sum_squared = dot(sum, sum), sum_dot_n = dot(sum, n);
@@ -284,7 +305,7 @@ template <Detail kDetail = Detail::full, class F>
     if (from_square)
       squared_cosine =
           select(towards, sum_dot_n * sum_dot_n / select(towards, sum_squared, F(1)), F(0));
-    if (kDetail == Detail::full || !from_square) {
+    if (kDetail == Detail::full || !from_square || per_lane) {
       using std::sqrt;  // or a lane type's own
       const F length_of_sum = sqrt(sum_squared);
       c.specular_cosine = select(towards, sum_dot_n / select(towards, length_of_sum, F(1)), F(0));
@@ -304,10 +325,17 @@ template <Detail kDetail = Detail::full, class F>
     c.rho_s_effective = (F(1) - c.beta) * m.specular + splat<ColorOf<F>>(c.beta);
   }
   if (any(lit)) {
-    c.specular_power = select(lit,
-                              from_square ? power<F>(squared_cosine, m.shininess / 2)
-                                          : power<F>(c.specular_cosine, m.shininess),
-                              F(0));
+    F powered{};
+    if constexpr (!kIsOneLane<F>) {
+      if (per_lane)
+        powered = o.specular == SpecularModel::blinn
+                      ? blinn_power_per_lane(c.specular_cosine, squared_cosine, m.shininess_lanes)
+                      : power_per_lane(c.specular_cosine, m.shininess_lanes);
+    }
+    if (!per_lane)
+      powered = from_square ? power<F>(squared_cosine, m.shininess / 2)
+                            : power<F>(c.specular_cosine, m.shininess);
+    c.specular_power = select(lit, powered, F(0));
     c.specular = select(
         lit, (c.S * c.SP * c.specular_power) * (c.rho_s_effective * broadcast<F>(light.specular)),
         ColorOf<F>{});

@@ -63,7 +63,9 @@ SimdTarget resolve_simd_target(SimdTarget requested);
 // and towards_viewer (null: the Eye given to the kernel), color (per-point colour replacing the
 // material's ambient and diffuse, as VertexColors::ambient_and_diffuse; null: the material's),
 // ambient, diffuse, specular, emissive (per-point rho_a, rho_d, rho_s, I_e: a textured
-// material's; ambient and diffuse each replace color's).
+// material's; ambient and diffuse each replace color's), shininess (a per-point exponent f, as
+// a shininess or metallic-roughness map makes: each point gets the bits the scalar equation
+// gives it with that exponent).
 // normal_form as in SurfacePoint: the renderer's interpolated normals are normalised once,
 // either as they are interpolated (NormalForm::unit) or by the kernel, in lanes (as_given).
 
@@ -79,6 +81,7 @@ struct PointArrays {
   const float* diffuse[3] = {};
   const float* specular[3] = {};
   const float* emissive[3] = {};
+  const float* shininess = nullptr;
 };
 
 // The results: color clamped per the options; terms (emissive, ambient, diffuse, specular,

@@ -3,6 +3,7 @@
 // (a directional light's rays, a spotlight's axis s); angles are stored as cosines.
 #pragma once
 
+#include "phong/lighting/pbr.hpp"
 #include "phong/math/vec.hpp"
 #include "phong/texture/texture.hpp"
 
@@ -122,13 +123,50 @@ struct PerMapSlot {
 // under Phong shading (docs/lighting.md).
 // opacity: a scalar map of the surface's alpha (MTL map_d, a scene file's alpha_map): its texel's
 // alpha where its picture has one, else its first channel.
+// Maps that change the material itself at a pixel, before it is lit (material_at_pixel), drawn
+// under Phong shading only, as the normal map: flat and Gouraud shading light before any pixel
+// exists. shininess (MTL map_Ns, a scene's shininess_map): f times the texel's red. metallic_
+// roughness (glTF's metallicRoughnessTexture): the material's metallic-roughness factors
+// (SurfaceMaterial::pbr), metallic times the texel's blue and roughness times its green, through
+// phong_material_from_pbr at the pixel. occlusion (glTF's occlusionTexture, a scene's
+// occlusion_map): rho_a times 1 + occlusion_strength (red - 1).
+enum class PixelMap { shininess, metallic_roughness, occlusion };
+inline constexpr PixelMap kPixelMaps[] = {PixelMap::shininess, PixelMap::metallic_roughness,
+                                          PixelMap::occlusion};
+constexpr const char* pixel_map_name(PixelMap m) {
+  switch (m) {
+    case PixelMap::shininess: return "shininess";
+    case PixelMap::metallic_roughness: return "metallic_roughness";
+    case PixelMap::occlusion: return "occlusion";
+  }
+  return "";
+}
+template <class T>
+struct PerPixelMap {
+  T shininess{}, metallic_roughness{}, occlusion{};
+  T& operator[](PixelMap m) { return const_cast<T&>(std::as_const(*this)[m]); }
+  const T& operator[](PixelMap m) const {
+    switch (m) {
+      case PixelMap::metallic_roughness: return metallic_roughness;
+      case PixelMap::occlusion: return occlusion;
+      case PixelMap::shininess: break;
+    }
+    return shininess;
+  }
+};
+struct PixelMaps : PerPixelMap<TextureMap> {
+  float occlusion_strength = 1;
+  bool any() const { return bool(shininess) || bool(metallic_roughness) || bool(occlusion); }
+};
+
 struct SurfaceMaps : PerMapSlot<TextureMap> {
   TextureMap normal{};
   float normal_strength = 1;
   TextureMap opacity{};
+  PixelMaps pixel{};
   bool any() const {
     return bool(diffuse) || bool(ambient) || bool(specular) || bool(emissive) || bool(normal) ||
-           bool(opacity);
+           bool(opacity) || pixel.any();
   }
   // The maps of the four reflectances: their texels meet the colour in every shading.
   bool reflectance_maps() const { return bool(diffuse) || scales_terms(); }
@@ -155,6 +193,9 @@ struct SurfaceMaterial {
   VertexColors vertex_colors = VertexColors::ignored;
   SurfaceMaps maps{};
   SurfaceAlpha alpha{};
+  // The metallic-roughness factors a metallic-roughness map scales at each pixel (PixelMaps);
+  // material is phong_material_from_pbr of them.
+  std::optional<PbrMaterial> pbr{};
 };
 
 enum class SpecularModel { blinn, phong };           // max(0,h.n)^f, or max(0,r.v)^f

@@ -69,10 +69,12 @@ template <class T>
 
 }  // namespace fast_pow_detail
 
-// T is float or a GCC vector of floats (a lane type's raw vector). Only additions,
-// multiplications, one division, comparisons and bit operations, each IEEE-exact, none fused.
-template <class T>
-requires(!std::is_class_v<T>) [[gnu::always_inline]] inline T fast_pow(T x, float f) {
+// T is float or a GCC vector of floats (a lane type's raw vector); E is float (one exponent for
+// every lane) or T (each lane its own). Only additions, multiplications, one division,
+// comparisons and bit operations, each IEEE-exact, none fused: a lane's result is the same bits
+// whether its exponent came alone or with others.
+template <class T, class E = float>
+requires(!std::is_class_v<T>) [[gnu::always_inline]] inline T fast_pow(T x, E f) {
   using namespace fast_pow_detail;
   using Int = typename IntsOf<T>::Int;
   using Uint = typename IntsOf<T>::Uint;
@@ -111,6 +113,45 @@ requires(!std::is_class_v<T>) [[gnu::always_inline]] inline T fast_pow(T x, floa
   const T scale_a = bits_as<T>(Int((half + 127) << 23));
   const T scale_b = bits_as<T>(Int((whole - half + 127) << 23));
   return pick(x == 0.0f, splat<T>(0), p * scale_a * scale_b);
+}
+
+// x^f with an exponent per lane (T a GCC vector of floats), each lane as the lighting
+// equation's power() (phong/lighting/evaluate.hpp) takes one exponent for all: a whole f from 0
+// to 256 by repeated squaring, the same products in the same order (the lowest set bit's power
+// starts the product; 0^0 = 1), any other f by fast_pow. So a point whose material gives it its
+// own exponent (a shininess map) gets the bits the scalar equation gives that point. Both are
+// computed for every lane: nine squaring steps beside fast_pow's chain.
+template <class T>
+requires(!std::is_class_v<T> && !std::is_same_v<T, float>) [[gnu::always_inline]] inline T
+    power_per_lane(T x, T f) {
+  using namespace fast_pow_detail;
+  using Int = typename IntsOf<T>::Int;
+  const Int in_range = (f >= 0.0f) & (f <= 256.0f);
+  const Int exponent = to_int(pick(in_range, f, splat<T>(0)));  // defined for every lane
+  const Int whole = in_range & (to_float<T>(exponent) == f);
+  T base = x, result = splat<T>(1);
+  Int started{};
+  for (int bit = 0; bit < 9; ++bit) {
+    const Int set = ((exponent >> bit) & 1) != 0;
+    result = pick(set, pick(started, result * base, base), result);
+    started |= set;
+    if (bit < 8) base *= base;
+  }
+  return pick(whole, result, fast_pow(x, f));
+}
+
+// Blinn's specular power per lane, as the equation takes it with one exponent f: from the
+// squared cosine, (h.n^2)^(f / 2), for every f but an odd whole one from 0 to 256 (whose half
+// squaring cannot take), which is cos^f.
+template <class T>
+requires(!std::is_class_v<T> && !std::is_same_v<T, float>) [[gnu::always_inline]] inline T
+    blinn_power_per_lane(T cosine, T squared_cosine, T f) {
+  using namespace fast_pow_detail;
+  using Int = typename IntsOf<T>::Int;
+  const Int in_range = (f >= 0.0f) & (f <= 256.0f);
+  const Int exponent = to_int(pick(in_range, f, splat<T>(0)));
+  const Int odd_whole = in_range & (to_float<T>(exponent) == f) & ((exponent & 1) != 0);
+  return power_per_lane(pick(odd_whole, cosine, squared_cosine), pick(odd_whole, f, f * 0.5f));
 }
 
 }  // namespace phong

@@ -158,6 +158,10 @@ struct Lanes {
   }
 
   friend Lanes fast_pow(Lanes x, float f) { return Lanes(phong::fast_pow(x.v, f)); }
+  friend Lanes power_per_lane(Lanes x, Lanes f) { return Lanes(phong::power_per_lane(x.v, f.v)); }
+  friend Lanes blinn_power_per_lane(Lanes cosine, Lanes squared_cosine, Lanes f) {
+    return Lanes(phong::blinn_power_per_lane(cosine.v, squared_cosine.v, f.v));
+  }
 };
 
 // Two groups of lanes worked on side by side as one value of twice the lanes: AVX2 runs the
@@ -214,6 +218,13 @@ struct LanePair {
   friend LanePair sqrt(LanePair a) { return {sqrt(a.low), sqrt(a.high)}; }
   friend LanePair fast_pow(LanePair x, float f) {
     return {fast_pow(x.low, f), fast_pow(x.high, f)};
+  }
+  friend LanePair power_per_lane(LanePair x, LanePair f) {
+    return {power_per_lane(x.low, f.low), power_per_lane(x.high, f.high)};
+  }
+  friend LanePair blinn_power_per_lane(LanePair cosine, LanePair squared_cosine, LanePair f) {
+    return {blinn_power_per_lane(cosine.low, squared_cosine.low, f.low),
+            blinn_power_per_lane(cosine.high, squared_cosine.high, f.high)};
   }
 };
 

@@ -42,6 +42,10 @@ struct MeshMaterial {
   Sides sides = Sides::one;  // two: the file asks for both faces lit (glTF doubleSided)
   SurfaceAlpha alpha{};      // MTL d, Tr; glTF alphaMode, alphaCutoff, baseColorFactor's alpha
   std::optional<TextureMapRef> alpha_map = std::nullopt;  // MTL map_d
+  // MTL map_Ns; glTF metallicRoughnessTexture, occlusionTexture (its strength: the ref's)
+  PerPixelMap<std::optional<TextureMapRef>> pixel_maps{};
+  std::optional<PbrMaterial> pbr =
+      std::nullopt;  // glTF: the factors, with a metallic-roughness map
 };
 
 struct TriangleMesh {

@@ -234,6 +234,18 @@ std::optional<MapSlot> texel_before_lighting(MapSlot reflectance, const PerMapSl
 // The material with those texels in it: Phong shading lights each point with it.
 Material material_before_lighting(Material m, const MapTexels& texels, TextureRule rule);
 
+// The texels of a point's pixel maps (PixelMaps): those its material has.
+using PixelTexels = PerPixelMap<std::optional<Color>>;
+// The material a Phong pixel is lit with when its material s has pixel maps, from m (s's
+// material, vertex colours applied): with a metallic-roughness map, phong_material_from_pbr of
+// s.pbr with the texel's metallic and roughness (and under the reflectance rule the diffuse
+// texel in the base colour, as in rho_d), the emissive texel in I_e, the other reflectance maps
+// unused (their reflectances are the mapping's); else material_before_lighting. Then the
+// shininess map's texel in f and the occlusion map's in rho_a. The renderer, the probe and
+// `explain` call this one function.
+Material material_at_pixel(Material m, const SurfaceMaterial& s, const MapTexels& texels,
+                           const PixelTexels& pixel, TextureRule rule);
+
 // The normal a tangent-space normal map gives at a point (docs/lighting.md): the texel's
 // (2 T - 1) in the frame of the unit normal n and the interpolated tangent and bitangent (made
 // unit), its x and y scaled by strength, made unit. Phong shading lights the point with it.
@@ -279,10 +291,11 @@ struct PixelProbe {
   Facing facing = Facing::front;
   float depth = 0;  // window depth in [0, 1]
   // Interpolated, vertex colours applied, with the texels that scale it before lighting
-  // (material_before_lighting).
+  // (material_before_lighting, and under Phong shading material_at_pixel).
   SurfaceMaterial material{};
   PerMapSlot<std::optional<MapProbe>> maps{};  // those the material has
-  std::optional<MapProbe> normal_map;    // Phong, when the material has one (normal: the mapped)
+  std::optional<MapProbe> normal_map;  // Phong, when the material has one (normal: the mapped)
+  PerPixelMap<std::optional<MapProbe>> pixel_maps{};  // Phong: those the material has
   std::array<Color, 3> vertex_colors{};  // Gouraud: the lit, clamped colours at the vertices
   Color gouraud{};                       // Gouraud: their interpolation at the pixel (textured)
   Color flat{};                          // flat: the triangle's colour (textured)

@@ -44,6 +44,8 @@ LightingTerms terms_of(const LightingBreakdown& b);
 std::string texture_rule_text(const LightingOptions& o);
 // Where a map's texel enters the colour (the diffuse map's: texture_rule_text), in one sentence.
 std::string map_rule_text(MapSlot slot, const LightingOptions& o);
+// Where a pixel map's texel enters (PixelMaps), in one sentence.
+std::string pixel_map_rule_text(PixelMap map);
 // What a material's alpha does to its surface (SurfaceAlpha), in one sentence.
 std::string alpha_rule_text(const SurfaceAlpha& a);
 std::string explain_json(const PreparedScene& frame, const PixelExplanation& e, int indent = -1);

@@ -113,6 +113,8 @@ struct NamedMaterial {
   std::optional<TextureMapRef> normal_map = std::nullopt;  // "normal_map", with "strength"
   SurfaceAlpha alpha{};                                    // "alpha", "alpha_mode", "alpha_cutoff"
   std::optional<TextureMapRef> alpha_map = std::nullopt;   // "alpha_map"
+  // "shininess_map", "occlusion_map" (with "strength"); a scene has no metallic-roughness map
+  PerPixelMap<std::optional<TextureMapRef>> pixel_maps{};
 };
 
 struct Scene {

@@ -1,11 +1,14 @@
 // glTF 2.0's physically based materials as the Phong model's (docs/lighting.md, "glTF
-// materials"): the one mapping the glTF loader applies to every material it reads, public so that
-// the documentation's contact sheet and the tests call the same function. Colours are linear.
+// materials"): the one mapping the glTF loader applies to every material it reads, and the
+// renderer at each pixel of a metallic-roughness map (PixelMaps); public so that the
+// documentation's contact sheet and the tests call the same function. Colours are linear.
 #pragma once
 
-#include "phong/lighting/light.hpp"
+#include "phong/math/vec.hpp"
 
 namespace phong {
+
+struct Material;
 
 // A glTF material's factors (pbrMetallicRoughness, emissive, KHR_materials_emissive_strength,
 // KHR_materials_specular), with the spec's defaults.
