@@ -186,8 +186,8 @@ struct DrawContext {
   // passes) or blended (AlphaMode::blend: its triangles are left out of coverage and drawn over
   // the resolved tile, blend_tile). Either takes the general resolve.
   bool alpha_tests = false, blends = false;
-  // A Phong frame's material has maps that change it per pixel (frame_has_pixel_maps): the
-  // general resolve, whose fragments sample them and light each with its own material.
+  // A Phong frame's material has maps that change it per pixel (frame_has_pixel_maps): each
+  // resolve samples them with the other maps and lights each entry with its own material.
   bool pixel_maps = false;
   // When the mesh is drawn in a local order: the mesh's own number of each triangle drawn, by
   // which the depth test breaks ties (of equal depth, the triangle first in the mesh wins, as

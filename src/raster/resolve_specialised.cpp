@@ -142,8 +142,10 @@ void resolve_tile_simple(const ResolveContext& r) {
   }
   // The values of the row's runs so far, in one call (the normals are normalised later, in the
   // lighting kernel).
-  // Phong's texels by map slot, then the normal map's (index 4): taken with the row's values.
-  std::array<TexelBatch, 5> texel_batches;
+  // Phong's texels by map slot, then the normal map's (index 4) and the pixel maps' (5 on, by
+  // PixelMap): taken with the row's values.
+  constexpr std::size_t kFirstPixelMapBatch = 5;
+  std::array<TexelBatch, kFirstPixelMapBatch + std::size(kPixelMaps)> texel_batches;
   auto evaluate_row_runs = [&](int py) {
     for (TexelBatch& b : texel_batches) b.flush(frame, py);
     if (row_run_count == 0) return;
@@ -276,6 +278,9 @@ void resolve_tile_simple(const ResolveContext& r) {
         entries.weight[i] = float(groups[g].count);
         const float mx = float(groups[g].mean_x(px)), my = float(groups[g].mean_y(py));
         entries.set_texels(i, texels_of(map_samples(frame, *material_of(t), planes, mx, my)));
+        if (frame.pixel_maps)
+          entries.set_pixel_texels(
+              i, texels_of(pixel_map_samples(frame, *material_of(t), planes, mx, my)));
         if (const auto normal = normal_map_sample(frame, *material_of(t), planes, mx, my)) {
           auto vector_at = [&](int slot) {
             return Vec3{plane_at(planes, 1 + slot, dx, dy), plane_at(planes, 2 + slot, dx, dy),
@@ -406,6 +411,14 @@ void resolve_tile_simple(const ResolveContext& r) {
               auto& channels = entries.texel[std::size_t(slot)];
               float* const texel[3] = {&channels[0][i], &channels[1][i], &channels[2][i]};
               texel_batches[std::size_t(slot)].add(frame, py, map, {planes, px, n}, texel);
+            }
+        if (frame.pixel_maps)
+          for (PixelMap m : kPixelMaps)
+            if (const TextureMap& map = material_of(t)->maps.pixel[m]) {
+              auto& channels = entries.pixel_texel[std::size_t(m)];
+              float* const texel[3] = {&channels[0][i], &channels[1][i], &channels[2][i]};
+              texel_batches[kFirstPixelMapBatch + std::size_t(m)].add(frame, py, map,
+                                                                      {planes, px, n}, texel);
             }
         // A normal map's texels and the tangent frames it turns the normals in.
         if (layout.tangent >= 0 && material_of(t)->maps.normal) {

@@ -10,8 +10,7 @@ namespace phong::raster {
 // Whether the frame samples maps: a material has one. A mesh without uvs samples every map at
 // uv (0, 0), as OpenGL does with its default texture coordinate.
 bool frame_samples_maps(const DrawInput& input);
-// Whether a Phong frame's material has maps that change it per pixel (PixelMaps): the frame
-// takes the general resolve, whose fragments sample them.
+// Whether a Phong frame's material has maps that change it per pixel (PixelMaps).
 bool frame_has_pixel_maps(const DrawInput& input);
 
 // The uv at a point of a triangle, and its derivatives across the 2x2 pixel quad holding the

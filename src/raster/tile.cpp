@@ -67,8 +67,6 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const
   const bool srgb8 = targets.color8 && targets.color8_encoding == ColorEncoding::srgb;
   // The general resolve's, with blend_tile and straight_colors.
   const bool alpha = frame.alpha_tests || frame.blends || targets.alpha;
-  // Pixel maps: each fragment its own material, from the general resolve's fragments.
-  const bool per_pixel_materials = frame.pixel_maps;
   const bool draw_colors = settings.shading == ShadingMode::gouraud && samples == 1 &&
                            !settings.aovs.any() && !frame.samples_maps && !srgb8 && !alpha;
   // The specialised resolve needs the samples centred on the pixel, and a whole pixel of one
@@ -81,7 +79,6 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const
   // and in flat and Gouraud where the texel only multiplies the colour (no terms to keep).
   const bool simple =
       centred && (samples & (samples - 1)) == 0 && !settings.aovs.any() && !alpha &&
-      !per_pixel_materials &&
       (!frame.samples_maps || settings.shading == ShadingMode::phong || !frame.keeps_terms);
   // A tile no triangle touches (the background around a model) is the background, written at
   // once: no buffers to clear, no resolve. Where those resolves would write exactly that: the
