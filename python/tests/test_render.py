@@ -119,11 +119,14 @@ def test_a_small_frame_is_drawn_on_the_calling_thread_and_a_large_one_on_more():
     assert most_threads_during(small_frames) == 0
     if (os.cpu_count() or 1) > 1:  # the count can see threads: a larger frame's workers
 
-        def large_frames():  # 0.1 s or more each, so the counting thread is scheduled during
-            for _ in range(3):  # one even when the other tests keep every core busy
+        def large_frames():  # 0.05 s or more each
+            for _ in range(3):
                 phong.render(SCENE, width=1920, height=1080, samples=16)
 
-        assert most_threads_during(large_frames) >= 1
+        # The counting thread competes for the cores with the frame's two threads and, in CI,
+        # with the other tests: it can miss a whole call (seen once in several runs beside a
+        # build). A frame drawn on the calling thread alone shows no thread in any attempt.
+        assert any(most_threads_during(large_frames) >= 1 for _ in range(5))
 
 
 def test_size_and_samples_override_the_scenes():

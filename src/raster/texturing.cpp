@@ -27,6 +27,15 @@ bool frame_has_pixel_maps(const DrawInput& input) {
 
 namespace {
 
+// The texel colours of the samples taken, by map (a slot or a pixel map).
+template <class Texels, class Samples, class Maps>
+Texels texels_of_samples(const Samples& samples, const Maps& maps) {
+  Texels texels;
+  for (auto map : maps)
+    if (samples[map]) texels[map] = samples[map]->texel.color;
+  return texels;
+}
+
 Vec2 vec2_of(const lanes::UvOf<float>& uv) { return {uv.u, uv.v}; }
 lanes::UvOf<float> uv_of(const Vec2& v) { return {v.x, v.y}; }
 
@@ -116,10 +125,7 @@ PixelMapSamples pixel_map_samples(const DrawContext& frame, const SurfaceMateria
 }
 
 PixelTexels texels_of(const PixelMapSamples& samples) {
-  PixelTexels texels;
-  for (PixelMap m : kPixelMaps)
-    if (samples[m]) texels[m] = samples[m]->texel.color;
-  return texels;
+  return texels_of_samples<PixelTexels>(samples, kPixelMaps);
 }
 
 std::optional<MapSample> normal_map_sample(const DrawContext& frame,
@@ -146,10 +152,7 @@ float surface_alpha(const DrawContext& frame, const SurfaceMaterial& material, c
 }
 
 MapTexels texels_of(const MapSamples& samples) {
-  MapTexels texels;
-  for (MapSlot slot : kMapSlots)
-    if (samples[slot]) texels[slot] = samples[slot]->texel.color;
-  return texels;
+  return texels_of_samples<MapTexels>(samples, kMapSlots);
 }
 
 }  // namespace phong::raster
