@@ -370,13 +370,25 @@ class AssetReader {
                     "element " + std::to_string(i) + " has a negative channel");
       }
     }
-    if (attributes.contains("TANGENT"))
-      doc_.warn(child_pointer(attributes_pointer, "TANGENT"),
-                "is not read: a normal map's tangents come from the uvs (docs/lighting.md)");
+    if (attributes.contains("TANGENT")) {
+      // A normal map's tangent frame: xyz along increasing u, w the bitangent's sign (3.7.2.1).
+      auto tangents = attribute(attributes, attributes_pointer, "TANGENT", {4}, n);
+      mesh.tangents.resize(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const float* t = &tangents.values[4 * i];
+        mesh.tangents[i] = {t[0], t[1], t[2], t[3]};
+        if (!all_finite(mesh.tangents[i]))
+          doc_.fail(child_pointer(attributes_pointer, "TANGENT"),
+                    "element " + std::to_string(i) + " is not finite");
+      }
+    }
     if (primitive.contains("material"))
       piece.material =
           index_of(doc_, "materials", primitive["material"], child_pointer(pointer, "material"));
-    if (mesh.normals.empty()) make_flat(mesh);
+    if (mesh.normals.empty()) {
+      make_flat(mesh);
+      mesh.tangents.clear();  // the spec: without normals, the file's tangents are ignored
+    }
     return piece;
   }
 
@@ -500,6 +512,9 @@ class AssetReader {
     const bool any_colors =
         std::any_of(instances_.begin(), instances_.end(),
                     [](const Instance& i) { return !i.piece->mesh.colors.empty(); });
+    const bool any_tangents =
+        std::any_of(instances_.begin(), instances_.end(),
+                    [](const Instance& i) { return !i.piece->mesh.tangents.empty(); });
     mesh.positions.reserve(vertices_);
     mesh.normals.reserve(vertices_);
     mesh.triangles.reserve(triangles_);
@@ -539,6 +554,9 @@ class AssetReader {
         mesh.positions.push_back(placed.positions[v]);
         mesh.normals.push_back(placed.normals[v]);
         if (any_uvs) mesh.uvs.push_back(placed.uvs.empty() ? Vec2{0, 0} : placed.uvs[v]);
+        // A piece without them has w = 0: its frames come from its uvs.
+        if (any_tangents)
+          mesh.tangents.push_back(placed.tangents.empty() ? Vec4{} : placed.tangents[v]);
         // COLOR_0 multiplies the base colour (section 3.9.2); the mesh's colours replace rho_a
         // and rho_d, which the mapping makes equal, so the product is what they carry.
         if (any_colors)

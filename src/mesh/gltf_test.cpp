@@ -175,6 +175,31 @@ TEST(Gltf, ReadsNormalizedTexcoordsAndFlipsTToOpenGLs) {
   EXPECT_EQ(m.uvs[m.triangles[0][2]], (Vec2{0, 0}));
 }
 
+TEST(Gltf, ReadsTangentsAndIgnoresThemWithoutNormals) {
+  Asset a = one_triangle();
+  std::size_t n = a.add_accessor(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1}, 5126, "VEC3", 3);
+  std::size_t t =
+      a.add_accessor(std::vector<float>{1, 0, 0, 1, 1, 0, 0, -1, 1, 0, 0, 1}, 5126, "VEC4", 3);
+  auto& attributes = a.root["meshes"][0]["primitives"][0]["attributes"];
+  attributes["TANGENT"] = t;
+  attributes["NORMAL"] = n;
+  auto r = parse(a);
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_TRUE(r.value().warnings.empty()) << r.value().warnings.front();
+  const TriangleMesh& m = r.value().mesh;
+  ASSERT_EQ(m.tangents.size(), 3u);
+  EXPECT_EQ(m.tangents[1].w, -1);
+  EXPECT_EQ(m.tangents[0].x, 1);
+  // Section 3.7.2.1: with flat normals made, the file's tangents are ignored.
+  attributes.erase("NORMAL");
+  auto flat = parse(a);
+  ASSERT_TRUE(flat) << flat.error().message;
+  EXPECT_TRUE(flat.value().mesh.tangents.empty());
+  // A TANGENT of three components is refused, naming the attribute.
+  attributes["TANGENT"] = n;
+  EXPECT_NE(error_of(a).find("attributes/TANGENT"), std::string::npos) << error_of(a);
+}
+
 TEST(Gltf, AppliesSparseSubstitutions) {
   Asset a = one_triangle();
   std::size_t idx = a.add_view(std::vector<std::uint16_t>{2, 0});

@@ -135,6 +135,7 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
   mesh.normals = std::move(out_vertices.normals);
   mesh.colors = std::move(out_vertices.colors);
   mesh.uvs = std::move(out_vertices.uvs);
+  mesh.tangents = std::move(out_vertices.tangents);
   mesh.triangles = std::move(triangles);
 }
 
@@ -157,8 +158,16 @@ void tangent_frames(const TriangleMesh& mesh, std::vector<Vec3>& tangents,
   }
   tangents.resize(n);
   bitangents.resize(n);
+  const bool file_tangents = mesh.tangents.size() == n;
   for (std::size_t v = 0; v < n; ++v) {
     const Vec3 normal = normalize_or_zero(mesh.normals[v]);
+    if (file_tangents && mesh.tangents[v].w != 0) {
+      const Vec4& given = mesh.tangents[v];
+      const Vec3 along{given.x, given.y, given.z};
+      tangents[v] = normalize_or_zero(along - dot(along, normal) * normal);
+      bitangents[v] = (given.w < 0 ? -1.0f : 1.0f) * cross(normal, tangents[v]);
+      continue;
+    }
     Vec3 t = along_s[v] - dot(along_s[v], normal) * normal;
     if (!(length(t) > 1e-20f)) {
       // No uv direction here: any direction across the normal, so the map still tilts it.
@@ -186,6 +195,7 @@ void weld_identical_positions(TriangleMesh& mesh) {
   mesh.positions = std::move(welded.positions);
   mesh.colors = std::move(welded.colors);
   mesh.uvs = std::move(welded.uvs);
+  mesh.tangents = std::move(welded.tangents);
 }
 
 void append_vertex(const TriangleMesh& from, std::uint32_t v, TriangleMesh& to) {
@@ -193,6 +203,7 @@ void append_vertex(const TriangleMesh& from, std::uint32_t v, TriangleMesh& to) 
   if (!from.normals.empty()) to.normals.push_back(from.normals[v]);
   if (!from.colors.empty()) to.colors.push_back(from.colors[v]);
   if (!from.uvs.empty()) to.uvs.push_back(from.uvs[v]);
+  if (!from.tangents.empty()) to.tangents.push_back(from.tangents[v]);
 }
 
 void transform_mesh(TriangleMesh& mesh, const Mat4& world_from_object) {
@@ -202,7 +213,15 @@ void transform_mesh(TriangleMesh& mesh, const Mat4& world_from_object) {
   }
   Mat3 n_from = normal_matrix(world_from_object);
   for (Vec3& n : mesh.normals) n = normalize_or_zero(n_from * n);
-  if (determinant(upper_left(world_from_object)) < 0)
+  // A tangent is a direction along the surface: it goes by the matrix itself. A mirroring
+  // transform turns n x t the other way, so the bitangent's sign turns with it.
+  const Mat3 along = upper_left(world_from_object);
+  const bool mirrors = determinant(along) < 0;
+  for (Vec4& t : mesh.tangents) {
+    const Vec3 turned = normalize_or_zero(along * Vec3{t.x, t.y, t.z});
+    t = {turned.x, turned.y, turned.z, mirrors ? -t.w : t.w};
+  }
+  if (mirrors)
     for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
 }
 

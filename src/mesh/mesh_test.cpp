@@ -80,6 +80,30 @@ TEST(TangentFrames, FollowTheUvsAndTurnWhereTheyAreMirrored) {
   }
 }
 
+TEST(TangentFrames, TakeAFilesTangentsWithTheirSignAndTurnThemWithAMirroringTransform) {
+  // The plane's uvs give tangent +x; the file says +z (tilted off the surface a little, made
+  // orthogonal to n = +y) with w = -1 at half the vertices and none (w = 0) at the others.
+  TriangleMesh plane = make_plane(2, 2);
+  plane.tangents.assign(plane.positions.size(), Vec4{0, 0.1f, 1, -1});
+  for (std::size_t v = 0; v < plane.tangents.size(); v += 2) plane.tangents[v] = {};
+  std::vector<Vec3> tangents, bitangents;
+  tangent_frames(plane, tangents, bitangents);
+  for (std::size_t v = 0; v < tangents.size(); ++v)
+    if (v % 2 == 0) {
+      EXPECT_NEAR(tangents[v].x, 1, 1e-6f) << v;  // from the uvs
+    } else {
+      EXPECT_NEAR(tangents[v].z, 1, 1e-6f) << v;
+      EXPECT_NEAR(tangents[v].y, 0, 1e-6f) << v;
+      EXPECT_NEAR(bitangents[v].x, -1, 1e-6f) << v;  // -(n x t) = -(+y x +z) = -x
+    }
+  // Mirrored in x: the tangent (along z) and n (+y) are kept and w turns, so the bitangent, -x
+  // before, is +x: the mirror image of the frame, as of the surface.
+  transform_mesh(plane, scaling({-1, 1, 1}));
+  tangent_frames(plane, tangents, bitangents);
+  EXPECT_NEAR(tangents[1].z, 1, 1e-6f);
+  EXPECT_NEAR(bitangents[1].x, 1, 1e-6f);
+}
+
 TEST(GenerateNormals, SmoothsASphereToItsRadialDirection) {
   TriangleMesh s = make_sphere(1, 32);
   s.normals.clear();

@@ -102,6 +102,7 @@ void split_vertices_by_material(TriangleMesh& mesh) {
   mesh.normals = std::move(out.normals);
   mesh.colors = std::move(out.colors);
   mesh.uvs = std::move(out.uvs);
+  mesh.tangents = std::move(out.tangents);
   mesh.triangles = std::move(out.triangles);
 }
 
@@ -115,6 +116,9 @@ std::optional<std::string> find_mesh_data_problem(const TriangleMesh& mesh) {
     return std::to_string(mesh.colors.size()) + " colors for " + std::to_string(n) + " positions";
   if (!mesh.uvs.empty() && mesh.uvs.size() != n)
     return std::to_string(mesh.uvs.size()) + " uvs for " + std::to_string(n) + " positions";
+  if (!mesh.tangents.empty() && mesh.tangents.size() != n)
+    return std::to_string(mesh.tangents.size()) + " tangents for " + std::to_string(n) +
+           " positions";
   if (!mesh.triangle_materials.empty() || !mesh.materials.empty())
     return std::string("in-memory meshes carry no materials (give the object a \"material\")");
   for (std::size_t i = 0; i < n; ++i)
@@ -125,6 +129,8 @@ std::optional<std::string> find_mesh_data_problem(const TriangleMesh& mesh) {
     if (!all_finite(mesh.colors[i])) return "color " + std::to_string(i) + " is not finite";
   for (std::size_t i = 0; i < mesh.uvs.size(); ++i)
     if (!all_finite(mesh.uvs[i])) return "uv " + std::to_string(i) + " is not finite";
+  for (std::size_t i = 0; i < mesh.tangents.size(); ++i)
+    if (!all_finite(mesh.tangents[i])) return "tangent " + std::to_string(i) + " is not finite";
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
     for (std::uint32_t v : mesh.triangles[t])
       if (v >= n)

@@ -55,6 +55,10 @@ struct TriangleMesh {
   // Empty or one per position: texture coordinates (s, t), as OpenGL's: (0, 0) is the picture's
   // bottom-left corner and 1 spans it once (OBJ vt, PLY u v).
   std::vector<Vec2> uvs;
+  // Empty or one per position: a file's tangents (glTF TANGENT) for a normal map, xyz the
+  // direction of increasing s and w the bitangent's sign (b = w n x t); w = 0 at a vertex the
+  // file gave none, whose frame tangent_frames makes from the uvs.
+  std::vector<Vec4> tangents;
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<std::uint32_t> triangle_materials;  // empty or one per triangle, into materials
   std::vector<MeshMaterial> materials;            // the file's own (MTL), if any
@@ -87,7 +91,9 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg);
 // corners weighted by the triangle's area in uv; at each vertex the s direction is made
 // orthogonal to the normal (Gram-Schmidt) and unit, and the t direction is n x tangent, negated
 // where the uvs are mirrored. A vertex without usable uvs gets a tangent perpendicular to its
-// normal. Needs normals and uvs (one per position); tangents and bitangents get one per position.
+// normal. A vertex with a file's tangent (TriangleMesh::tangents, w not 0) takes it instead, made
+// orthogonal to the normal and unit, with b = w n x t, as glTF defines it. Needs normals and uvs
+// (one per position); tangents and bitangents get one per position.
 void tangent_frames(const TriangleMesh& mesh, std::vector<Vec3>& tangents,
                     std::vector<Vec3>& bitangents);
 
