@@ -352,13 +352,15 @@ class AssetReader {
         }
       }
     }
-    if (attributes.contains("TEXCOORD_0")) {
-      auto uvs = attribute(attributes, attributes_pointer, "TEXCOORD_0", {2}, n);
-      mesh.uvs.resize(n);
-      // glTF's (0, 0) is the image's top-left corner, OpenGL's its bottom-left.
-      for (std::size_t i = 0; i < n; ++i)
-        mesh.uvs[i] = {uvs.values[2 * i], 1 - uvs.values[2 * i + 1]};
-    }
+    // glTF's (0, 0) is the image's top-left corner, OpenGL's its bottom-left.
+    auto read_uvs = [&](const char* name, std::vector<Vec2>& out) {
+      if (!attributes.contains(name)) return;
+      auto uvs = attribute(attributes, attributes_pointer, name, {2}, n);
+      out.resize(n);
+      for (std::size_t i = 0; i < n; ++i) out[i] = {uvs.values[2 * i], 1 - uvs.values[2 * i + 1]};
+    };
+    read_uvs("TEXCOORD_0", mesh.uvs);
+    read_uvs("TEXCOORD_1", mesh.second_uvs);
     if (attributes.contains("COLOR_0")) {
       auto colors = attribute(attributes, attributes_pointer, "COLOR_0", {3, 4}, n);
       mesh.colors.resize(n);
@@ -512,6 +514,9 @@ class AssetReader {
     const bool any_colors =
         std::any_of(instances_.begin(), instances_.end(),
                     [](const Instance& i) { return !i.piece->mesh.colors.empty(); });
+    const bool any_second_uvs =
+        std::any_of(instances_.begin(), instances_.end(),
+                    [](const Instance& i) { return !i.piece->mesh.second_uvs.empty(); });
     const bool any_tangents =
         std::any_of(instances_.begin(), instances_.end(),
                     [](const Instance& i) { return !i.piece->mesh.tangents.empty(); });
@@ -554,6 +559,8 @@ class AssetReader {
         mesh.positions.push_back(placed.positions[v]);
         mesh.normals.push_back(placed.normals[v]);
         if (any_uvs) mesh.uvs.push_back(placed.uvs.empty() ? Vec2{0, 0} : placed.uvs[v]);
+        if (any_second_uvs)
+          mesh.second_uvs.push_back(placed.second_uvs.empty() ? Vec2{0, 0} : placed.second_uvs[v]);
         // A piece without them has w = 0: its frames come from its uvs.
         if (any_tangents)
           mesh.tangents.push_back(placed.tangents.empty() ? Vec4{} : placed.tangents[v]);

@@ -84,9 +84,9 @@ std::optional<TextureMapRef> MaterialMapper::read_texture(const Json& info,
       child_pointer(child_pointer(pointer, "extensions"), "KHR_texture_transform");
   if (!transform.is_null() && transform.contains("texCoord"))
     tex_coord = unsigned_of(doc_, transform, xp, "texCoord", 0);
-  if (tex_coord != 0) {
+  if (tex_coord > 1) {
     doc_.warn(pointer, "a map on TEXCOORD_" + std::to_string(tex_coord) +
-                           " is not drawn (phong draws maps on TEXCOORD_0)");
+                           " is not drawn (phong draws maps on TEXCOORD_0 and TEXCOORD_1)");
     return std::nullopt;
   }
   if (!t.contains("source")) {
@@ -100,6 +100,7 @@ std::optional<TextureMapRef> MaterialMapper::read_texture(const Json& info,
   TextureMapRef ref;
   ref.where = doc_.name + " " + pointer;
   ref.encoding = encoding;
+  ref.uv_set = int(tex_coord);
   if (t.contains("sampler")) {
     const std::size_t sampler =
         index_of(doc_, "samplers", t["sampler"], child_pointer(tp, "sampler"));

@@ -200,6 +200,32 @@ TEST(Gltf, ReadsTangentsAndIgnoresThemWithoutNormals) {
   EXPECT_NE(error_of(a).find("attributes/TANGENT"), std::string::npos) << error_of(a);
 }
 
+TEST(Gltf, ReadsASecondUvSetForTheMapsThatNameIt) {
+  Asset a = one_triangle();
+  std::size_t uv0 = a.add_accessor(std::vector<float>{0, 0, 1, 0, 0, 1}, 5126, "VEC2", 3);
+  std::size_t uv1 = a.add_accessor(std::vector<float>{0.5f, 0, 1, 0.25f, 0, 1}, 5126, "VEC2", 3);
+  auto& attributes = a.root["meshes"][0]["primitives"][0]["attributes"];
+  attributes["TEXCOORD_0"] = uv0;
+  attributes["TEXCOORD_1"] = uv1;
+  a.root["images"] = Json::array({{{"uri", "data:image/png;base64,AAAA"}}});
+  a.root["textures"] = Json::array({{{"source", 0}}});
+  a.root["materials"] = Json::array({{{"occlusionTexture", {{"index", 0}, {"texCoord", 1}}},
+                                      {"emissiveTexture", {{"index", 0}, {"texCoord", 2}}}}});
+  a.root["meshes"][0]["primitives"][0]["material"] = 0;
+  auto r = parse(a);
+  ASSERT_TRUE(r) << r.error().message;
+  const TriangleMesh& m = r.value().mesh;
+  ASSERT_EQ(m.second_uvs.size(), 3u);
+  EXPECT_EQ(m.second_uvs[m.triangles[0][0]], (Vec2{0.5f, 1}));  // t = 1 - v, as TEXCOORD_0
+  EXPECT_EQ(m.second_uvs[m.triangles[0][1]], (Vec2{1, 0.75f}));
+  ASSERT_TRUE(m.materials.at(0).pixel_maps.occlusion.has_value());
+  EXPECT_EQ(m.materials[0].pixel_maps.occlusion->uv_set, 1);
+  // A third set is not drawn, and said.
+  EXPECT_FALSE(m.materials[0].maps.emissive.has_value());
+  ASSERT_EQ(r.value().warnings.size(), 1u);
+  EXPECT_NE(r.value().warnings[0].find("TEXCOORD_2"), std::string::npos) << r.value().warnings[0];
+}
+
 TEST(Gltf, AppliesSparseSubstitutions) {
   Asset a = one_triangle();
   std::size_t idx = a.add_view(std::vector<std::uint16_t>{2, 0});

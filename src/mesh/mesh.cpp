@@ -135,6 +135,7 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
   mesh.normals = std::move(out_vertices.normals);
   mesh.colors = std::move(out_vertices.colors);
   mesh.uvs = std::move(out_vertices.uvs);
+  mesh.second_uvs = std::move(out_vertices.second_uvs);
   mesh.tangents = std::move(out_vertices.tangents);
   mesh.triangles = std::move(triangles);
 }
@@ -195,6 +196,7 @@ void weld_identical_positions(TriangleMesh& mesh) {
   mesh.positions = std::move(welded.positions);
   mesh.colors = std::move(welded.colors);
   mesh.uvs = std::move(welded.uvs);
+  mesh.second_uvs = std::move(welded.second_uvs);
   mesh.tangents = std::move(welded.tangents);
 }
 
@@ -203,6 +205,7 @@ void append_vertex(const TriangleMesh& from, std::uint32_t v, TriangleMesh& to) 
   if (!from.normals.empty()) to.normals.push_back(from.normals[v]);
   if (!from.colors.empty()) to.colors.push_back(from.colors[v]);
   if (!from.uvs.empty()) to.uvs.push_back(from.uvs[v]);
+  if (!from.second_uvs.empty()) to.second_uvs.push_back(from.second_uvs[v]);
   if (!from.tangents.empty()) to.tangents.push_back(from.tangents[v]);
 }
 

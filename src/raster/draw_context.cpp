@@ -42,6 +42,17 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
     opacity_maps = opacity_maps || (m.alpha.mode != AlphaMode::opaque && m.maps.opacity);
   }
   take((all || maps || opacity_maps || s.aovs.uv) && !input.mesh.uvs.empty(), layout.uv, 2);
+  bool second_set = false;  // a map on the second uv set
+  for (const SurfaceMaterial& m : input.materials) {
+    const TextureMap* all_maps[] = {&m.maps.diffuse,         &m.maps.ambient,
+                                    &m.maps.specular,        &m.maps.emissive,
+                                    &m.maps.normal,          &m.maps.opacity,
+                                    &m.maps.pixel.shininess, &m.maps.pixel.metallic_roughness,
+                                    &m.maps.pixel.occlusion};
+    for (const TextureMap* map : all_maps) second_set = second_set || (*map && map->uv_set == 1);
+  }
+  take((all || ((maps || opacity_maps) && second_set)) && !input.mesh.second_uvs.empty(),
+       layout.second_uv, 2);
   // A normal map needs the vertices' tangent frames, from their normals and uvs.
   bool normal_maps = false;
   for (const SurfaceMaterial& m : input.materials) normal_maps = normal_maps || bool(m.maps.normal);

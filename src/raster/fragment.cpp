@@ -113,6 +113,8 @@ PlaneSources plane_sources(const DrawContext& frame, const VertexStage& vertices
   }
   static_assert(sizeof(Vec2) == 2 * sizeof(float));
   if (!mesh.uvs.empty()) add(layout.uv, floats(mesh.uvs), floats(mesh.uvs), 2);
+  if (!mesh.second_uvs.empty())
+    add(layout.second_uv, floats(mesh.second_uvs), floats(mesh.second_uvs), 2);
   add(layout.tangent, floats(vertices.tangents), floats(vertices.tangents));
   add(layout.bitangent, floats(vertices.bitangents), floats(vertices.bitangents));
   return out;

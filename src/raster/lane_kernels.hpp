@@ -99,7 +99,7 @@ struct PlaneSources {
     const float* back;
     int components = 3;  // floats a vertex, one plane each: 3, or 2 for the uv
   };
-  std::array<Slot, 6> slot;  // position, normal, colour, uv, tangent, bitangent
+  std::array<Slot, 7> slot;  // position, normal, colour, uv, second uv, tangent, bitangent
   int slots = 0;
 };
 

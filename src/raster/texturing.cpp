@@ -50,8 +50,15 @@ UvFootprint footprint_of(const lanes::QuadUvsOf<float>& q, const lanes::UvOf<flo
 
 }  // namespace
 
-UvFootprint uv_footprint(const DrawContext& frame, const float* planes, float x, float y) {
-  const int slot = frame.planes.uv;
+// The slot of a uv set's planes (PlaneLayout), or -1: the mesh has no such uvs and the map is
+// sampled at uv (0, 0), as OpenGL samples with its default texture coordinate.
+int uv_slot(const DrawContext& frame, int uv_set) {
+  return uv_set == 1 ? frame.planes.second_uv : frame.planes.uv;
+}
+
+UvFootprint uv_footprint(const DrawContext& frame, const float* planes, float x, float y,
+                         int uv_set) {
+  const int slot = uv_slot(frame, uv_set);
   if (slot < 0) return {};
   const float qx = 2 * std::floor(x / 2) + 0.5f, qy = 2 * std::floor(y / 2) + 0.5f;
   return footprint_of(quad_uvs_at(slot, planes, qx, qy), lanes::uv_at(planes, 1 + slot, x, y));
@@ -59,13 +66,13 @@ UvFootprint uv_footprint(const DrawContext& frame, const float* planes, float x,
 
 void map_texels_of_runs(const DrawContext& frame, const TextureMap& map, const PixelRun* runs,
                         int run_count, int py, float* const (&texel)[3]) {
-  const int slot = frame.planes.uv;
+  const int slot = uv_slot(frame, map.uv_set);
   frame.lanes->texels_of_runs(map, runs, run_count, slot < 0 ? -1 : 1 + slot, py, texel);
 }
 
 void scalar_texels_of_run(const DrawContext& frame, const TextureMap& map, const float* planes,
                           int px, int py, int n, float* const (&texel)[3]) {
-  const int slot = frame.planes.uv;
+  const int slot = uv_slot(frame, map.uv_set);
   const bool top_row = py % 2 == 0;
   const float centre_y = float(py) + 0.5f, qy = float(py - py % 2) + 0.5f;
   lanes::QuadUvsOf<float> q{};
@@ -104,13 +111,19 @@ PerMapSlot<bool> sampled_maps(const DrawContext& frame, const SurfaceMaterial& m
   return has;
 }
 
+MapSample FootprintsAt::sample(const TextureMap& map) {
+  std::optional<UvFootprint>& at = of_set_[map.uv_set == 1 ? 1 : 0];
+  if (!at) at = uv_footprint(frame_, planes_, x_, y_, map.uv_set);
+  return sample_map(map, *at);
+}
+
 MapSamples map_samples(const DrawContext& frame, const SurfaceMaterial& material,
                        const float* planes, float x, float y) {
   MapSamples out;
   if (!frame.samples_maps || !material.maps.any()) return out;
-  const UvFootprint at = uv_footprint(frame, planes, x, y);
+  FootprintsAt at(frame, planes, x, y);
   for (MapSlot slot : kMapSlots)
-    if (const TextureMap& map = material.maps[slot]) out[slot] = sample_map(map, at);
+    if (const TextureMap& map = material.maps[slot]) out[slot] = at.sample(map);
   return out;
 }
 
@@ -118,9 +131,9 @@ PixelMapSamples pixel_map_samples(const DrawContext& frame, const SurfaceMateria
                                   const float* planes, float x, float y) {
   PixelMapSamples out;
   if (!frame.pixel_maps || !material.maps.pixel.any()) return out;
-  const UvFootprint at = uv_footprint(frame, planes, x, y);
+  FootprintsAt at(frame, planes, x, y);
   for (PixelMap m : kPixelMaps)
-    if (const TextureMap& map = material.maps.pixel[m]) out[m] = sample_map(map, at);
+    if (const TextureMap& map = material.maps.pixel[m]) out[m] = at.sample(map);
   return out;
 }
 
@@ -132,7 +145,7 @@ std::optional<MapSample> normal_map_sample(const DrawContext& frame,
                                            const SurfaceMaterial& material, const float* planes,
                                            float x, float y) {
   if (frame.planes.tangent < 0 || !material.maps.normal) return std::nullopt;
-  return sample_map(material.maps.normal, uv_footprint(frame, planes, x, y));
+  return FootprintsAt(frame, planes, x, y).sample(material.maps.normal);
 }
 
 float surface_alpha(const DrawContext& frame, const SurfaceMaterial& material, const float* planes,
@@ -142,10 +155,10 @@ float surface_alpha(const DrawContext& frame, const SurfaceMaterial& material, c
   const TextureMap& opacity = material.maps.opacity;
   const bool diffuse_alpha = frame.samples_maps && diffuse && diffuse.texture->has_alpha();
   if (!diffuse_alpha && !opacity) return a;
-  const UvFootprint at = uv_footprint(frame, planes, x, y);
-  if (diffuse_alpha) a *= sample_map(diffuse, at).texel.alpha;
+  FootprintsAt at(frame, planes, x, y);
+  if (diffuse_alpha) a *= at.sample(diffuse).texel.alpha;
   if (opacity) {
-    const Texel t = sample_map(opacity, at).texel;
+    const Texel t = at.sample(opacity).texel;
     a *= opacity.texture->has_alpha() ? t.alpha : t.color.r;
   }
   return a;

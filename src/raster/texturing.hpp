@@ -20,7 +20,9 @@ bool frame_has_pixel_maps(const DrawInput& input);
 struct UvFootprint {
   Vec2 uv, d_dx, d_dy;
 };
-UvFootprint uv_footprint(const DrawContext& frame, const float* planes, float x, float y);
+// uv_set: 0 for the mesh's uvs, 1 for its second set (TextureMap::uv_set).
+UvFootprint uv_footprint(const DrawContext& frame, const float* planes, float x, float y,
+                         int uv_set = 0);
 
 // A map's texel at a footprint: its texture coordinates (the map's scale and offset applied),
 // level of detail and filtered value.
@@ -30,6 +32,20 @@ struct MapSample {
   Texel texel;
 };
 MapSample sample_map(const TextureMap& map, const UvFootprint& at);
+
+// A point's maps sampled each on its own uv set, each set's footprint taken once.
+class FootprintsAt {
+ public:
+  FootprintsAt(const DrawContext& frame, const float* planes, float x, float y)
+      : frame_(frame), planes_(planes), x_(x), y_(y) {}
+  MapSample sample(const TextureMap& map);
+
+ private:
+  const DrawContext& frame_;
+  const float* planes_;
+  float x_, y_;
+  std::optional<UvFootprint> of_set_[2];
+};
 
 // The texels of a fragment's maps, those its material has when the frame samples maps.
 using MapSamples = PerMapSlot<std::optional<MapSample>>;

@@ -219,7 +219,13 @@ TEST(ExplainReport, GivesThePixelMappedColourTheRendererDrewBitForBit) {
     floor.maps.pixel.shininess = floor.maps.ambient;
     floor.material.shininess = 37.3f;
     floor.material.specular = {0.5f, 0.5f, 0.5f};
+    // The occlusion map on a second uv set (glTF TEXCOORD_1), not a copy of the first.
+    for (const Vec2& uv : f.world.mesh.uvs)
+      f.world.mesh.second_uvs.push_back({1.7f * uv.x + 0.2f, 0.6f * uv.y});
+    const Image on_first_set = render(f.input()).color;
+    ball.maps.pixel.occlusion.uv_set = 1;
     const Image image = render(f.input()).color;
+    EXPECT_NE(image.pixels, on_first_set.pixels);
     int mapped = 0;
     std::set<float> exponents;
     for (int y = 0; y < f.settings.height; ++y)

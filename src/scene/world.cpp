@@ -28,7 +28,8 @@ TextureMap read_map(const std::optional<TextureMapRef>& ref, TextureCache& textu
       warnings.push_back(warning);
     return {};
   }
-  return {texture.value(), ref->sampler, ref->scale, ref->offset, ref->image.string(), ref->cross};
+  return {texture.value(),     ref->sampler, ref->scale, ref->offset,
+          ref->image.string(), ref->cross,   ref->uv_set};
 }
 
 // The maps a material names (a scene's NamedMaterial or a model file's MeshMaterial).
@@ -102,6 +103,7 @@ void split_vertices_by_material(TriangleMesh& mesh) {
   mesh.normals = std::move(out.normals);
   mesh.colors = std::move(out.colors);
   mesh.uvs = std::move(out.uvs);
+  mesh.second_uvs = std::move(out.second_uvs);
   mesh.tangents = std::move(out.tangents);
   mesh.triangles = std::move(out.triangles);
 }
@@ -116,6 +118,9 @@ std::optional<std::string> find_mesh_data_problem(const TriangleMesh& mesh) {
     return std::to_string(mesh.colors.size()) + " colors for " + std::to_string(n) + " positions";
   if (!mesh.uvs.empty() && mesh.uvs.size() != n)
     return std::to_string(mesh.uvs.size()) + " uvs for " + std::to_string(n) + " positions";
+  if (!mesh.second_uvs.empty() && mesh.second_uvs.size() != n)
+    return std::to_string(mesh.second_uvs.size()) + " second uvs for " + std::to_string(n) +
+           " positions";
   if (!mesh.tangents.empty() && mesh.tangents.size() != n)
     return std::to_string(mesh.tangents.size()) + " tangents for " + std::to_string(n) +
            " positions";
@@ -129,6 +134,8 @@ std::optional<std::string> find_mesh_data_problem(const TriangleMesh& mesh) {
     if (!all_finite(mesh.colors[i])) return "color " + std::to_string(i) + " is not finite";
   for (std::size_t i = 0; i < mesh.uvs.size(); ++i)
     if (!all_finite(mesh.uvs[i])) return "uv " + std::to_string(i) + " is not finite";
+  for (std::size_t i = 0; i < mesh.second_uvs.size(); ++i)
+    if (!all_finite(mesh.second_uvs[i])) return "second uv " + std::to_string(i) + " is not finite";
   for (std::size_t i = 0; i < mesh.tangents.size(); ++i)
     if (!all_finite(mesh.tangents[i])) return "tangent " + std::to_string(i) + " is not finite";
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)

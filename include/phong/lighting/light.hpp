@@ -66,6 +66,7 @@ struct TextureMap {
   Vec2 scale{1, 1}, offset{0, 0};
   std::string source;  // the file, for messages and `explain`
   Vec2 cross{0, 0};
+  int uv_set = 0;  // 0: the mesh's uvs; 1: its second set (glTF TEXCOORD_1)
   explicit operator bool() const { return texture != nullptr; }
   bool rotates() const { return !(cross.x == 0 && cross.y == 0); }
 };

@@ -28,6 +28,7 @@ struct TextureMapRef {
   Vec2 scale{1, 1}, offset{0, 0};
   Vec2 cross{0, 0};    // a rotation's cross terms, as TextureMap's
   float strength = 1;  // a normal map's: its tilt (x and y) scaled, MTL's -bm
+  int uv_set = 0;      // 0: the mesh's uvs, 1: its second_uvs (glTF texCoord)
   // How the picture's RGB values are read: srgb for glTF's base colour and emissive textures,
   // linear (as stored) for MTL maps, data textures and scene maps unless they say otherwise.
   ColorEncoding encoding = ColorEncoding::linear;
@@ -55,6 +56,9 @@ struct TriangleMesh {
   // Empty or one per position: texture coordinates (s, t), as OpenGL's: (0, 0) is the picture's
   // bottom-left corner and 1 spans it once (OBJ vt, PLY u v).
   std::vector<Vec2> uvs;
+  // Empty or one per position: a second set of texture coordinates (glTF TEXCOORD_1), as uvs,
+  // for the maps that name it (TextureMapRef::uv_set).
+  std::vector<Vec2> second_uvs;
   // Empty or one per position: a file's tangents (glTF TANGENT) for a normal map, xyz the
   // direction of increasing s and w the bitangent's sign (b = w n x t); w = 0 at a vertex the
   // file gave none, whose frame tangent_frames makes from the uvs.
