@@ -182,15 +182,21 @@ MeshMaterial MaterialMapper::read_material(std::size_t index) {
     pbr.specular_factor = float(factor_of(doc_, specular, sp, "specularFactor", 1));
     pbr.specular_color =
         color_of(factors_of(doc_, specular, sp, "specularColorFactor", {1, 1, 1}, kUnbounded));
-    if (specular.contains("specularTexture") || specular.contains("specularColorTexture"))
-      doc_.warn(sp, "specular textures are not sampled: the factors hold everywhere");
+    // The factor in the texture's alpha, linear; the colour sRGB-encoded (the extension's spec).
+    out.pixel_maps.specular =
+        read_texture(member(specular, "specularTexture"), child_pointer(sp, "specularTexture"),
+                     ColorEncoding::linear);
+    if (out.pixel_maps.specular) out.pixel_maps.specular->reads_alpha = true;
+    out.pixel_maps.specular_color =
+        read_texture(member(specular, "specularColorTexture"),
+                     child_pointer(sp, "specularColorTexture"), ColorEncoding::srgb);
   }
   out.material = phong_material_from_pbr(pbr);
   // With a metallic-roughness map the mapping is taken at each pixel, the base texture in it
   // (material_at_pixel). Without one, a full metal's F0 is its base colour, texture included:
   // the base texture scales rho_s (rho_d is 0). Partly metallic F0 = mix(0.04, base, metallic)
   // is no product of a texel and a constant, so there the texture scales rho_d alone.
-  if (out.pixel_maps.metallic_roughness)
+  if (out.pixel_maps.metallic_roughness || out.pixel_maps.specular || out.pixel_maps.specular_color)
     out.pbr = pbr;
   else if (pbr.metallic == 1 && out.maps.diffuse)
     out.maps.specular = out.maps.diffuse;

@@ -435,12 +435,16 @@ TEST(GltfMaterials, ReadTheirMetallicRoughnessAndOcclusionTexturesAsPixelMaps) {
   Asset a = one_triangle();
   a.root["images"] = Json::array({{{"uri", "data:image/png;base64,AAAA"}}});
   a.root["textures"] = Json::array({{{"source", 0}}});
-  a.root["materials"] = Json::array({{{"pbrMetallicRoughness",
-                                       {{"baseColorTexture", {{"index", 0}}},
-                                        {"metallicFactor", 1},
-                                        {"roughnessFactor", 0.25},
-                                        {"metallicRoughnessTexture", {{"index", 0}}}}},
-                                      {"occlusionTexture", {{"index", 0}, {"strength", 0.75}}}}});
+  a.root["materials"] = Json::array(
+      {{{"pbrMetallicRoughness",
+         {{"baseColorTexture", {{"index", 0}}},
+          {"metallicFactor", 1},
+          {"roughnessFactor", 0.25},
+          {"metallicRoughnessTexture", {{"index", 0}}}}},
+        {"occlusionTexture", {{"index", 0}, {"strength", 0.75}}},
+        {"extensions",
+         {{"KHR_materials_specular",
+           {{"specularTexture", {{"index", 0}}}, {"specularColorTexture", {{"index", 0}}}}}}}}});
   a.root["meshes"][0]["primitives"][0]["material"] = 0;
   auto r = parse(a);
   ASSERT_TRUE(r) << r.error().message;
@@ -455,6 +459,12 @@ TEST(GltfMaterials, ReadTheirMetallicRoughnessAndOcclusionTexturesAsPixelMaps) {
   ASSERT_TRUE(m.pixel_maps.occlusion.has_value());
   EXPECT_EQ(m.pixel_maps.occlusion->strength, 0.75f);
   EXPECT_EQ(m.pixel_maps.occlusion->encoding, ColorEncoding::linear);
+  // KHR_materials_specular: the factor from the alpha (linear), the colour sRGB-encoded.
+  ASSERT_TRUE(m.pixel_maps.specular && m.pixel_maps.specular_color);
+  EXPECT_TRUE(m.pixel_maps.specular->reads_alpha);
+  EXPECT_EQ(m.pixel_maps.specular->encoding, ColorEncoding::linear);
+  EXPECT_FALSE(m.pixel_maps.specular_color->reads_alpha);
+  EXPECT_EQ(m.pixel_maps.specular_color->encoding, ColorEncoding::srgb);
   a.root["materials"][0]["occlusionTexture"]["strength"] = 1.5;
   auto refused = parse(a);
   ASSERT_FALSE(refused);

@@ -44,11 +44,9 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
   take((all || maps || opacity_maps || s.aovs.uv) && !input.mesh.uvs.empty(), layout.uv, 2);
   bool second_set = false;  // a map on the second uv set
   for (const SurfaceMaterial& m : input.materials) {
-    const TextureMap* all_maps[] = {&m.maps.diffuse,         &m.maps.ambient,
-                                    &m.maps.specular,        &m.maps.emissive,
-                                    &m.maps.normal,          &m.maps.opacity,
-                                    &m.maps.pixel.shininess, &m.maps.pixel.metallic_roughness,
-                                    &m.maps.pixel.occlusion};
+    std::vector<const TextureMap*> all_maps = {&m.maps.diffuse,  &m.maps.ambient, &m.maps.specular,
+                                               &m.maps.emissive, &m.maps.normal,  &m.maps.opacity};
+    for (PixelMap p : kPixelMaps) all_maps.push_back(&m.maps.pixel[p]);
     for (const TextureMap* map : all_maps) second_set = second_set || (*map && map->uv_set == 1);
   }
   take((all || ((maps || opacity_maps) && second_set)) && !input.mesh.second_uvs.empty(),

@@ -638,11 +638,13 @@ void texels_of_group(const TextureMap& map, const PixelRun* runs, int& first, in
     at = PHONG_SIMD_TARGET::footprint(q, uv);
   }
   const auto c = PHONG_SIMD_TARGET::sample_map_at(map, at).texel;
+  const int channel[3] = {map.reads_alpha ? 3 : 0, map.reads_alpha ? 3 : 1,
+                          map.reads_alpha ? 3 : 2};
   if (count == kL) {
-    for (int k = 0; k < 3; ++k) store(out[k], c.c[k]);
+    for (int k = 0; k < 3; ++k) store(out[k], c.c[channel[k]]);
   } else {
     for (int k = 0; k < 3; ++k)
-      for (int i = 0; i < count; ++i) out[k][i] = c.c[k][i];
+      for (int i = 0; i < count; ++i) out[k][i] = c.c[channel[k]][i];
   }
 }
 

@@ -57,7 +57,7 @@ struct ShadeEntries {
   std::vector<float> tangent[3], bitangent[3], normal_texel[3];
   // A pixel-mapped material's entries (Phong): the pixel maps' texels by PixelMap, and the
   // exponent each entry is lit with (material_at_pixel).
-  std::vector<float> pixel_texel[3][3], shininess;
+  std::vector<float> pixel_texel[std::size(kPixelMaps)][3], shininess;
   std::vector<float> uv[2], albedo[3];  // for the uv and albedo images
   std::vector<float> weight, view_depth;
   struct Run {

@@ -100,7 +100,8 @@ MapSample sample_map(const TextureMap& map, const UvFootprint& at) {
   MapSample out;
   out.st = {m.s, m.t};
   out.lod = m.lod;
-  out.texel = {{m.texel.c[0], m.texel.c[1], m.texel.c[2]}, m.texel.c[3]};
+  out.texel = map.reads_alpha ? Texel{{m.texel.c[3], m.texel.c[3], m.texel.c[3]}, m.texel.c[3]}
+                              : Texel{{m.texel.c[0], m.texel.c[1], m.texel.c[2]}, m.texel.c[3]};
   return out;
 }
 
@@ -210,12 +211,16 @@ Material material_before_lighting(Material m, const MapTexels& texels, TextureRu
 
 Material material_at_pixel(Material m, const SurfaceMaterial& s, const MapTexels& texels,
                            const PixelTexels& pixel, TextureRule rule) {
-  if (pixel.metallic_roughness && s.pbr) {
+  if ((pixel.metallic_roughness || pixel.specular || pixel.specular_color) && s.pbr) {
     PbrMaterial pbr = *s.pbr;
     if (rule == TextureRule::reflectance && texels.diffuse)
       pbr.base_color = pbr.base_color * *texels.diffuse;
-    pbr.metallic *= pixel.metallic_roughness->b;
-    pbr.roughness *= pixel.metallic_roughness->g;
+    if (pixel.metallic_roughness) {
+      pbr.metallic *= pixel.metallic_roughness->b;
+      pbr.roughness *= pixel.metallic_roughness->g;
+    }
+    if (pixel.specular) pbr.specular_factor *= pixel.specular->r;  // the alpha (reads_alpha)
+    if (pixel.specular_color) pbr.specular_color = pbr.specular_color * *pixel.specular_color;
     const Material mapped = phong_material_from_pbr(pbr);
     m.ambient = mapped.ambient;
     m.diffuse = mapped.diffuse;

@@ -70,6 +70,12 @@ std::string pixel_map_rule_text(PixelMap map) {
     case PixelMap::metallic_roughness:
       return "metallic = metallicFactor x blue, roughness = roughnessFactor x green: rho_a, rho_d, "
              "rho_s and f are the glTF mapping's of them at this pixel, before lighting";
+    case PixelMap::specular:
+      return "the specular factor times the texel's alpha: F0 and rho_s of the glTF mapping at "
+             "this pixel, before lighting";
+    case PixelMap::specular_color:
+      return "the specular colour times the texel: F0 and rho_s of the glTF mapping at this "
+             "pixel, before lighting";
     case PixelMap::occlusion: return "rho_a times 1 + strength (red - 1), before lighting";
   }
   return {};

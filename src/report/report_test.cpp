@@ -216,6 +216,13 @@ TEST(ExplainReport, GivesThePixelMappedColourTheRendererDrewBitForBit) {
     ball.maps.pixel.metallic_roughness = ball.maps.diffuse;
     ball.maps.pixel.occlusion = ball.maps.specular;
     ball.maps.pixel.occlusion_strength = 0.7f;
+    // KHR_materials_specular's maps: the colour from a picture, the factor from an alpha.
+    ball.maps.pixel.specular_color = ball.maps.emissive;
+    std::vector<std::uint8_t> rgba(16 * 16 * 4);
+    for (std::size_t i = 0; i < rgba.size(); ++i) rgba[i] = std::uint8_t((i * 37) % 256);
+    ball.maps.pixel.specular.texture = std::make_shared<const Texture>(make_texture(16, 16, rgba));
+    ball.maps.pixel.specular.source = "alpha.png";
+    ball.maps.pixel.specular.reads_alpha = true;
     floor.maps.pixel.shininess = floor.maps.ambient;
     floor.material.shininess = 37.3f;
     floor.material.specular = {0.5f, 0.5f, 0.5f};
@@ -243,6 +250,11 @@ TEST(ExplainReport, GivesThePixelMappedColourTheRendererDrewBitForBit) {
     const json j = json::parse(explain_json(f, explain_pixel(f, 24, 16)));
     EXPECT_TRUE(j.contains("metallic_roughness_map")) << j.dump();
     EXPECT_TRUE(j.contains("occlusion_map"));
+    EXPECT_TRUE(j.contains("specular_factor_map"));
+    EXPECT_TRUE(j.contains("specular_color_map"));
+    const json& factor = j["specular_factor_map"]["texel"];
+    EXPECT_EQ(factor[0], factor[1]);  // the alpha, in all three
+    EXPECT_EQ(factor[0], factor[2]);
   }
 }
 

@@ -28,8 +28,8 @@ TextureMap read_map(const std::optional<TextureMapRef>& ref, TextureCache& textu
       warnings.push_back(warning);
     return {};
   }
-  return {texture.value(),     ref->sampler, ref->scale, ref->offset,
-          ref->image.string(), ref->cross,   ref->uv_set};
+  return {texture.value(),     ref->sampler, ref->scale,  ref->offset,
+          ref->image.string(), ref->cross,   ref->uv_set, ref->reads_alpha};
 }
 
 // The maps a material names (a scene's NamedMaterial or a model file's MeshMaterial).

@@ -67,6 +67,9 @@ struct TextureMap {
   std::string source;  // the file, for messages and `explain`
   Vec2 cross{0, 0};
   int uv_set = 0;  // 0: the mesh's uvs; 1: its second set (glTF TEXCOORD_1)
+  // The map's value is the picture's alpha, given in all three colour channels (glTF's
+  // specularTexture keeps its factor in alpha).
+  bool reads_alpha = false;
   explicit operator bool() const { return texture != nullptr; }
   bool rotates() const { return !(cross.x == 0 && cross.y == 0); }
 };
@@ -126,29 +129,36 @@ struct PerMapSlot {
 // alpha where its picture has one, else its first channel.
 // Maps that change the material itself at a pixel, before it is lit (material_at_pixel), drawn
 // under Phong shading only, as the normal map: flat and Gouraud shading light before any pixel
-// exists. shininess (MTL map_Ns, a scene's shininess_map): f times the texel's red. metallic_
-// roughness (glTF's metallicRoughnessTexture): the material's metallic-roughness factors
-// (SurfaceMaterial::pbr), metallic times the texel's blue and roughness times its green, through
-// phong_material_from_pbr at the pixel. occlusion (glTF's occlusionTexture, a scene's
-// occlusion_map): rho_a times 1 + occlusion_strength (red - 1).
-enum class PixelMap { shininess, metallic_roughness, occlusion };
+// exists. shininess (MTL map_Ns, a scene's shininess_map): f times the texel's red. The glTF
+// maps, each scaling one of the material's metallic-roughness factors (SurfaceMaterial::pbr),
+// which phong_material_from_pbr then maps at the pixel: metallic_roughness (metallicRoughness-
+// Texture: metallic times blue, roughness times green), specular (KHR_materials_specular's
+// specularTexture: the specular factor times its alpha, read as TextureMap::reads_alpha) and
+// specular_color (its specularColorTexture: the colour times the texel). occlusion (glTF's
+// occlusionTexture, a scene's occlusion_map): rho_a times 1 + occlusion_strength (red - 1).
+enum class PixelMap { shininess, metallic_roughness, specular, specular_color, occlusion };
 inline constexpr PixelMap kPixelMaps[] = {PixelMap::shininess, PixelMap::metallic_roughness,
+                                          PixelMap::specular, PixelMap::specular_color,
                                           PixelMap::occlusion};
 constexpr const char* pixel_map_name(PixelMap m) {
   switch (m) {
     case PixelMap::shininess: return "shininess";
     case PixelMap::metallic_roughness: return "metallic_roughness";
+    case PixelMap::specular: return "specular_factor";
+    case PixelMap::specular_color: return "specular_color";
     case PixelMap::occlusion: return "occlusion";
   }
   return "";
 }
 template <class T>
 struct PerPixelMap {
-  T shininess{}, metallic_roughness{}, occlusion{};
+  T shininess{}, metallic_roughness{}, specular{}, specular_color{}, occlusion{};
   T& operator[](PixelMap m) { return const_cast<T&>(std::as_const(*this)[m]); }
   const T& operator[](PixelMap m) const {
     switch (m) {
       case PixelMap::metallic_roughness: return metallic_roughness;
+      case PixelMap::specular: return specular;
+      case PixelMap::specular_color: return specular_color;
       case PixelMap::occlusion: return occlusion;
       case PixelMap::shininess: break;
     }
@@ -157,7 +167,14 @@ struct PerPixelMap {
 };
 struct PixelMaps : PerPixelMap<TextureMap> {
   float occlusion_strength = 1;
-  bool any() const { return bool(shininess) || bool(metallic_roughness) || bool(occlusion); }
+  bool any() const {
+    return bool(shininess) || bool(metallic_roughness) || bool(specular) || bool(specular_color) ||
+           bool(occlusion);
+  }
+  // The maps that scale the metallic-roughness factors.
+  bool scale_pbr_factors() const {
+    return bool(metallic_roughness) || bool(specular) || bool(specular_color);
+  }
 };
 
 struct SurfaceMaps : PerMapSlot<TextureMap> {

@@ -26,9 +26,10 @@ struct TextureMapRef {
   std::shared_ptr<const std::vector<std::uint8_t>> embedded = nullptr;
   SamplerSettings sampler;
   Vec2 scale{1, 1}, offset{0, 0};
-  Vec2 cross{0, 0};    // a rotation's cross terms, as TextureMap's
-  float strength = 1;  // a normal map's: its tilt (x and y) scaled, MTL's -bm
-  int uv_set = 0;      // 0: the mesh's uvs, 1: its second_uvs (glTF texCoord)
+  Vec2 cross{0, 0};          // a rotation's cross terms, as TextureMap's
+  float strength = 1;        // a normal map's: its tilt (x and y) scaled, MTL's -bm
+  int uv_set = 0;            // 0: the mesh's uvs, 1: its second_uvs (glTF texCoord)
+  bool reads_alpha = false;  // as TextureMap's (glTF specularTexture)
   // How the picture's RGB values are read: srgb for glTF's base colour and emissive textures,
   // linear (as stored) for MTL maps, data textures and scene maps unless they say otherwise.
   ColorEncoding encoding = ColorEncoding::linear;
@@ -43,7 +44,8 @@ struct MeshMaterial {
   Sides sides = Sides::one;  // two: the file asks for both faces lit (glTF doubleSided)
   SurfaceAlpha alpha{};      // MTL d, Tr; glTF alphaMode, alphaCutoff, baseColorFactor's alpha
   std::optional<TextureMapRef> alpha_map = std::nullopt;  // MTL map_d
-  // MTL map_Ns; glTF metallicRoughnessTexture, occlusionTexture (its strength: the ref's)
+  // MTL map_Ns; glTF metallicRoughnessTexture, specular textures, occlusionTexture (its
+  // strength: the ref's)
   PerPixelMap<std::optional<TextureMapRef>> pixel_maps{};
   std::optional<PbrMaterial> pbr =
       std::nullopt;  // glTF: the factors, with a metallic-roughness map
