@@ -365,8 +365,16 @@ class AssetReader {
       auto colors = attribute(attributes, attributes_pointer, "COLOR_0", {3, 4}, n);
       mesh.colors.resize(n);
       const std::size_t k = std::size_t(colors.components);
+      if (k == 4) mesh.vertex_alphas.resize(n);
       for (std::size_t i = 0; i < n; ++i) {
         mesh.colors[i] = {colors.values[k * i], colors.values[k * i + 1], colors.values[k * i + 2]};
+        if (k == 4) {
+          // Multiplies the base colour's alpha (3.9.2); refused outside [0, 1] as a colour is.
+          mesh.vertex_alphas[i] = colors.values[k * i + 3];
+          if (!(mesh.vertex_alphas[i] >= 0 && mesh.vertex_alphas[i] <= 1))
+            doc_.fail(child_pointer(attributes_pointer, "COLOR_0"),
+                      "element " + std::to_string(i) + " has an alpha outside [0, 1]");
+        }
         if (mesh.colors[i].r < 0 || mesh.colors[i].g < 0 || mesh.colors[i].b < 0)
           doc_.fail(child_pointer(attributes_pointer, "COLOR_0"),
                     "element " + std::to_string(i) + " has a negative channel");
@@ -514,6 +522,9 @@ class AssetReader {
     const bool any_colors =
         std::any_of(instances_.begin(), instances_.end(),
                     [](const Instance& i) { return !i.piece->mesh.colors.empty(); });
+    const bool any_vertex_alphas =
+        std::any_of(instances_.begin(), instances_.end(),
+                    [](const Instance& i) { return !i.piece->mesh.vertex_alphas.empty(); });
     const bool any_second_uvs =
         std::any_of(instances_.begin(), instances_.end(),
                     [](const Instance& i) { return !i.piece->mesh.second_uvs.empty(); });
@@ -559,6 +570,9 @@ class AssetReader {
         mesh.positions.push_back(placed.positions[v]);
         mesh.normals.push_back(placed.normals[v]);
         if (any_uvs) mesh.uvs.push_back(placed.uvs.empty() ? Vec2{0, 0} : placed.uvs[v]);
+        if (any_vertex_alphas)
+          mesh.vertex_alphas.push_back(placed.vertex_alphas.empty() ? 1.0f
+                                                                    : placed.vertex_alphas[v]);
         if (any_second_uvs)
           mesh.second_uvs.push_back(placed.second_uvs.empty() ? Vec2{0, 0} : placed.second_uvs[v]);
         // A piece without them has w = 0: its frames come from its uvs.

@@ -226,6 +226,24 @@ TEST(Gltf, ReadsASecondUvSetForTheMapsThatNameIt) {
   EXPECT_NE(r.value().warnings[0].find("TEXCOORD_2"), std::string::npos) << r.value().warnings[0];
 }
 
+TEST(Gltf, ReadsTheAlphaOfFourComponentColours) {
+  Asset a = one_triangle();
+  std::size_t c = a.add_accessor(std::vector<float>{1, 0, 0, 0.5f, 0, 1, 0, 1, 0, 0, 1, 0.25f},
+                                 5126, "VEC4", 3);
+  a.root["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = c;
+  auto r = parse(a);
+  ASSERT_TRUE(r) << r.error().message;
+  const TriangleMesh& m = r.value().mesh;
+  ASSERT_EQ(m.vertex_alphas.size(), m.positions.size());
+  EXPECT_EQ(m.vertex_alphas[m.triangles[0][0]], 0.5f);
+  EXPECT_EQ(m.vertex_alphas[m.triangles[0][2]], 0.25f);
+  a.root["accessors"][c]["count"] = 3;
+  std::size_t bad =
+      a.add_accessor(std::vector<float>{1, 0, 0, 1.5f, 0, 1, 0, 1, 0, 0, 1, 1}, 5126, "VEC4", 3);
+  a.root["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = bad;
+  EXPECT_NE(error_of(a).find("alpha outside [0, 1]"), std::string::npos) << error_of(a);
+}
+
 TEST(Gltf, AppliesSparseSubstitutions) {
   Asset a = one_triangle();
   std::size_t idx = a.add_view(std::vector<std::uint16_t>{2, 0});

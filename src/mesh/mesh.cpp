@@ -136,6 +136,7 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
   mesh.colors = std::move(out_vertices.colors);
   mesh.uvs = std::move(out_vertices.uvs);
   mesh.second_uvs = std::move(out_vertices.second_uvs);
+  mesh.vertex_alphas = std::move(out_vertices.vertex_alphas);
   mesh.tangents = std::move(out_vertices.tangents);
   mesh.triangles = std::move(triangles);
 }
@@ -197,6 +198,7 @@ void weld_identical_positions(TriangleMesh& mesh) {
   mesh.colors = std::move(welded.colors);
   mesh.uvs = std::move(welded.uvs);
   mesh.second_uvs = std::move(welded.second_uvs);
+  mesh.vertex_alphas = std::move(welded.vertex_alphas);
   mesh.tangents = std::move(welded.tangents);
 }
 
@@ -204,6 +206,7 @@ void append_vertex(const TriangleMesh& from, std::uint32_t v, TriangleMesh& to) 
   to.positions.push_back(from.positions[v]);
   if (!from.normals.empty()) to.normals.push_back(from.normals[v]);
   if (!from.colors.empty()) to.colors.push_back(from.colors[v]);
+  if (!from.vertex_alphas.empty()) to.vertex_alphas.push_back(from.vertex_alphas[v]);
   if (!from.uvs.empty()) to.uvs.push_back(from.uvs[v]);
   if (!from.second_uvs.empty()) to.second_uvs.push_back(from.second_uvs[v]);
   if (!from.tangents.empty()) to.tangents.push_back(from.tangents[v]);

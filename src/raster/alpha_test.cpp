@@ -79,6 +79,31 @@ TEST(Alpha, ABlendedSurfaceWeighsItsColourByItsAlphaOverWhatIsBehind) {
   }
 }
 
+TEST(Alpha, TheVertexColoursAlphaScalesTheSurfacesWhereItsMaterialTakesThem) {
+  // glTF's COLOR_0 alpha: the blended square's vertices at alpha 0.5 (all four), its material's
+  // alpha 0.5: a = 0.25; one not taking vertex colours keeps 0.5. Its colour is emission alone,
+  // so the vertex colours (rho_a, rho_d) do not change it.
+  const Color back{0.8f, 0.4f, 0.0f}, front{0.0f, 0.5f, 1.0f};
+  for (VertexColors takes : {VertexColors::ambient_and_diffuse, VertexColors::ignored}) {
+    TestScene s = squares_scene();
+    SurfaceMaterial glass = glowing(front, {AlphaMode::blend, 0.5f});
+    glass.vertex_colors = takes;
+    s.materials = {glowing(back), glass};
+    add_square(s.mesh, -1.5f, 0.5f, -1, 0);
+    add_square(s.mesh, -0.5f, 1.5f, 0.5f, 1);
+    s.mesh.colors.assign(s.mesh.positions.size(), Color{1, 1, 1});
+    s.mesh.vertex_alphas.assign(s.mesh.positions.size(), 0.5f);
+    const float a = takes == VertexColors::ignored ? 0.5f : 0.25f;
+    expect_near(pixel_at(s.draw().color, 0), (1 - a) * back + a * front,
+                takes == VertexColors::ignored ? "ignored" : "taken");
+    // The probe sees through blended surfaces: alpha-tested, the square is the surface there.
+    s.materials[1].alpha = {AlphaMode::mask, 0.5f, 0.1f};
+    const PixelProbe probe = probe_pixel(s.input(), 32, 32);
+    EXPECT_GE(probe.triangle, 2u);  // the front square's
+    EXPECT_FLOAT_EQ(probe.alpha, a);
+  }
+}
+
 TEST(Alpha, BlendedSurfacesAreDrawnBackToFrontWhateverTheirOrderInTheMesh) {
   const Color red{1, 0, 0}, blue{0, 0, 1};
   const SurfaceAlpha half{AlphaMode::blend, 0.5f};

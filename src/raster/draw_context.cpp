@@ -42,6 +42,7 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
     opacity_maps = opacity_maps || (m.alpha.mode != AlphaMode::opaque && m.maps.opacity);
   }
   take((all || maps || opacity_maps || s.aovs.uv) && !input.mesh.uvs.empty(), layout.uv, 2);
+  take((all || any_mask || any_blend) && !input.mesh.vertex_alphas.empty(), layout.vertex_alpha, 1);
   bool second_set = false;  // a map on the second uv set
   for (const SurfaceMaterial& m : input.materials) {
     std::vector<const TextureMap*> all_maps = {&m.maps.diffuse,  &m.maps.ambient, &m.maps.specular,

@@ -155,6 +155,7 @@ const TriangleMesh* local_mesh_for(const TriangleMesh& mesh, LocalOrder& order, 
   local.uvs.resize(mesh.uvs.empty() ? 0 : vertices);
   local.tangents.resize(mesh.tangents.empty() ? 0 : vertices);
   local.second_uvs.resize(mesh.second_uvs.empty() ? 0 : vertices);
+  local.vertex_alphas.resize(mesh.vertex_alphas.empty() ? 0 : vertices);
   std::atomic<bool> changed{false};
   const std::size_t items = std::max(vertices, made_now ? 0 : triangles);
   pool.run(int((items + kGatherChunk - 1) / kGatherChunk), [&](int task) {
@@ -165,6 +166,8 @@ const TriangleMesh* local_mesh_for(const TriangleMesh& mesh, LocalOrder& order, 
       if (!local.normals.empty()) gather(mesh.normals, order.vertex_of, begin, end, local.normals);
       if (!local.colors.empty()) gather(mesh.colors, order.vertex_of, begin, end, local.colors);
       if (!local.uvs.empty()) gather(mesh.uvs, order.vertex_of, begin, end, local.uvs);
+      if (!local.vertex_alphas.empty())
+        gather(mesh.vertex_alphas, order.vertex_of, begin, end, local.vertex_alphas);
       if (!local.second_uvs.empty())
         gather(mesh.second_uvs, order.vertex_of, begin, end, local.second_uvs);
       if (!local.tangents.empty())

@@ -111,6 +111,8 @@ PlaneSources plane_sources(const DrawContext& frame, const VertexStage& vertices
   } else if (!mesh.colors.empty()) {
     add(layout.color, floats(mesh.colors), floats(mesh.colors));
   }
+  if (!mesh.vertex_alphas.empty())
+    add(layout.vertex_alpha, mesh.vertex_alphas.data(), mesh.vertex_alphas.data(), 1);
   static_assert(sizeof(Vec2) == 2 * sizeof(float));
   if (!mesh.uvs.empty()) add(layout.uv, floats(mesh.uvs), floats(mesh.uvs), 2);
   if (!mesh.second_uvs.empty())

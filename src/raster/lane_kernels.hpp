@@ -99,7 +99,8 @@ struct PlaneSources {
     const float* back;
     int components = 3;  // floats a vertex, one plane each: 3, or 2 for the uv
   };
-  std::array<Slot, 7> slot;  // position, normal, colour, uv, second uv, tangent, bitangent
+  // position, normal, colour, vertex alpha, uv, second uv, tangent, bitangent
+  std::array<Slot, 8> slot;
   int slots = 0;
 };
 

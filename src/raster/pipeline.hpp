@@ -159,7 +159,8 @@ Viewport sampled_viewport(int width, int height, const std::vector<std::array<in
 // a plane; a slot is its first plane's number less one, -1 for a slot not in use.
 struct PlaneLayout {
   int position = -1, normal = -1, color = -1, weights = -1, uv = -1;
-  int second_uv = -1;  // a map on the second uv set (TextureMap::uv_set), when the mesh has it
+  int second_uv = -1;     // a map on the second uv set (TextureMap::uv_set), when the mesh has it
+  int vertex_alpha = -1;  // one plane: the vertex colours' alpha, for a material not opaque
   int tangent = -1, bitangent = -1;  // Phong with a normal map: the vertices' tangent frames
   int stride = 5;
 };

@@ -3,6 +3,7 @@
 
 #include "lane_kernels.hpp"
 #include "uv_footprint.hpp"
+#include "vertex_colors.hpp"
 
 #include <cmath>
 
@@ -152,6 +153,13 @@ std::optional<MapSample> normal_map_sample(const DrawContext& frame,
 float surface_alpha(const DrawContext& frame, const SurfaceMaterial& material, const float* planes,
                     float x, float y) {
   float a = material.alpha.alpha;
+  // The vertex colours' alpha, where the material takes them (vertex_colors.hpp's rule).
+  if (frame.planes.vertex_alpha >= 0 && takes_vertex_colors(material, frame.input.mesh)) {
+    const float dx = lanes::offset_from_origin(x, planes[0]);
+    const float dy = lanes::offset_from_origin(y, planes[1]);
+    const float w = 1.0f / lanes::plane_at(planes, 0, dx, dy);  // as fragment_at's attributes
+    a *= lanes::plane_at(planes, 1 + frame.planes.vertex_alpha, dx, dy) * w;
+  }
   const TextureMap& diffuse = material.maps.diffuse;
   const TextureMap& opacity = material.maps.opacity;
   const bool diffuse_alpha = frame.samples_maps && diffuse && diffuse.texture->has_alpha();

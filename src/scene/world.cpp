@@ -104,6 +104,7 @@ void split_vertices_by_material(TriangleMesh& mesh) {
   mesh.colors = std::move(out.colors);
   mesh.uvs = std::move(out.uvs);
   mesh.second_uvs = std::move(out.second_uvs);
+  mesh.vertex_alphas = std::move(out.vertex_alphas);
   mesh.tangents = std::move(out.tangents);
   mesh.triangles = std::move(out.triangles);
 }
@@ -118,6 +119,13 @@ std::optional<std::string> find_mesh_data_problem(const TriangleMesh& mesh) {
     return std::to_string(mesh.colors.size()) + " colors for " + std::to_string(n) + " positions";
   if (!mesh.uvs.empty() && mesh.uvs.size() != n)
     return std::to_string(mesh.uvs.size()) + " uvs for " + std::to_string(n) + " positions";
+  if (!mesh.vertex_alphas.empty() && mesh.vertex_alphas.size() != n)
+    return std::to_string(mesh.vertex_alphas.size()) + " vertex alphas for " + std::to_string(n) +
+           " positions";
+  if (!mesh.vertex_alphas.empty() && mesh.colors.empty()) return "vertex alphas without colours";
+  for (std::size_t i = 0; i < mesh.vertex_alphas.size(); ++i)
+    if (!(mesh.vertex_alphas[i] >= 0 && mesh.vertex_alphas[i] <= 1))
+      return "vertex alpha " + std::to_string(i) + " is outside [0, 1]";
   if (!mesh.second_uvs.empty() && mesh.second_uvs.size() != n)
     return std::to_string(mesh.second_uvs.size()) + " second uvs for " + std::to_string(n) +
            " positions";

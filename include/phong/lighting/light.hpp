@@ -192,8 +192,9 @@ struct SurfaceMaps : PerMapSlot<TextureMap> {
   bool scales_terms() const { return bool(ambient) || bool(specular) || bool(emissive); }
 };
 
-// How a surface's alpha a is used (docs/textures.md, "Alpha"): a = alpha x the diffuse map's
-// texel alpha x the opacity map's texel, at the fragment. opaque: ignored (glTF's OPAQUE, OpenGL
+// How a surface's alpha a is used (docs/textures.md, "Alpha"): a = alpha x the vertex colours'
+// alpha (TriangleMesh::vertex_alphas) x the diffuse map's texel alpha x the opacity map's texel,
+// at the fragment. opaque: ignored (glTF's OPAQUE, OpenGL
 // without GL_BLEND). mask: the fragment is drawn where a >= cutoff and is not there otherwise
 // (glTF's MASK, OpenGL's alpha test GL_GEQUAL). blend: drawn over what is behind it with weight a
 // (glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)), after the opaque surfaces, back to front,

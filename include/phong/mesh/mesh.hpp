@@ -55,6 +55,9 @@ struct TriangleMesh {
   std::vector<Vec3> positions;
   std::vector<Vec3> normals;  // empty (to be generated) or one per position
   std::vector<Color> colors;  // empty or one per position: per-vertex diffuse and ambient
+  // Empty or one per position, with colors: their alpha (glTF COLOR_0 of four components), in
+  // [0, 1], which multiplies the surface's alpha where the material takes vertex colours.
+  std::vector<float> vertex_alphas;
   // Empty or one per position: texture coordinates (s, t), as OpenGL's: (0, 0) is the picture's
   // bottom-left corner and 1 spans it once (OBJ vt, PLY u v).
   std::vector<Vec2> uvs;
