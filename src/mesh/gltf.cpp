@@ -517,20 +517,16 @@ class AssetReader {
 
   void finish_mesh() {
     TriangleMesh& mesh = out_.mesh;
-    const bool any_uvs = std::any_of(instances_.begin(), instances_.end(),
-                                     [](const Instance& i) { return !i.piece->mesh.uvs.empty(); });
-    const bool any_colors =
-        std::any_of(instances_.begin(), instances_.end(),
-                    [](const Instance& i) { return !i.piece->mesh.colors.empty(); });
-    const bool any_vertex_alphas =
-        std::any_of(instances_.begin(), instances_.end(),
-                    [](const Instance& i) { return !i.piece->mesh.vertex_alphas.empty(); });
-    const bool any_second_uvs =
-        std::any_of(instances_.begin(), instances_.end(),
-                    [](const Instance& i) { return !i.piece->mesh.second_uvs.empty(); });
-    const bool any_tangents =
-        std::any_of(instances_.begin(), instances_.end(),
-                    [](const Instance& i) { return !i.piece->mesh.tangents.empty(); });
+    // Whether any piece has an attribute: then every vertex of the mesh gets one.
+    const auto any_piece_has = [&](auto attribute) {
+      return std::any_of(instances_.begin(), instances_.end(),
+                         [&](const Instance& i) { return !(i.piece->mesh.*attribute).empty(); });
+    };
+    const bool any_uvs = any_piece_has(&TriangleMesh::uvs);
+    const bool any_colors = any_piece_has(&TriangleMesh::colors);
+    const bool any_vertex_alphas = any_piece_has(&TriangleMesh::vertex_alphas);
+    const bool any_second_uvs = any_piece_has(&TriangleMesh::second_uvs);
+    const bool any_tangents = any_piece_has(&TriangleMesh::tangents);
     mesh.positions.reserve(vertices_);
     mesh.normals.reserve(vertices_);
     mesh.triangles.reserve(triangles_);
