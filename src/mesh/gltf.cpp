@@ -558,7 +558,7 @@ class AssetReader {
           !warned_colors_under_map_) {
         doc_.warn(pointer,
                   "COLOR_0 is not applied under Phong shading, where its material's "
-                  "metallicRoughnessTexture sets the reflectances at each pixel");
+                  "metallic-roughness or specular textures set the reflectances at each pixel");
         warned_colors_under_map_ = true;
       }
       const std::uint32_t first = std::uint32_t(mesh.positions.size());
