@@ -192,11 +192,12 @@ MeshMaterial MaterialMapper::read_material(std::size_t index) {
                      child_pointer(sp, "specularColorTexture"), ColorEncoding::srgb);
   }
   out.material = phong_material_from_pbr(pbr);
-  // With a metallic-roughness map the mapping is taken at each pixel, the base texture in it
-  // (material_at_pixel). Without one, a full metal's F0 is its base colour, texture included:
-  // the base texture scales rho_s (rho_d is 0). Partly metallic F0 = mix(0.04, base, metallic)
-  // is no product of a texel and a constant, so there the texture scales rho_d alone.
-  if (out.pixel_maps.metallic_roughness || out.pixel_maps.specular || out.pixel_maps.specular_color)
+  // With a metallic-roughness or specular map the mapping is taken at each pixel, the base
+  // texture in it (material_at_pixel). Without one, a full metal's F0 is its base colour,
+  // texture included: the base texture scales rho_s (rho_d is 0). Partly metallic
+  // F0 = mix(0.04, base, metallic) is no product of a texel and a constant, so there the texture
+  // scales rho_d alone.
+  if (out.pixel_maps.scales_pbr_factors())
     out.pbr = pbr;
   else if (pbr.metallic == 1 && out.maps.diffuse)
     out.maps.specular = out.maps.diffuse;

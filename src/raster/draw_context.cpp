@@ -44,12 +44,8 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
   take((all || maps || opacity_maps || s.aovs.uv) && !input.mesh.uvs.empty(), layout.uv, 2);
   take((all || any_mask || any_blend) && !input.mesh.vertex_alphas.empty(), layout.vertex_alpha, 1);
   bool second_set = false;  // a map on the second uv set
-  for (const SurfaceMaterial& m : input.materials) {
-    std::vector<const TextureMap*> all_maps = {&m.maps.diffuse,  &m.maps.ambient, &m.maps.specular,
-                                               &m.maps.emissive, &m.maps.normal,  &m.maps.opacity};
-    for (PixelMap p : kPixelMaps) all_maps.push_back(&m.maps.pixel[p]);
-    for (const TextureMap* map : all_maps) second_set = second_set || (*map && map->uv_set == 1);
-  }
+  for (const SurfaceMaterial& m : input.materials)
+    second_set = second_set || m.maps.any_on_uv_set(1);
   take((all || ((maps || opacity_maps) && second_set)) && !input.mesh.second_uvs.empty(),
        layout.second_uv, 2);
   // A normal map needs the vertices' tangent frames, from their normals and uvs.

@@ -37,6 +37,12 @@ Texels texels_of_samples(const Samples& samples, const Maps& maps) {
   return texels;
 }
 
+// The slot of a uv set's planes (PlaneLayout), or -1: the mesh has no such uvs and the map is
+// sampled at uv (0, 0), as OpenGL samples with its default texture coordinate.
+int uv_slot(const DrawContext& frame, int uv_set) {
+  return uv_set == 1 ? frame.planes.second_uv : frame.planes.uv;
+}
+
 Vec2 vec2_of(const lanes::UvOf<float>& uv) { return {uv.u, uv.v}; }
 lanes::UvOf<float> uv_of(const Vec2& v) { return {v.x, v.y}; }
 
@@ -50,12 +56,6 @@ UvFootprint footprint_of(const lanes::QuadUvsOf<float>& q, const lanes::UvOf<flo
 }
 
 }  // namespace
-
-// The slot of a uv set's planes (PlaneLayout), or -1: the mesh has no such uvs and the map is
-// sampled at uv (0, 0), as OpenGL samples with its default texture coordinate.
-int uv_slot(const DrawContext& frame, int uv_set) {
-  return uv_set == 1 ? frame.planes.second_uv : frame.planes.uv;
-}
 
 UvFootprint uv_footprint(const DrawContext& frame, const float* planes, float x, float y,
                          int uv_set) {
@@ -219,7 +219,7 @@ Material material_before_lighting(Material m, const MapTexels& texels, TextureRu
 
 Material material_at_pixel(Material m, const SurfaceMaterial& s, const MapTexels& texels,
                            const PixelTexels& pixel, TextureRule rule) {
-  if ((pixel.metallic_roughness || pixel.specular || pixel.specular_color) && s.pbr) {
+  if (pixel.scales_pbr_factors() && s.pbr) {
     PbrMaterial pbr = *s.pbr;
     if (rule == TextureRule::reflectance && texels.diffuse)
       pbr.base_color = pbr.base_color * *texels.diffuse;

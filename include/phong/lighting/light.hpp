@@ -164,16 +164,16 @@ struct PerPixelMap {
     }
     return shininess;
   }
+  // Whether one of the maps that scale the metallic-roughness factors is there.
+  bool scales_pbr_factors() const {
+    return bool(metallic_roughness) || bool(specular) || bool(specular_color);
+  }
 };
 struct PixelMaps : PerPixelMap<TextureMap> {
   float occlusion_strength = 1;
   bool any() const {
     return bool(shininess) || bool(metallic_roughness) || bool(specular) || bool(specular_color) ||
            bool(occlusion);
-  }
-  // The maps that scale the metallic-roughness factors.
-  bool scale_pbr_factors() const {
-    return bool(metallic_roughness) || bool(specular) || bool(specular_color);
   }
 };
 
@@ -185,6 +185,15 @@ struct SurfaceMaps : PerMapSlot<TextureMap> {
   bool any() const {
     return bool(diffuse) || bool(ambient) || bool(specular) || bool(emissive) || bool(normal) ||
            bool(opacity) || pixel.any();
+  }
+  // Whether a map is sampled on the given uv set (TextureMap::uv_set).
+  bool any_on_uv_set(int set) const {
+    const TextureMap* all[] = {&diffuse, &ambient, &specular, &emissive, &normal, &opacity};
+    for (const TextureMap* map : all)
+      if (*map && map->uv_set == set) return true;
+    for (PixelMap p : kPixelMaps)
+      if (pixel[p] && pixel[p].uv_set == set) return true;
+    return false;
   }
   // The maps of the four reflectances: their texels meet the colour in every shading.
   bool reflectance_maps() const { return bool(diffuse) || scales_terms(); }
