@@ -2,7 +2,7 @@
 // 3840x2160), with the triangle count (a sphere of 10k to 10M triangles at 1920x1080) and with
 // the size of a trilinear diffuse map on the 100k sphere at 1920x1080 (256^2 to 8192^2 texels,
 // wrapped 8 x 4 times around it, so the larger pictures are minified and their smaller levels
-// read).
+// read), and with the samples per pixel (1 to 64, the 100k sphere at 2048x2048).
 // 8 lights as in the side-by-side, back faces culled, one Renderer reused (first frame untimed).
 // Run: build/bench/phong_scaling_bench [--threads N is the benchmark's first argument]
 #include "bench_lights.hpp"
@@ -54,7 +54,8 @@ std::shared_ptr<const Texture> picture_of_side(int side) {
   return slot;
 }
 
-void frame(benchmark::State& state, int width, int height, int triangles, int texture_side = 0) {
+void frame(benchmark::State& state, int width, int height, int triangles, int texture_side = 0,
+           int samples = 1) {
   const TriangleMesh& mesh = sphere_of_about(triangles);
   Material m;
   m.diffuse = {0.8f, 0.3f, 0.2f};
@@ -66,6 +67,7 @@ void frame(benchmark::State& state, int width, int height, int triangles, int te
   const std::vector<Light> lights = bench::eight_lights();
   RenderSettings settings;
   settings.width = width, settings.height = height;
+  settings.samples = samples;
   settings.shading = ShadingMode::phong;
   settings.cull = CullMode::back;
   settings.threads = int(state.range(0));
@@ -94,6 +96,15 @@ void register_all() {
     benchmark::RegisterBenchmark(
         ("texture/" + std::to_string(side)).c_str(),
         [side](benchmark::State& s) { frame(s, 1920, 1080, 100000, side); })
+        ->ArgName("threads")
+        ->Arg(1)
+        ->Arg(2)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  for (int samples : {1, 2, 4, 8, 16, 17, 24, 32, 48, 64})
+    benchmark::RegisterBenchmark(
+        ("samples/" + std::to_string(samples)).c_str(),
+        [samples](benchmark::State& s) { frame(s, 2048, 2048, 100000, 0, samples); })
         ->ArgName("threads")
         ->Arg(1)
         ->Arg(2)

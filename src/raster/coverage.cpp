@@ -1,5 +1,4 @@
-// Coverage and depth one sample at a time (coverage.hpp), for the sample counts the lane kernels
-// do not take.
+// Coverage and depth one sample at a time (coverage.hpp), for alpha-tested triangles.
 #include "coverage.hpp"
 #include "texturing.hpp"
 

@@ -72,9 +72,9 @@ struct AlphaTest {
 };
 
 // Coverage and depth (GL_LESS) of triangle t, drawn as `index`, over pixels [x0, x1] x [y0, y1]
-// of the buffer's tile, one sample at a time with the formulas above: for the sample counts the
-// lane kernels do not take (those that do not divide the lane count; RasterLanes::cover), and for
-// alpha-tested triangles (`test`: pixels that fail it are left as they were).
+// of the buffer's tile, one sample at a time with the formulas above: for alpha-tested triangles
+// (`test`: pixels that fail it are left as they were), whose test samples a texture per pixel;
+// every other triangle is drawn by the lane kernels (RasterLanes::cover), with the same bits.
 void cover_by_sample(const TriangleSetup& t, std::uint32_t index, std::uint32_t submission, int x0,
                      int y0, int x1, int y1, const CoverageBuffer& buffer,
                      const std::vector<std::array<int, 2>>& offsets,

@@ -63,7 +63,8 @@ TestScene overlapping_ties_scene(bool numbered_at_random) {
 TEST(DrawOrder, TiesGoToTheTriangleFirstInTheMeshWhateverOrderItIsDrawnIn) {
   const TestScene in_order = overlapping_ties_scene(false);
   TestScene at_random = overlapping_ties_scene(true);
-  for (int samples : {1, 3, 4})  // 3: the one-sample-at-a-time loop, not the lanes
+  // 3: groups of lanes with some left idle; 32: a pixel's samples over several groups.
+  for (int samples : {1, 3, 4, 32})
     for (ShadingMode mode : {ShadingMode::gouraud, ShadingMode::phong, ShadingMode::flat})
       for (SimdTarget target : {SimdTarget::scalar, SimdTarget::automatic}) {
         TestScene reference = in_order;

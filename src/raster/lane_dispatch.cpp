@@ -2,6 +2,8 @@
 // kernel's target, so that one PHONG_SIMD choice (or the processor) sets both.
 #include "lane_kernels.hpp"
 
+#include <cassert>
+
 #if PHONG_SIMD_DISPATCH
 // PHONG_SIMD_EACH_TARGET, from cmake/warnings.cmake's list (the lighting kernel's targets).
 #include "phong_simd_targets.h"
@@ -22,12 +24,20 @@ PHONG_DECLARE_RASTER_LANES(native)
 
 LanePattern lane_pattern(int lanes, const std::array<int, 2>* offsets, int samples) {
   LanePattern p{};
-  for (int j = 0; j < lanes; ++j) {
-    p.pixel[std::size_t(j)] = j / samples;
-    p.dx[std::size_t(j)] = (j / samples) * 256 + offsets[j % samples][0];
-    p.dy[std::size_t(j)] = offsets[j % samples][1];
+  p.pixels = samples <= lanes ? lanes / samples : 1;
+  p.entries = p.pixels * samples;
+  p.groups = (p.entries + lanes - 1) / lanes;
+  assert(p.groups * lanes <= kMaxPatternEntries);
+  for (int k = 0; k < p.groups * lanes; ++k) {
+    const auto at = std::size_t(k);
+    if (k >= p.entries) {
+      p.pixel[at] = kNoPatternPixel;
+      continue;
+    }
+    p.pixel[at] = k / samples;
+    p.dx[at] = (k / samples) * 256 + offsets[k % samples][0];
+    p.dy[at] = offsets[k % samples][1];
   }
-  p.pixels = lanes / samples;
   return p;
 }
 

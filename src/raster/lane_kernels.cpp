@@ -79,41 +79,51 @@ V select(const Int32s& mask, const V& yes, const V& no) {
 // to fit, 64-bit otherwise: TriangleSetup::narrow_edges), the depth in double as
 // window_depth evaluates it, the depth test and the writes masked per lane. kColor (one sample
 // per pixel only): the samples that pass take the triangle's colour, not its id. kTies: depth
-// ties go to the triangle first in the mesh (CoverageBuffer::submission).
-template <class Edges, class Edge, bool kColor, bool kTies>
+// ties go to the triangle first in the mesh (CoverageBuffer::submission). kSplit: more samples
+// a pixel than lanes, each pixel's in several groups (LanePattern); else one group a step.
+template <class Edges, class Edge, bool kColor, bool kTies, bool kSplit>
 void cover_rows(const TriangleSetup& t, std::uint32_t id, std::uint32_t submission,
                 const float* planes, int x0, int y0, int x1, int y1, const CoverageBuffer& buffer,
                 const ColorPlanes* colors) {
+  static_assert(!(kColor && kSplit));
   const LanePattern& pattern = *buffer.pattern;
-  const Int32s lane_dx = load<Int32s>(pattern.dx.data()), lane_dy = load<Int32s>(pattern.dy.data());
-  const Int32s lane_pixel = load<Int32s>(pattern.pixel.data());
-  const Edges dx = __builtin_convertvector(lane_dx, Edges);
-  const Edges dy = __builtin_convertvector(lane_dy, Edges);
-  Edges lane_offset[3];
+  // Read once: the stores below could alias the pattern.
+  constexpr int kGroupSlots = kSplit ? (kMaxPatternEntries + kN - 1) / kN : 1;
+  const int groups = kSplit ? pattern.groups : 1;
+  const int group_pixels = pattern.pixels;
+  const std::size_t step_entries = std::size_t(pattern.entries);
+  Edges lane_offset[kGroupSlots][3];
+  Doubles lane_x[kGroupSlots], lane_y[kGroupSlots];
+  Int32s first_room[kGroupSlots];  // pixels left in the row, per lane
+  for (int g = 0; g < groups; ++g) {
+    const std::size_t first = std::size_t(g) * kN;
+    const Int32s lane_dx = load<Int32s>(pattern.dx.data() + first);
+    const Int32s lane_dy = load<Int32s>(pattern.dy.data() + first);
+    const Edges dx = __builtin_convertvector(lane_dx, Edges);
+    const Edges dy = __builtin_convertvector(lane_dy, Edges);
+    for (int i = 0; i < 3; ++i) lane_offset[g][i] = Edge(t.a[i]) * dx + Edge(t.b[i]) * dy;
+    lane_x[g] = __builtin_convertvector(lane_dx, Doubles);
+    lane_y[g] = __builtin_convertvector(lane_dy, Doubles);
+    first_room[g] = (x1 - x0) - load<Int32s>(pattern.pixel.data() + first);
+  }
   Edge group_step[3], row_step[3], row[3];
   const std::int64_t X0 = std::int64_t(x0) * kSubpixel, Y0 = std::int64_t(y0) * kSubpixel;
   for (int i = 0; i < 3; ++i) {
-    lane_offset[i] = Edge(t.a[i]) * dx + Edge(t.b[i]) * dy;
-    group_step[i] = Edge(t.a[i] * kSubpixel * pattern.pixels);
+    group_step[i] = Edge(t.a[i] * kSubpixel * group_pixels);
     row_step[i] = Edge(t.b[i] * kSubpixel);
     row[i] = Edge(edge_at(t, std::size_t(i), X0, Y0));
   }
-  const Doubles lane_x = __builtin_convertvector(lane_dx, Doubles);
-  const Doubles lane_y = __builtin_convertvector(lane_dy, Doubles);
   const Uint32s triangle_id = Uint32s{} + id;
   const Uint32s own_submission = Uint32s{} + submission;
   const int samples = buffer.samples;
-  // What changes from one group to the next is stepped where the step is exact: the edges
+  // What changes from one step to the next is stepped where the step is exact: the edges
   // (integers: one value per edge, added to the lanes' offsets), the lanes' room to the row's
   // end and, for the colour planes, the pixel centres in float (whole numbers and a half below
   // 2^23), so every value is the one the direct formula gives (plane_dx). The samples' X in
   // double is made again, and the edges are not stepped as whole vectors: as loop-carried
   // vectors of 8 doubles or 8 64-bit integers they go through memory on AVX2.
-  // Read once: the stores below could alias the pattern.
-  const int group_pixels = pattern.pixels;
   const Floats centre_step = Floats{} + float(group_pixels);
-  const Floats first_centre = pixel_centre<Floats>(lane_pixel + x0);
-  const Int32s first_room = (x1 - x0) - lane_pixel;  // pixels left in the row, per lane
+  const Floats first_centre = pixel_centre<Floats>(load<Int32s>(pattern.pixel.data()) + x0);
   // The colour planes (1/w, then red, green, blue over w), where they and their outputs are,
   // read once: the stores through the channels could alias the ColorPlanes they come from.
   constexpr int kColorPlanes = kColor ? 4 : 0;
@@ -127,88 +137,101 @@ void cover_rows(const TriangleSetup& t, std::uint32_t id, std::uint32_t submissi
   for (int py = y0; py <= y1; ++py) {
     Edge e[3] = {row[0], row[1], row[2]};
     for (int i = 0; i < 3; ++i) row[i] += row_step[i];
-    Doubles depth_y;
-    depth_row_term(t, double(std::int64_t(py) * kSubpixel) + lane_y, depth_y);
+    Doubles depth_y[kGroupSlots];
+    Int32s room[kGroupSlots];
+    for (int g = 0; g < groups; ++g) {
+      depth_row_term(t, double(std::int64_t(py) * kSubpixel) + lane_y[g], depth_y[g]);
+      room[g] = first_room[g];
+    }
     if constexpr (kColor) {
       const float offset_y = plane_dy(planes, py);
       for (std::size_t k = 0; k < kColorPlanes; ++k) dy_term[k] = colour_plane[k][1] * offset_y;
     }
     Floats centre = first_centre;
-    Int32s room = first_room;
     std::size_t base =
         (std::size_t(py - buffer.tile_y) * kTileSize + std::size_t(x0 - buffer.tile_x)) * samples;
-    for (int px = x0; px <= x1; px += group_pixels, base += kN) {
-      const Edges e0 = e[0] + lane_offset[0], e1 = e[1] + lane_offset[1],
-                  e2 = e[2] + lane_offset[2];
+    for (int px = x0; px <= x1; px += group_pixels, base += step_entries) {
+      const Edge step_e[3] = {e[0], e[1], e[2]};
       for (int i = 0; i < 3; ++i) e[i] += group_step[i];
-      Int32s inside;
-      if constexpr (sizeof(Edge) == sizeof(std::int32_t))
-        inside = (e0 | e1 | e2 | room) >= 0;  // one sign test for the edges and the row's end
-      else
-        inside = __builtin_convertvector((e0 | e1 | e2) >= 0, Int32s) & (room >= 0);
       const Floats group_centre = centre;
-      centre += centre_step, room -= group_pixels;
-      if (!any_lane(inside)) continue;
-      const Doubles x = double(std::int64_t(px) * kSubpixel) + lane_x;
-      const Floats z = window_depth_at<Floats>(t, x, depth_y);
-      float* depth = buffer.depth + base;
-      const Floats old_z = load<Floats>(depth);
-      Int32s nearer = inside & depth_is_less(z, old_z);
-      if constexpr (kTies) {
-        std::uint32_t* owner = buffer.submission + base;
-        const Uint32s old_owner = load<Uint32s>(owner);
-        nearer |= inside & wins_depth_tie(z, old_z, own_submission, old_owner);
-        store(owner, select(nearer, own_submission, old_owner));
-      }
-      store(depth, select(nearer, z, old_z));
-      if constexpr (kColor) {
-        // plane_at's a dx + b dy + c, in its order, with b dy taken per row.
-        const Floats offset_x = offset_from_origin(group_centre, planes[0]);
-        auto plane_here = [&](std::size_t k) {
-          return plane_value(colour_plane[k], offset_x, dy_term[k]);
-        };
-        const Floats w = 1.0f / plane_here(0);
-        for (std::size_t k = 1; k < kColorPlanes; ++k) {
-          float* channel = channel_of[k] + base;
-          store(channel, select(nearer, plane_here(k) * w, load<Floats>(channel)));
+      centre += centre_step;
+      for (int g = 0; g < groups; ++g) {
+        const Edges e0 = step_e[0] + lane_offset[g][0], e1 = step_e[1] + lane_offset[g][1],
+                    e2 = step_e[2] + lane_offset[g][2];
+        const Int32s room_here = room[g];
+        room[g] -= group_pixels;
+        Int32s inside;
+        if constexpr (sizeof(Edge) == sizeof(std::int32_t))
+          inside = (e0 | e1 | e2 | room_here) >= 0;  // one sign test: the edges and the row's end
+        else
+          inside = __builtin_convertvector((e0 | e1 | e2) >= 0, Int32s) & (room_here >= 0);
+        if (!any_lane(inside)) continue;
+        const std::size_t at = base + std::size_t(g) * kN;
+        const Doubles x = double(std::int64_t(px) * kSubpixel) + lane_x[g];
+        const Floats z = window_depth_at<Floats>(t, x, depth_y[g]);
+        float* depth = buffer.depth + at;
+        const Floats old_z = load<Floats>(depth);
+        Int32s nearer = inside & depth_is_less(z, old_z);
+        if constexpr (kTies) {
+          std::uint32_t* owner = buffer.submission + at;
+          const Uint32s old_owner = load<Uint32s>(owner);
+          nearer |= inside & wins_depth_tie(z, old_z, own_submission, old_owner);
+          store(owner, select(nearer, own_submission, old_owner));
         }
-      } else {
-        std::uint32_t* triangle = buffer.triangle + base;
-        store(triangle, select(nearer, triangle_id, load<Uint32s>(triangle)));
+        store(depth, select(nearer, z, old_z));
+        if constexpr (kColor) {
+          // plane_at's a dx + b dy + c, in its order, with b dy taken per row.
+          const Floats offset_x = offset_from_origin(group_centre, planes[0]);
+          auto plane_here = [&](std::size_t k) {
+            return plane_value(colour_plane[k], offset_x, dy_term[k]);
+          };
+          const Floats w = 1.0f / plane_here(0);
+          for (std::size_t k = 1; k < kColorPlanes; ++k) {
+            float* channel = channel_of[k] + at;
+            store(channel, select(nearer, plane_here(k) * w, load<Floats>(channel)));
+          }
+        } else {
+          std::uint32_t* triangle = buffer.triangle + at;
+          store(triangle, select(nearer, triangle_id, load<Uint32s>(triangle)));
+        }
       }
     }
   }
 }
 
-// The kernel for the triangle's edges (narrow_edges) and for the buffer (ties by submission).
-template <bool kColor>
+// The kernel for the triangle's edges (narrow_edges), the buffer (ties by submission) and the
+// pattern (a pixel's samples split over groups).
+template <bool kColor, bool kSplit>
 void cover_with(const TriangleSetup& t, std::uint32_t id, std::uint32_t submission,
                 const float* planes, int x0, int y0, int x1, int y1, const CoverageBuffer& buffer,
                 const ColorPlanes* colors) {
   const bool ties = buffer.submission != nullptr;
   if (t.narrow_edges && !ties)
-    cover_rows<Int32s, std::int32_t, kColor, false>(t, id, submission, planes, x0, y0, x1, y1,
-                                                    buffer, colors);
+    cover_rows<Int32s, std::int32_t, kColor, false, kSplit>(t, id, submission, planes, x0, y0, x1,
+                                                            y1, buffer, colors);
   else if (t.narrow_edges)
-    cover_rows<Int32s, std::int32_t, kColor, true>(t, id, submission, planes, x0, y0, x1, y1,
-                                                   buffer, colors);
+    cover_rows<Int32s, std::int32_t, kColor, true, kSplit>(t, id, submission, planes, x0, y0, x1,
+                                                           y1, buffer, colors);
   else if (!ties)
-    cover_rows<Int64s, std::int64_t, kColor, false>(t, id, submission, planes, x0, y0, x1, y1,
-                                                    buffer, colors);
+    cover_rows<Int64s, std::int64_t, kColor, false, kSplit>(t, id, submission, planes, x0, y0, x1,
+                                                            y1, buffer, colors);
   else
-    cover_rows<Int64s, std::int64_t, kColor, true>(t, id, submission, planes, x0, y0, x1, y1,
-                                                   buffer, colors);
+    cover_rows<Int64s, std::int64_t, kColor, true, kSplit>(t, id, submission, planes, x0, y0, x1,
+                                                           y1, buffer, colors);
 }
 
 void cover(const TriangleSetup& t, std::uint32_t id, std::uint32_t submission, int x0, int y0,
            int x1, int y1, const CoverageBuffer& buffer) {
-  cover_with<false>(t, id, submission, nullptr, x0, y0, x1, y1, buffer, nullptr);
+  if (buffer.pattern->groups > 1)
+    cover_with<false, true>(t, id, submission, nullptr, x0, y0, x1, y1, buffer, nullptr);
+  else
+    cover_with<false, false>(t, id, submission, nullptr, x0, y0, x1, y1, buffer, nullptr);
 }
 
 void cover_and_color(const TriangleSetup& t, const float* planes, std::uint32_t submission, int x0,
                      int y0, int x1, int y1, const CoverageBuffer& buffer,
                      const ColorPlanes& colors) {
-  cover_with<true>(t, 0, submission, planes, x0, y0, x1, y1, buffer, &colors);
+  cover_with<true, false>(t, 0, submission, planes, x0, y0, x1, y1, buffer, &colors);
 }
 
 // Byte i of the packed RGB of kN pixels: byte i % 3 of pixel i / 3's 32-bit r | g << 8 | b << 16

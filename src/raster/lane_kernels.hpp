@@ -20,12 +20,23 @@ struct Viewport;
 // entries, because a run's last group of lanes may reach past the run's end.
 inline constexpr int kMaxLanes = 16;
 
-// The samples one group of lanes tests: lane j is sample j % S of the group's pixel j / S, at
-// (dx[j], dy[j]) from the group's first pixel corner, in 1/256 pixel. Made once per tile.
+// The most entries one step of a row's groups of lanes holds: every sample count up to the
+// renderer's 64 in groups of 4, 8 or 16 lanes.
+inline constexpr int kMaxPatternEntries = 64;
+
+// The samples the groups of lanes test, one step along a row at a time. With S samples a pixel
+// and S <= lanes, a step is one group of lanes / S pixels; with more, a step is one pixel in
+// ceil(S / lanes) groups. Entry k = g lanes + j (lane j of group g) is sample k % S of the
+// step's pixel k / S, at (dx[k], dy[k]) from the step's first pixel corner, in 1/256 pixel; an
+// entry past pixels x S (the rest of a group S does not fill) tests no sample: its pixel is
+// kNoPatternPixel and its offsets 0. Made once per tile.
 struct LanePattern {
-  std::array<std::int32_t, kMaxLanes> dx, dy, pixel;
-  int pixels;  // per group: lanes / S
+  std::array<std::int32_t, kMaxPatternEntries> dx, dy, pixel;
+  int pixels;   // per step
+  int groups;   // per step
+  int entries;  // per step: pixels x S, the visibility buffer's entries a step moves on
 };
+inline constexpr std::int32_t kNoPatternPixel = 1 << 20;  // past any tile row's end
 LanePattern lane_pattern(int lanes, const std::array<int, 2>* offsets, int samples);
 
 // The depth a tile's samples start at: glClearDepth(1) with GL_LESS, so no sample keeps it
@@ -108,7 +119,7 @@ struct RasterLanes {
   int lanes;
   // Coverage and depth (GL_LESS) of triangle t, drawn as `id`, over pixels [x0, x1] x [y0, y1]
   // of the buffer's tile; `submission` is its number in the mesh, when the buffer has them.
-  // Only for sample counts that divide `lanes`.
+  // Any sample count from 1 to 64 (LanePattern).
   void (*cover)(const TriangleSetup& t, std::uint32_t id, std::uint32_t submission, int x0, int y0,
                 int x1, int y1, const CoverageBuffer& buffer);
   // The same at one sample per pixel, writing the colour of triangle t (planes: its planes) at
@@ -178,8 +189,6 @@ struct RasterLanes {
   // runs are a pixel or two.
   void (*texels_of_runs)(const TextureMap& map, const PixelRun* runs, int run_count, int uv_plane,
                          int y, float* const (&texel)[3]);
-
-  bool covers_samples(int samples) const { return lanes % samples == 0; }
 };
 
 // The kernels of a resolved target (what resolve_simd_target returned).

@@ -212,10 +212,11 @@ TEST(Render, ARendererSwitchedFromTwoSidedToOneSidedLightingLightsBackFacesOneSi
 TEST(Render, EverySimdTargetGivesTheSameImage) {
   // The kernels of every target do the same IEEE operations, so the images are identical; the
   // promise to users is weaker (at most 1/255 on 0.1% of pixels), the test holds the stronger one.
-  // 8 and 16 samples: the lane kernels draw them on the wide targets and the one-sample-at-a-
-  // time loop on the 4-lane ones, so the two coverage paths are checked against each other.
+  // The coverage kernels lay a pixel's samples out in each target's lanes differently (16
+  // samples: a pixel a group on AVX-512, over four groups on the 4-lane targets; 3: groups with
+  // idle lanes), so the layouts are checked against each other.
   TestScene s = varied_scene();
-  for (int samples : {1, 4, 8, 16})
+  for (int samples : {1, 3, 4, 8, 16, 64})
     for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
       s.settings.samples = samples;
       s.settings.shading = mode;
@@ -271,8 +272,8 @@ TEST(Render, EightBitOutputIsTheFloatImageConverted) {
 
 TEST(Render, LargeTrianglesGiveTheSameImageOnEverySimdTarget) {
   // At this size the floor's triangles are too large for 32-bit edge lanes (narrow_edges is
-  // false), so the 64-bit lanes draw them; at 8 samples the 4-lane targets draw them one sample
-  // at a time instead.
+  // false), so the 64-bit lanes draw them; at 8 samples the 4-lane targets split a pixel's
+  // samples over two groups.
   TestScene s = varied_scene();
   s.settings.width = 1800, s.settings.height = 1200;
   s.settings.shading = ShadingMode::gouraud;

@@ -57,6 +57,16 @@ int group_samples(const std::uint32_t* ids, const std::vector<std::array<int, 2>
 #if defined(__SSE2__)
   if (offsets.size() == 4) return group_four_samples(ids, offsets, groups);
 #endif
+  // Most of a frame's pixels show one triangle whole: found without a branch per sample, one
+  // group of every sample, as the loop would give it (the sums of integers in any order).
+  const int samples = int(offsets.size());
+  if (const std::uint32_t id = whole_pixel_id(ids, samples); id != kMixedPixel) {
+    if (id == kNoTriangle) return 0;
+    int sum_x = 0, sum_y = 0;
+    for (const auto& [x, y] : offsets) sum_x += x, sum_y += y;
+    groups[0] = {id, samples, sum_x, sum_y};
+    return 1;
+  }
   return group_samples_one_by_one(ids, offsets, groups);
 }
 
@@ -100,25 +110,26 @@ void whole_pixel_ids(const std::uint32_t* ids, int samples, int pixels, std::uin
       const __m128i id = _mm_or_si128(_mm_and_si128(same, s0), _mm_andnot_si128(same, mixed));
       _mm_storeu_si128(reinterpret_cast<__m128i*>(out + p), id);
     }
-  } else if (samples % 4 == 0) {
-    const __m128i zero = _mm_setzero_si128();
-    for (; p < pixels; ++p, ids += samples) {
-      const __m128i first = _mm_set1_epi32(int(ids[0]));
-      __m128i differ = zero;
-      for (int s = 0; s < samples; s += 4)
-        differ = _mm_or_si128(
-            differ,
-            _mm_xor_si128(first, _mm_loadu_si128(reinterpret_cast<const __m128i*>(ids + s))));
-      const bool same = _mm_movemask_epi8(_mm_cmpeq_epi32(differ, zero)) == 0xffff;
-      out[p] = same ? ids[0] : kMixedPixel;
-    }
   }
 #endif
-  for (; p < pixels; ++p, ids += samples) {
-    std::uint32_t differ = 0;
-    for (int s = 1; s < samples; ++s) differ |= ids[s] ^ ids[0];
-    out[p] = differ == 0 ? ids[0] : kMixedPixel;
+  for (; p < pixels; ++p, ids += samples) out[p] = whole_pixel_id(ids, samples);
+}
+
+std::uint32_t whole_pixel_id(const std::uint32_t* ids, int samples) {
+#if defined(__SSE2__)
+  if (samples % 4 == 0) {
+    const __m128i first = _mm_set1_epi32(int(ids[0]));
+    __m128i differ = _mm_setzero_si128();
+    for (int s = 0; s < samples; s += 4)
+      differ = _mm_or_si128(
+          differ, _mm_xor_si128(first, _mm_loadu_si128(reinterpret_cast<const __m128i*>(ids + s))));
+    const bool same = _mm_movemask_epi8(_mm_cmpeq_epi32(differ, _mm_setzero_si128())) == 0xffff;
+    return same ? ids[0] : kMixedPixel;
   }
+#endif
+  std::uint32_t differ = 0;
+  for (int s = 1; s < samples; ++s) differ |= ids[s] ^ ids[0];
+  return differ == 0 ? ids[0] : kMixedPixel;
 }
 
 // Four ids at a time: a run's length is hard to predict, so the

@@ -38,8 +38,8 @@ struct SampleGroup {
 
 // A pixel's samples (ids: the triangle each shows, or kNoTriangle) grouped by triangle, in the
 // order of first appearance; returns the number of groups. Four samples (the common count) go
-// through a form without a branch per sample, which must give what group_samples_one_by_one
-// gives.
+// through a form without a branch per sample, as does a pixel of one triangle at any other
+// count; both must give what group_samples_one_by_one gives.
 int group_samples(const std::uint32_t* ids, const std::vector<std::array<int, 2>>& offsets,
                   std::array<SampleGroup, kMaxSamples>& groups);
 int group_samples_one_by_one(const std::uint32_t* ids,
@@ -51,8 +51,9 @@ int group_samples_one_by_one(const std::uint32_t* ids,
 inline constexpr std::uint32_t kMixedPixel = 0xfffffffeu;
 
 // For `pixels` pixels of a row of the visibility buffer (`samples` ids each): the triangle all
-// of a pixel's samples show, or kMixedPixel.
+// of a pixel's samples show, or kMixedPixel; whole_pixel_id for one pixel.
 void whole_pixel_ids(const std::uint32_t* ids, int samples, int pixels, std::uint32_t* out);
+std::uint32_t whole_pixel_id(const std::uint32_t* ids, int samples);
 
 // The end of the run of equal triangle ids that starts at ids[begin]: the first index up to
 // last + 1 whose id differs.

@@ -104,9 +104,8 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const
     drawn.first_plane = 1 + frame.planes.color;
   }
   const RasterLanes& lanes = *frame.lanes;
-  const bool in_lanes = lanes.covers_samples(samples);
   static thread_local LanePattern pattern;
-  if (in_lanes) pattern = lane_pattern(lanes.lanes, offsets.data(), samples);
+  pattern = lane_pattern(lanes.lanes, offsets.data(), samples);
   // In a local draw order, each sample's triangle's number in the mesh breaks depth ties. Not
   // cleared: it is read only where a triangle was drawn (CoverageBuffer).
   std::uint32_t* submission = nullptr;
@@ -149,10 +148,8 @@ void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const
       } else if (draw_colors)
         lanes.cover_and_color(part, chunk.planes + place * setups.plane_stride, in_mesh, x0, y0, x1,
                               y1, coverage, drawn);
-      else if (in_lanes)
-        lanes.cover(part, id, in_mesh, x0, y0, x1, y1, coverage);
       else
-        cover_by_sample(part, id, in_mesh, x0, y0, x1, y1, coverage, offsets);
+        lanes.cover(part, id, in_mesh, x0, y0, x1, y1, coverage);
     }
   }
 
