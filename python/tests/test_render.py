@@ -297,8 +297,9 @@ def test_uvs_of_the_wrong_shape_are_refused():
 
 
 def test_ctrl_c_interrupts_a_long_render():
-    # 64 samples a pixel of a 3000x3000 frame of the built-in scene take seconds: the frame is
-    # surely still being drawn when Ctrl-C comes, and stops at the next tiles.
+    # 64 samples a pixel of a 4000x4000 frame of the built-in scene: about 0.9 s on two cores
+    # of the Zen 5 machine (docs/python.md), so the frame is still being drawn when Ctrl-C
+    # comes after 0.15 s, and stops at the next tiles.
     import _thread
     import threading
     import time
@@ -306,7 +307,7 @@ def test_ctrl_c_interrupts_a_long_render():
     sent = []
 
     def interrupt():
-        time.sleep(0.3)
+        time.sleep(0.15)
         sent.append(time.monotonic())
         _thread.interrupt_main()
 
@@ -314,11 +315,11 @@ def test_ctrl_c_interrupts_a_long_render():
     returned = False
     start = time.monotonic()
     with pytest.raises(KeyboardInterrupt):
-        phong.render(None, width=3000, height=3000, samples=64)
+        phong.render(None, width=4000, height=4000, samples=64)
         returned = True  # the frame ended before Ctrl-C came: it lands in the sleep instead
         time.sleep(10)
     raised = time.monotonic()
-    assert not returned and sent and raised - start > 0.3
+    assert not returned and sent and raised - start > 0.15
     # The documented bound is 100 ms; a loaded test machine gets a wider margin.
     assert raised - sent[0] < 0.5, raised - sent[0]
     # The module renders again after it.
