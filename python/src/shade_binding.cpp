@@ -3,7 +3,7 @@
 #include "bindings.hpp"
 #include "parallel_rows.hpp"
 #include "phong/frontend/shading_query.hpp"
-#include "phong/lighting/batch.hpp"
+#include "phong/lighting/kernel.hpp"
 #include "phong/report/report.hpp"
 #include "scene_input.hpp"
 #include "strided_rows.hpp"
@@ -12,10 +12,12 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <span>
 #include <sstream>
+#include <utility>
 
 namespace phong::python {
 
@@ -239,56 +241,145 @@ void finish(bool completed, const FirstBadRow& bad) {
   if (bad.first()) throw_bad_row(*bad.first());
 }
 
-// Points go to the renderer's SIMD kernel (evaluate_lighting_batch) in blocks that stay in
-// cache, read from the caller's arrays inside the block. Per-point materials take the same
-// equation one point at a time (evaluate_lighting, which the kernel equals point for point).
-constexpr std::size_t kBlockRows = 2048;
+// Points go to the renderer's SIMD lighting kernel in blocks that stay in cache, read from the
+// caller's arrays into the kernel's structure of arrays (PointArrays), per-point materials too
+// (the kernel takes a diffuse, specular and exponent per point, giving each point the bits
+// evaluate_lighting gives it).
+constexpr std::size_t kBlockRows = 1024;
+
+// One block's inputs and colours as the kernel takes them, and which of its rows were bad
+// (lit with stand-in values, then written as NaN).
+struct PointBlock {
+  float position[3][kBlockRows], normal[3][kBlockRows], back[kBlockRows];
+  float eye_position[3][kBlockRows], towards[3][kBlockRows];
+  float diffuse[3][kBlockRows], specular[3][kBlockRows], shininess[kBlockRows];
+  float color[3][kBlockRows];
+  bool skipped[kBlockRows];
+  PointArrays points;
+  ShadedArrays shaded;
+
+  explicit PointBlock(const ShadeInputs& in) {
+    for (int c = 0; c < 3; ++c) {
+      points.position[c] = position[c];
+      points.normal[c] = normal[c];
+      shaded.color[c] = color[c];
+      if (!in.eyes.single())
+        points.eye_position[c] = eye_position[c], points.towards_viewer[c] = towards[c];
+      if (varies(in.diffuse)) points.diffuse[c] = diffuse[c];
+      if (varies(in.specular)) points.specular[c] = specular[c];
+    }
+    points.back = back;
+    if (varies(in.shininess)) points.shininess = shininess;
+  }
+  static bool varies(const StridedRows& rows) { return rows.given() && !rows.single(); }
+
+  // Row k's values as read_row made them.
+  void store(std::size_t k, const RowInputs& row) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      position[c][k] = row.point.position[c];
+      normal[c][k] = row.point.normal[c];
+      eye_position[c][k] = row.eye.position[c];
+      towards[c][k] = row.eye.towards_viewer[c];
+      diffuse[c][k] = row.material.diffuse[c];
+      specular[c][k] = row.material.specular[c];
+    }
+    back[k] = row.point.facing == Facing::back ? 1.0f : 0.0f;
+    shininess[k] = row.material.shininess;
+  }
+};
+
+// Rows [first, first + count) into the block, a column of an argument at a time; false where
+// a row is bad (not finite, or a shininess out of range), which read_rows_one_by_one then finds.
+bool read_rows_whole(const ShadeInputs& in, std::size_t first, std::size_t count, PointBlock& b) {
+  float* position[3] = {b.position[0], b.position[1], b.position[2]};
+  float* normal[3] = {b.normal[0], b.normal[1], b.normal[2]};
+  bool clean =
+      in.points.read_rows(first, count, position) & in.normals.read_rows(first, count, normal);
+  if (in.eyes.single()) {
+    clean &= in.single_eye_finite;
+  } else {
+    float* eye[3] = {b.eye_position[0], b.eye_position[1], b.eye_position[2]};
+    clean &= in.eyes.read_rows(first, count, eye);
+  }
+  float* diffuse[3] = {b.diffuse[0], b.diffuse[1], b.diffuse[2]};
+  float* specular[3] = {b.specular[0], b.specular[1], b.specular[2]};
+  float* shininess[1] = {b.shininess};
+  if (PointBlock::varies(in.diffuse)) clean &= in.diffuse.read_rows(first, count, diffuse);
+  if (PointBlock::varies(in.specular)) clean &= in.specular.read_rows(first, count, specular);
+  if (PointBlock::varies(in.shininess)) {
+    clean &= in.shininess.read_rows(first, count, shininess);
+    for (std::size_t k = 0; k < count; ++k)
+      clean &= b.shininess[k] >= 0 && b.shininess[k] <= kMaxShininess;
+  }
+  if (!clean) return false;
+  auto point = [&b](std::size_t k) {
+    return std::pair{Vec3{b.position[0][k], b.position[1][k], b.position[2][k]},
+                     Vec3{b.normal[0][k], b.normal[1][k], b.normal[2][k]}};
+  };
+  if (in.eyes.single()) {
+    const Vec3 eye = in.single_eye.position;  // a local: no store below can change it
+    for (std::size_t k = 0; k < count; ++k) {
+      const auto [x, n] = point(k);
+      b.back[k] = float(faces_away_from(x, n, eye));  // no branch: facing is a coin toss
+    }
+  } else {
+    for (std::size_t k = 0; k < count; ++k) {
+      const Eye eye = eye_at(in.scene.camera,
+                             {b.eye_position[0][k], b.eye_position[1][k], b.eye_position[2][k]});
+      for (std::size_t c = 0; c < 3; ++c)
+        b.eye_position[c][k] = eye.position[c], b.towards[c][k] = eye.towards_viewer[c];
+      const auto [x, n] = point(k);
+      b.back[k] = float(faces_away_from(x, n, eye.position));
+    }
+  }
+  std::fill_n(b.skipped, count, false);
+  return true;
+}
+
+// The same rows through read_row, one at a time, for a block with a bad row: false when one
+// ends the call (offered to `bad`).
+bool read_rows_one_by_one(const ShadeInputs& in, std::size_t first, std::size_t count,
+                          PointBlock& b, FirstBadRow& bad) {
+  RowInputs row{};
+  for (std::size_t k = 0; k < count; ++k) {
+    std::optional<BadRow> problem = read_row(in, first + k, row);
+    b.skipped[k] = problem.has_value();
+    if (problem && stops(in, *problem)) {
+      bad.offer(*problem);
+      return false;
+    }
+    if (problem) row = {SurfacePoint{}, in.single_eye, in.material.material};  // lit, then NaN
+    b.store(k, row);
+  }
+  return true;
+}
 
 py::array_t<float> shade_colors(const ShadeInputs& in) {
   py::array_t<float> out = new_float_array(with_columns(in.leading));
   float* colors = out.mutable_data();
   FirstBadRow bad;
   bool completed = true;
+  const LightingKernel& kernel = lighting_kernel();
   {
     py::gil_scoped_release release;
     completed = for_row_chunks(
         in.rows, in.threads,
         [&](std::size_t begin, std::size_t end, const std::atomic<bool>& stop) {
-          std::vector<SurfacePoint> points(kBlockRows);
-          std::vector<Eye> eyes(in.eyes.single() ? 1 : kBlockRows, in.single_eye);
-          std::vector<Color> block(kBlockRows);
-          std::vector<char> skipped(kBlockRows);
-          RowInputs row{};
+          auto block = std::make_unique<PointBlock>(in);
           for (std::size_t first = begin; first < end; first += kBlockRows) {
             if (stop) return;
-            std::size_t count = std::min(kBlockRows, end - first);
+            const std::size_t count = std::min(kBlockRows, end - first);
+            if (!read_rows_whole(in, first, count, *block) &&
+                !read_rows_one_by_one(in, first, count, *block, bad))
+              return;
+            kernel.shade_points(block->points, count, in.single_eye, in.material.material,
+                                in.scene.lights, in.options, block->shaded);
             for (std::size_t k = 0; k < count; ++k) {
-              std::optional<BadRow> b = read_row(in, first + k, row);
-              skipped[k] = b.has_value();
-              if (b && stops(in, *b)) {
-                bad.offer(*b);
-                return;
-              }
-              if (b) row = {SurfacePoint{}, in.single_eye, in.material.material};  // lit, then NaN
-              if (in.per_point_material) {
-                block[k] = b ? Color{}
-                             : evaluate_lighting(row.point, row.eye, row.material, in.scene.lights,
-                                                 in.options);
+              if (block->skipped[k]) {
+                put_nan(colors, first + k, 3);
                 continue;
               }
-              points[k] = row.point;
-              if (eyes.size() > 1) eyes[k] = row.eye;
-            }
-            if (!in.per_point_material)
-              evaluate_lighting_batch(std::span(points).first(count),
-                                      std::span(eyes).first(eyes.size() == 1 ? 1 : count),
-                                      in.material.material, in.scene.lights, in.options,
-                                      std::span(block).first(count));
-            for (std::size_t k = 0; k < count; ++k) {
-              if (skipped[k])
-                put_nan(colors, first + k, 3);
-              else
-                put(colors, first + k, block[k]);
+              for (std::size_t c = 0; c < 3; ++c) colors[3 * (first + k) + c] = block->color[c][k];
             }
           }
         });
@@ -484,9 +575,9 @@ nan_policy "raise": a number that is not finite is a ValueError naming the first
           ("points[2]: is not finite", "normals[1, 4]: ..."); "propagate": that point's
           outputs are NaN and the others are computed.
 
-Colours come from the renderer's SIMD lighting kernel (evaluate_lighting_batch; with
-per-point materials, evaluate_lighting point by point, which the kernel equals), the terms
-from the breakdown `phong shade` prints. Inputs are read and converted on the worker threads
+Colours come from the renderer's SIMD lighting kernel, per-point materials included (each
+point the bits of the one-point equation, evaluate_lighting), the terms from the breakdown
+`phong shade` prints. Inputs are read and converted on the worker threads
 with the GIL released; Ctrl-C raises KeyboardInterrupt within about 20 ms.
 Raises phong.InputError (a ValueError) for a bad scene, material, profile or nan_policy;
 TypeError for an argument that is not real numbers and ValueError for a shape that does not

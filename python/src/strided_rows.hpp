@@ -41,6 +41,23 @@ class StridedRows {
     return finite;
   }
   bool read(std::size_t row, Vec3& out) const { return read(row, &out.x); }
+  // Rows [first, first + count) as read() reads them, column c into columns[c][0, count); false
+  // when a value is not finite. One loop per dtype, with no branch on it per value.
+  bool read_rows(std::size_t first, std::size_t count, float* const* columns) const {
+    switch (type_) {
+      case Type::f32: return read_rows_as<float>(first, count, columns);
+      case Type::f64: return read_rows_as<double>(first, count, columns);
+      case Type::i8: return read_rows_as<std::int8_t>(first, count, columns);
+      case Type::i16: return read_rows_as<std::int16_t>(first, count, columns);
+      case Type::i32: return read_rows_as<std::int32_t>(first, count, columns);
+      case Type::i64: return read_rows_as<std::int64_t>(first, count, columns);
+      case Type::u8: return read_rows_as<std::uint8_t>(first, count, columns);
+      case Type::u16: return read_rows_as<std::uint16_t>(first, count, columns);
+      case Type::u32: return read_rows_as<std::uint32_t>(first, count, columns);
+      case Type::u64: return read_rows_as<std::uint64_t>(first, count, columns);
+    }
+    return false;
+  }
 
   bool given() const { return data_ != nullptr; }
   // The same row for every point: (3,), (1, 3), or broadcast along every axis.
@@ -60,6 +77,26 @@ class StridedRows {
     T v;
     std::memcpy(&v, p, sizeof v);  // numpy allows unaligned arrays
     return float(v);
+  }
+  template <class T>
+  bool read_rows_as(std::size_t first, std::size_t count, float* const* columns) const {
+    return columns_ == 3 ? read_columns<T, 3>(first, count, columns)
+                         : read_columns<T, 1>(first, count, columns);
+  }
+  template <class T, int kColumns>
+  bool read_columns(std::size_t first, std::size_t count, float* const* columns) const {
+    float* out[kColumns];  // read once: the stores could alias the caller's array of them
+    for (int c = 0; c < kColumns; ++c) out[c] = columns[c];
+    const py::ssize_t row_stride = row_stride_, column_stride = column_stride_;
+    unsigned finite = 1;
+    const char* p = data_ + py::ssize_t(first) * row_stride;
+    for (std::size_t k = 0; k < count; ++k, p += row_stride)
+      for (int c = 0; c < kColumns; ++c) {
+        const float v = as_float<T>(p + c * column_stride);
+        out[c][k] = v;
+        finite &= unsigned(std::isfinite(v));
+      }
+    return finite != 0;
   }
   float value(const char* p) const {
     switch (type_) {

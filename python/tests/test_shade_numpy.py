@@ -157,13 +157,13 @@ def test_results_do_not_depend_on_the_thread_count_with_per_point_materials():
 
 
 def test_ctrl_c_interrupts_a_long_call():
-    # Per-point shininess takes the one-point-at-a-time path: several seconds for these points,
-    # so the call is surely still running when Ctrl-C comes.
-    n = 4_000_000
+    # 8M points under 64 spot lights with fractional exponents: about 1.7 s on two cores of the
+    # Zen 5 machine, so the call is surely still running when Ctrl-C comes after 0.3 s.
+    n = 8_000_000
     points = np.broadcast_to(np.float32([0.1, 0.2, 0.3]), (n, 3))
     shininess = np.broadcast_to(np.float32([40.5, 7.0]), (n // 2, 2)).reshape(n)
     lights = [{"type": "spot", "position": [np.cos(a), 3, np.sin(a)], "direction": [0, -1, 0],
-               "cutoff_deg": 60, "exponent": 6.5} for a in np.linspace(0, 6, 16)]
+               "cutoff_deg": 60, "exponent": 6.5} for a in np.linspace(0, 6, 64)]
     scene = dict(SCENE, lights=lights)
     sent = []
 

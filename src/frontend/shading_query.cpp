@@ -17,10 +17,6 @@ Result<ChosenMaterial> choose_material(const Scene& scene, std::string_view name
                "\" (the scene has: " + (known.empty() ? "none" : known) + ")"};
 }
 
-SurfacePoint surface_point_seen_from(const Vec3& position, const Vec3& normal, const Vec3& eye) {
-  return {position, normal, dot(normal, eye - position) < 0 ? Facing::back : Facing::front};
-}
-
 Eye eye_at(const Camera& camera, const Vec3& eye_position) {
   CameraView view = camera_view_of(camera);
   view.eye = eye_position;

@@ -146,7 +146,7 @@ TEST(LightingKernel, AnExponentPerPointGivesEachPointTheBitsOfItsOwnExponent) {
   // equation does with one exponent (squaring for whole f to 256, odd ones from h.n itself under
   // Blinn, fast_pow for the rest), so a point's colour is the bits one point of that exponent
   // gets alone. Exponents of every kind side by side in each group, every count of points.
-  RandomScene s = random_scene(19, 77);
+  RandomScene s = random_scene(19, 3001);
   const float kinds[] = {0, 1, 2, 3, 31, 32, 37.3f, 96.078431f, 255, 256, 257, 300, 1000.3f, 0.5f};
   std::vector<float> shininess(s.points.size());
   for (std::size_t i = 0; i < shininess.size(); ++i)
