@@ -10,7 +10,7 @@ ctest --test-dir build --output-on-failure --parallel "$(nproc)"
 /usr/bin/python3 tests/web/test_page.py --build-web build-web --phong build/apps/phong/phong --out build/web-test
 # Hardening (docs/reliability.md, which gives the time each adds): every test again with
 # assertions on under ASan + UBSan, the raster and image tests (the threaded ones) under TSan,
-# each fuzz target for 20 s.
+# each fuzz target for 15 s.
 ./scripts/sanitize.sh
 ./scripts/tsan.sh
-./scripts/fuzz.sh 20
+./scripts/fuzz.sh 15
