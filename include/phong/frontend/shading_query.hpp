@@ -22,8 +22,8 @@ struct ChosenMaterial {
 Result<ChosenMaterial> choose_material(const Scene& scene, std::string_view name);
 
 // The side the eye is on decides facing: a normal pointing away from the eye is a back face.
-// Inline: phong.shade takes it for every point, where a call and a branch per point were a fifth
-// of a call's time.
+// Inline, so that phong.shade's loop over its points takes faces_away_from without a call, and
+// without a branch on a facing that random normals make a coin toss.
 inline bool faces_away_from(const Vec3& position, const Vec3& normal, const Vec3& eye) {
   return dot(normal, eye - position) < 0;
 }
