@@ -49,6 +49,7 @@ struct ShadeInputs {
 };
 
 constexpr float kMaxShininess = 1e4f;  // the scene file's limit (docs/scene-format.md)
+bool shininess_in_range(float f) { return f >= 0 && f <= kMaxShininess; }
 
 std::string shape_text(const Shape& shape) {
   std::string s = "(";
@@ -152,7 +153,7 @@ ShadeInputs read_shade_inputs(py::handle scene, py::handle points, py::handle no
     } else {
       float f = 0;
       if (!in.shininess.read(0, &f)) throw_bad_row({0, &in.shininess});
-      if (f < 0 || f > kMaxShininess) throw_bad_row({0, &in.shininess, true, f});
+      if (!shininess_in_range(f)) throw_bad_row({0, &in.shininess, true, f});
       m.shininess = f;
     }
   }
@@ -194,7 +195,7 @@ std::optional<BadRow> read_row(const ShadeInputs& in, std::size_t i, RowInputs& 
     if (in.shininess.given() && !in.shininess.single()) {
       float f = 0;
       if (!in.shininess.read(i, &f)) return BadRow{i, &in.shininess};
-      if (f < 0 || f > kMaxShininess) return BadRow{i, &in.shininess, true, f};
+      if (!shininess_in_range(f)) return BadRow{i, &in.shininess, true, f};
       out.material.shininess = f;
     }
   }
@@ -308,8 +309,7 @@ bool read_rows_whole(const ShadeInputs& in, std::size_t first, std::size_t count
   if (PointBlock::varies(in.specular)) clean &= in.specular.read_rows(first, count, specular);
   if (PointBlock::varies(in.shininess)) {
     clean &= in.shininess.read_rows(first, count, shininess);
-    for (std::size_t k = 0; k < count; ++k)
-      clean &= b.shininess[k] >= 0 && b.shininess[k] <= kMaxShininess;
+    for (std::size_t k = 0; k < count; ++k) clean &= shininess_in_range(b.shininess[k]);
   }
   if (!clean) return false;
   auto point = [&b](std::size_t k) {

@@ -29,20 +29,16 @@ class StridedRows {
  public:
   StridedRows() = default;
 
-  // Each value rounded to float (float64 to nearest, as numpy's astype(float32)); false when
-  // one of the row's values is not finite.
+  // One row into out[0, columns), as read_rows reads it.
   bool read(std::size_t row, float* out) const {
-    const char* p = data_ + py::ssize_t(row) * row_stride_;
-    bool finite = true;
-    for (int c = 0; c < columns_; ++c) {
-      out[c] = value(p + c * column_stride_);
-      finite &= std::isfinite(out[c]);
-    }
-    return finite;
+    float* columns[3] = {out, nullptr, nullptr};
+    for (int c = 1; c < columns_; ++c) columns[c] = out + c;
+    return read_rows(row, 1, columns);
   }
   bool read(std::size_t row, Vec3& out) const { return read(row, &out.x); }
-  // Rows [first, first + count) as read() reads them, column c into columns[c][0, count); false
-  // when a value is not finite. One loop per dtype, with no branch on it per value.
+  // Rows [first, first + count), column c into columns[c][0, count), each value rounded to
+  // float (float64 to nearest, as numpy's astype(float32)); false when one of them is not
+  // finite. One loop per dtype, with no branch on it per value.
   bool read_rows(std::size_t first, std::size_t count, float* const* columns) const {
     switch (type_) {
       case Type::f32: return read_rows_as<float>(first, count, columns);
@@ -97,21 +93,6 @@ class StridedRows {
         finite &= unsigned(std::isfinite(v));
       }
     return finite != 0;
-  }
-  float value(const char* p) const {
-    switch (type_) {
-      case Type::f32: return as_float<float>(p);
-      case Type::f64: return as_float<double>(p);
-      case Type::i8: return as_float<std::int8_t>(p);
-      case Type::i16: return as_float<std::int16_t>(p);
-      case Type::i32: return as_float<std::int32_t>(p);
-      case Type::i64: return as_float<std::int64_t>(p);
-      case Type::u8: return as_float<std::uint8_t>(p);
-      case Type::u16: return as_float<std::uint16_t>(p);
-      case Type::u32: return as_float<std::uint32_t>(p);
-      case Type::u64: return as_float<std::uint64_t>(p);
-    }
-    return 0;
   }
 
   enum class Type { f32, f64, i8, i16, i32, i64, u8, u16, u32, u64 };
