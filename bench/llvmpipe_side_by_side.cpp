@@ -10,9 +10,12 @@
 // bunny (uvs from a projection around its vertical axis) and the 1M sphere, modulating.
 // --save DIR also writes phong's last frame of each row there as PNG (8-bit colour) or EXR
 // (float), named after the row, to check that a change to the renderer leaves its images alone.
-// --rows TEXT runs only the rows whose scene name contains TEXT.
+// --rows TEXT runs only the rows whose scene name contains TEXT, --shading gouraud|phong only
+// the rows of that shading. --phong-only times phong's frames alone (to profile them, or to
+// compare two builds of phong frame by frame).
 //   build/bench/phong_llvmpipe_side_by_side [--threads N] [--frames N] [--color unorm8|float]
-//                                           [--save DIR] [--rows TEXT]
+//                                           [--save DIR] [--rows TEXT] [--shading MODE]
+//                                           [--phong-only]
 #include "bench_lights.hpp"
 #include "gl_renderer.hpp"
 #include "phong/frontend/prepared_scene.hpp"
@@ -131,16 +134,17 @@ struct Timing {
   double phong_ms, llvmpipe_ms;
 };
 
-// Median ms per frame of each, alternating, after a warm-up frame of each (first touches).
-Timing time_both(Renderer& ours, gl::GlRenderer& gl, const DrawInput& input, int frames) {
+// Median ms per frame of each, alternating, after a warm-up frame of each (first touches);
+// without gl (--phong-only), phong's alone and llvmpipe's 0.
+Timing time_both(Renderer& ours, gl::GlRenderer* gl, const DrawInput& input, int frames) {
   ours.render(input);
-  gl.draw(input);
+  if (gl) gl->draw(input);
   std::vector<double> a, b;
   for (int f = 0; f < frames; ++f) {
     auto t0 = std::chrono::steady_clock::now();
     ours.render(input);
     auto t1 = std::chrono::steady_clock::now();
-    gl.draw(input);
+    if (gl) gl->draw(input);
     auto t2 = std::chrono::steady_clock::now();
     a.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     b.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
@@ -155,7 +159,10 @@ int main(int argc, char** argv) {
   using namespace phong;
   int threads = 2, frames = 9;
   ColorFormat color = ColorFormat::unorm8;
-  std::string save_dir, rows;
+  std::string save_dir, rows, shading;
+  bool phong_only = false;
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--phong-only")) phong_only = true;
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--frames")) frames = std::atoi(argv[i + 1]);
@@ -163,7 +170,11 @@ int main(int argc, char** argv) {
       color = std::strcmp(argv[i + 1], "float") ? ColorFormat::unorm8 : ColorFormat::linear_float;
     if (!std::strcmp(argv[i], "--save")) save_dir = argv[i + 1];
     if (!std::strcmp(argv[i], "--rows")) rows = argv[i + 1];
+    if (!std::strcmp(argv[i], "--shading")) shading = argv[i + 1];
   }
+  auto skipped = [&](ShadingMode mode) {
+    return !shading.empty() && shading != (mode == ShadingMode::phong ? "phong" : "gouraud");
+  };
   // llvmpipe reads its thread count when the context is made.
   setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
   const int width = 1920, height = 1080;
@@ -192,6 +203,7 @@ int main(int argc, char** argv) {
     for (Light& l : lights)
       if (l.type == LightType::spot) l.spot_exponent = scene.spot_exponent;
     for (ShadingMode mode : {ShadingMode::gouraud, ShadingMode::phong}) {
+      if (skipped(mode)) continue;
       RenderSettings settings;
       settings.width = width, settings.height = height;
       settings.shading = mode;
@@ -199,7 +211,7 @@ int main(int argc, char** argv) {
       settings.threads = threads;
       settings.color_format = color;
       DrawInput input{scene.mesh, materials, lights, lighting, scene.camera, settings};
-      const Timing t = time_both(ours, gl, input, frames);
+      const Timing t = time_both(ours, phong_only ? nullptr : &gl, input, frames);
       std::printf("%-20s %-8s %10.1f %12.1f %7.2fx\n", scene.name.c_str(),
                   mode == ShadingMode::phong ? "phong" : "gouraud", t.phong_ms, t.llvmpipe_ms,
                   t.llvmpipe_ms / t.phong_ms);
@@ -221,13 +233,14 @@ int main(int argc, char** argv) {
     return 1;
   }
   for (ShadingMode mode : {ShadingMode::gouraud, ShadingMode::phong}) {
+    if (skipped(mode)) continue;
     DrawInput input = builtin.value().input();
     input.settings.width = width, input.settings.height = height;
     input.settings.shading = mode;
     input.settings.threads = threads;
     input.settings.samples = 4;
     input.settings.color_format = color;
-    const Timing t = time_both(ours, gl4, input, frames);
+    const Timing t = time_both(ours, phong_only ? nullptr : &gl4, input, frames);
     std::printf("%-20s %-8s %10.1f %12.1f %7.2fx  (4 samples each)\n", "built-in 4x",
                 mode == ShadingMode::phong ? "phong" : "gouraud", t.phong_ms, t.llvmpipe_ms,
                 t.llvmpipe_ms / t.phong_ms);

@@ -1,5 +1,6 @@
 // Setup of every triangle (clipping those that cross the frustum) and binning into tiles, and
 // the order of the geometry stages (run_geometry).
+#include "coverage.hpp"
 #include "parallel.hpp"
 #include "pipeline.hpp"
 #include "project.hpp"
@@ -86,7 +87,7 @@ void setup_one(const DrawContext& frame, VertexStage& vertices, std::uint32_t in
   const std::uint32_t material = materials.empty() ? 0 : materials[index];
   SetupCorners corners_of_last;
   auto keep = [&](TriangleSetup& setup, bool set_up) {
-    if (!set_up) return;
+    if (!set_up || (frame.drops_uncovering && covers_no_sample(setup, frame.offsets))) return;
     setup.material = material;
     if (planes_later) {
       mark_in_use(vertices, tri);
@@ -154,13 +155,19 @@ void setup_in_lanes(const DrawContext& frame, VertexStage& vertices, std::uint32
   const TriangleMesh& mesh = frame.input.mesh;
   const CullMode cull = frame.input.settings.cull;
   TriangleSetup* place = out.room(std::size_t(lanes.lanes));
-  const int kept = lanes.setup_unclipped(
-      mesh.triangles.data()->data(), first, vertices.outcode.data(), vertices.screen.data(),
-      frame.viewport, cull != CullMode::front, cull != CullMode::back, place);
+  int kept = lanes.setup_unclipped(mesh.triangles.data()->data(), first, vertices.outcode.data(),
+                                   vertices.screen.data(), frame.viewport, cull != CullMode::front,
+                                   cull != CullMode::back, place);
   if (kept < 0) {
     for (int k = 0; k < lanes.lanes; ++k)
       setup_one(frame, vertices, first + std::uint32_t(k), planes_later, out);
     return;
+  }
+  if (frame.drops_uncovering) {
+    int covering = 0;
+    for (int k = 0; k < kept; ++k)
+      if (!covers_no_sample(place[k], frame.offsets)) place[covering++] = place[k];
+    kept = covering;
   }
   const auto& materials = mesh.triangle_materials;
   for (int k = 0; k < kept; ++k) {

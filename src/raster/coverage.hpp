@@ -61,6 +61,21 @@ using PHONG_SIMD_TARGET::covers;
 using PHONG_SIMD_TARGET::edge_at;
 using PHONG_SIMD_TARGET::window_depth;
 
+// Whether t's box is at most 2 x 2 pixels and t covers none of their samples (offsets: the
+// frame's pattern). Many of a dense mesh's sub-pixel triangles fall between samples: setup
+// drops them, where keeping them cost their record and planes (about 250 bytes each) and a pass
+// of the coverage kernel that writes nothing.
+inline bool covers_no_sample(const TriangleSetup& t,
+                             const std::vector<std::array<int, 2>>& offsets) {
+  if (t.max_x - t.min_x > 1 || t.max_y - t.min_y > 1) return false;
+  for (int py = t.min_y; py <= t.max_y; ++py)
+    for (int px = t.min_x; px <= t.max_x; ++px)
+      for (const auto& [ox, oy] : offsets)
+        if (covers(t, std::int64_t(px) * kSubpixel + ox, std::int64_t(py) * kSubpixel + oy))
+          return false;
+  return true;
+}
+
 // The alpha test of an alpha-tested material's triangle (AlphaMode::mask): its fragment passes at
 // a pixel where surface_alpha at the pixel centre is at least the cutoff. One test a pixel for
 // all the samples it covers there, as OpenGL tests a multisampled fragment once.

@@ -58,7 +58,8 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
     take(true, layout.bitangent);
   }
   layout.stride = 5 + 3 * slots;
-  const Viewport viewport = sampled_viewport(s.width, s.height, sample_offsets(s.samples));
+  std::vector<std::array<int, 2>> offsets = sample_offsets(s.samples);
+  const Viewport viewport = sampled_viewport(s.width, s.height, offsets);
   const LightingKernel& kernel = lighting_kernel(s.simd);
   DrawContext frame{
       input, clip_from_world, viewport, eye_of(c), &kernel, &raster_lanes(kernel.target), layout,
@@ -68,6 +69,8 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
   frame.alpha_tests = any_mask;
   frame.blends = any_blend;
   frame.pixel_maps = frame_has_pixel_maps(input);
+  frame.offsets = std::move(offsets);
+  frame.drops_uncovering = use == DrawPurpose::render;
   return frame;
 }
 

@@ -224,9 +224,16 @@ void resolve_tile_simple(const ResolveContext& r) {
     if (bytes) {
       const float* const rgb[3] = {channel[0], channel[1], channel[2]};
       frame.lanes->colors_to_unorm8(rgb, textured.pixels, textured.bytes.data());
-      for (int i = 0; i < textured.run_count; ++i)
-        std::copy_n(&textured.bytes[3 * std::size_t(runs[i].at)], 3 * std::size_t(runs[i].count),
+      // Runs that follow on from each other in the row are one copy: a dense mesh's runs are a
+      // pixel or two, and a copy each was a quarter of this resolve's time.
+      for (int i = 0; i < textured.run_count;) {
+        int end = i + 1, count = runs[i].count;
+        for (; end < textured.run_count && runs[end].px == runs[i].px + count; ++end)
+          count += runs[end].count;
+        std::copy_n(&textured.bytes[3 * std::size_t(runs[i].at)], 3 * std::size_t(count),
                     row_bytes.data() + 3 * std::size_t(runs[i].px - r.tile_x));
+        i = end;
+      }
     } else {
       for (int i = 0; i < textured.run_count; ++i) {
         Color* run = row + (runs[i].px - r.tile_x);

@@ -168,5 +168,66 @@ TEST(Setup, AWholeTrianglesCornersAreMadeAgainFromItsSetup) {
   EXPECT_GT(compared[1], 10);
 }
 
+TEST(Setup, DropsTheSmallTrianglesThatCoverNoSampleAndKeepsEveryOther) {
+  // Random triangles from a tenth of a pixel to a few pixels across: setup keeps exactly those
+  // that cover a sample of the image (looked for over the whole image, not only their box) and
+  // those whose box is over 2 x 2 pixels, at each sample pattern; the probe's frame, which asks
+  // about pixel centres, keeps them all.
+  TestScene s;
+  s.camera = {{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 60, 0.1f, 100};
+  s.settings.width = 48, s.settings.height = 36;
+  s.settings.threads = 1;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> where(-0.5f, 0.5f), size(0.002f, 0.08f);
+  for (int i = 0; i < 3000; ++i) {
+    const float x = where(rng), y = where(rng), d = size(rng);
+    const auto base = std::uint32_t(s.mesh.positions.size());
+    s.mesh.positions.push_back({x, y, -1});
+    s.mesh.positions.push_back({x + d, y + 0.3f * d, -1});
+    s.mesh.positions.push_back({x + 0.2f * d, y + d, -1});
+    for (int k = 0; k < 3; ++k) s.mesh.normals.push_back({0, 0, 1});
+    s.mesh.triangles.push_back({base, base + 1, base + 2});
+  }
+  for (int samples : {1, 4, 16}) {
+    s.settings.samples = samples;
+    const SetUpScene set_up(s);
+    const auto offsets = raster::sample_offsets(samples);
+    std::vector<bool> kept(s.mesh.triangles.size());
+    for (int c = 0; c < set_up.setups.chunk_count; ++c)
+      for (const raster::TriangleSetup& t : set_up.setups.chunks[std::size_t(c)].setups())
+        kept[t.triangle] = true;
+    int dropped = 0, small_kept = 0;
+    for (std::uint32_t i = 0; i < s.mesh.triangles.size(); ++i) {
+      const auto& tri = s.mesh.triangles[i];
+      const raster::VertexStage& v = set_up.vertices;
+      raster::TriangleSetup t;
+      raster::SetupCorners corners;
+      const bool set =
+          raster::setup_triangle(v.screen[tri[0]], v.screen[tri[1]], v.screen[tri[2]], nullptr, i,
+                                 set_up.frame.viewport, CullMode::none, t, corners);
+      bool covered = false;
+      for (int py = 0; py < s.settings.height && set && !covered; ++py)
+        for (int px = 0; px < s.settings.width && !covered; ++px)
+          for (auto [ox, oy] : offsets)
+            covered = covered || raster::covers(t, std::int64_t(px) * raster::kSubpixel + ox,
+                                                std::int64_t(py) * raster::kSubpixel + oy);
+      const bool small = t.max_x - t.min_x <= 1 && t.max_y - t.min_y <= 1;
+      ASSERT_EQ(kept[i], set && (covered || !small))
+          << "triangle " << i << " at " << samples << " samples";
+      dropped += set && !kept[i];
+      small_kept += small && kept[i];
+    }
+    EXPECT_GT(dropped, 100) << samples << " samples";
+    EXPECT_GT(small_kept, 100) << samples << " samples";
+    DrawInput input = s.input();
+    raster::DrawContext probe_frame = raster::make_draw_context(input, raster::DrawPurpose::probe);
+    raster::VertexStage vertices;
+    raster::SetupStage setups;
+    raster::WorkerPool pool(1);
+    raster::run_geometry(probe_frame, vertices, setups, pool);
+    EXPECT_EQ(setups.triangle_count(), set_up.setups.triangle_count() + std::size_t(dropped));
+  }
+}
+
 }  // namespace
 }  // namespace phong

@@ -299,6 +299,30 @@ using TexelWord [[gnu::may_alias]] = std::uint32_t;
   return reinterpret_cast<const TexelWord*>(rgba)[i];
 }
 
+// The texel words rgba[index] of each lane (index signed, in texels), by the gather
+// instructions where there are some: GCC makes none of the loop.
+template <class U, class I>
+[[gnu::always_inline]] inline U gather_words(const std::uint8_t* rgba, const I& index) {
+  if constexpr (std::is_arithmetic_v<I>) {
+    return texel_word(rgba, index);
+  } else {
+#if defined(__AVX512F__)
+    if constexpr (sizeof(I) == 64)  // masked: GCC 12 warns of the unmasked one's source
+      return U(
+          _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), 0xffff, __m512i(index), rgba, 4));
+#endif
+#if defined(__AVX2__)
+    if constexpr (sizeof(I) == 32)
+      return U(_mm256_i32gather_epi32(reinterpret_cast<const int*>(rgba), __m256i(index), 4));
+    if constexpr (sizeof(I) == 16)
+      return U(_mm_i32gather_epi32(reinterpret_cast<const int*>(rgba), __m128i(index), 4));
+#endif
+    U out;
+    for (int k = 0; k < int(sizeof(I) / 4); ++k) out[k] = texel_word(rgba, index[k]);
+    return out;
+  }
+}
+
 // One mip level read by every lane: its size and its texels. fetch(i, j): the words of texels
 // (i, j), the rows from t = 0 up.
 template <class F>
@@ -319,26 +343,7 @@ struct OneLevel {
     return rgba + (std::size_t(j) * std::size_t(row) + std::size_t(i)) * 4;
   }
   [[gnu::always_inline]] U fetch(const I& i, const I& j) const {
-    const I index = j * row + i;
-    if constexpr (std::is_arithmetic_v<I>) {
-      return texel_word(rgba, index);
-    } else {
-      // The gather instructions where there are some: GCC makes none of the loop below.
-#if defined(__AVX512F__)
-      if constexpr (sizeof(I) == 64)  // masked: GCC 12 warns of the unmasked one's source
-        return U(
-            _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), 0xffff, __m512i(index), rgba, 4));
-#endif
-#if defined(__AVX2__)
-      if constexpr (sizeof(I) == 32)
-        return U(_mm256_i32gather_epi32(reinterpret_cast<const int*>(rgba), __m256i(index), 4));
-      if constexpr (sizeof(I) == 16)
-        return U(_mm_i32gather_epi32(reinterpret_cast<const int*>(rgba), __m128i(index), 4));
-#endif
-      U out;
-      for (int k = 0; k < int(sizeof(I) / 4); ++k) out[k] = texel_word(rgba, index[k]);
-      return out;
-    }
+    return gather_words<U>(rgba, j * row + i);
   }
 };
 
@@ -351,6 +356,11 @@ struct LaneLevels {
   static constexpr int kN = int(sizeof(F) / 4);
   I width, height;
   const std::uint8_t* rgba[kN];
+  // Each lane's level from lane 0's, in texels, when every one is a whole number of texels
+  // within 2^30 of it (near): then a fetch is one gather of 32-bit indices from rgba[0]. The
+  // levels are blocks of their own, usually that near; if not, the gathers take 64-bit addresses.
+  I level_offset{};
+  bool near = true;
 
   LaneLevels(const Texture& texture, const I& level) {
     for (int k = 0; k < kN; ++k) {
@@ -358,12 +368,19 @@ struct LaneLevels {
       width[k] = l.width;
       height[k] = l.height;
       rgba[k] = l.rgba.data();
+      // Addresses as integers: pointers into two blocks cannot be subtracted.
+      const auto bytes = std::int64_t(reinterpret_cast<std::uintptr_t>(rgba[k]) -
+                                      reinterpret_cast<std::uintptr_t>(rgba[0]));
+      near = near && bytes % 4 == 0 && bytes / 4 < (std::int64_t(1) << 30) &&
+             bytes / 4 > -(std::int64_t(1) << 30);
+      level_offset[k] = std::int32_t(bytes / 4);
     }
   }
   [[gnu::always_inline]] U fetch(const I& i, const I& j) const {
-    const I index = j * width + i;  // of a texel: at least 0
-    // The gathers with 64-bit addresses where there are some: each lane's level is a block of
-    // its own, which 32-bit offsets from one base could not reach. GCC makes none of the loop.
+    const I index = j * width + i;  // of a texel: at least 0, below kMaxTextureTexels
+    if (near) return gather_words<U>(rgba[0], index + level_offset);
+      // Otherwise the gathers with 64-bit addresses where there are some (GCC makes none of the
+      // loop).
 #if defined(__AVX2__)
     if constexpr (kN == 16 || kN == 8 || kN == 4) {
       using Offsets = std::uint32_t __attribute__((vector_size(16)));
