@@ -6,6 +6,7 @@
 #include "project.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <utility>
 
@@ -244,12 +245,30 @@ void setup_triangles(const DrawContext& frame, VertexStage& vertices, SetupStage
   }
   out.shared_triangles.resize(slice * std::size_t(chunks));
   out.shared_planes.resize(slice * std::size_t(chunks) * out.plane_stride);
+  // Large storage is filled without gaps: a chunk is set up in its worker's scratch slice and
+  // its setups copied to the next free place of the shared buffers, whose pages are touched
+  // only as far as setups were kept. With a slice of its own in them, each chunk's unused end
+  // (most of it for a dense mesh, whose sub-pixel triangles are mostly dropped) lay in 2 MiB
+  // pages that were touched anyway: the whole storage was resident. Where a chunk lands
+  // depends on which finishes first; nothing reads it but through the chunk's pointers.
+  const bool packed = setup_bytes > kMostDoubleBufferedSetup;
+  std::atomic<std::size_t> packed_end{0};
   // Once a frame, not per batch: with planes_later they wait for the lit colours.
   const PlaneSources sources = planes_later ? PlaneSources{} : plane_sources(frame, vertices);
   pool.run(chunks, [&](int c) {
     SetupStage::Chunk& chunk = out.chunks[std::size_t(c)];
-    chunk.triangles = out.shared_triangles.data() + std::size_t(c) * slice;
-    chunk.planes = out.shared_planes.data() + std::size_t(c) * slice * out.plane_stride;
+    static thread_local StageBuffer<TriangleSetup> scratch_triangles;
+    static thread_local StageBuffer<float> scratch_planes;
+    if (packed) {
+      if (scratch_triangles.size() < slice) scratch_triangles.resize(slice);
+      if (scratch_planes.size() < slice * out.plane_stride)
+        scratch_planes.resize(slice * out.plane_stride);
+      chunk.triangles = scratch_triangles.data();
+      chunk.planes = scratch_planes.data();
+    } else {
+      chunk.triangles = out.shared_triangles.data() + std::size_t(c) * slice;
+      chunk.planes = out.shared_planes.data() + std::size_t(c) * slice * out.plane_stride;
+    }
     chunk.count = 0;
     chunk.capacity = slice;
     chunk.clipped_corners.clear();
@@ -259,6 +278,16 @@ void setup_triangles(const DrawContext& frame, VertexStage& vertices, SetupStage
     for (; i + lanes <= end; i += lanes)
       setup_in_lanes(frame, vertices, std::uint32_t(i), planes_later, sources, writer);
     for (; i < end; ++i) setup_one(frame, vertices, std::uint32_t(i), planes_later, writer);
+    // A chunk that outgrew the scratch slice stays in the buffers it moved to.
+    if (packed && chunk.triangles == scratch_triangles.data()) {
+      const std::size_t at = packed_end.fetch_add(chunk.count, std::memory_order_relaxed);
+      TriangleSetup* triangles = out.shared_triangles.data() + at;
+      float* planes = out.shared_planes.data() + at * out.plane_stride;
+      std::copy_n(chunk.triangles, chunk.count, triangles);
+      if (!planes_later) std::copy_n(chunk.planes, chunk.count * out.plane_stride, planes);
+      chunk.triangles = triangles, chunk.planes = planes;
+      chunk.capacity = chunk.count;
+    }
     if (!planes_later) bin_chunk(chunk, out.tiles_x, tiles);
   });
 }

@@ -1,6 +1,7 @@
 #include "coverage.hpp"
 #include "pipeline.hpp"
 
+#include "phong/mesh/mesh.hpp"
 #include "test_scene.hpp"
 
 #include <gtest/gtest.h>
@@ -227,6 +228,56 @@ TEST(Setup, DropsTheSmallTrianglesThatCoverNoSampleAndKeepsEveryOther) {
     raster::run_geometry(probe_frame, vertices, setups, pool);
     EXPECT_EQ(setups.triangle_count(), set_up.setups.triangle_count() + std::size_t(dropped));
   }
+}
+
+TEST(Setup, PacksALargeMeshsSetupsWithoutGapsAndDrawsTheSameImageOnAnyThreads) {
+  // A sphere of 360k triangles needs setup storage over the size kept twice, so each chunk's
+  // kept setups are copied to the next free place of the shared buffers: together they fill
+  // its start without gaps or overlaps, and the image is the same bytes on 1, 2 and 3 threads
+  // (where each chunk lands depends on which finishes first).
+  TestScene s;
+  s.mesh = make_sphere(1, 600);
+  s.materials = {{white_diffuse()}};
+  s.lights = {directional_light({0.3f, -0.2f, -1})};
+  s.camera = {{0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 45, 0.1f, 100};
+  s.settings.width = 320, s.settings.height = 240;
+  s.settings.shading = ShadingMode::phong;
+  s.settings.cull = CullMode::back;
+  for (int threads : {1, 2}) {
+    s.settings.threads = threads;
+    raster::WorkerPool pool(threads);
+    const DrawInput input = s.input();
+    const raster::DrawContext frame = raster::make_draw_context(input);
+    raster::VertexStage vertices;
+    raster::SetupStage setups;
+    raster::run_geometry(frame, vertices, setups, pool);
+    std::vector<std::pair<const raster::TriangleSetup*, std::size_t>> placed;
+    for (int c = 0; c < setups.chunk_count; ++c) {
+      const raster::SetupStage::Chunk& chunk = setups.chunks[std::size_t(c)];
+      ASSERT_GE(chunk.triangles, setups.shared_triangles.data()) << "chunk " << c;
+      EXPECT_EQ(
+          chunk.planes - setups.shared_planes.data(),
+          (chunk.triangles - setups.shared_triangles.data()) * std::ptrdiff_t(setups.plane_stride));
+      placed.push_back({chunk.triangles, chunk.count});
+    }
+    std::sort(placed.begin(), placed.end());
+    const raster::TriangleSetup* next = setups.shared_triangles.data();
+    for (const auto& [at, count] : placed) {
+      ASSERT_EQ(at, next) << "a gap or an overlap on " << threads << " threads";
+      next = at + count;
+    }
+    EXPECT_GT(setups.triangle_count(), 10000u);
+  }
+  std::vector<Image> images;
+  for (int threads : {1, 2, 3}) {
+    s.settings.threads = threads;
+    images.push_back(s.draw().color);
+  }
+  for (std::size_t k = 1; k < images.size(); ++k)
+    ASSERT_EQ(std::memcmp(images[0].pixels.data(), images[k].pixels.data(),
+                          images[0].pixels.size() * sizeof(Color)),
+              0)
+        << "threads " << k + 1;
 }
 
 }  // namespace
