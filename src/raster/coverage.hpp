@@ -61,13 +61,17 @@ using PHONG_SIMD_TARGET::covers;
 using PHONG_SIMD_TARGET::edge_at;
 using PHONG_SIMD_TARGET::window_depth;
 
-// Whether t's box is at most 2 x 2 pixels and t covers none of their samples (offsets: the
-// frame's pattern). Many of a dense mesh's sub-pixel triangles fall between samples: setup
-// drops them, where keeping them cost their record and planes (about 250 bytes each) and a pass
-// of the coverage kernel that writes nothing.
+// Whether t covers none of the samples in its box (offsets: the frame's pattern), for a box of
+// at most 16 samples (2 x 2 pixels at 4 samples, one pixel at 16; false for a larger box, which
+// is not looked at). Many of a dense mesh's sub-pixel triangles fall between samples: setup
+// drops them, where keeping them cost their record and planes (about 250 bytes each) and a
+// pass of the coverage kernel that writes nothing. The bound keeps the test cheap: a sliver
+// that covers nothing is tested at every sample of its box.
+inline constexpr int kMostSamplesTestedAtSetup = 16;
 inline bool covers_no_sample(const TriangleSetup& t,
                              const std::vector<std::array<int, 2>>& offsets) {
-  if (t.max_x - t.min_x > 1 || t.max_y - t.min_y > 1) return false;
+  const std::int64_t pixels = std::int64_t(t.max_x - t.min_x + 1) * (t.max_y - t.min_y + 1);
+  if (pixels * std::int64_t(offsets.size()) > kMostSamplesTestedAtSetup) return false;
   for (int py = t.min_y; py <= t.max_y; ++py)
     for (int px = t.min_x; px <= t.max_x; ++px)
       for (const auto& [ox, oy] : offsets)

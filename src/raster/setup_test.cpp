@@ -172,8 +172,8 @@ TEST(Setup, AWholeTrianglesCornersAreMadeAgainFromItsSetup) {
 TEST(Setup, DropsTheSmallTrianglesThatCoverNoSampleAndKeepsEveryOther) {
   // Random triangles from a tenth of a pixel to a few pixels across: setup keeps exactly those
   // that cover a sample of the image (looked for over the whole image, not only their box) and
-  // those whose box is over 2 x 2 pixels, at each sample pattern; the probe's frame, which asks
-  // about pixel centres, keeps them all.
+  // those whose box holds more than 16 samples, at each sample pattern; the probe's frame, which
+  // asks about pixel centres, keeps them all.
   TestScene s;
   s.camera = {{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 60, 0.1f, 100};
   s.settings.width = 48, s.settings.height = 36;
@@ -212,7 +212,7 @@ TEST(Setup, DropsTheSmallTrianglesThatCoverNoSampleAndKeepsEveryOther) {
           for (auto [ox, oy] : offsets)
             covered = covered || raster::covers(t, std::int64_t(px) * raster::kSubpixel + ox,
                                                 std::int64_t(py) * raster::kSubpixel + oy);
-      const bool small = t.max_x - t.min_x <= 1 && t.max_y - t.min_y <= 1;
+      const bool small = (t.max_x - t.min_x + 1) * (t.max_y - t.min_y + 1) * samples <= 16;
       ASSERT_EQ(kept[i], set && (covered || !small))
           << "triangle " << i << " at " << samples << " samples";
       dropped += set && !kept[i];
