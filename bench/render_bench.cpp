@@ -123,7 +123,8 @@ void render_scene(benchmark::State& state, const std::string& name, ShadingMode 
   state.counters["setup_ms"] = per_frame_ms(stages.seconds_setup);
   state.counters["raster_ms"] = per_frame_ms(stages.seconds_raster);
   state.counters["triangles"] = double(p.world.mesh.triangle_count());
-  // What setup kept: not culled, not empty, a sample in its box (clipped pieces counted each).
+  // What setup kept: not culled, not empty, a sample in its box and, for a small box, covered
+  // (clipped pieces counted each).
   state.counters["drawn"] = double(stages.triangles_drawn);
   state.counters["lights"] = double(p.scene.lights.size());
   // With the kernel's ns per pixel-light (phong_kernel_bench), the lighting a Phong frame needs

@@ -107,8 +107,9 @@ struct DrawInput {
 struct RenderStats {
   int threads = 0;  // the frame's worker threads, the caller among them
   std::size_t triangles_in = 0;
-  std::size_t triangles_drawn =
-      0;  // after clipping (a clipped triangle counts its pieces) and culling
+  // After clipping (a clipped triangle counts its pieces), culling and dropping what covers no
+  // sample (a box with none; a small triangle between samples).
+  std::size_t triangles_drawn = 0;
   double seconds_vertices = 0, seconds_setup = 0, seconds_raster = 0;
   SimdTarget simd = SimdTarget::automatic;  // the lighting kernel the frame used
   // The mesh's triangles were drawn in an order with more locality than its own (the same
