@@ -149,7 +149,18 @@ Timing time_both(Renderer& ours, gl::GlRenderer* gl, const DrawInput& input, int
     a.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     b.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
   }
-  return {median(a), median(b)};
+  return {median(a), gl ? median(b) : 0.0};
+}
+
+// A row of the table: phong's ms, llvmpipe's and their ratio ("-" for both with --phong-only).
+void print_row(const char* scene, ShadingMode mode, const Timing& t, const char* note) {
+  const char* shading = mode == ShadingMode::phong ? "phong" : "gouraud";
+  if (t.llvmpipe_ms > 0)
+    std::printf("%-20s %-8s %10.1f %12.1f %7.2fx%s\n", scene, shading, t.phong_ms, t.llvmpipe_ms,
+                t.llvmpipe_ms / t.phong_ms, note);
+  else
+    std::printf("%-20s %-8s %10.1f %12s %8s%s\n", scene, shading, t.phong_ms, "-", "-", note);
+  std::fflush(stdout);
 }
 
 }  // namespace
@@ -212,10 +223,7 @@ int main(int argc, char** argv) {
       settings.color_format = color;
       DrawInput input{scene.mesh, materials, lights, lighting, scene.camera, settings};
       const Timing t = time_both(ours, phong_only ? nullptr : &gl, input, frames);
-      std::printf("%-20s %-8s %10.1f %12.1f %7.2fx\n", scene.name.c_str(),
-                  mode == ShadingMode::phong ? "phong" : "gouraud", t.phong_ms, t.llvmpipe_ms,
-                  t.llvmpipe_ms / t.phong_ms);
-      std::fflush(stdout);
+      print_row(scene.name.c_str(), mode, t, "");
       if (!save_frame(ours, input, save_dir, file_stem(scene.name, mode))) return 1;
     }
   }
@@ -241,9 +249,7 @@ int main(int argc, char** argv) {
     input.settings.samples = 4;
     input.settings.color_format = color;
     const Timing t = time_both(ours, phong_only ? nullptr : &gl4, input, frames);
-    std::printf("%-20s %-8s %10.1f %12.1f %7.2fx  (4 samples each)\n", "built-in 4x",
-                mode == ShadingMode::phong ? "phong" : "gouraud", t.phong_ms, t.llvmpipe_ms,
-                t.llvmpipe_ms / t.phong_ms);
+    print_row("built-in 4x", mode, t, "  (4 samples each)");
     if (!save_frame(ours, input, save_dir, file_stem("builtin_4x", mode))) return 1;
   }
   return 0;
