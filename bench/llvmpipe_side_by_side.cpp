@@ -102,13 +102,18 @@ std::vector<BenchScene> scenes() {
   return out;
 }
 
+// The rows' shadings as the table and --shading name them.
+const char* shading_name(ShadingMode mode) {
+  return mode == ShadingMode::phong ? "phong" : "gouraud";
+}
+
 // "sphere 100k" and phong shading -> "sphere_100k_phong"; "bunny f 37.3, 5.7" ->
 // "bunny_f_37.3_5.7".
 std::string file_stem(const std::string& scene, ShadingMode mode) {
   std::string stem;
   for (char c : scene)
     if (c != ',') stem += c == ' ' ? '_' : c;
-  return stem + (mode == ShadingMode::phong ? "_phong" : "_gouraud");
+  return stem + "_" + shading_name(mode);
 }
 
 // phong's frame of `input`, into dir (nothing when dir is empty); false on a write error.
@@ -154,12 +159,12 @@ Timing time_both(Renderer& ours, gl::GlRenderer* gl, const DrawInput& input, int
 
 // A row of the table: phong's ms, llvmpipe's and their ratio ("-" for both with --phong-only).
 void print_row(const char* scene, ShadingMode mode, const Timing& t, const char* note) {
-  const char* shading = mode == ShadingMode::phong ? "phong" : "gouraud";
   if (t.llvmpipe_ms > 0)
-    std::printf("%-20s %-8s %10.1f %12.1f %7.2fx%s\n", scene, shading, t.phong_ms, t.llvmpipe_ms,
-                t.llvmpipe_ms / t.phong_ms, note);
+    std::printf("%-20s %-8s %10.1f %12.1f %7.2fx%s\n", scene, shading_name(mode), t.phong_ms,
+                t.llvmpipe_ms, t.llvmpipe_ms / t.phong_ms, note);
   else
-    std::printf("%-20s %-8s %10.1f %12s %8s%s\n", scene, shading, t.phong_ms, "-", "-", note);
+    std::printf("%-20s %-8s %10.1f %12s %8s%s\n", scene, shading_name(mode), t.phong_ms, "-", "-",
+                note);
   std::fflush(stdout);
 }
 
@@ -184,7 +189,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--shading")) shading = argv[i + 1];
   }
   auto skipped = [&](ShadingMode mode) {
-    return !shading.empty() && shading != (mode == ShadingMode::phong ? "phong" : "gouraud");
+    return !shading.empty() && shading != shading_name(mode);
   };
   // llvmpipe reads its thread count when the context is made.
   setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
