@@ -88,7 +88,7 @@ void setup_one(const DrawContext& frame, VertexStage& vertices, std::uint32_t in
   const std::uint32_t material = materials.empty() ? 0 : materials[index];
   SetupCorners corners_of_last;
   auto keep = [&](TriangleSetup& setup, bool set_up) {
-    if (!set_up || (frame.drops_uncovering && covers_no_sample(setup, frame.offsets))) return;
+    if (!set_up || (frame.drops_uncovering() && covers_no_sample(setup, frame.offsets))) return;
     setup.material = material;
     if (planes_later) {
       mark_in_use(vertices, tri);
@@ -164,7 +164,7 @@ void setup_in_lanes(const DrawContext& frame, VertexStage& vertices, std::uint32
       setup_one(frame, vertices, first + std::uint32_t(k), planes_later, out);
     return;
   }
-  if (frame.drops_uncovering) {
+  if (frame.drops_uncovering()) {
     int covering = 0;
     for (int k = 0; k < kept; ++k)
       if (!covers_no_sample(place[k], frame.offsets)) place[covering++] = place[k];

@@ -68,8 +68,8 @@ void blend_tile(const ResolveContext& r) {
         int count = 0;
         std::int64_t sum_x = 0, sum_y = 0;
         for (int s = 0; s < samples; ++s) {
-          const std::int64_t X = std::int64_t(px) * kSubpixel + r.offsets[s][0];
-          const std::int64_t Y = std::int64_t(py) * kSubpixel + r.offsets[s][1];
+          const std::int64_t X = sample_at(px, r.offsets[s][0]);
+          const std::int64_t Y = sample_at(py, r.offsets[s][1]);
           if (!covers(t, X, Y)) continue;
           // GL_LESS against the opaque surfaces; blended ones write no depth.
           if (!PHONG_SIMD_TARGET::depth_is_less(window_depth(t, X, Y), r.buffers.depth[base + s]))

@@ -13,8 +13,8 @@ void cover_by_sample(const TriangleSetup& t, std::uint32_t index, std::uint32_t 
                      int y0, int x1, int y1, const CoverageBuffer& buffer,
                      const std::vector<std::array<int, 2>>& offsets, const AlphaTest* test) {
   const int samples = buffer.samples;
-  const auto sample_x = [&](int px, int s) { return std::int64_t(px) * kSubpixel + offsets[s][0]; };
-  const auto sample_y = [&](int py, int s) { return std::int64_t(py) * kSubpixel + offsets[s][1]; };
+  const auto sample_x = [&](int px, int s) { return sample_at(px, offsets[s][0]); };
+  const auto sample_y = [&](int py, int s) { return sample_at(py, offsets[s][1]); };
   for (int py = y0; py <= y1; ++py) {
     std::size_t k = (std::size_t(py - buffer.tile_y) * kTileSize + (x0 - buffer.tile_x)) * samples;
     for (int px = x0; px <= x1; ++px, k += samples) {

@@ -17,6 +17,11 @@ inline std::int64_t edge_at(const TriangleSetup& t, std::size_t i, std::int64_t 
   return t.a[i] * X + t.b[i] * Y + t.c[i] + t.bias[i];
 }
 
+// A sample's coordinate in 1/256 pixel: its pixel's and its offset in the pixel (one axis).
+inline std::int64_t sample_at(int pixel, int offset) {
+  return std::int64_t(pixel) * kSubpixel + offset;
+}
+
 // Whether the sample at (X, Y), in 1/256 pixel, is inside t under the fill rule.
 inline bool covers(const TriangleSetup& t, std::int64_t X, std::int64_t Y) {
   return (edge_at(t, 0, X, Y) | edge_at(t, 1, X, Y) | edge_at(t, 2, X, Y)) >= 0;
@@ -59,6 +64,7 @@ namespace phong::raster {
 
 using PHONG_SIMD_TARGET::covers;
 using PHONG_SIMD_TARGET::edge_at;
+using PHONG_SIMD_TARGET::sample_at;
 using PHONG_SIMD_TARGET::window_depth;
 
 // Whether t covers none of the samples in its box (offsets: the frame's pattern), for a box of
@@ -75,8 +81,7 @@ inline bool covers_no_sample(const TriangleSetup& t,
   for (int py = t.min_y; py <= t.max_y; ++py)
     for (int px = t.min_x; px <= t.max_x; ++px)
       for (const auto& [ox, oy] : offsets)
-        if (covers(t, std::int64_t(px) * kSubpixel + ox, std::int64_t(py) * kSubpixel + oy))
-          return false;
+        if (covers(t, sample_at(px, ox), sample_at(py, oy))) return false;
   return true;
 }
 

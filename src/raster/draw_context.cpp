@@ -70,7 +70,6 @@ DrawContext make_draw_context(const DrawInput& input, DrawPurpose use) {
   frame.blends = any_blend;
   frame.pixel_maps = frame_has_pixel_maps(input);
   frame.offsets = std::move(offsets);
-  frame.drops_uncovering = use == DrawPurpose::render;
   return frame;
 }
 

@@ -195,11 +195,11 @@ struct DrawContext {
   // which the depth test breaks ties (of equal depth, the triangle first in the mesh wins, as
   // drawing in the mesh's order gives). Null when the mesh is drawn in its own order.
   const std::uint32_t* submission = nullptr;
-  // The frame's sample pattern (sample_offsets), and whether setup drops the small triangles
-  // that cover none of its samples (covers_no_sample): not for the pixel probe, which asks
-  // about the pixel's centre, not its samples.
+  // The frame's sample pattern (sample_offsets), made once for setup and the tiles.
   std::vector<std::array<int, 2>> offsets = {};
-  bool drops_uncovering = false;
+  // Whether setup drops the small triangles that cover none of the samples (covers_no_sample):
+  // not for the pixel probe, which asks about the pixel's centre, not its samples.
+  bool drops_uncovering() const { return use == DrawPurpose::render; }
   const Eye& eye() const { return eye_at; }
 };
 

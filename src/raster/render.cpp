@@ -159,8 +159,7 @@ PixelProbe probe_pixel(const DrawInput& input, int x, int y) {
   SetupStage setups;
   run_geometry(frame, vertices, setups, inline_pool);
   // The pixel centre, as a 1-sample render tests it: same fill rule, same depth test order.
-  std::int64_t X = std::int64_t(x) * kSubpixel + kSubpixel / 2;
-  std::int64_t Y = std::int64_t(y) * kSubpixel + kSubpixel / 2;
+  const std::int64_t X = sample_at(x, kSubpixel / 2), Y = sample_at(y, kSubpixel / 2);
   float nearest = 1.0f;
   const TriangleSetup* hit = nullptr;
   std::uint32_t hit_id = 0;

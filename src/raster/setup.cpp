@@ -125,10 +125,10 @@ bool fit_to_tile_part(const TriangleSetup& t, int x0, int y0, int x1, int y1,
                       const Viewport& viewport, TriangleSetup& fitted) {
   fitted = t;
   // The part's extreme samples, and the corners of where the lanes compute edge values.
-  const std::int64_t X0 = std::int64_t(x0) * kSubpixel + viewport.sample_min_x;
-  const std::int64_t X1 = std::int64_t(x1) * kSubpixel + viewport.sample_max_x;
-  const std::int64_t Y0 = std::int64_t(y0) * kSubpixel + viewport.sample_min_y;
-  const std::int64_t Y1 = std::int64_t(y1) * kSubpixel + viewport.sample_max_y;
+  const std::int64_t X0 = sample_at(x0, viewport.sample_min_x);
+  const std::int64_t X1 = sample_at(x1, viewport.sample_max_x);
+  const std::int64_t Y0 = sample_at(y0, viewport.sample_min_y);
+  const std::int64_t Y1 = sample_at(y1, viewport.sample_max_y);
   const std::int64_t reach_x[2] = {std::int64_t(x0) * kSubpixel,
                                    std::int64_t(x1 + kLaneReachX) * kSubpixel};
   const std::int64_t reach_y[2] = {std::int64_t(y0) * kSubpixel,

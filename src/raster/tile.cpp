@@ -50,12 +50,7 @@ void write_background(const Color& background, const ImageTargets& targets, int 
 void rasterize_tile(const DrawContext& frame, const VertexStage& vertices, const SetupStage& setups,
                     int tile, const ImageTargets& targets) {
   const RenderSettings& settings = frame.input.settings;
-  static thread_local std::vector<std::array<int, 2>> offsets;
-  static thread_local int offsets_for = 0;
-  if (offsets_for != settings.samples) {
-    offsets = sample_offsets(settings.samples);
-    offsets_for = settings.samples;
-  }
+  const std::vector<std::array<int, 2>>& offsets = frame.offsets;
   const int samples = int(offsets.size());
   const int tile_x = (tile % setups.tiles_x) * kTileSize;
   const int tile_y = (tile / setups.tiles_x) * kTileSize;
