@@ -250,6 +250,9 @@ int run_render(const RenderArgs& args) {
   if (!source) return kExitBadInput;
   auto prepared = prepare_render(args.flags, *source, float_output);
   if (!prepared) return kExitBadInput;
+  // One frame: the world holds its own copy of each model's mesh, so the meshes as the files
+  // gave them go back before the render (a 5.1M-triangle PLY's 92 MB).
+  source->models.reset();
   prepared->settings.aovs = aovs;
   if (prepared->settings.transparent_background && is_jpeg_format(output))
     return report_error("a transparent background needs .png or .exr: \"" + args.output +
