@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <numbers>
+#include <optional>
 #include <unordered_map>
 
 namespace phong {
@@ -29,12 +30,18 @@ Bounds bounds_of(const TriangleMesh& mesh) {
 
 namespace {
 
-// The interior angle of triangle t at its corner k.
-float corner_angle(const TriangleMesh& mesh, const std::array<std::uint32_t, 3>& t, int k) {
-  Vec3 p = mesh.positions[t[k]];
-  Vec3 a = normalize_or_zero(mesh.positions[t[(k + 1) % 3]] - p);
-  Vec3 b = normalize_or_zero(mesh.positions[t[(k + 2) % 3]] - p);
-  return std::acos(std::clamp(dot(a, b), -1.0f, 1.0f));
+// The interior angles at triangle t's three corners. Each edge is normalised once for both of its
+// corners: corner k's edges are e_k (to the next corner) and -e_{k+2}, and -e_{k+2} is the
+// normalised p_{k+2} - p_k but for the sign of a zero, which no dot product's acos sees.
+std::array<float, 3> corner_angles(const TriangleMesh& mesh,
+                                   const std::array<std::uint32_t, 3>& t) {
+  const Vec3 p[3] = {mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]};
+  Vec3 edge[3];
+  for (int k = 0; k < 3; ++k) edge[k] = normalize_or_zero(p[(k + 1) % 3] - p[k]);
+  std::array<float, 3> angle;
+  for (int k = 0; k < 3; ++k)
+    angle[std::size_t(k)] = std::acos(std::clamp(dot(edge[k], -edge[(k + 2) % 3]), -1.0f, 1.0f));
+  return angle;
 }
 
 }  // namespace
@@ -86,9 +93,10 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
 
   // Each corner's angle once (a place's corners are summed once for each of its corners).
   std::vector<float> angle(n_tri * 3);
-  for (std::size_t i = 0; i < n_tri; ++i)
-    for (int k = 0; k < 3; ++k)
-      angle[i * 3 + std::size_t(k)] = corner_angle(mesh, mesh.triangles[i], k);
+  for (std::size_t i = 0; i < n_tri; ++i) {
+    const std::array<float, 3> at = corner_angles(mesh, mesh.triangles[i]);
+    std::copy(at.begin(), at.end(), angle.begin() + std::ptrdiff_t(i * 3));
+  }
 
   const float cos_crease = std::cos(crease_angle_deg * std::numbers::pi_v<float> / 180);
   mesh.normals.clear();       // made again below, one per output vertex
@@ -102,22 +110,42 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
     std::uint32_t index;  // in the output
   };
   std::vector<Made> made;  // at this place
+  // The place's faces, in its corners' order: each face's normal read once a place, not once
+  // for each pair of its corners.
+  struct Face {
+    Vec3 normal;
+    float angle;  // at the place's corner
+    std::uint32_t triangle;
+  };
+  std::vector<Face> faces;
   for (std::size_t p = 0; p < n_places; ++p) {
     // Each corner's normal: the angle-weighted sum over the place's faces within the crease
     // angle of the corner's own face. Corners of one vertex with equal sums share one output
-    // vertex.
+    // vertex. Where every face is within the angle (a smooth place) the sum is the same for
+    // each corner, the same terms in the same order: it is added up and normalised once.
     made.clear();
+    faces.clear();
+    for (std::uint32_t c = first[p]; c < first[p + 1]; ++c)
+      faces.push_back({face_normals[corners[c] / 3], angle[corners[c]], corners[c] / 3});
+    std::optional<Vec3> smooth;  // the normal from every face, once made
     for (std::uint32_t c = first[p]; c < first[p + 1]; ++c) {
-      std::uint32_t tri = corners[c] / 3;
+      const Face& own = faces[c - first[p]];
+      const std::uint32_t tri = own.triangle;
       const std::uint32_t v = mesh.triangles[tri][corners[c] % 3];
-      Vec3 own = face_normals[tri];
-      Vec3 sum{};
-      for (std::uint32_t d = first[p]; d < first[p + 1]; ++d) {
-        std::uint32_t other = corners[d] / 3;
-        if (dot(face_normals[other], own) >= cos_crease || other == tri)
-          sum += angle[corners[d]] * face_normals[other];
+      auto within = [&](const Face& other) {
+        return dot(other.normal, own.normal) >= cos_crease || other.triangle == tri;
+      };
+      const bool every_face = std::all_of(faces.begin(), faces.end(), within);
+      Vec3 normal;
+      if (every_face && smooth) {
+        normal = *smooth;
+      } else {
+        Vec3 sum{};
+        for (const Face& other : faces)
+          if (within(other)) sum += other.angle * other.normal;
+        normal = normalize_or_zero(sum);
+        if (every_face) smooth = normal;
       }
-      Vec3 normal = normalize_or_zero(sum);
       std::uint32_t index = 0;
       bool found = false;
       for (const Made& m : made)
