@@ -136,6 +136,30 @@ TEST(GenerateNormals, SmoothsTheCubeAboveTheCreaseAngle) {
     EXPECT_GT(dot(cube.normals[v], normalize_or_zero(cube.positions[v])), 0.99f);
 }
 
+TEST(GenerateNormals, GivesEachCornerTheFacesWithinTheCreaseAngleOfItsOwn) {
+  // Three pages of a book on the z axis, their normals 40 degrees apart (90, 130, 170 degrees
+  // about z). At a 60 degree crease the middle page's corners take all three faces, the outer
+  // pages' corners only their own and the middle one: three normals at each spine vertex.
+  TriangleMesh book;
+  book.positions = {{0, 0, 0}, {0, 0, 1}};
+  for (int page = 0; page < 3; ++page) {
+    const float theta = float(page) * 40 * std::numbers::pi_v<float> / 180;
+    book.positions.push_back({std::cos(theta), std::sin(theta), 0});
+    book.triangles.push_back({0, 1, std::uint32_t(2 + page)});
+  }
+  generate_normals(book, 60);
+  const float expected_deg[3] = {110, 130, 150};  // each corner's normal, about z
+  for (int page = 0; page < 3; ++page)
+    for (int corner = 0; corner < 2; ++corner) {
+      const Vec3 n = book.normals[book.triangles[std::size_t(page)][std::size_t(corner)]];
+      const float at = expected_deg[page] * std::numbers::pi_v<float> / 180;
+      EXPECT_NEAR(n.x, std::cos(at), 1e-5f) << "page " << page << ", corner " << corner;
+      EXPECT_NEAR(n.y, std::sin(at), 1e-5f) << "page " << page << ", corner " << corner;
+      EXPECT_NEAR(n.z, 0, 1e-5f);
+    }
+  EXPECT_EQ(book.vertex_count(), 2u * 3u + 3u);
+}
+
 TEST(GenerateNormals, WeightsByAngleSoSplittingAFaceChangesNothing) {
   // A vertex with one face split into two triangles and one whole: angle weighting gives the
   // same normal as if the split face were one triangle.
