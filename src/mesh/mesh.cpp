@@ -91,7 +91,7 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
     for (int k = 0; k < 3; ++k)
       corners[fill[place_of[mesh.triangles[i][k]]]++] = std::uint32_t(i * 3 + k);
 
-  // Each corner's angle once (a place's corners are summed once for each of its corners).
+  // Each corner's angle once (a place's sums read them again for each of its corners).
   std::vector<float> angle(n_tri * 3);
   for (std::size_t i = 0; i < n_tri; ++i) {
     const std::array<float, 3> at = corner_angles(mesh, mesh.triangles[i]);
