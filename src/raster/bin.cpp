@@ -69,6 +69,54 @@ class ChunkWriter {
   std::size_t stride_;
 };
 
+// Keeps a chunk's setups to the band being set up (SetupStage::Bands), counts those beginning
+// in it, and while band 0 of several is set up notes the bands each triangle's setups reach.
+class BandFilter {
+ public:
+  BandFilter(SetupStage::Bands& bands, SetupStage::Chunk& chunk) : bands_(bands), chunk_(chunk) {
+    chunk_.beginning_here = 0;
+  }
+
+  // Before the chunk's triangles [begin, end) are set up.
+  void start(std::size_t begin, std::size_t end) {
+    if (notes())
+      std::fill(bands_.of_triangle.begin() + std::ptrdiff_t(begin),
+                bands_.of_triangle.begin() + std::ptrdiff_t(end),
+                std::array<std::uint8_t, 2>{SetupStage::Bands::kNone, 0});
+  }
+  // Whether any of mesh triangles [first, first + n) may have a setup in the current band.
+  bool wanted(std::size_t first, std::size_t n) const {
+    if (bands_.current == 0) return true;
+    const int band = bands_.current;
+    for (std::size_t k = first; k < first + n; ++k) {
+      const auto [lowest, highest] = bands_.of_triangle[k];
+      if (lowest <= band && highest >= band) return true;
+    }
+    return false;
+  }
+  bool keeps(const TriangleSetup& t) {
+    if (bands_.count == 1) {
+      ++chunk_.beginning_here;
+      return true;
+    }
+    const int first = bands_.band_of_row(t.min_y), last = bands_.band_of_row(t.max_y);
+    if (notes()) {
+      auto& reached = bands_.of_triangle[t.triangle];
+      reached[0] = std::min(reached[0], std::uint8_t(first));
+      reached[1] = std::max(reached[1], std::uint8_t(last));
+    }
+    if (first > bands_.current || last < bands_.current) return false;
+    chunk_.beginning_here += first == bands_.current;
+    return true;
+  }
+
+ private:
+  bool notes() const { return bands_.count > 1 && bands_.current == 0; }
+
+  SetupStage::Bands& bands_;
+  SetupStage::Chunk& chunk_;
+};
+
 // Marks the vertices of a triangle setup kept, for the vertex lighting. Chunks run at once on
 // different workers and share vertices; each writes the same 1, as a relaxed atomic store (the
 // builtin: the WebAssembly build's libc++ has no atomic_ref).
@@ -81,14 +129,16 @@ void mark_in_use(VertexStage& vertices, const std::array<std::uint32_t, 3>& tri)
 // its vertices), the triangle's vertices are marked in use and a clipped piece's corners kept
 // for finish_setup; otherwise its planes are made here.
 void setup_one(const DrawContext& frame, VertexStage& vertices, std::uint32_t index,
-               bool planes_later, ChunkWriter& out) {
+               bool planes_later, BandFilter& band, ChunkWriter& out) {
   const auto& tri = frame.input.mesh.triangles[index];
   const CullMode cull = frame.input.settings.cull;
   const auto& materials = frame.input.mesh.triangle_materials;
   const std::uint32_t material = materials.empty() ? 0 : materials[index];
   SetupCorners corners_of_last;
   auto keep = [&](TriangleSetup& setup, bool set_up) {
-    if (!set_up || (frame.drops_uncovering() && covers_no_sample(setup, frame.offsets))) return;
+    if (!set_up || (frame.drops_uncovering() && covers_no_sample(setup, frame.offsets)) ||
+        !band.keeps(setup))
+      return;
     setup.material = material;
     if (planes_later) {
       mark_in_use(vertices, tri);
@@ -151,7 +201,8 @@ void make_whole_planes(const DrawContext& frame, const VertexStage& vertices,
 // when none of them is to be clipped (the same setups, bit for bit).
 // `sources`: the frame's plane_sources, when the planes are made here (not planes_later).
 void setup_in_lanes(const DrawContext& frame, VertexStage& vertices, std::uint32_t first,
-                    bool planes_later, const PlaneSources& sources, ChunkWriter& out) {
+                    bool planes_later, const PlaneSources& sources, BandFilter& band,
+                    ChunkWriter& out) {
   const RasterLanes& lanes = *frame.lanes;
   const TriangleMesh& mesh = frame.input.mesh;
   const CullMode cull = frame.input.settings.cull;
@@ -161,15 +212,15 @@ void setup_in_lanes(const DrawContext& frame, VertexStage& vertices, std::uint32
                                    cull != CullMode::back, place);
   if (kept < 0) {
     for (int k = 0; k < lanes.lanes; ++k)
-      setup_one(frame, vertices, first + std::uint32_t(k), planes_later, out);
+      setup_one(frame, vertices, first + std::uint32_t(k), planes_later, band, out);
     return;
   }
-  if (frame.drops_uncovering()) {
-    int covering = 0;
-    for (int k = 0; k < kept; ++k)
-      if (!covers_no_sample(place[k], frame.offsets)) place[covering++] = place[k];
-    kept = covering;
-  }
+  const bool drops = frame.drops_uncovering();
+  int staying = 0;
+  for (int k = 0; k < kept; ++k)
+    if (!(drops && covers_no_sample(place[k], frame.offsets)) && band.keeps(place[k]))
+      place[staying++] = place[k];
+  kept = staying;
   const auto& materials = mesh.triangle_materials;
   for (int k = 0; k < kept; ++k) {
     TriangleSetup& setup = place[k];
@@ -227,6 +278,10 @@ void setup_triangles(const DrawContext& frame, VertexStage& vertices, SetupStage
   out.tiles_y = (frame.viewport.height + kTileSize - 1) / kTileSize;
   out.plane_stride = std::size_t(frame.planes.stride);
   const std::size_t tiles = std::size_t(out.tiles_x) * out.tiles_y;
+  if (out.bands.count == 1)
+    out.bands.of_triangle = {};
+  else if (out.bands.current == 0)
+    out.bands.of_triangle.resize(n);
   // Room for a quarter more setups than triangles per chunk: culled triangles make none, most
   // others one, a triangle clipped by the view volume up to seven.
   const std::size_t slice = chunk_size + chunk_size / 4;
@@ -273,11 +328,16 @@ void setup_triangles(const DrawContext& frame, VertexStage& vertices, SetupStage
     chunk.capacity = slice;
     chunk.clipped_corners.clear();
     ChunkWriter writer(chunk, out.plane_stride);
+    BandFilter band(out.bands, chunk);
     std::size_t begin = std::size_t(c) * chunk_size, end = std::min(n, begin + chunk_size);
+    band.start(begin, end);
     std::size_t i = begin;
     for (; i + lanes <= end; i += lanes)
-      setup_in_lanes(frame, vertices, std::uint32_t(i), planes_later, sources, writer);
-    for (; i < end; ++i) setup_one(frame, vertices, std::uint32_t(i), planes_later, writer);
+      if (band.wanted(i, lanes))
+        setup_in_lanes(frame, vertices, std::uint32_t(i), planes_later, sources, band, writer);
+    for (; i < end; ++i)
+      if (band.wanted(i, 1))
+        setup_one(frame, vertices, std::uint32_t(i), planes_later, band, writer);
     // A chunk that outgrew the scratch slice stays in the buffers it moved to.
     if (packed && chunk.triangles == scratch_triangles.data()) {
       const std::size_t at = packed_end.fetch_add(chunk.count, std::memory_order_relaxed);
@@ -322,15 +382,41 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-GeometryTimes run_geometry(const DrawContext& frame, VertexStage& vertices, SetupStage& setups,
-                           WorkerPool& pool) {
-  GeometryTimes times;
+void plan_bands(const DrawContext& frame, SetupStage::Bands& bands) {
+  const std::size_t per_setup =
+      sizeof(TriangleSetup) + std::size_t(frame.planes.stride) * sizeof(float);
+  const std::size_t estimate = frame.input.mesh.triangles.size() * per_setup;
+  const std::size_t budget = std::max<std::size_t>(frame.input.settings.setup_memory, 1);
+  const int tile_rows = (frame.viewport.height + kTileSize - 1) / kTileSize;
+  // Band numbers are bytes, SetupStage::Bands::kNone among them.
+  const std::size_t wanted =
+      std::min<std::size_t>({(estimate + budget - 1) / budget, std::size_t(tile_rows),
+                             std::size_t(SetupStage::Bands::kNone)});
+  bands.current = 0;
+  if (wanted <= 1) {
+    bands.count = 1;
+    bands.tile_rows = 1 << 30;
+    return;
+  }
+  bands.tile_rows = (tile_rows + int(wanted) - 1) / int(wanted);
+  bands.count = (tile_rows + bands.tile_rows - 1) / bands.tile_rows;
+}
+
+double run_vertex_stage(const DrawContext& frame, VertexStage& vertices, WorkerPool& pool) {
   auto start = std::chrono::steady_clock::now();
   if (frame.planes.tangent >= 0)
     tangent_frames(frame.input.mesh, vertices.tangents, vertices.bitangents);
   transform_vertices(frame, vertices, pool);
-  times.vertices = seconds_since(start);
-  start = std::chrono::steady_clock::now();
+  return seconds_since(start);
+}
+
+GeometryTimes set_up_band(const DrawContext& frame, VertexStage& vertices, SetupStage& setups,
+                          WorkerPool& pool) {
+  GeometryTimes times;
+  // A vertex lit for an earlier band keeps its colours; only the current band's are lit.
+  if (setups.bands.current > 0 && lights_vertices(frame))
+    std::fill(vertices.in_use.begin(), vertices.in_use.end(), std::uint8_t(0));
+  auto start = std::chrono::steady_clock::now();
   setup_triangles(frame, vertices, setups, pool);
   times.setup = seconds_since(start);
   if (lights_triangles(frame)) {
@@ -346,6 +432,14 @@ GeometryTimes run_geometry(const DrawContext& frame, VertexStage& vertices, Setu
     finish_setup(frame, vertices, setups, pool);
     times.setup += seconds_since(start);
   }
+  return times;
+}
+
+GeometryTimes run_geometry(const DrawContext& frame, VertexStage& vertices, SetupStage& setups,
+                           WorkerPool& pool) {
+  const double vertex_seconds = run_vertex_stage(frame, vertices, pool);
+  GeometryTimes times = set_up_band(frame, vertices, setups, pool);
+  times.vertices += vertex_seconds;
   return times;
 }
 

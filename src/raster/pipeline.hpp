@@ -16,6 +16,7 @@
 #include "subpixel.hpp"
 #include "vertex_colors.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
@@ -358,6 +359,9 @@ struct SetupStage {
       SetupCorners corners;
     };
     std::vector<PieceCorners> clipped_corners;
+    // Of the setups kept, those whose box begins in the band set up (all, with one band): each
+    // setup is counted once however many bands it reaches (RenderStats::triangles_drawn).
+    std::size_t beginning_here = 0;
     // The places in `triangles` that touch each tile: those of tile t are
     // bin_places[bin_start[t], bin_start[t + 1]).
     StageBuffer<std::uint32_t> bin_start, bin_places;
@@ -383,6 +387,31 @@ struct SetupStage {
   int tiles_x = 0, tiles_y = 0;
   std::size_t plane_stride = 0;
 
+  // A frame whose setups would outgrow RenderSettings::setup_memory is set up and drawn in bands
+  // of whole tile rows, one after the other (plan_bands): only one band's setups are held at a
+  // time. Each tile sees the same setups, in the same order, as with one band.
+  struct Bands {
+    static constexpr std::uint8_t kNone = 0xff;
+    int count = 1;
+    int tile_rows = 1 << 30;  // tile rows a band (the last may have fewer)
+    int current = 0;          // the band being set up
+    // Filled while band 0 is set up (with more than one band): the first and last band reached
+    // by each mesh triangle's setups, {kNone, 0} when it has none (culled, clipped away, between
+    // samples). Later bands set up only the groups of triangles with one reaching them.
+    StageBuffer<std::array<std::uint8_t, 2>> of_triangle;
+
+    int band_of_row(int y) const { return y / kTileSize / tile_rows; }
+    bool reaches_current(const TriangleSetup& t) const {
+      return band_of_row(t.min_y) <= current && band_of_row(t.max_y) >= current;
+    }
+    // The tiles of the current band: [first_tile, end_tile).
+    int first_tile(int tiles_x) const { return current * tile_rows * tiles_x; }
+    int end_tile(int tiles_x, int tiles_y) const {
+      return std::min(tiles_y, (current + 1) * tile_rows) * tiles_x;
+    }
+  };
+  Bands bands;
+
   static constexpr int kPlaceBits = 16;
   static std::uint32_t id_of(int chunk, std::size_t place) {
     return std::uint32_t(chunk) << kPlaceBits | std::uint32_t(place);
@@ -396,6 +425,12 @@ struct SetupStage {
   std::size_t triangle_count() const {
     std::size_t n = 0;
     for (int c = 0; c < chunk_count; ++c) n += chunks[std::size_t(c)].count;
+    return n;
+  }
+  // The setups whose box begins in the current band (all of them, with one band).
+  std::size_t triangles_beginning_here() const {
+    std::size_t n = 0;
+    for (int c = 0; c < chunk_count; ++c) n += chunks[std::size_t(c)].beginning_here;
     return n;
   }
 };
@@ -422,6 +457,15 @@ struct GeometryTimes {
 };
 GeometryTimes run_geometry(const DrawContext& frame, VertexStage& vertices, SetupStage& setups,
                            WorkerPool& pool);
+// run_geometry in its two parts: the vertex stage once a frame (its seconds), then the setup of
+// each band in turn (setups.bands.current), which lights what the band needs lit.
+double run_vertex_stage(const DrawContext& frame, VertexStage& vertices, WorkerPool& pool);
+GeometryTimes set_up_band(const DrawContext& frame, VertexStage& vertices, SetupStage& setups,
+                          WorkerPool& pool);
+
+// The bands a frame is set up and drawn in: as few as keep each band's setups (at most one per
+// mesh triangle, estimated) within RenderSettings::setup_memory, in whole tile rows.
+void plan_bands(const DrawContext& frame, SetupStage::Bands& bands);
 
 struct ImageTargets {
   Image* color;  // one of these two, per RenderSettings::color_format

@@ -58,12 +58,11 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
 
   VertexStage& vertices = buffers_->vertices;
   SetupStage& setups = buffers_->setups;
-  const GeometryTimes geometry = run_geometry(frame, vertices, setups, pool);
-  out.stats.seconds_vertices = geometry.vertices;
-  out.stats.seconds_setup = geometry.setup;
-  out.stats.triangles_drawn = setups.triangle_count();
+  out.stats.seconds_vertices = run_vertex_stage(frame, vertices, pool);
+  plan_bands(frame, setups.bands);
+  out.stats.bands = setups.bands.count;
 
-  const auto start = std::chrono::steady_clock::now();
+  auto start = std::chrono::steady_clock::now();
   // Every pixel of every image is written by its tile, so reused images need no clearing.
   auto prepare = [&](Image& image) {
     if (image.width != s.width || image.height != s.height)
@@ -114,23 +113,39 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
                        make_ids(s.aovs.material_id, out.material_id)};
   if (s.color_format == ColorFormat::srgb8) targets.color8_encoding = ColorEncoding::srgb;
   targets.alpha = make(s.transparent_background, out.alpha);
-  const int tiles = setups.tiles_x * setups.tiles_y;
+  out.stats.seconds_raster = seconds_since(start);
+
+  const int tiles_x = (frame.viewport.width + kTileSize - 1) / kTileSize;
+  const int tiles = tiles_x * ((frame.viewport.height + kTileSize - 1) / kTileSize);
+  int tiles_before = 0;  // drawn in the bands before
   std::function<bool(int)> on_wait;
   auto reported = std::chrono::steady_clock::now();
   if (progress || stop)
     on_wait = [&](int done) {
       if (progress &&
           std::chrono::steady_clock::now() - reported >= std::chrono::milliseconds(100)) {
-        progress(done, tiles);
+        progress(tiles_before + done, tiles);
         reported = std::chrono::steady_clock::now();
       }
       return !(stop && stop());
     };
-  out.stats.cancelled = !pool.run(
-      tiles, [&](int tile) { rasterize_tile(frame, vertices, setups, tile, targets); }, on_wait);
+  for (int band = 0; band < setups.bands.count && !out.stats.cancelled; ++band) {
+    setups.bands.current = band;
+    const GeometryTimes geometry = set_up_band(frame, vertices, setups, pool);
+    out.stats.seconds_vertices += geometry.vertices;
+    out.stats.seconds_setup += geometry.setup;
+    out.stats.triangles_drawn += setups.triangles_beginning_here();
+    start = std::chrono::steady_clock::now();
+    const int first = setups.bands.first_tile(tiles_x);
+    const int end = setups.bands.end_tile(tiles_x, setups.tiles_y);
+    out.stats.cancelled = !pool.run(
+        end - first, [&](int k) { rasterize_tile(frame, vertices, setups, first + k, targets); },
+        on_wait);
+    tiles_before += end - first;
+    out.stats.seconds_raster += seconds_since(start);
+  }
   if (progress && !out.stats.cancelled) progress(tiles, tiles);
   if (!s.aovs.normal) out.normal.reset();  // made for camera_normal only
-  out.stats.seconds_raster = seconds_since(start);
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "phong/raster/render.hpp"
 
+#include "pipeline.hpp"
 #include "test_scene.hpp"
 
 #include <gtest/gtest.h>
@@ -125,6 +126,45 @@ TEST(Render, GivesTheSameImageForEveryThreadCount) {
                 0);
     }
   }
+}
+
+// A frame whose setups would outgrow RenderSettings::setup_memory is set up and drawn in bands
+// of tile rows: each tile must get the same setups in the same order, so the same image.
+TEST(Render, GivesTheSameImageDrawnInBandsOfTileRows) {
+  TestScene s = varied_scene();
+  // A blended material on part of the floor, drawn over the tiles after the opaque ones.
+  s.materials.push_back(s.materials[1]);
+  s.materials[2].alpha = {AlphaMode::blend, 0.5f};
+  for (std::size_t t = s.mesh.triangles.size() - 60; t < s.mesh.triangles.size(); ++t)
+    s.mesh.triangle_materials[t] = 2;
+  s.camera.eye = {0, 0.2f, 2.6f};  // the floor reaches behind the eye: clipped pieces too
+  s.settings.height = 200;         // four tile rows, the last not whole
+  s.settings.threads = 2;
+  s.settings.aovs.diffuse = true;
+  for_each_resolve_case(s, {1, 4}, [&](const std::string& what) {
+    s.lighting.sides = s.settings.shading == ShadingMode::gouraud ? Sides::two : Sides::one;
+    s.settings.aovs.diffuse = true;
+    s.settings.setup_memory = RenderSettings{}.setup_memory;
+    const RenderOutput whole = s.draw();
+    ASSERT_EQ(whole.stats.bands, 1) << what;
+    // One byte: a band a tile row. The setups alone, without their planes: two or three bands
+    // wanted of the estimate (a setup and its planes), two bands of two rows.
+    const std::size_t setups_alone = whole.stats.triangles_in * sizeof(raster::TriangleSetup);
+    for (std::size_t memory : {std::size_t(1), setups_alone}) {
+      s.settings.setup_memory = memory;
+      const RenderOutput banded = s.draw();
+      EXPECT_EQ(banded.stats.bands, memory == 1 ? 4 : 2) << what;
+      EXPECT_EQ(banded.stats.triangles_drawn, whole.stats.triangles_drawn) << what;
+      ASSERT_EQ(std::memcmp(banded.color.pixels.data(), whole.color.pixels.data(),
+                            whole.color.pixels.size() * sizeof(Color)),
+                0)
+          << what << ", setup memory " << memory;
+      ASSERT_EQ(std::memcmp(banded.diffuse->pixels.data(), whole.diffuse->pixels.data(),
+                            whole.diffuse->pixels.size() * sizeof(Color)),
+                0)
+          << what << ", setup memory " << memory;
+    }
+  });
 }
 
 TEST(Render, DrawsASmallFrameOnOneThreadByDefaultAndALargeOneOnEveryCore) {

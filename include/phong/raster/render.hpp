@@ -86,6 +86,11 @@ struct RenderSettings {
   // by their alpha), and the colour is the surfaces' alone, straight (not multiplied by alpha;
   // 0 where nothing was drawn). `background` is not used.
   bool transparent_background = false;
+  // The most memory a frame's triangle setups may take at once, estimated as one setup per mesh
+  // triangle: a frame over it is set up and drawn in bands of tile rows, one band after the
+  // other, so a big model's frame holds one band's setups. The image is the same for any value
+  // (docs/design.md, "Bands").
+  std::size_t setup_memory = std::size_t(128) << 20;
 };
 
 // The scene as the rasterizer sees it. The mesh is in world space with unit vertex normals;
@@ -115,6 +120,7 @@ struct RenderStats {
   // The mesh's triangles were drawn in an order with more locality than its own (the same
   // image: docs/design.md, "Draw order").
   bool local_order = false;
+  int bands = 1;           // of tile rows, set up and drawn one after the other (setup_memory)
   bool cancelled = false;  // stopped by its StopCheck before every tile was drawn
 };
 
