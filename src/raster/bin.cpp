@@ -69,52 +69,56 @@ class ChunkWriter {
   std::size_t stride_;
 };
 
-// Keeps a chunk's setups to the band being set up (SetupStage::Bands), counts those beginning
-// in it, and while band 0 of several is set up notes the bands each triangle's setups reach.
+// Keeps a chunk's setups to the band being set up (SetupStage::Bands) and counts those beginning
+// in it; in the counting pass keeps none and notes the tile rows they reach.
 class BandFilter {
  public:
-  BandFilter(SetupStage::Bands& bands, SetupStage::Chunk& chunk) : bands_(bands), chunk_(chunk) {
+  using Bands = SetupStage::Bands;
+  BandFilter(Bands& bands, SetupStage::Chunk& chunk, int tile_rows)
+      : bands_(bands), chunk_(chunk), banded_(bands.counting || bands.count() > 1) {
     chunk_.beginning_here = 0;
+    if (bands_.counting) chunk_.row_setups.assign(std::size_t(tile_rows), 0);
   }
 
-  // Before the chunk's triangles [begin, end) are set up.
+  // Before the chunk's triangles [begin, end) are set up (begin a multiple of kGroup).
   void start(std::size_t begin, std::size_t end) {
-    if (notes())
-      std::fill(bands_.of_triangle.begin() + std::ptrdiff_t(begin),
-                bands_.of_triangle.begin() + std::ptrdiff_t(end),
-                std::array<std::uint8_t, 2>{SetupStage::Bands::kNone, 0});
+    if (bands_.counting)
+      std::fill(
+          bands_.group_rows.begin() + std::ptrdiff_t(begin / Bands::kGroup),
+          bands_.group_rows.begin() + std::ptrdiff_t((end + Bands::kGroup - 1) / Bands::kGroup),
+          std::array<std::uint16_t, 2>{Bands::kNoRow, 0});
   }
   // Whether any of mesh triangles [first, first + n) may have a setup in the current band.
   bool wanted(std::size_t first, std::size_t n) const {
-    if (bands_.current == 0) return true;
-    const int band = bands_.current;
-    for (std::size_t k = first; k < first + n; ++k) {
-      const auto [lowest, highest] = bands_.of_triangle[k];
-      if (lowest <= band && highest >= band) return true;
+    if (!banded_ || bands_.counting) return true;
+    for (std::size_t g = first / Bands::kGroup; g <= (first + n - 1) / Bands::kGroup; ++g) {
+      const auto [lowest, highest] = bands_.group_rows[g];
+      if (lowest <= bands_.last() && highest >= bands_.first()) return true;
     }
     return false;
   }
   bool keeps(const TriangleSetup& t) {
-    if (bands_.count == 1) {
+    if (!banded_) {
       ++chunk_.beginning_here;
       return true;
     }
-    const int first = bands_.band_of_row(t.min_y), last = bands_.band_of_row(t.max_y);
-    if (notes()) {
-      auto& reached = bands_.of_triangle[t.triangle];
-      reached[0] = std::min(reached[0], std::uint8_t(first));
-      reached[1] = std::max(reached[1], std::uint8_t(last));
+    const int first = t.min_y / kTileSize, last = t.max_y / kTileSize;
+    if (bands_.counting) {
+      auto& rows = bands_.group_rows[t.triangle / Bands::kGroup];
+      rows[0] = std::min(rows[0], std::uint16_t(first));
+      rows[1] = std::max(rows[1], std::uint16_t(last));
+      for (int row = first; row <= last; ++row) ++chunk_.row_setups[std::size_t(row)];
+      return false;
     }
-    if (first > bands_.current || last < bands_.current) return false;
-    chunk_.beginning_here += first == bands_.current;
+    if (first > bands_.last() || last < bands_.first()) return false;
+    chunk_.beginning_here += first >= bands_.first();
     return true;
   }
 
  private:
-  bool notes() const { return bands_.count > 1 && bands_.current == 0; }
-
-  SetupStage::Bands& bands_;
+  Bands& bands_;
   SetupStage::Chunk& chunk_;
+  bool banded_;
 };
 
 // Marks the vertices of a triangle setup kept, for the vertex lighting. Chunks run at once on
@@ -269,8 +273,13 @@ void setup_triangles(const DrawContext& frame, VertexStage& vertices, SetupStage
   const std::size_t lanes = std::size_t(frame.lanes->lanes);
   static_assert(kLargestSetupChunk * 7 <= (std::size_t(1) << SetupStage::kPlaceBits));
   const std::size_t per_worker = 8 * std::size_t(pool.threads());
+  // Whole groups of SetupStage::Bands (the limits are multiples of kGroup).
+  constexpr std::size_t group = SetupStage::Bands::kGroup;
+  static_assert(kSmallestSetupChunk % group == 0 && kLargestSetupChunk % group == 0);
   const std::size_t chunk_size =
-      std::clamp((n + per_worker - 1) / per_worker, kSmallestSetupChunk, kLargestSetupChunk);
+      (std::clamp((n + per_worker - 1) / per_worker, kSmallestSetupChunk, kLargestSetupChunk) +
+       group - 1) /
+      group * group;
   const int chunks = int((n + chunk_size - 1) / chunk_size);
   out.chunk_count = chunks;
   if (out.chunks.size() < std::size_t(chunks)) out.chunks.resize(std::size_t(chunks));
@@ -278,10 +287,6 @@ void setup_triangles(const DrawContext& frame, VertexStage& vertices, SetupStage
   out.tiles_y = (frame.viewport.height + kTileSize - 1) / kTileSize;
   out.plane_stride = std::size_t(frame.planes.stride);
   const std::size_t tiles = std::size_t(out.tiles_x) * out.tiles_y;
-  if (out.bands.count == 1)
-    out.bands.of_triangle = {};
-  else if (out.bands.current == 0)
-    out.bands.of_triangle.resize(n);
   // Room for a quarter more setups than triangles per chunk: culled triangles make none, most
   // others one, a triangle clipped by the view volume up to seven.
   const std::size_t slice = chunk_size + chunk_size / 4;
@@ -328,7 +333,7 @@ void setup_triangles(const DrawContext& frame, VertexStage& vertices, SetupStage
     chunk.capacity = slice;
     chunk.clipped_corners.clear();
     ChunkWriter writer(chunk, out.plane_stride);
-    BandFilter band(out.bands, chunk);
+    BandFilter band(out.bands, chunk, out.tiles_y);
     std::size_t begin = std::size_t(c) * chunk_size, end = std::min(n, begin + chunk_size);
     band.start(begin, end);
     std::size_t i = begin;
@@ -382,24 +387,45 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-void plan_bands(const DrawContext& frame, SetupStage::Bands& bands) {
+void plan_bands(const DrawContext& frame, VertexStage& vertices, SetupStage& setups,
+                WorkerPool& pool) {
+  SetupStage::Bands& bands = setups.bands;
+  bands.current = 0;
   const std::size_t per_setup =
       sizeof(TriangleSetup) + std::size_t(frame.planes.stride) * sizeof(float);
-  const std::size_t estimate = frame.input.mesh.triangles.size() * per_setup;
-  const std::size_t budget = std::max<std::size_t>(frame.input.settings.setup_memory, 1);
-  const int tile_rows = (frame.viewport.height + kTileSize - 1) / kTileSize;
-  // Band numbers are bytes, SetupStage::Bands::kNone among them.
-  const std::size_t wanted =
-      std::min<std::size_t>({(estimate + budget - 1) / budget, std::size_t(tile_rows),
-                             std::size_t(SetupStage::Bands::kNone)});
-  bands.current = 0;
-  if (wanted <= 1) {
-    bands.count = 1;
-    bands.tile_rows = 1 << 30;
+  const std::size_t triangles = frame.input.mesh.triangles.size();
+  const std::size_t most_setups =
+      std::max<std::size_t>(frame.input.settings.setup_memory / per_setup, 1);
+  // The estimate: a setup per triangle, or per two when a side is culled (a closed mesh shows
+  // half its triangles). Under it, no counting pass: a frame drawn again and again (a 1M-triangle
+  // sphere at 1080p) would pay a quarter more for it.
+  const std::size_t estimate =
+      frame.input.settings.cull == CullMode::none ? triangles : (triangles + 1) / 2;
+  if (estimate <= most_setups) {
+    bands.first_row = {0, 1 << 30};
+    bands.group_rows = {};
     return;
   }
-  bands.tile_rows = (tile_rows + int(wanted) - 1) / int(wanted);
-  bands.count = (tile_rows + bands.tile_rows - 1) / bands.tile_rows;
+  bands.group_rows.resize((triangles + SetupStage::Bands::kGroup - 1) / SetupStage::Bands::kGroup);
+  bands.counting = true;
+  setup_triangles(frame, vertices, setups, pool);
+  bands.counting = false;
+  std::vector<std::size_t> reaching(std::size_t(setups.tiles_y), 0);  // setups reaching each row
+  for (int c = 0; c < setups.chunk_count; ++c)
+    for (std::size_t row = 0; row < reaching.size(); ++row)
+      reaching[row] += setups.chunks[std::size_t(c)].row_setups[row];
+  // Rows are added to a band while its setups fit (a setup reaching two of its rows counted
+  // twice: at most that many); a row with none never begins one.
+  bands.first_row = {0};
+  std::size_t in_band = 0;
+  for (std::size_t row = 0; row < reaching.size(); ++row) {
+    if (reaching[row] > 0 && in_band > 0 && in_band + reaching[row] > most_setups) {
+      bands.first_row.push_back(int(row));
+      in_band = 0;
+    }
+    in_band += reaching[row];
+  }
+  bands.first_row.push_back(setups.tiles_y);
 }
 
 double run_vertex_stage(const DrawContext& frame, VertexStage& vertices, WorkerPool& pool) {

@@ -362,6 +362,8 @@ struct SetupStage {
     // Of the setups kept, those whose box begins in the band set up (all, with one band): each
     // setup is counted once however many bands it reaches (RenderStats::triangles_drawn).
     std::size_t beginning_here = 0;
+    // In the counting pass (Bands::counting): how many of the chunk's setups reach each tile row.
+    std::vector<std::uint32_t> row_setups;
     // The places in `triangles` that touch each tile: those of tile t are
     // bin_places[bin_start[t], bin_start[t + 1]).
     StageBuffer<std::uint32_t> bin_start, bin_places;
@@ -391,24 +393,25 @@ struct SetupStage {
   // of whole tile rows, one after the other (plan_bands): only one band's setups are held at a
   // time. Each tile sees the same setups, in the same order, as with one band.
   struct Bands {
-    static constexpr std::uint8_t kNone = 0xff;
-    int count = 1;
-    int tile_rows = 1 << 30;  // tile rows a band (the last may have fewer)
-    int current = 0;          // the band being set up
-    // Filled while band 0 is set up (with more than one band): the first and last band reached
-    // by each mesh triangle's setups, {kNone, 0} when it has none (culled, clipped away, between
-    // samples). Later bands set up only the groups of triangles with one reaching them.
-    StageBuffer<std::array<std::uint8_t, 2>> of_triangle;
+    // Mesh triangles [16 g, 16 g + 16) are group g: a lane group of setup_in_lanes lies in one.
+    static constexpr std::size_t kGroup = 16;
+    static constexpr std::uint16_t kNoRow = 0xffff;
+    // Band b is tile rows [first_row[b], first_row[b + 1]); one band: every row.
+    std::vector<int> first_row = {0, 1 << 30};
+    int current = 0;  // the band being set up
+    // The pass before the bands (counting): every triangle is set up, none kept; it notes the
+    // first and last tile row each group's setups reach ({kNoRow, 0}: none; culled, clipped
+    // away, between samples), which the bands' passes read to skip the groups that reach none
+    // of their rows, and counts each chunk's setups a tile row (Chunk::row_setups).
+    bool counting = false;
+    StageBuffer<std::array<std::uint16_t, 2>> group_rows;
 
-    int band_of_row(int y) const { return y / kTileSize / tile_rows; }
-    bool reaches_current(const TriangleSetup& t) const {
-      return band_of_row(t.min_y) <= current && band_of_row(t.max_y) >= current;
-    }
+    int count() const { return int(first_row.size()) - 1; }
+    int first() const { return first_row[std::size_t(current)]; }
+    int last() const { return first_row[std::size_t(current) + 1] - 1; }
     // The tiles of the current band: [first_tile, end_tile).
-    int first_tile(int tiles_x) const { return current * tile_rows * tiles_x; }
-    int end_tile(int tiles_x, int tiles_y) const {
-      return std::min(tiles_y, (current + 1) * tile_rows) * tiles_x;
-    }
+    int first_tile(int tiles_x) const { return first() * tiles_x; }
+    int end_tile(int tiles_x, int tiles_y) const { return std::min(tiles_y, last() + 1) * tiles_x; }
   };
   Bands bands;
 
@@ -463,9 +466,11 @@ double run_vertex_stage(const DrawContext& frame, VertexStage& vertices, WorkerP
 GeometryTimes set_up_band(const DrawContext& frame, VertexStage& vertices, SetupStage& setups,
                           WorkerPool& pool);
 
-// The bands a frame is set up and drawn in: as few as keep each band's setups (at most one per
-// mesh triangle, estimated) within RenderSettings::setup_memory, in whole tile rows.
-void plan_bands(const DrawContext& frame, SetupStage::Bands& bands);
+// The bands a frame is set up and drawn in (setups.bands). One when the setups of every mesh
+// triangle would fit RenderSettings::setup_memory; otherwise a counting pass of setup finds how
+// many setups reach each tile row, and each band is as many rows as fit (at least one).
+void plan_bands(const DrawContext& frame, VertexStage& vertices, SetupStage& setups,
+                WorkerPool& pool);
 
 struct ImageTargets {
   Image* color;  // one of these two, per RenderSettings::color_format

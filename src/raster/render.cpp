@@ -59,10 +59,12 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
   VertexStage& vertices = buffers_->vertices;
   SetupStage& setups = buffers_->setups;
   out.stats.seconds_vertices = run_vertex_stage(frame, vertices, pool);
-  plan_bands(frame, setups.bands);
-  out.stats.bands = setups.bands.count;
-
   auto start = std::chrono::steady_clock::now();
+  plan_bands(frame, vertices, setups, pool);
+  out.stats.bands = setups.bands.count();
+  out.stats.seconds_setup = seconds_since(start);
+
+  start = std::chrono::steady_clock::now();
   // Every pixel of every image is written by its tile, so reused images need no clearing.
   auto prepare = [&](Image& image) {
     if (image.width != s.width || image.height != s.height)
@@ -129,7 +131,7 @@ const RenderOutput& Renderer::render(const DrawInput& input, const ProgressCallb
       }
       return !(stop && stop());
     };
-  for (int band = 0; band < setups.bands.count && !out.stats.cancelled; ++band) {
+  for (int band = 0; band < setups.bands.count() && !out.stats.cancelled; ++band) {
     setups.bands.current = band;
     const GeometryTimes geometry = set_up_band(frame, vertices, setups, pool);
     out.stats.seconds_vertices += geometry.vertices;

@@ -147,13 +147,16 @@ TEST(Render, GivesTheSameImageDrawnInBandsOfTileRows) {
     s.settings.setup_memory = RenderSettings{}.setup_memory;
     const RenderOutput whole = s.draw();
     ASSERT_EQ(whole.stats.bands, 1) << what;
-    // One byte: a band a tile row. The setups alone, without their planes: two or three bands
-    // wanted of the estimate (a setup and its planes), two bands of two rows.
+    // One byte: a band a tile row (each has setups). Room for the setups of fewer triangles
+    // than the mesh has (their planes not counted): two bands or more.
     const std::size_t setups_alone = whole.stats.triangles_in * sizeof(raster::TriangleSetup);
     for (std::size_t memory : {std::size_t(1), setups_alone}) {
       s.settings.setup_memory = memory;
       const RenderOutput banded = s.draw();
-      EXPECT_EQ(banded.stats.bands, memory == 1 ? 4 : 2) << what;
+      if (memory == 1)
+        EXPECT_EQ(banded.stats.bands, 4) << what;
+      else
+        EXPECT_GE(banded.stats.bands, 2) << what;
       EXPECT_EQ(banded.stats.triangles_drawn, whole.stats.triangles_drawn) << what;
       ASSERT_EQ(std::memcmp(banded.color.pixels.data(), whole.color.pixels.data(),
                             whole.color.pixels.size() * sizeof(Color)),
