@@ -248,10 +248,11 @@ int run_render(const RenderArgs& args) {
   auto start = std::chrono::steady_clock::now();
   auto source = open_scene(args.flags);
   if (!source) return kExitBadInput;
+  // One frame, one world: it takes each model's mesh as the file gave it (read once already to
+  // frame the view) rather than a copy, so a 5.1M-triangle PLY's 92 MB are not held twice.
+  if (source->models) source->models->hand_over();
   auto prepared = prepare_render(args.flags, *source, float_output);
   if (!prepared) return kExitBadInput;
-  // One frame: the world holds its own copy of each model's mesh, so the meshes as the files
-  // gave them go back before the render (a 5.1M-triangle PLY's 92 MB).
   source->models.reset();
   prepared->settings.aovs = aovs;
   if (prepared->settings.transparent_background && is_jpeg_format(output))

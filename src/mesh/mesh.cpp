@@ -58,12 +58,10 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
   // uv or colour seam (where a loader split a vertex for its other attributes) are smoothed
   // together. Without those attributes a mesh's vertices are its places.
   const std::size_t n_vertices = mesh.positions.size();
-  std::vector<std::uint32_t> place_of(n_vertices);
-  std::size_t n_places = 0;
-  if (mesh.uvs.empty() && mesh.colors.empty()) {
-    for (std::size_t v = 0; v < n_vertices; ++v) place_of[v] = std::uint32_t(v);
-    n_places = n_vertices;
-  } else {
+  std::vector<std::uint32_t> place_of;  // empty: each vertex its own place
+  std::size_t n_places = n_vertices;
+  if (!mesh.uvs.empty() || !mesh.colors.empty()) {
+    place_of.resize(n_vertices);
     struct BitsHash {
       std::size_t operator()(const std::array<std::uint32_t, 3>& k) const {
         return (std::size_t(k[0]) * 73856093u) ^ (std::size_t(k[1]) * 19349663u) ^
@@ -81,15 +79,19 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
     }
     n_places = place_at.size();
   }
-  // Corners grouped by place (counting sort: place -> list of (triangle, corner)).
+  auto place = [&](std::uint32_t v) { return place_of.empty() ? v : place_of[v]; };
+  // Corners grouped by place (counting sort: place -> list of (triangle, corner)). first[p]
+  // runs ahead as place p fills, up to where place p + 1 begins; shifted back after.
   std::vector<std::uint32_t> first(n_places + 1, 0);
   for (const auto& t : mesh.triangles)
-    for (std::uint32_t v : t) ++first[place_of[v] + 1];
+    for (std::uint32_t v : t) ++first[place(v) + 1];
   for (std::size_t p = 0; p < n_places; ++p) first[p + 1] += first[p];
-  std::vector<std::uint32_t> corners(n_tri * 3), fill(first.begin(), first.end() - 1);
+  std::vector<std::uint32_t> corners(n_tri * 3);
   for (std::size_t i = 0; i < n_tri; ++i)
     for (int k = 0; k < 3; ++k)
-      corners[fill[place_of[mesh.triangles[i][k]]]++] = std::uint32_t(i * 3 + k);
+      corners[first[place(mesh.triangles[i][k])]++] = std::uint32_t(i * 3 + k);
+  for (std::size_t p = n_places; p > 0; --p) first[p] = first[p - 1];
+  first[0] = 0;
 
   // Each corner's angle once (a place's sums read them again for each of its corners).
   std::vector<float> angle(n_tri * 3);
@@ -102,7 +104,8 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
   mesh.normals.clear();       // made again below, one per output vertex
   TriangleMesh out_vertices;  // only the per-vertex arrays are used
   out_vertices.positions.reserve(n_vertices);
-  std::vector<std::array<std::uint32_t, 3>> triangles = mesh.triangles;
+  out_vertices.normals.reserve(n_vertices);
+  // The triangles are renumbered in place: each corner is read once, just before it is written.
 
   struct Made {
     std::uint32_t vertex;
@@ -156,7 +159,7 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
         out_vertices.normals.push_back(normal);
         made.push_back({v, normal, index});
       }
-      triangles[tri][corners[c] % 3] = index;
+      mesh.triangles[tri][corners[c] % 3] = index;
     }
   }
   mesh.positions = std::move(out_vertices.positions);
@@ -166,7 +169,6 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
   mesh.second_uvs = std::move(out_vertices.second_uvs);
   mesh.vertex_alphas = std::move(out_vertices.vertex_alphas);
   mesh.tangents = std::move(out_vertices.tangents);
-  mesh.triangles = std::move(triangles);
 }
 
 void tangent_frames(const TriangleMesh& mesh, std::vector<Vec3>& tangents,

@@ -369,6 +369,52 @@ TEST(Teapot, CarriesTheWholePictureOnEachPatchAndStaysSmoothAcrossTheSeams) {
           << "triangle " << t << " corner " << k;
 }
 
+TEST(World, KeepsEveryPerVertexArrayOfItsObjects) {
+  // A triangle with every per-vertex array a file can give, then one with positions and normals
+  // alone: the world has each array for both, the second's filled with the defaults.
+  TriangleMesh full;
+  full.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  full.normals.assign(3, Vec3{0, 0, 1});
+  full.colors = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  full.vertex_alphas = {0.25f, 0.5f, 0.75f};
+  full.uvs = {{0, 0}, {1, 0}, {0, 1}};
+  full.second_uvs = {{0.5f, 0.5f}, {1, 0.5f}, {0.5f, 1}};
+  full.tangents.assign(3, Vec4{1, 0, 0, -1});
+  full.triangles = {{0, 1, 2}};
+  TriangleMesh bare;
+  bare.positions = {{0, 0, 1}, {1, 0, 1}, {0, 1, 1}};
+  bare.normals.assign(3, Vec3{0, 0, 1});
+  bare.triangles = {{0, 1, 2}};
+  Scene scene;
+  for (const TriangleMesh* mesh : {&full, &bare})
+    scene.objects.push_back(
+        {MeshDataSpec{std::make_shared<const TriangleMesh>(*mesh), "arrays"}, {}, {}, 60, ""});
+  auto world = build_world(scene);
+  ASSERT_TRUE(world) << world.error().message;
+  const TriangleMesh& m = world.value().mesh;
+  ASSERT_EQ(m.positions.size(), 6u);
+  ASSERT_EQ(m.colors.size(), 6u);
+  ASSERT_EQ(m.vertex_alphas.size(), 6u);
+  ASSERT_EQ(m.uvs.size(), 6u);
+  ASSERT_EQ(m.second_uvs.size(), 6u);
+  ASSERT_EQ(m.tangents.size(), 6u);
+  for (std::size_t v = 0; v < 3; ++v) {
+    EXPECT_EQ(m.colors[v], full.colors[v]);
+    EXPECT_EQ(m.vertex_alphas[v], full.vertex_alphas[v]);
+    EXPECT_EQ(m.uvs[v], full.uvs[v]);
+    EXPECT_EQ(m.second_uvs[v], full.second_uvs[v]);
+    EXPECT_EQ(m.tangents[v].w, -1.0f);
+    EXPECT_EQ(m.colors[3 + v], (Color{1, 1, 1}));
+    EXPECT_EQ(m.vertex_alphas[3 + v], 1.0f);  // opaque
+    EXPECT_EQ(m.uvs[3 + v], Vec2{});
+    EXPECT_EQ(m.second_uvs[3 + v], Vec2{});  // its first set, (0, 0)
+    EXPECT_EQ(m.tangents[3 + v].w, 0.0f);    // none given: made from the uvs
+  }
+  ASSERT_EQ(m.triangles.size(), 2u);
+  EXPECT_EQ(m.triangles[1], (std::array<std::uint32_t, 3>{3, 4, 5}));
+  EXPECT_EQ(m.triangle_materials, (std::vector<std::uint32_t>{0, 1}));
+}
+
 TEST(Teapot, SaysWhereItsPatchesComeFromWhenTheFileIsMissing) {
   auto r = make_teapot("no/such/teapot.inc", 1, 16);
   ASSERT_FALSE(r);
@@ -497,6 +543,27 @@ TEST(MeshFiles, KeepsNoFailedRead) {
   std::filesystem::remove(missing);
   ASSERT_TRUE(now) << now.error().message;
   EXPECT_EQ(now.value()->mesh.triangle_count(), 1u);
+}
+
+TEST(MeshFiles, HandsAKeptModelOverToTheWorldAtItsLastUseInTheScene) {
+  const std::filesystem::path dir = fresh_dir("phong_mesh_files_hand_over");
+  std::ofstream(dir / "quad.obj") << kQuadObj;
+  auto scene = parse_scene(
+      R"({"objects": [{"mesh": "quad.obj"}, {"mesh": "quad.obj", "transform": {"translate": [2, 0, 0]}}]})",
+      "scene.json", dir);
+  ASSERT_TRUE(scene) << scene.error().message;
+  MeshFiles files;
+  ASSERT_TRUE(files.read(dir / "quad.obj", {}));  // as the command line frames the view
+  spoil_keeping_size_and_time(dir / "quad.obj");
+  files.hand_over();
+  // Both objects from the one reading: the first a copy, the second (its last use) the mesh
+  // itself, no longer kept.
+  auto world = build_world(scene.value(), {}, &files);
+  ASSERT_TRUE(world) << world.error().message;
+  EXPECT_EQ(world.value().mesh.triangle_count(), 4u);
+  EXPECT_EQ(world.value().mesh.positions[4].x, 2.0f);
+  EXPECT_EQ(files.kept(), 0u);
+  std::filesystem::remove_all(dir);
 }
 
 // The defaults the browser page asks for are the reader's: a scene written from them reads back,

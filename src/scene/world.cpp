@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <numbers>
 #include <optional>
+#include <set>
 #include <string>
 #include <unordered_map>
 
@@ -109,6 +110,16 @@ void split_vertices_by_material(TriangleMesh& mesh) {
   mesh.triangles = std::move(out.triangles);
 }
 
+// Appends an object's per-vertex values to the world's, moved when the world has none yet (the
+// first object: a big model's arrays are not copied).
+template <class T>
+void append_values(std::vector<T>& to, std::vector<T>& from) {
+  if (to.empty())
+    to = std::move(from);
+  else
+    to.insert(to.end(), from.begin(), from.end());
+}
+
 // What a loader would refuse in a file: indices out of range, attribute counts that disagree,
 // numbers that are not finite.
 std::optional<std::string> find_mesh_data_problem(const TriangleMesh& mesh) {
@@ -161,10 +172,12 @@ std::filesystem::path key_of(const std::filesystem::path& path) {
   return ec ? path : key;
 }
 
-// A copy of what files keeps for path, or (files null) the file read for this world alone.
+// A copy of what files keeps for path, or (files null) the file read for this world alone;
+// what files kept, at the path's last use in the scene when files hands over.
 Result<LoadedMesh> load_model(const std::filesystem::path& path, const MeshLimits& limits,
-                              MeshFiles* files) {
+                              MeshFiles* files, bool last_use) {
   if (!files) return load_mesh(path, limits);
+  if (last_use && files->hands_over()) return files->take(path, limits);
   auto kept = files->read(path, limits);
   if (!kept) return kept.error();
   return *kept.value();
@@ -215,25 +228,52 @@ Result<const LoadedMesh*> MeshFiles::read(const std::filesystem::path& path,
   return &kept.mesh;
 }
 
+Result<LoadedMesh> MeshFiles::take(const std::filesystem::path& path, const MeshLimits& limits) {
+  auto kept = read(path, limits);
+  if (!kept) return kept.error();
+  if (kept.value() == &unchecked_) return std::move(unchecked_);
+  auto it = read_.find(key_of(path));
+  LoadedMesh mesh = std::move(it->second.mesh);
+  read_.erase(it);
+  return mesh;
+}
+
+namespace {
+
+// Whether each object is the last in the scene to name its model file (false for the others).
+std::vector<bool> last_uses_of_files(const Scene& scene) {
+  std::vector<bool> last(scene.objects.size(), false);
+  std::set<std::filesystem::path> later;
+  for (std::size_t i = scene.objects.size(); i-- > 0;)
+    if (auto* file = std::get_if<MeshFileSpec>(&scene.objects[i].source))
+      last[i] = later.insert(key_of(file->path)).second;
+  return last;
+}
+
+}  // namespace
+
 Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFiles* files,
                           TextureCache* textures) {
   TextureCache own_textures;
   if (!textures) textures = &own_textures;
   World world;
-  bool any_colors = false, any_uvs = false;
+  bool any_colors = false, any_uvs = false, any_second_uvs = false, any_vertex_alphas = false,
+       any_tangents = false;
   std::vector<TriangleMesh> meshes;
   std::vector<std::vector<SurfaceMaterial>> object_materials;
   std::vector<std::vector<std::string>> object_material_names;
   std::vector<std::vector<std::uint32_t>> object_instances;  // each one's first triangles
   std::vector<std::vector<std::string>> object_instance_nodes;
   std::size_t total_triangles = 0;
-  for (const ObjectSpec& object : scene.objects) {
+  const std::vector<bool> last_use = last_uses_of_files(scene);
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const ObjectSpec& object = scene.objects[i];
     TriangleMesh mesh;
     // The triangles the object's instances begin at, in its mesh; one instance if none.
     std::vector<std::uint32_t> instances;
     std::vector<std::string> instance_nodes;
     if (auto* file = std::get_if<MeshFileSpec>(&object.source)) {
-      auto loaded = load_model(file->path, limits, files);
+      auto loaded = load_model(file->path, limits, files, last_use[i]);
       if (!loaded) return Error{loaded.error().message + " (scene " + object.pointer + ")"};
       for (auto& w : loaded.value().warnings) world.warnings.push_back(std::move(w));
       mesh = std::move(loaded.value().mesh);
@@ -304,6 +344,9 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
     transform_mesh(mesh, m);
     any_colors = any_colors || !mesh.colors.empty();
     any_uvs = any_uvs || !mesh.uvs.empty();
+    any_second_uvs = any_second_uvs || !mesh.second_uvs.empty();
+    any_vertex_alphas = any_vertex_alphas || !mesh.vertex_alphas.empty();
+    any_tangents = any_tangents || !mesh.tangents.empty();
     meshes.push_back(std::move(mesh));
     object_materials.push_back(std::move(materials));
     object_material_names.push_back(std::move(names));
@@ -315,6 +358,8 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
   }
 
   TriangleMesh& out = world.mesh;
+  out.triangles.reserve(total_triangles);
+  out.triangle_materials.reserve(total_triangles);
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     TriangleMesh& mesh = meshes[i];
     std::uint32_t vertex_base = std::uint32_t(out.positions.size());
@@ -326,24 +371,39 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
       world.instance_objects.push_back(std::uint32_t(i));
       world.instance_nodes.push_back(std::move(object_instance_nodes[i][k]));
     }
-    out.positions.insert(out.positions.end(), mesh.positions.begin(), mesh.positions.end());
-    out.normals.insert(out.normals.end(), mesh.normals.begin(), mesh.normals.end());
-    if (any_colors) {
-      if (mesh.colors.empty()) mesh.colors.assign(mesh.positions.size(), Color{1, 1, 1});
-      out.colors.insert(out.colors.end(), mesh.colors.begin(), mesh.colors.end());
+    append_values(out.positions, mesh.positions);
+    append_values(out.normals, mesh.normals);
+    if (any_colors && mesh.colors.empty())
+      mesh.colors.assign(mesh.positions.size(), Color{1, 1, 1});
+    append_values(out.colors, mesh.colors);
+    // An object without uvs samples its maps (if any) at (0, 0), as OpenGL does with the
+    // texture coordinate's default; one without a second set samples its first.
+    if (any_uvs && mesh.uvs.empty()) mesh.uvs.assign(mesh.positions.size(), Vec2{});
+    if (any_second_uvs && mesh.second_uvs.empty()) mesh.second_uvs = mesh.uvs;
+    if (any_vertex_alphas && mesh.vertex_alphas.empty())
+      mesh.vertex_alphas.assign(mesh.positions.size(), 1.0f);
+    // w = 0: no tangent given, the frame made from the uvs (tangent_frames).
+    if (any_tangents && mesh.tangents.empty()) mesh.tangents.assign(mesh.positions.size(), Vec4{});
+    append_values(out.uvs, mesh.uvs);
+    append_values(out.second_uvs, mesh.second_uvs);
+    append_values(out.vertex_alphas, mesh.vertex_alphas);
+    append_values(out.tangents, mesh.tangents);
+    if (vertex_base == 0 && out.triangles.empty()) {
+      out.triangles = std::move(mesh.triangles);
+    } else {
+      for (const auto& tri : mesh.triangles)
+        out.triangles.push_back({tri[0] + vertex_base, tri[1] + vertex_base, tri[2] + vertex_base});
     }
-    if (any_uvs) {
-      // An object without uvs samples its maps (if any) at (0, 0), as OpenGL does with the
-      // texture coordinate's default.
-      if (mesh.uvs.empty()) mesh.uvs.assign(mesh.positions.size(), Vec2{});
-      out.uvs.insert(out.uvs.end(), mesh.uvs.begin(), mesh.uvs.end());
+    const std::size_t triangles = out.triangles.size() - out.triangle_materials.size();
+    if (material_base == 0 && out.triangle_materials.empty() &&
+        mesh.triangle_materials.size() == triangles) {
+      out.triangle_materials = std::move(mesh.triangle_materials);
+    } else {
+      for (std::size_t t = 0; t < triangles; ++t)
+        out.triangle_materials.push_back(
+            material_base + (mesh.triangle_materials.empty() ? 0 : mesh.triangle_materials[t]));
     }
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-      const auto& tri = mesh.triangles[t];
-      out.triangles.push_back({tri[0] + vertex_base, tri[1] + vertex_base, tri[2] + vertex_base});
-      std::uint32_t local = mesh.triangle_materials.empty() ? 0 : mesh.triangle_materials[t];
-      out.triangle_materials.push_back(material_base + local);
-    }
+    mesh = {};  // given to the world: a big model is not held twice while the next is added
     world.materials.insert(world.materials.end(), object_materials[i].begin(),
                            object_materials[i].end());
     world.material_names.insert(world.material_names.end(), object_material_names[i].begin(),

@@ -50,6 +50,14 @@ class MeshFiles {
 
   std::size_t kept() const { return read_.size(); }
 
+  // From now on build_world takes each file's mesh from here at its last use in the scene, no
+  // longer kept, rather than copying it: for a caller that builds one world (a one-frame
+  // render), which then holds a big model once, not twice.
+  void hand_over() { hands_over_ = true; }
+  bool hands_over() const { return hands_over_; }
+  // read, with the mesh moved out to the caller and no longer kept.
+  Result<LoadedMesh> take(const std::filesystem::path& path, const MeshLimits& limits);
+
  private:
   struct Kept {
     LoadedMesh mesh;
@@ -59,6 +67,7 @@ class MeshFiles {
     std::uint64_t last_use = 0;
   };
   std::size_t most_files_;
+  bool hands_over_ = false;
   std::uint64_t uses_ = 0;
   std::map<std::filesystem::path, Kept> read_;  // by weakly canonical absolute path
   LoadedMesh unchecked_;  // a file whose size or time could not be read, for one call
