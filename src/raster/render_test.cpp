@@ -147,10 +147,11 @@ TEST(Render, GivesTheSameImageDrawnInBandsOfTileRows) {
     s.settings.setup_memory = RenderSettings{}.setup_memory;
     const RenderOutput whole = s.draw();
     ASSERT_EQ(whole.stats.bands, 1) << what;
-    // One byte: a band a tile row (each has setups). Room for the setups of fewer triangles
-    // than the mesh has (their planes not counted): two bands or more.
-    const std::size_t setups_alone = whole.stats.triangles_in * sizeof(raster::TriangleSetup);
-    for (std::size_t memory : {std::size_t(1), setups_alone}) {
+    // One byte: a band a tile row (each has setups). Room for the setups of a quarter of the
+    // mesh's triangles (their planes not counted), which is banded from twice that: two bands
+    // or more.
+    const std::size_t quarter = whole.stats.triangles_in * sizeof(raster::TriangleSetup) / 4;
+    for (std::size_t memory : {std::size_t(1), quarter}) {
       s.settings.setup_memory = memory;
       const RenderOutput banded = s.draw();
       if (memory == 1)

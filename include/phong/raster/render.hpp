@@ -86,15 +86,16 @@ struct RenderSettings {
   // by their alpha), and the colour is the surfaces' alone, straight (not multiplied by alpha;
   // 0 where nothing was drawn). `background` is not used.
   bool transparent_background = false;
-  // The most memory a frame's triangle setups may take at once, estimated as one setup per mesh
-  // triangle: a frame over it is set up and drawn in bands of tile rows, one band after the
-  // other, so a big model's frame holds one band's setups. The image is the same for any value
-  // (docs/design.md, "Bands").
-  std::size_t setup_memory = std::size_t(128) << 20;
+  // The memory a band of a frame's triangle setups may take. A frame whose setups would take
+  // more than twice this (estimated: one setup per mesh triangle, per two with culling) is set
+  // up and drawn in bands of tile rows, one after the other, each within it; a smaller frame is
+  // one band (the pass that sizes the bands costs about one setup of the mesh). The image is
+  // the same for any value (docs/design.md, "Bands").
+  std::size_t setup_memory = std::size_t(64) << 20;
 };
 
 // The scene as the rasterizer sees it. The mesh is in world space with unit vertex normals;
-// triangle_materials (one per triangle) index `materials`.
+// triangle_materials (one per triangle, or empty: material 0) index `materials`.
 struct DrawInput {
   const TriangleMesh& mesh;
   std::span<const SurfaceMaterial> materials;
