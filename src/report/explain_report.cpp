@@ -23,7 +23,8 @@ PixelExplanation explain_pixel(const PreparedScene& frame, int x, int y) {
   e.object = world.object_of_triangle(e.probe.triangle);
   e.object_source = source_of(frame.scene.objects[e.object]);
   e.triangle_in_object = e.probe.triangle - world.object_first_triangle[e.object];
-  e.material_name = world.material_names[world.mesh.triangle_materials[e.probe.triangle]];
+  const auto& materials = world.mesh.triangle_materials;
+  e.material_name = world.material_names[materials.empty() ? 0 : materials[e.probe.triangle]];
   // Per-pixel lighting at the interpolated surface: the Phong result, and under Gouraud the
   // reference its interpolation approximates.
   e.lighting = explain_lighting(surface_point_of(e.probe), eye_of(frame.camera),

@@ -359,7 +359,10 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
 
   TriangleMesh& out = world.mesh;
   out.triangles.reserve(total_triangles);
-  out.triangle_materials.reserve(total_triangles);
+  std::size_t material_count = 0;
+  for (const auto& materials : object_materials) material_count += materials.size();
+  const bool one_material = material_count <= 1;  // no triangle_materials (World)
+  if (!one_material) out.triangle_materials.reserve(total_triangles);
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     TriangleMesh& mesh = meshes[i];
     std::uint32_t vertex_base = std::uint32_t(out.positions.size());
@@ -395,10 +398,10 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
         out.triangles.push_back({tri[0] + vertex_base, tri[1] + vertex_base, tri[2] + vertex_base});
     }
     const std::size_t triangles = out.triangles.size() - out.triangle_materials.size();
-    if (material_base == 0 && out.triangle_materials.empty() &&
+    if (!one_material && material_base == 0 && out.triangle_materials.empty() &&
         mesh.triangle_materials.size() == triangles) {
       out.triangle_materials = std::move(mesh.triangle_materials);
-    } else {
+    } else if (!one_material) {
       for (std::size_t t = 0; t < triangles; ++t)
         out.triangle_materials.push_back(
             material_base + (mesh.triangle_materials.empty() ? 0 : mesh.triangle_materials[t]));

@@ -14,9 +14,11 @@
 namespace phong {
 
 struct World {
-  TriangleMesh mesh;                        // world space, unit normals, one material per triangle
-  std::vector<SurfaceMaterial> materials;   // indexed by mesh.triangle_materials
-  std::vector<std::string> material_names;  // for messages and the pixel probe
+  TriangleMesh mesh;  // world space, unit normals, one material per triangle
+  // Indexed by mesh.triangle_materials, which is empty when there is one material (a big
+  // model's 4 bytes a triangle of zeros, and its vertex stage's 4 a vertex, not made).
+  std::vector<SurfaceMaterial> materials;
+  std::vector<std::string> material_names;           // for messages and the pixel probe
   std::vector<std::uint32_t> object_first_triangle;  // object i owns [first[i], first[i + 1])
   // The same for the instances, each one placement of a mesh: an object is one, except a model
   // file whose nodes place meshes (glTF), which is one per such node (LoadedMesh), in the
