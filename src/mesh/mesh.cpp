@@ -30,30 +30,25 @@ Bounds bounds_of(const TriangleMesh& mesh) {
 
 namespace {
 
-// The interior angles at triangle t's three corners. Each edge is normalised once for both of its
-// corners: corner k's edges are e_k (to the next corner) and -e_{k+2}, and -e_{k+2} is the
-// normalised p_{k+2} - p_k but for the sign of a zero, which no dot product's acos sees.
-std::array<float, 3> corner_angles(const TriangleMesh& mesh,
-                                   const std::array<std::uint32_t, 3>& t) {
-  const Vec3 p[3] = {mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]};
-  Vec3 edge[3];
-  for (int k = 0; k < 3; ++k) edge[k] = normalize_or_zero(p[(k + 1) % 3] - p[k]);
-  std::array<float, 3> angle;
-  for (int k = 0; k < 3; ++k)
-    angle[std::size_t(k)] = std::acos(std::clamp(dot(edge[k], -edge[(k + 2) % 3]), -1.0f, 1.0f));
-  return angle;
+// Triangle t's unit normal by the right-hand rule (zero for a degenerate one).
+Vec3 face_normal(const TriangleMesh& mesh, const std::array<std::uint32_t, 3>& t) {
+  return normalize_or_zero(cross(mesh.positions[t[1]] - mesh.positions[t[0]],
+                                 mesh.positions[t[2]] - mesh.positions[t[0]]));
+}
+
+// The interior angle at triangle t's corner k: between its edges to the next corner and to the
+// one before.
+float corner_angle(const TriangleMesh& mesh, const std::array<std::uint32_t, 3>& t, int k) {
+  const Vec3& at = mesh.positions[t[std::size_t(k)]];
+  const Vec3 to_next = normalize_or_zero(mesh.positions[t[std::size_t((k + 1) % 3)]] - at);
+  const Vec3 from_before = normalize_or_zero(at - mesh.positions[t[std::size_t((k + 2) % 3)]]);
+  return std::acos(std::clamp(dot(to_next, -from_before), -1.0f, 1.0f));
 }
 
 }  // namespace
 
 void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
   const std::size_t n_tri = mesh.triangles.size();
-  std::vector<Vec3> face_normals(n_tri);
-  for (std::size_t i = 0; i < n_tri; ++i) {
-    const auto& t = mesh.triangles[i];
-    face_normals[i] = normalize_or_zero(cross(mesh.positions[t[1]] - mesh.positions[t[0]],
-                                              mesh.positions[t[2]] - mesh.positions[t[0]]));
-  }
   // A vertex's place: vertices at bit-identical positions share one, so that faces meeting at a
   // uv or colour seam (where a loader split a vertex for its other attributes) are smoothed
   // together. Without those attributes a mesh's vertices are its places.
@@ -80,8 +75,9 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
     n_places = place_at.size();
   }
   auto place = [&](std::uint32_t v) { return place_of.empty() ? v : place_of[v]; };
-  // Corners grouped by place (counting sort: place -> list of (triangle, corner)). first[p]
-  // runs ahead as place p fills, up to where place p + 1 begins; shifted back after.
+  // Corners grouped by place (counting sort: place -> list of (triangle, corner)), in the order
+  // of the mesh's corners within each place. first[p] runs ahead as place p fills, up to where
+  // place p + 1 begins; shifted back after.
   std::vector<std::uint32_t> first(n_places + 1, 0);
   for (const auto& t : mesh.triangles)
     for (std::uint32_t v : t) ++first[place(v) + 1];
@@ -93,19 +89,15 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
   for (std::size_t p = n_places; p > 0; --p) first[p] = first[p - 1];
   first[0] = 0;
 
-  // Each corner's angle once (a place's sums read them again for each of its corners).
-  std::vector<float> angle(n_tri * 3);
-  for (std::size_t i = 0; i < n_tri; ++i) {
-    const std::array<float, 3> at = corner_angles(mesh, mesh.triangles[i]);
-    std::copy(at.begin(), at.end(), angle.begin() + std::ptrdiff_t(i * 3));
-  }
-
   const float cos_crease = std::cos(crease_angle_deg * std::numbers::pi_v<float> / 180);
   mesh.normals.clear();       // made again below, one per output vertex
   TriangleMesh out_vertices;  // only the per-vertex arrays are used
   out_vertices.positions.reserve(n_vertices);
   out_vertices.normals.reserve(n_vertices);
-  // The triangles are renumbered in place: each corner is read once, just before it is written.
+  // Each face's normal and each corner's angle are made where a place gathers its faces, not
+  // kept for the whole mesh (24 bytes a triangle): a corner is gathered once, a face once for
+  // each of its corners. Each corner's output vertex replaces its entry in `corners`, and the
+  // triangles are renumbered from them at the end.
 
   struct Made {
     std::uint32_t vertex;
@@ -113,12 +105,13 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
     std::uint32_t index;  // in the output
   };
   std::vector<Made> made;  // at this place
-  // The place's faces, in its corners' order: each face's normal read once a place, not once
+  // The place's faces, in its corners' order: each face's normal made once a place, not once
   // for each pair of its corners.
   struct Face {
     Vec3 normal;
     float angle;  // at the place's corner
     std::uint32_t triangle;
+    int corner;  // the place's corner of it, 0 to 2
   };
   std::vector<Face> faces;
   for (std::size_t p = 0; p < n_places; ++p) {
@@ -128,13 +121,17 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
     // each corner, the same terms in the same order: it is added up and normalised once.
     made.clear();
     faces.clear();
-    for (std::uint32_t c = first[p]; c < first[p + 1]; ++c)
-      faces.push_back({face_normals[corners[c] / 3], angle[corners[c]], corners[c] / 3});
+    for (std::uint32_t c = first[p]; c < first[p + 1]; ++c) {
+      const std::uint32_t tri = corners[c] / 3;
+      const int k = int(corners[c] % 3);
+      faces.push_back({face_normal(mesh, mesh.triangles[tri]),
+                       corner_angle(mesh, mesh.triangles[tri], k), tri, k});
+    }
     std::optional<Vec3> smooth;  // the normal from every face, once made
     for (std::uint32_t c = first[p]; c < first[p + 1]; ++c) {
       const Face& own = faces[c - first[p]];
       const std::uint32_t tri = own.triangle;
-      const std::uint32_t v = mesh.triangles[tri][corners[c] % 3];
+      const std::uint32_t v = mesh.triangles[tri][std::size_t(own.corner)];
       auto within = [&](const Face& other) {
         return dot(other.normal, own.normal) >= cos_crease || other.triangle == tri;
       };
@@ -159,9 +156,12 @@ void generate_normals(TriangleMesh& mesh, float crease_angle_deg) {
         out_vertices.normals.push_back(normal);
         made.push_back({v, normal, index});
       }
-      mesh.triangles[tri][corners[c] % 3] = index;
+      corners[c] = index;
     }
   }
+  // The corners in the order the counting sort put them: each place's in the mesh's order.
+  for (auto& t : mesh.triangles)
+    for (std::uint32_t& v : t) v = corners[first[place(v)]++];
   mesh.positions = std::move(out_vertices.positions);
   mesh.normals = std::move(out_vertices.normals);
   mesh.colors = std::move(out_vertices.colors);
