@@ -411,6 +411,7 @@ TEST(CliModel, ValidateAndRenderPrintJsonForBatchJobs) {
   EXPECT_EQ(report["image"]["width"], 96);
   EXPECT_GT(report["triangles_drawn"].get<int>(), 1000);
   EXPECT_LE(report["triangles_drawn"].get<int>(), 69666);
+  EXPECT_EQ(report["bands"], 1);  // 70k triangles' setups fit one band
   EXPECT_GT(report["seconds"]["total"].get<double>(), 0);
   EXPECT_LE(report["seconds"]["raster"].get<double>(), report["seconds"]["total"].get<double>());
   EXPECT_EQ(

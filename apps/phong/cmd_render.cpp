@@ -323,6 +323,7 @@ int run_render(const RenderArgs& args) {
       if (slot.present_in(out)) written.push_back(aov_path(output, slot.name).string());
     j["written"] = written;
     j["triangles_drawn"] = out.stats.triangles_drawn;
+    j["bands"] = out.stats.bands;
     j["seconds"] = {{"total", total},
                     {"load", load_seconds},
                     {"vertices", out.stats.seconds_vertices},
