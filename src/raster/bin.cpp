@@ -398,7 +398,8 @@ void plan_bands(const DrawContext& frame, VertexStage& vertices, SetupStage& set
       std::max<std::size_t>(frame.input.settings.setup_memory / per_setup, 1);
   // The estimate: a setup per triangle, or per two when a side is culled (a closed mesh shows
   // half its triangles). Up to twice the budget, one band and no counting pass: a frame drawn
-  // again and again (a 1M-triangle sphere at 1080p, about 100 MB) paid a quarter more for it.
+  // again and again (a 1M-triangle sphere at 1080p, about 100 MB) took 1.14 to 1.62 times as
+  // long in two bands.
   const std::size_t estimate =
       frame.input.settings.cull == CullMode::none ? triangles : (triangles + 1) / 2;
   if (estimate <= 2 * most_setups) {

@@ -358,11 +358,13 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
   }
 
   TriangleMesh& out = world.mesh;
-  out.triangles.reserve(total_triangles);
   std::size_t material_count = 0;
   for (const auto& materials : object_materials) material_count += materials.size();
   const bool one_material = material_count <= 1;  // no triangle_materials (World)
-  if (!one_material) out.triangle_materials.reserve(total_triangles);
+  if (meshes.size() > 1) {                        // one object's triangles are moved in
+    out.triangles.reserve(total_triangles);
+    if (!one_material) out.triangle_materials.reserve(total_triangles);
+  }
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     TriangleMesh& mesh = meshes[i];
     std::uint32_t vertex_base = std::uint32_t(out.positions.size());
@@ -382,7 +384,8 @@ Result<World> build_world(const Scene& scene, const MeshLimits& limits, MeshFile
     // An object without uvs samples its maps (if any) at (0, 0), as OpenGL does with the
     // texture coordinate's default; one without a second set samples its first.
     if (any_uvs && mesh.uvs.empty()) mesh.uvs.assign(mesh.positions.size(), Vec2{});
-    if (any_second_uvs && mesh.second_uvs.empty()) mesh.second_uvs = mesh.uvs;
+    if (any_second_uvs && mesh.second_uvs.empty())
+      mesh.second_uvs = mesh.uvs.empty() ? std::vector<Vec2>(mesh.positions.size()) : mesh.uvs;
     if (any_vertex_alphas && mesh.vertex_alphas.empty())
       mesh.vertex_alphas.assign(mesh.positions.size(), 1.0f);
     // w = 0: no tangent given, the frame made from the uvs (tangent_frames).
