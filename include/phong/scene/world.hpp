@@ -15,8 +15,8 @@ namespace phong {
 
 struct World {
   TriangleMesh mesh;  // world space, unit normals, one material per triangle
-  // Indexed by mesh.triangle_materials, which is empty when there is one material (a big
-  // model's 4 bytes a triangle of zeros, and its vertex stage's 4 a vertex, not made).
+  // Indexed by mesh.triangle_materials, which is empty when there is one material (not 4
+  // bytes a triangle of zeros: 20 MB for a 5.1M-triangle model).
   std::vector<SurfaceMaterial> materials;
   std::vector<std::string> material_names;           // for messages and the pixel probe
   std::vector<std::uint32_t> object_first_triangle;  // object i owns [first[i], first[i + 1])
