@@ -97,11 +97,10 @@ class BandFilter {
     }
     return false;
   }
+  // Whether keeps() can say no: in the counting pass and with more than one band.
+  bool filters() const { return banded_; }
   bool keeps(const TriangleSetup& t) {
-    if (!banded_) {
-      ++chunk_.beginning_here;
-      return true;
-    }
+    if (!banded_) return true;  // counted when the chunk is done (end)
     const int first = t.min_y / kTileSize, last = t.max_y / kTileSize;
     if (bands_.counting) {
       auto& rows = bands_.group_rows[t.triangle / Bands::kGroup];
@@ -114,11 +113,30 @@ class BandFilter {
     chunk_.beginning_here += first >= bands_.first();
     return true;
   }
+  // After the chunk's triangles are set up.
+  void end() {
+    if (!banded_) chunk_.beginning_here = chunk_.count;
+  }
 
  private:
   Bands& bands_;
   SetupStage::Chunk& chunk_;
   bool banded_;
+};
+
+// The filter of a frame drawn in one band: every setup kept and counted, so that its setup
+// loop compiles to what it was before there were bands.
+class OneBand {
+ public:
+  explicit OneBand(SetupStage::Chunk& chunk) : chunk_(chunk) {}
+  void start(std::size_t, std::size_t) {}
+  static constexpr bool wanted(std::size_t, std::size_t) { return true; }
+  static constexpr bool filters() { return false; }
+  static constexpr bool keeps(const TriangleSetup&) { return true; }
+  void end() { chunk_.beginning_here = chunk_.count; }
+
+ private:
+  SetupStage::Chunk& chunk_;
 };
 
 // Marks the vertices of a triangle setup kept, for the vertex lighting. Chunks run at once on
@@ -132,8 +150,9 @@ void mark_in_use(VertexStage& vertices, const std::array<std::uint32_t, 3>& tri)
 // Sets up mesh triangle `index` (its pieces, when clipped). With planes_later (the frame lights
 // its vertices), the triangle's vertices are marked in use and a clipped piece's corners kept
 // for finish_setup; otherwise its planes are made here.
+template <class Band>
 void setup_one(const DrawContext& frame, VertexStage& vertices, std::uint32_t index,
-               bool planes_later, BandFilter& band, ChunkWriter& out) {
+               bool planes_later, Band& band, ChunkWriter& out) {
   const auto& tri = frame.input.mesh.triangles[index];
   const CullMode cull = frame.input.settings.cull;
   const auto& materials = frame.input.mesh.triangle_materials;
@@ -204,9 +223,9 @@ void make_whole_planes(const DrawContext& frame, const VertexStage& vertices,
 // Sets up mesh triangles first to first + lanes - 1 as setup_one does, in the lane kernel
 // when none of them is to be clipped (the same setups, bit for bit).
 // `sources`: the frame's plane_sources, when the planes are made here (not planes_later).
+template <class Band>
 void setup_in_lanes(const DrawContext& frame, VertexStage& vertices, std::uint32_t first,
-                    bool planes_later, const PlaneSources& sources, BandFilter& band,
-                    ChunkWriter& out) {
+                    bool planes_later, const PlaneSources& sources, Band& band, ChunkWriter& out) {
   const RasterLanes& lanes = *frame.lanes;
   const TriangleMesh& mesh = frame.input.mesh;
   const CullMode cull = frame.input.settings.cull;
@@ -220,11 +239,13 @@ void setup_in_lanes(const DrawContext& frame, VertexStage& vertices, std::uint32
     return;
   }
   const bool drops = frame.drops_uncovering();
-  int staying = 0;
-  for (int k = 0; k < kept; ++k)
-    if (!(drops && covers_no_sample(place[k], frame.offsets)) && band.keeps(place[k]))
-      place[staying++] = place[k];
-  kept = staying;
+  if (drops || band.filters()) {
+    int staying = 0;
+    for (int k = 0; k < kept; ++k)
+      if (!(drops && covers_no_sample(place[k], frame.offsets)) && band.keeps(place[k]))
+        place[staying++] = place[k];
+    kept = staying;
+  }
   const auto& materials = mesh.triangle_materials;
   for (int k = 0; k < kept; ++k) {
     TriangleSetup& setup = place[k];
@@ -333,16 +354,25 @@ void setup_triangles(const DrawContext& frame, VertexStage& vertices, SetupStage
     chunk.capacity = slice;
     chunk.clipped_corners.clear();
     ChunkWriter writer(chunk, out.plane_stride);
-    BandFilter band(out.bands, chunk, out.tiles_y);
-    std::size_t begin = std::size_t(c) * chunk_size, end = std::min(n, begin + chunk_size);
-    band.start(begin, end);
-    std::size_t i = begin;
-    for (; i + lanes <= end; i += lanes)
-      if (band.wanted(i, lanes))
-        setup_in_lanes(frame, vertices, std::uint32_t(i), planes_later, sources, band, writer);
-    for (; i < end; ++i)
-      if (band.wanted(i, 1))
-        setup_one(frame, vertices, std::uint32_t(i), planes_later, band, writer);
+    const std::size_t begin = std::size_t(c) * chunk_size, end = std::min(n, begin + chunk_size);
+    auto set_up = [&](auto& band) {
+      band.start(begin, end);
+      std::size_t i = begin;
+      for (; i + lanes <= end; i += lanes)
+        if (band.wanted(i, lanes))
+          setup_in_lanes(frame, vertices, std::uint32_t(i), planes_later, sources, band, writer);
+      for (; i < end; ++i)
+        if (band.wanted(i, 1))
+          setup_one(frame, vertices, std::uint32_t(i), planes_later, band, writer);
+      band.end();
+    };
+    if (out.bands.counting || out.bands.count() > 1) {
+      BandFilter band(out.bands, chunk, out.tiles_y);
+      set_up(band);
+    } else {
+      OneBand band(chunk);
+      set_up(band);
+    }
     // A chunk that outgrew the scratch slice stays in the buffers it moved to.
     if (packed && chunk.triangles == scratch_triangles.data()) {
       const std::size_t at = packed_end.fetch_add(chunk.count, std::memory_order_relaxed);
