@@ -70,12 +70,12 @@ class ChunkWriter {
 };
 
 // Keeps a chunk's setups to the band being set up (SetupStage::Bands) and counts those beginning
-// in it; in the counting pass keeps none and notes the tile rows they reach.
+// in it; in the counting pass keeps none and notes the tile rows they reach. A frame of one band
+// takes OneBand instead.
 class BandFilter {
  public:
   using Bands = SetupStage::Bands;
-  BandFilter(Bands& bands, SetupStage::Chunk& chunk, int tile_rows)
-      : bands_(bands), chunk_(chunk), banded_(bands.counting || bands.count() > 1) {
+  BandFilter(Bands& bands, SetupStage::Chunk& chunk, int tile_rows) : bands_(bands), chunk_(chunk) {
     chunk_.beginning_here = 0;
     if (bands_.counting) chunk_.row_setups.assign(std::size_t(tile_rows), 0);
   }
@@ -90,17 +90,16 @@ class BandFilter {
   }
   // Whether any of mesh triangles [first, first + n) may have a setup in the current band.
   bool wanted(std::size_t first, std::size_t n) const {
-    if (!banded_ || bands_.counting) return true;
+    if (bands_.counting) return true;
     for (std::size_t g = first / Bands::kGroup; g <= (first + n - 1) / Bands::kGroup; ++g) {
       const auto [lowest, highest] = bands_.group_rows[g];
       if (lowest <= bands_.last() && highest >= bands_.first()) return true;
     }
     return false;
   }
-  // Whether keeps() can say no: in the counting pass and with more than one band.
-  bool filters() const { return banded_; }
+  // Whether keeps() can say no (OneBand's never does).
+  static constexpr bool filters() { return true; }
   bool keeps(const TriangleSetup& t) {
-    if (!banded_) return true;  // counted when the chunk is done (end)
     const int first = t.min_y / kTileSize, last = t.max_y / kTileSize;
     if (bands_.counting) {
       auto& rows = bands_.group_rows[t.triangle / Bands::kGroup];
@@ -113,15 +112,11 @@ class BandFilter {
     chunk_.beginning_here += first >= bands_.first();
     return true;
   }
-  // After the chunk's triangles are set up.
-  void end() {
-    if (!banded_) chunk_.beginning_here = chunk_.count;
-  }
+  void end() {}  // after the chunk's triangles are set up
 
  private:
   Bands& bands_;
   SetupStage::Chunk& chunk_;
-  bool banded_;
 };
 
 // The filter of a frame drawn in one band: every setup kept and counted, so that its setup
@@ -429,7 +424,7 @@ void plan_bands(const DrawContext& frame, VertexStage& vertices, SetupStage& set
   // The estimate: a setup per triangle, or per two when a side is culled (a closed mesh shows
   // half its triangles). Up to twice the budget, one band and no counting pass: a frame drawn
   // again and again (a 1M-triangle sphere at 1080p, about 100 MB) took 1.14 to 1.62 times as
-  // long in two bands.
+  // long with the counting pass and bands of 128 MiB.
   const std::size_t estimate =
       frame.input.settings.cull == CullMode::none ? triangles : (triangles + 1) / 2;
   if (estimate <= 2 * most_setups) {
